@@ -1,0 +1,44 @@
+# phong — two commands: `make demo`, `make test`.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+MESA_PKGS := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libglu1-mesa
+
+.PHONY: demo test bench figures conformance lint mesa clean
+
+$(VENV)/.installed: pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[test,figures]'
+	touch $@
+
+demo: $(VENV)/.installed
+	$(VENV)/bin/phong demo -o demo.png
+	@echo "wrote demo.png"
+
+# Headless Mesa (llvmpipe through EGL surfaceless) is the reference renderer of the tests.
+mesa:
+	@if ! ldconfig -p | grep -q 'libEGL_mesa.so.0' || ! ldconfig -p | grep -q 'libOpenGL.so.0' \
+	    || ! ls /usr/lib/*/dri/swrast_dri.so >/dev/null 2>&1; then \
+	  echo "installing Debian packages for headless Mesa: $(MESA_PKGS)"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO="sudo"; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(MESA_PKGS); \
+	fi
+
+test: $(VENV)/.installed mesa
+	$(PY) -m pytest -q $(PYTEST_ARGS)
+
+bench: $(VENV)/.installed mesa
+	$(PY) benchmarks/bench.py $(BENCH_ARGS)
+
+figures: $(VENV)/.installed
+	$(VENV)/bin/phong figures --out figures
+
+conformance: $(VENV)/.installed mesa
+	$(VENV)/bin/phong conformance --count 1000 --size 256x256 --report report
+
+lint: $(VENV)/.installed
+	$(VENV)/bin/ruff check src tests benchmarks
+
+clean:
+	rm -rf $(VENV) build src/*.egg-info demo.png report figures
