@@ -1,0 +1,5 @@
+import sys
+
+from phong.cli import main
+
+sys.exit(main())

@@ -1,0 +1,50 @@
+"""`phong` command line: one subcommand per module in phong.commands."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# Each module phong.commands.<name> defines add_parser(subparsers) and run(args) -> int.
+COMMANDS = ("render", "demo", "run", "explain", "figures", "conformance")
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with GL-style clarity: one line on stderr and exit code 2 for bad usage."""
+
+    def error(self, message: str) -> None:  # noqa: D102
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+class UsageError(Exception):
+    """A bad option value found after parsing: printed as one line, exit code 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="phong", description=__doc__.splitlines()[0].strip("`"))
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for name in COMMANDS:
+        try:
+            mod = importlib.import_module(f"phong.commands.{name}")
+        except ModuleNotFoundError as e:
+            if e.name == f"phong.commands.{name}":
+                continue  # not built yet
+            raise
+        mod.add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except (UsageError, ValueError, FileNotFoundError) as e:
+        print(f"phong {args.command}: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
