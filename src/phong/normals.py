@@ -1,0 +1,138 @@
+"""Face and vertex normals of triangle meshes.
+
+A triangle (v0, v1, v2) faces the side from which it is seen counter-clockwise
+(GL's default front face, glFrontFace(GL_CCW)); its normal is
+
+    n_f = (v1 − v0) × (v2 − v0),        |n_f| = 2 · area
+
+A vertex normal is the normalized weighted sum of the unit normals of the faces
+around the vertex, n_v = normalize(Σ_f w_f n̂_f), with the three weightings of
+the literature:
+
+    uniform   w_f = 1             (Gouraud 1971: the plain mean)
+    area      w_f = area_f        (the sum of the raw cross products)
+    angle     w_f = α_f(v)        (Thürmer & Wüthrich 1998: the interior angle at v)
+
+Only angle weighting is independent of how a flat region is triangulated
+(GL-LIGHTING.md §5: the corner of a triangulated cube).
+
+Degenerate triangles — zero area, or an area that is rounding noise relative
+to their edge lengths — have a zero normal, and vertices whose faces cancel or
+that belong to no face get a zero normal; nothing here returns NaN.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+__all__ = ["face_normals", "face_areas", "vertex_normals", "corner_angles", "Weighting"]
+
+Weighting = Literal["uniform", "area", "angle"]
+
+# |(v1 − v0) × (v2 − v0)| below this fraction of the summed squared edge
+# lengths is rounding noise (its direction is meaningless): the triangle is
+# degenerate. For a sliver, the ratio is about sin of its smallest angle / 3.
+_DEGENERATE_EPS = 1e-12
+# A weighted normal sum shorter than this fraction of the summed weights has
+# cancelled out (e.g. two coincident faces of opposite winding): zero, not noise.
+_CANCEL_EPS = 1e-12
+
+
+def _check(vertices, triangles) -> tuple[np.ndarray, np.ndarray]:
+    """Validated float64 (N, 3) vertices and int64 (T, 3) triangles."""
+    v = np.asarray(vertices, dtype=np.float64)
+    if v.ndim != 2 or v.shape[1] != 3:
+        raise ValueError(f"vertices must have shape (N, 3); got {v.shape}")
+    t = np.asarray(triangles)
+    if t.size == 0:
+        t = t.reshape(0, 3)
+    if t.ndim != 2 or t.shape[1] != 3:
+        raise ValueError(f"triangles must have shape (T, 3); got {t.shape}")
+    if t.size and not np.issubdtype(t.dtype, np.integer):
+        raise ValueError(f"triangles must hold integer vertex indices; got dtype {t.dtype}")
+    t = t.astype(np.int64, copy=False)
+    if t.size and (t.min() < 0 or t.max() >= len(v)):
+        raise ValueError(
+            f"triangles must index vertices in [0, {len(v) - 1}]; "
+            f"got indices in [{t.min()}, {t.max()}]"
+        )
+    return v, t
+
+
+def _cross_products(v: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Raw normals (v1 − v0) × (v2 − v0) (T, 3) and a (T,) mask of degenerate triangles."""
+    v0, v1, v2 = v[t[:, 0]], v[t[:, 1]], v[t[:, 2]]
+    e01, e02, e12 = v1 - v0, v2 - v0, v2 - v1
+    c = np.cross(e01, e02)
+    twice_area = np.linalg.norm(c, axis=1)
+    scale = np.sum(e01 * e01 + e02 * e02 + e12 * e12, axis=1)
+    degenerate = twice_area <= _DEGENERATE_EPS * scale  # also catches 0 <= 0
+    return c, degenerate
+
+
+def face_normals(vertices: np.ndarray, triangles: np.ndarray,
+                 normalize: bool = True) -> np.ndarray:
+    """Face normals (v1 − v0) × (v2 − v0) of triangles (T, 3) over vertices (N, 3) -> (T, 3).
+
+    Unit length with ``normalize`` (else length 2·area); degenerate triangles give (0, 0, 0).
+    """
+    v, t = _check(vertices, triangles)
+    c, degenerate = _cross_products(v, t)
+    c[degenerate] = 0.0
+    if normalize:
+        length = np.linalg.norm(c, axis=1, keepdims=True)
+        c = np.divide(c, length, out=np.zeros_like(c), where=length > 0.0)
+    return c
+
+
+def face_areas(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """Triangle areas ½|(v1 − v0) × (v2 − v0)| (T,) float64."""
+    v, t = _check(vertices, triangles)
+    c, _ = _cross_products(v, t)
+    return 0.5 * np.linalg.norm(c, axis=1)
+
+
+def corner_angles(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """Interior angles (radians) at the three corners of each triangle -> (T, 3).
+
+    α = atan2(|a × b|, a · b) for the two edges a, b leaving the corner: accurate
+    near 0 and π (unlike acos), and 0 for a zero-length edge.
+    """
+    v, t = _check(vertices, triangles)
+    p = v[t]  # (T, 3 corners, 3)
+    a = np.roll(p, -1, axis=1) - p  # edge to the next corner
+    b = np.roll(p, 1, axis=1) - p  # edge to the previous corner
+    return np.arctan2(np.linalg.norm(np.cross(a, b), axis=2), np.sum(a * b, axis=2))
+
+
+def vertex_normals(vertices: np.ndarray, triangles: np.ndarray,
+                   weights: Weighting = "uniform") -> np.ndarray:
+    """Unit vertex normals (N, 3): normalize(Σ_f w_f n̂_f) over the faces around each vertex.
+
+    ``weights``: "uniform" (w = 1), "area" (w = area) or "angle" (w = interior angle
+    at the vertex). Vertices in no face, or whose face normals cancel, get (0, 0, 0).
+    """
+    if weights not in ("uniform", "area", "angle"):
+        raise ValueError(f"weights must be 'uniform', 'area' or 'angle'; got {weights!r}")
+    v, t = _check(vertices, triangles)
+    n_f = face_normals(v, t)  # (T, 3) unit or zero
+    if weights == "uniform":
+        w = np.ones(t.shape)
+    elif weights == "area":
+        w = np.broadcast_to(face_areas(v, t)[:, None], t.shape)
+    else:
+        w = corner_angles(v, t)
+    w = np.where(np.any(n_f, axis=1)[:, None], w, 0.0)  # degenerate faces weigh nothing
+
+    # Scatter each corner's weighted face normal onto its vertex: one bincount per axis.
+    idx = t.ravel()
+    contrib = (w[:, :, None] * n_f[:, None, :]).reshape(-1, 3)  # (3T, 3)
+    N = len(v)
+    total = np.stack([np.bincount(idx, contrib[:, k], minlength=N) for k in range(3)], axis=1)
+    weight_sum = np.bincount(idx, w.ravel(), minlength=N)
+
+    length = np.linalg.norm(total, axis=1, keepdims=True)
+    keep = length[:, 0] > _CANCEL_EPS * weight_sum
+    return np.divide(total, length, out=np.zeros_like(total), where=keep[:, None])

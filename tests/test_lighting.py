@@ -1,0 +1,432 @@
+"""The lighting equation: worked values (GL-LIGHTING.md §5), a scalar oracle, properties."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from phong.lighting import Light, LightModel, Material, sample_light, shade
+
+ORIGIN = np.zeros((1, 3))
+UP = np.array([[0.0, 0.0, 1.0]])
+
+
+def one(P, n, lights, material=Material(), model=LightModel(), **kw):
+    return shade(np.atleast_2d(np.asarray(P, float)), np.atleast_2d(np.asarray(n, float)),
+                 lights, material, model, **kw)
+
+
+# ---------------------------------------------------------------------------
+# A slow, obviously-correct scalar version of GL 2.1 §2.14.1, written from the
+# spec text independently of phong.lighting: the oracle of the property tests.
+
+
+def _norm(v):
+    v = np.asarray(v, float)
+    n = math.sqrt(float(v @ v))
+    return v / n if n > 0 else v
+
+
+def oracle(P, n, lights, mat, model, back=False, back_mat=None):
+    P, n = np.asarray(P, float), np.asarray(n, float)
+    if back and model.two_side:
+        mat = back_mat or mat
+        n = -n
+    a_m, d_m, s_m, e_m = (np.asarray(x, float) for x in (mat.ambient, mat.diffuse, mat.specular,
+                                                         mat.emission))
+    c = e_m[:3] + a_m[:3] * np.asarray(model.ambient, float)[:3]
+    spec_sum = np.zeros(3)
+    for lt in lights:
+        pos = np.asarray(lt.position, float)
+        if pos[3] == 0:
+            L = _norm(pos[:3])
+            att = 1.0
+        else:
+            q = pos[:3] / pos[3] - P
+            d = math.sqrt(float(q @ q))
+            L = _norm(q)  # a light at the point itself: L = 0, no direction
+            att = 1.0 / (lt.constant_attenuation + lt.linear_attenuation * d
+                         + lt.quadratic_attenuation * d * d)
+        if lt.spot_cutoff == 180:
+            spot = 1.0
+        else:
+            cs = float(-L @ _norm(lt.spot_direction))
+            spot = max(cs, 0.0) ** lt.spot_exponent if cs >= math.cos(math.radians(lt.spot_cutoff)) else 0.0
+        V = _norm(-P) if model.local_viewer else np.array([0, 0, 1.0])
+        nl = float(n @ L)
+        if model.specular_model == "blinn":
+            cs_ = max(float(n @ _norm(L + V)), 0.0)
+        else:
+            R = 2 * nl * n - L
+            cs_ = max(float(R @ V), 0.0)
+        f = 1.0 if nl > 0 else 0.0
+        amb = a_m[:3] * np.asarray(lt.ambient, float)[:3]
+        dif = max(nl, 0.0) * d_m[:3] * np.asarray(lt.diffuse, float)[:3]
+        spe = f * cs_ ** mat.shininess * s_m[:3] * np.asarray(lt.specular, float)[:3]
+        c = c + att * spot * (amb + dif)
+        spec_sum = spec_sum + att * spot * spe
+    if model.separate_specular:
+        rgb = np.clip(np.clip(c, 0, 1) + np.clip(spec_sum, 0, 1), 0, 1)
+    else:
+        rgb = np.clip(c + spec_sum, 0, 1)
+    return np.array([*rgb, min(max(d_m[3], 0.0), 1.0)])
+
+
+# ---------------------------------------------------------------------------
+# Worked values.
+
+
+def test_lecture_white_light_on_red_object():
+    red = Material(ambient=(0, 0, 0, 1), diffuse=(1, 0, 0, 1))
+    r = one(ORIGIN, UP, [Light()], red, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(r.color[0], [1, 0, 0, 1])
+
+
+def test_worked_directional_with_highlight():
+    lt = Light(position=(1, 1, 1, 0))
+    mat = Material(specular=(1, 1, 1, 1), shininess=50)
+    n_dot_L = 1 / math.sqrt(3)
+    h = _norm(_norm([1, 1, 1]) + [0, 0, 1])
+    n_dot_h = h[2]
+    assert n_dot_L == pytest.approx(0.57735, abs=1e-5)
+    assert n_dot_h == pytest.approx(0.88807, abs=1e-5)
+    expected = 0.2 * 0.2 + 0.8 * n_dot_L + n_dot_h**50
+    r = one(ORIGIN, UP, [lt], mat)
+    assert expected == pytest.approx(0.5045, abs=1e-4)
+    np.testing.assert_allclose(r.color[0, :3], expected, rtol=1e-12)
+    # At n = h the sum is 1.7505 and clamps to 1.
+    r = one(ORIGIN, [h], [lt], mat)
+    total = r.emission + r.ambient + r.diffuse + r.specular
+    assert total[0, 0] == pytest.approx(1.7505, abs=1e-4)
+    np.testing.assert_allclose(r.color[0], [1, 1, 1, 1])
+
+
+def test_worked_spot_attenuation_and_cone():
+    lt = Light(position=(-2, 2, 1, 1), constant_attenuation=1.5, linear_attenuation=0.5,
+               quadratic_attenuation=0.2, spot_cutoff=45, spot_direction=(-1, -1, 0),
+               spot_exponent=2)
+    s = sample_light(lt, np.array([[-3.0, 1, 1], [0, 0, 0]]))
+    assert s.distance[0] == pytest.approx(math.sqrt(2))
+    assert s.attenuation[0] == pytest.approx(1 / (1.5 + 0.5 * math.sqrt(2) + 0.2 * 2))
+    assert s.attenuation[0] == pytest.approx(0.38357, abs=1e-5)
+    assert s.spot[0] == pytest.approx(1.0)
+    assert s.spot[1] == 0.0
+
+
+def test_worked_three_spots_scale_light_ambient():
+    mat = Material(ambient=(1, 1, 1, 1), diffuse=(0, 0, 0, 1))
+    point = np.array([[15.0, 0.0, 0.0]])
+    red = Light(position=(15, 15, 0, 1), ambient=(1, 0, 0, 1), diffuse=(0, 0, 0, 1),
+                specular=(0, 0, 0, 1), spot_direction=(0, -1, 0), spot_cutoff=10)
+    green = Light(position=(15, 15, 0, 1), ambient=(0, 1, 0, 1), diffuse=(0, 0, 0, 1),
+                  specular=(0, 0, 0, 1), spot_direction=(-1, 0, 0), spot_cutoff=10)
+    blue = Light(position=(15, 15, 0, 1), ambient=(0, 0, 1, 1), diffuse=(0, 0, 0, 1),
+                 specular=(0, 0, 0, 1), spot_direction=(0, 0, 1), spot_cutoff=10)
+    r = one(point, UP, [red, green, blue], mat)
+    np.testing.assert_allclose(r.color[0], [1.0, 0.2, 0.2, 1.0])
+
+
+def test_worked_directional_spot_cone_applies():
+    lt = Light(position=(0, 0, -1, 0), spot_cutoff=89, spot_exponent=1,
+               spot_direction=(0.866025, 0, 0.5), ambient=(1, 0, 0, 1))
+    mat = Material(ambient=(1, 1, 1, 1), diffuse=(0, 0, 0, 1))
+    r = one(ORIGIN, UP, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(r.color[0], [0.5, 0, 0, 1], atol=1e-6)
+
+
+def test_homogeneous_position_is_divided_by_w():
+    a = Light(position=(0, 0, 4, 2), linear_attenuation=1.0)
+    b = Light(position=(0, 0, 2, 1), linear_attenuation=1.0)
+    P = np.array([[0.0, 0.0, 0.0]])
+    np.testing.assert_allclose(one(P, UP, [a]).color, one(P, UP, [b]).color)
+    assert sample_light(a, P).attenuation[0] == pytest.approx(1 / 3)
+
+
+def test_shininess_zero_gives_specular_one_where_lit_even_if_n_dot_h_negative():
+    # 0^0 = 1: with n·L > 0 but n·h ≤ 0 the specular factor is still 1 (measured on Mesa).
+    L = _norm([1.0, 0.0, -0.2])  # grazing from behind the viewer's axis: L + V points away from n?
+    n = np.array([[1.0, 0.0, 0.0]])
+    lt = Light(position=(*L, 0.0))
+    mat = Material(ambient=(0, 0, 0, 1), diffuse=(0, 0, 0, 1), specular=(1, 1, 1, 1), shininess=0)
+    r = one(ORIGIN, n, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(r.specular[0, :3], 1.0)
+    # A face turned away from the light gets no highlight (f_i = 0).
+    r = one(ORIGIN, -n, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(r.specular[0, :3], 0.0)
+
+
+def test_normals_are_not_renormalized():
+    # A (0,0,0.4) normal gives n·L = 0.4 (GL-LIGHTING §3).
+    mat = Material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
+    r = one(ORIGIN, [[0, 0, 0.4]], [Light()], mat, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(r.color[0, :3], 0.4)
+
+
+def test_rescale_worked_value_with_short_normal():
+    lt = Light(diffuse=(0.01, 1, 0, 1))
+    mat = Material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
+    r = one(ORIGIN, UP, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(r.color[0, :3], [0.01, 1, 0])
+    short = one(ORIGIN, UP / 100, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(short.color[0, :3], [0.0001, 0.01, 0])
+
+
+def test_alpha_is_diffuse_alpha():
+    mat = Material(diffuse=(0.8, 0.8, 0.8, 0.25), ambient=(1, 1, 1, 0.9))
+    r = one(ORIGIN, UP, [Light()], mat)
+    assert r.color[0, 3] == pytest.approx(0.25)
+
+
+def test_two_sided_uses_back_material_and_negated_normal():
+    front = Material(ambient=(0, 0, 0, 1), diffuse=(1, 0, 0, 1))
+    back = Material(ambient=(0, 0, 0, 1), diffuse=(0, 0, 1, 1))
+    model = LightModel(ambient=(0, 0, 0, 1), two_side=True)
+    # Normal away from the light: a back face lit with −n faces the light.
+    r = one(ORIGIN, [[0, 0, -1]], [Light()], front, model, back_material=back, back_facing=True)
+    np.testing.assert_allclose(r.color[0], [0, 0, 1, 1])
+    # Without two-sided lighting the back face keeps n and the front material.
+    r = one(ORIGIN, [[0, 0, -1]], [Light()], front, LightModel(ambient=(0, 0, 0, 1)),
+            back_material=back, back_facing=True)
+    np.testing.assert_allclose(r.color[0], [0, 0, 0, 1])
+
+
+def test_separate_specular_keeps_colours_apart():
+    lt = Light(position=(0, 0, 1, 0))
+    mat = Material(ambient=(0, 0, 0, 1), diffuse=(1, 0, 0, 1), specular=(1, 1, 1, 1), shininess=1)
+    single = one(ORIGIN, UP, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    sep = one(ORIGIN, UP, [lt], mat, LightModel(ambient=(0, 0, 0, 1), separate_specular=True))
+    np.testing.assert_allclose(single.primary[0], [1, 1, 1, 1])
+    np.testing.assert_allclose(single.secondary[0], 0)
+    np.testing.assert_allclose(sep.primary[0], [1, 0, 0, 1])
+    np.testing.assert_allclose(sep.secondary[0], [1, 1, 1, 0])
+    np.testing.assert_allclose(sep.color[0], [1, 1, 1, 1])
+
+
+def test_local_viewer_changes_half_vector():
+    lt = Light(position=(0, 0, 1, 0))
+    mat = Material(ambient=(0, 0, 0, 1), diffuse=(0, 0, 0, 1), specular=(1, 1, 1, 1), shininess=10)
+    P = np.array([[2.0, 0.0, -2.0]])
+    inf = one(P, UP, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    loc = one(P, UP, [lt], mat, LightModel(ambient=(0, 0, 0, 1), local_viewer=True))
+    np.testing.assert_allclose(inf.color[0, :3], 1.0)
+    V = _norm(-P[0])
+    expected = _norm(np.array([0, 0, 1.0]) + V)[2] ** 10
+    np.testing.assert_allclose(loc.color[0, :3], expected)
+
+
+def test_textbook_phong_reflection_vector():
+    lt = Light(position=(1, 0, 1, 0))
+    mat = Material(ambient=(0, 0, 0, 1), diffuse=(0, 0, 0, 1), specular=(1, 1, 1, 1), shininess=4)
+    model = LightModel(ambient=(0, 0, 0, 1), specular_model="phong")
+    r = one(ORIGIN, UP, [lt], mat, model)
+    # R = 2(n·L)n − L with L = (1,0,1)/√2 gives R = (−1,0,1)/√2; R·V = 1/√2.
+    np.testing.assert_allclose(r.specular[0, :3], (1 / math.sqrt(2)) ** 4)
+    blinn = one(ORIGIN, UP, [lt], mat, LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(blinn.specular[0, :3], math.cos(math.radians(22.5)) ** 4)
+
+
+def test_terms_sum_to_the_unclamped_colour():
+    lt = Light(position=(1, 2, 3, 1), ambient=(0.1, 0.2, 0.3, 1), linear_attenuation=0.1)
+    mat = Material(emission=(0.1, 0, 0, 1), specular=(0.5, 0.5, 0.5, 1), shininess=8)
+    P = np.array([[0.1, 0.2, -1.0]])
+    r = one(P, UP, [lt], mat)
+    total = r.emission + r.ambient + r.diffuse + r.specular
+    np.testing.assert_allclose(np.clip(total[0, :3], 0, 1), r.color[0, :3])
+    np.testing.assert_allclose(r.emission[0, :3], [0.1, 0, 0])
+
+
+def test_per_point_material_arrays():
+    mats = Material(diffuse=np.array([[1, 0, 0, 1], [0, 1, 0, 1]], float),
+                    ambient=(0, 0, 0, 1))
+    r = shade(np.zeros((2, 3)), np.tile(UP, (2, 1)), [Light()], mats,
+              LightModel(ambient=(0, 0, 0, 1)))
+    np.testing.assert_allclose(r.color, [[1, 0, 0, 1], [0, 1, 0, 1]])
+
+
+# ---------------------------------------------------------------------------
+# Defaults (GL 2.1 Tables 2.10-2.11) and validation.
+
+
+def test_gl_defaults():
+    l0, l1 = Light.gl_default(0), Light.gl_default(1)
+    np.testing.assert_array_equal(l0.diffuse, [1, 1, 1, 1])
+    np.testing.assert_array_equal(l0.specular, [1, 1, 1, 1])
+    for lt in (l0, l1):
+        np.testing.assert_array_equal(lt.ambient, [0, 0, 0, 1])
+        np.testing.assert_array_equal(lt.position, [0, 0, 1, 0])
+        np.testing.assert_array_equal(lt.spot_direction, [0, 0, -1])
+        assert (lt.spot_exponent, lt.spot_cutoff) == (0, 180)
+        assert (lt.constant_attenuation, lt.linear_attenuation, lt.quadratic_attenuation) == (1, 0, 0)
+    for i in range(1, 8):
+        np.testing.assert_array_equal(Light.gl_default(i).diffuse, [0, 0, 0, 1])
+        np.testing.assert_array_equal(Light.gl_default(i).specular, [0, 0, 0, 1])
+    m = Material()
+    np.testing.assert_array_equal(m.ambient, [0.2, 0.2, 0.2, 1])
+    np.testing.assert_array_equal(m.diffuse, [0.8, 0.8, 0.8, 1])
+    np.testing.assert_array_equal(m.specular, [0, 0, 0, 1])
+    np.testing.assert_array_equal(m.emission, [0, 0, 0, 1])
+    assert m.shininess == 0
+    lm = LightModel()
+    np.testing.assert_array_equal(lm.ambient, [0.2, 0.2, 0.2, 1])
+    assert (lm.local_viewer, lm.two_side, lm.separate_specular) == (False, False, False)
+
+
+@pytest.mark.parametrize(
+    "kw, needle",
+    [
+        (dict(spot_exponent=129), "spot_exponent must be in [0, 128]"),
+        (dict(spot_exponent=-1), "spot_exponent"),
+        (dict(spot_cutoff=91), "spot_cutoff must be in [0, 90] or exactly 180"),
+        (dict(spot_cutoff=-0.5), "spot_cutoff"),
+        (dict(spot_cutoff=179.9), "spot_cutoff"),
+        (dict(linear_attenuation=-0.1), "linear_attenuation must be in [0, inf]"),
+        (dict(constant_attenuation=float("nan")), "constant_attenuation"),
+        (dict(position=(0, 0, 1)), "position must have 4 components"),
+        (dict(diffuse=(1, 1)), "diffuse must be an RGB or RGBA colour"),
+        (dict(ambient=(float("nan"), 0, 0, 1)), "ambient must be finite"),
+    ],
+)
+def test_light_validation(kw, needle):
+    with pytest.raises(ValueError, match=re_escape(needle)):
+        Light(**kw)
+
+
+@pytest.mark.parametrize("s", [-1, 128.5, float("inf"), float("nan")])
+def test_material_shininess_range(s):
+    with pytest.raises(ValueError, match=re_escape("shininess must be in [0, 128]")):
+        Material(shininess=s)
+
+
+def test_light_model_validation():
+    with pytest.raises(ValueError, match="specular_model must be 'blinn' or 'phong'"):
+        LightModel(specular_model="cook")
+
+
+def test_shade_shape_errors():
+    with pytest.raises(ValueError, match=r"P and n must both be \(N, 3\)"):
+        shade(np.zeros((2, 3)), np.zeros((3, 3)), [Light()])
+
+
+def re_escape(s):
+    import re
+
+    return re.escape(s)
+
+
+def test_transformed_light_follows_the_modelview():
+    # T(1,2,3)·R_y(90°): position (1,0,0,1) → (1,2,2,1); direction (1,0,0) → (0,0,−1).
+    c, s = 0.0, 1.0
+    Ry = np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1]])
+    T = np.eye(4)
+    T[:3, 3] = (1, 2, 3)
+    lt = Light(position=(1, 0, 0, 1), spot_direction=(1, 0, 0)).transformed(T @ Ry)
+    np.testing.assert_allclose(lt.position, [1, 2, 2, 1], atol=1e-12)
+    np.testing.assert_allclose(lt.spot_direction, [0, 0, -1], atol=1e-12)
+
+
+# ---------------------------------------------------------------------------
+# Properties (hypothesis).
+
+unit = st.floats(-1, 1, allow_nan=False)
+colour = st.tuples(*[st.floats(0, 1)] * 3, st.just(1.0))
+
+
+@st.composite
+def lights(draw):
+    kind = draw(st.sampled_from(["directional", "point", "spot"]))
+    d = np.array(draw(st.tuples(unit, unit, unit)))
+    if not np.any(np.abs(d) > 1e-3):
+        d = np.array([0.0, 0.0, 1.0])
+    common = dict(ambient=draw(colour), diffuse=draw(colour), specular=draw(colour))
+    if kind == "directional":
+        return Light(position=(*d, 0.0), **common)
+    p = draw(st.tuples(*[st.floats(-5, 5)] * 3))
+    att = dict(constant_attenuation=draw(st.floats(0.1, 2)),
+               linear_attenuation=draw(st.floats(0, 1)),
+               quadratic_attenuation=draw(st.floats(0, 1)))
+    if kind == "point":
+        return Light(position=(*p, 1.0), **att, **common)
+    return Light(position=(*p, 1.0), spot_direction=tuple(d), spot_cutoff=draw(st.floats(0, 90)),
+                 spot_exponent=draw(st.floats(0, 128)), **att, **common)
+
+
+materials = st.builds(
+    Material,
+    ambient=colour, diffuse=colour, specular=colour, emission=colour,
+    shininess=st.floats(0, 128),
+)
+models = st.builds(LightModel, ambient=colour, local_viewer=st.booleans(), two_side=st.booleans(),
+                   separate_specular=st.booleans(), specular_model=st.sampled_from(["blinn", "phong"]))
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(lights(), min_size=0, max_size=8), materials, models,
+       st.tuples(*[st.floats(-3, 3)] * 3), st.tuples(unit, unit, unit), st.booleans())
+def test_matches_scalar_oracle_in_range_never_nan(ls, mat, model, P, n, back):
+    P = np.array(P)
+    n = _norm(n) if np.linalg.norm(n) > 1e-3 else np.array([0.0, 0, 1])
+    r = one(P, n, ls, mat, model, back_facing=back)
+    assert np.all(np.isfinite(r.color))
+    assert np.all((r.color >= 0) & (r.color <= 1))
+    np.testing.assert_allclose(r.color[0], oracle(P, n, ls, mat, model, back), atol=1e-9)
+
+
+def _rotation(axis, angle):
+    axis = _norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    R = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+    M = np.eye(4)
+    M[:3, :3] = R
+    return M
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(lights(), min_size=1, max_size=4), materials,
+       st.tuples(unit, unit, unit).filter(lambda a: np.linalg.norm(a) > 0.1),
+       st.floats(0, 2 * math.pi))
+def test_rotating_scene_and_lights_together_leaves_colour_unchanged(ls, mat, axis, angle):
+    # Local viewer at the origin; rotating about the eye keeps every distance and angle.
+    model = LightModel(local_viewer=True)
+    rng = np.random.default_rng(1)
+    P = rng.normal(size=(16, 3)) - [0, 0, 4]
+    n = _norm_rows(rng.normal(size=(16, 3)))
+    M = _rotation(axis, angle)
+    before = shade(P, n, ls, mat, model).color
+    after = shade(P @ M[:3, :3].T, n @ M[:3, :3].T, [lt.transformed(M) for lt in ls], mat,
+                  model).color
+    np.testing.assert_allclose(after, before, atol=1e-9)
+
+
+def _norm_rows(v):
+    return v / np.linalg.norm(v, axis=1, keepdims=True)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.floats(0.01, 4), st.floats(0, 4), st.floats(0, 4))
+def test_attenuation_falls_monotonically_with_distance(k0, k1, k2):
+    lt = Light(position=(0, 0, 0, 1), constant_attenuation=k0, linear_attenuation=k1,
+               quadratic_attenuation=k2)
+    P = np.stack([np.zeros(50), np.zeros(50), -np.linspace(0.01, 50, 50)], axis=1)
+    att = sample_light(lt, P).attenuation
+    assert np.all(np.diff(att) <= 0)
+    if k1 > 1e-6 or k2 > 1e-6:  # strictly, where the fall-off is representable
+        assert np.all(np.diff(att) < 0)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.floats(0, 90), st.floats(0, 128), st.tuples(unit, unit, unit))
+def test_spot_factor_zero_outside_the_cone(cutoff, exponent, d):
+    axis = _norm(d) if np.linalg.norm(d) > 1e-3 else np.array([0, 0, -1.0])
+    lt = Light(position=(0, 0, 0, 1), spot_direction=tuple(axis), spot_cutoff=cutoff,
+               spot_exponent=exponent)
+    rng = np.random.default_rng(0)
+    P = rng.normal(size=(200, 3))
+    s = sample_light(lt, P)
+    angle = np.degrees(np.arccos(np.clip(_norm_rows(P) @ axis, -1, 1)))
+    outside = angle > cutoff + 1e-6
+    assert np.all(s.spot[outside] == 0)
+    assert np.all((s.spot >= 0) & (s.spot <= 1))
