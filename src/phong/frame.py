@@ -23,6 +23,7 @@ class Frame:
     ``color``: (H, W, 4) float32 in [0, 1]; ``depth``: (H, W) float32 window z
     (1.0 where nothing was drawn); ``mask``: (H, W) bool coverage;
     ``triangle``: (H, W) int64 index of the visible triangle, −1 where none;
+    ``bary``: (H, W, 3) float32 its perspective-correct barycentric weights;
     ``terms``: ambient / diffuse / specular / emission (H, W, 4) float32,
     unclamped, summed over lights (present when the render asked for them).
     """
@@ -31,6 +32,7 @@ class Frame:
     depth: np.ndarray
     mask: np.ndarray
     triangle: np.ndarray
+    bary: np.ndarray
     terms: dict[str, np.ndarray] = field(default_factory=dict)
     info: dict = field(default_factory=dict, repr=False, compare=False)
 

@@ -79,6 +79,10 @@ def face_normals(vertices: np.ndarray, triangles: np.ndarray,
     Unit length with ``normalize`` (else length 2·area); degenerate triangles give (0, 0, 0).
     """
     v, t = _check(vertices, triangles)
+    return _face_normals(v, t, normalize)
+
+
+def _face_normals(v: np.ndarray, t: np.ndarray, normalize: bool = True) -> np.ndarray:
     c, degenerate = _cross_products(v, t)
     c[degenerate] = 0.0
     if normalize:
@@ -101,6 +105,10 @@ def corner_angles(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     near 0 and π (unlike acos), and 0 for a zero-length edge.
     """
     v, t = _check(vertices, triangles)
+    return _corner_angles(v, t)
+
+
+def _corner_angles(v: np.ndarray, t: np.ndarray) -> np.ndarray:
     p = v[t]  # (T, 3 corners, 3)
     a = np.roll(p, -1, axis=1) - p  # edge to the next corner
     b = np.roll(p, 1, axis=1) - p  # edge to the previous corner
@@ -117,21 +125,25 @@ def vertex_normals(vertices: np.ndarray, triangles: np.ndarray,
     if weights not in ("uniform", "area", "angle"):
         raise ValueError(f"weights must be 'uniform', 'area' or 'angle'; got {weights!r}")
     v, t = _check(vertices, triangles)
-    n_f = face_normals(v, t)  # (T, 3) unit or zero
+    c, degenerate = _cross_products(v, t)
+    twice_area = np.linalg.norm(c, axis=1)
+    n_f = np.divide(c, twice_area[:, None], out=np.zeros_like(c),
+                    where=~degenerate[:, None])  # (T, 3) unit, or zero if degenerate
     if weights == "uniform":
         w = np.ones(t.shape)
     elif weights == "area":
-        w = np.broadcast_to(face_areas(v, t)[:, None], t.shape)
+        w = np.repeat(0.5 * twice_area[:, None], 3, axis=1)
     else:
-        w = corner_angles(v, t)
-    w = np.where(np.any(n_f, axis=1)[:, None], w, 0.0)  # degenerate faces weigh nothing
+        w = _corner_angles(v, t)
+    w[degenerate] = 0.0  # degenerate faces weigh nothing
 
     # Scatter each corner's weighted face normal onto its vertex: one bincount per axis.
     idx = t.ravel()
     contrib = (w[:, :, None] * n_f[:, None, :]).reshape(-1, 3)  # (3T, 3)
     N = len(v)
-    total = np.stack([np.bincount(idx, contrib[:, k], minlength=N) for k in range(3)], axis=1)
-    weight_sum = np.bincount(idx, w.ravel(), minlength=N)
+    total = np.stack([np.bincount(idx, contrib[:, k], minlength=N) for k in range(3)],
+                     axis=1).astype(np.float64)  # (an empty bincount is int64)
+    weight_sum = np.bincount(idx, w.ravel(), minlength=N).astype(np.float64)
 
     length = np.linalg.norm(total, axis=1, keepdims=True)
     keep = length[:, 0] > _CANCEL_EPS * weight_sum

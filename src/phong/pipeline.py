@@ -258,6 +258,8 @@ class Renderer:
         depth = self.target.depth.copy()
         tri_img = np.full(n_pix, -1, dtype=np.int64)
         tri_img[frags.pixel] = frags.tri
+        bary_img = np.zeros((n_pix, 3), dtype=np.float32)
+        bary_img[frags.pixel] = frags.bary
         H, W = self.height, self.width
 
         def img(a, k=None):  # GL orientation (row 0 = bottom) → image orientation
@@ -269,6 +271,7 @@ class Renderer:
             depth=img(depth.reshape(-1)),
             mask=img(tri_img >= 0),
             triangle=img(tri_img),
+            bary=img(bary_img, 3),
             terms={name: img(b, 4) for name, b in term_bufs.items()},
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
@@ -330,3 +333,91 @@ def render(mesh, lights: Sequence[Light] | Light = (Light(),), material: Materia
            *, width: int = 512, height: int = 512, **kw) -> Frame:
     """Render ``mesh`` once; see :meth:`Renderer.render` for the options."""
     return Renderer(width, height).render(mesh, lights, material, **kw)
+
+
+# ---------------------------------------------------------------------------
+# Per-fragment inputs of a rendered Frame (used by phong.explain).
+#
+# These recompute, for chosen pixels of a Frame, exactly what Renderer.render
+# computed there: same vertex stage on the full vertex arrays (a BLAS product
+# of a subset could round differently), same shading path. Added for `phong
+# explain`; they mirror render()'s vertex stage line for line, and
+# tests/test_explain.py checks that the result equals the pixels written.
+
+
+def vertex_stage(mesh: Mesh, modelview: np.ndarray,
+                 projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eye-space positions (V, 3) float32 and clip coordinates (V, 4) float64, as render() makes them."""
+    V = mesh.vertices
+    P4 = V @ modelview[:3, :3].T + modelview[:3, 3]
+    clip = (P4 @ projection[:3, :3].T + projection[:3, 3]).astype(np.float64)
+    clip = np.concatenate([clip, (P4 @ projection[3, :3] + projection[3, 3])[:, None]], axis=1)
+    return P4.astype(np.float32), clip
+
+
+def eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str = "angle") -> np.ndarray:
+    """Unit eye-space vertex normals (V, 3) float32 as Gouraud and Phong shading use them."""
+    return Renderer._eye_normals(mesh, modelview, weights)
+
+
+def flat_inputs(P_eye: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where flat shading lights each triangle (K, 3): its eye-space centroid and unit face normal."""
+    from phong.normals import face_normals
+
+    tri = np.asarray(triangles)
+    centroid = P_eye[tri].mean(axis=1)
+    n = face_normals(P_eye.astype(np.float64), tri).astype(np.float32)
+    return centroid, n
+
+
+def frame_fragments(frame: Frame, xy: np.ndarray) -> Fragments:
+    """The fragments a Frame holds at image pixels ``xy`` (K, 2) as (x, y), row 0 = top.
+
+    Pixels must be covered (``frame.mask``). Triangle ids and barycentrics come
+    from the Frame; ``front_facing`` (T,) is the rasterizer's own, recomputed by
+    rasterizing just those triangles (facing is decided per input triangle), and
+    True for the others.
+    """
+    xy = np.atleast_2d(np.asarray(xy, dtype=np.int64))
+    H, W = frame.height, frame.width
+    if xy.ndim != 2 or xy.shape[1] != 2:
+        raise ValueError(f"xy must be (K, 2) pixel coordinates (x, y); got shape {xy.shape}")
+    x, y = xy[:, 0], xy[:, 1]
+    if np.any((x < 0) | (x >= W) | (y < 0) | (y >= H)):
+        raise ValueError(f"pixels must lie in x in [0, {W - 1}], y in [0, {H - 1}]; got {xy.tolist()}")
+    tri = frame.triangle[y, x]
+    if np.any(tri < 0):
+        bad = xy[np.flatnonzero(tri < 0)[0]].tolist()
+        raise ValueError(f"pixel {tuple(bad)} is background: no triangle covers it")
+    mesh = frame.info["mesh"]
+    _, clip = vertex_stage(mesh, frame.info["modelview"], frame.info["projection"])
+    visible = np.unique(tri)
+    target = RasterTarget(W, H)
+    sub = rasterize(target, clip, mesh.triangles[visible], viewport=(0, 0, W, H))
+    front = np.ones(len(mesh.triangles), dtype=bool)
+    front[visible] = sub.front_facing
+    pixel = (H - 1 - y) * W + x  # GL window orientation, row 0 = bottom
+    return Fragments(pixel=pixel, tri=tri.astype(np.int64), bary=frame.bary[y, x],
+                     depth=frame.depth[y, x], front_facing=front)
+
+
+def shade_fragments(frame: Frame, frags: Fragments) -> Shading:
+    """The Shading (P rows) render() computed for ``frags`` of ``frame``, by the same code path."""
+    info = frame.info
+    mesh, modelview = info["mesh"], info["modelview"]
+    P_eye, _ = vertex_stage(mesh, modelview, info["projection"])
+    tris = mesh.triangles
+    back_facing = ~frags.front_facing[frags.tri]
+    ctx = dict(P_eye=P_eye, lights=info["eye_lights"], material=info["material"],
+               model=info["light_model"], back_material=info["back_material"])
+    shading = info["shading"]
+    if shading == "flat":
+        sh, _ = Renderer._shade_flat(mesh, P_eye, modelview, frags, back_facing, ctx)
+        return sh
+    N_eye = eye_normals(mesh, modelview, info["normal_weights"])
+    if shading == "gouraud":
+        return Renderer._shade_gouraud(P_eye, N_eye, tris, frags, ctx)
+    P = interpolate(frags, tris, P_eye)
+    n = _unit(interpolate(frags, tris, N_eye))
+    return shade(P, n, ctx["lights"], ctx["material"], ctx["model"],
+                 back_material=ctx["back_material"], back_facing=back_facing)

@@ -1,0 +1,523 @@
+"""Triangle meshes: the :class:`Mesh` container, primitives, and loading through trimesh.
+
+Winding: every triangle is counter-clockwise seen from outside (GL's default
+front face), so its face normal (v1 − v0) × (v2 − v0) points outward.
+
+Orientation of the primitives: **y is up** by default (the renderer's demo
+world), i.e. the poles of :func:`uv_sphere`, the axes of :func:`cylinder` and
+:func:`torus` and the normal of :func:`plane` are +y. Pass ``axis="z"`` for
+GLUT's orientation (glutSolidSphere: slices around +z, stacks from the +z pole
+down; glutSolidTorus: ring in the xy plane). The shapes are GLUT-like, not
+vertex-for-vertex copies of freeglut's arrays.
+
+Materials from OBJ/MTL files (through trimesh's parser) map onto
+:class:`phong.lighting.Material`:
+
+    Ka → ambient    Kd → diffuse    Ks → specular    Ke → emission
+    Ns → shininess: the same Phong exponent, clamped to GL's maximum of 128
+         (MTL allows 0..1000; rescaling would change every highlight, clamping
+         only those sharper than GL can express)
+    d  → alpha of the diffuse colour (GL's alpha); else Tr → alpha = 1 − Tr
+    anything the file does not give keeps GL's default (glMaterial, GL 2.1 Table 2.11)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import errno
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+
+from phong import normals as _normals
+from phong.lighting import MAX_SHININESS, Material
+from phong.transforms import normal_matrix
+
+__all__ = [
+    "Mesh",
+    "load",
+    "uv_sphere",
+    "uv_sphere_with_triangles",
+    "icosphere",
+    "cube",
+    "torus",
+    "plane",
+    "cylinder",
+]
+
+Axis = Literal["x", "y", "z"]
+
+# Rotations (det +1, so windings survive) taking the z-up construction frame to each axis.
+_FROM_Z = {
+    "z": np.eye(3),
+    "y": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]),  # z → y
+    "x": np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),  # z → x
+}
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """An indexed triangle mesh: vertices (N, 3) float64, triangles (T, 3) int64.
+
+    ``normals`` (N, 3) are per-vertex normals (from a file or a primitive's exact
+    ones) or None; ``material`` is the file's material, if any. Arrays are
+    validated, converted and made read-only on construction.
+    """
+
+    vertices: np.ndarray
+    triangles: np.ndarray
+    normals: np.ndarray | None = None
+    material: Material | None = None
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        set_ = object.__setattr__
+        v = np.array(self.vertices, dtype=np.float64)
+        if v.ndim != 2 or v.shape[1] != 3:
+            raise ValueError(f"vertices must have shape (N, 3); got {v.shape}")
+        if len(v) == 0:
+            raise ValueError("vertices must not be empty; got 0 vertices")
+        if not np.all(np.isfinite(v)):
+            bad = int(np.flatnonzero(~np.all(np.isfinite(v), axis=1))[0])
+            raise ValueError(f"vertices must be finite; got {v[bad].tolist()} at vertex {bad}")
+        t = np.array(self.triangles)
+        if t.ndim != 2 or t.shape[1] != 3:
+            raise ValueError(f"triangles must have shape (T, 3); got {t.shape}")
+        if len(t) == 0:
+            raise ValueError("triangles must not be empty; got 0 triangles")
+        if not np.issubdtype(t.dtype, np.integer):
+            raise ValueError(f"triangles must hold integer vertex indices; got dtype {t.dtype}")
+        t = t.astype(np.int64)
+        if t.min() < 0 or t.max() >= len(v):
+            raise ValueError(
+                f"triangles must index vertices in [0, {len(v) - 1}]; "
+                f"got indices in [{t.min()}, {t.max()}]"
+            )
+        set_(self, "vertices", _readonly(v))
+        set_(self, "triangles", _readonly(t))
+        if self.normals is not None:
+            n = np.array(self.normals, dtype=np.float64)
+            if n.shape != v.shape:
+                raise ValueError(f"normals must have shape {v.shape} (one per vertex); "
+                                 f"got {n.shape}")
+            if not np.all(np.isfinite(n)):
+                raise ValueError("normals must be finite; got NaN or inf")
+            set_(self, "normals", _readonly(n))
+        if self.material is not None and not isinstance(self.material, Material):
+            raise ValueError(f"material must be a phong.lighting.Material or None; "
+                             f"got {type(self.material).__name__}")
+        set_(self, "name", str(self.name))
+
+    def __repr__(self) -> str:
+        return (f"Mesh(name={self.name!r}, vertices={len(self.vertices)}, "
+                f"triangles={len(self.triangles)}, normals={self.normals is not None}, "
+                f"material={self.material is not None})")
+
+    # -- constructors -----------------------------------------------------------
+
+    @classmethod
+    def from_arrays(cls, vertices, triangles, normals=None, material: Material | None = None,
+                    name: str = "") -> Mesh:
+        """A mesh from array-likes: vertices (N, 3), triangles (T, 3), normals (N, 3) or None."""
+        return cls(vertices, triangles, normals, material, name)
+
+    @classmethod
+    def from_trimesh(cls, tm, name: str | None = None) -> Mesh:
+        """A mesh from a trimesh.Trimesh or trimesh.Scene (its meshes concatenated).
+
+        A scene's node transforms are applied. Normals the file gave (OBJ ``vn``,
+        PLY nx/ny/nz) are kept, normalized (OBJ allows non-unit ``vn``); parts without
+        any get angle-weighted normals when other parts have them, else ``normals`` is
+        None. The material is that of the first part that has an MTL-style material.
+        """
+        parts = _triangle_parts(tm)
+        if not parts:
+            raise ValueError("tm must contain at least one triangle; found none "
+                             "(only points, lines or nothing)")
+        default_name = str((tm.metadata or {}).get("name", ""))
+
+        vertices, triangles, normals, material = [], [], [], None
+        offset = 0
+        for transform, g in parts:
+            v = np.asarray(g.vertices, dtype=np.float64) @ transform[:3, :3].T + transform[:3, 3]
+            f = np.asarray(g.faces, dtype=np.int64)
+            if np.linalg.det(transform[:3, :3]) < 0.0:
+                f = f[:, ::-1]  # a mirroring node transform would turn the faces inside out
+            # trimesh's own test for normals that came with the data (its OBJ exporter uses
+            # it); reading g.vertex_normals otherwise would compute them.
+            n = None
+            if "vertex_normals" in g._cache.cache:
+                n = np.asarray(g.vertex_normals, dtype=np.float64)
+                n = _unit_rows(n @ normal_matrix(transform, singular="identity").T)
+            vertices.append(v)
+            triangles.append(f + offset)
+            normals.append((n, v, f))
+            offset += len(v)
+            if material is None:
+                material = _material_from_trimesh(g.visual)
+
+        normals_all = None
+        if any(n is not None for n, _, _ in normals):
+            normals_all = np.concatenate([
+                n if n is not None else _normals.vertex_normals(v, f, "angle")
+                for n, v, f in normals
+            ])
+        return cls(np.concatenate(vertices), np.concatenate(triangles), normals_all, material,
+                   name if name is not None else default_name)
+
+    # -- derived data -----------------------------------------------------------
+
+    def face_normals(self) -> np.ndarray:
+        """Unit face normals (T, 3); zero for degenerate triangles."""
+        return _normals.face_normals(self.vertices, self.triangles)
+
+    def vertex_normals(self, weights: _normals.Weighting = "uniform") -> np.ndarray:
+        """Vertex normals (N, 3) computed from the faces (see :func:`phong.normals.vertex_normals`)."""
+        return _normals.vertex_normals(self.vertices, self.triangles, weights)
+
+    def with_normals(self, weights: _normals.Weighting = "uniform") -> Mesh:
+        """This mesh with ``normals`` replaced by :meth:`vertex_normals` (``weights``)."""
+        return dataclasses.replace(self, normals=self.vertex_normals(weights))
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """Axis-aligned bounding box [[min x, y, z], [max x, y, z]] (2, 3)."""
+        return np.stack([self.vertices.min(axis=0), self.vertices.max(axis=0)])
+
+    def transformed(self, M: np.ndarray) -> Mesh:
+        """This mesh under the affine 4×4 ``M``: vertices by M, normals by its normal matrix.
+
+        Normals are renormalized (this edits the model; it is not GL's pipeline).
+        A mirroring M (det < 0) also reverses the windings, keeping faces CCW outward.
+        """
+        m = np.asarray(M, dtype=np.float64)
+        if m.shape != (4, 4) or not np.all(np.isfinite(m)):
+            raise ValueError(f"M must be a finite 4×4 matrix; got shape {m.shape}")
+        if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
+            raise ValueError(f"M must be affine (last row 0, 0, 0, 1); got {m[3].tolist()}")
+        v = self.vertices @ m[:3, :3].T + m[:3, 3]
+        n = None
+        if self.normals is not None:
+            n = _unit_rows(self.normals @ normal_matrix(m).T)
+        t = self.triangles[:, ::-1] if np.linalg.det(m[:3, :3]) < 0.0 else self.triangles
+        return dataclasses.replace(self, vertices=v, triangles=t, normals=n)
+
+
+def _triangle_parts(tm) -> list:
+    """[(node transform (4, 4), trimesh.Trimesh with faces)] of a Trimesh or a Scene."""
+    import trimesh
+
+    if isinstance(tm, trimesh.Trimesh):
+        return [(np.eye(4), tm)] if len(tm.faces) else []
+    if not isinstance(tm, trimesh.Scene):
+        raise ValueError(f"tm must be a trimesh.Trimesh or trimesh.Scene; "
+                         f"got {type(tm).__name__}")
+    parts = []
+    for node in tm.graph.nodes_geometry:
+        transform, geometry_name = tm.graph[node]
+        geometry = tm.geometry[geometry_name]
+        if isinstance(geometry, trimesh.Trimesh) and len(geometry.faces):
+            parts.append((np.asarray(transform, dtype=np.float64), geometry))
+    return parts
+
+
+def _unit_rows(a: np.ndarray) -> np.ndarray:
+    length = np.linalg.norm(a, axis=1, keepdims=True)
+    return np.divide(a, length, out=np.zeros_like(a), where=length > 0.0)
+
+
+# ---------------------------------------------------------------------------
+# Loading.
+
+
+def load(path: str | Path, name: str | None = None) -> Mesh:
+    """Load any mesh file trimesh reads (OBJ+MTL, PLY, STL, OFF, glTF, ...) as one Mesh.
+
+    Vertices are kept as in the file (trimesh ``process=False``: no merging, so
+    OBJ ``vn`` normals survive); a scene's meshes are concatenated. A missing
+    file is FileNotFoundError; anything unreadable is a ValueError naming the path.
+    """
+    p = Path(path)
+    if not p.exists():
+        raise FileNotFoundError(errno.ENOENT, "mesh file not found", str(p))
+    if not p.is_file():
+        raise ValueError(f"path must be a mesh file; got {str(p)!r}, which is not a file")
+    import trimesh
+
+    try:
+        scene = trimesh.load_scene(str(p), process=False)
+    except Exception as e:  # trimesh raises many types; the caller gets one, with the path
+        raise ValueError(f"cannot read a mesh from {str(p)!r}: {type(e).__name__}: {e}") from None
+    if not _triangle_parts(scene):
+        raise ValueError(f"cannot read a mesh from {str(p)!r}: it contains no triangles "
+                         "(only points, lines or nothing)")
+    try:
+        return Mesh.from_trimesh(scene, name=p.stem if name is None else name)
+    except ValueError as e:
+        raise ValueError(f"cannot read a mesh from {str(p)!r}: {e}") from None
+
+
+def _floats(value) -> list[float] | None:
+    """MTL values as trimesh keeps them (floats, strings, or lists of either) -> floats."""
+    items = value if isinstance(value, (list, tuple, np.ndarray)) else [value]
+    try:
+        out = [float(x) for x in items]
+    except (TypeError, ValueError):
+        return None  # e.g. "Ka spectral file.rfl": not representable, keep GL's default
+    return out if all(math.isfinite(x) for x in out) else None
+
+
+def _mtl_color(kw: dict, key: str) -> tuple[float, float, float] | None:
+    vals = _floats(kw[key]) if key in kw else None
+    if vals is None or len(vals) not in (1, 3):
+        return None
+    return (vals[0],) * 3 if len(vals) == 1 else tuple(vals)
+
+
+def _material_from_trimesh(visual) -> Material | None:
+    """The MTL statements trimesh kept (material.kwargs) as a Material; None if there are none.
+
+    trimesh also stores ambient/diffuse/specular as uint8 and fills in its own
+    defaults for absent keys, so only the file's own values in ``kwargs`` are used.
+    """
+    mat = getattr(visual, "material", None)
+    kw = {str(k).lower(): v for k, v in (getattr(mat, "kwargs", None) or {}).items()}
+    keys = {"ka", "kd", "ks", "ke", "ns", "d", "tr"}
+    if not keys & kw.keys():
+        return None
+    default = Material()
+    fields = {}
+    for key, field in (("ka", "ambient"), ("kd", "diffuse"), ("ks", "specular"),
+                       ("ke", "emission")):
+        rgb = _mtl_color(kw, key)
+        fields[field] = (*rgb, 1.0) if rgb is not None else tuple(getattr(default, field))
+    ns = _floats(kw["ns"]) if "ns" in kw else None
+    if ns:
+        fields["shininess"] = min(max(ns[0], 0.0), MAX_SHININESS)
+    d = _floats(kw["d"]) if "d" in kw else None
+    tr = _floats(kw["tr"]) if "tr" in kw else None
+    alpha = d[0] if d else (1.0 - tr[0] if tr else None)
+    if alpha is not None:
+        fields["diffuse"] = (*fields["diffuse"][:3], min(max(alpha, 0.0), 1.0))
+    return Material(**fields)
+
+
+# ---------------------------------------------------------------------------
+# Primitives. Each is built z-up, then rotated (det +1) onto ``axis``.
+
+
+def _positive(name: str, value) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number > 0; got {value!r}") from None
+    if not (v > 0.0 and math.isfinite(v)):
+        raise ValueError(f"{name} must be a finite number > 0; got {value!r}")
+    return v
+
+
+def _count(name: str, value, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}; got {value!r}")
+    return int(value)
+
+
+def _oriented(v: np.ndarray, t: np.ndarray, n: np.ndarray, axis: Axis, name: str) -> Mesh:
+    if axis not in _FROM_Z:
+        raise ValueError(f"axis must be 'x', 'y' or 'z'; got {axis!r}")
+    R = _FROM_Z[axis]
+    return Mesh(v @ R.T, t, n @ R.T, None, name)
+
+
+def _grid_quads(rows: int, cols: int, wrap_cols: bool) -> np.ndarray:
+    """Two CCW triangles per cell of a rows×cols vertex grid (index r*cols + c) (Q*2, 3).
+
+    Quad (r, c), (r+1, c), (r+1, c+1), (r, c+1) is split (a, b, c), (a, c, d); it is CCW
+    seen from the side of ∂P/∂r × ∂P/∂c.
+    """
+    r, c = np.meshgrid(np.arange(rows - 1), np.arange(cols if wrap_cols else cols - 1),
+                       indexing="ij")
+    c1 = (c + 1) % cols
+    a, b, cc, d = r * cols + c, (r + 1) * cols + c, (r + 1) * cols + c1, r * cols + c1
+    quads = np.stack([a, b, cc, d], axis=-1).reshape(-1, 4)
+    return np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]).astype(np.int64)
+
+
+def uv_sphere(radius: float = 1.0, slices: int = 32, stacks: int = 16,
+              axis: Axis = "y") -> Mesh:
+    """A latitude-longitude sphere: ``slices`` around the axis, ``stacks`` pole to pole.
+
+    One vertex per pole, no duplicated seam (closed, watertight): 2 + (stacks − 1)·slices
+    vertices and 2·slices·(stacks − 1) triangles. Normals are exact: position / radius.
+    """
+    r = _positive("radius", radius)
+    slices, stacks = _count("slices", slices, 3), _count("stacks", stacks, 2)
+    theta = np.pi * np.arange(1, stacks) / stacks  # polar angle from the +axis pole
+    phi = 2.0 * np.pi * np.arange(slices) / slices  # azimuth, CCW seen from +axis
+    st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
+    ring = np.stack(np.broadcast_arrays(st * np.cos(phi), st * np.sin(phi), ct), axis=-1)
+    n = np.concatenate([[[0.0, 0.0, 1.0]], ring.reshape(-1, 3), [[0.0, 0.0, -1.0]]])
+    north, south = 0, len(n) - 1
+    # Rings 1..stacks-1 occupy indices 1 + i*slices + j; ∂P/∂θ × ∂P/∂φ points outward.
+    body = _grid_quads(stacks - 1, slices, wrap_cols=True) + 1
+    j = np.arange(slices)
+    j1 = (j + 1) % slices
+    last = 1 + (stacks - 2) * slices
+    caps = np.concatenate([
+        np.stack([np.full(slices, north), 1 + j, 1 + j1], axis=1),
+        np.stack([last + j, np.full(slices, south), last + j1], axis=1),
+    ])
+    return _oriented(r * n, np.concatenate([caps[:slices], body, caps[slices:]]), n, axis,
+                     "uv_sphere")
+
+
+def uv_sphere_with_triangles(n_triangles: int, radius: float = 1.0, axis: Axis = "y") -> Mesh:
+    """The uv_sphere with slices = 2·stacks whose 4·stacks·(stacks − 1) triangles are nearest n.
+
+    E.g. 10 000 → stacks 50 (9 800), 100 000 → 159 (100 488), 1 000 000 → 500 (998 000).
+    """
+    n = _count("n_triangles", n_triangles, 8)
+    k = max(2, round((1.0 + math.sqrt(1.0 + n)) / 2.0))
+    k = min((k - 1, k, k + 1), key=lambda s: (abs(4 * s * (s - 1) - n), s) if s >= 2 else (n, s))
+    return uv_sphere(radius, 2 * k, k, axis)
+
+
+# Icosahedron on the golden-ratio rectangles; faces CCW seen from outside.
+_T = (1.0 + math.sqrt(5.0)) / 2.0
+_ICOSA_V = np.array([
+    (-1, _T, 0), (1, _T, 0), (-1, -_T, 0), (1, -_T, 0),
+    (0, -1, _T), (0, 1, _T), (0, -1, -_T), (0, 1, -_T),
+    (_T, 0, -1), (_T, 0, 1), (-_T, 0, -1), (-_T, 0, 1),
+], dtype=np.float64)
+_ICOSA_F = np.array([
+    (0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11),
+    (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6), (7, 1, 8),
+    (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9),
+    (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1),
+], dtype=np.int64)
+
+
+def icosphere(subdivisions: int = 2, radius: float = 1.0) -> Mesh:
+    """An icosahedron split ``subdivisions`` times (each triangle into 4), projected to the sphere.
+
+    10·4^k + 2 vertices, 20·4^k triangles; normals exact (position / radius).
+    """
+    k = _count("subdivisions", subdivisions, 0)
+    r = _positive("radius", radius)
+    v = _ICOSA_V / np.linalg.norm(_ICOSA_V, axis=1, keepdims=True)
+    f = _ICOSA_F
+    for _ in range(k):
+        # One midpoint per undirected edge: unique sorted pairs, indexed after the old vertices.
+        edges = np.sort(np.stack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]], axis=1), axis=2)
+        unique, inverse = np.unique(edges.reshape(-1, 2), axis=0, return_inverse=True)
+        mid = (v[unique[:, 0]] + v[unique[:, 1]])
+        mid /= np.linalg.norm(mid, axis=1, keepdims=True)
+        m = len(v) + inverse.reshape(-1, 3)  # midpoints of edges 01, 12, 20 per face
+        a, b, c = f[:, 0], f[:, 1], f[:, 2]
+        m01, m12, m20 = m[:, 0], m[:, 1], m[:, 2]
+        f = np.concatenate([np.stack(t, axis=1) for t in (
+            (a, m01, m20), (b, m12, m01), (c, m20, m12), (m01, m12, m20))])
+        v = np.concatenate([v, mid])
+    return Mesh(r * v, f, v, None, "icosphere")
+
+
+def cube(size: float = 1.0) -> Mesh:
+    """An axis-aligned cube of edge ``size`` centred at the origin, as glutSolidCube.
+
+    Flat shading needs per-face normals, so each face has its own 4 vertices
+    (24 vertices, 12 triangles, quad split (0, 1, 2), (0, 2, 3)).
+    """
+    h = _positive("size", size) / 2.0
+    # Per face: outward normal n and in-plane u, v with u × v = n (so the quad is CCW).
+    frames = np.array([
+        ((1, 0, 0), (0, 1, 0), (0, 0, 1)), ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
+        ((0, 1, 0), (0, 0, 1), (1, 0, 0)), ((0, -1, 0), (1, 0, 0), (0, 0, 1)),
+        ((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, -1), (0, 1, 0), (1, 0, 0)),
+    ], dtype=np.float64)
+    n, u, w = frames[:, 0], frames[:, 1], frames[:, 2]
+    corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], dtype=np.float64)
+    v = h * (n[:, None] + corners[None, :, :1] * u[:, None] + corners[None, :, 1:] * w[:, None])
+    base = 4 * np.arange(6)[:, None]
+    t = np.concatenate([base + [0, 1, 2], base + [0, 2, 3]])
+    t = t.reshape(2, 6, 3).transpose(1, 0, 2).reshape(-1, 3)  # face by face
+    return Mesh(v.reshape(-1, 3), t, np.repeat(n, 4, axis=0), None, "cube")
+
+
+def torus(major: float = 1.0, minor: float = 0.25, rings: int = 32, sides: int = 16,
+          axis: Axis = "y") -> Mesh:
+    """A ring torus around ``axis``: tube radius ``minor`` at distance ``major`` from the axis.
+
+    (glutSolidTorus(inner, outer, nsides, rings) is minor = inner, major = outer.)
+    rings·sides vertices, 2·rings·sides triangles, watertight; normals exact.
+    """
+    R, r = _positive("major", major), _positive("minor", minor)
+    if r >= R:
+        raise ValueError(f"minor must be < major (else the torus self-intersects); "
+                         f"got minor = {minor!r}, major = {major!r}")
+    rings, sides = _count("rings", rings, 3), _count("sides", sides, 3)
+    u = 2.0 * np.pi * np.arange(rings)[:, None] / rings  # around the axis
+    w = 2.0 * np.pi * np.arange(sides)[None, :] / sides  # around the tube
+    n = np.stack(np.broadcast_arrays(np.cos(w) * np.cos(u), np.cos(w) * np.sin(u), np.sin(w)),
+                 axis=-1).reshape(-1, 3)
+    centre = np.stack(np.broadcast_arrays(R * np.cos(u), R * np.sin(u), 0.0 * u),
+                      axis=-1)
+    v = (np.broadcast_to(centre, (rings, sides, 3)).reshape(-1, 3) + r * n)
+    # Grid rows = rings (wrapping too), cols = sides; ∂P/∂u × ∂P/∂w points outward.
+    t = _grid_quads(rings + 1, sides, wrap_cols=True) % (rings * sides)
+    return _oriented(v, t, n, axis, "torus")
+
+
+def plane(size: float = 1.0, divisions: int = 1, axis: Axis = "y") -> Mesh:
+    """A square of side ``size`` centred at the origin, facing +``axis`` (default +y: a floor).
+
+    ``divisions`` quads per side (Gouraud needs a fine grid for highlights and spots):
+    (d + 1)² vertices, 2·d² triangles. Not closed.
+    """
+    s = _positive("size", size)
+    d = _count("divisions", divisions, 1)
+    g = s * (np.arange(d + 1) / d - 0.5)
+    x, y = np.meshgrid(g, g, indexing="ij")  # grid rows along x, cols along y: x × y = +z
+    v = np.stack([x, y, np.zeros_like(x)], axis=-1).reshape(-1, 3)
+    n = np.broadcast_to([0.0, 0.0, 1.0], v.shape)
+    return _oriented(v, _grid_quads(d + 1, d + 1, wrap_cols=False), n, axis, "plane")
+
+
+def cylinder(radius: float = 1.0, height: float = 2.0, slices: int = 32, caps: bool = True,
+             stacks: int = 1, axis: Axis = "y") -> Mesh:
+    """A cylinder around ``axis`` from −height/2 to +height/2 (centred, unlike gluCylinder).
+
+    Side normals are radial (smooth); with ``caps`` the two discs get their own
+    vertices with flat normals ±axis. Closed (after merging coincident vertices) with caps.
+    """
+    r, h = _positive("radius", radius), _positive("height", height)
+    slices, stacks = _count("slices", slices, 3), _count("stacks", stacks, 1)
+    phi = 2.0 * np.pi * np.arange(slices) / slices
+    radial = np.stack([np.cos(phi), np.sin(phi), np.zeros(slices)], axis=1)
+    z = h * (np.arange(stacks + 1) / stacks - 0.5)
+    # Grid rows = heights (bottom to top), cols = azimuth: ∂P/∂z × ∂P/∂φ points inward,
+    # so swap two corners of every triangle.
+    side_v = (r * radial[None, :, :] + z[:, None, None] * np.array([0.0, 0.0, 1.0]))
+    v = [side_v.reshape(-1, 3)]
+    n = [np.tile(radial, (stacks + 1, 1))]
+    t = [_grid_quads(stacks + 1, slices, wrap_cols=True)[:, [0, 2, 1]]]
+    if caps:
+        j = np.arange(slices)
+        j1 = (j + 1) % slices
+        for sign in (-1.0, 1.0):
+            base = sum(len(a) for a in v)
+            centre = np.array([[0.0, 0.0, sign * h / 2]])
+            ring = r * radial + centre
+            v.append(np.concatenate([centre, ring]))
+            n.append(np.broadcast_to([0.0, 0.0, sign], (slices + 1, 3)))
+            tri = np.stack([np.zeros(slices, np.int64), 1 + j, 1 + j1], axis=1)
+            t.append(base + (tri if sign > 0 else tri[:, [0, 2, 1]]))
+    return _oriented(np.concatenate(v), np.concatenate(t), np.concatenate(n), axis, "cylinder")
+
