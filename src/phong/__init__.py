@@ -1,6 +1,23 @@
-"""phong: the classic fixed-function lighting pipeline, headless and exact."""
+"""phong: the classic fixed-function lighting pipeline, headless and exact.
+
+The lighting equation (``Light``, ``Material``, ``LightModel``, ``shade``) is
+imported eagerly; the renderer (``render``, ``Renderer``, ``Camera``) and meshes
+(``Mesh``, ``load``) load on first use, so ``import phong`` stays light.
+"""
 
 from phong.lighting import Light, LightModel, Material, Shading, shade
 
-__all__ = ["Light", "LightModel", "Material", "Shading", "shade"]
+__all__ = ["Light", "LightModel", "Material", "Shading", "shade",
+           "render", "Renderer", "Camera", "Frame", "Mesh", "load"]
 __version__ = "0.1.0"
+
+_LAZY = {"render": "phong.pipeline", "Renderer": "phong.pipeline", "Camera": "phong.pipeline",
+         "Frame": "phong.frame", "Mesh": "phong.mesh", "load": "phong.mesh"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'phong' has no attribute {name!r}")

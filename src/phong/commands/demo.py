@@ -36,7 +36,7 @@ def demo_image(cell: int = 200):
     r = Renderer(cell, cell)
     for i, s in enumerate(SHININESS):
         mat = Material(ambient=(0.25, 0.06, 0.05, 1), diffuse=(0.75, 0.2, 0.15, 1),
-                       specular=(0.9, 0.9, 0.9, 1), shininess=s)
+                       specular=(0.6, 0.6, 0.6, 1), shininess=s)
         f = r.render(sphere, [light], mat, camera=cam, shading="phong", light_model=model,
                      background=bg, terms=False)
         canvas.paste(Image.fromarray(f.rgba8), (i * cell, label_h))
