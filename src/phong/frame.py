@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -21,20 +22,41 @@ class Frame:
     """One rendered image, in image orientation (row 0 = top).
 
     ``color``: (H, W, 4) float32 in [0, 1]; ``depth``: (H, W) float32 window z
-    (1.0 where nothing was drawn); ``mask``: (H, W) bool coverage;
-    ``triangle``: (H, W) int64 index of the visible triangle, −1 where none;
-    ``bary``: (H, W, 3) float32 its perspective-correct barycentric weights;
-    ``terms``: ambient / diffuse / specular / emission (H, W, 4) float32,
-    unclamped, summed over lights (present when the render asked for them).
+    (the clear value where nothing was drawn); ``terms``: ambient / diffuse /
+    specular / emission (H, W, 4) float32, unclamped, summed over lights
+    (present when the render asked for them). ``fragments``: the visible
+    fragments as compact arrays (pixel, tri, bary), GL orientation (row 0 =
+    bottom); ``mask``, ``triangle`` and ``bary`` images are built from them on
+    first use.
     """
 
     color: np.ndarray
     depth: np.ndarray
-    mask: np.ndarray
-    triangle: np.ndarray
-    bary: np.ndarray
+    fragments: tuple[np.ndarray, np.ndarray, np.ndarray]
     terms: dict[str, np.ndarray] = field(default_factory=dict)
     info: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def _image(self, values: np.ndarray, fill, dtype) -> np.ndarray:
+        pixel = self.fragments[0]
+        shape = (self.height * self.width,) + values.shape[1:]
+        img = np.full(shape, fill, dtype=dtype)
+        img[pixel] = values
+        return img.reshape((self.height, self.width) + values.shape[1:])[::-1]
+
+    @cached_property
+    def mask(self) -> np.ndarray:
+        """(H, W) bool: pixels a triangle covers."""
+        return self._image(np.ones(len(self.fragments[0]), dtype=bool), False, bool)
+
+    @cached_property
+    def triangle(self) -> np.ndarray:
+        """(H, W) int64 index of the visible triangle, −1 where none."""
+        return self._image(self.fragments[1], -1, np.int64)
+
+    @cached_property
+    def bary(self) -> np.ndarray:
+        """(H, W, 3) float32 perspective-correct barycentric weights of that triangle."""
+        return self._image(self.fragments[2], 0.0, np.float32)
 
     @property
     def width(self) -> int:
@@ -44,10 +66,14 @@ class Frame:
     def height(self) -> int:
         return int(self.color.shape[0])
 
-    @property
+    @cached_property
     def rgba8(self) -> np.ndarray:
-        """(H, W, 4) uint8."""
-        return to_rgba8(self.color)
+        """(H, W, 4) uint8, round(c·255)."""
+        from phong._resolve import to_rgba8_flipped
+
+        out = np.empty(self.color.shape, dtype=np.uint8)
+        to_rgba8_flipped(np.ascontiguousarray(self.color[::-1]), out)
+        return out
 
     def term_rgba8(self, name: str) -> np.ndarray:
         """One term as an opaque (H, W, 4) uint8 image (clamped for display)."""

@@ -16,7 +16,7 @@ from typing import Literal
 
 import numpy as np
 
-from phong import transforms
+from phong import _resolve, transforms
 from phong.frame import TERMS, Frame
 from phong.lighting import Light, LightModel, Material, Shading, shade
 from phong.mesh import Mesh
@@ -33,24 +33,12 @@ __all__ = ["Camera", "Renderer", "render", "interpolate", "resolve_colors", "SHA
 
 
 def interpolate(frags: Fragments, triangles: np.ndarray, attr: np.ndarray) -> np.ndarray:
-    """Per-vertex attributes (V, k) at each fragment (P, k), perspective-correct.
+    """Per-vertex attributes (V, k) at each fragment, (P, k) float32, perspective-correct.
 
     ``frags.bary`` already holds the perspective-correct weights of the original
     triangle's vertices (GL 2.1 §3.5.1, eq. 3.9), so this is a weighted gather.
     """
-    idx = np.asarray(triangles)[frags.tri]  # (P, 3)
-    b = frags.bary.astype(attr.dtype, copy=False)
-    return (b[:, 0:1] * attr[idx[:, 0]] + b[:, 1:2] * attr[idx[:, 1]]
-            + b[:, 2:3] * attr[idx[:, 2]])
-
-
-def _at_fragments(frags, triangles, values, flat_vertex):
-    if values is None:
-        return None
-    if flat_vertex is not None:
-        # GL_FLAT: the provoking vertex's colour, uninterpolated (GL 2.1 §2.14.7).
-        return values[np.asarray(flat_vertex)[frags.tri]]
-    return interpolate(frags, triangles, values)
+    return _resolve.interpolate(frags.tri, frags.bary, triangles, attr)
 
 
 def resolve_colors(
@@ -67,22 +55,36 @@ def resolve_colors(
 
     ``color_buffer``: (H·W, 4) float32, row 0 = bottom. Back colours are used
     where the fragment's triangle is not front facing; the secondary (separate
-    specular) colour is interpolated on its own and added per fragment (§3.9).
+    specular) colour is interpolated on its own and added per fragment (§3.9);
+    with ``flat_vertex`` (T,) each triangle takes its provoking vertex's colour
+    uninterpolated (GL_FLAT, §2.14.7).
     """
     if frags.pixel.size == 0:
         return
-    c = _at_fragments(frags, triangles, primary, flat_vertex)
-    s = _at_fragments(frags, triangles, secondary, flat_vertex)
+    triangles = np.asarray(triangles, dtype=np.int64)
+    V = primary.shape[0]
+    # One attribute array: [primary | secondary] for front vertices, then for back ones;
+    # back-facing triangles index the back copy (vertex i → V + i).
+    cols = [primary] if secondary is None else [primary, secondary]
+    attr = np.concatenate(cols, axis=1) if len(cols) > 1 else primary
     if back_primary is not None:
-        back = ~frags.front_facing[frags.tri]
-        if np.any(back):
-            bf = back[:, None]
-            c = np.where(bf, _at_fragments(frags, triangles, back_primary, flat_vertex), c)
-            if s is not None and back_secondary is not None:
-                s = np.where(bf, _at_fragments(frags, triangles, back_secondary, flat_vertex), s)
-    if s is not None:
-        c = c + s
-    color_buffer[frags.pixel] = np.clip(c, 0.0, 1.0)
+        back_cols = [back_primary] if secondary is None else [
+            back_primary, back_secondary if back_secondary is not None else secondary]
+        attr = np.concatenate([attr, np.concatenate(back_cols, axis=1)], axis=0)
+        offset = np.where(frags.front_facing, 0, V).astype(np.int64)
+    else:
+        offset = None
+    if flat_vertex is not None:
+        provoking = np.asarray(flat_vertex, dtype=np.int64)
+        if offset is not None:
+            provoking = provoking + offset
+        c = _resolve.gather(provoking[frags.tri], attr)
+    else:
+        tris = triangles if offset is None else triangles + offset[:, None]
+        c = _resolve.interpolate(frags.tri, frags.bary, tris, attr)
+    if secondary is not None:
+        c = c[:, :4] + c[:, 4:]
+    _resolve.scatter(frags.pixel, c, color_buffer)
 
 
 # ---------------------------------------------------------------------------
@@ -217,13 +219,7 @@ class Renderer:
         eye_lights = lights if lights_in_eye_space else tuple(
             lt.transformed(camera.view) for lt in lights)
 
-        # Vertex stage (GL 2.1 §2.11): eye positions, normals by the inverse-transpose.
-        V = mesh.vertices
-        P4 = V @ modelview[:3, :3].T + modelview[:3, 3]
-        P_eye = P4.astype(np.float32)
-        clip = (P4 @ projection[:3, :3].T + projection[:3, 3]).astype(np.float64)
-        clip = np.concatenate(
-            [clip, (P4 @ projection[3, :3] + projection[3, 3])[:, None]], axis=1)
+        P_eye, clip = vertex_stage(mesh, modelview, projection)
         tris = mesh.triangles
 
         self.target.clear_depth(1.0)
@@ -233,100 +229,115 @@ class Renderer:
         n_pix = self.width * self.height
         color = np.empty((n_pix, 4), dtype=np.float32)
         color[:] = bg
-        term_bufs = {name: np.zeros((n_pix, 4), dtype=np.float32) for name in TERMS} if terms else {}
-
-        back_facing = ~frags.front_facing[frags.tri]
-        ctx = dict(P_eye=P_eye, lights=eye_lights, material=material, model=light_model,
-                   back_material=back_material)
-
+        want = ("color",) + (TERMS if terms else ())
+        scene = _Scene(P_eye, eye_lights, material, light_model, back_material)
         if shading == "flat":
-            sh, _ = self._shade_flat(mesh, P_eye, modelview, frags, back_facing, ctx)
+            out = scene.flat(mesh, frags, want)
         elif shading == "gouraud":
-            N_eye = self._eye_normals(mesh, modelview, normal_weights)
-            sh = self._shade_gouraud(P_eye, N_eye, tris, frags, ctx)
+            out = scene.gouraud(eye_normals(mesh, modelview, normal_weights), tris, frags, want)
         else:
-            N_eye = self._eye_normals(mesh, modelview, normal_weights)
-            P = interpolate(frags, tris, P_eye)
-            n = _unit(interpolate(frags, tris, N_eye))
-            sh = shade(P, n, eye_lights, material, light_model, back_material=back_material,
-                       back_facing=back_facing)
+            out = scene.phong(eye_normals(mesh, modelview, normal_weights), tris, frags, want)
 
-        color[frags.pixel] = sh.color
-        for name in term_bufs:
-            term_bufs[name][frags.pixel] = getattr(sh, name)
+        _resolve.scatter(frags.pixel, out["color"], color)
+        term_imgs = {}
+        for name in want[1:]:
+            buf = np.zeros((n_pix, 4), dtype=np.float32)
+            _resolve.scatter(frags.pixel, out[name], buf, clamp=False)
+            term_imgs[name] = buf
 
-        depth = self.target.depth.copy()
-        tri_img = np.full(n_pix, -1, dtype=np.int64)
-        tri_img[frags.pixel] = frags.tri
-        bary_img = np.zeros((n_pix, 3), dtype=np.float32)
-        bary_img[frags.pixel] = frags.bary
         H, W = self.height, self.width
 
-        def img(a, k=None):  # GL orientation (row 0 = bottom) → image orientation
-            a = a.reshape((H, W) if k is None else (H, W, k))
-            return np.ascontiguousarray(a[::-1])
+        def img(a, k):  # GL orientation (row 0 = bottom) → image orientation, a view
+            return a.reshape((H, W, k))[::-1]
 
         return Frame(
             color=img(color, 4),
-            depth=img(depth.reshape(-1)),
-            mask=img(tri_img >= 0),
-            triangle=img(tri_img),
-            bary=img(bary_img, 3),
-            terms={name: img(b, 4) for name, b in term_bufs.items()},
+            depth=self.target.depth.copy()[::-1],
+            fragments=(frags.pixel, frags.tri, frags.bary),
+            terms={name: img(b, 4) for name, b in term_imgs.items()},
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
-                      back_material=back_material, mesh=mesh, normal_weights=normal_weights),
+                      back_material=back_material, mesh=mesh, normal_weights=normal_weights,
+                      front_facing=frags.front_facing),
         )
 
-    # -- the three shading methods ---------------------------------------------
-
-    @staticmethod
-    def _eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str) -> np.ndarray:
-        n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(weights)
-        return _unit(n @ transforms.normal_matrix(modelview).T).astype(np.float32)
-
-    @staticmethod
-    def _shade_flat(mesh, P_eye, modelview, frags, back_facing, ctx):
-        """Textbook flat shading: one evaluation per visible triangle, face normal at the centroid."""
-        from phong.normals import face_normals
-
-        visible, inverse = np.unique(frags.tri, return_inverse=True)
-        tri = mesh.triangles[visible]
-        centroid = P_eye[tri].mean(axis=1)
-        n = face_normals(P_eye.astype(np.float64), tri).astype(np.float32)
-        bf = np.zeros(len(visible), dtype=bool)
-        bf[inverse] = back_facing
-        sh = shade(centroid, n, ctx["lights"], ctx["material"], ctx["model"],
-                   back_material=ctx["back_material"], back_facing=bf)
-        return _gather(sh, inverse), visible
-
-    @staticmethod
-    def _shade_gouraud(P_eye, N_eye, tris, frags, ctx):
-        """Lighting at the vertices, clamped there, interpolated (GL's smooth shading)."""
-        model = ctx["model"]
-        front = shade(P_eye, N_eye, ctx["lights"], ctx["material"], model)
-        sh = _interp_shading(front, frags, tris)
-        if model.two_side:
-            back_v = shade(P_eye, N_eye, ctx["lights"], ctx["material"], model,
-                           back_material=ctx["back_material"], back_facing=True)
-            back = _interp_shading(back_v, frags, tris)
-            sel = (~frags.front_facing[frags.tri])[:, None]
-            sh = Shading(**{k: np.where(sel, getattr(back, k), getattr(sh, k))
-                            for k in Shading.__dataclass_fields__})
-        return sh
 
 
-def _gather(sh: Shading, index: np.ndarray) -> Shading:
-    return Shading(**{k: getattr(sh, k)[index] for k in Shading.__dataclass_fields__})
+def _compact(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices where ``flags`` holds, and the map from all indices to them (−1 elsewhere)."""
+    idx = np.flatnonzero(flags)
+    remap = np.full(flags.shape[0], -1, dtype=np.int64)
+    remap[idx] = np.arange(idx.size)
+    return idx, remap
 
 
-def _interp_shading(sh: Shading, frags: Fragments, tris: np.ndarray) -> Shading:
-    out = {k: interpolate(frags, tris, getattr(sh, k)) for k in Shading.__dataclass_fields__
-           if k not in ("color", "primary")}
-    primary = interpolate(frags, tris, sh.primary)
-    out["primary"] = primary
-    out["color"] = np.clip(primary + out["secondary"], 0.0, 1.0)
-    return Shading(**out)
+def _columns(sh: Shading, want) -> np.ndarray:
+    return np.concatenate([getattr(sh, k) for k in want], axis=1).astype(np.float32)
+
+
+def _split(cols: np.ndarray, want) -> dict[str, np.ndarray]:
+    return {k: cols[:, 4 * i: 4 * i + 4] for i, k in enumerate(want)}
+
+
+@dataclass(frozen=True)
+class _Scene:
+    """What the three shading methods share: eye-space positions, lights, materials."""
+
+    P_eye: np.ndarray
+    lights: tuple[Light, ...]
+    material: Material
+    model: LightModel
+    back_material: Material | None
+
+    def _shade(self, P, n, back_facing=None) -> Shading:
+        return shade(P, n, self.lights, self.material, self.model,
+                     back_material=self.back_material, back_facing=back_facing)
+
+    def flat(self, mesh: Mesh, frags: Fragments, want) -> dict[str, np.ndarray]:
+        """Textbook flat shading: once per visible triangle, face normal at the centroid."""
+        seen = np.zeros(mesh.triangles.shape[0], dtype=bool)
+        seen[frags.tri] = True
+        visible, remap = _compact(seen)
+        centroid, n = flat_inputs(self.P_eye, mesh.triangles[visible])
+        sh = self._shade(centroid, n, back_facing=~frags.front_facing[visible])
+        return _split(_resolve.gather(remap[frags.tri], _columns(sh, want)), want)
+
+    def gouraud(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
+        """Lighting at the vertices, clamped there, interpolated (GL's smooth shading).
+
+        Only vertices of visible triangles are lit. With two-sided lighting the
+        back colours (back material, −n) are a second copy the back faces index.
+        """
+        V = self.P_eye.shape[0]
+        seen = np.zeros(tris.shape[0], dtype=bool)
+        seen[frags.tri] = True
+        used = np.zeros(V, dtype=bool)
+        used[tris[seen].ravel()] = True
+        idx, remap = _compact(used)
+        local = remap[tris]  # triangles in the compacted vertex numbering (−1: not visible)
+        P, n = self.P_eye[idx], N_eye[idx]
+        # With separate specular, primary and secondary are interpolated apart and
+        # summed per fragment (GL 2.1 §3.9); otherwise color = primary.
+        split = self.model.separate_specular and "color" in want
+        cols_of = tuple(k for k in want if k != "color") + (("primary", "secondary") if split else ())
+        if not split and "color" in want:
+            cols_of = ("color",) + cols_of
+        attr = _columns(self._shade(P, n), cols_of)
+        if self.model.two_side:
+            back = _columns(self._shade(P, n, back_facing=True), cols_of)
+            attr = np.concatenate([attr, back], axis=0)
+            local = local + np.where(frags.front_facing, 0, idx.size)[:, None]
+        out = _split(_resolve.interpolate(frags.tri, frags.bary, local, attr), cols_of)
+        if split:
+            out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
+        return out
+
+    def phong(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
+        """Eye position and normal interpolated, n renormalized, lit per pixel."""
+        Pn = _resolve.interpolate(frags.tri, frags.bary, tris,
+                                  np.concatenate([self.P_eye, N_eye], axis=1))
+        sh = self._shade(Pn[:, :3], _unit(Pn[:, 3:]), back_facing=~frags.front_facing[frags.tri])
+        return {k: getattr(sh, k) for k in want}
 
 
 def render(mesh, lights: Sequence[Light] | Light = (Light(),), material: Material | None = None,
@@ -336,18 +347,14 @@ def render(mesh, lights: Sequence[Light] | Light = (Light(),), material: Materia
 
 
 # ---------------------------------------------------------------------------
-# Per-fragment inputs of a rendered Frame (used by phong.explain).
-#
-# These recompute, for chosen pixels of a Frame, exactly what Renderer.render
-# computed there: same vertex stage on the full vertex arrays (a BLAS product
-# of a subset could round differently), same shading path. Added for `phong
-# explain`; they mirror render()'s vertex stage line for line, and
-# tests/test_explain.py checks that the result equals the pixels written.
+# The stages render() runs, public so that phong.explain recomputes, for chosen
+# pixels of a Frame, exactly what the renderer computed there (same code path;
+# tests/test_explain.py checks that the result equals the pixels written).
 
 
 def vertex_stage(mesh: Mesh, modelview: np.ndarray,
                  projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eye-space positions (V, 3) float32 and clip coordinates (V, 4) float64, as render() makes them."""
+    """Eye-space positions (V, 3) float32 and clip coordinates (V, 4) float64 (GL 2.1 §2.11)."""
     V = mesh.vertices
     P4 = V @ modelview[:3, :3].T + modelview[:3, 3]
     clip = (P4 @ projection[:3, :3].T + projection[:3, 3]).astype(np.float64)
@@ -356,8 +363,9 @@ def vertex_stage(mesh: Mesh, modelview: np.ndarray,
 
 
 def eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str = "angle") -> np.ndarray:
-    """Unit eye-space vertex normals (V, 3) float32 as Gouraud and Phong shading use them."""
-    return Renderer._eye_normals(mesh, modelview, weights)
+    """Unit eye-space vertex normals (V, 3) float32: through the inverse-transpose (§2.11.3)."""
+    n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(weights)
+    return _unit(n @ transforms.normal_matrix(modelview).T).astype(np.float32)
 
 
 def flat_inputs(P_eye: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -365,18 +373,15 @@ def flat_inputs(P_eye: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, n
     from phong.normals import face_normals
 
     tri = np.asarray(triangles)
-    centroid = P_eye[tri].mean(axis=1)
-    n = face_normals(P_eye.astype(np.float64), tri).astype(np.float32)
-    return centroid, n
+    P = P_eye.astype(np.float64)
+    return P[tri].mean(axis=1), face_normals(P, tri)
 
 
 def frame_fragments(frame: Frame, xy: np.ndarray) -> Fragments:
     """The fragments a Frame holds at image pixels ``xy`` (K, 2) as (x, y), row 0 = top.
 
-    Pixels must be covered (``frame.mask``). Triangle ids and barycentrics come
-    from the Frame; ``front_facing`` (T,) is the rasterizer's own, recomputed by
-    rasterizing just those triangles (facing is decided per input triangle), and
-    True for the others.
+    Pixels must be covered (``frame.mask``). Triangle ids, barycentrics and
+    ``front_facing`` (T,) are the rasterizer's own, kept by the Frame.
     """
     xy = np.atleast_2d(np.asarray(xy, dtype=np.int64))
     H, W = frame.height, frame.width
@@ -389,13 +394,7 @@ def frame_fragments(frame: Frame, xy: np.ndarray) -> Fragments:
     if np.any(tri < 0):
         bad = xy[np.flatnonzero(tri < 0)[0]].tolist()
         raise ValueError(f"pixel {tuple(bad)} is background: no triangle covers it")
-    mesh = frame.info["mesh"]
-    _, clip = vertex_stage(mesh, frame.info["modelview"], frame.info["projection"])
-    visible = np.unique(tri)
-    target = RasterTarget(W, H)
-    sub = rasterize(target, clip, mesh.triangles[visible], viewport=(0, 0, W, H))
-    front = np.ones(len(mesh.triangles), dtype=bool)
-    front[visible] = sub.front_facing
+    front = frame.info["front_facing"]
     pixel = (H - 1 - y) * W + x  # GL window orientation, row 0 = bottom
     return Fragments(pixel=pixel, tri=tri.astype(np.int64), bary=frame.bary[y, x],
                      depth=frame.depth[y, x], front_facing=front)
@@ -406,18 +405,13 @@ def shade_fragments(frame: Frame, frags: Fragments) -> Shading:
     info = frame.info
     mesh, modelview = info["mesh"], info["modelview"]
     P_eye, _ = vertex_stage(mesh, modelview, info["projection"])
-    tris = mesh.triangles
-    back_facing = ~frags.front_facing[frags.tri]
-    ctx = dict(P_eye=P_eye, lights=info["eye_lights"], material=info["material"],
-               model=info["light_model"], back_material=info["back_material"])
-    shading = info["shading"]
-    if shading == "flat":
-        sh, _ = Renderer._shade_flat(mesh, P_eye, modelview, frags, back_facing, ctx)
-        return sh
-    N_eye = eye_normals(mesh, modelview, info["normal_weights"])
-    if shading == "gouraud":
-        return Renderer._shade_gouraud(P_eye, N_eye, tris, frags, ctx)
-    P = interpolate(frags, tris, P_eye)
-    n = _unit(interpolate(frags, tris, N_eye))
-    return shade(P, n, ctx["lights"], ctx["material"], ctx["model"],
-                 back_material=ctx["back_material"], back_facing=back_facing)
+    scene = _Scene(P_eye, info["eye_lights"], info["material"], info["light_model"],
+                   info["back_material"])
+    want = tuple(Shading.__dataclass_fields__)
+    if info["shading"] == "flat":
+        out = scene.flat(mesh, frags, want)
+    else:
+        N_eye = eye_normals(mesh, modelview, info["normal_weights"])
+        method = scene.gouraud if info["shading"] == "gouraud" else scene.phong
+        out = method(N_eye, mesh.triangles, frags, want)
+    return Shading(**{k: out[k] for k in want})

@@ -1,0 +1,84 @@
+"""Numba kernels of the resolve stage: per-fragment gathers, interpolation and writes.
+
+These move data only (no lighting): the weighted gather of per-vertex attributes
+at the fragments of a visibility buffer, and the scatter of fragment values into
+an image. Parallel over fragments; each fragment owns its output row.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+
+@njit(cache=True, parallel=True)
+def interpolate_rows(tri, bary, triangles, attr, out):
+    """out[p] = Σ_j bary[p, j] · attr[triangles[tri[p], j]] (perspective-correct weights)."""
+    k = attr.shape[1]
+    for p in prange(tri.shape[0]):
+        t = tri[p]
+        i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
+        b0, b1, b2 = bary[p, 0], bary[p, 1], bary[p, 2]
+        for c in range(k):
+            out[p, c] = b0 * attr[i0, c] + b1 * attr[i1, c] + b2 * attr[i2, c]
+
+
+@njit(cache=True, parallel=True)
+def gather_rows(index, values, out):
+    """out[p] = values[index[p]]."""
+    k = values.shape[1]
+    for p in prange(index.shape[0]):
+        i = index[p]
+        for c in range(k):
+            out[p, c] = values[i, c]
+
+
+@njit(cache=True, parallel=True)
+def scatter_rows(pixel, values, out, clamp):
+    """out[pixel[p]] = values[p], clamped to [0, 1] if ``clamp``."""
+    k = values.shape[1]
+    for p in prange(pixel.shape[0]):
+        q = pixel[p]
+        for c in range(k):
+            v = values[p, c]
+            if clamp:
+                v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+            out[q, c] = v
+
+
+@njit(cache=True, parallel=True)
+def to_rgba8_flipped(color, out):
+    """(H, W, 4) float in GL orientation → (H, W, 4) uint8 top row first, round(c·255)."""
+    H, W = color.shape[0], color.shape[1]
+    for y in prange(H):
+        src = H - 1 - y
+        for x in range(W):
+            for c in range(4):
+                v = color[src, x, c]
+                v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+                out[y, x, c] = np.uint8(np.rint(v * 255.0))
+
+
+def interpolate(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray,
+                attr: np.ndarray) -> np.ndarray:
+    """(P, k) float32 attributes at fragments from per-vertex (V, k) ones."""
+    attr = np.ascontiguousarray(attr, dtype=np.float32)
+    out = np.empty((tri.shape[0], attr.shape[1]), dtype=np.float32)
+    interpolate_rows(np.ascontiguousarray(tri, dtype=np.int64),
+                     np.ascontiguousarray(bary, dtype=np.float32),
+                     np.ascontiguousarray(triangles, dtype=np.int64), attr, out)
+    return out
+
+
+def gather(index: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """(P, k) float32 rows of ``values`` (V, k) picked by ``index`` (P,)."""
+    values = np.ascontiguousarray(values, dtype=np.float32)
+    out = np.empty((index.shape[0], values.shape[1]), dtype=np.float32)
+    gather_rows(np.ascontiguousarray(index, dtype=np.int64), values, out)
+    return out
+
+
+def scatter(pixel: np.ndarray, values: np.ndarray, out: np.ndarray, clamp: bool = True) -> None:
+    """Write (P, k) ``values`` (clamped to [0, 1] by default) into rows ``pixel`` of ``out``."""
+    scatter_rows(np.ascontiguousarray(pixel, dtype=np.int64),
+                 np.ascontiguousarray(values, dtype=np.float32), out, clamp)
