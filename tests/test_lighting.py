@@ -97,7 +97,7 @@ def test_worked_directional_with_highlight():
     expected = 0.2 * 0.2 + 0.8 * n_dot_L + n_dot_h**50
     r = one(ORIGIN, UP, [lt], mat)
     assert expected == pytest.approx(0.5045, abs=1e-4)
-    np.testing.assert_allclose(r.color[0, :3], expected, rtol=1e-12)
+    np.testing.assert_allclose(r.color[0, :3], expected, rtol=1e-6)  # float32 results
     # At n = h the sum is 1.7505 and clamps to 1.
     r = one(ORIGIN, [h], [lt], mat)
     total = r.emission + r.ambient + r.diffuse + r.specular
@@ -372,7 +372,7 @@ def test_matches_scalar_oracle_in_range_never_nan(ls, mat, model, P, n, back):
     r = one(P, n, ls, mat, model, back_facing=back)
     assert np.all(np.isfinite(r.color))
     assert np.all((r.color >= 0) & (r.color <= 1))
-    np.testing.assert_allclose(r.color[0], oracle(P, n, ls, mat, model, back), atol=1e-9)
+    np.testing.assert_allclose(r.color[0], oracle(P, n, ls, mat, model, back), atol=1e-6)  # float32 results
 
 
 def _rotation(axis, angle):
@@ -398,7 +398,7 @@ def test_rotating_scene_and_lights_together_leaves_colour_unchanged(ls, mat, axi
     before = shade(P, n, ls, mat, model).color
     after = shade(P @ M[:3, :3].T, n @ M[:3, :3].T, [lt.transformed(M) for lt in ls], mat,
                   model).color
-    np.testing.assert_allclose(after, before, atol=1e-9)
+    np.testing.assert_allclose(after, before, atol=1e-6)  # float32 results
 
 
 def _norm_rows(v):

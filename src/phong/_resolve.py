@@ -24,6 +24,24 @@ def interpolate_rows(tri, bary, triangles, attr, out):
 
 
 @njit(cache=True, parallel=True)
+def interpolate_position_normal(tri, bary, triangles, P, n, out):
+    """out[p] = (P, normalize(n)) interpolated: Phong shading's per-pixel inputs (P, 6)."""
+    for p in prange(tri.shape[0]):
+        t = tri[p]
+        i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
+        b0, b1, b2 = bary[p, 0], bary[p, 1], bary[p, 2]
+        for c in range(3):
+            out[p, c] = b0 * P[i0, c] + b1 * P[i1, c] + b2 * P[i2, c]
+        x = b0 * n[i0, 0] + b1 * n[i1, 0] + b2 * n[i2, 0]
+        y = b0 * n[i0, 1] + b1 * n[i1, 1] + b2 * n[i2, 1]
+        z = b0 * n[i0, 2] + b1 * n[i1, 2] + b2 * n[i2, 2]
+        r = np.sqrt(x * x + y * y + z * z)
+        if r > 0.0:
+            x, y, z = x / r, y / r, z / r
+        out[p, 3], out[p, 4], out[p, 5] = x, y, z
+
+
+@njit(cache=True, parallel=True)
 def gather_rows(index, values, out):
     """out[p] = values[index[p]]."""
     k = values.shape[1]
@@ -67,6 +85,18 @@ def interpolate(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray,
     interpolate_rows(np.ascontiguousarray(tri, dtype=np.int64),
                      np.ascontiguousarray(bary, dtype=np.float32),
                      np.ascontiguousarray(triangles, dtype=np.int64), attr, out)
+    return out
+
+
+def position_normal(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray, P: np.ndarray,
+                    n: np.ndarray) -> np.ndarray:
+    """(F, 6) float64: interpolated eye position and renormalized normal at each fragment."""
+    out = np.empty((tri.shape[0], 6), dtype=np.float64)
+    interpolate_position_normal(np.ascontiguousarray(tri, dtype=np.int64),
+                                np.ascontiguousarray(bary, dtype=np.float32),
+                                np.ascontiguousarray(triangles, dtype=np.int64),
+                                np.ascontiguousarray(P, dtype=np.float32),
+                                np.ascontiguousarray(n, dtype=np.float32), out)
     return out
 
 

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+from numba import njit, prange
 
 __all__ = [
     "Light",
@@ -280,31 +281,207 @@ class LightModel:
 
 
 # ---------------------------------------------------------------------------
-# The terms, each a small function of arrays (shapes in docstrings).
+# The terms. Each is one small scalar function, compiled by Numba and called
+# per point by the kernels below: the only place each term's math is written.
+# The array functions further down (sample_light, half_vector, reflect, shade)
+# loop over points with these same functions.
 
 
-def attenuation(d: np.ndarray, k0: float, k1: float, k2: float) -> np.ndarray:
-    """att = 1 / (k0 + k1·d + k2·d²) for distances d (N,)."""
+@njit(cache=True, inline="always")
+def attenuation(d: float, k0: float, k1: float, k2: float) -> float:
+    """att = 1 / (k0 + k1·d + k2·d²) (GL 2.1 §2.14.1)."""
     return 1.0 / (k0 + k1 * d + k2 * d * d)
 
 
-def spot_factor(L: np.ndarray, light: Light) -> np.ndarray:
-    """spot = (−L ⊙ ŝ)^exponent inside the cone, 0 outside, 1 without a cone. L: (N, 3) unit."""
-    if light.spot_cutoff == 180.0:
-        return np.ones(L.shape[:-1], dtype=L.dtype)
-    cos_angle = -_dot(L, light.spot_axis.astype(L.dtype))
-    inside = cos_angle >= light.cos_cutoff
-    return np.where(inside, np.maximum(cos_angle, 0.0) ** light.spot_exponent, 0.0)
+@njit(cache=True, inline="always")
+def spot_factor(cos_angle: float, cos_cutoff: float, exponent: float, has_cone: bool) -> float:
+    """spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), 0 outside, 1 without a cone."""
+    if not has_cone:
+        return 1.0
+    if cos_angle < cos_cutoff:
+        return 0.0
+    return max(cos_angle, 0.0) ** exponent
 
 
-def half_vector(L: np.ndarray, V: np.ndarray) -> np.ndarray:
-    """H = normalize(L + V) (Blinn). L: (N, 3), V: (N, 3) or (3,)."""
-    return _unit(L + V)
+@njit(cache=True, inline="always")
+def _normalize3(x: float, y: float, z: float):
+    r = math.sqrt(x * x + y * y + z * z)
+    if not r > 0.0 or r == math.inf:
+        return 0.0, 0.0, 0.0  # a zero (or unrepresentable) vector stays zero, never NaN
+    return x / r, y / r, z / r
 
 
-def reflect(L: np.ndarray, n: np.ndarray) -> np.ndarray:
-    """R = 2(n·L)n − L, the mirror direction of L about n (textbook Phong)."""
-    return 2.0 * _dot(n, L)[..., None] * n - L
+# Light table columns: what a Light derives once, packed for the kernels.
+_POS, _AMB, _DIF, _SPE, _AXIS, _EXP, _COS, _CONE, _K = 0, 4, 8, 12, 16, 19, 20, 21, 22
+_LIGHT_COLS = 25
+# Material table columns: k_a, k_d, k_s, e_m (RGBA each), shininess m.
+_KA, _KD, _KS, _KE, _M = 0, 4, 8, 12, 16
+_MAT_COLS = 17
+
+
+@njit(cache=True, inline="always")
+def _light_at(lt, px: float, py: float, pz: float):
+    """L (unit, toward the light), distance d, attenuation and spot factor of light row ``lt`` at P."""
+    w = lt[_POS + 3]
+    if w == 0.0:
+        Lx, Ly, Lz = _normalize3(lt[_POS], lt[_POS + 1], lt[_POS + 2])
+        d = math.inf
+        att = 1.0
+    else:
+        # Homogeneous position: (x, y, z, w) is the point (x, y, z) / w (measured, §3).
+        Lx, Ly, Lz = lt[_POS] / w - px, lt[_POS + 1] / w - py, lt[_POS + 2] / w - pz
+        d = math.sqrt(Lx * Lx + Ly * Ly + Lz * Lz)
+        Lx, Ly, Lz = _normalize3(Lx, Ly, Lz)
+        att = attenuation(d, lt[_K], lt[_K + 1], lt[_K + 2])
+    cos_angle = -(Lx * lt[_AXIS] + Ly * lt[_AXIS + 1] + Lz * lt[_AXIS + 2])
+    spot = spot_factor(cos_angle, lt[_COS], lt[_EXP], lt[_CONE] != 0.0)
+    return Lx, Ly, Lz, d, att, spot
+
+
+@njit(cache=True, inline="always")
+def _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn: bool):
+    """H = normalize(L + V) (Blinn), or R = 2(n·L)n − L (textbook Phong)."""
+    if blinn:
+        return _normalize3(Lx + Vx, Ly + Vy, Lz + Vz)
+    k = 2.0 * (nx * Lx + ny * Ly + nz * Lz)
+    return k * nx - Lx, k * ny - Ly, k * nz - Lz
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, out):
+    """GL 2.1 §2.14.1 at every point. out: (7, N, 4) color, primary, secondary, ambient,
+    diffuse, specular, emission — or (3, N, 4) without the terms. flags: local_viewer,
+    two_side, separate, blinn."""
+    local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
+    N = P.shape[0]
+    nl = lights.shape[0]
+    terms = out.shape[0] == 7
+    for i in prange(N):
+        px, py, pz = P[i, 0], P[i, 1], P[i, 2]
+        nx, ny, nz = n[i, 0], n[i, 1], n[i, 2]
+        row = i * mat_stride  # per-point materials: row i; uniform: row 0
+        mat = front[row]
+        if two_side and back_facing[i]:
+            mat = back[row]  # two-sided lighting: back material and −n
+            nx, ny, nz = -nx, -ny, -nz
+        if local_viewer:
+            Vx, Vy, Vz = _normalize3(-px, -py, -pz)
+        else:
+            Vx, Vy, Vz = 0.0, 0.0, 1.0  # infinite viewer
+        m = mat[_M]
+        # a_m * a_s, then the sums over lights (RGB; alpha is d_m's).
+        ar, ag, ab = mat[_KA] * a_s[0], mat[_KA + 1] * a_s[1], mat[_KA + 2] * a_s[2]
+        dr = dg = db = 0.0
+        sr = sg = sb = 0.0
+        for j in range(nl):
+            lt = lights[j]
+            Lx, Ly, Lz, d, att, spot = _light_at(lt, px, py, pz)
+            scale = att * spot
+            if scale == 0.0:
+                continue
+            n_dot_L = nx * Lx + ny * Ly + nz * Lz
+            lambert = scale * max(n_dot_L, 0.0)
+            f = 0.0
+            if n_dot_L > 0.0:  # f_i: no highlight on faces turned from the light
+                Sx, Sy, Sz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn)
+                if blinn:
+                    cos_s = max(nx * Sx + ny * Sy + nz * Sz, 0.0)
+                else:
+                    cos_s = max(Sx * Vx + Sy * Vy + Sz * Vz, 0.0)
+                f = scale * cos_s ** m  # 0^0 = 1
+            ar += scale * mat[_KA] * lt[_AMB]
+            ag += scale * mat[_KA + 1] * lt[_AMB + 1]
+            ab += scale * mat[_KA + 2] * lt[_AMB + 2]
+            dr += lambert * mat[_KD] * lt[_DIF]
+            dg += lambert * mat[_KD + 1] * lt[_DIF + 1]
+            db += lambert * mat[_KD + 2] * lt[_DIF + 2]
+            sr += f * mat[_KS] * lt[_SPE]
+            sg += f * mat[_KS + 1] * lt[_SPE + 1]
+            sb += f * mat[_KS + 2] * lt[_SPE + 2]
+        alpha = mat[_KD + 3]
+        a_clamped = min(max(alpha, 0.0), 1.0)
+        _store(out, i, 0, ar, dr, sr, mat[_KE], separate, terms)
+        _store(out, i, 1, ag, dg, sg, mat[_KE + 1], separate, terms)
+        _store(out, i, 2, ab, db, sb, mat[_KE + 2], separate, terms)
+        if terms:
+            for k in range(3, 7):
+                out[k, i, 3] = alpha
+        out[0, i, 3] = a_clamped
+        out[1, i, 3] = a_clamped
+        out[2, i, 3] = 0.0
+
+
+@njit(cache=True, inline="always")
+def _clamp01(x: float) -> float:
+    return min(max(x, 0.0), 1.0)
+
+
+@njit(cache=True, inline="always")
+def _store(out, i, c, a, d, s, e, separate, terms):
+    """Channel c of point i: the clamped colour(s) and, if asked, the unclamped terms."""
+    if terms:
+        out[3, i, c] = a
+        out[4, i, c] = d
+        out[5, i, c] = s
+        out[6, i, c] = e
+    if separate:
+        # GL_SEPARATE_SPECULAR_COLOR: primary and secondary clamped apart, summed later.
+        p = _clamp01(e + a + d)
+        q = _clamp01(s)
+        out[0, i, c] = min(p + q, 1.0)
+        out[1, i, c] = p
+        out[2, i, c] = q
+    else:
+        t = _clamp01(e + a + d + s)  # one clamp, after the sum
+        out[0, i, c] = t
+        out[1, i, c] = t
+        out[2, i, c] = 0.0
+
+
+@njit(cache=True, parallel=True)
+def _sample_kernel(lt, P, out):
+    for i in prange(P.shape[0]):
+        Lx, Ly, Lz, d, att, spot = _light_at(lt, P[i, 0], P[i, 1], P[i, 2])
+        out[i, 0], out[i, 1], out[i, 2] = Lx, Ly, Lz
+        out[i, 3], out[i, 4], out[i, 5] = d, att, spot
+
+
+@njit(cache=True, parallel=True)
+def _specular_vector_kernel(L, n, V, blinn, out):
+    for i in prange(L.shape[0]):
+        Sx, Sy, Sz = _specular_vector(L[i, 0], L[i, 1], L[i, 2], n[i, 0], n[i, 1], n[i, 2],
+                                      V[i, 0], V[i, 1], V[i, 2], blinn)
+        out[i, 0], out[i, 1], out[i, 2] = Sx, Sy, Sz
+
+
+def _light_row(light: Light) -> np.ndarray:
+    row = np.empty(_LIGHT_COLS)
+    row[_POS:_POS + 4] = light.position
+    row[_AMB:_AMB + 4] = light.ambient
+    row[_DIF:_DIF + 4] = light.diffuse
+    row[_SPE:_SPE + 4] = light.specular
+    row[_AXIS:_AXIS + 3] = light.spot_axis
+    row[_EXP] = light.spot_exponent
+    row[_COS] = light.cos_cutoff
+    row[_CONE] = 0.0 if light.spot_cutoff == 180.0 else 1.0
+    row[_K:_K + 3] = (light.constant_attenuation, light.linear_attenuation,
+                      light.quadratic_attenuation)
+    return row
+
+
+def _material_table(mat: Material, n: int) -> np.ndarray:
+    """(1, 17) for a uniform material, (N, 17) for per-point colours or shininess."""
+    cols = (mat.ambient, mat.diffuse, mat.specular, mat.emission)
+    rows = max([np.ndim(c) == 2 and len(c) for c in cols] + [np.ndim(mat.shininess) == 1 and n])
+    rows = n if rows else 1
+    table = np.empty((rows, _MAT_COLS))
+    for k, c in zip((_KA, _KD, _KS, _KE), cols, strict=True):
+        c = np.asarray(c)
+        if c.ndim == 2 and len(c) != n:
+            raise ValueError(f"per-point material colours must have N = {n} rows; got {len(c)}")
+        table[:, k:k + 4] = c
+    table[:, _M] = mat.shininess
+    return table
 
 
 @dataclass(frozen=True)
@@ -317,22 +494,34 @@ class LightSample:
     spot: np.ndarray
 
 
+def _points(P) -> np.ndarray:
+    return np.ascontiguousarray(P, dtype=np.float64)
+
+
 def sample_light(light: Light, P: np.ndarray) -> LightSample:
-    """L, d, att and spot of ``light`` at eye-space points P (N, 3)."""
-    dtype = P.dtype
-    pos = light.position
-    if pos[3] == 0.0:
-        L = np.broadcast_to(_unit(pos[:3]).astype(dtype), P.shape)
-        d = np.full(P.shape[:-1], np.inf, dtype=dtype)
-        att = np.ones(P.shape[:-1], dtype=dtype)
-    else:
-        # Homogeneous position: (x, y, z, w) is the point (x, y, z) / w (measured, §3).
-        to_light = (pos[:3] / pos[3]).astype(dtype) - P
-        d = np.sqrt(_dot(to_light, to_light))
-        L = to_light / np.maximum(d, _EPS)[..., None]
-        att = attenuation(d, light.constant_attenuation, light.linear_attenuation,
-                          light.quadratic_attenuation).astype(dtype)
-    return LightSample(L=L, distance=d, attenuation=att, spot=spot_factor(L, light).astype(dtype))
+    """L, d, att and spot of ``light`` at eye-space points P (N, 3), as shade() computes them."""
+    P = _points(P)
+    out = np.empty((P.shape[0], 6), dtype=P.dtype)
+    _sample_kernel(_light_row(light), P, out)
+    return LightSample(L=out[:, :3], distance=out[:, 3], attenuation=out[:, 4], spot=out[:, 5])
+
+
+def half_vector(L: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """H = normalize(L + V) (Blinn) for L (N, 3) and V (N, 3) or (3,)."""
+    L = _points(L)
+    V = np.ascontiguousarray(np.broadcast_to(V, L.shape), dtype=L.dtype)
+    out = np.empty_like(L)
+    _specular_vector_kernel(L, L, V, True, out)
+    return out
+
+
+def reflect(L: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """R = 2(n·L)n − L, the mirror direction of L about n (textbook Phong). (N, 3)."""
+    L = _points(L)
+    n = np.ascontiguousarray(np.broadcast_to(n, L.shape), dtype=L.dtype)
+    out = np.empty_like(L)
+    _specular_vector_kernel(L, n, n, False, out)
+    return out
 
 
 @dataclass(frozen=True)
@@ -341,19 +530,20 @@ class Shading:
 
     ``color`` is the clamped sum (GL's single colour, alpha = d_m alpha).
     ``primary`` / ``secondary`` are GL's two colours: with separate specular,
-    the clamped non-specular sum and the clamped specular sum; otherwise
-    ``primary`` = ``color`` and ``secondary`` = 0. ``ambient`` (global +
-    per-light), ``diffuse``, ``specular`` and ``emission`` are the unclamped
-    terms, summed over lights, with alpha = d_m alpha.
+    the clamped non-specular sum and the clamped specular sum (``color`` is
+    then their clamped sum); otherwise ``primary`` = ``color`` and
+    ``secondary`` = 0. ``ambient`` (global + per-light), ``diffuse``,
+    ``specular`` and ``emission`` are the unclamped terms, summed over lights,
+    with alpha = d_m alpha (None when shade() was asked for no terms).
     """
 
     color: np.ndarray
     primary: np.ndarray
     secondary: np.ndarray
-    ambient: np.ndarray
-    diffuse: np.ndarray
-    specular: np.ndarray
-    emission: np.ndarray
+    ambient: np.ndarray | None = None
+    diffuse: np.ndarray | None = None
+    specular: np.ndarray | None = None
+    emission: np.ndarray | None = None
 
 
 def shade(
@@ -365,6 +555,7 @@ def shade(
     *,
     back_material: Material | None = None,
     back_facing: np.ndarray | bool | None = None,
+    terms: bool = True,
 ) -> Shading:
     """Evaluate GL 2.1 §2.14.1 at eye-space points P (N, 3) with normals n (N, 3).
 
@@ -372,75 +563,28 @@ def shade(
     unless GL_NORMALIZE is on; callers normalize where they mean to). With
     ``model.two_side``, points where ``back_facing`` is true use
     ``back_material`` (default: ``material``) and −n (§2.14.1, two-sided
-    lighting); without it they are lit like front faces.
+    lighting); without it they are lit like front faces. Arithmetic in float64,
+    results stored as float32 (N, 4) arrays; ``terms=False`` skips the per-term ones.
     """
-    P = np.asarray(P)
-    dtype = np.result_type(P.dtype, np.float32)
-    P = P.astype(dtype, copy=False)
-    n = np.asarray(n, dtype=dtype)
+    P = _points(P)
+    n = _points(n)
     if P.ndim != 2 or P.shape[1] != 3 or n.shape != P.shape:
         raise ValueError(f"P and n must both be (N, 3); got {P.shape} and {n.shape}")
     N = P.shape[0]
-
-    def arr(a):
-        return np.broadcast_to(np.asarray(a, dtype=dtype), (N, 4))
-
-    k_a, k_d, k_s, e_m = (arr(material.ambient), arr(material.diffuse), arr(material.specular),
-                          arr(material.emission))
-    m = np.broadcast_to(np.asarray(material.shininess, dtype=dtype), (N,))
-
-    if model.two_side and back_facing is not None and np.any(back_facing):
-        back = back_material if back_material is not None else material
-        bf = np.broadcast_to(np.asarray(back_facing, dtype=bool), (N,))
-        sel = bf[:, None]
-        k_a = np.where(sel, arr(back.ambient), k_a)
-        k_d = np.where(sel, arr(back.diffuse), k_d)
-        k_s = np.where(sel, arr(back.specular), k_s)
-        e_m = np.where(sel, arr(back.emission), e_m)
-        m = np.where(bf, np.broadcast_to(np.asarray(back.shininess, dtype=dtype), (N,)), m)
-        n = np.where(sel, -n, n)
-
-    if model.local_viewer:
-        V = _unit(-P)  # toward the eye at the origin
-    else:
-        V = np.array([0.0, 0.0, 1.0], dtype=dtype)  # infinite viewer, +z in eye space
-
-    ambient = k_a * model.ambient.astype(dtype)  # a_m * a_s
-    diffuse = np.zeros((N, 4), dtype=dtype)
-    specular = np.zeros((N, 4), dtype=dtype)
-
-    for light in lights:
-        s = sample_light(light, P)
-        scale = (s.attenuation * s.spot)[:, None]
-        n_dot_L = _dot(n, s.L)
-        lambert = np.maximum(n_dot_L, 0.0)
-        if model.specular_model == "blinn":
-            cos_spec = np.maximum(_dot(n, half_vector(s.L, V)), 0.0)
-        else:
-            cos_spec = np.maximum(_dot(reflect(s.L, n), np.broadcast_to(V, P.shape)), 0.0)
-        # f_i gate; 0^0 = 1 (numpy's power agrees), so shininess 0 lights every n·L > 0.
-        spec = np.where(n_dot_L > 0.0, cos_spec**m, 0.0)
-        ambient += scale * (k_a * light.ambient.astype(dtype))
-        diffuse += scale * (lambert[:, None] * (k_d * light.diffuse.astype(dtype)))
-        specular += scale * (spec[:, None] * (k_s * light.specular.astype(dtype)))
-
-    alpha = k_d[:, 3]
-    for term in (ambient, diffuse, specular):
-        term[:, 3] = alpha
-    emission = np.array(e_m, dtype=dtype, copy=True)
-    emission[:, 3] = alpha
-
-    if model.separate_specular:
-        # GL_SEPARATE_SPECULAR_COLOR: each colour clamped on its own, summed per fragment.
-        primary = np.clip(emission + ambient + diffuse, 0.0, 1.0)
-        secondary = np.clip(specular, 0.0, 1.0)
-        secondary[:, 3] = 0.0
-        color = np.clip(primary + secondary, 0.0, 1.0)
-    else:
-        color = np.clip(emission + ambient + diffuse + specular, 0.0, 1.0)
-        primary = color
-        secondary = np.zeros_like(color)
-    primary[:, 3] = np.clip(alpha, 0.0, 1.0)
-    color[:, 3] = primary[:, 3]
-    return Shading(color=color, primary=primary, secondary=secondary, ambient=ambient,
-                   diffuse=diffuse, specular=specular, emission=emission)
+    lights = tuple(lights)
+    table = (np.stack([_light_row(lt) for lt in lights]) if lights
+             else np.zeros((0, _LIGHT_COLS)))
+    front = _material_table(material, N)
+    back = _material_table(back_material if back_material is not None else material, N)
+    if front.shape[0] != back.shape[0]:
+        rows = max(front.shape[0], back.shape[0])
+        front = np.ascontiguousarray(np.broadcast_to(front, (rows, _MAT_COLS)))
+        back = np.ascontiguousarray(np.broadcast_to(back, (rows, _MAT_COLS)))
+    bf = np.zeros(N, dtype=np.bool_) if back_facing is None else np.ascontiguousarray(
+        np.broadcast_to(np.asarray(back_facing, dtype=np.bool_), (N,)))
+    flags = np.array([model.local_viewer, model.two_side, model.separate_specular,
+                      model.specular_model == "blinn"], dtype=np.bool_)
+    out = np.empty((7 if terms else 3, N, 4), dtype=np.float32)
+    _shade_kernel(P, n, table, front, back, np.int64(front.shape[0] > 1), bf,
+                  np.asarray(model.ambient, dtype=np.float64), flags, out)
+    return Shading(*out)

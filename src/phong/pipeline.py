@@ -289,9 +289,10 @@ class _Scene:
     model: LightModel
     back_material: Material | None
 
-    def _shade(self, P, n, back_facing=None) -> Shading:
+    def _shade(self, P, n, want, back_facing=None) -> Shading:
         return shade(P, n, self.lights, self.material, self.model,
-                     back_material=self.back_material, back_facing=back_facing)
+                     back_material=self.back_material, back_facing=back_facing,
+                     terms=any(k in TERMS for k in want))
 
     def flat(self, mesh: Mesh, frags: Fragments, want) -> dict[str, np.ndarray]:
         """Textbook flat shading: once per visible triangle, face normal at the centroid."""
@@ -299,7 +300,7 @@ class _Scene:
         seen[frags.tri] = True
         visible, remap = _compact(seen)
         centroid, n = flat_inputs(self.P_eye, mesh.triangles[visible])
-        sh = self._shade(centroid, n, back_facing=~frags.front_facing[visible])
+        sh = self._shade(centroid, n, want, back_facing=~frags.front_facing[visible])
         return _split(_resolve.gather(remap[frags.tri], _columns(sh, want)), want)
 
     def gouraud(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
@@ -322,9 +323,9 @@ class _Scene:
         cols_of = tuple(k for k in want if k != "color") + (("primary", "secondary") if split else ())
         if not split and "color" in want:
             cols_of = ("color",) + cols_of
-        attr = _columns(self._shade(P, n), cols_of)
+        attr = _columns(self._shade(P, n, cols_of), cols_of)
         if self.model.two_side:
-            back = _columns(self._shade(P, n, back_facing=True), cols_of)
+            back = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
             attr = np.concatenate([attr, back], axis=0)
             local = local + np.where(frags.front_facing, 0, idx.size)[:, None]
         out = _split(_resolve.interpolate(frags.tri, frags.bary, local, attr), cols_of)
@@ -334,9 +335,8 @@ class _Scene:
 
     def phong(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
         """Eye position and normal interpolated, n renormalized, lit per pixel."""
-        Pn = _resolve.interpolate(frags.tri, frags.bary, tris,
-                                  np.concatenate([self.P_eye, N_eye], axis=1))
-        sh = self._shade(Pn[:, :3], _unit(Pn[:, 3:]), back_facing=~frags.front_facing[frags.tri])
+        Pn = _resolve.position_normal(frags.tri, frags.bary, tris, self.P_eye, N_eye)
+        sh = self._shade(Pn[:, :3], Pn[:, 3:], want, back_facing=~frags.front_facing[frags.tri])
         return {k: getattr(sh, k) for k in want}
 
 
@@ -415,3 +415,11 @@ def shade_fragments(frame: Frame, frags: Fragments) -> Shading:
         method = scene.gouraud if info["shading"] == "gouraud" else scene.phong
         out = method(N_eye, mesh.triangles, frags, want)
     return Shading(**{k: out[k] for k in want})
+
+
+def phong_inputs(P_eye: np.ndarray, N_eye: np.ndarray, triangles: np.ndarray,
+                 frags: Fragments) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Phong shading's per-fragment inputs (P, 3) float32: position, interpolated normal, renormalized."""
+    Pn = _resolve.interpolate(frags.tri, frags.bary, triangles,
+                              np.concatenate([P_eye, N_eye], axis=1))
+    return Pn[:, :3], Pn[:, 3:], _unit(Pn[:, 3:])
