@@ -1,4 +1,4 @@
-"""`phong` command line: one subcommand per module in phong.commands."""
+"""phong: headless fixed-function lighting — render, demo, run, explain, figures, conformance."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ class UsageError(Exception):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="phong", description=__doc__.splitlines()[0].strip("`"))
+    parser = _Parser(prog="phong", description=__doc__.splitlines()[0].replace("`", ""))
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for name in COMMANDS:
@@ -44,6 +44,9 @@ def main(argv: list[str] | None = None) -> int:
     except (UsageError, ValueError, FileNotFoundError) as e:
         print(f"phong {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. `phong explain ... | head`
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

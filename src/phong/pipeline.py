@@ -419,7 +419,7 @@ def shade_fragments(frame: Frame, frags: Fragments) -> Shading:
 
 def phong_inputs(P_eye: np.ndarray, N_eye: np.ndarray, triangles: np.ndarray,
                  frags: Fragments) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Phong shading's per-fragment inputs (P, 3) float32: position, interpolated normal, renormalized."""
-    Pn = _resolve.interpolate(frags.tri, frags.bary, triangles,
-                              np.concatenate([P_eye, N_eye], axis=1))
-    return Pn[:, :3], Pn[:, 3:], _unit(Pn[:, 3:])
+    """Phong shading's per-fragment inputs (P, 3): position, Σ b·n, and n renormalized (as _Scene.phong)."""
+    Pn = _resolve.position_normal(frags.tri, frags.bary, triangles, P_eye, N_eye)
+    n_sum = _resolve.interpolate(frags.tri, frags.bary, triangles, N_eye)  # before renormalizing
+    return Pn[:, :3], n_sum, Pn[:, 3:]

@@ -11,9 +11,9 @@ from phong.commands.render import add_render_options, build_scene
 EXAMPLES = """\
 examples:
   phong explain sphere --pixel 256,200
-  phong explain torus --shading gouraud --detail 12 --size 128x128 --pixel 64,40 --json
-  phong explain plane --detail 4 --shading gouraud \\
-      --light spot:pos=0,2,0:dir=0,-1,0:cutoff=20 --pixel 256,256
+  phong explain torus --shading gouraud --detail 12 --size 128x128 --pixel 64,74 --json
+  phong explain plane --detail 4 --shading gouraud --size 256x256 --pixel 149,135 \\
+      --light spot:pos=0.125,2,0.125:dir=0,-1,0:cutoff=3    # why the spot vanishes
 
 The pixel is in image coordinates (x to the right, y down, row 0 = top), as in
 the PNG `phong render` writes with the same options. The scene options are
