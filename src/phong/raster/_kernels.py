@@ -1,0 +1,453 @@
+"""Triangle setup, tile binning, the tiled visibility pass and fragment resolve (Numba).
+
+Setup triangles are numbered s in [0, T + S): s < T is input triangle s, s >= T is
+clipped sub-triangle s - T, whose vertices follow the V input vertices. A vertex row
+is [X, Y, z_w, 1/w] with X, Y fixed point (1/256 pixel, pixel centre (i, j) at
+(256·i, 256·j)) stored as exact float64 integers.
+
+Edge functions are exact int64. For a counter-clockwise triangle (y up) the edge a -> b
+has E(i, j) = (bx-ax)(256j-ay) - (by-ay)(256i-ax) > 0 inside; a centre with E == 0 is
+drawn for left edges (by < ay) and bottom edges (by == ay, bx > ax), as llvmpipe does
+for GL window coordinates. Each row's covered span is solved exactly by integer
+division, so the inner loop has no coverage test.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+FIX = 256
+SMALL = 4  # bounding boxes narrower than this are rasterized pixel by pixel
+
+
+@njit(cache=True)
+def _edge(ax, ay, bx, by):
+    """Edge a -> b of a CCW triangle: E(i,j) = A·i + B·j + C - bias; inside iff >= 0."""
+    dx = bx - ax
+    dy = by - ay
+    bias = 0 if (dy < 0 or (dy == 0 and dx > 0)) else 1
+    return -dy * FIX, dx * FIX, dy * ax - dx * ay - bias, bias
+
+
+@njit(cache=True, inline="always")
+def _depth_pass(func, z, d):
+    """GL depth test; func is the GL enum minus GL_NEVER, a bit mask less=1 equal=2 greater=4."""
+    rel = 1 if z < d else (2 if z == d else 4)
+    return (func & rel) != 0
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, ccw_front,
+                    status, front, bbox, start, stop):
+    """Classify (T,3) triangles: status (T,) int8 0 = nothing to draw, 1 = rasterize,
+    2 = needs clipping; front (T,) bool; bbox (T,4) int32 inclusive pixel bounds
+    [i0, i1, j0, j1] clipped to region = (x0, y0, x1, y1) (exclusive upper bounds).
+    Processes triangles start..stop-1.
+    """
+    for t in range(start, stop):
+        i0 = tris[t, 0]
+        i1 = tris[t, 1]
+        i2 = tris[t, 2]
+        o_or = outcode[i0] | outcode[i1] | outcode[i2]
+        o_and = outcode[i0] & outcode[i1] & outcode[i2]
+        inside = o_or == 0 and verts[i0, 3] > 0.0 and verts[i1, 3] > 0.0 and verts[i2, 3] > 0.0
+        area = 0
+        if inside:
+            X0 = np.int64(verts[i0, 0])
+            Y0 = np.int64(verts[i0, 1])
+            X1 = np.int64(verts[i1, 0])
+            Y1 = np.int64(verts[i1, 1])
+            X2 = np.int64(verts[i2, 0])
+            Y2 = np.int64(verts[i2, 1])
+            area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
+        if area != 0:
+            ccw = area > 0
+        else:
+            # Orientation of the clip-space triangle: sign of det[x y w] (valid for w > 0
+            # and for the visible part of a triangle crossing w = 0).
+            ax, ay, aw = clip[i0, 0], clip[i0, 1], clip[i0, 3]
+            bx, by, bw = clip[i1, 0], clip[i1, 1], clip[i1, 3]
+            cx, cy, cw = clip[i2, 0], clip[i2, 1], clip[i2, 3]
+            det = ax * (by * cw - bw * cy) - ay * (bx * cw - bw * cx) + aw * (bx * cy - by * cx)
+            ccw = det > 0.0
+        is_front = ccw == ccw_front
+        front[t] = is_front
+        if o_and != 0 or (is_front and cull_front) or ((not is_front) and cull_back):
+            status[t] = 0
+            continue
+        if not inside:
+            status[t] = 2 if o_or != 0 else 0
+            continue
+        if area == 0:
+            status[t] = 0
+            continue
+        xmin = min(X0, X1, X2)
+        xmax = max(X0, X1, X2)
+        ymin = min(Y0, Y1, Y2)
+        ymax = max(Y0, Y1, Y2)
+        bx0 = max((xmin + FIX - 1) >> 8, region[0])
+        bx1 = min(xmax >> 8, region[2] - 1)
+        by0 = max((ymin + FIX - 1) >> 8, region[1])
+        by1 = min(ymax >> 8, region[3] - 1)
+        if bx0 > bx1 or by0 > by1:
+            status[t] = 0
+            continue
+        status[t] = 1
+        bbox[t, 0] = bx0
+        bbox[t, 1] = bx1
+        bbox[t, 2] = by0
+        bbox[t, 3] = by1
+
+
+@njit(cache=True, inline="always")
+def _bin_box(s, b0, b1, b2, b3, rx0, ry0, ts, ntx, acc, items, fill):
+    """Add setup triangle s to the tiles its pixel box [b0, b1] x [b2, b3] touches."""
+    tx0 = (b0 - rx0) // ts
+    tx1 = (b1 - rx0) // ts
+    for ty in range((b2 - ry0) // ts, (b3 - ry0) // ts + 1):
+        for tx in range(tx0, tx1 + 1):
+            k = ty * ntx + tx
+            if fill:
+                items[acc[k]] = s
+            acc[k] += 1
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, ntx, acc,
+                  items, fill, t0, t1, c0):
+    """Per-tile lists of setup triangles in submission order, for input triangles t0..t1-1
+    (c0 = clipped triangles before t0). fill=False counts per tile into acc (ntiles,);
+    fill=True writes items at the cursors acc (advanced). Threads own contiguous triangle
+    ranges and cursors that start after all earlier ranges, so order is kept.
+    """
+    T = status.shape[0]
+    c = c0
+    for t in range(t0, t1):
+        st = status[t]
+        if st == 1:
+            _bin_box(t, bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3], rx0, ry0, ts, ntx,
+                     acc, items, fill)
+        elif st == 2:
+            for j in range(sub_start[c], sub_start[c + 1]):
+                if sub_status[j] == 1:
+                    _bin_box(T + j, sub_bbox[j, 0], sub_bbox[j, 1], sub_bbox[j, 2],
+                             sub_bbox[j, 3], rx0, ry0, ts, ntx, acc, items, fill)
+            c += 1
+
+
+@njit(cache=True, inline="always")
+def _zplane(s, tris, verts):
+    """Window depth plane of triangle s from its float (unsnapped) window positions, as
+    llvmpipe interpolates z: z(i, j) = za + i·zx + j·zy at pixel centre (i+½, j+½)."""
+    a, b, c = tris[s, 0], tris[s, 1], tris[s, 2]
+    x0, y0, z0 = verts[a, 4], verts[a, 5], verts[a, 2]
+    x1, y1, z1 = verts[b, 4] - x0, verts[b, 5] - y0, verts[b, 2] - z0
+    x2, y2, z2 = verts[c, 4] - x0, verts[c, 5] - y0, verts[c, 2] - z0
+    det = x1 * y2 - x2 * y1
+    if det == 0.0:
+        return z0, 0.0, 0.0
+    zx = (z1 * y2 - z2 * y1) / det
+    zy = (x1 * z2 - x2 * z1) / det
+    return z0 + (0.5 - x0) * zx + (0.5 - y0) * zy, zx, zy
+
+
+@njit(cache=True, inline="always")
+def _setup(s, tris, verts):
+    """Fixed-point CCW setup of setup triangle s (no arrays returned: that would cost a
+    reference count per call).
+
+    Returns (swapped, 2·area in fixed point, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2,
+    1/w0, 1/w1, 1/w2, vertex indices a, b, c), vertices 1 and 2 exchanged if the input
+    winding is clockwise.
+    """
+    a, b, c = tris[s, 0], tris[s, 1], tris[s, 2]
+    X0, Y0, z0, w0 = verts[a, 0], verts[a, 1], verts[a, 2], verts[a, 3]
+    X1, Y1, z1, w1 = verts[b, 0], verts[b, 1], verts[b, 2], verts[b, 3]
+    X2, Y2, z2, w2 = verts[c, 0], verts[c, 1], verts[c, 2], verts[c, 3]
+    iX0, iY0 = np.int64(X0), np.int64(Y0)
+    iX1, iY1 = np.int64(X1), np.int64(Y1)
+    iX2, iY2 = np.int64(X2), np.int64(Y2)
+    area = (iX1 - iX0) * (iY2 - iY0) - (iX2 - iX0) * (iY1 - iY0)
+    swapped = area < 0
+    if swapped:
+        return (True, -area, iX0, iY0, iX2, iY2, iX1, iY1, z0, z2, z1, w0, w2, w1, a, c, b)
+    return (False, area, iX0, iY0, iX1, iY1, iX2, iY2, z0, z1, z2, w0, w1, w2, a, b, c)
+
+
+@njit(cache=True)
+def _span_lo(A, inv, r, lo, hi):
+    """Raise lo to the first i with A·i + r >= 0 (A > 0, inv ~ 1/A), exactly: a float
+    estimate (off by less than one) and one integer correction step either way."""
+    c = np.int64(np.ceil(-np.float64(r) * inv))
+    if c > lo and c <= hi + 1:
+        if A * (c - 1) + r >= 0:
+            c -= 1
+        elif A * c + r < 0:
+            c += 1
+        return c
+    return lo if c <= lo else hi + 1
+
+
+@njit(cache=True)
+def _span_hi(A, inv, r, lo, hi):
+    """Lower hi to the last i with A·i + r >= 0 (A < 0, inv ~ -1/A), exactly."""
+    c = np.int64(np.floor(np.float64(r) * inv))
+    if c < hi and c >= lo - 1:
+        if A * (c + 1) + r >= 0:
+            c += 1
+        elif A * c + r < 0:
+            c -= 1
+        return c
+    return hi if c >= hi else lo - 1
+
+
+@njit(cache=True)
+def _clamp_span(A, inv, r, lo, hi):
+    """Intersect lo..hi with {i : A·i + r >= 0}."""
+    if A > 0:
+        return _span_lo(A, inv, r, lo, hi), hi
+    if A < 0:
+        return lo, _span_hi(A, inv, r, lo, hi)
+    if r < 0:
+        return lo, lo - 1
+    return lo, hi
+
+
+@njit(cache=True)
+def _recip(A):
+    """|1/A| for the span estimates (0 when A == 0: that edge needs none)."""
+    return 1.0 / np.float64(abs(A)) if A != 0 else 0.0
+
+
+@njit(cache=True)
+def _tile_rect(k, region, ts, ntx):
+    ty = k // ntx
+    tx = k - ty * ntx
+    x0 = region[0] + tx * ts
+    y0 = region[1] + ty * ts
+    return x0, min(x0 + ts, region[2]), y0, min(y0 + ts, region[3])
+
+
+@njit(cache=True, inline="always")
+def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, func, write, e):
+    """Depth-test pixels lo..hi (window x) of one tile row, local row start base; the tile
+    buffers are contiguous (a 4 KiB row stride would thrash L1). Winners get entry e."""
+    for i in range(lo, hi + 1):
+        z = min(max(zc + np.float64(i) * zx, zlo), zhi)
+        zf = np.float32(z)
+        p = np.uint64(base + i - x0)  # unsigned: no negative-index wraparound code
+        d = ldepth[p]
+        ok = _depth_pass(func, zf, d)
+        lvis[p] = e if ok else lvis[p]
+        ldepth[p] = zf if (ok and write) else d
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
+                 depth, vis, func, write, zlo, zhi, tiles, tile_count):
+    """Visibility pass over the tiles listed in tiles (one thread's share).
+
+    Per tile: triangles in submission order, exact coverage, early depth test. vis is
+    tile-major (tile k owns vis[k·ts², (k+1)·ts²)) and gets the bin entry index of the
+    last passing fragment (-1 = none); depth (flat H·W, row-major) is updated if write.
+    tile_count[k] = pixels written in tile k.
+    """
+    ldepth = np.empty(ts * ts, np.float32)
+    lvis = np.empty(ts * ts, np.int32)
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        e_start = tile_start[k]
+        e_end = tile_start[k + 1]
+        if e_start == e_end:
+            tile_count[k] = 0
+            continue
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        # explicit loops, not slices: slicing costs seconds of compile time
+        vbase = k * ts * ts
+        for p in range(ts * ts):
+            lvis[p] = -1
+        for j in range(y0, y1):
+            for i in range(x0, x1):
+                ldepth[(j - y0) * ts + i - x0] = depth[j * stride + i]
+        for e in range(e_start, e_end):
+            s = items[e]
+            (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
+             a, b, c) = _setup(s, tris, verts)
+            A0, B0, C0, _ = _edge(X1, Y1, X2, Y2)
+            A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
+            A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
+            za, zx, zy = _zplane(s, tris, verts)
+            jlo = max(y0, (min(Y0, Y1, Y2) + FIX - 1) >> 8)
+            jhi = min(y1 - 1, max(Y0, Y1, Y2) >> 8)
+            ilo = max(x0, (min(X0, X1, X2) + FIX - 1) >> 8)
+            ihi = min(x1 - 1, max(X0, X1, X2) >> 8)
+            if ihi - ilo < SMALL:
+                # narrow box: test every pixel (no divisions)
+                for j in range(jlo, jhi + 1):
+                    r1 = B1 * j + C1
+                    r2 = B2 * j + C2
+                    zc = za + np.float64(j) * zy
+                    e0 = A0 * ilo + B0 * j + C0
+                    e1 = A1 * ilo + r1
+                    e2 = A2 * ilo + r2
+                    base = (j - y0) * ts - x0
+                    for i in range(ilo, ihi + 1):
+                        if (e0 | e1 | e2) >= 0:
+                            z = min(max(zc + np.float64(i) * zx, zlo), zhi)
+                            zf = np.float32(z)
+                            p = np.uint64(base + i)
+                            d = ldepth[p]
+                            if _depth_pass(func, zf, d):
+                                lvis[p] = e
+                                ldepth[p] = zf if write else d
+                        e0 += A0
+                        e1 += A1
+                        e2 += A2
+                continue
+            v0 = _recip(A0)
+            v1 = _recip(A1)
+            v2 = _recip(A2)
+            for j in range(jlo, jhi + 1):
+                r0 = B0 * j + C0
+                r1 = B1 * j + C1
+                r2 = B2 * j + C2
+                lo, hi = _clamp_span(A0, v0, r0, ilo, ihi)
+                lo, hi = _clamp_span(A1, v1, r1, lo, hi)
+                lo, hi = _clamp_span(A2, v2, r2, lo, hi)
+                if lo > hi:
+                    continue
+                zc = za + np.float64(j) * zy
+                _raster_span(ldepth, lvis, (j - y0) * ts, x0, lo, hi, zc, zx, zlo, zhi,
+                             func, write, e)
+        if write:
+            for j in range(y0, y1):
+                for i in range(x0, x1):
+                    depth[j * stride + i] = ldepth[(j - y0) * ts + i - x0]
+        n = 0
+        for p in range(ts * ts):
+            e = lvis[p]
+            vis[vbase + p] = e
+            n += e >= 0
+        tile_count[k] = n
+
+
+@njit(cache=True, inline="always")
+def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
+    """Resolve-time constants of setup triangle s into tab[le] (24 float64): edge terms of
+    edges 1 and 2, 2·area, depth plane, 1/w per vertex, original triangle, and the
+    (3,3) matrix mapping setup-vertex weights to original-vertex weights."""
+    (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
+     a, b, c) = _setup(s, tris, verts)
+    A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
+    A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
+    fa = np.float64(area)
+    za, zx, zy = _zplane(s, tris, verts)
+    tab[le, 0] = A1
+    tab[le, 1] = B1
+    tab[le, 2] = C1 + g1
+    tab[le, 3] = A2
+    tab[le, 4] = B2
+    tab[le, 5] = C2 + g2
+    tab[le, 6] = fa
+    tab[le, 7] = za
+    tab[le, 8] = zy
+    tab[le, 9] = 0.0
+    tab[le, 10] = zx
+    tab[le, 11] = w0
+    tab[le, 12] = w1
+    tab[le, 13] = w2
+    tab[le, 14] = s if s < T else sorig[s - T]
+    if s < T:
+        for q in range(15, 24):
+            tab[le, q] = 0.0
+        tab[le, 15] = 1.0
+        if swapped:
+            tab[le, 20] = 1.0  # setup vertex 1 is original vertex 2
+            tab[le, 22] = 1.0  # setup vertex 2 is original vertex 1
+        else:
+            tab[le, 19] = 1.0
+            tab[le, 23] = 1.0
+    else:
+        for q in range(3):
+            tab[le, 15 + q] = sweight[a - V, q]
+            tab[le, 18 + q] = sweight[b - V, q]
+            tab[le, 21 + q] = sweight[c - V, q]
+
+
+@njit(cache=True, inline="always")
+def _resolve_run(tab, le, j, i0, i1, o, pix0, zlo, zhi, out_pixel, out_tri, out_bary, out_depth):
+    """Fragments for pixels i0..i1-1 of row j won by the triangle whose constants are tab;
+    written from output index o on. Integer edge values are exact in float64 (< 2^53) and
+    the depth is computed exactly as in raster_tiles."""
+    fj = np.float64(j)
+    e1r = tab[le, 1] * fj + tab[le, 2]
+    e2r = tab[le, 4] * fj + tab[le, 5]
+    zc = tab[le, 7] + fj * tab[le, 8]
+    a1, a2, fa, zx = tab[le, 0], tab[le, 3], tab[le, 6], tab[le, 10]
+    w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
+    orig = np.int64(tab[le, 14])
+    m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
+    m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
+    m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
+    for i in range(i0, i1):
+        fi = np.float64(i)
+        e1 = e1r + fi * a1
+        e2 = e2r + fi * a2
+        p0 = (fa - e1 - e2) * w0
+        p1 = e1 * w1
+        p2 = e2 * w2
+        inv = 1.0 / (p0 + p1 + p2)
+        p0 *= inv
+        p1 *= inv
+        p2 *= inv
+        q = np.uint64(o + i - i0)
+        out_pixel[q] = pix0 + i
+        out_tri[q] = orig
+        out_bary[q, 0] = p0 * m00 + p1 * m10 + p2 * m20
+        out_bary[q, 1] = p0 * m01 + p1 * m11 + p2 * m21
+        out_bary[q, 2] = p0 * m02 + p1 * m12 + p2 * m22
+        out_depth[q] = min(max(zc + fi * zx, zlo), zhi)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def resolve_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region,
+                  ts, ntx, stride, vis, zlo, zhi, tiles, tile_count, tile_offset, max_entries,
+                  out_pixel, out_tri, out_bary, out_depth):
+    """Compaction of the tiles listed in tiles: for every pixel with a winner, its original
+    triangle, perspective-correct barycentrics (P,3) float32 of the original vertices and
+    window depth, written from tile_offset[k] on, tile by tile, row by row. Triangle
+    constants are computed once per (tile, bin entry) and reused along runs and rows.
+    """
+    tab = np.empty((max_entries, 24))
+    done = np.zeros(max_entries, np.bool_)
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        if tile_count[k] == 0:
+            continue
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        e_start = tile_start[k]
+        ne = tile_start[k + 1] - e_start
+        for le in range(ne):
+            done[le] = False
+        vbase = k * ts * ts
+        o = tile_offset[k]
+        for j in range(y0, y1):
+            base = (j - y0) * ts - x0
+            i = x0
+            while i < x1:
+                e = vis[vbase + base + i]
+                if e < 0:
+                    i += 1
+                    continue
+                i_end = i + 1  # a run of pixels won by the same triangle
+                while i_end < x1 and vis[vbase + base + i_end] == e:
+                    i_end += 1
+                le = e - e_start
+                if not done[le]:
+                    _entry_setup(items[e], T, V, tris, verts, sweight, sorig, tab, le)
+                    done[le] = True
+                _resolve_run(tab, le, j, i, i_end, o, j * stride, zlo, zhi, out_pixel, out_tri,
+                             out_bary, out_depth)
+                o += i_end - i
+                i = i_end

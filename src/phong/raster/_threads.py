@@ -1,0 +1,58 @@
+"""A small pool of Python threads running nogil Numba kernels on disjoint shares of work.
+
+Numba's parallel=True (prange) would do the same job, but each parfor kernel costs
+seconds of extra compile time on a cold cache and the OpenMP layer stalls between
+back-to-back regions on some VMs; serial nogil kernels on threads avoid both.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+__all__ = ["n_threads", "run_parts", "ranges", "interleave"]
+
+_POOL: ThreadPoolExecutor | None = None
+
+
+def n_threads() -> int:
+    """Worker count: $PHONG_THREADS, else the CPUs this process may run on."""
+    env = os.environ.get("PHONG_THREADS")
+    if env:
+        return max(1, int(env))
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
+    """kernel(*p) for every p in parts, concurrently; the calling thread takes parts[0]."""
+    global _POOL
+    if len(parts) == 1:
+        kernel(*parts[0])
+        return
+    if _POOL is None or _POOL._max_workers < len(parts) - 1:
+        _POOL = ThreadPoolExecutor(max_workers=max(len(parts) - 1, n_threads() - 1),
+                                   thread_name_prefix="phong-raster")
+    futures = [_POOL.submit(kernel, *p) for p in parts[1:]]
+    kernel(*parts[0])
+    for f in futures:
+        f.result()
+
+
+def ranges(n: int, parts: int) -> list[tuple[int, int]]:
+    """Split 0..n-1 into at most parts contiguous (start, stop) ranges."""
+    parts = max(1, min(parts, n))
+    bounds = np.linspace(0, n, parts + 1).astype(np.int64)
+    return [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
+
+
+def interleave(items: np.ndarray, parts: int) -> list[np.ndarray]:
+    """items[r::parts] for each r: neighbouring tiles carry similar work, so striding
+    balances the threads without measuring anything."""
+    parts = max(1, min(parts, len(items)))
+    return [np.ascontiguousarray(items[r::parts]) for r in range(parts)]

@@ -1,0 +1,250 @@
+"""rasterize(): clip-space triangles -> the fragments that won each pixel.
+
+Stages (all Numba, no Python loop per triangle or pixel); all but 3 run on disjoint
+shares of the work in parallel threads (vertex / triangle ranges, interleaved tiles:
+no two threads write the same pixel):
+
+1. ``transform_vertices`` — outcodes against near/far and the viewport's x/y planes,
+   viewport transform and 1/256-pixel snapping.
+2. ``setup_triangles`` — facing, culling, trivial reject, bounding boxes; a triangle
+   entirely inside takes this fast path and is never touched by the clipper.
+3. ``clip_triangles`` — only triangles that cross a plane; sub-triangles carry the
+   weights of the original vertices so clipping stays invisible to the caller.
+4. ``bin_triangles`` — per-tile lists in submission order.
+5. ``raster_tiles`` — visibility pass, per tile: exact int64 edge functions, early
+   depth test, the winning bin entry per pixel.
+6. ``resolve_tiles`` — perspective-correct barycentrics for the winners only,
+   compacted to (P,) arrays.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from phong.raster._clip import clip_triangles, transform_vertices
+from phong.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
+from phong.raster._threads import interleave, n_threads, ranges, run_parts
+from phong.raster.target import RasterTarget
+
+__all__ = ["rasterize", "Fragments", "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]
+
+DEPTH_FUNCS = {
+    "never": 0, "less": 1, "equal": 2, "lequal": 3,
+    "greater": 4, "notequal": 5, "gequal": 6, "always": 7,
+}
+CULL_MODES = {"none": (False, False), "back": (False, True), "front": (True, False),
+              "front_and_back": (True, True)}
+FRONT_FACES = ("ccw", "cw")
+TILE = 32          # tile edge in pixels
+# Pixels beyond the viewport before x/y clipping. llvmpipe clips at the viewport itself:
+# with a guard band, edges leaving the viewport cover slightly different pixels.
+GUARD_BAND = 0
+MIN_SHARE = 16384  # vertices / triangles per thread below which one thread does it all
+
+
+@dataclass(frozen=True)
+class Fragments:
+    """The pixels one rasterize() call wrote, one per pixel (the last winner).
+
+    pixel (P,) int64 flat index into H*W (row 0 = bottom); tri (P,) int64 original
+    triangle; bary (P,3) float32 perspective-correct weights of its vertices;
+    depth (P,) float32 window z; front_facing (T,) bool per input triangle.
+    """
+
+    pixel: np.ndarray
+    tri: np.ndarray
+    bary: np.ndarray
+    depth: np.ndarray
+    front_facing: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.pixel.shape[0])
+
+
+def _check_choice(name: str, value: object, allowed: Sequence[str]) -> str:
+    if not isinstance(value, str) or value.lower() not in allowed:
+        raise ValueError(f"{name} must be one of {', '.join(allowed)}; got {value!r}")
+    return value.lower()
+
+
+def _check_inputs(target, clip, triangles, viewport, depth_range):
+    if not isinstance(target, RasterTarget):
+        raise ValueError(f"target must be a RasterTarget, got {type(target).__name__}")
+    d = target.depth
+    if (not isinstance(d, np.ndarray) or d.dtype != np.float32 or not d.flags.c_contiguous
+            or d.shape != (target.height, target.width)):
+        raise ValueError("target.depth must be a C-contiguous (height, width) float32 array")
+    clip = np.asarray(clip)
+    if clip.ndim != 2 or clip.shape[1] != 4:
+        raise ValueError(f"clip must have shape (V, 4), got {clip.shape}")
+    if not np.issubdtype(clip.dtype, np.number) or np.iscomplexobj(clip):
+        raise ValueError(f"clip must be a real array, got dtype {clip.dtype}")
+    clip = np.ascontiguousarray(clip, dtype=np.float64)
+    if not np.isfinite(clip).all():
+        bad = int(np.flatnonzero(~np.isfinite(clip).all(axis=1))[0])
+        raise ValueError(f"clip must be finite; vertex {bad} is {clip[bad].tolist()}")
+    tris = np.asarray(triangles)
+    if tris.ndim != 2 or tris.shape[1] != 3:
+        raise ValueError(f"triangles must have shape (T, 3), got {tris.shape}")
+    if tris.size and not np.issubdtype(tris.dtype, np.integer):
+        raise ValueError(f"triangles must be an integer array, got dtype {tris.dtype}")
+    tris = np.ascontiguousarray(tris, dtype=np.int64)
+    if tris.size:
+        lo, hi = int(tris.min()), int(tris.max())
+        if lo < 0 or hi >= clip.shape[0]:
+            raise ValueError(f"triangles must index vertices 0..{clip.shape[0] - 1}, "
+                             f"got range {lo}..{hi}")
+    try:
+        vx, vy, vw, vh = (int(v) for v in viewport)
+        if any(int(v) != v for v in viewport):
+            raise TypeError
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"viewport must be 4 integers (x, y, width, height), got {viewport!r}") from None
+    if vw <= 0 or vh <= 0:
+        raise ValueError(f"viewport width and height must be > 0, got {viewport!r}")
+    try:
+        n, f = (float(v) for v in depth_range)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"depth_range must be 2 numbers (near, far), got {depth_range!r}") from None
+    if not (0.0 <= n <= 1.0 and 0.0 <= f <= 1.0):
+        raise ValueError(f"depth_range values must be in [0, 1], got {depth_range!r}")
+    return clip, tris, (vx, vy, vw, vh), (n, f)
+
+
+def _empty(front: np.ndarray) -> Fragments:
+    return Fragments(np.empty(0, np.int64), np.empty(0, np.int64),
+                     np.empty((0, 3), np.float32), np.empty(0, np.float32), front)
+
+
+def rasterize(
+    target: RasterTarget,
+    clip: np.ndarray,
+    triangles: np.ndarray,
+    viewport: Sequence[int] | None = None,
+    depth_range: Sequence[float] = (0.0, 1.0),
+    cull: str = "none",
+    front_face: str = "ccw",
+    depth_test: bool = True,
+    depth_func: str = "less",
+    depth_write: bool = True,
+) -> Fragments:
+    """Rasterize (T,3) triangles of (V,4) clip-space vertices into target, in submission
+    order, as GL does; returns the Fragments written (see the raster/ contract).
+    """
+    if viewport is None and isinstance(target, RasterTarget):
+        viewport = (0, 0, target.width, target.height)
+    clip, tris, (vx, vy, vw, vh), (zn, zf) = _check_inputs(
+        target, clip, triangles, viewport, depth_range)
+    cull_front, cull_back = CULL_MODES[_check_choice("cull", cull, tuple(CULL_MODES))]
+    ccw_front = _check_choice("front_face", front_face, FRONT_FACES) == "ccw"
+    func = DEPTH_FUNCS[_check_choice("depth_func", depth_func, tuple(DEPTH_FUNCS))]
+    write = bool(depth_write)
+    if not depth_test:  # GL: no test and no depth write when the test is disabled
+        func, write = DEPTH_FUNCS["always"], False
+
+    V, T = clip.shape[0], tris.shape[0]
+    W, H = target.width, target.height
+    region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
+    vp = np.array([vw / 2, vx + vw / 2, vh / 2, vy + vh / 2, (zf - zn) / 2, (zn + zf) / 2])
+    kx = 1.0 + 2.0 * GUARD_BAND / vw
+    ky = 1.0 + 2.0 * GUARD_BAND / vh
+    zlo, zhi = min(zn, zf), max(zn, zf)
+
+    # 1-2. vertices, then triangle classification / setup
+    # room for clipped vertices after the input ones (grown when a frame needs more)
+    verts_all = target.scratch("verts", (V + target._clip_reserve, 6), np.float64)
+    verts = verts_all[:V]
+    outcode = target.scratch("outcode", (V,), np.uint8)
+    threads = n_threads()
+    run_parts(transform_vertices, [(clip, verts, outcode, vp, kx, ky, False, a, b)
+                                   for a, b in ranges(V, min(threads, V // MIN_SHARE + 1))])
+    status = target.scratch("status", (T,), np.int8)
+    front = np.empty(T, dtype=np.bool_)
+    bbox = target.scratch("bbox", (T, 4), np.int32)
+    run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
+                                 ccw_front, status, front, bbox, a, b)
+                                for a, b in ranges(T, min(threads, T // MIN_SHARE + 1))])
+    if T == 0 or region[0] >= region[2] or region[1] >= region[3]:
+        return _empty(front)
+
+    # 3. clipping, only for triangles that cross a plane
+    ids = np.flatnonzero(status == 2)
+    n = ids.shape[0]
+    sclip = np.empty((n * 9, 4))
+    sweight = np.empty((n * 9, 3))
+    stris = np.empty((n * 7, 3), np.int64)
+    sorig = np.empty(n * 7, np.int64)
+    sub_start = np.zeros(n + 1, np.int64)
+    nsv = nst = 0
+    if n:
+        nsv, nst = clip_triangles(clip, tris, ids, kx, ky, sclip, sweight, stris, sorig,
+                                  sub_start)
+    if nsv > target._clip_reserve:  # rare: grow the reserve, keep the transformed vertices
+        target._clip_reserve = 2 * nsv
+        verts_all = target.scratch("verts", (V + target._clip_reserve, 6), np.float64)
+        verts_all[:V] = verts
+    verts_all = verts_all[:V + nsv]
+    sverts = verts_all[V:]
+    s_out = np.empty(nsv, np.uint8)
+    s_status = np.empty(nst, np.int8)
+    s_bbox = np.empty((nst, 4), np.int32)
+    if nst:
+        sclip, sweight, stris = sclip[:nsv], sweight[:nsv], stris[:nst]
+        transform_vertices(sclip, sverts, s_out, vp, kx, ky, True, 0, nsv)
+        s_out[:] = 0
+        setup_triangles(stris, sverts, s_out, sclip, region, False, False, True,
+                        s_status, np.empty(nst, np.bool_), s_bbox, 0, nst)
+        # one triangle list for the tile kernels: sub-triangles index the appended vertices
+        tris_all = np.concatenate([tris, stris + V])
+    else:
+        tris_all = tris
+
+    # 4. binning in submission order (contiguous triangle ranges per thread)
+    ntx = -(-(int(region[2] - region[0])) // TILE)
+    nty = -(-(int(region[3] - region[1])) // TILE)
+    ntiles = ntx * nty
+    shares = ranges(T, min(threads, T // MIN_SHARE + 1))
+    counts = np.zeros((len(shares), ntiles), np.int64)
+    dummy = np.empty(0, np.int32)
+    args = [(status, bbox, sub_start, s_status, s_bbox, region[0], region[1], TILE, ntx)
+            for _ in shares]
+    run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, int(np.searchsorted(ids, t0)))
+                              for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
+    tile_start = np.zeros(ntiles + 1, np.int64)
+    np.cumsum(counts.sum(axis=0), out=tile_start[1:])
+    cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
+    items = target.scratch("items", (int(tile_start[-1]),), np.int32)
+    run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)))
+                              for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
+
+    # 5. visibility pass
+    depth = target.depth.reshape(-1)
+    vis = target.scratch("vis", (ntiles * TILE * TILE,), np.int32)
+    tile_count = np.zeros(ntiles, np.int64)
+    per_tile = np.diff(tile_start)
+    busy = np.flatnonzero(per_tile)
+    parts = interleave(busy, threads if len(items) >= 64 else 1)
+    run_parts(raster_tiles, [(tris_all, verts_all, tile_start, items, region, TILE,
+                              ntx, W, depth, vis, func, write, zlo, zhi, p, tile_count)
+                             for p in parts])
+
+    # 6. resolve the winners
+    tile_offset = np.zeros(ntiles, np.int64)
+    np.cumsum(tile_count[:-1], out=tile_offset[1:])
+    P = int(tile_offset[-1] + tile_count[-1])
+    pixel = np.empty(P, np.int64)
+    tri = np.empty(P, np.int64)
+    bary = np.empty((P, 3), np.float32)
+    fdepth = np.empty(P, np.float32)
+    if P:
+        max_entries = int(per_tile.max())
+        run_parts(resolve_tiles, [(T, V, tris_all, verts_all, sweight, sorig, tile_start,
+                                   items, region, TILE, ntx, W, vis, zlo, zhi, p, tile_count,
+                                   tile_offset, max_entries, pixel, tri, bary, fdepth)
+                                  for p in parts])
+    return Fragments(pixel, tri, bary, fdepth, front)

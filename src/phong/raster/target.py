@@ -1,0 +1,42 @@
+"""RasterTarget: the depth buffer and the scratch buffers one rasterize() call reuses."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["RasterTarget"]
+
+
+class RasterTarget:
+    """A width x height render target: ``depth`` (H, W) float32, row 0 = bottom (GL window
+    orientation), cleared to 1.0, plus scratch buffers kept across frames.
+    """
+
+    def __init__(self, width: int, height: int) -> None:
+        for name, v in (("width", width), ("height", height)):
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v <= 0:
+                raise ValueError(f"{name} must be a positive integer, got {v!r}")
+        self.width = int(width)
+        self.height = int(height)
+        self.depth = np.ones((self.height, self.width), dtype=np.float32)
+        self._scratch: dict[str, np.ndarray] = {}
+        self._clip_reserve = 1024  # vertex rows kept free for clipper output
+
+    def clear_depth(self, value: float = 1.0) -> None:
+        """Fill the depth buffer with value (GL clamps the clear depth to [0, 1])."""
+        v = float(value)
+        if not np.isfinite(v):
+            raise ValueError(f"clear depth must be finite, got {value!r}")
+        self.depth.fill(min(max(v, 0.0), 1.0))
+
+    def scratch(self, name: str, shape: tuple[int, ...], dtype: type) -> np.ndarray:
+        """An uninitialised C-contiguous array of shape, reusing a buffer of that name."""
+        n = int(np.prod(shape))
+        buf = self._scratch.get(name)
+        if buf is None or buf.dtype != dtype or buf.size < n:
+            buf = np.empty(max(n, 16) + n // 4, dtype=dtype)
+            self._scratch[name] = buf
+        return buf[:n].reshape(shape)
+
+    def __repr__(self) -> str:
+        return f"RasterTarget({self.width}, {self.height})"
