@@ -2,20 +2,25 @@
 
 These move data only (no lighting): the weighted gather of per-vertex attributes
 at the fragments of a visibility buffer, and the scatter of fragment values into
-an image. Parallel over fragments; each fragment owns its output row.
+an image. Each kernel is serial and releases the GIL over a [start, stop) range;
+the wrappers split the rows over threads (each row owns its output).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
+
+from phong._threads import n_threads, ranges, run_parts
+
+_PARALLEL_MIN = 32768  # rows below which one thread is faster
 
 
-@njit(cache=True, parallel=True)
-def interpolate_rows(tri, bary, triangles, attr, out):
+@njit(cache=True, nogil=True)
+def interpolate_rows(tri, bary, triangles, attr, out, start, stop):
     """out[p] = Σ_j bary[p, j] · attr[triangles[tri[p], j]] (perspective-correct weights)."""
     k = attr.shape[1]
-    for p in prange(tri.shape[0]):
+    for p in range(start, stop):
         t = tri[p]
         i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         b0, b1, b2 = bary[p, 0], bary[p, 1], bary[p, 2]
@@ -23,10 +28,10 @@ def interpolate_rows(tri, bary, triangles, attr, out):
             out[p, c] = b0 * attr[i0, c] + b1 * attr[i1, c] + b2 * attr[i2, c]
 
 
-@njit(cache=True, parallel=True)
-def interpolate_position_normal(tri, bary, triangles, P, n, out):
+@njit(cache=True, nogil=True)
+def interpolate_position_normal(tri, bary, triangles, P, n, out, start, stop):
     """out[p] = (P, normalize(n)) interpolated: Phong shading's per-pixel inputs (P, 6)."""
-    for p in prange(tri.shape[0]):
+    for p in range(start, stop):
         t = tri[p]
         i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         b0, b1, b2 = bary[p, 0], bary[p, 1], bary[p, 2]
@@ -41,21 +46,21 @@ def interpolate_position_normal(tri, bary, triangles, P, n, out):
         out[p, 3], out[p, 4], out[p, 5] = x, y, z
 
 
-@njit(cache=True, parallel=True)
-def gather_rows(index, values, out):
+@njit(cache=True, nogil=True)
+def gather_rows(index, values, out, start, stop):
     """out[p] = values[index[p]]."""
     k = values.shape[1]
-    for p in prange(index.shape[0]):
+    for p in range(start, stop):
         i = index[p]
         for c in range(k):
             out[p, c] = values[i, c]
 
 
-@njit(cache=True, parallel=True)
-def scatter_rows(pixel, values, out, clamp):
+@njit(cache=True, nogil=True)
+def scatter_rows(pixel, values, out, clamp, start, stop):
     """out[pixel[p]] = values[p], clamped to [0, 1] if ``clamp``."""
     k = values.shape[1]
-    for p in prange(pixel.shape[0]):
+    for p in range(start, stop):
         q = pixel[p]
         for c in range(k):
             v = values[p, c]
@@ -64,11 +69,11 @@ def scatter_rows(pixel, values, out, clamp):
             out[q, c] = v
 
 
-@njit(cache=True, parallel=True)
-def to_rgba8_flipped(color, out):
+@njit(cache=True, nogil=True)
+def to_rgba8_flipped(color, out, start, stop):
     """(H, W, 4) float in GL orientation → (H, W, 4) uint8 top row first, round(c·255)."""
     H, W = color.shape[0], color.shape[1]
-    for y in prange(H):
+    for y in range(start, stop):
         src = H - 1 - y
         for x in range(W):
             for c in range(4):
@@ -77,14 +82,29 @@ def to_rgba8_flipped(color, out):
                 out[y, x, c] = np.uint8(np.rint(v * 255.0))
 
 
+def _run(kernel, n: int, work: int, *args) -> None:
+    """kernel(*args, start, stop) over rows 0..n-1, split over threads when ``work`` is large."""
+    parts = ranges(n, n_threads() if work >= _PARALLEL_MIN else 1)
+    run_parts(kernel, [args + r for r in parts])
+
+
+def rgba8(color_gl: np.ndarray) -> np.ndarray:
+    """(H, W, 4) float in GL orientation (row 0 = bottom) → uint8 image, row 0 = top."""
+    color_gl = np.ascontiguousarray(color_gl, dtype=np.float32)
+    out = np.empty(color_gl.shape, dtype=np.uint8)
+    H, W = color_gl.shape[:2]
+    _run(to_rgba8_flipped, H, H * W, color_gl, out)
+    return out
+
+
 def interpolate(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray,
                 attr: np.ndarray) -> np.ndarray:
     """(P, k) float32 attributes at fragments from per-vertex (V, k) ones."""
     attr = np.ascontiguousarray(attr, dtype=np.float32)
     out = np.empty((tri.shape[0], attr.shape[1]), dtype=np.float32)
-    interpolate_rows(np.ascontiguousarray(tri, dtype=np.int64),
-                     np.ascontiguousarray(bary, dtype=np.float32),
-                     np.ascontiguousarray(triangles, dtype=np.int64), attr, out)
+    _run(interpolate_rows, tri.shape[0], tri.shape[0], np.ascontiguousarray(tri, dtype=np.int64),
+         np.ascontiguousarray(bary, dtype=np.float32),
+         np.ascontiguousarray(triangles, dtype=np.int64), attr, out)
     return out
 
 
@@ -92,11 +112,10 @@ def position_normal(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray, P:
                     n: np.ndarray) -> np.ndarray:
     """(F, 6) float64: interpolated eye position and renormalized normal at each fragment."""
     out = np.empty((tri.shape[0], 6), dtype=np.float64)
-    interpolate_position_normal(np.ascontiguousarray(tri, dtype=np.int64),
-                                np.ascontiguousarray(bary, dtype=np.float32),
-                                np.ascontiguousarray(triangles, dtype=np.int64),
-                                np.ascontiguousarray(P, dtype=np.float32),
-                                np.ascontiguousarray(n, dtype=np.float32), out)
+    _run(interpolate_position_normal, tri.shape[0], tri.shape[0],
+         np.ascontiguousarray(tri, dtype=np.int64), np.ascontiguousarray(bary, dtype=np.float32),
+         np.ascontiguousarray(triangles, dtype=np.int64), np.ascontiguousarray(P, dtype=np.float32),
+         np.ascontiguousarray(n, dtype=np.float32), out)
     return out
 
 
@@ -104,11 +123,12 @@ def gather(index: np.ndarray, values: np.ndarray) -> np.ndarray:
     """(P, k) float32 rows of ``values`` (V, k) picked by ``index`` (P,)."""
     values = np.ascontiguousarray(values, dtype=np.float32)
     out = np.empty((index.shape[0], values.shape[1]), dtype=np.float32)
-    gather_rows(np.ascontiguousarray(index, dtype=np.int64), values, out)
+    _run(gather_rows, index.shape[0], index.shape[0],
+         np.ascontiguousarray(index, dtype=np.int64), values, out)
     return out
 
 
 def scatter(pixel: np.ndarray, values: np.ndarray, out: np.ndarray, clamp: bool = True) -> None:
     """Write (P, k) ``values`` (clamped to [0, 1] by default) into rows ``pixel`` of ``out``."""
-    scatter_rows(np.ascontiguousarray(pixel, dtype=np.int64),
-                 np.ascontiguousarray(values, dtype=np.float32), out, clamp)
+    _run(scatter_rows, pixel.shape[0], pixel.shape[0], np.ascontiguousarray(pixel, dtype=np.int64),
+         np.ascontiguousarray(values, dtype=np.float32), out, clamp)

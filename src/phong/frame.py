@@ -69,11 +69,9 @@ class Frame:
     @cached_property
     def rgba8(self) -> np.ndarray:
         """(H, W, 4) uint8, round(c·255)."""
-        from phong._resolve import to_rgba8_flipped
+        from phong._resolve import rgba8
 
-        out = np.empty(self.color.shape, dtype=np.uint8)
-        to_rgba8_flipped(np.ascontiguousarray(self.color[::-1]), out)
-        return out
+        return rgba8(self.color[::-1])
 
     def term_rgba8(self, name: str) -> np.ndarray:
         """One term as an opaque (H, W, 4) uint8 image (clamped for display)."""

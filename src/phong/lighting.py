@@ -28,7 +28,9 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
+
+from phong._threads import n_threads, ranges, run_parts
 
 __all__ = [
     "Light",
@@ -50,6 +52,7 @@ MAX_SHININESS = 128.0
 MAX_SPOT_EXPONENT = 128.0
 
 _EPS = 1e-30  # guards 0/0 in normalisations; a zero vector stays zero
+_PARALLEL_MIN = 16384  # points below which one thread is faster than several
 
 
 # ---------------------------------------------------------------------------
@@ -347,16 +350,15 @@ def _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn: bool):
     return k * nx - Lx, k * ny - Ly, k * nz - Lz
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
-def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, out):
+@njit(cache=True, nogil=True, error_model="numpy")
+def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, out, start, stop):
     """GL 2.1 §2.14.1 at every point. out: (7, N, 4) color, primary, secondary, ambient,
     diffuse, specular, emission — or (3, N, 4) without the terms. flags: local_viewer,
     two_side, separate, blinn."""
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
-    N = P.shape[0]
     nl = lights.shape[0]
     terms = out.shape[0] == 7
-    for i in prange(N):
+    for i in range(start, stop):
         px, py, pz = P[i, 0], P[i, 1], P[i, 2]
         nx, ny, nz = n[i, 0], n[i, 1], n[i, 2]
         row = i * mat_stride  # per-point materials: row i; uniform: row 0
@@ -438,17 +440,17 @@ def _store(out, i, c, a, d, s, e, separate, terms):
         out[2, i, c] = 0.0
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def _sample_kernel(lt, P, out):
-    for i in prange(P.shape[0]):
+    for i in range(P.shape[0]):
         Lx, Ly, Lz, d, att, spot = _light_at(lt, P[i, 0], P[i, 1], P[i, 2])
         out[i, 0], out[i, 1], out[i, 2] = Lx, Ly, Lz
         out[i, 3], out[i, 4], out[i, 5] = d, att, spot
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def _specular_vector_kernel(L, n, V, blinn, out):
-    for i in prange(L.shape[0]):
+    for i in range(L.shape[0]):
         Sx, Sy, Sz = _specular_vector(L[i, 0], L[i, 1], L[i, 2], n[i, 0], n[i, 1], n[i, 2],
                                       V[i, 0], V[i, 1], V[i, 2], blinn)
         out[i, 0], out[i, 1], out[i, 2] = Sx, Sy, Sz
@@ -585,6 +587,9 @@ def shade(
     flags = np.array([model.local_viewer, model.two_side, model.separate_specular,
                       model.specular_model == "blinn"], dtype=np.bool_)
     out = np.empty((7 if terms else 3, N, 4), dtype=np.float32)
-    _shade_kernel(P, n, table, front, back, np.int64(front.shape[0] > 1), bf,
-                  np.asarray(model.ambient, dtype=np.float64), flags, out)
+    args = (P, n, table, front, back, np.int64(front.shape[0] > 1), bf,
+            np.asarray(model.ambient, dtype=np.float64), flags, out)
+    # Points are independent: split them over threads (the kernel releases the GIL).
+    parts = ranges(N, n_threads() if N >= _PARALLEL_MIN else 1)
+    run_parts(_shade_kernel, [args + r for r in parts])
     return Shading(*out)

@@ -24,9 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from phong._threads import interleave, n_threads, ranges, run_parts
 from phong.raster._clip import clip_triangles, transform_vertices
 from phong.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
-from phong.raster._threads import interleave, n_threads, ranges, run_parts
 from phong.raster.target import RasterTarget
 
 __all__ = ["rasterize", "Fragments", "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]

@@ -37,7 +37,7 @@ def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
         return
     if _POOL is None or _POOL._max_workers < len(parts) - 1:
         _POOL = ThreadPoolExecutor(max_workers=max(len(parts) - 1, n_threads() - 1),
-                                   thread_name_prefix="phong-raster")
+                                   thread_name_prefix="phong")
     futures = [_POOL.submit(kernel, *p) for p in parts[1:]]
     kernel(*parts[0])
     for f in futures:

@@ -1,0 +1,1683 @@
+"""OpenGL 2.1 fixed-function API with PyOpenGL's names: ``from phong.gl.GL import *``.
+
+Every entry point runs on the current :class:`phong.gl.Context`. Semantics:
+GL 2.1 and ``shared/GL-LIGHTING.md`` (measured on Mesa 22.3.6 llvmpipe); where
+Mesa departs from the spec, phong follows Mesa (noted at the function).
+
+Errors: a failing call sets the GL error flag and changes no state. With
+``phong.gl.ERROR_CHECKING`` on (the default), the flag is read after every call
+as PyOpenGL does — except between glBegin and glEnd, where PyOpenGL suspends
+checking, so an error there is raised by glEnd — and :class:`GLError` is raised.
+
+Not drawn: points and lines (accepted, recorded, nothing rasterized), textures,
+blending, fog, stencil, scissor — their state calls are accepted and recorded.
+
+Mesa 22.3.6 llvmpipe behaviours reproduced (each measured against PyOpenGL + EGL):
+
+- glLightf/i and glLightModelf/i with a vector pname set (param, 0, 0, 0), no error.
+- Integer queries: colours as (GLint)(2147483647·f); light positions, directions
+  and cutoffs truncated; shininess and colour indexes rounded.
+- GL_MAX_PROJECTION_STACK_DEPTH is 32 (GL's minimum is 2).
+- GL_QUADS split (0,1,2), (0,2,3) — but (0,1,3), (1,2,3) for a primitive with a
+  vertex outside the view volume (llvmpipe's clipping path); see Context._split_quads.
+- Shininess 0: factor 1 wherever n·L > 0 only in Mesa's all-shininess-zero case,
+  else max(n·h, 0)^0 with 0^0 = 0; see Context._mesa_shininess.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import struct
+from collections.abc import Callable
+
+import numpy as np
+
+import phong.gl as _pkg
+from phong.gl import _context
+from phong.gl import _convert as cv
+from phong.gl._constants import *
+from phong.gl._constants import Constant  # noqa: F401  (re-exported)
+from phong.gl._context import LIGHTS, MAX_LIGHTS, MAX_LIST_NESTING, PRIMITIVE_MODES, STACK_DEPTHS
+from phong.gl._errors import (  # noqa: F401  (Error, GLerror re-exported)
+    GL_INVALID_ENUM,
+    GL_INVALID_OPERATION,
+    GL_INVALID_VALUE,
+    GL_STACK_OVERFLOW,
+    GL_STACK_UNDERFLOW,
+    Error,
+    Fail,
+    GLError,
+    GLerror,
+    NullFunctionError,
+)
+
+# ctypes types under PyOpenGL's names (programs build parameter arrays with them).
+GLboolean = ctypes.c_ubyte
+GLenum = ctypes.c_uint
+GLbitfield = ctypes.c_uint
+GLbyte = ctypes.c_byte
+GLubyte = ctypes.c_ubyte
+GLshort = ctypes.c_short
+GLushort = ctypes.c_ushort
+GLint = ctypes.c_int
+GLuint = ctypes.c_uint
+GLsizei = ctypes.c_int
+GLfloat = ctypes.c_float
+GLclampf = ctypes.c_float
+GLdouble = ctypes.c_double
+GLclampd = ctypes.c_double
+GLvoid = None
+GLfloat_2, GLfloat_3, GLfloat_4 = GLfloat * 2, GLfloat * 3, GLfloat * 4
+GLdouble_2, GLdouble_3, GLdouble_4 = GLdouble * 2, GLdouble * 3, GLdouble * 4
+GLint_2, GLint_3, GLint_4 = GLint * 2, GLint * 3, GLint * 4
+
+_F32 = np.float32
+
+# ---------------------------------------------------------------------------
+# Dispatch: every entry point goes through _command.
+
+
+def _ctx() -> _context.Context:
+    c = _context._current
+    return c if c is not None else _context.current()
+
+
+def _snapshot(a):
+    """Arguments as a display list keeps them (arrays copied at compile time)."""
+    if isinstance(a, (int, float, str, bytes, type(None))):
+        return a
+    if isinstance(a, np.ndarray):
+        return a.copy()
+    if isinstance(a, ctypes.Array):
+        return np.ctypeslib.as_array(a).copy()
+    if isinstance(a, (list, tuple)):
+        try:
+            return np.array(a)
+        except (ValueError, TypeError):
+            return tuple(_snapshot(x) for x in a)
+    return a
+
+
+def _run(ctx, impl, begin_ok: bool, args, kwargs=None):
+    """Execute one command: GL_INVALID_OPERATION between glBegin/glEnd unless allowed."""
+    try:
+        if ctx.begin_mode is not None and not begin_ok:
+            raise Fail(GL_INVALID_OPERATION)
+        if impl not in _NO_FLUSH:
+            ctx.draw_epoch += 1  # Mesa flushes its immediate-mode primitive here
+        return impl(ctx, *args, **(kwargs or {}))
+    except Fail as e:
+        ctx.set_error(e.code)
+        return None
+
+
+def _check(ctx, api, args, result):
+    if ctx.error and not ctx.check_suspended and _pkg.ERROR_CHECKING:
+        err, ctx.error = ctx.error, 0
+        raise GLError(err, result, cArguments=args, baseOperation=api, pyArgs=args, cArgs=args)
+    return result
+
+
+def _command(begin_ok: bool = False, compiled: bool = True,
+             record: Callable | None = None) -> Callable:
+    """Make ``impl(ctx, *args)`` the GL entry point ``name(*args)``.
+
+    ``begin_ok``: legal between glBegin and glEnd. ``compiled``: recorded into a
+    display list under glNewList (else executed immediately, as GL does for
+    queries and client state). ``record(ctx, *args)`` builds the recorded
+    (impl, begin_ok, args) — glDrawArrays dereferences its arrays there.
+    """
+
+    def deco(impl):
+        def api(*args, **kwargs):
+            ctx = _context._current or _context.current()
+            if compiled and ctx.list_compiling is not None:
+                try:
+                    rec = record(ctx, *args) if record else (impl, begin_ok,
+                                                             tuple(_snapshot(a) for a in args))
+                except Fail as e:
+                    ctx.set_error(e.code)
+                    return _check(ctx, api, args, None)
+                if rec is not None:
+                    ctx.list_buffer.append(rec)
+                if ctx.list_mode == GL_COMPILE:
+                    return _check(ctx, api, args, None)
+                if rec is not None:
+                    impl_, ok_, args_ = rec
+                    return _check(ctx, api, args, _run(ctx, impl_, ok_, args_))
+            return _check(ctx, api, args, _run(ctx, impl, begin_ok, args, kwargs))
+
+        api.__name__ = api.__qualname__ = impl.__name__
+        api.__doc__ = impl.__doc__
+        api.__wrapped_impl__ = impl
+        return api
+
+    return deco
+
+
+def _enum(value, allowed) -> int:
+    try:
+        v = int(value)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if v not in allowed:
+        raise Fail(GL_INVALID_ENUM)
+    return v
+
+
+def _vals(params, n: int) -> np.ndarray:
+    a = cv.as_array(params, np.float64)
+    if a.size < n:
+        raise ValueError(f"expected at least {n} values; got {a.size}: {params!r}")
+    return a[:n]
+
+
+def _ivals(params, n: int) -> np.ndarray:
+    a = cv.as_array(params, np.float64)
+    if a.size < n:
+        raise ValueError(f"expected at least {n} values; got {a.size}: {params!r}")
+    return a[:n]
+
+
+# ---------------------------------------------------------------------------
+# Errors and strings.
+
+
+@_command(begin_ok=True, compiled=False)
+def glGetError(ctx):
+    """Return and clear the error flag. Between glBegin and glEnd: GL_INVALID_OPERATION, returns 0."""
+    if ctx.begin_mode is not None:
+        ctx.set_error(GL_INVALID_OPERATION)
+        return GL_NO_ERROR
+    err, ctx.error = ctx.error, 0
+    return int(err)  # PyOpenGL returns a plain int
+
+_STRINGS = {
+    GL_VENDOR: b"phong",
+    GL_RENDERER: b"phong fixed-function (headless, NumPy/Numba)",
+    GL_VERSION: b"2.1 phong 0.1.0",
+    GL_EXTENSIONS: b"GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal",
+    GL_SHADING_LANGUAGE_VERSION: b"",
+}
+
+
+@_command(compiled=False)
+def glGetString(ctx, name):
+    """GL_VENDOR, GL_RENDERER, GL_VERSION, GL_EXTENSIONS as bytes (as PyOpenGL returns)."""
+    return _STRINGS[_enum(name, _STRINGS)]
+
+
+# ---------------------------------------------------------------------------
+# Capabilities.
+
+
+def _set_cap(ctx, cap, value: bool) -> None:
+    try:
+        cap = int(cap)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if cap in ctx.caps:
+        was = ctx.caps[cap]
+        ctx.caps[cap] = value
+        if cap == GL_COLOR_MATERIAL and value and not was:
+            ctx.apply_color_material(ctx.current_color)
+        if cap == GL_LIGHTING or cap in LIGHTS:
+            pass  # lighting is evaluated at submission; nothing queued depends on it
+        return
+    if cap in ctx.client_caps:  # Mesa's compatibility profile accepts these here too
+        ctx.client_caps[cap] = value
+        return
+    raise Fail(GL_INVALID_ENUM)
+
+
+@_command()
+def glEnable(ctx, cap):
+    _set_cap(ctx, cap, True)
+
+
+@_command()
+def glDisable(ctx, cap):
+    _set_cap(ctx, cap, False)
+
+
+@_command(compiled=False)
+def glIsEnabled(ctx, cap):
+    """1 or 0 (PyOpenGL returns a GLboolean as int)."""
+    try:
+        cap = int(cap)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if cap in ctx.caps:
+        return int(ctx.caps[cap])
+    if cap in ctx.client_caps:
+        return int(ctx.client_caps[cap])
+    raise Fail(GL_INVALID_ENUM)
+
+
+@_command(begin_ok=True, compiled=False)
+def glEnableClientState(ctx, cap):
+    ctx.client_caps[_enum(cap, ctx.client_caps)] = True
+
+
+@_command(begin_ok=True, compiled=False)
+def glDisableClientState(ctx, cap):
+    ctx.client_caps[_enum(cap, ctx.client_caps)] = False
+
+
+# ---------------------------------------------------------------------------
+# Lights (GL 2.1 §2.14.1, Table 2.10).
+
+_LIGHT_COLORS = {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular"}
+_LIGHT_SCALARS = {GL_SPOT_EXPONENT: "spot_exponent", GL_SPOT_CUTOFF: "spot_cutoff",
+                  GL_CONSTANT_ATTENUATION: "constant", GL_LINEAR_ATTENUATION: "linear",
+                  GL_QUADRATIC_ATTENUATION: "quadratic"}
+_LIGHT_PNAMES = {**dict.fromkeys(_LIGHT_COLORS, 4), GL_POSITION: 4, GL_SPOT_DIRECTION: 3,
+                 **dict.fromkeys(_LIGHT_SCALARS, 1)}
+
+
+def _light_index(light) -> int:
+    try:
+        i = int(light) - GL_LIGHT0
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if not 0 <= i < MAX_LIGHTS:
+        raise Fail(GL_INVALID_ENUM)
+    return i
+
+
+def _light(ctx, light, pname, v: np.ndarray, integer: bool) -> None:
+    """Set one light parameter from values v (already at least the pname's count)."""
+    ls = ctx.lights[_light_index(light)]
+    pname = _enum(pname, _LIGHT_PNAMES)
+    if pname in _LIGHT_COLORS:
+        c = cv.signed_to_float(v[:4], 32) if integer else v[:4]
+        setattr(ls, _LIGHT_COLORS[pname], np.asarray(c, dtype=_F32))
+    elif pname == GL_POSITION:
+        # Captured in eye space at the call: the full modelview (GL-LIGHTING §3).
+        ls.position = (ctx.modelview @ v[:4]).astype(_F32)
+    elif pname == GL_SPOT_DIRECTION:
+        ls.spot_direction = (ctx.modelview[:3, :3] @ v[:3]).astype(_F32)
+    else:
+        x = float(_F32(v[0]))
+        if pname == GL_SPOT_EXPONENT and not 0.0 <= x <= 128.0:
+            raise Fail(GL_INVALID_VALUE)
+        if pname == GL_SPOT_CUTOFF and not (0.0 <= x <= 90.0 or x == 180.0):
+            raise Fail(GL_INVALID_VALUE)
+        if pname in (GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
+                     GL_QUADRATIC_ATTENUATION) and not x >= 0.0:
+            raise Fail(GL_INVALID_VALUE)
+        setattr(ls, _LIGHT_SCALARS[pname], _F32(x))
+    ls._light = None
+
+
+def _scalar4(param) -> np.ndarray:
+    # Mesa's glLightf / glLightModelf pass (param, 0, 0, 0) to the v form, so a
+    # vector pname given a scalar is accepted (measured) rather than GL_INVALID_ENUM.
+    return np.array([float(param), 0.0, 0.0, 0.0])
+
+
+@_command()
+def glLightf(ctx, light, pname, param):
+    _light(ctx, light, pname, _scalar4(param), False)
+
+
+@_command()
+def glLighti(ctx, light, pname, param):
+    _light(ctx, light, pname, _scalar4(int(param)), True)
+
+
+@_command()
+def glLightfv(ctx, light, pname, params):
+    _light(ctx, light, pname, _light_params(light, pname, params), False)
+
+
+@_command()
+def glLightiv(ctx, light, pname, params):
+    _light(ctx, light, pname, _light_params(light, pname, params), True)
+
+
+def _light_params(light, pname, params) -> np.ndarray:
+    _light_index(light)
+    n = _LIGHT_PNAMES.get(int(pname) if isinstance(pname, (int, np.integer)) else -1)
+    if n is None:
+        raise Fail(GL_INVALID_ENUM)
+    return _vals(params, n)
+
+
+glLight = glLightfv
+
+
+def _get_light(ctx, light, pname, integer: bool):
+    ls = ctx.lights[_light_index(light)]
+    pname = _enum(pname, _LIGHT_PNAMES)
+    if pname in _LIGHT_COLORS:
+        v = getattr(ls, _LIGHT_COLORS[pname])
+        return cv.float_to_int(v) if integer else v.copy()
+    if pname == GL_POSITION:
+        v = ls.position
+    elif pname == GL_SPOT_DIRECTION:
+        v = ls.spot_direction
+    else:
+        v = np.array([getattr(ls, _LIGHT_SCALARS[pname])], dtype=_F32)
+    return cv.result(cv.trunc_int(v) if integer else v.copy())
+
+
+@_command(compiled=False)
+def glGetLightfv(ctx, light, pname, params=None):
+    """The light's value (eye space for position and spot direction), float32."""
+    return _get_light(ctx, light, pname, False)
+
+
+@_command(compiled=False)
+def glGetLightiv(ctx, light, pname, params=None):
+    """Colours mapped to the int range (Mesa's FLOAT_TO_INT); others truncated (measured)."""
+    return _get_light(ctx, light, pname, True)
+
+
+# ---------------------------------------------------------------------------
+# Materials (GL 2.1 §2.14.2, Table 2.11).
+
+_FACES = {GL_FRONT: ("front",), GL_BACK: ("back",), GL_FRONT_AND_BACK: ("front", "back")}
+_MAT_COLORS = {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",),
+               GL_SPECULAR: ("specular",), GL_EMISSION: ("emission",),
+               GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")}
+_MAT_PNAMES = {**dict.fromkeys(_MAT_COLORS, 4), GL_SHININESS: 1, GL_COLOR_INDEXES: 3}
+_CM_BITS = {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",), GL_SPECULAR: ("specular",),
+            GL_EMISSION: ("emission",), GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")}
+
+
+def _material(ctx, face, pname, v: np.ndarray, integer: bool) -> None:
+    faces = _FACES[_enum(face, _FACES)]
+    pname = _enum(pname, _MAT_PNAMES)
+    if v.size < _MAT_PNAMES[pname]:
+        raise Fail(GL_INVALID_ENUM)  # a vector pname through the scalar entry point
+    if pname == GL_SHININESS and not 0.0 <= float(_F32(v[0])) <= 128.0:
+        raise Fail(GL_INVALID_VALUE)
+    tracked_fields, tracked_faces = ctx._tracked()
+    begin = ctx.begin_mode is not None
+    if begin and ctx._mat_at_begin is None:
+        ctx._mat_at_begin = {"front": ctx.front.copy(), "back": ctx.back.copy()}
+    for name in faces:
+        st = getattr(ctx, name)
+        if pname in _MAT_COLORS:
+            c = np.asarray(cv.signed_to_float(v[:4], 32) if integer else v[:4], dtype=_F32)
+            for f in _MAT_COLORS[pname]:
+                # Mesa ignores glMaterial for parameters glColorMaterial tracks.
+                if f in tracked_fields and any(st is t for t in tracked_faces):
+                    continue
+                setattr(st, f, c.copy())
+        elif pname == GL_SHININESS:
+            st.shininess = _F32(v[0])
+        else:
+            st.color_indexes = np.asarray(v[:3], dtype=_F32)
+    ctx.materials_changed()
+    if begin:
+        ctx._mat_events.append((len(ctx._v), {"front": ctx.front.copy(),
+                                              "back": ctx.back.copy()},
+                                pname == GL_SHININESS and faces or ()))
+
+
+@_command(begin_ok=True)
+def glMaterialf(ctx, face, pname, param):
+    _material(ctx, face, pname, np.array([float(param)]), False)
+
+
+@_command(begin_ok=True)
+def glMateriali(ctx, face, pname, param):
+    _material(ctx, face, pname, np.array([float(int(param))]), True)
+
+
+@_command(begin_ok=True)
+def glMaterialfv(ctx, face, pname, params):
+    _material(ctx, face, pname, _mat_params(pname, params), False)
+
+
+@_command(begin_ok=True)
+def glMaterialiv(ctx, face, pname, params):
+    _material(ctx, face, pname, _mat_params(pname, params), True)
+
+
+def _mat_params(pname, params) -> np.ndarray:
+    n = _MAT_PNAMES.get(int(pname) if isinstance(pname, (int, np.integer)) else -1)
+    if n is None:
+        raise Fail(GL_INVALID_ENUM)
+    return _vals(params, n)
+
+
+def glMaterial(face, pname, *args):
+    """PyOpenGL's dispatcher: one argument → glMaterialfv, else glMaterialf."""
+    if len(args) == 1 and not isinstance(args[0], (int, float, np.number)):
+        return glMaterialfv(face, pname, args[0])
+    return glMaterialf(face, pname, *args)
+
+
+def _get_material(ctx, face, pname, integer: bool):
+    face = _enum(face, (GL_FRONT, GL_BACK))
+    pname = _enum(pname, (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS,
+                          GL_COLOR_INDEXES))
+    st = ctx.front if face == GL_FRONT else ctx.back
+    if pname == GL_SHININESS:
+        v = np.array([st.shininess], dtype=_F32)
+        return cv.result(cv.iround(v) if integer else v)
+    if pname == GL_COLOR_INDEXES:
+        return cv.iround(st.color_indexes) if integer else st.color_indexes.copy()
+    v = getattr(st, _MAT_COLORS[pname][0])
+    return cv.float_to_int(v) if integer else v.copy()
+
+
+@_command(compiled=False)
+def glGetMaterialfv(ctx, face, pname, params=None):
+    return _get_material(ctx, face, pname, False)
+
+
+@_command(compiled=False)
+def glGetMaterialiv(ctx, face, pname, params=None):
+    return _get_material(ctx, face, pname, True)
+
+
+@_command()
+def glColorMaterial(ctx, face, mode):
+    face = _enum(face, _FACES)
+    mode = _enum(mode, _CM_BITS)
+    ctx.cm_face, ctx.cm_mode = face, mode
+    if ctx.caps[GL_COLOR_MATERIAL]:
+        ctx.apply_color_material(ctx.current_color)
+
+
+# ---------------------------------------------------------------------------
+# Light model.
+
+_LM_PNAMES = {GL_LIGHT_MODEL_AMBIENT: 4, GL_LIGHT_MODEL_LOCAL_VIEWER: 1,
+              GL_LIGHT_MODEL_TWO_SIDE: 1, GL_LIGHT_MODEL_COLOR_CONTROL: 1}
+
+
+def _light_model(ctx, pname, v: np.ndarray, integer: bool) -> None:
+    pname = _enum(pname, _LM_PNAMES)
+    if pname == GL_LIGHT_MODEL_AMBIENT:
+        c = cv.signed_to_float(v[:4], 32) if integer else v[:4]
+        ctx.lm_ambient = np.asarray(c, dtype=_F32)
+    elif pname == GL_LIGHT_MODEL_LOCAL_VIEWER:
+        ctx.lm_local_viewer = bool(v[0] != 0)
+    elif pname == GL_LIGHT_MODEL_TWO_SIDE:
+        ctx.lm_two_side = bool(v[0] != 0)
+    else:
+        mode = _enum(int(v[0]), (GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR))
+        ctx.lm_color_control = GL_SINGLE_COLOR if mode == GL_SINGLE_COLOR \
+            else GL_SEPARATE_SPECULAR_COLOR
+
+
+def _lm_params(pname, params) -> np.ndarray:
+    n = _LM_PNAMES.get(int(pname) if isinstance(pname, (int, np.integer)) else -1)
+    if n is None:
+        raise Fail(GL_INVALID_ENUM)
+    return _vals(params, n)
+
+
+@_command()
+def glLightModelf(ctx, pname, param):
+    _light_model(ctx, pname, _scalar4(param), False)
+
+
+@_command()
+def glLightModeli(ctx, pname, param):
+    _light_model(ctx, pname, _scalar4(int(param)), True)
+
+
+@_command()
+def glLightModelfv(ctx, pname, params):
+    _light_model(ctx, pname, _lm_params(pname, params), False)
+
+
+@_command()
+def glLightModeliv(ctx, pname, params):
+    _light_model(ctx, pname, _lm_params(pname, params), True)
+
+
+# ---------------------------------------------------------------------------
+# Shading, facing, culling, depth, colour state.
+
+
+@_command()
+def glShadeModel(ctx, mode):
+    """GL_FLAT, GL_SMOOTH, or GL_PHONG_WIN (GL_WIN_phong_shading: per-pixel lighting)."""
+    ctx.shade_model = _enum(mode, (GL_FLAT, GL_SMOOTH, GL_PHONG_WIN))
+
+
+@_command()
+def glFrontFace(ctx, mode):
+    ctx.front_face = _enum(mode, (GL_CW, GL_CCW))
+
+
+@_command()
+def glCullFace(ctx, mode):
+    ctx.cull_face_mode = _enum(mode, (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK))
+
+
+@_command()
+def glDepthFunc(ctx, func):
+    ctx.depth_func = _enum(func, range(GL_NEVER, GL_ALWAYS + 1))
+
+
+@_command()
+def glDepthMask(ctx, flag):
+    ctx.depth_mask = bool(flag)
+
+
+@_command()
+def glColorMask(ctx, red, green, blue, alpha):
+    ctx.color_mask = (bool(red), bool(green), bool(blue), bool(alpha))
+
+
+@_command()
+def glClearColor(ctx, red, green, blue, alpha):
+    ctx.clear_color = np.array([red, green, blue, alpha], dtype=_F32)
+
+
+@_command()
+def glClearDepth(ctx, depth):
+    ctx.clear_depth = min(max(float(depth), 0.0), 1.0)
+
+
+glClearDepthf = glClearDepth
+
+_CLEAR_BITS = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
+
+
+@_command()
+def glClear(ctx, mask):
+    mask = int(mask)
+    if mask & ~_CLEAR_BITS:
+        raise Fail(GL_INVALID_VALUE)
+    ctx.clear(bool(mask & GL_COLOR_BUFFER_BIT), bool(mask & GL_DEPTH_BUFFER_BIT))
+
+
+@_command()
+def glViewport(ctx, x, y, width, height):
+    x, y, w, h = int(x), int(y), int(width), int(height)
+    if w < 0 or h < 0:
+        raise Fail(GL_INVALID_VALUE)
+    ctx.viewport = (x, y, min(w, 16384), min(h, 16384))
+
+
+@_command()
+def glDepthRange(ctx, near, far):
+    ctx.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+
+
+glDepthRangef = glDepthRange
+
+
+@_command(compiled=False)
+def glFlush(ctx):
+    ctx.flush()
+
+
+@_command(compiled=False)
+def glFinish(ctx):
+    ctx.flush()
+
+
+# Recorded state with no effect on phong's output.
+def _recorder(name: str, key, nargs: int | None = None):
+    def impl(ctx, *args):
+        ctx.misc[key] = args
+    impl.__name__ = name
+    impl.__doc__ = f"{name}: accepted and recorded; no effect on phong's rendering."
+    return _command()(impl)
+
+
+glHint = _recorder("glHint", "hint")
+glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
+glLineWidth = _recorder("glLineWidth", GL_LINE_WIDTH)
+glPointSize = _recorder("glPointSize", GL_POINT_SIZE)
+glBlendFunc = _recorder("glBlendFunc", "blend_func")
+glBlendEquation = _recorder("glBlendEquation", "blend_equation")
+glAlphaFunc = _recorder("glAlphaFunc", "alpha_func")
+glScissor = _recorder("glScissor", GL_SCISSOR_BOX)
+glClearStencil = _recorder("glClearStencil", GL_STENCIL_CLEAR_VALUE)
+glClearAccum = _recorder("glClearAccum", "clear_accum")
+glClearIndex = _recorder("glClearIndex", "clear_index")
+glStencilFunc = _recorder("glStencilFunc", "stencil_func")
+glStencilOp = _recorder("glStencilOp", "stencil_op")
+glStencilMask = _recorder("glStencilMask", "stencil_mask")
+glPolygonOffset = _recorder("glPolygonOffset", "polygon_offset")
+glLogicOp = _recorder("glLogicOp", "logic_op")
+glLineStipple = _recorder("glLineStipple", "line_stipple")
+glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
+glFogf = _recorder("glFogf", "fogf")
+glFogi = _recorder("glFogi", "fogi")
+glFogfv = _recorder("glFogfv", "fogfv")
+glFogiv = _recorder("glFogiv", "fogiv")
+glTexParameteri = _recorder("glTexParameteri", "texparam")
+glTexParameterf = _recorder("glTexParameterf", "texparam")
+glTexParameteriv = _recorder("glTexParameteriv", "texparam")
+glTexParameterfv = _recorder("glTexParameterfv", "texparam")
+glTexEnvi = _recorder("glTexEnvi", "texenv")
+glTexEnvf = _recorder("glTexEnvf", "texenv")
+glTexEnvfv = _recorder("glTexEnvfv", "texenv")
+glTexEnviv = _recorder("glTexEnviv", "texenv")
+glDrawBuffer = _recorder("glDrawBuffer", GL_DRAW_BUFFER)
+glReadBuffer = _recorder("glReadBuffer", GL_READ_BUFFER)
+
+
+@_command(compiled=False)
+def glPixelStorei(ctx, pname, param):
+    """Recorded; glReadPixels always packs tightly, as PyOpenGL sets GL_PACK_ALIGNMENT 1."""
+    ctx.misc[("pixelstore", int(pname))] = param
+
+
+glPixelStoref = glPixelStorei
+
+
+# ---------------------------------------------------------------------------
+# Matrices (GL 2.1 §2.11.2). Stored in math convention (column vectors) as float64;
+# the API takes and returns GL's column-major 16-value layout.
+
+_MATRIX_MODES = tuple(STACK_DEPTHS)
+
+
+def _top(ctx) -> np.ndarray:
+    return ctx.stacks[ctx.matrix_mode][-1]
+
+
+def _set_top(ctx, m: np.ndarray) -> None:
+    ctx.stacks[ctx.matrix_mode][-1] = m
+
+
+def _gl_matrix(m) -> np.ndarray:
+    """16 values in GL's column-major order (or a 4×4 array of that memory) → math matrix."""
+    a = cv.as_array(m, np.float64)
+    if a.size != 16:
+        raise ValueError(f"a matrix needs 16 values; got {a.size}")
+    return a.reshape(4, 4).T.copy()
+
+
+@_command()
+def glMatrixMode(ctx, mode):
+    ctx.matrix_mode = _enum(mode, _MATRIX_MODES)
+
+
+@_command()
+def glLoadIdentity(ctx):
+    _set_top(ctx, np.eye(4))
+
+
+@_command()
+def glLoadMatrixd(ctx, m):
+    _set_top(ctx, _gl_matrix(m))
+
+
+@_command()
+def glLoadMatrixf(ctx, m):
+    _set_top(ctx, _gl_matrix(cv.as_array(m, np.float32)))
+
+
+@_command()
+def glMultMatrixd(ctx, m):
+    _set_top(ctx, _top(ctx) @ _gl_matrix(m))
+
+
+@_command()
+def glMultMatrixf(ctx, m):
+    _set_top(ctx, _top(ctx) @ _gl_matrix(cv.as_array(m, np.float32)))
+
+
+@_command()
+def glLoadTransposeMatrixd(ctx, m):
+    _set_top(ctx, _gl_matrix(m).T.copy())
+
+
+@_command()
+def glLoadTransposeMatrixf(ctx, m):
+    _set_top(ctx, _gl_matrix(cv.as_array(m, np.float32)).T.copy())
+
+
+@_command()
+def glMultTransposeMatrixd(ctx, m):
+    _set_top(ctx, _top(ctx) @ _gl_matrix(m).T)
+
+
+@_command()
+def glMultTransposeMatrixf(ctx, m):
+    _set_top(ctx, _top(ctx) @ _gl_matrix(cv.as_array(m, np.float32)).T)
+
+
+def _mult_impl(ctx, m):
+    _set_top(ctx, _top(ctx) @ np.asarray(m, dtype=np.float64).reshape(4, 4))
+
+
+_mult_impl.__name__ = "_mult_matrix"
+_mult_matrix = _command()(_mult_impl)
+_mult_matrix.__doc__ = """Multiply the current matrix by a 4×4 math-convention matrix (for GLU)."""
+
+
+@_command()
+def glPushMatrix(ctx):
+    stack = ctx.stacks[ctx.matrix_mode]
+    if len(stack) >= STACK_DEPTHS[ctx.matrix_mode]:
+        raise Fail(GL_STACK_OVERFLOW)
+    stack.append(stack[-1].copy())
+
+
+@_command()
+def glPopMatrix(ctx):
+    stack = ctx.stacks[ctx.matrix_mode]
+    if len(stack) <= 1:
+        raise Fail(GL_STACK_UNDERFLOW)
+    stack.pop()
+
+
+def _translate(ctx, x, y, z):
+    t = np.eye(4)
+    t[:3, 3] = (float(x), float(y), float(z))
+    _set_top(ctx, _top(ctx) @ t)
+
+
+def _scale(ctx, x, y, z):
+    _set_top(ctx, _top(ctx) @ np.diag([float(x), float(y), float(z), 1.0]))
+
+
+def _rotate(ctx, angle, x, y, z):
+    axis = np.array([x, y, z], dtype=np.float64)
+    norm = math.sqrt(float(axis @ axis))
+    if norm == 0.0:
+        return  # Mesa: a zero axis leaves the matrix unchanged
+    x, y, z = axis / norm
+    a = math.radians(float(angle))
+    c, s = math.cos(a), math.sin(a)
+    r = np.eye(4)
+    r[:3, :3] = [[x * x * (1 - c) + c, x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+                 [y * x * (1 - c) + z * s, y * y * (1 - c) + c, y * z * (1 - c) - x * s],
+                 [x * z * (1 - c) - y * s, y * z * (1 - c) + x * s, z * z * (1 - c) + c]]
+    _set_top(ctx, _top(ctx) @ r)
+
+
+@_command()
+def glTranslated(ctx, x, y, z):
+    _translate(ctx, x, y, z)
+
+
+@_command()
+def glTranslatef(ctx, x, y, z):
+    _translate(ctx, _F32(x), _F32(y), _F32(z))
+
+
+@_command()
+def glScaled(ctx, x, y, z):
+    _scale(ctx, x, y, z)
+
+
+@_command()
+def glScalef(ctx, x, y, z):
+    _scale(ctx, _F32(x), _F32(y), _F32(z))
+
+
+@_command()
+def glRotated(ctx, angle, x, y, z):
+    _rotate(ctx, angle, x, y, z)
+
+
+@_command()
+def glRotatef(ctx, angle, x, y, z):
+    _rotate(ctx, _F32(angle), _F32(x), _F32(y), _F32(z))
+
+
+glTranslate = glTranslated
+glScale = glScaled
+glRotate = glRotated
+
+
+@_command()
+def glOrtho(ctx, left, right, bottom, top, near, far):
+    l, r, b, t, n, f = (float(v) for v in (left, right, bottom, top, near, far))
+    if l == r or b == t or n == f:
+        raise Fail(GL_INVALID_VALUE)
+    m = np.array([[2 / (r - l), 0, 0, -(r + l) / (r - l)],
+                  [0, 2 / (t - b), 0, -(t + b) / (t - b)],
+                  [0, 0, -2 / (f - n), -(f + n) / (f - n)],
+                  [0, 0, 0, 1]])
+    _set_top(ctx, _top(ctx) @ m)
+
+
+@_command()
+def glFrustum(ctx, left, right, bottom, top, near, far):
+    l, r, b, t, n, f = (float(v) for v in (left, right, bottom, top, near, far))
+    if n <= 0 or f <= 0 or l == r or b == t or n == f:
+        raise Fail(GL_INVALID_VALUE)
+    m = np.array([[2 * n / (r - l), 0, (r + l) / (r - l), 0],
+                  [0, 2 * n / (t - b), (t + b) / (t - b), 0],
+                  [0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)],
+                  [0, 0, -1, 0]])
+    _set_top(ctx, _top(ctx) @ m)
+
+
+# ---------------------------------------------------------------------------
+# glBegin / glEnd and the per-vertex calls (kept cheap: append to lists).
+
+
+@_command(begin_ok=True)
+def glBegin(ctx, mode):
+    ctx.check_suspended = True  # PyOpenGL's onBegin, whatever glBegin's fate
+    if ctx.begin_mode is not None:
+        raise Fail(GL_INVALID_OPERATION)
+    ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
+    ctx._v, ctx._n, ctx._c = [], [], []
+    ctx._mat_events, ctx._mat_at_begin = [], None
+
+
+def _begin_compile_hook(ctx, mode):
+    ctx.check_suspended = True
+    return (glBegin.__wrapped_impl__, True, (mode,))
+
+
+@_command(begin_ok=True)
+def glEnd(ctx):
+    ctx.check_suspended = False  # PyOpenGL's onEnd
+    if ctx.begin_mode is None:
+        raise Fail(GL_INVALID_OPERATION)
+    mode, ctx.begin_mode = ctx.begin_mode, None
+    if not ctx._v:
+        return
+    obj = np.array(ctx._v, dtype=np.float64)
+    nrm = np.array(ctx._n, dtype=np.float64)
+    col = np.array(ctx._c, dtype=np.float64)
+    events, begin_state = ctx._mat_events, ctx._mat_at_begin
+    ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
+    ctx.submit(mode, obj, nrm, col, events, begin_state)
+
+
+def _end_compile_hook(ctx):
+    ctx.check_suspended = False
+    return (glEnd.__wrapped_impl__, True, ())
+
+
+# PyOpenGL's glBegin/glEnd toggle error checking even while compiling a list.
+glBegin = _command(begin_ok=True, record=_begin_compile_hook)(glBegin.__wrapped_impl__)
+glEnd = _command(begin_ok=True, record=_end_compile_hook)(glEnd.__wrapped_impl__)
+
+
+def _vertex(ctx, x, y, z, w):
+    if ctx.begin_mode is not None:
+        ctx._v.append((x, y, z, w))
+        ctx._n.append(ctx.current_normal)
+        ctx._c.append(ctx.current_color)
+
+
+def _make_vertex(name: str, n: int, conv, vector: bool):
+    if vector:
+        def impl(ctx, v):
+            a = cv.as_array(v, np.float64)
+            if a.size < n:
+                raise ValueError(f"{name} needs {n} values; got {a.size}")
+            vals = [float(t) for t in a[:n]]
+            _vertex(ctx, *(vals + [0.0, 1.0][n - 2:] if n < 4 else vals))
+    elif n == 2:
+        def impl(ctx, x, y):
+            _vertex(ctx, conv(x), conv(y), 0.0, 1.0)
+    elif n == 3:
+        def impl(ctx, x, y, z):
+            _vertex(ctx, conv(x), conv(y), conv(z), 1.0)
+    else:
+        def impl(ctx, x, y, z, w):
+            _vertex(ctx, conv(x), conv(y), conv(z), conv(w))
+    impl.__name__ = name
+    return _command(begin_ok=True)(impl)
+
+
+def _f32(x):
+    return float(_F32(x))
+
+
+_VERTEX_TYPES = {"d": float, "f": _f32, "i": int, "s": int}
+for _n in (2, 3, 4):
+    for _t, _conv in _VERTEX_TYPES.items():
+        globals()[f"glVertex{_n}{_t}"] = _make_vertex(f"glVertex{_n}{_t}", _n, _conv, False)
+        globals()[f"glVertex{_n}{_t}v"] = _make_vertex(f"glVertex{_n}{_t}v", _n, _conv, True)
+
+
+def glVertex(*args):
+    """PyOpenGL's dispatcher on the number of values (2, 3 or 4), as doubles."""
+    if len(args) == 1:
+        args = tuple(cv.as_array(args[0], np.float64))
+    return {2: glVertex2d, 3: glVertex3d, 4: glVertex4d}[len(args)](*args)
+
+
+# Integer component mapping for colours and normals (GL 2.1 Table 2.9).
+_INT_MAPS = {
+    "b": lambda a: cv.signed_to_float(a, 8), "s": lambda a: cv.signed_to_float(a, 16),
+    "i": lambda a: cv.signed_to_float(a, 32), "ub": lambda a: cv.unsigned_to_float(a, 8),
+    "us": lambda a: cv.unsigned_to_float(a, 16), "ui": lambda a: cv.unsigned_to_float(a, 32),
+    "f": lambda a: np.asarray(a, dtype=np.float32).astype(np.float64),
+    "d": lambda a: np.asarray(a, dtype=np.float64),
+}
+
+
+def _set_color(ctx, rgba) -> None:
+    ctx.current_color = rgba
+    if ctx.caps[GL_COLOR_MATERIAL]:
+        ctx.apply_color_material(rgba)
+
+
+def _make_color(name: str, n: int, t: str, vector: bool):
+    conv = _INT_MAPS[t]
+
+    def impl(ctx, *args):
+        vals = cv.as_array(args[0], np.float64) if vector else np.array(args, dtype=np.float64)
+        if vals.size < n:
+            raise ValueError(f"{name} needs {n} values; got {vals.size}")
+        c = [float(x) for x in conv(vals[:n])]
+        _set_color(ctx, tuple(c) + ((1.0,) if n == 3 else ()))
+
+    impl.__name__ = name
+    return _command(begin_ok=True)(impl)
+
+
+for _n in (3, 4):
+    for _t in _INT_MAPS:
+        globals()[f"glColor{_n}{_t}"] = _make_color(f"glColor{_n}{_t}", _n, _t, False)
+        globals()[f"glColor{_n}{_t}v"] = _make_color(f"glColor{_n}{_t}v", _n, _t, True)
+
+
+def glColor(*args):
+    """PyOpenGL's dispatcher: glColor(r, g, b[, a]) or glColor(sequence of 3 or 4), floats."""
+    if len(args) == 1:
+        a = cv.as_array(args[0], np.float32)
+        return {3: glColor3fv, 4: glColor4fv}[a.size](a)
+    return {3: glColor3d, 4: glColor4d}[len(args)](*args)
+
+
+def _make_normal(name: str, t: str, vector: bool):
+    conv = _INT_MAPS[t]
+
+    def impl(ctx, *args):
+        vals = cv.as_array(args[0], np.float64) if vector else np.array(args, dtype=np.float64)
+        if vals.size < 3:
+            raise ValueError(f"{name} needs 3 values; got {vals.size}")
+        ctx.current_normal = tuple(float(x) for x in conv(vals[:3]))
+
+    impl.__name__ = name
+    return _command(begin_ok=True)(impl)
+
+
+for _t in ("b", "s", "i", "f", "d"):
+    globals()[f"glNormal3{_t}"] = _make_normal(f"glNormal3{_t}", _t, False)
+    globals()[f"glNormal3{_t}v"] = _make_normal(f"glNormal3{_t}v", _t, True)
+glNormal = glNormal3d
+
+
+# Fast paths for the calls immediate mode makes per vertex: no per-call NumPy, float32
+# rounding of the f forms with struct (as GL stores them). The general entry point
+# (display-list compilation, a pending error, integer forms) is the _command above.
+
+_P2, _P3, _P4 = struct.Struct("2f"), struct.Struct("3f"), struct.Struct("4f")
+
+
+def _fast(name: str, impl) -> None:
+    slow = globals()[name]
+
+    def api(*args):
+        ctx = _context._current
+        if ctx is None or ctx.error or ctx.list_compiling is not None:
+            return slow(*args)
+        impl(ctx, *args)
+
+    api.__name__ = api.__qualname__ = name
+    api.__doc__ = slow.__doc__
+    api.__wrapped_impl__ = slow.__wrapped_impl__
+    globals()[name] = api
+
+
+def _emit(ctx, v):
+    if ctx.begin_mode is not None:
+        ctx._v.append(v)
+        ctx._n.append(ctx.current_normal)
+        ctx._c.append(ctx.current_color)
+
+
+def _fast_color(ctx, c):
+    ctx.current_color = c
+    if ctx.caps[GL_COLOR_MATERIAL]:
+        ctx.apply_color_material(c)
+
+
+_fast("glVertex2f", lambda ctx, x, y: _emit(ctx, (*_P2.unpack(_P2.pack(x, y)), 0.0, 1.0)))
+_fast("glVertex3f", lambda ctx, x, y, z: _emit(ctx, (*_P3.unpack(_P3.pack(x, y, z)), 1.0)))
+_fast("glVertex4f", lambda ctx, x, y, z, w: _emit(ctx, _P4.unpack(_P4.pack(x, y, z, w))))
+_fast("glVertex2d", lambda ctx, x, y: _emit(ctx, (float(x), float(y), 0.0, 1.0)))
+_fast("glVertex3d", lambda ctx, x, y, z: _emit(ctx, (float(x), float(y), float(z), 1.0)))
+_fast("glVertex4d", lambda ctx, x, y, z, w: _emit(ctx, (float(x), float(y), float(z), float(w))))
+_fast("glVertex2fv", lambda ctx, v: _emit(ctx, (*_P2.unpack(_P2.pack(*v[:2])), 0.0, 1.0)))
+_fast("glVertex3fv", lambda ctx, v: _emit(ctx, (*_P3.unpack(_P3.pack(*v[:3])), 1.0)))
+_fast("glVertex3dv", lambda ctx, v: _emit(ctx, (float(v[0]), float(v[1]), float(v[2]), 1.0)))
+
+
+def _normal_f(ctx, x, y, z):
+    ctx.current_normal = _P3.unpack(_P3.pack(x, y, z))
+
+
+def _normal_d(ctx, x, y, z):
+    ctx.current_normal = (float(x), float(y), float(z))
+
+
+_fast("glNormal3f", _normal_f)
+_fast("glNormal3d", _normal_d)
+_fast("glNormal3fv", lambda ctx, v: _normal_f(ctx, *v[:3]))
+_fast("glNormal3dv", lambda ctx, v: _normal_d(ctx, *v[:3]))
+glNormal = glNormal3d
+_fast("glColor3f", lambda ctx, r, g, b: _fast_color(ctx, (*_P3.unpack(_P3.pack(r, g, b)), 1.0)))
+_fast("glColor4f", lambda ctx, r, g, b, a: _fast_color(ctx, _P4.unpack(_P4.pack(r, g, b, a))))
+_fast("glColor3fv", lambda ctx, v: _fast_color(ctx, (*_P3.unpack(_P3.pack(*v[:3])), 1.0)))
+_fast("glColor4fv", lambda ctx, v: _fast_color(ctx, _P4.unpack(_P4.pack(*v[:4]))))
+_fast("glColor3d", lambda ctx, r, g, b: _fast_color(ctx, (float(r), float(g), float(b), 1.0)))
+_fast("glColor4d", lambda ctx, r, g, b, a: _fast_color(ctx, (float(r), float(g), float(b),
+                                                             float(a))))
+_fast("glColor3ub", lambda ctx, r, g, b: _fast_color(ctx, (r / 255, g / 255, b / 255, 1.0)))
+_fast("glColor4ub", lambda ctx, r, g, b, a: _fast_color(ctx, (r / 255, g / 255, b / 255,
+                                                              a / 255)))
+
+
+# Per-vertex calls phong accepts and ignores (no texturing, no colour index).
+def _ignored(name: str):
+    def impl(ctx, *args):
+        return None
+    impl.__name__ = name
+    impl.__doc__ = f"{name}: accepted (legal between glBegin/glEnd); no effect in phong."
+    return _command(begin_ok=True)(impl)
+
+
+for _n in (1, 2, 3, 4):
+    for _t in ("d", "f", "i", "s"):
+        for _v in ("", "v"):
+            globals()[f"glTexCoord{_n}{_t}{_v}"] = _ignored(f"glTexCoord{_n}{_t}{_v}")
+glTexCoord = glTexCoord2d
+glEdgeFlag = _ignored("glEdgeFlag")
+glEdgeFlagv = _ignored("glEdgeFlagv")
+glIndexi = _ignored("glIndexi")
+glIndexf = _ignored("glIndexf")
+
+
+def _rect(ctx, x1, y1, x2, y2):
+    """glRect: a GL_POLYGON (x1,y1), (x2,y1), (x2,y2), (x1,y2) in z = 0."""
+    obj = np.array([[x1, y1, 0, 1], [x2, y1, 0, 1], [x2, y2, 0, 1], [x1, y2, 0, 1]],
+                   dtype=np.float64)
+    ctx.submit(GL_POLYGON, obj, np.tile(ctx.current_normal, (4, 1)),
+               np.tile(ctx.current_color, (4, 1)))
+
+
+for _t in ("d", "f", "i", "s"):
+    globals()[f"glRect{_t}"] = _command()(
+        type(_rect)(_rect.__code__, globals(), f"glRect{_t}"))
+
+
+# ---------------------------------------------------------------------------
+# Vertex arrays (client state; dereferenced at draw time, or at compile time in a list).
+
+_ARRAY_TYPES = {
+    GL_VERTEX_ARRAY: (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE),
+    GL_NORMAL_ARRAY: (GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE),
+    GL_COLOR_ARRAY: (GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
+                     GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE),
+}
+_ARRAY_SIZES = {GL_VERTEX_ARRAY: (2, 3, 4), GL_NORMAL_ARRAY: (3,), GL_COLOR_ARRAY: (3, 4)}
+
+
+def _pointer(ctx, kind, size, type_, stride, pointer):
+    if int(size) not in _ARRAY_SIZES[kind]:
+        raise Fail(GL_INVALID_VALUE)
+    type_ = _enum(type_, _ARRAY_TYPES[kind])
+    if int(stride) < 0:
+        raise Fail(GL_INVALID_VALUE)
+    data = cv.raw_array(pointer, cv.DTYPES[type_])
+    ctx.arrays[kind] = (int(size), type_, int(stride), data)
+    return pointer
+
+
+@_command(begin_ok=True, compiled=False)
+def glVertexPointer(ctx, size, type, stride, pointer):
+    return _pointer(ctx, GL_VERTEX_ARRAY, size, type, stride, pointer)
+
+
+@_command(begin_ok=True, compiled=False)
+def glNormalPointer(ctx, type, stride, pointer):
+    return _pointer(ctx, GL_NORMAL_ARRAY, 3, type, stride, pointer)
+
+
+@_command(begin_ok=True, compiled=False)
+def glColorPointer(ctx, size, type, stride, pointer):
+    return _pointer(ctx, GL_COLOR_ARRAY, size, type, stride, pointer)
+
+
+def _typed_pointer(name: str, kind: int, gltype: int, default_size: int | None):
+    def impl(ctx, array):
+        a = cv.raw_array(array, cv.DTYPES[gltype])
+        size = default_size if kind == GL_NORMAL_ARRAY else (a.shape[-1] if a.ndim > 1
+                                                             else default_size)
+        return _pointer(ctx, kind, size, gltype, 0, a)
+    impl.__name__ = name
+    return _command(begin_ok=True, compiled=False)(impl)
+
+
+for _t, _gt in (("b", GL_BYTE), ("d", GL_DOUBLE), ("f", GL_FLOAT), ("i", GL_INT),
+                ("s", GL_SHORT), ("ub", GL_UNSIGNED_BYTE), ("ui", GL_UNSIGNED_INT),
+                ("us", GL_UNSIGNED_SHORT)):
+    globals()[f"glColorPointer{_t}"] = _typed_pointer(f"glColorPointer{_t}", GL_COLOR_ARRAY,
+                                                      _gt, 3)
+    if _t in ("b", "d", "f", "i", "s"):
+        globals()[f"glNormalPointer{_t}"] = _typed_pointer(f"glNormalPointer{_t}",
+                                                           GL_NORMAL_ARRAY, _gt, 3)
+    if _t in ("d", "f", "i", "s"):
+        globals()[f"glVertexPointer{_t}"] = _typed_pointer(f"glVertexPointer{_t}",
+                                                           GL_VERTEX_ARRAY, _gt, 3)
+
+
+def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
+    """Elements ``index`` of an enabled client array as float64 (n, size)."""
+    if not ctx.client_caps[kind] or kind not in ctx.arrays:
+        return None
+    size, type_, stride, data = ctx.arrays[kind]
+    item = np.dtype(cv.DTYPES[type_]).itemsize
+    flat = np.ascontiguousarray(data).reshape(-1)
+    if stride in (0, size * item):
+        rows = flat[: (flat.size // size) * size].reshape(-1, size)
+    else:
+        raw = flat.view(np.uint8)
+        n = (raw.size - size * item) // stride + 1
+        rows = np.lib.stride_tricks.as_strided(raw, shape=(n, size * item),
+                                               strides=(stride, 1))
+        rows = np.ascontiguousarray(rows).view(flat.dtype).reshape(n, size)
+    if index.size and (index.max() >= rows.shape[0] or index.min() < 0):
+        raise IndexError(f"array element {int(index.max())} is beyond the "
+                         f"{rows.shape[0]} elements of the client array")
+    out = rows[index]
+    if kind == GL_VERTEX_ARRAY:
+        return out.astype(np.float64)
+    return cv.normalize_int_array(out)
+
+
+def _gather(ctx, index: np.ndarray):
+    """(obj (n,4), normals (n,3), colours (n,4)) for the array elements ``index``, or None."""
+    v = _fetch(ctx, GL_VERTEX_ARRAY, index)
+    if v is None:
+        return None
+    n = v.shape[0]
+    obj = np.zeros((n, 4))
+    obj[:, 3] = 1.0
+    obj[:, : v.shape[1]] = v
+    nrm = _fetch(ctx, GL_NORMAL_ARRAY, index)
+    if nrm is None:
+        nrm = np.tile(np.array(ctx.current_normal), (n, 1))
+    col = _fetch(ctx, GL_COLOR_ARRAY, index)
+    if col is None:
+        col = np.tile(np.array(ctx.current_color), (n, 1))
+    elif col.shape[1] == 3:
+        col = np.concatenate([col, np.ones((n, 1))], axis=1)
+    return obj, nrm, col
+
+
+def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False):
+    ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed)
+
+
+def _draw_arrays_index(ctx, mode, first, count):
+    mode = _enum(mode, PRIMITIVE_MODES)
+    if int(count) < 0:
+        raise Fail(GL_INVALID_VALUE)
+    return mode, np.arange(int(first), int(first) + int(count), dtype=np.int64)
+
+
+_INDEX_TYPES = {GL_UNSIGNED_BYTE: np.uint8, GL_UNSIGNED_SHORT: np.uint16,
+                GL_UNSIGNED_INT: np.uint32}
+
+
+def _elements_index(ctx, mode, count, type_, indices):
+    mode = _enum(mode, PRIMITIVE_MODES)
+    type_ = _enum(type_, _INDEX_TYPES)
+    if int(count) < 0:
+        raise Fail(GL_INVALID_VALUE)
+    idx = cv.raw_array(indices, _INDEX_TYPES[type_]).reshape(-1)[: int(count)]
+    return mode, idx.astype(np.int64)
+
+
+def _draw_index(ctx, mode, index, indexed=False):
+    g = _gather(ctx, index)
+    if g is not None:
+        ctx.submit(mode, *g, immediate=False, indexed=indexed)
+
+
+def _record_draw(index_fn, indexed: bool):
+    def record(ctx, *args):
+        mode, index = index_fn(ctx, *args)
+        g = _gather(ctx, index)
+        return None if g is None else (_draw_gathered, False, (mode, *g, indexed))
+    return record
+
+
+def _draw_arrays_impl(ctx, mode, first, count):
+    _draw_index(ctx, *_draw_arrays_index(ctx, mode, first, count))
+
+
+def _draw_elements_impl(ctx, mode, count, type, indices):
+    _draw_index(ctx, *_elements_index(ctx, mode, count, type, indices), indexed=True)
+
+
+_draw_arrays_impl.__name__ = "glDrawArrays"
+_draw_elements_impl.__name__ = "glDrawElements"
+glDrawArrays = _command(record=_record_draw(_draw_arrays_index, False))(_draw_arrays_impl)
+glDrawElements = _command(record=_record_draw(_elements_index, True))(_draw_elements_impl)
+
+
+def _typed_elements(name: str, gltype: int):
+    def glDrawElementsT(mode, indices):
+        a = cv.raw_array(indices, _INDEX_TYPES[gltype]).reshape(-1)
+        return glDrawElements(mode, a.size, gltype, a)
+    glDrawElementsT.__name__ = name
+    return glDrawElementsT
+
+
+glDrawElementsub = _typed_elements("glDrawElementsub", GL_UNSIGNED_BYTE)
+glDrawElementsus = _typed_elements("glDrawElementsus", GL_UNSIGNED_SHORT)
+glDrawElementsui = _typed_elements("glDrawElementsui", GL_UNSIGNED_INT)
+
+
+@_command(begin_ok=True)
+def glArrayElement(ctx, i):
+    """One vertex from the enabled arrays (between glBegin and glEnd)."""
+    g = _gather(ctx, np.array([int(i)]))
+    if g is None or ctx.begin_mode is None:
+        return
+    obj, nrm, col = g
+    if ctx.client_caps[GL_NORMAL_ARRAY]:
+        ctx.current_normal = tuple(float(x) for x in nrm[0])
+    if ctx.client_caps[GL_COLOR_ARRAY]:
+        _set_color(ctx, tuple(float(x) for x in col[0]))
+    _vertex(ctx, *(float(x) for x in obj[0]))
+
+
+# ---------------------------------------------------------------------------
+# Display lists (GL 2.1 §5.4).
+
+
+@_command(compiled=False)
+def glGenLists(ctx, range):
+    """The first of ``range`` consecutive unused list names (0 if range is 0)."""
+    n = int(range)
+    if n < 0:
+        raise Fail(GL_INVALID_VALUE)
+    if n == 0:
+        return 0
+    first = 1
+    used = sorted(ctx.lists)
+    for name in used:  # first gap of n free names
+        if name >= first + n:
+            break
+        if name >= first:
+            first = name + 1
+    for k in builtins_range(first, first + n):
+        ctx.lists[k] = []
+    return first
+
+
+builtins_range = range
+
+
+@_command(compiled=False)
+def glNewList(ctx, list, mode):
+    name = int(list)
+    if name == 0:
+        raise Fail(GL_INVALID_VALUE)
+    mode = _enum(mode, (GL_COMPILE, GL_COMPILE_AND_EXECUTE))
+    if ctx.list_compiling is not None:
+        raise Fail(GL_INVALID_OPERATION)
+    ctx.list_compiling, ctx.list_mode, ctx.list_buffer = name, mode, []
+
+
+@_command(compiled=False)
+def glEndList(ctx):
+    if ctx.list_compiling is None:
+        raise Fail(GL_INVALID_OPERATION)
+    ctx.lists[ctx.list_compiling] = ctx.list_buffer
+    ctx.list_compiling, ctx.list_mode, ctx.list_buffer = None, 0, []
+
+
+def _execute_list(ctx, name: int) -> None:
+    commands = ctx.lists.get(int(name))
+    if not commands or ctx.list_depth >= MAX_LIST_NESTING:
+        return
+    ctx.list_depth += 1
+    try:
+        for impl, begin_ok, args in commands:
+            _run(ctx, impl, begin_ok, args)
+    finally:
+        ctx.list_depth -= 1
+
+
+@_command(begin_ok=True)
+def glCallList(ctx, list):
+    _execute_list(ctx, list)
+
+
+_LIST_TYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
+               GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32,
+               GL_FLOAT: np.float32}
+
+
+def _call_lists_impl(ctx, *args):
+    if len(args) == 1:
+        lists = args[0]
+        if isinstance(lists, (bytes, bytearray)):
+            names = np.frombuffer(bytes(lists), dtype=np.uint8).astype(np.int64)
+        else:
+            names = cv.as_array(lists, np.float64).astype(np.int64)
+    else:
+        n, type_, lists = args
+        if int(n) < 0:
+            raise Fail(GL_INVALID_VALUE)
+        type_ = _enum(type_, _LIST_TYPES)
+        if isinstance(lists, (bytes, bytearray)):
+            names = np.frombuffer(bytes(lists), dtype=_LIST_TYPES[type_])
+        else:
+            names = cv.raw_array(lists, _LIST_TYPES[type_]).reshape(-1)
+        names = names[: int(n)].astype(np.int64)
+    for name in names:
+        _execute_list(ctx, ctx.list_base + int(name))
+
+
+_call_lists_impl.__name__ = "glCallLists"
+glCallLists = _command(begin_ok=True)(_call_lists_impl)
+
+
+@_command()
+def glListBase(ctx, base):
+    ctx.list_base = int(base)
+
+
+@_command(compiled=False)
+def glDeleteLists(ctx, list, range):
+    if int(range) < 0:
+        raise Fail(GL_INVALID_VALUE)
+    for k in builtins_range(int(list), int(list) + int(range)):
+        ctx.lists.pop(k, None)
+
+
+@_command(compiled=False)
+def glIsList(ctx, list):
+    return int(int(list) in ctx.lists)
+
+
+# ---------------------------------------------------------------------------
+# glPushAttrib / glPopAttrib for the groups phong models.
+
+_ATTRIB_GROUPS = {
+    GL_CURRENT_BIT: ("current_color", "current_normal"),
+    GL_LIGHTING_BIT: ("lights", "front", "back", "lm_ambient", "lm_local_viewer",
+                      "lm_two_side", "lm_color_control", "cm_face", "cm_mode", "shade_model"),
+    GL_POLYGON_BIT: ("front_face", "cull_face_mode"),
+    GL_DEPTH_BUFFER_BIT: ("depth_func", "depth_mask", "clear_depth"),
+    GL_COLOR_BUFFER_BIT: ("clear_color", "color_mask"),
+    GL_VIEWPORT_BIT: ("viewport", "depth_range"),
+    GL_TRANSFORM_BIT: ("matrix_mode",),
+}
+_ATTRIB_CAPS = {
+    GL_LIGHTING_BIT: (GL_LIGHTING, GL_COLOR_MATERIAL, *LIGHTS),
+    GL_POLYGON_BIT: (GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_SMOOTH,
+                     GL_POLYGON_STIPPLE),
+    GL_DEPTH_BUFFER_BIT: (GL_DEPTH_TEST,),
+    GL_COLOR_BUFFER_BIT: (GL_BLEND, GL_DITHER, GL_ALPHA_TEST, GL_COLOR_LOGIC_OP),
+    GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL),
+}
+
+
+def _copy_state(v):
+    if isinstance(v, list):
+        return [x.copy() for x in v]
+    return v.copy() if hasattr(v, "copy") else v
+
+
+@_command()
+def glPushAttrib(ctx, mask):
+    stack = ctx.misc.setdefault("attrib_stack", [])
+    if len(stack) >= 16:
+        raise Fail(GL_STACK_OVERFLOW)
+    mask = int(mask)
+    saved = {}
+    for bit, names in _ATTRIB_GROUPS.items():
+        if mask & bit:
+            for name in names:
+                saved[name] = _copy_state(getattr(ctx, name))
+    caps = {}
+    for bit, cs in _ATTRIB_CAPS.items():
+        if mask & bit:
+            caps.update({c: ctx.caps[c] for c in cs})
+    if mask & GL_ENABLE_BIT:
+        caps.update(ctx.caps)
+    stack.append((saved, caps))
+
+
+@_command()
+def glPopAttrib(ctx):
+    stack = ctx.misc.setdefault("attrib_stack", [])
+    if not stack:
+        raise Fail(GL_STACK_UNDERFLOW)
+    saved, caps = stack.pop()
+    for name, v in saved.items():
+        setattr(ctx, name, v)
+    ctx.caps.update(caps)
+    ctx.materials_changed()
+
+
+# ---------------------------------------------------------------------------
+# Queries: glGet{Boolean,Integer,Float,Double}v (GL 2.1 §6, the state phong models).
+# Each pname gives (values, kind); kind decides the integer conversion as Mesa does:
+# "color" → FLOAT_TO_INT, "float" → round, "int"/"enum"/"bool" → as is.
+
+
+def _matrix_values(m: np.ndarray) -> np.ndarray:
+    return m.T.astype(np.float32).reshape(-1)  # column-major, stored as float32 by GL
+
+
+def _state_value(ctx, pname: int):
+    caps = ctx.caps
+    if pname in caps:
+        return [caps[pname]], "bool"
+    if pname in ctx.client_caps:
+        return [ctx.client_caps[pname]], "bool"
+    table = {
+        GL_MAX_LIGHTS: lambda: ([MAX_LIGHTS], "int"),
+        GL_LIGHT_MODEL_AMBIENT: lambda: (ctx.lm_ambient, "color"),
+        GL_LIGHT_MODEL_LOCAL_VIEWER: lambda: ([ctx.lm_local_viewer], "bool"),
+        GL_LIGHT_MODEL_TWO_SIDE: lambda: ([ctx.lm_two_side], "bool"),
+        GL_LIGHT_MODEL_COLOR_CONTROL: lambda: ([ctx.lm_color_control], "enum"),
+        GL_COLOR_MATERIAL_FACE: lambda: ([ctx.cm_face], "enum"),
+        GL_COLOR_MATERIAL_PARAMETER: lambda: ([ctx.cm_mode], "enum"),
+        GL_SHADE_MODEL: lambda: ([ctx.shade_model], "enum"),
+        GL_FRONT_FACE: lambda: ([ctx.front_face], "enum"),
+        GL_CULL_FACE_MODE: lambda: ([ctx.cull_face_mode], "enum"),
+        GL_DEPTH_FUNC: lambda: ([ctx.depth_func], "enum"),
+        GL_DEPTH_WRITEMASK: lambda: ([ctx.depth_mask], "bool"),
+        GL_COLOR_WRITEMASK: lambda: (list(ctx.color_mask), "bool"),
+        GL_DEPTH_CLEAR_VALUE: lambda: ([ctx.clear_depth], "color"),
+        GL_COLOR_CLEAR_VALUE: lambda: (ctx.clear_color, "color"),
+        GL_DEPTH_RANGE: lambda: (list(ctx.depth_range), "color"),
+        GL_VIEWPORT: lambda: (list(ctx.viewport), "int"),
+        GL_MAX_VIEWPORT_DIMS: lambda: ([16384, 16384], "int"),
+        GL_MATRIX_MODE: lambda: ([ctx.matrix_mode], "enum"),
+        GL_MODELVIEW_MATRIX: lambda: (_matrix_values(ctx.stacks[GL_MODELVIEW][-1]), "matrix"),
+        GL_PROJECTION_MATRIX: lambda: (_matrix_values(ctx.stacks[GL_PROJECTION][-1]), "matrix"),
+        GL_TEXTURE_MATRIX: lambda: (_matrix_values(ctx.stacks[GL_TEXTURE][-1]), "matrix"),
+        GL_TRANSPOSE_MODELVIEW_MATRIX:
+            lambda: (_matrix_values(ctx.stacks[GL_MODELVIEW][-1].T), "matrix"),
+        GL_TRANSPOSE_PROJECTION_MATRIX:
+            lambda: (_matrix_values(ctx.stacks[GL_PROJECTION][-1].T), "matrix"),
+        GL_MODELVIEW_STACK_DEPTH: lambda: ([len(ctx.stacks[GL_MODELVIEW])], "int"),
+        GL_PROJECTION_STACK_DEPTH: lambda: ([len(ctx.stacks[GL_PROJECTION])], "int"),
+        GL_TEXTURE_STACK_DEPTH: lambda: ([len(ctx.stacks[GL_TEXTURE])], "int"),
+        GL_MAX_MODELVIEW_STACK_DEPTH: lambda: ([STACK_DEPTHS[GL_MODELVIEW]], "int"),
+        GL_MAX_PROJECTION_STACK_DEPTH: lambda: ([STACK_DEPTHS[GL_PROJECTION]], "int"),
+        GL_MAX_TEXTURE_STACK_DEPTH: lambda: ([STACK_DEPTHS[GL_TEXTURE]], "int"),
+        GL_MAX_ATTRIB_STACK_DEPTH: lambda: ([16], "int"),
+        GL_MAX_LIST_NESTING: lambda: ([MAX_LIST_NESTING], "int"),
+        GL_MAX_CLIP_PLANES: lambda: ([8], "int"),
+        GL_MAX_TEXTURE_SIZE: lambda: ([16384], "int"),
+        GL_CURRENT_COLOR: lambda: (np.array(ctx.current_color, dtype=_F32), "color"),
+        GL_CURRENT_NORMAL: lambda: (np.array(ctx.current_normal, dtype=_F32), "color"),
+        GL_LIST_INDEX: lambda: ([ctx.list_compiling or 0], "int"),
+        GL_LIST_MODE: lambda: ([ctx.list_mode], "enum"),
+        GL_LIST_BASE: lambda: ([ctx.list_base], "int"),
+        GL_RED_BITS: lambda: ([8], "int"), GL_GREEN_BITS: lambda: ([8], "int"),
+        GL_BLUE_BITS: lambda: ([8], "int"), GL_ALPHA_BITS: lambda: ([8], "int"),
+        GL_DEPTH_BITS: lambda: ([24], "int"), GL_STENCIL_BITS: lambda: ([0], "int"),
+        GL_SUBPIXEL_BITS: lambda: ([8], "int"),
+        GL_DOUBLEBUFFER: lambda: ([ctx.double_buffered], "bool"),
+        GL_RGBA_MODE: lambda: ([True], "bool"),
+        GL_VERTEX_ARRAY_SIZE: lambda: ([ctx.arrays.get(GL_VERTEX_ARRAY, (4,))[0]], "int"),
+        GL_VERTEX_ARRAY_TYPE: lambda: ([ctx.arrays.get(GL_VERTEX_ARRAY, (0, GL_FLOAT))[1]],
+                                       "enum"),
+        GL_VERTEX_ARRAY_STRIDE: lambda: ([ctx.arrays.get(GL_VERTEX_ARRAY, (0, 0, 0))[2]], "int"),
+        GL_NORMAL_ARRAY_TYPE: lambda: ([ctx.arrays.get(GL_NORMAL_ARRAY, (0, GL_FLOAT))[1]],
+                                       "enum"),
+        GL_NORMAL_ARRAY_STRIDE: lambda: ([ctx.arrays.get(GL_NORMAL_ARRAY, (0, 0, 0))[2]], "int"),
+        GL_COLOR_ARRAY_SIZE: lambda: ([ctx.arrays.get(GL_COLOR_ARRAY, (4,))[0]], "int"),
+        GL_COLOR_ARRAY_TYPE: lambda: ([ctx.arrays.get(GL_COLOR_ARRAY, (0, GL_FLOAT))[1]],
+                                      "enum"),
+        GL_COLOR_ARRAY_STRIDE: lambda: ([ctx.arrays.get(GL_COLOR_ARRAY, (0, 0, 0))[2]], "int"),
+    }
+    getter = table.get(pname)
+    if getter is None:
+        raise Fail(GL_INVALID_ENUM)
+    return getter()
+
+
+def _get(ctx, pname, kind_out: str):
+    try:
+        pname = int(pname)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    values, kind = _state_value(ctx, pname)
+    v = np.asarray(values, dtype=np.float64 if kind in ("color", "matrix", "float") else None)
+    if kind_out == "bool":
+        out = (np.asarray(values, dtype=np.float64) != 0).astype(np.uint8)
+    elif kind_out == "int":
+        if kind in ("color", "matrix"):
+            out = cv.float_to_int(v)
+        elif kind == "float":
+            out = cv.iround(v)
+        else:
+            out = np.asarray([int(x) for x in values], dtype=np.int32)
+    elif kind_out == "float":
+        out = np.asarray(values, dtype=np.float64).astype(np.float32)
+    else:
+        out = np.asarray(values, dtype=np.float32 if kind in ("color", "matrix") else np.float64
+                         ).astype(np.float64)
+    if kind == "matrix":
+        return out.reshape(4, 4)
+    return cv.result(out)
+
+
+@_command(compiled=False)
+def glGetBooleanv(ctx, pname, params=None):
+    return _get(ctx, pname, "bool")
+
+
+@_command(compiled=False)
+def glGetIntegerv(ctx, pname, params=None):
+    return _get(ctx, pname, "int")
+
+
+@_command(compiled=False)
+def glGetFloatv(ctx, pname, params=None):
+    return _get(ctx, pname, "float")
+
+
+@_command(compiled=False)
+def glGetDoublev(ctx, pname, params=None):
+    return _get(ctx, pname, "double")
+
+
+glGetBoolean = glGetBooleanv
+glGetInteger = glGetIntegerv
+glGetFloat = glGetFloatv
+glGetDouble = glGetDoublev
+
+
+# ---------------------------------------------------------------------------
+# glReadPixels, as PyOpenGL returns it: for GL_UNSIGNED_BYTE (and outputType=bytes, the
+# default) the bytes of the rows, bottom row first; otherwise a NumPy array shaped
+# (width, height, components) over the same memory (PyOpenGL's shape convention).
+
+_READ_FORMATS = {GL_RGB: (0, 1, 2), GL_RGBA: (0, 1, 2, 3), GL_RED: (0,), GL_GREEN: (1,),
+                 GL_BLUE: (2,), GL_ALPHA: (3,), GL_BGR: (2, 1, 0), GL_BGRA: (2, 1, 0, 3),
+                 GL_DEPTH_COMPONENT: None}
+_READ_TYPES = (GL_UNSIGNED_BYTE, GL_FLOAT)
+
+
+@_command(compiled=False)
+def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
+    x, y, w, h = int(x), int(y), int(width), int(height)
+    fmt = _enum(format, _READ_FORMATS)
+    type_ = _enum(type, _READ_TYPES)
+    if w < 0 or h < 0:
+        raise Fail(GL_INVALID_VALUE)
+    ctx.flush()
+    channels = _READ_FORMATS[fmt]
+    ncomp = 1 if channels is None else len(channels)
+    out = np.zeros((h, w, ncomp), dtype=np.float32)
+    x0, x1 = max(x, 0), min(x + w, ctx.width)
+    y0, y1 = max(y, 0), min(y + h, ctx.height)
+    if x1 > x0 and y1 > y0:
+        if channels is None:
+            src = ctx.depth[y0:y1, x0:x1][..., None]
+        else:
+            img = ctx.color.reshape(ctx.height, ctx.width, 4)
+            # Stored as RGBA8: round(c·255) (GL-LIGHTING §4).
+            src = np.rint(np.clip(img[y0:y1, x0:x1][..., list(channels)], 0, 1) * 255) / 255
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = src
+    if type_ == GL_UNSIGNED_BYTE:
+        data = np.rint(np.clip(out, 0, 1) * 255).astype(np.uint8)
+    else:
+        data = out.astype(np.float32)
+    shaped = data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
+    if array is not None:
+        target = np.asarray(array)
+        target.reshape(-1)[: data.size] = data.reshape(-1)
+        return array
+    if type_ == GL_UNSIGNED_BYTE and outputType is bytes:
+        return data.tobytes()
+    return shaped
+
+
+# Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,
+# queries, display-list calls); every other entry point does (see Context._quad_run).
+_NO_FLUSH = frozenset(
+    getattr(v, "__wrapped_impl__", None) for n, v in list(globals().items())
+    if callable(v) and (n.startswith(("glVertex", "glNormal", "glColor", "glMaterial",
+                                      "glTexCoord", "glEdgeFlag", "glIndex", "glGet", "glIs"))
+                        and "Pointer" not in n
+                        or n in ("glArrayElement", "glBegin", "glEnd", "glCallList",
+                                 "glCallLists", "glGetError", "glGetString"))
+) - {None}
+
+
+# ---------------------------------------------------------------------------
+# Names not implemented raise NullFunctionError when called (as PyOpenGL does for
+# an entry point the driver lacks), so programs fail loudly rather than silently.
+
+
+def __getattr__(name: str):
+    if name.startswith("gl") and name[2:3].isupper():
+        def missing(*args, **kwargs):
+            raise NullFunctionError(f"Attempt to call an undefined function {name}: "
+                                    "phong.gl does not implement it")
+        missing.__name__ = name
+        return missing
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+__all__ = sorted(
+    n for n, v in list(globals().items())
+    if (n.startswith("gl") and callable(v)) or n.startswith("GL_")
+    or n.startswith("GLfloat") or n.startswith("GLdouble") or n.startswith("GLint")
+    or n in ("GLboolean", "GLenum", "GLbitfield", "GLbyte", "GLubyte", "GLshort",
+             "GLushort", "GLuint", "GLsizei", "GLclampf", "GLclampd", "GLvoid",
+             "GLError", "GLerror", "Error", "NullFunctionError", "Constant")
+)

@@ -1,0 +1,719 @@
+"""GLU 1.3 as Mesa's libGLU 9.0 computes it, with PyOpenGL's names (``OpenGL.GLU``).
+
+- Matrices (``project.c``): gluPerspective builds its matrix in double from
+  cot(fovy/2) and calls glMultMatrixd; gluLookAt builds forward / side / up in
+  **float** (as libGLU does), calls glMultMatrixf, then glTranslated(-eye);
+  gluOrtho2D is glOrtho(l, r, b, t, -1, 1); gluPickMatrix is glTranslatef + glScalef.
+- Quadrics (``quad.c``): gluSphere, gluCylinder, gluDisk, gluPartialDisk emit the
+  same immediate-mode calls in the same order with the same float values
+  (glBegin(GL_QUAD_STRIP / GL_TRIANGLE_FAN / GL_LINE_STRIP / GL_POINTS),
+  glNormal3f, glTexCoord2f, glVertex3f, glEnd), for every normals mode
+  (GLU_NONE / GLU_FLAT / GLU_SMOOTH), orientation and draw style. Note GLU's
+  axes: angle 0 of a quadric is +y and increases toward +x.
+- gluProject / gluUnProject / gluErrorString / gluGetString as libGLU and
+  PyOpenGL (gluProject returns (winx, winy, winz) and reads the current
+  matrices and viewport when they are not given).
+
+Every call goes through :mod:`phong.gl.GL`, so GLU inside glNewList is compiled
+like any GL call, as with the real library.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from phong.gl import _constants as C
+
+_f = np.float32
+_PI = 3.14159265358979323846
+_CACHE_SIZE = 240  # quad.c's sin/cos cache: slices (and sphere stacks) are capped at 239
+
+# --- constants (PyOpenGL / glu.h values) ---------------------------------------------
+GLU_FALSE = 0
+GLU_TRUE = 1
+GLU_VERSION = 100800
+GLU_EXTENSIONS = 100801
+GLU_INVALID_ENUM = 100900
+GLU_INVALID_VALUE = 100901
+GLU_OUT_OF_MEMORY = 100902
+GLU_INCOMPATIBLE_GL_VERSION = 100903
+GLU_INVALID_OPERATION = 100904
+GLU_SMOOTH = 100000
+GLU_FLAT = 100001
+GLU_NONE = 100002
+GLU_POINT = 100010
+GLU_LINE = 100011
+GLU_FILL = 100012
+GLU_SILHOUETTE = 100013
+GLU_OUTSIDE = 100020
+GLU_INSIDE = 100021
+GLU_ERROR = 100103
+
+_ERROR_STRINGS = {
+    0: b"no error",
+    0x0500: b"invalid enumerant",
+    0x0501: b"invalid value",
+    0x0502: b"invalid operation",
+    0x0503: b"stack overflow",
+    0x0504: b"stack underflow",
+    0x0505: b"out of memory",
+    0x8031: b"table too large",
+    0x0506: b"invalid framebuffer operation",
+    GLU_INVALID_ENUM: b"invalid enumerant",
+    GLU_INVALID_VALUE: b"invalid value",
+    GLU_OUT_OF_MEMORY: b"out of memory",
+    GLU_INCOMPATIBLE_GL_VERSION: b"incompatible gl version",
+    GLU_INVALID_OPERATION: b"invalid operation",
+}
+
+__all__ = [
+    "gluPerspective", "gluLookAt", "gluOrtho2D", "gluPickMatrix", "gluProject",
+    "gluUnProject", "gluErrorString", "gluGetString", "gluNewQuadric", "gluDeleteQuadric",
+    "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricDrawStyle", "gluQuadricTexture",
+    "gluQuadricCallback", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
+    "GLUquadric", "GLUQuadric", "GLUquadricObj",
+] + [n for n in dir() if n.startswith("GLU_")]  # fmt: skip
+
+
+def _GL():
+    from phong.gl import GL
+
+    return GL
+
+
+# --- matrices ------------------------------------------------------------------------
+
+
+def gluPerspective(fovy, aspect, zNear, zFar) -> None:
+    """Multiply by the perspective matrix (libGLU: cot(fovy/2), glMultMatrixd)."""
+    fovy, aspect, zNear, zFar = float(fovy), float(aspect), float(zNear), float(zFar)
+    radians = fovy / 2 * _PI / 180
+    delta_z = zFar - zNear
+    sine = math.sin(radians)
+    if delta_z == 0 or sine == 0 or aspect == 0:
+        return
+    cot = math.cos(radians) / sine
+    m = [0.0] * 16  # column-major, as glMultMatrixd reads it
+    m[0] = cot / aspect
+    m[5] = cot
+    m[10] = -(zFar + zNear) / delta_z
+    m[11] = -1.0
+    m[14] = -2 * zNear * zFar / delta_z
+    _GL().glMultMatrixd(m)
+
+
+def _normalize(v: np.ndarray) -> np.ndarray:
+    r = _f(math.sqrt(float(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])))
+    if r == 0.0:
+        return v
+    return (v / r).astype(np.float32)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.array(
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]],
+        np.float32,
+    )
+
+
+def gluLookAt(eyex, eyey, eyez, centerx, centery, centerz, upx, upy, upz) -> None:
+    """Multiply by the viewing matrix; float arithmetic, as libGLU's project.c."""
+    eye = [float(eyex), float(eyey), float(eyez)]
+    forward = np.array(
+        [float(centerx) - eye[0], float(centery) - eye[1], float(centerz) - eye[2]], np.float32
+    )
+    up = np.array([upx, upy, upz], np.float64).astype(np.float32)
+    forward = _normalize(forward)
+    side = _normalize(_cross(forward, up))
+    up = _cross(side, forward)
+    m = np.eye(4, dtype=np.float32)  # m[col][row] as libGLU's GLfloat m[4][4]
+    m[0, 0], m[1, 0], m[2, 0] = side
+    m[0, 1], m[1, 1], m[2, 1] = up
+    m[0, 2], m[1, 2], m[2, 2] = -forward
+    gl = _GL()
+    gl.glMultMatrixf(m.ravel())
+    gl.glTranslated(-eye[0], -eye[1], -eye[2])
+
+
+def gluOrtho2D(left, right, bottom, top) -> None:
+    """glOrtho(left, right, bottom, top, -1, 1)."""
+    _GL().glOrtho(float(left), float(right), float(bottom), float(top), -1.0, 1.0)
+
+
+def gluPickMatrix(x, y, delX, delY, viewport=None) -> None:
+    """Restrict drawing to a delX × delY region around window (x, y)."""
+    x, y, delX, delY = float(x), float(y), float(delX), float(delY)
+    if viewport is None:
+        viewport = _GL().glGetIntegerv(C.GL_VIEWPORT)
+    vp = [int(v) for v in np.asarray(viewport).ravel()[:4]]
+    if delX <= 0 or delY <= 0:
+        return
+    gl = _GL()
+    gl.glTranslatef(
+        float(_f((vp[2] - 2 * (x - vp[0])) / delX)), float(_f((vp[3] - 2 * (y - vp[1])) / delY)), 0.0
+    )
+    gl.glScalef(float(_f(vp[2] / delX)), float(_f(vp[3] / delY)), 1.0)
+
+
+def _matrices(model, proj, view):
+    gl = None
+    if model is None or proj is None or view is None:
+        gl = _GL()
+    if model is None:
+        model = gl.glGetDoublev(C.GL_MODELVIEW_MATRIX)
+    if proj is None:
+        proj = gl.glGetDoublev(C.GL_PROJECTION_MATRIX)
+    if view is None:
+        view = gl.glGetIntegerv(C.GL_VIEWPORT)
+    # GL's flat column-major order -> math matrices
+    mm = np.asarray(model, np.float64).ravel()[:16].reshape(4, 4).T
+    pm = np.asarray(proj, np.float64).ravel()[:16].reshape(4, 4).T
+    vp = [int(v) for v in np.asarray(view).ravel()[:4]]
+    return mm, pm, vp
+
+
+def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
+    """Object -> window coordinates: (winX, winY, winZ). ValueError if w == 0 (as PyOpenGL)."""
+    mm, pm, vp = _matrices(model, proj, view)
+    v = pm @ (mm @ np.array([float(objX), float(objY), float(objZ), 1.0]))
+    if v[3] == 0.0:
+        raise ValueError("Projection failed!")
+    v = v[:3] / v[3] * 0.5 + 0.5
+    return (float(v[0] * vp[2] + vp[0]), float(v[1] * vp[3] + vp[1]), float(v[2]))
+
+
+def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
+    """Window -> object coordinates: (objX, objY, objZ). ValueError if not invertible."""
+    mm, pm, vp = _matrices(model, proj, view)
+    final = pm @ mm
+    if np.linalg.det(final) == 0:
+        raise ValueError("Projection failed!")
+    inv = np.linalg.inv(final)
+    v = np.array(
+        [
+            (float(winX) - vp[0]) / vp[2] * 2 - 1,
+            (float(winY) - vp[1]) / vp[3] * 2 - 1,
+            float(winZ) * 2 - 1,
+            1.0,
+        ]
+    )
+    out = inv @ v
+    if out[3] == 0.0:
+        raise ValueError("Projection failed!")
+    out = out[:3] / out[3]
+    return (float(out[0]), float(out[1]), float(out[2]))
+
+
+def gluErrorString(errCode) -> bytes | None:
+    """The text for a GL or GLU error code (bytes, as PyOpenGL returns it); None if unknown."""
+    return _ERROR_STRINGS.get(int(errCode))
+
+
+def gluGetString(name) -> bytes | None:
+    name = int(name)
+    if name == GLU_VERSION:
+        return b"1.3"
+    if name == GLU_EXTENSIONS:
+        return b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "
+    return None
+
+
+# --- quadric objects -----------------------------------------------------------------
+
+
+class GLUQuadric:
+    """A quadric's state: normals, texture coordinates, orientation, draw style."""
+
+    def __init__(self) -> None:
+        self.normals = GLU_SMOOTH
+        self.texture = False
+        self.orientation = GLU_OUTSIDE
+        self.draw_style = GLU_FILL
+        self.error_callback: Callable[[int], object] | None = None
+
+    def _error(self, which: int) -> None:
+        if self.error_callback is not None:
+            self.error_callback(which)
+
+    def __repr__(self) -> str:
+        return f"<GLUQuadric normals={self.normals} style={self.draw_style}>"
+
+
+GLUquadric = GLUQuadric
+GLUquadricObj = GLUQuadric
+
+
+def gluNewQuadric() -> GLUQuadric:
+    return GLUQuadric()
+
+
+def gluDeleteQuadric(quad) -> None:
+    """Nothing to free."""
+
+
+def gluQuadricNormals(quad: GLUQuadric, normal) -> None:
+    if int(normal) not in (GLU_SMOOTH, GLU_FLAT, GLU_NONE):
+        quad._error(GLU_INVALID_ENUM)
+        return
+    quad.normals = int(normal)
+
+
+def gluQuadricTexture(quad: GLUQuadric, texture) -> None:
+    quad.texture = bool(texture)
+
+
+def gluQuadricOrientation(quad: GLUQuadric, orientation) -> None:
+    if int(orientation) not in (GLU_OUTSIDE, GLU_INSIDE):
+        quad._error(GLU_INVALID_ENUM)
+        return
+    quad.orientation = int(orientation)
+
+
+def gluQuadricDrawStyle(quad: GLUQuadric, draw) -> None:
+    if int(draw) not in (GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE):
+        quad._error(GLU_INVALID_ENUM)
+        return
+    quad.draw_style = int(draw)
+
+
+def gluQuadricCallback(quad: GLUQuadric, which, callback) -> None:
+    if int(which) != GLU_ERROR:
+        quad._error(GLU_INVALID_ENUM)
+        return
+    quad.error_callback = callback
+
+
+class _GLOut:
+    """Sends quadric output to phong.gl.GL as immediate-mode calls."""
+
+    def __init__(self) -> None:
+        gl = _GL()
+        self.begin, self.end = gl.glBegin, gl.glEnd
+        self._n, self._v = gl.glNormal3f, gl.glVertex3f
+        self._t = getattr(gl, "glTexCoord2f", None)
+
+    def normal(self, x, y, z) -> None:
+        self._n(float(x), float(y), float(z))
+
+    def vertex(self, x, y, z) -> None:
+        self._v(float(x), float(y), float(z))
+
+    def tex(self, s, t) -> None:
+        if self._t is not None:
+            self._t(float(s), float(t))
+
+
+class Recorder:
+    """Collects quadric output as a list of calls: ("begin", mode), ("normal", x, y, z),
+    ("tex", s, t), ("vertex", x, y, z), ("end",) — all float32 values."""
+
+    def __init__(self) -> None:
+        self.calls: list[tuple] = []
+
+    def begin(self, mode) -> None:
+        self.calls.append(("begin", int(mode)))
+
+    def end(self) -> None:
+        self.calls.append(("end",))
+
+    def normal(self, x, y, z) -> None:
+        self.calls.append(("normal", _f(x), _f(y), _f(z)))
+
+    def vertex(self, x, y, z) -> None:
+        self.calls.append(("vertex", _f(x), _f(y), _f(z)))
+
+    def tex(self, s, t) -> None:
+        self.calls.append(("tex", _f(s), _f(t)))
+
+
+def _sin(a) -> float:
+    return math.sin(float(a))
+
+
+def _cos(a) -> float:
+    return math.cos(float(a))
+
+
+def _frac(j: int, n: int) -> np.float32:
+    """(float) j / n"""
+    return _f(_f(j) / _f(n))
+
+
+def _radius(r0: float, delta: np.float32, j: int, n: int) -> np.float32:
+    """r0 - deltaRadius * ((float) j / n), r0 a double (as quad.c)."""
+    return _f(r0 - float(_f(delta * _frac(j, n))))
+
+
+def gluCylinder(quad, base, top, height, slices, stacks, _out=None) -> None:
+    """A cylinder (cone) around +z from z = 0 (radius base) to z = height (radius top)."""
+    q, out = quad, _out or _GLOut()
+    base, top, height = float(base), float(top), float(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices >= _CACHE_SIZE:
+        slices = _CACHE_SIZE - 1
+    if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
+        q._error(GLU_INVALID_VALUE)
+        return
+    delta = _f(base - top)
+    length = _f(math.sqrt(float(delta * delta) + height * height))
+    if length == 0.0:
+        q._error(GLU_INVALID_VALUE)
+        return
+    smooth, flat, style = q.normals == GLU_SMOOTH, q.normals == GLU_FLAT, q.draw_style
+    z_normal = _f(delta / length)
+    xy = float(_f(height / float(length)))
+    sign = 1.0 if q.orientation == GLU_OUTSIDE else -1.0
+    n = slices + 1
+    s, c = np.zeros(n, np.float32), np.zeros(n, np.float32)
+    s2, c2 = np.zeros(n, np.float32), np.zeros(n, np.float32)
+    s3, c3 = np.zeros(n, np.float32), np.zeros(n, np.float32)
+    for i in range(slices):
+        a = _f(2 * _PI * i / slices)
+        s2[i], c2[i] = sign * xy * _sin(a), sign * xy * _cos(a)
+        s[i], c[i] = _sin(a), _cos(a)
+        a3 = _f(2 * _PI * (i - 0.5) / slices)
+        s3[i], c3[i] = sign * xy * _sin(a3), sign * xy * _cos(a3)
+    for arr in (s, c, s2, c2, s3, c3):
+        arr[slices] = arr[0]
+    ns, nc = (s3, c3) if flat else (s2, c2)
+    outside = q.orientation == GLU_OUTSIDE
+    tex = q.texture
+
+    def z_at(j: int) -> np.float32:
+        return _f(j * height / stacks)
+
+    def strip_normal(i: int) -> None:
+        if smooth or flat:
+            out.normal(ns[i], nc[i], z_normal)
+
+    if style == GLU_FILL:
+        for j in range(stacks):
+            z_lo, z_hi = z_at(j), z_at(j + 1)
+            r_lo, r_hi = _radius(base, delta, j, stacks), _radius(base, delta, j + 1, stacks)
+            out.begin(C.GL_QUAD_STRIP)
+            for i in range(slices + 1):
+                strip_normal(i)
+                u = _f(1 - _frac(i, slices))
+                first = (r_lo, z_lo, j) if outside else (r_hi, z_hi, j + 1)
+                second = (r_hi, z_hi, j + 1) if outside else (r_lo, z_lo, j)
+                for r, z, jj in (first, second):
+                    if tex:
+                        out.tex(u, _frac(jj, stacks))
+                    out.vertex(r * s[i], r * c[i], z)
+            out.end()
+        return
+    if style == GLU_POINT:
+        out.begin(C.GL_POINTS)
+        for i in range(slices):
+            if smooth or flat:
+                out.normal(s2[i], c2[i], z_normal)
+            for j in range(stacks + 1):
+                r = _radius(base, delta, j, stacks)
+                if tex:
+                    out.tex(_f(1 - _frac(i, slices)), _frac(j, stacks))
+                out.vertex(r * s[i], r * c[i], z_at(j))
+        out.end()
+        return
+    if style not in (GLU_LINE, GLU_SILHOUETTE):
+        return
+
+    def ring(j: int) -> None:
+        r, z = _radius(base, delta, j, stacks), z_at(j)
+        out.begin(C.GL_LINE_STRIP)
+        for i in range(slices + 1):
+            strip_normal(i)
+            if tex:
+                out.tex(_f(1 - _frac(i, slices)), _frac(j, stacks))
+            out.vertex(r * s[i], r * c[i], z)
+        out.end()
+
+    if style == GLU_LINE:
+        for j in range(1, stacks):
+            ring(j)
+    for j in (0, stacks):
+        ring(j)
+    for i in range(slices):
+        if smooth or flat:
+            out.normal(s2[i], c2[i], 0.0)
+        out.begin(C.GL_LINE_STRIP)
+        for j in range(stacks + 1):
+            r = _radius(base, delta, j, stacks)
+            if tex:
+                out.tex(_f(1 - _frac(i, slices)), _frac(j, stacks))
+            out.vertex(r * s[i], r * c[i], z_at(j))
+        out.end()
+
+
+def gluDisk(quad, inner, outer, slices, loops, _out=None) -> None:
+    """A disk in z = 0 (normal +z outside), radius inner .. outer."""
+    gluPartialDisk(quad, inner, outer, slices, loops, 0.0, 360.0, _out=_out)
+
+
+def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep, _out=None) -> None:
+    """A sector of a disk; angles in degrees clockwise from +y (GLU's convention)."""
+    q, out = quad, _out or _GLOut()
+    inner, outer = float(inner), float(outer)
+    start, sweep = float(start), float(sweep)
+    slices, loops = int(slices), int(loops)
+    if slices >= _CACHE_SIZE:
+        slices = _CACHE_SIZE - 1
+    if slices < 2 or loops < 1 or outer <= 0.0 or inner < 0.0 or inner > outer:
+        q._error(GLU_INVALID_VALUE)
+        return
+    if sweep < -360.0 or sweep > 360.0:
+        sweep = 360.0
+    if sweep < 0:
+        start += sweep
+        sweep = -sweep
+    full = sweep == 360.0
+    slices2 = slices if full else slices + 1
+    delta = _f(outer - inner)
+    offset = float(_f(start / 180.0 * _PI))
+    s, c = np.zeros(slices + 1, np.float32), np.zeros(slices + 1, np.float32)
+    for i in range(slices + 1):
+        a = _f(offset + ((_PI * sweep) / 180.0) * i / slices)
+        s[i], c[i] = _sin(a), _cos(a)
+    if full:
+        s[slices], c[slices] = s[0], c[0]
+    if q.normals in (GLU_FLAT, GLU_SMOOTH):
+        out.normal(0.0, 0.0, 1.0 if q.orientation == GLU_OUTSIDE else -1.0)
+    outside, tex, style = q.orientation == GLU_OUTSIDE, q.texture, q.draw_style
+
+    def radius(j: int) -> np.float32:
+        return _radius(outer, delta, j, loops)
+
+    def vert(r, i: int) -> None:
+        if tex:
+            t = float(_f(float(r) / outer / 2))
+            out.tex(_f(float(_f(t * s[i])) + 0.5), _f(float(_f(t * c[i])) + 0.5))
+        out.vertex(r * s[i], r * c[i], 0.0)
+
+    if style == GLU_FILL:
+        if inner == 0.0:
+            finish = loops - 1
+            out.begin(C.GL_TRIANGLE_FAN)
+            if tex:
+                out.tex(0.5, 0.5)
+            out.vertex(0.0, 0.0, 0.0)
+            r_lo = radius(loops - 1)
+            order = range(slices, -1, -1) if outside else range(slices + 1)
+            for i in order:
+                vert(r_lo, i)
+            out.end()
+        else:
+            finish = loops
+        for j in range(finish):
+            r_lo, r_hi = radius(j), radius(j + 1)
+            out.begin(C.GL_QUAD_STRIP)
+            for i in range(slices + 1):
+                pair = (r_lo, r_hi) if outside else (r_hi, r_lo)
+                for r in pair:
+                    vert(r, i)
+            out.end()
+    elif style == GLU_POINT:
+        out.begin(C.GL_POINTS)
+        for i in range(slices2):
+            for j in range(loops + 1):
+                vert(radius(j), i)
+        out.end()
+    elif style == GLU_LINE:
+        if inner == outer:
+            out.begin(C.GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if tex:
+                    out.tex(_f(float(s[i] / _f(2)) + 0.5), _f(float(c[i] / _f(2)) + 0.5))
+                out.vertex(inner * float(s[i]), inner * float(c[i]), 0.0)
+            out.end()
+            return
+        for j in range(loops + 1):
+            r = radius(j)
+            out.begin(C.GL_LINE_STRIP)
+            for i in range(slices + 1):
+                vert(r, i)
+            out.end()
+        for i in range(slices2):
+            out.begin(C.GL_LINE_STRIP)
+            for j in range(loops + 1):
+                vert(radius(j), i)
+            out.end()
+    elif style == GLU_SILHOUETTE:
+        if sweep < 360.0:
+            for i in (0, slices):
+                out.begin(C.GL_LINE_STRIP)
+                for j in range(loops + 1):
+                    vert(radius(j), i)
+                out.end()
+        for j in (0, loops):
+            r = radius(j)
+            out.begin(C.GL_LINE_STRIP)
+            for i in range(slices + 1):
+                vert(r, i)
+            out.end()
+            if inner == outer:
+                break
+
+
+def gluSphere(quad, radius, slices, stacks, _out=None) -> None:
+    """A sphere around the origin: slices around +z, stacks from +z to -z."""
+    q, out = quad, _out or _GLOut()
+    radius = float(radius)
+    slices, stacks = int(slices), int(stacks)
+    if slices >= _CACHE_SIZE:
+        slices = _CACHE_SIZE - 1
+    if stacks >= _CACHE_SIZE:
+        stacks = _CACHE_SIZE - 1
+    if slices < 2 or stacks < 1 or radius < 0.0:
+        q._error(GLU_INVALID_VALUE)
+        return
+    smooth, flat, style = q.normals == GLU_SMOOTH, q.normals == GLU_FLAT, q.draw_style
+    outside, tex = q.orientation == GLU_OUTSIDE, q.texture
+    sign = 1.0 if outside else -1.0
+    # sphere caches: a = around (slices), b = down (stacks); 1 vertices, 2 vertex normals,
+    # 3 face normals. Sized like quad.c's so its out-of-range read (the bottom apex's
+    # normal reads the slice cache at index `stacks`) finds the value it had (else 0).
+    s1a, c1a = np.zeros(_CACHE_SIZE, np.float32), np.zeros(_CACHE_SIZE, np.float32)
+    s3a, c3a = np.zeros(_CACHE_SIZE, np.float32), np.zeros(_CACHE_SIZE, np.float32)
+    s1b, c1b = np.zeros(stacks + 1, np.float32), np.zeros(stacks + 1, np.float32)
+    s2b, c2b = np.zeros(stacks + 1, np.float32), np.zeros(stacks + 1, np.float32)
+    s3b, c3b = np.zeros(stacks + 1, np.float32), np.zeros(stacks + 1, np.float32)
+    for i in range(slices):
+        a = _f(2 * _PI * i / slices)
+        s1a[i], c1a[i] = _sin(a), _cos(a)
+        a3 = _f(2 * _PI * (i - 0.5) / slices)
+        s3a[i], c3a[i] = _sin(a3), _cos(a3)
+    for j in range(stacks + 1):
+        a = _f(_PI * j / stacks)
+        s2b[j], c2b[j] = sign * _sin(a), sign * _cos(a)
+        s1b[j], c1b[j] = radius * _sin(a), radius * _cos(a)
+        a3 = _f(_PI * (j - 0.5) / stacks)
+        s3b[j], c3b[j] = sign * _sin(a3), sign * _cos(a3)
+    s1b[0] = s1b[stacks] = 0.0  # make sure it comes to a point
+    s1a[slices], c1a[slices] = s1a[0], c1a[0]
+    s3a[slices], c3a[slices] = s3a[0], c3a[0]
+    s2a, c2a = s1a, c1a  # vertex normals around = vertex positions around
+
+    def normal_at(i: int, st, ct) -> None:
+        out.normal(s2a[i] * st, c2a[i] * st, ct)
+
+    if style == GLU_FILL:
+        t1 = t2 = t3 = t4 = ct3 = ct4 = _f(0.0)
+        if not tex:
+            start, finish = 1, stacks - 1
+            # the +z end: a fan
+            t2, z_hi = s1b[1], c1b[1]
+            if flat:
+                t3, ct3 = s3b[1], c3b[1]
+            elif smooth:
+                t3, ct3 = s2b[1], c2b[1]
+                out.normal(s2a[0] * s2b[0], c2a[0] * s2b[0], c2b[0])
+            out.begin(C.GL_TRIANGLE_FAN)
+            out.vertex(0.0, 0.0, radius)
+            for i in range(slices, -1, -1) if outside else range(slices + 1):
+                if smooth:
+                    normal_at(i, t3, ct3)
+                elif flat:
+                    if not outside:
+                        out.normal(s3a[i] * t3, c3a[i] * t3, ct3)
+                    elif i != slices:
+                        out.normal(s3a[i + 1] * t3, c3a[i + 1] * t3, ct3)
+                out.vertex(t2 * s1a[i], t2 * c1a[i], z_hi)
+            out.end()
+            # the -z end
+            t2, z_hi = s1b[stacks - 1], c1b[stacks - 1]
+            if flat:
+                t3, ct3 = s3b[stacks], c3b[stacks]
+            elif smooth:
+                t3, ct3 = s2b[stacks - 1], c2b[stacks - 1]
+                out.normal(s2a[stacks] * s2b[stacks], c2a[stacks] * s2b[stacks], c2b[stacks])
+            out.begin(C.GL_TRIANGLE_FAN)
+            out.vertex(0.0, 0.0, -radius)
+            for i in range(slices + 1) if outside else range(slices, -1, -1):
+                if smooth:
+                    normal_at(i, t3, ct3)
+                elif flat:
+                    if outside:
+                        out.normal(s3a[i] * t3, c3a[i] * t3, ct3)
+                    elif i != slices:
+                        out.normal(s3a[i + 1] * t3, c3a[i + 1] * t3, ct3)
+                out.vertex(t2 * s1a[i], t2 * c1a[i], z_hi)
+            out.end()
+        else:
+            start, finish = 0, stacks
+        for j in range(start, finish):
+            z_lo, z_hi = c1b[j], c1b[j + 1]
+            t1, t2 = s1b[j], s1b[j + 1]
+            if flat:
+                t4, ct4 = s3b[j + 1], c3b[j + 1]
+            elif smooth:
+                if outside:
+                    t3, ct3, t4, ct4 = s2b[j + 1], c2b[j + 1], s2b[j], c2b[j]
+                else:
+                    t3, ct3, t4, ct4 = s2b[j], c2b[j], s2b[j + 1], c2b[j + 1]
+            out.begin(C.GL_QUAD_STRIP)
+            for i in range(slices + 1):
+                u = _f(1 - _frac(i, slices))
+                if smooth:
+                    normal_at(i, t3, ct3)
+                if outside:
+                    if tex:
+                        out.tex(u, _f(1 - _frac(j + 1, stacks)))
+                    out.vertex(t2 * s1a[i], t2 * c1a[i], z_hi)
+                else:
+                    if tex:
+                        out.tex(u, _f(1 - _frac(j, stacks)))
+                    out.vertex(t1 * s1a[i], t1 * c1a[i], z_lo)
+                if smooth:
+                    normal_at(i, t4, ct4)
+                elif flat:
+                    out.normal(s3a[i] * t4, c3a[i] * t4, ct4)
+                if outside:
+                    if tex:
+                        out.tex(u, _f(1 - _frac(j, stacks)))
+                    out.vertex(t1 * s1a[i], t1 * c1a[i], z_lo)
+                else:
+                    if tex:
+                        out.tex(u, _f(1 - _frac(j + 1, stacks)))
+                    out.vertex(t2 * s1a[i], t2 * c1a[i], z_hi)
+            out.end()
+    elif style == GLU_POINT:
+        out.begin(C.GL_POINTS)
+        for j in range(stacks + 1):
+            t1, ct1 = s1b[j], c1b[j]
+            t2, ct2 = s2b[j], c2b[j]
+            for i in range(slices):
+                if smooth or flat:
+                    normal_at(i, t2, ct2)
+                if tex:
+                    out.tex(_f(1 - _frac(i, slices)), _f(1 - _frac(j, stacks)))
+                out.vertex(t1 * s1a[i], t1 * c1a[i], ct1)
+        out.end()
+    elif style in (GLU_LINE, GLU_SILHOUETTE):
+        for j in range(1, stacks):
+            t1, ct1 = s1b[j], c1b[j]
+            t2, ct2 = s2b[j], c2b[j]
+            out.begin(C.GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if flat:
+                    out.normal(s3a[i] * t2, c3a[i] * t2, ct2)
+                elif smooth:
+                    normal_at(i, t2, ct2)
+                if tex:
+                    out.tex(_f(1 - _frac(i, slices)), _f(1 - _frac(j, stacks)))
+                out.vertex(t1 * s1a[i], t1 * c1a[i], ct1)
+            out.end()
+        for i in range(slices):
+            t1, ct1 = s1a[i], c1a[i]
+            t2, ct2 = s2a[i], c2a[i]
+            out.begin(C.GL_LINE_STRIP)
+            for j in range(stacks + 1):
+                if flat:
+                    out.normal(t2 * s3b[j], ct2 * s3b[j], c3b[j])
+                elif smooth:
+                    out.normal(t2 * s2b[j], ct2 * s2b[j], c2b[j])
+                if tex:
+                    out.tex(_f(1 - _frac(i, slices)), _f(1 - _frac(j, stacks)))
+                out.vertex(t1 * s1b[j], ct1 * s1b[j], c1b[j])
+            out.end()

@@ -1,0 +1,703 @@
+"""A GL context: all GL state, the default framebuffer, and the draw path.
+
+The draw path (GL 2.1 §2.6–§3.6, GL-LIGHTING.md):
+
+1. glEnd / glDrawArrays / glDrawElements hand :meth:`Context.submit` the
+   vertices of one primitive batch: object positions (N, 4), the normal and
+   colour current at each vertex, and any glMaterial calls made between
+   glBegin and glEnd.
+2. ``submit`` assembles triangles with GL's provoking vertex
+   (:func:`triangulate`), transforms to eye and clip space, and — lighting on —
+   calls :func:`phong.lighting.shade` once for all N vertices (front colours,
+   and back colours with the back material and −n under two-sided lighting).
+   Colours are clamped per vertex there, before interpolation.
+3. The batch is queued. Consecutive batches with the same raster state
+   (viewport, depth, culling, shade model, colour mask) are rasterized
+   together, lazily — at glClear, glReadPixels, glFinish/glFlush, a raster
+   state change, or :meth:`Context.read_rgba` — with
+   :func:`phong.raster.rasterize` and written with
+   :func:`phong.pipeline.resolve_colors`.
+
+GL_PHONG_WIN (GL_WIN_phong_shading) instead keeps eye position, normal and
+material per vertex, interpolates them per fragment and calls ``shade`` per
+fragment.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from phong.gl import _constants as C
+from phong.gl._state import LightState, MaterialState
+from phong.lighting import LightModel, Material, shade
+
+# ---------------------------------------------------------------------------
+# Capabilities (glEnable / glIsEnabled) and their initial values.
+
+LIGHTS = tuple(C.GL_LIGHT0 + i for i in range(8))
+MAX_LIGHTS = 8
+STACK_DEPTHS = {C.GL_MODELVIEW: 32, C.GL_PROJECTION: 32, C.GL_TEXTURE: 10}  # Mesa 22.3.6
+MAX_LIST_NESTING = 64
+
+_CAPS_FALSE = (
+    C.GL_LIGHTING, *LIGHTS, C.GL_DEPTH_TEST, C.GL_CULL_FACE, C.GL_NORMALIZE,
+    C.GL_RESCALE_NORMAL, C.GL_COLOR_MATERIAL,
+    # accepted and recorded, no effect on rendering:
+    C.GL_ALPHA_TEST, C.GL_AUTO_NORMAL, C.GL_BLEND, C.GL_COLOR_LOGIC_OP, C.GL_COLOR_SUM,
+    C.GL_FOG, C.GL_INDEX_LOGIC_OP, C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE, C.GL_POINT_SMOOTH,
+    C.GL_POINT_SPRITE, C.GL_POLYGON_OFFSET_FILL, C.GL_POLYGON_OFFSET_LINE,
+    C.GL_POLYGON_OFFSET_POINT, C.GL_POLYGON_SMOOTH, C.GL_POLYGON_STIPPLE,
+    C.GL_SAMPLE_ALPHA_TO_COVERAGE, C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE,
+    C.GL_SCISSOR_TEST, C.GL_STENCIL_TEST, C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D,
+    C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R,
+    C.GL_TEXTURE_GEN_Q, C.GL_VERTEX_PROGRAM_POINT_SIZE, C.GL_VERTEX_PROGRAM_TWO_SIDE,
+    C.GL_MAP1_COLOR_4, C.GL_MAP1_INDEX, C.GL_MAP1_NORMAL, C.GL_MAP1_TEXTURE_COORD_1,
+    C.GL_MAP1_TEXTURE_COORD_2, C.GL_MAP1_TEXTURE_COORD_3, C.GL_MAP1_TEXTURE_COORD_4,
+    C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_COLOR_4, C.GL_MAP2_INDEX,
+    C.GL_MAP2_NORMAL, C.GL_MAP2_TEXTURE_COORD_1, C.GL_MAP2_TEXTURE_COORD_2,
+    C.GL_MAP2_TEXTURE_COORD_3, C.GL_MAP2_TEXTURE_COORD_4, C.GL_MAP2_VERTEX_3,
+    C.GL_MAP2_VERTEX_4, *(C.GL_CLIP_PLANE0 + i for i in range(6)),
+)
+_CAPS_TRUE = (C.GL_DITHER, C.GL_MULTISAMPLE)
+CLIENT_CAPS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY,
+               C.GL_TEXTURE_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_SECONDARY_COLOR_ARRAY,
+               C.GL_FOG_COORD_ARRAY)
+
+_FUNC_NAMES = {C.GL_NEVER: "never", C.GL_LESS: "less", C.GL_EQUAL: "equal",
+               C.GL_LEQUAL: "lequal", C.GL_GREATER: "greater", C.GL_NOTEQUAL: "notequal",
+               C.GL_GEQUAL: "gequal", C.GL_ALWAYS: "always"}
+_CULL_NAMES = {C.GL_BACK: "back", C.GL_FRONT: "front", C.GL_FRONT_AND_BACK: "front_and_back"}
+
+TRIANGLE_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
+                  C.GL_QUAD_STRIP, C.GL_POLYGON)
+PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP) + TRIANGLE_MODES
+
+
+# ---------------------------------------------------------------------------
+# Primitive assembly.
+
+
+def triangulate(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Triangles (T, 3) and provoking vertex (T,) of a GL primitive of n vertices.
+
+    Splits as llvmpipe does (measured): a quad (0,1,2,3) → (0,1,2), (0,2,3);
+    quad-strip quad i (2i, 2i+1, 2i+3, 2i+2) → (2i, 2i+1, 2i+3), (2i, 2i+3, 2i+2);
+    a polygon is a fan around vertex 0. Provoking vertex (GL 2.1 Table 2.2): the
+    last vertex of each triangle; i+2 for strips and fans; the 4th vertex of a
+    quad (2i+3 in a quad strip); vertex 0 for GL_POLYGON. Odd strip triangles
+    are (i+1, i, i+2) so all keep the strip's winding. Points and lines give
+    no triangles. Incomplete trailing primitives are dropped, as GL does.
+    """
+    i64 = np.int64
+    if mode == C.GL_TRIANGLES:
+        t = n // 3
+        tris = np.arange(3 * t, dtype=i64).reshape(t, 3)
+        return tris, tris[:, 2].copy()
+    if mode == C.GL_TRIANGLE_STRIP:
+        i = np.arange(max(n - 2, 0), dtype=i64)
+        odd = (i & 1).astype(bool)
+        tris = np.stack([np.where(odd, i + 1, i), np.where(odd, i, i + 1), i + 2], axis=1)
+        return tris, i + 2
+    if mode == C.GL_TRIANGLE_FAN or mode == C.GL_POLYGON:
+        i = np.arange(max(n - 2, 0), dtype=i64)
+        tris = np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
+        prov = np.zeros_like(i) if mode == C.GL_POLYGON else i + 2
+        return tris, prov
+    if mode == C.GL_QUADS:
+        q = np.arange(n // 4, dtype=i64) * 4
+        tris = np.stack([np.stack([q, q + 1, q + 2], 1), np.stack([q, q + 2, q + 3], 1)],
+                        axis=1).reshape(-1, 3)
+        return tris, np.repeat(q + 3, 2)
+    if mode == C.GL_QUAD_STRIP:
+        q = np.arange(max((n - 2) // 2, 0), dtype=i64) * 2
+        tris = np.stack([np.stack([q, q + 1, q + 3], 1), np.stack([q, q + 3, q + 2], 1)],
+                        axis=1).reshape(-1, 3)
+        return tris, np.repeat(q + 3, 2)
+    return np.zeros((0, 3), dtype=i64), np.zeros(0, dtype=i64)
+
+
+_TINY_SHININESS = 1e-30  # stands for Mesa's exp2(0 · log2(x)) shininess-0 evaluation
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    n = np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
+    return v / np.where(n > 0, n, 1.0)
+
+
+@dataclass
+class _Batch:
+    """One submitted primitive batch, ready to rasterize."""
+
+    clip: np.ndarray                 # (V, 4)
+    tris: np.ndarray                 # (T, 3)
+    prov: np.ndarray                 # (T,)
+    primary: np.ndarray              # (V, 4)
+    secondary: np.ndarray | None = None
+    back_primary: np.ndarray | None = None
+    back_secondary: np.ndarray | None = None
+    phong: dict | None = None        # GL_PHONG_WIN: per-vertex P, n, materials, lights, model
+    lit: dict | None = None          # lighting inputs, shaded at flush time
+    quad_run: int | None = None      # GL_QUADS: the Mesa primitive this batch merges into
+    quad_clipped: bool = False       # drawn through llvmpipe's pipeline path (see _split_quads)
+
+
+def _same(a: tuple, b: tuple) -> bool:
+    return len(a) == len(b) and all(x is y for x, y in zip(a, b, strict=True))
+
+
+def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
+    """One Material for concatenated batches (per-vertex arrays where they differ)."""
+    if all(m is materials[0] for m in materials):
+        return materials[0]
+    kw = {}
+    for f in MaterialState.COLORS:
+        kw[f] = np.concatenate([np.broadcast_to(np.asarray(getattr(m, f)), (n, 4))
+                                for m, n in zip(materials, sizes, strict=True)])
+    kw["shininess"] = np.concatenate([np.broadcast_to(np.asarray(m.shininess), (n,))
+                                      for m, n in zip(materials, sizes, strict=True)])
+    return Material(**kw)
+
+
+class Context:
+    """A GL context with a default framebuffer of ``width`` × ``height`` (RGBA8 + depth).
+
+    Creating one makes it current (``make_current=False`` to not). Buffers are
+    in GL window orientation internally (row 0 = bottom); :meth:`read_rgba` and
+    :meth:`read_depth` return image orientation (row 0 = top).
+    """
+
+    def __init__(self, width: int = 300, height: int = 300, make_current: bool = True) -> None:
+        width, height = int(width), int(height)
+        if width <= 0 or height <= 0:
+            raise ValueError(f"width and height must be positive; got {width}×{height}")
+        self.width, self.height = width, height
+        self.double_buffered = False  # what glGetBooleanv(GL_DOUBLEBUFFER) reports
+        self._target = None
+        self._alloc()
+        self._init_state()
+        if make_current:
+            set_current(self)
+
+    # -- framebuffer -----------------------------------------------------------------
+
+    def _alloc(self) -> None:
+        self.color = np.zeros((self.height * self.width, 4), dtype=np.float32)
+        self._depth_fallback = np.ones((self.height, self.width), dtype=np.float32)
+        self._target = None
+
+    def _raster_target(self):
+        if self._target is None:
+            from phong.raster import RasterTarget
+
+            self._target = RasterTarget(self.width, self.height)
+            self._target.depth[...] = self._depth_fallback
+        return self._target
+
+    @property
+    def depth(self) -> np.ndarray:
+        """(H, W) float32 depth buffer, row 0 = bottom."""
+        if self._target is None:
+            return self._depth_fallback
+        return self._target.depth
+
+    def resize(self, width: int, height: int) -> None:
+        """Reallocate (and clear) the buffers, keeping all GL state (a window reshape)."""
+        self.flush()
+        width, height = int(width), int(height)
+        if width <= 0 or height <= 0:
+            raise ValueError(f"width and height must be positive; got {width}×{height}")
+        self.width, self.height = width, height
+        self._alloc()
+
+    def read_rgba(self) -> np.ndarray:
+        """(H, W, 4) uint8, top row first, stored as round(c·255)."""
+        self.flush()
+        rgba = np.rint(np.clip(self.color, 0.0, 1.0) * 255.0).astype(np.uint8)
+        return rgba.reshape(self.height, self.width, 4)[::-1].copy()
+
+    def read_depth(self) -> np.ndarray:
+        """(H, W) float32 window z, top row first."""
+        self.flush()
+        return np.array(self.depth[::-1], dtype=np.float32)
+
+    def finish(self) -> None:
+        self.flush()
+
+    # -- state -------------------------------------------------------------------
+
+    def _init_state(self) -> None:
+        self.error = 0
+        self.caps = dict.fromkeys(_CAPS_FALSE, False)
+        self.caps.update(dict.fromkeys(_CAPS_TRUE, True))
+        self.client_caps = dict.fromkeys(CLIENT_CAPS, False)
+        self.lights = [LightState(i) for i in range(MAX_LIGHTS)]
+        self.front = MaterialState()
+        self.back = MaterialState()
+        self.lm_ambient = np.array([0.2, 0.2, 0.2, 1.0], dtype=np.float32)
+        self.lm_local_viewer = False
+        self.lm_two_side = False
+        self.lm_color_control = C.GL_SINGLE_COLOR
+        self.cm_face = C.GL_FRONT_AND_BACK
+        self.cm_mode = C.GL_AMBIENT_AND_DIFFUSE
+        self.shade_model = C.GL_SMOOTH
+        self.front_face = C.GL_CCW
+        self.cull_face_mode = C.GL_BACK
+        self.depth_func = C.GL_LESS
+        self.depth_mask = True
+        self.color_mask = (True, True, True, True)
+        self.clear_color = np.zeros(4, dtype=np.float32)
+        self.clear_depth = 1.0
+        self.viewport = (0, 0, self.width, self.height)
+        self.depth_range = (0.0, 1.0)
+        self.matrix_mode = C.GL_MODELVIEW
+        self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
+        self.current_color = (1.0, 1.0, 1.0, 1.0)
+        self.current_normal = (0.0, 0.0, 1.0)
+        self.hints: dict[int, int] = {}
+        self.misc: dict[int, object] = {}      # other recorded state (point size, ...)
+        # glBegin / glEnd
+        self.begin_mode: int | None = None
+        self.check_suspended = False           # PyOpenGL: no glGetError inside begin/end
+        self._v: list = []
+        self._n: list = []
+        self._c: list = []
+        self._mat_events: list = []
+        self._mat_at_begin = None
+        # display lists
+        self.lists: dict[int, list] = {}
+        self.list_base = 0
+        self.list_compiling: int | None = None
+        self.list_mode = 0
+        self.list_buffer: list = []
+        self.list_depth = 0
+        # client arrays: kind -> (size, type, stride, data)
+        self.arrays: dict[int, tuple] = {}
+        # pending rasterization
+        self._pending: list[_Batch] = []
+        self._pending_key = None
+        self._material_cache = None
+        self._model_cache = None
+        self._inverse_cache = None
+        self._shininess_cache = None
+        self.draw_epoch = 0            # bumped by every state-changing GL call (Mesa's flush)
+        self._quad_runs = 0
+        self._last_quad_key = None
+
+    @property
+    def in_begin_end(self) -> bool:
+        return self.begin_mode is not None
+
+    @property
+    def modelview(self) -> np.ndarray:
+        return self.stacks[C.GL_MODELVIEW][-1]
+
+    @property
+    def projection(self) -> np.ndarray:
+        return self.stacks[C.GL_PROJECTION][-1]
+
+    def set_error(self, code: int) -> None:
+        if self.error == 0:
+            self.error = code
+
+    def materials_changed(self) -> None:
+        self._material_cache = None
+
+    # -- materials per vertex ------------------------------------------------------
+
+    def _tracked(self) -> tuple[tuple[str, ...], tuple[MaterialState, ...]]:
+        """Material fields and faces glColorMaterial tracks (empty when disabled)."""
+        if not self.caps[C.GL_COLOR_MATERIAL]:
+            return (), ()
+        fields = {C.GL_AMBIENT: ("ambient",), C.GL_DIFFUSE: ("diffuse",),
+                  C.GL_SPECULAR: ("specular",), C.GL_EMISSION: ("emission",),
+                  C.GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")}[self.cm_mode]
+        faces = {C.GL_FRONT: (self.front,), C.GL_BACK: (self.back,),
+                 C.GL_FRONT_AND_BACK: (self.front, self.back)}[self.cm_face]
+        return fields, faces
+
+    def apply_color_material(self, color) -> None:
+        """The current colour overwrites the tracked material fields (GL 2.1 §2.14.3)."""
+        fields, faces = self._tracked()
+        if fields:
+            c = np.asarray(color, dtype=np.float32)
+            for face in faces:
+                for f in fields:
+                    setattr(face, f, c.copy())
+            self.materials_changed()
+
+    def _vertex_materials(self, n: int, colors: np.ndarray, events, begin_state):
+        """Front and back :class:`Material` for n vertices (per-vertex arrays if they vary)."""
+        fields, faces = self._tracked()
+        if not events and not fields:
+            if self._material_cache is None:
+                self._material_cache = (self.front.material(), self.back.material())
+            return self._material_cache
+        out = []
+        for which in ("front", "back"):
+            start = begin_state[which] if begin_state is not None else getattr(self, which)
+            arr = {f: np.repeat(getattr(start, f)[None].astype(np.float64), n, axis=0)
+                   for f in MaterialState.COLORS}
+            shin = np.full(n, float(start.shininess))
+            for k, face_states, _ in events:
+                st = face_states[which]
+                for f in MaterialState.COLORS:
+                    arr[f][k:] = getattr(st, f)
+                shin[k:] = float(st.shininess)
+            face_obj = getattr(self, which)
+            if any(face_obj is f for f in faces):
+                for f in fields:
+                    arr[f] = np.asarray(colors, dtype=np.float64)
+            out.append(Material(shininess=shin, **arr))
+        return out[0], out[1]
+
+    def _mesa_shininess(self, front: Material, back: Material, events):
+        """Shininess as Mesa's fixed-function vertex program uses it (measured, Mesa 22.3.6).
+
+        Mesa keeps a "shininess is zero" shortcut only while the front shininess
+        (and, with two-sided lighting, the back one) is exactly 0 and not set per
+        vertex; then the specular factor is 1 wherever n·L > 0 (the 0^0 = 1 of
+        GL-LIGHTING §1). Otherwise it evaluates max(n·h, 0)^s as exp2(s·log2(x)),
+        so a zero exponent gives 1 where n·h > 0 and 0 where n·h ≤ 0. Passing the
+        smallest positive exponent for 0 gives exactly that from :func:`shade`
+        (x^1e-30 = 1 for x > 0, 0^1e-30 = 0).
+        """
+        varying = {name for _, _, faces in events for name in faces}
+        sides = [("front", front)] + ([("back", back)] if self.lm_two_side else [])
+        if not any(name in varying or np.any(np.asarray(m.shininess) != 0) for name, m in sides):
+            return front, back  # Mesa's zero-shininess path: shade's 0^0 = 1 is what it does
+
+        def general(m: Material) -> Material:
+            s = np.asarray(m.shininess, dtype=np.float64)
+            if not np.any(s == 0):
+                return m
+            s = np.where(s == 0, _TINY_SHININESS, s)
+            return Material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
+                            emission=m.emission, shininess=s if s.ndim else float(s))
+
+        cache = self._shininess_cache
+        if cache is not None and cache[0] is front and cache[1] is back:
+            return cache[2], cache[3]
+        out = (general(front), general(back))
+        self._shininess_cache = (front, back, *out)
+        return out
+
+    def light_model(self) -> LightModel:
+        key = (tuple(self.lm_ambient.tolist()), self.lm_local_viewer, self.lm_two_side,
+               int(self.lm_color_control))
+        if self._model_cache is None or self._model_cache[0] != key:
+            model = LightModel(ambient=self.lm_ambient.astype(np.float64),
+                               local_viewer=self.lm_local_viewer, two_side=self.lm_two_side,
+                               separate_specular=key[3] == C.GL_SEPARATE_SPECULAR_COLOR)
+            self._model_cache = (key, model)
+        return self._model_cache[1]
+
+    def enabled_lights(self) -> tuple:
+        """The enabled lights as :class:`phong.lighting.Light` (eye space), in index order."""
+        return tuple(ls.light() for i, ls in enumerate(self.lights) if self.caps[LIGHTS[i]])
+
+    def _normal_inverse(self) -> np.ndarray:
+        mv = self.modelview
+        if self._inverse_cache is None or self._inverse_cache[0] is not mv:
+            m3 = mv[:3, :3]
+            try:
+                inv = np.linalg.inv(m3)
+            except np.linalg.LinAlgError:
+                inv = np.linalg.pinv(m3)
+            self._inverse_cache = (mv, inv)
+        return self._inverse_cache[1]
+
+    def _eye_normals(self, normals: np.ndarray) -> np.ndarray:
+        """Normals through the inverse-transpose of the modelview's 3×3 (GL 2.1 §2.11.3).
+
+        Not renormalized unless GL_NORMALIZE; GL_RESCALE_NORMAL divides by the length
+        of the third row of M⁻¹ (exact for uniform scale).
+        """
+        inv = self._normal_inverse()
+        ne = normals @ inv  # row vectors: (M^-T n)^T = n^T M^-1
+        if self.caps[C.GL_NORMALIZE]:
+            ne = _unit(ne)
+        elif self.caps[C.GL_RESCALE_NORMAL]:
+            s = math.sqrt(float(inv[2] @ inv[2]))
+            if s > 0:
+                ne = ne / s
+        return ne
+
+    # -- submission ----------------------------------------------------------------
+
+    def _quad_run(self, immediate: bool) -> int:
+        """Which Mesa primitive a GL_QUADS batch belongs to.
+
+        Mesa's vbo merges consecutive glBegin(GL_QUADS)/glEnd blocks into one
+        primitive until a state change flushes it (``draw_epoch``, counted by the
+        GL entry points); each glDrawArrays/glDrawElements is its own.
+        """
+        key = (self.draw_epoch, "immediate") if immediate else None
+        if key is None or key != self._last_quad_key:
+            self._quad_runs += 1
+        self._last_quad_key = key
+        return self._quad_runs
+
+    def _split_quads(self, batches: list[_Batch]) -> None:
+        """Re-split quads as llvmpipe does for primitives that need clipping (measured).
+
+        llvmpipe draws a quad (0,1,2,3) of glBegin/glEnd or glDrawArrays as
+        (0,1,2), (0,2,3) — unless its (merged) primitive goes through the draw
+        module's pipeline, which decomposes every quad of it as (0,1,3), (1,2,3):
+        when any vertex lies outside the view volume, or when flat shading and
+        lighting are both on. glDrawElements and every display-list draw (Mesa
+        compiles lists to indexed draws) always give (0,1,3), (1,2,3). All
+        measured on Mesa 22.3.6; flat unlit, smooth lit and two-sided smooth keep
+        the first split, and quad strips and polygons are split the same way on
+        every path. The provoking vertex (3) is the same either way.
+        """
+        runs = {b.quad_run for b in batches if b.quad_run is not None and b.quad_clipped}
+        for b in batches:
+            if b.quad_run in runs:
+                q = b.tris[0::2, 0]
+                b.tris = np.stack([np.stack([q, q + 1, q + 3], 1), np.stack([q + 1, q + 2, q + 3], 1)],
+                                  axis=1).reshape(-1, 3)
+
+    def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
+               events=(), begin_state=None, immediate: bool = True,
+               indexed: bool = False) -> None:
+        """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex.
+
+        Everything lighting depends on is captured now (eye-space P and n, the
+        materials, the enabled lights, the light model); ``shade`` itself runs at
+        flush time over all consecutive batches sharing lights and light model.
+        """
+        n = obj.shape[0]
+        tris, prov = triangulate(mode, n)
+        if tris.shape[0] == 0:
+            return  # points and lines are accepted but not drawn
+        eye = obj @ self.modelview.T
+        clip = eye @ self.projection.T
+        batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None)
+        if mode == C.GL_QUADS:
+            batch.quad_run = self._quad_run(immediate)
+            w = clip[:, 3:4]
+            batch.quad_clipped = bool(
+                indexed or self.list_depth > 0
+                or (self.shade_model == C.GL_FLAT and self.caps[C.GL_LIGHTING])
+                or np.any(np.abs(clip[:, :3]) > w))
+        if self.caps[C.GL_LIGHTING]:
+            w = eye[:, 3:4]
+            P = eye[:, :3] / np.where(w != 0, w, 1.0)
+            front, back = self._vertex_materials(n, colors, events, begin_state)
+            front, back = self._mesa_shininess(front, back, events)
+            lit = dict(P=P, n=self._eye_normals(normals), front=front, back=back,
+                       lights=self.enabled_lights(), model=self.light_model())
+            if self.shade_model == C.GL_PHONG_WIN:
+                batch.phong = lit
+                batch.primary = np.zeros((n, 4))
+            else:
+                batch.lit = lit
+        else:
+            batch.primary = np.clip(colors, 0.0, 1.0)
+        self._queue(batch)
+
+    def _light_batches(self, batches: list[_Batch]) -> None:
+        """Evaluate ``shade`` for queued lit batches, one call per run sharing lights and model."""
+        i = 0
+        while i < len(batches):
+            if batches[i].lit is None:
+                i += 1
+                continue
+            first = batches[i].lit
+            j = i + 1
+            while (j < len(batches) and batches[j].lit is not None
+                   and batches[j].lit["model"] is first["model"]
+                   and _same(batches[j].lit["lights"], first["lights"])):
+                j += 1
+            group = batches[i:j]
+            lits = [b.lit for b in group]
+            sizes = [lit["P"].shape[0] for lit in lits]
+            P = np.concatenate([lit["P"] for lit in lits])
+            nrm = np.concatenate([lit["n"] for lit in lits])
+            front = _merge_materials([lit["front"] for lit in lits], sizes)
+            model, lights = first["model"], first["lights"]
+            f = shade(P, nrm, lights, front, model)
+            split = np.cumsum(sizes)[:-1]
+            parts = {"primary": f.primary,
+                     "secondary": f.secondary if model.separate_specular else None}
+            if model.two_side:
+                back = _merge_materials([lit["back"] for lit in lits], sizes)
+                b = shade(P, nrm, lights, front, model, back_material=back, back_facing=True)
+                parts["back_primary"] = b.primary
+                parts["back_secondary"] = b.secondary if model.separate_specular else None
+            for name, arr in parts.items():
+                if arr is None:
+                    continue
+                for batch, piece in zip(group, np.split(arr, split), strict=True):
+                    setattr(batch, name, piece)
+            for batch in group:
+                batch.lit = None
+            i = j
+
+    def _raster_key(self):
+        kind = {C.GL_FLAT: "flat", C.GL_SMOOTH: "smooth"}.get(self.shade_model, "phong")
+        if not self.caps[C.GL_LIGHTING] and kind == "phong":
+            kind = "smooth"
+        return (tuple(self.viewport), tuple(self.depth_range),
+                _CULL_NAMES[self.cull_face_mode] if self.caps[C.GL_CULL_FACE] else "none",
+                "ccw" if self.front_face == C.GL_CCW else "cw",
+                bool(self.caps[C.GL_DEPTH_TEST]), _FUNC_NAMES[self.depth_func],
+                bool(self.depth_mask), kind, self.color_mask)
+
+    def _queue(self, batch: _Batch) -> None:
+        key = self._raster_key()
+        if self._pending:
+            last = self._pending[-1].phong
+            if key != self._pending_key or (last is None) != (batch.phong is None) or (
+                    last is not None and (last["model"] is not batch.phong["model"]
+                                          or not _same(last["lights"], batch.phong["lights"]))):
+                self.flush()
+        self._pending_key = key
+        self._pending.append(batch)
+
+    # -- rasterization -------------------------------------------------------------
+
+    def flush(self) -> None:
+        """Rasterize everything queued."""
+        if not self._pending:
+            return
+        batches, key = self._pending, self._pending_key
+        self._pending, self._pending_key = [], None
+        self._split_quads(batches)
+        viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask = key
+        if viewport[2] == 0 or viewport[3] == 0:
+            return
+        offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
+        clip = np.concatenate([b.clip for b in batches])
+        tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
+        from phong.raster import rasterize
+
+        frags = rasterize(self._raster_target(), clip, tris, viewport=viewport,
+                          depth_range=depth_range, cull=cull, front_face=front_face,
+                          depth_test=depth_test, depth_func=func,
+                          depth_write=bool(mask and depth_test))
+        if frags.pixel.size == 0:
+            return
+        self._light_batches(batches)
+        saved = None
+        if not all(cmask):
+            keep = ~np.array(cmask)
+            saved = self.color[frags.pixel][:, keep]
+        if kind == "phong":
+            self._resolve_phong(batches, frags, tris)
+        else:
+            self._resolve(batches, offs, frags, tris, kind == "flat")
+        if saved is not None:
+            px = self.color[frags.pixel]
+            px[:, keep] = saved
+            self.color[frags.pixel] = px
+
+    def _resolve(self, batches, offs, frags, tris, flat: bool) -> None:
+        from phong.pipeline import resolve_colors
+
+        def cat(name, fallback):
+            vals = [getattr(b, name) for b in batches]
+            if all(v is None for v in vals):
+                return None
+            return np.concatenate([v if v is not None else getattr(b, fallback)
+                                   if fallback else np.zeros_like(b.primary)
+                                   for v, b in zip(vals, batches, strict=True)])
+
+        primary = np.concatenate([b.primary for b in batches])
+        secondary = cat("secondary", None)
+        back_primary = cat("back_primary", "primary")
+        back_secondary = None
+        if back_primary is not None and secondary is not None:
+            back_secondary = np.concatenate([
+                b.back_secondary if b.back_secondary is not None
+                else (b.secondary if b.secondary is not None else np.zeros_like(b.primary))
+                for b in batches])
+        flat_vertex = None
+        if flat:
+            flat_vertex = np.concatenate([b.prov + o for b, o in zip(batches, offs[:-1], strict=True)])
+        resolve_colors(self.color, frags, tris, primary, secondary, back_primary,
+                       back_secondary, flat_vertex)
+
+    def _resolve_phong(self, batches: list[_Batch], frags, tris) -> None:
+        """GL_PHONG_WIN: eye position, normal and material interpolated; shade per fragment.
+
+        The batches share lights and light model (see :meth:`_queue`).
+        """
+        from phong.pipeline import interpolate
+
+        phs = [b.phong for b in batches]
+        sizes = [p["P"].shape[0] for p in phs]
+        ph = dict(phs[0])
+        ph["P"] = np.concatenate([p["P"] for p in phs])
+        ph["n"] = np.concatenate([p["n"] for p in phs])
+        ph["front"] = _merge_materials([p["front"] for p in phs], sizes)
+        ph["back"] = _merge_materials([p["back"] for p in phs], sizes)
+        P = interpolate(frags, tris, ph["P"])
+        n = _unit(interpolate(frags, tris, ph["n"]))
+        model = ph["model"]
+
+        def at_frags(m: Material) -> Material:
+            kw = {}
+            for f in MaterialState.COLORS:
+                v = np.asarray(getattr(m, f))
+                kw[f] = interpolate(frags, tris, v) if v.ndim == 2 else v
+            s = np.asarray(m.shininess)
+            kw["shininess"] = (np.clip(interpolate(frags, tris, s[:, None])[:, 0], 0, 128)
+                               if s.ndim == 1 else float(s))
+            return Material(**kw)
+
+        front = at_frags(ph["front"])
+        back_facing = None
+        back = None
+        if model.two_side:
+            back_facing = ~frags.front_facing[frags.tri]
+            back = at_frags(ph["back"])
+        sh = shade(P, n, ph["lights"], front, model, back_material=back, back_facing=back_facing)
+        c = sh.primary + sh.secondary if model.separate_specular else sh.color
+        self.color[frags.pixel] = np.clip(c, 0.0, 1.0)
+
+    def clear(self, color: bool, depth: bool) -> None:
+        self.flush()
+        x, y, w, h = 0, 0, self.width, self.height
+        if color:
+            cc = np.clip(self.clear_color, 0.0, 1.0)
+            if all(self.color_mask):
+                self.color[:] = cc
+            else:
+                img = self.color.reshape(self.height, self.width, 4)
+                for i, m in enumerate(self.color_mask):
+                    if m:
+                        img[y:y + h, x:x + w, i] = cc[i]
+        if depth and self.depth_mask:
+            d = float(np.clip(self.clear_depth, 0.0, 1.0))
+            if self._target is not None:
+                self._target.clear_depth(d)
+            else:
+                self._depth_fallback[:] = d
+
+
+# ---------------------------------------------------------------------------
+# The current context.
+
+_current: Context | None = None
+
+
+def current() -> Context:
+    """The current context, created (300×300, GLUT's default window size) on first use."""
+    global _current
+    if _current is None:
+        _current = Context(300, 300, make_current=False)
+    return _current
+
+
+def set_current(ctx: Context | None) -> None:
+    global _current
+    _current = ctx
+
+
+def make_context(width: int, height: int) -> Context:
+    """A new context of width × height, made current."""
+    return Context(width, height, make_current=True)

@@ -1,0 +1,97 @@
+"""Argument and result conversions, as GL and PyOpenGL do them.
+
+GL 2.1 Table 2.9 maps an integer colour component c of b bits to float:
+unsigned ``c / (2^b − 1)``, signed ``(2c + 1) / (2^b − 1)`` (so the largest
+positive integer → 1.0, the most negative → −1.0; measured on Mesa 22.3.6).
+Queries map back as Mesa does: colours ``(GLint)(2147483647.0 · f)``, other
+floats rounded half away from zero or truncated (per query, measured).
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+
+from phong.gl import _constants as C
+
+# GL type enum -> numpy dtype.
+DTYPES = {
+    C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
+    C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
+    C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64,
+}
+
+
+def signed_to_float(values, bits: int) -> np.ndarray:
+    """(2c + 1) / (2^bits − 1), GL 2.1 Table 2.9."""
+    return (2.0 * np.asarray(values, dtype=np.float64) + 1.0) / float(2**bits - 1)
+
+
+def unsigned_to_float(values, bits: int) -> np.ndarray:
+    return np.asarray(values, dtype=np.float64) / float(2**bits - 1)
+
+
+def normalize_int_array(a: np.ndarray) -> np.ndarray:
+    """An integer array of its own dtype as normalized floats; float arrays pass through."""
+    kind = a.dtype.kind
+    bits = a.dtype.itemsize * 8
+    if kind == "i":
+        return signed_to_float(a, bits)
+    if kind == "u":
+        return unsigned_to_float(a, bits)
+    return a.astype(np.float64)
+
+
+def as_array(params, dtype=np.float64) -> np.ndarray:
+    """A flat array from a scalar, sequence, NumPy array, ctypes array or buffer."""
+    if isinstance(params, np.ndarray):
+        return params.ravel().astype(dtype, copy=False)
+    if isinstance(params, ctypes.Array):
+        return np.ctypeslib.as_array(params).ravel().astype(dtype)
+    if isinstance(params, (bytes, bytearray, memoryview)):
+        return np.frombuffer(params, dtype=dtype).copy()
+    return np.asarray(params, dtype=dtype).ravel()
+
+
+def raw_array(pointer, dtype) -> np.ndarray:
+    """The data of a GL array pointer as a flat array of ``dtype`` (no copy when possible)."""
+    if isinstance(pointer, np.ndarray):
+        if pointer.dtype == dtype:
+            return pointer
+        return pointer.astype(dtype)
+    if isinstance(pointer, ctypes.Array):
+        a = np.ctypeslib.as_array(pointer)
+        return a if a.dtype == dtype else a.astype(dtype)
+    if isinstance(pointer, (bytes, bytearray, memoryview)):
+        return np.frombuffer(pointer, dtype=dtype)
+    return np.asarray(pointer, dtype=dtype)
+
+
+def float_to_int(values) -> np.ndarray:
+    """Mesa's FLOAT_TO_INT for colour-like queries: (GLint)(2147483647.0 · f), truncated.
+
+    Values outside the int32 range give INT_MIN, as the x86 conversion does.
+    """
+    v = np.asarray(values, dtype=np.float32).astype(np.float64) * 2147483647.0
+    out = np.trunc(v)
+    bad = ~np.isfinite(out) | (out > 2147483647.0) | (out < -2147483648.0)
+    out = np.where(bad, -2147483648.0, out)
+    return out.astype(np.int32)
+
+
+def iround(values) -> np.ndarray:
+    """Mesa's IROUND: round half away from zero."""
+    v = np.asarray(values, dtype=np.float32).astype(np.float64)
+    return np.trunc(np.where(v >= 0, v + 0.5, v - 0.5)).astype(np.int32)
+
+
+def trunc_int(values) -> np.ndarray:
+    return np.trunc(np.asarray(values, dtype=np.float32).astype(np.float64)).astype(np.int32)
+
+
+def result(arr: np.ndarray):
+    """PyOpenGL's return convention: a 1-element result is a NumPy scalar, else an array."""
+    if arr.size == 1 and arr.ndim <= 1:
+        return arr.reshape(-1)[0]
+    return arr

@@ -1,0 +1,96 @@
+"""GL state records: one light, one material face, with GL's initial values.
+
+Values are stored as float32, as GL implementations (Mesa) store them, so that
+glGet* returns what Mesa returns (e.g. glGetLightiv of 0.2 → 429496735).
+Tables: GL 2.1 Table 6.10–6.11 (lighting state); GL-LIGHTING.md §2.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from phong.lighting import Light, Material
+
+_F = np.float32
+
+
+def _v(*xs: float) -> np.ndarray:
+    return np.array(xs, dtype=_F)
+
+
+class LightState:
+    """GL_LIGHTi state; position and spot direction already in eye space."""
+
+    __slots__ = ("ambient", "diffuse", "specular", "position", "spot_direction",
+                 "spot_exponent", "spot_cutoff", "constant", "linear", "quadratic", "_light")
+
+    def __init__(self, index: int) -> None:
+        white = index == 0
+        self.ambient = _v(0, 0, 0, 1)
+        self.diffuse = _v(1, 1, 1, 1) if white else _v(0, 0, 0, 1)
+        self.specular = _v(1, 1, 1, 1) if white else _v(0, 0, 0, 1)
+        self.position = _v(0, 0, 1, 0)
+        self.spot_direction = _v(0, 0, -1)
+        self.spot_exponent = _F(0)
+        self.spot_cutoff = _F(180)
+        self.constant = _F(1)
+        self.linear = _F(0)
+        self.quadratic = _F(0)
+        self._light: Light | None = None
+
+    def copy(self) -> LightState:
+        new = LightState.__new__(LightState)
+        for name in self.__slots__:
+            v = getattr(self, name)
+            setattr(new, name, v.copy() if isinstance(v, np.ndarray) else v)
+        return new
+
+    def light(self) -> Light:
+        """This state as a :class:`phong.lighting.Light` (eye space), cached until changed."""
+        if self._light is None:
+            k0, k1, k2 = float(self.constant), float(self.linear), float(self.quadratic)
+            if self.position[3] != 0 and k0 == k1 == k2 == 0.0:
+                # GL divides by zero here (infinite attenuation factor); the core
+                # refuses the light, so stand in the smallest positive constant.
+                k0 = float(np.finfo(np.float32).tiny)
+            self._light = Light(
+                ambient=self.ambient.astype(np.float64),
+                diffuse=self.diffuse.astype(np.float64),
+                specular=self.specular.astype(np.float64),
+                position=self.position.astype(np.float64),
+                spot_direction=self.spot_direction.astype(np.float64),
+                spot_exponent=float(self.spot_exponent),
+                spot_cutoff=float(self.spot_cutoff),
+                constant_attenuation=k0, linear_attenuation=k1, quadratic_attenuation=k2,
+            )
+        return self._light
+
+
+class MaterialState:
+    """One face's glMaterial state."""
+
+    __slots__ = ("ambient", "diffuse", "specular", "emission", "shininess", "color_indexes")
+
+    COLORS = ("ambient", "diffuse", "specular", "emission")
+
+    def __init__(self) -> None:
+        self.ambient = _v(0.2, 0.2, 0.2, 1)
+        self.diffuse = _v(0.8, 0.8, 0.8, 1)
+        self.specular = _v(0, 0, 0, 1)
+        self.emission = _v(0, 0, 0, 1)
+        self.shininess = _F(0)
+        self.color_indexes = _v(0, 1, 1)
+
+    def copy(self) -> MaterialState:
+        new = MaterialState.__new__(MaterialState)
+        for name in self.__slots__:
+            v = getattr(self, name)
+            setattr(new, name, v.copy() if isinstance(v, np.ndarray) else v)
+        return new
+
+    def material(self) -> Material:
+        return Material(ambient=self.ambient.astype(np.float64),
+                        diffuse=self.diffuse.astype(np.float64),
+                        specular=self.specular.astype(np.float64),
+                        emission=self.emission.astype(np.float64),
+                        shininess=float(self.shininess))
