@@ -478,3 +478,27 @@ def test_quad_diagonal_per_draw_path(ctx, kind, flat_lit, split):
     quad_area, triangle_area = 40 * 10, 40 * 40 / 2  # shoelace areas in pixels
     expected = quad_area if split == "0-2" else triangle_area
     assert abs(covered - expected) < 40, (covered, expected)
+
+
+@pytest.mark.parametrize("material_at,expected", [
+    (None, ["1-3"] * 4),          # one draw, vertex 0 outside: all quads take the 1-3 split
+    (7, ["1-3", "0-2", "0-2", "0-2"]),  # Mesa flushes quad 0 alone; quads 1.. are a new draw
+    (8, ["1-3", "1-3", "0-2", "0-2"]),
+    (0, ["1-3"] * 4),             # before any vertex: no split
+])
+def test_mid_primitive_material_splits_the_mesa_draw(ctx, material_at, expected):
+    setup_ortho()
+    glBegin(GL_QUADS)
+    for k in range(16):
+        if k == material_at:
+            glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, (0.9, 0.1, 0.2, 1))
+        q, corner = divmod(k, 4)
+        x = [0, 10, 10, 0][corner] + 10 * q
+        y = [0, 0, 40, 40][corner]
+        glVertex2f(-20 if k == 0 else x, y)  # vertex 0 is outside the view volume
+    glEnd()
+    batch = ctx._pending[-1]
+    ctx._split_quads([batch])
+    got = ["1-3" if tuple(batch.tris[2 * q]) == (4 * q, 4 * q + 1, 4 * q + 3) else "0-2"
+           for q in range(4)]
+    assert got == expected

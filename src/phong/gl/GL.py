@@ -396,6 +396,17 @@ def _material(ctx, face, pname, v: np.ndarray, integer: bool) -> None:
         raise Fail(GL_INVALID_VALUE)
     tracked_fields, tracked_faces = ctx._tracked()
     begin = ctx.begin_mode is not None
+    fields = _MAT_COLORS.get(pname, ("shininess" if pname == GL_SHININESS else "indexes",))
+    attrs = {(name, f) for name in faces for f in fields
+             if not (f in tracked_fields and any(getattr(ctx, name) is t for t in tracked_faces))}
+    # Mesa's vbo: a material attribute new to the vertex format flushes the vertices
+    # so far (mid-primitive: splits the draw; outside glBegin/glEnd: ends the draw).
+    if ctx.activate_attributes(attrs):
+        if begin and ctx._v:
+            ctx._quad_splits.append(len(ctx._v))
+        elif not begin:
+            ctx.draw_epoch += 1
+            ctx.activate_attributes(attrs)
     if begin and ctx._mat_at_begin is None:
         ctx._mat_at_begin = {"front": ctx.front.copy(), "back": ctx.back.copy()}
     for name in faces:
@@ -862,7 +873,7 @@ def glBegin(ctx, mode):
     if ctx.begin_mode is not None:
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
-    ctx._v, ctx._n, ctx._c = [], [], []
+    ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._mat_events, ctx._mat_at_begin = [], None
 
 
@@ -884,7 +895,7 @@ def glEnd(ctx):
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
-    ctx.submit(mode, obj, nrm, col, events, begin_state)
+    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits)
 
 
 def _end_compile_hook(ctx):

@@ -39,6 +39,7 @@ Internal API for GLU / GLUT (``phong.gl.GLU``, ``phong.gl.GLUT``) and the runner
   ``.projection`` (current 4×4 float64 matrices, math convention),
   ``.double_buffered`` (bool, reported by glGetBooleanv(GL_DOUBLEBUFFER); GLUT
   sets it for GLUT_DOUBLE).
+- ``phong.gl.run_program`` (lazy re-export of ``phong.gl._run.run_program``).
 - ``phong.gl.GL._mult_matrix(m4x4)``: multiply the current matrix by a 4×4
   math-convention matrix (what gluPerspective / gluLookAt need), with GL's
   checks (GL_INVALID_OPERATION inside glBegin/glEnd, display-list compilation).

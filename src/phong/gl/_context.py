@@ -140,8 +140,8 @@ class _Batch:
     back_secondary: np.ndarray | None = None
     phong: dict | None = None        # GL_PHONG_WIN: per-vertex P, n, materials, lights, model
     lit: dict | None = None          # lighting inputs, shaded at flush time
-    quad_run: int | None = None      # GL_QUADS: the Mesa primitive this batch merges into
-    quad_clipped: bool = False       # drawn through llvmpipe's pipeline path (see _split_quads)
+    quad_run: np.ndarray | None = None   # GL_QUADS: (Q,) the Mesa draw each quad belongs to
+    quad_flag: np.ndarray | None = None  # (Q,) the quad sends its draw down llvmpipe's pipeline
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -285,6 +285,21 @@ class Context:
         self.draw_epoch = 0            # bumped by every state-changing GL call (Mesa's flush)
         self._quad_runs = 0
         self._last_quad_key = None
+        self._quad_splits: list[int] = []
+        self._active_attrs: set = set()   # material attributes in Mesa's vertex format
+        self._active_epoch = -1
+
+    def activate_attributes(self, attrs: set) -> bool:
+        """Add material attributes to Mesa's immediate-mode vertex format (reset by a flush).
+
+        True when one of them is new — between glBegin and glEnd after a vertex, that
+        makes Mesa flush the vertices so far as a separate draw.
+        """
+        if self._active_epoch != self.draw_epoch:
+            self._active_attrs, self._active_epoch = set(), self.draw_epoch
+        new = not attrs <= self._active_attrs
+        self._active_attrs |= attrs
+        return new
 
     @property
     def in_begin_end(self) -> bool:
@@ -427,18 +442,25 @@ class Context:
 
     # -- submission ----------------------------------------------------------------
 
-    def _quad_run(self, immediate: bool) -> int:
-        """Which Mesa primitive a GL_QUADS batch belongs to.
+    def _quad_runs_for(self, nq: int, immediate: bool, splits) -> np.ndarray:
+        """The Mesa draw each of nq quads of a GL_QUADS batch belongs to, (nq,) int.
 
         Mesa's vbo merges consecutive glBegin(GL_QUADS)/glEnd blocks into one
-        primitive until a state change flushes it (``draw_epoch``, counted by the
-        GL entry points); each glDrawArrays/glDrawElements is its own.
+        draw until a state change flushes it (``draw_epoch``, counted by the GL
+        entry points); each glDrawArrays/glDrawElements is its own. A material
+        attribute first set between glBegin and glEnd after some vertices (vertex
+        index k in ``splits``) makes the vbo flush what it has: the quads before
+        k // 4 end the current draw and the rest start a new one (measured).
         """
         key = (self.draw_epoch, "immediate") if immediate else None
         if key is None or key != self._last_quad_key:
             self._quad_runs += 1
+        runs = np.full(nq, self._quad_runs, dtype=np.int64)
+        for q in sorted({k // 4 for k in splits if k > 0 and k // 4 < nq}):
+            self._quad_runs += 1
+            runs[q:] = self._quad_runs
         self._last_quad_key = key
-        return self._quad_runs
+        return runs
 
     def _split_quads(self, batches: list[_Batch]) -> None:
         """Re-split quads as llvmpipe does for primitives that need clipping (measured).
@@ -453,16 +475,25 @@ class Context:
         the first split, and quad strips and polygons are split the same way on
         every path. The provoking vertex (3) is the same either way.
         """
-        runs = {b.quad_run for b in batches if b.quad_run is not None and b.quad_clipped}
+        flagged = [b.quad_run[b.quad_flag] for b in batches if b.quad_run is not None]
+        if not flagged:
+            return
+        runs = np.unique(np.concatenate(flagged))
         for b in batches:
-            if b.quad_run in runs:
-                q = b.tris[0::2, 0]
-                b.tris = np.stack([np.stack([q, q + 1, q + 3], 1), np.stack([q + 1, q + 2, q + 3], 1)],
-                                  axis=1).reshape(-1, 3)
+            if b.quad_run is None:
+                continue
+            sel = np.isin(b.quad_run, runs)
+            if not sel.any():
+                continue
+            q = b.tris[0::2, 0][sel]
+            t = b.tris.reshape(-1, 2, 3).copy()
+            t[sel, 0] = np.stack([q, q + 1, q + 3], 1)
+            t[sel, 1] = np.stack([q + 1, q + 2, q + 3], 1)
+            b.tris = t.reshape(-1, 3)
 
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
-               indexed: bool = False) -> None:
+               indexed: bool = False, splits=()) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex.
 
         Everything lighting depends on is captured now (eye-space P and n, the
@@ -477,12 +508,13 @@ class Context:
         clip = eye @ self.projection.T
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None)
         if mode == C.GL_QUADS:
-            batch.quad_run = self._quad_run(immediate)
+            nq = tris.shape[0] // 2
+            batch.quad_run = self._quad_runs_for(nq, immediate, splits)
             w = clip[:, 3:4]
-            batch.quad_clipped = bool(
-                indexed or self.list_depth > 0
-                or (self.shade_model == C.GL_FLAT and self.caps[C.GL_LIGHTING])
-                or np.any(np.abs(clip[:, :3]) > w))
+            outside = np.any(np.abs(clip[:, :3]) > w, axis=1)[: 4 * nq].reshape(nq, 4).any(1)
+            always = bool(indexed or self.list_depth > 0
+                          or (self.shade_model == C.GL_FLAT and self.caps[C.GL_LIGHTING]))
+            batch.quad_flag = outside | always
         if self.caps[C.GL_LIGHTING]:
             w = eye[:, 3:4]
             P = eye[:, :3] / np.where(w != 0, w, 1.0)
