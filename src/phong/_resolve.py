@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong._threads import n_threads, ranges, run_parts
+from phong._threads import n_threads, ranges, ro, run_parts
 
 _PARALLEL_MIN = 32768  # rows below which one thread is faster
 
@@ -88,12 +88,17 @@ def _run(kernel, n: int, work: int, *args) -> None:
     run_parts(kernel, [args + r for r in parts])
 
 
+def _in(a: np.ndarray, dtype) -> np.ndarray:
+    """A kernel input: C-contiguous, of dtype, read-only (one specialization per kernel)."""
+    return ro(np.ascontiguousarray(a, dtype=dtype))
+
+
 def rgba8(color_gl: np.ndarray) -> np.ndarray:
     """(H, W, 4) float in GL orientation (row 0 = bottom) → uint8 image, row 0 = top."""
     color_gl = np.ascontiguousarray(color_gl, dtype=np.float32)
     out = np.empty(color_gl.shape, dtype=np.uint8)
     H, W = color_gl.shape[:2]
-    _run(to_rgba8_flipped, H, H * W, color_gl, out)
+    _run(to_rgba8_flipped, H, H * W, ro(color_gl), out)
     return out
 
 
@@ -102,9 +107,8 @@ def interpolate(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray,
     """(P, k) float32 attributes at fragments from per-vertex (V, k) ones."""
     attr = np.ascontiguousarray(attr, dtype=np.float32)
     out = np.empty((tri.shape[0], attr.shape[1]), dtype=np.float32)
-    _run(interpolate_rows, tri.shape[0], tri.shape[0], np.ascontiguousarray(tri, dtype=np.int64),
-         np.ascontiguousarray(bary, dtype=np.float32),
-         np.ascontiguousarray(triangles, dtype=np.int64), attr, out)
+    _run(interpolate_rows, tri.shape[0], tri.shape[0], _in(tri, np.int64), _in(bary, np.float32),
+         _in(triangles, np.int64), ro(attr), out)
     return out
 
 
@@ -112,10 +116,9 @@ def position_normal(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray, P:
                     n: np.ndarray) -> np.ndarray:
     """(F, 6) float64: interpolated eye position and renormalized normal at each fragment."""
     out = np.empty((tri.shape[0], 6), dtype=np.float64)
-    _run(interpolate_position_normal, tri.shape[0], tri.shape[0],
-         np.ascontiguousarray(tri, dtype=np.int64), np.ascontiguousarray(bary, dtype=np.float32),
-         np.ascontiguousarray(triangles, dtype=np.int64), np.ascontiguousarray(P, dtype=np.float32),
-         np.ascontiguousarray(n, dtype=np.float32), out)
+    _run(interpolate_position_normal, tri.shape[0], tri.shape[0], _in(tri, np.int64),
+         _in(bary, np.float32), _in(triangles, np.int64), _in(P, np.float32),
+         _in(n, np.float32), out)
     return out
 
 
@@ -123,12 +126,11 @@ def gather(index: np.ndarray, values: np.ndarray) -> np.ndarray:
     """(P, k) float32 rows of ``values`` (V, k) picked by ``index`` (P,)."""
     values = np.ascontiguousarray(values, dtype=np.float32)
     out = np.empty((index.shape[0], values.shape[1]), dtype=np.float32)
-    _run(gather_rows, index.shape[0], index.shape[0],
-         np.ascontiguousarray(index, dtype=np.int64), values, out)
+    _run(gather_rows, index.shape[0], index.shape[0], _in(index, np.int64), ro(values), out)
     return out
 
 
 def scatter(pixel: np.ndarray, values: np.ndarray, out: np.ndarray, clamp: bool = True) -> None:
     """Write (P, k) ``values`` (clamped to [0, 1] by default) into rows ``pixel`` of ``out``."""
-    _run(scatter_rows, pixel.shape[0], pixel.shape[0], np.ascontiguousarray(pixel, dtype=np.int64),
-         np.ascontiguousarray(values, dtype=np.float32), out, clamp)
+    _run(scatter_rows, pixel.shape[0], pixel.shape[0], _in(pixel, np.int64),
+         _in(values, np.float32), out, bool(clamp))

@@ -13,9 +13,24 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-__all__ = ["n_threads", "run_parts", "ranges", "interleave"]
+from phong import _warmup
+
+__all__ = ["n_threads", "run_parts", "ranges", "interleave", "ro"]
 
 _POOL: ThreadPoolExecutor | None = None
+
+
+def ro(a: np.ndarray) -> np.ndarray:
+    """A read-only view of a (no copy), for kernel inputs.
+
+    Numba specializes a kernel on each argument's writeable flag, and every
+    specialization costs its full compile time on a cold cache. Callers pass
+    their inputs through ro() so that a kernel compiles once, whether an input
+    came from a read-only Mesh array or from a fresh buffer.
+    """
+    v = a.view()
+    v.flags.writeable = False
+    return v
 
 
 def n_threads() -> int:
@@ -32,6 +47,7 @@ def n_threads() -> int:
 def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
     """kernel(*p) for every p in parts, concurrently; the calling thread takes parts[0]."""
     global _POOL
+    _warmup.wait_for(kernel)  # cold cache: the helper process may be compiling it
     if len(parts) == 1:
         kernel(*parts[0])
         return

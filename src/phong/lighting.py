@@ -30,7 +30,7 @@ from typing import Literal
 import numpy as np
 from numba import njit
 
-from phong._threads import n_threads, ranges, run_parts
+from phong._threads import n_threads, ranges, ro, run_parts
 
 __all__ = [
     "Light",
@@ -297,13 +297,28 @@ def attenuation(d: float, k0: float, k1: float, k2: float) -> float:
 
 
 @njit(cache=True, inline="always")
+def power(x: float, m: float) -> float:
+    """x^m for x ≥ 0 with 0^0 = 1; integral m (the usual shininess) by repeated squaring."""
+    k = int(m)
+    if k != m:
+        return x**m
+    r = 1.0
+    while k > 0:
+        if k & 1:
+            r *= x
+        x *= x
+        k >>= 1
+    return r
+
+
+@njit(cache=True, inline="always")
 def spot_factor(cos_angle: float, cos_cutoff: float, exponent: float, has_cone: bool) -> float:
     """spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), 0 outside, 1 without a cone."""
     if not has_cone:
         return 1.0
     if cos_angle < cos_cutoff:
         return 0.0
-    return max(cos_angle, 0.0) ** exponent
+    return power(max(cos_angle, 0.0), exponent)
 
 
 @njit(cache=True, inline="always")
@@ -390,7 +405,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
                     cos_s = max(nx * Sx + ny * Sy + nz * Sz, 0.0)
                 else:
                     cos_s = max(Sx * Vx + Sy * Vy + Sz * Vz, 0.0)
-                f = scale * cos_s ** m  # 0^0 = 1
+                f = scale * power(cos_s, m)  # 0^0 = 1
             ar += scale * mat[_KA] * lt[_AMB]
             ag += scale * mat[_KA + 1] * lt[_AMB + 1]
             ab += scale * mat[_KA + 2] * lt[_AMB + 2]
@@ -504,7 +519,7 @@ def sample_light(light: Light, P: np.ndarray) -> LightSample:
     """L, d, att and spot of ``light`` at eye-space points P (N, 3), as shade() computes them."""
     P = _points(P)
     out = np.empty((P.shape[0], 6), dtype=P.dtype)
-    _sample_kernel(_light_row(light), P, out)
+    _sample_kernel(ro(_light_row(light)), ro(P), out)
     return LightSample(L=out[:, :3], distance=out[:, 3], attenuation=out[:, 4], spot=out[:, 5])
 
 
@@ -513,7 +528,7 @@ def half_vector(L: np.ndarray, V: np.ndarray) -> np.ndarray:
     L = _points(L)
     V = np.ascontiguousarray(np.broadcast_to(V, L.shape), dtype=L.dtype)
     out = np.empty_like(L)
-    _specular_vector_kernel(L, L, V, True, out)
+    _specular_vector_kernel(ro(L), ro(L), ro(V), True, out)
     return out
 
 
@@ -522,7 +537,7 @@ def reflect(L: np.ndarray, n: np.ndarray) -> np.ndarray:
     L = _points(L)
     n = np.ascontiguousarray(np.broadcast_to(n, L.shape), dtype=L.dtype)
     out = np.empty_like(L)
-    _specular_vector_kernel(L, n, n, False, out)
+    _specular_vector_kernel(ro(L), ro(n), ro(n), False, out)
     return out
 
 
@@ -587,8 +602,9 @@ def shade(
     flags = np.array([model.local_viewer, model.two_side, model.separate_specular,
                       model.specular_model == "blinn"], dtype=np.bool_)
     out = np.empty((7 if terms else 3, N, 4), dtype=np.float32)
-    args = (P, n, table, front, back, np.int64(front.shape[0] > 1), bf,
-            np.asarray(model.ambient, dtype=np.float64), flags, out)
+    # inputs as read-only views: one compiled specialization of the kernel
+    args = (ro(P), ro(n), ro(table), ro(front), ro(back), np.int64(front.shape[0] > 1), ro(bf),
+            ro(np.ascontiguousarray(model.ambient, dtype=np.float64)), ro(flags), out)
     # Points are independent: split them over threads (the kernel releases the GIL).
     parts = ranges(N, n_threads() if N >= _PARALLEL_MIN else 1)
     run_parts(_shade_kernel, [args + r for r in parts])

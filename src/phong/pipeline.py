@@ -16,7 +16,7 @@ from typing import Literal
 
 import numpy as np
 
-from phong import _resolve, transforms
+from phong import _resolve, _vertex, _warmup, transforms
 from phong.frame import TERMS, Frame
 from phong.lighting import Light, LightModel, Material, Shading, shade
 from phong.mesh import Mesh
@@ -174,6 +174,7 @@ class Renderer:
     def __init__(self, width: int = 512, height: int = 512) -> None:
         self.width, self.height = _check_size(width, height)
         self.target = RasterTarget(self.width, self.height)
+        _warmup.start()  # cold cache: compile kernels in a helper process while we work
 
     def render(
         self,
@@ -355,17 +356,13 @@ def render(mesh, lights: Sequence[Light] | Light = (Light(),), material: Materia
 def vertex_stage(mesh: Mesh, modelview: np.ndarray,
                  projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Eye-space positions (V, 3) float32 and clip coordinates (V, 4) float64 (GL 2.1 §2.11)."""
-    V = mesh.vertices
-    P4 = V @ modelview[:3, :3].T + modelview[:3, 3]
-    clip = (P4 @ projection[:3, :3].T + projection[:3, 3]).astype(np.float64)
-    clip = np.concatenate([clip, (P4 @ projection[3, :3] + projection[3, 3])[:, None]], axis=1)
-    return P4.astype(np.float32), clip
+    return _vertex.positions(mesh.vertices, modelview, projection)
 
 
 def eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str = "angle") -> np.ndarray:
     """Unit eye-space vertex normals (V, 3) float32: through the inverse-transpose (§2.11.3)."""
     n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(weights)
-    return _unit(n @ transforms.normal_matrix(modelview).T).astype(np.float32)
+    return _vertex.unit_normals(n, transforms.normal_matrix(modelview))
 
 
 def flat_inputs(P_eye: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -24,7 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong._threads import interleave, n_threads, ranges, run_parts
+from phong import _warmup
+from phong._threads import interleave, n_threads, ranges, ro, run_parts
 from phong.raster._clip import clip_triangles, transform_vertices
 from phong.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
 from phong.raster.target import RasterTarget
@@ -136,6 +137,7 @@ def rasterize(
     """Rasterize (T,3) triangles of (V,4) clip-space vertices into target, in submission
     order, as GL does; returns the Fragments written (see the raster/ contract).
     """
+    _warmup.start()  # cold cache: a helper process compiles the later kernels meanwhile
     if viewport is None and isinstance(target, RasterTarget):
         viewport = (0, 0, target.width, target.height)
     clip, tris, (vx, vy, vw, vh), (zn, zf) = _check_inputs(
@@ -147,6 +149,8 @@ def rasterize(
     if not depth_test:  # GL: no test and no depth write when the test is disabled
         func, write = DEPTH_FUNCS["always"], False
 
+    # read-only views: one compiled specialization whatever the caller's flags
+    clip, tris = ro(clip), ro(tris)
     V, T = clip.shape[0], tris.shape[0]
     W, H = target.width, target.height
     region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
@@ -194,13 +198,13 @@ def rasterize(
     s_status = np.empty(nst, np.int8)
     s_bbox = np.empty((nst, 4), np.int32)
     if nst:
-        sclip, sweight, stris = sclip[:nsv], sweight[:nsv], stris[:nst]
+        sclip, sweight, stris = ro(sclip[:nsv]), sweight[:nsv], ro(stris[:nst])
         transform_vertices(sclip, sverts, s_out, vp, kx, ky, True, 0, nsv)
         s_out[:] = 0
         setup_triangles(stris, sverts, s_out, sclip, region, False, False, True,
                         s_status, np.empty(nst, np.bool_), s_bbox, 0, nst)
         # one triangle list for the tile kernels: sub-triangles index the appended vertices
-        tris_all = np.concatenate([tris, stris + V])
+        tris_all = ro(np.concatenate([tris, stris + V]))
     else:
         tris_all = tris
 

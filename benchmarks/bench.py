@@ -1,0 +1,478 @@
+#!/usr/bin/env python
+"""phong vs Mesa llvmpipe, side by side, in one process: ``make bench``.
+
+What is timed, per frame (time.perf_counter around exactly this, nothing else):
+
+- phong: ``Renderer.render(mesh, lights, material, camera=..., shading=..., cull=...,
+  terms=False).rgba8`` — the whole render (vertex transform, lighting, clipping,
+  setup, binning, rasterization, resolve, shading, the Frame's buffers) plus the
+  conversion to an (H, W, 4) uint8 RGBA image. The Renderer (and so its depth and
+  scratch buffers) is reused across frames, as an application would.
+- llvmpipe: ``glClear(COLOR|DEPTH)`` + one ``glDrawElements`` of the mesh from VBOs
+  + ``glFinish`` + ``glReadPixels(RGBA, UNSIGNED_BYTE)`` into a preallocated array,
+  in a compatibility context on an EGL surfaceless display, drawing into an
+  RGBA8 + DEPTH24 FBO; fixed-function lighting (GL_SMOOTH / GL_FLAT), or for the
+  phong rows the GLSL 1.20 per-fragment program of ``phong.reference.glsl``.
+
+Not timed: building the mesh, uploading it, setting GL state, the warm-up frames.
+The two renderers alternate frame by frame (A B A B ...) after the warm-up, so a
+burst of machine noise hits both; each row reports the median of ``--frames``
+frames. LP_NUM_THREADS is set to phong's thread count (numba.get_num_threads(), and the
+raster's thread pool where it has one) before Mesa starts, so
+both renderers get the same number of threads.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import _scenes  # noqa: E402
+from _scenes import Scene  # noqa: E402
+
+TIMED = (
+    "phong: Renderer.render(..., terms=False).rgba8 (full render + RGBA8 image); "
+    "llvmpipe: glClear + glDrawElements (VBOs) + glFinish + glReadPixels(RGBA8). "
+    "Alternating A B per frame after warm-up; median of N frames."
+)
+
+
+# ---------------------------------------------------------------------------
+# One row
+
+
+@dataclasses.dataclass
+class Row:
+    scene: Scene
+    triangles: int
+    phong_ms: list[float]
+    gl_ms: list[float] | None
+    coverage_phong: float
+    coverage_gl: float | None
+    mean_abs_diff: float | None   # RGB, 0..255, over pixels either renderer covered
+    frac_diff_gt2: float | None   # fraction of those pixels with a channel off by > 2
+
+    @property
+    def phong(self) -> float:
+        return statistics.median(self.phong_ms)
+
+    @property
+    def gl(self) -> float | None:
+        return statistics.median(self.gl_ms) if self.gl_ms else None
+
+    @property
+    def ratio(self) -> float | None:
+        return self.phong / self.gl if self.gl else None
+
+    def as_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["scene"] = dataclasses.asdict(self.scene) | {"label": self.scene.label}
+        d.update(phong_median_ms=self.phong, gl_median_ms=self.gl, ratio=self.ratio)
+        return d
+
+
+_renderers: dict[int, object] = {}
+
+
+def _renderer(size: int):
+    from phong.pipeline import Renderer
+
+    if size not in _renderers:
+        _renderers.clear()  # one size at a time: the 4096² buffers are large
+        _renderers[size] = Renderer(size, size)
+    return _renderers[size]
+
+
+def _compare(a, b) -> tuple[float, float | None, float | None, float | None]:
+    """Coverage of a, coverage of b, mean |a-b| and fraction off by > 2 (over the union)."""
+    import numpy as np
+
+    ca = a[..., :3].max(axis=-1) > 0
+    if b is None:
+        return float(ca.mean()), None, None, None
+    cb = b[..., :3].max(axis=-1) > 0
+    union = ca | cb
+    d = np.abs(a[..., :3].astype(np.int16) - b[..., :3].astype(np.int16))[union]
+    return (float(ca.mean()), float(cb.mean()), float(d.mean()) if d.size else 0.0,
+            float((d.max(axis=-1) > 2).mean()) if d.size else 0.0)
+
+
+def bench_row(scene: Scene, frames: int, warmup: int, use_gl: bool,
+              glsl: str = "reference") -> Row:
+    mesh, lights, material, kw = _scenes.phong_args(scene)
+    renderer = _renderer(scene.size)
+
+    def phong_frame():
+        return renderer.render(mesh, lights, material, **kw).rgba8
+
+    gl = None
+    if use_gl:
+        import _llvmpipe
+
+        gl = _llvmpipe.LlvmpipeScene(scene, glsl)
+    try:
+        for _ in range(warmup):
+            phong_frame()
+            if gl is not None:
+                gl.frame()
+        tp, tg = [], []
+        clock = time.perf_counter
+        img_p = img_g = None
+        for _ in range(frames):
+            t0 = clock()
+            img_p = phong_frame()
+            t1 = clock()
+            tp.append((t1 - t0) * 1e3)
+            if gl is not None:
+                t0 = clock()
+                img_g = gl.frame()
+                t1 = clock()
+                tg.append((t1 - t0) * 1e3)
+        if img_g is not None:
+            img_g = img_g[::-1]  # glReadPixels rows are bottom-up; Frame's are top-down
+        cov_p, cov_g, mad, frac = _compare(img_p, img_g)
+    finally:
+        if gl is not None:
+            gl.close()
+    return Row(scene, int(len(mesh.triangles)), tp, tg or None, cov_p, cov_g, mad, frac)
+
+
+# ---------------------------------------------------------------------------
+# Fresh processes: first image and peak RSS
+
+
+def _child(args: list[str], env: dict[str, str] | None = None) -> tuple[dict, float]:
+    t0 = time.time()
+    p = subprocess.run([sys.executable, str(HERE / "_child.py"), *args], capture_output=True,
+                       text=True, env=env, timeout=900)
+    if p.returncode != 0:
+        raise RuntimeError(f"_child.py {' '.join(args)} failed:\n{p.stderr[-4000:]}")
+    return json.loads(p.stdout.strip().splitlines()[-1]), t0
+
+
+def first_image(scene: Scene, cold: bool) -> list[dict]:
+    """[cold?, warm] time-to-first-image records in fresh processes.
+
+    cold: NUMBA_CACHE_DIR = a new empty directory, then the warm run reuses it.
+    Otherwise both runs use the environment's cache (the first one fills it if needed).
+    """
+    args = ["first", "--tris", str(scene.tris), "--size", str(scene.size),
+            "--shading", scene.shading]
+    tmp = tempfile.mkdtemp(prefix="phong-numba-cache-") if cold else None
+    env = dict(os.environ)
+    if tmp:
+        env["NUMBA_CACHE_DIR"] = tmp
+    out = []
+    try:
+        for kind in (("cold", "warm") if cold else ("prime", "warm")):
+            rec, t0 = _child(args, env)
+            rec.update(kind=kind, scene=scene.label, spawn_to_image_s=rec["t_image"] - t0,
+                       python_start_s=rec["t_start"] - t0)
+            if kind != "prime":
+                out.append(rec)
+    finally:
+        if tmp:
+            shutil.rmtree(tmp, ignore_errors=True)
+    return out
+
+
+def peak_rss(scene: Scene, renderer: str) -> dict:
+    rec, _ = _child(["rss", "--tris", str(scene.tris), "--size", str(scene.size),
+                     "--shading", scene.shading, "--renderer", renderer])
+    rec["scene"] = scene.label
+    return rec
+
+
+# ---------------------------------------------------------------------------
+# Output
+
+
+def _fmt(v: float | None, spec: str = ".1f") -> str:
+    return "n/a" if v is None else format(v, spec)
+
+
+def _pct(v: float | None, spec: str) -> str:
+    return "n/a" if v is None else format(v, spec)
+
+
+def table(rows: list[Row]) -> str:
+    lines = ["| scene | ms/frame phong | ms/frame llvmpipe | ratio phong/llvmpipe |",
+             "|---|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r.scene.label} | {_fmt(r.phong)} | {_fmt(r.gl)} | "
+                     f"{_fmt(r.ratio, '.2f')}{'×' if r.ratio else ''} |")
+    return "\n".join(lines)
+
+
+def check_table(rows: list[Row]) -> str:
+    lines = ["| scene | triangles | coverage phong | coverage llvmpipe | mean abs diff (0-255) "
+             "| px off by > 2 | phong min–max ms | llvmpipe min–max ms |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        gl_span = f"{min(r.gl_ms):.1f}–{max(r.gl_ms):.1f}" if r.gl_ms else "n/a"
+        lines.append(
+            f"| {r.scene.label} | {r.triangles} | {r.coverage_phong:.1%} | "
+            f"{_pct(r.coverage_gl, '.1%')} | {_fmt(r.mean_abs_diff, '.2f')} | "
+            f"{_pct(r.frac_diff_gt2, '.2%')} | "
+            f"{min(r.phong_ms):.1f}–{max(r.phong_ms):.1f} | {gl_span} |")
+    return "\n".join(lines)
+
+
+def startup_table(recs: list[dict]) -> str:
+    lines = ["| scene | compile cache | spawn → first image (s) | import phong (s) "
+             "| build mesh (s) | first render (s) | second render (s) |",
+             "|---|---|---:|---:|---:|---:|---:|"]
+    for r in recs:
+        lines.append(f"| {r['scene']} | {r['kind']} | {r['spawn_to_image_s']:.2f} | "
+                     f"{r['import_s']:.2f} | {r['mesh_s']:.2f} | {r['first_render_s']:.2f} | "
+                     f"{r['second_render_s']:.3f} |")
+    return "\n".join(lines)
+
+
+def rss_table(recs: list[dict]) -> str:
+    mb = 1 / 2**20
+    lines = ["| renderer | scene | mesh (MiB) | framebuffers (MiB) | baseline peak RSS (MiB) "
+             "| peak RSS (MiB) | peak / (mesh+fb) | (peak − baseline) / (mesh+fb) |",
+             "|---|---|---:|---:|---:|---:|---:|---:|"]
+    for r in recs:
+        data = r["mesh_bytes"] + r["fb_bytes"]
+        lines.append(
+            f"| {r['renderer']} | {r['scene']} | {r['mesh_bytes'] * mb:.0f} | "
+            f"{r['fb_bytes'] * mb:.0f} | {r['baseline_peak'] * mb:.0f} | {r['peak'] * mb:.0f} | "
+            f"{r['peak'] / data:.2f}× | {(r['peak'] - r['baseline_peak']) / data:.2f}× |")
+    return "\n".join(lines)
+
+
+def plot(rows: list[Row], path: Path, title: str) -> bool:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib not installed: no plot", file=sys.stderr)
+        return False
+    series: dict[tuple[str, int, str, int], list[Row]] = {}
+    for r in rows:
+        s = r.scene
+        series.setdefault((s.shading, s.lights, s.cull, s.size), []).append(r)
+    fig, ax = plt.subplots(figsize=(7, 5), dpi=120)
+    colors = {("flat", "back"): "tab:green", ("gouraud", "back"): "tab:blue",
+              ("phong", "back"): "tab:red", ("flat", "none"): "tab:olive",
+              ("gouraud", "none"): "tab:cyan", ("phong", "none"): "tab:orange"}
+    others: list[Row] = []
+    for (shading, lights, cull, size), rs in sorted(series.items()):
+        if len(rs) < 2:  # single rows: grey markers, not a line
+            others += rs
+            continue
+        rs = sorted(rs, key=lambda r: r.triangles)
+        x = [r.triangles for r in rs]
+        tag = f"{shading}, {lights} light{'s' if lights > 1 else ''}, cull {cull}, {size}²"
+        c = colors.get((shading, cull), "k")
+        ax.plot(x, [r.phong for r in rs], "o-", color=c, label=f"phong — {tag}")
+        if all(r.gl for r in rs):
+            ax.plot(x, [r.gl for r in rs], "s--", color=c, label=f"llvmpipe — {tag}")
+    if others:
+        ax.plot([r.triangles for r in others], [r.phong for r in others], "o", color="0.6",
+                label="other rows, phong")
+        gl = [r for r in others if r.gl]
+        if gl:
+            ax.plot([r.triangles for r in gl], [r.gl for r in gl], "s", mfc="none", color="0.6",
+                    label="other rows, llvmpipe")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("triangles")
+    ax.set_ylabel("ms / frame (median)")
+    ax.set_title(title, fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return True
+
+
+def _load() -> str:
+    try:
+        return ", ".join(f"{v:.2f}" for v in os.getloadavg())
+    except OSError:
+        return "n/a"
+
+
+# ---------------------------------------------------------------------------
+
+
+def phong_threads() -> int:
+    """The threads phong renders with: Numba's count, and the raster's pool if it has one."""
+    import numba
+
+    n = numba.get_num_threads()
+    try:
+        from phong.raster import _threads
+    except ImportError:
+        return n
+    pool = _threads.n_threads()
+    if pool != n:
+        print(f"warning: Numba uses {n} threads, phong's raster pool {pool}; "
+              f"LP_NUM_THREADS = {max(n, pool)}", file=sys.stderr)
+    return max(n, pool)
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                epilog=TIMED)
+    p.add_argument("--quick", action="store_true",
+                   help="a few small rows, 3 frames, warm-cache startup only (smoke test)")
+    p.add_argument("--out", type=Path, default=None,
+                   help="directory for bench.md, bench.json and bench.png (default: out/bench)")
+    p.add_argument("--frames", type=int, default=None, help="timed frames per row (default 7)")
+    p.add_argument("--warmup", type=int, default=2, help="untimed frames per row and renderer")
+    p.add_argument("--size", type=int, default=None, help="override every row's image size")
+    p.add_argument("--only", default=None,
+                   help="keep rows whose label contains this text (e.g. '100k', 'phong')")
+    p.add_argument("--threads", type=int, default=None,
+                   help="NUMBA_NUM_THREADS = PHONG_THREADS = LP_NUM_THREADS "
+                        "(default: phong's default, the CPUs available)")
+    p.add_argument("--no-llvmpipe", action="store_true", help="phong only")
+    p.add_argument("--glsl", choices=("reference", "specialized"), default="reference",
+                   help="llvmpipe's program for the phong rows: phong.reference.glsl's "
+                        "general one (default) or benchmarks/_glsl.py's, written for these "
+                        "scenes only (what an application would ship)")
+    p.add_argument("--startup", choices=("full", "warm", "none"), default=None,
+                   help="first-image / RSS measurements: full (cold + warm cache, RSS), "
+                        "warm (warm cache only, no RSS), none; default full, quick: warm")
+    args = p.parse_args(argv)
+    if args.frames is None:
+        args.frames = 3 if args.quick else 7
+    if args.startup is None:
+        args.startup = "warm" if args.quick else "full"
+    if args.frames < 1 or args.warmup < 0:
+        p.error("--frames must be >= 1 and --warmup >= 0")
+    if args.out is None:
+        args.out = Path("out") / "bench"
+    return args
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    if args.threads:
+        os.environ["NUMBA_NUM_THREADS"] = str(args.threads)
+        os.environ["PHONG_THREADS"] = str(args.threads)
+    import numba
+
+    threads = phong_threads()
+    gl_info = None
+    if not args.no_llvmpipe:
+        try:
+            import _llvmpipe
+
+            gl_info = _llvmpipe.init(threads)   # sets LP_NUM_THREADS before Mesa starts
+        except Exception as e:  # report it and carry on with phong alone
+            print(f"llvmpipe unavailable ({e}); phong only", file=sys.stderr)
+
+    rows = _scenes.quick_rows() if args.quick else _scenes.default_rows()
+    if args.size:
+        rows = [dataclasses.replace(r, size=args.size) for r in rows]
+    if args.only:
+        rows = [r for r in rows if args.only in r.label]
+    uname = os.uname()
+    header = [
+        f"# phong vs llvmpipe — {time.strftime('%Y-%m-%d %H:%M:%S %Z')}",
+        "",
+        f"- machine: {uname.nodename} {uname.machine}, {os.cpu_count()} CPUs; "
+        f"load average at start: {_load()}",
+        f"- threads: phong {threads} (numba.get_num_threads(), phong.raster pool) = "
+        f"LP_NUM_THREADS; Numba {numba.__version__}",
+        f"- llvmpipe: {gl_info or 'not available'}",
+        f"- timed: {TIMED}",
+        f"- frames per row: {args.frames} (after {args.warmup} warm-up frames each); "
+        f"llvmpipe's phong rows: {args.glsl} GLSL program",
+        "",
+    ]
+    print("\n".join(header), flush=True)
+
+    results: list[Row] = []
+    for scene in rows:
+        r = bench_row(scene, args.frames, args.warmup, gl_info is not None, args.glsl)
+        results.append(r)
+        print(f"  {scene.label}: phong {r.phong:.1f} ms, llvmpipe {_fmt(r.gl)} ms, "
+              f"ratio {_fmt(r.ratio, '.2f')}", file=sys.stderr, flush=True)
+    load_after = _load()
+
+    sections = [table(results), "", f"load average after the timed rows: {load_after}", "",
+                "## Scene check (same picture on both sides?)", "", check_table(results), ""]
+
+    startup: list[dict] = []
+    rss: list[dict] = []
+    # the timed table first, so a failure below still leaves it on disk
+    _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after)
+    if args.startup != "none":
+        first = Scene(100_000) if not args.quick else Scene(10_000, size=args.size or 256)
+        try:
+            startup = first_image(first, cold=args.startup == "full")
+            if args.startup == "full":
+                startup += first_image(Scene(100_000, shading="phong"), cold=True)
+            text = startup_table(startup)
+        except Exception as e:  # report, keep the rest
+            text = f"failed: {e}"
+        sections += ["## Time to first image (fresh process)", "",
+                     "spawn → first image: wall clock from subprocess start to the RGBA8 "
+                     "image in hand (includes interpreter start, imports, mesh build, "
+                     "Numba compile or cache load, the render). cold = NUMBA_CACHE_DIR "
+                     "pointed at a new empty directory.", "", text, ""]
+    if args.startup == "full":
+        targets = [Scene(1_000_000), Scene(1_000_000, shading="phong"),
+                   Scene(1_000_000, size=4096)]
+        try:
+            for sc in targets:
+                rss.append(peak_rss(sc, "phong"))
+                if gl_info is not None:
+                    rss.append(peak_rss(sc, "llvmpipe"))
+            text = rss_table(rss)
+        except Exception as e:
+            text = (rss_table(rss) + "\n\n" if rss else "") + f"failed: {e}"
+        sections += ["## Peak RSS (fresh process, VmHWM)", "",
+                     "mesh = vertices + triangles + normals as phong.mesh stores them "
+                     "(float64 / int64); framebuffers = float32 RGBA colour + float32 depth "
+                     "+ the RGBA8 image (24 B/px). Peak = /proc/self/status VmHWM of the child "
+                     "(its getrusage ru_maxrss is not used: Linux carries it across execve, "
+                     "so it would start at the bench's own RSS). baseline = peak after "
+                     "importing and a "
+                     "16×16 render of the same pipeline (interpreter, NumPy, Numba/LLVM or "
+                     "Mesa).", "", text, ""]
+
+    print("\n".join(sections))
+    _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after)
+    title = f"phong vs llvmpipe, {threads} threads, median of {args.frames} frames"
+    if plot(results, args.out / "bench.png", title):
+        print(f"\nwrote {args.out / 'bench.md'}, {args.out / 'bench.png'}, "
+              f"{args.out / 'bench.json'}")
+    return 0
+
+
+def _write(out: Path, header, sections, results, startup, rss, threads, gl_info, args,
+           load_after) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "bench.md").write_text("\n".join(header) + "\n" + "\n".join(sections) + "\n")
+    (out / "bench.json").write_text(json.dumps(dict(
+        threads=threads, llvmpipe=gl_info, frames=args.frames, warmup=args.warmup,
+        load_start=header[2], load_after=load_after, rows=[r.as_dict() for r in results],
+        startup=startup, rss=rss), indent=1))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

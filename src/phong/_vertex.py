@@ -1,0 +1,66 @@
+"""Numba kernel of the vertex stage (GL 2.1 §2.11): eye positions, clip coordinates, normals.
+
+One pass over the vertices instead of NumPy matrix products: BLAS's own thread pool
+would otherwise keep spinning on the cores the rasterizer's threads need.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from phong._threads import n_threads, ranges, ro, run_parts
+
+_PARALLEL_MIN = 32768
+
+
+@njit(cache=True, nogil=True)
+def _positions(V, MV, PR, eye, clip, start, stop):
+    """eye = (MV·v).xyz as float32 (w = 1 for an affine modelview), clip = PR·(MV·v)."""
+    for i in range(start, stop):
+        x, y, z = V[i, 0], V[i, 1], V[i, 2]
+        ex = MV[0, 0] * x + MV[0, 1] * y + MV[0, 2] * z + MV[0, 3]
+        ey = MV[1, 0] * x + MV[1, 1] * y + MV[1, 2] * z + MV[1, 3]
+        ez = MV[2, 0] * x + MV[2, 1] * y + MV[2, 2] * z + MV[2, 3]
+        eye[i, 0], eye[i, 1], eye[i, 2] = ex, ey, ez
+        for r in range(4):
+            clip[i, r] = PR[r, 0] * ex + PR[r, 1] * ey + PR[r, 2] * ez + PR[r, 3]
+
+
+@njit(cache=True, nogil=True)
+def _normals(n, NM, out, start, stop):
+    """out = normalize(NM·n) as float32 (a zero normal stays zero)."""
+    for i in range(start, stop):
+        x, y, z = n[i, 0], n[i, 1], n[i, 2]
+        a = NM[0, 0] * x + NM[0, 1] * y + NM[0, 2] * z
+        b = NM[1, 0] * x + NM[1, 1] * y + NM[1, 2] * z
+        c = NM[2, 0] * x + NM[2, 1] * y + NM[2, 2] * z
+        r = np.sqrt(a * a + b * b + c * c)
+        if r > 0.0:
+            a, b, c = a / r, b / r, c / r
+        out[i, 0], out[i, 1], out[i, 2] = a, b, c
+
+
+def _split(n: int) -> list[tuple[int, int]]:
+    return ranges(n, n_threads() if n >= _PARALLEL_MIN else 1)
+
+
+def positions(V: np.ndarray, modelview: np.ndarray,
+              projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eye positions (N, 3) float32 and clip coordinates (N, 4) float64 of vertices V (N, 3)."""
+    V = ro(np.ascontiguousarray(V, dtype=np.float64))
+    MV = ro(np.ascontiguousarray(modelview, dtype=np.float64))
+    PR = ro(np.ascontiguousarray(projection, dtype=np.float64))
+    eye = np.empty((V.shape[0], 3), dtype=np.float32)
+    clip = np.empty((V.shape[0], 4), dtype=np.float64)
+    run_parts(_positions, [(V, MV, PR, eye, clip) + r for r in _split(V.shape[0])])
+    return eye, clip
+
+
+def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:
+    """normalize(normal_matrix · n) for normals n (N, 3), as float32."""
+    n = ro(np.ascontiguousarray(n, dtype=np.float64))
+    NM = ro(np.ascontiguousarray(normal_matrix, dtype=np.float64))
+    out = np.empty((n.shape[0], 3), dtype=np.float32)
+    run_parts(_normals, [(n, NM, out) + r for r in _split(n.shape[0])])
+    return out

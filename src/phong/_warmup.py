@@ -1,0 +1,172 @@
+"""Cold-cache compilation on two cores: a helper process compiles half the kernels.
+
+On a fresh install every kernel of the first render compiles (seconds of CPU each).
+Numba compiles under one process-wide lock, so threads cannot share that work, but a
+second process can. :func:`start` (called by ``Renderer()`` and ``rasterize()``)
+launches ``python -m phong._warmup`` when the on-disk cache lacks its kernels: the
+helper compiles the resolve/lighting half of a render (the winner resolve, the
+shading kernel, the interpolate / scatter / rgba8 kernels) into the shared cache,
+reporting each on a pipe, while this process compiles the raster front end it needs
+first. Before its first call of a helper kernel, :func:`wait_for` (called by
+``phong._threads.run_parts``) blocks until the helper reports it; Numba then loads it
+from the cache (it looks there before compiling a new signature). The two halves cost
+about the same, so the first image's wall time roughly halves on an idle 2-core
+machine; results cannot change (Numba validates cache entries itself).
+
+Nothing happens when the cache is warm (one ``os.path.exists`` per kernel), with
+``PHONG_WARMUP=0``, with one CPU, or in the helper itself. If the helper dies or
+stalls, :func:`wait_for` gives up and this process compiles as it would have. Each
+kernel is called on empty inputs of exactly the types the wrappers pass (read-only
+inputs, see ``phong._threads.ro``), so the helper compiles the very specializations
+a render uses.
+"""
+
+from __future__ import annotations
+
+import os
+import select
+import subprocess
+import sys
+import threading
+
+import numpy as np
+
+__all__ = ["start", "wait_for", "compile_helper_kernels"]
+
+_started = False
+_proc: subprocess.Popen | None = None
+_pending: set[str] = set()  # helper kernels not reported compiled yet
+_lock = threading.Lock()
+_TIMEOUT = 120.0  # seconds without news from the helper before compiling here
+
+
+def _name(kernel) -> str:
+    f = getattr(kernel, "py_func", kernel)
+    return f"{getattr(f, '__module__', '')}.{getattr(f, '__name__', '')}"
+
+
+def _helper_kernels():
+    """The helper's share, in the order a render first calls them."""
+    from phong import _resolve, lighting
+    from phong.raster import _kernels
+
+    return [_kernels.resolve_tiles, lighting._shade_kernel, _resolve.interpolate_rows,
+            _resolve.scatter_rows, _resolve.to_rgba8_flipped,
+            _resolve.interpolate_position_normal, _resolve.gather_rows]
+
+
+def _cold(kernels) -> bool:
+    """True when some kernel has no on-disk cache index yet."""
+    for k in kernels:
+        cache = getattr(k, "_cache", None)
+        path = getattr(getattr(cache, "_cache_file", None), "_index_path", None)
+        if path is None:
+            return False  # caching unavailable: a helper could not share anything
+        if not os.path.exists(path):
+            return True
+    return False
+
+
+def start() -> None:
+    """Launch the helper process (once per process) if its kernels are not cached."""
+    global _started, _proc
+    if _started:
+        return
+    _started = True
+    if os.environ.get("PHONG_WARMUP", "1") == "0" or os.environ.get("_PHONG_WARMUP_CHILD"):
+        return
+    from phong._threads import n_threads
+
+    if n_threads() < 2:
+        return
+    try:
+        kernels = _helper_kernels()
+        if not _cold(kernels):
+            return
+        env = dict(os.environ, _PHONG_WARMUP_CHILD="1")
+        _proc = subprocess.Popen([sys.executable, "-c", "from phong._warmup import main; main()"],
+                                 env=env,
+                                 stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                 stderr=subprocess.DEVNULL, close_fds=True)
+        _pending.update(_name(k) for k in kernels)
+    except Exception:  # pragma: no cover - warming up is an optimisation only
+        _pending.clear()
+
+
+def wait_for(kernel) -> None:
+    """Block until the helper has cached ``kernel`` if it is one of the helper's."""
+    if not _pending:
+        return
+    name = _name(kernel)
+    with _lock:
+        while name in _pending:
+            line = b""
+            try:
+                ready, _, _ = select.select([_proc.stdout], [], [], _TIMEOUT)
+                if ready:
+                    line = _proc.stdout.readline()
+            except (OSError, ValueError):  # pragma: no cover
+                pass
+            if not line:  # helper gone or silent: compile here instead
+                _pending.clear()
+                break
+            _pending.discard(line.decode().strip())
+
+
+def _ro(a: np.ndarray) -> np.ndarray:
+    from phong._threads import ro
+
+    return ro(a)
+
+
+def compile_helper_kernels(report=lambda kernel: None) -> None:
+    """Compile (or load) the helper's kernels in render order on empty inputs, calling
+    report(kernel) after each."""
+    from phong import _resolve, lighting
+    from phong.raster import _kernels
+
+    i64, i32, f32, f64 = np.int64, np.int32, np.float32, np.float64
+
+    def e(*shape, dtype=f64):
+        return np.empty(shape, dtype)
+
+    def r(*shape, dtype=f64):
+        return _ro(np.empty(shape, dtype))
+
+    tris, verts = r(0, 3, dtype=i64), e(0, 6)
+    _kernels.resolve_tiles(0, 0, tris, verts, e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
+                           e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0,
+                           1.0, e(0, dtype=i64), e(0, dtype=i64), e(0, dtype=i64), 0,
+                           e(0, dtype=i64), e(0, dtype=i64), e(0, 3, dtype=f32),
+                           e(0, dtype=f32))
+    report(_kernels.resolve_tiles)
+    lighting._shade_kernel(r(0, 3), r(0, 3), r(0, lighting._LIGHT_COLS),
+                           r(1, lighting._MAT_COLS), r(1, lighting._MAT_COLS), i64(0),
+                           r(0, dtype=np.bool_), r(4), r(4, dtype=np.bool_),
+                           e(3, 0, 4, dtype=f32), 0, 0)
+    report(lighting._shade_kernel)
+    _resolve.interpolate_rows(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64),
+                              r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
+    report(_resolve.interpolate_rows)
+    _resolve.scatter_rows(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), True, 0, 0)
+    report(_resolve.scatter_rows)
+    _resolve.to_rgba8_flipped(r(0, 0, 4, dtype=f32), e(0, 0, 4, dtype=np.uint8), 0, 0)
+    report(_resolve.to_rgba8_flipped)
+    _resolve.interpolate_position_normal(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64),
+                                         r(0, 3, dtype=f32), r(0, 3, dtype=f32), e(0, 6), 0, 0)
+    report(_resolve.interpolate_position_normal)
+    _resolve.gather_rows(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
+    report(_resolve.gather_rows)
+
+
+def _report(kernel) -> None:
+    try:
+        sys.stdout.write(_name(kernel) + "\n")
+        sys.stdout.flush()
+    except (OSError, ValueError):  # the renderer has exited: keep filling the cache
+        pass
+
+
+def main() -> None:
+    """The helper process: ``python -c "from phong._warmup import main; main()"``."""
+    compile_helper_kernels(_report)

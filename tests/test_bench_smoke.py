@@ -1,0 +1,70 @@
+"""The bench must not rot: its scene builders and a tiny `bench.py --quick` run.
+
+No timing assertions here — speed lives in `make bench`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
+
+
+@pytest.fixture(scope="module")
+def scenes():
+    sys.path.insert(0, str(BENCH))
+    try:
+        yield importlib.import_module("_scenes")
+    finally:
+        sys.path.remove(str(BENCH))
+
+
+def test_rows_cover_the_issue(scenes):
+    rows = scenes.default_rows()
+    assert {r.tris for r in rows} >= {10_000, 100_000, 1_000_000}
+    assert {r.lights for r in rows} >= {1, 3, 8}
+    assert {r.shading for r in rows} == {"flat", "gouraud", "phong"}
+    assert {r.cull for r in rows} == {"none", "back"}
+    assert 4096 in {r.size for r in rows}
+    assert len({r.label for r in rows}) == len(rows)
+
+
+def test_scene_fills_about_sixty_percent(scenes):
+    from phong.pipeline import Renderer
+
+    scene = scenes.Scene(2_000, size=96)
+    mesh, lights, material, kw = scenes.phong_args(scene)
+    assert abs(len(mesh.triangles) - 2_000) < 200
+    frame = Renderer(96, 96).render(mesh, lights, material, **kw)
+    assert frame.rgba8.shape == (96, 96, 4)
+    assert 0.55 < frame.mask.mean() < 0.65
+    s = scenes.setup(scenes.Scene(10, lights=8))
+    assert s.light_eye.shape == (8, 4) and np.all(s.light_eye[:, 2] < 0)  # in front of the eye
+
+
+def test_quick_bench_runs(tmp_path):
+    out = tmp_path / "bench"
+    p = subprocess.run(
+        [sys.executable, str(BENCH / "bench.py"), "--quick", "--size", "48", "--frames", "1",
+         "--warmup", "1", "--out", str(out)],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert "| scene | ms/frame phong | ms/frame llvmpipe | ratio phong/llvmpipe |" in p.stdout
+    md = (out / "bench.md").read_text()
+    data = json.loads((out / "bench.json").read_text())
+    assert len(data["rows"]) == 4
+    for row in data["rows"]:
+        assert row["scene"]["label"] in md
+        assert len(row["phong_ms"]) == 1 and row["phong_median_ms"] > 0
+    assert data["startup"] and data["startup"][0]["spawn_to_image_s"] > 0
+    if importlib.util.find_spec("matplotlib") is not None:
+        assert (out / "bench.png").stat().st_size > 0
