@@ -3,7 +3,7 @@
 On a fresh install every kernel of the first render compiles (seconds of CPU each).
 Numba compiles under one process-wide lock, so threads cannot share that work, but a
 second process can. :func:`start` (called by ``Renderer()`` and ``rasterize()``)
-launches ``python -m phong._warmup`` when the on-disk cache lacks its kernels: the
+launches a helper Python process when the on-disk cache lacks its kernels: the
 helper compiles the resolve/lighting half of a render (the winner resolve, the
 shading kernel, the interpolate / scatter / rgba8 kernels) into the shared cache,
 reporting each on a pipe, while this process compiles the raster front end it needs
@@ -37,7 +37,7 @@ _started = False
 _proc: subprocess.Popen | None = None
 _pending: set[str] = set()  # helper kernels not reported compiled yet
 _lock = threading.Lock()
-_TIMEOUT = 120.0  # seconds without news from the helper before compiling here
+_TIMEOUT = 60.0  # seconds without news from the helper before compiling here
 
 
 def _name(kernel) -> str:
@@ -84,11 +84,14 @@ def start() -> None:
         if not _cold(kernels):
             return
         env = dict(os.environ, _PHONG_WARMUP_CHILD="1")
-        _proc = subprocess.Popen([sys.executable, "-c", "from phong._warmup import main; main()"],
-                                 env=env,
+        # this very phong package (and so the same cache entries), wherever it lives
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        code = f"import sys; sys.path.insert(0, {root!r}); from phong._warmup import main; main()"
+        _proc = subprocess.Popen([sys.executable, "-c", code], env=env,
                                  stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                  stderr=subprocess.DEVNULL, close_fds=True)
         _pending.update(_name(k) for k in kernels)
+        threading.Thread(target=_proc.wait, name="phong-warmup-reaper", daemon=True).start()
     except Exception:  # pragma: no cover - warming up is an optimisation only
         _pending.clear()
 
@@ -168,5 +171,5 @@ def _report(kernel) -> None:
 
 
 def main() -> None:
-    """The helper process: ``python -c "from phong._warmup import main; main()"``."""
+    """The helper process (see :func:`start`)."""
     compile_helper_kernels(_report)

@@ -229,7 +229,7 @@ class Renderer:
 
         n_pix = self.width * self.height
         color = np.empty((n_pix, 4), dtype=np.float32)
-        color[:] = bg
+        _fill_rgba(color, bg)
         want = ("color",) + (TERMS if terms else ())
         scene = _Scene(P_eye, eye_lights, material, light_model, back_material)
         if shading == "flat":
@@ -262,6 +262,17 @@ class Renderer:
                       front_facing=frags.front_facing),
         )
 
+
+
+def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
+    """buf (N, 4) float32 C-contiguous ← the colour rgba (4,) float32 in every row, bit for bit.
+
+    Filled as 16-byte complex128 scalars: a plain copy, ~10x faster than NumPy's
+    broadcast assignment of a (4,) row (the pair of float32 halves of a finite colour
+    is a finite float64, so nothing is canonicalised).
+    """
+    row = np.ascontiguousarray(rgba, dtype=np.float32)
+    buf.view(np.complex128).fill(row.view(np.complex128)[0])
 
 
 def _compact(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -300,7 +311,7 @@ class _Scene:
         seen = np.zeros(mesh.triangles.shape[0], dtype=bool)
         seen[frags.tri] = True
         visible, remap = _compact(seen)
-        centroid, n = flat_inputs(self.P_eye, mesh.triangles[visible])
+        centroid, n = flat_inputs(self.P_eye, np.take(mesh.triangles, visible, axis=0))
         sh = self._shade(centroid, n, want, back_facing=~frags.front_facing[visible])
         return _split(_resolve.gather(remap[frags.tri], _columns(sh, want)), want)
 
@@ -311,25 +322,29 @@ class _Scene:
         back colours (back material, −n) are a second copy the back faces index.
         """
         V = self.P_eye.shape[0]
+        tris = np.asarray(tris)
         seen = np.zeros(tris.shape[0], dtype=bool)
         seen[frags.tri] = True
         used = np.zeros(V, dtype=bool)
-        used[tris[seen].ravel()] = True
-        idx, remap = _compact(used)
-        local = remap[tris]  # triangles in the compacted vertex numbering (−1: not visible)
-        P, n = self.P_eye[idx], N_eye[idx]
+        used[np.take(tris, np.flatnonzero(seen), axis=0).ravel()] = True
+        idx = np.flatnonzero(used)
+        P, n = np.take(self.P_eye, idx, axis=0), np.take(N_eye, idx, axis=0)
         # With separate specular, primary and secondary are interpolated apart and
         # summed per fragment (GL 2.1 §3.9); otherwise color = primary.
         split = self.model.separate_specular and "color" in want
         cols_of = tuple(k for k in want if k != "color") + (("primary", "secondary") if split else ())
         if not split and "color" in want:
             cols_of = ("color",) + cols_of
-        attr = _columns(self._shade(P, n, cols_of), cols_of)
+        lit = _columns(self._shade(P, n, cols_of), cols_of)
+        # Per-vertex colours in the mesh's own numbering: rows of vertices no visible
+        # triangle uses stay unset and are never read (cheaper than renumbering T·3).
+        sides = 2 if self.model.two_side else 1
+        attr = np.empty((sides * V, lit.shape[1]), dtype=np.float32)
+        attr[idx] = lit
         if self.model.two_side:
-            back = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
-            attr = np.concatenate([attr, back], axis=0)
-            local = local + np.where(frags.front_facing, 0, idx.size)[:, None]
-        out = _split(_resolve.interpolate(frags.tri, frags.bary, local, attr), cols_of)
+            attr[V + idx] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
+            tris = tris + np.where(frags.front_facing, 0, V)[:, None]  # back faces: copy 2
+        out = _split(_resolve.interpolate(frags.tri, frags.bary, tris, attr), cols_of)
         if split:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
