@@ -19,7 +19,7 @@ demo: $(VENV)/.installed
 # Headless Mesa (llvmpipe through EGL surfaceless) is the reference renderer of the tests.
 mesa:
 	@if ! ldconfig -p | grep -q 'libEGL_mesa.so.0' || ! ldconfig -p | grep -q 'libOpenGL.so.0' \
-	    || ! ls /usr/lib/*/dri/swrast_dri.so >/dev/null 2>&1; then \
+	    || ! ldconfig -p | grep -q 'libGLU.so.1' || ! ls /usr/lib/*/dri/swrast_dri.so >/dev/null 2>&1; then \
 	  echo "installing Debian packages for headless Mesa: $(MESA_PKGS)"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO="sudo"; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(MESA_PKGS); \

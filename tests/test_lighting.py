@@ -28,7 +28,7 @@ def one(P, n, lights, material=Material(), model=LightModel(), **kw):
 def _norm(v):
     v = np.asarray(v, float)
     n = math.sqrt(float(v @ v))
-    return v / n if n > 0 else v
+    return v / n if n > 0 else np.zeros_like(v)  # too short to have a direction: zero
 
 
 def oracle(P, n, lights, mat, model, back=False, back_mat=None):

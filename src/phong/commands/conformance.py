@@ -47,6 +47,8 @@ def add_parser(sub) -> None:
     p.add_argument("--worst", type=int, default=12,
                    help="how many worst cases the report shows (default 12)")
     p.add_argument("--no-classic", action="store_true", help="skip the classic programs")
+    p.add_argument("--keep-mesa-bugs", action="store_true",
+                   help="do not steer the scenes around known Mesa bugs (see the report)")
     p.add_argument("--quiet", action="store_true", help="no per-case progress")
     p.set_defaults(func=run)
 
@@ -84,7 +86,8 @@ def run(args) -> int:
         print(f"[{k + 1:4d}/{n}] {r.name:<28} {line}", flush=True)
 
     result = run_corpus(count=args.count, seed=args.seed, size=size, report=args.report,
-                        classic=not args.no_classic, worst=args.worst, progress=progress)
+                        classic=not args.no_classic, worst=args.worst, progress=progress,
+                        mesa_bugs=args.keep_mesa_bugs)
     s = result.summary
     print()
     print(f"cases {s['cases']}: {s['passing']} pass, {s['failing']} fail "
@@ -106,6 +109,8 @@ def run(args) -> int:
     for r in sorted(failing, key=lambda r: r.score(), reverse=True)[:20]:
         why_fail = r.error or "; ".join(r.failures)
         print(f"  {r.name}: {why_fail}")
+        if r.diagnosis:
+            print(f"      explained: {r.diagnosis}")
     if result.report is not None:
         print(f"report: {result.report}")
     return 0 if result.passed else 1

@@ -468,12 +468,12 @@ class Context:
         llvmpipe draws a quad (0,1,2,3) of glBegin/glEnd or glDrawArrays as
         (0,1,2), (0,2,3) — unless its (merged) primitive goes through the draw
         module's pipeline, which decomposes every quad of it as (0,1,3), (1,2,3):
-        when any vertex lies outside the view volume, or when flat shading and
-        lighting are both on. glDrawElements and every display-list draw (Mesa
-        compiles lists to indexed draws) always give (0,1,3), (1,2,3). All
-        measured on Mesa 22.3.6; flat unlit, smooth lit and two-sided smooth keep
-        the first split, and quad strips and polygons are split the same way on
-        every path. The provoking vertex (3) is the same either way.
+        when any vertex lies outside the view volume, or under flat shading when
+        lighting is on or the colours vary per vertex. glDrawElements and every
+        display-list draw (Mesa compiles lists to indexed draws) always give
+        (0,1,3), (1,2,3). All measured on Mesa 22.3.6; flat unlit with one
+        colour, smooth lit and two-sided smooth keep the first split, and quad
+        strips and polygons are split the same way on every path. The provoking vertex (3) is the same either way.
         """
         flagged = [b.quad_run[b.quad_flag] for b in batches if b.quad_run is not None]
         if not flagged:
@@ -512,8 +512,11 @@ class Context:
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
             w = clip[:, 3:4]
             outside = np.any(np.abs(clip[:, :3]) > w, axis=1)[: 4 * nq].reshape(nq, 4).any(1)
-            always = bool(indexed or self.list_depth > 0
-                          or (self.shade_model == C.GL_FLAT and self.caps[C.GL_LIGHTING]))
+            # Flat shading of colours that vary per vertex (lit, or glColor / colour
+            # arrays per vertex) goes through llvmpipe's draw pipeline too (measured).
+            flat_varying = self.shade_model == C.GL_FLAT and (
+                self.caps[C.GL_LIGHTING] or bool(np.ptp(colors[: 4 * nq], axis=0).any()))
+            always = bool(indexed or self.list_depth > 0 or flat_varying)
             batch.quad_flag = outside | always
         if self.caps[C.GL_LIGHTING]:
             w = eye[:, 3:4]

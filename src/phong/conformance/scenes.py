@@ -1,0 +1,882 @@
+"""A seeded random corpus of fixed-function lighting scenes.
+
+Each :class:`Scene` is plain data (JSON-serializable through :meth:`Scene.to_dict`)
+plus :meth:`Scene.draw`, which issues the GL calls through whatever ``GL`` /
+``GLU`` modules it is handed — PyOpenGL's on Mesa, phong.gl's on phong — so one
+description drives both renderers with the very same calls.
+
+:func:`generate` draws every feature of GL 2.1 lighting from the scene's own
+random stream (``numpy.random.default_rng([seed, index])``):
+
+- 1–8 lights with any indices of GL_LIGHT0..7: directional, point, spot, and
+  directional-with-cone; attenuation, cutoff (0–90 or 180, exactly 90
+  sometimes), exponent (0–128), colours (some > 1), homogeneous w ≠ 1, some
+  parameters left at their defaults (GL_LIGHT0's white vs the others' black);
+  each light set under the identity, the view, or a view × model modelview,
+  some re-set between objects;
+- front and back materials (or GL_FRONT_AND_BACK), shininess 0–128 with 0 and
+  128 included; glMaterial between glBegin and glEnd; glColorMaterial with
+  every face and mode;
+- light model ambient, local viewer, two-sided, separate specular;
+- GL_FLAT / GL_SMOOTH / GL_PHONG_WIN (per-pixel; Mesa runs a GLSL program);
+- GL_NORMALIZE, GL_RESCALE_NORMAL, non-unit normals, non-uniform scales and
+  sheared glMultMatrix;
+- culling (GL_BACK / GL_FRONT / GL_FRONT_AND_BACK), glFrontFace(GL_CW);
+- nested glPushMatrix / glPopMatrix, glLoadMatrix, perspective / frustum /
+  ortho projections, sub-viewports, glDepthRange, GL_LESS / GL_LEQUAL;
+- every triangle primitive: GL_TRIANGLES, _STRIP, _FAN, GL_QUADS, _QUAD_STRIP,
+  GL_POLYGON, sent as immediate mode, glDrawArrays or glDrawElements;
+- a floor that passes under and behind the eye, so it crosses the near plane;
+- GLU quadrics (gluSphere, gluCylinder, gluDisk, gluPartialDisk; smooth / flat
+  normals, outside / inside): Mesa's own libGLU against phong.gl.GLU;
+- glLoadMatrix for the view, and an inset drawn under its own glOrtho between
+  glPushMatrix / glPopMatrix of GL_PROJECTION (the projection stack).
+
+Two Mesa bugs are steered around by default (:data:`MESA_BUGS`,
+:func:`avoid_mesa_bugs`): there Mesa's own image is wrong, so comparing says
+nothing about phong.
+
+Geometry is stored explicitly (float32-representable values), so a scene does
+not depend on the generator's code once made. Everything a scene draws writes
+depth (the depth test is always on), which is how "drawn" is defined: depth
+below the cleared 1.0.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Scene", "generate", "corpus", "avoid_mesa_bugs", "MESA_BUGS", "PRIMITIVES",
+           "GL_PHONG_WIN"]
+
+GL_PHONG_WIN = 0x80EA
+
+PRIMITIVES = ("triangles", "triangle_strip", "triangle_fan", "quads", "quad_strip", "polygon")
+_PRIM_GL = {
+    "triangles": "GL_TRIANGLES", "triangle_strip": "GL_TRIANGLE_STRIP",
+    "triangle_fan": "GL_TRIANGLE_FAN", "quads": "GL_QUADS", "quad_strip": "GL_QUAD_STRIP",
+    "polygon": "GL_POLYGON",
+}
+_FACE_GL = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
+_CM_MODE_GL = {"ambient": "GL_AMBIENT", "diffuse": "GL_DIFFUSE", "specular": "GL_SPECULAR",
+               "emission": "GL_EMISSION", "ambient_and_diffuse": "GL_AMBIENT_AND_DIFFUSE"}
+_MATERIAL_PNAMES = (("ambient", "GL_AMBIENT"), ("diffuse", "GL_DIFFUSE"),
+                    ("specular", "GL_SPECULAR"), ("emission", "GL_EMISSION"))
+
+
+def _f32(x: Any) -> Any:
+    """Round to float32-representable Python floats (nested lists kept)."""
+    return np.asarray(x, np.float32).astype(np.float64).tolist()
+
+
+# ---------------------------------------------------------------------------
+# The description
+
+
+@dataclass
+class Scene:
+    """One scene: plain data, drawn by :meth:`draw`.
+
+    ``ops`` is the ordered list of what the scene does after the common setup:
+    ``{"op": "light", ...}``, ``{"op": "object", ...}``, ``{"op": "material", ...}``,
+    matrix ops (``push``, ``pop``, ``translate``, ``rotate``, ``scale``, ``mult``,
+    ``load``), ``{"op": "shade", "model": ...}``.
+    """
+
+    seed: int
+    index: int
+    projection: dict[str, Any]
+    view: dict[str, Any]
+    light_model: dict[str, Any]
+    shade_model: str                      # "flat" | "smooth" | "phong"
+    normal_mode: str                      # "none" | "normalize" | "rescale"
+    cull: str                             # "none" | "back" | "front" | "front_and_back"
+    front_face: str                       # "ccw" | "cw"
+    depth_func: str                       # "less" | "lequal"
+    viewport: list[float] | None          # fractions (x, y, w, h) of the framebuffer
+    depth_range: list[float] | None
+    clear_color: list[float]
+    color_material: dict[str, str] | None  # {"face": ..., "mode": ...}
+    ops: list[dict[str, Any]] = field(default_factory=list)
+
+    @property
+    def name(self) -> str:
+        return f"s{self.seed}-{self.index:04d}"
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), separators=(",", ":"))
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Scene:
+        return cls(**d)
+
+    def features(self) -> list[str]:
+        """Short tags of what the scene exercises (for the report)."""
+        tags = [self.shade_model, f"normals:{self.normal_mode}"]
+        lm = self.light_model
+        tags += [k for k in ("local_viewer", "two_side", "separate_specular") if lm.get(k)]
+        if self.cull != "none":
+            tags.append(f"cull:{self.cull}")
+        if self.front_face == "cw":
+            tags.append("cw")
+        if self.color_material:
+            tags.append(f"color_material:{self.color_material['face']}/"
+                        f"{self.color_material['mode']}")
+        kinds = sorted({op["kind"] for op in self.ops if op["op"] == "light"})
+        tags += [f"light:{k}" for k in kinds]
+        tags.append(f"lights:{len({op['index'] for op in self.ops if op['op'] == 'light'})}")
+        for op in self.ops:
+            if op["op"] == "object":
+                tags.append(op["prim"])
+                tags.append(op["submit"])
+                if op.get("floor"):
+                    tags.append("near_clip_floor")
+                if op.get("mid_material"):
+                    tags.append("material_in_begin_end")
+                if not op.get("lit", True):
+                    tags.append("unlit")
+        for op in self.ops:
+            if op["op"] == "quadric":
+                tags.append(f"glu_{op['kind']}")
+                tags.append(f"glu_normals:{op['normals']}")
+            elif op["op"] == "projection_push":
+                tags.append("projection_stack")
+            elif op["op"] == "load":
+                tags.append("load_matrix")
+        tags.append(self.projection["kind"])
+        if self.viewport:
+            tags.append("sub_viewport")
+        if self.depth_range:
+            tags.append("depth_range")
+        return sorted(set(tags))
+
+    # -- drawing ---------------------------------------------------------------
+
+    def draw(self, GL: Any, GLU: Any, GLUT: Any = None, *,
+             on_object: Any = None) -> None:
+        """Issue the scene's GL calls (the framebuffer size is read from GL_VIEWPORT).
+
+        ``on_object(GL, k, op)``, when given, is called just before object ``k`` is drawn
+        (diagnostics read the matrices there).
+        """
+        g = GL
+        vp = [int(v) for v in g.glGetIntegerv(g.GL_VIEWPORT)]
+        fb_w, fb_h = vp[2], vp[3]
+        if self.viewport is not None:
+            fx, fy, fw, fh = self.viewport
+            w, h = max(1, int(fw * fb_w)), max(1, int(fh * fb_h))
+            g.glViewport(int(fx * fb_w), int(fy * fb_h), w, h)
+        else:
+            w, h = fb_w, fb_h
+        if self.depth_range is not None:
+            g.glDepthRange(*self.depth_range)
+        g.glClearColor(*self.clear_color)
+        g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        g.glEnable(g.GL_DEPTH_TEST)
+        g.glDepthFunc(getattr(g, f"GL_{self.depth_func.upper()}"))
+
+        # Projection
+        p = self.projection
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        if p["kind"] == "perspective":
+            GLU.gluPerspective(p["fovy"], w / h * p["aspect_scale"], p["near"], p["far"])
+        elif p["kind"] == "frustum":
+            g.glFrustum(*p["box"])
+        else:
+            g.glOrtho(*p["box"])
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glLoadIdentity()
+
+        # Light model and global state
+        lm = self.light_model
+        if lm.get("ambient") is not None:
+            g.glLightModelfv(g.GL_LIGHT_MODEL_AMBIENT, lm["ambient"])
+        if lm.get("local_viewer"):
+            g.glLightModeli(g.GL_LIGHT_MODEL_LOCAL_VIEWER, g.GL_TRUE)
+        if lm.get("two_side"):
+            g.glLightModeli(g.GL_LIGHT_MODEL_TWO_SIDE, g.GL_TRUE)
+        if lm.get("separate_specular"):
+            g.glLightModeli(g.GL_LIGHT_MODEL_COLOR_CONTROL, g.GL_SEPARATE_SPECULAR_COLOR)
+        g.glEnable(g.GL_LIGHTING)
+        if self.normal_mode == "normalize":
+            g.glEnable(g.GL_NORMALIZE)
+        elif self.normal_mode == "rescale":
+            g.glEnable(g.GL_RESCALE_NORMAL)
+        if self.cull != "none":
+            g.glEnable(g.GL_CULL_FACE)
+            g.glCullFace(getattr(g, f"GL_{self.cull.upper()}"))
+        if self.front_face == "cw":
+            g.glFrontFace(g.GL_CW)
+        _shade(g, self.shade_model)
+        if self.color_material:
+            cm = self.color_material
+            g.glColorMaterial(getattr(g, _FACE_GL[cm["face"]]), getattr(g, _CM_MODE_GL[cm["mode"]]))
+            g.glEnable(g.GL_COLOR_MATERIAL)
+
+        v = self.view
+        for k, op in enumerate(self.ops):
+            kind = op["op"]
+            if kind == "identity":
+                g.glLoadIdentity()
+            elif kind == "look_at":
+                GLU.gluLookAt(*v["eye"], *v["center"], *v["up"])
+            elif kind == "push":
+                g.glPushMatrix()
+            elif kind == "pop":
+                g.glPopMatrix()
+            elif kind == "translate":
+                g.glTranslatef(*op["v"])
+            elif kind == "rotate":
+                g.glRotatef(op["angle"], *op["axis"])
+            elif kind == "scale":
+                g.glScalef(*op["v"])
+            elif kind == "mult":
+                g.glMultMatrixf(op["m"])
+            elif kind == "load":
+                g.glLoadMatrixf(op["m"])
+            elif kind == "light":
+                _light(g, op)
+            elif kind == "material":
+                _material(g, op["faces"])
+            elif kind == "shade":
+                _shade(g, op["model"])
+            elif kind == "object":
+                if on_object is not None:
+                    on_object(g, k, op)
+                _object(g, op)
+            elif kind == "quadric":
+                _quadric(g, GLU, op)
+            elif kind == "projection_push":
+                g.glMatrixMode(g.GL_PROJECTION)
+                g.glPushMatrix()
+                g.glLoadIdentity()
+                g.glOrtho(*op["box"])
+                g.glMatrixMode(g.GL_MODELVIEW)
+                g.glPushMatrix()
+                g.glLoadIdentity()
+            elif kind == "projection_pop":
+                g.glMatrixMode(g.GL_PROJECTION)
+                g.glPopMatrix()
+                g.glMatrixMode(g.GL_MODELVIEW)
+                g.glPopMatrix()
+            else:
+                raise ValueError(f"unknown scene op {kind!r}")
+
+
+_QUADRIC_FN = {"sphere": "gluSphere", "cylinder": "gluCylinder", "disk": "gluDisk",
+               "partial_disk": "gluPartialDisk"}
+
+
+def _quadric(g: Any, GLU: Any, op: dict[str, Any]) -> None:
+    """A GLU quadric: Mesa's libGLU on one side, phong.gl.GLU on the other."""
+    q = GLU.gluNewQuadric()
+    GLU.gluQuadricNormals(q, GLU.GLU_SMOOTH if op["normals"] == "smooth" else GLU.GLU_FLAT)
+    GLU.gluQuadricOrientation(q, GLU.GLU_OUTSIDE if op["orientation"] == "outside"
+                              else GLU.GLU_INSIDE)
+    getattr(GLU, _QUADRIC_FN[op["kind"]])(q, *op["args"])
+    GLU.gluDeleteQuadric(q)
+
+
+def _shade(g: Any, model: str) -> None:
+    if model == "phong":
+        g.glShadeModel(GL_PHONG_WIN)
+    else:
+        g.glShadeModel(g.GL_FLAT if model == "flat" else g.GL_SMOOTH)
+
+
+def _light(g: Any, op: dict[str, Any]) -> None:
+    light = g.GL_LIGHT0 + op["index"]
+    if op.get("enable", True):
+        g.glEnable(light)
+    for key, pname in (("ambient", "GL_AMBIENT"), ("diffuse", "GL_DIFFUSE"),
+                       ("specular", "GL_SPECULAR"), ("position", "GL_POSITION"),
+                       ("spot_direction", "GL_SPOT_DIRECTION")):
+        if op.get(key) is not None:
+            g.glLightfv(light, getattr(g, pname), op[key])
+    for key, pname in (("spot_exponent", "GL_SPOT_EXPONENT"), ("spot_cutoff", "GL_SPOT_CUTOFF"),
+                       ("k0", "GL_CONSTANT_ATTENUATION"), ("k1", "GL_LINEAR_ATTENUATION"),
+                       ("k2", "GL_QUADRATIC_ATTENUATION")):
+        if op.get(key) is not None:
+            g.glLightf(light, getattr(g, pname), op[key])
+
+
+def _material(g: Any, faces: dict[str, dict[str, Any]]) -> None:
+    for face, mat in faces.items():
+        f = getattr(g, _FACE_GL[face])
+        for key, pname in _MATERIAL_PNAMES:
+            if mat.get(key) is not None:
+                g.glMaterialfv(f, getattr(g, pname), mat[key])
+        if mat.get("shininess") is not None:
+            g.glMaterialf(f, g.GL_SHININESS, mat["shininess"])
+
+
+def _object(g: Any, op: dict[str, Any]) -> None:
+    mode = getattr(g, _PRIM_GL[op["prim"]])
+    pos = op["positions"]
+    nrm = op["normals"]
+    col = op.get("colors")
+    lit = op.get("lit", True)
+    if not lit:
+        g.glDisable(g.GL_LIGHTING)
+    submit = op["submit"]
+    if submit == "immediate":
+        mid = op.get("mid_material")
+        for run in op["runs"]:
+            g.glBegin(mode)
+            for k, i in enumerate(run):
+                if mid is not None and k == mid["at"]:
+                    _material(g, mid["faces"])
+                if col is not None:
+                    g.glColor4f(*col[i])
+                g.glNormal3f(*nrm[i])
+                g.glVertex3f(*pos[i])
+            g.glEnd()
+    else:
+        vertices = np.asarray(pos, np.float32)
+        normals = np.asarray(nrm, np.float32)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_NORMAL_ARRAY)
+        g.glVertexPointer(3, g.GL_FLOAT, 0, vertices)
+        g.glNormalPointer(g.GL_FLOAT, 0, normals)
+        colors = None
+        if col is not None:
+            colors = np.asarray(col, np.float32)
+            g.glEnableClientState(g.GL_COLOR_ARRAY)
+            g.glColorPointer(4, g.GL_FLOAT, 0, colors)
+        for run in op["runs"]:
+            if submit == "arrays":
+                g.glDrawArrays(mode, run[0], len(run))
+            else:
+                idx = np.asarray(run, np.uint32)
+                g.glDrawElements(mode, len(idx), g.GL_UNSIGNED_INT, idx)
+        g.glDisableClientState(g.GL_VERTEX_ARRAY)
+        g.glDisableClientState(g.GL_NORMAL_ARRAY)
+        if colors is not None:
+            g.glDisableClientState(g.GL_COLOR_ARRAY)
+    if not lit:
+        g.glEnable(g.GL_LIGHTING)
+
+
+# ---------------------------------------------------------------------------
+# Geometry: vertex streams in submission order for each primitive type.
+# Every builder returns (positions (N,3), normals (N,3), runs: list of index lists).
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return v / np.where(n > 0, n, 1.0)
+
+
+def _wavy_grid(rng: np.random.Generator, nu: int, nv: int, size: float):
+    """A height field z = f(x, y) on [-size, size]²: positions, analytic normals."""
+    a, b = rng.uniform(0.5, 2.5, 2)
+    amp = rng.uniform(0.0, 0.35) * size
+    x = np.linspace(-size, size, nu + 1)
+    y = np.linspace(-size, size, nv + 1)
+    X, Y = np.meshgrid(x, y, indexing="ij")
+    Z = amp * np.sin(a * X / size * 2) * np.cos(b * Y / size * 2)
+    dzdx = amp * a * 2 / size * np.cos(a * X / size * 2) * np.cos(b * Y / size * 2)
+    dzdy = -amp * b * 2 / size * np.sin(a * X / size * 2) * np.sin(b * Y / size * 2)
+    P = np.stack([X, Y, Z], -1)
+    N = _unit(np.stack([-dzdx, -dzdy, np.ones_like(Z)], -1))
+    return P, N
+
+
+def _geom_triangles(rng: np.random.Generator):
+    if rng.random() < 0.5:
+        # a closed blob: UV sphere with bumps, triangle list
+        nu, nv = int(rng.integers(6, 14)), int(rng.integers(4, 9))
+        th = np.linspace(0, 2 * np.pi, nu + 1)
+        ph = np.linspace(0.15, np.pi - 0.15, nv + 1)
+        T, PH = np.meshgrid(th, ph, indexing="ij")
+        N = np.stack([np.sin(PH) * np.cos(T), np.sin(PH) * np.sin(T), np.cos(PH)], -1)
+        r = 1.0 + 0.15 * np.sin(3 * T) * np.sin(2 * PH) * rng.uniform(0, 1)
+        P = N * r[..., None]
+        P, N = P.reshape(-1, 3), N.reshape(-1, 3)
+        idx = np.arange((nu + 1) * (nv + 1)).reshape(nu + 1, nv + 1)
+        tris = []
+        for i in range(nu):
+            for j in range(nv):
+                a, b, c, d = idx[i, j], idx[i + 1, j], idx[i + 1, j + 1], idx[i, j + 1]
+                tris += [a, b, c, a, c, d]
+        return P, N, [tris]
+    # a soup of separate triangles with random normals
+    k = int(rng.integers(4, 16))
+    centres = rng.uniform(-0.9, 0.9, (k, 1, 3))
+    P = (centres + rng.uniform(-0.5, 0.5, (k, 3, 3))).reshape(-1, 3)
+    N = _unit(rng.normal(size=(k * 3, 3)) + np.array([0, 0, 1.5]))
+    return P, N, [list(range(3 * k))]
+
+
+def _geom_triangle_strip(rng: np.random.Generator):
+    nu, nv = int(rng.integers(3, 9)), int(rng.integers(1, 5))
+    P, N = _wavy_grid(rng, nu, nv, 1.0)
+    idx = np.arange((nu + 1) * (nv + 1)).reshape(nu + 1, nv + 1)
+    runs = []
+    for j in range(nv):
+        run = []
+        for i in range(nu + 1):
+            run += [int(idx[i, j + 1]), int(idx[i, j])]
+        runs.append(run)
+    return P.reshape(-1, 3), N.reshape(-1, 3), runs
+
+
+def _geom_triangle_fan(rng: np.random.Generator):
+    n = int(rng.integers(4, 14))
+    height = rng.uniform(-0.8, 0.8)
+    ang = np.linspace(0, 2 * np.pi, n + 1)  # closed ring (first == last)
+    ring = np.stack([np.cos(ang), np.sin(ang), np.zeros_like(ang)], -1)
+    P = np.vstack([[0, 0, height], ring])
+    # cone normals ∝ (h cos θ, h sin θ, 1), i.e. (cos θ, sin θ, 1/h), |h| kept >= 0.2
+    up = (1.0 if height >= 0 else -1.0) / max(abs(height), 0.2)
+    Nr = _unit(ring + np.array([0.0, 0.0, up]))
+    N = np.vstack([[0, 0, 1], Nr])
+    return P, N, [list(range(n + 2))]
+
+
+def _geom_quads(rng: np.random.Generator):
+    nu, nv = int(rng.integers(2, 8)), int(rng.integers(2, 8))
+    P, N = _wavy_grid(rng, nu, nv, 1.0)
+    idx = np.arange((nu + 1) * (nv + 1)).reshape(nu + 1, nv + 1)
+    run = []
+    for i in range(nu):
+        for j in range(nv):
+            run += [int(idx[i, j]), int(idx[i + 1, j]), int(idx[i + 1, j + 1]), int(idx[i, j + 1])]
+    return P.reshape(-1, 3), N.reshape(-1, 3), [run]
+
+
+def _geom_quad_strip(rng: np.random.Generator):
+    n = int(rng.integers(4, 16))
+    arc = rng.uniform(np.pi, 2 * np.pi)
+    ang = np.linspace(0, arc, n + 1)
+    r, hgt = rng.uniform(0.5, 1.0), rng.uniform(0.5, 1.5)
+    ring = np.stack([np.cos(ang), np.sin(ang), np.zeros_like(ang)], -1)
+    P, N, run = [], [], []
+    for k in range(n + 1):
+        P += [ring[k] * r + [0, 0, hgt / 2], ring[k] * r - [0, 0, hgt / 2]]
+        N += [ring[k], ring[k]]
+        run += [2 * k, 2 * k + 1]
+    return np.array(P), np.array(N), [run]
+
+
+def _geom_polygon(rng: np.random.Generator):
+    n = int(rng.integers(3, 13))
+    ang = np.sort(rng.uniform(0, 2 * np.pi, n)) if rng.random() < 0.5 else \
+        np.linspace(0, 2 * np.pi, n, endpoint=False)
+    # keep it convex: points on an ellipse in angular order
+    ax, ay = rng.uniform(0.5, 1.2, 2)
+    P = np.stack([ax * np.cos(ang), ay * np.sin(ang), np.zeros(n)], -1)
+    # tilt the per-vertex normals outward so Gouraud varies across the polygon
+    tilt = rng.uniform(0.0, 1.0)
+    N = _unit(np.array([0, 0, 1.0]) + tilt * P)
+    return P, N, [list(range(n))]
+
+
+_BUILDERS = {
+    "triangles": _geom_triangles, "triangle_strip": _geom_triangle_strip,
+    "triangle_fan": _geom_triangle_fan, "quads": _geom_quads, "quad_strip": _geom_quad_strip,
+    "polygon": _geom_polygon,
+}
+
+
+def _floor(rng: np.random.Generator, eye: np.ndarray):
+    """A large GL_QUADS grid at y = -0.8..-1.4 extending under and behind the eye."""
+    ext = max(6.0, float(np.linalg.norm(eye)) * 2.5)
+    n = int(rng.integers(4, 9))
+    y = rng.uniform(-1.4, -0.8)
+    xs = np.linspace(-ext, ext, n + 1)
+    X, Z = np.meshgrid(xs, xs, indexing="ij")
+    P = np.stack([X, np.full_like(X, y), Z], -1).reshape(-1, 3)
+    N = np.tile([0.0, 1.0, 0.0], (len(P), 1))
+    N = _unit(N + rng.normal(scale=0.15, size=N.shape))
+    idx = np.arange((n + 1) ** 2).reshape(n + 1, n + 1)
+    run = []
+    for i in range(n):
+        for j in range(n):
+            # counter-clockwise seen from above (+y)
+            run += [int(idx[i, j]), int(idx[i, j + 1]), int(idx[i + 1, j + 1]), int(idx[i + 1, j])]
+    return P, N, [run]
+
+
+# ---------------------------------------------------------------------------
+# Random parameters
+
+
+def _colour(rng: np.random.Generator, lo: float = 0.0, hi: float = 1.0,
+            alpha: float | None = 1.0) -> list[float]:
+    c = rng.uniform(lo, hi, 3).tolist()
+    a = float(rng.uniform(0.3, 1.0)) if alpha is None else alpha
+    return _f32(c + [a])
+
+
+def _material_params(rng: np.random.Generator) -> dict[str, Any]:
+    m: dict[str, Any] = {}
+    if rng.random() < 0.85:
+        m["ambient"] = _colour(rng, 0.0, 0.8)
+    if rng.random() < 0.9:
+        m["diffuse"] = _colour(rng, 0.0, 1.0, alpha=None)
+    if rng.random() < 0.8:
+        m["specular"] = _colour(rng, 0.0, 1.0)
+    if rng.random() < 0.25:
+        m["emission"] = _colour(rng, 0.0, 0.3)
+    u = rng.random()
+    if u < 0.1:
+        m["shininess"] = 0.0
+    elif u < 0.15:
+        m["shininess"] = 128.0
+    elif u < 0.9:
+        m["shininess"] = _f32(rng.uniform(1.0, 100.0) if rng.random() < 0.5
+                              else rng.uniform(1.0, 20.0))
+    return m
+
+
+def _light_params(rng: np.random.Generator, index: int, centre: np.ndarray,
+                  gain: float = 1.0) -> dict[str, Any]:
+    kind = str(rng.choice(["directional", "point", "spot", "directional_spot"],
+                          p=[0.3, 0.3, 0.3, 0.1]))
+    op: dict[str, Any] = {"op": "light", "index": int(index), "kind": kind}
+    # ambient mostly dim, diffuse/specular sometimes above 1 (clamping), some defaults kept
+    if rng.random() < 0.7:
+        op["ambient"] = _colour(rng, 0.0, 0.3)
+    if rng.random() < 0.85 or index != 0:
+        op["diffuse"] = _colour(rng, 0.0, (1.3 if rng.random() < 0.2 else 1.0) * gain)
+    if rng.random() < 0.8 or index != 0:
+        op["specular"] = _colour(rng, 0.0, gain)
+    direction = _unit(rng.normal(size=3) + np.array([0.3, 0.6, 1.0]))
+    if kind.startswith("directional"):
+        w = 0.0
+        xyz = direction * rng.uniform(0.5, 3.0)     # directions need not be unit
+    else:
+        w = float(rng.choice([1.0, 1.0, 1.0, 2.0, 0.5]))
+        xyz = (centre + direction * rng.uniform(1.5, 5.0)) * w
+    op["position"] = _f32(list(xyz) + [w])
+    if kind in ("spot", "directional_spot"):
+        to_centre = (centre - xyz / (w if w else 1.0)) if w else -direction
+        jitter = rng.normal(scale=0.25, size=3)
+        op["spot_direction"] = _f32(_unit(to_centre) + jitter) if rng.random() < 0.9 else None
+        u = rng.random()
+        op["spot_cutoff"] = 90.0 if u < 0.1 else _f32(rng.uniform(5.0, 89.0))
+        op["spot_exponent"] = _f32(0.0 if rng.random() < 0.3 else rng.uniform(0.0, 128.0)
+                                   if rng.random() < 0.3 else rng.uniform(0.0, 20.0))
+    if w != 0.0 and rng.random() < 0.7:
+        op["k0"] = _f32(rng.uniform(0.3, 1.5))
+        op["k1"] = _f32(rng.uniform(0.0, 0.5) if rng.random() < 0.7 else 0.0)
+        op["k2"] = _f32(rng.uniform(0.0, 0.3) if rng.random() < 0.7 else 0.0)
+    return op
+
+
+def _look_at_matrix(eye: np.ndarray, centre: np.ndarray, up: np.ndarray) -> list[float]:
+    """gluLookAt's matrix (column-major, for glLoadMatrixf)."""
+    f = _unit(np.asarray(centre, float) - np.asarray(eye, float))
+    side = _unit(np.cross(f, up))
+    u = np.cross(side, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = side, u, -f
+    m[:3, 3] = -m[:3, :3] @ np.asarray(eye, float)
+    return _f32(m.T.ravel())
+
+
+def _quadric_op(rng: np.random.Generator) -> dict[str, Any]:
+    kind = str(rng.choice(list(_QUADRIC_FN)))
+    slices = int(rng.integers(3, 24))
+    if kind == "sphere":
+        args = [_f32(rng.uniform(0.3, 1.0)), slices, int(rng.integers(2, 16))]
+    elif kind == "cylinder":
+        args = [_f32(rng.uniform(0.0, 0.8)), _f32(rng.uniform(0.0, 0.8)),
+                _f32(rng.uniform(0.3, 1.5)), slices, int(rng.integers(1, 6))]
+    else:
+        inner = float(rng.uniform(0.0, 0.5)) if rng.random() < 0.6 else 0.0
+        args = [_f32(inner), _f32(inner + rng.uniform(0.3, 1.0)), slices,
+                int(rng.integers(1, 5))]
+        if kind == "partial_disk":
+            args += [_f32(rng.uniform(-180, 180)), _f32(rng.uniform(-360, 360))]
+    return {"op": "quadric", "kind": kind, "args": args,
+            "normals": str(rng.choice(["smooth", "flat"])),
+            "orientation": str(rng.choice(["outside", "outside", "inside"]))}
+
+
+def _random_matrix(rng: np.random.Generator) -> list[float]:
+    """A well-conditioned affine matrix with shear / non-uniform scale, column-major."""
+    a = np.eye(3) + rng.uniform(-0.35, 0.35, (3, 3))
+    m = np.eye(4)
+    m[:3, :3] = a
+    m[:3, 3] = rng.uniform(-0.5, 0.5, 3)
+    return _f32(m.T.ravel())
+
+
+def _transform_ops(rng: np.random.Generator, normal_mode: str) -> list[dict[str, Any]]:
+    ops: list[dict[str, Any]] = [{"op": "translate", "v": _f32(rng.uniform(-0.7, 0.7, 3))}]
+    for _ in range(int(rng.integers(1, 4))):
+        u = rng.random()
+        if u < 0.55:
+            ops.append({"op": "rotate", "angle": _f32(rng.uniform(-180, 180)),
+                        "axis": _f32(rng.normal(size=3))})
+        elif u < 0.85 or normal_mode == "rescale":
+            s = rng.uniform(0.4, 1.3)
+            if normal_mode == "rescale" or rng.random() < 0.5:
+                ops.append({"op": "scale", "v": _f32([s, s, s])})
+            else:
+                ops.append({"op": "scale", "v": _f32(rng.uniform(0.4, 1.3, 3))})
+        else:
+            ops.append({"op": "mult", "m": _random_matrix(rng)})
+    return ops
+
+
+def _object_op(rng: np.random.Generator, prim: str, normal_mode: str, shade: str,
+               colours: bool, geometry: tuple | None = None) -> dict[str, Any]:
+    P, N, runs = geometry if geometry is not None else _BUILDERS[prim](rng)
+    P = np.asarray(P, float)
+    N = np.asarray(N, float)
+    if normal_mode == "normalize" or rng.random() < 0.15:
+        # non-unit normals: fixed function lights them as given unless GL_NORMALIZE
+        N = N * rng.uniform(0.3, 2.0, (len(N), 1))
+    op: dict[str, Any] = {
+        "op": "object", "prim": prim,
+        "positions": _f32(P), "normals": _f32(N),
+        "runs": [[int(i) for i in r] for r in runs],
+        "submit": "immediate", "lit": True,
+    }
+    # arrays need contiguous runs for glDrawArrays; index runs always work for elements
+    u = rng.random()
+    if u < 0.25:
+        op["submit"] = "elements"
+    elif u < 0.4 and all(r == list(range(r[0], r[0] + len(r))) for r in op["runs"]):
+        op["submit"] = "arrays"
+    if colours:
+        op["colors"] = _f32(np.concatenate(
+            [rng.uniform(0, 1, (len(P), 3)), rng.uniform(0.4, 1.0, (len(P), 1))], 1))
+    if rng.random() < 0.05:
+        op["lit"] = False
+        if "colors" not in op:
+            op["colors"] = _f32(rng.uniform(0, 1, (len(P), 4)))
+    if op["submit"] == "immediate" and shade != "phong" and rng.random() < 0.12:
+        total = len(op["runs"][0])
+        if total > 2:
+            op["mid_material"] = {"at": int(rng.integers(1, total)),
+                                  "faces": {str(rng.choice(["front", "front_and_back"])):
+                                            _material_params(rng)}}
+    return op
+
+
+def _attenuated_or_spot(op: dict[str, Any]) -> bool:
+    cutoff = op.get("spot_cutoff")
+    if cutoff is not None and cutoff != 180.0:
+        return True
+    if op["position"][3] == 0.0:
+        return False
+    k = tuple(op.get(key) for key in ("k0", "k1", "k2"))
+    return any(v is not None and v != d for v, d in zip(k, (1.0, 0.0, 0.0), strict=True))
+
+
+def avoid_mesa_bugs(scene: Scene) -> Scene:
+    """Steer clear of two Mesa 22.3.6 fixed-function bugs (see MESA_BUGS); in place.
+
+    - per-vertex back materials under two-sided lighting: glColorMaterial(GL_BACK, ...)
+      becomes GL_FRONT_AND_BACK (the back face still tracks the colour) and no
+      glMaterial is issued between glBegin and glEnd;
+    - shininess 0 on every material side in use with an attenuated or spot light:
+      in a scene with such a light, every shininess 0 becomes 0.5 and both faces
+      start at shininess 0.5 instead of GL's default 0.
+    """
+    if scene.light_model.get("two_side"):
+        if scene.color_material and scene.color_material["face"] == "back":
+            scene.color_material = dict(scene.color_material, face="front_and_back")
+        for op in scene.ops:
+            if op["op"] == "object" and op.get("mid_material") is not None:
+                op["mid_material"] = None
+    if any(op["op"] == "light" and _attenuated_or_spot(op) for op in scene.ops):
+        for op in scene.ops:
+            faces = []
+            if op["op"] == "material":
+                faces = list(op["faces"].values())
+            elif op["op"] == "object" and op.get("mid_material"):
+                faces = list(op["mid_material"]["faces"].values())
+            for mat in faces:
+                if mat.get("shininess") == 0.0:
+                    mat["shininess"] = 0.5
+        guard = {"op": "material", "why": "avoid_mesa_bugs",
+                 "faces": {"front_and_back": {"shininess": 0.5}}}
+        if scene.ops and scene.ops[0].get("why") == "avoid_mesa_bugs":
+            scene.ops[0] = guard
+        else:
+            scene.ops.insert(0, guard)
+    return scene
+
+
+#: Mesa 22.3.6 fixed-function bugs the corpus avoids (measured; tests pin them in
+#: tests/conformance/test_mesa_reference.py so a Mesa upgrade that fixes them shows).
+MESA_BUGS = {
+    "back_material_per_vertex": "under GL_LIGHT_MODEL_TWO_SIDE, back-material values that "
+    "arrive per vertex reach the back faces with only their red component right: "
+    "glColorMaterial(GL_BACK, GL_DIFFUSE | GL_AMBIENT | GL_SPECULAR | GL_AMBIENT_AND_DIFFUSE) "
+    "(colour (0.1,0.2,0.3,0.4) tracked as diffuse gives (26,255,255,102)), glMaterial(GL_BACK, "
+    "...) between glBegin and glEnd (G, B -> 255), and glMaterial(GL_FRONT, GL_AMBIENT) "
+    "between glBegin and glEnd while GL_COLOR_MATERIAL tracks GL_FRONT_AND_BACK diffuse "
+    "(back faces: G, B -> 0)",
+    "shininess_zero_attenuated": "shininess 0 on every material side in use, light positional "
+    "with attenuation != (1,0,0) or with a spot cutoff != 180: the specular factor is "
+    "(n·L)^(n·L) instead of 1",
+}
+
+
+def generate(seed: int, index: int, *, mesa_bugs: bool = False) -> Scene:
+    """Scene ``index`` of the corpus with seed ``seed`` (deterministic).
+
+    ``mesa_bugs=True`` keeps the combinations of :data:`MESA_BUGS` (where Mesa's image
+    is wrong, so a comparison says nothing about phong).
+    """
+    scene = _generate(seed, index)
+    return scene if mesa_bugs else avoid_mesa_bugs(scene)
+
+
+def _generate(seed: int, index: int) -> Scene:
+    rng = np.random.default_rng([int(seed), int(index)])
+
+    # Camera
+    u = rng.random()
+    near = float(rng.uniform(0.5, 2.0))
+    if u < 0.7:
+        projection = {"kind": "perspective", "fovy": _f32(rng.uniform(30, 70)),
+                      "aspect_scale": _f32(rng.uniform(0.8, 1.25) if rng.random() < 0.2 else 1.0),
+                      "near": _f32(near), "far": _f32(rng.uniform(15, 40))}
+    elif u < 0.85:
+        half = near * math.tan(math.radians(rng.uniform(15, 35)))
+        l, r = -half * rng.uniform(0.6, 1.4), half * rng.uniform(0.6, 1.4)
+        b, t = -half * rng.uniform(0.6, 1.4), half * rng.uniform(0.6, 1.4)
+        projection = {"kind": "frustum", "box": _f32([l, r, b, t, near, rng.uniform(15, 40)])}
+    else:
+        half = rng.uniform(1.8, 3.0)
+        projection = {"kind": "ortho",
+                      "box": _f32([-half, half, -half, half, rng.uniform(-1.0, 1.0),
+                                   rng.uniform(12, 30)])}
+    dist = rng.uniform(3.0, 5.0)
+    eye = _unit(rng.normal(size=3) + np.array([0, 0.5, 1.2])) * dist
+    centre = rng.uniform(-0.3, 0.3, 3)
+    up = _unit(np.array([0, 1.0, 0]) + rng.normal(scale=0.2, size=3))
+    view = {"eye": _f32(eye), "center": _f32(centre), "up": _f32(up)}
+
+    light_model: dict[str, Any] = {
+        "ambient": _colour(rng, 0.0, 0.4) if rng.random() < 0.6 else None,
+        "local_viewer": bool(rng.random() < 0.5),
+        "two_side": bool(rng.random() < 0.4),
+        "separate_specular": bool(rng.random() < 0.4),
+    }
+    shade = str(rng.choice(["flat", "smooth", "phong"], p=[0.3, 0.55, 0.15]))
+    normal_mode = str(rng.choice(["none", "normalize", "rescale"], p=[0.4, 0.4, 0.2]))
+    cull = str(rng.choice(["none", "back", "front", "front_and_back"], p=[0.6, 0.25, 0.12, 0.03]))
+    front_face = "cw" if rng.random() < 0.25 else "ccw"
+    depth_func = "lequal" if rng.random() < 0.3 else "less"
+    viewport = _f32([rng.uniform(0, 0.2), rng.uniform(0, 0.2), rng.uniform(0.6, 0.8),
+                     rng.uniform(0.6, 0.8)]) if rng.random() < 0.1 else None
+    depth_range = _f32(sorted(rng.uniform(0, 1, 2))) if rng.random() < 0.1 else None
+    clear_color = _f32([*rng.uniform(0, 0.2, 3), 0.0])
+    color_material = None
+    if rng.random() < 0.25:
+        color_material = {"face": str(rng.choice(["front", "back", "front_and_back"])),
+                          "mode": str(rng.choice(list(_CM_MODE_GL)))}
+
+    # Lights: 1..8 distinct indices, each set under one of three modelviews.
+    n_lights = int(rng.integers(1, 9))
+    indices = sorted(rng.choice(8, n_lights, replace=False).tolist())
+    gain = min(1.0, 2.5 / n_lights)  # keep most pixels off the clamp, where errors show
+    lights = [_light_params(rng, i, centre, gain) for i in indices]
+    spaces = [str(rng.choice(["eye", "world", "model"], p=[0.3, 0.5, 0.2])) for _ in lights]
+
+    ops: list[dict[str, Any]] = []
+    for light, space in zip(lights, spaces, strict=True):
+        if space == "eye":
+            light["space"] = "eye"
+            ops.append(light)
+    if rng.random() < 0.1:
+        ops.append({"op": "load", "m": _look_at_matrix(eye, centre, up)})
+    else:
+        ops.append({"op": "look_at"})
+    for light, space in zip(lights, spaces, strict=True):
+        if space == "world":
+            light["space"] = "world"
+            ops.append(light)
+        elif space == "model":
+            light["space"] = "model"
+            ops.append({"op": "push"})
+            ops += _transform_ops(rng, "none")
+            ops.append(light)
+            ops.append({"op": "pop"})
+
+    # Materials: front and back separately, or both at once
+    faces: dict[str, Any]
+    if light_model["two_side"] or rng.random() < 0.3:
+        faces = {"front": _material_params(rng), "back": _material_params(rng)}
+    else:
+        faces = {str(rng.choice(["front", "front_and_back"])): _material_params(rng)}
+    ops.append({"op": "material", "faces": faces})
+
+    # Objects
+    n_objects = int(rng.integers(1, 4))
+    prims = rng.choice(PRIMITIVES, n_objects).tolist()
+    depth = 0
+    for k, prim in enumerate(prims):
+        if k > 0 and rng.random() < 0.4:
+            ops.append({"op": "material", "faces": {
+                str(rng.choice(["front", "back", "front_and_back"])): _material_params(rng)}})
+        if k > 0 and rng.random() < 0.15:
+            # re-set an already-enabled light between objects, under the current modelview
+            moved = dict(lights[int(rng.integers(len(lights)))])
+            moved["position"] = _light_params(rng, moved["index"], centre)["position"]
+            moved["space"] = "between_objects"
+            ops.append(moved)
+        if k > 0 and rng.random() < 0.1 and shade != "phong":
+            ops.append({"op": "shade", "model": str(rng.choice(["flat", "smooth"]))})
+        nested = depth > 0 and rng.random() < 0.5
+        if not nested:
+            while depth > 0:
+                ops.append({"op": "pop"})
+                depth -= 1
+        ops.append({"op": "push"})
+        depth += 1
+        ops += _transform_ops(rng, normal_mode)
+        ops.append(_object_op(rng, prim, normal_mode, shade, color_material is not None))
+    while depth > 0:
+        ops.append({"op": "pop"})
+        depth -= 1
+    if rng.random() < 0.3:
+        ops.append({"op": "push"})
+        ops += _transform_ops(rng, normal_mode)
+        ops.append(_quadric_op(rng))
+        ops.append({"op": "pop"})
+    if rng.random() < 0.1:
+        # an inset drawn under its own projection: the GL_PROJECTION stack
+        half = float(rng.uniform(2.0, 4.0))
+        ops.append({"op": "projection_push", "box": _f32([-half, half, -half, half, -3.0, 3.0])})
+        ops += _transform_ops(rng, normal_mode)
+        ops.append(_object_op(rng, str(rng.choice(PRIMITIVES)), normal_mode, shade,
+                              color_material is not None))
+        ops.append({"op": "projection_pop"})
+    if rng.random() < 0.25:
+        floor = _object_op(rng, "quads", normal_mode, shade, color_material is not None,
+                           geometry=_floor(rng, np.asarray(view["eye"])))
+        floor["floor"] = True
+        ops.append(floor)
+
+    return Scene(
+        seed=int(seed), index=int(index), projection=projection, view=view,
+        light_model=light_model, shade_model=shade, normal_mode=normal_mode, cull=cull,
+        front_face=front_face, depth_func=depth_func, viewport=viewport,
+        depth_range=depth_range, clear_color=clear_color, color_material=color_material,
+        ops=ops,
+    )
+
+
+def corpus(count: int, seed: int = 0, *, mesa_bugs: bool = False) -> list[Scene]:
+    """Scenes 0..count-1 of the corpus with ``seed``."""
+    if count < 0:
+        raise ValueError(f"count must be >= 0; got {count}")
+    return [generate(seed, i, mesa_bugs=mesa_bugs) for i in range(count)]
