@@ -192,7 +192,8 @@ def write_report(results: Sequence[CaseResult], directory: str | Path,
                  "around these (" + ("<b>kept in this run</b>: --keep-mesa-bugs" if kept else
                                      "rerun with --keep-mesa-bugs to see them") +
                  "):</p><ul>" + "".join(f"<li><b>{html.escape(k)}</b>: {html.escape(v)}</li>"
-                                          for k, v in MESA_BUGS.items()) + "</ul>")
+                                          for k, v in MESA_BUGS.items()) + "</ul>"
+                 + "<p>" + html.escape(MESA_NOT_REPRODUCIBLE) + "</p>")
     parts.append("<h2>Worst cases</h2>")
     for name, images in worst_images.items():
         ra, ta, rd, td, clear = images[:5]
@@ -217,6 +218,14 @@ def write_report(results: Sequence[CaseResult], directory: str | Path,
     page = out / "index.html"
     page.write_text("\n".join(parts))
     return page
+
+
+MESA_NOT_REPRODUCIBLE = (
+    "Not reproducible in Mesa (measured): a few scenes that draw a gluSphere after another "
+    "object give a different Mesa image from one process to the next (seed 0: s0-0265 "
+    "and s0-0508; s0-0508 gave 4 different Mesa images in 6 processes, phong the same "
+    "image every time, matching one of Mesa's). Such a case fails in some runs only; its "
+    "deviation is Mesa's, not phong's. The cause inside Mesa was not found.")
 
 
 def _fmt(v: Any) -> str:
