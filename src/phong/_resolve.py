@@ -17,33 +17,44 @@ _PARALLEL_MIN = 32768  # rows below which one thread is faster
 
 
 @njit(cache=True, nogil=True)
-def interpolate_rows(tri, bary, triangles, attr, out, start, stop):
-    """out[p] = Σ_j bary[p, j] · attr[triangles[tri[p], j]] (perspective-correct weights)."""
+def interpolate_rows(tri, bary, triangles, attr, out, pixel, start, stop):
+    """out[p] = Σ_j bary[p, j] · attr[triangles[tri[p], j]] (perspective-correct weights).
+
+    With a non-empty ``pixel``, the value goes clamped to [0, 1] into out[pixel[p]]
+    instead: interpolate and scatter in one pass, bit for bit the same."""
     k = attr.shape[1]
+    direct = pixel.shape[0] > 0
     for p in range(start, stop):
         t = tri[p]
         i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         b0, b1, b2 = bary[p, 0], bary[p, 1], bary[p, 2]
-        for c in range(k):
-            out[p, c] = b0 * attr[i0, c] + b1 * attr[i1, c] + b2 * attr[i2, c]
+        if direct:
+            q = pixel[p]
+            for c in range(k):
+                v = b0 * attr[i0, c] + b1 * attr[i1, c] + b2 * attr[i2, c]
+                out[q, c] = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+        else:
+            for c in range(k):
+                out[p, c] = b0 * attr[i0, c] + b1 * attr[i1, c] + b2 * attr[i2, c]
 
 
 @njit(cache=True, nogil=True)
-def interpolate_position_normal(tri, bary, triangles, P, n, out, start, stop):
-    """out[p] = (P, normalize(n)) interpolated: Phong shading's per-pixel inputs (P, 6)."""
+def interpolate_position_normal(tri, bary, triangles, P, n, out_P, out_n, start, stop):
+    """out_P[p], out_n[p] = P, normalize(n) interpolated: Phong shading's per-pixel inputs
+    (two (F, 3) arrays, contiguous as shade() takes them)."""
     for p in range(start, stop):
         t = tri[p]
         i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         b0, b1, b2 = bary[p, 0], bary[p, 1], bary[p, 2]
         for c in range(3):
-            out[p, c] = b0 * P[i0, c] + b1 * P[i1, c] + b2 * P[i2, c]
+            out_P[p, c] = b0 * P[i0, c] + b1 * P[i1, c] + b2 * P[i2, c]
         x = b0 * n[i0, 0] + b1 * n[i1, 0] + b2 * n[i2, 0]
         y = b0 * n[i0, 1] + b1 * n[i1, 1] + b2 * n[i2, 1]
         z = b0 * n[i0, 2] + b1 * n[i1, 2] + b2 * n[i2, 2]
         r = np.sqrt(x * x + y * y + z * z)
         if r > 0.0:
             x, y, z = x / r, y / r, z / r
-        out[p, 3], out[p, 4], out[p, 5] = x, y, z
+        out_n[p, 0], out_n[p, 1], out_n[p, 2] = x, y, z
 
 
 @njit(cache=True, nogil=True)
@@ -88,37 +99,52 @@ def _run(kernel, n: int, work: int, *args) -> None:
     run_parts(kernel, [args + r for r in parts])
 
 
+_NO_PIXEL = np.empty(0, np.int64)
+_NO_PIXEL.flags.writeable = False
+
+
 def _in(a: np.ndarray, dtype) -> np.ndarray:
     """A kernel input: C-contiguous, of dtype, read-only (one specialization per kernel)."""
     return ro(np.ascontiguousarray(a, dtype=dtype))
 
 
-def rgba8(color_gl: np.ndarray) -> np.ndarray:
-    """(H, W, 4) float in GL orientation (row 0 = bottom) → uint8 image, row 0 = top."""
+def rgba8(color_gl: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """(H, W, 4) float in GL orientation (row 0 = bottom) → uint8 image, row 0 = top
+    (into ``out``, an (H, W, 4) uint8 C-contiguous array, if given)."""
     color_gl = np.ascontiguousarray(color_gl, dtype=np.float32)
-    out = np.empty(color_gl.shape, dtype=np.uint8)
+    if out is None:
+        out = np.empty(color_gl.shape, dtype=np.uint8)
     H, W = color_gl.shape[:2]
     _run(to_rgba8_flipped, H, H * W, ro(color_gl), out)
     return out
 
 
 def interpolate(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray,
-                attr: np.ndarray) -> np.ndarray:
-    """(P, k) float32 attributes at fragments from per-vertex (V, k) ones."""
+                attr: np.ndarray, out: np.ndarray | None = None,
+                pixel: np.ndarray | None = None) -> np.ndarray:
+    """(P, k) float32 attributes at fragments from per-vertex (V, k) ones (into ``out``
+    (P, k) float32 C-contiguous if given). With ``pixel`` (P,), the values are written
+    clamped to [0, 1] into rows ``pixel`` of ``out`` (N, k) instead, as scatter() does."""
     attr = np.ascontiguousarray(attr, dtype=np.float32)
-    out = np.empty((tri.shape[0], attr.shape[1]), dtype=np.float32)
+    if out is None:
+        out = np.empty((tri.shape[0], attr.shape[1]), dtype=np.float32)
+    pixel = _NO_PIXEL if pixel is None else _in(pixel, np.int64)
     _run(interpolate_rows, tri.shape[0], tri.shape[0], _in(tri, np.int64), _in(bary, np.float32),
-         _in(triangles, np.int64), ro(attr), out)
+         _in(triangles, np.int64), ro(attr), out, pixel)
     return out
 
 
 def position_normal(tri: np.ndarray, bary: np.ndarray, triangles: np.ndarray, P: np.ndarray,
-                    n: np.ndarray) -> np.ndarray:
-    """(F, 6) float64: interpolated eye position and renormalized normal at each fragment."""
-    out = np.empty((tri.shape[0], 6), dtype=np.float64)
+                    n: np.ndarray, out: tuple[np.ndarray, np.ndarray] | None = None
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Two (F, 3) float64 arrays: interpolated eye position and renormalized normal at each
+    fragment (into ``out``, two C-contiguous (F, 3) float64 arrays, if given)."""
+    if out is None:
+        out = (np.empty((tri.shape[0], 3), dtype=np.float64),
+               np.empty((tri.shape[0], 3), dtype=np.float64))
     _run(interpolate_position_normal, tri.shape[0], tri.shape[0], _in(tri, np.int64),
          _in(bary, np.float32), _in(triangles, np.int64), _in(P, np.float32),
-         _in(n, np.float32), out)
+         _in(n, np.float32), out[0], out[1])
     return out
 
 

@@ -15,7 +15,9 @@ import numpy as np
 
 from phong import _warmup
 
-__all__ = ["n_threads", "run_parts", "ranges", "interleave", "ro"]
+__all__ = ["n_threads", "run_parts", "ranges", "interleave", "ro", "fill"]
+
+_FILL_MIN = 1 << 21  # bytes below which one thread fills
 
 _POOL: ThreadPoolExecutor | None = None
 
@@ -72,3 +74,15 @@ def interleave(items: np.ndarray, parts: int) -> list[np.ndarray]:
     balances the threads without measuring anything."""
     parts = max(1, min(parts, len(items)))
     return [np.ascontiguousarray(items[r::parts]) for r in range(parts)]
+
+
+def _fill_part(buf: np.ndarray, value) -> None:
+    buf.fill(value)
+
+
+def fill(buf: np.ndarray, value) -> None:
+    """buf.fill(value), split by rows over the threads for large buffers (NumPy releases
+    the GIL while filling), so a full-frame clear runs on every core."""
+    parts = n_threads() if buf.nbytes >= _FILL_MIN and buf.ndim >= 1 else 1
+    run_parts(_fill_part, [(buf[a:b], value) for a, b in ranges(buf.shape[0], parts)]
+              if buf.shape[0] else [(buf, value)])

@@ -149,14 +149,15 @@ def compile_helper_kernels(report=lambda kernel: None) -> None:
                            e(3, 0, 4, dtype=f32), 0, 0)
     report(lighting._shade_kernel)
     _resolve.interpolate_rows(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64),
-                              r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
+                              r(0, 4, dtype=f32), e(0, 4, dtype=f32), r(0, dtype=i64), 0, 0)
     report(_resolve.interpolate_rows)
     _resolve.scatter_rows(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), True, 0, 0)
     report(_resolve.scatter_rows)
     _resolve.to_rgba8_flipped(r(0, 0, 4, dtype=f32), e(0, 0, 4, dtype=np.uint8), 0, 0)
     report(_resolve.to_rgba8_flipped)
     _resolve.interpolate_position_normal(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64),
-                                         r(0, 3, dtype=f32), r(0, 3, dtype=f32), e(0, 6), 0, 0)
+                                         r(0, 3, dtype=f32), r(0, 3, dtype=f32), e(0, 3), e(0, 3),
+                                         0, 0)
     report(_resolve.interpolate_position_normal)
     _resolve.gather_rows(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
     report(_resolve.gather_rows)

@@ -35,6 +35,9 @@ class Frame:
     fragments: tuple[np.ndarray, np.ndarray, np.ndarray]
     terms: dict[str, np.ndarray] = field(default_factory=dict)
     info: dict = field(default_factory=dict, repr=False, compare=False)
+    # Where rgba8 may be written: a callable returning an (H, W, 4) uint8 C-contiguous
+    # buffer (the renderer's reusable ones), or None for a fresh array.
+    rgba8_buffer: object = field(default=None, repr=False, compare=False)
 
     def _image(self, values: np.ndarray, fill, dtype) -> np.ndarray:
         pixel = self.fragments[0]
@@ -71,7 +74,8 @@ class Frame:
         """(H, W, 4) uint8, round(c·255)."""
         from phong._resolve import rgba8
 
-        return rgba8(self.color[::-1])
+        out = None if self.rgba8_buffer is None else self.rgba8_buffer()
+        return rgba8(self.color[::-1], out=out)
 
     def term_rgba8(self, name: str) -> np.ndarray:
         """One term as an opaque (H, W, 4) uint8 image (clamped for display)."""

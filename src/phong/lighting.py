@@ -573,6 +573,7 @@ def shade(
     back_material: Material | None = None,
     back_facing: np.ndarray | bool | None = None,
     terms: bool = True,
+    out: np.ndarray | None = None,
 ) -> Shading:
     """Evaluate GL 2.1 §2.14.1 at eye-space points P (N, 3) with normals n (N, 3).
 
@@ -582,6 +583,8 @@ def shade(
     ``back_material`` (default: ``material``) and −n (§2.14.1, two-sided
     lighting); without it they are lit like front faces. Arithmetic in float64,
     results stored as float32 (N, 4) arrays; ``terms=False`` skips the per-term ones.
+    ``out``: an optional C-contiguous float32 (7, N, 4) buffer ((3, N, 4) without terms)
+    the results are written to (the Shading's arrays are views of it).
     """
     P = _points(P)
     n = _points(n)
@@ -601,7 +604,12 @@ def shade(
         np.broadcast_to(np.asarray(back_facing, dtype=np.bool_), (N,)))
     flags = np.array([model.local_viewer, model.two_side, model.separate_specular,
                       model.specular_model == "blinn"], dtype=np.bool_)
-    out = np.empty((7 if terms else 3, N, 4), dtype=np.float32)
+    shape = (7 if terms else 3, N, 4)
+    if out is None:
+        out = np.empty(shape, dtype=np.float32)
+    elif (out.shape != shape or out.dtype != np.float32 or not out.flags.c_contiguous
+          or not out.flags.writeable):
+        raise ValueError(f"out must be a writeable C-contiguous float32 {shape} array")
     # inputs as read-only views: one compiled specialization of the kernel
     args = (ro(P), ro(n), ro(table), ro(front), ro(back), np.int64(front.shape[0] > 1), ro(bf),
             ro(np.ascontiguousarray(model.ambient, dtype=np.float64)), ro(flags), out)

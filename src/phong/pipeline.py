@@ -12,11 +12,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Literal
 
 import numpy as np
 
 from phong import _resolve, _vertex, _warmup, transforms
+from phong._threads import fill
 from phong.frame import TERMS, Frame
 from phong.lighting import Light, LightModel, Material, Shading, shade
 from phong.mesh import Mesh
@@ -228,38 +230,46 @@ class Renderer:
                           cull=cull)
 
         n_pix = self.width * self.height
-        color = np.empty((n_pix, 4), dtype=np.float32)
+        color = self.target.reuse("color", (n_pix, 4), np.float32)
         _fill_rgba(color, bg)
         want = ("color",) + (TERMS if terms else ())
-        scene = _Scene(P_eye, eye_lights, material, light_model, back_material)
+        scene = _Scene(P_eye, eye_lights, material, light_model, back_material, self.target)
         if shading == "flat":
             out = scene.flat(mesh, frags, want)
         elif shading == "gouraud":
-            out = scene.gouraud(eye_normals(mesh, modelview, normal_weights), tris, frags, want)
+            out = scene.gouraud(eye_normals(mesh, modelview, normal_weights), tris, frags, want,
+                                into=color)
         else:
             out = scene.phong(eye_normals(mesh, modelview, normal_weights), tris, frags, want)
 
-        _resolve.scatter(frags.pixel, out["color"], color)
+        if "color" in out:  # else already written into the image (Gouraud)
+            _resolve.scatter(frags.pixel, out["color"], color)
         term_imgs = {}
         for name in want[1:]:
-            buf = np.zeros((n_pix, 4), dtype=np.float32)
+            buf = self.target.reuse("term_" + name, (n_pix, 4), np.float32)
+            fill(buf, np.float32(0.0))
             _resolve.scatter(frags.pixel, out[name], buf, clamp=False)
             term_imgs[name] = buf
 
         H, W = self.height, self.width
+        # The frame keeps the depth buffer itself (no copy); the target gets a free one
+        # for the next frame, which clears it first (see RasterTarget.reuse).
+        depth = self.target.depth
+        self.target.depth = self.target.reuse("depth", (H, W), np.float32)
 
         def img(a, k):  # GL orientation (row 0 = bottom) → image orientation, a view
             return a.reshape((H, W, k))[::-1]
 
         return Frame(
             color=img(color, 4),
-            depth=self.target.depth.copy()[::-1],
+            depth=depth[::-1],
             fragments=(frags.pixel, frags.tri, frags.bary),
             terms={name: img(b, 4) for name, b in term_imgs.items()},
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
                       back_material=back_material, mesh=mesh, normal_weights=normal_weights,
                       front_facing=frags.front_facing),
+            rgba8_buffer=partial(self.target.reuse, "rgba8", (H, W, 4), np.uint8),
         )
 
 
@@ -272,7 +282,7 @@ def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
     is a finite float64, so nothing is canonicalised).
     """
     row = np.ascontiguousarray(rgba, dtype=np.float32)
-    buf.view(np.complex128).fill(row.view(np.complex128)[0])
+    fill(buf.view(np.complex128), row.view(np.complex128)[0])
 
 
 def _compact(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -300,11 +310,15 @@ class _Scene:
     material: Material
     model: LightModel
     back_material: Material | None
+    pool: RasterTarget | None = None  # reusable buffers for per-fragment temporaries
 
-    def _shade(self, P, n, want, back_facing=None) -> Shading:
+    def _out(self, name: str, rows: int, k: int, dtype=np.float32) -> np.ndarray | None:
+        return None if self.pool is None else self.pool.reuse(name, (rows, k), dtype)
+
+    def _shade(self, P, n, want, back_facing=None, out=None) -> Shading:
         return shade(P, n, self.lights, self.material, self.model,
                      back_material=self.back_material, back_facing=back_facing,
-                     terms=any(k in TERMS for k in want))
+                     terms=any(k in TERMS for k in want), out=out)
 
     def flat(self, mesh: Mesh, frags: Fragments, want) -> dict[str, np.ndarray]:
         """Textbook flat shading: once per visible triangle, face normal at the centroid."""
@@ -315,20 +329,31 @@ class _Scene:
         sh = self._shade(centroid, n, want, back_facing=~frags.front_facing[visible])
         return _split(_resolve.gather(remap[frags.tri], _columns(sh, want)), want)
 
-    def gouraud(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
+    def gouraud(self, N_eye, tris, frags, want, into=None) -> dict[str, np.ndarray]:
         """Lighting at the vertices, clamped there, interpolated (GL's smooth shading).
 
-        Only vertices of visible triangles are lit. With two-sided lighting the
+        Only vertices of visible triangles are lit (all of them when there are few
+        vertices per fragment: same colours, cheaper). With two-sided lighting the
         back colours (back material, −n) are a second copy the back faces index.
+        With ``into`` (H·W, 4) and only the colour wanted (no separate specular),
+        the colour is interpolated straight into that image (clamped, as scatter()
+        writes it) and left out of the result.
         """
         V = self.P_eye.shape[0]
         tris = np.asarray(tris)
-        seen = np.zeros(tris.shape[0], dtype=bool)
-        seen[frags.tri] = True
-        used = np.zeros(V, dtype=bool)
-        used[np.take(tris, np.flatnonzero(seen), axis=0).ravel()] = True
-        idx = np.flatnonzero(used)
-        P, n = np.take(self.P_eye, idx, axis=0), np.take(N_eye, idx, axis=0)
+        if 4 * V <= len(frags):
+            # Few vertices for many fragments: lighting them all is cheaper than finding
+            # the used ones (a pass over every fragment); each vertex is lit on its own,
+            # so the used ones get the same colours either way.
+            idx = slice(None)
+            P, n = self.P_eye, N_eye
+        else:
+            seen = np.zeros(tris.shape[0], dtype=bool)
+            seen[frags.tri] = True
+            used = np.zeros(V, dtype=bool)
+            used[np.take(tris, np.flatnonzero(seen), axis=0).ravel()] = True
+            idx = np.flatnonzero(used)
+            P, n = np.take(self.P_eye, idx, axis=0), np.take(N_eye, idx, axis=0)
         # With separate specular, primary and secondary are interpolated apart and
         # summed per fragment (GL 2.1 §3.9); otherwise color = primary.
         split = self.model.separate_specular and "color" in want
@@ -340,19 +365,32 @@ class _Scene:
         # triangle uses stay unset and are never read (cheaper than renumbering T·3).
         sides = 2 if self.model.two_side else 1
         attr = np.empty((sides * V, lit.shape[1]), dtype=np.float32)
-        attr[idx] = lit
+        attr[:V][idx] = lit
         if self.model.two_side:
-            attr[V + idx] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
+            attr[V:][idx] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
             tris = tris + np.where(frags.front_facing, 0, V)[:, None]  # back faces: copy 2
-        out = _split(_resolve.interpolate(frags.tri, frags.bary, tris, attr), cols_of)
+        if into is not None and cols_of == ("color",):
+            _resolve.interpolate(frags.tri, frags.bary, tris, attr, out=into, pixel=frags.pixel)
+            return {}
+        vals = _resolve.interpolate(frags.tri, frags.bary, tris, attr,
+                                    out=self._out("interp", len(frags), attr.shape[1]))
+        out = _split(vals, cols_of)
         if split:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
 
     def phong(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
         """Eye position and normal interpolated, n renormalized, lit per pixel."""
-        Pn = _resolve.position_normal(frags.tri, frags.bary, tris, self.P_eye, N_eye)
-        sh = self._shade(Pn[:, :3], Pn[:, 3:], want, back_facing=~frags.front_facing[frags.tri])
+        F = len(frags)
+        pn = None if self.pool is None else (self._out("pos", F, 3, np.float64),
+                                             self._out("nrm", F, 3, np.float64))
+        P, n = _resolve.position_normal(frags.tri, frags.bary, tris, self.P_eye, N_eye, out=pn)
+        back = self._out("back", F, 1, np.bool_)
+        back = np.take(~frags.front_facing, frags.tri, out=None if back is None else back[:, 0])
+        terms = any(k in TERMS for k in want)
+        out = None if self.pool is None else self.pool.reuse(
+            "shade", (7 if terms else 3, F, 4), np.float32)
+        sh = self._shade(P, n, want, back_facing=back, out=out)
         return {k: getattr(sh, k) for k in want}
 
 
@@ -432,6 +470,6 @@ def shade_fragments(frame: Frame, frags: Fragments) -> Shading:
 def phong_inputs(P_eye: np.ndarray, N_eye: np.ndarray, triangles: np.ndarray,
                  frags: Fragments) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Phong shading's per-fragment inputs (P, 3): position, Σ b·n, and n renormalized (as _Scene.phong)."""
-    Pn = _resolve.position_normal(frags.tri, frags.bary, triangles, P_eye, N_eye)
+    P, n = _resolve.position_normal(frags.tri, frags.bary, triangles, P_eye, N_eye)
     n_sum = _resolve.interpolate(frags.tri, frags.bary, triangles, N_eye)  # before renormalizing
-    return Pn[:, :3], n_sum, Pn[:, 3:]
+    return P, n_sum, n

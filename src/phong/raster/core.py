@@ -168,7 +168,7 @@ def rasterize(
     run_parts(transform_vertices, [(clip, verts, outcode, vp, kx, ky, False, a, b)
                                    for a, b in ranges(V, min(threads, V // MIN_SHARE + 1))])
     status = target.scratch("status", (T,), np.int8)
-    front = np.empty(T, dtype=np.bool_)
+    front = target.reuse("front", (T,), np.bool_)
     bbox = target.scratch("bbox", (T, 4), np.int32)
     run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
                                  ccw_front, status, front, bbox, a, b)
@@ -241,10 +241,11 @@ def rasterize(
     tile_offset = np.zeros(ntiles, np.int64)
     np.cumsum(tile_count[:-1], out=tile_offset[1:])
     P = int(tile_offset[-1] + tile_count[-1])
-    pixel = np.empty(P, np.int64)
-    tri = np.empty(P, np.int64)
-    bary = np.empty((P, 3), np.float32)
-    fdepth = np.empty(P, np.float32)
+    # handed to the caller: reused across frames once the previous ones are dropped
+    pixel = target.reuse("pixel", (P,), np.int64)
+    tri = target.reuse("tri", (P,), np.int64)
+    bary = target.reuse("bary", (P, 3), np.float32)
+    fdepth = target.reuse("fdepth", (P,), np.float32)
     if P:
         max_entries = int(per_tile.max())
         run_parts(resolve_tiles, [(T, V, tris_all, verts_all, sweight, sorig, tile_start,

@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
+
+from phong._threads import fill
 
 __all__ = ["RasterTarget"]
 
@@ -12,6 +16,8 @@ class RasterTarget:
     orientation), cleared to 1.0, plus scratch buffers kept across frames.
     """
 
+    POOL_DEPTH = 3  # buffers kept per name by reuse()
+
     def __init__(self, width: int, height: int) -> None:
         for name, v in (("width", width), ("height", height)):
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v <= 0:
@@ -20,6 +26,7 @@ class RasterTarget:
         self.height = int(height)
         self.depth = np.ones((self.height, self.width), dtype=np.float32)
         self._scratch: dict[str, np.ndarray] = {}
+        self._pool: dict[str, list[np.ndarray]] = {}
         self._clip_reserve = 1024  # vertex rows kept free for clipper output
 
     def clear_depth(self, value: float = 1.0) -> None:
@@ -27,7 +34,7 @@ class RasterTarget:
         v = float(value)
         if not np.isfinite(v):
             raise ValueError(f"clear depth must be finite, got {value!r}")
-        self.depth.fill(min(max(v, 0.0), 1.0))
+        fill(self.depth, np.float32(min(max(v, 0.0), 1.0)))
 
     def scratch(self, name: str, shape: tuple[int, ...], dtype: type) -> np.ndarray:
         """An uninitialised C-contiguous array of shape, reusing a buffer of that name."""
@@ -36,6 +43,27 @@ class RasterTarget:
         if buf is None or buf.dtype != dtype or buf.size < n:
             buf = np.empty(max(n, 16) + n // 4, dtype=dtype)
             self._scratch[name] = buf
+        return buf[:n].reshape(shape)
+
+    def reuse(self, name: str, shape: tuple[int, ...], dtype: type) -> np.ndarray:
+        """An uninitialised C-contiguous array for results handed to the caller.
+
+        A buffer of that name is reused only when nothing outside this pool still
+        references it (every view of it holds a reference to it, so a Frame or
+        Fragments still alive keeps its arrays); otherwise a fresh one is allocated.
+        Up to ``POOL_DEPTH`` buffers per name are kept, so a caller holding the last
+        frame or two while rendering the next still gets reused memory. Reuse saves
+        the page faults of fresh multi-megabyte allocations every frame.
+        """
+        n = int(np.prod(shape))
+        bufs = self._pool.setdefault(name, [])
+        for buf in bufs:
+            # references: the list's, ``buf`` and getrefcount's argument
+            if buf.dtype == dtype and buf.size >= n and sys.getrefcount(buf) <= 3:
+                return buf[:n].reshape(shape)
+        buf = np.empty(max(n, 16) + n // 4, dtype=dtype)
+        bufs.insert(0, buf)
+        del bufs[self.POOL_DEPTH:]
         return buf[:n].reshape(shape)
 
     def __repr__(self) -> str:
