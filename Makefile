@@ -14,7 +14,6 @@ $(VENV)/.installed: pyproject.toml
 
 demo: $(VENV)/.installed
 	$(VENV)/bin/phong demo -o demo.png
-	@echo "wrote demo.png"
 
 # Headless Mesa (llvmpipe through EGL surfaceless) is the reference renderer of the tests.
 mesa:

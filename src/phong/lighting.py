@@ -102,8 +102,6 @@ def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.maximum(n, _EPS)
 
 
-def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.sum(a * b, axis=-1)
 
 
 # ---------------------------------------------------------------------------

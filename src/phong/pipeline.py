@@ -165,11 +165,6 @@ def _lights(lights) -> tuple[Light, ...]:
     return lights
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    n = np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
-    return v / np.maximum(n, 1e-30)
-
-
 class Renderer:
     """Renders meshes at a fixed size, reusing its buffers from frame to frame."""
 
