@@ -21,6 +21,20 @@ class UsageError(Exception):
     """A bad option value found after parsing: printed as one line, exit code 2."""
 
 
+def parse_size(text: str, maximum: int = 16384, square_ok: bool = False) -> tuple[int, int]:
+    """A --size value WxH (or, with ``square_ok``, one number N for NxN) as (width, height)."""
+    w, sep, h = text.strip().lower().partition("x")
+    try:
+        size = (int(w), int(h)) if sep else (int(w), int(w)) if square_ok else None
+    except ValueError:
+        size = None
+    if size is None:
+        raise UsageError(f"--size must be WxH (e.g. 512x512); got {text!r}")
+    if not all(1 <= v <= maximum for v in size):
+        raise UsageError(f"--size must have width and height in [1, {maximum}]; got {text!r}")
+    return size
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="phong", description=__doc__.splitlines()[0].replace("`", ""))
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)

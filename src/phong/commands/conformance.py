@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from phong.cli import UsageError
+from phong.cli import UsageError, parse_size
 
 EXAMPLES = """\
 examples:
@@ -19,17 +19,6 @@ pixels, |delta| <= 1 on >= 99.9% of both-drawn pixels, max |delta| <= 3),
 The reference is Mesa llvmpipe through EGL surfaceless (packages libegl1
 libegl-mesa0 libgl1-mesa-dri libopengl0 libglu1-mesa; PyOpenGL).
 """
-
-
-def parse_size(text: str) -> tuple[int, int]:
-    """Parse WxH."""
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise UsageError(f"--size must be WxH with positive integers; got {text!r}") from None
-    if not (1 <= w <= 4096 and 1 <= h <= 4096):
-        raise UsageError(f"--size must be within 1..4096 on each side; got {text!r}")
-    return w, h
 
 
 def add_parser(sub) -> None:
@@ -62,7 +51,7 @@ def run(args) -> int:
         raise UsageError(f"--count must be >= 0; got {args.count}")
     if args.worst < 0:
         raise UsageError(f"--worst must be >= 0; got {args.worst}")
-    size = parse_size(args.size)
+    size = parse_size(args.size, maximum=4096)
     ok, why = mesa.available()
     if not ok:
         print(f"phong conformance: Mesa reference unavailable: {why}", file=sys.stderr)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from phong.cli import UsageError
+from phong.cli import UsageError, parse_size
 
 PRIMITIVES = ("sphere", "icosphere", "cube", "torus", "plane", "cylinder")
 
@@ -79,17 +79,6 @@ def parse_light(spec: str):
         return Light.spot(pos, d, cutoff, exponent, color, att, **kw)
     except ValueError as e:
         raise UsageError(f"--light {spec!r}: {e}") from None
-
-
-def parse_size(text: str) -> tuple[int, int]:
-    w, sep, h = text.lower().partition("x")
-    try:
-        size = (int(w), int(h)) if sep else (int(w), int(w))
-    except ValueError:
-        raise UsageError(f"--size must be WxH (e.g. 512x512); got {text!r}") from None
-    if not all(1 <= v <= 16384 for v in size):
-        raise UsageError(f"--size must have width and height in [1, 16384]; got {text!r}")
-    return size
 
 
 def load_mesh(name: str, detail: int | None = None):
@@ -205,7 +194,7 @@ def build_scene(args) -> Scene:
     """The Scene of parsed render options (see add_render_options); UsageError on bad values."""
     from phong.lighting import Light, LightModel, Material
 
-    width, height = parse_size(args.size)
+    width, height = parse_size(args.size, square_ok=True)
     mesh = load_mesh(args.mesh, args.detail)
     lights = [parse_light(s) for s in args.light] or [Light.directional((1, 1, 2))]
     try:

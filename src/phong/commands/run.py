@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import re
 import sys
 from pathlib import Path
+
+from phong.cli import UsageError, parse_size
 
 EXAMPLES = """\
 examples:
@@ -22,13 +23,10 @@ it (`phong run prog.py a b -o out.png`, or `phong run -o out.png prog.py -- -x`)
 
 
 def _size(text: str) -> tuple[int, int]:
-    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
-    if not m or int(m.group(1)) <= 0 or int(m.group(2)) <= 0:
-        raise argparse.ArgumentTypeError(f"--size must be WIDTHxHEIGHT (e.g. 256x256); got {text!r}")
-    w, h = int(m.group(1)), int(m.group(2))
-    if w > 16384 or h > 16384:
-        raise argparse.ArgumentTypeError(f"--size at most 16384x16384; got {text!r}")
-    return w, h
+    try:
+        return parse_size(text)
+    except UsageError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
 
 
 def _frames(text: str) -> int:
