@@ -1,25 +1,54 @@
 """The cold-cache helper compiles exactly the kernel specializations a render uses."""
 
 import numpy as np
+import pytest
 
 from phong import _warmup
 from phong.lighting import Light, Material
 from phong.mesh import uv_sphere_with_triangles
 from phong.pipeline import Camera, Renderer
+from phong.raster import RasterTarget, rasterize
 
 
-def test_helper_kernels_match_the_render_specializations():
+def _render(shading):
+    # 24x32 with 500 triangles: fewer covered pixels than 4 vertices each, so Gouraud
+    # takes the path that finds the used vertices (mark_visible) too
     r = Renderer(32, 24)
-    mesh = uv_sphere_with_triangles(500)
+    cam = Camera.look_at((0, 0, 3.2), (0, 0, 0), fovy=40, near=1, far=10)
+    frame = r.render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))], Material(),
+                     camera=cam, shading=shading, terms=False, cull="back")
+    assert frame.rgba8.shape == (24, 32, 4)
+    assert frame.color.shape == (24, 32, 4)
+
+
+@pytest.mark.parametrize("work", ["gouraud", "flat", "phong"])
+def test_helper_kernels_match_the_render_specializations(work):
+    _render(work)
+    kernels = _warmup._helper_kernels(work)
+    before = [len(k.signatures) for k in kernels]
+    assert all(before), [k.py_func.__name__ for k, n in zip(kernels, before) if not n]
+    _warmup.compile_helper_kernels(work=work)  # must find every signature already compiled
+    assert [len(k.signatures) for k in kernels] == before
+
+
+def test_fragment_kernels_match_what_the_resolve_uses():
+    """rasterize() and a Frame's terms / fragments use the "fragments" share."""
+    from phong import _resolve
+
+    frags = rasterize(RasterTarget(8, 8), np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [0, 1, 0, 1.0]]),
+                      np.array([[0, 1, 2]]))
+    assert len(frags) > 0
+    r = Renderer(32, 24)
     cam = Camera.look_at((0, 0, 3.2), (0, 0, 0), fovy=40, near=1, far=10)
     for shading in ("gouraud", "phong", "flat"):
-        frame = r.render(mesh, [Light.point((2, 2, 2))], Material(), camera=cam,
-                         shading=shading, terms=False, cull="back")
-        assert frame.rgba8.shape == (24, 32, 4)
-    kernels = _warmup._helper_kernels()
+        frame = r.render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))], Material(),
+                         camera=cam, shading=shading, cull="back")
+        assert frame.terms["diffuse"].shape == (24, 32, 4) and frame.triangle.max() >= 0
+    _resolve.rgba8(np.zeros((2, 2, 4), np.float32))
+    kernels = _warmup._helper_kernels("fragments")
     before = [len(k.signatures) for k in kernels]
-    assert all(before)
-    _warmup.compile_helper_kernels()  # must find every signature already compiled
+    assert all(before), [k.py_func.__name__ for k, n in zip(kernels, before) if not n]
+    _warmup.compile_helper_kernels(work="fragments")
     assert [len(k.signatures) for k in kernels] == before
 
 

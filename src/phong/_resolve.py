@@ -16,6 +16,58 @@ from phong._threads import n_threads, ranges, ro, run_parts
 _PARALLEL_MIN = 32768  # rows below which one thread is faster
 
 
+# Per-fragment arithmetic every resolve path shares (these rows and phong._image's
+# tiles), so that an image and its fragments agree bit for bit.
+
+
+@njit(cache=True)
+def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """float32 perspective-correct weights of the original vertices at a pixel with edge
+    values e1, e2 (GL 2.1 §3.5.1, eq. 3.9: screen weights divided by w, renormalized),
+    mapped through the setup → original vertex matrix m (see raster._kernels._entry_setup)."""
+    p0 = (fa - e1 - e2) * w0
+    p1 = e1 * w1
+    p2 = e2 * w2
+    inv = 1.0 / (p0 + p1 + p2)
+    p0 *= inv
+    p1 *= inv
+    p2 *= inv
+    return (np.float32(p0 * m00 + p1 * m10 + p2 * m20),
+            np.float32(p0 * m01 + p1 * m11 + p2 * m21),
+            np.float32(p0 * m02 + p1 * m12 + p2 * m22))
+
+
+@njit(cache=True)
+def lerp3(b0, b1, b2, x0, x1, x2):
+    """b0·x0 + b1·x1 + b2·x2 in float32 (weights and attributes are float32)."""
+    return b0 * x0 + b1 * x1 + b2 * x2
+
+
+@njit(cache=True)
+def unit_lerp3(b0, b1, b2, x0, y0, z0, x1, y1, z1, x2, y2, z2):
+    """normalize(b0·n0 + b1·n1 + b2·n2) in float32 (a zero sum stays zero): Phong
+    shading's per-pixel normal. Scalars only: an array argument to an inline function
+    costs a reference count update per call."""
+    x = lerp3(b0, b1, b2, x0, x1, x2)
+    y = lerp3(b0, b1, b2, y0, y1, y2)
+    z = lerp3(b0, b1, b2, z0, z1, z2)
+    r = np.sqrt(x * x + y * y + z * z)
+    if r > 0.0:
+        x, y, z = x / r, y / r, z / r
+    return x, y, z
+
+
+@njit(cache=True)
+def clamp01(v):
+    return 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+
+
+@njit(cache=True)
+def to_u8(v):
+    """A colour channel as GL stores it in an 8-bit buffer: round(clamp(v)·255)."""
+    return np.uint8(np.rint(clamp01(v) * 255.0))
+
+
 @njit(cache=True, nogil=True)
 def interpolate_rows(tri, bary, triangles, attr, out, pixel, start, stop):
     """out[p] = Σ_j bary[p, j] · attr[triangles[tri[p], j]] (perspective-correct weights).
@@ -31,11 +83,10 @@ def interpolate_rows(tri, bary, triangles, attr, out, pixel, start, stop):
         if direct:
             q = pixel[p]
             for c in range(k):
-                v = b0 * attr[i0, c] + b1 * attr[i1, c] + b2 * attr[i2, c]
-                out[q, c] = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+                out[q, c] = clamp01(lerp3(b0, b1, b2, attr[i0, c], attr[i1, c], attr[i2, c]))
         else:
             for c in range(k):
-                out[p, c] = b0 * attr[i0, c] + b1 * attr[i1, c] + b2 * attr[i2, c]
+                out[p, c] = lerp3(b0, b1, b2, attr[i0, c], attr[i1, c], attr[i2, c])
 
 
 @njit(cache=True, nogil=True)
@@ -47,14 +98,10 @@ def interpolate_position_normal(tri, bary, triangles, P, n, out_P, out_n, start,
         i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         b0, b1, b2 = bary[p, 0], bary[p, 1], bary[p, 2]
         for c in range(3):
-            out_P[p, c] = b0 * P[i0, c] + b1 * P[i1, c] + b2 * P[i2, c]
-        x = b0 * n[i0, 0] + b1 * n[i1, 0] + b2 * n[i2, 0]
-        y = b0 * n[i0, 1] + b1 * n[i1, 1] + b2 * n[i2, 1]
-        z = b0 * n[i0, 2] + b1 * n[i1, 2] + b2 * n[i2, 2]
-        r = np.sqrt(x * x + y * y + z * z)
-        if r > 0.0:
-            x, y, z = x / r, y / r, z / r
-        out_n[p, 0], out_n[p, 1], out_n[p, 2] = x, y, z
+            out_P[p, c] = lerp3(b0, b1, b2, P[i0, c], P[i1, c], P[i2, c])
+        out_n[p, 0], out_n[p, 1], out_n[p, 2] = unit_lerp3(
+            b0, b1, b2, n[i0, 0], n[i0, 1], n[i0, 2], n[i1, 0], n[i1, 1], n[i1, 2],
+            n[i2, 0], n[i2, 1], n[i2, 2])
 
 
 @njit(cache=True, nogil=True)
@@ -75,9 +122,7 @@ def scatter_rows(pixel, values, out, clamp, start, stop):
         q = pixel[p]
         for c in range(k):
             v = values[p, c]
-            if clamp:
-                v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
-            out[q, c] = v
+            out[q, c] = clamp01(v) if clamp else v
 
 
 @njit(cache=True, nogil=True)
@@ -88,9 +133,7 @@ def to_rgba8_flipped(color, out, start, stop):
         src = H - 1 - y
         for x in range(W):
             for c in range(4):
-                v = color[src, x, c]
-                v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
-                out[y, x, c] = np.uint8(np.rint(v * 255.0))
+                out[y, x, c] = to_u8(color[src, x, c])
 
 
 def _run(kernel, n: int, work: int, *args) -> None:

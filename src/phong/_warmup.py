@@ -2,12 +2,13 @@
 
 On a fresh install every kernel of the first render compiles (seconds of CPU each).
 Numba compiles under one process-wide lock, so threads cannot share that work, but a
-second process can. :func:`start` (called by ``Renderer()`` and ``rasterize()``)
+second process can. :func:`start` (called by ``Renderer.render()`` and ``rasterize()``)
 launches a helper Python process when the on-disk cache lacks its kernels: the
-helper compiles the resolve/lighting half of a render (the winner resolve, the
-shading kernel, the interpolate / scatter / rgba8 kernels) into the shared cache,
-reporting each on a pipe, while this process compiles the raster front end it needs
-first. Before its first call of a helper kernel, :func:`wait_for` (called by
+helper compiles the back half of that kind of work (for a core render, the image stage
+of its shading and the lighting kernels it calls; for rasterize()'s callers such as the
+GL layer, the fragment resolve, lighting, interpolate / scatter / rgba8 kernels) into the
+shared cache, reporting each on a pipe, while this process compiles the raster front
+end it needs first. Before its first call of a helper kernel, :func:`wait_for` (called by
 ``phong._threads.run_parts``) blocks until the helper reports it; Numba then loads it
 from the cache (it looks there before compiling a new signature). The two halves cost
 about the same, so the first image's wall time roughly halves on an idle 2-core
@@ -45,11 +46,20 @@ def _name(kernel) -> str:
     return f"{getattr(f, '__module__', '')}.{getattr(f, '__name__', '')}"
 
 
-def _helper_kernels():
-    """The helper's share, in the order a render first calls them."""
-    from phong import _resolve, lighting
+WORKS = ("gouraud", "flat", "phong", "fragments")
+
+
+def _helper_kernels(work: str = "gouraud"):
+    """The helper's share for a kind of work, in the order it is first called: a core
+    render in one shading (the image stage and the lighting it needs), or rasterize()'s
+    callers (the GL layer: fragments, then interpolate / scatter / RGBA8)."""
+    from phong import _image, _resolve, lighting
     from phong.raster import _kernels
 
+    if work == "phong":
+        return [_image.lit_tiles]
+    if work in ("gouraud", "flat"):
+        return [_image.mark_visible, lighting._shade_kernel, _image.image_tiles]
     return [_kernels.resolve_tiles, lighting._shade_kernel, _resolve.interpolate_rows,
             _resolve.scatter_rows, _resolve.to_rgba8_flipped,
             _resolve.interpolate_position_normal, _resolve.gather_rows]
@@ -67,8 +77,9 @@ def _cold(kernels) -> bool:
     return False
 
 
-def start() -> None:
-    """Launch the helper process (once per process) if its kernels are not cached."""
+def start(work: str = "fragments") -> None:
+    """Launch the helper process (once per process) for ``work`` (one of WORKS) if its
+    kernels are not cached."""
     global _started, _proc
     if _started:
         return
@@ -80,13 +91,14 @@ def start() -> None:
     if n_threads() < 2:
         return
     try:
-        kernels = _helper_kernels()
+        kernels = _helper_kernels(work)
         if not _cold(kernels):
             return
         env = dict(os.environ, _PHONG_WARMUP_CHILD="1")
         # this very phong package (and so the same cache entries), wherever it lives
         root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-        code = f"import sys; sys.path.insert(0, {root!r}); from phong._warmup import main; main()"
+        code = (f"import sys; sys.path.insert(0, {root!r}); from phong._warmup import main; "
+                f"main({work!r})")
         _proc = subprocess.Popen([sys.executable, "-c", code], env=env,
                                  stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                  stderr=subprocess.DEVNULL, close_fds=True)
@@ -122,13 +134,13 @@ def _ro(a: np.ndarray) -> np.ndarray:
     return ro(a)
 
 
-def compile_helper_kernels(report=lambda kernel: None) -> None:
-    """Compile (or load) the helper's kernels in render order on empty inputs, calling
+def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") -> None:
+    """Compile (or load) the helper's kernels for ``work`` in order on empty inputs, calling
     report(kernel) after each."""
-    from phong import _resolve, lighting
+    from phong import _image, _resolve, lighting
     from phong.raster import _kernels
 
-    i64, i32, f32, f64 = np.int64, np.int32, np.float32, np.float64
+    i64, i32, f32, f64, b1, u8 = np.int64, np.int32, np.float32, np.float64, np.bool_, np.uint8
 
     def e(*shape, dtype=f64):
         return np.empty(shape, dtype)
@@ -137,30 +149,44 @@ def compile_helper_kernels(report=lambda kernel: None) -> None:
         return _ro(np.empty(shape, dtype))
 
     tris, verts = r(0, 3, dtype=i64), e(0, 6)
-    _kernels.resolve_tiles(0, 0, tris, verts, e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
-                           e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0,
-                           1.0, e(0, dtype=i64), e(0, dtype=i64), e(0, dtype=i64), 0,
-                           e(0, dtype=i64), e(0, dtype=i64), e(0, 3, dtype=f32),
-                           e(0, dtype=f32))
-    report(_kernels.resolve_tiles)
-    lighting._shade_kernel(r(0, 3), r(0, 3), r(0, lighting._LIGHT_COLS),
-                           r(1, lighting._MAT_COLS), r(1, lighting._MAT_COLS), i64(0),
-                           r(0, dtype=np.bool_), r(4), r(4, dtype=np.bool_),
-                           e(3, 0, 4, dtype=f32), 0, 0)
-    report(lighting._shade_kernel)
-    _resolve.interpolate_rows(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64),
-                              r(0, 4, dtype=f32), e(0, 4, dtype=f32), r(0, dtype=i64), 0, 0)
-    report(_resolve.interpolate_rows)
-    _resolve.scatter_rows(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), True, 0, 0)
-    report(_resolve.scatter_rows)
-    _resolve.to_rgba8_flipped(r(0, 0, 4, dtype=f32), e(0, 0, 4, dtype=np.uint8), 0, 0)
-    report(_resolve.to_rgba8_flipped)
-    _resolve.interpolate_position_normal(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64),
-                                         r(0, 3, dtype=f32), r(0, 3, dtype=f32), e(0, 3), e(0, 3),
-                                         0, 0)
-    report(_resolve.interpolate_position_normal)
-    _resolve.gather_rows(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
-    report(_resolve.gather_rows)
+    # the visibility buffer as phong._image.draw passes it
+    vis_args = (0, 0, tris, verts, r(0, 3), r(0, dtype=i64), r(1, dtype=i64), r(0, dtype=i32),
+                r(4, dtype=i64), 32, 1, 1, 1, r(0, dtype=i32), 0, e(0, dtype=i64))
+    outs = (r(4, dtype=f32), e(0, 4, dtype=f32), e(0, 0, 4, dtype=u8))
+    mesh = (r(0, 3, dtype=i64), r(0, dtype=b1))
+    for kernel in _helper_kernels(work):
+        if kernel is _image.lit_tiles:
+            kernel(*vis_args, *mesh, r(0, 3, dtype=f32), r(0, 3, dtype=f32),
+                   r(0, lighting._LIGHT_COLS), r(lighting._MAT_COLS), r(lighting._MAT_COLS),
+                   r(4), r(4, dtype=b1), *outs)
+        elif kernel is _image.image_tiles:
+            kernel(*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), *outs)
+        elif kernel is _image.mark_visible:
+            kernel(0, r(1, dtype=i64), r(0, dtype=i32), r(0, dtype=i64), r(0, dtype=i32), 32,
+                   e(0, dtype=i64), r(0, dtype=i64), r(0, 3, dtype=i64), e(0, dtype=b1),
+                   e(0, dtype=b1))
+        elif kernel is _kernels.resolve_tiles:
+            kernel(0, 0, tris, verts, e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
+                   e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0, 1.0,
+                   e(0, dtype=i64), e(0, dtype=i64), e(0, dtype=i64), 0, e(0, dtype=i64),
+                   e(0, dtype=i64), e(0, 3, dtype=f32), e(0, dtype=f32))
+        elif kernel is lighting._shade_kernel:
+            kernel(r(0, 3), r(0, 3), r(0, lighting._LIGHT_COLS), r(1, lighting._MAT_COLS),
+                   r(1, lighting._MAT_COLS), i64(0), r(0, dtype=b1), r(4), r(4, dtype=b1),
+                   e(3, 0, 4, dtype=f32), 0, 0)
+        elif kernel is _resolve.interpolate_rows:
+            kernel(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 4, dtype=f32),
+                   e(0, 4, dtype=f32), r(0, dtype=i64), 0, 0)
+        elif kernel is _resolve.scatter_rows:
+            kernel(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), True, 0, 0)
+        elif kernel is _resolve.to_rgba8_flipped:
+            kernel(r(0, 0, 4, dtype=f32), e(0, 0, 4, dtype=u8), 0, 0)
+        elif kernel is _resolve.interpolate_position_normal:
+            kernel(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 3, dtype=f32),
+                   r(0, 3, dtype=f32), e(0, 3), e(0, 3), 0, 0)
+        elif kernel is _resolve.gather_rows:
+            kernel(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
+        report(kernel)
 
 
 def _report(kernel) -> None:
@@ -171,6 +197,6 @@ def _report(kernel) -> None:
         pass
 
 
-def main() -> None:
+def main(work: str = "fragments") -> None:
     """The helper process (see :func:`start`)."""
-    compile_helper_kernels(_report)
+    compile_helper_kernels(_report, work)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import io
-from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 
@@ -17,27 +16,51 @@ def to_rgba8(color: np.ndarray) -> np.ndarray:
     return np.rint(np.clip(color, 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
-@dataclass(frozen=True)
 class Frame:
     """One rendered image, in image orientation (row 0 = top).
 
-    ``color``: (H, W, 4) float32 in [0, 1]; ``depth``: (H, W) float32 window z
-    (the clear value where nothing was drawn); ``terms``: ambient / diffuse /
-    specular / emission (H, W, 4) float32, unclamped, summed over lights
-    (present when the render asked for them). ``fragments``: the visible
-    fragments as compact arrays (pixel, tri, bary), GL orientation (row 0 =
-    bottom); ``mask``, ``triangle`` and ``bary`` images are built from them on
-    first use.
+    ``color``: (H, W, 4) float32 in [0, 1]; ``rgba8``: (H, W, 4) uint8; ``depth``: (H, W)
+    float32 window z (the clear value where nothing was drawn); ``terms``: ambient /
+    diffuse / specular / emission (H, W, 4) float32, unclamped, summed over lights
+    (present when the render asked for them). ``fragments``: the visible fragments as
+    compact arrays (pixel, tri, bary), GL orientation (row 0 = bottom); ``mask``,
+    ``triangle`` and ``bary`` images are built from them.
+
+    The renderer passes zero-argument callables for color, fragments and terms, and a
+    one-argument one (taking the frame) for rgba8: each is computed on first use, so a
+    frame costs only what is read from it.
     """
 
-    color: np.ndarray
-    depth: np.ndarray
-    fragments: tuple[np.ndarray, np.ndarray, np.ndarray]
-    terms: dict[str, np.ndarray] = field(default_factory=dict)
-    info: dict = field(default_factory=dict, repr=False, compare=False)
-    # Where rgba8 may be written: a callable returning an (H, W, 4) uint8 C-contiguous
-    # buffer (the renderer's reusable ones), or None for a fresh array.
-    rgba8_buffer: object = field(default=None, repr=False, compare=False)
+    def __init__(self, color, depth: np.ndarray, fragments, terms=None, info: dict | None = None,
+                 rgba8=None, *, width: int | None = None, height: int | None = None) -> None:
+        self._sources = dict(color=color, fragments=fragments,
+                             terms={} if terms is None else terms, rgba8=rgba8)
+        self.depth = depth
+        self.info = {} if info is None else info
+        self.height, self.width = (int(depth.shape[0]), int(depth.shape[1])) if width is None \
+            else (int(height), int(width))
+
+    def _get(self, name: str):
+        v = self._sources[name]
+        return v() if callable(v) else v
+
+    def __repr__(self) -> str:
+        return f"Frame({self.width}x{self.height}, shading={self.info.get('shading')!r})"
+
+    @cached_property
+    def color(self) -> np.ndarray:
+        """(H, W, 4) float32 in [0, 1]."""
+        return self._get("color")
+
+    @cached_property
+    def fragments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(pixel, tri, bary) of the visible fragments, GL orientation (row 0 = bottom)."""
+        return self._get("fragments")
+
+    @cached_property
+    def terms(self) -> dict[str, np.ndarray]:
+        """The per-term images (empty when the render did not ask for them)."""
+        return self._get("terms")
 
     def _image(self, values: np.ndarray, fill, dtype) -> np.ndarray:
         pixel = self.fragments[0]
@@ -61,25 +84,19 @@ class Frame:
         """(H, W, 3) float32 perspective-correct barycentric weights of that triangle."""
         return self._image(self.fragments[2], 0.0, np.float32)
 
-    @property
-    def width(self) -> int:
-        return int(self.color.shape[1])
-
-    @property
-    def height(self) -> int:
-        return int(self.color.shape[0])
-
     @cached_property
     def rgba8(self) -> np.ndarray:
         """(H, W, 4) uint8, round(c·255)."""
+        src = self._sources["rgba8"]
+        if src is not None:
+            return src(self) if callable(src) else src
         from phong._resolve import rgba8
 
-        out = None if self.rgba8_buffer is None else self.rgba8_buffer()
-        return rgba8(self.color[::-1], out=out)
+        return rgba8(self.color[::-1])
 
     def term_rgba8(self, name: str) -> np.ndarray:
         """One term as an opaque (H, W, 4) uint8 image (clamped for display)."""
-        if name not in self.terms:
+        if name not in TERMS or not self._sources["terms"]:
             raise ValueError(
                 f"term must be one of {sorted(self.terms) or list(TERMS)} "
                 f"(render with terms=True); got {name!r}"

@@ -288,13 +288,13 @@ class LightModel:
 # loop over points with these same functions.
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def attenuation(d: float, k0: float, k1: float, k2: float) -> float:
     """att = 1 / (k0 + k1·d + k2·d²) (GL 2.1 §2.14.1)."""
     return 1.0 / (k0 + k1 * d + k2 * d * d)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def power(x: float, m: float) -> float:
     """x^m for x ≥ 0 with 0^0 = 1; integral m (the usual shininess) by repeated squaring."""
     k = int(m)
@@ -309,7 +309,7 @@ def power(x: float, m: float) -> float:
     return r
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def spot_factor(cos_angle: float, cos_cutoff: float, exponent: float, has_cone: bool) -> float:
     """spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), 0 outside, 1 without a cone."""
     if not has_cone:
@@ -319,42 +319,50 @@ def spot_factor(cos_angle: float, cos_cutoff: float, exponent: float, has_cone: 
     return power(max(cos_angle, 0.0), exponent)
 
 
-@njit(cache=True, inline="always")
-def _normalize3(x: float, y: float, z: float):
-    r = math.sqrt(x * x + y * y + z * z)
-    if not r > 0.0 or r == math.inf:
-        return 0.0, 0.0, 0.0  # a zero (or unrepresentable) vector stays zero, never NaN
+@njit(cache=True)
+def _divide3(x: float, y: float, z: float, r: float):
+    """(x, y, z) / r for its length r; a zero (or unrepresentable) vector stays zero, never NaN."""
+    if not (r > 0.0 and r < math.inf):
+        return 0.0, 0.0, 0.0
     return x / r, y / r, z / r
 
 
-# Light table columns: what a Light derives once, packed for the kernels.
+@njit(cache=True)
+def _normalize3(x: float, y: float, z: float):
+    return _divide3(x, y, z, math.sqrt(x * x + y * y + z * z))
+
+
+# Light table columns: what a Light derives once, packed for the kernels (_light_row).
+# _VP: P_pli / w for a positional light, or the unit direction toward a directional
+# one; _ATT: 1 when the attenuation is not identically 1 (positional and k ≠ (1, 0, 0)).
 _POS, _AMB, _DIF, _SPE, _AXIS, _EXP, _COS, _CONE, _K = 0, 4, 8, 12, 16, 19, 20, 21, 22
-_LIGHT_COLS = 25
+_VP, _ATT = 25, 28
+_LIGHT_COLS = 29
 # Material table columns: k_a, k_d, k_s, e_m (RGBA each), shininess m.
 _KA, _KD, _KS, _KE, _M = 0, 4, 8, 12, 16
 _MAT_COLS = 17
 
 
 @njit(cache=True, inline="always")
-def _light_at(lt, px: float, py: float, pz: float):
-    """L (unit, toward the light), distance d, attenuation and spot factor of light row ``lt`` at P."""
-    w = lt[_POS + 3]
-    if w == 0.0:
-        Lx, Ly, Lz = _normalize3(lt[_POS], lt[_POS + 1], lt[_POS + 2])
+def _light_at(lights, j: int, px: float, py: float, pz: float):
+    """L (unit, toward the light), distance d, attenuation and spot factor of light j at P."""
+    if lights[j, _POS + 3] == 0.0:  # directional: L is the same at every point, att = 1
+        Lx, Ly, Lz = lights[j, _VP], lights[j, _VP + 1], lights[j, _VP + 2]
         d = math.inf
         att = 1.0
     else:
-        # Homogeneous position: (x, y, z, w) is the point (x, y, z) / w (measured, §3).
-        Lx, Ly, Lz = lt[_POS] / w - px, lt[_POS + 1] / w - py, lt[_POS + 2] / w - pz
+        Lx, Ly, Lz = lights[j, _VP] - px, lights[j, _VP + 1] - py, lights[j, _VP + 2] - pz
         d = math.sqrt(Lx * Lx + Ly * Ly + Lz * Lz)
-        Lx, Ly, Lz = _normalize3(Lx, Ly, Lz)
-        att = attenuation(d, lt[_K], lt[_K + 1], lt[_K + 2])
-    cos_angle = -(Lx * lt[_AXIS] + Ly * lt[_AXIS + 1] + Lz * lt[_AXIS + 2])
-    spot = spot_factor(cos_angle, lt[_COS], lt[_EXP], lt[_CONE] != 0.0)
+        Lx, Ly, Lz = _divide3(Lx, Ly, Lz, d)  # L = (P_pli − P) / d
+        att = 1.0
+        if lights[j, _ATT] != 0.0:
+            att = attenuation(d, lights[j, _K], lights[j, _K + 1], lights[j, _K + 2])
+    cos_angle = -(Lx * lights[j, _AXIS] + Ly * lights[j, _AXIS + 1] + Lz * lights[j, _AXIS + 2])
+    spot = spot_factor(cos_angle, lights[j, _COS], lights[j, _EXP], lights[j, _CONE] != 0.0)
     return Lx, Ly, Lz, d, att, spot
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn: bool):
     """H = normalize(L + V) (Blinn), or R = 2(n·L)n − L (textbook Phong)."""
     if blinn:
@@ -363,61 +371,101 @@ def _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn: bool):
     return k * nx - Lx, k * ny - Ly, k * nz - Lz
 
 
+@njit(cache=True, inline="always")
+def _material(row):
+    """k_a, k_d, k_s, e_m (RGB each), d_m's alpha and m of a material row, as scalars."""
+    k_a = (row[_KA], row[_KA + 1], row[_KA + 2])
+    k_d = (row[_KD], row[_KD + 1], row[_KD + 2])
+    k_s = (row[_KS], row[_KS + 1], row[_KS + 2])
+    e_m = (row[_KE], row[_KE + 1], row[_KE + 2])
+    return k_a, k_d, k_s, e_m, row[_KD + 3], row[_M]
+
+
+@njit(cache=True, inline="always")
+def shade_point(px, py, pz, nx, ny, nz, back_facing, lights, front, back, a_s,
+                local_viewer, two_side, blinn):
+    """GL 2.1 §2.14.1 at one point: the unclamped RGB sums (ambient incl. global a_m*a_s,
+    diffuse, specular), the emission e_m and alpha (d_m's); every kernel that lights
+    anything (per vertex, per triangle, per pixel) calls this.
+
+    front / back: material rows (k_a, k_d, k_s, e_m, m); lights: (L, 25) light table.
+    """
+    # Arrays are only read here, in straight-line code: selecting or copying an array
+    # variable per point would cost Numba reference-count updates (atomics) per point.
+    mat_front = _material(front)
+    mat_back = _material(back)
+    a_s_r, a_s_g, a_s_b = a_s[0], a_s[1], a_s[2]
+    if two_side and back_facing:
+        k_a, k_d, k_s, e_m, alpha, m = mat_back  # two-sided lighting: back material and −n
+        nx, ny, nz = -nx, -ny, -nz
+    else:
+        k_a, k_d, k_s, e_m, alpha, m = mat_front
+    if local_viewer:
+        Vx, Vy, Vz = _normalize3(-px, -py, -pz)
+    else:
+        Vx, Vy, Vz = 0.0, 0.0, 1.0  # infinite viewer
+    # a_m * a_s, then the sums over lights (RGB; alpha is d_m's).
+    ar, ag, ab = k_a[0] * a_s_r, k_a[1] * a_s_g, k_a[2] * a_s_b
+    dr = dg = db = 0.0
+    sr = sg = sb = 0.0
+    for j in range(lights.shape[0]):
+        Lx, Ly, Lz, d, att, spot = _light_at(lights, j, px, py, pz)
+        scale = att * spot
+        if scale == 0.0:
+            continue
+        n_dot_L = nx * Lx + ny * Ly + nz * Lz
+        lambert = scale * max(n_dot_L, 0.0)
+        f = 0.0
+        if n_dot_L > 0.0:  # f_i: no highlight on faces turned from the light
+            if blinn:  # n ⊙ H, H = (L + V) / |L + V| (§2.14.1): one division, not three
+                Hx, Hy, Hz = Lx + Vx, Ly + Vy, Lz + Vz
+                h = math.sqrt(Hx * Hx + Hy * Hy + Hz * Hz)
+                n_dot_H = nx * Hx + ny * Hy + nz * Hz
+                cos_s = max(n_dot_H, 0.0) / h if 0.0 < h < math.inf else 0.0
+            else:
+                Sx, Sy, Sz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn)
+                cos_s = max(Sx * Vx + Sy * Vy + Sz * Vz, 0.0)
+            f = scale * power(cos_s, m)  # 0^0 = 1
+        ar += scale * k_a[0] * lights[j, _AMB]
+        ag += scale * k_a[1] * lights[j, _AMB + 1]
+        ab += scale * k_a[2] * lights[j, _AMB + 2]
+        dr += lambert * k_d[0] * lights[j, _DIF]
+        dg += lambert * k_d[1] * lights[j, _DIF + 1]
+        db += lambert * k_d[2] * lights[j, _DIF + 2]
+        sr += f * k_s[0] * lights[j, _SPE]
+        sg += f * k_s[1] * lights[j, _SPE + 1]
+        sb += f * k_s[2] * lights[j, _SPE + 2]
+    return (ar, ag, ab, dr, dg, db, sr, sg, sb, e_m[0], e_m[1], e_m[2], alpha)
+
+
+@njit(cache=True)
+def color_channel(a, d, s, e, separate):
+    """One channel's (colour, primary, secondary): GL clamps the sum once, at the end;
+    with GL_SEPARATE_SPECULAR_COLOR primary and secondary are clamped apart, then summed."""
+    if separate:
+        p = _clamp01(e + a + d)
+        q = _clamp01(s)
+        return min(p + q, 1.0), p, q
+    t = _clamp01(e + a + d + s)
+    return t, t, 0.0
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, out, start, stop):
-    """GL 2.1 §2.14.1 at every point. out: (7, N, 4) color, primary, secondary, ambient,
+    """shade_point at every point. out: (7, N, 4) color, primary, secondary, ambient,
     diffuse, specular, emission — or (3, N, 4) without the terms. flags: local_viewer,
     two_side, separate, blinn."""
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
-    nl = lights.shape[0]
     terms = out.shape[0] == 7
     for i in range(start, stop):
-        px, py, pz = P[i, 0], P[i, 1], P[i, 2]
-        nx, ny, nz = n[i, 0], n[i, 1], n[i, 2]
         row = i * mat_stride  # per-point materials: row i; uniform: row 0
-        mat = front[row]
-        if two_side and back_facing[i]:
-            mat = back[row]  # two-sided lighting: back material and −n
-            nx, ny, nz = -nx, -ny, -nz
-        if local_viewer:
-            Vx, Vy, Vz = _normalize3(-px, -py, -pz)
-        else:
-            Vx, Vy, Vz = 0.0, 0.0, 1.0  # infinite viewer
-        m = mat[_M]
-        # a_m * a_s, then the sums over lights (RGB; alpha is d_m's).
-        ar, ag, ab = mat[_KA] * a_s[0], mat[_KA + 1] * a_s[1], mat[_KA + 2] * a_s[2]
-        dr = dg = db = 0.0
-        sr = sg = sb = 0.0
-        for j in range(nl):
-            lt = lights[j]
-            Lx, Ly, Lz, d, att, spot = _light_at(lt, px, py, pz)
-            scale = att * spot
-            if scale == 0.0:
-                continue
-            n_dot_L = nx * Lx + ny * Ly + nz * Lz
-            lambert = scale * max(n_dot_L, 0.0)
-            f = 0.0
-            if n_dot_L > 0.0:  # f_i: no highlight on faces turned from the light
-                Sx, Sy, Sz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn)
-                if blinn:
-                    cos_s = max(nx * Sx + ny * Sy + nz * Sz, 0.0)
-                else:
-                    cos_s = max(Sx * Vx + Sy * Vy + Sz * Vz, 0.0)
-                f = scale * power(cos_s, m)  # 0^0 = 1
-            ar += scale * mat[_KA] * lt[_AMB]
-            ag += scale * mat[_KA + 1] * lt[_AMB + 1]
-            ab += scale * mat[_KA + 2] * lt[_AMB + 2]
-            dr += lambert * mat[_KD] * lt[_DIF]
-            dg += lambert * mat[_KD + 1] * lt[_DIF + 1]
-            db += lambert * mat[_KD + 2] * lt[_DIF + 2]
-            sr += f * mat[_KS] * lt[_SPE]
-            sg += f * mat[_KS + 1] * lt[_SPE + 1]
-            sb += f * mat[_KS + 2] * lt[_SPE + 2]
-        alpha = mat[_KD + 3]
-        a_clamped = min(max(alpha, 0.0), 1.0)
-        _store(out, i, 0, ar, dr, sr, mat[_KE], separate, terms)
-        _store(out, i, 1, ag, dg, sg, mat[_KE + 1], separate, terms)
-        _store(out, i, 2, ab, db, sb, mat[_KE + 2], separate, terms)
+        (ar, ag, ab, dr, dg, db, sr, sg, sb, er, eg, eb, alpha) = shade_point(
+            P[i, 0], P[i, 1], P[i, 2], n[i, 0], n[i, 1], n[i, 2], back_facing[i], lights,
+            front[row], back[row], a_s, local_viewer, two_side, blinn)
+        a_clamped = _clamp01(alpha)
+        _store(out, i, 0, ar, dr, sr, er, separate, terms)
+        _store(out, i, 1, ag, dg, sg, eg, separate, terms)
+        _store(out, i, 2, ab, db, sb, eb, separate, terms)
         if terms:
             for k in range(3, 7):
                 out[k, i, 3] = alpha
@@ -426,7 +474,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
         out[2, i, 3] = 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _clamp01(x: float) -> float:
     return min(max(x, 0.0), 1.0)
 
@@ -439,24 +487,13 @@ def _store(out, i, c, a, d, s, e, separate, terms):
         out[4, i, c] = d
         out[5, i, c] = s
         out[6, i, c] = e
-    if separate:
-        # GL_SEPARATE_SPECULAR_COLOR: primary and secondary clamped apart, summed later.
-        p = _clamp01(e + a + d)
-        q = _clamp01(s)
-        out[0, i, c] = min(p + q, 1.0)
-        out[1, i, c] = p
-        out[2, i, c] = q
-    else:
-        t = _clamp01(e + a + d + s)  # one clamp, after the sum
-        out[0, i, c] = t
-        out[1, i, c] = t
-        out[2, i, c] = 0.0
+    out[0, i, c], out[1, i, c], out[2, i, c] = color_channel(a, d, s, e, separate)
 
 
 @njit(cache=True)
-def _sample_kernel(lt, P, out):
+def _sample_kernel(lights, P, out):
     for i in range(P.shape[0]):
-        Lx, Ly, Lz, d, att, spot = _light_at(lt, P[i, 0], P[i, 1], P[i, 2])
+        Lx, Ly, Lz, d, att, spot = _light_at(lights, 0, P[i, 0], P[i, 1], P[i, 2])
         out[i, 0], out[i, 1], out[i, 2] = Lx, Ly, Lz
         out[i, 3], out[i, 4], out[i, 5] = d, att, spot
 
@@ -479,8 +516,15 @@ def _light_row(light: Light) -> np.ndarray:
     row[_EXP] = light.spot_exponent
     row[_COS] = light.cos_cutoff
     row[_CONE] = 0.0 if light.spot_cutoff == 180.0 else 1.0
-    row[_K:_K + 3] = (light.constant_attenuation, light.linear_attenuation,
-                      light.quadratic_attenuation)
+    k = (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation)
+    row[_K:_K + 3] = k
+    x, y, z, w = (float(c) for c in light.position)
+    if w == 0.0:  # as _normalize3 would compute it per point, to the last bit
+        r = math.sqrt(x * x + y * y + z * z)
+        row[_VP:_VP + 3] = (x / r, y / r, z / r) if 0.0 < r < math.inf else 0.0
+    else:  # homogeneous position: (x, y, z, w) is the point (x, y, z) / w (measured, §3)
+        row[_VP:_VP + 3] = (x / w, y / w, z / w)
+    row[_ATT] = 0.0 if w == 0.0 or k == (1.0, 0.0, 0.0) else 1.0
     return row
 
 
@@ -517,7 +561,7 @@ def sample_light(light: Light, P: np.ndarray) -> LightSample:
     """L, d, att and spot of ``light`` at eye-space points P (N, 3), as shade() computes them."""
     P = _points(P)
     out = np.empty((P.shape[0], 6), dtype=P.dtype)
-    _sample_kernel(ro(_light_row(light)), ro(P), out)
+    _sample_kernel(ro(_light_row(light)[None]), ro(P), out)
     return LightSample(L=out[:, :3], distance=out[:, 3], attenuation=out[:, 4], spot=out[:, 5])
 
 

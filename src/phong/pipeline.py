@@ -12,17 +12,17 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from functools import partial
 from typing import Literal
 
 import numpy as np
 
-from phong import _resolve, _vertex, _warmup, transforms
+from phong import _image, _resolve, _vertex, _warmup, transforms
 from phong._threads import fill
 from phong.frame import TERMS, Frame
 from phong.lighting import Light, LightModel, Material, Shading, shade
 from phong.mesh import Mesh
-from phong.raster import Fragments, RasterTarget, rasterize
+from phong.raster import Fragments, RasterTarget
+from phong.raster.core import Visibility, visibility
 
 Shading_ = Literal["flat", "gouraud", "phong"]
 SHADINGS = ("flat", "gouraud", "phong")
@@ -171,7 +171,6 @@ class Renderer:
     def __init__(self, width: int = 512, height: int = 512) -> None:
         self.width, self.height = _check_size(width, height)
         self.target = RasterTarget(self.width, self.height)
-        _warmup.start()  # cold cache: compile kernels in a helper process while we work
 
     def render(
         self,
@@ -198,6 +197,7 @@ class Renderer:
         """
         if shading not in SHADINGS:
             raise ValueError(f"shading must be one of {', '.join(SHADINGS)}; got {shading!r}")
+        _warmup.start(shading)  # cold cache: a helper process compiles the later kernels
         mesh = as_mesh(mesh)
         lights = _lights(lights)
         if material is None:
@@ -221,52 +221,80 @@ class Renderer:
         tris = mesh.triangles
 
         self.target.clear_depth(1.0)
-        frags = rasterize(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
-                          cull=cull)
-
-        n_pix = self.width * self.height
-        color = self.target.reuse("color", (n_pix, 4), np.float32)
-        _fill_rgba(color, bg)
-        want = ("color",) + (TERMS if terms else ())
+        vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
+                         cull=cull)
         scene = _Scene(P_eye, eye_lights, material, light_model, back_material, self.target)
-        if shading == "flat":
-            out = scene.flat(mesh, frags, want)
-        elif shading == "gouraud":
-            out = scene.gouraud(eye_normals(mesh, modelview, normal_weights), tris, frags, want,
-                                into=color)
-        else:
-            out = scene.phong(eye_normals(mesh, modelview, normal_weights), tris, frags, want)
-
-        if "color" in out:  # else already written into the image (Gouraud)
-            _resolve.scatter(frags.pixel, out["color"], color)
-        term_imgs = {}
-        for name in want[1:]:
-            buf = self.target.reuse("term_" + name, (n_pix, 4), np.float32)
-            fill(buf, np.float32(0.0))
-            _resolve.scatter(frags.pixel, out[name], buf, clamp=False)
-            term_imgs[name] = buf
+        N_eye = None if shading == "flat" else eye_normals(mesh, modelview, normal_weights)
+        # Everything per pixel is computed on first use, from the visibility buffer: the
+        # image straight from it (phong._image), fragments and terms through Fragments.
+        inputs = scene.image_inputs(shading, mesh, N_eye, vis, bg)
 
         H, W = self.height, self.width
+        target = self.target
         # The frame keeps the depth buffer itself (no copy); the target gets a free one
         # for the next frame, which clears it first (see RasterTarget.reuse).
-        depth = self.target.depth
-        self.target.depth = self.target.reuse("depth", (H, W), np.float32)
+        depth = target.depth
+        target.depth = target.reuse("depth", (H, W), np.float32)
 
         def img(a, k):  # GL orientation (row 0 = bottom) → image orientation, a view
             return a.reshape((H, W, k))[::-1]
 
+        frags_cache: list[Fragments] = []
+
+        def fragments() -> Fragments:
+            if not frags_cache:
+                frags_cache.append(vis.fragments(target))
+            return frags_cache[0]
+
+        def per_fragment(want) -> dict[str, np.ndarray]:
+            frags = fragments()
+            if shading == "flat":
+                return scene.flat(mesh, frags, want)
+            method = scene.gouraud if shading == "gouraud" else scene.phong
+            return method(N_eye, tris, frags, want)
+
+        def color():
+            buf = target.reuse("color", (H * W, 4), np.float32)
+            if inputs is not None:
+                _image.draw(vis, inputs, out_color=buf)
+            else:  # per-point materials: through the fragments
+                _fill_rgba(buf, bg)
+                _resolve.scatter(fragments().pixel, per_fragment(("color",))["color"], buf)
+            return img(buf, 4)
+
+        def rgba8(frame: Frame) -> np.ndarray:
+            out = target.reuse("rgba8", (H, W, 4), np.uint8)
+            if inputs is None:
+                return _resolve.rgba8(frame.color[::-1], out=out)
+            _image.draw(vis, inputs, out_rgba8=out)
+            return out
+
+        def term_images() -> dict[str, np.ndarray]:
+            out = per_fragment(TERMS)
+            images = {}
+            for name in TERMS:
+                buf = target.reuse("term_" + name, (H * W, 4), np.float32)
+                fill(buf, np.float32(0.0))
+                _resolve.scatter(fragments().pixel, out[name], buf, clamp=False)
+                images[name] = img(buf, 4)
+            return images
+
+        def fragment_arrays():
+            f = fragments()
+            return f.pixel, f.tri, f.bary
+
         return Frame(
-            color=img(color, 4),
+            width=W, height=H,
+            color=color,
             depth=depth[::-1],
-            fragments=(frags.pixel, frags.tri, frags.bary),
-            terms={name: img(b, 4) for name, b in term_imgs.items()},
+            fragments=fragment_arrays,
+            terms=term_images if terms else {},
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
                       back_material=back_material, mesh=mesh, normal_weights=normal_weights,
-                      front_facing=frags.front_facing),
-            rgba8_buffer=partial(self.target.reuse, "rgba8", (H, W, 4), np.uint8),
+                      front_facing=vis.front_facing),
+            rgba8=rgba8,
         )
-
 
 
 def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
@@ -324,55 +352,91 @@ class _Scene:
         sh = self._shade(centroid, n, want, back_facing=~frags.front_facing[visible])
         return _split(_resolve.gather(remap[frags.tri], _columns(sh, want)), want)
 
-    def gouraud(self, N_eye, tris, frags, want, into=None) -> dict[str, np.ndarray]:
+    def vertex_colors(self, N_eye: np.ndarray, used: np.ndarray | None, cols_of) -> np.ndarray:
+        """Lit vertex colours (sides·V, 4·len(cols_of)) float32, clamped per vertex.
+
+        ``used`` (V,) bool: the vertices to light (None = all); other rows stay unset and
+        are never read (cheaper than renumbering T·3). Each vertex is lit on its own, so
+        a vertex gets the same colour whichever subset is lit. With two-sided lighting,
+        rows V..2V−1 are the back colours (back material, −n).
+        """
+        V = self.P_eye.shape[0]
+        if used is None:
+            idx = slice(None)
+            P, n = self.P_eye, N_eye
+        else:
+            idx = np.flatnonzero(used)
+            P, n = np.take(self.P_eye, idx, axis=0), np.take(N_eye, idx, axis=0)
+        lit = _columns(self._shade(P, n, cols_of), cols_of)
+        sides = 2 if self.model.two_side else 1
+        attr = np.empty((sides * V, lit.shape[1]), dtype=np.float32)
+        attr[:V][idx] = lit
+        if self.model.two_side:
+            attr[V:][idx] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
+        return attr
+
+    def gouraud(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
         """Lighting at the vertices, clamped there, interpolated (GL's smooth shading).
 
         Only vertices of visible triangles are lit (all of them when there are few
         vertices per fragment: same colours, cheaper). With two-sided lighting the
-        back colours (back material, −n) are a second copy the back faces index.
-        With ``into`` (H·W, 4) and only the colour wanted (no separate specular),
-        the colour is interpolated straight into that image (clamped, as scatter()
-        writes it) and left out of the result.
+        back faces index the back copy of the vertex colours.
         """
         V = self.P_eye.shape[0]
         tris = np.asarray(tris)
-        if 4 * V <= len(frags):
-            # Few vertices for many fragments: lighting them all is cheaper than finding
-            # the used ones (a pass over every fragment); each vertex is lit on its own,
-            # so the used ones get the same colours either way.
-            idx = slice(None)
-            P, n = self.P_eye, N_eye
-        else:
+        used = None
+        if 4 * V > len(frags):
             seen = np.zeros(tris.shape[0], dtype=bool)
             seen[frags.tri] = True
             used = np.zeros(V, dtype=bool)
             used[np.take(tris, np.flatnonzero(seen), axis=0).ravel()] = True
-            idx = np.flatnonzero(used)
-            P, n = np.take(self.P_eye, idx, axis=0), np.take(N_eye, idx, axis=0)
         # With separate specular, primary and secondary are interpolated apart and
         # summed per fragment (GL 2.1 §3.9); otherwise color = primary.
         split = self.model.separate_specular and "color" in want
         cols_of = tuple(k for k in want if k != "color") + (("primary", "secondary") if split else ())
         if not split and "color" in want:
             cols_of = ("color",) + cols_of
-        lit = _columns(self._shade(P, n, cols_of), cols_of)
-        # Per-vertex colours in the mesh's own numbering: rows of vertices no visible
-        # triangle uses stay unset and are never read (cheaper than renumbering T·3).
-        sides = 2 if self.model.two_side else 1
-        attr = np.empty((sides * V, lit.shape[1]), dtype=np.float32)
-        attr[:V][idx] = lit
+        attr = self.vertex_colors(N_eye, used, cols_of)
         if self.model.two_side:
-            attr[V:][idx] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
             tris = tris + np.where(frags.front_facing, 0, V)[:, None]  # back faces: copy 2
-        if into is not None and cols_of == ("color",):
-            _resolve.interpolate(frags.tri, frags.bary, tris, attr, out=into, pixel=frags.pixel)
-            return {}
         vals = _resolve.interpolate(frags.tri, frags.bary, tris, attr,
                                     out=self._out("interp", len(frags), attr.shape[1]))
         out = _split(vals, cols_of)
         if split:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
+
+    def image_inputs(self, shading: str, mesh: Mesh, N_eye: np.ndarray | None,
+                     vis: Visibility, background: np.ndarray) -> _image.ImageInputs | None:
+        """What phong._image needs to draw ``vis`` in this shading, computing the vertex
+        (Gouraud) or triangle (flat) colours of the visible triangles; None when the
+        material varies per point (then the image is resolved through Fragments)."""
+        tables = _image.lighting_tables(self.lights, self.material, self.model,
+                                        self.back_material)
+        if tables is None:
+            return None
+        tris = mesh.triangles
+        T, V = tris.shape[0], self.P_eye.shape[0]
+        none4 = np.empty((0, 4), np.float32)
+        none3 = np.empty((0, 3), np.float32)
+        if shading == "phong":
+            return _image.ImageInputs(_image.LIGHT, tris, vis.front_facing, none4, self.P_eye,
+                                      N_eye, *tables, background)
+        if shading == "gouraud":
+            # few vertices per covered pixel: lighting all of them beats finding the used ones
+            used = None if 4 * V <= vis.count else _image.visible(vis, tris, V)[1]
+            split = self.model.separate_specular
+            attr = self.vertex_colors(N_eye, used, ("primary", "secondary") if split else ("color",))
+            return _image.ImageInputs(_image.INTERPOLATE, tris, vis.front_facing, attr, none3,
+                                      none3, *tables, background)
+        seen, _ = _image.visible(vis, tris, 0)
+        visible = np.flatnonzero(seen)
+        centroid, n = flat_inputs(self.P_eye, np.take(tris, visible, axis=0))
+        sh = self._shade(centroid, n, ("color",), back_facing=~vis.front_facing[visible])
+        attr = np.empty((T, 4), np.float32)
+        attr[visible] = sh.color
+        return _image.ImageInputs(_image.PER_TRIANGLE, tris, vis.front_facing, attr, none3,
+                                  none3, *tables, background)
 
     def phong(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
         """Eye position and normal interpolated, n renormalized, lit per pixel."""

@@ -15,6 +15,10 @@ no two threads write the same pixel):
    depth test, the winning bin entry per pixel.
 6. ``resolve_tiles`` — perspective-correct barycentrics for the winners only,
    compacted to (P,) arrays.
+
+:func:`visibility` runs stages 1-5 and returns the :class:`Visibility` buffer: the
+renderer resolves it straight into the image (``phong._image``), tile by tile, and
+turns it into :class:`Fragments` (stage 6) only when asked. :func:`rasterize` is both.
 """
 
 from __future__ import annotations
@@ -30,7 +34,8 @@ from phong.raster._clip import clip_triangles, transform_vertices
 from phong.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
 from phong.raster.target import RasterTarget
 
-__all__ = ["rasterize", "Fragments", "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]
+__all__ = ["rasterize", "visibility", "Visibility", "Fragments", "DEPTH_FUNCS", "CULL_MODES",
+           "FRONT_FACES", "TILE"]
 
 DEPTH_FUNCS = {
     "never": 0, "less": 1, "equal": 2, "lequal": 3,
@@ -63,6 +68,70 @@ class Fragments:
 
     def __len__(self) -> int:
         return int(self.pixel.shape[0])
+
+
+@dataclass(frozen=True, eq=False)
+class Visibility:
+    """The visibility buffer of one rasterize pass: per 32×32 tile, the bin entry that won
+    each pixel (``vis``, tile-major, −1 = none), and what resolving an entry needs.
+
+    Setup triangles s < T are input triangles, s >= T clipped sub-triangles (their vertex
+    weights in ``sweight``, original triangle in ``sorig``). Arrays are the target's
+    reusable buffers: they stay valid while this object lives (the target allocates new
+    ones for the next pass meanwhile).
+    """
+
+    T: int
+    V: int
+    tris: np.ndarray          # (T + S, 3) setup triangles
+    verts: np.ndarray         # (V + S', 6) window vertices
+    sweight: np.ndarray
+    sorig: np.ndarray
+    tile_start: np.ndarray    # (ntiles + 1,) bin entries of tile k: tile_start[k]..[k+1]
+    items: np.ndarray         # bin entries → setup triangle
+    region: np.ndarray        # (x0, y0, x1, y1) pixels the tiles cover
+    ntx: int
+    width: int
+    height: int
+    vis: np.ndarray
+    tile_count: np.ndarray    # pixels won per tile
+    parts: list               # the tiles each thread owns
+    zlo: float
+    zhi: float
+    front_facing: np.ndarray  # (T,) bool
+
+    @property
+    def count(self) -> int:
+        """Pixels covered (fragments that won)."""
+        return int(self.tile_count.sum())
+
+    @property
+    def max_entries(self) -> int:
+        return int(np.diff(self.tile_start).max()) if len(self.tile_start) > 1 else 0
+
+    def fragments(self, pool: RasterTarget | None = None) -> Fragments:
+        """Stage 6: the winners as compact (P,) arrays, tile by tile, row by row
+        (into ``pool``'s reusable buffers if given)."""
+        ntiles = self.tile_count.shape[0]
+        tile_offset = np.zeros(ntiles, np.int64)
+        np.cumsum(self.tile_count[:-1], out=tile_offset[1:])
+        P = int(tile_offset[-1] + self.tile_count[-1]) if ntiles else 0
+
+        def buf(name, shape, dtype):
+            return np.empty(shape, dtype) if pool is None else pool.reuse(name, shape, dtype)
+
+        pixel = buf("pixel", (P,), np.int64)
+        tri = buf("tri", (P,), np.int64)
+        bary = buf("bary", (P, 3), np.float32)
+        fdepth = buf("fdepth", (P,), np.float32)
+        if P:
+            run_parts(resolve_tiles, [(self.T, self.V, self.tris, self.verts, self.sweight,
+                                       self.sorig, self.tile_start, self.items, self.region,
+                                       TILE, self.ntx, self.width, self.vis, self.zlo,
+                                       self.zhi, p, self.tile_count, tile_offset,
+                                       self.max_entries, pixel, tri, bary, fdepth)
+                                      for p in self.parts])
+        return Fragments(pixel, tri, bary, fdepth, self.front_facing)
 
 
 def _check_choice(name: str, value: object, allowed: Sequence[str]) -> str:
@@ -117,11 +186,6 @@ def _check_inputs(target, clip, triangles, viewport, depth_range):
     return clip, tris, (vx, vy, vw, vh), (n, f)
 
 
-def _empty(front: np.ndarray) -> Fragments:
-    return Fragments(np.empty(0, np.int64), np.empty(0, np.int64),
-                     np.empty((0, 3), np.float32), np.empty(0, np.float32), front)
-
-
 def rasterize(
     target: RasterTarget,
     clip: np.ndarray,
@@ -137,7 +201,25 @@ def rasterize(
     """Rasterize (T,3) triangles of (V,4) clip-space vertices into target, in submission
     order, as GL does; returns the Fragments written (see the raster/ contract).
     """
-    _warmup.start()  # cold cache: a helper process compiles the later kernels meanwhile
+    _warmup.start("fragments")  # cold cache: a helper process compiles the later kernels
+    return visibility(target, clip, triangles, viewport, depth_range, cull, front_face,
+                      depth_test, depth_func, depth_write).fragments(target)
+
+
+def visibility(
+    target: RasterTarget,
+    clip: np.ndarray,
+    triangles: np.ndarray,
+    viewport: Sequence[int] | None = None,
+    depth_range: Sequence[float] = (0.0, 1.0),
+    cull: str = "none",
+    front_face: str = "ccw",
+    depth_test: bool = True,
+    depth_func: str = "less",
+    depth_write: bool = True,
+) -> Visibility:
+    """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
+    the winner of every pixel recorded; resolving them is left to the caller."""
     if viewport is None and isinstance(target, RasterTarget):
         viewport = (0, 0, target.width, target.height)
     clip, tris, (vx, vy, vw, vh), (zn, zf) = _check_inputs(
@@ -161,7 +243,7 @@ def rasterize(
 
     # 1-2. vertices, then triangle classification / setup
     # room for clipped vertices after the input ones (grown when a frame needs more)
-    verts_all = target.scratch("verts", (V + target._clip_reserve, 6), np.float64)
+    verts_all = target.reuse("verts", (V + target._clip_reserve, 6), np.float64)
     verts = verts_all[:V]
     outcode = target.scratch("outcode", (V,), np.uint8)
     threads = n_threads()
@@ -173,8 +255,14 @@ def rasterize(
     run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
                                  ccw_front, status, front, bbox, a, b)
                                 for a, b in ranges(T, min(threads, T // MIN_SHARE + 1))])
-    if T == 0 or region[0] >= region[2] or region[1] >= region[3]:
-        return _empty(front)
+    ntx = max(-(-(int(region[2] - region[0])) // TILE), 0)
+    nty = max(-(-(int(region[3] - region[1])) // TILE), 0)
+    ntiles = ntx * nty
+    if T == 0 or ntiles == 0:
+        return Visibility(T, V, tris, verts, np.empty((0, 3)), np.empty(0, np.int64),
+                          np.zeros(ntiles + 1, np.int64), np.empty(0, np.int32), region, ntx,
+                          W, H, np.full(ntiles * TILE * TILE, -1, np.int32),
+                          np.zeros(ntiles, np.int64), [], zlo, zhi, front)
 
     # 3. clipping, only for triangles that cross a plane
     ids = np.flatnonzero(status == 2)
@@ -190,7 +278,7 @@ def rasterize(
                                   sub_start)
     if nsv > target._clip_reserve:  # rare: grow the reserve, keep the transformed vertices
         target._clip_reserve = 2 * nsv
-        verts_all = target.scratch("verts", (V + target._clip_reserve, 6), np.float64)
+        verts_all = target.reuse("verts", (V + target._clip_reserve, 6), np.float64)
         verts_all[:V] = verts
     verts_all = verts_all[:V + nsv]
     sverts = verts_all[V:]
@@ -209,9 +297,6 @@ def rasterize(
         tris_all = tris
 
     # 4. binning in submission order (contiguous triangle ranges per thread)
-    ntx = -(-(int(region[2] - region[0])) // TILE)
-    nty = -(-(int(region[3] - region[1])) // TILE)
-    ntiles = ntx * nty
     shares = ranges(T, min(threads, T // MIN_SHARE + 1))
     counts = np.zeros((len(shares), ntiles), np.int64)
     dummy = np.empty(0, np.int32)
@@ -222,13 +307,13 @@ def rasterize(
     tile_start = np.zeros(ntiles + 1, np.int64)
     np.cumsum(counts.sum(axis=0), out=tile_start[1:])
     cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
-    items = target.scratch("items", (int(tile_start[-1]),), np.int32)
+    items = target.reuse("items", (int(tile_start[-1]),), np.int32)
     run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)))
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
 
     # 5. visibility pass
     depth = target.depth.reshape(-1)
-    vis = target.scratch("vis", (ntiles * TILE * TILE,), np.int32)
+    vis = target.reuse("vis", (ntiles * TILE * TILE,), np.int32)
     tile_count = np.zeros(ntiles, np.int64)
     per_tile = np.diff(tile_start)
     busy = np.flatnonzero(per_tile)
@@ -237,19 +322,5 @@ def rasterize(
                               ntx, W, depth, vis, func, write, zlo, zhi, p, tile_count)
                              for p in parts])
 
-    # 6. resolve the winners
-    tile_offset = np.zeros(ntiles, np.int64)
-    np.cumsum(tile_count[:-1], out=tile_offset[1:])
-    P = int(tile_offset[-1] + tile_count[-1])
-    # handed to the caller: reused across frames once the previous ones are dropped
-    pixel = target.reuse("pixel", (P,), np.int64)
-    tri = target.reuse("tri", (P,), np.int64)
-    bary = target.reuse("bary", (P, 3), np.float32)
-    fdepth = target.reuse("fdepth", (P,), np.float32)
-    if P:
-        max_entries = int(per_tile.max())
-        run_parts(resolve_tiles, [(T, V, tris_all, verts_all, sweight, sorig, tile_start,
-                                   items, region, TILE, ntx, W, vis, zlo, zhi, p, tile_count,
-                                   tile_offset, max_entries, pixel, tri, bary, fdepth)
-                                  for p in parts])
-    return Fragments(pixel, tri, bary, fdepth, front)
+    return Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
+                      ntx, W, H, vis, tile_count, parts, zlo, zhi, front)

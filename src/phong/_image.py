@@ -1,0 +1,294 @@
+"""The image stage: from the visibility buffer straight to pixels, tile by tile (Numba).
+
+For every 32×32 tile, each pixel's winning bin entry names its triangle; the pixel's
+perspective-correct weights (``raster._kernels.pixel_weights``), then its colour, are
+computed and written into the RGBA8 image and/or the float image in one pass,
+background included, without per-fragment arrays. Where the colour comes from:
+
+- ``INTERPOLATE`` (Gouraud): per-vertex colours, clamped at the vertices, interpolated
+  (GL 2.1 §3.5.1); with 8 columns (primary | secondary, separate specular) the two are
+  interpolated apart and summed per pixel (§3.9). Two-sided lighting: back-facing
+  triangles read the back copy of the vertex colours (rows V..2V−1).
+- ``PER_TRIANGLE`` (flat): one colour per triangle.
+- ``LIGHT`` (Phong): eye position and normal interpolated, n renormalized, lit per pixel
+  by :func:`phong.lighting.shade_point`, the function every lighting path calls.
+
+Every value is the one the Fragments path (``phong._resolve`` rows and
+:func:`phong.lighting.shade`) gives, bit for bit: both use the same inline functions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from phong._resolve import clamp01, lerp3, pixel_weights, to_u8, unit_lerp3
+from phong._threads import interleave, n_threads, ro, run_parts
+from phong.lighting import color_channel, shade_point
+from phong.raster._kernels import _entry_setup, _tile_rect
+from phong.raster.core import TILE, Visibility
+
+__all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "lighting_tables"]
+
+INTERPOLATE, PER_TRIANGLE, LIGHT = 0, 1, 2
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def mark_visible(T, tile_start, items, sorig, vis, ts, tiles, tile_count, tris, seen, used):
+    """seen[t] = True for every input triangle that won a pixel in the listed tiles, and
+    used[v] = True for its vertices (when ``used`` is not empty). Threads may mark the
+    same flag: they only ever write True."""
+    mark_used = used.shape[0] > 0
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        if tile_count[k] == 0:
+            continue
+        vbase = k * ts * ts
+        last = -1
+        for p in range(ts * ts):
+            e = vis[vbase + p]
+            if e < 0 or e == last:
+                continue
+            last = e
+            s = items[e]
+            t = s if s < T else sorig[s - T]
+            if not seen[t]:
+                seen[t] = True
+                if mark_used:
+                    used[tris[t, 0]] = True
+                    used[tris[t, 1]] = True
+                    used[tris[t, 2]] = True
+
+
+@njit(cache=True)
+def _lerp_color(b0, b1, b2, p0, p1, p2, s0, s1, s2, split):
+    """Interpolated primary (+ secondary, interpolated apart: GL 2.1 §3.9), clamped."""
+    v = lerp3(b0, b1, b2, p0, p1, p2)
+    if split:
+        v = v + lerp3(b0, b1, b2, s0, s1, s2)
+    return np.float32(clamp01(v))
+
+
+@njit(cache=True, inline="always")
+def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
+    """A run's colours from vertex colours (INTERPOLATE) or a triangle colour (PER_TRIANGLE)."""
+    mode, attr = sh[0], sh[1]
+    if mode == PER_TRIANGLE:
+        r, g, b, a = attr[t, 0], attr[t, 1], attr[t, 2], attr[t, 3]
+        for u in range(n_run):
+            rowf[u, 0], rowf[u, 1], rowf[u, 2], rowf[u, 3] = r, g, b, a
+        return
+    split = attr.shape[1] == 8
+    sc = 4 if split else 0
+    for c in range(4):  # channel-major: each loop reads six numbers and vectorizes
+        p0, p1, p2 = attr[i0, c], attr[i1, c], attr[i2, c]
+        q0, q1, q2 = attr[i0, sc + c], attr[i1, sc + c], attr[i2, sc + c]
+        for u in range(n_run):
+            rowf[u, c] = _lerp_color(wb[0, u], wb[1, u], wb[2, u], p0, p1, p2, q0, q1, q2, split)
+
+
+@njit(cache=True, inline="always")
+def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
+    """A run's colours lit per pixel: P and n interpolated, n renormalized, shade_point."""
+    P_eye, N_eye, lights, front_mat, back_mat, a_s, flags = sh
+    local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
+    for u in range(n_run):
+        b0, b1, b2 = wb[0, u], wb[1, u], wb[2, u]
+        px = np.float64(lerp3(b0, b1, b2, P_eye[i0, 0], P_eye[i1, 0], P_eye[i2, 0]))
+        py = np.float64(lerp3(b0, b1, b2, P_eye[i0, 1], P_eye[i1, 1], P_eye[i2, 1]))
+        pz = np.float64(lerp3(b0, b1, b2, P_eye[i0, 2], P_eye[i1, 2], P_eye[i2, 2]))
+        nx, ny, nz = unit_lerp3(b0, b1, b2, N_eye[i0, 0], N_eye[i0, 1], N_eye[i0, 2],
+                                N_eye[i1, 0], N_eye[i1, 1], N_eye[i1, 2],
+                                N_eye[i2, 0], N_eye[i2, 1], N_eye[i2, 2])
+        (ar, ag, ab, dr, dg, db, sr, sg, sb, er, eg, eb, alpha) = shade_point(
+            px, py, pz, np.float64(nx), np.float64(ny), np.float64(nz), back,
+            lights, front_mat, back_mat, a_s, local_viewer, two_side, blinn)
+        rowf[u, 0] = color_channel(ar, dr, sr, er, separate)[0]
+        rowf[u, 1] = color_channel(ag, dg, sg, eg, separate)[0]
+        rowf[u, 2] = color_channel(ab, db, sb, eb, separate)[0]
+        rowf[u, 3] = clamp01(alpha)
+
+
+@njit(cache=True, inline="always")
+def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile_start, items,
+           region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color,
+           out_rgba8):
+    """Every pixel of the listed tiles: its winner's colour (colors(sh, ...) per run of
+    pixels won by one triangle), or ``bg`` where nothing was drawn, into out_color (H·W, 4)
+    float32 (GL order, row 0 = bottom) and/or out_rgba8 (H, W, 4) uint8 (row 0 = top); an
+    output with no rows is skipped. two_side_offset: back faces read vertex rows + V."""
+    write_f = out_color.shape[0] > 0
+    write_8 = out_rgba8.shape[0] > 0
+    tab = np.empty((max(max_entries, 1), 24))
+    wb = np.empty((3, ts), np.float32)  # one run's weights
+    rowf = np.empty((ts, 4), np.float32)  # and colours
+    bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        e_start = tile_start[k]
+        ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
+        for le in range(ne):  # every entry's constants, up front (few are hidden)
+            _entry_setup(items[e_start + le], T, V, stris, verts, sweight, sorig, tab, le)
+        vbase = k * ts * ts
+        for j in range(y0, y1):
+            row8 = H - 1 - j
+            base = vbase + (j - y0) * ts - x0
+            fj = np.float64(j)
+            i = x0
+            while i < x1:
+                # a run of pixels won by the same entry (or by none: e = -1)
+                e = np.int64(vis[base + i]) if ne > 0 else np.int64(-1)
+                i_end = i + 1
+                while i_end < x1 and ne > 0 and vis[base + i_end] == e:
+                    i_end += 1
+                n_run = i_end - i
+                if e < 0:
+                    for u in range(n_run):
+                        rowf[u, 0], rowf[u, 1], rowf[u, 2], rowf[u, 3] = bg0, bg1, bg2, bg3
+                else:
+                    # the run's constants (columns: see _entry_setup), then its weights
+                    le = e - e_start
+                    e1r = tab[le, 1] * fj + tab[le, 2]
+                    e2r = tab[le, 4] * fj + tab[le, 5]
+                    a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
+                    w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
+                    m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
+                    m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
+                    m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
+                    for u in range(n_run):
+                        fi = np.float64(i + u)
+                        wb[0, u], wb[1, u], wb[2, u] = pixel_weights(
+                            e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                            m00, m01, m02, m10, m11, m12, m20, m21, m22)
+                    t = np.int64(tab[le, 14])
+                    back = not front_facing[t]
+                    off = V if (two_side_offset and back) else 0
+                    colors(sh, n_run, wb, rowf, t, back, tris[t, 0] + off, tris[t, 1] + off,
+                           tris[t, 2] + off)
+                q0 = j * W + i
+                if write_f:
+                    for u in range(n_run):
+                        for c in range(4):
+                            out_color[q0 + u, c] = rowf[u, c]
+                if write_8:
+                    for u in range(n_run):
+                        for c in range(4):
+                            out_rgba8[row8, i + u, c] = to_u8(rowf[u, c])
+                i = i_end
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
+                vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out_color,
+                out_rgba8):
+    """Flat and Gouraud images (mode INTERPOLATE or PER_TRIANGLE; see _tiles). flags[1]:
+    two-sided lighting (back faces read the back copy of the vertex colours)."""
+    _tiles(_colors_given, (mode, attr), mode == INTERPOLATE and flags[1], T, V, stris, verts,
+           sweight, sorig, tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles,
+           tris, front_facing, bg, out_color, out_rgba8)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
+              vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
+              back_mat, a_s, flags, bg, out_color, out_rgba8):
+    """Phong images: lit per pixel (see _tiles and _colors_lit); flags: local_viewer,
+    two_side, separate, blinn."""
+    _tiles(_colors_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
+           False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
+           vis, max_entries, tiles, tris, front_facing, bg, out_color, out_rgba8)
+
+
+@dataclass(frozen=True, eq=False)
+class ImageInputs:
+    """What :func:`draw` shades with: ``mode`` and its inputs (unused ones may be empty).
+
+    tris (T, 3) int64 and front_facing (T,) of the mesh; attr: (V or 2V, 4 or 8) vertex
+    colours (INTERPOLATE) or (T, 4) triangle colours (PER_TRIANGLE), float32; P_eye,
+    N_eye (V, 3) float32 (LIGHT); lights / front_mat / back_mat / a_s / flags: the
+    lighting tables of phong.lighting (flags: local_viewer, two_side, separate, blinn).
+    """
+
+    mode: int
+    tris: np.ndarray
+    front_facing: np.ndarray
+    attr: np.ndarray
+    P_eye: np.ndarray
+    N_eye: np.ndarray
+    lights: np.ndarray
+    front_mat: np.ndarray
+    back_mat: np.ndarray
+    a_s: np.ndarray
+    flags: np.ndarray
+    background: np.ndarray
+
+
+_NO_COLOR = np.empty((0, 4), np.float32)
+_NO_RGBA8 = np.empty((0, 0, 4), np.uint8)
+
+
+def _f32(a, cols):
+    return ro(np.ascontiguousarray(a, dtype=np.float32).reshape(-1, cols))
+
+
+def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = None,
+         out_rgba8: np.ndarray | None = None) -> None:
+    """Write the whole image of ``vis`` (its region must be the image): into out_color
+    (H·W, 4) float32 (GL order) and/or out_rgba8 (H, W, 4) uint8 (top row first)."""
+    W, H = vis.width, vis.height
+    if tuple(int(v) for v in vis.region) != (0, 0, W, H):
+        raise ValueError("draw() needs a visibility buffer covering the whole image")
+    ntiles = vis.tile_count.shape[0]
+    parts = interleave(np.arange(ntiles, dtype=np.int64), n_threads())
+    ip = inputs
+    args = (vis.T, vis.V, vis.tris, vis.verts, ro(vis.sweight), ro(vis.sorig), ro(vis.tile_start),
+            ro(vis.items), ro(vis.region), TILE, vis.ntx, W, H, ro(vis.vis), vis.max_entries)
+    mesh = (ro(np.ascontiguousarray(ip.tris, dtype=np.int64)),
+            ro(np.ascontiguousarray(ip.front_facing, dtype=np.bool_)))
+    outs = (ro(np.asarray(ip.background, np.float32)),
+            _NO_COLOR if out_color is None else out_color,
+            _NO_RGBA8 if out_rgba8 is None else out_rgba8)
+    if ip.mode == LIGHT:
+        kernel = lit_tiles
+        rest = mesh + (_f32(ip.P_eye, 3), _f32(ip.N_eye, 3), ro(ip.lights), ro(ip.front_mat),
+                       ro(ip.back_mat), ro(ip.a_s), ro(ip.flags)) + outs
+    else:
+        kernel = image_tiles
+        rest = (np.int64(ip.mode),) + mesh + (
+            ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags)) + outs
+    run_parts(kernel, [args + (p,) + rest for p in parts])
+
+
+def visible(vis: Visibility, tris: np.ndarray, V: int) -> tuple[np.ndarray, np.ndarray]:
+    """(T,) bool: the input triangles that won a pixel; (V,) bool: their vertices (V = 0:
+    not wanted, an empty array)."""
+    seen = np.zeros(vis.T, np.bool_)
+    used = np.zeros(V, np.bool_)
+    run_parts(mark_visible, [(vis.T, ro(vis.tile_start), ro(vis.items), ro(vis.sorig),
+                              ro(vis.vis), TILE, p, ro(vis.tile_count),
+                              ro(np.ascontiguousarray(tris, dtype=np.int64)), seen, used)
+                             for p in vis.parts])
+    return seen, used
+
+
+def lighting_tables(lights, material, model, back_material):
+    """(light table, front material row, back material row, a_s, flags) as
+    phong.lighting.shade builds them, or None when a material varies per point."""
+    from phong import lighting
+
+    mats = [material] + ([back_material] if back_material is not None else [])
+    for m in mats:
+        if any(np.ndim(c) == 2 for c in (m.ambient, m.diffuse, m.specular, m.emission)) or \
+                np.ndim(m.shininess) != 0:
+            return None
+    table = (np.stack([lighting._light_row(lt) for lt in lights]) if lights
+             else np.zeros((0, lighting._LIGHT_COLS)))
+    front = lighting._material_table(material, 1)[0]
+    back = lighting._material_table(back_material if back_material is not None else material, 1)[0]
+    a_s = np.ascontiguousarray(model.ambient, dtype=np.float64)
+    flags = np.array([model.local_viewer, model.two_side, model.separate_specular,
+                      model.specular_model == "blinn"], dtype=np.bool_)
+    return table, front, back, a_s, flags
