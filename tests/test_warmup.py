@@ -26,7 +26,7 @@ def test_helper_kernels_match_the_render_specializations(work):
     _render(work)
     kernels = _warmup._helper_kernels(work)
     before = [len(k.signatures) for k in kernels]
-    assert all(before), [k.py_func.__name__ for k, n in zip(kernels, before) if not n]
+    assert all(before), [k.py_func.__name__ for k, n in zip(kernels, before, strict=True) if not n]
     _warmup.compile_helper_kernels(work=work)  # must find every signature already compiled
     assert [len(k.signatures) for k in kernels] == before
 
@@ -47,7 +47,7 @@ def test_fragment_kernels_match_what_the_resolve_uses():
     _resolve.rgba8(np.zeros((2, 2, 4), np.float32))
     kernels = _warmup._helper_kernels("fragments")
     before = [len(k.signatures) for k in kernels]
-    assert all(before), [k.py_func.__name__ for k, n in zip(kernels, before) if not n]
+    assert all(before), [k.py_func.__name__ for k, n in zip(kernels, before, strict=True) if not n]
     _warmup.compile_helper_kernels(work="fragments")
     assert [len(k.signatures) for k in kernels] == before
 
