@@ -246,3 +246,54 @@ def test_unreadable_mesh_file(tmp_path):
         load(p)
     with pytest.raises(FileNotFoundError):
         load(tmp_path / "missing.ply")
+
+
+# ---------------------------------------------------------------------------
+# The image stage (phong._image, straight from the visibility buffer) and the
+# Fragments path (per-fragment arrays + shade()) must give the same pixels.
+
+_IMAGE_CASES = [
+    dict(shading=s, light_model=m, back_material=b, cull=c)
+    for s in ("flat", "gouraud", "phong")
+    for m, b, c in (
+        (LightModel(), None, "back"),
+        (LightModel(two_side=True), Material(diffuse=(0.1, 0.9, 0.2, 0.5)), "none"),
+        (LightModel(separate_specular=True, local_viewer=True), None, "none"),
+        (LightModel(specular_model="phong"), None, "front"),
+    )
+]
+
+
+@pytest.mark.parametrize("case", _IMAGE_CASES,
+                         ids=[f"{c['shading']}-{i % 4}" for i, c in enumerate(_IMAGE_CASES)])
+def test_image_stage_equals_the_fragment_path(case):
+    from phong.pipeline import frame_fragments, shade_fragments
+
+    # an open cylinder-like sphere cut by the near plane shows back faces
+    mesh = uv_sphere(1.0, 24, 16)
+    cam = Camera.look_at((0.3, 0.4, 2.0), (0, 0, 0), fovy=70, near=1.3, far=5)
+    lights = [Light.point((1.5, 2.0, 2.5), attenuation=(1, 0.1, 0.02)),
+              Light.spot((-1, 0.5, 2), (0.4, -0.2, -1), cutoff=25, exponent=8, color=(0.3, 0.6, 1))]
+    mat = Material(ambient=(0.2, 0.1, 0.1, 1), diffuse=(0.8, 0.4, 0.3, 0.8),
+                   specular=(0.9, 0.9, 0.9, 1), emission=(0.05, 0, 0.1, 1), shininess=20)
+    bg = (0.1, 0.2, 0.3, 0.5)
+    frame = Renderer(61, 47).render(mesh, lights, mat, camera=cam, background=bg, **case)
+    ys, xs = np.nonzero(frame.mask)
+    assert 0 < len(ys) < frame.mask.size
+    sh = shade_fragments(frame, frame_fragments(frame, np.c_[xs, ys]))
+    np.testing.assert_array_equal(frame.color[ys, xs], sh.color)
+    np.testing.assert_array_equal(frame.color[~frame.mask], np.tile(np.float32(bg), (int((~frame.mask).sum()), 1)))
+    np.testing.assert_array_equal(frame.rgba8, np.rint(frame.color.astype(np.float64) * 255).astype(np.uint8))
+
+
+def test_frame_reads_stay_valid_after_later_frames():
+    """A Frame resolves lazily from buffers the renderer reuses only once no frame holds them."""
+    r = Renderer(40, 30)
+    mesh = uv_sphere(1.0, 16, 12)
+    first = r.render(mesh, shading="phong")
+    ref = render(mesh, shading="phong", width=40, height=30).color.copy()
+    for k in range(3):  # later frames of other scenes must not overwrite the first one's inputs
+        r.render(mesh, shading="gouraud", model_matrix=transforms.translate((0.3 * k, 0, 0)))
+    np.testing.assert_array_equal(first.color, ref)
+    assert first.terms["diffuse"].shape == (30, 40, 4)
+    assert (first.triangle >= 0).sum() == first.mask.sum()

@@ -57,7 +57,8 @@ def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
     half = np.float32(0.5)
     grid = np.float32(SUBPIXEL)
     one = np.float32(1.0)
-    for v in range(start, stop):
+    # unsigned: no negative-index wraparound code on the dozen lookups per vertex
+    for v in range(np.uint64(start), np.uint64(stop)):
         x = clip[v, 0]
         y = clip[v, 1]
         z = clip[v, 2]

@@ -45,10 +45,12 @@ def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, c
     [i0, i1, j0, j1] clipped to region = (x0, y0, x1, y1) (exclusive upper bounds).
     Processes triangles start..stop-1.
     """
-    for t in range(start, stop):
-        i0 = tris[t, 0]
-        i1 = tris[t, 1]
-        i2 = tris[t, 2]
+    for t in range(np.uint64(start), np.uint64(stop)):
+        # unsigned vertex indices (valid ones, checked by the caller): no negative-index
+        # wraparound code on each of the dozen lookups below
+        i0 = np.uint64(tris[t, 0])
+        i1 = np.uint64(tris[t, 1])
+        i2 = np.uint64(tris[t, 2])
         o_or = outcode[i0] | outcode[i1] | outcode[i2]
         o_and = outcode[i0] & outcode[i1] & outcode[i2]
         inside = o_or == 0 and verts[i0, 3] > 0.0 and verts[i1, 3] > 0.0 and verts[i2, 3] > 0.0
@@ -101,15 +103,17 @@ def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, c
 
 
 @njit(cache=True, inline="always")
-def _bin_box(s, b0, b1, b2, b3, rx0, ry0, ts, ntx, acc, items, fill):
-    """Add setup triangle s to the tiles its pixel box [b0, b1] x [b2, b3] touches."""
-    tx0 = (b0 - rx0) // ts
-    tx1 = (b1 - rx0) // ts
-    for ty in range((b2 - ry0) // ts, (b3 - ry0) // ts + 1):
+def _bin_box(s, b0, b1, b2, b3, rx0, ry0, shift, ntx, acc, items, fill):
+    """Add setup triangle s to the tiles its pixel box [b0, b1] x [b2, b3] touches
+    (tiles of 2**shift pixels: box offsets from the region corner are >= 0, so a shift
+    is the exact floor division, without the latency of an integer divide)."""
+    tx0 = (b0 - rx0) >> shift
+    tx1 = (b1 - rx0) >> shift
+    for ty in range((b2 - ry0) >> shift, ((b3 - ry0) >> shift) + 1):
         for tx in range(tx0, tx1 + 1):
-            k = ty * ntx + tx
+            k = np.uint64(ty * ntx + tx)  # unsigned indices: no wraparound code
             if fill:
-                items[acc[k]] = s
+                items[np.uint64(acc[k])] = s
             acc[k] += 1
 
 
@@ -120,19 +124,25 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
     (c0 = clipped triangles before t0). fill=False counts per tile into acc (ntiles,);
     fill=True writes items at the cursors acc (advanced). Threads own contiguous triangle
     ranges and cursors that start after all earlier ranges, so order is kept.
+    ts must be a power of two.
     """
     T = status.shape[0]
+    shift = 0
+    while (1 << shift) < ts:
+        shift += 1
+    if (1 << shift) != ts:
+        raise ValueError("tile size must be a power of two")
     c = c0
-    for t in range(t0, t1):
+    for t in range(np.uint64(t0), np.uint64(t1)):
         st = status[t]
         if st == 1:
-            _bin_box(t, bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3], rx0, ry0, ts, ntx,
+            _bin_box(t, bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3], rx0, ry0, shift, ntx,
                      acc, items, fill)
         elif st == 2:
             for j in range(sub_start[c], sub_start[c + 1]):
                 if sub_status[j] == 1:
                     _bin_box(T + j, sub_bbox[j, 0], sub_bbox[j, 1], sub_bbox[j, 2],
-                             sub_bbox[j, 3], rx0, ry0, ts, ntx, acc, items, fill)
+                             sub_bbox[j, 3], rx0, ry0, shift, ntx, acc, items, fill)
             c += 1
 
 
@@ -392,22 +402,30 @@ def _resolve_run(tab, le, j, i0, i1, o, pix0, zlo, zhi, out_pixel, out_tri, out_
     m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
     for i in range(i0, i1):
         fi = np.float64(i)
-        e1 = e1r + fi * a1
-        e2 = e2r + fi * a2
-        p0 = (fa - e1 - e2) * w0
-        p1 = e1 * w1
-        p2 = e2 * w2
-        inv = 1.0 / (p0 + p1 + p2)
-        p0 *= inv
-        p1 *= inv
-        p2 *= inv
         q = np.uint64(o + i - i0)
         out_pixel[q] = pix0 + i
         out_tri[q] = orig
-        out_bary[q, 0] = p0 * m00 + p1 * m10 + p2 * m20
-        out_bary[q, 1] = p0 * m01 + p1 * m11 + p2 * m21
-        out_bary[q, 2] = p0 * m02 + p1 * m12 + p2 * m22
+        out_bary[q, 0], out_bary[q, 1], out_bary[q, 2] = pixel_weights(
+            e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12,
+            m20, m21, m22)
         out_depth[q] = min(max(zc + fi * zx, zlo), zhi)
+
+
+@njit(cache=True, inline="always")
+def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """float32 perspective-correct weights of the original vertices at a pixel with edge
+    values e1, e2 (GL 2.1 §3.5.1, eq. 3.9: screen weights divided by w, renormalized),
+    mapped through the setup → original vertex matrix m; what every resolve path uses."""
+    p0 = (fa - e1 - e2) * w0
+    p1 = e1 * w1
+    p2 = e2 * w2
+    inv = 1.0 / (p0 + p1 + p2)
+    p0 *= inv
+    p1 *= inv
+    p2 *= inv
+    return (np.float32(p0 * m00 + p1 * m10 + p2 * m20),
+            np.float32(p0 * m01 + p1 * m11 + p2 * m21),
+            np.float32(p0 * m02 + p1 * m12 + p2 * m22))
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
