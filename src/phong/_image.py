@@ -82,11 +82,22 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
         return
     split = attr.shape[1] == 8
     sc = 4 if split else 0
-    for c in range(4):  # channel-major: each loop reads six numbers and vectorizes
-        p0, p1, p2 = attr[i0, c], attr[i1, c], attr[i2, c]
-        q0, q1, q2 = attr[i0, sc + c], attr[i1, sc + c], attr[i2, sc + c]
-        for u in range(n_run):
-            rowf[u, c] = _lerp_color(wb[0, u], wb[1, u], wb[2, u], p0, p1, p2, q0, q1, q2, split)
+    p0 = _rgba(attr, i0, 0)
+    p1 = _rgba(attr, i1, 0)
+    p2 = _rgba(attr, i2, 0)
+    q0 = _rgba(attr, i0, sc)
+    q1 = _rgba(attr, i1, sc)
+    q2 = _rgba(attr, i2, sc)
+    for u in range(n_run):
+        b0, b1, b2 = wb[0, u], wb[1, u], wb[2, u]
+        for c in range(4):
+            rowf[u, c] = _lerp_color(b0, b1, b2, p0[c], p1[c], p2[c], q0[c], q1[c], q2[c], split)
+
+
+@njit(cache=True, inline="always")
+def _rgba(a, row, col):
+    """a[row, col:col+4] as a tuple: the run's constants, loaded once."""
+    return a[row, col], a[row, col + 1], a[row, col + 2], a[row, col + 3]
 
 
 @njit(cache=True, inline="always")
@@ -122,6 +133,7 @@ def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile
     write_f = out_color.shape[0] > 0
     write_8 = out_rgba8.shape[0] > 0
     tab = np.empty((max(max_entries, 1), 24))
+    done = np.empty(max(max_entries, 1), np.bool_)
     wb = np.empty((3, ts), np.float32)  # one run's weights
     rowf = np.empty((ts, 4), np.float32)  # and colours
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
@@ -130,8 +142,8 @@ def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
         e_start = tile_start[k]
         ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
-        for le in range(ne):  # every entry's constants, up front (few are hidden)
-            _entry_setup(items[e_start + le], T, V, stris, verts, sweight, sorig, tab, le)
+        for le in range(ne):
+            done[le] = False
         vbase = k * ts * ts
         for j in range(y0, y1):
             row8 = H - 1 - j
@@ -149,8 +161,13 @@ def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile
                     for u in range(n_run):
                         rowf[u, 0], rowf[u, 1], rowf[u, 2], rowf[u, 3] = bg0, bg1, bg2, bg3
                 else:
-                    # the run's constants (columns: see _entry_setup), then its weights
+                    # the run's constants (columns: see _entry_setup), then its weights;
+                    # an entry's are computed when it first wins a pixel (at 1M triangles
+                    # many entries cover no pixel centre)
                     le = e - e_start
+                    if not done[le]:
+                        _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        done[le] = True
                     e1r = tab[le, 1] * fj + tab[le, 2]
                     e2r = tab[le, 4] * fj + tab[le, 5]
                     a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
