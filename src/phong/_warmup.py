@@ -59,7 +59,8 @@ def _helper_kernels(work: str = "gouraud"):
     if work == "phong":
         return [_image.lit_tiles]
     if work in ("gouraud", "flat"):
-        return [_image.mark_visible, lighting._shade_kernel, _image.image_tiles]
+        # (mark_visible, needed only when vertices outnumber pixels, compiles here)
+        return [lighting._shade_kernel, _image.image_tiles]
     return [_kernels.resolve_tiles, lighting._shade_kernel, _resolve.interpolate_rows,
             _resolve.scatter_rows, _resolve.to_rgba8_flipped,
             _resolve.interpolate_position_normal, _resolve.gather_rows]

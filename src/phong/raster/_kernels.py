@@ -17,6 +17,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from phong._resolve import pixel_weights
+
 FIX = 256
 SMALL = 4  # bounding boxes narrower than this are rasterized pixel by pixel
 
@@ -146,7 +148,7 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
             c += 1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _zplane(s, tris, verts):
     """Window depth plane of triangle s from its float (unsnapped) window positions, as
     llvmpipe interpolates z: z(i, j) = za + i·zx + j·zy at pixel centre (i+½, j+½)."""
@@ -162,7 +164,7 @@ def _zplane(s, tris, verts):
     return z0 + (0.5 - x0) * zx + (0.5 - y0) * zy, zx, zy
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _setup(s, tris, verts):
     """Fixed-point CCW setup of setup triangle s (no arrays returned: that would cost a
     reference count per call).
@@ -342,7 +344,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         tile_count[k] = n
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
     """Resolve-time constants of setup triangle s into tab[le] (24 float64): edge terms of
     edges 1 and 2, 2·area, depth plane, 1/w per vertex, original triangle, and the
@@ -409,23 +411,6 @@ def _resolve_run(tab, le, j, i0, i1, o, pix0, zlo, zhi, out_pixel, out_tri, out_
             e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12,
             m20, m21, m22)
         out_depth[q] = min(max(zc + fi * zx, zlo), zhi)
-
-
-@njit(cache=True, inline="always")
-def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22):
-    """float32 perspective-correct weights of the original vertices at a pixel with edge
-    values e1, e2 (GL 2.1 §3.5.1, eq. 3.9: screen weights divided by w, renormalized),
-    mapped through the setup → original vertex matrix m; what every resolve path uses."""
-    p0 = (fa - e1 - e2) * w0
-    p1 = e1 * w1
-    p2 = e2 * w2
-    inv = 1.0 / (p0 + p1 + p2)
-    p0 *= inv
-    p1 *= inv
-    p2 *= inv
-    return (np.float32(p0 * m00 + p1 * m10 + p2 * m20),
-            np.float32(p0 * m01 + p1 * m11 + p2 * m21),
-            np.float32(p0 * m02 + p1 * m12 + p2 * m22))
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
