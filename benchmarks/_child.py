@@ -41,6 +41,23 @@ def _maxrss() -> int:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # Linux: KiB
 
 
+def _reset_peak() -> bool:
+    """Return freed heap to the OS (glibc malloc_trim: the mesh build's temporaries) and
+    reset VmHWM to the current RSS (Linux >= 4.0: write 5 to /proc/self/clear_refs)."""
+    try:
+        import ctypes
+
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
+    try:
+        with open("/proc/self/clear_refs", "w") as f:
+            f.write("5")
+        return True
+    except OSError:
+        return False
+
+
 def _rss_now() -> int:
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
@@ -102,11 +119,16 @@ def rss(args) -> dict:
     mesh_bytes = sum(a.nbytes for a in (mesh.vertices, mesh.triangles, mesh.normals)
                      if a is not None)
     after_mesh = _rss_now()
+    mesh_peak = _maxrss()
+    # Building the 1M-triangle sphere itself peaks above any render (its temporaries):
+    # reset the high-water mark so that the peak below is the renderer's.
+    reset = _reset_peak()
     img = run(scene, args.frames)
     assert img.shape == (scene.size, scene.size, 4) and img.dtype == np.uint8
     n_px = scene.size * scene.size
     return dict(renderer=args.renderer, baseline_peak=base_peak, baseline_rss=base_now,
-                after_mesh_rss=after_mesh, peak=_maxrss(),
+                after_mesh_rss=after_mesh, mesh_build_peak=mesh_peak, peak_reset=reset,
+                peak=_maxrss(),
                 ru_maxrss=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
                 mesh_bytes=mesh_bytes,
                 fb_bytes=n_px * (16 + 4 + 4), fb_rgba8_d24_bytes=n_px * 8,

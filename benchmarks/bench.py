@@ -244,13 +244,15 @@ def startup_table(recs: list[dict]) -> str:
 def rss_table(recs: list[dict]) -> str:
     mb = 1 / 2**20
     lines = ["| renderer | scene | mesh (MiB) | framebuffers (MiB) | baseline peak RSS (MiB) "
-             "| peak RSS (MiB) | peak / (mesh+fb) | (peak − baseline) / (mesh+fb) |",
-             "|---|---|---:|---:|---:|---:|---:|---:|"]
+             "| mesh build peak (MiB) | render peak RSS (MiB) | peak / (mesh+fb) "
+             "| (peak − baseline) / (mesh+fb) |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in recs:
         data = r["mesh_bytes"] + r["fb_bytes"]
         lines.append(
             f"| {r['renderer']} | {r['scene']} | {r['mesh_bytes'] * mb:.0f} | "
-            f"{r['fb_bytes'] * mb:.0f} | {r['baseline_peak'] * mb:.0f} | {r['peak'] * mb:.0f} | "
+            f"{r['fb_bytes'] * mb:.0f} | {r['baseline_peak'] * mb:.0f} | "
+            f"{r.get('mesh_build_peak', 0) * mb:.0f} | {r['peak'] * mb:.0f} | "
             f"{r['peak'] / data:.2f}× | {(r['peak'] - r['baseline_peak']) / data:.2f}× |")
     return "\n".join(lines)
 
@@ -453,7 +455,12 @@ def main(argv: list[str] | None = None) -> int:
                      "so it would start at the bench's own RSS). baseline = peak after "
                      "importing and a "
                      "16×16 render of the same pipeline (interpreter, NumPy, Numba/LLVM or "
-                     "Mesa).", "", text, ""]
+                     "Mesa). Building the sphere (phong.mesh.uv_sphere_with_triangles) "
+                     "peaks above any render by itself (its temporaries: 'mesh build peak'), "
+                     "so its freed memory is returned (malloc_trim) and the high-water mark "
+                     "reset after it (/proc/self/clear_refs), for both renderers; "
+                     "'render peak' is the peak while rendering twice, mesh resident.",
+                     "", text, ""]
 
     print("\n".join(sections))
     _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after)

@@ -222,7 +222,7 @@ class Renderer:
 
         self.target.clear_depth(1.0)
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
-                         cull=cull)
+                         cull=cull, indices_checked=True)  # a Mesh checks its indices
         scene = _Scene(P_eye, eye_lights, material, light_model, back_material, self.target)
         N_eye = None if shading == "flat" else eye_normals(mesh, modelview, normal_weights)
         # Everything per pixel is computed on first use, from the visibility buffer: the
@@ -308,6 +308,9 @@ def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
     fill(buf.view(np.complex128), row.view(np.complex128)[0])
 
 
+_LIGHT_CHUNK = 1 << 16  # vertices lit per shade() call
+
+
 def _compact(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Indices where ``flags`` holds, and the map from all indices to them (−1 elsewhere)."""
     idx = np.flatnonzero(flags)
@@ -361,18 +364,17 @@ class _Scene:
         rows V..2V−1 are the back colours (back material, −n).
         """
         V = self.P_eye.shape[0]
-        if used is None:
-            idx = slice(None)
-            P, n = self.P_eye, N_eye
-        else:
-            idx = np.flatnonzero(used)
-            P, n = np.take(self.P_eye, idx, axis=0), np.take(N_eye, idx, axis=0)
-        lit = _columns(self._shade(P, n, cols_of), cols_of)
+        idx = None if used is None else np.flatnonzero(used)
+        n_lit = V if idx is None else idx.shape[0]
         sides = 2 if self.model.two_side else 1
-        attr = np.empty((sides * V, lit.shape[1]), dtype=np.float32)
-        attr[:V][idx] = lit
-        if self.model.two_side:
-            attr[V:][idx] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
+        attr = np.empty((sides * V, 4 * len(cols_of)), dtype=np.float32)
+        # in chunks: the float64 inputs and outputs of shade() stay a few MiB
+        for a in range(0, n_lit, _LIGHT_CHUNK):
+            rows = slice(a, min(a + _LIGHT_CHUNK, n_lit)) if idx is None else idx[a:a + _LIGHT_CHUNK]
+            P, n = self.P_eye[rows], N_eye[rows]
+            attr[:V][rows] = _columns(self._shade(P, n, cols_of), cols_of)
+            if self.model.two_side:
+                attr[V:][rows] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
         return attr
 
     def gouraud(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:

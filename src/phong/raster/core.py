@@ -140,7 +140,7 @@ def _check_choice(name: str, value: object, allowed: Sequence[str]) -> str:
     return value.lower()
 
 
-def _check_inputs(target, clip, triangles, viewport, depth_range):
+def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=True):
     if not isinstance(target, RasterTarget):
         raise ValueError(f"target must be a RasterTarget, got {type(target).__name__}")
     d = target.depth
@@ -162,7 +162,7 @@ def _check_inputs(target, clip, triangles, viewport, depth_range):
     if tris.size and not np.issubdtype(tris.dtype, np.integer):
         raise ValueError(f"triangles must be an integer array, got dtype {tris.dtype}")
     tris = np.ascontiguousarray(tris, dtype=np.int64)
-    if tris.size:
+    if tris.size and check_indices:
         lo, hi = int(tris.min()), int(tris.max())
         if lo < 0 or hi >= clip.shape[0]:
             raise ValueError(f"triangles must index vertices 0..{clip.shape[0] - 1}, "
@@ -217,13 +217,16 @@ def visibility(
     depth_test: bool = True,
     depth_func: str = "less",
     depth_write: bool = True,
+    *,
+    indices_checked: bool = False,
 ) -> Visibility:
     """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
-    the winner of every pixel recorded; resolving them is left to the caller."""
+    the winner of every pixel recorded; resolving them is left to the caller.
+    ``indices_checked``: the caller guarantees 0 <= triangles < V (a phong Mesh does)."""
     if viewport is None and isinstance(target, RasterTarget):
         viewport = (0, 0, target.width, target.height)
     clip, tris, (vx, vy, vw, vh), (zn, zf) = _check_inputs(
-        target, clip, triangles, viewport, depth_range)
+        target, clip, triangles, viewport, depth_range, not indices_checked)
     cull_front, cull_back = CULL_MODES[_check_choice("cull", cull, tuple(CULL_MODES))]
     ccw_front = _check_choice("front_face", front_face, FRONT_FACES) == "ccw"
     func = DEPTH_FUNCS[_check_choice("depth_func", depth_func, tuple(DEPTH_FUNCS))]
@@ -251,7 +254,7 @@ def visibility(
                                    for a, b in ranges(V, min(threads, V // MIN_SHARE + 1))])
     status = target.scratch("status", (T,), np.int8)
     front = target.reuse("front", (T,), np.bool_)
-    bbox = target.scratch("bbox", (T, 4), np.int32)
+    bbox = target.scratch("bbox", (T, 4), np.int16)  # pixel bounds < 16384
     run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
                                  ccw_front, status, front, bbox, a, b)
                                 for a, b in ranges(T, min(threads, T // MIN_SHARE + 1))])
@@ -284,7 +287,7 @@ def visibility(
     sverts = verts_all[V:]
     s_out = np.empty(nsv, np.uint8)
     s_status = np.empty(nst, np.int8)
-    s_bbox = np.empty((nst, 4), np.int32)
+    s_bbox = np.empty((nst, 4), np.int16)
     if nst:
         sclip, sweight, stris = ro(sclip[:nsv]), sweight[:nsv], ro(stris[:nst])
         transform_vertices(sclip, sverts, s_out, vp, kx, ky, True, 0, nsv)

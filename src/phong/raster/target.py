@@ -8,7 +8,9 @@ import numpy as np
 
 from phong._threads import fill
 
-__all__ = ["RasterTarget"]
+__all__ = ["RasterTarget", "MAX_SIZE"]
+
+MAX_SIZE = 16384  # pixels per side: triangle bounds are kept as int16
 
 
 class RasterTarget:
@@ -20,8 +22,8 @@ class RasterTarget:
 
     def __init__(self, width: int, height: int) -> None:
         for name, v in (("width", width), ("height", height)):
-            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v <= 0:
-                raise ValueError(f"{name} must be a positive integer, got {v!r}")
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 0 < v <= MAX_SIZE:
+                raise ValueError(f"{name} must be an integer in [1, {MAX_SIZE}], got {v!r}")
         self.width = int(width)
         self.height = int(height)
         self.depth = np.ones((self.height, self.width), dtype=np.float32)
