@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from phong._resolve import clamp01, lerp3, pixel_weights, to_u8, unit_lerp3
+from phong._resolve import clamp01, lerp3, pixel_weights, screen_weights, to_u8, unit_lerp3, unit_to_u8
 from phong._threads import interleave, n_threads, ro, run_parts
 from phong.lighting import color_channel, shade_point
 from phong.raster._kernels import _entry_setup, _tile_rect
@@ -137,6 +137,9 @@ def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile
     wb = np.empty((3, ts), np.float32)  # one run's weights
     rowf = np.empty((ts, 4), np.float32)  # and colours
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
+    bg8 = np.empty(4, np.uint8)
+    for c in range(4):
+        bg8[c] = to_u8(bg[c])
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
@@ -175,11 +178,22 @@ def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile
                     m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
                     m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
                     m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
-                    for u in range(n_run):
-                        fi = np.float64(i + u)
-                        wb[0, u], wb[1, u], wb[2, u] = pixel_weights(
-                            e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                            m00, m01, m02, m10, m11, m12, m20, m21, m22)
+                    kind = tab[le, 9]
+                    if kind == 2.0:  # clipped: weights of the original vertices
+                        for u in range(n_run):
+                            fi = np.float64(i + u)
+                            wb[0, u], wb[1, u], wb[2, u] = pixel_weights(
+                                e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
+                    else:  # the same, for a map that only permutes (see pixel_weights)
+                        k1, k2 = (1, 2) if kind == 0.0 else (2, 1)
+                        for u in range(n_run):
+                            fi = np.float64(i + u)
+                            p0, p1, p2 = screen_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                        w0, w1, w2)
+                            wb[0, u] = np.float32(p0)
+                            wb[k1, u] = np.float32(p1)
+                            wb[k2, u] = np.float32(p2)
                     t = np.int64(tab[le, 14])
                     back = not front_facing[t]
                     off = V if (two_side_offset and back) else 0
@@ -190,10 +204,14 @@ def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile
                     for u in range(n_run):
                         for c in range(4):
                             out_color[q0 + u, c] = rowf[u, c]
-                if write_8:
+                if write_8 and e < 0:
                     for u in range(n_run):
                         for c in range(4):
-                            out_rgba8[row8, i + u, c] = to_u8(rowf[u, c])
+                            out_rgba8[row8, i + u, c] = bg8[c]
+                elif write_8:  # colours are clamped already
+                    for u in range(n_run):
+                        for c in range(4):
+                            out_rgba8[row8, i + u, c] = unit_to_u8(rowf[u, c])
                 i = i_end
 
 

@@ -21,17 +21,23 @@ _PARALLEL_MIN = 32768  # rows below which one thread is faster
 
 
 @njit(cache=True)
-def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22):
-    """float32 perspective-correct weights of the original vertices at a pixel with edge
-    values e1, e2 (GL 2.1 §3.5.1, eq. 3.9: screen weights divided by w, renormalized),
-    mapped through the setup → original vertex matrix m (see raster._kernels._entry_setup)."""
+def screen_weights(e1, e2, fa, w0, w1, w2):
+    """Perspective-correct weights of a setup triangle's vertices at a pixel with edge
+    values e1, e2 (GL 2.1 §3.5.1, eq. 3.9: screen weights divided by w, renormalized)."""
     p0 = (fa - e1 - e2) * w0
     p1 = e1 * w1
     p2 = e2 * w2
     inv = 1.0 / (p0 + p1 + p2)
-    p0 *= inv
-    p1 *= inv
-    p2 *= inv
+    return p0 * inv, p1 * inv, p2 * inv
+
+
+@njit(cache=True)
+def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """float32 weights of the original vertices: screen_weights mapped through the setup →
+    original vertex matrix m (see raster._kernels._entry_setup). When m is the identity
+    or swaps vertices 1 and 2 (a triangle the clipper did not touch) this equals taking
+    the screen weights in that order, bit for bit (x·1 + y·0 + z·0 = x)."""
+    p0, p1, p2 = screen_weights(e1, e2, fa, w0, w1, w2)
     return (np.float32(p0 * m00 + p1 * m10 + p2 * m20),
             np.float32(p0 * m01 + p1 * m11 + p2 * m21),
             np.float32(p0 * m02 + p1 * m12 + p2 * m22))
@@ -65,7 +71,13 @@ def clamp01(v):
 @njit(cache=True)
 def to_u8(v):
     """A colour channel as GL stores it in an 8-bit buffer: round(clamp(v)·255)."""
-    return np.uint8(np.rint(clamp01(v) * 255.0))
+    return unit_to_u8(clamp01(v))
+
+
+@njit(cache=True)
+def unit_to_u8(v):
+    """to_u8 of a value already in [0, 1]."""
+    return np.uint8(np.rint(v * 255.0))
 
 
 @njit(cache=True, nogil=True)

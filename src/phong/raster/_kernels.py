@@ -364,12 +364,13 @@ def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
     tab[le, 6] = fa
     tab[le, 7] = za
     tab[le, 8] = zy
-    tab[le, 9] = 0.0
     tab[le, 10] = zx
     tab[le, 11] = w0
     tab[le, 12] = w1
     tab[le, 13] = w2
     tab[le, 14] = s if s < T else sorig[s - T]
+    # column 9, the vertex map's kind: 0 identity, 1 swaps vertices 1 and 2, 2 general
+    tab[le, 9] = (1.0 if swapped else 0.0) if s < T else 2.0
     if s < T:
         for q in range(15, 24):
             tab[le, q] = 0.0
