@@ -320,6 +320,8 @@ def _compact(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _columns(sh: Shading, want) -> np.ndarray:
+    if len(want) == 1:
+        return getattr(sh, want[0])  # float32 already
     return np.concatenate([getattr(sh, k) for k in want], axis=1).astype(np.float32)
 
 
@@ -370,11 +372,19 @@ class _Scene:
         attr = np.empty((sides * V, 4 * len(cols_of)), dtype=np.float32)
         # in chunks: the float64 inputs and outputs of shade() stay a few MiB
         for a in range(0, n_lit, _LIGHT_CHUNK):
-            rows = slice(a, min(a + _LIGHT_CHUNK, n_lit)) if idx is None else idx[a:a + _LIGHT_CHUNK]
-            P, n = self.P_eye[rows], N_eye[rows]
-            attr[:V][rows] = _columns(self._shade(P, n, cols_of), cols_of)
-            if self.model.two_side:
-                attr[V:][rows] = _columns(self._shade(P, n, cols_of, back_facing=True), cols_of)
+            b = min(a + _LIGHT_CHUNK, n_lit)
+            if idx is None:
+                P, n = self.P_eye[a:b], N_eye[a:b]
+            else:
+                rows = idx[a:b]
+                P, n = np.take(self.P_eye, rows, axis=0), np.take(N_eye, rows, axis=0)
+            for side in range(sides):
+                lit = _columns(self._shade(P, n, cols_of, back_facing=side == 1), cols_of)
+                out = attr[side * V:(side + 1) * V]
+                if idx is None:
+                    out[a:b] = lit
+                else:  # rows of the used vertices, on the threads
+                    _resolve.scatter(rows, lit, out, clamp=False)
         return attr
 
     def gouraud(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
