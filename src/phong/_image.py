@@ -95,6 +95,12 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 @njit(cache=True, inline="always")
+def _xyz(a, row):
+    """a[row, 0:3] as a tuple."""
+    return a[row, 0], a[row, 1], a[row, 2]
+
+
+@njit(cache=True, inline="always")
 def _rgba(a, row, col):
     """a[row, col:col+4] as a tuple: the run's constants, loaded once."""
     return a[row, col], a[row, col + 1], a[row, col + 2], a[row, col + 3]
@@ -105,14 +111,16 @@ def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
     """A run's colours lit per pixel: P and n interpolated, n renormalized, shade_point."""
     P_eye, N_eye, lights, front_mat, back_mat, a_s, flags = sh
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
+    # the run's vertex data, loaded once
+    P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
+    n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
     for u in range(n_run):
         b0, b1, b2 = wb[0, u], wb[1, u], wb[2, u]
-        px = np.float64(lerp3(b0, b1, b2, P_eye[i0, 0], P_eye[i1, 0], P_eye[i2, 0]))
-        py = np.float64(lerp3(b0, b1, b2, P_eye[i0, 1], P_eye[i1, 1], P_eye[i2, 1]))
-        pz = np.float64(lerp3(b0, b1, b2, P_eye[i0, 2], P_eye[i1, 2], P_eye[i2, 2]))
-        nx, ny, nz = unit_lerp3(b0, b1, b2, N_eye[i0, 0], N_eye[i0, 1], N_eye[i0, 2],
-                                N_eye[i1, 0], N_eye[i1, 1], N_eye[i1, 2],
-                                N_eye[i2, 0], N_eye[i2, 1], N_eye[i2, 2])
+        px = np.float64(lerp3(b0, b1, b2, P0[0], P1[0], P2[0]))
+        py = np.float64(lerp3(b0, b1, b2, P0[1], P1[1], P2[1]))
+        pz = np.float64(lerp3(b0, b1, b2, P0[2], P1[2], P2[2]))
+        nx, ny, nz = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1], n1[2],
+                                n2[0], n2[1], n2[2])
         (ar, ag, ab, dr, dg, db, sr, sg, sb, er, eg, eb, alpha) = shade_point(
             px, py, pz, np.float64(nx), np.float64(ny), np.float64(nz), back,
             lights, front_mat, back_mat, a_s, local_viewer, two_side, blinn)
