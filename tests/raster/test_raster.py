@@ -433,3 +433,24 @@ def test_threads_give_identical_results(monkeypatch):
         np.testing.assert_array_equal(f.bary[o1], out[0][0].bary[o0])
         np.testing.assert_array_equal(d, out[0][1])
     assert len(out[0][0]) > 1000
+
+
+@pytest.mark.parametrize("w, h", [(0, 8), (8, -1), (16385, 8), (8, 20000), (2.5, 8), (True, 8)])
+def test_raster_target_size_is_checked(w, h):
+    # triangle bounds are kept as int16: sides up to 16384 pixels
+    with pytest.raises(ValueError, match=r"\[1, 16384\]"):
+        RasterTarget(w, h)
+
+
+def test_visibility_then_fragments_equals_rasterize():
+    from phong.raster import visibility
+
+    rng = np.random.default_rng(7)
+    clip = np.c_[rng.uniform(-1.2, 1.2, (60, 2)), rng.uniform(-0.9, 0.9, 60), np.ones(60)]
+    tris = rng.integers(0, 60, (40, 3))
+    a = rasterize(RasterTarget(50, 40), clip, tris)
+    v = visibility(RasterTarget(50, 40), clip, tris)
+    b = v.fragments()
+    assert v.count == len(a) == len(b) > 0
+    for x, y in zip((a.pixel, a.tri, a.bary, a.depth), (b.pixel, b.tri, b.bary, b.depth), strict=True):
+        np.testing.assert_array_equal(x, y)

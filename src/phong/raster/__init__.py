@@ -6,7 +6,7 @@
 See docs/ARCHITECTURE.md, "raster/ contract", and GL-LIGHTING.md §4.
 """
 
-from phong.raster.core import DEPTH_FUNCS, Fragments, rasterize
+from phong.raster.core import DEPTH_FUNCS, Fragments, Visibility, rasterize, visibility
 from phong.raster.target import RasterTarget
 
-__all__ = ["rasterize", "Fragments", "RasterTarget", "DEPTH_FUNCS"]
+__all__ = ["rasterize", "visibility", "Visibility", "Fragments", "RasterTarget", "DEPTH_FUNCS"]
