@@ -1,7 +1,7 @@
 """The image stage: from the visibility buffer straight to pixels, tile by tile (Numba).
 
 For every 32×32 tile, each pixel's winning bin entry names its triangle; the pixel's
-perspective-correct weights (``raster._kernels.pixel_weights``), then its colour, are
+perspective-correct weights (``phong._resolve.pixel_weights``), then its colour, are
 computed and written into the RGBA8 image and/or the float image in one pass,
 background included, without per-fragment arrays. Where the colour comes from:
 
@@ -14,7 +14,7 @@ background included, without per-fragment arrays. Where the colour comes from:
   by :func:`phong.lighting.shade_point`, the function every lighting path calls.
 
 Every value is the one the Fragments path (``phong._resolve`` rows and
-:func:`phong.lighting.shade`) gives, bit for bit: both use the same inline functions.
+:func:`phong.lighting.shade`) gives, bit for bit: both use the same functions.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ from phong.lighting import color_channel, shade_point
 from phong.raster._kernels import _entry_setup, _tile_rect
 from phong.raster.core import TILE, Visibility
 
-__all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "lighting_tables"]
+__all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible"]
 
 INTERPOLATE, PER_TRIANGLE, LIGHT = 0, 1, 2
 
@@ -315,23 +315,3 @@ def visible(vis: Visibility, tris: np.ndarray, V: int) -> tuple[np.ndarray, np.n
                               ro(np.ascontiguousarray(tris, dtype=np.int64)), seen, used)
                              for p in vis.parts])
     return seen, used
-
-
-def lighting_tables(lights, material, model, back_material):
-    """(light table, front material row, back material row, a_s, flags) as
-    phong.lighting.shade builds them, or None when a material varies per point."""
-    from phong import lighting
-
-    mats = [material] + ([back_material] if back_material is not None else [])
-    for m in mats:
-        if any(np.ndim(c) == 2 for c in (m.ambient, m.diffuse, m.specular, m.emission)) or \
-                np.ndim(m.shininess) != 0:
-            return None
-    table = (np.stack([lighting._light_row(lt) for lt in lights]) if lights
-             else np.zeros((0, lighting._LIGHT_COLS)))
-    front = lighting._material_table(material, 1)[0]
-    back = lighting._material_table(back_material if back_material is not None else material, 1)[0]
-    a_s = np.ascontiguousarray(model.ambient, dtype=np.float64)
-    flags = np.array([model.local_viewer, model.two_side, model.separate_specular,
-                      model.specular_model == "blinn"], dtype=np.bool_)
-    return table, front, back, a_s, flags

@@ -605,6 +605,32 @@ class Shading:
     emission: np.ndarray | None = None
 
 
+def light_table(lights: Sequence[Light]) -> np.ndarray:
+    """(L, _LIGHT_COLS) float64: each light as the kernels read it (see _light_row)."""
+    lights = tuple(lights)
+    return np.stack([_light_row(lt) for lt in lights]) if lights else np.zeros((0, _LIGHT_COLS))
+
+
+def model_flags(model: LightModel) -> np.ndarray:
+    """(4,) bool: local_viewer, two_side, separate specular, Blinn (else textbook Phong)."""
+    return np.array([model.local_viewer, model.two_side, model.separate_specular,
+                     model.specular_model == "blinn"], dtype=np.bool_)
+
+
+def uniform_tables(lights: Sequence[Light], material: Material, model: LightModel,
+                   back_material: Material | None = None):
+    """What shade_point takes for one material everywhere: (light table, front and back
+    material rows (17,), a_s (4,), model flags), or None when a material varies per point."""
+    mats = (material,) if back_material is None else (material, back_material)
+    for m in mats:
+        if any(np.ndim(c) == 2 for c in (m.ambient, m.diffuse, m.specular, m.emission)) or \
+                np.ndim(m.shininess) != 0:
+            return None
+    back = back_material if back_material is not None else material
+    return (light_table(lights), _material_table(material, 1)[0], _material_table(back, 1)[0],
+            np.ascontiguousarray(model.ambient, dtype=np.float64), model_flags(model))
+
+
 def shade(
     P: np.ndarray,
     n: np.ndarray,
@@ -633,9 +659,7 @@ def shade(
     if P.ndim != 2 or P.shape[1] != 3 or n.shape != P.shape:
         raise ValueError(f"P and n must both be (N, 3); got {P.shape} and {n.shape}")
     N = P.shape[0]
-    lights = tuple(lights)
-    table = (np.stack([_light_row(lt) for lt in lights]) if lights
-             else np.zeros((0, _LIGHT_COLS)))
+    table = light_table(lights)
     front = _material_table(material, N)
     back = _material_table(back_material if back_material is not None else material, N)
     if front.shape[0] != back.shape[0]:
@@ -644,8 +668,7 @@ def shade(
         back = np.ascontiguousarray(np.broadcast_to(back, (rows, _MAT_COLS)))
     bf = np.zeros(N, dtype=np.bool_) if back_facing is None else np.ascontiguousarray(
         np.broadcast_to(np.asarray(back_facing, dtype=np.bool_), (N,)))
-    flags = np.array([model.local_viewer, model.two_side, model.separate_specular,
-                      model.specular_model == "blinn"], dtype=np.bool_)
+    flags = model_flags(model)
     shape = (7 if terms else 3, N, 4)
     if out is None:
         out = np.empty(shape, dtype=np.float32)

@@ -19,7 +19,7 @@ import numpy as np
 from phong import _image, _resolve, _vertex, _warmup, transforms
 from phong._threads import fill
 from phong.frame import TERMS, Frame
-from phong.lighting import Light, LightModel, Material, Shading, shade
+from phong.lighting import Light, LightModel, Material, Shading, shade, uniform_tables
 from phong.mesh import Mesh
 from phong.raster import Fragments, RasterTarget
 from phong.raster.core import Visibility, visibility
@@ -423,8 +423,7 @@ class _Scene:
         """What phong._image needs to draw ``vis`` in this shading, computing the vertex
         (Gouraud) or triangle (flat) colours of the visible triangles; None when the
         material varies per point (then the image is resolved through Fragments)."""
-        tables = _image.lighting_tables(self.lights, self.material, self.model,
-                                        self.back_material)
+        tables = uniform_tables(self.lights, self.material, self.model, self.back_material)
         if tables is None:
             return None
         tris = mesh.triangles
