@@ -107,6 +107,29 @@ def _rgba(a, row, col):
 
 
 @njit(cache=True, inline="always")
+def _one_given(sh, out_rgba8, row8, x, e1, e2, fa, w0, w1, w2, kind, i0, i1, i2):
+    """A run of one pixel straight to RGBA8, when it is a Gouraud colour (one colour set)
+    of an unclipped triangle: the common case at 1M triangles, where the loops over a
+    run cost more than the pixel. Returns False (nothing written) otherwise."""
+    mode, attr = sh[0], sh[1]
+    if mode != INTERPOLATE or attr.shape[1] != 4 or kind == 2.0:
+        return False
+    p0, p1, p2 = screen_weights(e1, e2, fa, w0, w1, w2)
+    b0 = np.float32(p0)
+    b1, b2 = (np.float32(p1), np.float32(p2)) if kind == 0.0 else (np.float32(p2), np.float32(p1))
+    for c in range(4):
+        v = lerp3(b0, b1, b2, attr[i0, c], attr[i1, c], attr[i2, c])
+        out_rgba8[row8, x, c] = unit_to_u8(np.float32(clamp01(v)))
+    return True
+
+
+@njit(cache=True, inline="always")
+def _one_lit(sh, out_rgba8, row8, x, e1, e2, fa, w0, w1, w2, kind, i0, i1, i2):
+    """Phong has no one-pixel shortcut (the lighting dominates)."""
+    return False
+
+
+@njit(cache=True, inline="always")
 def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
     """A run's colours lit per pixel: P and n interpolated, n renormalized, shade_point."""
     P_eye, N_eye, lights, front_mat, back_mat, a_s, flags = sh
@@ -131,11 +154,12 @@ def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 @njit(cache=True, inline="always")
-def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile_start, items,
+def _tiles(colors, one, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile_start, items,
            region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color,
            out_rgba8):
     """Every pixel of the listed tiles: its winner's colour (colors(sh, ...) per run of
-    pixels won by one triangle), or ``bg`` where nothing was drawn, into out_color (H·W, 4)
+    pixels won by one triangle, or one(sh, ...) for a run of one pixel if it takes it),
+    or ``bg`` where nothing was drawn, into out_color (H·W, 4)
     float32 (GL order, row 0 = bottom) and/or out_rgba8 (H, W, 4) uint8 (row 0 = top); an
     output with no rows is skipped. two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
@@ -187,6 +211,14 @@ def _tiles(colors, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile
                     m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
                     m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
                     kind = tab[le, 9]
+                    if n_run == 1 and write_8 and not write_f:
+                        t = np.int64(tab[le, 14])
+                        off = V if (two_side_offset and not front_facing[t]) else 0
+                        fi = np.float64(i)
+                        if one(sh, out_rgba8, row8, i, e1r + fi * a1, e2r + fi * a2, fa, w0, w1,
+                               w2, kind, tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off):
+                            i = i_end
+                            continue
                     if kind == 2.0:  # clipped: weights of the original vertices
                         for u in range(n_run):
                             fi = np.float64(i + u)
@@ -229,7 +261,7 @@ def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 out_rgba8):
     """Flat and Gouraud images (mode INTERPOLATE or PER_TRIANGLE; see _tiles). flags[1]:
     two-sided lighting (back faces read the back copy of the vertex colours)."""
-    _tiles(_colors_given, (mode, attr), mode == INTERPOLATE and flags[1], T, V, stris, verts,
+    _tiles(_colors_given, _one_given, (mode, attr), mode == INTERPOLATE and flags[1], T, V, stris, verts,
            sweight, sorig, tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles,
            tris, front_facing, bg, out_color, out_rgba8)
 
@@ -240,7 +272,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
               back_mat, a_s, flags, bg, out_color, out_rgba8):
     """Phong images: lit per pixel (see _tiles and _colors_lit); flags: local_viewer,
     two_side, separate, blinn."""
-    _tiles(_colors_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
+    _tiles(_colors_lit, _one_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
            False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
            vis, max_entries, tiles, tris, front_facing, bg, out_color, out_rgba8)
 
