@@ -153,7 +153,9 @@ def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=
     if not np.issubdtype(clip.dtype, np.number) or np.iscomplexobj(clip):
         raise ValueError(f"clip must be a real array, got dtype {clip.dtype}")
     clip = np.ascontiguousarray(clip, dtype=np.float64)
-    if not np.isfinite(clip).all():
+    # a sum is finite when every term is (cheaper than an elementwise test; an overflow
+    # of the sum alone falls through to the exact test)
+    if not np.isfinite(clip.sum()) and not np.isfinite(clip).all():
         bad = int(np.flatnonzero(~np.isfinite(clip).all(axis=1))[0])
         raise ValueError(f"clip must be finite; vertex {bad} is {clip[bad].tolist()}")
     tris = np.asarray(triangles)
