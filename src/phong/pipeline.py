@@ -1,11 +1,13 @@
 """The rendering pipeline: transform → rasterize → light → resolve.
 
-Flat, Gouraud and Phong shading differ only in *where* :func:`phong.lighting.shade`
-is called: once per triangle (face normal at the centroid), once per vertex
-(colours clamped, then interpolated perspective-correctly, GL 2.1 §3.5.1), or
-once per visible pixel (eye position and normal interpolated, n renormalized).
-The rasterizer resolves visibility first (a visibility buffer), so each visible
-pixel is shaded exactly once and the per-term images come for free.
+Flat, Gouraud and Phong shading differ only in *where* the lighting equation
+(:func:`phong.lighting.shade_point`) is evaluated: once per triangle (face normal at
+the centroid), once per vertex (colours clamped, then interpolated perspective-
+correctly, GL 2.1 §3.5.1), or once per visible pixel (eye position and normal
+interpolated, n renormalized). The rasterizer resolves visibility first (a visibility
+buffer), so each visible pixel is shaded exactly once; the image is then written
+straight from it (:mod:`phong._image`), and the per-fragment arrays and per-term
+images are made only when a Frame is asked for them.
 """
 
 from __future__ import annotations
