@@ -313,12 +313,11 @@ def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
 _LIGHT_CHUNK = 1 << 16  # vertices lit per shade() call
 
 
-def _compact(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Indices where ``flags`` holds, and the map from all indices to them (−1 elsewhere)."""
-    idx = np.flatnonzero(flags)
-    remap = np.full(flags.shape[0], -1, dtype=np.int64)
-    remap[idx] = np.arange(idx.size)
-    return idx, remap
+def _light_all_vertices(V: int, covered: int) -> bool:
+    """Gouraud: light every vertex rather than find those of visible triangles (a pass
+    over the fragments or tiles) when there are few vertices per covered pixel. Each
+    vertex is lit on its own, so either way a used vertex gets the same colour."""
+    return 4 * V <= covered
 
 
 def _columns(sh: Shading, want) -> np.ndarray:
@@ -350,14 +349,23 @@ class _Scene:
                      back_material=self.back_material, back_facing=back_facing,
                      terms=any(k in TERMS for k in want), out=out)
 
+    def triangle_colors(self, tris: np.ndarray, seen: np.ndarray, front_facing: np.ndarray,
+                        want) -> tuple[np.ndarray, np.ndarray]:
+        """Textbook flat shading of the K triangles where ``seen`` (T,) holds: their indices
+        (K,) and colours (K, 4·len(want)), face normal at the centroid."""
+        visible = np.flatnonzero(seen)
+        centroid, n = flat_inputs(self.P_eye, np.take(tris, visible, axis=0))
+        sh = self._shade(centroid, n, want, back_facing=~front_facing[visible])
+        return visible, _columns(sh, want)
+
     def flat(self, mesh: Mesh, frags: Fragments, want) -> dict[str, np.ndarray]:
-        """Textbook flat shading: once per visible triangle, face normal at the centroid."""
+        """Flat shading at the fragments: once per visible triangle (triangle_colors)."""
         seen = np.zeros(mesh.triangles.shape[0], dtype=bool)
         seen[frags.tri] = True
-        visible, remap = _compact(seen)
-        centroid, n = flat_inputs(self.P_eye, np.take(mesh.triangles, visible, axis=0))
-        sh = self._shade(centroid, n, want, back_facing=~frags.front_facing[visible])
-        return _split(_resolve.gather(remap[frags.tri], _columns(sh, want)), want)
+        visible, cols = self.triangle_colors(mesh.triangles, seen, frags.front_facing, want)
+        remap = np.full(seen.shape[0], -1, dtype=np.int64)  # triangle → row of cols
+        remap[visible] = np.arange(visible.size)
+        return _split(_resolve.gather(remap[frags.tri], cols), want)
 
     def vertex_colors(self, N_eye: np.ndarray, used: np.ndarray | None, cols_of) -> np.ndarray:
         """Lit vertex colours (sides·V, 4·len(cols_of)) float32, clamped per vertex.
@@ -399,7 +407,7 @@ class _Scene:
         V = self.P_eye.shape[0]
         tris = np.asarray(tris)
         used = None
-        if 4 * V > len(frags):
+        if not _light_all_vertices(V, len(frags)):
             seen = np.zeros(tris.shape[0], dtype=bool)
             seen[frags.tri] = True
             used = np.zeros(V, dtype=bool)
@@ -436,18 +444,15 @@ class _Scene:
             return _image.ImageInputs(_image.LIGHT, tris, vis.front_facing, none4, self.P_eye,
                                       N_eye, *tables, background)
         if shading == "gouraud":
-            # few vertices per covered pixel: lighting all of them beats finding the used ones
-            used = None if 4 * V <= vis.count else _image.visible(vis, tris, V)[1]
+            used = None if _light_all_vertices(V, vis.count) else _image.visible(vis, tris, V)[1]
             split = self.model.separate_specular
             attr = self.vertex_colors(N_eye, used, ("primary", "secondary") if split else ("color",))
             return _image.ImageInputs(_image.INTERPOLATE, tris, vis.front_facing, attr, none3,
                                       none3, *tables, background)
-        seen, _ = _image.visible(vis, tris, 0)
-        visible = np.flatnonzero(seen)
-        centroid, n = flat_inputs(self.P_eye, np.take(tris, visible, axis=0))
-        sh = self._shade(centroid, n, ("color",), back_facing=~vis.front_facing[visible])
-        attr = np.empty((T, 4), np.float32)
-        attr[visible] = sh.color
+        visible, cols = self.triangle_colors(tris, _image.visible(vis, tris, 0)[0],
+                                             vis.front_facing, ("color",))
+        attr = np.empty((T, 4), np.float32)  # rows of hidden triangles are never read
+        attr[visible] = cols
         return _image.ImageInputs(_image.PER_TRIANGLE, tris, vis.front_facing, attr, none3,
                                   none3, *tables, background)
 
