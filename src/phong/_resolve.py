@@ -52,8 +52,8 @@ def lerp3(b0, b1, b2, x0, x1, x2):
 @njit(cache=True)
 def unit_lerp3(b0, b1, b2, x0, y0, z0, x1, y1, z1, x2, y2, z2):
     """normalize(b0·n0 + b1·n1 + b2·n2) in float32 (a zero sum stays zero): Phong
-    shading's per-pixel normal. Scalars only: an array argument to an inline function
-    costs a reference count update per call."""
+    shading's per-pixel normal. Scalars only: an array argument to a helper called per
+    pixel can cost a Numba reference-count update per call."""
     x = lerp3(b0, b1, b2, x0, x1, x2)
     y = lerp3(b0, b1, b2, y0, y1, y2)
     z = lerp3(b0, b1, b2, z0, z1, z2)

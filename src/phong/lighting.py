@@ -388,7 +388,7 @@ def shade_point(px, py, pz, nx, ny, nz, back_facing, lights, front, back, a_s,
     diffuse, specular), the emission e_m and alpha (d_m's); every kernel that lights
     anything (per vertex, per triangle, per pixel) calls this.
 
-    front / back: material rows (k_a, k_d, k_s, e_m, m); lights: (L, 25) light table.
+    front / back: material rows (k_a, k_d, k_s, e_m, m); lights: the (L, _LIGHT_COLS) table.
     """
     # Arrays are only read here, in straight-line code: selecting or copying an array
     # variable per point would cost Numba reference-count updates (atomics) per point.
