@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from phong._jit import helper
 from phong._resolve import clamp01, lerp3, pixel_weights, screen_weights, to_u8, unit_lerp3, unit_to_u8
 from phong._threads import interleave, n_threads, ro, run_parts
 from phong.lighting import color_channel, shade_point
@@ -62,7 +63,7 @@ def mark_visible(T, tile_start, items, sorig, vis, ts, tiles, tile_count, tris, 
                     used[tris[t, 2]] = True
 
 
-@njit(cache=True)
+@helper
 def _lerp_color(b0, b1, b2, p0, p1, p2, s0, s1, s2, split):
     """Interpolated primary (+ secondary, interpolated apart: GL 2.1 §3.9), clamped."""
     v = lerp3(b0, b1, b2, p0, p1, p2)
@@ -180,6 +181,18 @@ def _tiles(colors, one, sh, two_side_offset, T, V, stris, verts, sweight, sorig,
         for le in range(ne):
             done[le] = False
         vbase = k * ts * ts
+        if ne == 0:
+            for j in range(y0, y1):
+                if write_8:
+                    row8 = H - 1 - j
+                    for i in range(x0, x1):
+                        for c in range(4):
+                            out_rgba8[row8, i, c] = bg8[c]
+                if write_f:
+                    for i in range(j * W + x0, j * W + x1):
+                        out_color[i, 0], out_color[i, 1] = bg0, bg1
+                        out_color[i, 2], out_color[i, 3] = bg2, bg3
+            continue
         for j in range(y0, y1):
             row8 = H - 1 - j
             base = vbase + (j - y0) * ts - x0
@@ -187,9 +200,9 @@ def _tiles(colors, one, sh, two_side_offset, T, V, stris, verts, sweight, sorig,
             i = x0
             while i < x1:
                 # a run of pixels won by the same entry (or by none: e = -1)
-                e = np.int64(vis[base + i]) if ne > 0 else np.int64(-1)
+                e = np.int64(vis[base + i])
                 i_end = i + 1
-                while i_end < x1 and ne > 0 and vis[base + i_end] == e:
+                while i_end < x1 and vis[base + i_end] == e:
                     i_end += 1
                 n_run = i_end - i
                 if e < 0:

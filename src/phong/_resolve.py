@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from phong._jit import helper
 from phong._threads import n_threads, ranges, ro, run_parts
 
 _PARALLEL_MIN = 32768  # rows below which one thread is faster
@@ -20,7 +21,7 @@ _PARALLEL_MIN = 32768  # rows below which one thread is faster
 # tiles), so that an image and its fragments agree bit for bit.
 
 
-@njit(cache=True)
+@helper
 def screen_weights(e1, e2, fa, w0, w1, w2):
     """Perspective-correct weights of a setup triangle's vertices at a pixel with edge
     values e1, e2 (GL 2.1 §3.5.1, eq. 3.9: screen weights divided by w, renormalized)."""
@@ -31,7 +32,7 @@ def screen_weights(e1, e2, fa, w0, w1, w2):
     return p0 * inv, p1 * inv, p2 * inv
 
 
-@njit(cache=True)
+@helper
 def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22):
     """float32 weights of the original vertices: screen_weights mapped through the setup →
     original vertex matrix m (see raster._kernels._entry_setup). When m is the identity
@@ -43,13 +44,13 @@ def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21
             np.float32(p0 * m02 + p1 * m12 + p2 * m22))
 
 
-@njit(cache=True)
+@helper
 def lerp3(b0, b1, b2, x0, x1, x2):
     """b0·x0 + b1·x1 + b2·x2 in float32 (weights and attributes are float32)."""
     return b0 * x0 + b1 * x1 + b2 * x2
 
 
-@njit(cache=True)
+@helper
 def unit_lerp3(b0, b1, b2, x0, y0, z0, x1, y1, z1, x2, y2, z2):
     """normalize(b0·n0 + b1·n1 + b2·n2) in float32 (a zero sum stays zero): Phong
     shading's per-pixel normal. Scalars only: an array argument to a helper called per
@@ -63,18 +64,18 @@ def unit_lerp3(b0, b1, b2, x0, y0, z0, x1, y1, z1, x2, y2, z2):
     return x, y, z
 
 
-@njit(cache=True)
+@helper
 def clamp01(v):
     return 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
 
 
-@njit(cache=True)
+@helper
 def to_u8(v):
     """A colour channel as GL stores it in an 8-bit buffer: round(clamp(v)·255)."""
     return unit_to_u8(clamp01(v))
 
 
-@njit(cache=True)
+@helper
 def unit_to_u8(v):
     """to_u8 of a value already in [0, 1]."""
     return np.uint8(np.rint(v * 255.0))

@@ -30,6 +30,7 @@ from typing import Literal
 import numpy as np
 from numba import njit
 
+from phong._jit import helper
 from phong._threads import n_threads, ranges, ro, run_parts
 
 __all__ = [
@@ -288,13 +289,13 @@ class LightModel:
 # loop over points with these same functions.
 
 
-@njit(cache=True)
+@helper
 def attenuation(d: float, k0: float, k1: float, k2: float) -> float:
     """att = 1 / (k0 + k1·d + k2·d²) (GL 2.1 §2.14.1)."""
     return 1.0 / (k0 + k1 * d + k2 * d * d)
 
 
-@njit(cache=True)
+@helper
 def power(x: float, m: float) -> float:
     """x^m for x ≥ 0 with 0^0 = 1; integral m (the usual shininess) by repeated squaring."""
     k = int(m)
@@ -309,7 +310,7 @@ def power(x: float, m: float) -> float:
     return r
 
 
-@njit(cache=True)
+@helper
 def spot_factor(cos_angle: float, cos_cutoff: float, exponent: float, has_cone: bool) -> float:
     """spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), 0 outside, 1 without a cone."""
     if not has_cone:
@@ -319,7 +320,7 @@ def spot_factor(cos_angle: float, cos_cutoff: float, exponent: float, has_cone: 
     return power(max(cos_angle, 0.0), exponent)
 
 
-@njit(cache=True)
+@helper
 def _divide3(x: float, y: float, z: float, r: float):
     """(x, y, z) / r for its length r; a zero (or unrepresentable) vector stays zero, never NaN."""
     if not (r > 0.0 and r < math.inf):
@@ -327,7 +328,7 @@ def _divide3(x: float, y: float, z: float, r: float):
     return x / r, y / r, z / r
 
 
-@njit(cache=True)
+@helper
 def _normalize3(x: float, y: float, z: float):
     return _divide3(x, y, z, math.sqrt(x * x + y * y + z * z))
 
@@ -362,7 +363,7 @@ def _light_at(lights, j: int, px: float, py: float, pz: float):
     return Lx, Ly, Lz, d, att, spot
 
 
-@njit(cache=True)
+@helper
 def _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn: bool):
     """H = normalize(L + V) (Blinn), or R = 2(n·L)n − L (textbook Phong)."""
     if blinn:
@@ -438,7 +439,7 @@ def shade_point(px, py, pz, nx, ny, nz, back_facing, lights, front, back, a_s,
     return (ar, ag, ab, dr, dg, db, sr, sg, sb, e_m[0], e_m[1], e_m[2], alpha)
 
 
-@njit(cache=True)
+@helper
 def color_channel(a, d, s, e, separate):
     """One channel's (colour, primary, secondary): GL clamps the sum once, at the end;
     with GL_SEPARATE_SPECULAR_COLOR primary and secondary are clamped apart, then summed."""
@@ -474,7 +475,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
         out[2, i, 3] = 0.0
 
 
-@njit(cache=True)
+@helper
 def _clamp01(x: float) -> float:
     return min(max(x, 0.0), 1.0)
 
