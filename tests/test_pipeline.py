@@ -297,3 +297,38 @@ def test_frame_reads_stay_valid_after_later_frames():
     np.testing.assert_array_equal(first.color, ref)
     assert first.terms["diffuse"].shape == (30, 40, 4)
     assert (first.triangle >= 0).sum() == first.mask.sum()
+
+
+def test_eye_space_rows_equal_the_whole_arrays():
+    """Gouraud at many vertices transforms only the rows it lights: same values as the whole."""
+    from phong.pipeline import _EyeSpace, eye_normals, vertex_stage
+
+    mesh = uv_sphere(1.0, 20, 14)
+    mv = Camera.look_at((0.5, 0.8, 3.0), (0, 0.2, 0)).view @ transforms.rotate(30, (1, 2, 0.5))
+    P_all, _ = vertex_stage(mesh, mv, np.eye(4))
+    N_all = eye_normals(mesh, mv)
+    idx = np.array([5, 0, 17, len(mesh.vertices) - 1, 17])
+    P, N = _EyeSpace(mesh, mv).rows(idx)
+    np.testing.assert_array_equal(P, P_all[idx])
+    np.testing.assert_array_equal(N, N_all[idx])
+    eye = _EyeSpace(mesh, mv)
+    np.testing.assert_array_equal(eye.P, P_all)
+    np.testing.assert_array_equal(eye.rows(idx)[1], N_all[idx])
+
+
+@pytest.mark.parametrize("two_side", [False, True])
+def test_gouraud_lighting_only_used_vertices_gives_the_same_image(monkeypatch, two_side):
+    """More vertices than pixels: only vertices of visible triangles are transformed and lit;
+    the image equals lighting them all."""
+    from phong import pipeline
+
+    mesh = uv_sphere(1.0, 64, 48)
+    kw = dict(shading="gouraud", light_model=LightModel(two_side=two_side), cull="none",
+              lights=[Light.point((1, 2, 3), attenuation=(1, 0.05, 0.01))])
+    assert 4 * len(mesh.vertices) > 24 * 20  # the rows path
+    some = Renderer(24, 20).render(mesh, **kw)
+    monkeypatch.setattr(pipeline, "_light_all_vertices", lambda V, covered: True)
+    every = Renderer(24, 20).render(mesh, **kw)
+    np.testing.assert_array_equal(some.color, every.color)
+    np.testing.assert_array_equal(some.rgba8, every.rgba8)
+    np.testing.assert_array_equal(some.terms["specular"], every.terms["specular"])

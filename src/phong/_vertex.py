@@ -16,15 +16,19 @@ _PARALLEL_MIN = 32768
 
 @njit(cache=True, nogil=True)
 def _positions(V, MV, PR, eye, clip, start, stop):
-    """eye = (MV·v).xyz as float32 (w = 1 for an affine modelview), clip = PR·(MV·v)."""
+    """eye = (MV·v).xyz as float32 (w = 1 for an affine modelview), clip = PR·(MV·v); an
+    output with no rows is not written."""
+    write_eye, write_clip = eye.shape[0] > 0, clip.shape[0] > 0
     for i in range(start, stop):
         x, y, z = V[i, 0], V[i, 1], V[i, 2]
         ex = MV[0, 0] * x + MV[0, 1] * y + MV[0, 2] * z + MV[0, 3]
         ey = MV[1, 0] * x + MV[1, 1] * y + MV[1, 2] * z + MV[1, 3]
         ez = MV[2, 0] * x + MV[2, 1] * y + MV[2, 2] * z + MV[2, 3]
-        eye[i, 0], eye[i, 1], eye[i, 2] = ex, ey, ez
-        for r in range(4):
-            clip[i, r] = PR[r, 0] * ex + PR[r, 1] * ey + PR[r, 2] * ez + PR[r, 3]
+        if write_eye:
+            eye[i, 0], eye[i, 1], eye[i, 2] = ex, ey, ez
+        if write_clip:
+            for r in range(4):
+                clip[i, r] = PR[r, 0] * ex + PR[r, 1] * ey + PR[r, 2] * ez + PR[r, 3]
 
 
 @njit(cache=True, nogil=True)
@@ -45,16 +49,22 @@ def _split(n: int) -> list[tuple[int, int]]:
     return ranges(n, n_threads() if n >= _PARALLEL_MIN else 1)
 
 
-def positions(V: np.ndarray, modelview: np.ndarray,
-              projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eye positions (N, 3) float32 and clip coordinates (N, 4) float64 of vertices V (N, 3)."""
+def positions(V: np.ndarray, modelview: np.ndarray, projection: np.ndarray, *,
+              eye: bool = True, clip: bool = True) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """Eye positions (N, 3) float32 and clip coordinates (N, 4) float64 of vertices V (N, 3)
+    (None for one not asked for)."""
     V = ro(np.ascontiguousarray(V, dtype=np.float64))
     MV = ro(np.ascontiguousarray(modelview, dtype=np.float64))
     PR = ro(np.ascontiguousarray(projection, dtype=np.float64))
-    eye = np.empty((V.shape[0], 3), dtype=np.float32)
-    clip = np.empty((V.shape[0], 4), dtype=np.float64)
-    run_parts(_positions, [(V, MV, PR, eye, clip) + r for r in _split(V.shape[0])])
-    return eye, clip
+    out_eye = np.empty((V.shape[0] if eye else 0, 3), dtype=np.float32)
+    out_clip = np.empty((V.shape[0] if clip else 0, 4), dtype=np.float64)
+    run_parts(_positions, [(V, MV, PR, out_eye, out_clip) + r for r in _split(V.shape[0])])
+    return (out_eye if eye else None), (out_clip if clip else None)
+
+
+def eye_positions(V: np.ndarray, modelview: np.ndarray) -> np.ndarray:
+    """Eye positions (N, 3) float32 of vertices V (N, 3), as :func:`positions` computes them."""
+    return positions(V, modelview, np.eye(4), clip=False)[0]
 
 
 def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:

@@ -219,17 +219,22 @@ class Renderer:
         eye_lights = lights if lights_in_eye_space else tuple(
             lt.transformed(camera.view) for lt in lights)
 
-        P_eye, clip = vertex_stage(mesh, modelview, projection)
+        # Phong reads every vertex's eye position and normal; flat and Gouraud only those
+        # of visible triangles, computed when needed (_EyeSpace)
+        eye = _EyeSpace(mesh, modelview, normal_weights)
+        if shading == "phong":
+            eye.P, clip = vertex_stage(mesh, modelview, projection)
+        else:
+            clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False)[1]
         tris = mesh.triangles
 
         self.target.clear_depth(1.0)
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
                          cull=cull, indices_checked=True)  # a Mesh checks its indices
-        scene = _Scene(P_eye, eye_lights, material, light_model, back_material, self.target)
-        N_eye = None if shading == "flat" else eye_normals(mesh, modelview, normal_weights)
+        scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target)
         # Everything per pixel is computed on first use, from the visibility buffer: the
         # image straight from it (phong._image), fragments and terms through Fragments.
-        inputs = scene.image_inputs(shading, mesh, N_eye, vis, bg)
+        inputs = scene.image_inputs(shading, mesh, vis, bg)
 
         H, W = self.height, self.width
         target = self.target
@@ -253,7 +258,7 @@ class Renderer:
             if shading == "flat":
                 return scene.flat(mesh, frags, want)
             method = scene.gouraud if shading == "gouraud" else scene.phong
-            return method(N_eye, tris, frags, want)
+            return method(tris, frags, want)
 
         def color():
             buf = target.reuse("color", (H * W, 4), np.float32)
@@ -330,11 +335,58 @@ def _split(cols: np.ndarray, want) -> dict[str, np.ndarray]:
     return {k: cols[:, 4 * i: 4 * i + 4] for i, k in enumerate(want)}
 
 
+class _EyeSpace:
+    """A mesh's vertices in eye space (GL 2.1 §2.11): positions ``P`` and unit normals
+    ``N`` (V, 3) float32, computed on first use, or only at some rows (:meth:`rows`):
+    Gouraud shading of a mesh with more vertices than pixels transforms only the
+    vertices of visible triangles. A row has the same values either way."""
+
+    def __init__(self, mesh: Mesh, modelview: np.ndarray, normal_weights: str = "angle",
+                 P: np.ndarray | None = None) -> None:
+        self.mesh, self.modelview, self.normal_weights = mesh, modelview, normal_weights
+        self._P, self._N = P, None
+
+    @property
+    def V(self) -> int:
+        return int(self.mesh.vertices.shape[0])
+
+    @property
+    def P(self) -> np.ndarray:
+        if self._P is None:
+            self._P = _vertex.eye_positions(self.mesh.vertices, self.modelview)
+        return self._P
+
+    @P.setter
+    def P(self, value: np.ndarray) -> None:
+        self._P = value
+
+    @property
+    def N(self) -> np.ndarray:
+        if self._N is None:
+            self._N = eye_normals(self.mesh, self.modelview, self.normal_weights)
+        return self._N
+
+    def rows(self, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(P, N) at vertex rows ``idx`` (K,): taken from the whole arrays if computed,
+        else transformed from the mesh's rows alone."""
+        mesh, mv = self.mesh, self.modelview
+        if self._P is not None:
+            P = np.take(self._P, idx, axis=0)
+        else:
+            P = _vertex.eye_positions(np.take(mesh.vertices, idx, axis=0), mv)
+        if self._N is not None or mesh.normals is None:
+            N = np.take(self.N, idx, axis=0)
+        else:
+            N = _vertex.unit_normals(np.take(mesh.normals, idx, axis=0),
+                                     transforms.normal_matrix(mv))
+        return P, N
+
+
 @dataclass(frozen=True)
 class _Scene:
-    """What the three shading methods share: eye-space positions, lights, materials."""
+    """What the three shading methods share: eye-space vertices, lights, materials."""
 
-    P_eye: np.ndarray
+    eye: _EyeSpace
     lights: tuple[Light, ...]
     material: Material
     model: LightModel
@@ -354,7 +406,7 @@ class _Scene:
         """Textbook flat shading of the K triangles where ``seen`` (T,) holds: their indices
         (K,) and colours (K, 4·len(want)), face normal at the centroid."""
         visible = np.flatnonzero(seen)
-        centroid, n = flat_inputs(self.P_eye, np.take(tris, visible, axis=0))
+        centroid, n = flat_inputs(self.eye.P, np.take(tris, visible, axis=0))
         sh = self._shade(centroid, n, want, back_facing=~front_facing[visible])
         return visible, _columns(sh, want)
 
@@ -367,7 +419,7 @@ class _Scene:
         remap[visible] = np.arange(visible.size)
         return _split(_resolve.gather(remap[frags.tri], cols), want)
 
-    def vertex_colors(self, N_eye: np.ndarray, used: np.ndarray | None, cols_of) -> np.ndarray:
+    def vertex_colors(self, used: np.ndarray | None, cols_of) -> np.ndarray:
         """Lit vertex colours (sides·V, 4·len(cols_of)) float32, clamped per vertex.
 
         ``used`` (V,) bool: the vertices to light (None = all); other rows stay unset and
@@ -375,7 +427,7 @@ class _Scene:
         a vertex gets the same colour whichever subset is lit. With two-sided lighting,
         rows V..2V−1 are the back colours (back material, −n).
         """
-        V = self.P_eye.shape[0]
+        V = self.eye.V
         idx = None if used is None else np.flatnonzero(used)
         n_lit = V if idx is None else idx.shape[0]
         sides = 2 if self.model.two_side else 1
@@ -384,10 +436,10 @@ class _Scene:
         for a in range(0, n_lit, _LIGHT_CHUNK):
             b = min(a + _LIGHT_CHUNK, n_lit)
             if idx is None:
-                P, n = self.P_eye[a:b], N_eye[a:b]
+                P, n = self.eye.P[a:b], self.eye.N[a:b]
             else:
                 rows = idx[a:b]
-                P, n = np.take(self.P_eye, rows, axis=0), np.take(N_eye, rows, axis=0)
+                P, n = self.eye.rows(rows)
             for side in range(sides):
                 lit = _columns(self._shade(P, n, cols_of, back_facing=side == 1), cols_of)
                 out = attr[side * V:(side + 1) * V]
@@ -397,14 +449,14 @@ class _Scene:
                     _resolve.scatter(rows, lit, out, clamp=False)
         return attr
 
-    def gouraud(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
+    def gouraud(self, tris, frags, want) -> dict[str, np.ndarray]:
         """Lighting at the vertices, clamped there, interpolated (GL's smooth shading).
 
         Only vertices of visible triangles are lit (all of them when there are few
         vertices per fragment: same colours, cheaper). With two-sided lighting the
         back faces index the back copy of the vertex colours.
         """
-        V = self.P_eye.shape[0]
+        V = self.eye.V
         tris = np.asarray(tris)
         used = None
         if not _light_all_vertices(V, len(frags)):
@@ -418,7 +470,7 @@ class _Scene:
         cols_of = tuple(k for k in want if k != "color") + (("primary", "secondary") if split else ())
         if not split and "color" in want:
             cols_of = ("color",) + cols_of
-        attr = self.vertex_colors(N_eye, used, cols_of)
+        attr = self.vertex_colors(used, cols_of)
         if self.model.two_side:
             tris = tris + np.where(frags.front_facing, 0, V)[:, None]  # back faces: copy 2
         vals = _resolve.interpolate(frags.tri, frags.bary, tris, attr,
@@ -428,8 +480,8 @@ class _Scene:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
 
-    def image_inputs(self, shading: str, mesh: Mesh, N_eye: np.ndarray | None,
-                     vis: Visibility, background: np.ndarray) -> _image.ImageInputs | None:
+    def image_inputs(self, shading: str, mesh: Mesh, vis: Visibility,
+                     background: np.ndarray) -> _image.ImageInputs | None:
         """What phong._image needs to draw ``vis`` in this shading, computing the vertex
         (Gouraud) or triangle (flat) colours of the visible triangles; None when the
         material varies per point (then the image is resolved through Fragments)."""
@@ -437,16 +489,16 @@ class _Scene:
         if tables is None:
             return None
         tris = mesh.triangles
-        T, V = tris.shape[0], self.P_eye.shape[0]
+        T, V = tris.shape[0], self.eye.V
         none4 = np.empty((0, 4), np.float32)
         none3 = np.empty((0, 3), np.float32)
         if shading == "phong":
-            return _image.ImageInputs(_image.LIGHT, tris, vis.front_facing, none4, self.P_eye,
-                                      N_eye, *tables, background)
+            return _image.ImageInputs(_image.LIGHT, tris, vis.front_facing, none4, self.eye.P,
+                                      self.eye.N, *tables, background)
         if shading == "gouraud":
             used = None if _light_all_vertices(V, vis.count) else _image.visible(vis, tris, V)[1]
             split = self.model.separate_specular
-            attr = self.vertex_colors(N_eye, used, ("primary", "secondary") if split else ("color",))
+            attr = self.vertex_colors(used, ("primary", "secondary") if split else ("color",))
             return _image.ImageInputs(_image.INTERPOLATE, tris, vis.front_facing, attr, none3,
                                       none3, *tables, background)
         visible, cols = self.triangle_colors(tris, _image.visible(vis, tris, 0)[0],
@@ -456,12 +508,13 @@ class _Scene:
         return _image.ImageInputs(_image.PER_TRIANGLE, tris, vis.front_facing, attr, none3,
                                   none3, *tables, background)
 
-    def phong(self, N_eye, tris, frags, want) -> dict[str, np.ndarray]:
+    def phong(self, tris, frags, want) -> dict[str, np.ndarray]:
         """Eye position and normal interpolated, n renormalized, lit per pixel."""
         F = len(frags)
         pn = None if self.pool is None else (self._out("pos", F, 3, np.float64),
                                              self._out("nrm", F, 3, np.float64))
-        P, n = _resolve.position_normal(frags.tri, frags.bary, tris, self.P_eye, N_eye, out=pn)
+        P, n = _resolve.position_normal(frags.tri, frags.bary, tris, self.eye.P, self.eye.N,
+                                        out=pn)
         back = self._out("back", F, 1, np.bool_)
         back = np.take(~frags.front_facing, frags.tri, out=None if back is None else back[:, 0])
         terms = any(k in TERMS for k in want)
@@ -531,16 +584,15 @@ def shade_fragments(frame: Frame, frags: Fragments) -> Shading:
     """The Shading (P rows) render() computed for ``frags`` of ``frame``, by the same code path."""
     info = frame.info
     mesh, modelview = info["mesh"], info["modelview"]
-    P_eye, _ = vertex_stage(mesh, modelview, info["projection"])
-    scene = _Scene(P_eye, info["eye_lights"], info["material"], info["light_model"],
+    eye = _EyeSpace(mesh, modelview, info["normal_weights"])
+    scene = _Scene(eye, info["eye_lights"], info["material"], info["light_model"],
                    info["back_material"])
     want = tuple(Shading.__dataclass_fields__)
     if info["shading"] == "flat":
         out = scene.flat(mesh, frags, want)
     else:
-        N_eye = eye_normals(mesh, modelview, info["normal_weights"])
         method = scene.gouraud if info["shading"] == "gouraud" else scene.phong
-        out = method(N_eye, mesh.triangles, frags, want)
+        out = method(mesh.triangles, frags, want)
     return Shading(**{k: out[k] for k in want})
 
 
