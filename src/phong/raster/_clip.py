@@ -57,16 +57,35 @@ def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
     half = np.float32(0.5)
     grid = np.float32(SUBPIXEL)
     one = np.float32(1.0)
+    kx32 = np.float32(kx)
+    ky32 = np.float32(ky)
     # unsigned: no negative-index wraparound code on the dozen lookups per vertex
     for v in range(np.uint64(start), np.uint64(stop)):
         x = clip[v, 0]
         y = clip[v, 1]
         z = clip[v, 2]
         w = clip[v, 3]
+        # the six _plane_distance tests written out (the same float32 operations): a
+        # frame without clipping then never compiles that helper (~0.1 s)
+        x32 = np.float32(x)
+        y32 = np.float32(y)
+        z32 = np.float32(z)
+        w32 = np.float32(w)
+        kxw = kx32 * w32
+        kyw = ky32 * w32
         code = 0
-        for p in range(6):
-            if _plane_distance(x, y, z, w, p, kx, ky) < 0.0:
-                code |= 1 << p
+        if kxw - x32 < 0.0:
+            code |= 1
+        if x32 + kxw < 0.0:
+            code |= 2
+        if kyw - y32 < 0.0:
+            code |= 4
+        if y32 + kyw < 0.0:
+            code |= 8
+        if z32 + w32 < 0.0:
+            code |= 16
+        if w32 - z32 < 0.0:
+            code |= 32
         outcode[v] = code
         if code != 0 and not force:
             out[v, 0] = 0.0

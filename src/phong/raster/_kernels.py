@@ -14,6 +14,8 @@ division, so the inner loop has no coverage test.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -188,48 +190,34 @@ def _setup(s, tris, verts):
 
 
 @njit(cache=True)
-def _span_lo(A, inv, r, lo, hi):
-    """Raise lo to the first i with A·i + r >= 0 (A > 0, inv ~ 1/A), exactly: a float
-    estimate (off by less than one) and one integer correction step either way."""
-    c = np.int64(np.ceil(-np.float64(r) * inv))
-    if c > lo and c <= hi + 1:
-        if A * (c - 1) + r >= 0:
-            c -= 1
-        elif A * c + r < 0:
-            c += 1
-        return c
-    return lo if c <= lo else hi + 1
-
-
-@njit(cache=True)
-def _span_hi(A, inv, r, lo, hi):
-    """Lower hi to the last i with A·i + r >= 0 (A < 0, inv ~ -1/A), exactly."""
-    c = np.int64(np.floor(np.float64(r) * inv))
-    if c < hi and c >= lo - 1:
-        if A * (c + 1) + r >= 0:
-            c += 1
-        elif A * c + r < 0:
-            c -= 1
-        return c
-    return hi if c >= hi else lo - 1
-
-
-@njit(cache=True)
 def _clamp_span(A, inv, r, lo, hi):
-    """Intersect lo..hi with {i : A·i + r >= 0}."""
-    if A > 0:
-        return _span_lo(A, inv, r, lo, hi), hi
-    if A < 0:
-        return lo, _span_hi(A, inv, r, lo, hi)
+    """Intersect lo..hi with {i : A·i + r >= 0} (inv = |1/A|), exactly: a float estimate
+    of the bound (off by less than one) and one integer correction step either way.
+
+    One compiled function with the arithmetic written out, instead of four (this, a
+    lower- and an upper-bound helper, the reciprocal): each costs ~60 ms of compile.
+    math.ceil/floor return the same int64 as np.int64(np.ceil()) at less typing cost."""
+    if A > 0:  # raise lo to the first i with A·i + r >= 0
+        c = math.ceil(-np.float64(r) * inv)
+        if c > lo and c <= hi + 1:
+            if A * (c - 1) + r >= 0:
+                c -= 1
+            elif A * c + r < 0:
+                c += 1
+            return c, hi
+        return (lo if c <= lo else hi + 1), hi
+    if A < 0:  # lower hi to the last i with A·i + r >= 0
+        c = math.floor(np.float64(r) * inv)
+        if c < hi and c >= lo - 1:
+            if A * (c + 1) + r >= 0:
+                c += 1
+            elif A * c + r < 0:
+                c -= 1
+            return lo, c
+        return lo, (hi if c >= hi else lo - 1)
     if r < 0:
         return lo, lo - 1
     return lo, hi
-
-
-@njit(cache=True)
-def _recip(A):
-    """|1/A| for the span estimates (0 when A == 0: that edge needs none)."""
-    return 1.0 / np.float64(abs(A)) if A != 0 else 0.0
 
 
 @njit(cache=True)
@@ -274,7 +262,13 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         if e_start == e_end:
             tile_count[k] = 0
             continue
-        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        # _tile_rect written out: the image kernels call it with a read-only region, this
+        # kernel with a writable one, so calling it here compiled it twice (~0.13 s)
+        ty = k // ntx
+        x0 = region[0] + (k - ty * ntx) * ts
+        y0 = region[1] + ty * ts
+        x1 = min(x0 + ts, region[2])
+        y1 = min(y0 + ts, region[3])
         # explicit loops, not slices: slicing costs seconds of compile time
         vbase = k * ts * ts
         for p in range(ts * ts):
@@ -317,9 +311,11 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                         e1 += A1
                         e2 += A2
                 continue
-            v0 = _recip(A0)
-            v1 = _recip(A1)
-            v2 = _recip(A2)
+            # |1/A| for the span estimates (0 when A == 0: that edge needs none), written
+            # out rather than a helper: ~60 ms of compile saved
+            v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
+            v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
+            v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
             for j in range(jlo, jhi + 1):
                 r0 = B0 * j + C0
                 r1 = B1 * j + C1
