@@ -220,9 +220,6 @@ def _tiles(colors, one, sh, two_side_offset, T, V, stris, verts, sweight, sorig,
                     e2r = tab[le, 4] * fj + tab[le, 5]
                     a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
                     w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
-                    m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
-                    m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
-                    m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
                     kind = tab[le, 9]
                     if n_run == 1 and write_8 and not write_f:
                         t = np.int64(tab[le, 14])
@@ -233,6 +230,9 @@ def _tiles(colors, one, sh, two_side_offset, T, V, stris, verts, sweight, sorig,
                             i = i_end
                             continue
                     if kind == 2.0:  # clipped: weights of the original vertices
+                        m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
+                        m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
+                        m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
                         for u in range(n_run):
                             fi = np.float64(i + u)
                             wb[0, u], wb[1, u], wb[2, u] = pixel_weights(
