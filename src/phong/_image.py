@@ -155,14 +155,15 @@ def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 @njit(cache=True, inline="always")
-def _tiles(colors, one, sh, two_side_offset, T, V, stris, verts, sweight, sorig, tile_start, items,
-           region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color,
-           out_rgba8):
+def _tiles(colors, one, sh, weights, two_side_offset, T, V, stris, verts, sweight, sorig,
+           tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing,
+           bg, out_color, out_rgba8):
     """Every pixel of the listed tiles: its winner's colour (colors(sh, ...) per run of
     pixels won by one triangle, or one(sh, ...) for a run of one pixel if it takes it),
     or ``bg`` where nothing was drawn, into out_color (H·W, 4)
     float32 (GL order, row 0 = bottom) and/or out_rgba8 (H, W, 4) uint8 (row 0 = top); an
-    output with no rows is skipped. two_side_offset: back faces read vertex rows + V."""
+    output with no rows is skipped. weights: colors() reads the run's weights (a colour per
+    triangle does not); two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
     write_8 = out_rgba8.shape[0] > 0
     tab = np.empty((max(max_entries, 1), 24))
@@ -229,7 +230,9 @@ def _tiles(colors, one, sh, two_side_offset, T, V, stris, verts, sweight, sorig,
                                w2, kind, tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off):
                             i = i_end
                             continue
-                    if kind == 2.0:  # clipped: weights of the original vertices
+                    if not weights:  # a colour per triangle needs none
+                        pass
+                    elif kind == 2.0:  # clipped: weights of the original vertices
                         m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
                         m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
                         m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
@@ -274,7 +277,8 @@ def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 out_rgba8):
     """Flat and Gouraud images (mode INTERPOLATE or PER_TRIANGLE; see _tiles). flags[1]:
     two-sided lighting (back faces read the back copy of the vertex colours)."""
-    _tiles(_colors_given, _one_given, (mode, attr), mode == INTERPOLATE and flags[1], T, V, stris, verts,
+    _tiles(_colors_given, _one_given, (mode, attr), mode != PER_TRIANGLE,
+           mode == INTERPOLATE and flags[1], T, V, stris, verts,
            sweight, sorig, tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles,
            tris, front_facing, bg, out_color, out_rgba8)
 
@@ -286,8 +290,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     """Phong images: lit per pixel (see _tiles and _colors_lit); flags: local_viewer,
     two_side, separate, blinn."""
     _tiles(_colors_lit, _one_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
-           False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
-           vis, max_entries, tiles, tris, front_facing, bg, out_color, out_rgba8)
+           True, False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
+           W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color, out_rgba8)
 
 
 @dataclass(frozen=True, eq=False)

@@ -23,11 +23,17 @@ that belong to no face get a zero normal; nothing here returns NaN.
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 import numpy as np
+from numba import njit
 
-__all__ = ["face_normals", "face_areas", "vertex_normals", "corner_angles", "Weighting"]
+from phong._jit import helper
+from phong._threads import n_threads, ranges, ro, run_parts
+
+__all__ = ["face_normals", "face_areas", "vertex_normals", "corner_angles",
+           "centroids_and_normals", "Weighting"]
 
 Weighting = Literal["uniform", "area", "angle"]
 
@@ -61,15 +67,78 @@ def _check(vertices, triangles) -> tuple[np.ndarray, np.ndarray]:
     return v, t
 
 
-def _cross_products(v: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Raw normals (v1 − v0) × (v2 − v0) (T, 3) and a (T,) mask of degenerate triangles."""
-    v0, v1, v2 = v[t[:, 0]], v[t[:, 1]], v[t[:, 2]]
-    e01, e02, e12 = v1 - v0, v2 - v0, v2 - v1
-    c = np.cross(e01, e02)
-    twice_area = np.linalg.norm(c, axis=1)
-    scale = np.sum(e01 * e01 + e02 * e02 + e12 * e12, axis=1)
+@helper
+def face_normal(x0, y0, z0, x1, y1, z1, x2, y2, z2, normalize):
+    """(v1 − v0) × (v2 − v0) of one triangle, unit if ``normalize``, and whether it is
+    degenerate (its normal is then (0, 0, 0) when normalized): the only place the face
+    normal is computed. Operations in NumPy's order (np.cross, np.linalg.norm, np.sum)."""
+    ax, ay, az = x1 - x0, y1 - y0, z1 - z0  # e01
+    bx, by, bz = x2 - x0, y2 - y0, z2 - z0  # e02
+    dx, dy, dz = x2 - x1, y2 - y1, z2 - z1  # e12
+    cx = ay * bz - az * by
+    cy = az * bx - ax * bz
+    cz = ax * by - ay * bx
+    twice_area = math.sqrt(cx * cx + cy * cy + cz * cz)
+    scale = ((ax * ax + bx * bx + dx * dx) + (ay * ay + by * by + dy * dy)
+             + (az * az + bz * bz + dz * dz))
     degenerate = twice_area <= _DEGENERATE_EPS * scale  # also catches 0 <= 0
+    if normalize:
+        if degenerate or not twice_area > 0.0:
+            return 0.0, 0.0, 0.0, degenerate
+        return cx / twice_area, cy / twice_area, cz / twice_area, degenerate
+    return cx, cy, cz, degenerate
+
+
+@njit(cache=True, nogil=True)
+def _face_rows(v, t, normalize, out, degenerate, start, stop):
+    for i in range(start, stop):
+        a, b, c = t[i, 0], t[i, 1], t[i, 2]
+        out[i, 0], out[i, 1], out[i, 2], degenerate[i] = face_normal(
+            v[a, 0], v[a, 1], v[a, 2], v[b, 0], v[b, 1], v[b, 2], v[c, 0], v[c, 1], v[c, 2],
+            normalize)
+
+
+@njit(cache=True, nogil=True)
+def _centroid_rows(v, t, centroid, normal, start, stop):
+    for i in range(start, stop):
+        a, b, c = t[i, 0], t[i, 1], t[i, 2]
+        x0, y0, z0 = np.float64(v[a, 0]), np.float64(v[a, 1]), np.float64(v[a, 2])
+        x1, y1, z1 = np.float64(v[b, 0]), np.float64(v[b, 1]), np.float64(v[b, 2])
+        x2, y2, z2 = np.float64(v[c, 0]), np.float64(v[c, 1]), np.float64(v[c, 2])
+        centroid[i, 0] = (x0 + x1 + x2) / 3.0
+        centroid[i, 1] = (y0 + y1 + y2) / 3.0
+        centroid[i, 2] = (z0 + z1 + z2) / 3.0
+        normal[i, 0], normal[i, 1], normal[i, 2], _ = face_normal(
+            x0, y0, z0, x1, y1, z1, x2, y2, z2, True)
+
+
+def _parts(n: int) -> list[tuple[int, int]]:
+    return ranges(n, n_threads() if n >= 32768 else 1)
+
+
+def _cross_products(v: np.ndarray, t: np.ndarray,
+                    normalize: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Normals (v1 − v0) × (v2 − v0) (T, 3) (unit with ``normalize``, degenerate ones zero)
+    and a (T,) mask of degenerate triangles."""
+    c = np.empty((t.shape[0], 3))
+    degenerate = np.empty(t.shape[0], np.bool_)
+    if t.shape[0]:
+        v, t = ro(np.ascontiguousarray(v)), ro(np.ascontiguousarray(t))
+        run_parts(_face_rows, [(v, t, normalize, c, degenerate) + r for r in _parts(len(t))])
     return c, degenerate
+
+
+def centroids_and_normals(vertices: np.ndarray,
+                          triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Centroid and unit face normal (K, 3) float64 of each triangle (K, 3) over vertices
+    (N, 3) float32 or float64 (indices not checked): where flat shading lights it."""
+    t = ro(np.ascontiguousarray(triangles, dtype=np.int64))
+    v = ro(np.ascontiguousarray(vertices))
+    centroid = np.empty((t.shape[0], 3))
+    normal = np.empty((t.shape[0], 3))
+    if t.shape[0]:
+        run_parts(_centroid_rows, [(v, t, centroid, normal) + r for r in _parts(len(t))])
+    return centroid, normal
 
 
 def face_normals(vertices: np.ndarray, triangles: np.ndarray,
@@ -83,11 +152,8 @@ def face_normals(vertices: np.ndarray, triangles: np.ndarray,
 
 
 def _face_normals(v: np.ndarray, t: np.ndarray, normalize: bool = True) -> np.ndarray:
-    c, degenerate = _cross_products(v, t)
+    c, degenerate = _cross_products(v, t, normalize)
     c[degenerate] = 0.0
-    if normalize:
-        length = np.linalg.norm(c, axis=1, keepdims=True)
-        c = np.divide(c, length, out=np.zeros_like(c), where=length > 0.0)
     return c
 
 

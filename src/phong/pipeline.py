@@ -550,11 +550,9 @@ def eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str = "angle") -> np
 
 def flat_inputs(P_eye: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Where flat shading lights each triangle (K, 3): its eye-space centroid and unit face normal."""
-    from phong.normals import face_normals
+    from phong.normals import centroids_and_normals
 
-    tri = np.asarray(triangles)
-    P = P_eye.astype(np.float64)
-    return P[tri].mean(axis=1), face_normals(P, tri)
+    return centroids_and_normals(P_eye, triangles)
 
 
 def frame_fragments(frame: Frame, xy: np.ndarray) -> Fragments:
