@@ -209,3 +209,24 @@ def test_vertex_normals_are_invariant_under_uniform_scale(mesh, s, weights):
     a, b = vertex_normals(v, t, weights), vertex_normals(s * v, t, weights)
     both = np.any(a, axis=1) & np.any(b, axis=1)
     np.testing.assert_allclose(a[both], b[both], atol=1e-6)
+
+
+def test_face_normals_are_numpys_cross_product_bit_for_bit():
+    """The kernel computes (v1 − v0) × (v2 − v0) and its length in NumPy's operation order."""
+    rng = np.random.default_rng(3)
+    v = rng.normal(size=(200, 3)) * 10.0 ** rng.uniform(-3, 3, size=(200, 1))
+    t = rng.integers(0, 200, size=(500, 3))
+    t[:20, 2] = t[:20, 0]  # degenerate
+    v0, v1, v2 = v[t[:, 0]], v[t[:, 1]], v[t[:, 2]]
+    c = np.cross(v1 - v0, v2 - v0)
+    length = np.linalg.norm(c, axis=1, keepdims=True)
+    deg = length[:, 0] <= 1e-12 * np.sum((v1 - v0) ** 2 + (v2 - v0) ** 2 + (v2 - v1) ** 2, axis=1)
+    expect = np.where(deg[:, None], 0.0, c / np.where(length > 0, length, 1.0))
+    np.testing.assert_array_equal(face_normals(v, t), expect)
+    np.testing.assert_array_equal(face_normals(v, t, normalize=False), np.where(deg[:, None], 0.0, c))
+    from phong.normals import centroids_and_normals
+
+    centroid, n = centroids_and_normals(v.astype(np.float32), t)
+    p = v.astype(np.float32).astype(np.float64)[t]
+    np.testing.assert_array_equal(centroid, p.mean(axis=1))
+    np.testing.assert_array_equal(n, face_normals(v.astype(np.float32), t))
