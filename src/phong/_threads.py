@@ -65,8 +65,8 @@ def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
 def ranges(n: int, parts: int) -> list[tuple[int, int]]:
     """Split 0..n-1 into at most parts contiguous (start, stop) ranges."""
     parts = max(1, min(parts, n))
-    bounds = np.linspace(0, n, parts + 1).astype(np.int64)
-    return [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
+    bounds = [n * k // parts for k in range(parts + 1)]  # (np.linspace: ~35 µs a call)
+    return list(zip(bounds[:-1], bounds[1:], strict=True))
 
 
 def interleave(items: np.ndarray, parts: int) -> list[np.ndarray]:
