@@ -316,13 +316,16 @@ def test_eye_space_rows_equal_the_whole_arrays():
     np.testing.assert_array_equal(eye.rows(idx)[1], N_all[idx])
 
 
-@pytest.mark.parametrize("two_side", [False, True])
-def test_gouraud_lighting_only_used_vertices_gives_the_same_image(monkeypatch, two_side):
+@pytest.mark.parametrize("two_side, own_normals", [(False, True), (True, True), (False, False)])
+def test_gouraud_lighting_only_used_vertices_gives_the_same_image(monkeypatch, two_side,
+                                                                   own_normals):
     """More vertices than pixels: only vertices of visible triangles are transformed and lit;
-    the image equals lighting them all."""
+    the image equals lighting them all (with the mesh's normals, or computed ones)."""
     from phong import pipeline
 
     mesh = uv_sphere(1.0, 64, 48)
+    if not own_normals:
+        mesh = Mesh(mesh.vertices, mesh.triangles)
     kw = dict(shading="gouraud", light_model=LightModel(two_side=two_side), cull="none",
               lights=[Light.point((1, 2, 3), attenuation=(1, 0.05, 0.01))])
     assert 4 * len(mesh.vertices) > 24 * 20  # the rows path
