@@ -319,7 +319,7 @@ class ImageInputs:
 
 
 _NO_COLOR = np.empty((0, 4), np.float32)
-_PARALLEL_PIXELS = 1 << 16  # image pixels from which draw() splits the tiles over threads
+_PARALLEL_PIXELS = 1 << 13  # image pixels from which draw() splits the tiles over threads
 _NO_RGBA8 = np.empty((0, 0, 4), np.uint8)
 
 
@@ -335,7 +335,8 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
     if tuple(int(v) for v in vis.region) != (0, 0, W, H):
         raise ValueError("draw() needs a visibility buffer covering the whole image")
     ntiles = vis.tile_count.shape[0]
-    # a small image is quicker on one thread than waking another (~0.1 ms on this VM)
+    # a small image is quicker on one thread than waking another (interleaved A/B: 64²
+    # 1.17 vs 1.25 ms a frame; from 128² two threads win)
     parts = interleave(np.arange(ntiles, dtype=np.int64),
                        n_threads() if W * H >= _PARALLEL_PIXELS else 1)
     ip = inputs
