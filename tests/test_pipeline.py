@@ -335,3 +335,30 @@ def test_gouraud_lighting_only_used_vertices_gives_the_same_image(monkeypatch, t
     np.testing.assert_array_equal(some.color, every.color)
     np.testing.assert_array_equal(some.rgba8, every.rgba8)
     np.testing.assert_array_equal(some.terms["specular"], every.terms["specular"])
+
+
+def test_gouraud_lights_the_vertices_of_drawn_triangles(monkeypatch):
+    """Few vertices per pixel: only vertices of triangles setup did not cull are lit, a
+    superset of those the image reads; the image equals lighting every vertex."""
+    from phong import _image
+
+    mesh = uv_sphere(1.0, 24, 16)
+    kw = dict(shading="gouraud", cull="back", lights=[Light.point((1, 2, 3))])
+    calls = []
+    drawn = _image.drawn
+
+    def spy(vis, tris, V):
+        used = drawn(vis, tris, V)
+        seen_used = _image.visible(vis, tris, V)[1]
+        assert not (seen_used & ~used).any()  # every vertex the image reads is lit
+        assert used.sum() < 0.75 * V  # back faces culled: the selection is used
+        calls.append(used)
+        return used
+
+    monkeypatch.setattr(_image, "drawn", spy)
+    some = Renderer(160, 120).render(mesh, **kw)
+    assert calls
+    monkeypatch.setattr(_image, "drawn", lambda vis, tris, V: np.ones(V, bool))
+    every = Renderer(160, 120).render(mesh, **kw)
+    np.testing.assert_array_equal(some.color, every.color)
+    np.testing.assert_array_equal(some.rgba8, every.rgba8)

@@ -26,7 +26,7 @@ from numba import njit
 
 from phong._jit import helper
 from phong._resolve import clamp01, lerp3, pixel_weights, screen_weights, to_u8, unit_lerp3, unit_to_u8
-from phong._threads import interleave, n_threads, ro, run_parts
+from phong._threads import interleave, n_threads, ranges, ro, run_parts
 from phong.lighting import color_channel, shade_point
 from phong.raster._kernels import _entry_setup, _tile_rect
 from phong.raster.core import TILE, Visibility
@@ -61,6 +61,17 @@ def mark_visible(T, tile_start, items, sorig, vis, ts, tiles, tile_count, tris, 
                     used[tris[t, 0]] = True
                     used[tris[t, 1]] = True
                     used[tris[t, 2]] = True
+
+
+@njit(cache=True, nogil=True)
+def mark_drawn(status, tris, used, start, stop):
+    """used[v] = True for the vertices of triangles start..stop-1 that setup did not cull
+    (threads may mark the same flag: they only ever write True)."""
+    for t in range(start, stop):
+        if status[t] != 0:
+            used[tris[t, 0]] = True
+            used[tris[t, 1]] = True
+            used[tris[t, 2]] = True
 
 
 @helper
@@ -356,6 +367,16 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
         rest = (np.int64(ip.mode),) + mesh + (
             ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags)) + outs
     run_parts(kernel, [args + (p,) + rest for p in parts])
+
+
+def drawn(vis: Visibility, tris: np.ndarray, V: int) -> np.ndarray:
+    """(V,) bool: the vertices of triangles setup did not cull (a superset of those of
+    :func:`visible` triangles, found in one pass over the triangles, not the pixels)."""
+    used = np.zeros(V, np.bool_)
+    T = tris.shape[0]
+    run_parts(mark_drawn, [(ro(vis.status), ro(np.ascontiguousarray(tris, dtype=np.int64)),
+                            used) + r for r in ranges(T, n_threads() if T >= 65536 else 1)])
+    return used
 
 
 def visible(vis: Visibility, tris: np.ndarray, V: int) -> tuple[np.ndarray, np.ndarray]:

@@ -319,9 +319,10 @@ _LIGHT_CHUNK = 1 << 16  # vertices lit per shade() call
 
 
 def _light_all_vertices(V: int, covered: int) -> bool:
-    """Gouraud: light every vertex rather than find those of visible triangles (a pass
-    over the fragments or tiles) when there are few vertices per covered pixel. Each
-    vertex is lit on its own, so either way a used vertex gets the same colour."""
+    """Gouraud: light the vertices of every triangle setup drew (one pass over the
+    triangles) rather than find those of visible triangles (a pass over the fragments
+    or tiles) when there are few vertices per covered pixel. Each vertex is lit on its
+    own, so either way a used vertex gets the same colour."""
     return 4 * V <= covered
 
 
@@ -496,7 +497,12 @@ class _Scene:
             return _image.ImageInputs(_image.LIGHT, tris, vis.front_facing, none4, self.eye.P,
                                       self.eye.N, *tables, background)
         if shading == "gouraud":
-            used = None if _light_all_vertices(V, vis.count) else _image.visible(vis, tris, V)[1]
+            if not _light_all_vertices(V, vis.count):
+                used = _image.visible(vis, tris, V)[1]
+            else:  # vertices of triangles not culled (back faces culled: about half)
+                used = _image.drawn(vis, tris, V)
+                if used.sum() > 0.75 * V:
+                    used = None  # nearly all: lighting them all costs less than selecting
             split = self.model.separate_specular
             attr = self.vertex_colors(used, ("primary", "secondary") if split else ("color",))
             return _image.ImageInputs(_image.INTERPOLATE, tris, vis.front_facing, attr, none3,

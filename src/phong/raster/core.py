@@ -99,6 +99,7 @@ class Visibility:
     zlo: float
     zhi: float
     front_facing: np.ndarray  # (T,) bool
+    status: np.ndarray        # (T,) int8 setup status: 0 = culled or outside, else drawn
 
     @property
     def count(self) -> int:
@@ -254,7 +255,7 @@ def visibility(
     threads = n_threads()
     run_parts(transform_vertices, [(clip, verts, outcode, vp, kx, ky, False, a, b)
                                    for a, b in ranges(V, min(threads, V // MIN_SHARE + 1))])
-    status = target.scratch("status", (T,), np.int8)
+    status = target.reuse("status", (T,), np.int8)  # kept by the Visibility
     front = target.reuse("front", (T,), np.bool_)
     bbox = target.scratch("bbox", (T, 4), np.int16)  # pixel bounds < 16384
     run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
@@ -267,7 +268,7 @@ def visibility(
         return Visibility(T, V, tris, verts, np.empty((0, 3)), np.empty(0, np.int64),
                           np.zeros(ntiles + 1, np.int64), np.empty(0, np.int32), region, ntx,
                           W, H, np.full(ntiles * TILE * TILE, -1, np.int32),
-                          np.zeros(ntiles, np.int64), [], zlo, zhi, front)
+                          np.zeros(ntiles, np.int64), [], zlo, zhi, front, status)
 
     # 3. clipping, only for triangles that cross a plane
     ids = np.flatnonzero(status == 2)
@@ -328,4 +329,4 @@ def visibility(
                              for p in parts])
 
     return Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
-                      ntx, W, H, vis, tile_count, parts, zlo, zhi, front)
+                      ntx, W, H, vis, tile_count, parts, zlo, zhi, front, status)
