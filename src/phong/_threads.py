@@ -8,8 +8,8 @@ back-to-back regions on some VMs; serial nogil kernels on threads avoid both.
 from __future__ import annotations
 
 import os
+import threading
 from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -19,7 +19,75 @@ __all__ = ["n_threads", "run_parts", "ranges", "interleave", "ro", "fill"]
 
 _FILL_MIN = 1 << 21  # bytes below which one thread fills
 
-_POOL: ThreadPoolExecutor | None = None
+
+
+class _Worker:
+    """A persistent thread that runs one task at a time, handed over through two locks:
+    about 18 µs a round trip here, against 45 µs through a ThreadPoolExecutor (Future,
+    queue and semaphore per task)."""
+
+    def __init__(self) -> None:
+        self._go = threading.Lock()
+        self._go.acquire()
+        self._done = threading.Lock()
+        self._done.acquire()
+        self._task: tuple | None = None
+        self._error: BaseException | None = None
+        threading.Thread(target=self._loop, name="phong-worker", daemon=True).start()
+
+    def _loop(self) -> None:
+        while True:
+            self._go.acquire()
+            kernel, args = self._task
+            try:
+                kernel(*args)
+            except BaseException as e:  # handed to the caller by join()
+                self._error = e
+            finally:
+                self._task = None
+                self._done.release()
+
+    def start(self, kernel: Callable, args: tuple) -> None:
+        self._task = (kernel, args)
+        self._go.release()
+
+    def join(self) -> BaseException | None:
+        self._done.acquire()
+        error, self._error = self._error, None
+        return error
+
+
+class _Pool:
+    """Workers for run_parts, used by one caller at a time (a second concurrent caller
+    runs its parts itself); made again in a forked child, where the threads are gone."""
+
+    def __init__(self) -> None:
+        self.pid = os.getpid()
+        self.busy = threading.Lock()
+        self.workers: list[_Worker] = []
+
+    def run(self, kernel: Callable, parts: Sequence[tuple]) -> bool:
+        if not self.busy.acquire(blocking=False):
+            return False
+        try:
+            while len(self.workers) < len(parts) - 1:
+                self.workers.append(_Worker())
+            used = self.workers[:len(parts) - 1]
+            for w, p in zip(used, parts[1:], strict=True):
+                w.start(kernel, p)
+            try:
+                kernel(*parts[0])
+            finally:
+                errors = [w.join() for w in used]
+            for e in errors:
+                if e is not None:
+                    raise e
+        finally:
+            self.busy.release()
+        return True
+
+
+_POOL: _Pool | None = None
 
 
 def ro(a: np.ndarray) -> np.ndarray:
@@ -53,13 +121,11 @@ def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
     if len(parts) == 1:
         kernel(*parts[0])
         return
-    if _POOL is None or _POOL._max_workers < len(parts) - 1:
-        _POOL = ThreadPoolExecutor(max_workers=max(len(parts) - 1, n_threads() - 1),
-                                   thread_name_prefix="phong")
-    futures = [_POOL.submit(kernel, *p) for p in parts[1:]]
-    kernel(*parts[0])
-    for f in futures:
-        f.result()
+    if _POOL is None or _POOL.pid != os.getpid():
+        _POOL = _Pool()
+    if not _POOL.run(kernel, parts):  # another thread is using the workers
+        for p in parts:
+            kernel(*p)
 
 
 def ranges(n: int, parts: int) -> list[tuple[int, int]]:
