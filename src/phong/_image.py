@@ -31,7 +31,7 @@ from phong.lighting import color_channel, shade_point
 from phong.raster._kernels import _entry_setup, _tile_rect
 from phong.raster.core import TILE, Visibility
 
-__all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible"]
+__all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "drawn"]
 
 INTERPOLATE, PER_TRIANGLE, LIGHT = 0, 1, 2
 
@@ -330,8 +330,8 @@ class ImageInputs:
 
 
 _NO_COLOR = np.empty((0, 4), np.float32)
-_PARALLEL_PIXELS = 1 << 13  # image pixels from which draw() splits the tiles over threads
 _NO_RGBA8 = np.empty((0, 0, 4), np.uint8)
+_PARALLEL_PIXELS = 1 << 13  # image pixels from which draw() splits the tiles over threads
 
 
 def _f32(a, cols):

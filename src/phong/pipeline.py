@@ -219,8 +219,8 @@ class Renderer:
         eye_lights = lights if lights_in_eye_space else tuple(
             lt.transformed(camera.view) for lt in lights)
 
-        # Phong reads every vertex's eye position and normal; flat and Gouraud only those
-        # of visible triangles, computed when needed (_EyeSpace)
+        # Phong reads every vertex's eye position and normal; flat and Gouraud compute
+        # them when needed (_EyeSpace), Gouraud only at the vertices it lights
         eye = _EyeSpace(mesh, modelview, normal_weights)
         if shading == "phong":
             eye.P, clip = vertex_stage(mesh, modelview, projection)
@@ -320,10 +320,11 @@ _LIGHT_CHUNK = 1 << 16  # vertices lit per shade() call
 
 
 def _light_all_vertices(V: int, covered: int) -> bool:
-    """Gouraud: light the vertices of every triangle setup drew (one pass over the
-    triangles) rather than find those of visible triangles (a pass over the fragments
-    or tiles) when there are few vertices per covered pixel. Each vertex is lit on its
-    own, so either way a used vertex gets the same colour."""
+    """Gouraud with few vertices per covered pixel: do not look for the vertices of
+    visible triangles (a pass over the fragments or tiles), light all of them (the
+    Fragments path) or those of every triangle setup drew (the image path, one pass over
+    the triangles). Each vertex is lit on its own, so a used vertex gets the same colour
+    whichever set is lit."""
     return 4 * V <= covered
 
 
@@ -340,8 +341,8 @@ def _split(cols: np.ndarray, want) -> dict[str, np.ndarray]:
 class _EyeSpace:
     """A mesh's vertices in eye space (GL 2.1 §2.11): positions ``P`` and unit normals
     ``N`` (V, 3) float32, computed on first use, or only at some rows (:meth:`rows`):
-    Gouraud shading of a mesh with more vertices than pixels transforms only the
-    vertices of visible triangles. A row has the same values either way."""
+    Gouraud shading transforms only the vertices it lights (of visible triangles, or of
+    those setup drew). A row has the same values either way."""
 
     def __init__(self, mesh: Mesh, modelview: np.ndarray, normal_weights: str = "angle",
                  P: np.ndarray | None = None) -> None:
