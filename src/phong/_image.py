@@ -26,7 +26,7 @@ from numba import njit
 
 from phong._jit import helper
 from phong._resolve import clamp01, lerp3, pixel_weights, screen_weights, to_u8, unit_lerp3, unit_to_u8
-from phong._threads import interleave, n_threads, ranges, ro, run_parts
+from phong._threads import interleave, n_threads, ro, run_parts, shares
 from phong.lighting import color_channel, shade_point
 from phong.raster._kernels import _entry_setup, _tile_rect
 from phong.raster.core import TILE, Visibility
@@ -375,7 +375,7 @@ def drawn(vis: Visibility, tris: np.ndarray, V: int) -> np.ndarray:
     used = np.zeros(V, np.bool_)
     T = tris.shape[0]
     run_parts(mark_drawn, [(ro(vis.status), ro(np.ascontiguousarray(tris, dtype=np.int64)),
-                            used) + r for r in ranges(T, n_threads() if T >= 65536 else 1)])
+                            used) + r for r in shares(T, 65536)])
     return used
 
 

@@ -12,7 +12,7 @@ import numpy as np
 from numba import njit
 
 from phong._jit import helper
-from phong._threads import n_threads, ranges, ro, run_parts
+from phong._threads import ro, run_parts, shares
 
 _PARALLEL_MIN = 32768  # rows below which one thread is faster
 
@@ -151,7 +151,7 @@ def to_rgba8_flipped(color, out, start, stop):
 
 def _run(kernel, n: int, work: int, *args) -> None:
     """kernel(*args, start, stop) over rows 0..n-1, split over threads when ``work`` is large."""
-    parts = ranges(n, n_threads() if work >= _PARALLEL_MIN else 1)
+    parts = shares(n, _PARALLEL_MIN, work)
     run_parts(kernel, [args + r for r in parts])
 
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from phong import _warmup
 
-__all__ = ["n_threads", "run_parts", "ranges", "interleave", "ro", "fill"]
+__all__ = ["n_threads", "run_parts", "ranges", "shares", "interleave", "ro", "fill"]
 
 _FILL_MIN = 1 << 21  # bytes below which one thread fills
 
@@ -133,6 +133,12 @@ def ranges(n: int, parts: int) -> list[tuple[int, int]]:
     parts = max(1, min(parts, n))
     bounds = [n * k // parts for k in range(parts + 1)]  # (np.linspace: ~35 µs a call)
     return list(zip(bounds[:-1], bounds[1:], strict=True))
+
+
+def shares(n: int, min_work: int, work: int | None = None) -> list[tuple[int, int]]:
+    """0..n-1 as a contiguous range per thread, or as one range when the work (n unless
+    given) is below min_work, where one thread is faster than waking the others."""
+    return ranges(n, n_threads() if (n if work is None else work) >= min_work else 1)
 
 
 def interleave(items: np.ndarray, parts: int) -> list[np.ndarray]:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong._threads import n_threads, ranges, ro, run_parts
+from phong._threads import ro, run_parts, shares
 
 _PARALLEL_MIN = 32768
 
@@ -45,10 +45,6 @@ def _normals(n, NM, out, start, stop):
         out[i, 0], out[i, 1], out[i, 2] = a, b, c
 
 
-def _split(n: int) -> list[tuple[int, int]]:
-    return ranges(n, n_threads() if n >= _PARALLEL_MIN else 1)
-
-
 def positions(V: np.ndarray, modelview: np.ndarray, projection: np.ndarray, *,
               eye: bool = True, clip: bool = True) -> tuple[np.ndarray | None, np.ndarray | None]:
     """Eye positions (N, 3) float32 and clip coordinates (N, 4) float64 of vertices V (N, 3)
@@ -58,7 +54,7 @@ def positions(V: np.ndarray, modelview: np.ndarray, projection: np.ndarray, *,
     PR = ro(np.ascontiguousarray(projection, dtype=np.float64))
     out_eye = np.empty((V.shape[0] if eye else 0, 3), dtype=np.float32)
     out_clip = np.empty((V.shape[0] if clip else 0, 4), dtype=np.float64)
-    run_parts(_positions, [(V, MV, PR, out_eye, out_clip) + r for r in _split(V.shape[0])])
+    run_parts(_positions, [(V, MV, PR, out_eye, out_clip) + r for r in shares(V.shape[0], _PARALLEL_MIN)])
     return (out_eye if eye else None), (out_clip if clip else None)
 
 
@@ -72,5 +68,5 @@ def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:
     n = ro(np.ascontiguousarray(n, dtype=np.float64))
     NM = ro(np.ascontiguousarray(normal_matrix, dtype=np.float64))
     out = np.empty((n.shape[0], 3), dtype=np.float32)
-    run_parts(_normals, [(n, NM, out) + r for r in _split(n.shape[0])])
+    run_parts(_normals, [(n, NM, out) + r for r in shares(n.shape[0], _PARALLEL_MIN)])
     return out

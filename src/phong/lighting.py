@@ -31,7 +31,7 @@ import numpy as np
 from numba import njit
 
 from phong._jit import helper
-from phong._threads import n_threads, ranges, ro, run_parts
+from phong._threads import ro, run_parts, shares
 
 __all__ = [
     "Light",
@@ -680,6 +680,6 @@ def shade(
     args = (ro(P), ro(n), ro(table), ro(front), ro(back), np.int64(front.shape[0] > 1), ro(bf),
             ro(np.ascontiguousarray(model.ambient, dtype=np.float64)), ro(flags), out)
     # Points are independent: split them over threads (the kernel releases the GIL).
-    parts = ranges(N, n_threads() if N >= _PARALLEL_MIN else 1)
+    parts = shares(N, _PARALLEL_MIN)
     run_parts(_shade_kernel, [args + r for r in parts])
     return Shading(*out)

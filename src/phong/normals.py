@@ -30,7 +30,7 @@ import numpy as np
 from numba import njit
 
 from phong._jit import helper
-from phong._threads import n_threads, ranges, ro, run_parts
+from phong._threads import ro, run_parts, shares
 
 __all__ = ["face_normals", "face_areas", "vertex_normals", "corner_angles",
            "centroids_and_normals", "Weighting"]
@@ -44,6 +44,7 @@ _DEGENERATE_EPS = 1e-12
 # A weighted normal sum shorter than this fraction of the summed weights has
 # cancelled out (e.g. two coincident faces of opposite winding): zero, not noise.
 _CANCEL_EPS = 1e-12
+_PARALLEL_MIN = 32768  # triangles below which one thread is faster
 
 
 def _check(vertices, triangles) -> tuple[np.ndarray, np.ndarray]:
@@ -112,10 +113,6 @@ def _centroid_rows(v, t, centroid, normal, start, stop):
             x0, y0, z0, x1, y1, z1, x2, y2, z2, True)
 
 
-def _parts(n: int) -> list[tuple[int, int]]:
-    return ranges(n, n_threads() if n >= 32768 else 1)
-
-
 def _cross_products(v: np.ndarray, t: np.ndarray,
                     normalize: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Normals (v1 − v0) × (v2 − v0) (T, 3) (unit with ``normalize``, degenerate ones zero)
@@ -124,7 +121,8 @@ def _cross_products(v: np.ndarray, t: np.ndarray,
     degenerate = np.empty(t.shape[0], np.bool_)
     if t.shape[0]:
         v, t = ro(np.ascontiguousarray(v)), ro(np.ascontiguousarray(t))
-        run_parts(_face_rows, [(v, t, normalize, c, degenerate) + r for r in _parts(len(t))])
+        run_parts(_face_rows, [(v, t, normalize, c, degenerate) + r
+                               for r in shares(len(t), _PARALLEL_MIN)])
     return c, degenerate
 
 
@@ -137,7 +135,8 @@ def centroids_and_normals(vertices: np.ndarray,
     centroid = np.empty((t.shape[0], 3))
     normal = np.empty((t.shape[0], 3))
     if t.shape[0]:
-        run_parts(_centroid_rows, [(v, t, centroid, normal) + r for r in _parts(len(t))])
+        run_parts(_centroid_rows, [(v, t, centroid, normal) + r
+                                   for r in shares(len(t), _PARALLEL_MIN)])
     return centroid, normal
 
 
