@@ -15,6 +15,11 @@ background included, without per-fragment arrays. Where the colour comes from:
 
 Every value is the one the Fragments path (``phong._resolve`` rows and
 :func:`phong.lighting.shade`) gives, bit for bit: both use the same functions.
+
+An RGBA8 image of flat or Gouraud colours (the common case) is drawn in packed 32-bit
+pixels, each run's pixels in blocks of ``LANES`` that LLVM vectorises however short the
+run (``_rgba8_tile``); tiles with a clipped winner, the float image and Phong go run by
+run, through per-run arrays of weights and colours.
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ from phong._jit import helper
 from phong._resolve import clamp01, lerp3, pixel_weights, screen_weights, to_u8, unit_lerp3, unit_to_u8
 from phong._threads import interleave, n_threads, ro, run_parts, shares
 from phong.lighting import color_channel, shade_point
-from phong.raster._kernels import _entry_setup, _tile_rect
+from phong.raster._kernels import _entry_edges, _entry_setup, _tile_rect
 from phong.raster.core import TILE, Visibility
 
 __all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "drawn"]
@@ -106,6 +111,116 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
             rowf[u, c] = _lerp_color(b0, b1, b2, p0[c], p1[c], p2[c], q0[c], q1[c], q2[c], split)
 
 
+LANES = 8  # pixels per block of the RGBA8 runs: one AVX-512 vector of float64
+
+
+@njit(cache=True)
+def _image_entry(s, T, V, stris, verts, sweight, sorig, tab, le):
+    """tab[le] for an image: what _entry_edges gives an unclipped triangle (no depth plane,
+    no vertex map: the image reads neither), everything for a clipped one."""
+    if s < T:
+        _entry_edges(s, stris, verts, tab, le)
+    else:
+        _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
+
+
+@helper
+def _pack(r, g, b, a):
+    """Four 8-bit channels as one little-endian uint32 pixel of an (H, W, 4) uint8 image."""
+    return np.uint32(np.uint64(r) | (np.uint64(g) << np.uint64(8)) | (np.uint64(b) << np.uint64(16))
+                     | (np.uint64(a) << np.uint64(24)))
+
+
+@helper
+def _rgba8_tile(mode, attr, tris, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V, stris,
+                verts, sweight, sorig, items, vis, tab, done, front_facing, bg32, out32, rowbuf):
+    """One tile of flat or Gouraud colours (one colour set) straight to packed RGBA8, each
+    value the run path's bit for bit. Per run of pixels won by one entry, Gouraud pixels
+    go in blocks of LANES, every lane computed: a block past the run's end writes pixels
+    of rowbuf that later runs overwrite, and in exchange the block loop is vectorised for
+    the short runs that dominate (3 pixels a run at 100k triangles). A row is assembled in
+    rowbuf, then copied out. Returns False at the first clipped winner: the caller then
+    draws the whole tile run by run."""
+    for j in range(y0, y1):
+        fj = np.float64(j)
+        base = vbase + (j - y0) * ts - x0
+        i = x0
+        while i < x1:
+            e = np.int64(vis[base + i])
+            i_end = i + 1
+            while i_end < x1 and vis[base + i_end] == e:
+                i_end += 1
+            lo, hi = np.uint64(i - x0), np.uint64(i_end - x0)
+            if e < 0:
+                for u in range(lo, hi):
+                    rowbuf[u] = bg32
+                i = i_end
+                continue
+            t = np.int64(items[e])  # unclipped: setup triangle t is input triangle t
+            if t >= T:
+                return False
+            if mode == PER_TRIANGLE:
+                px = _pack(unit_to_u8(attr[t, 0]), unit_to_u8(attr[t, 1]),
+                           unit_to_u8(attr[t, 2]), unit_to_u8(attr[t, 3]))
+                for u in range(lo, hi):
+                    rowbuf[u] = px
+                i = i_end
+                continue
+            le = e - e_start
+            if not done[le]:
+                _entry_edges(t, stris, verts, tab, le)
+                done[le] = True
+            e1r = tab[le, 1] * fj + tab[le, 2]
+            e2r = tab[le, 4] * fj + tab[le, 5]
+            a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
+            w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
+            swapped = tab[le, 9] != 0.0
+            off = V if (two_side and not front_facing[t]) else 0
+            i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
+            r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
+            g0, g1, g2 = attr[i0, 1], attr[i1, 1], attr[i2, 1]
+            c0, c1, c2 = attr[i0, 2], attr[i1, 2], attr[i2, 2]
+            d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
+            for blk in range((hi - lo + np.uint64(LANES - 1)) // np.uint64(LANES)):
+                for lane in range(LANES):
+                    u = lo + blk * np.uint64(LANES) + np.uint64(lane)
+                    fi = np.float64(u) + np.float64(x0)
+                    p0, p1, p2 = screen_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2)
+                    b0 = np.float32(p0)
+                    b1 = np.float32(p2) if swapped else np.float32(p1)
+                    b2 = np.float32(p1) if swapped else np.float32(p2)
+                    rowbuf[u] = _pack(
+                        unit_to_u8(_lerp_color(b0, b1, b2, r0, r1, r2, r0, r1, r2, False)),
+                        unit_to_u8(_lerp_color(b0, b1, b2, g0, g1, g2, g0, g1, g2, False)),
+                        unit_to_u8(_lerp_color(b0, b1, b2, c0, c1, c2, c0, c1, c2, False)),
+                        unit_to_u8(_lerp_color(b0, b1, b2, d0, d1, d2, d0, d1, d2, False)))
+            i = i_end
+        row8 = np.uint64(H - 1 - j)
+        for u in range(np.uint64(x1 - x0)):
+            out32[row8, np.uint64(x0) + u] = rowbuf[u]
+    return True
+
+
+@njit(cache=True, inline="always")
+def _rgba8_given(sh, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V, stris, verts,
+                 sweight, sorig, items, vis, tab, done, front_facing, bg32, out32, rowbuf):
+    """_rgba8_tile for colours given per vertex (one set: no separate specular) or per
+    triangle; False (nothing to show for it) otherwise."""
+    mode, attr, tris = sh
+    if mode == INTERPOLATE and attr.shape[1] != 4:
+        return False
+    return _rgba8_tile(mode, attr, tris, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V,
+                       stris, verts, sweight, sorig, items, vis, tab, done, front_facing, bg32,
+                       out32, rowbuf)
+
+
+@njit(cache=True, inline="always")
+def _rgba8_lit(sh, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V, stris, verts,
+               sweight, sorig, items, vis, tab, done, front_facing, bg32, out32, rowbuf):
+    """Phong goes run by run (the lighting per pixel dominates)."""
+    return False
+
+
 @njit(cache=True, inline="always")
 def _xyz(a, row):
     """a[row, 0:3] as a tuple."""
@@ -116,29 +231,6 @@ def _xyz(a, row):
 def _rgba(a, row, col):
     """a[row, col:col+4] as a tuple: the run's constants, loaded once."""
     return a[row, col], a[row, col + 1], a[row, col + 2], a[row, col + 3]
-
-
-@njit(cache=True, inline="always")
-def _one_given(sh, out_rgba8, row8, x, e1, e2, fa, w0, w1, w2, kind, i0, i1, i2):
-    """A run of one pixel straight to RGBA8, when it is a Gouraud colour (one colour set)
-    of an unclipped triangle: the common case at 1M triangles, where the loops over a
-    run cost more than the pixel. Returns False (nothing written) otherwise."""
-    mode, attr = sh[0], sh[1]
-    if mode != INTERPOLATE or attr.shape[1] != 4 or kind == 2.0:
-        return False
-    p0, p1, p2 = screen_weights(e1, e2, fa, w0, w1, w2)
-    b0 = np.float32(p0)
-    b1, b2 = (np.float32(p1), np.float32(p2)) if kind == 0.0 else (np.float32(p2), np.float32(p1))
-    for c in range(4):
-        v = lerp3(b0, b1, b2, attr[i0, c], attr[i1, c], attr[i2, c])
-        out_rgba8[row8, x, c] = unit_to_u8(np.float32(clamp01(v)))
-    return True
-
-
-@njit(cache=True, inline="always")
-def _one_lit(sh, out_rgba8, row8, x, e1, e2, fa, w0, w1, w2, kind, i0, i1, i2):
-    """Phong has no one-pixel shortcut (the lighting dominates)."""
-    return False
 
 
 @njit(cache=True, inline="always")
@@ -166,25 +258,29 @@ def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 @njit(cache=True, inline="always")
-def _tiles(colors, one, sh, weights, two_side_offset, T, V, stris, verts, sweight, sorig,
+def _tiles(colors, rgba8, sh, weights, two_side_offset, T, V, stris, verts, sweight, sorig,
            tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing,
            bg, out_color, out_rgba8):
-    """Every pixel of the listed tiles: its winner's colour (colors(sh, ...) per run of
-    pixels won by one triangle, or one(sh, ...) for a run of one pixel if it takes it),
-    or ``bg`` where nothing was drawn, into out_color (H·W, 4)
-    float32 (GL order, row 0 = bottom) and/or out_rgba8 (H, W, 4) uint8 (row 0 = top); an
-    output with no rows is skipped. weights: colors() reads the run's weights (a colour per
+    """Every pixel of the listed tiles: its winner's colour, or ``bg`` where nothing was
+    drawn, into out_color (H·W, 4) float32 (GL order, row 0 = bottom) and/or out_rgba8
+    (H, W, 4) uint8 (row 0 = top); an output with no rows is skipped. A tile goes through
+    rgba8(sh, ...) when only RGBA8 is wanted and it takes the tile, else run by run
+    through colors(sh, ...). weights: colors() reads the run's weights (a colour per
     triangle does not); two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
     write_8 = out_rgba8.shape[0] > 0
     tab = np.empty((max(max_entries, 1), 24))
     done = np.empty(max(max_entries, 1), np.bool_)
+    packed = write_8 and not write_f
+    out32 = out_rgba8.view(np.uint32).reshape(out_rgba8.shape[0], out_rgba8.shape[1])
+    rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a block's overrun
     wb = np.empty((3, ts), np.float32)  # one run's weights
     rowf = np.empty((ts, 4), np.float32)  # and colours
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
     bg8 = np.empty(4, np.uint8)
     for c in range(4):
         bg8[c] = to_u8(bg[c])
+    bg32 = _pack(bg8[0], bg8[1], bg8[2], bg8[3])
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
@@ -204,6 +300,10 @@ def _tiles(colors, one, sh, weights, two_side_offset, T, V, stris, verts, sweigh
                     for i in range(j * W + x0, j * W + x1):
                         out_color[i, 0], out_color[i, 1] = bg0, bg1
                         out_color[i, 2], out_color[i, 3] = bg2, bg3
+            continue
+        if packed and rgba8(sh, two_side_offset, vbase, x0, x1, y0, y1, e_start, ts, H, T, V,
+                            stris, verts, sweight, sorig, items, vis, tab, done, front_facing,
+                            bg32, out32, rowbuf):
             continue
         for j in range(y0, y1):
             row8 = H - 1 - j
@@ -226,21 +326,13 @@ def _tiles(colors, one, sh, weights, two_side_offset, T, V, stris, verts, sweigh
                     # many entries cover no pixel centre)
                     le = e - e_start
                     if not done[le]:
-                        _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
                         done[le] = True
                     e1r = tab[le, 1] * fj + tab[le, 2]
                     e2r = tab[le, 4] * fj + tab[le, 5]
                     a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
                     w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
                     kind = tab[le, 9]
-                    if n_run == 1 and write_8 and not write_f:
-                        t = np.int64(tab[le, 14])
-                        off = V if (two_side_offset and not front_facing[t]) else 0
-                        fi = np.float64(i)
-                        if one(sh, out_rgba8, row8, i, e1r + fi * a1, e2r + fi * a2, fa, w0, w1,
-                               w2, kind, tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off):
-                            i = i_end
-                            continue
                     if not weights:  # a colour per triangle needs none
                         pass
                     elif kind == 2.0:  # clipped: weights of the original vertices
@@ -288,7 +380,7 @@ def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 out_rgba8):
     """Flat and Gouraud images (mode INTERPOLATE or PER_TRIANGLE; see _tiles). flags[1]:
     two-sided lighting (back faces read the back copy of the vertex colours)."""
-    _tiles(_colors_given, _one_given, (mode, attr), mode != PER_TRIANGLE,
+    _tiles(_colors_given, _rgba8_given, (mode, attr, tris), mode != PER_TRIANGLE,
            mode == INTERPOLATE and flags[1], T, V, stris, verts,
            sweight, sorig, tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles,
            tris, front_facing, bg, out_color, out_rgba8)
@@ -300,7 +392,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
               back_mat, a_s, flags, bg, out_color, out_rgba8):
     """Phong images: lit per pixel (see _tiles and _colors_lit); flags: local_viewer,
     two_side, separate, blinn."""
-    _tiles(_colors_lit, _one_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
+    _tiles(_colors_lit, _rgba8_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
            True, False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
            W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color, out_rgba8)
 

@@ -341,33 +341,42 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
 
 
 @njit(cache=True)
-def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
-    """Resolve-time constants of setup triangle s into tab[le] (24 float64): edge terms of
-    edges 1 and 2, 2·area, depth plane, 1/w per vertex, original triangle, and the
-    (3,3) matrix mapping setup-vertex weights to original-vertex weights."""
+def _entry_edges(s, tris, verts, tab, le):
+    """The columns of tab[le] (see _entry_setup) an image of setup triangle s reads: edge
+    terms of edges 1 and 2, 2·area, 1/w per vertex, s itself in column 14 and, in column
+    9, 1.0 if setup swapped vertices 1 and 2 else 0.0. Returns the setup's vertex indices."""
     (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
      a, b, c) = _setup(s, tris, verts)
     A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
     A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
-    fa = np.float64(area)
-    za, zx, zy = _zplane(s, tris, verts)
     tab[le, 0] = A1
     tab[le, 1] = B1
     tab[le, 2] = C1 + g1
     tab[le, 3] = A2
     tab[le, 4] = B2
     tab[le, 5] = C2 + g2
-    tab[le, 6] = fa
-    tab[le, 7] = za
-    tab[le, 8] = zy
-    tab[le, 10] = zx
+    tab[le, 6] = np.float64(area)
+    tab[le, 9] = 1.0 if swapped else 0.0
     tab[le, 11] = w0
     tab[le, 12] = w1
     tab[le, 13] = w2
-    tab[le, 14] = s if s < T else sorig[s - T]
-    # column 9, the vertex map's kind: 0 identity, 1 swaps vertices 1 and 2, 2 general
-    tab[le, 9] = (1.0 if swapped else 0.0) if s < T else 2.0
+    tab[le, 14] = s
+    return a, b, c
+
+
+@njit(cache=True)
+def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
+    """Resolve-time constants of setup triangle s into tab[le] (24 float64): edge terms of
+    edges 1 and 2, 2·area, depth plane, 1/w per vertex, original triangle, and the
+    (3,3) matrix mapping setup-vertex weights to original-vertex weights."""
+    a, b, c = _entry_edges(s, tris, verts, tab, le)
+    za, zx, zy = _zplane(s, tris, verts)
+    tab[le, 7] = za
+    tab[le, 8] = zy
+    tab[le, 10] = zx
     if s < T:
+        # column 9, the vertex map's kind: 0 identity, 1 swaps vertices 1 and 2, 2 general
+        swapped = tab[le, 9] != 0.0
         for q in range(15, 24):
             tab[le, q] = 0.0
         tab[le, 15] = 1.0
@@ -378,6 +387,8 @@ def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
             tab[le, 19] = 1.0
             tab[le, 23] = 1.0
     else:
+        tab[le, 14] = sorig[s - T]
+        tab[le, 9] = 2.0
         for q in range(3):
             tab[le, 15 + q] = sweight[a - V, q]
             tab[le, 18 + q] = sweight[b - V, q]
