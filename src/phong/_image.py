@@ -156,9 +156,10 @@ def _rgba8_tile(mode, attr, tris, two_side, vbase, x0, x1, y0, y1, e_start, ts, 
                     rowbuf[u] = bg32
                 i = i_end
                 continue
-            t = np.int64(items[e])  # unclipped: setup triangle t is input triangle t
-            if t >= T:
+            st = items[e]  # unclipped: setup triangle st is input triangle st
+            if st >= T:
                 return False
+            t = np.int64(st)
             if mode == PER_TRIANGLE:
                 px = _pack(unit_to_u8(attr[t, 0]), unit_to_u8(attr[t, 1]),
                            unit_to_u8(attr[t, 2]), unit_to_u8(attr[t, 3]))
@@ -168,7 +169,7 @@ def _rgba8_tile(mode, attr, tris, two_side, vbase, x0, x1, y0, y1, e_start, ts, 
                 continue
             le = e - e_start
             if not done[le]:
-                _entry_edges(t, stris, verts, tab, le)
+                _entry_edges(st, stris, verts, tab, le)  # as _image_entry calls it: compiled once
                 done[le] = True
             e1r = tab[le, 1] * fj + tab[le, 2]
             e2r = tab[le, 4] * fj + tab[le, 5]
@@ -260,27 +261,23 @@ def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 @njit(cache=True, inline="always")
 def _tiles(colors, rgba8, sh, weights, two_side_offset, T, V, stris, verts, sweight, sorig,
            tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing,
-           bg, out_color, out_rgba8):
+           bg, out_color, out32):
     """Every pixel of the listed tiles: its winner's colour, or ``bg`` where nothing was
-    drawn, into out_color (H·W, 4) float32 (GL order, row 0 = bottom) and/or out_rgba8
-    (H, W, 4) uint8 (row 0 = top); an output with no rows is skipped. A tile goes through
+    drawn, into out_color (H·W, 4) float32 (GL order, row 0 = bottom) and/or out32 (H, W)
+    uint32, RGBA8 packed (row 0 = top); an output with no rows is skipped. A tile goes through
     rgba8(sh, ...) when only RGBA8 is wanted and it takes the tile, else run by run
     through colors(sh, ...). weights: colors() reads the run's weights (a colour per
     triangle does not); two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
-    write_8 = out_rgba8.shape[0] > 0
+    write_8 = out32.shape[0] > 0
     tab = np.empty((max(max_entries, 1), 24))
     done = np.empty(max(max_entries, 1), np.bool_)
     packed = write_8 and not write_f
-    out32 = out_rgba8.view(np.uint32).reshape(out_rgba8.shape[0], out_rgba8.shape[1])
     rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a block's overrun
     wb = np.empty((3, ts), np.float32)  # one run's weights
     rowf = np.empty((ts, 4), np.float32)  # and colours
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
-    bg8 = np.empty(4, np.uint8)
-    for c in range(4):
-        bg8[c] = to_u8(bg[c])
-    bg32 = _pack(bg8[0], bg8[1], bg8[2], bg8[3])
+    bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
@@ -294,8 +291,7 @@ def _tiles(colors, rgba8, sh, weights, two_side_offset, T, V, stris, verts, swei
                 if write_8:
                     row8 = H - 1 - j
                     for i in range(x0, x1):
-                        for c in range(4):
-                            out_rgba8[row8, i, c] = bg8[c]
+                        out32[row8, i] = bg32
                 if write_f:
                     for i in range(j * W + x0, j * W + x1):
                         out_color[i, 0], out_color[i, 1] = bg0, bg1
@@ -365,36 +361,35 @@ def _tiles(colors, rgba8, sh, weights, two_side_offset, T, V, stris, verts, swei
                             out_color[q0 + u, c] = rowf[u, c]
                 if write_8 and e < 0:
                     for u in range(n_run):
-                        for c in range(4):
-                            out_rgba8[row8, i + u, c] = bg8[c]
+                        out32[row8, i + u] = bg32
                 elif write_8:  # colours are clamped already
                     for u in range(n_run):
-                        for c in range(4):
-                            out_rgba8[row8, i + u, c] = unit_to_u8(rowf[u, c])
+                        out32[row8, i + u] = _pack(unit_to_u8(rowf[u, 0]), unit_to_u8(rowf[u, 1]),
+                                                   unit_to_u8(rowf[u, 2]), unit_to_u8(rowf[u, 3]))
                 i = i_end
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
                 vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out_color,
-                out_rgba8):
+                out32):
     """Flat and Gouraud images (mode INTERPOLATE or PER_TRIANGLE; see _tiles). flags[1]:
     two-sided lighting (back faces read the back copy of the vertex colours)."""
     _tiles(_colors_given, _rgba8_given, (mode, attr, tris), mode != PER_TRIANGLE,
            mode == INTERPOLATE and flags[1], T, V, stris, verts,
            sweight, sorig, tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles,
-           tris, front_facing, bg, out_color, out_rgba8)
+           tris, front_facing, bg, out_color, out32)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
               vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
-              back_mat, a_s, flags, bg, out_color, out_rgba8):
+              back_mat, a_s, flags, bg, out_color, out32):
     """Phong images: lit per pixel (see _tiles and _colors_lit); flags: local_viewer,
     two_side, separate, blinn."""
     _tiles(_colors_lit, _rgba8_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
            True, False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
-           W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color, out_rgba8)
+           W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color, out32)
 
 
 @dataclass(frozen=True, eq=False)
@@ -422,12 +417,21 @@ class ImageInputs:
 
 
 _NO_COLOR = np.empty((0, 4), np.float32)
-_NO_RGBA8 = np.empty((0, 0, 4), np.uint8)
+_NO_RGBA8 = np.empty((0, 0), np.uint32)
 _PARALLEL_PIXELS = 1 << 13  # image pixels from which draw() splits the tiles over threads
 
 
 def _f32(a, cols):
     return ro(np.ascontiguousarray(a, dtype=np.float32).reshape(-1, cols))
+
+
+def _packed(rgba8: np.ndarray) -> np.ndarray:
+    """(H, W) uint32 view of an (H, W, 4) uint8 image: a pixel is one 32-bit store."""
+    if rgba8.dtype != np.uint8 or rgba8.ndim != 3 or rgba8.shape[2] != 4 \
+            or not rgba8.flags.c_contiguous:
+        raise ValueError(f"out_rgba8 must be a C-contiguous (H, W, 4) uint8 array; got "
+                         f"{rgba8.dtype} {rgba8.shape}")
+    return rgba8.view(np.uint32).reshape(rgba8.shape[:2])
 
 
 def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = None,
@@ -449,7 +453,7 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
             ro(np.ascontiguousarray(ip.front_facing, dtype=np.bool_)))
     outs = (ro(np.asarray(ip.background, np.float32)),
             _NO_COLOR if out_color is None else out_color,
-            _NO_RGBA8 if out_rgba8 is None else out_rgba8)
+            _NO_RGBA8 if out_rgba8 is None else _packed(out_rgba8))
     if ip.mode == LIGHT:
         kernel = lit_tiles
         rest = mesh + (_f32(ip.P_eye, 3), _f32(ip.N_eye, 3), ro(ip.lights), ro(ip.front_mat),

@@ -153,7 +153,7 @@ def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") 
     # the visibility buffer as phong._image.draw passes it
     vis_args = (0, 0, tris, verts, r(0, 3), r(0, dtype=i64), r(1, dtype=i64), r(0, dtype=i32),
                 r(4, dtype=i64), 32, 1, 1, 1, r(0, dtype=i32), 0, e(0, dtype=i64))
-    outs = (r(4, dtype=f32), e(0, 4, dtype=f32), e(0, 0, 4, dtype=u8))
+    outs = (r(4, dtype=f32), e(0, 4, dtype=f32), e(0, 0, dtype=np.uint32))  # RGBA8 packed
     mesh = (r(0, 3, dtype=i64), r(0, dtype=b1))
     for kernel in _helper_kernels(work):
         if kernel is _image.lit_tiles:
