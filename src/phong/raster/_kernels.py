@@ -22,7 +22,10 @@ from numba import njit
 from phong._resolve import pixel_weights
 
 FIX = 256
-SMALL = 4  # bounding boxes narrower than this are rasterized pixel by pixel
+# bounding boxes narrower than this are rasterized pixel by pixel: up to two blocks of
+# LANES a row beat solving the span (three divisions a row)
+SMALL = 16
+LANES = 8  # pixels per depth-test block: one AVX-512 vector of float64
 
 
 @njit(cache=True)
@@ -232,15 +235,23 @@ def _tile_rect(k, region, ts, ntx):
 @njit(cache=True, inline="always")
 def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, func, write, e):
     """Depth-test pixels lo..hi (window x) of one tile row, local row start base; the tile
-    buffers are contiguous (a 4 KiB row stride would thrash L1). Winners get entry e."""
-    for i in range(lo, hi + 1):
-        z = min(max(zc + np.float64(i) * zx, zlo), zhi)
+    buffers are contiguous (a 4 KiB row stride would thrash L1). Winners get entry e.
+
+    The loop runs to a multiple of LANES so LLVM vectorises it with no scalar remainder,
+    short spans included; lanes past hi store back what they loaded (buffers are padded).
+    A fixed LANES-trip inner loop would not do: it is unrolled first, and the block loop
+    is then vectorised across blocks with scatters."""
+    p0 = np.uint64(base + lo - x0)  # unsigned: no negative-index wraparound code
+    n = np.uint64(hi - lo + 1)
+    for u in range((n + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1)):
+        z = min(max(zc + np.float64(lo + np.int64(u)) * zx, zlo), zhi)
         zf = np.float32(z)
-        p = np.uint64(base + i - x0)  # unsigned: no negative-index wraparound code
+        p = p0 + u
         d = ldepth[p]
-        ok = _depth_pass(func, zf, d)
-        lvis[p] = e if ok else lvis[p]
-        ldepth[p] = zf if (ok and write) else d
+        v = lvis[p]  # loaded unconditionally: a select and a masked store, not a branch
+        ok = (u < n) & _depth_pass(func, zf, d)
+        lvis[p] = e if ok else v
+        ldepth[p] = zf if (ok & write) else d
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -253,8 +264,9 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
     last passing fragment (-1 = none); depth (flat H·W, row-major) is updated if write.
     tile_count[k] = pixels written in tile k.
     """
-    ldepth = np.empty(ts * ts, np.float32)
-    lvis = np.empty(ts * ts, np.int32)
+    # LANES of padding: the last block of a span may run past the tile's last pixel
+    ldepth = np.empty(ts * ts + LANES, np.float32)
+    lvis = np.empty(ts * ts + LANES, np.int32)
     for q in range(tiles.shape[0]):
         k = tiles[q]
         e_start = tile_start[k]
@@ -273,9 +285,11 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         vbase = k * ts * ts
         for p in range(ts * ts):
             lvis[p] = -1
-        for j in range(y0, y1):
-            for i in range(x0, x1):
-                ldepth[(j - y0) * ts + i - x0] = depth[j * stride + i]
+        for j in range(y0, y1):  # unsigned indices: contiguous copies, not gathers
+            src = np.uint64(j * stride + x0)
+            dst = np.uint64((j - y0) * ts)
+            for u in range(np.uint64(x1 - x0)):
+                ldepth[dst + u] = depth[src + u]
         for e in range(e_start, e_end):
             s = items[e]
             (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
@@ -289,7 +303,8 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
             ilo = max(x0, (min(X0, X1, X2) + FIX - 1) >> 8)
             ihi = min(x1 - 1, max(X0, X1, X2) >> 8)
             if ihi - ilo < SMALL:
-                # narrow box: test every pixel (no divisions)
+                # narrow box: test every pixel of the row (no divisions), a multiple of
+                # LANES of them as in _raster_span
                 for j in range(jlo, jhi + 1):
                     r1 = B1 * j + C1
                     r2 = B2 * j + C2
@@ -297,19 +312,19 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                     e0 = A0 * ilo + B0 * j + C0
                     e1 = A1 * ilo + r1
                     e2 = A2 * ilo + r2
-                    base = (j - y0) * ts - x0
-                    for i in range(ilo, ihi + 1):
-                        if (e0 | e1 | e2) >= 0:
-                            z = min(max(zc + np.float64(i) * zx, zlo), zhi)
-                            zf = np.float32(z)
-                            p = np.uint64(base + i)
-                            d = ldepth[p]
-                            if _depth_pass(func, zf, d):
-                                lvis[p] = e
-                                ldepth[p] = zf if write else d
-                        e0 += A0
-                        e1 += A1
-                        e2 += A2
+                    p0 = np.uint64((j - y0) * ts + ilo - x0)
+                    w = np.uint64(max(ihi - ilo + 1, 0))
+                    for u in range((w + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1)):
+                        du = np.int64(u)
+                        z = min(max(zc + np.float64(ilo + du) * zx, zlo), zhi)
+                        zf = np.float32(z)
+                        p = p0 + u
+                        d = ldepth[p]
+                        v = lvis[p]
+                        inside = ((e0 + A0 * du) | (e1 + A1 * du) | (e2 + A2 * du)) >= 0
+                        ok = (u < w) & inside & _depth_pass(func, zf, d)
+                        lvis[p] = e if ok else v
+                        ldepth[p] = zf if (ok & write) else d
                 continue
             # |1/A| for the span estimates (0 when A == 0: that edge needs none), written
             # out rather than a helper: ~60 ms of compile saved
@@ -330,12 +345,14 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                              func, write, e)
         if write:
             for j in range(y0, y1):
-                for i in range(x0, x1):
-                    depth[j * stride + i] = ldepth[(j - y0) * ts + i - x0]
+                src = np.uint64((j - y0) * ts)
+                dst = np.uint64(j * stride + x0)
+                for u in range(np.uint64(x1 - x0)):
+                    depth[dst + u] = ldepth[src + u]
         n = 0
-        for p in range(ts * ts):
-            e = lvis[p]
-            vis[vbase + p] = e
+        for u in range(np.uint64(ts * ts)):
+            e = lvis[u]
+            vis[np.uint64(vbase) + u] = e
             n += e >= 0
         tile_count[k] = n
 
