@@ -228,9 +228,9 @@ class Renderer:
             clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False)[1]
         tris = mesh.triangles
 
-        self.target.clear_depth(1.0)
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
-                         cull=cull, indices_checked=True)  # a Mesh checks its indices
+                         cull=cull, indices_checked=True,  # a Mesh checks its indices
+                         clear_depth=1.0)
         del clip  # (V, 4) float64: not needed past the rasterizer, freed before lighting
         scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target)
         # Everything per pixel is computed on first use, from the visibility buffer: the

@@ -454,3 +454,38 @@ def test_visibility_then_fragments_equals_rasterize():
     assert v.count == len(a) == len(b) > 0
     for x, y in zip((a.pixel, a.tri, a.bary, a.depth), (b.pixel, b.tri, b.bary, b.depth), strict=True):
         np.testing.assert_array_equal(x, y)
+
+
+@pytest.mark.parametrize("write", [True, False])
+@pytest.mark.parametrize("viewport", [None, (7, 5, 70, 50)])
+@pytest.mark.parametrize("value", [1.0, 0.6, -3.0])
+def test_visibility_clear_depth_equals_clearing_first(write, viewport, value):
+    """clear_depth= (done inside the visibility pass when the viewport is the whole target)
+    gives the depth and winners of target.clear_depth() then visibility(), tiles without
+    triangles included; the buffer held something else before."""
+    from phong.raster import visibility
+
+    rng = np.random.default_rng(5)
+    n = 30  # small triangles in the left part: many tiles get none
+    c = np.c_[rng.uniform(-1, 0, (n, 2)), rng.uniform(-0.9, 0.9, n)]
+    clip = np.c_[(c[:, None] + rng.normal(0, 0.15, (n, 3, 3))).reshape(-1, 3), np.ones(3 * n)]
+    tris = np.arange(3 * n).reshape(n, 3)
+    out = []
+    for fused in (False, True):
+        t = RasterTarget(100, 70)
+        t.depth[...] = np.linspace(0, 0.5, t.depth.size, dtype=np.float32).reshape(t.depth.shape)
+        if fused:
+            v = visibility(t, clip, tris, viewport, depth_write=write, clear_depth=value)
+        else:
+            t.clear_depth(value)
+            v = visibility(t, clip, tris, viewport, depth_write=write)
+        out.append((t.depth.copy(), v.fragments()))
+    (d0, f0), (d1, f1) = out
+    np.testing.assert_array_equal(d1, d0)
+    assert (len(f0) > 0) == (value > 0)  # a clear depth of 0 (clamped) hides everything
+    assert (d0 != np.float32(min(max(value, 0), 1))).any() == (write and len(f0) > 0)
+    for x, y in zip((f0.pixel, f0.tri, f0.bary, f0.depth), (f1.pixel, f1.tri, f1.bary, f1.depth),
+                    strict=True):
+        np.testing.assert_array_equal(x, y)
+    with pytest.raises(ValueError, match="finite"):
+        visibility(RasterTarget(8, 8), clip, tris, clear_depth=float("nan"))

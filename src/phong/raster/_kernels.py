@@ -256,14 +256,18 @@ def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, func, write, 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
-                 depth, vis, func, write, zlo, zhi, tiles, tile_count):
+                 depth, vis, func, write, zlo, zhi, clear, tiles, tile_count):
     """Visibility pass over the tiles listed in tiles (one thread's share).
 
     Per tile: triangles in submission order, exact coverage, early depth test. vis is
     tile-major (tile k owns vis[k·ts², (k+1)·ts²)) and gets the bin entry index of the
     last passing fragment (-1 = none); depth (flat H·W, row-major) is updated if write.
-    tile_count[k] = pixels written in tile k.
+    clear >= 0: the depth buffer counts as cleared to that value (np.float32 of it), which
+    every listed tile writes, with or without triangles: a separate clear would write the
+    buffer once more and this pass read it back. tile_count[k] = pixels written in tile k.
     """
+    clearing = clear >= 0.0
+    zclear = np.float32(clear)
     # LANES of padding: the last block of a span may run past the tile's last pixel
     ldepth = np.empty(ts * ts + LANES, np.float32)
     lvis = np.empty(ts * ts + LANES, np.int32)
@@ -271,9 +275,6 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         k = tiles[q]
         e_start = tile_start[k]
         e_end = tile_start[k + 1]
-        if e_start == e_end:
-            tile_count[k] = 0
-            continue
         # _tile_rect written out: the image kernels call it with a read-only region, this
         # kernel with a writable one, so calling it here compiled it twice (~0.13 s)
         ty = k // ntx
@@ -281,15 +282,27 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         y0 = region[1] + ty * ts
         x1 = min(x0 + ts, region[2])
         y1 = min(y0 + ts, region[3])
+        if e_start == e_end:
+            tile_count[k] = 0
+            if clearing:
+                for j in range(y0, y1):
+                    dst = np.uint64(j * stride + x0)
+                    for u in range(np.uint64(x1 - x0)):
+                        depth[dst + u] = zclear
+            continue
         # explicit loops, not slices: slicing costs seconds of compile time
         vbase = k * ts * ts
         for p in range(ts * ts):
             lvis[p] = -1
-        for j in range(y0, y1):  # unsigned indices: contiguous copies, not gathers
-            src = np.uint64(j * stride + x0)
-            dst = np.uint64((j - y0) * ts)
-            for u in range(np.uint64(x1 - x0)):
-                ldepth[dst + u] = depth[src + u]
+        if clearing:
+            for u in range(np.uint64(ts * ts)):
+                ldepth[u] = zclear
+        else:
+            for j in range(y0, y1):  # unsigned indices: contiguous copies, not gathers
+                src = np.uint64(j * stride + x0)
+                dst = np.uint64((j - y0) * ts)
+                for u in range(np.uint64(x1 - x0)):
+                    ldepth[dst + u] = depth[src + u]
         for e in range(e_start, e_end):
             s = items[e]
             (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
@@ -343,7 +356,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                 zc = za + np.float64(j) * zy
                 _raster_span(ldepth, lvis, (j - y0) * ts, x0, lo, hi, zc, zx, zlo, zhi,
                              func, write, e)
-        if write:
+        if write or clearing:
             for j in range(y0, y1):
                 src = np.uint64((j - y0) * ts)
                 dst = np.uint64(j * stride + x0)

@@ -222,10 +222,14 @@ def visibility(
     depth_write: bool = True,
     *,
     indices_checked: bool = False,
+    clear_depth: float | None = None,
 ) -> Visibility:
     """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
     the winner of every pixel recorded; resolving them is left to the caller.
-    ``indices_checked``: the caller guarantees 0 <= triangles < V (a phong Mesh does)."""
+    ``indices_checked``: the caller guarantees 0 <= triangles < V (a phong Mesh does).
+    ``clear_depth``: clear the depth buffer to this value first, as
+    ``target.clear_depth`` does (when the viewport is the whole target, within the
+    visibility pass itself: the buffer is written once, not cleared then read)."""
     if viewport is None and isinstance(target, RasterTarget):
         viewport = (0, 0, target.width, target.height)
     clip, tris, (vx, vy, vw, vh), (zn, zf) = _check_inputs(
@@ -246,6 +250,12 @@ def visibility(
     kx = 1.0 + 2.0 * GUARD_BAND / vw
     ky = 1.0 + 2.0 * GUARD_BAND / vh
     zlo, zhi = min(zn, zf), max(zn, zf)
+    clear = -1.0  # the visibility pass clears the depth buffer (>= 0) or reads it (< 0)
+    if clear_depth is not None:
+        if tuple(int(v) for v in region) == (0, 0, W, H) and T > 0:
+            clear = target.checked_clear(clear_depth)
+        else:
+            target.clear_depth(clear_depth)
 
     # 1-2. vertices, then triangle classification / setup
     # room for clipped vertices after the input ones (grown when a frame needs more)
@@ -322,10 +332,12 @@ def visibility(
     vis = target.reuse("vis", (ntiles * TILE * TILE,), np.int32)
     tile_count = np.zeros(ntiles, np.int64)
     per_tile = np.diff(tile_start)
-    busy = np.flatnonzero(per_tile)
-    parts = interleave(busy, threads if len(items) >= 64 else 1)
+    # the tiles with triangles (and, when clearing, the others)
+    busy = np.arange(ntiles, dtype=np.int64) if clear >= 0.0 else np.flatnonzero(per_tile)
+    work = len(items) + (ntiles if clear >= 0.0 else 0)
+    parts = interleave(busy, threads if work >= 64 else 1)
     run_parts(raster_tiles, [(tris_all, verts_all, tile_start, items, region, TILE,
-                              ntx, W, depth, vis, func, write, zlo, zhi, p, tile_count)
+                              ntx, W, depth, vis, func, write, zlo, zhi, clear, p, tile_count)
                              for p in parts])
 
     return Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,

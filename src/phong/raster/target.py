@@ -34,10 +34,15 @@ class RasterTarget:
 
     def clear_depth(self, value: float = 1.0) -> None:
         """Fill the depth buffer with value (GL clamps the clear depth to [0, 1])."""
+        fill(self.depth, np.float32(self.checked_clear(value)))
+
+    @staticmethod
+    def checked_clear(value: float) -> float:
+        """A clear depth as GL takes it: finite, clamped to [0, 1]."""
         v = float(value)
         if not np.isfinite(v):
             raise ValueError(f"clear depth must be finite, got {value!r}")
-        fill(self.depth, np.float32(min(max(v, 0.0), 1.0)))
+        return min(max(v, 0.0), 1.0)
 
     def scratch(self, name: str, shape: tuple[int, ...], dtype: type) -> np.ndarray:
         """An uninitialised C-contiguous array of shape, reusing a buffer of that name."""
