@@ -11,14 +11,16 @@ from phong.raster import RasterTarget, rasterize
 
 
 def _render(shading):
-    # 24x32 with 500 triangles: fewer covered pixels than 4 vertices each, so Gouraud
-    # takes the path that finds the used vertices (mark_visible) too
-    r = Renderer(32, 24)
+    # 500 triangles at 32x24: fewer covered pixels than 4 vertices each, so Gouraud finds
+    # the vertices of triangles that won a pixel (mark_visible); at 96x96 it lights those
+    # of every drawn triangle (mark_drawn)
     cam = Camera.look_at((0, 0, 3.2), (0, 0, 0), fovy=40, near=1, far=10)
-    frame = r.render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))], Material(),
-                     camera=cam, shading=shading, terms=False, cull="back")
-    assert frame.rgba8.shape == (24, 32, 4)
-    assert frame.color.shape == (24, 32, 4)
+    for w, h in ((32, 24), (96, 96)):
+        frame = Renderer(w, h).render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))],
+                                      Material(), camera=cam, shading=shading, terms=False,
+                                      cull="back")
+        assert frame.rgba8.shape == (h, w, 4)
+        assert frame.color.shape == (h, w, 4)
 
 
 @pytest.mark.parametrize("work", ["gouraud", "flat", "phong"])

@@ -16,10 +16,11 @@ background included, without per-fragment arrays. Where the colour comes from:
 Every value is the one the Fragments path (``phong._resolve`` rows and
 :func:`phong.lighting.shade`) gives, bit for bit: both use the same functions.
 
-An RGBA8 image of flat or Gouraud colours (the common case) is drawn in packed 32-bit
-pixels, each run's pixels in blocks of ``LANES`` that LLVM vectorises however short the
-run (``_rgba8_tile``); tiles with a clipped winner, the float image and Phong go run by
-run, through per-run arrays of weights and colours.
+An RGBA8 image of flat or Gouraud colours (the common case) is drawn by its own kernel,
+``packed_tiles``, in packed 32-bit pixels, each run's pixels in blocks of ``LANES`` that
+LLVM vectorises however short the run (``_rgba8_tile``); tiles with a clipped winner, the
+float image and Phong go run by run (``image_tiles``, ``lit_tiles``), through per-run
+arrays of weights and colours.
 """
 
 from __future__ import annotations
@@ -132,94 +133,12 @@ def _pack(r, g, b, a):
 
 
 @helper
-def _rgba8_tile(mode, attr, tris, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V, stris,
-                verts, sweight, sorig, items, vis, tab, done, front_facing, bg32, out32, rowbuf):
-    """One tile of flat or Gouraud colours (one colour set) straight to packed RGBA8, each
-    value the run path's bit for bit. Per run of pixels won by one entry, Gouraud pixels
-    go in blocks of LANES, every lane computed: a block past the run's end writes pixels
-    of rowbuf that later runs overwrite, and in exchange the block loop is vectorised for
-    the short runs that dominate (3 pixels a run at 100k triangles). A row is assembled in
-    rowbuf, then copied out. Returns False at the first clipped winner: the caller then
-    draws the whole tile run by run."""
+def _fill_rows(out32, x0, x1, y0, y1, H, px):
+    """Pixels [x0, x1) × [y0, y1) (GL rows) of the packed image ← px."""
     for j in range(y0, y1):
-        fj = np.float64(j)
-        base = vbase + (j - y0) * ts - x0
-        i = x0
-        while i < x1:
-            e = np.int64(vis[base + i])
-            i_end = i + 1
-            while i_end < x1 and vis[base + i_end] == e:
-                i_end += 1
-            lo, hi = np.uint64(i - x0), np.uint64(i_end - x0)
-            if e < 0:
-                for u in range(lo, hi):
-                    rowbuf[u] = bg32
-                i = i_end
-                continue
-            st = items[e]  # unclipped: setup triangle st is input triangle st
-            if st >= T:
-                return False
-            t = np.int64(st)
-            if mode == PER_TRIANGLE:
-                px = _pack(unit_to_u8(attr[t, 0]), unit_to_u8(attr[t, 1]),
-                           unit_to_u8(attr[t, 2]), unit_to_u8(attr[t, 3]))
-                for u in range(lo, hi):
-                    rowbuf[u] = px
-                i = i_end
-                continue
-            le = e - e_start
-            if not done[le]:
-                _entry_edges(st, stris, verts, tab, le)  # as _image_entry calls it: compiled once
-                done[le] = True
-            e1r = tab[le, 1] * fj + tab[le, 2]
-            e2r = tab[le, 4] * fj + tab[le, 5]
-            a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
-            w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
-            swapped = tab[le, 9] != 0.0
-            off = V if (two_side and not front_facing[t]) else 0
-            i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
-            r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
-            g0, g1, g2 = attr[i0, 1], attr[i1, 1], attr[i2, 1]
-            c0, c1, c2 = attr[i0, 2], attr[i1, 2], attr[i2, 2]
-            d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
-            for blk in range((hi - lo + np.uint64(LANES - 1)) // np.uint64(LANES)):
-                for lane in range(LANES):
-                    u = lo + blk * np.uint64(LANES) + np.uint64(lane)
-                    fi = np.float64(u) + np.float64(x0)
-                    p0, p1, p2 = screen_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2)
-                    b0 = np.float32(p0)
-                    b1 = np.float32(p2) if swapped else np.float32(p1)
-                    b2 = np.float32(p1) if swapped else np.float32(p2)
-                    rowbuf[u] = _pack(
-                        unit_to_u8(_lerp_color(b0, b1, b2, r0, r1, r2, r0, r1, r2, False)),
-                        unit_to_u8(_lerp_color(b0, b1, b2, g0, g1, g2, g0, g1, g2, False)),
-                        unit_to_u8(_lerp_color(b0, b1, b2, c0, c1, c2, c0, c1, c2, False)),
-                        unit_to_u8(_lerp_color(b0, b1, b2, d0, d1, d2, d0, d1, d2, False)))
-            i = i_end
         row8 = np.uint64(H - 1 - j)
-        for u in range(np.uint64(x1 - x0)):
-            out32[row8, np.uint64(x0) + u] = rowbuf[u]
-    return True
-
-
-@njit(cache=True, inline="always")
-def _rgba8_given(sh, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V, stris, verts,
-                 sweight, sorig, items, vis, tab, done, front_facing, bg32, out32, rowbuf):
-    """_rgba8_tile for colours given per vertex (one set: no separate specular) or per
-    triangle; False (nothing to show for it) otherwise."""
-    mode, attr, tris = sh
-    if mode == INTERPOLATE and attr.shape[1] != 4:
-        return False
-    return _rgba8_tile(mode, attr, tris, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V,
-                       stris, verts, sweight, sorig, items, vis, tab, done, front_facing, bg32,
-                       out32, rowbuf)
-
-
-@njit(cache=True, inline="always")
-def _rgba8_lit(sh, two_side, vbase, x0, x1, y0, y1, e_start, ts, H, T, V, stris, verts,
-               sweight, sorig, items, vis, tab, done, front_facing, bg32, out32, rowbuf):
-    """Phong goes run by run (the lighting per pixel dominates)."""
-    return False
+        for u in range(np.uint64(x0), np.uint64(x1)):
+            out32[row8, u] = px
 
 
 @njit(cache=True, inline="always")
@@ -259,21 +178,18 @@ def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 @njit(cache=True, inline="always")
-def _tiles(colors, rgba8, sh, weights, two_side_offset, T, V, stris, verts, sweight, sorig,
+def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, sorig,
            tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing,
            bg, out_color, out32):
     """Every pixel of the listed tiles: its winner's colour, or ``bg`` where nothing was
     drawn, into out_color (H·W, 4) float32 (GL order, row 0 = bottom) and/or out32 (H, W)
-    uint32, RGBA8 packed (row 0 = top); an output with no rows is skipped. A tile goes through
-    rgba8(sh, ...) when only RGBA8 is wanted and it takes the tile, else run by run
-    through colors(sh, ...). weights: colors() reads the run's weights (a colour per
+    uint32, RGBA8 packed (row 0 = top); an output with no rows is skipped. Colours come run
+    by run from colors(sh, ...). weights: colors() reads the run's weights (a colour per
     triangle does not); two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
     write_8 = out32.shape[0] > 0
     tab = np.empty((max(max_entries, 1), 24))
     done = np.empty(max(max_entries, 1), np.bool_)
-    packed = write_8 and not write_f
-    rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a block's overrun
     wb = np.empty((3, ts), np.float32)  # one run's weights
     rowf = np.empty((ts, 4), np.float32)  # and colours
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
@@ -287,19 +203,13 @@ def _tiles(colors, rgba8, sh, weights, two_side_offset, T, V, stris, verts, swei
             done[le] = False
         vbase = k * ts * ts
         if ne == 0:
+            if write_8:
+                _fill_rows(out32, x0, x1, y0, y1, H, bg32)
             for j in range(y0, y1):
-                if write_8:
-                    row8 = H - 1 - j
-                    for i in range(x0, x1):
-                        out32[row8, i] = bg32
                 if write_f:
                     for i in range(j * W + x0, j * W + x1):
                         out_color[i, 0], out_color[i, 1] = bg0, bg1
                         out_color[i, 2], out_color[i, 3] = bg2, bg3
-            continue
-        if packed and rgba8(sh, two_side_offset, vbase, x0, x1, y0, y1, e_start, ts, H, T, V,
-                            stris, verts, sweight, sorig, items, vis, tab, done, front_facing,
-                            bg32, out32, rowbuf):
             continue
         for j in range(y0, y1):
             row8 = H - 1 - j
@@ -375,10 +285,98 @@ def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 out32):
     """Flat and Gouraud images (mode INTERPOLATE or PER_TRIANGLE; see _tiles). flags[1]:
     two-sided lighting (back faces read the back copy of the vertex colours)."""
-    _tiles(_colors_given, _rgba8_given, (mode, attr, tris), mode != PER_TRIANGLE,
+    _tiles(_colors_given, (mode, attr), mode != PER_TRIANGLE,
            mode == INTERPOLATE and flags[1], T, V, stris, verts,
            sweight, sorig, tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles,
            tris, front_facing, bg, out_color, out32)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
+                 vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out32, left):
+    """The RGBA8 image of flat or Gouraud colours (one colour set) of the listed tiles, as
+    packed 32-bit pixels, each value the run path's bit for bit; left[k] = True for a tile
+    it leaves to image_tiles (it has a clipped winner).
+
+    Per run of pixels won by one entry, the Gouraud loop runs to a multiple of LANES: the
+    lanes past the run's end write pixels of rowbuf that later runs overwrite, and in
+    exchange LLVM vectorises the loop with no scalar remainder, for the short runs that
+    dominate (3 pixels a run at 100k triangles). A row is assembled in rowbuf, then copied
+    out. A kernel of its own, with no helper of its own: a first image compiles only this.
+    """
+    tab = np.empty((max(max_entries, 1), 24))
+    done = np.empty(max(max_entries, 1), np.bool_)
+    rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a block's overrun
+    bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
+    two_side = mode == INTERPOLATE and flags[1]
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        e_start = tile_start[k]
+        ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
+        if ne == 0:
+            _fill_rows(out32, x0, x1, y0, y1, H, bg32)
+            continue
+        for le in range(ne):
+            done[le] = False
+        vbase = k * ts * ts
+        for j in range(y0, y1):
+            fj = np.float64(j)
+            base = vbase + (j - y0) * ts - x0
+            i = x0
+            while i < x1:
+                e = np.int64(vis[base + i])
+                i_end = i + 1
+                while i_end < x1 and vis[base + i_end] == e:
+                    i_end += 1
+                lo, hi = np.uint64(i - x0), np.uint64(i_end - x0)
+                i = i_end
+                if e < 0:
+                    for u in range(lo, hi):
+                        rowbuf[u] = bg32
+                    continue
+                st = items[e]  # unclipped: setup triangle st is input triangle st
+                if st >= T:
+                    left[k] = True
+                    break
+                t = np.int64(st)
+                if mode == PER_TRIANGLE:
+                    px = _pack(unit_to_u8(attr[t, 0]), unit_to_u8(attr[t, 1]),
+                               unit_to_u8(attr[t, 2]), unit_to_u8(attr[t, 3]))
+                    for u in range(lo, hi):
+                        rowbuf[u] = px
+                    continue
+                le = e - e_start
+                if not done[le]:
+                    _entry_edges(st, stris, verts, tab, le)  # as _image_entry calls it
+                    done[le] = True
+                e1r = tab[le, 1] * fj + tab[le, 2]
+                e2r = tab[le, 4] * fj + tab[le, 5]
+                a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
+                w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
+                swapped = tab[le, 9] != 0.0
+                off = V if (two_side and not front_facing[t]) else 0
+                i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
+                r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
+                g0, g1, g2 = attr[i0, 1], attr[i1, 1], attr[i2, 1]
+                c0, c1, c2 = attr[i0, 2], attr[i1, 2], attr[i2, 2]
+                d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
+                for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))):
+                    fi = np.float64(u) + np.float64(x0)
+                    p0, p1, p2 = screen_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2)
+                    b0 = np.float32(p0)
+                    b1 = np.float32(p2) if swapped else np.float32(p1)
+                    b2 = np.float32(p1) if swapped else np.float32(p2)
+                    rowbuf[u] = _pack(
+                        unit_to_u8(_lerp_color(b0, b1, b2, r0, r1, r2, r0, r1, r2, False)),
+                        unit_to_u8(_lerp_color(b0, b1, b2, g0, g1, g2, g0, g1, g2, False)),
+                        unit_to_u8(_lerp_color(b0, b1, b2, c0, c1, c2, c0, c1, c2, False)),
+                        unit_to_u8(_lerp_color(b0, b1, b2, d0, d1, d2, d0, d1, d2, False)))
+            if left[k]:
+                break
+            row8 = np.uint64(H - 1 - j)
+            for u in range(np.uint64(x1 - x0)):
+                out32[row8, np.uint64(x0) + u] = rowbuf[u]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -387,7 +385,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
               back_mat, a_s, flags, bg, out_color, out32):
     """Phong images: lit per pixel (see _tiles and _colors_lit); flags: local_viewer,
     two_side, separate, blinn."""
-    _tiles(_colors_lit, _rgba8_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
+    _tiles(_colors_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
            True, False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
            W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color, out32)
 
@@ -454,6 +452,15 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
     outs = (ro(np.asarray(ip.background, np.float32)),
             _NO_COLOR if out_color is None else out_color,
             _NO_RGBA8 if out_rgba8 is None else _packed(out_rgba8))
+    if out_color is None and out_rgba8 is not None and ip.mode != LIGHT and (
+            ip.mode == PER_TRIANGLE or ip.attr.shape[1] == 4):
+        colours = (np.int64(ip.mode),) + mesh + (
+            ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags), outs[0], outs[2])
+        left = np.zeros(ntiles, np.bool_)
+        run_parts(packed_tiles, [args + (p,) + colours + (left,) for p in parts])
+        if not left.any():
+            return
+        parts = interleave(np.flatnonzero(left), len(parts))
     if ip.mode == LIGHT:
         kernel = lit_tiles
         rest = mesh + (_f32(ip.P_eye, 3), _f32(ip.N_eye, 3), ro(ip.lights), ro(ip.front_mat),
