@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
+from numba.cpython.unsafe.numbers import trailing_zeros
 
 from phong._jit import helper
 from phong._resolve import clamp01, lerp3, pixel_weights, screen_weights, to_u8, unit_lerp3, unit_to_u8
@@ -320,17 +321,21 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
         for le in range(ne):
             done[le] = False
         vbase = k * ts * ts
+        nx = np.uint64(x1 - x0)
         for j in range(y0, y1):
             fj = np.float64(j)
-            base = vbase + (j - y0) * ts - x0
-            i = x0
-            while i < x1:
-                e = np.int64(vis[base + i])
-                i_end = i + 1
-                while i_end < x1 and vis[base + i_end] == e:
-                    i_end += 1
-                lo, hi = np.uint64(i - x0), np.uint64(i_end - x0)
-                i = i_end
+            rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
+            # bit u set: a run starts at pixel u >= 1; bit nx (<= TILE < 64) ends the last. Runs are
+            # then found by counting zeros (one vectorised pass over the row, not a
+            # mispredicted loop exit a run)
+            starts = np.uint64(1) << nx
+            for u in range(np.uint64(1), nx):
+                starts |= np.uint64(vis[rb + u] != vis[rb + u - np.uint64(1)]) << u
+            hi = np.uint64(0)
+            while hi < nx:  # the run [lo, hi) of row pixels
+                lo = hi
+                hi = lo + np.uint64(1) + np.uint64(trailing_zeros(starts >> (lo + np.uint64(1))))
+                e = np.int64(vis[rb + lo])
                 if e < 0:
                     for u in range(lo, hi):
                         rowbuf[u] = bg32
