@@ -133,6 +133,24 @@ def _pack(r, g, b, a):
                      | (np.uint64(a) << np.uint64(24)))
 
 
+@njit(cache=True, inline="always")
+def _run_starts(vis, rb, nx):
+    """Bit u set where a run of one winner starts in the tile row vis[rb : rb + nx] (u >= 1),
+    and bit nx (<= TILE < 64) past the last: one vectorised pass over the row, after
+    which runs are found by counting zeros (see _run_end), not by a scan loop whose exit
+    mispredicts once a run."""
+    starts = np.uint64(1) << nx
+    for u in range(np.uint64(1), nx):
+        starts |= np.uint64(vis[rb + u] != vis[rb + u - np.uint64(1)]) << u
+    return starts
+
+
+@helper
+def _run_end(starts, lo):
+    """The end (exclusive) of the run that starts at row pixel lo (see _run_starts)."""
+    return lo + np.uint64(1) + np.uint64(trailing_zeros(starts >> (lo + np.uint64(1))))
+
+
 @helper
 def _fill_rows(out32, x0, x1, y0, y1, H, px):
     """Pixels [x0, x1) × [y0, y1) (GL rows) of the packed image ← px."""
@@ -212,17 +230,18 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                         out_color[i, 0], out_color[i, 1] = bg0, bg1
                         out_color[i, 2], out_color[i, 3] = bg2, bg3
             continue
+        nx = np.uint64(x1 - x0)
         for j in range(y0, y1):
             row8 = H - 1 - j
             base = vbase + (j - y0) * ts - x0
             fj = np.float64(j)
-            i = x0
-            while i < x1:
+            starts = _run_starts(vis, np.uint64(vbase + (j - y0) * ts), nx)
+            i_end = x0
+            while i_end < x1:
                 # a run of pixels won by the same entry (or by none: e = -1)
+                i = i_end
+                i_end = x0 + np.int64(_run_end(starts, np.uint64(i - x0)))
                 e = np.int64(vis[base + i])
-                i_end = i + 1
-                while i_end < x1 and vis[base + i_end] == e:
-                    i_end += 1
                 n_run = i_end - i
                 if e < 0:
                     for u in range(n_run):
@@ -277,7 +296,6 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                     for u in range(n_run):
                         out32[row8, i + u] = _pack(unit_to_u8(rowf[u, 0]), unit_to_u8(rowf[u, 1]),
                                                    unit_to_u8(rowf[u, 2]), unit_to_u8(rowf[u, 3]))
-                i = i_end
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -325,16 +343,11 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
         for j in range(y0, y1):
             fj = np.float64(j)
             rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
-            # bit u set: a run starts at pixel u >= 1; bit nx (<= TILE < 64) ends the last. Runs are
-            # then found by counting zeros (one vectorised pass over the row, not a
-            # mispredicted loop exit a run)
-            starts = np.uint64(1) << nx
-            for u in range(np.uint64(1), nx):
-                starts |= np.uint64(vis[rb + u] != vis[rb + u - np.uint64(1)]) << u
+            starts = _run_starts(vis, rb, nx)
             hi = np.uint64(0)
             while hi < nx:  # the run [lo, hi) of row pixels
                 lo = hi
-                hi = lo + np.uint64(1) + np.uint64(trailing_zeros(starts >> (lo + np.uint64(1))))
+                hi = _run_end(starts, lo)
                 e = np.int64(vis[rb + lo])
                 if e < 0:
                     for u in range(lo, hi):
