@@ -321,11 +321,12 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     lanes past the run's end write pixels of rowbuf that later runs overwrite, and in
     exchange LLVM vectorises the loop with no scalar remainder, for the short runs that
     dominate (3 pixels a run at 100k triangles). A row is assembled in rowbuf, then copied
-    out. A kernel of its own, with no helper of its own: a first image compiles only this.
+    out. A kernel of its own: of the image kernels, a first Gouraud or flat image
+    compiles only this one.
     """
     tab = np.empty((max(max_entries, 1), 24))
     done = np.empty(max(max_entries, 1), np.bool_)
-    rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a block's overrun
+    rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     two_side = mode == INTERPOLATE and flags[1]
     for q in range(tiles.shape[0]):
