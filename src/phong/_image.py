@@ -17,8 +17,8 @@ Every value is the one the Fragments path (``phong._resolve`` rows and
 :func:`phong.lighting.shade`) gives, bit for bit: both use the same functions.
 
 An RGBA8 image of flat or Gouraud colours (the common case) is drawn by its own kernel,
-``packed_tiles``, in packed 32-bit pixels, each run's pixels in blocks of ``LANES`` that
-LLVM vectorises however short the run (``_rgba8_tile``); tiles with a clipped winner, the
+``packed_tiles``, in packed 32-bit pixels, each run's loop run to a multiple of ``LANES``
+pixels so that LLVM vectorises it however short the run; tiles with a clipped winner, the
 float image and Phong go run by run (``image_tiles``, ``lit_tiles``), through per-run
 arrays of weights and colours.
 """
@@ -32,7 +32,7 @@ from numba import njit
 from numba.cpython.unsafe.numbers import trailing_zeros
 
 from phong._jit import helper
-from phong._resolve import clamp01, lerp3, pixel_weights, screen_weights, to_u8, unit_lerp3, unit_to_u8
+from phong._resolve import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
 from phong._threads import interleave, n_threads, ro, run_parts, shares
 from phong.lighting import color_channel, shade_point
 from phong.raster._kernels import _entry_edges, _entry_setup, _tile_rect
@@ -113,7 +113,7 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
             rowf[u, c] = _lerp_color(b0, b1, b2, p0[c], p1[c], p2[c], q0[c], q1[c], q2[c], split)
 
 
-LANES = 8  # pixels per block of the RGBA8 runs: one AVX-512 vector of float64
+LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vector of float64
 
 
 @njit(cache=True)
@@ -224,8 +224,8 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
         if ne == 0:
             if write_8:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
-            for j in range(y0, y1):
-                if write_f:
+            if write_f:
+                for j in range(y0, y1):
                     for i in range(j * W + x0, j * W + x1):
                         out_color[i, 0], out_color[i, 1] = bg0, bg1
                         out_color[i, 2], out_color[i, 3] = bg2, bg3
@@ -270,15 +270,12 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                             wb[0, u], wb[1, u], wb[2, u] = pixel_weights(
                                 e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                 m00, m01, m02, m10, m11, m12, m20, m21, m22)
-                    else:  # the same, for a map that only permutes (see pixel_weights)
-                        k1, k2 = (1, 2) if kind == 0.0 else (2, 1)
+                    else:  # the same, for a map that only permutes
+                        swapped = kind != 0.0
                         for u in range(n_run):
                             fi = np.float64(i + u)
-                            p0, p1, p2 = screen_weights(e1r + fi * a1, e2r + fi * a2, fa,
-                                                        w0, w1, w2)
-                            wb[0, u] = np.float32(p0)
-                            wb[k1, u] = np.float32(p1)
-                            wb[k2, u] = np.float32(p2)
+                            wb[0, u], wb[1, u], wb[2, u] = swapped_weights(
+                                e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2, swapped)
                     t = np.int64(tab[le, 14])
                     back = not front_facing[t]
                     off = V if (two_side_offset and back) else 0
@@ -382,10 +379,8 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                 d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
                 for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))):
                     fi = np.float64(u) + np.float64(x0)
-                    p0, p1, p2 = screen_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2)
-                    b0 = np.float32(p0)
-                    b1 = np.float32(p2) if swapped else np.float32(p1)
-                    b2 = np.float32(p1) if swapped else np.float32(p2)
+                    b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                                                 swapped)
                     rowbuf[u] = _pack(
                         unit_to_u8(_lerp_color(b0, b1, b2, r0, r1, r2, r0, r1, r2, False)),
                         unit_to_u8(_lerp_color(b0, b1, b2, g0, g1, g2, g0, g1, g2, False)),
@@ -434,7 +429,7 @@ class ImageInputs:
 
 
 _NO_COLOR = np.empty((0, 4), np.float32)
-_NO_RGBA8 = np.empty((0, 0), np.uint32)
+_NO_PACKED = np.empty((0, 0), np.uint32)  # no RGBA8 output (packed: see _packed)
 _PARALLEL_PIXELS = 1 << 13  # image pixels from which draw() splits the tiles over threads
 
 
@@ -470,7 +465,7 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
             ro(np.ascontiguousarray(ip.front_facing, dtype=np.bool_)))
     outs = (ro(np.asarray(ip.background, np.float32)),
             _NO_COLOR if out_color is None else out_color,
-            _NO_RGBA8 if out_rgba8 is None else _packed(out_rgba8))
+            _NO_PACKED if out_rgba8 is None else _packed(out_rgba8))
     if out_color is None and out_rgba8 is not None and ip.mode != LIGHT and (
             ip.mode == PER_TRIANGLE or ip.attr.shape[1] == 4):
         colours = (np.int64(ip.mode),) + mesh + (

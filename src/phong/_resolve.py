@@ -45,6 +45,17 @@ def pixel_weights(e1, e2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12, m20, m21
 
 
 @helper
+def swapped_weights(e1, e2, fa, w0, w1, w2, swapped):
+    """float32 weights of the original vertices of an unclipped triangle: its screen
+    weights, vertices 1 and 2 exchanged if setup swapped them. Bit for bit pixel_weights
+    with a map that only permutes (x·1 + y·0 + z·0 = x)."""
+    p0, p1, p2 = screen_weights(e1, e2, fa, w0, w1, w2)
+    b1 = np.float32(p2) if swapped else np.float32(p1)
+    b2 = np.float32(p1) if swapped else np.float32(p2)
+    return np.float32(p0), b1, b2
+
+
+@helper
 def lerp3(b0, b1, b2, x0, x1, x2):
     """b0·x0 + b1·x1 + b2·x2 in float32 (weights and attributes are float32)."""
     return b0 * x0 + b1 * x1 + b2 * x2

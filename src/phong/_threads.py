@@ -20,7 +20,6 @@ __all__ = ["n_threads", "run_parts", "ranges", "shares", "interleave", "ro", "fi
 _FILL_MIN = 1 << 21  # bytes below which one thread fills
 
 
-
 class _Worker:
     """A persistent thread that runs one task at a time, handed over through two locks:
     about 18 µs a round trip here, against 45 µs through a ThreadPoolExecutor (Future,

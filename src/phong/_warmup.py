@@ -139,7 +139,7 @@ def _ro(a: np.ndarray) -> np.ndarray:
 def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") -> None:
     """Compile (or load) the helper's kernels for ``work`` in order on empty inputs, calling
     report(kernel) after each."""
-    from phong import _image, _resolve, _vertex, lighting
+    from phong import _image, _resolve, lighting
     from phong.raster import _kernels
 
     i64, i32, f32, f64, b1, u8 = np.int64, np.int32, np.float32, np.float64, np.bool_, np.uint8
@@ -161,15 +161,9 @@ def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") 
             kernel(*vis_args, *mesh, r(0, 3, dtype=f32), r(0, 3, dtype=f32),
                    r(0, lighting._LIGHT_COLS), r(lighting._MAT_COLS), r(lighting._MAT_COLS),
                    r(4), r(4, dtype=b1), *outs)
-        elif kernel is _image.image_tiles:
-            kernel(*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), *outs)
         elif kernel is _image.packed_tiles:
             kernel(*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), outs[0],
                    outs[2], e(0, dtype=b1))
-        elif kernel is _vertex._normals:
-            kernel(r(0, 3), r(3, 3), e(0, 3, dtype=f32), 0, 0)
-        elif kernel is _image.mark_drawn:
-            kernel(r(0, dtype=np.int8), r(0, 3, dtype=i64), e(0, dtype=b1), 0, 0)
         elif kernel is _image.mark_visible:
             kernel(0, r(1, dtype=i64), r(0, dtype=i32), r(0, dtype=i64), r(0, dtype=i32), 32,
                    e(0, dtype=i64), r(0, dtype=i64), r(0, 3, dtype=i64), e(0, dtype=b1),

@@ -344,10 +344,10 @@ class _EyeSpace:
     Gouraud shading transforms only the vertices it lights (of visible triangles, or of
     those setup drew). A row has the same values either way."""
 
-    def __init__(self, mesh: Mesh, modelview: np.ndarray, normal_weights: str = "angle",
-                 P: np.ndarray | None = None) -> None:
+    def __init__(self, mesh: Mesh, modelview: np.ndarray, normal_weights: str = "angle") -> None:
         self.mesh, self.modelview, self.normal_weights = mesh, modelview, normal_weights
-        self._P, self._N = P, None
+        self._P: np.ndarray | None = None
+        self._N: np.ndarray | None = None
 
     @property
     def V(self) -> int:

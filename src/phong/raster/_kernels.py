@@ -317,7 +317,8 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
             ihi = min(x1 - 1, max(X0, X1, X2) >> 8)
             if ihi - ilo < SMALL:
                 # narrow box: test every pixel of the row (no divisions), a multiple of
-                # LANES of them as in _raster_span
+                # LANES of them as in _raster_span (its lane body written out again: an
+                # inline helper taking the tile buffers made both loops ~10x slower)
                 for j in range(jlo, jhi + 1):
                     r1 = B1 * j + C1
                     r2 = B2 * j + C2
