@@ -430,3 +430,57 @@ def test_spot_factor_zero_outside_the_cone(cutoff, exponent, d):
     outside = angle > cutoff + 1e-6
     assert np.all(s.spot[outside] == 0)
     assert np.all((s.spot >= 0) & (s.spot <= 1))
+
+
+# ---------------------------------------------------------------------------
+# The lane form (shade_lanes: a batch of points per call, the lights outer).
+
+
+def test_power_k_is_repeated_squaring_bit_for_bit():
+    from numba import njit
+
+    from phong.lighting import power_k
+
+    @njit
+    def call(x, k):
+        return power_k(x, k)
+
+    rng = np.random.default_rng(3)
+    for x in np.concatenate([[0.0, 1.0, 0.5, 1.0 + 2e-16], rng.uniform(0, 1.2, 40)]):
+        for k in range(256):
+            r, y, e = 1.0, float(x), k  # the textbook loop, in Python floats
+            while e:
+                if e & 1:
+                    r *= y
+                y *= y
+                e >>= 1
+            assert call(float(x), k) == r, (x, k)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(lights(), min_size=0, max_size=8), models, st.integers(1, 150),
+       st.integers(0, 2**32 - 1), st.booleans())
+def test_a_point_lit_in_a_batch_equals_it_lit_alone(ls, model, N, seed, per_point):
+    # Batches of LANE_MAX points share one call: no lane may see another's values, and a
+    # batch whose shininess is partly non-integral (x^m by pow) must not change the others.
+    rng = np.random.default_rng(seed)
+    P = rng.uniform(-3, 3, (N, 3))
+    n = rng.normal(size=(N, 3))
+    back = rng.uniform(size=N) < 0.4
+    if per_point:
+        m = rng.choice([0.0, 1.0, 32.0, 128.0, 7.25], N)
+        mat = Material(diffuse=rng.uniform(0, 1, (N, 4)), specular=(1, 1, 1, 1), shininess=m)
+        singles = [Material(diffuse=mat.diffuse[i], specular=(1, 1, 1, 1), shininess=m[i])
+                   for i in range(N)]
+    else:
+        mat = Material.plastic((0.8, 0.3, 0.2), shininess=17.0)
+        singles = [mat] * N
+    back_mat = Material(diffuse=(0.1, 0.9, 0.1, 1), specular=(1, 0, 0, 1), shininess=5.0)
+    whole = shade(P, n, ls, mat, model, back_material=None if per_point else back_mat,
+                  back_facing=back)
+    for i in rng.choice(N, min(N, 12), replace=False):
+        alone = shade(P[i:i + 1], n[i:i + 1], ls, singles[i], model,
+                      back_material=None if per_point else back_mat, back_facing=back[i:i + 1])
+        for name in ("color", "primary", "secondary", "ambient", "diffuse", "specular",
+                     "emission"):
+            np.testing.assert_array_equal(getattr(whole, name)[i], getattr(alone, name)[0])

@@ -11,7 +11,8 @@ background included, without per-fragment arrays. Where the colour comes from:
   triangles read the back copy of the vertex colours (rows V..2V−1).
 - ``PER_TRIANGLE`` (flat): one colour per triangle.
 - ``LIGHT`` (Phong): eye position and normal interpolated, n renormalized, lit per pixel
-  by :func:`phong.lighting.shade_point`, the function every lighting path calls.
+  by :func:`phong.lighting.shade_lanes` (a tile row at a time), the function every
+  lighting path calls.
 
 Every value is the one the Fragments path (``phong._resolve`` rows and
 :func:`phong.lighting.shade`) gives, bit for bit: both use the same functions.
@@ -34,7 +35,21 @@ from numba.cpython.unsafe.numbers import trailing_zeros
 from phong._jit import helper
 from phong._resolve import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
 from phong._threads import interleave, n_threads, ro, run_parts, shares
-from phong.lighting import color_channel, shade_point
+from phong.lighting import (
+    _A_ALPHA,
+    _A_AMB,
+    _A_DIF,
+    _A_EMI,
+    _A_SPE,
+    _MAT_COLS,
+    _N,
+    _P,
+    at,
+    color_channel,
+    lane_buffer,
+    orient_lanes,
+    shade_lanes,
+)
 from phong.raster._kernels import _entry_edges, _entry_setup, _tile_rect
 from phong.raster.core import TILE, Visibility
 
@@ -170,30 +185,6 @@ def _xyz(a, row):
 def _rgba(a, row, col):
     """a[row, col:col+4] as a tuple: the run's constants, loaded once."""
     return a[row, col], a[row, col + 1], a[row, col + 2], a[row, col + 3]
-
-
-@njit(cache=True, inline="always")
-def _colors_lit(sh, n_run, wb, rowf, t, back, i0, i1, i2):
-    """A run's colours lit per pixel: P and n interpolated, n renormalized, shade_point."""
-    P_eye, N_eye, lights, front_mat, back_mat, a_s, flags = sh
-    local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
-    # the run's vertex data, loaded once
-    P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
-    n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
-    for u in range(n_run):
-        b0, b1, b2 = wb[0, u], wb[1, u], wb[2, u]
-        px = np.float64(lerp3(b0, b1, b2, P0[0], P1[0], P2[0]))
-        py = np.float64(lerp3(b0, b1, b2, P0[1], P1[1], P2[1]))
-        pz = np.float64(lerp3(b0, b1, b2, P0[2], P1[2], P2[2]))
-        nx, ny, nz = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1], n1[2],
-                                n2[0], n2[1], n2[2])
-        (ar, ag, ab, dr, dg, db, sr, sg, sb, er, eg, eb, alpha) = shade_point(
-            px, py, pz, np.float64(nx), np.float64(ny), np.float64(nz), back,
-            lights, front_mat, back_mat, a_s, local_viewer, two_side, blinn)
-        rowf[u, 0] = color_channel(ar, dr, sr, er, separate)[0]
-        rowf[u, 1] = color_channel(ag, dg, sg, eg, separate)[0]
-        rowf[u, 2] = color_channel(ab, db, sb, eb, separate)[0]
-        rowf[u, 3] = clamp01(alpha)
 
 
 @njit(cache=True, inline="always")
@@ -397,11 +388,131 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
 def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
               vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
               back_mat, a_s, flags, bg, out_color, out32):
-    """Phong images: lit per pixel (see _tiles and _colors_lit); flags: local_viewer,
-    two_side, separate, blinn."""
-    _tiles(_colors_lit, (P_eye, N_eye, lights, front_mat, back_mat, a_s, flags),
-           True, False, T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
-           W, H, vis, max_entries, tiles, tris, front_facing, bg, out_color, out32)
+    """Phong images, lit per pixel, into out_color and/or out32 (as _tiles writes them).
+
+    A tile row at a time: each run of pixels won by one entry writes its pixels' P and
+    renormalized n into the lanes of a batch (the Gouraud loop's overrun trick: an
+    unclipped run's loop runs to a multiple of LANES, later runs overwrite the excess),
+    then one call of :func:`phong.lighting.shade_lanes` lights the whole row, the lights
+    in the outer loop, and a last pass clamps and packs. Lanes of background pixels are
+    lit too (garbage in, discarded). flags: local_viewer, two_side, separate, blinn.
+    """
+    local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
+    write_f = out_color.shape[0] > 0
+    write_8 = out32.shape[0] > 0
+    tab = np.empty((max(max_entries, 1), 24))
+    done = np.empty(max(max_entries, 1), np.bool_)
+    B = lane_buffer()  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
+    lit = np.empty(ts + LANES, np.bool_)  # lane u holds a drawn pixel
+    front_rows = np.empty((2, _MAT_COLS))  # row 0: the front material, row 1: the back one
+    front_rows[0], front_rows[1] = front_mat, back_mat
+    for u in range(ts + LANES):  # one-sided: every lane keeps the front material
+        orient_lanes(B, u, False, front_rows, front_rows, 0)
+    bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
+    bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        e_start = tile_start[k]
+        ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
+        if ne == 0:
+            if write_8:
+                _fill_rows(out32, x0, x1, y0, y1, H, bg32)
+            if write_f:
+                for j in range(y0, y1):
+                    for i in range(j * W + x0, j * W + x1):
+                        out_color[i, 0], out_color[i, 1] = bg0, bg1
+                        out_color[i, 2], out_color[i, 3] = bg2, bg3
+            continue
+        for le in range(ne):
+            done[le] = False
+        vbase = k * ts * ts
+        nx = np.uint64(x1 - x0)
+        for j in range(y0, y1):
+            fj = np.float64(j)
+            rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
+            starts = _run_starts(vis, rb, nx)
+            hi = np.uint64(0)
+            while hi < nx:  # the run [lo, hi) of row pixels
+                lo = hi
+                hi = _run_end(starts, lo)
+                e = np.int64(vis[rb + lo])
+                if e < 0:
+                    for u in range(lo, hi):
+                        lit[u] = False
+                    continue
+                le = e - e_start
+                if not done[le]:
+                    _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                    done[le] = True
+                e1r = tab[le, 1] * fj + tab[le, 2]
+                e2r = tab[le, 4] * fj + tab[le, 5]
+                a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
+                w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
+                t = np.int64(tab[le, 14])
+                i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
+                P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
+                n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
+                if tab[le, 9] == 2.0:  # clipped: weights of the original vertices
+                    m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
+                    m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
+                    m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
+                    for u in range(lo, hi):
+                        fi = np.float64(u) + np.float64(x0)
+                        b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                                                   m00, m01, m02, m10, m11, m12, m20, m21, m22)
+                        px = np.float64(lerp3(b0, b1, b2, P0[0], P1[0], P2[0]))
+                        py = np.float64(lerp3(b0, b1, b2, P0[1], P1[1], P2[1]))
+                        pz = np.float64(lerp3(b0, b1, b2, P0[2], P1[2], P2[2]))
+                        nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
+                                                   n1[2], n2[0], n2[1], n2[2])
+                        B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
+                        B[at(_N, u)] = np.float64(nx_)
+                        B[at(_N + 1, u)] = np.float64(ny_)
+                        B[at(_N + 2, u)] = np.float64(nz_)
+                        lit[u] = True
+                else:
+                    swapped = tab[le, 9] != 0.0
+                    for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1))
+                                             & ~np.uint64(LANES - 1))):
+                        fi = np.float64(u) + np.float64(x0)
+                        b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                     w0, w1, w2, swapped)
+                        px = np.float64(lerp3(b0, b1, b2, P0[0], P1[0], P2[0]))
+                        py = np.float64(lerp3(b0, b1, b2, P0[1], P1[1], P2[1]))
+                        pz = np.float64(lerp3(b0, b1, b2, P0[2], P1[2], P2[2]))
+                        nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
+                                                   n1[2], n2[0], n2[1], n2[2])
+                        B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
+                        B[at(_N, u)] = np.float64(nx_)
+                        B[at(_N + 1, u)] = np.float64(ny_)
+                        B[at(_N + 2, u)] = np.float64(nz_)
+                        lit[u] = True
+                if two_side:
+                    back = not front_facing[t]
+                    for u in range(lo, hi):
+                        orient_lanes(B, u, back, front_rows, front_rows, np.int64(back))
+            shade_lanes(B, nx, lights, a_s, local_viewer, blinn)
+            row8 = np.uint64(H - 1 - j)
+            q0 = j * W + x0
+            for u in range(nx):
+                r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
+                                  B[at(_A_EMI, u)], separate)[0]
+                g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
+                                  B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
+                b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
+                                  B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
+                a = clamp01(B[at(_A_ALPHA, u)])
+                fr, fg, fb, fa4 = np.float32(r), np.float32(g), np.float32(b), np.float32(a)
+                if write_8:
+                    out32[row8, np.uint64(x0) + u] = _pack(
+                        unit_to_u8(fr), unit_to_u8(fg), unit_to_u8(fb), unit_to_u8(fa4)
+                    ) if lit[u] else bg32
+                if write_f:
+                    out_color[q0 + u, 0] = fr if lit[u] else bg0
+                    out_color[q0 + u, 1] = fg if lit[u] else bg1
+                    out_color[q0 + u, 2] = fb if lit[u] else bg2
+                    out_color[q0 + u, 3] = fa4 if lit[u] else bg3
 
 
 @dataclass(frozen=True, eq=False)

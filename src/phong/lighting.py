@@ -296,18 +296,33 @@ def attenuation(d: float, k0: float, k1: float, k2: float) -> float:
 
 
 @helper
+def power_k(x: float, k: int) -> float:
+    """x^k for integral 0 <= k <= 255 by repeated squaring, the bits of k from low to high
+    in a fixed chain (no loop, so that a loop over points around it vectorises)."""
+    r = x if k & 1 else 1.0
+    x *= x
+    r = r * x if k & 2 else r
+    x *= x
+    r = r * x if k & 4 else r
+    x *= x
+    r = r * x if k & 8 else r
+    x *= x
+    r = r * x if k & 16 else r
+    x *= x
+    r = r * x if k & 32 else r
+    x *= x
+    r = r * x if k & 64 else r
+    x *= x
+    return r * x if k & 128 else r
+
+
+@helper
 def power(x: float, m: float) -> float:
     """x^m for x ≥ 0 with 0^0 = 1; integral m (the usual shininess) by repeated squaring."""
     k = int(m)
     if k != m:
         return x**m
-    r = 1.0
-    while k > 0:
-        if k & 1:
-            r *= x
-        x *= x
-        k >>= 1
-    return r
+    return power_k(x, k)
 
 
 @helper
@@ -343,24 +358,158 @@ _LIGHT_COLS = 29
 _KA, _KD, _KS, _KE, _M = 0, 4, 8, 12, 16
 _MAT_COLS = 17
 
+# The lighting kernels work on batches of points ("lanes", one a point) so that LLVM
+# evaluates the equation for several points per SIMD instruction, the lights in the
+# outer loop. A batch lives in one flat float64 buffer of rows of LANE_MAX lanes (row r,
+# lane u at [r * LANE_MAX + u]): one array with rows a constant distance apart is what
+# lets LLVM prove that the loops' loads and stores never overlap (rows of separate or 2-D
+# arrays would need run-time overlap checks, too many of them, and stay scalar). Rows:
+#   S: P (_P, 3 rows) and n (_N, 3 rows), n already −n where a back face is lit two-sided;
+#   M (_MAT, _MAT_COLS rows): each point's material (the material-table columns);
+#   acc (_ACC, 13 rows), out: the unclamped RGB sums ambient (incl. a_m*a_s), diffuse,
+#     specular, then e_m and d_m's alpha (the _A_* offsets);
+#   tmp: V, then per light L, att·spot, n·L, the specular factor, d, att, spot (_T_*).
+LANE_MAX = 64
+_P, _N, _MAT = 0, 3, 6
+_ACC = _MAT + _MAT_COLS
+_A_AMB, _A_DIF, _A_SPE, _A_EMI, _A_ALPHA = _ACC, _ACC + 3, _ACC + 6, _ACC + 9, _ACC + 12
+_TMP = _ACC + 13
+_T_V, _T_L, _T_SCALE, _T_NL, _T_F = _TMP, _TMP + 3, _TMP + 6, _TMP + 7, _TMP + 8
+_T_D, _T_ATT, _T_SPOT = _TMP + 9, _TMP + 10, _TMP + 11
+_LANE_ROWS = _TMP + 12
+
 
 @njit(cache=True, inline="always")
-def _light_at(lights, j: int, px: float, py: float, pz: float):
-    """L (unit, toward the light), distance d, attenuation and spot factor of light j at P."""
+def lane_buffer():
+    """An empty batch buffer (see above)."""
+    return np.empty(_LANE_ROWS * LANE_MAX)
+
+
+@helper
+def at(r, u):
+    """Index of row r, lane u in a batch buffer."""
+    return np.uint64(r * LANE_MAX) + np.uint64(u)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def light_lanes(B, K, lights, j):
+    """L (unit, toward the light), d, att, spot and att·spot of light j at the K points of
+    batch B, into its tmp rows (GL 2.1 §2.14.1)."""
+    K = np.uint64(K)
+    ax, ay, az = lights[j, _AXIS], lights[j, _AXIS + 1], lights[j, _AXIS + 2]
+    cos_cutoff, exponent = lights[j, _COS], lights[j, _EXP]
+    cone = lights[j, _CONE] != 0.0
     if lights[j, _POS + 3] == 0.0:  # directional: L is the same at every point, att = 1
         Lx, Ly, Lz = lights[j, _VP], lights[j, _VP + 1], lights[j, _VP + 2]
-        d = math.inf
-        att = 1.0
-    else:
-        Lx, Ly, Lz = lights[j, _VP] - px, lights[j, _VP + 1] - py, lights[j, _VP + 2] - pz
+        spot = spot_factor(-(Lx * ax + Ly * ay + Lz * az), cos_cutoff, exponent, cone)
+        for u in range(K):
+            B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)] = Lx, Ly, Lz
+            B[at(_T_D, u)], B[at(_T_ATT, u)], B[at(_T_SPOT, u)] = math.inf, 1.0, spot
+            B[at(_T_SCALE, u)] = 1.0 * spot
+        return
+    vx, vy, vz = lights[j, _VP], lights[j, _VP + 1], lights[j, _VP + 2]
+    k0, k1, k2 = lights[j, _K], lights[j, _K + 1], lights[j, _K + 2]
+    has_att = lights[j, _ATT] != 0.0
+    for u in range(K):
+        Lx, Ly, Lz = vx - B[at(_P, u)], vy - B[at(_P + 1, u)], vz - B[at(_P + 2, u)]
         d = math.sqrt(Lx * Lx + Ly * Ly + Lz * Lz)
-        Lx, Ly, Lz = _divide3(Lx, Ly, Lz, d)  # L = (P_pli − P) / d
-        att = 1.0
-        if lights[j, _ATT] != 0.0:
-            att = attenuation(d, lights[j, _K], lights[j, _K + 1], lights[j, _K + 2])
-    cos_angle = -(Lx * lights[j, _AXIS] + Ly * lights[j, _AXIS + 1] + Lz * lights[j, _AXIS + 2])
-    spot = spot_factor(cos_angle, lights[j, _COS], lights[j, _EXP], lights[j, _CONE] != 0.0)
-    return Lx, Ly, Lz, d, att, spot
+        ok = (d > 0.0) & (d < math.inf)  # as _divide3: a zero vector stays zero
+        Lx = Lx / d if ok else 0.0  # L = (P_pli − P) / d
+        Ly = Ly / d if ok else 0.0
+        Lz = Lz / d if ok else 0.0
+        att = attenuation(d, k0, k1, k2) if has_att else 1.0
+        B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)] = Lx, Ly, Lz
+        B[at(_T_D, u)], B[at(_T_ATT, u)], B[at(_T_SPOT, u)] = d, att, 1.0
+        B[at(_T_SCALE, u)] = att * 1.0
+    if not cone:
+        return
+    # spot_factor per point; the exponent is the light's, so the choice of power is too
+    k = np.int64(exponent)
+    integral = k == exponent
+    for u in range(K):
+        c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
+        x = max(c, 0.0)
+        p = power_k(x, k) if integral else x**exponent
+        spot = 0.0 if c < cos_cutoff else p
+        B[at(_T_SPOT, u)] = spot
+        B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
+    """GL 2.1 §2.14.1 at the K points of batch B (P, n, material rows; see above): the
+    unclamped sums into its acc rows. Every kernel that lights anything (per vertex, per
+    triangle, per pixel) calls this.
+
+    lights: the (L, _LIGHT_COLS) table; a_s: the global ambient; local_viewer: V = −P/|P|,
+    else (0, 0, 1); blinn: n ⊙ H, else textbook Phong's R ⊙ V.
+    """
+    K = np.uint64(K)
+    if local_viewer:
+        for u in range(K):
+            B[at(_T_V, u)], B[at(_T_V + 1, u)], B[at(_T_V + 2, u)] = _normalize3(
+                -B[at(_P, u)], -B[at(_P + 1, u)], -B[at(_P + 2, u)])
+    else:  # infinite viewer
+        for u in range(K):
+            B[at(_T_V, u)], B[at(_T_V + 1, u)], B[at(_T_V + 2, u)] = 0.0, 0.0, 1.0
+    # e_m, a_m * a_s, d_m's alpha; then the sums over lights
+    a_s_r, a_s_g, a_s_b = a_s[0], a_s[1], a_s[2]
+    integral = True  # every m integral: x^m by power_k, which vectorises
+    for u in range(K):
+        B[at(_A_AMB, u)] = B[at(_MAT + _KA, u)] * a_s_r
+        B[at(_A_AMB + 1, u)] = B[at(_MAT + _KA + 1, u)] * a_s_g
+        B[at(_A_AMB + 2, u)] = B[at(_MAT + _KA + 2, u)] * a_s_b
+        for c in range(_A_DIF, _A_EMI):
+            B[at(c, u)] = 0.0
+        for c in range(3):
+            B[at(_A_EMI + c, u)] = B[at(_MAT + _KE + c, u)]
+        B[at(_A_ALPHA, u)] = B[at(_MAT + _KD + 3, u)]
+        m = B[at(_MAT + _M, u)]
+        integral &= m == np.float64(np.int64(m))
+    for j in range(lights.shape[0]):
+        light_lanes(B, K, lights, j)
+        for u in range(K):
+            nx, ny, nz = B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)]
+            Lx, Ly, Lz = B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)]
+            Vx, Vy, Vz = B[at(_T_V, u)], B[at(_T_V + 1, u)], B[at(_T_V + 2, u)]
+            n_dot_L = nx * Lx + ny * Ly + nz * Lz
+            # Blinn: n ⊙ H with H = (L + V) / |L + V|, one division, not three
+            Hx, Hy, Hz = Lx + Vx, Ly + Vy, Lz + Vz
+            h = math.sqrt(Hx * Hx + Hy * Hy + Hz * Hz)
+            n_dot_H = max(nx * Hx + ny * Hy + nz * Hz, 0.0)
+            blinn_s = n_dot_H / h if (h > 0.0) & (h < math.inf) else 0.0
+            # textbook Phong: R ⊙ V with R = 2(n·L)n − L
+            k = 2.0 * n_dot_L
+            phong_s = max((k * nx - Lx) * Vx + (k * ny - Ly) * Vy + (k * nz - Lz) * Vz, 0.0)
+            B[at(_T_NL, u)] = n_dot_L
+            B[at(_T_F, u)] = blinn_s if blinn else phong_s
+        # f_i: no highlight on faces turned from the light; 0^0 = 1
+        if integral:
+            for u in range(K):
+                s = B[at(_T_SCALE, u)]
+                f = s * power_k(B[at(_T_F, u)], np.int64(B[at(_MAT + _M, u)]))
+                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > 0.0) & (s != 0.0) else 0.0
+        else:
+            for u in range(K):
+                s = B[at(_T_SCALE, u)]
+                f = s * power(B[at(_T_F, u)], B[at(_MAT + _M, u)])
+                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > 0.0) & (s != 0.0) else 0.0
+        Ar, Ag, Ab = lights[j, _AMB], lights[j, _AMB + 1], lights[j, _AMB + 2]
+        Dr, Dg, Db = lights[j, _DIF], lights[j, _DIF + 1], lights[j, _DIF + 2]
+        Sr, Sg, Sb = lights[j, _SPE], lights[j, _SPE + 1], lights[j, _SPE + 2]
+        for u in range(K):
+            scale = B[at(_T_SCALE, u)]
+            lambert = scale * max(B[at(_T_NL, u)], 0.0)
+            f = B[at(_T_F, u)]
+            B[at(_A_AMB, u)] += scale * B[at(_MAT + _KA, u)] * Ar
+            B[at(_A_AMB + 1, u)] += scale * B[at(_MAT + _KA + 1, u)] * Ag
+            B[at(_A_AMB + 2, u)] += scale * B[at(_MAT + _KA + 2, u)] * Ab
+            B[at(_A_DIF, u)] += lambert * B[at(_MAT + _KD, u)] * Dr
+            B[at(_A_DIF + 1, u)] += lambert * B[at(_MAT + _KD + 1, u)] * Dg
+            B[at(_A_DIF + 2, u)] += lambert * B[at(_MAT + _KD + 2, u)] * Db
+            B[at(_A_SPE, u)] += f * B[at(_MAT + _KS, u)] * Sr
+            B[at(_A_SPE + 1, u)] += f * B[at(_MAT + _KS + 1, u)] * Sg
+            B[at(_A_SPE + 2, u)] += f * B[at(_MAT + _KS + 2, u)] * Sb
 
 
 @helper
@@ -373,70 +522,15 @@ def _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn: bool):
 
 
 @njit(cache=True, inline="always")
-def _material(row):
-    """k_a, k_d, k_s, e_m (RGB each), d_m's alpha and m of a material row, as scalars."""
-    k_a = (row[_KA], row[_KA + 1], row[_KA + 2])
-    k_d = (row[_KD], row[_KD + 1], row[_KD + 2])
-    k_s = (row[_KS], row[_KS + 1], row[_KS + 2])
-    e_m = (row[_KE], row[_KE + 1], row[_KE + 2])
-    return k_a, k_d, k_s, e_m, row[_KD + 3], row[_M]
-
-
-@njit(cache=True, inline="always")
-def shade_point(px, py, pz, nx, ny, nz, back_facing, lights, front, back, a_s,
-                local_viewer, two_side, blinn):
-    """GL 2.1 §2.14.1 at one point: the unclamped RGB sums (ambient incl. global a_m*a_s,
-    diffuse, specular), the emission e_m and alpha (d_m's); every kernel that lights
-    anything (per vertex, per triangle, per pixel) calls this.
-
-    front / back: material rows (k_a, k_d, k_s, e_m, m); lights: the (L, _LIGHT_COLS) table.
-    """
-    # Arrays are only read here, in straight-line code: selecting or copying an array
-    # variable per point would cost Numba reference-count updates (atomics) per point.
-    mat_front = _material(front)
-    mat_back = _material(back)
-    a_s_r, a_s_g, a_s_b = a_s[0], a_s[1], a_s[2]
-    if two_side and back_facing:
-        k_a, k_d, k_s, e_m, alpha, m = mat_back  # two-sided lighting: back material and −n
-        nx, ny, nz = -nx, -ny, -nz
-    else:
-        k_a, k_d, k_s, e_m, alpha, m = mat_front
-    if local_viewer:
-        Vx, Vy, Vz = _normalize3(-px, -py, -pz)
-    else:
-        Vx, Vy, Vz = 0.0, 0.0, 1.0  # infinite viewer
-    # a_m * a_s, then the sums over lights (RGB; alpha is d_m's).
-    ar, ag, ab = k_a[0] * a_s_r, k_a[1] * a_s_g, k_a[2] * a_s_b
-    dr = dg = db = 0.0
-    sr = sg = sb = 0.0
-    for j in range(lights.shape[0]):
-        Lx, Ly, Lz, d, att, spot = _light_at(lights, j, px, py, pz)
-        scale = att * spot
-        if scale == 0.0:
-            continue
-        n_dot_L = nx * Lx + ny * Ly + nz * Lz
-        lambert = scale * max(n_dot_L, 0.0)
-        f = 0.0
-        if n_dot_L > 0.0:  # f_i: no highlight on faces turned from the light
-            if blinn:  # n ⊙ H, H = (L + V) / |L + V| (§2.14.1): one division, not three
-                Hx, Hy, Hz = Lx + Vx, Ly + Vy, Lz + Vz
-                h = math.sqrt(Hx * Hx + Hy * Hy + Hz * Hz)
-                n_dot_H = nx * Hx + ny * Hy + nz * Hz
-                cos_s = max(n_dot_H, 0.0) / h if 0.0 < h < math.inf else 0.0
-            else:
-                Sx, Sy, Sz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn)
-                cos_s = max(Sx * Vx + Sy * Vy + Sz * Vz, 0.0)
-            f = scale * power(cos_s, m)  # 0^0 = 1
-        ar += scale * k_a[0] * lights[j, _AMB]
-        ag += scale * k_a[1] * lights[j, _AMB + 1]
-        ab += scale * k_a[2] * lights[j, _AMB + 2]
-        dr += lambert * k_d[0] * lights[j, _DIF]
-        dg += lambert * k_d[1] * lights[j, _DIF + 1]
-        db += lambert * k_d[2] * lights[j, _DIF + 2]
-        sr += f * k_s[0] * lights[j, _SPE]
-        sg += f * k_s[1] * lights[j, _SPE + 1]
-        sb += f * k_s[2] * lights[j, _SPE + 2]
-    return (ar, ag, ab, dr, dg, db, sr, sg, sb, e_m[0], e_m[1], e_m[2], alpha)
+def orient_lanes(B, u, back, front_mat, back_mat, row):
+    """Lane u's material: row ``row`` of the back table and −n where back is true (GL 2.1
+    §2.14.1, two-sided lighting), else of the front table. Tables, not row views: a view
+    per point would cost Numba reference-count updates."""
+    if back:
+        for c in range(_N, _N + 3):
+            B[at(c, u)] = -B[at(c, u)]
+    for c in range(_MAT_COLS):
+        B[at(_MAT + c, u)] = back_mat[row, c] if back else front_mat[row, c]
 
 
 @helper
@@ -453,26 +547,35 @@ def color_channel(a, d, s, e, separate):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, out, start, stop):
-    """shade_point at every point. out: (7, N, 4) color, primary, secondary, ambient,
-    diffuse, specular, emission — or (3, N, 4) without the terms. flags: local_viewer,
-    two_side, separate, blinn."""
+    """shade_lanes at points start..stop-1, LANE_MAX at a time. out: (7, N, 4) color, primary,
+    secondary, ambient, diffuse, specular, emission — or (3, N, 4) without the terms.
+    flags: local_viewer, two_side, separate, blinn."""
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
     terms = out.shape[0] == 7
-    for i in range(start, stop):
-        row = i * mat_stride  # per-point materials: row i; uniform: row 0
-        (ar, ag, ab, dr, dg, db, sr, sg, sb, er, eg, eb, alpha) = shade_point(
-            P[i, 0], P[i, 1], P[i, 2], n[i, 0], n[i, 1], n[i, 2], back_facing[i], lights,
-            front[row], back[row], a_s, local_viewer, two_side, blinn)
-        a_clamped = _clamp01(alpha)
-        _store(out, i, 0, ar, dr, sr, er, separate, terms)
-        _store(out, i, 1, ag, dg, sg, eg, separate, terms)
-        _store(out, i, 2, ab, db, sb, eb, separate, terms)
-        if terms:
-            for k in range(3, 7):
-                out[k, i, 3] = alpha
-        out[0, i, 3] = a_clamped
-        out[1, i, 3] = a_clamped
-        out[2, i, 3] = 0.0
+    B = lane_buffer()
+    for i0 in range(start, stop, LANE_MAX):
+        K = min(LANE_MAX, stop - i0)
+        for u in range(K):
+            i = i0 + u
+            B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = P[i, 0], P[i, 1], P[i, 2]
+            B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = n[i, 0], n[i, 1], n[i, 2]
+            # per-point materials: row i; uniform: row 0
+            orient_lanes(B, u, two_side and back_facing[i], front, back, i * mat_stride)
+        shade_lanes(B, K, lights, a_s, local_viewer, blinn)
+        for u in range(K):
+            i = i0 + u
+            for c in range(3):
+                a, d, s = B[at(_A_AMB + c, u)], B[at(_A_DIF + c, u)], B[at(_A_SPE + c, u)]
+                e = B[at(_A_EMI + c, u)]
+                if terms:
+                    out[3, i, c], out[4, i, c], out[5, i, c], out[6, i, c] = a, d, s, e
+                out[0, i, c], out[1, i, c], out[2, i, c] = color_channel(a, d, s, e, separate)
+            alpha = B[at(_A_ALPHA, u)]
+            if terms:
+                for k in range(3, 7):
+                    out[k, i, 3] = alpha
+            out[0, i, 3] = out[1, i, 3] = _clamp01(alpha)
+            out[2, i, 3] = 0.0
 
 
 @helper
@@ -480,23 +583,20 @@ def _clamp01(x: float) -> float:
     return min(max(x, 0.0), 1.0)
 
 
-@njit(cache=True, inline="always")
-def _store(out, i, c, a, d, s, e, separate, terms):
-    """Channel c of point i: the clamped colour(s) and, if asked, the unclamped terms."""
-    if terms:
-        out[3, i, c] = a
-        out[4, i, c] = d
-        out[5, i, c] = s
-        out[6, i, c] = e
-    out[0, i, c], out[1, i, c], out[2, i, c] = color_channel(a, d, s, e, separate)
-
-
 @njit(cache=True)
 def _sample_kernel(lights, P, out):
-    for i in range(P.shape[0]):
-        Lx, Ly, Lz, d, att, spot = _light_at(lights, 0, P[i, 0], P[i, 1], P[i, 2])
-        out[i, 0], out[i, 1], out[i, 2] = Lx, Ly, Lz
-        out[i, 3], out[i, 4], out[i, 5] = d, att, spot
+    B = lane_buffer()
+    for i0 in range(0, P.shape[0], LANE_MAX):
+        K = min(LANE_MAX, P.shape[0] - i0)
+        for u in range(K):
+            for c in range(3):
+                B[at(_P + c, u)] = P[i0 + u, c]
+        light_lanes(B, K, lights, 0)
+        for u in range(K):
+            for c in range(3):
+                out[i0 + u, c] = B[at(_T_L + c, u)]
+            out[i0 + u, 3], out[i0 + u, 4] = B[at(_T_D, u)], B[at(_T_ATT, u)]
+            out[i0 + u, 5] = B[at(_T_SPOT, u)]
 
 
 @njit(cache=True)
@@ -620,7 +720,7 @@ def model_flags(model: LightModel) -> np.ndarray:
 
 def uniform_tables(lights: Sequence[Light], material: Material, model: LightModel,
                    back_material: Material | None = None):
-    """What shade_point takes for one material everywhere: (light table, front and back
+    """What shade_lanes takes for one material everywhere: (light table, front and back
     material rows (17,), a_s (4,), model flags), or None when a material varies per point."""
     mats = (material,) if back_material is None else (material, back_material)
     for m in mats:

@@ -1,7 +1,7 @@
 """The rendering pipeline: transform → rasterize → light → resolve.
 
 Flat, Gouraud and Phong shading differ only in *where* the lighting equation
-(:func:`phong.lighting.shade_point`) is evaluated: once per triangle (face normal at
+(:func:`phong.lighting.shade_lanes`) is evaluated: once per triangle (face normal at
 the centroid), once per vertex (colours clamped, then interpolated perspective-
 correctly, GL 2.1 §3.5.1), or once per visible pixel (eye position and normal
 interpolated, n renormalized). The rasterizer resolves visibility first (a visibility
