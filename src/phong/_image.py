@@ -405,7 +405,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     B = lane_buffer()  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
     lit = np.empty(ts + LANES, np.bool_)  # lane u holds a drawn pixel
     front_rows = np.empty((2, _MAT_COLS))  # row 0: the front material, row 1: the back one
-    front_rows[0], front_rows[1] = front_mat, back_mat
+    for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
+        front_rows[0, c], front_rows[1, c] = front_mat[c], back_mat[c]
     for u in range(ts + LANES):  # one-sided: every lane keeps the front material
         orient_lanes(B, u, False, front_rows, front_rows, 0)
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])

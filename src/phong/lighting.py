@@ -425,14 +425,18 @@ def light_lanes(B, K, lights, j):
         return
     # spot_factor per point; the exponent is the light's, so the choice of power is too
     k = np.int64(exponent)
-    integral = k == exponent
-    for u in range(K):
-        c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-        x = max(c, 0.0)
-        p = power_k(x, k) if integral else x**exponent
-        spot = 0.0 if c < cos_cutoff else p
-        B[at(_T_SPOT, u)] = spot
-        B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
+    if k == exponent:  # power_k, which vectorises
+        for u in range(K):
+            c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
+            spot = 0.0 if c < cos_cutoff else power_k(max(c, 0.0), k)
+            B[at(_T_SPOT, u)] = spot
+            B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
+    else:  # libm's pow, point by point
+        for u in range(K):
+            c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
+            spot = 0.0 if c < cos_cutoff else max(c, 0.0)**exponent
+            B[at(_T_SPOT, u)] = spot
+            B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -561,7 +565,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
             B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = n[i, 0], n[i, 1], n[i, 2]
             # per-point materials: row i; uniform: row 0
             orient_lanes(B, u, two_side and back_facing[i], front, back, i * mat_stride)
-        shade_lanes(B, K, lights, a_s, local_viewer, blinn)
+        shade_lanes(B, np.uint64(K), lights, a_s, local_viewer, blinn)  # one specialization
         for u in range(K):
             i = i0 + u
             for c in range(3):
@@ -591,7 +595,7 @@ def _sample_kernel(lights, P, out):
         for u in range(K):
             for c in range(3):
                 B[at(_P + c, u)] = P[i0 + u, c]
-        light_lanes(B, K, lights, 0)
+        light_lanes(B, np.uint64(K), lights, 0)
         for u in range(K):
             for c in range(3):
                 out[i0 + u, c] = B[at(_T_L + c, u)]
