@@ -404,6 +404,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     done = np.empty(max(max_entries, 1), np.bool_)
     B = lane_buffer()  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
     lit = np.empty(ts + LANES, np.bool_)  # lane u holds a drawn pixel
+    rowbuf = np.empty(ts, np.uint32)
     front_rows = np.empty((2, _MAT_COLS))  # row 0: the front material, row 1: the back one
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
         front_rows[0, c], front_rows[1, c] = front_mat[c], back_mat[c]
@@ -488,32 +489,42 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         B[at(_N, u)] = np.float64(nx_)
                         B[at(_N + 1, u)] = np.float64(ny_)
                         B[at(_N + 2, u)] = np.float64(nz_)
+                    for u in range(lo, hi):
                         lit[u] = True
                 if two_side:
                     back = not front_facing[t]
                     for u in range(lo, hi):
                         orient_lanes(B, u, back, front_rows, front_rows, np.int64(back))
             shade_lanes(B, nx, lights, a_s, local_viewer, blinn)
-            row8 = np.uint64(H - 1 - j)
-            q0 = j * W + x0
-            for u in range(nx):
-                r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
-                                  B[at(_A_EMI, u)], separate)[0]
-                g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
-                                  B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
-                b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
-                                  B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
-                a = clamp01(B[at(_A_ALPHA, u)])
-                fr, fg, fb, fa4 = np.float32(r), np.float32(g), np.float32(b), np.float32(a)
-                if write_8:
-                    out32[row8, np.uint64(x0) + u] = _pack(
-                        unit_to_u8(fr), unit_to_u8(fg), unit_to_u8(fb), unit_to_u8(fa4)
-                    ) if lit[u] else bg32
-                if write_f:
-                    out_color[q0 + u, 0] = fr if lit[u] else bg0
-                    out_color[q0 + u, 1] = fg if lit[u] else bg1
-                    out_color[q0 + u, 2] = fb if lit[u] else bg2
-                    out_color[q0 + u, 3] = fa4 if lit[u] else bg3
+            if write_8:
+                for u in range(nx):
+                    r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
+                                      B[at(_A_EMI, u)], separate)[0]
+                    g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
+                                      B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
+                    b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
+                                      B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
+                    a = clamp01(B[at(_A_ALPHA, u)])
+                    px = _pack(unit_to_u8(np.float32(r)), unit_to_u8(np.float32(g)),
+                               unit_to_u8(np.float32(b)), unit_to_u8(np.float32(a)))
+                    rowbuf[u] = px if lit[u] else bg32
+                row8 = np.uint64(H - 1 - j)
+                for u in range(nx):
+                    out32[row8, np.uint64(x0) + u] = rowbuf[u]
+            if write_f:
+                q0 = j * W + x0
+                for u in range(nx):
+                    r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
+                                      B[at(_A_EMI, u)], separate)[0]
+                    g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
+                                      B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
+                    b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
+                                      B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
+                    a = clamp01(B[at(_A_ALPHA, u)])
+                    out_color[q0 + u, 0] = np.float32(r) if lit[u] else bg0
+                    out_color[q0 + u, 1] = np.float32(g) if lit[u] else bg1
+                    out_color[q0 + u, 2] = np.float32(b) if lit[u] else bg2
+                    out_color[q0 + u, 3] = np.float32(a) if lit[u] else bg3
 
 
 @dataclass(frozen=True, eq=False)
