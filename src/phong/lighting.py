@@ -42,7 +42,6 @@ __all__ = [
     "shade",
     "sample_light",
     "attenuation",
-    "spot_factor",
     "half_vector",
     "reflect",
     "MAX_SHININESS",
@@ -326,16 +325,6 @@ def power(x: float, m: float) -> float:
 
 
 @helper
-def spot_factor(cos_angle: float, cos_cutoff: float, exponent: float, has_cone: bool) -> float:
-    """spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), 0 outside, 1 without a cone."""
-    if not has_cone:
-        return 1.0
-    if cos_angle < cos_cutoff:
-        return 0.0
-    return power(max(cos_angle, 0.0), exponent)
-
-
-@helper
 def _divide3(x: float, y: float, z: float, r: float):
     """(x, y, z) / r for its length r; a zero (or unrepresentable) vector stays zero, never NaN."""
     if not (r > 0.0 and r < math.inf):
@@ -399,31 +388,28 @@ def light_lanes(B, K, lights, j):
     ax, ay, az = lights[j, _AXIS], lights[j, _AXIS + 1], lights[j, _AXIS + 2]
     cos_cutoff, exponent = lights[j, _COS], lights[j, _EXP]
     cone = lights[j, _CONE] != 0.0
-    if lights[j, _POS + 3] == 0.0:  # directional: L is the same at every point, att = 1
-        Lx, Ly, Lz = lights[j, _VP], lights[j, _VP + 1], lights[j, _VP + 2]
-        spot = spot_factor(-(Lx * ax + Ly * ay + Lz * az), cos_cutoff, exponent, cone)
-        for u in range(K):
-            B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)] = Lx, Ly, Lz
-            B[at(_T_D, u)], B[at(_T_ATT, u)], B[at(_T_SPOT, u)] = math.inf, 1.0, spot
-            B[at(_T_SCALE, u)] = 1.0 * spot
-        return
+    # directional: L (the unit direction _VP) is the same at every point, d = ∞, att = 1;
+    # positional: L = (P_pli − P) / d. One loop for both (a select), not two: less to compile
+    directional = lights[j, _POS + 3] == 0.0
     vx, vy, vz = lights[j, _VP], lights[j, _VP + 1], lights[j, _VP + 2]
     k0, k1, k2 = lights[j, _K], lights[j, _K + 1], lights[j, _K + 2]
     has_att = lights[j, _ATT] != 0.0
     for u in range(K):
-        Lx, Ly, Lz = vx - B[at(_P, u)], vy - B[at(_P + 1, u)], vz - B[at(_P + 2, u)]
-        d = math.sqrt(Lx * Lx + Ly * Ly + Lz * Lz)
-        ok = (d > 0.0) & (d < math.inf)  # as _divide3: a zero vector stays zero
-        Lx = Lx / d if ok else 0.0  # L = (P_pli − P) / d
-        Ly = Ly / d if ok else 0.0
-        Lz = Lz / d if ok else 0.0
+        qx, qy, qz = vx - B[at(_P, u)], vy - B[at(_P + 1, u)], vz - B[at(_P + 2, u)]
+        dq = math.sqrt(qx * qx + qy * qy + qz * qz)
+        ok = (dq > 0.0) & (dq < math.inf)  # as _divide3: a zero vector stays zero
+        Lx = vx if directional else (qx / dq if ok else 0.0)
+        Ly = vy if directional else (qy / dq if ok else 0.0)
+        Lz = vz if directional else (qz / dq if ok else 0.0)
+        d = math.inf if directional else dq
         att = attenuation(d, k0, k1, k2) if has_att else 1.0
         B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)] = Lx, Ly, Lz
         B[at(_T_D, u)], B[at(_T_ATT, u)], B[at(_T_SPOT, u)] = d, att, 1.0
         B[at(_T_SCALE, u)] = att * 1.0
     if not cone:
         return
-    # spot_factor per point; the exponent is the light's, so the choice of power is too
+    # spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), else 0; the exponent is
+    # the light's, so the choice of power is too
     k = np.int64(exponent)
     if k == exponent:  # power_k, which vectorises
         for u in range(K):
