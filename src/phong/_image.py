@@ -435,6 +435,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
             rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
             starts = _run_starts(vis, rb, nx)
             hi = np.uint64(0)
+            k_end = np.uint64(0)  # past the last drawn pixel: the lanes to light
             while hi < nx:  # the run [lo, hi) of row pixels
                 lo = hi
                 hi = _run_end(starts, lo)
@@ -443,6 +444,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     for u in range(lo, hi):
                         lit[u] = False
                     continue
+                k_end = hi
                 le = e - e_start
                 if not done[le]:
                     _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
@@ -495,7 +497,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     back = not front_facing[t]
                     for u in range(lo, hi):
                         orient_lanes(B, u, back, front_rows, front_rows, np.int64(back))
-            shade_lanes(B, nx, lights, a_s, local_viewer, blinn)
+            if k_end > 0:
+                shade_lanes(B, k_end, lights, a_s, local_viewer, blinn)
             if write_8:
                 for u in range(nx):
                     r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
