@@ -175,6 +175,14 @@ def _fill_rows(out32, x0, x1, y0, y1, H, px):
             out32[row8, u] = px
 
 
+@helper
+def _fill_rows_f(out_color, x0, x1, y0, y1, W, c0, c1, c2, c3):
+    """Pixels [x0, x1) × [y0, y1) of the float image (GL order) ← (c0, c1, c2, c3)."""
+    for j in range(y0, y1):
+        for i in range(j * W + x0, j * W + x1):
+            out_color[i, 0], out_color[i, 1], out_color[i, 2], out_color[i, 3] = c0, c1, c2, c3
+
+
 @njit(cache=True, inline="always")
 def _xyz(a, row):
     """a[row, 0:3] as a tuple."""
@@ -216,10 +224,7 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
             if write_8:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
             if write_f:
-                for j in range(y0, y1):
-                    for i in range(j * W + x0, j * W + x1):
-                        out_color[i, 0], out_color[i, 1] = bg0, bg1
-                        out_color[i, 2], out_color[i, 3] = bg2, bg3
+                _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
         nx = np.uint64(x1 - x0)
         for j in range(y0, y1):
@@ -421,10 +426,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
             if write_8:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
             if write_f:
-                for j in range(y0, y1):
-                    for i in range(j * W + x0, j * W + x1):
-                        out_color[i, 0], out_color[i, 1] = bg0, bg1
-                        out_color[i, 2], out_color[i, 3] = bg2, bg3
+                _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
         for le in range(ne):
             done[le] = False
