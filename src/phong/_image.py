@@ -129,6 +129,10 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vector of float64
+# lit_tiles' run loops, which store float64 lanes (LLVM vectorises them 4 wide), run to a
+# multiple of 4: of 8, a run of 3 pixels (the mean at 100k triangles) would cost two vector
+# iterations, not one (single thread: 100k 24.1 -> 21.7 ms, 1M 64.6 -> 49.5 ms)
+LIT_LANES = 4
 
 
 @njit(cache=True)
@@ -397,7 +401,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
 
     A tile row at a time: each run of pixels won by one entry writes its pixels' P and
     renormalized n into the lanes of a batch (the Gouraud loop's overrun trick: an
-    unclipped run's loop runs to a multiple of LANES, later runs overwrite the excess),
+    unclipped run's loop runs to a multiple of LIT_LANES, later runs overwrite the excess),
     then one call of :func:`phong.lighting.shade_lanes` lights the whole row, the lights
     in the outer loop, and a last pass clamps and packs. Lanes of background pixels are
     lit too (garbage in, discarded). flags: local_viewer, two_side, separate, blinn.
@@ -479,8 +483,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         lit[u] = True
                 else:
                     swapped = tab[le, 9] != 0.0
-                    for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1))
-                                             & ~np.uint64(LANES - 1))):
+                    for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
+                                             & ~np.uint64(LIT_LANES - 1))):
                         fi = np.float64(u) + np.float64(x0)
                         b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
                                                      w0, w1, w2, swapped)
