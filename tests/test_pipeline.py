@@ -261,21 +261,29 @@ _IMAGE_CASES = [
         (LightModel(separate_specular=True, local_viewer=True), None, "none"),
         (LightModel(specular_model="phong"), None, "front"),
     )
+] + [  # non-integral exponents: the lighting batches' pow loops, not power_k's
+    dict(shading=s, light_model=LightModel(two_side=True), back_material=None, cull="none",
+         shininess=20.5, exponent=7.25)
+    for s in ("gouraud", "phong")
 ]
 
 
 @pytest.mark.parametrize("case", _IMAGE_CASES,
-                         ids=[f"{c['shading']}-{i % 4}" for i, c in enumerate(_IMAGE_CASES)])
+                         ids=[f"{c['shading']}-{i % 4}" if i < 12 else f"{c['shading']}-pow"
+                              for i, c in enumerate(_IMAGE_CASES)])
 def test_image_stage_equals_the_fragment_path(case):
     from phong.pipeline import frame_fragments, shade_fragments
 
+    case = dict(case)
+    shininess, exponent = case.pop("shininess", 20), case.pop("exponent", 8)
     # an open cylinder-like sphere cut by the near plane shows back faces
     mesh = uv_sphere(1.0, 24, 16)
     cam = Camera.look_at((0.3, 0.4, 2.0), (0, 0, 0), fovy=70, near=1.3, far=5)
     lights = [Light.point((1.5, 2.0, 2.5), attenuation=(1, 0.1, 0.02)),
-              Light.spot((-1, 0.5, 2), (0.4, -0.2, -1), cutoff=25, exponent=8, color=(0.3, 0.6, 1))]
+              Light.spot((-1, 0.5, 2), (0.4, -0.2, -1), cutoff=25, exponent=exponent,
+                         color=(0.3, 0.6, 1))]
     mat = Material(ambient=(0.2, 0.1, 0.1, 1), diffuse=(0.8, 0.4, 0.3, 0.8),
-                   specular=(0.9, 0.9, 0.9, 1), emission=(0.05, 0, 0.1, 1), shininess=20)
+                   specular=(0.9, 0.9, 0.9, 1), emission=(0.05, 0, 0.1, 1), shininess=shininess)
     bg = (0.1, 0.2, 0.3, 0.5)
     frame = Renderer(61, 47).render(mesh, lights, mat, camera=cam, background=bg, **case)
     ys, xs = np.nonzero(frame.mask)
