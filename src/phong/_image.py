@@ -463,6 +463,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
                 P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
                 n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
+                # (the unclipped loop below repeats this body on purpose: one loop for both,
+                # through pixel_weights with a permutation matrix, was 5-8 % slower)
                 if tab[le, 9] == 2.0:  # clipped: weights of the original vertices
                     m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
                     m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
