@@ -18,7 +18,8 @@ _PARALLEL_MIN = 32768  # rows below which one thread is faster
 
 
 # Per-fragment arithmetic every resolve path shares (these rows and phong._image's
-# tiles), so that an image and its fragments agree bit for bit.
+# tiles), so that an image and its fragments agree bit for bit. Compiled as _jit.helper
+# (error_model="numpy": their guarded divisions must not keep a loop from vectorising).
 
 
 @helper

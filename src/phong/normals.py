@@ -72,7 +72,8 @@ def _check(vertices, triangles) -> tuple[np.ndarray, np.ndarray]:
 def face_normal(x0, y0, z0, x1, y1, z1, x2, y2, z2, normalize):
     """(v1 − v0) × (v2 − v0) of one triangle, unit if ``normalize``, and whether it is
     degenerate (its normal is then (0, 0, 0) when normalized): the only place the face
-    normal is computed. Operations in NumPy's order (np.cross, np.linalg.norm, np.sum)."""
+    normal is computed. Operations in NumPy's order (np.cross, np.linalg.norm, np.sum);
+    the division by the length is guarded (_jit.helper: error_model="numpy")."""
     ax, ay, az = x1 - x0, y1 - y0, z1 - z0  # e01
     bx, by, bz = x2 - x0, y2 - y0, z2 - z0  # e02
     dx, dy, dz = x2 - x1, y2 - y1, z2 - z1  # e12
