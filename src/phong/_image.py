@@ -404,7 +404,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     unclipped run's loop runs to a multiple of LIT_LANES, later runs overwrite the excess),
     then one call of :func:`phong.lighting.shade_lanes` lights the whole row, the lights
     in the outer loop, and a last pass clamps and packs. Lanes of background pixels are
-    lit too (garbage in, discarded). flags: local_viewer, two_side, separate, blinn.
+    lit too (garbage in; the pack reads vis, not the lanes, to tell them). flags:
+    local_viewer, two_side, separate, blinn.
     """
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
     write_f = out_color.shape[0] > 0
@@ -412,7 +413,6 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     tab = np.empty((max(max_entries, 1), 24))
     done = np.empty(max(max_entries, 1), np.bool_)
     B = lane_buffer()  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
-    lit = np.empty(ts + LANES, np.bool_)  # lane u holds a drawn pixel
     rowbuf = np.empty(ts, np.uint32)
     front_rows = np.empty((2, _MAT_COLS))  # row 0: the front material, row 1: the back one
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
@@ -447,8 +447,6 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 hi = _run_end(starts, lo)
                 e = np.int64(vis[rb + lo])
                 if e < 0:
-                    for u in range(lo, hi):
-                        lit[u] = False
                     continue
                 k_end = hi
                 le = e - e_start
@@ -482,7 +480,6 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         B[at(_N, u)] = np.float64(nx_)
                         B[at(_N + 1, u)] = np.float64(ny_)
                         B[at(_N + 2, u)] = np.float64(nz_)
-                        lit[u] = True
                 else:
                     swapped = tab[le, 9] != 0.0
                     for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
@@ -499,8 +496,6 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         B[at(_N, u)] = np.float64(nx_)
                         B[at(_N + 1, u)] = np.float64(ny_)
                         B[at(_N + 2, u)] = np.float64(nz_)
-                    for u in range(lo, hi):
-                        lit[u] = True
                 if two_side:
                     back = not front_facing[t]
                     for u in range(lo, hi):
@@ -518,7 +513,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     a = clamp01(B[at(_A_ALPHA, u)])
                     px = _pack(unit_to_u8(np.float32(r)), unit_to_u8(np.float32(g)),
                                unit_to_u8(np.float32(b)), unit_to_u8(np.float32(a)))
-                    rowbuf[u] = px if lit[u] else bg32
+                    rowbuf[u] = px if vis[rb + u] >= 0 else bg32
                 row8 = np.uint64(H - 1 - j)
                 for u in range(nx):
                     out32[row8, np.uint64(x0) + u] = rowbuf[u]
@@ -532,10 +527,10 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
                                       B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
                     a = clamp01(B[at(_A_ALPHA, u)])
-                    out_color[q0 + u, 0] = np.float32(r) if lit[u] else bg0
-                    out_color[q0 + u, 1] = np.float32(g) if lit[u] else bg1
-                    out_color[q0 + u, 2] = np.float32(b) if lit[u] else bg2
-                    out_color[q0 + u, 3] = np.float32(a) if lit[u] else bg3
+                    out_color[q0 + u, 0] = np.float32(r) if vis[rb + u] >= 0 else bg0
+                    out_color[q0 + u, 1] = np.float32(g) if vis[rb + u] >= 0 else bg1
+                    out_color[q0 + u, 2] = np.float32(b) if vis[rb + u] >= 0 else bg2
+                    out_color[q0 + u, 3] = np.float32(a) if vis[rb + u] >= 0 else bg3
 
 
 @dataclass(frozen=True, eq=False)
