@@ -44,6 +44,7 @@ from phong.lighting import (
     _MAT_COLS,
     _N,
     _P,
+    LANE_MAX,
     at,
     color_channel,
     lane_buffer,
@@ -133,6 +134,8 @@ LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vect
 # multiple of 4: of 8, a run of 3 pixels (the mean at 100k triangles) would cost two vector
 # iterations, not one (single thread: 100k 24.1 -> 21.7 ms, 1M 64.6 -> 49.5 ms)
 LIT_LANES = 4
+# lit_tiles batches a tile row and a run's overrun in one lane buffer
+assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
 
 
 @njit(cache=True)
