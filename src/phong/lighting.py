@@ -15,9 +15,10 @@ once, at the end. The textbook Phong variant replaces (n ⊙ H) by (R ⊙ V) wit
 R = 2(n·L)n − L.
 
 This module is the only implementation of that equation in phong: flat,
-Gouraud and per-pixel Phong shading and the GL layer all call :func:`shade`.
-Everything is vectorized over N points; lights, materials and the light model
-are frozen dataclasses with GL's defaults (GL 2.1, Tables 2.10–2.11).
+Gouraud and per-pixel Phong shading and the GL layer all evaluate it through
+:func:`shade_lanes`, which lights a batch of points in SIMD lanes (the per-pixel
+kernel directly, everything else through :func:`shade`). Lights, materials and
+the light model are frozen dataclasses with GL's defaults (GL 2.1, Tables 2.10–2.11).
 """
 
 from __future__ import annotations
