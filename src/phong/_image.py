@@ -19,9 +19,10 @@ Every value is the one the Fragments path (``phong._resolve`` rows and
 
 An RGBA8 image of flat or Gouraud colours (the common case) is drawn by its own kernel,
 ``packed_tiles``, in packed 32-bit pixels, each run's loop run to a multiple of ``LANES``
-pixels so that LLVM vectorises it however short the run; tiles with a clipped winner, the
-float image and Phong go run by run (``image_tiles``, ``lit_tiles``), through per-run
-arrays of weights and colours.
+pixels so that LLVM vectorises it however short the run; tiles with a clipped winner and
+the float image go run by run (``image_tiles``), through per-run arrays of weights and
+colours. Phong has its own kernel, ``lit_tiles``: a tile row's P and n into the lanes of
+one lighting batch, lit in one call, then clamped and packed.
 """
 
 from __future__ import annotations
