@@ -418,11 +418,12 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     done = np.empty(max(max_entries, 1), np.bool_)
     B = lane_buffer()  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
     rowbuf = np.empty(ts, np.uint32)
-    front_rows = np.empty((2, _MAT_COLS))  # row 0: the front material, row 1: the back one
+    # the material table orient_lanes reads: row 0 front, row 1 back (row int(back))
+    mats = np.empty((2, _MAT_COLS))
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
-        front_rows[0, c], front_rows[1, c] = front_mat[c], back_mat[c]
+        mats[0, c], mats[1, c] = front_mat[c], back_mat[c]
     for u in range(ts + LANES):  # one-sided: every lane keeps the front material
-        orient_lanes(B, u, False, front_rows, front_rows, 0)
+        orient_lanes(B, u, False, mats, mats, 0)
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     for q in range(tiles.shape[0]):
@@ -503,7 +504,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 if two_side:
                     back = not front_facing[t]
                     for u in range(lo, hi):
-                        orient_lanes(B, u, back, front_rows, front_rows, np.int64(back))
+                        orient_lanes(B, u, back, mats, mats, np.int64(back))
             if k_end > 0:
                 shade_lanes(B, k_end, lights, a_s, local_viewer, blinn)
             if write_8:

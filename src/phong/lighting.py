@@ -406,7 +406,7 @@ def light_lanes(B, K, lights, j):
         att = attenuation(d, k0, k1, k2) if has_att else 1.0
         B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)] = Lx, Ly, Lz
         B[at(_T_D, u)], B[at(_T_ATT, u)], B[at(_T_SPOT, u)] = d, att, 1.0
-        B[at(_T_SCALE, u)] = att * 1.0
+        B[at(_T_SCALE, u)] = att  # × spot, below, for a cone
     if not cone:
         return
     # spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), else 0; the exponent is
@@ -470,8 +470,8 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
             n_dot_H = max(nx * Hx + ny * Hy + nz * Hz, 0.0)
             blinn_s = n_dot_H / h if (h > 0.0) & (h < math.inf) else 0.0
             # textbook Phong: R ⊙ V with R = 2(n·L)n − L
-            k = 2.0 * n_dot_L
-            phong_s = max((k * nx - Lx) * Vx + (k * ny - Ly) * Vy + (k * nz - Lz) * Vz, 0.0)
+            Rx, Ry, Rz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, False)
+            phong_s = max(Rx * Vx + Ry * Vy + Rz * Vz, 0.0)
             B[at(_T_NL, u)] = n_dot_L
             B[at(_T_F, u)] = blinn_s if blinn else phong_s
         # f_i: no highlight on faces turned from the light; 0^0 = 1
