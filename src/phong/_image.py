@@ -139,7 +139,7 @@ LIT_LANES = 4
 assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
 
 
-@njit(cache=True)
+@helper
 def _image_entry(s, T, V, stris, verts, sweight, sorig, tab, le):
     """tab[le] for an image: what _entry_edges gives an unclipped triangle (no depth plane,
     no vertex map: the image reads neither), everything for a clipped one."""

@@ -29,7 +29,9 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
 from phong._jit import helper
 from phong._threads import ro, run_parts, shares
@@ -375,10 +377,18 @@ def lane_buffer():
     return np.empty(_LANE_ROWS * LANE_MAX)
 
 
-@helper
-def at(r, u):
-    """Index of row r, lane u in a batch buffer."""
-    return np.uint64(r * LANE_MAX) + np.uint64(u)
+@intrinsic
+def at(typingctx, r, u):
+    """Index of row r, lane u in a batch buffer: r·LANE_MAX + u, unsigned (no wraparound
+    test). An intrinsic, not a jitted helper: a helper compiled again for every literal
+    row number (19 times, ~0.5 s on a cold cache), this emits the two instructions."""
+    sig = types.uint64(types.uint64, types.uint64)
+
+    def codegen(context, builder, signature, args):
+        row, lane = args
+        return builder.add(builder.mul(row, ir.Constant(row.type, LANE_MAX)), lane)
+
+    return sig, codegen
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")

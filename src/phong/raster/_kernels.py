@@ -19,6 +19,7 @@ import math
 import numpy as np
 from numba import njit
 
+from phong._jit import helper
 from phong._resolve import pixel_weights
 
 FIX = 256
@@ -28,7 +29,7 @@ SMALL = 16
 LANES = 8  # pixels per depth-test block: one AVX-512 vector of float64
 
 
-@njit(cache=True)
+@helper
 def _edge(ax, ay, bx, by):
     """Edge a -> b of a CCW triangle: E(i,j) = A·i + B·j + C - bias; inside iff >= 0."""
     dx = bx - ax
@@ -153,7 +154,7 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
             c += 1
 
 
-@njit(cache=True)
+@helper
 def _zplane(s, tris, verts):
     """Window depth plane of triangle s from its float (unsnapped) window positions, as
     llvmpipe interpolates z: z(i, j) = za + i·zx + j·zy at pixel centre (i+½, j+½)."""
@@ -169,7 +170,7 @@ def _zplane(s, tris, verts):
     return z0 + (0.5 - x0) * zx + (0.5 - y0) * zy, zx, zy
 
 
-@njit(cache=True)
+@helper
 def _setup(s, tris, verts):
     """Fixed-point CCW setup of setup triangle s (no arrays returned: that would cost a
     reference count per call).
@@ -192,7 +193,7 @@ def _setup(s, tris, verts):
     return (False, area, iX0, iY0, iX1, iY1, iX2, iY2, z0, z1, z2, w0, w1, w2, a, b, c)
 
 
-@njit(cache=True)
+@helper
 def _clamp_span(A, inv, r, lo, hi):
     """Intersect lo..hi with {i : A·i + r >= 0} (inv = |1/A|), exactly: a float estimate
     of the bound (off by less than one) and one integer correction step either way.
@@ -223,7 +224,7 @@ def _clamp_span(A, inv, r, lo, hi):
     return lo, hi
 
 
-@njit(cache=True)
+@helper
 def _tile_rect(k, region, ts, ntx):
     ty = k // ntx
     tx = k - ty * ntx
@@ -371,7 +372,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         tile_count[k] = n
 
 
-@njit(cache=True)
+@helper
 def _entry_edges(s, tris, verts, tab, le):
     """The columns of tab[le] (see _entry_setup) an image of setup triangle s reads: edge
     terms of edges 1 and 2, 2·area, 1/w per vertex, s itself in column 14 and, in column
@@ -395,7 +396,7 @@ def _entry_edges(s, tris, verts, tab, le):
     return a, b, c
 
 
-@njit(cache=True)
+@helper
 def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
     """Resolve-time constants of setup triangle s into tab[le] (24 float64): edge terms of
     edges 1 and 2, 2·area, depth plane, 1/w per vertex, original triangle, and the
