@@ -57,3 +57,34 @@ def test_fragment_kernels_match_what_the_resolve_uses():
 def test_wait_for_without_helper_returns():
     _warmup.wait_for(_warmup._helper_kernels()[0])
     _warmup.wait_for(np.sum)  # not a kernel at all
+
+
+_HELPER_RUN = """
+import sys
+from phong import _warmup, lighting
+if sys.argv[1] == "spawn":
+    _warmup._forkable = lambda: False
+_warmup.start("gouraud")
+assert _warmup._reports is not None, "no helper was started on an empty cache"
+_warmup.wait_for(lighting._shade_kernel)
+# the helper compiled it: this process did not, and the other kernels are still awaited
+assert lighting._shade_kernel.signatures == [], lighting._shade_kernel.signatures
+assert _warmup._pending == {"phong._resolve.scatter_rows", "phong._image.packed_tiles"}, _warmup._pending
+assert not _warmup._cold([lighting._shade_kernel]), "no cache index was written"
+print("ok")
+"""
+
+
+@pytest.mark.parametrize("how", ["fork", "spawn"])
+def test_the_helper_process_compiles_into_the_shared_cache(how, tmp_path):
+    """On an empty cache start() launches the helper (forked, or a new interpreter when
+    this process has threads); wait_for() returns when it has cached the kernel."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_THREADS="2")  # any CPU count
+    env.pop("PHONG_WARMUP", None)
+    p = subprocess.run([sys.executable, "-c", _HELPER_RUN, how], env=env, capture_output=True,
+                       text=True, timeout=300)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]

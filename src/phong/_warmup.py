@@ -3,10 +3,11 @@
 On a fresh install every kernel of the first render compiles (seconds of CPU each).
 Numba compiles under one process-wide lock, so threads cannot share that work, but a
 second process can. :func:`start` (called by ``Renderer.render()`` and ``rasterize()``)
-launches a helper Python process when the on-disk cache lacks its kernels: the
-helper compiles the back half of that kind of work (for a core render, the image stage
-of its shading and the lighting kernels it calls; for rasterize()'s callers such as the
-GL layer, the fragment resolve, lighting, interpolate / scatter / rgba8 kernels) into the
+launches a helper process when the on-disk cache lacks its kernels (a fork of this
+one when it runs a single thread, else a new interpreter): the helper compiles the back
+half of that kind of work (for a core render, the image stage of its shading and the
+lighting kernels it calls; for rasterize()'s callers such as the GL layer, the fragment
+resolve, lighting, interpolate / scatter / rgba8 kernels) into the
 shared cache, reporting each on a pipe, while this process compiles the raster front
 end it needs first. Before its first call of a helper kernel, :func:`wait_for` (called by
 ``phong._threads.run_parts``) blocks until the helper reports it; Numba then loads it
@@ -35,7 +36,8 @@ import numpy as np
 __all__ = ["start", "wait_for", "compile_helper_kernels"]
 
 _started = False
-_proc: subprocess.Popen | None = None
+_reports = None  # the helper's reports (a binary file: one kernel name a line)
+_CHILD = "_PHONG_WARMUP_CHILD"  # set in the helper
 _pending: set[str] = set()  # helper kernels not reported compiled yet
 _lock = threading.Lock()
 _TIMEOUT = 60.0  # seconds without news from the helper before compiling here
@@ -82,11 +84,11 @@ def _cold(kernels) -> bool:
 def start(work: str = "fragments") -> None:
     """Launch the helper process (once per process) for ``work`` (one of WORKS) if its
     kernels are not cached."""
-    global _started, _proc
+    global _started, _reports
     if _started:
         return
     _started = True
-    if os.environ.get("PHONG_WARMUP", "1") == "0" or os.environ.get("_PHONG_WARMUP_CHILD"):
+    if os.environ.get("PHONG_WARMUP", "1") == "0" or os.environ.get(_CHILD):
         return
     from phong._threads import n_threads
 
@@ -96,18 +98,59 @@ def start(work: str = "fragments") -> None:
         kernels = _helper_kernels(work)
         if not _cold(kernels):
             return
-        env = dict(os.environ, _PHONG_WARMUP_CHILD="1")
-        # this very phong package (and so the same cache entries), wherever it lives
-        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-        code = (f"import sys; sys.path.insert(0, {root!r}); from phong._warmup import main; "
-                f"main({work!r})")
-        _proc = subprocess.Popen([sys.executable, "-c", code], env=env,
-                                 stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                                 stderr=subprocess.DEVNULL, close_fds=True)
+        # fork when this is the only thread (forking a threaded process can copy a lock
+        # another thread holds): the child starts compiling at once, with NumPy, Numba and
+        # phong already imported, ~0.6 s sooner than a new interpreter would
+        _reports = _fork(work) if _forkable() else _spawn(work)
         _pending.update(_name(k) for k in kernels)
-        threading.Thread(target=_proc.wait, name="phong-warmup-reaper", daemon=True).start()
     except Exception:  # pragma: no cover - warming up is an optimisation only
         _pending.clear()
+
+
+def _forkable() -> bool:
+    return hasattr(os, "fork") and threading.active_count() == 1
+
+
+def _fork(work: str):
+    """The helper as a forked copy of this process; returns the read end of its reports."""
+    from numba.core.registry import cpu_target
+
+    # set Numba's CPU target up here (~0.2 s), which this process needs anyway, so that
+    # the child inherits it ready
+    cpu_target.typing_context.refresh()
+    cpu_target.target_context.refresh()
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the helper: report on w, never return into the caller's code
+        code = 1
+        try:
+            os.close(r)
+            os.environ[_CHILD] = "1"
+            null = os.open(os.devnull, os.O_RDWR)
+            for fd in (0, 1, 2):  # Numba's warnings are not the renderer's output
+                os.dup2(null, fd)
+            with os.fdopen(w, "w") as out:
+                compile_helper_kernels(lambda k: _write_report(out, k), work)
+            code = 0
+        finally:
+            os._exit(code)
+    os.close(w)
+    threading.Thread(target=os.waitpid, args=(pid, 0), name="phong-warmup-reaper",
+                     daemon=True).start()
+    return os.fdopen(r, "rb")
+
+
+def _spawn(work: str):
+    """The helper as a new interpreter running :func:`main`; returns its stdout."""
+    env = dict(os.environ, **{_CHILD: "1"})
+    # this very phong package (and so the same cache entries), wherever it lives
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    code = (f"import sys; sys.path.insert(0, {root!r}); from phong._warmup import main; "
+            f"main({work!r})")
+    proc = subprocess.Popen([sys.executable, "-c", code], env=env, stdin=subprocess.DEVNULL,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, close_fds=True)
+    threading.Thread(target=proc.wait, name="phong-warmup-reaper", daemon=True).start()
+    return proc.stdout
 
 
 def wait_for(kernel) -> None:
@@ -119,9 +162,9 @@ def wait_for(kernel) -> None:
         while name in _pending:
             line = b""
             try:
-                ready, _, _ = select.select([_proc.stdout], [], [], _TIMEOUT)
+                ready, _, _ = select.select([_reports], [], [], _TIMEOUT)
                 if ready:
-                    line = _proc.stdout.readline()
+                    line = _reports.readline()
             except (OSError, ValueError):  # pragma: no cover
                 pass
             if not line:  # helper gone or silent: compile here instead
@@ -192,14 +235,14 @@ def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") 
         report(kernel)
 
 
-def _report(kernel) -> None:
+def _write_report(out, kernel) -> None:
     try:
-        sys.stdout.write(_name(kernel) + "\n")
-        sys.stdout.flush()
+        out.write(_name(kernel) + "\n")
+        out.flush()
     except (OSError, ValueError):  # the renderer has exited: keep filling the cache
         pass
 
 
 def main(work: str = "fragments") -> None:
     """The helper process (see :func:`start`)."""
-    compile_helper_kernels(_report, work)
+    compile_helper_kernels(lambda k: _write_report(sys.stdout, k), work)
