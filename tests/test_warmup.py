@@ -88,3 +88,48 @@ def test_the_helper_process_compiles_into_the_shared_cache(how, tmp_path):
     p = subprocess.run([sys.executable, "-c", _HELPER_RUN, how], env=env, capture_output=True,
                        text=True, timeout=300)
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+
+
+def test_only_a_single_threaded_process_forks():
+    import subprocess
+    import sys
+
+    code = """
+import threading
+from phong import _warmup
+assert _warmup._forkable()
+go = threading.Event()
+t = threading.Thread(target=go.wait)
+t.start()
+assert not _warmup._forkable()
+go.set()
+t.join()
+assert _warmup._forkable()
+print("ok")
+"""
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+
+
+def test_a_silent_helper_is_given_up_and_killed(monkeypatch):
+    """wait_for() stops waiting after _TIMEOUT without news, kills the helper, and leaves
+    the kernel to be compiled here; a helper that exits (EOF) is not killed."""
+    import os
+
+    from phong import lighting
+
+    for silent in (True, False):
+        r, w = os.pipe()
+        killed = []
+        monkeypatch.setattr(_warmup, "_TIMEOUT", 0.2)
+        monkeypatch.setattr(_warmup, "_reports", os.fdopen(r, "rb"))
+        monkeypatch.setattr(_warmup, "_stop", lambda killed=killed: killed.append(True))
+        _warmup._pending.update({_warmup._name(lighting._shade_kernel), "phong.x.y"})
+        if not silent:
+            os.close(w)  # the helper exited
+        _warmup.wait_for(lighting._shade_kernel)
+        assert not _warmup._pending
+        assert killed == ([True] if silent else [])
+        if silent:
+            os.close(w)
+        _warmup._reports.close()

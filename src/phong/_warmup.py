@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import os
 import select
+import signal
 import subprocess
 import sys
 import threading
@@ -37,6 +38,7 @@ __all__ = ["start", "wait_for", "compile_helper_kernels"]
 
 _started = False
 _reports = None  # the helper's reports (a binary file: one kernel name a line)
+_stop = None  # kills the helper
 _CHILD = "_PHONG_WARMUP_CHILD"  # set in the helper
 _pending: set[str] = set()  # helper kernels not reported compiled yet
 _lock = threading.Lock()
@@ -84,7 +86,7 @@ def _cold(kernels) -> bool:
 def start(work: str = "fragments") -> None:
     """Launch the helper process (once per process) for ``work`` (one of WORKS) if its
     kernels are not cached."""
-    global _started, _reports
+    global _started, _reports, _stop
     if _started:
         return
     _started = True
@@ -101,18 +103,21 @@ def start(work: str = "fragments") -> None:
         # fork when this is the only thread (forking a threaded process can copy a lock
         # another thread holds): the child starts compiling at once, with NumPy, Numba and
         # phong already imported, ~0.6 s sooner than a new interpreter would
-        _reports = _fork(work) if _forkable() else _spawn(work)
+        _reports, _stop = _fork(work) if _forkable() else _spawn(work)
         _pending.update(_name(k) for k in kernels)
     except Exception:  # pragma: no cover - warming up is an optimisation only
         _pending.clear()
 
 
 def _forkable() -> bool:
+    """True when no other Python thread runs: one could hold a lock the child needs
+    (Numba's compiler lock, the import lock, logging's). Native threads (a BLAS pool,
+    Mesa's) hold none of these."""
     return hasattr(os, "fork") and threading.active_count() == 1
 
 
 def _fork(work: str):
-    """The helper as a forked copy of this process; returns the read end of its reports."""
+    """The helper as a forked copy of this process: (its reports, a kill function)."""
     from numba.core.registry import cpu_target
 
     # set Numba's CPU target up here (~0.2 s), which this process needs anyway, so that
@@ -137,11 +142,11 @@ def _fork(work: str):
     os.close(w)
     threading.Thread(target=os.waitpid, args=(pid, 0), name="phong-warmup-reaper",
                      daemon=True).start()
-    return os.fdopen(r, "rb")
+    return os.fdopen(r, "rb"), lambda: os.kill(pid, signal.SIGKILL)
 
 
 def _spawn(work: str):
-    """The helper as a new interpreter running :func:`main`; returns its stdout."""
+    """The helper as a new interpreter running :func:`main`: (its stdout, its kill)."""
     env = dict(os.environ, **{_CHILD: "1"})
     # this very phong package (and so the same cache entries), wherever it lives
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -150,7 +155,7 @@ def _spawn(work: str):
     proc = subprocess.Popen([sys.executable, "-c", code], env=env, stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, close_fds=True)
     threading.Thread(target=proc.wait, name="phong-warmup-reaper", daemon=True).start()
-    return proc.stdout
+    return proc.stdout, proc.kill
 
 
 def wait_for(kernel) -> None:
@@ -160,7 +165,7 @@ def wait_for(kernel) -> None:
     name = _name(kernel)
     with _lock:
         while name in _pending:
-            line = b""
+            line, ready = b"", False
             try:
                 ready, _, _ = select.select([_reports], [], [], _TIMEOUT)
                 if ready:
@@ -169,6 +174,11 @@ def wait_for(kernel) -> None:
                 pass
             if not line:  # helper gone or silent: compile here instead
                 _pending.clear()
+                if not ready:  # silent, its pipe open: alive (so not reaped), stuck
+                    try:
+                        _stop()
+                    except OSError:  # pragma: no cover
+                        pass
                 break
             _pending.discard(line.decode().strip())
 
