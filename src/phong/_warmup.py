@@ -100,9 +100,9 @@ def start(work: str = "fragments") -> None:
         kernels = _helper_kernels(work)
         if not _cold(kernels):
             return
-        # fork when this is the only thread (forking a threaded process can copy a lock
-        # another thread holds): the child starts compiling at once, with NumPy, Numba and
-        # phong already imported, ~0.6 s sooner than a new interpreter would
+        # fork when no other thread could hold a lock the child needs: the child starts
+        # compiling at once, NumPy, Numba and phong imported and Numba's CPU target set up,
+        # ~0.8 s sooner than a new interpreter would
         _reports, _stop = _fork(work) if _forkable() else _spawn(work)
         _pending.update(_name(k) for k in kernels)
     except Exception:  # pragma: no cover - warming up is an optimisation only
@@ -165,16 +165,17 @@ def wait_for(kernel) -> None:
     name = _name(kernel)
     with _lock:
         while name in _pending:
-            line, ready = b"", False
+            line, silent = b"", False
             try:
                 ready, _, _ = select.select([_reports], [], [], _TIMEOUT)
+                silent = not ready
                 if ready:
                     line = _reports.readline()
             except (OSError, ValueError):  # pragma: no cover
                 pass
             if not line:  # helper gone or silent: compile here instead
                 _pending.clear()
-                if not ready:  # silent, its pipe open: alive (so not reaped), stuck
+                if silent:  # its pipe still open: alive (so not reaped), and stuck
                     try:
                         _stop()
                     except OSError:  # pragma: no cover
