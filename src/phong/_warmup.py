@@ -110,10 +110,10 @@ def start(work: str = "fragments") -> None:
 
 
 def _forkable() -> bool:
-    """True when no other Python thread runs: one could hold a lock the child needs
-    (Numba's compiler lock, the import lock, logging's). Native threads (a BLAS pool,
-    Mesa's) hold none of these."""
-    return hasattr(os, "fork") and threading.active_count() == 1
+    """True on Linux when no other Python thread runs: one could hold a lock the child
+    needs (Numba's compiler lock, the import lock, logging's). Native threads (a BLAS
+    pool, Mesa's) hold none of these. (macOS: system frameworks are not fork-safe.)"""
+    return sys.platform.startswith("linux") and threading.active_count() == 1
 
 
 def _fork(work: str):
