@@ -218,10 +218,6 @@ def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") 
         elif kernel is _image.packed_tiles:
             kernel(*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), outs[0],
                    outs[2], e(0, dtype=b1))
-        elif kernel is _image.mark_visible:
-            kernel(0, r(1, dtype=i64), r(0, dtype=i32), r(0, dtype=i64), r(0, dtype=i32), 32,
-                   e(0, dtype=i64), r(0, dtype=i64), r(0, 3, dtype=i64), e(0, dtype=b1),
-                   e(0, dtype=b1))
         elif kernel is _kernels.resolve_tiles:
             kernel(0, 0, tris, verts, e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
                    e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0, 1.0,
