@@ -1,5 +1,9 @@
 """The cold-cache helper compiles exactly the kernel specializations a render uses."""
 
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -59,6 +63,13 @@ def test_wait_for_without_helper_returns():
     _warmup.wait_for(np.sum)  # not a kernel at all
 
 
+def _python(code: str, *args: str, env: dict | None = None) -> None:
+    """Run code in a fresh interpreter; it must print "ok"."""
+    p = subprocess.run([sys.executable, "-c", code, *args], env=env, capture_output=True,
+                       text=True, timeout=300)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+
+
 _HELPER_RUN = """
 import sys
 from phong import _warmup, lighting
@@ -79,22 +90,13 @@ print("ok")
 def test_the_helper_process_compiles_into_the_shared_cache(how, tmp_path):
     """On an empty cache start() launches the helper (forked, or a new interpreter when
     this process has threads); wait_for() returns when it has cached the kernel."""
-    import os
-    import subprocess
-    import sys
-
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_THREADS="2")  # any CPU count
     env.pop("PHONG_WARMUP", None)
-    p = subprocess.run([sys.executable, "-c", _HELPER_RUN, how], env=env, capture_output=True,
-                       text=True, timeout=300)
-    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+    _python(_HELPER_RUN, how, env=env)
 
 
 def test_only_a_single_threaded_process_forks():
-    import subprocess
-    import sys
-
-    code = """
+    _python("""
 import threading
 from phong import _warmup
 assert _warmup._forkable()
@@ -106,16 +108,12 @@ go.set()
 t.join()
 assert _warmup._forkable()
 print("ok")
-"""
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+""")
 
 
 def test_a_silent_helper_is_given_up_and_killed(monkeypatch):
     """wait_for() stops waiting after _TIMEOUT without news, kills the helper, and leaves
     the kernel to be compiled here; a helper that exits (EOF) is not killed."""
-    import os
-
     from phong import lighting
 
     for silent in (True, False):
