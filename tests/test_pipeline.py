@@ -269,7 +269,7 @@ _IMAGE_CASES = [
 
 
 @pytest.mark.parametrize("case", _IMAGE_CASES,
-                         ids=[f"{c['shading']}-{i % 4}" if i < 12 else f"{c['shading']}-pow"
+                         ids=[f"{c['shading']}-pow" if "exponent" in c else f"{c['shading']}-{i % 4}"
                               for i, c in enumerate(_IMAGE_CASES)])
 def test_image_stage_equals_the_fragment_path(case):
     from phong.pipeline import frame_fragments, shade_fragments
