@@ -80,7 +80,7 @@ assert _warmup._reports is not None, "no helper was started on an empty cache"
 _warmup.wait_for(lighting._shade_kernel)
 # the helper compiled it: this process did not, and the other kernels are still awaited
 assert lighting._shade_kernel.signatures == [], lighting._shade_kernel.signatures
-assert _warmup._pending == {"phong._resolve.scatter_rows", "phong._image.packed_tiles"}, _warmup._pending
+assert _warmup._pending == {"phong._image.packed_tiles"}, _warmup._pending
 assert not _warmup._cold([lighting._shade_kernel]), "no cache index was written"
 print("ok")
 """

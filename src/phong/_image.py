@@ -33,7 +33,7 @@ import numpy as np
 from numba import njit
 from numba.cpython.unsafe.numbers import trailing_zeros
 
-from phong._jit import helper
+from phong._jit import helper, smax
 from phong._resolve import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
 from phong._threads import interleave, n_threads, ro, run_parts, shares
 from phong.lighting import (
@@ -214,8 +214,8 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
     triangle does not); two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
     write_8 = out32.shape[0] > 0
-    tab = np.empty((max(max_entries, 1), 24))
-    done = np.empty(max(max_entries, 1), np.bool_)
+    tab = np.empty((smax(max_entries, 1), 24))
+    done = np.empty(smax(max_entries, 1), np.bool_)
     wb = np.empty((3, ts), np.float32)  # one run's weights
     rowf = np.empty((ts, 4), np.float32)  # and colours
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
@@ -325,8 +325,8 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     out. A kernel of its own: of the image kernels, a first Gouraud or flat image
     compiles only this one.
     """
-    tab = np.empty((max(max_entries, 1), 24))
-    done = np.empty(max(max_entries, 1), np.bool_)
+    tab = np.empty((smax(max_entries, 1), 24))
+    done = np.empty(smax(max_entries, 1), np.bool_)
     rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     two_side = mode == INTERPOLATE and flags[1]
@@ -401,7 +401,9 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
 def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
               vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
               back_mat, a_s, flags, bg, out_color, out32):
-    """Phong images, lit per pixel, into out_color and/or out32 (as _tiles writes them).
+    """Phong images, lit per pixel, into out_color and/or out32 (as _tiles writes them;
+    None for an output not wanted: Numba prunes its branches before typing, so the RGBA8
+    image a first render asks for compiles without the float one, ~0.45 s less).
 
     A tile row at a time: each run of pixels won by one entry writes its pixels' P and
     renormalized n into the lanes of a batch (the Gouraud loop's overrun trick: an
@@ -412,10 +414,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     local_viewer, two_side, separate, blinn.
     """
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
-    write_f = out_color.shape[0] > 0
-    write_8 = out32.shape[0] > 0
-    tab = np.empty((max(max_entries, 1), 24))
-    done = np.empty(max(max_entries, 1), np.bool_)
+    tab = np.empty((smax(max_entries, 1), 24))
+    done = np.empty(smax(max_entries, 1), np.bool_)
     B = lane_buffer()  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
     rowbuf = np.empty(ts, np.uint32)
     # the material table orient_lanes reads: row 0 front, row 1 back (row int(back))
@@ -432,9 +432,9 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
         e_start = tile_start[k]
         ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
         if ne == 0:
-            if write_8:
+            if out32 is not None:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
-            if write_f:
+            if out_color is not None:
                 _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
         for le in range(ne):
@@ -507,7 +507,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         orient_lanes(B, u, back, mats, mats, np.int64(back))
             if k_end > 0:
                 shade_lanes(B, k_end, lights, a_s, local_viewer, blinn)
-            if write_8:
+            if out32 is not None:
                 for u in range(nx):
                     r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
                                       B[at(_A_EMI, u)], separate)[0]
@@ -522,7 +522,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 row8 = np.uint64(H - 1 - j)
                 for u in range(nx):
                     out32[row8, np.uint64(x0) + u] = rowbuf[u]
-            if write_f:
+            if out_color is not None:
                 q0 = j * W + x0
                 for u in range(nx):
                     r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
@@ -612,7 +612,8 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
     if ip.mode == LIGHT:
         kernel = lit_tiles
         rest = mesh + (_f32(ip.P_eye, 3), _f32(ip.N_eye, 3), ro(ip.lights), ro(ip.front_mat),
-                       ro(ip.back_mat), ro(ip.a_s), ro(ip.flags)) + outs
+                       ro(ip.back_mat), ro(ip.a_s), ro(ip.flags), outs[0], out_color,
+                       None if out_rgba8 is None else outs[2])
     else:
         kernel = image_tiles
         rest = (np.int64(ip.mode),) + mesh + (

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
-from numba import njit
+import operator
 
-__all__ = ["helper"]
+from numba import njit, types
+from numba.core.typing import signature
+from numba.extending import intrinsic
+
+__all__ = ["helper", "smin", "smax"]
 
 
 def helper(fn):
@@ -19,3 +23,39 @@ def helper(fn):
     """
     return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True,
                 error_model="numpy")(fn)
+
+
+# Scalar min / max for the kernels. Numba's builtin min and max are overloads: each
+# combination of argument types and compile flags compiles a function of its own (17 of
+# them, ~0.5 s of a cold first render, with the LLVM work). These are intrinsics, which
+# emit the compare and select in place; the result is the builtins' for every input,
+# NaNs included: min(a, b) is b if b < a else a, max(a, b) is b if b > a else a, in the
+# type both unify to.
+
+
+def _select(op):
+    def typer(typingctx, a, b):
+        if not (isinstance(a, (types.Number, types.Boolean))
+                and isinstance(b, (types.Number, types.Boolean))):
+            return None
+        ty = typingctx.unify_types(a, b)
+        if ty is None:
+            return None
+        if isinstance(ty, types.Literal):
+            ty = ty.literal_type
+
+        def codegen(context, builder, sig, args):
+            x = context.cast(builder, args[0], sig.args[0], ty)
+            y = context.cast(builder, args[1], sig.args[1], ty)
+            pred = context.get_function(op, signature(types.boolean, ty, ty))(builder, (y, x))
+            return builder.select(pred, y, x)
+
+        return signature(ty, a, b), codegen
+
+    return typer
+
+
+smin = intrinsic(_select(operator.lt))
+smin.__doc__ = "min(a, b) as an intrinsic (see above)."
+smax = intrinsic(_select(operator.gt))
+smax.__doc__ = "max(a, b) as an intrinsic (see above)."

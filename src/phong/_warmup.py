@@ -25,6 +25,7 @@ a render uses.
 
 from __future__ import annotations
 
+import gc
 import os
 import select
 import signal
@@ -64,8 +65,9 @@ def _helper_kernels(work: str = "gouraud"):
         return [_image.lit_tiles]
     if work in ("gouraud", "flat"):
         # (mark_visible, needed only when vertices outnumber pixels, and image_tiles, only
-        # for clipped tiles or a float image, compile here when needed)
-        return [lighting._shade_kernel, _resolve.scatter_rows, _image.packed_tiles]
+        # for clipped tiles or a float image, compile here when needed; so does
+        # scatter_rows: this process would otherwise wait for the helper's last kernel)
+        return [lighting._shade_kernel, _image.packed_tiles]
     return [_kernels.resolve_tiles, lighting._shade_kernel, _resolve.interpolate_rows,
             _resolve.scatter_rows, _resolve.to_rgba8_flipped,
             _resolve.interpolate_position_normal, _resolve.gather_rows]
@@ -129,6 +131,7 @@ def _fork(work: str):
     if pid == 0:  # the helper: report on w, never return into the caller's code
         code = 1
         try:
+            gc.disable()  # see main()
             os.close(r)
             os.environ[_CHILD] = "1"
             null = os.open(os.devnull, os.O_RDWR)
@@ -214,7 +217,7 @@ def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") 
         if kernel is _image.lit_tiles:
             kernel(*vis_args, *mesh, r(0, 3, dtype=f32), r(0, 3, dtype=f32),
                    r(0, lighting._LIGHT_COLS), r(lighting._MAT_COLS), r(lighting._MAT_COLS),
-                   r(4), r(4, dtype=b1), *outs)
+                   r(4), r(4, dtype=b1), outs[0], None, outs[2])  # RGBA8 only
         elif kernel is _image.packed_tiles:
             kernel(*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), outs[0],
                    outs[2], e(0, dtype=b1))
@@ -252,4 +255,7 @@ def _write_report(out, kernel) -> None:
 
 def main(work: str = "fragments") -> None:
     """The helper process (see :func:`start`)."""
+    # Numba's compiler makes ~200k short-lived cyclic objects; in a process that exits
+    # when done, collecting them (~5 % of its time, mostly generation 2) is wasted work
+    gc.disable()
     compile_helper_kernels(lambda k: _write_report(sys.stdout, k), work)

@@ -33,7 +33,7 @@ from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic
 
-from phong._jit import helper
+from phong._jit import helper, smax, smin
 from phong._threads import ro, run_parts, shares
 
 __all__ = [
@@ -321,7 +321,7 @@ def power_k(x: float, k: int) -> float:
 @helper
 def power(x: float, m: float) -> float:
     """x^m for x ≥ 0 with 0^0 = 1; integral m (the usual shininess) by repeated squaring."""
-    k = int(m)
+    k = np.int64(m)
     if k != m:
         return x**m
     return power_k(x, k)
@@ -425,13 +425,13 @@ def light_lanes(B, K, lights, j):
     if k == exponent:  # power_k, which vectorises
         for u in range(K):
             c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-            spot = 0.0 if c < cos_cutoff else power_k(max(c, 0.0), k)
+            spot = 0.0 if c < cos_cutoff else power_k(smax(c, 0.0), k)
             B[at(_T_SPOT, u)] = spot
             B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
     else:  # libm's pow, point by point
         for u in range(K):
             c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-            spot = 0.0 if c < cos_cutoff else max(c, 0.0)**exponent
+            spot = 0.0 if c < cos_cutoff else smax(c, 0.0)**exponent
             B[at(_T_SPOT, u)] = spot
             B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
 
@@ -477,11 +477,11 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
             # Blinn: n ⊙ H with H = (L + V) / |L + V|, one division, not three
             Hx, Hy, Hz = Lx + Vx, Ly + Vy, Lz + Vz
             h = math.sqrt(Hx * Hx + Hy * Hy + Hz * Hz)
-            n_dot_H = max(nx * Hx + ny * Hy + nz * Hz, 0.0)
+            n_dot_H = smax(nx * Hx + ny * Hy + nz * Hz, 0.0)
             blinn_s = n_dot_H / h if (h > 0.0) & (h < math.inf) else 0.0
             # textbook Phong: R ⊙ V with R = 2(n·L)n − L
             Rx, Ry, Rz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, False)
-            phong_s = max(Rx * Vx + Ry * Vy + Rz * Vz, 0.0)
+            phong_s = smax(Rx * Vx + Ry * Vy + Rz * Vz, 0.0)
             B[at(_T_NL, u)] = n_dot_L
             B[at(_T_F, u)] = blinn_s if blinn else phong_s
         # f_i: no highlight on faces turned from the light; 0^0 = 1
@@ -500,7 +500,7 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
         Sr, Sg, Sb = lights[j, _SPE], lights[j, _SPE + 1], lights[j, _SPE + 2]
         for u in range(K):
             scale = B[at(_T_SCALE, u)]
-            lambert = scale * max(B[at(_T_NL, u)], 0.0)
+            lambert = scale * smax(B[at(_T_NL, u)], 0.0)
             f = B[at(_T_F, u)]
             B[at(_A_AMB, u)] += scale * B[at(_MAT + _KA, u)] * Ar
             B[at(_A_AMB + 1, u)] += scale * B[at(_MAT + _KA + 1, u)] * Ag
@@ -541,7 +541,7 @@ def color_channel(a, d, s, e, separate):
     if separate:
         p = _clamp01(e + a + d)
         q = _clamp01(s)
-        return min(p + q, 1.0), p, q
+        return smin(p + q, 1.0), p, q
     t = _clamp01(e + a + d + s)
     return t, t, 0.0
 
@@ -555,7 +555,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
     terms = out.shape[0] == 7
     B = lane_buffer()
     for i0 in range(start, stop, LANE_MAX):
-        K = min(LANE_MAX, stop - i0)
+        K = smin(LANE_MAX, stop - i0)
         for u in range(K):
             i = i0 + u
             B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = P[i, 0], P[i, 1], P[i, 2]
@@ -581,14 +581,14 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
 
 @helper
 def _clamp01(x: float) -> float:
-    return min(max(x, 0.0), 1.0)
+    return smin(smax(x, 0.0), 1.0)
 
 
 @njit(cache=True)
 def _sample_kernel(lights, P, out):
     B = lane_buffer()
     for i0 in range(0, P.shape[0], LANE_MAX):
-        K = min(LANE_MAX, P.shape[0] - i0)
+        K = smin(LANE_MAX, P.shape[0] - i0)
         for u in range(K):
             for c in range(3):
                 B[at(_P + c, u)] = P[i0 + u, c]

@@ -19,7 +19,7 @@ import math
 import numpy as np
 from numba import njit
 
-from phong._jit import helper
+from phong._jit import helper, smax, smin
 from phong._resolve import pixel_weights
 
 FIX = 256
@@ -92,14 +92,14 @@ def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, c
         if area == 0:
             status[t] = 0
             continue
-        xmin = min(X0, X1, X2)
-        xmax = max(X0, X1, X2)
-        ymin = min(Y0, Y1, Y2)
-        ymax = max(Y0, Y1, Y2)
-        bx0 = max((xmin + FIX - 1) >> 8, region[0])
-        bx1 = min(xmax >> 8, region[2] - 1)
-        by0 = max((ymin + FIX - 1) >> 8, region[1])
-        by1 = min(ymax >> 8, region[3] - 1)
+        xmin = smin(smin(X0, X1), X2)
+        xmax = smax(smax(X0, X1), X2)
+        ymin = smin(smin(Y0, Y1), Y2)
+        ymax = smax(smax(Y0, Y1), Y2)
+        bx0 = smax((xmin + FIX - 1) >> 8, region[0])
+        bx1 = smin(xmax >> 8, region[2] - 1)
+        by0 = smax((ymin + FIX - 1) >> 8, region[1])
+        by1 = smin(ymax >> 8, region[3] - 1)
         if bx0 > bx1 or by0 > by1:
             status[t] = 0
             continue
@@ -230,7 +230,7 @@ def _tile_rect(k, region, ts, ntx):
     tx = k - ty * ntx
     x0 = region[0] + tx * ts
     y0 = region[1] + ty * ts
-    return x0, min(x0 + ts, region[2]), y0, min(y0 + ts, region[3])
+    return x0, smin(x0 + ts, region[2]), y0, smin(y0 + ts, region[3])
 
 
 @njit(cache=True, inline="always")
@@ -245,7 +245,7 @@ def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, func, write, 
     p0 = np.uint64(base + lo - x0)  # unsigned: no negative-index wraparound code
     n = np.uint64(hi - lo + 1)
     for u in range((n + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1)):
-        z = min(max(zc + np.float64(lo + np.int64(u)) * zx, zlo), zhi)
+        z = smin(smax(zc + np.float64(lo + np.int64(u)) * zx, zlo), zhi)
         zf = np.float32(z)
         p = p0 + u
         d = ldepth[p]
@@ -281,8 +281,8 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         ty = k // ntx
         x0 = region[0] + (k - ty * ntx) * ts
         y0 = region[1] + ty * ts
-        x1 = min(x0 + ts, region[2])
-        y1 = min(y0 + ts, region[3])
+        x1 = smin(x0 + ts, region[2])
+        y1 = smin(y0 + ts, region[3])
         if e_start == e_end:
             tile_count[k] = 0
             if clearing:
@@ -312,10 +312,10 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
             A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
             A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
             za, zx, zy = _zplane(s, tris, verts)
-            jlo = max(y0, (min(Y0, Y1, Y2) + FIX - 1) >> 8)
-            jhi = min(y1 - 1, max(Y0, Y1, Y2) >> 8)
-            ilo = max(x0, (min(X0, X1, X2) + FIX - 1) >> 8)
-            ihi = min(x1 - 1, max(X0, X1, X2) >> 8)
+            jlo = smax(y0, (smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8)
+            jhi = smin(y1 - 1, smax(smax(Y0, Y1), Y2) >> 8)
+            ilo = smax(x0, (smin(smin(X0, X1), X2) + FIX - 1) >> 8)
+            ihi = smin(x1 - 1, smax(smax(X0, X1), X2) >> 8)
             if ihi - ilo < SMALL:
                 # narrow box: test every pixel of the row (no divisions), a multiple of
                 # LANES of them as in _raster_span (its lane body written out again: an
@@ -328,10 +328,10 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                     e1 = A1 * ilo + r1
                     e2 = A2 * ilo + r2
                     p0 = np.uint64((j - y0) * ts + ilo - x0)
-                    w = np.uint64(max(ihi - ilo + 1, 0))
+                    w = np.uint64(smax(ihi - ilo + 1, 0))
                     for u in range((w + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1)):
                         du = np.int64(u)
-                        z = min(max(zc + np.float64(ilo + du) * zx, zlo), zhi)
+                        z = smin(smax(zc + np.float64(ilo + du) * zx, zlo), zhi)
                         zf = np.float32(z)
                         p = p0 + u
                         d = ldepth[p]
@@ -450,7 +450,7 @@ def _resolve_run(tab, le, j, i0, i1, o, pix0, zlo, zhi, out_pixel, out_tri, out_
         out_bary[q, 0], out_bary[q, 1], out_bary[q, 2] = pixel_weights(
             e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2, m00, m01, m02, m10, m11, m12,
             m20, m21, m22)
-        out_depth[q] = min(max(zc + fi * zx, zlo), zhi)
+        out_depth[q] = smin(smax(zc + fi * zx, zlo), zhi)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
