@@ -58,6 +58,43 @@ def test_fragment_kernels_match_what_the_resolve_uses():
     assert [len(k.signatures) for k in kernels] == before
 
 
+_SHARES_RUN = """
+from numba.core import event
+from phong import _warmup
+compiled = []
+
+class Compiles(event.Listener):
+    def on_start(self, ev):
+        f = ev.data["dispatcher"].py_func
+        compiled.append(f"{f.__module__}.{f.__name__}")
+
+    def on_end(self, ev):
+        pass
+
+event.register("numba:compile", Compiles())
+own = _warmup._own_share("phong")
+assert own
+for fn, sig in own:  # this process's share
+    fn.compile(sig)
+shade, lit = _warmup._helper_kernels("phong")
+shade(*_warmup._empty_args(shade))  # the helper's first kernel
+shares = {n for n in compiled if n.startswith("phong.")}
+del compiled[:]
+lit(*_warmup._empty_args(lit))
+again = shares & set(compiled)
+assert not again and "phong._image.lit_tiles" in compiled, (again, compiled)
+print("ok")
+"""
+
+
+def test_phong_shares_are_what_lit_tiles_calls(tmp_path):
+    """A cold Phong image: with this process's share and the helper's shade_lanes in the
+    cache, lit_tiles compiles none of their functions again (the share's signatures are
+    the ones lit_tiles uses)."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_WARMUP="0")
+    _python(_SHARES_RUN, env=env)
+
+
 def test_wait_for_without_helper_returns():
     _warmup.wait_for(_warmup._helper_kernels()[0])
     _warmup.wait_for(np.sum)  # not a kernel at all

@@ -62,7 +62,8 @@ def _helper_kernels(work: str = "gouraud"):
     from phong.raster import _kernels
 
     if work == "phong":
-        return [_image.lit_tiles]
+        # shade_lanes alone first: lit_tiles' other callees are this process's (_own_share)
+        return [lighting.shade_lanes, _image.lit_tiles]
     if work in ("gouraud", "flat"):
         # (mark_visible, needed only when vertices outnumber pixels, and image_tiles, only
         # for clipped tiles or a float image, compile here when needed; so does
@@ -71,6 +72,25 @@ def _helper_kernels(work: str = "gouraud"):
     return [_kernels.resolve_tiles, lighting._shade_kernel, _resolve.interpolate_rows,
             _resolve.scatter_rows, _resolve.to_rgba8_flipped,
             _resolve.interpolate_position_normal, _resolve.gather_rows]
+
+
+def _own_share(work: str) -> list:
+    """(function, signature) pairs this process compiles first, while the helper compiles
+    its first kernel. For Phong: lit_tiles' per-entry setup (_image_entry, with the
+    argument types lit_tiles gives it), ~0.4 s here and 0.45-0.7 s of lit_tiles' compile
+    in the helper, which starts on lit_tiles ~1.7 s later (after shade_lanes) and finds it
+    cached. Of lit_tiles' callees this share balanced the two processes best (interleaved
+    cold runs, medians: none 6.3 s, this 5.9, this + the weights' helpers 5.9, all 6.2)."""
+    if work != "phong":
+        return []
+    from numba import typeof, types
+
+    from phong import _image
+
+    (T, V, stris, verts, sweight, sorig, _, items, *_) = (
+        typeof(a) for a in _empty_args(_image.lit_tiles))
+    return [(_image._image_entry, (items.dtype, T, V, stris, verts, sweight, sorig,
+                                   types.float64[:, ::1], types.int64))]
 
 
 def _cold(kernels) -> bool:
@@ -109,6 +129,9 @@ def start(work: str = "fragments") -> None:
         _pending.update(_name(k) for k in kernels)
     except Exception:  # pragma: no cover - warming up is an optimisation only
         _pending.clear()
+        return
+    for fn, sig in _own_share(work):
+        fn.compile(sig)
 
 
 def _forkable() -> bool:
@@ -193,9 +216,8 @@ def _ro(a: np.ndarray) -> np.ndarray:
     return ro(a)
 
 
-def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") -> None:
-    """Compile (or load) the helper's kernels for ``work`` in order on empty inputs, calling
-    report(kernel) after each."""
+def _empty_args(kernel) -> tuple:
+    """Empty inputs of exactly the types the render passes ``kernel``."""
     from phong import _image, _resolve, lighting
     from phong.raster import _kernels
 
@@ -213,35 +235,45 @@ def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") 
                 r(4, dtype=i64), 32, 1, 1, 1, r(0, dtype=i32), 0, e(0, dtype=i64))
     outs = (r(4, dtype=f32), e(0, 4, dtype=f32), e(0, 0, dtype=np.uint32))  # RGBA8 packed
     mesh = (r(0, 3, dtype=i64), r(0, dtype=b1))
+    if kernel is _image.lit_tiles:
+        return (*vis_args, *mesh, r(0, 3, dtype=f32), r(0, 3, dtype=f32),
+                r(0, lighting._LIGHT_COLS), r(lighting._MAT_COLS), r(lighting._MAT_COLS),
+                r(4), r(4, dtype=b1), outs[0], None, outs[2])  # RGBA8 only
+    if kernel is lighting.shade_lanes:  # as lit_tiles and _shade_kernel call it
+        return (lighting.lane_buffer.py_func(), np.uint64(0), r(0, lighting._LIGHT_COLS), r(4),
+                False, False)
+    if kernel is _image.packed_tiles:
+        return (*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), outs[0],
+                outs[2], e(0, dtype=b1))
+    if kernel is _kernels.resolve_tiles:
+        return (0, 0, tris, verts, e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
+                e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0, 1.0,
+                e(0, dtype=i64), e(0, dtype=i64), e(0, dtype=i64), 0, e(0, dtype=i64),
+                e(0, dtype=i64), e(0, 3, dtype=f32), e(0, dtype=f32))
+    if kernel is lighting._shade_kernel:
+        return (r(0, 3), r(0, 3), r(0, lighting._LIGHT_COLS), r(1, lighting._MAT_COLS),
+                r(1, lighting._MAT_COLS), i64(0), r(0, dtype=b1), r(4), r(4, dtype=b1),
+                e(3, 0, 4, dtype=f32), 0, 0)
+    if kernel is _resolve.interpolate_rows:
+        return (r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 4, dtype=f32),
+                e(0, 4, dtype=f32), r(0, dtype=i64), 0, 0)
+    if kernel is _resolve.scatter_rows:
+        return (r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), True, 0, 0)
+    if kernel is _resolve.to_rgba8_flipped:
+        return (r(0, 0, 4, dtype=f32), e(0, 0, 4, dtype=u8), 0, 0)
+    if kernel is _resolve.interpolate_position_normal:
+        return (r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 3, dtype=f32),
+                r(0, 3, dtype=f32), e(0, 3), e(0, 3), 0, 0)
+    if kernel is _resolve.gather_rows:
+        return (r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
+    raise ValueError(f"no empty inputs for {_name(kernel)}")
+
+
+def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") -> None:
+    """Compile (or load) the helper's kernels for ``work`` in order on empty inputs, calling
+    report(kernel) after each."""
     for kernel in _helper_kernels(work):
-        if kernel is _image.lit_tiles:
-            kernel(*vis_args, *mesh, r(0, 3, dtype=f32), r(0, 3, dtype=f32),
-                   r(0, lighting._LIGHT_COLS), r(lighting._MAT_COLS), r(lighting._MAT_COLS),
-                   r(4), r(4, dtype=b1), outs[0], None, outs[2])  # RGBA8 only
-        elif kernel is _image.packed_tiles:
-            kernel(*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), outs[0],
-                   outs[2], e(0, dtype=b1))
-        elif kernel is _kernels.resolve_tiles:
-            kernel(0, 0, tris, verts, e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
-                   e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0, 1.0,
-                   e(0, dtype=i64), e(0, dtype=i64), e(0, dtype=i64), 0, e(0, dtype=i64),
-                   e(0, dtype=i64), e(0, 3, dtype=f32), e(0, dtype=f32))
-        elif kernel is lighting._shade_kernel:
-            kernel(r(0, 3), r(0, 3), r(0, lighting._LIGHT_COLS), r(1, lighting._MAT_COLS),
-                   r(1, lighting._MAT_COLS), i64(0), r(0, dtype=b1), r(4), r(4, dtype=b1),
-                   e(3, 0, 4, dtype=f32), 0, 0)
-        elif kernel is _resolve.interpolate_rows:
-            kernel(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 4, dtype=f32),
-                   e(0, 4, dtype=f32), r(0, dtype=i64), 0, 0)
-        elif kernel is _resolve.scatter_rows:
-            kernel(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), True, 0, 0)
-        elif kernel is _resolve.to_rgba8_flipped:
-            kernel(r(0, 0, 4, dtype=f32), e(0, 0, 4, dtype=u8), 0, 0)
-        elif kernel is _resolve.interpolate_position_normal:
-            kernel(r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 3, dtype=f32),
-                   r(0, 3, dtype=f32), e(0, 3), e(0, 3), 0, 0)
-        elif kernel is _resolve.gather_rows:
-            kernel(r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
+        kernel(*_empty_args(kernel))
         report(kernel)
 
 
