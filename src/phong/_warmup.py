@@ -9,7 +9,8 @@ half of that kind of work (for a core render, the image stage of its shading and
 lighting kernels it calls; for rasterize()'s callers such as the GL layer, the fragment
 resolve, lighting, interpolate / scatter / rgba8 kernels) into the
 shared cache, reporting each on a pipe, while this process compiles the raster front
-end it needs first. Before its first call of a helper kernel, :func:`wait_for` (called by
+end it needs first (for Phong, after a piece of lit_tiles the helper then finds cached:
+:func:`_own_share`). Before its first call of a helper kernel, :func:`wait_for` (called by
 ``phong._threads.run_parts``) blocks until the helper reports it; Numba then loads it
 from the cache (it looks there before compiling a new signature). The two halves cost
 about the same, so the first image's wall time roughly halves on an idle 2-core
