@@ -34,6 +34,7 @@ from numba import njit, types
 from numba.extending import intrinsic
 
 from phong._jit import helper, smax, smin
+from phong._resolve import clamp01
 from phong._threads import ro, run_parts, shares
 
 __all__ = [
@@ -539,10 +540,10 @@ def color_channel(a, d, s, e, separate):
     """One channel's (colour, primary, secondary): GL clamps the sum once, at the end;
     with GL_SEPARATE_SPECULAR_COLOR primary and secondary are clamped apart, then summed."""
     if separate:
-        p = _clamp01(e + a + d)
-        q = _clamp01(s)
+        p = clamp01(e + a + d)
+        q = clamp01(s)
         return smin(p + q, 1.0), p, q
-    t = _clamp01(e + a + d + s)
+    t = clamp01(e + a + d + s)
     return t, t, 0.0
 
 
@@ -575,13 +576,8 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
             if terms:
                 for k in range(3, 7):
                     out[k, i, 3] = alpha
-            out[0, i, 3] = out[1, i, 3] = _clamp01(alpha)
+            out[0, i, 3] = out[1, i, 3] = clamp01(alpha)
             out[2, i, 3] = 0.0
-
-
-@helper
-def _clamp01(x: float) -> float:
-    return smin(smax(x, 0.0), 1.0)
 
 
 @njit(cache=True)
