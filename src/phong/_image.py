@@ -46,6 +46,7 @@ from phong.lighting import (
     _N,
     _P,
     LANE_MAX,
+    PIXEL_PRECISION,
     at,
     color_channel,
     lane_buffer,
@@ -134,7 +135,7 @@ LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vect
 # lit_tiles' run loops, which store float64 lanes (LLVM vectorises them 4 wide), run to a
 # multiple of 4: of 8, a run of 3 pixels (the mean at 100k triangles) would cost two vector
 # iterations, not one (single thread: 100k 24.1 -> 21.7 ms, 1M 64.6 -> 49.5 ms)
-LIT_LANES = 4
+LIT_LANES = 8
 # lit_tiles batches a tile row and a run's overrun in one lane buffer
 assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
 
@@ -416,10 +417,10 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
     tab = np.empty((smax(max_entries, 1), 24))
     done = np.empty(smax(max_entries, 1), np.bool_)
-    B = lane_buffer()  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
+    B = lane_buffer(lights)  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
     rowbuf = np.empty(ts, np.uint32)
     # the material table orient_lanes reads: row 0 front, row 1 back (row int(back))
-    mats = np.empty((2, _MAT_COLS))
+    mats = np.empty((2, _MAT_COLS), B.dtype)
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
         mats[0, c], mats[1, c] = front_mat[c], back_mat[c]
     for u in range(ts + LANES):  # one-sided: every lane keeps the front material
@@ -476,15 +477,13 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         fi = np.float64(u) + np.float64(x0)
                         b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                                    m00, m01, m02, m10, m11, m12, m20, m21, m22)
-                        px = np.float64(lerp3(b0, b1, b2, P0[0], P1[0], P2[0]))
-                        py = np.float64(lerp3(b0, b1, b2, P0[1], P1[1], P2[1]))
-                        pz = np.float64(lerp3(b0, b1, b2, P0[2], P1[2], P2[2]))
+                        px = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
+                        py = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
+                        pz = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
                         nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
                                                    n1[2], n2[0], n2[1], n2[2])
                         B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
-                        B[at(_N, u)] = np.float64(nx_)
-                        B[at(_N + 1, u)] = np.float64(ny_)
-                        B[at(_N + 2, u)] = np.float64(nz_)
+                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = nx_, ny_, nz_
                 else:
                     swapped = tab[le, 9] != 0.0
                     for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
@@ -492,15 +491,13 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         fi = np.float64(u) + np.float64(x0)
                         b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
                                                      w0, w1, w2, swapped)
-                        px = np.float64(lerp3(b0, b1, b2, P0[0], P1[0], P2[0]))
-                        py = np.float64(lerp3(b0, b1, b2, P0[1], P1[1], P2[1]))
-                        pz = np.float64(lerp3(b0, b1, b2, P0[2], P1[2], P2[2]))
+                        px = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
+                        py = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
+                        pz = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
                         nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
                                                    n1[2], n2[0], n2[1], n2[2])
                         B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
-                        B[at(_N, u)] = np.float64(nx_)
-                        B[at(_N + 1, u)] = np.float64(ny_)
-                        B[at(_N + 2, u)] = np.float64(nz_)
+                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = nx_, ny_, nz_
                 if two_side:
                     back = not front_facing[t]
                     for u in range(lo, hi):
@@ -571,6 +568,11 @@ def _f32(a, cols):
     return ro(np.ascontiguousarray(a, dtype=np.float32).reshape(-1, cols))
 
 
+def _lit(table):
+    """A lighting table in the precision per-pixel lighting runs in."""
+    return ro(np.ascontiguousarray(table, dtype=PIXEL_PRECISION))
+
+
 def _packed(rgba8: np.ndarray) -> np.ndarray:
     """(H, W) uint32 view of an (H, W, 4) uint8 image: a pixel is one 32-bit store."""
     if rgba8.dtype != np.uint8 or rgba8.ndim != 3 or rgba8.shape[2] != 4 \
@@ -611,8 +613,8 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
         parts = interleave(np.flatnonzero(left), len(parts))
     if ip.mode == LIGHT:
         kernel = lit_tiles
-        rest = mesh + (_f32(ip.P_eye, 3), _f32(ip.N_eye, 3), ro(ip.lights), ro(ip.front_mat),
-                       ro(ip.back_mat), ro(ip.a_s), ro(ip.flags), outs[0], out_color,
+        rest = mesh + (_f32(ip.P_eye, 3), _f32(ip.N_eye, 3), _lit(ip.lights), _lit(ip.front_mat),
+                       _lit(ip.back_mat), _lit(ip.a_s), ro(ip.flags), outs[0], out_color,
                        None if out_rgba8 is None else outs[2])
     else:
         kernel = image_tiles

@@ -8,7 +8,7 @@ from numba import njit, types
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "smin", "smax"]
+__all__ = ["helper", "smin", "smax", "like"]
 
 
 def helper(fn):
@@ -59,3 +59,20 @@ smin = intrinsic(_select(operator.lt))
 smin.__doc__ = "min(a, b) as an intrinsic (see above)."
 smax = intrinsic(_select(operator.gt))
 smax.__doc__ = "max(a, b) as an intrinsic (see above)."
+
+
+@intrinsic
+def like(typingctx, ref, value):
+    """``value`` (a constant) in the float type of ``ref`` (a float, or an array of them;
+    float64 for anything else). A float literal is float64 in Numba and turns the float32
+    arithmetic it meets into float64: like(x, 0.0) keeps a kernel in its inputs' precision."""
+    ty = ref.dtype if isinstance(ref, types.Array) else ref
+    if not isinstance(ty, types.Float):
+        ty = types.float64
+    if not isinstance(value, (types.Number, types.Boolean)):
+        return None
+
+    def codegen(context, builder, sig, args):
+        return context.cast(builder, args[1], sig.args[1], ty)
+
+    return signature(ty, ref, value), codegen

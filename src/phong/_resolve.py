@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong._jit import helper
+from phong._jit import helper, like
 from phong._threads import ro, run_parts, shares
 
 _PARALLEL_MIN = 32768  # rows below which one thread is faster
@@ -78,7 +78,8 @@ def unit_lerp3(b0, b1, b2, x0, y0, z0, x1, y1, z1, x2, y2, z2):
 
 @helper
 def clamp01(v):
-    return 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+    zero, one = like(v, 0.0), like(v, 1.0)
+    return zero if v < zero else (one if v > one else v)
 
 
 @helper

@@ -236,12 +236,15 @@ def _empty_args(kernel) -> tuple:
                 r(4, dtype=i64), 32, 1, 1, 1, r(0, dtype=i32), 0, e(0, dtype=i64))
     outs = (r(4, dtype=f32), e(0, 4, dtype=f32), e(0, 0, dtype=np.uint32))  # RGBA8 packed
     mesh = (r(0, 3, dtype=i64), r(0, dtype=b1))
+    lit = lighting.PIXEL_PRECISION  # lit_tiles' lighting tables
     if kernel is _image.lit_tiles:
         return (*vis_args, *mesh, r(0, 3, dtype=f32), r(0, 3, dtype=f32),
-                r(0, lighting._LIGHT_COLS), r(lighting._MAT_COLS), r(lighting._MAT_COLS),
-                r(4), r(4, dtype=b1), outs[0], None, outs[2])  # RGBA8 only
-    if kernel is lighting.shade_lanes:  # as lit_tiles and _shade_kernel call it
-        return (lighting.lane_buffer.py_func(), np.uint64(0), r(0, lighting._LIGHT_COLS), r(4),
+                r(0, lighting._LIGHT_COLS, dtype=lit), r(lighting._MAT_COLS, dtype=lit),
+                r(lighting._MAT_COLS, dtype=lit), r(4, dtype=lit), r(4, dtype=b1), outs[0], None,
+                outs[2])  # RGBA8 only
+    if kernel is lighting.shade_lanes:  # as lit_tiles calls it
+        table = r(0, lighting._LIGHT_COLS, dtype=lit)
+        return (lighting.lane_buffer.py_func(table), np.uint64(0), table, r(4, dtype=lit),
                 False, False)
     if kernel is _image.packed_tiles:
         return (*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), outs[0],

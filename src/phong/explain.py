@@ -29,7 +29,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.frame import TERMS, Frame, to_rgba8
-from phong.lighting import Light, LightModel, Material, _unit, half_vector, reflect, sample_light, shade
+from phong.lighting import (
+    PIXEL_PRECISION,
+    Light,
+    LightModel,
+    Material,
+    _unit,
+    half_vector,
+    reflect,
+    sample_light,
+    shade,
+)
 from phong.pipeline import (
     eye_normals,
     flat_inputs,
@@ -167,9 +177,11 @@ class Explanation:
 # ---------------------------------------------------------------------------
 
 
-def _lit_points(labels, P, n, back, lights, material, model, back_material) -> tuple[LitPoint, ...]:
-    """Evaluate the equation at K points (P, n (K, 3); back (K,) bool), term by term."""
-    kw = dict(back_material=back_material, back_facing=back)
+def _lit_points(labels, P, n, back, lights, material, model, back_material,
+                precision=np.float64) -> tuple[LitPoint, ...]:
+    """Evaluate the equation at K points (P, n (K, 3); back (K,) bool), term by term, in
+    ``precision`` (the renderer's: float32 per pixel, float64 elsewhere)."""
+    kw = dict(back_material=back_material, back_facing=back, precision=precision)
     total = shade(P, n, lights, material, model, **kw)
     base = shade(P, n, (), material, model, **kw)  # emission + a_m·a_s, no lights
     no_global = dataclasses.replace(model, ambient=(0.0, 0.0, 0.0, 0.0))
@@ -195,8 +207,8 @@ def _lit_points(labels, P, n, back, lights, material, model, back_material) -> t
                 attenuation=float(s.attenuation[k]), spot=float(s.spot[k]),
                 n_dot_l=float(np.sum(n_used[k] * L)), S_name=S_name, S=S, n_dot_s=n_dot_s,
                 ambient=sh.ambient[k], diffuse=sh.diffuse[k], specular=sh.specular[k]))
-        # shade() sums in float64 and stores float32 terms: this sum of the stored terms
-        # agrees with its clamped colour to float32 rounding.
+        # shade() sums in its precision and stores float32 terms: this sum of the stored
+        # terms agrees with its clamped colour to float32 rounding.
         unclamped = sum(getattr(total, t)[k].astype(np.float64)
                         for t in ("emission", "ambient", "diffuse", "specular"))
         unclamped[3] = total.diffuse[k, 3]
@@ -254,7 +266,7 @@ def explain(frame: Frame, x: int, y: int) -> Explanation:
             secondary = interpolate(local, tri0, np.stack([q.secondary for q in points]))[0]
         else:
             points = _lit_points(["fragment"], P_frag, n, back, lights, material, model,
-                                 back_material)
+                                 back_material, PIXEL_PRECISION)
             normal, weights = n[0], np.ones(1)
             p = points[0]
             primary, secondary = p.primary, p.secondary

@@ -33,7 +33,7 @@ from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic
 
-from phong._jit import helper, smax, smin
+from phong._jit import helper, like, smax, smin
 from phong._resolve import clamp01
 from phong._threads import ro, run_parts, shares
 
@@ -50,9 +50,14 @@ __all__ = [
     "reflect",
     "MAX_SHININESS",
     "MAX_SPOT_EXPONENT",
+    "PIXEL_PRECISION",
 ]
 
 MAX_SHININESS = 128.0
+# Per-pixel (Phong) lighting runs in float32 lanes, as a GPU's fragment shader does: twice
+# the lanes per SIMD instruction of float64 and a divider several times as fast; vertices,
+# triangles and shade() light in float64
+PIXEL_PRECISION = np.float32
 MAX_SPOT_EXPONENT = 128.0
 
 _EPS = 1e-30  # guards 0/0 in normalisations; a zero vector stays zero
@@ -295,28 +300,42 @@ class LightModel:
 @helper
 def attenuation(d: float, k0: float, k1: float, k2: float) -> float:
     """att = 1 / (k0 + k1·d + k2·d²) (GL 2.1 §2.14.1)."""
-    return 1.0 / (k0 + k1 * d + k2 * d * d)
+    return like(d, 1.0) / (k0 + k1 * d + k2 * d * d)
 
 
 @helper
 def power_k(x: float, k: int) -> float:
     """x^k for integral 0 <= k <= 255 by repeated squaring, the bits of k from low to high
-    in a fixed chain (no loop, so that a loop over points around it vectorises)."""
-    r = x if k & 1 else 1.0
+    in a fixed chain (no loop, so that a loop over points around it vectorises).
+
+    In float64 whatever x's type, and a square that no higher bit of k needs squares 1,
+    not x: a subnormal product costs a microcode assist of ~100 cycles, and in float32
+    x^128 is subnormal for any x below 0.5, x^32 for any x below 0.065."""
+    x0 = x
+    x = np.float64(x)
+    one = 1.0
+    r = x if k & 1 else one
+    x = x if k >= 2 else one
     x *= x
     r = r * x if k & 2 else r
+    x = x if k >= 4 else one
     x *= x
     r = r * x if k & 4 else r
+    x = x if k >= 8 else one
     x *= x
     r = r * x if k & 8 else r
+    x = x if k >= 16 else one
     x *= x
     r = r * x if k & 16 else r
+    x = x if k >= 32 else one
     x *= x
     r = r * x if k & 32 else r
+    x = x if k >= 64 else one
     x *= x
     r = r * x if k & 64 else r
+    x = x if k >= 128 else one
     x *= x
-    return r * x if k & 128 else r
+    return like(x0, r * x if k & 128 else r)
 
 
 @helper
@@ -331,8 +350,9 @@ def power(x: float, m: float) -> float:
 @helper
 def _divide3(x: float, y: float, z: float, r: float):
     """(x, y, z) / r for its length r; a zero (or unrepresentable) vector stays zero, never NaN."""
-    if not (r > 0.0 and r < math.inf):
-        return 0.0, 0.0, 0.0
+    zero = like(r, 0.0)
+    if not (r > zero and r < like(r, math.inf)):
+        return zero, zero, zero
     return x / r, y / r, z / r
 
 
@@ -373,9 +393,9 @@ _LANE_ROWS = _TMP + 12
 
 
 @njit(cache=True, inline="always")
-def lane_buffer():
-    """An empty batch buffer (see above)."""
-    return np.empty(_LANE_ROWS * LANE_MAX)
+def lane_buffer(lights):
+    """An empty batch buffer (see above), in the precision of the light table ``lights``."""
+    return np.empty(_LANE_ROWS * LANE_MAX, lights.dtype)
 
 
 @intrinsic
@@ -406,15 +426,16 @@ def light_lanes(B, K, lights, j):
     vx, vy, vz = lights[j, _VP], lights[j, _VP + 1], lights[j, _VP + 2]
     k0, k1, k2 = lights[j, _K], lights[j, _K + 1], lights[j, _K + 2]
     has_att = lights[j, _ATT] != 0.0
+    zero, one, inf = like(B, 0.0), like(B, 1.0), like(B, math.inf)
     for u in range(K):
         qx, qy, qz = vx - B[at(_P, u)], vy - B[at(_P + 1, u)], vz - B[at(_P + 2, u)]
         dq = math.sqrt(qx * qx + qy * qy + qz * qz)
-        ok = (dq > 0.0) & (dq < math.inf)  # as _divide3: a zero vector stays zero
-        Lx = vx if directional else (qx / dq if ok else 0.0)
-        Ly = vy if directional else (qy / dq if ok else 0.0)
-        Lz = vz if directional else (qz / dq if ok else 0.0)
-        d = math.inf if directional else dq
-        att = attenuation(d, k0, k1, k2) if has_att else 1.0
+        ok = (dq > zero) & (dq < inf)  # as _divide3: a zero vector stays zero
+        Lx = vx if directional else (qx / dq if ok else zero)
+        Ly = vy if directional else (qy / dq if ok else zero)
+        Lz = vz if directional else (qz / dq if ok else zero)
+        d = inf if directional else dq
+        att = attenuation(d, k0, k1, k2) if has_att else one
         B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)] = Lx, Ly, Lz
         B[at(_T_D, u)], B[at(_T_ATT, u)], B[at(_T_SPOT, u)] = d, att, 1.0
         B[at(_T_SCALE, u)] = att  # × spot, below, for a cone
@@ -426,13 +447,13 @@ def light_lanes(B, K, lights, j):
     if k == exponent:  # power_k, which vectorises
         for u in range(K):
             c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-            spot = 0.0 if c < cos_cutoff else power_k(smax(c, 0.0), k)
+            spot = zero if c < cos_cutoff else power_k(smax(c, zero), k)
             B[at(_T_SPOT, u)] = spot
             B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
     else:  # libm's pow, point by point
         for u in range(K):
             c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-            spot = 0.0 if c < cos_cutoff else smax(c, 0.0)**exponent
+            spot = zero if c < cos_cutoff else smax(c, zero)**exponent
             B[at(_T_SPOT, u)] = spot
             B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
 
@@ -447,6 +468,7 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
     else (0, 0, 1); blinn: n ⊙ H, else textbook Phong's R ⊙ V.
     """
     K = np.uint64(K)
+    zero, inf = like(B, 0.0), like(B, math.inf)
     if local_viewer:
         for u in range(K):
             B[at(_T_V, u)], B[at(_T_V + 1, u)], B[at(_T_V + 2, u)] = _normalize3(
@@ -478,11 +500,11 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
             # Blinn: n ⊙ H with H = (L + V) / |L + V|, one division, not three
             Hx, Hy, Hz = Lx + Vx, Ly + Vy, Lz + Vz
             h = math.sqrt(Hx * Hx + Hy * Hy + Hz * Hz)
-            n_dot_H = smax(nx * Hx + ny * Hy + nz * Hz, 0.0)
-            blinn_s = n_dot_H / h if (h > 0.0) & (h < math.inf) else 0.0
+            n_dot_H = smax(nx * Hx + ny * Hy + nz * Hz, zero)
+            blinn_s = n_dot_H / h if (h > zero) & (h < inf) else zero
             # textbook Phong: R ⊙ V with R = 2(n·L)n − L
             Rx, Ry, Rz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, False)
-            phong_s = smax(Rx * Vx + Ry * Vy + Rz * Vz, 0.0)
+            phong_s = smax(Rx * Vx + Ry * Vy + Rz * Vz, zero)
             B[at(_T_NL, u)] = n_dot_L
             B[at(_T_F, u)] = blinn_s if blinn else phong_s
         # f_i: no highlight on faces turned from the light; 0^0 = 1
@@ -490,18 +512,18 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
             for u in range(K):
                 s = B[at(_T_SCALE, u)]
                 f = s * power_k(B[at(_T_F, u)], np.int64(B[at(_MAT + _M, u)]))
-                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > 0.0) & (s != 0.0) else 0.0
+                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > zero) & (s != zero) else zero
         else:
             for u in range(K):
                 s = B[at(_T_SCALE, u)]
                 f = s * power(B[at(_T_F, u)], B[at(_MAT + _M, u)])
-                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > 0.0) & (s != 0.0) else 0.0
+                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > zero) & (s != zero) else zero
         Ar, Ag, Ab = lights[j, _AMB], lights[j, _AMB + 1], lights[j, _AMB + 2]
         Dr, Dg, Db = lights[j, _DIF], lights[j, _DIF + 1], lights[j, _DIF + 2]
         Sr, Sg, Sb = lights[j, _SPE], lights[j, _SPE + 1], lights[j, _SPE + 2]
         for u in range(K):
             scale = B[at(_T_SCALE, u)]
-            lambert = scale * smax(B[at(_T_NL, u)], 0.0)
+            lambert = scale * smax(B[at(_T_NL, u)], zero)
             f = B[at(_T_F, u)]
             B[at(_A_AMB, u)] += scale * B[at(_MAT + _KA, u)] * Ar
             B[at(_A_AMB + 1, u)] += scale * B[at(_MAT + _KA + 1, u)] * Ag
@@ -519,7 +541,7 @@ def _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, blinn: bool):
     """H = normalize(L + V) (Blinn), or R = 2(n·L)n − L (textbook Phong)."""
     if blinn:
         return _normalize3(Lx + Vx, Ly + Vy, Lz + Vz)
-    k = 2.0 * (nx * Lx + ny * Ly + nz * Lz)
+    k = like(nx, 2.0) * (nx * Lx + ny * Ly + nz * Lz)
     return k * nx - Lx, k * ny - Ly, k * nz - Lz
 
 
@@ -542,9 +564,9 @@ def color_channel(a, d, s, e, separate):
     if separate:
         p = clamp01(e + a + d)
         q = clamp01(s)
-        return smin(p + q, 1.0), p, q
+        return smin(p + q, like(p, 1.0)), p, q
     t = clamp01(e + a + d + s)
-    return t, t, 0.0
+    return t, t, like(t, 0.0)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -554,7 +576,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
     flags: local_viewer, two_side, separate, blinn."""
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
     terms = out.shape[0] == 7
-    B = lane_buffer()
+    B = lane_buffer(lights)
     for i0 in range(start, stop, LANE_MAX):
         K = smin(LANE_MAX, stop - i0)
         for u in range(K):
@@ -582,7 +604,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
 
 @njit(cache=True)
 def _sample_kernel(lights, P, out):
-    B = lane_buffer()
+    B = lane_buffer(lights)
     for i0 in range(0, P.shape[0], LANE_MAX):
         K = smin(LANE_MAX, P.shape[0] - i0)
         for u in range(K):
@@ -740,6 +762,7 @@ def shade(
     back_facing: np.ndarray | bool | None = None,
     terms: bool = True,
     out: np.ndarray | None = None,
+    precision: type = np.float64,
 ) -> Shading:
     """Evaluate GL 2.1 §2.14.1 at eye-space points P (N, 3) with normals n (N, 3).
 
@@ -747,8 +770,9 @@ def shade(
     unless GL_NORMALIZE is on; callers normalize where they mean to). With
     ``model.two_side``, points where ``back_facing`` is true use
     ``back_material`` (default: ``material``) and −n (§2.14.1, two-sided
-    lighting); without it they are lit like front faces. Arithmetic in float64,
-    results stored as float32 (N, 4) arrays; ``terms=False`` skips the per-term ones.
+    lighting); without it they are lit like front faces. Arithmetic in ``precision``:
+    float64, or float32 (:data:`PIXEL_PRECISION`, what Phong images are lit in); results
+    stored as float32 (N, 4) arrays; ``terms=False`` skips the per-term ones.
     ``out``: an optional C-contiguous float32 (7, N, 4) buffer ((3, N, 4) without terms)
     the results are written to (the Shading's arrays are views of it).
     """
@@ -757,9 +781,12 @@ def shade(
     if P.ndim != 2 or P.shape[1] != 3 or n.shape != P.shape:
         raise ValueError(f"P and n must both be (N, 3); got {P.shape} and {n.shape}")
     N = P.shape[0]
-    table = light_table(lights)
-    front = _material_table(material, N)
-    back = _material_table(back_material if back_material is not None else material, N)
+    if precision not in (np.float64, np.float32):
+        raise ValueError(f"precision must be numpy.float64 or numpy.float32; got {precision!r}")
+    table = light_table(lights).astype(precision)
+    front = _material_table(material, N).astype(precision)
+    back = _material_table(back_material if back_material is not None else material,
+                           N).astype(precision)
     if front.shape[0] != back.shape[0]:
         rows = max(front.shape[0], back.shape[0])
         front = np.ascontiguousarray(np.broadcast_to(front, (rows, _MAT_COLS)))
@@ -775,7 +802,7 @@ def shade(
         raise ValueError(f"out must be a writeable C-contiguous float32 {shape} array")
     # inputs as read-only views: one compiled specialization of the kernel
     args = (ro(P), ro(n), ro(table), ro(front), ro(back), np.int64(front.shape[0] > 1), ro(bf),
-            ro(np.ascontiguousarray(model.ambient, dtype=np.float64)), ro(flags), out)
+            ro(np.ascontiguousarray(model.ambient, dtype=precision)), ro(flags), out)
     # Points are independent: split them over threads (the kernel releases the GIL).
     parts = shares(N, _PARALLEL_MIN)
     run_parts(_shade_kernel, [args + r for r in parts])

@@ -21,7 +21,8 @@ import numpy as np
 from phong import _image, _resolve, _vertex, _warmup, transforms
 from phong._threads import fill
 from phong.frame import TERMS, Frame
-from phong.lighting import Light, LightModel, Material, Shading, shade, uniform_tables
+from phong.lighting import (PIXEL_PRECISION, Light, LightModel, Material, Shading, shade,
+                            uniform_tables)
 from phong.mesh import Mesh
 from phong.raster import Fragments, RasterTarget
 from phong.raster.core import Visibility, visibility
@@ -399,10 +400,11 @@ class _Scene:
     def _out(self, name: str, rows: int, k: int, dtype=np.float32) -> np.ndarray | None:
         return None if self.pool is None else self.pool.reuse(name, (rows, k), dtype)
 
-    def _shade(self, P, n, want, back_facing=None, out=None) -> Shading:
+    def _shade(self, P, n, want, back_facing=None, out=None,
+               precision=np.float64) -> Shading:
         return shade(P, n, self.lights, self.material, self.model,
                      back_material=self.back_material, back_facing=back_facing,
-                     terms=any(k in TERMS for k in want), out=out)
+                     terms=any(k in TERMS for k in want), out=out, precision=precision)
 
     def triangle_colors(self, tris: np.ndarray, seen: np.ndarray, front_facing: np.ndarray,
                         want) -> tuple[np.ndarray, np.ndarray]:
@@ -528,7 +530,7 @@ class _Scene:
         terms = any(k in TERMS for k in want)
         out = None if self.pool is None else self.pool.reuse(
             "shade", (7 if terms else 3, F, 4), np.float32)
-        sh = self._shade(P, n, want, back_facing=back, out=out)
+        sh = self._shade(P, n, want, back_facing=back, out=out, precision=PIXEL_PRECISION)
         return {k: getattr(sh, k) for k in want}
 
 
