@@ -1,4 +1,5 @@
-"""phong._jit: the kernels' scalar min / max are the builtins', bit for bit."""
+"""phong._jit: the kernels' scalar min / max are the builtins', bit for bit; like and tiny
+give constants in a kernel's own precision."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
 
-from phong._jit import smax, smin
+from phong._jit import like, smax, smin, tiny
 
 
 @njit(cache=False)
@@ -45,3 +46,25 @@ def test_mixed_types_unify_as_the_builtins_do(i, x):
     for a, b in ((np.int32(i), x), (x, np.int64(i)), (np.uint64(abs(i)), np.int64(i))):
         lo, lo_ref, hi, hi_ref = _both(a, b)
         assert _same(lo, lo_ref) and _same(hi, hi_ref), (a, b, lo, lo_ref, hi, hi_ref)
+
+
+@njit(cache=False)
+def _constants(a, x, i):
+    return like(a, 0.1), like(x, 2), like(i, 1.5), tiny(a), tiny(x), like(a, x)
+
+
+def test_like_and_tiny_take_the_reference_float_type():
+    """A float32 array or scalar gives float32 constants, float64 gives float64, anything
+    else float64; the values are the constant rounded once, and the smallest normals."""
+    for a, x in ((np.zeros(2, np.float32), 0.25), (np.float32(1.0), np.float64(0.25)),
+                 (np.zeros(2), np.float32(0.25))):
+        values = _constants(a, x, np.int64(3))
+        ret = _constants.nopython_signatures[-1].return_type
+        fa = "float32" if a.dtype == np.float32 else "float64"
+        fx = "float32" if np.asarray(x).dtype == np.float32 else "float64"
+        assert [str(t) for t in ret] == [fa, fx, "float64", fa, fx, fa]
+        t_a = np.float32 if fa == "float32" else np.float64
+        t_x = np.float32 if fx == "float32" else np.float64
+        assert values[0] == t_a(0.1) and values[1] == 2.0 and values[2] == 1.5
+        assert values[3] == np.finfo(t_a).tiny and values[4] == np.finfo(t_x).tiny
+        assert values[5] == t_a(x)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -437,6 +438,8 @@ def test_spot_factor_zero_outside_the_cone(cutoff, exponent, d):
 
 
 def test_power_k_is_repeated_squaring_bit_for_bit():
+    """In float64 for float32 and float64 x alike, rounded once to x's type; a result below
+    that type's smallest normal number is 0, never subnormal."""
     from numba import njit
 
     from phong.lighting import power_k
@@ -446,7 +449,8 @@ def test_power_k_is_repeated_squaring_bit_for_bit():
         return power_k(x, k)
 
     rng = np.random.default_rng(3)
-    for x in np.concatenate([[0.0, 1.0, 0.5, 1.0 + 2e-16], rng.uniform(0, 1.2, 40)]):
+    xs = np.concatenate([[0.0, 1.0, 0.5, 1.0 + 2e-16, 0.05, 0.003], rng.uniform(0, 1.2, 40)])
+    for x in xs:
         for k in range(256):
             r, y, e = 1.0, float(x), k  # the textbook loop, in Python floats
             while e:
@@ -454,7 +458,19 @@ def test_power_k_is_repeated_squaring_bit_for_bit():
                     r *= y
                 y *= y
                 e >>= 1
-            assert call(float(x), k) == r, (x, k)
+            assert call(float(x), k) == (r if r >= np.finfo(np.float64).tiny else 0.0), (x, k)
+            x32 = np.float32(x)
+            r, y, e = 1.0, float(x32), k
+            while e:
+                if e & 1:
+                    r *= y
+                y *= y
+                e >>= 1
+            got = call(x32, k)
+            want = np.float32(r) if r >= np.finfo(np.float32).tiny else np.float32(0.0)
+            assert np.float32(got) == want and np.float32(got) == got, (x32, k)
+    assert {(str(sig.args[0]), str(sig.return_type)) for sig in call.nopython_signatures} == {
+        ("float64", "float64"), ("float32", "float32")}
 
 
 @settings(max_examples=60, deadline=None)
@@ -484,3 +500,33 @@ def test_a_point_lit_in_a_batch_equals_it_lit_alone(ls, model, N, seed, per_poin
         for name in ("color", "primary", "secondary", "ambient", "diffuse", "specular",
                      "emission"):
             np.testing.assert_array_equal(getattr(whole, name)[i], getattr(alone, name)[0])
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(lights(), min_size=0, max_size=8), materials, models, st.integers(0, 2**32 - 1))
+def test_float32_lighting_is_float64_lighting_to_float32_rounding(ls, mat, model, seed):
+    """PIXEL_PRECISION: Phong pixels are lit in float32 lanes. At random points (which miss
+    the equation's discontinuities, n·L = 0 and a spot's cone edge) every output agrees
+    with float64 lighting to float32 rounding, amplified at most by a shininess of 128.
+    Exponents are given as float32 (GL's floats): one below float32's range is 0 there,
+    and 0^0 = 1 is not 0^1e-300 = 0."""
+    def f32(m):
+        return float(np.float32(m))
+
+    mat = dataclasses.replace(mat, shininess=f32(mat.shininess))
+    ls = [dataclasses.replace(lt, spot_exponent=f32(lt.spot_exponent)) for lt in ls]
+    rng = np.random.default_rng(seed)
+    P = rng.uniform(-3, 3, (70, 3))  # more than LANE_MAX: two batches
+    n = _norm_rows(rng.normal(size=(70, 3)))
+    back = rng.uniform(size=70) < 0.3
+    exact = shade(P, n, ls, mat, model, back_facing=back)
+    lit32 = shade(P, n, ls, mat, model, back_facing=back, precision=np.float32)
+    for name in ("color", "primary", "secondary", "ambient", "diffuse", "specular", "emission"):
+        np.testing.assert_allclose(getattr(lit32, name), getattr(exact, name), rtol=1e-4,
+                                   atol=1e-5, err_msg=name)
+
+
+def test_shade_precision_must_be_float32_or_float64():
+    for bad in (np.float16, float, "float32", np.int32):
+        with pytest.raises(ValueError, match="precision must be numpy.float64 or numpy.float32"):
+            one(ORIGIN, UP, [Light()], precision=bad)

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import operator
 
+import numpy as np
+from llvmlite import ir
 from numba import njit, types
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "smin", "smax", "like"]
+__all__ = ["helper", "smin", "smax", "like", "tiny"]
 
 
 def helper(fn):
@@ -76,3 +78,18 @@ def like(typingctx, ref, value):
         return context.cast(builder, args[1], sig.args[1], ty)
 
     return signature(ty, ref, value), codegen
+
+
+@intrinsic
+def tiny(typingctx, ref):
+    """The smallest normal number of ref's float type (as ``like``): below it lie the
+    subnormals, whose every use costs a microcode assist of ~100 cycles on x86."""
+    ty = ref.dtype if isinstance(ref, types.Array) else ref
+    if not isinstance(ty, types.Float):
+        ty = types.float64
+    value = float(np.finfo(np.float32 if ty == types.float32 else np.float64).tiny)
+
+    def codegen(context, builder, sig, args):
+        return ir.Constant(context.get_value_type(ty), value)
+
+    return signature(ty, ref), codegen

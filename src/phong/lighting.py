@@ -33,7 +33,7 @@ from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic
 
-from phong._jit import helper, like, smax, smin
+from phong._jit import helper, like, smax, smin, tiny
 from phong._resolve import clamp01
 from phong._threads import ro, run_parts, shares
 
@@ -308,9 +308,10 @@ def power_k(x: float, k: int) -> float:
     """x^k for integral 0 <= k <= 255 by repeated squaring, the bits of k from low to high
     in a fixed chain (no loop, so that a loop over points around it vectorises).
 
-    In float64 whatever x's type, and a square that no higher bit of k needs squares 1,
-    not x: a subnormal product costs a microcode assist of ~100 cycles, and in float32
-    x^128 is subnormal for any x below 0.5, x^32 for any x below 0.065."""
+    Subnormal numbers cost a microcode assist of ~100 cycles at every use, and in float32
+    x^128 is subnormal for any x below 0.5: so the chain runs in float64 whatever x's
+    type, a square that no higher bit of k needs squares 1, not x, and a result below the
+    smallest normal number of x's type is 0 (x^32 < 2^-126 when x < 0.065)."""
     x0 = x
     x = np.float64(x)
     one = 1.0
@@ -335,7 +336,8 @@ def power_k(x: float, k: int) -> float:
     r = r * x if k & 64 else r
     x = x if k >= 128 else one
     x *= x
-    return like(x0, r * x if k & 128 else r)
+    r = r * x if k & 128 else r
+    return like(x0, r) if r >= tiny(x0) else like(x0, 0.0)
 
 
 @helper

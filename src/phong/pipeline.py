@@ -21,8 +21,7 @@ import numpy as np
 from phong import _image, _resolve, _vertex, _warmup, transforms
 from phong._threads import fill
 from phong.frame import TERMS, Frame
-from phong.lighting import (PIXEL_PRECISION, Light, LightModel, Material, Shading, shade,
-                            uniform_tables)
+from phong.lighting import PIXEL_PRECISION, Light, LightModel, Material, Shading, shade, uniform_tables
 from phong.mesh import Mesh
 from phong.raster import Fragments, RasterTarget
 from phong.raster.core import Visibility, visibility
