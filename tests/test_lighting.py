@@ -473,6 +473,24 @@ def test_power_k_is_repeated_squaring_bit_for_bit():
         ("float64", "float64"), ("float32", "float32")}
 
 
+def test_power_of_a_non_integral_exponent_is_pow_never_subnormal():
+    from numba import njit
+
+    from phong.lighting import power
+
+    @njit
+    def call(x, m):
+        return power(x, m)
+
+    for t in (np.float64, np.float32):
+        tiny = np.finfo(t).tiny
+        for x, m in ((0.5, 7.25), (0.05, 32.5), (0.9, 127.5), (0.0, 0.5), (1e-3, 120.5)):
+            want = t(x) ** t(m)
+            got = call(t(x), t(m))
+            assert got == (want if want >= tiny else 0.0), (t, x, m, got, want)
+        assert call(t(0.3), t(0.0)) == 1.0 and call(t(0.0), t(0.0)) == 1.0  # 0^0 = 1
+
+
 @settings(max_examples=60, deadline=None)
 @given(st.lists(lights(), min_size=0, max_size=8), models, st.integers(1, 150),
        st.integers(0, 2**32 - 1), st.booleans())

@@ -12,7 +12,7 @@ background included, without per-fragment arrays. Where the colour comes from:
 - ``PER_TRIANGLE`` (flat): one colour per triangle.
 - ``LIGHT`` (Phong): eye position and normal interpolated, n renormalized, lit per pixel
   by :func:`phong.lighting.shade_lanes` (a tile row at a time), the function every
-  lighting path calls.
+  lighting path calls, in float32 lanes (``phong.lighting.PIXEL_PRECISION``).
 
 Every value is the one the Fragments path (``phong._resolve`` rows and
 :func:`phong.lighting.shade`) gives, bit for bit: both use the same functions.
@@ -132,9 +132,9 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vector of float64
-# lit_tiles' run loops, which store float64 lanes (LLVM vectorises them 4 wide), run to a
-# multiple of 4: of 8, a run of 3 pixels (the mean at 100k triangles) would cost two vector
-# iterations, not one (single thread: 100k 24.1 -> 21.7 ms, 1M 64.6 -> 49.5 ms)
+# lit_tiles' run loops store float32 lanes (PIXEL_PRECISION), which LLVM vectorises 8 wide:
+# a run to a multiple of 4 would never reach the vector body (single thread, 100k: 19.9 ms
+# a frame with 4, 15.1 with 8)
 LIT_LANES = 8
 # lit_tiles batches a tile row and a run's overrun in one lane buffer
 assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"

@@ -92,7 +92,7 @@ class LitPoint:
     (−n on a back face with two-sided lighting, where ``back`` is True and the
     back material applies). ``unclamped`` = emission + ambient + diffuse +
     specular (alpha = d_m alpha), summed from the stored float32 terms, so it
-    agrees with shade()'s own float64 sum to float32 rounding; ``primary`` /
+    agrees with shade()'s own sum to float32 rounding; ``primary`` /
     ``secondary`` / ``color`` are shade()'s, as :class:`phong.lighting.Shading`.
     """
 

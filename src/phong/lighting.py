@@ -19,6 +19,9 @@ Gouraud and per-pixel Phong shading and the GL layer all evaluate it through
 :func:`shade_lanes`, which lights a batch of points in SIMD lanes (the per-pixel
 kernel directly, everything else through :func:`shade`). Lights, materials and
 the light model are frozen dataclasses with GL's defaults (GL 2.1, Tables 2.10–2.11).
+
+The kernels compute in the precision of the light table they get: float64 for vertices,
+triangles and :func:`shade`, float32 (:data:`PIXEL_PRECISION`) for Phong's pixels.
 """
 
 from __future__ import annotations
@@ -54,11 +57,11 @@ __all__ = [
 ]
 
 MAX_SHININESS = 128.0
+MAX_SPOT_EXPONENT = 128.0
 # Per-pixel (Phong) lighting runs in float32 lanes, as a GPU's fragment shader does: twice
 # the lanes per SIMD instruction of float64 and a divider several times as fast; vertices,
 # triangles and shade() light in float64
 PIXEL_PRECISION = np.float32
-MAX_SPOT_EXPONENT = 128.0
 
 _EPS = 1e-30  # guards 0/0 in normalisations; a zero vector stays zero
 _PARALLEL_MIN = 16384  # points below which one thread is faster than several
@@ -342,10 +345,12 @@ def power_k(x: float, k: int) -> float:
 
 @helper
 def power(x: float, m: float) -> float:
-    """x^m for x ≥ 0 with 0^0 = 1; integral m (the usual shininess) by repeated squaring."""
+    """x^m for x ≥ 0 with 0^0 = 1; integral m (the usual shininess) by repeated squaring.
+    As power_k, a result below the smallest normal number of x's type is 0."""
     k = np.int64(m)
     if k != m:
-        return x**m
+        p = x**m
+        return p if p >= tiny(x) else like(x, 0.0)
     return power_k(x, k)
 
 
@@ -455,7 +460,7 @@ def light_lanes(B, K, lights, j):
     else:  # libm's pow, point by point
         for u in range(K):
             c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-            spot = zero if c < cos_cutoff else smax(c, zero)**exponent
+            spot = zero if c < cos_cutoff else power(smax(c, zero), exponent)
             B[at(_T_SPOT, u)] = spot
             B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
 
