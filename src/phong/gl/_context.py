@@ -32,7 +32,7 @@ import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
-from phong.lighting import LightModel, Material, shade
+from phong.lighting import PIXEL_PRECISION, LightModel, Material, shade
 
 # ---------------------------------------------------------------------------
 # Capabilities (glEnable / glIsEnabled) and their initial values.
@@ -690,7 +690,8 @@ class Context:
         if model.two_side:
             back_facing = ~frags.front_facing[frags.tri]
             back = at_frags(ph["back"])
-        sh = shade(P, n, ph["lights"], front, model, back_material=back, back_facing=back_facing)
+        sh = shade(P, n, ph["lights"], front, model, back_material=back, back_facing=back_facing,
+                   precision=PIXEL_PRECISION)  # as the core renderer's Phong pixels
         c = sh.primary + sh.secondary if model.separate_specular else sh.color
         self.color[frags.pixel] = np.clip(c, 0.0, 1.0)
 
