@@ -66,12 +66,19 @@ def test_packed_rgba8_equals_the_float_image_with_clipped_tiles(monkeypatch, sha
     assert not frame.info["front_facing"].all()
 
 
+# saturating: red and green clamp to 1 at many vertices, blue is 0 wherever the highlight
+# is not, alpha is 1 everywhere (packed_tiles does not clamp what it interpolates)
+_SATURATING = Material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 0, 1), specular=(1, 1, 1, 1),
+                       emission=(0.5, 0.5, 0, 1), shininess=7)
+
+
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), shading=st.sampled_from(["flat", "gouraud"]),
-       size=st.tuples(st.integers(1, 90), st.integers(1, 90)))
-def test_packed_rgba8_equals_the_float_image_for_triangle_soups(seed, shading, size):
+       size=st.tuples(st.integers(1, 90), st.integers(1, 90)), saturating=st.booleans())
+def test_packed_rgba8_equals_the_float_image_for_triangle_soups(seed, shading, size, saturating):
     """Random overlapping triangles of every size (runs of 1 to 32+ pixels, cut at tile
-    edges), front and back facing, one crossing the near plane or none, at any image size."""
+    edges), front and back facing, one crossing the near plane or none, at any image size,
+    with vertex colours inside [0, 1] or clamped to its ends."""
     rng = np.random.default_rng(seed)
     n = int(rng.integers(1, 60))
     verts = rng.uniform(-1.5, 1.0, (3 * n, 3))
@@ -80,7 +87,8 @@ def test_packed_rgba8_equals_the_float_image_for_triangle_soups(seed, shading, s
     normals = rng.normal(size=(3 * n, 3))
     mesh = Mesh(verts, np.arange(3 * n).reshape(n, 3), normals=normals)
     cam = Camera.look_at((0, 0, 2.2), (0, 0, 0), fovy=60, near=0.9, far=6)
-    frame = Renderer(*size).render(mesh, [Light.point((1, 2, 3))], Material(shininess=7),
+    mat = _SATURATING if saturating else Material(shininess=7)
+    frame = Renderer(*size).render(mesh, [Light.point((1, 2, 3))], mat,
                                    camera=cam, shading=shading, cull="none",
                                    light_model=LightModel(two_side=bool(seed & 1)))
     rgba8 = frame.rgba8.copy()

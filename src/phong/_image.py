@@ -151,6 +151,20 @@ def _image_entry(s, T, V, stris, verts, sweight, sorig, tab, le):
 
 
 @helper
+def _u8_bits(v):
+    """unit_to_u8(v) for v in [0, 1] (and within rounding of it) as the low byte of a uint32:
+    to uint8 and back would cost a vector loop three instructions a channel."""
+    return np.uint32(np.int32(np.rint(v * 255.0))) & np.uint32(0xFF)
+
+
+@helper
+def _pack_unit(r, g, b, a):
+    """_pack of four channels in [0, 1], each as unit_to_u8 rounds it."""
+    return (_u8_bits(r) | (_u8_bits(g) << np.uint32(8)) | (_u8_bits(b) << np.uint32(16))
+            | (_u8_bits(a) << np.uint32(24)))
+
+
+@helper
 def _pack(r, g, b, a):
     """Four 8-bit channels as one little-endian uint32 pixel of an (H, W, 4) uint8 image."""
     return np.uint32(np.uint64(r) | (np.uint64(g) << np.uint64(8)) | (np.uint64(b) << np.uint64(16))
@@ -386,11 +400,12 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                     fi = np.float64(u) + np.float64(x0)
                     b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                                  swapped)
-                    rowbuf[u] = _pack(
-                        unit_to_u8(_lerp_color(b0, b1, b2, r0, r1, r2, r0, r1, r2, False)),
-                        unit_to_u8(_lerp_color(b0, b1, b2, g0, g1, g2, g0, g1, g2, False)),
-                        unit_to_u8(_lerp_color(b0, b1, b2, c0, c1, c2, c0, c1, c2, False)),
-                        unit_to_u8(_lerp_color(b0, b1, b2, d0, d1, d2, d0, d1, d2, False)))
+                    # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
+                    # colours clamped to [0, 1] round to 0..255 as their clamped value does
+                    rowbuf[u] = _pack_unit(lerp3(b0, b1, b2, r0, r1, r2),
+                                           lerp3(b0, b1, b2, g0, g1, g2),
+                                           lerp3(b0, b1, b2, c0, c1, c2),
+                                           lerp3(b0, b1, b2, d0, d1, d2))
             if left[k]:
                 break
             row8 = np.uint64(H - 1 - j)
@@ -513,8 +528,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
                                       B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
                     a = clamp01(B[at(_A_ALPHA, u)])
-                    px = _pack(unit_to_u8(np.float32(r)), unit_to_u8(np.float32(g)),
-                               unit_to_u8(np.float32(b)), unit_to_u8(np.float32(a)))
+                    px = _pack_unit(np.float32(r), np.float32(g), np.float32(b), np.float32(a))
                     rowbuf[u] = px if vis[rb + u] >= 0 else bg32
                 row8 = np.uint64(H - 1 - j)
                 for u in range(nx):
