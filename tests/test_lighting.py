@@ -523,11 +523,13 @@ def test_a_point_lit_in_a_batch_equals_it_lit_alone(ls, model, N, seed, per_poin
 @settings(max_examples=100, deadline=None)
 @given(st.lists(lights(), min_size=0, max_size=8), materials, models, st.integers(0, 2**32 - 1))
 def test_float32_lighting_is_float64_lighting_to_float32_rounding(ls, mat, model, seed):
-    """PIXEL_PRECISION: Phong pixels are lit in float32 lanes. At random points (which miss
-    the equation's discontinuities, n·L = 0 and a spot's cone edge) every output agrees
-    with float64 lighting to float32 rounding, amplified at most by a shininess of 128.
-    Exponents are given as float32 (GL's floats): one below float32's range is 0 there,
-    and 0^0 = 1 is not 0^1e-300 = 0."""
+    """PIXEL_PRECISION: Phong pixels are lit in float32 lanes. Away from the equation's
+    discontinuities, every output agrees with float64 lighting to float32 rounding,
+    amplified at most by a shininess of 128. The discontinuities: n·L = 0, where the
+    highlight switches on; a spot's cone edge; n·H or R·V = 0 under a tiny exponent; and
+    L = −V, where H has no direction (|L + V| underflows to 0 below ~1e-19 in float32,
+    ~1e-154 in float64). Exponents are given as float32 (GL's floats): one below float32's
+    range is 0 there, and 0^0 = 1 is not 0^1e-300 = 0."""
     def f32(m):
         return float(np.float32(m))
 
@@ -539,9 +541,28 @@ def test_float32_lighting_is_float64_lighting_to_float32_rounding(ls, mat, model
     back = rng.uniform(size=70) < 0.3
     exact = shade(P, n, ls, mat, model, back_facing=back)
     lit32 = shade(P, n, ls, mat, model, back_facing=back, precision=np.float32)
+    # points within 1e-4 of a discontinuity (a few in a thousand) are left out: there the
+    # two precisions may fall on either side
+    n_used = np.where((back & model.two_side)[:, None], -n, n)
+    V = _norm_rows(-P) if model.local_viewer else np.broadcast_to([0.0, 0.0, 1.0], P.shape)
+    near = np.zeros(len(P), bool)
+    for lt in ls:
+        L = sample_light(lt, P).L
+        n_dot_L = np.sum(n_used * L, axis=1)
+        if model.specular_model == "blinn":
+            h = np.linalg.norm(L + V, axis=1)
+            near |= h < 1e-4
+            with np.errstate(divide="ignore", invalid="ignore"):  # h = 0: masked above
+                s = np.sum(n_used * (L + V), axis=1) / h
+        else:
+            s = np.sum((2 * n_dot_L[:, None] * n_used - L) * V, axis=1)
+        near |= (np.abs(n_dot_L) < 1e-4) | (np.abs(s) < 1e-4)
+        if lt.spot_cutoff != 180.0:
+            c = -(L @ _norm(lt.spot_direction))
+            near |= np.abs(c - math.cos(math.radians(lt.spot_cutoff))) < 1e-4
     for name in ("color", "primary", "secondary", "ambient", "diffuse", "specular", "emission"):
-        np.testing.assert_allclose(getattr(lit32, name), getattr(exact, name), rtol=1e-4,
-                                   atol=1e-5, err_msg=name)
+        np.testing.assert_allclose(getattr(lit32, name)[~near], getattr(exact, name)[~near],
+                                   rtol=1e-4, atol=1e-5, err_msg=name)
 
 
 def test_shade_precision_must_be_float32_or_float64():
