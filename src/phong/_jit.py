@@ -63,14 +63,18 @@ smax = intrinsic(_select(operator.gt))
 smax.__doc__ = "max(a, b) as an intrinsic (see above)."
 
 
+def _float_type(ref) -> types.Float:
+    """The float type of a Numba type: a float's own, an array's dtype, else float64."""
+    ty = ref.dtype if isinstance(ref, types.Array) else ref
+    return ty if isinstance(ty, types.Float) else types.float64
+
+
 @intrinsic
 def like(typingctx, ref, value):
     """``value`` (a constant) in the float type of ``ref`` (a float, or an array of them;
     float64 for anything else). A float literal is float64 in Numba and turns the float32
     arithmetic it meets into float64: like(x, 0.0) keeps a kernel in its inputs' precision."""
-    ty = ref.dtype if isinstance(ref, types.Array) else ref
-    if not isinstance(ty, types.Float):
-        ty = types.float64
+    ty = _float_type(ref)
     if not isinstance(value, (types.Number, types.Boolean)):
         return None
 
@@ -84,9 +88,7 @@ def like(typingctx, ref, value):
 def tiny(typingctx, ref):
     """The smallest normal number of ref's float type (as ``like``): below it lie the
     subnormals, whose every use costs a microcode assist of ~100 cycles on x86."""
-    ty = ref.dtype if isinstance(ref, types.Array) else ref
-    if not isinstance(ty, types.Float):
-        ty = types.float64
+    ty = _float_type(ref)
     value = float(np.finfo(np.float32 if ty == types.float32 else np.float64).tiny)
 
     def codegen(context, builder, sig, args):

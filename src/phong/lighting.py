@@ -790,10 +790,11 @@ def shade(
     N = P.shape[0]
     if precision not in (np.float64, np.float32):
         raise ValueError(f"precision must be numpy.float64 or numpy.float32; got {precision!r}")
-    table = light_table(lights).astype(precision)
-    front = _material_table(material, N).astype(precision)
+    # (float64 tables are used as built: no copy)
+    table = light_table(lights).astype(precision, copy=False)
+    front = _material_table(material, N).astype(precision, copy=False)
     back = _material_table(back_material if back_material is not None else material,
-                           N).astype(precision)
+                           N).astype(precision, copy=False)
     if front.shape[0] != back.shape[0]:
         rows = max(front.shape[0], back.shape[0])
         front = np.ascontiguousarray(np.broadcast_to(front, (rows, _MAT_COLS)))
