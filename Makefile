@@ -38,6 +38,7 @@ conformance: $(VENV)/.installed mesa
 
 lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check src tests benchmarks
+	$(VENV)/bin/lint-imports
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info demo.png report figures

@@ -323,7 +323,7 @@ def phong_threads() -> int:
 
     n = numba.get_num_threads()
     try:
-        from phong.raster import _threads
+        from phong.runtime import threads as _threads
     except ImportError:
         return n
     pool = _threads.n_threads()

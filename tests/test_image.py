@@ -8,11 +8,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from phong import _image
 from phong.lighting import Light, LightModel, Material
 from phong.mesh import Mesh, uv_sphere
 from phong.pipeline import Camera, Renderer
-from phong.raster.core import TILE
+from phong.pipeline.raster.core import TILE
+from phong.pipeline.resolve import image as _image
 
 
 def _u8(color):

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
 
-from phong._jit import like, smax, smin, tiny
+from phong.runtime.jit import like, smax, smin, tiny
 
 
 @njit(cache=False)

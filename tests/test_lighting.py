@@ -11,6 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from phong.lighting import Light, LightModel, Material, sample_light, shade
+from phong.pipeline.light.reference import lit_point
+from phong.pipeline.light.reference import unit as unit_vector
 
 ORIGIN = np.zeros((1, 3))
 UP = np.array([[0.0, 0.0, 1.0]])
@@ -22,59 +24,16 @@ def one(P, n, lights, material=Material(), model=LightModel(), **kw):
 
 
 # ---------------------------------------------------------------------------
-# A slow, obviously-correct scalar version of GL 2.1 §2.14.1, written from the
-# spec text independently of phong.lighting: the oracle of the property tests.
+# The oracle: phong.pipeline.light.reference, the slow scalar §2.14.1 in the spec's names
+# (written from the spec text, apart from the SIMD kernels it checks).
 
 
 def _norm(v):
-    v = np.asarray(v, float)
-    n = math.sqrt(float(v @ v))
-    return v / n if n > 0 else np.zeros_like(v)  # too short to have a direction: zero
+    return unit_vector(v)
 
 
 def oracle(P, n, lights, mat, model, back=False, back_mat=None):
-    P, n = np.asarray(P, float), np.asarray(n, float)
-    if back and model.two_side:
-        mat = back_mat or mat
-        n = -n
-    a_m, d_m, s_m, e_m = (np.asarray(x, float) for x in (mat.ambient, mat.diffuse, mat.specular,
-                                                         mat.emission))
-    c = e_m[:3] + a_m[:3] * np.asarray(model.ambient, float)[:3]
-    spec_sum = np.zeros(3)
-    for lt in lights:
-        pos = np.asarray(lt.position, float)
-        if pos[3] == 0:
-            L = _norm(pos[:3])
-            att = 1.0
-        else:
-            q = pos[:3] / pos[3] - P
-            d = math.sqrt(float(q @ q))
-            L = _norm(q)  # a light at the point itself: L = 0, no direction
-            att = 1.0 / (lt.constant_attenuation + lt.linear_attenuation * d
-                         + lt.quadratic_attenuation * d * d)
-        if lt.spot_cutoff == 180:
-            spot = 1.0
-        else:
-            cs = float(-L @ _norm(lt.spot_direction))
-            spot = max(cs, 0.0) ** lt.spot_exponent if cs >= math.cos(math.radians(lt.spot_cutoff)) else 0.0
-        V = _norm(-P) if model.local_viewer else np.array([0, 0, 1.0])
-        nl = float(n @ L)
-        if model.specular_model == "blinn":
-            cs_ = max(float(n @ _norm(L + V)), 0.0)
-        else:
-            R = 2 * nl * n - L
-            cs_ = max(float(R @ V), 0.0)
-        f = 1.0 if nl > 0 else 0.0
-        amb = a_m[:3] * np.asarray(lt.ambient, float)[:3]
-        dif = max(nl, 0.0) * d_m[:3] * np.asarray(lt.diffuse, float)[:3]
-        spe = f * cs_ ** mat.shininess * s_m[:3] * np.asarray(lt.specular, float)[:3]
-        c = c + att * spot * (amb + dif)
-        spec_sum = spec_sum + att * spot * spe
-    if model.separate_specular:
-        rgb = np.clip(np.clip(c, 0, 1) + np.clip(spec_sum, 0, 1), 0, 1)
-    else:
-        rgb = np.clip(c + spec_sum, 0, 1)
-    return np.array([*rgb, min(max(d_m[3], 0.0), 1.0)])
+    return lit_point(P, n, lights, mat, model, back=back, back_material=back_mat).c
 
 
 # ---------------------------------------------------------------------------
@@ -376,6 +335,22 @@ def test_matches_scalar_oracle_in_range_never_nan(ls, mat, model, P, n, back):
     np.testing.assert_allclose(r.color[0], oracle(P, n, ls, mat, model, back), atol=1e-6)  # float32 results
 
 
+@settings(max_examples=100, deadline=None)
+@given(st.lists(lights(), min_size=0, max_size=4), materials, materials, models,
+       st.tuples(*[st.floats(-3, 3)] * 3), st.tuples(unit, unit, unit), st.booleans())
+def test_every_term_matches_the_reference(ls, mat, back_mat, model, P, n, back):
+    """shade()'s colours and per-term sums are the reference's, term by term (float32
+    results of float64 arithmetic: within a few float32 ulps of values up to ~10)."""
+    P = np.array(P)
+    n = _norm(n) if np.linalg.norm(n) > 1e-3 else np.array([0.0, 0, 1])
+    r = one(P, n, ls, mat, model, back_facing=back, back_material=back_mat)
+    ref = lit_point(P, n, ls, mat, model, back=back, back_material=back_mat)
+    for got, want in ((r.color, ref.c), (r.primary, ref.c_pri), (r.secondary, ref.c_sec),
+                      (r.emission, ref.emission), (r.ambient, ref.ambient),
+                      (r.diffuse, ref.diffuse), (r.specular, ref.specular)):
+        np.testing.assert_allclose(got[0], want, rtol=1e-6, atol=1e-6)
+
+
 def _rotation(axis, angle):
     axis = _norm(axis)
     K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
@@ -442,7 +417,7 @@ def test_power_k_is_repeated_squaring_bit_for_bit():
     that type's smallest normal number is 0, never subnormal."""
     from numba import njit
 
-    from phong.lighting import power_k
+    from phong.pipeline.light.lanes import power_k
 
     @njit
     def call(x, k):
@@ -476,7 +451,7 @@ def test_power_k_is_repeated_squaring_bit_for_bit():
 def test_power_of_a_non_integral_exponent_is_pow_never_subnormal():
     from numba import njit
 
-    from phong.lighting import power
+    from phong.pipeline.light.lanes import power
 
     @njit
     def call(x, m):

@@ -309,7 +309,7 @@ def test_frame_reads_stay_valid_after_later_frames():
 
 def test_eye_space_rows_equal_the_whole_arrays():
     """Gouraud at many vertices transforms only the rows it lights: same values as the whole."""
-    from phong.pipeline import _EyeSpace, eye_normals, vertex_stage
+    from phong.pipeline.renderer import _EyeSpace, eye_normals, vertex_stage
 
     mesh = uv_sphere(1.0, 20, 14)
     mv = Camera.look_at((0.5, 0.8, 3.0), (0, 0.2, 0)).view @ transforms.rotate(30, (1, 2, 0.5))
@@ -329,7 +329,7 @@ def test_gouraud_lighting_only_used_vertices_gives_the_same_image(monkeypatch, t
                                                                    own_normals):
     """More vertices than pixels: only vertices of visible triangles are transformed and lit;
     the image equals lighting them all (with the mesh's normals, or computed ones)."""
-    from phong import pipeline
+    from phong.pipeline import renderer as pipeline
 
     mesh = uv_sphere(1.0, 64, 48)
     if not own_normals:
@@ -348,7 +348,7 @@ def test_gouraud_lighting_only_used_vertices_gives_the_same_image(monkeypatch, t
 def test_gouraud_lights_the_vertices_of_drawn_triangles(monkeypatch):
     """Few vertices per pixel: only vertices of triangles setup did not cull are lit, a
     superset of those the image reads; the image equals lighting every vertex."""
-    from phong import _image
+    from phong.pipeline.resolve import image as _image
 
     mesh = uv_sphere(1.0, 24, 16)
     kw = dict(shading="gouraud", cull="back", lights=[Light.point((1, 2, 3))])

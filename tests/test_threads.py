@@ -7,7 +7,7 @@ import threading
 import numpy as np
 import pytest
 
-from phong._threads import interleave, ranges, run_parts
+from phong.runtime.threads import interleave, ranges, run_parts
 
 
 def _fill(out, value, start, stop):

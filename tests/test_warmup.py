@@ -7,11 +7,12 @@ import sys
 import numpy as np
 import pytest
 
-from phong import _warmup, lighting
 from phong.lighting import Light, Material
 from phong.mesh import uv_sphere_with_triangles
 from phong.pipeline import Camera, Renderer
-from phong.raster import RasterTarget, rasterize
+from phong.pipeline.light import lanes as lighting
+from phong.pipeline.raster import RasterTarget, rasterize
+from phong.runtime import warmup as _warmup
 
 
 def _render(shading):
@@ -41,7 +42,7 @@ def test_helper_kernels_match_the_render_specializations(work):
 
 def test_fragment_kernels_match_what_the_resolve_uses():
     """rasterize() and a Frame's terms / fragments use the "fragments" share."""
-    from phong import _resolve
+    from phong.pipeline.resolve import fragments as _resolve
 
     frags = rasterize(RasterTarget(8, 8), np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [0, 1, 0, 1.0]]),
                       np.array([[0, 1, 2]]))
@@ -62,7 +63,8 @@ def test_fragment_kernels_match_what_the_resolve_uses():
 
 _SHARES_RUN = """
 from numba.core import event
-from phong import _warmup
+import phong.pipeline.renderer  # declares the shares
+from phong.runtime import warmup as _warmup
 compiled = []
 
 class Compiles(event.Listener):
@@ -79,12 +81,12 @@ assert own
 for fn, sig in own:  # this process's share
     fn.compile(sig)
 shade, lit = _warmup._helper_kernels("phong")
-shade(*_warmup._empty_args(shade))  # the helper's first kernel
+shade(*_warmup.example_args(shade))  # the helper's first kernel
 shares = {n for n in compiled if n.startswith("phong.")}
 del compiled[:]
-lit(*_warmup._empty_args(lit))
+lit(*_warmup.example_args(lit))
 again = shares & set(compiled)
-assert not again and "phong._image.lit_tiles" in compiled, (again, compiled)
+assert not again and "phong.pipeline.resolve.image.lit_tiles" in compiled, (again, compiled)
 print("ok")
 """
 
@@ -111,16 +113,19 @@ def _python(code: str, *args: str, env: dict | None = None) -> None:
 
 _HELPER_RUN = """
 import sys
-from phong import _warmup, lighting
+import phong.pipeline.renderer  # declares the shares
+from phong.pipeline.light import lanes as lighting
+from phong.runtime import warmup as _warmup
 if sys.argv[1] == "spawn":
     _warmup._forkable = lambda: False
 _warmup.start("gouraud")
 assert _warmup._reports is not None, "no helper was started on an empty cache"
-_warmup.wait_for(lighting._shade_kernel)
-# the helper compiled it: this process did not, and the other kernels are still awaited
-assert lighting._shade_kernel.signatures == [], lighting._shade_kernel.signatures
-assert _warmup._pending == {"phong._image.packed_tiles"}, _warmup._pending
-assert not _warmup._cold([lighting._shade_kernel]), "no cache index was written"
+from phong.pipeline.resolve import image
+for kernel in (lighting._shade_kernel, image.packed_tiles):  # the helper's share, in order
+    _warmup.wait_for(kernel)
+    # the helper compiled it into the shared cache: this process did not
+    assert kernel.signatures == [], kernel.signatures
+    assert not _warmup._cold([kernel]), "no cache index was written"
 print("ok")
 """
 
@@ -137,7 +142,7 @@ def test_the_helper_process_compiles_into_the_shared_cache(how, tmp_path):
 def test_only_a_single_threaded_process_forks():
     _python("""
 import threading
-from phong import _warmup
+from phong.runtime import warmup as _warmup
 assert _warmup._forkable()
 go = threading.Event()
 t = threading.Thread(target=go.wait)
@@ -153,8 +158,6 @@ print("ok")
 def test_a_silent_helper_is_given_up_and_killed(monkeypatch):
     """wait_for() stops waiting after _TIMEOUT without news, kills the helper, and leaves
     the kernel to be compiled here; a helper that exits (EOF) is not killed."""
-    from phong import lighting
-
     for silent in (True, False):
         r, w = os.pipe()
         killed = []

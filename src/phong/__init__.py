@@ -5,13 +5,14 @@ imported eagerly; the renderer (``render``, ``Renderer``, ``Camera``) and meshes
 (``Mesh``, ``load``) load on first use, so ``import phong`` stays light.
 """
 
-from phong.lighting import Light, LightModel, Material, Shading, shade
+from phong.pipeline.light import Light, LightModel, Material, Shading, shade
 
 __all__ = ["Light", "LightModel", "Material", "Shading", "shade",
            "render", "Renderer", "Camera", "Frame", "Mesh", "load"]
 __version__ = "0.1.0"
 
-_LAZY = {"render": "phong.pipeline", "Renderer": "phong.pipeline", "Camera": "phong.pipeline",
+_LAZY = {"render": "phong.pipeline.renderer", "Renderer": "phong.pipeline.renderer",
+         "Camera": "phong.pipeline.renderer",
          "Frame": "phong.frame", "Mesh": "phong.mesh", "load": "phong.mesh"}
 
 

@@ -40,7 +40,8 @@ from phong.lighting import (
     sample_light,
     shade,
 )
-from phong.pipeline import (
+from phong.pipeline.raster import Fragments
+from phong.pipeline.renderer import (
     eye_normals,
     flat_inputs,
     frame_fragments,
@@ -48,7 +49,6 @@ from phong.pipeline import (
     phong_inputs,
     vertex_stage,
 )
-from phong.raster import Fragments
 
 __all__ = ["LightTerms", "LitPoint", "Explanation", "explain", "light_kind"]
 

@@ -90,7 +90,7 @@ class Frame:
         src = self._sources["rgba8"]
         if src is not None:
             return src(self) if callable(src) else src
-        from phong._resolve import rgba8
+        from phong.pipeline.resolve.fragments import rgba8
 
         return rgba8(self.color[::-1])
 

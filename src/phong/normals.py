@@ -29,8 +29,8 @@ from typing import Literal
 import numpy as np
 from numba import njit
 
-from phong._jit import helper
-from phong._threads import ro, run_parts, shares
+from phong.runtime.jit import helper
+from phong.runtime.threads import ro, run_parts, shares
 
 __all__ = ["face_normals", "face_areas", "vertex_normals", "corner_angles",
            "centroids_and_normals", "Weighting"]

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from phong.raster import Fragments, RasterTarget, rasterize
+from phong.pipeline.raster import Fragments, RasterTarget, rasterize
 
 
 def win_to_clip(xy, size, z=0.0, w=1.0):
@@ -443,7 +443,7 @@ def test_raster_target_size_is_checked(w, h):
 
 
 def test_visibility_then_fragments_equals_rasterize():
-    from phong.raster import visibility
+    from phong.pipeline.raster import visibility
 
     rng = np.random.default_rng(7)
     clip = np.c_[rng.uniform(-1.2, 1.2, (60, 2)), rng.uniform(-0.9, 0.9, 60), np.ones(60)]
@@ -463,7 +463,7 @@ def test_visibility_clear_depth_equals_clearing_first(write, viewport, value):
     """clear_depth= (done inside the visibility pass when the viewport is the whole target)
     gives the depth and winners of target.clear_depth() then visibility(), tiles without
     triangles included; the buffer held something else before."""
-    from phong.raster import visibility
+    from phong.pipeline.raster import visibility
 
     rng = np.random.default_rng(5)
     n = 30  # small triangles in the left part: many tiles get none

@@ -32,7 +32,8 @@ import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
-from phong.lighting import PIXEL_PRECISION, LightModel, Material, shade
+from phong.pipeline.light import PIXEL_PRECISION, LightModel, Material, shade
+from phong.pipeline.renderer import interpolate, resolve_colors
 
 # ---------------------------------------------------------------------------
 # Capabilities (glEnable / glIsEnabled) and their initial values.
@@ -190,7 +191,7 @@ class Context:
 
     def _raster_target(self):
         if self._target is None:
-            from phong.raster import RasterTarget
+            from phong.pipeline.raster import RasterTarget
 
             self._target = RasterTarget(self.width, self.height)
             self._target.depth[...] = self._depth_fallback
@@ -608,7 +609,7 @@ class Context:
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
         clip = np.concatenate([b.clip for b in batches])
         tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
-        from phong.raster import rasterize
+        from phong.pipeline.raster import rasterize
 
         frags = rasterize(self._raster_target(), clip, tris, viewport=viewport,
                           depth_range=depth_range, cull=cull, front_face=front_face,
@@ -631,7 +632,6 @@ class Context:
             self.color[frags.pixel] = px
 
     def _resolve(self, batches, offs, frags, tris, flat: bool) -> None:
-        from phong.pipeline import resolve_colors
 
         def cat(name, fallback):
             vals = [getattr(b, name) for b in batches]
@@ -661,7 +661,6 @@ class Context:
 
         The batches share lights and light model (see :meth:`_queue`).
         """
-        from phong.pipeline import interpolate
 
         phs = [b.phong for b in batches]
         sizes = [p["P"].shape[0] for p in phs]

@@ -1,12 +1,5 @@
-"""Clipping, triangle setup and the Numba tiled rasterizer (GL 2.1 §3.6, llvmpipe rules).
+"""The raster stage's public API (its home is :mod:`phong.pipeline.raster`)."""
 
-    target = RasterTarget(width, height)
-    frags = rasterize(target, clip, triangles, viewport=(0, 0, W, H), ...)
-
-See docs/ARCHITECTURE.md, "raster/ contract", and GL-LIGHTING.md §4.
-"""
-
-from phong.raster.core import DEPTH_FUNCS, Fragments, Visibility, rasterize, visibility
-from phong.raster.target import RasterTarget
+from phong.pipeline.raster import DEPTH_FUNCS, Fragments, RasterTarget, Visibility, rasterize, visibility
 
 __all__ = ["rasterize", "visibility", "Visibility", "Fragments", "RasterTarget", "DEPTH_FUNCS"]

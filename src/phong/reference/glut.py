@@ -78,8 +78,10 @@ _GL_FLOAT = 0x1406
 _GL_UNSIGNED_SHORT = 0x1403
 
 
-def make_module(GL: types.ModuleType) -> types.ModuleType:
-    """A module with GLUT's names, drawing through ``GL`` (the Mesa-side GL module)."""
+def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.ModuleType:
+    """A module with GLUT's names, drawing through ``GL`` (the Mesa-side GL module);
+    glutCreateWindow opens ``new_session(width, height, depth_format)`` (phong.reference.mesa's
+    MesaSession, passed in: this module does not import mesa, which imports it)."""
     from phong.gl import shapes
 
     mod = types.ModuleType("phong.reference.glut.GLUT", __doc__)
@@ -130,13 +132,11 @@ def make_module(GL: types.ModuleType) -> types.ModuleType:
         _window["size"] = (int(width), int(height))
 
     def glutCreateWindow(title: Any = b"") -> int:
-        from phong.reference.mesa import MesaSession
-
         old = _window.get("session")
         if old is not None:
             old.close()
         w, h = _window["size"]
-        _window["session"] = MesaSession(w, h, _window["depth_format"])
+        _window["session"] = new_session(w, h, _window["depth_format"])
         return 1
 
     def glutMainLoop() -> None:

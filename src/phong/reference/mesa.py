@@ -398,7 +398,7 @@ def modules() -> tuple[types.ModuleType, types.ModuleType, types.ModuleType]:
 
         _modules["GL"] = _make_gl_module(st["GL"])
         _modules["GLU"] = st["GLU"]
-        _modules["GLUT"] = glut.make_module(_modules["GL"])
+        _modules["GLUT"] = glut.make_module(_modules["GL"], MesaSession)
     return _modules["GL"], _modules["GLU"], _modules["GLUT"]
 
 

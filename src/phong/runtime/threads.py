@@ -13,9 +13,8 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from phong import _warmup
-
-__all__ = ["n_threads", "run_parts", "ranges", "shares", "interleave", "ro", "fill"]
+__all__ = ["n_threads", "run_parts", "ranges", "shares", "interleave", "ro", "fill",
+           "before_run"]
 
 _FILL_MIN = 1 << 21  # bytes below which one thread fills
 
@@ -113,10 +112,20 @@ def n_threads() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+_BEFORE_RUN: list[Callable] = []
+
+
+def before_run(hook: Callable) -> None:
+    """Call hook(kernel) before every run_parts(kernel, ...): phong.runtime.warmup waits
+    there for a kernel its helper process may be compiling."""
+    _BEFORE_RUN.append(hook)
+
+
 def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
     """kernel(*p) for every p in parts, concurrently; the calling thread takes parts[0]."""
     global _POOL
-    _warmup.wait_for(kernel)  # cold cache: the helper process may be compiling it
+    for hook in _BEFORE_RUN:
+        hook(kernel)
     if len(parts) == 1:
         kernel(*parts[0])
         return

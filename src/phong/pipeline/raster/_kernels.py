@@ -19,8 +19,9 @@ import math
 import numpy as np
 from numba import njit
 
-from phong._jit import helper, smax, smin
-from phong._resolve import pixel_weights
+from phong.pipeline.pixel import pixel_weights
+from phong.runtime import warmup
+from phong.runtime.jit import helper, smax, smin
 
 FIX = 256
 # bounding boxes narrower than this are rasterized pixel by pixel: up to two blocks of
@@ -494,3 +495,22 @@ def resolve_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region,
                              out_bary, out_depth)
                 o += i_end - i
                 i = i_end
+
+
+def _resolve_tiles_example():
+    """resolve_tiles' arguments as Visibility.fragments() passes them (the triangles
+    read-only, the rest writeable)."""
+    i64, i32, f32 = np.int64, np.int32, np.float32
+
+    def e(*shape, dtype=np.float64):
+        return warmup.empty(*shape, dtype=dtype, readonly=False)
+
+    return (0, 0, warmup.empty(0, 3, dtype=i64), e(0, 6), e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
+            e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0, 1.0,
+            e(0, dtype=i64), e(0, dtype=i64), e(0, dtype=i64), 0, e(0, dtype=i64),
+            e(0, dtype=i64), e(0, 3, dtype=f32), e(0, dtype=f32))
+
+
+warmup.example(resolve_tiles, _resolve_tiles_example)
+
+

@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 
-from phong._threads import fill
+from phong.runtime.threads import fill
 
 __all__ = ["RasterTarget", "MAX_SIZE"]
 

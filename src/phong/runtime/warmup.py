@@ -16,6 +16,11 @@ from the cache (it looks there before compiling a new signature). The two halves
 about the same, so the first image's wall time roughly halves on an idle 2-core
 machine; results cannot change (Numba validates cache entries itself).
 
+What the helper compiles is declared by the stages, not here: each kernel's example
+arguments beside the kernel (:func:`example`), each kind of work's share where the
+kernels of that work come together (:func:`share`, in :mod:`phong.pipeline.renderer`).
+This module imports no stage; the helper imports the declaring modules by name.
+
 Nothing happens when the cache is warm (one ``os.path.exists`` per kernel), with
 ``PHONG_WARMUP=0``, with one CPU, or in the helper itself. If the helper dies or
 stalls, :func:`wait_for` gives up and this process compiles as it would have. Each
@@ -36,7 +41,9 @@ import threading
 
 import numpy as np
 
-__all__ = ["start", "wait_for", "compile_helper_kernels"]
+from phong.runtime import threads
+
+__all__ = ["start", "wait_for", "compile_helper_kernels", "example", "example_args", "share", "empty"]
 
 _started = False
 _reports = None  # the helper's reports (a binary file: one kernel name a line)
@@ -54,44 +61,55 @@ def _name(kernel) -> str:
 
 WORKS = ("gouraud", "flat", "phong", "fragments")
 
+_examples: dict[str, tuple] = {}  # kernel name -> (kernel, example-arguments factory)
+_shares: dict[str, tuple] = {}  # work -> (declaring module, [kernels], own-share factory)
+
+
+def example(kernel, make_args):
+    """Declare ``kernel``'s example arguments: make_args() gives empty inputs of exactly the
+    types its callers pass (read-only ones through ``threads.ro``), so that compiling it on
+    them compiles the very specialization a render uses. Returns the kernel."""
+    _examples[_name(kernel)] = (kernel, make_args)
+    return kernel
+
+
+def example_args(kernel) -> tuple:
+    """The example arguments declared for ``kernel`` (see :func:`example`)."""
+    try:
+        return _examples[_name(kernel)][1]()
+    except KeyError:
+        raise ValueError(f"no example arguments are declared for {_name(kernel)}") from None
+
+
+def share(work: str, module: str, kernels, own=None) -> None:
+    """Declare the helper's share of ``work`` (one of WORKS): ``kernels`` in the order the
+    render first calls them, by the module ``module`` that imports them all (the helper of
+    a new interpreter imports it by name); own(): (function, signature) pairs this process
+    compiles first, meanwhile (see _own_share)."""
+    if work not in WORKS:
+        raise ValueError(f"work must be one of {', '.join(WORKS)}; got {work!r}")
+    _shares[work] = (module, list(kernels), own)
+
+
+def empty(*shape, dtype=np.float64, readonly: bool = True) -> np.ndarray:
+    """An empty example array (read-only unless said otherwise, as kernels' inputs are)."""
+    a = np.empty(shape, dtype)
+    if readonly:
+        a.flags.writeable = False
+    return a
+
 
 def _helper_kernels(work: str = "gouraud"):
-    """The helper's share for a kind of work, in the order it is first called: a core
-    render in one shading (the image stage and the lighting it needs), or rasterize()'s
-    callers (the GL layer: fragments, then interpolate / scatter / RGBA8)."""
-    from phong import _image, _resolve, lighting
-    from phong.raster import _kernels
-
-    if work == "phong":
-        # shade_lanes alone first: lit_tiles' other callees are this process's (_own_share)
-        return [lighting.shade_lanes, _image.lit_tiles]
-    if work in ("gouraud", "flat"):
-        # (mark_visible, needed only when vertices outnumber pixels, and image_tiles, only
-        # for clipped tiles or a float image, compile here when needed; so does
-        # scatter_rows: this process would otherwise wait for the helper's last kernel)
-        return [lighting._shade_kernel, _image.packed_tiles]
-    return [_kernels.resolve_tiles, lighting._shade_kernel, _resolve.interpolate_rows,
-            _resolve.scatter_rows, _resolve.to_rgba8_flipped,
-            _resolve.interpolate_position_normal, _resolve.gather_rows]
+    """The helper's share for a kind of work, in the order it is first called (declared
+    with :func:`share`; empty when nothing declared it)."""
+    return list(_shares[work][1]) if work in _shares else []
 
 
 def _own_share(work: str) -> list:
     """(function, signature) pairs this process compiles first, while the helper compiles
-    its first kernel. For Phong: lit_tiles' per-entry setup (_image_entry, with the
-    argument types lit_tiles gives it), ~0.4 s here and 0.45-0.7 s of lit_tiles' compile
-    in the helper, which starts on lit_tiles ~1.7 s later (after shade_lanes) and finds it
-    cached. Of lit_tiles' callees this share balanced the two processes best (interleaved
-    cold runs, medians: none 6.3 s, this 5.9, this + the weights' helpers 5.9, all 6.2)."""
-    if work != "phong":
-        return []
-    from numba import typeof, types
-
-    from phong import _image
-
-    (T, V, stris, verts, sweight, sorig, _, items, *_) = (
-        typeof(a) for a in _empty_args(_image.lit_tiles))
-    return [(_image._image_entry, (items.dtype, T, V, stris, verts, sweight, sorig,
-                                   types.float64[:, ::1], types.int64))]
+    its first kernel (declared with the work's share)."""
+    own = _shares[work][2] if work in _shares else None
+    return [] if own is None else list(own())
 
 
 def _cold(kernels) -> bool:
@@ -115,13 +133,11 @@ def start(work: str = "fragments") -> None:
     _started = True
     if os.environ.get("PHONG_WARMUP", "1") == "0" or os.environ.get(_CHILD):
         return
-    from phong._threads import n_threads
-
-    if n_threads() < 2:
+    if threads.n_threads() < 2:
         return
     try:
         kernels = _helper_kernels(work)
-        if not _cold(kernels):
+        if not kernels or not _cold(kernels):
             return
         # fork when no other thread could hold a lock the child needs: the child starts
         # compiling at once, NumPy, Numba and phong imported and Numba's CPU target set up,
@@ -176,9 +192,9 @@ def _spawn(work: str):
     """The helper as a new interpreter running :func:`main`: (its stdout, its kill)."""
     env = dict(os.environ, **{_CHILD: "1"})
     # this very phong package (and so the same cache entries), wherever it lives
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    code = (f"import sys; sys.path.insert(0, {root!r}); from phong._warmup import main; "
-            f"main({work!r})")
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    code = (f"import sys; sys.path.insert(0, {root!r}); from phong.runtime.warmup import main; "
+            f"main({work!r}, {_shares[work][0]!r})")
     proc = subprocess.Popen([sys.executable, "-c", code], env=env, stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, close_fds=True)
     threading.Thread(target=proc.wait, name="phong-warmup-reaper", daemon=True).start()
@@ -211,74 +227,15 @@ def wait_for(kernel) -> None:
             _pending.discard(line.decode().strip())
 
 
-def _ro(a: np.ndarray) -> np.ndarray:
-    from phong._threads import ro
-
-    return ro(a)
-
-
-def _empty_args(kernel) -> tuple:
-    """Empty inputs of exactly the types the render passes ``kernel``."""
-    from phong import _image, _resolve, lighting
-    from phong.raster import _kernels
-
-    i64, i32, f32, f64, b1, u8 = np.int64, np.int32, np.float32, np.float64, np.bool_, np.uint8
-
-    def e(*shape, dtype=f64):
-        return np.empty(shape, dtype)
-
-    def r(*shape, dtype=f64):
-        return _ro(np.empty(shape, dtype))
-
-    tris, verts = r(0, 3, dtype=i64), e(0, 6)
-    # the visibility buffer as phong._image.draw passes it
-    vis_args = (0, 0, tris, verts, r(0, 3), r(0, dtype=i64), r(1, dtype=i64), r(0, dtype=i32),
-                r(4, dtype=i64), 32, 1, 1, 1, r(0, dtype=i32), 0, e(0, dtype=i64))
-    outs = (r(4, dtype=f32), e(0, 4, dtype=f32), e(0, 0, dtype=np.uint32))  # RGBA8 packed
-    mesh = (r(0, 3, dtype=i64), r(0, dtype=b1))
-    lit = lighting.PIXEL_PRECISION  # lit_tiles' lighting tables
-    if kernel is _image.lit_tiles:
-        return (*vis_args, *mesh, r(0, 3, dtype=f32), r(0, 3, dtype=f32),
-                r(0, lighting._LIGHT_COLS, dtype=lit), r(lighting._MAT_COLS, dtype=lit),
-                r(lighting._MAT_COLS, dtype=lit), r(4, dtype=lit), r(4, dtype=b1), outs[0], None,
-                outs[2])  # RGBA8 only
-    if kernel is lighting.shade_lanes:  # as lit_tiles calls it
-        table = r(0, lighting._LIGHT_COLS, dtype=lit)
-        return (lighting.lane_buffer.py_func(table), np.uint64(0), table, r(4, dtype=lit),
-                False, False)
-    if kernel is _image.packed_tiles:
-        return (*vis_args, i64(0), *mesh, r(0, 4, dtype=f32), r(4, dtype=b1), outs[0],
-                outs[2], e(0, dtype=b1))
-    if kernel is _kernels.resolve_tiles:
-        return (0, 0, tris, verts, e(0, 3), e(0, dtype=i64), e(1, dtype=i64),
-                e(0, dtype=i32), e(4, dtype=i64), 32, 1, 1, e(0, dtype=i32), 0.0, 1.0,
-                e(0, dtype=i64), e(0, dtype=i64), e(0, dtype=i64), 0, e(0, dtype=i64),
-                e(0, dtype=i64), e(0, 3, dtype=f32), e(0, dtype=f32))
-    if kernel is lighting._shade_kernel:
-        return (r(0, 3), r(0, 3), r(0, lighting._LIGHT_COLS), r(1, lighting._MAT_COLS),
-                r(1, lighting._MAT_COLS), i64(0), r(0, dtype=b1), r(4), r(4, dtype=b1),
-                e(3, 0, 4, dtype=f32), 0, 0)
-    if kernel is _resolve.interpolate_rows:
-        return (r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 4, dtype=f32),
-                e(0, 4, dtype=f32), r(0, dtype=i64), 0, 0)
-    if kernel is _resolve.scatter_rows:
-        return (r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), True, 0, 0)
-    if kernel is _resolve.to_rgba8_flipped:
-        return (r(0, 0, 4, dtype=f32), e(0, 0, 4, dtype=u8), 0, 0)
-    if kernel is _resolve.interpolate_position_normal:
-        return (r(0, dtype=i64), r(0, 3, dtype=f32), r(0, 3, dtype=i64), r(0, 3, dtype=f32),
-                r(0, 3, dtype=f32), e(0, 3), e(0, 3), 0, 0)
-    if kernel is _resolve.gather_rows:
-        return (r(0, dtype=i64), r(0, 4, dtype=f32), e(0, 4, dtype=f32), 0, 0)
-    raise ValueError(f"no empty inputs for {_name(kernel)}")
-
-
 def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") -> None:
     """Compile (or load) the helper's kernels for ``work`` in order on empty inputs, calling
     report(kernel) after each."""
     for kernel in _helper_kernels(work):
-        kernel(*_empty_args(kernel))
+        kernel(*example_args(kernel))
         report(kernel)
+
+
+threads.before_run(wait_for)  # cold cache: the helper process may be compiling it
 
 
 def _write_report(out, kernel) -> None:
@@ -289,9 +246,12 @@ def _write_report(out, kernel) -> None:
         pass
 
 
-def main(work: str = "fragments") -> None:
-    """The helper process (see :func:`start`)."""
+def main(work: str = "fragments", module: str = "phong.pipeline.renderer") -> None:
+    """The helper process (see :func:`start`): imports ``module``, which declares the share."""
+    import importlib
+
     # Numba's compiler makes ~200k short-lived cyclic objects; in a process that exits
     # when done, collecting them (~5 % of its time, mostly generation 2) is wasted work
     gc.disable()
+    importlib.import_module(module)
     compile_helper_kernels(lambda k: _write_report(sys.stdout, k), work)

@@ -28,14 +28,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong import _warmup
-from phong._threads import interleave, n_threads, ranges, ro, run_parts
-from phong.raster._clip import clip_triangles, transform_vertices
-from phong.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
-from phong.raster.target import RasterTarget
+from phong.pipeline.raster._clip import clip_triangles, transform_vertices
+from phong.pipeline.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
+from phong.pipeline.raster.target import RasterTarget
+from phong.runtime import warmup as _warmup
+from phong.runtime.threads import interleave, n_threads, ranges, ro, run_parts
 
-__all__ = ["rasterize", "visibility", "Visibility", "Fragments", "DEPTH_FUNCS", "CULL_MODES",
-           "FRONT_FACES", "TILE"]
+__all__ = ["rasterize", "visibility", "binned", "Binned", "Visibility", "Fragments",
+           "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]
 
 DEPTH_FUNCS = {
     "never": 0, "less": 1, "equal": 2, "lequal": 3,
@@ -209,7 +209,7 @@ def rasterize(
                       depth_test, depth_func, depth_write).fragments(target)
 
 
-def visibility(
+def binned(
     target: RasterTarget,
     clip: np.ndarray,
     triangles: np.ndarray,
@@ -223,9 +223,10 @@ def visibility(
     *,
     indices_checked: bool = False,
     clear_depth: float | None = None,
-) -> Visibility:
-    """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
-    the winner of every pixel recorded; resolving them is left to the caller.
+) -> Binned:
+    """Stages 1-4 of :func:`rasterize` (same arguments): vertices, setup and culling,
+    clipping, binning into tiles in submission order; what the visibility pass (stage 5)
+    or the ordered fragment path (phong.pipeline.fragment) runs over.
     ``indices_checked``: the caller guarantees 0 <= triangles < V (a phong Mesh does).
     ``clear_depth``: clear the depth buffer to this value first, as
     ``target.clear_depth`` does (when the viewport is the whole target, within the
@@ -275,10 +276,9 @@ def visibility(
     nty = max(-(-(int(region[3] - region[1])) // TILE), 0)
     ntiles = ntx * nty
     if T == 0 or ntiles == 0:
-        return Visibility(T, V, tris, verts, np.empty((0, 3)), np.empty(0, np.int64),
-                          np.zeros(ntiles + 1, np.int64), np.empty(0, np.int32), region, ntx,
-                          W, H, np.full(ntiles * TILE * TILE, -1, np.int32),
-                          np.zeros(ntiles, np.int64), [], zlo, zhi, front, status)
+        return Binned(T, V, tris, verts, np.empty((0, 3)), np.empty(0, np.int64),
+                      np.zeros(ntiles + 1, np.int64), np.empty(0, np.int32), region, ntx,
+                      W, H, zlo, zhi, front, status, func, write, clear, True)
 
     # 3. clipping, only for triangles that cross a plane
     ids = np.flatnonzero(status == 2)
@@ -326,6 +326,81 @@ def visibility(
     items = target.reuse("items", (int(tile_start[-1]),), np.int32)
     run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)))
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
+
+    return Binned(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
+                  ntx, W, H, zlo, zhi, front, status, func, write, clear, False)
+
+
+@dataclass(frozen=True, eq=False)
+class Binned:
+    """Setup triangles binned into 32×32 tiles in submission order (stages 1-4): the
+    input of the visibility pass and of the ordered fragment path. Fields as Visibility's,
+    plus the depth state (func: DEPTH_FUNCS value, write) and ``clear`` (>= 0: the pass
+    clears the depth buffer to it); ``empty``: no triangle or no tile."""
+
+    T: int
+    V: int
+    tris: np.ndarray
+    verts: np.ndarray
+    sweight: np.ndarray
+    sorig: np.ndarray
+    tile_start: np.ndarray
+    items: np.ndarray
+    region: np.ndarray
+    ntx: int
+    width: int
+    height: int
+    zlo: float
+    zhi: float
+    front_facing: np.ndarray
+    status: np.ndarray
+    func: int
+    write: bool
+    clear: float
+    empty: bool
+
+    @property
+    def ntiles(self) -> int:
+        return int(self.tile_start.shape[0] - 1)
+
+    @property
+    def max_entries(self) -> int:
+        return int(np.diff(self.tile_start).max()) if len(self.tile_start) > 1 else 0
+
+
+def visibility(
+    target: RasterTarget,
+    clip: np.ndarray,
+    triangles: np.ndarray,
+    viewport: Sequence[int] | None = None,
+    depth_range: Sequence[float] = (0.0, 1.0),
+    cull: str = "none",
+    front_face: str = "ccw",
+    depth_test: bool = True,
+    depth_func: str = "less",
+    depth_write: bool = True,
+    *,
+    indices_checked: bool = False,
+    clear_depth: float | None = None,
+) -> Visibility:
+    """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
+    the winner of every pixel recorded; resolving them is left to the caller.
+    ``indices_checked``: the caller guarantees 0 <= triangles < V (a phong Mesh does).
+    ``clear_depth``: clear the depth buffer to this value first, as
+    ``target.clear_depth`` does (when the viewport is the whole target, within the
+    visibility pass itself: the buffer is written once, not cleared then read)."""
+    b = binned(target, clip, triangles, viewport, depth_range, cull, front_face, depth_test,
+               depth_func, depth_write, indices_checked=indices_checked,
+               clear_depth=clear_depth)
+    T, V, W, H, ntx, region, zlo, zhi = b.T, b.V, b.width, b.height, b.ntx, b.region, b.zlo, b.zhi
+    ntiles = b.ntiles
+    if b.empty:
+        return Visibility(T, V, b.tris, b.verts, b.sweight, b.sorig, b.tile_start, b.items,
+                          region, ntx, W, H, np.full(ntiles * TILE * TILE, -1, np.int32),
+                          np.zeros(ntiles, np.int64), [], zlo, zhi, b.front_facing, b.status)
+    tris_all, verts_all, sweight, sorig = b.tris, b.verts, b.sweight, b.sorig
+    tile_start, items, front, status = b.tile_start, b.items, b.front_facing, b.status
+    func, write, clear, threads = b.func, b.write, b.clear, n_threads()
 
     # 5. visibility pass
     depth = target.depth.reshape(-1)

@@ -18,13 +18,19 @@ from typing import Literal
 
 import numpy as np
 
-from phong import _image, _resolve, _vertex, _warmup, transforms
-from phong._threads import fill
+from phong import transforms
 from phong.frame import TERMS, Frame
-from phong.lighting import PIXEL_PRECISION, Light, LightModel, Material, Shading, shade, uniform_tables
 from phong.mesh import Mesh
-from phong.raster import Fragments, RasterTarget
-from phong.raster.core import Visibility, visibility
+from phong.pipeline import vertex as _vertex
+from phong.pipeline.light import PIXEL_PRECISION, Light, LightModel, Material, Shading, shade, uniform_tables
+from phong.pipeline.light import lanes as _lanes
+from phong.pipeline.raster import Fragments, RasterTarget
+from phong.pipeline.raster import _kernels as _raster_kernels
+from phong.pipeline.raster.core import Visibility, visibility
+from phong.pipeline.resolve import fragments as _resolve
+from phong.pipeline.resolve import image as _image
+from phong.runtime import warmup as _warmup
+from phong.runtime.threads import fill
 
 Shading_ = Literal["flat", "gouraud", "phong"]
 SHADINGS = ("flat", "gouraud", "phong")
@@ -609,3 +615,21 @@ def phong_inputs(P_eye: np.ndarray, N_eye: np.ndarray, triangles: np.ndarray,
     P, n = _resolve.position_normal(frags.tri, frags.bary, triangles, P_eye, N_eye)
     n_sum = _resolve.interpolate(frags.tri, frags.bary, triangles, N_eye)  # before renormalizing
     return P, n_sum, n
+
+
+# ---------------------------------------------------------------------------
+# What the cold-compile helper (phong.runtime.warmup) compiles for each kind of work, in
+# the order the work first calls it: the back half (lighting, image stage) while this
+# process compiles the raster front end. (mark_visible and image_tiles, needed only
+# when vertices outnumber pixels, for clipped tiles or a float image, and scatter_rows
+# compile here when needed: this process would otherwise wait for the helper's last one.)
+
+_warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
+              own=_image.lit_entry_share)  # shade_lanes alone first: see lit_entry_share
+_warmup.share("gouraud", __name__, [_lanes._shade_kernel, _image.packed_tiles])
+_warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
+# rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
+_warmup.share("fragments", __name__, [
+    _raster_kernels.resolve_tiles, _lanes._shade_kernel, _resolve.interpolate_rows,
+    _resolve.scatter_rows, _resolve.to_rgba8_flipped, _resolve.interpolate_position_normal,
+    _resolve.gather_rows])

@@ -33,10 +33,7 @@ import numpy as np
 from numba import njit
 from numba.cpython.unsafe.numbers import trailing_zeros
 
-from phong._jit import helper, smax
-from phong._resolve import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
-from phong._threads import interleave, n_threads, ro, run_parts, shares
-from phong.lighting import (
+from phong.pipeline.light.lanes import (
     _A_ALPHA,
     _A_AMB,
     _A_DIF,
@@ -53,8 +50,14 @@ from phong.lighting import (
     orient_lanes,
     shade_lanes,
 )
-from phong.raster._kernels import _entry_edges, _entry_setup, _tile_rect
-from phong.raster.core import TILE, Visibility
+from phong.pipeline.light.lanes import _LIGHT_COLS as LIGHT_COLS
+from phong.pipeline.light.lanes import _MAT_COLS as MAT_COLS
+from phong.pipeline.pixel import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
+from phong.pipeline.raster._kernels import _entry_edges, _entry_setup, _tile_rect
+from phong.pipeline.raster.core import TILE, Visibility
+from phong.runtime import warmup
+from phong.runtime.jit import helper, smax
+from phong.runtime.threads import interleave, n_threads, ro, run_parts, shares
 
 __all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "drawn"]
 
@@ -413,6 +416,29 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                 out32[row8, np.uint64(x0) + u] = rowbuf[u]
 
 
+def _vis_example():
+    """The visibility buffer's arguments as draw() passes them to the tile kernels."""
+    i64, i32, r = np.int64, np.int32, warmup.empty
+    return (0, 0, r(0, 3, dtype=i64), warmup.empty(0, 6, readonly=False), r(0, 3),
+            r(0, dtype=i64), r(1, dtype=i64), r(0, dtype=i32), r(4, dtype=i64), 32, 1, 1, 1,
+            r(0, dtype=i32), 0, warmup.empty(0, dtype=i64, readonly=False))
+
+
+def _mesh_example():
+    return warmup.empty(0, 3, dtype=np.int64), warmup.empty(0, dtype=np.bool_)
+
+
+def _packed_example():
+    """An RGBA8 output as draw() passes it: (H, W) uint32 packed pixels, writeable."""
+    return warmup.empty(0, 0, dtype=np.uint32, readonly=False)
+
+
+warmup.example(packed_tiles, lambda: (
+    *_vis_example(), np.int64(0), *_mesh_example(), warmup.empty(0, 4, dtype=np.float32),
+    warmup.empty(4, dtype=np.bool_), warmup.empty(4, dtype=np.float32), _packed_example(),
+    warmup.empty(0, dtype=np.bool_, readonly=False)))
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
               vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
@@ -547,6 +573,30 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     out_color[q0 + u, 1] = np.float32(g) if vis[rb + u] >= 0 else bg1
                     out_color[q0 + u, 2] = np.float32(b) if vis[rb + u] >= 0 else bg2
                     out_color[q0 + u, 3] = np.float32(a) if vis[rb + u] >= 0 else bg3
+
+
+def _lit_tiles_example():
+    """lit_tiles' arguments for a first RGBA8 image (no float output: None)."""
+    lit, f32, r = PIXEL_PRECISION, np.float32, warmup.empty
+    return (*_vis_example(), *_mesh_example(), r(0, 3, dtype=f32), r(0, 3, dtype=f32),
+            r(0, LIGHT_COLS, dtype=lit), r(MAT_COLS, dtype=lit), r(MAT_COLS, dtype=lit),
+            r(4, dtype=lit), r(4, dtype=np.bool_), r(4, dtype=f32), None, _packed_example())
+
+
+warmup.example(lit_tiles, _lit_tiles_example)
+
+
+def lit_entry_share() -> list:
+    """For a cold Phong image, what this process compiles while the helper compiles
+    shade_lanes: lit_tiles' per-entry setup (_image_entry, with the argument types
+    lit_tiles gives it), which the helper then finds cached when it compiles lit_tiles
+    (of lit_tiles' callees, the share that balanced the two processes best)."""
+    from numba import typeof, types
+
+    (T, V, stris, verts, sweight, sorig, _, items, *_) = (
+        typeof(a) for a in _lit_tiles_example())
+    return [(_image_entry, (items.dtype, T, V, stris, verts, sweight, sorig,
+                            types.float64[:, ::1], types.int64))]
 
 
 @dataclass(frozen=True, eq=False)

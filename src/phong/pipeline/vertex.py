@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong._threads import ro, run_parts, shares
+from phong.runtime.threads import ro, run_parts, shares
 
 _PARALLEL_MIN = 32768
 
