@@ -39,6 +39,7 @@ from numba.extending import intrinsic
 from phong.pipeline.pixel import clamp01
 from phong.runtime import warmup
 from phong.runtime.jit import helper, like, smax, smin, tiny
+from phong.runtime.layout import Layout
 from phong.runtime.threads import ro, run_parts, shares
 
 __all__ = [
@@ -369,35 +370,45 @@ def _normalize3(x: float, y: float, z: float):
     return _divide3(x, y, z, math.sqrt(x * x + y * y + z * z))
 
 
-# Light table columns: what a Light derives once, packed for the kernels (_light_row).
-# _VP: P_pli / w for a positional light, or the unit direction toward a directional
-# one; _ATT: 1 when the attenuation is not identically 1 (positional and k ≠ (1, 0, 0)).
-_POS, _AMB, _DIF, _SPE, _AXIS, _EXP, _COS, _CONE, _K = 0, 4, 8, 12, 16, 19, 20, 21, 22
-_VP, _ATT = 25, 28
-_LIGHT_COLS = 29
-# Material table columns: k_a, k_d, k_s, e_m (RGBA each), shininess m.
-_KA, _KD, _KS, _KE, _M = 0, 4, 8, 12, 16
-_MAT_COLS = 17
+# The light table: one row per light, what a Light derives once (_light_row), in the
+# spec's names: P_pli (homogeneous), a_cli, d_cli, s_cli, the unit spot axis ŝ_dli, s_rli,
+# cos(c_rli), cone (1 unless c_rli = 180), k = (k_0i, k_1i, k_2i); VP_pli: P_pli / w for a
+# positional light, or the unit direction toward a directional one; has_att: 1 when the
+# attenuation is not identically 1 (positional and k ≠ (1, 0, 0)).
+LIGHT = Layout("light table", P_pli=4, a_cli=4, d_cli=4, s_cli=4, s_dli=3, s_rli=1,
+               cos_c_rli=1, cone=1, k=3, VP_pli=3, has_att=1)
+_POS, _AMB, _DIF, _SPE = LIGHT.P_pli, LIGHT.a_cli, LIGHT.d_cli, LIGHT.s_cli
+_AXIS, _EXP, _COS, _CONE, _K = LIGHT.s_dli, LIGHT.s_rli, LIGHT.cos_c_rli, LIGHT.cone, LIGHT.k
+_VP, _ATT = LIGHT.VP_pli, LIGHT.has_att
+_LIGHT_COLS = LIGHT.size
+# The material table: a_cm, d_cm, s_cm, e_cm (RGBA each), shininess s_rm.
+MATERIAL = Layout("material table", a_cm=4, d_cm=4, s_cm=4, e_cm=4, s_rm=1)
+_KA, _KD, _KS, _KE, _M = MATERIAL.a_cm, MATERIAL.d_cm, MATERIAL.s_cm, MATERIAL.e_cm, MATERIAL.s_rm
+_MAT_COLS = MATERIAL.size
 
 # The lighting kernels work on batches of points ("lanes", one a point) so that LLVM
 # evaluates the equation for several points per SIMD instruction, the lights in the
-# outer loop. A batch lives in one flat float64 buffer of rows of LANE_MAX lanes (row r,
-# lane u at [r * LANE_MAX + u]): one array with rows a constant distance apart is what
-# lets LLVM prove that the loops' loads and stores never overlap (rows of separate or 2-D
-# arrays would need run-time overlap checks, too many of them, and stay scalar). Rows:
-#   S: P (_P, 3 rows) and n (_N, 3 rows), n already −n where a back face is lit two-sided;
-#   M (_MAT, _MAT_COLS rows): each point's material (the material-table columns);
-#   acc (_ACC, 13 rows), out: the unclamped RGB sums ambient (incl. a_m*a_s), diffuse,
-#     specular, then e_m and d_m's alpha (the _A_* offsets);
-#   tmp: V, then per light L, att·spot, n·L, the specular factor, d, att, spot (_T_*).
+# outer loop. A batch lives in one flat buffer of rows of LANE_MAX lanes (row r, lane u
+# at [r * LANE_MAX + u]): one array with rows a constant distance apart is what lets
+# LLVM prove that the loops' loads and stores never overlap (rows of separate or 2-D
+# arrays would need run-time overlap checks, too many of them, and stay scalar). Rows,
+# each with one meaning:
+#   inputs: V (the point, P, 3 rows) and n (3 rows, already −n where a back face is lit
+#     two-sided); mat (the point's material, the material table's columns);
+#   sums (the output): the unclamped RGB sums of ambient (incl. a_cm*a_cs), diffuse and
+#     specular, then e_cm and d_cm's alpha;
+#   per light (scratch): VP_e, VP_pli, att·spot, n·VP_pli, n ⊙ ĥ_i (or R ⊙ VP_e), the
+#     specular factor att·spot·f_i·(n ⊙ ĥ_i)^s_rm, ||VP_pli||, att_i, spot_i.
 LANE_MAX = 64
-_P, _N, _MAT = 0, 3, 6
-_ACC = _MAT + _MAT_COLS
-_A_AMB, _A_DIF, _A_SPE, _A_EMI, _A_ALPHA = _ACC, _ACC + 3, _ACC + 6, _ACC + 9, _ACC + 12
-_TMP = _ACC + 13
-_T_V, _T_L, _T_SCALE, _T_NL, _T_F = _TMP, _TMP + 3, _TMP + 6, _TMP + 7, _TMP + 8
-_T_D, _T_ATT, _T_SPOT = _TMP + 9, _TMP + 10, _TMP + 11
-_LANE_ROWS = _TMP + 12
+ROWS = Layout("lane rows", P=3, n=3, mat=MATERIAL.size,
+              amb=3, dif=3, spe=3, emi=3, alpha=1,
+              VP_e=3, VP_pli=3, scale=1, n_dot_VP=1, n_dot_h=1, d=1, att=1, spot=1, spec=1)
+_P, _N, _MAT = ROWS.P, ROWS.n, ROWS.mat
+_A_AMB, _A_DIF, _A_SPE, _A_EMI, _A_ALPHA = ROWS.amb, ROWS.dif, ROWS.spe, ROWS.emi, ROWS.alpha
+_T_V, _T_L, _T_SCALE, _T_NL = ROWS.VP_e, ROWS.VP_pli, ROWS.scale, ROWS.n_dot_VP
+_T_NH, _T_SPEC = ROWS.n_dot_h, ROWS.spec
+_T_D, _T_ATT, _T_SPOT = ROWS.d, ROWS.att, ROWS.spot
+_LANE_ROWS = ROWS.size
 
 
 @njit(cache=True, inline="always")
@@ -449,21 +460,41 @@ def light_lanes(B, K, lights, j):
         B[at(_T_SCALE, u)] = att  # × spot, below, for a cone
     if not cone:
         return
-    # spot = (−L ⊙ ŝ)^exponent inside the cone (−L·ŝ ≥ cos cutoff), else 0; the exponent is
-    # the light's, so the choice of power is too
+    # spot_i = (P_pliV ⊙ ŝ_dli)^s_rli inside the cone (P_pliV · ŝ_dli ≥ cos c_rli), else 0;
+    # the exponent is the light's, so the choice of power is too
     k = np.int64(exponent)
     if k == exponent:  # power_k, which vectorises
-        for u in range(K):
-            c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-            spot = zero if c < cos_cutoff else power_k(smax(c, zero), k)
-            B[at(_T_SPOT, u)] = spot
-            B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
+        _spot_rows(B, K, ax, ay, az, cos_cutoff, power_k, k)
     else:  # libm's pow, point by point
-        for u in range(K):
-            c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
-            spot = zero if c < cos_cutoff else power(smax(c, zero), exponent)
-            B[at(_T_SPOT, u)] = spot
-            B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
+        _spot_rows(B, K, ax, ay, az, cos_cutoff, power, exponent)
+
+
+@njit(cache=True, inline="always")
+def _spot_rows(B, K, ax, ay, az, cos_cutoff, pw, exponent):
+    """reference: spot_i, and att_i·spot_i into the scale row, with x^s_rli as pw computes it."""
+    zero = like(B, 0.0)
+    for u in range(K):
+        c = -(B[at(_T_L, u)] * ax + B[at(_T_L + 1, u)] * ay + B[at(_T_L + 2, u)] * az)
+        spot = zero if c < cos_cutoff else pw(smax(c, zero), exponent)
+        B[at(_T_SPOT, u)] = spot
+        B[at(_T_SCALE, u)] = B[at(_T_ATT, u)] * spot
+
+
+@njit(cache=True, inline="always")
+def _power_int(x, m):
+    """x^m for an integral m held as a float (power_k)."""
+    return power_k(x, np.int64(m))
+
+
+@njit(cache=True, inline="always")
+def _specular_rows(B, K, pw):
+    """reference: att_i·spot_i·f_i·(n ⊙ ĥ_i)^s_rm into the spec row (f_i: no highlight on
+    faces turned from the light; 0^0 = 1), with x^s_rm as pw computes it."""
+    zero = like(B, 0.0)
+    for u in range(K):
+        s = B[at(_T_SCALE, u)]
+        f = s * pw(B[at(_T_NH, u)], B[at(_MAT + _M, u)])
+        B[at(_T_SPEC, u)] = f if (B[at(_T_NL, u)] > zero) & (s != zero) else zero
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -514,25 +545,18 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
             Rx, Ry, Rz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, False)
             phong_s = smax(Rx * Vx + Ry * Vy + Rz * Vz, zero)
             B[at(_T_NL, u)] = n_dot_L
-            B[at(_T_F, u)] = blinn_s if blinn else phong_s
-        # f_i: no highlight on faces turned from the light; 0^0 = 1
-        if integral:
-            for u in range(K):
-                s = B[at(_T_SCALE, u)]
-                f = s * power_k(B[at(_T_F, u)], np.int64(B[at(_MAT + _M, u)]))
-                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > zero) & (s != zero) else zero
+            B[at(_T_NH, u)] = blinn_s if blinn else phong_s
+        if integral:  # power_k, which vectorises
+            _specular_rows(B, K, _power_int)
         else:
-            for u in range(K):
-                s = B[at(_T_SCALE, u)]
-                f = s * power(B[at(_T_F, u)], B[at(_MAT + _M, u)])
-                B[at(_T_F, u)] = f if (B[at(_T_NL, u)] > zero) & (s != zero) else zero
+            _specular_rows(B, K, power)
         Ar, Ag, Ab = lights[j, _AMB], lights[j, _AMB + 1], lights[j, _AMB + 2]
         Dr, Dg, Db = lights[j, _DIF], lights[j, _DIF + 1], lights[j, _DIF + 2]
         Sr, Sg, Sb = lights[j, _SPE], lights[j, _SPE + 1], lights[j, _SPE + 2]
         for u in range(K):
             scale = B[at(_T_SCALE, u)]
             lambert = scale * smax(B[at(_T_NL, u)], zero)
-            f = B[at(_T_F, u)]
+            f = B[at(_T_SPEC, u)]
             B[at(_A_AMB, u)] += scale * B[at(_MAT + _KA, u)] * Ar
             B[at(_A_AMB + 1, u)] += scale * B[at(_MAT + _KA + 1, u)] * Ag
             B[at(_A_AMB + 2, u)] += scale * B[at(_MAT + _KA + 2, u)] * Ab

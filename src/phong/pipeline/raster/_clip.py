@@ -18,6 +18,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from phong.pipeline.raster.tables import V_INV_W, V_X, V_XW, V_Y, V_YW, V_Z
+
 SUBPIXEL = 256  # 1/256-pixel vertex grid, as llvmpipe (FIXED_ORDER 8)
 MAX_POLY = 12  # a triangle clipped by 6 planes has at most 9 vertices
 
@@ -88,26 +90,26 @@ def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
             code |= 32
         outcode[v] = code
         if code != 0 and not force:
-            out[v, 0] = 0.0
-            out[v, 1] = 0.0
-            out[v, 2] = 0.0
-            out[v, 3] = -1.0
+            out[v, V_X] = 0.0
+            out[v, V_Y] = 0.0
+            out[v, V_Z] = 0.0
+            out[v, V_INV_W] = -1.0
             continue
         if w <= 0.0:
-            out[v, 0] = 0.0
-            out[v, 1] = 0.0
-            out[v, 2] = 0.0
-            out[v, 3] = -1.0
+            out[v, V_X] = 0.0
+            out[v, V_Y] = 0.0
+            out[v, V_Z] = 0.0
+            out[v, V_INV_W] = -1.0
             continue
         inv32 = one / np.float32(w)
         xw = np.float32(np.float32(x) * inv32) * sx + tx
         yw = np.float32(np.float32(y) * inv32) * sy + ty
-        out[v, 0] = np.rint(np.float32(xw - half) * grid)
-        out[v, 1] = np.rint(np.float32(yw - half) * grid)
-        out[v, 4] = xw
-        out[v, 5] = yw
-        out[v, 2] = (z / w) * vp[4] + vp[5]
-        out[v, 3] = 1.0 / w
+        out[v, V_X] = np.rint(np.float32(xw - half) * grid)
+        out[v, V_Y] = np.rint(np.float32(yw - half) * grid)
+        out[v, V_XW] = xw
+        out[v, V_YW] = yw
+        out[v, V_Z] = (z / w) * vp[4] + vp[5]
+        out[v, V_INV_W] = 1.0 / w
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

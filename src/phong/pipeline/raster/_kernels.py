@@ -20,6 +20,32 @@ import numpy as np
 from numba import njit
 
 from phong.pipeline.pixel import pixel_weights
+from phong.pipeline.raster.tables import (
+    AREA2,
+    E1_A,
+    E1_B,
+    E1_C,
+    E2_A,
+    E2_B,
+    E2_C,
+    ENTRY_COLS,
+    INV_W,
+    KIND,
+    KIND_CLIPPED,
+    KIND_IDENTITY,
+    KIND_SWAPPED,
+    TRI,
+    V_INV_W,
+    V_X,
+    V_XW,
+    V_Y,
+    V_YW,
+    V_Z,
+    VMAP,
+    Z_C,
+    Z_X,
+    Z_Y,
+)
 from phong.runtime import warmup
 from phong.runtime.jit import helper, smax, smin
 
@@ -62,15 +88,16 @@ def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, c
         i2 = np.uint64(tris[t, 2])
         o_or = outcode[i0] | outcode[i1] | outcode[i2]
         o_and = outcode[i0] & outcode[i1] & outcode[i2]
-        inside = o_or == 0 and verts[i0, 3] > 0.0 and verts[i1, 3] > 0.0 and verts[i2, 3] > 0.0
+        inside = (o_or == 0 and verts[i0, V_INV_W] > 0.0 and verts[i1, V_INV_W] > 0.0
+                  and verts[i2, V_INV_W] > 0.0)
         area = 0
         if inside:
-            X0 = np.int64(verts[i0, 0])
-            Y0 = np.int64(verts[i0, 1])
-            X1 = np.int64(verts[i1, 0])
-            Y1 = np.int64(verts[i1, 1])
-            X2 = np.int64(verts[i2, 0])
-            Y2 = np.int64(verts[i2, 1])
+            X0 = np.int64(verts[i0, V_X])
+            Y0 = np.int64(verts[i0, V_Y])
+            X1 = np.int64(verts[i1, V_X])
+            Y1 = np.int64(verts[i1, V_Y])
+            X2 = np.int64(verts[i2, V_X])
+            Y2 = np.int64(verts[i2, V_Y])
             area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
         if area != 0:
             ccw = area > 0
@@ -160,9 +187,9 @@ def _zplane(s, tris, verts):
     """Window depth plane of triangle s from its float (unsnapped) window positions, as
     llvmpipe interpolates z: z(i, j) = za + i·zx + j·zy at pixel centre (i+½, j+½)."""
     a, b, c = tris[s, 0], tris[s, 1], tris[s, 2]
-    x0, y0, z0 = verts[a, 4], verts[a, 5], verts[a, 2]
-    x1, y1, z1 = verts[b, 4] - x0, verts[b, 5] - y0, verts[b, 2] - z0
-    x2, y2, z2 = verts[c, 4] - x0, verts[c, 5] - y0, verts[c, 2] - z0
+    x0, y0, z0 = verts[a, V_XW], verts[a, V_YW], verts[a, V_Z]
+    x1, y1, z1 = verts[b, V_XW] - x0, verts[b, V_YW] - y0, verts[b, V_Z] - z0
+    x2, y2, z2 = verts[c, V_XW] - x0, verts[c, V_YW] - y0, verts[c, V_Z] - z0
     det = x1 * y2 - x2 * y1
     if det == 0.0:
         return z0, 0.0, 0.0
@@ -181,9 +208,9 @@ def _setup(s, tris, verts):
     winding is clockwise.
     """
     a, b, c = tris[s, 0], tris[s, 1], tris[s, 2]
-    X0, Y0, z0, w0 = verts[a, 0], verts[a, 1], verts[a, 2], verts[a, 3]
-    X1, Y1, z1, w1 = verts[b, 0], verts[b, 1], verts[b, 2], verts[b, 3]
-    X2, Y2, z2, w2 = verts[c, 0], verts[c, 1], verts[c, 2], verts[c, 3]
+    X0, Y0, z0, w0 = verts[a, V_X], verts[a, V_Y], verts[a, V_Z], verts[a, V_INV_W]
+    X1, Y1, z1, w1 = verts[b, V_X], verts[b, V_Y], verts[b, V_Z], verts[b, V_INV_W]
+    X2, Y2, z2, w2 = verts[c, V_X], verts[c, V_Y], verts[c, V_Z], verts[c, V_INV_W]
     iX0, iY0 = np.int64(X0), np.int64(Y0)
     iX1, iY1 = np.int64(X1), np.int64(Y1)
     iX2, iY2 = np.int64(X2), np.int64(Y2)
@@ -382,18 +409,18 @@ def _entry_edges(s, tris, verts, tab, le):
      a, b, c) = _setup(s, tris, verts)
     A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
     A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
-    tab[le, 0] = A1
-    tab[le, 1] = B1
-    tab[le, 2] = C1 + g1
-    tab[le, 3] = A2
-    tab[le, 4] = B2
-    tab[le, 5] = C2 + g2
-    tab[le, 6] = np.float64(area)
-    tab[le, 9] = 1.0 if swapped else 0.0
-    tab[le, 11] = w0
-    tab[le, 12] = w1
-    tab[le, 13] = w2
-    tab[le, 14] = s
+    tab[le, E1_A] = A1
+    tab[le, E1_B] = B1
+    tab[le, E1_C] = C1 + g1
+    tab[le, E2_A] = A2
+    tab[le, E2_B] = B2
+    tab[le, E2_C] = C2 + g2
+    tab[le, AREA2] = np.float64(area)
+    tab[le, KIND] = KIND_SWAPPED if swapped else KIND_IDENTITY
+    tab[le, INV_W] = w0
+    tab[le, INV_W + 1] = w1
+    tab[le, INV_W + 2] = w2
+    tab[le, TRI] = s
     return a, b, c
 
 
@@ -404,28 +431,45 @@ def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
     (3,3) matrix mapping setup-vertex weights to original-vertex weights."""
     a, b, c = _entry_edges(s, tris, verts, tab, le)
     za, zx, zy = _zplane(s, tris, verts)
-    tab[le, 7] = za
-    tab[le, 8] = zy
-    tab[le, 10] = zx
+    tab[le, Z_C] = za
+    tab[le, Z_Y] = zy
+    tab[le, Z_X] = zx
     if s < T:
         # column 9, the vertex map's kind: 0 identity, 1 swaps vertices 1 and 2, 2 general
-        swapped = tab[le, 9] != 0.0
-        for q in range(15, 24):
+        swapped = tab[le, KIND] != KIND_IDENTITY
+        for q in range(VMAP, VMAP + 9):
             tab[le, q] = 0.0
-        tab[le, 15] = 1.0
+        tab[le, VMAP] = 1.0
         if swapped:
-            tab[le, 20] = 1.0  # setup vertex 1 is original vertex 2
-            tab[le, 22] = 1.0  # setup vertex 2 is original vertex 1
+            tab[le, VMAP + 5] = 1.0  # setup vertex 1 is original vertex 2
+            tab[le, VMAP + 7] = 1.0  # setup vertex 2 is original vertex 1
         else:
-            tab[le, 19] = 1.0
-            tab[le, 23] = 1.0
+            tab[le, VMAP + 4] = 1.0
+            tab[le, VMAP + 8] = 1.0
     else:
-        tab[le, 14] = sorig[s - T]
-        tab[le, 9] = 2.0
+        tab[le, TRI] = sorig[s - T]
+        tab[le, KIND] = KIND_CLIPPED
         for q in range(3):
-            tab[le, 15 + q] = sweight[a - V, q]
-            tab[le, 18 + q] = sweight[b - V, q]
-            tab[le, 21 + q] = sweight[c - V, q]
+            tab[le, VMAP + q] = sweight[a - V, q]
+            tab[le, VMAP + 3 + q] = sweight[b - V, q]
+            tab[le, VMAP + 6 + q] = sweight[c - V, q]
+
+
+@njit(cache=True, inline="always")
+def entry_row(tab, le, fj):
+    """Entry le's edge values e1, e2 at x = 0 of row fj and their steps per pixel, 2·area
+    and 1/w per setup vertex: what every per-pixel weight of the row needs."""
+    return (tab[le, E1_B] * fj + tab[le, E1_C], tab[le, E2_B] * fj + tab[le, E2_C],
+            tab[le, E1_A], tab[le, E2_A], tab[le, AREA2],
+            tab[le, INV_W], tab[le, INV_W + 1], tab[le, INV_W + 2])
+
+
+@njit(cache=True, inline="always")
+def entry_map(tab, le):
+    """Entry le's 3×3 map from setup-vertex weights to original-vertex weights, row-major."""
+    return (tab[le, VMAP], tab[le, VMAP + 1], tab[le, VMAP + 2],
+            tab[le, VMAP + 3], tab[le, VMAP + 4], tab[le, VMAP + 5],
+            tab[le, VMAP + 6], tab[le, VMAP + 7], tab[le, VMAP + 8])
 
 
 @njit(cache=True, inline="always")
@@ -434,15 +478,11 @@ def _resolve_run(tab, le, j, i0, i1, o, pix0, zlo, zhi, out_pixel, out_tri, out_
     written from output index o on. Integer edge values are exact in float64 (< 2^53) and
     the depth is computed exactly as in raster_tiles."""
     fj = np.float64(j)
-    e1r = tab[le, 1] * fj + tab[le, 2]
-    e2r = tab[le, 4] * fj + tab[le, 5]
-    zc = tab[le, 7] + fj * tab[le, 8]
-    a1, a2, fa, zx = tab[le, 0], tab[le, 3], tab[le, 6], tab[le, 10]
-    w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
-    orig = np.int64(tab[le, 14])
-    m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
-    m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
-    m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
+    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
+    zc = tab[le, Z_C] + fj * tab[le, Z_Y]
+    zx = tab[le, Z_X]
+    orig = np.int64(tab[le, TRI])
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
     for i in range(i0, i1):
         fi = np.float64(i)
         q = np.uint64(o + i - i0)
@@ -463,7 +503,7 @@ def resolve_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region,
     window depth, written from tile_offset[k] on, tile by tile, row by row. Triangle
     constants are computed once per (tile, bin entry) and reused along runs and rows.
     """
-    tab = np.empty((max_entries, 24))
+    tab = np.empty((max_entries, ENTRY_COLS))
     done = np.zeros(max_entries, np.bool_)
     for q in range(tiles.shape[0]):
         k = tiles[q]

@@ -53,8 +53,15 @@ from phong.pipeline.light.lanes import (
 from phong.pipeline.light.lanes import _LIGHT_COLS as LIGHT_COLS
 from phong.pipeline.light.lanes import _MAT_COLS as MAT_COLS
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
-from phong.pipeline.raster._kernels import _entry_edges, _entry_setup, _tile_rect
+from phong.pipeline.raster._kernels import _entry_edges, _entry_setup, _tile_rect, entry_map, entry_row
 from phong.pipeline.raster.core import TILE, Visibility
+from phong.pipeline.raster.tables import (
+    ENTRY_COLS,
+    KIND,
+    KIND_CLIPPED,
+    KIND_IDENTITY,
+    TRI,
+)
 from phong.runtime import warmup
 from phong.runtime.jit import helper, smax
 from phong.runtime.threads import interleave, n_threads, ro, run_parts, shares
@@ -232,7 +239,7 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
     triangle does not); two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
     write_8 = out32.shape[0] > 0
-    tab = np.empty((smax(max_entries, 1), 24))
+    tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
     done = np.empty(smax(max_entries, 1), np.bool_)
     wb = np.empty((3, ts), np.float32)  # one run's weights
     rowf = np.empty((ts, 4), np.float32)  # and colours
@@ -276,29 +283,24 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                     if not done[le]:
                         _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
                         done[le] = True
-                    e1r = tab[le, 1] * fj + tab[le, 2]
-                    e2r = tab[le, 4] * fj + tab[le, 5]
-                    a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
-                    w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
-                    kind = tab[le, 9]
+                    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
+                    kind = tab[le, KIND]
                     if not weights:  # a colour per triangle needs none
                         pass
-                    elif kind == 2.0:  # clipped: weights of the original vertices
-                        m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
-                        m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
-                        m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
+                    elif kind == KIND_CLIPPED:  # clipped: weights of the original vertices
+                        m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
                         for u in range(n_run):
                             fi = np.float64(i + u)
                             wb[0, u], wb[1, u], wb[2, u] = pixel_weights(
                                 e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                 m00, m01, m02, m10, m11, m12, m20, m21, m22)
                     else:  # the same, for a map that only permutes
-                        swapped = kind != 0.0
+                        swapped = kind != KIND_IDENTITY
                         for u in range(n_run):
                             fi = np.float64(i + u)
                             wb[0, u], wb[1, u], wb[2, u] = swapped_weights(
                                 e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2, swapped)
-                    t = np.int64(tab[le, 14])
+                    t = np.int64(tab[le, TRI])
                     back = not front_facing[t]
                     off = V if (two_side_offset and back) else 0
                     colors(sh, n_run, wb, rowf, t, back, tris[t, 0] + off, tris[t, 1] + off,
@@ -343,7 +345,7 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     out. A kernel of its own: of the image kernels, a first Gouraud or flat image
     compiles only this one.
     """
-    tab = np.empty((smax(max_entries, 1), 24))
+    tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
     done = np.empty(smax(max_entries, 1), np.bool_)
     rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
@@ -388,11 +390,8 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                 if not done[le]:
                     _entry_edges(st, stris, verts, tab, le)  # as _image_entry calls it
                     done[le] = True
-                e1r = tab[le, 1] * fj + tab[le, 2]
-                e2r = tab[le, 4] * fj + tab[le, 5]
-                a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
-                w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
-                swapped = tab[le, 9] != 0.0
+                e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
+                swapped = tab[le, KIND] != KIND_IDENTITY
                 off = V if (two_side and not front_facing[t]) else 0
                 i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
                 r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
@@ -456,7 +455,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     local_viewer, two_side, separate, blinn.
     """
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
-    tab = np.empty((smax(max_entries, 1), 24))
+    tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
     done = np.empty(smax(max_entries, 1), np.bool_)
     B = lane_buffer(lights)  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
     rowbuf = np.empty(ts, np.uint32)
@@ -500,20 +499,15 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 if not done[le]:
                     _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
                     done[le] = True
-                e1r = tab[le, 1] * fj + tab[le, 2]
-                e2r = tab[le, 4] * fj + tab[le, 5]
-                a1, a2, fa = tab[le, 0], tab[le, 3], tab[le, 6]
-                w0, w1, w2 = tab[le, 11], tab[le, 12], tab[le, 13]
-                t = np.int64(tab[le, 14])
+                e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
+                t = np.int64(tab[le, TRI])
                 i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
                 P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
                 n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
                 # (the unclipped loop below repeats this body on purpose: one loop for both,
                 # through pixel_weights with a permutation matrix, was 5-8 % slower)
-                if tab[le, 9] == 2.0:  # clipped: weights of the original vertices
-                    m00, m01, m02 = tab[le, 15], tab[le, 16], tab[le, 17]
-                    m10, m11, m12 = tab[le, 18], tab[le, 19], tab[le, 20]
-                    m20, m21, m22 = tab[le, 21], tab[le, 22], tab[le, 23]
+                if tab[le, KIND] == KIND_CLIPPED:  # clipped: weights of the original vertices
+                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
                     for u in range(lo, hi):
                         fi = np.float64(u) + np.float64(x0)
                         b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
@@ -526,7 +520,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
                         B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = nx_, ny_, nz_
                 else:
-                    swapped = tab[le, 9] != 0.0
+                    swapped = tab[le, KIND] != KIND_IDENTITY
                     for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
                                              & ~np.uint64(LIT_LANES - 1))):
                         fi = np.float64(u) + np.float64(x0)
