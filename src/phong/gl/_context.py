@@ -25,15 +25,16 @@ fragment.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
-from phong.pipeline.light import PIXEL_PRECISION, LightModel, Material, shade
-from phong.pipeline.renderer import interpolate, resolve_colors
+from phong.pipeline import fragment, vertex
+from phong.pipeline.light import LightModel, Material, shade
+from phong.pipeline.raster import core as raster_core
+from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
 
 # ---------------------------------------------------------------------------
 # Capabilities (glEnable / glIsEnabled) and their initial values.
@@ -121,11 +122,6 @@ def triangulate(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 _TINY_SHININESS = 1e-30  # stands for Mesa's exp2(0 · log2(x)) shininess-0 evaluation
-
-
-def _unit(v: np.ndarray) -> np.ndarray:
-    n = np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
-    return v / np.where(n > 0, n, 1.0)
 
 
 @dataclass
@@ -431,15 +427,8 @@ class Context:
         Not renormalized unless GL_NORMALIZE; GL_RESCALE_NORMAL divides by the length
         of the third row of M⁻¹ (exact for uniform scale).
         """
-        inv = self._normal_inverse()
-        ne = normals @ inv  # row vectors: (M^-T n)^T = n^T M^-1
-        if self.caps[C.GL_NORMALIZE]:
-            ne = _unit(ne)
-        elif self.caps[C.GL_RESCALE_NORMAL]:
-            s = math.sqrt(float(inv[2] @ inv[2]))
-            if s > 0:
-                ne = ne / s
-        return ne
+        return vertex.gl_normals(normals, self._normal_inverse(), self.caps[C.GL_NORMALIZE],
+                                 self.caps[C.GL_RESCALE_NORMAL])
 
     # -- submission ----------------------------------------------------------------
 
@@ -505,8 +494,7 @@ class Context:
         tris, prov = triangulate(mode, n)
         if tris.shape[0] == 0:
             return  # points and lines are accepted but not drawn
-        eye = obj @ self.modelview.T
-        clip = eye @ self.projection.T
+        eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None)
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2
@@ -520,8 +508,7 @@ class Context:
             always = bool(indexed or self.list_depth > 0 or flat_varying)
             batch.quad_flag = outside | always
         if self.caps[C.GL_LIGHTING]:
-            w = eye[:, 3:4]
-            P = eye[:, :3] / np.where(w != 0, w, 1.0)
+            P = vertex.eye_points(eye)
             front, back = self._vertex_materials(n, colors, events, begin_state)
             front, back = self._mesa_shininess(front, back, events)
             lit = dict(P=P, n=self._eye_normals(normals), front=front, back=back,
@@ -597,7 +584,8 @@ class Context:
     # -- rasterization -------------------------------------------------------------
 
     def flush(self) -> None:
-        """Rasterize everything queued."""
+        """Rasterize everything queued: through the pipeline's fragment stage, on the path
+        it chooses for this state (phong.pipeline.fragment.choose_path)."""
         if not self._pending:
             return
         batches, key = self._pending, self._pending_key
@@ -609,29 +597,34 @@ class Context:
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
         clip = np.concatenate([b.clip for b in batches])
         tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
-        from phong.pipeline.raster import rasterize
-
-        frags = rasterize(self._raster_target(), clip, tris, viewport=viewport,
-                          depth_range=depth_range, cull=cull, front_face=front_face,
-                          depth_test=depth_test, depth_func=func,
-                          depth_write=bool(mask and depth_test))
+        state = fragment.FragmentState(depth_test=depth_test, depth_func=func,
+                                       depth_mask=bool(mask), color_mask=tuple(cmask))
+        raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
+                      front_face=front_face, depth_test=depth_test, depth_func=func,
+                      depth_write=bool(mask and depth_test))
+        if kind != "phong" and fragment.choose_path(state) == fragment.ORDERED:
+            binned = raster_core.binned(self._raster_target(), clip, tris, **raster)
+            if binned.empty or binned.items.shape[0] == 0:
+                return
+            self._light_batches(batches)
+            colours = self._colors(batches, offs, kind == "flat")
+            fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
+                                  vertex_color_table(*colours[:4]), state,
+                                  two_sided=colours[2] is not None, flat_vertex=colours[4])
+            return
+        frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
         if frags.pixel.size == 0:
             return
         self._light_batches(batches)
-        saved = None
-        if not all(cmask):
-            keep = ~np.array(cmask)
-            saved = self.color[frags.pixel][:, keep]
         if kind == "phong":
-            self._resolve_phong(batches, frags, tris)
-        else:
-            self._resolve(batches, offs, frags, tris, kind == "flat")
-        if saved is not None:
-            px = self.color[frags.pixel]
-            px[:, keep] = saved
-            self.color[frags.pixel] = px
+            fragment.write_masked(self.color, frags.pixel, self._phong_colors(batches, frags, tris),
+                                  state.color_mask)
+        else:  # every channel written (else the ordered path, above)
+            resolve_colors(self.color, frags, tris, *self._colors(batches, offs, kind == "flat"))
 
-    def _resolve(self, batches, offs, frags, tris, flat: bool) -> None:
+    def _colors(self, batches, offs, flat: bool):
+        """The batches' lit colours as resolve_colors takes them: (primary, secondary,
+        back_primary, back_secondary, flat_vertex), None where absent."""
 
         def cat(name, fallback):
             vals = [getattr(b, name) for b in batches]
@@ -653,46 +646,19 @@ class Context:
         flat_vertex = None
         if flat:
             flat_vertex = np.concatenate([b.prov + o for b, o in zip(batches, offs[:-1], strict=True)])
-        resolve_colors(self.color, frags, tris, primary, secondary, back_primary,
-                       back_secondary, flat_vertex)
+        return primary, secondary, back_primary, back_secondary, flat_vertex
 
-    def _resolve_phong(self, batches: list[_Batch], frags, tris) -> None:
-        """GL_PHONG_WIN: eye position, normal and material interpolated; shade per fragment.
-
-        The batches share lights and light model (see :meth:`_queue`).
-        """
-
+    def _phong_colors(self, batches: list[_Batch], frags, tris) -> np.ndarray:
+        """GL_PHONG_WIN: the batches' per-vertex P, n and materials, lit per fragment by the
+        pipeline (they share lights and light model, see :meth:`_queue`)."""
         phs = [b.phong for b in batches]
         sizes = [p["P"].shape[0] for p in phs]
-        ph = dict(phs[0])
-        ph["P"] = np.concatenate([p["P"] for p in phs])
-        ph["n"] = np.concatenate([p["n"] for p in phs])
-        ph["front"] = _merge_materials([p["front"] for p in phs], sizes)
-        ph["back"] = _merge_materials([p["back"] for p in phs], sizes)
-        P = interpolate(frags, tris, ph["P"])
-        n = _unit(interpolate(frags, tris, ph["n"]))
-        model = ph["model"]
-
-        def at_frags(m: Material) -> Material:
-            kw = {}
-            for f in MaterialState.COLORS:
-                v = np.asarray(getattr(m, f))
-                kw[f] = interpolate(frags, tris, v) if v.ndim == 2 else v
-            s = np.asarray(m.shininess)
-            kw["shininess"] = (np.clip(interpolate(frags, tris, s[:, None])[:, 0], 0, 128)
-                               if s.ndim == 1 else float(s))
-            return Material(**kw)
-
-        front = at_frags(ph["front"])
-        back_facing = None
-        back = None
-        if model.two_side:
-            back_facing = ~frags.front_facing[frags.tri]
-            back = at_frags(ph["back"])
-        sh = shade(P, n, ph["lights"], front, model, back_material=back, back_facing=back_facing,
-                   precision=PIXEL_PRECISION)  # as the core renderer's Phong pixels
-        c = sh.primary + sh.secondary if model.separate_specular else sh.color
-        self.color[frags.pixel] = np.clip(c, 0.0, 1.0)
+        P = np.concatenate([p["P"] for p in phs])
+        n = np.concatenate([p["n"] for p in phs])
+        front = _merge_materials([p["front"] for p in phs], sizes)
+        back = _merge_materials([p["back"] for p in phs], sizes)
+        return phong_fragment_colors(frags, tris, P, n, phs[0]["lights"], front, back,
+                                     phs[0]["model"])
 
     def clear(self, color: bool, depth: bool) -> None:
         self.flush()

@@ -201,3 +201,16 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
                                                                          dtype=np.int64)),
             ro(mask), depth.reshape(-1), color)
     run_parts(ordered_tiles, [args + (p,) + rest for p in parts])
+
+
+def write_masked(color: np.ndarray, pixel: np.ndarray, values: np.ndarray,
+                 color_mask) -> None:
+    """color[pixel] ← values (P, 4), only in the channels ``color_mask`` keeps (glColorMask,
+    §4.2.2): the visibility path's colour write, one value per pixel."""
+    if all(color_mask):
+        color[pixel] = values
+        return
+    keep = np.array(color_mask, dtype=bool)
+    px = color[pixel]
+    px[:, keep] = values[:, keep]
+    color[pixel] = px

@@ -22,7 +22,16 @@ from phong import transforms
 from phong.frame import TERMS, Frame
 from phong.mesh import Mesh
 from phong.pipeline import vertex as _vertex
-from phong.pipeline.light import PIXEL_PRECISION, Light, LightModel, Material, Shading, shade, uniform_tables
+from phong.pipeline.light import (
+    MAX_SHININESS,
+    PIXEL_PRECISION,
+    Light,
+    LightModel,
+    Material,
+    Shading,
+    shade,
+    uniform_tables,
+)
 from phong.pipeline.light import lanes as _lanes
 from phong.pipeline.raster import Fragments, RasterTarget
 from phong.pipeline.raster import _kernels as _raster_kernels
@@ -35,7 +44,8 @@ from phong.runtime.threads import fill
 Shading_ = Literal["flat", "gouraud", "phong"]
 SHADINGS = ("flat", "gouraud", "phong")
 
-__all__ = ["Camera", "Renderer", "render", "interpolate", "resolve_colors", "SHADINGS"]
+__all__ = ["Camera", "Renderer", "render", "interpolate", "resolve_colors", "SHADINGS",
+           "vertex_color_table", "material_at_fragments", "phong_fragment_colors"]
 
 
 # ---------------------------------------------------------------------------
@@ -49,6 +59,20 @@ def interpolate(frags: Fragments, triangles: np.ndarray, attr: np.ndarray) -> np
     triangle's vertices (GL 2.1 §3.5.1, eq. 3.9), so this is a weighted gather.
     """
     return _resolve.interpolate(frags.tri, frags.bary, triangles, attr)
+
+
+def vertex_color_table(primary: np.ndarray, secondary: np.ndarray | None = None,
+                       back_primary: np.ndarray | None = None,
+                       back_secondary: np.ndarray | None = None) -> np.ndarray:
+    """One attribute array of per-vertex colours: [primary | secondary] for the front
+    vertices, then (with back colours) the same for the back ones (vertex i → V + i)."""
+    cols = [primary] if secondary is None else [primary, secondary]
+    attr = np.concatenate(cols, axis=1) if len(cols) > 1 else primary
+    if back_primary is not None:
+        back_cols = [back_primary] if secondary is None else [
+            back_primary, back_secondary if back_secondary is not None else secondary]
+        attr = np.concatenate([attr, np.concatenate(back_cols, axis=1)], axis=0)
+    return attr
 
 
 def resolve_colors(
@@ -73,17 +97,9 @@ def resolve_colors(
         return
     triangles = np.asarray(triangles, dtype=np.int64)
     V = primary.shape[0]
-    # One attribute array: [primary | secondary] for front vertices, then for back ones;
-    # back-facing triangles index the back copy (vertex i → V + i).
-    cols = [primary] if secondary is None else [primary, secondary]
-    attr = np.concatenate(cols, axis=1) if len(cols) > 1 else primary
-    if back_primary is not None:
-        back_cols = [back_primary] if secondary is None else [
-            back_primary, back_secondary if back_secondary is not None else secondary]
-        attr = np.concatenate([attr, np.concatenate(back_cols, axis=1)], axis=0)
-        offset = np.where(frags.front_facing, 0, V).astype(np.int64)
-    else:
-        offset = None
+    attr = vertex_color_table(primary, secondary, back_primary, back_secondary)
+    # back-facing triangles index the back copy (vertex i → V + i)
+    offset = None if back_primary is None else np.where(frags.front_facing, 0, V).astype(np.int64)
     if flat_vertex is not None:
         provoking = np.asarray(flat_vertex, dtype=np.int64)
         if offset is not None:
@@ -95,6 +111,41 @@ def resolve_colors(
     if secondary is not None:
         c = c[:, :4] + c[:, 4:]
     _resolve.scatter(frags.pixel, c, color_buffer)
+
+
+_MATERIAL_COLORS = ("ambient", "diffuse", "specular", "emission")
+
+
+def material_at_fragments(frags: Fragments, triangles: np.ndarray, m: Material) -> Material:
+    """A material given per vertex (colours (V, 4), shininess (V,)) at the fragments,
+    interpolated perspective-correctly (uniform parts stay uniform; shininess clamped to
+    GL's range)."""
+    kw = {}
+    for f in _MATERIAL_COLORS:
+        v = np.asarray(getattr(m, f))
+        kw[f] = interpolate(frags, triangles, v) if v.ndim == 2 else v
+    s = np.asarray(m.shininess)
+    kw["shininess"] = (np.clip(interpolate(frags, triangles, s[:, None])[:, 0], 0, MAX_SHININESS)
+                       if s.ndim == 1 else float(s))
+    return Material(**kw)
+
+
+def phong_fragment_colors(frags: Fragments, triangles: np.ndarray, P: np.ndarray, n: np.ndarray,
+                          lights, front: Material, back: Material, model: LightModel) -> np.ndarray:
+    """Per-pixel (Phong) lighting of a GL draw's fragments, clamped colours (F, 4): eye
+    position, normal and material per vertex interpolated, n renormalised, lit in
+    PIXEL_PRECISION as the core renderer's Phong pixels (GL_PHONG_WIN)."""
+    Pf, nf = _resolve.position_normal(frags.tri, frags.bary, triangles, P, n)
+    front = material_at_fragments(frags, triangles, front)
+    back_facing = None
+    back_m = None
+    if model.two_side:
+        back_facing = ~frags.front_facing[frags.tri]
+        back_m = material_at_fragments(frags, triangles, back)
+    sh = shade(Pf, nf, lights, front, model, back_material=back_m, back_facing=back_facing,
+               precision=PIXEL_PRECISION)
+    c = sh.primary + sh.secondary if model.separate_specular else sh.color
+    return np.clip(c, 0.0, 1.0)
 
 
 # ---------------------------------------------------------------------------

@@ -6,6 +6,8 @@ would otherwise keep spinning on the cores the rasterizer's threads need.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -70,3 +72,46 @@ def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:
     out = np.empty((n.shape[0], 3), dtype=np.float32)
     run_parts(_normals, [(n, NM, out) + r for r in shares(n.shape[0], _PARALLEL_MIN)])
     return out
+
+
+# ---------------------------------------------------------------------------
+# Homogeneous vertices, as GL submits them (glVertex4, vertex arrays of 2-4 components):
+# the GL layer's entry into this stage. In float64 NumPy: a GL batch is small, and its
+# eye positions stay float64 (as llvmpipe's vertex shader keeps them in float32 lanes of
+# its own; the conformance metrics bound the difference).
+
+
+def homogeneous(obj: np.ndarray, modelview: np.ndarray,
+                projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(eye (N, 4), clip (N, 4)) of object positions obj (N, 4) (GL 2.1 §2.11: eye = M·v,
+    clip = P·eye), float64."""
+    eye = obj @ modelview.T
+    return eye, eye @ projection.T
+
+
+def eye_points(eye: np.ndarray) -> np.ndarray:
+    """(N, 3) points of homogeneous eye positions (xyz / w; w = 0 left as xyz)."""
+    w = eye[:, 3:4]
+    return eye[:, :3] / np.where(w != 0, w, 1.0)
+
+
+def unit_rows(v: np.ndarray) -> np.ndarray:
+    """Rows of v normalised; a zero row stays zero (GL_NORMALIZE)."""
+    n = np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
+    return v / np.where(n > 0, n, 1.0)
+
+
+def gl_normals(normals: np.ndarray, inverse3: np.ndarray, normalize: bool,
+               rescale: bool) -> np.ndarray:
+    """Eye normals through the inverse-transpose of the modelview's 3×3 (GL 2.1 §2.11.3):
+    n^T M^-1 for row vectors, given M^-1 (``inverse3``). Not renormalised unless
+    ``normalize`` (GL_NORMALIZE); ``rescale`` (GL_RESCALE_NORMAL) divides by the length of
+    the third row of M^-1 (exact for a uniform scale)."""
+    ne = normals @ inverse3
+    if normalize:
+        ne = unit_rows(ne)
+    elif rescale:
+        s = math.sqrt(float(inverse3[2] @ inverse3[2]))
+        if s > 0:
+            ne = ne / s
+    return ne
