@@ -365,7 +365,7 @@ class Renderer:
 def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
     """buf (N, 4) float32 C-contiguous ← the colour rgba (4,) float32 in every row, bit for bit.
 
-    Filled as 16-byte complex128 scalars: a plain copy, ~10x faster than NumPy's
+    Filled as 16-byte complex128 scalars: a plain copy, much faster than NumPy's
     broadcast assignment of a (4,) row (the pair of float32 halves of a finite colour
     is a finite float64, so nothing is canonicalised).
     """

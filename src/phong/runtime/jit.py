@@ -16,12 +16,11 @@ __all__ = ["helper", "smin", "smax", "like", "tiny"]
 def helper(fn):
     """njit for a function only other Numba functions call (never Python).
 
-    Without the CPython and cfunc wrappers each helper compiles about 45 ms faster on a
-    cold cache (12 small helpers: 1.6 → 1.07 s CPU), which adds up over the dozens a
-    first render compiles. error_model="numpy", as every kernel: with Numba's default
-    ("python") each division carries a ZeroDivisionError test, an early exit that keeps
-    LLVM from vectorising a loop the helper is inlined into (a guarded x / r in
-    _resolve.unit_lerp3 cost Phong's run loop 9 ms a frame at 100k triangles).
+    Without the CPython and cfunc wrappers each helper compiles faster on a cold cache,
+    which adds up over the dozens a first render compiles (PERFORMANCE.md, compile
+    time). error_model="numpy", as every kernel: with Numba's default ("python") each
+    division carries a ZeroDivisionError test, an early exit that keeps LLVM from
+    vectorising a loop the helper is inlined into (pixel.unit_lerp3 in Phong's run loop).
     """
     return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True,
                 error_model="numpy")(fn)
@@ -29,7 +28,7 @@ def helper(fn):
 
 # Scalar min / max for the kernels. Numba's builtin min and max are overloads: each
 # combination of argument types and compile flags compiles a function of its own (17 of
-# them, ~0.5 s of a cold first render, with the LLVM work). These are intrinsics, which
+# them in a first render, with the LLVM work). These are intrinsics, which
 # emit the compare and select in place; the result is the builtins' for every input,
 # NaNs included: min(a, b) is b if b < a else a, max(a, b) is b if b > a else a, in the
 # type both unify to.

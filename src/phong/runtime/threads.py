@@ -20,9 +20,9 @@ _FILL_MIN = 1 << 21  # bytes below which one thread fills
 
 
 class _Worker:
-    """A persistent thread that runs one task at a time, handed over through two locks:
-    about 18 µs a round trip here, against 45 µs through a ThreadPoolExecutor (Future,
-    queue and semaphore per task)."""
+    """A persistent thread that runs one task at a time, handed over through two locks: a
+    round trip costs less than a ThreadPoolExecutor's (Future, queue and semaphore per
+    task; PERFORMANCE.md, threads)."""
 
     def __init__(self) -> None:
         self._go = threading.Lock()
@@ -139,7 +139,7 @@ def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
 def ranges(n: int, parts: int) -> list[tuple[int, int]]:
     """Split 0..n-1 into at most parts contiguous (start, stop) ranges."""
     parts = max(1, min(parts, n))
-    bounds = [n * k // parts for k in range(parts + 1)]  # (np.linspace: ~35 µs a call)
+    bounds = [n * k // parts for k in range(parts + 1)]  # (not np.linspace: its overhead per call)
     return list(zip(bounds[:-1], bounds[1:], strict=True))
 
 

@@ -141,7 +141,7 @@ def start(work: str = "fragments") -> None:
             return
         # fork when no other thread could hold a lock the child needs: the child starts
         # compiling at once, NumPy, Numba and phong imported and Numba's CPU target set up,
-        # ~0.8 s sooner than a new interpreter would
+        # sooner than a new interpreter would (PERFORMANCE.md, warmup)
         _reports, _stop = _fork(work) if _forkable() else _spawn(work)
         _pending.update(_name(k) for k in kernels)
     except Exception:  # pragma: no cover - warming up is an optimisation only
@@ -162,7 +162,7 @@ def _fork(work: str):
     """The helper as a forked copy of this process: (its reports, a kill function)."""
     from numba.core.registry import cpu_target
 
-    # set Numba's CPU target up here (~0.2 s), which this process needs anyway, so that
+    # set Numba's CPU target up here, which this process needs anyway, so that
     # the child inherits it ready
     cpu_target.typing_context.refresh()
     cpu_target.target_context.refresh()
@@ -251,7 +251,7 @@ def main(work: str = "fragments", module: str = "phong.pipeline.renderer") -> No
     import importlib
 
     # Numba's compiler makes ~200k short-lived cyclic objects; in a process that exits
-    # when done, collecting them (~5 % of its time, mostly generation 2) is wasted work
+    # when done, collecting them (mostly generation 2) is wasted work
     gc.disable()
     importlib.import_module(module)
     compile_helper_kernels(lambda k: _write_report(sys.stdout, k), work)

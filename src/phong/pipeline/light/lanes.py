@@ -421,7 +421,7 @@ def lane_buffer(lights):
 def at(typingctx, r, u):
     """Index of row r, lane u in a batch buffer: r·LANE_MAX + u, unsigned (no wraparound
     test). An intrinsic, not a jitted helper: a helper compiled again for every literal
-    row number (19 times, ~0.5 s on a cold cache), this emits the two instructions."""
+    row number (19 times), this emits the two instructions."""
     sig = types.uint64(types.uint64, types.uint64)
 
     def codegen(context, builder, signature, args):

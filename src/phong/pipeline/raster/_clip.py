@@ -68,7 +68,7 @@ def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
         z = clip[v, 2]
         w = clip[v, 3]
         # the six _plane_distance tests written out (the same float32 operations): a
-        # frame without clipping then never compiles that helper (~0.1 s)
+        # frame without clipping then never compiles that helper
         x32 = np.float32(x)
         y32 = np.float32(y)
         z32 = np.float32(z)

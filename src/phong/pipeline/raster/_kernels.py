@@ -227,7 +227,7 @@ def _clamp_span(A, inv, r, lo, hi):
     of the bound (off by less than one) and one integer correction step either way.
 
     One compiled function with the arithmetic written out, instead of four (this, a
-    lower- and an upper-bound helper, the reciprocal): each costs ~60 ms of compile.
+    lower- and an upper-bound helper, the reciprocal): each costs compile time.
     math.ceil/floor return the same int64 as np.int64(np.ceil()) at less typing cost."""
     if A > 0:  # raise lo to the first i with A·i + r >= 0
         c = math.ceil(-np.float64(r) * inv)
@@ -305,7 +305,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
         e_start = tile_start[k]
         e_end = tile_start[k + 1]
         # _tile_rect written out: the image kernels call it with a read-only region, this
-        # kernel with a writable one, so calling it here compiled it twice (~0.13 s)
+        # kernel with a writable one, so calling it here compiled it twice
         ty = k // ntx
         x0 = region[0] + (k - ty * ntx) * ts
         y0 = region[1] + ty * ts
@@ -347,7 +347,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
             if ihi - ilo < SMALL:
                 # narrow box: test every pixel of the row (no divisions), a multiple of
                 # LANES of them as in _raster_span (its lane body written out again: an
-                # inline helper taking the tile buffers made both loops ~10x slower)
+                # inline helper taking the tile buffers made both loops much slower)
                 for j in range(jlo, jhi + 1):
                     r1 = B1 * j + C1
                     r2 = B2 * j + C2
@@ -370,7 +370,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                         ldepth[p] = zf if (ok & write) else d
                 continue
             # |1/A| for the span estimates (0 when A == 0: that edge needs none), written
-            # out rather than a helper: ~60 ms of compile saved
+            # out rather than a helper: one compiled function less
             v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
             v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
             v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0

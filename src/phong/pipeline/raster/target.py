@@ -46,7 +46,7 @@ class RasterTarget:
 
     def scratch(self, name: str, shape: tuple[int, ...], dtype: type) -> np.ndarray:
         """An uninitialised C-contiguous array of shape, reusing a buffer of that name."""
-        n = math.prod(int(d) for d in shape)  # (np.prod: ~10 µs a call)
+        n = math.prod(int(d) for d in shape)  # (not np.prod: its overhead per call)
         buf = self._scratch.get(name)
         if buf is None or buf.dtype != dtype or buf.size < n:
             buf = np.empty(max(n, 16) + n // 4, dtype=dtype)
@@ -63,7 +63,7 @@ class RasterTarget:
         frame or two while rendering the next still gets reused memory. Reuse saves
         the page faults of fresh multi-megabyte allocations every frame.
         """
-        n = math.prod(int(d) for d in shape)  # (np.prod: ~10 µs a call)
+        n = math.prod(int(d) for d in shape)  # (not np.prod: its overhead per call)
         bufs = self._pool.setdefault(name, [])
         for buf in bufs:
             # references: the list's, ``buf`` and getrefcount's argument

@@ -143,8 +143,7 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vector of float64
 # lit_tiles' run loops store float32 lanes (PIXEL_PRECISION), which LLVM vectorises 8 wide:
-# a run to a multiple of 4 would never reach the vector body (single thread, 100k: 19.9 ms
-# a frame with 4, 15.1 with 8)
+# a run to a multiple of 4 would never reach the vector body (PERFORMANCE.md, lit_tiles)
 LIT_LANES = 8
 # lit_tiles batches a tile row and a run's overrun in one lane buffer
 assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
@@ -444,7 +443,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
               back_mat, a_s, flags, bg, out_color, out32):
     """Phong images, lit per pixel, into out_color and/or out32 (as _tiles writes them;
     None for an output not wanted: Numba prunes its branches before typing, so the RGBA8
-    image a first render asks for compiles without the float one, ~0.45 s less).
+    image a first render asks for compiles without the float one).
 
     A tile row at a time: each run of pixels won by one entry writes its pixels' P and
     renormalized n into the lanes of a batch (the Gouraud loop's overrun trick: an
@@ -505,7 +504,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
                 n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
                 # (the unclipped loop below repeats this body on purpose: one loop for both,
-                # through pixel_weights with a permutation matrix, was 5-8 % slower)
+                # through pixel_weights with a permutation matrix, was slower)
                 if tab[le, KIND] == KIND_CLIPPED:  # clipped: weights of the original vertices
                     m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
                     for u in range(lo, hi):
@@ -648,8 +647,7 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
     if tuple(int(v) for v in vis.region) != (0, 0, W, H):
         raise ValueError("draw() needs a visibility buffer covering the whole image")
     ntiles = vis.tile_count.shape[0]
-    # a small image is quicker on one thread than waking another (interleaved A/B: 64²
-    # 1.17 vs 1.25 ms a frame; from 128² two threads win)
+    # a small image is quicker on one thread than waking another (PERFORMANCE.md, draw)
     parts = interleave(np.arange(ntiles, dtype=np.int64),
                        n_threads() if W * H >= _PARALLEL_PIXELS else 1)
     ip = inputs
