@@ -2,6 +2,8 @@
 order): hand-computed cases, and bit-for-bit agreement with the visibility-buffer path
 wherever both apply."""
 
+import zlib
+
 import numpy as np
 import pytest
 
@@ -125,7 +127,7 @@ def _soup(rng, n, clipped):
 @pytest.mark.parametrize("func", list(DEPTH_FUNCS))
 @pytest.mark.parametrize("mask", [True, False])
 def test_ordered_path_equals_the_visibility_path(func, mask):
-    rng = np.random.default_rng(abs(hash((func, mask))) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(f"{func}-{mask}".encode()))
     for trial in range(6):
         W, H = (70, 45) if trial % 2 else (33, 64)
         clip, tris = _soup(rng, 40, clipped=trial >= 2)
@@ -146,4 +148,5 @@ def test_ordered_path_equals_the_visibility_path(func, mask):
         got_c, got_d = ordered_path(W, H, clip, tris, state, colours, flat, cull)
         np.testing.assert_array_equal(got_d, want_d)
         np.testing.assert_array_equal(got_c, want_c)
-        assert (got_c != CLEAR).any() or func in ("never", "equal")  # (depth 0.75 exactly: none)
+        if func not in ("never", "equal") and any(cmask):  # (depth 0.75 exactly: none)
+            assert (got_c != CLEAR).any()

@@ -29,14 +29,11 @@ from numba import njit
 
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
 from phong.pipeline.raster._kernels import (
-    FIX,
     _clamp_span,
     _depth_pass,
-    _edge,
     _entry_setup,
-    _setup,
     _tile_rect,
-    _zplane,
+    coverage_setup,
     entry_map,
     entry_row,
 )
@@ -122,16 +119,8 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
         for e in range(tile_start[k], tile_start[k + 1]):
             s = items[e]
-            (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0_, w1_, w2_,
-             a, b, c) = _setup(s, tris, verts)
-            A0, B0, C0, _ = _edge(X1, Y1, X2, Y2)
-            A1, B1, C1, _ = _edge(X2, Y2, X0, Y0)
-            A2, B2, C2, _ = _edge(X0, Y0, X1, Y1)
-            za, zx, zy = _zplane(s, tris, verts)
-            jlo = smax(y0, (smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8)
-            jhi = smin(y1 - 1, smax(smax(Y0, Y1), Y2) >> 8)
-            ilo = smax(x0, (smin(smin(X0, X1), X2) + FIX - 1) >> 8)
-            ihi = smin(x1 - 1, smax(smax(X0, X1), X2) >> 8)
+            (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
+             jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
             if jlo > jhi or ilo > ihi:
                 continue
             _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, 0)

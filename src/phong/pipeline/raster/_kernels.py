@@ -283,6 +283,25 @@ def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, func, write, 
         ldepth[p] = zf if (ok & write) else d
 
 
+@njit(cache=True, inline="always")
+def coverage_setup(s, tris, verts, x0, x1, y0, y1):
+    """What covering setup triangle s in the tile [x0, x1) × [y0, y1) takes: the integer
+    edge functions (A, B, C of edges 0, 1, 2; a centre is covered where all three are
+    >= 0, the fill rule's bias in C), the depth plane (za, zx, zy) and the pixel rows and
+    columns its box spans in the tile (jlo..jhi, ilo..ihi; empty when lo > hi)."""
+    (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
+     a, b, c) = _setup(s, tris, verts)
+    A0, B0, C0, _ = _edge(X1, Y1, X2, Y2)
+    A1, B1, C1, _ = _edge(X2, Y2, X0, Y0)
+    A2, B2, C2, _ = _edge(X0, Y0, X1, Y1)
+    za, zx, zy = _zplane(s, tris, verts)
+    jlo = smax(y0, (smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8)
+    jhi = smin(y1 - 1, smax(smax(Y0, Y1), Y2) >> 8)
+    ilo = smax(x0, (smin(smin(X0, X1), X2) + FIX - 1) >> 8)
+    ihi = smin(x1 - 1, smax(smax(X0, X1), X2) >> 8)
+    return A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy, jlo, jhi, ilo, ihi
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                  depth, vis, func, write, zlo, zhi, clear, tiles, tile_count):
@@ -334,16 +353,8 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                     ldepth[dst + u] = depth[src + u]
         for e in range(e_start, e_end):
             s = items[e]
-            (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
-             a, b, c) = _setup(s, tris, verts)
-            A0, B0, C0, _ = _edge(X1, Y1, X2, Y2)
-            A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
-            A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
-            za, zx, zy = _zplane(s, tris, verts)
-            jlo = smax(y0, (smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8)
-            jhi = smin(y1 - 1, smax(smax(Y0, Y1), Y2) >> 8)
-            ilo = smax(x0, (smin(smin(X0, X1), X2) + FIX - 1) >> 8)
-            ihi = smin(x1 - 1, smax(smax(X0, X1), X2) >> 8)
+            (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
+             jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
             if ihi - ilo < SMALL:
                 # narrow box: test every pixel of the row (no divisions), a multiple of
                 # LANES of them as in _raster_span (its lane body written out again: an

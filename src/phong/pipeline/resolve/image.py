@@ -228,6 +228,19 @@ def _rgba(a, row, col):
 
 
 @njit(cache=True, inline="always")
+def _tile_begin(k, tile_start, region, ts, ntx, done):
+    """What every tile kernel starts a tile with: its pixel rectangle, first bin entry and
+    entry count (0: vis was not written for this tile), where its visibility rows start,
+    its width; its entries marked not yet set up (done)."""
+    x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+    e_start = tile_start[k]
+    ne = tile_start[k + 1] - e_start
+    for le in range(ne):
+        done[le] = False
+    return x0, x1, y0, y1, e_start, ne, k * ts * ts, np.uint64(x1 - x0)
+
+
+@njit(cache=True, inline="always")
 def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, sorig,
            tile_start, items, region, ts, ntx, W, H, vis, max_entries, tiles, tris, front_facing,
            bg, out_color, out32):
@@ -246,19 +259,13 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     for q in range(tiles.shape[0]):
         k = tiles[q]
-        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
-        e_start = tile_start[k]
-        ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
-        for le in range(ne):
-            done[le] = False
-        vbase = k * ts * ts
+        x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
         if ne == 0:
             if write_8:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
             if write_f:
                 _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
-        nx = np.uint64(x1 - x0)
         for j in range(y0, y1):
             row8 = H - 1 - j
             base = vbase + (j - y0) * ts - x0
@@ -351,16 +358,10 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     two_side = mode == INTERPOLATE and flags[1]
     for q in range(tiles.shape[0]):
         k = tiles[q]
-        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
-        e_start = tile_start[k]
-        ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
+        x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
         if ne == 0:
             _fill_rows(out32, x0, x1, y0, y1, H, bg32)
             continue
-        for le in range(ne):
-            done[le] = False
-        vbase = k * ts * ts
-        nx = np.uint64(x1 - x0)
         for j in range(y0, y1):
             fj = np.float64(j)
             rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
@@ -468,19 +469,13 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     for q in range(tiles.shape[0]):
         k = tiles[q]
-        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
-        e_start = tile_start[k]
-        ne = tile_start[k + 1] - e_start  # 0: vis was not written for this tile
+        x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
         if ne == 0:
             if out32 is not None:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
             if out_color is not None:
                 _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
-        for le in range(ne):
-            done[le] = False
-        vbase = k * ts * ts
-        nx = np.uint64(x1 - x0)
         for j in range(y0, y1):
             fj = np.float64(j)
             rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
