@@ -3,7 +3,8 @@
     target = RasterTarget(width, height)
     frags = rasterize(target, clip, triangles, viewport=(0, 0, W, H), ...)
 
-See docs/ARCHITECTURE.md, "raster/ contract", and GL-LIGHTING.md §4.
+See docs/ARCHITECTURE.md, "The raster stage's API", and docs/GL-SEMANTICS.md,
+"Rasterization and interpolation".
 """
 
 from phong.pipeline.raster.core import DEPTH_FUNCS, Fragments, Visibility, rasterize, visibility
