@@ -446,7 +446,7 @@ def light_lanes(B, K, lights, j):
     k0, k1, k2 = lights[j, _K], lights[j, _K + 1], lights[j, _K + 2]
     has_att = lights[j, _ATT] != 0.0
     zero, one, inf = like(B, 0.0), like(B, 1.0), like(B, math.inf)
-    for u in range(K):
+    for u in range(K):  # reference: VP_pli, ||VP_pli|| (d) and att_i
         qx, qy, qz = vx - B[at(_P, u)], vy - B[at(_P + 1, u)], vz - B[at(_P + 2, u)]
         dq = math.sqrt(qx * qx + qy * qy + qz * qz)
         ok = (dq > zero) & (dq < inf)  # as _divide3: a zero vector stays zero
@@ -508,7 +508,7 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
     """
     K = np.uint64(K)
     zero, inf = like(B, 0.0), like(B, math.inf)
-    if local_viewer:
+    if local_viewer:  # reference: VP_e = unit(−V), or (0, 0, 1)
         for u in range(K):
             B[at(_T_V, u)], B[at(_T_V + 1, u)], B[at(_T_V + 2, u)] = _normalize3(
                 -B[at(_P, u)], -B[at(_P + 1, u)], -B[at(_P + 2, u)])
@@ -518,7 +518,7 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
     # e_m, a_m * a_s, d_m's alpha; then the sums over lights
     a_s_r, a_s_g, a_s_b = a_s[0], a_s[1], a_s[2]
     integral = True  # every m integral: x^m by power_k, which vectorises
-    for u in range(K):
+    for u in range(K):  # reference: e_cm, a_cm * a_cs, alpha = d_cm's
         B[at(_A_AMB, u)] = B[at(_MAT + _KA, u)] * a_s_r
         B[at(_A_AMB + 1, u)] = B[at(_MAT + _KA + 1, u)] * a_s_g
         B[at(_A_AMB + 2, u)] = B[at(_MAT + _KA + 2, u)] * a_s_b
@@ -531,7 +531,7 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
         integral &= m == np.float64(np.int64(m))
     for j in range(lights.shape[0]):
         light_lanes(B, K, lights, j)
-        for u in range(K):
+        for u in range(K):  # reference: n · VP_pli and n ⊙ ĥ_i (h_i = VP_pli + VP_e), or R ⊙ VP_e
             nx, ny, nz = B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)]
             Lx, Ly, Lz = B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)]
             Vx, Vy, Vz = B[at(_T_V, u)], B[at(_T_V + 1, u)], B[at(_T_V + 2, u)]
@@ -553,6 +553,8 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
         Ar, Ag, Ab = lights[j, _AMB], lights[j, _AMB + 1], lights[j, _AMB + 2]
         Dr, Dg, Db = lights[j, _DIF], lights[j, _DIF + 1], lights[j, _DIF + 2]
         Sr, Sg, Sb = lights[j, _SPE], lights[j, _SPE + 1], lights[j, _SPE + 2]
+        # reference: the sums += att_i spot_i [a_cm*a_cli + (n ⊙ VP_pli) d_cm*d_cli]
+        # + (the spec row) s_cm*s_cli
         for u in range(K):
             scale = B[at(_T_SCALE, u)]
             lambert = scale * smax(B[at(_T_NL, u)], zero)
