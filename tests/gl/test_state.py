@@ -289,12 +289,24 @@ def test_ctypes_and_numpy_params():
     np.testing.assert_array_equal(glGetLightfv(GL_LIGHT2, GL_DIFFUSE), f32(0, 1, 0, 1))
 
 
-def test_scalar_light_call_with_vector_pname_as_mesa():
-    # Mesa's glLightf passes (param, 0, 0, 0) to glLightfv: no error (measured).
-    glLightf(GL_LIGHT0, GL_AMBIENT, 0.5)
-    np.testing.assert_array_equal(glGetLightfv(GL_LIGHT0, GL_AMBIENT), f32(0.5, 0, 0, 0))
-    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.5)
-    np.testing.assert_array_equal(glGetFloatv(GL_LIGHT_MODEL_AMBIENT), f32(0.5, 0, 0, 0))
+@pytest.mark.parametrize("call, args", [
+    (glLightf, (GL_LIGHT0, GL_AMBIENT, 0.5)), (glLighti, (GL_LIGHT0, GL_POSITION, 1)),
+    (glLightModelf, (GL_LIGHT_MODEL_AMBIENT, 0.5)), (glMaterialf, (GL_FRONT, GL_DIFFUSE, 0.5)),
+    (glMateriali, (GL_BACK, GL_AMBIENT_AND_DIFFUSE, 1)),
+])
+def test_scalar_form_with_vector_pname_is_invalid_enum(call, args):
+    # GL 2.1 §2.14.2: the non-vector forms take single-valued pnames only (Mesa's
+    # glLightf stores (param, 0, 0, 0) and its glMaterialf reads uninitialised memory:
+    # a documented deviation, docs/GL-SEMANTICS.md).
+    before = (glGetLightfv(GL_LIGHT0, GL_AMBIENT), glGetFloatv(GL_LIGHT_MODEL_AMBIENT),
+              glGetMaterialfv(GL_FRONT, GL_DIFFUSE))
+    with pytest.raises(GLError) as e:
+        call(*args)
+    assert e.value.err == GL_INVALID_ENUM
+    after = (glGetLightfv(GL_LIGHT0, GL_AMBIENT), glGetFloatv(GL_LIGHT_MODEL_AMBIENT),
+             glGetMaterialfv(GL_FRONT, GL_DIFFUSE))
+    for a, b in zip(before, after, strict=True):
+        np.testing.assert_array_equal(a, b)
 
 
 # ---------------------------------------------------------------------------

@@ -12,6 +12,8 @@ examples:
   phong conformance                               200 scenes at 128x128 + classic programs
   phong conformance --count 1000 --size 256x256 --report report
   phong conformance --count 20 --seed 7 --no-classic
+  phong conformance --fuzz 2000 --seed 1 --report fuzz-report
+                                                  random GL call sequences vs Mesa
 
 Exit status: 0 when every case meets the targets (coverage mismatch <= 0.01% of
 pixels, |delta| <= 1 on >= 99.9% of both-drawn pixels, max |delta| <= 3),
@@ -39,6 +41,14 @@ def add_parser(sub) -> None:
     p.add_argument("--keep-mesa-bugs", action="store_true",
                    help="do not steer the scenes around known Mesa bugs (see the report)")
     p.add_argument("--quiet", action="store_true", help="no per-case progress")
+    p.add_argument("--fuzz", type=int, metavar="N",
+                   help="instead of the scene corpus: N random GL call sequences through "
+                        "phong.gl and Mesa, call by call (errors, return values, final "
+                        "state, image); mismatches grouped by class, each shrunk")
+    p.add_argument("--fuzz-size", default="32x32", metavar="WxH",
+                   help="with --fuzz: framebuffer of each sequence (default 32x32)")
+    p.add_argument("--shrink-budget", type=int, default=300, metavar="RUNS",
+                   help="with --fuzz: re-runs allowed to shrink each class (default 300)")
     p.set_defaults(func=run)
 
 
@@ -61,6 +71,8 @@ def run(args) -> int:
         print(f"phong conformance: {why_p}", file=sys.stderr)
         return 2
     print(f"reference: {why}")
+    if args.fuzz is not None:
+        return run_fuzz(args)
 
     def progress(k: int, n: int, r) -> None:
         if args.quiet:
@@ -103,3 +115,74 @@ def run(args) -> int:
     if result.report is not None:
         print(f"report: {result.report}")
     return 0 if result.passed else 1
+
+
+def run_fuzz(args) -> int:
+    """``--fuzz N``: the differential fuzzer (phong.conformance.fuzz); 0 when nothing
+    outside the documented deviations (docs/GL-SEMANTICS.md) disagrees."""
+    import json
+    from pathlib import Path
+
+    from phong.conformance import fuzz
+
+    if args.fuzz < 1:
+        raise UsageError(f"--fuzz must be >= 1; got {args.fuzz}")
+    if args.shrink_budget < 0:
+        raise UsageError(f"--shrink-budget must be >= 0; got {args.shrink_budget}")
+    w, h = parse_size(args.fuzz_size, maximum=512)
+    step = max(args.fuzz // 20, 1)
+
+    def progress(k: int, n: int, t, ms) -> None:
+        if not args.quiet and (k % step == 0 or k == n):
+            print(f"[{k:5d}/{n}] {t.calls:3d} calls, {len(ms)} mismatches", flush=True)
+
+    result = fuzz.run_fuzz(args.fuzz, seed=args.seed, width=w, height=h,
+                           shrink_budget=args.shrink_budget, progress=progress)
+    s = result.totals.summary()
+    text = [_fuzz_summary(s), ""]
+    if result.deviation_mismatches:
+        text.append("image mismatches under a documented deviation: " + ", ".join(
+            f"{k} {v}" for k, v in sorted(result.deviation_mismatches.items())))
+    if not result.classes:
+        text.append("no mismatch outside the documented deviations")
+    for cls, e in sorted(result.classes.items(), key=lambda kv: -kv[1]["count"]):
+        m = e["example"]
+        text += [f"[{e['count']}x] {cls}", f"    call:  {m.call}", f"    phong: {m.phong}",
+                 f"    Mesa:  {m.mesa}",
+                 f"    shrunk reproduction ({e['shrunk_calls']} calls):",
+                 *("        " + line for line in e["reproduction"].splitlines()), ""]
+    print("\n".join(text))
+    if args.report:
+        out = Path(args.report)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "fuzz.txt").write_text("\n".join(text) + "\n")
+        classes = {cls: {"count": e["count"], "call": e["example"].call,
+                         "phong": e["example"].phong, "mesa": e["example"].mesa,
+                         "reproduction": e["reproduction"]} for cls, e in result.classes.items()}
+        (out / "fuzz.json").write_text(json.dumps(
+            {"summary": s, "seed": args.seed, "size": f"{w}x{h}", "classes": classes,
+             "deviation_mismatches": dict(result.deviation_mismatches),
+             "deviations": {k: vars(d) for k, d in fuzz.DEVIATIONS.items()}}, indent=1))
+        print(f"report: {out / 'fuzz.txt'}")
+    return 0 if result.passed() else 1
+
+
+def _fuzz_summary(s: dict) -> str:
+    skipped = ", ".join(f"{k} {v}" for k, v in sorted(s["calls_skipped_by_deviation"].items()))
+    return "\n".join([
+        f"sequences {s['sequences']}, calls {s['calls']} (skipped by deviation: "
+        f"{skipped or 'none'}); {s['seconds']:.1f} s",
+        f"error codes agree on {s['error_codes_agree']}/{s['error_codes_compared']} calls "
+        f"({s['error_code_agreement_pct']:.3f} %)",
+        f"non-GL exceptions: {s['exceptions_agree']}/{s['exceptions_compared']} of the same "
+        f"class as PyOpenGL's; raised by phong alone or of another class: "
+        f"{s['non_gl_exceptions']}",
+        f"queries: {s['query_type_agree']}/{s['queries']} of PyOpenGL's type and shape "
+        f"({s['query_type_agreement_pct']:.3f} %), {s['query_value_agree']} of its value "
+        f"({s['query_value_agreement_pct']:.3f} %)",
+        f"final state: {s['state_agree']}/{s['state_values']} query values agree "
+        f"({s['state_agreement_pct']:.3f} %)",
+        f"images: {s['images_agree']}/{s['images']} within the conformance tolerance "
+        f"({s['image_agreement_all_pct']:.2f} %; {s['image_agreement_pct']:.2f} % outside "
+        f"the deviations); Mesa re-rendered shifted for {s['unstable_rerenders']}",
+    ])

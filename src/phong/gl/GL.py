@@ -100,7 +100,11 @@ def _snapshot(a):
 
 
 def _run(ctx, impl, begin_ok: bool, args, kwargs=None):
-    """Execute one command: GL_INVALID_OPERATION between glBegin/glEnd unless allowed."""
+    """Execute one command: GL_INVALID_OPERATION between glBegin/glEnd unless allowed.
+
+    A failing command returns what PyOpenGL returns for it (``_ON_FAIL``: 0 for
+    glIsEnabled, a zeroed array of the pname's size for the glGet* queries), else None.
+    """
     try:
         if ctx.begin_mode is not None and not begin_ok:
             raise Fail(GL_INVALID_OPERATION)
@@ -109,14 +113,24 @@ def _run(ctx, impl, begin_ok: bool, args, kwargs=None):
         return impl(ctx, *args, **(kwargs or {}))
     except Fail as e:
         ctx.set_error(e.code)
-        return None
+        on_fail = _ON_FAIL.get(impl)
+        return None if on_fail is None else on_fail(ctx, *args)
 
 
 def _check(ctx, api, args, result):
     if ctx.error and not ctx.check_suspended and _pkg.ERROR_CHECKING:
         err, ctx.error = ctx.error, 0
-        raise GLError(err, result, cArguments=args, baseOperation=api, pyArgs=args, cArgs=args)
+        # GLError.result is the C function's return value: glIsEnabled's GLboolean, and
+        # None for the queries whose value PyOpenGL returns through an output array.
+        c_result = result if api.__wrapped_impl__ in _SCALAR_RESULT else None
+        raise GLError(err, c_result, cArguments=args, baseOperation=api, pyArgs=args,
+                      cArgs=args)
     return result
+
+
+# impl -> the value a failing call returns (filled in beside the queries below).
+_ON_FAIL: dict = {}
+_SCALAR_RESULT: set = set()
 
 
 def _command(begin_ok: bool = False, compiled: bool = True,
@@ -189,7 +203,7 @@ def glGetError(ctx):
     """Return and clear the error flag. Between glBegin and glEnd: GL_INVALID_OPERATION, returns 0."""
     if ctx.begin_mode is not None:
         ctx.set_error(GL_INVALID_OPERATION)
-        return GL_NO_ERROR
+        return 0
     err, ctx.error = ctx.error, 0
     return int(err)  # PyOpenGL returns a plain int
 
@@ -255,6 +269,10 @@ def glIsEnabled(ctx, cap):
     raise Fail(GL_INVALID_ENUM)
 
 
+_ON_FAIL[glIsEnabled.__wrapped_impl__] = lambda ctx, *args: 0  # PyOpenGL: GL_FALSE
+_SCALAR_RESULT.add(glIsEnabled.__wrapped_impl__)
+
+
 @_command(begin_ok=True, compiled=False)
 def glEnableClientState(ctx, cap):
     ctx.client_caps[_enum(cap, ctx.client_caps)] = True
@@ -295,36 +313,52 @@ def _light(ctx, light, pname, v: np.ndarray, integer: bool) -> None:
         setattr(ls, _LIGHT_COLORS[pname], np.asarray(c, dtype=_F32))
     elif pname == GL_POSITION:
         # Captured in eye space at the call: the full modelview (GL-LIGHTING §3).
-        ls.position = (ctx.modelview @ v[:4]).astype(_F32)
+        # Non-finite input gives NaN / inf as Mesa's product does (§2.1.1: no error).
+        with np.errstate(invalid="ignore", over="ignore"):
+            ls.position = (ctx.modelview @ v[:4]).astype(_F32)
     elif pname == GL_SPOT_DIRECTION:
-        ls.spot_direction = (ctx.modelview[:3, :3] @ v[:3]).astype(_F32)
+        with np.errstate(invalid="ignore", over="ignore"):
+            ls.spot_direction = (ctx.modelview[:3, :3] @ v[:3]).astype(_F32)
     else:
         x = float(_F32(v[0]))
-        if pname == GL_SPOT_EXPONENT and not 0.0 <= x <= 128.0:
+        # Mesa's range checks, written as comparisons that a NaN passes: NaN is stored
+        # (the spec leaves it undefined; GL-SEMANTICS.md).
+        if pname == GL_SPOT_EXPONENT and (x < 0.0 or x > 128.0):
             raise Fail(GL_INVALID_VALUE)
-        if pname == GL_SPOT_CUTOFF and not (0.0 <= x <= 90.0 or x == 180.0):
+        if pname == GL_SPOT_CUTOFF and (x < 0.0 or x > 90.0) and x != 180.0:
             raise Fail(GL_INVALID_VALUE)
         if pname in (GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
-                     GL_QUADRATIC_ATTENUATION) and not x >= 0.0:
+                     GL_QUADRATIC_ATTENUATION) and x < 0.0:
             raise Fail(GL_INVALID_VALUE)
         setattr(ls, _LIGHT_SCALARS[pname], _F32(x))
     ls._light = None
 
 
-def _scalar4(param) -> np.ndarray:
-    # Mesa's glLightf / glLightModelf pass (param, 0, 0, 0) to the v form, so a
-    # vector pname given a scalar is accepted (measured) rather than GL_INVALID_ENUM.
-    return np.array([float(param), 0.0, 0.0, 0.0])
+def _scalar(param, position: int, pname, counts: dict) -> np.ndarray:
+    """The one value of a non-vector form (glLightf, glMaterialf, glLightModelf ...).
+
+    GL 2.1 §2.14.2: these forms take single-valued pnames only, so a vector pname
+    is GL_INVALID_ENUM (Mesa's glLightf / glLightModelf accept it as (param, 0, 0, 0)
+    and its glMaterialf reads three uninitialised values: GL-SEMANTICS.md).
+    """
+    x = cv.number(param, position)
+    try:
+        n = counts.get(int(pname))
+    except (TypeError, ValueError):
+        n = None
+    if n is not None and n > 1:
+        raise Fail(GL_INVALID_ENUM)
+    return np.array([x])
 
 
 @_command()
 def glLightf(ctx, light, pname, param):
-    _light(ctx, light, pname, _scalar4(param), False)
+    _light(ctx, light, pname, _scalar(param, 3, pname, _LIGHT_PNAMES), False)
 
 
 @_command()
 def glLighti(ctx, light, pname, param):
-    _light(ctx, light, pname, _scalar4(int(param)), True)
+    _light(ctx, light, pname, _scalar(cv.integer(param, 3), 3, pname, _LIGHT_PNAMES), True)
 
 
 @_command()
@@ -338,6 +372,7 @@ def glLightiv(ctx, light, pname, params):
 
 
 def _light_params(light, pname, params) -> np.ndarray:
+    cv.check_elements(params) if isinstance(params, (list, tuple)) else None  # PyOpenGL converts first
     _light_index(light)
     n = _LIGHT_PNAMES.get(int(pname) if isinstance(pname, (int, np.integer)) else -1)
     if n is None:
@@ -363,6 +398,28 @@ def _get_light(ctx, light, pname, integer: bool):
     return cv.result(cv.trunc_int(v) if integer else v.copy())
 
 
+# The size PyOpenGL gives the output array of a lighting pname (its glGet size table):
+# what a failing glGetLight / glGetMaterial / glGet returns, zeroed.
+_PNAME_SIZES = {GL_AMBIENT: 4, GL_DIFFUSE: 4, GL_SPECULAR: 4, GL_EMISSION: 4, GL_POSITION: 4,
+                GL_AMBIENT_AND_DIFFUSE: 4, GL_SPOT_DIRECTION: 3, GL_COLOR_INDEXES: 3,
+                GL_SPOT_EXPONENT: 1, GL_SPOT_CUTOFF: 1, GL_CONSTANT_ATTENUATION: 1,
+                GL_LINEAR_ATTENUATION: 1, GL_QUADRATIC_ATTENUATION: 1, GL_SHININESS: 1}
+
+
+def _zeros(size, dtype):
+    """PyOpenGL's output array for a failed query, zeroed; None for a pname it has no size for."""
+    if size is None:
+        return None
+    return cv.result(np.zeros(size, dtype=dtype))
+
+
+def _pname_size(pname):
+    try:
+        return _PNAME_SIZES.get(int(pname))
+    except (TypeError, ValueError):
+        return None
+
+
 @_command(compiled=False)
 def glGetLightfv(ctx, light, pname, params=None):
     """The light's value (eye space for position and spot direction), float32."""
@@ -373,6 +430,12 @@ def glGetLightfv(ctx, light, pname, params=None):
 def glGetLightiv(ctx, light, pname, params=None):
     """Colours mapped to the int range (Mesa's FLOAT_TO_INT); others truncated (measured)."""
     return _get_light(ctx, light, pname, True)
+
+
+_ON_FAIL[glGetLightfv.__wrapped_impl__] = lambda ctx, light, pname, params=None: _zeros(
+    _pname_size(pname), np.float32)
+_ON_FAIL[glGetLightiv.__wrapped_impl__] = lambda ctx, light, pname, params=None: _zeros(
+    _pname_size(pname), np.int32)
 
 
 # ---------------------------------------------------------------------------
@@ -392,7 +455,8 @@ def _material(ctx, face, pname, v: np.ndarray, integer: bool) -> None:
     pname = _enum(pname, _MAT_PNAMES)
     if v.size < _MAT_PNAMES[pname]:
         raise Fail(GL_INVALID_ENUM)  # a vector pname through the scalar entry point
-    if pname == GL_SHININESS and not 0.0 <= float(_F32(v[0])) <= 128.0:
+    s = float(_F32(v[0]))
+    if pname == GL_SHININESS and (s < 0.0 or s > 128.0):  # Mesa's check: NaN is stored
         raise Fail(GL_INVALID_VALUE)
     tracked_fields, tracked_faces = ctx._tracked()
     begin = ctx.begin_mode is not None
@@ -431,12 +495,12 @@ def _material(ctx, face, pname, v: np.ndarray, integer: bool) -> None:
 
 @_command(begin_ok=True)
 def glMaterialf(ctx, face, pname, param):
-    _material(ctx, face, pname, np.array([float(param)]), False)
+    _material(ctx, face, pname, _scalar(param, 3, pname, _MAT_PNAMES), False)
 
 
 @_command(begin_ok=True)
 def glMateriali(ctx, face, pname, param):
-    _material(ctx, face, pname, np.array([float(int(param))]), True)
+    _material(ctx, face, pname, _scalar(cv.integer(param, 3), 3, pname, _MAT_PNAMES), True)
 
 
 @_command(begin_ok=True)
@@ -450,6 +514,7 @@ def glMaterialiv(ctx, face, pname, params):
 
 
 def _mat_params(pname, params) -> np.ndarray:
+    cv.check_elements(params) if isinstance(params, (list, tuple)) else None  # PyOpenGL converts first
     n = _MAT_PNAMES.get(int(pname) if isinstance(pname, (int, np.integer)) else -1)
     if n is None:
         raise Fail(GL_INVALID_ENUM)
@@ -487,6 +552,12 @@ def glGetMaterialiv(ctx, face, pname, params=None):
     return _get_material(ctx, face, pname, True)
 
 
+_ON_FAIL[glGetMaterialfv.__wrapped_impl__] = lambda ctx, face, pname, params=None: _zeros(
+    _pname_size(pname), np.float32)
+_ON_FAIL[glGetMaterialiv.__wrapped_impl__] = lambda ctx, face, pname, params=None: _zeros(
+    _pname_size(pname), np.int32)
+
+
 @_command()
 def glColorMaterial(ctx, face, mode):
     face = _enum(face, _FACES)
@@ -519,6 +590,7 @@ def _light_model(ctx, pname, v: np.ndarray, integer: bool) -> None:
 
 
 def _lm_params(pname, params) -> np.ndarray:
+    cv.check_elements(params) if isinstance(params, (list, tuple)) else None  # PyOpenGL converts first
     n = _LM_PNAMES.get(int(pname) if isinstance(pname, (int, np.integer)) else -1)
     if n is None:
         raise Fail(GL_INVALID_ENUM)
@@ -527,12 +599,12 @@ def _lm_params(pname, params) -> np.ndarray:
 
 @_command()
 def glLightModelf(ctx, pname, param):
-    _light_model(ctx, pname, _scalar4(param), False)
+    _light_model(ctx, pname, _scalar(param, 2, pname, _LM_PNAMES), False)
 
 
 @_command()
 def glLightModeli(ctx, pname, param):
-    _light_model(ctx, pname, _scalar4(int(param)), True)
+    _light_model(ctx, pname, _scalar(cv.integer(param, 2), 2, pname, _LM_PNAMES), True)
 
 
 @_command()
@@ -925,12 +997,15 @@ def _make_vertex(name: str, n: int, conv, vector: bool):
             _vertex(ctx, *(vals + [0.0, 1.0][n - 2:] if n < 4 else vals))
     elif n == 2:
         def impl(ctx, x, y):
+            cv.numbers((x, y))
             _vertex(ctx, conv(x), conv(y), 0.0, 1.0)
     elif n == 3:
         def impl(ctx, x, y, z):
+            cv.numbers((x, y, z))
             _vertex(ctx, conv(x), conv(y), conv(z), 1.0)
     else:
         def impl(ctx, x, y, z, w):
+            cv.numbers((x, y, z, w))
             _vertex(ctx, conv(x), conv(y), conv(z), conv(w))
     impl.__name__ = name
     return _command(begin_ok=True)(impl)
@@ -974,7 +1049,8 @@ def _make_color(name: str, n: int, t: str, vector: bool):
     conv = _INT_MAPS[t]
 
     def impl(ctx, *args):
-        vals = cv.as_array(args[0], np.float64) if vector else np.array(args, dtype=np.float64)
+        vals = cv.as_array(args[0], np.float64) if vector else np.array(cv.numbers(args),
+                                                                        dtype=np.float64)
         if vals.size < n:
             raise ValueError(f"{name} needs {n} values; got {vals.size}")
         c = [float(x) for x in conv(vals[:n])]
@@ -1002,7 +1078,8 @@ def _make_normal(name: str, t: str, vector: bool):
     conv = _INT_MAPS[t]
 
     def impl(ctx, *args):
-        vals = cv.as_array(args[0], np.float64) if vector else np.array(args, dtype=np.float64)
+        vals = cv.as_array(args[0], np.float64) if vector else np.array(cv.numbers(args),
+                                                                        dtype=np.float64)
         if vals.size < 3:
             raise ValueError(f"{name} needs 3 values; got {vals.size}")
         ctx.current_normal = tuple(float(x) for x in conv(vals[:3]))
@@ -1031,7 +1108,10 @@ def _fast(name: str, impl) -> None:
         ctx = _context._current
         if ctx is None or ctx.error or ctx.list_compiling is not None:
             return slow(*args)
-        impl(ctx, *args)
+        try:
+            impl(ctx, *args)
+        except (struct.error, OverflowError, TypeError, ValueError, IndexError):
+            return slow(*args)  # a value the fast path cannot pack: the checked path says why
 
     api.__name__ = api.__qualname__ = name
     api.__doc__ = slow.__doc__
@@ -1604,6 +1684,24 @@ def glGetFloatv(ctx, pname, params=None):
 def glGetDoublev(ctx, pname, params=None):
     return _get(ctx, pname, "double")
 
+
+_GET_DTYPES = {"bool": np.uint8, "int": np.int32, "float": np.float32, "double": np.float64}
+
+
+def _get_on_fail(kind_out: str):
+    def on_fail(ctx, pname, params=None):
+        try:
+            values, kind = _state_value(ctx, int(pname))
+        except (Fail, TypeError, ValueError):
+            return _zeros(_pname_size(pname), _GET_DTYPES[kind_out])
+        size = (4, 4) if kind == "matrix" else np.asarray(values).size
+        return _zeros(size, _GET_DTYPES[kind_out])
+    return on_fail
+
+
+for _api, _kind_out in ((glGetBooleanv, "bool"), (glGetIntegerv, "int"), (glGetFloatv, "float"),
+                        (glGetDoublev, "double")):
+    _ON_FAIL[_api.__wrapped_impl__] = _get_on_fail(_kind_out)
 
 glGetBoolean = glGetBooleanv
 glGetInteger = glGetIntegerv

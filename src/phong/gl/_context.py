@@ -519,8 +519,10 @@ class Context:
             always = bool(indexed or self.list_depth > 0 or flat_varying)
             batch.quad_flag = outside | always
         if self.caps[C.GL_LIGHTING]:
-            w = eye[:, 3:4]
-            P = eye[:, :3] / np.where(w != 0, w, 1.0)
+            # Mesa's fixed-function vertex program lights with the eye position's xyz as
+            # the modelview gives it, not divided by its w (VPpli = P_light − P_eye.xyz;
+            # the light's own position is divided by its w): measured, GL-SEMANTICS.md.
+            P = eye[:, :3]
             front, back = self._vertex_materials(n, colors, events, begin_state)
             front, back = self._mesa_shininess(front, back, events)
             lit = dict(P=P, n=self._eye_normals(normals), front=front, back=back,

@@ -10,6 +10,7 @@ floats rounded half away from zero or truncated (per query, measured).
 from __future__ import annotations
 
 import ctypes
+import numbers as _numbers
 
 import numpy as np
 
@@ -24,8 +25,17 @@ DTYPES = {
 
 
 def signed_to_float(values, bits: int) -> np.ndarray:
-    """(2c + 1) / (2^bits − 1), GL 2.1 Table 2.9."""
-    return (2.0 * np.asarray(values, dtype=np.float64) + 1.0) / float(2**bits - 1)
+    """(2c + 1) / (2^bits − 1), GL 2.1 Table 2.9, as Mesa computes it, in float32.
+
+    Mesa's BYTE_TO_FLOAT / SHORT_TO_FLOAT / INT_TO_FLOAT: (2.0f·(float)c + 1.0f) ·
+    (1.0f / (2^bits − 1)) — bit-identical to Mesa 22.3.6 on every GLbyte, every 7th
+    GLshort and 4,000 random GLints (the float64 quotient differs in the last bit on
+    about half the bytes and 2 % of the ints).
+    """
+    f = np.float32
+    c = np.asarray(values, dtype=np.float64).astype(f)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return ((f(2.0) * c + f(1.0)) * f(1.0 / float(2**bits - 1))).astype(np.float64)
 
 
 def unsigned_to_float(values, bits: int) -> np.ndarray:
@@ -43,8 +53,44 @@ def normalize_int_array(a: np.ndarray) -> np.ndarray:
     return a.astype(np.float64)
 
 
+def number(value, position: int) -> float:
+    """A scalar GLfloat / GLdouble argument; a non-number raises what ctypes raises for
+    PyOpenGL (``ctypes.ArgumentError: argument N: TypeError: wrong type``) — a string
+    such as 'Infinity' is not a number there."""
+    if isinstance(value, _numbers.Real):
+        return float(value)
+    raise ctypes.ArgumentError(f"argument {position}: TypeError: wrong type")
+
+
+def numbers(values: tuple) -> tuple:
+    """Scalar arguments checked as :func:`number` does (positions counted from 1)."""
+    for i, v in enumerate(values, 1):
+        if not isinstance(v, _numbers.Real):
+            raise ctypes.ArgumentError(f"argument {i}: TypeError: wrong type")
+    return values
+
+
+def integer(value, position: int) -> int:
+    """A scalar GLint argument (as :func:`number`; a float is truncated)."""
+    if isinstance(value, _numbers.Real):
+        return int(value)
+    raise ctypes.ArgumentError(f"argument {position}: TypeError: wrong type")
+
+
+def check_elements(params) -> None:
+    """PyOpenGL converts sequence elements with float(): a string element is a TypeError
+    (``float('Infinity')`` would be infinity; PyOpenGL's converter refuses it)."""
+    for x in params:
+        if isinstance(x, (str, bytes)):
+            raise TypeError(f"must be real number, not {type(x).__name__}")
+        if isinstance(x, (list, tuple)):
+            check_elements(x)
+
+
 def as_array(params, dtype=np.float64) -> np.ndarray:
     """A flat array from a scalar, sequence, NumPy array, ctypes array or buffer."""
+    if isinstance(params, (list, tuple)):
+        check_elements(params)
     if isinstance(params, np.ndarray):
         return params.ravel().astype(dtype, copy=False)
     if isinstance(params, ctypes.Array):

@@ -7,9 +7,11 @@ Tables: GL 2.1 Table 6.10–6.11 (lighting state); GL-LIGHTING.md §2.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from phong.lighting import Light, Material
+from phong.lighting import Light, Material, _unit
 
 _F = np.float32
 
@@ -53,7 +55,7 @@ class LightState:
                 # GL divides by zero here (infinite attenuation factor); the core
                 # refuses the light, so stand in the smallest positive constant.
                 k0 = float(np.finfo(np.float32).tiny)
-            self._light = Light(
+            fields = dict(
                 ambient=self.ambient.astype(np.float64),
                 diffuse=self.diffuse.astype(np.float64),
                 specular=self.specular.astype(np.float64),
@@ -63,6 +65,10 @@ class LightState:
                 spot_cutoff=float(self.spot_cutoff),
                 constant_attenuation=k0, linear_attenuation=k1, quadratic_attenuation=k2,
             )
+            try:
+                self._light = Light(**fields)
+            except ValueError:
+                self._light = _unchecked_light(fields)
         return self._light
 
 
@@ -89,8 +95,37 @@ class MaterialState:
         return new
 
     def material(self) -> Material:
-        return Material(ambient=self.ambient.astype(np.float64),
-                        diffuse=self.diffuse.astype(np.float64),
-                        specular=self.specular.astype(np.float64),
-                        emission=self.emission.astype(np.float64),
-                        shininess=float(self.shininess))
+        fields = dict(ambient=self.ambient.astype(np.float64),
+                      diffuse=self.diffuse.astype(np.float64),
+                      specular=self.specular.astype(np.float64),
+                      emission=self.emission.astype(np.float64),
+                      shininess=float(self.shininess))
+        try:
+            return Material(**fields)
+        except ValueError:
+            return unchecked(Material, fields)
+
+
+# GL 2.1 §2.1.1: a value that is not a finite number (and the NaN that Mesa's range
+# checks let through, GL-SEMANTICS.md) must not interrupt the GL. The core refuses
+# such lights and materials; the GL layer builds them unchecked and the arithmetic
+# runs on IEEE values, as Mesa's does.
+
+
+def unchecked(cls, fields: dict):
+    """An instance of the frozen dataclass ``cls`` with ``fields``, without validation."""
+    obj = object.__new__(cls)
+    for name, value in fields.items():
+        object.__setattr__(obj, name, value)
+    return obj
+
+
+def _unchecked_light(fields: dict) -> Light:
+    light = unchecked(Light, fields)
+    with np.errstate(invalid="ignore", over="ignore"):
+        axis = _unit(fields["spot_direction"])
+    cutoff = fields["spot_cutoff"]
+    object.__setattr__(light, "spot_axis", axis)
+    object.__setattr__(light, "cos_cutoff",
+                       -1.0 if cutoff == 180.0 else math.cos(math.radians(cutoff)))
+    return light

@@ -71,6 +71,10 @@ REQUIRED_ENV = {
     "PYOPENGL_PLATFORM": "egl",
     "LIBGL_ALWAYS_SOFTWARE": "1",
     "GALLIUM_DRIVER": "llvmpipe",
+    # PyOpenGL 4 reads errors through a GL_KHR_debug callback it installs in the first
+    # context it checks; the fresh contexts made here would never report one. glGetError
+    # after every call, as PyOpenGL 3 did, raises every error where a program sees it.
+    "PYOPENGL_ERROR_DEBUG_OUTPUT": "0",
 }
 
 DEPTH_FORMATS = ("32f", "24")

@@ -1,0 +1,247 @@
+"""phong.gl against Mesa under random call sequences (phong.conformance.fuzz).
+
+A hypothesis ``RuleBasedStateMachine`` sends random GL calls (lighting state, matrix
+stacks, glBegin/glEnd with illegal calls inside, queries) to phong.gl and to Mesa
+llvmpipe through PyOpenGL, and checks every call's error code, exception class and
+return value (type, dtype, shape, value), then the final state dump and image.
+Mismatches a documented deviation explains (docs/GL-SEMANTICS.md) are skipped by
+name. ``PHONG_FUZZ_SEQUENCES`` sets the number of sequences (default 200);
+``phong conformance --fuzz N`` runs more and groups what it finds.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, settings
+from hypothesis.stateful import RuleBasedStateMachine, rule
+
+from phong.conformance import fuzz
+from phong.gl import _constants as C
+from phong.reference import mesa
+
+SEQUENCES = int(os.environ.get("PHONG_FUZZ_SEQUENCES", "200"))
+IN_CI = os.environ.get("CI", "").lower() in ("1", "true", "yes")
+
+
+@pytest.fixture(scope="module", autouse=True)
+def mesa_reference():
+    ok, why = mesa.available()
+    if not ok:
+        message = f"Mesa llvmpipe reference unavailable: {why}"
+        if IN_CI:
+            pytest.fail(f"{message} (CI=true: the comparison must run for real)", pytrace=False)
+        pytest.skip(message)
+
+
+def _counted(ms: list[fuzz.Mismatch]) -> list[fuzz.Mismatch]:
+    return [m for m in ms if m.deviation is None]
+
+
+def _describe(ms: list[fuzz.Mismatch]) -> str:
+    return "\n".join(f"{m.cls}\n    {m.call}\n    phong: {m.phong}\n    Mesa:  {m.mesa}"
+                     for m in ms)
+
+
+class GLFuzz(RuleBasedStateMachine):
+    """One sequence: fresh phong and Mesa contexts, then random bursts of calls."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.pair = fuzz.Pair(32, 32)
+
+    @rule(burst=fuzz.bursts())
+    def send(self, burst):
+        for call in burst:
+            bad = _counted(self.pair.step(call))
+            assert not bad, _describe(bad)
+
+    def teardown(self) -> None:
+        try:
+            bad = _counted(self.pair.finish())
+            assert not bad, _describe(bad)
+        finally:
+            self.pair.close()
+
+
+GLFuzz.TestCase.settings = settings(
+    max_examples=SEQUENCES, stateful_step_count=25, derandomize=True, database=None,
+    deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
+                                          HealthCheck.filter_too_much])
+TestGLFuzz = GLFuzz.TestCase
+
+
+# ---------------------------------------------------------------------------
+# The issue's findings, each as a fixed sequence through both sides.
+
+
+def _run(calls) -> tuple[fuzz.Totals, list[fuzz.Mismatch]]:
+    return fuzz.run_sequence([fuzz.Call(n, tuple(a)) for n, *a in calls], 32, 32)
+
+
+TRIANGLE = [("glBegin", C.GL_TRIANGLES), ("glNormal3f", 0.0, 0.0, 1.0),
+            ("glVertex3f", -1.0, -1.0, 0.0), ("glVertex3f", 1.0, -1.0, 0.0),
+            ("glVertex3f", 0.0, 1.0, 0.0), ("glEnd",)]
+
+
+@pytest.mark.parametrize("value", [math.inf, -math.inf, math.nan])
+@pytest.mark.parametrize("name, pname", [
+    ("glMaterialfv", C.GL_SPECULAR), ("glMaterialfv", C.GL_DIFFUSE),
+    ("glLightfv", C.GL_POSITION), ("glLightfv", C.GL_SPOT_DIRECTION),
+    ("glLightfv", C.GL_AMBIENT)])
+def test_non_finite_values_do_not_wedge_the_context(name, pname, value):
+    """GL 2.1 §2.1.1: no error, no exception, glEnd ends the primitive, later draws draw."""
+    target = C.GL_FRONT if name == "glMaterialfv" else C.GL_LIGHT0
+    n = 3 if pname == C.GL_SPOT_DIRECTION else 4
+    v = [0.5] * n
+    v[1] = value
+    totals, ms = _run([("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+                       ("glLightf", C.GL_LIGHT0, C.GL_SPOT_CUTOFF, 60.0),
+                       (name, target, pname, v), ("glMaterialf", C.GL_FRONT, C.GL_SHININESS, 8.0),
+                       *TRIANGLE, ("glDisable", C.GL_LIGHTING), ("glColor3f", 0.0, 1.0, 0.0),
+                       ("glBegin", C.GL_TRIANGLES), ("glVertex2f", -1.0, 0.5),
+                       ("glVertex2f", -0.5, 0.5), ("glVertex2f", -1.0, 1.0), ("glEnd",),
+                       ("glIsEnabled", C.GL_LIGHTING)])
+    assert totals.non_gl_exceptions == 0
+    assert not [m for m in ms if m.cls != "image"], _describe(ms)
+
+
+@pytest.mark.parametrize("pname", [C.GL_SPOT_CUTOFF, C.GL_SPOT_EXPONENT,
+                                   C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION,
+                                   C.GL_QUADRATIC_ATTENUATION])
+def test_nan_in_ranged_light_parameters_is_stored_as_mesa_does(pname):
+    totals, ms = _run([("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+                       ("glLightfv", C.GL_LIGHT0, C.GL_POSITION, [0.0, 0.0, 2.0, 1.0]),
+                       ("glLightf", C.GL_LIGHT0, pname, math.nan),
+                       ("glGetLightfv", C.GL_LIGHT0, pname), *TRIANGLE])
+    assert totals.error_agree == totals.error_compared
+    assert not [m for m in ms if m.cls != "image"], _describe(ms)
+
+
+def test_nan_shininess_is_stored_and_drawn():
+    totals, ms = _run([("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+                       ("glMaterialfv", C.GL_FRONT, C.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0]),
+                       ("glMaterialf", C.GL_FRONT, C.GL_SHININESS, math.nan),
+                       ("glGetMaterialfv", C.GL_FRONT, C.GL_SHININESS), *TRIANGLE])
+    assert not [m for m in ms if m.cls != "image"], _describe(ms)
+
+
+@pytest.mark.parametrize("query", [
+    ("glIsEnabled", C.GL_LIGHTING), ("glGetFloatv", C.GL_CURRENT_COLOR),
+    ("glGetDoublev", C.GL_MODELVIEW_MATRIX), ("glGetIntegerv", C.GL_SHADE_MODEL),
+    ("glGetBooleanv", C.GL_LIGHT_MODEL_TWO_SIDE), ("glGetFloatv", C.GL_AMBIENT),
+    ("glGetLightfv", C.GL_LIGHT0, C.GL_POSITION), ("glGetLightiv", C.GL_LIGHT1, C.GL_SHININESS),
+    ("glGetMaterialiv", C.GL_FRONT, C.GL_SHININESS),
+    ("glGetMaterialfv", C.GL_BACK, C.GL_COLOR_INDEXES), ("glGetError",)])
+def test_queries_between_begin_and_end_return_what_pyopengl_returns(query):
+    """0 or a zeroed array of PyOpenGL's type and shape; GL_INVALID_OPERATION at glEnd."""
+    totals, ms = _run([("glBegin", C.GL_TRIANGLES), query, ("glVertex2f", 0.0, 0.0), ("glEnd",)])
+    assert totals.queries == 1 and totals.query_type_agree == totals.query_value_agree == 1
+    assert not ms, _describe(ms)
+
+
+def test_failing_query_results_outside_begin_end():
+    """PyOpenGL's GLError.result: 0 for glIsEnabled, None for the array queries."""
+    import phong.gl
+    from phong.gl.GL import GLError, glGetLightfv, glIsEnabled
+
+    with pytest.raises(GLError) as e:
+        glIsEnabled(C.GL_AMBIENT)
+    assert e.value.err == C.GL_INVALID_ENUM and e.value.result == 0
+    assert type(e.value.result) is int
+    with pytest.raises(GLError) as e:
+        glGetLightfv(C.GL_LIGHT0 + 9, C.GL_AMBIENT)
+    assert e.value.result is None
+    phong.gl.ERROR_CHECKING = False
+    try:
+        out = glGetLightfv(C.GL_LIGHT0 + 9, C.GL_AMBIENT)
+    finally:
+        phong.gl.ERROR_CHECKING = True
+    assert out.dtype == np.float32 and out.shape == (4,) and not out.any()
+    _, ms = _run([("glIsEnabled", C.GL_AMBIENT), ("glGetLightfv", C.GL_LIGHT0 + 9, C.GL_AMBIENT),
+                  ("glGetMaterialfv", C.GL_FRONT_AND_BACK, C.GL_AMBIENT)])
+    assert not ms, _describe(ms)
+
+
+@pytest.mark.parametrize("call", [
+    ("glMaterialfv", C.GL_FRONT, C.GL_SPECULAR, [1.0, 1.0, "Infinity", 1.0]),
+    ("glLightfv", C.GL_LIGHT0 + 9, C.GL_AMBIENT, ["Infinity", 0.0, 0.0, 1.0]),
+    ("glMaterialf", C.GL_FRONT, C.GL_SHININESS, "Infinity"),
+    ("glLightf", C.GL_LIGHT0, C.GL_SPOT_CUTOFF, "Infinity"),
+    ("glLightModelf", C.GL_LIGHT_MODEL_TWO_SIDE, "1"),
+    ("glColor3f", 1.0, "Infinity", 1.0), ("glNormal3fv", [0.0, "Infinity", 1.0]),
+    ("glVertex3f", 1.0, 2.0, "Infinity")])
+def test_strings_are_not_numbers(call):
+    """PyOpenGL raises TypeError (sequence element) or ctypes.ArgumentError (scalar)."""
+    totals, ms = _run([call, ("glGetMaterialfv", C.GL_FRONT, C.GL_SPECULAR)])
+    assert totals.exception_compared == 1 and totals.exception_agree == 1
+    assert not ms, _describe(ms)
+
+
+@pytest.mark.parametrize("name, args", [
+    ("glLightf", (C.GL_LIGHT0, C.GL_AMBIENT, 0.5)),
+    ("glLighti", (C.GL_LIGHT2, C.GL_SPOT_DIRECTION, 1)),
+    ("glMaterialf", (C.GL_FRONT, C.GL_DIFFUSE, 0.5)),
+    ("glLightModelf", (C.GL_LIGHT_MODEL_AMBIENT, 0.5))])
+def test_scalar_form_with_vector_pname_is_the_named_deviation(name, args):
+    totals, ms = _run([(name, *args)])
+    assert totals.calls_skipped == {"scalar-form-vector-pname": 1}
+    assert not ms, _describe(ms)
+
+
+def test_every_skipped_deviation_is_documented():
+    from pathlib import Path
+
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "GL-SEMANTICS.md").read_text()
+    section = doc.split("## Where phong deliberately differs from Mesa", 1)[1]
+    for name in fuzz.DEVIATIONS:
+        assert f"`{name}`" in section, name
+
+
+def test_the_fuzzer_sees_a_planted_difference(monkeypatch):
+    """Mutation check: a glGetError returning a Constant (the issue's type mismatch) and a
+    light ambient stored off by one float32 ulp are both reported."""
+    from phong.gl import GL as pgl
+    from phong.gl import _state
+
+    real = pgl.glGetError
+    monkeypatch.setattr(pgl, "glGetError", lambda: C.GL_NO_ERROR if real() == 0 else 1)
+    _, ms = _run([("glGetError",)])
+    assert [m.cls for m in ms] == ["call type glGetError: phong ('Constant', None, None) / "
+                                   "Mesa ('int', None, None)"]
+    monkeypatch.undo()
+    init = _state.LightState.__init__
+
+    def off(self, index):
+        init(self, index)
+        self.ambient = np.nextafter(self.ambient, np.float32(2))
+
+    monkeypatch.setattr(_state.LightState, "__init__", off)
+    _, ms = _run([])
+    assert any(m.cls == "state value glGetLightfv GL_LIGHT0 GL_AMBIENT" for m in ms)
+
+
+@pytest.mark.parametrize("w, mult, local", [
+    (2.0, None, False), (0.5, None, True), (-1.0, None, False),
+    (1.0, [1, 0, 0, 0.1, 0, 1, 0, 0.05, 0, 0, 1, 0.2, 0, 0, 0, 1], False)])
+def test_lighting_uses_the_undivided_eye_position_as_mesa(w, mult, local):
+    """Issue 22 item 5: a positional light and vertices with w ≠ 1 (or a modelview whose
+    last row is not (0, 0, 0, 1)): Mesa lights with the eye position's xyz, not xyz / w.
+    Before the fix these images differed by 12–78 levels."""
+    calls = [("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+             ("glLightfv", C.GL_LIGHT0, C.GL_POSITION, [0.3, 0.2, 1.5, 1.0]),
+             ("glLightf", C.GL_LIGHT0, C.GL_LINEAR_ATTENUATION, 0.7),
+             ("glMaterialfv", C.GL_FRONT, C.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0]),
+             ("glMaterialf", C.GL_FRONT, C.GL_SHININESS, 10.0)]
+    if local:
+        calls.append(("glLightModeli", C.GL_LIGHT_MODEL_LOCAL_VIEWER, 1))
+    if mult:
+        calls.append(("glMultMatrixf", [float(x) for x in mult]))
+    calls += [("glBegin", C.GL_TRIANGLES), ("glNormal3f", 0.0, 0.0, 1.0),
+              ("glVertex4f", -w, -w, 0.0, w), ("glVertex4f", w, -w, 0.0, w),
+              ("glVertex4f", 0.0, w, 0.0, w), ("glEnd",)]
+    totals, ms = fuzz.run_sequence([fuzz.Call(n, tuple(a)) for n, *a in calls], 64, 64)
+    assert totals.images == totals.images_agree == 1, _describe(ms)
