@@ -350,7 +350,7 @@ def power(x: float, m: float) -> float:
     k = np.int64(m)
     if k != m:
         p = x**m
-        return p if p >= tiny(x) else like(x, 0.0)
+        return like(x, 0.0) if p < tiny(x) else p  # a NaN exponent gives NaN, as in GL
     return power_k(x, k)
 
 

@@ -106,27 +106,36 @@ def test_non_finite_values_do_not_wedge_the_context(name, pname, value):
                        ("glVertex2f", -0.5, 0.5), ("glVertex2f", -1.0, 1.0), ("glEnd",),
                        ("glIsEnabled", C.GL_LIGHTING)])
     assert totals.non_gl_exceptions == 0
-    assert not [m for m in ms if m.cls != "image"], _describe(ms)
+    assert not ms, _describe(ms)    # the image too: drawn as Mesa draws
 
 
-@pytest.mark.parametrize("pname", [C.GL_SPOT_CUTOFF, C.GL_SPOT_EXPONENT,
-                                   C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION,
-                                   C.GL_QUADRATIC_ATTENUATION])
-def test_nan_in_ranged_light_parameters_is_stored_as_mesa_does(pname):
+@pytest.mark.parametrize("pname, cutoff", [
+    (C.GL_SPOT_CUTOFF, 180.0), *((p, c) for p in (C.GL_SPOT_EXPONENT, C.GL_CONSTANT_ATTENUATION,
+                                                   C.GL_LINEAR_ATTENUATION,
+                                                   C.GL_QUADRATIC_ATTENUATION)
+                                 for c in (180.0, 60.0))])
+def test_nan_in_ranged_light_parameters_is_stored_and_drawn_as_mesa_does(pname, cutoff):
+    """Mesa's range checks let NaN through: stored, returned, and drawn (a NaN lit colour is
+    white, a NaN cutoff leaves the cone empty, a NaN exponent makes the cone's colour NaN)."""
     totals, ms = _run([("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
                        ("glLightfv", C.GL_LIGHT0, C.GL_POSITION, [0.0, 0.0, 2.0, 1.0]),
+                       ("glLightfv", C.GL_LIGHT0, C.GL_DIFFUSE, [0.3, 0.3, 0.3, 1.0]),
+                       ("glLightf", C.GL_LIGHT0, C.GL_SPOT_CUTOFF, cutoff),
                        ("glLightf", C.GL_LIGHT0, pname, math.nan),
                        ("glGetLightfv", C.GL_LIGHT0, pname), *TRIANGLE])
     assert totals.error_agree == totals.error_compared
-    assert not [m for m in ms if m.cls != "image"], _describe(ms)
+    assert totals.images == totals.images_agree == 1
+    assert not ms, _describe(ms)
 
 
-def test_nan_shininess_is_stored_and_drawn():
+def test_nan_shininess_is_stored_and_drawn_as_128():
     totals, ms = _run([("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+                       ("glLightfv", C.GL_LIGHT0, C.GL_POSITION, [0.0, 0.0, 2.0, 1.0]),
                        ("glMaterialfv", C.GL_FRONT, C.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0]),
                        ("glMaterialf", C.GL_FRONT, C.GL_SHININESS, math.nan),
                        ("glGetMaterialfv", C.GL_FRONT, C.GL_SHININESS), *TRIANGLE])
-    assert not [m for m in ms if m.cls != "image"], _describe(ms)
+    assert totals.images == totals.images_agree == 1
+    assert not ms, _describe(ms)
 
 
 @pytest.mark.parametrize("query", [
@@ -245,3 +254,41 @@ def test_lighting_uses_the_undivided_eye_position_as_mesa(w, mult, local):
               ("glVertex4f", 0.0, w, 0.0, w), ("glEnd",)]
     totals, ms = fuzz.run_sequence([fuzz.Call(n, tuple(a)) for n, *a in calls], 64, 64)
     assert totals.images == totals.images_agree == 1, _describe(ms)
+
+
+V3 = [("glVertex3f", -1.0, -1.0, 0.0), ("glVertex3f", 1.0, -1.0, 0.0), ("glVertex3f", 0.0, 1.0, 0.0)]
+DEVIATION_CASES = {
+    "two-side-back-material-in-begin": [
+        ("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+        ("glLightModeli", C.GL_LIGHT_MODEL_TWO_SIDE, 1), ("glBegin", C.GL_TRIANGLES),
+        ("glMaterialfv", C.GL_BACK, C.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0]),
+        ("glNormal3f", 0.0, 0.0, 1.0), V3[0], V3[2], V3[1], ("glEnd",)],
+    "color3-after-color4-in-begin": [
+        ("glColor4f", 1.0, 0.0, 0.0, 0.5), ("glBegin", C.GL_TRIANGLES), V3[0],
+        ("glColor3f", 0.0, 1.0, 0.0), V3[1], V3[2], ("glEnd",)],
+    "spot-cutoff-zero": [
+        ("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+        ("glLightfv", C.GL_LIGHT0, C.GL_POSITION, [0.0, 0.0, 2.0, 1.0]),
+        ("glLightf", C.GL_LIGHT0, C.GL_SPOT_CUTOFF, 0.0), ("glBegin", C.GL_TRIANGLES),
+        ("glNormal3f", 0.0, 0.0, 1.0), ("glVertex3f", 0.0, 0.0, 0.0),
+        ("glVertex3f", 1.0, 0.0, 0.0), ("glVertex3f", 0.0, 1.0, 0.0), ("glEnd",)],
+}
+
+
+@pytest.mark.parametrize("name", sorted(DEVIATION_CASES))
+def test_each_image_deviation_is_measured_and_counted_under_its_name(name):
+    """Mesa really draws these differently (so the skip is needed), and the fuzzer names it."""
+    totals, ms = _run(DEVIATION_CASES[name])
+    assert [(m.cls, m.deviation) for m in ms] == [("image", name)]
+    assert totals.images_deviation == {name: 1}
+
+
+def test_the_deviation_conditions_are_narrow():
+    """Near misses of the image deviations draw as Mesa draws and are not attributed."""
+    for calls in ([("glBegin", C.GL_TRIANGLES), ("glColor4f", 1.0, 0.0, 0.0, 0.5), V3[0],
+                   ("glColor3f", 0.0, 1.0, 0.0), V3[1], V3[2], ("glEnd",)],
+                  [("glColor4f", 1.0, 0.0, 0.0, 0.5), ("glBegin", C.GL_TRIANGLES),
+                   ("glColor3f", 0.0, 1.0, 0.0), *V3, ("glEnd",)],
+                  DEVIATION_CASES["spot-cutoff-zero"][:3] + DEVIATION_CASES["spot-cutoff-zero"][4:]):
+        totals, ms = _run(calls)
+        assert not ms and not totals.images_deviation, _describe(ms)

@@ -452,8 +452,8 @@ DEVIATIONS: dict[str, Deviation] = {d.name: d for d in (
               "the sequence's image mismatch is counted under this name"),
     Deviation("color3-after-color4-in-begin",
               "GL 2.1 §2.7: glColor3 sets alpha to 1 for the vertices that follow it only",
-              "after a glColor4 between glBegin and glEnd, glColor3 makes alpha 1 for every "
-              "vertex of the primitive",
+              "when the colour current at glBegin has alpha ≠ 1 (a glColor4 before glBegin), "
+              "a glColor3 after a vertex makes alpha 1 on every vertex of the primitive",
               "the sequence's image mismatch is counted under this name"),
     Deviation("spot-cutoff-zero",
               "GL 2.1 §2.14.1: spot_i = (−L·ŝ)^e when −L·ŝ ≥ cos(cutoff); at cutoff 0 a "
@@ -638,8 +638,8 @@ class _Watch:
 
     def __init__(self) -> None:
         self.image: set[str] = set()
-        self._color4_in_begin = False
-        self._color3_in_begin = False
+        self._alpha_at_begin = False
+        self._vertices = 0
 
     def before(self, ctx, call: Call) -> str | None:
         """The deviation a call falls under (not sent to Mesa), or None."""
@@ -653,17 +653,15 @@ class _Watch:
     def after(self, ctx, call: Call) -> None:
         name = call.name
         inside = ctx.begin_mode is not None
-        if name == "glBegin":
-            self._color4_in_begin = self._color3_in_begin = False
+        if name == "glBegin" and inside:
+            self._vertices = 0
             self._alpha_at_begin = ctx.current_color[3] != 1.0
+        if inside and name.startswith("glVertex"):
+            self._vertices += 1
         if inside and name.startswith("glMaterial") and ctx.lm_two_side and \
                 int(call.args[0]) in (C.GL_BACK, C.GL_FRONT_AND_BACK):
             self.image.add("two-side-back-material-in-begin")
-        if inside and name.startswith("glColor4"):
-            self._color4_in_begin = True
-        if inside and name.startswith("glColor3"):
-            self._color3_in_begin = True
-        if inside and self._color3_in_begin and (self._color4_in_begin or self._alpha_at_begin):
+        if inside and name.startswith("glColor3") and self._vertices and self._alpha_at_begin:
             self.image.add("color3-after-color4-in-begin")
         if name == "glEnd" and ctx.caps[C.GL_LIGHTING]:
             for i, ls in enumerate(ctx.lights):

@@ -1739,7 +1739,8 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         else:
             img = ctx.color.reshape(ctx.height, ctx.width, 4)
             # Stored as RGBA8: round(c·255) (GL-LIGHTING §4).
-            src = np.rint(np.clip(img[y0:y1, x0:x1][..., list(channels)], 0, 1) * 255) / 255
+            src = np.rint(np.clip(np.nan_to_num(img[y0:y1, x0:x1][..., list(channels)], nan=0.0),
+                                  0, 1) * 255) / 255
         out[y0 - y:y1 - y, x0 - x:x1 - x] = src
     if type_ == GL_UNSIGNED_BYTE:
         data = np.rint(np.clip(out, 0, 1) * 255).astype(np.uint8)

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.gl import _constants as C
+from phong.gl import _state
 from phong.gl._state import LightState, MaterialState
 from phong.lighting import PIXEL_PRECISION, LightModel, Material, shade
 
@@ -158,7 +159,7 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
                                 for m, n in zip(materials, sizes, strict=True)])
     kw["shininess"] = np.concatenate([np.broadcast_to(np.asarray(m.shininess), (n,))
                                       for m, n in zip(materials, sizes, strict=True)])
-    return Material(**kw)
+    return _state.material(**kw)
 
 
 class Context:
@@ -215,7 +216,8 @@ class Context:
     def read_rgba(self) -> np.ndarray:
         """(H, W, 4) uint8, top row first, stored as round(c·255)."""
         self.flush()
-        rgba = np.rint(np.clip(self.color, 0.0, 1.0) * 255.0).astype(np.uint8)
+        c = np.nan_to_num(self.color, nan=0.0)  # an unlit NaN colour is stored as 0 (measured)
+        rgba = np.rint(np.clip(c, 0.0, 1.0) * 255.0).astype(np.uint8)
         return rgba.reshape(self.height, self.width, 4)[::-1].copy()
 
     def read_depth(self) -> np.ndarray:
@@ -365,7 +367,7 @@ class Context:
             if any(face_obj is f for f in faces):
                 for f in fields:
                     arr[f] = np.asarray(colors, dtype=np.float64)
-            out.append(Material(shininess=shin, **arr))
+            out.append(_state.material(shininess=shin, **arr))
         return out[0], out[1]
 
     def _mesa_shininess(self, front: Material, back: Material, events):
@@ -389,8 +391,8 @@ class Context:
             if not np.any(s == 0):
                 return m
             s = np.where(s == 0, _TINY_SHININESS, s)
-            return Material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
-                            emission=m.emission, shininess=s if s.ndim else float(s))
+            return _state.material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
+                                   emission=m.emission, shininess=s if s.ndim else float(s))
 
         cache = self._shininess_cache
         if cache is not None and cache[0] is front and cache[1] is back:
@@ -403,9 +405,10 @@ class Context:
         key = (tuple(self.lm_ambient.tolist()), self.lm_local_viewer, self.lm_two_side,
                int(self.lm_color_control))
         if self._model_cache is None or self._model_cache[0] != key:
-            model = LightModel(ambient=self.lm_ambient.astype(np.float64),
-                               local_viewer=self.lm_local_viewer, two_side=self.lm_two_side,
-                               separate_specular=key[3] == C.GL_SEPARATE_SPECULAR_COLOR)
+            model = _state.light_model(
+                ambient=self.lm_ambient.astype(np.float64), local_viewer=self.lm_local_viewer,
+                two_side=self.lm_two_side,
+                separate_specular=key[3] == C.GL_SEPARATE_SPECULAR_COLOR)
             self._model_cache = (key, model)
         return self._model_cache[1]
 
@@ -568,6 +571,8 @@ class Context:
             for name, arr in parts.items():
                 if arr is None:
                     continue
+                if np.isnan(arr).any():  # Mesa's clamp of a lit colour takes NaN to 1 (measured)
+                    arr = np.where(np.isnan(arr), 1.0, arr)
                 for batch, piece in zip(group, np.split(arr, split), strict=True):
                     setattr(batch, name, piece)
             for batch in group:
@@ -684,7 +689,7 @@ class Context:
             s = np.asarray(m.shininess)
             kw["shininess"] = (np.clip(interpolate(frags, tris, s[:, None])[:, 0], 0, 128)
                                if s.ndim == 1 else float(s))
-            return Material(**kw)
+            return _state.material(**kw)
 
         front = at_frags(ph["front"])
         back_facing = None

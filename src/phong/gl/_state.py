@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from phong.lighting import Light, Material, _unit
+from phong.lighting import Light, LightModel, Material, _unit
 
 _F = np.float32
 
@@ -100,10 +100,7 @@ class MaterialState:
                       specular=self.specular.astype(np.float64),
                       emission=self.emission.astype(np.float64),
                       shininess=float(self.shininess))
-        try:
-            return Material(**fields)
-        except ValueError:
-            return unchecked(Material, fields)
+        return material(**fields)
 
 
 # GL 2.1 §2.1.1: a value that is not a finite number (and the NaN that Mesa's range
@@ -120,12 +117,48 @@ def unchecked(cls, fields: dict):
     return obj
 
 
+def material(**fields) -> Material:
+    """A :class:`Material`, built unchecked when a value is not finite (§2.1.1).
+
+    A NaN shininess lights as 128: Mesa's vertex program raises max(n·h, 0) to the
+    shininess clamped to [−128, 128] (the LIT instruction), and the clamp takes NaN
+    to 128 (measured: NaN and 128 give the same image).
+    """
+    try:
+        return Material(**fields)
+    except ValueError:
+        pass
+    s = np.asarray(fields["shininess"], dtype=np.float64)
+    s = np.where(np.isnan(s), 128.0, s)
+    fields["shininess"] = float(s) if s.ndim == 0 else s
+    try:
+        return Material(**fields)
+    except ValueError:
+        fields = {k: (np.asarray(v, dtype=np.float64) if k != "shininess" else v)
+                  for k, v in fields.items()}
+        return unchecked(Material, fields)
+
+
+def light_model(**fields) -> LightModel:
+    """A :class:`LightModel`, built unchecked when the ambient is not finite (§2.1.1)."""
+    try:
+        return LightModel(**fields)
+    except ValueError:
+        fields.setdefault("specular_model", "blinn")
+        return unchecked(LightModel, fields)
+
+
 def _unchecked_light(fields: dict) -> Light:
     light = unchecked(Light, fields)
     with np.errstate(invalid="ignore", over="ignore"):
         axis = _unit(fields["spot_direction"])
     cutoff = fields["spot_cutoff"]
+    cos_cutoff = -1.0 if cutoff == 180.0 else math.cos(math.radians(cutoff))
+    if cutoff != 180.0 and (math.isnan(cutoff) or not np.all(np.isfinite(axis))):
+        # Mesa's cone test (−L·ŝ ≥ cos cutoff) is false for a NaN cutoff or axis: no point
+        # is inside the cone (measured); +inf (and a finite axis) makes phong's false too.
+        cos_cutoff = math.inf
+        axis = np.zeros(3)
     object.__setattr__(light, "spot_axis", axis)
-    object.__setattr__(light, "cos_cutoff",
-                       -1.0 if cutoff == 180.0 else math.cos(math.radians(cutoff)))
+    object.__setattr__(light, "cos_cutoff", cos_cutoff)
     return light
