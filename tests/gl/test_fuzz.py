@@ -292,3 +292,57 @@ def test_the_deviation_conditions_are_narrow():
                   DEVIATION_CASES["spot-cutoff-zero"][:3] + DEVIATION_CASES["spot-cutoff-zero"][4:]):
         totals, ms = _run(calls)
         assert not ms and not totals.images_deviation, _describe(ms)
+
+
+@pytest.mark.parametrize("bad", [[math.nan, 0.0, 0.0], [math.inf, 0.0, 0.0], [0.5, 0.5, -math.inf]])
+@pytest.mark.parametrize("mode", [C.GL_TRIANGLES, C.GL_QUADS])
+def test_a_non_finite_vertex_drops_its_triangles_only(bad, mode):
+    """llvmpipe draws none of the triangles that use the vertex, the others as usual."""
+    quad = [("glVertex3f", -1.0, -1.0, 0.0), ("glVertex3f", 1.0, -1.0, 0.0),
+            ("glVertex3f", 1.0, 1.0, 0.0), ("glVertex3f", -1.0, 1.0, 0.0)]
+    verts = quad[:3] + [("glVertex3fv", bad)] + quad[1:3] if mode == C.GL_TRIANGLES \
+        else [("glVertex3fv", bad)] + quad[1:]
+    for lit in (False, True):
+        totals, ms = _run([*([("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0)] if lit else []),
+                           ("glBegin", mode), *verts, ("glEnd",)])
+        assert totals.images == totals.images_agree == 1, _describe(ms)
+        assert not ms, _describe(ms)
+
+
+@pytest.mark.parametrize("normal", [[math.nan, 0.0, 1.0], [math.inf, 0.0, 1.0], [1e30, 0.0, 1.0]])
+@pytest.mark.parametrize("normalize", [False, True])
+def test_non_finite_normals_light_as_mesa(normal, normalize):
+    """A NaN in the eye normal lights as the zero normal (LIT's max(NaN, 0) = 0); under
+    GL_NORMALIZE a squared length past float32's range normalizes to zero."""
+    totals, ms = _run([("glEnable", C.GL_LIGHTING), ("glEnable", C.GL_LIGHT0),
+                       *([("glEnable", C.GL_NORMALIZE)] if normalize else []),
+                       ("glLightfv", C.GL_LIGHT0, C.GL_POSITION, [0.0, 0.0, 2.0, 1.0]),
+                       ("glMaterialfv", C.GL_FRONT, C.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0]),
+                       ("glMaterialf", C.GL_FRONT, C.GL_SHININESS, 8.0),
+                       ("glNormal3fv", normal), *[c for c in TRIANGLE if c[0] != "glNormal3f"]])
+    assert totals.images == totals.images_agree == 1, _describe(ms)
+    assert not ms, _describe(ms)
+
+
+@pytest.mark.parametrize("y", [-0.9, -1.064])
+def test_a_clipped_quad_strip_overlaps_itself_as_in_llvmpipe(y):
+    """Found by the fuzzer: a non-planar quad-strip quad whose triangles overlap. With a
+    vertex outside the view volume llvmpipe's clipping pipeline draws the quad's two
+    triangles in the other order, so the other one wins where they overlap."""
+    totals, ms = _run([("glBegin", C.GL_QUAD_STRIP), ("glVertex3f", 0.6188, -0.513, 0.0945),
+                       ("glColor3f", 0.0, 0.0, 0.0), ("glVertex3f", 0.8595, 0.0, 0.0),
+                       ("glVertex3f", 0.0, 0.0, 0.0), ("glVertex3f", 0.0, y, 0.0), ("glEnd",)])
+    assert totals.images == totals.images_agree == 1, _describe(ms)
+
+
+def test_color_material_enable_after_material_is_the_named_deviation():
+    """Found by the fuzzer: Mesa keeps a glMaterial value set just before the enable."""
+    calls = [("glMaterialfv", C.GL_FRONT, C.GL_AMBIENT, [0.5, 0.25, 0.0, 1.0]),
+             ("glColor3f", 0.1, 0.1, 0.1), ("glEnable", C.GL_COLOR_MATERIAL),
+             ("glGetMaterialfv", C.GL_FRONT, C.GL_AMBIENT)]
+    totals, ms = _run(calls)
+    assert ms and all(m.deviation == "color-material-enable-keeps-material" for m in ms)
+    assert ms[0].index == 3 and "0.1" in ms[0].phong and "0.5" in ms[0].mesa
+    # a query between (a flush of Mesa's vbo) and the two agree
+    totals, ms = _run(calls[:1] + [("glGetFloatv", C.GL_CURRENT_COLOR)] + calls[1:])
+    assert not ms, _describe(ms)

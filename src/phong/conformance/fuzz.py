@@ -149,8 +149,13 @@ def _mostly(common: st.SearchStrategy, rare: st.SearchStrategy, percent_rare: in
     return st.integers(0, 99).flatmap(lambda k: rare if k < percent_rare else common)
 
 
-def _enum(valid: Sequence, percent_bad: int = 6) -> st.SearchStrategy:
-    return _mostly(st.sampled_from(tuple(valid)), st.sampled_from(BAD_ENUMS), percent_bad)
+def _enum(valid: Sequence, percent_bad: int = 6, bad: Sequence = BAD_ENUMS) -> st.SearchStrategy:
+    return _mostly(st.sampled_from(tuple(valid)), st.sampled_from(tuple(bad)), percent_bad)
+
+
+#: Bad primitive modes: not 0, which is GL_POINTS (phong.gl does not draw points and lines
+#: yet; they join the vocabulary when it does).
+BAD_MODES = tuple(e for e in BAD_ENUMS if int(e) != 0)
 
 
 _NONFINITE = st.sampled_from((INF, -INF, NAN))
@@ -353,8 +358,10 @@ def _vertex_call() -> st.SearchStrategy:
     xy = _f(-1.2, 1.2)
     w = _mostly(st.just(1.0), st.one_of(_f(0.5, 2.0), st.sampled_from((0.0, -1.0))),
                 15)
+    odd = _mostly(xy, _NONFINITE, 2)
     return st.one_of(
         st.tuples(xy, xy, xy).map(lambda a: Call("glVertex3f", a)),
+        st.tuples(odd, odd, xy).map(lambda a: Call("glVertex3f", a)),
         st.tuples(xy, xy).map(lambda a: Call("glVertex2f", a)),
         st.tuples(xy, xy, xy).map(lambda a: Call("glVertex3fv", (list(a),))),
         st.tuples(xy, xy, xy).map(lambda a: Call("glVertex3d", a)),
@@ -369,7 +376,7 @@ def _primitive() -> st.SearchStrategy:
                       _material_call().filter(lambda b: b[0].name.endswith("v")))
     vertex = st.tuples(st.lists(extra, max_size=2), _vertex_call()).map(
         lambda t: (*[c for b in t[0] for c in b], t[1]))
-    return st.tuples(_enum(PRIMITIVES, 3), st.lists(vertex, min_size=3, max_size=8)).map(
+    return st.tuples(_enum(PRIMITIVES, 3, BAD_MODES), st.lists(vertex, min_size=3, max_size=8)).map(
         lambda t: (Call("glBegin", (t[0],)), *[c for v in t[1] for c in v], Call("glEnd")))
 
 
@@ -409,7 +416,7 @@ def bursts() -> st.SearchStrategy:
     a run of glPushMatrix). Lone glBegin / glEnd / vertex calls put the rest of the
     vocabulary between glBegin and glEnd, where most of it is illegal."""
     lone = st.one_of(
-        _enum(PRIMITIVES, 10).map(lambda m: (Call("glBegin", (m,)),)),
+        _enum(PRIMITIVES, 10, BAD_MODES).map(lambda m: (Call("glBegin", (m,)),)),
         st.just((Call("glEnd"),)),
         _vertex_call().map(lambda c: (c,)), _color_call().map(lambda c: (c,)),
         _normal_call().map(lambda c: (c,)),
@@ -455,6 +462,13 @@ DEVIATIONS: dict[str, Deviation] = {d.name: d for d in (
               "when the colour current at glBegin has alpha ≠ 1 (a glColor4 before glBegin), "
               "a glColor3 after a vertex makes alpha 1 on every vertex of the primitive",
               "the sequence's image mismatch is counted under this name"),
+    Deviation("color-material-enable-keeps-material",
+              "GL 2.1 §2.14.3: while COLOR_MATERIAL is enabled the parameters glColorMaterial "
+              "names track the current colour; glEnable(GL_COLOR_MATERIAL) sets them to it",
+              "a glMaterial value set just before glEnable(GL_COLOR_MATERIAL), with no glGet* "
+              "or draw between (they flush Mesa's vbo), survives the enable",
+              "glGetMaterial values and the image after such an enable are counted under this "
+              "name"),
     Deviation("spot-cutoff-zero",
               "GL 2.1 §2.14.1: spot_i = (−L·ŝ)^e when −L·ŝ ≥ cos(cutoff); at cutoff 0 a "
               "point on the axis has −L·ŝ = 1 = cos 0 and is lit",
@@ -561,6 +575,7 @@ class Totals:
     images: int = 0
     images_agree: int = 0
     images_deviation: Counter = field(default_factory=Counter)  # mismatches under a deviation
+    values_deviation: Counter = field(default_factory=Counter)  # query / state values too
     unstable_rerenders: int = 0
     seconds: float = 0.0
 
@@ -587,6 +602,7 @@ class Totals:
             "query_value_agree": self.query_value_agree,
             "query_type_agreement_pct": pct(self.query_type_agree, self.queries),
             "query_value_agreement_pct": pct(self.query_value_agree, self.queries),
+            "values_under_deviation": dict(self.values_deviation),
             "state_values": self.state_values, "state_agree": self.state_agree,
             "state_agreement_pct": pct(self.state_agree, self.state_values),
             "images": self.images, "images_agree": self.images_agree,
@@ -638,8 +654,10 @@ class _Watch:
 
     def __init__(self) -> None:
         self.image: set[str] = set()
+        self.material: set[str] = set()   # deviations glGetMaterial values are under
         self._alpha_at_begin = False
         self._vertices = 0
+        self._material_pending = False
 
     def before(self, ctx, call: Call) -> str | None:
         """The deviation a call falls under (not sent to Mesa), or None."""
@@ -647,12 +665,22 @@ class _Watch:
         if name in ("glLightf", "glLighti", "glMaterialf", "glMateriali", "glLightModelf",
                     "glLightModeli") and len(call.args) >= 2 and \
                 int(call.args[-2]) in VECTOR_COUNT and isinstance(call.args[-1], (int, float)):
-            return "scalar-form-vector-pname"
+            if ctx.begin_mode is None or name.startswith("glMaterial"):
+                return "scalar-form-vector-pname"
         return None
 
-    def after(self, ctx, call: Call) -> None:
+    def after(self, ctx, call: Call, cm_was: bool = False) -> None:
         name = call.name
         inside = ctx.begin_mode is not None
+        if name.startswith("glMaterial") and not inside:
+            self._material_pending = True
+        elif name.startswith(("glGet", "glIs")) or name == "glEnd":
+            self._material_pending = False  # Mesa's vbo flushes its current values here
+        if name == "glEnable" and ctx.caps[C.GL_COLOR_MATERIAL] and not cm_was and \
+                self._material_pending:
+            dev = "color-material-enable-keeps-material"
+            self.material.add(dev)
+            self.image.add(dev)
         if name == "glBegin" and inside:
             self._vertices = 0
             self._alpha_at_begin = ctx.current_color[3] != 1.0
@@ -699,18 +727,24 @@ class Pair:
         t.calls += 1
         k, self.index = self.index, self.index + 1
         dev = self.watch.before(self.ctx, call)
-        p = _invoke(self.phong_gl, call)
         out: list[Mismatch] = []
+        if dev is not None and self.ctx.begin_mode is not None:
+            # between glBegin and glEnd phong records the error for glEnd: sent to neither
+            t.calls_skipped[dev] += 1
+            return out
         if dev is not None:
+            p = _invoke(self.phong_gl, call)
             t.calls_skipped[dev] += 1
             if p.error != 0x500 or p.exception:
                 out.append(Mismatch(f"deviation {dev}: phong must raise GL_INVALID_ENUM",
                                     k, call.source(), repr(p), "(not sent)"))
             self.mismatches += out
             return out
+        cm_was = self.ctx.caps[C.GL_COLOR_MATERIAL]
+        p = _invoke(self.phong_gl, call)
         m = _invoke(self.mesa_gl, call)
         self.sent.append(call)
-        self.watch.after(self.ctx, call)
+        self.watch.after(self.ctx, call, cm_was)
         out += self._compare(k, call, p, m, "call")
         self.mismatches += out
         return out
@@ -754,7 +788,11 @@ class Pair:
                 out.append(Mismatch(f"{where} type {key}: phong {_kind(p.value)} / Mesa "
                                     f"{_kind(m.value)}", k, src, repr(p), repr(m)))
             elif not value_ok:
-                out.append(Mismatch(f"{where} value {key}", k, src, repr(p), repr(m)))
+                dev = (sorted(self.watch.material)[0] if self.watch.material
+                       and call.name.startswith("glGetMaterial") else None)
+                if dev is not None:
+                    t.values_deviation[dev] += 1
+                out.append(Mismatch(f"{where} value {key}", k, src, repr(p), repr(m), dev))
         return out
 
     # -- the end of a sequence --------------------------------------------------------

@@ -130,6 +130,8 @@ def _check(ctx, api, args, result):
 
 # impl -> the value a failing call returns (filled in beside the queries below).
 _ON_FAIL: dict = {}
+# impl -> a check of the arguments' Python types, run first (PyOpenGL's conversion).
+_PRE: dict = {}
 _SCALAR_RESULT: set = set()
 
 
@@ -146,6 +148,9 @@ def _command(begin_ok: bool = False, compiled: bool = True,
     def deco(impl):
         def api(*args, **kwargs):
             ctx = _context._current or _context.current()
+            pre = _PRE.get(impl)
+            if pre is not None:
+                pre(*args)  # PyOpenGL converts the arguments before any GL rule applies
             if compiled and ctx.list_compiling is not None:
                 try:
                     rec = record(ctx, *args) if record else (impl, begin_ok,
@@ -615,6 +620,30 @@ def glLightModelfv(ctx, pname, params):
 @_command()
 def glLightModeliv(ctx, pname, params):
     _light_model(ctx, pname, _lm_params(pname, params), True)
+
+
+def _pre_scalar(position: int, integer: bool = False):
+    def check(*args):
+        if len(args) >= position:
+            (cv.integer if integer else cv.number)(args[position - 1], position)
+    return check
+
+
+def _pre_vector(integer: bool):
+    def check(*args):
+        params = args[-1] if args else None
+        if isinstance(params, (list, tuple)):
+            cv.check_elements(params, integer)
+    return check
+
+
+for _api, _pre in ((glLightf, _pre_scalar(3)), (glLighti, _pre_scalar(3, True)),
+                   (glMaterialf, _pre_scalar(3)), (glMateriali, _pre_scalar(3, True)),
+                   (glLightModelf, _pre_scalar(2)), (glLightModeli, _pre_scalar(2, True)),
+                   (glLightfv, _pre_vector(False)), (glLightiv, _pre_vector(True)),
+                   (glMaterialfv, _pre_vector(False)), (glMaterialiv, _pre_vector(True)),
+                   (glLightModelfv, _pre_vector(False)), (glLightModeliv, _pre_vector(True))):
+    _PRE[_api.__wrapped_impl__] = _pre
 
 
 # ---------------------------------------------------------------------------

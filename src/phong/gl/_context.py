@@ -434,13 +434,21 @@ class Context:
         of the third row of M⁻¹ (exact for uniform scale).
         """
         inv = self._normal_inverse()
-        ne = normals @ inv  # row vectors: (M^-T n)^T = n^T M^-1
+        with np.errstate(invalid="ignore", over="ignore"):
+            ne = normals @ inv  # row vectors: (M^-T n)^T = n^T M^-1
         if self.caps[C.GL_NORMALIZE]:
-            ne = _unit(ne)
+            # Mesa normalizes in float32: a squared length that overflows gives 1/√inf = 0
+            with np.errstate(invalid="ignore", over="ignore"):
+                big = np.sum(ne * ne, axis=-1, keepdims=True) > float(np.finfo(np.float32).max)
+            ne = np.where(big, 0.0, _unit(ne))
         elif self.caps[C.GL_RESCALE_NORMAL]:
             s = math.sqrt(float(inv[2] @ inv[2]))
             if s > 0:
                 ne = ne / s
+        if np.isnan(ne).any():
+            # A NaN in n (a non-finite glNormal: inf·0 in the transform) makes n·L and n·h
+            # NaN, and Mesa's LIT takes max(NaN, 0) to 0: lit as the zero normal (measured).
+            ne = np.where(np.isnan(ne).any(axis=-1, keepdims=True), 0.0, ne)
         return ne
 
     # -- submission ----------------------------------------------------------------
@@ -507,20 +515,28 @@ class Context:
         tris, prov = triangulate(mode, n)
         if tris.shape[0] == 0:
             return  # points and lines are accepted but not drawn
-        eye = obj @ self.modelview.T
-        clip = eye @ self.projection.T
+        with np.errstate(invalid="ignore", over="ignore"):
+            eye = obj @ self.modelview.T
+            clip = eye @ self.projection.T
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None)
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
             w = clip[:, 3:4]
-            outside = np.any(np.abs(clip[:, :3]) > w, axis=1)[: 4 * nq].reshape(nq, 4).any(1)
+            # (a non-finite vertex counts as outside: llvmpipe clips it, measured)
+            outside = np.any(~(np.abs(clip[:, :3]) <= w), axis=1)[: 4 * nq].reshape(nq, 4).any(1)
             # Flat shading of colours that vary per vertex (lit, or glColor / colour
             # arrays per vertex) goes through llvmpipe's draw pipeline too (measured).
             flat_varying = self.shade_model == C.GL_FLAT and (
                 self.caps[C.GL_LIGHTING] or bool(np.ptp(colors[: 4 * nq], axis=0).any()))
             always = bool(indexed or self.list_depth > 0 or flat_varying)
             batch.quad_flag = outside | always
+        elif mode == C.GL_QUAD_STRIP and not (np.abs(clip[:, :3]) <= clip[:, 3:4]).all():
+            # A quad strip with a vertex outside the view volume goes down llvmpipe's
+            # clipping pipeline, which emits each quad's two triangles in the other order
+            # (same diagonal; it shows where a non-planar quad overlaps itself): measured.
+            tris = tris.reshape(-1, 2, 3)[:, ::-1].reshape(-1, 3).copy()
+            batch.tris = tris
         if self.caps[C.GL_LIGHTING]:
             # Mesa's fixed-function vertex program lights with the eye position's xyz as
             # the modelview gives it, not divided by its w (VPpli = P_light − P_eye.xyz;
@@ -615,6 +631,13 @@ class Context:
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
         clip = np.concatenate([b.clip for b in batches])
         tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
+        finite = None
+        if not np.isfinite(clip).all():
+            # A vertex that is not finite (GL 2.1 §2.1.1: no interruption): llvmpipe draws
+            # none of the triangles that use it, and the rest as usual (measured).
+            finite = np.isfinite(clip).all(axis=1)[tris].all(axis=1)
+            clip = np.where(np.isfinite(clip), clip, 0.0)
+            tris = tris[finite]
         from phong.raster import rasterize
 
         frags = rasterize(self._raster_target(), clip, tris, viewport=viewport,
@@ -631,13 +654,13 @@ class Context:
         if kind == "phong":
             self._resolve_phong(batches, frags, tris)
         else:
-            self._resolve(batches, offs, frags, tris, kind == "flat")
+            self._resolve(batches, offs, frags, tris, kind == "flat", finite)
         if saved is not None:
             px = self.color[frags.pixel]
             px[:, keep] = saved
             self.color[frags.pixel] = px
 
-    def _resolve(self, batches, offs, frags, tris, flat: bool) -> None:
+    def _resolve(self, batches, offs, frags, tris, flat: bool, finite=None) -> None:
         from phong.pipeline import resolve_colors
 
         def cat(name, fallback):
@@ -660,6 +683,8 @@ class Context:
         flat_vertex = None
         if flat:
             flat_vertex = np.concatenate([b.prov + o for b, o in zip(batches, offs[:-1], strict=True)])
+            if finite is not None:
+                flat_vertex = flat_vertex[finite]
         resolve_colors(self.color, frags, tris, primary, secondary, back_primary,
                        back_secondary, flat_vertex)
 

@@ -71,20 +71,24 @@ def numbers(values: tuple) -> tuple:
 
 
 def integer(value, position: int) -> int:
-    """A scalar GLint argument (as :func:`number`; a float is truncated)."""
-    if isinstance(value, _numbers.Real):
+    """A scalar GLint argument: ctypes takes integers only (a float is the same
+    ``ctypes.ArgumentError`` as a string)."""
+    if isinstance(value, _numbers.Integral):
         return int(value)
     raise ctypes.ArgumentError(f"argument {position}: TypeError: wrong type")
 
 
-def check_elements(params) -> None:
-    """PyOpenGL converts sequence elements with float(): a string element is a TypeError
-    (``float('Infinity')`` would be infinity; PyOpenGL's converter refuses it)."""
+def check_elements(params, integer: bool = False) -> None:
+    """PyOpenGL converts sequence elements itself: a string element is a TypeError
+    (``float('Infinity')`` would be infinity; PyOpenGL's converter refuses it), and so is a
+    float element of a GLint array (``'float' object cannot be interpreted as an integer``)."""
     for x in params:
         if isinstance(x, (str, bytes)):
             raise TypeError(f"must be real number, not {type(x).__name__}")
+        if integer and isinstance(x, (float, np.floating)):
+            raise TypeError("'float' object cannot be interpreted as an integer")
         if isinstance(x, (list, tuple)):
-            check_elements(x)
+            check_elements(x, integer)
 
 
 def as_array(params, dtype=np.float64) -> np.ndarray:
