@@ -212,6 +212,11 @@ def _light_call() -> st.SearchStrategy:
     return st.one_of(vector, scalar).map(_fix_int).map(lambda t: (Call(t[0], tuple(t[1:])),))
 
 
+def _as_int(x) -> int:
+    """An int argument for a glLighti-style call (NaN and infinity, which no int holds, as 0)."""
+    return int(x) if math.isfinite(x) else 0
+
+
 def _fix_int(t: tuple) -> tuple:
     """glLighti / glMateriali of NaN or infinity: an int argument cannot hold one."""
     if t[0].endswith("i") and isinstance(t[-1], float):
@@ -264,8 +269,8 @@ def _light_model_call() -> st.SearchStrategy:
 
     def scalar_value(name: str, pname):
         if pname == C.GL_LIGHT_MODEL_COLOR_CONTROL:
-            return control.map(int if name.endswith("i") else float)
-        return bools.map(int if name.endswith("i") else float)
+            return control.map(_as_int if name.endswith("i") else float)
+        return bools.map(_as_int if name.endswith("i") else float)
 
     def call(name: str, pname):
         if name.endswith("v"):
@@ -277,7 +282,7 @@ def _light_model_call() -> st.SearchStrategy:
             else:
                 v = _vector(4, -1, 2)
         elif pname == C.GL_LIGHT_MODEL_AMBIENT:
-            v = _float(-1, 2).map(int if name.endswith("i") else float)
+            v = _float(-1, 2).map(_as_int if name.endswith("i") else float)
         else:
             v = scalar_value(name, pname)
         return v.map(lambda x: (Call(name, (pname, x)),))
