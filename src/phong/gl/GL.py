@@ -14,7 +14,9 @@ blending, fog, stencil, scissor — their state calls are accepted and recorded.
 
 Mesa 22.3.6 llvmpipe behaviours reproduced (each measured against PyOpenGL + EGL):
 
-- glLightf/i and glLightModelf/i with a vector pname set (param, 0, 0, 0), no error.
+- NaN passes the range checks of glLight / glMaterial (stored, drawn as Mesa draws it);
+  non-finite values never interrupt the GL (GL 2.1 §2.1.1).
+- Failing queries return PyOpenGL's values (0, or a zeroed array of the pname's size).
 - Integer queries: colours as (GLint)(2147483647·f); light positions, directions
   and cutoffs truncated; shininess and colour indexes rounded.
 - GL_MAX_PROJECTION_STACK_DEPTH is 32 (GL's minimum is 2).
@@ -22,6 +24,10 @@ Mesa 22.3.6 llvmpipe behaviours reproduced (each measured against PyOpenGL + EGL
   vertex outside the view volume (llvmpipe's clipping path); see Context._split_quads.
 - Shininess 0: factor 1 wherever n·L > 0 only in Mesa's all-shininess-zero case,
   else max(n·h, 0)^0 with 0^0 = 0; see Context._mesa_shininess.
+
+Where Mesa departs from the spec and phong does not (docs/GL-SEMANTICS.md, "Where
+phong deliberately differs from Mesa"): glLightf/i, glLightModelf/i and glMaterialf/i
+with a vector pname are GL_INVALID_ENUM (§2.14.2), among others.
 """
 
 from __future__ import annotations
