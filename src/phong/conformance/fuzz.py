@@ -200,6 +200,7 @@ def _light_call() -> st.SearchStrategy:
         st.sampled_from(("glLightfv", "glLightiv")), _enum(LIGHTS),
         _enum(LIGHT_PNAMES)).flatmap(lambda t: st.tuples(
             st.just(t[0]), st.just(t[1]), st.just(t[2]), _light_vector(t[0], t[2])))
+
     def scalar_value(name: str, pname) -> st.SearchStrategy:
         v = _light_scalar_value(pname)
         return v if name == "glLighti" else _mostly(v, _STRING, 1)
@@ -220,8 +221,7 @@ def _as_int(x) -> int:
 def _fix_int(t: tuple) -> tuple:
     """glLighti / glMateriali of NaN or infinity: an int argument cannot hold one."""
     if t[0].endswith("i") and isinstance(t[-1], float):
-        v = t[-1]
-        return (*t[:-1], 0 if not math.isfinite(v) else int(v))
+        return (*t[:-1], _as_int(t[-1]))
     return t
 
 
