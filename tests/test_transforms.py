@@ -277,15 +277,15 @@ _MESA_SCRIPT = textwrap.dedent("""
 
 @pytest.fixture(scope="module")
 def mesa_matrices():
-    pytest.importorskip("OpenGL")
     env = dict(os.environ, PYOPENGL_PLATFORM="egl")
     try:
         run = subprocess.run([sys.executable, "-c", _MESA_SCRIPT], capture_output=True,
                              text=True, timeout=60, env=env)
     except subprocess.TimeoutExpired:
-        pytest.skip("Mesa EGL context timed out")
+        pytest.fail("Mesa EGL context timed out (60 s)", pytrace=False)
     if run.returncode != 0:
-        pytest.skip(f"no headless Mesa GL here: {run.stderr.strip().splitlines()[-1:]}")
+        pytest.fail(f"no headless Mesa GL here: {run.stderr.strip().splitlines()[-1:]}",
+                    pytrace=False)
     # glGetDoublev returns column-major storage: reshaped, it is the transpose.
     return {k: np.array(v).T for k, v in json.loads(run.stdout).items()}
 

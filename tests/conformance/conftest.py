@@ -1,14 +1,12 @@
 """Fixtures of the conformance tests: the Mesa reference and phong.gl.
 
-With CI=true a missing reference (or a phong.gl that cannot render) FAILS the
-tests that need it; elsewhere they skip with the reason. PyOpenGL fixes its
+A missing reference (or a phong.gl that cannot render) FAILS the tests that need
+it, with the reason: they never skip (`make test` installs Mesa). PyOpenGL fixes its
 platform at its first import, process-wide, so the environment for EGL +
 llvmpipe is set here, at collection, before any test module imports OpenGL.
 """
 
 from __future__ import annotations
-
-import os
 
 import pytest
 
@@ -16,22 +14,18 @@ from phong.reference import mesa
 
 mesa.configure_environment()
 
-IN_CI = os.environ.get("CI", "").lower() in ("1", "true", "yes")
 
 
 def _require(ok: bool, why: str, what: str) -> None:
     if ok:
         return
-    message = f"{what} unavailable: {why}"
-    if IN_CI:
-        pytest.fail(f"{message} (CI=true: the comparison must run for real)", pytrace=False)
-    print(message)
-    pytest.skip(message)
+    pytest.fail(f"{what} unavailable: {why} (the comparison must run for real; "
+                "`make test` installs Mesa)", pytrace=False)
 
 
 @pytest.fixture(scope="session")
 def mesa_ok() -> str:
-    """The reference's description; fails (CI) or skips (elsewhere) when it is missing."""
+    """The reference's description; fails when it is missing."""
     ok, why = mesa.available()
     _require(ok, why, "Mesa llvmpipe reference")
     return why

@@ -73,7 +73,10 @@ def test_random_corpus_meets_targets(corpus_run):
 _PROGRAMS = discover()
 
 
-@pytest.mark.skipif(not _PROGRAMS, reason="no classic programs in tests/gl/classic yet")
+def test_classic_programs_exist():
+    assert len(_PROGRAMS) >= 5, "tests/gl/classic holds the classic programs compared with Mesa"
+
+
 @pytest.mark.parametrize("path", _PROGRAMS, ids=[p.stem for p in _PROGRAMS])
 def test_classic_program_matches_mesa(phong_ok, path):
     r = run_case(ClassicCase(path))

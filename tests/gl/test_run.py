@@ -374,8 +374,6 @@ def test_cli_crash_prints_the_program_traceback_exit_1(tmp_path):
 def test_package_level_run_program():
     import phong.gl
 
-    if not hasattr(phong.gl, "run_program"):
-        pytest.skip("phong.gl.run_program is not exported by phong/gl/__init__.py yet")
     (img,) = phong.gl.run_program(CLASSIC / "light.py")
     np.testing.assert_array_equal(img, frame("light"))
 

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.gl import _constants as C
+from phong.gl import _state
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
 from phong.pipeline.light import LightModel, Material, shade
@@ -155,7 +156,7 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
                                 for m, n in zip(materials, sizes, strict=True)])
     kw["shininess"] = np.concatenate([np.broadcast_to(np.asarray(m.shininess), (n,))
                                       for m, n in zip(materials, sizes, strict=True)])
-    return Material(**kw)
+    return _state.material(**kw)
 
 
 class Context:
@@ -212,7 +213,8 @@ class Context:
     def read_rgba(self) -> np.ndarray:
         """(H, W, 4) uint8, top row first, stored as round(c·255)."""
         self.flush()
-        rgba = np.rint(np.clip(self.color, 0.0, 1.0) * 255.0).astype(np.uint8)
+        c = np.nan_to_num(self.color, nan=0.0)  # an unlit NaN colour is stored as 0 (measured)
+        rgba = np.rint(np.clip(c, 0.0, 1.0) * 255.0).astype(np.uint8)
         return rgba.reshape(self.height, self.width, 4)[::-1].copy()
 
     def read_depth(self) -> np.ndarray:
@@ -362,7 +364,7 @@ class Context:
             if any(face_obj is f for f in faces):
                 for f in fields:
                     arr[f] = np.asarray(colors, dtype=np.float64)
-            out.append(Material(shininess=shin, **arr))
+            out.append(_state.material(shininess=shin, **arr))
         return out[0], out[1]
 
     def _mesa_shininess(self, front: Material, back: Material, events):
@@ -386,8 +388,8 @@ class Context:
             if not np.any(s == 0):
                 return m
             s = np.where(s == 0, _TINY_SHININESS, s)
-            return Material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
-                            emission=m.emission, shininess=s if s.ndim else float(s))
+            return _state.material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
+                                   emission=m.emission, shininess=s if s.ndim else float(s))
 
         cache = self._shininess_cache
         if cache is not None and cache[0] is front and cache[1] is back:
@@ -400,9 +402,10 @@ class Context:
         key = (tuple(self.lm_ambient.tolist()), self.lm_local_viewer, self.lm_two_side,
                int(self.lm_color_control))
         if self._model_cache is None or self._model_cache[0] != key:
-            model = LightModel(ambient=self.lm_ambient.astype(np.float64),
-                               local_viewer=self.lm_local_viewer, two_side=self.lm_two_side,
-                               separate_specular=key[3] == C.GL_SEPARATE_SPECULAR_COLOR)
+            model = _state.light_model(
+                ambient=self.lm_ambient.astype(np.float64), local_viewer=self.lm_local_viewer,
+                two_side=self.lm_two_side,
+                separate_specular=key[3] == C.GL_SEPARATE_SPECULAR_COLOR)
             self._model_cache = (key, model)
         return self._model_cache[1]
 
@@ -500,13 +503,20 @@ class Context:
             nq = tris.shape[0] // 2
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
             w = clip[:, 3:4]
-            outside = np.any(np.abs(clip[:, :3]) > w, axis=1)[: 4 * nq].reshape(nq, 4).any(1)
+            # (a non-finite vertex counts as outside: llvmpipe clips it, measured)
+            outside = np.any(~(np.abs(clip[:, :3]) <= w), axis=1)[: 4 * nq].reshape(nq, 4).any(1)
             # Flat shading of colours that vary per vertex (lit, or glColor / colour
             # arrays per vertex) goes through llvmpipe's draw pipeline too (measured).
             flat_varying = self.shade_model == C.GL_FLAT and (
                 self.caps[C.GL_LIGHTING] or bool(np.ptp(colors[: 4 * nq], axis=0).any()))
             always = bool(indexed or self.list_depth > 0 or flat_varying)
             batch.quad_flag = outside | always
+        elif mode == C.GL_QUAD_STRIP and not (np.abs(clip[:, :3]) <= clip[:, 3:4]).all():
+            # A quad strip with a vertex outside the view volume goes down llvmpipe's
+            # clipping pipeline, which emits each quad's two triangles in the other order
+            # (same diagonal; it shows where a non-planar quad overlaps itself): measured.
+            tris = tris.reshape(-1, 2, 3)[:, ::-1].reshape(-1, 3).copy()
+            batch.tris = tris
         if self.caps[C.GL_LIGHTING]:
             P = vertex.eye_points(eye)
             front, back = self._vertex_materials(n, colors, events, begin_state)
@@ -554,6 +564,8 @@ class Context:
             for name, arr in parts.items():
                 if arr is None:
                     continue
+                if np.isnan(arr).any():  # Mesa's clamp of a lit colour takes NaN to 1 (measured)
+                    arr = np.where(np.isnan(arr), 1.0, arr)
                 for batch, piece in zip(group, np.split(arr, split), strict=True):
                     setattr(batch, name, piece)
             for batch in group:
@@ -597,6 +609,13 @@ class Context:
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
         clip = np.concatenate([b.clip for b in batches])
         tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
+        finite = None
+        if not np.isfinite(clip).all():
+            # A vertex that is not finite (GL 2.1 §2.1.1: no interruption): llvmpipe draws
+            # none of the triangles that use it, and the rest as usual (measured).
+            finite = np.isfinite(clip).all(axis=1)[tris].all(axis=1)
+            clip = np.where(np.isfinite(clip), clip, 0.0)
+            tris = tris[finite]
         state = fragment.FragmentState(depth_test=depth_test, depth_func=func,
                                        depth_mask=bool(mask), color_mask=tuple(cmask))
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
@@ -607,7 +626,7 @@ class Context:
             if binned.empty or binned.items.shape[0] == 0:
                 return
             self._light_batches(batches)
-            colours = self._colors(batches, offs, kind == "flat")
+            colours = self._colors(batches, offs, kind == "flat", finite)
             fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
                                   vertex_color_table(*colours[:4]), state,
                                   two_sided=colours[2] is not None, flat_vertex=colours[4])
@@ -620,9 +639,9 @@ class Context:
             fragment.write_masked(self.color, frags.pixel, self._phong_colors(batches, frags, tris),
                                   state.color_mask)
         else:  # every channel written (else the ordered path, above)
-            resolve_colors(self.color, frags, tris, *self._colors(batches, offs, kind == "flat"))
+            resolve_colors(self.color, frags, tris, *self._colors(batches, offs, kind == "flat", finite))
 
-    def _colors(self, batches, offs, flat: bool):
+    def _colors(self, batches, offs, flat: bool, finite=None):
         """The batches' lit colours as resolve_colors takes them: (primary, secondary,
         back_primary, back_secondary, flat_vertex), None where absent."""
 
@@ -646,6 +665,8 @@ class Context:
         flat_vertex = None
         if flat:
             flat_vertex = np.concatenate([b.prov + o for b, o in zip(batches, offs[:-1], strict=True)])
+            if finite is not None:
+                flat_vertex = flat_vertex[finite]
         return primary, secondary, back_primary, back_secondary, flat_vertex
 
     def _phong_colors(self, batches: list[_Batch], frags, tris) -> np.ndarray:
@@ -658,7 +679,7 @@ class Context:
         front = _merge_materials([p["front"] for p in phs], sizes)
         back = _merge_materials([p["back"] for p in phs], sizes)
         return phong_fragment_colors(frags, tris, P, n, phs[0]["lights"], front, back,
-                                     phs[0]["model"])
+                                     phs[0]["model"], build=_state.material)
 
     def clear(self, color: bool, depth: bool) -> None:
         self.flush()

@@ -116,10 +116,11 @@ def resolve_colors(
 _MATERIAL_COLORS = ("ambient", "diffuse", "specular", "emission")
 
 
-def material_at_fragments(frags: Fragments, triangles: np.ndarray, m: Material) -> Material:
+def material_at_fragments(frags: Fragments, triangles: np.ndarray, m: Material,
+                          build=Material) -> Material:
     """A material given per vertex (colours (V, 4), shininess (V,)) at the fragments,
     interpolated perspective-correctly (uniform parts stay uniform; shininess clamped to
-    GL's range)."""
+    GL's range). ``build`` makes the Material (the GL layer's accepts non-finite values)."""
     kw = {}
     for f in _MATERIAL_COLORS:
         v = np.asarray(getattr(m, f))
@@ -127,21 +128,23 @@ def material_at_fragments(frags: Fragments, triangles: np.ndarray, m: Material) 
     s = np.asarray(m.shininess)
     kw["shininess"] = (np.clip(interpolate(frags, triangles, s[:, None])[:, 0], 0, MAX_SHININESS)
                        if s.ndim == 1 else float(s))
-    return Material(**kw)
+    return build(**kw)
 
 
 def phong_fragment_colors(frags: Fragments, triangles: np.ndarray, P: np.ndarray, n: np.ndarray,
-                          lights, front: Material, back: Material, model: LightModel) -> np.ndarray:
+                          lights, front: Material, back: Material, model: LightModel,
+                          build=Material) -> np.ndarray:
     """Per-pixel (Phong) lighting of a GL draw's fragments, clamped colours (F, 4): eye
     position, normal and material per vertex interpolated, n renormalised, lit in
-    PIXEL_PRECISION as the core renderer's Phong pixels (GL_PHONG_WIN)."""
+    PIXEL_PRECISION as the core renderer's Phong pixels (GL_PHONG_WIN); ``build`` as in
+    :func:`material_at_fragments`."""
     Pf, nf = _resolve.position_normal(frags.tri, frags.bary, triangles, P, n)
-    front = material_at_fragments(frags, triangles, front)
+    front = material_at_fragments(frags, triangles, front, build)
     back_facing = None
     back_m = None
     if model.two_side:
         back_facing = ~frags.front_facing[frags.tri]
-        back_m = material_at_fragments(frags, triangles, back)
+        back_m = material_at_fragments(frags, triangles, back, build)
     sh = shade(Pf, nf, lights, front, model, back_material=back_m, back_facing=back_facing,
                precision=PIXEL_PRECISION)
     c = sh.primary + sh.secondary if model.separate_specular else sh.color

@@ -85,14 +85,17 @@ def homogeneous(obj: np.ndarray, modelview: np.ndarray,
                 projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(eye (N, 4), clip (N, 4)) of object positions obj (N, 4) (GL 2.1 §2.11: eye = M·v,
     clip = P·eye), float64."""
-    eye = obj @ modelview.T
-    return eye, eye @ projection.T
+    with np.errstate(invalid="ignore", over="ignore"):  # §2.1.1: non-finite input goes on
+        eye = obj @ modelview.T
+        return eye, eye @ projection.T
 
 
 def eye_points(eye: np.ndarray) -> np.ndarray:
-    """(N, 3) points of homogeneous eye positions (xyz / w; w = 0 left as xyz)."""
-    w = eye[:, 3:4]
-    return eye[:, :3] / np.where(w != 0, w, 1.0)
+    """(N, 3) positions P_eye that lighting uses: the eye position's xyz as the modelview
+    gives it, not divided by its w. Mesa's fixed-function vertex program does so
+    (VP_pli = P_pli - P_eye.xyz; the light's own position is divided by its w):
+    measured, docs/GL-SEMANTICS.md."""
+    return eye[:, :3]
 
 
 def unit_rows(v: np.ndarray) -> np.ndarray:
@@ -107,11 +110,19 @@ def gl_normals(normals: np.ndarray, inverse3: np.ndarray, normalize: bool,
     n^T M^-1 for row vectors, given M^-1 (``inverse3``). Not renormalised unless
     ``normalize`` (GL_NORMALIZE); ``rescale`` (GL_RESCALE_NORMAL) divides by the length of
     the third row of M^-1 (exact for a uniform scale)."""
-    ne = normals @ inverse3
+    with np.errstate(invalid="ignore", over="ignore"):
+        ne = normals @ inverse3
     if normalize:
-        ne = unit_rows(ne)
+        # Mesa normalizes in float32: a squared length that overflows gives 1/sqrt(inf) = 0
+        with np.errstate(invalid="ignore", over="ignore"):
+            big = np.sum(ne * ne, axis=-1, keepdims=True) > float(np.finfo(np.float32).max)
+            ne = np.where(big, 0.0, unit_rows(ne))
     elif rescale:
         s = math.sqrt(float(inverse3[2] @ inverse3[2]))
         if s > 0:
             ne = ne / s
+    if np.isnan(ne).any():
+        # A NaN in n (a non-finite glNormal: inf*0 in the transform) makes n.L and n.h NaN,
+        # and Mesa's LIT takes max(NaN, 0) to 0: lit as the zero normal (measured).
+        ne = np.where(np.isnan(ne).any(axis=-1, keepdims=True), 0.0, ne)
     return ne
