@@ -32,13 +32,15 @@ def test_terms_writes_four_images_beside_the_output(tmp_path, capsys):
 
     frame = build_scene(build_parser().parse_args(["render", *ARGS])).render(terms=True)
     np.testing.assert_array_equal(_read(out), frame.rgba8)
+    mask = frame.mask
     for name in TERMS:
         img = _read(tmp_path / f"t_{name}.png")
-        np.testing.assert_array_equal(img, frame.term_rgba8(name), err_msg=name)
+        np.testing.assert_array_equal(img[mask], frame.term_rgba8(name)[mask], err_msg=name)
+        # the same opaque background as the colour image (--background default 0.08,0.08,0.1,1)
+        assert np.all(img[~mask] == (20, 20, 26, 255)), name
     # what the term images hold: emission is the constant (0.1, 0, 0) on the mesh
     em = _read(tmp_path / "t_emission.png")
-    mask = frame.mask
-    assert np.all(em[mask][:, :3] == (26, 0, 0)) and np.all(em[~mask][:, 3] == 0)
+    assert np.all(em[mask][:, :3] == (26, 0, 0)) and np.all(em[:, :, 3] == 255)
     # the terms (unclamped, summed over lights) add up to the colour where nothing saturates
     total = sum(frame.terms[n][..., :3] for n in TERMS)
     ok = mask & np.all(total < 1.0, axis=-1)
@@ -73,7 +75,7 @@ def test_render_and_explain_share_the_scene_options():
         return {s for a in p._actions for s in a.option_strings} - {"-h", "--help"}
 
     render, explain = options(sub["render"]), options(sub["explain"])
-    assert render - explain == {"-o", "--output", "--terms"}
+    assert render - explain == {"-o", "--output", "--terms", "--transparent", "--save-scene"}
     assert explain - render == {"--pixel", "--json"}
 
 

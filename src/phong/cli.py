@@ -4,14 +4,23 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 
 # Each module phong.commands.<name> defines add_parser(subparsers) and run(args) -> int.
-COMMANDS = ("render", "demo", "run", "explain", "figures", "conformance")
+COMMANDS = ("render", "batch", "demo", "run", "explain", "figures", "conformance")
+
+# A value that starts with a minus and a digit or a point is a (vector of) number(s), not an
+# option: `--eye -3,2,5`, `--light-dir -1,-1,0` (argparse alone accepts only `-3` or `-.5`).
+_NEGATIVE = re.compile(r"^-\.?\d[\d.,eE+\-]*$")
 
 
 class _Parser(argparse.ArgumentParser):
     """argparse with GL-style clarity: one line on stderr and exit code 2 for bad usage."""
+
+    def __init__(self, *a, **kw) -> None:
+        super().__init__(*a, **kw)
+        self._negative_number_matcher = _NEGATIVE
 
     def error(self, message: str) -> None:  # noqa: D102
         self.exit(2, f"{self.prog}: error: {message}\n")
@@ -35,8 +44,18 @@ def parse_size(text: str, maximum: int = 16384, square_ok: bool = False) -> tupl
     return size
 
 
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("phong")
+    except PackageNotFoundError:  # pragma: no cover - running from a source tree
+        return "unknown"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="phong", description=__doc__.splitlines()[0].replace("`", ""))
+    parser.add_argument("--version", action="version", version=f"phong {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for name in COMMANDS:

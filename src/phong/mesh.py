@@ -38,7 +38,11 @@ from phong.transforms import normal_matrix
 
 __all__ = [
     "Mesh",
+    "MeshFileError",
     "load",
+    "load_parts",
+    "weld",
+    "concatenate",
     "uv_sphere",
     "uv_sphere_with_triangles",
     "icosphere",
@@ -68,8 +72,10 @@ class Mesh:
     """An indexed triangle mesh: vertices (N, 3) float64, triangles (T, 3) int64.
 
     ``normals`` (N, 3) are per-vertex normals (from a file or a primitive's exact
-    ones) or None; ``material`` is the file's material, if any. Arrays are
-    validated, converted and made read-only on construction.
+    ones) or None; ``material`` is the file's material, if any; ``colors`` (N, 4)
+    float in [0, 1] are per-vertex colours (PLY, glTF COLOR_0) or None, applied as GL's
+    colour material (glColorMaterial's default GL_AMBIENT_AND_DIFFUSE, see
+    :mod:`phong.compose`). Arrays are validated, converted and made read-only on construction.
     """
 
     vertices: np.ndarray
@@ -77,6 +83,7 @@ class Mesh:
     normals: np.ndarray | None = None
     material: Material | None = None
     name: str = ""
+    colors: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -115,11 +122,21 @@ class Mesh:
             raise ValueError(f"material must be a phong.lighting.Material or None; "
                              f"got {type(self.material).__name__}")
         set_(self, "name", str(self.name))
+        if self.colors is not None:
+            c = np.array(self.colors, dtype=np.float64)
+            if c.ndim == 2 and c.shape[1] == 3:
+                c = np.concatenate([c, np.ones((len(c), 1))], axis=1)
+            if c.shape != (len(v), 4):
+                raise ValueError(f"colors must have shape ({len(v)}, 3) or ({len(v)}, 4) "
+                                 f"(one per vertex); got {c.shape}")
+            if not np.all(np.isfinite(c)) or c.min() < 0.0 or c.max() > 1.0:
+                raise ValueError("colors must be finite values in [0, 1]")
+            set_(self, "colors", _readonly(c))
 
     def __repr__(self) -> str:
         return (f"Mesh(name={self.name!r}, vertices={len(self.vertices)}, "
                 f"triangles={len(self.triangles)}, normals={self.normals is not None}, "
-                f"material={self.material is not None})")
+                f"material={self.material is not None}, colors={self.colors is not None})")
 
     # -- constructors -----------------------------------------------------------
 
@@ -136,42 +153,13 @@ class Mesh:
         A scene's node transforms are applied. Normals the file gave (OBJ ``vn``,
         PLY nx/ny/nz) are kept, normalized (OBJ allows non-unit ``vn``); parts without
         any get angle-weighted normals when other parts have them, else ``normals`` is
-        None. The material is that of the first part that has an MTL-style material.
+        None. The material is that of the first part that has an MTL-style material;
+        vertex colours are kept when every part has them. :func:`parts_from_trimesh`
+        keeps each part with its own material instead.
         """
-        parts = _triangle_parts(tm)
-        if not parts:
-            raise ValueError("tm must contain at least one triangle; found none "
-                             "(only points, lines or nothing)")
-        default_name = str((tm.metadata or {}).get("name", ""))
-
-        vertices, triangles, normals, material = [], [], [], None
-        offset = 0
-        for transform, g in parts:
-            v = np.asarray(g.vertices, dtype=np.float64) @ transform[:3, :3].T + transform[:3, 3]
-            f = np.asarray(g.faces, dtype=np.int64)
-            if np.linalg.det(transform[:3, :3]) < 0.0:
-                f = f[:, ::-1]  # a mirroring node transform would turn the faces inside out
-            # trimesh's own test for normals that came with the data (its OBJ exporter uses
-            # it); reading g.vertex_normals otherwise would compute them.
-            n = None
-            if "vertex_normals" in g._cache.cache:
-                n = np.asarray(g.vertex_normals, dtype=np.float64)
-                n = _unit_rows(n @ normal_matrix(transform, singular="identity").T)
-            vertices.append(v)
-            triangles.append(f + offset)
-            normals.append((n, v, f))
-            offset += len(v)
-            if material is None:
-                material = _material_from_trimesh(g.visual)
-
-        normals_all = None
-        if any(n is not None for n, _, _ in normals):
-            normals_all = np.concatenate([
-                n if n is not None else _normals.vertex_normals(v, f, "angle")
-                for n, v, f in normals
-            ])
-        return cls(np.concatenate(vertices), np.concatenate(triangles), normals_all, material,
-                   name if name is not None else default_name)
+        parts = parts_from_trimesh(tm)
+        default_name = str((getattr(tm, "metadata", None) or {}).get("name", ""))
+        return concatenate(parts, name if name is not None else default_name)
 
     # -- derived data -----------------------------------------------------------
 
@@ -204,7 +192,7 @@ class Mesh:
         if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
             raise ValueError(f"M must be affine (last row 0, 0, 0, 1); got {m[3].tolist()}")
         v = self.vertices @ m[:3, :3].T + m[:3, 3]
-        n = None
+        n = None  # (colours are per vertex: unchanged)
         if self.normals is not None:
             n = _unit_rows(self.normals @ normal_matrix(m).T)
         t = self.triangles[:, ::-1] if np.linalg.det(m[:3, :3]) < 0.0 else self.triangles
@@ -216,7 +204,7 @@ def _triangle_parts(tm) -> list:
     import trimesh
 
     if isinstance(tm, trimesh.Trimesh):
-        return [(np.eye(4), tm)] if len(tm.faces) else []
+        return [(np.eye(4), tm, "")] if len(tm.faces) else []
     if not isinstance(tm, trimesh.Scene):
         raise ValueError(f"tm must be a trimesh.Trimesh or trimesh.Scene; "
                          f"got {type(tm).__name__}")
@@ -225,8 +213,56 @@ def _triangle_parts(tm) -> list:
         transform, geometry_name = tm.graph[node]
         geometry = tm.geometry[geometry_name]
         if isinstance(geometry, trimesh.Trimesh) and len(geometry.faces):
-            parts.append((np.asarray(transform, dtype=np.float64), geometry))
+            parts.append((np.asarray(transform, dtype=np.float64), geometry, geometry_name))
     return parts
+
+
+def parts_from_trimesh(tm) -> list[Mesh]:
+    """One Mesh per triangle geometry of a trimesh.Trimesh or Scene, each with its own
+    material (OBJ ``usemtl`` groups are separate geometries in trimesh) and vertex colours.
+
+    Node transforms are applied; normals the file gave are kept, normalized.
+    """
+    parts = _triangle_parts(tm)
+    if not parts:
+        raise ValueError("tm must contain at least one triangle; found none "
+                         "(only points, lines or nothing)")
+    out = []
+    for transform, g, gname in parts:
+        v = np.asarray(g.vertices, dtype=np.float64) @ transform[:3, :3].T + transform[:3, 3]
+        f = np.asarray(g.faces, dtype=np.int64)
+        if np.linalg.det(transform[:3, :3]) < 0.0:
+            f = f[:, ::-1]  # a mirroring node transform would turn the faces inside out
+        # trimesh's own test for normals that came with the data (its OBJ exporter uses
+        # it); reading g.vertex_normals otherwise would compute them.
+        n = None
+        if "vertex_normals" in g._cache.cache:
+            n = np.asarray(g.vertex_normals, dtype=np.float64)
+            n = _unit_rows(n @ normal_matrix(transform, singular="identity").T)
+        colors = None
+        if getattr(g.visual, "kind", None) == "vertex":
+            colors = np.asarray(g.visual.vertex_colors, dtype=np.float64)[:, :4] / 255.0
+        out.append(Mesh(v, f, n, _material_from_trimesh(g.visual), str(gname), colors))
+    return out
+
+
+def concatenate(parts: list[Mesh], name: str = "") -> Mesh:
+    """The parts as one Mesh: the first part's material (if any part has one); normals
+    when any part has them (the others get angle-weighted ones); colours when all have them."""
+    if not parts:
+        raise ValueError("parts must hold at least one Mesh; got none")
+    offsets = np.cumsum([0] + [len(p.vertices) for p in parts])
+    normals = None
+    if any(p.normals is not None for p in parts):
+        normals = np.concatenate([p.normals if p.normals is not None else p.vertex_normals("angle")
+                                  for p in parts])
+    colors = None
+    if all(p.colors is not None for p in parts):
+        colors = np.concatenate([p.colors for p in parts])
+    material = next((p.material for p in parts if p.material is not None), None)
+    return Mesh(np.concatenate([p.vertices for p in parts]),
+                np.concatenate([p.triangles + o for p, o in zip(parts, offsets[:-1], strict=True)]),
+                normals, material, name, colors)
 
 
 def _unit_rows(a: np.ndarray) -> np.ndarray:
@@ -238,31 +274,186 @@ def _unit_rows(a: np.ndarray) -> np.ndarray:
 # Loading.
 
 
-def load(path: str | Path, name: str | None = None) -> Mesh:
-    """Load any mesh file trimesh reads (OBJ+MTL, PLY, STL, OFF, glTF, ...) as one Mesh.
+class MeshFileError(ValueError):
+    """A mesh file that cannot be read: one line, ``FILE:LINE: problem`` (1-based line) or
+    ``FILE: element: problem`` (binary formats, glTF), never a traceback from a parser."""
 
-    Vertices are kept as in the file (trimesh ``process=False``: no merging, so
-    OBJ ``vn`` normals survive); a scene's meshes are concatenated. A missing
-    file is FileNotFoundError; anything unreadable is a ValueError naming the path.
-    """
+
+def _open_checked(path: str | Path) -> Path:
     p = Path(path)
     if not p.exists():
         raise FileNotFoundError(errno.ENOENT, "mesh file not found", str(p))
     if not p.is_file():
         raise ValueError(f"path must be a mesh file; got {str(p)!r}, which is not a file")
-    import trimesh
+    return p
 
-    try:
-        scene = trimesh.load_scene(str(p), process=False)
-    except Exception as e:  # trimesh raises many types; the caller gets one, with the path
-        raise ValueError(f"cannot read a mesh from {str(p)!r}: {type(e).__name__}: {e}") from None
-    if not _triangle_parts(scene):
-        raise ValueError(f"cannot read a mesh from {str(p)!r}: it contains no triangles "
-                         "(only points, lines or nothing)")
-    try:
-        return Mesh.from_trimesh(scene, name=p.stem if name is None else name)
-    except ValueError as e:
-        raise ValueError(f"cannot read a mesh from {str(p)!r}: {e}") from None
+
+def check_obj(path: Path) -> None:
+    """Check an OBJ's ``v``/``vn``/``vt`` and ``f`` statements before trimesh parses it.
+
+    MeshFileError at the first bad line (1-based): a vertex with fewer than 3 numbers or a
+    non-number, a face with fewer than 3 corners, or an index that is 0, not an integer,
+    or outside the vertices defined so far (OBJ indices are 1-based; negative ones count
+    back from the last vertex).
+    """
+    counts = {"v": 0, "vt": 0, "vn": 0}
+    with open(path, "rb") as fh:
+        for lineno, raw in enumerate(fh, 1):
+            line = raw.split(b"#", 1)[0].decode("utf-8", "replace").split()
+            if not line:
+                continue
+            key, vals = line[0], line[1:]
+            if key in counts:
+                need = 3 if key != "vt" else 1
+                if len(vals) < need:
+                    raise MeshFileError(f"{path}:{lineno}: '{key}' needs at least {need} numbers; "
+                                        f"got {len(vals)} ({' '.join(line)!r})")
+                for x in vals:
+                    try:
+                        if not math.isfinite(float(x)):
+                            raise ValueError
+                    except ValueError:
+                        raise MeshFileError(f"{path}:{lineno}: '{key}' values must be finite "
+                                            f"numbers; got {x!r}") from None
+                counts[key] += 1
+            elif key == "f":
+                if len(vals) < 3:
+                    raise MeshFileError(f"{path}:{lineno}: a face needs at least 3 vertices; "
+                                        f"got {len(vals)}")
+                for corner in vals:
+                    for kind, text in zip(("v", "vt", "vn"), corner.split("/"), strict=False):
+                        if text == "" and kind != "v":
+                            continue
+                        try:
+                            i = int(text)
+                        except ValueError:
+                            raise MeshFileError(f"{path}:{lineno}: face index must be an integer; "
+                                                f"got {corner!r}") from None
+                        n = counts[kind]
+                        if i == 0 or i > n or i < -n:
+                            what, whats = {"v": ("vertex", "vertices"),
+                                           "vt": ("texture coordinate", "texture coordinates"),
+                                           "vn": ("normal", "normals")}[kind]
+                            raise MeshFileError(
+                                f"{path}:{lineno}: face refers to {what} {i}, but only {n} "
+                                f"{what if n == 1 else whats} are defined before this line "
+                                f"(indices 1..{n} or -{n}..-1)")
+
+
+def load_parts(path: str | Path, *, weld: bool = False,
+               crease: float | None = None) -> list[Mesh]:
+    """Load a mesh file as its parts, each with its own material and vertex colours.
+
+    OBJ ``usemtl`` groups, glTF primitives (node transforms applied) and the geometries of
+    any scene trimesh reads are separate parts. ``weld`` / ``crease``: see :func:`weld`.
+    A malformed file is a :class:`MeshFileError` of one line naming the file and the line
+    (OBJ) or element (glTF); a missing file is FileNotFoundError.
+    """
+    p = _open_checked(path)
+    suffix = p.suffix.lower()
+    if suffix in (".gltf", ".glb"):
+        from phong import gltf
+
+        parts = list(gltf.load(p).parts)
+    else:
+        if suffix == ".obj":
+            check_obj(p)
+        import trimesh
+
+        try:
+            scene = trimesh.load_scene(str(p), process=False)
+        except Exception as e:  # trimesh raises many types; the caller gets one, with the path
+            raise MeshFileError(f"{p}: cannot read a mesh: {type(e).__name__}: {e}") from None
+        if not _triangle_parts(scene):
+            raise MeshFileError(f"{p}: cannot read a mesh: it contains no triangles "
+                                "(only points, lines or nothing)")
+        try:
+            parts = parts_from_trimesh(scene)
+        except ValueError as e:
+            raise MeshFileError(f"{p}: cannot read a mesh: {e}") from None
+    if weld or crease is not None:
+        parts = [globals()["weld"](m, crease) for m in parts]
+    return parts
+
+
+def load(path: str | Path, name: str | None = None, *, weld: bool = False,
+         crease: float | None = None) -> Mesh:
+    """Load any mesh file trimesh reads (OBJ+MTL, PLY, STL, OFF, glTF, ...) as one Mesh.
+
+    Vertices are kept as in the file (trimesh ``process=False``: no merging, so
+    OBJ ``vn`` normals survive) unless ``weld``; the parts are concatenated
+    (:func:`load_parts` keeps them apart, each with its material). A missing
+    file is FileNotFoundError; anything unreadable is a MeshFileError naming the path.
+    """
+    p = Path(path)
+    parts = load_parts(p, weld=weld, crease=crease)
+    return concatenate(parts, p.stem if name is None else name)
+
+
+def weld(mesh: Mesh, crease: float | None = None, tolerance: float = 1e-8) -> Mesh:
+    """Merge vertices at the same position (within ``tolerance`` of the mesh's size) and give
+    them angle-weighted normals; with ``crease`` (degrees), an edge whose faces meet at more
+    than that angle stays sharp (its vertices are split, each side its own normal).
+
+    For STL and CAD meshes, whose triangles share no vertices. Triangle order is kept;
+    vertex colours of merged vertices are averaged.
+    """
+    if crease is not None and not (isinstance(crease, (int, float)) and 0.0 <= crease <= 180.0):
+        raise ValueError(f"crease must be an angle in [0, 180] degrees; got {crease!r}")
+    size = float(np.linalg.norm(mesh.bounds[1] - mesh.bounds[0])) or 1.0
+    key = np.round(mesh.vertices / (tolerance * size)).astype(np.int64)
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.reshape(-1)
+    v = mesh.vertices[first]
+    f = inverse[mesh.triangles]
+    colors = None
+    if mesh.colors is not None:
+        colors = np.zeros((len(v), 4))
+        np.add.at(colors, inverse, mesh.colors)
+        colors /= np.bincount(inverse, minlength=len(v))[:, None]
+    if crease is None or crease >= 180.0:
+        n = _normals.vertex_normals(v, f, "angle")
+        return dataclasses.replace(mesh, vertices=v, triangles=f, normals=n, colors=colors)
+    sv, sf, src = _split_creases(v, f, math.cos(math.radians(crease)))
+    n = _normals.vertex_normals(sv, sf, "angle")
+    return dataclasses.replace(mesh, vertices=sv, triangles=sf, normals=n,
+                               colors=None if colors is None else colors[src])
+
+
+def _split_creases(v: np.ndarray, f: np.ndarray, cos_crease: float):
+    """Split each vertex into one copy per smooth fan around it: the corners of a vertex
+    whose faces' normals are within the crease angle (cos ≥ cos_crease) of each other,
+    transitively through the pairwise test of each corner against the others.
+
+    Returns (vertices, triangles, source vertex of each new vertex). Vectorised over the
+    Σ valence² corner pairs (no loop per vertex).
+    """
+    fn = _normals.face_normals(v, f)
+    T = len(f)
+    vid = f.reshape(-1)
+    face = np.repeat(np.arange(T), 3)
+    order = np.argsort(vid, kind="stable")
+    sorted_vid = vid[order]
+    starts = np.flatnonzero(np.r_[True, sorted_vid[1:] != sorted_vid[:-1]])
+    sizes = np.diff(np.r_[starts, len(vid)])
+    group = np.repeat(np.arange(len(starts)), sizes)  # group of each sorted corner
+    k = sizes[group]
+    i = np.repeat(np.arange(len(vid)), k)  # sorted corner i paired with each j of its group
+    block = np.repeat(np.cumsum(k) - k, k)
+    j = starts[group[i]] + (np.arange(len(i)) - block)
+    ci, cj = order[i], order[j]
+    smooth = np.einsum("ij,ij->i", fn[face[ci]], fn[face[cj]]) >= cos_crease - 1e-12
+    # a corner's fan: the smallest corner id it is smooth with (min over a symmetric test;
+    # fans of a cone-like vertex whose faces are pairwise smooth merge into one)
+    label = np.arange(len(vid))
+    for _ in range(64):  # propagate minimum labels along smooth pairs until stable
+        new = label.copy()
+        np.minimum.at(new, ci[smooth], label[cj[smooth]])
+        if np.array_equal(new, label):
+            break
+        label = new
+    keys, new_index = np.unique(np.stack([vid, label], axis=1), axis=0, return_inverse=True)
+    return v[keys[:, 0]], new_index.reshape(-1, 3), keys[:, 0]
 
 
 def _floats(value) -> list[float] | None:

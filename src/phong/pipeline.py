@@ -126,6 +126,13 @@ class Camera:
         """A perspective camera at ``eye`` looking at ``target`` (gluLookAt + gluPerspective)."""
         return cls(view=transforms.look_at(eye, target, up), fovy=fovy, near=near, far=far)
 
+    @classmethod
+    def fit(cls, mesh, **kw) -> Camera:
+        """A camera framing ``mesh`` whole (orbit angles, up, ortho: see :func:`phong.camera.fit`)."""
+        from phong.camera import fit
+
+        return fit(mesh, **kw)
+
     def projection_for(self, width: int, height: int) -> np.ndarray:
         if self.projection is not None:
             return self.projection

@@ -55,7 +55,12 @@ def run(args) -> int:
     if not (0 <= x < scene.width and 0 <= y < scene.height):
         raise UsageError(f"--pixel must lie in [0, {scene.width - 1}] x [0, {scene.height - 1}] "
                          f"for --size {scene.width}x{scene.height}; got {args.pixel!r}")
+    if scene.antialias != 1:
+        raise UsageError("--antialias cannot be used with explain (a pixel is then many samples)")
     frame = scene.render(terms=True)
+    if "parts" in frame.info or frame.info.get("colors"):
+        raise UsageError("explain supports one material without vertex colours; this scene has "
+                         "several parts or vertex colours (render it with phong render)")
     if not frame.mask[y, x]:
         raise UsageError(f"--pixel {x},{y} is background: no triangle covers it "
                          f"(try a pixel nearer the image centre)")

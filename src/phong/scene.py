@@ -1,0 +1,634 @@
+"""The scene file: meshes with transforms and materials, lights, light model, shading,
+camera, background, size and antialiasing, as TOML (or JSON), validated against a
+published JSON Schema (docs/scene.schema.json, :data:`SCHEMA`).
+
+``Scene.load(path)`` / ``scene.save(path)`` / ``to_dict()`` / ``from_dict()`` round-trip:
+a saved scene loads to an equal Scene, which renders the same image. Relative mesh
+paths are relative to the scene file.
+
+Material precedence (the same in the CLI and the scene file): a field given explicitly
+(an object's ``material`` table, a ``--color``/``--specular``/... option) wins; a field
+not given keeps the mesh file's own material (MTL, glTF) where the file has one, else
+phong's default material (:data:`DEFAULT_MATERIAL`). ``color`` sets the diffuse colour and,
+unless ``ambient`` is given too, ambient = 0.2 × color.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from phong import transforms
+from phong.lighting import MAX_SHININESS, Light, LightModel, Material
+
+__all__ = ["Scene", "Object", "MaterialSpec", "LightSpec", "CameraSpec", "SCHEMA",
+           "SceneError", "DEFAULT_MATERIAL", "PRIMITIVES", "load_object_parts"]
+
+PRIMITIVES = ("sphere", "icosphere", "cube", "torus", "plane", "cylinder")
+SHADINGS = ("flat", "gouraud", "phong")
+
+DEFAULT_MATERIAL = Material(ambient=(0.16, 0.06, 0.04), diffuse=(0.8, 0.3, 0.2, 1.0),
+                            specular=(0.5, 0.5, 0.5), emission=(0.0, 0.0, 0.0), shininess=32.0)
+
+
+class SceneError(ValueError):
+    """A scene that does not validate: one line naming the file, the key path and the problem."""
+
+
+# ---------------------------------------------------------------------------
+# JSON Schema (draft 2020-12). docs/scene.schema.json is this, written by
+# `phong scene-schema` and checked equal in the tests.
+
+def _vec(n: int, lo: float | None = None, hi: float | None = None) -> dict:
+    item: dict[str, Any] = {"type": "number"}
+    if lo is not None:
+        item["minimum"] = lo
+    if hi is not None:
+        item["maximum"] = hi
+    return {"type": "array", "items": item, "minItems": n, "maxItems": n}
+
+
+_RGB = {"type": "array", "items": {"type": "number", "minimum": 0, "maximum": 1},
+        "minItems": 3, "maxItems": 4, "description": "R, G, B[, A] in [0, 1]"}
+
+SCHEMA: dict[str, Any] = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "$id": "https://phong.invalid/scene.schema.json",
+    "title": "phong scene",
+    "type": "object",
+    "additionalProperties": False,
+    "properties": {
+        "version": {"const": 1},
+        "size": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 16384},
+                 "minItems": 2, "maxItems": 2, "description": "[width, height] in pixels"},
+        "shading": {"enum": list(SHADINGS)},
+        "background": _vec(4, 0, 1),
+        "transparent": {"type": "boolean"},
+        "antialias": {"type": "integer", "minimum": 1, "maximum": 8,
+                      "description": "N: N×N supersampling, box filter"},
+        "cull": {"enum": ["none", "back", "front"]},
+        "normals": {"enum": ["uniform", "area", "angle"],
+                    "description": "vertex-normal weights for meshes without normals"},
+        "objects": {"type": "array", "minItems": 1, "items": {"$ref": "#/$defs/object"}},
+        "lights": {"type": "array", "items": {"$ref": "#/$defs/light"}},
+        "light_model": {"$ref": "#/$defs/light_model"},
+        "camera": {"$ref": "#/$defs/camera"},
+    },
+    "required": ["objects"],
+    "$defs": {
+        "material": {
+            "type": "object", "additionalProperties": False,
+            "properties": {"color": _RGB, "ambient": _RGB, "diffuse": _RGB, "specular": _RGB,
+                           "emission": _RGB,
+                           "shininess": {"type": "number", "minimum": 0, "maximum": MAX_SHININESS}},
+        },
+        "object": {
+            "type": "object", "additionalProperties": False, "required": ["mesh"],
+            "properties": {
+                "mesh": {"type": "string", "minLength": 1,
+                         "description": "a primitive (" + ", ".join(PRIMITIVES) + ") or a mesh "
+                                        "file, relative to the scene file"},
+                "name": {"type": "string"},
+                "detail": {"type": "integer", "minimum": 1},
+                "weld": {"type": "boolean"},
+                "crease": {"type": "number", "minimum": 0, "maximum": 180},
+                "translate": _vec(3),
+                "rotate": _vec(3),
+                "scale": {"oneOf": [{"type": "number", "exclusiveMinimum": 0},
+                                    _vec(3)]},
+                "matrix": {"type": "array", "items": _vec(4), "minItems": 4, "maxItems": 4},
+                "material": {"$ref": "#/$defs/material"},
+            },
+        },
+        "light": {
+            "type": "object", "additionalProperties": False, "required": ["type"],
+            "properties": {
+                "type": {"enum": ["directional", "point", "spot"]},
+                "direction": _vec(3), "position": _vec(3),
+                "color": _RGB, "ambient": _RGB, "diffuse": _RGB, "specular": _RGB,
+                "attenuation": _vec(3, 0),
+                "cutoff": {"type": "number", "minimum": 0, "maximum": 90},
+                "exponent": {"type": "number", "minimum": 0, "maximum": 128},
+            },
+        },
+        "light_model": {
+            "type": "object", "additionalProperties": False,
+            "properties": {"ambient": _RGB, "local_viewer": {"type": "boolean"},
+                           "two_side": {"type": "boolean"},
+                           "separate_specular": {"type": "boolean"},
+                           "specular_model": {"enum": ["blinn", "phong"]}},
+        },
+        "camera": {
+            "type": "object", "additionalProperties": False,
+            "properties": {
+                "projection": {"enum": ["perspective", "orthographic"]},
+                "fov": {"type": "number", "minimum": 1, "maximum": 170},
+                "eye": _vec(3), "target": _vec(3), "up": _vec(3),
+                "azimuth": {"type": "number"},
+                "elevation": {"type": "number", "minimum": -90, "maximum": 90},
+                "distance": {"type": "number", "exclusiveMinimum": 0},
+            },
+        },
+    },
+}
+
+
+def _path_text(path: Sequence) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out or "(top level)"
+
+
+def validate(data: Any, source: str = "scene") -> None:
+    """Check ``data`` against :data:`SCHEMA`; SceneError naming the key path and the allowed values."""
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(SCHEMA)
+    errors = sorted(validator.iter_errors(data), key=lambda e: (len(e.absolute_path), e.path))
+    if not errors:
+        return
+    err = jsonschema.exceptions.best_match(errors)
+    where = _path_text(list(err.absolute_path))
+    msg = err.message
+    if err.validator == "additionalProperties":
+        allowed = sorted(err.schema.get("properties", {}))
+        msg += f"; allowed keys: {', '.join(allowed)}"
+    elif err.validator == "oneOf" and err.context:
+        msg = f"{err.instance!r} must be one of: " + "; ".join(
+            sorted({c.message for c in err.context}))
+    raise SceneError(f"{source}: {where}: {msg}")
+
+
+# ---------------------------------------------------------------------------
+# The dataclasses.
+
+Color = tuple[float, ...]
+
+
+def _tup(v) -> tuple | None:
+    return None if v is None else tuple(float(x) for x in v)
+
+
+def _clean(d: dict) -> dict:
+    """Drop None values (TOML has no null) and turn tuples into lists."""
+    out = {}
+    for k, v in d.items():
+        if v is None:
+            continue
+        if isinstance(v, tuple):
+            v = [list(x) if isinstance(x, tuple) else x for x in v]
+        out[k] = v
+    return out
+
+
+@dataclass(frozen=True)
+class MaterialSpec:
+    """Material fields given explicitly; the others come from the mesh file, else the default."""
+
+    color: Color | None = None
+    ambient: Color | None = None
+    diffuse: Color | None = None
+    specular: Color | None = None
+    emission: Color | None = None
+    shininess: float | None = None
+
+    def apply(self, base: Material | None) -> Material:
+        """This spec over ``base`` (the file's material; None: :data:`DEFAULT_MATERIAL`)."""
+        m = base if base is not None else DEFAULT_MATERIAL
+        kw: dict[str, Any] = {}
+        if self.color is not None:
+            c = self.color
+            kw["diffuse"] = (*c[:3], c[3] if len(c) == 4 else 1.0)
+            kw["ambient"] = tuple(0.2 * x for x in c[:3])
+        for name in ("ambient", "diffuse", "specular", "emission"):
+            v = getattr(self, name)
+            if v is not None:
+                kw[name] = v
+        if self.shininess is not None:
+            kw["shininess"] = self.shininess
+        return dataclasses.replace(m, **kw) if kw else m
+
+    def to_dict(self) -> dict:
+        return _clean({f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> MaterialSpec:
+        return cls(**{k: (_tup(v) if k != "shininess" else float(v)) for k, v in d.items()})
+
+    def is_empty(self) -> bool:
+        return all(getattr(self, f.name) is None for f in dataclasses.fields(self))
+
+
+@dataclass(frozen=True)
+class LightSpec:
+    """One light, in world space, as the scene file writes it."""
+
+    type: str = "directional"
+    direction: tuple[float, float, float] | None = None
+    position: tuple[float, float, float] | None = None
+    color: Color | None = None
+    ambient: Color | None = None
+    diffuse: Color | None = None
+    specular: Color | None = None
+    attenuation: tuple[float, float, float] | None = None
+    cutoff: float | None = None
+    exponent: float | None = None
+
+    def to_light(self) -> Light:
+        """The phong Light (world space); ValueError from Light names the bad field."""
+        color = self.color[:3] if self.color is not None else (1.0, 1.0, 1.0)
+        kw = {k: getattr(self, k) for k in ("ambient", "diffuse", "specular")
+              if getattr(self, k) is not None}
+        att = self.attenuation or (1.0, 0.0, 0.0)
+        if self.type == "directional":
+            return Light.directional(self.direction or (1.0, 1.0, 2.0), color, **kw)
+        pos = self.position or (2.0, 2.0, 2.0)
+        if self.type == "point":
+            return Light.point(pos, color, att, **kw)
+        direction = self.direction or tuple(-p for p in pos)
+        return Light.spot(pos, direction, 30.0 if self.cutoff is None else self.cutoff,
+                          self.exponent or 0.0, color, att, **kw)
+
+    @classmethod
+    def from_light(cls, light: Light) -> LightSpec:
+        """The spec of a world-space Light (directional, point or spot)."""
+        p = np.asarray(light.position, dtype=np.float64)
+        common = dict(ambient=_tup(light.ambient), diffuse=_tup(light.diffuse),
+                      specular=_tup(light.specular))
+        if p[3] == 0.0:
+            return cls("directional", direction=_tup(p[:3]), **common)
+        att = (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation)
+        if light.spot_cutoff == 180.0:
+            return cls("point", position=_tup(p[:3] / p[3]), attenuation=_tup(att), **common)
+        return cls("spot", position=_tup(p[:3] / p[3]), direction=_tup(light.spot_direction),
+                   attenuation=_tup(att), cutoff=float(light.spot_cutoff),
+                   exponent=float(light.spot_exponent), **common)
+
+    def to_dict(self) -> dict:
+        return _clean({f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> LightSpec:
+        return cls(**{k: (v if k == "type" else float(v) if k in ("cutoff", "exponent")
+                          else _tup(v)) for k, v in d.items()})
+
+
+@dataclass(frozen=True)
+class CameraSpec:
+    """Perspective or orthographic; look-at (eye, target, up) or orbit angles; auto-fit.
+
+    Without ``eye``, the eye is at ``distance`` (default: fitted to the scene's bounding
+    sphere) from ``target`` (default: the scene's centre) at ``azimuth``/``elevation``
+    degrees (see :func:`phong.camera.orbit_direction`)."""
+
+    projection: str = "perspective"
+    fov: float = 40.0
+    eye: tuple[float, float, float] | None = None
+    target: tuple[float, float, float] | None = None
+    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    azimuth: float = 0.0
+    elevation: float = 19.29
+    distance: float | None = None
+
+    def camera(self, bounds, width: int, height: int):
+        """The phong.pipeline.Camera for a scene with these bounds, at this image size."""
+        from phong.camera import fit
+
+        return fit(bounds, width=width, height=height, fovy=self.fov, azimuth=self.azimuth,
+                   elevation=self.elevation, distance=self.distance, eye=self.eye,
+                   target=self.target, up=self.up, ortho=self.projection == "orthographic")
+
+    def to_dict(self) -> dict:
+        return _clean({f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> CameraSpec:
+        return cls(**{k: (v if k == "projection" else _tup(v) if isinstance(v, (list, tuple))
+                          else float(v)) for k, v in d.items()})
+
+
+@dataclass(frozen=True)
+class Object:
+    """One mesh in the scene: a primitive or a file, its transform and its material."""
+
+    mesh: str
+    name: str | None = None
+    detail: int | None = None
+    weld: bool | None = None
+    crease: float | None = None
+    translate: tuple[float, float, float] | None = None
+    rotate: tuple[float, float, float] | None = None  # degrees about x, then y, then z
+    scale: float | tuple[float, float, float] | None = None
+    matrix: tuple[tuple[float, ...], ...] | None = None
+    material: MaterialSpec = field(default_factory=MaterialSpec)
+
+    def model_matrix(self) -> np.ndarray:
+        """M = matrix · T · Rz · Ry · Rx · S (scale first, then rotations x, y, z, then translate)."""
+        M = np.eye(4) if self.matrix is None else np.asarray(self.matrix, dtype=np.float64)
+        if self.translate is not None:
+            M = M @ transforms.translate(self.translate)
+        if self.rotate is not None:
+            rx, ry, rz = self.rotate
+            M = M @ transforms.rotate(rz, 0, 0, 1) @ transforms.rotate(ry, 0, 1, 0) \
+                @ transforms.rotate(rx, 1, 0, 0)
+        if self.scale is not None:
+            M = M @ transforms.scale(self.scale)
+        return M
+
+    def to_dict(self) -> dict:
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "material"}
+        d = _clean(d)
+        if not self.material.is_empty():
+            d["material"] = self.material.to_dict()
+        return d
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> Object:
+        kw: dict[str, Any] = {}
+        for k, v in d.items():
+            if k == "material":
+                kw[k] = MaterialSpec.from_dict(v)
+            elif k in ("translate", "rotate"):
+                kw[k] = _tup(v)
+            elif k == "scale":
+                kw[k] = float(v) if isinstance(v, (int, float)) else _tup(v)
+            elif k == "matrix":
+                kw[k] = tuple(_tup(r) for r in v)
+            elif k == "crease":
+                kw[k] = float(v)
+            else:
+                kw[k] = v
+        return cls(**kw)
+
+
+@dataclass
+class Scene:
+    """A whole scene (see the module doc); ``render()`` gives a Frame."""
+
+    objects: list[Object]
+    lights: list[LightSpec] = field(default_factory=list)
+    light_model: LightModel = field(default_factory=lambda: LightModel(ambient=(0.2, 0.2, 0.2)))
+    camera: CameraSpec = field(default_factory=CameraSpec)
+    shading: str = "phong"
+    width: int = 512
+    height: int = 512
+    background: tuple[float, float, float, float] = (0.08, 0.08, 0.1, 1.0)
+    transparent: bool = False
+    antialias: int = 1
+    cull: str = "none"
+    normals: str = "angle"
+    base_dir: Path | None = field(default=None, compare=False, repr=False)
+
+    # -- serialisation -------------------------------------------------------
+
+    def to_dict(self) -> dict:
+        """The scene as the file holds it (validates against :data:`SCHEMA`)."""
+        lm = self.light_model
+        d: dict[str, Any] = {
+            "version": 1,
+            "size": [self.width, self.height],
+            "shading": self.shading,
+            "background": list(self.background),
+            "transparent": self.transparent,
+            "antialias": self.antialias,
+            "cull": self.cull,
+            "normals": self.normals,
+            "camera": self.camera.to_dict(),
+            "light_model": {"ambient": [float(x) for x in np.asarray(lm.ambient)],
+                            "local_viewer": bool(lm.local_viewer), "two_side": bool(lm.two_side),
+                            "separate_specular": bool(lm.separate_specular),
+                            "specular_model": lm.specular_model},
+            "lights": [lt.to_dict() for lt in self.lights],
+            "objects": [o.to_dict() for o in self.objects],
+        }
+        return d
+
+    @classmethod
+    def from_dict(cls, data: Mapping, source: str = "scene", base_dir: Path | None = None) -> Scene:
+        """A Scene from its dict form, validated first (SceneError names the key path)."""
+        validate(data, source)
+        d = dict(data)
+        kw: dict[str, Any] = {"base_dir": base_dir}
+        if "size" in d:
+            kw["width"], kw["height"] = (int(x) for x in d["size"])
+        for k in ("shading", "transparent", "antialias", "cull", "normals"):
+            if k in d:
+                kw[k] = d[k]
+        if "background" in d:
+            kw["background"] = _tup(d["background"])
+        if "camera" in d:
+            kw["camera"] = CameraSpec.from_dict(d["camera"])
+        if "light_model" in d:
+            lm = dict(d["light_model"])
+            if "ambient" in lm:
+                lm["ambient"] = _tup(lm["ambient"])
+            kw["light_model"] = dataclasses.replace(LightModel(ambient=(0.2, 0.2, 0.2)), **lm)
+        kw["lights"] = [LightSpec.from_dict(x) for x in d.get("lights", [])]
+        kw["objects"] = [Object.from_dict(x) for x in d["objects"]]
+        scene = cls(**kw)
+        for i, lt in enumerate(scene.lights):  # ranges the schema does not express
+            try:
+                lt.to_light()
+            except ValueError as e:
+                raise SceneError(f"{source}: lights[{i}]: {e}") from None
+        return scene
+
+    @classmethod
+    def load(cls, path: str | Path) -> Scene:
+        """Read a scene file: ``.toml`` or ``.json``."""
+        p = Path(path)
+        if not p.is_file():
+            raise FileNotFoundError(2, "scene file not found", str(p))
+        text = p.read_bytes()
+        try:
+            if p.suffix.lower() == ".json":
+                data = json.loads(text)
+            else:
+                try:
+                    import tomllib
+                except ModuleNotFoundError:  # Python 3.10
+                    import tomli as tomllib
+                data = tomllib.loads(text.decode("utf-8"))
+        except (ValueError, UnicodeDecodeError) as e:  # JSONDecodeError, TOMLDecodeError
+            raise SceneError(f"{p}: not valid {p.suffix.lstrip('.').upper() or 'TOML'}: {e}") from None
+        return cls.from_dict(data, str(p), p.parent)
+
+    def save(self, path: str | Path) -> Path:
+        """Write the scene as TOML (``.toml``) or JSON (``.json``), atomically."""
+        p = Path(path)
+        d = self.to_dict()
+        if p.suffix.lower() == ".json":
+            text = json.dumps(d, indent=2) + "\n"
+        else:
+            import tomli_w
+
+            text = tomli_w.dumps(d)
+        tmp = p.with_name(f".{p.name}.tmp")
+        tmp.write_text(text)
+        tmp.replace(p)
+        return p
+
+    # -- rendering ------------------------------------------------------------
+
+    def resolve(self, path: str) -> str:
+        if path in PRIMITIVES:
+            return path
+        p = Path(path)
+        if not p.is_absolute() and self.base_dir is not None:
+            p = self.base_dir / p
+        return str(p)
+
+    def parts(self):
+        """[compose.Part] of every object: loaded (cached per process), transformed, materials
+        resolved by the precedence rule."""
+        from phong.compose import Part
+
+        out = []
+        for obj in self.objects:
+            M = obj.model_matrix()
+            for mesh in load_object_parts(self.resolve(obj.mesh), obj.detail, bool(obj.weld),
+                                          obj.crease):
+                m = mesh if np.array_equal(M, np.eye(4)) else mesh.transformed(M)
+                out.append(Part(m, obj.material.apply(mesh.material)))
+        return out
+
+    def light_objects(self) -> list[Light]:
+        """The lights (world space); a scene without lights gets the CLI's default light,
+        or the lights of its glTF files when they have some."""
+        if self.lights:
+            return [lt.to_light() for lt in self.lights]
+        found = []
+        for obj in self.objects:
+            path = self.resolve(obj.mesh)
+            if path.lower().endswith((".gltf", ".glb")):
+                from phong import gltf
+
+                asset = gltf.load_cached(path)
+                M = obj.model_matrix()
+                found += [lt.transformed(M) for lt in asset.lights]
+        return found or [Light.directional((1.0, 1.0, 2.0))]
+
+    def bounds(self, parts=None) -> np.ndarray:
+        parts = self.parts() if parts is None else parts
+        b = np.stack([p.mesh.bounds for p in parts])
+        return np.stack([b[:, 0].min(axis=0), b[:, 1].max(axis=0)])
+
+    def render(self, terms: bool = False, antialias: int | None = None, renderer=None):
+        """Render to a phong Frame (antialiased frames: see phong.compose.downsample)."""
+        from phong.compose import render_parts
+
+        parts = self.parts()
+        camera = self.camera.camera(self.bounds(parts), self.width, self.height)
+        return render_parts(parts, self.light_objects(), camera=camera, width=self.width,
+                            height=self.height, shading=self.shading, light_model=self.light_model,
+                            background=self.background, cull=self.cull, normal_weights=self.normals,
+                            terms=terms, antialias=self.antialias if antialias is None else antialias,
+                            renderer=renderer)
+
+    def image(self, frame=None):
+        """The RGBA8 image as written: opaque unless ``transparent`` (see phong.output)."""
+        from phong.output import final_rgba8
+
+        frame = self.render() if frame is None else frame
+        return final_rgba8(frame, self.background, self.transparent)
+
+    # -- edits (batch sweeps) ------------------------------------------------------
+
+    def with_values(self, assignments: Mapping[str, Any]) -> Scene:
+        """A copy with dotted keys set in the dict form (``camera.azimuth``,
+        ``objects.0.material.shininess``, ``size``), validated again."""
+        d = copy.deepcopy(self.to_dict())
+        for key, value in assignments.items():
+            set_path(d, key, value)
+        return Scene.from_dict(d, "scene", self.base_dir)
+
+
+def set_path(d: dict, key: str, value: Any) -> None:
+    """Set ``d[a][b][0]...`` for the dotted ``key`` ``a.b.0``; list indices are integers."""
+    parts = key.split(".")
+    node: Any = d
+    for i, part in enumerate(parts):
+        last = i == len(parts) - 1
+        if isinstance(node, list):
+            try:
+                idx = int(part)
+                node[idx]  # noqa: B018 - raises IndexError
+            except (ValueError, IndexError):
+                raise SceneError(f"--set {key}: {'.'.join(parts[:i]) or 'scene'} is a list of "
+                                 f"{len(node)}; {part!r} is not an index in 0..{len(node) - 1}") from None
+            if last:
+                node[idx] = value
+            else:
+                node = node[idx]
+        elif isinstance(node, dict):
+            if last:
+                node[part] = value
+            else:
+                node = node.setdefault(part, {})
+        else:
+            raise SceneError(f"--set {key}: {'.'.join(parts[:i])} is a value, not a table")
+
+
+# ---------------------------------------------------------------------------
+# Mesh loading, cached per process (a batch worker loads each mesh once).
+
+_CACHE: dict[tuple, list] = {}
+
+
+def load_object_parts(name: str, detail: int | None = None, weld: bool = False,
+                      crease: float | None = None) -> list:
+    """The parts (Mesh list) of a primitive or a mesh file, cached by path, mtime and size."""
+    from phong import mesh as m
+
+    if name in PRIMITIVES:
+        key: tuple = (name, detail)
+    else:
+        p = Path(name)
+        if not p.exists():
+            raise FileNotFoundError(2, "mesh file not found (expected a primitive: "
+                                    + ", ".join(PRIMITIVES) + ", or a mesh file)", str(p))
+        st = p.stat()
+        key = (str(p.resolve()), st.st_mtime_ns, st.st_size, weld, crease)
+    if key not in _CACHE:
+        if name in PRIMITIVES:
+            parts = [primitive(name, detail)]
+            if weld or crease is not None:
+                parts = [m.weld(x, crease) for x in parts]
+        else:
+            parts = m.load_parts(name, weld=weld, crease=crease)
+        if len(_CACHE) > 64:
+            _CACHE.clear()
+        _CACHE[key] = parts
+    return _CACHE[key]
+
+
+def primitive(name: str, detail: int | None = None):
+    """A named primitive at the CLI's tessellation (``detail``)."""
+    from phong import mesh as m
+
+    if name == "sphere":
+        return m.uv_sphere(slices=detail or 48, stacks=max(2, (detail or 48) // 2))
+    if name == "icosphere":
+        return m.icosphere(subdivisions=detail if detail is not None else 3)
+    if name == "torus":
+        return m.torus(rings=detail or 48, sides=max(3, (detail or 48) // 2))
+    if name == "cylinder":
+        return m.cylinder(slices=detail or 48)
+    if name == "plane":
+        return m.plane(divisions=detail or 16)
+    if name == "cube":
+        return m.cube()
+    raise ValueError(f"mesh must be one of {', '.join(PRIMITIVES)} or a mesh file; got {name!r}")
+
+
+def _finite(x) -> bool:
+    return isinstance(x, (int, float)) and math.isfinite(x)
