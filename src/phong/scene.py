@@ -464,8 +464,14 @@ class Scene:
 
     def save(self, path: str | Path) -> Path:
         """Write the scene as TOML (``.toml``) or JSON (``.json``), atomically."""
+        import os
+
         p = Path(path)
         d = self.to_dict()
+        for obj in d["objects"]:  # relative mesh paths stay valid from the new file's folder
+            if obj["mesh"] not in PRIMITIVES and not Path(obj["mesh"]).is_absolute():
+                target = Path(self.resolve(obj["mesh"])).resolve()
+                obj["mesh"] = os.path.relpath(target, p.resolve().parent)
         if p.suffix.lower() == ".json":
             text = json.dumps(d, indent=2) + "\n"
         else:
