@@ -29,7 +29,7 @@ import numpy as np
 from phong import transforms
 from phong.lighting import MAX_SHININESS, Light, LightModel, Material
 
-__all__ = ["Scene", "Object", "MaterialSpec", "LightSpec", "CameraSpec", "SCHEMA",
+__all__ = ["Scene", "Object", "MaterialSpec", "LightSpec", "LightModelSpec", "CameraSpec", "SCHEMA",
            "SceneError", "DEFAULT_MATERIAL", "PRIMITIVES", "load_object_parts"]
 
 PRIMITIVES = ("sphere", "icosphere", "cube", "torus", "plane", "cylinder")
@@ -283,6 +283,33 @@ class LightSpec:
 
 
 @dataclass(frozen=True)
+class LightModelSpec:
+    """glLightModel's state (GL 2.1 §2.14.1) plus the specular model, as the file writes it."""
+
+    ambient: Color = (0.2, 0.2, 0.2, 1.0)
+    local_viewer: bool = False
+    two_side: bool = False
+    separate_specular: bool = False
+    specular_model: str = "blinn"
+
+    def to_light_model(self) -> LightModel:
+        return LightModel(ambient=self.ambient, local_viewer=self.local_viewer,
+                          two_side=self.two_side, separate_specular=self.separate_specular,
+                          specular_model=self.specular_model)
+
+    def to_dict(self) -> dict:
+        return _clean({f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> LightModelSpec:
+        kw = dict(d)
+        if "ambient" in kw:
+            a = _tup(kw["ambient"])
+            kw["ambient"] = a if len(a) == 4 else (*a, 1.0)
+        return cls(**kw)
+
+
+@dataclass(frozen=True)
 class CameraSpec:
     """Perspective or orthographic; look-at (eye, target, up) or orbit angles; auto-fit.
 
@@ -376,7 +403,7 @@ class Scene:
 
     objects: list[Object]
     lights: list[LightSpec] = field(default_factory=list)
-    light_model: LightModel = field(default_factory=lambda: LightModel(ambient=(0.2, 0.2, 0.2)))
+    light_model: LightModelSpec = field(default_factory=LightModelSpec)
     camera: CameraSpec = field(default_factory=CameraSpec)
     shading: str = "phong"
     width: int = 512
@@ -392,7 +419,6 @@ class Scene:
 
     def to_dict(self) -> dict:
         """The scene as the file holds it (validates against :data:`SCHEMA`)."""
-        lm = self.light_model
         d: dict[str, Any] = {
             "version": 1,
             "size": [self.width, self.height],
@@ -403,10 +429,7 @@ class Scene:
             "cull": self.cull,
             "normals": self.normals,
             "camera": self.camera.to_dict(),
-            "light_model": {"ambient": [float(x) for x in np.asarray(lm.ambient)],
-                            "local_viewer": bool(lm.local_viewer), "two_side": bool(lm.two_side),
-                            "separate_specular": bool(lm.separate_specular),
-                            "specular_model": lm.specular_model},
+            "light_model": self.light_model.to_dict(),
             "lights": [lt.to_dict() for lt in self.lights],
             "objects": [o.to_dict() for o in self.objects],
         }
@@ -428,10 +451,7 @@ class Scene:
         if "camera" in d:
             kw["camera"] = CameraSpec.from_dict(d["camera"])
         if "light_model" in d:
-            lm = dict(d["light_model"])
-            if "ambient" in lm:
-                lm["ambient"] = _tup(lm["ambient"])
-            kw["light_model"] = dataclasses.replace(LightModel(ambient=(0.2, 0.2, 0.2)), **lm)
+            kw["light_model"] = LightModelSpec.from_dict(d["light_model"])
         kw["lights"] = [LightSpec.from_dict(x) for x in d.get("lights", [])]
         kw["objects"] = [Object.from_dict(x) for x in d["objects"]]
         scene = cls(**kw)
@@ -535,7 +555,8 @@ class Scene:
         parts = self.parts()
         camera = self.camera.camera(self.bounds(parts), self.width, self.height)
         return render_parts(parts, self.light_objects(), camera=camera, width=self.width,
-                            height=self.height, shading=self.shading, light_model=self.light_model,
+                            height=self.height, shading=self.shading,
+                            light_model=self.light_model.to_light_model(),
                             background=self.background, cull=self.cull, normal_weights=self.normals,
                             terms=terms, antialias=self.antialias if antialias is None else antialias,
                             renderer=renderer)

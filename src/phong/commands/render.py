@@ -244,7 +244,7 @@ def build_scene(args):
             scene.antialias = _antialias(args.antialias)
         return scene
 
-    from phong.lighting import LightModel
+    from phong.scene import LightModelSpec
 
     width, height = parse_size(_default(args, "size"), square_ok=True)
     if args.mesh not in PRIMITIVES and not Path(args.mesh).exists():
@@ -265,10 +265,12 @@ def build_scene(args):
             specular=_floats(args.specular, 3, "--specular") if args.specular else None,
             emission=_floats(args.emission, 3, "--emission") if args.emission else None,
             shininess=args.shininess)
-        model = LightModel(ambient=_floats(_default(args, "global_ambient"), 3, "--global-ambient"),
-                           local_viewer=bool(args.local_viewer), two_side=bool(args.two_side),
-                           separate_specular=bool(args.separate_specular),
-                           specular_model=_default(args, "specular_model"))
+        ambient = _floats(_default(args, "global_ambient"), 3, "--global-ambient")
+        model = LightModelSpec(ambient=(*ambient, 1.0),
+                               local_viewer=bool(args.local_viewer), two_side=bool(args.two_side),
+                               separate_specular=bool(args.separate_specular),
+                               specular_model=_default(args, "specular_model"))
+        model.to_light_model()  # checks the ranges
     except ValueError as e:
         raise UsageError(str(e)) from None
     fov = _default(args, "fov")
