@@ -313,6 +313,11 @@ def run(jobs: Sequence[Job], out: str | Path, *, scheduler: str | None = None, c
     ordered = [records[j.output] for j in jobs if j.output in records]
     from phong.output import write_bytes_atomic
 
+    # a worker killed while writing leaves its temporary file (never a frame): remove them
+    for j in jobs:
+        p = out / j.output
+        for tmp in p.parent.glob(f".{p.name}.*.tmp"):
+            tmp.unlink(missing_ok=True)
     write_bytes_atomic(manifest, "".join(json.dumps(r) + "\n" for r in ordered).encode())
     if sheet and ordered:
         contact_sheet(out, ordered)
