@@ -48,7 +48,8 @@ def orbit_direction(azimuth: float, elevation: float, up=(0.0, 1.0, 0.0)) -> np.
 def fit(mesh_or_bounds, *, width: int = 1, height: int = 1, fovy: float = 40.0,
         azimuth: float = 0.0, elevation: float = 19.29, distance: float | None = None,
         eye: Sequence[float] | None = None, target: Sequence[float] | None = None,
-        up: Sequence[float] = (0.0, 1.0, 0.0), ortho: bool = False, margin: float = 1.05):
+        up: Sequence[float] = (0.0, 1.0, 0.0), ortho: bool = False, margin: float = 1.05,
+        ortho_height: float | None = None):
     """A :class:`phong.pipeline.Camera` that frames a mesh (or bounds (2, 3)) whole.
 
     The eye is at ``eye``, else at ``distance`` (default: the bounding sphere fills the
@@ -103,7 +104,7 @@ def fit(mesh_or_bounds, *, width: int = 1, height: int = 1, fovy: float = 40.0,
     view = transforms.look_at(e, tgt, look_up)
     if not ortho:
         return Camera(view=view, fovy=fovy, near=near, far=far)
-    hh = radius * margin * max(1.0, 1.0 / aspect)
+    hh = ortho_height if ortho_height is not None else radius * margin * max(1.0, 1.0 / aspect)
     hw = hh * aspect
     return Camera(view=view, projection=transforms.ortho(-hw, hw, -hh, hh, near, far),
                   fovy=fovy, near=near, far=far)

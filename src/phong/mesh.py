@@ -354,7 +354,7 @@ def load_parts(path: str | Path, *, weld: bool = False,
     if suffix in (".gltf", ".glb"):
         from phong import gltf
 
-        parts = list(gltf.load(p).parts)
+        parts = list(gltf.load_cached(p).parts)
     else:
         if suffix == ".obj":
             check_obj(p)

@@ -135,6 +135,8 @@ SCHEMA: dict[str, Any] = {
                 "azimuth": {"type": "number"},
                 "elevation": {"type": "number", "minimum": -90, "maximum": 90},
                 "distance": {"type": "number", "exclusiveMinimum": 0},
+                "ortho_height": {"type": "number", "exclusiveMinimum": 0,
+                                 "description": "half-height of an orthographic view"},
             },
         },
     },
@@ -325,6 +327,7 @@ class CameraSpec:
     azimuth: float = 0.0
     elevation: float = 19.29
     distance: float | None = None
+    ortho_height: float | None = None  # half-height of an orthographic view (default: fitted)
 
     def camera(self, bounds, width: int, height: int):
         """The phong.pipeline.Camera for a scene with these bounds, at this image size."""
@@ -332,7 +335,8 @@ class CameraSpec:
 
         return fit(bounds, width=width, height=height, fovy=self.fov, azimuth=self.azimuth,
                    elevation=self.elevation, distance=self.distance, eye=self.eye,
-                   target=self.target, up=self.up, ortho=self.projection == "orthographic")
+                   target=self.target, up=self.up, ortho=self.projection == "orthographic",
+                   ortho_height=self.ortho_height)
 
     def to_dict(self) -> dict:
         return _clean({f.name: getattr(self, f.name) for f in dataclasses.fields(self)})

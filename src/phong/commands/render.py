@@ -329,7 +329,24 @@ def build_scene(args):
                   background=tuple(background), transparent=bool(getattr(args, "transparent", False)),
                   antialias=_antialias(_default(args, "antialias")), cull=_default(args, "cull"),
                   normals=_default(args, "normals"))
+    camera_opts = ("eye", "target", "up", "azimuth", "elevation", "distance", "ortho", "fov")
+    if args.mesh.lower().endswith((".gltf", ".glb")) and not _given(args, camera_opts):
+        scene.camera = gltf_camera(args.mesh, scene.camera)
     return scene
+
+
+def gltf_camera(path: str, default):
+    """The glTF's first camera as a CameraSpec (``default`` when the file has none)."""
+    from phong import gltf
+    from phong.scene import CameraSpec
+
+    cams = gltf.load_cached(path).cameras
+    if not cams:
+        return default
+    c = cams[0]
+    target = tuple(float(e + f) for e, f in zip(c.eye, c.forward, strict=True))
+    return CameraSpec(projection=c.projection, fov=c.fovy, eye=c.eye, target=target, up=c.up,
+                      ortho_height=c.ymag)
 
 
 def _antialias(n: int) -> int:
