@@ -29,6 +29,7 @@ test: $(VENV)/.installed mesa
 
 bench: $(VENV)/.installed mesa
 	$(PY) benchmarks/bench.py $(BENCH_ARGS)
+	$(PY) benchmarks/bench_batch.py
 
 figures: $(VENV)/.installed
 	$(VENV)/bin/phong figures --out figures

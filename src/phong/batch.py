@@ -92,6 +92,9 @@ def _absolute(scene: Scene) -> dict:
 
 
 def _job(output: str, params: dict, scene_dict: dict) -> Job:
+    from phong.scene import validate
+
+    validate(scene_dict, output)
     inputs = {}
     for obj in scene_dict["objects"]:
         m = obj["mesh"]
@@ -201,14 +204,14 @@ def render_job(job: Job, out_dir: str) -> dict:
     rec = {"output": job.output, "params": job.params, "status": "ok", "error": None,
            "sha256": None, "seconds": None, "key": job.key}
     try:
-        scene = Scene.from_dict(job.scene, job.output)
+        scene = Scene.from_dict(job.scene, job.output, check=False)  # validated by the client
         size = (scene.width * scene.antialias, scene.height * scene.antialias)
         if size not in _RENDERERS:
             if len(_RENDERERS) > 4:
                 _RENDERERS.clear()
             _RENDERERS[size] = Renderer(*size)
         frame = scene.render(renderer=_RENDERERS[size] if scene.antialias == 1 else None)
-        data = encode(scene.image(frame), "PNG")
+        data = encode(scene.image(frame), "PNG", compress_level=1)
         path = Path(out_dir) / job.output
         path.parent.mkdir(parents=True, exist_ok=True)
         write_bytes_atomic(path, data)
@@ -217,6 +220,11 @@ def render_job(job: Job, out_dir: str) -> dict:
         rec["status"], rec["error"] = "error", _one_line(e)
     rec["seconds"] = round(time.perf_counter() - t0, 6)
     return rec
+
+
+def render_jobs(jobs: Sequence[Job], out_dir: str) -> list[dict]:
+    """:func:`render_job` for a few jobs in one task (less scheduling per frame)."""
+    return [render_job(j, out_dir) for j in jobs]
 
 
 # ---------------------------------------------------------------------------
@@ -286,22 +294,28 @@ def run(jobs: Sequence[Job], out: str | Path, *, scheduler: str | None = None, c
             bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="frame",
                        file=sys.stderr, desc="phong batch")
         try:
-            futures = client.map(render_job, todo, out_dir=str(out.resolve()), pure=False)
-            index = {f.key: j for f, j in zip(futures, todo, strict=True)}
+            # a few frames per task when there are many per worker: Dask's per-task cost
+            # (scheduling, messages) is then shared; a lost task is rescheduled whole
+            nworkers = max(1, len(client.scheduler_info().get("workers", {})))
+            k = max(1, min(4, len(todo) // (8 * nworkers)))
+            chunks = [todo[i:i + k] for i in range(0, len(todo), k)]
+            futures = client.map(render_jobs, chunks, out_dir=str(out.resolve()), pure=False)
+            index = {f.key: c for f, c in zip(futures, chunks, strict=True)}
             with open(manifest, "a") as log:
                 for fut in as_completed(futures):
-                    job = index[fut.key]
+                    chunk = index[fut.key]
                     try:
-                        rec = fut.result()
+                        recs = fut.result()
                     except Exception as e:  # e.g. KilledWorker after repeated deaths
-                        rec = {"output": job.output, "params": job.params, "status": "error",
-                               "error": _one_line(e), "sha256": None, "seconds": None,
-                               "key": job.key}
-                    records[job.output] = rec
-                    log.write(json.dumps(rec) + "\n")
+                        recs = [{"output": job.output, "params": job.params, "status": "error",
+                                 "error": _one_line(e), "sha256": None, "seconds": None,
+                                 "key": job.key} for job in chunk]
+                    for rec in recs:
+                        records[rec["output"]] = rec
+                        log.write(json.dumps(rec) + "\n")
                     log.flush()
                     if bar is not None:
-                        bar.update(1)
+                        bar.update(len(recs))
         finally:
             if bar is not None:
                 bar.close()

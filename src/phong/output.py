@@ -79,28 +79,34 @@ def term_rgba8(frame: Frame, name: str, background, transparent: bool = False) -
     return to_rgba8(np.concatenate([rgb, alpha[..., None]], axis=-1))
 
 
-def encode(rgba8: np.ndarray, fmt: str) -> bytes:
-    """The image as bytes of a Pillow format (JPEG: alpha dropped)."""
+def encode(rgba8: np.ndarray, fmt: str, compress_level: int = 6) -> bytes:
+    """The image as bytes of a Pillow format (JPEG: alpha dropped); ``compress_level``: PNG's
+    zlib level (batch frames use 1: lossless still, about 2.5× faster to write)."""
     from PIL import Image
 
     im = Image.fromarray(np.ascontiguousarray(rgba8), "RGBA")
     if fmt == "JPEG":
         im = im.convert("RGB")
     buf = io.BytesIO()
-    im.save(buf, format=fmt, **({"quality": 95} if fmt == "JPEG" else {}))
+    opts = {"quality": 95} if fmt == "JPEG" else {"compress_level": compress_level} \
+        if fmt == "PNG" else {}
+    im.save(buf, format=fmt, **opts)
     return buf.getvalue()
 
 
-def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
-    """Write ``data`` to a temporary file beside ``path``, fsync it, then rename it over
-    ``path``: a reader sees the old file or the whole new one, never half of one."""
+def write_bytes_atomic(path: str | Path, data: bytes, durable: bool = False) -> Path:
+    """Write ``data`` to a temporary file beside ``path``, then rename it over ``path``: a
+    reader (or a rerun after a killed process) sees the old file or the whole new one,
+    never half of one. ``durable``: fsync before the rename too (survives a power cut;
+    costs 5–20 ms here)."""
     p = Path(path)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
     try:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
+            if durable:
+                fh.flush()
+                os.fsync(fh.fileno())
         os.replace(tmp, p)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

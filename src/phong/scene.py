@@ -440,9 +440,12 @@ class Scene:
         return d
 
     @classmethod
-    def from_dict(cls, data: Mapping, source: str = "scene", base_dir: Path | None = None) -> Scene:
-        """A Scene from its dict form, validated first (SceneError names the key path)."""
-        validate(data, source)
+    def from_dict(cls, data: Mapping, source: str = "scene", base_dir: Path | None = None,
+                  *, check: bool = True) -> Scene:
+        """A Scene from its dict form, validated first (SceneError names the key path);
+        ``check=False`` skips the schema (for dicts validated before, as batch jobs are)."""
+        if check:
+            validate(data, source)
         d = dict(data)
         kw: dict[str, Any] = {"base_dir": base_dir}
         if "size" in d:
