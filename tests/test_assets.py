@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 import trimesh
 
-from phong.camera import fit
 from phong.cli import main
 from phong.compose import Part, render_parts
 from phong.lighting import Light, LightModel, Material
 from phong.mesh import Mesh, MeshFileError, load, load_parts, uv_sphere, weld
-from phong.pipeline import Renderer
+from phong.pipeline import Camera, Renderer
+
+fit = Camera.fit
 
 MTL = "newmtl red\nKd 1 0 0\nnewmtl green\nKd 0 1 0\nnewmtl blue\nKd 0 0 1\n"
 # three unit squares side by side in x, one material each

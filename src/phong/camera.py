@@ -10,7 +10,7 @@ import numpy as np
 
 from phong import transforms
 
-__all__ = ["fit", "orbit_direction", "bounding_sphere"]
+__all__ = ["fit_view", "orbit_direction", "bounding_sphere"]
 
 
 def bounding_sphere(bounds) -> tuple[np.ndarray, float]:
@@ -45,12 +45,14 @@ def orbit_direction(azimuth: float, elevation: float, up=(0.0, 1.0, 0.0)) -> np.
     return math.cos(el) * (math.cos(az) * front + math.sin(az) * right) + math.sin(el) * u
 
 
-def fit(mesh_or_bounds, *, width: int = 1, height: int = 1, fovy: float = 40.0,
+def fit_view(mesh_or_bounds, *, width: int = 1, height: int = 1, fovy: float = 40.0,
         azimuth: float = 0.0, elevation: float = 19.29, distance: float | None = None,
         eye: Sequence[float] | None = None, target: Sequence[float] | None = None,
         up: Sequence[float] = (0.0, 1.0, 0.0), ortho: bool = False, margin: float = 1.05,
-        ortho_height: float | None = None):
-    """A :class:`phong.pipeline.Camera` that frames a mesh (or bounds (2, 3)) whole.
+        ortho_height: float | None = None) -> dict:
+    """The Camera fields (view, projection, fovy, near, far) that frame a mesh (or bounds
+    (2, 3)) whole: ``Camera.fit`` is ``Camera(**fit_view(...))`` (this module does not
+    import the pipeline).
 
     The eye is at ``eye``, else at ``distance`` (default: the bounding sphere fills the
     narrower side of the image, × ``margin``) from ``target`` (default: the box centre)
@@ -59,8 +61,6 @@ def fit(mesh_or_bounds, *, width: int = 1, height: int = 1, fovy: float = 40.0,
     for its aspect. When the view direction is parallel to ``up`` (a top view with the
     default up), the image's up becomes the orbit's horizontal front direction, reversed.
     """
-    from phong.pipeline import Camera
-
     bounds = getattr(mesh_or_bounds, "bounds", mesh_or_bounds)
     centre, radius = bounding_sphere(bounds)
     if not 1.0 <= fovy <= 170.0:
@@ -103,8 +103,8 @@ def fit(mesh_or_bounds, *, width: int = 1, height: int = 1, fovy: float = 40.0,
     far = dist + 2.0 * reach
     view = transforms.look_at(e, tgt, look_up)
     if not ortho:
-        return Camera(view=view, fovy=fovy, near=near, far=far)
+        return dict(view=view, projection=None, fovy=fovy, near=near, far=far)
     hh = ortho_height if ortho_height is not None else radius * margin * max(1.0, 1.0 / aspect)
     hw = hh * aspect
-    return Camera(view=view, projection=transforms.ortho(-hw, hw, -hh, hh, near, far),
-                  fovy=fovy, near=near, far=far)
+    return dict(view=view, projection=transforms.ortho(-hw, hw, -hh, hh, near, far),
+                fovy=fovy, near=near, far=far)

@@ -128,10 +128,11 @@ class Camera:
 
     @classmethod
     def fit(cls, mesh, **kw) -> Camera:
-        """A camera framing ``mesh`` whole (orbit angles, up, ortho: see :func:`phong.camera.fit`)."""
-        from phong.camera import fit
+        """A camera framing ``mesh`` (or bounds (2, 3)) whole: orbit angles, up, ortho, size
+        (see :func:`phong.camera.fit_view`)."""
+        from phong.camera import fit_view
 
-        return fit(mesh, **kw)
+        return cls(**fit_view(mesh, **kw))
 
     def projection_for(self, width: int, height: int) -> np.ndarray:
         if self.projection is not None:

@@ -331,9 +331,9 @@ class CameraSpec:
 
     def camera(self, bounds, width: int, height: int):
         """The phong.pipeline.Camera for a scene with these bounds, at this image size."""
-        from phong.camera import fit
+        from phong.pipeline import Camera
 
-        return fit(bounds, width=width, height=height, fovy=self.fov, azimuth=self.azimuth,
+        return Camera.fit(bounds, width=width, height=height, fovy=self.fov, azimuth=self.azimuth,
                    elevation=self.elevation, distance=self.distance, eye=self.eye,
                    target=self.target, up=self.up, ortho=self.projection == "orthographic",
                    ortho_height=self.ortho_height)

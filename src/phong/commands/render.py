@@ -138,10 +138,10 @@ class Scene:
 
 def auto_camera(mesh, width: int, height: int, fovy: float, eye=None, target=None, up=(0, 1, 0)):
     """A camera framing the mesh's bounding sphere from the front, slightly above
-    (phong.camera.fit at azimuth 0, elevation 19.29°: the direction (0, 0.35, 1))."""
-    from phong.camera import fit
+    (Camera.fit at azimuth 0, elevation 19.29°: the direction (0, 0.35, 1))."""
+    from phong.pipeline import Camera
 
-    return fit(mesh, width=width, height=height, fovy=fovy, eye=eye, target=target, up=up,
+    return Camera.fit(mesh, width=width, height=height, fovy=fovy, eye=eye, target=target, up=up,
                elevation=math.degrees(math.atan(0.35)))
 
 
