@@ -202,3 +202,28 @@ def test_weld_is_smooth_under_phong_shading(tmp_path):
         return np.abs(np.diff(inner, 2, axis=1)).max()  # second differences: kinks at edges
 
     assert roughness(smooth) < 0.5 * roughness(faceted)
+
+
+PLY_HEAD = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n")
+
+
+@pytest.mark.parametrize("body, where", [
+    ("0 0 0\n1 0\n0 1 0\n3 0 1 2\n", ":11: vertex 1 has 2 values"),
+    ("0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", ":13: face 0 refers to vertex 7, but the file has 3 vertices"),
+    ("0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n", ":12: vertex 2: values must be numbers"),
+    ("0 0 0\n1 0 0\n", ": the file ends before vertex 2"),
+])
+def test_malformed_ascii_ply_names_line_and_element(tmp_path, body, where):
+    p = tmp_path / "bad.ply"
+    p.write_text(PLY_HEAD + body)
+    with pytest.raises(MeshFileError, match=f"{p}{where}"):
+        load(p)
+
+
+def test_truncated_binary_stl_names_the_triangle(tmp_path):
+    trimesh.creation.box().export(tmp_path / "box.stl")
+    data = (tmp_path / "box.stl").read_bytes()
+    (tmp_path / "cut.stl").write_bytes(data[:84 + 50 * 5 + 20])
+    with pytest.raises(MeshFileError, match="declares 12 triangles .*truncated at triangle 5"):
+        load(tmp_path / "cut.stl")

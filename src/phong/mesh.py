@@ -340,6 +340,92 @@ def check_obj(path: Path) -> None:
                                 f"(indices 1..{n} or -{n}..-1)")
 
 
+def check_ply(path: Path) -> None:
+    """Check an ASCII PLY's data against its header: MeshFileError at the first bad line
+    (1-based), naming the element and its 0-based index (a short or non-numeric row, a
+    face index outside the vertices). Binary PLY is left to trimesh."""
+    with open(path, "rb") as fh:
+        lines = fh.read().split(b"\n")
+    if not lines or lines[0].strip() != b"ply":
+        return
+    elements: list[list] = []  # [name, count, [(kind, list?)]]
+    lineno, fmt = 0, None
+    for lineno, raw in enumerate(lines[1:], 2):
+        w = raw.decode("latin-1").split()
+        if not w or w[0] in ("comment", "obj_info"):
+            continue
+        if w[0] == "format":
+            fmt = w[1] if len(w) > 1 else None
+        elif w[0] == "element" and len(w) == 3:
+            try:
+                elements.append([w[1], int(w[2]), []])
+            except ValueError:
+                raise MeshFileError(f"{path}:{lineno}: element count must be an integer; "
+                                    f"got {w[2]!r}") from None
+        elif w[0] == "property" and elements:
+            elements[-1][2].append((w[-1], w[1] == "list"))
+        elif w[0] == "end_header":
+            break
+    else:
+        raise MeshFileError(f"{path}: the PLY header has no end_header line")
+    if fmt != "ascii":
+        return
+    n_vertices = next((e[1] for e in elements if e[0] == "vertex"), 0)
+    body = [(i, ln) for i, ln in enumerate(lines[lineno:], lineno + 1) if ln.strip()]
+    pos = 0
+    for name, count, props in elements:
+        for k in range(count):
+            if pos >= len(body):
+                raise MeshFileError(f"{path}: the file ends before {name} {k} "
+                                    f"(the header declares {count} {name} elements)")
+            ln, raw = body[pos]
+            pos += 1
+            try:
+                vals = [float(x) for x in raw.split()]
+            except ValueError:
+                raise MeshFileError(f"{path}:{ln}: {name} {k}: values must be numbers; "
+                                    f"got {raw.decode('latin-1').strip()!r}") from None
+            need, j = 0, 0
+            for pname, is_list in props:
+                if j >= len(vals):
+                    need = -1
+                    break
+                if is_list:
+                    n = int(vals[j])
+                    items = vals[j + 1:j + 1 + n]
+                    if len(items) < n:
+                        need = -1
+                        break
+                    if name == "face" and pname in ("vertex_indices", "vertex_index"):
+                        bad = [int(x) for x in items if not 0 <= x < n_vertices]
+                        if bad:
+                            raise MeshFileError(
+                                f"{path}:{ln}: face {k} refers to vertex {bad[0]}, but the file "
+                                f"has {n_vertices} vertices (0..{n_vertices - 1})")
+                    j += 1 + n
+                else:
+                    j += 1
+            if need < 0:
+                raise MeshFileError(f"{path}:{ln}: {name} {k} has {len(vals)} values; its "
+                                    f"properties ({', '.join(p for p, _ in props)}) need more")
+
+
+def check_stl(path: Path) -> None:
+    """A binary STL's size must match its triangle count (84 + 50·n bytes)."""
+    size = path.stat().st_size
+    with open(path, "rb") as fh:
+        head = fh.read(84)
+    if head[:5].lower() == b"solid" and b"facet" in open(path, "rb").read(4096).lower():
+        return  # ASCII STL: trimesh's parser
+    if size < 84:
+        raise MeshFileError(f"{path}: a binary STL needs an 84-byte header; the file has {size} bytes")
+    n = int.from_bytes(head[80:84], "little")
+    if size < 84 + 50 * n:
+        raise MeshFileError(f"{path}: the header declares {n} triangles ({84 + 50 * n} bytes); the "
+                            f"file has {size} bytes, which hold {(size - 84) // 50} "
+                            f"(truncated at triangle {(size - 84) // 50})")
+
+
 def load_parts(path: str | Path, *, weld: bool = False,
                crease: float | None = None) -> list[Mesh]:
     """Load a mesh file as its parts, each with its own material and vertex colours.
@@ -358,6 +444,10 @@ def load_parts(path: str | Path, *, weld: bool = False,
     else:
         if suffix == ".obj":
             check_obj(p)
+        elif suffix == ".ply":
+            check_ply(p)
+        elif suffix == ".stl":
+            check_stl(p)
         import trimesh
 
         try:
