@@ -227,3 +227,15 @@ def test_truncated_binary_stl_names_the_triangle(tmp_path):
     (tmp_path / "cut.stl").write_bytes(data[:84 + 50 * 5 + 20])
     with pytest.raises(MeshFileError, match="declares 12 triangles .*truncated at triangle 5"):
         load(tmp_path / "cut.stl")
+
+
+def test_an_explicit_colour_replaces_vertex_colours(tmp_path):
+    from phong.scene import MaterialSpec, Object, Scene
+
+    ply = tmp_path / "c.ply"
+    ply.write_text(PLY_HEAD.replace("property float z\n", "property float z\nproperty uchar red\n"
+                                    "property uchar green\nproperty uchar blue\n")
+                   + "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n")
+    assert Scene(objects=[Object(str(ply))]).parts()[0].mesh.colors is not None
+    (part,) = Scene(objects=[Object(str(ply), material=MaterialSpec(color=(1, 1, 0)))]).parts()
+    assert part.mesh.colors is None and tuple(part.material.diffuse[:3]) == (1, 1, 0)

@@ -531,6 +531,9 @@ class Scene:
             for mesh in load_object_parts(self.resolve(obj.mesh), obj.detail, bool(obj.weld),
                                           obj.crease):
                 m = mesh if np.array_equal(M, np.eye(4)) else mesh.transformed(M)
+                if m.colors is not None and (obj.material.color is not None
+                                             or obj.material.diffuse is not None):
+                    m = dataclasses.replace(m, colors=None)  # an explicit colour wins
                 out.append(Part(m, obj.material.apply(mesh.material)))
         return out
 
