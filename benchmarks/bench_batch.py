@@ -9,7 +9,8 @@ atomic write, the record back to the client), on a cluster whose workers have al
 rendered one frame each (cluster start and kernel loading are not timed: a worker pays
 them once per batch). The overhead row is (1-worker seconds per frame) − (the same
 frame rendered in this process: Scene.render + Scene.image, median), i.e. what batch
-adds per frame: Dask, PNG encoding, writing, the manifest.
+adds per frame: Dask, PNG encoding, writing, the manifest; the next row is the part of it
+inside the worker's task (its recorded seconds, median, minus the same render).
 """
 
 from __future__ import annotations
@@ -51,7 +52,7 @@ def main(argv=None) -> int:
         s.image(s.render(renderer=r))
         render_ms.append((time.perf_counter() - t0) * 1e3)
     render = statistics.median(render_ms)
-    fps = {}
+    fps, worker_ms = {}, {}
     for workers in (1, 2):
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None, env={"PHONG_THREADS": "1"})
@@ -67,6 +68,8 @@ def main(argv=None) -> int:
                                     sheet=False)
                     runs.append(time.perf_counter() - t0)
                     assert res.ok and res.rendered == args.frames
+                    worker_ms.setdefault(workers, []).extend(
+                        1e3 * r["seconds"] for r in res.records)
             fps[workers] = args.frames / statistics.median(runs)
             print(f"  {workers} worker(s): {fps[workers]:.1f} frames/s "
                   f"(runs {', '.join(f'{x:.2f}' for x in runs)} s)", file=sys.stderr)
@@ -74,6 +77,7 @@ def main(argv=None) -> int:
             client.close()
             cluster.close()
     overhead = 1e3 / fps[1] - render
+    on_worker = statistics.median(worker_ms[1]) - render
     cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo")
                 if ln.startswith("model name")), "?")
     text = "\n".join([
@@ -90,7 +94,8 @@ def main(argv=None) -> int:
         f"| turntable {args.size}², 2 workers | {fps[2]:.1f} frames/s |",
         f"| 2 workers / 1 worker | {fps[2] / fps[1]:.2f}× |",
         f"| one frame in-process (Scene.render + image) | {render:.1f} ms |",
-        f"| per-frame overhead beyond the render (1 worker) | {overhead:.1f} ms |",
+        f"| per-frame overhead beyond the render (1 worker, end to end) | {overhead:.1f} ms |",
+        f"| of which in the worker's task (scene from dict, PNG encode, write) | {on_worker:.1f} ms |",
         "",
     ])
     print(text)
