@@ -131,6 +131,7 @@ def test_cli_uses_the_files_lights_and_camera(gltf_file, tmp_path, capsys):
     assert main(["render", str(gltf_file), "--size", "48x48", "--eye", "0,0,6", "--target", "0,0,5",
                  "--fov", str(math.degrees(0.6)), "-o", str(b)]) == 0
     np.testing.assert_array_equal(np.asarray(Image.open(a)), np.asarray(Image.open(b)))
+    assert "warning: " in capsys.readouterr().err  # the point light's range, said, not ignored
     # only the file's lights: a blue sun (plus a white bulb and spot) — with --light the quad changes
     c = tmp_path / "c.png"
     assert main(["render", str(gltf_file), "--size", "48x48", "--light", "directional:dir=0,0,1",

@@ -368,6 +368,13 @@ def run(args) -> int:
         scene.transparent = True
     frame = scene.render(terms=args.terms)
     say = (lambda m: print(m, file=sys.stderr)) if args.output == "-" else print
+    for obj in scene.objects:  # what GL's fixed function cannot express, said once
+        path = scene.resolve(obj.mesh)
+        if path.lower().endswith((".gltf", ".glb")):
+            from phong import gltf
+
+            for note in gltf.load_cached(path).notes:
+                print(f"phong render: warning: {path}: {note}", file=sys.stderr)
     if not frame.mask.any():
         print("phong render: warning: the image is empty: no triangle covers a pixel (is the "
               "camera facing away, is everything culled, or are all triangles degenerate?)",
