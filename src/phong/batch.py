@@ -284,7 +284,11 @@ def run(jobs: Sequence[Job], out: str | Path, *, scheduler: str | None = None, c
             if scheduler is not None:
                 from dask.distributed import Client
 
-                client = own = Client(scheduler)
+                try:
+                    client = own = Client(scheduler, timeout="15s")
+                except (OSError, TimeoutError, ValueError) as e:
+                    raise ValueError(f"--scheduler {scheduler}: cannot connect to a Dask scheduler "
+                                     f"there: {' '.join(str(e).split())}") from None
             else:
                 client = own = local_client(workers)
         bar = None
