@@ -167,3 +167,19 @@ def test_bad_batch_usage_is_exit_2(tmp_path, capsys):
     assert main(["batch", "sweep", str(s), "--set", "shading=toon", "--out", str(tmp_path / "o")]) == 2
     assert "shading: 'toon' is not one of" in capsys.readouterr().err
     assert main(["batch", "turntable", "cube", "--frames", "0", "--out", str(tmp_path / "o")]) == 2
+
+
+def test_turntable_with_an_eye_orbits_it_about_up_through_the_target():
+    from phong.scene import CameraSpec
+
+    scene = Scene(objects=[Object("cube")], camera=CameraSpec(eye=(0, 1, 4), target=(0, 1, 0)))
+    jobs = batch.turntable_jobs(scene, 4)
+    eyes = [j.scene["camera"]["eye"] for j in jobs]
+    np.testing.assert_allclose(eyes, [(0, 1, 4), (4, 1, 0), (0, 1, -4), (-4, 1, 0)], atol=1e-12)
+    assert all(j.scene["camera"]["target"] == [0, 1, 0] for j in jobs)
+
+
+def test_progress_bar_counts_frames(client, tmp_path, capsys):
+    batch.turntable(SMALL, 3, tmp_path / "p", client=client, progress=True)
+    err = capsys.readouterr().err
+    assert "phong batch" in err and "3/3" in err

@@ -168,3 +168,9 @@ def test_with_values_sets_dotted_keys(scene_file):
     assert s.objects[0].material.shininess == 5 and s.camera.azimuth == 90
     with pytest.raises(SceneError, match="is not an index"):
         Scene.load(scene_file).with_values({"objects.9.mesh": "cube"})
+
+
+def test_phong_scene_is_the_scene_class(scene_file):
+    import phong
+
+    assert phong.Scene is Scene and phong.Scene.load(scene_file).width == 64

@@ -21,3 +21,8 @@ def __getattr__(name: str):
 
         return getattr(importlib.import_module(_LAZY[name]), name)
     raise AttributeError(f"module 'phong' has no attribute {name!r}")
+
+
+# The scene file (phong.scene): phong.Scene.load("scene.toml").render()
+_LAZY["Scene"] = "phong.scene"
+__all__.append("Scene")
