@@ -6,8 +6,8 @@ bench.py).
 Timed: ``phong.batch.run(turntable_jobs(scene, N), out, client=...)`` from submit to the
 manifest written (scheduling, the scene from its dict, the render, PNG encoding, the
 atomic write, the record back to the client), on a cluster whose workers have already
-rendered one frame each (cluster start and kernel loading are not timed: a worker pays
-them once per batch). The overhead row is (1-worker seconds per frame) − (the same
+rendered one frame each (``client.run``: cluster start and kernel loading are not timed;
+a worker pays them once per batch). The overhead row is (1-worker seconds per frame) − (the same
 frame rendered in this process: Scene.render + Scene.image, median), i.e. what batch
 adds per frame: Dask, PNG encoding, writing, the manifest; the next row is the part of it
 inside the worker's task (its recorded seconds, median, minus the same render).
@@ -59,8 +59,8 @@ def main(argv=None) -> int:
         client = Client(cluster)
         try:
             with tempfile.TemporaryDirectory() as tmp:
-                batch.run(batch.turntable_jobs(scene, 2 * workers), Path(tmp) / "warm",
-                          client=client, progress=False, sheet=False)
+                # every worker renders a frame first (kernels loaded, mesh cached)
+                client.run(batch.render_job, jobs[0], str(Path(tmp) / "warm"))
                 runs = []
                 for k in range(args.repeat):
                     t0 = time.perf_counter()
