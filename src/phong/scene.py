@@ -18,7 +18,6 @@ from __future__ import annotations
 import copy
 import dataclasses
 import json
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -665,7 +664,3 @@ def primitive(name: str, detail: int | None = None):
     if name == "cube":
         return m.cube()
     raise ValueError(f"mesh must be one of {', '.join(PRIMITIVES)} or a mesh file; got {name!r}")
-
-
-def _finite(x) -> bool:
-    return isinstance(x, (int, float)) and math.isfinite(x)
