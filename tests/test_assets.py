@@ -239,3 +239,15 @@ def test_an_explicit_colour_replaces_vertex_colours(tmp_path):
     assert Scene(objects=[Object(str(ply))]).parts()[0].mesh.colors is not None
     (part,) = Scene(objects=[Object(str(ply), material=MaterialSpec(color=(1, 1, 0)))]).parts()
     assert part.mesh.colors is None and tuple(part.material.diffuse[:3]) == (1, 1, 0)
+
+
+def test_the_core_renderer_says_it_does_not_apply_vertex_colours():
+    m = uv_sphere(slices=8, stacks=4)
+    coloured = Mesh(m.vertices, m.triangles, m.normals, None, "", np.ones((len(m.vertices), 4)))
+    with pytest.warns(UserWarning, match="vertex colours"):
+        Renderer(8, 8).render(coloured)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        render_parts([coloured], HEAD_ON, camera=fit(m), width=8, height=8)

@@ -24,6 +24,7 @@ rows is off by less than one sample in N).
 from __future__ import annotations
 
 import dataclasses
+import warnings
 from collections.abc import Sequence
 
 import numpy as np
@@ -155,9 +156,11 @@ def render_parts(parts: Sequence[Part | Mesh], lights: Sequence[Light] | Light, 
     for part in parts:
         material = part.material if part.material is not None else (
             part.mesh.material if part.mesh.material is not None else Material())
-        f = renderer.render(part.mesh, lights, material, camera=camera, shading=shading,
-                            light_model=light_model, background=background, cull=cull,
-                            normal_weights=normal_weights, terms=terms)
+        with warnings.catch_warnings():  # the colours are applied below
+            warnings.filterwarnings("ignore", "the mesh has vertex colours")
+            f = renderer.render(part.mesh, lights, material, camera=camera, shading=shading,
+                                light_model=light_model, background=background, cull=cull,
+                                normal_weights=normal_weights, terms=terms)
         if part.mesh.colors is not None:
             f = _color_material(f, part.mesh, material, shading, normal_weights, bg, terms)
         if len(parts) == 1:

@@ -209,6 +209,12 @@ class Renderer:
             raise ValueError(f"shading must be one of {', '.join(SHADINGS)}; got {shading!r}")
         _warmup.start(shading)  # cold cache: a helper process compiles the later kernels
         mesh = as_mesh(mesh)
+        if mesh.colors is not None:  # said, not silently dropped
+            import warnings
+
+            warnings.warn("the mesh has vertex colours, which Renderer.render does not apply "
+                          "(one material); phong.compose.render_parts and phong.Scene apply "
+                          "them as GL's colour material", stacklevel=2)
         lights = _lights(lights)
         if material is None:
             material = mesh.material if mesh.material is not None else Material()
