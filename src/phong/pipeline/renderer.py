@@ -186,6 +186,14 @@ class Camera:
         """A perspective camera at ``eye`` looking at ``target`` (gluLookAt + gluPerspective)."""
         return cls(view=transforms.look_at(eye, target, up), fovy=fovy, near=near, far=far)
 
+    @classmethod
+    def fit(cls, mesh, **kw) -> Camera:
+        """A camera framing ``mesh`` (or bounds (2, 3)) whole: orbit angles, up, ortho, size
+        (see :func:`phong.camera.fit_view`)."""
+        from phong.camera import fit_view
+
+        return cls(**fit_view(mesh, **kw))
+
     def projection_for(self, width: int, height: int) -> np.ndarray:
         if self.projection is not None:
             return self.projection
@@ -261,6 +269,12 @@ class Renderer:
             raise ValueError(f"shading must be one of {', '.join(SHADINGS)}; got {shading!r}")
         _warmup.start(shading)  # cold cache: a helper process compiles the later kernels
         mesh = as_mesh(mesh)
+        if mesh.colors is not None:  # said, not silently dropped
+            import warnings
+
+            warnings.warn("the mesh has vertex colours, which Renderer.render does not apply "
+                          "(one material); phong.compose.render_parts and phong.Scene apply "
+                          "them as GL's colour material", stacklevel=2)
         lights = _lights(lights)
         if material is None:
             material = mesh.material if mesh.material is not None else Material()
