@@ -4,12 +4,12 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 MESA_PKGS := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libglu1-mesa
 
-.PHONY: demo test bench figures conformance lint mesa clean
+.PHONY: demo test bench figures conformance lint mesa chromium lab clean
 
 $(VENV)/.installed: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[test,figures]'
+	$(PY) -m pip install -q -e '.[test,figures,lab]'
 	touch $@
 
 demo: $(VENV)/.installed
@@ -24,14 +24,26 @@ mesa:
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(MESA_PKGS); \
 	fi
 
-test: $(VENV)/.installed mesa
+# Debian's Chromium is the browser of the lab's tests (Playwright drives it; no browser download).
+chromium:
+	@if ! test -x /usr/bin/chromium; then \
+	  echo "installing Debian's chromium for the lab's browser tests"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO="sudo"; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq chromium; \
+	fi
+
+test: $(VENV)/.installed mesa chromium
 	$(PY) -m pytest -q $(PYTEST_ARGS)
 
 bench: $(VENV)/.installed mesa
 	$(PY) benchmarks/bench.py $(BENCH_ARGS)
+	$(PY) benchmarks/lab.py
 
 figures: $(VENV)/.installed
 	$(VENV)/bin/phong figures --out figures
+
+lab: $(VENV)/.installed
+	$(VENV)/bin/phong lab
 
 conformance: $(VENV)/.installed mesa
 	$(VENV)/bin/phong conformance --count 1000 --size 256x256 --report report

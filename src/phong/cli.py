@@ -1,4 +1,4 @@
-"""phong: headless fixed-function lighting — render, demo, run, explain, figures, conformance."""
+"""phong: headless fixed-function lighting — render, demo, run, explain, figures, conformance, lab."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # Each module phong.commands.<name> defines add_parser(subparsers) and run(args) -> int.
-COMMANDS = ("render", "demo", "run", "explain", "figures", "conformance")
+COMMANDS = ("render", "demo", "run", "explain", "figures", "conformance", "lab")
 
 
 class _Parser(argparse.ArgumentParser):

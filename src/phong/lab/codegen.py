@@ -1,0 +1,251 @@
+"""The lab's state as code: a PyOpenGL + GLUT program in the lecture's API, and a phong snippet.
+
+The program sets exactly what the lab's render uses: the camera's view and projection
+matrices loaded as the core computed them (``glLoadMatrixd``; the ``gluLookAt`` /
+``gluPerspective`` call they equal is in a comment: libGLU computes in float, the core in
+double), the lights with ``glLightfv`` under the view matrix (world space, as
+``phong render --light``), the material with ``glMaterialfv``, the light model with
+``glLightModel*``, and the mesh's vertices, normals and triangles as arrays drawn with
+``glDrawElements``. The values the lab hands the core are float32 numbers already
+(:func:`phong.lab.state.f32`), so GL's float storage of them changes nothing.
+
+Where GL has no equivalent, the program says so (:func:`exactness`): textbook flat
+shading lights the triangle's centroid, GL_FLAT its last vertex; Phong's R·V is not a GL
+specular model.
+"""
+
+from __future__ import annotations
+
+import base64
+import zlib
+
+import numpy as np
+
+from phong.lab.state import LabState
+
+_SHADE_MODEL = {"flat": "GL_FLAT", "gouraud": "GL_SMOOTH", "phong": "GL_PHONG_WIN"}
+
+
+def exactness(state: LabState) -> dict:
+    """Whether ``phong run`` of the program gives the lab's image bit for bit, and if not why."""
+    reasons = []
+    if state.shading == "flat":
+        reasons.append("flat: the lab lights each triangle once at its centroid (textbook flat "
+                       "shading); GL_FLAT lights its last vertex, so lights that depend on "
+                       "position (point, spot, local viewer) differ")
+    if state.light_model.specular_model == "phong":
+        reasons.append("Phong R·V is not a GL specular model: the program uses GL's Blinn N·H")
+    return {"exact": not reasons, "reasons": reasons}
+
+
+def _arr(a: np.ndarray) -> str:
+    """A NumPy array as a compact literal the program decodes: zlib + base64 of its bytes."""
+    a = np.ascontiguousarray(a)
+    data = base64.b64encode(zlib.compress(a.tobytes(), 9)).decode()
+    lines = [data[i:i + 100] for i in range(0, len(data), 100)]
+    body = "\n".join(f'    "{line}"' for line in lines)
+    return f'_array("{a.dtype.str}", {a.shape!r}, (\n{body}\n))'
+
+
+def _v(t) -> str:
+    return "(" + ", ".join(repr(float(x)) for x in t) + ")"
+
+
+def _mesh_arrays(state: LabState, mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Vertices, normals (float64) and triangles (uint32) as GL will draw them.
+
+    Smooth shading: the mesh's own normals, else the lab's vertex normals (as the core
+    computes them). Flat: every triangle with its own three vertices and its face normal."""
+    from phong.normals import face_normals
+
+    v = np.asarray(mesh.vertices, np.float64)
+    t = np.asarray(mesh.triangles, np.int64)
+    if state.shading == "flat":
+        n = face_normals(v, t)
+        return (v[t].reshape(-1, 3), np.repeat(n, 3, axis=0),
+                np.arange(3 * len(t), dtype=np.uint32).reshape(-1, 3))
+    n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(state.normals)
+    return v, np.asarray(n, np.float64), t.astype(np.uint32)
+
+
+def pyopengl_program(state: LabState, mesh) -> str:
+    """A runnable PyOpenGL + GLUT program drawing ``state`` (``python prog.py`` or ``phong run``)."""
+    scene = state.scene(mesh)
+    w, h = state.size
+    view = scene.camera.view
+    proj = scene.camera.projection_for(w, h)
+    lo, hi = mesh.bounds
+    eye = state.eye(mesh)
+    centre = (lo + hi) / 2
+    cam = scene.camera
+    V, N, T = _mesh_arrays(state, mesh)
+    lm = scene.light_model
+    ex = exactness(state)
+    out = []
+    add = out.append
+    add('"""The phong lab\'s state as a PyOpenGL + GLUT program (GL 2.1 fixed-function lighting).')
+    add("")
+    add("Run it with real OpenGL (`python lab_program.py`) or headless with phong")
+    add("(`phong run lab_program.py -o lab.png`), which gives the lab's image bit for bit")
+    if ex["exact"]:
+        add("for this state.")
+    else:
+        add("except where this state asks for what GL does not have:")
+        for r in ex["reasons"]:
+            add(f"  - {r}.")
+    add('"""')
+    add("")
+    add("import base64")
+    add("import zlib")
+    add("")
+    add("import numpy as np")
+    add("from OpenGL.GL import *")
+    add("from OpenGL.GLU import *")
+    add("from OpenGL.GLUT import *")
+    if state.shading == "phong":
+        add("")
+        add("try:  # per-pixel Phong shading: the GL_WIN_phong_shading extension")
+        add("    GL_PHONG_WIN")
+        add("except NameError:")
+        add("    from OpenGL.GL.WIN.phong_shading import GL_PHONG_WIN")
+    add("")
+    add(f"WIDTH, HEIGHT = {w}, {h}")
+    add("")
+    add("# The camera, as phong computed it in double precision. It equals")
+    add(f"#   gluPerspective({cam.fovy!r}, {w}/{h}, {cam.near!r}, {cam.far!r})")
+    add(f"#   gluLookAt(*{_v(eye)}, *{_v(centre)}, 0, 1, 0)")
+    add("# up to libGLU's float arithmetic.")
+    add(f"PROJECTION = {_v(proj.T.ravel())}  # column-major, as glLoadMatrixd reads it")
+    add(f"VIEW = {_v(view.T.ravel())}")
+    add("")
+    add("")
+    add("def _array(dtype, shape, chunks):")
+    add("    return np.frombuffer(zlib.decompress(base64.b64decode(''.join(chunks))),")
+    add("                         dtype=np.dtype(dtype)).reshape(shape)")
+    add("")
+    add("")
+    label = mesh.name or state.mesh.source
+    add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles)"
+        + (": each triangle with its face normal" if state.shading == "flat" else "") + ".")
+    add(f"VERTICES = {_arr(V)}")
+    add(f"NORMALS = {_arr(N)}")
+    add(f"TRIANGLES = {_arr(T)}")
+    add("")
+    add("")
+    add("def init():")
+    add(f"    glClearColor(*{_v((*state.background, 1.0))})")
+    add("    glEnable(GL_DEPTH_TEST)")
+    if state.cull != "none":
+        add("    glEnable(GL_CULL_FACE)")
+        add(f"    glCullFace({'GL_BACK' if state.cull == 'back' else 'GL_FRONT'})")
+    add("    glEnable(GL_LIGHTING)")
+    add(f"    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {_v(lm.ambient)})")
+    add(f"    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, {'GL_TRUE' if lm.local_viewer else 'GL_FALSE'})")
+    add(f"    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, {'GL_TRUE' if lm.two_side else 'GL_FALSE'})")
+    add("    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, "
+        + ("GL_SEPARATE_SPECULAR_COLOR)" if lm.separate_specular else "GL_SINGLE_COLOR)"))
+    if lm.specular_model == "phong":
+        add("    # (the lab uses Phong's R·V; GL has only Blinn's N·H)")
+    mats = [("GL_FRONT_AND_BACK", scene.material)] if state.back_material is None else [
+        ("GL_FRONT", scene.material), ("GL_BACK", state.back_material.core())]
+    for face, m in mats:
+        add(f"    glMaterialfv({face}, GL_AMBIENT, {_v(m.ambient)})")
+        add(f"    glMaterialfv({face}, GL_DIFFUSE, {_v(m.diffuse)})")
+        add(f"    glMaterialfv({face}, GL_SPECULAR, {_v(m.specular)})")
+        add(f"    glMaterialfv({face}, GL_EMISSION, {_v(m.emission)})")
+        add(f"    glMaterialf({face}, GL_SHININESS, {m.shininess!r})")
+    add(f"    glShadeModel({_SHADE_MODEL[state.shading]})"
+        + ("  # GL's flat: the last vertex of each triangle" if state.shading == "flat" else ""))
+    add("    glEnableClientState(GL_VERTEX_ARRAY)")
+    add("    glEnableClientState(GL_NORMAL_ARRAY)")
+    add("")
+    add("")
+    add("def display():")
+    add("    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)")
+    add("    glMatrixMode(GL_PROJECTION)")
+    add("    glLoadMatrixd(PROJECTION)")
+    add("    glMatrixMode(GL_MODELVIEW)")
+    add("    glLoadMatrixd(VIEW)")
+    add("    # Lights in world space: glLightfv takes them through the modelview (= VIEW) now.")
+    for i, (lab, lt) in enumerate(zip(state.lights, scene.lights, strict=True)):
+        L = f"GL_LIGHT{i}"
+        add(f"    glEnable({L})  # {lab.kind}")
+        add(f"    glLightfv({L}, GL_POSITION, {_v(lt.position)})")
+        add(f"    glLightfv({L}, GL_AMBIENT, {_v(lt.ambient)})")
+        add(f"    glLightfv({L}, GL_DIFFUSE, {_v(lt.diffuse)})")
+        add(f"    glLightfv({L}, GL_SPECULAR, {_v(lt.specular)})")
+        if lab.kind != "directional":
+            add(f"    glLightf({L}, GL_CONSTANT_ATTENUATION, {lt.constant_attenuation!r})")
+            add(f"    glLightf({L}, GL_LINEAR_ATTENUATION, {lt.linear_attenuation!r})")
+            add(f"    glLightf({L}, GL_QUADRATIC_ATTENUATION, {lt.quadratic_attenuation!r})")
+        if lab.kind == "spot":
+            add(f"    glLightfv({L}, GL_SPOT_DIRECTION, {_v(lt.spot_direction)})")
+            add(f"    glLightf({L}, GL_SPOT_CUTOFF, {lt.spot_cutoff!r})")
+            add(f"    glLightf({L}, GL_SPOT_EXPONENT, {lt.spot_exponent!r})")
+    add("    glVertexPointer(3, GL_DOUBLE, 0, VERTICES)")
+    add("    glNormalPointer(GL_DOUBLE, 0, NORMALS)")
+    add("    glDrawElements(GL_TRIANGLES, TRIANGLES.size, GL_UNSIGNED_INT, TRIANGLES)")
+    add("    glutSwapBuffers()")
+    add("")
+    add("")
+    add("glutInit()")
+    add("glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH)")
+    add("glutInitWindowSize(WIDTH, HEIGHT)")
+    add('glutCreateWindow(b"phong lab")')
+    add("init()")
+    add("glutDisplayFunc(display)")
+    add("glutMainLoop()")
+    return "\n".join(out) + "\n"
+
+
+def phong_snippet(state: LabState, mesh, mesh_arg: str) -> str:
+    """The state as phong Python: the same objects the lab renders (float32 values, as the lab
+    hands them to the core), then the PNG."""
+    from phong.lab.state import PRIMITIVES
+
+    scene = state.scene(mesh)
+    lm = scene.light_model
+    w, h = state.size
+    out = ["import phong", "from phong import Light, LightModel, Material",
+           "from phong.commands.render import auto_camera, load_mesh",
+           "from phong.pipeline import Renderer", ""]
+    if state.mesh.source in PRIMITIVES:
+        out.append(f"mesh = load_mesh({state.mesh.source!r}, {state.mesh.detail!r})"
+                   "  # phong render's primitives")
+    else:
+        out.append(f"mesh = phong.load({mesh_arg!r})")
+    out.append(f"camera = auto_camera(mesh, {w}, {h}, {state.camera.fov!r}, eye={_v(state.eye(mesh))})")
+    out.append("")
+    out.append("lights = [")
+    for lab, lt in zip(state.lights, scene.lights, strict=True):
+        kw = f"ambient={_v(lt.ambient[:3])}, diffuse={_v(lt.diffuse[:3])}, specular={_v(lt.specular[:3])}"
+        att = _v((lt.constant_attenuation, lt.linear_attenuation, lt.quadratic_attenuation))
+        if lab.kind == "directional":
+            out.append(f"    Light.directional({_v(lab.position)}, {kw}),")
+        elif lab.kind == "point":
+            out.append(f"    Light.point({_v(lab.position)}, attenuation={att}, {kw}),")
+        else:
+            out.append(f"    Light.spot({_v(lab.position)}, {_v(lab.direction)}, cutoff={lt.spot_cutoff!r}, "
+                       f"exponent={lt.spot_exponent!r}, attenuation={att}, {kw}),")
+    out.append("]")
+
+    def mat(name, mm):
+        out.append(f"{name} = Material(ambient={_v(mm.ambient)}, diffuse={_v(mm.diffuse)},")
+        out.append(f"    specular={_v(mm.specular)}, emission={_v(mm.emission)}, shininess={mm.shininess!r})")
+
+    mat("material", scene.material)
+    if state.back_material is not None:
+        mat("back_material", state.back_material.core())
+    out.append(f"model = LightModel(ambient={_v(lm.ambient)}, local_viewer={lm.local_viewer}, "
+               f"two_side={lm.two_side},")
+    out.append(f"    separate_specular={lm.separate_specular}, specular_model={lm.specular_model!r})")
+    out.append("")
+    out.append(f"frame = Renderer({w}, {h}).render(")
+    out.append(f"    mesh, lights, material, camera=camera, shading={state.shading!r}, light_model=model,")
+    out.append(f"    background={_v((*state.background, 1.0))}, cull={state.cull!r}, "
+               f"normal_weights={state.normals!r},")
+    if state.back_material is not None:
+        out.append("    back_material=back_material,")
+    out.append(")")
+    out.append('frame.save("lab.png", terms=True)  # + lab_ambient.png, lab_diffuse.png, ...')
+    return "\n".join(out) + "\n"

@@ -1,0 +1,140 @@
+"""Rendering for the lab: the meshes it knows, and one client's renderer.
+
+A :class:`Session` renders a :class:`~phong.lab.state.LabState` through the core
+renderer exactly as ``phong render`` does (``LabState.scene``), explains a pixel with
+:func:`phong.explain.explain`, and writes the state as code (:mod:`phong.lab.codegen`).
+It is used by the web server (one per websocket) and by the Jupyter widget.
+"""
+
+from __future__ import annotations
+
+import threading
+import uuid
+from collections import OrderedDict
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from phong.frame import TERMS
+from phong.lab.state import LabMesh, LabState, StateError
+
+MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
+
+
+@dataclass(frozen=True)
+class MeshFile:
+    """A mesh file the lab may render: its id, its path on disk and its display name."""
+
+    id: str
+    path: Path
+    name: str
+
+
+class MeshStore:
+    """Primitives (built on first use) and mesh files (given on the command line or uploaded),
+    shared read-only by every client; at most ``max_files`` files are kept (oldest dropped)."""
+
+    def __init__(self, max_files: int = 16) -> None:
+        self._lock = threading.Lock()
+        self._primitives: dict[tuple, object] = {}
+        self._files: OrderedDict[str, tuple[MeshFile, object]] = OrderedDict()
+        self.max_files = max_files
+
+    def add_file(self, path: str | Path, name: str | None = None, mesh=None) -> MeshFile:
+        """Load (unless ``mesh`` is given) and register a mesh file; ValueError if unreadable."""
+        from phong.mesh import load
+
+        path = Path(path)
+        mesh = load(path) if mesh is None else mesh
+        f = MeshFile(uuid.uuid4().hex[:12], path, name or path.name)
+        with self._lock:
+            self._files[f.id] = (f, mesh)
+            while len(self._files) > self.max_files:
+                self._files.popitem(last=False)
+        return f
+
+    def file(self, file_id: str) -> MeshFile:
+        with self._lock:
+            if file_id not in self._files:
+                raise StateError(f"mesh.file must be the id of a given or uploaded mesh; got {file_id!r}")
+            return self._files[file_id][0]
+
+    def get(self, m: LabMesh):
+        """The phong Mesh of a state's mesh (StateError for an unknown file id)."""
+        if m.source == "file":
+            self.file(m.file)
+            with self._lock:
+                return self._files[m.file][1]
+        key = (m.source, m.detail)
+        with self._lock:
+            mesh = self._primitives.get(key)
+        if mesh is None:
+            from phong.commands.render import load_mesh
+
+            mesh = load_mesh(m.source, m.detail)
+            with self._lock:
+                self._primitives[key] = mesh
+        return mesh
+
+    def mesh_arg(self, m: LabMesh) -> str:
+        """What ``phong render`` takes for this mesh: the primitive's name or the file's path."""
+        return str(self.file(m.file).path) if m.source == "file" else m.source
+
+
+class Session:
+    """One client's renderer: renders, explains and writes code for states, reusing buffers."""
+
+    def __init__(self, meshes: MeshStore) -> None:
+        self.meshes = meshes
+        self._renderers: dict[tuple[int, int], object] = {}
+
+    def frame(self, state: LabState, terms: bool = False):
+        """The phong Frame of ``state`` (the same call as ``phong render``'s, plus a back material)."""
+        from phong.pipeline import Renderer
+
+        mesh = self.meshes.get(state.mesh)
+        s = state.scene(mesh)
+        r = self._renderers.get(state.size)
+        if r is None:
+            self._renderers.clear()  # one size at a time per client
+            r = self._renderers[state.size] = Renderer(s.width, s.height)
+        back = state.back_material.core() if state.back_material is not None else None
+        return r.render(s.mesh, s.lights, s.material, camera=s.camera, shading=s.shading,
+                        light_model=s.light_model, back_material=back, background=s.background,
+                        cull=s.cull, normal_weights=s.normal_weights, terms=terms)
+
+    def image(self, state: LabState, terms: bool = False) -> dict[str, np.ndarray]:
+        """RGBA8 images (H, W, 4) of ``state``: "color", and with ``terms`` one per term."""
+        f = self.frame(state, terms=terms)
+        out = {"color": np.ascontiguousarray(f.rgba8)}
+        if terms:
+            for name in TERMS:
+                out[name] = np.ascontiguousarray(f.term_rgba8(name))
+        return out
+
+    def explain(self, state: LabState, x: int, y: int) -> dict:
+        """``phong explain``'s breakdown of pixel (x, y) (image coordinates): its dict and table."""
+        from phong.explain import explain
+
+        w, h = state.size
+        for name, v, n in (("x", x, w), ("y", y, h)):
+            if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v < n:
+                raise StateError(f"{name} must be an integer pixel in [0, {n - 1}]; got {v!r}")
+        f = self.frame(state, terms=True)
+        if not f.mask[y, x]:
+            return {"x": x, "y": y, "background": True,
+                    "table": f"pixel {x},{y} is background: no triangle covers it"}
+        e = explain(f, x, y)
+        return {"x": x, "y": y, "background": False, "explanation": e.to_dict(), "table": e.table()}
+
+    def code(self, state: LabState) -> dict:
+        """The state as a PyOpenGL + GLUT program and as a phong snippet (phong.lab.codegen)."""
+        from phong.lab import codegen
+
+        mesh = self.meshes.get(state.mesh)
+        return {"program": codegen.pyopengl_program(state, mesh),
+                "snippet": codegen.phong_snippet(state, mesh, self.meshes.mesh_arg(state.mesh)),
+                "exact": codegen.exactness(state),
+                "render_argv": state.render_argv(mesh, self.meshes.mesh_arg(state.mesh))
+                if state.back_material is None else None}
