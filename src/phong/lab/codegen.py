@@ -189,7 +189,7 @@ def pyopengl_program(state: LabState, mesh) -> str:
     add("")
     add("")
     add("glutInit()")
-    add("glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH)")
+    add("glutInitDisplayMode(GLUT_RGBA | GLUT_ALPHA | GLUT_DOUBLE | GLUT_DEPTH)  # alpha: k_d's alpha")
     add("glutInitWindowSize(WIDTH, HEIGHT)")
     add('glutCreateWindow(b"phong lab")')
     add("init()")

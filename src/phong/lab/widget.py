@@ -1,0 +1,142 @@
+"""The lab as a Jupyter widget: an anywidget on the page's own front-end code (static/lab.js).
+
+The front end sends the same messages as over the page's websocket (state, explain, code,
+upload) through the widget's comm; images come back as binary buffers. ``state`` is a
+synced trait: read it to see what the controls show, assign it to move them.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import anywidget
+import traitlets
+
+from phong.lab.session import MESH_SUFFIXES, MeshStore, Session
+from phong.lab.state import PRIMITIVES, LabMesh, LabState, StateError
+
+_STATIC = Path(__file__).with_name("static")
+
+
+def _as_dict(x):
+    """A state part given as a lab dataclass, a core Light/Material or a dict, as a dict."""
+    from dataclasses import asdict, is_dataclass
+
+    from phong.lighting import Light, Material
+
+    if isinstance(x, Material):
+        return {"ambient": list(x.ambient[:3]), "diffuse": list(x.diffuse[:3]), "alpha": float(x.diffuse[3]),
+                "specular": list(x.specular[:3]), "emission": list(x.emission[:3]),
+                "shininess": float(x.shininess)}
+    if isinstance(x, Light):
+        kind = "directional" if x.is_directional else ("point" if x.spot_cutoff == 180.0 else "spot")
+        p = x.position[:3] if x.is_directional else x.position[:3] / x.position[3]
+        return {"kind": kind, "position": [float(v) for v in p],
+                "direction": [float(v) for v in x.spot_direction],
+                "ambient": list(map(float, x.ambient[:3])), "diffuse": list(map(float, x.diffuse[:3])),
+                "specular": list(map(float, x.specular[:3])),
+                "attenuation": [x.constant_attenuation, x.linear_attenuation, x.quadratic_attenuation],
+                "cutoff": min(x.spot_cutoff, 90.0), "exponent": x.spot_exponent}
+    if is_dataclass(x):
+        return asdict(x)
+    return x
+
+
+class LabWidget(anywidget.AnyWidget):
+    """The lighting lab in a notebook. ``state`` (dict, synced) is the lab's LabState as JSON."""
+
+    _esm = _STATIC / "lab.js"
+    _css = _STATIC / "lab.css"
+    state = traitlets.Dict().tag(sync=True)
+    meshes = traitlets.List().tag(sync=True)
+
+    def __init__(self, state: LabState | None = None, meshes: MeshStore | None = None, **kw) -> None:
+        self._store = meshes or MeshStore()
+        self._session = Session(self._store)
+        self._dir = Path(tempfile.mkdtemp(prefix="phong-lab-widget-"))
+        super().__init__(state=(state or LabState()).to_dict(), meshes=self._mesh_list(), **kw)
+        self.on_msg(self._on_msg)
+
+    @classmethod
+    def create(cls, mesh=None, lights=None, material=None, **fields) -> LabWidget:
+        """A widget on ``mesh`` (a primitive name, a mesh file path or a phong Mesh)."""
+        store = MeshStore()
+        d = {k: _as_dict(v) for k, v in fields.items()}
+        if mesh is None or isinstance(mesh, str) and mesh in PRIMITIVES:
+            d["mesh"] = {"source": mesh or "sphere"}
+        else:
+            from phong.mesh import Mesh
+
+            if isinstance(mesh, Mesh):
+                f = store.add_file(Path(mesh.name or "mesh"), mesh.name or "mesh", mesh)
+            else:
+                f = store.add_file(mesh)
+            d["mesh"] = {"source": "file", "file": f.id}
+        if lights is not None:
+            d["lights"] = [_as_dict(lt) for lt in lights]
+        if material is not None:
+            d["material"] = _as_dict(material)
+        return cls(LabState.from_dict(d), store)
+
+    def _mesh_list(self) -> list[dict]:
+        with self._store._lock:
+            return [{"id": f.id, "name": f.name} for f, _ in self._store._files.values()]
+
+    @traitlets.validate("state")
+    def _valid(self, proposal):
+        return LabState.from_dict(proposal["value"]).to_dict()
+
+    @property
+    def lab_state(self) -> LabState:
+        return LabState.from_dict(self.state)
+
+    def frame(self, terms: bool = False):
+        """The phong Frame of the current state (what the widget shows)."""
+        return self._session.frame(self.lab_state, terms=terms)
+
+    def explain(self, x: int, y: int) -> dict:
+        """``phong explain`` of pixel (x, y) of the current state (dict and table)."""
+        return self._session.explain(self.lab_state, x, y)
+
+    def code(self) -> dict:
+        """The current state as a PyOpenGL program and a phong snippet."""
+        return self._session.code(self.lab_state)
+
+    def _on_msg(self, _widget, msg: dict, buffers) -> None:
+        kind, rid = msg.get("type"), msg.get("id")
+        try:
+            if kind == "state":
+                state = LabState.from_dict(msg.get("state"))
+                images = self._session.image(state, bool(msg.get("terms")))
+                for name in ("ambient", "diffuse", "specular", "emission", "color"):
+                    if name in images:
+                        img = images[name]
+                        self.send({"type": "image", "kind": name, "seq": msg.get("seq", 0),
+                                   "width": img.shape[1], "height": img.shape[0]}, [img.tobytes()])
+                return
+            if kind == "upload":
+                name = Path(str(msg.get("name", ""))).name
+                if Path(name).suffix.lower() not in MESH_SUFFIXES:
+                    raise StateError(f"name must be a mesh file ending in {', '.join(MESH_SUFFIXES)}; "
+                                     f"got {name!r}")
+                path = self._dir / name
+                path.write_bytes(bytes(buffers[0]))
+                f = self._store.add_file(path, name)
+                self.meshes = self._mesh_list()
+                result = {"id": f.id, "name": f.name}
+            else:
+                state = LabState.from_dict(msg.get("state"))
+                if kind == "explain":
+                    result = self._session.explain(state, msg.get("x"), msg.get("y"))
+                elif kind == "code":
+                    result = self._session.code(state)
+                else:
+                    raise StateError(f"type must be one of state, explain, code, upload; got {kind!r}")
+        except (StateError, ValueError) as e:
+            self.send({"type": "error", "id": rid, "seq": msg.get("seq"), "error": str(e)})
+            return
+        self.send({"type": kind, "id": rid, "result": result})
+
+
+__all__ = ["LabWidget", "LabMesh"]
