@@ -25,7 +25,7 @@ import tempfile
 from pathlib import Path
 
 from phong.lab.session import MESH_SUFFIXES, MeshStore, Session
-from phong.lab.state import LabState, StateError
+from phong.lab.state import LabState, StateError, defaults
 
 STATIC = Path(__file__).with_name("static")
 DEFAULT_MAX_UPLOAD = 32 * 1024 * 1024  # bytes
@@ -177,7 +177,7 @@ def make_app(token: str | None = None, meshes: MeshStore | None = None, initial:
 
     async def index(request):
         html = (STATIC / "index.html").read_text()
-        init = json.dumps({"state": initial.to_dict(), "meshes": mesh_list(),
+        init = json.dumps({"state": initial.to_dict(), "meshes": mesh_list(), "defaults": defaults(),
                            "max_upload": max_upload}).replace("</", "<\\/")
         html = html.replace("/*PHONG_LAB_INIT*/null", init)
         resp = HTMLResponse(html, headers={"Cache-Control": "no-store"})

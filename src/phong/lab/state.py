@@ -390,3 +390,9 @@ class LabState:
         if not self.lights:  # phong render's default light would be added: one that adds +0.0
             argv += ["--light", "directional:dir=0,0,1:ambient=0,0,0:diffuse=0,0,0:specular=0,0,0"]
         return argv
+
+
+def defaults() -> dict:
+    """What the front end fills a partial state in with: the default state, light and material."""
+    return {"state": LabState().to_dict(), "light": asdict(LabLight()),
+            "material": asdict(LabMaterial())}

@@ -14,7 +14,7 @@ import anywidget
 import traitlets
 
 from phong.lab.session import MESH_SUFFIXES, MeshStore, Session
-from phong.lab.state import PRIMITIVES, LabMesh, LabState, StateError
+from phong.lab.state import PRIMITIVES, LabMesh, LabState, StateError, defaults
 
 _STATIC = Path(__file__).with_name("static")
 
@@ -50,6 +50,7 @@ class LabWidget(anywidget.AnyWidget):
     _css = _STATIC / "lab.css"
     state = traitlets.Dict().tag(sync=True)
     meshes = traitlets.List().tag(sync=True)
+    defaults = traitlets.Dict(defaults()).tag(sync=True)
 
     def __init__(self, state: LabState | None = None, meshes: MeshStore | None = None, **kw) -> None:
         self._store = meshes or MeshStore()

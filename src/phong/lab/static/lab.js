@@ -12,11 +12,7 @@ const TERMS = ["ambient", "diffuse", "specular", "emission"];
 const MAX_LIGHTS = 8;
 const DEG = Math.PI / 180;
 
-const defaultLight = () => ({ kind: "point", position: [2, 2, 2], direction: [-1, -1, -1],
-  ambient: [0, 0, 0], diffuse: [1, 1, 1], specular: [1, 1, 1], attenuation: [1, 0, 0],
-  cutoff: 30, exponent: 0 });
-const defaultMaterial = () => ({ ambient: [0.2, 0.2, 0.2], diffuse: [0.8, 0.8, 0.8], alpha: 1,
-  specular: [0, 0, 0], emission: [0, 0, 0], shininess: 0 });
+const newLight = { kind: "point", position: [2, 2, 2], direction: [-1, -1, -1] };
 
 function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
@@ -122,10 +118,27 @@ export function widgetTransport(model) {
 // ---------------------------------------------------------------------------
 // The lab
 
+// A partial state (a saved file, a link, setState) filled in with the defaults
+function merge(base, over) {
+  if (over === undefined) return clone(base);
+  if (base === null || typeof base !== "object" || Array.isArray(base) || over === null || typeof over !== "object") return over;
+  const out = clone(base);
+  for (const [k, v] of Object.entries(over)) out[k] = k in base ? merge(base[k], v) : v;
+  return out;
+}
+
 export function createLab(root, transport, init, options = {}) {
-  let S = clone(init.state);
+  const D = init.defaults;
+  const normalize = (st) => {
+    const s = merge(D.state, st);
+    s.lights = (st && Array.isArray(st.lights) ? st.lights : D.state.lights).map((l) => merge(D.light, l));
+    if (s.back_material) s.back_material = merge(D.material, st.back_material);
+    delete s.version;
+    return s;
+  };
+  let S = normalize(init.state);
   if (options.url && location.hash.startsWith("#state=")) {
-    try { S = JSON.parse(decodeURIComponent(location.hash.slice(7))); } catch (e) { /* keep init */ }
+    try { S = normalize(JSON.parse(decodeURIComponent(location.hash.slice(7)))); } catch (e) { /* keep init */ }
   }
   const meshes = [...(init.meshes || [])];
   let seq = 0, inFlight = 0, dirty = false, sentAt = new Map(), showTerms = false;
@@ -209,8 +222,9 @@ export function createLab(root, transport, init, options = {}) {
   };
   transport.onOpen = () => request();
   transport.onState = (st) => {  // set from Python (widget)
-    if (JSON.stringify(st) === JSON.stringify(S)) return;
-    S = clone(st); build(); request();
+    const n = normalize(st);
+    if (JSON.stringify(n) === JSON.stringify(S)) return;
+    S = n; build(); request();
   };
 
   // ---- generic controls
@@ -381,7 +395,7 @@ export function createLab(root, transport, init, options = {}) {
     loadInput.addEventListener("change", async () => {
       const f = loadInput.files[0];
       if (!f) return;
-      try { S = JSON.parse(await f.text()); build(); changed(); } catch (e) { alert.textContent = `state file: ${e.message}`; }
+      try { S = normalize(JSON.parse(await f.text())); build(); changed(); } catch (e) { alert.textContent = `state file: ${e.message}`; }
     });
     controls.append(
       group("View",
@@ -406,14 +420,14 @@ export function createLab(root, transport, init, options = {}) {
       el("div", { class: "lab-field lab-check" }, (() => {
         const id = nextId("b");
         const box = el("input", { type: "checkbox", id, checked: !!S.back_material });
-        box.addEventListener("change", () => { S.back_material = box.checked ? defaultMaterial() : null; build(); changed(); });
+        box.addEventListener("change", () => { S.back_material = box.checked ? clone(D.material) : null; build(); changed(); });
         return el("span", {}, box, el("label", { for: id }, " a back material (used with two-sided lighting)"));
       })()),
       S.back_material ? materialGroup("Back material", "back_material") : null,
       el("h2", {}, `Lights (${S.lights.length} of ${MAX_LIGHTS})`),
       lightsBox,
       el("button", { type: "button", disabled: S.lights.length >= MAX_LIGHTS,
-        onclick: () => { S.lights.push(defaultLight()); build(); changed(); } }, "Add a light"),
+        onclick: () => { S.lights.push(merge(D.light, newLight)); build(); changed(); } }, "Add a light"),
       group("State",
         el("div", { class: "lab-row" },
           el("button", { type: "button", onclick: saveState }, "Save state (JSON)"),
@@ -533,7 +547,7 @@ export function createLab(root, transport, init, options = {}) {
   build();
   const api = {
     getState: () => clone(S),
-    setState: (st) => { S = clone(st); build(); changed(); },
+    setState: (st) => { S = normalize(st); build(); changed(); },
     stats, explainAt, showCode,
     imageData: () => Array.from(ctx2d.getImageData(0, 0, canvas.width, canvas.height).data),
     idle: () => !inFlight && !dirty,
@@ -546,7 +560,7 @@ export function createLab(root, transport, init, options = {}) {
 // anywidget entry point: the widget is the same lab over the widget's comm
 export default {
   render({ model, el: root }) {
-    const init = { state: model.get("state"), meshes: model.get("meshes") || [] };
+    const init = { state: model.get("state"), meshes: model.get("meshes") || [], defaults: model.get("defaults") };
     createLab(root, widgetTransport(model), init, { url: false });
   },
 };
