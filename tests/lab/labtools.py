@@ -16,6 +16,7 @@ CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 MAX_UPLOAD = 300_000
+PHONG = str(Path(sys.executable).with_name("phong"))  # the console script, as a user runs it
 
 
 @dataclass
@@ -32,7 +33,7 @@ class Lab:
 
 def start_lab(*args: str) -> Lab:
     """`phong lab ARGS --no-browser` in a subprocess; returns once it printed its address."""
-    proc = subprocess.Popen([sys.executable, "-m", "phong.cli", "lab", *args, "--no-browser"],
+    proc = subprocess.Popen([PHONG, "lab", *args, "--no-browser"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = proc.stdout.readline()
     if not line.startswith("phong lab: http://127.0.0.1:"):
