@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import json
 import math
+import zlib
 
 import numpy as np
 import pytest
 from labtools import MAX_UPLOAD, png
 
 from phong.cli import main
+from phong.lab.server import ZLIB
 from phong.lab.session import MeshStore, Session
 from phong.lab.state import LabState
 
@@ -211,8 +213,9 @@ def test_latest_state_wins_over_the_websocket(lab):
             msg = ws.recv(timeout=60)
             assert isinstance(msg, bytes), msg
             kind, seq, w, h = np.frombuffer(msg[:16], "<u4")
+            assert kind == ZLIB  # the colour image (kind 0), compressed
             seqs.append(int(seq))
-            last = np.frombuffer(msg[16:], np.uint8).reshape(h, w, 4)
+            last = np.frombuffer(zlib.decompress(msg[16:]), np.uint8).reshape(h, w, 4)
     assert seqs == sorted(seqs) and len(seqs) < 30, seqs
     assert np.array_equal(last, Session(STORE).image(lab_state(states[-1]))["color"])
 

@@ -9,7 +9,7 @@ import numpy as np
 from labtools import PHONG, start_lab, stop_lab
 
 from phong.cli import main
-from phong.lab.server import is_loopback
+from phong.lab.server import ZLIB, is_loopback
 
 
 def test_ctrl_c_stops_the_server_cleanly_with_a_client_connected():
@@ -20,7 +20,7 @@ def test_ctrl_c_stops_the_server_cleanly_with_a_client_connected():
         with connect(f"ws://127.0.0.1:{lab.port}/ws?token={lab.token}", max_size=None) as ws:
             ws.send(json.dumps({"type": "state", "seq": 1, "state": {"size": [64, 64]}}))
             header = np.frombuffer(ws.recv(timeout=60)[:16], "<u4")
-            assert header.tolist() == [0, 1, 64, 64]
+            assert header.tolist() == [ZLIB, 1, 64, 64]
             t0 = time.monotonic()
             lab.proc.send_signal(signal.SIGINT)
             rc = lab.proc.wait(20)

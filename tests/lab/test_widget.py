@@ -15,7 +15,7 @@ from phong.lab.state import LabState
 from phong.lab.widget import LabWidget
 
 NOTEBOOK = [
-    """import hashlib, json
+    """import hashlib, json, zlib
 import phong.lab
 from phong import Light, Material
 w = phong.lab.widget("torus", lights=[Light.point((2, 2, 2), attenuation=(1, 0.1, 0))],
@@ -32,7 +32,7 @@ try:
 except Exception as e:
     error = str(e)
 print(json.dumps({"state": w.state, "error": error, "image": sent[0][0],
-                  "sha": hashlib.sha256(bytes(sent[0][1][0])).hexdigest(),
+                  "sha": hashlib.sha256(zlib.decompress(bytes(sent[0][1][0]))).hexdigest(),
                   "explain": sent[1][0], "frame": hashlib.sha256(w.frame().rgba8.tobytes()).hexdigest()}))""",
 ]
 
@@ -50,7 +50,8 @@ def test_widget_runs_in_a_kernel_and_its_state_is_readable_and_settable():
                                              "diffuse": [0.2, 0.5, 0.9], "specular": [0.5, 0.5, 0.5],
                                              "shininess": 64}})
     img = session.image(first)["color"]
-    assert out["image"] == {"type": "image", "kind": "color", "seq": 7, "width": 128, "height": 96}
+    assert out["image"] == {"type": "image", "kind": "color", "seq": 7, "width": 128, "height": 96,
+                            "zlib": True}
     assert out["sha"] == hashlib.sha256(img.tobytes()).hexdigest()
     assert out["explain"]["result"]["explanation"] == json.loads(json.dumps(session.explain(first, 40, 48)["explanation"]))
     now = LabState.from_dict(out["state"])

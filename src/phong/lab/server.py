@@ -10,7 +10,7 @@ Protocol (``/ws``): the page sends JSON messages ``{"type": "state", "seq", "sta
 "state"}``. The server renders the *latest* state it has (a newer state replaces one not
 yet rendered: stale states are dropped) with at most one render in flight per client,
 and answers a render with one binary message per image: a 16-byte header (image kind,
-seq, width, height as little-endian uint32) then RGBA8 rows, top row first. Explain and
+seq, width, height as little-endian uint32) then RGBA8 rows, top row first, zlib-compressed. Explain and
 code answers are JSON text. Every HTTP request and websocket needs the token (query
 ``token=``, header ``X-Phong-Token`` or the page's cookie).
 """
@@ -22,6 +22,7 @@ import json
 import secrets
 import struct
 import tempfile
+import zlib
 from pathlib import Path
 
 from phong.lab.session import MESH_SUFFIXES, MeshStore, Session
@@ -83,10 +84,16 @@ def parse_state(data) -> LabState:
     return LabState.from_dict(data)
 
 
+ZLIB = 0x100  # flag in the kind word: the RGBA bytes are zlib-compressed
+
+
 def encode_image(kind: str, seq: int, rgba) -> bytes:
-    """One image message: header (kind, seq, width, height: uint32 LE) + RGBA8 bytes."""
+    """One image message: header (kind | ZLIB, seq, width, height: uint32 LE) + the RGBA8 rows
+    zlib-compressed at level 1 (a 512² frame: ~1 MB to ~70 kB in ~3 ms; Chromium takes a
+    1 MB websocket message far slower than that, see docs/LAB.md)."""
     h, w = rgba.shape[:2]
-    return struct.pack("<4I", IMAGE_KINDS.index(kind), seq & 0xFFFFFFFF, w, h) + rgba.tobytes()
+    return (struct.pack("<4I", IMAGE_KINDS.index(kind) | ZLIB, seq & 0xFFFFFFFF, w, h)
+            + zlib.compress(rgba.tobytes(), 1))
 
 
 class Client:
@@ -295,7 +302,9 @@ def serve(app, host: str, port: int, on_ready=None) -> None:
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     sock.bind((host, port))
     sock.listen(128)  # connections wait in the backlog until uvicorn serves them
-    config = uvicorn.Config(app, log_level="warning", ws_max_size=1 << 20, timeout_graceful_shutdown=2,
+    # no permessage-deflate: images are incompressible enough that zlib costs more than it saves
+    config = uvicorn.Config(app, log_level="warning", ws_max_size=1 << 20, ws_per_message_deflate=True,
+                            timeout_graceful_shutdown=2,
                             lifespan="off")
     server = uvicorn.Server(config)
     if on_ready is not None:

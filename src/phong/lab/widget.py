@@ -8,6 +8,7 @@ synced trait: read it to see what the controls show, assign it to move them.
 from __future__ import annotations
 
 import tempfile
+import zlib
 from pathlib import Path
 
 import anywidget
@@ -114,7 +115,8 @@ class LabWidget(anywidget.AnyWidget):
                     if name in images:
                         img = images[name]
                         self.send({"type": "image", "kind": name, "seq": msg.get("seq", 0),
-                                   "width": img.shape[1], "height": img.shape[0]}, [img.tobytes()])
+                                   "width": img.shape[1], "height": img.shape[0], "zlib": True},
+                                  [zlib.compress(img.tobytes(), 1)])
                 return
             if kind == "upload":
                 name = Path(str(msg.get("name", ""))).name

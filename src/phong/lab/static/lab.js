@@ -1,8 +1,9 @@
 // phong lab: the page and the Jupyter widget share this module.
 // createLab(root, transport, init) builds every control from the state; a transport
 // (socketTransport for the page, widgetTransport for anywidget) carries states to the
-// renderer and images back. At most one render is asked for at a time: a change made
-// while one is in flight is sent when its image arrives (the latest state wins).
+// renderer and images back. The changes of one event are sent as one state; the
+// renderer keeps only the newest state it has not rendered yet (stale ones are dropped)
+// and renders one at a time per client, so images come back in order, the latest last.
 
 const PRIMITIVES = ["sphere", "icosphere", "cube", "torus", "plane", "cylinder"];
 const DETAIL = { sphere: [3, 256, 48], icosphere: [0, 6, 3], torus: [3, 256, 48],
@@ -35,6 +36,18 @@ const nextId = (p) => `${p}-${++uid}`;
 // ---------------------------------------------------------------------------
 // Transports
 
+// Images arrive in order; zlib-compressed ones are inflated in order too.
+function deliverImage(t, kind, seq, w, h, bytes, compressed) {
+  t.chain = (t.chain || Promise.resolve()).then(async () => {
+    let data = bytes;
+    if (compressed) {
+      const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate"));
+      data = new Uint8Array(await new Response(stream).arrayBuffer());
+    }
+    t.onImage && t.onImage(kind, seq, w, h, new Uint8ClampedArray(data.buffer, data.byteOffset, data.byteLength));
+  });
+}
+
 export function socketTransport(token) {
   const t = { onImage: null, onError: null, onOpen: null, pending: new Map(), ws: null, queue: [] };
   let rid = 0;
@@ -54,7 +67,7 @@ export function socketTransport(token) {
         return;
       }
       const h = new Uint32Array(ev.data, 0, 4);
-      t.onImage && t.onImage(KINDS[h[0]], h[1], h[2], h[3], new Uint8ClampedArray(ev.data, 16));
+      deliverImage(t, KINDS[h[0] & 0xff], h[1], h[2], h[3], new Uint8Array(ev.data, 16), (h[0] & 0x100) !== 0);
     };
     ws.onclose = () => { t.ws = null; t.onError && t.onError({ error: "connection to the lab closed", closed: true }); };
   };
@@ -85,8 +98,8 @@ export function widgetTransport(model) {
   model.on("msg:custom", (msg, buffers) => {
     if (msg.type === "image") {
       const b = buffers[0];
-      const bytes = new Uint8ClampedArray(b.buffer, b.byteOffset, b.byteLength);
-      t.onImage && t.onImage(msg.kind, msg.seq, msg.width, msg.height, bytes);
+      deliverImage(t, msg.kind, msg.seq, msg.width, msg.height,
+        new Uint8Array(b.buffer, b.byteOffset, b.byteLength), !!msg.zlib);
     } else if (msg.id !== undefined && t.pending.has(msg.id)) {
       const { resolve, reject } = t.pending.get(msg.id);
       t.pending.delete(msg.id);
@@ -141,7 +154,7 @@ export function createLab(root, transport, init, options = {}) {
     try { S = normalize(JSON.parse(decodeURIComponent(location.hash.slice(7)))); } catch (e) { /* keep init */ }
   }
   const meshes = [...(init.meshes || [])];
-  let seq = 0, inFlight = 0, dirty = false, sentAt = new Map(), showTerms = false;
+  let seq = 0, done = 0, scheduled = false, sentAt = new Map(), showTerms = false;
   const stats = { frames: 0, shown: [], latencies: [], errors: 0, lastSeq: 0 };
   let dragTarget = "camera";
 
@@ -179,12 +192,19 @@ export function createLab(root, transport, init, options = {}) {
   // ---- rendering and display
   const ctx2d = canvas.getContext("2d");
   function request() {
-    if (inFlight) { dirty = true; return; }
-    dirty = false;
-    inFlight = ++seq;
-    sentAt.set(seq, performance.now());
-    transport.sendState(seq, S, showTerms);
-    if (options.url) scheduleUrl();
+    if (scheduled) return;
+    scheduled = true;
+    setTimeout(() => {  // the changes of one event, sent as one state
+      scheduled = false;
+      ++seq;
+      sentAt.set(seq, performance.now());
+      transport.sendState(seq, S, showTerms);
+      if (options.url) scheduleUrl();
+    }, 0);
+  }
+  function finished(s) {
+    if (s > done) done = s;
+    for (const k of sentAt.keys()) if (k < done) sentAt.delete(k);  // dropped by the renderer
   }
   let urlTimer = null;
   function scheduleUrl() {
@@ -210,14 +230,15 @@ export function createLab(root, transport, init, options = {}) {
     while (stats.shown.length && now - stats.shown[0] > 1000) stats.shown.shift();
     if (sentAt.has(s)) { stats.latencies.push(now - sentAt.get(s)); sentAt.delete(s); }
     if (stats.latencies.length > 200) stats.latencies.shift();
-    status.textContent = `${w}×${h} · ${stats.shown.length} frames/s · ${stats.latencies.at(-1).toFixed(0)} ms`;
+    const lat = stats.latencies.length ? ` · ${stats.latencies.at(-1).toFixed(0)} ms` : "";
+    status.textContent = `${w}×${h} · ${stats.shown.length} frames/s${lat}`;
     root.dataset.seq = String(s);
-    if (s === inFlight) { inFlight = 0; if (dirty) request(); }
+    finished(s);
   };
   transport.onError = (msg) => {
     stats.errors++;
     alert.textContent = msg.error;
-    if (msg.seq !== undefined && msg.seq === inFlight) { inFlight = 0; if (dirty) request(); }
+    if (typeof msg.seq === "number") finished(msg.seq);
     if (msg.closed) status.textContent = "disconnected";
   };
   transport.onOpen = () => request();
@@ -550,7 +571,7 @@ export function createLab(root, transport, init, options = {}) {
     setState: (st) => { S = normalize(st); build(); changed(); },
     stats, explainAt, showCode,
     imageData: () => Array.from(ctx2d.getImageData(0, 0, canvas.width, canvas.height).data),
-    idle: () => !inFlight && !dirty,
+    idle: () => !scheduled && done === seq,
   };
   root.phongLab = api;
   if (options.url) window.phongLab = api;
