@@ -418,7 +418,7 @@ export function createLab(root, transport, init, options = {}) {
       if (!f) return;
       try { S = normalize(JSON.parse(await f.text())); build(); changed(); } catch (e) { alert.textContent = `state file: ${e.message}`; }
     });
-    controls.append(
+    controls.append(...[
       group("View",
         selectControl("shading", ["shading"], ["flat", "gouraud", "phong"]),
         selectControl("normal weighting", ["normals"], ["uniform", "area", "angle"]),
@@ -452,7 +452,7 @@ export function createLab(root, transport, init, options = {}) {
       group("State",
         el("div", { class: "lab-row" },
           el("button", { type: "button", onclick: saveState }, "Save state (JSON)"),
-          el("label", { for: fileId }, "Load state"), loadInput)));
+          el("label", { for: fileId }, "Load state"), loadInput))].filter((x) => x));
     if (focusPath) {
       const row = controls.querySelector(`[data-path="${focusPath[0]}"]`);
       const inp = row && [...row.querySelectorAll("input,select")].find((x) => x.type === focusPath[1]);
