@@ -9,9 +9,11 @@ double), the lights with ``glLightfv`` under the view matrix (world space, as
 ``glDrawElements``. The values the lab hands the core are float32 numbers already
 (:func:`phong.lab.state.f32`), so GL's float storage of them changes nothing.
 
-Where GL has no equivalent, the program says so (:func:`exactness`): textbook flat
-shading lights the triangle's centroid, GL_FLAT its last vertex; Phong's R·V is not a GL
-specular model.
+Flat shading lights a triangle once at its centroid with its face normal; GL_FLAT takes
+the colour of a triangle's last vertex, so the program draws each triangle as a fan of
+three around its centroid, the last vertex of each (equal to the lab's image in most
+states, a rare pixel one level off in others). Where GL has no equivalent, the program
+says so (:func:`exactness`): Phong's R·V is not a GL specular model.
 """
 
 from __future__ import annotations
@@ -30,9 +32,10 @@ def exactness(state: LabState) -> dict:
     """Whether ``phong run`` of the program gives the lab's image bit for bit, and if not why."""
     reasons = []
     if state.shading == "flat":
-        reasons.append("flat: the lab lights each triangle once at its centroid (textbook flat "
-                       "shading); GL_FLAT lights its last vertex, so lights that depend on "
-                       "position (point, spot, local viewer) differ")
+        reasons.append("flat: GL lights each triangle at its centroid too, but computes the "
+                       "centroid's eye position and the face normal in its own arithmetic, so a "
+                       "rare pixel can be one level off (2 of 81,920 in one tested state, none "
+                       "in five others)")
     if state.light_model.specular_model == "phong":
         reasons.append("Phong R·V is not a GL specular model: the program uses GL's Blinn N·H")
     return {"exact": not reasons, "reasons": reasons}
@@ -55,15 +58,22 @@ def _mesh_arrays(state: LabState, mesh) -> tuple[np.ndarray, np.ndarray, np.ndar
     """Vertices, normals (float64) and triangles (uint32) as GL will draw them.
 
     Smooth shading: the mesh's own normals, else the lab's vertex normals (as the core
-    computes them). Flat: every triangle with its own three vertices and its face normal."""
+    computes them). Flat: each triangle as a fan of three around its centroid, which is the
+    last vertex of each (GL_FLAT's provoking vertex) and carries the face normal, so that GL
+    lights every triangle once at its centroid, as phong's flat shading does."""
     from phong.normals import face_normals
 
     v = np.asarray(mesh.vertices, np.float64)
     t = np.asarray(mesh.triangles, np.int64)
     if state.shading == "flat":
         n = face_normals(v, t)
-        return (v[t].reshape(-1, 3), np.repeat(n, 3, axis=0),
-                np.arange(3 * len(t), dtype=np.uint32).reshape(-1, 3))
+        corners = v[t]                                        # (T, 3, 3)
+        centroid = corners.sum(axis=1) / 3.0
+        verts = np.concatenate([corners, centroid[:, None]], axis=1).reshape(-1, 3)
+        base = 4 * np.arange(len(t), dtype=np.uint32)[:, None]
+        fan = np.array([[0, 1, 3], [1, 2, 3], [2, 0, 3]], np.uint32)
+        tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
+        return verts, np.repeat(n, 4, axis=0), tris
     n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(state.normals)
     return v, np.asarray(n, np.float64), t.astype(np.uint32)
 
@@ -126,7 +136,8 @@ def pyopengl_program(state: LabState, mesh) -> str:
     add("")
     label = mesh.name or state.mesh.source
     add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles)"
-        + (": each triangle with its face normal" if state.shading == "flat" else "") + ".")
+        + (": each triangle as three around its centroid, with its face normal"
+           if state.shading == "flat" else "") + ".")
     add(f"VERTICES = {_arr(V)}")
     add(f"NORMALS = {_arr(N)}")
     add(f"TRIANGLES = {_arr(T)}")
@@ -155,7 +166,8 @@ def pyopengl_program(state: LabState, mesh) -> str:
         add(f"    glMaterialfv({face}, GL_EMISSION, {_v(m.emission)})")
         add(f"    glMaterialf({face}, GL_SHININESS, {m.shininess!r})")
     add(f"    glShadeModel({_SHADE_MODEL[state.shading]})"
-        + ("  # GL's flat: the last vertex of each triangle" if state.shading == "flat" else ""))
+        + ("  # each triangle's colour: its last vertex's, the centroid" if state.shading == "flat"
+           else ""))
     add("    glEnableClientState(GL_VERTEX_ARRAY)")
     add("    glEnableClientState(GL_NORMAL_ARRAY)")
     add("")

@@ -122,7 +122,7 @@ def test_clicking_a_pixel_shows_phong_explain_of_it(open_page, tmp_path, capsys)
     assert [round(v * 255) for v in shown["explanation"]["color"]] == page.pixels()[y, x].tolist()
 
 
-@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
 def test_generated_program_run_by_phong_run_equals_the_displayed_frame(open_page, tmp_path, shading):
     page = open_page()
     page.set_state({**page.state(), "shading": shading, "size": [320, 256], "lights": [
@@ -133,21 +133,27 @@ def test_generated_program_run_by_phong_run_equals_the_displayed_frame(open_page
     page.page.wait_for_function("document.querySelector('.lab-code').dataset.kind === 'program'")
     program = page.page.locator(".lab-code").input_value()
     assert "glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION" in program and "glMaterialfv" in program
-    assert "bit for bit" in page.page.locator(".lab-note").inner_text()
+    note = page.page.locator(".lab-note").inner_text()
     path = tmp_path / "lab_program.py"
     path.write_text(program)
     out = tmp_path / "run.png"
     assert main(["run", str(path), "-o", str(out)]) == 0
-    assert np.array_equal(png(out), page.pixels())
+    if shading != "flat":
+        assert note == "`phong run` of this program gives the image above bit for bit."
+        assert np.array_equal(png(out), page.pixels())
+    else:  # the page says GL's arithmetic of the centroid may move a rare pixel one level
+        assert note.startswith("Not bit for bit: flat:")
+        diff = np.abs(png(out).astype(int) - page.pixels())
+        assert diff.max() <= 1 and (diff.max(-1) > 0).mean() <= 1e-4
 
 
 def test_the_page_says_when_gl_cannot_give_the_same_image(open_page):
     page = open_page()
-    page.set_state({**page.state(), "shading": "flat", "lights": [{"kind": "point", "position": [2, 2, 2]}]})
+    page.set_state({**page.state(), "light_model": {"specular_model": "phong"}})
     page.page.get_by_role("button", name="PyOpenGL + GLUT program").click()
     page.page.wait_for_function("document.querySelector('.lab-code').dataset.kind === 'program'")
     assert "Not bit for bit" in page.page.locator(".lab-note").inner_text()
-    assert "GL_FLAT" in page.page.locator(".lab-note").inner_text()
+    assert "R·V is not a GL specular model" in page.page.locator(".lab-note").inner_text()
 
 
 def test_requests_without_the_token_are_refused(lab):
@@ -339,3 +345,20 @@ def test_terms_side_by_side_and_many_interactions_log_no_console_error(open_page
     s = lab_state(page.state())
     assert len(s.lights) == 1 and s.lights[0].kind == "spot" and s.back_material is not None
     assert np.array_equal(page.pixels(), Session(STORE).image(s)["color"])
+
+
+def test_save_and_load_the_state_as_json(open_page, tmp_path):
+    page = open_page()
+    page.set_state({**page.state(), "shading": "phong", "material": {"shininess": 77}})
+    with page.page.expect_download() as dl:
+        page.page.get_by_role("button", name="Save state (JSON)").click()
+    saved = json.loads(open(dl.value.path()).read())
+    assert lab_state(saved) == lab_state(page.state())
+    saved["shading"], saved["material"]["shininess"] = "gouraud", 5
+    path = tmp_path / "state.json"
+    path.write_text(json.dumps(saved))
+    page.page.locator('input[type=file][accept^=".json"]').set_input_files(str(path))
+    page.page.wait_for_function("window.phongLab.getState().shading === 'gouraud'")
+    page.wait_idle()
+    assert lab_state(page.state()) == lab_state(saved)
+    assert np.array_equal(page.pixels(), Session(STORE).image(lab_state(saved))["color"])

@@ -117,12 +117,27 @@ def test_generated_program_under_phong_run_equals_lab_image(session, tmp_path, k
     assert np.array_equal(png(out), session.image(s)["color"])
 
 
+@pytest.mark.parametrize("kw", [
+    dict(),
+    dict(light_model={"local_viewer": True}, mesh={"source": "torus", "detail": 12}),
+    dict(cull="back", mesh={"source": "cube"}, camera={"azimuth": 35, "elevation": 30}),
+])
+def test_flat_program_lights_each_triangle_at_its_centroid_as_the_lab(session, tmp_path, kw):
+    """GL_FLAT takes a triangle's last vertex: the program's fans around the centroid give
+    phong's flat shading (these states: bit for bit; in general within one level, rarely)."""
+    s = state(shading="flat", **kw)
+    assert not session.code(s)["exact"]["exact"]
+    prog = tmp_path / "lab_program.py"
+    prog.write_text(session.code(s)["program"])
+    out = tmp_path / "run.png"
+    assert main(["run", str(prog), "-o", str(out)]) == 0
+    assert np.array_equal(png(out), session.image(s)["color"])
+
+
 def test_program_says_where_gl_differs(session):
-    flat = state(shading="flat")
     rv = state(light_model={"specular_model": "phong"})
-    assert not exactness(flat)["exact"] and "GL_FLAT" in exactness(flat)["reasons"][0]
     assert not exactness(rv)["exact"] and "R·V" in exactness(rv)["reasons"][0]
-    assert "GL_FLAT lights its last vertex" in session.code(flat)["program"]
+    assert "R·V is not a GL specular model" in session.code(rv)["program"]
 
 
 def test_snippet_runs_and_gives_the_lab_image(session, tmp_path, monkeypatch):
