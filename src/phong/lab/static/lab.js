@@ -1,9 +1,10 @@
 // phong lab: the page and the Jupyter widget share this module.
 // createLab(root, transport, init) builds every control from the state; a transport
 // (socketTransport for the page, widgetTransport for anywidget) carries states to the
-// renderer and images back. The changes of one event are sent as one state; the
-// renderer keeps only the newest state it has not rendered yet (stale ones are dropped)
-// and renders one at a time per client, so images come back in order, the latest last.
+// renderer and images back. The changes of one event are sent as one state, at most two
+// states in flight; the renderer keeps only the newest state it has not rendered yet
+// (stale ones are dropped) and renders one at a time per client, so images come back in
+// order, the latest last.
 
 const PRIMITIVES = ["sphere", "icosphere", "cube", "torus", "plane", "cylinder"];
 const DETAIL = { sphere: [3, 256, 48], icosphere: [0, 6, 3], torus: [3, 256, 48],
@@ -191,20 +192,31 @@ export function createLab(root, transport, init, options = {}) {
 
   // ---- rendering and display
   const ctx2d = canvas.getContext("2d");
+  // At most two states in flight: the renderer works on the next while the last image
+  // travels and is drawn, and a slow client never has a queue of stale images.
+  const IN_FLIGHT = 2;
+  let dirty = false;
   function request() {
+    dirty = true;
     if (scheduled) return;
     scheduled = true;
     setTimeout(() => {  // the changes of one event, sent as one state
       scheduled = false;
-      ++seq;
-      sentAt.set(seq, performance.now());
-      transport.sendState(seq, S, showTerms);
-      if (options.url) scheduleUrl();
+      send();
     }, 0);
+  }
+  function send() {
+    if (!dirty || seq - done >= IN_FLIGHT) return;
+    dirty = false;
+    ++seq;
+    sentAt.set(seq, performance.now());
+    transport.sendState(seq, S, showTerms);
+    if (options.url) scheduleUrl();
   }
   function finished(s) {
     if (s > done) done = s;
     for (const k of sentAt.keys()) if (k < done) sentAt.delete(k);  // dropped by the renderer
+    send();
   }
   let urlTimer = null;
   function scheduleUrl() {
@@ -571,7 +583,7 @@ export function createLab(root, transport, init, options = {}) {
     setState: (st) => { S = normalize(st); build(); changed(); },
     stats, explainAt, showCode,
     imageData: () => Array.from(ctx2d.getImageData(0, 0, canvas.width, canvas.height).data),
-    idle: () => !scheduled && done === seq,
+    idle: () => !scheduled && !dirty && done === seq,
   };
   root.phongLab = api;
   if (options.url) window.phongLab = api;
