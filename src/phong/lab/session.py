@@ -88,13 +88,17 @@ class Session:
     def __init__(self, meshes: MeshStore) -> None:
         self.meshes = meshes
         self._renderers: dict[tuple[int, int], object] = {}
+        self._camera: tuple | None = None  # (mesh, size, camera state) -> Camera, the last one
 
     def frame(self, state: LabState, terms: bool = False):
         """The phong Frame of ``state`` (the same call as ``phong render``'s, plus a back material)."""
         from phong.pipeline import Renderer
 
         mesh = self.meshes.get(state.mesh)
-        s = state.scene(mesh)
+        key = (state.mesh, state.size, state.camera)
+        if self._camera is None or self._camera[0] != key or self._camera[1] is not mesh:
+            self._camera = (key, mesh, state.camera_for(mesh))
+        s = state.scene(mesh, self._camera[2])
         r = self._renderers.get(state.size)
         if r is None:
             self._renderers.clear()  # one size at a time per client

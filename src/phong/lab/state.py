@@ -10,6 +10,7 @@ written exactly (``repr``): the lab's image is ``phong render``'s by constructio
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, replace
@@ -35,6 +36,12 @@ def f32(x):
     if isinstance(x, (tuple, list)):
         return tuple(float(np.float32(v)) for v in x)
     return float(np.float32(x))
+
+
+@functools.lru_cache(maxsize=256)
+def _core(part):
+    """A frozen lab part's core object, built once (a drag changes one part at a time)."""
+    return part._core()
 
 
 class StateError(ValueError):
@@ -131,6 +138,9 @@ class LabLight:
 
     def core(self):
         """The phong.Light, built as ``phong render --light`` builds it (commands.render.parse_light)."""
+        return _core(self)
+
+    def _core(self):
         from phong.lighting import Light
 
         kw = dict(ambient=f32(self.ambient), diffuse=f32(self.diffuse), specular=f32(self.specular))
@@ -180,6 +190,9 @@ class LabMaterial:
 
     def core(self):
         """The phong.Material, as ``phong render`` builds it from --color/--ambient/..."""
+        return _core(self)
+
+    def _core(self):
         from phong.lighting import Material
 
         return Material(ambient=f32(self.ambient), diffuse=f32((*self.diffuse, self.alpha)),
@@ -211,6 +224,10 @@ class LabLightModel:
         return cls(**kw)
 
     def core(self):
+        """The phong.LightModel."""
+        return _core(self)
+
+    def _core(self):
         from phong.lighting import LightModel
 
         return LightModel(ambient=f32(self.ambient), local_viewer=self.local_viewer, two_side=self.two_side,
@@ -352,12 +369,20 @@ class LabState:
         d = (math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az))
         return tuple(float(centre[i] + dist * d[i]) for i in range(3))
 
-    def scene(self, mesh):
-        """The ``phong render`` Scene of this state for ``mesh`` (commands.render.Scene)."""
-        from phong.commands.render import Scene, auto_camera
+    def camera_for(self, mesh):
+        """The phong Camera: ``phong render``'s framing (auto_camera) from this state's eye."""
+        from phong.commands.render import auto_camera
 
         w, h = self.size
-        camera = auto_camera(mesh, w, h, self.camera.fov, self.eye(mesh), None)
+        return auto_camera(mesh, w, h, self.camera.fov, self.eye(mesh), None)
+
+    def scene(self, mesh, camera=None):
+        """The ``phong render`` Scene of this state for ``mesh`` (commands.render.Scene);
+        ``camera``: this state's :meth:`camera_for` ``mesh``, if already made."""
+        from phong.commands.render import Scene
+
+        w, h = self.size
+        camera = self.camera_for(mesh) if camera is None else camera
         return Scene(w, h, mesh, tuple(lt.core() for lt in self.lights), self.material.core(),
                      self.light_model.core(), camera, self.shading, (*self.background, 1.0),
                      self.cull, self.normals)
