@@ -1,4 +1,4 @@
-"""phong: headless fixed-function lighting — render, demo, run, explain, figures, conformance."""
+"""phong: headless fixed-function lighting — render, demo, run, explain, figures, conformance, lab."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import re
 import sys
 
 # Each module phong.commands.<name> defines add_parser(subparsers) and run(args) -> int.
-COMMANDS = ("render", "batch", "demo", "run", "explain", "figures", "conformance")
+COMMANDS = ("render", "batch", "demo", "run", "explain", "figures", "conformance", "lab")
 
 # A value that starts with a minus and a digit or a point is a (vector of) number(s), not an
 # option: `--eye -3,2,5`, `--light-dir -1,-1,0` (argparse alone accepts only `-3` or `-.5`).
