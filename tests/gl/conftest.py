@@ -3,13 +3,14 @@
 import pytest
 
 import phong.gl
-from phong.gl import Context
+from phong.gl import Context, _missing
 
 
 @pytest.fixture(autouse=True)
 def ctx():
     old = phong.gl.ERROR_CHECKING
     phong.gl.ERROR_CHECKING = True
+    _missing.reset_warnings()  # each test is a program: no-effect warnings once per test
     c = Context(32, 32)
     yield c
     phong.gl.ERROR_CHECKING = old
@@ -22,3 +23,28 @@ def no_raise():
     phong.gl.ERROR_CHECKING = False
     yield
     phong.gl.ERROR_CHECKING = True
+
+
+@pytest.fixture
+def both():
+    """``run(draw, w=48, h=48)``: draw(GL) on phong.gl and on Mesa llvmpipe, both images.
+
+    Returns (phong, mesa) RGBA8 arrays, row 0 = bottom. Mesa must be installed
+    (``make test`` installs it): a missing reference fails the test, never skips it.
+    """
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    if not ok:
+        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
+
+    def run(draw, w: int = 48, h: int = 48):
+        from phong.gl import GL as PG
+
+        ctx = Context(w, h)
+        draw(PG)
+        ours = ctx.read_rgba()[::-1]
+        theirs, _ = mesa.MesaReference(w, h).render(lambda GL, GLU, GLUT: draw(GL))
+        return ours, theirs
+
+    return run

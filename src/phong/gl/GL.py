@@ -34,7 +34,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _context
+from phong.gl import _arrays, _buffers, _context, _missing
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -220,6 +220,8 @@ def _set_cap(ctx, cap, value: bool) -> None:
     if cap in ctx.caps:
         was = ctx.caps[cap]
         ctx.caps[cap] = value
+        if value:
+            _missing.enabled(cap)  # warns once if phong does not apply it
         if cap == GL_COLOR_MATERIAL and value and not was:
             ctx.apply_color_material(ctx.current_color)
         if cap == GL_LIGHTING or cap in LIGHTS:
@@ -873,6 +875,7 @@ def glBegin(ctx, mode):
     if ctx.begin_mode is not None:
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
+    _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._mat_events, ctx._mat_at_begin = [], None
 
@@ -1088,7 +1091,8 @@ _fast("glColor4ub", lambda ctx, r, g, b, a: _fast_color(ctx, (r / 255, g / 255, 
                                                               a / 255)))
 
 
-# Per-vertex calls phong accepts and ignores (no texturing, no colour index).
+# Per-vertex calls phong accepts and ignores (no colour index). glTexCoord*,
+# glEdgeFlag*, glSecondaryColor*, glFogCoord*: phong.gl._arrays (current state).
 def _ignored(name: str):
     def impl(ctx, *args):
         return None
@@ -1097,13 +1101,6 @@ def _ignored(name: str):
     return _command(begin_ok=True)(impl)
 
 
-for _n in (1, 2, 3, 4):
-    for _t in ("d", "f", "i", "s"):
-        for _v in ("", "v"):
-            globals()[f"glTexCoord{_n}{_t}{_v}"] = _ignored(f"glTexCoord{_n}{_t}{_v}")
-glTexCoord = glTexCoord2d
-glEdgeFlag = _ignored("glEdgeFlag")
-glEdgeFlagv = _ignored("glEdgeFlagv")
 glIndexi = _ignored("glIndexi")
 glIndexf = _ignored("glIndexf")
 
@@ -1139,9 +1136,11 @@ def _pointer(ctx, kind, size, type_, stride, pointer):
     type_ = _enum(type_, _ARRAY_TYPES[kind])
     if int(stride) < 0:
         raise Fail(GL_INVALID_VALUE)
-    data = cv.raw_array(pointer, cv.DTYPES[type_])
+    data = _buffers.pointer_source(ctx, pointer, cv.DTYPES[type_], _arrays.POINTER_NAMES[kind])
+    if data is None:
+        data = cv.raw_array(pointer, cv.DTYPES[type_])
     ctx.arrays[kind] = (int(size), type_, int(stride), data)
-    return pointer
+    return _arrays.pointer_result(pointer)
 
 
 @_command(begin_ok=True, compiled=False)
@@ -1187,6 +1186,7 @@ def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
     if not ctx.client_caps[kind] or kind not in ctx.arrays:
         return None
     size, type_, stride, data = ctx.arrays[kind]
+    data = _buffers.resolve(data, _arrays.POINTER_NAMES[kind])
     item = np.dtype(cv.DTYPES[type_]).itemsize
     flat = np.ascontiguousarray(data).reshape(-1)
     if stride in (0, size * item):
@@ -1201,7 +1201,7 @@ def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
         raise IndexError(f"array element {int(index.max())} is beyond the "
                          f"{rows.shape[0]} elements of the client array")
     out = rows[index]
-    if kind == GL_VERTEX_ARRAY:
+    if kind in (GL_VERTEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_FOG_COORD_ARRAY):
         return out.astype(np.float64)
     return cv.normalize_int_array(out)
 
@@ -1246,11 +1246,14 @@ def _elements_index(ctx, mode, count, type_, indices):
     type_ = _enum(type_, _INDEX_TYPES)
     if int(count) < 0:
         raise Fail(GL_INVALID_VALUE)
-    idx = cv.raw_array(indices, _INDEX_TYPES[type_]).reshape(-1)[: int(count)]
+    idx = _buffers.element_indices(ctx, indices, _INDEX_TYPES[type_], int(count))
+    if idx is None:
+        idx = cv.raw_array(indices, _INDEX_TYPES[type_]).reshape(-1)[: int(count)]
     return mode, idx.astype(np.int64)
 
 
 def _draw_index(ctx, mode, index, indexed=False):
+    _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
         ctx.submit(mode, *g, immediate=False, indexed=indexed)
@@ -1555,7 +1558,10 @@ def _state_value(ctx, pname: int):
     }
     getter = table.get(pname)
     if getter is None:
-        raise Fail(GL_INVALID_ENUM)
+        found = _buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
+        if found is None:
+            raise Fail(GL_INVALID_ENUM)
+        return found
     return getter()
 
 
@@ -1657,12 +1663,21 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     return shaped
 
 
+# ---------------------------------------------------------------------------
+# Buffer objects (phong.gl._buffers) and the rest of vertex input (phong.gl._arrays).
+
+for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
+    globals()[_name] = _command(begin_ok=_begin_ok, compiled=_compiled)(_impl)
+_arrays.install(globals())
+
+
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,
 # queries, display-list calls); every other entry point does (see Context._quad_run).
 _NO_FLUSH = frozenset(
     getattr(v, "__wrapped_impl__", None) for n, v in list(globals().items())
     if callable(v) and (n.startswith(("glVertex", "glNormal", "glColor", "glMaterial",
-                                      "glTexCoord", "glEdgeFlag", "glIndex", "glGet", "glIs"))
+                                      "glTexCoord", "glEdgeFlag", "glIndex", "glGet", "glIs",
+                                      "glSecondaryColor", "glFogCoord"))
                         and "Pointer" not in n
                         or n in ("glArrayElement", "glBegin", "glEnd", "glCallList",
                                  "glCallLists", "glGetError", "glGetString"))
@@ -1670,23 +1685,25 @@ _NO_FLUSH = frozenset(
 
 
 # ---------------------------------------------------------------------------
-# Names not implemented raise NullFunctionError when called (as PyOpenGL does for
-# an entry point the driver lacks), so programs fail loudly rather than silently.
+# The GL 1.0-2.1 names PyOpenGL exports that phong does not implement: NullFunctions,
+# which raise NullFunctionError when called (as PyOpenGL's for an entry point the
+# driver lacks), so programs fail loudly rather than silently; the constants phong
+# lacked. Calls accepted without effect warn once (phong.gl._missing).
+
+_missing.install(globals(), "GL")
+_missing.install_gl_warnings(globals())
 
 
 def __getattr__(name: str):
-    if name.startswith("gl") and name[2:3].isupper():
-        def missing(*args, **kwargs):
-            raise NullFunctionError(f"Attempt to call an undefined function {name}: "
-                                    "phong.gl does not implement it")
-        missing.__name__ = name
-        return missing
+    if name.startswith("gl") and name[2:3].isupper():  # beyond GL 2.1 (or not GL at all)
+        return _missing.NullFunction(name, "GL")
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 __all__ = sorted(
     n for n, v in list(globals().items())
-    if (n.startswith("gl") and callable(v)) or n.startswith("GL_")
+    if (n.startswith("gl") and (callable(v) or isinstance(v, _missing.NullFunction)))
+    or n.startswith("GL_")
     or n.startswith("GLfloat") or n.startswith("GLdouble") or n.startswith("GLint")
     or n in ("GLboolean", "GLenum", "GLbitfield", "GLbyte", "GLubyte", "GLshort",
              "GLushort", "GLuint", "GLsizei", "GLclampf", "GLclampd", "GLvoid",

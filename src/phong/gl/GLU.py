@@ -717,3 +717,10 @@ def gluSphere(quad, radius, slices, stacks, _out=None) -> None:
                     out.tex(_f(1 - _frac(i, slices)), _f(1 - _frac(j, stacks)))
                 out.vertex(t1 * s1b[j], ct1 * s1b[j], c1b[j])
             out.end()
+
+
+# Every other GLU name PyOpenGL exports: NullFunctions that raise NullFunctionError
+# when called (tessellator, NURBS, mipmaps, ...), and GLU's constants.
+from phong.gl import _missing  # noqa: E402
+
+__all__ = sorted(set(__all__) | set(_missing.install(globals(), "GLU")))

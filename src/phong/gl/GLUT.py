@@ -1082,4 +1082,11 @@ def glutWireSierpinskiSponge(num_levels, offset, scale) -> None:
     _sponge(num_levels, offset, scale, True)
 
 
+# Every other GLUT name PyOpenGL exports: NullFunctions raising NullFunctionError when
+# called, and constants; GLUT's text calls warn that they draw nothing yet.
+from phong.gl import _missing  # noqa: E402
+
+_missing.install(globals(), "GLUT")
+_missing.install_glut_warnings(globals())
+
 __all__ = sorted(n for n in dir() if n.startswith(("glut", "GLUT_")))

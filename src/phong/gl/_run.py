@@ -175,7 +175,7 @@ def run_program(path, size: tuple[int, int] | None = None, frames: int = 1,
     propagate (SystemExit(0) / sys.exit() ends it normally).
     """
     import phong.gl
-    from phong.gl import GLUT, _context
+    from phong.gl import GLUT, _context, _missing
 
     path = Path(path)
     if not path.is_file():
@@ -189,6 +189,7 @@ def run_program(path, size: tuple[int, int] | None = None, frames: int = 1,
             raise ValueError(f"size must be positive; got {size[0]}x{size[1]}")
 
     GLUT._reset(GLUT.RunConfig(size=size, frames=frames, on_frame=on_frame))
+    _missing.reset_warnings()  # "warns once per program"
     _context.set_current(None)
     saved_argv, saved_path = sys.argv, list(sys.path)
     saved_checking = phong.gl.ERROR_CHECKING
