@@ -25,6 +25,12 @@ Flags (read at every call, like PyOpenGL's read at import):
   call that set the error flag. When False, errors are only recorded for
   glGetError.
 
+Nothing silent: every GL 1.0–2.1, GLU and GLUT name PyOpenGL exports exists; one
+phong does not implement is falsy and raises :class:`NullFunctionError` when
+called (``phong.gl._missing.unimplemented()`` lists them), and a call accepted
+without effect on the image (glEnable(GL_FOG), drawing lines, ...) warns once per
+program with :class:`NoEffectWarning`.
+
 Internal API for GLU / GLUT (``phong.gl.GLU``, ``phong.gl.GLUT``) and the runner:
 
 - ``phong.gl._context.current() -> Context``: the current context; one of
@@ -50,10 +56,11 @@ from __future__ import annotations
 ERROR_CHECKING: bool = True
 
 from phong.gl._context import Context, current, make_context, set_current  # noqa: E402
-from phong.gl._errors import Error, GLError  # noqa: E402
+from phong.gl._errors import Error, GLError, NullFunctionError  # noqa: E402
+from phong.gl._missing import NoEffectWarning  # noqa: E402
 
 __all__ = ["Context", "current", "make_context", "set_current", "GLError", "Error",
-           "ERROR_CHECKING", "run_program"]
+           "NullFunctionError", "NoEffectWarning", "ERROR_CHECKING", "run_program"]
 
 
 def __getattr__(name: str):

@@ -163,6 +163,38 @@ def glEdgeFlagv(ctx, flag):
 # Arrays.
 
 
+_INDEX_DTYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_UNSIGNED_SHORT: np.uint16,
+                 C.GL_UNSIGNED_INT: np.uint32}
+
+
+def _index_sources(ctx, indices, counts, type_) -> list:
+    """glMultiDrawElements' ``indices``: one index source per draw.
+
+    As PyOpenGL passes it, an array of pointers (a ctypes ``c_void_p`` array or a
+    NumPy integer array): offsets into GL_ELEMENT_ARRAY_BUFFER when one is bound,
+    else the addresses of client index arrays (read as GL reads them). A list of
+    index arrays (or offsets) is accepted too.
+    """
+    if isinstance(indices, ctypes.Array):
+        ptrs = [int(p or 0) for p in indices]
+    elif isinstance(indices, np.ndarray) and indices.dtype.kind in "iu":
+        ptrs = [int(p) for p in indices.reshape(-1)]
+    else:
+        return list(indices)
+    if _buffers.state(ctx).bound(C.GL_ELEMENT_ARRAY_BUFFER) is not None:
+        return [ctypes.c_void_p(p) for p in ptrs]
+    dtype = _INDEX_DTYPES.get(int(type_), np.uint32)
+    ctype = np.ctypeslib.as_ctypes_type(dtype)
+    out = []
+    for p, c in zip(ptrs, counts, strict=False):
+        if p == 0 and c > 0:
+            raise ValueError("glMultiDrawElements: a NULL index pointer with no "
+                             "GL_ELEMENT_ARRAY_BUFFER bound")
+        out.append(np.ctypeslib.as_array((ctype * int(c)).from_address(p)).copy()
+                   if c > 0 else np.zeros(0, dtype))
+    return out
+
+
 def _set_pointer(ctx, kind: int, size, type_, stride, pointer):
     if int(size) not in _SIZES[kind]:
         raise Fail(GL_INVALID_VALUE)
@@ -241,16 +273,18 @@ def interleaved_layout(fmt: int) -> tuple[dict[int, tuple[int, int, int]], int]:
     return layout, off + sv * f
 
 
+# The client states glInterleavedArrays sets: Mesa 22.3.6 disables the edge flag and
+# index arrays but leaves the fog coordinate and secondary colour arrays as they were
+# (GL 2.1's pseudo-code disables those too; measured, phong follows Mesa).
 _INTERLEAVED_CLIENT = (C.GL_TEXTURE_COORD_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY,
-                       C.GL_VERTEX_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_INDEX_ARRAY,
-                       C.GL_FOG_COORD_ARRAY, C.GL_SECONDARY_COLOR_ARRAY)
+                       C.GL_VERTEX_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_INDEX_ARRAY)
 
 
 def glInterleavedArrays(ctx, format, stride, pointer):
     """Set and enable the arrays of one of the 14 formats (GL 2.1 §2.8, Table 2.5).
 
-    The arrays the format lacks (and the edge flag, index, fog and secondary
-    colour arrays) are disabled. ``stride`` 0 means the format's own stride.
+    The arrays the format lacks, and the edge flag and index arrays, are disabled
+    (as Mesa does; see _INTERLEAVED_CLIENT). ``stride`` 0 means the format's own stride.
     """
     fmt = _enum(format, INTERLEAVED)
     stride = int(stride)
@@ -524,16 +558,15 @@ def install(ns: dict) -> None:
         counts = cv.as_array(count, np.float64).astype(np.int64)[:n]
         if (counts < 0).any():
             raise Fail(GL_INVALID_VALUE)
-        if isinstance(indices, np.ndarray) and indices.dtype != object and indices.ndim == 1 \
-                and n == 1:
-            sources = [indices]
-        else:
-            sources = list(indices)[:n]
-        if counts.size < n or len(sources) < n:
-            raise ValueError(f"glMultiDrawElements: drawcount {n} needs {n} counts and index "
-                             f"arrays; got {counts.size} and {len(sources)}")
+        if counts.size < n:
+            raise ValueError(f"glMultiDrawElements: drawcount {n} needs {n} counts; "
+                             f"got {counts.size}")
+        sources = _index_sources(ctx, indices, counts[:n], type)
+        if len(sources) < n:
+            raise ValueError(f"glMultiDrawElements: drawcount {n} needs {n} index "
+                             f"pointers; got {len(sources)}")
         return [elements_index(ctx, mode, c, type, src)
-                for c, src in zip(counts, sources, strict=True)]
+                for c, src in zip(counts, sources[:n], strict=True)]
 
     def _draw_many(ctx, draws, indexed):
         for mode, index in draws:
