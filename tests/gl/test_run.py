@@ -415,3 +415,20 @@ def test_glu_quadrics():
     cyl = img[20:110, 150:235, 0].astype(int)
     inside = (cyl[:, :-1] > 0) & (cyl[:, 1:] > 0)
     assert ((cyl[:, :-1] == cyl[:, 1:]) & inside).sum() > 0.8 * inside.sum()
+
+
+def test_vbo_program_buffers_and_sub_data():
+    """vbo.py: buffer-drawn sphere and ring; glBufferSubData recolours the ring's upper half."""
+    first, second = frame("vbo", frames=2)
+    assert first.shape == (192, 320, 4)
+    assert corners(first) == [rgb8((0.1, 0.1, 0.15)) + [255]] * 4
+    sphere, ring = first[:, :160], first[:, 160:]
+    lit = sphere[..., :3].astype(int).sum(-1)
+    y, x = np.unravel_index(np.argmax(lit), lit.shape)
+    cy, cx = np.argwhere(lit > lit.min()).mean(0)
+    assert x > cx and y < cy                        # highlight toward the light: upper right
+    assert (ring[..., :3] != first[0, 0, :3]).any(-1).sum() > 2000   # the ring is drawn
+    np.testing.assert_array_equal(first[:, :160], second[:, :160])   # the static sphere
+    changed = (first[:, 160:] != second[:, 160:]).any(-1)
+    rows = np.nonzero(changed.any(1))[0]
+    assert rows.size and rows.max() < 110            # only the refreshed (upper) half moved
