@@ -282,12 +282,15 @@ class RunConfig:
     """How :func:`glutMainLoop` behaves under ``phong run`` (set by phong.gl._run).
 
     size: window size overriding glutInitWindowSize; frames: how many frames to
-    produce; on_frame(rgba (H,W,4) uint8) is called for each frame.
+    produce; on_frame(rgba (H,W,4) uint8) is called for each frame; keep: whether
+    frames are also kept in memory (:func:`frames`) — ``phong run`` writes each one
+    as it comes and keeps none, so its memory does not grow with the frame count.
     """
 
     size: tuple[int, int] | None = None
     frames: int = 1
     on_frame: Callable[[np.ndarray], None] | None = None
+    keep: bool = True
 
 
 @dataclass
@@ -335,6 +338,7 @@ class _Glut:
         self.in_main_loop = False
         self.swapped_in_display = False
         self.frames: list[np.ndarray] = []
+        self.frame_count = 0          # frames produced (kept or not)
         self.config: RunConfig | None = None
         self.options: dict[int, int] = {}
         self.menus = 0
@@ -353,8 +357,13 @@ def _reset(config: RunConfig | None = None) -> None:
 
 
 def frames() -> list[np.ndarray]:
-    """The frames produced so far ((H,W,4) uint8, top row first), oldest first."""
+    """The frames produced and kept so far ((H,W,4) uint8, top row first), oldest first."""
     return list(_S.frames)
+
+
+def frame_count() -> int:
+    """How many frames the run has produced (kept in memory or not)."""
+    return _S.frame_count
 
 
 def _GL():
@@ -376,12 +385,14 @@ def _emit_frame(win: _Window) -> None:
     if not win.display_mode & GLUT_ALPHA:
         rgba[..., 3] = 255  # a window without GLUT_ALPHA has no alpha bits: reads as 1.0
     cfg = _S.config
-    if cfg is not None and len(_S.frames) >= cfg.frames:
+    if cfg is not None and _S.frame_count >= cfg.frames:
         return  # more frames than asked for: the run has what it needs
-    _S.frames.append(rgba)
+    _S.frame_count += 1
+    if cfg is None or cfg.keep:
+        _S.frames.append(rgba)
     if cfg is not None and cfg.on_frame is not None:
         cfg.on_frame(rgba)
-    if cfg is not None and len(_S.frames) >= cfg.frames and not _S.in_main_loop:
+    if cfg is not None and _S.frame_count >= cfg.frames and not _S.in_main_loop:
         # a program driving its own loop (glutMainLoopEvent, or swaps in a while loop)
         raise StopProgram
 
@@ -791,7 +802,7 @@ def glutMainLoop() -> None:
         for win in list(_S.windows.values()):
             if "glutDisplayFunc" in win.callbacks:
                 _display(win)
-        while len(_S.frames) < wanted and not _S.leave and _S.windows:
+        while _S.frame_count < wanted and not _S.leave and _S.windows:
             _advance_time()
             if _S.idle is not None and not _S.leave:
                 _S.idle()

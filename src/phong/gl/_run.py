@@ -161,8 +161,49 @@ class _Serving:
         return False
 
 
+class RunTimeout(BaseException):
+    """The program ran past ``timeout`` seconds (a BaseException, so that the program's
+    own ``except Exception`` does not swallow it)."""
+
+    def __init__(self, seconds: float) -> None:
+        super().__init__(f"the program did not finish within {seconds:g} s")
+        self.seconds = seconds
+
+
+class _Deadline:
+    """``timeout`` seconds of wall time for the block (SIGALRM; the main thread only)."""
+
+    def __init__(self, seconds: float | None) -> None:
+        self.seconds = seconds
+
+    def __enter__(self):
+        if self.seconds is None:
+            return self
+        import signal
+        import threading
+
+        if threading.current_thread() is not threading.main_thread():
+            raise RuntimeError("run_program(timeout=...) must be called from the main thread")
+
+        def expire(signum, frame):
+            raise RunTimeout(self.seconds)
+
+        self.old = signal.signal(signal.SIGALRM, expire)
+        signal.setitimer(signal.ITIMER_REAL, self.seconds)
+        return self
+
+    def __exit__(self, *exc):
+        if self.seconds is not None:
+            import signal
+
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, self.old)
+        return False
+
+
 def run_program(path, size: tuple[int, int] | None = None, frames: int = 1,
                 argv: Sequence[str] = (), on_frame: Callable[[np.ndarray], None] | None = None,
+                timeout: float | None = None, keep_frames: bool = True,
                 ) -> list[np.ndarray]:
     """Run a PyOpenGL/GLUT program headless on phong.gl; its frames, oldest first.
 
@@ -170,9 +211,14 @@ def run_program(path, size: tuple[int, int] | None = None, frames: int = 1,
     or per display callback of a single-buffered program (see :mod:`phong.gl.GLUT`).
     ``size`` (width, height) overrides the program's glutInitWindowSize; ``frames``
     is how many frames to produce (glutMainLoop drives the idle and timer callbacks
-    between them). A program that never produces a frame gives the current
-    context's image at its end, if it made one. Exceptions from the program
-    propagate (SystemExit(0) / sys.exit() ends it normally).
+    between them). A program that ends without a frame still gives one: one that
+    registered a display callback but never called glutMainLoop gets the main loop
+    run for it; one that drew at top level gives its window's (or context's) image.
+    ``on_frame(rgba)`` is called as each frame is produced; ``keep_frames=False``
+    keeps none in memory (the result is then empty). ``timeout`` (seconds) raises
+    :class:`RunTimeout` in the program when it runs longer. Exceptions from the
+    program propagate (SystemExit(0) / sys.exit() ends it normally), after
+    ``on_frame`` has seen the frames made before them.
     """
     import phong.gl
     from phong.gl import GLUT, _context, _missing
@@ -187,8 +233,10 @@ def run_program(path, size: tuple[int, int] | None = None, frames: int = 1,
         size = (int(size[0]), int(size[1]))
         if size[0] <= 0 or size[1] <= 0:
             raise ValueError(f"size must be positive; got {size[0]}x{size[1]}")
+    if timeout is not None and not float(timeout) > 0:
+        raise ValueError(f"timeout must be a positive number of seconds; got {timeout!r}")
 
-    GLUT._reset(GLUT.RunConfig(size=size, frames=frames, on_frame=on_frame))
+    GLUT._reset(GLUT.RunConfig(size=size, frames=frames, on_frame=on_frame, keep=keep_frames))
     _missing.reset_warnings()  # "warns once per program"
     _context.set_current(None)
     saved_argv, saved_path = sys.argv, list(sys.path)
@@ -196,7 +244,7 @@ def run_program(path, size: tuple[int, int] | None = None, frames: int = 1,
     sys.argv = [str(path), *map(str, argv)]
     sys.path.insert(0, str(path.resolve().parent))
     try:
-        with _Serving():
+        with _Serving(), _Deadline(None if timeout is None else float(timeout)):
             try:
                 runpy.run_path(str(path), run_name="__main__")
             except GLUT.StopProgram:
@@ -204,25 +252,34 @@ def run_program(path, size: tuple[int, int] | None = None, frames: int = 1,
             except SystemExit as e:
                 if e.code not in (None, 0):
                     raise
-        out = GLUT.frames()
-        if not out:
-            out = _final_frame()
-        return out[:frames]
+            if GLUT.frame_count() == 0:
+                _final_frame()
+        return GLUT.frames()[:frames]
     finally:
         sys.argv = saved_argv
         sys.path[:] = saved_path
         phong.gl.ERROR_CHECKING = saved_checking
 
 
-def _final_frame() -> list[np.ndarray]:
+def _final_frame() -> None:
+    """The frame of a program that ended without one (see run_program)."""
     from phong.gl import GLUT, _context
 
-    win = GLUT._S.current
-    if win is not None:
-        GLUT._emit_frame(win)
-        return GLUT.frames()
-    ctx = _context._current
-    return [] if ctx is None else [ctx.read_rgba()]
+    try:
+        windows = [w for w in GLUT._S.windows.values() if "glutDisplayFunc" in w.callbacks]
+        if windows:      # callbacks registered, glutMainLoop never called
+            GLUT.glutMainLoop()
+            return
+        win = GLUT._S.current
+        if win is not None:
+            GLUT._emit_frame(win)
+            return
+        ctx = _context._current
+        if ctx is not None:   # no GLUT at all: the context the program drew into
+            GLUT._S.config.frames = max(GLUT._S.config.frames, 1)
+            GLUT._emit_frame(GLUT._Window(0, "", ctx, GLUT.GLUT_RGBA | GLUT.GLUT_ALPHA))
+    except GLUT.StopProgram:
+        pass
 
 
 def format_program_error(exc: BaseException, program) -> str:
@@ -236,4 +293,4 @@ def format_program_error(exc: BaseException, program) -> str:
     return "".join(traceback.format_exception(type(exc), exc, tb))
 
 
-__all__ = ["run_program", "format_program_error"]
+__all__ = ["run_program", "format_program_error", "RunTimeout"]
