@@ -34,7 +34,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _missing
+from phong.gl import _arrays, _buffers, _context, _missing, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -1618,49 +1618,27 @@ glGetDouble = glGetDoublev
 
 
 # ---------------------------------------------------------------------------
-# glReadPixels, as PyOpenGL returns it: for GL_UNSIGNED_BYTE (and outputType=bytes, the
-# default) the bytes of the rows, bottom row first; otherwise a NumPy array shaped
-# (width, height, components) over the same memory (PyOpenGL's shape convention).
-
-_READ_FORMATS = {GL_RGB: (0, 1, 2), GL_RGBA: (0, 1, 2, 3), GL_RED: (0,), GL_GREEN: (1,),
-                 GL_BLUE: (2,), GL_ALPHA: (3,), GL_BGR: (2, 1, 0), GL_BGRA: (2, 1, 0, 3),
-                 GL_DEPTH_COMPONENT: None}
-_READ_TYPES = (GL_UNSIGNED_BYTE, GL_FLOAT)
+# glReadPixels: every GL 2.1 format/type pair, as PyOpenGL returns it (phong.gl._pixels).
 
 
 @_command(compiled=False)
 def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
-    x, y, w, h = int(x), int(y), int(width), int(height)
-    fmt = _enum(format, _READ_FORMATS)
-    type_ = _enum(type, _READ_TYPES)
-    if w < 0 or h < 0:
-        raise Fail(GL_INVALID_VALUE)
-    ctx.flush()
-    channels = _READ_FORMATS[fmt]
-    ncomp = 1 if channels is None else len(channels)
-    out = np.zeros((h, w, ncomp), dtype=np.float32)
-    x0, x1 = max(x, 0), min(x + w, ctx.width)
-    y0, y1 = max(y, 0), min(y + h, ctx.height)
-    if x1 > x0 and y1 > y0:
-        if channels is None:
-            src = ctx.depth[y0:y1, x0:x1][..., None]
-        else:
-            img = ctx.color.reshape(ctx.height, ctx.width, 4)
-            # Stored as RGBA8: round(c·255) (GL-LIGHTING §4).
-            src = np.rint(np.clip(img[y0:y1, x0:x1][..., list(channels)], 0, 1) * 255) / 255
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = src
-    if type_ == GL_UNSIGNED_BYTE:
-        data = np.rint(np.clip(out, 0, 1) * 255).astype(np.uint8)
-    else:
-        data = out.astype(np.float32)
-    shaped = data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
-    if array is not None:
-        target = np.asarray(array)
-        target.reshape(-1)[: data.size] = data.reshape(-1)
-        return array
-    if type_ == GL_UNSIGNED_BYTE and outputType is bytes:
-        return data.tobytes()
-    return shaped
+    """Pixels of the window (bottom row first) as PyOpenGL returns them: see phong.gl._pixels."""
+    return _pixels.read_pixels(ctx, x, y, width, height, format, type, array, outputType)
+
+
+def _typed_read(suffix: str, gltype: int):
+    def read(x, y, width, height, format, type=gltype, array=None, outputType=bytes):
+        return glReadPixels(x, y, width, height, format, type, array, outputType)
+    read.__name__ = read.__qualname__ = f"glReadPixels{suffix}"
+    read.__doc__ = f"glReadPixels with type {gltype!r} by default (PyOpenGL's typed form)."
+    return read
+
+
+for _s, _gt in (("b", GL_BYTE), ("d", GL_DOUBLE), ("f", GL_FLOAT), ("i", GL_INT),
+                ("s", GL_SHORT), ("ub", GL_UNSIGNED_BYTE), ("ui", GL_UNSIGNED_INT),
+                ("us", GL_UNSIGNED_SHORT)):
+    globals()[f"glReadPixels{_s}"] = _typed_read(_s, _gt)
 
 
 # ---------------------------------------------------------------------------
