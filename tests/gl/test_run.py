@@ -432,3 +432,17 @@ def test_vbo_program_buffers_and_sub_data():
     changed = (first[:, 160:] != second[:, 160:]).any(-1)
     rows = np.nonzero(changed.any(1))[0]
     assert rows.size and rows.max() < 110            # only the refreshed (upper) half moved
+
+
+def test_bezmesh_evaluated_surface():
+    """bezmesh.py: glEvalMesh2 of a lit bicubic patch with GL_AUTO_NORMAL."""
+    img = frame("bezmesh")
+    assert corners(img) == [[0, 0, 0, 255]] * 4
+    lit = img[..., :3].astype(int).sum(-1)
+    assert (lit > 0).sum() > 10000                  # the patch covers the middle
+    assert lit[128, 128] > 0
+    assert img[..., 0].max() == 255                 # white specular highlight
+    # ambient: global 0.2·a_cm + light 0.2·a_cm with a_cm = 0.2 (the default) = 0.08
+    floor = rgb8([0.2 * 0.2 + 0.2 * 0.2] * 3)[0]
+    assert img[..., 0][lit > 0].min() >= floor - 1
+    assert (img[..., 0][lit > 0] > floor + 40).mean() > 0.5   # mostly lit by diffuse too

@@ -34,7 +34,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _missing, _pixels
+from phong.gl import _arrays, _buffers, _context, _eval, _missing, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -1558,7 +1558,8 @@ def _state_value(ctx, pname: int):
     }
     getter = table.get(pname)
     if getter is None:
-        found = _buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
+        found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
+                 or _eval.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1642,11 +1643,13 @@ for _s, _gt in (("b", GL_BYTE), ("d", GL_DOUBLE), ("f", GL_FLOAT), ("i", GL_INT)
 
 
 # ---------------------------------------------------------------------------
-# Buffer objects (phong.gl._buffers) and the rest of vertex input (phong.gl._arrays).
+# Buffer objects (phong.gl._buffers), the rest of vertex input (phong.gl._arrays),
+# evaluators (phong.gl._eval).
 
 for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
     globals()[_name] = _command(begin_ok=_begin_ok, compiled=_compiled)(_impl)
 _arrays.install(globals())
+_eval.install(globals())   # evaluators (phong.gl._eval)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

@@ -135,10 +135,9 @@ NO_EFFECT_CAPS = {
     C.GL_TEXTURE_2D: "no texturing", C.GL_TEXTURE_3D: "no texturing",
     C.GL_TEXTURE_CUBE_MAP: "no texturing", C.GL_TEXTURE_GEN_S: "no texturing",
     C.GL_TEXTURE_GEN_T: "no texturing", C.GL_TEXTURE_GEN_R: "no texturing",
-    C.GL_TEXTURE_GEN_Q: "no texturing", C.GL_AUTO_NORMAL: "no evaluators",
+    C.GL_TEXTURE_GEN_Q: "no texturing",
+    C.GL_MAP1_INDEX: "no colour-index mode", C.GL_MAP2_INDEX: "no colour-index mode",
     **{C.GL_CLIP_PLANE0 + i: "no user clip planes" for i in range(6)},
-    **{getattr(C, n): "no evaluators" for n in dir(C) if n.startswith(("GL_MAP1_", "GL_MAP2_"))
-       and n[7:].startswith(("COLOR", "INDEX", "NORMAL", "TEXTURE", "VERTEX"))},
 }
 
 
