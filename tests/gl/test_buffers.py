@@ -379,3 +379,63 @@ def test_buffer_calls_are_not_compiled_into_lists():
     glBindBuffer(GL_ARRAY_BUFFER, 9)
     glEndList()
     assert glGetIntegerv(GL_ARRAY_BUFFER_BINDING) == 9
+
+
+# ---------------------------------------------------------------------------
+# PyOpenGL's OpenGL.arrays.vbo.VBO (served by phong run as phong.gl._vbo).
+
+
+def _draw_with_vbo_class(GL, vbo_mod):
+    pos, nrm, col = _mesh(16, seed=11)
+    rec, stride = _interleave(pos, nrm, col, 0)
+    _lit(GL)
+    buf = vbo_mod.VBO(rec)
+    idx = vbo_mod.VBO(np.arange(len(pos), dtype=np.uint32)[::-1].copy(),
+                      target="GL_ELEMENT_ARRAY_BUFFER")
+    buf[:4] = rec[:4] * np.float32(1.0)        # a slice update before the first bind
+    with buf:
+        for cap in (GL.GL_VERTEX_ARRAY, GL.GL_NORMAL_ARRAY, GL.GL_COLOR_ARRAY):
+            GL.glEnableClientState(cap)
+        GL.glVertexPointer(3, GL.GL_FLOAT, stride, buf)
+        GL.glNormalPointer(GL.GL_FLOAT, stride, buf + 12)
+        GL.glColorPointer(4, GL.GL_FLOAT, stride, buf + 24)
+        idx.bind()
+        GL.glDrawElements(GL.GL_TRIANGLES, len(pos), GL.GL_UNSIGNED_INT, idx)
+        idx.unbind()
+    buf[0:3] = rec[3:6]                          # after upload: glBufferSubData at next bind
+    buf.bind()
+    GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+    buf.unbind()
+    assert len(buf) == len(rec) and buf.size == rec.nbytes and buf.shape == rec.shape
+    buf.delete()
+    idx.delete()
+
+
+def test_pyopengl_vbo_class_matches_mesa(both):
+    from OpenGL.arrays import vbo as real_vbo
+
+    from phong.gl import _vbo
+
+    ctx = phong.gl.Context(W, W)
+    _draw_with_vbo_class(phong.gl.GL, _vbo)
+    ours = ctx.read_rgba()[::-1]
+    _, theirs = both(lambda GL: _draw_with_vbo_class(GL, real_vbo) if GL is not phong.gl.GL
+                     else None, W, W)
+    assert (theirs[..., :3] != 0).any(-1).sum() > 300
+    assert np.abs(ours.astype(int) - theirs.astype(int)).max() <= 1
+    assert ((ours[..., :3] != 0).any(-1) == (theirs[..., :3] != 0).any(-1)).all()
+
+
+def test_vbo_module_is_served_by_phong_run(tmp_path):
+    from phong.gl._run import run_program
+
+    prog = tmp_path / "v.py"
+    prog.write_text(
+        "import numpy as np\nfrom OpenGL.GL import *\nfrom OpenGL.arrays import vbo\n"
+        "import OpenGL.arrays.vbo\n"
+        "v = vbo.VBO(np.array([[-1, -1, 0], [1, -1, 0], [-1, 1, 0]], np.float32))\n"
+        "glClear(GL_COLOR_BUFFER_BIT)\nglColor3f(1, 0, 0)\nv.bind()\n"
+        "glEnableClientState(GL_VERTEX_ARRAY)\nglVertexPointerf(v)\n"
+        "glDrawArrays(GL_TRIANGLES, 0, 3)\nv.unbind()\n")
+    (img,) = run_program(prog)
+    assert img[-1, 0].tolist() == [255, 0, 0, 255] and img[0, -1, :3].tolist() == [0, 0, 0]

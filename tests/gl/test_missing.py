@@ -199,6 +199,16 @@ def test_warning_points_at_the_callers_line():
     assert w[0].filename == __file__
 
 
+def test_the_documented_list_is_current():
+    from pathlib import Path
+
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "GL-NULL-FUNCTIONS.md").read_text()
+    listed = _missing.unimplemented()
+    assert f"Total: **{len(listed)}**" in doc
+    for full in listed:
+        assert f"`{full.split('.')[1]}`" in doc, full
+
+
 if __name__ == "__main__":
     from phong.reference import mesa
 

@@ -1163,7 +1163,9 @@ def _typed_pointer(name: str, kind: int, gltype: int, default_size: int | None):
         a = cv.raw_array(array, cv.DTYPES[gltype])
         size = default_size if kind == GL_NORMAL_ARRAY else (a.shape[-1] if a.ndim > 1
                                                              else default_size)
-        return _pointer(ctx, kind, size, gltype, 0, a)
+        # a VBO (OpenGL.arrays.vbo) stands for its offset into the bound buffer
+        return _pointer(ctx, kind, size, gltype, 0,
+                        array if _buffers.offset_of(array) is not None else a)
     impl.__name__ = name
     return _command(begin_ok=True, compiled=False)(impl)
 

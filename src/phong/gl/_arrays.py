@@ -229,7 +229,8 @@ def _typed_pointer(name: str, kind: int, gltype: int, default_size: int):
     def impl(ctx, array):
         a = cv.raw_array(array, cv.DTYPES[gltype])
         size = a.shape[-1] if a.ndim > 1 and kind == C.GL_TEXTURE_COORD_ARRAY else default_size
-        return _set_pointer(ctx, kind, size, gltype, 0, a)
+        return _set_pointer(ctx, kind, size, gltype, 0,
+                            array if _buffers.offset_of(array) is not None else a)
     impl.__name__ = name
     return impl
 

@@ -1,8 +1,8 @@
 """Run an unmodified PyOpenGL program on phong.gl and collect its frames.
 
 For the duration of a run, ``OpenGL``, ``OpenGL.GL``, ``OpenGL.GLU``,
-``OpenGL.GLUT`` (and ``OpenGL.GLUT.freeglut``), ``OpenGL.error`` and a minimal
-``OpenGL.arrays`` are served by phong.gl: they are placed in ``sys.modules``
+``OpenGL.GLUT`` (and ``OpenGL.GLUT.freeglut``), ``OpenGL.error``, a minimal
+``OpenGL.arrays`` and ``OpenGL.arrays.vbo`` (PyOpenGL's VBO class) are served by phong.gl: they are placed in ``sys.modules``
 and a meta-path finder turns any other ``OpenGL.*`` import into a clear
 ImportError, so the real PyOpenGL is never loaded. Everything is put back
 afterwards. The program runs as if started with ``python program.py``:
@@ -82,6 +82,12 @@ def _array_module() -> types.ModuleType:
     mod.ArrayDatatype = handler("ArrayDatatype", None)
     mod.GLvoidpArray = handler("GLvoidpArray", np.uint64)
     mod.__all__ = [n for n in vars(mod) if n.startswith(("GL", "Array"))]
+    from phong.gl import _vbo
+
+    vbo = types.ModuleType("OpenGL.arrays.vbo", _vbo.__doc__)
+    vbo.VBO, vbo.VBOOffset = _vbo.VBO, _vbo.VBOOffset
+    vbo.__all__ = ["VBO", "VBOOffset"]
+    mod.vbo = vbo
     return mod
 
 
@@ -107,7 +113,7 @@ class _Unsupported(importlib.abc.MetaPathFinder):
         if fullname.startswith("OpenGL.") and fullname not in sys.modules:
             raise ModuleNotFoundError(
                 f"No module named {fullname!r}: phong run serves OpenGL.GL, OpenGL.GLU, "
-                "OpenGL.GLUT, OpenGL.error and OpenGL.arrays only",
+                "OpenGL.GLUT, OpenGL.error, OpenGL.arrays and OpenGL.arrays.vbo only",
                 name=fullname,
             )
         return None
@@ -133,6 +139,7 @@ def _aliases() -> dict[str, types.ModuleType]:
         "OpenGL.arrays": _array_module(),
         "OpenGL.version": version,
     }
+    mods["OpenGL.arrays.vbo"] = mods["OpenGL.arrays"].vbo
     for full, mod in mods.items():
         if "." in full and full.count(".") == 1:
             setattr(pkg, full.split(".")[1], mod)
