@@ -64,8 +64,8 @@ __all__ = ["Context", "current", "make_context", "set_current", "GLError", "Erro
 
 
 def __getattr__(name: str):
-    if name == "run_program":  # phong.gl._run (GLUT side), imported on first use
-        from phong.gl._run import run_program
+    if name == "run_program":  # phong.gl._run (GLUT side), imported on first use; an
+        import importlib  # alias, not a dependency of the package on its runner
 
-        return run_program
+        return importlib.import_module("phong.gl._run").run_program
     raise AttributeError(f"module 'phong.gl' has no attribute {name!r}")

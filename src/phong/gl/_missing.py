@@ -16,6 +16,7 @@
 
 from __future__ import annotations
 
+import importlib
 import os
 import sys
 import warnings
@@ -58,9 +59,13 @@ _TABLES = {
 }
 
 
+_INSTALLED: dict[str, dict] = {}   # module label -> the namespace install() completed
+
+
 def install(ns: dict, module: str) -> list[str]:
     """Add to ``ns`` the ``module`` ("GL", "GLU", "GLUT") names it lacks; the new names."""
     functions, constants = _TABLES[module]
+    _INSTALLED[module] = ns
     added = []
     for name in functions:
         if name not in ns:
@@ -75,15 +80,14 @@ def install(ns: dict, module: str) -> list[str]:
 
 def unimplemented(module: str | None = None) -> list[str]:
     """The entry points that raise NullFunctionError, as "GL.glFoo" (or of one module)."""
-    from phong.gl import GL, GLU, GLUT
-
-    mods = {"GL": GL, "GLU": GLU, "GLUT": GLUT}
     out = []
-    for label, mod in mods.items():
+    for label in _TABLES:
         if module is not None and label != module:
             continue
-        out += [f"{label}.{n}" for n in _TABLES[label][0]
-                if isinstance(getattr(mod, n, None), NullFunction)]
+        if label not in _INSTALLED:   # loaded by name: this module sits below GL, GLU, GLUT
+            importlib.import_module(f"phong.gl.{label}")
+        ns = _INSTALLED[label]
+        out += [f"{label}.{n}" for n in _TABLES[label][0] if isinstance(ns.get(n), NullFunction)]
     return out
 
 
