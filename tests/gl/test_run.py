@@ -413,3 +413,34 @@ def test_glu_quadrics():
     cyl = img[20:110, 150:235, 0].astype(int)
     inside = (cyl[:, :-1] > 0) & (cyl[:, 1:] > 0)
     assert ((cyl[:, :-1] == cyl[:, 1:]) & inside).sum() > 0.8 * inside.sum()
+
+
+def test_vbo_program_buffers_and_sub_data():
+    """vbo.py: buffer-drawn sphere and ring; glBufferSubData recolours the ring's upper half."""
+    first, second = frame("vbo", frames=2)
+    assert first.shape == (192, 320, 4)
+    assert corners(first) == [rgb8((0.1, 0.1, 0.15)) + [255]] * 4
+    sphere, ring = first[:, :160], first[:, 160:]
+    lit = sphere[..., :3].astype(int).sum(-1)
+    y, x = np.unravel_index(np.argmax(lit), lit.shape)
+    cy, cx = np.argwhere(lit > lit.min()).mean(0)
+    assert x > cx and y < cy                        # highlight toward the light: upper right
+    assert (ring[..., :3] != first[0, 0, :3]).any(-1).sum() > 2000   # the ring is drawn
+    np.testing.assert_array_equal(first[:, :160], second[:, :160])   # the static sphere
+    changed = (first[:, 160:] != second[:, 160:]).any(-1)
+    rows = np.nonzero(changed.any(1))[0]
+    assert rows.size and rows.max() < 110            # only the refreshed (upper) half moved
+
+
+def test_bezmesh_evaluated_surface():
+    """bezmesh.py: glEvalMesh2 of a lit bicubic patch with GL_AUTO_NORMAL."""
+    img = frame("bezmesh")
+    assert corners(img) == [[0, 0, 0, 255]] * 4
+    lit = img[..., :3].astype(int).sum(-1)
+    assert (lit > 0).sum() > 10000                  # the patch covers the middle
+    assert lit[128, 128] > 0
+    assert img[..., 0].max() == 255                 # white specular highlight
+    # ambient: global 0.2·a_cm + light 0.2·a_cm with a_cm = 0.2 (the default) = 0.08
+    floor = rgb8([0.2 * 0.2 + 0.2 * 0.2] * 3)[0]
+    assert img[..., 0][lit > 0].min() >= floor - 1
+    assert (img[..., 0][lit > 0] > floor + 40).mean() > 0.5   # mostly lit by diffuse too

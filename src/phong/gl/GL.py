@@ -40,7 +40,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _context
+from phong.gl import _arrays, _buffers, _context, _eval, _missing, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -245,6 +245,8 @@ def _set_cap(ctx, cap, value: bool) -> None:
     if cap in ctx.caps:
         was = ctx.caps[cap]
         ctx.caps[cap] = value
+        if value:
+            _missing.enabled(cap)  # warns once if phong does not apply it
         if cap == GL_COLOR_MATERIAL and value and not was:
             ctx.apply_color_material(ctx.current_color)
         if cap == GL_LIGHTING or cap in LIGHTS:
@@ -980,6 +982,7 @@ def glBegin(ctx, mode):
     if ctx.begin_mode is not None:
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
+    _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._mat_events, ctx._mat_at_begin = [], None
 
@@ -1203,7 +1206,8 @@ _fast("glColor4ub", lambda ctx, r, g, b, a: _fast_color(ctx, (r / 255, g / 255, 
                                                               a / 255)))
 
 
-# Per-vertex calls phong accepts and ignores (no texturing, no colour index).
+# Per-vertex calls phong accepts and ignores (no colour index). glTexCoord*,
+# glEdgeFlag*, glSecondaryColor*, glFogCoord*: phong.gl._arrays (current state).
 def _ignored(name: str):
     def impl(ctx, *args):
         return None
@@ -1212,13 +1216,6 @@ def _ignored(name: str):
     return _command(begin_ok=True)(impl)
 
 
-for _n in (1, 2, 3, 4):
-    for _t in ("d", "f", "i", "s"):
-        for _v in ("", "v"):
-            globals()[f"glTexCoord{_n}{_t}{_v}"] = _ignored(f"glTexCoord{_n}{_t}{_v}")
-glTexCoord = glTexCoord2d
-glEdgeFlag = _ignored("glEdgeFlag")
-glEdgeFlagv = _ignored("glEdgeFlagv")
 glIndexi = _ignored("glIndexi")
 glIndexf = _ignored("glIndexf")
 
@@ -1254,9 +1251,11 @@ def _pointer(ctx, kind, size, type_, stride, pointer):
     type_ = _enum(type_, _ARRAY_TYPES[kind])
     if int(stride) < 0:
         raise Fail(GL_INVALID_VALUE)
-    data = cv.raw_array(pointer, cv.DTYPES[type_])
+    data = _buffers.pointer_source(ctx, pointer, cv.DTYPES[type_], _arrays.POINTER_NAMES[kind])
+    if data is None:
+        data = cv.raw_array(pointer, cv.DTYPES[type_])
     ctx.arrays[kind] = (int(size), type_, int(stride), data)
-    return pointer
+    return _arrays.pointer_result(pointer)
 
 
 @_command(begin_ok=True, compiled=False)
@@ -1279,7 +1278,9 @@ def _typed_pointer(name: str, kind: int, gltype: int, default_size: int | None):
         a = cv.raw_array(array, cv.DTYPES[gltype])
         size = default_size if kind == GL_NORMAL_ARRAY else (a.shape[-1] if a.ndim > 1
                                                              else default_size)
-        return _pointer(ctx, kind, size, gltype, 0, a)
+        # a VBO (OpenGL.arrays.vbo) stands for its offset into the bound buffer
+        return _pointer(ctx, kind, size, gltype, 0,
+                        array if _buffers.offset_of(array) is not None else a)
     impl.__name__ = name
     return _command(begin_ok=True, compiled=False)(impl)
 
@@ -1302,6 +1303,7 @@ def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
     if not ctx.client_caps[kind] or kind not in ctx.arrays:
         return None
     size, type_, stride, data = ctx.arrays[kind]
+    data = _buffers.resolve(data, _arrays.POINTER_NAMES[kind])
     item = np.dtype(cv.DTYPES[type_]).itemsize
     flat = np.ascontiguousarray(data).reshape(-1)
     if stride in (0, size * item):
@@ -1316,7 +1318,7 @@ def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
         raise IndexError(f"array element {int(index.max())} is beyond the "
                          f"{rows.shape[0]} elements of the client array")
     out = rows[index]
-    if kind == GL_VERTEX_ARRAY:
+    if kind in (GL_VERTEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_FOG_COORD_ARRAY):
         return out.astype(np.float64)
     return cv.normalize_int_array(out)
 
@@ -1361,11 +1363,14 @@ def _elements_index(ctx, mode, count, type_, indices):
     type_ = _enum(type_, _INDEX_TYPES)
     if int(count) < 0:
         raise Fail(GL_INVALID_VALUE)
-    idx = cv.raw_array(indices, _INDEX_TYPES[type_]).reshape(-1)[: int(count)]
+    idx = _buffers.element_indices(ctx, indices, _INDEX_TYPES[type_], int(count))
+    if idx is None:
+        idx = cv.raw_array(indices, _INDEX_TYPES[type_]).reshape(-1)[: int(count)]
     return mode, idx.astype(np.int64)
 
 
 def _draw_index(ctx, mode, index, indexed=False):
+    _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
         ctx.submit(mode, *g, immediate=False, indexed=indexed)
@@ -1670,7 +1675,11 @@ def _state_value(ctx, pname: int):
     }
     getter = table.get(pname)
     if getter is None:
-        raise Fail(GL_INVALID_ENUM)
+        found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
+                 or _eval.state_value(ctx, pname))
+        if found is None:
+            raise Fail(GL_INVALID_ENUM)
+        return found
     return getter()
 
 
@@ -1745,50 +1754,37 @@ glGetDouble = glGetDoublev
 
 
 # ---------------------------------------------------------------------------
-# glReadPixels, as PyOpenGL returns it: for GL_UNSIGNED_BYTE (and outputType=bytes, the
-# default) the bytes of the rows, bottom row first; otherwise a NumPy array shaped
-# (width, height, components) over the same memory (PyOpenGL's shape convention).
-
-_READ_FORMATS = {GL_RGB: (0, 1, 2), GL_RGBA: (0, 1, 2, 3), GL_RED: (0,), GL_GREEN: (1,),
-                 GL_BLUE: (2,), GL_ALPHA: (3,), GL_BGR: (2, 1, 0), GL_BGRA: (2, 1, 0, 3),
-                 GL_DEPTH_COMPONENT: None}
-_READ_TYPES = (GL_UNSIGNED_BYTE, GL_FLOAT)
+# glReadPixels: every GL 2.1 format/type pair, as PyOpenGL returns it (phong.gl._pixels).
 
 
 @_command(compiled=False)
 def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
-    x, y, w, h = int(x), int(y), int(width), int(height)
-    fmt = _enum(format, _READ_FORMATS)
-    type_ = _enum(type, _READ_TYPES)
-    if w < 0 or h < 0:
-        raise Fail(GL_INVALID_VALUE)
-    ctx.flush()
-    channels = _READ_FORMATS[fmt]
-    ncomp = 1 if channels is None else len(channels)
-    out = np.zeros((h, w, ncomp), dtype=np.float32)
-    x0, x1 = max(x, 0), min(x + w, ctx.width)
-    y0, y1 = max(y, 0), min(y + h, ctx.height)
-    if x1 > x0 and y1 > y0:
-        if channels is None:
-            src = ctx.depth[y0:y1, x0:x1][..., None]
-        else:
-            img = ctx.color.reshape(ctx.height, ctx.width, 4)
-            # Stored as RGBA8: round(c·255) (GL-LIGHTING §4).
-            src = np.rint(np.clip(np.nan_to_num(img[y0:y1, x0:x1][..., list(channels)], nan=0.0),
-                                  0, 1) * 255) / 255
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = src
-    if type_ == GL_UNSIGNED_BYTE:
-        data = np.rint(np.clip(out, 0, 1) * 255).astype(np.uint8)
-    else:
-        data = out.astype(np.float32)
-    shaped = data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
-    if array is not None:
-        target = np.asarray(array)
-        target.reshape(-1)[: data.size] = data.reshape(-1)
-        return array
-    if type_ == GL_UNSIGNED_BYTE and outputType is bytes:
-        return data.tobytes()
-    return shaped
+    """Pixels of the window (bottom row first) as PyOpenGL returns them: see phong.gl._pixels."""
+    return _pixels.read_pixels(ctx, x, y, width, height, format, type, array, outputType)
+
+
+def _typed_read(suffix: str, gltype: int):
+    def read(x, y, width, height, format, type=gltype, array=None, outputType=bytes):
+        return glReadPixels(x, y, width, height, format, type, array, outputType)
+    read.__name__ = read.__qualname__ = f"glReadPixels{suffix}"
+    read.__doc__ = f"glReadPixels with type {gltype!r} by default (PyOpenGL's typed form)."
+    return read
+
+
+for _s, _gt in (("b", GL_BYTE), ("d", GL_DOUBLE), ("f", GL_FLOAT), ("i", GL_INT),
+                ("s", GL_SHORT), ("ub", GL_UNSIGNED_BYTE), ("ui", GL_UNSIGNED_INT),
+                ("us", GL_UNSIGNED_SHORT)):
+    globals()[f"glReadPixels{_s}"] = _typed_read(_s, _gt)
+
+
+# ---------------------------------------------------------------------------
+# Buffer objects (phong.gl._buffers), the rest of vertex input (phong.gl._arrays),
+# evaluators (phong.gl._eval).
+
+for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
+    globals()[_name] = _command(begin_ok=_begin_ok, compiled=_compiled)(_impl)
+_arrays.install(globals())
+_eval.install(globals())   # evaluators (phong.gl._eval)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,
@@ -1796,7 +1792,8 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
 _NO_FLUSH = frozenset(
     getattr(v, "__wrapped_impl__", None) for n, v in list(globals().items())
     if callable(v) and (n.startswith(("glVertex", "glNormal", "glColor", "glMaterial",
-                                      "glTexCoord", "glEdgeFlag", "glIndex", "glGet", "glIs"))
+                                      "glTexCoord", "glEdgeFlag", "glIndex", "glGet", "glIs",
+                                      "glSecondaryColor", "glFogCoord"))
                         and "Pointer" not in n
                         or n in ("glArrayElement", "glBegin", "glEnd", "glCallList",
                                  "glCallLists", "glGetError", "glGetString"))
@@ -1804,23 +1801,25 @@ _NO_FLUSH = frozenset(
 
 
 # ---------------------------------------------------------------------------
-# Names not implemented raise NullFunctionError when called (as PyOpenGL does for
-# an entry point the driver lacks), so programs fail loudly rather than silently.
+# The GL 1.0-2.1 names PyOpenGL exports that phong does not implement: NullFunctions,
+# which raise NullFunctionError when called (as PyOpenGL's for an entry point the
+# driver lacks), so programs fail loudly rather than silently; the constants phong
+# lacked. Calls accepted without effect warn once (phong.gl._missing).
+
+_missing.install(globals(), "GL")
+_missing.install_gl_warnings(globals())
 
 
 def __getattr__(name: str):
-    if name.startswith("gl") and name[2:3].isupper():
-        def missing(*args, **kwargs):
-            raise NullFunctionError(f"Attempt to call an undefined function {name}: "
-                                    "phong.gl does not implement it")
-        missing.__name__ = name
-        return missing
+    if name.startswith("gl") and name[2:3].isupper():  # beyond GL 2.1 (or not GL at all)
+        return _missing.NullFunction(name, "GL")
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 __all__ = sorted(
     n for n, v in list(globals().items())
-    if (n.startswith("gl") and callable(v)) or n.startswith("GL_")
+    if (n.startswith("gl") and (callable(v) or isinstance(v, _missing.NullFunction)))
+    or n.startswith("GL_")
     or n.startswith("GLfloat") or n.startswith("GLdouble") or n.startswith("GLint")
     or n in ("GLboolean", "GLenum", "GLbitfield", "GLbyte", "GLubyte", "GLshort",
              "GLushort", "GLuint", "GLsizei", "GLclampf", "GLclampd", "GLvoid",
