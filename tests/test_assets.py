@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 import trimesh
 
+from phong.assets import load, load_parts
 from phong.cli import main
 from phong.compose import Part, render_parts
 from phong.lighting import Light, LightModel, Material
-from phong.mesh import Mesh, MeshFileError, load, load_parts, uv_sphere, weld
+from phong.mesh import Mesh, MeshFileError, uv_sphere, weld
 from phong.pipeline import Camera, Renderer
 
 fit = Camera.fit

@@ -11,9 +11,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from phong.assets import load_parts
 from phong.cli import main
 from phong.gltf import load, pbr_material, spot_exponent
-from phong.mesh import MeshFileError, load_parts
+from phong.mesh import MeshFileError
 
 QUAD_V = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], np.float32)
 QUAD_I = np.array([0, 1, 2, 0, 2, 3], np.uint16)

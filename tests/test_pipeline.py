@@ -238,7 +238,7 @@ def test_bad_lights_and_material():
 
 
 def test_unreadable_mesh_file(tmp_path):
-    from phong.mesh import load
+    from phong.assets import load
 
     p = tmp_path / "broken.obj"
     p.write_text("this is not an obj file\n")

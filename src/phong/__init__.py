@@ -13,7 +13,7 @@ __version__ = "0.1.0"
 
 _LAZY = {"render": "phong.pipeline.renderer", "Renderer": "phong.pipeline.renderer",
          "Camera": "phong.pipeline.renderer",
-         "Frame": "phong.frame", "Mesh": "phong.mesh", "load": "phong.mesh"}
+         "Frame": "phong.frame", "Mesh": "phong.mesh", "load": "phong.assets"}
 
 
 def __getattr__(name: str):

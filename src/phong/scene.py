@@ -640,7 +640,9 @@ def load_object_parts(name: str, detail: int | None = None, weld: bool = False,
             if weld or crease is not None:
                 parts = [m.weld(x, crease) for x in parts]
         else:
-            parts = m.load_parts(name, weld=weld, crease=crease)
+            from phong.assets import load_parts
+
+            parts = load_parts(name, weld=weld, crease=crease)
         if len(_CACHE) > 64:
             _CACHE.clear()
         _CACHE[key] = parts

@@ -262,7 +262,7 @@ def test_oversize_or_corrupt_upload_gets_a_clear_error_and_the_page_stays_usable
         return r.status; }""")
     assert code == 200  # the page's own requests carry the token (its cookie)
     state = lab_state(page.state())
-    from phong.mesh import load
+    from phong.assets import load
 
     out = tmp_path / "r.png"
     mesh = load(good)

@@ -97,7 +97,7 @@ def parse_light(spec: str):
 
 def load_mesh(name: str, detail: int | None = None):
     """A named primitive or a mesh file, as one Mesh."""
-    from phong import mesh as m
+    from phong.assets import load
     from phong.scene import primitive
 
     if name in PRIMITIVES:
@@ -106,7 +106,7 @@ def load_mesh(name: str, detail: int | None = None):
     if not path.exists():
         raise UsageError(
             f"mesh must be one of {', '.join(PRIMITIVES)} or an existing mesh file; got {name!r}")
-    return m.load(path)
+    return load(path)
 
 
 @dataclass(frozen=True)

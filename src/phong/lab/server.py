@@ -212,7 +212,7 @@ def make_app(token: str | None = None, meshes: MeshStore | None = None, initial:
 
     async def upload(request):
         """POST /api/upload?name=FILE.obj with the file as the body: parsed off the loop."""
-        from phong.mesh import load
+        from phong.assets import load
 
         name = Path(request.query_params.get("name", "")).name
         suffix = Path(name).suffix.lower()

@@ -43,7 +43,7 @@ class MeshStore:
 
     def add_file(self, path: str | Path, name: str | None = None, mesh=None) -> MeshFile:
         """Load (unless ``mesh`` is given) and register a mesh file; ValueError if unreadable."""
-        from phong.mesh import load
+        from phong.assets import load
 
         path = Path(path)
         mesh = load(path) if mesh is None else mesh
