@@ -9,13 +9,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+from phong.assets import load
 from phong.lighting import Material
 from phong.mesh import (
     Mesh,
     cube,
     cylinder,
     icosphere,
-    load,
     plane,
     torus,
     uv_sphere,

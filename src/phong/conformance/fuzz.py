@@ -733,8 +733,9 @@ class Pair:
         k, self.index = self.index, self.index + 1
         dev = self.watch.before(self.ctx, call)
         out: list[Mismatch] = []
-        if dev is not None and self.ctx.begin_mode is not None:
-            # between glBegin and glEnd phong records the error for glEnd: sent to neither
+        if dev is not None and (self.ctx.begin_mode is not None or self.session.in_begin_end):
+            # between glBegin and glEnd (PyOpenGL's: after any glBegin, even one GL refused)
+            # the error is raised at glEnd: sent to neither
             t.calls_skipped[dev] += 1
             return out
         if dev is not None:
