@@ -243,7 +243,8 @@ def test_oversize_or_corrupt_upload_gets_a_clear_error_and_the_page_stays_usable
     page.page.evaluate("document.querySelector('.lab-alert').textContent = ''")
     upload.set_input_files(str(bad))
     page.page.wait_for_function("document.querySelector('.lab-alert').textContent !== ''")
-    assert "cannot read a mesh from 'broken.ply'" in alert.inner_text()
+    # phong.assets' one-line message, about the uploaded name (not the server's temp file)
+    assert alert.inner_text().startswith("broken.ply: ") and "end_header" in alert.inner_text()
     # still usable: a control renders, then a good upload is drawn as phong render draws the file
     num = page.page.locator('[data-path="material.shininess"] input[type=number]')
     num.fill("90")
