@@ -57,7 +57,7 @@ def _random_light(rng) -> Light:
         return Light.spot(pos, tuple(-np.asarray(pos) + rng.normal(0, 0.5, 3)),
                           cutoff=rng.uniform(10, 90), exponent=rng.uniform(0, 30), attenuation=att,
                           **kw)
-    # a cone on a directional light (GL-LIGHTING §1: the cone applies to w = 0 too)
+    # a cone on a directional light (docs/GL-SEMANTICS.md §1: the cone applies to w = 0 too)
     return Light(position=(*pos, 0.0), spot_direction=tuple(rng.normal(0, 1, 3)),
                  spot_cutoff=rng.uniform(30, 90), spot_exponent=rng.uniform(0, 5), **kw)
 
@@ -154,7 +154,7 @@ def _facing_plane(shading="phong", **kw):
 
 
 def test_worked_value_of_the_reference():
-    """GL-LIGHTING §5: light (1,1,1,0), shininess 50, n = (0,0,1): N·L 0.57735, N·H 0.88807, 0.5045."""
+    """docs/GL-SEMANTICS.md §5: light (1,1,1,0), shininess 50, n = (0,0,1): N·L 0.57735, N·H 0.88807, 0.5045."""
     frame = _facing_plane(lights=[Light(position=(1, 1, 1, 0))],
                           material=Material(specular=(1, 1, 1, 1), shininess=50))
     e = explain(frame, 16, 16)

@@ -1,4 +1,4 @@
-"""The lighting equation: worked values (GL-LIGHTING.md §5), a scalar oracle, properties."""
+"""The lighting equation: worked values (docs/GL-SEMANTICS.md §5), a scalar oracle, properties."""
 
 from __future__ import annotations
 
@@ -120,7 +120,7 @@ def test_shininess_zero_gives_specular_one_where_lit_even_if_n_dot_h_negative():
 
 
 def test_normals_are_not_renormalized():
-    # A (0,0,0.4) normal gives n·L = 0.4 (GL-LIGHTING §3).
+    # A (0,0,0.4) normal gives n·L = 0.4 (docs/GL-SEMANTICS.md §3).
     mat = Material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
     r = one(ORIGIN, [[0, 0, 0.4]], [Light()], mat, LightModel(ambient=(0, 0, 0, 1)))
     np.testing.assert_allclose(r.color[0, :3], 0.4)

@@ -1,4 +1,4 @@
-"""Face and vertex normals: hand-computed cases, GL-LIGHTING §5's cube corner, properties."""
+"""Face and vertex normals: hand-computed cases, docs/GL-SEMANTICS.md §5's cube corner, properties."""
 
 import math
 
@@ -87,7 +87,7 @@ def triangulated_cube(diagonals):
     (True, False, True, False, False, True), (False, False, True, True, False, True),
 ])
 def test_cube_corner_angle_weights_ignore_the_triangulation(diagonals):
-    """GL-LIGHTING §5: at a cube corner angle weights give (1,1,1)/√3 for any split."""
+    """docs/GL-SEMANTICS.md §5: at a cube corner angle weights give (1,1,1)/√3 for any split."""
     t = triangulated_cube(diagonals)
     # The quads really are CCW outward: every face normal is its quad's axis.
     for tri, n in zip(t, face_normals(CUBE_V, t), strict=True):

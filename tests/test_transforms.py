@@ -1,4 +1,4 @@
-"""GL matrices: the spec's formulas by hand, GL-LIGHTING §3/§5 values, Mesa's own matrices."""
+"""GL matrices: the spec's formulas by hand, docs/GL-SEMANTICS.md §3/§5 values, Mesa's own matrices."""
 
 import json
 import math
@@ -149,7 +149,7 @@ def test_viewport_maps_ndc_to_window():
     W = viewport(10, 20, 640, 480, 0.25, 0.75)
     pts = transform_points(W, [[-1, -1, -1], [1, 1, 1], [0, 0, 0]])
     np.testing.assert_allclose(pts, [[10, 20, 0.25, 1], [650, 500, 0.75, 1], [330, 260, 0.5, 1]])
-    # Default depth range: z_w = (z_ndc + 1) / 2 (GL-LIGHTING §4).
+    # Default depth range: z_w = (z_ndc + 1) / 2 (docs/GL-SEMANTICS.md §4).
     np.testing.assert_allclose(transform_points(viewport(0, 0, 4, 4), [[0, 0, 0.5]])[0, 2], 0.75)
 
 
@@ -166,7 +166,7 @@ def test_gl_lighting_section_5_normal_matrix():
 
 
 def test_normals_are_not_renormalized_by_default():
-    # GL-LIGHTING §5: under glScalef(100,100,100) a unit normal comes out 100× too short.
+    # docs/GL-SEMANTICS.md §5: under glScalef(100,100,100) a unit normal comes out 100× too short.
     out = transform_normals(scale(100), [[0, 0, 1]])
     np.testing.assert_allclose(out, [[0, 0, 0.01]])
 

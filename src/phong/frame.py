@@ -12,7 +12,7 @@ TERMS = ("ambient", "diffuse", "specular", "emission")
 
 
 def to_rgba8(color: np.ndarray) -> np.ndarray:
-    """Float RGBA in [0,1] → uint8 as GL stores it: round(c·255) (docs/GL-SEMANTICS.md, rasterization)."""
+    """Float RGBA in [0,1] → uint8 as GL stores it: round(c·255) (docs/GL-SEMANTICS.md §4)."""
     return np.rint(np.clip(color, 0.0, 1.0).astype(np.float64) * 255.0).astype(np.uint8)
 
 

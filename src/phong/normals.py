@@ -14,7 +14,7 @@ the literature:
     angle     w_f = α_f(v)        (Thürmer & Wüthrich 1998: the interior angle at v)
 
 Only angle weighting is independent of how a flat region is triangulated
-(docs/GL-SEMANTICS.md, "Worked values": the corner of a triangulated cube).
+(docs/GL-SEMANTICS.md §5, "Worked values": the corner of a triangulated cube).
 
 Degenerate triangles — zero area, or an area that is rounding noise relative
 to their edge lengths — have a zero normal, and vertices whose faces cancel or

@@ -1,6 +1,6 @@
 """The Mesa reference itself: checked against hand-computed values before phong is compared.
 
-Expected values are computed here from the GL 2.1 equation (GL-LIGHTING.md §1, §5),
+Expected values are computed here from the GL 2.1 equation (docs/GL-SEMANTICS.md §1, §5),
 never read back from phong.
 """
 
@@ -37,7 +37,7 @@ def test_renderer_is_llvmpipe_compatibility(mesa_ok):
 
 
 def test_lit_triangle_centre_pixel_is_hand_computed(reference):
-    """GL-LIGHTING.md §5: light 0 at (1,1,1,0), specular white, shininess 50, n = +z."""
+    """docs/GL-SEMANTICS.md §5: light 0 at (1,1,1,0), specular white, shininess 50, n = +z."""
 
     def draw(GL, GLU, GLUT):
         GL.glEnable(GL.GL_LIGHTING)

@@ -4,7 +4,7 @@ A hypothesis ``RuleBasedStateMachine`` sends random GL calls (lighting state, ma
 stacks, glBegin/glEnd with illegal calls inside, queries) to phong.gl and to Mesa
 llvmpipe through PyOpenGL, and checks every call's error code, exception class and
 return value (type, dtype, shape, value), then the final state dump and image.
-Mismatches a documented deviation explains (docs/GL-SEMANTICS.md) are skipped by
+Mismatches a documented deviation explains (docs/GL-SEMANTICS.md §9) are skipped by
 name. ``PHONG_FUZZ_SEQUENCES`` sets the number of sequences (default 200);
 ``phong conformance --fuzz N`` runs more and groups what it finds.
 """
@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 
 import numpy as np
 import pytest
@@ -202,7 +203,9 @@ def test_every_skipped_deviation_is_documented():
     from pathlib import Path
 
     doc = (Path(__file__).resolve().parents[2] / "docs" / "GL-SEMANTICS.md").read_text()
-    section = doc.split("## Where phong deliberately differs from Mesa", 1)[1]
+    heading = re.search(r"^## (\d+\. )?Where phong deliberately differs from Mesa$", doc, re.M)
+    assert heading, "GL-SEMANTICS.md has no deviations section"
+    section = doc[heading.end():]
     for name in fuzz.DEVIATIONS:
         assert f"`{name}`" in section, name
 

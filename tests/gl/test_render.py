@@ -1,6 +1,6 @@
 """Rendered pixels against the lighting equation computed by hand in each test.
 
-Expected colours are derived here from GL-LIGHTING.md §1 (scalar formulas,
+Expected colours are derived here from docs/GL-SEMANTICS.md §1 (scalar formulas,
 no call into phong.lighting) and stored as round(255·c) (§4).
 """
 
@@ -53,7 +53,7 @@ def dot(a, b):
 
 
 def test_worked_value_directional_specular():
-    """GL-LIGHTING §5: n=(0,0,1), light (1,1,1,0), shininess 50 → 0.5045 grey."""
+    """docs/GL-SEMANTICS.md §5: n=(0,0,1), light (1,1,1,0), shininess 50 → 0.5045 grey."""
     glEnable(GL_LIGHTING)
     glEnable(GL_LIGHT0)
     glLightfv(GL_LIGHT0, GL_POSITION, (1, 1, 1, 0))
@@ -109,7 +109,7 @@ def test_unlit_uses_current_colour_and_integer_mapping():
 
 
 def test_clamp_before_interpolation():
-    """GL-LIGHTING §4: a vertex at 2.0 and one at 0 → mid-span 0.5, not 1.0."""
+    """docs/GL-SEMANTICS.md §4: a vertex at 2.0 and one at 0 → mid-span 0.5, not 1.0."""
     glBegin(GL_TRIANGLE_STRIP)
     for x, c in ((0, 2.0), (W, 0.0)):
         glColor3f(c, c, c)

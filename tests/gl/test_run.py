@@ -3,7 +3,7 @@
 Each program is run unchanged (``from OpenGL.GL import *`` ...) and its frame
 checked for concrete properties: the clear colour at the corners, lit colours
 at known pixels against values computed here from the lighting equation
-(GL-LIGHTING §1), symmetries, and what shading / culling / normalisation must
+(docs/GL-SEMANTICS.md §1), symmetries, and what shading / culling / normalisation must
 change. The conformance suite compares the same programs with Mesa pixel by pixel.
 """
 
@@ -50,7 +50,7 @@ def unit(v):
 
 def directional(n, light_dir, diffuse, specular=(0, 0, 0), shininess=0.0, ambient=0.2 * 0.2,
                 emission=0.0):
-    """GL's equation for one directional white light, infinite viewer (GL-LIGHTING §1)."""
+    """GL's equation for one directional white light, infinite viewer (docs/GL-SEMANTICS.md §1)."""
     n, L = unit(n), unit(light_dir)
     h = unit(L + np.array([0, 0, 1.0]))
     ndl = max(float(n @ L), 0.0)
@@ -76,7 +76,7 @@ def test_light_sphere():
     img = frame("light")
     assert img.shape == (256, 256, 4)
     assert corners(img) == [[0, 0, 0, 255]] * 4
-    # the pole (0, 0, 1) faces the viewer at the centre: GL-LIGHTING §5's worked value
+    # the pole (0, 0, 1) faces the viewer at the centre: docs/GL-SEMANTICS.md §5's worked value
     c = directional((0, 0, 1), (1, 1, 1), [0.8] * 3, [1.0] * 3, 50)
     assert rgb8(c) == [129] * 3
     assert close(img[128, 128], rgb8(c), 2)

@@ -5,7 +5,7 @@ drawing into Mesa: an LD_PRELOAD shim recorded every glDrawElements /
 glDrawArrays call with the vertex and normal arrays it read. Each fingerprint
 is the sha256 of, per draw call in order: the mode (int32), the vertex indices
 (int32) and the (K, 6) float32 positions + normals they select. The other tests
-re-derive freeglut's construction (GL-LIGHTING §7) from first principles.
+re-derive freeglut's construction (docs/GL-SEMANTICS.md §7) from first principles.
 """
 
 import hashlib
@@ -107,7 +107,7 @@ def test_degenerate_arguments_draw_nothing():
     assert S.torus(0.2, 1.0, 1, 8).empty
 
 
-# --- construction (GL-LIGHTING §7) ------------------------------------------------------
+# --- construction (docs/GL-SEMANTICS.md §7) ------------------------------------------------------
 
 def test_sphere_construction():
     r = 1.5

@@ -17,7 +17,7 @@ def f32(*v):
 
 
 # ---------------------------------------------------------------------------
-# Defaults (GL-LIGHTING.md §2; GL 2.1 Tables 6.10-6.11).
+# Defaults (docs/GL-SEMANTICS.md §2; GL 2.1 Tables 6.10-6.11).
 
 
 @pytest.mark.parametrize("i", range(8))
@@ -197,7 +197,7 @@ def test_frame_state_roundtrip():
 
 
 # ---------------------------------------------------------------------------
-# Integer forms (GL-LIGHTING §6; GL 2.1 Table 2.9, measured on Mesa 22.3.6).
+# Integer forms (docs/GL-SEMANTICS.md §6; GL 2.1 Table 2.9, measured on Mesa 22.3.6).
 
 IMAX = 2**31 - 1
 
@@ -297,7 +297,7 @@ def test_ctypes_and_numpy_params():
 def test_scalar_form_with_vector_pname_is_invalid_enum(call, args):
     # GL 2.1 §2.14.2: the non-vector forms take single-valued pnames only (Mesa's
     # glLightf stores (param, 0, 0, 0) and its glMaterialf reads uninitialised memory:
-    # a documented deviation, docs/GL-SEMANTICS.md).
+    # a documented deviation, docs/GL-SEMANTICS.md §9).
     before = (glGetLightfv(GL_LIGHT0, GL_AMBIENT), glGetFloatv(GL_LIGHT_MODEL_AMBIENT),
               glGetMaterialfv(GL_FRONT, GL_DIFFUSE))
     with pytest.raises(GLError) as e:
@@ -310,7 +310,7 @@ def test_scalar_form_with_vector_pname_is_invalid_enum(call, args):
 
 
 # ---------------------------------------------------------------------------
-# Eye-space capture (GL-LIGHTING §3).
+# Eye-space capture (docs/GL-SEMANTICS.md §3).
 
 
 def test_light_position_and_direction_captured_in_eye_space():
@@ -333,7 +333,7 @@ def test_spot_direction_uses_upper_3x3_not_inverse_transpose():
 
 
 # ---------------------------------------------------------------------------
-# Colour material tracking (GL-LIGHTING §6, measured on Mesa).
+# Colour material tracking (docs/GL-SEMANTICS.md §6, measured on Mesa).
 
 
 def test_color_material_tracking():

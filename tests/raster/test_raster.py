@@ -227,7 +227,7 @@ def test_perspective_correct_midpoint():
     # by hand: screen t=(y+0.5)/64, perspective t' = (t/6) / ((1-t)/2 + t/6)
     ts = (row + 0.5) / size
     np.testing.assert_allclose(value, (ts / 6) / ((1 - ts) / 2 + ts / 6), atol=2e-6)
-    # GL-LIGHTING §4: midpoint colour 0.25294 (t = 64.5/128 -> 129/510); screen-linear
+    # docs/GL-SEMANTICS.md §4: midpoint colour 0.25294 (t = 64.5/128 -> 129/510); screen-linear
     # interpolation would give 0.504
     np.testing.assert_allclose(value[row == 64], 0.25294, atol=5e-5)
 

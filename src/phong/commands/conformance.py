@@ -119,7 +119,7 @@ def run(args) -> int:
 
 def run_fuzz(args) -> int:
     """``--fuzz N``: the differential fuzzer (phong.conformance.fuzz); 0 when nothing
-    outside the documented deviations (docs/GL-SEMANTICS.md) disagrees."""
+    outside the documented deviations (docs/GL-SEMANTICS.md §9) disagrees."""
     import json
     from pathlib import Path
 

@@ -17,7 +17,7 @@ both. Compared, as a PyOpenGL program sees them:
   :data:`phong.conformance.runner.JITTERS` and the pixels it decides by a hair
   are left out, as for the scene corpus).
 
-Where phong deliberately differs from Mesa (docs/GL-SEMANTICS.md, "Where phong
+Where phong deliberately differs from Mesa (docs/GL-SEMANTICS.md §9, "Where phong
 deliberately differs from Mesa"), the fuzzer skips by name (:data:`DEVIATIONS`):
 a call phong refuses and Mesa accepts is not sent to Mesa (phong must give the
 documented error and change nothing, which is checked); a sequence whose image
@@ -438,7 +438,7 @@ def sequences(max_bursts: int = 40) -> st.SearchStrategy:
 
 
 # ---------------------------------------------------------------------------
-# Deviations: where phong deliberately differs from Mesa (docs/GL-SEMANTICS.md).
+# Deviations: where phong deliberately differs from Mesa (docs/GL-SEMANTICS.md §9).
 
 
 @dataclass(frozen=True)

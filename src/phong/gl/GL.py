@@ -1,7 +1,7 @@
 """OpenGL 2.1 fixed-function API with PyOpenGL's names: ``from phong.gl.GL import *``.
 
 Every entry point runs on the current :class:`phong.gl.Context`. Semantics:
-GL 2.1 and ``shared/GL-LIGHTING.md`` (measured on Mesa 22.3.6 llvmpipe); where
+GL 2.1 and ``docs/GL-SEMANTICS.md`` (measured on Mesa 22.3.6 llvmpipe); where
 Mesa departs from the spec, phong follows Mesa (noted at the function).
 
 Errors: a failing call sets the GL error flag and changes no state. With
@@ -25,7 +25,7 @@ Mesa 22.3.6 llvmpipe behaviours reproduced (each measured against PyOpenGL + EGL
 - Shininess 0: factor 1 wherever n·L > 0 only in Mesa's all-shininess-zero case,
   else max(n·h, 0)^0 with 0^0 = 0; see Context._mesa_shininess.
 
-Where Mesa departs from the spec and phong does not (docs/GL-SEMANTICS.md, "Where
+Where Mesa departs from the spec and phong does not (docs/GL-SEMANTICS.md §9, "Where
 phong deliberately differs from Mesa"): glLightf/i, glLightModelf/i and glMaterialf/i
 with a vector pname are GL_INVALID_ENUM (§2.14.2), among others.
 """
@@ -325,7 +325,7 @@ def _light(ctx, light, pname, v: np.ndarray, integer: bool) -> None:
         c = cv.signed_to_float(v[:4], 32) if integer else v[:4]
         setattr(ls, _LIGHT_COLORS[pname], np.asarray(c, dtype=_F32))
     elif pname == GL_POSITION:
-        # Captured in eye space at the call: the full modelview (GL-LIGHTING §3).
+        # Captured in eye space at the call: the full modelview (docs/GL-SEMANTICS.md §3).
         # Non-finite input gives NaN / inf as Mesa's product does (§2.1.1: no error).
         with np.errstate(invalid="ignore", over="ignore"):
             ls.position = (ctx.modelview @ v[:4]).astype(_F32)
@@ -335,7 +335,7 @@ def _light(ctx, light, pname, v: np.ndarray, integer: bool) -> None:
     else:
         x = float(_F32(v[0]))
         # Mesa's range checks, written as comparisons that a NaN passes: NaN is stored
-        # (the spec leaves it undefined; GL-SEMANTICS.md).
+        # (the spec leaves it undefined; docs/GL-SEMANTICS.md §10).
         if pname == GL_SPOT_EXPONENT and (x < 0.0 or x > 128.0):
             raise Fail(GL_INVALID_VALUE)
         if pname == GL_SPOT_CUTOFF and (x < 0.0 or x > 90.0) and x != 180.0:
@@ -352,7 +352,7 @@ def _scalar(param, position: int, pname, counts: dict) -> np.ndarray:
 
     GL 2.1 §2.14.2: these forms take single-valued pnames only, so a vector pname
     is GL_INVALID_ENUM (Mesa's glLightf / glLightModelf accept it as (param, 0, 0, 0)
-    and its glMaterialf reads three uninitialised values: GL-SEMANTICS.md).
+    and its glMaterialf reads three uninitialised values: docs/GL-SEMANTICS.md §9).
     """
     x = cv.number(param, position)
     try:

@@ -6,7 +6,7 @@ lighting programs: the same function names, constant values and argument forms
 errors (:class:`phong.gl.GLError`, raised after a failing call as PyOpenGL does).
 Lighting is :func:`phong.lighting.shade`, evaluated per vertex at submission
 time; rasterization is :func:`phong.raster.rasterize` with
-:func:`phong.pipeline.resolve_colors`. Semantics: ``shared/GL-LIGHTING.md``.
+:func:`phong.pipeline.resolve_colors`. Semantics: ``docs/GL-SEMANTICS.md``.
 
 Rendering from Python without GLUT::
 

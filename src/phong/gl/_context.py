@@ -1,6 +1,6 @@
 """A GL context: all GL state, the default framebuffer, and the draw path.
 
-The draw path (GL 2.1 §2.6–§3.6, GL-LIGHTING.md):
+The draw path (GL 2.1 §2.6–§3.6, docs/GL-SEMANTICS.md §1–§4):
 
 1. glEnd / glDrawArrays / glDrawElements hand :meth:`Context.submit` the
    vertices of one primitive batch: object positions (N, 4), the normal and
@@ -373,7 +373,7 @@ class Context:
         Mesa keeps a "shininess is zero" shortcut only while the front shininess
         (and, with two-sided lighting, the back one) is exactly 0 and not set per
         vertex; then the specular factor is 1 wherever n·L > 0 (the 0^0 = 1 of
-        GL-LIGHTING §1). Otherwise it evaluates max(n·h, 0)^s as exp2(s·log2(x)),
+        docs/GL-SEMANTICS.md §1, §6). Otherwise it evaluates max(n·h, 0)^s as exp2(s·log2(x)),
         so a zero exponent gives 1 where n·h > 0 and 0 where n·h ≤ 0. Passing the
         smallest positive exponent for 0 gives exactly that from :func:`shade`
         (x^1e-30 = 1 for x > 0, 0^1e-30 = 0).

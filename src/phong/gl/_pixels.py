@@ -224,7 +224,7 @@ def read_pixels(ctx, x, y, width, height, format, type, array=None, outputType=b
     y0, y1 = max(y, 0), min(y + h, ctx.height)
     if x1 > x0 and y1 > y0:
         img = ctx.color.reshape(ctx.height, ctx.width, 4)[y0:y1, x0:x1]
-        # stored as RGBA8: round(c·255) (GL-LIGHTING §4); a NaN colour reads as 0
+        # stored as RGBA8: round(c·255) (docs/GL-SEMANTICS.md §4); a NaN colour reads as 0
         rgba8[y0 - y:y1 - y, x0 - x:x1 - x] = np.rint(np.clip(np.nan_to_num(img, nan=0.0), 0, 1)
                                                       * 255)
         depth[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]

@@ -2,7 +2,7 @@
 
 Values are stored as float32, as GL implementations (Mesa) store them, so that
 glGet* returns what Mesa returns (e.g. glGetLightiv of 0.2 → 429496735).
-Tables: GL 2.1 Table 6.10–6.11 (lighting state); GL-LIGHTING.md §2.
+Tables: GL 2.1 Table 6.10–6.11 (lighting state); docs/GL-SEMANTICS.md §2.
 """
 
 from __future__ import annotations
@@ -104,7 +104,7 @@ class MaterialState:
 
 
 # GL 2.1 §2.1.1: a value that is not a finite number (and the NaN that Mesa's range
-# checks let through, GL-SEMANTICS.md) must not interrupt the GL. The core refuses
+# checks let through, docs/GL-SEMANTICS.md §10) must not interrupt the GL. The core refuses
 # such lights and materials; the GL layer builds them unchecked and the arithmetic
 # runs on IEEE values, as Mesa's does.
 

@@ -8,7 +8,7 @@ glDrawElements calls). A :class:`Shape` holds the vertex and normal arrays and
 the list of draw calls freeglut issues, in order; :mod:`phong.gl.GLUT` replays
 them through GL.
 
-Conventions (freeglut's, GL-LIGHTING §7):
+Conventions (freeglut's, docs/GL-SEMANTICS.md §7):
 
 - Sphere: slices around +z, stacks from the +z pole to -z; normal = position / radius.
 - Cone: base disc in z = 0 (normal -z), apex at +z; Cylinder from z = 0 to +height.

@@ -94,7 +94,7 @@ def eye_points(eye: np.ndarray) -> np.ndarray:
     """(N, 3) positions P_eye that lighting uses: the eye position's xyz as the modelview
     gives it, not divided by its w. Mesa's fixed-function vertex program does so
     (VP_pli = P_pli - P_eye.xyz; the light's own position is divided by its w):
-    measured, docs/GL-SEMANTICS.md."""
+    measured, docs/GL-SEMANTICS.md §11."""
     return eye[:, :3]
 
 

@@ -1,5 +1,5 @@
 """Mesa's side of per-pixel Phong: a GLSL 1.20 program that evaluates the
-fixed-function lighting equation (GL 2.1 §2.14.1, ../shared/GL-LIGHTING.md §1)
+fixed-function lighting equation (GL 2.1 §2.14.1, docs/GL-SEMANTICS.md §1)
 once per fragment.
 
 The program reads the compatibility-profile built-ins — ``gl_LightSource[]``,
@@ -98,7 +98,7 @@ Mat track_color(Mat m, bool tracked) {
     return m;
 }
 
-// x^e for x >= 0 with 0^0 = 1 (GL-LIGHTING.md §1); GLSL leaves pow(0, 0) undefined.
+// x^e for x >= 0 with 0^0 = 1 (docs/GL-SEMANTICS.md §1); GLSL leaves pow(0, 0) undefined.
 float power0(float x, float e) {
     return e == 0.0 ? 1.0 : pow(max(x, 0.0), e);
 }

@@ -15,7 +15,7 @@ object with two renderbuffers:
   difference.
 
 The driver is forced to llvmpipe (``LIBGL_ALWAYS_SOFTWARE=1``,
-``GALLIUM_DRIVER=llvmpipe``; GL-LIGHTING.md: softpipe differs on silhouettes)
+``GALLIUM_DRIVER=llvmpipe``; docs/GL-SEMANTICS.md §4: softpipe differs on silhouettes)
 and GL_RENDERER is checked to name it. PyOpenGL picks its platform once per
 process at its first import, so :func:`configure_environment` must run before
 anything imports ``OpenGL``; this module imports it lazily, only when a

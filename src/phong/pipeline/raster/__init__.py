@@ -3,7 +3,7 @@
     target = RasterTarget(width, height)
     frags = rasterize(target, clip, triangles, viewport=(0, 0, W, H), ...)
 
-See docs/ARCHITECTURE.md, "The raster stage's API", and docs/GL-SEMANTICS.md,
+See docs/ARCHITECTURE.md, "The raster stage's API", and docs/GL-SEMANTICS.md §4,
 "Rasterization and interpolation".
 """
 
