@@ -31,7 +31,7 @@ import numpy as np
 
 from phong.frame import TERMS, Frame, to_rgba8
 from phong.lighting import PIXEL_PRECISION, Light, LightModel, Material, shade
-from phong.mesh import Mesh
+from phong.mesh import Mesh, _unit_rows
 from phong.transforms import normal_matrix
 
 __all__ = ["Part", "render_parts", "downsample", "MAX_ANTIALIAS"]
@@ -45,11 +45,6 @@ class Part:
 
     mesh: Mesh
     material: Material | None = None
-
-
-def _unit_rows(a: np.ndarray) -> np.ndarray:
-    length = np.linalg.norm(a, axis=1, keepdims=True)
-    return np.divide(a, length, out=np.zeros_like(a), where=length > 0.0)
 
 
 def _gather(attr: np.ndarray, tris: np.ndarray, tri: np.ndarray, bary: np.ndarray) -> np.ndarray:

@@ -263,6 +263,8 @@ def concatenate(parts: list[Mesh], name: str = "") -> Mesh:
 
 
 def _unit_rows(a: np.ndarray) -> np.ndarray:
+    """Rows of ``a`` (N, 3) normalised; a row of length 0 (or NaN) becomes zero. Also
+    phong.compose's (the GL layer's GL_NORMALIZE is phong.pipeline.vertex.unit_rows)."""
     length = np.linalg.norm(a, axis=1, keepdims=True)
     return np.divide(a, length, out=np.zeros_like(a), where=length > 0.0)
 
