@@ -26,7 +26,7 @@ from pathlib import Path
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--frames", type=int, default=96, help="turntable frames per timed run")
+    p.add_argument("--frames", type=int, default=480, help="turntable frames per timed run")
     p.add_argument("--repeat", type=int, default=3, help="timed runs per cluster size (median)")
     p.add_argument("--size", type=int, default=256)
     p.add_argument("--out", type=Path, default=Path("bench"))

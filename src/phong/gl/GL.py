@@ -56,6 +56,7 @@ from phong.gl._errors import (  # noqa: F401  (Error, GLerror re-exported)
     GLError,
     GLerror,
     NullFunctionError,
+    enum_arg,
 )
 
 # ctypes types under PyOpenGL's names (programs build parameter arrays with them).
@@ -181,14 +182,7 @@ def _command(begin_ok: bool = False, compiled: bool = True,
     return deco
 
 
-def _enum(value, allowed) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 def _vals(params, n: int) -> np.ndarray:

@@ -32,11 +32,11 @@ from phong.gl import _buffers
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import (
-    GL_INVALID_ENUM,
     GL_INVALID_VALUE,
     GL_STACK_OVERFLOW,
     GL_STACK_UNDERFLOW,
     Fail,
+    enum_arg,
 )
 
 _F32 = np.float32
@@ -94,14 +94,7 @@ def pointer_result(pointer):
     return pointer
 
 
-def _enum(value, allowed) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 def _values(args, vector: bool, n: int, name: str) -> np.ndarray:

@@ -33,7 +33,7 @@ import ctypes
 import numpy as np
 
 from phong.gl import _constants as C
-from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail
+from phong.gl._errors import GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail, enum_arg
 
 TARGETS = (C.GL_ARRAY_BUFFER, C.GL_ELEMENT_ARRAY_BUFFER, C.GL_PIXEL_PACK_BUFFER,
            C.GL_PIXEL_UNPACK_BUFFER)
@@ -103,14 +103,7 @@ def state(ctx) -> BufferState:
     return st
 
 
-def _enum(value, allowed) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 def _target_buffer(ctx, target) -> BufferObject:

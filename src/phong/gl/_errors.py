@@ -95,3 +95,14 @@ class Fail(Exception):
     def __init__(self, code: int) -> None:
         super().__init__(code)
         self.code = code
+
+
+def enum_arg(value, allowed) -> int:
+    """``value`` as one of the ints ``allowed``, else the command fails with GL_INVALID_ENUM."""
+    try:
+        v = int(value)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if v not in allowed:
+        raise Fail(GL_INVALID_ENUM)
+    return v

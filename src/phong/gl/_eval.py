@@ -30,7 +30,7 @@ import numpy as np
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl import _missing
-from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail
+from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail, enum_arg
 
 MAX_EVAL_ORDER = 30   # Mesa 22.3.6
 _F32 = np.float32
@@ -71,14 +71,7 @@ def state(ctx) -> EvalState:
     return st
 
 
-def _enum(value, allowed) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 # ---------------------------------------------------------------------------
