@@ -29,7 +29,7 @@ def main(argv=None) -> int:
     p.add_argument("--frames", type=int, default=480, help="turntable frames per timed run")
     p.add_argument("--repeat", type=int, default=3, help="timed runs per cluster size (median)")
     p.add_argument("--size", type=int, default=256)
-    p.add_argument("--out", type=Path, default=Path("bench"))
+    p.add_argument("--out", type=Path, default=Path("out/bench"))
     args = p.parse_args(argv)
     os.environ["PHONG_THREADS"] = "1"
     from dask.distributed import Client, LocalCluster

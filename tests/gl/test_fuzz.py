@@ -346,3 +346,31 @@ def test_color_material_enable_after_material_is_the_named_deviation():
     # a query between (a flush of Mesa's vbo) and the two agree
     totals, ms = _run(calls[:1] + [("glGetFloatv", C.GL_CURRENT_COLOR)] + calls[1:])
     assert not ms, _describe(ms)
+
+
+_V3 = [(0.66, -0.69, 0.72), (0.9, -0.35, -0.40), (0.0, 0.5, 0.0)]
+
+
+@pytest.mark.parametrize("nan_at", [(), (0,), (1, 2), (0, 1, 2)])
+def test_an_unlit_nan_colour_per_vertex_is_1_and_a_nan_current_colour_0(nan_at):
+    """Found by the fuzzer: a NaN channel given per vertex (glColor inside glBegin/glEnd)
+    is clamped to 1 at its vertex; a NaN current colour from before glBegin reads as 0."""
+    inside = [("glBegin", C.GL_TRIANGLES)]
+    for i, v in enumerate(_V3):
+        inside += [("glColor3f", 0.2, 0.4, math.nan if i in nan_at else 0.6), ("glVertex3f", *v)]
+    before = [("glColor3f", 0.2, math.nan, 0.6), ("glBegin", C.GL_TRIANGLES),
+              *[("glVertex3f", *v) for v in _V3]]
+    for calls in (inside + [("glEnd",)], before + [("glEnd",)]):
+        totals, ms = _run(calls)
+        assert totals.images == totals.images_agree == 1, _describe(ms)
+
+
+def test_an_unlit_nan_in_a_colour_array_is_1_at_its_vertex():
+    v = np.array(_V3, np.float32)
+    c = np.array([[0.2, 0.4, math.nan], [0.2, 0.4, 0.6], [0.2, math.nan, 0.6]], np.float32)
+    totals, ms = _run([("glEnableClientState", C.GL_VERTEX_ARRAY),
+                       ("glEnableClientState", C.GL_COLOR_ARRAY),
+                       ("glVertexPointer", 3, C.GL_FLOAT, 0, v),
+                       ("glColorPointer", 3, C.GL_FLOAT, 0, c),
+                       ("glDrawArrays", C.GL_TRIANGLES, 0, 3)])
+    assert totals.images == totals.images_agree == 1, _describe(ms)

@@ -979,6 +979,7 @@ def glBegin(ctx, mode):
     _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._mat_events, ctx._mat_at_begin = [], None
+    ctx._color_at_begin = ctx.current_color  # a glColor inside replaces it (glEnd)
 
 
 def _begin_compile_hook(ctx, mode):
@@ -999,7 +1000,8 @@ def glEnd(ctx):
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
-    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits)
+    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits,
+               per_vertex_colors=ctx.current_color is not ctx._color_at_begin)
 
 
 def _end_compile_hook(ctx):
@@ -1337,8 +1339,9 @@ def _gather(ctx, index: np.ndarray):
     return obj, nrm, col
 
 
-def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False):
-    ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed)
+def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, per_vertex_colors=False):
+    ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed,
+               per_vertex_colors=per_vertex_colors)
 
 
 def _draw_arrays_index(ctx, mode, first, count):
@@ -1367,14 +1370,16 @@ def _draw_index(ctx, mode, index, indexed=False):
     _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
-        ctx.submit(mode, *g, immediate=False, indexed=indexed)
+        ctx.submit(mode, *g, immediate=False, indexed=indexed,
+                   per_vertex_colors=bool(ctx.client_caps[GL_COLOR_ARRAY]))
 
 
 def _record_draw(index_fn, indexed: bool):
     def record(ctx, *args):
         mode, index = index_fn(ctx, *args)
         g = _gather(ctx, index)
-        return None if g is None else (_draw_gathered, False, (mode, *g, indexed))
+        return None if g is None else (_draw_gathered, False,
+                                       (mode, *g, indexed, bool(ctx.client_caps[GL_COLOR_ARRAY])))
     return record
 
 

@@ -486,8 +486,11 @@ class Context:
 
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
-               indexed: bool = False, splits=()) -> None:
+               indexed: bool = False, splits=(), per_vertex_colors: bool = False) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex.
+
+        ``per_vertex_colors``: the colours came from a colour array or a glColor between
+        glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart).
 
         Everything lighting depends on is captured now (eye-space P and n, the
         materials, the enabled lights, the light model); ``shade`` itself runs at
@@ -529,6 +532,10 @@ class Context:
             else:
                 batch.lit = lit
         else:
+            if per_vertex_colors and np.isnan(colors).any():
+                # A per-vertex unlit NaN channel is clamped to 1 at its vertex, a NaN
+                # current colour is stored as 0 (measured; docs/GL-SEMANTICS.md §10)
+                colors = np.where(np.isnan(colors), 1.0, colors)
             batch.primary = np.clip(colors, 0.0, 1.0)
         self._queue(batch)
 
