@@ -165,6 +165,16 @@ def look_at(eye: Sequence[float], target: Sequence[float],
     return m
 
 
+def _near_far(near: float, far: float) -> tuple[float, float]:
+    """near and far as floats, each finite and > 0 (a perspective projection's planes)."""
+    n, f = _finite("near", near), _finite("far", far)
+    if n <= 0.0:
+        raise ValueError(f"near must be > 0; got {near!r}")
+    if f <= 0.0:
+        raise ValueError(f"far must be > 0; got {far!r}")
+    return n, f
+
+
 def frustum(left: float, right: float, bottom: float, top: float,
             near: float, far: float) -> np.ndarray:
     """glFrustum: the perspective projection (4, 4) of the frustum [l, r]×[b, t] at z = −near.
@@ -173,11 +183,7 @@ def frustum(left: float, right: float, bottom: float, top: float,
     """
     l, r, b, t = (_finite(k, v) for k, v in
                   (("left", left), ("right", right), ("bottom", bottom), ("top", top)))
-    n, f = _finite("near", near), _finite("far", far)
-    if n <= 0.0:
-        raise ValueError(f"near must be > 0; got {near!r}")
-    if f <= 0.0:
-        raise ValueError(f"far must be > 0; got {far!r}")
+    n, f = _near_far(near, far)
     _distinct("left", l, "right", r)
     _distinct("bottom", b, "top", t)
     _distinct("near", n, "far", f)
@@ -200,11 +206,7 @@ def perspective(fovy_deg: float, aspect: float, near: float, far: float) -> np.n
     a = _finite("aspect", aspect)
     if a <= 0.0:
         raise ValueError(f"aspect must be > 0; got {aspect!r}")
-    n, f = _finite("near", near), _finite("far", far)
-    if n <= 0.0:
-        raise ValueError(f"near must be > 0; got {near!r}")
-    if f <= 0.0:
-        raise ValueError(f"far must be > 0; got {far!r}")
+    n, f = _near_far(near, far)
     _distinct("near", n, "far", f)
     cot = 1.0 / math.tan(math.radians(fovy) / 2.0)
     return np.array([
