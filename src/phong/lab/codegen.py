@@ -31,11 +31,6 @@ _SHADE_MODEL = {"flat": "GL_FLAT", "gouraud": "GL_SMOOTH", "phong": "GL_PHONG_WI
 def exactness(state: LabState) -> dict:
     """Whether ``phong run`` of the program gives the lab's image bit for bit, and if not why."""
     reasons = []
-    if state.shading == "flat":
-        reasons.append("flat: GL lights each triangle at its centroid too, but computes the "
-                       "centroid's eye position and the face normal in its own arithmetic, so a "
-                       "rare pixel can be one level off (2 of 81,920 in one tested state, none "
-                       "in five others)")
     if state.light_model.specular_model == "phong":
         reasons.append("Phong R·V is not a GL specular model: the program uses GL's Blinn N·H")
     return {"exact": not reasons, "reasons": reasons}
@@ -54,28 +49,45 @@ def _v(t) -> str:
     return "(" + ", ".join(repr(float(x)) for x in t) + ")"
 
 
-def _mesh_arrays(state: LabState, mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _mesh_arrays(state: LabState, mesh, modelview: np.ndarray,
+                 projection: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Vertices, normals (float64) and triangles (uint32) as GL will draw them.
 
-    Smooth shading: the mesh's own normals, else the lab's vertex normals (as the core
-    computes them). Flat: each triangle as a fan of three around its centroid, which is the
-    last vertex of each (GL_FLAT's provoking vertex) and carries the face normal, so that GL
-    lights every triangle once at its centroid, as phong's flat shading does."""
-    from phong.normals import face_normals
-
-    v = np.asarray(mesh.vertices, np.float64)
-    t = np.asarray(mesh.triangles, np.int64)
+    Smooth shading: the mesh's own vertices and normals (else the lab's vertex normals, as
+    the core computes them), in object space. Flat: :func:`flat_geometry`, in eye space."""
     if state.shading == "flat":
-        n = face_normals(v, t)
-        corners = v[t]                                        # (T, 3, 3)
-        centroid = corners.sum(axis=1) / 3.0
-        verts = np.concatenate([corners, centroid[:, None]], axis=1).reshape(-1, 3)
-        base = 4 * np.arange(len(t), dtype=np.uint32)[:, None]
-        fan = np.array([[0, 1, 3], [1, 2, 3], [2, 0, 3]], np.uint32)
-        tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
-        return verts, np.repeat(n, 4, axis=0), tris
+        return flat_geometry(mesh, modelview, projection)
+    v = np.asarray(mesh.vertices, np.float64)
     n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(state.normals)
-    return v, np.asarray(n, np.float64), t.astype(np.uint32)
+    return v, np.asarray(n, np.float64), np.asarray(mesh.triangles, np.uint32)
+
+
+def flat_geometry(mesh, modelview: np.ndarray,
+                  projection: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Flat shading's mesh for GL, in eye space: vertices (4T, 3), normals (4T, 3) float64
+    and triangles (3T, 3) uint32.
+
+    Phong lights a flat triangle once, at its eye-space centroid with its unit face normal
+    (``flat_inputs`` of the float32 eye positions); GL_FLAT gives a triangle the colour of
+    its last vertex (GL 2.1 §2.14.7). So each triangle is drawn as a fan of three around
+    its centroid, the last vertex of each, carrying the face normal: the core's own
+    centroid and normal, so that GL, drawn with an identity modelview, lights it with the
+    same numbers. The corners are the eye positions before their rounding to float32,
+    from which the core computes the clip coordinates: GL's projection of them gives the
+    same clip coordinates, hence the same outer edges (the fill rule shares the inner ones)."""
+    from phong.pipeline import vertex
+    from phong.pipeline.renderer import flat_inputs
+
+    t = np.asarray(mesh.triangles, np.int64)
+    P_eye, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False)
+    eye64, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False,
+                                eye_dtype=np.float64)
+    centroid, n = flat_inputs(P_eye, t)
+    verts = np.concatenate([eye64[t], centroid[:, None]], axis=1).reshape(-1, 3)
+    base = 4 * np.arange(len(t), dtype=np.uint32)[:, None]
+    fan = np.array([[0, 1, 3], [1, 2, 3], [2, 0, 3]], np.uint32)
+    tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
+    return verts, np.repeat(n, 4, axis=0), tris
 
 
 def pyopengl_program(state: LabState, mesh) -> str:
@@ -88,7 +100,8 @@ def pyopengl_program(state: LabState, mesh) -> str:
     eye = state.eye(mesh)
     centre = (lo + hi) / 2
     cam = scene.camera
-    V, N, T = _mesh_arrays(state, mesh)
+    flat = state.shading == "flat"
+    V, N, T = _mesh_arrays(state, mesh, view @ np.eye(4), proj)  # the renderer's modelview
     lm = scene.light_model
     ex = exactness(state)
     out = []
@@ -135,9 +148,17 @@ def pyopengl_program(state: LabState, mesh) -> str:
     add("")
     add("")
     label = mesh.name or state.mesh.source
-    add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles)"
-        + (": each triangle as three around its centroid, with its face normal"
-           if state.shading == "flat" else "") + ".")
+    if flat:
+        add(f"# The mesh ({label}) for flat shading, in eye space: {len(T) // 3} triangles, each drawn")
+        add("# as three around its centroid, the last vertex of each (GL_FLAT's provoking vertex),")
+        add("# which carries the face normal. Eye space, because phong lights a flat triangle at")
+        add("# its eye-space centroid with its eye-space face normal: given here as phong computed")
+        add("# them and drawn with an identity modelview, GL lights the centroid with the same")
+        add("# numbers (its own transform of an object-space centroid and normal would round")
+        add("# differently and could move a pixel by one level). The corners are VIEW times the")
+        add("# mesh's vertices, in double precision.")
+    else:
+        add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles).")
     add(f"VERTICES = {_arr(V)}")
     add(f"NORMALS = {_arr(N)}")
     add(f"TRIANGLES = {_arr(T)}")
@@ -166,8 +187,7 @@ def pyopengl_program(state: LabState, mesh) -> str:
         add(f"    glMaterialfv({face}, GL_EMISSION, {_v(m.emission)})")
         add(f"    glMaterialf({face}, GL_SHININESS, {m.shininess!r})")
     add(f"    glShadeModel({_SHADE_MODEL[state.shading]})"
-        + ("  # each triangle's colour: its last vertex's, the centroid" if state.shading == "flat"
-           else ""))
+        + ("  # each triangle's colour: its last vertex's, the centroid" if flat else ""))
     add("    glEnableClientState(GL_VERTEX_ARRAY)")
     add("    glEnableClientState(GL_NORMAL_ARRAY)")
     add("")
@@ -194,6 +214,8 @@ def pyopengl_program(state: LabState, mesh) -> str:
             add(f"    glLightfv({L}, GL_SPOT_DIRECTION, {_v(lt.spot_direction)})")
             add(f"    glLightf({L}, GL_SPOT_CUTOFF, {lt.spot_cutoff!r})")
             add(f"    glLightf({L}, GL_SPOT_EXPONENT, {lt.spot_exponent!r})")
+    if flat:
+        add("    glLoadIdentity()  # the flat mesh is in eye space already (see VERTICES)")
     add("    glVertexPointer(3, GL_DOUBLE, 0, VERTICES)")
     add("    glNormalPointer(GL_DOUBLE, 0, NORMALS)")
     add("    glDrawElements(GL_TRIANGLES, TRIANGLES.size, GL_UNSIGNED_INT, TRIANGLES)")

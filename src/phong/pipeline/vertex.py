@@ -48,13 +48,18 @@ def _normals(n, NM, out, start, stop):
 
 
 def positions(V: np.ndarray, modelview: np.ndarray, projection: np.ndarray, *,
-              eye: bool = True, clip: bool = True) -> tuple[np.ndarray | None, np.ndarray | None]:
+              eye: bool = True, clip: bool = True,
+              eye_dtype: type = np.float32) -> tuple[np.ndarray | None, np.ndarray | None]:
     """Eye positions (N, 3) float32 and clip coordinates (N, 4) float64 of vertices V (N, 3)
-    (None for one not asked for)."""
+    (None for one not asked for). ``eye_dtype=np.float64``: the eye positions as the clip
+    coordinates were computed from, before their rounding to float32 (the lab's flat
+    programs give GL these, phong.lab.codegen)."""
+    if eye_dtype not in (np.float32, np.float64):
+        raise ValueError(f"eye_dtype must be numpy.float32 or numpy.float64; got {eye_dtype!r}")
     V = ro(np.ascontiguousarray(V, dtype=np.float64))
     MV = ro(np.ascontiguousarray(modelview, dtype=np.float64))
     PR = ro(np.ascontiguousarray(projection, dtype=np.float64))
-    out_eye = np.empty((V.shape[0] if eye else 0, 3), dtype=np.float32)
+    out_eye = np.empty((V.shape[0] if eye else 0, 3), dtype=eye_dtype)
     out_clip = np.empty((V.shape[0] if clip else 0, 4), dtype=np.float64)
     run_parts(_positions, [(V, MV, PR, out_eye, out_clip) + r for r in shares(V.shape[0], _PARALLEL_MIN)])
     return (out_eye if eye else None), (out_clip if clip else None)
