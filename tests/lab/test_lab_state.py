@@ -6,9 +6,12 @@ light-model switches, with the real CLI (in-process) and phong.gl.
 """
 
 import json
+import math
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 from PIL import Image
 
 from phong.cli import main
@@ -117,27 +120,149 @@ def test_generated_program_under_phong_run_equals_lab_image(session, tmp_path, k
     assert np.array_equal(png(out), session.image(s)["color"])
 
 
-@pytest.mark.parametrize("kw", [
-    dict(),
-    dict(light_model={"local_viewer": True}, mesh={"source": "torus", "detail": 12}),
-    dict(cull="back", mesh={"source": "cube"}, camera={"azimuth": 35, "elevation": 30}),
-])
-def test_flat_program_lights_each_triangle_at_its_centroid_as_the_lab(session, tmp_path, kw):
-    """GL_FLAT takes a triangle's last vertex: the program's fans around the centroid give
-    phong's flat shading (these states: bit for bit; in general within one level, rarely)."""
-    s = state(shading="flat", **kw)
-    assert not session.code(s)["exact"]["exact"]
+def run_program(session, tmp_path, s: LabState) -> np.ndarray:
+    """`phong run` (in-process) of the lab's generated PyOpenGL program for ``s``, as RGBA8."""
+    code = session.code(s)
     prog = tmp_path / "lab_program.py"
-    prog.write_text(session.code(s)["program"])
+    prog.write_text(code["program"])
     out = tmp_path / "run.png"
     assert main(["run", str(prog), "-o", str(out)]) == 0
-    assert np.array_equal(png(out), session.image(s)["color"])
+    return png(out)
+
+
+# The browser test's state (320×256, the default material and camera): with the object-space
+# fans the flat program had 2 pixels one level off (GL's arithmetic of centroid and normal).
+SPOT_AND_SUN = dict(size=[320, 256], lights=[
+    {"kind": "spot", "position": [0.5, 2.5, 2], "direction": [-0.2, -1, -0.8], "cutoff": 30,
+     "exponent": 10, "attenuation": [1, 0.02, 0.01]},
+    {"kind": "directional", "position": [math.cos(math.radians(10)) * math.sin(math.radians(-50)),
+                                         math.sin(math.radians(10)),
+                                         math.cos(math.radians(10)) * math.cos(math.radians(-50))]}],
+    light_model={"local_viewer": True, "separate_specular": True}, material={}, camera={})
+
+
+@pytest.mark.parametrize("kw", [
+    dict(),
+    SPOT_AND_SUN,
+    dict(light_model={"local_viewer": True}, mesh={"source": "torus", "detail": 12}),
+    dict(cull="back", mesh={"source": "cube"}, camera={"azimuth": 35, "elevation": 30}),
+    dict(light_model={"two_side": True}, back_material={"diffuse": [0.1, 0.8, 0.2], "shininess": 10},
+         mesh={"source": "cylinder", "detail": 16}, camera={"elevation": 60, "distance": 0.9}),
+    dict(cull="front", normals="uniform", material={"alpha": 0.25}, camera={"distance": 0.3},
+         mesh={"source": "icosphere", "detail": 2}),
+])
+def test_flat_program_under_phong_run_equals_lab_image(session, tmp_path, kw):
+    s = state(shading="flat", **kw)
+    assert session.code(s)["exact"] == {"exact": True, "reasons": []}
+    assert np.array_equal(run_program(session, tmp_path, s), session.image(s)["color"])
+
+
+def test_flat_program_gives_gl_the_cores_centroids_normals_and_clip_coordinates(
+        session, tmp_path, monkeypatch):
+    """By construction: GL lights each triangle's last vertex with the core's own flat_inputs
+    (eye-space centroid and unit face normal, as numbers), and projects the corners to the
+    core's own clip coordinates."""
+    import phong.gl._context as gl_context
+    from phong.pipeline import renderer, vertex
+
+    shaded, projected = [], []
+    real_shade, real_homogeneous = gl_context.shade, vertex.homogeneous
+
+    def shade(P, n, *a, **kw):
+        shaded.append((np.array(P), np.array(n)))
+        return real_shade(P, n, *a, **kw)
+
+    def homogeneous(obj, modelview, projection):
+        eye, clip = real_homogeneous(obj, modelview, projection)
+        projected.append((obj, modelview, clip))
+        return eye, clip
+
+    monkeypatch.setattr(gl_context, "shade", shade)
+    monkeypatch.setattr(vertex, "homogeneous", homogeneous)
+    s = state(shading="flat", **SPOT_AND_SUN)
+    img = run_program(session, tmp_path, s)
+    frame = session.frame(s)
+    mesh, mv = frame.info["mesh"], frame.info["modelview"]
+    tris = mesh.triangles
+    P_eye, clip = renderer.vertex_stage(mesh, mv, frame.info["projection"])
+    centroid, normal = renderer.flat_inputs(P_eye, tris)
+
+    (obj, modelview, gl_clip), = projected  # one glDrawElements, under the identity
+    assert np.array_equal(modelview, np.eye(4))
+    # GL assembles the 3T fan triangles (a, b, centroid) as 9 vertices per mesh triangle
+    gl_clip = gl_clip.reshape(len(tris), 3, 3, 4)
+    assert np.array_equal(gl_clip[:, :, 0], clip[tris])          # each corner: the core's clip
+    assert np.array_equal(gl_clip[:, [0, 1, 2], 1], clip[tris[:, [1, 2, 0]]])
+    (P, n), = shaded  # no two-sided lighting: one shade call, at every vertex
+    P, n = P.reshape(len(tris), 3, 3, 3), n.reshape(len(tris), 3, 3, 3)
+    for k in range(3):  # the provoking (last) vertex of each fan triangle: the core's numbers
+        assert np.array_equal(P[:, k, 2], centroid) and np.array_equal(n[:, k, 2], normal)
+    assert np.array_equal(img, frame.rgba8)
+
+
+FLAT_MESHES = [{"source": "sphere", "detail": 24}, {"source": "icosphere", "detail": 2},
+               {"source": "cube"}, {"source": "torus", "detail": 16}, {"source": "plane", "detail": 12},
+               {"source": "cylinder", "detail": 12}, "capsule.ply"]
+unit = st.floats(0, 1)
+colour = st.tuples(unit, unit, unit)
+coord = st.builds(lambda m, sign: m * sign, st.floats(0.05, 3), st.sampled_from([-1.0, 1.0]))
+position = st.tuples(coord, coord, coord)
+lab_light = st.fixed_dictionaries({
+    "kind": st.sampled_from(["directional", "point", "spot"]), "position": position,
+    "direction": position, "ambient": st.tuples(*[st.floats(0, 0.3)] * 3), "diffuse": colour,
+    "specular": colour, "attenuation": st.tuples(st.floats(0.2, 1), st.floats(0, 0.3), st.floats(0, 0.1)),
+    "cutoff": st.floats(5, 90), "exponent": st.floats(0, 128)})
+lab_material = st.fixed_dictionaries({
+    "ambient": st.tuples(*[st.floats(0, 0.5)] * 3), "diffuse": colour, "specular": colour,
+    "emission": st.tuples(*[st.floats(0, 0.2)] * 3), "alpha": unit,
+    "shininess": st.one_of(st.just(0.0), st.floats(0, 128), st.just(128.0))})
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(mesh=st.sampled_from(FLAT_MESHES), lights=st.lists(lab_light, max_size=3),
+       material=lab_material, back=st.one_of(st.none(), lab_material),
+       model=st.fixed_dictionaries({"local_viewer": st.booleans(), "two_side": st.booleans(),
+                                    "separate_specular": st.booleans(),
+                                    "ambient": st.tuples(*[st.floats(0, 0.5)] * 3)}),
+       cull=st.sampled_from(["none", "back", "front"]), normals=st.sampled_from(["uniform", "area", "angle"]),
+       camera=st.fixed_dictionaries({"azimuth": st.floats(-180, 180),  # (the plane edge-on: unseen)
+                                     "elevation": st.builds(lambda e, sign: e * sign, st.floats(5, 89), st.sampled_from([-1.0, 1.0])),
+                                     "distance": st.floats(0.6, 3), "fov": st.floats(15, 100)}),
+       size=st.tuples(st.integers(64, 320), st.integers(64, 320)))
+def test_flat_programs_under_phong_run_equal_lab_images(flat_session, tmp_path_factory, mesh, lights,
+                                                        material, back, model, cull, normals, camera, size):
+    """Any flat state (lights of every kind, two-sided with a back material, local viewer,
+    separate specular, culling, primitives and an uploaded mesh): bit for bit."""
+    session, capsule = flat_session
+    m = {"source": "file", "file": capsule} if mesh == "capsule.ply" else mesh
+    s = LabState.from_dict({"shading": "flat", "mesh": m, "lights": lights, "material": material,
+                            "back_material": back, "light_model": model, "cull": cull,
+                            "normals": normals, "camera": camera, "size": list(size)})
+    assert session.code(s)["exact"]["exact"]
+    assume(session.frame(s).mask.any())  # the mesh is in view (not culled, not edge-on)
+    assert np.array_equal(run_program(session, tmp_path_factory.mktemp("flat"), s),
+                          session.image(s)["color"])
+
+
+@pytest.fixture(scope="module")
+def flat_session(tmp_path_factory):
+    import trimesh
+
+    path = tmp_path_factory.mktemp("upload") / "capsule.ply"
+    trimesh.creation.capsule(height=1.0, radius=0.5, count=[10, 10]).export(path)
+    meshes = MeshStore()
+    return Session(meshes), meshes.add_file(path).id
 
 
 def test_program_says_where_gl_differs(session):
     rv = state(light_model={"specular_model": "phong"})
     assert not exactness(rv)["exact"] and "R·V" in exactness(rv)["reasons"][0]
     assert "R·V is not a GL specular model" in session.code(rv)["program"]
+    flat_rv = state(shading="flat", light_model={"specular_model": "phong"})
+    assert len(exactness(flat_rv)["reasons"]) == 1 and "R·V" in exactness(flat_rv)["reasons"][0]
+    flat = session.code(state(shading="flat"))
+    assert flat["exact"]["exact"] and "bit for bit\nfor this state." in flat["program"]
+    assert "glLoadIdentity()  # the flat mesh is in eye space" in flat["program"]
 
 
 def test_snippet_runs_and_gives_the_lab_image(session, tmp_path, monkeypatch):
