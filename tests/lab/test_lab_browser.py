@@ -138,22 +138,20 @@ def test_generated_program_run_by_phong_run_equals_the_displayed_frame(open_page
     path.write_text(program)
     out = tmp_path / "run.png"
     assert main(["run", str(path), "-o", str(out)]) == 0
-    if shading != "flat":
-        assert note == "`phong run` of this program gives the image above bit for bit."
-        assert np.array_equal(png(out), page.pixels())
-    else:  # the page says GL's arithmetic of the centroid may move a rare pixel one level
-        assert note.startswith("Not bit for bit: flat:")
-        diff = np.abs(png(out).astype(int) - page.pixels())
-        assert diff.max() <= 1 and (diff.max(-1) > 0).mean() <= 1e-4
+    # flat too: the program gives GL the core's eye-space centroids and face normals
+    assert note == "`phong run` of this program gives the image above bit for bit."
+    assert np.array_equal(png(out), page.pixels())
 
 
-def test_the_page_says_when_gl_cannot_give_the_same_image(open_page):
+@pytest.mark.parametrize("shading", ["flat", "phong"])
+def test_the_page_says_when_gl_cannot_give_the_same_image(open_page, shading):
     page = open_page()
-    page.set_state({**page.state(), "light_model": {"specular_model": "phong"}})
+    page.set_state({**page.state(), "shading": shading, "light_model": {"specular_model": "phong"}})
     page.page.get_by_role("button", name="PyOpenGL + GLUT program").click()
     page.page.wait_for_function("document.querySelector('.lab-code').dataset.kind === 'program'")
-    assert "Not bit for bit" in page.page.locator(".lab-note").inner_text()
-    assert "R·V is not a GL specular model" in page.page.locator(".lab-note").inner_text()
+    note = page.page.locator(".lab-note").inner_text()
+    # the one reason: Phong's R·V (flat shading itself is exact)
+    assert note == "Not bit for bit: Phong R·V is not a GL specular model: the program uses GL's Blinn N·H"
 
 
 def test_requests_without_the_token_are_refused(lab):

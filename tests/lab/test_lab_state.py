@@ -200,6 +200,23 @@ def test_flat_program_gives_gl_the_cores_centroids_normals_and_clip_coordinates(
     assert np.array_equal(img, frame.rgba8)
 
 
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+@pytest.mark.parametrize("mesh", [{"source": "sphere"}, {"source": "torus", "detail": 16}, {"source": "cube"}])
+def test_generated_program_runs_with_real_pyopengl_on_mesa(session, tmp_path, shading, mesh):
+    """The program is ordinary PyOpenGL + GLUT: run on Mesa llvmpipe (PyOpenGL's GL and
+    libGLU, a headless GLUT) it draws the lab's image to within one level per channel
+    (Mesa lights in float32; the flat programs were equal in all three meshes, measured)."""
+    from phong.conformance.classic import run_program_mesa
+
+    s = LabState.from_dict({"shading": shading, "size": [200, 160], "mesh": mesh, "lights": LIGHTS[:2]})
+    prog = tmp_path / "lab_program.py"
+    prog.write_text(session.code(s)["program"])
+    rgba, depth, _ = run_program_mesa(prog)
+    want = session.image(s)["color"]
+    assert np.array_equal(depth[::-1] < 1, session.frame(s).mask)  # the same pixels covered
+    assert np.abs(rgba[::-1].astype(int) - want).max() <= 1  # (row 0 = top, as the lab's)
+
+
 FLAT_MESHES = [{"source": "sphere", "detail": 24}, {"source": "icosphere", "detail": 2},
                {"source": "cube"}, {"source": "torus", "detail": 16}, {"source": "plane", "detail": 12},
                {"source": "cylinder", "detail": 12}, "capsule.ply"]

@@ -9,11 +9,12 @@ double), the lights with ``glLightfv`` under the view matrix (world space, as
 ``glDrawElements``. The values the lab hands the core are float32 numbers already
 (:func:`phong.lab.state.f32`), so GL's float storage of them changes nothing.
 
-Flat shading lights a triangle once at its centroid with its face normal; GL_FLAT takes
-the colour of a triangle's last vertex, so the program draws each triangle as a fan of
-three around its centroid, the last vertex of each (equal to the lab's image in most
-states, a rare pixel one level off in others). Where GL has no equivalent, the program
-says so (:func:`exactness`): Phong's R·V is not a GL specular model.
+Flat shading lights a triangle once at its eye-space centroid with its face normal;
+GL_FLAT takes the colour of a triangle's last vertex, so the program draws each triangle
+as a fan of three around its centroid, the last vertex of each (:func:`flat_geometry`),
+given in eye space as the core computed it and drawn with an identity modelview, so that
+GL lights the very numbers the core lights. Where GL has no equivalent, the program says
+so (:func:`exactness`): Phong's R·V is not a GL specular model.
 """
 
 from __future__ import annotations
