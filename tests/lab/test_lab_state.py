@@ -163,6 +163,7 @@ def test_flat_program_gives_gl_the_cores_centroids_normals_and_clip_coordinates(
     (eye-space centroid and unit face normal, as numbers), and projects the corners to the
     core's own clip coordinates."""
     import phong.gl._context as gl_context
+    from phong.lab import codegen
     from phong.pipeline import renderer, vertex
 
     shaded, projected = [], []
@@ -177,27 +178,65 @@ def test_flat_program_gives_gl_the_cores_centroids_normals_and_clip_coordinates(
         projected.append((obj, modelview, clip))
         return eye, clip
 
+    s = state(shading="flat", **SPOT_AND_SUN)
+    program = session.code(s)["program"]
+    geo = codegen.flat_geometry(s, s.scene(session.meshes.get(s.mesh)))
+    prog, out = tmp_path / "lab_program.py", tmp_path / "run.png"
+    prog.write_text(program)
     monkeypatch.setattr(gl_context, "shade", shade)
     monkeypatch.setattr(vertex, "homogeneous", homogeneous)
-    s = state(shading="flat", **SPOT_AND_SUN)
-    img = run_program(session, tmp_path, s)
+    assert main(["run", str(prog), "-o", str(out)]) == 0
+    img = png(out)
     frame = session.frame(s)
     mesh, mv = frame.info["mesh"], frame.info["modelview"]
     tris = mesh.triangles
     P_eye, clip = renderer.vertex_stage(mesh, mv, frame.info["projection"])
     centroid, normal = renderer.flat_inputs(P_eye, tris)
 
-    (obj, modelview, gl_clip), = projected  # one glDrawElements, under the identity
-    assert np.array_equal(modelview, np.eye(4))
-    # GL assembles the 3T fan triangles (a, b, centroid) as 9 vertices per mesh triangle
-    gl_clip = gl_clip.reshape(len(tris), 3, 3, 4)
-    assert np.array_equal(gl_clip[:, :, 0], clip[tris])          # each corner: the core's clip
-    assert np.array_equal(gl_clip[:, [0, 1, 2], 1], clip[tris[:, [1, 2, 0]]])
-    (P, n), = shaded  # no two-sided lighting: one shade call, at every vertex
-    P, n = P.reshape(len(tris), 3, 3, 3), n.reshape(len(tris), 3, 3, 3)
+    assert geo.thin.size == 1 and geo.fans.size == len(tris) - 1  # one triangle edge-on
+    assert sorted([*geo.fans, *geo.thin]) == list(range(len(tris)))
+    fans = tris[geo.fans]
+    (_, mv_fans, fan_clip), (_, mv_thin, thin_clip) = projected  # lit fans, the thin one unlit
+    assert np.array_equal(mv_fans, np.eye(4)) and np.array_equal(mv_thin, np.eye(4))
+    # GL assembles the 3K fan triangles (a, b, centroid) as 9 vertices per mesh triangle
+    fan_clip = fan_clip.reshape(len(fans), 3, 3, 4)
+    assert np.array_equal(fan_clip[:, :, 0], clip[fans])          # each corner: the core's clip
+    assert np.array_equal(fan_clip[:, :, 1], clip[fans[:, [1, 2, 0]]])
+    assert np.array_equal(thin_clip, clip[tris[geo.thin]].reshape(-1, 4))
+    (P, n), = shaded  # no two-sided lighting: one shade call, at every lit vertex
+    P, n = P.reshape(len(fans), 3, 3, 3), n.reshape(len(fans), 3, 3, 3)
     for k in range(3):  # the provoking (last) vertex of each fan triangle: the core's numbers
-        assert np.array_equal(P[:, k, 2], centroid) and np.array_equal(n[:, k, 2], normal)
+        assert np.array_equal(P[:, k, 2], centroid[geo.fans])
+        assert np.array_equal(n[:, k, 2], normal[geo.fans])
     assert np.array_equal(img, frame.rgba8)
+
+
+@pytest.mark.parametrize("size, cull, azimuth", [([512, 512], "none", 0), ([320, 256], "none", 33),
+                                                 ([777, 555], "back", 77)])
+def test_flat_program_with_triangles_thinner_than_the_grid(session, tmp_path, size, cull, azimuth):
+    """Needles (heights 1e-6 to 1e-2 of their length): where a centroid falls outside its
+    triangle on the 1/256-pixel grid, the fans would cover other pixels (up to 8 here, by
+    up to 199 levels); such triangles are drawn whole and unlit in phong's colour."""
+    import trimesh
+
+    rng = np.random.default_rng(0)
+    T = 400
+    c = rng.uniform(-1, 1, (T, 3)) * (1, 1, 0.2)
+    a = rng.normal(size=(T, 3))
+    a /= np.linalg.norm(a, axis=1)[:, None]
+    b = np.cross(a, rng.normal(size=(T, 3)))
+    b /= np.linalg.norm(b, axis=1)[:, None]
+    h = 10 ** rng.uniform(-6, -2, (T, 1))
+    v = np.stack([c - 0.3 * a, c + 0.3 * a, c + 0.3 * h * b + rng.uniform(-0.3, 0.3, (T, 1)) * a], 1)
+    path = tmp_path / "needles.ply"
+    trimesh.Trimesh(v.reshape(-1, 3), np.arange(3 * T).reshape(T, 3), process=False).export(path)
+    f = session.meshes.add_file(path)
+    s = state(shading="flat", size=size, cull=cull, mesh={"source": "file", "file": f.id},
+              light_model={"two_side": True}, back_material={"diffuse": [0.1, 0.9, 0.1]},
+              lights=[{"kind": "point", "position": [1, 2, 3]}], camera={"azimuth": azimuth, "elevation": 10})
+    program = session.code(s)["program"]
+    assert "THIN_VERTICES" in program and "glDisable(GL_LIGHTING)" in program
+    assert np.array_equal(run_program(session, tmp_path, s), session.image(s)["color"])
 
 
 @pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])

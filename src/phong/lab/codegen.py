@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import base64
 import zlib
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -50,45 +51,97 @@ def _v(t) -> str:
     return "(" + ", ".join(repr(float(x)) for x in t) + ")"
 
 
-def _mesh_arrays(state: LabState, mesh, modelview: np.ndarray,
-                 projection: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Vertices, normals (float64) and triangles (uint32) as GL will draw them.
-
-    Smooth shading: the mesh's own vertices and normals (else the lab's vertex normals, as
-    the core computes them), in object space. Flat: :func:`flat_geometry`, in eye space."""
-    if state.shading == "flat":
-        return flat_geometry(mesh, modelview, projection)
+def _mesh_arrays(state: LabState, mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Smooth shading's vertices, normals (float64) and triangles (uint32), in object space:
+    the mesh's own normals, else the lab's vertex normals (as the core computes them)."""
     v = np.asarray(mesh.vertices, np.float64)
     n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(state.normals)
     return v, np.asarray(n, np.float64), np.asarray(mesh.triangles, np.uint32)
 
 
-def flat_geometry(mesh, modelview: np.ndarray,
-                  projection: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Flat shading's mesh for GL, in eye space: vertices (4T, 3), normals (4T, 3) float64
-    and triangles (3T, 3) uint32.
+@dataclass(frozen=True)
+class FlatGeometry:
+    """Flat shading's mesh for GL, in eye space (see :func:`flat_geometry`).
+
+    ``vertices``, ``normals`` (4K, 3) float64 and ``triangles`` (3K, 3) uint32: the K mesh
+    triangles ``fans`` (K,) as fans around their centroids; ``thin_vertices`` (3J, 3) float64
+    and ``thin_colors`` (3J, 4) float32: the J mesh triangles ``thin`` (J,) drawn unlit with
+    the colour phong lit them with."""
+
+    vertices: np.ndarray
+    normals: np.ndarray
+    triangles: np.ndarray
+    thin_vertices: np.ndarray
+    thin_colors: np.ndarray
+    fans: np.ndarray
+    thin: np.ndarray
+
+
+def _area2(X: np.ndarray, Y: np.ndarray, a, b, c) -> np.ndarray:
+    """Twice the signed fixed-point area of triangles (a, b, c) (index arrays), exact int64."""
+    return (X[b] - X[a]) * (Y[c] - Y[a]) - (X[c] - X[a]) * (Y[b] - Y[a])
+
+
+def flat_geometry(state: LabState, scene) -> FlatGeometry:
+    """The flat mesh as the program gives it to GL, in eye space (drawn with an identity
+    modelview), so that GL lights the very numbers phong lights.
 
     Phong lights a flat triangle once, at its eye-space centroid with its unit face normal
-    (``flat_inputs`` of the float32 eye positions); GL_FLAT gives a triangle the colour of
-    its last vertex (GL 2.1 §2.14.7). So each triangle is drawn as a fan of three around
-    its centroid, the last vertex of each, carrying the face normal: the core's own
-    centroid and normal, so that GL, drawn with an identity modelview, lights it with the
-    same numbers. The corners are the eye positions before their rounding to float32,
-    from which the core computes the clip coordinates: GL's projection of them gives the
-    same clip coordinates, hence the same outer edges (the fill rule shares the inner ones)."""
+    (``renderer.flat_inputs`` of the float32 eye positions); GL_FLAT gives a triangle the
+    colour of its last vertex (GL 2.1 §2.14.7). So each triangle is drawn as a fan of three
+    around its centroid, the last vertex of each, carrying the face normal: the core's own
+    centroid and normal. The corners are the eye positions before their rounding to
+    float32, from which the core computes the clip coordinates: GL's projection of them
+    gives the same clip coordinates, hence the same outer edges, and the fill rule shares
+    the inner ones, when the centroid's window position on the 1/256-pixel grid lies in
+    the triangle's. For a triangle so thin that it does not, the fans would cover other
+    pixels: such a triangle is drawn whole, unlit, with the colour phong computed for it
+    (the thin_* arrays), and one the grid flattens to no area, which phong does not draw,
+    is left out."""
     from phong.pipeline import vertex
+    from phong.pipeline.light import shade
+    from phong.pipeline.raster.core import window_vertices
     from phong.pipeline.renderer import flat_inputs
 
+    mesh, camera = scene.mesh, scene.camera
+    w, h = state.size
+    modelview = camera.view @ np.eye(4)  # the renderer's (no model matrix)
+    projection = camera.projection_for(w, h)
     t = np.asarray(mesh.triangles, np.int64)
     P_eye, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False)
     eye64, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False,
                                 eye_dtype=np.float64)
     centroid, n = flat_inputs(P_eye, t)
-    verts = np.concatenate([eye64[t], centroid[:, None]], axis=1).reshape(-1, 3)
-    base = 4 * np.arange(len(t), dtype=np.uint32)[:, None]
+    # Where GL puts corners and centroids on the grid: its own projection (identity
+    # modelview), then the rasterizer's snapping.
+    ones = np.ones((len(eye64) + len(t), 1))
+    obj = np.concatenate([np.concatenate([eye64, centroid]), ones], axis=1)
+    win, outcode = window_vertices(vertex.homogeneous(obj, np.eye(4), projection)[1], (0, 0, w, h))
+    X, Y = win[:, 0].astype(np.int64), win[:, 1].astype(np.int64)
+    inside = (outcode == 0) & (win[:, 3] > 0)
+    g = len(eye64) + np.arange(len(t))
+    a, b, c = t[:, 0], t[:, 1], t[:, 2]
+    A = _area2(X, Y, a, b, c)
+    subs = np.stack([_area2(X, Y, a, b, g), _area2(X, Y, b, c, g), _area2(X, Y, c, a, g)], axis=1)
+    snapped = inside[a] & inside[b] & inside[c] & inside[g]  # (else clipped: fans as usual)
+    empty = snapped & (A == 0)
+    thin = snapped & (A != 0) & (subs * np.sign(A)[:, None] < 0).any(axis=1)
+    fan_t = np.flatnonzero(~(empty | thin))
+    verts = np.concatenate([eye64[t[fan_t]], centroid[fan_t, None]], axis=1).reshape(-1, 3)
+    base = 4 * np.arange(len(fan_t), dtype=np.uint32)[:, None]
     fan = np.array([[0, 1, 3], [1, 2, 3], [2, 0, 3]], np.uint32)
     tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
-    return verts, np.repeat(n, 4, axis=0), tris
+    thin_t = np.flatnonzero(thin)
+    colors = np.empty((0, 4), np.float32)
+    if thin_t.size:  # lit as renderer._Scene.triangle_colors lights them
+        back = state.back_material.core() if state.back_material is not None else None
+        lights = [lt.transformed(camera.view) for lt in scene.lights]
+        front = A[thin_t] > 0  # counter-clockwise in window space: GL_CCW's front face
+        sh = shade(centroid[thin_t], n[thin_t], lights, scene.material, scene.light_model,
+                   back_material=back, back_facing=~front, terms=False, precision=np.float64)
+        colors = np.repeat(np.asarray(sh.color, np.float32), 3, axis=0)
+    return FlatGeometry(verts, np.repeat(n[fan_t], 4, axis=0), tris,
+                        eye64[t[thin_t]].reshape(-1, 3), colors, fan_t, thin_t)
 
 
 def pyopengl_program(state: LabState, mesh) -> str:
@@ -102,7 +155,11 @@ def pyopengl_program(state: LabState, mesh) -> str:
     centre = (lo + hi) / 2
     cam = scene.camera
     flat = state.shading == "flat"
-    V, N, T = _mesh_arrays(state, mesh, view @ np.eye(4), proj)  # the renderer's modelview
+    if flat:
+        geo = flat_geometry(state, scene)
+        V, N, T = geo.vertices, geo.normals, geo.triangles
+    else:
+        V, N, T = _mesh_arrays(state, mesh)
     lm = scene.light_model
     ex = exactness(state)
     out = []
@@ -163,6 +220,14 @@ def pyopengl_program(state: LabState, mesh) -> str:
     add(f"VERTICES = {_arr(V)}")
     add(f"NORMALS = {_arr(N)}")
     add(f"TRIANGLES = {_arr(T)}")
+    thin = flat and len(geo.thin_vertices) > 0
+    if thin:
+        add("")
+        add(f"# {len(geo.thin_vertices) // 3} triangle(s) too thin to split at the centroid: on GL's grid")
+        add("# of 1/256 pixel the centroid falls outside, and the three would cover other pixels.")
+        add("# Each is drawn whole and unlit, in the colour phong lit it with (at its centroid).")
+        add(f"THIN_VERTICES = {_arr(geo.thin_vertices)}")
+        add(f"THIN_COLORS = {_arr(geo.thin_colors)}")
     add("")
     add("")
     add("def init():")
@@ -220,6 +285,14 @@ def pyopengl_program(state: LabState, mesh) -> str:
     add("    glVertexPointer(3, GL_DOUBLE, 0, VERTICES)")
     add("    glNormalPointer(GL_DOUBLE, 0, NORMALS)")
     add("    glDrawElements(GL_TRIANGLES, TRIANGLES.size, GL_UNSIGNED_INT, TRIANGLES)")
+    if thin:
+        add("    glDisable(GL_LIGHTING)  # the thin triangles: their colours as phong lit them")
+        add("    glEnableClientState(GL_COLOR_ARRAY)")
+        add("    glVertexPointer(3, GL_DOUBLE, 0, THIN_VERTICES)")
+        add("    glColorPointer(4, GL_FLOAT, 0, THIN_COLORS)")
+        add("    glDrawArrays(GL_TRIANGLES, 0, len(THIN_VERTICES))")
+        add("    glDisableClientState(GL_COLOR_ARRAY)")
+        add("    glEnable(GL_LIGHTING)")
     add("    glutSwapBuffers()")
     add("")
     add("")

@@ -34,7 +34,7 @@ from phong.pipeline.raster.target import RasterTarget
 from phong.runtime import warmup as _warmup
 from phong.runtime.threads import interleave, n_threads, ranges, ro, run_parts
 
-__all__ = ["rasterize", "visibility", "binned", "Binned", "Visibility", "Fragments",
+__all__ = ["rasterize", "visibility", "binned", "window_vertices", "Binned", "Visibility", "Fragments",
            "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]
 
 DEPTH_FUNCS = {
@@ -189,6 +189,29 @@ def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=
     return clip, tris, (vx, vy, vw, vh), (n, f)
 
 
+def _window_transform(viewport, depth_range) -> tuple[np.ndarray, float, float]:
+    """transform_vertices' viewport parameters and clip-plane factors (x/y planes at the
+    viewport plus GUARD_BAND pixels)."""
+    (vx, vy, vw, vh), (zn, zf) = viewport, depth_range
+    vp = np.array([vw / 2, vx + vw / 2, vh / 2, vy + vh / 2, (zf - zn) / 2, (zn + zf) / 2])
+    return vp, 1.0 + 2.0 * GUARD_BAND / vw, 1.0 + 2.0 * GUARD_BAND / vh
+
+
+def window_vertices(clip: np.ndarray, viewport: Sequence[int],
+                    depth_range: Sequence[float] = (0.0, 1.0)) -> tuple[np.ndarray, np.ndarray]:
+    """Stage 1 alone, as :func:`binned` runs it: window vertices (V, VERT.size) float64 (X, Y
+    in fixed point, 1/256 pixel, exact integers; see tables.VERT) and outcodes (V,) uint8 of
+    clip coordinates (V, 4) float64 (a vertex outside the view volume has outcode != 0 and
+    X = Y = 0)."""
+    clip = ro(np.ascontiguousarray(clip, dtype=np.float64))
+    vp, kx, ky = _window_transform(tuple(int(v) for v in viewport), tuple(float(v) for v in depth_range))
+    verts = np.empty((clip.shape[0], 6), np.float64)
+    outcode = np.empty(clip.shape[0], np.uint8)
+    if clip.shape[0]:
+        transform_vertices(clip, verts, outcode, vp, kx, ky, False, 0, clip.shape[0])
+    return verts, outcode
+
+
 def rasterize(
     target: RasterTarget,
     clip: np.ndarray,
@@ -247,9 +270,7 @@ def binned(
     V, T = clip.shape[0], tris.shape[0]
     W, H = target.width, target.height
     region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
-    vp = np.array([vw / 2, vx + vw / 2, vh / 2, vy + vh / 2, (zf - zn) / 2, (zn + zf) / 2])
-    kx = 1.0 + 2.0 * GUARD_BAND / vw
-    ky = 1.0 + 2.0 * GUARD_BAND / vh
+    vp, kx, ky = _window_transform((vx, vy, vw, vh), (zn, zf))
     zlo, zhi = min(zn, zf), max(zn, zf)
     clear = -1.0  # the visibility pass clears the depth buffer (>= 0) or reads it (< 0)
     if clear_depth is not None:
