@@ -215,6 +215,10 @@ def pyopengl_program(state: LabState, mesh) -> str:
         add("# numbers (its own transform of an object-space centroid and normal would round")
         add("# differently and could move a pixel by one level). The corners are VIEW times the")
         add("# mesh's vertices, in double precision.")
+        left_out = len(mesh.triangles) - geo.fans.size - geo.thin.size
+        if left_out:
+            add(f"# ({left_out} triangle(s) that GL's grid of 1/256 pixel flattens to no area are left out:")
+            add("# neither phong nor GL draws them.)")
     else:
         add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles).")
     add(f"VERTICES = {_arr(V)}")
@@ -287,11 +291,13 @@ def pyopengl_program(state: LabState, mesh) -> str:
     add("    glDrawElements(GL_TRIANGLES, TRIANGLES.size, GL_UNSIGNED_INT, TRIANGLES)")
     if thin:
         add("    glDisable(GL_LIGHTING)  # the thin triangles: their colours as phong lit them")
+        add("    glDisableClientState(GL_NORMAL_ARRAY)")
         add("    glEnableClientState(GL_COLOR_ARRAY)")
         add("    glVertexPointer(3, GL_DOUBLE, 0, THIN_VERTICES)")
         add("    glColorPointer(4, GL_FLOAT, 0, THIN_COLORS)")
         add("    glDrawArrays(GL_TRIANGLES, 0, len(THIN_VERTICES))")
         add("    glDisableClientState(GL_COLOR_ARRAY)")
+        add("    glEnableClientState(GL_NORMAL_ARRAY)")
         add("    glEnable(GL_LIGHTING)")
     add("    glutSwapBuffers()")
     add("")
