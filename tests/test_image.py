@@ -16,7 +16,7 @@ from phong.pipeline.resolve import image as _image
 
 
 def _u8(color):
-    return np.rint(color.astype(np.float64) * 255).astype(np.uint8)
+    return np.rint(color.astype(np.float32) * np.float32(255)).astype(np.uint8)
 
 
 def _draw_calls(monkeypatch):

@@ -291,7 +291,7 @@ def test_image_stage_equals_the_fragment_path(case):
     sh = shade_fragments(frame, frame_fragments(frame, np.c_[xs, ys]))
     np.testing.assert_array_equal(frame.color[ys, xs], sh.color)
     np.testing.assert_array_equal(frame.color[~frame.mask], np.tile(np.float32(bg), (int((~frame.mask).sum()), 1)))
-    np.testing.assert_array_equal(frame.rgba8, np.rint(frame.color.astype(np.float64) * 255).astype(np.uint8))
+    np.testing.assert_array_equal(frame.rgba8, np.rint(frame.color * np.float32(255)).astype(np.uint8))
 
 
 def test_frame_reads_stay_valid_after_later_frames():

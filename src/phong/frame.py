@@ -12,8 +12,9 @@ TERMS = ("ambient", "diffuse", "specular", "emission")
 
 
 def to_rgba8(color: np.ndarray) -> np.ndarray:
-    """Float RGBA in [0,1] → uint8 as GL stores it: round(c·255) (docs/GL-SEMANTICS.md §4)."""
-    return np.rint(np.clip(color, 0.0, 1.0).astype(np.float64) * 255.0).astype(np.uint8)
+    """Float RGBA in [0,1] → uint8 as GL stores it: round(c·255), the product in float32 as
+    llvmpipe forms it (docs/GL-SEMANTICS.md §4)."""
+    return np.rint(np.clip(color, 0.0, 1.0).astype(np.float32) * np.float32(255.0)).astype(np.uint8)
 
 
 class Frame:

@@ -214,7 +214,7 @@ class Context:
         """(H, W, 4) uint8, top row first, stored as round(c·255)."""
         self.flush()
         c = np.nan_to_num(self.color, nan=0.0)  # an unlit NaN colour is stored as 0 (measured)
-        rgba = np.rint(np.clip(c, 0.0, 1.0) * 255.0).astype(np.uint8)
+        rgba = np.rint(np.clip(c, 0.0, 1.0).astype(np.float32) * np.float32(255.0)).astype(np.uint8)
         return rgba.reshape(self.height, self.width, 4)[::-1].copy()
 
     def read_depth(self) -> np.ndarray:

@@ -79,11 +79,12 @@ def clamp01(v):
 
 @helper
 def to_u8(v):
-    """A colour channel as GL stores it in an 8-bit buffer: round(clamp(v)·255)."""
+    """A colour channel as GL stores it in an 8-bit buffer: round(clamp(v)·255), the product
+    in float32 as llvmpipe forms it (docs/GL-SEMANTICS.md §4)."""
     return unit_to_u8(clamp01(v))
 
 
 @helper
 def unit_to_u8(v):
     """to_u8 of a value already in [0, 1]."""
-    return np.uint8(np.rint(v * 255.0))
+    return np.uint8(np.rint(np.float32(v) * np.float32(255.0)))

@@ -98,7 +98,8 @@ warmup.example(scatter_rows, lambda: (
 
 @njit(cache=True, nogil=True)
 def to_rgba8_flipped(color, out, start, stop):
-    """(H, W, 4) float in GL orientation → (H, W, 4) uint8 top row first, round(c·255)."""
+    """(H, W, 4) float in GL orientation → (H, W, 4) uint8 top row first, round(c·255)
+    (pixel.to_u8: the product in float32)."""
     H, W = color.shape[0], color.shape[1]
     for y in range(start, stop):
         src = H - 1 - y

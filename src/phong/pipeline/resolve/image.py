@@ -163,7 +163,7 @@ def _image_entry(s, T, V, stris, verts, sweight, sorig, tab, le):
 def _u8_bits(v):
     """unit_to_u8(v) for v in [0, 1] (and within rounding of it) as the low byte of a uint32:
     to uint8 and back would cost a vector loop three instructions a channel."""
-    return np.uint32(np.int32(np.rint(v * 255.0))) & np.uint32(0xFF)
+    return np.uint32(np.int32(np.rint(np.float32(v) * np.float32(255.0)))) & np.uint32(0xFF)
 
 
 @helper
