@@ -39,6 +39,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
+import _machine  # noqa: E402
 import _scenes  # noqa: E402
 from _scenes import Scene  # noqa: E402
 
@@ -63,6 +64,7 @@ class Row:
     coverage_gl: float | None
     mean_abs_diff: float | None   # RGB, 0..255, over pixels either renderer covered
     frac_diff_gt2: float | None   # fraction of those pixels with a channel off by > 2
+    floor_bytes: int = 0          # what a frame must touch at least (_machine.floor_bytes)
 
     @property
     def phong(self) -> float:
@@ -146,7 +148,8 @@ def bench_row(scene: Scene, frames: int, warmup: int, use_gl: bool,
     finally:
         if gl is not None:
             gl.close()
-    return Row(scene, int(len(mesh.triangles)), tp, tg or None, cov_p, cov_g, mad, frac)
+    return Row(scene, int(len(mesh.triangles)), tp, tg or None, cov_p, cov_g, mad, frac,
+               _machine.floor_bytes(scene.size, scene.size, mesh))
 
 
 # ---------------------------------------------------------------------------
@@ -207,12 +210,19 @@ def _pct(v: float | None, spec: str) -> str:
     return "n/a" if v is None else format(v, spec)
 
 
-def table(rows: list[Row]) -> str:
-    lines = ["| scene | ms/frame phong | ms/frame llvmpipe | ratio phong/llvmpipe |",
-             "|---|---:|---:|---:|"]
+def table(rows: list[Row], bandwidth: float) -> str:
+    """The timed rows, each with its memory floor: the bytes a frame must touch at least
+    (RGBA8 image written, depth cleared, mesh read once) at the measured bandwidth."""
+    lines = ["| scene | ms/frame phong | ms/frame llvmpipe | ratio phong/llvmpipe "
+             "| floor MB | floor ms | phong × floor | llvmpipe × floor |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
+        floor = r.floor_bytes / bandwidth * 1e3
+        gl_x = f"{r.gl / floor:.0f}×" if r.gl else "n/a"
         lines.append(f"| {r.scene.label} | {_fmt(r.phong)} | {_fmt(r.gl)} | "
-                     f"{_fmt(r.ratio, '.2f')}{'×' if r.ratio else ''} |")
+                     f"{_fmt(r.ratio, '.2f')}{'×' if r.ratio else ''} | "
+                     f"{r.floor_bytes / 1e6:.1f} | {floor:.2f} | {r.phong / floor:.0f}× | "
+                     f"{gl_x} |")
     return "\n".join(lines)
 
 
@@ -392,11 +402,19 @@ def main(argv: list[str] | None = None) -> int:
     if args.only:
         rows = [r for r in rows if args.only in r.label]
     uname = os.uname()
+    load_start = _load()
+    bandwidth = _machine.bandwidth()
     header = [
         f"# phong vs llvmpipe — {time.strftime('%Y-%m-%d %H:%M:%S %Z')}",
         "",
         f"- machine: {uname.nodename} {uname.machine}, {os.cpu_count()} CPUs; "
-        f"load average at start: {_load()}",
+        f"load average at start: {load_start}",
+        f"- CPU: {_machine.cpu()}",
+        f"- SIMD: {_machine.simd()}",
+        f"- memory bandwidth: {bandwidth / 1e9:.1f} GB/s (median of 5 NumPy copies of a "
+        f"256 MiB array, one thread, bytes read + written); a row's floor = the bytes a "
+        f"frame must touch (RGBA8 image written + 32-bit depth cleared, 8 B/px, + the mesh "
+        f"read once: float64 vertices and normals, int64 triangles) at that bandwidth",
         f"- threads: phong {threads} (numba.get_num_threads(), phong.raster pool) = "
         f"LP_NUM_THREADS; Numba {numba.__version__}",
         f"- llvmpipe: {gl_info or 'not available'}",
@@ -415,7 +433,7 @@ def main(argv: list[str] | None = None) -> int:
               f"ratio {_fmt(r.ratio, '.2f')}", file=sys.stderr, flush=True)
     load_after = _load()
 
-    sections = [table(results), "", f"load average after the timed rows: {load_after}", "",
+    sections = [table(results, bandwidth), "", f"load average after the timed rows: {load_after}", "",
                 "## Scene check (same picture on both sides?)", "", check_table(results), ""]
 
     startup: list[dict] = []
@@ -477,7 +495,8 @@ def _write(out: Path, header, sections, results, startup, rss, threads, gl_info,
     (out / "bench.md").write_text("\n".join(header) + "\n" + "\n".join(sections) + "\n")
     (out / "bench.json").write_text(json.dumps(dict(
         threads=threads, llvmpipe=gl_info, frames=args.frames, warmup=args.warmup,
-        load_start=header[2], load_after=load_after, rows=[r.as_dict() for r in results],
+        load_start=header[2], cpu=header[3], simd=header[4], bandwidth=header[5],
+        load_after=load_after, rows=[r.as_dict() for r in results],
         startup=startup, rss=rss), indent=1))
 
 
