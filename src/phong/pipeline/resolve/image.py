@@ -150,16 +150,6 @@ assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a til
 
 
 @helper
-def _image_entry(s, T, V, stris, verts, sweight, sorig, tab, le):
-    """tab[le] for an image: what _entry_edges gives an unclipped triangle (no depth plane,
-    no vertex map: the image reads neither), everything for a clipped one."""
-    if s < T:
-        _entry_edges(s, stris, verts, tab, le)
-    else:
-        _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
-
-
-@helper
 def _u8_bits(v):
     """unit_to_u8(v) for v in [0, 1] (and within rounding of it) as the low byte of a uint32:
     to uint8 and back would cost a vector loop three instructions a channel."""
@@ -286,8 +276,12 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                     # an entry's are computed when it first wins a pixel (at 1M triangles
                     # many entries cover no pixel centre)
                     le = e - e_start
-                    if not done[le]:
-                        _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                    if not done[le]:  # (see lit_tiles)
+                        s = items[e]
+                        if s < T:
+                            _entry_edges(s, stris, verts, tab, le)
+                        else:
+                            _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
                         done[le] = True
                     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
                     kind = tab[le, KIND]
@@ -388,7 +382,7 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                     continue
                 le = e - e_start
                 if not done[le]:
-                    _entry_edges(st, stris, verts, tab, le)  # as _image_entry calls it
+                    _entry_edges(st, stris, verts, tab, le)  # as lit_tiles calls it
                     done[le] = True
                 e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
                 swapped = tab[le, KIND] != KIND_IDENTITY
@@ -490,8 +484,14 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     continue
                 k_end = hi
                 le = e - e_start
+                # the entry's row: its edges, or everything for a clipped one (written out:
+                # a helper taking the tables cost ten atomic reference-count updates a call)
                 if not done[le]:
-                    _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                    s = items[e]
+                    if s < T:
+                        _entry_edges(s, stris, verts, tab, le)
+                    else:
+                        _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
                     done[le] = True
                 e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
                 t = np.int64(tab[le, TRI])
@@ -576,15 +576,17 @@ warmup.example(lit_tiles, _lit_tiles_example)
 
 def lit_entry_share() -> list:
     """For a cold Phong image, what this process compiles while the helper compiles
-    shade_lanes: lit_tiles' per-entry setup (_image_entry, with the argument types
-    lit_tiles gives it), which the helper then finds cached when it compiles lit_tiles
-    (of lit_tiles' callees, the share that balanced the two processes best)."""
+    shade_lanes: lit_tiles' per-entry setup (_entry_edges and _entry_setup, with the
+    argument types lit_tiles gives them), which the helper then finds cached when it
+    compiles lit_tiles (of lit_tiles' callees, the share that balanced the two processes
+    best)."""
     from numba import typeof, types
 
     (T, V, stris, verts, sweight, sorig, _, items, *_) = (
         typeof(a) for a in _lit_tiles_example())
-    return [(_image_entry, (items.dtype, T, V, stris, verts, sweight, sorig,
-                            types.float64[:, ::1], types.int64))]
+    tab = types.float64[:, ::1]
+    return [(_entry_edges, (items.dtype, stris, verts, tab, types.int64)),
+            (_entry_setup, (items.dtype, T, V, stris, verts, sweight, sorig, tab, types.int64))]
 
 
 @dataclass(frozen=True, eq=False)
