@@ -11,6 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from phong.lighting import Light, LightModel, Material, sample_light, shade
+from phong.pipeline.light.lanes import LANE_MAX
 from phong.pipeline.light.reference import lit_point
 from phong.pipeline.light.reference import unit as unit_vector
 
@@ -467,7 +468,7 @@ def test_power_of_a_non_integral_exponent_is_pow_never_subnormal():
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.lists(lights(), min_size=0, max_size=8), models, st.integers(1, 150),
+@given(st.lists(lights(), min_size=0, max_size=8), models, st.integers(1, 300),
        st.integers(0, 2**32 - 1), st.booleans())
 def test_a_point_lit_in_a_batch_equals_it_lit_alone(ls, model, N, seed, per_point):
     # Batches of LANE_MAX points share one call: no lane may see another's values, and a
@@ -511,9 +512,10 @@ def test_float32_lighting_is_float64_lighting_to_float32_rounding(ls, mat, model
     mat = dataclasses.replace(mat, shininess=f32(mat.shininess))
     ls = [dataclasses.replace(lt, spot_exponent=f32(lt.spot_exponent)) for lt in ls]
     rng = np.random.default_rng(seed)
-    P = rng.uniform(-3, 3, (70, 3))  # more than LANE_MAX: two batches
-    n = _norm_rows(rng.normal(size=(70, 3)))
-    back = rng.uniform(size=70) < 0.3
+    N = LANE_MAX + 6  # two batches
+    P = rng.uniform(-3, 3, (N, 3))
+    n = _norm_rows(rng.normal(size=(N, 3)))
+    back = rng.uniform(size=N) < 0.3
     exact = shade(P, n, ls, mat, model, back_facing=back)
     lit32 = shade(P, n, ls, mat, model, back_facing=back, precision=np.float32)
     # points within 1e-4 of a discontinuity (a few in a thousand) are left out: there the

@@ -399,7 +399,9 @@ _MAT_COLS = MATERIAL.size
 #     specular, then e_cm and d_cm's alpha;
 #   per light (scratch): VP_e, VP_pli, att·spot, n·VP_pli, n ⊙ ĥ_i (or R ⊙ VP_e), the
 #     specular factor att·spot·f_i·(n ⊙ ĥ_i)^s_rm, ||VP_pli||, att_i, spot_i.
-LANE_MAX = 64
+# 136 lanes: four 32-pixel tile rows and a run's overrun, what the Phong image kernel lights
+# in one call (resolve.image.lit_tiles); 27 KB of float32 rows, within a core's L1 cache
+LANE_MAX = 136
 ROWS = Layout("lane rows", P=3, n=3, mat=MATERIAL.size,
               amb=3, dif=3, spe=3, emi=3, alpha=1,
               VP_e=3, VP_pli=3, scale=1, n_dot_VP=1, n_dot_h=1, d=1, att=1, spot=1, spec=1)

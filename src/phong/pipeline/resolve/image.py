@@ -457,10 +457,12 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     mats = np.empty((2, _MAT_COLS), B.dtype)
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
         mats[0, c], mats[1, c] = front_mat[c], back_mat[c]
-    for u in range(ts + LANES):  # one-sided: every lane keeps the front material
+    for u in range(LANE_MAX):  # one-sided: every lane keeps the front material
         orient_lanes(B, u, False, mats, mats, 0)
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
+    # tile rows lit in one shade_lanes call, row r of a batch in lanes r·ts .. r·ts + ts − 1
+    rows = np.int64(smax((LANE_MAX - LIT_LANES) // ts, 1))
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
@@ -470,97 +472,108 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
             if out_color is not None:
                 _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
-        for j in range(y0, y1):
-            fj = np.float64(j)
-            rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
-            starts = _run_starts(vis, rb, nx)
-            hi = np.uint64(0)
-            k_end = np.uint64(0)  # past the last drawn pixel: the lanes to light
-            while hi < nx:  # the run [lo, hi) of row pixels
-                lo = hi
-                hi = _run_end(starts, lo)
-                e = np.int64(vis[rb + lo])
-                if e < 0:
-                    continue
-                k_end = hi
-                le = e - e_start
-                # the entry's row: its edges, or everything for a clipped one (written out:
-                # a helper taking the tables cost ten atomic reference-count updates a call)
-                if not done[le]:
-                    s = items[e]
-                    if s < T:
-                        _entry_edges(s, stris, verts, tab, le)
+        for jb in range(y0, y1, rows):
+            jb_end = min(jb + rows, y1)
+            k_end = np.uint64(0)  # past the batch's last drawn pixel: the lanes to light
+            for j in range(jb, jb_end):
+                fj = np.float64(j)
+                rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
+                lane0 = np.uint64((j - jb) * ts)  # its first lane (runs overrun into the next
+                # row's lanes, which that row's runs then overwrite)
+                starts = _run_starts(vis, rb, nx)
+                hi = np.uint64(0)
+                while hi < nx:  # the run [lo, hi) of row pixels
+                    lo = hi
+                    hi = _run_end(starts, lo)
+                    e = np.int64(vis[rb + lo])
+                    if e < 0:
+                        continue
+                    k_end = lane0 + hi
+                    le = e - e_start
+                    # the entry's row: its edges, or everything for a clipped one (written
+                    # out: a helper taking the tables cost ten atomic reference-count
+                    # updates a call)
+                    if not done[le]:
+                        s = items[e]
+                        if s < T:
+                            _entry_edges(s, stris, verts, tab, le)
+                        else:
+                            _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
+                        done[le] = True
+                    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
+                    t = np.int64(tab[le, TRI])
+                    i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
+                    P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
+                    n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
+                    # (the unclipped loop below repeats this body on purpose: one loop for
+                    # both, through pixel_weights with a permutation matrix, was slower)
+                    if tab[le, KIND] == KIND_CLIPPED:  # clipped: weights of the original vertices
+                        m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
+                        for u in range(lo, hi):
+                            fi = np.float64(u) + np.float64(x0)
+                            b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                       w0, w1, w2, m00, m01, m02, m10, m11, m12,
+                                                       m20, m21, m22)
+                            v = lane0 + u
+                            B[at(_P, v)] = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
+                            B[at(_P + 1, v)] = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
+                            B[at(_P + 2, v)] = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
+                            B[at(_N, v)], B[at(_N + 1, v)], B[at(_N + 2, v)] = unit_lerp3(
+                                b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1], n1[2], n2[0], n2[1], n2[2])
                     else:
-                        _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
-                    done[le] = True
-                e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
-                t = np.int64(tab[le, TRI])
-                i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
-                P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
-                n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
-                # (the unclipped loop below repeats this body on purpose: one loop for both,
-                # through pixel_weights with a permutation matrix, was slower)
-                if tab[le, KIND] == KIND_CLIPPED:  # clipped: weights of the original vertices
-                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
-                    for u in range(lo, hi):
-                        fi = np.float64(u) + np.float64(x0)
-                        b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                                                   m00, m01, m02, m10, m11, m12, m20, m21, m22)
-                        px = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
-                        py = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
-                        pz = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
-                        nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
-                                                   n1[2], n2[0], n2[1], n2[2])
-                        B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
-                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = nx_, ny_, nz_
-                else:
-                    swapped = tab[le, KIND] != KIND_IDENTITY
-                    for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
-                                             & ~np.uint64(LIT_LANES - 1))):
-                        fi = np.float64(u) + np.float64(x0)
-                        b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
-                                                     w0, w1, w2, swapped)
-                        px = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
-                        py = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
-                        pz = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
-                        nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
-                                                   n1[2], n2[0], n2[1], n2[2])
-                        B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
-                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = nx_, ny_, nz_
-                if two_side:
-                    back = not front_facing[t]
-                    for u in range(lo, hi):
-                        orient_lanes(B, u, back, mats, mats, np.int64(back))
+                        swapped = tab[le, KIND] != KIND_IDENTITY
+                        for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
+                                                 & ~np.uint64(LIT_LANES - 1))):
+                            fi = np.float64(u) + np.float64(x0)
+                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                         w0, w1, w2, swapped)
+                            v = lane0 + u
+                            B[at(_P, v)] = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
+                            B[at(_P + 1, v)] = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
+                            B[at(_P + 2, v)] = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
+                            B[at(_N, v)], B[at(_N + 1, v)], B[at(_N + 2, v)] = unit_lerp3(
+                                b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1], n1[2], n2[0], n2[1], n2[2])
+                    if two_side:
+                        back = not front_facing[t]
+                        for u in range(lo, hi):
+                            orient_lanes(B, lane0 + u, back, mats, mats, np.int64(back))
             if k_end > 0:
                 shade_lanes(B, k_end, lights, a_s, local_viewer, blinn)
-            if out32 is not None:
-                for u in range(nx):
-                    r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
-                                      B[at(_A_EMI, u)], separate)[0]
-                    g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
-                                      B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
-                    b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
-                                      B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
-                    a = clamp01(B[at(_A_ALPHA, u)])
-                    px = _pack_unit(np.float32(r), np.float32(g), np.float32(b), np.float32(a))
-                    rowbuf[u] = px if vis[rb + u] >= 0 else bg32
-                row8 = np.uint64(H - 1 - j)
-                for u in range(nx):
-                    out32[row8, np.uint64(x0) + u] = rowbuf[u]
-            if out_color is not None:
-                q0 = j * W + x0
-                for u in range(nx):
-                    r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
-                                      B[at(_A_EMI, u)], separate)[0]
-                    g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
-                                      B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
-                    b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
-                                      B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
-                    a = clamp01(B[at(_A_ALPHA, u)])
-                    out_color[q0 + u, 0] = np.float32(r) if vis[rb + u] >= 0 else bg0
-                    out_color[q0 + u, 1] = np.float32(g) if vis[rb + u] >= 0 else bg1
-                    out_color[q0 + u, 2] = np.float32(b) if vis[rb + u] >= 0 else bg2
-                    out_color[q0 + u, 3] = np.float32(a) if vis[rb + u] >= 0 else bg3
+            for j in range(jb, jb_end):
+                rb = np.uint64(vbase + (j - y0) * ts)
+                lane0 = np.uint64((j - jb) * ts)
+                if out32 is not None:
+                    for u in range(nx):
+                        v = lane0 + u
+                        r = color_channel(B[at(_A_AMB, v)], B[at(_A_DIF, v)], B[at(_A_SPE, v)],
+                                          B[at(_A_EMI, v)], separate)[0]
+                        g = color_channel(B[at(_A_AMB + 1, v)], B[at(_A_DIF + 1, v)],
+                                          B[at(_A_SPE + 1, v)], B[at(_A_EMI + 1, v)], separate)[0]
+                        b = color_channel(B[at(_A_AMB + 2, v)], B[at(_A_DIF + 2, v)],
+                                          B[at(_A_SPE + 2, v)], B[at(_A_EMI + 2, v)], separate)[0]
+                        a = clamp01(B[at(_A_ALPHA, v)])
+                        px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
+                                        np.float32(a))
+                        rowbuf[u] = px if vis[rb + u] >= 0 else bg32
+                    row8 = np.uint64(H - 1 - j)
+                    for u in range(nx):
+                        out32[row8, np.uint64(x0) + u] = rowbuf[u]
+                if out_color is not None:
+                    q0 = j * W + x0
+                    for u in range(nx):
+                        v = lane0 + u
+                        r = color_channel(B[at(_A_AMB, v)], B[at(_A_DIF, v)], B[at(_A_SPE, v)],
+                                          B[at(_A_EMI, v)], separate)[0]
+                        g = color_channel(B[at(_A_AMB + 1, v)], B[at(_A_DIF + 1, v)],
+                                          B[at(_A_SPE + 1, v)], B[at(_A_EMI + 1, v)], separate)[0]
+                        b = color_channel(B[at(_A_AMB + 2, v)], B[at(_A_DIF + 2, v)],
+                                          B[at(_A_SPE + 2, v)], B[at(_A_EMI + 2, v)], separate)[0]
+                        a = clamp01(B[at(_A_ALPHA, v)])
+                        drawn = vis[rb + u] >= 0
+                        out_color[q0 + u, 0] = np.float32(r) if drawn else bg0
+                        out_color[q0 + u, 1] = np.float32(g) if drawn else bg1
+                        out_color[q0 + u, 2] = np.float32(b) if drawn else bg2
+                        out_color[q0 + u, 3] = np.float32(a) if drawn else bg3
 
 
 def _lit_tiles_example():
