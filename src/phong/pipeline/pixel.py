@@ -11,7 +11,7 @@ import numpy as np
 from phong.runtime.jit import helper, like
 
 __all__ = ["screen_weights", "pixel_weights", "swapped_weights", "lerp3", "unit_lerp3",
-           "clamp01", "to_u8", "unit_to_u8"]
+           "unit3", "clamp01", "to_u8", "unit_to_u8"]
 
 # Compiled as runtime.jit.helper (error_model="numpy": their guarded divisions must not
 # keep a loop from vectorising).
@@ -62,9 +62,15 @@ def unit_lerp3(b0, b1, b2, x0, y0, z0, x1, y1, z1, x2, y2, z2):
     """normalize(b0·n0 + b1·n1 + b2·n2) in float32 (a zero sum stays zero): Phong
     shading's per-pixel normal. Scalars only: an array argument to a helper called per
     pixel can cost a Numba reference-count update per call."""
-    x = lerp3(b0, b1, b2, x0, x1, x2)
-    y = lerp3(b0, b1, b2, y0, y1, y2)
-    z = lerp3(b0, b1, b2, z0, z1, z2)
+    return unit3(lerp3(b0, b1, b2, x0, x1, x2), lerp3(b0, b1, b2, y0, y1, y2),
+                 lerp3(b0, b1, b2, z0, z1, z2))
+
+
+@helper
+def unit3(x, y, z):
+    """(x, y, z) / |(x, y, z)|, a zero vector staying zero: unit_lerp3's normalization, for
+    a kernel that interpolates first and normalizes a batch later. −(x, y, z) normalizes to
+    exactly −unit3(x, y, z) (the same length, IEEE division's sign rule)."""
     r = np.sqrt(x * x + y * y + z * z)
     if r > 0.0:
         x, y, z = x / r, y / r, z / r

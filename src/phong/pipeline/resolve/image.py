@@ -52,7 +52,15 @@ from phong.pipeline.light.lanes import (
 )
 from phong.pipeline.light.lanes import _LIGHT_COLS as LIGHT_COLS
 from phong.pipeline.light.lanes import _MAT_COLS as MAT_COLS
-from phong.pipeline.pixel import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
+from phong.pipeline.pixel import (
+    clamp01,
+    lerp3,
+    pixel_weights,
+    swapped_weights,
+    to_u8,
+    unit3,
+    unit_to_u8,
+)
 from phong.pipeline.raster._kernels import _entry_edges, _entry_setup, _tile_rect, entry_map, entry_row
 from phong.pipeline.raster.core import TILE, Visibility
 from phong.pipeline.raster.tables import (
@@ -518,8 +526,9 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                             B[at(_P, v)] = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
                             B[at(_P + 1, v)] = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
                             B[at(_P + 2, v)] = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
-                            B[at(_N, v)], B[at(_N + 1, v)], B[at(_N + 2, v)] = unit_lerp3(
-                                b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1], n1[2], n2[0], n2[1], n2[2])
+                            B[at(_N, v)] = lerp3(b0, b1, b2, n0[0], n1[0], n2[0])  # (normalized below)
+                            B[at(_N + 1, v)] = lerp3(b0, b1, b2, n0[1], n1[1], n2[1])
+                            B[at(_N + 2, v)] = lerp3(b0, b1, b2, n0[2], n1[2], n2[2])
                     else:
                         swapped = tab[le, KIND] != KIND_IDENTITY
                         for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
@@ -531,13 +540,19 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                             B[at(_P, v)] = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
                             B[at(_P + 1, v)] = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
                             B[at(_P + 2, v)] = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
-                            B[at(_N, v)], B[at(_N + 1, v)], B[at(_N + 2, v)] = unit_lerp3(
-                                b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1], n1[2], n2[0], n2[1], n2[2])
+                            B[at(_N, v)] = lerp3(b0, b1, b2, n0[0], n1[0], n2[0])  # (normalized below)
+                            B[at(_N + 1, v)] = lerp3(b0, b1, b2, n0[1], n1[1], n2[1])
+                            B[at(_N + 2, v)] = lerp3(b0, b1, b2, n0[2], n1[2], n2[2])
                     if two_side:
                         back = not front_facing[t]
                         for u in range(lo, hi):
                             orient_lanes(B, lane0 + u, back, mats, mats, np.int64(back))
             if k_end > 0:
+                # n renormalized (unit_lerp3's), the batch at once: in a run's loop the
+                # square root and divisions made a chain of latencies per run
+                for u in range(k_end):
+                    B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = unit3(
+                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)])
                 shade_lanes(B, k_end, lights, a_s, local_viewer, blinn)
             for j in range(jb, jb_end):
                 rb = np.uint64(vbase + (j - y0) * ts)
