@@ -13,7 +13,7 @@ $(VENV)/.installed: pyproject.toml
 	touch $@
 
 demo: $(VENV)/.installed
-	$(VENV)/bin/phong demo -o demo.png
+	$(VENV)/bin/phong demo -o demo.png --compile-examples
 
 # Headless Mesa (llvmpipe through EGL surfaceless) is the reference renderer of the tests.
 mesa:

@@ -91,3 +91,13 @@ def test_entry_point_runs_the_demo(tmp_path):
     assert r.returncode == 0, r.stderr
     img = np.asarray(Image.open(out))
     assert img.shape[0] > 300 and img.shape[1] >= 1200
+
+
+def test_demo_compile_examples_renders_what_the_examples_use(tmp_path):
+    """`make demo` runs `phong demo --compile-examples`: the README's and the tutorial's
+    kernels are compiled by tiny renders of each (whose own values other tests check)."""
+    out = tmp_path / "demo.png"
+    r = subprocess.run([sys.executable, "-m", "phong", "demo", "-o", str(out),
+                        "--compile-examples"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "compiled the kernels" in r.stdout and out.is_file()
