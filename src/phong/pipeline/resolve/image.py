@@ -11,7 +11,7 @@ background included, without per-fragment arrays. Where the colour comes from:
   triangles read the back copy of the vertex colours (rows V..2V−1).
 - ``PER_TRIANGLE`` (flat): one colour per triangle.
 - ``LIGHT`` (Phong): eye position and normal interpolated, n renormalized, lit per pixel
-  by :func:`phong.lighting.shade_lanes` (a tile row at a time), the function every
+  by :func:`phong.lighting.shade_lanes` (four tile rows at a time), the function every
   lighting path calls, in float32 lanes (``phong.lighting.PIXEL_PRECISION``).
 
 Every value is the one the Fragments path (``phong._resolve`` rows and
@@ -21,7 +21,7 @@ An RGBA8 image of flat or Gouraud colours (the common case) is drawn by its own 
 ``packed_tiles``, in packed 32-bit pixels, each run's loop run to a multiple of ``LANES``
 pixels so that LLVM vectorises it however short the run; tiles with a clipped winner and
 the float image go run by run (``image_tiles``), through per-run arrays of weights and
-colours. Phong has its own kernel, ``lit_tiles``: a tile row's P and n into the lanes of
+colours. Phong has its own kernel, ``lit_tiles``: four tile rows' P and n into the lanes of
 one lighting batch, lit in one call, then clamped and packed.
 """
 
@@ -153,8 +153,8 @@ LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vect
 # lit_tiles' run loops store float32 lanes (PIXEL_PRECISION), which LLVM vectorises 8 wide:
 # a run to a multiple of 4 would never reach the vector body (PERFORMANCE.md, lit_tiles)
 LIT_LANES = 8
-# lit_tiles batches a tile row and a run's overrun in one lane buffer
-assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
+# lit_tiles batches tile rows (as many as fit) and a run's overrun in one lane buffer
+assert TILE + LIT_LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
 
 
 @helper
@@ -448,18 +448,19 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     None for an output not wanted: Numba prunes its branches before typing, so the RGBA8
     image a first render asks for compiles without the float one).
 
-    A tile row at a time: each run of pixels won by one entry writes its pixels' P and
-    renormalized n into the lanes of a batch (the Gouraud loop's overrun trick: an
-    unclipped run's loop runs to a multiple of LIT_LANES, later runs overwrite the excess),
-    then one call of :func:`phong.lighting.shade_lanes` lights the whole row, the lights
-    in the outer loop, and a last pass clamps and packs. Lanes of background pixels are
-    lit too (garbage in; the pack reads vis, not the lanes, to tell them). flags:
-    local_viewer, two_side, separate, blinn.
+    Four tile rows at a time (as many as LANE_MAX holds): each run of pixels won by one
+    entry writes its pixels' P and interpolated n into the lanes of a batch (the Gouraud
+    loop's overrun trick: an unclipped run's loop runs to a multiple of LIT_LANES, later
+    runs overwrite the excess), one pass renormalizes n, then one call of
+    :func:`phong.lighting.shade_lanes` lights the batch, the lights in the outer loop, and
+    a last pass per row clamps and packs. Lanes of background pixels are lit too (garbage
+    in; the pack reads vis, not the lanes, to tell them). flags: local_viewer, two_side,
+    separate, blinn.
     """
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
     tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
     done = np.empty(smax(max_entries, 1), np.bool_)
-    B = lane_buffer(lights)  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
+    B = lane_buffer(lights)  # rows of LANE_MAX lanes: tile rows and a run's overrun
     rowbuf = np.empty(ts, np.uint32)
     # the material table orient_lanes reads: row 0 front, row 1 back (row int(back))
     mats = np.empty((2, _MAT_COLS), B.dtype)
