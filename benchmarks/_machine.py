@@ -60,9 +60,10 @@ def simd() -> str:
             f"{counts['ymm']}/{counts['xmm']})")
 
 
-def bandwidth(mib: int = 256, repeats: int = 5) -> float:
-    """Memory bandwidth in bytes/s: the median of ``repeats`` NumPy copies of a ``mib`` MiB
-    array (one thread), counting what a copy moves, the bytes read plus the bytes written."""
+def bandwidth(mib: int = 256, repeats: int = 5) -> tuple[float, float]:
+    """Memory bandwidth in bytes/s, (median, best) of ``repeats`` NumPy copies of a ``mib``
+    MiB array (one thread), counting what a copy moves, the bytes read plus the bytes
+    written. The median is the floor's; the best shows how much a loaded host lowered it."""
     src = np.ones(mib << 17)  # float64: mib MiB
     dst = np.empty_like(src)
     np.copyto(dst, src)  # fault the pages in, untimed
@@ -71,7 +72,7 @@ def bandwidth(mib: int = 256, repeats: int = 5) -> float:
         t0 = time.perf_counter()
         np.copyto(dst, src)
         times.append(time.perf_counter() - t0)
-    return 2 * src.nbytes / statistics.median(times)
+    return 2 * src.nbytes / statistics.median(times), 2 * src.nbytes / min(times)
 
 
 def floor_bytes(width: int, height: int, mesh) -> int:

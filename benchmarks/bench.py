@@ -403,7 +403,7 @@ def main(argv: list[str] | None = None) -> int:
         rows = [r for r in rows if args.only in r.label]
     uname = os.uname()
     load_start = _load()
-    bandwidth = _machine.bandwidth()
+    bandwidth, best = _machine.bandwidth()
     header = [
         f"# phong vs llvmpipe — {time.strftime('%Y-%m-%d %H:%M:%S %Z')}",
         "",
@@ -412,9 +412,10 @@ def main(argv: list[str] | None = None) -> int:
         f"- CPU: {_machine.cpu()}",
         f"- SIMD: {_machine.simd()}",
         f"- memory bandwidth: {bandwidth / 1e9:.1f} GB/s (median of 5 NumPy copies of a "
-        f"256 MiB array, one thread, bytes read + written); a row's floor = the bytes a "
-        f"frame must touch (RGBA8 image written + 32-bit depth cleared, 8 B/px, + the mesh "
-        f"read once: float64 vertices and normals, int64 triangles) at that bandwidth",
+        f"256 MiB array, one thread, bytes read + written; best {best / 1e9:.1f}); "
+        f"a row's floor = the bytes a frame must touch (RGBA8 image written + 32-bit depth "
+        f"cleared, 8 B/px, + the mesh read once: float64 vertices and normals, int64 "
+        f"triangles) at the median bandwidth",
         f"- threads: phong {threads} (numba.get_num_threads(), phong.raster pool) = "
         f"LP_NUM_THREADS; Numba {numba.__version__}",
         f"- llvmpipe: {gl_info or 'not available'}",
