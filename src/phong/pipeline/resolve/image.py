@@ -11,7 +11,7 @@ background included, without per-fragment arrays. Where the colour comes from:
   triangles read the back copy of the vertex colours (rows V..2V−1).
 - ``PER_TRIANGLE`` (flat): one colour per triangle.
 - ``LIGHT`` (Phong): eye position and normal interpolated, n renormalized, lit per pixel
-  by :func:`phong.lighting.shade_lanes` (a tile row at a time), the function every
+  by :func:`phong.lighting.shade_lanes` (four tile rows at a time), the function every
   lighting path calls, in float32 lanes (``phong.lighting.PIXEL_PRECISION``).
 
 Every value is the one the Fragments path (``phong._resolve`` rows and
@@ -21,7 +21,7 @@ An RGBA8 image of flat or Gouraud colours (the common case) is drawn by its own 
 ``packed_tiles``, in packed 32-bit pixels, each run's loop run to a multiple of ``LANES``
 pixels so that LLVM vectorises it however short the run; tiles with a clipped winner and
 the float image go run by run (``image_tiles``), through per-run arrays of weights and
-colours. Phong has its own kernel, ``lit_tiles``: a tile row's P and n into the lanes of
+colours. Phong has its own kernel, ``lit_tiles``: four tile rows' P and n into the lanes of
 one lighting batch, lit in one call, then clamped and packed.
 """
 
@@ -52,7 +52,15 @@ from phong.pipeline.light.lanes import (
 )
 from phong.pipeline.light.lanes import _LIGHT_COLS as LIGHT_COLS
 from phong.pipeline.light.lanes import _MAT_COLS as MAT_COLS
-from phong.pipeline.pixel import clamp01, lerp3, pixel_weights, swapped_weights, to_u8, unit_lerp3, unit_to_u8
+from phong.pipeline.pixel import (
+    clamp01,
+    lerp3,
+    pixel_weights,
+    swapped_weights,
+    to_u8,
+    unit3,
+    unit_to_u8,
+)
 from phong.pipeline.raster._kernels import _entry_edges, _entry_setup, _tile_rect, entry_map, entry_row
 from phong.pipeline.raster.core import TILE, Visibility
 from phong.pipeline.raster.tables import (
@@ -145,18 +153,8 @@ LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vect
 # lit_tiles' run loops store float32 lanes (PIXEL_PRECISION), which LLVM vectorises 8 wide:
 # a run to a multiple of 4 would never reach the vector body (PERFORMANCE.md, lit_tiles)
 LIT_LANES = 8
-# lit_tiles batches a tile row and a run's overrun in one lane buffer
-assert TILE + LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
-
-
-@helper
-def _image_entry(s, T, V, stris, verts, sweight, sorig, tab, le):
-    """tab[le] for an image: what _entry_edges gives an unclipped triangle (no depth plane,
-    no vertex map: the image reads neither), everything for a clipped one."""
-    if s < T:
-        _entry_edges(s, stris, verts, tab, le)
-    else:
-        _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
+# lit_tiles batches tile rows (as many as fit) and a run's overrun in one lane buffer
+assert TILE + LIT_LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
 
 
 @helper
@@ -286,8 +284,12 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                     # an entry's are computed when it first wins a pixel (at 1M triangles
                     # many entries cover no pixel centre)
                     le = e - e_start
-                    if not done[le]:
-                        _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                    if not done[le]:  # (see lit_tiles)
+                        s = items[e]
+                        if s < T:
+                            _entry_edges(s, stris, verts, tab, le)
+                        else:
+                            _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
                         done[le] = True
                     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
                     kind = tab[le, KIND]
@@ -388,7 +390,7 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                     continue
                 le = e - e_start
                 if not done[le]:
-                    _entry_edges(st, stris, verts, tab, le)  # as _image_entry calls it
+                    _entry_edges(st, stris, verts, tab, le)  # as lit_tiles calls it
                     done[le] = True
                 e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
                 swapped = tab[le, KIND] != KIND_IDENTITY
@@ -446,27 +448,30 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     None for an output not wanted: Numba prunes its branches before typing, so the RGBA8
     image a first render asks for compiles without the float one).
 
-    A tile row at a time: each run of pixels won by one entry writes its pixels' P and
-    renormalized n into the lanes of a batch (the Gouraud loop's overrun trick: an
-    unclipped run's loop runs to a multiple of LIT_LANES, later runs overwrite the excess),
-    then one call of :func:`phong.lighting.shade_lanes` lights the whole row, the lights
-    in the outer loop, and a last pass clamps and packs. Lanes of background pixels are
-    lit too (garbage in; the pack reads vis, not the lanes, to tell them). flags:
-    local_viewer, two_side, separate, blinn.
+    Four tile rows at a time (as many as LANE_MAX holds): each run of pixels won by one
+    entry writes its pixels' P and interpolated n into the lanes of a batch (the Gouraud
+    loop's overrun trick: an unclipped run's loop runs to a multiple of LIT_LANES, later
+    runs overwrite the excess), one pass renormalizes n, then one call of
+    :func:`phong.lighting.shade_lanes` lights the batch, the lights in the outer loop, and
+    a last pass per row clamps and packs. Lanes of background pixels are lit too (garbage
+    in; the pack reads vis, not the lanes, to tell them). flags: local_viewer, two_side,
+    separate, blinn.
     """
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
     tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
     done = np.empty(smax(max_entries, 1), np.bool_)
-    B = lane_buffer(lights)  # ts + LANES <= LANE_MAX lanes: a tile row and a run's overrun
+    B = lane_buffer(lights)  # rows of LANE_MAX lanes: tile rows and a run's overrun
     rowbuf = np.empty(ts, np.uint32)
     # the material table orient_lanes reads: row 0 front, row 1 back (row int(back))
     mats = np.empty((2, _MAT_COLS), B.dtype)
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
         mats[0, c], mats[1, c] = front_mat[c], back_mat[c]
-    for u in range(ts + LANES):  # one-sided: every lane keeps the front material
+    for u in range(LANE_MAX):  # one-sided: every lane keeps the front material
         orient_lanes(B, u, False, mats, mats, 0)
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
+    # tile rows lit in one shade_lanes call, row r of a batch in lanes r·ts .. r·ts + ts − 1
+    rows = np.int64(smax((LANE_MAX - LIT_LANES) // ts, 1))
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
@@ -476,91 +481,115 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
             if out_color is not None:
                 _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
-        for j in range(y0, y1):
-            fj = np.float64(j)
-            rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
-            starts = _run_starts(vis, rb, nx)
-            hi = np.uint64(0)
-            k_end = np.uint64(0)  # past the last drawn pixel: the lanes to light
-            while hi < nx:  # the run [lo, hi) of row pixels
-                lo = hi
-                hi = _run_end(starts, lo)
-                e = np.int64(vis[rb + lo])
-                if e < 0:
-                    continue
-                k_end = hi
-                le = e - e_start
-                if not done[le]:
-                    _image_entry(items[e], T, V, stris, verts, sweight, sorig, tab, le)
-                    done[le] = True
-                e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
-                t = np.int64(tab[le, TRI])
-                i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
-                P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
-                n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
-                # (the unclipped loop below repeats this body on purpose: one loop for both,
-                # through pixel_weights with a permutation matrix, was slower)
-                if tab[le, KIND] == KIND_CLIPPED:  # clipped: weights of the original vertices
-                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
-                    for u in range(lo, hi):
-                        fi = np.float64(u) + np.float64(x0)
-                        b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                                                   m00, m01, m02, m10, m11, m12, m20, m21, m22)
-                        px = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
-                        py = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
-                        pz = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
-                        nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
-                                                   n1[2], n2[0], n2[1], n2[2])
-                        B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
-                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = nx_, ny_, nz_
-                else:
-                    swapped = tab[le, KIND] != KIND_IDENTITY
-                    for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
-                                             & ~np.uint64(LIT_LANES - 1))):
-                        fi = np.float64(u) + np.float64(x0)
-                        b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
-                                                     w0, w1, w2, swapped)
-                        px = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
-                        py = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
-                        pz = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
-                        nx_, ny_, nz_ = unit_lerp3(b0, b1, b2, n0[0], n0[1], n0[2], n1[0], n1[1],
-                                                   n1[2], n2[0], n2[1], n2[2])
-                        B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = px, py, pz
-                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = nx_, ny_, nz_
-                if two_side:
-                    back = not front_facing[t]
-                    for u in range(lo, hi):
-                        orient_lanes(B, u, back, mats, mats, np.int64(back))
+        for jb in range(y0, y1, rows):
+            jb_end = min(jb + rows, y1)
+            k_end = np.uint64(0)  # past the batch's last drawn pixel: the lanes to light
+            for j in range(jb, jb_end):
+                fj = np.float64(j)
+                rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
+                lane0 = np.uint64((j - jb) * ts)  # its first lane (runs overrun into the next
+                # row's lanes, which that row's runs then overwrite)
+                starts = _run_starts(vis, rb, nx)
+                hi = np.uint64(0)
+                while hi < nx:  # the run [lo, hi) of row pixels
+                    lo = hi
+                    hi = _run_end(starts, lo)
+                    e = np.int64(vis[rb + lo])
+                    if e < 0:
+                        continue
+                    k_end = lane0 + hi
+                    le = e - e_start
+                    # the entry's row: its edges, or everything for a clipped one (written
+                    # out: a helper taking the tables cost ten atomic reference-count
+                    # updates a call)
+                    if not done[le]:
+                        s = items[e]
+                        if s < T:
+                            _entry_edges(s, stris, verts, tab, le)
+                        else:
+                            _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
+                        done[le] = True
+                    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
+                    t = np.int64(tab[le, TRI])
+                    i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
+                    P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
+                    n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
+                    # (the unclipped loop below repeats this body on purpose: one loop for
+                    # both, through pixel_weights with a permutation matrix, was slower)
+                    if tab[le, KIND] == KIND_CLIPPED:  # clipped: weights of the original vertices
+                        m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
+                        for u in range(lo, hi):
+                            fi = np.float64(u) + np.float64(x0)
+                            b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                       w0, w1, w2, m00, m01, m02, m10, m11, m12,
+                                                       m20, m21, m22)
+                            v = lane0 + u
+                            B[at(_P, v)] = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
+                            B[at(_P + 1, v)] = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
+                            B[at(_P + 2, v)] = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
+                            B[at(_N, v)] = lerp3(b0, b1, b2, n0[0], n1[0], n2[0])  # (normalized below)
+                            B[at(_N + 1, v)] = lerp3(b0, b1, b2, n0[1], n1[1], n2[1])
+                            B[at(_N + 2, v)] = lerp3(b0, b1, b2, n0[2], n1[2], n2[2])
+                    else:
+                        swapped = tab[le, KIND] != KIND_IDENTITY
+                        for u in range(lo, lo + ((hi - lo + np.uint64(LIT_LANES - 1))
+                                                 & ~np.uint64(LIT_LANES - 1))):
+                            fi = np.float64(u) + np.float64(x0)
+                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                         w0, w1, w2, swapped)
+                            v = lane0 + u
+                            B[at(_P, v)] = lerp3(b0, b1, b2, P0[0], P1[0], P2[0])
+                            B[at(_P + 1, v)] = lerp3(b0, b1, b2, P0[1], P1[1], P2[1])
+                            B[at(_P + 2, v)] = lerp3(b0, b1, b2, P0[2], P1[2], P2[2])
+                            B[at(_N, v)] = lerp3(b0, b1, b2, n0[0], n1[0], n2[0])  # (normalized below)
+                            B[at(_N + 1, v)] = lerp3(b0, b1, b2, n0[1], n1[1], n2[1])
+                            B[at(_N + 2, v)] = lerp3(b0, b1, b2, n0[2], n1[2], n2[2])
+                    if two_side:
+                        back = not front_facing[t]
+                        for u in range(lo, hi):
+                            orient_lanes(B, lane0 + u, back, mats, mats, np.int64(back))
             if k_end > 0:
+                # n renormalized (unit_lerp3's), the batch at once: in a run's loop the
+                # square root and divisions made a chain of latencies per run
+                for u in range(k_end):
+                    B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = unit3(
+                        B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)])
                 shade_lanes(B, k_end, lights, a_s, local_viewer, blinn)
-            if out32 is not None:
-                for u in range(nx):
-                    r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
-                                      B[at(_A_EMI, u)], separate)[0]
-                    g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
-                                      B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
-                    b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
-                                      B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
-                    a = clamp01(B[at(_A_ALPHA, u)])
-                    px = _pack_unit(np.float32(r), np.float32(g), np.float32(b), np.float32(a))
-                    rowbuf[u] = px if vis[rb + u] >= 0 else bg32
-                row8 = np.uint64(H - 1 - j)
-                for u in range(nx):
-                    out32[row8, np.uint64(x0) + u] = rowbuf[u]
-            if out_color is not None:
-                q0 = j * W + x0
-                for u in range(nx):
-                    r = color_channel(B[at(_A_AMB, u)], B[at(_A_DIF, u)], B[at(_A_SPE, u)],
-                                      B[at(_A_EMI, u)], separate)[0]
-                    g = color_channel(B[at(_A_AMB + 1, u)], B[at(_A_DIF + 1, u)],
-                                      B[at(_A_SPE + 1, u)], B[at(_A_EMI + 1, u)], separate)[0]
-                    b = color_channel(B[at(_A_AMB + 2, u)], B[at(_A_DIF + 2, u)],
-                                      B[at(_A_SPE + 2, u)], B[at(_A_EMI + 2, u)], separate)[0]
-                    a = clamp01(B[at(_A_ALPHA, u)])
-                    out_color[q0 + u, 0] = np.float32(r) if vis[rb + u] >= 0 else bg0
-                    out_color[q0 + u, 1] = np.float32(g) if vis[rb + u] >= 0 else bg1
-                    out_color[q0 + u, 2] = np.float32(b) if vis[rb + u] >= 0 else bg2
-                    out_color[q0 + u, 3] = np.float32(a) if vis[rb + u] >= 0 else bg3
+            for j in range(jb, jb_end):
+                rb = np.uint64(vbase + (j - y0) * ts)
+                lane0 = np.uint64((j - jb) * ts)
+                if out32 is not None:
+                    for u in range(nx):
+                        v = lane0 + u
+                        r = color_channel(B[at(_A_AMB, v)], B[at(_A_DIF, v)], B[at(_A_SPE, v)],
+                                          B[at(_A_EMI, v)], separate)[0]
+                        g = color_channel(B[at(_A_AMB + 1, v)], B[at(_A_DIF + 1, v)],
+                                          B[at(_A_SPE + 1, v)], B[at(_A_EMI + 1, v)], separate)[0]
+                        b = color_channel(B[at(_A_AMB + 2, v)], B[at(_A_DIF + 2, v)],
+                                          B[at(_A_SPE + 2, v)], B[at(_A_EMI + 2, v)], separate)[0]
+                        a = clamp01(B[at(_A_ALPHA, v)])
+                        px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
+                                        np.float32(a))
+                        rowbuf[u] = px if vis[rb + u] >= 0 else bg32
+                    row8 = np.uint64(H - 1 - j)
+                    for u in range(nx):
+                        out32[row8, np.uint64(x0) + u] = rowbuf[u]
+                if out_color is not None:
+                    q0 = j * W + x0
+                    for u in range(nx):
+                        v = lane0 + u
+                        r = color_channel(B[at(_A_AMB, v)], B[at(_A_DIF, v)], B[at(_A_SPE, v)],
+                                          B[at(_A_EMI, v)], separate)[0]
+                        g = color_channel(B[at(_A_AMB + 1, v)], B[at(_A_DIF + 1, v)],
+                                          B[at(_A_SPE + 1, v)], B[at(_A_EMI + 1, v)], separate)[0]
+                        b = color_channel(B[at(_A_AMB + 2, v)], B[at(_A_DIF + 2, v)],
+                                          B[at(_A_SPE + 2, v)], B[at(_A_EMI + 2, v)], separate)[0]
+                        a = clamp01(B[at(_A_ALPHA, v)])
+                        drawn = vis[rb + u] >= 0
+                        out_color[q0 + u, 0] = np.float32(r) if drawn else bg0
+                        out_color[q0 + u, 1] = np.float32(g) if drawn else bg1
+                        out_color[q0 + u, 2] = np.float32(b) if drawn else bg2
+                        out_color[q0 + u, 3] = np.float32(a) if drawn else bg3
 
 
 def _lit_tiles_example():
@@ -576,15 +605,17 @@ warmup.example(lit_tiles, _lit_tiles_example)
 
 def lit_entry_share() -> list:
     """For a cold Phong image, what this process compiles while the helper compiles
-    shade_lanes: lit_tiles' per-entry setup (_image_entry, with the argument types
-    lit_tiles gives it), which the helper then finds cached when it compiles lit_tiles
-    (of lit_tiles' callees, the share that balanced the two processes best)."""
+    shade_lanes: lit_tiles' per-entry setup (_entry_edges and _entry_setup, with the
+    argument types lit_tiles gives them), which the helper then finds cached when it
+    compiles lit_tiles (of lit_tiles' callees, the share that balanced the two processes
+    best)."""
     from numba import typeof, types
 
     (T, V, stris, verts, sweight, sorig, _, items, *_) = (
         typeof(a) for a in _lit_tiles_example())
-    return [(_image_entry, (items.dtype, T, V, stris, verts, sweight, sorig,
-                            types.float64[:, ::1], types.int64))]
+    tab = types.float64[:, ::1]
+    return [(_entry_edges, (items.dtype, stris, verts, tab, types.int64)),
+            (_entry_setup, (items.dtype, T, V, stris, verts, sweight, sorig, tab, types.int64))]
 
 
 @dataclass(frozen=True, eq=False)
