@@ -40,11 +40,123 @@ from phong.pipeline.raster._kernels import (
 from phong.pipeline.raster.core import TILE, Binned
 from phong.pipeline.raster.tables import ENTRY_COLS, TRI
 from phong.runtime.jit import smax, smin
+from phong.runtime.layout import Layout
 from phong.runtime.threads import interleave, n_threads, ro, run_parts
 
-__all__ = ["FragmentState", "choose_path", "draw_ordered", "ORDERED", "VISIBILITY"]
+__all__ = ["FragmentState", "Blend", "Stencil", "StencilFace", "Fog", "choose_path",
+           "draw_ordered", "ORDERED", "VISIBILITY", "BLEND_FACTORS", "BLEND_EQUATIONS",
+           "STENCIL_OPS", "LOGIC_OPS", "FOG_MODES", "COMPARE_FUNCS"]
 
 VISIBILITY, ORDERED = "visibility", "ordered"
+
+#: GL's comparison functions (depth, alpha and stencil tests), as bit masks less = 1,
+#: equal = 2, greater = 4 (the GL enum minus GL_NEVER; raster.DEPTH_FUNCS is the same).
+COMPARE_FUNCS = {"never": 0, "less": 1, "equal": 2, "lequal": 3, "greater": 4,
+                 "notequal": 5, "gequal": 6, "always": 7}
+#: glBlendFunc's factors (GL 2.1 Table 4.2).
+BLEND_FACTORS = {"zero": 0, "one": 1, "src_color": 2, "one_minus_src_color": 3,
+                 "dst_color": 4, "one_minus_dst_color": 5, "src_alpha": 6,
+                 "one_minus_src_alpha": 7, "dst_alpha": 8, "one_minus_dst_alpha": 9,
+                 "constant_color": 10, "one_minus_constant_color": 11, "constant_alpha": 12,
+                 "one_minus_constant_alpha": 13, "src_alpha_saturate": 14}
+#: glBlendEquation's modes (GL 2.1 Table 4.1).
+BLEND_EQUATIONS = {"add": 0, "subtract": 1, "reverse_subtract": 2, "min": 3, "max": 4}
+#: glStencilOp's operations (GL 2.1 §4.1.5).
+STENCIL_OPS = {"keep": 0, "zero": 1, "replace": 2, "incr": 3, "decr": 4, "invert": 5,
+               "incr_wrap": 6, "decr_wrap": 7}
+#: glLogicOp's operations (GL 2.1 Table 4.3), numbered as GL's enums minus GL_CLEAR.
+LOGIC_OPS = {"clear": 0, "and": 1, "and_reverse": 2, "copy": 3, "and_inverted": 4,
+             "noop": 5, "xor": 6, "or": 7, "nor": 8, "equiv": 9, "invert": 10,
+             "or_reverse": 11, "copy_inverted": 12, "or_inverted": 13, "nand": 14, "set": 15}
+#: glFog's GL_FOG_MODE (GL 2.1 §3.10).
+FOG_MODES = {"linear": 1, "exp": 2, "exp2": 3}
+
+
+def _choice(name: str, value, table) -> int:
+    if value not in table:
+        raise ValueError(f"{name} must be one of {tuple(table)}; got {value!r}")
+    return table[value]
+
+
+def _unit4(name: str, value) -> tuple[float, float, float, float]:
+    v = tuple(float(x) for x in value)
+    if len(v) != 4 or not all(np.isfinite(v)):
+        raise ValueError(f"{name} must be 4 finite numbers; got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class Blend:
+    """Blending (GL 2.1 §4.1.8): glBlendFuncSeparate's four factors (BLEND_FACTORS
+    names), glBlendEquationSeparate's two modes (BLEND_EQUATIONS), glBlendColor."""
+
+    src_rgb: str = "one"
+    dst_rgb: str = "zero"
+    src_alpha: str = "one"
+    dst_alpha: str = "zero"
+    equation_rgb: str = "add"
+    equation_alpha: str = "add"
+    color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        for f in ("src_rgb", "dst_rgb", "src_alpha", "dst_alpha"):
+            _choice(f, getattr(self, f), BLEND_FACTORS)
+        for f in ("equation_rgb", "equation_alpha"):
+            _choice(f, getattr(self, f), BLEND_EQUATIONS)
+        object.__setattr__(self, "color", _unit4("color", self.color))
+
+
+@dataclass(frozen=True)
+class StencilFace:
+    """One face's stencil state (GL 2.1 §4.1.5): glStencilFunc(func, ref, mask),
+    glStencilOp(fail, depth_fail, depth_pass) (STENCIL_OPS names), glStencilMask."""
+
+    func: str = "always"
+    ref: int = 0
+    mask: int = 0xFF
+    fail: str = "keep"
+    depth_fail: str = "keep"
+    depth_pass: str = "keep"
+    write_mask: int = 0xFF
+
+    def __post_init__(self) -> None:
+        _choice("func", self.func, COMPARE_FUNCS)
+        for f in ("fail", "depth_fail", "depth_pass"):
+            _choice(f, getattr(self, f), STENCIL_OPS)
+        for f in ("ref", "mask", "write_mask"):
+            v = getattr(self, f)
+            if not isinstance(v, (int, np.integer)) or not 0 <= int(v) <= 0xFF:
+                raise ValueError(f"{f} must be an integer in [0, 255] (8 stencil bits); "
+                                 f"got {v!r}")
+
+
+@dataclass(frozen=True)
+class Stencil:
+    """The stencil test of front- and back-facing fragments (glStencil*Separate)."""
+
+    front: StencilFace = StencilFace()
+    back: StencilFace = StencilFace()
+
+
+@dataclass(frozen=True)
+class Fog:
+    """Fog (GL 2.1 §3.10): mode (FOG_MODES), start, end, density, colour. The fog
+    coordinate per vertex is the draw's (draw_ordered's ``fog``)."""
+
+    mode: str = "exp"
+    start: float = 0.0
+    end: float = 1.0
+    density: float = 1.0
+    color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        _choice("mode", self.mode, FOG_MODES)
+        for f in ("start", "end", "density"):
+            if not np.isfinite(float(getattr(self, f))):
+                raise ValueError(f"{f} must be finite; got {getattr(self, f)!r}")
+        if float(self.density) < 0:
+            raise ValueError(f"density must be >= 0; got {self.density!r}")
+        object.__setattr__(self, "color", _unit4("color", self.color))
 
 
 @dataclass(frozen=True)
@@ -53,27 +165,277 @@ class FragmentState:
 
     ``color_mask``: (r, g, b, a) channels written (glColorMask); ``depth_mask``: the depth
     buffer is written where the test passes (glDepthMask); ``depth_test`` / ``depth_func``
-    (glDepthFunc's name, see phong.pipeline.raster.DEPTH_FUNCS). The operations still to
-    come (texture, fog, alpha test, stencil, blend, logic op) become fields here; any of
-    them enabled makes :func:`choose_path` answer ORDERED.
+    (glDepthFunc's name, see phong.pipeline.raster.DEPTH_FUNCS). The operations below
+    are off when None: ``scissor`` (x, y, width, height) window rectangle (§4.1.2);
+    ``alpha_test`` (func name, reference in [0, 1]) (§4.1.4); ``stencil`` (§4.1.5, needs
+    a stencil buffer); ``blend`` (§4.1.8); ``logic_op`` (a LOGIC_OPS name, §4.1.10; it
+    replaces blending); ``fog`` (§3.10). Any of them makes :func:`choose_path` answer
+    ORDERED.
     """
 
     depth_test: bool = True
     depth_func: str = "less"
     depth_mask: bool = True
     color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
+    scissor: tuple[int, int, int, int] | None = None
+    alpha_test: tuple[str, float] | None = None
+    stencil: Stencil | None = None
+    blend: Blend | None = None
+    logic_op: str | None = None
+    fog: Fog | None = None
+
+    def __post_init__(self) -> None:
+        if self.scissor is not None:
+            x, y, w, h = (int(v) for v in self.scissor)
+            if w < 0 or h < 0:
+                raise ValueError(f"scissor width and height must be >= 0; got {self.scissor!r}")
+            object.__setattr__(self, "scissor", (x, y, w, h))
+        if self.alpha_test is not None:
+            func, ref = self.alpha_test
+            _choice("alpha_test func", func, COMPARE_FUNCS)
+            object.__setattr__(self, "alpha_test", (func, min(max(float(ref), 0.0), 1.0)))
+        if self.logic_op is not None:
+            _choice("logic_op", self.logic_op, LOGIC_OPS)
 
     @property
     def masks_all(self) -> bool:
         return all(self.color_mask)
 
+    @property
+    def per_fragment_ops(self) -> bool:
+        """An operation beyond depth test and masks is on."""
+        return any(v is not None for v in (self.scissor, self.alpha_test, self.stencil,
+                                           self.blend, self.logic_op, self.fog))
+
 
 def choose_path(state: FragmentState) -> str:
-    """VISIBILITY when the last passing fragment of each pixel decides its value and every
-    channel is written; else ORDERED. (Per-channel masks are exact on the visibility path
-    too, by restoring the masked channels of the pixels written; the ordered path does
-    it per fragment, and is where blending and stencil will need it.)"""
-    return VISIBILITY if state.masks_all else ORDERED
+    """VISIBILITY when the last passing fragment of each pixel decides its value, every
+    channel is written and no per-fragment operation beyond the depth test is on; else
+    ORDERED. (Per-channel masks are exact on the visibility path too, by restoring the
+    masked channels of the pixels written; the ordered path does it per fragment.)
+    Scissor and fog would be exact on the visibility path as well; they take the
+    ordered path, which implements them, so that opaque geometry without them keeps the
+    visibility path's code untouched."""
+    return VISIBILITY if state.masks_all and not state.per_fragment_ops else ORDERED
+
+
+# The operations' state as the kernel reads it: one int64 row and one float64 row.
+OPS = Layout("fragment ops", scissor=4, alpha_func=1, alpha_ref=1, stencil=1,
+             stencil_front=7, stencil_back=7, blend=1, blend_eq=2, blend_factors=4,
+             blend_color=4, logic_op=1, fog=1)
+FOG_PARAMS = Layout("fog params", start=1, end=1, density=1, color=4)
+O_SCISSOR, O_ALPHA_FUNC, O_ALPHA_REF, O_STENCIL = OPS.scissor, OPS.alpha_func, OPS.alpha_ref, OPS.stencil
+O_ST_FRONT, O_ST_BACK = OPS.stencil_front, OPS.stencil_back
+O_BLEND, O_BLEND_EQ, O_BLEND_F, O_BLEND_C = OPS.blend, OPS.blend_eq, OPS.blend_factors, OPS.blend_color
+O_LOGIC, O_FOG = OPS.logic_op, OPS.fog
+F_START, F_END, F_DENSITY, F_COLOR = (FOG_PARAMS.start, FOG_PARAMS.end, FOG_PARAMS.density,
+                                      FOG_PARAMS.color)
+# a stencil face's 7 values: func, ref, mask, fail, depth fail, depth pass, write mask
+S_FUNC, S_REF, S_MASK, S_FAIL, S_ZFAIL, S_ZPASS, S_WMASK = range(7)
+
+
+def _u8(v: float) -> int:
+    """A [0, 1] value as llvmpipe converts it to unorm8: rint(v·255) in float32."""
+    return int(np.rint(np.float32(min(max(v, 0.0), 1.0)) * np.float32(255)))
+
+
+def _stencil_row(f: StencilFace) -> list[int]:
+    return [COMPARE_FUNCS[f.func], f.ref, f.mask, STENCIL_OPS[f.fail],
+            STENCIL_OPS[f.depth_fail], STENCIL_OPS[f.depth_pass], f.write_mask]
+
+
+def pack_ops(state: FragmentState, width: int, height: int,
+             has_stencil: bool) -> tuple[np.ndarray, np.ndarray]:
+    """``state``'s per-fragment operations as the kernel's (OPS int64, FOG_PARAMS
+    float64) rows. The scissor box becomes pixel bounds [x0, x1) × [y0, y1) clipped to
+    the framebuffer (the whole of it when the test is off)."""
+    ops = np.zeros(OPS.size, np.int64)
+    fp = np.zeros(FOG_PARAMS.size, np.float64)
+    x0, y0, x1, y1 = 0, 0, width, height
+    if state.scissor is not None:
+        x, y, w, h = state.scissor
+        x0, y0 = max(x, 0), max(y, 0)
+        x1, y1 = max(min(x + w, width), x0), max(min(y + h, height), y0)
+    ops[O_SCISSOR:O_SCISSOR + 4] = (x0, y0, x1, y1)
+    ops[O_ALPHA_FUNC] = -1
+    if state.alpha_test is not None:
+        ops[O_ALPHA_FUNC] = COMPARE_FUNCS[state.alpha_test[0]]
+        ops[O_ALPHA_REF] = _u8(state.alpha_test[1])  # compared in 8 bits (measured)
+    if state.stencil is not None and has_stencil:
+        ops[O_STENCIL] = 1
+        ops[O_ST_FRONT:O_ST_FRONT + 7] = _stencil_row(state.stencil.front)
+        ops[O_ST_BACK:O_ST_BACK + 7] = _stencil_row(state.stencil.back)
+    ops[O_LOGIC] = -1
+    if state.logic_op is not None:
+        ops[O_LOGIC] = LOGIC_OPS[state.logic_op]
+    elif state.blend is not None:
+        b = state.blend
+        ops[O_BLEND] = 1
+        ops[O_BLEND_EQ:O_BLEND_EQ + 2] = (BLEND_EQUATIONS[b.equation_rgb],
+                                          BLEND_EQUATIONS[b.equation_alpha])
+        ops[O_BLEND_F:O_BLEND_F + 4] = [BLEND_FACTORS[f] for f in
+                                        (b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha)]
+        ops[O_BLEND_C:O_BLEND_C + 4] = [_u8(c) for c in b.color]
+    if state.fog is not None:
+        f = state.fog
+        ops[O_FOG] = FOG_MODES[f.mode]
+        fp[F_START], fp[F_END], fp[F_DENSITY] = f.start, f.end, f.density
+        fp[F_COLOR:F_COLOR + 4] = [min(max(c, 0.0), 1.0) for c in f.color]
+    return ops, fp
+
+
+# -- the operations, per fragment (GL 2.1 §3.10, §4.1) --------------------------------
+
+
+@njit(cache=True, inline="always")
+def _compare(func, a, b):
+    """GL's comparison ``a func b`` (func: COMPARE_FUNCS bits less=1 equal=2 greater=4)."""
+    rel = 1 if a < b else (2 if a == b else 4)
+    return (func & rel) != 0
+
+
+@njit(cache=True, inline="always")
+def _mul8(a, b):
+    """a·b/255 of two unorm8 values as llvmpipe computes it (lp_build_mul_norm, exact
+    for 8 bits: (ab + (ab >> 8) + 128) >> 8; measured bit for bit)."""
+    ab = a * b
+    return (ab + (ab >> 8) + 128) >> 8
+
+
+@njit(cache=True, inline="always")
+def _factor8(code, s, sa, d, da, c, ca, alpha):
+    """A blend factor (BLEND_FACTORS code) in unorm8 for a channel whose source,
+    destination and constant values are s, d, c (GL 2.1 Table 4.2); ``alpha``: the alpha
+    channel's factor (SRC_ALPHA_SATURATE is 1 there)."""
+    if code == 0:
+        return 0
+    if code == 1:
+        return 255
+    if code == 2:
+        return s
+    if code == 3:
+        return 255 - s
+    if code == 4:
+        return d
+    if code == 5:
+        return 255 - d
+    if code == 6:
+        return sa
+    if code == 7:
+        return 255 - sa
+    if code == 8:
+        return da
+    if code == 9:
+        return 255 - da
+    if code == 10:
+        return c
+    if code == 11:
+        return 255 - c
+    if code == 12:
+        return ca
+    if code == 13:
+        return 255 - ca
+    if alpha:
+        return 255
+    return smin(sa, 255 - da)
+
+
+@njit(cache=True, inline="always")
+def _blend8(eq, fs, fd, s, d):
+    """One channel's blend equation (GL 2.1 §4.1.8) in unorm8, saturating."""
+    if eq == 3:
+        return smin(s, d)
+    if eq == 4:
+        return smax(s, d)
+    a = _mul8(s, fs)
+    b = _mul8(d, fd)
+    if eq == 0:
+        return smin(a + b, 255)
+    if eq == 1:
+        return smax(a - b, 0)
+    return smax(b - a, 0)
+
+
+@njit(cache=True, inline="always")
+def _logic8(op, s, d):
+    """glLogicOp's operation (LOGIC_OPS code, GL 2.1 Table 4.3) on 8-bit values."""
+    if op == 0:
+        r = 0
+    elif op == 1:
+        r = s & d
+    elif op == 2:
+        r = s & ~d
+    elif op == 3:
+        r = s
+    elif op == 4:
+        r = ~s & d
+    elif op == 5:
+        r = d
+    elif op == 6:
+        r = s ^ d
+    elif op == 7:
+        r = s | d
+    elif op == 8:
+        r = ~(s | d)
+    elif op == 9:
+        r = ~(s ^ d)
+    elif op == 10:
+        r = ~d
+    elif op == 11:
+        r = s | ~d
+    elif op == 12:
+        r = ~s
+    elif op == 13:
+        r = ~s | d
+    elif op == 14:
+        r = ~(s & d)
+    else:
+        r = 255
+    return r & 255
+
+
+@njit(cache=True, inline="always")
+def _stencil_op(op, s, ref):
+    """glStencilOp's operation (STENCIL_OPS code) on an 8-bit stencil value."""
+    if op == 0:
+        return s
+    if op == 1:
+        return 0
+    if op == 2:
+        return ref
+    if op == 3:
+        return smin(s + 1, 255)
+    if op == 4:
+        return smax(s - 1, 0)
+    if op == 5:
+        return ~s & 255
+    if op == 6:
+        return (s + 1) & 255
+    return (s - 1) & 255
+
+
+@njit(cache=True, inline="always")
+def _stencil_write(stencil, p, ops, base, op, s):
+    """stencil[p] ← the operation's result under the face's write mask."""
+    w = ops[base + S_WMASK]
+    r = _stencil_op(ops[base + op], s, ops[base + S_REF])
+    stencil[p] = np.uint8((s & ~w) | (r & w))
+
+
+@njit(cache=True, inline="always")
+def _fog_factor(mode, c, fp):
+    """f of fog coordinate c (GL 2.1 §3.10, eqs. 3.24-3.26), clamped to [0, 1], float32."""
+    c = np.float32(c)
+    if mode == 1:
+        e = np.float32(fp[F_END])
+        span = np.float32(fp[F_END] - fp[F_START])
+        f = (e - c) / span if span != 0 else np.float32(1.0)
+    elif mode == 2:
+        f = np.exp(-np.float32(fp[F_DENSITY]) * c)
+    else:
+        dc = np.float32(fp[F_DENSITY]) * c
+        f = np.exp(-(dc * dc))
+    return clamp01(np.float32(f))
 
 
 @njit(cache=True, inline="always")
@@ -92,31 +454,83 @@ def _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, c):
     return v
 
 
+@njit(cache=True, inline="always")
+def _to8(v):
+    """A colour channel in [0, 1] as llvmpipe converts it to unorm8 (float32 product,
+    rounded to nearest even; measured)."""
+    return np.int64(np.rint(np.float32(v) * np.float32(255.0)))
+
+
+@njit(cache=True, inline="always")
+def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp):
+    """The fragment's colour after colour sum (§3.9, clamped) and fog (§3.10: the rgb
+    channels become f·C + (1 − f)·C_f; alpha is unchanged)."""
+    r = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 0))
+    g = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 1))
+    b = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 2))
+    a = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3))
+    if fogmode != 0:
+        f = _fog_factor(fogmode, fogc, fp)
+        g1 = np.float32(1.0) - f
+        r = f * r + g1 * np.float32(fp[F_COLOR])
+        g = f * g + g1 * np.float32(fp[F_COLOR + 1])
+        b = f * b + g1 * np.float32(fp[F_COLOR + 2])
+    return r, g, b, a
+
+
+@njit(cache=True, inline="always")
+def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r, e2r, a1, a2, fa, w0, w1, w2,
+              m00, m01, m02, m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode, fp):
+    """_fragment_rgba at pixel column fi of an entry row: the perspective-correct
+    weights (pixel_weights), the colour and the interpolated fog coordinate."""
+    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
+    return _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2,
+                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                   zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
-                  back_offset, flat_vertex, mask, depth, color):
+                  back_offset, flat_vertex, mask, ops, fp, fog, depth, color, stencil):
     """The ordered path over the listed tiles (one thread's share): per tile, the bin
     entries in submission order; per entry, every covered pixel centre (the coverage of
-    raster_tiles: exact integer edge functions, the same spans), in GL's order:
+    raster_tiles: exact integer edge functions, the same spans) inside the scissor box,
+    in GL's order:
 
-        [texture → colour sum → fog → alpha test → stencil]   (to come)
-        depth test (func against depth[p]) → depth write if ``write``
-        [blend → logic op]                                     (to come)
-        colour write of the channels ``mask`` keeps
+        colour sum → fog → alpha test → stencil test → depth test → depth write if
+        ``write`` → blend or logic op → colour write of the channels ``mask`` keeps
 
-    depth (H·W) float32 and color (H·W, 4) float32 are the framebuffer (GL order, row 0 =
-    bottom); tiles own disjoint pixels, so threads never share one. attr: per-vertex
-    colours (4 columns, or 8 = primary | secondary), rows V.. the back colours (read by
-    back-facing triangles when back_offset = V); flat_vertex (T,): the provoking vertex
-    of each input triangle, or empty for smooth shading. Each value is the visibility
-    path's bit for bit (same setup, weights, interpolation, clamp)."""
+    (texturing, to come, goes before the colour sum). ops (OPS int64) and fp (FOG_PARAMS
+    float64): the operations' state (pack_ops). depth (H·W) float32 and color (H·W, 4)
+    float32 are the framebuffer (GL order, row 0 = bottom), stencil (H·W) uint8 when
+    the stencil test is on; tiles own disjoint pixels, so threads never share one.
+    attr: per-vertex colours (4 columns, or 8 = primary | secondary), rows V.. the back
+    colours (read by back-facing triangles when back_offset = V); flat_vertex (T,): the
+    provoking vertex of each input triangle, or empty for smooth shading; fog (V,): the
+    fog coordinate per vertex when fog is on. Blending and logic ops work on the 8-bit
+    values the buffer holds, as llvmpipe does (docs/GL-SEMANTICS.md); otherwise each
+    value is the visibility path's bit for bit (same setup, weights, interpolation,
+    clamp)."""
     tab = np.empty((1, ENTRY_COLS))
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
+    sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
+    afunc, aref = ops[O_ALPHA_FUNC], ops[O_ALPHA_REF]
+    st_on = ops[O_STENCIL] != 0
+    blend, logic, fogmode = ops[O_BLEND] != 0, ops[O_LOGIC], ops[O_FOG]
+    eq_rgb, eq_a = ops[O_BLEND_EQ], ops[O_BLEND_EQ + 1]
+    f_srgb, f_drgb, f_sa, f_da = (ops[O_BLEND_F], ops[O_BLEND_F + 1], ops[O_BLEND_F + 2],
+                                  ops[O_BLEND_F + 3])
+    cr, cg, cb, ca = ops[O_BLEND_C], ops[O_BLEND_C + 1], ops[O_BLEND_C + 2], ops[O_BLEND_C + 3]
+    eight = blend or logic >= 0
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        # scissor test (§4.1.2): the tile's rectangle cut to the box
+        x0, x1, y0, y1 = smax(x0, sx0), smin(x1, sx1), smax(y0, sy0), smin(y1, sy1)
+        if x0 >= x1 or y0 >= y1:
+            continue
         for e in range(tile_start[k], tile_start[k + 1]):
             s = items[e]
             (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
@@ -127,8 +541,12 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
             m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, 0)
             t = np.int64(tab[0, TRI])
             off = back_offset if not front_facing[t] else 0
+            sbase = O_ST_FRONT if front_facing[t] else O_ST_BACK
             i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
             prov = (flat_vertex[t] + off) if flat else 0
+            fc0 = fc1 = fc2 = np.float32(0.0)
+            if fogmode != 0:
+                fc0, fc1, fc2 = fog[otris[t, 0]], fog[otris[t, 1]], fog[otris[t, 2]]
             v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
             v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
             v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
@@ -145,36 +563,112 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                     fi = np.float64(i)
                     zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
                     p = j * W + i
-                    # depth test (§4.1.6) and depth mask (§4.2.2)
-                    if not _depth_pass(func, zf, depth[p]):
+                    r = g = b = a = np.float32(0.0)
+                    if afunc >= 0:
+                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r,
+                                               e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
+                                               m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
+                                               fogmode, fp)
+                        # alpha test (§4.1.4), on the 8-bit alpha (measured)
+                        if not _compare(afunc, _to8(a), aref):
+                            continue
+                    if st_on:
+                        # stencil test (§4.1.5), then the depth test decides its update
+                        sv = np.int64(stencil[p])
+                        sm = ops[sbase + S_MASK]
+                        if not _compare(ops[sbase + S_FUNC], ops[sbase + S_REF] & sm, sv & sm):
+                            _stencil_write(stencil, p, ops, sbase, S_FAIL, sv)
+                            continue
+                        if not _depth_pass(func, zf, depth[p]):
+                            _stencil_write(stencil, p, ops, sbase, S_ZFAIL, sv)
+                            continue
+                        _stencil_write(stencil, p, ops, sbase, S_ZPASS, sv)
+                    elif not _depth_pass(func, zf, depth[p]):
+                        # depth test (§4.1.6)
                         continue
                     if write:
-                        depth[p] = zf
-                    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
-                    # colour write under the colour mask (§4.2.2)
-                    for ch in range(4):
-                        if mask[ch]:
-                            color[p, ch] = clamp01(_fragment_color(
-                                attr, i0, i1, i2, prov, flat, split, b0, b1, b2, ch))
+                        depth[p] = zf  # depth mask (§4.2.2)
+                    if afunc < 0:  # (the colour of a fragment that passed, computed once)
+                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r,
+                                               e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
+                                               m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
+                                               fogmode, fp)
+                    if not eight:
+                        # colour write under the colour mask (§4.2.2)
+                        if mask[0]:
+                            color[p, 0] = r
+                        if mask[1]:
+                            color[p, 1] = g
+                        if mask[2]:
+                            color[p, 2] = b
+                        if mask[3]:
+                            color[p, 3] = a
+                        continue
+                    # blending (§4.1.8) or logic op (§4.1.10) on the 8-bit values
+                    sr, sg, sb, sa = _to8(r), _to8(g), _to8(b), _to8(a)
+                    dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
+                    db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
+                    if logic >= 0:
+                        orr, og = _logic8(logic, sr, dr), _logic8(logic, sg, dg)
+                        ob, oa = _logic8(logic, sb, db), _logic8(logic, sa, da)
+                    else:
+                        orr = _blend8(eq_rgb, _factor8(f_srgb, sr, sa, dr, da, cr, ca, False),
+                                      _factor8(f_drgb, sr, sa, dr, da, cr, ca, False), sr, dr)
+                        og = _blend8(eq_rgb, _factor8(f_srgb, sg, sa, dg, da, cg, ca, False),
+                                     _factor8(f_drgb, sg, sa, dg, da, cg, ca, False), sg, dg)
+                        ob = _blend8(eq_rgb, _factor8(f_srgb, sb, sa, db, da, cb, ca, False),
+                                     _factor8(f_drgb, sb, sa, db, da, cb, ca, False), sb, db)
+                        oa = _blend8(eq_a, _factor8(f_sa, sa, sa, da, da, ca, ca, True),
+                                     _factor8(f_da, sa, sa, da, da, ca, ca, True), sa, da)
+                    if mask[0]:
+                        color[p, 0] = np.float32(orr / 255.0)
+                    if mask[1]:
+                        color[p, 1] = np.float32(og / 255.0)
+                    if mask[2]:
+                        color[p, 2] = np.float32(ob / 255.0)
+                    if mask[3]:
+                        color[p, 3] = np.float32(oa / 255.0)
 
 
 _NO_FLAT = np.empty(0, np.int64)
 _NO_FLAT.flags.writeable = False
+_NO_FOG = np.zeros(0, np.float32)
+_NO_FOG.flags.writeable = False
 
 
 def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles: np.ndarray,
                  attr: np.ndarray, state: FragmentState, two_sided: bool = False,
-                 flat_vertex: np.ndarray | None = None) -> None:
+                 flat_vertex: np.ndarray | None = None, fog: np.ndarray | None = None,
+                 stencil: np.ndarray | None = None) -> None:
     """Run the ordered path over one draw's binned triangles into the framebuffer:
-    ``depth`` (H, W) float32 and ``color`` (H·W, 4) float32, both GL orientation.
+    ``depth`` (H, W) float32 and ``color`` (H·W, 4) float32, both GL orientation;
+    ``stencil`` (H, W) uint8, or None when the framebuffer has no stencil buffer (the
+    stencil test then passes, GL 2.1 §4.1.5).
 
     ``attr``: per-vertex colours, clamped per vertex, (V, 4) or (V, 8) = primary |
     secondary; with ``two_sided`` rows V..2V−1 are the back colours (what
-    phong.pipeline.renderer.resolve_colors takes, as one array). ``state``'s depth test and
-    masks must be those ``binned`` was made with (func and write are read from it)."""
+    phong.pipeline.renderer.resolve_colors takes, as one array). ``fog`` (V,): the fog
+    coordinate of each vertex (|z_e| or glFogCoord), needed when ``state.fog`` is set.
+    ``state``'s depth test and masks must be those ``binned`` was made with (func and
+    write are read from it)."""
     if binned.empty or binned.items.shape[0] == 0:
         return
+    ops, fp = pack_ops(state, binned.width, binned.height, stencil is not None)
+    if state.fog is not None:
+        if fog is None or np.shape(fog) != (binned.V,):
+            raise ValueError(f"fog must be one fog coordinate per vertex, shape ({binned.V},), "
+                             f"when state.fog is set; got "
+                             f"{None if fog is None else np.shape(fog)}")
+        fog = ro(np.ascontiguousarray(fog, dtype=np.float32))
+    else:
+        fog = _NO_FOG
+    if ops[O_STENCIL]:
+        if stencil.shape != depth.shape or stencil.dtype != np.uint8:
+            raise ValueError(f"stencil must be a uint8 array of shape {depth.shape}; got "
+                             f"{stencil.dtype} {stencil.shape}")
+        st = stencil.reshape(-1)
+    else:
+        st = np.zeros(0, np.uint8)
     busy = np.flatnonzero(np.diff(binned.tile_start))
     parts = interleave(busy.astype(np.int64), n_threads() if len(binned.items) >= 64 else 1)
     mask = np.array(state.color_mask, dtype=np.bool_)
@@ -188,7 +682,7 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
             ro(np.ascontiguousarray(attr, dtype=np.float32)), np.int64(V if two_sided else 0),
             _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
                                                                          dtype=np.int64)),
-            ro(mask), depth.reshape(-1), color)
+            ro(mask), ro(ops), ro(fp), fog, depth.reshape(-1), color, st)
     run_parts(ordered_tiles, [args + (p,) + rest for p in parts])
 
 
