@@ -155,7 +155,7 @@ def _caught(fn):
 
 def test_no_effect_warns_once_naming_it():
     from phong.gl.GL import (
-        GL_FOG,
+        GL_COLOR_SUM,
         GL_FRONT_AND_BACK,
         GL_LIGHTING,
         GL_LINE,
@@ -168,15 +168,15 @@ def test_no_effect_warns_once_naming_it():
         glPolygonMode,
     )
 
-    msgs = _caught(lambda: [glEnable(GL_FOG), glEnable(GL_FOG), glDisable(GL_FOG),
+    msgs = _caught(lambda: [glEnable(GL_COLOR_SUM), glEnable(GL_COLOR_SUM), glDisable(GL_COLOR_SUM),
                             glEnable(GL_LIGHTING), glEnable(GL_TEXTURE_2D)])
     assert len(msgs) == 2
-    assert "glEnable(GL_FOG)" in msgs[0] and "glEnable(GL_TEXTURE_2D)" in msgs[1]
+    assert "glEnable(GL_COLOR_SUM)" in msgs[0] and "glEnable(GL_TEXTURE_2D)" in msgs[1]
     msgs = _caught(lambda: [glBegin(GL_LINES), glEnd(), glBegin(GL_LINES), glEnd(),
                             glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)])
     assert len(msgs) == 2 and "GL_LINES" in msgs[0] and "glPolygonMode(GL_LINE)" in msgs[1]
     _missing.reset_warnings()             # a new program: warned again
-    assert len(_caught(lambda: glEnable(GL_FOG))) == 1
+    assert len(_caught(lambda: glEnable(GL_COLOR_SUM))) == 1
 
 
 def test_wire_shapes_and_text_warn():
@@ -191,11 +191,11 @@ def test_wire_shapes_and_text_warn():
 
 
 def test_warning_points_at_the_callers_line():
-    from phong.gl.GL import GL_BLEND, glEnable
+    from phong.gl.GL import GL_POLYGON_STIPPLE, glEnable
 
     with warnings.catch_warnings(record=True) as w:
         warnings.simplefilter("always")
-        glEnable(GL_BLEND)
+        glEnable(GL_POLYGON_STIPPLE)
     assert w[0].filename == __file__
 
 

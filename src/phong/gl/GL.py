@@ -9,8 +9,9 @@ Errors: a failing call sets the GL error flag and changes no state. With
 as PyOpenGL does — except between glBegin and glEnd, where PyOpenGL suspends
 checking, so an error there is raised by glEnd — and :class:`GLError` is raised.
 
-Not drawn: points and lines (accepted, recorded, nothing rasterized), textures,
-blending, fog, stencil, scissor — their state calls are accepted and recorded.
+Not drawn: points and lines (accepted, recorded, nothing rasterized), textures — their
+state calls are accepted and recorded. Fog, scissor, alpha test, stencil, blending and
+logic ops: phong.gl._fragment (state) and the fragment stage's ordered path.
 
 Mesa 22.3.6 llvmpipe behaviours reproduced (each measured against PyOpenGL + EGL):
 
@@ -40,7 +41,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _eval, _missing, _pixels
+from phong.gl import _arrays, _buffers, _context, _eval, _fragment, _missing, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -709,7 +710,8 @@ def glClear(ctx, mask):
     mask = int(mask)
     if mask & ~_CLEAR_BITS:
         raise Fail(GL_INVALID_VALUE)
-    ctx.clear(bool(mask & GL_COLOR_BUFFER_BIT), bool(mask & GL_DEPTH_BUFFER_BIT))
+    ctx.clear(bool(mask & GL_COLOR_BUFFER_BIT), bool(mask & GL_DEPTH_BUFFER_BIT),
+              bool(mask & GL_STENCIL_BUFFER_BIT))
 
 
 @_command()
@@ -751,24 +753,11 @@ glHint = _recorder("glHint", "hint")
 glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
 glLineWidth = _recorder("glLineWidth", GL_LINE_WIDTH)
 glPointSize = _recorder("glPointSize", GL_POINT_SIZE)
-glBlendFunc = _recorder("glBlendFunc", "blend_func")
-glBlendEquation = _recorder("glBlendEquation", "blend_equation")
-glAlphaFunc = _recorder("glAlphaFunc", "alpha_func")
-glScissor = _recorder("glScissor", GL_SCISSOR_BOX)
-glClearStencil = _recorder("glClearStencil", GL_STENCIL_CLEAR_VALUE)
 glClearAccum = _recorder("glClearAccum", "clear_accum")
 glClearIndex = _recorder("glClearIndex", "clear_index")
-glStencilFunc = _recorder("glStencilFunc", "stencil_func")
-glStencilOp = _recorder("glStencilOp", "stencil_op")
-glStencilMask = _recorder("glStencilMask", "stencil_mask")
 glPolygonOffset = _recorder("glPolygonOffset", "polygon_offset")
-glLogicOp = _recorder("glLogicOp", "logic_op")
 glLineStipple = _recorder("glLineStipple", "line_stipple")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
-glFogf = _recorder("glFogf", "fogf")
-glFogi = _recorder("glFogi", "fogi")
-glFogfv = _recorder("glFogfv", "fogfv")
-glFogiv = _recorder("glFogiv", "fogiv")
 glTexParameteri = _recorder("glTexParameteri", "texparam")
 glTexParameterf = _recorder("glTexParameterf", "texparam")
 glTexParameteriv = _recorder("glTexParameteriv", "texparam")
@@ -1557,6 +1546,10 @@ _ATTRIB_CAPS = {
     GL_COLOR_BUFFER_BIT: (GL_BLEND, GL_DITHER, GL_ALPHA_TEST, GL_COLOR_LOGIC_OP),
     GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL),
 }
+for _bit, _names in _fragment.ATTRIB_GROUPS.items():   # fog, scissor, stencil, blend ...
+    _ATTRIB_GROUPS[_bit] = _ATTRIB_GROUPS.get(_bit, ()) + _names
+for _bit, _cs in _fragment.ATTRIB_CAPS.items():
+    _ATTRIB_CAPS[_bit] = _ATTRIB_CAPS.get(_bit, ()) + _cs
 
 
 def _copy_state(v):
@@ -1657,7 +1650,7 @@ def _state_value(ctx, pname: int):
         GL_LIST_BASE: lambda: ([ctx.list_base], "int"),
         GL_RED_BITS: lambda: ([8], "int"), GL_GREEN_BITS: lambda: ([8], "int"),
         GL_BLUE_BITS: lambda: ([8], "int"), GL_ALPHA_BITS: lambda: ([8], "int"),
-        GL_DEPTH_BITS: lambda: ([24], "int"), GL_STENCIL_BITS: lambda: ([0], "int"),
+        GL_DEPTH_BITS: lambda: ([24], "int"),
         GL_SUBPIXEL_BITS: lambda: ([8], "int"),
         GL_DOUBLEBUFFER: lambda: ([ctx.double_buffered], "bool"),
         GL_RGBA_MODE: lambda: ([True], "bool"),
@@ -1676,7 +1669,7 @@ def _state_value(ctx, pname: int):
     getter = table.get(pname)
     if getter is None:
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
-                 or _eval.state_value(ctx, pname))
+                 or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1785,6 +1778,7 @@ for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
     globals()[_name] = _command(begin_ok=_begin_ok, compiled=_compiled)(_impl)
 _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
+_fragment.install(globals())   # fog, scissor, alpha test, stencil, blend, logic op
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.gl import _constants as C
-from phong.gl import _state
+from phong.gl import _fragment, _missing, _state
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
 from phong.pipeline.light import LightModel, Material, shade
@@ -140,6 +140,7 @@ class _Batch:
     lit: dict | None = None          # lighting inputs, shaded at flush time
     quad_run: np.ndarray | None = None   # GL_QUADS: (Q,) the Mesa draw each quad belongs to
     quad_flag: np.ndarray | None = None  # (Q,) the quad sends its draw down llvmpipe's pipeline
+    fog: np.ndarray | None = None    # (V,) fog coordinates, when fog is on
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -160,18 +161,21 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
 
 
 class Context:
-    """A GL context with a default framebuffer of ``width`` × ``height`` (RGBA8 + depth).
+    """A GL context with a default framebuffer of ``width`` × ``height`` (RGBA8 + depth,
+    and an 8-bit stencil buffer unless ``stencil=False``).
 
     Creating one makes it current (``make_current=False`` to not). Buffers are
     in GL window orientation internally (row 0 = bottom); :meth:`read_rgba` and
     :meth:`read_depth` return image orientation (row 0 = top).
     """
 
-    def __init__(self, width: int = 300, height: int = 300, make_current: bool = True) -> None:
+    def __init__(self, width: int = 300, height: int = 300, make_current: bool = True,
+                 stencil: bool = True) -> None:
         width, height = int(width), int(height)
         if width <= 0 or height <= 0:
             raise ValueError(f"width and height must be positive; got {width}×{height}")
         self.width, self.height = width, height
+        self.stencil_bits = _fragment.STENCIL_BITS if stencil else 0
         self.double_buffered = False  # what glGetBooleanv(GL_DOUBLEBUFFER) reports
         self._target = None
         self._alloc()
@@ -185,6 +189,16 @@ class Context:
         self.color = np.zeros((self.height * self.width, 4), dtype=np.float32)
         self._depth_fallback = np.ones((self.height, self.width), dtype=np.float32)
         self._target = None
+        self.stencil = (np.zeros((self.height, self.width), dtype=np.uint8)
+                        if self.stencil_bits else None)   # (H, W), row 0 = bottom
+
+    def set_stencil_bits(self, bits: int) -> None:
+        """Give the framebuffer an 8-bit stencil buffer (bits 8) or none (0), cleared."""
+        if bits not in (0, _fragment.STENCIL_BITS):
+            raise ValueError(f"stencil bits must be 0 or {_fragment.STENCIL_BITS}; got {bits!r}")
+        self.flush()
+        self.stencil_bits = bits
+        self.stencil = np.zeros((self.height, self.width), np.uint8) if bits else None
 
     def _raster_target(self):
         if self._target is None:
@@ -251,6 +265,7 @@ class Context:
         self.clear_depth = 1.0
         self.viewport = (0, 0, self.width, self.height)
         self.depth_range = (0.0, 1.0)
+        _fragment.init_state(self)   # fog, scissor, alpha, stencil, blend, logic op
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
         self.current_color = (1.0, 1.0, 1.0, 1.0)
@@ -498,7 +513,8 @@ class Context:
         if tris.shape[0] == 0:
             return  # points and lines are accepted but not drawn
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
-        batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None)
+        batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
+                       fog=_fragment.fog_coordinates(self, eye))
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
@@ -580,7 +596,7 @@ class Context:
                 _CULL_NAMES[self.cull_face_mode] if self.caps[C.GL_CULL_FACE] else "none",
                 "ccw" if self.front_face == C.GL_CCW else "cw",
                 bool(self.caps[C.GL_DEPTH_TEST]), _FUNC_NAMES[self.depth_func],
-                bool(self.depth_mask), kind, self.color_mask)
+                bool(self.depth_mask), kind, self.color_mask, _fragment.key(self))
 
     def _queue(self, batch: _Batch) -> None:
         key = self._raster_key()
@@ -603,7 +619,7 @@ class Context:
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
         self._split_quads(batches)
-        viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask = key
+        viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
         if viewport[2] == 0 or viewport[3] == 0:
             return
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
@@ -617,7 +633,11 @@ class Context:
             clip = np.where(np.isfinite(clip), clip, 0.0)
             tris = tris[finite]
         state = fragment.FragmentState(depth_test=depth_test, depth_func=func,
-                                       depth_mask=bool(mask), color_mask=tuple(cmask))
+                                       depth_mask=bool(mask), color_mask=tuple(cmask),
+                                       **_fragment.fragment_state(ops))
+        if kind == "phong" and state.per_fragment_ops:
+            _missing.warn_once("GL_PHONG_WIN with fog, scissor, alpha test, stencil, blending "
+                               "or logic op", "per-pixel lighting takes the visibility path")
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
                       front_face=front_face, depth_test=depth_test, depth_func=func,
                       depth_write=bool(mask and depth_test))
@@ -627,9 +647,15 @@ class Context:
                 return
             self._light_batches(batches)
             colours = self._colors(batches, offs, kind == "flat", finite)
+            fog = None
+            if state.fog is not None:
+                fog = np.concatenate([b.fog if b.fog is not None else np.zeros(b.clip.shape[0],
+                                                                              np.float32)
+                                      for b in batches])
             fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
                                   vertex_color_table(*colours[:4]), state,
-                                  two_sided=colours[2] is not None, flat_vertex=colours[4])
+                                  two_sided=colours[2] is not None, flat_vertex=colours[4],
+                                  fog=fog, stencil=self.stencil)
             return
         frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
         if frags.pixel.size == 0:
@@ -681,24 +707,32 @@ class Context:
         return phong_fragment_colors(frags, tris, P, n, phs[0]["lights"], front, back,
                                      phs[0]["model"], build=_state.material)
 
-    def clear(self, color: bool, depth: bool) -> None:
+    def clear(self, color: bool, depth: bool, stencil: bool = False) -> None:
+        """glClear (GL 2.1 §4.2.3): the buffers asked for, inside the scissor box when the
+        scissor test is on, under the colour, depth and stencil write masks."""
         self.flush()
-        x, y, w, h = 0, 0, self.width, self.height
+        x0, y0, x1, y1 = _fragment.scissor_rect(self)
+        whole = (x0, y0, x1, y1) == (0, 0, self.width, self.height)
         if color:
             cc = np.clip(self.clear_color, 0.0, 1.0)
-            if all(self.color_mask):
+            if all(self.color_mask) and whole:
                 self.color[:] = cc
             else:
                 img = self.color.reshape(self.height, self.width, 4)
                 for i, m in enumerate(self.color_mask):
                     if m:
-                        img[y:y + h, x:x + w, i] = cc[i]
+                        img[y0:y1, x0:x1, i] = cc[i]
         if depth and self.depth_mask:
             d = float(np.clip(self.clear_depth, 0.0, 1.0))
-            if self._target is not None:
+            if whole and self._target is not None:
                 self._target.clear_depth(d)
             else:
-                self._depth_fallback[:] = d
+                self.depth[y0:y1, x0:x1] = d
+        if stencil and self.stencil is not None:
+            low = (1 << self.stencil_bits) - 1
+            s, w = self.clear_stencil & low, self.stencil_writemask[0] & low
+            region = self.stencil[y0:y1, x0:x1]
+            region[...] = (region & ~w & low) | (s & w)
 
 
 # ---------------------------------------------------------------------------

@@ -127,15 +127,12 @@ def warn_once(what: str, why: str) -> None:
 # multisample ones are left out: on an RGBA8 window without multisample buffers they
 # change nothing in GL either.
 NO_EFFECT_CAPS = {
-    C.GL_ALPHA_TEST: "no alpha test", C.GL_BLEND: "no blending",
-    C.GL_COLOR_LOGIC_OP: "no logic ops", C.GL_INDEX_LOGIC_OP: "no colour-index mode",
-    C.GL_COLOR_SUM: "no colour sum", C.GL_FOG: "no fog",
+    C.GL_INDEX_LOGIC_OP: "no colour-index mode", C.GL_COLOR_SUM: "no colour sum",
     C.GL_LINE_SMOOTH: "lines are not rasterized", C.GL_LINE_STIPPLE: "lines are not rasterized",
     C.GL_POINT_SMOOTH: "points are not rasterized", C.GL_POINT_SPRITE: "no point sprites",
     C.GL_POLYGON_OFFSET_FILL: "no polygon offset", C.GL_POLYGON_OFFSET_LINE: "no polygon offset",
     C.GL_POLYGON_OFFSET_POINT: "no polygon offset", C.GL_POLYGON_SMOOTH: "no polygon smoothing",
-    C.GL_POLYGON_STIPPLE: "no polygon stipple", C.GL_SCISSOR_TEST: "no scissor test",
-    C.GL_STENCIL_TEST: "no stencil buffer", C.GL_TEXTURE_1D: "no texturing",
+    C.GL_POLYGON_STIPPLE: "no polygon stipple", C.GL_TEXTURE_1D: "no texturing",
     C.GL_TEXTURE_2D: "no texturing", C.GL_TEXTURE_3D: "no texturing",
     C.GL_TEXTURE_CUBE_MAP: "no texturing", C.GL_TEXTURE_GEN_S: "no texturing",
     C.GL_TEXTURE_GEN_T: "no texturing", C.GL_TEXTURE_GEN_R: "no texturing",
