@@ -66,12 +66,14 @@ def phong_modules() -> tuple[Any, Any, Any]:
     return GL, GLU, GLUT
 
 
-def phong_render(draw: Callable[[Any, Any, Any], Any], width: int, height: int) -> Image:
-    """``draw(GL, GLU, GLUT)`` with phong.gl in a fresh W×H context; row 0 = bottom."""
+def phong_render(draw: Callable[[Any, Any, Any], Any], width: int, height: int,
+                 stencil: bool = False) -> Image:
+    """``draw(GL, GLU, GLUT)`` with phong.gl in a fresh W×H context (with an 8-bit
+    stencil buffer if asked); row 0 = bottom."""
     from phong.gl import _context
 
     gl, glu, glut = phong_modules()
-    ctx = _context.make_context(width, height)   # fresh state, made current
+    ctx = _context.make_context(width, height, stencil)   # fresh state, made current
     try:
         draw(gl, glu, glut)
         # read_rgba / read_depth are top row first (image orientation)

@@ -749,7 +749,6 @@ def _recorder(name: str, key, nargs: int | None = None):
     return _command()(impl)
 
 
-glHint = _recorder("glHint", "hint")
 glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
 glLineWidth = _recorder("glLineWidth", GL_LINE_WIDTH)
 glPointSize = _recorder("glPointSize", GL_POINT_SIZE)

@@ -472,7 +472,8 @@ def glutCreateWindow(title=b"") -> int:
     size = _S.init_size
     if _S.config is not None and _S.config.size is not None:
         size = _S.config.size
-    ctx = _context.make_context(int(size[0]), int(size[1]))
+    ctx = _context.make_context(int(size[0]), int(size[1]),
+                                stencil=bool(_S.display_mode & GLUT_STENCIL))
     win = _Window(_S.next_id, _decode(title), ctx, _S.display_mode,
                   max(_S.init_pos[0], 0), max(_S.init_pos[1], 0))
     _S.next_id += 1
@@ -486,7 +487,8 @@ def glutCreateSubWindow(win, x, y, width, height) -> int:
     """Sub-windows get their own context (not composited into the parent's frame)."""
     from phong.gl import _context
 
-    ctx = _context.make_context(int(width), int(height))
+    ctx = _context.make_context(int(width), int(height),
+                                stencil=bool(_S.display_mode & GLUT_STENCIL))
     sub = _Window(_S.next_id, "", ctx, _S.display_mode, int(x), int(y))
     _S.next_id += 1
     _S.windows[sub.id] = sub

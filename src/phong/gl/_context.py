@@ -162,7 +162,7 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
 
 class Context:
     """A GL context with a default framebuffer of ``width`` × ``height`` (RGBA8 + depth,
-    and an 8-bit stencil buffer unless ``stencil=False``).
+    and an 8-bit stencil buffer with ``stencil=True``, as GLUT_STENCIL asks).
 
     Creating one makes it current (``make_current=False`` to not). Buffers are
     in GL window orientation internally (row 0 = bottom); :meth:`read_rgba` and
@@ -170,7 +170,7 @@ class Context:
     """
 
     def __init__(self, width: int = 300, height: int = 300, make_current: bool = True,
-                 stencil: bool = True) -> None:
+                 stencil: bool = False) -> None:
         width, height = int(width), int(height)
         if width <= 0 or height <= 0:
             raise ValueError(f"width and height must be positive; got {width}×{height}")
@@ -270,7 +270,6 @@ class Context:
         self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
         self.current_color = (1.0, 1.0, 1.0, 1.0)
         self.current_normal = (0.0, 0.0, 1.0)
-        self.hints: dict[int, int] = {}
         self.misc: dict[int, object] = {}      # other recorded state (point size, ...)
         # glBegin / glEnd
         self.begin_mode: int | None = None
@@ -754,6 +753,7 @@ def set_current(ctx: Context | None) -> None:
     _current = ctx
 
 
-def make_context(width: int, height: int) -> Context:
-    """A new context of width × height, made current."""
-    return Context(width, height, make_current=True)
+def make_context(width: int, height: int, stencil: bool = False) -> Context:
+    """A new context of width × height (with an 8-bit stencil buffer if asked), made
+    current."""
+    return Context(width, height, make_current=True, stencil=stencil)

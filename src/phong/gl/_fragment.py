@@ -64,10 +64,17 @@ ATTRIB_GROUPS = {
     C.GL_SCISSOR_BIT: ("scissor_box",),
     C.GL_STENCIL_BUFFER_BIT: ("stencil_func", "stencil_op", "stencil_writemask",
                               "clear_stencil"),
+    C.GL_HINT_BIT: ("hints",),
 }
 ATTRIB_CAPS = {C.GL_FOG_BIT: (C.GL_FOG,), C.GL_SCISSOR_BIT: (C.GL_SCISSOR_TEST,),
-               C.GL_STENCIL_BUFFER_BIT: (C.GL_STENCIL_TEST,),
-               C.GL_COLOR_BUFFER_BIT: (C.GL_COLOR_LOGIC_OP,)}
+               C.GL_STENCIL_BUFFER_BIT: (C.GL_STENCIL_TEST,)}
+
+#: glHint's targets (GL 2.1 §5.6) and modes.
+HINT_TARGETS = (C.GL_PERSPECTIVE_CORRECTION_HINT, C.GL_POINT_SMOOTH_HINT,
+                C.GL_LINE_SMOOTH_HINT, C.GL_POLYGON_SMOOTH_HINT, C.GL_FOG_HINT,
+                C.GL_GENERATE_MIPMAP_HINT, C.GL_TEXTURE_COMPRESSION_HINT,
+                C.GL_FRAGMENT_SHADER_DERIVATIVE_HINT)
+_HINT_MODES = (C.GL_FASTEST, C.GL_NICEST, C.GL_DONT_CARE)
 
 
 def init_state(ctx) -> None:
@@ -89,6 +96,7 @@ def init_state(ctx) -> None:
     ctx.fog_color = (0.0, 0.0, 0.0, 0.0)
     ctx.fog_index = 0.0
     ctx.fog_coord_src = C.GL_FRAGMENT_DEPTH
+    ctx.hints = dict.fromkeys(HINT_TARGETS, C.GL_DONT_CARE)
 
 
 def _enum(value, allowed) -> int:
@@ -183,6 +191,13 @@ def glClearStencil(ctx, s):
     ctx.clear_stencil = int(s)
 
 
+def glHint(ctx, target, mode):
+    """Hints are state only: llvmpipe draws the same under each (GL_FOG_HINT measured,
+    docs/GL-SEMANTICS.md §13)."""
+    t, m = _enum(target, HINT_TARGETS), _enum(mode, _HINT_MODES)
+    ctx.hints = {**ctx.hints, t: m}
+
+
 _FOG_PNAMES = {C.GL_FOG_MODE: 1, C.GL_FOG_DENSITY: 1, C.GL_FOG_START: 1, C.GL_FOG_END: 1,
                C.GL_FOG_INDEX: 1, C.GL_FOG_COLOR: 4, C.GL_FOG_COORD_SRC: 1}
 
@@ -238,7 +253,7 @@ def glFogiv(ctx, pname, params):
 COMMANDS = (glBlendFunc, glBlendFuncSeparate, glBlendEquation, glBlendEquationSeparate,
             glBlendColor, glAlphaFunc, glLogicOp, glScissor, glStencilFunc,
             glStencilFuncSeparate, glStencilOp, glStencilOpSeparate, glStencilMask,
-            glStencilMaskSeparate, glClearStencil, glFogf, glFogi, glFogfv, glFogiv)
+            glStencilMaskSeparate, glClearStencil, glHint, glFogf, glFogi, glFogfv, glFogiv)
 
 
 def install(ns: dict) -> None:
@@ -310,7 +325,8 @@ def fog_coordinates(ctx, eye: np.ndarray) -> np.ndarray | None:
     if not ctx.caps[C.GL_FOG]:
         return None
     if ctx.fog_coord_src == C.GL_FOG_COORD:
-        return np.full(eye.shape[0], _F32(_arrays.state(ctx).fog_coord), dtype=np.float32)
+        # |c| as Mesa's vertex program takes it (docs/GL-SEMANTICS.md §13)
+        return np.full(eye.shape[0], abs(_F32(_arrays.state(ctx).fog_coord)), dtype=np.float32)
     return np.abs(eye[:, 2]).astype(np.float32)
 
 
@@ -332,7 +348,9 @@ def scissor_rect(ctx) -> tuple[int, int, int, int]:
 def state_value(ctx, pname: int):
     low = (1 << STENCIL_BITS) - 1 if ctx.stencil_bits else 0
     sf, so, sw = ctx.stencil_func, ctx.stencil_op, ctx.stencil_writemask
-    ref = (lambda r: min(max(r, 0), low))
+
+    def ref(r: int) -> int:   # the reference as queried: clamped to [0, 2^s − 1]
+        return min(max(r, 0), low)
 
     table = {
         C.GL_ALPHA_TEST_FUNC: lambda: ([ctx.alpha_func[0]], "enum"),
@@ -371,6 +389,7 @@ def state_value(ctx, pname: int):
         C.GL_FOG_INDEX: lambda: ([ctx.fog_index], "float"),
         C.GL_FOG_COLOR: lambda: (np.array(ctx.fog_color, dtype=_F32), "color"),
         C.GL_FOG_COORD_SRC: lambda: ([ctx.fog_coord_src], "enum"),
+        **{t: (lambda t=t: ([ctx.hints[t]], "enum")) for t in HINT_TARGETS},
     }
     getter = table.get(pname)
     return None if getter is None else getter()

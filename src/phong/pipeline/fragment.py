@@ -223,13 +223,16 @@ def choose_path(state: FragmentState) -> str:
 OPS = Layout("fragment ops", scissor=4, alpha_func=1, alpha_ref=1, stencil=1,
              stencil_front=7, stencil_back=7, blend=1, blend_eq=2, blend_factors=4,
              blend_color=4, logic_op=1, fog=1)
-FOG_PARAMS = Layout("fog params", start=1, end=1, density=1, color=4)
+# fog as Mesa's fixed-function fragment code evaluates it (docs/GL-SEMANTICS.md §13):
+# linear f = c·scale + bias, exp f = 2^−(c·k_exp), exp2 f = 2^−((c·k_exp2)²), float32
+FOG_PARAMS = Layout("fog params", scale=1, bias=1, k_exp=1, k_exp2=1, color=4)
 O_SCISSOR, O_ALPHA_FUNC, O_ALPHA_REF, O_STENCIL = OPS.scissor, OPS.alpha_func, OPS.alpha_ref, OPS.stencil
 O_ST_FRONT, O_ST_BACK = OPS.stencil_front, OPS.stencil_back
 O_BLEND, O_BLEND_EQ, O_BLEND_F, O_BLEND_C = OPS.blend, OPS.blend_eq, OPS.blend_factors, OPS.blend_color
 O_LOGIC, O_FOG = OPS.logic_op, OPS.fog
-F_START, F_END, F_DENSITY, F_COLOR = (FOG_PARAMS.start, FOG_PARAMS.end, FOG_PARAMS.density,
-                                      FOG_PARAMS.color)
+F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
+                                             FOG_PARAMS.k_exp, FOG_PARAMS.k_exp2,
+                                             FOG_PARAMS.color)
 # a stencil face's 7 values: func, ref, mask, fail, depth fail, depth pass, write mask
 S_FUNC, S_REF, S_MASK, S_FAIL, S_ZFAIL, S_ZPASS, S_WMASK = range(7)
 
@@ -237,6 +240,19 @@ S_FUNC, S_REF, S_MASK, S_FAIL, S_ZFAIL, S_ZPASS, S_WMASK = range(7)
 def _u8(v: float) -> int:
     """A [0, 1] value as llvmpipe converts it to unorm8: rint(v·255) in float32."""
     return int(np.rint(np.float32(min(max(v, 0.0), 1.0)) * np.float32(255)))
+
+
+def fog_params(fog: Fog) -> tuple[float, float, float, float]:
+    """(scale, bias, k_exp, k_exp2) of ``fog`` in float32, as Mesa derives them
+    (STATE_FOG_PARAMS_OPTIMIZED): scale = −1/(end − start) (1 when end = start), bias =
+    end·(−scale), k_exp = density·log2(e), k_exp2 = density/√ln 2."""
+    f32 = np.float32
+    start, end = f32(fog.start), f32(fog.end)
+    scale = f32(1.0) if end == start else f32(f32(-1.0) / f32(end - start))
+    bias = f32(end * -scale)
+    k_exp = f32(float(f32(fog.density)) * 1.4426950408889634)
+    k_exp2 = f32(float(f32(fog.density)) * 1.201122408786449815)
+    return float(scale), float(bias), float(k_exp), float(k_exp2)
 
 
 def _stencil_row(f: StencilFace) -> list[int]:
@@ -279,7 +295,7 @@ def pack_ops(state: FragmentState, width: int, height: int,
     if state.fog is not None:
         f = state.fog
         ops[O_FOG] = FOG_MODES[f.mode]
-        fp[F_START], fp[F_END], fp[F_DENSITY] = f.start, f.end, f.density
+        fp[:F_COLOR] = fog_params(f)
         fp[F_COLOR:F_COLOR + 4] = [min(max(c, 0.0), 1.0) for c in f.color]
     return ops, fp
 
@@ -424,17 +440,16 @@ def _stencil_write(stencil, p, ops, base, op, s):
 
 @njit(cache=True, inline="always")
 def _fog_factor(mode, c, fp):
-    """f of fog coordinate c (GL 2.1 §3.10, eqs. 3.24-3.26), clamped to [0, 1], float32."""
+    """f of fog coordinate c (GL 2.1 §3.10, eqs. 3.24-3.26) in Mesa's form (fog_params),
+    clamped to [0, 1], float32."""
     c = np.float32(c)
     if mode == 1:
-        e = np.float32(fp[F_END])
-        span = np.float32(fp[F_END] - fp[F_START])
-        f = (e - c) / span if span != 0 else np.float32(1.0)
+        f = c * np.float32(fp[F_SCALE]) + np.float32(fp[F_BIAS])
     elif mode == 2:
-        f = np.exp(-np.float32(fp[F_DENSITY]) * c)
+        f = np.exp2(-(c * np.float32(fp[F_KEXP])))
     else:
-        dc = np.float32(fp[F_DENSITY]) * c
-        f = np.exp(-(dc * dc))
+        t = c * np.float32(fp[F_KEXP2])
+        f = np.exp2(-(t * t))
     return clamp01(np.float32(f))
 
 
@@ -470,11 +485,12 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
     b = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 2))
     a = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3))
     if fogmode != 0:
+        # c_f + f·(c − c_f): Mesa's LRP (docs/GL-SEMANTICS.md §13)
         f = _fog_factor(fogmode, fogc, fp)
-        g1 = np.float32(1.0) - f
-        r = f * r + g1 * np.float32(fp[F_COLOR])
-        g = f * g + g1 * np.float32(fp[F_COLOR + 1])
-        b = f * b + g1 * np.float32(fp[F_COLOR + 2])
+        fr, fg, fb = np.float32(fp[F_COLOR]), np.float32(fp[F_COLOR + 1]), np.float32(fp[F_COLOR + 2])
+        r = clamp01(fr + f * (r - fr))
+        g = clamp01(fg + f * (g - fg))
+        b = clamp01(fb + f * (b - fb))
     return r, g, b, a
 
 

@@ -50,7 +50,7 @@ def reset() -> None:
     if session is not None:
         session.close()
     _window.clear()
-    _window.update(size=(300, 300), callbacks={}, depth_format="32f")
+    _window.update(size=(300, 300), callbacks={}, depth_format="32f", mode=0)
     LAST_FRAME.clear()
 
 
@@ -80,7 +80,7 @@ _GL_UNSIGNED_SHORT = 0x1403
 
 def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.ModuleType:
     """A module with GLUT's names, drawing through ``GL`` (the Mesa-side GL module);
-    glutCreateWindow opens ``new_session(width, height, depth_format)`` (phong.reference.mesa's
+    glutCreateWindow opens ``new_session(width, height, depth_format, stencil=)`` (phong.reference.mesa's
     MesaSession, passed in: this module does not import mesa, which imports it)."""
     from phong.gl import shapes
 
@@ -136,8 +136,12 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
         if old is not None:
             old.close()
         w, h = _window["size"]
-        _window["session"] = new_session(w, h, _window["depth_format"])
+        stencil = bool(_window["mode"] & _CONSTANTS["GLUT_STENCIL"])
+        _window["session"] = new_session(w, h, _window["depth_format"], stencil=stencil)
         return 1
+
+    def glutInitDisplayMode(mode: int) -> None:
+        _window["mode"] = int(mode)
 
     def glutMainLoop() -> None:
         session = _window.get("session")
@@ -182,7 +186,8 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
                          ("glutEntryFunc", "entry"), ("glutKeyboardUpFunc", "keyboard_up"),
                          ("glutSpecialUpFunc", "special_up"), ("glutCloseFunc", "close")):
         setattr(mod, fn_name, setter(key))
-    for fn_name in ("glutInitDisplayMode", "glutInitWindowPosition", "glutSwapBuffers",
+    mod.glutInitDisplayMode = glutInitDisplayMode
+    for fn_name in ("glutInitWindowPosition", "glutSwapBuffers",
                     "glutPostRedisplay", "glutSetWindowTitle", "glutDestroyWindow",
                     "glutFullScreen", "glutReshapeWindow", "glutPositionWindow",
                     "glutSetCursor", "glutInitContextVersion", "glutInitContextProfile",

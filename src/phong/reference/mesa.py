@@ -201,7 +201,7 @@ class MesaSession:
     current: MesaSession | None = None
 
     def __init__(self, width: int, height: int, depth_format: str = "32f", *,
-                 jitter: tuple[float, float] = (0.0, 0.0),
+                 jitter: tuple[float, float] = (0.0, 0.0), stencil: bool = False,
                  _st: dict[str, Any] | None = None) -> None:
         _check_size(width, height)
         if depth_format not in DEPTH_FORMATS:
@@ -211,6 +211,7 @@ class MesaSession:
         self._st = st
         self.width, self.height = int(width), int(height)
         self.depth_format = depth_format
+        self.stencil = bool(stencil)
         self.phong_program = None
         self.phong_active = False
         self.phong_stack: list[bool] = []
@@ -232,8 +233,12 @@ class MesaSession:
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
         self._rbs = GL.glGenRenderbuffers(2)
         depth = GL.GL_DEPTH_COMPONENT32F if depth_format == "32f" else GL.GL_DEPTH_COMPONENT24
+        depth_attachment = GL.GL_DEPTH_ATTACHMENT
+        if self.stencil:  # a packed depth + 8-bit stencil buffer (GLUT_STENCIL)
+            depth = GL.GL_DEPTH32F_STENCIL8 if depth_format == "32f" else GL.GL_DEPTH24_STENCIL8
+            depth_attachment = GL.GL_DEPTH_STENCIL_ATTACHMENT
         for rb, fmt, attachment in ((self._rbs[0], GL.GL_RGBA8, GL.GL_COLOR_ATTACHMENT0),
-                                    (self._rbs[1], depth, GL.GL_DEPTH_ATTACHMENT)):
+                                    (self._rbs[1], depth, depth_attachment)):
             GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
             GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, fmt, self.width, self.height)
             GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, rb)
@@ -247,7 +252,8 @@ class MesaSession:
         GL.glScissor(0, 0, self.width, self.height)
         GL.glClearColor(0.0, 0.0, 0.0, 0.0)
         GL.glClearDepth(1.0)
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT
+                   | (GL.GL_STENCIL_BUFFER_BIT if self.stencil else 0))
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
         MesaSession.current = self
 
@@ -419,13 +425,15 @@ class MesaReference:
     >>> rgba, depth = ref.render(lambda GL, GLU, GLUT: ...)  # doctest: +SKIP
     """
 
-    def __init__(self, width: int, height: int, *, depth_format: str = "32f") -> None:
+    def __init__(self, width: int, height: int, *, depth_format: str = "32f",
+                 stencil: bool = False) -> None:
         _check_size(width, height)
         if depth_format not in DEPTH_FORMATS:
             raise ValueError(f"depth_format must be one of {DEPTH_FORMATS}; got {depth_format!r}")
         st = _load()
         self.width, self.height = int(width), int(height)
         self.depth_format = depth_format
+        self.stencil = bool(stencil)   # an 8-bit stencil buffer (GLUT_STENCIL)
         self.renderer: str = st["renderer"]
         self.version: str = st["version"]
 
@@ -441,7 +449,7 @@ class MesaReference:
         """
         gl, glu, glut = modules()
         with MesaSession(self.width, self.height, self.depth_format,
-                         jitter=jitter) as session:
+                         jitter=jitter, stencil=self.stencil) as session:
             draw(gl, glu, glut)
             err = gl.glGetError()
             if err != gl.GL_NO_ERROR:
