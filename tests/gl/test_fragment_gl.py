@@ -1,5 +1,5 @@
 """phong.gl's per-fragment operations with hand-computed values (GL 2.1 §3.10, §4.1;
-docs/GL-SEMANTICS.md §13), and the fast path kept for plain opaque geometry."""
+docs/GL-SEMANTICS.md §14), and the fast path kept for plain opaque geometry."""
 
 import numpy as np
 import pytest

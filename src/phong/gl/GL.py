@@ -1592,7 +1592,8 @@ def glPopAttrib(ctx):
 # ---------------------------------------------------------------------------
 # Queries: glGet{Boolean,Integer,Float,Double}v (GL 2.1 §6, the state phong models).
 # Each pname gives (values, kind); kind decides the integer conversion as Mesa does:
-# "color" → FLOAT_TO_INT, "float" → round, "int"/"enum"/"bool" → as is.
+# "color" → FLOAT_TO_INT, "float" → round, "uint" → clamped to 2^31 − 1,
+# "int"/"enum"/"bool" → as is.
 
 
 def _matrix_values(m: np.ndarray) -> np.ndarray:
@@ -1689,6 +1690,8 @@ def _get(ctx, pname, kind_out: str):
             out = cv.float_to_int(v)
         elif kind == "float":
             out = cv.iround(v)
+        elif kind == "uint":   # a GLuint (the stencil masks): Mesa clamps it to 2^31 − 1
+            out = np.asarray([min(int(x), 0x7FFFFFFF) for x in values], dtype=np.int32)
         else:
             out = np.asarray([int(x) for x in values], dtype=np.int32)
     elif kind_out == "float":

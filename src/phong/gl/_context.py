@@ -731,7 +731,7 @@ class Context:
             low = (1 << self.stencil_bits) - 1
             s, w = self.clear_stencil & low, self.stencil_writemask[0] & low
             region = self.stencil[y0:y1, x0:x1]
-            region[...] = (region & ~w & low) | (s & w)
+            region[...] = (region & np.uint8(~w & low)) | np.uint8(s & w)
 
 
 # ---------------------------------------------------------------------------

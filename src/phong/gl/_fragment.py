@@ -85,9 +85,10 @@ def init_state(ctx) -> None:
     ctx.blend_color = (0.0, 0.0, 0.0, 0.0)
     ctx.logic_op = C.GL_COPY
     ctx.scissor_box = (0, 0, ctx.width, ctx.height)
-    ctx.stencil_func = ((C.GL_ALWAYS, 0, 0xFFFFFFFF), (C.GL_ALWAYS, 0, 0xFFFFFFFF))  # front, back
+    # front, back; the masks start as 0xFF, Mesa's value (GL: all ones)
+    ctx.stencil_func = ((C.GL_ALWAYS, 0, 0xFF), (C.GL_ALWAYS, 0, 0xFF))
     ctx.stencil_op = ((C.GL_KEEP,) * 3, (C.GL_KEEP,) * 3)
-    ctx.stencil_writemask = (0xFFFFFFFF, 0xFFFFFFFF)
+    ctx.stencil_writemask = (0xFF, 0xFF)
     ctx.clear_stencil = 0
     ctx.fog_mode = C.GL_EXP
     ctx.fog_density = 1.0
@@ -193,7 +194,7 @@ def glClearStencil(ctx, s):
 
 def glHint(ctx, target, mode):
     """Hints are state only: llvmpipe draws the same under each (GL_FOG_HINT measured,
-    docs/GL-SEMANTICS.md §13)."""
+    docs/GL-SEMANTICS.md §14)."""
     t, m = _enum(target, HINT_TARGETS), _enum(mode, _HINT_MODES)
     ctx.hints = {**ctx.hints, t: m}
 
@@ -325,7 +326,7 @@ def fog_coordinates(ctx, eye: np.ndarray) -> np.ndarray | None:
     if not ctx.caps[C.GL_FOG]:
         return None
     if ctx.fog_coord_src == C.GL_FOG_COORD:
-        # |c| as Mesa's vertex program takes it (docs/GL-SEMANTICS.md §13)
+        # |c| as Mesa's vertex program takes it (docs/GL-SEMANTICS.md §14)
         return np.full(eye.shape[0], abs(_F32(_arrays.state(ctx).fog_coord)), dtype=np.float32)
     return np.abs(eye[:, 2]).astype(np.float32)
 
@@ -368,18 +369,18 @@ def state_value(ctx, pname: int):
         C.GL_SCISSOR_BOX: lambda: (list(ctx.scissor_box), "int"),
         C.GL_STENCIL_FUNC: lambda: ([sf[0][0]], "enum"),
         C.GL_STENCIL_REF: lambda: ([ref(sf[0][1])], "int"),
-        C.GL_STENCIL_VALUE_MASK: lambda: ([_signed(sf[0][2])], "int"),
+        C.GL_STENCIL_VALUE_MASK: lambda: ([sf[0][2]], "uint"),
         C.GL_STENCIL_FAIL: lambda: ([so[0][0]], "enum"),
         C.GL_STENCIL_PASS_DEPTH_FAIL: lambda: ([so[0][1]], "enum"),
         C.GL_STENCIL_PASS_DEPTH_PASS: lambda: ([so[0][2]], "enum"),
-        C.GL_STENCIL_WRITEMASK: lambda: ([_signed(sw[0])], "int"),
+        C.GL_STENCIL_WRITEMASK: lambda: ([sw[0]], "uint"),
         C.GL_STENCIL_BACK_FUNC: lambda: ([sf[1][0]], "enum"),
         C.GL_STENCIL_BACK_REF: lambda: ([ref(sf[1][1])], "int"),
-        C.GL_STENCIL_BACK_VALUE_MASK: lambda: ([_signed(sf[1][2])], "int"),
+        C.GL_STENCIL_BACK_VALUE_MASK: lambda: ([sf[1][2]], "uint"),
         C.GL_STENCIL_BACK_FAIL: lambda: ([so[1][0]], "enum"),
         C.GL_STENCIL_BACK_PASS_DEPTH_FAIL: lambda: ([so[1][1]], "enum"),
         C.GL_STENCIL_BACK_PASS_DEPTH_PASS: lambda: ([so[1][2]], "enum"),
-        C.GL_STENCIL_BACK_WRITEMASK: lambda: ([_signed(sw[1])], "int"),
+        C.GL_STENCIL_BACK_WRITEMASK: lambda: ([sw[1]], "uint"),
         C.GL_STENCIL_CLEAR_VALUE: lambda: ([ctx.clear_stencil], "int"),
         C.GL_STENCIL_BITS: lambda: ([ctx.stencil_bits], "int"),
         C.GL_FOG_MODE: lambda: ([ctx.fog_mode], "enum"),
@@ -394,7 +395,3 @@ def state_value(ctx, pname: int):
     getter = table.get(pname)
     return None if getter is None else getter()
 
-
-def _signed(mask: int) -> int:
-    """A 32-bit mask as the GLint a query returns (0xFFFFFFFF → −1)."""
-    return mask - (1 << 32) if mask & 0x80000000 else mask

@@ -23,7 +23,9 @@ pair through PyOpenGL; tests/gl/test_pixels.py compares each with Mesa):
 Errors (Mesa's codes): GL_BITMAP with a non-index format, or a type GL does not
 know, or a format it does not know (GL 2.1's rule: Mesa gives GL_INVALID_OPERATION
 there): GL_INVALID_ENUM; a packed type with a format it does not fit, GL_COLOR_INDEX
-(no colour-index mode), GL_STENCIL_INDEX (no stencil buffer): GL_INVALID_OPERATION;
+(no colour-index mode), GL_STENCIL_INDEX without a stencil buffer: GL_INVALID_OPERATION
+(with one, GLUT_STENCIL, the 8-bit values in the unsigned, GL_SHORT, GL_INT and GL_FLOAT
+types);
 negative width or height: GL_INVALID_VALUE.
 
 Results as PyOpenGL returns them: GL_UNSIGNED_BYTE (with ``outputType=bytes``, the
@@ -194,6 +196,40 @@ def convert(rgba8: np.ndarray, depth: np.ndarray, fmt: int, type_: int) -> np.nd
     return out[..., 0] if out.shape[-1] == 1 else out
 
 
+_STENCIL_TYPES = (C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT,
+                  C.GL_INT, C.GL_FLOAT)
+
+
+def _stencil_read(ctx, format, type) -> bool:
+    """GL_STENCIL_INDEX from a framebuffer that has a stencil buffer (GLUT_STENCIL), in a
+    type that holds the 8-bit values as they are."""
+    try:
+        return (int(format) == C.GL_STENCIL_INDEX and ctx.stencil is not None
+                and int(type) in _STENCIL_TYPES)
+    except (TypeError, ValueError):
+        return False
+
+
+def _read_stencil(ctx, x, y, w, h, type_, array, outputType):
+    """The stencil values (GL 2.1 §4.3.2: indices, not normalized), as PyOpenGL returns
+    one-component pixels: bytes for GL_UNSIGNED_BYTE, else a (width, height) array."""
+    if w < 0 or h < 0:
+        raise Fail(GL_INVALID_VALUE)
+    ctx.flush()
+    out = np.zeros((h, w), dtype=BASIC_TYPES[type_])
+    x0, x1 = max(x, 0), min(x + w, ctx.width)
+    y0, y1 = max(y, 0), min(y + h, ctx.height)
+    if x1 > x0 and y1 > y0:
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.stencil[y0:y1, x0:x1]
+    if array is not None:
+        target = np.asarray(array)
+        target.reshape(-1).view(np.uint8)[: out.nbytes] = out.reshape(-1).view(np.uint8)
+        return array
+    if type_ == C.GL_UNSIGNED_BYTE and outputType is bytes:
+        return out.tobytes()
+    return out.reshape(w, h)
+
+
 def read_pixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
     """glReadPixels on ``ctx`` (see the module docstring)."""
     x, y, w, h = int(x), int(y), int(width), int(height)
@@ -207,6 +243,8 @@ def read_pixels(ctx, x, y, width, height, format, type, array=None, outputType=b
     except (TypeError, ValueError) as e:
         if isinstance(e, ValueError) and str(e).startswith("Image type"):
             raise
+    if _stencil_read(ctx, format, type):
+        return _read_stencil(ctx, x, y, w, h, int(type), array, outputType)
     fmt, type_ = _check(format, type)
     if w < 0 or h < 0:
         raise Fail(GL_INVALID_VALUE)

@@ -223,7 +223,7 @@ def choose_path(state: FragmentState) -> str:
 OPS = Layout("fragment ops", scissor=4, alpha_func=1, alpha_ref=1, stencil=1,
              stencil_front=7, stencil_back=7, blend=1, blend_eq=2, blend_factors=4,
              blend_color=4, logic_op=1, fog=1)
-# fog as Mesa's fixed-function fragment code evaluates it (docs/GL-SEMANTICS.md §13):
+# fog as Mesa's fixed-function fragment code evaluates it (docs/GL-SEMANTICS.md §14):
 # linear f = c·scale + bias, exp f = 2^−(c·k_exp), exp2 f = 2^−((c·k_exp2)²), float32
 FOG_PARAMS = Layout("fog params", scale=1, bias=1, k_exp=1, k_exp2=1, color=4)
 O_SCISSOR, O_ALPHA_FUNC, O_ALPHA_REF, O_STENCIL = OPS.scissor, OPS.alpha_func, OPS.alpha_ref, OPS.stencil
@@ -478,20 +478,22 @@ def _to8(v):
 
 @njit(cache=True, inline="always")
 def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp):
-    """The fragment's colour after colour sum (§3.9, clamped) and fog (§3.10: the rgb
-    channels become f·C + (1 − f)·C_f; alpha is unchanged)."""
-    r = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 0))
-    g = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 1))
-    b = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 2))
+    """The fragment's colour after colour sum (§3.9) and fog (§3.10: the rgb channels
+    become c_f + f·(C − c_f), alpha unchanged), clamped once at the end: fog sees the
+    unclamped sum of primary and secondary colour, as in Mesa (docs/GL-SEMANTICS.md
+    §14)."""
+    r = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 0)
+    g = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 1)
+    b = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 2)
     a = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3))
     if fogmode != 0:
-        # c_f + f·(c − c_f): Mesa's LRP (docs/GL-SEMANTICS.md §13)
+        # Mesa's LRP
         f = _fog_factor(fogmode, fogc, fp)
         fr, fg, fb = np.float32(fp[F_COLOR]), np.float32(fp[F_COLOR + 1]), np.float32(fp[F_COLOR + 2])
-        r = clamp01(fr + f * (r - fr))
-        g = clamp01(fg + f * (g - fg))
-        b = clamp01(fb + f * (b - fb))
-    return r, g, b, a
+        r = fr + f * (r - fr)
+        g = fg + f * (g - fg)
+        b = fb + f * (b - fb)
+    return clamp01(r), clamp01(g), clamp01(b), a
 
 
 @njit(cache=True, inline="always")
