@@ -444,3 +444,50 @@ def test_bezmesh_evaluated_surface():
     floor = rgb8([0.2 * 0.2 + 0.2 * 0.2] * 3)[0]
     assert img[..., 0][lit > 0].min() >= floor - 1
     assert (img[..., 0][lit > 0] > floor + 40).mean() > 0.5   # mostly lit by diffuse too
+
+
+# --- fragment operations (issue 18) -------------------------------------------------------
+
+
+def test_alpha_transparent_spheres():
+    img = frame("alpha").astype(int)
+    assert corners(img) == [[38, 38, 51, 255]] * 4       # glClearColor(0.15, 0.15, 0.2)
+    # the transparent spheres let the background through: darker than the opaque one,
+    # and their blue / red tint shows over it
+    left, right = img[150, 90] - [38, 38, 51, 255], img[150, 170] - [38, 38, 51, 255]
+    assert left[0] > left[2] > 0 and right[2] > right[0] > 0
+    # over the opaque yellow sphere the red sphere mixes red into yellow: red stays high,
+    # and blue (none in either diffuse colour) stays low
+    mix = img[128, 128]
+    assert mix[0] > mix[1] > mix[2]
+    # the highlights stay white (separate specular) on the opaque sphere
+    assert img[90, 128, :3].min() >= 140 and img[90, 128, :2].min() == 255
+
+
+def test_fog_row_fades_into_the_fog_colour():
+    img = frame("fog").astype(int)
+    assert corners(img) == [[128, 128, 128, 255]] * 4
+    band = 384 // 3
+    for b in range(3):   # bottom EXP2, middle EXP, top LINEAR (image rows run down)
+        contrast = []
+        for k in range(5):
+            col = int((-2.0 + k + 2.5) / 5 * 384)
+            row = 383 - (b * band + int((0.8 + 0.1 * -k) / 1.6 * band))
+            r, g, _b, _a = img[row, col]
+            contrast.append(r - g)                        # the red material against grey
+        assert contrast[0] > 50 and contrast == sorted(contrast, reverse=True), (b, contrast)
+        assert contrast[-1] < contrast[0] / 2
+
+
+def test_stencil_masked_scene_with_scissored_clear():
+    img = frame("stencil").astype(int)
+    # the scissored clear: the lower left 96×80 pixels dark red, the rest black
+    assert img[255, 0].tolist() == [102, 0, 0, 255] and img[176, 5].tolist() == [102, 0, 0, 255]
+    assert img[175, 0].tolist() == [0, 0, 0, 255] and img[255, 96].tolist() == [0, 0, 0, 255]
+    # inside the diamond the yellow sphere, outside it the blue torus, never the reverse
+    centre = img[128, 128]
+    assert centre[0] > 100 and centre[1] > 100 and centre[2] < 30
+    for col in (90, 166):                                 # in the diamond, off the sphere:
+        assert img[128, col].tolist() == [0, 0, 0, 255]   # the torus is masked out there
+    blue = (img[..., 2] > img[..., 0] + 40).sum()
+    assert blue > 2000                                    # the torus outside the diamond

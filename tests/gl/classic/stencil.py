@@ -1,5 +1,5 @@
 """Red Book stencil.c, lit: a diamond written into the stencil buffer masks the
-scene; inside it a torus, outside it a sphere. The window's lower left is first
+scene; inside it a sphere, outside it a torus. The window's lower left is first
 cleared dark red through a scissor box. 256x256, GLUT_STENCIL.
 """
 
@@ -58,19 +58,19 @@ def display():
     glEnable(GL_LIGHTING)
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP)
 
-    # inside the diamond: a blue torus
+    # inside the diamond: a yellow sphere
     glStencilFunc(GL_EQUAL, 0x1, 0x1)
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, [0.7, 0.7, 0.0, 1.0])
+    glutSolidSphere(0.5, 24, 16)
+
+    # outside: a blue torus
+    glStencilFunc(GL_NOTEQUAL, 0x1, 0x1)
     glMaterialfv(GL_FRONT, GL_DIFFUSE, [0.15, 0.15, 0.7, 1.0])
     glPushMatrix()
     glRotatef(45.0, 0.0, 0.0, 1.0)
     glRotatef(45.0, 0.0, 1.0, 0.0)
     glutSolidTorus(0.275, 0.85, 16, 24)
     glPopMatrix()
-
-    # outside: a yellow sphere
-    glStencilFunc(GL_NOTEQUAL, 0x1, 0x1)
-    glMaterialfv(GL_FRONT, GL_DIFFUSE, [0.7, 0.7, 0.0, 1.0])
-    glutSolidSphere(0.5, 24, 16)
     glFlush()
 
 
