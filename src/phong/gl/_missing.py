@@ -8,7 +8,7 @@
   (``OpenGL.error.NullFunctionError`` under ``phong run``) naming it, in PyOpenGL's
   words. :func:`unimplemented` lists them.
 - A call phong accepts but that changes nothing in its images yet — enabling a
-  capability such as GL_FOG or GL_TEXTURE_2D, drawing points or lines, a polygon
+  capability such as GL_TEXTURE_2D, drawing points or lines, a polygon
   mode other than GL_FILL, GLUT text — warns once per program
   (:class:`NoEffectWarning`, naming it). ``phong run`` starts each program with a
   clean slate (:func:`reset_warnings`).

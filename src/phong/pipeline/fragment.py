@@ -14,8 +14,9 @@ Two paths run it (docs/ARCHITECTURE.md, "The fragment stage"):
   of the fragment alone, and so can run on the winner);
 - the **ordered path** (here): every fragment of every bin entry, tile by tile, entries in
   submission order, each through the enabled operations in GL's order against the
-  framebuffer. Implemented so far: depth test, depth mask, colour mask; the other
-  operations plug in between them (see ``ordered_tiles``).
+  framebuffer: colour sum, fog, scissor, alpha test, stencil, depth test and mask,
+  blending (llvmpipe's unorm8 arithmetic) or logic op, colour mask (see
+  ``ordered_tiles``; measured semantics in docs/GL-SEMANTICS.md §14). Texturing is to come.
 
 :func:`choose_path` picks the path per draw from its :class:`FragmentState`.
 """
