@@ -9,8 +9,8 @@ Errors: a failing call sets the GL error flag and changes no state. With
 as PyOpenGL does — except between glBegin and glEnd, where PyOpenGL suspends
 checking, so an error there is raised by glEnd — and :class:`GLError` is raised.
 
-Not drawn: points and lines (accepted, recorded, nothing rasterized), textures — their
-state calls are accepted and recorded. Fog, scissor, alpha test, stencil, blending and
+Not drawn: points and lines (accepted, recorded, nothing rasterized), textures (objects,
+images, parameters and environment are state: phong.gl._texture). Fog, scissor, alpha test, stencil, blending and
 logic ops: phong.gl._fragment (state) and the fragment stage's ordered path.
 
 Mesa 22.3.6 llvmpipe behaviours reproduced (each measured against PyOpenGL + EGL):
@@ -41,7 +41,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _eval, _fragment, _missing, _pixels
+from phong.gl import _arrays, _buffers, _context, _eval, _fragment, _missing, _pixels, _texture
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -757,14 +757,6 @@ glClearIndex = _recorder("glClearIndex", "clear_index")
 glPolygonOffset = _recorder("glPolygonOffset", "polygon_offset")
 glLineStipple = _recorder("glLineStipple", "line_stipple")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
-glTexParameteri = _recorder("glTexParameteri", "texparam")
-glTexParameterf = _recorder("glTexParameterf", "texparam")
-glTexParameteriv = _recorder("glTexParameteriv", "texparam")
-glTexParameterfv = _recorder("glTexParameterfv", "texparam")
-glTexEnvi = _recorder("glTexEnvi", "texenv")
-glTexEnvf = _recorder("glTexEnvf", "texenv")
-glTexEnvfv = _recorder("glTexEnvfv", "texenv")
-glTexEnviv = _recorder("glTexEnviv", "texenv")
 glDrawBuffer = _recorder("glDrawBuffer", GL_DRAW_BUFFER)
 glReadBuffer = _recorder("glReadBuffer", GL_READ_BUFFER)
 
@@ -1669,7 +1661,8 @@ def _state_value(ctx, pname: int):
     getter = table.get(pname)
     if getter is None:
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
-                 or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname))
+                 or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
+                 or _texture.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1781,6 +1774,7 @@ for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
 _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
 _fragment.install(globals())   # fog, scissor, alpha test, stencil, blend, logic op
+_texture.install(globals())    # texture objects, images, parameters, environment (state)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

@@ -1,0 +1,563 @@
+"""Texture objects and their state (GL 2.1 §3.8): names, bindings, images, parameters,
+the texture environment, and their queries, with Mesa 22.3.6's errors.
+
+State only: phong does not texture fragments yet (glEnable(GL_TEXTURE_2D) warns that it
+has no effect). A program that builds textures runs, draws its geometry untextured, and
+gets GL's answers to its queries. Images are kept as float32 RGBA arrays, rows bottom
+first, converted from the client's data under the glPixelStore unpack rules, for the
+fragment stage's texturing to come.
+
+Measured on Mesa (tests/conformance/test_texture_state.py): glGenTextures(1) returns a
+numpy.uint32, n > 1 an array; binding a name never generated creates the object (the
+compatibility profile); binding an object to another target is GL_INVALID_OPERATION; the
+border and environment colours are clamped to [0, 1]; an unspecified level reports width
+0 and internal format GL_RGBA; GL_TEXTURE_INTERNAL_FORMAT returns what the program
+passed (4, GL_RGB8 ...).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from phong.gl import _constants as C
+from phong.gl import _convert as cv
+from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail
+
+MAX_TEXTURE_SIZE = 16384   # llvmpipe's GL_MAX_TEXTURE_SIZE
+TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP)
+_BINDINGS = {C.GL_TEXTURE_BINDING_1D: C.GL_TEXTURE_1D, C.GL_TEXTURE_BINDING_2D: C.GL_TEXTURE_2D,
+             C.GL_TEXTURE_BINDING_3D: C.GL_TEXTURE_3D,
+             C.GL_TEXTURE_BINDING_CUBE_MAP: C.GL_TEXTURE_CUBE_MAP}
+_CUBE_FACES = tuple(C.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i for i in range(6))
+_IMAGE_TARGETS_2D = (C.GL_TEXTURE_2D, *_CUBE_FACES)
+
+# base internal format -> the RGBA channels it keeps ("L": luminance, "I": intensity)
+_BASE = {C.GL_ALPHA: "A", C.GL_LUMINANCE: "L", C.GL_LUMINANCE_ALPHA: "LA",
+         C.GL_INTENSITY: "I", C.GL_RGB: "RGB", C.GL_RGBA: "RGBA"}
+# internal format -> (base format, bits per channel)
+INTERNAL_FORMATS = {1: (C.GL_LUMINANCE, 8), 2: (C.GL_LUMINANCE_ALPHA, 8), 3: (C.GL_RGB, 8),
+                    4: (C.GL_RGBA, 8)}
+for _base, _sized in (
+        (C.GL_ALPHA, ("GL_ALPHA", "GL_ALPHA4", "GL_ALPHA8", "GL_ALPHA12", "GL_ALPHA16")),
+        (C.GL_LUMINANCE, ("GL_LUMINANCE", "GL_LUMINANCE4", "GL_LUMINANCE8", "GL_LUMINANCE12",
+                          "GL_LUMINANCE16")),
+        (C.GL_LUMINANCE_ALPHA, ("GL_LUMINANCE_ALPHA", "GL_LUMINANCE4_ALPHA4",
+                                "GL_LUMINANCE6_ALPHA2", "GL_LUMINANCE8_ALPHA8",
+                                "GL_LUMINANCE12_ALPHA4", "GL_LUMINANCE12_ALPHA12",
+                                "GL_LUMINANCE16_ALPHA16")),
+        (C.GL_INTENSITY, ("GL_INTENSITY", "GL_INTENSITY4", "GL_INTENSITY8", "GL_INTENSITY12",
+                          "GL_INTENSITY16")),
+        (C.GL_RGB, ("GL_RGB", "GL_R3_G3_B2", "GL_RGB4", "GL_RGB5", "GL_RGB8", "GL_RGB10",
+                    "GL_RGB12", "GL_RGB16")),
+        (C.GL_RGBA, ("GL_RGBA", "GL_RGBA2", "GL_RGBA4", "GL_RGB5_A1", "GL_RGBA8", "GL_RGB10_A2",
+                     "GL_RGBA12", "GL_RGBA16"))):
+    for _name in _sized:
+        if hasattr(C, _name):
+            INTERNAL_FORMATS[int(getattr(C, _name))] = (_base, 8)
+
+# client formats -> the RGBA channels their components fill
+_FORMATS = {C.GL_RED: "R", C.GL_GREEN: "G", C.GL_BLUE: "B", C.GL_ALPHA: "A", C.GL_RGB: "RGB",
+            C.GL_RGBA: "RGBA", C.GL_BGR: "BGR", C.GL_BGRA: "BGRA", C.GL_LUMINANCE: "L",
+            C.GL_LUMINANCE_ALPHA: "LA"}
+_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_BYTE: np.int8, C.GL_UNSIGNED_SHORT: np.uint16,
+          C.GL_SHORT: np.int16, C.GL_UNSIGNED_INT: np.uint32, C.GL_INT: np.int32,
+          C.GL_FLOAT: np.float32}
+_PACKED = {C.GL_UNSIGNED_BYTE_3_3_2: 3, C.GL_UNSIGNED_BYTE_2_3_3_REV: 3,
+           C.GL_UNSIGNED_SHORT_5_6_5: 3, C.GL_UNSIGNED_SHORT_5_6_5_REV: 3,
+           C.GL_UNSIGNED_SHORT_4_4_4_4: 4, C.GL_UNSIGNED_SHORT_4_4_4_4_REV: 4,
+           C.GL_UNSIGNED_SHORT_5_5_5_1: 4, C.GL_UNSIGNED_SHORT_1_5_5_5_REV: 4,
+           C.GL_UNSIGNED_INT_8_8_8_8: 4, C.GL_UNSIGNED_INT_8_8_8_8_REV: 4,
+           C.GL_UNSIGNED_INT_10_10_10_2: 4, C.GL_UNSIGNED_INT_2_10_10_10_REV: 4}
+
+_WRAPS = (C.GL_REPEAT, C.GL_CLAMP, C.GL_CLAMP_TO_EDGE, C.GL_CLAMP_TO_BORDER,
+          C.GL_MIRRORED_REPEAT)
+_MAG = (C.GL_NEAREST, C.GL_LINEAR)
+_MIN = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
+        C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
+_ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD, C.GL_COMBINE)
+
+
+class Texture:
+    """One texture object: its target, parameters (Table 6.20) and images per level."""
+
+    def __init__(self, target: int) -> None:
+        self.target = target
+        self.params = {C.GL_TEXTURE_WRAP_S: C.GL_REPEAT, C.GL_TEXTURE_WRAP_T: C.GL_REPEAT,
+                       C.GL_TEXTURE_WRAP_R: C.GL_REPEAT,
+                       C.GL_TEXTURE_MIN_FILTER: C.GL_NEAREST_MIPMAP_LINEAR,
+                       C.GL_TEXTURE_MAG_FILTER: C.GL_LINEAR,
+                       C.GL_TEXTURE_BORDER_COLOR: (0.0, 0.0, 0.0, 0.0),
+                       C.GL_TEXTURE_PRIORITY: 1.0, C.GL_TEXTURE_MIN_LOD: -1000.0,
+                       C.GL_TEXTURE_MAX_LOD: 1000.0, C.GL_TEXTURE_BASE_LEVEL: 0,
+                       C.GL_TEXTURE_MAX_LEVEL: 1000, C.GL_GENERATE_MIPMAP: 0}
+        # (face target, level) -> Image
+        self.images: dict[tuple[int, int], Image] = {}
+
+
+class Image:
+    """One level: internal format as given, its base format, size, border, texels."""
+
+    def __init__(self, internal: int, width: int, height: int, border: int,
+                 texels: np.ndarray) -> None:
+        self.internal, self.base = internal, INTERNAL_FORMATS[internal][0]
+        self.width, self.height, self.border = width, height, border
+        self.texels = texels   # (height, width, 4) float32, row 0 = bottom
+
+
+class TextureState:
+    """The context's texture objects, bindings and environment (one texture unit)."""
+
+    def __init__(self) -> None:
+        self.objects: dict[int, Texture] = {}
+        self.generated: set[int] = set()
+        self.max_name = 0   # names are handed out above the highest ever used (Mesa)
+        self.defaults = {t: Texture(t) for t in TARGETS}
+        self.bound = dict.fromkeys(TARGETS, 0)
+        self.env_mode = C.GL_MODULATE
+        self.env_color = (0.0, 0.0, 0.0, 0.0)
+        self.lod_bias = 0.0
+
+    def current(self, target: int) -> Texture:
+        name = self.bound[target]
+        return self.defaults[target] if name == 0 else self.objects[name]
+
+
+def state(ctx) -> TextureState:
+    st = getattr(ctx, "_textures", None)
+    if st is None:
+        st = ctx._textures = TextureState()
+    return st
+
+
+def _enum(value, allowed, error=GL_INVALID_ENUM) -> int:
+    try:
+        v = int(value)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if v not in allowed:
+        raise Fail(error)
+    return v
+
+
+def _names(textures) -> list[int]:
+    if isinstance(textures, (int, np.integer)):
+        return [int(textures)]
+    return [int(t) for t in np.asarray(textures).reshape(-1)]
+
+
+# ---------------------------------------------------------------------------
+# Objects (GL 2.1 §3.8.12).
+
+
+def glGenTextures(ctx, n):
+    n = int(n)
+    if n < 0:
+        raise ValueError("negative dimensions are not allowed")
+    st = state(ctx)
+    out = list(range(st.max_name + 1, st.max_name + 1 + n))
+    st.max_name += n
+    st.generated.update(out)
+    arr = np.array(out, dtype=np.uint32)
+    return arr[0] if n == 1 else arr
+
+
+def glDeleteTextures(ctx, *args):
+    textures = args[-1]   # (n, textures) or PyOpenGL's (textures)
+    st = state(ctx)
+    for name in _names(textures):
+        if name == 0:
+            continue
+        st.objects.pop(name, None)
+        st.generated.discard(name)
+        for t, b in st.bound.items():
+            if b == name:
+                st.bound[t] = 0
+
+
+def glIsTexture(ctx, texture):
+    return int(int(texture) in state(ctx).objects)
+
+
+def glBindTexture(ctx, target, texture):
+    target = _enum(target, TARGETS)
+    name = int(texture)
+    st = state(ctx)
+    if name != 0:
+        obj = st.objects.get(name)
+        if obj is None:
+            st.objects[name] = Texture(target)   # a name never generated: created here
+            st.max_name = max(st.max_name, name)
+        elif obj.target != target:
+            raise Fail(GL_INVALID_OPERATION)
+    st.bound[target] = name
+
+
+def glPrioritizeTextures(ctx, *args):
+    textures, priorities = args[-2], args[-1]
+    st = state(ctx)
+    for name, p in zip(_names(textures), np.asarray(priorities, np.float64).reshape(-1),
+                       strict=False):
+        if name in st.objects:
+            st.objects[name].params[C.GL_TEXTURE_PRIORITY] = min(max(float(p), 0.0), 1.0)
+
+
+def glAreTexturesResident(ctx, *args):
+    textures = args[0] if len(args) == 1 else args[1]
+    names = _names(textures)
+    st = state(ctx)
+    if any(n == 0 or n not in st.objects for n in names):
+        raise Fail(GL_INVALID_VALUE)
+    return 1
+
+
+# ---------------------------------------------------------------------------
+# Images (GL 2.1 §3.8.1): unpack, convert, store.
+
+
+def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.ndarray:
+    """The client's pixels as (height, width, components) float64 in [0, 1] (integers
+    normalized, Table 2.9; floats as given), under GL_UNPACK_ALIGNMENT / ROW_LENGTH /
+    SKIP_PIXELS / SKIP_ROWS."""
+    ncomp = len(_FORMATS[fmt].replace("BGR", "RGB")) if fmt in _FORMATS else 1
+    if type_ in _PACKED:
+        raise NotImplementedError("packed pixel types in glTexImage are not converted yet")
+    dtype = np.dtype(_TYPES[type_])
+    ps = ctx.misc
+    align = int(ps.get(("pixelstore", C.GL_UNPACK_ALIGNMENT), 4))
+    row_len = int(ps.get(("pixelstore", C.GL_UNPACK_ROW_LENGTH), 0)) or width
+    skip_px = int(ps.get(("pixelstore", C.GL_UNPACK_SKIP_PIXELS), 0))
+    skip_rows = int(ps.get(("pixelstore", C.GL_UNPACK_SKIP_ROWS), 0))
+    group = ncomp * dtype.itemsize
+    stride = -(-row_len * group // align) * align if dtype.itemsize < align else row_len * group
+    raw = np.frombuffer(cv.raw_array(pixels, dtype).tobytes(), np.uint8) \
+        if not isinstance(pixels, (bytes, bytearray)) else np.frombuffer(pixels, np.uint8)
+    need = (skip_rows + height - 1) * stride + (skip_px + width) * group if height else 0
+    if raw.size < need:
+        # GL would read past the client's array (a tightly packed RGB image under the
+        # default 4-byte alignment): the missing bytes read as 0 here
+        raw = np.concatenate([raw, np.zeros(need - raw.size, np.uint8)])
+    out = np.empty((height, width, ncomp), dtype)
+    for j in range(height):   # one row at a time (a texture upload, not a render path)
+        start = (skip_rows + j) * stride + skip_px * group
+        out[j] = raw[start:start + width * group].view(dtype).reshape(width, ncomp)
+    if dtype.kind == "f":
+        return out.astype(np.float64)
+    return cv.normalize_int_array(out.reshape(-1, ncomp)).reshape(height, width, ncomp)
+
+
+def _to_rgba(comp: np.ndarray, fmt: int, base: int) -> np.ndarray:
+    """Client components → RGBA (GL 2.1 §3.6.4: missing colour 0, missing alpha 1;
+    luminance to R = G = B), then the internal format's base channels (Table 3.15),
+    clamped and quantized to 8 bits as an RGBA8 texture holds them."""
+    h, w = comp.shape[:2]
+    rgba = np.zeros((h, w, 4))
+    rgba[..., 3] = 1.0
+    for i, ch in enumerate(_FORMATS[fmt].replace("BGR", "ZYX")):
+        idx = {"R": [0], "G": [1], "B": [2], "A": [3], "L": [0, 1, 2], "Z": [2], "Y": [1],
+               "X": [0]}[ch]
+        rgba[..., idx] = comp[..., i:i + 1]
+    keep = _BASE[base]
+    if keep == "A":
+        rgba[..., :3] = 0.0
+    elif keep in ("L", "LA", "I"):
+        rgba[..., 1] = rgba[..., 2] = rgba[..., 0]
+        if keep == "L":
+            rgba[..., 3] = 1.0
+        elif keep == "I":
+            rgba[..., 3] = rgba[..., 0]
+    elif keep == "RGB":
+        rgba[..., 3] = 1.0
+    return (np.rint(np.clip(rgba, 0.0, 1.0) * 255.0) / 255.0).astype(np.float32)
+
+
+def _check_image(target, level, internal, width, height, border, fmt, type_, targets):
+    target = _enum(target, targets)
+    try:
+        type_ = int(type_)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if type_ not in _TYPES and type_ not in _PACKED:
+        raise KeyError(type_)   # PyOpenGL's image converter refuses it before GL sees it
+    fmt = _enum(fmt, _FORMATS)
+    if type_ in _PACKED and _PACKED[type_] != len(_FORMATS[fmt]):
+        raise Fail(GL_INVALID_OPERATION)
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    if internal is not None and int(internal) not in INTERNAL_FORMATS:
+        raise Fail(GL_INVALID_VALUE)
+    if level < 0 or border not in (0, 1):
+        raise Fail(GL_INVALID_VALUE)
+    limit = MAX_TEXTURE_SIZE + 2 * border
+    if not (0 <= width <= limit and 0 <= height <= limit):
+        raise Fail(GL_INVALID_VALUE)
+    return target, level, width, height, border, fmt, type_
+
+
+def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type,
+                 pixels=None):
+    target, level, width, height, border, fmt, type_ = _check_image(
+        target, level, internalformat, width, height, border, format, type,
+        (*_IMAGE_TARGETS_2D, C.GL_PROXY_TEXTURE_2D))
+    if target == C.GL_PROXY_TEXTURE_2D:
+        return
+    internal = int(internalformat)
+    base = INTERNAL_FORMATS[internal][0]
+    if pixels is None:
+        texels = np.zeros((height, width, 4), np.float32)
+    else:
+        texels = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_), fmt, base)
+    if border:   # Mesa strips a border: the image is the inner (w − 2) × (h − 2) texels
+        texels = texels[1:-1, 1:-1].copy()
+        width, height, border = max(width - 2, 0), max(height - 2, 0), 0
+    tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
+    tex.images[(target, level)] = Image(internal, width, height, border, texels)
+
+
+def glTexImage1D(ctx, target, level, internalformat, width, border, format, type,
+                 pixels=None):
+    target, level, width, _h, border, fmt, type_ = _check_image(
+        target, level, internalformat, width, 1, border, format, type,
+        (C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_1D))
+    if target == C.GL_PROXY_TEXTURE_1D:
+        return
+    internal = int(internalformat)
+    base = INTERNAL_FORMATS[internal][0]
+    texels = (np.zeros((1, width, 4), np.float32) if pixels is None else
+              _to_rgba(_unpack(ctx, pixels, width, 1, fmt, type_), fmt, base))
+    state(ctx).current(C.GL_TEXTURE_1D).images[(target, level)] = Image(
+        internal, width, 1, border, texels)
+
+
+def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type,
+                    pixels):
+    target, level, width, height, _b, fmt, type_ = _check_image(
+        target, level, None, width, height, 0, format, type, _IMAGE_TARGETS_2D)
+    tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
+    img = tex.images.get((target, level))
+    if img is None:
+        raise Fail(GL_INVALID_OPERATION)
+    x, y = int(xoffset), int(yoffset)
+    if x < -img.border or y < -img.border or x + width > img.width - img.border \
+            or y + height > img.height - img.border:
+        raise Fail(GL_INVALID_VALUE)
+    part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_), fmt, img.base)
+    img.texels[y + img.border:y + img.border + height,
+               x + img.border:x + img.border + width] = part
+
+
+# ---------------------------------------------------------------------------
+# Parameters (GL 2.1 §3.8.4) and the environment (§3.8.13).
+
+_PARAM_VALUES = {C.GL_TEXTURE_WRAP_S: _WRAPS, C.GL_TEXTURE_WRAP_T: _WRAPS,
+                 C.GL_TEXTURE_WRAP_R: _WRAPS, C.GL_TEXTURE_MIN_FILTER: _MIN,
+                 C.GL_TEXTURE_MAG_FILTER: _MAG}
+_PARAM_FLOATS = (C.GL_TEXTURE_PRIORITY, C.GL_TEXTURE_MIN_LOD, C.GL_TEXTURE_MAX_LOD)
+_PARAM_LEVELS = (C.GL_TEXTURE_BASE_LEVEL, C.GL_TEXTURE_MAX_LEVEL)
+
+
+def _tex_parameter(ctx, target, pname, values: np.ndarray, integer: bool) -> None:
+    target = _enum(target, TARGETS)
+    try:
+        pname = int(pname)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    tex = state(ctx).current(target)
+    v = values[0]
+    if pname in _PARAM_VALUES:
+        tex.params[pname] = _enum(v, _PARAM_VALUES[pname])
+    elif pname == C.GL_TEXTURE_BORDER_COLOR:
+        c = cv.signed_to_float(values[:4], 32) if integer else values[:4]
+        tex.params[pname] = tuple(min(max(float(x), 0.0), 1.0) for x in c)
+    elif pname == C.GL_TEXTURE_PRIORITY:
+        tex.params[pname] = min(max(float(v), 0.0), 1.0)
+    elif pname in _PARAM_FLOATS:
+        tex.params[pname] = float(np.float32(v))
+    elif pname in _PARAM_LEVELS:
+        if float(v) < 0:
+            raise Fail(GL_INVALID_VALUE)
+        tex.params[pname] = int(v)
+    elif pname == C.GL_GENERATE_MIPMAP:
+        tex.params[pname] = int(bool(v))
+    else:
+        raise Fail(GL_INVALID_ENUM)
+
+
+def _values(params, vector: bool) -> np.ndarray:
+    if not vector:
+        return np.array([float(params), 0.0, 0.0, 0.0])
+    a = cv.as_array(params, np.float64).reshape(-1)
+    return a if a.size >= 4 else np.concatenate([a, np.zeros(4 - a.size)])
+
+
+def glTexParameterf(ctx, target, pname, param):
+    _tex_parameter(ctx, target, pname, _values(param, False), False)
+
+
+def glTexParameteri(ctx, target, pname, param):
+    _tex_parameter(ctx, target, pname, _values(param, False), False)
+
+
+def glTexParameterfv(ctx, target, pname, params):
+    _tex_parameter(ctx, target, pname, _values(params, True), False)
+
+
+def glTexParameteriv(ctx, target, pname, params):
+    _tex_parameter(ctx, target, pname, _values(params, True), True)
+
+
+def _tex_env(ctx, target, pname, values: np.ndarray, integer: bool) -> None:
+    try:
+        target, pname = int(target), int(pname)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    st = state(ctx)
+    if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
+        st.lod_bias = float(np.float32(values[0]))
+        return
+    if target != C.GL_TEXTURE_ENV:
+        raise Fail(GL_INVALID_ENUM)
+    if pname == C.GL_TEXTURE_ENV_MODE:
+        st.env_mode = _enum(values[0], _ENV_MODES)
+    elif pname == C.GL_TEXTURE_ENV_COLOR:
+        c = cv.signed_to_float(values[:4], 32) if integer else values[:4]
+        st.env_color = tuple(min(max(float(x), 0.0), 1.0) for x in c)
+    else:
+        raise Fail(GL_INVALID_ENUM)
+
+
+def glTexEnvf(ctx, target, pname, param):
+    _tex_env(ctx, target, pname, _values(param, False), False)
+
+
+def glTexEnvi(ctx, target, pname, param):
+    _tex_env(ctx, target, pname, _values(param, False), False)
+
+
+def glTexEnvfv(ctx, target, pname, params):
+    _tex_env(ctx, target, pname, _values(params, True), False)
+
+
+def glTexEnviv(ctx, target, pname, params):
+    _tex_env(ctx, target, pname, _values(params, True), True)
+
+
+# ---------------------------------------------------------------------------
+# Queries.
+
+
+def _result(values, as_float: bool):
+    a = np.asarray(values, dtype=np.float32 if as_float else np.int32)
+    return a[0] if a.size == 1 else a
+
+
+def _parameter_value(ctx, target, pname):
+    target = _enum(target, TARGETS)
+    tex = state(ctx).current(target)
+    try:
+        v = tex.params[int(pname)]
+    except (KeyError, TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    return v
+
+
+def glGetTexParameterfv(ctx, target, pname, params=None):
+    v = _parameter_value(ctx, target, pname)
+    return _result(v if isinstance(v, tuple) else [v], True)
+
+
+def glGetTexParameteriv(ctx, target, pname, params=None):
+    v = _parameter_value(ctx, target, pname)
+    if isinstance(v, tuple):   # a colour: FLOAT_TO_INT (Table 2.9 inverted)
+        return _result(cv.float_to_int(np.asarray(v, np.float64)), False)
+    if int(pname) == C.GL_TEXTURE_PRIORITY:   # FLOAT_TO_INT, like a colour
+        return _result(cv.float_to_int(np.asarray([v], np.float64)), False)
+    if int(pname) in _PARAM_FLOATS:
+        return _result([cv.iround(np.asarray([v]))[0]], False)
+    return _result([v], False)
+
+
+def _env_value(ctx, target, pname):
+    st = state(ctx)
+    target, pname = int(target), int(pname)
+    if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
+        return [st.lod_bias]
+    if target != C.GL_TEXTURE_ENV:
+        raise Fail(GL_INVALID_ENUM)
+    if pname == C.GL_TEXTURE_ENV_MODE:
+        return [st.env_mode]
+    if pname == C.GL_TEXTURE_ENV_COLOR:
+        return st.env_color
+    raise Fail(GL_INVALID_ENUM)
+
+
+def glGetTexEnvfv(ctx, target, pname, params=None):
+    return _result(_env_value(ctx, target, pname), True)
+
+
+def glGetTexEnviv(ctx, target, pname, params=None):
+    v = _env_value(ctx, target, pname)
+    if isinstance(v, tuple):
+        return _result(cv.float_to_int(np.asarray(v, np.float64)), False)
+    return _result([round(x) if isinstance(x, float) else x for x in v], False)
+
+
+_SIZES = {C.GL_TEXTURE_RED_SIZE: "RGB", C.GL_TEXTURE_GREEN_SIZE: "RGB",
+          C.GL_TEXTURE_BLUE_SIZE: "RGB", C.GL_TEXTURE_ALPHA_SIZE: "A",
+          C.GL_TEXTURE_LUMINANCE_SIZE: "L", C.GL_TEXTURE_INTENSITY_SIZE: "I"}
+
+
+def _level_value(ctx, target, level, pname):
+    target = _enum(target, (C.GL_TEXTURE_1D, *_IMAGE_TARGETS_2D))
+    level, pname = int(level), int(pname)
+    if level < 0:
+        raise Fail(GL_INVALID_VALUE)
+    tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
+    img = tex.images.get((target, level))
+    if pname in (C.GL_TEXTURE_WIDTH, C.GL_TEXTURE_HEIGHT, C.GL_TEXTURE_BORDER):
+        if img is None:
+            return 0
+        return {C.GL_TEXTURE_WIDTH: img.width, C.GL_TEXTURE_HEIGHT: img.height,
+                C.GL_TEXTURE_BORDER: img.border}[pname]
+    if pname == C.GL_TEXTURE_INTERNAL_FORMAT:
+        return C.GL_RGBA if img is None else img.internal
+    if pname in _SIZES:
+        if img is None:
+            return 0
+        base = _BASE[img.base]
+        want = _SIZES[pname]
+        has = (base in ("RGB", "RGBA")) if want == "RGB" else (want in base
+                                                               if want != "A" else "A" in base)
+        return 8 if has else 0
+    raise Fail(GL_INVALID_ENUM)
+
+
+def glGetTexLevelParameteriv(ctx, target, level, pname, params=None):
+    return np.int32(_level_value(ctx, target, level, pname))
+
+
+def glGetTexLevelParameterfv(ctx, target, level, pname, params=None):
+    return np.float32(_level_value(ctx, target, level, pname))
+
+
+def state_value(ctx, pname: int):
+    """glGet* of the texture bindings: (values, kind) as GL.py's _state_value returns."""
+    if pname in _BINDINGS:
+        return [state(ctx).bound[_BINDINGS[pname]]], "int"
+    return None
+
+
+COMMANDS = (glGenTextures, glDeleteTextures, glIsTexture, glBindTexture, glPrioritizeTextures,
+            glAreTexturesResident, glTexImage1D, glTexImage2D, glTexSubImage2D,
+            glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv, glTexEnvf,
+            glTexEnvi, glTexEnvfv, glTexEnviv, glGetTexParameterfv, glGetTexParameteriv,
+            glGetTexEnvfv, glGetTexEnviv, glGetTexLevelParameteriv, glGetTexLevelParameterfv)
+# not compiled into display lists (GL 2.1 §5.4): object and query commands
+_NOT_COMPILED = {"glGenTextures", "glDeleteTextures", "glIsTexture", "glAreTexturesResident",
+                 "glGetTexParameterfv", "glGetTexParameteriv", "glGetTexEnvfv",
+                 "glGetTexEnviv", "glGetTexLevelParameteriv", "glGetTexLevelParameterfv"}
+
+
+def install(ns: dict) -> None:
+    """Wrap the entry points with GL.py's ``_command`` and add them to ``ns``."""
+    command = ns["_command"]
+    for impl in COMMANDS:
+        ns[impl.__name__] = command(compiled=impl.__name__ not in _NOT_COMPILED)(impl)
