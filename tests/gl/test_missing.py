@@ -160,7 +160,7 @@ def test_no_effect_warns_once_naming_it():
         GL_LIGHTING,
         GL_LINE,
         GL_LINES,
-        GL_TEXTURE_2D,
+        GL_TEXTURE_1D,
         glBegin,
         glDisable,
         glEnable,
@@ -169,9 +169,9 @@ def test_no_effect_warns_once_naming_it():
     )
 
     msgs = _caught(lambda: [glEnable(GL_COLOR_SUM), glEnable(GL_COLOR_SUM), glDisable(GL_COLOR_SUM),
-                            glEnable(GL_LIGHTING), glEnable(GL_TEXTURE_2D)])
+                            glEnable(GL_LIGHTING), glEnable(GL_TEXTURE_1D)])
     assert len(msgs) == 2
-    assert "glEnable(GL_COLOR_SUM)" in msgs[0] and "glEnable(GL_TEXTURE_2D)" in msgs[1]
+    assert "glEnable(GL_COLOR_SUM)" in msgs[0] and "glEnable(GL_TEXTURE_1D)" in msgs[1]
     msgs = _caught(lambda: [glBegin(GL_LINES), glEnd(), glBegin(GL_LINES), glEnd(),
                             glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)])
     assert len(msgs) == 2 and "GL_LINES" in msgs[0] and "glPolygonMode(GL_LINE)" in msgs[1]

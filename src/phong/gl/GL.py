@@ -964,6 +964,7 @@ def glBegin(ctx, mode):
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
     _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
+    ctx._t = [] if ctx.caps[GL_TEXTURE_2D] else None   # texture coordinates per vertex
     ctx._mat_events, ctx._mat_at_begin = [], None
 
 
@@ -984,8 +985,10 @@ def glEnd(ctx):
     nrm = np.array(ctx._n, dtype=np.float64)
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
+    tc = np.array(ctx._t, dtype=np.float64) if ctx._t else None
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
-    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits)
+    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits,
+               texcoords=tc)
 
 
 def _end_compile_hook(ctx):
@@ -1003,6 +1006,8 @@ def _vertex(ctx, x, y, z, w):
         ctx._v.append((x, y, z, w))
         ctx._n.append(ctx.current_normal)
         ctx._c.append(ctx.current_color)
+        if ctx._t is not None:
+            ctx._t.append(_arrays.state(ctx).texcoord)
 
 
 def _make_vertex(name: str, n: int, conv, vector: bool):
@@ -1142,6 +1147,8 @@ def _emit(ctx, v):
         ctx._v.append(v)
         ctx._n.append(ctx.current_normal)
         ctx._c.append(ctx.current_color)
+        if ctx._t is not None:
+            ctx._t.append(_arrays.state(ctx).texcoord)
 
 
 def _fast_color(ctx, c):
@@ -1353,7 +1360,11 @@ def _draw_index(ctx, mode, index, indexed=False):
     _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
-        ctx.submit(mode, *g, immediate=False, indexed=indexed)
+        tc = _fetch(ctx, GL_TEXTURE_COORD_ARRAY, index) if ctx.caps[GL_TEXTURE_2D] else None
+        if tc is not None and tc.shape[1] < 4:   # missing t, r as 0 and q as 1
+            tc = np.concatenate([tc, np.tile([0.0, 0.0, 1.0][tc.shape[1] - 1:],
+                                             (tc.shape[0], 1))], axis=1)
+        ctx.submit(mode, *g, immediate=False, indexed=indexed, texcoords=tc)
 
 
 def _record_draw(index_fn, indexed: bool):

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.gl import _constants as C
-from phong.gl import _fragment, _missing, _state
+from phong.gl import _fragment, _missing, _state, _texture
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
 from phong.pipeline.light import LightModel, Material, shade
@@ -141,6 +141,7 @@ class _Batch:
     quad_run: np.ndarray | None = None   # GL_QUADS: (Q,) the Mesa draw each quad belongs to
     quad_flag: np.ndarray | None = None  # (Q,) the quad sends its draw down llvmpipe's pipeline
     fog: np.ndarray | None = None    # (V,) fog coordinates, when fog is on
+    texcoord: np.ndarray | None = None   # (V, 4) texture coordinates, when texturing
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -277,6 +278,7 @@ class Context:
         self._v: list = []
         self._n: list = []
         self._c: list = []
+        self._t: list | None = None            # texture coordinates (GL_TEXTURE_2D on)
         self._mat_events: list = []
         self._mat_at_begin = None
         # display lists
@@ -500,7 +502,7 @@ class Context:
 
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
-               indexed: bool = False, splits=()) -> None:
+               indexed: bool = False, splits=(), texcoords=None) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex.
 
         Everything lighting depends on is captured now (eye-space P and n, the
@@ -513,7 +515,8 @@ class Context:
             return  # points and lines are accepted but not drawn
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
-                       fog=_fragment.fog_coordinates(self, eye))
+                       fog=_fragment.fog_coordinates(self, eye),
+                       texcoord=_texture.texcoords(self, texcoords, n))
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
@@ -651,10 +654,15 @@ class Context:
                 fog = np.concatenate([b.fog if b.fog is not None else np.zeros(b.clip.shape[0],
                                                                               np.float32)
                                       for b in batches])
+            texcoord = None
+            if state.texture is not None:
+                texcoord = np.concatenate([b.texcoord if b.texcoord is not None else
+                                           np.zeros((b.clip.shape[0], 4), np.float32)
+                                           for b in batches])
             fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
                                   vertex_color_table(*colours[:4]), state,
                                   two_sided=colours[2] is not None, flat_vertex=colours[4],
-                                  fog=fog, stencil=self.stencil)
+                                  fog=fog, stencil=self.stencil, texcoord=texcoord)
             return
         frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
         if frags.pixel.size == 0:

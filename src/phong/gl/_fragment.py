@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong.gl import _arrays
+from phong.gl import _arrays, _texture
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail
@@ -271,7 +271,8 @@ def install(ns: dict) -> None:
 
 def key(ctx) -> tuple:
     """The per-fragment operation state of the next draw (None for what is off), cheap
-    to build and compare: the Context queues draws with equal keys together."""
+    to build and compare: the Context queues draws with equal keys together. The
+    texture is the pipeline's Texture2D (cached per texture object and version)."""
     caps = ctx.caps
     return (ctx.scissor_box if caps[C.GL_SCISSOR_TEST] else None,
             ctx.alpha_func if caps[C.GL_ALPHA_TEST] else None,
@@ -281,7 +282,8 @@ def key(ctx) -> tuple:
             if caps[C.GL_BLEND] else None,
             ctx.logic_op if caps[C.GL_COLOR_LOGIC_OP] else None,
             (ctx.fog_mode, ctx.fog_start, ctx.fog_end, ctx.fog_density, ctx.fog_color,
-             ctx.fog_coord_src) if caps[C.GL_FOG] else None)
+             ctx.fog_coord_src) if caps[C.GL_FOG] else None,
+            _texture.draw_texture(ctx))
 
 
 def _stencil_ref(ref: int) -> int:
@@ -297,8 +299,8 @@ def _face(func, ops, wmask) -> StencilFace:
 
 def fragment_state(k: tuple) -> dict:
     """:func:`key`'s value as FragmentState keyword arguments."""
-    scissor, alpha, stencil, blend, logic, fog = k
-    out = {"scissor": scissor,
+    scissor, alpha, stencil, blend, logic, fog, texture = k
+    out = {"scissor": scissor, "texture": texture,
            "alpha_test": None if alpha is None else (_FUNCS[alpha[0]], alpha[1]),
            "logic_op": None if logic is None else _LOGIC_OPS[logic]}
     if stencil is not None:

@@ -8,7 +8,7 @@
   (``OpenGL.error.NullFunctionError`` under ``phong run``) naming it, in PyOpenGL's
   words. :func:`unimplemented` lists them.
 - A call phong accepts but that changes nothing in its images yet — enabling a
-  capability such as GL_TEXTURE_2D, drawing points or lines, a polygon
+  capability such as GL_TEXTURE_1D, drawing points or lines, a polygon
   mode other than GL_FILL, GLUT text — warns once per program
   (:class:`NoEffectWarning`, naming it). ``phong run`` starts each program with a
   clean slate (:func:`reset_warnings`).
@@ -133,7 +133,7 @@ NO_EFFECT_CAPS = {
     C.GL_POLYGON_OFFSET_FILL: "no polygon offset", C.GL_POLYGON_OFFSET_LINE: "no polygon offset",
     C.GL_POLYGON_OFFSET_POINT: "no polygon offset", C.GL_POLYGON_SMOOTH: "no polygon smoothing",
     C.GL_POLYGON_STIPPLE: "no polygon stipple", C.GL_TEXTURE_1D: "no texturing",
-    C.GL_TEXTURE_2D: "no texturing", C.GL_TEXTURE_3D: "no texturing",
+C.GL_TEXTURE_3D: "no texturing",
     C.GL_TEXTURE_CUBE_MAP: "no texturing", C.GL_TEXTURE_GEN_S: "no texturing",
     C.GL_TEXTURE_GEN_T: "no texturing", C.GL_TEXTURE_GEN_R: "no texturing",
     C.GL_TEXTURE_GEN_Q: "no texturing",

@@ -1,11 +1,11 @@
 """Texture objects and their state (GL 2.1 §3.8): names, bindings, images, parameters,
 the texture environment, and their queries, with Mesa 22.3.6's errors.
 
-State only: phong does not texture fragments yet (glEnable(GL_TEXTURE_2D) warns that it
-has no effect). A program that builds textures runs, draws its geometry untextured, and
-gets GL's answers to its queries. Images are kept as float32 RGBA arrays, rows bottom
-first, converted from the client's data under the glPixelStore unpack rules, for the
-fragment stage's texturing to come.
+Images are kept as float32 RGBA arrays (8-bit values), rows bottom first, converted from
+the client's data under the glPixelStore unpack rules. At a draw with GL_TEXTURE_2D
+enabled and a complete texture bound, :func:`draw_texture` gives the fragment stage its
+``Texture2D`` (one texture unit, level 0, the NEAREST or LINEAR filter of llvmpipe:
+docs/GL-SEMANTICS.md §14).
 
 Measured on Mesa (tests/conformance/test_texture_state.py): glGenTextures(1) returns a
 numpy.uint32, n > 1 an array; binding a name never generated creates the object (the
@@ -92,6 +92,7 @@ class Texture:
                        C.GL_TEXTURE_MAX_LEVEL: 1000, C.GL_GENERATE_MIPMAP: 0}
         # (face target, level) -> Image
         self.images: dict[tuple[int, int], Image] = {}
+        self.version = 0   # bumped by every change (the draw's cached Texture2D)
 
 
 class Image:
@@ -310,6 +311,7 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels)
+    tex.version += 1
 
 
 def glTexImage1D(ctx, target, level, internalformat, width, border, format, type,
@@ -342,6 +344,7 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_), fmt, img.base)
     img.texels[y + img.border:y + img.border + height,
                x + img.border:x + img.border + width] = part
+    tex.version += 1
 
 
 # ---------------------------------------------------------------------------
@@ -361,6 +364,7 @@ def _tex_parameter(ctx, target, pname, values: np.ndarray, integer: bool) -> Non
     except (TypeError, ValueError):
         raise Fail(GL_INVALID_ENUM) from None
     tex = state(ctx).current(target)
+    tex.version += 1
     v = values[0]
     if pname in _PARAM_VALUES:
         tex.params[pname] = _enum(v, _PARAM_VALUES[pname])
@@ -561,3 +565,88 @@ def install(ns: dict) -> None:
     command = ns["_command"]
     for impl in COMMANDS:
         ns[impl.__name__] = command(compiled=impl.__name__ not in _NOT_COMPILED)(impl)
+
+
+# ---------------------------------------------------------------------------
+# At a draw: the texture the fragment stage applies (GL 2.1 §3.8.10, §3.8.13).
+
+_BASE_NAMES = {C.GL_ALPHA: "alpha", C.GL_LUMINANCE: "luminance",
+               C.GL_LUMINANCE_ALPHA: "luminance_alpha", C.GL_INTENSITY: "intensity",
+               C.GL_RGB: "rgb", C.GL_RGBA: "rgba"}
+_WRAP_NAMES = {C.GL_REPEAT: "repeat", C.GL_CLAMP: "clamp", C.GL_CLAMP_TO_EDGE: "clamp_to_edge",
+               C.GL_CLAMP_TO_BORDER: "clamp_to_border", C.GL_MIRRORED_REPEAT: "mirrored_repeat"}
+_ENV_NAMES = {C.GL_MODULATE: "modulate", C.GL_DECAL: "decal", C.GL_BLEND: "blend",
+              C.GL_REPLACE: "replace", C.GL_ADD: "add"}
+_MIPMAP = (C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
+           C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
+
+
+def _complete(tex: Texture) -> bool:
+    """Level 0 exists, and with a mipmap filter every level down to 1×1 (§3.8.10)."""
+    img = tex.images.get((C.GL_TEXTURE_2D, 0))
+    if img is None or img.width == 0 or img.height == 0:
+        return False
+    if tex.params[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
+        return True
+    w, h, level = img.width, img.height, 0
+    while w > 1 or h > 1:
+        w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
+        lv = tex.images.get((C.GL_TEXTURE_2D, level))
+        if lv is None or (lv.width, lv.height) != (w, h) or lv.internal != img.internal:
+            return False
+    return True
+
+
+def draw_texture(ctx):
+    """The pipeline's Texture2D for the next draw, or None: GL_TEXTURE_2D enabled with a
+    complete texture bound (an incomplete one leaves texturing off, as measured on Mesa:
+    the fragments keep their colour). One filter: the magnification filter when the
+    minification filter differs (phong has no level of detail yet: a warning says so)."""
+    if not ctx.caps[C.GL_TEXTURE_2D]:
+        return None
+    st = state(ctx)
+    tex = st.current(C.GL_TEXTURE_2D)
+    if not _complete(tex):
+        return None
+    p = tex.params
+    env = (st.env_mode, st.env_color)
+    cached = getattr(tex, "_draw", None)
+    if cached is not None and cached[0] == tex.version and cached[1] == env:
+        return cached[2]
+    from phong.gl import _missing
+    from phong.pipeline.fragment import Texture2D
+
+    mag = p[C.GL_TEXTURE_MAG_FILTER]
+    minf = p[C.GL_TEXTURE_MIN_FILTER]
+    if minf != mag:
+        _missing.warn_once(f"GL_TEXTURE_MIN_FILTER {minf:#x} with GL_TEXTURE_MAG_FILTER "
+                           f"{mag:#x}", "phong filters with the magnification filter "
+                           "everywhere (no level of detail or mipmaps yet)")
+    if st.env_mode == C.GL_COMBINE:
+        _missing.warn_once("GL_COMBINE", "the texture environment acts as GL_MODULATE")
+    img = tex.images[(C.GL_TEXTURE_2D, 0)]
+    texels = np.rint(img.texels * 255.0).astype(np.uint8)
+    out = Texture2D(texels=texels, base=_BASE_NAMES[img.base],
+                    wrap_s=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
+                    wrap_t=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
+                    filter="nearest" if mag == C.GL_NEAREST else "linear",
+                    env=_ENV_NAMES.get(st.env_mode, "modulate"), env_color=st.env_color,
+                    border=p[C.GL_TEXTURE_BORDER_COLOR])
+    tex._draw = (tex.version, env, out)
+    return out
+
+
+def texcoords(ctx, given, n: int):
+    """The (n, 4) texture coordinates of a draw's vertices after the texture matrix
+    (§2.11.4), when GL_TEXTURE_2D is on; ``given``: per vertex, or None for the current
+    one."""
+    if not ctx.caps[C.GL_TEXTURE_2D]:
+        return None
+    from phong.gl import _arrays
+
+    tc = (np.broadcast_to(_arrays.state(ctx).texcoord.astype(np.float64), (n, 4))
+          if given is None else np.asarray(given, np.float64).reshape(n, 4))
+    m = ctx.stacks[C.GL_TEXTURE][-1]
+    if not np.array_equal(m, np.eye(4)):
+        tc = tc @ m.T
+    return np.ascontiguousarray(tc, dtype=np.float32)

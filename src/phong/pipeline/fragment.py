@@ -44,7 +44,7 @@ from phong.runtime.jit import smax, smin
 from phong.runtime.layout import Layout
 from phong.runtime.threads import interleave, n_threads, ro, run_parts
 
-__all__ = ["FragmentState", "Blend", "Stencil", "StencilFace", "Fog", "choose_path",
+__all__ = ["FragmentState", "Blend", "Stencil", "StencilFace", "Fog", "Texture2D", "choose_path",
            "draw_ordered", "ORDERED", "VISIBILITY", "BLEND_FACTORS", "BLEND_EQUATIONS",
            "STENCIL_OPS", "LOGIC_OPS", "FOG_MODES", "COMPARE_FUNCS"]
 
@@ -160,6 +160,37 @@ class Fog:
         object.__setattr__(self, "color", _unit4("color", self.color))
 
 
+@dataclass(frozen=True, eq=False)
+class Texture2D:
+    """The bound 2D texture and environment of a draw (GL 2.1 §3.8): ``texels`` (h, w, 4)
+    uint8, row 0 = bottom, luminance / intensity already spread over r, g, b (and a for
+    intensity) as the base format (TEX_BASES name) reads them; wrap modes (TEX_WRAPS),
+    one filter (TEX_FILTERS), the environment mode (TEX_ENVS) and colour, the border
+    colour."""
+
+    texels: np.ndarray
+    base: str = "rgba"
+    wrap_s: str = "repeat"
+    wrap_t: str = "repeat"
+    filter: str = "linear"
+    env: str = "modulate"
+    env_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    border: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        t = np.asarray(self.texels)
+        if t.ndim != 3 or t.shape[2] != 4 or t.dtype != np.uint8 or 0 in t.shape:
+            raise ValueError(f"texels must be a non-empty (h, w, 4) uint8 array; got "
+                             f"{t.dtype} {t.shape}")
+        _choice("base", self.base, TEX_BASES)
+        _choice("wrap_s", self.wrap_s, TEX_WRAPS)
+        _choice("wrap_t", self.wrap_t, TEX_WRAPS)
+        _choice("filter", self.filter, TEX_FILTERS)
+        _choice("env", self.env, TEX_ENVS)
+        object.__setattr__(self, "env_color", _unit4("env_color", self.env_color))
+        object.__setattr__(self, "border", _unit4("border", self.border))
+
+
 @dataclass(frozen=True)
 class FragmentState:
     """What the fragment stage does to one draw's fragments (GL's state at the draw).
@@ -170,8 +201,8 @@ class FragmentState:
     are off when None: ``scissor`` (x, y, width, height) window rectangle (§4.1.2);
     ``alpha_test`` (func name, reference in [0, 1]) (§4.1.4); ``stencil`` (§4.1.5, needs
     a stencil buffer); ``blend`` (§4.1.8); ``logic_op`` (a LOGIC_OPS name, §4.1.10; it
-    replaces blending); ``fog`` (§3.10). Any of them makes :func:`choose_path` answer
-    ORDERED.
+    replaces blending); ``fog`` (§3.10); ``texture`` (§3.8, draw_ordered's ``texcoord``
+    per vertex). Any of them makes :func:`choose_path` answer ORDERED.
     """
 
     depth_test: bool = True
@@ -184,6 +215,7 @@ class FragmentState:
     blend: Blend | None = None
     logic_op: str | None = None
     fog: Fog | None = None
+    texture: Texture2D | None = None
 
     def __post_init__(self) -> None:
         if self.scissor is not None:
@@ -206,7 +238,8 @@ class FragmentState:
     def per_fragment_ops(self) -> bool:
         """An operation beyond depth test and masks is on."""
         return any(v is not None for v in (self.scissor, self.alpha_test, self.stencil,
-                                           self.blend, self.logic_op, self.fog))
+                                           self.blend, self.logic_op, self.fog,
+                                           self.texture))
 
 
 def choose_path(state: FragmentState) -> str:
@@ -234,6 +267,18 @@ O_LOGIC, O_FOG = OPS.logic_op, OPS.fog
 F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
                                              FOG_PARAMS.k_exp, FOG_PARAMS.k_exp2,
                                              FOG_PARAMS.color)
+# the texture (§3.8) as the kernel reads it: an int64 row and a float64 row (environment
+# colour, border colour)
+TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1)
+T_ON, T_W, T_H, T_WRAP_S, T_WRAP_T, T_FILTER, T_ENV, T_BASE = (
+    TEX.on, TEX.w, TEX.h, TEX.wrap_s, TEX.wrap_t, TEX.filter, TEX.env, TEX.base)
+#: wrap modes, filters, environment modes and base formats as the kernel numbers them
+TEX_WRAPS = {"repeat": 0, "clamp": 1, "clamp_to_border": 2, "mirrored_repeat": 3,
+             "clamp_to_edge": 4}
+TEX_FILTERS = {"nearest": 0, "linear": 1}
+TEX_ENVS = {"modulate": 0, "decal": 1, "blend": 2, "replace": 3, "add": 4}
+TEX_BASES = {"alpha": 0, "luminance": 1, "luminance_alpha": 2, "intensity": 3, "rgb": 4,
+             "rgba": 5}
 # a stencil face's 7 values: func, ref, mask, fail, depth fail, depth pass, write mask
 S_FUNC, S_REF, S_MASK, S_FAIL, S_ZFAIL, S_ZPASS, S_WMASK = range(7)
 
@@ -457,17 +502,11 @@ def _fog_factor(mode, c, fp):
 @njit(cache=True, inline="always")
 def _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, c):
     """Channel c of the fragment's colour, unclamped: the provoking vertex's (flat, GL
-    2.1 §2.14.7) or the perspective-correct interpolation of the vertex colours (§3.5.1),
-    plus the secondary colour interpolated apart when ``split`` (colour sum, §3.9)."""
+    2.1 §2.14.7) or the perspective-correct interpolation of the vertex colours (§3.5.1)
+    (c + 4: the secondary colour, interpolated apart)."""
     if flat:
-        v = attr[prov, c]
-        if split:
-            v = v + attr[prov, c + 4]
-        return v
-    v = lerp3(b0, b1, b2, attr[i0, c], attr[i1, c], attr[i2, c])
-    if split:
-        v = v + lerp3(b0, b1, b2, attr[i0, c + 4], attr[i1, c + 4], attr[i2, c + 4])
-    return v
+        return attr[prov, c]
+    return lerp3(b0, b1, b2, attr[i0, c], attr[i1, c], attr[i2, c])
 
 
 @njit(cache=True, inline="always")
@@ -478,15 +517,120 @@ def _to8(v):
 
 
 @njit(cache=True, inline="always")
-def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp):
-    """The fragment's colour after colour sum (§3.9) and fog (§3.10: the rgb channels
-    become c_f + f·(C − c_f), alpha unchanged), clamped once at the end: fog sees the
-    unclamped sum of primary and secondary colour, as in Mesa (docs/GL-SEMANTICS.md
-    §14)."""
+def _wrap(i, n, mode):
+    """Texel index i of a row of n under a wrap mode (TEX_WRAPS code); -1: the border."""
+    if mode == 0:   # REPEAT
+        return i % n
+    if mode == 3:   # MIRRORED_REPEAT
+        m = i % (2 * n)
+        return m if m < n else 2 * n - 1 - m
+    if mode == 2 and (i < 0 or i >= n):   # CLAMP_TO_BORDER
+        return -1
+    return smin(smax(i, 0), n - 1)   # CLAMP_TO_EDGE (and CLAMP's nearest texel)
+
+
+@njit(cache=True, inline="always")
+def _fetch(tex, tops, tenv, i, j, c):
+    """Texel (i, j) channel c as an 8-bit value; the border colour outside (index -1)."""
+    if i < 0 or j < 0:
+        return np.int64(np.rint(np.float32(tenv[4 + c]) * np.float32(255.0)))
+    return np.int64(tex[j, i, c])
+
+
+@njit(cache=True, inline="always")
+def _lerp8(w, a, b):
+    """llvmpipe's 8-bit texel lerp with an 8-bit weight: a + ((w·(b − a) + 128) >> 8)."""
+    return a + ((w * (b - a) + 128) >> 8)
+
+
+@njit(cache=True, inline="always")
+def _sample(tex, tops, tenv, s, t, c):
+    """Channel c of the texture at (s, t) as an 8-bit value, as llvmpipe filters an RGBA8
+    texture (docs/GL-SEMANTICS.md §14): NEAREST the texel floor(s·w); LINEAR in 8.8
+    fixed point, u = rint(s·w·256) − 128, weights its low 8 bits, lerped in s then t."""
+    tw, th = tops[T_W], tops[T_H]
+    ws, wt = tops[T_WRAP_S], tops[T_WRAP_T]
+    if tops[T_FILTER] == 0:
+        i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
+        j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
+        return _fetch(tex, tops, tenv, i, j, c)
+    if ws == 1:   # CLAMP: the coordinate clamped to [0, 1], the border beyond the edge
+        s = smin(smax(s, np.float32(0.0)), np.float32(1.0))
+    if wt == 1:
+        t = smin(smax(t, np.float32(0.0)), np.float32(1.0))
+    u = np.int64(np.rint(s * np.float32(tw * 256))) - 128
+    v = np.int64(np.rint(t * np.float32(th * 256))) - 128
+    i0, j0, fu, fv = u >> 8, v >> 8, u & 255, v & 255
+    wsb = 2 if ws == 1 else ws   # CLAMP's linear filter reaches the border colour
+    wtb = 2 if wt == 1 else wt
+    ia, ib = _wrap(i0, tw, wsb), _wrap(i0 + 1, tw, wsb)
+    ja, jb = _wrap(j0, th, wtb), _wrap(j0 + 1, th, wtb)
+    top = _lerp8(fu, _fetch(tex, tops, tenv, ia, ja, c), _fetch(tex, tops, tenv, ib, ja, c))
+    bot = _lerp8(fu, _fetch(tex, tops, tenv, ia, jb, c), _fetch(tex, tops, tenv, ib, jb, c))
+    return _lerp8(fv, top, bot)
+
+
+@njit(cache=True, inline="always")
+def _texenv(mode, base, cf, ct, cc, alpha):
+    """One channel of the texture environment (GL 2.1 Table 3.22): fragment value cf,
+    texture value ct (luminance or intensity already spread over r, g, b), constant cc;
+    ``alpha``: the alpha channel. Returns the clamped result."""
+    one = np.float32(1.0)
+    has_c = base != 0            # every base but ALPHA has colour
+    has_a = base in (0, 2, 3, 5)  # ALPHA, LUMINANCE_ALPHA, INTENSITY, RGBA
+    if alpha and not has_a or not alpha and not has_c:
+        return cf
+    if mode == 0:   # MODULATE
+        v = cf * ct
+    elif mode == 1:   # DECAL (RGB, RGBA; the other bases leave the fragment)
+        if alpha or base not in (4, 5):
+            return cf
+        return ct   # DECAL of RGB: the texture's colour
+    elif mode == 2:   # BLEND
+        v = cf * (one - ct) + cc * ct if (not alpha or base == 3) else cf * ct
+    elif mode == 3:   # REPLACE
+        v = ct
+    else:   # ADD
+        v = cf + ct if (not alpha or base == 3) else cf * ct
+    return clamp01(v)
+
+
+@njit(cache=True, inline="always")
+def v_decal(cf, ct, at):
+    """DECAL's colour for RGBA: cf·(1 − a_t) + c_t·a_t (at passed as the constant)."""
+    return clamp01(cf * (np.float32(1.0) - at) + ct * at)
+
+
+@njit(cache=True, inline="always")
+def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp,
+                   tex, tops, tenv, s, t):
+    """The fragment's colour after texturing (§3.8.13, when tops[T_ON]), colour sum
+    (§3.9) and fog (§3.10: the rgb channels become c_f + f·(C − c_f), alpha unchanged),
+    clamped once at the end: fog sees the unclamped sum of the (textured) primary and the
+    secondary colour, as in Mesa (docs/GL-SEMANTICS.md §14)."""
     r = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 0)
     g = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 1)
     b = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 2)
-    a = clamp01(_fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3))
+    a = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3)
+    if tops[T_ON] != 0:
+        k = np.float32(1.0 / 255.0)
+        tr = np.float32(_sample(tex, tops, tenv, s, t, 0)) * k
+        tg = np.float32(_sample(tex, tops, tenv, s, t, 1)) * k
+        tb = np.float32(_sample(tex, tops, tenv, s, t, 2)) * k
+        ta = np.float32(_sample(tex, tops, tenv, s, t, 3)) * k
+        mode, base = tops[T_ENV], tops[T_BASE]
+        if mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
+            r, g, b = v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta)
+        else:
+            r = _texenv(mode, base, r, tr, np.float32(tenv[0]), False)
+            g = _texenv(mode, base, g, tg, np.float32(tenv[1]), False)
+            b = _texenv(mode, base, b, tb, np.float32(tenv[2]), False)
+            a = _texenv(mode, base, a, ta, np.float32(tenv[3]), True)
+    if split:
+        r = r + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 4)
+        g = g + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 5)
+        b = b + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 6)
+        a = a + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 7)
     if fogmode != 0:
         # Mesa's LRP
         f = _fog_factor(fogmode, fogc, fp)
@@ -494,24 +638,33 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
         r = fr + f * (r - fr)
         g = fg + f * (g - fg)
         b = fb + f * (b - fb)
-    return clamp01(r), clamp01(g), clamp01(b), a
+    return clamp01(r), clamp01(g), clamp01(b), clamp01(a)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r, e2r, a1, a2, fa, w0, w1, w2,
-              m00, m01, m02, m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode, fp):
+              m00, m01, m02, m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode, fp,
+              tex, tops, tenv, tcoord, v0, v1, v2):
     """_fragment_rgba at pixel column fi of an entry row: the perspective-correct
-    weights (pixel_weights), the colour and the interpolated fog coordinate."""
+    weights (pixel_weights), the colour, the interpolated fog coordinate and texture
+    coordinates (s/q, t/q; v0..v2 the triangle's vertex rows in tcoord)."""
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
+    s = t = np.float32(0.0)
+    if tops[T_ON] != 0:
+        q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
+        s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
+        t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
     return _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2,
-                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp)
+                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp, tex, tops, tenv,
+                          np.float32(s), np.float32(t))
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                   zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
-                  back_offset, flat_vertex, mask, ops, fp, fog, depth, color, stencil):
+                  back_offset, flat_vertex, mask, ops, fp, fog, tex, tops, tenv, tcoord,
+                  depth, color, stencil):
     """The ordered path over the listed tiles (one thread's share): per tile, the bin
     entries in submission order; per entry, every covered pixel centre (the coverage of
     raster_tiles: exact integer edge functions, the same spans) inside the scissor box,
@@ -562,6 +715,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
             off = back_offset if not front_facing[t] else 0
             sbase = O_ST_FRONT if front_facing[t] else O_ST_BACK
             i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
+            v0i, v1i, v2i = otris[t, 0], otris[t, 1], otris[t, 2]
             prov = (flat_vertex[t] + off) if flat else 0
             fc0 = fc1 = fc2 = np.float32(0.0)
             if fogmode != 0:
@@ -587,7 +741,8 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                         r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r,
                                                e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
                                                m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
-                                               fogmode, fp)
+                                               fogmode, fp, tex, tops, tenv, tcoord, v0i,
+                                               v1i, v2i)
                         # alpha test (§4.1.4), on the 8-bit alpha (measured)
                         if not _compare(afunc, _to8(a), aref):
                             continue
@@ -611,7 +766,8 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                         r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r,
                                                e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
                                                m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
-                                               fogmode, fp)
+                                               fogmode, fp, tex, tops, tenv, tcoord, v0i,
+                                               v1i, v2i)
                     if not eight:
                         # colour write under the colour mask (§4.2.2)
                         if mask[0]:
@@ -655,10 +811,32 @@ _NO_FOG = np.zeros(0, np.float32)
 _NO_FOG.flags.writeable = False
 
 
+def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(texels, TEX int64 row, float64 env | border colour row) for the kernel."""
+    tops = np.zeros(TEX.size, np.int64)
+    tenv = np.zeros(8, np.float64)
+    if tex is None:
+        return _NO_TEX, tops, tenv
+    tops[T_ON] = 1
+    tops[T_H], tops[T_W] = tex.texels.shape[:2]
+    tops[T_WRAP_S], tops[T_WRAP_T] = TEX_WRAPS[tex.wrap_s], TEX_WRAPS[tex.wrap_t]
+    tops[T_FILTER], tops[T_ENV] = TEX_FILTERS[tex.filter], TEX_ENVS[tex.env]
+    tops[T_BASE] = TEX_BASES[tex.base]
+    tenv[:4], tenv[4:] = tex.env_color, tex.border
+    return ro(np.ascontiguousarray(tex.texels, np.uint8)), tops, tenv
+
+
+_NO_TEX = np.zeros((1, 1, 4), np.uint8)
+_NO_TEX.flags.writeable = False
+_NO_TC = np.zeros((0, 4), np.float32)
+_NO_TC.flags.writeable = False
+
+
 def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles: np.ndarray,
                  attr: np.ndarray, state: FragmentState, two_sided: bool = False,
                  flat_vertex: np.ndarray | None = None, fog: np.ndarray | None = None,
-                 stencil: np.ndarray | None = None) -> None:
+                 stencil: np.ndarray | None = None,
+                 texcoord: np.ndarray | None = None) -> None:
     """Run the ordered path over one draw's binned triangles into the framebuffer:
     ``depth`` (H, W) float32 and ``color`` (H·W, 4) float32, both GL orientation;
     ``stencil`` (H, W) uint8, or None when the framebuffer has no stencil buffer (the
@@ -667,7 +845,9 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
     ``attr``: per-vertex colours, clamped per vertex, (V, 4) or (V, 8) = primary |
     secondary; with ``two_sided`` rows V..2V−1 are the back colours (what
     phong.pipeline.renderer.resolve_colors takes, as one array). ``fog`` (V,): the fog
-    coordinate of each vertex (|z_e| or glFogCoord), needed when ``state.fog`` is set.
+    coordinate of each vertex (|z_e| or glFogCoord), needed when ``state.fog`` is set;
+    ``texcoord`` (V, 4): (s, t, r, q) of each vertex after the texture matrix, needed when
+    ``state.texture`` is set.
     ``state``'s depth test and masks must be those ``binned`` was made with (func and
     write are read from it)."""
     if binned.empty or binned.items.shape[0] == 0:
@@ -688,6 +868,15 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
         st = stencil.reshape(-1)
     else:
         st = np.zeros(0, np.uint8)
+    tex, tops, tenv = pack_texture(state.texture)
+    if state.texture is not None:
+        if texcoord is None or np.shape(texcoord) != (binned.V, 4):
+            raise ValueError(f"texcoord must be (s, t, r, q) per vertex, shape ({binned.V}, 4), "
+                             f"when state.texture is set; got "
+                             f"{None if texcoord is None else np.shape(texcoord)}")
+        tcoord = ro(np.ascontiguousarray(texcoord, dtype=np.float32))
+    else:
+        tcoord = _NO_TC
     busy = np.flatnonzero(np.diff(binned.tile_start))
     parts = interleave(busy.astype(np.int64), n_threads() if len(binned.items) >= 64 else 1)
     mask = np.array(state.color_mask, dtype=np.bool_)
@@ -701,7 +890,8 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
             ro(np.ascontiguousarray(attr, dtype=np.float32)), np.int64(V if two_sided else 0),
             _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
                                                                          dtype=np.int64)),
-            ro(mask), ro(ops), ro(fp), fog, depth.reshape(-1), color, st)
+            ro(mask), ro(ops), ro(fp), fog, tex, ro(tops), ro(tenv), tcoord,
+            depth.reshape(-1), color, st)
     run_parts(ordered_tiles, [args + (p,) + rest for p in parts])
 
 
