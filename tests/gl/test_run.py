@@ -491,3 +491,21 @@ def test_stencil_masked_scene_with_scissored_clear():
         assert img[128, col].tolist() == [0, 0, 0, 255]   # the torus is masked out there
     blue = (img[..., 2] > img[..., 0] + 40).sum()
     assert blue > 2000                                    # the torus outside the diamond
+
+
+def test_textured_lit_checkerboard():
+    img = frame("texlit").astype(int)
+    assert corners(img) == [[0, 0, 0, 255]] * 4
+    left = img[60:180, 40:150, :3]
+    # MODULATE: the dark squares (40, 40, 90) keep their blue tint under the lit colour,
+    # the light ones are grey-white; both kinds cover a good share of the quad
+    dark = (left[..., 2] > left[..., 0] + 15) & (left.sum(-1) > 0)
+    light = (np.abs(left[..., 2] - left[..., 0]) < 15) & (left[..., 0] > 100)
+    assert dark.sum() > 2000 and light.sum() > 2000
+    # separate specular: the highlight (the secondary colour, added after texturing)
+    # saturates to white
+    assert (img[..., :3].min(-1) == 255).sum() > 20
+    # GL_LINEAR on the right quad blends the squares' colours: more distinct values
+    right = img[60:180, 190:300, :3]
+    assert len(np.unique(right.reshape(-1, 3), axis=0)) > len(np.unique(left.reshape(-1, 3),
+                                                                        axis=0))
