@@ -274,6 +274,10 @@ def key(ctx) -> tuple:
     to build and compare: the Context queues draws with equal keys together. The
     texture is the pipeline's Texture2D (cached per texture object and version)."""
     caps = ctx.caps
+    if not (caps[C.GL_SCISSOR_TEST] or caps[C.GL_ALPHA_TEST] or caps[C.GL_STENCIL_TEST]
+            or caps[C.GL_BLEND] or caps[C.GL_COLOR_LOGIC_OP] or caps[C.GL_FOG]
+            or caps[C.GL_TEXTURE_2D]):
+        return _ALL_OFF   # plain geometry: one shared key, nothing built
     return (ctx.scissor_box if caps[C.GL_SCISSOR_TEST] else None,
             ctx.alpha_func if caps[C.GL_ALPHA_TEST] else None,
             (ctx.stencil_func, ctx.stencil_op, ctx.stencil_writemask)
@@ -284,6 +288,9 @@ def key(ctx) -> tuple:
             (ctx.fog_mode, ctx.fog_start, ctx.fog_end, ctx.fog_density, ctx.fog_color,
              ctx.fog_coord_src) if caps[C.GL_FOG] else None,
             _texture.draw_texture(ctx))
+
+
+_ALL_OFF = (None,) * 7
 
 
 def _stencil_ref(ref: int) -> int:

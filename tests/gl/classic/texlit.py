@@ -38,7 +38,7 @@ def init():
     global tex_names
     tex_names = glGenTextures(2)
     image = make_check_image()
-    for name, filt in zip(tex_names, (GL_NEAREST, GL_LINEAR)):
+    for name, filt in zip(tex_names, (GL_NEAREST, GL_LINEAR), strict=True):
         glBindTexture(GL_TEXTURE_2D, name)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT)
