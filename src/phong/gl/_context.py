@@ -638,8 +638,9 @@ class Context:
                                        depth_mask=bool(mask), color_mask=tuple(cmask),
                                        **_fragment.fragment_state(ops))
         if kind == "phong" and state.per_fragment_ops:
-            _missing.warn_once("GL_PHONG_WIN with fog, scissor, alpha test, stencil, blending "
-                               "or logic op", "per-pixel lighting takes the visibility path")
+            _missing.warn_once("GL_PHONG_WIN with texturing, fog, scissor, alpha test, stencil, "
+                               "blending or logic op", "per-pixel lighting takes the "
+                               "visibility path, without them")
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
                       front_face=front_face, depth_test=depth_test, depth_func=func,
                       depth_write=bool(mask and depth_test))
