@@ -405,3 +405,40 @@ def test_stencil_values_match_mesa(mesa_ok, variant):
     print("stencil values:", np.unique(ref, return_counts=True))
     assert len(np.unique(ref)) > 2
     assert int((got != ref).sum()) <= 4, np.argwhere(got != ref)[:10]
+
+
+@pytest.mark.parametrize("mode", ["GL_LINEAR", "GL_EXP2"])
+@pytest.mark.parametrize("source", ["immediate", "array"])
+def test_fog_coordinate_per_vertex(mesa_ok, mode, source):
+    """glFogCoord per vertex (and a fog coordinate array) on a lit strip, negative ones
+    included (Mesa fogs |c|)."""
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU, (0.5, 0.55, 0.6, 1.0))
+        _lights(GL)
+        GL.glEnable(GL.GL_FOG)
+        GL.glFogi(GL.GL_FOG_MODE, getattr(GL, mode))
+        GL.glFogfv(GL.GL_FOG_COLOR, (0.5, 0.55, 0.6, 1.0))
+        GL.glFogf(GL.GL_FOG_START, 0.0)
+        GL.glFogf(GL.GL_FOG_END, 10.0)
+        GL.glFogf(GL.GL_FOG_DENSITY, 0.25)
+        GL.glFogi(GL.GL_FOG_COORD_SRC, GL.GL_FOG_COORD)
+        xs = np.linspace(-1.4, 1.4, 8)
+        verts = np.array([(x, y, 0.0) for x in xs for y in (-0.8, 0.8)], np.float32)
+        coords = np.array([(-1) ** k * 1.3 * k for k in range(len(verts))], np.float32)
+        GL.glNormal3f(0, 0, 1)
+        if source == "immediate":
+            GL.glBegin(GL.GL_TRIANGLE_STRIP)
+            for v, c in zip(verts, coords, strict=True):
+                GL.glFogCoordf(float(c))
+                GL.glVertex3f(*map(float, v))
+            GL.glEnd()
+        else:
+            GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+            GL.glEnableClientState(GL.GL_FOG_COORD_ARRAY)
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
+            GL.glFogCoordPointer(GL.GL_FLOAT, 0, coords)
+            GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, 0, len(verts))
+            GL.glDisableClientState(GL.GL_FOG_COORD_ARRAY)
+            GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+
+    _match(draw, clear=(0.5, 0.55, 0.6, 1.0))

@@ -965,6 +965,7 @@ def glBegin(ctx, mode):
     _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._t = [] if ctx.caps[GL_TEXTURE_2D] else None   # texture coordinates per vertex
+    ctx._fc = [] if _fragment.per_vertex_fog(ctx) else None   # fog coordinates per vertex
     ctx._mat_events, ctx._mat_at_begin = [], None
 
 
@@ -986,9 +987,10 @@ def glEnd(ctx):
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
     tc = np.array(ctx._t, dtype=np.float64) if ctx._t else None
+    fc = np.array(ctx._fc, dtype=np.float32) if ctx._fc else None
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
     ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits,
-               texcoords=tc)
+               texcoords=tc, fogcoords=fc)
 
 
 def _end_compile_hook(ctx):
@@ -1008,6 +1010,8 @@ def _vertex(ctx, x, y, z, w):
         ctx._c.append(ctx.current_color)
         if ctx._t is not None:
             ctx._t.append(_arrays.state(ctx).texcoord)
+        if ctx._fc is not None:
+            ctx._fc.append(_arrays.state(ctx).fog_coord)
 
 
 def _make_vertex(name: str, n: int, conv, vector: bool):
@@ -1149,6 +1153,8 @@ def _emit(ctx, v):
         ctx._c.append(ctx.current_color)
         if ctx._t is not None:
             ctx._t.append(_arrays.state(ctx).texcoord)
+        if ctx._fc is not None:
+            ctx._fc.append(_arrays.state(ctx).fog_coord)
 
 
 def _fast_color(ctx, c):
@@ -1364,7 +1370,10 @@ def _draw_index(ctx, mode, index, indexed=False):
         if tc is not None and tc.shape[1] < 4:   # missing t, r as 0 and q as 1
             tc = np.concatenate([tc, np.tile([0.0, 0.0, 1.0][tc.shape[1] - 1:],
                                              (tc.shape[0], 1))], axis=1)
-        ctx.submit(mode, *g, immediate=False, indexed=indexed, texcoords=tc)
+        fc = (_fetch(ctx, GL_FOG_COORD_ARRAY, index)[:, 0]
+              if _fragment.per_vertex_fog(ctx) and ctx.client_caps[GL_FOG_COORD_ARRAY]
+              and GL_FOG_COORD_ARRAY in ctx.arrays else None)
+        ctx.submit(mode, *g, immediate=False, indexed=indexed, texcoords=tc, fogcoords=fc)
 
 
 def _record_draw(index_fn, indexed: bool):

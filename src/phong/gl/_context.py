@@ -279,6 +279,7 @@ class Context:
         self._n: list = []
         self._c: list = []
         self._t: list | None = None            # texture coordinates (GL_TEXTURE_2D on)
+        self._fc: list | None = None           # fog coordinates (GL_FOG_COORD source)
         self._mat_events: list = []
         self._mat_at_begin = None
         # display lists
@@ -502,7 +503,7 @@ class Context:
 
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
-               indexed: bool = False, splits=(), texcoords=None) -> None:
+               indexed: bool = False, splits=(), texcoords=None, fogcoords=None) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex.
 
         Everything lighting depends on is captured now (eye-space P and n, the
@@ -515,7 +516,7 @@ class Context:
             return  # points and lines are accepted but not drawn
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
-                       fog=_fragment.fog_coordinates(self, eye),
+                       fog=_fragment.fog_coordinates(self, eye, fogcoords),
                        texcoord=_texture.texcoords(self, texcoords, n))
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2

@@ -327,15 +327,24 @@ def fragment_state(k: tuple) -> dict:
     return out
 
 
-def fog_coordinates(ctx, eye: np.ndarray) -> np.ndarray | None:
+def per_vertex_fog(ctx) -> bool:
+    """Fog on with GL_FOG_COORD as the source: the draw keeps a fog coordinate per vertex."""
+    return bool(ctx.caps[C.GL_FOG]) and ctx.fog_coord_src == C.GL_FOG_COORD
+
+
+def fog_coordinates(ctx, eye: np.ndarray, given=None) -> np.ndarray | None:
     """The fog coordinate of each vertex of a draw when fog is on (GL 2.1 §3.10), else
     None: with GL_FRAGMENT_DEPTH the eye-space |z_e| of each vertex (z of the eye
     position, not divided by w, as Mesa's fixed-function vertex program takes it; the
-    fragment interpolates it); with GL_FOG_COORD the current fog coordinate."""
+    fragment interpolates it); with GL_FOG_COORD |c| of each vertex's fog coordinate
+    (``given``: per vertex, from glFogCoord between glBegin and glEnd or the fog
+    coordinate array; else the current one), as Mesa's vertex program takes it
+    (docs/GL-SEMANTICS.md §14)."""
     if not ctx.caps[C.GL_FOG]:
         return None
     if ctx.fog_coord_src == C.GL_FOG_COORD:
-        # |c| as Mesa's vertex program takes it (docs/GL-SEMANTICS.md §14)
+        if given is not None and len(given) == eye.shape[0]:
+            return np.abs(np.asarray(given, dtype=np.float32))
         return np.full(eye.shape[0], abs(_F32(_arrays.state(ctx).fog_coord)), dtype=np.float32)
     return np.abs(eye[:, 2]).astype(np.float32)
 
