@@ -719,6 +719,111 @@ def gluSphere(quad, radius, slices, stacks, _out=None) -> None:
             out.end()
 
 
+# --- mipmaps (libGLU 9.0 mipmap.c) ------------------------------------------------------
+
+
+def _nearest_power(value: int) -> int:
+    """libGLU's nearestPower: the power of two nearest to value (3·2^k rounds up)."""
+    i = 1
+    while True:
+        if value == 1:
+            return i
+        if value == 3:
+            return i * 4
+        value >>= 1
+        i *= 2
+
+
+def _halve(img: np.ndarray) -> np.ndarray:
+    """One mipmap step as libGLU's halveImage / halve1Dimage compute it: each texel the
+    mean of a 2×2 block (of a pair when one side is 1), integers as (a + b + c + d + 2) / 4
+    and (a + b) / 2 (truncated, as halve1Dimage does)."""
+    h, w = img.shape[:2]
+    integer = img.dtype.kind in "ui"
+    a = img.astype(np.int64 if integer else np.float64)
+    if w > 1 and h > 1:
+        q = a[0:h - 1:2, 0:w - 1:2] + a[0:h - 1:2, 1::2] + a[1::2, 0:w - 1:2] + a[1::2, 1::2]
+        out = (q + 2) // 4 if integer else q / 4
+    elif w > 1:
+        p = a[:, 0:w - 1:2] + a[:, 1::2]
+        out = p // 2 if integer else p / 2
+    else:
+        p = a[0:h - 1:2] + a[1::2]
+        out = p // 2 if integer else p / 2
+    return out.astype(img.dtype)
+
+
+def _scale(img: np.ndarray, w: int, h: int) -> np.ndarray:
+    """A box-filtered resize to w × h (each output texel the area-weighted mean of the
+    input it covers). libGLU's scale_internal does the same filter; its rounding of the
+    partial texels is not reproduced (docs/GL-SEMANTICS.md §14)."""
+    ih, iw = img.shape[:2]
+    a = img.astype(np.float64)
+
+    def weights(n_in: int, n_out: int) -> np.ndarray:
+        m = np.zeros((n_out, n_in))
+        step = n_in / n_out
+        for o in range(n_out):   # one row of weights per output texel (not a render path)
+            x0, x1 = o * step, (o + 1) * step
+            for i in range(int(x0), min(int(np.ceil(x1)), n_in)):
+                m[o, i] = min(x1, i + 1) - max(x0, i)
+        return m / m.sum(axis=1, keepdims=True)
+
+    out = np.einsum("yi,ixc,zx->yzc", weights(ih, h), a, weights(iw, w))
+    if img.dtype.kind in "ui":
+        return np.clip(np.floor(out + 0.5), 0, np.iinfo(img.dtype).max).astype(img.dtype)
+    return out.astype(img.dtype)
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data) -> int:
+    """Every mipmap level of an image, as libGLU builds them: the image resized to the
+    nearest powers of two (if it is not already), then halved level by level down to
+    1×1, each level given with glTexImage2D. Returns 0, or a GLU error code."""
+    from phong.gl import _context, _texture
+
+    GL = _GL()
+    ctx = _context.current()
+    try:
+        fmt, type_ = int(format), int(type)
+    except (TypeError, ValueError):
+        return GLU_INVALID_ENUM
+    if fmt not in _texture._FORMATS or type_ not in _texture._TYPES:
+        return GLU_INVALID_ENUM
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        return GLU_INVALID_VALUE
+    ncomp = len(_texture._FORMATS[fmt].replace("BGR", "RGB"))
+    dtype = np.dtype(_texture._TYPES[type_])
+    raw = _texture.unpack_raw(ctx, data, width, height, ncomp, dtype)
+    w2, h2 = _nearest_power(width), _nearest_power(height)
+    img = raw if (w2, h2) == (width, height) else _scale(raw, w2, h2)
+    store = {k: ctx.misc.get(("pixelstore", k)) for k in (
+        C.GL_UNPACK_ALIGNMENT, C.GL_UNPACK_ROW_LENGTH, C.GL_UNPACK_SKIP_PIXELS,
+        C.GL_UNPACK_SKIP_ROWS)}
+    tight = {C.GL_UNPACK_ALIGNMENT: 1, C.GL_UNPACK_ROW_LENGTH: 0,
+             C.GL_UNPACK_SKIP_PIXELS: 0, C.GL_UNPACK_SKIP_ROWS: 0}
+    try:
+        for k, v in tight.items():   # libGLU uploads its levels tightly packed
+            ctx.misc[("pixelstore", k)] = v
+        level = 0
+        while True:
+            GL.glTexImage2D(target, level, internalFormat, img.shape[1], img.shape[0], 0,
+                            fmt, type_, np.ascontiguousarray(img))
+            if img.shape[0] == 1 and img.shape[1] == 1:
+                break
+            img, level = _halve(img), level + 1
+    finally:
+        for k, v in store.items():
+            if v is None:
+                ctx.misc.pop(("pixelstore", k), None)
+            else:
+                ctx.misc[("pixelstore", k)] = v
+    return 0
+
+
+__all__ += ["gluBuild2DMipmaps"]
+
+
 # Every other GLU name PyOpenGL exports: NullFunctions that raise NullFunctionError
 # when called (tessellator, NURBS, mipmaps, ...), and GLU's constants.
 from phong.gl import _missing  # noqa: E402

@@ -215,14 +215,10 @@ def glAreTexturesResident(ctx, *args):
 # Images (GL 2.1 §3.8.1): unpack, convert, store.
 
 
-def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.ndarray:
-    """The client's pixels as (height, width, components) float64 in [0, 1] (integers
-    normalized, Table 2.9; floats as given), under GL_UNPACK_ALIGNMENT / ROW_LENGTH /
-    SKIP_PIXELS / SKIP_ROWS."""
-    ncomp = len(_FORMATS[fmt].replace("BGR", "RGB")) if fmt in _FORMATS else 1
-    if type_ in _PACKED:
-        raise NotImplementedError("packed pixel types in glTexImage are not converted yet")
-    dtype = np.dtype(_TYPES[type_])
+def unpack_raw(ctx, pixels, width: int, height: int, ncomp: int, dtype) -> np.ndarray:
+    """The client's pixels as (height, width, ncomp) of their own type, under
+    GL_UNPACK_ALIGNMENT / ROW_LENGTH / SKIP_PIXELS / SKIP_ROWS (GL 2.1 §3.6.4)."""
+    dtype = np.dtype(dtype)
     ps = ctx.misc
     align = int(ps.get(("pixelstore", C.GL_UNPACK_ALIGNMENT), 4))
     row_len = int(ps.get(("pixelstore", C.GL_UNPACK_ROW_LENGTH), 0)) or width
@@ -230,8 +226,8 @@ def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.nd
     skip_rows = int(ps.get(("pixelstore", C.GL_UNPACK_SKIP_ROWS), 0))
     group = ncomp * dtype.itemsize
     stride = -(-row_len * group // align) * align if dtype.itemsize < align else row_len * group
-    raw = np.frombuffer(cv.raw_array(pixels, dtype).tobytes(), np.uint8) \
-        if not isinstance(pixels, (bytes, bytearray)) else np.frombuffer(pixels, np.uint8)
+    raw = (np.frombuffer(pixels, np.uint8) if isinstance(pixels, (bytes, bytearray))
+           else np.frombuffer(cv.raw_array(pixels, dtype).tobytes(), np.uint8))
     need = (skip_rows + height - 1) * stride + (skip_px + width) * group if height else 0
     if raw.size < need:
         # GL would read past the client's array (a tightly packed RGB image under the
@@ -241,7 +237,17 @@ def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.nd
     for j in range(height):   # one row at a time (a texture upload, not a render path)
         start = (skip_rows + j) * stride + skip_px * group
         out[j] = raw[start:start + width * group].view(dtype).reshape(width, ncomp)
-    if dtype.kind == "f":
+    return out
+
+
+def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.ndarray:
+    """The client's pixels as (height, width, components) float64 in [0, 1] (integers
+    normalized, Table 2.9; floats as given)."""
+    ncomp = len(_FORMATS[fmt].replace("BGR", "RGB"))
+    if type_ in _PACKED:
+        raise NotImplementedError("packed pixel types in glTexImage are not converted yet")
+    out = unpack_raw(ctx, pixels, width, height, ncomp, _TYPES[type_])
+    if out.dtype.kind == "f":
         return out.astype(np.float64)
     return cv.normalize_int_array(out.reshape(-1, ncomp)).reshape(height, width, ncomp)
 
