@@ -45,12 +45,14 @@ def _scene(GL, GLU, GLUT, filt="GL_LINEAR", wrap="GL_REPEAT", env="GL_MODULATE",
     else:
         GL.glColor4f(0.8, 0.7, 0.9, 0.6)
     GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
-    internal, src, n = _FORMATS[fmt]
-    data = np.ascontiguousarray(image[..., :n] if n > 1 or fmt != "alpha" else image[..., 3:])
-    tex = GL.glGenTextures(1)
-    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
-    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, getattr(GL, internal), image.shape[1], image.shape[0],
-                    0, getattr(GL, src), GL.GL_UNSIGNED_BYTE, data)
+    if image is not None:   # (None: keep the bound texture)
+        internal, src, n = _FORMATS[fmt]
+        data = np.ascontiguousarray(image[..., :n] if n > 1 or fmt != "alpha"
+                                    else image[..., 3:])
+        tex = GL.glGenTextures(1)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, getattr(GL, internal), image.shape[1],
+                        image.shape[0], 0, getattr(GL, src), GL.GL_UNSIGNED_BYTE, data)
     for p in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
         GL.glTexParameteri(GL.GL_TEXTURE_2D, p, getattr(GL, filt))
     for p in (GL.GL_TEXTURE_WRAP_S, GL.GL_TEXTURE_WRAP_T):
@@ -114,3 +116,24 @@ def test_checker_lit_with_texture_matrix(mesa_ok, separate):
 
 def test_unlit_linear(mesa_ok):
     _match(lambda GL, GLU, GLUT: _scene(GL, GLU, GLUT, lit=False))
+
+
+def test_copy_framebuffer_into_a_texture(mesa_ok):
+    """glCopyTexImage2D of a lit sphere, then drawn as the texture of a quad."""
+    def draw(GL, GLU, GLUT):
+        GL.glClearColor(0.3, 0.1, 0.2, 1.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GLUT.glutSolidSphere(0.7, 24, 18)
+        tex = GL.glGenTextures(1)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        GL.glCopyTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, 16, 16, 64, 64, 0)
+        GL.glCopyTexSubImage2D(GL.GL_TEXTURE_2D, 0, 0, 0, 40, 40, 16, 8)
+        for p in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, p, GL.GL_NEAREST)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        _scene(GL, GLU, GLUT, filt="GL_NEAREST", image=None)
+
+    _match(draw)

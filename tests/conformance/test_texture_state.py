@@ -100,6 +100,19 @@ CASES = {
                       ("glTexEnvi", "GL_LIGHT0", "GL_TEXTURE_ENV_MODE", "GL_ADD"),
                       ("glTexEnvi", "GL_TEXTURE_ENV", "GL_LIGHT0", 0)] + _ENV_Q,
     "enable": [("glEnable", "GL_TEXTURE_2D")] + _BIND_Q,
+    "attrib": [("glBindTexture", "GL_TEXTURE_2D", 5),
+               ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"),
+               ("glPushAttrib", "GL_TEXTURE_BIT"), ("glEnable", "GL_TEXTURE_2D"),
+               ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_LINEAR"),
+               ("glBindTexture", "GL_TEXTURE_2D", 6),
+               ("glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_REPLACE"),
+               ("glPopAttrib",)] + _BIND_Q + _ENV_Q + _PARAM_Q,
+    "copy": [("glBindTexture", "GL_TEXTURE_2D", 7),
+             ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGB", 2, 3, 8, 4, 0),
+             ("glCopyTexSubImage2D", "GL_TEXTURE_2D", 0, 1, 1, 0, 0, 4, 2),
+             ("glCopyTexSubImage2D", "GL_TEXTURE_2D", 0, 6, 1, 0, 0, 4, 2),
+             ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, 12345, 0, 0, 4, 4, 0),
+             ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 0, 0, -4, 4, 0)] + _LEVEL_Q,
 }
 
 

@@ -318,6 +318,15 @@ class Context:
         return new
 
     @property
+    def texture_attrib(self):
+        """glPushAttrib(GL_TEXTURE_BIT)'s share of the texture state (phong.gl._texture)."""
+        return _texture.get_attrib(self)
+
+    @texture_attrib.setter
+    def texture_attrib(self, saved) -> None:
+        _texture.set_attrib(self, saved)
+
+    @property
     def in_begin_end(self) -> bool:
         return self.begin_mode is not None
 

@@ -65,9 +65,14 @@ ATTRIB_GROUPS = {
     C.GL_STENCIL_BUFFER_BIT: ("stencil_func", "stencil_op", "stencil_writemask",
                               "clear_stencil"),
     C.GL_HINT_BIT: ("hints",),
+    C.GL_TEXTURE_BIT: ("texture_attrib",),
 }
 ATTRIB_CAPS = {C.GL_FOG_BIT: (C.GL_FOG,), C.GL_SCISSOR_BIT: (C.GL_SCISSOR_TEST,),
-               C.GL_STENCIL_BUFFER_BIT: (C.GL_STENCIL_TEST,)}
+               C.GL_STENCIL_BUFFER_BIT: (C.GL_STENCIL_TEST,),
+               C.GL_TEXTURE_BIT: (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D,
+                                  C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_GEN_S,
+                                  C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R,
+                                  C.GL_TEXTURE_GEN_Q)}
 
 #: glHint's targets (GL 2.1 §5.6) and modes.
 HINT_TARGETS = (C.GL_PERSPECTIVE_CORRECTION_HINT, C.GL_POINT_SMOOTH_HINT,

@@ -555,22 +555,6 @@ def state_value(ctx, pname: int):
     return None
 
 
-COMMANDS = (glGenTextures, glDeleteTextures, glIsTexture, glBindTexture, glPrioritizeTextures,
-            glAreTexturesResident, glTexImage1D, glTexImage2D, glTexSubImage2D,
-            glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv, glTexEnvf,
-            glTexEnvi, glTexEnvfv, glTexEnviv, glGetTexParameterfv, glGetTexParameteriv,
-            glGetTexEnvfv, glGetTexEnviv, glGetTexLevelParameteriv, glGetTexLevelParameterfv)
-# not compiled into display lists (GL 2.1 §5.4): object and query commands
-_NOT_COMPILED = {"glGenTextures", "glDeleteTextures", "glIsTexture", "glAreTexturesResident",
-                 "glGetTexParameterfv", "glGetTexParameteriv", "glGetTexEnvfv",
-                 "glGetTexEnviv", "glGetTexLevelParameteriv", "glGetTexLevelParameterfv"}
-
-
-def install(ns: dict) -> None:
-    """Wrap the entry points with GL.py's ``_command`` and add them to ``ns``."""
-    command = ns["_command"]
-    for impl in COMMANDS:
-        ns[impl.__name__] = command(compiled=impl.__name__ not in _NOT_COMPILED)(impl)
 
 
 # ---------------------------------------------------------------------------
@@ -642,6 +626,76 @@ def draw_texture(ctx):
     return out
 
 
+# ---------------------------------------------------------------------------
+# Framebuffer to texture (GL 2.1 §3.8.2) and glPushAttrib(GL_TEXTURE_BIT).
+
+
+def _framebuffer_rgba(ctx, x: int, y: int, w: int, h: int) -> np.ndarray:
+    """(h, w, 4) float64 of the colour buffer as stored (8 bits), zeros outside it."""
+    ctx.flush()
+    out = np.zeros((h, w, 4))
+    x0, x1 = max(x, 0), min(x + w, ctx.width)
+    y0, y1 = max(y, 0), min(y + h, ctx.height)
+    if x1 > x0 and y1 > y0:
+        img = ctx.color.reshape(ctx.height, ctx.width, 4)[y0:y1, x0:x1]
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = np.rint(
+            np.clip(np.nan_to_num(img, nan=0.0), 0, 1) * 255) / 255
+    return out
+
+
+def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, border):
+    _enum(target, _IMAGE_TARGETS_2D)
+    _enum(internalformat, INTERNAL_FORMATS)   # GL_INVALID_ENUM here (Mesa), not _VALUE
+    target, level, width, height, border, _f, _t = _check_image(
+        target, level, internalformat, width, height, border, C.GL_RGBA,
+        C.GL_UNSIGNED_BYTE, _IMAGE_TARGETS_2D)
+    internal = int(internalformat)
+    base = INTERNAL_FORMATS[internal][0]
+    texels = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, base)
+    if border:
+        texels = texels[1:-1, 1:-1].copy()
+        width, height, border = max(width - 2, 0), max(height - 2, 0), 0
+    tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
+    tex.images[(target, level)] = Image(internal, width, height, border, texels)
+    tex.version += 1
+
+
+def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height):
+    target, level, width, height, _b, _f, _t = _check_image(
+        target, level, None, width, height, 0, C.GL_RGBA, C.GL_UNSIGNED_BYTE,
+        _IMAGE_TARGETS_2D)
+    tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
+    img = tex.images.get((target, level))
+    if img is None:
+        raise Fail(GL_INVALID_OPERATION)
+    xo, yo = int(xoffset), int(yoffset)
+    if xo < 0 or yo < 0 or xo + width > img.width or yo + height > img.height:
+        raise Fail(GL_INVALID_VALUE)
+    part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
+    img.texels[yo:yo + height, xo:xo + width] = part
+    tex.version += 1
+
+
+def get_attrib(ctx):
+    """What glPushAttrib(GL_TEXTURE_BIT) saves: the bindings, the environment and the
+    parameters of the bound objects (GL 2.1 Table 6.20-6.23)."""
+    st = state(ctx)
+    params = {(t, n): dict(st.current(t).params) for t, n in st.bound.items()}
+    return dict(st.bound), st.env_mode, st.env_color, st.lod_bias, params
+
+
+def set_attrib(ctx, saved) -> None:
+    st = state(ctx)
+    bound, st.env_mode, st.env_color, st.lod_bias, params = saved
+    st.bound = {t: (n if n == 0 or n in st.objects else 0) for t, n in bound.items()}
+    for (t, n), p in params.items():
+        if n == 0 or n in st.objects:
+            tex = st.current(t) if st.bound[t] == n else (st.defaults[t] if n == 0
+                                                          else st.objects[n])
+            tex.params = dict(p)
+            tex.version += 1
+
+
 def texcoords(ctx, given, n: int):
     """The (n, 4) texture coordinates of a draw's vertices after the texture matrix
     (§2.11.4), when GL_TEXTURE_2D is on; ``given``: per vertex, or None for the current
@@ -656,3 +710,22 @@ def texcoords(ctx, given, n: int):
     if not np.array_equal(m, np.eye(4)):
         tc = tc @ m.T
     return np.ascontiguousarray(tc, dtype=np.float32)
+
+
+COMMANDS = (glGenTextures, glDeleteTextures, glIsTexture, glBindTexture, glPrioritizeTextures,
+            glAreTexturesResident, glTexImage1D, glTexImage2D, glTexSubImage2D,
+            glCopyTexImage2D, glCopyTexSubImage2D,
+            glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv, glTexEnvf,
+            glTexEnvi, glTexEnvfv, glTexEnviv, glGetTexParameterfv, glGetTexParameteriv,
+            glGetTexEnvfv, glGetTexEnviv, glGetTexLevelParameteriv, glGetTexLevelParameterfv)
+# not compiled into display lists (GL 2.1 §5.4): object and query commands
+_NOT_COMPILED = {"glGenTextures", "glDeleteTextures", "glIsTexture", "glAreTexturesResident",
+                 "glGetTexParameterfv", "glGetTexParameteriv", "glGetTexEnvfv",
+                 "glGetTexEnviv", "glGetTexLevelParameteriv", "glGetTexLevelParameterfv"}
+
+
+def install(ns: dict) -> None:
+    """Wrap the entry points with GL.py's ``_command`` and add them to ``ns``."""
+    command = ns["_command"]
+    for impl in COMMANDS:
+        ns[impl.__name__] = command(compiled=impl.__name__ not in _NOT_COMPILED)(impl)
