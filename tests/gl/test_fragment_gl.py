@@ -145,3 +145,53 @@ def test_fog_factor(mode, expect):
     _full_quad((1, 0, 0, 1), z=-5)
     f = expect(5.0)
     assert np.abs(np.array(_pixel()[:3]) - np.rint(np.array([f, 0, 1 - f]) * 255)).max() <= 1
+
+
+def _textured_quad(texels, env, color=(1, 1, 1, 1), filt=None):
+    filt = GL.GL_NEAREST if filt is None else filt
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    h, w = texels.shape[:2]
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, w, h, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    np.ascontiguousarray(texels))
+    for p in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, p, filt)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, env)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glColor4f(*color)
+    GL.glBegin(GL.GL_QUADS)
+    for (x, y) in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        GL.glTexCoord2f((x + 1) / 2, (y + 1) / 2)
+        GL.glVertex2f(x, y)
+    GL.glEnd()
+    return np.frombuffer(GL.glReadPixels(0, 0, 32, 32, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE),
+                         np.uint8).reshape(32, 32, 4)
+
+
+TEXELS = np.array([[[200, 10, 30, 255], [0, 255, 0, 128]],
+                   [[40, 80, 120, 64], [255, 255, 255, 0]]], np.uint8)   # row 0 = bottom
+
+
+def test_texture_replace_nearest_shows_the_texels():
+    img = _textured_quad(TEXELS, GL.GL_REPLACE)
+    # each texel covers a 16×16 quarter of the 32×32 window (GL order: row 0 = bottom)
+    for (j, i) in ((0, 0), (0, 1), (1, 0), (1, 1)):
+        block = img[16 * j:16 * j + 16, 16 * i:16 * i + 16].reshape(-1, 4)
+        assert (block == TEXELS[j, i]).all()
+
+
+def test_texture_modulate_multiplies_in_float():
+    img = _textured_quad(TEXELS, GL.GL_MODULATE, color=(0.5, 1.0, 0.25, 0.5))
+    # 200/255 · 0.5 · 255 = 100; 10 · 1 = 10; 30 · 0.25 = 7.5 → 8 (rounded); 255 · 0.5 → 128
+    assert img[4, 4].tolist() == [100, 10, 8, 128]
+
+
+def test_texture_linear_blends_in_8_bits():
+    """Between two texels LINEAR mixes them with an 8-bit weight (llvmpipe's filter):
+    at the window's centre column both texels weigh 128/256."""
+    row = np.array([[[0, 0, 0, 255], [255, 255, 255, 255]]], np.uint8)
+    img = _textured_quad(row, GL.GL_REPLACE, filt=GL.GL_LINEAR)
+    # pixel 15 of 32: s = 15.5/32, u = rint(s·2·256) − 128 = 120, weight 120:
+    # 0 + ((120·255 + 128) >> 8) = 120
+    assert img[5, 15, 0] == 120 and img[5, 16, 0] == 135
