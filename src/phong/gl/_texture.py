@@ -274,7 +274,11 @@ def _to_rgba(comp: np.ndarray, fmt: int, base: int) -> np.ndarray:
             rgba[..., 3] = rgba[..., 0]
     elif keep == "RGB":
         rgba[..., 3] = 1.0
-    return (np.rint(np.clip(rgba, 0.0, 1.0) * 255.0) / 255.0).astype(np.float32)
+    # to 8 bits as Mesa's texstore does: IROUND(c · 255.0f), the product in float32
+    # (0.9 → 229.5 → 230), halves rounding up
+    c8 = np.floor(np.clip(rgba, 0.0, 1.0).astype(np.float32) * np.float32(255.0)
+                  + np.float32(0.5))
+    return (c8.astype(np.float64) / 255.0).astype(np.float32)
 
 
 def _check_image(target, level, internal, width, height, border, fmt, type_, targets):
@@ -676,6 +680,43 @@ def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, heigh
     tex.version += 1
 
 
+def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
+    """A level's texels in ``format`` / ``type`` (GL 2.1 §6.1.4): a luminance or intensity
+    texture reads as (L, 0, 0, A), the missing alpha as 1, then glReadPixels' packing;
+    returned as PyOpenGL does (bytes for GL_UNSIGNED_BYTE, else a (width, height[, n])
+    array)."""
+    from phong.gl import _pixels
+
+    try:
+        known = int(format) in _pixels.FORMATS
+    except (TypeError, ValueError):
+        known = False
+    if not known:   # PyOpenGL sizes its output from the format before calling GL
+        raise ValueError(f"Unrecognised image format: {format!r}")
+    target = _enum(target, (C.GL_TEXTURE_1D, *_IMAGE_TARGETS_2D))
+    fmt, type_ = _pixels._check(format, type)
+    if fmt == C.GL_DEPTH_COMPONENT:
+        raise Fail(GL_INVALID_OPERATION)
+    level = int(level)
+    if level < 0:
+        raise Fail(GL_INVALID_VALUE)
+    tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
+    img = tex.images.get((target, level))
+    texels = np.zeros((0, 0, 4), np.float32) if img is None else img.texels
+    rgba8 = np.rint(texels * 255.0).astype(np.uint8)
+    if img is not None and img.base in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_INTENSITY):
+        rgba8[..., 1:3] = 0
+        if img.base == C.GL_INTENSITY:
+            rgba8[..., 3] = 255
+    h, w = rgba8.shape[:2]
+    data = np.ascontiguousarray(_pixels.convert(rgba8, np.zeros((h, w), np.float32), fmt,
+                                                type_))
+    if type_ == C.GL_UNSIGNED_BYTE and outputType is bytes:
+        return data.tobytes()
+    ncomp = data.shape[2] if data.ndim == 3 else 1
+    return data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
+
+
 def get_attrib(ctx):
     """What glPushAttrib(GL_TEXTURE_BIT) saves: the bindings, the environment and the
     parameters of the bound objects (GL 2.1 Table 6.20-6.23)."""
@@ -714,14 +755,15 @@ def texcoords(ctx, given, n: int):
 
 COMMANDS = (glGenTextures, glDeleteTextures, glIsTexture, glBindTexture, glPrioritizeTextures,
             glAreTexturesResident, glTexImage1D, glTexImage2D, glTexSubImage2D,
-            glCopyTexImage2D, glCopyTexSubImage2D,
+            glCopyTexImage2D, glCopyTexSubImage2D, glGetTexImage,
             glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv, glTexEnvf,
             glTexEnvi, glTexEnvfv, glTexEnviv, glGetTexParameterfv, glGetTexParameteriv,
             glGetTexEnvfv, glGetTexEnviv, glGetTexLevelParameteriv, glGetTexLevelParameterfv)
 # not compiled into display lists (GL 2.1 §5.4): object and query commands
 _NOT_COMPILED = {"glGenTextures", "glDeleteTextures", "glIsTexture", "glAreTexturesResident",
                  "glGetTexParameterfv", "glGetTexParameteriv", "glGetTexEnvfv",
-                 "glGetTexEnviv", "glGetTexLevelParameteriv", "glGetTexLevelParameterfv"}
+                 "glGetTexEnviv", "glGetTexLevelParameteriv", "glGetTexLevelParameterfv",
+                 "glGetTexImage"}
 
 
 def install(ns: dict) -> None:
