@@ -9,8 +9,9 @@ Errors: a failing call sets the GL error flag and changes no state. With
 as PyOpenGL does — except between glBegin and glEnd, where PyOpenGL suspends
 checking, so an error there is raised by glEnd — and :class:`GLError` is raised.
 
-Not drawn: points and lines (accepted, recorded, nothing rasterized), textures,
-blending, fog, stencil, scissor — their state calls are accepted and recorded.
+Not drawn: points and lines (accepted, recorded, nothing rasterized), textures (objects,
+images, parameters and environment are state: phong.gl._texture). Fog, scissor, alpha test, stencil, blending and
+logic ops: phong.gl._fragment (state) and the fragment stage's ordered path.
 
 Mesa 22.3.6 llvmpipe behaviours reproduced (each measured against PyOpenGL + EGL):
 
@@ -40,7 +41,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _eval, _missing, _pixels
+from phong.gl import _arrays, _buffers, _context, _eval, _fragment, _missing, _pixels, _texture
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -703,7 +704,8 @@ def glClear(ctx, mask):
     mask = int(mask)
     if mask & ~_CLEAR_BITS:
         raise Fail(GL_INVALID_VALUE)
-    ctx.clear(bool(mask & GL_COLOR_BUFFER_BIT), bool(mask & GL_DEPTH_BUFFER_BIT))
+    ctx.clear(bool(mask & GL_COLOR_BUFFER_BIT), bool(mask & GL_DEPTH_BUFFER_BIT),
+              bool(mask & GL_STENCIL_BUFFER_BIT))
 
 
 @_command()
@@ -741,36 +743,14 @@ def _recorder(name: str, key, nargs: int | None = None):
     return _command()(impl)
 
 
-glHint = _recorder("glHint", "hint")
 glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
 glLineWidth = _recorder("glLineWidth", GL_LINE_WIDTH)
 glPointSize = _recorder("glPointSize", GL_POINT_SIZE)
-glBlendFunc = _recorder("glBlendFunc", "blend_func")
-glBlendEquation = _recorder("glBlendEquation", "blend_equation")
-glAlphaFunc = _recorder("glAlphaFunc", "alpha_func")
-glScissor = _recorder("glScissor", GL_SCISSOR_BOX)
-glClearStencil = _recorder("glClearStencil", GL_STENCIL_CLEAR_VALUE)
 glClearAccum = _recorder("glClearAccum", "clear_accum")
 glClearIndex = _recorder("glClearIndex", "clear_index")
-glStencilFunc = _recorder("glStencilFunc", "stencil_func")
-glStencilOp = _recorder("glStencilOp", "stencil_op")
-glStencilMask = _recorder("glStencilMask", "stencil_mask")
 glPolygonOffset = _recorder("glPolygonOffset", "polygon_offset")
-glLogicOp = _recorder("glLogicOp", "logic_op")
 glLineStipple = _recorder("glLineStipple", "line_stipple")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
-glFogf = _recorder("glFogf", "fogf")
-glFogi = _recorder("glFogi", "fogi")
-glFogfv = _recorder("glFogfv", "fogfv")
-glFogiv = _recorder("glFogiv", "fogiv")
-glTexParameteri = _recorder("glTexParameteri", "texparam")
-glTexParameterf = _recorder("glTexParameterf", "texparam")
-glTexParameteriv = _recorder("glTexParameteriv", "texparam")
-glTexParameterfv = _recorder("glTexParameterfv", "texparam")
-glTexEnvi = _recorder("glTexEnvi", "texenv")
-glTexEnvf = _recorder("glTexEnvf", "texenv")
-glTexEnvfv = _recorder("glTexEnvfv", "texenv")
-glTexEnviv = _recorder("glTexEnviv", "texenv")
 glDrawBuffer = _recorder("glDrawBuffer", GL_DRAW_BUFFER)
 glReadBuffer = _recorder("glReadBuffer", GL_READ_BUFFER)
 
@@ -978,6 +958,8 @@ def glBegin(ctx, mode):
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
     _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
+    ctx._t = [] if ctx.caps[GL_TEXTURE_2D] else None   # texture coordinates per vertex
+    ctx._fc = [] if _fragment.per_vertex_fog(ctx) else None   # fog coordinates per vertex
     ctx._mat_events, ctx._mat_at_begin = [], None
     ctx._color_at_begin = ctx.current_color  # a glColor inside replaces it (glEnd)
 
@@ -999,9 +981,12 @@ def glEnd(ctx):
     nrm = np.array(ctx._n, dtype=np.float64)
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
+    tc = np.array(ctx._t, dtype=np.float64) if ctx._t else None
+    fc = np.array(ctx._fc, dtype=np.float32) if ctx._fc else None
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
     ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits,
-               per_vertex_colors=ctx.current_color is not ctx._color_at_begin)
+               per_vertex_colors=ctx.current_color is not ctx._color_at_begin,
+               texcoords=tc, fogcoords=fc)
 
 
 def _end_compile_hook(ctx):
@@ -1019,6 +1004,10 @@ def _vertex(ctx, x, y, z, w):
         ctx._v.append((x, y, z, w))
         ctx._n.append(ctx.current_normal)
         ctx._c.append(ctx.current_color)
+        if ctx._t is not None:
+            ctx._t.append(_arrays.state(ctx).texcoord)
+        if ctx._fc is not None:
+            ctx._fc.append(_arrays.state(ctx).fog_coord)
 
 
 def _make_vertex(name: str, n: int, conv, vector: bool):
@@ -1158,6 +1147,10 @@ def _emit(ctx, v):
         ctx._v.append(v)
         ctx._n.append(ctx.current_normal)
         ctx._c.append(ctx.current_color)
+        if ctx._t is not None:
+            ctx._t.append(_arrays.state(ctx).texcoord)
+        if ctx._fc is not None:
+            ctx._fc.append(_arrays.state(ctx).fog_coord)
 
 
 def _fast_color(ctx, c):
@@ -1370,7 +1363,14 @@ def _draw_index(ctx, mode, index, indexed=False):
     _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
-        ctx.submit(mode, *g, immediate=False, indexed=indexed,
+        tc = _fetch(ctx, GL_TEXTURE_COORD_ARRAY, index) if ctx.caps[GL_TEXTURE_2D] else None
+        if tc is not None and tc.shape[1] < 4:   # missing t, r as 0 and q as 1
+            tc = np.concatenate([tc, np.tile([0.0, 0.0, 1.0][tc.shape[1] - 1:],
+                                             (tc.shape[0], 1))], axis=1)
+        fc = (_fetch(ctx, GL_FOG_COORD_ARRAY, index)[:, 0]
+              if _fragment.per_vertex_fog(ctx) and ctx.client_caps[GL_FOG_COORD_ARRAY]
+              and GL_FOG_COORD_ARRAY in ctx.arrays else None)
+        ctx.submit(mode, *g, immediate=False, indexed=indexed, texcoords=tc, fogcoords=fc,
                    per_vertex_colors=bool(ctx.client_caps[GL_COLOR_ARRAY]))
 
 
@@ -1556,6 +1556,10 @@ _ATTRIB_CAPS = {
     GL_COLOR_BUFFER_BIT: (GL_BLEND, GL_DITHER, GL_ALPHA_TEST, GL_COLOR_LOGIC_OP),
     GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL),
 }
+for _bit, _names in _fragment.ATTRIB_GROUPS.items():   # fog, scissor, stencil, blend ...
+    _ATTRIB_GROUPS[_bit] = _ATTRIB_GROUPS.get(_bit, ()) + _names
+for _bit, _cs in _fragment.ATTRIB_CAPS.items():
+    _ATTRIB_CAPS[_bit] = _ATTRIB_CAPS.get(_bit, ()) + _cs
 
 
 def _copy_state(v):
@@ -1599,7 +1603,8 @@ def glPopAttrib(ctx):
 # ---------------------------------------------------------------------------
 # Queries: glGet{Boolean,Integer,Float,Double}v (GL 2.1 §6, the state phong models).
 # Each pname gives (values, kind); kind decides the integer conversion as Mesa does:
-# "color" → FLOAT_TO_INT, "float" → round, "int"/"enum"/"bool" → as is.
+# "color" → FLOAT_TO_INT, "float" → round, "uint" → clamped to 2^31 − 1,
+# "int"/"enum"/"bool" → as is.
 
 
 def _matrix_values(m: np.ndarray) -> np.ndarray:
@@ -1656,7 +1661,7 @@ def _state_value(ctx, pname: int):
         GL_LIST_BASE: lambda: ([ctx.list_base], "int"),
         GL_RED_BITS: lambda: ([8], "int"), GL_GREEN_BITS: lambda: ([8], "int"),
         GL_BLUE_BITS: lambda: ([8], "int"), GL_ALPHA_BITS: lambda: ([8], "int"),
-        GL_DEPTH_BITS: lambda: ([24], "int"), GL_STENCIL_BITS: lambda: ([0], "int"),
+        GL_DEPTH_BITS: lambda: ([24], "int"),
         GL_SUBPIXEL_BITS: lambda: ([8], "int"),
         GL_DOUBLEBUFFER: lambda: ([ctx.double_buffered], "bool"),
         GL_RGBA_MODE: lambda: ([True], "bool"),
@@ -1675,7 +1680,8 @@ def _state_value(ctx, pname: int):
     getter = table.get(pname)
     if getter is None:
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
-                 or _eval.state_value(ctx, pname))
+                 or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
+                 or _texture.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1696,6 +1702,8 @@ def _get(ctx, pname, kind_out: str):
             out = cv.float_to_int(v)
         elif kind == "float":
             out = cv.iround(v)
+        elif kind == "uint":   # a GLuint (the stencil masks): Mesa clamps it to 2^31 − 1
+            out = np.asarray([min(int(x), 0x7FFFFFFF) for x in values], dtype=np.int32)
         else:
             out = np.asarray([int(x) for x in values], dtype=np.int32)
     elif kind_out == "float":
@@ -1784,6 +1792,8 @@ for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
     globals()[_name] = _command(begin_ok=_begin_ok, compiled=_compiled)(_impl)
 _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
+_fragment.install(globals())   # fog, scissor, alpha test, stencil, blend, logic op
+_texture.install(globals())    # texture objects, images, parameters, environment (state)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,
