@@ -40,7 +40,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _eval, _missing, _pixels
+from phong.gl import _arrays, _buffers, _context, _eval, _lines, _missing, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -749,8 +749,6 @@ def _recorder(name: str, key, nargs: int | None = None):
 
 glHint = _recorder("glHint", "hint")
 glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
-glLineWidth = _recorder("glLineWidth", GL_LINE_WIDTH)
-glPointSize = _recorder("glPointSize", GL_POINT_SIZE)
 glBlendFunc = _recorder("glBlendFunc", "blend_func")
 glBlendEquation = _recorder("glBlendEquation", "blend_equation")
 glAlphaFunc = _recorder("glAlphaFunc", "alpha_func")
@@ -1676,7 +1674,7 @@ def _state_value(ctx, pname: int):
     getter = table.get(pname)
     if getter is None:
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
-                 or _eval.state_value(ctx, pname))
+                 or _eval.state_value(ctx, pname) or _lines.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1785,6 +1783,7 @@ for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
     globals()[_name] = _command(begin_ok=_begin_ok, compiled=_compiled)(_impl)
 _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
+_lines.install(globals())  # glLineWidth, glPointSize (phong.gl._lines)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.gl import _constants as C
-from phong.gl import _state
+from phong.gl import _lines, _state
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
 from phong.pipeline.light import LightModel, Material, shade
@@ -140,6 +140,7 @@ class _Batch:
     lit: dict | None = None          # lighting inputs, shaded at flush time
     quad_run: np.ndarray | None = None   # GL_QUADS: (Q,) the Mesa draw each quad belongs to
     quad_flag: np.ndarray | None = None  # (Q,) the quad sends its draw down llvmpipe's pipeline
+    expand: _lines.Expand | None = None  # points / lines: vertex colours -> quad corners
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -494,9 +495,17 @@ class Context:
         flush time over all consecutive batches sharing lights and light model.
         """
         n = obj.shape[0]
+        if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
+            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            geo = _lines.geometry(self, mode, clip, self.shade_model == C.GL_FLAT)
+            if geo is None:
+                return
+            batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3])
+            self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+            return
         tris, prov = triangulate(mode, n)
         if tris.shape[0] == 0:
-            return  # points and lines are accepted but not drawn
+            return
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None)
         if mode == C.GL_QUADS:
@@ -517,13 +526,18 @@ class Context:
             # (same diagonal; it shows where a non-planar quad overlaps itself): measured.
             tris = tris.reshape(-1, 2, 3)[:, ::-1].reshape(-1, 3).copy()
             batch.tris = tris
+        self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+
+    def _light_or_color(self, batch: _Batch, n: int, eye, normals, colors, events,
+                        begin_state) -> None:
+        """Capture the batch's lighting inputs per vertex (or its clamped colours), queue it."""
         if self.caps[C.GL_LIGHTING]:
             P = vertex.eye_points(eye)
             front, back = self._vertex_materials(n, colors, events, begin_state)
             front, back = self._mesa_shininess(front, back, events)
             lit = dict(P=P, n=self._eye_normals(normals), front=front, back=back,
                        lights=self.enabled_lights(), model=self.light_model())
-            if self.shade_model == C.GL_PHONG_WIN:
+            if self.shade_model == C.GL_PHONG_WIN and batch.expand is None:
                 batch.phong = lit
                 batch.primary = np.zeros((n, 4))
             else:
@@ -571,6 +585,9 @@ class Context:
             for batch in group:
                 batch.lit = None
             i = j
+        for batch in batches:
+            if batch.expand is not None:
+                _lines.expand(batch)
 
     def _raster_key(self):
         kind = {C.GL_FLAT: "flat", C.GL_SMOOTH: "smooth"}.get(self.shade_model, "phong")
@@ -584,6 +601,8 @@ class Context:
 
     def _queue(self, batch: _Batch) -> None:
         key = self._raster_key()
+        if batch.expand is not None:  # points and lines: never culled, lit per vertex
+            key = (*key[:2], "none", *key[3:7], "smooth" if key[7] == "phong" else key[7], key[8])
         if self._pending:
             last = self._pending[-1].phong
             if key != self._pending_key or (last is None) != (batch.phong is None) or (

@@ -1,0 +1,310 @@
+"""Points and lines as quads of the triangle rasterizer (GL 2.1 §3.4-§3.5, llvmpipe's rules).
+
+llvmpipe rasterizes a line as a four-plane quad and a point as a square, with the same
+fixed-point edge functions and fill convention as its triangles (Mesa 22.3's
+lp_setup_line.c / lp_setup_point.c; docs/GL-SEMANTICS.md, "Points and lines", has what
+was measured). A convex quad split along a diagonal into two triangles covers exactly the
+pixel centres the quad covers (the fill rule gives each centre on the diagonal to one of
+the two), so this module computes each primitive's quad corners on the 1/256-pixel grid
+and hands the triangle rasterizer two triangles per primitive: depth test, submission
+order and every fragment operation then apply to points and lines as to triangles.
+
+Attributes: llvmpipe interpolates a line's attributes along its major axis only (the
+"preferred wide-lines formula": for an x-major line a(x) = a₁ + (a₂ − a₁)(x − x₁)/(x₂ − x₁),
+z linear, colours perspective-correct through 1/w), a point's are constant. A corner is
+given the values of that function at its own position, so the triangles' interpolation
+reproduces it: each corner carries ``weight``, the share of the segment's second vertex
+in its colour (clip-space clipping composed with the perspective-correct screen
+parameter), its window z and its 1/w.
+
+Everything here is NumPy over all primitives at once, in float32 where llvmpipe computes
+in float32 (window positions, the diamond-exit tests, the offsets).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Quads", "clip_segments", "line_quads", "point_quads", "window_positions",
+           "QUAD_TRIANGLES"]
+
+BOTTOM_EDGE_RULE = False
+MIRROR_Y = True
+FIXED_ONE = 256                  # llvmpipe's FIXED_ORDER 8: 1/256-pixel grid
+QUAD_TRIANGLES = np.array([[0, 2, 1], [0, 3, 2]], dtype=np.int64)
+_f32 = np.float32
+
+
+@dataclass(frozen=True)
+class Quads:
+    """Q quads ready for the triangle rasterizer.
+
+    clip (4Q, 4) float64 clip coordinates of the corners (they land on the corners'
+    window positions), tris (2Q, 3) int64 into them, prim (Q,) the input primitive each
+    quad draws, weight (4Q,) the share of the primitive's second vertex in a corner's
+    attributes (0 for points).
+    """
+
+    clip: np.ndarray
+    tris: np.ndarray
+    prim: np.ndarray
+    weight: np.ndarray
+
+
+def _snap(v) -> np.ndarray:
+    """llvmpipe's subpixel_snap: round(256·v) to nearest (even), as int64."""
+    return np.rint(_f32(FIXED_ONE) * np.asarray(v, _f32)).astype(np.int64)
+
+
+def _viewport_constants(viewport, depth_range):
+    vx, vy, vw, vh = (float(v) for v in viewport)
+    zn, zf = (float(v) for v in depth_range)
+    return vx, vy, vw, vh, zn, zf
+
+
+def window_positions(clip: np.ndarray, viewport, depth_range):
+    """Window x, y (float32, as the raster's vertex transform computes them: x·(1/w)·scale +
+    translate in float32), z_w (float64) and 1/w (float64) of clip-space points (N, 4)."""
+    vx, vy, vw, vh, zn, zf = _viewport_constants(viewport, depth_range)
+    c32 = clip.astype(_f32)
+    inv = _f32(1.0) / c32[:, 3]
+    xw = (c32[:, 0] * inv) * _f32(vw / 2) + _f32(vx + vw / 2)
+    yw = (c32[:, 1] * inv) * _f32(vh / 2) + _f32(vy + vh / 2)
+    zw = (clip[:, 2] / clip[:, 3]) * ((zf - zn) / 2) + (zn + zf) / 2
+    return xw, yw, zw, 1.0 / clip[:, 3]
+
+
+def _distances(c32: np.ndarray, planes: np.ndarray | None) -> np.ndarray:
+    """float32 distances (..., 6 + P) of clip-space points to the view volume's planes
+    (Mesa's draw order: x ≤ w, x ≥ −w, y ≤ w, y ≥ −w, z ≥ −w, z ≤ w), then user planes
+    given in clip space (P, 4); ≥ 0 inside."""
+    x, y, z, w = c32[..., 0], c32[..., 1], c32[..., 2], c32[..., 3]
+    d = [w - x, x + w, w - y, y + w, z + w, w - z]
+    if planes is not None:
+        for p in planes.astype(_f32):
+            d.append(x * p[0] + y * p[1] + z * p[2] + w * p[3])
+    return np.stack(d, axis=-1)
+
+
+def clip_segments(a: np.ndarray, b: np.ndarray, planes: np.ndarray | None = None):
+    """Clip segments a→b (L, 4) against the view volume (and user planes, clip space) as
+    Mesa's draw clipper does: float32 distances, t0 from a and t1 from b, the segment
+    discarded once t0 + t1 ≥ 1. Returns keep (L,) bool, the clipped endpoints (L, 4)
+    float64 and the weight of b in each endpoint (L,), (L,)."""
+    a32, b32 = a.astype(_f32), b.astype(_f32)
+    da, db = _distances(a32, planes), _distances(b32, planes)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t0 = np.where(da < 0, da / (da - db), _f32(0)).max(axis=1, initial=_f32(0))
+        t1 = np.where(db < 0, db / (db - da), _f32(0)).max(axis=1, initial=_f32(0))
+    out_a, out_b = (da < 0).any(axis=1), (db < 0).any(axis=1)
+    keep = ~(t0 + t1 >= 1) & np.isfinite(t0) & np.isfinite(t1)
+    # Mesa discards as soon as the running t0 + t1 reaches 1; with maxima that is the end.
+    ca = np.where(out_a[:, None], a32 + t0[:, None] * (b32 - a32), a32).astype(np.float64)
+    cb = np.where(out_b[:, None], b32 + t1[:, None] * (a32 - b32), b32).astype(np.float64)
+    wa = np.where(out_a, t0, 0).astype(np.float64)
+    wb = np.where(out_b, 1.0 - t1.astype(np.float64), 1.0)
+    return keep, ca, cb, wa, wb
+
+
+def _sign(v):
+    return v >= 0
+
+
+def _diamond_x(x1d, y1d, x2d, y2d, y1, y2, dx, dy, dydx):
+    """draw_start, draw_end of an x-major line's diamond-exit tests (lp_setup_line.c):
+    xNd/yNd the endpoints' offsets from their pixel centre, d = v1 − v2."""
+    i1 = (y1 - np.floor(y1)) + x1d * dydx
+    i2 = (y2 - np.floor(y2)) + x2d * dydx
+    start = np.where(np.abs(x1d) + np.abs(y1d) < 0.5, True,
+                     np.where(_sign(x1d) == _sign(-dx), False,
+                              np.where(_sign(-y1d) != _sign(dy), True, (i1 < 1) & (i1 > 0))))
+    end = np.where(np.abs(x2d) + np.abs(y2d) < 0.5, False,
+                   np.where(_sign(x2d) != _sign(-dx), False,
+                            np.where(_sign(-y2d) == _sign(dy), True, (i2 < 1) & (i2 > 0))))
+    return start, end
+
+
+def _diamond_y(x1d, y1d, x2d, y2d, x1, x2, dx, dy, dxdy):
+    """The y-major line's tests (their own sign pattern, and ≥ 0 at the end's crossing)."""
+    i1 = (x1 - np.floor(x1)) + y1d * dxdy
+    i2 = (x2 - np.floor(x2)) + y2d * dxdy
+    start = np.where(np.abs(x1d) + np.abs(y1d) < 0.5, True,
+                     np.where(_sign(-y1d) == _sign(dy), False,
+                              np.where(_sign(x1d) != _sign(-dx), True, (i1 < 1) & (i1 > 0))))
+    end = np.where(np.abs(x2d) + np.abs(y2d) < 0.5, False,
+                   np.where(_sign(-y2d) != _sign(dy), False,
+                            np.where(_sign(x2d) == _sign(-dx), True, (i2 < 1) & (i2 >= 0))))
+    return start, end
+
+
+def line_quads(x1, y1, x2, y2, width: float):
+    """The quad llvmpipe rasterizes for each line (x1, y1) → (x2, y2) (window, float32).
+
+    Non-rectangular (aliased) lines: the diamond-exit tests decide whether each end's
+    pixel is drawn, the quad's ends move by half a pixel along the major axis where the
+    plain quad would decide otherwise, and its sides sit round(width)/2 pixels either side
+    along the minor axis. Returns keep (L,) (a zero-length line draws nothing), the corners'
+    fixed-point X, Y (L, 4) int64 (pixel centre i at 256·i) and u (L, 4) float64, the
+    corner's parameter along the line's major axis from v1 (0) to v2 (1).
+    """
+    x1, y1, x2, y2 = (np.asarray(v, _f32) for v in (x1, y1, x2, y2))
+    y1_gl, y2_gl = y1, y2
+    if MIRROR_Y:
+        y1, y2 = -y1, -y2
+    dx, dy = x1 - x2, y1 - y2
+    keep = (dx * dx + dy * dy) != 0
+    half = _f32(0.5)
+    x1d = x1 - np.floor(x1) - half
+    y1d = y1 - np.floor(y1) - half
+    x2d = x2 - np.floor(x2) - half
+    y2d = y2 - np.floor(y2) - half
+    fw = int(np.rint(max(1.0, float(width)))) * FIXED_ONE  # the width as a whole number
+    xmaj = np.abs(dx) >= np.abs(dy)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dydx = np.where(dx != 0, dy / dx, _f32(0)).astype(_f32)
+        dxdy = np.where(dy != 0, dx / dy, _f32(0)).astype(_f32)
+
+    # x-major
+    y2dx = np.where((y2d == -0.5) & (dy < 0), half, y2d)
+    s_x, e_x = _diamond_x(x1d, y1d, x2d, y2dx, y1, y2, dx, dy, dydx)
+    x2dy = np.where((x2d == -0.5) & (dx < 0), half, x2d)
+    s_y, e_y = _diamond_y(x1d, y1d, x2dy, y2d, x1, x2, dx, dy, dxdy)
+    start = np.where(xmaj, s_x, s_y)
+    end = np.where(xmaj, e_x, e_y)
+
+    zero = np.zeros_like(x1)
+    # x-major offsets (llvmpipe: swap so that v1 is the right end when dx < 0)
+    sw_x = dx < 0
+    wds = np.where(sw_x, x1d <= 0, x1d > 0)
+    wde = np.where(sw_x, x2d > 0, x2d <= 0)
+    fix_s, fix_e = wds != start, wde != end
+    xo_s = np.where(sw_x, -x1d - half, -x1d + half)  # the start's correction
+    xo_e = np.where(sw_x, -x2d - half, -x2d + half)
+    # the start (orig v1) is the quad's first end unless swapped
+    xoff_a = np.where(sw_x, np.where(fix_e, xo_e, zero), np.where(fix_s, xo_s, zero))
+    xoff_b = np.where(sw_x, np.where(fix_s, xo_s, zero), np.where(fix_e, xo_e, zero))
+    # y-major offsets (swap so that v1 is the lower end when dy > 0); bottom_edge_rule 0
+    sw_y = dy > 0
+    if BOTTOM_EDGE_RULE:
+        wds_y = np.where(sw_y, y1d >= 0, y1d < 0)
+        wde_y = np.where(sw_y, y2d < 0, y2d >= 0)
+    else:
+        wds_y = np.where(sw_y, y1d > 0, y1d <= 0)
+        wde_y = np.where(sw_y, y2d <= 0, y2d > 0)
+    fix_sy, fix_ey = wds_y != start, wde_y != end
+    yo_s = np.where(sw_y, -y1d + half, -y1d - half)
+    yo_e = np.where(sw_y, -y2d + half, -y2d - half)
+    yoff_a = np.where(sw_y, np.where(fix_ey, yo_e, zero), np.where(fix_sy, yo_s, zero))
+    yoff_b = np.where(sw_y, np.where(fix_sy, yo_s, zero), np.where(fix_ey, yo_e, zero))
+
+    swap = np.where(xmaj, sw_x, sw_y)
+    ax, ay = np.where(swap, x2, x1), np.where(swap, y2, y1)
+    bx, by = np.where(swap, x1, x2), np.where(swap, y1, y2)
+    # major offsets and the minor ones that follow them along the line
+    off_ax = np.where(xmaj, xoff_a, yoff_a * dxdy)
+    off_ay = np.where(xmaj, xoff_a * dydx, yoff_a)
+    off_bx = np.where(xmaj, xoff_b, yoff_b * dxdy)
+    off_by = np.where(xmaj, xoff_b * dydx, yoff_b)
+    Xa, Ya = _snap(ax + off_ax - half), _snap(ay + off_ay - half)
+    Xb, Yb = _snap(bx + off_bx - half), _snap(by + off_by - half)
+    h = fw // 2
+    hx = np.where(xmaj, 0, h)
+    hy = np.where(xmaj, h, 0)
+    X = np.stack([Xa - hx, Xb - hx, Xb + hx, Xa + hx], axis=1)
+    Y = np.stack([Ya - hy, Yb - hy, Yb + hy, Ya + hy], axis=1)
+    if MIRROR_Y:
+        Y = -Y - FIXED_ONE
+    y1, y2 = y1_gl, y2_gl
+    # corner parameter along the major axis, from the original v1 to v2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cx = X / FIXED_ONE + 0.5
+        cy = Y / FIXED_ONE + 0.5
+        ux = (cx - x1.astype(np.float64)[:, None]) / (x2 - x1).astype(np.float64)[:, None]
+        uy = (cy - y1.astype(np.float64)[:, None]) / (y2 - y1).astype(np.float64)[:, None]
+    u = np.where(xmaj[:, None], ux, uy)
+    u = np.where(keep[:, None], u, 0.0)
+    return keep, X, Y, u
+
+
+def point_quads(x, y, size: float):
+    """The pixel squares llvmpipe draws for non-sprite points of ``size`` at window (x, y)
+    (float32): GL 2.1 §3.4's rule for aliased points, as llvmpipe's legacy points do it.
+
+    The size is rounded to a whole number w ≥ 1 (halves down); an odd w is centred on
+    the pixel holding the point, an even one on the nearest pixel corner. Returns the
+    squares' fixed-point corners X, Y (P, 4) int64 (pixel centre i at 256·i), pixel
+    edges half a pixel outside the centres they cover.
+    """
+    x, y = np.asarray(x, _f32), np.asarray(y, _f32)
+    fw = max(FIXED_ONE, (int(np.rint(_f32(FIXED_ONE) * _f32(size))) + FIXED_ONE // 2 - 1)
+             & ~(FIXED_ONE - 1))
+    iw = fw // FIXED_ONE
+    x0, y0 = _snap(x), _snap(y)
+    if iw == 1:
+        bx, by = x0 >> 8, y0 >> 8
+    elif iw & 1:
+        bx, by = (x0 >> 8) - (iw - 1) // 2, (y0 >> 8) - (iw - 1) // 2
+    else:
+        bx, by = ((x0 + 128) >> 8) - iw // 2, ((y0 + 128) >> 8) - iw // 2
+    lo_x, hi_x = bx * FIXED_ONE - 128, (bx + iw) * FIXED_ONE - 128
+    lo_y, hi_y = by * FIXED_ONE - 128, (by + iw) * FIXED_ONE - 128
+    X = np.stack([lo_x, hi_x, hi_x, lo_x], axis=1)
+    Y = np.stack([lo_y, lo_y, hi_y, hi_y], axis=1)
+    return X, Y
+
+
+def corners_to_clip(X, Y, zw, q, viewport, depth_range) -> np.ndarray:
+    """Clip coordinates (4Q, 4) whose window positions are the fixed-point corners X, Y
+    (Q, 4), with window depth zw and 1/w q per corner (Q, 4)."""
+    vx, vy, vw, vh, zn, zf = _viewport_constants(viewport, depth_range)
+    w = 1.0 / q
+    xw = X / FIXED_ONE + 0.5
+    yw = Y / FIXED_ONE + 0.5
+    xn = (xw - vx) * (2.0 / vw) - 1.0
+    yn = (yw - vy) * (2.0 / vh) - 1.0
+    zn_ = np.clip((zw - (zn + zf) / 2) / ((zf - zn) / 2), -1.0, 1.0) if zf != zn else np.zeros_like(zw)
+    out = np.stack([xn * w, yn * w, zn_ * w, w], axis=-1)
+    return out.reshape(-1, 4)
+
+
+def _tris(Q: int) -> np.ndarray:
+    return (QUAD_TRIANGLES[None] + 4 * np.arange(Q, dtype=np.int64)[:, None, None]).reshape(-1, 3)
+
+
+def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float,
+          planes: np.ndarray | None = None) -> Quads:
+    """Quads for segments seg (L, 2) into clip-space vertices clip (N, 4): clipped, set up
+    as llvmpipe's aliased lines of ``width``."""
+    a, b = clip[seg[:, 0]], clip[seg[:, 1]]
+    keep, ca, cb, wa, wb = clip_segments(a, b, planes)
+    idx = np.flatnonzero(keep)
+    ca, cb, wa, wb = ca[idx], cb[idx], wa[idx], wb[idx]
+    x1, y1, z1, q1 = window_positions(ca, viewport, depth_range)
+    x2, y2, z2, q2 = window_positions(cb, viewport, depth_range)
+    ok, X, Y, u = line_quads(x1, y1, x2, y2, width)
+    idx, X, Y, u = idx[ok], X[ok], Y[ok], u[ok]
+    z1, z2, q1, q2, wa, wb = (v[ok][:, None] for v in (z1, z2, q1, q2, wa, wb))
+    q = q1 + u * (q2 - q1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(q != 0, u * q2 / q, u)      # perspective-correct share of v2
+    weight = wa + s * (wb - wa)
+    zw = z1 + u * (z2 - z1)
+    return Quads(clip=corners_to_clip(X, Y, zw, q, viewport, depth_range),
+                 tris=_tris(idx.shape[0]), prim=idx, weight=weight.reshape(-1))
+
+
+def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size: float,
+           planes: np.ndarray | None = None) -> Quads:
+    """Squares for the points clip[idx] (a point outside the view volume or a user plane
+    is discarded, §2.12)."""
+    p = clip[idx]
+    inside = (_distances(p.astype(_f32), planes) >= 0).all(axis=1) & np.isfinite(p).all(axis=1)
+    sel = np.flatnonzero(inside)
+    p = p[sel]
+    x, y, zw, q = window_positions(p, viewport, depth_range)
+    X, Y = point_quads(x, y, size)
+    return Quads(clip=corners_to_clip(X, Y, np.repeat(zw[:, None], 4, 1),
+                                      np.repeat(q[:, None], 4, 1), viewport, depth_range),
+                 tris=_tris(sel.shape[0]), prim=sel, weight=np.zeros(4 * sel.shape[0]))
