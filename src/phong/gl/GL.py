@@ -40,7 +40,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _eval, _lines, _missing, _pixels
+from phong.gl import _arrays, _buffers, _clipplanes, _context, _eval, _lines, _missing, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -748,7 +748,6 @@ def _recorder(name: str, key, nargs: int | None = None):
 
 
 glHint = _recorder("glHint", "hint")
-glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
 glBlendFunc = _recorder("glBlendFunc", "blend_func")
 glBlendEquation = _recorder("glBlendEquation", "blend_equation")
 glAlphaFunc = _recorder("glAlphaFunc", "alpha_func")
@@ -980,9 +979,9 @@ def glBegin(ctx, mode):
     if ctx.begin_mode is not None:
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
-    _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._mat_events, ctx._mat_at_begin = [], None
+    ctx._edge_events, ctx._edge_at_begin = [], _arrays.state(ctx).edge_flag
 
 
 def _begin_compile_hook(ctx, mode):
@@ -1003,7 +1002,8 @@ def glEnd(ctx):
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
-    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits)
+    edges = _arrays.edge_flags(obj.shape[0], ctx._edge_at_begin, ctx._edge_events)
+    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits, edges=edges)
 
 
 def _end_compile_hook(ctx):
@@ -1368,7 +1368,6 @@ def _elements_index(ctx, mode, count, type_, indices):
 
 
 def _draw_index(ctx, mode, index, indexed=False):
-    _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
         ctx.submit(mode, *g, immediate=False, indexed=indexed)
@@ -1547,13 +1546,23 @@ _ATTRIB_GROUPS = {
     GL_VIEWPORT_BIT: ("viewport", "depth_range"),
     GL_TRANSFORM_BIT: ("matrix_mode",),
 }
+# state kept in ctx.misc by phong.gl._lines (and the recorders), saved by key
+_ATTRIB_MISC = {
+    GL_LINE_BIT: (GL_LINE_WIDTH, "line_stipple"),
+    GL_POINT_BIT: (GL_POINT_SIZE,),
+    GL_POLYGON_BIT: (GL_POLYGON_MODE, "polygon_offset"),
+    GL_TRANSFORM_BIT: ("clip_planes",),
+}
 _ATTRIB_CAPS = {
     GL_LIGHTING_BIT: (GL_LIGHTING, GL_COLOR_MATERIAL, *LIGHTS),
-    GL_POLYGON_BIT: (GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_SMOOTH,
-                     GL_POLYGON_STIPPLE),
+    GL_POLYGON_BIT: (GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+                     GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE),
+    GL_LINE_BIT: (GL_LINE_SMOOTH, GL_LINE_STIPPLE),
+    GL_POINT_BIT: (GL_POINT_SMOOTH, GL_POINT_SPRITE),
     GL_DEPTH_BUFFER_BIT: (GL_DEPTH_TEST,),
     GL_COLOR_BUFFER_BIT: (GL_BLEND, GL_DITHER, GL_ALPHA_TEST, GL_COLOR_LOGIC_OP),
-    GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL),
+    GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL,
+                       *(GL_CLIP_PLANE0 + i for i in range(6))),
 }
 
 
@@ -1574,13 +1583,17 @@ def glPushAttrib(ctx, mask):
         if mask & bit:
             for name in names:
                 saved[name] = _copy_state(getattr(ctx, name))
+    misc = {}
+    for bit, keys in _ATTRIB_MISC.items():
+        if mask & bit:
+            misc.update({k: _copy_state(ctx.misc.get(k)) for k in keys})
     caps = {}
     for bit, cs in _ATTRIB_CAPS.items():
         if mask & bit:
             caps.update({c: ctx.caps[c] for c in cs})
     if mask & GL_ENABLE_BIT:
         caps.update(ctx.caps)
-    stack.append((saved, caps))
+    stack.append((saved, caps, misc))
 
 
 @_command()
@@ -1588,9 +1601,14 @@ def glPopAttrib(ctx):
     stack = ctx.misc.setdefault("attrib_stack", [])
     if not stack:
         raise Fail(GL_STACK_UNDERFLOW)
-    saved, caps = stack.pop()
+    saved, caps, misc = stack.pop()
     for name, v in saved.items():
         setattr(ctx, name, v)
+    for k, v in misc.items():
+        if v is None:
+            ctx.misc.pop(k, None)
+        else:
+            ctx.misc[k] = v
     ctx.caps.update(caps)
     ctx.materials_changed()
 
@@ -1784,6 +1802,7 @@ for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
 _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
 _lines.install(globals())  # glLineWidth, glPointSize (phong.gl._lines)
+_clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clipplanes)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,
@@ -1806,7 +1825,6 @@ _NO_FLUSH = frozenset(
 # lacked. Calls accepted without effect warn once (phong.gl._missing).
 
 _missing.install(globals(), "GL")
-_missing.install_gl_warnings(globals())
 
 
 def __getattr__(name: str):

@@ -150,13 +150,31 @@ def _fog_impl(name: str, vector: bool):
     return impl
 
 
+def _set_edge_flag(ctx, flag: bool) -> None:
+    state(ctx).edge_flag = flag
+    if ctx.begin_mode is not None:   # the vertices that follow carry it (glEnd: edge_flags)
+        ctx._edge_events.append((len(ctx._v), flag))
+
+
 def glEdgeFlag(ctx, flag):
-    """The current edge flag (state for polygon modes GL_LINE / GL_POINT)."""
-    state(ctx).edge_flag = bool(flag)
+    """The current edge flag: whether the edges that start at the following vertices are
+    boundary edges (GL 2.1 §2.6.2, drawn by polygon modes GL_LINE / GL_POINT)."""
+    _set_edge_flag(ctx, bool(flag))
 
 
 def glEdgeFlagv(ctx, flag):
-    state(ctx).edge_flag = bool(cv.as_array(flag, np.float64)[0])
+    _set_edge_flag(ctx, bool(cv.as_array(flag, np.float64)[0]))
+
+
+def edge_flags(n: int, at_begin: bool, events) -> np.ndarray | None:
+    """Per-vertex edge flags (n,) of a glBegin/glEnd block from the flag current at glBegin
+    and the (vertex count, flag) changes inside it; None when every flag is set."""
+    if at_begin and not events:
+        return None
+    out = np.full(n, bool(at_begin))
+    for i, flag in events:
+        out[i:] = flag
+    return None if out.all() else out
 
 
 # ---------------------------------------------------------------------------
@@ -510,7 +528,7 @@ def install(ns: dict) -> None:
                 elif kind == C.GL_FOG_COORD_ARRAY:
                     st.fog_coord = _F32(row[0])
                 else:
-                    st.edge_flag = bool(row[0] != 0)
+                    _set_edge_flag(ctx, bool(row[0] != 0))
         element_impl(ctx, i)
 
     add(glArrayElement, begin_ok=True)

@@ -29,8 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from phong.gl import _clipplanes, _lines, _state
 from phong.gl import _constants as C
-from phong.gl import _lines, _state
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
 from phong.pipeline.light import LightModel, Material, shade
@@ -62,7 +62,7 @@ _CAPS_FALSE = (
     C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_COLOR_4, C.GL_MAP2_INDEX,
     C.GL_MAP2_NORMAL, C.GL_MAP2_TEXTURE_COORD_1, C.GL_MAP2_TEXTURE_COORD_2,
     C.GL_MAP2_TEXTURE_COORD_3, C.GL_MAP2_TEXTURE_COORD_4, C.GL_MAP2_VERTEX_3,
-    C.GL_MAP2_VERTEX_4, *(C.GL_CLIP_PLANE0 + i for i in range(6)),
+    C.GL_MAP2_VERTEX_4, *(C.GL_CLIP_PLANE0 + i for i in range(8)),
 )
 _CAPS_TRUE = (C.GL_DITHER, C.GL_MULTISAMPLE)
 CLIENT_CAPS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY,
@@ -140,7 +140,9 @@ class _Batch:
     lit: dict | None = None          # lighting inputs, shaded at flush time
     quad_run: np.ndarray | None = None   # GL_QUADS: (Q,) the Mesa draw each quad belongs to
     quad_flag: np.ndarray | None = None  # (Q,) the quad sends its draw down llvmpipe's pipeline
-    expand: _lines.Expand | None = None  # points / lines: vertex colours -> quad corners
+    expand: object | None = None     # _lines.Expand / _clipplanes.Mix: colours -> drawn vertices
+    culled: bool = False             # faces already culled (glPolygonMode's filled faces)
+    planes: np.ndarray | None = None  # enabled user clip planes, clip space (clipped at flush)
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -487,8 +489,9 @@ class Context:
 
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
-               indexed: bool = False, splits=()) -> None:
-        """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex.
+               indexed: bool = False, splits=(), edges: np.ndarray | None = None) -> None:
+        """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex
+        (edges (N,) bool: the edge flags, all set when None).
 
         Everything lighting depends on is captured now (eye-space P and n, the
         materials, the enabled lights, the light model); ``shade`` itself runs at
@@ -503,24 +506,40 @@ class Context:
             batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3])
             self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
             return
+        if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
+            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
+            if fill is not None:  # faces already culled: the batch is not culled again
+                batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
+                               planes=_clipplanes.clip_space(self))
+                self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+            if geo is not None:
+                batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None,
+                               expand=geo[3])
+                self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+            return
         tris, prov = triangulate(mode, n)
         if tris.shape[0] == 0:
             return
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
-        batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None)
+        batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
+                       planes=_clipplanes.clip_space(self))
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
             w = clip[:, 3:4]
             # (a non-finite vertex counts as outside: llvmpipe clips it, measured)
-            outside = np.any(~(np.abs(clip[:, :3]) <= w), axis=1)[: 4 * nq].reshape(nq, 4).any(1)
+            outside = np.any(~(np.abs(clip[:, :3]) <= w), axis=1) | _clipplanes.outside(
+                clip, batch.planes)
+            outside = outside[: 4 * nq].reshape(nq, 4).any(1)
             # Flat shading of colours that vary per vertex (lit, or glColor / colour
             # arrays per vertex) goes through llvmpipe's draw pipeline too (measured).
             flat_varying = self.shade_model == C.GL_FLAT and (
                 self.caps[C.GL_LIGHTING] or bool(np.ptp(colors[: 4 * nq], axis=0).any()))
             always = bool(indexed or self.list_depth > 0 or flat_varying)
             batch.quad_flag = outside | always
-        elif mode == C.GL_QUAD_STRIP and not (np.abs(clip[:, :3]) <= clip[:, 3:4]).all():
+        elif mode == C.GL_QUAD_STRIP and not ((np.abs(clip[:, :3]) <= clip[:, 3:4]).all()
+                                             and not _clipplanes.outside(clip, batch.planes).any()):
             # A quad strip with a vertex outside the view volume goes down llvmpipe's
             # clipping pipeline, which emits each quad's two triangles in the other order
             # (same diagonal; it shows where a non-planar quad overlaps itself): measured.
@@ -586,8 +605,8 @@ class Context:
                 batch.lit = None
             i = j
         for batch in batches:
-            if batch.expand is not None:
-                _lines.expand(batch)
+            if batch.expand is not None:  # per-vertex colours -> the drawn vertices
+                batch.expand.finish(batch)
 
     def _raster_key(self):
         kind = {C.GL_FLAT: "flat", C.GL_SMOOTH: "smooth"}.get(self.shade_model, "phong")
@@ -603,6 +622,8 @@ class Context:
         key = self._raster_key()
         if batch.expand is not None:  # points and lines: never culled, lit per vertex
             key = (*key[:2], "none", *key[3:7], "smooth" if key[7] == "phong" else key[7], key[8])
+        elif batch.culled:
+            key = (*key[:2], "none", *key[3:])
         if self._pending:
             last = self._pending[-1].phong
             if key != self._pending_key or (last is None) != (batch.phong is None) or (
@@ -622,6 +643,9 @@ class Context:
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
         self._split_quads(batches)
+        for b in batches:
+            if b.planes is not None:  # §2.12: user clip planes, before the view volume's
+                _clipplanes.clip_batch(b)
         viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask = key
         if viewport[2] == 0 or viewport[3] == 0:
             return

@@ -29,7 +29,6 @@ import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
-from phong.gl import _missing
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail
 
 MAX_EVAL_ORDER = 30   # Mesa 22.3.6
@@ -396,7 +395,6 @@ def install(ns: dict) -> None:
 
     def draw(ctx, mode, g):
         if g is not None and g[0].shape[0]:
-            _missing.primitive(mode)
             draw_gathered(ctx, mode, *g)
 
     def glEvalMesh1(ctx, mode, i1, i2):

@@ -17,27 +17,31 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from phong.gl import _clipplanes
 from phong.gl import _constants as C
 from phong.gl._errors import Fail
 from phong.pipeline.raster import lines as raster_lines
 
 MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
-# Mesa 22.3.6 llvmpipe (glGetFloatv, measured)
-ALIASED_LINE_WIDTH_RANGE = (1.0, 255.0)
-ALIASED_POINT_SIZE_RANGE = (1.0, 255.0)
+# Mesa 22.3.6 llvmpipe (glGetFloatv, measured): the aliased ranges and what is drawn
+LINE_WIDTH_RANGE = (1.0, 255.0)
+POINT_SIZE_RANGE = (1.0, 255.0)
 
 
 @dataclass(frozen=True)
 class Expand:
     """Per quad corner (4Q,): the segment's first and second vertex, the second's weight,
-    and the provoking vertex; ``flat``: corners take the provoking vertex's colour."""
+    and the provoking vertex; ``flat``: corners take the provoking vertex's colour;
+    ``back``: the edges and vertices of back-facing polygons drawn as lines or points
+    take the back colours (two-sided lighting)."""
 
     a: np.ndarray
     b: np.ndarray
     weight: np.ndarray
     pv: np.ndarray
     flat: bool
+    back: np.ndarray | None = None   # (4Q,) the corner takes back colours (polygon modes)
 
     def apply(self, values: np.ndarray) -> np.ndarray:
         values = np.asarray(values)
@@ -47,6 +51,29 @@ class Expand:
             return values[self.pv]
         w = self.weight[:, None]
         return values[self.a] * (1.0 - w) + values[self.b] * w
+
+    def finish(self, batch) -> None:
+        """Per-vertex colours of a point / line batch -> per quad corner (after lighting).
+
+        Points and lines take front colours (two-sided lighting is for polygons, §2.14.1);
+        the outlines of back-facing polygons (glPolygonMode) take the back ones."""
+        e = self
+        back = e.back if e.back is not None and batch.back_primary is not None else None
+
+        def pick(front, back_values):
+            out = e.apply(front)
+            if back is not None:
+                alt = e.apply(back_values if back_values is not None else front)
+                out = np.where(back[:, None], alt, out)
+            return out
+
+        primary = pick(batch.primary, batch.back_primary)
+        if batch.secondary is not None:
+            batch.secondary = pick(batch.secondary, batch.back_secondary)
+        batch.primary = primary
+        batch.back_primary = None
+        batch.back_secondary = None
+        batch.expand = None
 
 
 def segments(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -63,56 +90,221 @@ def segments(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def line_width(ctx) -> float:
+    """The line width as glLineWidth set it (unclamped, as glGet returns it)."""
     return float(ctx.misc.get(C.GL_LINE_WIDTH, 1.0))
 
 
 def point_size(ctx) -> float:
+    """The point size as glPointSize set it (unclamped, as glGet returns it)."""
     return float(ctx.misc.get(C.GL_POINT_SIZE, 1.0))
 
 
+def _drawn(value: float, lo: float, hi: float) -> float:
+    """The width or size the rasterizer gets: clamped to the implementation's range (Mesa's
+    st_atom_rasterizer; a NaN is drawn as the smallest)."""
+    return lo if not value >= lo else min(value, hi)
+
+
 def clip_planes(ctx) -> np.ndarray | None:
-    """The enabled user clip planes in clip space (P, 4), or None (set by phong.gl._clipplane)."""
-    fn = ctx.misc.get("clip_planes_fn")
-    return fn(ctx) if fn is not None else None
+    """The enabled user clip planes in clip space (P, 4) float32, or None (§2.12)."""
+    return _clipplanes.clip_space(ctx)
+
+
+@dataclass
+class _Part:
+    """Quads of one kind of primitive and, per primitive, the vertices its colours come from."""
+
+    q: raster_lines.Quads
+    a: np.ndarray      # (Q,) first vertex
+    b: np.ndarray      # (Q,) second vertex (= a for points)
+    pv: np.ndarray     # (Q,) provoking vertex
+    back: np.ndarray | None = None   # (Q,) bool: back colours
+
+
+def _line_part(ctx, clip, seg, prov, back=None) -> _Part:
+    """Segments seg (L, 2) of clip-space vertices as llvmpipe's lines of the current width."""
+    finite = np.isfinite(clip).all(axis=1)
+    ok = finite[seg].all(axis=1)
+    seg, prov = seg[ok], prov[ok]
+    back = back[ok] if back is not None else None
+    q = raster_lines.lines(clip, seg, ctx.viewport, ctx.depth_range,
+                           _drawn(line_width(ctx), *LINE_WIDTH_RANGE), clip_planes(ctx))
+    return _Part(q, seg[q.prim, 0], seg[q.prim, 1], prov[q.prim],
+                 back[q.prim] if back is not None else None)
+
+
+def _point_part(ctx, clip, idx, pv=None, back=None) -> _Part:
+    """Points at the clip-space vertices idx (P,) as llvmpipe's points of the current size."""
+    finite = np.isfinite(clip[idx]).all(axis=1)
+    idx = idx[finite]
+    pv = idx if pv is None else pv[finite]
+    back = back[finite] if back is not None else None
+    q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range,
+                            _drawn(point_size(ctx), *POINT_SIZE_RANGE), clip_planes(ctx))
+    return _Part(q, idx[q.prim], idx[q.prim], pv[q.prim],
+                 back[q.prim] if back is not None else None)
+
+
+def _assemble(parts: list[_Part], flat: bool):
+    """(quad clip coordinates, triangles, provoking corner per triangle, Expand) of the
+    parts' quads in order, or None when nothing is left to draw."""
+    parts = [p for p in parts if p.q.prim.shape[0]]
+    if not parts:
+        return None
+    clip = np.concatenate([p.q.clip for p in parts])
+    Q = np.cumsum([0] + [p.q.prim.shape[0] for p in parts])
+    tris = np.concatenate([p.q.tris + 4 * o for p, o in zip(parts, Q[:-1], strict=True)])
+
+    def corners(name):
+        return np.repeat(np.concatenate([getattr(p, name) for p in parts]), 4)
+
+    back = None
+    if any(p.back is not None for p in parts):
+        back = np.repeat(np.concatenate([p.back if p.back is not None
+                                         else np.zeros(p.a.shape[0], bool) for p in parts]), 4)
+    weight = np.concatenate([p.q.weight for p in parts])
+    tri_prov = np.repeat(np.arange(Q[-1], dtype=np.int64) * 4, 2)
+    return clip, tris, tri_prov, Expand(corners("a"), corners("b"), weight, corners("pv"),
+                                        flat, back)
 
 
 def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):
     """(quad clip coordinates, triangles, provoking corner per triangle, Expand) for a
     point or line batch of clip-space vertices, or None when nothing is left to draw."""
-    n = clip.shape[0]
-    finite = np.isfinite(clip).all(axis=1)
-    vp, dr = ctx.viewport, ctx.depth_range
+    vp = ctx.viewport
     if vp[2] == 0 or vp[3] == 0:
         return None
-    planes = clip_planes(ctx)
     if mode == C.GL_POINTS:
-        idx = np.flatnonzero(finite)
-        q = raster_lines.points(clip, idx, vp, dr, point_size(ctx), planes)
-        a = np.repeat(idx[q.prim], 4)
-        b, pv = a, a
+        part = _point_part(ctx, clip, np.arange(clip.shape[0], dtype=np.int64))
     else:
-        seg, prov = segments(mode, n)
-        ok = finite[seg].all(axis=1)
-        seg, prov = seg[ok], prov[ok]
-        q = raster_lines.lines(clip, seg, vp, dr, line_width(ctx), planes)
-        a = np.repeat(seg[q.prim, 0], 4)
-        b = np.repeat(seg[q.prim, 1], 4)
-        pv = np.repeat(prov[q.prim], 4)
-    if q.prim.shape[0] == 0:
-        return None
-    tri_prov = np.repeat(np.arange(q.prim.shape[0], dtype=np.int64) * 4, 2)
-    return q.clip, q.tris, tri_prov, Expand(a, b, q.weight, pv, flat)
+        seg, prov = segments(mode, clip.shape[0])
+        part = _line_part(ctx, clip, seg, prov)
+    return _assemble([part], flat)
 
 
-def expand(batch) -> None:
-    """Per-vertex colours of a point / line batch -> per quad corner (after lighting)."""
-    e = batch.expand
-    batch.primary = e.apply(batch.primary)
-    if batch.secondary is not None:
-        batch.secondary = e.apply(batch.secondary)
-    batch.back_primary = None     # front colours only (§2.14.1: two-sided is for polygons)
-    batch.back_secondary = None
-    batch.expand = None
+# ---------------------------------------------------------------------------
+# Polygon modes (§3.6.4): GL_LINE and GL_POINT, as Mesa's draw module does them.
+
+POLYGON_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
+                 C.GL_QUAD_STRIP, C.GL_POLYGON)
+_FILL_MODES = (C.GL_POINT, C.GL_LINE, C.GL_FILL)
+_E0, _E1, _E2 = 1, 2, 4   # edge v0→v1, v1→v2, v2→v0 of a decomposed triangle
+
+
+def polygon_mode(ctx) -> tuple[int, int]:
+    """(front, back) polygon modes."""
+    return ctx.misc.get(C.GL_POLYGON_MODE, (C.GL_FILL, C.GL_FILL))
+
+
+def unfilled(ctx) -> bool:
+    return polygon_mode(ctx) != (C.GL_FILL, C.GL_FILL)
+
+
+def pipeline_triangles(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Triangles (T, 3) and their boundary-edge bits (T,) as Mesa's draw module decomposes a
+    primitive of n vertices for its pipeline (draw_decompose_tmp.h, last vertex provoking:
+    the provoking vertex is each triangle's third). Bits: _E0 edge v0→v1, _E1 v1→v2, _E2
+    v2→v0 — the edges of the GL primitive, not the diagonals the split adds."""
+    i64 = np.int64
+    if mode == C.GL_TRIANGLES:
+        t = np.arange(n // 3, dtype=i64) * 3
+        return np.stack([t, t + 1, t + 2], 1), np.full(t.shape[0], 7, np.uint8)
+    if mode == C.GL_TRIANGLE_STRIP:
+        i = np.arange(max(n - 2, 0), dtype=i64)
+        odd = (i & 1).astype(bool)
+        tris = np.stack([np.where(odd, i + 1, i), np.where(odd, i, i + 1), i + 2], axis=1)
+        return tris, np.full(i.shape[0], 7, np.uint8)
+    if mode == C.GL_TRIANGLE_FAN:
+        i = np.arange(max(n - 2, 0), dtype=i64)
+        return np.stack([np.zeros_like(i), i + 1, i + 2], 1), np.full(i.shape[0], 7, np.uint8)
+    if mode == C.GL_POLYGON:
+        i = np.arange(max(n - 2, 0), dtype=i64)
+        flags = np.full(i.shape[0], _E0, np.uint8)
+        if i.shape[0]:
+            flags[0] |= _E2
+            flags[-1] |= _E1
+        return np.stack([i + 1, i + 2, np.zeros_like(i)], 1), flags
+    if mode == C.GL_QUADS:
+        q = np.arange(n // 4, dtype=i64) * 4
+        tris = np.stack([np.stack([q, q + 1, q + 3], 1), np.stack([q + 1, q + 2, q + 3], 1)],
+                        1).reshape(-1, 3)
+        return tris, np.tile(np.array([_E0 | _E2, _E0 | _E1], np.uint8), q.shape[0])
+    if mode == C.GL_QUAD_STRIP:
+        q = np.arange(max((n - 2) // 2, 0), dtype=i64) * 2
+        tris = np.stack([np.stack([q + 2, q, q + 3], 1), np.stack([q, q + 1, q + 3], 1)],
+                        1).reshape(-1, 3)
+        return tris, np.tile(np.array([_E0 | _E2, _E0 | _E1], np.uint8), q.shape[0])
+    return np.zeros((0, 3), i64), np.zeros(0, np.uint8)
+
+
+def _facing(ctx, clip: np.ndarray, tris: np.ndarray):
+    """(front (T,), drawn (T,)): the facing of each triangle from its window-space
+    determinant (Mesa's cull stage: e = v0 − v2, f = v1 − v2 in float32, det = e×f), and
+    whether it survives: det ≠ 0, not culled, finite. A triangle with a vertex behind the
+    eye takes the orientation of its visible part (the sign of det(x, y, w))."""
+    c = clip[tris]                                  # (T, 3, 4)
+    finite = np.isfinite(c).all(axis=(1, 2))
+    c = np.where(np.isfinite(c), c, 0.0)
+    xw, yw, _, _ = raster_lines.window_positions(
+        np.where(c[..., 3:4] > 0, c, 1.0).reshape(-1, 4), ctx.viewport, ctx.depth_range)
+    xw, yw = xw.reshape(-1, 3), yw.reshape(-1, 3)
+    ex, ey = xw[:, 0] - xw[:, 2], yw[:, 0] - yw[:, 2]
+    fx, fy = xw[:, 1] - xw[:, 2], yw[:, 1] - yw[:, 2]
+    det = (ex * fy - ey * fx).astype(np.float64)
+    behind = (c[..., 3] <= 0).any(axis=1)
+    det = np.where(behind, np.linalg.det(c[..., [0, 1, 3]]), det)
+    front = det > 0 if ctx.front_face == C.GL_CCW else det < 0
+    drawn = finite & (det != 0)
+    if ctx.caps[C.GL_CULL_FACE]:
+        m = ctx.cull_face_mode
+        cull_front = m in (C.GL_FRONT, C.GL_FRONT_AND_BACK)
+        cull_back = m in (C.GL_BACK, C.GL_FRONT_AND_BACK)
+        drawn &= ~np.where(front, cull_front, cull_back)
+    return front, drawn
+
+
+def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | None):
+    """A polygon batch under glPolygonMode: (fill, geometry).
+
+    fill: (triangles (F, 3), provoking vertex (F,)) of the faces whose mode is GL_FILL
+    (Mesa's pipeline split; culling already applied), or None. geometry: the lines and
+    points of the others as :func:`geometry` returns them, or None. Each kept triangle
+    draws its boundary edges v2→v0, v0→v1, v1→v2 (draw_pipe_unfilled.c) whose start
+    vertex has its edge flag set, or its vertices v0, v1, v2 as points; the colours are
+    the triangle's: its provoking vertex's under GL_FLAT, the back colours of a back face.
+    """
+    tris, bits = pipeline_triangles(mode, clip.shape[0])
+    if tris.shape[0] == 0 or ctx.viewport[2] == 0 or ctx.viewport[3] == 0:
+        return None, None
+    front, drawn = _facing(ctx, clip, tris)
+    fmode, bmode = polygon_mode(ctx)
+    tmode = np.where(front, fmode, bmode)
+    fill = None
+    sel = drawn & (tmode == C.GL_FILL)
+    if sel.any():
+        fill = (tris[sel], tris[sel, 2].copy())
+    if edges is None:
+        edges = np.ones(clip.shape[0], bool)
+    parts = []
+    sel = drawn & (tmode == C.GL_LINE)
+    if sel.any():
+        t, b, back = tris[sel], bits[sel], ~front[sel]
+        start = t[:, [2, 0, 1]]
+        end = t[:, [0, 1, 2]]
+        on = (b[:, None] & np.array([_E2, _E0, _E1], np.uint8)) != 0
+        on &= edges[start]
+        seg = np.stack([start[on], end[on]], 1)
+        prov = np.broadcast_to(t[:, 2:3], on.shape)[on]
+        parts.append(_line_part(ctx, clip, seg, prov, np.broadcast_to(back[:, None], on.shape)[on]))
+    sel = drawn & (tmode == C.GL_POINT)
+    if sel.any():
+        t, b, back = tris[sel], bits[sel], ~front[sel]
+        on = (b[:, None] & np.array([_E0, _E1, _E2], np.uint8)) != 0
+        on &= edges[t]
+        prov = np.broadcast_to(t[:, 2:3], on.shape)[on]
+        parts.append(_point_part(ctx, clip, t[on], prov,
+                                 np.broadcast_to(back[:, None], on.shape)[on]))
+    return fill, _assemble(parts, flat)
 
 
 # ---------------------------------------------------------------------------
@@ -120,21 +312,37 @@ def expand(batch) -> None:
 
 
 def glLineWidth(ctx, width):
-    """§3.5: the width of aliased lines, rounded to a whole number of pixels (≥ 1) when
-    drawn; GL_INVALID_VALUE unless width > 0."""
+    """§3.5: the width of aliased lines, drawn rounded to a whole number of pixels ≥ 1;
+    GL_INVALID_VALUE for width ≤ 0 (Mesa's test: a NaN is stored)."""
     w = float(width)
-    if not w > 0:
+    if w <= 0:
         raise Fail(C.GL_INVALID_VALUE)
-    ctx.misc[C.GL_LINE_WIDTH] = min(w, ALIASED_LINE_WIDTH_RANGE[1])
+    ctx.misc[C.GL_LINE_WIDTH] = w
 
 
 def glPointSize(ctx, size):
-    """§3.4: the size of aliased points, rounded to a whole number of pixels (≥ 1) when
-    drawn; GL_INVALID_VALUE unless size > 0."""
+    """§3.4: the size of aliased points, drawn rounded to a whole number of pixels ≥ 1;
+    GL_INVALID_VALUE for size ≤ 0 (Mesa's test: a NaN is stored)."""
     s = float(size)
-    if not s > 0:
+    if s <= 0:
         raise Fail(C.GL_INVALID_VALUE)
-    ctx.misc[C.GL_POINT_SIZE] = min(s, ALIASED_POINT_SIZE_RANGE[1])
+    ctx.misc[C.GL_POINT_SIZE] = s
+
+
+def glPolygonMode(ctx, face, mode):
+    """§3.6.4: how front and / or back faces are drawn: GL_POINT, GL_LINE or GL_FILL."""
+    try:
+        face, mode = int(face), int(mode)
+    except (TypeError, ValueError):
+        raise Fail(C.GL_INVALID_ENUM) from None
+    if face not in (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK) or mode not in _FILL_MODES:
+        raise Fail(C.GL_INVALID_ENUM)
+    front, back = polygon_mode(ctx)
+    if face != C.GL_BACK:
+        front = mode
+    if face != C.GL_FRONT:
+        back = mode
+    ctx.misc[C.GL_POLYGON_MODE] = (front, back)
 
 
 def state_value(ctx, pname: int):
@@ -143,15 +351,17 @@ def state_value(ctx, pname: int):
         return [line_width(ctx)], "float"
     if pname == C.GL_POINT_SIZE:
         return [point_size(ctx)], "float"
+    if pname == C.GL_POLYGON_MODE:
+        return list(polygon_mode(ctx)), "enum"
     if pname == C.GL_ALIASED_LINE_WIDTH_RANGE:
-        return list(ALIASED_LINE_WIDTH_RANGE), "float"
+        return list(LINE_WIDTH_RANGE), "float"
     if pname == C.GL_ALIASED_POINT_SIZE_RANGE:
-        return list(ALIASED_POINT_SIZE_RANGE), "float"
+        return list(POINT_SIZE_RANGE), "float"
     return None
 
 
 def install(ns: dict) -> None:
     """Register glLineWidth and glPointSize in GL.py's namespace ``ns``."""
     command = ns["_command"]
-    for impl in (glLineWidth, glPointSize):
+    for impl in (glLineWidth, glPointSize, glPolygonMode):
         ns[impl.__name__] = command()(impl)

@@ -141,7 +141,6 @@ NO_EFFECT_CAPS = {
     C.GL_TEXTURE_GEN_T: "no texturing", C.GL_TEXTURE_GEN_R: "no texturing",
     C.GL_TEXTURE_GEN_Q: "no texturing",
     C.GL_MAP1_INDEX: "no colour-index mode", C.GL_MAP2_INDEX: "no colour-index mode",
-    **{C.GL_CLIP_PLANE0 + i: "no user clip planes" for i in range(6)},
 }
 
 
@@ -150,17 +149,6 @@ def enabled(cap: int) -> None:
     why = NO_EFFECT_CAPS.get(cap)
     if why is not None:
         warn_once(f"glEnable({_name(cap)})", why)
-
-
-_UNDRAWN_MODES = {C.GL_POINTS: "GL_POINTS", C.GL_LINES: "GL_LINES",
-                  C.GL_LINE_STRIP: "GL_LINE_STRIP", C.GL_LINE_LOOP: "GL_LINE_LOOP"}
-
-
-def primitive(mode: int) -> None:
-    """A primitive was drawn: points and lines are not rasterized yet."""
-    name = _UNDRAWN_MODES.get(int(mode))
-    if name is not None:
-        warn_once(f"drawing {name}", "points and lines are not rasterized yet")
 
 
 _NAMES = {int(getattr(C, n)): n for n in reversed(C.__all__)}
@@ -186,18 +174,6 @@ def wrap_warning(ns: dict, name: str, check) -> None:
     if hasattr(inner, "__wrapped_impl__"):
         api.__wrapped_impl__ = inner.__wrapped_impl__
     ns[name] = api
-
-
-def install_gl_warnings(ns: dict) -> None:
-    """glPolygonMode other than GL_FILL warns (glEnable and draws warn from GL.py's hooks)."""
-    def polygon_mode(face=None, mode=None, *rest):
-        try:
-            if mode is not None and int(mode) != C.GL_FILL:
-                return f"glPolygonMode({_name(mode)})", "polygons are always filled"
-        except (TypeError, ValueError):
-            pass
-        return None
-    wrap_warning(ns, "glPolygonMode", polygon_mode)
 
 
 def install_glut_warnings(ns: dict) -> None:

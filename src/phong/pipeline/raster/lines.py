@@ -53,9 +53,18 @@ class Quads:
     weight: np.ndarray
 
 
+def _iround(v) -> np.ndarray:
+    """Mesa's util_iround on x86-64: (int)(f + 0.5f) for f ≥ 0, (int)(f − 0.5f) below, in
+    float32 (halves away from zero; the triangle setup's SSE conversion rounds them to
+    even instead)."""
+    f = np.asarray(v, _f32)
+    half = _f32(0.5)
+    return np.trunc(np.where(f >= 0, f + half, f - half)).astype(np.int64)
+
+
 def _snap(v) -> np.ndarray:
-    """llvmpipe's subpixel_snap: round(256·v) to nearest (even), as int64."""
-    return np.rint(_f32(FIXED_ONE) * np.asarray(v, _f32)).astype(np.int64)
+    """llvmpipe's subpixel_snap of lines and points: util_iround(256·v), as int64."""
+    return _iround(_f32(FIXED_ONE) * np.asarray(v, _f32))
 
 
 def _viewport_constants(viewport, depth_range):
@@ -160,7 +169,7 @@ def line_quads(x1, y1, x2, y2, width: float):
     y1d = y1 - np.floor(y1) - half
     x2d = x2 - np.floor(x2) - half
     y2d = y2 - np.floor(y2) - half
-    fw = int(np.rint(max(1.0, float(width)))) * FIXED_ONE  # the width as a whole number
+    fw = int(_iround(max(1.0, float(width)))) * FIXED_ONE  # the width as a whole number
     xmaj = np.abs(dx) >= np.abs(dy)
     with np.errstate(divide="ignore", invalid="ignore"):
         dydx = np.where(dx != 0, dy / dx, _f32(0)).astype(_f32)
@@ -209,6 +218,10 @@ def line_quads(x1, y1, x2, y2, width: float):
     off_by = np.where(xmaj, xoff_b * dydx, yoff_b)
     Xa, Ya = _snap(ax + off_ax - half), _snap(ay + off_ay - half)
     Xb, Yb = _snap(bx + off_bx - half), _snap(by + off_by - half)
+    # After the swap the quad runs from the right end (x-major) or the lower end (y-major)
+    # in llvmpipe's fixed orientation; end offsets that cross over leave it inside out,
+    # which covers nothing there (the triangle rasterizer would draw it reversed).
+    keep = keep & np.where(xmaj, Xa > Xb, Ya < Yb)
     h = fw // 2
     hx = np.where(xmaj, 0, h)
     hy = np.where(xmaj, h, 0)
@@ -238,8 +251,7 @@ def point_quads(x, y, size: float):
     edges half a pixel outside the centres they cover.
     """
     x, y = np.asarray(x, _f32), np.asarray(y, _f32)
-    fw = max(FIXED_ONE, (int(np.rint(_f32(FIXED_ONE) * _f32(size))) + FIXED_ONE // 2 - 1)
-             & ~(FIXED_ONE - 1))
+    fw = max(FIXED_ONE, (int(_snap(size)) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1))
     iw = fw // FIXED_ONE
     x0, y0 = _snap(x), _snap(y)
     if iw == 1:

@@ -1,0 +1,179 @@
+"""Points and lines (GL 2.1 §3.4-§3.5) against Mesa llvmpipe and hand-worked pixels.
+
+docs/GL-SEMANTICS.md §13 has the rules measured here: llvmpipe's diamond-exit line
+ends, whole-pixel widths and point sizes (halves of a size rounded down), attributes
+interpolated along the major axis, clipping by Mesa's draw module.
+"""
+
+import numpy as np
+import pytest
+
+import phong.gl
+from phong.gl import GL as PG
+
+W = 64
+
+
+def _ortho(GL, w=W, h=W):
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, w, 0, h, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+
+
+def _random_prims(mode, n, size, seed, grid=None, flat=False, w=W):
+    """n vertices in [-4, w + 4]² (rounded to 1/grid when given), a colour each."""
+    rng = np.random.default_rng(seed)
+    P = rng.uniform(-4, w + 4, (n, 2))
+    if grid:
+        P = np.round(P * grid) / grid
+    C = rng.uniform(0.2, 1, (n, 3))
+
+    def draw(GL):
+        _ortho(GL, w, w)
+        GL.glShadeModel(GL.GL_FLAT if flat else GL.GL_SMOOTH)
+        GL.glLineWidth(size)
+        GL.glPointSize(size)
+        GL.glBegin(mode)
+        for p, c in zip(P, C, strict=True):
+            GL.glColor3f(*c)
+            GL.glVertex2f(*p)
+        GL.glEnd()
+    return draw
+
+
+def _compare(ours, theirs, min_drawn=20):
+    drawn = theirs[..., :3].any(-1)
+    assert drawn.sum() >= min_drawn
+    np.testing.assert_array_equal(ours[..., :3].any(-1), drawn)   # coverage: exact
+    assert np.abs(ours.astype(int) - theirs.astype(int)).max() <= 1
+
+
+@pytest.mark.parametrize("mode", [PG.GL_LINES, PG.GL_LINE_STRIP, PG.GL_LINE_LOOP])
+@pytest.mark.parametrize("width", [1, 2, 3, 2.5, 6])
+@pytest.mark.parametrize("grid", [None, 2, 4])
+def test_lines_match_mesa(both, mode, width, grid):
+    """Random segments, off-grid and on half / quarter pixels (the diamond-exit ties)."""
+    _compare(*both(_random_prims(mode, 24, width, 7, grid), W, W))
+
+
+@pytest.mark.parametrize("size", [1, 1.5, 2, 2.5, 3, 4, 7])
+@pytest.mark.parametrize("grid", [None, 2])
+def test_points_match_mesa(both, size, grid):
+    _compare(*both(_random_prims(PG.GL_POINTS, 60, size, 3, grid), W, W))
+
+
+@pytest.mark.parametrize("mode", [PG.GL_LINE_STRIP, PG.GL_POINTS])
+def test_flat_lines_and_points_match_mesa(both, mode):
+    """GL_FLAT: a segment takes its second vertex's colour (Table 2.2)."""
+    _compare(*both(_random_prims(mode, 30, 2, 11, flat=True), W, W))
+
+
+def _lit_scene(mode, flat=False, width=1.0):
+    """Lit segments in perspective, crossing the near plane and the viewport's edges, over
+    a lit quad they cross in depth."""
+    rng = np.random.default_rng(5)
+    P = rng.uniform(-1.6, 1.6, (40, 3))
+    P[:, 2] = rng.uniform(-4.5, 0.5, 40)       # some beyond the near plane (z_e > -1)
+    N = rng.normal(size=(40, 3))
+
+    def draw(GL):
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadIdentity()
+        GL.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 8.0)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (1, 2, 2, 0))
+        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, (1, 1, 1, 1))
+        GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, 20)
+        GL.glShadeModel(GL.GL_FLAT if flat else GL.GL_SMOOTH)
+        GL.glBegin(GL.GL_QUADS)
+        GL.glNormal3f(0, 0.3, 1)
+        for x, y in ((-2, -2), (2, -2), (2, 2), (-2, 2)):
+            GL.glVertex3f(x, y, -3 - 0.4 * x)
+        GL.glEnd()
+        GL.glLineWidth(width)
+        GL.glPointSize(width)
+        GL.glBegin(mode)
+        for p, n in zip(P, N, strict=True):
+            GL.glNormal3f(*n)
+            GL.glVertex3f(*p)
+        GL.glEnd()
+    return draw
+
+
+@pytest.mark.parametrize("mode,flat,width", [
+    (PG.GL_LINES, False, 1), (PG.GL_LINE_STRIP, False, 3), (PG.GL_LINE_LOOP, True, 1),
+    (PG.GL_POINTS, False, 3)])
+def test_lit_clipped_depth_tested_match_mesa(both, mode, flat, width):
+    """Lit with their normals, perspective-correct colours, clipped by the near plane and
+    the viewport, depth-tested against a lit quad."""
+    _compare(*both(_lit_scene(mode, flat, width), W, W), min_drawn=200)
+
+
+# ---------------------------------------------------------------------------
+# Hand-worked pixels (docs/GL-SEMANTICS.md §13).
+
+
+def _covered(draw, w=16):
+    ctx = phong.gl.Context(w, w)
+    draw(PG)
+    return ctx.read_rgba()[::-1][..., :3].any(-1)   # row 0 = bottom
+
+
+def test_diamond_exit_ends():
+    """A horizontal segment from pixel centre (1.5, 1.5) to (14.5, 1.5): the start's diamond
+    holds the vertex (drawn), the end's too (not drawn): columns 1..13."""
+    def draw(GL):
+        _ortho(GL, 16, 16)
+        GL.glBegin(GL.GL_LINES)
+        GL.glVertex2f(1.5, 1.5)
+        GL.glVertex2f(14.5, 1.5)
+        GL.glEnd()
+    cov = _covered(draw)
+    assert np.flatnonzero(cov[1]).tolist() == list(range(1, 14))
+    assert cov.sum() == 13
+
+
+def test_wide_line_and_point_sizes():
+    """Width 3 covers 3 rows centred on the line; size 2.5 draws as 2 (halves down), an even
+    size centred on the nearest pixel corner."""
+    def draw(GL):
+        _ortho(GL, 16, 16)
+        GL.glLineWidth(3)
+        GL.glBegin(GL.GL_LINES)
+        GL.glVertex2f(2.5, 8.5)
+        GL.glVertex2f(12.5, 8.5)
+        GL.glEnd()
+        GL.glPointSize(2.5)
+        GL.glBegin(GL.GL_POINTS)
+        GL.glVertex2f(4.2, 2.9)
+        GL.glEnd()
+    cov = _covered(draw)
+    assert [np.flatnonzero(cov[y]).tolist() for y in (7, 8, 9)] == [list(range(2, 12))] * 3
+    assert np.argwhere(cov[:6]).tolist() == [[2, 3], [2, 4], [3, 3], [3, 4]]
+
+
+def test_width_and_size_state():
+    """glGet returns the value set, unclamped; ≤ 0 is GL_INVALID_VALUE (Mesa's rules)."""
+    phong.gl.Context(8, 8)
+    PG.glLineWidth(300.0)
+    PG.glPointSize(0.25)
+    assert PG.glGetFloatv(PG.GL_LINE_WIDTH) == 300.0
+    assert PG.glGetFloatv(PG.GL_POINT_SIZE) == 0.25
+    for fn in (PG.glLineWidth, PG.glPointSize):
+        with pytest.raises(PG.GLError) as e:
+            fn(0.0)
+        assert e.value.err == PG.GL_INVALID_VALUE
+    assert PG.glGetFloatv(PG.GL_LINE_WIDTH) == 300.0
+    assert list(PG.glGetFloatv(PG.GL_ALIASED_LINE_WIDTH_RANGE)) == [1.0, 255.0]
+    PG.glPushAttrib(PG.GL_LINE_BIT | PG.GL_POINT_BIT)
+    PG.glLineWidth(2.0)
+    PG.glPointSize(3.0)
+    PG.glPopAttrib()
+    assert PG.glGetFloatv(PG.GL_LINE_WIDTH) == 300.0
+    assert PG.glGetFloatv(PG.GL_POINT_SIZE) == 0.25
