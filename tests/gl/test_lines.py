@@ -177,3 +177,122 @@ def test_width_and_size_state():
     PG.glPopAttrib()
     assert PG.glGetFloatv(PG.GL_LINE_WIDTH) == 300.0
     assert PG.glGetFloatv(PG.GL_POINT_SIZE) == 0.25
+
+
+# ---------------------------------------------------------------------------
+# Polygon modes (§3.6.4) and user clip planes (§2.12) against Mesa.
+
+
+def _lit_mesh(GL, mode=None):
+    """A lit, perspective sphere-ish patch of quads with two-sided lighting (back faces
+    visible at the rim), the kind a wireframe overlay draws."""
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glFrustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0, 0, -3)
+    GL.glRotatef(35, 1, 0.4, 0)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    GL.glMaterialfv(GL.GL_BACK, GL.GL_DIFFUSE, (0.9, 0.2, 0.1, 1))
+    n = 7
+    u = np.linspace(-1.1, 1.1, n)
+    for i in range(n - 1):
+        GL.glBegin(mode if mode is not None else GL.GL_QUAD_STRIP)
+        for j in range(n):
+            for x in (u[i], u[i + 1]):
+                y = u[j]
+                z = 0.5 * (x * x - y * y)
+                GL.glNormal3f(-x, y, 1)
+                GL.glVertex3f(x, y, z)
+        GL.glEnd()
+
+
+@pytest.mark.parametrize("front,back", [
+    (PG.GL_LINE, PG.GL_LINE), (PG.GL_POINT, PG.GL_POINT), (PG.GL_LINE, PG.GL_FILL)])
+@pytest.mark.parametrize("flat", [False, True])
+def test_polygon_mode_matches_mesa(both, front, back, flat):
+    def draw(GL):
+        GL.glPolygonMode(GL.GL_FRONT, front)
+        GL.glPolygonMode(GL.GL_BACK, back)
+        GL.glShadeModel(GL.GL_FLAT if flat else GL.GL_SMOOTH)
+        GL.glPointSize(2)
+        _lit_mesh(GL)
+    _compare(*both(draw, W, W), min_drawn=150)
+
+
+@pytest.mark.parametrize("mode", [PG.GL_TRIANGLES, PG.GL_TRIANGLE_FAN, PG.GL_POLYGON, PG.GL_QUADS])
+def test_polygon_mode_decompositions_match_mesa(both, mode):
+    """Which edges each primitive draws, and in which direction (the diamond-exit ends)."""
+    rng = np.random.default_rng(int(mode) + 1)
+    pts = rng.uniform(6, W - 6, (12, 2))
+    if mode in (PG.GL_TRIANGLE_FAN, PG.GL_POLYGON):   # convex, counter-clockwise
+        a = np.sort(rng.uniform(0, 2 * np.pi, 12))
+        pts = W / 2 + np.stack([np.cos(a), np.sin(a)], 1) * rng.uniform(18, 28, (12, 1))
+
+    def draw(GL):
+        _ortho(GL)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        GL.glBegin(mode)
+        for k, p in enumerate(pts):
+            GL.glColor3f(0.3 + 0.05 * k, 1 - 0.05 * k, 0.5)
+            GL.glVertex2f(*p)
+        GL.glEnd()
+    _compare(*both(draw, W, W))
+
+
+def test_edge_flags_match_mesa(both):
+    def draw(GL):
+        _ortho(GL)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        GL.glBegin(GL.GL_TRIANGLES)
+        for k, (x, y) in enumerate(((4, 4), (40, 6), (20, 44), (30, 30), (60, 34), (44, 60))):
+            GL.glEdgeFlag(k % 2 == 0)
+            GL.glVertex2f(x + 0.3, y + 0.6)
+        GL.glEnd()
+        GL.glEdgeFlag(GL.GL_TRUE)
+    _compare(*both(draw, W, W))
+
+
+@pytest.mark.parametrize("what", ["fill", "lines", "points"])
+def test_clip_plane_matches_mesa(both, what):
+    """A plane set under one modelview (eye space at the call) clips lit triangles, lines
+    and points drawn under another."""
+    def draw(GL):
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        GL.glRotatef(30, 0, 0, 1)
+        GL.glClipPlane(GL.GL_CLIP_PLANE0, (1.0, 0.2, 0.0, 0.1))
+        GL.glEnable(GL.GL_CLIP_PLANE0)
+        GL.glClipPlane(GL.GL_CLIP_PLANE1, (0.0, -1.0, 0.3, 0.5))
+        GL.glEnable(GL.GL_CLIP_PLANE1)
+        if what == "lines":
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        if what == "points":
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_POINT)
+            GL.glPointSize(3)
+        _lit_mesh(GL)
+    _compare(*both(draw, W, W), min_drawn=100)
+
+
+def test_clip_plane_state_matches_mesa():
+    from phong.reference import mesa
+
+    def state(GL):
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        GL.glTranslatef(1, 2, 3)
+        GL.glRotatef(90, 0, 1, 0)
+        GL.glClipPlane(GL.GL_CLIP_PLANE2, (1.0, 0.0, 0.0, -1.0))
+        GL.glLoadIdentity()
+        return [np.asarray(GL.glGetClipPlane(GL.GL_CLIP_PLANE2 + k)).tolist() for k in (0, -2)]
+
+    phong.gl.Context(8, 8)
+    ours = state(PG)
+    out = {}
+    mesa.MesaReference(8, 8).render(lambda GL, GLU, GLUT: out.update(v=state(GL)))
+    np.testing.assert_allclose(ours, out["v"], rtol=1e-6, atol=1e-6)
+    assert ours[0] == pytest.approx([0, 0, -1, 2])   # (1, 0, 0, -1)·M⁻¹ for M = T·R_y(90°)

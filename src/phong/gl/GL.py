@@ -40,7 +40,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _clipplanes, _context, _eval, _lines, _missing, _pixels
+from phong.gl import _arrays, _buffers, _clipplanes, _context, _eval, _lines, _missing, _offset, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -758,7 +758,6 @@ glClearIndex = _recorder("glClearIndex", "clear_index")
 glStencilFunc = _recorder("glStencilFunc", "stencil_func")
 glStencilOp = _recorder("glStencilOp", "stencil_op")
 glStencilMask = _recorder("glStencilMask", "stencil_mask")
-glPolygonOffset = _recorder("glPolygonOffset", "polygon_offset")
 glLogicOp = _recorder("glLogicOp", "logic_op")
 glLineStipple = _recorder("glLineStipple", "line_stipple")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
@@ -1692,7 +1691,8 @@ def _state_value(ctx, pname: int):
     getter = table.get(pname)
     if getter is None:
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
-                 or _eval.state_value(ctx, pname) or _lines.state_value(ctx, pname))
+                 or _eval.state_value(ctx, pname) or _lines.state_value(ctx, pname)
+                 or _offset.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1803,6 +1803,7 @@ _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
 _lines.install(globals())  # glLineWidth, glPointSize (phong.gl._lines)
 _clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clipplanes)
+_offset.install(globals())  # glPolygonOffset (phong.gl._offset)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

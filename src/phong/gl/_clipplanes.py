@@ -210,15 +210,8 @@ def clip_batch(batch) -> None:
     new_w = pw[sel]
     src = np.concatenate([np.stack([np.arange(V)] * 3, 1), new_src])
     w = np.concatenate([np.tile([1.0, 0.0, 0.0], (V, 1)), new_w])
-    mix = Mix(src, w)
-    batch.clip = np.concatenate([clip, new_c])
     batch.tris, batch.prov = new_tris, new_prov
-    if batch.primary is not None:
-        batch.primary = mix.apply(batch.primary)
-    if batch.phong is not None:
-        batch.phong = _mix_inputs(batch.phong, mix, V)
-    if batch.lit is not None or batch.primary is None:
-        batch.expand = mix
+    remap(batch, src, w, np.concatenate([clip, new_c]))
 
 
 def _mix_inputs(inputs: dict, mix: Mix, V: int) -> dict:
@@ -232,3 +225,23 @@ def _mix_inputs(inputs: dict, mix: Mix, V: int) -> dict:
             out[side] = _state.material(**{f: mix.apply(v) if np.ndim(v) and np.shape(v)[0] == V
                                            else v for f, v in fields.items()})
     return out
+
+
+def remap(batch, src: np.ndarray, w: np.ndarray, clip: np.ndarray) -> None:
+    """Give ``batch`` the vertices ``clip`` (V', 4), vertex i mixing the batch's current
+    vertices src[i, k] with weights w[i, k]; the triangles are the caller's to set."""
+    V = batch.clip.shape[0]
+    mix = Mix(src, w)
+    old = batch.expand
+    batch.clip = clip
+    if isinstance(old, Mix):   # compose: the current vertices are mixes already
+        s = old.src[src]                                  # (V', 3, 3)
+        ww = old.w[src] * w[..., None]
+        batch.expand = Mix(s.reshape(s.shape[0], -1), ww.reshape(ww.shape[0], -1))
+        return
+    if batch.primary is not None:
+        batch.primary = mix.apply(batch.primary)
+    if batch.phong is not None:
+        batch.phong = _mix_inputs(batch.phong, mix, V)
+    if batch.lit is not None or batch.primary is None:
+        batch.expand = mix

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.gl import _clipplanes, _lines, _state
+from phong.gl import _clipplanes, _lines, _offset, _state
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
@@ -143,6 +143,7 @@ class _Batch:
     expand: object | None = None     # _lines.Expand / _clipplanes.Mix: colours -> drawn vertices
     culled: bool = False             # faces already culled (glPolygonMode's filled faces)
     planes: np.ndarray | None = None  # enabled user clip planes, clip space (clipped at flush)
+    offset: tuple | None = None      # polygon offset of filled faces (applied at flush)
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -511,7 +512,7 @@ class Context:
             fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
             if fill is not None:  # faces already culled: the batch is not culled again
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
-                               planes=_clipplanes.clip_space(self))
+                               planes=_clipplanes.clip_space(self), offset=self._fill_offset())
                 self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
             if geo is not None:
                 batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None,
@@ -523,7 +524,7 @@ class Context:
             return
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
-                       planes=_clipplanes.clip_space(self))
+                       planes=_clipplanes.clip_space(self), offset=self._fill_offset())
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
@@ -546,6 +547,11 @@ class Context:
             tris = tris.reshape(-1, 2, 3)[:, ::-1].reshape(-1, 3).copy()
             batch.tris = tris
         self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+
+    def _fill_offset(self):
+        """(factor, units, viewport, depth range) when filled polygons are offset, else None."""
+        fu = _offset.active(self, C.GL_FILL)
+        return None if fu is None else (*fu, tuple(self.viewport), tuple(self.depth_range))
 
     def _light_or_color(self, batch: _Batch, n: int, eye, normals, colors, events,
                         begin_state) -> None:
@@ -646,6 +652,8 @@ class Context:
         for b in batches:
             if b.planes is not None:  # §2.12: user clip planes, before the view volume's
                 _clipplanes.clip_batch(b)
+            if b.offset is not None:  # §3.6.5: polygon offset of filled faces
+                _offset.apply_fill(b)
         viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask = key
         if viewport[2] == 0 or viewport[3] == 0:
             return

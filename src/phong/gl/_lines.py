@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.gl import _clipplanes
+from phong.gl import _clipplanes, _offset
 from phong.gl import _constants as C
 from phong.gl._errors import Fail
 from phong.pipeline.raster import lines as raster_lines
@@ -121,25 +121,36 @@ class _Part:
     back: np.ndarray | None = None   # (Q,) bool: back colours
 
 
-def _line_part(ctx, clip, seg, prov, back=None) -> _Part:
-    """Segments seg (L, 2) of clip-space vertices as llvmpipe's lines of the current width."""
+def _line_part(ctx, clip, seg, prov, back=None, zoff=None) -> _Part:
+    """Segments seg (L, 2) of clip-space vertices as llvmpipe's lines of the current width
+    (zoff (L,): a polygon offset added to both ends' window z, clamped to [0, 1])."""
     finite = np.isfinite(clip).all(axis=1)
     ok = finite[seg].all(axis=1)
     seg, prov = seg[ok], prov[ok]
     back = back[ok] if back is not None else None
-    q = raster_lines.lines(clip, seg, ctx.viewport, ctx.depth_range,
+    pos, pseg = clip, seg
+    if zoff is not None:
+        pos = _offset.shift_z_saturated(clip[seg.reshape(-1)], np.repeat(zoff[ok], 2),
+                                        ctx.depth_range)
+        pseg = np.arange(2 * seg.shape[0], dtype=np.int64).reshape(-1, 2)
+    q = raster_lines.lines(pos, pseg, ctx.viewport, ctx.depth_range,
                            _drawn(line_width(ctx), *LINE_WIDTH_RANGE), clip_planes(ctx))
     return _Part(q, seg[q.prim, 0], seg[q.prim, 1], prov[q.prim],
                  back[q.prim] if back is not None else None)
 
 
-def _point_part(ctx, clip, idx, pv=None, back=None) -> _Part:
-    """Points at the clip-space vertices idx (P,) as llvmpipe's points of the current size."""
+def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None) -> _Part:
+    """Points at the clip-space vertices idx (P,) as llvmpipe's points of the current size
+    (zoff (P,): a polygon offset added to the window z, clamped to [0, 1])."""
     finite = np.isfinite(clip[idx]).all(axis=1)
     idx = idx[finite]
     pv = idx if pv is None else pv[finite]
     back = back[finite] if back is not None else None
-    q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range,
+    pos, pidx = clip, idx
+    if zoff is not None:
+        pos = _offset.shift_z_saturated(clip[idx], zoff[finite], ctx.depth_range)
+        pidx = np.arange(idx.shape[0], dtype=np.int64)
+    q = raster_lines.points(pos, pidx, ctx.viewport, ctx.depth_range,
                             _drawn(point_size(ctx), *POINT_SIZE_RANGE), clip_planes(ctx))
     return _Part(q, idx[q.prim], idx[q.prim], pv[q.prim],
                  back[q.prim] if back is not None else None)
@@ -286,6 +297,18 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
     if edges is None:
         edges = np.ones(clip.shape[0], bool)
     parts = []
+
+    def per_item(values, on):
+        return np.broadcast_to(values[:, None], on.shape)[on]
+
+    def offsets(t, pmode, on):
+        fu = _offset.active(ctx, pmode)
+        if fu is None:
+            return None
+        off = _offset.triangle_offsets(clip, t, ctx.viewport, ctx.depth_range, *fu,
+                                       setup=False)
+        return per_item(off, on)
+
     sel = drawn & (tmode == C.GL_LINE)
     if sel.any():
         t, b, back = tris[sel], bits[sel], ~front[sel]
@@ -294,16 +317,15 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
         on = (b[:, None] & np.array([_E2, _E0, _E1], np.uint8)) != 0
         on &= edges[start]
         seg = np.stack([start[on], end[on]], 1)
-        prov = np.broadcast_to(t[:, 2:3], on.shape)[on]
-        parts.append(_line_part(ctx, clip, seg, prov, np.broadcast_to(back[:, None], on.shape)[on]))
+        parts.append(_line_part(ctx, clip, seg, per_item(t[:, 2], on), per_item(back, on),
+                                offsets(t, C.GL_LINE, on)))
     sel = drawn & (tmode == C.GL_POINT)
     if sel.any():
         t, b, back = tris[sel], bits[sel], ~front[sel]
         on = (b[:, None] & np.array([_E0, _E1, _E2], np.uint8)) != 0
         on &= edges[t]
-        prov = np.broadcast_to(t[:, 2:3], on.shape)[on]
-        parts.append(_point_part(ctx, clip, t[on], prov,
-                                 np.broadcast_to(back[:, None], on.shape)[on]))
+        parts.append(_point_part(ctx, clip, t[on], per_item(t[:, 2], on), per_item(back, on),
+                                 offsets(t, C.GL_POINT, on)))
     return fill, _assemble(parts, flat)
 
 
