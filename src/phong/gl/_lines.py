@@ -121,11 +121,21 @@ class _Part:
     back: np.ndarray | None = None   # (Q,) bool: back colours
 
 
-def _line_part(ctx, clip, seg, prov, back=None, zoff=None) -> _Part:
+def stipple(ctx) -> tuple[int, int]:
+    """(factor, pattern) of glLineStipple."""
+    return ctx.misc.get("line_stipple", (1, 0xFFFF))
+
+
+def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None) -> _Part:
     """Segments seg (L, 2) of clip-space vertices as llvmpipe's lines of the current width
-    (zoff (L,): a polygon offset added to both ends' window z, clamped to [0, 1])."""
+    (zoff (L,): a polygon offset added to both ends' window z, clamped to [0, 1]; group
+    (L,): the stipple counter restarts with each group, default one per segment)."""
     finite = np.isfinite(clip).all(axis=1)
     ok = finite[seg].all(axis=1)
+    st = None
+    if ctx.caps[C.GL_LINE_STIPPLE]:
+        g = np.arange(seg.shape[0]) if group is None else group
+        st = (*stipple(ctx), g[ok])
     seg, prov = seg[ok], prov[ok]
     back = back[ok] if back is not None else None
     pos, pseg = clip, seg
@@ -134,7 +144,7 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None) -> _Part:
                                         ctx.depth_range)
         pseg = np.arange(2 * seg.shape[0], dtype=np.int64).reshape(-1, 2)
     q = raster_lines.lines(pos, pseg, ctx.viewport, ctx.depth_range,
-                           _drawn(line_width(ctx), *LINE_WIDTH_RANGE), clip_planes(ctx))
+                           _drawn(line_width(ctx), *LINE_WIDTH_RANGE), clip_planes(ctx), st)
     return _Part(q, seg[q.prim, 0], seg[q.prim, 1], prov[q.prim],
                  back[q.prim] if back is not None else None)
 
@@ -189,7 +199,8 @@ def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):
         part = _point_part(ctx, clip, np.arange(clip.shape[0], dtype=np.int64))
     else:
         seg, prov = segments(mode, clip.shape[0])
-        part = _line_part(ctx, clip, seg, prov)
+        group = None if mode == C.GL_LINES else np.zeros(seg.shape[0], np.int64)
+        part = _line_part(ctx, clip, seg, prov, group=group)
     return _assemble([part], flat)
 
 
@@ -288,6 +299,10 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
     if tris.shape[0] == 0 or ctx.viewport[2] == 0 or ctx.viewport[3] == 0:
         return None, None
     front, drawn = _facing(ctx, clip, tris)
+    # the stipple counter restarts at each triangle the decomposition flags (each quad's
+    # first, a polygon's first): draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE
+    step = {C.GL_QUADS: 2, C.GL_QUAD_STRIP: 2, C.GL_POLYGON: tris.shape[0]}.get(mode, 1)
+    resets = np.arange(tris.shape[0]) // max(step, 1)
     fmode, bmode = polygon_mode(ctx)
     tmode = np.where(front, fmode, bmode)
     fill = None
@@ -318,7 +333,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
         on &= edges[start]
         seg = np.stack([start[on], end[on]], 1)
         parts.append(_line_part(ctx, clip, seg, per_item(t[:, 2], on), per_item(back, on),
-                                offsets(t, C.GL_LINE, on)))
+                                offsets(t, C.GL_LINE, on), per_item(resets[sel], on)))
     sel = drawn & (tmode == C.GL_POINT)
     if sel.any():
         t, b, back = tris[sel], bits[sel], ~front[sel]
@@ -351,6 +366,13 @@ def glPointSize(ctx, size):
     ctx.misc[C.GL_POINT_SIZE] = s
 
 
+def glLineStipple(ctx, factor, pattern):
+    """§3.5.2: the stipple pattern (16 bits, the low bit first) and its repeat factor,
+    clamped to [1, 256] as Mesa does."""
+    f = min(max(int(factor), 1), 256)
+    ctx.misc["line_stipple"] = (f, int(pattern) & 0xFFFF)
+
+
 def glPolygonMode(ctx, face, mode):
     """§3.6.4: how front and / or back faces are drawn: GL_POINT, GL_LINE or GL_FILL."""
     try:
@@ -375,6 +397,10 @@ def state_value(ctx, pname: int):
         return [point_size(ctx)], "float"
     if pname == C.GL_POLYGON_MODE:
         return list(polygon_mode(ctx)), "enum"
+    if pname == C.GL_LINE_STIPPLE_REPEAT:
+        return [stipple(ctx)[0]], "int"
+    if pname == C.GL_LINE_STIPPLE_PATTERN:
+        return [stipple(ctx)[1]], "int"
     if pname == C.GL_ALIASED_LINE_WIDTH_RANGE:
         return list(LINE_WIDTH_RANGE), "float"
     if pname == C.GL_ALIASED_POINT_SIZE_RANGE:
@@ -385,5 +411,5 @@ def state_value(ctx, pname: int):
 def install(ns: dict) -> None:
     """Register glLineWidth and glPointSize in GL.py's namespace ``ns``."""
     command = ns["_command"]
-    for impl in (glLineWidth, glPointSize, glPolygonMode):
+    for impl in (glLineWidth, glPointSize, glPolygonMode, glLineStipple):
         ns[impl.__name__] = command()(impl)

@@ -285,16 +285,83 @@ def _tris(Q: int) -> np.ndarray:
     return (QUAD_TRIANGLES[None] + 4 * np.arange(Q, dtype=np.int64)[:, None, None]).reshape(-1, 3)
 
 
+def _group_counters(length: np.ndarray, group: np.ndarray) -> np.ndarray:
+    """The stipple counter at the start of each segment: the float32 running sum of the
+    lengths of the segments before it in its group (groups contiguous, in order)."""
+    counter = np.zeros_like(length)
+    starts = np.flatnonzero(np.r_[True, group[1:] != group[:-1]])
+    sizes = np.diff(np.r_[starts, group.shape[0]])
+    big = sizes > 4
+    for s0, n in zip(starts[big], sizes[big], strict=True):   # a strip: one sequential sum
+        counter[s0 + 1:s0 + n] = np.cumsum(length[s0:s0 + n - 1], dtype=_f32)
+    small = starts[~big]
+    run = np.zeros_like(length[small])
+    for k in range(1, 5):                                      # short groups, side by side
+        m = sizes[~big] > k
+        run = np.where(m, run + np.where(m, length[np.minimum(small + k - 1, length.shape[0] - 1)],
+                                         _f32(0)), run)
+        counter[small[m] + k] = run[m]
+    return counter
+
+
+def stipple_segments(x1, y1, x2, y2, group, factor: int, pattern: int):
+    """The "on" pieces of stippled lines (the draw module's stipple stage, §3.5.2).
+
+    A line of window length ℓ = max(|dx|, |dy|) covers ⌈ℓ⌉ pattern steps from the group's
+    counter c (the lengths before it in its strip, reset by each GL_LINES segment); step i
+    is on when bit ((⌊c⌋ + i) / factor) mod 16 of the pattern is set. Each run of on steps
+    [i₀, i₁) is a line of its own from t = i₀/ℓ to i₁/ℓ (1 for a run reaching the end).
+    Returns (source line (S,), t0 (S,), t1 (S,)) float32.
+    """
+    x1, y1, x2, y2 = (np.asarray(v, _f32) for v in (x1, y1, x2, y2))
+    length = np.maximum(np.abs(x1 - x2), np.abs(y1 - y2)).astype(_f32)
+    counter = _group_counters(length, np.asarray(group))
+    fin = np.isfinite(length)
+    steps = np.where(fin, np.ceil(np.where(fin, length, 0)), 0).astype(np.int64)
+    line = np.repeat(np.arange(length.shape[0]), steps)
+    first = np.repeat(np.cumsum(steps) - steps, steps)
+    i = np.arange(line.shape[0]) - first
+    bit = ((np.trunc(counter).astype(np.int64)[line] + i) // int(factor)) & 15
+    on = ((int(pattern) >> bit) & 1).astype(bool)
+    prev_on = np.r_[False, on[:-1]] & (i > 0)
+    next_on = np.r_[on[1:], False] & (i < steps[line] - 1)
+    begin = np.flatnonzero(on & ~prev_on)
+    end = np.flatnonzero(on & ~next_on)
+    src = line[begin]
+    ell = length[src]
+    t0 = (i[begin].astype(_f32) / ell).astype(_f32)
+    last = i[end] == steps[src] - 1
+    t1 = np.where(last, _f32(1), ((i[end] + 1).astype(_f32) / ell)).astype(_f32)
+    return src, t0, t1
+
+
 def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float,
-          planes: np.ndarray | None = None) -> Quads:
+          planes: np.ndarray | None = None, stipple=None) -> Quads:
     """Quads for segments seg (L, 2) into clip-space vertices clip (N, 4): clipped, set up
-    as llvmpipe's aliased lines of ``width``."""
+    as llvmpipe's aliased lines of ``width``; ``stipple`` = (factor, pattern, group (L,)):
+    cut into the pattern's pieces first (:func:`stipple_segments`)."""
     a, b = clip[seg[:, 0]], clip[seg[:, 1]]
     keep, ca, cb, wa, wb = clip_segments(a, b, planes)
     idx = np.flatnonzero(keep)
     ca, cb, wa, wb = ca[idx], cb[idx], wa[idx], wb[idx]
     x1, y1, z1, q1 = window_positions(ca, viewport, depth_range)
     x2, y2, z2, q2 = window_positions(cb, viewport, depth_range)
+    if stipple is not None:
+        factor, pattern, group = stipple
+        src, t0, t1 = stipple_segments(x1, y1, x2, y2, group[idx], factor, pattern)
+        dx, dy = (x2 - x1)[src], (y2 - y1)[src]
+        x1s = np.where(t0 > 0, x1[src] + t0 * dx, x1[src])
+        y1s = np.where(t0 > 0, y1[src] + t0 * dy, y1[src])
+        x2s = np.where(t1 < 1, x1[src] + t1 * dx, x2[src])
+        y2s = np.where(t1 < 1, y1[src] + t1 * dy, y2[src])
+        t0d, t1d = t0.astype(np.float64), t1.astype(np.float64)
+
+        def lerp(v1, v2, t):
+            return v1[src] + t * (v2[src] - v1[src])
+        z1, z2 = lerp(z1, z2, t0d), lerp(z1, z2, t1d)
+        q1, q2 = lerp(q1, q2, t0d), lerp(q1, q2, t1d)
+        wa, wb = lerp(wa, wb, t0d), lerp(wa, wb, t1d)
+        x1, y1, x2, y2, idx = x1s, y1s, x2s, y2s, idx[src]
     ok, X, Y, u = line_quads(x1, y1, x2, y2, width)
     idx, X, Y, u = idx[ok], X[ok], Y[ok], u[ok]
     z1, z2, q1, q2, wa, wb = (v[ok][:, None] for v in (z1, z2, q1, q2, wa, wb))
