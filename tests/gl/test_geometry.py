@@ -120,15 +120,25 @@ def test_quad_split_along_0_2_when_smooth(ctx):
     assert near3[1] == 0 and near3[3] > 0   # triangle (0,2,3)
 
 
-def test_points_and_lines_accepted_draw_nothing(ctx):
+def test_points_and_lines_are_drawn(ctx):
+    """A point covers its pixel; a diagonal segment from centre (1.5, 1.5) to (30.5, 30.5)
+    covers the diagonal pixels 1..29 (the last pixel's diamond holds the end: not drawn);
+    tests/gl/test_lines.py compares them with Mesa."""
     setup_ortho()
     for mode in (GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP):
+        ctx.clear(True, True)
         glBegin(mode)
-        glVertex2f(1, 1)
-        glVertex2f(30, 30)
+        glVertex2f(1.5, 1.5)
+        glVertex2f(30.5, 30.5)
         glEnd()
-    assert glGetError() == GL_NO_ERROR
-    assert not ctx.read_rgba()[..., :3].any()
+        assert glGetError() == GL_NO_ERROR
+        cov = ctx.read_rgba()[::-1][..., :3].any(-1)
+        if mode == GL_POINTS:
+            assert np.argwhere(cov).tolist() == [[1, 1], [30, 30]]
+        else:
+            diag = np.argwhere(cov)
+            assert (diag[:, 0] == diag[:, 1]).all()
+            assert diag[:, 0].tolist() == list(range(1, 30 if mode != GL_LINE_LOOP else 31))
 
 
 # ---------------------------------------------------------------------------

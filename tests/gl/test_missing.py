@@ -158,23 +158,24 @@ def test_no_effect_warns_once_naming_it():
         GL_FOG,
         GL_FRONT_AND_BACK,
         GL_LIGHTING,
-        GL_LINE,
+        GL_LINE_SMOOTH,
         GL_LINES,
+        GL_POLYGON_STIPPLE,
         GL_TEXTURE_2D,
         glBegin,
         glDisable,
         glEnable,
         glEnd,
-        glPolygonMode,
     )
 
     msgs = _caught(lambda: [glEnable(GL_FOG), glEnable(GL_FOG), glDisable(GL_FOG),
                             glEnable(GL_LIGHTING), glEnable(GL_TEXTURE_2D)])
     assert len(msgs) == 2
     assert "glEnable(GL_FOG)" in msgs[0] and "glEnable(GL_TEXTURE_2D)" in msgs[1]
-    msgs = _caught(lambda: [glBegin(GL_LINES), glEnd(), glBegin(GL_LINES), glEnd(),
-                            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)])
-    assert len(msgs) == 2 and "GL_LINES" in msgs[0] and "glPolygonMode(GL_LINE)" in msgs[1]
+    msgs = _caught(lambda: [glBegin(GL_LINES), glEnd(), glEnable(GL_LINE_SMOOTH),
+                            glEnable(GL_LINE_SMOOTH), glEnable(GL_POLYGON_STIPPLE)])
+    assert len(msgs) == 2            # lines are drawn; smoothing and polygon stipple are not
+    assert "glEnable(GL_LINE_SMOOTH)" in msgs[0] and "GL_POLYGON_STIPPLE" in msgs[1]
     _missing.reset_warnings()             # a new program: warned again
     assert len(_caught(lambda: glEnable(GL_FOG))) == 1
 

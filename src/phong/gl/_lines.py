@@ -42,6 +42,7 @@ class Expand:
     pv: np.ndarray
     flat: bool
     back: np.ndarray | None = None   # (4Q,) the corner takes back colours (polygon modes)
+    alpha: np.ndarray | None = None  # (4Q,) coverage multiplying the alpha (smooth points)
 
     def apply(self, values: np.ndarray) -> np.ndarray:
         values = np.asarray(values)
@@ -68,6 +69,10 @@ class Expand:
             return out
 
         primary = pick(batch.primary, batch.back_primary)
+        if e.alpha is not None:   # the aapoint stage's coverage, on the final alpha (float32)
+            primary = np.array(primary, dtype=np.float64)
+            primary[:, 3] = (primary[:, 3].astype(np.float32)
+                             * e.alpha.astype(np.float32)).astype(np.float64)
         if batch.secondary is not None:
             batch.secondary = pick(batch.secondary, batch.back_secondary)
         batch.primary = primary
@@ -161,7 +166,8 @@ def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None) -> _Part:
         pos = _offset.shift_z_saturated(clip[idx], zoff[finite], ctx.depth_range)
         pidx = np.arange(idx.shape[0], dtype=np.int64)
     q = raster_lines.points(pos, pidx, ctx.viewport, ctx.depth_range,
-                            _drawn(point_size(ctx), *POINT_SIZE_RANGE), clip_planes(ctx))
+                            _drawn(point_size(ctx), *POINT_SIZE_RANGE), clip_planes(ctx),
+                            smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]))
     return _Part(q, idx[q.prim], idx[q.prim], pv[q.prim],
                  back[q.prim] if back is not None else None)
 
@@ -184,9 +190,13 @@ def _assemble(parts: list[_Part], flat: bool):
         back = np.repeat(np.concatenate([p.back if p.back is not None
                                          else np.zeros(p.a.shape[0], bool) for p in parts]), 4)
     weight = np.concatenate([p.q.weight for p in parts])
+    alpha = None
+    if any(p.q.alpha is not None for p in parts):
+        alpha = np.concatenate([p.q.alpha if p.q.alpha is not None else np.ones(4 * p.a.shape[0])
+                                for p in parts])
     tri_prov = np.repeat(np.arange(Q[-1], dtype=np.int64) * 4, 2)
     return clip, tris, tri_prov, Expand(corners("a"), corners("b"), weight, corners("pv"),
-                                        flat, back)
+                                        flat, back, alpha)
 
 
 def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):

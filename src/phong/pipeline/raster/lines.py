@@ -51,6 +51,7 @@ class Quads:
     tris: np.ndarray
     prim: np.ndarray
     weight: np.ndarray
+    alpha: np.ndarray | None = None   # (4Q,) coverage multiplying the alpha (smooth points)
 
 
 def _iround(v) -> np.ndarray:
@@ -374,15 +375,61 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
                  tris=_tris(idx.shape[0]), prim=idx, weight=weight.reshape(-1))
 
 
+def smooth_point_fragments(x, y, size: float):
+    """The fragments of antialiased points at window (x, y) (the draw module's aapoint
+    stage): a square of half-side r = 1 (size ≤ 2) or size / 2 around the point, drawn as
+    two triangles (vertices snapped to even, the triangle fill rule), and per fragment
+    d = s² + t² with (s, t) = (centre − point) / r: killed where d > 1, coverage 1 where
+    d ≤ k = (1 − 1/r)², (1 − d) / (1 − k) between; the alpha is multiplied by it.
+
+    Returns (point (F,), pixel column (F,), row (F,), coverage (F,) float32).
+    """
+    x, y = np.asarray(x, _f32), np.asarray(y, _f32)
+    r = _f32(1.0) if size <= 2.0 else _f32(0.5) * _f32(size)
+    inv = _f32(1) / r
+    k = _f32(1) - _f32(2) * inv + inv * inv
+    half = _f32(0.5)
+
+    def snap(v):
+        return np.rint((v - half) * _f32(FIXED_ONE)).astype(np.int64)
+
+    X0, X1, Y0, Y1 = snap(x - r), snap(x + r), snap(y - r), snap(y + r)
+    i0, i1 = -(-X0 // FIXED_ONE), -(-X1 // FIXED_ONE)     # left / bottom edges inclusive
+    j0, j1 = -(-Y0 // FIXED_ONE), -(-Y1 // FIXED_ONE)
+    nx, ny = np.maximum(i1 - i0, 0), np.maximum(j1 - j0, 0)
+    n = nx * ny
+    pt = np.repeat(np.arange(x.shape[0]), n)
+    f = np.arange(pt.shape[0]) - np.repeat(np.cumsum(n) - n, n)
+    col = i0[pt] + f % np.maximum(nx[pt], 1)
+    row = j0[pt] + f // np.maximum(nx[pt], 1)
+    s = ((col.astype(_f32) + half) - x[pt]) * inv
+    t = ((row.astype(_f32) + half) - y[pt]) * inv
+    d = s * s + t * t
+    cov = np.where(d <= k, _f32(1), (_f32(1) - d) * (_f32(1) / (_f32(1) - k))).astype(_f32)
+    keep = ~(d > 1)
+    return pt[keep], col[keep], row[keep], cov[keep]
+
+
 def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size: float,
-           planes: np.ndarray | None = None) -> Quads:
+           planes: np.ndarray | None = None, smooth: bool = False) -> Quads:
     """Squares for the points clip[idx] (a point outside the view volume or a user plane
-    is discarded, §2.12)."""
+    is discarded, §2.12); ``smooth``: one pixel square per fragment of the antialiased
+    point, with its coverage (:func:`smooth_point_fragments`)."""
     p = clip[idx]
     inside = (_distances(p.astype(_f32), planes) >= 0).all(axis=1) & np.isfinite(p).all(axis=1)
     sel = np.flatnonzero(inside)
     p = p[sel]
     x, y, zw, q = window_positions(p, viewport, depth_range)
+    if smooth:
+        pt, col, row, cov = smooth_point_fragments(x, y, size)
+        lo, hi = col * FIXED_ONE - 128, col * FIXED_ONE + 128
+        bo, to = row * FIXED_ONE - 128, row * FIXED_ONE + 128
+        X = np.stack([lo, hi, hi, lo], axis=1)
+        Y = np.stack([bo, bo, to, to], axis=1)
+        return Quads(clip=corners_to_clip(X, Y, np.repeat(zw[pt, None], 4, 1),
+                                          np.repeat(q[pt, None], 4, 1), viewport, depth_range),
+                     tris=_tris(pt.shape[0]), prim=sel[pt], weight=np.zeros(4 * pt.shape[0]),
+                     alpha=np.repeat(cov, 4))
     X, Y = point_quads(x, y, size)
     return Quads(clip=corners_to_clip(X, Y, np.repeat(zw[:, None], 4, 1),
                                       np.repeat(q[:, None], 4, 1), viewport, depth_range),
