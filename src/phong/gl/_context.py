@@ -632,7 +632,9 @@ class Context:
             key = (*key[:2], "none", *key[3:])
         if self._pending:
             last = self._pending[-1].phong
-            if key != self._pending_key or (last is None) != (batch.phong is None) or (
+            # points and lines are rasterized apart (with a guard band: see flush)
+            quads = (self._pending[-1].expand is not None) != (batch.expand is not None)
+            if key != self._pending_key or quads or (last is None) != (batch.phong is None) or (
                     last is not None and (last["model"] is not batch.phong["model"]
                                           or not _same(last["lights"], batch.phong["lights"]))):
                 self.flush()
@@ -649,6 +651,8 @@ class Context:
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
         self._split_quads(batches)
+        # the quads of points and lines, clipped as lines already, are not clipped again
+        guard = {"guard_band": _lines.GUARD_BAND} if batches[0].expand is not None else {}
         for b in batches:
             if b.planes is not None:  # §2.12: user clip planes, before the view volume's
                 _clipplanes.clip_batch(b)
@@ -671,7 +675,7 @@ class Context:
                                        depth_mask=bool(mask), color_mask=tuple(cmask))
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
                       front_face=front_face, depth_test=depth_test, depth_func=func,
-                      depth_write=bool(mask and depth_test))
+                      depth_write=bool(mask and depth_test), **guard)
         if kind != "phong" and fragment.choose_path(state) == fragment.ORDERED:
             binned = raster_core.binned(self._raster_target(), clip, tris, **raster)
             if binned.empty or binned.items.shape[0] == 0:

@@ -27,6 +27,9 @@ LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
 # Mesa 22.3.6 llvmpipe (glGetFloatv, measured): the aliased ranges and what is drawn
 LINE_WIDTH_RANGE = (1.0, 255.0)
 POINT_SIZE_RANGE = (1.0, 255.0)
+# pixels beyond the viewport the quads may reach (half the widest line or point, plus
+# the half pixel of an end's diamond-exit move): they are never clipped by the rasterizer
+GUARD_BAND = 132
 
 
 @dataclass(frozen=True)

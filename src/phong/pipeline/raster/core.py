@@ -200,13 +200,18 @@ def rasterize(
     depth_test: bool = True,
     depth_func: str = "less",
     depth_write: bool = True,
+    *,
+    guard_band: float = GUARD_BAND,
 ) -> Fragments:
     """Rasterize (T,3) triangles of (V,4) clip-space vertices into target, in submission
     order, as GL does; returns the Fragments written (see the raster/ contract).
+    ``guard_band``: pixels beyond the viewport before x/y clipping (the quads of points
+    and lines, already clipped as lines, are not clipped again).
     """
     _warmup.start("fragments")  # cold cache: a helper process compiles the later kernels
     return visibility(target, clip, triangles, viewport, depth_range, cull, front_face,
-                      depth_test, depth_func, depth_write).fragments(target)
+                      depth_test, depth_func, depth_write,
+                      guard_band=guard_band).fragments(target)
 
 
 def binned(
@@ -223,6 +228,7 @@ def binned(
     *,
     indices_checked: bool = False,
     clear_depth: float | None = None,
+    guard_band: float = GUARD_BAND,
 ) -> Binned:
     """Stages 1-4 of :func:`rasterize` (same arguments): vertices, setup and culling,
     clipping, binning into tiles in submission order; what the visibility pass (stage 5)
@@ -248,8 +254,8 @@ def binned(
     W, H = target.width, target.height
     region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
     vp = np.array([vw / 2, vx + vw / 2, vh / 2, vy + vh / 2, (zf - zn) / 2, (zn + zf) / 2])
-    kx = 1.0 + 2.0 * GUARD_BAND / vw
-    ky = 1.0 + 2.0 * GUARD_BAND / vh
+    kx = 1.0 + 2.0 * guard_band / vw
+    ky = 1.0 + 2.0 * guard_band / vh
     zlo, zhi = min(zn, zf), max(zn, zf)
     clear = -1.0  # the visibility pass clears the depth buffer (>= 0) or reads it (< 0)
     if clear_depth is not None:
@@ -382,6 +388,7 @@ def visibility(
     *,
     indices_checked: bool = False,
     clear_depth: float | None = None,
+    guard_band: float = GUARD_BAND,
 ) -> Visibility:
     """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
     the winner of every pixel recorded; resolving them is left to the caller.
@@ -391,7 +398,7 @@ def visibility(
     visibility pass itself: the buffer is written once, not cleared then read)."""
     b = binned(target, clip, triangles, viewport, depth_range, cull, front_face, depth_test,
                depth_func, depth_write, indices_checked=indices_checked,
-               clear_depth=clear_depth)
+               clear_depth=clear_depth, guard_band=guard_band)
     T, V, W, H, ntx, region, zlo, zhi = b.T, b.V, b.width, b.height, b.ntx, b.region, b.zlo, b.zhi
     ntiles = b.ntiles
     if b.empty:

@@ -31,7 +31,7 @@ __all__ = ["Quads", "clip_segments", "line_quads", "point_quads", "window_positi
            "QUAD_TRIANGLES"]
 
 BOTTOM_EDGE_RULE = False
-MIRROR_Y = True
+MIRROR_Y = False
 FIXED_ONE = 256                  # llvmpipe's FIXED_ORDER 8: 1/256-pixel grid
 QUAD_TRIANGLES = np.array([[0, 2, 1], [0, 3, 2]], dtype=np.int64)
 _f32 = np.float32
@@ -185,24 +185,21 @@ def line_quads(x1, y1, x2, y2, width: float):
     end = np.where(xmaj, e_x, e_y)
 
     zero = np.zeros_like(x1)
-    # x-major offsets (llvmpipe: swap so that v1 is the right end when dx < 0)
+    # Are the ends drawn already? (Mesa 22.3's tests: sign(v) is v >= 0)
+    # x-major (llvmpipe swaps so that v1 is the right end when dx < 0)
     sw_x = dx < 0
-    wds = np.where(sw_x, x1d <= 0, x1d > 0)
-    wde = np.where(sw_x, x2d > 0, x2d <= 0)
+    wds = _sign(-x1d) != _sign(dx)
+    wde = (_sign(x2d) == _sign(-dx)) | (x2d == 0)
     fix_s, fix_e = wds != start, wde != end
     xo_s = np.where(sw_x, -x1d - half, -x1d + half)  # the start's correction
     xo_e = np.where(sw_x, -x2d - half, -x2d + half)
     # the start (orig v1) is the quad's first end unless swapped
     xoff_a = np.where(sw_x, np.where(fix_e, xo_e, zero), np.where(fix_s, xo_s, zero))
     xoff_b = np.where(sw_x, np.where(fix_s, xo_s, zero), np.where(fix_e, xo_e, zero))
-    # y-major offsets (swap so that v1 is the lower end when dy > 0); bottom_edge_rule 0
+    # y-major (swap so that v1 is the lower end when dy > 0)
     sw_y = dy > 0
-    if BOTTOM_EDGE_RULE:
-        wds_y = np.where(sw_y, y1d >= 0, y1d < 0)
-        wde_y = np.where(sw_y, y2d < 0, y2d >= 0)
-    else:
-        wds_y = np.where(sw_y, y1d > 0, y1d <= 0)
-        wde_y = np.where(sw_y, y2d <= 0, y2d > 0)
+    wds_y = _sign(y1d) == _sign(dy)
+    wde_y = (_sign(-y2d) == _sign(dy)) | (y2d == 0)
     fix_sy, fix_ey = wds_y != start, wde_y != end
     yo_s = np.where(sw_y, -y1d + half, -y1d - half)
     yo_e = np.where(sw_y, -y2d + half, -y2d - half)
