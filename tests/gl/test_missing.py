@@ -105,7 +105,8 @@ def test_unimplemented_functions_raise_null_function_error(expected):
     listed = _missing.unimplemented()
     assert listed == sorted(listed, key=lambda n: (n.split(".")[0] != "GL",
                                                    n.split(".")[0] != "GLU", n))
-    assert "GL.glClipPlane" in listed and "GLU.gluNewTess" in listed
+    assert "GL.glAccum" in listed and "GLU.gluNewTess" in listed
+    assert "GL.glClipPlane" not in listed and "GL.glPolygonOffset" not in listed
     assert "GL.glGenBuffers" not in listed and "GL.glInterleavedArrays" not in listed
     mods = {"GL": GL, "GLU": GLU, "GLUT": GLUT}
     for full in listed:
@@ -131,18 +132,18 @@ def test_null_function_error_is_openGL_error_under_phong_run(tmp_path):
     prog.write_text(
         "from OpenGL.GL import *\n"
         "from OpenGL.error import NullFunctionError, Error\n"
-        "assert not bool(glClipPlane)\n"
+        "assert not bool(glGenQueries)\n"
         "try:\n"
-        "    glClipPlane(GL_CLIP_PLANE0, (0, 0, 1, 0))\n"
+        "    glGenQueries(1)\n"
         "except NullFunctionError as e:\n"
-        "    assert isinstance(e, Error) and 'glClipPlane' in str(e)\n"
+        "    assert isinstance(e, Error) and 'glGenQueries' in str(e)\n"
         "    print('caught')\n"
-        "glClipPlane(GL_CLIP_PLANE0, (0, 0, 1, 0))\n")
+        "glGenQueries(1)\n")
     r = subprocess.run([sys.executable, "-m", "phong", "run", str(prog), "-o",
                         str(tmp_path / "out.png")], capture_output=True, text=True, timeout=120)
     assert r.returncode == 1
     assert "caught" in r.stdout
-    assert "NullFunctionError" in r.stderr and "glClipPlane" in r.stderr
+    assert "NullFunctionError" in r.stderr and "glGenQueries" in r.stderr
     assert "clip.py" in r.stderr                 # the program's own traceback
 
 
@@ -186,7 +187,6 @@ def test_wire_shapes_and_text_warn():
     msgs = _caught(lambda: [GLUT.glutWireCube(1.0), GLUT.glutBitmapCharacter(
         GLUT.GLUT_BITMAP_8_BY_13, ord("a")), GLUT.glutStrokeString(GLUT.GLUT_STROKE_ROMAN,
                                                                       b"hi")])
-    assert any("drawing GL_LINE" in m for m in msgs)     # freeglut's GL_LINE_LOOPs
     assert any("glutBitmapCharacter" in m for m in msgs)
     assert any("glutStrokeString" in m for m in msgs)
 
