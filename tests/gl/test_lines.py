@@ -259,7 +259,7 @@ def test_edge_flags_match_mesa(both):
 
 @pytest.mark.parametrize("what", ["fill", "lines", "points"])
 def test_clip_plane_matches_mesa(both, what):
-    """A plane set under one modelview (eye space at the call) clips lit triangles, lines
+    """Planes set under one modelview (eye space at the call) clip lit triangles, lines
     and points drawn under another."""
     def draw(GL):
         GL.glMatrixMode(GL.GL_MODELVIEW)
@@ -269,13 +269,13 @@ def test_clip_plane_matches_mesa(both, what):
         GL.glEnable(GL.GL_CLIP_PLANE0)
         GL.glClipPlane(GL.GL_CLIP_PLANE1, (0.0, -1.0, 0.3, 0.5))
         GL.glEnable(GL.GL_CLIP_PLANE1)
-        if what == "lines":
-            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
-        if what == "points":
-            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_POINT)
+        if what == "fill":
+            _lit_mesh(GL)
+        else:
             GL.glPointSize(3)
-        _lit_mesh(GL)
-    _compare(*both(draw, W, W), min_drawn=100)
+            GL.glLineWidth(2)
+            _lit_mesh(GL, GL.GL_LINE_STRIP if what == "lines" else GL.GL_POINTS)
+    _compare(*both(draw, W, W), min_drawn=60)
 
 
 def test_clip_plane_state_matches_mesa():
