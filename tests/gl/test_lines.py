@@ -296,3 +296,101 @@ def test_clip_plane_state_matches_mesa():
     mesa.MesaReference(8, 8).render(lambda GL, GLU, GLUT: out.update(v=state(GL)))
     np.testing.assert_allclose(ours, out["v"], rtol=1e-6, atol=1e-6)
     assert ours[0] == pytest.approx([0, 0, -1, 2])   # (1, 0, 0, -1)·M⁻¹ for M = T·R_y(90°)
+
+
+# ---------------------------------------------------------------------------
+# Polygon offset (§3.6.5) at a 24-bit depth buffer, against Mesa.
+
+
+def _offset_quads(GL, factor, units, mode=None):
+    """Two overlapping quads at equal depth, the first tilted; the second is offset."""
+    _ortho(GL, 16, 16)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    if mode is not None:
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, mode)
+    cap = {None: GL.GL_POLYGON_OFFSET_FILL, GL.GL_LINE: GL.GL_POLYGON_OFFSET_LINE,
+           GL.GL_POINT: GL.GL_POLYGON_OFFSET_POINT}[mode]
+    GL.glEnable(cap)
+    GL.glPolygonOffset(factor, units)
+    GL.glBegin(GL.GL_QUADS)
+    for x, y in ((1, 1), (15, 1), (15, 15), (1, 15)):
+        GL.glVertex3f(x + 0.25, y + 0.25, -0.2 + 0.01 * x + 0.003 * y)
+    GL.glEnd()
+
+
+def _depth(GL, w=16):
+    return np.asarray(GL.glReadPixels(0, 0, w, w, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT),
+                      np.float64).reshape(w, w)
+
+
+@pytest.mark.parametrize("mode", [None, PG.GL_LINE, PG.GL_POINT])
+@pytest.mark.parametrize("factor,units", [(0, 1), (0, 4), (1, 0), (2, 3), (-1, -2)])
+def test_polygon_offset_depth_matches_mesa_24_bit(mode, factor, units):
+    """The offset depth of filled, outlined and point-mode polygons: within one step of
+    Mesa's 24-bit buffer (phong's buffer is float32, Mesa's rounds to 2⁻²⁴ steps)."""
+    from phong.reference import mesa
+
+    phong.gl.Context(16, 16)
+    _offset_quads(PG, factor, units, mode)
+    ours = _depth(PG)
+    out = {}
+    mesa.MesaReference(16, 16, depth_format="24").render(
+        lambda GL, GLU, GLUT: (_offset_quads(GL, factor, units, mode), out.update(d=_depth(GL))))
+    theirs = out["d"]
+    drawn = theirs < 1
+    np.testing.assert_array_equal(ours < 1, drawn)
+    assert drawn.sum() >= (4 if mode == PG.GL_POINT else 20)
+    assert np.abs(ours - theirs)[drawn].max() <= 1.5 / (1 << 24)
+    assert PG.glGetFloatv(PG.GL_POLYGON_OFFSET_FACTOR) == factor
+    assert PG.glGetFloatv(PG.GL_POLYGON_OFFSET_UNITS) == units
+
+
+def test_offset_wire_overlay_matches_mesa_24_bit():
+    """The hidden-line idiom: a lit mesh filled with glPolygonOffset(1, 1), its wireframe
+    over it; compared with Mesa on a 24-bit depth buffer (a GLUT_DEPTH window)."""
+    from phong.reference import mesa
+
+    def draw(GL):
+        GL.glEnable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glPolygonOffset(1.0, 1.0)
+        _lit_mesh(GL)
+        GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glDisable(GL.GL_LIGHTING)
+        GL.glColor3f(0.1, 0.1, 0.1)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        n = 7
+        u = np.linspace(-1.1, 1.1, n)
+        for i in range(n - 1):
+            GL.glBegin(GL.GL_QUAD_STRIP)
+            for j in range(n):
+                for x in (u[i], u[i + 1]):
+                    GL.glVertex3f(x, u[j], 0.5 * (x * x - u[j] * u[j]))
+            GL.glEnd()
+
+    ctx = phong.gl.Context(W, W)
+    draw(PG)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(W, W, depth_format="24").render(
+        lambda GL, GLU, GLUT: draw(GL))
+    _compare(ours, theirs, min_drawn=500)
+    assert (np.abs(theirs[..., :3].astype(int) - 25) <= 1).all(-1).sum() > 100   # the wire
+
+
+@pytest.mark.parametrize("mode", [PG.GL_LINES, PG.GL_LINE_STRIP])
+@pytest.mark.parametrize("factor,pattern", [(1, 0x0F0F), (3, 0xAAAA), (2, 0x1C47)])
+def test_stipple_matches_mesa(both, mode, factor, pattern):
+    def draw(GL):
+        GL.glEnable(GL.GL_LINE_STIPPLE)
+        GL.glLineStipple(factor, pattern)
+        _random_prims(mode, 16, 1, 21)(GL)
+    _compare(*both(draw, W, W))
+
+
+@pytest.mark.parametrize("size", [1, 2, 3, 5.5, 9])
+def test_smooth_points_match_mesa(both, size):
+    """GL_POINT_SMOOTH without blending: round points, the coverage in the alpha."""
+    def draw(GL):
+        GL.glEnable(GL.GL_POINT_SMOOTH)
+        _random_prims(PG.GL_POINTS, 30, size, 4)(GL)
+    _compare(*both(draw, W, W), min_drawn=30)

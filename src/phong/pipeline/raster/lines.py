@@ -284,8 +284,8 @@ def _tris(Q: int) -> np.ndarray:
 
 
 def _group_counters(length: np.ndarray, group: np.ndarray) -> np.ndarray:
-    """The stipple counter at the start of each segment: the float32 running sum of the
-    lengths of the segments before it in its group (groups contiguous, in order)."""
+    """The stipple counter at the start of each segment: the float32 running sum of
+    ``length`` over the segments before it in its group (groups contiguous, in order)."""
     counter = np.zeros_like(length)
     starts = np.flatnonzero(np.r_[True, group[1:] != group[:-1]])
     sizes = np.diff(np.r_[starts, group.shape[0]])
@@ -306,16 +306,17 @@ def stipple_segments(x1, y1, x2, y2, group, factor: int, pattern: int):
     """The "on" pieces of stippled lines (the draw module's stipple stage, §3.5.2).
 
     A line of window length ℓ = max(|dx|, |dy|) covers ⌈ℓ⌉ pattern steps from the group's
-    counter c (the lengths before it in its strip, reset by each GL_LINES segment); step i
-    is on when bit ((⌊c⌋ + i) / factor) mod 16 of the pattern is set. Each run of on steps
+    counter c (the steps of the lines before it in its strip, reset by each GL_LINES
+    segment); step i is on when bit ((c + i) / factor) mod 16 of the pattern is set. Each run of on steps
     [i₀, i₁) is a line of its own from t = i₀/ℓ to i₁/ℓ (1 for a run reaching the end).
     Returns (source line (S,), t0 (S,), t1 (S,)) float32.
     """
     x1, y1, x2, y2 = (np.asarray(v, _f32) for v in (x1, y1, x2, y2))
     length = np.maximum(np.abs(x1 - x2), np.abs(y1 - y2)).astype(_f32)
-    counter = _group_counters(length, np.asarray(group))
     fin = np.isfinite(length)
     steps = np.where(fin, np.ceil(np.where(fin, length, 0)), 0).astype(np.int64)
+    # Mesa 22.3 counts whole steps: the counter advances by ⌈ℓ⌉ per line (measured)
+    counter = _group_counters(steps.astype(_f32), np.asarray(group))
     line = np.repeat(np.arange(length.shape[0]), steps)
     first = np.repeat(np.cumsum(steps) - steps, steps)
     i = np.arange(line.shape[0]) - first
@@ -425,8 +426,7 @@ def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size: float
         Y = np.stack([bo, bo, to, to], axis=1)
         return Quads(clip=corners_to_clip(X, Y, np.repeat(zw[pt, None], 4, 1),
                                           np.repeat(q[pt, None], 4, 1), viewport, depth_range),
-                     tris=_tris(pt.shape[0]), prim=sel[pt], weight=np.zeros(4 * pt.shape[0]),
-                     alpha=np.repeat(cov, 4))
+                     tris=_tris(pt.shape[0]), prim=sel[pt], weight=np.zeros(4 * pt.shape[0]))
     X, Y = point_quads(x, y, size)
     return Quads(clip=corners_to_clip(X, Y, np.repeat(zw[:, None], 4, 1),
                                       np.repeat(q[:, None], 4, 1), viewport, depth_range),
