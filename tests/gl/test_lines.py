@@ -394,3 +394,13 @@ def test_smooth_points_match_mesa(both, size):
         GL.glEnable(GL.GL_POINT_SMOOTH)
         _random_prims(PG.GL_POINTS, 30, size, 4)(GL)
     _compare(*both(draw, W, W), min_drawn=30)
+
+
+@pytest.mark.parametrize("mode,width", [(PG.GL_LINES, 1), (PG.GL_LINE_STRIP, 1),
+                                        (PG.GL_LINES, 3), (PG.GL_LINES, 0.5)])
+def test_smooth_lines_match_mesa(both, mode, width):
+    """GL_LINE_SMOOTH without blending: the aaline stage's widened rectangle."""
+    def draw(GL):
+        GL.glEnable(GL.GL_LINE_SMOOTH)
+        _random_prims(mode, 16, width, 9)(GL)
+    _compare(*both(draw, W, W))

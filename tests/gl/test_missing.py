@@ -159,7 +159,7 @@ def test_no_effect_warns_once_naming_it():
         GL_FOG,
         GL_FRONT_AND_BACK,
         GL_LIGHTING,
-        GL_LINE_SMOOTH,
+        GL_POLYGON_SMOOTH,
         GL_LINES,
         GL_POLYGON_STIPPLE,
         GL_TEXTURE_2D,
@@ -173,10 +173,10 @@ def test_no_effect_warns_once_naming_it():
                             glEnable(GL_LIGHTING), glEnable(GL_TEXTURE_2D)])
     assert len(msgs) == 2
     assert "glEnable(GL_FOG)" in msgs[0] and "glEnable(GL_TEXTURE_2D)" in msgs[1]
-    msgs = _caught(lambda: [glBegin(GL_LINES), glEnd(), glEnable(GL_LINE_SMOOTH),
-                            glEnable(GL_LINE_SMOOTH), glEnable(GL_POLYGON_STIPPLE)])
-    assert len(msgs) == 2            # lines are drawn; smoothing and polygon stipple are not
-    assert "glEnable(GL_LINE_SMOOTH)" in msgs[0] and "GL_POLYGON_STIPPLE" in msgs[1]
+    msgs = _caught(lambda: [glBegin(GL_LINES), glEnd(), glEnable(GL_POLYGON_SMOOTH),
+                            glEnable(GL_POLYGON_SMOOTH), glEnable(GL_POLYGON_STIPPLE)])
+    assert len(msgs) == 2          # lines are drawn; polygon smoothing and stipple are not
+    assert "glEnable(GL_POLYGON_SMOOTH)" in msgs[0] and "GL_POLYGON_STIPPLE" in msgs[1]
     _missing.reset_warnings()             # a new program: warned again
     assert len(_caught(lambda: glEnable(GL_FOG))) == 1
 

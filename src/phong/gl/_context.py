@@ -689,12 +689,15 @@ class Context:
         frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
         if frags.pixel.size == 0:
             return
+        aa = _lines.coverage_inputs(batches) if guard else None
         self._light_batches(batches)
         if kind == "phong":
             fragment.write_masked(self.color, frags.pixel, self._phong_colors(batches, frags, tris),
                                   state.color_mask)
         else:  # every channel written (else the ordered path, above)
             resolve_colors(self.color, frags, tris, *self._colors(batches, offs, kind == "flat", finite))
+        if aa is not None:  # GL_LINE_SMOOTH's coverage in the alpha (phong.gl._lines)
+            _lines.apply_coverage(self.color, frags, tris, aa)
 
     def _colors(self, batches, offs, flat: bool, finite=None):
         """The batches' lit colours as resolve_colors takes them: (primary, secondary,

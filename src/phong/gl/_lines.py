@@ -45,7 +45,7 @@ class Expand:
     pv: np.ndarray
     flat: bool
     back: np.ndarray | None = None   # (4Q,) the corner takes back colours (polygon modes)
-    alpha: np.ndarray | None = None  # (4Q,) coverage multiplying the alpha (smooth points)
+    aa: np.ndarray | None = None     # (4Q, 4) smooth lines' coverage inputs (raster.lines)
 
     def apply(self, values: np.ndarray) -> np.ndarray:
         values = np.asarray(values)
@@ -72,10 +72,6 @@ class Expand:
             return out
 
         primary = pick(batch.primary, batch.back_primary)
-        if e.alpha is not None:   # the aapoint stage's coverage, on the final alpha (float32)
-            primary = np.array(primary, dtype=np.float64)
-            primary[:, 3] = (primary[:, 3].astype(np.float32)
-                             * e.alpha.astype(np.float32)).astype(np.float64)
         if batch.secondary is not None:
             batch.secondary = pick(batch.secondary, batch.back_secondary)
         batch.primary = primary
@@ -152,7 +148,8 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None) -> _Part:
                                         ctx.depth_range)
         pseg = np.arange(2 * seg.shape[0], dtype=np.int64).reshape(-1, 2)
     q = raster_lines.lines(pos, pseg, ctx.viewport, ctx.depth_range,
-                           _drawn(line_width(ctx), *LINE_WIDTH_RANGE), clip_planes(ctx), st)
+                           _drawn(line_width(ctx), *LINE_WIDTH_RANGE), clip_planes(ctx), st,
+                           smooth=bool(ctx.caps[C.GL_LINE_SMOOTH]))
     return _Part(q, seg[q.prim, 0], seg[q.prim, 1], prov[q.prim],
                  back[q.prim] if back is not None else None)
 
@@ -193,13 +190,39 @@ def _assemble(parts: list[_Part], flat: bool):
         back = np.repeat(np.concatenate([p.back if p.back is not None
                                          else np.zeros(p.a.shape[0], bool) for p in parts]), 4)
     weight = np.concatenate([p.q.weight for p in parts])
-    alpha = None
-    if any(p.q.alpha is not None for p in parts):
-        alpha = np.concatenate([p.q.alpha if p.q.alpha is not None else np.ones(4 * p.a.shape[0])
-                                for p in parts])
+    aa = None
+    if any(p.q.aa is not None for p in parts):
+        full = np.array([0, _NO_AA, 0, _NO_AA], np.float32)
+        aa = np.concatenate([p.q.aa if p.q.aa is not None
+                             else np.tile(full, (4 * p.a.shape[0], 1)) for p in parts])
     tri_prov = np.repeat(np.arange(Q[-1], dtype=np.int64) * 4, 2)
     return clip, tris, tri_prov, Expand(corners("a"), corners("b"), weight, corners("pv"),
-                                        flat, back, alpha)
+                                        flat, back, aa)
+
+
+_NO_AA = 1e30   # (s, w, t, l) of corners that are not smooth lines: coverage 1
+
+
+def coverage_inputs(batches) -> np.ndarray | None:
+    """The smooth lines' (s, w, t, l) per vertex of a pass's batches (before their colours
+    are expanded), or None when no batch has smooth lines."""
+    if not any(b.expand is not None and getattr(b.expand, "aa", None) is not None
+               for b in batches):
+        return None
+    full = np.array([0, _NO_AA, 0, _NO_AA], np.float32)
+    return np.concatenate([b.expand.aa if getattr(b.expand, "aa", None) is not None
+                           else np.tile(full, (b.clip.shape[0], 1)) for b in batches])
+
+
+def apply_coverage(color: np.ndarray, frags, tris: np.ndarray, aa: np.ndarray) -> None:
+    """GL_LINE_SMOOTH: multiply the alpha of the pixels a pass wrote by the coverage of the
+    fragment that won them (its (s, w, t, l) interpolated like its colours)."""
+    if frags.pixel.size == 0:
+        return
+    v = tris[frags.tri]                                     # (P, 3)
+    at = (aa[v].astype(np.float64) * frags.bary[..., None]).sum(1)
+    cov = raster_lines.smooth_line_coverage(at)
+    color[frags.pixel, 3] = color[frags.pixel, 3] * cov
 
 
 def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):

@@ -130,7 +130,6 @@ NO_EFFECT_CAPS = {
     C.GL_ALPHA_TEST: "no alpha test", C.GL_BLEND: "no blending",
     C.GL_COLOR_LOGIC_OP: "no logic ops", C.GL_INDEX_LOGIC_OP: "no colour-index mode",
     C.GL_COLOR_SUM: "no colour sum", C.GL_FOG: "no fog",
-    C.GL_LINE_SMOOTH: "lines are drawn aliased",
     C.GL_POINT_SPRITE: "no point sprites",
     C.GL_POLYGON_SMOOTH: "no polygon smoothing",
     C.GL_POLYGON_STIPPLE: "no polygon stipple", C.GL_SCISSOR_TEST: "no scissor test",

@@ -51,7 +51,8 @@ class Quads:
     tris: np.ndarray
     prim: np.ndarray
     weight: np.ndarray
-    alpha: np.ndarray | None = None   # (4Q,) coverage multiplying the alpha (smooth points)
+    aa: np.ndarray | None = None      # (4Q, 4) smooth lines: (s, w, t, l) per corner, see
+                                      # _smooth_line_quads
 
 
 def _iround(v) -> np.ndarray:
@@ -334,11 +335,67 @@ def stipple_segments(x1, y1, x2, y2, group, factor: int, pattern: int):
     return src, t0, t1
 
 
+def _smooth_line_quads(x1, y1, z1, q1, wa, x2, y2, z2, q2, wb, idx, width, viewport,
+                       depth_range) -> Quads:
+    """Antialiased lines (the draw module's aaline stage): a rectangle half a pixel longer
+    than the line at each end and half-width 1 (width ≤ 1) or width/2 + ½ across it, in
+    float32 window coordinates, drawn as the two triangles (2, 1, 0), (3, 1, 2) by the
+    triangle rasterizer; corners 0, 1 carry v1's attributes, 2, 3 v2's. Each corner also
+    carries (s, w, t, l): its distance across (∓w) and along (∓l) the rectangle from its
+    centre, w the half-width and l = ℓ/2 + ½; :func:`smooth_line_coverage` of their
+    perspective-correct interpolation multiplies the fragment's alpha (measured)."""
+    dx, dy = (x2 - x1).astype(_f32), (y2 - y1).astype(_f32)
+    length = np.sqrt(dx * dx + dy * dy).astype(_f32)
+    ok = length > 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        c, s = (dx / length).astype(_f32), (dy / length).astype(_f32)
+    tw = _f32(1.0) if width <= 1.0 else _f32(0.5) * _f32(width) + _f32(0.5)
+    tl = _f32(0.5)
+    px = np.stack([x1 + (-tl * c - tw * s), x1 + (-tl * c + tw * s),
+                   x2 + (tl * c - tw * s), x2 + (tl * c + tw * s)], 1).astype(_f32)
+    py = np.stack([y1 + (-tl * s + tw * c), y1 + (-tl * s - tw * c),
+                   y2 + (tl * s + tw * c), y2 + (tl * s - tw * c)], 1).astype(_f32)
+    sel = np.flatnonzero(ok)
+    px, py = px[sel], py[sel]
+    pair = np.array([0, 0, 1, 1])
+    zw = np.stack([z1, z2], 1)[sel][:, pair]
+    q = np.stack([q1, q2], 1)[sel][:, pair]
+    weight = np.stack([wa, wb], 1)[sel][:, pair]
+    vx, vy, vw, vh, zn, zf = _viewport_constants(viewport, depth_range)
+    w = 1.0 / q
+    xn = (px.astype(np.float64) - vx) * (2.0 / vw) - 1.0
+    yn = (py.astype(np.float64) - vy) * (2.0 / vh) - 1.0
+    zc = np.clip((zw - (zn + zf) / 2) / ((zf - zn) / 2), -1, 1) if zf != zn else np.zeros_like(zw)
+    clip = np.stack([xn * w, yn * w, zc * w, w], -1).reshape(-1, 4)
+    base = 4 * np.arange(sel.shape[0], dtype=np.int64)[:, None, None]
+    tris = (np.array([[[2, 1, 0], [3, 1, 2]]], np.int64) + base).reshape(-1, 3)
+    hw = np.float32(tw)
+    hl = (_f32(0.5) * length[sel] + _f32(0.5)).astype(_f32)
+    aa = np.zeros((sel.shape[0], 4, 4), _f32)
+    aa[:, :, 0] = np.array([-1, 1, -1, 1], _f32) * hw
+    aa[:, :, 1] = hw
+    aa[:, :, 2] = np.array([-1, -1, 1, 1], _f32)[None, :] * hl[:, None]
+    aa[:, :, 3] = hl[:, None]
+    return Quads(clip=clip, tris=tris, prim=idx[sel], weight=weight.reshape(-1),
+                 aa=aa.reshape(-1, 4))
+
+
+def smooth_line_coverage(aa_at: np.ndarray) -> np.ndarray:
+    """The aaline fragment shader's coverage from the interpolated (s, w, t, l):
+    sat(w − |s|) · sat(l − |t|), float32 (the fragment's alpha is multiplied by it)."""
+    a = aa_at.astype(_f32)
+    one, zero = _f32(1), _f32(0)
+    c1 = np.clip(a[:, 1] - np.abs(a[:, 0]), zero, one)
+    c2 = np.clip(a[:, 3] - np.abs(a[:, 2]), zero, one)
+    return (c1 * c2).astype(_f32)
+
+
 def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float,
-          planes: np.ndarray | None = None, stipple=None) -> Quads:
+          planes: np.ndarray | None = None, stipple=None, smooth: bool = False) -> Quads:
     """Quads for segments seg (L, 2) into clip-space vertices clip (N, 4): clipped, set up
     as llvmpipe's aliased lines of ``width``; ``stipple`` = (factor, pattern, group (L,)):
-    cut into the pattern's pieces first (:func:`stipple_segments`)."""
+    cut into the pattern's pieces first (:func:`stipple_segments`); ``smooth``: as the
+    antialiased lines of :func:`_smooth_line_quads`."""
     a, b = clip[seg[:, 0]], clip[seg[:, 1]]
     keep, ca, cb, wa, wb = clip_segments(a, b, planes)
     idx = np.flatnonzero(keep)
@@ -361,6 +418,9 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
         q1, q2 = lerp(q1, q2, t0d), lerp(q1, q2, t1d)
         wa, wb = lerp(wa, wb, t0d), lerp(wa, wb, t1d)
         x1, y1, x2, y2, idx = x1s, y1s, x2s, y2s, idx[src]
+    if smooth:
+        return _smooth_line_quads(x1, y1, z1, q1, wa, x2, y2, z2, q2, wb, idx, width,
+                                  viewport, depth_range)
     ok, X, Y, u = line_quads(x1, y1, x2, y2, width)
     idx, X, Y, u = idx[ok], X[ok], Y[ok], u[ok]
     z1, z2, q1, q2, wa, wb = (v[ok][:, None] for v in (z1, z2, q1, q2, wa, wb))
