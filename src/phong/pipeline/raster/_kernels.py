@@ -139,14 +139,58 @@ def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, c
 
 
 @njit(cache=True, inline="always")
-def _bin_box(s, b0, b1, b2, b3, rx0, ry0, shift, ntx, acc, items, fill):
+def _bin_box(s, b0, b1, b2, b3, rx0, ry0, shift, ntx, acc, items, fill, tris, verts):
     """Add setup triangle s to the tiles its pixel box [b0, b1] x [b2, b3] touches
     (tiles of 2**shift pixels: box offsets from the region corner are >= 0, so a shift
-    is the exact floor division, without the latency of an integer divide)."""
+    is the exact floor division, without the latency of an integer divide).
+
+    A box at least three tiles wide and high (long thin triangles: the quads of lines)
+    is narrowed per row of tiles to the triangle's own x extent in that band of pixel
+    rows, widened by a pixel: the tiles left out hold none of its pixel centres."""
     tx0 = (b0 - rx0) >> shift
     tx1 = (b1 - rx0) >> shift
-    for ty in range((b2 - ry0) >> shift, ((b3 - ry0) >> shift) + 1):
-        for tx in range(tx0, tx1 + 1):
+    ty0 = (b2 - ry0) >> shift
+    ty1 = (b3 - ry0) >> shift
+    narrow = tx1 - tx0 >= 2 and ty1 - ty0 >= 2
+    if narrow:
+        a, b, c = tris[s, 0], tris[s, 1], tris[s, 2]
+        X0, Y0 = verts[a, V_X], verts[a, V_Y]
+        X1, Y1 = verts[b, V_X], verts[b, V_Y]
+        X2, Y2 = verts[c, V_X], verts[c, V_Y]
+    for ty in range(ty0, ty1 + 1):
+        lo, hi = tx0, tx1
+        if narrow:
+            # rows of pixel centres in this band, as fixed-point y
+            ya = float(max(ry0 + (ty << shift), b2) * FIX)
+            yb = float(min(ry0 + ((ty + 1) << shift) - 1, b3) * FIX)
+            xmin = 1e300
+            xmax = -1e300
+            for k in range(3):
+                if k == 0:
+                    px, py, qx, qy = X0, Y0, X1, Y1
+                elif k == 1:
+                    px, py, qx, qy = X1, Y1, X2, Y2
+                else:
+                    px, py, qx, qy = X2, Y2, X0, Y0
+                if ya <= py <= yb:
+                    xmin = min(xmin, px)
+                    xmax = max(xmax, px)
+                if py != qy:
+                    for yc in (ya, yb):
+                        t = (yc - py) / (qy - py)
+                        if 0.0 <= t <= 1.0:
+                            xc = px + t * (qx - px)
+                            xmin = min(xmin, xc)
+                            xmax = max(xmax, xc)
+            if xmin > xmax:
+                continue
+            i0 = max(int(math.floor(xmin / FIX)) - 1, b0)
+            i1 = min(int(math.ceil(xmax / FIX)) + 1, b1)
+            if i0 > i1:
+                continue
+            lo = (i0 - rx0) >> shift
+            hi = (i1 - rx0) >> shift
+        for tx in range(lo, hi + 1):
             k = np.uint64(ty * ntx + tx)  # unsigned indices: no wraparound code
             if fill:
                 items[np.uint64(acc[k])] = s
@@ -155,7 +199,7 @@ def _bin_box(s, b0, b1, b2, b3, rx0, ry0, shift, ntx, acc, items, fill):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, ntx, acc,
-                  items, fill, t0, t1, c0):
+                  items, fill, t0, t1, c0, tris, verts):
     """Per-tile lists of setup triangles in submission order, for input triangles t0..t1-1
     (c0 = clipped triangles before t0). fill=False counts per tile into acc (ntiles,);
     fill=True writes items at the cursors acc (advanced). Threads own contiguous triangle
@@ -173,12 +217,13 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
         st = status[t]
         if st == 1:
             _bin_box(t, bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3], rx0, ry0, shift, ntx,
-                     acc, items, fill)
+                     acc, items, fill, tris, verts)
         elif st == 2:
             for j in range(sub_start[c], sub_start[c + 1]):
                 if sub_status[j] == 1:
                     _bin_box(T + j, sub_bbox[j, 0], sub_bbox[j, 1], sub_bbox[j, 2],
-                             sub_bbox[j, 3], rx0, ry0, shift, ntx, acc, items, fill)
+                             sub_bbox[j, 3], rx0, ry0, shift, ntx, acc, items, fill, tris,
+                             verts)
             c += 1
 
 

@@ -324,13 +324,15 @@ def binned(
     dummy = np.empty(0, np.int32)
     args = [(status, bbox, sub_start, s_status, s_bbox, region[0], region[1], TILE, ntx)
             for _ in shares]
-    run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, int(np.searchsorted(ids, t0)))
+    run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, int(np.searchsorted(ids, t0)),
+                                   tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
     tile_start = np.zeros(ntiles + 1, np.int64)
     np.cumsum(counts.sum(axis=0), out=tile_start[1:])
     cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
     items = target.reuse("items", (int(tile_start[-1]),), np.int32)
-    run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)))
+    run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)),
+                                   tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
 
     return Binned(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
