@@ -404,3 +404,35 @@ def test_smooth_lines_match_mesa(both, mode, width):
         GL.glEnable(GL.GL_LINE_SMOOTH)
         _random_prims(mode, 16, width, 9)(GL)
     _compare(*both(draw, W, W))
+
+
+@pytest.mark.parametrize("in_list", [False, True])
+def test_edge_flag_array_matches_mesa(both, in_list):
+    """glEdgeFlagPointer with glDrawArrays(GL_TRIANGLES), direct and in a display list; the
+    current edge flag (false) for the glDrawElements(GL_QUADS) after it."""
+    pos = np.array([(4, 4), (40, 6), (20, 44), (30, 30), (60, 34), (44, 60)], np.float32) + 0.3
+    flags = np.array([1, 0, 1, 1, 1, 0], np.uint8)
+    quad = np.array([(8, 50), (20, 50), (20, 60), (8, 60)], np.float32) + 0.4
+
+    def draw(GL):
+        _ortho(GL)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_EDGE_FLAG_ARRAY)
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, pos)
+        GL.glEdgeFlagPointer(0, flags)
+        if in_list:
+            GL.glNewList(1, GL.GL_COMPILE)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 6)
+        if in_list:
+            GL.glEndList()
+            GL.glCallList(1)
+        GL.glDisableClientState(GL.GL_EDGE_FLAG_ARRAY)
+        GL.glEdgeFlag(GL.GL_FALSE)
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, quad)
+        GL.glDrawElements(GL.GL_QUADS, 4, GL.GL_UNSIGNED_INT, np.arange(4, dtype=np.uint32))
+        GL.glEdgeFlag(GL.GL_TRUE)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+    ours, theirs = both(draw, W, W)
+    _compare(ours, theirs)
+    assert not theirs[50:61, 8:21, :3].any()       # every edge flag false: no edge

@@ -1339,8 +1339,18 @@ def _gather(ctx, index: np.ndarray):
     return obj, nrm, col
 
 
-def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False):
-    ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed)
+def _edge_flags(ctx, index: np.ndarray) -> np.ndarray | None:
+    """Edge flags (n,) of the array elements ``index``: the edge flag array's, else the
+    current edge flag for all (GL 2.1 §2.6.2); None when every flag is set."""
+    e = _fetch(ctx, GL_EDGE_FLAG_ARRAY, index)
+    if e is None:
+        return None if _arrays.state(ctx).edge_flag else np.zeros(index.shape[0], bool)
+    out = e[:, 0] != 0
+    return None if out.all() else out
+
+
+def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, edges=None):
+    ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed, edges=edges)
 
 
 def _draw_arrays_index(ctx, mode, first, count):
@@ -1368,14 +1378,15 @@ def _elements_index(ctx, mode, count, type_, indices):
 def _draw_index(ctx, mode, index, indexed=False):
     g = _gather(ctx, index)
     if g is not None:
-        ctx.submit(mode, *g, immediate=False, indexed=indexed)
+        ctx.submit(mode, *g, immediate=False, indexed=indexed, edges=_edge_flags(ctx, index))
 
 
 def _record_draw(index_fn, indexed: bool):
     def record(ctx, *args):
         mode, index = index_fn(ctx, *args)
         g = _gather(ctx, index)
-        return None if g is None else (_draw_gathered, False, (mode, *g, indexed))
+        return None if g is None else (_draw_gathered, False,
+                                       (mode, *g, indexed, _edge_flags(ctx, index)))
     return record
 
 

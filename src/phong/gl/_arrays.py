@@ -537,6 +537,7 @@ def install(ns: dict) -> None:
     elements_index = ns["_elements_index"]
     arrays_index = ns["_draw_arrays_index"]
     draw_index, gather, draw_gathered = ns["_draw_index"], ns["_gather"], ns["_draw_gathered"]
+    edge_flags = ns["_edge_flags"]
 
     def _range_index(ctx, mode, start, end, count, type, indices):
         if int(end) < int(start):
@@ -552,7 +553,8 @@ def install(ns: dict) -> None:
         def record(ctx, *args):
             mode, index = index_fn(ctx, *args)
             g = gather(ctx, index)
-            return None if g is None else (draw_gathered, False, (mode, *g, indexed))
+            return None if g is None else (draw_gathered, False,
+                                           (mode, *g, indexed, edge_flags(ctx, index)))
         return record
 
     add(glDrawRangeElements, record=_record_one(_range_index, True))
