@@ -157,10 +157,9 @@ def _caught(fn):
 def test_no_effect_warns_once_naming_it():
     from phong.gl.GL import (
         GL_FOG,
-        GL_FRONT_AND_BACK,
         GL_LIGHTING,
-        GL_POLYGON_SMOOTH,
         GL_LINES,
+        GL_POLYGON_SMOOTH,
         GL_POLYGON_STIPPLE,
         GL_TEXTURE_2D,
         glBegin,

@@ -490,9 +490,13 @@ class Context:
 
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
-               indexed: bool = False, splits=(), edges: np.ndarray | None = None) -> None:
+               indexed: bool = False, splits=(), per_vertex_colors: bool = False,
+               edges: np.ndarray | None = None) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex
         (edges (N,) bool: the edge flags, all set when None).
+
+        ``per_vertex_colors``: the colours came from a colour array or a glColor between
+        glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart).
 
         Everything lighting depends on is captured now (eye-space P and n, the
         materials, the enabled lights, the light model); ``shade`` itself runs at
@@ -505,7 +509,8 @@ class Context:
             if geo is None:
                 return
             batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3])
-            self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+            self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                                 per_vertex_colors)
             return
         if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
             eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
@@ -513,11 +518,13 @@ class Context:
             if fill is not None:  # faces already culled: the batch is not culled again
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
                                planes=_clipplanes.clip_space(self), offset=self._fill_offset())
-                self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+                self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                                     per_vertex_colors)
             if geo is not None:
                 batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None,
                                expand=geo[3])
-                self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+                self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                                     per_vertex_colors)
             return
         tris, prov = triangulate(mode, n)
         if tris.shape[0] == 0:
@@ -546,7 +553,8 @@ class Context:
             # (same diagonal; it shows where a non-planar quad overlaps itself): measured.
             tris = tris.reshape(-1, 2, 3)[:, ::-1].reshape(-1, 3).copy()
             batch.tris = tris
-        self._light_or_color(batch, n, eye, normals, colors, events, begin_state)
+        self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                             per_vertex_colors)
 
     def _fill_offset(self):
         """(factor, units, viewport, depth range) when filled polygons are offset, else None."""
@@ -554,8 +562,11 @@ class Context:
         return None if fu is None else (*fu, tuple(self.viewport), tuple(self.depth_range))
 
     def _light_or_color(self, batch: _Batch, n: int, eye, normals, colors, events,
-                        begin_state) -> None:
-        """Capture the batch's lighting inputs per vertex (or its clamped colours), queue it."""
+                        begin_state, per_vertex_colors: bool = False) -> None:
+        """Capture the batch's lighting inputs per vertex (or its clamped colours), queue it.
+
+        ``per_vertex_colors``: the colours came from a colour array or a glColor between
+        glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart)."""
         if self.caps[C.GL_LIGHTING]:
             P = vertex.eye_points(eye)
             front, back = self._vertex_materials(n, colors, events, begin_state)
@@ -568,6 +579,10 @@ class Context:
             else:
                 batch.lit = lit
         else:
+            if per_vertex_colors and np.isnan(colors).any():
+                # A per-vertex unlit NaN channel is clamped to 1 at its vertex, a NaN
+                # current colour is stored as 0 (measured; docs/GL-SEMANTICS.md §10)
+                colors = np.where(np.isnan(colors), 1.0, colors)
             batch.primary = np.clip(colors, 0.0, 1.0)
         self._queue(batch)
 
