@@ -436,3 +436,44 @@ def test_edge_flag_array_matches_mesa(both, in_list):
     ours, theirs = both(draw, W, W)
     _compare(ours, theirs)
     assert not theirs[50:61, 8:21, :3].any()       # every edge flag false: no edge
+
+
+def _state_and_errors(GL):
+    """Error codes and queries of the point / line / polygon state calls."""
+    def err(f):
+        try:
+            f()
+        except Exception as e:
+            return int(e.err)
+        return int(GL.glGetError())
+
+    out = [err(lambda: GL.glLineWidth(-1.0)), err(lambda: GL.glPointSize(0.0)),
+           err(lambda: GL.glPolygonMode(GL.GL_FRONT, GL.GL_TRIANGLES)),
+           err(lambda: GL.glPolygonMode(GL.GL_FRONT_LEFT, GL.GL_LINE)),
+           err(lambda: GL.glClipPlane(GL.GL_CLIP_PLANE0 + 8, (1.0, 0.0, 0.0, 0.0))),
+           err(lambda: GL.glGetClipPlane(GL.GL_LIGHT0))]
+    GL.glPolygonMode(GL.GL_BACK, GL.GL_POINT)
+    GL.glLineStipple(300, 0x12345)
+    GL.glPolygonOffset(1.5, -2.0)
+    GL.glLineWidth(2.5)
+    GL.glPointSize(400.0)
+    for q in (GL.GL_POLYGON_MODE, GL.GL_LINE_STIPPLE_REPEAT, GL.GL_LINE_STIPPLE_PATTERN,
+              GL.GL_POLYGON_OFFSET_FACTOR, GL.GL_POLYGON_OFFSET_UNITS, GL.GL_LINE_WIDTH,
+              GL.GL_POINT_SIZE, GL.GL_ALIASED_LINE_WIDTH_RANGE, GL.GL_ALIASED_POINT_SIZE_RANGE,
+              GL.GL_MAX_CLIP_PLANES):
+        out.append(np.asarray(GL.glGetFloatv(q)).tolist())
+    GL.glBegin(GL.GL_LINES)
+    GL.glLineWidth(3.0)
+    out.append(err(GL.glEnd))
+    out.append(np.asarray(GL.glGetFloatv(GL.GL_LINE_WIDTH)).tolist())
+    return out
+
+
+def test_state_and_errors_match_mesa():
+    from phong.reference import mesa
+
+    phong.gl.Context(8, 8)
+    ours = _state_and_errors(PG)
+    got = {}
+    mesa.MesaReference(8, 8).render(lambda GL, GLU, GLUT: got.update(v=_state_and_errors(GL)))
+    assert ours == got["v"]

@@ -17,7 +17,7 @@ import numpy as np
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl import _state
-from phong.gl._errors import Fail
+from phong.gl._errors import enum_arg
 
 MAX_CLIP_PLANES = 8  # Mesa 22.3.6 llvmpipe: GL_MAX_CLIP_PLANES (GL 2.1 asks for 6)
 PLANES = tuple(C.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES))
@@ -26,13 +26,7 @@ _KEY = "clip_planes"
 
 
 def _index(plane) -> int:
-    try:
-        p = int(plane) - C.GL_CLIP_PLANE0
-    except (TypeError, ValueError):
-        raise Fail(C.GL_INVALID_ENUM) from None
-    if not 0 <= p < MAX_CLIP_PLANES:
-        raise Fail(C.GL_INVALID_ENUM)
-    return p
+    return enum_arg(plane, PLANES) - C.GL_CLIP_PLANE0
 
 
 def eye_planes(ctx) -> dict[int, np.ndarray]:

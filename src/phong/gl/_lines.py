@@ -19,7 +19,7 @@ import numpy as np
 
 from phong.gl import _clipplanes, _offset
 from phong.gl import _constants as C
-from phong.gl._errors import Fail
+from phong.gl._errors import Fail, enum_arg
 from phong.pipeline.raster import lines as raster_lines
 
 MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
@@ -411,12 +411,8 @@ def glLineStipple(ctx, factor, pattern):
 
 def glPolygonMode(ctx, face, mode):
     """§3.6.4: how front and / or back faces are drawn: GL_POINT, GL_LINE or GL_FILL."""
-    try:
-        face, mode = int(face), int(mode)
-    except (TypeError, ValueError):
-        raise Fail(C.GL_INVALID_ENUM) from None
-    if face not in (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK) or mode not in _FILL_MODES:
-        raise Fail(C.GL_INVALID_ENUM)
+    face = enum_arg(face, (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK))
+    mode = enum_arg(mode, _FILL_MODES)
     front, back = polygon_mode(ctx)
     if face != C.GL_BACK:
         front = mode
