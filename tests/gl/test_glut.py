@@ -164,12 +164,14 @@ def test_solid_cube_front_face_colour():
     assert rgba[1, 1, :3].tolist() == [0, 0, 0]  # outside the cube (edge 0.5 of 1)
 
 
-def test_wire_shapes_submit_lines_and_draw_nothing():
+def test_wire_shapes_draw_lines():
+    """Wire shapes are GL_LINE_LOOPs / GL_LINE_STRIPs: drawn (tests/gl/test_lines.py checks
+    lines against Mesa)."""
     window(16, 16)
     glClear(GL_COLOR_BUFFER_BIT)
     glutWireCube(1.5)
     glutWireSphere(0.9, 8, 6)
-    assert _context.current().read_rgba()[..., :3].max() == 0  # phong rasterizes no lines
+    assert _context.current().read_rgba()[..., :3].max() > 0
 
 
 def test_teapot_normals_from_first_call(monkeypatch):
