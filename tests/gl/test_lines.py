@@ -257,7 +257,7 @@ def test_edge_flags_match_mesa(both):
     _compare(*both(draw, W, W))
 
 
-@pytest.mark.parametrize("what", ["fill", "lines", "points"])
+@pytest.mark.parametrize("what", ["fill", "lines", "points", "line mode", "point mode"])
 def test_clip_plane_matches_mesa(both, what):
     """Planes set under one modelview (eye space at the call) clip lit triangles, lines
     and points drawn under another."""
@@ -270,6 +270,11 @@ def test_clip_plane_matches_mesa(both, what):
         GL.glClipPlane(GL.GL_CLIP_PLANE1, (0.0, -1.0, 0.3, 0.5))
         GL.glEnable(GL.GL_CLIP_PLANE1)
         if what == "fill":
+            _lit_mesh(GL)
+        elif what.endswith("mode"):   # the edges along the planes are drawn too
+            GL.glPointSize(3)
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK,
+                             GL.GL_LINE if what == "line mode" else GL.GL_POINT)
             _lit_mesh(GL)
         else:
             GL.glPointSize(3)

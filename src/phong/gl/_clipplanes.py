@@ -103,7 +103,7 @@ class Mix:
         batch.expand = None
 
 
-def _distances(c32: np.ndarray, planes: np.ndarray) -> np.ndarray:
+def plane_distances(c32: np.ndarray, planes: np.ndarray) -> np.ndarray:
     """float32 x·a + y·b + z·c + w·d of clip-space points (..., 4) to each plane (P, 4):
     (..., P), summed left to right as Mesa's dot4."""
     x, y, z, w = (c32[..., k, None] for k in range(4))
@@ -116,7 +116,7 @@ def outside(clip: np.ndarray, planes: np.ndarray | None) -> np.ndarray:
     if planes is None:
         return np.zeros(clip.shape[0], bool)
     with np.errstate(invalid="ignore", over="ignore"):
-        return (_distances(clip.astype(_F32), planes) < 0).any(axis=1)
+        return (plane_distances(clip.astype(_F32), planes) < 0).any(axis=1)
 
 
 def clip_batch(batch) -> None:
@@ -133,7 +133,7 @@ def clip_batch(batch) -> None:
     if tris.shape[0] == 0:
         return
     with np.errstate(invalid="ignore", over="ignore"):
-        d = _distances(clip.astype(_F32), planes)            # (V, P)
+        d = plane_distances(clip.astype(_F32), planes)            # (V, P)
     dt = d[tris] < 0                                          # (T, 3, P)
     gone = dt.all(axis=1).any(axis=1)
     cross = dt.any(axis=(1, 2)) & ~gone
@@ -151,7 +151,7 @@ def clip_batch(batch) -> None:
     rows = np.arange(K)
     for p in range(planes.shape[0]):
         with np.errstate(invalid="ignore", over="ignore"):
-            dd = _distances(pc, planes[p:p + 1])[..., 0]     # (K, M)
+            dd = plane_distances(pc, planes[p:p + 1])[..., 0]     # (K, M)
         oc = np.zeros_like(pc)
         ow = np.zeros_like(pw)
         ocnt = np.zeros(K, np.int64)

@@ -34,14 +34,14 @@ GUARD_BAND = 132
 
 @dataclass(frozen=True)
 class Expand:
-    """Per quad corner (4Q,): the segment's first and second vertex, the second's weight,
-    and the provoking vertex; ``flat``: corners take the provoking vertex's colour;
-    ``back``: the edges and vertices of back-facing polygons drawn as lines or points
-    take the back colours (two-sided lighting)."""
+    """Per quad corner (4Q,): its colour is Σ_k w[:, k] · colour[src[:, k]] of the batch's
+    vertices (a segment's two ends, each possibly a clipper's mix of a triangle's
+    vertices); pv the provoking vertex; ``flat``: corners take the provoking vertex's
+    colour; ``back``: the edges and vertices of back-facing polygons drawn as lines or
+    points take the back colours (two-sided lighting)."""
 
-    a: np.ndarray
-    b: np.ndarray
-    weight: np.ndarray
+    src: np.ndarray
+    w: np.ndarray
     pv: np.ndarray
     flat: bool
     back: np.ndarray | None = None   # (4Q,) the corner takes back colours (polygon modes)
@@ -50,11 +50,10 @@ class Expand:
     def apply(self, values: np.ndarray) -> np.ndarray:
         values = np.asarray(values)
         if values.ndim == 1 or values.shape[0] == 1:
-            return np.broadcast_to(values.reshape(1, -1), (self.a.shape[0], values.shape[-1]))
+            return np.broadcast_to(values.reshape(1, -1), (self.pv.shape[0], values.shape[-1]))
         if self.flat:
             return values[self.pv]
-        w = self.weight[:, None]
-        return values[self.a] * (1.0 - w) + values[self.b] * w
+        return (values[self.src] * self.w[..., None]).sum(axis=1)
 
     def finish(self, batch) -> None:
         """Per-vertex colours of a point / line batch -> per quad corner (after lighting).
@@ -119,8 +118,10 @@ class _Part:
     """Quads of one kind of primitive and, per primitive, the vertices its colours come from."""
 
     q: raster_lines.Quads
-    a: np.ndarray      # (Q,) first vertex
-    b: np.ndarray      # (Q,) second vertex (= a for points)
+    a: np.ndarray      # (Q, 3) first end: up to three vertices it mixes ...
+    aw: np.ndarray     # (Q, 3) ... with these weights
+    b: np.ndarray      # (Q, 3) second end (= a for points)
+    bw: np.ndarray     # (Q, 3)
     pv: np.ndarray     # (Q,) provoking vertex
     back: np.ndarray | None = None   # (Q,) bool: back colours
 
@@ -130,7 +131,14 @@ def stipple(ctx) -> tuple[int, int]:
     return ctx.misc.get("line_stipple", (1, 0xFFFF))
 
 
-def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None) -> _Part:
+def _plain(idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices idx (Q,) as (Q, 3) mixes: the vertex itself with weight 1."""
+    w = np.zeros((idx.shape[0], 3))
+    w[:, 0] = 1.0
+    return np.repeat(idx[:, None], 3, 1), w
+
+
+def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None) -> _Part:
     """Segments seg (L, 2) of clip-space vertices as llvmpipe's lines of the current width
     (zoff (L,): a polygon offset added to both ends' window z, clamped to [0, 1]; group
     (L,): the stipple counter restarts with each group, default one per segment)."""
@@ -147,14 +155,19 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None) -> _Part:
         pos = _offset.shift_z_saturated(clip[seg.reshape(-1)], np.repeat(zoff[ok], 2),
                                         ctx.depth_range)
         pseg = np.arange(2 * seg.shape[0], dtype=np.int64).reshape(-1, 2)
+    planes = clip_planes(ctx) if mix is None else None   # mixes come clipped by them
     q = raster_lines.lines(pos, pseg, ctx.viewport, ctx.depth_range,
-                           _drawn(line_width(ctx), *LINE_WIDTH_RANGE), clip_planes(ctx), st,
+                           _drawn(line_width(ctx), *LINE_WIDTH_RANGE), planes, st,
                            smooth=bool(ctx.caps[C.GL_LINE_SMOOTH]))
-    return _Part(q, seg[q.prim, 0], seg[q.prim, 1], prov[q.prim],
-                 back[q.prim] if back is not None else None)
+    if mix is None:
+        (a, aw), (b, bw) = _plain(seg[q.prim, 0]), _plain(seg[q.prim, 1])
+    else:
+        src, w = mix[0][ok][q.prim], mix[1][ok][q.prim]
+        a, aw, b, bw = src[:, 0], w[:, 0], src[:, 1], w[:, 1]
+    return _Part(q, a, aw, b, bw, prov[q.prim], back[q.prim] if back is not None else None)
 
 
-def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None) -> _Part:
+def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None) -> _Part:
     """Points at the clip-space vertices idx (P,) as llvmpipe's points of the current size
     (zoff (P,): a polygon offset added to the window z, clamped to [0, 1])."""
     finite = np.isfinite(clip[idx]).all(axis=1)
@@ -165,11 +178,15 @@ def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None) -> _Part:
     if zoff is not None:
         pos = _offset.shift_z_saturated(clip[idx], zoff[finite], ctx.depth_range)
         pidx = np.arange(idx.shape[0], dtype=np.int64)
+    planes = clip_planes(ctx) if mix is None else None
     q = raster_lines.points(pos, pidx, ctx.viewport, ctx.depth_range,
-                            _drawn(point_size(ctx), *POINT_SIZE_RANGE), clip_planes(ctx),
+                            _drawn(point_size(ctx), *POINT_SIZE_RANGE), planes,
                             smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]))
-    return _Part(q, idx[q.prim], idx[q.prim], pv[q.prim],
-                 back[q.prim] if back is not None else None)
+    if mix is None:
+        a, aw = _plain(idx[q.prim])
+    else:
+        a, aw = mix[0][finite][q.prim], mix[1][finite][q.prim]
+    return _Part(q, a, aw, a, aw, pv[q.prim], back[q.prim] if back is not None else None)
 
 
 def _assemble(parts: list[_Part], flat: bool):
@@ -185,19 +202,25 @@ def _assemble(parts: list[_Part], flat: bool):
     def corners(name):
         return np.repeat(np.concatenate([getattr(p, name) for p in parts]), 4)
 
+    def corners_of(v):
+        return np.repeat(v, 4, axis=0)
+
     back = None
     if any(p.back is not None for p in parts):
         back = np.repeat(np.concatenate([p.back if p.back is not None
-                                         else np.zeros(p.a.shape[0], bool) for p in parts]), 4)
-    weight = np.concatenate([p.q.weight for p in parts])
+                                         else np.zeros(p.pv.shape[0], bool) for p in parts]), 4)
+    weight = np.concatenate([p.q.weight for p in parts])[:, None]
+    src = np.concatenate([corners_of(p.a) for p in parts], 0)
+    src = np.concatenate([src, np.concatenate([corners_of(p.b) for p in parts], 0)], 1)
+    w = np.concatenate([np.concatenate([corners_of(p.aw) for p in parts], 0) * (1.0 - weight),
+                        np.concatenate([corners_of(p.bw) for p in parts], 0) * weight], 1)
     aa = None
     if any(p.q.aa is not None for p in parts):
         full = np.array([0, _NO_AA, 0, _NO_AA], np.float32)
         aa = np.concatenate([p.q.aa if p.q.aa is not None
-                             else np.tile(full, (4 * p.a.shape[0], 1)) for p in parts])
+                             else np.tile(full, (4 * p.pv.shape[0], 1)) for p in parts])
     tri_prov = np.repeat(np.arange(Q[-1], dtype=np.int64) * 4, 2)
-    return clip, tris, tri_prov, Expand(corners("a"), corners("b"), weight, corners("pv"),
-                                        flat, back, aa)
+    return clip, tris, tri_prov, Expand(src, w, corners("pv"), flat, back, aa)
 
 
 _NO_AA = 1e30   # (s, w, t, l) of corners that are not smooth lines: coverage 1
@@ -321,6 +344,84 @@ def _facing(ctx, clip: np.ndarray, tris: np.ndarray):
     return front, drawn
 
 
+def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.ndarray,
+                   planes: np.ndarray):
+    """Triangles t (K, 3) cut by the user planes as Mesa's draw clipper cuts them, keeping
+    its edge flags: a vertex made going out of a user plane starts an edge along it (drawn,
+    and flagged as a vertex); one made coming back in continues the cut edge (its flags);
+    each new vertex is interpolated from the edge's end nearer the plane. Returns the
+    polygons' clip coordinates (K, M, 4), their mixes of t's vertices (src (K, M, 3), w),
+    vertex flags (K, M), edge flags (K, M: the edge from vertex k to k + 1) and counts."""
+    K, P = t.shape[0], planes.shape[0]
+    M = 3 + P
+    rows = np.arange(K)
+    pc = np.zeros((K, M, 4), np.float32)
+    pw = np.zeros((K, M, 3))
+    vf = np.zeros((K, M), bool)
+    ef = np.zeros((K, M), bool)
+    pc[:, :3] = clip[t].astype(np.float32)
+    pw[:, :3] = np.eye(3)
+    vf[:, :3] = edges[t]
+    ef[:, :3] = (bits[:, None] & np.array([_E0, _E1, _E2], np.uint8)) != 0
+    cnt = np.full(K, 3, np.int64)
+    for p in range(P):
+        with np.errstate(invalid="ignore", over="ignore"):
+            dd = _clipplanes.plane_distances(pc, planes[p:p + 1])[..., 0]
+        oc, ow = np.zeros_like(pc), np.zeros_like(pw)
+        ov, oe = np.zeros_like(vf), np.zeros_like(ef)
+        ocnt = np.zeros(K, np.int64)
+
+        def put(r, c_, w_, v_, e_, oc=oc, ow=ow, ov=ov, oe=oe, ocnt=ocnt):
+            oc[r, ocnt[r]], ow[r, ocnt[r]], ov[r, ocnt[r]], oe[r, ocnt[r]] = c_, w_, v_, e_
+            ocnt[r] += 1
+
+        for i in range(M - 1):
+            valid = i < cnt
+            j = np.where(i + 1 < cnt, i + 1, 0)
+            d0, d1 = dd[:, i], dd[rows, j]
+            r = np.flatnonzero(valid & (d0 >= 0))
+            put(r, pc[r, i], pw[r, i], vf[r, i], ef[r, i])
+            r = np.flatnonzero(valid & ((d0 >= 0) != (d1 >= 0)))
+            if r.shape[0]:
+                out = d1[r] < 0                      # going out of the plane
+                a0, a1 = np.abs(d0[r]), np.abs(d1[r])
+                from1 = np.where(out, a1 < a0, ~(a0 < a1))
+                da = np.where(from1, d1[r], d0[r])
+                db = np.where(from1, d0[r], d1[r])
+                tt = (da / (da - db)).astype(np.float32)
+                c0, c1 = pc[r, i], pc[r, j[r]]
+                w0, w1 = pw[r, i], pw[r, j[r]]
+                ca = np.where(from1[:, None], c1, c0)
+                cb = np.where(from1[:, None], c0, c1)
+                wa = np.where(from1[:, None], w1, w0)
+                wb = np.where(from1[:, None], w0, w1)
+                put(r, ca + tt[:, None] * (cb - ca), wa + tt.astype(np.float64)[:, None] * (wb - wa),
+                    np.where(out, True, vf[r, i]), np.where(out, True, ef[r, i]))
+        pc, pw, vf, ef, cnt = oc, ow, ov, oe, ocnt
+    return pc, pw, vf, ef, cnt
+
+
+def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode):
+    """The lines (GL_LINE) or points (GL_POINT) of triangles t that cross a user plane,
+    drawn from their clipped polygons (edge k → k + 1, or vertex k, where both its vertex
+    and edge flags are set; the draw module's emit_poly + unfilled order)."""
+    pc, pw, vf, ef, cnt = _clip_polygons(clip, t, bits, edges, planes)
+    K, M = vf.shape
+    on = ef & vf & (np.arange(M)[None, :] < cnt[:, None]) & (cnt[:, None] >= 3)
+    pos = pc.reshape(-1, 4).astype(np.float64)
+    src = np.repeat(t[:, None, :], M, 1)                       # (K, M, 3)
+    k, m = np.nonzero(on)
+    prov = t[k, 2]
+    zoff = offs[k] if offs is not None else None
+    if pmode == C.GL_POINT:
+        return _point_part(ctx, pos, k * M + m, prov, back[k], zoff,
+                           mix=(src[k, m], pw[k, m]))
+    m2 = np.where(m + 1 < cnt[k], m + 1, 0)
+    seg = np.stack([k * M + m, k * M + m2], 1)
+    mix = (np.stack([src[k, m], src[k, m2]], 1), np.stack([pw[k, m], pw[k, m2]], 1))
+    return _line_part(ctx, pos, seg, prov, back[k], zoff, groups[k], mix=mix)
+
+
 def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | None):
     """A polygon batch under glPolygonMode: (fill, geometry).
 
@@ -360,6 +461,21 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
                                        setup=False)
         return per_item(off, on)
 
+    planes = clip_planes(ctx)
+    if planes is not None:  # triangles crossing a user plane: their clipped polygons
+        with np.errstate(invalid="ignore", over="ignore"):
+            dist = _clipplanes.plane_distances(clip.astype(np.float32), planes)[tris] < 0
+        gone = dist.all(axis=1).any(axis=1)
+        cross = dist.any(axis=(1, 2)) & ~gone
+        for pmode in (C.GL_LINE, C.GL_POINT):
+            sel = drawn & (tmode == pmode) & cross
+            if sel.any():
+                fu = _offset.active(ctx, pmode)
+                offs = None if fu is None else _offset.triangle_offsets(
+                    clip, tris[sel], ctx.viewport, ctx.depth_range, *fu, setup=False)
+                parts.append(_clipped_outline(ctx, clip, tris[sel], bits[sel], edges, planes,
+                                              ~front[sel], offs, resets[sel], pmode))
+        drawn = drawn & ~cross & ~gone
     sel = drawn & (tmode == C.GL_LINE)
     if sel.any():
         t, b, back = tris[sel], bits[sel], ~front[sel]
