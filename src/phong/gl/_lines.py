@@ -118,10 +118,10 @@ class _Part:
     """Quads of one kind of primitive and, per primitive, the vertices its colours come from."""
 
     q: raster_lines.Quads
-    a: np.ndarray      # (Q, 3) first end: up to three vertices it mixes ...
-    aw: np.ndarray     # (Q, 3) ... with these weights
-    b: np.ndarray      # (Q, 3) second end (= a for points)
-    bw: np.ndarray     # (Q, 3)
+    a: np.ndarray      # (Q, k) first end: the k ≤ 3 vertices it mixes ...
+    aw: np.ndarray     # (Q, k) ... with these weights
+    b: np.ndarray      # (Q, k) second end (= a for points)
+    bw: np.ndarray     # (Q, k)
     pv: np.ndarray     # (Q,) provoking vertex
     back: np.ndarray | None = None   # (Q,) bool: back colours
 
@@ -132,10 +132,8 @@ def stipple(ctx) -> tuple[int, int]:
 
 
 def _plain(idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Vertices idx (Q,) as (Q, 3) mixes: the vertex itself with weight 1."""
-    w = np.zeros((idx.shape[0], 3))
-    w[:, 0] = 1.0
-    return np.repeat(idx[:, None], 3, 1), w
+    """Vertices idx (Q,) as (Q, 1) mixes: the vertex itself with weight 1."""
+    return idx[:, None], np.ones((idx.shape[0], 1))
 
 
 def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None) -> _Part:
@@ -210,10 +208,15 @@ def _assemble(parts: list[_Part], flat: bool):
         back = np.repeat(np.concatenate([p.back if p.back is not None
                                          else np.zeros(p.pv.shape[0], bool) for p in parts]), 4)
     weight = np.concatenate([p.q.weight for p in parts])[:, None]
-    src = np.concatenate([corners_of(p.a) for p in parts], 0)
-    src = np.concatenate([src, np.concatenate([corners_of(p.b) for p in parts], 0)], 1)
-    w = np.concatenate([np.concatenate([corners_of(p.aw) for p in parts], 0) * (1.0 - weight),
-                        np.concatenate([corners_of(p.bw) for p in parts], 0) * weight], 1)
+    k = max(p.a.shape[1] for p in parts)
+
+    def cat(name):   # the parts' (Q, k) mixes, padded to k columns (weight 0), per corner
+        vals = [getattr(p, name) for p in parts]
+        vals = [np.pad(v, ((0, 0), (0, k - v.shape[1]))) for v in vals]
+        return corners_of(np.concatenate(vals, 0))
+
+    src = np.concatenate([cat("a"), cat("b")], 1)
+    w = np.concatenate([cat("aw") * (1.0 - weight), cat("bw") * weight], 1)
     aa = None
     if any(p.q.aa is not None for p in parts):
         full = np.array([0, _NO_AA, 0, _NO_AA], np.float32)
