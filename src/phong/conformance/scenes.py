@@ -30,7 +30,11 @@ random stream (``numpy.random.default_rng([seed, index])``):
 - GLU quadrics (gluSphere, gluCylinder, gluDisk, gluPartialDisk; smooth / flat
   normals, outside / inside): Mesa's own libGLU against phong.gl.GLU;
 - glLoadMatrix for the view, and an inset drawn under its own glOrtho between
-  glPushMatrix / glPopMatrix of GL_PROJECTION (the projection stack).
+  glPushMatrix / glPopMatrix of GL_PROJECTION (the projection stack);
+- drawn last (so that the ops before keep their random stream): lit GL_POINTS /
+  GL_LINES / GL_LINE_STRIP / GL_LINE_LOOP of widths 1–3 and sizes 1–4.5, some stippled;
+  an object in glPolygonMode GL_LINE / GL_POINT / GL_FILL per face; an object cut by a
+  user clip plane set under its modelview (some in GL_LINE mode).
 
 Two Mesa bugs are steered around by default (:data:`MESA_BUGS`,
 :func:`avoid_mesa_bugs`): there Mesa's own image is wrong, so comparing says
@@ -57,10 +61,12 @@ __all__ = ["Scene", "generate", "corpus", "avoid_mesa_bugs", "MESA_BUGS", "PRIMI
 GL_PHONG_WIN = 0x80EA
 
 PRIMITIVES = ("triangles", "triangle_strip", "triangle_fan", "quads", "quad_strip", "polygon")
+LINE_PRIMITIVES = ("points", "lines", "line_strip", "line_loop")
 _PRIM_GL = {
     "triangles": "GL_TRIANGLES", "triangle_strip": "GL_TRIANGLE_STRIP",
     "triangle_fan": "GL_TRIANGLE_FAN", "quads": "GL_QUADS", "quad_strip": "GL_QUAD_STRIP",
-    "polygon": "GL_POLYGON",
+    "polygon": "GL_POLYGON", "points": "GL_POINTS", "lines": "GL_LINES",
+    "line_strip": "GL_LINE_STRIP", "line_loop": "GL_LINE_LOOP",
 }
 _FACE_GL = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
 _CM_MODE_GL = {"ambient": "GL_AMBIENT", "diffuse": "GL_DIFFUSE", "specular": "GL_SPECULAR",
@@ -144,6 +150,9 @@ class Scene:
                 if not op.get("lit", True):
                     tags.append("unlit")
         for op in self.ops:
+            if op["op"] == "gl":
+                tags += [c[0] if c[0] not in ("glEnable", "glDisable") else c[1]
+                         for c in op["calls"]]
             if op["op"] == "quadric":
                 tags.append(f"glu_{op['kind']}")
                 tags.append(f"glu_normals:{op['normals']}")
@@ -255,6 +264,10 @@ class Scene:
                 _object(g, op)
             elif kind == "quadric":
                 _quadric(g, GLU, op)
+            elif kind == "gl":
+                for name, *args in op["calls"]:
+                    getattr(g, name)(*(getattr(g, a) if isinstance(a, str) else a
+                                       for a in args))
             elif kind == "projection_push":
                 g.glMatrixMode(g.GL_PROJECTION)
                 g.glPushMatrix()
@@ -667,6 +680,53 @@ def _object_op(rng: np.random.Generator, prim: str, normal_mode: str, shade: str
     return op
 
 
+def _line_ops(rng: np.random.Generator, normal_mode: str, shade: str, colours: bool,
+              centre: np.ndarray) -> list[dict[str, Any]]:
+    """Points and lines (any width / size, some stippled or smooth), an object drawn in
+    polygon mode GL_LINE / GL_POINT, or one cut by a user clip plane (GL 2.1 §2.12,
+    §3.4-§3.6), lit like the rest, between glPushMatrix and glPopMatrix."""
+    ops: list[dict[str, Any]] = [{"op": "push"}]
+    ops += _transform_ops(rng, normal_mode)
+    width = float(rng.choice([1.0, 1.0, 2.0, 3.0, 2.5]))
+    size = float(rng.choice([1.0, 2.0, 3.0, 4.5]))
+    before: list[list[Any]] = [["glLineWidth", width], ["glPointSize", size]]
+    after: list[list[Any]] = [["glLineWidth", 1.0], ["glPointSize", 1.0]]
+    u = rng.random()
+    if u < 0.45:
+        prim = str(rng.choice(LINE_PRIMITIVES))
+        n = int(rng.integers(6, 40))
+        P = centre + rng.uniform(-1.3, 1.3, (n, 3))
+        N = rng.normal(size=(n, 3))
+        if rng.random() < 0.2:
+            before += [["glEnable", "GL_LINE_STIPPLE"],
+                       ["glLineStipple", int(rng.integers(1, 4)), int(rng.integers(1, 0xFFFF))]]
+            after.append(["glDisable", "GL_LINE_STIPPLE"])
+        obj = _object_op(rng, prim, normal_mode, shade, colours,
+                         geometry=(P, _unit(N), [list(range(n))]))
+        # Mesa splits a line loop at a glMaterial between glBegin and glEnd and leaves
+        # segments out (docs/GL-SEMANTICS.md §13): not part of the comparison
+        obj.pop("mid_material", None)
+    elif u < 0.8:
+        prim = str(rng.choice(PRIMITIVES))
+        modes = ["GL_LINE", "GL_POINT", "GL_FILL"]
+        front, back = (str(m) for m in rng.choice(modes, 2, p=[0.5, 0.3, 0.2]))
+        before += [["glPolygonMode", "GL_FRONT", front], ["glPolygonMode", "GL_BACK", back]]
+        after.append(["glPolygonMode", "GL_FRONT_AND_BACK", "GL_FILL"])
+        obj = _object_op(rng, prim, normal_mode, shade, colours)
+    else:
+        prim = str(rng.choice(PRIMITIVES))
+        plane = f"GL_CLIP_PLANE{int(rng.integers(0, 6))}"
+        eq = _f32([*rng.normal(size=3), rng.uniform(-0.3, 0.3)])
+        before += [["glClipPlane", plane, eq], ["glEnable", plane]]
+        after.append(["glDisable", plane])
+        if rng.random() < 0.4:
+            before.append(["glPolygonMode", "GL_FRONT_AND_BACK", "GL_LINE"])
+            after.append(["glPolygonMode", "GL_FRONT_AND_BACK", "GL_FILL"])
+        obj = _object_op(rng, prim, normal_mode, shade, colours)
+    ops += [{"op": "gl", "calls": before}, obj, {"op": "gl", "calls": after}, {"op": "pop"}]
+    return ops
+
+
 def _attenuated_or_spot(op: dict[str, Any]) -> bool:
     cutoff = op.get("spot_cutoff")
     if cutoff is not None and cutoff != 180.0:
@@ -865,6 +925,10 @@ def _generate(seed: int, index: int) -> Scene:
                            geometry=_floor(rng, np.asarray(view["eye"])))
         floor["floor"] = True
         ops.append(floor)
+
+    if shade != "phong" and rng.random() < 0.35:
+        # drawn last, so that the ops above keep their random stream (issue 17)
+        ops += _line_ops(rng, normal_mode, shade, color_material is not None, centre)
 
     return Scene(
         seed=int(seed), index=int(index), projection=projection, view=view,

@@ -156,7 +156,7 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None)
     planes = clip_planes(ctx) if mix is None else None   # mixes come clipped by them
     q = raster_lines.lines(pos, pseg, ctx.viewport, ctx.depth_range,
                            _drawn(line_width(ctx), *LINE_WIDTH_RANGE), planes, st,
-                           smooth=bool(ctx.caps[C.GL_LINE_SMOOTH]))
+                           smooth=bool(ctx.caps[C.GL_LINE_SMOOTH]), clipped=mix is not None)
     if mix is None:
         (a, aw), (b, bw) = _plain(seg[q.prim, 0]), _plain(seg[q.prim, 1])
     else:
@@ -179,7 +179,7 @@ def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None) -> _Par
     planes = clip_planes(ctx) if mix is None else None
     q = raster_lines.points(pos, pidx, ctx.viewport, ctx.depth_range,
                             _drawn(point_size(ctx), *POINT_SIZE_RANGE), planes,
-                            smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]))
+                            smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]), clipped=mix is not None)
     if mix is None:
         a, aw = _plain(idx[q.prim])
     else:
@@ -347,14 +347,21 @@ def _facing(ctx, clip: np.ndarray, tris: np.ndarray):
     return front, drawn
 
 
+# the view volume's planes in clip space, in the draw clipper's order
+VIEW_PLANES = np.array([[-1, 0, 0, 1], [1, 0, 0, 1], [0, -1, 0, 1], [0, 1, 0, 1],
+                        [0, 0, 1, 1], [0, 0, -1, 1]], np.float32)
+
+
 def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.ndarray,
-                   planes: np.ndarray):
-    """Triangles t (K, 3) cut by the user planes as Mesa's draw clipper cuts them, keeping
-    its edge flags: a vertex made going out of a user plane starts an edge along it (drawn,
-    and flagged as a vertex); one made coming back in continues the cut edge (its flags);
-    each new vertex is interpolated from the edge's end nearer the plane. Returns the
-    polygons' clip coordinates (K, M, 4), their mixes of t's vertices (src (K, M, 3), w),
-    vertex flags (K, M), edge flags (K, M: the edge from vertex k to k + 1) and counts."""
+                   planes: np.ndarray, user: np.ndarray):
+    """Triangles t (K, 3) cut by ``planes`` (the view volume's, then the user planes:
+    ``user`` (P,) bool) as Mesa's draw clipper cuts them, keeping its edge flags: a vertex
+    made going out of a user plane starts an edge along it (drawn, and flagged as a
+    vertex), going out of a view plane an edge that is not drawn (not flagged); one made
+    coming back in continues the cut edge (its flags, and its start vertex's flag); each
+    new vertex is interpolated from the edge's end nearer the plane. Returns the polygons'
+    clip coordinates (K, M, 4), their mixes of t's vertices (src (K, M, 3), w), vertex
+    flags (K, M), edge flags (K, M: the edge from vertex k to k + 1) and counts."""
     K, P = t.shape[0], planes.shape[0]
     M = 3 + P
     rows = np.arange(K)
@@ -399,21 +406,35 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
                 wa = np.where(from1[:, None], w1, w0)
                 wb = np.where(from1[:, None], w0, w1)
                 put(r, ca + tt[:, None] * (cb - ca), wa + tt.astype(np.float64)[:, None] * (wb - wa),
-                    np.where(out, True, vf[r, i]), np.where(out, True, ef[r, i]))
+                    np.where(out, bool(user[p]), vf[r, i]),
+                    np.where(out & bool(user[p]), True, ef[r, i]))
         pc, pw, vf, ef, cnt = oc, ow, ov, oe, ocnt
     return pc, pw, vf, ef, cnt
 
 
-def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode):
-    """The lines (GL_LINE) or points (GL_POINT) of triangles t that cross a user plane,
-    drawn from their clipped polygons (edge k → k + 1, or vertex k, where both its vertex
-    and edge flags are set; the draw module's emit_poly + unfilled order)."""
-    pc, pw, vf, ef, cnt = _clip_polygons(clip, t, bits, edges, planes)
+def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode, cut):
+    """The lines (GL_LINE) or points (GL_POINT) of triangles t under user planes, drawn
+    from their clipped polygons: edge k → k + 1, or vertex k, where both its vertex and
+    edge flags are set, in the draw module's order — for a triangle the clipper cut
+    (``cut``) its emit_poly fan's (edges 0→1, 1→2, …; vertices 1, 0, 2, 3, … or 1, 2, 0),
+    for one it passed whole the unfilled stage's (edges 2→0, 0→1, 1→2; vertices 0, 1, 2)."""
+    pc, pw, vf, ef, cnt = _clip_polygons(clip, t, bits, edges, *planes)
     K, M = vf.shape
     on = ef & vf & (np.arange(M)[None, :] < cnt[:, None]) & (cnt[:, None] >= 3)
     pos = pc.reshape(-1, 4).astype(np.float64)
     src = np.repeat(t[:, None, :], M, 1)                       # (K, M, 3)
+    rank = np.broadcast_to(np.arange(M, dtype=np.int64), (K, M)).copy()
+    whole = ~cut
+    if pmode == C.GL_LINE:
+        rank[whole, :3] = [1, 2, 0]                            # 2→0 first
+    else:
+        three = cut & (cnt == 3)
+        rank[three, :3] = [2, 0, 1]                            # vertices 1, 2, 0
+        more = cut & (cnt > 3)
+        rank[more, :2] = [1, 0]                                # vertices 1, 0, 2, 3, …
     k, m = np.nonzero(on)
+    order = np.lexsort((rank[k, m], k))
+    k, m = k[order], m[order]
     prov = t[k, 2]
     zoff = offs[k] if offs is not None else None
     if pmode == C.GL_POINT:
@@ -464,21 +485,27 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
                                        setup=False)
         return per_item(off, on)
 
-    planes = clip_planes(ctx)
-    if planes is not None:  # triangles crossing a user plane: their clipped polygons
-        with np.errstate(invalid="ignore", over="ignore"):
-            dist = _clipplanes.plane_distances(clip.astype(np.float32), planes)[tris] < 0
-        gone = dist.all(axis=1).any(axis=1)
-        cross = dist.any(axis=(1, 2)) & ~gone
+    user = clip_planes(ctx)
+    allp = VIEW_PLANES if user is None else np.concatenate([VIEW_PLANES, user])
+    is_user = np.arange(allp.shape[0]) >= VIEW_PLANES.shape[0]
+    with np.errstate(invalid="ignore", over="ignore"):
+        dist = _clipplanes.plane_distances(clip.astype(np.float32), allp)[tris] < 0
+    gone = dist.all(axis=1).any(axis=1)
+    cross = dist.any(axis=(1, 2)) & ~gone
+    planes = (allp, is_user)
+    if user is not None or cross.any():
+        # triangles the clipper cuts draw their clipped polygons' edges and vertices
         for pmode in (C.GL_LINE, C.GL_POINT):
-            sel = drawn & (tmode == pmode) & cross
+            # every outlined triangle, cut or whole, in submission order
+            sel = drawn & (tmode == pmode) & ~gone
             if sel.any():
                 fu = _offset.active(ctx, pmode)
                 offs = None if fu is None else _offset.triangle_offsets(
                     clip, tris[sel], ctx.viewport, ctx.depth_range, *fu, setup=False)
                 parts.append(_clipped_outline(ctx, clip, tris[sel], bits[sel], edges, planes,
-                                              ~front[sel], offs, resets[sel], pmode))
-        drawn = drawn & ~cross & ~gone
+                                              ~front[sel], offs, resets[sel], pmode,
+                                              cross[sel]))
+        drawn = drawn & (tmode == C.GL_FILL)
     sel = drawn & (tmode == C.GL_LINE)
     if sel.any():
         t, b, back = tris[sel], bits[sel], ~front[sel]

@@ -391,13 +391,19 @@ def smooth_line_coverage(aa_at: np.ndarray) -> np.ndarray:
 
 
 def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float,
-          planes: np.ndarray | None = None, stipple=None, smooth: bool = False) -> Quads:
+          planes: np.ndarray | None = None, stipple=None, smooth: bool = False,
+          clipped: bool = False) -> Quads:
     """Quads for segments seg (L, 2) into clip-space vertices clip (N, 4): clipped, set up
     as llvmpipe's aliased lines of ``width``; ``stipple`` = (factor, pattern, group (L,)):
     cut into the pattern's pieces first (:func:`stipple_segments`); ``smooth``: as the
-    antialiased lines of :func:`_smooth_line_quads`."""
+    antialiased lines of :func:`_smooth_line_quads`; ``clipped``: the segments come
+    clipped already (the edges of clipped polygons), none is clipped again."""
     a, b = clip[seg[:, 0]], clip[seg[:, 1]]
-    keep, ca, cb, wa, wb = clip_segments(a, b, planes)
+    if clipped:
+        keep, ca, cb = np.ones(a.shape[0], bool), a, b
+        wa, wb = np.zeros(a.shape[0]), np.ones(a.shape[0])
+    else:
+        keep, ca, cb, wa, wb = clip_segments(a, b, planes)
     idx = np.flatnonzero(keep)
     ca, cb, wa, wb = ca[idx], cb[idx], wa[idx], wb[idx]
     x1, y1, z1, q1 = window_positions(ca, viewport, depth_range)
@@ -469,12 +475,15 @@ def smooth_point_fragments(x, y, size: float):
 
 
 def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size: float,
-           planes: np.ndarray | None = None, smooth: bool = False) -> Quads:
+           planes: np.ndarray | None = None, smooth: bool = False,
+           clipped: bool = False) -> Quads:
     """Squares for the points clip[idx] (a point outside the view volume or a user plane
     is discarded, §2.12); ``smooth``: one pixel square per fragment of the antialiased
     point, with its coverage (:func:`smooth_point_fragments`)."""
     p = clip[idx]
-    inside = (_distances(p.astype(_f32), planes) >= 0).all(axis=1) & np.isfinite(p).all(axis=1)
+    inside = np.isfinite(p).all(axis=1)
+    if not clipped:   # (the vertices of clipped polygons are not clipped again)
+        inside &= (_distances(p.astype(_f32), planes) >= 0).all(axis=1)
     sel = np.flatnonzero(inside)
     p = p[sel]
     x, y, zw, q = window_positions(p, viewport, depth_range)
