@@ -482,3 +482,28 @@ def test_state_and_errors_match_mesa():
     got = {}
     mesa.MesaReference(8, 8).render(lambda GL, GLU, GLUT: got.update(v=_state_and_errors(GL)))
     assert ours == got["v"]
+
+
+def test_wide_primitives_drawn_beyond_a_sub_viewport(both):
+    """llvmpipe draws a wide line or point whose centre is inside the view volume whole,
+    beyond a sub-viewport's edges (to the framebuffer's)."""
+    def draw(GL):
+        GL.glViewport(16, 16, 32, 32)
+        _ortho(GL, 32, 32)
+        GL.glLineWidth(5)
+        GL.glPointSize(7)
+        GL.glBegin(GL.GL_LINES)
+        GL.glColor3f(1, 1, 1)
+        GL.glVertex2f(2.3, 1.2)
+        GL.glVertex2f(28.7, 1.6)
+        GL.glColor3f(0, 1, 0)
+        GL.glVertex2f(-3, 10.5)
+        GL.glVertex2f(10, 12.5)
+        GL.glEnd()
+        GL.glBegin(GL.GL_POINTS)
+        GL.glColor3f(1, 0, 0)
+        GL.glVertex2f(30.5, 30.2)
+        GL.glEnd()
+    ours, theirs = both(draw, W, W)
+    _compare(ours, theirs)
+    assert theirs[15, 20, :3].any() and theirs[49, 49, 0] > 0      # outside the viewport

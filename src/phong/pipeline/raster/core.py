@@ -206,7 +206,9 @@ def rasterize(
     """Rasterize (T,3) triangles of (V,4) clip-space vertices into target, in submission
     order, as GL does; returns the Fragments written (see the raster/ contract).
     ``guard_band``: pixels beyond the viewport before x/y clipping (the quads of points
-    and lines, already clipped as lines, are not clipped again).
+    and lines, already clipped as lines, are not clipped again); with one, the pixels
+    drawn are the framebuffer's, not only the viewport's (llvmpipe draws a wide point or
+    line whole: measured).
     """
     _warmup.start("fragments")  # cold cache: a helper process compiles the later kernels
     return visibility(target, clip, triangles, viewport, depth_range, cull, front_face,
@@ -253,6 +255,8 @@ def binned(
     V, T = clip.shape[0], tris.shape[0]
     W, H = target.width, target.height
     region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
+    if guard_band > 0:  # primitives drawn whole beyond the viewport: the framebuffer's pixels
+        region = np.array([0, 0, W, H], np.int64)
     vp = np.array([vw / 2, vx + vw / 2, vh / 2, vy + vh / 2, (zf - zn) / 2, (zn + zf) / 2])
     kx = 1.0 + 2.0 * guard_band / vw
     ky = 1.0 + 2.0 * guard_band / vh
