@@ -2,8 +2,8 @@
 
 llvmpipe rasterizes a line as a four-plane quad and a point as a square, with the same
 fixed-point edge functions and fill convention as its triangles (Mesa 22.3's
-lp_setup_line.c / lp_setup_point.c; docs/GL-SEMANTICS.md, "Points and lines", has what
-was measured). A convex quad split along a diagonal into two triangles covers exactly the
+lp_setup_line.c / lp_setup_point.c and the draw module's stipple, aaline and aapoint
+stages; docs/GL-SEMANTICS.md §13 has the rules and what was measured). A convex quad split along a diagonal into two triangles covers exactly the
 pixel centres the quad covers (the fill rule gives each centre on the diagonal to one of
 the two), so this module computes each primitive's quad corners on the 1/256-pixel grid
 and hands the triangle rasterizer two triangles per primitive: depth test, submission
@@ -30,8 +30,6 @@ import numpy as np
 __all__ = ["Quads", "clip_segments", "line_quads", "point_quads", "window_positions",
            "QUAD_TRIANGLES"]
 
-BOTTOM_EDGE_RULE = False
-MIRROR_Y = False
 FIXED_ONE = 256                  # llvmpipe's FIXED_ORDER 8: 1/256-pixel grid
 QUAD_TRIANGLES = np.array([[0, 2, 1], [0, 3, 2]], dtype=np.int64)
 _f32 = np.float32
@@ -161,9 +159,6 @@ def line_quads(x1, y1, x2, y2, width: float):
     corner's parameter along the line's major axis from v1 (0) to v2 (1).
     """
     x1, y1, x2, y2 = (np.asarray(v, _f32) for v in (x1, y1, x2, y2))
-    y1_gl, y2_gl = y1, y2
-    if MIRROR_Y:
-        y1, y2 = -y1, -y2
     dx, dy = x1 - x2, y1 - y2
     keep = (dx * dx + dy * dy) != 0
     half = _f32(0.5)
@@ -226,9 +221,6 @@ def line_quads(x1, y1, x2, y2, width: float):
     hy = np.where(xmaj, h, 0)
     X = np.stack([Xa - hx, Xb - hx, Xb + hx, Xa + hx], axis=1)
     Y = np.stack([Ya - hy, Yb - hy, Yb + hy, Ya + hy], axis=1)
-    if MIRROR_Y:
-        Y = -Y - FIXED_ONE
-    y1, y2 = y1_gl, y2_gl
     # corner parameter along the major axis, from the original v1 to v2
     with np.errstate(divide="ignore", invalid="ignore"):
         cx = X / FIXED_ONE + 0.5
@@ -444,7 +436,8 @@ def smooth_point_fragments(x, y, size: float):
     stage): a square of half-side r = 1 (size ≤ 2) or size / 2 around the point, drawn as
     two triangles (vertices snapped to even, the triangle fill rule), and per fragment
     d = s² + t² with (s, t) = (centre − point) / r: killed where d > 1, coverage 1 where
-    d ≤ k = (1 − 1/r)², (1 − d) / (1 − k) between; the alpha is multiplied by it.
+    d ≤ k = (1 − 1/r)², (1 − d) / (1 − k) between (the stage's alpha factor, which Mesa
+    22.3's image does not show: measured).
 
     Returns (point (F,), pixel column (F,), row (F,), coverage (F,) float32).
     """
