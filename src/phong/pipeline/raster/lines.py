@@ -1,13 +1,14 @@
 """Points and lines as quads of the triangle rasterizer (GL 2.1 §3.4-§3.5, llvmpipe's rules).
 
 llvmpipe rasterizes a line as a four-plane quad and a point as a square, with the same
-fixed-point edge functions and fill convention as its triangles (Mesa 22.3's
-lp_setup_line.c / lp_setup_point.c and the draw module's stipple, aaline and aapoint
-stages; docs/GL-SEMANTICS.md §13 has the rules and what was measured). A convex quad split along a diagonal into two triangles covers exactly the
-pixel centres the quad covers (the fill rule gives each centre on the diagonal to one of
-the two), so this module computes each primitive's quad corners on the 1/256-pixel grid
-and hands the triangle rasterizer two triangles per primitive: depth test, submission
-order and every fragment operation then apply to points and lines as to triangles.
+fixed-point edge functions as its triangles (Mesa 22.3's lp_setup_line.c /
+lp_setup_point.c and the draw module's stipple, aaline and aapoint stages;
+docs/GL-SEMANTICS.md §13 has the rules and what was measured). A convex quad split along
+a diagonal into two triangles covers exactly the pixel centres the quad covers (the fill
+rule gives each centre on the diagonal to one of the two), so this module computes each
+primitive's quad corners on the 1/256-pixel grid and hands the triangle rasterizer two
+triangles per primitive: depth test, submission order and every fragment operation then
+apply to points and lines as to triangles.
 
 Attributes: llvmpipe interpolates a line's attributes along its major axis only (the
 "preferred wide-lines formula": for an x-major line a(x) = a₁ + (a₂ − a₁)(x − x₁)/(x₂ − x₁),
