@@ -507,3 +507,35 @@ def test_wide_primitives_drawn_beyond_a_sub_viewport(both):
     ours, theirs = both(draw, W, W)
     _compare(ours, theirs)
     assert theirs[15, 20, :3].any() and theirs[49, 49, 0] > 0      # outside the viewport
+
+
+@pytest.mark.parametrize("mode", [PG.GL_QUADS, PG.GL_QUAD_STRIP, PG.GL_TRIANGLE_STRIP])
+@pytest.mark.parametrize("depth,cull", [(False, False), (True, False), (False, True)])
+def test_mixed_fill_and_outline_order_matches_mesa(both, mode, depth, cull):
+    """Front faces filled, back faces outlined: drawn triangle by triangle, as Mesa does
+    (the later one shows where they meet), over self-intersecting quads; with the back
+    faces culled, Mesa draws the front faces' mode alone (plain filled quads)."""
+    rng = np.random.default_rng(5)
+    n = 16
+    P = np.stack([np.repeat(np.linspace(-0.8, 0.8, n // 2), 2), np.tile([-0.5, 0.5], n // 2)],
+                 1) + rng.uniform(-0.05, 0.05, (n, 2))
+    N = rng.normal(size=(n, 3)) + [0, 0, 2]
+
+    def draw(GL):
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        if depth:
+            GL.glEnable(GL.GL_DEPTH_TEST)
+            GL.glDepthFunc(GL.GL_LEQUAL)
+        if cull:   # the strips' triangles all face away: cull their other side
+            GL.glEnable(GL.GL_CULL_FACE)
+            GL.glCullFace(GL.GL_BACK if mode == GL.GL_QUADS else GL.GL_FRONT)
+        GL.glPolygonMode(GL.GL_FRONT, GL.GL_FILL)
+        GL.glPolygonMode(GL.GL_BACK, GL.GL_LINE)
+        GL.glLineWidth(2)
+        GL.glBegin(mode)
+        for p, nrm in zip(P, N, strict=True):
+            GL.glNormal3f(*nrm)
+            GL.glVertex2f(*p)
+        GL.glEnd()
+    _compare(*both(draw, W, W))

@@ -708,10 +708,8 @@ def _line_ops(rng: np.random.Generator, normal_mode: str, shade: str, colours: b
         obj.pop("mid_material", None)
     elif u < 0.8:
         prim = str(rng.choice(PRIMITIVES))
-        # GL_FILL on one side and not the other is left out: phong draws the filled
-        # faces of such a primitive before its outlines, Mesa triangle by triangle
-        # (docs/GL-SEMANTICS.md §13)
-        front, back = (str(m) for m in rng.choice(["GL_LINE", "GL_POINT"], 2, p=[0.6, 0.4]))
+        modes = ["GL_LINE", "GL_POINT", "GL_FILL"]
+        front, back = (str(m) for m in rng.choice(modes, 2, p=[0.5, 0.3, 0.2]))
         before += [["glPolygonMode", "GL_FRONT", front], ["glPolygonMode", "GL_BACK", back]]
         after.append(["glPolygonMode", "GL_FRONT_AND_BACK", "GL_FILL"])
         obj = _object_op(rng, prim, normal_mode, shade, colours)

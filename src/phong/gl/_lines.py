@@ -124,6 +124,9 @@ class _Part:
     bw: np.ndarray     # (Q, k)
     pv: np.ndarray     # (Q,) provoking vertex
     back: np.ndarray | None = None   # (Q,) bool: back colours
+    key: np.ndarray | None = None    # (Q,) order among the parts' primitives (submission)
+    csrc: np.ndarray | None = None   # (corners, j) per-corner sources (filled triangles) ...
+    cw: np.ndarray | None = None     # ... and weights, instead of a / b
 
 
 def stipple(ctx) -> tuple[int, int]:
@@ -136,7 +139,8 @@ def _plain(idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return idx[:, None], np.ones((idx.shape[0], 1))
 
 
-def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None) -> _Part:
+def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None,
+               key=None) -> _Part:
     """Segments seg (L, 2) of clip-space vertices as llvmpipe's lines of the current width
     (zoff (L,): a polygon offset added to both ends' window z, clamped to [0, 1]; group
     (L,): the stipple counter restarts with each group, default one per segment)."""
@@ -162,10 +166,11 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None)
     else:
         src, w = mix[0][ok][q.prim], mix[1][ok][q.prim]
         a, aw, b, bw = src[:, 0], w[:, 0], src[:, 1], w[:, 1]
-    return _Part(q, a, aw, b, bw, prov[q.prim], back[q.prim] if back is not None else None)
+    return _Part(q, a, aw, b, bw, prov[q.prim], back[q.prim] if back is not None else None,
+                 key[ok][q.prim] if key is not None else None)
 
 
-def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None) -> _Part:
+def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None, key=None) -> _Part:
     """Points at the clip-space vertices idx (P,) as llvmpipe's points of the current size
     (zoff (P,): a polygon offset added to the window z, clamped to [0, 1])."""
     finite = np.isfinite(clip[idx]).all(axis=1)
@@ -184,46 +189,79 @@ def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None) -> _Par
         a, aw = _plain(idx[q.prim])
     else:
         a, aw = mix[0][finite][q.prim], mix[1][finite][q.prim]
-    return _Part(q, a, aw, a, aw, pv[q.prim], back[q.prim] if back is not None else None)
+    return _Part(q, a, aw, a, aw, pv[q.prim], back[q.prim] if back is not None else None,
+                 key[finite][q.prim] if key is not None else None)
+
+
+def _ranges(start: np.ndarray, count: np.ndarray) -> np.ndarray:
+    """The indices start[i] .. start[i] + count[i] - 1 of every i, in order."""
+    total = int(count.sum())
+    first = np.repeat(start - (np.cumsum(count) - count), count)
+    return first + np.arange(total)
 
 
 def _assemble(parts: list[_Part], flat: bool):
-    """(quad clip coordinates, triangles, provoking corner per triangle, Expand) of the
-    parts' quads in order, or None when nothing is left to draw."""
+    """(clip coordinates, triangles, provoking corner per triangle, Expand) of the parts'
+    primitives (quads: 4 corners, 2 triangles; a filled triangle: 3 corners, 1), in the
+    order of their ``key`` where the parts have one (else part by part), or None when
+    nothing is left to draw."""
     parts = [p for p in parts if p.q.prim.shape[0]]
     if not parts:
         return None
+    Qs = [p.q.prim.shape[0] for p in parts]
+    cpp = [p.q.clip.shape[0] // q for p, q in zip(parts, Qs, strict=True)]
+    tpp = [p.q.tris.shape[0] // q for p, q in zip(parts, Qs, strict=True)]
     clip = np.concatenate([p.q.clip for p in parts])
-    Q = np.cumsum([0] + [p.q.prim.shape[0] for p in parts])
-    tris = np.concatenate([p.q.tris + 4 * o for p, o in zip(parts, Q[:-1], strict=True)])
+    C0 = np.cumsum([0] + [p.q.clip.shape[0] for p in parts])
+    tris = np.concatenate([p.q.tris + o for p, o in zip(parts, C0[:-1], strict=True)])
 
-    def corners(name):
-        return np.repeat(np.concatenate([getattr(p, name) for p in parts]), 4)
-
-    def corners_of(v):
-        return np.repeat(v, 4, axis=0)
+    def per_corner(vals):
+        return np.concatenate([np.repeat(v, c, axis=0) for v, c in zip(vals, cpp, strict=True)])
 
     back = None
     if any(p.back is not None for p in parts):
-        back = np.repeat(np.concatenate([p.back if p.back is not None
-                                         else np.zeros(p.pv.shape[0], bool) for p in parts]), 4)
-    weight = np.concatenate([p.q.weight for p in parts])[:, None]
-    k = max(p.a.shape[1] for p in parts)
-
-    def cat(name):   # the parts' (Q, k) mixes, padded to k columns (weight 0), per corner
-        vals = [getattr(p, name) for p in parts]
-        vals = [np.pad(v, ((0, 0), (0, k - v.shape[1]))) for v in vals]
-        return corners_of(np.concatenate(vals, 0))
-
-    src = np.concatenate([cat("a"), cat("b")], 1)
-    w = np.concatenate([cat("aw") * (1.0 - weight), cat("bw") * weight], 1)
+        back = per_corner([p.back if p.back is not None else np.zeros(q, bool)
+                           for p, q in zip(parts, Qs, strict=True)])
+    srcs, ws = [], []
+    for p, c in zip(parts, cpp, strict=True):
+        if p.csrc is not None:
+            srcs.append(p.csrc)
+            ws.append(p.cw)
+            continue
+        wt = p.q.weight[:, None]
+        srcs.append(np.concatenate([np.repeat(p.a, c, 0), np.repeat(p.b, c, 0)], 1))
+        ws.append(np.concatenate([np.repeat(p.aw, c, 0) * (1.0 - wt),
+                                  np.repeat(p.bw, c, 0) * wt], 1))
+    k = max(v.shape[1] for v in srcs)   # padded to k columns (weight 0)
+    src = np.concatenate([np.pad(v, ((0, 0), (0, k - v.shape[1]))) for v in srcs])
+    w = np.concatenate([np.pad(v, ((0, 0), (0, k - v.shape[1]))) for v in ws])
+    pv = per_corner([p.pv for p in parts])
     aa = None
     if any(p.q.aa is not None for p in parts):
         full = np.array([0, _NO_AA, 0, _NO_AA], np.float32)
         aa = np.concatenate([p.q.aa if p.q.aa is not None
-                             else np.tile(full, (4 * p.pv.shape[0], 1)) for p in parts])
-    tri_prov = np.repeat(np.arange(Q[-1], dtype=np.int64) * 4, 2)
-    return clip, tris, tri_prov, Expand(src, w, corners("pv"), flat, back, aa)
+                             else np.tile(full, (p.q.clip.shape[0], 1)) for p in parts])
+    # the first corner of each triangle's primitive provokes it
+    prim_corner = np.concatenate([o + c * np.arange(q) for o, c, q in
+                                  zip(C0[:-1], cpp, Qs, strict=True)])
+    tri_prov = np.repeat(prim_corner, np.repeat(tpp, Qs))
+    if any(p.key is not None for p in parts):   # primitives in submission order
+        key = np.concatenate([p.key for p in parts])
+        order = np.argsort(key, kind="stable")
+        nc = np.repeat(cpp, Qs)
+        nt = np.repeat(tpp, Qs)
+        corner_old = _ranges(prim_corner[order], nc[order])
+        tri_start = np.cumsum(nt) - nt
+        tri_old = _ranges(tri_start[order], nt[order])
+        new_pos = np.empty_like(corner_old)
+        new_pos[corner_old] = np.arange(corner_old.shape[0])
+        clip = clip[corner_old]
+        src, w, pv = src[corner_old], w[corner_old], pv[corner_old]
+        back = back[corner_old] if back is not None else None
+        aa = aa[corner_old] if aa is not None else None
+        tris = new_pos[tris[tri_old]]
+        tri_prov = new_pos[tri_prov[tri_old]]
+    return clip, tris, tri_prov, Expand(src, w, pv, flat, back, aa)
 
 
 _NO_AA = 1e30   # (s, w, t, l) of corners that are not smooth lines: coverage 1
@@ -280,8 +318,21 @@ def polygon_mode(ctx) -> tuple[int, int]:
     return ctx.misc.get(C.GL_POLYGON_MODE, (C.GL_FILL, C.GL_FILL))
 
 
+def drawn_modes(ctx) -> tuple[int, int]:
+    """The (front, back) modes polygons are drawn with: Mesa gives a culled side the other
+    side's mode (st_atom_rasterizer.c; measured: with GL_BACK culled, front GL_FILL and
+    back GL_LINE draw as GL_FILL, quads split as plain filled ones)."""
+    front, back = polygon_mode(ctx)
+    if ctx.caps[C.GL_CULL_FACE]:
+        if ctx.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK):
+            front = back
+        if ctx.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK):
+            back = front
+    return front, back
+
+
 def unfilled(ctx) -> bool:
-    return polygon_mode(ctx) != (C.GL_FILL, C.GL_FILL)
+    return drawn_modes(ctx) != (C.GL_FILL, C.GL_FILL)
 
 
 def pipeline_triangles(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -412,7 +463,8 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
     return pc, pw, vf, ef, cnt
 
 
-def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode, cut):
+def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode, cut,
+                     ids):
     """The lines (GL_LINE) or points (GL_POINT) of triangles t under user planes, drawn
     from their clipped polygons: edge k → k + 1, or vertex k, where both its vertex and
     edge flags are set, in the draw module's order — for a triangle the clipper cut
@@ -435,15 +487,45 @@ def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmod
     k, m = np.nonzero(on)
     order = np.lexsort((rank[k, m], k))
     k, m = k[order], m[order]
+    key = ids[k] * _KEY_STRIDE + rank[k, m]
     prov = t[k, 2]
     zoff = offs[k] if offs is not None else None
     if pmode == C.GL_POINT:
         return _point_part(ctx, pos, k * M + m, prov, back[k], zoff,
-                           mix=(src[k, m], pw[k, m]))
+                           mix=(src[k, m], pw[k, m]), key=key)
     m2 = np.where(m + 1 < cnt[k], m + 1, 0)
     seg = np.stack([k * M + m, k * M + m2], 1)
     mix = (np.stack([src[k, m], src[k, m2]], 1), np.stack([pw[k, m], pw[k, m2]], 1))
-    return _line_part(ctx, pos, seg, prov, back[k], zoff, groups[k], mix=mix)
+    return _line_part(ctx, pos, seg, prov, back[k], zoff, groups[k], mix=mix, key=key)
+
+
+_KEY_STRIDE = 64   # primitive order key: triangle · 64 + its edge / vertex rank
+
+
+def _inside_xy(clip: np.ndarray) -> np.ndarray:
+    """(N,) the vertex is inside the view volume's x and y planes (the rasterizer's float32
+    test): a triangle of such vertices is not clipped at the viewport."""
+    c = clip.astype(np.float32)
+    w = c[:, 3]
+    with np.errstate(invalid="ignore"):
+        return (w - c[:, 0] >= 0) & (c[:, 0] + w >= 0) & (w - c[:, 1] >= 0) & (c[:, 1] + w >= 0)
+
+
+def _fill_part(ctx, clip, t, back, key) -> _Part:
+    """Filled triangles t (F, 3) as primitives of an outline pass: their own three
+    corners, each its vertex's colours (moved in depth by the fill's polygon offset)."""
+    F = t.shape[0]
+    corners = clip[t.reshape(-1)]
+    fu = _offset.active(ctx, C.GL_FILL)
+    if fu is not None:
+        off = _offset.triangle_offsets(clip, t, ctx.viewport, ctx.depth_range, *fu, setup=True)
+        corners = _offset.shift_z(corners, np.repeat(off, 3), ctx.depth_range)
+    q = raster_lines.Quads(clip=corners, tris=np.arange(3 * F, dtype=np.int64).reshape(F, 3),
+                           prim=np.arange(F, dtype=np.int64), weight=np.zeros(3 * F))
+    one = np.ones((F, 1))
+    part = _Part(q, t[:, :1], one, t[:, :1], one, t[:, 2].copy(), back, key,
+                 csrc=t.reshape(-1, 1), cw=np.ones((3 * F, 1)))
+    return part
 
 
 def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | None):
@@ -464,15 +546,26 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
     # first, a polygon's first): draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE
     step = {C.GL_QUADS: 2, C.GL_QUAD_STRIP: 2, C.GL_POLYGON: tris.shape[0]}.get(mode, 1)
     resets = np.arange(tris.shape[0]) // max(step, 1)
-    fmode, bmode = polygon_mode(ctx)
+    fmode, bmode = drawn_modes(ctx)
     tmode = np.where(front, fmode, bmode)
     fill = None
+    parts = []
+    ids = np.arange(tris.shape[0], dtype=np.int64)
     sel = drawn & (tmode == C.GL_FILL)
+    if (sel.any() and (fmode == C.GL_FILL) != (bmode == C.GL_FILL)
+            and clip_planes(ctx) is None and ctx.shade_model != C.GL_PHONG_WIN):
+        # filled and outlined faces mixed: the filled ones the rasterizer would not clip
+        # at the viewport are drawn in the outlines' pass, triangle by triangle with them
+        # (as Mesa draws them); the others before them (docs/GL-SEMANTICS.md §13)
+        inpass = sel & _inside_xy(clip)[tris].all(axis=1)
+        if inpass.any():
+            parts.append(_fill_part(ctx, clip, tris[inpass], ~front[inpass],
+                                    ids[inpass] * _KEY_STRIDE))
+        sel = sel & ~inpass
     if sel.any():
         fill = (tris[sel], tris[sel, 2].copy())
     if edges is None:
         edges = np.ones(clip.shape[0], bool)
-    parts = []
 
     def per_item(values, on):
         return np.broadcast_to(values[:, None], on.shape)[on]
@@ -504,7 +597,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
                     clip, tris[sel], ctx.viewport, ctx.depth_range, *fu, setup=False)
                 parts.append(_clipped_outline(ctx, clip, tris[sel], bits[sel], edges, planes,
                                               ~front[sel], offs, resets[sel], pmode,
-                                              cross[sel]))
+                                              cross[sel], ids[sel]))
         drawn = drawn & (tmode == C.GL_FILL)
     sel = drawn & (tmode == C.GL_LINE)
     if sel.any():
@@ -514,15 +607,18 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
         on = (b[:, None] & np.array([_E2, _E0, _E1], np.uint8)) != 0
         on &= edges[start]
         seg = np.stack([start[on], end[on]], 1)
+        key = per_item(ids[sel] * _KEY_STRIDE, on) + np.broadcast_to(np.arange(3), on.shape)[on]
         parts.append(_line_part(ctx, clip, seg, per_item(t[:, 2], on), per_item(back, on),
-                                offsets(t, C.GL_LINE, on), per_item(resets[sel], on)))
+                                offsets(t, C.GL_LINE, on), per_item(resets[sel], on),
+                                key=key))
     sel = drawn & (tmode == C.GL_POINT)
     if sel.any():
         t, b, back = tris[sel], bits[sel], ~front[sel]
         on = (b[:, None] & np.array([_E0, _E1, _E2], np.uint8)) != 0
         on &= edges[t]
+        key = per_item(ids[sel] * _KEY_STRIDE, on) + np.broadcast_to(np.arange(3), on.shape)[on]
         parts.append(_point_part(ctx, clip, t[on], per_item(t[:, 2], on), per_item(back, on),
-                                 offsets(t, C.GL_POINT, on)))
+                                 offsets(t, C.GL_POINT, on), key=key))
     return fill, _assemble(parts, flat)
 
 
