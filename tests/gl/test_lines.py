@@ -382,10 +382,15 @@ def test_offset_wire_overlay_matches_mesa_24_bit():
     assert (np.abs(theirs[..., :3].astype(int) - 25) <= 1).all(-1).sum() > 100   # the wire
 
 
-@pytest.mark.parametrize("mode", [PG.GL_LINES, PG.GL_LINE_STRIP])
+@pytest.mark.parametrize("mode,smooth", [(PG.GL_LINES, False), (PG.GL_LINE_STRIP, False),
+                                         (PG.GL_LINES, True)])
 @pytest.mark.parametrize("factor,pattern", [(1, 0x0F0F), (3, 0xAAAA), (2, 0x1C47)])
-def test_stipple_matches_mesa(both, mode, factor, pattern):
+def test_stipple_matches_mesa(both, mode, factor, pattern, smooth):
+    """Stippled lines; smooth ones are measured by their euclidean length. (Smooth
+    stippled strips: same pixels, but alphas up to 39 apart where pieces meet: open.)"""
     def draw(GL):
+        if smooth:
+            GL.glEnable(GL.GL_LINE_SMOOTH)
         GL.glEnable(GL.GL_LINE_STIPPLE)
         GL.glLineStipple(factor, pattern)
         _random_prims(mode, 16, 1, 21)(GL)

@@ -296,7 +296,8 @@ def _group_counters(length: np.ndarray, group: np.ndarray) -> np.ndarray:
     return counter
 
 
-def stipple_segments(x1, y1, x2, y2, group, factor: int, pattern: int):
+def stipple_segments(x1, y1, x2, y2, group, factor: int, pattern: int,
+                     euclidean: bool = False):
     """The "on" pieces of stippled lines (the draw module's stipple stage, §3.5.2).
 
     A line of window length ℓ = max(|dx|, |dy|) covers ⌈ℓ⌉ pattern steps from the group's
@@ -306,7 +307,11 @@ def stipple_segments(x1, y1, x2, y2, group, factor: int, pattern: int):
     Returns (source line (S,), t0 (S,), t1 (S,)) float32.
     """
     x1, y1, x2, y2 = (np.asarray(v, _f32) for v in (x1, y1, x2, y2))
-    length = np.maximum(np.abs(x1 - x2), np.abs(y1 - y2)).astype(_f32)
+    if euclidean:   # smooth (rectangular) lines: the stage measures them by their length
+        dx, dy = x2 - x1, y2 - y1
+        length = np.sqrt(dx * dx + dy * dy).astype(_f32)
+    else:
+        length = np.maximum(np.abs(x1 - x2), np.abs(y1 - y2)).astype(_f32)
     fin = np.isfinite(length)
     steps = np.where(fin, np.ceil(np.where(fin, length, 0)), 0).astype(np.int64)
     # Mesa 22.3 counts whole steps: the counter advances by ⌈ℓ⌉ per line (measured)
@@ -403,7 +408,7 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
     x2, y2, z2, q2 = window_positions(cb, viewport, depth_range)
     if stipple is not None:
         factor, pattern, group = stipple
-        src, t0, t1 = stipple_segments(x1, y1, x2, y2, group[idx], factor, pattern)
+        src, t0, t1 = stipple_segments(x1, y1, x2, y2, group[idx], factor, pattern, smooth)
         dx, dy = (x2 - x1)[src], (y2 - y1)[src]
         x1s = np.where(t0 > 0, x1[src] + t0 * dx, x1[src])
         y1s = np.where(t0 > 0, y1[src] + t0 * dy, y1[src])
