@@ -41,7 +41,19 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _eval, _fragment, _missing, _pixels, _texture
+from phong.gl import (
+    _arrays,
+    _buffers,
+    _clipplanes,
+    _context,
+    _eval,
+    _fragment,
+    _lines,
+    _missing,
+    _offset,
+    _pixels,
+    _texture,
+)
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -743,13 +755,8 @@ def _recorder(name: str, key, nargs: int | None = None):
     return _command()(impl)
 
 
-glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
-glLineWidth = _recorder("glLineWidth", GL_LINE_WIDTH)
-glPointSize = _recorder("glPointSize", GL_POINT_SIZE)
 glClearAccum = _recorder("glClearAccum", "clear_accum")
 glClearIndex = _recorder("glClearIndex", "clear_index")
-glPolygonOffset = _recorder("glPolygonOffset", "polygon_offset")
-glLineStipple = _recorder("glLineStipple", "line_stipple")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
 glDrawBuffer = _recorder("glDrawBuffer", GL_DRAW_BUFFER)
 glReadBuffer = _recorder("glReadBuffer", GL_READ_BUFFER)
@@ -956,11 +963,11 @@ def glBegin(ctx, mode):
     if ctx.begin_mode is not None:
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
-    _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._t = [] if ctx.caps[GL_TEXTURE_2D] else None   # texture coordinates per vertex
     ctx._fc = [] if _fragment.per_vertex_fog(ctx) else None   # fog coordinates per vertex
     ctx._mat_events, ctx._mat_at_begin = [], None
+    ctx._edge_events, ctx._edge_at_begin = [], _arrays.state(ctx).edge_flag
     ctx._color_at_begin = ctx.current_color  # a glColor inside replaces it (glEnd)
 
 
@@ -984,9 +991,10 @@ def glEnd(ctx):
     tc = np.array(ctx._t, dtype=np.float64) if ctx._t else None
     fc = np.array(ctx._fc, dtype=np.float32) if ctx._fc else None
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
+    edges = _arrays.edge_flags(obj.shape[0], ctx._edge_at_begin, ctx._edge_events)
     ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits,
                per_vertex_colors=ctx.current_color is not ctx._color_at_begin,
-               texcoords=tc, fogcoords=fc)
+               texcoords=tc, fogcoords=fc, edges=edges)
 
 
 def _end_compile_hook(ctx):
@@ -1332,9 +1340,20 @@ def _gather(ctx, index: np.ndarray):
     return obj, nrm, col
 
 
-def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, per_vertex_colors=False):
+def _edge_flags(ctx, index: np.ndarray) -> np.ndarray | None:
+    """Edge flags (n,) of the array elements ``index``: the edge flag array's, else the
+    current edge flag for all (GL 2.1 §2.6.2); None when every flag is set."""
+    e = _fetch(ctx, GL_EDGE_FLAG_ARRAY, index)
+    if e is None:
+        return None if _arrays.state(ctx).edge_flag else np.zeros(index.shape[0], bool)
+    out = e[:, 0] != 0
+    return None if out.all() else out
+
+
+def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, per_vertex_colors=False,
+                   edges=None):
     ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed,
-               per_vertex_colors=per_vertex_colors)
+               per_vertex_colors=per_vertex_colors, edges=edges)
 
 
 def _draw_arrays_index(ctx, mode, first, count):
@@ -1360,7 +1379,6 @@ def _elements_index(ctx, mode, count, type_, indices):
 
 
 def _draw_index(ctx, mode, index, indexed=False):
-    _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
         tc = _fetch(ctx, GL_TEXTURE_COORD_ARRAY, index) if ctx.caps[GL_TEXTURE_2D] else None
@@ -1371,7 +1389,8 @@ def _draw_index(ctx, mode, index, indexed=False):
               if _fragment.per_vertex_fog(ctx) and ctx.client_caps[GL_FOG_COORD_ARRAY]
               and GL_FOG_COORD_ARRAY in ctx.arrays else None)
         ctx.submit(mode, *g, immediate=False, indexed=indexed, texcoords=tc, fogcoords=fc,
-                   per_vertex_colors=bool(ctx.client_caps[GL_COLOR_ARRAY]))
+                   per_vertex_colors=bool(ctx.client_caps[GL_COLOR_ARRAY]),
+                   edges=_edge_flags(ctx, index))
 
 
 def _record_draw(index_fn, indexed: bool):
@@ -1379,7 +1398,8 @@ def _record_draw(index_fn, indexed: bool):
         mode, index = index_fn(ctx, *args)
         g = _gather(ctx, index)
         return None if g is None else (_draw_gathered, False,
-                                       (mode, *g, indexed, bool(ctx.client_caps[GL_COLOR_ARRAY])))
+                                       (mode, *g, indexed, bool(ctx.client_caps[GL_COLOR_ARRAY]),
+                                        _edge_flags(ctx, index)))
     return record
 
 
@@ -1548,13 +1568,23 @@ _ATTRIB_GROUPS = {
     GL_VIEWPORT_BIT: ("viewport", "depth_range"),
     GL_TRANSFORM_BIT: ("matrix_mode",),
 }
+# state kept in ctx.misc by phong.gl._lines (and the recorders), saved by key
+_ATTRIB_MISC = {
+    GL_LINE_BIT: (GL_LINE_WIDTH, "line_stipple"),
+    GL_POINT_BIT: (GL_POINT_SIZE,),
+    GL_POLYGON_BIT: (GL_POLYGON_MODE, "polygon_offset"),
+    GL_TRANSFORM_BIT: ("clip_planes",),
+}
 _ATTRIB_CAPS = {
     GL_LIGHTING_BIT: (GL_LIGHTING, GL_COLOR_MATERIAL, *LIGHTS),
-    GL_POLYGON_BIT: (GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_SMOOTH,
-                     GL_POLYGON_STIPPLE),
+    GL_POLYGON_BIT: (GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+                     GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE),
+    GL_LINE_BIT: (GL_LINE_SMOOTH, GL_LINE_STIPPLE),
+    GL_POINT_BIT: (GL_POINT_SMOOTH, GL_POINT_SPRITE),
     GL_DEPTH_BUFFER_BIT: (GL_DEPTH_TEST,),
     GL_COLOR_BUFFER_BIT: (GL_BLEND, GL_DITHER, GL_ALPHA_TEST, GL_COLOR_LOGIC_OP),
-    GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL),
+    GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL,
+                       *(GL_CLIP_PLANE0 + i for i in range(6))),
 }
 for _bit, _names in _fragment.ATTRIB_GROUPS.items():   # fog, scissor, stencil, blend ...
     _ATTRIB_GROUPS[_bit] = _ATTRIB_GROUPS.get(_bit, ()) + _names
@@ -1579,13 +1609,17 @@ def glPushAttrib(ctx, mask):
         if mask & bit:
             for name in names:
                 saved[name] = _copy_state(getattr(ctx, name))
+    misc = {}
+    for bit, keys in _ATTRIB_MISC.items():
+        if mask & bit:
+            misc.update({k: _copy_state(ctx.misc.get(k)) for k in keys})
     caps = {}
     for bit, cs in _ATTRIB_CAPS.items():
         if mask & bit:
             caps.update({c: ctx.caps[c] for c in cs})
     if mask & GL_ENABLE_BIT:
         caps.update(ctx.caps)
-    stack.append((saved, caps))
+    stack.append((saved, caps, misc))
 
 
 @_command()
@@ -1593,9 +1627,14 @@ def glPopAttrib(ctx):
     stack = ctx.misc.setdefault("attrib_stack", [])
     if not stack:
         raise Fail(GL_STACK_UNDERFLOW)
-    saved, caps = stack.pop()
+    saved, caps, misc = stack.pop()
     for name, v in saved.items():
         setattr(ctx, name, v)
+    for k, v in misc.items():
+        if v is None:
+            ctx.misc.pop(k, None)
+        else:
+            ctx.misc[k] = v
     ctx.caps.update(caps)
     ctx.materials_changed()
 
@@ -1681,7 +1720,8 @@ def _state_value(ctx, pname: int):
     if getter is None:
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
                  or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
-                 or _texture.state_value(ctx, pname))
+                 or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
+                 or _offset.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1794,6 +1834,9 @@ _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
 _fragment.install(globals())   # fog, scissor, alpha test, stencil, blend, logic op
 _texture.install(globals())    # texture objects, images, parameters, environment (state)
+_lines.install(globals())      # glLineWidth, glPointSize, glLineStipple, glPolygonMode (phong.gl._lines)
+_clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clipplanes)
+_offset.install(globals())     # glPolygonOffset (phong.gl._offset)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,
@@ -1816,7 +1859,6 @@ _NO_FLUSH = frozenset(
 # lacked. Calls accepted without effect warn once (phong.gl._missing).
 
 _missing.install(globals(), "GL")
-_missing.install_gl_warnings(globals())
 
 
 def __getattr__(name: str):

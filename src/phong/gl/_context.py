@@ -29,8 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from phong.gl import _clipplanes, _fragment, _lines, _missing, _offset, _state, _texture
 from phong.gl import _constants as C
-from phong.gl import _fragment, _missing, _state, _texture
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
 from phong.pipeline.light import LightModel, Material, shade
@@ -62,7 +62,7 @@ _CAPS_FALSE = (
     C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_COLOR_4, C.GL_MAP2_INDEX,
     C.GL_MAP2_NORMAL, C.GL_MAP2_TEXTURE_COORD_1, C.GL_MAP2_TEXTURE_COORD_2,
     C.GL_MAP2_TEXTURE_COORD_3, C.GL_MAP2_TEXTURE_COORD_4, C.GL_MAP2_VERTEX_3,
-    C.GL_MAP2_VERTEX_4, *(C.GL_CLIP_PLANE0 + i for i in range(6)),
+    C.GL_MAP2_VERTEX_4, *(C.GL_CLIP_PLANE0 + i for i in range(8)),
 )
 _CAPS_TRUE = (C.GL_DITHER, C.GL_MULTISAMPLE)
 CLIENT_CAPS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY,
@@ -142,6 +142,18 @@ class _Batch:
     quad_flag: np.ndarray | None = None  # (Q,) the quad sends its draw down llvmpipe's pipeline
     fog: np.ndarray | None = None    # (V,) fog coordinates, when fog is on
     texcoord: np.ndarray | None = None   # (V, 4) texture coordinates, when texturing
+    expand: object | None = None     # _lines.Expand / _clipplanes.Mix: colours -> drawn vertices
+    culled: bool = False             # faces already culled (glPolygonMode's filled faces)
+    planes: np.ndarray | None = None  # enabled user clip planes, clip space (clipped at flush)
+    offset: tuple | None = None      # polygon offset of filled faces (applied at flush)
+
+
+def _interpolated(expand, values: np.ndarray) -> np.ndarray:
+    """``values`` per batch vertex at the drawn vertices of ``expand`` (a _lines.Expand or a
+    _clipplanes.Mix): Σ_k w[:, k] · values[src[:, k]], never the provoking vertex's."""
+    v = np.asarray(values)
+    out = (v[expand.src] * (expand.w[..., None] if v.ndim == 2 else expand.w)).sum(axis=1)
+    return out.astype(v.dtype)
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -513,8 +525,10 @@ class Context:
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
                indexed: bool = False, splits=(), per_vertex_colors: bool = False,
-               texcoords=None, fogcoords=None) -> None:
-        """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex.
+               texcoords=None, fogcoords=None, edges: np.ndarray | None = None) -> None:
+        """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex
+        (edges (N,) bool: the edge flags, all set when None; texcoords (N, ≤4) and
+        fogcoords (N,) when given per vertex).
 
         ``per_vertex_colors``: the colours came from a colour array or a glColor between
         glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart).
@@ -524,11 +538,41 @@ class Context:
         flush time over all consecutive batches sharing lights and light model.
         """
         n = obj.shape[0]
+        if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
+            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            geo = _lines.geometry(self, mode, clip, self.shade_model == C.GL_FLAT)
+            if geo is None:
+                return
+            batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3],
+                           fog=_fragment.fog_coordinates(self, eye, fogcoords),
+                           texcoord=_texture.texcoords(self, texcoords, n))
+            self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                                 per_vertex_colors)
+            return
+        if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
+            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
+            if fill is not None:  # faces already culled: the batch is not culled again
+                batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
+                               planes=_clipplanes.clip_space(self), offset=self._fill_offset(),
+                               fog=_fragment.fog_coordinates(self, eye, fogcoords),
+                               texcoord=_texture.texcoords(self, texcoords, n))
+                self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                                     per_vertex_colors)
+            if geo is not None:
+                batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None,
+                               expand=geo[3],
+                               fog=_fragment.fog_coordinates(self, eye, fogcoords),
+                               texcoord=_texture.texcoords(self, texcoords, n))
+                self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                                     per_vertex_colors)
+            return
         tris, prov = triangulate(mode, n)
         if tris.shape[0] == 0:
-            return  # points and lines are accepted but not drawn
+            return
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
+                       planes=_clipplanes.clip_space(self), offset=self._fill_offset(),
                        fog=_fragment.fog_coordinates(self, eye, fogcoords),
                        texcoord=_texture.texcoords(self, texcoords, n))
         if mode == C.GL_QUADS:
@@ -536,26 +580,43 @@ class Context:
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)
             w = clip[:, 3:4]
             # (a non-finite vertex counts as outside: llvmpipe clips it, measured)
-            outside = np.any(~(np.abs(clip[:, :3]) <= w), axis=1)[: 4 * nq].reshape(nq, 4).any(1)
+            outside = np.any(~(np.abs(clip[:, :3]) <= w), axis=1) | _clipplanes.outside(
+                clip, batch.planes)
+            outside = outside[: 4 * nq].reshape(nq, 4).any(1)
             # Flat shading of colours that vary per vertex (lit, or glColor / colour
             # arrays per vertex) goes through llvmpipe's draw pipeline too (measured).
             flat_varying = self.shade_model == C.GL_FLAT and (
                 self.caps[C.GL_LIGHTING] or bool(np.ptp(colors[: 4 * nq], axis=0).any()))
             always = bool(indexed or self.list_depth > 0 or flat_varying)
             batch.quad_flag = outside | always
-        elif mode == C.GL_QUAD_STRIP and not (np.abs(clip[:, :3]) <= clip[:, 3:4]).all():
+        elif mode == C.GL_QUAD_STRIP and not ((np.abs(clip[:, :3]) <= clip[:, 3:4]).all()
+                                             and not _clipplanes.outside(clip, batch.planes).any()):
             # A quad strip with a vertex outside the view volume goes down llvmpipe's
             # clipping pipeline, which emits each quad's two triangles in the other order
             # (same diagonal; it shows where a non-planar quad overlaps itself): measured.
             tris = tris.reshape(-1, 2, 3)[:, ::-1].reshape(-1, 3).copy()
             batch.tris = tris
+        self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
+                             per_vertex_colors)
+
+    def _fill_offset(self):
+        """(factor, units, viewport, depth range) when filled polygons are offset, else None."""
+        fu = _offset.active(self, C.GL_FILL)
+        return None if fu is None else (*fu, tuple(self.viewport), tuple(self.depth_range))
+
+    def _light_or_color(self, batch: _Batch, n: int, eye, normals, colors, events,
+                        begin_state, per_vertex_colors: bool = False) -> None:
+        """Capture the batch's lighting inputs per vertex (or its clamped colours), queue it.
+
+        ``per_vertex_colors``: the colours came from a colour array or a glColor between
+        glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart)."""
         if self.caps[C.GL_LIGHTING]:
             P = vertex.eye_points(eye)
             front, back = self._vertex_materials(n, colors, events, begin_state)
             front, back = self._mesa_shininess(front, back, events)
             lit = dict(P=P, n=self._eye_normals(normals), front=front, back=back,
                        lights=self.enabled_lights(), model=self.light_model())
-            if self.shade_model == C.GL_PHONG_WIN:
+            if self.shade_model == C.GL_PHONG_WIN and batch.expand is None:
                 batch.phong = lit
                 batch.primary = np.zeros((n, 4))
             else:
@@ -607,6 +668,15 @@ class Context:
             for batch in group:
                 batch.lit = None
             i = j
+        for batch in batches:
+            if batch.expand is not None:  # per-vertex colours -> the drawn vertices
+                e = batch.expand
+                batch.expand.finish(batch)
+                # fog and texture coordinates interpolate as smooth colours do, flat or not
+                for name in ("fog", "texcoord"):
+                    val = getattr(batch, name)
+                    if val is not None:
+                        setattr(batch, name, _interpolated(e, val))
 
     def _raster_key(self):
         kind = {C.GL_FLAT: "flat", C.GL_SMOOTH: "smooth"}.get(self.shade_model, "phong")
@@ -620,9 +690,15 @@ class Context:
 
     def _queue(self, batch: _Batch) -> None:
         key = self._raster_key()
+        if batch.expand is not None:  # points and lines: never culled, lit per vertex
+            key = (*key[:2], "none", *key[3:7], "smooth" if key[7] == "phong" else key[7], *key[8:])
+        elif batch.culled:
+            key = (*key[:2], "none", *key[3:])
         if self._pending:
             last = self._pending[-1].phong
-            if key != self._pending_key or (last is None) != (batch.phong is None) or (
+            # points and lines are rasterized apart (with a guard band: see flush)
+            quads = (self._pending[-1].expand is not None) != (batch.expand is not None)
+            if key != self._pending_key or quads or (last is None) != (batch.phong is None) or (
                     last is not None and (last["model"] is not batch.phong["model"]
                                           or not _same(last["lights"], batch.phong["lights"]))):
                 self.flush()
@@ -639,6 +715,13 @@ class Context:
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
         self._split_quads(batches)
+        # the quads of points and lines, clipped as lines already, are not clipped again
+        guard = {"guard_band": _lines.GUARD_BAND} if batches[0].expand is not None else {}
+        for b in batches:
+            if b.planes is not None:  # §2.12: user clip planes, before the view volume's
+                _clipplanes.clip_batch(b)
+            if b.offset is not None:  # §3.6.5: polygon offset of filled faces
+                _offset.apply_fill(b)
         viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
         if viewport[2] == 0 or viewport[3] == 0:
             return
@@ -661,7 +744,7 @@ class Context:
                                "visibility path, without them")
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
                       front_face=front_face, depth_test=depth_test, depth_func=func,
-                      depth_write=bool(mask and depth_test))
+                      depth_write=bool(mask and depth_test), **guard)
         if kind != "phong" and fragment.choose_path(state) == fragment.ORDERED:
             binned = raster_core.binned(self._raster_target(), clip, tris, **raster)
             if binned.empty or binned.items.shape[0] == 0:
@@ -686,12 +769,15 @@ class Context:
         frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
         if frags.pixel.size == 0:
             return
+        aa = _lines.coverage_inputs(batches) if guard else None
         self._light_batches(batches)
         if kind == "phong":
             fragment.write_masked(self.color, frags.pixel, self._phong_colors(batches, frags, tris),
                                   state.color_mask)
         else:  # every channel written (else the ordered path, above)
             resolve_colors(self.color, frags, tris, *self._colors(batches, offs, kind == "flat", finite))
+        if aa is not None:  # GL_LINE_SMOOTH's coverage in the alpha (phong.gl._lines)
+            _lines.apply_coverage(self.color, frags, tris, aa)
 
     def _colors(self, batches, offs, flat: bool, finite=None):
         """The batches' lit colours as resolve_colors takes them: (primary, secondary,

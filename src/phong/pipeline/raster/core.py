@@ -189,12 +189,13 @@ def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=
     return clip, tris, (vx, vy, vw, vh), (n, f)
 
 
-def _window_transform(viewport, depth_range) -> tuple[np.ndarray, float, float]:
+def _window_transform(viewport, depth_range,
+                      guard_band: float = GUARD_BAND) -> tuple[np.ndarray, float, float]:
     """transform_vertices' viewport parameters and clip-plane factors (x/y planes at the
-    viewport plus GUARD_BAND pixels)."""
+    viewport plus ``guard_band`` pixels)."""
     (vx, vy, vw, vh), (zn, zf) = viewport, depth_range
     vp = np.array([vw / 2, vx + vw / 2, vh / 2, vy + vh / 2, (zf - zn) / 2, (zn + zf) / 2])
-    return vp, 1.0 + 2.0 * GUARD_BAND / vw, 1.0 + 2.0 * GUARD_BAND / vh
+    return vp, 1.0 + 2.0 * guard_band / vw, 1.0 + 2.0 * guard_band / vh
 
 
 def window_vertices(clip: np.ndarray, viewport: Sequence[int],
@@ -223,13 +224,20 @@ def rasterize(
     depth_test: bool = True,
     depth_func: str = "less",
     depth_write: bool = True,
+    *,
+    guard_band: float = GUARD_BAND,
 ) -> Fragments:
     """Rasterize (T,3) triangles of (V,4) clip-space vertices into target, in submission
     order, as GL does; returns the Fragments written (see the raster/ contract).
+    ``guard_band``: pixels beyond the viewport before x/y clipping (the quads of points
+    and lines, already clipped as lines, are not clipped again); with one, the pixels
+    drawn are the framebuffer's, not only the viewport's (llvmpipe draws a wide point or
+    line whole: measured).
     """
     _warmup.start("fragments")  # cold cache: a helper process compiles the later kernels
     return visibility(target, clip, triangles, viewport, depth_range, cull, front_face,
-                      depth_test, depth_func, depth_write).fragments(target)
+                      depth_test, depth_func, depth_write,
+                      guard_band=guard_band).fragments(target)
 
 
 def binned(
@@ -246,6 +254,7 @@ def binned(
     *,
     indices_checked: bool = False,
     clear_depth: float | None = None,
+    guard_band: float = GUARD_BAND,
 ) -> Binned:
     """Stages 1-4 of :func:`rasterize` (same arguments): vertices, setup and culling,
     clipping, binning into tiles in submission order; what the visibility pass (stage 5)
@@ -270,7 +279,9 @@ def binned(
     V, T = clip.shape[0], tris.shape[0]
     W, H = target.width, target.height
     region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
-    vp, kx, ky = _window_transform((vx, vy, vw, vh), (zn, zf))
+    if guard_band > 0:  # primitives drawn whole beyond the viewport: the framebuffer's pixels
+        region = np.array([0, 0, W, H], np.int64)
+    vp, kx, ky = _window_transform((vx, vy, vw, vh), (zn, zf), guard_band)
     zlo, zhi = min(zn, zf), max(zn, zf)
     clear = -1.0  # the visibility pass clears the depth buffer (>= 0) or reads it (< 0)
     if clear_depth is not None:
@@ -339,13 +350,15 @@ def binned(
     dummy = np.empty(0, np.int32)
     args = [(status, bbox, sub_start, s_status, s_bbox, region[0], region[1], TILE, ntx)
             for _ in shares]
-    run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, int(np.searchsorted(ids, t0)))
+    run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, int(np.searchsorted(ids, t0)),
+                                   tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
     tile_start = np.zeros(ntiles + 1, np.int64)
     np.cumsum(counts.sum(axis=0), out=tile_start[1:])
     cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
     items = target.reuse("items", (int(tile_start[-1]),), np.int32)
-    run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)))
+    run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)),
+                                   tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
 
     return Binned(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
@@ -403,6 +416,7 @@ def visibility(
     *,
     indices_checked: bool = False,
     clear_depth: float | None = None,
+    guard_band: float = GUARD_BAND,
 ) -> Visibility:
     """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
     the winner of every pixel recorded; resolving them is left to the caller.
@@ -412,7 +426,7 @@ def visibility(
     visibility pass itself: the buffer is written once, not cleared then read)."""
     b = binned(target, clip, triangles, viewport, depth_range, cull, front_face, depth_test,
                depth_func, depth_write, indices_checked=indices_checked,
-               clear_depth=clear_depth)
+               clear_depth=clear_depth, guard_band=guard_band)
     T, V, W, H, ntx, region, zlo, zhi = b.T, b.V, b.width, b.height, b.ntx, b.region, b.zlo, b.zhi
     ntiles = b.ntiles
     if b.empty:
