@@ -199,6 +199,24 @@ def test_warning_points_at_the_callers_line():
     assert w[0].filename == __file__
 
 
+def null_functions_doc(header: str) -> str:
+    """docs/GL-NULL-FUNCTIONS.md: ``header`` (its prose, up to the total) and the current list."""
+    import textwrap
+
+    listed = _missing.unimplemented()
+    by_mod: dict[str, list[str]] = {}
+    for full in listed:
+        mod, name = full.split(".")
+        by_mod.setdefault(mod, []).append(name)
+    counts = ", ".join(f"{m} {len(v)}" for m, v in by_mod.items())
+    out = [header.rstrip() + "\n\n", f"Total: **{len(listed)}** ({counts}).\n"]
+    for mod, names in by_mod.items():
+        body = textwrap.fill(", ".join(f"`{n}`" for n in sorted(names)), 90,
+                             break_long_words=False, break_on_hyphens=False)
+        out.append(f"\n## {mod} ({len(names)})\n\n{body}\n")
+    return "".join(out)
+
+
 def test_the_documented_list_is_current():
     from pathlib import Path
 
@@ -207,10 +225,18 @@ def test_the_documented_list_is_current():
     assert f"Total: **{len(listed)}**" in doc
     for full in listed:
         assert f"`{full.split('.')[1]}`" in doc, full
+    assert doc == null_functions_doc(doc.split("Total: **")[0]), (
+        "regenerate: python tests/gl/test_missing.py --doc")
 
 
 if __name__ == "__main__":
     from phong.reference import mesa
 
     mesa.configure_environment()
-    sys.stdout.write(generate())
+    if sys.argv[1:] == ["--doc"]:   # rewrites docs/GL-NULL-FUNCTIONS.md's list
+        from pathlib import Path
+
+        path = Path(__file__).resolve().parents[2] / "docs" / "GL-NULL-FUNCTIONS.md"
+        path.write_text(null_functions_doc(path.read_text().split("Total: **")[0]))
+    else:
+        sys.stdout.write(generate())
