@@ -75,6 +75,10 @@ __all__ = [
     "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricDrawStyle", "gluQuadricTexture",
     "gluQuadricCallback", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
     "GLUquadric", "GLUQuadric", "GLUquadricObj",
+    "gluNewTess", "gluDeleteTess", "gluTessCallback", "gluTessProperty", "gluGetTessProperty",
+    "gluTessNormal", "gluTessBeginPolygon", "gluTessBeginContour", "gluTessVertex",
+    "gluTessEndContour", "gluTessEndPolygon", "gluBeginPolygon", "gluNextContour",
+    "gluEndPolygon", "GLUtesselator",
 ] + [n for n in dir() if n.startswith("GLU_")]  # fmt: skip
 
 
@@ -719,8 +723,268 @@ def gluSphere(quad, radius, slices, stacks, _out=None) -> None:
             out.end()
 
 
+# --- the polygon tessellator (libtess; the algorithm in _tess.py) ---------------------
+
+GLU_TESS_BEGIN = 100100
+GLU_TESS_VERTEX = 100101
+GLU_TESS_END = 100102
+GLU_TESS_ERROR = 100103
+GLU_TESS_EDGE_FLAG = 100104
+GLU_TESS_COMBINE = 100105
+GLU_TESS_BEGIN_DATA = 100106
+GLU_TESS_VERTEX_DATA = 100107
+GLU_TESS_END_DATA = 100108
+GLU_TESS_ERROR_DATA = 100109
+GLU_TESS_EDGE_FLAG_DATA = 100110
+GLU_TESS_COMBINE_DATA = 100111
+GLU_TESS_WINDING_RULE = 100140
+GLU_TESS_BOUNDARY_ONLY = 100141
+GLU_TESS_TOLERANCE = 100142
+GLU_TESS_WINDING_ODD = 100130
+GLU_TESS_WINDING_NONZERO = 100131
+GLU_TESS_WINDING_POSITIVE = 100132
+GLU_TESS_WINDING_NEGATIVE = 100133
+GLU_TESS_WINDING_ABS_GEQ_TWO = 100134
+GLU_TESS_MISSING_BEGIN_POLYGON = 100151
+GLU_TESS_MISSING_BEGIN_CONTOUR = 100152
+GLU_TESS_MISSING_END_POLYGON = 100153
+GLU_TESS_MISSING_END_CONTOUR = 100154
+GLU_TESS_COORD_TOO_LARGE = 100155
+GLU_TESS_NEED_COMBINE_CALLBACK = 100156
+GLU_TESS_MAX_COORD = 1.0e150
+GLU_CW = 100120
+GLU_CCW = 100121
+GLU_INTERIOR = 100122
+GLU_EXTERIOR = 100123
+GLU_UNKNOWN = 100124
+
+_ERROR_STRINGS.update({
+    GLU_TESS_MISSING_BEGIN_POLYGON: b"gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+    GLU_TESS_MISSING_BEGIN_CONTOUR: b"gluTessBeginContour() must precede a gluTessEndContour()",
+    GLU_TESS_MISSING_END_POLYGON: b"gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+    GLU_TESS_MISSING_END_CONTOUR: b"gluTessEndContour() must follow a gluTessBeginContour()",
+    GLU_TESS_COORD_TOO_LARGE: b"a coordinate is too large",
+    GLU_TESS_NEED_COMBINE_CALLBACK: b"need combine callback",
+})
+
+_NULL = object()   # a NULL polygon-data pointer (gluBeginPolygon, a missing BeginPolygon)
+# which -> wrapped the PyOpenGL way (tess.py WRAPPER_METHODS): a None callback is then a
+# wrapper that fails when called, not a NULL pointer
+_TESS_WRAPPED = {GLU_TESS_BEGIN_DATA, GLU_TESS_EDGE_FLAG_DATA, GLU_TESS_VERTEX,
+                 GLU_TESS_VERTEX_DATA, GLU_TESS_END_DATA, GLU_TESS_COMBINE,
+                 GLU_TESS_COMBINE_DATA, GLU_TESS_ERROR_DATA}
+_TESS_WHICH = _TESS_WRAPPED | {GLU_TESS_BEGIN, GLU_TESS_EDGE_FLAG, GLU_TESS_END,
+                               GLU_TESS_ERROR}
+
+
+def _ignored(fn, exc: BaseException) -> None:
+    """An exception in a callback: reported and ignored, as ctypes does for PyOpenGL."""
+    import sys
+    import traceback
+
+    print(f"Exception ignored on calling ctypes callback function: {fn!r}", file=sys.stderr)
+    traceback.print_exception(type(exc), exc, exc.__traceback__, file=sys.stderr)
+
+
+def _guard(fn):
+    def call(*args):
+        try:
+            fn(*args)
+        except Exception as exc:  # noqa: BLE001 - ctypes callbacks swallow everything
+            _ignored(fn, exc)
+
+    return call
+
+
+class GLUtesselator:
+    """gluNewTess's object: libGLU's tessellator with PyOpenGL's callback conventions.
+
+    Vertex data are the Python objects given to gluTessVertex (None if none); the
+    combine callback is ``combine(coords, vertex_data, weight[, polygon_data])`` with
+    coords a float64 array (3,), vertex_data a list of 4 objects (None for unused
+    slots), weight a float32 array (4,), and returns the new vertex's data. An
+    exception in a callback is printed and ignored, as ctypes does under PyOpenGL.
+    """
+
+    def __init__(self) -> None:
+        from phong.gl import _tess
+
+        self._t = _tess.Tessellator()
+        self._callbacks: dict[int, Callable | None] = {}
+        self._polygon_data: object = _NULL
+        self.vertexCache: list = []
+        self._refresh()
+
+    def _data(self):
+        return None if self._polygon_data is _NULL else self._polygon_data
+
+    def _pick(self, plain: int, with_data: int):
+        """The _DATA variant wins when set (tess.h CALL_*_OR_*_DATA)."""
+        if with_data in self._callbacks:
+            return self._callbacks[with_data], True
+        if plain in self._callbacks:
+            return self._callbacks[plain], False
+        return None, False
+
+    def _refresh(self) -> None:
+        t = self._t
+        fn, data = self._pick(GLU_TESS_BEGIN, GLU_TESS_BEGIN_DATA)
+        t.cb_begin = None if fn is None else (
+            _guard(lambda ty, f=fn: f(ty, self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_EDGE_FLAG, GLU_TESS_EDGE_FLAG_DATA)
+        t.cb_edge_flag = None if fn is None else (
+            _guard(lambda fl, f=fn: f(fl, self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_END, GLU_TESS_END_DATA)
+        t.cb_end = None if fn is None else (
+            _guard(lambda f=fn: f(self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_ERROR, GLU_TESS_ERROR_DATA)
+        t.cb_error = None if fn is None else (
+            _guard(lambda c, f=fn: f(c, self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_VERTEX, GLU_TESS_VERTEX_DATA)
+        if fn is None:
+            t.cb_vertex = None
+        elif data:
+            def vertex(v, f=fn):
+                # PyOpenGL's vertexWrapper: a NULL polygon pointer drops the argument
+                if self._polygon_data is _NULL:
+                    f(v)
+                else:
+                    f(v, self._polygon_data)
+            t.cb_vertex = _guard(vertex)
+        else:
+            t.cb_vertex = _guard(fn)
+        fn, data = self._pick(GLU_TESS_COMBINE, GLU_TESS_COMBINE_DATA)
+        if fn is None:
+            t.cb_combine = None
+        else:
+            def combine(coords, vertex_data, weights, f=fn, data=data):
+                args = (np.array(coords, np.float64), list(vertex_data),
+                        np.array(weights, np.float32))
+                if data:
+                    args += (self._data(),)
+                try:
+                    return True, f(*args)
+                except Exception as exc:  # noqa: BLE001 - as ctypes: no outData
+                    _ignored(f, exc)
+                    return False, None
+            t.cb_combine = combine
+
+    def addCallback(self, which, function):
+        which = int(which)
+        if which not in _TESS_WHICH:
+            raise ValueError(f"Don't have a registered callback type for {which!r}")
+        if function is not None and not callable(function):
+            raise TypeError(f"Require a callable callback, got:  {function}")
+        if function is None and which not in _TESS_WRAPPED:
+            self._callbacks.pop(which, None)    # a NULL function pointer: the default
+        else:
+            self._callbacks[which] = function   # None here fails when called (wrapped)
+        self._refresh()
+        return function
+
+    def __repr__(self) -> str:
+        return "<GLUtesselator (phong.gl.GLU)>"
+
+
+GLUtesselatorObj = GLUtesselator
+GLUtriangulatorObj = GLUtesselator
+
+
+def _tess_of(tess) -> GLUtesselator:
+    if not isinstance(tess, GLUtesselator):
+        raise TypeError(f"tess must be a GLUtesselator from gluNewTess(), got {tess!r}")
+    return tess
+
+
+def gluNewTess() -> GLUtesselator:
+    return GLUtesselator()
+
+
+def gluDeleteTess(tess) -> None:
+    """Ends an open polygon the way libGLU does (its errors included)."""
+    _tess_of(tess)._t.delete()
+
+
+def gluTessCallback(tess, which, function):
+    """Set (or with None reset) one GLU_TESS_* callback, PyOpenGL's way."""
+    return _tess_of(tess).addCallback(which, function)
+
+
+def gluTessProperty(tess, which, value) -> None:
+    _tess_of(tess)._t.set_property(int(which), float(value))
+
+
+def gluGetTessProperty(tess, which, data=None) -> float:
+    """The property's value as a float (PyOpenGL returns it when data is None)."""
+    value = _tess_of(tess)._t.get_property(int(which))
+    if data is not None:
+        np.asarray(data).reshape(-1)[:1] = value
+        return None
+    return value
+
+
+def gluTessNormal(tess, valueX, valueY, valueZ) -> None:
+    _tess_of(tess)._t.normal = [float(valueX), float(valueY), float(valueZ)]
+
+
+def gluTessBeginPolygon(tess, data) -> None:
+    t = _tess_of(tess)
+    t._t.begin_polygon()
+    t._polygon_data = data
+
+
+def gluTessBeginContour(tess) -> None:
+    _tess_of(tess)._t.begin_contour()
+
+
+def gluTessVertex(tess, location, data=None) -> None:
+    """Add a vertex: location is 3 numbers (ValueError otherwise, as PyOpenGL)."""
+    t = _tess_of(tess)
+    loc = np.asarray(location, dtype=np.float64)
+    if loc.size != 3:
+        raise ValueError(f"Require 3 doubles for array location, got: {location}")
+    t.vertexCache.append(loc)
+    t._t.vertex(tuple(float(x) for x in loc.reshape(-1)), data)
+
+
+def gluTessEndContour(tess) -> None:
+    _tess_of(tess)._t.end_contour()
+
+
+def gluTessEndPolygon(tess) -> None:
+    """Tessellate: the callbacks receive the primitives, as libGLU emits them."""
+    t = _tess_of(tess)
+    if t._t.state == 0:
+        t._polygon_data = _NULL   # GotoState's gluTessBeginPolygon(tess, NULL)
+    try:
+        t._t.end_polygon()
+    finally:
+        t._polygon_data = _NULL
+
+
+def gluBeginPolygon(tess) -> None:
+    """The GLU 1.1 interface: gluTessBeginPolygon(tess, NULL) + gluTessBeginContour."""
+    t = _tess_of(tess)
+    t._t.begin_polygon()
+    t._polygon_data = _NULL
+    t._t.begin_contour()
+
+
+def gluNextContour(tess, type) -> None:  # noqa: A002 - GLU's parameter name
+    t = _tess_of(tess)
+    t._t.end_contour()
+    t._t.begin_contour()
+
+
+def gluEndPolygon(tess) -> None:
+    t = _tess_of(tess)
+    t._t.end_contour()
+    gluTessEndPolygon(t)
+
+
 # Every other GLU name PyOpenGL exports: NullFunctions that raise NullFunctionError
 # when called (tessellator, NURBS, mipmaps, ...), and GLU's constants.
 from phong.gl import _missing  # noqa: E402
 
-__all__ = sorted(set(__all__) | set(_missing.install(globals(), "GLU")))
+__all__ = sorted(set(__all__) | {n for n in globals() if n.startswith("GLU_")}
+                 | set(_missing.install(globals(), "GLU")))
