@@ -60,8 +60,28 @@ def _f32(x) -> float:
     return float(np.float32(x))
 
 
-def run_libglu(contours, *, winding=None, boundary=None, normal=None, edge_flag=False,
-               combine=True, tolerance=None, api="tess"):
+def polygon_ops(contours, *, winding=None, boundary=None, normal=None, tolerance=None):
+    """The API calls that tessellate ``contours`` with the given properties."""
+    ops: list = []
+    if winding is not None:
+        ops.append(("property", 100140, float(winding)))
+    if boundary is not None:
+        ops.append(("property", 100141, float(boundary)))
+    if tolerance is not None:
+        ops.append(("property", 100142, float(tolerance)))
+    if normal is not None:
+        ops.append(("normal", *map(float, normal)))
+    ops.append(("begin_polygon",))
+    for contour in contours:
+        ops.append(("begin_contour",))
+        ops.extend(("vertex", *map(float, p)) for p in contour)
+        ops.append(("end_contour",))
+    ops.append(("end_polygon",))
+    return ops
+
+
+def script_libglu(ops, *, edge_flag=False, combine=True):
+    """Apply ``ops`` to one libGLU tessellator (then gluDeleteTess); the events."""
     lib = libglu()
     events: list = []
     counter = [1_000_000]
@@ -92,6 +112,8 @@ def run_libglu(contours, *, winding=None, boundary=None, normal=None, edge_flag=
     keep = [_BEGIN(on_begin), _VERTEX(on_vertex), _END(on_end), _ERROR(on_error),
             _EDGE(on_edge), _COMBINE(on_combine)]
     tess = lib.gluNewTess()
+    coords_keep = []
+    n = 0
     try:
         for which, cb in zip((GLU_TESS_BEGIN, GLU_TESS_VERTEX, GLU_TESS_END, GLU_TESS_ERROR),
                              keep, strict=False):
@@ -100,33 +122,41 @@ def run_libglu(contours, *, winding=None, boundary=None, normal=None, edge_flag=
             lib.gluTessCallback(tess, GLU_TESS_EDGE_FLAG, ctypes.cast(keep[4], ctypes.c_void_p))
         if combine:
             lib.gluTessCallback(tess, GLU_TESS_COMBINE, ctypes.cast(keep[5], ctypes.c_void_p))
-        if winding is not None:
-            lib.gluTessProperty(tess, _tess.TESS_WINDING_RULE, float(winding))
-        if boundary is not None:
-            lib.gluTessProperty(tess, _tess.TESS_BOUNDARY_ONLY, float(boundary))
-        if tolerance is not None:
-            lib.gluTessProperty(tess, _tess.TESS_TOLERANCE, float(tolerance))
-        if normal is not None:
-            lib.gluTessNormal(tess, *map(float, normal))
-        coords_keep = []
-        n = 0
-        lib.gluTessBeginPolygon(tess, None)
-        for contour in contours:
-            lib.gluTessBeginContour(tess)
-            for p in contour:
+        for op, *args in ops:
+            if op == "property":
+                lib.gluTessProperty(tess, args[0], args[1])
+            elif op == "get":
+                v = ctypes.c_double(-1.0)
+                lib.gluGetTessProperty(tess, args[0], ctypes.byref(v))
+                events.append(("value", v.value))
+            elif op == "normal":
+                lib.gluTessNormal(tess, *args)
+            elif op == "begin_polygon":
+                lib.gluTessBeginPolygon(tess, None)
+            elif op == "begin_contour":
+                lib.gluTessBeginContour(tess)
+            elif op == "vertex":
                 n += 1
-                c = (ctypes.c_double * 3)(*map(float, p))
+                c = (ctypes.c_double * 3)(*args)
                 coords_keep.append(c)
                 lib.gluTessVertex(tess, c, ctypes.c_void_p(n))
-            lib.gluTessEndContour(tess)
-        lib.gluTessEndPolygon(tess)
+            elif op == "end_contour":
+                lib.gluTessEndContour(tess)
+            elif op == "end_polygon":
+                lib.gluTessEndPolygon(tess)
+            elif op == "callback":   # re-register (or with None unset) one callback
+                which, on = args
+                cb = {GLU_TESS_EDGE_FLAG: keep[4], GLU_TESS_COMBINE: keep[5]}[which]
+                lib.gluTessCallback(tess, which, ctypes.cast(cb, ctypes.c_void_p) if on else None)
+            else:
+                raise ValueError(op)
     finally:
         lib.gluDeleteTess(tess)
     return events
 
 
-def run_phong(contours, *, winding=None, boundary=None, normal=None, edge_flag=False,
-              combine=True, tolerance=None, api="tess"):
+def script_phong(ops, *, edge_flag=False, combine=True):
+    """The same on phong.gl._tess.Tessellator."""
     events: list = []
     counter = [1_000_000]
     t = _tess.Tessellator()
@@ -134,32 +164,55 @@ def run_phong(contours, *, winding=None, boundary=None, normal=None, edge_flag=F
     t.cb_vertex = lambda d: events.append(("vertex", d))
     t.cb_end = lambda: events.append(("end",))
     t.cb_error = lambda c: events.append(("error", int(c)))
+
+    def on_edge(f):
+        events.append(("edge", int(f)))
+
+    def on_combine(coords, data, weights):
+        new = counter[0]
+        counter[0] += 1
+        events.append(("combine", tuple(float(c) for c in coords), tuple(data),
+                       tuple(_f32(w) for w in weights), new))
+        return True, new
+
     if edge_flag:
-        t.cb_edge_flag = lambda f: events.append(("edge", int(f)))
+        t.cb_edge_flag = on_edge
     if combine:
-        def on_combine(coords, data, weights):
-            new = counter[0]
-            counter[0] += 1
-            events.append(("combine", tuple(float(c) for c in coords), tuple(data),
-                           tuple(_f32(w) for w in weights), new))
-            return True, new
         t.cb_combine = on_combine
-    if winding is not None:
-        t.set_property(_tess.TESS_WINDING_RULE, float(winding))
-    if boundary is not None:
-        t.set_property(_tess.TESS_BOUNDARY_ONLY, float(boundary))
-    if tolerance is not None:
-        t.set_property(_tess.TESS_TOLERANCE, float(tolerance))
-    if normal is not None:
-        t.normal = [float(x) for x in normal]
     n = 0
-    t.begin_polygon()
-    for contour in contours:
-        t.begin_contour()
-        for p in contour:
+    for op, *args in ops:
+        if op == "property":
+            t.set_property(args[0], args[1])
+        elif op == "get":
+            events.append(("value", t.get_property(args[0])))
+        elif op == "normal":
+            t.normal = list(args)
+        elif op == "begin_polygon":
+            t.begin_polygon()
+        elif op == "begin_contour":
+            t.begin_contour()
+        elif op == "vertex":
             n += 1
-            t.vertex(tuple(map(float, p)), n)
-        t.end_contour()
-    t.end_polygon()
+            t.vertex(tuple(args), n)
+        elif op == "end_contour":
+            t.end_contour()
+        elif op == "end_polygon":
+            t.end_polygon()
+        elif op == "callback":
+            which, on = args
+            if which == GLU_TESS_EDGE_FLAG:
+                t.cb_edge_flag = on_edge if on else None
+            else:
+                t.cb_combine = on_combine if on else None
+        else:
+            raise ValueError(op)
     t.delete()
     return events
+
+
+def run_libglu(contours, *, edge_flag=False, combine=True, **props):
+    return script_libglu(polygon_ops(contours, **props), edge_flag=edge_flag, combine=combine)
+
+
+def run_phong(contours, *, edge_flag=False, combine=True, **props):
+    return script_phong(polygon_ops(contours, **props), edge_flag=edge_flag, combine=combine)

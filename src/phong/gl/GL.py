@@ -1556,6 +1556,7 @@ _ATTRIB_CAPS = {
     GL_DEPTH_BUFFER_BIT: (GL_DEPTH_TEST,),
     GL_COLOR_BUFFER_BIT: (GL_BLEND, GL_DITHER, GL_ALPHA_TEST, GL_COLOR_LOGIC_OP),
     GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL),
+    GL_EVAL_BIT: (GL_AUTO_NORMAL, *_eval.MAP1, *_eval.MAP2),
 }
 
 
@@ -1579,9 +1580,12 @@ def glPushAttrib(ctx, mask):
     caps = {}
     for bit, cs in _ATTRIB_CAPS.items():
         if mask & bit:
-            caps.update({c: ctx.caps[c] for c in cs})
+            caps.update({c: ctx.caps.get(c, False) for c in cs})
     if mask & GL_ENABLE_BIT:
         caps.update(ctx.caps)
+    if mask & GL_EVAL_BIT:  # the enables above and the grids (not the maps), GL 2.1 §6.1.14
+        st = _eval.state(ctx)
+        saved["_eval_grids"] = (st.grid1, st.grid2)
     stack.append((saved, caps))
 
 
@@ -1591,6 +1595,10 @@ def glPopAttrib(ctx):
     if not stack:
         raise Fail(GL_STACK_UNDERFLOW)
     saved, caps = stack.pop()
+    grids = saved.pop("_eval_grids", None)
+    if grids is not None:
+        st = _eval.state(ctx)
+        st.grid1, st.grid2 = grids
     for name, v in saved.items():
         setattr(ctx, name, v)
     ctx.caps.update(caps)

@@ -78,7 +78,12 @@ __all__ = [
     "gluNewTess", "gluDeleteTess", "gluTessCallback", "gluTessProperty", "gluGetTessProperty",
     "gluTessNormal", "gluTessBeginPolygon", "gluTessBeginContour", "gluTessVertex",
     "gluTessEndContour", "gluTessEndPolygon", "gluBeginPolygon", "gluNextContour",
-    "gluEndPolygon", "GLUtesselator",
+    "gluEndPolygon", "GLUtesselator", "GLUnurbs", "gluNewNurbsRenderer",
+    "gluDeleteNurbsRenderer", "gluNurbsCallback", "gluNurbsCallbackData",
+    "gluNurbsCallbackDataEXT", "gluNurbsProperty", "gluGetNurbsProperty",
+    "gluLoadSamplingMatrices", "gluBeginSurface", "gluEndSurface", "gluBeginCurve",
+    "gluEndCurve", "gluBeginTrim", "gluEndTrim", "gluNurbsSurface", "gluNurbsCurve",
+    "gluPwlCurve",
 ] + [n for n in dir() if n.startswith("GLU_")]  # fmt: skip
 
 
@@ -980,6 +985,237 @@ def gluEndPolygon(tess) -> None:
     t = _tess_of(tess)
     t._t.end_contour()
     gluTessEndPolygon(t)
+
+
+# --- NURBS (libnurbs; what is exact and what is approximated: _nurbs.py) ----------------
+
+GLU_AUTO_LOAD_MATRIX = 100200
+GLU_CULLING = 100201
+GLU_PARAMETRIC_TOLERANCE = 100202
+GLU_SAMPLING_TOLERANCE = 100203
+GLU_DISPLAY_MODE = 100204
+GLU_SAMPLING_METHOD = 100205
+GLU_U_STEP = 100206
+GLU_V_STEP = 100207
+GLU_NURBS_MODE = 100160
+GLU_NURBS_TESSELLATOR = 100161
+GLU_NURBS_RENDERER = 100162
+GLU_PATH_LENGTH = 100215
+GLU_PARAMETRIC_ERROR = 100216
+GLU_DOMAIN_DISTANCE = 100217
+GLU_OBJECT_PARAMETRIC_ERROR = 100208
+GLU_OBJECT_PATH_LENGTH = 100209
+GLU_OUTLINE_POLYGON = 100240
+GLU_OUTLINE_PATCH = 100241
+GLU_MAP1_TRIM_2 = 100210
+GLU_MAP1_TRIM_3 = 100211
+GLU_NURBS_ERROR = 100103
+GLU_NURBS_BEGIN = 100164
+GLU_NURBS_VERTEX = 100165
+GLU_NURBS_NORMAL = 100166
+GLU_NURBS_COLOR = 100167
+GLU_NURBS_TEXTURE_COORD = 100168
+GLU_NURBS_END = 100169
+GLU_NURBS_BEGIN_DATA = 100170
+GLU_NURBS_VERTEX_DATA = 100171
+GLU_NURBS_NORMAL_DATA = 100172
+GLU_NURBS_COLOR_DATA = 100173
+GLU_NURBS_TEXTURE_COORD_DATA = 100174
+GLU_NURBS_END_DATA = 100175
+
+_NURBS_ERRORS = (
+    "spline order un-supported", "too few knots", "valid knot range is empty",
+    "decreasing knot sequence knot", "knot multiplicity greater than order of spline",
+    "gluEndCurve() must follow gluBeginCurve()", "gluBeginCurve() must precede gluEndCurve()",
+    "missing or extra geometric data", "can't draw piecewise linear trimming curves",
+    "missing or extra domain data", "missing or extra domain data",
+    "gluEndTrim() must precede gluEndSurface()", "gluBeginSurface() must precede gluEndSurface()",
+    "curve of improper type passed as trim curve", "gluBeginSurface() must precede gluBeginTrim()",
+    "gluEndTrim() must follow gluBeginTrim()", "gluBeginTrim() must precede gluEndTrim()",
+    "invalid or missing trim curve", "gluBeginTrim() must precede gluPwlCurve()",
+    "piecewise linear trimming curve referenced twice",
+    "piecewise linear trimming curve and nurbs curve mixed",
+    "improper usage of trim data type", "nurbs curve referenced twice",
+    "nurbs curve and piecewise linear trimming curve mixed",
+    "nurbs surface referenced twice", "invalid property",
+    "gluEndSurface() must follow gluBeginSurface()", "intersecting or misoriented trim curves",
+    "intersecting trim curves", "UNUSED", "unconnected trim curves", "unknown knot error",
+    "negative vertex count encountered", "negative byte-stride encounteed",
+    "unknown type descriptor", "null control point reference",
+    "duplicate point on piecewise linear trimming curve",
+)
+_ERROR_STRINGS.update({100251 + i: t.encode() for i, t in enumerate(_NURBS_ERRORS)})
+_NURBS_CALLBACKS = {GLU_NURBS_BEGIN, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_COLOR,
+                    GLU_NURBS_TEXTURE_COORD, GLU_NURBS_END, GLU_NURBS_BEGIN_DATA,
+                    GLU_NURBS_VERTEX_DATA, GLU_NURBS_NORMAL_DATA, GLU_NURBS_COLOR_DATA,
+                    GLU_NURBS_TEXTURE_COORD_DATA, GLU_NURBS_END_DATA, GLU_NURBS_ERROR}
+
+
+class GLUnurbs:
+    """gluNewNurbsRenderer's object (PyOpenGL's GLUnurbs): one libnurbs renderer."""
+
+    def __init__(self) -> None:
+        from phong.gl import _nurbs
+
+        self._r = _nurbs.Renderer()
+        self.callbacks: dict[int, Callable] = {}
+        self.user_data = None
+
+    def addCallback(self, which, function):
+        which = int(which)
+        if which not in _NURBS_CALLBACKS:
+            raise ValueError(f"Don't have a registered callback type for {which!r}")
+        if function is not None and not callable(function):
+            raise TypeError("argument must be callable or integer function address")
+        self.callbacks[which] = function
+        if which == GLU_NURBS_ERROR:
+            self._r.error_callback = None if function is None else _guard(function)
+        return function
+
+    def __repr__(self) -> str:
+        return "<GLUnurbs (phong.gl.GLU)>"
+
+
+GLUnurbsObj = GLUnurbs
+
+
+def _nurb(nurb) -> GLUnurbs:
+    if not isinstance(nurb, GLUnurbs):
+        raise TypeError(f"nurb must be a GLUnurbs from gluNewNurbsRenderer(), got {nurb!r}")
+    return nurb
+
+
+def _glu_error(message: str):
+    from phong.gl._errors import GLUError
+
+    return GLUError(message)
+
+
+def gluNewNurbsRenderer() -> GLUnurbs:
+    return GLUnurbs()
+
+
+def gluDeleteNurbsRenderer(nurb) -> None:
+    """Ends an open trim with libGLU's error; an open surface is discarded, not drawn."""
+    r = _nurb(nurb)._r
+    if r.in_trim:
+        r.nurbs_error(12)
+        r.end_trim()
+    r.in_surface = 0
+    r.surfaces = []
+
+
+def gluNurbsCallback(nurb, which, CallBackFunc):
+    """Set a GLU_NURBS_* callback (only GLU_NURBS_ERROR is called: GL rendering mode)."""
+    return _nurb(nurb).addCallback(which, CallBackFunc)
+
+
+def gluNurbsCallbackData(nurb, userData) -> None:
+    _nurb(nurb).user_data = userData
+
+
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
+
+
+def gluNurbsProperty(nurb, property, value) -> None:  # noqa: A002 - GLU's name
+    _nurb(nurb)._r.set_property(int(property), float(value))
+
+
+def gluGetNurbsProperty(nurb, property, value=None):  # noqa: A002 - GLU's name
+    """The property's value as a float (PyOpenGL returns it when value is None)."""
+    got = _nurb(nurb)._r.get_property(int(property))
+    if got is None:
+        return 0.0 if value is None else None
+    if value is not None:
+        np.asarray(value).reshape(-1)[:1] = got
+        return None
+    return got
+
+
+def gluLoadSamplingMatrices(nurb, model, perspective, view) -> None:
+    _nurb(nurb)._r.load_sampling_matrices(model, perspective, view)
+
+
+def gluBeginSurface(nurb) -> None:
+    _nurb(nurb)._r.begin_surface(_GL())
+
+
+def gluEndSurface(nurb) -> None:
+    """Draw the surface (glMap2f / glMapGrid2d / glEvalMesh2 per Bézier patch)."""
+    _nurb(nurb)._r.end_surface(_GL())
+
+
+def gluBeginCurve(nurb) -> None:
+    _nurb(nurb)._r.begin_curve(_GL())
+
+
+def gluEndCurve(nurb) -> None:
+    _nurb(nurb)._r.end_curve(_GL())
+
+
+def gluBeginTrim(nurb) -> None:
+    _nurb(nurb)._r.begin_trim(_GL())
+
+
+def gluEndTrim(nurb) -> None:
+    _nurb(nurb)._r.end_trim()
+
+
+def _checks(order: int, count: int, knots, name: str) -> None:
+    """PyOpenGL's checkOrder / checkKnots (under ERROR_CHECKING)."""
+    import phong.gl
+
+    if not phong.gl.ERROR_CHECKING:
+        return
+    if order < 1:
+        raise _glu_error(f"{name} should be 1 or more, is {order}")
+    if order > 8:
+        raise _glu_error(f"{name} should be 8 or less, is {order}")
+    if count < 2 * order:
+        raise _glu_error(f"Knotcount must be at least 2x {name} is {count} should be at "
+                         f"least {2 * order}")
+    for a, b in zip(knots[:-1], knots[1:], strict=True):
+        if b < a:
+            raise _glu_error(f"knots of {name} has decreasing knot {b} after {a}")
+
+
+def gluNurbsSurface(nurb, sKnots, tKnots, control, type) -> None:  # noqa: A002
+    """PyOpenGL's form: control is (s count, t count, coords); orders from the knots."""
+    r = _nurb(nurb)._r
+    sk = np.asarray(sKnots, np.float64).reshape(-1).astype(np.float32)
+    tk = np.asarray(tKnots, np.float64).reshape(-1).astype(np.float32)
+    ctl = np.asarray(control, np.float64).astype(np.float32)
+    if ctl.ndim != 3:
+        raise _glu_error("Need a 3-dimensional control array")
+    length, width, step = ctl.shape
+    sorder, torder = sk.size - length, tk.size - width
+    _checks(sorder, sk.size, list(sk), "sOrder of NURBS surface")
+    _checks(torder, tk.size, list(tk), "tOrder of NURBS surface")
+    r.surface(_GL(), list(sk), list(tk), width * step, step, ctl.reshape(-1), sorder, torder,
+              int(type))
+
+
+def gluNurbsCurve(nurb, knots, control, type) -> None:  # noqa: A002
+    """PyOpenGL's form: control is (count, coords); the order from the knots."""
+    r = _nurb(nurb)._r
+    k = np.asarray(knots, np.float64).reshape(-1).astype(np.float32)
+    ctl = np.asarray(control, np.float64).astype(np.float32)
+    if ctl.ndim != 2:
+        raise _glu_error("Need a 2-dimensional control array")
+    length, step = ctl.shape
+    order = k.size - length
+    _checks(order, k.size, list(k), "order of NURBS curve")
+    r.curve(_GL(), list(k), step, ctl.reshape(-1), order, int(type))
+
+
+def gluPwlCurve(nurb, data, type) -> None:  # noqa: A002
+    """A piecewise-linear trim curve (PyOpenGL accepts GLU_MAP1_TRIM_2 only)."""
+    r = _nurb(nurb)._r
+    a = np.asarray(data, np.float64).reshape(-1)
+    if int(type) != GLU_MAP1_TRIM_2:
+        # PyOpenGL 4.0 tests GLU_MAP_TRIM_3, a name it does not have
+        raise AttributeError("module 'OpenGL.raw.GLU' has no attribute 'GLU_MAP_TRIM_3'")
+    r.pwl_curve(_GL(), a.size // 2, 2, int(type))
 
 
 # Every other GLU name PyOpenGL exports: NullFunctions that raise NullFunctionError

@@ -39,6 +39,10 @@ class NullFunctionError(Error):
     """A GL entry point phong.gl does not implement (as PyOpenGL's for a missing function)."""
 
 
+class GLUError(Error):
+    """A GLU wrapper's argument error (as ``OpenGL.error.GLUError``)."""
+
+
 class GLError(Error):
     """A GL error flag raised after a call, with the attributes of ``OpenGL.error.GLError``.
 

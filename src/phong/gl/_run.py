@@ -99,7 +99,7 @@ def _error_module() -> types.ModuleType:
     mod.GLError = _errors.GLError
     mod.NullFunctionError = _errors.NullFunctionError
     mod.GLerror = _errors.GLError
-    mod.GLUError = type("GLUError", (_errors.Error,), {})
+    mod.GLUError = _errors.GLUError
     mod.GLUTError = type("GLUTError", (_errors.Error,), {})
     mod.CopyError = type("CopyError", (_errors.Error,), {})
     mod.NoContext = type("NoContext", (_errors.Error,), {})

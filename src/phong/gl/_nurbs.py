@@ -1,0 +1,916 @@
+"""GLU NURBS (libGLU 9.0.2's libnurbs) as far as phong reproduces it.
+
+What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
+
+- the API state machine, properties (gluNurbsProperty / gluGetNurbsProperty with
+  libGLU's float storage and its quirks) and the GLU_NURBS_ERROR1..37 errors that
+  libGLU reports for bad knots, orders, strides, types and nesting;
+- the NURBS → Bézier conversion (tobezier.cc: knot insertion in float, the same
+  operations in the same order, so the same control points);
+- an untrimmed surface with GLU_SAMPLING_METHOD GLU_DOMAIN_DISTANCE (the path libGLU
+  calls OPTIMIZE_UNTRIMED_CASE, subdivider.cc): per Bézier patch, the same GL calls —
+  glMap2f of every map, glEnable, glMapGrid2d(nu, u0, u1, nv, v1, v0) with
+  nu = (int)(u_rate · Δu), glEvalMesh2 — inside glPushAttrib(GL_EVAL_BIT) and with the
+  polygon mode set and restored as glsurfeval.cc does; curves with GLU_DOMAIN_DISTANCE
+  or GLU_PATH_LENGTH sampling (curvesub.cc / curve.cc: one glMap1f + glMapGrid1d +
+  glEvalMesh1 per segment).
+
+What is approximated, with a NoEffectWarning naming it: surfaces with the other sampling
+methods (the default GLU_PATH_LENGTH included) and trimmed surfaces go through
+libGLU's subdivider / slicer, whose triangles phong does not reproduce; phong draws
+them as the domain-distance grid with a step count from the same path-length bound
+(trims are not applied). GLU_NURBS_TESSELLATOR mode (the GLU_NURBS_BEGIN ... callbacks)
+is not implemented.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from phong.gl import _constants as C
+
+_F = np.float32
+TOLERANCE = 1.0e-5   # knotvector.h
+MAXORDER = 24        # defines.h
+GLU_NURBS_ERROR1 = 100251
+
+# nurbsconsts.h
+N_PIXEL_TOLERANCE, N_CULLING, N_S_STEPS, N_T_STEPS, N_SAMPLINGMETHOD = 1, 2, 5, 6, 10
+N_ERROR_TOLERANCE = 20
+N_NOCULLING, N_CULLINGON = 0.0, 1.0
+N_FILL, N_OUTLINE_POLY, N_OUTLINE_PATCH = 1.0, 2.0, 5.0
+N_PATHLENGTH, N_PARAMETRICDISTANCE, N_DOMAINDISTANCE = 5.0, 6.0, 2.0
+N_OBJECTSPACE_PARA, N_OBJECTSPACE_PATH = 8.0, 9.0
+
+# map type -> (rational, ncoords), glrenderer.cc defineMap
+MAPS = {
+    C.GL_MAP2_NORMAL: (0, 3), C.GL_MAP1_NORMAL: (0, 3),
+    C.GL_MAP2_TEXTURE_COORD_1: (0, 1), C.GL_MAP1_TEXTURE_COORD_1: (0, 1),
+    C.GL_MAP2_TEXTURE_COORD_2: (0, 2), C.GL_MAP1_TEXTURE_COORD_2: (0, 2),
+    C.GL_MAP2_TEXTURE_COORD_3: (0, 3), C.GL_MAP1_TEXTURE_COORD_3: (0, 3),
+    C.GL_MAP2_TEXTURE_COORD_4: (1, 4), C.GL_MAP1_TEXTURE_COORD_4: (1, 4),
+    C.GL_MAP2_VERTEX_4: (1, 4), C.GL_MAP1_VERTEX_4: (1, 4),
+    C.GL_MAP2_VERTEX_3: (0, 3), C.GL_MAP1_VERTEX_3: (0, 3),
+    C.GL_MAP2_COLOR_4: (0, 4), C.GL_MAP1_COLOR_4: (0, 4),
+    C.GL_MAP2_INDEX: (0, 1), C.GL_MAP1_INDEX: (0, 1),
+}
+SAMPLED = (C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_VERTEX_3, C.GL_MAP2_VERTEX_4)
+
+
+def _identical(x, y) -> bool:
+    return float(_F(x) - _F(y)) < TOLERANCE
+
+
+class NurbsError(Exception):
+    """A libnurbs error number (1..37): reported as GLU_NURBS_ERROR1 + n - 1."""
+
+    def __init__(self, n: int) -> None:
+        super().__init__(n)
+        self.n = n
+
+
+# --- knotvector.cc ------------------------------------------------------------------------
+
+
+def validate_knots(knots: list, order: int) -> int:
+    """Knotvector::validate: 0, or the error number (1..5)."""
+    count = len(knots)
+    kindex = count - 1
+    if order < 1 or order > MAXORDER:
+        return 1
+    if count < 2 * order:
+        return 2
+    if _identical(knots[kindex - (order - 1)], knots[order - 1]):
+        return 3
+    for i in range(kindex):
+        if knots[i] > knots[i + 1]:
+            return 4
+    multi = 1
+    while kindex >= 1:
+        if float(_F(knots[kindex]) - _F(knots[kindex - 1])) < TOLERANCE:
+            multi += 1
+            kindex -= 1
+            continue
+        if multi > order:
+            return 5
+        multi = 1
+        kindex -= 1
+    if multi > order:
+        return 5
+    return 0
+
+
+# --- tobezier.cc: NURBS -> Bézier by knot insertion, in float ------------------------------
+
+
+class _Breakpt:
+    __slots__ = ("value", "multi", "def_")
+
+    def __init__(self) -> None:
+        self.value = _F(0)
+        self.multi = 0
+        self.def_ = 0
+
+
+class _Knotspec:
+    """One parameter direction; pointers into the knot lists become indices."""
+
+    def __init__(self, knots, prestride: int, order: int) -> None:
+        self.kin = [_F(k) for k in knots]
+        self.prestride = prestride
+        self.order = order
+        self.next: _Knotspec | None = None
+        self.kspectotrans: _Knotspec | None = None
+        self.istransformed = False
+
+    def preselect(self) -> None:
+        kin, order, inkend = self.kin, self.order, len(self.kin)
+        klast = inkend - order
+        kval = kin[klast]
+        while klast != inkend:
+            if not _identical(kin[klast], kval):
+                break
+            klast += 1
+        kfirst = order - 1
+        kval = kin[kfirst]
+        while kfirst != inkend:
+            if not _identical(kin[kfirst], kval):
+                break
+            kfirst += 1
+        k = kfirst - 1
+        while k >= 0:
+            if not _identical(kval, kin[k]):
+                break
+            k -= 1
+        k += 1
+        self.bpts = [_Breakpt() for _ in range(klast - kfirst + 1)]
+        self.bpts[0].multi = kfirst - k
+        self.bpts[0].value = kval
+        self.bend = 0
+        self.klast, self.kfirst = klast, kfirst
+        self.kleft = self.kright = kfirst
+
+    def select(self) -> None:
+        self._breakpoints()
+        self._knots()
+        self._factors()
+        self.preoffset = self.kleft - self.order
+        self.postwidth = self.bend * self.order
+        self.prewidth = len(self.kout) - self.order
+        d = self.bpts[0].def_
+        self.postoffset = d - 1 if d > 1 else 0
+
+    def _breakpoints(self) -> None:
+        b, order, kin = self.bpts, self.order, self.kin
+        u = 0
+        b[u].value = b[self.bend].value
+        b[u].multi = b[self.bend].multi
+        self.kleft = self.kright
+        nfactors = 0
+        while self.kright != self.klast:
+            if _identical(kin[self.kright], b[u].value):
+                b[u].multi += 1
+            else:
+                b[u].def_ = order - b[u].multi
+                nfactors += (b[u].def_ * (b[u].def_ - 1)) // 2
+                u += 1
+                b[u].value = kin[self.kright]
+                b[u].multi = 1
+            self.kright += 1
+        b[u].def_ = order - b[u].multi
+        nfactors += (b[u].def_ * (b[u].def_ - 1)) // 2
+        self.bend = u
+        self.factors = [_F(0)] * nfactors
+
+    def _knots(self) -> None:
+        start = self.kleft - self.order
+        end = self.kright + self.bpts[self.bend].def_
+        self.kout = list(self.kin[start:end])
+
+    def _factors(self) -> None:
+        kout, order, b = self.kout, self.order, self.bpts
+        mid = (len(kout) - 1) - order + b[self.bend].multi
+        f = 0
+        for i in range(self.bend, -1, -1):
+            mid -= b[i].multi
+            d = b[i].def_ - 1
+            if d <= 0:
+                continue
+            kv = b[i].value
+            kf = (mid - d) + (order - 1)
+            kl = kf + d
+            while kl != kf:
+                kt, kh = kl, mid
+                while kt != kf:
+                    self.factors[f] = _F((kv - kout[kh]) / (kout[kt] - kout[kh]))
+                    f += 1
+                    kh -= 1
+                    kt -= 1
+                kout[kl] = kv
+                kl -= 1
+
+    def copy(self, inp, inpos: int, out, outpos: int) -> None:
+        inpos += self.preoffset
+        lpt = outpos + self.prewidth
+        while outpos != lpt:
+            if self.next is not None:
+                self.next.copy(inp, inpos, out, outpos)
+            else:
+                out[outpos:outpos + self.ncoords] = inp[inpos:inpos + self.ncoords]
+            inpos += self.prestride
+            outpos += self.poststride
+
+    def transform(self, p, pos: int) -> None:
+        if self.next is not None:
+            if self is self.kspectotrans:
+                self.next.transform(p, pos)
+            elif self.istransformed:
+                pos += self.postoffset
+                for q in range(pos, pos + self.postwidth, self.poststride):
+                    self.next.transform(p, q)
+            else:
+                for q in range(pos, pos + self.prewidth, self.poststride):
+                    self.next.transform(p, q)
+        else:
+            if self is self.kspectotrans:
+                self.insert(p, pos)
+            elif self.istransformed:
+                pos += self.postoffset
+                for q in range(pos, pos + self.postwidth, self.poststride):
+                    self.kspectotrans.insert(p, q)
+            else:
+                for q in range(pos, pos + self.prewidth, self.poststride):
+                    self.kspectotrans.insert(p, q)
+
+    def insert(self, p, pos: int) -> None:
+        nc, ps, fac = self.ncoords, self.poststride, self.factors
+        f = 0
+        src = pos + self.prewidth - ps
+        dst = pos + self.postwidth + self.postoffset - ps
+        b = self.bpts
+        one = 1.0
+
+        def sum_(p1, p2, a):
+            bb = _F(one - float(a))
+            p[p1:p1 + nc] = a * p[p1:p1 + nc] + bb * p[p2:p2 + nc]
+
+        i = self.bend
+        pend = src - ps * b[i].def_
+        while src != pend:
+            p1, p2 = src, src - ps
+            while p2 != pend:
+                sum_(p1, p2, fac[f])
+                f += 1
+                p1, p2 = p2, p2 - ps
+            pend += ps
+        for i in range(self.bend - 1, -1, -1):
+            for _ in range(b[i].multi):
+                p[dst:dst + nc] = p[src:src + nc]
+                dst -= ps
+                src -= ps
+            pend = src - ps * b[i].def_
+            while src != pend:
+                p[dst:dst + nc] = p[src:src + nc]
+                p1, p2 = src, src - ps
+                while p2 != pend:
+                    sum_(p1, p2, fac[f])
+                    f += 1
+                    p1, p2 = p2, p2 - ps
+                pend += ps
+                dst -= ps
+
+
+class QuiltSpec:
+    __slots__ = ("stride", "width", "order", "offset", "index", "breakpoints")
+
+
+class Quilt:
+    """One gluNurbsSurface / gluNurbsCurve as Bézier pieces (quilt.h)."""
+
+    def __init__(self, type_: int, ncoords: int, specs: list[_Knotspec], ctl) -> None:
+        self.type = type_
+        self.ncoords = ncoords
+        for a, b in zip(specs[:-1], specs[1:], strict=True):
+            a.next = b
+        for ks in specs:
+            ks.preselect()
+            ks.select()
+        stride = ncoords
+        for ks in specs:           # Splinespec::layout
+            ks.poststride = stride
+            stride *= ks.bend * ks.order + ks.postoffset
+            ks.preoffset *= ks.prestride
+            ks.prewidth *= ks.poststride
+            ks.postwidth *= ks.poststride
+            ks.postoffset *= ks.poststride
+            ks.ncoords = ncoords
+        self.cpts = np.zeros(stride, dtype=_F)
+        self.qspec = []
+        for ks in specs:           # Splinespec::setupquilt
+            q = QuiltSpec()
+            q.stride, q.width, q.order = ks.poststride, ks.bend, ks.order
+            q.offset, q.index = ks.postoffset, 0
+            q.breakpoints = [ks.bpts[i].value for i in range(ks.bend + 1)]
+            self.qspec.append(q)
+        specs[0].copy(ctl, 0, self.cpts, 0)
+        for ks in specs:           # Splinespec::transform
+            ks.istransformed = False
+        for ks in specs:
+            for k2 in specs:
+                k2.kspectotrans = ks
+            specs[0].transform(self.cpts, 0)
+            ks.istransformed = True
+
+    def select(self, pta, ptb) -> None:
+        for i, q in enumerate(self.qspec):
+            j = q.width - 1
+            while j >= 0:
+                if q.breakpoints[j] <= pta[i] and ptb[i] <= q.breakpoints[j + 1]:
+                    break
+                j -= 1
+            q.index = max(j, 0)
+
+    def segment(self):
+        """(first index into cpts, per-direction (stride, order, lo, hi)) of the selection."""
+        ps = sum(q.offset for q in self.qspec)
+        ps += sum(q.index * q.order * q.stride for q in self.qspec)
+        return ps, [(q.stride, q.order, q.breakpoints[q.index], q.breakpoints[q.index + 1])
+                    for q in self.qspec]
+
+
+def get_range(quilts: list[Quilt], i: int):
+    """Quilt::getRange: the common range and the sorted distinct breakpoints inside it."""
+    lo = quilts[0].qspec[i].breakpoints[0]
+    hi = quilts[0].qspec[i].breakpoints[quilts[0].qspec[i].width]
+    pts = []
+    for q in quilts:
+        s = q.qspec[i]
+        if s.breakpoints[0] > lo:
+            lo = s.breakpoints[0]
+        if s.breakpoints[s.width] < hi:
+            hi = s.breakpoints[s.width]
+        pts.extend(s.breakpoints)
+    pts = sorted(set(float(p) for p in pts))
+    pts = [_F(p) for p in pts]
+    start = 0
+    while pts[start] != lo:
+        start += 1
+    end = len(pts)
+    while pts[end - 1] != hi:
+        end -= 1
+    return lo, hi, pts[start:end]
+
+
+def read_controls(ctl, count_needed: int) -> np.ndarray:
+    """The control array as float32 (INREAL), flat."""
+    a = np.asarray(ctl, dtype=np.float64).reshape(-1).astype(_F)
+    if a.size < count_needed:
+        raise ValueError(f"the control points need {count_needed} values; got {a.size}")
+    return a
+
+
+def make_surface(sknots, tknots, s_stride: int, t_stride: int, ctl, sorder: int,
+                 torder: int, type_: int) -> Quilt:
+    rational, ncoords = MAPS[type_]
+    ns, nt = len(sknots) - sorder, len(tknots) - torder
+    need = (ns - 1) * s_stride + (nt - 1) * t_stride + ncoords
+    pts = read_controls(ctl, need)
+    return Quilt(type_, ncoords, [_Knotspec(sknots, s_stride, sorder),
+                                  _Knotspec(tknots, t_stride, torder)], pts)
+
+
+def make_curve(knots, stride: int, ctl, order: int, type_: int) -> Quilt:
+    rational, ncoords = MAPS[type_]
+    n = len(knots) - order
+    pts = read_controls(ctl, (n - 1) * stride + ncoords)
+    return Quilt(type_, ncoords, [_Knotspec(knots, stride, order)], pts)
+
+
+# --- mapdesc.cc: sampling (curves' path length, the approximated surfaces) ---------------
+
+
+def sampling_matrix(gl):
+    """glrenderer.cc loadGLMatrices: modelview · projection (float), scaled to pixels."""
+    m1 = np.asarray(gl.glGetFloatv(C.GL_MODELVIEW_MATRIX), _F).reshape(4, 4)
+    m2 = np.asarray(gl.glGetFloatv(C.GL_PROJECTION_MATRIX), _F).reshape(4, 4)
+    vp = [int(v) for v in np.asarray(gl.glGetIntegerv(C.GL_VIEWPORT)).reshape(-1)[:4]]
+    vmat = (m1.astype(np.float64) @ m2.astype(np.float64)).astype(_F)  # row vectors
+    xs, ys = _F(0.5 * vp[2]), _F(0.5 * vp[3])
+    smat = np.zeros((4, 4), _F)
+    smat[:, 0] = vmat[:, 0] * xs
+    smat[:, 1] = vmat[:, 1] * ys
+    smat[:, 3] = vmat[:, 3]
+    return vmat, smat
+
+
+def _project(points: np.ndarray, rational: bool, ncoords: int, smat) -> np.ndarray | None:
+    """xformSampling then project (x/w, y/w) of control points; None if w crosses 0."""
+    p = points.astype(np.float64)
+    if ncoords == 3 or (ncoords == 4 and rational):
+        h = p[:, :4] if rational else np.hstack([p[:, :3], np.ones((len(p), 1))])
+    else:
+        h = np.hstack([p[:, :min(ncoords, 3)], np.zeros((len(p), 3 - min(ncoords, 3))),
+                       np.ones((len(p), 1))])
+    s = (h @ smat.astype(np.float64)).astype(_F)
+    w = s[:, 3]
+    if np.any(w <= 0) and np.any(w >= 0) and not np.all(w > 0):
+        if not (np.all(w > 0) or np.all(w < 0)):
+            return None
+    return (s[:, :2] / w[:, None]).astype(_F)
+
+
+def partial_velocity(proj: np.ndarray, order: int, part: int, range_: float) -> float:
+    """Mapdesc::calcPartialVelocity for a 1-D control polygon: the bound on |d^part p|."""
+    p = proj.astype(np.float64)
+    for k in range(part):
+        p = (order - 1 - k) * (p[1:] - p[:-1])
+    mag = float(np.sqrt((p * p).sum(axis=1)).max()) if len(p) else 0.0
+    return mag / (range_ ** part) if range_ else 0.0
+
+
+def path_length_steps(quilt: Quilt, smat, pixel_tolerance: float, maxrate: float,
+                      axis: int, lo: float, hi: float) -> int:
+    """An approximation of libGLU's path-length step count along one direction."""
+    ps, dirs = quilt.segment()
+    (s0, o0, a0, b0) = dirs[0]
+    rational = MAPS[quilt.type][0] == 1
+    if len(dirs) == 1:
+        rows = [quilt.cpts[ps + np.arange(o0)[:, None] * s0 + np.arange(quilt.ncoords)]]
+    else:
+        (s1, o1, _, _) = dirs[1]
+        grid = quilt.cpts[ps + np.arange(o0)[:, None, None] * s0
+                          + np.arange(o1)[None, :, None] * s1 + np.arange(quilt.ncoords)]
+        rows = [grid[:, j] for j in range(o1)] if axis == 0 else [grid[i] for i in range(o0)]
+    rng = hi - lo
+    best = 0.0
+    for r in rows:
+        pr = _project(r, rational, quilt.ncoords, smat)
+        if pr is None:
+            return max(int(maxrate), 1)
+        best = max(best, partial_velocity(pr, len(r), 1, rng))
+    if best <= 0:
+        return 1
+    step = pixel_tolerance / best
+    n = 1 + int(rng / step)
+    return max(1, min(n, int(maxrate) if maxrate > 0 else n))
+
+
+def cull_reject(quilts: list[Quilt], cmat) -> bool:
+    """Mapdesc::xformAndCullCheck: every control point outside one clip plane."""
+    for q in quilts:
+        if q.type not in SAMPLED:
+            continue
+        rational = MAPS[q.type][0] == 1
+        pts = q.cpts.reshape(-1, q.ncoords).astype(np.float64)
+        h = pts[:, :4] if rational else np.hstack([pts[:, :3], np.ones((len(pts), 1))])
+        c = h @ cmat.astype(np.float64)
+        w = c[:, 3:4]
+        out = np.concatenate([c[:, :3] > w, c[:, :3] < -w], axis=1)
+        if out.all(axis=0).any():
+            return True
+    return False
+
+
+def steps_domain(rate: float, span) -> int:
+    """subdivider.cc: (int)(domain_distance_rate * (ptb - pta)), at least 1 (float)."""
+    n = int(_F(_F(rate) * _F(span)))
+    return n if n > 0 else 1
+
+
+def curve_steps(quilt: Quilt, method: float, maxrate: float, tolerance: float, smat) -> int:
+    """curvesub.cc samplingSplit without subdivision: nu = 1 + (long)(range / stepsize)."""
+    ps, dirs = quilt.segment()
+    (_, order, lo, hi) = dirs[0]
+    rng = _F(hi - lo)
+    if method == N_DOMAINDISTANCE:
+        mx = _F(maxrate * rng)
+        step = _F(rng / mx) if mx >= 1.0 else rng
+    elif method in (N_PATHLENGTH, N_OBJECTSPACE_PATH):
+        rows = quilt.cpts[ps + np.arange(order)[:, None] * dirs[0][0]
+                          + np.arange(quilt.ncoords)]
+        pr = _project(rows, MAPS[quilt.type][0] == 1, quilt.ncoords, smat)
+        if pr is None:
+            step = _F(rng / maxrate) if maxrate >= 1.0 else rng
+        else:
+            d = partial_velocity(pr, order, 1, float(rng))
+            step = _F(tolerance / d) if d > 0 else rng
+    else:  # parametric error
+        rows = quilt.cpts[ps + np.arange(order)[:, None] * dirs[0][0]
+                          + np.arange(quilt.ncoords)]
+        pr = _project(rows, MAPS[quilt.type][0] == 1, quilt.ncoords, smat)
+        d = partial_velocity(pr, order, 2, float(rng)) if pr is not None else 0.0
+        step = _F(math.sqrt(8.0 * tolerance / d)) if d > 0 else rng
+    return 1 + int(float(rng) / float(step)) if step > 0 else 1
+
+
+# --- the renderer: nurbstess.cc's state machine, glrenderer.cc's properties ------------
+
+GLU_INVALID_ENUM, GLU_INVALID_VALUE = 100900, 100901
+GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_PARAMETRIC_TOLERANCE = 100200, 100201, 100202
+GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD = 100203, 100204, 100205
+GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE = 100206, 100207, 100160
+GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE = 100215, 100216, 100217
+GLU_OBJECT_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH = 100208, 100209
+GLU_FILL, GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH = 100012, 100240, 100241
+GLU_NURBS_RENDERER, GLU_NURBS_TESSELLATOR = 100162, 100161
+_METHODS = {GLU_PATH_LENGTH: N_PATHLENGTH, GLU_PARAMETRIC_ERROR: N_PARAMETRICDISTANCE,
+            GLU_DOMAIN_DISTANCE: N_DOMAINDISTANCE, GLU_OBJECT_PARAMETRIC_ERROR: N_OBJECTSPACE_PARA,
+            GLU_OBJECT_PATH_LENGTH: N_OBJECTSPACE_PATH}
+_DISPLAY = {GLU_FILL: N_FILL, GLU_OUTLINE_POLYGON: N_OUTLINE_POLY,
+            GLU_OUTLINE_PATCH: N_OUTLINE_PATCH}
+
+
+def _warn(what: str) -> None:
+    """A NoEffectWarning once per program: what phong does not reproduce exactly."""
+    import warnings
+
+    from phong.gl import _missing
+
+    if what in _missing._warned:
+        return
+    _missing._warned.add(what)
+    warnings.warn(f"phong.gl: {what}", _missing.NoEffectWarning,
+                  stacklevel=_missing._caller_level())
+
+
+def _polygon_modes(gl):
+    """(front, back) GL_POLYGON_MODE if this phong.gl models it (a query, no GL error)."""
+    from phong.gl import _context
+    from phong.gl._errors import Fail
+
+    try:
+        values, _ = gl._state_value(_context.current(), C.GL_POLYGON_MODE)
+    except (Fail, AttributeError):
+        return None
+    v = [int(x) for x in np.asarray(values).reshape(-1)]
+    return (v[0], v[1] if len(v) > 1 else v[0])
+
+
+class Renderer:
+    """One GLUnurbs: properties, the surface / curve / trim state, the drawing."""
+
+    def __init__(self) -> None:
+        self.pixel_tolerance = _F(50.0)
+        self.error_tolerance = _F(0.5)
+        self.culling = _F(N_NOCULLING)
+        self.s_steps = _F(100.0)
+        self.t_steps = _F(100.0)
+        self.sampling_method = _F(N_PATHLENGTH)
+        self.display = _F(N_FILL)
+        self.u_rate = _F(100.0)
+        self.v_rate = _F(100.0)
+        self.domain_distance = False
+        self.autoload = True
+        self.callback_mode = False
+        self.error_callback = None
+        self.loaded = None          # (cmat, smat) from gluLoadSamplingMatrices
+        self.in_surface = 0
+        self.in_curve = 0
+        self.in_trim = 0
+        self.valid = True
+        self.surfaces: list[Quilt] = []
+        self.curves: list[Quilt] = []
+        self.curve_kind = None
+        self.trims = 0
+        self.trim_curves = 0
+
+    # --- errors (glrenderer.h postError, errorHandler)
+    def post(self, code: int) -> None:
+        if self.error_callback is not None:
+            self.error_callback(code)
+
+    def nurbs_error(self, n: int) -> None:
+        self.post(GLU_NURBS_ERROR1 + n - 1)
+
+    # --- properties (glinterface.cc)
+    def set_property(self, prop: int, value: float) -> None:
+        v = _F(value)
+        if prop == GLU_AUTO_LOAD_MATRIX:
+            self.autoload = bool(v != 0)
+        elif prop == GLU_CULLING:
+            self.culling = _F(N_CULLINGON if v != 0.0 else N_NOCULLING)
+        elif prop == GLU_SAMPLING_METHOD:
+            m = _METHODS.get(float(v)) if float(v) == int(v) else None
+            if m is None:
+                self.post(GLU_INVALID_VALUE)
+                return
+            if m == N_DOMAINDISTANCE:
+                self.domain_distance = True   # never reset (glinterface.cc)
+            if m in (N_OBJECTSPACE_PARA, N_OBJECTSPACE_PATH):
+                self.autoload = False
+                self.loaded = (None, np.eye(4, dtype=_F))
+            self.sampling_method = _F(m)
+        elif prop == GLU_SAMPLING_TOLERANCE:
+            self.pixel_tolerance = v
+        elif prop == GLU_PARAMETRIC_TOLERANCE:
+            self.error_tolerance = v
+        elif prop == GLU_DISPLAY_MODE:
+            d = _DISPLAY.get(float(v)) if float(v) == int(v) else None
+            if d is None:
+                self.post(GLU_INVALID_VALUE)
+                return
+            self.display = _F(d)
+        elif prop == GLU_U_STEP:
+            self.s_steps = _F(0.0) if v < 0 else v
+            self.u_rate = v
+        elif prop == GLU_V_STEP:
+            self.t_steps = _F(0.0) if v < 0 else v
+            self.v_rate = v
+        elif prop == GLU_NURBS_MODE:
+            if float(v) == GLU_NURBS_RENDERER:
+                self.callback_mode = False
+            elif float(v) == GLU_NURBS_TESSELLATOR:
+                self.callback_mode = True
+                _warn("GLU_NURBS_MODE GLU_NURBS_TESSELLATOR has no effect: phong draws "
+                      "NURBS with GL; the GLU_NURBS_BEGIN... callbacks are not called")
+            else:
+                self.post(GLU_INVALID_ENUM)
+        else:
+            self.post(GLU_INVALID_ENUM)
+
+    def get_property(self, prop: int):
+        if prop == GLU_AUTO_LOAD_MATRIX:
+            return 1.0 if self.autoload else 0.0
+        if prop == GLU_CULLING:
+            return 1.0 if self.culling == N_CULLINGON else 0.0
+        if prop == GLU_SAMPLING_METHOD:
+            back = {v: k for k, v in _METHODS.items()}
+            return float(back.get(float(self.sampling_method), float(self.sampling_method)))
+        if prop == GLU_SAMPLING_TOLERANCE:
+            return float(self.pixel_tolerance)
+        if prop == GLU_PARAMETRIC_TOLERANCE:
+            return float(self.error_tolerance)
+        if prop == GLU_U_STEP:
+            return float(self.s_steps)
+        if prop == GLU_V_STEP:
+            return float(self.t_steps)
+        if prop == GLU_DISPLAY_MODE:
+            if self.display == N_FILL:
+                return float(GLU_FILL)
+            if self.display == N_OUTLINE_POLY:
+                return float(GLU_OUTLINE_POLYGON)
+            return float(GLU_OUTLINE_PATCH)
+        if prop == GLU_NURBS_MODE:
+            return float(GLU_NURBS_TESSELLATOR if self.callback_mode else GLU_NURBS_RENDERER)
+        self.post(GLU_INVALID_ENUM)
+        return None
+
+    def load_sampling_matrices(self, model, proj, viewport) -> None:
+        m1 = np.asarray(model, _F).reshape(4, 4)
+        m2 = np.asarray(proj, _F).reshape(4, 4)
+        vmat = (m1.astype(np.float64) @ m2.astype(np.float64)).astype(_F)
+        vp = [int(x) for x in np.asarray(viewport).reshape(-1)[:4]]
+        xs, ys = _F(0.5 * vp[2]), _F(0.5 * vp[3])
+        smat = np.zeros((4, 4), _F)
+        smat[:, 0] = vmat[:, 0] * xs
+        smat[:, 1] = vmat[:, 1] * ys
+        smat[:, 3] = vmat[:, 3]
+        self.loaded = (vmat, smat)
+
+    def _matrices(self, gl):
+        if self.autoload or self.loaded is None:
+            vmat, smat = sampling_matrix(gl)
+            if self.autoload:
+                return vmat, smat
+            return vmat, smat
+        return self.loaded
+
+    # --- nurbstess.cc's state machine
+    def begin_surface(self, gl) -> None:
+        if self.in_surface:
+            self.nurbs_error(27)
+            self.end_surface(gl)
+        self.in_surface = 1
+        self.valid = True
+        self.surfaces = []
+        self.trims = 0
+
+    def end_surface(self, gl) -> None:
+        if self.in_trim:
+            self.nurbs_error(12)
+            self.end_trim()
+        if not self.in_surface:
+            self.nurbs_error(13)
+            return
+        self.in_surface = 0
+        surfaces, self.surfaces = self.surfaces, []
+        if not self.valid or not surfaces:
+            return
+        try:
+            self._draw_surfaces(gl, surfaces[::-1])   # addQuilt prepends
+        except NurbsError as e:
+            self.nurbs_error(e.n)
+
+    def surface(self, gl, sknots, tknots, s_stride, t_stride, ctl, sorder, torder, type_):
+        if type_ not in MAPS:
+            self.nurbs_error(35)
+            self.valid = False
+            return
+        if s_stride < 0 or t_stride < 0:
+            self.nurbs_error(34)
+            self.valid = False
+            return
+        for knots, order in ((sknots, sorder), (tknots, torder)):
+            status = validate_knots([_F(k) for k in knots], order)
+            if status:
+                self.nurbs_error(status)
+                return
+        quilt = make_surface(sknots, tknots, s_stride, t_stride, ctl, sorder, torder, type_)
+        auto = not self.in_surface
+        if auto:
+            self.begin_surface(gl)
+            self.in_surface = 2
+        self.surfaces.append(quilt)
+        if auto:
+            self.end_surface(gl)
+
+    def begin_curve(self, gl) -> None:
+        if self.in_curve:
+            self.nurbs_error(6)
+            self.end_curve(gl)
+        self.in_curve = 1
+        self.curve_kind = None
+        if not self.in_trim:
+            self.valid = True
+            self.curves = []
+
+    def end_curve(self, gl) -> None:
+        if not self.in_curve:
+            self.nurbs_error(7)
+            return
+        self.in_curve = 0
+        if self.in_trim:
+            self.trim_curves += 1
+            return
+        curves, self.curves = self.curves, []
+        if not self.valid:
+            return
+        if self.curve_kind != "nurbs":   # nurbstess.cc: only NURBS curves are drawn
+            self.nurbs_error(9)
+            return
+        if curves:
+            self._draw_curves(gl, curves[::-1])
+
+    def curve(self, gl, knots, stride, ctl, order, type_) -> None:
+        if type_ not in MAPS and type_ not in (100210, 100211):
+            self.nurbs_error(35)
+            self.valid = False
+            return
+        if stride < 0:
+            self.nurbs_error(34)
+            self.valid = False
+            return
+        status = validate_knots([_F(k) for k in knots], order)
+        if status:
+            self.nurbs_error(status)
+            return
+        auto = not self.in_curve
+        if auto:
+            self.begin_curve(gl)
+            self.in_curve = 2
+        if self.curve_kind is None:
+            self.curve_kind = "nurbs"
+        elif self.curve_kind != "nurbs":
+            self.nurbs_error(24)
+            self.valid = False
+            return
+        if not self.in_trim:
+            self.curves.append(make_curve(knots, stride, ctl, order, type_))
+        if auto:
+            self.end_curve(gl)
+
+    def pwl_curve(self, gl, count: int, stride: int, type_: int) -> None:
+        if type_ not in (100210, 100211):
+            self.nurbs_error(22)
+            self.valid = False
+            return
+        if count < 0:
+            self.nurbs_error(33)
+            self.valid = False
+            return
+        if stride < 0:
+            self.nurbs_error(34)
+            self.valid = False
+            return
+        if not self.in_trim:
+            self.nurbs_error(19)
+            return
+        auto = not self.in_curve
+        if auto:
+            self.begin_curve(gl)
+            self.in_curve = 2
+        if self.curve_kind is None:
+            self.curve_kind = "pwl"
+        elif self.curve_kind != "pwl":
+            self.nurbs_error(21)
+            self.valid = False
+            return
+        if auto:
+            self.end_curve(gl)
+
+    def begin_trim(self, gl) -> None:
+        if not self.in_surface:
+            self.nurbs_error(15)
+            self.begin_surface(gl)
+            self.in_surface = 2
+        if self.in_trim:
+            self.nurbs_error(16)
+            self.end_trim()
+        self.in_trim = 1
+        self.trim_curves = 0
+
+    def end_trim(self) -> None:
+        if not self.in_trim:
+            self.nurbs_error(17)
+            return
+        self.in_trim = 0
+        if self.trim_curves == 0:
+            self.nurbs_error(18)
+            self.valid = False
+        self.trims += 1
+
+    # --- drawing
+    def _draw_surfaces(self, gl, quilts: list[Quilt]) -> None:
+        vmat, smat = self._matrices(gl)
+        if self.culling == N_CULLINGON and vmat is not None and cull_reject(quilts, vmat):
+            return
+        slo, shi, spts = get_range(quilts, 0)
+        tlo, thi, tpts = get_range(quilts, 1)
+        optimize = self.domain_distance and self.display != N_OUTLINE_PATCH
+        if self.trims:
+            _warn("gluBeginTrim: phong draws trimmed NURBS surfaces untrimmed")
+        if not optimize:
+            _warn("gluNurbsSurface without GLU_DOMAIN_DISTANCE sampling is approximated: "
+                  "phong draws a uniform grid per Bézier patch; libGLU's triangles differ")
+        wire = self.display != N_FILL
+        gl.glPushAttrib(C.GL_EVAL_BIT)
+        modes = _polygon_modes(gl)      # glsurfeval.cc saves GL_POLYGON_MODE, sets, restores
+        if modes is not None or wire:
+            gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if wire else C.GL_FILL)
+        vertex = next((q for q in quilts if q.type in SAMPLED), quilts[0])
+        for i in range(len(spts) - 1):
+            for j in range(len(tpts) - 1):
+                pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
+                for q in quilts:
+                    q.select(pta, ptb)
+                    ps, ((us, uo, u0, u1), (vs, vo, v0, v1)) = q.segment()
+                    gl.glMap2f(q.type, float(u0), float(u1), us, uo, float(v0), float(v1),
+                               vs, vo, q.cpts[ps:])
+                    gl.glEnable(q.type)
+                if optimize:
+                    nu = steps_domain(self.u_rate, ptb[0] - pta[0])
+                    nv = steps_domain(self.v_rate, ptb[1] - pta[1])
+                else:
+                    nu = path_length_steps(vertex, smat, float(self.pixel_tolerance),
+                                           float(self.s_steps), 0, float(pta[0]), float(ptb[0]))
+                    nv = path_length_steps(vertex, smat, float(self.pixel_tolerance),
+                                           float(self.t_steps), 1, float(pta[1]), float(ptb[1]))
+                gl.glMapGrid2d(nu, float(pta[0]), float(ptb[0]), nv, float(ptb[1]), float(pta[1]))
+                if wire:
+                    self._wire_quads(gl, nu, nv)
+                else:
+                    gl.glEvalMesh2(C.GL_FILL, 0, nu, 0, nv)
+        gl.glPopAttrib()
+        if modes is not None or wire:
+            front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
+            gl.glPolygonMode(C.GL_FRONT, front)
+            gl.glPolygonMode(C.GL_BACK, back)
+
+    @staticmethod
+    def _wire_quads(gl, nu: int, nv: int) -> None:
+        """backend.cc surfmesh with wireframe quads: zig-zag line strips of grid points."""
+        parity = 0
+        v0 = 0
+        v1 = 1
+        while v0 < nv:
+            gl.glBegin(C.GL_LINE_STRIP)
+            for u in range(nu + 1):
+                if parity:
+                    gl.glEvalPoint2(u, v0)
+                    gl.glEvalPoint2(u, v1)
+                else:
+                    gl.glEvalPoint2(u, v1)
+                    gl.glEvalPoint2(u, v0)
+                parity = 1 - parity
+            gl.glEnd()
+            v0, v1 = v1, v1 + 1
+
+    def _draw_curves(self, gl, quilts: list[Quilt]) -> None:
+        vmat, smat = self._matrices(gl)
+        lo, hi, pts = get_range(quilts, 0)
+        gl.glPushAttrib(C.GL_EVAL_BIT)
+        vertex = next((q for q in quilts if q.type in SAMPLED), quilts[0])
+        method = float(self.sampling_method)
+        for i in range(len(pts) - 1):
+            for q in quilts:
+                q.select((pts[i],), (pts[i + 1],))
+                ps, ((st, order, u0, u1),) = q.segment()
+                gl.glMap1f(q.type, float(u0), float(u1), st, order, q.cpts[ps:])
+                gl.glEnable(q.type)
+            nu = curve_steps(vertex, method, float(self.s_steps), float(self.pixel_tolerance),
+                             smat)
+            gl.glMapGrid1d(nu, float(pts[i]), float(pts[i + 1]))
+            gl.glEvalMesh1(C.GL_LINE, 0, nu)
+        gl.glPopAttrib()
