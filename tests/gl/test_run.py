@@ -444,3 +444,33 @@ def test_bezmesh_evaluated_surface():
     floor = rgb8([0.2 * 0.2 + 0.2 * 0.2] * 3)[0]
     assert img[..., 0][lit > 0].min() >= floor - 1
     assert (img[..., 0][lit > 0] > floor + 40).mean() > 0.5   # mostly lit by diffuse too
+
+
+def test_tessellated_polygons_with_holes():
+    """tess.py: GLU-tessellated rectangle with a hole, a combined star, a GLU 1.1 ring."""
+    img = frame("tess")
+    h = img.shape[0]
+    clear = rgb8([0.1, 0.1, 0.2])
+    assert [c[:3] for c in corners(img)] == [clear] * 4
+
+    def at(x, y):   # GL window coordinates (gluOrtho2D over the window)
+        return img[h - 1 - y, x, :3].tolist()
+
+    red = rgb8(directional((0, 0, 1), (0.3, 0.4, 1), [0.8, 0.2, 0.2], [0.5] * 3, 20))
+    assert close(at(60, 60), red, 1) and close(at(190, 190), red, 1)
+    assert at(125, 100) == clear                  # inside the triangular hole
+    green = rgb8(directional((0, 0, 1), (0.3, 0.4, 1), [0.2, 0.7, 0.3], [0.5] * 3, 20))
+    assert close(at(204, 214), green, 1)
+    assert at(220, 230) == clear                  # the square hole (gluNextContour)
+    assert at(325, 100) != clear and at(325, 170) != clear   # the star, its centre included
+    assert at(250, 100) == clear                  # between the star's left points
+
+
+def test_nurbs_surfaces():
+    """nurbs.py: two lit NURBS surfaces through gluNurbsSurface (GLU_DOMAIN_DISTANCE)."""
+    img = frame("nurbs")
+    assert corners(img) == [[0, 0, 0, 255]] * 4
+    lit = img[..., :3].astype(int).sum(-1)
+    w = img.shape[1]
+    assert (lit[:, : w // 2] > 0).sum() > 5000 and (lit[:, w // 2:] > 0).sum() > 5000
+    assert img[..., 0].max() >= 250                 # a specular highlight

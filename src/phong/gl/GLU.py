@@ -13,6 +13,14 @@
 - gluProject / gluUnProject / gluErrorString / gluGetString as libGLU and
   PyOpenGL (gluProject returns (winx, winy, winz) and reads the current
   matrices and viewport when they are not given).
+- The tessellator (``tess.c``, the algorithm in ``_tess.py``): the same begin /
+  vertex / end / edge-flag / combine / error callbacks in the same order as libGLU,
+  with PyOpenGL's conventions (the Python objects given to gluTessVertex come back;
+  the combine callback returns the new vertex's data; _DATA variants get the polygon
+  data; an exception in a callback is printed and ignored, as ctypes does).
+- NURBS (``_nurbs.py``): libnurbs' properties, errors and Bézier conversion; the
+  GL calls of GLU_DOMAIN_DISTANCE sampling; the other sampling methods and trimming
+  approximated with a NoEffectWarning.
 
 Every call goes through :mod:`phong.gl.GL`, so GLU inside glNewList is compiled
 like any GL call, as with the real library.

@@ -12,8 +12,8 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   glMap2f of every map, glEnable, glMapGrid2d(nu, u0, u1, nv, v1, v0) with
   nu = (int)(u_rate · Δu), glEvalMesh2 — inside glPushAttrib(GL_EVAL_BIT) and with the
   polygon mode set and restored as glsurfeval.cc does; curves with GLU_DOMAIN_DISTANCE
-  or GLU_PATH_LENGTH sampling (curvesub.cc / curve.cc: one glMap1f + glMapGrid1d +
-  glEvalMesh1 per segment).
+  sampling (curvesub.cc / curve.cc: one glMap1f + glMapGrid1d(1 + (long)(Δu / step)) +
+  glEvalMesh1 per segment; the other methods' step bound is approximated).
 
 What is approximated, with a NoEffectWarning naming it: surfaces with the other sampling
 methods (the default GLU_PATH_LENGTH included) and trimmed surfaces go through
@@ -502,7 +502,7 @@ def curve_steps(quilt: Quilt, method: float, maxrate: float, tolerance: float, s
         pr = _project(rows, MAPS[quilt.type][0] == 1, quilt.ncoords, smat)
         d = partial_velocity(pr, order, 2, float(rng)) if pr is not None else 0.0
         step = _F(math.sqrt(8.0 * tolerance / d)) if d > 0 else rng
-    return 1 + int(float(rng) / float(step)) if step > 0 else 1
+    return 1 + int(_F(rng / step)) if step > 0 else 1
 
 
 # --- the renderer: nurbstess.cc's state machine, glrenderer.cc's properties ------------
@@ -903,6 +903,9 @@ class Renderer:
         gl.glPushAttrib(C.GL_EVAL_BIT)
         vertex = next((q for q in quilts if q.type in SAMPLED), quilts[0])
         method = float(self.sampling_method)
+        if method != N_DOMAINDISTANCE:
+            _warn("gluNurbsCurve without GLU_DOMAIN_DISTANCE sampling is approximated: "
+                  "phong's step bound is not libGLU's")
         for i in range(len(pts) - 1):
             for q in quilts:
                 q.select((pts[i],), (pts[i + 1],))
