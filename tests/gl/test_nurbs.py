@@ -300,7 +300,9 @@ def test_domain_distance_emits_libglus_calls_per_patch():
             assert meshes[k][1:] == (0x1B02, 0, nu, 0, nv)   # GL_FILL
             k += 1
     maps = [c for c in gl.calls if c[0] == "glMap2f"]
-    assert [m[3:5] + m[7:9] for m in maps[:1]] == [(3, 4, 15, 3)]
+    # the quilt's layout: u stride = 3 coords, v stride = 3 · (4 patches · order 4) = 48
+    assert maps[0][1:10] == (V3, 0.0, float(u[1]), 3, 4, 0.0, 0.5, 48, 3)
+    assert len(maps) == 12
 
 
 def test_surface_draws_like_mesa():

@@ -79,12 +79,9 @@ def test_winding_positive_drops_a_cw_contour_about_a_given_normal():
     assert same([square(0, 0, 1, 1)], winding=ABS_GEQ_TWO) == []
 
 
-def test_square_with_a_hole_covers_the_ring_with_8_triangles():
-    ev = same([square(0, 0, 4, 4), square(1, 1, 3, 3, ccw=False)])
-    verts = [e[1] for e in ev if e[0] == "vertex"]
-    assert set(verts) == set(range(1, 9))            # no new vertices, the hole kept
-    # triangles drawn: fans give n-2, strips n-2, GL_TRIANGLES n/3
-    tris, run = 0, []
+def triangles(ev) -> int:
+    """Triangles drawn: fans and strips give n - 2, GL_TRIANGLES n / 3."""
+    tris, run, kind = 0, [], None
     for e in ev:
         if e[0] == "begin":
             kind, run = e[1], []
@@ -92,7 +89,14 @@ def test_square_with_a_hole_covers_the_ring_with_8_triangles():
             run.append(e[1])
         elif e[0] == "end":
             tris += len(run) // 3 if kind == TRIANGLES else len(run) - 2
-    assert tris == 8
+    return tris
+
+
+def test_square_with_a_hole_covers_the_ring_with_8_triangles():
+    ev = same([square(0, 0, 4, 4), square(1, 1, 3, 3, ccw=False)])
+    verts = [e[1] for e in ev if e[0] == "vertex"]
+    assert set(verts) == set(range(1, 9))            # no new vertices, the hole kept
+    assert triangles(ev) == 8                        # n + 2h - 2 = 8 + 2 - 2
 
 
 def test_star_with_positive_winding_combines_its_five_intersections():
@@ -264,7 +268,7 @@ def test_large_polygon_with_holes_matches_and_is_fast():
     ours = run_phong([outer] + holes)
     seconds = time.perf_counter() - t0
     assert ours == run_libglu([outer] + holes)
-    assert sum(e[0] == "vertex" for e in ours) > 2 * n
+    assert triangles(ours) == 2600 + 2 * 3 - 2       # n + 2h - 2: every vertex used
     assert seconds < 5.0, f"{seconds:.2f} s for 2600 vertices"
 
 
@@ -366,6 +370,6 @@ def test_glu_tess_callbacks_draw_through_phong_gl():
         GLU.gluTessEndContour(t)
     GLU.gluTessEndPolygon(t)
     GLU.gluDeleteTess(t)
-    img = np.asarray(GL.glReadPixels(0, 0, 32, 32, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE),
-                     np.uint8).reshape(32, 32, 4)
+    img = np.frombuffer(GL.glReadPixels(0, 0, 32, 32, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE),
+                        np.uint8).reshape(32, 32, 4)
     assert img[8, 8, 0] == 255 and img[16, 16, 0] == 0 and img[2, 2, 0] == 0

@@ -542,7 +542,7 @@ def _polygon_modes(gl):
 
     try:
         values, _ = gl._state_value(_context.current(), C.GL_POLYGON_MODE)
-    except (Fail, AttributeError):
+    except (Fail, AttributeError, TypeError):   # not modelled (or not phong.gl.GL)
         return None
     v = [int(x) for x in np.asarray(values).reshape(-1)]
     return (v[0], v[1] if len(v) > 1 else v[0])
