@@ -105,8 +105,9 @@ def test_unimplemented_functions_raise_null_function_error(expected):
     listed = _missing.unimplemented()
     assert listed == sorted(listed, key=lambda n: (n.split(".")[0] != "GL",
                                                    n.split(".")[0] != "GLU", n))
-    assert "GL.glClipPlane" in listed and "GLU.gluNewTess" in listed
+    assert "GL.glClipPlane" in listed and "GLU.gluScaleImage" in listed
     assert "GL.glGenBuffers" not in listed and "GL.glInterleavedArrays" not in listed
+    assert "GLU.gluNewTess" not in listed and "GLU.gluNurbsSurface" not in listed
     mods = {"GL": GL, "GLU": GLU, "GLUT": GLUT}
     for full in listed:
         mod, name = full.split(".")
