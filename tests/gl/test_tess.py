@@ -179,6 +179,15 @@ def test_coordinates_too_large_are_clamped_with_an_error():
     assert ev[0] == ("error", GLU.GLU_TESS_COORD_TOO_LARGE)
 
 
+def test_nan_in_the_sweep_is_a_clear_error():
+    nan = float("nan")
+    # a small single contour takes the fast path, as libGLU (which prints the NaN vertex)
+    assert same([[(0, 0, 0), (1, 0, 0), (nan, 1, 0)]]) != []
+    # the sweep: libGLU crashes (SIGSEGV); phong names the vertex
+    with pytest.raises(ValueError, match="NaN"):
+        run_phong([square(0, 0, 4, 4), [(1, 1, 0), (nan, 2, 0), (2, 1, 0)]])
+
+
 # --- the API's state machine and properties -------------------------------------------
 
 

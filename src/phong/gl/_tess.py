@@ -911,6 +911,14 @@ class Tessellator:
             if not self.flagBoundary and self._render_cache():
                 return
             self._empty_cache()
+        vHead = self.mesh.vHead
+        v = vHead.next
+        while v is not vHead:
+            if any(c != c for c in v.coords):
+                self.mesh = None
+                raise ValueError(f"gluTessVertex: location {list(v.coords)} has a NaN "
+                                 "coordinate (libGLU's sweep crashes on it)")
+            v = v.next
         self._project_polygon()
         self._compute_interior()
         mesh = self.mesh
