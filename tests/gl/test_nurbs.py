@@ -10,6 +10,7 @@ the classic nurbs.py against Mesa + libGLU by the conformance suite
 """
 
 import ctypes
+import textwrap
 
 import numpy as np
 import pytest
@@ -346,3 +347,167 @@ def draw(GL, GLU):
     assert (ours[..., :3].sum(-1) > 0).sum() > 500
     diff = np.abs(ours.astype(int) - np.asarray(theirs).astype(int))
     assert diff.max() <= 1, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
+
+
+# --- GLU_NURBS_TESSELLATOR: the callbacks, value for value ---------------------------------
+
+_BEGIN = ctypes.CFUNCTYPE(None, ctypes.c_uint)
+_VEC = ctypes.CFUNCTYPE(None, ctypes.POINTER(ctypes.c_float))
+_END = ctypes.CFUNCTYPE(None)
+
+
+def callbacks_libglu(args, props, normal):
+    """The GLU_NURBS_BEGIN / VERTEX (x, y, z, u, v) / NORMAL / END calls of libGLU."""
+    lib = _lib()
+    ev: list = []
+    cbs = [_BEGIN(lambda t: ev.append(("begin", int(t)))),
+           _VEC(lambda p: ev.append(("vertex",) + tuple(np.float32(p[i]) for i in range(5)))),
+           _VEC(lambda p: ev.append(("normal",) + tuple(np.float32(p[i]) for i in range(3)))),
+           _END(lambda: ev.append(("end",)))]
+    n = lib.gluNewNurbsRenderer()
+    lib.gluNurbsProperty(n, GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    for p, v in props:
+        lib.gluNurbsProperty(n, p, v)
+    for which, cb in zip((GLU.GLU_NURBS_BEGIN, GLU.GLU_NURBS_VERTEX, GLU.GLU_NURBS_NORMAL,
+                          GLU.GLU_NURBS_END), cbs, strict=True):
+        if which != GLU.GLU_NURBS_NORMAL or normal:
+            lib.gluNurbsCallback(n, which, ctypes.cast(cb, ctypes.c_void_p))
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    arrs = [_floats(sk), _floats(tk), _floats(ctl)]
+    lib.gluBeginSurface(n)
+    lib.gluNurbsSurface(n, len(sk), arrs[0], len(tk), arrs[1], ss, ts, arrs[2], so, to, ty)
+    lib.gluEndSurface(n)
+    lib.gluDeleteNurbsRenderer(n)
+    return ev
+
+
+def callbacks_phong(args, props, normal):
+    ev: list = []
+    r = _nurbs.Renderer()
+    r.set_property(GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    for p, v in props:
+        r.set_property(p, v)
+    r.tess_callbacks = {
+        "begin": lambda t: ev.append(("begin", int(t))),
+        "vertex": lambda p: ev.append(("vertex",) + tuple(np.float32(x) for x in p)),
+        "end": lambda: ev.append(("end",))}
+    if normal:
+        r.tess_callbacks["normal"] = lambda p: ev.append(("normal",)
+                                                         + tuple(np.float32(x) for x in p))
+    gl = _NoGL()
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    r.begin_surface(gl)
+    r.surface(gl, sk, tk, ss, ts, np.asarray(ctl, np.float32), so, to, ty)
+    r.end_surface(gl)
+    return ev
+
+
+def _book():
+    pts = [[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
+           for u in range(4) for v in range(4)]
+    return [c for p in pts for c in p]
+
+
+def _wave():
+    out = []
+    for u in range(7):
+        for v in range(5):
+            x, y = -3.0 + u, -2.0 + v
+            out += [x, y, 1.2 * float(np.sin(0.9 * x) * np.cos(0.7 * y))]
+    return out
+
+
+def _rational():
+    rng = np.random.default_rng(3)
+    out = []
+    for u in range(5):
+        for v in range(4):
+            w = float(rng.uniform(0.5, 2))
+            out += [u * w, v * w, float(rng.uniform(-1, 1)) * w, w]
+    return out
+
+
+DD = (GLU.GLU_SAMPLING_METHOD, GLU.GLU_DOMAIN_DISTANCE)
+TESS_CASES = {
+    "book": ((K4, K4, 12, 3, _book(), 4, 4, V3), [DD, (GLU.GLU_U_STEP, 5), (GLU.GLU_V_STEP, 3)]),
+    "wave_knot_insertion": (([0, 0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1, 1],
+                             [0, 0, 0, 0.5, 1.5, 2, 2, 2], 15, 3, _wave(), 4, 3, V3),
+                            [DD, (GLU.GLU_U_STEP, 14), (GLU.GLU_V_STEP, 10)]),
+    "wave_more_v_steps": (([0, 0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1, 1],
+                           [0, 0, 0, 0.5, 1.5, 2, 2, 2], 15, 3, _wave(), 4, 3, V3),
+                          [DD, (GLU.GLU_U_STEP, 3), (GLU.GLU_V_STEP, 20)]),
+    "rational": (([0, 0, 0, 1, 2, 2, 2], [0, 0, 1, 2, 3, 3], 16, 4, _rational(), 3, 2, V4),
+                 [DD, (GLU.GLU_U_STEP, 6), (GLU.GLU_V_STEP, 4)]),
+}
+
+
+@pytest.mark.parametrize("normal", [True, False], ids=["auto_normal", "no_normal_callback"])
+@pytest.mark.parametrize("name", sorted(TESS_CASES))
+def test_tessellator_mode_callbacks_match_libglu(name, normal):
+    # the vertices libGLU evaluates from its Bézier patches are equal to the last bit:
+    # so are the patches (the knot insertion) and its evaluator's arithmetic
+    args, props = TESS_CASES[name]
+    ours = callbacks_phong(args, props, normal)
+    assert ours == callbacks_libglu(args, props, normal)
+    assert ours[0] == ("begin", 8) and len(ours) > 40      # GL_QUAD_STRIP
+
+
+_PYOPENGL_NURBS = textwrap.dedent("""
+    def program(G):
+        out = []
+        n = G.gluNewNurbsRenderer()
+        G.gluNurbsProperty(n, G.GLU_NURBS_MODE, G.GLU_NURBS_TESSELLATOR)
+        G.gluNurbsProperty(n, G.GLU_SAMPLING_METHOD, G.GLU_DOMAIN_DISTANCE)
+        G.gluNurbsProperty(n, G.GLU_U_STEP, 3)
+        G.gluNurbsProperty(n, G.GLU_V_STEP, 2)
+        G.gluNurbsCallbackData(n, "user")
+        G.gluNurbsCallback(n, G.GLU_NURBS_BEGIN_DATA, lambda t, d: out.append(["b", t, d]))
+        G.gluNurbsCallback(n, G.GLU_NURBS_VERTEX, lambda v: out.append(
+            ["v", type(v).__name__, str(v.dtype), [float(x) for x in v]]))
+        G.gluNurbsCallback(n, G.GLU_NURBS_NORMAL_DATA, lambda v, d: out.append(
+            ["n", [round(float(x), 6) for x in v], d]))
+        G.gluNurbsCallback(n, G.GLU_NURBS_END, lambda: out.append(["e"]))
+        G.gluNurbsCallback(n, G.GLU_NURBS_ERROR, lambda c: out.append(["error", c]))
+        pts = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2))
+                 else -3.0] for v in range(4)] for u in range(4)]
+        k = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+        G.gluBeginSurface(n)
+        G.gluNurbsSurface(n, k, k, pts, G.GL_MAP2_VERTEX_3 if hasattr(G, "GL_MAP2_VERTEX_3")
+                          else 0x0DB7)
+        G.gluEndSurface(n)
+        G.gluEndSurface(n)          # an error: GLU_NURBS_ERROR13
+        out.append(["prop", G.gluGetNurbsProperty(n, G.GLU_NURBS_MODE)])
+        for bad in ([[1.0, 2.0]], 123):
+            try:
+                if bad == 123:
+                    G.gluNurbsCallback(n, bad, lambda: None)
+                else:
+                    G.gluNurbsSurface(n, k, k, bad, 0x0DB7)
+            except Exception as e:
+                out.append(["raised", type(e).__name__])
+        return out
+""")
+
+
+def test_glu_nurbs_layer_matches_pyopengl():
+    import json
+    import os
+    import subprocess
+    import sys
+
+    script = _PYOPENGL_NURBS + textwrap.dedent("""
+        import json
+        from OpenGL import GLU
+        print(json.dumps(program(GLU)))
+    """)
+    env = dict(os.environ, PYOPENGL_PLATFORM="egl")
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         timeout=120, env=env)
+    assert run.returncode == 0, run.stderr[-2000:]
+    theirs = json.loads(run.stdout)
+    ns: dict = {}
+    exec(_PYOPENGL_NURBS, ns)
+    ours = json.loads(json.dumps(ns["program"](GLU)))
+    assert ours == theirs
+    assert sum(e[0] == "v" for e in ours) == 3 * 3 * 2     # nu = 3 quad strips of nv + 1 pairs
+    assert ["error", 100263] in ours and ["raised", "GLUError"] in ours

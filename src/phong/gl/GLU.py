@@ -1075,10 +1075,46 @@ class GLUnurbs:
             raise ValueError(f"Don't have a registered callback type for {which!r}")
         if function is not None and not callable(function):
             raise TypeError("argument must be callable or integer function address")
-        self.callbacks[which] = function
+        if function is None and which in (GLU_NURBS_BEGIN, GLU_NURBS_END, GLU_NURBS_ERROR):
+            self.callbacks.pop(which, None)   # a NULL function pointer (not wrapped)
+        else:
+            self.callbacks[which] = function
         if which == GLU_NURBS_ERROR:
             self._r.error_callback = None if function is None else _guard(function)
+        self._refresh()
         return function
+
+    def _refresh(self) -> None:
+        """GLU_NURBS_TESSELLATOR's callbacks with PyOpenGL's wrappers (glunurbs.py): the
+        _DATA variant wins (glsurfeval.cc); vertex / normal / colour arrive as float32
+        arrays of 3, 3, 4; the texture coordinate as a raw ctypes pointer."""
+        import ctypes
+
+        cb, out = self.callbacks, {}
+
+        def vec(n):
+            return lambda p: np.array(p[:n], np.float32)
+
+        def ptr(p):
+            arr = (ctypes.c_float * len(p))(*[float(x) for x in p])
+            return ctypes.cast(arr, ctypes.POINTER(ctypes.c_float))
+
+        for name, plain, data, conv in (
+                ("begin", GLU_NURBS_BEGIN, GLU_NURBS_BEGIN_DATA, int),
+                ("vertex", GLU_NURBS_VERTEX, GLU_NURBS_VERTEX_DATA, vec(3)),
+                ("normal", GLU_NURBS_NORMAL, GLU_NURBS_NORMAL_DATA, vec(3)),
+                ("color", GLU_NURBS_COLOR, GLU_NURBS_COLOR_DATA, vec(4)),
+                ("texcoord", GLU_NURBS_TEXTURE_COORD, GLU_NURBS_TEXTURE_COORD_DATA, ptr),
+                ("end", GLU_NURBS_END, GLU_NURBS_END_DATA, None)):
+            if data in cb:
+                fn = cb[data]
+                out[name] = _guard(
+                    (lambda f=fn: f(self.user_data)) if conv is None
+                    else (lambda x, f=fn, c=conv: f(c(x), self.user_data)))
+            elif plain in cb:
+                fn = cb[plain]
+                out[name] = _guard(fn if conv is None else (lambda x, f=fn, c=conv: f(c(x))))
+        self._r.tess_callbacks = out
 
     def __repr__(self) -> str:
         return "<GLUnurbs (phong.gl.GLU)>"
@@ -1114,7 +1150,8 @@ def gluDeleteNurbsRenderer(nurb) -> None:
 
 
 def gluNurbsCallback(nurb, which, CallBackFunc):
-    """Set a GLU_NURBS_* callback (only GLU_NURBS_ERROR is called: GL rendering mode)."""
+    """Set a GLU_NURBS_* callback (GLU_NURBS_BEGIN ... are called in GLU_NURBS_TESSELLATOR
+    mode, for surfaces)."""
     return _nurb(nurb).addCallback(which, CallBackFunc)
 
 

@@ -15,12 +15,16 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   sampling (curvesub.cc / curve.cc: one glMap1f + glMapGrid1d(1 + (long)(Δu / step)) +
   glEvalMesh1 per segment; the other methods' step bound is approximated).
 
+- GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR for those surfaces: the GLU_NURBS_BEGIN /
+  VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks receive what libGLU's
+  internal evaluator (insurfeval.cc's evaluation machines, float) computes: the same
+  quad strips, the same float values, patches in libGLU's (reversed) order.
+
 What is approximated, with a NoEffectWarning naming it: surfaces with the other sampling
 methods (the default GLU_PATH_LENGTH included) and trimmed surfaces go through
 libGLU's subdivider / slicer, whose triangles phong does not reproduce; phong draws
-them as the domain-distance grid with a step count from the same path-length bound
-(trims are not applied). GLU_NURBS_TESSELLATOR mode (the GLU_NURBS_BEGIN ... callbacks)
-is not implemented.
+them as the domain-distance grid with a step count from a path-length bound of its own
+(trims are not applied). Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
 """
 
 from __future__ import annotations
@@ -565,6 +569,8 @@ class Renderer:
         self.autoload = True
         self.callback_mode = False
         self.error_callback = None
+        # GLU_NURBS_TESSELLATOR's callbacks, libGLU's C semantics: name -> fn(values...)
+        self.tess_callbacks: dict = {}
         self.loaded = None          # (cmat, smat) from gluLoadSamplingMatrices
         self.in_surface = 0
         self.in_curve = 0
@@ -623,8 +629,6 @@ class Renderer:
                 self.callback_mode = False
             elif float(v) == GLU_NURBS_TESSELLATOR:
                 self.callback_mode = True
-                _warn("GLU_NURBS_MODE GLU_NURBS_TESSELLATOR has no effect: phong draws "
-                      "NURBS with GL; the GLU_NURBS_BEGIN... callbacks are not called")
             else:
                 self.post(GLU_INVALID_ENUM)
         else:
@@ -844,6 +848,9 @@ class Renderer:
         if not optimize:
             _warn("gluNurbsSurface without GLU_DOMAIN_DISTANCE sampling is approximated: "
                   "phong draws a uniform grid per Bézier patch; libGLU's triangles differ")
+        if self.callback_mode:
+            self._callback_surfaces(gl, quilts, spts, tpts, optimize, smat)
+            return
         wire = self.display != N_FILL
         gl.glPushAttrib(C.GL_EVAL_BIT)
         modes = _polygon_modes(gl)      # glsurfeval.cc saves GL_POLYGON_MODE, sets, restores
@@ -903,6 +910,9 @@ class Renderer:
         gl.glPushAttrib(C.GL_EVAL_BIT)
         vertex = next((q for q in quilts if q.type in SAMPLED), quilts[0])
         method = float(self.sampling_method)
+        if self.callback_mode:
+            _warn("gluNurbsCurve in GLU_NURBS_TESSELLATOR mode: phong draws curves with GL; "
+                  "the GLU_NURBS_BEGIN... callbacks are called for surfaces only")
         if method != N_DOMAINDISTANCE:
             _warn("gluNurbsCurve without GLU_DOMAIN_DISTANCE sampling is approximated: "
                   "phong's step bound is not libGLU's")
@@ -917,3 +927,296 @@ class Renderer:
             gl.glMapGrid1d(nu, float(pts[i]), float(pts[i + 1]))
             gl.glEvalMesh1(C.GL_LINE, 0, nu)
         gl.glPopAttrib()
+
+
+# --- GLU_NURBS_TESSELLATOR: glsurfeval.cc's output_triangles path and insurfeval.cc's
+# evaluation machines (float arithmetic, the same order of operations) --------------------
+
+_KIND = {C.GL_MAP2_VERTEX_3: 0, C.GL_MAP2_VERTEX_4: 0, C.GL_MAP2_NORMAL: 1,
+         C.GL_MAP2_COLOR_4: 2, C.GL_MAP2_INDEX: 2}
+MYZERO, MYDELTA = 0.000001, 0.001
+
+
+def pre_evaluate(order: int, vprime):
+    """inPreEvaluate: the Bernstein values C[n, j](v'), float."""
+    if order == 1:
+        return [_F(1.0)]
+    one_minus = _F(1) - vprime
+    coeff = [one_minus, vprime] + [_F(0)] * (order - 2)
+    for i in range(2, order):
+        oldval = _F(coeff[0] * vprime)
+        coeff[0] = _F(one_minus * coeff[0])
+        for j in range(1, i):
+            temp = oldval
+            oldval = _F(coeff[j] * vprime)
+            coeff[j] = _F(temp + _F(one_minus * coeff[j]))
+        coeff[i] = oldval
+    return coeff
+
+
+def pre_evaluate_with_deriv(order: int, vprime):
+    """inPreEvaluateWithDeriv: values and (unscaled) derivatives, float."""
+    one_minus = _F(1) - vprime
+    if order == 1:
+        return [_F(1.0)], [_F(0.0)]
+    if order == 2:
+        return [one_minus, vprime], [_F(-1.0), _F(1.0)]
+    coeff = [one_minus, vprime] + [_F(0)] * (order - 2)
+    deriv = [_F(0)] * order
+    i = 2
+    while i < order - 1:
+        oldval = _F(coeff[0] * vprime)
+        coeff[0] = _F(one_minus * coeff[0])
+        for j in range(1, i):
+            temp = oldval
+            oldval = _F(coeff[j] * vprime)
+            coeff[j] = _F(temp + _F(one_minus * coeff[j]))
+        coeff[i] = oldval
+        i += 1
+    deriv[0] = -coeff[0]
+    j = 1
+    while True:
+        deriv[j] = _F(coeff[j - 1] - coeff[j])
+        j += 1
+        if not j < order - 1:
+            break
+    deriv[j] = coeff[j - 1]
+    oldval = _F(coeff[0] * vprime)
+    coeff[0] = _F(one_minus * coeff[0])
+    for j in range(1, i):
+        temp = oldval
+        oldval = _F(coeff[j] * vprime)
+        coeff[j] = _F(temp + _F(one_minus * coeff[j]))
+    coeff[i] = oldval
+    return coeff, deriv
+
+
+class _EvalMachine:
+    """insurfeval.cc's surfEvalMachine: one map, with the cached coefficients."""
+
+    def __init__(self) -> None:
+        self.uprime = self.vprime = _F(-1.0)
+        self.k = 0
+
+    def load(self, k, u1, u2, uorder, v1, v2, vorder, pts) -> None:
+        self.uprime = self.vprime = _F(-1.0)
+        self.k, self.u1, self.u2, self.uorder = k, _F(u1), _F(u2), uorder
+        self.v1, self.v2, self.vorder = _F(v1), _F(v2), vorder
+        self.pts = pts   # (uorder, vorder, k) float32
+        # the coefficient arrays persist between calls, as the C struct's (values-only
+        # evaluations leave the derivatives as they were)
+        self.ucoeff = [_F(0)] * uorder
+        self.uderiv = [_F(0)] * uorder
+        self.vcoeff = [_F(0)] * vorder
+        self.vderiv = [_F(0)] * vorder
+
+    def _primes(self, u, v):
+        return (_F(_F(u - self.u1) / _F(self.u2 - self.u1)),
+                _F(_F(v - self.v1) / _F(self.v2 - self.v1)))
+
+    def domain(self, u, v):
+        """inDoDomain2EM: the point."""
+        if self.u2 == self.u1 or self.v2 == self.v1:
+            return [_F(0)] * self.k
+        up, vp = self._primes(u, v)
+        if self.uprime != up:
+            self.ucoeff = pre_evaluate(self.uorder, up)
+            self.uprime = up
+        if self.vprime != vp:
+            self.vcoeff = pre_evaluate(self.vorder, vp)
+            self.vprime = vp
+        out = []
+        for j in range(self.k):
+            r = _F(0)
+            for row in range(self.uorder):
+                p = _F(self.vcoeff[0] * self.pts[row, 0, j])
+                for col in range(1, self.vorder):
+                    p = _F(p + _F(self.vcoeff[col] * self.pts[row, col, j]))
+                r = _F(r + _F(self.ucoeff[row] * p))
+            out.append(r)
+        return out
+
+    def domain_derivs(self, u, v):
+        """inDoDomain2WithDerivsEM: point, ∂/∂u, ∂/∂v (unscaled)."""
+        if self.u2 == self.u1 or self.v2 == self.v1:
+            z = [_F(0)] * self.k
+            return z, list(z), list(z)
+        up, vp = self._primes(u, v)
+        if self.uprime != up:
+            self.ucoeff, self.uderiv = pre_evaluate_with_deriv(self.uorder, up)
+            self.uprime = up
+        if self.vprime != vp:
+            self.vcoeff, self.vderiv = pre_evaluate_with_deriv(self.vorder, vp)
+            self.vprime = vp
+        pt, du, dv = [], [], []
+        for j in range(self.k):
+            r = a = b = _F(0)
+            for row in range(self.uorder):
+                d = self.pts[row, 0, j]
+                p = _F(self.vcoeff[0] * d)
+                pdv = _F(self.vderiv[0] * d)
+                for col in range(1, self.vorder):
+                    d = self.pts[row, col, j]
+                    p = _F(p + _F(self.vcoeff[col] * d))
+                    pdv = _F(pdv + _F(self.vderiv[col] * d))
+                r = _F(r + _F(self.ucoeff[row] * p))
+                a = _F(a + _F(self.uderiv[row] * p))
+                b = _F(b + _F(self.ucoeff[row] * pdv))
+            pt.append(r)
+            du.append(a)
+            dv.append(b)
+        return pt, du, dv
+
+
+def _first_partials(p, pu, pv) -> None:
+    for i in range(3):
+        pu[i] = _F(_F(pu[i] * p[3]) - _F(pu[3] * p[i]))
+    for i in range(3):
+        pv[i] = _F(_F(pv[i] * p[3]) - _F(pv[3] * p[i]))
+
+
+def _normal2(pu, pv):
+    n0 = _F(_F(pu[1] * pv[2]) - _F(pu[2] * pv[1]))
+    n1 = _F(_F(pu[2] * pv[0]) - _F(pu[0] * pv[2]))
+    n2 = _F(_F(pu[0] * pv[1]) - _F(pu[1] * pv[0]))
+    mag = _F(math.sqrt(float(_F(_F(_F(n0 * n0) + _F(n1 * n1)) + _F(n2 * n2)))))
+    if mag == 0:
+        return [n0, n1, n2]
+    return [_F(n0 / mag), _F(n1 / mag), _F(n2 / mag)]
+
+
+def _small(d) -> bool:
+    return all(abs(float(x)) <= MYZERO for x in d[:3])
+
+
+class _CallbackEvaluator:
+    """The output_triangles evaluator: patches (bezierPatchMesh) then their strips."""
+
+    def __init__(self, r: Renderer) -> None:
+        self.r = r
+        cb = r.tess_callbacks
+        self.auto_normal = "normal" in cb
+        self.flags = {0: False, 1: False, 2: False, 3: False}
+        self.em = {0: _EvalMachine(), 1: _EvalMachine(), 2: _EvalMachine(), 3: _EvalMachine()}
+
+    def call(self, name, *args) -> None:
+        fn = self.r.tess_callbacks.get(name)
+        if fn is not None:
+            fn(*args)
+
+    def evaluate(self, bpm) -> None:
+        for kind, (k, u1, u2, uo, v1, v2, vo, pts) in sorted(bpm["patches"].items()):
+            self.em[kind].load(k, u1, u2, uo, v1, v2, vo, pts)
+            self.flags[kind] = True
+        for type_, uvs in bpm["strips"]:
+            self.call("begin", type_)
+            for u, v in uvs:
+                self.coord(u, v)
+            self.call("end")
+
+    def coord(self, u, v) -> None:
+        """inDoEvalCoord2EM."""
+        em, flags = self.em, self.flags
+        if flags[3]:
+            self.call("texcoord", em[3].domain(u, v))
+        if flags[2]:
+            self.call("color", em[2].domain(u, v))
+        vx = em[0]
+        if flags[1]:
+            self.call("normal", em[1].domain(u, v))
+            if flags[0]:
+                p = vx.domain(u, v)
+                self.call("vertex", self._vertex(p, u, v))
+        elif self.auto_normal:
+            p, du, dv = vx.domain_derivs(u, v)
+            if vx.k == 4:
+                _first_partials(p, du, dv)
+            if _small(dv):
+                span = float(vx.u2 - vx.u1)
+                u = _F(u + MYDELTA * span) if u - MYDELTA * span < vx.u1 else \
+                    _F(u - MYDELTA * span)
+                _, _, dv = vx.domain_derivs(u, v)
+                if vx.k == 4:
+                    _first_partials(p, du, dv)
+            elif _small(du):
+                span = float(vx.v2 - vx.v1)
+                v = _F(v + MYDELTA * span) if v - MYDELTA * span < vx.v1 else \
+                    _F(v - MYDELTA * span)
+                _, du, _ = vx.domain_derivs(u, v)
+                if vx.k == 4:
+                    _first_partials(p, du, dv)
+            n = _normal2(du, dv)
+            self.call("normal", n)
+            self.call("vertex", self._vertex(p, u, v))
+        elif flags[0]:
+            p = vx.domain(u, v)
+            self.call("vertex", self._vertex(p, u, v))
+
+    @staticmethod
+    def _vertex(p, u, v):
+        out = list(p[:3]) if len(p) >= 3 else list(p) + [_F(0)] * (3 - len(p))
+        if len(p) == 4:
+            out = [_F(p[0] / p[3]), _F(p[1] / p[3]), _F(p[2] / p[3])]
+        return out + [_F(u), _F(v)]
+
+
+def _mesh_strips(nu, u0, u1, nv, v0, v1):
+    """glsurfeval.cc mapmesh2f with output_triangles: quad strips of (u, v)."""
+    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
+    du = _F(_F(u1 - u0) / _F(nu))
+    dv = _F(_F(v1 - v0) / _F(nv))
+    strips = []
+    if nu >= nv:
+        for i in range(nu):
+            a = u1 if i == nu else _F(u0 + _F(_F(i) * du))
+            b = u1 if i + 1 == nu else _F(u0 + _F(_F(i + 1) * du))
+            uvs = []
+            for j in range(nv, -1, -1):
+                vv = v1 if j == nv else _F(v0 + _F(_F(j) * dv))
+                uvs += [(a, vv), (b, vv)]
+            strips.append((C.GL_QUAD_STRIP, uvs))
+    else:
+        for i in range(nv):
+            a = v1 if i == nv else _F(v0 + _F(_F(i) * dv))
+            b = v1 if i + 1 == nv else _F(v0 + _F(_F(i + 1) * dv))
+            uvs = []
+            for j in range(nu, -1, -1):
+                uu = u1 if j == nu else _F(u0 + _F(_F(j) * du))
+                uvs += [(uu, b), (uu, a)]
+            strips.append((C.GL_QUAD_STRIP, uvs))
+    return strips
+
+
+def _callback_surfaces(self, gl, quilts, spts, tpts, optimize, smat) -> None:
+    """GLU_NURBS_TESSELLATOR: the primitives go to the GLU_NURBS_* callbacks."""
+    bpms: list[dict] = []   # bezierPatchMeshListInsert prepends: evaluated last first
+    vertex = next((q for q in quilts if q.type in SAMPLED), quilts[0])
+    for i in range(len(spts) - 1):
+        for j in range(len(tpts) - 1):
+            pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
+            for q in quilts:
+                q.select(pta, ptb)
+                ps, ((us, uo, u0, u1), (vs, vo, v0, v1)) = q.segment()
+                kind = _KIND.get(q.type, 3)
+                if not bpms or kind in bpms[-1]["patches"]:
+                    bpms.append({"patches": {}, "strips": []})
+                k = q.ncoords
+                idx = ps + np.arange(uo)[:, None, None] * us + np.arange(vo)[None, :, None] * vs \
+                    + np.arange(k)
+                bpms[-1]["patches"][kind] = (k, u0, u1, uo, v0, v1, vo, q.cpts[idx])
+                gl.glEnable(q.type)       # glsurfeval.cc enable() calls GL in this mode too
+            if optimize:
+                nu = steps_domain(self.u_rate, ptb[0] - pta[0])
+                nv = steps_domain(self.v_rate, ptb[1] - pta[1])
+            else:
+                nu = path_length_steps(vertex, smat, float(self.pixel_tolerance),
+                                       float(self.s_steps), 0, float(pta[0]), float(ptb[0]))
+                nv = path_length_steps(vertex, smat, float(self.pixel_tolerance),
+                                       float(self.t_steps), 1, float(pta[1]), float(ptb[1]))
+            bpms[-1]["strips"] += _mesh_strips(nu, pta[0], ptb[0], nv, ptb[1], pta[1])
+    ev = _CallbackEvaluator(self)
+    for bpm in reversed(bpms):
+        ev.evaluate(bpm)
+
+
+Renderer._callback_surfaces = _callback_surfaces
