@@ -511,3 +511,100 @@ def test_glu_nurbs_layer_matches_pyopengl():
     assert ours == theirs
     assert sum(e[0] == "v" for e in ours) == 3 * 3 * 2     # nu = 3 quad strips of nv + 1 pairs
     assert ["error", 100263] in ours and ["raised", "GLUError"] in ours
+
+
+
+# --- GLU_PATH_LENGTH (libGLU's default): the subdivider, cell by cell -----------------------
+
+def _perspective(fovy, aspect, n, f):
+    c = 1 / np.tan(np.radians(fovy) / 2)
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = c / aspect, c
+    m[2, 2], m[2, 3], m[3, 2] = -(f + n) / (f - n), -2 * f * n / (f - n), -1
+    return m
+
+
+def _modelview(rot, tz, scale):
+    a = np.radians(rot)
+    r = np.array([[1, 0, 0, 0], [0, np.cos(a), -np.sin(a), 0], [0, np.sin(a), np.cos(a), 0],
+                  [0, 0, 0, 1]])
+    t = np.eye(4)
+    t[2, 3] = tz
+    return t @ r @ np.diag([scale, scale, scale, 1])
+
+
+MODEL = [float(x) for x in _modelview(330, -5, 0.5).T.reshape(-1).astype(np.float32)]
+PROJ = [float(x) for x in _perspective(45, 1.5, 3, 8).T.reshape(-1).astype(np.float32)]
+VIEWPORT = [0, 0, 384, 256]
+
+
+def path_libglu(args, props):
+    lib = _lib()
+    lib.gluLoadSamplingMatrices.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_int)]
+    ev: list = []
+    cbs = [_BEGIN(lambda t: ev.append(("begin", int(t)))),
+           _VEC(lambda p: ev.append(("vertex",) + tuple(np.float32(p[i]) for i in range(5)))),
+           _VEC(lambda p: ev.append(("normal",) + tuple(np.float32(p[i]) for i in range(3)))),
+           _END(lambda: ev.append(("end",)))]
+    n = lib.gluNewNurbsRenderer()
+    lib.gluNurbsProperty(n, GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    lib.gluNurbsProperty(n, GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        lib.gluNurbsProperty(n, p, v)
+    lib.gluLoadSamplingMatrices(n, (ctypes.c_float * 16)(*MODEL), (ctypes.c_float * 16)(*PROJ),
+                                (ctypes.c_int * 4)(*VIEWPORT))
+    for which, cb in zip((GLU.GLU_NURBS_BEGIN, GLU.GLU_NURBS_VERTEX, GLU.GLU_NURBS_NORMAL,
+                          GLU.GLU_NURBS_END), cbs, strict=True):
+        lib.gluNurbsCallback(n, which, ctypes.cast(cb, ctypes.c_void_p))
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    arrs = [_floats(sk), _floats(tk), _floats(ctl)]
+    lib.gluBeginSurface(n)
+    lib.gluNurbsSurface(n, len(sk), arrs[0], len(tk), arrs[1], ss, ts, arrs[2], so, to, ty)
+    lib.gluEndSurface(n)
+    lib.gluDeleteNurbsRenderer(n)
+    return ev
+
+
+def path_phong(args, props):
+    ev: list = []
+    r = _nurbs.Renderer()
+    r.set_property(GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    r.set_property(GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        r.set_property(p, v)
+    r.load_sampling_matrices(MODEL, PROJ, VIEWPORT)
+    r.tess_callbacks = {
+        "begin": lambda t: ev.append(("begin", int(t))),
+        "vertex": lambda p: ev.append(("vertex",) + tuple(np.float32(x) for x in p)),
+        "normal": lambda p: ev.append(("normal",) + tuple(np.float32(x) for x in p)),
+        "end": lambda: ev.append(("end",))}
+    gl = _NoGL()
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    r.begin_surface(gl)
+    r.surface(gl, sk, tk, ss, ts, np.asarray(ctl, np.float32), so, to, ty)
+    r.end_surface(gl)
+    return ev
+
+
+TOL = GLU.GLU_SAMPLING_TOLERANCE
+PATH_CASES = {
+    "book_default": ((K4, K4, 12, 3, _book(), 4, 4, V3), []),
+    "book_25": ((K4, K4, 12, 3, _book(), 4, 4, V3), [(TOL, 25.0)]),
+    "book_10_dense": ((K4, K4, 12, 3, _book(), 4, 4, V3), [(TOL, 10.0)]),
+    "book_coarse_rect": ((K4, K4, 12, 3, _book(), 4, 4, V3), [(TOL, 400.0)]),
+    "wave_cells": (([0, 0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1, 1], [0, 0, 0, 0.5, 1.5, 2, 2, 2], 15, 3,
+                    _wave(), 4, 3, V3), [(TOL, 20.0)]),
+    "rational": (([0, 0, 0, 1, 2, 2, 2], [0, 0, 1, 2, 3, 3], 16, 4, _rational(), 3, 2, V4),
+                 [(TOL, 15.0)]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(PATH_CASES))
+def test_path_length_surfaces_match_libglu(name):
+    # fans along the four tessellated boundaries, the evaluated interior grid, as libGLU
+    args, props = PATH_CASES[name]
+    ours = path_phong(args, props)
+    assert ours == path_libglu(args, props)
+    assert ("begin", 6) in ours                    # GL_TRIANGLE_FAN: the boundary strips

@@ -474,3 +474,12 @@ def test_nurbs_surfaces():
     w = img.shape[1]
     assert (lit[:, : w // 2] > 0).sum() > 5000 and (lit[:, w // 2:] > 0).sum() > 5000
     assert img[..., 0].max() >= 250                 # a specular highlight
+
+
+def test_red_book_nurbs_surface():
+    """surface.py: Red Book surface.c, default GLU_PATH_LENGTH sampling, lit."""
+    img = frame("surface")
+    assert corners(img) == [[0, 0, 0, 255]] * 4
+    lit = img[..., :3].astype(int).sum(-1)
+    assert (lit > 0).sum() > 15000 and lit[160, 160] > 0
+    assert img[..., 0].max() >= 250                 # the specular highlight

@@ -20,11 +20,16 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   internal evaluator (insurfeval.cc's evaluation machines, float) computes: the same
   quad strips, the same float values, patches in libGLU's (reversed) order.
 
-What is approximated, with a NoEffectWarning naming it: surfaces with the other sampling
-methods (the default GLU_PATH_LENGTH included) and trimmed surfaces go through
-libGLU's subdivider / slicer, whose triangles phong does not reproduce; phong draws
-them as the domain-distance grid with a step count from a path-length bound of its own
-(trims are not applied). Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
+- an untrimmed GLU_FILL surface with GLU_PATH_LENGTH (libGLU's default) or
+  GLU_OBJECT_PATH_LENGTH sampling whose cells need no sampling subdivision: the
+  subdivider's path (patch.cc step sizes from the control net in sampling space,
+  arctess.cc boundary tessellation, slicer.cc's rectangle triangulation: boundary
+  fans + an evaluated interior grid), in both modes, in float as libnurbs.
+
+What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
+applied), cells that libGLU subdivides further for sampling, outline display modes
+and GLU_PARAMETRIC_ERROR sampling without GLU_DOMAIN_DISTANCE: phong draws a uniform
+grid per Bézier patch. Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
 """
 
 from __future__ import annotations
@@ -572,6 +577,7 @@ class Renderer:
         # GLU_NURBS_TESSELLATOR's callbacks, libGLU's C semantics: name -> fn(values...)
         self.tess_callbacks: dict = {}
         self.loaded = None          # (cmat, smat) from gluLoadSamplingMatrices
+        self.loaded_raw = None      # (model, projection, viewport) as given
         self.in_surface = 0
         self.in_curve = 0
         self.in_trim = 0
@@ -607,6 +613,7 @@ class Renderer:
             if m in (N_OBJECTSPACE_PARA, N_OBJECTSPACE_PATH):
                 self.autoload = False
                 self.loaded = (None, np.eye(4, dtype=_F))
+                self.loaded_raw = "identity"
             self.sampling_method = _F(m)
         elif prop == GLU_SAMPLING_TOLERANCE:
             self.pixel_tolerance = v
@@ -662,6 +669,9 @@ class Renderer:
         return None
 
     def load_sampling_matrices(self, model, proj, viewport) -> None:
+        self.loaded_raw = (np.asarray(model, _F).reshape(-1)[:16],
+                           np.asarray(proj, _F).reshape(-1)[:16],
+                           [int(x) for x in np.asarray(viewport).reshape(-1)[:4]])
         m1 = np.asarray(model, _F).reshape(4, 4)
         m2 = np.asarray(proj, _F).reshape(4, 4)
         vmat = (m1.astype(np.float64) @ m2.astype(np.float64)).astype(_F)
@@ -845,9 +855,14 @@ class Renderer:
         optimize = self.domain_distance and self.display != N_OUTLINE_PATCH
         if self.trims:
             _warn("gluBeginTrim: phong draws trimmed NURBS surfaces untrimmed")
+        if (not optimize and not self.trims and self.display == N_FILL
+                and self._path_length_exact(gl, quilts, spts, tpts)):
+            return
         if not optimize:
-            _warn("gluNurbsSurface without GLU_DOMAIN_DISTANCE sampling is approximated: "
-                  "phong draws a uniform grid per Bézier patch; libGLU's triangles differ")
+            why = ("trimmed" if self.trims else "an outline display mode"
+                   if self.display != N_FILL else getattr(self, "unsupported", "?"))
+            _warn(f"this gluNurbsSurface is approximated ({why}): phong draws a uniform "
+                  "grid per Bézier patch where libGLU subdivides; its triangles differ")
         if self.callback_mode:
             self._callback_surfaces(gl, quilts, spts, tpts, optimize, smat)
             return
@@ -1220,3 +1235,624 @@ def _callback_surfaces(self, gl, quilts, spts, tpts, optimize, smat) -> None:
 
 
 Renderer._callback_surfaces = _callback_surfaces
+
+
+# --- GLU_PATH_LENGTH on an untrimmed surface: the subdivider's path for rectangular cells
+# (patch.cc getstepsize, arctess.cc pwl_*, slicer.cc slice_new / triangulateRect*,
+# glsurfeval.cc evalUStrip / evalVStrip), float arithmetic as libnurbs -------------------
+
+
+class _Unsupported(Exception):
+    """A case this port does not follow (sampling subdivision, ...): approximate it."""
+
+
+def gl_sampling_matrix(m1, m2, viewport):
+    """glrenderer.cc multmatrix4d + loadSamplingMatrix, in float: smat[4][4]."""
+    m1 = [[_F(x) for x in m1[4 * i:4 * i + 4]] for i in range(4)]
+    m2 = [[_F(x) for x in m2[4 * i:4 * i + 4]] for i in range(4)]
+    vmat = [[_F(0)] * 4 for _ in range(4)]
+    for i in range(4):
+        b = m1[i]
+        for j in range(4):
+            acc = _F(b[0] * m2[0][j])
+            acc = _F(acc + _F(b[1] * m2[1][j]))
+            acc = _F(acc + _F(b[2] * m2[2][j]))
+            vmat[i][j] = _F(acc + _F(b[3] * m2[3][j]))
+    xs, ys = _F(0.5 * _F(viewport[2])), _F(0.5 * _F(viewport[3]))
+    smat = [[_F(0)] * 4 for _ in range(4)]
+    for i in range(4):
+        smat[i][0] = _F(vmat[i][0] * xs)
+        smat[i][1] = _F(vmat[i][1] * ys)
+        smat[i][3] = vmat[i][3]
+    return vmat, smat
+
+
+def _xform_sampling(q: Quilt, pts, smat):
+    """Mapdesc::xformSampling then project: (uorder, vorder, inhcoords) or None."""
+    rational = MAPS[q.type][0] == 1
+    uo, vo, k = pts.shape
+    inh = k - 1 if rational else k
+    out = np.zeros((uo, vo, inh), _F)
+    sign0 = None
+    for i in range(uo):
+        for j in range(vo):
+            s = pts[i, j]
+            d = []
+            for c in range(4 if (rational or inh == 3) else inh + 1):
+                if rational:
+                    acc = _F(s[0] * smat[0][c])
+                    for r in range(1, k):
+                        acc = _F(acc + _F(s[r] * smat[r][c]))
+                else:
+                    acc = _F(s[0] * smat[0][c])
+                    for r in range(1, inh):
+                        acc = _F(acc + _F(s[r] * smat[r][c]))
+                    acc = _F(acc + smat[inh][c])
+                d.append(acc)
+            w = d[inh]
+            sg = 1 if w > 0 else (-1 if w < 0 else 0)
+            if sign0 is None:
+                sign0 = sg
+            if sg != sign0:
+                return None
+            for c in range(inh):
+                out[i, j, c] = _F(d[c] / w)
+    return out
+
+
+def _partial_velocity2(tmp, spartial: int, tpartial: int, srange, trange, side: int):
+    """Mapdesc::calcPartialVelocity (2-D): max |partial|, and the first / last rows or
+    columns' maxima (side 0: columns, 1: rows)."""
+    t = tmp.astype(_F).copy()
+    nrows, ncols, inh = t.shape
+    for p in range(spartial):
+        for i in range(nrows - 1 - p):
+            t[i] = (t[i + 1] - t[i]).astype(_F)
+    nr = nrows - spartial
+    for p in range(tpartial):
+        for j in range(ncols - 1 - p):
+            t[:nr, j] = (t[:nr, j + 1] - t[:nr, j]).astype(_F)
+    nc = ncols - tpartial
+    mag = np.zeros((nr, nc), _F)
+    mx = _F(0)
+    for i in range(nr):
+        for j in range(nc):
+            m = _F(0)
+            for kk in range(inh):
+                m = _F(m + _F(t[i, j, kk] * t[i, j, kk]))
+            mag[i, j] = m
+            if m > mx:
+                mx = m
+    fac = _F(1.0)
+    invs, invt = _F(1.0 / float(srange)), _F(1.0 / float(trange))
+    for s in range(nrows - 1, nrows - 1 - spartial, -1):
+        fac = _F(fac * _F(_F(s) * invs))
+    for s in range(ncols - 1, ncols - 1 - tpartial, -1):
+        fac = _F(fac * _F(_F(s) * invt))
+    dist = [_F(0), _F(0)]
+    if side == 0:
+        for i in range(nr):
+            if mag[i, 0] > dist[0]:
+                dist[0] = mag[i, 0]
+            if mag[i, nc - 1] > dist[1]:
+                dist[1] = mag[i, nc - 1]
+    else:
+        for j in range(nc):
+            if mag[0, j] > dist[0]:
+                dist[0] = mag[0, j]
+            if mag[nr - 1, j] > dist[1]:
+                dist[1] = mag[nr - 1, j]
+    dist = [_F(fac * _F(math.sqrt(float(d)))) for d in dist]
+    return _F(fac * _F(math.sqrt(float(mx)))), dist
+
+
+class _Spec:
+    __slots__ = ("range", "stepsize", "sidestep", "minstepsize", "needs")
+
+    def __init__(self, lo, hi) -> None:
+        self.range = (_F(lo), _F(hi), _F(_F(hi) - _F(lo)))
+        self.stepsize = self.range[2]
+        self.sidestep = [self.range[2], self.range[2]]
+        self.minstepsize = _F(0)
+        self.needs = False
+
+    def single(self) -> None:
+        a = _F(abs(self.range[2]))
+        self.stepsize, self.sidestep = a, [a, a]
+
+    def fixed(self, mx) -> None:
+        st = _F(self.range[2] / _F(mx)) if mx >= 1.0 else self.range[2]
+        st = _F(-st) if st < 0 else st
+        self.stepsize, self.sidestep, self.minstepsize = st, [st, st], st
+
+
+def _patch_steps(r: Renderer, q: Quilt, pts, pta, ptb, smat):
+    """Patch::getstepsize for one quilt's patch over the cell: (s spec, t spec)."""
+    s0, s1 = _Spec(pta[0], ptb[0]), _Spec(pta[1], ptb[1])
+    method = float(r.sampling_method)
+    sampled = q.type in SAMPLED
+    maxs, maxt = r.s_steps, r.t_steps
+    if not sampled:
+        s0.single()
+        s1.single()
+        return s0, s1
+    if method == N_DOMAINDISTANCE:
+        s0.fixed(_F(maxs * s0.range[2]))
+        s1.fixed(_F(maxt * s1.range[2]))
+        return s0, s1
+    if method not in (N_PATHLENGTH, N_OBJECTSPACE_PATH):
+        raise _Unsupported("sampling method")
+    tmp = _xform_sampling(q, pts, smat)
+    if tmp is None:
+        s0.fixed(maxs)
+        s1.fixed(maxt)
+        return s0, s1
+    t1 = r.pixel_tolerance
+    s0.minstepsize = _F(s0.range[2] / maxs) if maxs > 0.0 else _F(0)
+    s1.minstepsize = _F(s1.range[2] / maxt) if maxt > 0.0 else _F(0)
+    ms, msv = _partial_velocity2(tmp, 1, 0, s0.range[2], s1.range[2], 0)
+    mt, mtv = _partial_velocity2(tmp, 0, 1, s0.range[2], s1.range[2], 1)
+    r0, r1 = s0.range[2], s1.range[2]
+    if ms != 0.0:
+        if mt != 0.0:
+            ds = _F(float(t1) / (2.0 * float(ms)))
+            dt = _F(float(t1) / (2.0 * float(mt)))
+            s0.stepsize = ds if ds < r0 else r0
+            s0.sidestep = [_F(_F(_F(1.0) * t1) / msv[0]) if _F(msv[0] * r0) > t1 else r0,
+                           _F(_F(_F(1.0) * t1) / msv[1]) if _F(msv[1] * r0) > t1 else r0]
+            s1.stepsize = dt if dt < r1 else r1
+            s1.sidestep = [_F(_F(_F(1.0) * t1) / mtv[0]) if _F(mtv[0] * r1) > t1 else r1,
+                           _F(_F(_F(1.0) * t1) / mtv[1]) if _F(mtv[1] * r1) > t1 else r1]
+        else:
+            s0.stepsize = _F(t1 / ms) if t1 < _F(ms * r0) else r0
+            s0.sidestep = [_F(t1 / msv[0]) if _F(msv[0] * r0) > t1 else r0,
+                           _F(t1 / msv[1]) if _F(msv[1] * r0) > t1 else r0]
+            s1.single()
+    else:
+        if mt != 0.0:
+            s0.single()
+            s1.stepsize = _F(t1 / mt) if t1 < _F(mt * r1) else r1
+            s1.sidestep = [_F(t1 / mtv[0]) if _F(mtv[0] * r1) > t1 else r1,
+                           _F(t1 / mtv[1]) if _F(mtv[1] * r1) > t1 else r1]
+        else:
+            s0.single()
+            s1.single()
+    if s0.stepsize < s0.minstepsize:
+        s0.needs = True
+    if s1.stepsize < s1.minstepsize:
+        s1.needs = True
+    return s0, s1
+
+
+def _steps(large, small, rate) -> int:
+    """arctess.cc steps_function."""
+    return max(1, 1 + int(_F(_F(large - small) / rate)))
+
+
+def _pwl_increasing(fixed, a, b, rate, vertical):
+    """pwl_right / pwl_bottom: a < b, points from a to b."""
+    n = _steps(b, a, rate)
+    st = _F(_F(b - a) / _F(n))
+    pts, x = [], a
+    for _ in range(n):
+        pts.append((fixed, x) if vertical else (x, fixed))
+        x = _F(x + st)
+    pts.append((fixed, b) if vertical else (b, fixed))
+    return pts
+
+
+def _pwl_decreasing(fixed, a, b, rate, vertical):
+    """pwl_left / pwl_top: a > b, points from a down to b (filled from the end)."""
+    n = _steps(a, b, rate)
+    st = _F(_F(a - b) / _F(n))
+    pts = [None] * (n + 1)
+    x = b
+    for i in range(n, 0, -1):
+        pts[i] = (fixed, x) if vertical else (x, fixed)
+        x = _F(x + st)
+    pts[0] = (fixed, a) if vertical else (a, fixed)
+    return pts
+
+
+def _eval_ustrip(sink, n_upper, v_upper, upper, n_lower, v_lower, lower) -> None:
+    """glsurfeval.cc evalUStrip (the GL version: fans of coord2f)."""
+    if upper[0] <= lower[0]:
+        i, j, left = 1, 0, (upper[0], v_upper)
+    else:
+        i, j, left = 0, 1, (lower[0], v_lower)
+    while True:
+        if i >= n_upper:
+            if j < n_lower - 1:
+                sink.begin(C.GL_TRIANGLE_FAN)
+                sink.coord(*left)
+                while j < n_lower:
+                    sink.coord(lower[j], v_lower)
+                    j += 1
+                sink.end()
+            break
+        if j >= n_lower:
+            if i < n_upper - 1:
+                sink.begin(C.GL_TRIANGLE_FAN)
+                sink.coord(*left)
+                for k in range(n_upper - 1, i - 1, -1):
+                    sink.coord(upper[k], v_upper)
+                sink.end()
+            break
+        if upper[i] <= lower[j]:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            sink.coord(lower[j], v_lower)
+            k = i
+            while k < n_upper:
+                if upper[k] > lower[j]:
+                    break
+                k += 1
+            k -= 1
+            for ll in range(k, i - 1, -1):
+                sink.coord(upper[ll], v_upper)
+            sink.coord(*left)
+            sink.end()
+            i = k + 1
+            left = (upper[k], v_upper)
+        else:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            sink.coord(upper[i], v_upper)
+            sink.coord(*left)
+            k = j
+            while k < n_lower:
+                if lower[k] >= upper[i]:
+                    break
+                sink.coord(lower[k], v_lower)
+                k += 1
+            sink.end()
+            j = k
+            left = (lower[j - 1], v_lower)
+
+
+def _eval_vstrip(sink, n_left, u_left, leftv, n_right, u_right, rightv) -> None:
+    """glsurfeval.cc evalVStrip."""
+    if leftv[0] <= rightv[0]:
+        i, j, bot = 1, 0, (u_left, leftv[0])
+    else:
+        i, j, bot = 0, 1, (u_right, rightv[0])
+    while True:
+        if i >= n_left:
+            if j < n_right - 1:
+                sink.begin(C.GL_TRIANGLE_FAN)
+                sink.coord(*bot)
+                while j < n_right:
+                    sink.coord(u_right, rightv[j])
+                    j += 1
+                sink.end()
+            break
+        if j >= n_right:
+            if i < n_left - 1:
+                sink.begin(C.GL_TRIANGLE_FAN)
+                sink.coord(*bot)
+                for k in range(n_left - 1, i - 1, -1):
+                    sink.coord(u_left, leftv[k])
+                sink.end()
+            break
+        if leftv[i] <= rightv[j]:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            sink.coord(u_right, rightv[j])
+            k = i
+            while k < n_left:
+                if leftv[k] > rightv[j]:
+                    break
+                k += 1
+            k -= 1
+            for ll in range(k, i - 1, -1):
+                sink.coord(u_left, leftv[ll])
+            sink.coord(*bot)
+            sink.end()
+            i = k + 1
+            bot = (u_left, leftv[k])
+        else:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            sink.coord(u_left, leftv[i])
+            sink.coord(*bot)
+            k = j
+            while k < n_right:
+                if rightv[k] >= leftv[i]:
+                    break
+                sink.coord(u_right, rightv[k])
+                k += 1
+            sink.end()
+            j = k
+            bot = (u_right, rightv[j - 1])
+
+
+def _rect_aux(sink, top, bot, left, right) -> None:
+    """slicer.cc triangulateRectAux (pwl arcs as lists of (u, v))."""
+    def out(p):
+        sink.coord(*p)
+
+    d = len(left) // 2
+    nt, nb, nl, nr = len(top), len(bot), len(left), len(right)
+    if nt == 2:
+        sink.begin(C.GL_TRIANGLE_FAN)
+        out(top[0])
+        for p in left:
+            out(p)
+        for i in range(1, nb - 1):
+            out(bot[i])
+        sink.end()
+        sink.begin(C.GL_TRIANGLE_FAN)
+        out(bot[nb - 2])
+        for p in right:
+            out(p)
+        sink.end()
+        return
+    if nb == 2:
+        sink.begin(C.GL_TRIANGLE_FAN)
+        out(bot[0])
+        for p in right:
+            out(p)
+        for i in range(1, nt - 1):
+            out(top[i])
+        sink.end()
+        sink.begin(C.GL_TRIANGLE_FAN)
+        out(top[nt - 2])
+        for p in left:
+            out(p)
+        sink.end()
+        return
+    sink.begin(C.GL_TRIANGLE_FAN)
+    out(top[nt - 2])
+    for i in range(d + 1):
+        out(left[i])
+    sink.end()
+    sink.begin(C.GL_TRIANGLE_FAN)
+    out(bot[1])
+    out(top[nt - 2])
+    for i in range(d, nl):
+        out(left[i])
+    sink.end()
+    d = nr // 2
+    if d < nr - 1:
+        sink.begin(C.GL_TRIANGLE_FAN)
+        out(top[1])
+        for i in range(d, nr):
+            out(right[i])
+        sink.end()
+    sink.begin(C.GL_TRIANGLE_FAN)
+    out(bot[nb - 2])
+    for i in range(d + 1):
+        out(right[i])
+    out(top[1])
+    sink.end()
+    topd_left, topd_right = nt - 2, 1
+    botd_left, botd_right = 1, nb - 2
+    if nt < nb:
+        delta = nb - nt
+        u = delta // 2
+        botd_left = 1 + u
+        botd_right = nb - 2 - (delta - u)
+        if botd_left > 1:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            out(top[nt - 2])
+            for i in range(1, botd_left + 1):
+                out(bot[i])
+            sink.end()
+        if botd_right < nb - 2:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            out(top[1])
+            for i in range(botd_right, nb - 1):
+                out(bot[i])
+            sink.end()
+    elif nt > nb:
+        delta = nt - nb
+        u = delta // 2
+        topd_left = nt - 2 - u
+        topd_right = 1 + delta - u
+        if topd_left < nt - 2:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            out(bot[1])
+            for i in range(topd_left, nt - 1):
+                out(top[i])
+            sink.end()
+        if topd_right > 1:
+            sink.begin(C.GL_TRIANGLE_FAN)
+            out(bot[nb - 2])
+            for i in range(1, topd_right + 1):
+                out(top[i])
+            sink.end()
+    if topd_left <= topd_right:
+        return
+    sink.begin(C.GL_QUAD_STRIP)
+    j = botd_left
+    for i in range(topd_left, topd_right - 1, -1):
+        out(top[i])
+        out(bot[j])
+        j += 1
+    sink.end()
+
+
+def _slice_rect(sink, arcs, du, dv, ulinear: bool, vlinear: bool) -> None:
+    """slicer.cc slice_new for a rectangle: arcs = (bottom, right, top, left) point lists
+    (each from its tail to its head, counterclockwise)."""
+    bottom, right, top, left = arcs
+    tails = [a[0] for a in arcs]
+    umin = min(p[0] for p in tails)
+    umax = max(p[0] for p in tails)
+    vmin = min(p[1] for p in tails)
+    vmax = max(p[1] for p in tails)
+    if umax == umin:
+        return
+    mydu = _F(-du) if du < 0 else du
+    mydv = _F(-dv) if dv < 0 else dv
+    nul = 2 if mydu > _F(umax - umin) else 3 + int(_F(_F(umax - umin) / mydu))
+    nvl = 2 if mydv >= _F(vmax - vmin) else 2 + int(_F(_F(vmax - vmin) / mydv))
+    if nul <= 2 or nvl <= 2:
+        if vlinear:
+            _rect_aux(sink, top, bottom, left, right)
+        elif ulinear:
+            _rect_aux(sink, left, right, bottom, top)
+        else:
+            if len(top) + len(bottom) < len(left) + len(right):
+                _rect_aux(sink, left, right, bottom, top)
+            else:
+                _rect_aux(sink, top, bottom, left, right)
+        return
+    n_u, n_v = nul - 2, nvl - 2
+    ust = _F(_F(right[0][0] - left[0][0]) / _F(_F(n_u) + _F(1)))
+    vst = _F(_F(top[0][1] - bottom[0][1]) / _F(_F(n_v) + _F(1)))
+    u_val, temp = [], _F(left[0][0] + ust)
+    for _ in range(n_u):
+        u_val.append(temp)
+        temp = _F(temp + ust)
+    v_val, temp = [], _F(bottom[0][1] + vst)
+    for _ in range(n_v):
+        v_val.append(temp)
+        temp = _F(temp + vst)
+    # triangulateRectTopGen for top (dir 1), bottom (0), left (1), right (0)
+    _eval_ustrip(sink, len(top), top[0][1], [p[0] for p in top[::-1]], n_u, v_val[-1], u_val)
+    _eval_ustrip(sink, n_u, v_val[0], u_val, len(bottom), bottom[0][1], [p[0] for p in bottom])
+    _eval_vstrip(sink, len(left), left[0][0], [p[1] for p in left[::-1]], n_v, u_val[0], v_val)
+    _eval_vstrip(sink, n_v, u_val[-1], v_val, len(right), right[0][0], [p[1] for p in right])
+    if n_u > 1 and n_v > 1:
+        sink.surfgrid(u_val[0], u_val[-1], n_u - 1, v_val[-1], v_val[0], n_v - 1)
+        sink.surfmesh(n_u - 1, n_v - 1)
+
+
+def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell) -> None:
+    """subdivider.cc for an untrimmed surface whose cells need no sampling subdivision:
+    per cell the maps, the step sizes, the boundary tessellation and the slicer."""
+    for i in range(len(spts) - 1):
+        for j in range(len(tpts) - 1):
+            pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
+            s_spec, t_spec = _Spec(pta[0], ptb[0]), _Spec(pta[1], ptb[1])
+            orders = None
+            cell_quilts = []
+            for q in quilts:
+                q.select(pta, ptb)
+                ps, ((us, uo, u0, u1), (vs, vo, v0, v1)) = q.segment()
+                if (u0, u1, v0, v1) != (pta[0], ptb[0], pta[1], ptb[1]):
+                    raise _Unsupported("a patch larger than the cell")
+                idx = ps + np.arange(uo)[:, None, None] * us \
+                    + np.arange(vo)[None, :, None] * vs + np.arange(q.ncoords)
+                cell_quilts.append((q, q.cpts[idx]))
+                if orders is None:
+                    orders = (uo, vo)
+            for q, pts in cell_quilts:    # Patchlist::getstepsize (the minima)
+                a, b = _patch_steps(r, q, pts, pta, ptb, smat)
+                if a.needs:
+                    raise _Unsupported("sampling subdivision")
+                s_spec.stepsize = min(s_spec.stepsize, a.stepsize)
+                s_spec.sidestep = [min(x, y) for x, y in zip(s_spec.sidestep, a.sidestep,
+                                                             strict=True)]
+                t_spec.stepsize = min(t_spec.stepsize, b.stepsize)
+                t_spec.sidestep = [min(x, y) for x, y in zip(t_spec.sidestep, b.sidestep,
+                                                             strict=True)]
+            sink = sink_for_cell(cell_quilts, pta, ptb)
+            smin, smax, tmin, tmax = pta[0], ptb[0], pta[1], ptb[1]
+            rrate, trate = t_spec.sidestep[1], s_spec.sidestep[1]
+            lrate, brate = t_spec.sidestep[0], s_spec.sidestep[0]
+            bottom = _pwl_increasing(tmin, smin, smax, brate, vertical=False)
+            right = _pwl_increasing(smax, tmin, tmax, rrate, vertical=True)
+            top = _pwl_decreasing(tmax, smax, smin, trate, vertical=False)
+            left = _pwl_decreasing(smin, tmax, tmin, lrate, vertical=True)
+            _slice_rect(sink, (bottom, right, top, left), s_spec.stepsize, t_spec.stepsize,
+                        orders[0] == 2, orders[1] == 2)
+
+
+
+
+class _RecordSink:
+    """Collects one cell's backend calls: ("strip", type, uvs), ("grid", nu, u0, u1, nv,
+    v0, v1), ("mesh", nu, nv)."""
+
+    def __init__(self, maps, rng) -> None:
+        self.maps, self.range, self.ops = maps, rng, []
+
+    def begin(self, type_) -> None:
+        self.ops.append(["strip", type_, []])
+
+    def coord(self, u, v) -> None:
+        self.ops[-1][2].append((_F(u), _F(v)))
+
+    def end(self) -> None:
+        pass
+
+    def surfgrid(self, u0, u1, nu, v0, v1, nv) -> None:
+        self.ops.append(["grid", nu, _F(u0), _F(u1), nv, _F(v0), _F(v1)])
+
+    def surfmesh(self, nu, nv) -> None:
+        self.ops.append(["mesh", nu, nv])
+
+
+def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
+    """Follow libGLU's subdivider for this surface if this port can (else False)."""
+    if self.loaded_raw == "identity":
+        smat = [[_F(1.0 if i == j else 0.0) for j in range(4)] for i in range(4)]
+    elif self.autoload or self.loaded_raw is None:
+        m1 = np.asarray(gl.glGetFloatv(C.GL_MODELVIEW_MATRIX), _F).reshape(-1)
+        m2 = np.asarray(gl.glGetFloatv(C.GL_PROJECTION_MATRIX), _F).reshape(-1)
+        vp = [int(v) for v in np.asarray(gl.glGetIntegerv(C.GL_VIEWPORT)).reshape(-1)[:4]]
+        smat = gl_sampling_matrix(m1, m2, vp)[1]
+    else:
+        smat = gl_sampling_matrix(*self.loaded_raw)[1]
+    cells: list[_RecordSink] = []
+
+    def sink_for_cell(quilt_pts, pta, ptb):
+        cells.append(_RecordSink(quilt_pts, (pta[0], ptb[0], pta[1], ptb[1])))
+        return cells[-1]
+
+    try:
+        subdivide_surfaces(self, gl, quilts, spts, tpts, smat, sink_for_cell)
+    except _Unsupported as e:
+        self.unsupported = str(e)
+        return False
+    if self.callback_mode:
+        bpms: list[dict] = []
+        for cell in cells:
+            u0, u1, v0, v1 = cell.range
+            for q, pts in cell.maps:
+                kind = _KIND.get(q.type, 3)
+                if not bpms or kind in bpms[-1]["patches"]:
+                    bpms.append({"patches": {}, "strips": []})
+                bpms[-1]["patches"][kind] = (q.ncoords, u0, u1, pts.shape[0], v0, v1,
+                                             pts.shape[1], pts)
+                gl.glEnable(q.type)
+            grid = None
+            for op in cell.ops:
+                if op[0] == "strip":
+                    bpms[-1]["strips"].append((op[1], op[2]))
+                elif op[0] == "grid":
+                    grid = op[1:]
+                else:
+                    bpms[-1]["strips"] += _mesh_strips(*grid)
+        ev = _CallbackEvaluator(self)
+        for bpm in reversed(bpms):
+            ev.evaluate(bpm)
+        return True
+    gl.glPushAttrib(C.GL_EVAL_BIT)
+    modes = _polygon_modes(gl)
+    if modes is not None:
+        gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_FILL)
+    for cell in cells:
+        u0, u1, v0, v1 = cell.range
+        for q, pts in cell.maps:
+            uo, vo, k = pts.shape
+            gl.glMap2f(q.type, float(u0), float(u1), k * vo, uo, float(v0), float(v1), k, vo,
+                       pts.reshape(-1))
+            gl.glEnable(q.type)
+        for op in cell.ops:
+            if op[0] == "strip":
+                gl.glBegin(op[1])
+                for u, v in op[2]:
+                    gl.glEvalCoord2f(float(u), float(v))
+                gl.glEnd()
+            elif op[0] == "grid":
+                nu, a, b, nv, c, d = op[1:]
+                gl.glMapGrid2d(nu, float(a), float(b), nv, float(c), float(d))
+            else:
+                gl.glEvalMesh2(C.GL_FILL, 0, op[1], 0, op[2])
+    gl.glPopAttrib()
+    if modes is not None:
+        gl.glPolygonMode(C.GL_FRONT, modes[0])
+        gl.glPolygonMode(C.GL_BACK, modes[1])
+    return True
+
+
+Renderer._path_length_exact = _path_length_exact
