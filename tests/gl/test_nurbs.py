@@ -598,6 +598,14 @@ PATH_CASES = {
                     _wave(), 4, 3, V3), [(TOL, 20.0)]),
     "rational": (([0, 0, 0, 1, 2, 2, 2], [0, 0, 1, 2, 3, 3], 16, 4, _rational(), 3, 2, V4),
                  [(TOL, 15.0)]),
+    # cells libGLU subdivides for sampling (step < Δ / GLU_U_STEP): the split arcs, their
+    # zero-area triangles, the sub-cells' own step sizes
+    "book_subdivided": ((K4, K4, 12, 3, _book(), 4, 4, V3),
+                        [(TOL, 10.0), (GLU.GLU_U_STEP, 5), (GLU.GLU_V_STEP, 5)]),
+    "book_subdivided_deep": ((K4, K4, 12, 3, _book(), 4, 4, V3),
+                             [(TOL, 6.0), (GLU.GLU_U_STEP, 3), (GLU.GLU_V_STEP, 3)]),
+    "rational_subdivided": (([0, 0, 0, 1, 2, 2, 2], [0, 0, 1, 2, 3, 3], 16, 4, _rational(),
+                             3, 2, V4), [(TOL, 3.0), (GLU.GLU_U_STEP, 10)]),
 }
 
 
@@ -608,3 +616,24 @@ def test_path_length_surfaces_match_libglu(name):
     ours = path_phong(args, props)
     assert ours == path_libglu(args, props)
     assert ("begin", 6) in ours                    # GL_TRIANGLE_FAN: the boundary strips
+
+
+
+def test_subdivided_cells_after_interior_knots_give_libglus_strips():
+    # a cell made by splitting at an interior knot and then subdivided for sampling:
+    # the same strips as libGLU; only the order of its zero-area seam triangles may
+    # differ (libGLU's bin order after the knot splits is not reproduced)
+    args = (([0, 0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1, 1]), [0, 0, 0, 0.5, 1.5, 2, 2, 2], 15, 3,
+            _wave(), 4, 3, V3)
+    props = [(TOL, 10.0), (GLU.GLU_U_STEP, 8), (GLU.GLU_V_STEP, 8)]
+
+    def strips(ev):
+        out = []
+        for e in ev:
+            if e[0] == "begin":
+                out.append([e[1]])
+            elif e[0] in ("vertex", "normal"):
+                out[-1].append(e)
+        return sorted(map(str, out))
+
+    assert strips(path_phong(args, props)) == strips(path_libglu(args, props))

@@ -21,15 +21,18 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   quad strips, the same float values, patches in libGLU's (reversed) order.
 
 - an untrimmed GLU_FILL surface with GLU_PATH_LENGTH (libGLU's default) or
-  GLU_OBJECT_PATH_LENGTH sampling whose cells need no sampling subdivision: the
-  subdivider's path (patch.cc step sizes from the control net in sampling space,
-  arctess.cc boundary tessellation, slicer.cc's rectangle triangulation: boundary
-  fans + an evaluated interior grid), in both modes, in float as libnurbs.
+  GLU_OBJECT_PATH_LENGTH sampling: the subdivider's path (patch.cc step sizes from the
+  control net in sampling space, arctess.cc boundary tessellation, samplingSplit's
+  subdivision with splitarcs.cc / intersect.cc's arc splits and their zero-area seam
+  triangles, slicer.cc's rectangle triangulation: boundary fans + an evaluated interior
+  grid), in both modes, in float as libnurbs. One known difference: in a cell made by
+  a split at an interior knot and then subdivided, the seam triangles may come in
+  another order (libGLU's bin order after knot splits is not reproduced).
 
 What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
-applied), cells that libGLU subdivides further for sampling, outline display modes
-and GLU_PARAMETRIC_ERROR sampling without GLU_DOMAIN_DISTANCE: phong draws a uniform
-grid per Bézier patch. Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
+applied), patches of different maps with different knots, outline display modes and
+GLU_PARAMETRIC_ERROR sampling without GLU_DOMAIN_DISTANCE: phong draws a uniform grid
+per Bézier patch. Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
 """
 
 from __future__ import annotations
@@ -1267,37 +1270,69 @@ def gl_sampling_matrix(m1, m2, viewport):
     return vmat, smat
 
 
-def _xform_sampling(q: Quilt, pts, smat):
-    """Mapdesc::xformSampling then project: (uorder, vorder, inhcoords) or None."""
+def _homogeneous_sampling(q: Quilt, pts, smat):
+    """Mapdesc::xformSampling: control points (uorder, vorder, k) -> homogeneous
+    sampling-space points (uorder, vorder, inhcoords + 1), float."""
     rational = MAPS[q.type][0] == 1
     uo, vo, k = pts.shape
     inh = k - 1 if rational else k
-    out = np.zeros((uo, vo, inh), _F)
-    sign0 = None
+    out = np.zeros((uo, vo, inh + 1), _F)
     for i in range(uo):
         for j in range(vo):
-            s = pts[i, j]
-            d = []
-            for c in range(4 if (rational or inh == 3) else inh + 1):
+            sp = pts[i, j]
+            for c in range(inh + 1):
+                acc = _F(sp[0] * smat[0][c])
                 if rational:
-                    acc = _F(s[0] * smat[0][c])
-                    for r in range(1, k):
-                        acc = _F(acc + _F(s[r] * smat[r][c]))
+                    for rr in range(1, k):
+                        acc = _F(acc + _F(sp[rr] * smat[rr][c]))
                 else:
-                    acc = _F(s[0] * smat[0][c])
-                    for r in range(1, inh):
-                        acc = _F(acc + _F(s[r] * smat[r][c]))
+                    for rr in range(1, inh):
+                        acc = _F(acc + _F(sp[rr] * smat[rr][c]))
                     acc = _F(acc + smat[inh][c])
-                d.append(acc)
-            w = d[inh]
+                out[i, j, c] = acc
+    return out
+
+
+def _project_sampling(h):
+    """Mapdesc::project: x/w (per inhomogeneous coordinate), None if w changes sign."""
+    uo, vo, hc = h.shape
+    inh = hc - 1
+    out = np.zeros((uo, vo, inh), _F)
+    w0 = h[0, 0, inh]
+    s0 = 1 if w0 > 0 else (-1 if w0 < 0 else 0)
+    for i in range(uo):
+        for j in range(vo):
+            w = h[i, j, inh]
             sg = 1 if w > 0 else (-1 if w < 0 else 0)
-            if sign0 is None:
-                sign0 = sg
-            if sg != sign0:
+            if sg != s0:
                 return None
             for c in range(inh):
-                out[i, j, c] = _F(d[c] / w)
+                out[i, j, c] = _F(h[i, j, c] / w)
     return out
+
+
+def _xform_sampling(q: Quilt, pts, smat):
+    return _project_sampling(_homogeneous_sampling(q, pts, smat))
+
+
+def _subdivide(spts, param: int, d):
+    """Mapdesc::subdivide (de Casteljau in float) along param at d: (lower, upper)."""
+    v = _F(d)
+    mv = _F(1.0 - float(v))
+    src = spts.copy() if param == 0 else spts.transpose(1, 0, 2).copy()
+    dst = np.zeros_like(src)
+    n = src.shape[0]
+    for row in range(src.shape[1]):
+        col = src[:, row]
+        out = dst[:, row]
+        for lvl in range(n):
+            out[lvl] = col[0]
+            for q in range(n - 1 - lvl):
+                col[q] = (col[q] * mv + col[q + 1] * v).astype(_F)
+        src[:, row] = col
+    if param == 1:
+        return dst.transpose(1, 0, 2).copy(), src.transpose(1, 0, 2).copy()
+    return dst, src
 
 
 def _partial_velocity2(tmp, spartial: int, tpartial: int, srange, trange, side: int):
@@ -1366,9 +1401,11 @@ class _Spec:
         self.stepsize, self.sidestep, self.minstepsize = st, [st, st], st
 
 
-def _patch_steps(r: Renderer, q: Quilt, pts, pta, ptb, smat):
-    """Patch::getstepsize for one quilt's patch over the cell: (s spec, t spec)."""
-    s0, s1 = _Spec(pta[0], ptb[0]), _Spec(pta[1], ptb[1])
+def _patch_steps(r: Renderer, patch: dict):
+    """Patch::getstepsize for one quilt's patch (its sampling-space points): specs."""
+    q = patch["q"]
+    s0, s1 = _Spec(patch["range"][0], patch["range"][1]), \
+        _Spec(patch["range"][2], patch["range"][3])
     method = float(r.sampling_method)
     sampled = q.type in SAMPLED
     maxs, maxt = r.s_steps, r.t_steps
@@ -1382,7 +1419,7 @@ def _patch_steps(r: Renderer, q: Quilt, pts, pta, ptb, smat):
         return s0, s1
     if method not in (N_PATHLENGTH, N_OBJECTSPACE_PATH):
         raise _Unsupported("sampling method")
-    tmp = _xform_sampling(q, pts, smat)
+    tmp = _project_sampling(patch["spts"])
     if tmp is None:
         s0.fixed(maxs)
         s1.fixed(maxt)
@@ -1715,15 +1752,160 @@ def _slice_rect(sink, arcs, du, dv, ulinear: bool, vlinear: bool) -> None:
         sink.surfmesh(n_u - 1, n_v - 1)
 
 
+def _split_arc(pts, param: int, value, sink=None):
+    """intersect.cc arc_split of an axis-aligned pwl arc crossing value: (tail piece,
+    head piece), sharing the crossing vertex (an existing one, or an interpolated one;
+    then with showingDegenerate the zero-area triangle (v[i], new, v[j]) is drawn)."""
+    vals = [q[param] for q in pts]
+    for k in range(1, len(pts) - 1):
+        if vals[k] == value:
+            return pts[:k + 1], pts[k:]
+    increasing = vals[0] < vals[-1]
+    for k in range(len(pts) - 1):
+        lo_, hi_ = (vals[k], vals[k + 1]) if increasing else (vals[k + 1], vals[k])
+        if lo_ < value < hi_:
+            other = pts[k][1 - param]
+            new = (value, other) if param == 0 else (other, value)
+            if sink is not None:
+                sink.begin(C.GL_TRIANGLE_FAN)      # backend.cc triangle()
+                for q in (pts[k + 1], new, pts[k]):
+                    sink.coord(*q)
+                sink.end()
+            return pts[:k + 1] + [new], [new] + pts[k + 1:]
+    raise _Unsupported("arc split")
+
+
+def _tessellate_cell(arcs, s_spec, t_spec) -> None:
+    """Subdivider::tessellate: the cell's bezier (2-point) sides become pwl arcs."""
+    rates = {"right": t_spec.sidestep[1], "top": s_spec.sidestep[1],
+             "left": t_spec.sidestep[0], "bottom": s_spec.sidestep[0]}
+    for arc in arcs:
+        if not arc["bez"]:
+            continue
+        side = arc["side"]
+        (s1, t1), (s2, t2) = arc["pts"][0], arc["pts"][-1]
+        rate = rates[side]
+        if side == "right":
+            arc["pts"] = _pwl_increasing(s1, t1, t2, rate, vertical=True)
+        elif side == "left":
+            arc["pts"] = _pwl_decreasing(s1, t1, t2, rate, vertical=True)
+        elif side == "bottom":
+            arc["pts"] = _pwl_increasing(t1, s1, s2, rate, vertical=False)
+        else:
+            arc["pts"] = _pwl_decreasing(t1, s1, s2, rate, vertical=False)
+        arc["bez"] = False
+
+
+def _split_cell(arcs, param: int, mid, sink):
+    """Subdivider::split of a rectangular cell's bin (a stack, top last) at s (param 0)
+    or t = mid: partition in pop order (drawing the degenerate triangles), classify,
+    join, as splitarcs.cc / intersect.cc do for a rectangle: (low bin, high bin)."""
+    low, high = [], []
+    headonleft, tailonleft, headonright, tailonright = [], [], [], []
+    for arc in reversed(arcs):
+        t, h = arc["pts"][0][param], arc["pts"][-1][param]
+        if t > mid and h > mid:
+            high.append(arc)
+        elif t < mid and h < mid:
+            low.append(arc)
+        else:
+            tail, head = _split_arc(arc["pts"], param, mid, sink)
+            a = {"side": arc["side"], "pts": tail, "bez": arc["bez"]}
+            b = {"side": arc["side"], "pts": head, "bez": arc["bez"]}
+            if t > mid:
+                tailonright.append(a)
+                headonleft.append(b)
+            else:
+                tailonleft.append(a)
+                headonright.append(b)
+    low += headonleft                  # classify_headonleft: -> out (the low bin)
+    high += headonright                # classify_headonright: -> out (the high bin)
+    inter = tailonleft + tailonright   # the two arcs leaving through the line
+    if param == 0:
+        s_ = mid
+        t1 = min(q["pts"][-1][1] for q in inter)
+        t2 = max(q["pts"][-1][1] for q in inter)
+        low.append({"side": "right", "pts": [(s_, t1), (s_, t2)], "bez": True})
+        high.append({"side": "left", "pts": [(s_, t2), (s_, t1)], "bez": True})
+        inter.sort(key=lambda q: q["pts"][-1][1])          # increasing t
+    else:
+        t_ = mid
+        s1 = max(q["pts"][-1][0] for q in inter)
+        s2 = min(q["pts"][-1][0] for q in inter)
+        low.append({"side": "top", "pts": [(s1, t_), (s2, t_)], "bez": True})
+        high.append({"side": "bottom", "pts": [(s2, t_), (s1, t_)], "bez": True})
+        inter.sort(key=lambda q: -q["pts"][-1][0])         # decreasing s
+    for q in inter:
+        if q["pts"][0][param] <= mid and q["pts"][-1][param] <= mid:
+            low.append(q)
+        else:
+            high.append(q)
+    return low, high
+
+
+def _split_patches(patches, param: int, value):
+    """Patchlist(upper, param, value): the lower patches; the upper ones in place."""
+    lower = []
+    for p in patches:
+        rng = p["range"]
+        a, b = (rng[0], rng[1]) if param == 0 else (rng[2], rng[3])
+        d = _F(_F(value - a) / _F(b - a))
+        if p["q"].type in SAMPLED:
+            lo_pts, hi_pts = _subdivide(p["spts"], param, d)
+        else:
+            lo_pts = hi_pts = p["spts"]
+        lo = dict(p, spts=lo_pts, range=list(rng))
+        if param == 0:
+            lo["range"][1] = value
+            p["range"][0] = value
+        else:
+            lo["range"][3] = value
+            p["range"][2] = value
+        p["spts"] = hi_pts
+        lower.append(lo)
+    return lower
+
+
+def _sampling_split(r, sink, arcs, patches, orders, subdivisions: int, param: int) -> None:
+    """Subdivider::samplingSplit (no culling, GLU_FILL): step sizes, boundary
+    tessellation, then either a split in two or the slicer."""
+    rng = patches[0]["range"]
+    s_spec, t_spec = _Spec(rng[0], rng[1]), _Spec(rng[2], rng[3])
+    needs = False
+    for p in patches:            # Patchlist::getstepsize (minima) + needsSamplingSubdivision
+        a, b = _patch_steps(r, p)
+        s_spec.stepsize = a.stepsize if a.stepsize < s_spec.stepsize else s_spec.stepsize
+        s_spec.sidestep = [x if x < y else y for x, y in zip(a.sidestep, s_spec.sidestep,
+                                                             strict=True)]
+        t_spec.stepsize = b.stepsize if b.stepsize < t_spec.stepsize else t_spec.stepsize
+        t_spec.sidestep = [x if x < y else y for x, y in zip(b.sidestep, t_spec.sidestep,
+                                                             strict=True)]
+        needs = needs or a.needs      # patchlist.cc reads pspec[0] for both directions
+    _tessellate_cell(arcs, s_spec, t_spec)
+    if needs and subdivisions > 0:
+        param = 1 - param
+        lo_, hi_ = (s_spec.range[0], s_spec.range[1]) if param == 0 else \
+            (t_spec.range[0], t_spec.range[1])
+        mid = _F(float(_F(lo_ + hi_)) * 0.5)
+        low_arcs, high_arcs = _split_cell(arcs, param, mid, sink)
+        lower = _split_patches(patches, param, mid)
+        _sampling_split(r, sink, low_arcs, lower, orders, subdivisions - 1, param)
+        _sampling_split(r, sink, high_arcs, patches, orders, subdivisions - 1, param)
+        return
+    by = {a["side"]: a["pts"] for a in arcs}
+    pts = (by["bottom"], by["right"], by["top"], by["left"])
+    _slice_rect(sink, pts, s_spec.stepsize, t_spec.stepsize, orders[0] == 2, orders[1] == 2)
+
+
 def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell) -> None:
-    """subdivider.cc for an untrimmed surface whose cells need no sampling subdivision:
-    per cell the maps, the step sizes, the boundary tessellation and the slicer."""
+    """subdivider.cc for an untrimmed surface: per Bézier cell (s-major, as splitInS /
+    splitInT visit them) the maps, then
+    samplingSplit (step sizes, boundary tessellation, sampling subdivision, slicer)."""
     for i in range(len(spts) - 1):
         for j in range(len(tpts) - 1):
             pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
-            s_spec, t_spec = _Spec(pta[0], ptb[0]), _Spec(pta[1], ptb[1])
             orders = None
-            cell_quilts = []
+            cell_quilts, patches = [], []
             for q in quilts:
                 q.select(pta, ptb)
                 ps, ((us, uo, u0, u1), (vs, vo, v0, v1)) = q.segment()
@@ -1731,31 +1913,21 @@ def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell)
                     raise _Unsupported("a patch larger than the cell")
                 idx = ps + np.arange(uo)[:, None, None] * us \
                     + np.arange(vo)[None, :, None] * vs + np.arange(q.ncoords)
-                cell_quilts.append((q, q.cpts[idx]))
+                pts = q.cpts[idx]
+                cell_quilts.append((q, pts))
+                patches.append({"q": q, "range": [pta[0], ptb[0], pta[1], ptb[1]],
+                                "spts": _homogeneous_sampling(q, pts, smat)
+                                if q.type in SAMPLED else pts})
                 if orders is None:
                     orders = (uo, vo)
-            for q, pts in cell_quilts:    # Patchlist::getstepsize (the minima)
-                a, b = _patch_steps(r, q, pts, pta, ptb, smat)
-                if a.needs:
-                    raise _Unsupported("sampling subdivision")
-                s_spec.stepsize = min(s_spec.stepsize, a.stepsize)
-                s_spec.sidestep = [min(x, y) for x, y in zip(s_spec.sidestep, a.sidestep,
-                                                             strict=True)]
-                t_spec.stepsize = min(t_spec.stepsize, b.stepsize)
-                t_spec.sidestep = [min(x, y) for x, y in zip(t_spec.sidestep, b.sidestep,
-                                                             strict=True)]
             sink = sink_for_cell(cell_quilts, pta, ptb)
             smin, smax, tmin, tmax = pta[0], ptb[0], pta[1], ptb[1]
-            rrate, trate = t_spec.sidestep[1], s_spec.sidestep[1]
-            lrate, brate = t_spec.sidestep[0], s_spec.sidestep[0]
-            bottom = _pwl_increasing(tmin, smin, smax, brate, vertical=False)
-            right = _pwl_increasing(smax, tmin, tmax, rrate, vertical=True)
-            top = _pwl_decreasing(tmax, smax, smin, trate, vertical=False)
-            left = _pwl_decreasing(smin, tmax, tmin, lrate, vertical=True)
-            _slice_rect(sink, (bottom, right, top, left), s_spec.stepsize, t_spec.stepsize,
-                        orders[0] == 2, orders[1] == 2)
-
-
+            # makeBorderTrim adds bottom, right, top, left: a stack, left on top
+            arcs = [{"side": "bottom", "pts": [(smin, tmin), (smax, tmin)], "bez": True},
+                    {"side": "right", "pts": [(smax, tmin), (smax, tmax)], "bez": True},
+                    {"side": "top", "pts": [(smax, tmax), (smin, tmax)], "bez": True},
+                    {"side": "left", "pts": [(smin, tmax), (smin, tmin)], "bez": True}]
+            _sampling_split(r, sink, arcs, patches, orders, 6, 0)
 
 
 class _RecordSink:
