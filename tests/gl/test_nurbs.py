@@ -598,6 +598,13 @@ PATH_CASES = {
                     _wave(), 4, 3, V3), [(TOL, 20.0)]),
     "rational": (([0, 0, 0, 1, 2, 2, 2], [0, 0, 1, 2, 3, 3], 16, 4, _rational(), 3, 2, V4),
                  [(TOL, 15.0)]),
+    "book_parametric_error": ((K4, K4, 12, 3, _book(), 4, 4, V3),
+                              [(GLU.GLU_SAMPLING_METHOD, GLU.GLU_PARAMETRIC_ERROR),
+                               (GLU.GLU_PARAMETRIC_TOLERANCE, 0.05)]),
+    "rational_parametric_error": (([0, 0, 0, 1, 2, 2, 2], [0, 0, 1, 2, 3, 3], 16, 4,
+                                   _rational(), 3, 2, V4),
+                                  [(GLU.GLU_SAMPLING_METHOD, GLU.GLU_PARAMETRIC_ERROR),
+                                   (GLU.GLU_PARAMETRIC_TOLERANCE, 0.2)]),
     # cells libGLU subdivides for sampling (step < Δ / GLU_U_STEP): the split arcs, their
     # zero-area triangles, the sub-cells' own step sizes
     "book_subdivided": ((K4, K4, 12, 3, _book(), 4, 4, V3),

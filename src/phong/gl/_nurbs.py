@@ -21,7 +21,7 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   quad strips, the same float values, patches in libGLU's (reversed) order.
 
 - an untrimmed GLU_FILL surface with GLU_PATH_LENGTH (libGLU's default) or
-  GLU_OBJECT_PATH_LENGTH sampling: the subdivider's path (patch.cc step sizes from the
+  GLU_OBJECT_PATH_LENGTH or GLU_PARAMETRIC_ERROR sampling: the subdivider's path (patch.cc step sizes from the
   control net in sampling space, arctess.cc boundary tessellation, samplingSplit's
   subdivision with splitarcs.cc / intersect.cc's arc splits and their zero-area seam
   triangles, slicer.cc's rectangle triangulation: boundary fans + an evaluated interior
@@ -30,9 +30,8 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   another order (libGLU's bin order after knot splits is not reproduced).
 
 What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
-applied), patches of different maps with different knots, outline display modes and
-GLU_PARAMETRIC_ERROR sampling without GLU_DOMAIN_DISTANCE: phong draws a uniform grid
-per Bézier patch. Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
+applied), patches of different maps with different knots and the outline display
+modes: phong draws a uniform grid per Bézier patch. Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
 """
 
 from __future__ import annotations
@@ -1417,7 +1416,8 @@ def _patch_steps(r: Renderer, patch: dict):
         s0.fixed(_F(maxs * s0.range[2]))
         s1.fixed(_F(maxt * s1.range[2]))
         return s0, s1
-    if method not in (N_PATHLENGTH, N_OBJECTSPACE_PATH):
+    if method not in (N_PATHLENGTH, N_OBJECTSPACE_PATH, N_PARAMETRICDISTANCE,
+                      N_OBJECTSPACE_PARA):
         raise _Unsupported("sampling method")
     tmp = _project_sampling(patch["spts"])
     if tmp is None:
@@ -1427,6 +1427,69 @@ def _patch_steps(r: Renderer, patch: dict):
     t1 = r.pixel_tolerance
     s0.minstepsize = _F(s0.range[2] / maxs) if maxs > 0.0 else _F(0)
     s1.minstepsize = _F(s1.range[2] / maxt) if maxt > 0.0 else _F(0)
+    if method in (N_PARAMETRICDISTANCE, N_OBJECTSPACE_PARA):
+        _parametric_steps(r, tmp, s0, s1)
+    else:
+        _path_steps(t1, tmp, s0, s1)
+    if s0.stepsize < s0.minstepsize:
+        s0.needs = True
+    if s1.stepsize < s1.minstepsize:
+        s1.needs = True
+    return s0, s1
+
+
+def _parametric_steps(r: Renderer, tmp, s0: _Spec, s1: _Spec) -> None:
+    """patch.cc, GLU_PARAMETRIC_ERROR: steps bounding the distance to the tessellant."""
+    t2 = r.error_tolerance
+    r0, r1 = s0.range[2], s1.range[2]
+    ss, ssv = _partial_velocity2(tmp, 2, 0, r0, r1, 0)
+    st, _ = _partial_velocity2(tmp, 1, 1, r0, r1, -1)
+    tt, ttv = _partial_velocity2(tmp, 0, 2, r0, r1, 1)
+    ss, st, tt = (_F(-x) if x < 0 else x for x in (ss, st, tt))
+
+    def sq(x) -> np.float32:
+        return _F(math.sqrt(float(_F(x))))
+
+    def sidesteps(v, rng):
+        cutoff = _F(2.0 * float(t2) / float(_F(rng * rng)))
+        return [sq(2.0 * float(t2) / float(x)) if x > cutoff else rng for x in v]
+
+    if ss != 0.0 and tt != 0.0:
+        ttq, ssq = sq(ss), sq(tt)
+        ds = sq(_F(_F(_F(_F(4) * t2) * ttq) / _F(_F(ss * ttq) + _F(st * ssq))))
+        dt = sq(_F(_F(_F(_F(4) * t2) * ssq) / _F(_F(tt * ssq) + _F(st * ttq))))
+        s0.stepsize = ds if ds < r0 else r0
+        s0.sidestep = sidesteps(ssv, r0)
+        s1.stepsize = dt if dt < r1 else r1
+        s1.sidestep = sidesteps(ttv, r1)
+    elif ss != 0.0:
+        x = _F(r1 * st)
+        ds = _F(_F(sq(float(_F(x * x)) + 8.0 * float(t2) * float(ss)) - x) / ss)
+        s0.stepsize = ds if ds < r0 else r0
+        s0.sidestep = sidesteps(ssv, r0)
+        s1.single()
+    elif tt != 0.0:
+        x = _F(r0 * st)
+        dt = _F(_F(sq(float(_F(x * x)) + 8.0 * float(t2) * float(tt)) - x) / tt)
+        s0.single()
+        s1.stepsize = dt if dt < r1 else r1
+        s1.sidestep = sidesteps(ttv, r1)
+    else:
+        if 4.0 * float(t2) > float(_F(_F(st * r0) * r1)):
+            s0.single()
+            s1.single()
+        else:
+            area = _F(4.0 * float(t2) / float(st))
+            ds = sq(_F(_F(area * r0) / r1))
+            dt = sq(_F(_F(area * r1) / r0))
+            s0.stepsize = ds if ds < r0 else r0
+            s0.sidestep = [r0, r0]
+            s1.stepsize = dt if dt < r1 else r1
+            s1.sidestep = [r1, r1]
+
+
+def _path_steps(t1, tmp, s0: _Spec, s1: _Spec) -> None:
+    """patch.cc, GLU_PATH_LENGTH: t / (2 max |∂p|) in each direction, side steps."""
     ms, msv = _partial_velocity2(tmp, 1, 0, s0.range[2], s1.range[2], 0)
     mt, mtv = _partial_velocity2(tmp, 0, 1, s0.range[2], s1.range[2], 1)
     r0, r1 = s0.range[2], s1.range[2]
@@ -1454,11 +1517,6 @@ def _patch_steps(r: Renderer, patch: dict):
         else:
             s0.single()
             s1.single()
-    if s0.stepsize < s0.minstepsize:
-        s0.needs = True
-    if s1.stepsize < s1.minstepsize:
-        s1.needs = True
-    return s0, s1
 
 
 def _steps(large, small, rate) -> int:
