@@ -626,21 +626,10 @@ def test_path_length_surfaces_match_libglu(name):
 
 
 
-def test_subdivided_cells_after_interior_knots_give_libglus_strips():
-    # a cell made by splitting at an interior knot and then subdivided for sampling:
-    # the same strips as libGLU; only the order of its zero-area seam triangles may
-    # differ (libGLU's bin order after the knot splits is not reproduced)
+def test_subdivided_cells_after_interior_knots_match_libglu():
+    # cells made by splitting at interior knots, then subdivided for sampling: the seam
+    # triangles come in libGLU's order too (its bins' order after the knot splits)
     args = (([0, 0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1, 1]), [0, 0, 0, 0.5, 1.5, 2, 2, 2], 15, 3,
             _wave(), 4, 3, V3)
     props = [(TOL, 10.0), (GLU.GLU_U_STEP, 8), (GLU.GLU_V_STEP, 8)]
-
-    def strips(ev):
-        out = []
-        for e in ev:
-            if e[0] == "begin":
-                out.append([e[1]])
-            elif e[0] in ("vertex", "normal"):
-                out[-1].append(e)
-        return sorted(map(str, out))
-
-    assert strips(path_phong(args, props)) == strips(path_libglu(args, props))
+    assert path_phong(args, props) == path_libglu(args, props)

@@ -25,9 +25,8 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   control net in sampling space, arctess.cc boundary tessellation, samplingSplit's
   subdivision with splitarcs.cc / intersect.cc's arc splits and their zero-area seam
   triangles, slicer.cc's rectangle triangulation: boundary fans + an evaluated interior
-  grid), in both modes, in float as libnurbs. One known difference: in a cell made by
-  a split at an interior knot and then subdivided, the seam triangles may come in
-  another order (libGLU's bin order after knot splits is not reproduced).
+  grid), in both modes, in float as libnurbs, down to the order of the seam triangles
+  (the bins' order after the knot splits, partition / classify / join / adopt).
 
 What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
 applied), patches of different maps with different knots and the outline display
@@ -1955,14 +1954,199 @@ def _sampling_split(r, sink, arcs, patches, orders, subdivisions: int, param: in
     _slice_rect(sink, pts, s_spec.stepsize, t_spec.stepsize, orders[0] == 2, orders[1] == 2)
 
 
+class _KnotSplitFailed(Exception):
+    """The bin-order emulation met a case it does not follow (then the default order)."""
+
+
+def _bin_split(stack, param: int, value):
+    """Subdivider::split of a bin of 2-point arcs (no seam triangles: setNonDegenerate)
+    at a breakpoint, emulating partition / classify / join / adopt for the resulting
+    bin order: (low stack, high stack), top last. Arcs: dicts with side, pts, next, prev."""
+    low, high, unknown = [], [], []
+    hol, tol, hor, tor = [], [], [], []
+    for arc in list(reversed(stack)):
+        t, h = arc["pts"][0][param] - value, arc["pts"][-1][param] - value
+        if t > 0:
+            if h > 0:
+                high.append(arc)
+            elif h == 0:
+                tor.append(arc)
+            else:
+                a, b = _split_pieces(arc, param, value)
+                tor.append(a)
+                hol.append(b)
+        elif t == 0:
+            if h > 0:
+                hor.append(arc)
+            elif h == 0:
+                unknown.append(arc)
+            else:
+                hol.append(arc)
+        else:
+            if h > 0:
+                a, b = _split_pieces(arc, param, value)
+                tol.append(a)
+                hor.append(b)
+            elif h == 0:
+                tol.append(arc)
+            else:
+                low.append(arc)
+    other = 1 - param
+    inter = []
+
+    # classify, in classify_* order: headonleft, tailonleft, headonright, tailonright
+    for j in reversed(hol):
+        j["itail"] = True
+        d = j["prev"]["pts"][0][param] - value
+        if d > 0:
+            low.append(j)
+        elif d < 0:
+            raise _KnotSplitFailed("ccwTurn")
+        else:
+            big = j["prev"]["pts"][0][other] > j["prev"]["pts"][-1][other]
+            go_in = big if param == 0 else not big
+            (inter if go_in else low).append(j)
+    for j in reversed(tol):
+        j["itail"] = False
+        d = j["next"]["pts"][-1][param] - value
+        if d > 0:
+            inter.append(j)
+        elif d < 0:
+            raise _KnotSplitFailed("ccwTurn")
+        else:
+            big = j["next"]["pts"][0][other] > j["next"]["pts"][-1][other]
+            go_in = big if param == 0 else not big
+            (inter if go_in else low).append(j)
+    for j in reversed(hor):
+        j["itail"] = True
+        d = j["prev"]["pts"][0][param] - value
+        if d > 0:
+            raise _KnotSplitFailed("ccwTurn")
+        elif d < 0:
+            high.append(j)
+        else:
+            big = j["prev"]["pts"][0][other] > j["prev"]["pts"][-1][other]
+            go_out = big if param == 0 else not big
+            (high if go_out else inter).append(j)
+    for j in reversed(tor):
+        j["itail"] = False
+        d = j["next"]["pts"][-1][param] - value
+        if d > 0:
+            raise _KnotSplitFailed("ccwTurn")
+        elif d < 0:
+            inter.append(j)
+        else:
+            big = j["next"]["pts"][0][other] > j["next"]["pts"][-1][other]
+            go_out = big if param == 0 else not big
+            (high if go_out else inter).append(j)
+    if len(inter) % 2:
+        raise _KnotSplitFailed("odd intersections")
+    if inter:
+        if len(inter) != 2:
+            raise _KnotSplitFailed("more than one crossing pair")
+        inter = list(reversed(inter))     # removearc order, then the sorter
+        if param == 0:
+            inter.sort(key=lambda q: q["pts"][-1][1])
+        else:
+            inter.sort(key=lambda q: -q["pts"][-1][0])
+        j1, j2 = inter
+        a1 = j1 if j1.get("itail") else j1["next"]
+        a2 = j2 if j2.get("itail") else j2["next"]
+        if param == 0:
+            s_, t1, t2 = a1["pts"][0][0], a1["pts"][0][1], a2["pts"][0][1]
+            if t1 != t2:
+                low.append({"side": "right", "pts": [(s_, t1), (s_, t2)], "bez": True})
+                high.append({"side": "left", "pts": [(s_, t2), (s_, t1)], "bez": True})
+        else:
+            s1, s2, t_ = a1["pts"][0][0], a2["pts"][0][0], a1["pts"][0][1]
+            if s1 != s2:
+                low.append({"side": "top", "pts": [(s1, t_), (s2, t_)], "bez": True})
+                high.append({"side": "bottom", "pts": [(s2, t_), (s1, t_)], "bez": True})
+        for q in inter:
+            if q["pts"][-1][param] <= value and q["pts"][0][param] <= value:
+                low.append(q)
+            else:
+                high.append(q)
+    marked = {id(x) for x in unknown}
+    for orphan in reversed(unknown):      # Bin::adopt: after the next unmarked arc
+        parent = orphan["next"]
+        while parent is not orphan and id(parent) in marked:
+            parent = parent["next"]
+        marked.discard(id(orphan))
+        for b in (low, high):
+            if any(x is parent for x in b):
+                k = next(i for i, x in enumerate(b) if x is parent)
+                b.insert(k, orphan)      # after the parent in head-first order
+                break
+        else:
+            raise _KnotSplitFailed("orphan")
+    for b in (low, high):                 # relink each resulting loop geometrically
+        for x in b:
+            for y in b:
+                if y is not x and y["pts"][0] == x["pts"][-1]:
+                    x["next"], y["prev"] = y, x
+    return low, high
+
+
+def _split_pieces(arc, param: int, value):
+    a_pts, b_pts = _split_arc(arc["pts"], param, value)
+    a = {"side": arc["side"], "pts": a_pts, "bez": arc["bez"]}
+    b = {"side": arc["side"], "pts": b_pts, "bez": arc["bez"]}
+    a["prev"], a["next"], b["prev"], b["next"] = arc["prev"], b, a, arc["next"]
+    arc["prev"]["next"], arc["next"]["prev"] = a, b
+    return a, b
+
+
+def _cell_orders(spts, tpts):
+    """The bins splitInS / splitInT leave for each Bézier cell: {(i, j): stack}."""
+    smin, smax, tmin, tmax = spts[0], spts[-1], tpts[0], tpts[-1]
+    arcs = [{"side": "bottom", "pts": [(smin, tmin), (smax, tmin)], "bez": True},
+            {"side": "right", "pts": [(smax, tmin), (smax, tmax)], "bez": True},
+            {"side": "top", "pts": [(smax, tmax), (smin, tmax)], "bez": True},
+            {"side": "left", "pts": [(smin, tmax), (smin, tmin)], "bez": True}]
+    for k in range(4):
+        arcs[k]["next"], arcs[k]["prev"] = arcs[(k + 1) % 4], arcs[k - 1]
+    out = {}
+    ns, nt = len(spts), len(tpts)
+
+    def split_s(b, start, end):
+        if not b:
+            return
+        if start != end:
+            i = start + (end - start) // 2
+            lo, hi = _bin_split(b, 0, spts[i])
+            split_s(lo, start, i)
+            split_s(hi, i + 1, end)
+        elif start not in (0, ns):
+            split_t(b, 0, nt, start)
+
+    def split_t(b, start, end, si):
+        if not b:
+            return
+        if start != end:
+            i = start + (end - start) // 2
+            lo, hi = _bin_split(b, 1, tpts[i])
+            split_t(lo, start, i, si)
+            split_t(hi, i + 1, end, si)
+        elif start not in (0, nt):
+            out[(si - 1, start - 1)] = b
+
+    split_s(arcs, 0, ns)
+    return out
+
+
 def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell) -> None:
     """subdivider.cc for an untrimmed surface: per Bézier cell (s-major, as splitInS /
     splitInT visit them) the maps, then
     samplingSplit (step sizes, boundary tessellation, sampling subdivision, slicer)."""
+    try:
+        orders = _cell_orders(spts, tpts)
+    except (_KnotSplitFailed, _Unsupported, KeyError):
+        orders = None
     for i in range(len(spts) - 1):
         for j in range(len(tpts) - 1):
             pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
-            orders = None
+            cell_orders = None
             cell_quilts, patches = [], []
             for q in quilts:
                 q.select(pta, ptb)
@@ -1976,16 +2160,21 @@ def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell)
                 patches.append({"q": q, "range": [pta[0], ptb[0], pta[1], ptb[1]],
                                 "spts": _homogeneous_sampling(q, pts, smat)
                                 if q.type in SAMPLED else pts})
-                if orders is None:
-                    orders = (uo, vo)
+                if cell_orders is None:
+                    cell_orders = (uo, vo)
             sink = sink_for_cell(cell_quilts, pta, ptb)
             smin, smax, tmin, tmax = pta[0], ptb[0], pta[1], ptb[1]
-            # makeBorderTrim adds bottom, right, top, left: a stack, left on top
+            # makeBorderTrim adds bottom, right, top, left (a stack, left on top); the
+            # splits at the breakpoints reorder it (only the seam triangles' order shows)
             arcs = [{"side": "bottom", "pts": [(smin, tmin), (smax, tmin)], "bez": True},
                     {"side": "right", "pts": [(smax, tmin), (smax, tmax)], "bez": True},
                     {"side": "top", "pts": [(smax, tmax), (smin, tmax)], "bez": True},
                     {"side": "left", "pts": [(smin, tmax), (smin, tmin)], "bez": True}]
-            _sampling_split(r, sink, arcs, patches, orders, 6, 0)
+            ordered = orders.get((i, j)) if orders else None
+            if ordered is not None and len(ordered) == 4:
+                arcs = [{"side": a["side"], "pts": list(a["pts"]), "bez": True}
+                        for a in ordered]
+            _sampling_split(r, sink, arcs, patches, cell_orders, 6, 0)
 
 
 class _RecordSink:
