@@ -18,9 +18,11 @@
   with PyOpenGL's conventions (the Python objects given to gluTessVertex come back;
   the combine callback returns the new vertex's data; _DATA variants get the polygon
   data; an exception in a callback is printed and ignored, as ctypes does).
-- NURBS (``_nurbs.py``): libnurbs' properties, errors and Bézier conversion; the
-  GL calls of GLU_DOMAIN_DISTANCE sampling; the other sampling methods and trimming
-  approximated with a NoEffectWarning.
+- NURBS (``_nurbs.py``): libnurbs' properties, errors and Bézier conversion; untrimmed
+  surfaces as libGLU draws them (GLU_DOMAIN_DISTANCE's shortcut; GLU_PATH_LENGTH and
+  GLU_PARAMETRIC_ERROR through the subdivider), in GL and in GLU_NURBS_TESSELLATOR
+  mode; trimming, outline modes and curves' step bounds approximated with a
+  NoEffectWarning.
 
 Every call goes through :mod:`phong.gl.GL`, so GLU inside glNewList is compiled
 like any GL call, as with the real library.
