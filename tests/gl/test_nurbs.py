@@ -633,3 +633,67 @@ def test_subdivided_cells_after_interior_knots_match_libglu():
             _wave(), 4, 3, V3)
     props = [(TOL, 10.0), (GLU.GLU_U_STEP, 8), (GLU.GLU_V_STEP, 8)]
     assert path_phong(args, props) == path_libglu(args, props)
+
+
+
+# --- curves: curvesub.cc's sampling, glcurveval.cc's line strips -----------------------------
+
+def curve_libglu(knots, stride, ctl, order, ty, props):
+    lib = _lib()
+    lib.gluLoadSamplingMatrices.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_int)]
+    ev: list = []
+    cbs = [_BEGIN(lambda t: ev.append(("begin", int(t)))),
+           _VEC(lambda p: ev.append(("vertex",) + tuple(np.float32(p[i]) for i in range(3)))),
+           _END(lambda: ev.append(("end",)))]
+    n = lib.gluNewNurbsRenderer()
+    lib.gluNurbsProperty(n, GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    lib.gluNurbsProperty(n, GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        lib.gluNurbsProperty(n, p, v)
+    lib.gluLoadSamplingMatrices(n, (ctypes.c_float * 16)(*MODEL), (ctypes.c_float * 16)(*PROJ),
+                                (ctypes.c_int * 4)(*VIEWPORT))
+    for which, cb in zip((GLU.GLU_NURBS_BEGIN, GLU.GLU_NURBS_VERTEX, GLU.GLU_NURBS_END), cbs,
+                         strict=True):
+        lib.gluNurbsCallback(n, which, ctypes.cast(cb, ctypes.c_void_p))
+    arrs = [_floats(knots), _floats(ctl)]
+    lib.gluBeginCurve(n)
+    lib.gluNurbsCurve(n, len(knots), arrs[0], stride, arrs[1], order, ty)
+    lib.gluEndCurve(n)
+    lib.gluDeleteNurbsRenderer(n)
+    return ev
+
+
+def curve_phong(knots, stride, ctl, order, ty, props):
+    ev: list = []
+    r = _nurbs.Renderer()
+    r.set_property(GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    r.set_property(GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        r.set_property(p, v)
+    r.load_sampling_matrices(MODEL, PROJ, VIEWPORT)
+    r.tess_callbacks = {
+        "begin": lambda t: ev.append(("begin", int(t))),
+        "vertex": lambda p: ev.append(("vertex",) + tuple(np.float32(x) for x in p[:3])),
+        "end": lambda: ev.append(("end",))}
+    gl = _NoGL()
+    r.begin_curve(gl)
+    r.curve(gl, knots, stride, np.asarray(ctl, np.float32), order, ty)
+    r.end_curve(gl)
+    return ev
+
+
+CURVE_KNOTS = [0, 0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1, 1]
+CURVE_CTL = [c for i in range(7) for c in (i - 3.0, (i % 3) - 1.0, 0.5 * i)]
+
+
+@pytest.mark.parametrize("props", [
+    [], [(TOL, 10.0)], [(TOL, 2.0)], [(TOL, 3.0), (GLU.GLU_U_STEP, 20)],
+    [(GLU.GLU_SAMPLING_METHOD, GLU.GLU_DOMAIN_DISTANCE), (GLU.GLU_U_STEP, 7)],
+    [(GLU.GLU_SAMPLING_METHOD, GLU.GLU_PARAMETRIC_ERROR), (GLU.GLU_PARAMETRIC_TOLERANCE, 0.05)],
+], ids=["default", "tol10", "tol2", "subdivided", "domain", "parametric"])
+def test_curves_match_libglu(props):
+    ours = curve_phong(CURVE_KNOTS, 3, CURVE_CTL, 4, 0x0D97, props)   # GL_MAP1_VERTEX_3
+    assert ours == curve_libglu(CURVE_KNOTS, 3, CURVE_CTL, 4, 0x0D97, props)
+    assert ours[0] == ("begin", 3)                                    # GL_LINE_STRIP

@@ -20,8 +20,8 @@
   data; an exception in a callback is printed and ignored, as ctypes does).
 - NURBS (``_nurbs.py``): libnurbs' properties, errors and Bézier conversion; untrimmed
   surfaces as libGLU draws them (GLU_DOMAIN_DISTANCE's shortcut; GLU_PATH_LENGTH and
-  GLU_PARAMETRIC_ERROR through the subdivider), in GL and in GLU_NURBS_TESSELLATOR
-  mode; trimming, outline modes and curves' step bounds approximated with a
+  GLU_PARAMETRIC_ERROR through the subdivider) and curves, in GL and in
+  GLU_NURBS_TESSELLATOR mode; trimming and the outline modes approximated with a
   NoEffectWarning.
 
 Every call goes through :mod:`phong.gl.GL`, so GLU inside glNewList is compiled

@@ -11,9 +11,11 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   calls OPTIMIZE_UNTRIMED_CASE, subdivider.cc): per Bézier patch, the same GL calls —
   glMap2f of every map, glEnable, glMapGrid2d(nu, u0, u1, nv, v1, v0) with
   nu = (int)(u_rate · Δu), glEvalMesh2 — inside glPushAttrib(GL_EVAL_BIT) and with the
-  polygon mode set and restored as glsurfeval.cc does; curves with GLU_DOMAIN_DISTANCE
-  sampling (curvesub.cc / curve.cc: one glMap1f + glMapGrid1d(1 + (long)(Δu / step)) +
-  glEvalMesh1 per segment; the other methods' step bound is approximated).
+  polygon mode set and restored as glsurfeval.cc does;
+- curves (curvesub.cc / curve.cc / curvelist.cc): per Bézier segment glMap1f, then the
+  sampling split and glMapGrid1f(1 + (long)(Δu / step)) + glEvalMesh1(GL_LINE) per
+  piece, for every sampling method, or GLU_LINE_STRIPs to the callbacks
+  (incurveeval.cc) in GLU_NURBS_TESSELLATOR mode.
 
 - GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR for those surfaces: the GLU_NURBS_BEGIN /
   VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks receive what libGLU's
@@ -30,7 +32,7 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
 
 What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
 applied), patches of different maps with different knots and the outline display
-modes: phong draws a uniform grid per Bézier patch. Curves in GLU_NURBS_TESSELLATOR mode are drawn with GL.
+modes: phong draws a uniform grid per Bézier patch. Trim curves are accepted and checked, not applied.
 """
 
 from __future__ import annotations
@@ -489,32 +491,6 @@ def steps_domain(rate: float, span) -> int:
     return n if n > 0 else 1
 
 
-def curve_steps(quilt: Quilt, method: float, maxrate: float, tolerance: float, smat) -> int:
-    """curvesub.cc samplingSplit without subdivision: nu = 1 + (long)(range / stepsize)."""
-    ps, dirs = quilt.segment()
-    (_, order, lo, hi) = dirs[0]
-    rng = _F(hi - lo)
-    if method == N_DOMAINDISTANCE:
-        mx = _F(maxrate * rng)
-        step = _F(rng / mx) if mx >= 1.0 else rng
-    elif method in (N_PATHLENGTH, N_OBJECTSPACE_PATH):
-        rows = quilt.cpts[ps + np.arange(order)[:, None] * dirs[0][0]
-                          + np.arange(quilt.ncoords)]
-        pr = _project(rows, MAPS[quilt.type][0] == 1, quilt.ncoords, smat)
-        if pr is None:
-            step = _F(rng / maxrate) if maxrate >= 1.0 else rng
-        else:
-            d = partial_velocity(pr, order, 1, float(rng))
-            step = _F(tolerance / d) if d > 0 else rng
-    else:  # parametric error
-        rows = quilt.cpts[ps + np.arange(order)[:, None] * dirs[0][0]
-                          + np.arange(quilt.ncoords)]
-        pr = _project(rows, MAPS[quilt.type][0] == 1, quilt.ncoords, smat)
-        d = partial_velocity(pr, order, 2, float(rng)) if pr is not None else 0.0
-        step = _F(math.sqrt(8.0 * tolerance / d)) if d > 0 else rng
-    return 1 + int(_F(rng / step)) if step > 0 else 1
-
-
 # --- the renderer: nurbstess.cc's state machine, glrenderer.cc's properties ------------
 
 GLU_INVALID_ENUM, GLU_INVALID_VALUE = 100900, 100901
@@ -921,28 +897,8 @@ class Renderer:
             v0, v1 = v1, v1 + 1
 
     def _draw_curves(self, gl, quilts: list[Quilt]) -> None:
-        vmat, smat = self._matrices(gl)
-        lo, hi, pts = get_range(quilts, 0)
-        gl.glPushAttrib(C.GL_EVAL_BIT)
-        vertex = next((q for q in quilts if q.type in SAMPLED), quilts[0])
-        method = float(self.sampling_method)
-        if self.callback_mode:
-            _warn("gluNurbsCurve in GLU_NURBS_TESSELLATOR mode: phong draws curves with GL; "
-                  "the GLU_NURBS_BEGIN... callbacks are called for surfaces only")
-        if method != N_DOMAINDISTANCE:
-            _warn("gluNurbsCurve without GLU_DOMAIN_DISTANCE sampling is approximated: "
-                  "phong's step bound is not libGLU's")
-        for i in range(len(pts) - 1):
-            for q in quilts:
-                q.select((pts[i],), (pts[i + 1],))
-                ps, ((st, order, u0, u1),) = q.segment()
-                gl.glMap1f(q.type, float(u0), float(u1), st, order, q.cpts[ps:])
-                gl.glEnable(q.type)
-            nu = curve_steps(vertex, method, float(self.s_steps), float(self.pixel_tolerance),
-                             smat)
-            gl.glMapGrid1d(nu, float(pts[i]), float(pts[i + 1]))
-            gl.glEvalMesh1(C.GL_LINE, 0, nu)
-        gl.glPopAttrib()
+        """curvesub.cc drawCurves: per Bézier segment the maps, then samplingSplit."""
+        _draw_curves(self, gl, quilts)
 
 
 # --- GLU_NURBS_TESSELLATOR: glsurfeval.cc's output_triangles path and insurfeval.cc's
@@ -2275,3 +2231,197 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
 
 
 Renderer._path_length_exact = _path_length_exact
+
+
+
+# --- curves: curvesub.cc / curve.cc / curvelist.cc, glcurveval.cc / incurveeval.cc ------
+
+_KIND1 = {C.GL_MAP1_VERTEX_3: 0, C.GL_MAP1_VERTEX_4: 0, C.GL_MAP1_NORMAL: 1,
+          C.GL_MAP1_COLOR_4: 2, C.GL_MAP1_INDEX: 2}
+
+
+def _partial_velocity1(tmp, partial: int, rng):
+    """Mapdesc::calcPartialVelocity (1-D)."""
+    t = tmp.astype(_F).copy()
+    n, inh = t.shape
+    for p in range(partial):
+        for j in range(n - p - 1):
+            t[j] = (t[j + 1] - t[j]).astype(_F)
+    mx = _F(0)
+    for j in range(n - partial):
+        m = _F(0)
+        for k in range(inh):
+            m = _F(m + _F(t[j, k] * t[j, k]))
+        if m > mx:
+            mx = m
+    fac = _F(1)
+    invt = _F(1.0 / float(rng))
+    for s in range(n - 1, n - 1 - partial, -1):
+        fac = _F(fac * _F(_F(s) * invt))
+    return _F(fac * _F(math.sqrt(float(mx))))
+
+
+def _curve_step(r: Renderer, curve: dict):
+    """Curve::getstepsize + clamp: (stepsize, needs subdivision)."""
+    rng = curve["range"][2]
+    method = float(r.sampling_method)
+    maxrate = r.s_steps
+
+    def setstep(mx):
+        st = _F(rng / _F(mx)) if mx >= 1.0 else rng
+        return st, st
+
+    if curve["q"].type not in SAMPLED:
+        step, minstep = rng, _F(0)       # the map is not sampled: one step
+        step, minstep = setstep(_F(0))
+    elif method == N_DOMAINDISTANCE:
+        step, minstep = setstep(_F(maxrate * rng))
+    elif method in (N_PATHLENGTH, N_OBJECTSPACE_PATH, N_PARAMETRICDISTANCE,
+                    N_OBJECTSPACE_PARA):
+        tmp = _project_sampling(curve["spts"][:, None, :])
+        if tmp is None:
+            step, minstep = setstep(maxrate)
+        else:
+            tmp = tmp[:, 0, :]
+            tol = r.pixel_tolerance
+            if method in (N_PARAMETRICDISTANCE, N_OBJECTSPACE_PARA):
+                d = _partial_velocity1(tmp, 2, rng)
+                step = _F(math.sqrt(float(_F(8.0 * float(tol) / float(d))))) if d > 0.0 \
+                    else rng
+            else:
+                d = _partial_velocity1(tmp, 1, rng)
+                step = _F(tol / d) if d > 0.0 else rng
+            minstep = _F(rng / maxrate) if maxrate > 0.0 else _F(0)
+    else:
+        step, minstep = setstep(maxrate)
+    if step < minstep:                   # Curve::clamp with N_NOCLAMPING (0)
+        step = _F(0.0 * float(minstep))
+    return step, step < minstep
+
+
+def _curve_split(r: Renderer, curves, subdivisions: int, out) -> None:
+    """curvesub.cc samplingSplit: the grids (u0, u1, nu) of the pieces, in order."""
+    rng = curves[0]["range"]
+    stepsize, needs = rng[2], False
+    for c in curves:                     # Curvelist::getstepsize
+        st, nd = _curve_step(r, c)
+        stepsize = st if st < stepsize else stepsize
+        if nd:
+            needs = True
+            break
+    if needs and subdivisions > 0:
+        mid = _F(float(_F(rng[0] + rng[1])) * 0.5)
+        lower = []
+        for c in curves:
+            a, b, span = c["range"]
+            d = _F(_F(mid - a) / span)
+            if c["q"].type in SAMPLED:
+                lo_pts, hi_pts = _subdivide(c["spts"][:, None, :], 0, d)
+                lo_pts, hi_pts = lo_pts[:, 0, :], hi_pts[:, 0, :]
+            else:
+                lo_pts = hi_pts = c["spts"]
+            lower.append(dict(c, spts=lo_pts, range=(a, mid, _F(mid - a))))
+            c["spts"], c["range"] = hi_pts, (mid, b, _F(b - mid))
+        _curve_split(r, lower, subdivisions - 1, out)
+        _curve_split(r, curves, subdivisions - 1, out)
+        return
+    nu = 1 + int(_F(rng[2] / stepsize)) if stepsize > 0 else 1 << 30
+    out.append((rng[0], rng[1], nu))
+
+
+def _draw_curves(r: Renderer, gl, quilts) -> None:
+    if r.loaded_raw == "identity":
+        smat = [[_F(1.0 if i == j else 0.0) for j in range(4)] for i in range(4)]
+    elif r.autoload or r.loaded_raw is None:
+        m1 = np.asarray(gl.glGetFloatv(C.GL_MODELVIEW_MATRIX), _F).reshape(-1)
+        m2 = np.asarray(gl.glGetFloatv(C.GL_PROJECTION_MATRIX), _F).reshape(-1)
+        vp = [int(v) for v in np.asarray(gl.glGetIntegerv(C.GL_VIEWPORT)).reshape(-1)[:4]]
+        smat = gl_sampling_matrix(m1, m2, vp)[1]
+    else:
+        smat = gl_sampling_matrix(*r.loaded_raw)[1]
+    lo, hi, pts = get_range(quilts, 0)
+    segments = []
+    for i in range(len(pts) - 1):
+        maps, curves = [], []
+        for q in quilts:
+            q.select((pts[i],), (pts[i + 1],))
+            ps, ((st, order, u0, u1),) = q.segment()
+            if (u0, u1) != (pts[i], pts[i + 1]):
+                _warn("gluNurbsCurve with maps of different knots is approximated")
+            cp = q.cpts[ps + np.arange(order)[:, None] * st + np.arange(q.ncoords)]
+            maps.append((q, u0, u1, cp))
+            curves.append({"q": q, "range": (u0, u1, _F(u1 - u0)),
+                           "spts": _homogeneous_sampling(q, cp[:, None, :], smat)[:, 0, :]
+                           if q.type in SAMPLED else cp})
+        grids: list = []
+        _curve_split(r, curves, 6, grids)
+        segments.append((maps, grids))
+    if r.callback_mode:
+        _callback_curves(r, gl, segments)
+        return
+    gl.glPushAttrib(C.GL_EVAL_BIT)
+    for maps, grids in segments:
+        for q, u0, u1, cp in maps:
+            gl.glMap1f(q.type, float(u0), float(u1), q.ncoords, cp.shape[0], cp.reshape(-1))
+            gl.glEnable(q.type)
+        for u0, u1, nu in grids:
+            gl.glMapGrid1f(nu, float(u0), float(u1))
+            gl.glEvalMesh1(C.GL_LINE, 0, nu)
+    gl.glPopAttrib()
+
+
+def _callback_curves(r: Renderer, gl, segments) -> None:
+    """glcurveval.cc's output_triangles path: line strips evaluated by incurveeval.cc."""
+    machines = {k: _EvalMachine() for k in range(4)}
+    flags = {k: False for k in range(4)}
+    cb = r.tess_callbacks
+
+    def call(name, *a):
+        f = cb.get(name)
+        if f is not None:
+            f(*a)
+
+    for maps, grids in segments:
+        for q, u0, u1, cp in maps:
+            kind = _KIND1.get(q.type, 3)
+            machines[kind].load(q.ncoords, u0, u1, cp.shape[0], 0.0, 1.0, 1, cp[:, None, :])
+            flags[kind] = True
+            gl.glEnable(q.type)
+        for g0, g1, nu in grids:
+            g0, g1 = _F(g0), _F(g1)
+            du = _F(_F(g1 - g0) / _F(nu))
+            call("begin", C.GL_LINE_STRIP)
+            for i in range(nu + 1):
+                u = g1 if i == nu else _F(g0 + _F(_F(i) * du))
+                if flags[3]:
+                    call("texcoord", machines[3].domain1(u))
+                if flags[2]:
+                    call("color", machines[2].domain1(u))
+                if flags[1]:
+                    call("normal", machines[1].domain1(u))
+                if flags[0]:
+                    p = machines[0].domain1(u)
+                    if machines[0].k == 4:
+                        p = [_F(p[0] / p[3]), _F(p[1] / p[3]), _F(p[2] / p[3]), p[3]]
+                    call("vertex", p)
+            call("end")
+
+
+def _domain1(self, u):
+    """incurveeval.cc inDoDomain1."""
+    if self.u2 == self.u1:
+        return [_F(0)] * self.k
+    up = _F(_F(u - self.u1) / _F(self.u2 - self.u1))
+    if self.uprime != up:
+        self.ucoeff = pre_evaluate(self.uorder, up)
+        self.uprime = up
+    out = []
+    for j in range(self.k):
+        acc = _F(0)
+        for row in range(self.uorder):
+            acc = _F(acc + _F(self.ucoeff[row] * self.pts[row, 0, j]))
+        out.append(acc)
+    return out
+
+
+_EvalMachine.domain1 = _domain1
