@@ -13,6 +13,16 @@
 - gluProject / gluUnProject / gluErrorString / gluGetString as libGLU and
   PyOpenGL (gluProject returns (winx, winy, winz) and reads the current
   matrices and viewport when they are not given).
+- The tessellator (``tess.c``, the algorithm in ``_tess.py``): the same begin /
+  vertex / end / edge-flag / combine / error callbacks in the same order as libGLU,
+  with PyOpenGL's conventions (the Python objects given to gluTessVertex come back;
+  the combine callback returns the new vertex's data; _DATA variants get the polygon
+  data; an exception in a callback is printed and ignored, as ctypes does).
+- NURBS (``_nurbs.py``): libnurbs' properties, errors and Bézier conversion; untrimmed
+  surfaces as libGLU draws them (GLU_DOMAIN_DISTANCE's shortcut; GLU_PATH_LENGTH and
+  GLU_PARAMETRIC_ERROR through the subdivider) and curves, in GL and in
+  GLU_NURBS_TESSELLATOR mode; trimming and the outline modes approximated with a
+  NoEffectWarning.
 
 Every call goes through :mod:`phong.gl.GL`, so GLU inside glNewList is compiled
 like any GL call, as with the real library.
@@ -75,6 +85,15 @@ __all__ = [
     "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricDrawStyle", "gluQuadricTexture",
     "gluQuadricCallback", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
     "GLUquadric", "GLUQuadric", "GLUquadricObj",
+    "gluNewTess", "gluDeleteTess", "gluTessCallback", "gluTessProperty", "gluGetTessProperty",
+    "gluTessNormal", "gluTessBeginPolygon", "gluTessBeginContour", "gluTessVertex",
+    "gluTessEndContour", "gluTessEndPolygon", "gluBeginPolygon", "gluNextContour",
+    "gluEndPolygon", "GLUtesselator", "GLUnurbs", "gluNewNurbsRenderer",
+    "gluDeleteNurbsRenderer", "gluNurbsCallback", "gluNurbsCallbackData",
+    "gluNurbsCallbackDataEXT", "gluNurbsProperty", "gluGetNurbsProperty",
+    "gluLoadSamplingMatrices", "gluBeginSurface", "gluEndSurface", "gluBeginCurve",
+    "gluEndCurve", "gluBeginTrim", "gluEndTrim", "gluNurbsSurface", "gluNurbsCurve",
+    "gluPwlCurve",
 ] + [n for n in dir() if n.startswith("GLU_")]  # fmt: skip
 
 
@@ -824,8 +843,536 @@ def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data)
 __all__ += ["gluBuild2DMipmaps"]
 
 
+# --- the polygon tessellator (libtess; the algorithm in _tess.py) ---------------------
+
+GLU_TESS_BEGIN = 100100
+GLU_TESS_VERTEX = 100101
+GLU_TESS_END = 100102
+GLU_TESS_ERROR = 100103
+GLU_TESS_EDGE_FLAG = 100104
+GLU_TESS_COMBINE = 100105
+GLU_TESS_BEGIN_DATA = 100106
+GLU_TESS_VERTEX_DATA = 100107
+GLU_TESS_END_DATA = 100108
+GLU_TESS_ERROR_DATA = 100109
+GLU_TESS_EDGE_FLAG_DATA = 100110
+GLU_TESS_COMBINE_DATA = 100111
+GLU_TESS_WINDING_RULE = 100140
+GLU_TESS_BOUNDARY_ONLY = 100141
+GLU_TESS_TOLERANCE = 100142
+GLU_TESS_WINDING_ODD = 100130
+GLU_TESS_WINDING_NONZERO = 100131
+GLU_TESS_WINDING_POSITIVE = 100132
+GLU_TESS_WINDING_NEGATIVE = 100133
+GLU_TESS_WINDING_ABS_GEQ_TWO = 100134
+GLU_TESS_MISSING_BEGIN_POLYGON = 100151
+GLU_TESS_MISSING_BEGIN_CONTOUR = 100152
+GLU_TESS_MISSING_END_POLYGON = 100153
+GLU_TESS_MISSING_END_CONTOUR = 100154
+GLU_TESS_COORD_TOO_LARGE = 100155
+GLU_TESS_NEED_COMBINE_CALLBACK = 100156
+GLU_TESS_MAX_COORD = 1.0e150
+GLU_CW = 100120
+GLU_CCW = 100121
+GLU_INTERIOR = 100122
+GLU_EXTERIOR = 100123
+GLU_UNKNOWN = 100124
+
+_ERROR_STRINGS.update({
+    GLU_TESS_MISSING_BEGIN_POLYGON: b"gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+    GLU_TESS_MISSING_BEGIN_CONTOUR: b"gluTessBeginContour() must precede a gluTessEndContour()",
+    GLU_TESS_MISSING_END_POLYGON: b"gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+    GLU_TESS_MISSING_END_CONTOUR: b"gluTessEndContour() must follow a gluTessBeginContour()",
+    GLU_TESS_COORD_TOO_LARGE: b"a coordinate is too large",
+    GLU_TESS_NEED_COMBINE_CALLBACK: b"need combine callback",
+})
+
+_NULL = object()   # a NULL polygon-data pointer (gluBeginPolygon, a missing BeginPolygon)
+# which -> wrapped the PyOpenGL way (tess.py WRAPPER_METHODS): a None callback is then a
+# wrapper that fails when called, not a NULL pointer
+_TESS_WRAPPED = {GLU_TESS_BEGIN_DATA, GLU_TESS_EDGE_FLAG_DATA, GLU_TESS_VERTEX,
+                 GLU_TESS_VERTEX_DATA, GLU_TESS_END_DATA, GLU_TESS_COMBINE,
+                 GLU_TESS_COMBINE_DATA, GLU_TESS_ERROR_DATA}
+_TESS_WHICH = _TESS_WRAPPED | {GLU_TESS_BEGIN, GLU_TESS_EDGE_FLAG, GLU_TESS_END,
+                               GLU_TESS_ERROR}
+
+
+def _ignored(fn, exc: BaseException) -> None:
+    """An exception in a callback: reported and ignored, as ctypes does for PyOpenGL."""
+    import sys
+    import traceback
+
+    print(f"Exception ignored on calling ctypes callback function: {fn!r}", file=sys.stderr)
+    traceback.print_exception(type(exc), exc, exc.__traceback__, file=sys.stderr)
+
+
+def _guard(fn):
+    def call(*args):
+        try:
+            fn(*args)
+        except Exception as exc:  # noqa: BLE001 - ctypes callbacks swallow everything
+            _ignored(fn, exc)
+
+    return call
+
+
+class GLUtesselator:
+    """gluNewTess's object: libGLU's tessellator with PyOpenGL's callback conventions.
+
+    Vertex data are the Python objects given to gluTessVertex (None if none); the
+    combine callback is ``combine(coords, vertex_data, weight[, polygon_data])`` with
+    coords a float64 array (3,), vertex_data a list of 4 objects (None for unused
+    slots), weight a float32 array (4,), and returns the new vertex's data. An
+    exception in a callback is printed and ignored, as ctypes does under PyOpenGL.
+    """
+
+    def __init__(self) -> None:
+        from phong.gl import _tess
+
+        self._t = _tess.Tessellator()
+        self._callbacks: dict[int, Callable | None] = {}
+        self._polygon_data: object = _NULL
+        self.vertexCache: list = []
+        self._refresh()
+
+    def _data(self):
+        return None if self._polygon_data is _NULL else self._polygon_data
+
+    def _pick(self, plain: int, with_data: int):
+        """The _DATA variant wins when set (tess.h CALL_*_OR_*_DATA)."""
+        if with_data in self._callbacks:
+            return self._callbacks[with_data], True
+        if plain in self._callbacks:
+            return self._callbacks[plain], False
+        return None, False
+
+    def _refresh(self) -> None:
+        t = self._t
+        fn, data = self._pick(GLU_TESS_BEGIN, GLU_TESS_BEGIN_DATA)
+        t.cb_begin = None if fn is None else (
+            _guard(lambda ty, f=fn: f(ty, self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_EDGE_FLAG, GLU_TESS_EDGE_FLAG_DATA)
+        t.cb_edge_flag = None if fn is None else (
+            _guard(lambda fl, f=fn: f(fl, self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_END, GLU_TESS_END_DATA)
+        t.cb_end = None if fn is None else (
+            _guard(lambda f=fn: f(self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_ERROR, GLU_TESS_ERROR_DATA)
+        t.cb_error = None if fn is None else (
+            _guard(lambda c, f=fn: f(c, self._data())) if data else _guard(fn))
+        fn, data = self._pick(GLU_TESS_VERTEX, GLU_TESS_VERTEX_DATA)
+        if fn is None:
+            t.cb_vertex = None
+        elif data:
+            def vertex(v, f=fn):
+                # PyOpenGL's vertexWrapper: a NULL polygon pointer drops the argument
+                if self._polygon_data is _NULL:
+                    f(v)
+                else:
+                    f(v, self._polygon_data)
+            t.cb_vertex = _guard(vertex)
+        else:
+            t.cb_vertex = _guard(fn)
+        fn, data = self._pick(GLU_TESS_COMBINE, GLU_TESS_COMBINE_DATA)
+        if fn is None:
+            t.cb_combine = None
+        else:
+            def combine(coords, vertex_data, weights, f=fn, data=data):
+                args = (np.array(coords, np.float64), list(vertex_data),
+                        np.array(weights, np.float32))
+                if data:
+                    args += (self._data(),)
+                try:
+                    return True, f(*args)
+                except Exception as exc:  # noqa: BLE001 - as ctypes: no outData
+                    _ignored(f, exc)
+                    return False, None
+            t.cb_combine = combine
+
+    def addCallback(self, which, function):
+        which = int(which)
+        if which not in _TESS_WHICH:
+            raise ValueError(f"Don't have a registered callback type for {which!r}")
+        if function is not None and not callable(function):
+            raise TypeError(f"Require a callable callback, got:  {function}")
+        if function is None and which not in _TESS_WRAPPED:
+            self._callbacks.pop(which, None)    # a NULL function pointer: the default
+        else:
+            self._callbacks[which] = function   # None here fails when called (wrapped)
+        self._refresh()
+        return function
+
+    def __repr__(self) -> str:
+        return "<GLUtesselator (phong.gl.GLU)>"
+
+
+GLUtesselatorObj = GLUtesselator
+GLUtriangulatorObj = GLUtesselator
+
+
+def _tess_of(tess) -> GLUtesselator:
+    if not isinstance(tess, GLUtesselator):
+        raise TypeError(f"tess must be a GLUtesselator from gluNewTess(), got {tess!r}")
+    return tess
+
+
+def gluNewTess() -> GLUtesselator:
+    return GLUtesselator()
+
+
+def gluDeleteTess(tess) -> None:
+    """Ends an open polygon the way libGLU does (its errors included)."""
+    _tess_of(tess)._t.delete()
+
+
+def gluTessCallback(tess, which, function):
+    """Set (or with None reset) one GLU_TESS_* callback, PyOpenGL's way."""
+    return _tess_of(tess).addCallback(which, function)
+
+
+def gluTessProperty(tess, which, value) -> None:
+    _tess_of(tess)._t.set_property(int(which), float(value))
+
+
+def gluGetTessProperty(tess, which, data=None) -> float:
+    """The property's value as a float (PyOpenGL returns it when data is None)."""
+    value = _tess_of(tess)._t.get_property(int(which))
+    if data is not None:
+        np.asarray(data).reshape(-1)[:1] = value
+        return None
+    return value
+
+
+def gluTessNormal(tess, valueX, valueY, valueZ) -> None:
+    _tess_of(tess)._t.normal = [float(valueX), float(valueY), float(valueZ)]
+
+
+def gluTessBeginPolygon(tess, data) -> None:
+    t = _tess_of(tess)
+    t._t.begin_polygon()
+    t._polygon_data = data
+
+
+def gluTessBeginContour(tess) -> None:
+    _tess_of(tess)._t.begin_contour()
+
+
+def gluTessVertex(tess, location, data=None) -> None:
+    """Add a vertex: location is 3 numbers (ValueError otherwise, as PyOpenGL)."""
+    t = _tess_of(tess)
+    loc = np.asarray(location, dtype=np.float64)
+    if loc.size != 3:
+        raise ValueError(f"Require 3 doubles for array location, got: {location}")
+    t.vertexCache.append(loc)
+    t._t.vertex(tuple(float(x) for x in loc.reshape(-1)), data)
+
+
+def gluTessEndContour(tess) -> None:
+    _tess_of(tess)._t.end_contour()
+
+
+def gluTessEndPolygon(tess) -> None:
+    """Tessellate: the callbacks receive the primitives, as libGLU emits them."""
+    t = _tess_of(tess)
+    if t._t.state == 0:
+        t._polygon_data = _NULL   # GotoState's gluTessBeginPolygon(tess, NULL)
+    try:
+        t._t.end_polygon()
+    finally:
+        t._polygon_data = _NULL
+
+
+def gluBeginPolygon(tess) -> None:
+    """The GLU 1.1 interface: gluTessBeginPolygon(tess, NULL) + gluTessBeginContour."""
+    t = _tess_of(tess)
+    t._t.begin_polygon()
+    t._polygon_data = _NULL
+    t._t.begin_contour()
+
+
+def gluNextContour(tess, type) -> None:  # noqa: A002 - GLU's parameter name
+    t = _tess_of(tess)
+    t._t.end_contour()
+    t._t.begin_contour()
+
+
+def gluEndPolygon(tess) -> None:
+    t = _tess_of(tess)
+    t._t.end_contour()
+    gluTessEndPolygon(t)
+
+
+# --- NURBS (libnurbs; what is exact and what is approximated: _nurbs.py) ----------------
+
+GLU_AUTO_LOAD_MATRIX = 100200
+GLU_CULLING = 100201
+GLU_PARAMETRIC_TOLERANCE = 100202
+GLU_SAMPLING_TOLERANCE = 100203
+GLU_DISPLAY_MODE = 100204
+GLU_SAMPLING_METHOD = 100205
+GLU_U_STEP = 100206
+GLU_V_STEP = 100207
+GLU_NURBS_MODE = 100160
+GLU_NURBS_TESSELLATOR = 100161
+GLU_NURBS_RENDERER = 100162
+GLU_PATH_LENGTH = 100215
+GLU_PARAMETRIC_ERROR = 100216
+GLU_DOMAIN_DISTANCE = 100217
+GLU_OBJECT_PARAMETRIC_ERROR = 100208
+GLU_OBJECT_PATH_LENGTH = 100209
+GLU_OUTLINE_POLYGON = 100240
+GLU_OUTLINE_PATCH = 100241
+GLU_MAP1_TRIM_2 = 100210
+GLU_MAP1_TRIM_3 = 100211
+GLU_NURBS_ERROR = 100103
+GLU_NURBS_BEGIN = 100164
+GLU_NURBS_VERTEX = 100165
+GLU_NURBS_NORMAL = 100166
+GLU_NURBS_COLOR = 100167
+GLU_NURBS_TEXTURE_COORD = 100168
+GLU_NURBS_END = 100169
+GLU_NURBS_BEGIN_DATA = 100170
+GLU_NURBS_VERTEX_DATA = 100171
+GLU_NURBS_NORMAL_DATA = 100172
+GLU_NURBS_COLOR_DATA = 100173
+GLU_NURBS_TEXTURE_COORD_DATA = 100174
+GLU_NURBS_END_DATA = 100175
+
+_NURBS_ERRORS = (
+    "spline order un-supported", "too few knots", "valid knot range is empty",
+    "decreasing knot sequence knot", "knot multiplicity greater than order of spline",
+    "gluEndCurve() must follow gluBeginCurve()", "gluBeginCurve() must precede gluEndCurve()",
+    "missing or extra geometric data", "can't draw piecewise linear trimming curves",
+    "missing or extra domain data", "missing or extra domain data",
+    "gluEndTrim() must precede gluEndSurface()", "gluBeginSurface() must precede gluEndSurface()",
+    "curve of improper type passed as trim curve", "gluBeginSurface() must precede gluBeginTrim()",
+    "gluEndTrim() must follow gluBeginTrim()", "gluBeginTrim() must precede gluEndTrim()",
+    "invalid or missing trim curve", "gluBeginTrim() must precede gluPwlCurve()",
+    "piecewise linear trimming curve referenced twice",
+    "piecewise linear trimming curve and nurbs curve mixed",
+    "improper usage of trim data type", "nurbs curve referenced twice",
+    "nurbs curve and piecewise linear trimming curve mixed",
+    "nurbs surface referenced twice", "invalid property",
+    "gluEndSurface() must follow gluBeginSurface()", "intersecting or misoriented trim curves",
+    "intersecting trim curves", "UNUSED", "unconnected trim curves", "unknown knot error",
+    "negative vertex count encountered", "negative byte-stride encounteed",
+    "unknown type descriptor", "null control point reference",
+    "duplicate point on piecewise linear trimming curve",
+)
+_ERROR_STRINGS.update({100251 + i: t.encode() for i, t in enumerate(_NURBS_ERRORS)})
+_NURBS_CALLBACKS = {GLU_NURBS_BEGIN, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_COLOR,
+                    GLU_NURBS_TEXTURE_COORD, GLU_NURBS_END, GLU_NURBS_BEGIN_DATA,
+                    GLU_NURBS_VERTEX_DATA, GLU_NURBS_NORMAL_DATA, GLU_NURBS_COLOR_DATA,
+                    GLU_NURBS_TEXTURE_COORD_DATA, GLU_NURBS_END_DATA, GLU_NURBS_ERROR}
+
+
+class GLUnurbs:
+    """gluNewNurbsRenderer's object (PyOpenGL's GLUnurbs): one libnurbs renderer."""
+
+    def __init__(self) -> None:
+        from phong.gl import _nurbs
+
+        self._r = _nurbs.Renderer()
+        self.callbacks: dict[int, Callable] = {}
+        self.user_data = None
+
+    def addCallback(self, which, function):
+        which = int(which)
+        if which not in _NURBS_CALLBACKS:
+            raise ValueError(f"Don't have a registered callback type for {which!r}")
+        if function is not None and not callable(function):
+            raise TypeError("argument must be callable or integer function address")
+        if function is None and which in (GLU_NURBS_BEGIN, GLU_NURBS_END, GLU_NURBS_ERROR):
+            self.callbacks.pop(which, None)   # a NULL function pointer (not wrapped)
+        else:
+            self.callbacks[which] = function
+        if which == GLU_NURBS_ERROR:
+            self._r.error_callback = None if function is None else _guard(function)
+        self._refresh()
+        return function
+
+    def _refresh(self) -> None:
+        """GLU_NURBS_TESSELLATOR's callbacks with PyOpenGL's wrappers (glunurbs.py): the
+        _DATA variant wins (glsurfeval.cc); vertex / normal / colour arrive as float32
+        arrays of 3, 3, 4; the texture coordinate as a raw ctypes pointer."""
+        import ctypes
+
+        cb, out = self.callbacks, {}
+
+        def vec(n):
+            return lambda p: np.array(p[:n], np.float32)
+
+        def ptr(p):
+            arr = (ctypes.c_float * len(p))(*[float(x) for x in p])
+            return ctypes.cast(arr, ctypes.POINTER(ctypes.c_float))
+
+        for name, plain, data, conv in (
+                ("begin", GLU_NURBS_BEGIN, GLU_NURBS_BEGIN_DATA, int),
+                ("vertex", GLU_NURBS_VERTEX, GLU_NURBS_VERTEX_DATA, vec(3)),
+                ("normal", GLU_NURBS_NORMAL, GLU_NURBS_NORMAL_DATA, vec(3)),
+                ("color", GLU_NURBS_COLOR, GLU_NURBS_COLOR_DATA, vec(4)),
+                ("texcoord", GLU_NURBS_TEXTURE_COORD, GLU_NURBS_TEXTURE_COORD_DATA, ptr),
+                ("end", GLU_NURBS_END, GLU_NURBS_END_DATA, None)):
+            if data in cb:
+                fn = cb[data]
+                out[name] = _guard(
+                    (lambda f=fn: f(self.user_data)) if conv is None
+                    else (lambda x, f=fn, c=conv: f(c(x), self.user_data)))
+            elif plain in cb:
+                fn = cb[plain]
+                out[name] = _guard(fn if conv is None else (lambda x, f=fn, c=conv: f(c(x))))
+        self._r.tess_callbacks = out
+
+    def __repr__(self) -> str:
+        return "<GLUnurbs (phong.gl.GLU)>"
+
+
+GLUnurbsObj = GLUnurbs
+
+
+def _nurb(nurb) -> GLUnurbs:
+    if not isinstance(nurb, GLUnurbs):
+        raise TypeError(f"nurb must be a GLUnurbs from gluNewNurbsRenderer(), got {nurb!r}")
+    return nurb
+
+
+def _glu_error(message: str):
+    from phong.gl._errors import GLUError
+
+    return GLUError(message)
+
+
+def gluNewNurbsRenderer() -> GLUnurbs:
+    return GLUnurbs()
+
+
+def gluDeleteNurbsRenderer(nurb) -> None:
+    """Ends an open trim with libGLU's error; an open surface is discarded, not drawn."""
+    r = _nurb(nurb)._r
+    if r.in_trim:
+        r.nurbs_error(12)
+        r.end_trim()
+    r.in_surface = 0
+    r.surfaces = []
+
+
+def gluNurbsCallback(nurb, which, CallBackFunc):
+    """Set a GLU_NURBS_* callback (GLU_NURBS_BEGIN ... are called in GLU_NURBS_TESSELLATOR
+    mode, for surfaces)."""
+    return _nurb(nurb).addCallback(which, CallBackFunc)
+
+
+def gluNurbsCallbackData(nurb, userData) -> None:
+    _nurb(nurb).user_data = userData
+
+
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
+
+
+def gluNurbsProperty(nurb, property, value) -> None:  # noqa: A002 - GLU's name
+    _nurb(nurb)._r.set_property(int(property), float(value))
+
+
+def gluGetNurbsProperty(nurb, property, value=None):  # noqa: A002 - GLU's name
+    """The property's value as a float (PyOpenGL returns it when value is None)."""
+    got = _nurb(nurb)._r.get_property(int(property))
+    if got is None:
+        return 0.0 if value is None else None
+    if value is not None:
+        np.asarray(value).reshape(-1)[:1] = got
+        return None
+    return got
+
+
+def gluLoadSamplingMatrices(nurb, model, perspective, view) -> None:
+    _nurb(nurb)._r.load_sampling_matrices(model, perspective, view)
+
+
+def gluBeginSurface(nurb) -> None:
+    _nurb(nurb)._r.begin_surface(_GL())
+
+
+def gluEndSurface(nurb) -> None:
+    """Draw the surface (glMap2f / glMapGrid2d / glEvalMesh2 per Bézier patch)."""
+    _nurb(nurb)._r.end_surface(_GL())
+
+
+def gluBeginCurve(nurb) -> None:
+    _nurb(nurb)._r.begin_curve(_GL())
+
+
+def gluEndCurve(nurb) -> None:
+    _nurb(nurb)._r.end_curve(_GL())
+
+
+def gluBeginTrim(nurb) -> None:
+    _nurb(nurb)._r.begin_trim(_GL())
+
+
+def gluEndTrim(nurb) -> None:
+    _nurb(nurb)._r.end_trim()
+
+
+def _checks(order: int, count: int, knots, name: str) -> None:
+    """PyOpenGL's checkOrder / checkKnots (under ERROR_CHECKING)."""
+    import phong.gl
+
+    if not phong.gl.ERROR_CHECKING:
+        return
+    if order < 1:
+        raise _glu_error(f"{name} should be 1 or more, is {order}")
+    if order > 8:
+        raise _glu_error(f"{name} should be 8 or less, is {order}")
+    if count < 2 * order:
+        raise _glu_error(f"Knotcount must be at least 2x {name} is {count} should be at "
+                         f"least {2 * order}")
+    for a, b in zip(knots[:-1], knots[1:], strict=True):
+        if b < a:
+            raise _glu_error(f"knots of {name} has decreasing knot {b} after {a}")
+
+
+def gluNurbsSurface(nurb, sKnots, tKnots, control, type) -> None:  # noqa: A002
+    """PyOpenGL's form: control is (s count, t count, coords); orders from the knots."""
+    r = _nurb(nurb)._r
+    sk = np.asarray(sKnots, np.float64).reshape(-1).astype(np.float32)
+    tk = np.asarray(tKnots, np.float64).reshape(-1).astype(np.float32)
+    ctl = np.asarray(control, np.float64).astype(np.float32)
+    if ctl.ndim != 3:
+        raise _glu_error("Need a 3-dimensional control array")
+    length, width, step = ctl.shape
+    sorder, torder = sk.size - length, tk.size - width
+    _checks(sorder, sk.size, list(sk), "sOrder of NURBS surface")
+    _checks(torder, tk.size, list(tk), "tOrder of NURBS surface")
+    r.surface(_GL(), list(sk), list(tk), width * step, step, ctl.reshape(-1), sorder, torder,
+              int(type))
+
+
+def gluNurbsCurve(nurb, knots, control, type) -> None:  # noqa: A002
+    """PyOpenGL's form: control is (count, coords); the order from the knots."""
+    r = _nurb(nurb)._r
+    k = np.asarray(knots, np.float64).reshape(-1).astype(np.float32)
+    ctl = np.asarray(control, np.float64).astype(np.float32)
+    if ctl.ndim != 2:
+        raise _glu_error("Need a 2-dimensional control array")
+    length, step = ctl.shape
+    order = k.size - length
+    _checks(order, k.size, list(k), "order of NURBS curve")
+    r.curve(_GL(), list(k), step, ctl.reshape(-1), order, int(type))
+
+
+def gluPwlCurve(nurb, data, type) -> None:  # noqa: A002
+    """A piecewise-linear trim curve (PyOpenGL accepts GLU_MAP1_TRIM_2 only)."""
+    r = _nurb(nurb)._r
+    a = np.asarray(data, np.float64).reshape(-1)
+    if int(type) != GLU_MAP1_TRIM_2:
+        # PyOpenGL 4.0 tests GLU_MAP_TRIM_3, a name it does not have
+        raise AttributeError("module 'OpenGL.raw.GLU' has no attribute 'GLU_MAP_TRIM_3'")
+    r.pwl_curve(_GL(), a.size // 2, 2, int(type))
+
+
 # Every other GLU name PyOpenGL exports: NullFunctions that raise NullFunctionError
 # when called (tessellator, NURBS, mipmaps, ...), and GLU's constants.
 from phong.gl import _missing  # noqa: E402
 
-__all__ = sorted(set(__all__) | set(_missing.install(globals(), "GLU")))
+__all__ = sorted(set(__all__) | {n for n in globals() if n.startswith("GLU_")}
+                 | set(_missing.install(globals(), "GLU")))
