@@ -187,7 +187,7 @@ def test_wire_shapes_and_text_warn():
                                                                       b"hi")])
     assert any("drawing GL_LINE" in m for m in msgs)     # freeglut's GL_LINE_LOOPs
     assert any("glutBitmapCharacter" in m for m in msgs)
-    assert any("glutStrokeString" in m for m in msgs)
+    assert not any("glutStrokeString" in m for m in msgs)  # stroke text is drawn
 
 
 def test_warning_points_at_the_callers_line():

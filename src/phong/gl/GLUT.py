@@ -15,13 +15,17 @@ screen, no event queue and no input. What a classic program sees:
 - A frame is taken at each glutSwapBuffers, and at the end of a display
   callback that did not swap (single-buffered programs). A window opened
   without GLUT_ALPHA has no alpha bits, as on X11: its frames have alpha 255.
-- glutSolid* / glutWire* shapes are drawn exactly as freeglut 3.4 draws them
-  (:mod:`phong.gl.shapes`): client vertex + normal arrays, glDrawElements /
-  glDrawArrays, arrays disabled afterwards, the current normal untouched. Wire
-  shapes are GL_LINES / GL_LINE_STRIP / GL_LINE_LOOP draws: phong.gl accepts
-  line primitives and rasterizes no lines, so they leave no pixels.
-- Text (glutBitmapCharacter, glutStrokeCharacter, ...), menus, cursors, window
-  titles and other window-manager calls are accepted and do nothing.
+- glutSolid* / glutWire* shapes (freeglut's extensions included: cylinder,
+  rhombic dodecahedron, Sierpinski sponge, teacup, teaspoon) are drawn exactly as
+  freeglut 3.4 draws them (:mod:`phong.gl.shapes`): client vertex + normal arrays,
+  glDrawElements / glDrawArrays, arrays disabled afterwards, the current normal
+  untouched. Wire shapes are GL_LINES / GL_LINE_STRIP / GL_LINE_LOOP draws.
+- Stroke text (glutStrokeCharacter, glutStrokeString, glutStrokeWidth(f),
+  glutStrokeLength(f), glutStrokeHeight) is fg_font.c's: glBegin(GL_LINE_STRIP) /
+  glVertex2f / glEnd per strip of freeglut's two stroke fonts
+  (:mod:`phong.gl._stroke_fonts`), then glTranslatef by the character's width.
+- Bitmap text, menus, cursors, window titles and other window-manager calls are
+  accepted and do nothing (bitmap text warns once).
 """
 
 from __future__ import annotations
@@ -34,7 +38,9 @@ import numpy as np
 from phong.gl import shapes as _shapes
 from phong.gl._constants import (
     GL_FLOAT,
+    GL_LINE_STRIP,
     GL_NORMAL_ARRAY,
+    GL_POINTS,
     GL_TEXTURE_COORD_ARRAY,
     GL_UNSIGNED_SHORT,
     GL_VERTEX_ARRAY,
@@ -342,7 +348,7 @@ class _Glut:
         self.config: RunConfig | None = None
         self.options: dict[int, int] = {}
         self.menus = 0
-        self.teapot_normal_size: dict[bool, float] = {}  # freeglut caches teapot normals
+        self.teapot_normal_size: dict[tuple, float] = {}  # freeglut caches teaset normals
         self.shape_cache: dict = {}
 
 
@@ -895,8 +901,10 @@ def glutGet(state) -> int:
 
 
 # --------------------------------------------------------------------------------------
-# Text: accepted, not drawn (phong has no bitmaps / line rendering for glyphs)
+# Text: stroke fonts as freeglut 3.4's fg_font.c draws them; bitmap text is not drawn
 # --------------------------------------------------------------------------------------
+
+GLUT_STROKE_FONT_DRAW_JOIN_DOTS = 0x0206  # freeglut_ext.h: glutSetOption, also GL_POINTS
 
 
 def glutBitmapCharacter(font, character) -> None:
@@ -907,28 +915,142 @@ def glutBitmapString(font, string) -> None:
     pass
 
 
+def _stroke_font(font, caller: str):
+    """freeglut's fghStrokeByID: the font's data, or None (with freeglut's warning)."""
+    from phong.gl import _stroke_fonts
+
+    data = {"GLUT_STROKE_ROMAN": _stroke_fonts.ROMAN,
+            "GLUT_STROKE_MONO_ROMAN": _stroke_fonts.MONO_ROMAN}.get(getattr(font, "name", None))
+    if data is None:
+        import warnings
+
+        warnings.warn(f"freeglut: {caller}: stroke font {font!r} not found. Make sure "
+                      "you're not passing a bitmap font.", stacklevel=3)
+    return data
+
+
+def _text_bytes(string, name: str) -> bytes:
+    """The unsigned chars freeglut walks: bytes as given, str as UTF-8 (PyOpenGL's way),
+    up to the first NUL (a C string)."""
+    if string is None:
+        return b""
+    if isinstance(string, str):
+        text = string.encode("utf-8")
+    elif isinstance(string, (bytes, bytearray, memoryview)):
+        text = bytes(string)
+    else:
+        try:
+            text = bytes(int(c) & 0xFF for c in string)
+        except (TypeError, ValueError):
+            raise TypeError(f"{name}: string must be bytes or str; got "
+                            f"{type(string).__name__}") from None
+    return text.split(b"\0", 1)[0]
+
+
+def _character(character, name: str) -> int:
+    if isinstance(character, (str, bytes)) or not hasattr(character, "__index__"):
+        raise TypeError(f"{name}: character must be an int (e.g. ord('a')); got "
+                        f"{character!r}")
+    return int(character)
+
+
+def _draw_strips(strips, dots: bool) -> None:
+    gl = _GL()
+    begin, end, vertex = gl.glBegin, gl.glEnd, gl.glVertex2f
+    for strip in strips:
+        begin(GL_LINE_STRIP)
+        for k in range(0, len(strip), 2):
+            vertex(strip[k], strip[k + 1])
+        end()
+        if dots:
+            begin(GL_POINTS)
+            for k in range(0, len(strip), 2):
+                vertex(strip[k], strip[k + 1])
+            end()
+
+
 def glutStrokeCharacter(font, character) -> None:
-    pass
+    """Draw one character as GL_LINE_STRIPs (glVertex2f, in font units: height
+    glutStrokeHeight), then glTranslatef(its width, 0, 0) — fg_font.c's order."""
+    c = _character(character, "glutStrokeCharacter")
+    data = _stroke_font(font, "glutStrokeCharacter")
+    if data is None or not 0 <= c < data.quantity:
+        return
+    glyph = data.chars.get(c)
+    if glyph is None:
+        return
+    right, strips = glyph
+    _draw_strips(strips, bool(_S.options.get(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 0)))
+    _GL().glTranslatef(right, 0.0, 0.0)
 
 
 def glutStrokeString(font, string) -> None:
-    pass
+    """glutStrokeCharacter for each byte below the font's size (no join dots, as freeglut);
+    a newline moves back to the line's start and down one font height."""
+    text = _text_bytes(string, "glutStrokeString")
+    data = _stroke_font(font, "glutStrokeString")
+    if data is None or not text:
+        return
+    gl = _GL()
+    length = np.float32(0.0)
+    for c in text:
+        if c >= data.quantity:
+            continue
+        if c == 0x0A:
+            gl.glTranslatef(float(-length), float(-data.height), 0.0)
+            length = np.float32(0.0)
+            continue
+        glyph = data.chars.get(c)
+        if glyph is None:
+            continue
+        right, strips = glyph
+        _draw_strips(strips, False)
+        length = np.float32(length + np.float32(right))
+        gl.glTranslatef(right, 0.0, 0.0)
 
 
 def glutBitmapWidth(font, character) -> int:
     return getattr(font, "width", 8)
 
 
+def glutStrokeWidthf(font, character) -> float:
+    """The character's advance in font units (0.0 for a character the font lacks)."""
+    c = _character(character, "glutStrokeWidth")
+    data = _stroke_font(font, "glutStrokeWidth")
+    if data is None or not 0 <= c < data.quantity or c not in data.chars:
+        return 0.0
+    return data.chars[c][0]
+
+
 def glutStrokeWidth(font, character) -> int:
-    return getattr(font, "width", 104)
+    """glutStrokeWidthf rounded as freeglut does: (int)(width + 0.5f)."""
+    return int(np.float32(glutStrokeWidthf(font, character)) + np.float32(0.5))
 
 
 def glutBitmapLength(font, string) -> int:
     return getattr(font, "width", 8) * len(string)
 
 
+def glutStrokeLengthf(font, string) -> float:
+    """The widest line's length in font units (float sums, as freeglut)."""
+    text = _text_bytes(string, "glutStrokeLength")
+    data = _stroke_font(font, "glutStrokeLength")
+    if data is None or not text:
+        return 0.0
+    length = line = np.float32(0.0)
+    for c in text:
+        if c >= data.quantity:
+            continue
+        if c == 0x0A:
+            length, line = max(length, line), np.float32(0.0)
+        elif c in data.chars:
+            line = np.float32(line + np.float32(data.chars[c][0]))
+    return float(max(length, line))
+
+
 def glutStrokeLength(font, string) -> int:
-    return getattr(font, "width", 104) * len(string)
+    """glutStrokeLengthf rounded as freeglut does: (int)(length + 0.5f)."""
+    return int(np.float32(glutStrokeLengthf(font, string)) + np.float32(0.5))
 
 
 def glutBitmapHeight(font) -> int:
@@ -936,7 +1058,9 @@ def glutBitmapHeight(font) -> int:
 
 
 def glutStrokeHeight(font) -> float:
-    return float(getattr(font, "height", 152))
+    """The font's height in font units (freeglut's table value, a float)."""
+    data = _stroke_font(font, "glutStrokeHeight")
+    return 0.0 if data is None else data.height
 
 
 # --------------------------------------------------------------------------------------
@@ -1002,11 +1126,13 @@ def _torus(inner, outer, sides, rings, wire):
     _draw(_cached(key, lambda: _shapes.torus(inner, outer, sides, rings, wire)))
 
 
-def _teapot(size, wire):
-    # freeglut computes the teapot's normals on its first call and reuses them.
-    nsize = _S.teapot_normal_size.setdefault(wire, _f32(size))
-    key = ("teapot", _f32(size), nsize, wire)
-    _draw(_cached(key, lambda: _shapes.teapot(size, wire, normal_size=nsize)))
+def _teaset(name, size, wire):
+    # freeglut computes a teapot's (teacup's, teaspoon's) normals on its first call, solid
+    # and wire separately, and reuses them (fg_teapot.c's inited flags).
+    nsize = _S.teapot_normal_size.setdefault((name, wire), _f32(size))
+    key = (name, _f32(size), nsize, wire)
+    make = getattr(_shapes, name)
+    _draw(_cached(key, lambda: make(size, wire, normal_size=nsize)))
 
 
 def glutSolidSphere(radius, slices, stacks) -> None:
@@ -1050,11 +1176,27 @@ def glutWireCube(size) -> None:
 
 
 def glutSolidTeapot(size) -> None:
-    _teapot(size, False)
+    _teaset("teapot", size, False)
 
 
 def glutWireTeapot(size) -> None:
-    _teapot(size, True)
+    _teaset("teapot", size, True)
+
+
+def glutSolidTeacup(size) -> None:
+    _teaset("teacup", size, False)
+
+
+def glutWireTeacup(size) -> None:
+    _teaset("teacup", size, True)
+
+
+def glutSolidTeaspoon(size) -> None:
+    _teaset("teaspoon", size, False)
+
+
+def glutWireTeaspoon(size) -> None:
+    _teaset("teaspoon", size, True)
 
 
 def _polyhedron(name: str, make, wire: bool):

@@ -201,7 +201,6 @@ def install_gl_warnings(ns: dict) -> None:
 
 
 def install_glut_warnings(ns: dict) -> None:
-    """GLUT's text calls draw nothing yet: warn."""
-    for name in ("glutBitmapCharacter", "glutBitmapString", "glutStrokeCharacter",
-                 "glutStrokeString"):
-        wrap_warning(ns, name, lambda *a, _n=name: (_n, "GLUT text is not drawn yet"))
+    """GLUT's bitmap text draws nothing yet: warn (stroke text is drawn)."""
+    for name in ("glutBitmapCharacter", "glutBitmapString"):
+        wrap_warning(ns, name, lambda *a, _n=name: (_n, "GLUT bitmap text is not drawn yet"))

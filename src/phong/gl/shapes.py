@@ -17,6 +17,8 @@ Conventions (freeglut's, docs/GL-SEMANTICS.md §7):
 - Teapot: Newell's patches (10 input patches, 32 after symmetry), lid toward +y,
   spout toward +x, centred on z = 1.575 before the rotation, scaled by size/2.
   Its triangles wind **clockwise** seen from outside.
+- Teacup and teaspoon (freeglut extensions): the same evaluation of their own patch
+  tables (:mod:`phong.gl._teaset_data`), at size / 2.5.
 - Polyhedra (dodeca-, icosa-, octa-, tetrahedron, rhombic dodecahedron,
   Sierpinski sponge) use freeglut's tables; everything but the teapot winds
   counter-clockwise seen from outside.
@@ -30,6 +32,8 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from phong.gl import _teaset_data
 
 __all__ = [
     "Draw",
@@ -46,6 +50,8 @@ __all__ = [
     "rhombic_dodecahedron",
     "sierpinski_sponge",
     "teapot",
+    "teacup",
+    "teaspoon",
     "triangles",
     "lines",
 ]
@@ -669,15 +675,19 @@ def _rot_or_reflect(a: np.ndarray, flag: int) -> np.ndarray:
     return np.concatenate(out).astype(np.float32)
 
 
-def _teapot_arrays(scale: float, nsub: int):
-    """Vertices and normals (32*nsub^2, 3) float32 for glut*Teapot(scale)."""
+def _teaset_arrays(cpdata: np.ndarray, patches, scale, nsub: int, normal_fix: bool,
+                   rot_flip: bool, z_offset: float):
+    """Vertices and normals (P*nsub^2, 3) float32 as fg_teapot.c's fghTeaset evaluates
+    them: control points rotated 270° about x, moved down by z_offset and scaled by
+    scale/2 (float arithmetic); with rot_flip the first six input patches are copied into
+    the four quadrants and the others mirrored in z; with normal_fix (the teapot) the
+    degenerate first rows of patches 3 and 5 get the normals +y and -y."""
     b0, b1 = _bernstein(nsub)
-    cpd = np.asarray(_TEAPOT_CP, np.float32)
     s = _f32(scale)
-    two, zoff = _f32(2), _f32(_TEAPOT_Z_OFFSET)
+    two, zoff = _f32(2), _f32(z_offset)
     verts_out, norms_out = [], []
-    for p, patch in enumerate(_TEAPOT_PATCHES):
-        pts = cpd[patch]
+    for p, patch in enumerate(patches):
+        pts = cpdata[np.asarray(patch)]
         cp = np.empty((16, 3), np.float32)
         cp[:, 0] = pts[:, 0] * s / two
         cp[:, 1] = (pts[:, 2] - zoff) * s / two
@@ -690,25 +700,41 @@ def _teapot_arrays(scale: float, nsub: int):
         sq = nrm[..., 0] * nrm[..., 0] + nrm[..., 1] * nrm[..., 1] + nrm[..., 2] * nrm[..., 2]
         with np.errstate(invalid="ignore", divide="ignore"):
             nrm = nrm / np.sqrt(sq)[..., None]
-        if p in (3, 5):  # lid top / bottom centre: first row's normals are degenerate
+        if normal_fix and p in (3, 5):  # lid top / bottom centre: first row is degenerate
             nrm[0] = (0.0, 1.0 if p == 3 else -1.0, 0.0)
-        flag = 4 if p < 6 else 2
+        flag = (4 if p < 6 else 2) if rot_flip else 1
         verts_out.append(_rot_or_reflect(verts, flag))
         norms_out.append(_rot_or_reflect(nrm, flag))
     return np.concatenate(verts_out), np.concatenate(norms_out)
 
 
-def teapot(size: float = 1.0, wire: bool = False, normal_size: float | None = None) -> Shape:
-    """glutSolidTeapot / glutWireTeapot.
+# name -> (control points, patches, normal fix, rotate/flip, z offset, size divisor)
+_TEASET = {
+    "teapot": (np.asarray(_TEAPOT_CP, np.float32), _TEAPOT_PATCHES, True, True,
+               _TEAPOT_Z_OFFSET, None),
+    "teacup": (_teaset_data.TEACUP_CP, _teaset_data.TEACUP_PATCHES, False, True, 1.5121, 2.5),
+    "teaspoon": (_teaset_data.TEASPOON_CP, _teaset_data.TEASPOON_PATCHES, False, False,
+                 -0.0315, 2.5),
+}
 
-    freeglut computes the normals once, at the size of the first call in the process,
-    and reuses them; pass that size as `normal_size` to reproduce them bit for bit
-    (default: `size`; the difference is at most a float rounding).
-    """
+
+def _teaset_scale(name: str, size: float) -> np.float32:
+    """The scale fghTeaset receives: (GLfloat)size, divided by 2.5f for cup and spoon."""
+    div = _TEASET[name][5]
+    return _f32(size) if div is None else _f32(_f32(size) / _f32(div))
+
+
+def _teaset(name: str, size: float, wire: bool, normal_size: float | None) -> Shape:
+    cpdata, patches, fix, rot_flip, zoff, _ = _TEASET[name]
     nsub = _WIRE_SUBDIV if wire else _SOLID_SUBDIV
-    vertices, normals = _teapot_arrays(size, nsub)
-    if normal_size is not None and _f32(normal_size) != _f32(size):
-        normals = _teapot_arrays(normal_size, nsub)[1]
+
+    def arrays(sz):
+        return _teaset_arrays(cpdata, patches, _teaset_scale(name, sz), nsub, fix, rot_flip,
+                              zoff)
+
+    vertices, normals = arrays(size)
+    if normal_size is not None and _teaset_scale(name, normal_size) != _teaset_scale(name, size):
+        normals = arrays(normal_size)[1]
     npatch = len(vertices) // (nsub * nsub)
     base = (np.arange(npatch) * nsub * nsub)[:, None, None]
     r = np.arange(nsub)[None, :, None]
@@ -726,6 +752,29 @@ def teapot(size: float = 1.0, wire: bool = False, normal_size: float | None = No
     uv = np.stack(np.meshgrid(g, g, indexing="ij"), axis=-1).reshape(-1, 2)
     tex = np.tile(uv, (npatch, 1)).astype(np.float32)
     return Shape(vertices, normals, (Draw(GL_TRIANGLES, _u16(tri)),), tex)
+
+
+def teapot(size: float = 1.0, wire: bool = False, normal_size: float | None = None) -> Shape:
+    """glutSolidTeapot / glutWireTeapot.
+
+    freeglut computes the normals once, at the size of the first call in the process,
+    and reuses them; pass that size as `normal_size` to reproduce them bit for bit
+    (default: `size`; the difference is at most a float rounding).
+    """
+    return _teaset("teapot", size, wire, normal_size)
+
+
+def teacup(size: float = 1.0, wire: bool = False, normal_size: float | None = None) -> Shape:
+    """glutSolidTeacup / glutWireTeacup (freeglut): 7 input patches, 26 after the
+    symmetries, at size/2.5, centred on z = 1.5121 before the rotation; normals from the
+    first size drawn, as for the teapot."""
+    return _teaset("teacup", size, wire, normal_size)
+
+
+def teaspoon(size: float = 1.0, wire: bool = False, normal_size: float | None = None) -> Shape:
+    """glutSolidTeaspoon / glutWireTeaspoon (freeglut): 16 patches, no symmetries, at
+    size/2.5, z offset -0.0315; normals from the first size drawn."""
+    return _teaset("teaspoon", size, wire, normal_size)
 
 
 # --------------------------------------------------------------------------------------

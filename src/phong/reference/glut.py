@@ -1,7 +1,7 @@
 """A headless GLUT for the Mesa reference: freeglut's shapes and a one-frame main loop.
 
-Real freeglut needs a window system (X11 or Wayland) to even run glutInit, and
-there is none in CI. So on the Mesa side:
+Real freeglut needs a window system (X11 or Wayland) to run glutInit, and there
+is none in CI. So on the Mesa side:
 
 - **Shapes** (glutSolidSphere, glutSolidTeapot, ...) are built by
   :mod:`phong.gl.shapes` — which reproduces freeglut 3.4's fg_geometry.c /
@@ -9,9 +9,14 @@ there is none in CI. So on the Mesa side:
   them: client vertex + normal arrays and glDrawElements / glDrawArrays, the
   caller's current normal untouched, the arrays disabled afterwards. What
   this checks: everything GL does with those arrays (transforms, lighting,
-  rasterization). What it cannot check: that phong's shape generator equals
-  freeglut's — both renderers receive the same arrays. Wire shapes are drawn
-  the same way (GL_LINES / strips / loops).
+  rasterization). That phong's shape generators equal freeglut's is checked
+  apart, against the real libglut (tests/gl/test_shapes_freeglut.py). Wire
+  shapes are drawn the same way (GL_LINES / strips / loops). Using phong's
+  arrays here keeps freeglut's once-per-process teapot normals out of the
+  comparison (a test process draws many teapots).
+- **Stroke text** (glutStrokeCharacter, glutStrokeString, the width / length /
+  height queries, GLUT_STROKE_ROMAN / GLUT_STROKE_MONO_ROMAN) is the real
+  libglut's (:mod:`phong.reference.freeglut`), drawing into the Mesa context.
 - **Windows and the main loop**: glutCreateWindow opens a
   :class:`phong.reference.mesa.MesaSession` (a context + FBO of the
   glutInitWindowSize size, default 300×300 as in freeglut); glutMainLoop calls
@@ -78,6 +83,23 @@ _GL_FLOAT = 0x1406
 _GL_UNSIGNED_SHORT = 0x1403
 
 
+class _FontHandle:
+    """GLUT_STROKE_ROMAN / _MONO_ROMAN for libglut: ctypes reads ``_as_parameter_``, so
+    libglut is loaded only when a stroke function is called."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    @property
+    def _as_parameter_(self) -> Any:
+        from phong.reference import freeglut
+
+        return freeglut.font_handle(self.name)
+
+    def __repr__(self) -> str:
+        return self.name
+
+
 def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.ModuleType:
     """A module with GLUT's names, drawing through ``GL`` (the Mesa-side GL module);
     glutCreateWindow opens ``new_session(width, height, depth_format)`` (phong.reference.mesa's
@@ -116,7 +138,8 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
         "Torus": shapes.torus, "Cube": shapes.cube, "Dodecahedron": shapes.dodecahedron,
         "Icosahedron": shapes.icosahedron, "Octahedron": shapes.octahedron,
         "Tetrahedron": shapes.tetrahedron, "RhombicDodecahedron": shapes.rhombic_dodecahedron,
-        "Teapot": shapes.teapot,
+        "Teapot": shapes.teapot, "Teacup": shapes.teacup, "Teaspoon": shapes.teaspoon,
+        "SierpinskiSponge": shapes.sierpinski_sponge,
     }
     for shape_name, build in builders.items():
         for kind, wire in (("Solid", False), ("Wire", True)):
@@ -169,11 +192,43 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
     def noop(*args: Any, **kwargs: Any) -> int:
         return 0
 
+    # -- stroke text: the real libglut's (phong.reference.freeglut) -----------------
+
+    def stroke(name: str) -> Callable[..., Any]:
+        def call(font: Any, arg: Any) -> Any:
+            from phong.reference import freeglut
+
+            if isinstance(arg, str):
+                arg = arg.encode("utf-8")
+            return getattr(freeglut.load(), name)(font, arg)
+        call.__name__ = name
+        return call
+
+    for fn_name in ("glutStrokeCharacter", "glutStrokeString", "glutStrokeWidth",
+                    "glutStrokeWidthf", "glutStrokeLength", "glutStrokeLengthf"):
+        setattr(mod, fn_name, stroke(fn_name))
+
+    def glutStrokeHeight(font: Any) -> float:
+        from phong.reference import freeglut
+
+        return freeglut.load().glutStrokeHeight(font)
+
+    def glutSetOption(what: int, value: int) -> None:
+        if int(what) == 0x0206:  # GLUT_STROKE_FONT_DRAW_JOIN_DOTS: fg_font.c reads it
+            from phong.reference import freeglut
+
+            freeglut.load().glutSetOption(int(what), int(value))
+
+    mod.glutStrokeHeight = glutStrokeHeight
+    mod.GLUT_STROKE_ROMAN = _FontHandle("GLUT_STROKE_ROMAN")
+    mod.GLUT_STROKE_MONO_ROMAN = _FontHandle("GLUT_STROKE_MONO_ROMAN")
+    mod.GLUT_STROKE_FONT_DRAW_JOIN_DOTS = 0x0206
     mod.glutInit = glutInit
     mod.glutInitWindowSize = glutInitWindowSize
     mod.glutCreateWindow = glutCreateWindow
     mod.glutMainLoop = glutMainLoop
     mod.glutGet = glutGet
+    mod.glutSetOption = glutSetOption
     for fn_name, key in (("glutDisplayFunc", "display"), ("glutReshapeFunc", "reshape"),
                          ("glutKeyboardFunc", "keyboard"), ("glutSpecialFunc", "special"),
                          ("glutMouseFunc", "mouse"), ("glutMotionFunc", "motion"),
@@ -186,7 +241,7 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
                     "glutPostRedisplay", "glutSetWindowTitle", "glutDestroyWindow",
                     "glutFullScreen", "glutReshapeWindow", "glutPositionWindow",
                     "glutSetCursor", "glutInitContextVersion", "glutInitContextProfile",
-                    "glutSetOption", "glutLeaveMainLoop", "glutMainLoopEvent",
+                    "glutLeaveMainLoop", "glutMainLoopEvent",
                     "glutCreateMenu", "glutAddMenuEntry", "glutAttachMenu",
                     "glutIgnoreKeyRepeat", "glutGetModifiers", "glutSetWindow",
                     "glutInitDisplayString"):

@@ -33,8 +33,9 @@ The drawing function receives ``(GL, GLU, GLUT)``:
   ``glShadeModel(GL_SMOOTH | GL_FLAT)`` returns to fixed function;
 - ``GLU``: PyOpenGL's ``OpenGL.GLU`` (Mesa's libGLU, the real thing);
 - ``GLUT``: :mod:`phong.reference.glut` — real freeglut needs a window
-  system, so its solid shapes are phong's own generators sent through client
-  vertex arrays (see that module for what this does and does not check).
+  system for glutInit, so its shapes are phong's own generators sent through
+  client vertex arrays (checked apart against libglut), its stroke text the real
+  libglut's (see that module).
 """
 
 from __future__ import annotations

@@ -1,0 +1,101 @@
+"""GLU quadric draw styles GLU_POINT, GLU_LINE and GLU_SILHOUETTE against the real libGLU.
+
+Debian's libGLU 9.0.2 (PyOpenGL's OpenGL.GLU) draws each quadric into a Mesa context
+whose transform feedback records every point or line segment it assembled: position,
+current normal and texture coordinate per vertex, float32 (phong.reference.capture).
+phong.gl.GLU's call stream for the same quadric, assembled the same way, must be equal
+bit for bit, for every normals mode, orientation and texture setting.
+
+One exception, from quad.c itself: with GLU_FLAT normals, gluSphere and gluCylinder in
+the GLU_POINT and GLU_SILHOUETTE styles read normal caches they never filled (stack
+garbage), so for those combinations only positions and texture coordinates are compared
+(docs/GL-SEMANTICS.md §7).
+"""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from phong.gl import GLU
+from phong.reference import capture as cap
+
+S, F, N = GLU.GLU_SMOOTH, GLU.GLU_FLAT, GLU.GLU_NONE
+OUT, IN = GLU.GLU_OUTSIDE, GLU.GLU_INSIDE
+POINT, LINE, SIL = GLU.GLU_POINT, GLU.GLU_LINE, GLU.GLU_SILHOUETTE
+NORMAL0 = (0.5, -0.25, 0.125)
+TEX0 = (0.75, 0.625, 0.0, 1.0)
+
+SHAPES = [
+    ("gluSphere", (1.0, 8, 5)), ("gluSphere", (0.75, 3, 2)), ("gluSphere", (1.3, 17, 1)),
+    ("gluCylinder", (1.0, 0.3, 2.0, 7, 3)), ("gluCylinder", (0.0, 0.5, 1.0, 2, 1)),
+    ("gluCylinder", (0.4, 0.4, 0.6, 250, 2)),   # slices capped at 239, as quad.c
+    ("gluDisk", (0.0, 1.5, 9, 3)), ("gluDisk", (0.5, 1.5, 6, 2)), ("gluDisk", (0.7, 0.7, 5, 2)),
+    ("gluPartialDisk", (0.25, 1.0, 7, 2, 30.0, -100.0)),
+    ("gluPartialDisk", (0.0, 1.0, 5, 1, 10.0, 360.0)),
+    ("gluPartialDisk", (0.5, 0.5, 4, 3, -45.0, 90.0)),
+    ("gluPartialDisk", (0.2, 0.9, 3, 2, 0.0, 400.0)),
+]
+STYLES = [POINT, LINE, SIL]
+CASES = [(fn, args, style, normals, orient, tex)
+         for (fn, args), style, normals, orient, tex
+         in itertools.product(SHAPES, STYLES, (S, F, N), (OUT, IN), (False, True))]
+
+
+def _id(c):
+    fn, args, style, normals, orient, tex = c
+    return (f"{fn}{args}-{ {POINT: 'point', LINE: 'line', SIL: 'sil'}[style]}-"
+            f"{ {S: 'smooth', F: 'flat', N: 'none'}[normals]}-{'out' if orient == OUT else 'in'}"
+            f"{'-tex' if tex else ''}")
+
+
+@pytest.fixture(scope="module")
+def session():
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    if not ok:
+        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
+    with mesa.MesaSession(8, 8) as s:
+        yield s
+
+
+def _setup(glu, normals, orient, style, tex):
+    q = glu.gluNewQuadric()
+    glu.gluQuadricNormals(q, normals)
+    glu.gluQuadricOrientation(q, orient)
+    glu.gluQuadricDrawStyle(q, style)
+    glu.gluQuadricTexture(q, tex)
+    return q
+
+
+def same(a, b) -> bool:
+    a, b = np.asarray(a, np.float32), np.asarray(b, np.float32)
+    return a.shape == b.shape and bool((a.view(np.uint32) == b.view(np.uint32)).all())
+
+
+@pytest.mark.parametrize("fn,args,style,normals,orient,tex", CASES, ids=[_id(c) for c in CASES])
+def test_equal_to_libglu(session, fn, args, style, normals, orient, tex):
+    from OpenGL import GL
+    from OpenGL import GLU as RealGLU
+
+    kind = cap.POINTS if style == POINT else cap.LINES
+    q = _setup(RealGLU, normals, orient, style, tex)
+
+    def draw():
+        GL.glNormal3f(*NORMAL0)
+        GL.glTexCoord4f(*TEX0)
+        getattr(RealGLU, fn)(q, *args)
+
+    theirs = cap.capture(draw, kind)
+    RealGLU.gluDeleteQuadric(q)
+    rec = GLU.Recorder()
+    getattr(GLU, fn)(_setup(GLU, normals, orient, style, tex), *args, _out=rec)
+    ours = cap.primitives(rec.calls, kind, normal=NORMAL0, tex=TEX0)
+    assert len(theirs) > 0
+    assert len(ours) == len(theirs)
+    assert same(ours.obj, theirs.obj), "positions"
+    assert same(ours.tex, theirs.tex), "texture coordinates"
+    garbage = normals == F and style in (POINT, SIL) and fn in ("gluSphere", "gluCylinder")
+    if not garbage:
+        assert same(ours.normal, theirs.normal), "normals"
