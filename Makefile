@@ -2,7 +2,7 @@
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
-MESA_PKGS := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libglu1-mesa
+MESA_PKGS := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libglu1-mesa libglut3.12
 
 .PHONY: demo test bench figures conformance lint mesa chromium lab clean
 
@@ -15,11 +15,13 @@ $(VENV)/.installed: pyproject.toml
 demo: $(VENV)/.installed
 	$(VENV)/bin/phong demo -o demo.png
 
-# Headless Mesa (llvmpipe through EGL surfaceless) is the reference renderer of the tests.
+# Headless Mesa (llvmpipe through EGL surfaceless) is the reference renderer of the tests;
+# the real libGLU and freeglut (libglut.so.3) are the references of phong.gl's GLU and GLUT.
 mesa:
 	@if ! ldconfig -p | grep -q 'libEGL_mesa.so.0' || ! ldconfig -p | grep -q 'libOpenGL.so.0' \
-	    || ! ldconfig -p | grep -q 'libGLU.so.1' || ! ls /usr/lib/*/dri/swrast_dri.so >/dev/null 2>&1; then \
-	  echo "installing Debian packages for headless Mesa: $(MESA_PKGS)"; \
+	    || ! ldconfig -p | grep -q 'libGLU.so.1' || ! ldconfig -p | grep -q 'libglut.so.3' \
+	    || ! ls /usr/lib/*/dri/swrast_dri.so >/dev/null 2>&1; then \
+	  echo "installing Debian packages for headless Mesa (+ libGLU, freeglut): $(MESA_PKGS)"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO="sudo"; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(MESA_PKGS); \
 	fi

@@ -185,6 +185,23 @@ def test_teapot_normals_from_first_call(monkeypatch):
     assert sizes == [(1.0, 1.0), (1.3, 1.0), (2.0, 2.0)]
 
 
+@pytest.mark.parametrize("name", ["teacup", "teaspoon"])
+def test_teacup_teaspoon_normals_from_first_call(monkeypatch, name):
+    window()
+    sizes = []
+    real = getattr(S, name)
+    monkeypatch.setattr(GLUT._shapes, name,
+                        lambda size, wire=False, normal_size=None:
+                        sizes.append((size, wire, normal_size)) or real(size, wire, normal_size))
+    solid, wire = (getattr(GLUT, f"glut{k}{name.capitalize()}") for k in ("Solid", "Wire"))
+    solid(0.8)
+    solid(1.5)
+    wire(2.0)
+    wire(0.5)
+    assert sizes == [(0.8, False, np.float32(0.8)), (1.5, False, np.float32(0.8)),
+                     (2.0, True, 2.0), (0.5, True, 2.0)]
+
+
 def test_text_and_window_manager_calls_are_accepted():
     window()
     glutSetWindowTitle(b"x")

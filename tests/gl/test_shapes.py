@@ -105,6 +105,12 @@ def test_degenerate_arguments_draw_nothing():
     assert S.sphere(1.0, 0, 5).empty and S.sphere(1.0, 8, 1).empty
     assert S.cone(1.0, 1.0, 8, 0).empty
     assert S.torus(0.2, 1.0, 1, 8).empty
+    # negative counts: libglut 3.4 ends the process (fghSphere's allocation fails and
+    # fgError exits); phong draws nothing
+    for shape in (S.sphere(1.0, -3, 5), S.sphere(1.0, 5, -2), S.cone(1.0, 1.0, -4, 2),
+                  S.cylinder(1.0, 1.0, 6, -1), S.torus(0.2, 1.0, 6, -8),
+                  S.sphere(1.0, -3, 5, wire=True), S.torus(0.2, 1.0, -6, 8, wire=True)):
+        assert shape.empty
 
 
 # --- construction (docs/GL-SEMANTICS.md §7) ------------------------------------------------------

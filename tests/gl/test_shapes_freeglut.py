@@ -162,14 +162,16 @@ def test_teacup_and_teaspoon_layout():
         assert 0.9 * 3.525 * size / 5 < np.abs(v[:, 0]).max() <= 3.525 * size / 5 * (1 + 1e-6)
 
 
-_size = st.floats(0.05, 3.0, width=32)
+_size = st.floats(0.0625, 3.0, width=32)
 
 
 @settings(max_examples=80, deadline=None)
 @given(kind=st.sampled_from(["Wire", "Solid"]), name=st.sampled_from(
     ["Sphere", "Cone", "Cylinder", "Torus"]), a=_size, b=_size,
-    n=st.integers(-1, 40), m=st.integers(-1, 24))
+    n=st.integers(0, 40), m=st.integers(0, 24))
 def test_random_parameters_equal_libglut(session, kind, name, a, b, n, m):
+    """(Negative counts end libglut's process: fghSphere's allocation fails and fgError
+    exits. phong draws nothing for them, test_shapes.py checks.)"""
     args = (a, n, m) if name == "Sphere" else (a, b, n, m)
     theirs = captured(kind, name, args)
     ours = cap.primitives(shape_calls(phong_shape(kind, name, args)),

@@ -214,7 +214,7 @@ def test_join_dots_option(monkeypatch):
     modes = [c[1] for c in calls if c[0] == "begin"]
     assert modes == [3, 0, 3, 0]
     first = [c[1:] for c in calls[1:3]]
-    assert [c[1:] for c in calls[4:6]] == first  # the same two vertices as points
+    assert [c[1:] for c in calls[5:7]] == first  # the same two vertices as points
     calls = _phong_calls(monkeypatch, "glutStrokeString", "GLUT_STROKE_ROMAN", b"!")
     assert [c[1] for c in calls if c[0] == "begin"] == [3, 3]
     GLUT._reset()

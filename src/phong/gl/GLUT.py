@@ -1019,7 +1019,7 @@ def glutStrokeWidthf(font, character) -> float:
     data = _stroke_font(font, "glutStrokeWidth")
     if data is None or not 0 <= c < data.quantity or c not in data.chars:
         return 0.0
-    return data.chars[c][0]
+    return float(np.float32(data.chars[c][0]))  # a GLfloat, as PyOpenGL returns it
 
 
 def glutStrokeWidth(font, character) -> int:
@@ -1060,7 +1060,7 @@ def glutBitmapHeight(font) -> int:
 def glutStrokeHeight(font) -> float:
     """The font's height in font units (freeglut's table value, a float)."""
     data = _stroke_font(font, "glutStrokeHeight")
-    return 0.0 if data is None else data.height
+    return 0.0 if data is None else float(np.float32(data.height))
 
 
 # --------------------------------------------------------------------------------------

@@ -664,9 +664,12 @@ def _eval_patch(cp: np.ndarray, b0: np.ndarray, b1: np.ndarray):
 
 
 def _rot_or_reflect(a: np.ndarray, flag: int) -> np.ndarray:
-    """a (n,n,3) patch values -> (flag*n*n, 3): rotations about y, or the z-mirror."""
+    """a (n,n,3) patch values -> (flag*n*n, 3): rotations about y (4), the z-mirror (2),
+    or the patch alone (1, the teaspoon)."""
     flat = a.reshape(-1, 3)
     x, y, z = flat[:, 0], flat[:, 1], flat[:, 2]
+    if flag == 1:
+        return flat.astype(np.float32)
     if flag == 4:
         out = [flat, np.stack([z, y, -x], 1), np.stack([-x, y, -z], 1), np.stack([-z, y, x], 1)]
     else:  # 2: rows reversed to keep the winding, z negated

@@ -135,7 +135,10 @@ def capture(draw: Callable[[], Any], kind: int, max_vertices: int = 1 << 16) -> 
     generated = int(GL.glGetQueryObjectuiv(q_generated, GL.GL_QUERY_RESULT))
     out = np.empty(written * per * _FLOATS, np.float32)
     if written:
-        GL.glGetBufferSubData(GL.GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.nbytes, out)
+        from OpenGL.raw.GL.VERSION.GL_1_5 import glGetBufferSubData  # no array coercion
+
+        glGetBufferSubData(GL.GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.nbytes,
+                           ctypes.c_void_p(out.ctypes.data))
     GL.glBindBuffer(GL.GL_TRANSFORM_FEEDBACK_BUFFER, 0)
     GL.glDeleteBuffers(1, [buf])
     GL.glDeleteQueries(2, [q_written, q_generated])
