@@ -40,7 +40,7 @@ from collections.abc import Callable
 import numpy as np
 
 import phong.gl as _pkg
-from phong.gl import _arrays, _buffers, _context, _eval, _missing, _pixels
+from phong.gl import _arrays, _buffers, _clipplanes, _context, _eval, _lines, _missing, _offset, _pixels
 from phong.gl import _convert as cv
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
@@ -748,9 +748,6 @@ def _recorder(name: str, key, nargs: int | None = None):
 
 
 glHint = _recorder("glHint", "hint")
-glPolygonMode = _recorder("glPolygonMode", GL_POLYGON_MODE)
-glLineWidth = _recorder("glLineWidth", GL_LINE_WIDTH)
-glPointSize = _recorder("glPointSize", GL_POINT_SIZE)
 glBlendFunc = _recorder("glBlendFunc", "blend_func")
 glBlendEquation = _recorder("glBlendEquation", "blend_equation")
 glAlphaFunc = _recorder("glAlphaFunc", "alpha_func")
@@ -761,9 +758,7 @@ glClearIndex = _recorder("glClearIndex", "clear_index")
 glStencilFunc = _recorder("glStencilFunc", "stencil_func")
 glStencilOp = _recorder("glStencilOp", "stencil_op")
 glStencilMask = _recorder("glStencilMask", "stencil_mask")
-glPolygonOffset = _recorder("glPolygonOffset", "polygon_offset")
 glLogicOp = _recorder("glLogicOp", "logic_op")
-glLineStipple = _recorder("glLineStipple", "line_stipple")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
 glFogf = _recorder("glFogf", "fogf")
 glFogi = _recorder("glFogi", "fogi")
@@ -982,9 +977,9 @@ def glBegin(ctx, mode):
     if ctx.begin_mode is not None:
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
-    _missing.primitive(ctx.begin_mode)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._mat_events, ctx._mat_at_begin = [], None
+    ctx._edge_events, ctx._edge_at_begin = [], _arrays.state(ctx).edge_flag
 
 
 def _begin_compile_hook(ctx, mode):
@@ -1005,7 +1000,8 @@ def glEnd(ctx):
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
-    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits)
+    edges = _arrays.edge_flags(obj.shape[0], ctx._edge_at_begin, ctx._edge_events)
+    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits, edges=edges)
 
 
 def _end_compile_hook(ctx):
@@ -1370,7 +1366,6 @@ def _elements_index(ctx, mode, count, type_, indices):
 
 
 def _draw_index(ctx, mode, index, indexed=False):
-    _missing.primitive(mode)
     g = _gather(ctx, index)
     if g is not None:
         ctx.submit(mode, *g, immediate=False, indexed=indexed)
@@ -1549,13 +1544,23 @@ _ATTRIB_GROUPS = {
     GL_VIEWPORT_BIT: ("viewport", "depth_range"),
     GL_TRANSFORM_BIT: ("matrix_mode",),
 }
+# state kept in ctx.misc by phong.gl._lines (and the recorders), saved by key
+_ATTRIB_MISC = {
+    GL_LINE_BIT: (GL_LINE_WIDTH, "line_stipple"),
+    GL_POINT_BIT: (GL_POINT_SIZE,),
+    GL_POLYGON_BIT: (GL_POLYGON_MODE, "polygon_offset"),
+    GL_TRANSFORM_BIT: ("clip_planes",),
+}
 _ATTRIB_CAPS = {
     GL_LIGHTING_BIT: (GL_LIGHTING, GL_COLOR_MATERIAL, *LIGHTS),
-    GL_POLYGON_BIT: (GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_SMOOTH,
-                     GL_POLYGON_STIPPLE),
+    GL_POLYGON_BIT: (GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+                     GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE),
+    GL_LINE_BIT: (GL_LINE_SMOOTH, GL_LINE_STIPPLE),
+    GL_POINT_BIT: (GL_POINT_SMOOTH, GL_POINT_SPRITE),
     GL_DEPTH_BUFFER_BIT: (GL_DEPTH_TEST,),
     GL_COLOR_BUFFER_BIT: (GL_BLEND, GL_DITHER, GL_ALPHA_TEST, GL_COLOR_LOGIC_OP),
-    GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL),
+    GL_TRANSFORM_BIT: (GL_NORMALIZE, GL_RESCALE_NORMAL,
+                       *(GL_CLIP_PLANE0 + i for i in range(6))),
 }
 
 
@@ -1576,13 +1581,17 @@ def glPushAttrib(ctx, mask):
         if mask & bit:
             for name in names:
                 saved[name] = _copy_state(getattr(ctx, name))
+    misc = {}
+    for bit, keys in _ATTRIB_MISC.items():
+        if mask & bit:
+            misc.update({k: _copy_state(ctx.misc.get(k)) for k in keys})
     caps = {}
     for bit, cs in _ATTRIB_CAPS.items():
         if mask & bit:
             caps.update({c: ctx.caps[c] for c in cs})
     if mask & GL_ENABLE_BIT:
         caps.update(ctx.caps)
-    stack.append((saved, caps))
+    stack.append((saved, caps, misc))
 
 
 @_command()
@@ -1590,9 +1599,14 @@ def glPopAttrib(ctx):
     stack = ctx.misc.setdefault("attrib_stack", [])
     if not stack:
         raise Fail(GL_STACK_UNDERFLOW)
-    saved, caps = stack.pop()
+    saved, caps, misc = stack.pop()
     for name, v in saved.items():
         setattr(ctx, name, v)
+    for k, v in misc.items():
+        if v is None:
+            ctx.misc.pop(k, None)
+        else:
+            ctx.misc[k] = v
     ctx.caps.update(caps)
     ctx.materials_changed()
 
@@ -1676,7 +1690,8 @@ def _state_value(ctx, pname: int):
     getter = table.get(pname)
     if getter is None:
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
-                 or _eval.state_value(ctx, pname))
+                 or _eval.state_value(ctx, pname) or _lines.state_value(ctx, pname)
+                 or _offset.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1785,6 +1800,9 @@ for _name, _impl, _begin_ok, _compiled in _buffers.COMMANDS:
     globals()[_name] = _command(begin_ok=_begin_ok, compiled=_compiled)(_impl)
 _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
+_lines.install(globals())  # glLineWidth, glPointSize (phong.gl._lines)
+_clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clipplanes)
+_offset.install(globals())  # glPolygonOffset (phong.gl._offset)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,
@@ -1807,7 +1825,6 @@ _NO_FLUSH = frozenset(
 # lacked. Calls accepted without effect warn once (phong.gl._missing).
 
 _missing.install(globals(), "GL")
-_missing.install_gl_warnings(globals())
 
 
 def __getattr__(name: str):

@@ -130,10 +130,9 @@ NO_EFFECT_CAPS = {
     C.GL_ALPHA_TEST: "no alpha test", C.GL_BLEND: "no blending",
     C.GL_COLOR_LOGIC_OP: "no logic ops", C.GL_INDEX_LOGIC_OP: "no colour-index mode",
     C.GL_COLOR_SUM: "no colour sum", C.GL_FOG: "no fog",
-    C.GL_LINE_SMOOTH: "lines are not rasterized", C.GL_LINE_STIPPLE: "lines are not rasterized",
-    C.GL_POINT_SMOOTH: "points are not rasterized", C.GL_POINT_SPRITE: "no point sprites",
-    C.GL_POLYGON_OFFSET_FILL: "no polygon offset", C.GL_POLYGON_OFFSET_LINE: "no polygon offset",
-    C.GL_POLYGON_OFFSET_POINT: "no polygon offset", C.GL_POLYGON_SMOOTH: "no polygon smoothing",
+    C.GL_LINE_SMOOTH: "lines are drawn aliased",
+    C.GL_POINT_SPRITE: "no point sprites",
+    C.GL_POLYGON_SMOOTH: "no polygon smoothing",
     C.GL_POLYGON_STIPPLE: "no polygon stipple", C.GL_SCISSOR_TEST: "no scissor test",
     C.GL_STENCIL_TEST: "no stencil buffer", C.GL_TEXTURE_1D: "no texturing",
     C.GL_TEXTURE_2D: "no texturing", C.GL_TEXTURE_3D: "no texturing",
@@ -141,7 +140,6 @@ NO_EFFECT_CAPS = {
     C.GL_TEXTURE_GEN_T: "no texturing", C.GL_TEXTURE_GEN_R: "no texturing",
     C.GL_TEXTURE_GEN_Q: "no texturing",
     C.GL_MAP1_INDEX: "no colour-index mode", C.GL_MAP2_INDEX: "no colour-index mode",
-    **{C.GL_CLIP_PLANE0 + i: "no user clip planes" for i in range(6)},
 }
 
 
@@ -150,17 +148,6 @@ def enabled(cap: int) -> None:
     why = NO_EFFECT_CAPS.get(cap)
     if why is not None:
         warn_once(f"glEnable({_name(cap)})", why)
-
-
-_UNDRAWN_MODES = {C.GL_POINTS: "GL_POINTS", C.GL_LINES: "GL_LINES",
-                  C.GL_LINE_STRIP: "GL_LINE_STRIP", C.GL_LINE_LOOP: "GL_LINE_LOOP"}
-
-
-def primitive(mode: int) -> None:
-    """A primitive was drawn: points and lines are not rasterized yet."""
-    name = _UNDRAWN_MODES.get(int(mode))
-    if name is not None:
-        warn_once(f"drawing {name}", "points and lines are not rasterized yet")
 
 
 _NAMES = {int(getattr(C, n)): n for n in reversed(C.__all__)}
@@ -186,18 +173,6 @@ def wrap_warning(ns: dict, name: str, check) -> None:
     if hasattr(inner, "__wrapped_impl__"):
         api.__wrapped_impl__ = inner.__wrapped_impl__
     ns[name] = api
-
-
-def install_gl_warnings(ns: dict) -> None:
-    """glPolygonMode other than GL_FILL warns (glEnable and draws warn from GL.py's hooks)."""
-    def polygon_mode(face=None, mode=None, *rest):
-        try:
-            if mode is not None and int(mode) != C.GL_FILL:
-                return f"glPolygonMode({_name(mode)})", "polygons are always filled"
-        except (TypeError, ValueError):
-            pass
-        return None
-    wrap_warning(ns, "glPolygonMode", polygon_mode)
 
 
 def install_glut_warnings(ns: dict) -> None:
