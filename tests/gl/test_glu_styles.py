@@ -19,6 +19,11 @@ import pytest
 
 from phong.gl import GLU
 from phong.reference import capture as cap
+from phong.reference import mesa
+
+# Load Mesa now, at collection: PyOpenGL fixes its platform at its first import, and a
+# test that imports OpenGL first (test_run.py) would leave no EGL reference for these.
+MESA = mesa.available()
 
 S, F, N = GLU.GLU_SMOOTH, GLU.GLU_FLAT, GLU.GLU_NONE
 OUT, IN = GLU.GLU_OUTSIDE, GLU.GLU_INSIDE

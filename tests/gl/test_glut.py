@@ -164,12 +164,15 @@ def test_solid_cube_front_face_colour():
     assert rgba[1, 1, :3].tolist() == [0, 0, 0]  # outside the cube (edge 0.5 of 1)
 
 
-def test_wire_shapes_submit_lines_and_draw_nothing():
+def test_wire_shapes_draw_lines():
+    """(Their pixels against Mesa + the real libglut: tests/gl/test_shapes_freeglut.py.)"""
     window(16, 16)
     glClear(GL_COLOR_BUFFER_BIT)
+    glColor3f(1.0, 1.0, 1.0)
     glutWireCube(1.5)
     glutWireSphere(0.9, 8, 6)
-    assert _context.current().read_rgba()[..., :3].max() == 0  # phong rasterizes no lines
+    img = _context.current().read_rgba()[..., :3]
+    assert 0 < (img.max(-1) > 0).sum() < 16 * 16  # lines, not filled faces
 
 
 def test_teapot_normals_from_first_call(monkeypatch):

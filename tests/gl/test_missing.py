@@ -157,7 +157,6 @@ def _caught(fn):
 def test_no_effect_warns_once_naming_it():
     from phong.gl.GL import (
         GL_FOG,
-        GL_FRONT_AND_BACK,
         GL_LIGHTING,
         GL_LINE_SMOOTH,
         GL_LINES,

@@ -444,3 +444,33 @@ def test_bezmesh_evaluated_surface():
     floor = rgb8([0.2 * 0.2 + 0.2 * 0.2] * 3)[0]
     assert img[..., 0][lit > 0].min() >= floor - 1
     assert (img[..., 0][lit > 0] > floor + 40).mean() > 0.5   # mostly lit by diffuse too
+
+
+def test_stroke_text_program():
+    img = frame("stroketext")
+    assert img.shape == (200, 400, 4)
+    assert corners(img) == [rgb8([0.1, 0.1, 0.12]) + [255]] * 4
+    yellow = (img[..., 0] > 200) & (img[..., 1] > 170) & (img[..., 2] < 120)
+    cyan = (img[..., 0] < 140) & (img[..., 1] > 200) & (img[..., 2] > 220)
+    ys, xs = np.nonzero(yellow)
+    # the Roman title: baseline 160 px up (row 40 from the top), cap height 0.2 * 100 font units
+    assert ys.min() >= 200 - 160 - 0.2 * 119.048 - 1 and ys.max() <= 200 - 160 + 0.2 * 33.34 + 1
+    assert xs.min() >= 12
+    ys, xs = np.nonzero(cyan)
+    # two monospaced lines centred with glutStrokeLength: the widest line's 13 advances
+    assert abs((xs.min() + xs.max()) / 2 - 200) < 6
+    assert xs.max() - xs.min() < 0.15 * 13 * 104.762
+    assert ys.max() - ys.min() > 0.15 * 152.381 * 0.9     # the newline went one height down
+
+
+def test_glu_line_styles_program():
+    img = frame("quadlines")
+    h, w = img.shape[:2]
+    drawn = (img[..., :3] != img[0, 0, :3]).any(-1)
+    quads = [drawn[:h // 2, :w // 2], drawn[:h // 2, w // 2:], drawn[h // 2:, :w // 2],
+             drawn[h // 2:, w // 2:]]
+    assert all(q.sum() > 100 for q in quads)
+    # the GLU_LINE disk has no normals: every line is lit with the current normal
+    # (0, 0.6, 0.8) and one white directional light from (1, 1, 1): one colour
+    disk = img[h // 2:, :w // 2][quads[2]]
+    assert len(np.unique(disk[:, :3], axis=0)) == 1

@@ -17,7 +17,11 @@ from hypothesis import strategies as st
 
 from phong.gl import shapes as S
 from phong.reference import capture as cap
-from phong.reference import freeglut
+from phong.reference import freeglut, mesa
+
+# Load Mesa now, at collection: PyOpenGL fixes its platform at its first import, and a
+# test that imports OpenGL first (test_run.py) would leave no EGL reference for these.
+MESA = mesa.available()
 
 NORMAL0 = (0.5, -0.25, 0.125)      # current normal and texcoord before each draw: the
 TEX0 = (0.75, 0.625, 0.0, 1.0)     # shapes must not depend on them (arrays override)
@@ -178,3 +182,61 @@ def test_random_parameters_equal_libglut(session, kind, name, a, b, n, m):
                           cap.LINES if kind == "Wire" else cap.TRIANGLES, normal=NORMAL0, tex=TEX0)
     assert len(ours) == len(theirs)
     assert same(ours.obj, theirs.obj) and same(ours.normal, theirs.normal)
+
+
+# --- images: phong.gl.GLUT against Mesa drawing with the real libglut ------------------------
+
+# the teaspoon at sizes where it covers more than a few pixels (below, sub-pixel
+# triangles of its handle tip decide single pixels differently: a raster matter)
+IMAGE_CASES = [c for c in CASES if c[1] != "Teaspoon"] + [
+    ("Wire", "Teaspoon", (3.0,)), ("Solid", "Teaspoon", (3.0,))]
+
+
+def _scene(GL, draw_shape):
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 2.0, 3.0, 0.0])
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, [0.8, 0.8, 0.8, 1.0])
+    GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, 20.0)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glEnable(GL.GL_NORMALIZE)
+    GL.glTranslatef(0.0, 0.0, -4.0)
+    GL.glRotatef(25.0, 1.0, 0.0, 0.0)
+    GL.glRotatef(-35.0, 0.0, 1.0, 0.0)
+    draw_shape()
+
+
+@pytest.mark.parametrize("kind,name,args", IMAGE_CASES,
+                         ids=[f"{k}{n}{a}" for k, n, a in IMAGE_CASES])
+def test_image_equals_mesa_with_libglut(kind, name, args):
+    """Lit, no depth test (lines drawn twice, once per face, then meet in submission order
+    on both sides), 96×96: wire shapes pixel for pixel; solid ones within the
+    conformance targets (|Δ| ≤ 1 on ≥ 99.9 % of the drawn pixels, max ≤ 3)."""
+    from phong.gl import GL as PG
+    from phong.gl import GLUT, Context
+
+    if not MESA[0]:
+        pytest.fail(f"Mesa llvmpipe reference unavailable: {MESA[1]}", pytrace=False)
+    GLUT._reset()
+    if name in TEASET:  # phong's normal cache as libglut's (its first call in this process)
+        first = _first_size.setdefault((name, kind == "Wire"), args[0])
+        GLUT._S.teapot_normal_size[(name.lower(), kind == "Wire")] = float(np.float32(first))
+    ctx = Context(96, 96)
+    fn = getattr(GLUT, f"glut{kind}{name}")
+    _scene(PG, lambda: fn(*args))
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(96, 96).render(
+        lambda GL, GLU, GLUT_: _scene(GL, lambda: libglut_draw(kind, name, args)))
+    diff = np.abs(ours.astype(int) - theirs.astype(int))[..., :3].max(-1)
+    drawn = int((theirs[..., :3].max(-1) > 0).sum())
+    assert drawn > 30
+    if kind == "Wire":
+        assert diff.max() == 0, f"{int((diff > 0).sum())} px differ, max {diff.max()}"
+    else:
+        assert diff.max() <= 3 and (diff > 1).sum() <= 0.001 * drawn, \
+            f"{int((diff > 1).sum())} of {drawn} px differ by more than 1, max {diff.max()}"

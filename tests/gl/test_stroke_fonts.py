@@ -16,7 +16,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from phong.gl import GLUT, _stroke_fonts
-from phong.reference import freeglut
+from phong.reference import freeglut, mesa
+
+# Load Mesa now, at collection: PyOpenGL fixes its platform at its first import, and a
+# test that imports OpenGL first (test_run.py) would leave no EGL reference for these.
+MESA = mesa.available()
 
 FONTS = ("GLUT_STROKE_ROMAN", "GLUT_STROKE_MONO_ROMAN")
 MODULE = Path(__file__).resolve().parents[2] / "src" / "phong" / "gl" / "_stroke_fonts.py"
