@@ -16,6 +16,8 @@ import itertools
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from phong.gl import GLU
 from phong.reference import capture as cap
@@ -104,3 +106,38 @@ def test_equal_to_libglu(session, fn, args, style, normals, orient, tex):
     garbage = normals == F and style in (POINT, SIL) and fn in ("gluSphere", "gluCylinder")
     if not garbage:
         assert same(ours.normal, theirs.normal), "normals"
+
+
+_len = st.floats(0.0, 2.0, width=32)
+
+
+@settings(max_examples=120, deadline=None)
+@given(fn=st.sampled_from(["gluSphere", "gluCylinder", "gluPartialDisk"]),
+       style=st.sampled_from(STYLES), normals=st.sampled_from([S, F, N]),
+       orient=st.sampled_from([OUT, IN]), tex=st.booleans(), a=_len, b=_len, c=_len,
+       slices=st.integers(0, 260), stacks=st.integers(0, 12),
+       start=st.floats(-400, 400, width=32), sweep=st.floats(-420, 420, width=32))
+def test_random_quadrics_equal_libglu(session, fn, style, normals, orient, tex, a, b, c,
+                                      slices, stacks, start, sweep):
+    args = {"gluSphere": (a, slices, stacks), "gluCylinder": (a, b, c, slices, stacks),
+            "gluPartialDisk": (min(a, b), max(a, b), slices, stacks, start, sweep)}[fn]
+    from OpenGL import GL
+    from OpenGL import GLU as RealGLU
+
+    kind = cap.POINTS if style == POINT else cap.LINES
+    q = _setup(RealGLU, normals, orient, style, tex)
+
+    def draw():
+        GL.glNormal3f(*NORMAL0)
+        GL.glTexCoord4f(*TEX0)
+        getattr(RealGLU, fn)(q, *args)
+
+    theirs = cap.capture(draw, kind)
+    RealGLU.gluDeleteQuadric(q)
+    rec = GLU.Recorder()
+    getattr(GLU, fn)(_setup(GLU, normals, orient, style, tex), *args, _out=rec)
+    ours = cap.primitives(rec.calls, kind, normal=NORMAL0, tex=TEX0)
+    assert len(ours) == len(theirs)
+    assert same(ours.obj, theirs.obj) and same(ours.tex, theirs.tex)
+    if not (normals == F and style in (POINT, SIL) and fn != "gluPartialDisk"):
+        assert same(ours.normal, theirs.normal)
