@@ -30,7 +30,11 @@ random stream (``numpy.random.default_rng([seed, index])``):
 - GLU quadrics (gluSphere, gluCylinder, gluDisk, gluPartialDisk; smooth / flat
   normals, outside / inside): Mesa's own libGLU against phong.gl.GLU;
 - glLoadMatrix for the view, and an inset drawn under its own glOrtho between
-  glPushMatrix / glPopMatrix of GL_PROJECTION (the projection stack).
+  glPushMatrix / glPopMatrix of GL_PROJECTION (the projection stack);
+- lit lines and points (not under GL_PHONG_WIN), from a random stream of their own so
+  that the rest of a scene is as before: GLU quadrics in GLU_LINE / GLU_SILHOUETTE /
+  GLU_POINT, freeglut wire spheres, cones, tori and cylinders, GLUT stroke text in
+  both fonts (on Mesa the real libglut's).
 
 Two Mesa bugs are steered around by default (:data:`MESA_BUGS`,
 :func:`avoid_mesa_bugs`): there Mesa's own image is wrong, so comparing says
@@ -147,6 +151,12 @@ class Scene:
             if op["op"] == "quadric":
                 tags.append(f"glu_{op['kind']}")
                 tags.append(f"glu_normals:{op['normals']}")
+                if op.get("style", "fill") != "fill":
+                    tags.append(f"glu_style:{op['style']}")
+            elif op["op"] == "glut":
+                tags.append(op["fn"])
+            elif op["op"] == "stroke":
+                tags.append(f"stroke_text:{op['font']}")
             elif op["op"] == "projection_push":
                 tags.append("projection_stack")
             elif op["op"] == "load":
@@ -255,6 +265,10 @@ class Scene:
                 _object(g, op)
             elif kind == "quadric":
                 _quadric(g, GLU, op)
+            elif kind == "glut":
+                getattr(GLUT, op["fn"])(*op["args"])
+            elif kind == "stroke":
+                _stroke(g, GLUT, op)
             elif kind == "projection_push":
                 g.glMatrixMode(g.GL_PROJECTION)
                 g.glPushMatrix()
@@ -282,8 +296,24 @@ def _quadric(g: Any, GLU: Any, op: dict[str, Any]) -> None:
     GLU.gluQuadricNormals(q, GLU.GLU_SMOOTH if op["normals"] == "smooth" else GLU.GLU_FLAT)
     GLU.gluQuadricOrientation(q, GLU.GLU_OUTSIDE if op["orientation"] == "outside"
                               else GLU.GLU_INSIDE)
+    if op.get("style", "fill") != "fill":
+        GLU.gluQuadricDrawStyle(q, getattr(GLU, f"GLU_{op['style'].upper()}"))
     getattr(GLU, _QUADRIC_FN[op["kind"]])(q, *op["args"])
     GLU.gluDeleteQuadric(q)
+
+
+def _stroke(g: Any, GLUT: Any, op: dict[str, Any]) -> None:
+    """GLUT stroke text (freeglut's fonts; on Mesa the real libglut) under a scale."""
+    g.glPushMatrix()
+    g.glScalef(*op["scale"])
+    g.glNormal3f(*op["normal"])
+    font = getattr(GLUT, op["font"])
+    if op["per_character"]:
+        for c in op["text"].encode():
+            GLUT.glutStrokeCharacter(font, c)
+    else:
+        GLUT.glutStrokeString(font, op["text"].encode())
+    g.glPopMatrix()
 
 
 def _shade(g: Any, model: str) -> None:
@@ -604,6 +634,43 @@ def _quadric_op(rng: np.random.Generator) -> dict[str, Any]:
             "orientation": str(rng.choice(["outside", "outside", "inside"]))}
 
 
+_WIRE_SHAPES = ("glutWireSphere", "glutWireCone", "glutWireTorus", "glutWireCylinder")
+_STROKE_TEXT = "AMWXgjq{}@#%&0123456789 abcxyz"
+
+
+def _lines_ops(rng: np.random.Generator, normal_mode: str) -> list[dict[str, Any]]:
+    """Lit lines and points from the shapes work, drawn from their own random stream:
+    a GLU quadric in GLU_LINE / GLU_SILHOUETTE / GLU_POINT, a freeglut wire shape (those
+    whose edges are drawn once), GLUT stroke text."""
+    ops: list[dict[str, Any]] = []
+    if rng.random() < 0.2:
+        q = _quadric_op(rng)
+        q["style"] = str(rng.choice(["line", "silhouette", "point"]))
+        if q["style"] != "line" and q["kind"] in ("sphere", "cylinder"):
+            q["normals"] = "smooth"  # libGLU's GLU_FLAT normals are undefined there
+        ops += [{"op": "push"}, *_transform_ops(rng, normal_mode), q, {"op": "pop"}]
+    if rng.random() < 0.2:
+        fn = str(rng.choice(_WIRE_SHAPES))
+        r = _f32(rng.uniform(0.3, 0.9))
+        n, m = int(rng.integers(3, 20)), int(rng.integers(1, 10))
+        args = {"glutWireSphere": [r, n, m + 1], "glutWireTorus": [_f32(r / 3), r, n, m + 2]}
+        ops += [{"op": "push"}, *_transform_ops(rng, normal_mode),
+                {"op": "glut", "fn": fn, "args": args.get(fn, [r, _f32(2 * r), n, m])},
+                {"op": "pop"}]
+    if rng.random() < 0.15:
+        k = int(rng.integers(3, 12))
+        text = "".join(rng.choice(list(_STROKE_TEXT), k).tolist())
+        sc = rng.uniform(0.002, 0.006)
+        ops += [{"op": "push"}, *_transform_ops(rng, normal_mode),
+                {"op": "translate", "v": _f32([-0.8, -0.2, 0.0])},
+                {"op": "stroke", "font": str(rng.choice(["GLUT_STROKE_ROMAN",
+                                                         "GLUT_STROKE_MONO_ROMAN"])),
+                 "text": text, "per_character": bool(rng.random() < 0.5),
+                 "scale": _f32([sc, sc, sc]), "normal": _f32(_unit(rng.normal(size=3)))},
+                {"op": "pop"}]
+    return ops
+
+
 def _random_matrix(rng: np.random.Generator) -> list[float]:
     """A well-conditioned affine matrix with shear / non-uniform scale, column-major."""
     a = np.eye(3) + rng.uniform(-0.35, 0.35, (3, 3))
@@ -865,6 +932,9 @@ def _generate(seed: int, index: int) -> Scene:
                            geometry=_floor(rng, np.asarray(view["eye"])))
         floor["floor"] = True
         ops.append(floor)
+
+    if shade != "phong":
+        ops += _lines_ops(np.random.default_rng([int(seed), int(index), 0x11E5]), normal_mode)
 
     return Scene(
         seed=int(seed), index=int(index), projection=projection, view=view,
