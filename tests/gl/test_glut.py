@@ -165,7 +165,8 @@ def test_solid_cube_front_face_colour():
 
 
 def test_wire_shapes_draw_lines():
-    """(Their pixels against Mesa + the real libglut: tests/gl/test_shapes_freeglut.py.)"""
+    """Wire shapes are GL_LINE_LOOPs / GL_LINE_STRIPs: drawn (their pixels against Mesa
+    drawing with the real libglut: tests/gl/test_shapes_freeglut.py)."""
     window(16, 16)
     glClear(GL_COLOR_BUFFER_BIT)
     glColor3f(1.0, 1.0, 1.0)

@@ -259,7 +259,7 @@ def test_edge_flags_match_mesa(both):
 
 @pytest.mark.parametrize("what", ["fill", "lines", "points"])
 def test_clip_plane_matches_mesa(both, what):
-    """A plane set under one modelview (eye space at the call) clips lit triangles, lines
+    """Planes set under one modelview (eye space at the call) clip lit triangles, lines
     and points drawn under another."""
     def draw(GL):
         GL.glMatrixMode(GL.GL_MODELVIEW)
@@ -269,13 +269,13 @@ def test_clip_plane_matches_mesa(both, what):
         GL.glEnable(GL.GL_CLIP_PLANE0)
         GL.glClipPlane(GL.GL_CLIP_PLANE1, (0.0, -1.0, 0.3, 0.5))
         GL.glEnable(GL.GL_CLIP_PLANE1)
-        if what == "lines":
-            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
-        if what == "points":
-            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_POINT)
+        if what == "fill":
+            _lit_mesh(GL)
+        else:
             GL.glPointSize(3)
-        _lit_mesh(GL)
-    _compare(*both(draw, W, W), min_drawn=100)
+            GL.glLineWidth(2)
+            _lit_mesh(GL, GL.GL_LINE_STRIP if what == "lines" else GL.GL_POINTS)
+    _compare(*both(draw, W, W), min_drawn=60)
 
 
 def test_clip_plane_state_matches_mesa():
@@ -296,3 +296,184 @@ def test_clip_plane_state_matches_mesa():
     mesa.MesaReference(8, 8).render(lambda GL, GLU, GLUT: out.update(v=state(GL)))
     np.testing.assert_allclose(ours, out["v"], rtol=1e-6, atol=1e-6)
     assert ours[0] == pytest.approx([0, 0, -1, 2])   # (1, 0, 0, -1)·M⁻¹ for M = T·R_y(90°)
+
+
+# ---------------------------------------------------------------------------
+# Polygon offset (§3.6.5) at a 24-bit depth buffer, against Mesa.
+
+
+def _offset_quads(GL, factor, units, mode=None):
+    """Two overlapping quads at equal depth, the first tilted; the second is offset."""
+    _ortho(GL, 16, 16)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    if mode is not None:
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, mode)
+    cap = {None: GL.GL_POLYGON_OFFSET_FILL, GL.GL_LINE: GL.GL_POLYGON_OFFSET_LINE,
+           GL.GL_POINT: GL.GL_POLYGON_OFFSET_POINT}[mode]
+    GL.glEnable(cap)
+    GL.glPolygonOffset(factor, units)
+    GL.glBegin(GL.GL_QUADS)
+    for x, y in ((1, 1), (15, 1), (15, 15), (1, 15)):
+        GL.glVertex3f(x + 0.25, y + 0.25, -0.2 + 0.01 * x + 0.003 * y)
+    GL.glEnd()
+
+
+def _depth(GL, w=16):
+    return np.asarray(GL.glReadPixels(0, 0, w, w, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT),
+                      np.float64).reshape(w, w)
+
+
+@pytest.mark.parametrize("mode", [None, PG.GL_LINE, PG.GL_POINT])
+@pytest.mark.parametrize("factor,units", [(0, 1), (0, 4), (1, 0), (2, 3), (-1, -2)])
+def test_polygon_offset_depth_matches_mesa_24_bit(mode, factor, units):
+    """The offset depth of filled, outlined and point-mode polygons: within one step of
+    Mesa's 24-bit buffer (phong's buffer is float32, Mesa's rounds to 2⁻²⁴ steps)."""
+    from phong.reference import mesa
+
+    phong.gl.Context(16, 16)
+    _offset_quads(PG, factor, units, mode)
+    ours = _depth(PG)
+    out = {}
+    mesa.MesaReference(16, 16, depth_format="24").render(
+        lambda GL, GLU, GLUT: (_offset_quads(GL, factor, units, mode), out.update(d=_depth(GL))))
+    theirs = out["d"]
+    drawn = theirs < 1
+    np.testing.assert_array_equal(ours < 1, drawn)
+    assert drawn.sum() >= (4 if mode == PG.GL_POINT else 20)
+    assert np.abs(ours - theirs)[drawn].max() <= 1.5 / (1 << 24)
+    assert PG.glGetFloatv(PG.GL_POLYGON_OFFSET_FACTOR) == factor
+    assert PG.glGetFloatv(PG.GL_POLYGON_OFFSET_UNITS) == units
+
+
+def test_offset_wire_overlay_matches_mesa_24_bit():
+    """The hidden-line idiom: a lit mesh filled with glPolygonOffset(1, 1), its wireframe
+    over it; compared with Mesa on a 24-bit depth buffer (a GLUT_DEPTH window)."""
+    from phong.reference import mesa
+
+    def draw(GL):
+        GL.glEnable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glPolygonOffset(1.0, 1.0)
+        _lit_mesh(GL)
+        GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glDisable(GL.GL_LIGHTING)
+        GL.glColor3f(0.1, 0.1, 0.1)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        n = 7
+        u = np.linspace(-1.1, 1.1, n)
+        for i in range(n - 1):
+            GL.glBegin(GL.GL_QUAD_STRIP)
+            for j in range(n):
+                for x in (u[i], u[i + 1]):
+                    GL.glVertex3f(x, u[j], 0.5 * (x * x - u[j] * u[j]))
+            GL.glEnd()
+
+    ctx = phong.gl.Context(W, W)
+    draw(PG)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(W, W, depth_format="24").render(
+        lambda GL, GLU, GLUT: draw(GL))
+    _compare(ours, theirs, min_drawn=500)
+    assert (np.abs(theirs[..., :3].astype(int) - 25) <= 1).all(-1).sum() > 100   # the wire
+
+
+@pytest.mark.parametrize("mode", [PG.GL_LINES, PG.GL_LINE_STRIP])
+@pytest.mark.parametrize("factor,pattern", [(1, 0x0F0F), (3, 0xAAAA), (2, 0x1C47)])
+def test_stipple_matches_mesa(both, mode, factor, pattern):
+    def draw(GL):
+        GL.glEnable(GL.GL_LINE_STIPPLE)
+        GL.glLineStipple(factor, pattern)
+        _random_prims(mode, 16, 1, 21)(GL)
+    _compare(*both(draw, W, W))
+
+
+@pytest.mark.parametrize("size", [1, 2, 3, 5.5, 9])
+def test_smooth_points_match_mesa(both, size):
+    """GL_POINT_SMOOTH without blending: round points, the coverage in the alpha."""
+    def draw(GL):
+        GL.glEnable(GL.GL_POINT_SMOOTH)
+        _random_prims(PG.GL_POINTS, 30, size, 4)(GL)
+    _compare(*both(draw, W, W), min_drawn=30)
+
+
+@pytest.mark.parametrize("mode,width", [(PG.GL_LINES, 1), (PG.GL_LINE_STRIP, 1),
+                                        (PG.GL_LINES, 3), (PG.GL_LINES, 0.5)])
+def test_smooth_lines_match_mesa(both, mode, width):
+    """GL_LINE_SMOOTH without blending: the aaline stage's widened rectangle."""
+    def draw(GL):
+        GL.glEnable(GL.GL_LINE_SMOOTH)
+        _random_prims(mode, 16, width, 9)(GL)
+    _compare(*both(draw, W, W))
+
+
+@pytest.mark.parametrize("in_list", [False, True])
+def test_edge_flag_array_matches_mesa(both, in_list):
+    """glEdgeFlagPointer with glDrawArrays(GL_TRIANGLES), direct and in a display list; the
+    current edge flag (false) for the glDrawElements(GL_QUADS) after it."""
+    pos = np.array([(4, 4), (40, 6), (20, 44), (30, 30), (60, 34), (44, 60)], np.float32) + 0.3
+    flags = np.array([1, 0, 1, 1, 1, 0], np.uint8)
+    quad = np.array([(8, 50), (20, 50), (20, 60), (8, 60)], np.float32) + 0.4
+
+    def draw(GL):
+        _ortho(GL)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_EDGE_FLAG_ARRAY)
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, pos)
+        GL.glEdgeFlagPointer(0, flags)
+        if in_list:
+            GL.glNewList(1, GL.GL_COMPILE)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 6)
+        if in_list:
+            GL.glEndList()
+            GL.glCallList(1)
+        GL.glDisableClientState(GL.GL_EDGE_FLAG_ARRAY)
+        GL.glEdgeFlag(GL.GL_FALSE)
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, quad)
+        GL.glDrawElements(GL.GL_QUADS, 4, GL.GL_UNSIGNED_INT, np.arange(4, dtype=np.uint32))
+        GL.glEdgeFlag(GL.GL_TRUE)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+    ours, theirs = both(draw, W, W)
+    _compare(ours, theirs)
+    assert not theirs[50:61, 8:21, :3].any()       # every edge flag false: no edge
+
+
+def _state_and_errors(GL):
+    """Error codes and queries of the point / line / polygon state calls."""
+    def err(f):
+        try:
+            f()
+        except Exception as e:
+            return int(e.err)
+        return int(GL.glGetError())
+
+    out = [err(lambda: GL.glLineWidth(-1.0)), err(lambda: GL.glPointSize(0.0)),
+           err(lambda: GL.glPolygonMode(GL.GL_FRONT, GL.GL_TRIANGLES)),
+           err(lambda: GL.glPolygonMode(GL.GL_FRONT_LEFT, GL.GL_LINE)),
+           err(lambda: GL.glClipPlane(GL.GL_CLIP_PLANE0 + 8, (1.0, 0.0, 0.0, 0.0))),
+           err(lambda: GL.glGetClipPlane(GL.GL_LIGHT0))]
+    GL.glPolygonMode(GL.GL_BACK, GL.GL_POINT)
+    GL.glLineStipple(300, 0x12345)
+    GL.glPolygonOffset(1.5, -2.0)
+    GL.glLineWidth(2.5)
+    GL.glPointSize(400.0)
+    for q in (GL.GL_POLYGON_MODE, GL.GL_LINE_STIPPLE_REPEAT, GL.GL_LINE_STIPPLE_PATTERN,
+              GL.GL_POLYGON_OFFSET_FACTOR, GL.GL_POLYGON_OFFSET_UNITS, GL.GL_LINE_WIDTH,
+              GL.GL_POINT_SIZE, GL.GL_ALIASED_LINE_WIDTH_RANGE, GL.GL_ALIASED_POINT_SIZE_RANGE,
+              GL.GL_MAX_CLIP_PLANES):
+        out.append(np.asarray(GL.glGetFloatv(q)).tolist())
+    GL.glBegin(GL.GL_LINES)
+    GL.glLineWidth(3.0)
+    out.append(err(GL.glEnd))
+    out.append(np.asarray(GL.glGetFloatv(GL.GL_LINE_WIDTH)).tolist())
+    return out
+
+
+def test_state_and_errors_match_mesa():
+    from phong.reference import mesa
+
+    phong.gl.Context(8, 8)
+    ours = _state_and_errors(PG)
+    got = {}
+    mesa.MesaReference(8, 8).render(lambda GL, GLU, GLUT: got.update(v=_state_and_errors(GL)))
+    assert ours == got["v"]

@@ -56,6 +56,7 @@ from phong.gl._errors import (  # noqa: F401  (Error, GLerror re-exported)
     GLError,
     GLerror,
     NullFunctionError,
+    enum_arg,
 )
 
 # ctypes types under PyOpenGL's names (programs build parameter arrays with them).
@@ -181,14 +182,7 @@ def _command(begin_ok: bool = False, compiled: bool = True,
     return deco
 
 
-def _enum(value, allowed) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 def _vals(params, n: int) -> np.ndarray:
@@ -980,6 +974,7 @@ def glBegin(ctx, mode):
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
     ctx._mat_events, ctx._mat_at_begin = [], None
     ctx._edge_events, ctx._edge_at_begin = [], _arrays.state(ctx).edge_flag
+    ctx._color_at_begin = ctx.current_color  # a glColor inside replaces it (glEnd)
 
 
 def _begin_compile_hook(ctx, mode):
@@ -1001,7 +996,8 @@ def glEnd(ctx):
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
     edges = _arrays.edge_flags(obj.shape[0], ctx._edge_at_begin, ctx._edge_events)
-    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits, edges=edges)
+    ctx.submit(mode, obj, nrm, col, events, begin_state, splits=ctx._quad_splits,
+               per_vertex_colors=ctx.current_color is not ctx._color_at_begin, edges=edges)
 
 
 def _end_compile_hook(ctx):
@@ -1339,8 +1335,20 @@ def _gather(ctx, index: np.ndarray):
     return obj, nrm, col
 
 
-def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False):
-    ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed)
+def _edge_flags(ctx, index: np.ndarray) -> np.ndarray | None:
+    """Edge flags (n,) of the array elements ``index``: the edge flag array's, else the
+    current edge flag for all (GL 2.1 §2.6.2); None when every flag is set."""
+    e = _fetch(ctx, GL_EDGE_FLAG_ARRAY, index)
+    if e is None:
+        return None if _arrays.state(ctx).edge_flag else np.zeros(index.shape[0], bool)
+    out = e[:, 0] != 0
+    return None if out.all() else out
+
+
+def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, per_vertex_colors=False,
+                   edges=None):
+    ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed,
+               per_vertex_colors=per_vertex_colors, edges=edges)
 
 
 def _draw_arrays_index(ctx, mode, first, count):
@@ -1368,14 +1376,18 @@ def _elements_index(ctx, mode, count, type_, indices):
 def _draw_index(ctx, mode, index, indexed=False):
     g = _gather(ctx, index)
     if g is not None:
-        ctx.submit(mode, *g, immediate=False, indexed=indexed)
+        ctx.submit(mode, *g, immediate=False, indexed=indexed,
+                   per_vertex_colors=bool(ctx.client_caps[GL_COLOR_ARRAY]),
+                   edges=_edge_flags(ctx, index))
 
 
 def _record_draw(index_fn, indexed: bool):
     def record(ctx, *args):
         mode, index = index_fn(ctx, *args)
         g = _gather(ctx, index)
-        return None if g is None else (_draw_gathered, False, (mode, *g, indexed))
+        return None if g is None else (_draw_gathered, False,
+                                       (mode, *g, indexed, bool(ctx.client_caps[GL_COLOR_ARRAY]),
+                                        _edge_flags(ctx, index)))
     return record
 
 

@@ -32,11 +32,11 @@ from phong.gl import _buffers
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import (
-    GL_INVALID_ENUM,
     GL_INVALID_VALUE,
     GL_STACK_OVERFLOW,
     GL_STACK_UNDERFLOW,
     Fail,
+    enum_arg,
 )
 
 _F32 = np.float32
@@ -94,14 +94,7 @@ def pointer_result(pointer):
     return pointer
 
 
-def _enum(value, allowed) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 def _values(args, vector: bool, n: int, name: str) -> np.ndarray:
@@ -537,6 +530,7 @@ def install(ns: dict) -> None:
     elements_index = ns["_elements_index"]
     arrays_index = ns["_draw_arrays_index"]
     draw_index, gather, draw_gathered = ns["_draw_index"], ns["_gather"], ns["_draw_gathered"]
+    edge_flags = ns["_edge_flags"]
 
     def _range_index(ctx, mode, start, end, count, type, indices):
         if int(end) < int(start):
@@ -552,7 +546,9 @@ def install(ns: dict) -> None:
         def record(ctx, *args):
             mode, index = index_fn(ctx, *args)
             g = gather(ctx, index)
-            return None if g is None else (draw_gathered, False, (mode, *g, indexed))
+            return None if g is None else (draw_gathered, False,
+                                           (mode, *g, indexed, False,
+                                            edge_flags(ctx, index)))
         return record
 
     add(glDrawRangeElements, record=_record_one(_range_index, True))
