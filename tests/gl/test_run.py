@@ -474,3 +474,17 @@ def test_glu_line_styles_program():
     # (0, 0.6, 0.8) and one white directional light from (1, 1, 1): one colour
     disk = img[h // 2:, :w // 2][quads[2]]
     assert len(np.unique(disk[:, :3], axis=0)) == 1
+
+
+def test_wire_shapes_program():
+    img = frame("wireshapes")
+    h, w = img.shape[:2]
+    assert corners(img) == [rgb8([0.05, 0.05, 0.08]) + [255]] * 4
+    drawn = (img[..., :3] != img[0, 0, :3]).any(-1)
+    for row in range(3):
+        for col in range(4):
+            cell = drawn[row * h // 3:(row + 1) * h // 3, col * w // 4:(col + 1) * w // 4]
+            assert 30 < cell.sum() < 0.5 * cell.size, (row, col)  # lines, not faces
+    # the solid sphere inside the wire one fills its centre, lit from (1, 2, 3)
+    cx, cy = round(w / 8), round(h / 6)
+    assert drawn[cy - 3:cy + 4, cx - 3:cx + 4].all()
