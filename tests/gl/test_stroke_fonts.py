@@ -237,3 +237,50 @@ def test_bad_arguments():
 if __name__ == "__main__":
     MODULE.write_text(generate())
     print(f"wrote {MODULE}", file=sys.stderr)
+
+
+# --- images: phong.gl.GLUT against Mesa drawing with the real libglut -----------------------
+
+def _text_scene(GL, GLUT, which, lit):
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, 256, 0, 256, -300, 300)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glColor3f(1.0, 0.8, 0.4)  # 255, 204, 102: no rounding tie
+    if lit:  # a point light: the colour changes along the strokes
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [128.0, 128.0, 60.0, 1.0])
+        GL.glLightf(GL.GL_LIGHT0, GL.GL_LINEAR_ATTENUATION, 0.01)
+        GL.glNormal3f(0.0, 0.0, 1.0)
+    for row in range(6):
+        GL.glPushMatrix()
+        GL.glTranslatef(2.0, 240.0 - 40 * row, 0.0)
+        GL.glRotatef(3.0 * row, 0.0, 0.0, 1.0)
+        GL.glScalef(0.16, 0.16, 1.0)
+        GLUT.glutStrokeString(getattr(GLUT, which), bytes(range(32 + 16 * row, 48 + 16 * row)))
+        GL.glPopMatrix()
+
+
+@pytest.mark.parametrize("lit", [False, True], ids=["unlit", "lit"])
+@pytest.mark.parametrize("which", FONTS)
+def test_every_glyph_image_equals_mesa_with_libglut(which, lit):
+    """Codes 32..127 of each font in six rows (no depth test: crossing strokes would
+    meet in a depth tie), 256×256: every pixel equal unlit; lit (colours interpolated
+    along the strokes) within the conformance targets' |Δ| ≤ 1."""
+    from phong.gl import GL as PG
+    from phong.gl import Context
+
+    if not MESA[0]:
+        pytest.fail(f"Mesa llvmpipe reference unavailable: {MESA[1]}", pytrace=False)
+    GLUT._reset()
+    ctx = Context(256, 256)
+    _text_scene(PG, GLUT, which, lit)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(256, 256).render(
+        lambda GL, GLU, GLUT_: _text_scene(GL, GLUT_, which, lit))
+    assert (theirs[..., :3].max(-1) > 0).sum() > 2000
+    diff = np.abs(ours.astype(int) - theirs.astype(int))[..., :3].max(-1)
+    assert diff.max() <= (1 if lit else 0), f"{int((diff > 0).sum())} px differ, max {diff.max()}"
+    assert (ours[..., :3].max(-1) > 0).sum() == (theirs[..., :3].max(-1) > 0).sum()
