@@ -1,7 +1,8 @@
-"""GLU quadric draw styles GLU_POINT, GLU_LINE and GLU_SILHOUETTE against the real libGLU.
+"""GLU quadric draw styles GLU_POINT, GLU_LINE, GLU_SILHOUETTE (and GLU_FILL) against the
+real libGLU.
 
 Debian's libGLU 9.0.2 (PyOpenGL's OpenGL.GLU) draws each quadric into a Mesa context
-whose transform feedback records every point or line segment it assembled: position,
+whose transform feedback records every point, line segment or triangle it assembled: position,
 current normal and texture coordinate per vertex, float32 (phong.reference.capture).
 phong.gl.GLU's call stream for the same quadric, assembled the same way, must be equal
 bit for bit, for every normals mode, orientation and texture setting.
@@ -29,7 +30,7 @@ MESA = mesa.available()
 
 S, F, N = GLU.GLU_SMOOTH, GLU.GLU_FLAT, GLU.GLU_NONE
 OUT, IN = GLU.GLU_OUTSIDE, GLU.GLU_INSIDE
-POINT, LINE, SIL = GLU.GLU_POINT, GLU.GLU_LINE, GLU.GLU_SILHOUETTE
+POINT, LINE, SIL, FILL = GLU.GLU_POINT, GLU.GLU_LINE, GLU.GLU_SILHOUETTE, GLU.GLU_FILL
 NORMAL0 = (0.5, -0.25, 0.125)
 TEX0 = (0.75, 0.625, 0.0, 1.0)
 
@@ -43,7 +44,7 @@ SHAPES = [
     ("gluPartialDisk", (0.5, 0.5, 4, 3, -45.0, 90.0)),
     ("gluPartialDisk", (0.2, 0.9, 3, 2, 0.0, 400.0)),
 ]
-STYLES = [POINT, LINE, SIL]
+STYLES = [POINT, LINE, SIL, FILL]
 CASES = [(fn, args, style, normals, orient, tex)
          for (fn, args), style, normals, orient, tex
          in itertools.product(SHAPES, STYLES, (S, F, N), (OUT, IN), (False, True))]
@@ -51,7 +52,7 @@ CASES = [(fn, args, style, normals, orient, tex)
 
 def _id(c):
     fn, args, style, normals, orient, tex = c
-    return (f"{fn}{args}-{ {POINT: 'point', LINE: 'line', SIL: 'sil'}[style]}-"
+    return (f"{fn}{args}-{ {POINT: 'point', LINE: 'line', SIL: 'sil', FILL: 'fill'}[style]}-"
             f"{ {S: 'smooth', F: 'flat', N: 'none'}[normals]}-{'out' if orient == OUT else 'in'}"
             f"{'-tex' if tex else ''}")
 
@@ -86,7 +87,7 @@ def test_equal_to_libglu(session, fn, args, style, normals, orient, tex):
     from OpenGL import GL
     from OpenGL import GLU as RealGLU
 
-    kind = cap.POINTS if style == POINT else cap.LINES
+    kind = {POINT: cap.POINTS, FILL: cap.TRIANGLES}.get(style, cap.LINES)
     q = _setup(RealGLU, normals, orient, style, tex)
 
     def draw():
@@ -124,7 +125,7 @@ def test_random_quadrics_equal_libglu(session, fn, style, normals, orient, tex, 
     from OpenGL import GL
     from OpenGL import GLU as RealGLU
 
-    kind = cap.POINTS if style == POINT else cap.LINES
+    kind = {POINT: cap.POINTS, FILL: cap.TRIANGLES}.get(style, cap.LINES)
     q = _setup(RealGLU, normals, orient, style, tex)
 
     def draw():
@@ -141,3 +142,25 @@ def test_random_quadrics_equal_libglu(session, fn, style, normals, orient, tex, 
     assert same(ours.obj, theirs.obj) and same(ours.tex, theirs.tex)
     if not (normals == F and style in (POINT, SIL) and fn != "gluPartialDisk"):
         assert same(ours.normal, theirs.normal)
+
+
+def test_capture_assembles_primitives_as_mesa(session):
+    """capture.primitives splits every mode into the triangles, lines and points Mesa's
+    transform feedback writes, in its order (quads and polygons measured)."""
+    from OpenGL import GL
+
+    for mode, n in ((0, 3), (1, 6), (2, 5), (3, 5), (4, 7), (5, 6), (6, 6), (7, 9), (8, 7),
+                    (9, 6)):
+        kind = cap.POINTS if mode == 0 else cap.LINES if mode < 4 else cap.TRIANGLES
+
+        def draw(mode=mode, n=n):
+            GL.glBegin(mode)
+            for i in range(n):
+                GL.glVertex3f(float(i), float(i * i), 0.5)
+            GL.glEnd()
+
+        theirs = cap.capture(draw, kind)
+        calls = [("begin", mode)] + [("vertex", float(i), float(i * i), 0.5)
+                                     for i in range(n)] + [("end",)]
+        ours = cap.primitives(calls, kind)
+        assert ours.obj.tolist() == theirs.obj.tolist(), mode

@@ -157,7 +157,8 @@ def primitives(calls: Iterable[tuple], kind: int, normal=(0.0, 0.0, 1.0),
     """The Captured layout of a call stream: ("begin", mode), ("normal", x, y, z),
     ("tex", s, t), ("vertex", x, y[, z[, w]]), ("translate", x, y, z), ("end",); GL's
     current normal and texture coordinate start as given. Primitives are assembled as
-    GL 2.1 §2.6.1 says (strips, loops, fans, quads as GL 3.0 §2.15 writes them out)."""
+    GL 2.1 §2.6.1 says, split into independent primitives in the order Mesa's transform
+    feedback writes them (GL 3.0 §2.15; quads and polygons measured on Mesa 22.3)."""
     cur_n = np.asarray(normal, np.float32)
     cur_t = np.asarray(tex, np.float32)
     mv = np.eye(4, dtype=np.float32) if modelview is None else np.asarray(modelview, np.float32)
@@ -213,4 +214,14 @@ def _assemble(mode: int, v: list[np.ndarray]) -> list[np.ndarray]:
                           else (v[i + 1], v[i], v[i + 2]))]
     if mode == 6:  # GL_TRIANGLE_FAN
         return [x for i in range(1, n - 1) for x in (v[0], v[i], v[i + 1])]
-    raise ValueError(f"mode {mode:#x}: quads are not assembled here")
+    # Quads and polygons as Mesa 22.3 writes them to transform feedback (measured:
+    # the last vertex of each triangle is the quad's / polygon's provoking vertex)
+    if mode == 7:  # GL_QUADS: (a, b, d), (b, c, d)
+        return [x for k in range(0, n // 4 * 4, 4)
+                for x in (v[k], v[k + 1], v[k + 3], v[k + 1], v[k + 2], v[k + 3])]
+    if mode == 8:  # GL_QUAD_STRIP, quad (a, b, d, c) of a..d = 2k..2k+3: (c, a, d), (a, b, d)
+        return [x for k in range(0, (n // 2 - 1) * 2, 2)
+                for x in (v[k + 2], v[k], v[k + 3], v[k], v[k + 1], v[k + 3])]
+    if mode == 9:  # GL_POLYGON: (i, i + 1, 0)
+        return [x for i in range(1, n - 1) for x in (v[i], v[i + 1], v[0])]
+    raise ValueError(f"unknown primitive mode {mode:#x}")
