@@ -165,13 +165,15 @@ def test_solid_cube_front_face_colour():
 
 
 def test_wire_shapes_draw_lines():
-    """Wire shapes are GL_LINE_LOOPs / GL_LINE_STRIPs: drawn (tests/gl/test_lines.py checks
-    lines against Mesa)."""
+    """Wire shapes are GL_LINE_LOOPs / GL_LINE_STRIPs: drawn (their pixels against Mesa
+    drawing with the real libglut: tests/gl/test_shapes_freeglut.py)."""
     window(16, 16)
     glClear(GL_COLOR_BUFFER_BIT)
+    glColor3f(1.0, 1.0, 1.0)
     glutWireCube(1.5)
     glutWireSphere(0.9, 8, 6)
-    assert _context.current().read_rgba()[..., :3].max() > 0
+    img = _context.current().read_rgba()[..., :3]
+    assert 0 < (img.max(-1) > 0).sum() < 16 * 16  # lines, not filled faces
 
 
 def test_teapot_normals_from_first_call(monkeypatch):
@@ -185,6 +187,23 @@ def test_teapot_normals_from_first_call(monkeypatch):
     glutSolidTeapot(1.3)
     glutWireTeapot(2.0)
     assert sizes == [(1.0, 1.0), (1.3, 1.0), (2.0, 2.0)]
+
+
+@pytest.mark.parametrize("name", ["teacup", "teaspoon"])
+def test_teacup_teaspoon_normals_from_first_call(monkeypatch, name):
+    window()
+    sizes = []
+    real = getattr(S, name)
+    monkeypatch.setattr(GLUT._shapes, name,
+                        lambda size, wire=False, normal_size=None:
+                        sizes.append((size, wire, normal_size)) or real(size, wire, normal_size))
+    solid, wire = (getattr(GLUT, f"glut{k}{name.capitalize()}") for k in ("Solid", "Wire"))
+    solid(0.8)
+    solid(1.5)
+    wire(2.0)
+    wire(0.5)
+    assert sizes == [(0.8, False, np.float32(0.8)), (1.5, False, np.float32(0.8)),
+                     (2.0, True, 2.0), (0.5, True, 2.0)]
 
 
 def test_text_and_window_manager_calls_are_accepted():

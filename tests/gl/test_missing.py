@@ -189,7 +189,7 @@ def test_wire_shapes_and_text_warn():
         GLUT.GLUT_BITMAP_8_BY_13, ord("a")), GLUT.glutStrokeString(GLUT.GLUT_STROKE_ROMAN,
                                                                       b"hi")])
     assert any("glutBitmapCharacter" in m for m in msgs)
-    assert any("glutStrokeString" in m for m in msgs)
+    assert not any("glutStrokeString" in m for m in msgs)  # stroke text is drawn
 
 
 def test_warning_points_at_the_callers_line():
