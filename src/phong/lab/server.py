@@ -146,7 +146,9 @@ class Client:
             await self.send_json({"type": "error", "seq": seq, "error": str(e)})
             return
         self.renders += 1
-        for kind in IMAGE_KINDS:
+        # the terms first, the clamped sum last: the page counts a state as shown (idle)
+        # when its "color" image arrives, so the terms must already be on their canvases
+        for kind in (*IMAGE_KINDS[1:], IMAGE_KINDS[0]):
             if kind in images:
                 await self.ws.send_bytes(encode_image(kind, seq, images[kind]))
 
