@@ -78,16 +78,28 @@ def test_power_of_two_levels_match_libglu(mesa_ok, w, h, fmt, ncomp, dtype):
         assert diff.max() <= (0 if dtype == np.uint8 else 1), (level, diff.max())
 
 
-@pytest.mark.parametrize("w, h", [(12, 10), (5, 7), (24, 6)])
-def test_npot_levels_sizes_and_closeness(mesa_ok, w, h):
+@pytest.mark.parametrize("w, h, fmt, dtype", [
+    (12, 10, "GL_RGBA", np.uint8), (5, 7, "GL_RGBA", np.uint8), (24, 6, "GL_RGBA", np.uint8),
+    (3, 5, "GL_RGB", np.uint8), (13, 11, "GL_LUMINANCE", np.uint8), (100, 75, "GL_RGBA", np.uint8),
+    (1, 3, "GL_LUMINANCE_ALPHA", np.uint8), (7, 6, "GL_RGBA", np.float32),
+    (45, 23, "GL_RGB", np.float32),
+])
+def test_npot_levels_match_libglu(mesa_ok, w, h, fmt, dtype):
     """A size that is not a power of two is first resized to the nearest powers (libGLU's
-    nearestPower: 12 → 16, 10 → 8, 5 → 4, 7 → 8, 24 → 32); the texels are the same box
-    filter, within a level or two of libGLU's rounding."""
-    data = _RNG.integers(0, 256, (h, w, 4), dtype=np.uint8)
-    ref = _levels_mesa(w, h, "GL_RGBA", 4, data, np.uint8)
-    got = _levels_phong(w, h, "GL_RGBA", 4, data, np.uint8)
+    nearestPower: 12 → 16, 10 → 8, 5 → 4, 7 → 8, 24 → 32) by scale_internal_<type>:
+    every level bit for bit (8-bit sources; float sources within glGetTexImage's 8-bit
+    rounding of the same float levels)."""
+    n = {"GL_RGB": 3, "GL_RGBA": 4, "GL_LUMINANCE": 1, "GL_LUMINANCE_ALPHA": 2}[fmt]
+    if dtype == np.uint8:
+        data = _RNG.integers(0, 256, (h, w, n), dtype=np.uint8)
+    else:
+        data = _RNG.random((h, w, n)).astype(np.float32)
+    ref = _levels_mesa(w, h, fmt, n, data, dtype)
+    got = _levels_phong(w, h, fmt, n, data, dtype)
+    if fmt.startswith("GL_LUMINANCE"):
+        for g in got:
+            g[..., 1:3] = 0
     assert [r.shape for r in got] == [r.shape for r in ref]
-    worst = max(int(np.abs(g.astype(int) - r.astype(int)).max()) for g, r in zip(got, ref,
-                                                                                   strict=True))
-    print(f"{w}x{h}: worst level difference {worst}")
-    assert worst <= 2
+    for level, (g, r) in enumerate(zip(got, ref, strict=True)):
+        diff = np.abs(g.astype(int) - r.astype(int))
+        assert diff.max() <= (0 if dtype == np.uint8 else 1), (level, diff.max())

@@ -773,25 +773,15 @@ def _halve(img: np.ndarray) -> np.ndarray:
 
 
 def _scale(img: np.ndarray, w: int, h: int) -> np.ndarray:
-    """A box-filtered resize to w × h (each output texel the area-weighted mean of the
-    input it covers). libGLU's scale_internal does the same filter; its rounding of the
-    partial texels is not reproduced (docs/GL-SEMANTICS.md §14)."""
+    """gluBuild*DMipmapLevelsCore's resize of the user's image to w × h: libGLU's
+    scale_internal_<type> box filter in float, bit for bit (_mipmap.scale_typed); an exact
+    halving is halveImage_<type>."""
+    from phong.gl import _mipmap
+
     ih, iw = img.shape[:2]
-    a = img.astype(np.float64)
-
-    def weights(n_in: int, n_out: int) -> np.ndarray:
-        m = np.zeros((n_out, n_in))
-        step = n_in / n_out
-        for o in range(n_out):   # one row of weights per output texel (not a render path)
-            x0, x1 = o * step, (o + 1) * step
-            for i in range(int(x0), min(int(np.ceil(x1)), n_in)):
-                m[o, i] = min(x1, i + 1) - max(x0, i)
-        return m / m.sum(axis=1, keepdims=True)
-
-    out = np.einsum("yi,ixc,zx->yzc", weights(ih, h), a, weights(iw, w))
-    if img.dtype.kind in "ui":
-        return np.clip(np.floor(out + 0.5), 0, np.iinfo(img.dtype).max).astype(img.dtype)
-    return out.astype(img.dtype)
+    if iw == 2 * w and ih == 2 * h:
+        return _halve(img)
+    return _mipmap.scale_typed(img, w, h)
 
 
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data) -> int:

@@ -1,0 +1,245 @@
+"""libGLU 9.0.2's image resampling (mipmap.c), bit for bit.
+
+Two box filters, both in float as libGLU computes them:
+
+- ``scale_typed``: scale_internal_ubyte / _byte / _ushort / _short / _uint / _int /
+  _float, the filter gluBuild*DMipmaps applies to the user's image when its size is not
+  a power of two: boxes walked with an integer + fractional cursor (the fraction
+  accumulated in float), the first / last rows and columns weighted, the interior summed,
+  divided by convx·convy and truncated to the type;
+- ``scale_ushort``: scale_internal, gluScaleImage's filter on the image converted to
+  GLushort (fill_image), centred boxes, (Σ + 0.5) / area, converted back (empty_image).
+
+Both are Numba kernels (a texel loop in Python would take seconds for a 512² image).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+_F = np.float32
+
+
+@njit(cache=True)
+def _scale_typed(data, comps, win, hin, wout, hout, ysize, group):  # pragma: no cover - jit
+    """scale_internal_<type> (non-swapped): data is the image as float32 elements, rows
+    ysize elements apart, texels group elements apart (libGLU's pointers in elements)."""
+    one = np.float32(1.0)
+    out = np.zeros(hout * wout * comps, np.float32)
+    totals = np.zeros(4, np.float32)
+    convy = np.float32(np.float32(hin) / np.float32(hout))
+    convx = np.float32(np.float32(win) / np.float32(wout))
+    convy_int = int(np.floor(convy))
+    convy_float = np.float32(convy - np.float32(convy_int))
+    convx_int = int(np.floor(convx))
+    convx_float = np.float32(convx - np.float32(convx_int))
+    area = np.float32(convx * convy)
+    lowy_int = 0
+    lowy_float = np.float32(0.0)
+    highy_int = convy_int
+    highy_float = convy_float
+    for i in range(hout):
+        if highy_int >= hin:
+            highy_int = hin - 1
+        lowx_int = 0
+        lowx_float = np.float32(0.0)
+        highx_int = convx_int
+        highx_float = convx_float
+        for j in range(wout):
+            for k in range(4):
+                totals[k] = np.float32(0.0)
+            xindex = lowx_int * group
+            if highy_int > lowy_int and highx_int > lowx_int:
+                y_percent = np.float32(one - lowy_float)
+                temp = xindex + lowy_int * ysize
+                percent = np.float32(y_percent * np.float32(one - lowx_float))
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+                left = temp
+                for _l in range(lowx_int + 1, highx_int):
+                    temp += group
+                    for k in range(comps):
+                        totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * y_percent))
+                temp += group
+                right = temp
+                percent = np.float32(y_percent * highx_float)
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+                # the last row
+                y_percent = highy_float
+                percent = np.float32(y_percent * np.float32(one - lowx_float))
+                temp = xindex + highy_int * ysize
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+                for _l in range(lowx_int + 1, highx_int):
+                    temp += group
+                    for k in range(comps):
+                        totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * y_percent))
+                temp += group
+                percent = np.float32(y_percent * highx_float)
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+                # the first and last columns: libGLU's left / right pointers advance by
+                # one element per component and are not reset between rows
+                for _m in range(lowy_int + 1, highy_int):
+                    left += ysize
+                    right += ysize
+                    for k in range(comps):
+                        a = np.float32(data[left] * np.float32(one - lowx_float))
+                        b = np.float32(data[right] * highx_float)
+                        totals[k] = np.float32(totals[k] + np.float32(a + b))
+                        left += 1
+                        right += 1
+            elif highy_int > lowy_int:
+                x_percent = np.float32(highx_float - lowx_float)
+                percent = np.float32(np.float32(one - lowy_float) * x_percent)
+                temp = xindex + lowy_int * ysize
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+                for _m in range(lowy_int + 1, highy_int):
+                    temp += ysize
+                    for k in range(comps):
+                        totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * x_percent))
+                percent = np.float32(x_percent * highy_float)
+                temp += ysize
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+            elif highx_int > lowx_int:
+                y_percent = np.float32(highy_float - lowy_float)
+                percent = np.float32(np.float32(one - lowx_float) * y_percent)
+                temp = xindex + lowy_int * ysize
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+                for _l in range(lowx_int + 1, highx_int):
+                    temp += group
+                    for k in range(comps):
+                        totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * y_percent))
+                temp += group
+                percent = np.float32(y_percent * highx_float)
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+            else:
+                percent = np.float32(np.float32(highy_float - lowy_float)
+                                     * np.float32(highx_float - lowx_float))
+                temp = xindex + lowy_int * ysize
+                for k in range(comps):
+                    totals[k] = np.float32(totals[k] + np.float32(data[temp + k] * percent))
+            # the interior
+            temp0 = xindex + group + (lowy_int + 1) * ysize
+            for _m in range(lowy_int + 1, highy_int):
+                temp = temp0
+                for _l in range(lowx_int + 1, highx_int):
+                    for k in range(comps):
+                        totals[k] = np.float32(totals[k] + data[temp + k])
+                    temp += group
+                temp0 += ysize
+            o = (j + i * wout) * comps
+            for k in range(comps):
+                out[o + k] = np.float32(totals[k] / area)
+            lowx_int = highx_int
+            lowx_float = highx_float
+            highx_int += convx_int
+            highx_float = np.float32(highx_float + convx_float)
+            if highx_float > one:
+                highx_float = np.float32(highx_float - one)
+                highx_int += 1
+        lowy_int = highy_int
+        lowy_float = highy_float
+        highy_int += convy_int
+        highy_float = np.float32(highy_float + convy_float)
+        if highy_float > one:
+            highy_float = np.float32(highy_float - one)
+            highy_int += 1
+    return out
+
+
+@njit(cache=True)
+def _scale_ushort(data, comps, win, hin, wout, hout):  # pragma: no cover - jit
+    """scale_internal: centred boxes over a tightly packed float32 image of GLushort
+    values, wrapping indices modulo the size; (Σ + 0.5) / area in double."""
+    out = np.zeros(hout * wout * comps, np.float64)
+    totals = np.zeros(4, np.float32)
+    convy = np.float32(np.float32(hin) / np.float32(hout))
+    convx = np.float32(np.float32(win) / np.float32(wout))
+    halfconvx = np.float32(convx / np.float32(2.0))
+    halfconvy = np.float32(convy / np.float32(2.0))
+    for i in range(hout):
+        y = np.float32(convy * (i + 0.5))          # float · double, rounded to float
+        if hin > hout:
+            highy = np.float32(y + halfconvy)
+            lowy = np.float32(y - halfconvy)
+        else:
+            highy = np.float32(y + 0.5)
+            lowy = np.float32(y - 0.5)
+        for j in range(wout):
+            x = np.float32(convx * (j + 0.5))
+            if win > wout:
+                highx = np.float32(x + halfconvx)
+                lowx = np.float32(x - halfconvx)
+            else:
+                highx = np.float32(x + 0.5)
+                lowx = np.float32(x - 0.5)
+            for k in range(4):
+                totals[k] = np.float32(0.0)
+            area = np.float32(0.0)
+            y = lowy
+            yint = int(np.floor(y))
+            while y < highy:
+                yindex = (yint + hin) % hin
+                if highy < np.float32(yint + 1):
+                    ypercent = np.float32(highy - y)
+                else:
+                    ypercent = np.float32(np.float32(yint + 1) - y)
+                x = lowx
+                xint = int(np.floor(x))
+                while x < highx:
+                    xindex = (xint + win) % win
+                    if highx < np.float32(xint + 1):
+                        xpercent = np.float32(highx - x)
+                    else:
+                        xpercent = np.float32(np.float32(xint + 1) - x)
+                    percent = np.float32(xpercent * ypercent)
+                    area = np.float32(area + percent)
+                    t = (xindex + yindex * win) * comps
+                    for k in range(comps):
+                        totals[k] = np.float32(totals[k] + np.float32(data[t + k] * percent))
+                    xint += 1
+                    x = np.float32(xint)
+                yint += 1
+                y = np.float32(yint)
+            o = (j + i * wout) * comps
+            for k in range(comps):
+                out[o + k] = (np.float64(totals[k]) + 0.5) / np.float64(area)   # double
+    return out
+
+
+def _to_type(values: np.ndarray, dtype: np.dtype) -> np.ndarray:
+    """C's float → integer conversion as x86-64 does it: truncation toward zero, then the
+    low bits (cvttss2si); GLuint clamped at UINT_MAX as scale_internal_uint does."""
+    if dtype.kind == "f":
+        return values.astype(dtype)
+    if dtype == np.uint32:
+        big = values >= _F(4294967295.0)
+        return np.where(big, np.uint32(0xFFFFFFFF),
+                        np.trunc(np.where(big, 0, values)).astype(np.int64).astype(np.uint32))
+    return np.trunc(values).astype(np.int64).astype(dtype)
+
+
+def scale_typed(img: np.ndarray, wout: int, hout: int) -> np.ndarray:
+    """scale_internal_<type> of a (h, w, comps) image (tightly packed, as the level the
+    user gave under GL_UNPACK_ALIGNMENT 1) to (hout, wout, comps) of the same type;
+    an exact halving goes through halveImage_<type> (the caller's _halve)."""
+    hin, win, comps = img.shape
+    flat = img.reshape(-1).astype(np.float32)
+    # libGLU may read one texel past a row (weight 0) and past the last row: zeros here
+    flat = np.concatenate([flat, np.zeros(2 * (win + 1) * comps, np.float32)])
+    vals = _scale_typed(flat, comps, win, hin, wout, hout, win * comps, comps)
+    return _to_type(vals, img.dtype).reshape(hout, wout, comps)
+
+
+def scale_ushort(img16: np.ndarray, wout: int, hout: int) -> np.ndarray:
+    """scale_internal of a (h, w, comps) GLushort image: (hout, wout, comps) GLushort."""
+    hin, win, comps = img16.shape
+    vals = _scale_ushort(img16.reshape(-1).astype(np.float32), comps, win, hin, wout, hout)
+    return np.trunc(vals).astype(np.int64).astype(np.uint16).reshape(hout, wout, comps)
