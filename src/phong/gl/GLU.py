@@ -30,12 +30,14 @@ like any GL call, as with the real library.
 
 from __future__ import annotations
 
+import builtins
 import math
 from collections.abc import Callable
 
 import numpy as np
 
 from phong.gl import _constants as C
+from phong.gl import _mipmap
 
 _f = np.float32
 _PI = 3.14159265358979323846
@@ -81,7 +83,7 @@ _ERROR_STRINGS = {
 
 __all__ = [
     "gluPerspective", "gluLookAt", "gluOrtho2D", "gluPickMatrix", "gluProject",
-    "gluUnProject", "gluErrorString", "gluGetString", "gluNewQuadric", "gluDeleteQuadric",
+    "gluUnProject", "gluUnProject4", "gluErrorString", "gluGetString", "gluNewQuadric", "gluDeleteQuadric",
     "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricDrawStyle", "gluQuadricTexture",
     "gluQuadricCallback", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
     "GLUquadric", "GLUQuadric", "GLUquadricObj",
@@ -177,53 +179,114 @@ def gluPickMatrix(x, y, delX, delY, viewport=None) -> None:
     gl.glScalef(float(_f(vp[2] / delX)), float(_f(vp[3] / delY)), 1.0)
 
 
-def _matrices(model, proj, view):
-    gl = None
-    if model is None or proj is None or view is None:
-        gl = _GL()
-    if model is None:
-        model = gl.glGetDoublev(C.GL_MODELVIEW_MATRIX)
-    if proj is None:
-        proj = gl.glGetDoublev(C.GL_PROJECTION_MATRIX)
-    if view is None:
-        view = gl.glGetIntegerv(C.GL_VIEWPORT)
-    # GL's flat column-major order -> math matrices
-    mm = np.asarray(model, np.float64).ravel()[:16].reshape(4, 4).T
-    pm = np.asarray(proj, np.float64).ravel()[:16].reshape(4, 4).T
+def _mult_matrix_vecd(m, v):
+    """__gluMultMatrixVecd: out[i] = Σ_k v[k]·m[4k + i], summed left to right (double)."""
+    return [v[0] * m[i] + v[1] * m[4 + i] + v[2] * m[8 + i] + v[3] * m[12 + i]
+            for i in range(4)]
+
+
+def _mult_matricesd(a, b):
+    """__gluMultMatricesd: r[4i + j] = Σ_k a[4i + k]·b[4k + j] (flat GL order)."""
+    return [a[4 * i] * b[j] + a[4 * i + 1] * b[4 + j] + a[4 * i + 2] * b[8 + j]
+            + a[4 * i + 3] * b[12 + j] for i in range(4) for j in range(4)]
+
+
+def _invert_matrixd(m):
+    """__gluInvertMatrixd (libGLU's cofactor inverse, Mesa bug #6748): None if det = 0."""
+    inv = [0.0] * 16
+    inv[0] = (m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15]
+              + m[9] * m[7] * m[14] + m[13] * m[6] * m[11] - m[13] * m[7] * m[10])
+    inv[4] = (-m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15]
+              - m[8] * m[7] * m[14] - m[12] * m[6] * m[11] + m[12] * m[7] * m[10])
+    inv[8] = (m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15]
+              + m[8] * m[7] * m[13] + m[12] * m[5] * m[11] - m[12] * m[7] * m[9])
+    inv[12] = (-m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14]
+               - m[8] * m[6] * m[13] - m[12] * m[5] * m[10] + m[12] * m[6] * m[9])
+    inv[1] = (-m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15]
+              - m[9] * m[3] * m[14] - m[13] * m[2] * m[11] + m[13] * m[3] * m[10])
+    inv[5] = (m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15]
+              + m[8] * m[3] * m[14] + m[12] * m[2] * m[11] - m[12] * m[3] * m[10])
+    inv[9] = (-m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15]
+              - m[8] * m[3] * m[13] - m[12] * m[1] * m[11] + m[12] * m[3] * m[9])
+    inv[13] = (m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14]
+               + m[8] * m[2] * m[13] + m[12] * m[1] * m[10] - m[12] * m[2] * m[9])
+    inv[2] = (m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15]
+              + m[5] * m[3] * m[14] + m[13] * m[2] * m[7] - m[13] * m[3] * m[6])
+    inv[6] = (-m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15]
+              - m[4] * m[3] * m[14] - m[12] * m[2] * m[7] + m[12] * m[3] * m[6])
+    inv[10] = (m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15]
+               + m[4] * m[3] * m[13] + m[12] * m[1] * m[7] - m[12] * m[3] * m[5])
+    inv[14] = (-m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14]
+               - m[4] * m[2] * m[13] - m[12] * m[1] * m[6] + m[12] * m[2] * m[5])
+    inv[3] = (-m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11]
+              - m[5] * m[3] * m[10] - m[9] * m[2] * m[7] + m[9] * m[3] * m[6])
+    inv[7] = (m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11]
+              + m[4] * m[3] * m[10] + m[8] * m[2] * m[7] - m[8] * m[3] * m[6])
+    inv[11] = (-m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11]
+               - m[4] * m[3] * m[9] - m[8] * m[1] * m[7] + m[8] * m[3] * m[5])
+    inv[15] = (m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10]
+               + m[4] * m[2] * m[9] + m[8] * m[1] * m[6] - m[8] * m[2] * m[5])
+    det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12]
+    if det == 0:
+        return None
+    det = 1.0 / det
+    return [x * det for x in inv]
+
+
+def _flat_matrices(model, proj, view):
+    """The three arguments as libGLU reads them: flat GL-order doubles, GLint viewport."""
+    gl = _GL() if model is None or proj is None or view is None else None
+    model = gl.glGetDoublev(C.GL_MODELVIEW_MATRIX) if model is None else model
+    proj = gl.glGetDoublev(C.GL_PROJECTION_MATRIX) if proj is None else proj
+    view = gl.glGetIntegerv(C.GL_VIEWPORT) if view is None else view
+    mm = [float(x) for x in np.asarray(model, np.float64).ravel()[:16]]
+    pm = [float(x) for x in np.asarray(proj, np.float64).ravel()[:16]]
     vp = [int(v) for v in np.asarray(view).ravel()[:4]]
     return mm, pm, vp
 
 
 def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
-    """Object -> window coordinates: (winX, winY, winZ). ValueError if w == 0 (as PyOpenGL)."""
-    mm, pm, vp = _matrices(model, proj, view)
-    v = pm @ (mm @ np.array([float(objX), float(objY), float(objZ), 1.0]))
+    """Object -> window coordinates: (winX, winY, winZ), libGLU's arithmetic (project.c).
+    ValueError if w == 0 (as PyOpenGL)."""
+    mm, pm, vp = _flat_matrices(model, proj, view)
+    v = _mult_matrix_vecd(pm, _mult_matrix_vecd(mm, [float(objX), float(objY),
+                                                      float(objZ), 1.0]))
     if v[3] == 0.0:
         raise ValueError("Projection failed!")
-    v = v[:3] / v[3] * 0.5 + 0.5
-    return (float(v[0] * vp[2] + vp[0]), float(v[1] * vp[3] + vp[1]), float(v[2]))
+    x, y, z = (c / v[3] * 0.5 + 0.5 for c in v[:3])
+    return (x * vp[2] + vp[0], y * vp[3] + vp[1], z)
 
 
 def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
-    """Window -> object coordinates: (objX, objY, objZ). ValueError if not invertible."""
-    mm, pm, vp = _matrices(model, proj, view)
-    final = pm @ mm
-    if np.linalg.det(final) == 0:
+    """Window -> object coordinates: (objX, objY, objZ), libGLU's arithmetic (project.c:
+    the product inverted by cofactors). ValueError if not invertible or w == 0."""
+    mm, pm, vp = _flat_matrices(model, proj, view)
+    inv = _invert_matrixd(_mult_matricesd(mm, pm))
+    if inv is None:
         raise ValueError("Projection failed!")
-    inv = np.linalg.inv(final)
-    v = np.array(
-        [
-            (float(winX) - vp[0]) / vp[2] * 2 - 1,
-            (float(winY) - vp[1]) / vp[3] * 2 - 1,
-            float(winZ) * 2 - 1,
-            1.0,
-        ]
-    )
-    out = inv @ v
+    v = [(float(winX) - vp[0]) / vp[2] * 2 - 1, (float(winY) - vp[1]) / vp[3] * 2 - 1,
+         float(winZ) * 2 - 1, 1.0]
+    out = _mult_matrix_vecd(inv, v)
     if out[3] == 0.0:
         raise ValueError("Projection failed!")
-    out = out[:3] / out[3]
-    return (float(out[0]), float(out[1]), float(out[2]))
+    return (out[0] / out[3], out[1] / out[3], out[2] / out[3])
+
+
+def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, near=0.0,
+                  far=1.0):
+    """gluUnProject with a clip w and a depth range [near, far]: (objX, objY, objZ, objW),
+    not divided by w, as libGLU's gluUnProject4. ValueError if not invertible or w = 0."""
+    mm, pm, vp = _flat_matrices(model, proj, view)
+    inv = _invert_matrixd(_mult_matricesd(mm, pm))
+    if inv is None:
+        raise ValueError("Projection failed!")
+    near, far = float(near), float(far)
+    v = [(float(winX) - vp[0]) / vp[2] * 2 - 1, (float(winY) - vp[1]) / vp[3] * 2 - 1,
+         (float(winZ) - near) / (far - near) * 2 - 1, float(clipW)]
+    out = _mult_matrix_vecd(inv, v)
+    if out[3] == 0.0:
+        raise ValueError("Projection failed!")
+    return tuple(out)
 
 
 def gluErrorString(errCode) -> bytes | None:
@@ -760,15 +823,18 @@ def _halve(img: np.ndarray) -> np.ndarray:
     h, w = img.shape[:2]
     integer = img.dtype.kind in "ui"
     a = img.astype(np.int64 if integer else np.float64)
+    def div(x, n):   # C's integer division truncates toward zero
+        return np.where(x < 0, -((-x) // n), x // n)
+
     if w > 1 and h > 1:
         q = a[0:h - 1:2, 0:w - 1:2] + a[0:h - 1:2, 1::2] + a[1::2, 0:w - 1:2] + a[1::2, 1::2]
-        out = (q + 2) // 4 if integer else q / 4
+        out = div(q + 2, 4) if integer else q / 4
     elif w > 1:
         p = a[:, 0:w - 1:2] + a[:, 1::2]
-        out = p // 2 if integer else p / 2
+        out = div(p, 2) if integer else p / 2
     else:
         p = a[0:h - 1:2] + a[1::2]
-        out = p // 2 if integer else p / 2
+        out = div(p, 2) if integer else p / 2
     return out.astype(img.dtype)
 
 
@@ -776,61 +842,228 @@ def _scale(img: np.ndarray, w: int, h: int) -> np.ndarray:
     """gluBuild*DMipmapLevelsCore's resize of the user's image to w × h: libGLU's
     scale_internal_<type> box filter in float, bit for bit (_mipmap.scale_typed); an exact
     halving is halveImage_<type>."""
-    from phong.gl import _mipmap
-
     ih, iw = img.shape[:2]
     if iw == 2 * w and ih == 2 * h:
         return _halve(img)
     return _mipmap.scale_typed(img, w, h)
 
 
-def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data) -> int:
-    """Every mipmap level of an image, as libGLU builds them: the image resized to the
-    nearest powers of two (if it is not already), then halved level by level down to
-    1×1, each level given with glTexImage2D. Returns 0, or a GLU error code."""
-    from phong.gl import _context, _texture
+def _mipmap_args(format, type):  # noqa: A002 - GLU's names
+    """checkMipmapArgs (+ the formats and types phong's textures take): (fmt, type, ncomp,
+    dtype), or a GLU error code."""
+    from phong.gl import _texture
 
-    GL = _GL()
-    ctx = _context.current()
     try:
         fmt, type_ = int(format), int(type)
     except (TypeError, ValueError):
         return GLU_INVALID_ENUM
-    if fmt not in _texture._FORMATS or type_ not in _texture._TYPES:
+    if fmt not in _mipmap._GROUP or fmt == C.GL_STENCIL_INDEX:
         return GLU_INVALID_ENUM
-    width, height = int(width), int(height)
-    if width < 1 or height < 1:
-        return GLU_INVALID_VALUE
-    ncomp = len(_texture._FORMATS[fmt].replace("BGR", "RGB"))
-    dtype = np.dtype(_texture._TYPES[type_])
+    if type_ not in _texture._TYPES:
+        if type_ == C.GL_BITMAP or type_ in _texture._PACKED:
+            raise NotImplementedError(f"GLU mipmaps of type {type_:#x} (bitmap / packed "
+                                      "pixels) are not converted by phong")
+        return GLU_INVALID_ENUM
+    if fmt not in _texture._FORMATS:
+        raise NotImplementedError(f"GLU mipmaps of format {fmt:#x} are not textures in phong")
+    return fmt, type_, _mipmap._GROUP[fmt], np.dtype(_texture._TYPES[type_])
+
+
+def _compute_log(value: int) -> int:
+    """libGLU's computeLog: log2 of a power of two, else -1."""
+    return value.bit_length() - 1 if value > 0 and value & (value - 1) == 0 else -1
+
+
+def _legal_levels(user: int, base: int, mx: int, total: int) -> bool:
+    """isLegalLevels."""
+    return not (base < 0 or base < user or mx < base or total < mx)
+
+
+class _TightUnpack:
+    """libGLU sets the unpack modes for its own level images and restores them after."""
+
+    KEYS = (C.GL_UNPACK_ALIGNMENT, C.GL_UNPACK_ROW_LENGTH, C.GL_UNPACK_SKIP_PIXELS,
+            C.GL_UNPACK_SKIP_ROWS)
+
+    def __init__(self, ctx, alignment: int) -> None:
+        self.ctx, self.alignment = ctx, alignment
+
+    def __enter__(self):
+        self.store = {k: self.ctx.misc.get(("pixelstore", k)) for k in self.KEYS}
+        for k in self.KEYS:
+            self.ctx.misc[("pixelstore", k)] = self.alignment if k == C.GL_UNPACK_ALIGNMENT else 0
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for k, v in self.store.items():
+            if v is None:
+                self.ctx.misc.pop(("pixelstore", k), None)
+            else:
+                self.ctx.misc[("pixelstore", k)] = v
+
+
+def _build2d_core(target, internalFormat, width, height, w2, h2, fmt, type_, ncomp, dtype,
+                  user, base, mx, data) -> int:
+    """gluBuild2DMipmapLevelsCore: the user's image resized to w2 × h2 by
+    scale_internal_<type> if needed, then halved (halveImage_<type>) down to 1 × 1; level
+    user + k given with glTexImage2D when base ≤ level ≤ max."""
+    from phong.gl import _context, _texture
+
+    GL = _GL()
+    ctx = _context.current()
     raw = _texture.unpack_raw(ctx, data, width, height, ncomp, dtype)
-    w2, h2 = _nearest_power(width), _nearest_power(height)
     img = raw if (w2, h2) == (width, height) else _scale(raw, w2, h2)
-    store = {k: ctx.misc.get(("pixelstore", k)) for k in (
-        C.GL_UNPACK_ALIGNMENT, C.GL_UNPACK_ROW_LENGTH, C.GL_UNPACK_SKIP_PIXELS,
-        C.GL_UNPACK_SKIP_ROWS)}
-    tight = {C.GL_UNPACK_ALIGNMENT: 1, C.GL_UNPACK_ROW_LENGTH: 0,
-             C.GL_UNPACK_SKIP_PIXELS: 0, C.GL_UNPACK_SKIP_ROWS: 0}
-    try:
-        for k, v in tight.items():   # libGLU uploads its levels tightly packed
-            ctx.misc[("pixelstore", k)] = v
-        level = 0
-        while True:
-            GL.glTexImage2D(target, level, internalFormat, img.shape[1], img.shape[0], 0,
-                            fmt, type_, np.ascontiguousarray(img))
+    levels = max(_compute_log(w2), _compute_log(h2)) + user
+    with _TightUnpack(ctx, 1):
+        for level in range(user, levels + 1):
+            if base <= level <= mx:
+                GL.glTexImage2D(target, level, internalFormat, img.shape[1], img.shape[0], 0,
+                                fmt, type_, np.ascontiguousarray(img))
             if img.shape[0] == 1 and img.shape[1] == 1:
                 break
-            img, level = _halve(img), level + 1
-    finally:
-        for k, v in store.items():
-            if v is None:
-                ctx.misc.pop(("pixelstore", k), None)
-            else:
-                ctx.misc[("pixelstore", k)] = v
+            img = _halve(img)
     return 0
 
 
-__all__ += ["gluBuild2DMipmaps"]
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data) -> int:  # noqa: A002
+    """Every mipmap level of an image, as libGLU builds them: the image resized to the
+    nearest powers of two (if it is not already), then halved level by level down to
+    1×1, each level given with glTexImage2D. Returns 0, or a GLU error code."""
+    args = _mipmap_args(format, type)
+    if isinstance(args, int):
+        return args
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        return GLU_INVALID_VALUE
+    w2, h2 = _nearest_power(width), _nearest_power(height)
+    levels = max(_compute_log(w2), _compute_log(h2))
+    return _build2d_core(target, internalFormat, width, height, w2, h2, *args, 0, 0, levels,
+                         data)
+
+
+def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type,  # noqa: A002
+                           level, base, max, data) -> int:  # noqa: A002 - GLU's names
+    """Levels level.. of a power-of-two image (no resize), those in [base, max] given
+    with glTexImage2D, as libGLU; GLU_INVALID_VALUE for a size that is not a power of
+    two or levels out of order (isLegalLevels)."""
+    args = _mipmap_args(format, type)
+    if isinstance(args, int):
+        return args
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        return GLU_INVALID_VALUE
+    user, base, mx = int(level), int(base), int(max)
+    levels = builtins.max(_compute_log(width), _compute_log(height)) + user
+    if not _legal_levels(user, base, mx, levels):
+        return GLU_INVALID_VALUE
+    return _build2d_core(target, internalFormat, width, height, width, height, *args,
+                         user, base, mx, data)
+
+
+def _build1d_core(target, internalFormat, width, w2, fmt, type_, ncomp, dtype, user, base,
+                  mx, data) -> int:
+    """gluBuild1DMipmapLevelsCore: the image converted to GLushort (fill_image), each
+    level scale_internal of the previous one, given as GL_UNSIGNED_SHORT texels with
+    glTexImage1D (unpack alignment 2)."""
+    from phong.gl import _context, _texture
+
+    GL = _GL()
+    ctx = _context.current()
+    raw = _texture.unpack_raw(ctx, data, width, 1, ncomp, dtype)
+    img = _mipmap.fill_image(raw, fmt in _mipmap.INDEX_FORMATS)
+    levels = _compute_log(w2) + user
+    neww = w2
+    with _TightUnpack(ctx, 2):
+        for level in range(user, levels + 1):
+            if img.shape[1] != neww:
+                img = _mipmap.scale_image16(img, neww, 1)
+            if base <= level <= mx:
+                GL.glTexImage1D(target, level, internalFormat, img.shape[1], 0, fmt,
+                                C.GL_UNSIGNED_SHORT, np.ascontiguousarray(img))
+            if neww > 1:
+                neww //= 2
+    return 0
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data) -> int:  # noqa: A002
+    """gluBuild2DMipmaps' 1-D form: libGLU's GLushort path (fill_image, scale_internal per
+    level), glTexImage1D per level."""
+    args = _mipmap_args(format, type)
+    if isinstance(args, int):
+        return args
+    width = int(width)
+    if width < 1:
+        return GLU_INVALID_VALUE
+    w2 = _nearest_power(width)
+    return _build1d_core(target, internalFormat, width, w2, *args, 0, 0, _compute_log(w2),
+                         data)
+
+
+def gluBuild1DMipmapLevels(target, internalFormat, width, format, type,  # noqa: A002
+                           level, base, max, data) -> int:  # noqa: A002 - GLU's names
+    """gluBuild2DMipmapLevels' 1-D form."""
+    args = _mipmap_args(format, type)
+    if isinstance(args, int):
+        return args
+    width = int(width)
+    if width < 1:
+        return GLU_INVALID_VALUE
+    user, base, mx = int(level), int(base), int(max)
+    if not _legal_levels(user, base, mx, _compute_log(width) + user):
+        return GLU_INVALID_VALUE
+    return _build1d_core(target, internalFormat, width, width, *args, user, base, mx, data)
+
+
+def gluScaleImage(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut,  # noqa: A002
+                  dataOut) -> int:
+    """Resize an image as libGLU does: the elements converted to GLushort (fill_image,
+    under the unpack modes), scale_internal's centred box filter ((Σ + 0.5) / area), and
+    converted to typeOut (empty_image, under the pack modes) into dataOut. Returns 0 or a
+    GLU error code."""
+    from phong.gl import _context, _texture
+
+    win, hin, wout, hout = int(wIn), int(hIn), int(wOut), int(hOut)
+    if 0 in (win, hin, wout, hout):
+        return 0
+    if min(win, hin, wout, hout) < 0:
+        return GLU_INVALID_VALUE
+    fmt, tin, tout = int(format), int(typeIn), int(typeOut)
+    legal = set(_texture._TYPES) | set(_texture._PACKED) | {C.GL_BITMAP}
+    if fmt not in _mipmap._GROUP or tin not in legal or tout not in legal:
+        return GLU_INVALID_ENUM
+    if tin not in _texture._TYPES or tout not in _texture._TYPES:
+        raise NotImplementedError("gluScaleImage of bitmap / packed pixel types is not "
+                                  "converted by phong")
+    ctx = _context.current()
+    comps = _mipmap._GROUP[fmt]
+    index = fmt in _mipmap.INDEX_FORMATS
+    raw = _texture.unpack_raw(ctx, dataIn, win, hin, comps, _texture._TYPES[tin])
+    out16 = _mipmap.scale_image16(_mipmap.fill_image(raw, index), wout, hout)
+    values = _mipmap.empty_image(out16, _texture._TYPES[tout], index)
+    ps = ctx.misc
+    pack = {"alignment": int(ps.get(("pixelstore", C.GL_PACK_ALIGNMENT), 4)),
+            "row_length": int(ps.get(("pixelstore", C.GL_PACK_ROW_LENGTH), 0)),
+            "skip_rows": int(ps.get(("pixelstore", C.GL_PACK_SKIP_ROWS), 0)),
+            "skip_pixels": int(ps.get(("pixelstore", C.GL_PACK_SKIP_PIXELS), 0))}
+    _mipmap.pack_into(ctx, dataOut, values, pack)
+    return 0
+
+
+def gluCheckExtension(extName, extString) -> int:
+    """GL_TRUE (1) if extName is one of the space-separated words of extString (libGLU's
+    strtok on " "), else GL_FALSE (0); a None extString is GL_FALSE."""
+    if extString is None:
+        return 0
+
+    def text(x) -> bytes:
+        return bytes(x) if not isinstance(x, str) else x.encode()
+
+    name = text(extName)
+    return int(any(word == name for word in text(extString).split(b" ") if word))
+
+
+__all__ += ["gluBuild2DMipmaps", "gluBuild2DMipmapLevels", "gluBuild1DMipmaps",
+            "gluBuild1DMipmapLevels", "gluScaleImage", "gluCheckExtension"]
 
 
 # --- the polygon tessellator (libtess; the algorithm in _tess.py) ---------------------

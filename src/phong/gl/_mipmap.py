@@ -243,3 +243,95 @@ def scale_ushort(img16: np.ndarray, wout: int, hout: int) -> np.ndarray:
     hin, win, comps = img16.shape
     vals = _scale_ushort(img16.reshape(-1).astype(np.float32), comps, win, hin, wout, hout)
     return np.trunc(vals).astype(np.int64).astype(np.uint16).reshape(hout, wout, comps)
+
+
+# --- gluScaleImage: fill_image / scale_internal / empty_image --------------------------
+
+_GROUP = {0x1900: 1, 0x1901: 1, 0x1902: 1, 0x1903: 1, 0x1904: 1, 0x1905: 1, 0x1906: 1,
+          0x1909: 1, 0x190A: 2, 0x1907: 3, 0x80E0: 3, 0x1908: 4, 0x80E1: 4}
+"""elements_per_group: COLOR_INDEX, STENCIL_INDEX, DEPTH_COMPONENT, RED, GREEN, BLUE,
+ALPHA, LUMINANCE, LUMINANCE_ALPHA, RGB, BGR, RGBA, BGRA."""
+INDEX_FORMATS = (0x1900, 0x1901)   # is_index: GL_COLOR_INDEX, GL_STENCIL_INDEX
+BITMAP = 0x1A00
+
+
+def fill_image(raw: np.ndarray, index: bool) -> np.ndarray:
+    """fill_image's conversion of the user's elements to GLushort (mipmap.c): ubyte · 257,
+    byte · 516, short · 2, uint >> 16, int >> 15, (GLushort)(65535 · float); index
+    formats as they are. C's wrap-around on the narrowing kept."""
+    kind, size = raw.dtype.kind, raw.dtype.itemsize
+    if raw.dtype == np.float32:
+        v = np.trunc(raw * _F(65535) if not index else raw)
+        return v.astype(np.int64).astype(np.uint16)
+    a = raw.astype(np.int64)
+    if not index:
+        if kind == "u" and size == 1:
+            a = a * 257
+        elif kind == "i" and size == 1:
+            a = a * 516
+        elif kind == "i" and size == 2:
+            a = a * 2
+        elif kind == "u" and size == 4:
+            a = a >> 16
+        elif kind == "i" and size == 4:
+            a = a >> 15
+    return a.astype(np.uint16)
+
+
+def empty_image(img16: np.ndarray, dtype: np.dtype, index: bool) -> np.ndarray:
+    """empty_image's conversion back: ubyte >> 8, byte >> 9, short >> 1, uint · 65537,
+    int (uint · 65537) / 2, float / 65535.0f; index formats as they are."""
+    dtype = np.dtype(dtype)
+    a = img16.astype(np.int64)
+    if dtype == np.float32:
+        return (img16.astype(np.float32) / _F(65535.0)).astype(np.float32) if not index \
+            else img16.astype(np.float32)
+    if not index:
+        kind, size = dtype.kind, dtype.itemsize
+        if kind == "u" and size == 1:
+            a = a >> 8
+        elif kind == "i" and size == 1:
+            a = a >> 9
+        elif kind == "i" and size == 2:
+            a = a >> 1
+        elif kind == "u" and size == 4:
+            a = (a * 65537) & 0xFFFFFFFF
+        elif kind == "i" and size == 4:
+            a = ((a * 65537) & 0xFFFFFFFF) // 2
+    return a.astype(dtype)
+
+
+def halve_ushort(img16: np.ndarray) -> np.ndarray:
+    """halveImage (the GLushort one): (a + b + c + d + 2) / 4 over 2 × 2 blocks."""
+    a = img16.astype(np.int64)
+    q = a[0::2, 0::2] + a[0::2, 1::2] + a[1::2, 0::2] + a[1::2, 1::2]
+    return ((q + 2) // 4).astype(np.uint16)
+
+
+def scale_image16(img16: np.ndarray, wout: int, hout: int) -> np.ndarray:
+    """scale_internal with its exact-halving shortcut (halveImage)."""
+    hin, win = img16.shape[:2]
+    if win == 2 * wout and hin == 2 * hout:
+        return halve_ushort(img16)
+    return scale_ushort(img16, wout, hout)
+
+
+def pack_into(ctx, out, values: np.ndarray, pack: dict) -> None:
+    """Write a (h, w, comps) image into the client's buffer under GL_PACK_ALIGNMENT /
+    ROW_LENGTH / SKIP_ROWS / SKIP_PIXELS, as empty_image addresses it."""
+    h, w, comps = values.shape
+    size = values.dtype.itemsize
+    group = size * comps
+    row_len = pack["row_length"] or w
+    rowsize = row_len * group
+    if rowsize % pack["alignment"]:
+        rowsize += pack["alignment"] - rowsize % pack["alignment"]
+    dst = np.frombuffer(memoryview(out).cast("B"), np.uint8) if not isinstance(
+        out, np.ndarray) else out.reshape(-1).view(np.uint8)
+    src = np.ascontiguousarray(values).view(np.uint8).reshape(h, w * group)
+    start = pack["skip_rows"] * rowsize + pack["skip_pixels"] * group
+    need = start + (h - 1) * rowsize + w * group
+    if dst.size < need:
+        raise ValueError(f"gluScaleImage: dataOut holds {dst.size} bytes, {need} needed")
+    for j in range(h):   # one row at a time (an image transfer, not a render path)
+        dst[start + j * rowsize:start + j * rowsize + w * group] = src[j]
