@@ -214,3 +214,18 @@ def test_unproject4_matches_libglu(mesa_ok):
     with pytest.raises(ValueError):
         GLU.gluUnProject4(1.0, 2.0, 0.5, 1.0, singular, np.eye(4).ravel(),
                           np.array([0, 0, 8, 8], np.int32))
+
+
+def test_project_unproject_match_libglu(mesa_ok):
+    _, GLU, _ = mesa.modules()
+    _, pGLU, _ = phong_modules()
+    for _ in range(200):
+        model, proj = _RNG.normal(size=16), _RNG.normal(size=16)
+        view = np.array([int(v) for v in _RNG.integers(-50, 400, 4)], np.int32)
+        view[2:] = np.abs(view[2:]) + 1
+        obj = _RNG.normal(size=3) * 10
+        assert pGLU.gluProject(*obj, model, proj, view) == GLU.gluProject(*obj, model, proj,
+                                                                          view)
+        win = _RNG.normal(size=3) * 100
+        assert pGLU.gluUnProject(*win, model, proj, view) == GLU.gluUnProject(
+            *win, model, proj, view)
