@@ -21,8 +21,13 @@
 - NURBS (``_nurbs.py``): libnurbs' properties, errors and Bézier conversion; untrimmed
   surfaces as libGLU draws them (GLU_DOMAIN_DISTANCE's shortcut; GLU_PATH_LENGTH and
   GLU_PARAMETRIC_ERROR through the subdivider) and curves, in GL and in
-  GLU_NURBS_TESSELLATOR mode; trimming and the outline modes approximated with a
+  GLU_NURBS_TESSELLATOR mode, GLU_OUTLINE_POLYGON / GLU_OUTLINE_PATCH in GL mode;
+  trimming (and the outline modes in GLU_NURBS_TESSELLATOR mode) approximated with a
   NoEffectWarning.
+- Images (mipmap.c, the filters in ``_mipmap.py``): gluScaleImage, gluBuild1DMipmaps,
+  gluBuild2DMipmaps, gluBuild1DMipmapLevels, gluBuild2DMipmapLevels bit for bit
+  (bitmap and packed-pixel types raise NotImplementedError; the 3-D ones stay null:
+  glTexImage3D is); gluCheckExtension.
 
 Every call goes through :mod:`phong.gl.GL`, so GLU inside glNewList is compiled
 like any GL call, as with the real library.

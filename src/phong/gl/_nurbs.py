@@ -30,9 +30,18 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   grid), in both modes, in float as libnurbs, down to the order of the seam triangles
   (the bins' order after the knot splits, partition / classify / join / adopt).
 
+- GLU_OUTLINE_POLYGON (GL mode, every sampling method): the same subdivision drawn with
+  glPolygonMode(GL_LINE) for the boundary fans and strips and glEvalMesh2(GL_LINE) for
+  the interior grids (libGLU 9.0.2's backend.cc surfmesh as Mesa's libGLU.so.1 behaves:
+  wireframe quads are evaluated grid lines, not zig-zag strips — measured, the images
+  are equal to Mesa's); GLU_OUTLINE_PATCH: the cells' tessellated boundary arcs as line
+  strips (subdivider.cc outline / slicer.cc outline: from the bin's first arc around the
+  loop by prev, each arc from head to tail), no sampling subdivision.
+
 What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
-applied), patches of different maps with different knots and the outline display
-modes: phong draws a uniform grid per Bézier patch. Trim curves are accepted and checked, not applied.
+applied), patches of different maps with different knots, and the outline modes in
+GLU_NURBS_TESSELLATOR mode: phong draws a uniform grid per Bézier patch. Trim curves are
+accepted and checked, not applied.
 """
 
 from __future__ import annotations
@@ -832,7 +841,8 @@ class Renderer:
         optimize = self.domain_distance and self.display != N_OUTLINE_PATCH
         if self.trims:
             _warn("gluBeginTrim: phong draws trimmed NURBS surfaces untrimmed")
-        if (not optimize and not self.trims and self.display == N_FILL
+        outline_ok = self.display == N_FILL or not self.callback_mode
+        if (not optimize and not self.trims and outline_ok
                 and self._path_length_exact(gl, quilts, spts, tpts)):
             return
         if not optimize:
@@ -868,7 +878,7 @@ class Renderer:
                                            float(self.t_steps), 1, float(pta[1]), float(ptb[1]))
                 gl.glMapGrid2d(nu, float(pta[0]), float(ptb[0]), nv, float(ptb[1]), float(pta[1]))
                 if wire:
-                    self._wire_quads(gl, nu, nv)
+                    gl.glEvalMesh2(C.GL_LINE, 0, nu, 0, nv)
                 else:
                     gl.glEvalMesh2(C.GL_FILL, 0, nu, 0, nv)
         gl.glPopAttrib()
@@ -876,25 +886,6 @@ class Renderer:
             front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
             gl.glPolygonMode(C.GL_FRONT, front)
             gl.glPolygonMode(C.GL_BACK, back)
-
-    @staticmethod
-    def _wire_quads(gl, nu: int, nv: int) -> None:
-        """backend.cc surfmesh with wireframe quads: zig-zag line strips of grid points."""
-        parity = 0
-        v0 = 0
-        v1 = 1
-        while v0 < nv:
-            gl.glBegin(C.GL_LINE_STRIP)
-            for u in range(nu + 1):
-                if parity:
-                    gl.glEvalPoint2(u, v0)
-                    gl.glEvalPoint2(u, v1)
-                else:
-                    gl.glEvalPoint2(u, v1)
-                    gl.glEvalPoint2(u, v0)
-                parity = 1 - parity
-            gl.glEnd()
-            v0, v1 = v1, v1 + 1
 
     def _draw_curves(self, gl, quilts: list[Quilt]) -> None:
         """curvesub.cc drawCurves: per Bézier segment the maps, then samplingSplit."""
@@ -1895,6 +1886,9 @@ def _sampling_split(r, sink, arcs, patches, orders, subdivisions: int, param: in
                                                              strict=True)]
         needs = needs or a.needs      # patchlist.cc reads pspec[0] for both directions
     _tessellate_cell(arcs, s_spec, t_spec)
+    if r.display == N_OUTLINE_PATCH:
+        _outline_cell(sink, arcs)
+        return
     if needs and subdivisions > 0:
         param = 1 - param
         lo_, hi_ = (s_spec.range[0], s_spec.range[1]) if param == 0 else \
@@ -1908,6 +1902,22 @@ def _sampling_split(r, sink, arcs, patches, orders, subdivisions: int, param: in
     by = {a["side"]: a["pts"] for a in arcs}
     pts = (by["bottom"], by["right"], by["top"], by["left"])
     _slice_rect(sink, pts, s_spec.stepsize, t_spec.stepsize, orders[0] == 2, orders[1] == 2)
+
+
+def _outline_cell(sink, arcs) -> None:
+    """Subdivider::outline + Slicer::outline (GLU_OUTLINE_PATCH): from the bin's first arc
+    (the stack's top) around the loop by prev, each pwl arc a line strip from its head to
+    its tail (backend bgnoutline / linevert: glEvalCoord2f)."""
+    cycle = ["bottom", "right", "top", "left"]    # a cell's loop, each arc's next
+    by = {a["side"]: a["pts"] for a in arcs}
+    k = cycle.index(arcs[-1]["side"])
+    for step in range(4):
+        pts = by[cycle[(k - step) % 4]]
+        if len(pts) >= 2:
+            sink.begin(C.GL_LINE_STRIP)
+            for q in pts[::-1]:
+                sink.coord(*q)
+            sink.end()
 
 
 class _KnotSplitFailed(Exception):
@@ -2203,8 +2213,9 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
         return True
     gl.glPushAttrib(C.GL_EVAL_BIT)
     modes = _polygon_modes(gl)
-    if modes is not None:
-        gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_FILL)
+    wire = self.display == N_OUTLINE_POLY   # glsurfeval polymode(N_MESHLINE): GL_LINE
+    if modes is not None or wire:
+        gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if wire else C.GL_FILL)
     for cell in cells:
         u0, u1, v0, v1 = cell.range
         for q, pts in cell.maps:
@@ -2221,12 +2232,13 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
             elif op[0] == "grid":
                 nu, a, b, nv, c, d = op[1:]
                 gl.glMapGrid2d(nu, float(a), float(b), nv, float(c), float(d))
-            else:
-                gl.glEvalMesh2(C.GL_FILL, 0, op[1], 0, op[2])
+            else:   # backend.cc surfmesh: wireframe quads are glEvalMesh2(GL_LINE)
+                gl.glEvalMesh2(C.GL_LINE if wire else C.GL_FILL, 0, op[1], 0, op[2])
     gl.glPopAttrib()
-    if modes is not None:
-        gl.glPolygonMode(C.GL_FRONT, modes[0])
-        gl.glPolygonMode(C.GL_BACK, modes[1])
+    if modes is not None or wire:
+        front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
+        gl.glPolygonMode(C.GL_FRONT, front)
+        gl.glPolygonMode(C.GL_BACK, back)
     return True
 
 
