@@ -550,6 +550,20 @@ def test_red_book_nurbs_surface():
     assert img[..., 0].max() >= 250                 # the specular highlight
 
 
+def test_nurbs_outline_program():
+    """nurbsoutline.py: GLU_OUTLINE_POLYGON / GLU_OUTLINE_PATCH surfaces and a NURBS curve."""
+    img = frame("nurbsoutline")
+    assert img.shape == (256, 384, 4)
+    r, g, b = (img[..., k].astype(int) for k in range(3))
+    green = (g > 200) & (r < 120)
+    yellow = (r > 240) & (g > 180) & (b < 80)
+    magenta = (r > 200) & (b > 200) & (g < 120)
+    w = img.shape[1]
+    assert green[:, : w // 2].sum() > 1500 and green[:, w // 2:].sum() == 0
+    assert yellow[:, w // 2:].sum() > 200 and yellow[:, : w // 3].sum() == 0
+    assert magenta.sum() > 300
+
+
 def test_stroke_text_program():
     img = frame("stroketext")
     assert img.shape == (200, 400, 4)
