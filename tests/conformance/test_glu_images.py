@@ -140,7 +140,6 @@ def _compare(build, target):
     for level in ref[1]:
         g, r = got[1][level], ref[1][level]
         assert g.shape == r.shape, level
-        assert np.array_equal(g[..., :1], r[..., :1]) or np.array_equal(g, r), level
         assert np.array_equal(g, r), (level, np.abs(g.astype(int) - r.astype(int)).max())
     return ref
 
@@ -229,3 +228,43 @@ def test_project_unproject_match_libglu(mesa_ok):
         win = _RNG.normal(size=3) * 100
         assert pGLU.gluUnProject(*win, model, proj, view) == GLU.gluUnProject(
             *win, model, proj, view)
+
+
+def test_scale_image_random_sizes_match_libglu(mesa_ok):
+    """60 random sizes, formats and types (enlarging, shrinking, mixed)."""
+    rng = np.random.default_rng(5)
+    fmts, types = list(_NCOMP), list(_TYPES)
+    GL, GLU, _ = mesa.modules()
+    pGL, pGLU, _ = phong_modules()
+    from phong.gl import _context
+
+    for _ in range(60):
+        fmt = fmts[rng.integers(len(fmts))]
+        tin, tout = types[rng.integers(len(types))], types[rng.integers(len(types))]
+        win, hin, wout, hout = (int(x) for x in rng.integers(1, 40, 4))
+        data = _data((hin, win, _NCOMP[fmt]), _TYPES[tin])
+        align = int(rng.choice([1, 2, 4, 8]))
+        with mesa.MesaSession(8, 8):
+            ref = _scale(GL, GLU, fmt, win, hin, tin, data, wout, hout, tout, align)
+        _context.make_context(8, 8)
+        try:
+            got = _scale(pGL, pGLU, fmt, win, hin, tin, data, wout, hout, tout, align)
+        finally:
+            _context.set_current(None)
+        assert got == ref, (fmt, win, hin, tin, wout, hout, tout, align)
+
+
+def test_build2d_random_npot_sizes_match_libglu(mesa_ok):
+    """gluBuild2DMipmaps of 25 random sizes up to 70 × 70 (8-bit RGBA, BGRA, RGB; Mesa's
+    glGetTexImage reads luminance as (L, 0, 0, A): test_mipmaps.py covers it)."""
+    rng = np.random.default_rng(9)
+    for _ in range(25):
+        w, h = (int(x) for x in rng.integers(1, 71, 2))
+        fmt = ["GL_RGBA", "GL_BGRA", "GL_RGB"][int(rng.integers(3))]
+        n = _NCOMP[fmt]
+        data = _data((h, w, n), np.uint8)
+
+        def build(GL, GLU, w=w, h=h, fmt=fmt, n=n, data=data):
+            return GLU.gluBuild2DMipmaps(GL.GL_TEXTURE_2D, n, w, h, getattr(GL, fmt),
+                                         GL.GL_UNSIGNED_BYTE, data)
+        _compare(build, 0x0DE1)
