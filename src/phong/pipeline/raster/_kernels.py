@@ -138,63 +138,41 @@ def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, c
         bbox[t, 3] = by1
 
 
-@njit(cache=True, inline="always")
-def _bin_box(s, b0, b1, b2, b3, rx0, ry0, shift, ntx, acc, items, fill, tris, verts):
-    """Add setup triangle s to the tiles its pixel box [b0, b1] x [b2, b3] touches
-    (tiles of 2**shift pixels: box offsets from the region corner are >= 0, so a shift
-    is the exact floor division, without the latency of an integer divide).
-
-    A box at least three tiles wide and high (long thin triangles: the quads of lines)
-    is narrowed per row of tiles to the triangle's own x extent in that band of pixel
-    rows, widened by a pixel: the tiles left out hold none of its pixel centres."""
-    tx0 = (b0 - rx0) >> shift
-    tx1 = (b1 - rx0) >> shift
-    ty0 = (b2 - ry0) >> shift
-    ty1 = (b3 - ry0) >> shift
-    narrow = tx1 - tx0 >= 2 and ty1 - ty0 >= 2
-    if narrow:
-        a, b, c = tris[s, 0], tris[s, 1], tris[s, 2]
-        X0, Y0 = verts[a, V_X], verts[a, V_Y]
-        X1, Y1 = verts[b, V_X], verts[b, V_Y]
-        X2, Y2 = verts[c, V_X], verts[c, V_Y]
-    for ty in range(ty0, ty1 + 1):
-        lo, hi = tx0, tx1
-        if narrow:
-            # rows of pixel centres in this band, as fixed-point y
-            ya = float(max(ry0 + (ty << shift), b2) * FIX)
-            yb = float(min(ry0 + ((ty + 1) << shift) - 1, b3) * FIX)
-            xmin = 1e300
-            xmax = -1e300
-            for k in range(3):
-                if k == 0:
-                    px, py, qx, qy = X0, Y0, X1, Y1
-                elif k == 1:
-                    px, py, qx, qy = X1, Y1, X2, Y2
-                else:
-                    px, py, qx, qy = X2, Y2, X0, Y0
-                if ya <= py <= yb:
-                    xmin = min(xmin, px)
-                    xmax = max(xmax, px)
-                if py != qy:
-                    for yc in (ya, yb):
-                        t = (yc - py) / (qy - py)
-                        if 0.0 <= t <= 1.0:
-                            xc = px + t * (qx - px)
-                            xmin = min(xmin, xc)
-                            xmax = max(xmax, xc)
-            if xmin > xmax:
-                continue
-            i0 = max(int(math.floor(xmin / FIX)) - 1, b0)
-            i1 = min(int(math.ceil(xmax / FIX)) + 1, b1)
-            if i0 > i1:
-                continue
-            lo = (i0 - rx0) >> shift
-            hi = (i1 - rx0) >> shift
-        for tx in range(lo, hi + 1):
-            k = np.uint64(ty * ntx + tx)  # unsigned indices: no wraparound code
-            if fill:
-                items[np.uint64(acc[k])] = s
-            acc[k] += 1
+@helper
+def _band_span(ty, X0, Y0, X1, Y1, X2, Y2, b0, b1, b2, b3, rx0, ry0, shift):
+    """The tile columns [lo, hi] of tile row ty that a triangle with fixed-point vertices
+    (X, Y) and pixel box [b0, b1] × [b2, b3] may cover: its own x extent in that band of
+    pixel rows, widened by a pixel (lo > hi: none). Scalars only: a helper taking arrays
+    costs atomic reference-count updates at every call."""
+    # rows of pixel centres in this band, as fixed-point y
+    ya = float(max(ry0 + (ty << shift), b2) * FIX)
+    yb = float(min(ry0 + ((ty + 1) << shift) - 1, b3) * FIX)
+    xmin = 1e300
+    xmax = -1e300
+    for k in range(3):
+        if k == 0:
+            px, py, qx, qy = X0, Y0, X1, Y1
+        elif k == 1:
+            px, py, qx, qy = X1, Y1, X2, Y2
+        else:
+            px, py, qx, qy = X2, Y2, X0, Y0
+        if ya <= py <= yb:
+            xmin = min(xmin, px)
+            xmax = max(xmax, px)
+        if py != qy:
+            for yc in (ya, yb):
+                t = (yc - py) / (qy - py)
+                if 0.0 <= t <= 1.0:
+                    xc = px + t * (qx - px)
+                    xmin = min(xmin, xc)
+                    xmax = max(xmax, xc)
+    if xmin > xmax:
+        return 1, 0
+    i0 = max(int(math.floor(xmin / FIX)) - 1, b0)
+    i1 = min(int(math.ceil(xmax / FIX)) + 1, b1)
+    if i0 > i1:
+        return 1, 0
+    return (i0 - rx0) >> shift, (i1 - rx0) >> shift
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -205,7 +183,15 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
     fill=True writes items at the cursors acc (advanced). Threads own contiguous triangle
     ranges and cursors that start after all earlier ranges, so order is kept.
     ts must be a power of two.
-    """
+
+    Each setup triangle s (an input triangle, or T + j for piece j of a clipped one) goes
+    to the tiles its pixel box [b0, b1] × [b2, b3] touches (tiles of 2**shift pixels: box
+    offsets from the region corner are >= 0, so a shift is the exact floor division). A
+    box at least three tiles wide and high (long thin triangles: the quads of lines) is
+    narrowed per row of tiles to the triangle's own x extent in that band (_band_span).
+    The body is written out here, not in an inlined helper: a helper taking the tables,
+    inlined or not, cost eight atomic reference-count updates a triangle
+    (PERFORMANCE.md, Issue 21)."""
     T = status.shape[0]
     shift = 0
     while (1 << shift) < ts:
@@ -215,16 +201,43 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
     c = c0
     for t in range(np.uint64(t0), np.uint64(t1)):
         st = status[t]
-        if st == 1:
-            _bin_box(t, bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3], rx0, ry0, shift, ntx,
-                     acc, items, fill, tris, verts)
-        elif st == 2:
-            for j in range(sub_start[c], sub_start[c + 1]):
-                if sub_status[j] == 1:
-                    _bin_box(T + j, sub_bbox[j, 0], sub_bbox[j, 1], sub_bbox[j, 2],
-                             sub_bbox[j, 3], rx0, ry0, shift, ntx, acc, items, fill, tris,
-                             verts)
+        if st == 1:  # the triangle itself: one box (j = -1)
+            j0, j1 = -1, 0
+        elif st == 2:  # its pieces
+            j0, j1 = sub_start[c], sub_start[c + 1]
             c += 1
+        else:
+            continue
+        for j in range(j0, j1):
+            if j < 0:
+                s = np.int64(t)
+                b0, b1, b2, b3 = bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3]
+            elif sub_status[j] == 1:
+                s = T + j
+                b0, b1, b2, b3 = sub_bbox[j, 0], sub_bbox[j, 1], sub_bbox[j, 2], sub_bbox[j, 3]
+            else:
+                continue
+            tx0 = (b0 - rx0) >> shift
+            tx1 = (b1 - rx0) >> shift
+            ty0 = (b2 - ry0) >> shift
+            ty1 = (b3 - ry0) >> shift
+            narrow = tx1 - tx0 >= 2 and ty1 - ty0 >= 2
+            X0 = Y0 = X1 = Y1 = X2 = Y2 = 0.0
+            if narrow:
+                va, vb, vc = tris[s, 0], tris[s, 1], tris[s, 2]
+                X0, Y0 = verts[va, V_X], verts[va, V_Y]
+                X1, Y1 = verts[vb, V_X], verts[vb, V_Y]
+                X2, Y2 = verts[vc, V_X], verts[vc, V_Y]
+            for ty in range(ty0, ty1 + 1):
+                lo, hi = tx0, tx1
+                if narrow:
+                    lo, hi = _band_span(ty, X0, Y0, X1, Y1, X2, Y2, b0, b1, b2, b3, rx0, ry0,
+                                        shift)
+                for tx in range(lo, hi + 1):
+                    k = np.uint64(ty * ntx + tx)  # unsigned indices: no wraparound code
+                    if fill:
+                        items[np.uint64(acc[k])] = s
+                    acc[k] += 1
 
 
 @helper
