@@ -9,7 +9,7 @@ Each ``--tree`` is a worker process importing phong from that ``src`` directory
 After the warm-up the controller asks every worker for one frame in turn, rotating the
 order each round, so that a burst of machine noise hits all of them. Printed: the
 median frame of each, the median time of each kernel run through run_parts (summed per
-frame), the ratios to the first worker and the load average before and after. Every
+frame), the fastest frame, the ratios to the first worker and the load average before and after. Every
 worker's RGBA8 md5 is printed too: two trees that should be bit-identical must agree.
 Not a test: timings are machine-dependent (docs/PERFORMANCE.md quotes them with the load).
 """
@@ -155,7 +155,9 @@ def main() -> None:
         ks = sorted({k for x in res[n] for k in x["k"]})
         kern = ", ".join(f"{k} {statistics.median(x['k'].get(k, 0.0) for x in res[n]):.2f}"
                          for k in ks if statistics.median(x['k'].get(k, 0.0) for x in res[n]) > 0.05)
-        print(f"  {n:10s} {med:8.2f} ms  ({med / base:.3f}× {names[0]})  md5 {md5[n][:10]}  [{kern}]")
+        lo = min(x["ms"] for x in res[n])
+        print(f"  {n:10s} {med:8.2f} ms  ({med / base:.3f}× {names[0]}; min {lo:.2f})  "
+              f"md5 {md5[n][:10]}  [{kern}]")
 
 
 if __name__ == "__main__":

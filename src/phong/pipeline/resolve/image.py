@@ -651,9 +651,10 @@ def _f32(a, cols):
     return ro(np.ascontiguousarray(a, dtype=np.float32).reshape(-1, cols))
 
 
-def _lit(table):
-    """A lighting table in the precision per-pixel lighting runs in."""
-    return ro(np.ascontiguousarray(table, dtype=PIXEL_PRECISION))
+def _lit(table, copy=False):
+    """A lighting table in the precision per-pixel lighting runs in (a new array: copy)."""
+    return ro(np.array(table, dtype=PIXEL_PRECISION, order="C", copy=True) if copy
+              else np.ascontiguousarray(table, dtype=PIXEL_PRECISION))
 
 
 def _packed(rgba8: np.ndarray) -> np.ndarray:
@@ -694,15 +695,19 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
             return
         parts = interleave(np.flatnonzero(left), len(parts))
     if ip.mode == LIGHT:
-        kernel = lit_tiles
-        rest = mesh + (_f32(ip.P_eye, 3), _f32(ip.N_eye, 3), _lit(ip.lights), _lit(ip.front_mat),
-                       _lit(ip.back_mat), _lit(ip.a_s), ro(ip.flags), outs[0], out_color,
-                       None if out_rgba8 is None else outs[2])
-    else:
-        kernel = image_tiles
-        rest = (np.int64(ip.mode),) + mesh + (
-            ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags)) + outs
-    run_parts(kernel, [args + (p,) + rest for p in parts])
+        P_eye, N_eye = _f32(ip.P_eye, 3), _f32(ip.N_eye, 3)
+        front, back = _lit(ip.front_mat), _lit(ip.back_mat)
+        # each thread its own copy of the tables shade_lanes takes: Numba updates their
+        # reference counts at every call, an atomic that on a count shared by both cores
+        # bounces its cache line between them (PERFORMANCE.md, Issue 21)
+        run_parts(lit_tiles, [args + (p,) + mesh + (
+            P_eye, N_eye, _lit(ip.lights, copy=True), front, back, _lit(ip.a_s, copy=True),
+            ro(ip.flags), outs[0], out_color, None if out_rgba8 is None else outs[2])
+            for p in parts])
+        return
+    rest = (np.int64(ip.mode),) + mesh + (
+        ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags)) + outs
+    run_parts(image_tiles, [args + (p,) + rest for p in parts])
 
 
 def drawn(vis: Visibility, tris: np.ndarray, V: int) -> np.ndarray:
