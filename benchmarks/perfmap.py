@@ -9,13 +9,22 @@ Renders the scene (shading:tris[:size[:lights]]) the given number of times, then
 /tmp/perf-PID.map naming every compiled function of every loaded Numba dispatcher (JIT
 code has no symbols otherwise) and, with --dump DIR, each function's machine code as a
 raw file plus its address, for ``objdump -D -b binary -m i386:x86-64 --adjust-vma=ADDR``.
+With an empty NUMBA_CACHE_DIR every kernel compiles in the process and the map names
+its callees too (shade_lanes, _entry_edges, NRT_incref...); cached code lists only the
+entry points.
+
+    python benchmarks/perfmap.py phong:100000 1 --nrt
+
+counts, with gdb, the atomic reference-count updates of one frame by calling kernel.
 """
 
 from __future__ import annotations
 
 import argparse
 import ctypes
+import json
 import os
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -64,12 +73,67 @@ def _functions():
     return sorted(out.items())
 
 
+_GDB = """
+import collections, gdb, json
+calls = collections.Counter()
+class Count(gdb.Breakpoint):
+    def stop(self):
+        rsp = int(gdb.parse_and_eval("$rsp"))
+        calls[int(gdb.parse_and_eval("*(unsigned long*)%d" % rsp))] += 1  # the return address
+        return False
+for a in ADDRS:
+    Count("*%d" % a)
+def report(ev):
+    json.dump(list(calls.items()), open(OUT, "w"))
+gdb.events.exited.connect(report)
+"""
+
+
+def _count_nrt(spec: str) -> None:
+    """Atomic reference-count updates (NRT_incref / NRT_decref calls) in one frame, by the
+    kernel they return to: a gdb breakpoint on both, counting return addresses (leaf
+    functions: the address is at the stack pointer). Slow (~20k calls a second)."""
+    import bisect
+    import collections
+    import tempfile
+
+    env = dict(os.environ, PHONG_WARMUP="0")
+    p = subprocess.Popen([sys.executable, __file__, spec, "1", "--wait"], stdin=subprocess.PIPE,
+                         stdout=subprocess.PIPE, text=True, env=env)
+    info = json.loads(p.stdout.readline())
+    with tempfile.TemporaryDirectory() as d:
+        script, out = Path(d) / "count.py", Path(d) / "calls.json"
+        script.write_text(f"ADDRS = {info['nrt']}\nOUT = {str(out)!r}\n" + _GDB)
+        gdb = subprocess.Popen(["gdb", "-p", str(info["pid"]), "-batch", "-x", str(script),
+                                "-ex", "continue"], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL)
+        time.sleep(5)  # gdb attached and the breakpoints set
+        p.stdin.write("go\n")
+        p.stdin.flush()
+        p.wait()
+        gdb.wait()
+        calls = json.loads(out.read_text())
+    funcs = info["functions"]
+    starts = [a for a, _ in funcs]
+    by = collections.Counter()
+    for ret, n in calls:
+        k = bisect.bisect_right(starts, ret) - 1
+        by[funcs[k][1].split("#")[0].split(">")[0] if k >= 0 else hex(ret)] += n
+    for name, n in by.most_common():
+        print(f"{n:9d}  {name}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("scene")
     ap.add_argument("frames", type=int)
     ap.add_argument("--dump", default=None)
+    ap.add_argument("--nrt", action="store_true",
+                    help="count NRT_incref/decref calls by calling kernel (gdb), frames=1")
+    ap.add_argument("--wait", action="store_true", help=argparse.SUPPRESS)
     a = ap.parse_args()
+    if a.nrt:
+        return _count_nrt(a.scene)
     import _scenes
     from ab import _scene
 
@@ -80,6 +144,15 @@ def main() -> None:
     r = Renderer(scene.size, scene.size)
     for _ in range(3):
         _ = r.render(mesh, lights, material, **kw).rgba8
+    if a.wait:  # --nrt's target: the map and NRT's addresses, then one frame on request
+        from numba.core.registry import cpu_target
+
+        engine = cpu_target.target_context.codegen()._engine
+        print(json.dumps({"pid": os.getpid(), "functions": _functions(), "nrt": [
+            engine.get_function_address(n) for n in ("NRT_incref", "NRT_decref")]}), flush=True)
+        sys.stdin.readline()
+        _ = r.render(mesh, lights, material, **kw).rgba8
+        return
     ctl = os.environ.get("PERF_CTL")  # perf record --control=fifo:CTL -D -1: frames only
     if ctl:
         with open(ctl, "w") as fh:
