@@ -43,6 +43,7 @@ import numpy as np
 import phong.gl as _pkg
 from phong.gl import (
     _arrays,
+    _bitmaps,
     _buffers,
     _clipplanes,
     _context,
@@ -52,6 +53,7 @@ from phong.gl import (
     _missing,
     _offset,
     _pixels,
+    _raster_pos,
     _texture,
 )
 from phong.gl import _convert as cv
@@ -1559,7 +1561,7 @@ def glIsList(ctx, list):
 # glPushAttrib / glPopAttrib for the groups phong models.
 
 _ATTRIB_GROUPS = {
-    GL_CURRENT_BIT: ("current_color", "current_normal"),
+    GL_CURRENT_BIT: ("current_color", "current_normal", "raster_pos"),
     GL_LIGHTING_BIT: ("lights", "front", "back", "lm_ambient", "lm_local_viewer",
                       "lm_two_side", "lm_color_control", "cm_face", "cm_mode", "shade_model"),
     GL_POLYGON_BIT: ("front_face", "cull_face_mode"),
@@ -1729,7 +1731,7 @@ def _state_value(ctx, pname: int):
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
                  or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
                  or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
-                 or _offset.state_value(ctx, pname))
+                 or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1845,6 +1847,8 @@ _texture.install(globals())    # texture objects, images, parameters, environmen
 _lines.install(globals())      # glLineWidth, glPointSize, glLineStipple, glPolygonMode (phong.gl._lines)
 _clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clipplanes)
 _offset.install(globals())     # glPolygonOffset (phong.gl._offset)
+_raster_pos.install(globals())  # glRasterPos*, glWindowPos* (phong.gl._raster_pos)
+_bitmaps.install(globals())     # glBitmap (phong.gl._bitmaps)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

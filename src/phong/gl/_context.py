@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.gl import _clipplanes, _fragment, _lines, _missing, _offset, _state, _texture
+from phong.gl import _clipplanes, _fragment, _lines, _missing, _offset, _raster_pos, _state, _texture
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
@@ -279,6 +279,7 @@ class Context:
         self.viewport = (0, 0, self.width, self.height)
         self.depth_range = (0.0, 1.0)
         _fragment.init_state(self)   # fog, scissor, alpha, stencil, blend, logic op
+        self.raster_pos = _raster_pos.INITIAL   # glRasterPos (phong.gl._raster_pos)
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
         self.current_color = (1.0, 1.0, 1.0, 1.0)

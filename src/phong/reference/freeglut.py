@@ -22,7 +22,8 @@ import ctypes
 import ctypes.util
 from typing import Any
 
-__all__ = ["FreeglutUnavailable", "load", "stroke_font", "font_handle", "SHAPES"]
+__all__ = ["FreeglutUnavailable", "load", "stroke_font", "font_handle", "bitmap_font", "SHAPES",
+           "BITMAP_FONTS"]
 
 
 class FreeglutUnavailable(RuntimeError):
@@ -70,6 +71,25 @@ class _StrokeFont(ctypes.Structure):
                 ("Characters", ctypes.POINTER(ctypes.POINTER(_StrokeChar)))]
 
 
+class _BitmapFont(ctypes.Structure):
+    """fg_internal.h's SFG_Font (bitmap fonts)."""
+
+    _fields_ = [("Name", ctypes.c_char_p), ("Quantity", ctypes.c_int), ("Height", ctypes.c_int),
+                ("Characters", ctypes.POINTER(ctypes.POINTER(ctypes.c_ubyte))),
+                ("xorig", ctypes.c_float), ("yorig", ctypes.c_float)]
+
+
+#: GLUT's bitmap font names -> (the exported handle, freeglut's SFG_Font table).
+BITMAP_FONTS = {
+    "GLUT_BITMAP_8_BY_13": ("glutBitmap8By13", "fgFontFixed8x13"),
+    "GLUT_BITMAP_9_BY_15": ("glutBitmap9By15", "fgFontFixed9x15"),
+    "GLUT_BITMAP_TIMES_ROMAN_10": ("glutBitmapTimesRoman10", "fgFontTimesRoman10"),
+    "GLUT_BITMAP_TIMES_ROMAN_24": ("glutBitmapTimesRoman24", "fgFontTimesRoman24"),
+    "GLUT_BITMAP_HELVETICA_10": ("glutBitmapHelvetica10", "fgFontHelvetica10"),
+    "GLUT_BITMAP_HELVETICA_12": ("glutBitmapHelvetica12", "fgFontHelvetica12"),
+    "GLUT_BITMAP_HELVETICA_18": ("glutBitmapHelvetica18", "fgFontHelvetica18"),
+}
+
 _lib: dict[str, Any] = {}
 
 
@@ -107,6 +127,12 @@ def load() -> ctypes.CDLL:
     lib.glutStrokeLengthf.argtypes = [vp, ctypes.c_char_p]
     lib.glutStrokeLengthf.restype = ctypes.c_float
     lib.glutStrokeHeight.argtypes, lib.glutStrokeHeight.restype = [vp], ctypes.c_float
+    lib.glutBitmapCharacter.argtypes, lib.glutBitmapCharacter.restype = [vp, ctypes.c_int], None
+    lib.glutBitmapString.argtypes, lib.glutBitmapString.restype = [vp, ctypes.c_char_p], None
+    lib.glutBitmapWidth.argtypes, lib.glutBitmapWidth.restype = [vp, ctypes.c_int], ctypes.c_int
+    lib.glutBitmapLength.argtypes = [vp, ctypes.c_char_p]
+    lib.glutBitmapLength.restype = ctypes.c_int
+    lib.glutBitmapHeight.argtypes, lib.glutBitmapHeight.restype = [vp], ctypes.c_int
     lib.glutSetOption.argtypes, lib.glutSetOption.restype = [ctypes.c_int, ctypes.c_int], None
     _lib["lib"] = lib
     return lib
@@ -116,7 +142,8 @@ def font_handle(which: str) -> ctypes.c_void_p:
     """GLUT_STROKE_ROMAN / GLUT_STROKE_MONO_ROMAN as freeglut_std.h defines them on X11:
     the address of the exported glutStrokeRoman / glutStrokeMonoRoman."""
     symbol = {"GLUT_STROKE_ROMAN": "glutStrokeRoman",
-              "GLUT_STROKE_MONO_ROMAN": "glutStrokeMonoRoman"}[which]
+              "GLUT_STROKE_MONO_ROMAN": "glutStrokeMonoRoman",
+              **{k: v[0] for k, v in BITMAP_FONTS.items()}}[which]
     return ctypes.c_void_p(ctypes.addressof(ctypes.c_void_p.in_dll(load(), symbol)))
 
 
@@ -141,3 +168,20 @@ def stroke_font(which: str) -> dict[str, Any]:
         chars[code] = (ch.Right, strips)
     return {"name": font.Name.decode(), "height": font.Height, "quantity": font.Quantity,
             "chars": chars}
+
+
+def bitmap_font(which: str) -> dict[str, Any]:
+    """freeglut's compiled bitmap font (fg_font_data.c): {"name", "quantity", "height",
+    "xorig", "yorig", "chars": {code: (width, bytes)}} where bytes are the glBitmap rows
+    (bottom row first, ceil(width / 8) bytes a row, MSB first) after the width byte."""
+    font = _BitmapFont.in_dll(load(), BITMAP_FONTS[which][1])
+    chars = {}
+    for code in range(font.Quantity):
+        ptr = font.Characters[code]
+        if not ptr:
+            continue
+        width = ptr[0]
+        n = (width + 7) // 8 * font.Height
+        chars[code] = (width, bytes(ptr[1:1 + n]))
+    return {"name": font.Name.decode(), "quantity": font.Quantity, "height": font.Height,
+            "xorig": font.xorig, "yorig": font.yorig, "chars": chars}
