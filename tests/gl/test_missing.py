@@ -188,7 +188,7 @@ def test_wire_shapes_and_text_warn():
     msgs = _caught(lambda: [GLUT.glutWireCube(1.0), GLUT.glutBitmapCharacter(
         GLUT.GLUT_BITMAP_8_BY_13, ord("a")), GLUT.glutStrokeString(GLUT.GLUT_STROKE_ROMAN,
                                                                       b"hi")])
-    assert any("glutBitmapCharacter" in m for m in msgs)
+    assert not any("glutBitmapCharacter" in m for m in msgs)  # bitmap text is drawn
     assert not any("glutStrokeString" in m for m in msgs)  # stroke text is drawn
 
 

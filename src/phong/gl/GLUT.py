@@ -24,8 +24,10 @@ screen, no event queue and no input. What a classic program sees:
   glutStrokeLength(f), glutStrokeHeight) is fg_font.c's: glBegin(GL_LINE_STRIP) /
   glVertex2f / glEnd per strip of freeglut's two stroke fonts
   (:mod:`phong.gl._stroke_fonts`), then glTranslatef by the character's width.
-- Bitmap text, menus, cursors, window titles and other window-manager calls are
-  accepted and do nothing (bitmap text warns once).
+- Bitmap text: freeglut's seven bitmap fonts (:mod:`phong.gl._bitmap_fonts`) drawn
+  with glBitmap at the raster position, as fg_font.c does.
+- Menus, cursors, window titles and other window-manager calls are accepted and do
+  nothing.
 """
 
 from __future__ import annotations
@@ -903,18 +905,69 @@ def glutGet(state) -> int:
 
 
 # --------------------------------------------------------------------------------------
-# Text: stroke fonts as freeglut 3.4's fg_font.c draws them; bitmap text is not drawn
+# Text: stroke and bitmap fonts as freeglut 3.4's fg_font.c draws them
 # --------------------------------------------------------------------------------------
 
 GLUT_STROKE_FONT_DRAW_JOIN_DOTS = 0x0206  # freeglut_ext.h: glutSetOption, also GL_POINTS
 
 
+def _bitmap_font(font, caller: str):
+    """freeglut's fghFontByID: the bitmap font's data, or None (with freeglut's warning)."""
+    from phong.gl import _bitmap_fonts
+
+    data = _bitmap_fonts.FONTS.get(getattr(font, "name", None))
+    if data is None:
+        import warnings
+
+        warnings.warn(f"freeglut: {caller}: bitmap font {font!r} not found. Make sure "
+                      "you're not passing a stroke font.", stacklevel=3)
+    return data
+
+
+def _bitmaps(calls) -> None:
+    """glBitmap calls under fg_font.c's pixel store (tight, MSB first), the client's
+    pixel store saved and restored around them (glPushClientAttrib)."""
+    gl = _GL()
+    gl.glPushClientAttrib(gl.GL_CLIENT_PIXEL_STORE_BIT)
+    for pname, value in ((gl.GL_UNPACK_SWAP_BYTES, 0), (gl.GL_UNPACK_LSB_FIRST, 0),
+                         (gl.GL_UNPACK_ROW_LENGTH, 0), (gl.GL_UNPACK_SKIP_ROWS, 0),
+                         (gl.GL_UNPACK_SKIP_PIXELS, 0), (gl.GL_UNPACK_ALIGNMENT, 1)):
+        gl.glPixelStorei(pname, value)
+    try:
+        for args in calls:
+            gl.glBitmap(*args)
+    finally:
+        gl.glPopClientAttrib()
+
+
 def glutBitmapCharacter(font, character) -> None:
-    pass
+    """glBitmap of the glyph at the raster position (origin xorig, yorig), advancing it
+    by the glyph's width (fg_font.c); codes outside 1..255 draw nothing."""
+    c = _character(character, "glutBitmapCharacter")
+    data = _bitmap_font(font, "glutBitmapCharacter")
+    if data is None or not 1 <= c < 256:
+        return
+    width, rows = data.chars[c]
+    _bitmaps([(width, data.height, data.xorig, data.yorig, float(width), 0.0, rows)])
 
 
 def glutBitmapString(font, string) -> None:
-    pass
+    """glutBitmapCharacter for each byte; a newline moves the raster position back to the
+    line's start and down one font height (a glBitmap of size 0, as fg_font.c)."""
+    text = _text_bytes(string, "glutBitmapString")
+    data = _bitmap_font(font, "glutBitmapString")
+    if data is None or not text:
+        return
+    calls, x = [], np.float32(0.0)
+    for c in text:
+        if c == 0x0A:
+            calls.append((0, 0, 0.0, 0.0, float(-x), float(-data.height), None))
+            x = np.float32(0.0)
+        else:
+            width, rows = data.chars[c]
+            calls.append((width, data.height, data.xorig, data.yorig, float(width), 0.0, rows))
+            x = np.float32(x + np.float32(width))
+    _bitmaps(calls)
 
 
 def _stroke_font(font, caller: str):
@@ -1012,7 +1065,12 @@ def glutStrokeString(font, string) -> None:
 
 
 def glutBitmapWidth(font, character) -> int:
-    return getattr(font, "width", 8)
+    """The glyph's width in pixels (its advance); 0 outside codes 1..255."""
+    c = _character(character, "glutBitmapWidth")
+    data = _bitmap_font(font, "glutBitmapWidth")
+    if data is None or not 0 < c < 256:
+        return 0
+    return data.chars[c][0]
 
 
 def glutStrokeWidthf(font, character) -> float:
@@ -1030,7 +1088,18 @@ def glutStrokeWidth(font, character) -> int:
 
 
 def glutBitmapLength(font, string) -> int:
-    return getattr(font, "width", 8) * len(string)
+    """The widest line's width in pixels (fg_font.c)."""
+    text = _text_bytes(string, "glutBitmapLength")
+    data = _bitmap_font(font, "glutBitmapLength")
+    if data is None or not text:
+        return 0
+    length = line = 0
+    for c in text:
+        if c == 0x0A:
+            length, line = max(length, line), 0
+        else:
+            line += data.chars[c][0]
+    return max(length, line)
 
 
 def glutStrokeLengthf(font, string) -> float:
@@ -1056,7 +1125,9 @@ def glutStrokeLength(font, string) -> int:
 
 
 def glutBitmapHeight(font) -> int:
-    return getattr(font, "height", 13)
+    """The font's line height in pixels (freeglut's table value)."""
+    data = _bitmap_font(font, "glutBitmapHeight")
+    return 0 if data is None else data.height
 
 
 def glutStrokeHeight(font) -> float:
@@ -1242,6 +1313,5 @@ def glutWireSierpinskiSponge(num_levels, offset, scale) -> None:
 from phong.gl import _missing  # noqa: E402
 
 _missing.install(globals(), "GLUT")
-_missing.install_glut_warnings(globals())
 
 __all__ = sorted(n for n in dir() if n.startswith(("glut", "GLUT_")))

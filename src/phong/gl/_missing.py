@@ -168,9 +168,3 @@ def wrap_warning(ns: dict, name: str, check) -> None:
     if hasattr(inner, "__wrapped_impl__"):
         api.__wrapped_impl__ = inner.__wrapped_impl__
     ns[name] = api
-
-
-def install_glut_warnings(ns: dict) -> None:
-    """GLUT's bitmap text draws nothing yet: warn (stroke text is drawn)."""
-    for name in ("glutBitmapCharacter", "glutBitmapString"):
-        wrap_warning(ns, name, lambda *a, _n=name: (_n, "GLUT bitmap text is not drawn yet"))

@@ -16,7 +16,9 @@ is none in CI. So on the Mesa side:
   comparison (a test process draws many teapots).
 - **Stroke text** (glutStrokeCharacter, glutStrokeString, the width / length /
   height queries, GLUT_STROKE_ROMAN / GLUT_STROKE_MONO_ROMAN) is the real
-  libglut's (:mod:`phong.reference.freeglut`), drawing into the Mesa context.
+  libglut's (:mod:`phong.reference.freeglut`), drawing into the Mesa context; so is
+  bitmap text (glutBitmapCharacter / String / Width / Length / Height, GLUT_BITMAP_*),
+  whose glBitmap calls reach Mesa the same way.
 - **Windows and the main loop**: glutCreateWindow opens a
   :class:`phong.reference.mesa.MesaSession` (a context + FBO of the
   glutInitWindowSize size, default 300×300 as in freeglut); glutMainLoop calls
@@ -84,7 +86,7 @@ _GL_UNSIGNED_SHORT = 0x1403
 
 
 class _FontHandle:
-    """GLUT_STROKE_ROMAN / _MONO_ROMAN for libglut: ctypes reads ``_as_parameter_``, so
+    """GLUT_STROKE_ROMAN / _MONO_ROMAN / GLUT_BITMAP_* for libglut: ctypes reads ``_as_parameter_``, so
     libglut is loaded only when a stroke function is called."""
 
     def __init__(self, name: str) -> None:
@@ -209,8 +211,21 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
         return call
 
     for fn_name in ("glutStrokeCharacter", "glutStrokeString", "glutStrokeWidth",
-                    "glutStrokeWidthf", "glutStrokeLength", "glutStrokeLengthf"):
+                    "glutStrokeWidthf", "glutStrokeLength", "glutStrokeLengthf",
+                    "glutBitmapCharacter", "glutBitmapString", "glutBitmapWidth",
+                    "glutBitmapLength"):
         setattr(mod, fn_name, stroke(fn_name))
+
+    def glutBitmapHeight(font: Any) -> int:
+        from phong.reference import freeglut
+
+        return freeglut.load().glutBitmapHeight(font)
+
+    mod.glutBitmapHeight = glutBitmapHeight
+    for font_name in ("GLUT_BITMAP_8_BY_13", "GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_TIMES_ROMAN_10",
+                      "GLUT_BITMAP_TIMES_ROMAN_24", "GLUT_BITMAP_HELVETICA_10",
+                      "GLUT_BITMAP_HELVETICA_12", "GLUT_BITMAP_HELVETICA_18"):
+        setattr(mod, font_name, _FontHandle(font_name))
 
     def glutStrokeHeight(font: Any) -> float:
         from phong.reference import freeglut
