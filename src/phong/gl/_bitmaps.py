@@ -11,6 +11,8 @@ docs/GL-SEMANTICS.md §15.
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from phong.gl import _constants as C
@@ -64,18 +66,34 @@ def _warn_unmodelled(ctx) -> None:
                                "write masks to pixel rectangles, not this operation")
 
 
-def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z) -> None:
+class _State:
+    """The per-fragment state pixel rectangles use, as of one moment."""
+
+    __slots__ = ("scissor", "alpha", "depth_test", "depth_func", "depth_mask", "color_mask")
+
+    def __init__(self, ctx) -> None:
+        self.scissor = _fragment.scissor_rect(ctx)
+        self.alpha = ctx.alpha_func if ctx.caps[C.GL_ALPHA_TEST] else None
+        self.depth_test = bool(ctx.caps[C.GL_DEPTH_TEST])
+        self.depth_func, self.depth_mask = ctx.depth_func, bool(ctx.depth_mask)
+        self.color_mask = tuple(bool(m) for m in ctx.color_mask)
+
+
+def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
+                    state: _State | None = None) -> None:
     """Window fragments (x, y int arrays; rgba (N, 4) or (4,) float; z scalar or (N,)
     float32) through the per-fragment operations GL 2.1 §4.1 gives them: pixel
-    ownership, scissor, alpha test, depth test (and depth write), colour write mask."""
+    ownership, scissor, alpha test, depth test (and depth write), colour write mask —
+    under ``state`` (the current state when None)."""
     _warn_unmodelled(ctx)
+    st = _State(ctx) if state is None else state
     W, H = ctx.width, ctx.height
-    x0, y0, x1, y1 = _fragment.scissor_rect(ctx)
+    x0, y0, x1, y1 = st.scissor
     keep = (x >= x0) & (x < x1) & (y >= y0) & (y < y1) & (x >= 0) & (y >= 0) & (x < W) & (y < H)
     rgba = np.broadcast_to(np.asarray(rgba, dtype=_F32), (x.shape[0], 4))
     z = np.broadcast_to(np.asarray(z, dtype=_F32), x.shape)
-    if ctx.caps[C.GL_ALPHA_TEST]:   # in 8 bits, as llvmpipe (docs/GL-SEMANTICS.md §14)
-        func, ref = ctx.alpha_func
+    if st.alpha is not None:   # in 8 bits, as llvmpipe (docs/GL-SEMANTICS.md §14)
+        func, ref = st.alpha
         a8 = np.rint(np.clip(rgba[:, 3], 0, 1) * _F32(255))
         r8 = np.rint(_F32(ref) * _F32(255))
         keep &= _DEPTH_FUNCS[func](a8, np.full(a8.shape, r8))
@@ -84,13 +102,13 @@ def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z) -> N
         return
     ctx.flush()
     depth = ctx.depth
-    if ctx.caps[C.GL_DEPTH_TEST]:
-        passed = _DEPTH_FUNCS[ctx.depth_func](z, depth[y, x])
+    if st.depth_test:
+        passed = _DEPTH_FUNCS[st.depth_func](z, depth[y, x])
         x, y, rgba, z = x[passed], y[passed], rgba[passed], z[passed]
-        if ctx.depth_mask:
+        if st.depth_mask:
             depth[y, x] = z
     pix = y * W + x
-    mask = np.asarray(ctx.color_mask, bool)
+    mask = np.asarray(st.color_mask, bool)
     if mask.all():
         ctx.color[pix] = np.clip(rgba, 0, 1)
     else:
@@ -115,14 +133,78 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
     if w and h and bitmap is not None:
         bits = (bitmap if isinstance(bitmap, np.ndarray) and bitmap.dtype == bool
                 else unpack_bitmap(ctx, w, h, bitmap))
-        jj, ii = np.nonzero(bits)
-        if jj.size:
-            xr, yr = rp.position[0], rp.position[1]
-            bx = int(np.floor(_F32(xr) - _F32(xorig)))
-            by = int(np.floor(_F32(yr) - _F32(yorig)))
-            write_fragments(ctx, ii + bx, jj + by, np.array(rp.color, _F32),
-                            bitmap_z(rp.position[2]))
+        xr, yr = rp.position[0], rp.position[1]
+        # Mesa's origin: floor(x_r + 0.0001 − x_o) ("to satisfy conformance tests")
+        bx = int(np.floor(_F32(xr) + _F32(0.0001) - _F32(xorig)))
+        by = int(np.floor(_F32(yr) + _F32(0.0001) - _F32(yorig)))
+        _accumulate(ctx, bx, by, bits, rp)
     _raster_pos.advance(ctx, float(xmove), float(ymove))
+
+
+# llvmpipe (Mesa's state tracker) gathers consecutive bitmaps of one colour and z into a
+# 512×32 cache and draws them as one quad later: at a glBitmap that does not fit (under
+# the depth, alpha and mask state of that call, the scissor of the cached ones), or at the next draw, clear, pixel read or glFlush / glFinish
+# (under the state of the last glBitmap call, the last one Mesa validated): measured,
+# docs/GL-SEMANTICS.md §15.
+CACHE_WIDTH, CACHE_HEIGHT = 512, 32
+_Z_EPSILON = 1e-6
+
+
+class _Cache:
+    __slots__ = ("xpos", "ypos", "z", "color", "xs", "ys", "state")
+
+    def __init__(self, xpos: int, ypos: int, z: float, color: tuple) -> None:
+        self.xpos, self.ypos, self.z, self.color = xpos, ypos, z, color
+        self.state: _State | None = None
+        self.xs: list[np.ndarray] = []
+        self.ys: list[np.ndarray] = []
+
+
+def _accumulate(ctx, x: int, y: int, bits: np.ndarray, rp) -> None:
+    h, w = bits.shape
+    cache = getattr(ctx, "bitmap_cache", None)
+    state = _State(ctx)   # Mesa validates the state at each glBitmap
+    if w > CACHE_WIDTH or h > CACHE_HEIGHT:
+        flush_cache(ctx, state)
+        jj, ii = np.nonzero(bits)
+        write_fragments(ctx, ii + x, jj + y, np.array(rp.color, _F32), bitmap_z(rp.position[2]),
+                        state)
+        return
+    z = float(_F32(rp.position[2]))
+    if cache is not None:
+        px, py = x - cache.xpos, y - cache.ypos
+        if (px < 0 or px + w > CACHE_WIDTH or py < 0 or py + h > CACHE_HEIGHT
+                or cache.color != rp.color or abs(_F32(z) - _F32(cache.z)) > _Z_EPSILON):
+            flush_cache(ctx, state)
+            cache = None
+    if cache is None:
+        cache = ctx.bitmap_cache = _Cache(x, y - (CACHE_HEIGHT - h) // 2, z, rp.color)
+    jj, ii = np.nonzero(bits)
+    cache.xs.append(ii + x)
+    cache.ys.append(jj + y)
+    cache.state = state
+
+
+def flush_cache(ctx, state: _State | None = None) -> None:
+    """Draw the bitmaps gathered so far (the Context calls this before any draw, clear or
+    read), under ``state`` or else the state of the last glBitmap call."""
+    cache = getattr(ctx, "bitmap_cache", None)
+    if cache is None:
+        return
+    ctx.bitmap_cache = None
+    if state is not None and cache.state is not None:
+        # flushed by a glBitmap: its depth / alpha / mask state, the cached bitmaps'
+        # scissor (measured)
+        state = copy.copy(state)
+        state.scissor = cache.state.scissor
+    if not cache.xs:
+        return
+    xs, ys = np.concatenate(cache.xs), np.concatenate(cache.ys)
+    # the cache is one bitmap: a pixel set by two glyphs is one fragment
+    key = np.unique((ys - cache.ypos).astype(np.int64) * CACHE_WIDTH + (xs - cache.xpos))
+    write_fragments(ctx, key % CACHE_WIDTH + cache.xpos, key // CACHE_WIDTH + cache.ypos,
+                    np.array(cache.color, _F32), bitmap_z(cache.z),
+                    cache.state if state is None else state)
 
 
 def _record_bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):

@@ -29,7 +29,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.gl import _clipplanes, _fragment, _lines, _missing, _offset, _raster_pos, _state, _texture
+from phong.gl import (
+    _bitmaps,
+    _clipplanes,
+    _fragment,
+    _lines,
+    _missing,
+    _offset,
+    _raster_pos,
+    _state,
+    _texture,
+)
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
@@ -280,6 +290,7 @@ class Context:
         self.depth_range = (0.0, 1.0)
         _fragment.init_state(self)   # fog, scissor, alpha, stencil, blend, logic op
         self.raster_pos = _raster_pos.INITIAL   # glRasterPos (phong.gl._raster_pos)
+        self.bitmap_cache = None   # glBitmap's pending fragments (phong.gl._bitmaps)
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
         self.current_color = (1.0, 1.0, 1.0, 1.0)
@@ -690,6 +701,8 @@ class Context:
                 bool(self.depth_mask), kind, self.color_mask, _fragment.key(self))
 
     def _queue(self, batch: _Batch) -> None:
+        if self.bitmap_cache is not None:   # glBitmap's pending fragments first
+            _bitmaps.flush_cache(self)
         key = self._raster_key()
         if batch.expand is not None:  # points and lines: never culled, lit per vertex
             key = (*key[:2], "none", *key[3:7], "smooth" if key[7] == "phong" else key[7], *key[8:])
@@ -711,6 +724,8 @@ class Context:
     def flush(self) -> None:
         """Rasterize everything queued: through the pipeline's fragment stage, on the path
         it chooses for this state (phong.pipeline.fragment.choose_path)."""
+        if self.bitmap_cache is not None:   # glBitmap's pending fragments (phong.gl._bitmaps)
+            _bitmaps.flush_cache(self)
         if not self._pending:
             return
         batches, key = self._pending, self._pending_key
