@@ -592,3 +592,16 @@ def test_wire_shapes_program():
     # the solid sphere inside the wire one fills its centre, lit from (1, 2, 3)
     cx, cy = round(w / 8), round(h / 6)
     assert drawn[cy - 3:cy + 4, cx - 3:cx + 4].all()
+
+
+def test_hud_bitmap_text_program():
+    """hud.py: bitmap text drawn (it drew nothing before glBitmap existed)."""
+    img = frame("hud")
+    assert img.shape == (300, 400, 4)
+    yellow = (img[..., 0] == 255) & (img[..., 1] == rgb8([0.9])[0]) & (img[..., 2] == rgb8([0.3])[0])
+    ys, xs = np.nonzero(yellow)
+    # the Times Roman 24 title at (10, H - 30): its glyphs within the font's 29-row cell,
+    # rows 263..291 from the bottom (yorig 7) = 8..37 from the top
+    assert len(ys) > 150 and xs.min() >= 10 and 8 <= ys.min() and ys.max() <= 37
+    red = (img[..., 0] == 255) & (img[..., 1] == rgb8([0.3])[0])
+    assert red.sum() == 28   # the 8×8 glWindowPos frame
