@@ -54,6 +54,7 @@ from phong.gl import (
     _offset,
     _pixels,
     _raster_pos,
+    _select,
     _texture,
 )
 from phong.gl import _convert as cv
@@ -1731,7 +1732,8 @@ def _state_value(ctx, pname: int):
         found = (_buffers.state_value(ctx, pname) or _arrays.state_value(ctx, pname)
                  or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
                  or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
-                 or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname))
+                 or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname)
+                 or _select.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1849,6 +1851,7 @@ _clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clippla
 _offset.install(globals())     # glPolygonOffset (phong.gl._offset)
 _raster_pos.install(globals())  # glRasterPos*, glWindowPos* (phong.gl._raster_pos)
 _bitmaps.install(globals())     # glBitmap (phong.gl._bitmaps)
+_select.install(globals())      # glRenderMode, glSelectBuffer, the name stack (phong.gl._select)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

@@ -130,7 +130,11 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
     rp = _raster_pos.get(ctx)
     if not rp.valid:
         return
-    if w and h and bitmap is not None:
+    if ctx.render_mode == C.GL_SELECT:   # a hit at the raster z, nothing drawn (§5.2)
+        from phong.gl import _select
+
+        _select.hit(ctx, rp.position[2])
+    elif w and h and bitmap is not None:
         bits = (bitmap if isinstance(bitmap, np.ndarray) and bitmap.dtype == bool
                 else unpack_bitmap(ctx, w, h, bitmap))
         xr, yr = rp.position[0], rp.position[1]

@@ -37,6 +37,7 @@ from phong.gl import (
     _missing,
     _offset,
     _raster_pos,
+    _select,
     _state,
     _texture,
 )
@@ -291,6 +292,7 @@ class Context:
         _fragment.init_state(self)   # fog, scissor, alpha, stencil, blend, logic op
         self.raster_pos = _raster_pos.INITIAL   # glRasterPos (phong.gl._raster_pos)
         self.bitmap_cache = None   # glBitmap's pending fragments (phong.gl._bitmaps)
+        self.render_mode = C.GL_RENDER   # glRenderMode (phong.gl._select)
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
         self.current_color = (1.0, 1.0, 1.0, 1.0)
@@ -549,6 +551,9 @@ class Context:
         materials, the enabled lights, the light model); ``shade`` itself runs at
         flush time over all consecutive batches sharing lights and light model.
         """
+        if self.render_mode != C.GL_RENDER:   # GL_SELECT: hits, nothing drawn
+            _select.submit(self, mode, obj, triangulate)
+            return
         n = obj.shape[0]
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
             eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)

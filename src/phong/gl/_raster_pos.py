@@ -121,6 +121,10 @@ def raster_pos(ctx, x: float, y: float, z: float, w: float) -> None:
     pri, sec = _colors(ctx, eye.astype(np.float64), ctx.current_normal)
     ctx.raster_pos = RasterPos((float(xw), float(yw), float(zw), float(cf[3])), dist, pri,
                                sec, _texcoord(ctx), True)
+    if ctx.render_mode == C.GL_SELECT:   # a valid raster position is a hit (§5.2)
+        from phong.gl import _select
+
+        _select.hit(ctx, zw)
 
 
 def window_pos(ctx, x: float, y: float, z: float) -> None:
