@@ -605,3 +605,13 @@ def test_hud_bitmap_text_program():
     assert len(ys) > 150 and xs.min() >= 10 and 8 <= ys.min() and ys.max() <= 37
     red = (img[..., 0] == 255) & (img[..., 1] == rgb8([0.3])[0])
     assert red.sum() == 28   # the 8×8 glWindowPos frame
+
+
+def test_pick_program(capsys):
+    """pick.py: the selection pass finds sphere 2 (lower right) and it is drawn red."""
+    _CACHE.pop(("pick", (), 1, None), None)
+    img = frame("pick")
+    assert "hit: names [2] near 0.94" in capsys.readouterr().out
+    red = (img[..., 0] > 150) & (img[..., 1] < 80)
+    ys, xs = np.nonzero(red)
+    assert red.sum() > 200 and xs.min() > 128 and ys.min() > 128   # right half, bottom half
