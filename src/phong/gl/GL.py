@@ -47,6 +47,7 @@ from phong.gl import (
     _buffers,
     _clipplanes,
     _context,
+    _drawpixels,
     _eval,
     _fragment,
     _lines,
@@ -1733,7 +1734,7 @@ def _state_value(ctx, pname: int):
                  or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
                  or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
                  or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname)
-                 or _select.state_value(ctx, pname))
+                 or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1852,6 +1853,7 @@ _offset.install(globals())     # glPolygonOffset (phong.gl._offset)
 _raster_pos.install(globals())  # glRasterPos*, glWindowPos* (phong.gl._raster_pos)
 _bitmaps.install(globals())     # glBitmap (phong.gl._bitmaps)
 _select.install(globals())      # glRenderMode, glSelectBuffer, the name stack (phong.gl._select)
+_drawpixels.install(globals())  # glDrawPixels, glPixelZoom, glPixelTransfer (phong.gl._drawpixels)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

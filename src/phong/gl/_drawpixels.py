@@ -1,0 +1,193 @@
+"""glDrawPixels (GL 2.1 §3.6.4), glPixelZoom, glPixelTransfer scale / bias (§3.6.3).
+
+At a valid raster position the client's pixels (glPixelStore unpack rules) become RGBA
+(missing colour components 0, alpha 1, luminance to R = G = B), pass the pixel transfer
+scale and bias (c·scale + bias, then clamped), and each becomes the fragments of its
+zoomed rectangle: pixel (i, j) covers window (x + z_x·i, x + z_x·(i + 1)] ×
+(y + z_y·j, ...] where (x, y) is the raster position rounded to integers (Mesa's lroundf),
+a fragment at each pixel centre inside (the image's edges: [x, x + z_x·w)), with the raster position's z
+(GL_DEPTH_COMPONENT: the pixels' depths and the raster colour). The fragments go through
+the per-fragment operations as glBitmap's do (phong.gl._bitmaps.write_fragments).
+Measured details: docs/GL-SEMANTICS.md §15.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from phong.gl import _bitmaps, _raster_pos, _texture
+from phong.gl import _constants as C
+from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail
+
+_F32 = np.float32
+
+#: glPixelTransfer's scale / bias parameters and their initial values (Table 6.17).
+TRANSFER = {C.GL_RED_SCALE: 1.0, C.GL_GREEN_SCALE: 1.0, C.GL_BLUE_SCALE: 1.0,
+            C.GL_ALPHA_SCALE: 1.0, C.GL_DEPTH_SCALE: 1.0, C.GL_RED_BIAS: 0.0,
+            C.GL_GREEN_BIAS: 0.0, C.GL_BLUE_BIAS: 0.0, C.GL_ALPHA_BIAS: 0.0,
+            C.GL_DEPTH_BIAS: 0.0}
+_COLOR_FORMATS = {C.GL_RED: "R", C.GL_GREEN: "G", C.GL_BLUE: "B", C.GL_ALPHA: "A",
+                  C.GL_RGB: "RGB", C.GL_RGBA: "RGBA", C.GL_BGR: "BGR", C.GL_BGRA: "BGRA",
+                  C.GL_LUMINANCE: "L", C.GL_LUMINANCE_ALPHA: "LA"}
+_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_BYTE: np.int8, C.GL_UNSIGNED_SHORT: np.uint16,
+          C.GL_SHORT: np.int16, C.GL_UNSIGNED_INT: np.uint32, C.GL_INT: np.int32,
+          C.GL_FLOAT: np.float32}
+
+
+def _state(ctx) -> dict:
+    st = getattr(ctx, "pixel_transfer", None)
+    if st is None:
+        st = ctx.pixel_transfer = dict(TRANSFER)
+    return st
+
+
+def zoom(ctx) -> tuple[float, float]:
+    return getattr(ctx, "pixel_zoom", (1.0, 1.0))
+
+
+def glPixelZoom(ctx, xfactor, yfactor):
+    ctx.pixel_zoom = (float(_F32(xfactor)), float(_F32(yfactor)))
+
+
+def glPixelTransferf(ctx, pname, param):
+    try:
+        p = int(pname)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if p in (C.GL_MAP_COLOR, C.GL_MAP_STENCIL, C.GL_INDEX_SHIFT, C.GL_INDEX_OFFSET):
+        from phong.gl import _missing
+
+        _missing.warn_once(f"glPixelTransfer({p:#x})", "colour maps and index shifts are "
+                           "state only")
+        ctx.misc[("pixeltransfer", p)] = param
+        return
+    if p not in TRANSFER:
+        raise Fail(GL_INVALID_ENUM)
+    ctx.pixel_transfer = {**_state(ctx), p: float(_F32(param))}
+
+
+def glPixelTransferi(ctx, pname, param):
+    glPixelTransferf(ctx, pname, param)
+
+
+def _components(fmt: str, comp: np.ndarray) -> np.ndarray:
+    """(h, w, n) client components in [0, 1] or as floats → (h, w, 4) RGBA (§3.6.4)."""
+    h, w = comp.shape[:2]
+    rgba = np.zeros((h, w, 4), dtype=np.float64)
+    rgba[..., 3] = 1.0
+    for k, ch in enumerate(fmt):
+        if ch == "L":
+            rgba[..., 0:3] = comp[..., k:k + 1]
+        else:
+            rgba[..., "RGBA".index(ch)] = comp[..., k]
+    return rgba
+
+
+def _transfer(ctx, rgba: np.ndarray) -> np.ndarray:
+    st = _state(ctx)
+    scale = np.array([st[C.GL_RED_SCALE], st[C.GL_GREEN_SCALE], st[C.GL_BLUE_SCALE],
+                      st[C.GL_ALPHA_SCALE]], _F32)
+    bias = np.array([st[C.GL_RED_BIAS], st[C.GL_GREEN_BIAS], st[C.GL_BLUE_BIAS],
+                     st[C.GL_ALPHA_BIAS]], _F32)
+    if np.array_equal(scale, np.ones(4, _F32)) and not bias.any():
+        return rgba.astype(_F32)
+    # in float32 on the CPU, then stored in 8 bits: rint(c·255) (measured)
+    c = np.clip(rgba.astype(_F32) * scale + bias, 0, 1)
+    return np.rint(c * _F32(255)) / _F32(255)
+
+
+def _coverage(n: int, origin: float, z: float) -> tuple[np.ndarray, np.ndarray]:
+    """The window columns (rows) the zoomed image covers — centres in [origin, origin +
+    n·z) (either order for a negative zoom) — and the image column each takes: centre c
+    takes ⌈(c − origin) / z⌉ − 1, a centre on a boundary going to the lower pixel, as
+    llvmpipe's nearest texel lookup does (measured)."""
+    a, b = sorted((float(origin), float(origin) + n * float(z)))
+    win = np.arange(int(np.ceil(a - 0.5)), int(np.ceil(b - 0.5)), dtype=np.int64)
+    s = (win.astype(np.float64) + 0.5 - float(origin)) / float(z)
+    src = np.clip(np.ceil(s).astype(np.int64) - 1, 0, n - 1)
+    return win, src
+
+
+def glDrawPixels(ctx, width, height, format, type, pixels):
+    w, h = int(width), int(height)
+    try:
+        f, t = int(format), int(type)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if w < 0 or h < 0:
+        raise Fail(GL_INVALID_VALUE)
+    depth_fmt = f == C.GL_DEPTH_COMPONENT
+    if t == C.GL_BITMAP:
+        raise Fail(GL_INVALID_OPERATION if f in (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX)
+                   else GL_INVALID_ENUM)
+    if t not in _TYPES and t not in _texture._PACKED:
+        raise Fail(GL_INVALID_ENUM)
+    if f not in _COLOR_FORMATS and not depth_fmt and f not in (C.GL_COLOR_INDEX,
+                                                                C.GL_STENCIL_INDEX):
+        raise Fail(GL_INVALID_ENUM)
+    if f == C.GL_STENCIL_INDEX and ctx.stencil is None:
+        raise Fail(GL_INVALID_OPERATION)
+    if t in _texture._PACKED:
+        if f not in (C.GL_RGB, C.GL_RGBA, C.GL_BGRA) or (
+                (_texture._PACKED[t] == 3) != (f == C.GL_RGB)):
+            raise Fail(GL_INVALID_OPERATION)
+        raise NotImplementedError("glDrawPixels: packed pixel types are not converted yet")
+    if f in (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX):
+        raise NotImplementedError("glDrawPixels: GL_COLOR_INDEX / GL_STENCIL_INDEX are not "
+                                  "drawn yet")
+    rp = _raster_pos.get(ctx)
+    if not rp.valid or w == 0 or h == 0:
+        return
+    _bitmaps.flush_cache(ctx)
+    ncomp = 1 if depth_fmt else len(_COLOR_FORMATS[f].replace("BGR", "RGB"))
+    raw = _texture.unpack_raw(ctx, pixels, w, h, ncomp, _TYPES[t])
+    if raw.dtype.kind == "f":
+        comp = raw.astype(np.float64)
+    elif raw.dtype.kind == "i":   # max(c / (2^(b−1) − 1), −1), Mesa's signed rule (measured)
+        comp = np.maximum(raw / float(np.iinfo(raw.dtype).max), -1.0)
+    else:   # c · float32(1 / (2^b − 1)) in float32, as Mesa's unpack (measured)
+        comp = (raw.astype(_F32) * (_F32(1) / _F32(np.iinfo(raw.dtype).max))).astype(np.float64)
+    # Mesa's origin: the raster position rounded, lroundf (halves away from zero)
+    x_r, y_r = (float(np.sign(v) * np.floor(abs(_F32(v)) + _F32(0.5)))
+                for v in rp.position[:2])
+    zx, zy = zoom(ctx)
+    col_win, col_src = _coverage(w, x_r, zx)
+    row_win, row_src = _coverage(h, y_r, zy)
+    if col_src.size == 0 or row_src.size == 0:
+        return
+    X, Y = np.meshgrid(col_win, row_win)
+    I, J = np.meshgrid(col_src, row_src)
+    if depth_fmt:
+        st = _state(ctx)
+        d = np.clip(comp[..., 0].astype(_F32) * _F32(st[C.GL_DEPTH_SCALE])
+                    + _F32(st[C.GL_DEPTH_BIAS]), 0, 1)
+        _bitmaps.write_fragments(ctx, X.ravel(), Y.ravel(), np.array(rp.color, _F32),
+                                 d[J.ravel(), I.ravel()])
+        return
+    if f in (C.GL_BGR, C.GL_BGRA):
+        comp = comp[..., [2, 1, 0, 3][:ncomp]]
+    rgba = _components(_COLOR_FORMATS[f].replace("BGR", "RGB"), comp)
+    rgba = np.clip(_transfer(ctx, rgba), 0, 1)
+    _bitmaps.write_fragments(ctx, X.ravel(), Y.ravel(), rgba[J.ravel(), I.ravel()],
+                             _bitmaps.bitmap_z(rp.position[2]))
+
+
+COMMANDS = (glPixelZoom, glPixelTransferf, glPixelTransferi, glDrawPixels)
+
+
+def install(ns: dict) -> None:
+    """Wrap the entry points with GL.py's ``_command`` and add them to ``ns``."""
+    command = ns["_command"]
+    for impl in COMMANDS:
+        ns[impl.__name__] = command()(impl)
+
+
+def state_value(ctx, pname: int):
+    """(values, kind) for glPixelZoom / glPixelTransfer queries, or None."""
+    if pname == C.GL_ZOOM_X:
+        return [zoom(ctx)[0]], "float"
+    if pname == C.GL_ZOOM_Y:
+        return [zoom(ctx)[1]], "float"
+    if pname in TRANSFER:
+        return [_state(ctx)[pname]], "float"
+    return None
