@@ -96,15 +96,19 @@ def _transfer(ctx, rgba: np.ndarray) -> np.ndarray:
     return np.rint(c * _F32(255)) / _F32(255)
 
 
-def _coverage(n: int, origin: float, z: float) -> tuple[np.ndarray, np.ndarray]:
+def _coverage(n: int, origin: float, z: float, blit: bool = False
+              ) -> tuple[np.ndarray, np.ndarray]:
     """The window columns (rows) the zoomed image covers — centres in [origin, origin +
     n·z) (either order for a negative zoom) — and the image column each takes: centre c
-    takes ⌈(c − origin) / z⌉ − 1, a centre on a boundary going to the lower pixel, as
-    llvmpipe's nearest texel lookup does (measured)."""
+    takes ⌈(c − origin) / z⌉ − 1, a centre on a boundary going to the lower pixel (the
+    higher for a negative zoom), as llvmpipe's nearest texel lookup does; ``blit``
+    (glCopyPixels, a scaled blit in Mesa): ⌊(c − origin) / z⌋ (measured)."""
     a, b = sorted((float(origin), float(origin) + n * float(z)))
     win = np.arange(int(np.ceil(a - 0.5)), int(np.ceil(b - 0.5)), dtype=np.int64)
     s = (win.astype(np.float64) + 0.5 - float(origin)) / float(z)
-    src = np.clip(np.ceil(s).astype(np.int64) - 1, 0, n - 1)
+    # (a negative zoom flips the lookup: there a boundary centre takes the higher pixel)
+    src = np.clip((np.ceil(s) - 1 if z > 0 and not blit else np.floor(s)).astype(np.int64),
+                  0, n - 1)
     return win, src
 
 
@@ -147,32 +151,83 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
         comp = np.maximum(raw / float(np.iinfo(raw.dtype).max), -1.0)
     else:   # c · float32(1 / (2^b − 1)) in float32, as Mesa's unpack (measured)
         comp = (raw.astype(_F32) * (_F32(1) / _F32(np.iinfo(raw.dtype).max))).astype(np.float64)
+    if f in (C.GL_BGR, C.GL_BGRA):
+        comp = comp[..., [2, 1, 0, 3][:ncomp]]
+    _draw(ctx, rp, comp, None if depth_fmt else _COLOR_FORMATS[f].replace("BGR", "RGB"))
+
+
+def _draw(ctx, rp, comp: np.ndarray, fmt: str | None, blit: bool = False) -> None:
+    """The fragments of an image (h, w, n) of components (``fmt`` their letters; None:
+    depth) at the raster position ``rp``."""
+    h, w = comp.shape[:2]
+    if ctx.render_mode != C.GL_RENDER:   # GL_SELECT: a hit at the raster z (§5.2)
+        if ctx.render_mode == C.GL_SELECT:
+            from phong.gl import _select
+
+            _select.hit(ctx, rp.position[2])
+        return
     # Mesa's origin: the raster position rounded, lroundf (halves away from zero)
     x_r, y_r = (float(np.sign(v) * np.floor(abs(_F32(v)) + _F32(0.5)))
                 for v in rp.position[:2])
     zx, zy = zoom(ctx)
-    col_win, col_src = _coverage(w, x_r, zx)
-    row_win, row_src = _coverage(h, y_r, zy)
+    col_win, col_src = _coverage(w, x_r, zx, blit)
+    row_win, row_src = _coverage(h, y_r, zy, blit)
     if col_src.size == 0 or row_src.size == 0:
         return
     X, Y = np.meshgrid(col_win, row_win)
     I, J = np.meshgrid(col_src, row_src)
-    if depth_fmt:
+    if fmt is None:
         st = _state(ctx)
         d = np.clip(comp[..., 0].astype(_F32) * _F32(st[C.GL_DEPTH_SCALE])
                     + _F32(st[C.GL_DEPTH_BIAS]), 0, 1)
         _bitmaps.write_fragments(ctx, X.ravel(), Y.ravel(), np.array(rp.color, _F32),
                                  d[J.ravel(), I.ravel()])
         return
-    if f in (C.GL_BGR, C.GL_BGRA):
-        comp = comp[..., [2, 1, 0, 3][:ncomp]]
-    rgba = _components(_COLOR_FORMATS[f].replace("BGR", "RGB"), comp)
+    rgba = _components(fmt, comp)
     rgba = np.clip(_transfer(ctx, rgba), 0, 1)
     _bitmaps.write_fragments(ctx, X.ravel(), Y.ravel(), rgba[J.ravel(), I.ravel()],
                              _bitmaps.bitmap_z(rp.position[2]))
 
 
-COMMANDS = (glPixelZoom, glPixelTransferf, glPixelTransferi, glDrawPixels)
+def glCopyPixels(ctx, x, y, width, height, type):
+    """Copy a window rectangle to the raster position (GL 2.1 §4.3.3): as glDrawPixels of
+    the pixels read (colour as stored in 8 bits, or depth), the source clipped to the
+    window (the destination moved with it, as Mesa does)."""
+    x, y, w, h = int(x), int(y), int(width), int(height)
+    try:
+        t = int(type)
+    except (TypeError, ValueError):
+        raise Fail(GL_INVALID_ENUM) from None
+    if t not in (C.GL_COLOR, C.GL_DEPTH, C.GL_STENCIL):
+        raise Fail(GL_INVALID_ENUM)
+    if w < 0 or h < 0:
+        raise Fail(GL_INVALID_VALUE)
+    if t == C.GL_STENCIL:
+        if ctx.stencil is None:
+            raise Fail(GL_INVALID_OPERATION)
+        raise NotImplementedError("glCopyPixels(GL_STENCIL) is not drawn yet")
+    rp = _raster_pos.get(ctx)
+    if not rp.valid:
+        return
+    _bitmaps.flush_cache(ctx)
+    ctx.flush()
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + w, ctx.width), min(y + h, ctx.height)
+    if x1 <= x0 or y1 <= y0:
+        return
+    zx, zy = zoom(ctx)
+    pos = rp.position
+    rp = rp._replace(position=(pos[0] + (x0 - x) * zx, pos[1] + (y0 - y) * zy, *pos[2:]))
+    if t == C.GL_DEPTH:
+        _draw(ctx, rp, ctx.depth[y0:y1, x0:x1, None].astype(np.float64), None, True)
+        return
+    img = ctx.color.reshape(ctx.height, ctx.width, 4)[y0:y1, x0:x1]
+    rgba8 = np.rint(np.clip(np.nan_to_num(img, nan=0.0), 0, 1) * _F32(255))
+    _draw(ctx, rp, (rgba8.astype(_F32) * (_F32(1) / _F32(255))).astype(np.float64), "RGBA",
+          True)
+
+
+COMMANDS = (glPixelZoom, glPixelTransferf, glPixelTransferi, glDrawPixels, glCopyPixels)
 
 
 def install(ns: dict) -> None:
