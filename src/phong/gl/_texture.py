@@ -575,35 +575,57 @@ _MIPMAP = (C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
            C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 
 
-def _complete(tex: Texture) -> bool:
-    """Level 0 exists, and with a mipmap filter every level down to 1×1 (§3.8.10)."""
-    img = tex.images.get((C.GL_TEXTURE_2D, 0))
-    if img is None or img.width == 0 or img.height == 0:
-        return False
-    if tex.params[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
-        return True
-    w, h, level = img.width, img.height, 0
-    while w > 1 or h > 1:
+def _chain(tex: Texture) -> list[Image] | None:
+    """The levels a draw samples, or None when the texture is incomplete (§3.8.10): the
+    base level (GL_TEXTURE_BASE_LEVEL) alone, or with a mipmap filter every level from
+    it down to 1×1 or GL_TEXTURE_MAX_LEVEL, each half the last, in the same format."""
+    p = tex.params
+    base, top = p[C.GL_TEXTURE_BASE_LEVEL], p[C.GL_TEXTURE_MAX_LEVEL]
+    img = tex.images.get((C.GL_TEXTURE_2D, base))
+    if img is None or img.width == 0 or img.height == 0 or base > top:
+        return None
+    if p[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
+        return [img]
+    out = [img]
+    w, h, level = img.width, img.height, base
+    while (w > 1 or h > 1) and level < top:
         w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
         lv = tex.images.get((C.GL_TEXTURE_2D, level))
         if lv is None or (lv.width, lv.height) != (w, h) or lv.internal != img.internal:
-            return False
-    return True
+            return None
+        out.append(lv)
+    return out
+
+
+def _complete(tex: Texture) -> bool:
+    return _chain(tex) is not None
+
+
+_MIN_NAMES = {C.GL_NEAREST: "nearest", C.GL_LINEAR: "linear",
+              C.GL_NEAREST_MIPMAP_NEAREST: "nearest_mipmap_nearest",
+              C.GL_LINEAR_MIPMAP_NEAREST: "linear_mipmap_nearest",
+              C.GL_NEAREST_MIPMAP_LINEAR: "nearest_mipmap_linear",
+              C.GL_LINEAR_MIPMAP_LINEAR: "linear_mipmap_linear"}
+
+
+def _u8_texels(img: Image) -> np.ndarray:
+    return np.rint(img.texels * 255.0).astype(np.uint8)
 
 
 def draw_texture(ctx):
     """The pipeline's Texture2D for the next draw, or None: GL_TEXTURE_2D enabled with a
     complete texture bound (an incomplete one leaves texturing off, as measured on Mesa:
-    the fragments keep their colour). One filter: the magnification filter when the
-    minification filter differs (phong has no level of detail yet: a warning says so)."""
+    the fragments keep their colour). The levels from GL_TEXTURE_BASE_LEVEL on, both
+    filters and the level of detail's bias and clamps (§3.8.8, docs/GL-SEMANTICS.md §14)."""
     if not ctx.caps[C.GL_TEXTURE_2D]:
         return None
     st = state(ctx)
     tex = st.current(C.GL_TEXTURE_2D)
-    if not _complete(tex):
+    chain = _chain(tex)
+    if chain is None:
         return None
     p = tex.params
-    env = (st.env_mode, st.env_color)
+    env = (st.env_mode, st.env_color, st.lod_bias)
     cached = getattr(tex, "_draw", None)
     if cached is not None and cached[0] == tex.version and cached[1] == env:
         return cached[2]
@@ -612,20 +634,20 @@ def draw_texture(ctx):
 
     mag = p[C.GL_TEXTURE_MAG_FILTER]
     minf = p[C.GL_TEXTURE_MIN_FILTER]
-    if minf != mag:
-        _missing.warn_once(f"GL_TEXTURE_MIN_FILTER {minf:#x} with GL_TEXTURE_MAG_FILTER "
-                           f"{mag:#x}", "phong filters with the magnification filter "
-                           "everywhere (no level of detail or mipmaps yet)")
     if st.env_mode == C.GL_COMBINE:
         _missing.warn_once("GL_COMBINE", "the texture environment acts as GL_MODULATE")
-    img = tex.images[(C.GL_TEXTURE_2D, 0)]
-    texels = np.rint(img.texels * 255.0).astype(np.uint8)
-    out = Texture2D(texels=texels, base=_BASE_NAMES[img.base],
+    img = chain[0]
+    out = Texture2D(texels=_u8_texels(img), base=_BASE_NAMES[img.base],
                     wrap_s=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
                     wrap_t=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
                     filter="nearest" if mag == C.GL_NEAREST else "linear",
                     env=_ENV_NAMES.get(st.env_mode, "modulate"), env_color=st.env_color,
-                    border=p[C.GL_TEXTURE_BORDER_COLOR])
+                    border=p[C.GL_TEXTURE_BORDER_COLOR],
+                    levels=tuple(_u8_texels(lv) for lv in chain[1:]),
+                    min_filter=_MIN_NAMES[minf],
+                    lod_bias=float(np.float32(st.lod_bias)),
+                    min_lod=float(p[C.GL_TEXTURE_MIN_LOD]),
+                    max_lod=float(p[C.GL_TEXTURE_MAX_LOD]))
     tex._draw = (tex.version, env, out)
     return out
 

@@ -23,6 +23,7 @@ Two paths run it (docs/ARCHITECTURE.md, "The fragment stage"):
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -166,7 +167,10 @@ class Texture2D:
     uint8, row 0 = bottom, luminance / intensity already spread over r, g, b (and a for
     intensity) as the base format (TEX_BASES name) reads them; wrap modes (TEX_WRAPS),
     one filter (TEX_FILTERS), the environment mode (TEX_ENVS) and colour, the border
-    colour."""
+    colour. Mipmapping (§3.8.8): ``levels`` the images below ``texels`` (each half the
+    last), ``min_filter`` (TEX_MIN_FILTERS; None: ``filter`` for both), the level of
+    detail's bias and [min_lod, max_lod] clamp as llvmpipe applies them
+    (docs/GL-SEMANTICS.md §14)."""
 
     texels: np.ndarray
     base: str = "rgba"
@@ -176,6 +180,11 @@ class Texture2D:
     env: str = "modulate"
     env_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     border: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    levels: tuple = ()
+    min_filter: str | None = None
+    lod_bias: float = 0.0
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
 
     def __post_init__(self) -> None:
         t = np.asarray(self.texels)
@@ -186,6 +195,13 @@ class Texture2D:
         _choice("wrap_s", self.wrap_s, TEX_WRAPS)
         _choice("wrap_t", self.wrap_t, TEX_WRAPS)
         _choice("filter", self.filter, TEX_FILTERS)
+        if self.min_filter is not None:
+            _choice("min_filter", self.min_filter, TEX_MIN_FILTERS)
+        for k, lv in enumerate(self.levels):
+            lv = np.asarray(lv)
+            if lv.ndim != 3 or lv.shape[2] != 4 or lv.dtype != np.uint8 or 0 in lv.shape:
+                raise ValueError(f"levels[{k}] must be a non-empty (h, w, 4) uint8 array; "
+                                 f"got {lv.dtype} {lv.shape}")
         _choice("env", self.env, TEX_ENVS)
         object.__setattr__(self, "env_color", _unit4("env_color", self.env_color))
         object.__setattr__(self, "border", _unit4("border", self.border))
@@ -269,13 +285,22 @@ F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
                                              FOG_PARAMS.color)
 # the texture (§3.8) as the kernel reads it: an int64 row and a float64 row (environment
 # colour, border colour)
-TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1)
+TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1,
+             lod=1, min_filter=1, mip=1, last=1, lod_adjust=1, lod_equal=1)
 T_ON, T_W, T_H, T_WRAP_S, T_WRAP_T, T_FILTER, T_ENV, T_BASE = (
     TEX.on, TEX.w, TEX.h, TEX.wrap_s, TEX.wrap_t, TEX.filter, TEX.env, TEX.base)
+T_LOD, T_MINF, T_MIP, T_LAST, T_ADJ, T_EQ = (TEX.lod, TEX.min_filter, TEX.mip, TEX.last,
+                                             TEX.lod_adjust, TEX.lod_equal)
+# tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod
+E_BIAS, E_MINLOD, E_MAXLOD = 8, 9, 10
 #: wrap modes, filters, environment modes and base formats as the kernel numbers them
 TEX_WRAPS = {"repeat": 0, "clamp": 1, "clamp_to_border": 2, "mirrored_repeat": 3,
              "clamp_to_edge": 4}
 TEX_FILTERS = {"nearest": 0, "linear": 1}
+#: minification filters: (filter within a level, mip filter 0 none / 1 nearest / 2 linear)
+TEX_MIN_FILTERS = {"nearest": (0, 0), "linear": (1, 0),
+                   "nearest_mipmap_nearest": (0, 1), "linear_mipmap_nearest": (1, 1),
+                   "nearest_mipmap_linear": (0, 2), "linear_mipmap_linear": (1, 2)}
 TEX_ENVS = {"modulate": 0, "decal": 1, "blend": 2, "replace": 3, "add": 4}
 TEX_BASES = {"alpha": 0, "luminance": 1, "luminance_alpha": 2, "intensity": 3, "rgb": 4,
              "rgba": 5}
@@ -530,11 +555,13 @@ def _wrap(i, n, mode):
 
 
 @njit(cache=True, inline="always")
-def _fetch(tex, tops, tenv, i, j, c):
-    """Texel (i, j) channel c as an 8-bit value; the border colour outside (index -1)."""
+def _fetch(tex, tlev, lv, tenv, i, j, c):
+    """Texel (i, j) of level lv, channel c, as an 8-bit value; the border colour outside
+    (index -1). tex: every level's texels, row after row ((N, 4) uint8), tlev[lv] its
+    (offset, width, height)."""
     if i < 0 or j < 0:
         return np.int64(np.rint(np.float32(tenv[4 + c]) * np.float32(255.0)))
-    return np.int64(tex[j, i, c])
+    return np.int64(tex[tlev[lv, 0] + j * tlev[lv, 1] + i, c])
 
 
 @njit(cache=True, inline="always")
@@ -544,16 +571,16 @@ def _lerp8(w, a, b):
 
 
 @njit(cache=True, inline="always")
-def _sample(tex, tops, tenv, s, t, c):
-    """Channel c of the texture at (s, t) as an 8-bit value, as llvmpipe filters an RGBA8
-    texture (docs/GL-SEMANTICS.md §14): NEAREST the texel floor(s·w); LINEAR in 8.8
-    fixed point, u = rint(s·w·256) − 128, weights its low 8 bits, lerped in s then t."""
-    tw, th = tops[T_W], tops[T_H]
+def _sample(tex, tlev, lv, filt, tops, tenv, s, t, c):
+    """Channel c of level lv at (s, t) as an 8-bit value, as llvmpipe filters an RGBA8
+    texture (docs/GL-SEMANTICS.md §14): NEAREST (filt 0) the texel floor(s·w); LINEAR in
+    8.8 fixed point, u = rint(s·w·256) − 128, weights its low 8 bits, lerped in s then t."""
+    tw, th = tlev[lv, 1], tlev[lv, 2]
     ws, wt = tops[T_WRAP_S], tops[T_WRAP_T]
-    if tops[T_FILTER] == 0:
+    if filt == 0:
         i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
         j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
-        return _fetch(tex, tops, tenv, i, j, c)
+        return _fetch(tex, tlev, lv, tenv, i, j, c)
     if ws == 1:   # CLAMP: the coordinate clamped to [0, 1], the border beyond the edge
         s = smin(smax(s, np.float32(0.0)), np.float32(1.0))
     if wt == 1:
@@ -565,9 +592,81 @@ def _sample(tex, tops, tenv, s, t, c):
     wtb = 2 if wt == 1 else wt
     ia, ib = _wrap(i0, tw, wsb), _wrap(i0 + 1, tw, wsb)
     ja, jb = _wrap(j0, th, wtb), _wrap(j0 + 1, th, wtb)
-    top = _lerp8(fu, _fetch(tex, tops, tenv, ia, ja, c), _fetch(tex, tops, tenv, ib, ja, c))
-    bot = _lerp8(fu, _fetch(tex, tops, tenv, ia, jb, c), _fetch(tex, tops, tenv, ib, jb, c))
+    top = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, ja, c),
+                 _fetch(tex, tlev, lv, tenv, ib, ja, c))
+    bot = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, jb, c),
+                 _fetch(tex, tlev, lv, tenv, ib, jb, c))
     return _lerp8(fv, top, bot)
+
+
+@njit(cache=True, inline="always")
+def _texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, c):
+    """Channel c of the filtered texture: level lv0, lerped toward lv1 by the 8-bit
+    weight wmip when it is positive (a linear mip filter, §3.8.8)."""
+    v = _sample(tex, tlev, lv0, filt, tops, tenv, s, t, c)
+    if wmip > 0:
+        v = _lerp8(wmip, v, _sample(tex, tlev, lv1, filt, tops, tenv, s, t, c))
+    return v
+
+
+@njit(cache=True, inline="always")
+def _exponent(x):
+    """floor(log2(x)) and x / 2^that in [1, 2) of a positive float32 (its IEEE fields)."""
+    m, e = math.frexp(np.float64(np.float32(x)))
+    return np.int64(e - 1), np.float32(m * 2.0)
+
+
+@njit(cache=True)
+def _lod_levels(tops, tenv, rho2):
+    """(level 0, level 1, 8-bit mip weight, filter) for a quad's rho², as llvmpipe's
+    lp_build_lod_selector (exact rho, no 'brilinear', docs/GL-SEMANTICS.md §14): without
+    bias or lod clamps a nearest mip filter takes (e(rho²) + 1) >> 1 (e the binary
+    exponent); otherwise λ = ½·log2(rho²) with log2 the piecewise linear e + (m − 1),
+    then bias, clamps, and floor / fraction (linear) or rounding (nearest). λ > 0
+    minifies (c = 0), else the magnification filter on the base level."""
+    mip, last = tops[T_MIP], tops[T_LAST]
+    one = np.float32(1.0)
+    fpart = np.float32(0.0)
+    if tops[T_EQ] != 0:
+        lod = np.float32(tenv[E_MINLOD])
+        positive = lod > 0
+        ipart = np.int64(np.floor(lod)) if mip == 2 else np.int64(np.rint(lod))
+        fpart = lod - np.float32(np.floor(lod))
+    elif tops[T_ADJ] == 0 and mip != 2:
+        positive = rho2 > one
+        ipart = np.int64(-128)
+        if rho2 > 0:
+            e, m = _exponent(rho2)
+            ipart = (e + 1) >> 1
+    else:
+        lod = np.float32(-128.0)
+        if rho2 > 0:
+            e, m = _exponent(rho2)
+            lod = (np.float32(e) + (m - one)) * np.float32(0.5)
+        if tops[T_ADJ] != 0:
+            lod = lod + np.float32(tenv[E_BIAS])
+            lod = smin(lod, np.float32(tenv[E_MAXLOD]))
+            lod = smax(lod, np.float32(tenv[E_MINLOD]))
+        positive = lod > 0
+        if mip == 2:
+            ipart = np.int64(np.floor(lod))
+            fpart = lod - np.float32(np.floor(lod))
+        else:
+            ipart = np.int64(np.rint(lod))
+    if not positive:
+        return 0, 0, 0, tops[T_FILTER]
+    filt = tops[T_MINF]
+    if mip == 0:
+        return 0, 0, 0, filt
+    if mip == 1:
+        lv = smin(smax(ipart, 0), last)
+        return lv, lv, 0, filt
+    if ipart < 0:
+        return 0, 0, 0, filt
+    if ipart >= last:
+        return last, last, 0, filt
+    w = np.int64(fpart * np.float32(256.0))   # truncated (FPToSI)
+    return ipart, ipart + 1, w, filt
 
 
 @njit(cache=True, inline="always")
@@ -603,7 +702,7 @@ def v_decal(cf, ct, at):
 
 @njit(cache=True, inline="always")
 def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp,
-                   tex, tops, tenv, s, t):
+                   tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt):
     """The fragment's colour after texturing (§3.8.13, when tops[T_ON]), colour sum
     (§3.9) and fog (§3.10: the rgb channels become c_f + f·(C − c_f), alpha unchanged),
     clamped once at the end: fog sees the unclamped sum of the (textured) primary and the
@@ -614,10 +713,10 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
     a = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3)
     if tops[T_ON] != 0:
         k = np.float32(1.0 / 255.0)
-        tr = np.float32(_sample(tex, tops, tenv, s, t, 0)) * k
-        tg = np.float32(_sample(tex, tops, tenv, s, t, 1)) * k
-        tb = np.float32(_sample(tex, tops, tenv, s, t, 2)) * k
-        ta = np.float32(_sample(tex, tops, tenv, s, t, 3)) * k
+        tr = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 0)) * k
+        tg = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 1)) * k
+        tb = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 2)) * k
+        ta = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 3)) * k
         mode, base = tops[T_ENV], tops[T_BASE]
         if mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
             r, g, b = v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta)
@@ -641,30 +740,61 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
     return clamp01(r), clamp01(g), clamp01(b), clamp01(a)
 
 
+@njit(cache=True, inline="always")
+def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """(s/q, t/q) of the entry's triangle at pixel (fi, fj), inside it or not (the
+    triangle's interpolation extended: a quad's helper pixels)."""
+    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, fj)
+    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
+    q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
+    s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
+    t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
+    return np.float32(s), np.float32(t)
+
+
 @njit(cache=True)
-def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r, e2r, a1, a2, fa, w0, w1, w2,
-              m00, m01, m02, m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode, fp,
-              tex, tops, tenv, tcoord, v0, v1, v2):
+def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj, tab, e1r, e2r, a1, a2, fa, w0,
+              w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode,
+              fp, tex, tlev, tops, tenv, tcoord, v0, v1, v2):
     """_fragment_rgba at pixel column fi of an entry row: the perspective-correct
     weights (pixel_weights), the colour, the interpolated fog coordinate and texture
-    coordinates (s/q, t/q; v0..v2 the triangle's vertex rows in tcoord)."""
+    coordinates (s/q, t/q; v0..v2 the triangle's vertex rows in tcoord). With a level of
+    detail (tops[T_LOD]) one per 2×2 quad, as llvmpipe: from the differences of (s, t)
+    across the quad's first pixel (x and y even) to its right and upper neighbours."""
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
     s = t = np.float32(0.0)
+    lv0 = lv1 = wmip = np.int64(0)
+    filt = tops[T_FILTER]
     if tops[T_ON] != 0:
         q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
         s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
         t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
+        if tops[T_LOD] != 0:
+            qx = np.float64(np.int64(fi) & ~np.int64(1))
+            qy = np.float64(np.int64(fj) & ~np.int64(1))
+            s0, t0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22)
+            sx, tx = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22)
+            sy, ty = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22)
+            fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
+            dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+            dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+            rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+            lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
     return _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2,
-                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp, tex, tops, tenv,
-                          np.float32(s), np.float32(t))
+                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp, tex, tlev, tops,
+                          tenv, np.float32(s), np.float32(t), lv0, lv1, wmip, filt)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                   zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
-                  back_offset, flat_vertex, mask, ops, fp, fog, tex, tops, tenv, tcoord,
-                  depth, color, stencil):
+                  back_offset, flat_vertex, mask, ops, fp, fog, tex, tlev, tops, tenv,
+                  tcoord, depth, color, stencil):
     """The ordered path over the listed tiles (one thread's share): per tile, the bin
     entries in submission order; per entry, every covered pixel centre (the coverage of
     raster_tiles: exact integer edge functions, the same spans) inside the scissor box,
@@ -738,11 +868,11 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                     p = j * W + i
                     r = g = b = a = np.float32(0.0)
                     if afunc >= 0:
-                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r,
-                                               e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
-                                               m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
-                                               fogmode, fp, tex, tops, tenv, tcoord, v0i,
-                                               v1i, v2i)
+                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj,
+                                               tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
+                                               m01, m02, m10, m11, m12, m20, m21, m22, fc0,
+                                               fc1, fc2, fogmode, fp, tex, tlev, tops,
+                                               tenv, tcoord, v0i, v1i, v2i)
                         # alpha test (§4.1.4), on the 8-bit alpha (measured)
                         if not _compare(afunc, _to8(a), aref):
                             continue
@@ -763,11 +893,11 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                     if write:
                         depth[p] = zf  # depth mask (§4.2.2)
                     if afunc < 0:  # (the colour of a fragment that passed, computed once)
-                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, e1r,
-                                               e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
-                                               m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
-                                               fogmode, fp, tex, tops, tenv, tcoord, v0i,
-                                               v1i, v2i)
+                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj,
+                                               tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
+                                               m01, m02, m10, m11, m12, m20, m21, m22, fc0,
+                                               fc1, fc2, fogmode, fp, tex, tlev, tops,
+                                               tenv, tcoord, v0i, v1i, v2i)
                     if not eight:
                         # colour write under the colour mask (§4.2.2)
                         if mask[0]:
@@ -811,22 +941,48 @@ _NO_FOG = np.zeros(0, np.float32)
 _NO_FOG.flags.writeable = False
 
 
-def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(texels, TEX int64 row, float64 env | border colour row) for the kernel."""
+def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                  np.ndarray]:
+    """(texels of every level (N, 4), level table (L, 3) offset/width/height, TEX int64
+    row, float64 env | border colour | lod row) for the kernel."""
     tops = np.zeros(TEX.size, np.int64)
-    tenv = np.zeros(8, np.float64)
+    tenv = np.zeros(11, np.float64)
     if tex is None:
-        return _NO_TEX, tops, tenv
+        return _NO_TEX, _NO_LEV, tops, tenv
     tops[T_ON] = 1
     tops[T_H], tops[T_W] = tex.texels.shape[:2]
     tops[T_WRAP_S], tops[T_WRAP_T] = TEX_WRAPS[tex.wrap_s], TEX_WRAPS[tex.wrap_t]
     tops[T_FILTER], tops[T_ENV] = TEX_FILTERS[tex.filter], TEX_ENVS[tex.env]
     tops[T_BASE] = TEX_BASES[tex.base]
-    tenv[:4], tenv[4:] = tex.env_color, tex.border
-    return ro(np.ascontiguousarray(tex.texels, np.uint8)), tops, tenv
+    minf, mip = ((tops[T_FILTER], 0) if tex.min_filter is None
+                 else TEX_MIN_FILTERS[tex.min_filter])
+    levels = (tex.texels, *tex.levels) if mip else (tex.texels,)
+    tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) - 1
+    tops[T_LOD] = int(mip != 0 or minf != tops[T_FILTER])
+    # llvmpipe's sampler state (lp_sampler_static_sampler_state): the bias and clamps
+    # apply only when they can change the lod; min = max forces that lod
+    min_lod, max_lod = max(tex.min_lod, 0.0), tex.max_lod
+    if max_lod < min_lod:
+        min_lod, max_lod = max_lod, min_lod
+    if mip:
+        tops[T_EQ] = int(min_lod == max_lod)
+        tops[T_ADJ] = int(tex.lod_bias != 0.0 or min_lod > 0.0 or max_lod < 15.0)
+    tenv[:4], tenv[4:8] = tex.env_color, tex.border
+    tenv[E_BIAS], tenv[E_MINLOD] = tex.lod_bias, min_lod
+    tenv[E_MAXLOD] = max_lod if max_lod < 15.0 else 1000.0
+    tlev = np.zeros((len(levels), 3), np.int64)
+    off = 0
+    for k, lv in enumerate(levels):
+        tlev[k] = off, lv.shape[1], lv.shape[0]
+        off += lv.shape[0] * lv.shape[1]
+    flat = np.concatenate([np.ascontiguousarray(lv, np.uint8).reshape(-1, 4)
+                           for lv in levels])
+    return ro(flat), ro(tlev), tops, tenv
 
 
-_NO_TEX = np.zeros((1, 1, 4), np.uint8)
+_NO_LEV = np.zeros((1, 3), np.int64)
+_NO_LEV.flags.writeable = False
+_NO_TEX = np.zeros((1, 4), np.uint8)
 _NO_TEX.flags.writeable = False
 _NO_TC = np.zeros((0, 4), np.float32)
 _NO_TC.flags.writeable = False
@@ -868,7 +1024,7 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
         st = stencil.reshape(-1)
     else:
         st = np.zeros(0, np.uint8)
-    tex, tops, tenv = pack_texture(state.texture)
+    tex, tlev, tops, tenv = pack_texture(state.texture)
     if state.texture is not None:
         if texcoord is None or np.shape(texcoord) != (binned.V, 4):
             raise ValueError(f"texcoord must be (s, t, r, q) per vertex, shape ({binned.V}, 4), "
@@ -890,7 +1046,7 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
             ro(np.ascontiguousarray(attr, dtype=np.float32)), np.int64(V if two_sided else 0),
             _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
                                                                          dtype=np.int64)),
-            ro(mask), ro(ops), ro(fp), fog, tex, ro(tops), ro(tenv), tcoord,
+            ro(mask), ro(ops), ro(fp), fog, tex, tlev, ro(tops), ro(tenv), tcoord,
             depth.reshape(-1), color, st)
     run_parts(ordered_tiles, [args + (p,) + rest for p in parts])
 
