@@ -33,7 +33,7 @@ LEVELS = _levels()
 
 
 def _floor(GL, GLU, GLUT, minf="GL_LINEAR_MIPMAP_LINEAR", mag="GL_LINEAR", params=(),
-           bias=None, lit=True, reps=8.0, build=False):
+           bias=None, lit=True, reps=8.0, build=False, image=True):
     GL.glClearColor(0.1, 0.1, 0.15, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
     GL.glMatrixMode(GL.GL_PROJECTION)
@@ -51,12 +51,14 @@ def _floor(GL, GLU, GLUT, minf="GL_LINEAR_MIPMAP_LINEAR", mag="GL_LINEAR", param
         GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 20)
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
     GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
-    tex = GL.glGenTextures(1)
-    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
-    if build:
+    if not image:   # keep the bound texture
+        pass
+    elif build:
+        GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
         GLU.gluBuild2DMipmaps(GL.GL_TEXTURE_2D, GL.GL_RGBA, SIZE, SIZE, GL.GL_RGBA,
                               GL.GL_UNSIGNED_BYTE, np.ascontiguousarray(LEVELS[0]))
     else:
+        GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
         for k, img in enumerate(LEVELS):
             GL.glTexImage2D(GL.GL_TEXTURE_2D, k, GL.GL_RGBA, img.shape[1], img.shape[0], 0,
                             GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, np.ascontiguousarray(img))
@@ -125,3 +127,26 @@ def test_lod_controls(mesa_ok, minf, case):
 
 def test_glu_built_mipmaps(mesa_ok):
     _match(lambda GL, GLU, GLUT: _floor(GL, GLU, GLUT, build=True, lit=False))
+
+
+def _generated(GL, GLU, GLUT, minf, sub):
+    """GL_GENERATE_MIPMAP on, then the base level given (and partly replaced)."""
+    GL.glClearColor(0.1, 0.1, 0.15, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_GENERATE_MIPMAP, GL.GL_TRUE)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    img = LEVELS[0]
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, SIZE, SIZE, 0, GL.GL_RGBA,
+                    GL.GL_UNSIGNED_BYTE, np.ascontiguousarray(img))
+    if sub:
+        GL.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, 5, 7, 16, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                           np.ascontiguousarray(LEVELS[2][:8]))
+    _floor(GL, GLU, GLUT, minf=minf, image=False, lit=False)
+
+
+@pytest.mark.parametrize("minf", ["GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR"])
+@pytest.mark.parametrize("sub", [False, True])
+def test_generate_mipmap(mesa_ok, minf, sub):
+    _match(lambda GL, GLU, GLUT: _generated(GL, GLU, GLUT, minf, sub))

@@ -303,6 +303,46 @@ def _check_image(target, level, internal, width, height, border, fmt, type_, tar
     return target, level, width, height, border, fmt, type_
 
 
+def _halve_linear(t8: np.ndarray, wd: int, hd: int) -> np.ndarray:
+    """One level made from the one above (8-bit (h, w, 4)) as llvmpipe's mipmap blit
+    samples it: GL_LINEAR at each destination texel centre, the 8.8 fixed-point filter of
+    the fragment stage, clamped to the edge (docs/GL-SEMANTICS.md §14)."""
+    hs, ws = t8.shape[:2]
+
+    def taps(nd, ns):
+        c = (np.arange(nd, dtype=np.float32) + np.float32(0.5)) / np.float32(nd)
+        u = np.rint(c * np.float32(ns * 256)).astype(np.int64) - 128
+        i0 = u >> 8
+        return np.clip(i0, 0, ns - 1), np.clip(i0 + 1, 0, ns - 1), u & 255
+
+    ia, ib, fu = taps(wd, ws)
+    ja, jb, fv = taps(hd, hs)
+    a = t8.astype(np.int64)
+
+    def lerp(w, x, y):
+        return x + ((w * (y - x) + 128) >> 8)
+
+    top = lerp(fu[None, :, None], a[ja][:, ia], a[ja][:, ib])
+    bot = lerp(fu[None, :, None], a[jb][:, ia], a[jb][:, ib])
+    return lerp(fv[:, None, None], top, bot).astype(np.uint8)
+
+
+def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
+    """GL_GENERATE_MIPMAP (GL 2.1 §3.8.8): a change to the base level rebuilds every
+    level below it down to 1×1 (or GL_TEXTURE_MAX_LEVEL)."""
+    if target != C.GL_TEXTURE_2D or not tex.params[C.GL_GENERATE_MIPMAP] \
+            or level != tex.params[C.GL_TEXTURE_BASE_LEVEL]:
+        return
+    img = tex.images[(target, level)]
+    t8 = np.rint(img.texels * 255.0).astype(np.uint8)
+    w, h = img.width, img.height
+    while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
+        w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
+        t8 = _halve_linear(t8, w, h)
+        tex.images[(target, level)] = Image(img.internal, w, h, 0,
+                                            (t8.astype(np.float64) / 255.0).astype(np.float32))
+
+
 def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type,
                  pixels=None):
     target, level, width, height, border, fmt, type_ = _check_image(
@@ -321,6 +361,7 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels)
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -354,6 +395,7 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_), fmt, img.base)
     img.texels[y + img.border:y + img.border + height,
                x + img.border:x + img.border + width] = part
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -683,6 +725,7 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels)
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -699,6 +742,7 @@ def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, heigh
         raise Fail(GL_INVALID_VALUE)
     part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
     img.texels[yo:yo + height, xo:xo + width] = part
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
