@@ -545,7 +545,7 @@ class Context:
                 return
             batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3],
                            fog=_fragment.fog_coordinates(self, eye, fogcoords),
-                           texcoord=_texture.texcoords(self, texcoords, n))
+                           texcoord=_texture.texcoords(self, texcoords, n, obj, eye, normals))
             self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
                                  per_vertex_colors)
             return
@@ -556,14 +556,14 @@ class Context:
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
                                planes=_clipplanes.clip_space(self), offset=self._fill_offset(),
                                fog=_fragment.fog_coordinates(self, eye, fogcoords),
-                               texcoord=_texture.texcoords(self, texcoords, n))
+                               texcoord=_texture.texcoords(self, texcoords, n, obj, eye, normals))
                 self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
                                      per_vertex_colors)
             if geo is not None:
                 batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None,
                                expand=geo[3],
                                fog=_fragment.fog_coordinates(self, eye, fogcoords),
-                               texcoord=_texture.texcoords(self, texcoords, n))
+                               texcoord=_texture.texcoords(self, texcoords, n, obj, eye, normals))
                 self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
                                      per_vertex_colors)
             return
@@ -574,7 +574,7 @@ class Context:
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
                        planes=_clipplanes.clip_space(self), offset=self._fill_offset(),
                        fog=_fragment.fog_coordinates(self, eye, fogcoords),
-                       texcoord=_texture.texcoords(self, texcoords, n))
+                       texcoord=_texture.texcoords(self, texcoords, n, obj, eye, normals))
         if mode == C.GL_QUADS:
             nq = tris.shape[0] // 2
             batch.quad_run = self._quad_runs_for(nq, immediate, splits)

@@ -803,16 +803,18 @@ def set_attrib(ctx, saved) -> None:
             tex.version += 1
 
 
-def texcoords(ctx, given, n: int):
-    """The (n, 4) texture coordinates of a draw's vertices after the texture matrix
-    (§2.11.4), when GL_TEXTURE_2D is on; ``given``: per vertex, or None for the current
-    one."""
+def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None):
+    """The (n, 4) texture coordinates of a draw's vertices after texgen (§2.11.4, when
+    obj / eye / normals are given) and the texture matrix, when GL_TEXTURE_2D is on;
+    ``given``: per vertex, or None for the current one."""
     if not ctx.caps[C.GL_TEXTURE_2D]:
         return None
-    from phong.gl import _arrays
+    from phong.gl import _arrays, _texgen
 
     tc = (np.broadcast_to(_arrays.state(ctx).texcoord.astype(np.float64), (n, 4))
           if given is None else np.asarray(given, np.float64).reshape(n, 4))
+    if obj is not None and _texgen.enabled(ctx):
+        tc = _texgen.generate(ctx, tc, obj, eye, normals)
     m = ctx.stacks[C.GL_TEXTURE][-1]
     if not np.array_equal(m, np.eye(4)):
         tc = tc @ m.T
@@ -837,3 +839,7 @@ def install(ns: dict) -> None:
     command = ns["_command"]
     for impl in COMMANDS:
         ns[impl.__name__] = command(compiled=impl.__name__ not in _NOT_COMPILED)(impl)
+    from phong.gl import _texgen
+
+    for name, impl in _texgen.NAMES.items():
+        ns[name] = command(compiled=not name.startswith("glGet"))(impl)
