@@ -125,6 +125,41 @@ CASES = {
              ("glCopyTexSubImage2D", "GL_TEXTURE_2D", 0, 6, 1, 0, 0, 4, 2),
              ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, 12345, 0, 0, 4, 4, 0),
              ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 0, 0, -4, 4, 0)] + _LEVEL_Q,
+    # glTexGen (§2.11.4): modes per coordinate, planes (the eye plane through M⁻¹), errors
+    "texgen": [(f, c, q) for f in ("glGetTexGeniv", "glGetTexGenfv", "glGetTexGendv")
+               for c in ("GL_S", "GL_T", "GL_R", "GL_Q")
+               for q in ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")]
+              + [("glTexGeni", c, "GL_TEXTURE_GEN_MODE", m) for c in ("GL_S", "GL_R", "GL_Q")
+                 for m in ("GL_OBJECT_LINEAR", "GL_SPHERE_MAP", "GL_NORMAL_MAP",
+                           "GL_REFLECTION_MAP", "GL_EYE_LINEAR", "GL_LIGHT0")]
+              + [("glTexGeni", "GL_LIGHT0", "GL_TEXTURE_GEN_MODE", "GL_EYE_LINEAR"),
+                 ("glTexGeni", "GL_S", "GL_LIGHT0", "GL_EYE_LINEAR"),
+                 ("glTexGenfv", "GL_T", "GL_OBJECT_PLANE", (1.5, -2, 3, 0.25)),
+                 ("glTranslatef", 1, 2, 3), ("glScalef", 2, 2, 2),
+                 ("glTexGenfv", "GL_T", "GL_EYE_PLANE", (1.5, -2, 3, 0.25)),
+                 ("glTexGendv", "GL_Q", "GL_EYE_PLANE", (0.5, 0, 1, 2)),
+                 ("glTexGenf", "GL_T", "GL_TEXTURE_GEN_MODE", "GL_SPHERE_MAP"),
+                 ("glEnable", "GL_TEXTURE_GEN_S"), ("glIsEnabled", "GL_TEXTURE_GEN_S"),
+                 ("glIsEnabled", "GL_TEXTURE_GEN_Q")]
+              + [(f, c, q) for f in ("glGetTexGeniv", "glGetTexGenfv")
+                 for c in ("GL_S", "GL_T", "GL_Q")
+                 for q in ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")],
+    # level of detail parameters and GL_GENERATE_MIPMAP (§3.8.4, §3.8.8)
+    "lod": [("glBindTexture", "GL_TEXTURE_2D", 4),
+            ("glTexParameterf", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_LOD", -2.5),
+            ("glTexParameterf", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LOD", 3.7),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", 2),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LEVEL", 5),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", -1),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_GENERATE_MIPMAP", 1),
+            ("glTexEnvf", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS", 1.25),
+            ("glGetTexEnvfv", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS"),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", 0),
+            ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 4, 2, 0, "GL_RGBA", "GL_FLOAT",
+             RGBA_F[:32])] + _PARAM_Q + _LEVEL_Q
+           + [("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 2, "GL_TEXTURE_WIDTH"),
+              ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 2, "GL_TEXTURE_HEIGHT"),
+              ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 3, "GL_TEXTURE_WIDTH")],
 }
 
 

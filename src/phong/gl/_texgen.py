@@ -120,7 +120,7 @@ def glGetTexGendv(ctx, coord, pname, params=None):
 
 
 def glGetTexGeniv(ctx, coord, pname, params=None):
-    v = np.rint(np.asarray(_get(ctx, coord, pname), np.float64)).astype(np.int32)
+    v = np.trunc(np.asarray(_get(ctx, coord, pname), np.float64)).astype(np.int32)  # (GLint)
     return v[0] if v.size == 1 else v
 
 

@@ -786,14 +786,19 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
 def get_attrib(ctx):
     """What glPushAttrib(GL_TEXTURE_BIT) saves: the bindings, the environment and the
     parameters of the bound objects (GL 2.1 Table 6.20-6.23)."""
+    import copy
+
+    from phong.gl import _texgen
+
     st = state(ctx)
     params = {(t, n): dict(st.current(t).params) for t, n in st.bound.items()}
-    return dict(st.bound), st.env_mode, st.env_color, st.lod_bias, params
+    return (dict(st.bound), st.env_mode, st.env_color, st.lod_bias, params,
+            copy.deepcopy(_texgen.state(ctx)))
 
 
 def set_attrib(ctx, saved) -> None:
     st = state(ctx)
-    bound, st.env_mode, st.env_color, st.lod_bias, params = saved
+    bound, st.env_mode, st.env_color, st.lod_bias, params, ctx._texgen = saved
     st.bound = {t: (n if n == 0 or n in st.objects else 0) for t, n in bound.items()}
     for (t, n), p in params.items():
         if n == 0 or n in st.objects:
