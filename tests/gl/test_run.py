@@ -592,3 +592,26 @@ def test_wire_shapes_program():
     # the solid sphere inside the wire one fills its centre, lit from (1, 2, 3)
     cx, cy = round(w / 8), round(h / 6)
     assert drawn[cy - 3:cy + 4, cx - 3:cx + 4].all()
+
+
+def test_mipmapped_floor():
+    img = frame("mipfloor").astype(int)
+    left = img[120:240, 0:150, :3]
+    # the levels' own colours appear in bands toward the horizon: yellow near, then
+    # magenta, red, green (each level chosen by the level of detail)
+    yellow = (left[..., 0] > 120) & (left[..., 1] > 120) & (left[..., 2] < 60)
+    magenta = (left[..., 0] > 120) & (left[..., 1] < 60) & (left[..., 2] > 120)
+    red = (left[..., 0] > 120) & (left[..., 1] < 60) & (left[..., 2] < 60)
+    assert yellow.sum() > 300 and magenta.sum() > 100 and red.sum() > 50
+    rows = np.nonzero(yellow.any(1))[0], np.nonzero(red.any(1))[0]
+    assert rows[0].mean() > rows[1].mean()   # yellow (level 0) nearer (lower) than red
+
+
+def test_sphere_mapped_teapot():
+    img = frame("spheremap").astype(int)
+    assert corners(img) == [[0, 0, 0, 255]] * 4
+    teapot = img[60:180, 40:170, :3]
+    # the sky (blue) and the ground (brown) of the environment both show on the teapot
+    sky = (teapot[..., 2] > teapot[..., 0] + 30) & (teapot[..., 2] > 120)
+    ground = (teapot[..., 0] > teapot[..., 2] + 15) & (teapot.sum(-1) > 40)
+    assert sky.sum() > 300 and ground.sum() > 100
