@@ -137,3 +137,44 @@ def test_copy_framebuffer_into_a_texture(mesa_ok):
         _scene(GL, GLU, GLUT, filt="GL_NEAREST", image=None)
 
     _match(draw)
+
+
+_COMBINES = {
+    "replace": ("GL_REPLACE", "GL_REPLACE", {}),
+    "modulate_x2": ("GL_MODULATE", "GL_MODULATE", {"GL_RGB_SCALE": 2.0}),
+    "add": ("GL_ADD", "GL_ADD", {"GL_SOURCE1_RGB": "GL_CONSTANT"}),
+    "add_signed_x4": ("GL_ADD_SIGNED", "GL_ADD_SIGNED", {"GL_RGB_SCALE": 4.0,
+                                                        "GL_ALPHA_SCALE": 2.0}),
+    "interpolate": ("GL_INTERPOLATE", "GL_INTERPOLATE",
+                    {"GL_SOURCE2_RGB": "GL_PRIMARY_COLOR",
+                     "GL_OPERAND2_RGB": "GL_ONE_MINUS_SRC_ALPHA"}),
+    "subtract": ("GL_SUBTRACT", "GL_SUBTRACT", {"GL_OPERAND0_RGB": "GL_ONE_MINUS_SRC_COLOR",
+                                                "GL_SOURCE1_RGB": "GL_CONSTANT"}),
+    "dot3_rgb": ("GL_DOT3_RGB", "GL_MODULATE", {}),
+    "dot3_rgba": ("GL_DOT3_RGBA", "GL_MODULATE", {"GL_SOURCE1_RGB": "GL_CONSTANT"}),
+    "operands": ("GL_MODULATE", "GL_INTERPOLATE",
+                 {"GL_OPERAND0_RGB": "GL_SRC_ALPHA", "GL_OPERAND1_RGB": "GL_ONE_MINUS_SRC_COLOR",
+                  "GL_OPERAND0_ALPHA": "GL_ONE_MINUS_SRC_ALPHA", "GL_SOURCE2_ALPHA": "GL_ONE",
+                  "GL_SOURCE1_ALPHA": "GL_ZERO"}),
+}
+
+
+@pytest.mark.parametrize("case", list(_COMBINES))
+def test_combine(mesa_ok, case):
+    """GL_COMBINE (§3.8.13): each function with a choice of sources, operands and scales,
+    on a lit quad with separate specular."""
+    rgb, alpha, extra = _COMBINES[case]
+
+    def draw(GL, GLU, GLUT):
+        def setup():
+            GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_COMBINE_RGB, getattr(GL, rgb))
+            GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_COMBINE_ALPHA, getattr(GL, alpha))
+            for name, v in extra.items():
+                if isinstance(v, str):
+                    GL.glTexEnvi(GL.GL_TEXTURE_ENV, getattr(GL, name), getattr(GL, v))
+                else:
+                    GL.glTexEnvf(GL.GL_TEXTURE_ENV, getattr(GL, name), v)
+        setup()
+        _scene(GL, GLU, GLUT, env="GL_COMBINE", filt="GL_NEAREST")
+
+    _match(draw)

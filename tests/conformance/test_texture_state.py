@@ -29,6 +29,12 @@ _BIND_Q = [("glGetIntegerv", q) for q in ("GL_TEXTURE_BINDING_1D", "GL_TEXTURE_B
                                           "GL_MAX_TEXTURE_SIZE")] + [
     ("glIsEnabled", "GL_TEXTURE_2D")]
 
+_COMBINE_Q = ("GL_TEXTURE_ENV_MODE", "GL_COMBINE_RGB", "GL_COMBINE_ALPHA", "GL_SOURCE0_RGB",
+              "GL_SOURCE1_RGB", "GL_SOURCE2_RGB", "GL_SOURCE0_ALPHA", "GL_SOURCE1_ALPHA",
+              "GL_SOURCE2_ALPHA", "GL_OPERAND0_RGB", "GL_OPERAND1_RGB", "GL_OPERAND2_RGB",
+              "GL_OPERAND0_ALPHA", "GL_OPERAND1_ALPHA", "GL_OPERAND2_ALPHA", "GL_RGB_SCALE",
+              "GL_ALPHA_SCALE")
+
 CASES = {
     "names": [("glGenTextures", 1), ("glGenTextures", 3), ("glGenTextures", 0),
               ("glGenTextures", -1), ("glIsTexture", 1), ("glBindTexture", "GL_TEXTURE_2D", 1),
@@ -160,6 +166,26 @@ CASES = {
            + [("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 2, "GL_TEXTURE_WIDTH"),
               ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 2, "GL_TEXTURE_HEIGHT"),
               ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 3, "GL_TEXTURE_WIDTH")],
+    # GL_COMBINE (§3.8.13): defaults, every parameter, Mesa's errors
+    "combine": [(f, "GL_TEXTURE_ENV", q) for f in ("glGetTexEnviv", "glGetTexEnvfv")
+                for q in _COMBINE_Q]
+               + [("glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_COMBINE"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_DOT3_RGBA"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_ALPHA", "GL_DOT3_RGB"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_ALPHA", "GL_INTERPOLATE"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_LIGHT0"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE1_RGB", "GL_CONSTANT"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE2_ALPHA", "GL_TEXTURE1"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE0_RGB", "GL_ZERO"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE0_RGB", "GL_LIGHT0"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND2_RGB", "GL_ONE_MINUS_SRC_COLOR"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND1_ALPHA", "GL_SRC_COLOR"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND1_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"),
+                  ("glTexEnvf", "GL_TEXTURE_ENV", "GL_RGB_SCALE", 2.0),
+                  ("glTexEnvf", "GL_TEXTURE_ENV", "GL_RGB_SCALE", 3.0),
+                  ("glTexEnvf", "GL_TEXTURE_ENV", "GL_ALPHA_SCALE", 4.0)]
+               + [(f, "GL_TEXTURE_ENV", q) for f in ("glGetTexEnviv", "glGetTexEnvfv")
+                  for q in _COMBINE_Q],
 }
 
 

@@ -77,6 +77,65 @@ _MIN = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPM
 _ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD, C.GL_COMBINE)
 
 
+# GL_COMBINE's state (§3.8.13, Table 6.23) and its defaults
+_COMBINE_FUNCS = {C.GL_REPLACE: "replace", C.GL_MODULATE: "modulate", C.GL_ADD: "add",
+                  C.GL_ADD_SIGNED: "add_signed", C.GL_INTERPOLATE: "interpolate",
+                  C.GL_SUBTRACT: "subtract", C.GL_DOT3_RGB: "dot3_rgb",
+                  C.GL_DOT3_RGBA: "dot3_rgba"}
+_COMBINE_SOURCES = {C.GL_TEXTURE: "texture", C.GL_CONSTANT: "constant",
+                    C.GL_PRIMARY_COLOR: "primary_color", C.GL_PREVIOUS: "previous",
+                    C.GL_ZERO: "zero", C.GL_ONE: "one",   # (Mesa accepts them: measured)
+                    **{C.GL_TEXTURE0 + i: "texture" for i in range(8)}}
+_COMBINE_OPERANDS = {C.GL_SRC_COLOR: "src_color", C.GL_ONE_MINUS_SRC_COLOR: "one_minus_src_color",
+                     C.GL_SRC_ALPHA: "src_alpha", C.GL_ONE_MINUS_SRC_ALPHA: "one_minus_src_alpha"}
+_SRC_RGB = (C.GL_SOURCE0_RGB, C.GL_SOURCE0_RGB + 1, C.GL_SOURCE0_RGB + 2)
+_SRC_ALPHA = (C.GL_SOURCE0_RGB + 8, C.GL_SOURCE0_RGB + 9, C.GL_SOURCE0_RGB + 10)
+_OP_RGB = (C.GL_OPERAND0_RGB, C.GL_OPERAND0_RGB + 1, C.GL_OPERAND0_RGB + 2)
+_OP_ALPHA = (C.GL_OPERAND0_RGB + 8, C.GL_OPERAND0_RGB + 9, C.GL_OPERAND0_RGB + 10)
+COMBINE_DEFAULTS = {C.GL_COMBINE_RGB: C.GL_MODULATE, C.GL_COMBINE_ALPHA: C.GL_MODULATE,
+                    _SRC_RGB[0]: C.GL_TEXTURE, _SRC_RGB[1]: C.GL_PREVIOUS,
+                    _SRC_RGB[2]: C.GL_CONSTANT, _SRC_ALPHA[0]: C.GL_TEXTURE,
+                    _SRC_ALPHA[1]: C.GL_PREVIOUS, _SRC_ALPHA[2]: C.GL_CONSTANT,
+                    _OP_RGB[0]: C.GL_SRC_COLOR, _OP_RGB[1]: C.GL_SRC_COLOR,
+                    _OP_RGB[2]: C.GL_SRC_ALPHA, _OP_ALPHA[0]: C.GL_SRC_ALPHA,
+                    _OP_ALPHA[1]: C.GL_SRC_ALPHA, _OP_ALPHA[2]: C.GL_SRC_ALPHA,
+                    C.GL_RGB_SCALE: 1.0, C.GL_ALPHA_SCALE: 1.0}
+
+
+def _set_combine(st, pname: int, v: float) -> None:
+    """One GL_COMBINE parameter, with Mesa's errors: an unknown function, source or
+    operand (DOT3 for alpha, a colour operand for alpha) is GL_INVALID_ENUM, a scale
+    other than 1, 2, 4 GL_INVALID_VALUE."""
+    if pname in (C.GL_RGB_SCALE, C.GL_ALPHA_SCALE):
+        if float(v) not in (1.0, 2.0, 4.0):
+            raise Fail(GL_INVALID_VALUE)
+        st.combine[pname] = float(v)
+        return
+    e = int(v)
+    if pname == C.GL_COMBINE_RGB:
+        ok = e in _COMBINE_FUNCS
+    elif pname == C.GL_COMBINE_ALPHA:
+        ok = e in _COMBINE_FUNCS and e not in (C.GL_DOT3_RGB, C.GL_DOT3_RGBA)
+    elif pname in _SRC_RGB or pname in _SRC_ALPHA:
+        ok = e in _COMBINE_SOURCES
+    elif pname in _OP_RGB:
+        ok = e in _COMBINE_OPERANDS
+    else:
+        ok = e in (C.GL_SRC_ALPHA, C.GL_ONE_MINUS_SRC_ALPHA)
+    if not ok:
+        raise Fail(GL_INVALID_ENUM)
+    st.combine[pname] = e
+
+
+def _combine_names(st) -> tuple:
+    """The Texture2D ``combine`` tuple of the current GL_COMBINE state."""
+    c = st.combine
+    return (_COMBINE_FUNCS[c[C.GL_COMBINE_RGB]], _COMBINE_FUNCS[c[C.GL_COMBINE_ALPHA]],
+            *(_COMBINE_SOURCES[c[k]] for k in (*_SRC_RGB, *_SRC_ALPHA)),
+            *(_COMBINE_OPERANDS[c[k]] for k in (*_OP_RGB, *_OP_ALPHA)),
+            c[C.GL_RGB_SCALE], c[C.GL_ALPHA_SCALE])
+
+
 class Texture:
     """One texture object: its target, parameters (Table 6.20) and images per level."""
 
@@ -117,6 +176,7 @@ class TextureState:
         self.env_mode = C.GL_MODULATE
         self.env_color = (0.0, 0.0, 0.0, 0.0)
         self.lod_bias = 0.0
+        self.combine = dict(COMBINE_DEFAULTS)
 
     def current(self, target: int) -> Texture:
         name = self.bound[target]
@@ -476,6 +536,8 @@ def _tex_env(ctx, target, pname, values: np.ndarray, integer: bool) -> None:
     elif pname == C.GL_TEXTURE_ENV_COLOR:
         c = cv.signed_to_float(values[:4], 32) if integer else values[:4]
         st.env_color = tuple(min(max(float(x), 0.0), 1.0) for x in c)
+    elif pname in COMBINE_DEFAULTS:
+        _set_combine(st, pname, values[0])
     else:
         raise Fail(GL_INVALID_ENUM)
 
@@ -542,6 +604,8 @@ def _env_value(ctx, target, pname):
         return [st.env_mode]
     if pname == C.GL_TEXTURE_ENV_COLOR:
         return st.env_color
+    if pname in COMBINE_DEFAULTS:
+        return [st.combine[pname]]
     raise Fail(GL_INVALID_ENUM)
 
 
@@ -612,7 +676,7 @@ _BASE_NAMES = {C.GL_ALPHA: "alpha", C.GL_LUMINANCE: "luminance",
 _WRAP_NAMES = {C.GL_REPEAT: "repeat", C.GL_CLAMP: "clamp", C.GL_CLAMP_TO_EDGE: "clamp_to_edge",
                C.GL_CLAMP_TO_BORDER: "clamp_to_border", C.GL_MIRRORED_REPEAT: "mirrored_repeat"}
 _ENV_NAMES = {C.GL_MODULATE: "modulate", C.GL_DECAL: "decal", C.GL_BLEND: "blend",
-              C.GL_REPLACE: "replace", C.GL_ADD: "add"}
+              C.GL_REPLACE: "replace", C.GL_ADD: "add", C.GL_COMBINE: "combine"}
 _MIPMAP = (C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
            C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 
@@ -667,17 +731,14 @@ def draw_texture(ctx):
     if chain is None:
         return None
     p = tex.params
-    env = (st.env_mode, st.env_color, st.lod_bias)
+    env = (st.env_mode, st.env_color, st.lod_bias, tuple(st.combine.items()))
     cached = getattr(tex, "_draw", None)
     if cached is not None and cached[0] == tex.version and cached[1] == env:
         return cached[2]
-    from phong.gl import _missing
     from phong.pipeline.fragment import Texture2D
 
     mag = p[C.GL_TEXTURE_MAG_FILTER]
     minf = p[C.GL_TEXTURE_MIN_FILTER]
-    if st.env_mode == C.GL_COMBINE:
-        _missing.warn_once("GL_COMBINE", "the texture environment acts as GL_MODULATE")
     img = chain[0]
     out = Texture2D(texels=_u8_texels(img), base=_BASE_NAMES[img.base],
                     wrap_s=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
@@ -689,7 +750,8 @@ def draw_texture(ctx):
                     min_filter=_MIN_NAMES[minf],
                     lod_bias=float(np.float32(st.lod_bias)),
                     min_lod=float(p[C.GL_TEXTURE_MIN_LOD]),
-                    max_lod=float(p[C.GL_TEXTURE_MAX_LOD]))
+                    max_lod=float(p[C.GL_TEXTURE_MAX_LOD]),
+                    combine=_combine_names(st) if st.env_mode == C.GL_COMBINE else None)
     tex._draw = (tex.version, env, out)
     return out
 
@@ -793,12 +855,13 @@ def get_attrib(ctx):
     st = state(ctx)
     params = {(t, n): dict(st.current(t).params) for t, n in st.bound.items()}
     return (dict(st.bound), st.env_mode, st.env_color, st.lod_bias, params,
-            copy.deepcopy(_texgen.state(ctx)))
+            copy.deepcopy(_texgen.state(ctx)), dict(st.combine))
 
 
 def set_attrib(ctx, saved) -> None:
     st = state(ctx)
-    bound, st.env_mode, st.env_color, st.lod_bias, params, ctx._texgen = saved
+    bound, st.env_mode, st.env_color, st.lod_bias, params, ctx._texgen, combine = saved
+    st.combine = dict(combine)
     st.bound = {t: (n if n == 0 or n in st.objects else 0) for t, n in bound.items()}
     for (t, n), p in params.items():
         if n == 0 or n in st.objects:

@@ -170,7 +170,9 @@ class Texture2D:
     colour. Mipmapping (§3.8.8): ``levels`` the images below ``texels`` (each half the
     last), ``min_filter`` (TEX_MIN_FILTERS; None: ``filter`` for both), the level of
     detail's bias and [min_lod, max_lod] clamp as llvmpipe applies them
-    (docs/GL-SEMANTICS.md §14)."""
+    (docs/GL-SEMANTICS.md §14). ``combine`` for env "combine": (rgb function, alpha
+    function, rgb sources ×3, alpha sources ×3, rgb operands ×3, alpha operands ×3, rgb
+    scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS."""
 
     texels: np.ndarray
     base: str = "rgba"
@@ -185,6 +187,7 @@ class Texture2D:
     lod_bias: float = 0.0
     min_lod: float = -1000.0
     max_lod: float = 1000.0
+    combine: tuple | None = None
 
     def __post_init__(self) -> None:
         t = np.asarray(self.texels)
@@ -286,13 +289,22 @@ F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
 # the texture (§3.8) as the kernel reads it: an int64 row and a float64 row (environment
 # colour, border colour)
 TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1,
-             lod=1, min_filter=1, mip=1, last=1, lod_adjust=1, lod_equal=1)
+             lod=1, min_filter=1, mip=1, last=1, lod_adjust=1, lod_equal=1, comb_rgb=1,
+             comb_a=1, csrc=6, cop=6)
 T_ON, T_W, T_H, T_WRAP_S, T_WRAP_T, T_FILTER, T_ENV, T_BASE = (
     TEX.on, TEX.w, TEX.h, TEX.wrap_s, TEX.wrap_t, TEX.filter, TEX.env, TEX.base)
 T_LOD, T_MINF, T_MIP, T_LAST, T_ADJ, T_EQ = (TEX.lod, TEX.min_filter, TEX.mip, TEX.last,
                                              TEX.lod_adjust, TEX.lod_equal)
-# tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod
-E_BIAS, E_MINLOD, E_MAXLOD = 8, 9, 10
+T_COMB_RGB, T_COMB_A, T_CSRC, T_COP = TEX.comb_rgb, TEX.comb_a, TEX.csrc, TEX.cop
+# tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod, RGB and alpha scale
+E_BIAS, E_MINLOD, E_MAXLOD, E_RGB_SCALE, E_A_SCALE = 8, 9, 10, 11, 12
+#: GL_COMBINE (§3.8.13, Table 3.23-3.25): functions, sources and operands as numbered here
+TEX_COMBINE_FUNCS = {"replace": 0, "modulate": 1, "add": 2, "add_signed": 3,
+                     "interpolate": 4, "subtract": 5, "dot3_rgb": 6, "dot3_rgba": 7}
+TEX_COMBINE_SOURCES = {"texture": 0, "constant": 1, "primary_color": 2, "previous": 3,
+                       "zero": 4, "one": 5}
+TEX_COMBINE_OPERANDS = {"src_color": 0, "one_minus_src_color": 1, "src_alpha": 2,
+                        "one_minus_src_alpha": 3}
 #: wrap modes, filters, environment modes and base formats as the kernel numbers them
 TEX_WRAPS = {"repeat": 0, "clamp": 1, "clamp_to_border": 2, "mirrored_repeat": 3,
              "clamp_to_edge": 4}
@@ -301,7 +313,7 @@ TEX_FILTERS = {"nearest": 0, "linear": 1}
 TEX_MIN_FILTERS = {"nearest": (0, 0), "linear": (1, 0),
                    "nearest_mipmap_nearest": (0, 1), "linear_mipmap_nearest": (1, 1),
                    "nearest_mipmap_linear": (0, 2), "linear_mipmap_linear": (1, 2)}
-TEX_ENVS = {"modulate": 0, "decal": 1, "blend": 2, "replace": 3, "add": 4}
+TEX_ENVS = {"modulate": 0, "decal": 1, "blend": 2, "replace": 3, "add": 4, "combine": 5}
 TEX_BASES = {"alpha": 0, "luminance": 1, "luminance_alpha": 2, "intensity": 3, "rgb": 4,
              "rgba": 5}
 # a stencil face's 7 values: func, ref, mask, fail, depth fail, depth pass, write mask
@@ -701,6 +713,79 @@ def v_decal(cf, ct, at):
 
 
 @njit(cache=True, inline="always")
+def _carg(tops, tenv, k, ch, tr, tg, tb, ta, r, g, b, a):
+    """Argument k (0..2 rgb, 3..5 alpha) of GL_COMBINE, channel ch (3: alpha): its
+    source (texture, constant, primary colour / previous) under its operand (§3.8.13)."""
+    src, op = tops[T_CSRC + k], tops[T_COP + k]
+    if src == 0:
+        c0, c1, c2, c3 = tr, tg, tb, ta
+    elif src == 1:
+        c0, c1, c2, c3 = (np.float32(tenv[0]), np.float32(tenv[1]), np.float32(tenv[2]),
+                          np.float32(tenv[3]))
+    elif src >= 4:   # GL_ZERO, GL_ONE
+        c0 = c1 = c2 = c3 = np.float32(src - 4)
+    else:
+        c0, c1, c2, c3 = r, g, b, a
+    if op >= 2:
+        v = c3
+    else:
+        v = c0 if ch == 0 else (c1 if ch == 1 else (c2 if ch == 2 else c3))
+    if op == 1 or op == 3:
+        v = np.float32(1.0) - v
+    return v
+
+
+@njit(cache=True, inline="always")
+def _cfunc(func, x0, x1, x2):
+    """A GL_COMBINE function on its arguments (Table 3.24), unscaled (no DOT3)."""
+    if func == 0:
+        return x0
+    if func == 1:
+        return x0 * x1
+    if func == 2:
+        return x0 + x1
+    if func == 3:
+        return x0 + x1 - np.float32(0.5)
+    if func == 4:
+        return x0 * x2 + x1 * (np.float32(1.0) - x2)
+    return x0 - x1
+
+
+@njit(cache=True)
+def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a):
+    """GL_COMBINE (§3.8.13) of one fragment in float32: each channel's function of its
+    three arguments, times the RGB / alpha scale, clamped to [0, 1]."""
+    frgb, fa = tops[T_COMB_RGB], tops[T_COMB_A]
+    one, two = np.float32(1.0), np.float32(2.0)
+    if frgb >= 6:   # DOT3: 4·Σ (x0 − ½)(x1 − ½) in every channel
+        d = np.float32(0.0)
+        for ch in range(3):
+            x0 = _carg(tops, tenv, 0, ch, tr, tg, tb, ta, r, g, b, a)
+            x1 = _carg(tops, tenv, 1, ch, tr, tg, tb, ta, r, g, b, a)
+            d += (two * x0 - one) * (two * x1 - one)
+        o0 = o1 = o2 = d
+    else:
+        o0 = _cfunc(frgb, _carg(tops, tenv, 0, 0, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 1, 0, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 2, 0, tr, tg, tb, ta, r, g, b, a))
+        o1 = _cfunc(frgb, _carg(tops, tenv, 0, 1, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 1, 1, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 2, 1, tr, tg, tb, ta, r, g, b, a))
+        o2 = _cfunc(frgb, _carg(tops, tenv, 0, 2, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 1, 2, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 2, 2, tr, tg, tb, ta, r, g, b, a))
+    rs, as_ = np.float32(tenv[E_RGB_SCALE]), np.float32(tenv[E_A_SCALE])
+    if frgb == 7:
+        o3 = o0
+        as_ = rs
+    else:
+        o3 = _cfunc(fa, _carg(tops, tenv, 3, 3, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 4, 3, tr, tg, tb, ta, r, g, b, a),
+                    _carg(tops, tenv, 5, 3, tr, tg, tb, ta, r, g, b, a))
+    return clamp01(o0 * rs), clamp01(o1 * rs), clamp01(o2 * rs), clamp01(o3 * as_)
+
+
+@njit(cache=True, inline="always")
 def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp,
                    tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt):
     """The fragment's colour after texturing (§3.8.13, when tops[T_ON]), colour sum
@@ -718,7 +803,9 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
         tb = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 2)) * k
         ta = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 3)) * k
         mode, base = tops[T_ENV], tops[T_BASE]
-        if mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
+        if mode == 5:
+            r, g, b, a = _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a)
+        elif mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
             r, g, b = v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta)
         else:
             r = _texenv(mode, base, r, tr, np.float32(tenv[0]), False)
@@ -946,7 +1033,7 @@ def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndar
     """(texels of every level (N, 4), level table (L, 3) offset/width/height, TEX int64
     row, float64 env | border colour | lod row) for the kernel."""
     tops = np.zeros(TEX.size, np.int64)
-    tenv = np.zeros(11, np.float64)
+    tenv = np.zeros(13, np.float64)
     if tex is None:
         return _NO_TEX, _NO_LEV, tops, tenv
     tops[T_ON] = 1
@@ -967,6 +1054,15 @@ def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndar
     if mip:
         tops[T_EQ] = int(min_lod == max_lod)
         tops[T_ADJ] = int(tex.lod_bias != 0.0 or min_lod > 0.0 or max_lod < 15.0)
+    if tex.env == "combine":
+        c = tex.combine or ("modulate", "modulate", "texture", "previous", "constant",
+                            "texture", "previous", "constant", "src_color", "src_color",
+                            "src_alpha", "src_alpha", "src_alpha", "src_alpha", 1.0, 1.0)
+        tops[T_COMB_RGB], tops[T_COMB_A] = TEX_COMBINE_FUNCS[c[0]], TEX_COMBINE_FUNCS[c[1]]
+        for k in range(6):
+            tops[T_CSRC + k] = TEX_COMBINE_SOURCES[c[2 + k]]
+            tops[T_COP + k] = TEX_COMBINE_OPERANDS[c[8 + k]]
+        tenv[E_RGB_SCALE], tenv[E_A_SCALE] = c[14], c[15]
     tenv[:4], tenv[4:8] = tex.env_color, tex.border
     tenv[E_BIAS], tenv[E_MINLOD] = tex.lod_bias, min_lod
     tenv[E_MAXLOD] = max_lod if max_lod < 15.0 else 1000.0
