@@ -29,6 +29,12 @@ _BIND_Q = [("glGetIntegerv", q) for q in ("GL_TEXTURE_BINDING_1D", "GL_TEXTURE_B
                                           "GL_MAX_TEXTURE_SIZE")] + [
     ("glIsEnabled", "GL_TEXTURE_2D")]
 
+_COMBINE_Q = ("GL_TEXTURE_ENV_MODE", "GL_COMBINE_RGB", "GL_COMBINE_ALPHA", "GL_SOURCE0_RGB",
+              "GL_SOURCE1_RGB", "GL_SOURCE2_RGB", "GL_SOURCE0_ALPHA", "GL_SOURCE1_ALPHA",
+              "GL_SOURCE2_ALPHA", "GL_OPERAND0_RGB", "GL_OPERAND1_RGB", "GL_OPERAND2_RGB",
+              "GL_OPERAND0_ALPHA", "GL_OPERAND1_ALPHA", "GL_OPERAND2_ALPHA", "GL_RGB_SCALE",
+              "GL_ALPHA_SCALE")
+
 CASES = {
     "names": [("glGenTextures", 1), ("glGenTextures", 3), ("glGenTextures", 0),
               ("glGenTextures", -1), ("glIsTexture", 1), ("glBindTexture", "GL_TEXTURE_2D", 1),
@@ -125,6 +131,61 @@ CASES = {
              ("glCopyTexSubImage2D", "GL_TEXTURE_2D", 0, 6, 1, 0, 0, 4, 2),
              ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, 12345, 0, 0, 4, 4, 0),
              ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 0, 0, -4, 4, 0)] + _LEVEL_Q,
+    # glTexGen (§2.11.4): modes per coordinate, planes (the eye plane through M⁻¹), errors
+    "texgen": [(f, c, q) for f in ("glGetTexGeniv", "glGetTexGenfv", "glGetTexGendv")
+               for c in ("GL_S", "GL_T", "GL_R", "GL_Q")
+               for q in ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")]
+              + [("glTexGeni", c, "GL_TEXTURE_GEN_MODE", m) for c in ("GL_S", "GL_R", "GL_Q")
+                 for m in ("GL_OBJECT_LINEAR", "GL_SPHERE_MAP", "GL_NORMAL_MAP",
+                           "GL_REFLECTION_MAP", "GL_EYE_LINEAR", "GL_LIGHT0")]
+              + [("glTexGeni", "GL_LIGHT0", "GL_TEXTURE_GEN_MODE", "GL_EYE_LINEAR"),
+                 ("glTexGeni", "GL_S", "GL_LIGHT0", "GL_EYE_LINEAR"),
+                 ("glTexGenfv", "GL_T", "GL_OBJECT_PLANE", (1.5, -2, 3, 0.25)),
+                 ("glTranslatef", 1, 2, 3), ("glScalef", 2, 2, 2),
+                 ("glTexGenfv", "GL_T", "GL_EYE_PLANE", (1.5, -2, 3, 0.25)),
+                 ("glTexGendv", "GL_Q", "GL_EYE_PLANE", (0.5, 0, 1, 2)),
+                 ("glTexGenf", "GL_T", "GL_TEXTURE_GEN_MODE", "GL_SPHERE_MAP"),
+                 ("glEnable", "GL_TEXTURE_GEN_S"), ("glIsEnabled", "GL_TEXTURE_GEN_S"),
+                 ("glIsEnabled", "GL_TEXTURE_GEN_Q")]
+              + [(f, c, q) for f in ("glGetTexGeniv", "glGetTexGenfv")
+                 for c in ("GL_S", "GL_T", "GL_Q")
+                 for q in ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")],
+    # level of detail parameters and GL_GENERATE_MIPMAP (§3.8.4, §3.8.8)
+    "lod": [("glBindTexture", "GL_TEXTURE_2D", 4),
+            ("glTexParameterf", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_LOD", -2.5),
+            ("glTexParameterf", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LOD", 3.7),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", 2),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LEVEL", 5),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", -1),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_GENERATE_MIPMAP", 1),
+            ("glTexEnvf", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS", 1.25),
+            ("glGetTexEnvfv", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS"),
+            ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", 0),
+            ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 4, 2, 0, "GL_RGBA", "GL_FLOAT",
+             RGBA_F[:32])] + _PARAM_Q + _LEVEL_Q
+           + [("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 2, "GL_TEXTURE_WIDTH"),
+              ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 2, "GL_TEXTURE_HEIGHT"),
+              ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 3, "GL_TEXTURE_WIDTH")],
+    # GL_COMBINE (§3.8.13): defaults, every parameter, Mesa's errors
+    "combine": [(f, "GL_TEXTURE_ENV", q) for f in ("glGetTexEnviv", "glGetTexEnvfv")
+                for q in _COMBINE_Q]
+               + [("glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_COMBINE"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_DOT3_RGBA"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_ALPHA", "GL_DOT3_RGB"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_ALPHA", "GL_INTERPOLATE"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_LIGHT0"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE1_RGB", "GL_CONSTANT"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE2_ALPHA", "GL_TEXTURE1"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE0_RGB", "GL_ZERO"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE0_RGB", "GL_LIGHT0"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND2_RGB", "GL_ONE_MINUS_SRC_COLOR"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND1_ALPHA", "GL_SRC_COLOR"),
+                  ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND1_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"),
+                  ("glTexEnvf", "GL_TEXTURE_ENV", "GL_RGB_SCALE", 2.0),
+                  ("glTexEnvf", "GL_TEXTURE_ENV", "GL_RGB_SCALE", 3.0),
+                  ("glTexEnvf", "GL_TEXTURE_ENV", "GL_ALPHA_SCALE", 4.0)]
+               + [(f, "GL_TEXTURE_ENV", q) for f in ("glGetTexEnviv", "glGetTexEnvfv")
+                  for q in _COMBINE_Q],
 }
 
 

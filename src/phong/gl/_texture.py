@@ -77,6 +77,65 @@ _MIN = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPM
 _ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD, C.GL_COMBINE)
 
 
+# GL_COMBINE's state (§3.8.13, Table 6.23) and its defaults
+_COMBINE_FUNCS = {C.GL_REPLACE: "replace", C.GL_MODULATE: "modulate", C.GL_ADD: "add",
+                  C.GL_ADD_SIGNED: "add_signed", C.GL_INTERPOLATE: "interpolate",
+                  C.GL_SUBTRACT: "subtract", C.GL_DOT3_RGB: "dot3_rgb",
+                  C.GL_DOT3_RGBA: "dot3_rgba"}
+_COMBINE_SOURCES = {C.GL_TEXTURE: "texture", C.GL_CONSTANT: "constant",
+                    C.GL_PRIMARY_COLOR: "primary_color", C.GL_PREVIOUS: "previous",
+                    C.GL_ZERO: "zero", C.GL_ONE: "one",   # (Mesa accepts them: measured)
+                    **{C.GL_TEXTURE0 + i: "texture" for i in range(8)}}
+_COMBINE_OPERANDS = {C.GL_SRC_COLOR: "src_color", C.GL_ONE_MINUS_SRC_COLOR: "one_minus_src_color",
+                     C.GL_SRC_ALPHA: "src_alpha", C.GL_ONE_MINUS_SRC_ALPHA: "one_minus_src_alpha"}
+_SRC_RGB = (C.GL_SOURCE0_RGB, C.GL_SOURCE0_RGB + 1, C.GL_SOURCE0_RGB + 2)
+_SRC_ALPHA = (C.GL_SOURCE0_RGB + 8, C.GL_SOURCE0_RGB + 9, C.GL_SOURCE0_RGB + 10)
+_OP_RGB = (C.GL_OPERAND0_RGB, C.GL_OPERAND0_RGB + 1, C.GL_OPERAND0_RGB + 2)
+_OP_ALPHA = (C.GL_OPERAND0_RGB + 8, C.GL_OPERAND0_RGB + 9, C.GL_OPERAND0_RGB + 10)
+COMBINE_DEFAULTS = {C.GL_COMBINE_RGB: C.GL_MODULATE, C.GL_COMBINE_ALPHA: C.GL_MODULATE,
+                    _SRC_RGB[0]: C.GL_TEXTURE, _SRC_RGB[1]: C.GL_PREVIOUS,
+                    _SRC_RGB[2]: C.GL_CONSTANT, _SRC_ALPHA[0]: C.GL_TEXTURE,
+                    _SRC_ALPHA[1]: C.GL_PREVIOUS, _SRC_ALPHA[2]: C.GL_CONSTANT,
+                    _OP_RGB[0]: C.GL_SRC_COLOR, _OP_RGB[1]: C.GL_SRC_COLOR,
+                    _OP_RGB[2]: C.GL_SRC_ALPHA, _OP_ALPHA[0]: C.GL_SRC_ALPHA,
+                    _OP_ALPHA[1]: C.GL_SRC_ALPHA, _OP_ALPHA[2]: C.GL_SRC_ALPHA,
+                    C.GL_RGB_SCALE: 1.0, C.GL_ALPHA_SCALE: 1.0}
+
+
+def _set_combine(st, pname: int, v: float) -> None:
+    """One GL_COMBINE parameter, with Mesa's errors: an unknown function, source or
+    operand (DOT3 for alpha, a colour operand for alpha) is GL_INVALID_ENUM, a scale
+    other than 1, 2, 4 GL_INVALID_VALUE."""
+    if pname in (C.GL_RGB_SCALE, C.GL_ALPHA_SCALE):
+        if float(v) not in (1.0, 2.0, 4.0):
+            raise Fail(GL_INVALID_VALUE)
+        st.combine[pname] = float(v)
+        return
+    e = int(v)
+    if pname == C.GL_COMBINE_RGB:
+        ok = e in _COMBINE_FUNCS
+    elif pname == C.GL_COMBINE_ALPHA:
+        ok = e in _COMBINE_FUNCS and e not in (C.GL_DOT3_RGB, C.GL_DOT3_RGBA)
+    elif pname in _SRC_RGB or pname in _SRC_ALPHA:
+        ok = e in _COMBINE_SOURCES
+    elif pname in _OP_RGB:
+        ok = e in _COMBINE_OPERANDS
+    else:
+        ok = e in (C.GL_SRC_ALPHA, C.GL_ONE_MINUS_SRC_ALPHA)
+    if not ok:
+        raise Fail(GL_INVALID_ENUM)
+    st.combine[pname] = e
+
+
+def _combine_names(st) -> tuple:
+    """The Texture2D ``combine`` tuple of the current GL_COMBINE state."""
+    c = st.combine
+    return (_COMBINE_FUNCS[c[C.GL_COMBINE_RGB]], _COMBINE_FUNCS[c[C.GL_COMBINE_ALPHA]],
+            *(_COMBINE_SOURCES[c[k]] for k in (*_SRC_RGB, *_SRC_ALPHA)),
+            *(_COMBINE_OPERANDS[c[k]] for k in (*_OP_RGB, *_OP_ALPHA)),
+            c[C.GL_RGB_SCALE], c[C.GL_ALPHA_SCALE])
+
+
 class Texture:
     """One texture object: its target, parameters (Table 6.20) and images per level."""
 
@@ -117,6 +176,7 @@ class TextureState:
         self.env_mode = C.GL_MODULATE
         self.env_color = (0.0, 0.0, 0.0, 0.0)
         self.lod_bias = 0.0
+        self.combine = dict(COMBINE_DEFAULTS)
 
     def current(self, target: int) -> Texture:
         name = self.bound[target]
@@ -303,6 +363,46 @@ def _check_image(target, level, internal, width, height, border, fmt, type_, tar
     return target, level, width, height, border, fmt, type_
 
 
+def _halve_linear(t8: np.ndarray, wd: int, hd: int) -> np.ndarray:
+    """One level made from the one above (8-bit (h, w, 4)) as llvmpipe's mipmap blit
+    samples it: GL_LINEAR at each destination texel centre, the 8.8 fixed-point filter of
+    the fragment stage, clamped to the edge (docs/GL-SEMANTICS.md §14)."""
+    hs, ws = t8.shape[:2]
+
+    def taps(nd, ns):
+        c = (np.arange(nd, dtype=np.float32) + np.float32(0.5)) / np.float32(nd)
+        u = np.rint(c * np.float32(ns * 256)).astype(np.int64) - 128
+        i0 = u >> 8
+        return np.clip(i0, 0, ns - 1), np.clip(i0 + 1, 0, ns - 1), u & 255
+
+    ia, ib, fu = taps(wd, ws)
+    ja, jb, fv = taps(hd, hs)
+    a = t8.astype(np.int64)
+
+    def lerp(w, x, y):
+        return x + ((w * (y - x) + 128) >> 8)
+
+    top = lerp(fu[None, :, None], a[ja][:, ia], a[ja][:, ib])
+    bot = lerp(fu[None, :, None], a[jb][:, ia], a[jb][:, ib])
+    return lerp(fv[:, None, None], top, bot).astype(np.uint8)
+
+
+def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
+    """GL_GENERATE_MIPMAP (GL 2.1 §3.8.8): a change to the base level rebuilds every
+    level below it down to 1×1 (or GL_TEXTURE_MAX_LEVEL)."""
+    if target != C.GL_TEXTURE_2D or not tex.params[C.GL_GENERATE_MIPMAP] \
+            or level != tex.params[C.GL_TEXTURE_BASE_LEVEL]:
+        return
+    img = tex.images[(target, level)]
+    t8 = np.rint(img.texels * 255.0).astype(np.uint8)
+    w, h = img.width, img.height
+    while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
+        w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
+        t8 = _halve_linear(t8, w, h)
+        tex.images[(target, level)] = Image(img.internal, w, h, 0,
+                                            (t8.astype(np.float64) / 255.0).astype(np.float32))
+
+
 def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type,
                  pixels=None):
     target, level, width, height, border, fmt, type_ = _check_image(
@@ -321,6 +421,7 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels)
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -354,6 +455,7 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_), fmt, img.base)
     img.texels[y + img.border:y + img.border + height,
                x + img.border:x + img.border + width] = part
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -434,6 +536,8 @@ def _tex_env(ctx, target, pname, values: np.ndarray, integer: bool) -> None:
     elif pname == C.GL_TEXTURE_ENV_COLOR:
         c = cv.signed_to_float(values[:4], 32) if integer else values[:4]
         st.env_color = tuple(min(max(float(x), 0.0), 1.0) for x in c)
+    elif pname in COMBINE_DEFAULTS:
+        _set_combine(st, pname, values[0])
     else:
         raise Fail(GL_INVALID_ENUM)
 
@@ -500,6 +604,8 @@ def _env_value(ctx, target, pname):
         return [st.env_mode]
     if pname == C.GL_TEXTURE_ENV_COLOR:
         return st.env_color
+    if pname in COMBINE_DEFAULTS:
+        return [st.combine[pname]]
     raise Fail(GL_INVALID_ENUM)
 
 
@@ -570,62 +676,82 @@ _BASE_NAMES = {C.GL_ALPHA: "alpha", C.GL_LUMINANCE: "luminance",
 _WRAP_NAMES = {C.GL_REPEAT: "repeat", C.GL_CLAMP: "clamp", C.GL_CLAMP_TO_EDGE: "clamp_to_edge",
                C.GL_CLAMP_TO_BORDER: "clamp_to_border", C.GL_MIRRORED_REPEAT: "mirrored_repeat"}
 _ENV_NAMES = {C.GL_MODULATE: "modulate", C.GL_DECAL: "decal", C.GL_BLEND: "blend",
-              C.GL_REPLACE: "replace", C.GL_ADD: "add"}
+              C.GL_REPLACE: "replace", C.GL_ADD: "add", C.GL_COMBINE: "combine"}
 _MIPMAP = (C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
            C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 
 
-def _complete(tex: Texture) -> bool:
-    """Level 0 exists, and with a mipmap filter every level down to 1×1 (§3.8.10)."""
-    img = tex.images.get((C.GL_TEXTURE_2D, 0))
-    if img is None or img.width == 0 or img.height == 0:
-        return False
-    if tex.params[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
-        return True
-    w, h, level = img.width, img.height, 0
-    while w > 1 or h > 1:
+def _chain(tex: Texture) -> list[Image] | None:
+    """The levels a draw samples, or None when the texture is incomplete (§3.8.10): the
+    base level (GL_TEXTURE_BASE_LEVEL) alone, or with a mipmap filter every level from
+    it down to 1×1 or GL_TEXTURE_MAX_LEVEL, each half the last, in the same format."""
+    p = tex.params
+    base, top = p[C.GL_TEXTURE_BASE_LEVEL], p[C.GL_TEXTURE_MAX_LEVEL]
+    img = tex.images.get((C.GL_TEXTURE_2D, base))
+    if img is None or img.width == 0 or img.height == 0 or base > top:
+        return None
+    if p[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
+        return [img]
+    out = [img]
+    w, h, level = img.width, img.height, base
+    while (w > 1 or h > 1) and level < top:
         w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
         lv = tex.images.get((C.GL_TEXTURE_2D, level))
         if lv is None or (lv.width, lv.height) != (w, h) or lv.internal != img.internal:
-            return False
-    return True
+            return None
+        out.append(lv)
+    return out
+
+
+def _complete(tex: Texture) -> bool:
+    return _chain(tex) is not None
+
+
+_MIN_NAMES = {C.GL_NEAREST: "nearest", C.GL_LINEAR: "linear",
+              C.GL_NEAREST_MIPMAP_NEAREST: "nearest_mipmap_nearest",
+              C.GL_LINEAR_MIPMAP_NEAREST: "linear_mipmap_nearest",
+              C.GL_NEAREST_MIPMAP_LINEAR: "nearest_mipmap_linear",
+              C.GL_LINEAR_MIPMAP_LINEAR: "linear_mipmap_linear"}
+
+
+def _u8_texels(img: Image) -> np.ndarray:
+    return np.rint(img.texels * 255.0).astype(np.uint8)
 
 
 def draw_texture(ctx):
     """The pipeline's Texture2D for the next draw, or None: GL_TEXTURE_2D enabled with a
     complete texture bound (an incomplete one leaves texturing off, as measured on Mesa:
-    the fragments keep their colour). One filter: the magnification filter when the
-    minification filter differs (phong has no level of detail yet: a warning says so)."""
+    the fragments keep their colour). The levels from GL_TEXTURE_BASE_LEVEL on, both
+    filters and the level of detail's bias and clamps (§3.8.8, docs/GL-SEMANTICS.md §14)."""
     if not ctx.caps[C.GL_TEXTURE_2D]:
         return None
     st = state(ctx)
     tex = st.current(C.GL_TEXTURE_2D)
-    if not _complete(tex):
+    chain = _chain(tex)
+    if chain is None:
         return None
     p = tex.params
-    env = (st.env_mode, st.env_color)
+    env = (st.env_mode, st.env_color, st.lod_bias, tuple(st.combine.items()))
     cached = getattr(tex, "_draw", None)
     if cached is not None and cached[0] == tex.version and cached[1] == env:
         return cached[2]
-    from phong.gl import _missing
     from phong.pipeline.fragment import Texture2D
 
     mag = p[C.GL_TEXTURE_MAG_FILTER]
     minf = p[C.GL_TEXTURE_MIN_FILTER]
-    if minf != mag:
-        _missing.warn_once(f"GL_TEXTURE_MIN_FILTER {minf:#x} with GL_TEXTURE_MAG_FILTER "
-                           f"{mag:#x}", "phong filters with the magnification filter "
-                           "everywhere (no level of detail or mipmaps yet)")
-    if st.env_mode == C.GL_COMBINE:
-        _missing.warn_once("GL_COMBINE", "the texture environment acts as GL_MODULATE")
-    img = tex.images[(C.GL_TEXTURE_2D, 0)]
-    texels = np.rint(img.texels * 255.0).astype(np.uint8)
-    out = Texture2D(texels=texels, base=_BASE_NAMES[img.base],
+    img = chain[0]
+    out = Texture2D(texels=_u8_texels(img), base=_BASE_NAMES[img.base],
                     wrap_s=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
                     wrap_t=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
                     filter="nearest" if mag == C.GL_NEAREST else "linear",
                     env=_ENV_NAMES.get(st.env_mode, "modulate"), env_color=st.env_color,
-                    border=p[C.GL_TEXTURE_BORDER_COLOR])
+                    border=p[C.GL_TEXTURE_BORDER_COLOR],
+                    levels=tuple(_u8_texels(lv) for lv in chain[1:]),
+                    min_filter=_MIN_NAMES[minf],
+                    lod_bias=float(np.float32(st.lod_bias)),
+                    min_lod=float(p[C.GL_TEXTURE_MIN_LOD]),
+                    max_lod=float(p[C.GL_TEXTURE_MAX_LOD]),
+                    combine=_combine_names(st) if st.env_mode == C.GL_COMBINE else None)
     tex._draw = (tex.version, env, out)
     return out
 
@@ -661,6 +787,7 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels)
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -677,6 +804,7 @@ def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, heigh
         raise Fail(GL_INVALID_VALUE)
     part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
     img.texels[yo:yo + height, xo:xo + width] = part
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -720,14 +848,20 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
 def get_attrib(ctx):
     """What glPushAttrib(GL_TEXTURE_BIT) saves: the bindings, the environment and the
     parameters of the bound objects (GL 2.1 Table 6.20-6.23)."""
+    import copy
+
+    from phong.gl import _texgen
+
     st = state(ctx)
     params = {(t, n): dict(st.current(t).params) for t, n in st.bound.items()}
-    return dict(st.bound), st.env_mode, st.env_color, st.lod_bias, params
+    return (dict(st.bound), st.env_mode, st.env_color, st.lod_bias, params,
+            copy.deepcopy(_texgen.state(ctx)), dict(st.combine))
 
 
 def set_attrib(ctx, saved) -> None:
     st = state(ctx)
-    bound, st.env_mode, st.env_color, st.lod_bias, params = saved
+    bound, st.env_mode, st.env_color, st.lod_bias, params, ctx._texgen, combine = saved
+    st.combine = dict(combine)
     st.bound = {t: (n if n == 0 or n in st.objects else 0) for t, n in bound.items()}
     for (t, n), p in params.items():
         if n == 0 or n in st.objects:
@@ -737,16 +871,18 @@ def set_attrib(ctx, saved) -> None:
             tex.version += 1
 
 
-def texcoords(ctx, given, n: int):
-    """The (n, 4) texture coordinates of a draw's vertices after the texture matrix
-    (§2.11.4), when GL_TEXTURE_2D is on; ``given``: per vertex, or None for the current
-    one."""
+def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None):
+    """The (n, 4) texture coordinates of a draw's vertices after texgen (§2.11.4, when
+    obj / eye / normals are given) and the texture matrix, when GL_TEXTURE_2D is on;
+    ``given``: per vertex, or None for the current one."""
     if not ctx.caps[C.GL_TEXTURE_2D]:
         return None
-    from phong.gl import _arrays
+    from phong.gl import _arrays, _texgen
 
     tc = (np.broadcast_to(_arrays.state(ctx).texcoord.astype(np.float64), (n, 4))
           if given is None else np.asarray(given, np.float64).reshape(n, 4))
+    if obj is not None and _texgen.enabled(ctx):
+        tc = _texgen.generate(ctx, tc, obj, eye, normals)
     m = ctx.stacks[C.GL_TEXTURE][-1]
     if not np.array_equal(m, np.eye(4)):
         tc = tc @ m.T
@@ -771,3 +907,7 @@ def install(ns: dict) -> None:
     command = ns["_command"]
     for impl in COMMANDS:
         ns[impl.__name__] = command(compiled=impl.__name__ not in _NOT_COMPILED)(impl)
+    from phong.gl import _texgen
+
+    for name, impl in _texgen.NAMES.items():
+        ns[name] = command(compiled=not name.startswith("glGet"))(impl)
