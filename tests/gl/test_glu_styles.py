@@ -140,7 +140,12 @@ def test_random_quadrics_equal_libglu(session, fn, style, normals, orient, tex, 
     ours = cap.primitives(rec.calls, kind, normal=NORMAL0, tex=TEX0)
     assert len(ours) == len(theirs)
     assert same(ours.obj, theirs.obj) and same(ours.tex, theirs.tex)
-    if not (normals == F and style in (POINT, SIL) and fn != "gluPartialDisk"):
+    if fn == "gluSphere" and a == 0.0:
+        # libGLU's normals of a zero-radius sphere are not its own from one call to the
+        # next (measured: two different arrays in 20 identical GLU_FILL calls, and memory
+        # garbage such as 1.35e-10 and -9.6e-36 under GLU_POINT / GLU_FLAT): not compared
+        pass
+    elif not (normals == F and style in (POINT, SIL) and fn != "gluPartialDisk"):
         assert same(ours.normal, theirs.normal)
 
 
