@@ -1007,6 +1007,48 @@ glBegin = _command(begin_ok=True, record=_begin_compile_hook)(glBegin.__wrapped_
 glEnd = _command(begin_ok=True, record=_end_compile_hook)(glEnd.__wrapped_impl__)
 
 
+class _Rows(np.ndarray):
+    """Per-vertex rows handed to glEnd in place of its lists (true when not empty)."""
+
+    def __bool__(self) -> bool:
+        return self.shape[0] > 0
+
+
+def primitive_arrays(mode, vertices: np.ndarray, normals: np.ndarray,
+                     texcoords: np.ndarray | None = None) -> bool:
+    """``glBegin(mode)``, then per vertex i ``glNormal3f(*normals[i])``,
+    ``glTexCoord4f(*texcoords[i])`` (when given) and ``glVertex3f(*vertices[i])``, then
+    ``glEnd()``, in one step: the same batch reaches ``Context.submit`` and the same
+    current normal / texture coordinates remain, without a Python call per vertex (GLU's
+    quadrics). vertices, normals (N, 3) and texcoords (N, 4) are float32. Returns False
+    without doing anything where the per-call path must run (no current context, a
+    pending error, glNewList, inside glBegin/glEnd, an invalid mode)."""
+    ctx = _context._current
+    if (ctx is None or ctx.error or ctx.list_compiling is not None
+            or ctx.begin_mode is not None or int(mode) not in PRIMITIVE_MODES):
+        return False
+    glBegin(mode)
+    n = vertices.shape[0]
+    if n:
+        v = np.empty((n, 4))
+        v[:, :3] = vertices
+        v[:, 3] = 1.0
+        ctx._v = v.view(_Rows)
+        ctx._n = normals.astype(np.float64).view(_Rows)
+        ctx._c = np.broadcast_to(np.asarray(ctx.current_color, np.float64), (n, 4)).view(_Rows)
+        vin = _arrays.state(ctx)
+        if ctx._t is not None:
+            t = np.broadcast_to(vin.texcoord, (n, 4)) if texcoords is None else texcoords
+            ctx._t = np.asarray(t, np.float32).view(_Rows)
+        if ctx._fc is not None:
+            ctx._fc = np.full(n, vin.fog_coord, np.float32).view(_Rows)
+        ctx.current_normal = tuple(float(x) for x in normals[-1])
+        if texcoords is not None:
+            vin.texcoord = np.array(texcoords[-1], np.float32)
+    glEnd()
+    return True
+
+
 def _vertex(ctx, x, y, z, w):
     if ctx.begin_mode is not None:
         ctx._v.append((x, y, z, w))

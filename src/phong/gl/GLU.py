@@ -325,6 +325,71 @@ class _GLOut:
             self._t(float(s), float(t))
 
 
+class _ArrayOut(_GLOut):
+    """Quadric output as :class:`_GLOut` sends it, each glBegin … glEnd block collected
+    and drawn as arrays (``GL.primitive_arrays``): the same batch, no GL call per
+    vertex. Where GL must see each call (glNewList, a pending error, inside glBegin)
+    the calls go through one by one."""
+
+    def __init__(self) -> None:
+        gl = self._gl = _GL()
+        self._n, self._v = gl.glNormal3f, gl.glVertex3f
+        self._t = getattr(gl, "glTexCoord2f", None)
+        self._verts: list | None = None
+
+    def begin(self, mode) -> None:
+        from phong.gl import _arrays, _context
+
+        ctx = _context._current
+        if (ctx is None or ctx.error or ctx.list_compiling is not None
+                or ctx.begin_mode is not None):
+            self._verts = None
+            self._gl.glBegin(mode)
+            return
+        self._mode = mode
+        self._verts, self._norms, self._texs = [], [], []
+        self._normal = _f(ctx.current_normal)
+        self._tex = tuple(_arrays.state(ctx).texcoord)
+        self._textured = False
+
+    def normal(self, x, y, z) -> None:
+        if self._verts is None:
+            self._n(float(x), float(y), float(z))
+        else:
+            self._normal = (x, y, z)
+
+    def tex(self, s, t) -> None:
+        if self._verts is None:
+            if self._t is not None:
+                self._t(float(s), float(t))
+        else:
+            self._tex = (s, t, 0.0, 1.0)
+            self._textured = True
+
+    def vertex(self, x, y, z) -> None:
+        if self._verts is None:
+            self._v(float(x), float(y), float(z))
+        else:
+            self._verts.append((x, y, z))
+            self._norms.append(self._normal)
+            self._texs.append(self._tex)
+
+    def end(self) -> None:
+        if self._verts is None:
+            self._gl.glEnd()
+            return
+        verts, self._verts = self._verts, None
+        v = np.array(verts, np.float32).reshape(-1, 3)
+        n = np.array(self._norms, np.float32).reshape(-1, 3)
+        t = np.array(self._texs, np.float32).reshape(-1, 4) if self._textured else None
+        if not self._gl.primitive_arrays(self._mode, v, n, t):   # cannot happen (begin)
+            raise RuntimeError("quadric batch refused by GL.primitive_arrays")
+        if not verts:   # no vertex: the normal / texture coordinates still became current
+            self._n(*(float(c) for c in self._normal))
+            if self._textured and self._t is not None:
+                self._t(float(self._tex[0]), float(self._tex[1]))
+
+
 class Recorder:
     """Collects quadric output as a list of calls: ("begin", mode), ("normal", x, y, z),
     ("tex", s, t), ("vertex", x, y, z), ("end",) — all float32 values."""
@@ -368,7 +433,7 @@ def _radius(r0: float, delta: np.float32, j: int, n: int) -> np.float32:
 
 def gluCylinder(quad, base, top, height, slices, stacks, _out=None) -> None:
     """A cylinder (cone) around +z from z = 0 (radius base) to z = height (radius top)."""
-    q, out = quad, _out or _GLOut()
+    q, out = quad, _out or _ArrayOut()
     base, top, height = float(base), float(top), float(height)
     slices, stacks = int(slices), int(stacks)
     if slices >= _CACHE_SIZE:
@@ -473,7 +538,7 @@ def gluDisk(quad, inner, outer, slices, loops, _out=None) -> None:
 
 def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep, _out=None) -> None:
     """A sector of a disk; angles in degrees clockwise from +y (GLU's convention)."""
-    q, out = quad, _out or _GLOut()
+    q, out = quad, _out or _ArrayOut()
     inner, outer = float(inner), float(outer)
     start, sweep = float(start), float(sweep)
     slices, loops = int(slices), int(loops)
@@ -577,7 +642,7 @@ def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep, _out=None) -
 
 def gluSphere(quad, radius, slices, stacks, _out=None) -> None:
     """A sphere around the origin: slices around +z, stacks from +z to -z."""
-    q, out = quad, _out or _GLOut()
+    q, out = quad, _out or _ArrayOut()
     radius = float(radius)
     slices, stacks = int(slices), int(stacks)
     if slices >= _CACHE_SIZE:
