@@ -138,3 +138,54 @@ def test_quadric_inside_begin_end_fails_as_the_calls_do(checking):
             phong.gl.ERROR_CHECKING = True
 
     assert run(GLU._GLOut) == run(GLU._ArrayOut)
+
+
+def _submits(out_cls, draw, textured: bool):
+    """Every Context.submit of ``draw`` (mode and the per-vertex arrays), and the state after."""
+    ctx = Context(16, 16)
+    if textured:
+        GL.glEnable(C.GL_TEXTURE_2D)
+    GL.glNormal3f(0.25, -0.5, 0.75)
+    got = []
+    real = Context.submit
+
+    def spy(self, mode, obj, normals, colors, *a, **kw):
+        got.append((int(mode), obj.copy(), np.array(normals), np.array(colors),
+                    None if kw.get("texcoords") is None else np.array(kw["texcoords"])))
+        return real(self, mode, obj, normals, colors, *a, **kw)
+
+    orig = GLU._ArrayOut
+    GLU._ArrayOut = out_cls
+    Context.submit = spy
+    try:
+        draw()
+    finally:
+        GLU._ArrayOut = orig
+        Context.submit = real
+    return got, ctx.current_normal, _arrays.state(ctx).texcoord.copy()
+
+
+@pytest.mark.parametrize("slices, stacks", [(2, 1), (3, 2), (7, 5), (24, 16), (239, 3), (5, 300)])
+@pytest.mark.parametrize("normals", NORMALS)
+@pytest.mark.parametrize("orientation", ORIENT)
+@pytest.mark.parametrize("texture", [False, True])
+def test_the_submitted_batches_are_the_same(slices, stacks, normals, orientation, texture):
+    def draw():
+        q = GLU.gluNewQuadric()
+        GLU.gluQuadricNormals(q, normals)
+        GLU.gluQuadricOrientation(q, orientation)
+        GLU.gluQuadricTexture(q, texture)
+        GLU.gluSphere(q, 1.3, slices, stacks)
+        GLU.gluCylinder(q, 0.7, 0.2, 1.1, slices, max(stacks // 3, 1))
+        GLU.gluPartialDisk(q, 0.0, 0.9, slices, max(stacks // 4, 1), 10.0, 300.0)
+        GLU.gluDisk(q, 0.3, 0.9, slices, max(stacks // 4, 1))
+    a, na, ta = _submits(GLU._GLOut, draw, texture)
+    b, nb, tb = _submits(GLU._ArrayOut, draw, texture)
+    assert len(a) == len(b) > 0
+    for x, y in zip(a, b, strict=True):
+        assert x[0] == y[0]
+        for p, q in zip(x[1:], y[1:], strict=True):
+            assert (p is None) == (q is None)
+            if p is not None:
+                assert p.dtype == q.dtype and np.array_equal(p, q, equal_nan=True)
+    assert na == nb and np.array_equal(ta, tb)

@@ -374,6 +374,36 @@ class _ArrayOut(_GLOut):
             self._norms.append(self._normal)
             self._texs.append(self._tex)
 
+    def ready(self) -> bool:
+        """Whether a whole block can go as arrays now (:meth:`block`)."""
+        from phong.gl import _context
+
+        ctx = _context._current
+        return not (ctx is None or ctx.error or ctx.list_compiling is not None
+                    or ctx.begin_mode is not None)
+
+    def block(self, mode, v: np.ndarray, n: np.ndarray | None, n_set: np.ndarray | None,
+              t: np.ndarray | None) -> None:
+        """One glBegin … glEnd block computed with NumPy (only when :meth:`ready`): vertex k
+        at v[k] (float32), after glNormal3f(*n[k]) where n_set[k] (all when n_set is None;
+        no normal call when n is None), after glTexCoord2f(*t[k]) when t is given."""
+        from phong.gl import _context
+
+        k = v.shape[0]
+        if n is None or (n_set is not None and not n_set.all()):
+            current = np.broadcast_to(np.array(_context._current.current_normal, np.float32),
+                                      (k, 3))
+            if n is None:
+                n = current
+            else:
+                last = np.maximum.accumulate(np.where(n_set, np.arange(k), -1))
+                n = np.where((last >= 0)[:, None], n[np.maximum(last, 0)], current)
+        if t is not None:
+            t = np.concatenate([t, np.zeros((k, 1), np.float32), np.ones((k, 1), np.float32)],
+                               axis=1)
+        if not self._gl.primitive_arrays(mode, v, n, t):
+            raise RuntimeError("quadric batch refused by GL.primitive_arrays")
+
     def end(self) -> None:
         if self._verts is None:
             self._gl.glEnd()
@@ -426,6 +456,16 @@ def _frac(j: int, n: int) -> np.float32:
     return _f(_f(j) / _f(n))
 
 
+def _fracs(n: int) -> np.ndarray:
+    """_frac(i, n) for i = 0 … n, (n + 1,) float32."""
+    return np.arange(n + 1, dtype=np.float32) / np.float32(n)
+
+
+def _pairs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Rows a[0], b[0], a[1], b[1], … (a quad strip's vertex pairs)."""
+    return np.stack([a, b], 1).reshape(-1, a.shape[1])
+
+
 def _radius(r0: float, delta: np.float32, j: int, n: int) -> np.float32:
     """r0 - deltaRadius * ((float) j / n), r0 a double (as quad.c)."""
     return _f(r0 - float(_f(delta * _frac(j, n))))
@@ -474,9 +514,25 @@ def gluCylinder(quad, base, top, height, slices, stacks, _out=None) -> None:
             out.normal(ns[i], nc[i], z_normal)
 
     if style == GLU_FILL:
+        fast = hasattr(out, "block") and out.ready()
+        m = slices + 1
+        u = np.float32(1) - _fracs(slices)
+        normals = (np.stack([ns[:m], nc[:m], np.full(m, z_normal, np.float32)], 1)
+                   if smooth or flat else None)
         for j in range(stacks):
             z_lo, z_hi = z_at(j), z_at(j + 1)
             r_lo, r_hi = _radius(base, delta, j, stacks), _radius(base, delta, j + 1, stacks)
+            if fast:   # the loop below, with NumPy (the same float32 products)
+                lo = np.stack([r_lo * s[:m], r_lo * c[:m], np.full(m, z_lo, np.float32)], 1)
+                hi = np.stack([r_hi * s[:m], r_hi * c[:m], np.full(m, z_hi, np.float32)], 1)
+                (a, ja), (b, jb) = ((lo, j), (hi, j + 1)) if outside else ((hi, j + 1), (lo, j))
+                t = None
+                if tex:
+                    t = _pairs(np.stack([u, np.full(m, _frac(ja, stacks), np.float32)], 1),
+                               np.stack([u, np.full(m, _frac(jb, stacks), np.float32)], 1))
+                out.block(C.GL_QUAD_STRIP, _pairs(a, b),
+                          None if normals is None else _pairs(normals, normals), None, t)
+                continue
             out.begin(C.GL_QUAD_STRIP)
             for i in range(slices + 1):
                 strip_normal(i)
@@ -589,8 +645,27 @@ def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep, _out=None) -
             out.end()
         else:
             finish = loops
+        fast = hasattr(out, "block") and out.ready()
+        m = slices + 1
+
+        def ring(r) -> tuple[np.ndarray, np.ndarray | None]:
+            """vert(r, i) for i = 0 … slices, with NumPy: vertices and texcoords."""
+            v = np.stack([r * s[:m], r * c[:m], np.zeros(m, np.float32)], 1)
+            if not tex:
+                return v, None
+            t = np.float32(float(_f(float(r) / outer / 2)))
+            st = [((t * a).astype(np.float64) + 0.5).astype(np.float32) for a in (s[:m], c[:m])]
+            return v, np.stack(st, 1)
+
         for j in range(finish):
             r_lo, r_hi = radius(j), radius(j + 1)
+            if fast:   # the loop below, with NumPy (the same float32 products)
+                (va, ta), (vb, tb) = ring(r_lo), ring(r_hi)
+                if not outside:
+                    (va, ta), (vb, tb) = (vb, tb), (va, ta)
+                out.block(C.GL_QUAD_STRIP, _pairs(va, vb), None, None,
+                          None if ta is None else _pairs(ta, tb))
+                continue
             out.begin(C.GL_QUAD_STRIP)
             for i in range(slices + 1):
                 pair = (r_lo, r_hi) if outside else (r_hi, r_lo)
@@ -726,6 +801,9 @@ def gluSphere(quad, radius, slices, stacks, _out=None) -> None:
             out.end()
         else:
             start, finish = 0, stacks
+        fast = hasattr(out, "block") and out.ready()
+        m = slices + 1
+        u = np.float32(1) - _fracs(slices)
         for j in range(start, finish):
             z_lo, z_hi = c1b[j], c1b[j + 1]
             t1, t2 = s1b[j], s1b[j + 1]
@@ -736,6 +814,24 @@ def gluSphere(quad, radius, slices, stacks, _out=None) -> None:
                     t3, ct3, t4, ct4 = s2b[j + 1], c2b[j + 1], s2b[j], c2b[j]
                 else:
                     t3, ct3, t4, ct4 = s2b[j], c2b[j], s2b[j + 1], c2b[j + 1]
+            if fast:   # the loop below, with NumPy (the same float32 products)
+                hi = np.stack([t2 * s1a[:m], t2 * c1a[:m], np.full(m, z_hi, np.float32)], 1)
+                lo = np.stack([t1 * s1a[:m], t1 * c1a[:m], np.full(m, z_lo, np.float32)], 1)
+                v_hi, v_lo = _f(1 - _frac(j + 1, stacks)), _f(1 - _frac(j, stacks))
+                first, second = (hi, lo) if outside else (lo, hi)
+                tv = (v_hi, v_lo) if outside else (v_lo, v_hi)
+                n = n_set = t = None
+                if smooth:
+                    n = _pairs(np.stack([s2a[:m] * t3, c2a[:m] * t3, np.full(m, ct3, np.float32)], 1),
+                               np.stack([s2a[:m] * t4, c2a[:m] * t4, np.full(m, ct4, np.float32)], 1))
+                elif flat:
+                    n2 = np.stack([s3a[:m] * t4, c3a[:m] * t4, np.full(m, ct4, np.float32)], 1)
+                    n, n_set = _pairs(n2, n2), np.tile([False, True], m)
+                if tex:
+                    t = _pairs(np.stack([u, np.full(m, tv[0], np.float32)], 1),
+                               np.stack([u, np.full(m, tv[1], np.float32)], 1))
+                out.block(C.GL_QUAD_STRIP, _pairs(first, second), n, n_set, t)
+                continue
             out.begin(C.GL_QUAD_STRIP)
             for i in range(slices + 1):
                 u = _f(1 - _frac(i, slices))
