@@ -83,7 +83,25 @@ PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP) + T
 # Primitive assembly.
 
 
+_TRIANGULATED: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+
+
 def triangulate(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_triangulate`, remembered per (mode, n) (a draw loop repeats the same few):
+    read-only arrays, shared by the batches that use them."""
+    key = (int(mode), int(n))
+    got = _TRIANGULATED.get(key)
+    if got is None:
+        if len(_TRIANGULATED) >= 512:
+            _TRIANGULATED.clear()
+        got = _triangulate(*key)
+        for a in got:
+            a.flags.writeable = False
+        _TRIANGULATED[key] = got
+    return got
+
+
+def _triangulate(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Triangles (T, 3) and provoking vertex (T,) of a GL primitive of n vertices.
 
     Splits as llvmpipe does (measured): a quad (0,1,2,3) → (0,1,2), (0,2,3);
@@ -164,6 +182,16 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
     """One Material for concatenated batches (per-vertex arrays where they differ)."""
     if all(m is materials[0] for m in materials):
         return materials[0]
+    # runs of batches sharing one Material object (a draw loop's, between glMaterial calls)
+    starts = [0] + [k for k in range(1, len(materials)) if materials[k] is not materials[k - 1]]
+    runs = [materials[k] for k in starts]
+    if all(np.ndim(m.shininess) == 0 and all(np.ndim(getattr(m, f)) == 1
+                                             for f in MaterialState.COLORS) for m in runs):
+        counts = np.add.reduceat(np.asarray(sizes, np.int64), starts)
+        kw = {f: np.repeat(np.array([getattr(m, f) for m in runs]), counts, axis=0)
+              for f in MaterialState.COLORS}
+        kw["shininess"] = np.repeat(np.array([m.shininess for m in runs]), counts)
+        return _state.material(**kw)
     kw = {}
     for f in MaterialState.COLORS:
         kw[f] = np.concatenate([np.broadcast_to(np.asarray(getattr(m, f)), (n, 4))
