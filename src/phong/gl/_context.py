@@ -444,10 +444,16 @@ class Context:
         smallest positive exponent for 0 gives exactly that from :func:`shade`
         (x^1e-30 = 1 for x > 0, 0^1e-30 = 0).
         """
+        cache = self._shininess_cache
+        two_side = bool(self.lm_two_side)
+        if cache is not None and cache[0] is front and cache[1] is back and cache[4] == two_side:
+            return cache[2], cache[3]   # the same Material objects: the same answer
         varying = {name for _, _, faces in events for name in faces}
         sides = [("front", front)] + ([("back", back)] if self.lm_two_side else [])
         if not any(name in varying or np.any(np.asarray(m.shininess) != 0) for name, m in sides):
-            return front, back  # Mesa's zero-shininess path: shade's 0^0 = 1 is what it does
+            # Mesa's zero-shininess path: shade's 0^0 = 1 is what it does
+            self._shininess_cache = (front, back, front, back, two_side)
+            return front, back
 
         def general(m: Material) -> Material:
             s = np.asarray(m.shininess, dtype=np.float64)
@@ -457,11 +463,8 @@ class Context:
             return _state.material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
                                    emission=m.emission, shininess=s if s.ndim else float(s))
 
-        cache = self._shininess_cache
-        if cache is not None and cache[0] is front and cache[1] is back:
-            return cache[2], cache[3]
         out = (general(front), general(back))
-        self._shininess_cache = (front, back, *out)
+        self._shininess_cache = (front, back, *out, two_side)
         return out
 
     def light_model(self) -> LightModel:
