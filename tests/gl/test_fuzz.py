@@ -44,25 +44,44 @@ def _describe(ms: list[fuzz.Mismatch]) -> str:
                      for m in ms)
 
 
+def _report(ms: list[fuzz.Mismatch], calls: list[fuzz.Call]) -> str:
+    """The mismatches, the program that shows them (after shrinking: the shrunk one) and
+    whether a fresh run of that program in this process shows them again."""
+    _, again = fuzz.run_sequence(calls, 32, 32)
+    again = {m.cls for m in _counted(again)}
+    rerun = ("a fresh run of it here shows them again" if {m.cls for m in ms} <= again
+             else f"a fresh run of it here does NOT show them (shows: {sorted(again)})")
+    return (f"{_describe(ms)}\n--- the program ({len(calls)} calls; {rerun}):\n"
+            f"{fuzz.program(calls)}")
+
+
 class GLFuzz(RuleBasedStateMachine):
     """One sequence: fresh phong and Mesa contexts, then random bursts of calls."""
 
     def __init__(self) -> None:
         super().__init__()
         self.pair = fuzz.Pair(32, 32)
+        self.calls: list[fuzz.Call] = []
 
     @rule(burst=fuzz.bursts())
     def send(self, burst):
         for call in burst:
+            self.calls.append(call)
             bad = _counted(self.pair.step(call))
-            assert not bad, _describe(bad)
+            if bad:
+                self.pair.close()
+                self.pair = None
+                raise AssertionError(_report(bad, self.calls))
 
     def teardown(self) -> None:
+        if self.pair is None:   # closed by a failing step
+            return
         try:
             bad = _counted(self.pair.finish())
-            assert not bad, _describe(bad)
         finally:
             self.pair.close()
+        if bad:
+            raise AssertionError(_report(bad, self.calls))
 
 
 GLFuzz.TestCase.settings = settings(
@@ -374,3 +393,27 @@ def test_an_unlit_nan_in_a_colour_array_is_1_at_its_vertex():
                        ("glColorPointer", 3, C.GL_FLOAT, 0, c),
                        ("glDrawArrays", C.GL_TRIANGLES, 0, 3)])
     assert totals.images == totals.images_agree == 1, _describe(ms)
+
+
+def test_a_failing_sequence_reports_its_program(monkeypatch):
+    """Mutation check of the report: a pixel planted in phong's image fails the machine,
+    and the error carries the (shrunk) sequence as a runnable program and the pixel."""
+    from hypothesis.stateful import run_state_machine_as_test
+
+    from phong.gl._context import Context
+
+    real = Context.read_rgba
+
+    def planted(self):
+        img = real(self).copy()
+        img[31 - 3, 4] = (img[31 - 3, 4].astype(int) + 60) % 256
+        return img
+
+    monkeypatch.setattr(Context, "read_rgba", planted)
+    with pytest.raises(AssertionError) as e:
+        run_state_machine_as_test(GLFuzz, settings=settings(
+            max_examples=3, stateful_step_count=2, derandomize=True, database=None,
+            deadline=None, suppress_health_check=list(HealthCheck)))
+    text = str(e.value)
+    assert "image" in text and "--- the program" in text and "from OpenGL.GL import *" in text
+    assert "a fresh run of it here shows them again" in text and "(4,3) rgba" in text

@@ -832,6 +832,7 @@ class Pair:
                 np.ascontiguousarray(self.ctx.read_depth()[::-1]))
         clear = np.zeros(4, np.uint8)
         c = compare(ref[0], ref[1], test[0], test[1], clear_rgba=clear)
+        ignore = None
         if not c.passes(TARGETS):
             # Mesa again, shifted by a snapping step: leave out what it decides by a hair.
             t.unstable_rerenders += 1
@@ -844,8 +845,10 @@ class Pair:
         devs = sorted(self.watch.image)
         if devs:
             t.images_deviation[devs[0]] += 1
-        return [Mismatch("image", -1, "(final image)", f"{'; '.join(c.failures(TARGETS))}",
-                         "", deviation=devs[0] if devs else None)]
+        where = _differing_pixels(ref, test, ignore)
+        return [Mismatch("image", -1, "(final image)",
+                         f"{'; '.join(c.failures(TARGETS))}; {where[0]}", where[1],
+                         deviation=devs[0] if devs else None)]
 
     def close(self) -> None:
         from OpenGL import error as gl_error
@@ -863,6 +866,24 @@ class Pair:
         self.session.close()
         phong.gl.ERROR_CHECKING = self._saved_checking
         phong.gl.set_current(None)
+
+
+def _differing_pixels(ref, test, ignore, limit: int = 6) -> tuple[str, str]:
+    """The first pixels (x, y from the bottom) whose RGBA differ by more than 1 or whose
+    depth differs, left out the unstable ones: phong's values, then Mesa's."""
+    d = np.abs(ref[0].astype(np.int64) - test[0].astype(np.int64)).max(axis=-1)
+    bad = (d > 1) | (ref[1] != test[1])
+    if ignore is not None:
+        bad &= ~ignore
+    ys, xs = np.nonzero(bad)
+    pts = list(zip(xs.tolist(), ys.tolist(), strict=True))[:limit]
+    more = f" (+{len(xs) - limit} more)" if len(xs) > limit else ""
+
+    def fmt(img) -> str:
+        return ", ".join(f"({x},{y}) rgba {img[0][y, x].tolist()} z {float(img[1][y, x]):.9g}"
+                         for x, y in pts) + more
+
+    return f"{len(xs)} px differ: {fmt(test)}", fmt(ref)
 
 
 def _jitters():
