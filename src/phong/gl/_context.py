@@ -94,7 +94,25 @@ PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP) + T
 # Primitive assembly.
 
 
+_TRIANGULATED: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+
+
 def triangulate(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_triangulate`, remembered per (mode, n) (a draw loop repeats the same few):
+    read-only arrays, shared by the batches that use them."""
+    key = (int(mode), int(n))
+    got = _TRIANGULATED.get(key)
+    if got is None:
+        if len(_TRIANGULATED) >= 512:
+            _TRIANGULATED.clear()
+        got = _triangulate(*key)
+        for a in got:
+            a.flags.writeable = False
+        _TRIANGULATED[key] = got
+    return got
+
+
+def _triangulate(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Triangles (T, 3) and provoking vertex (T,) of a GL primitive of n vertices.
 
     Splits as llvmpipe does (measured): a quad (0,1,2,3) → (0,1,2), (0,2,3);
@@ -175,6 +193,16 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
     """One Material for concatenated batches (per-vertex arrays where they differ)."""
     if all(m is materials[0] for m in materials):
         return materials[0]
+    # runs of batches sharing one Material object (a draw loop's, between glMaterial calls)
+    starts = [0] + [k for k in range(1, len(materials)) if materials[k] is not materials[k - 1]]
+    runs = [materials[k] for k in starts]
+    if all(np.ndim(m.shininess) == 0 and all(np.ndim(getattr(m, f)) == 1
+                                             for f in MaterialState.COLORS) for m in runs):
+        counts = np.add.reduceat(np.asarray(sizes, np.int64), starts)
+        kw = {f: np.repeat(np.array([getattr(m, f) for m in runs]), counts, axis=0)
+              for f in MaterialState.COLORS}
+        kw["shininess"] = np.repeat(np.array([m.shininess for m in runs]), counts)
+        return _state.material(**kw)
     kw = {}
     for f in MaterialState.COLORS:
         kw[f] = np.concatenate([np.broadcast_to(np.asarray(getattr(m, f)), (n, 4))
@@ -430,10 +458,16 @@ class Context:
         smallest positive exponent for 0 gives exactly that from :func:`shade`
         (x^1e-30 = 1 for x > 0, 0^1e-30 = 0).
         """
+        cache = self._shininess_cache
+        two_side = bool(self.lm_two_side)
+        if cache is not None and cache[0] is front and cache[1] is back and cache[4] == two_side:
+            return cache[2], cache[3]   # the same Material objects: the same answer
         varying = {name for _, _, faces in events for name in faces}
         sides = [("front", front)] + ([("back", back)] if self.lm_two_side else [])
         if not any(name in varying or np.any(np.asarray(m.shininess) != 0) for name, m in sides):
-            return front, back  # Mesa's zero-shininess path: shade's 0^0 = 1 is what it does
+            # Mesa's zero-shininess path: shade's 0^0 = 1 is what it does
+            self._shininess_cache = (front, back, front, back, two_side)
+            return front, back
 
         def general(m: Material) -> Material:
             s = np.asarray(m.shininess, dtype=np.float64)
@@ -443,11 +477,8 @@ class Context:
             return _state.material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
                                    emission=m.emission, shininess=s if s.ndim else float(s))
 
-        cache = self._shininess_cache
-        if cache is not None and cache[0] is front and cache[1] is back:
-            return cache[2], cache[3]
         out = (general(front), general(back))
-        self._shininess_cache = (front, back, *out)
+        self._shininess_cache = (front, back, *out, two_side)
         return out
 
     def light_model(self) -> LightModel:
