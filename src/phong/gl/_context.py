@@ -539,7 +539,8 @@ class Context:
         """
         n = obj.shape[0]
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
-            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
+            clip = vertex.mesa_clip(obj, self.modelview, self.projection)
             geo = _lines.geometry(self, mode, clip, self.shade_model == C.GL_FLAT)
             if geo is None:
                 return
@@ -550,7 +551,8 @@ class Context:
                                  per_vertex_colors)
             return
         if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
-            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
+            clip = vertex.mesa_clip(obj, self.modelview, self.projection)
             fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
             if fill is not None:  # faces already culled: the batch is not culled again
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
@@ -742,6 +744,8 @@ class Context:
             _missing.warn_once("GL_PHONG_WIN with texturing, fog, scissor, alpha test, stencil, "
                                "blending or logic op", "per-pixel lighting takes the "
                                "visibility path, without them")
+        if guard:  # llvmpipe's own depth planes of the points' and lines' quads
+            guard["depth_frame"] = _lines.depth_frame(batches)
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
                       front_face=front_face, depth_test=depth_test, depth_func=func,
                       depth_write=bool(mask and depth_test), **guard)

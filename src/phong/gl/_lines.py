@@ -46,6 +46,7 @@ class Expand:
     flat: bool
     back: np.ndarray | None = None   # (4Q,) the corner takes back colours (polygon modes)
     aa: np.ndarray | None = None     # (4Q, 4) smooth lines' coverage inputs (raster.lines)
+    zframe: np.ndarray | None = None  # (4Q, 3) llvmpipe's depth planes (raster.lines.depth_frame)
 
     def apply(self, values: np.ndarray) -> np.ndarray:
         values = np.asarray(values)
@@ -152,15 +153,11 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None,
         st = (*stipple(ctx), g[ok])
     seg, prov = seg[ok], prov[ok]
     back = back[ok] if back is not None else None
-    pos, pseg = clip, seg
-    if zoff is not None:
-        pos = _offset.shift_z_saturated(clip[seg.reshape(-1)], np.repeat(zoff[ok], 2),
-                                        ctx.depth_range)
-        pseg = np.arange(2 * seg.shape[0], dtype=np.int64).reshape(-1, 2)
     planes = clip_planes(ctx) if mix is None else None   # mixes come clipped by them
-    q = raster_lines.lines(pos, pseg, ctx.viewport, ctx.depth_range,
+    q = raster_lines.lines(clip, seg, ctx.viewport, ctx.depth_range,
                            _drawn(line_width(ctx), *LINE_WIDTH_RANGE), planes, st,
-                           smooth=bool(ctx.caps[C.GL_LINE_SMOOTH]), clipped=mix is not None)
+                           smooth=bool(ctx.caps[C.GL_LINE_SMOOTH]), clipped=mix is not None,
+                           zoff=None if zoff is None else zoff[ok])
     if mix is None:
         (a, aw), (b, bw) = _plain(seg[q.prim, 0]), _plain(seg[q.prim, 1])
     else:
@@ -177,14 +174,11 @@ def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None, key=Non
     idx = idx[finite]
     pv = idx if pv is None else pv[finite]
     back = back[finite] if back is not None else None
-    pos, pidx = clip, idx
-    if zoff is not None:
-        pos = _offset.shift_z_saturated(clip[idx], zoff[finite], ctx.depth_range)
-        pidx = np.arange(idx.shape[0], dtype=np.int64)
     planes = clip_planes(ctx) if mix is None else None
-    q = raster_lines.points(pos, pidx, ctx.viewport, ctx.depth_range,
+    q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range,
                             _drawn(point_size(ctx), *POINT_SIZE_RANGE), planes,
-                            smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]), clipped=mix is not None)
+                            smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]), clipped=mix is not None,
+                            zoff=None if zoff is None else zoff[finite])
     if mix is None:
         a, aw = _plain(idx[q.prim])
     else:
@@ -241,6 +235,10 @@ def _assemble(parts: list[_Part], flat: bool):
         full = np.array([0, _NO_AA, 0, _NO_AA], np.float32)
         aa = np.concatenate([p.q.aa if p.q.aa is not None
                              else np.tile(full, (p.q.clip.shape[0], 1)) for p in parts])
+    zframe = None
+    if any(p.q.zframe is not None for p in parts):
+        zframe = np.concatenate([p.q.zframe if p.q.zframe is not None
+                                 else np.full((p.q.clip.shape[0], 3), np.nan) for p in parts])
     # the first corner of each triangle's primitive provokes it
     prim_corner = np.concatenate([o + c * np.arange(q) for o, c, q in
                                   zip(C0[:-1], cpp, Qs, strict=True)])
@@ -259,12 +257,23 @@ def _assemble(parts: list[_Part], flat: bool):
         src, w, pv = src[corner_old], w[corner_old], pv[corner_old]
         back = back[corner_old] if back is not None else None
         aa = aa[corner_old] if aa is not None else None
+        zframe = zframe[corner_old] if zframe is not None else None
         tris = new_pos[tris[tri_old]]
         tri_prov = new_pos[tri_prov[tri_old]]
-    return clip, tris, tri_prov, Expand(src, w, pv, flat, back, aa)
+    return clip, tris, tri_prov, Expand(src, w, pv, flat, back, aa, zframe)
 
 
 _NO_AA = 1e30   # (s, w, t, l) of corners that are not smooth lines: coverage 1
+
+
+def depth_frame(batches) -> np.ndarray | None:
+    """The quads' depth frames (raster.lines.depth_frame) per vertex of a pass's batches
+    (before their colours are expanded), NaN where a vertex has none; None if no batch
+    has one."""
+    if not any(getattr(b.expand, "zframe", None) is not None for b in batches):
+        return None
+    return np.concatenate([b.expand.zframe if getattr(b.expand, "zframe", None) is not None
+                           else np.full((b.clip.shape[0], 3), np.nan) for b in batches])
 
 
 def coverage_inputs(batches) -> np.ndarray | None:

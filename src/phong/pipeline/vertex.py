@@ -95,6 +95,31 @@ def homogeneous(obj: np.ndarray, modelview: np.ndarray,
         return eye, eye @ projection.T
 
 
+def mesa_mvp(modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
+    """The float32 product P·M as Mesa's matrix multiply forms it (each entry a left-to-
+    right sum of float32 products): the matrix its fixed-function vertex program uses."""
+    a, b = projection.astype(np.float32), modelview.astype(np.float32)
+    out = a[:, 0:1] * b[0:1, :]
+    for k in range(1, 4):
+        out = out + a[:, k:k + 1] * b[k:k + 1, :]
+    return out.astype(np.float32)
+
+
+def mesa_clip(obj: np.ndarray, modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
+    """Clip coordinates (N, 4) float64 holding float32 values of object positions obj (N, 4)
+    as llvmpipe's fixed-function vertex program computes them: MVP = P·M (:func:`mesa_mvp`),
+    then pos = x·col₀, and y·col₁, z·col₂, w·col₃ added as fused multiply-adds in float32
+    (measured: the window depths of lines equal Mesa's to the bit). Points and lines, whose
+    depth ties depend on that last bit, use it (docs/GL-SEMANTICS.md §13)."""
+    m = mesa_mvp(modelview, projection).astype(np.float64)
+    with np.errstate(invalid="ignore", over="ignore"):
+        v = obj.astype(np.float32).astype(np.float64)
+        out = (v[:, 0:1] * m[None, :, 0]).astype(np.float32)
+        for k in range(1, 4):   # a float32 product is exact in float64: one rounding each
+            out = (v[:, k:k + 1] * m[None, :, k] + out).astype(np.float32)
+    return out.astype(np.float64)
+
+
 def eye_points(eye: np.ndarray) -> np.ndarray:
     """(N, 3) positions P_eye that lighting uses: the eye position's xyz as the modelview
     gives it, not divided by its w. Mesa's fixed-function vertex program does so

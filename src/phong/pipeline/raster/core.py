@@ -30,6 +30,7 @@ import numpy as np
 
 from phong.pipeline.raster._clip import clip_triangles, transform_vertices
 from phong.pipeline.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
+from phong.pipeline.raster.tables import V_XW, V_YW, V_Z
 from phong.pipeline.raster.target import RasterTarget
 from phong.runtime import warmup as _warmup
 from phong.runtime.threads import interleave, n_threads, ranges, ro, run_parts
@@ -226,18 +227,19 @@ def rasterize(
     depth_write: bool = True,
     *,
     guard_band: float = GUARD_BAND,
+    depth_frame: np.ndarray | None = None,
 ) -> Fragments:
     """Rasterize (T,3) triangles of (V,4) clip-space vertices into target, in submission
     order, as GL does; returns the Fragments written (see the raster/ contract).
     ``guard_band``: pixels beyond the viewport before x/y clipping (the quads of points
     and lines, already clipped as lines, are not clipped again); with one, the pixels
     drawn are the framebuffer's, not only the viewport's (llvmpipe draws a wide point or
-    line whole: measured).
+    line whole: measured). ``depth_frame`` (V, 3): see :func:`binned`.
     """
     _warmup.start("fragments")  # cold cache: a helper process compiles the later kernels
     return visibility(target, clip, triangles, viewport, depth_range, cull, front_face,
-                      depth_test, depth_func, depth_write,
-                      guard_band=guard_band).fragments(target)
+                      depth_test, depth_func, depth_write, guard_band=guard_band,
+                      depth_frame=depth_frame).fragments(target)
 
 
 def binned(
@@ -255,6 +257,7 @@ def binned(
     indices_checked: bool = False,
     clear_depth: float | None = None,
     guard_band: float = GUARD_BAND,
+    depth_frame: np.ndarray | None = None,
 ) -> Binned:
     """Stages 1-4 of :func:`rasterize` (same arguments): vertices, setup and culling,
     clipping, binning into tiles in submission order; what the visibility pass (stage 5)
@@ -262,7 +265,10 @@ def binned(
     ``indices_checked``: the caller guarantees 0 <= triangles < V (a phong Mesh does).
     ``clear_depth``: clear the depth buffer to this value first, as
     ``target.clear_depth`` does (when the viewport is the whole target, within the
-    visibility pass itself: the buffer is written once, not cleared then read)."""
+    visibility pass itself: the buffer is written once, not cleared then read).
+    ``depth_frame`` (V, 3): per vertex, the (z, x, y) the triangles' depth planes are
+    fitted through instead of its window z and position, where finite (the quads of points
+    and lines carry llvmpipe's own line coefficients this way: raster.lines.depth_frame)."""
     if viewport is None and isinstance(target, RasterTarget):
         viewport = (0, 0, target.width, target.height)
     clip, tris, (vx, vy, vw, vh), (zn, zf) = _check_inputs(
@@ -298,6 +304,11 @@ def binned(
     threads = n_threads()
     run_parts(transform_vertices, [(clip, verts, outcode, vp, kx, ky, False, a, b)
                                    for a, b in ranges(V, min(threads, V // MIN_SHARE + 1))])
+    if depth_frame is not None:
+        rows = np.flatnonzero(np.isfinite(depth_frame[:, 0]))
+        verts[rows, V_Z] = depth_frame[rows, 0]
+        verts[rows, V_XW] = depth_frame[rows, 1]
+        verts[rows, V_YW] = depth_frame[rows, 2]
     status = target.reuse("status", (T,), np.int8)  # kept by the Visibility
     front = target.reuse("front", (T,), np.bool_)
     bbox = target.scratch("bbox", (T, 4), np.int16)  # pixel bounds < 16384
@@ -417,6 +428,7 @@ def visibility(
     indices_checked: bool = False,
     clear_depth: float | None = None,
     guard_band: float = GUARD_BAND,
+    depth_frame: np.ndarray | None = None,
 ) -> Visibility:
     """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
     the winner of every pixel recorded; resolving them is left to the caller.
@@ -426,7 +438,7 @@ def visibility(
     visibility pass itself: the buffer is written once, not cleared then read)."""
     b = binned(target, clip, triangles, viewport, depth_range, cull, front_face, depth_test,
                depth_func, depth_write, indices_checked=indices_checked,
-               clear_depth=clear_depth, guard_band=guard_band)
+               clear_depth=clear_depth, guard_band=guard_band, depth_frame=depth_frame)
     T, V, W, H, ntx, region, zlo, zhi = b.T, b.V, b.width, b.height, b.ntx, b.region, b.zlo, b.zhi
     ntiles = b.ntiles
     if b.empty:

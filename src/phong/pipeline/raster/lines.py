@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["Quads", "clip_segments", "line_quads", "point_quads", "window_positions",
-           "QUAD_TRIANGLES"]
+           "line_depth_planes", "depth_frame", "QUAD_TRIANGLES"]
 
 FIXED_ONE = 256                  # llvmpipe's FIXED_ORDER 8: 1/256-pixel grid
 QUAD_TRIANGLES = np.array([[0, 2, 1], [0, 3, 2]], dtype=np.int64)
@@ -52,6 +52,8 @@ class Quads:
     weight: np.ndarray
     aa: np.ndarray | None = None      # (4Q, 4) smooth lines: (s, w, t, l) per corner, see
                                       # _smooth_line_quads
+    zframe: np.ndarray | None = None  # (4Q, 3) llvmpipe's depth plane per quad, as the
+                                      # corners' (z, x, y) of :func:`depth_frame`
 
 
 def _iround(v) -> np.ndarray:
@@ -74,16 +76,87 @@ def _viewport_constants(viewport, depth_range):
     return vx, vy, vw, vh, zn, zf
 
 
-def window_positions(clip: np.ndarray, viewport, depth_range):
-    """Window x, y (float32, as the raster's vertex transform computes them: x·(1/w)·scale +
-    translate in float32), z_w (float64) and 1/w (float64) of clip-space points (N, 4)."""
+def _depth_transform(depth_range):
+    """Mesa's viewport scale and translate for z (float32): glDepthRange stores near and
+    far as float32, and 0.5·(f − n), 0.5·(n + f) are computed from them in double."""
+    n, f = (float(_f32(v)) for v in depth_range)
+    return _f32(0.5 * (f - n)), _f32(0.5 * (n + f))
+
+
+def _fma32(a, b, c):
+    """float32 a·b + c rounded once (llvmpipe's fused multiply-add; the float64 product of
+    two float32 values is exact)."""
+    return (np.asarray(a, np.float64) * np.float64(b) + np.float64(c)).astype(_f32)
+
+
+def window_positions(clip: np.ndarray, viewport, depth_range, clipper=None):
+    """Window x, y, z (float32 values; z as float64) and 1/w (float64) of clip-space points
+    (N, 4), as Mesa's draw module computes them: v·(1/w) then a fused multiply-add with the
+    viewport's scale and translate (its LLVM vertex path, measured), or, for the vertices
+    ``clipper`` (N,) bool its clipper made, v·(1/w)·scale + translate in separate float32
+    steps (its C code)."""
     vx, vy, vw, vh, zn, zf = _viewport_constants(viewport, depth_range)
     c32 = clip.astype(_f32)
     inv = _f32(1.0) / c32[:, 3]
-    xw = (c32[:, 0] * inv) * _f32(vw / 2) + _f32(vx + vw / 2)
-    yw = (c32[:, 1] * inv) * _f32(vh / 2) + _f32(vy + vh / 2)
-    zw = (clip[:, 2] / clip[:, 3]) * ((zf - zn) / 2) + (zn + zf) / 2
-    return xw, yw, zw, 1.0 / clip[:, 3]
+    sx, tx = _f32(0.5 * vw), _f32(_f32(0.5 * vw) + _f32(vx))
+    sy, ty = _f32(0.5 * vh), _f32(_f32(0.5 * vh) + _f32(vy))
+    sz, tz = _depth_transform(depth_range)
+    nx, ny, nz = c32[:, 0] * inv, c32[:, 1] * inv, c32[:, 2] * inv
+    xw, yw, zw = _fma32(nx, sx, tx), _fma32(ny, sy, ty), _fma32(nz, sz, tz)
+    if clipper is not None and np.any(clipper):
+        xw = np.where(clipper, nx * sx + tx, xw)
+        yw = np.where(clipper, ny * sy + ty, yw)
+        zw = np.where(clipper, nz * sz + tz, zw)
+    return xw, yw, zw.astype(np.float64), 1.0 / clip[:, 3]
+
+
+def line_depth_planes(x1, y1, z1, x2, y2, z2):
+    """llvmpipe 22.3's depth of lines v1 → v2 (window, float32): lp_setup_line.c's
+    linear_coef with "the preferred wide-lines formula" — z(x, y) = a0 + dadx·x + dady·y at
+    the pixel (x, y) (centre x + ½, y + ½), for an x-major line dadx = (z1 − z2)·dx·(1 +
+    (dy/dx)²)/(dx² + dy²), dady = 0 (y-major: the other way round), d = v1 − v2, and a0 =
+    z1 − (dadx·(x1 − ½) + dady·(y1 − ½)), all in float32 from the line's FIRST vertex: a
+    line drawn the other way rounds differently (docs/GL-SEMANTICS.md §13).
+    Returns (a0, dadx, dady) float32."""
+    x1, y1, z1, x2, y2, z2 = (np.asarray(v, _f32) for v in (x1, y1, z1, x2, y2, z2))
+    dx, dy = x1 - x2, y1 - y2
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        ooa = _f32(1) / (dx * dx + dy * dy)
+        xmaj = np.abs(dx) >= np.abs(dy)
+        dydx = dy / dx
+        dxdy = dx / dy
+        one = _f32(1)
+        ddx = np.where(xmaj, dx * (one + dydx * dydx), _f32(0))
+        ddy = np.where(xmaj, _f32(0), dy * (one + dxdy * dxdy))
+        da = z1 - z2
+        dadx = (da * ddx * ooa).astype(_f32)
+        dady = (da * ddy * ooa).astype(_f32)
+        half = _f32(0.5)
+        a0 = (z1 - (dadx * (x1 - half) + dady * (y1 - half))).astype(_f32)
+    return a0, dadx, dady
+
+
+def depth_frame(a0, gx, gy) -> np.ndarray:
+    """(Q, 4, 3) corner values (z, x, y) whose plane, as the triangle rasterizer fits it
+    through any three corners of a quad split (0, 2, 1) + (0, 3, 2), is exactly z = a0 +
+    gx·i + gy·j at pixel (i, j) — llvmpipe's line and point coefficients, bit for bit.
+
+    The corners sit on a square of side s = 2ᵏ from (½, ½), s chosen so that g·s has a0's
+    exponent: with one of gx, gy zero (a line's; both for a point) every step of the fit
+    (a0 + g·s, the differences, the 2×2 solve by s²) is then exact in float64."""
+    a0, gx, gy = (np.asarray(v, np.float64) for v in (a0, gx, gy))
+    g = np.where(gx != 0, gx, gy)
+    with np.errstate(divide="ignore"):
+        k = np.where((g != 0) & (a0 != 0), np.frexp(a0)[1] - np.frexp(g)[1], 0)
+    s = np.ldexp(1.0, np.clip(k, -40, 40))
+    zx, zy = gx * s, gy * s
+    out = np.empty(a0.shape + (4, 3))
+    half = 0.5
+    out[..., 0, :] = np.stack([a0, np.full_like(a0, half), np.full_like(a0, half)], -1)
+    out[..., 1, :] = np.stack([a0 + zx, half + s, np.full_like(a0, half)], -1)
+    out[..., 2, :] = np.stack([a0 + zx + zy, half + s, half + s], -1)
+    out[..., 3, :] = np.stack([a0 + zy, np.full_like(a0, half), half + s], -1)
+    return out
 
 
 def _distances(c32: np.ndarray, planes: np.ndarray | None) -> np.ndarray:
@@ -102,7 +175,8 @@ def clip_segments(a: np.ndarray, b: np.ndarray, planes: np.ndarray | None = None
     """Clip segments a→b (L, 4) against the view volume (and user planes, clip space) as
     Mesa's draw clipper does: float32 distances, t0 from a and t1 from b, the segment
     discarded once t0 + t1 ≥ 1. Returns keep (L,) bool, the clipped endpoints (L, 4)
-    float64 and the weight of b in each endpoint (L,), (L,)."""
+    float64, the weight of b in each endpoint (L,), (L,) and whether the clipper moved
+    each endpoint (L,), (L,) bool."""
     a32, b32 = a.astype(_f32), b.astype(_f32)
     da, db = _distances(a32, planes), _distances(b32, planes)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -115,7 +189,7 @@ def clip_segments(a: np.ndarray, b: np.ndarray, planes: np.ndarray | None = None
     cb = np.where(out_b[:, None], b32 + t1[:, None] * (a32 - b32), b32).astype(np.float64)
     wa = np.where(out_a, t0, 0).astype(np.float64)
     wb = np.where(out_b, 1.0 - t1.astype(np.float64), 1.0)
-    return keep, ca, cb, wa, wb
+    return keep, ca, cb, wa, wb, out_a, out_b
 
 
 def _sign(v):
@@ -390,22 +464,32 @@ def smooth_line_coverage(aa_at: np.ndarray) -> np.ndarray:
 
 def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float,
           planes: np.ndarray | None = None, stipple=None, smooth: bool = False,
-          clipped: bool = False) -> Quads:
+          clipped: bool = False, zoff: np.ndarray | None = None) -> Quads:
     """Quads for segments seg (L, 2) into clip-space vertices clip (N, 4): clipped, set up
     as llvmpipe's aliased lines of ``width``; ``stipple`` = (factor, pattern, group (L,)):
     cut into the pattern's pieces first (:func:`stipple_segments`); ``smooth``: as the
     antialiased lines of :func:`_smooth_line_quads`; ``clipped``: the segments come
-    clipped already (the edges of clipped polygons), none is clipped again."""
+    clipped already (the edges of clipped polygons), none is clipped again; ``zoff`` (L,):
+    a polygon offset added to both ends' float32 window z, clamped to [0, 1] (the draw
+    module's offset stage)."""
     a, b = clip[seg[:, 0]], clip[seg[:, 1]]
     if clipped:
         keep, ca, cb = np.ones(a.shape[0], bool), a, b
         wa, wb = np.zeros(a.shape[0]), np.ones(a.shape[0])
+        out_a = out_b = None
     else:
-        keep, ca, cb, wa, wb = clip_segments(a, b, planes)
+        keep, ca, cb, wa, wb, out_a, out_b = clip_segments(a, b, planes)
     idx = np.flatnonzero(keep)
     ca, cb, wa, wb = ca[idx], cb[idx], wa[idx], wb[idx]
-    x1, y1, z1, q1 = window_positions(ca, viewport, depth_range)
-    x2, y2, z2, q2 = window_positions(cb, viewport, depth_range)
+    x1, y1, z1, q1 = window_positions(ca, viewport, depth_range,
+                                      None if out_a is None else out_a[idx])
+    x2, y2, z2, q2 = window_positions(cb, viewport, depth_range,
+                                      None if out_b is None else out_b[idx])
+    z1, z2 = z1.astype(_f32), z2.astype(_f32)
+    if zoff is not None:
+        o = np.asarray(zoff, _f32)[idx]
+        z1 = np.clip(z1 + o, _f32(0), _f32(1)).astype(_f32)
+        z2 = np.clip(z2 + o, _f32(0), _f32(1)).astype(_f32)
     if stipple is not None:
         factor, pattern, group = stipple
         src, t0, t1 = stipple_segments(x1, y1, x2, y2, group[idx], factor, pattern, smooth)
@@ -414,19 +498,24 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
         y1s = np.where(t0 > 0, y1[src] + t0 * dy, y1[src])
         x2s = np.where(t1 < 1, x1[src] + t1 * dx, x2[src])
         y2s = np.where(t1 < 1, y1[src] + t1 * dy, y2[src])
+        dz = (z2 - z1)[src]    # the stage's screen_interp, float32
+        z1s = np.where(t0 > 0, z1[src] + t0 * dz, z1[src]).astype(_f32)
+        z2s = np.where(t1 < 1, z1[src] + t1 * dz, z2[src]).astype(_f32)
         t0d, t1d = t0.astype(np.float64), t1.astype(np.float64)
 
         def lerp(v1, v2, t):
             return v1[src] + t * (v2[src] - v1[src])
-        z1, z2 = lerp(z1, z2, t0d), lerp(z1, z2, t1d)
         q1, q2 = lerp(q1, q2, t0d), lerp(q1, q2, t1d)
         wa, wb = lerp(wa, wb, t0d), lerp(wa, wb, t1d)
-        x1, y1, x2, y2, idx = x1s, y1s, x2s, y2s, idx[src]
+        x1, y1, x2, y2, z1, z2, idx = x1s, y1s, x2s, y2s, z1s, z2s, idx[src]
     if smooth:
-        return _smooth_line_quads(x1, y1, z1, q1, wa, x2, y2, z2, q2, wb, idx, width,
-                                  viewport, depth_range)
+        return _smooth_line_quads(x1, y1, z1.astype(np.float64), q1, wa, x2, y2,
+                                  z2.astype(np.float64), q2, wb, idx, width, viewport,
+                                  depth_range)
     ok, X, Y, u = line_quads(x1, y1, x2, y2, width)
+    a0, gx, gy = line_depth_planes(x1[ok], y1[ok], z1[ok], x2[ok], y2[ok], z2[ok])
     idx, X, Y, u = idx[ok], X[ok], Y[ok], u[ok]
+    z1, z2 = z1.astype(np.float64), z2.astype(np.float64)
     z1, z2, q1, q2, wa, wb = (v[ok][:, None] for v in (z1, z2, q1, q2, wa, wb))
     q = q1 + u * (q2 - q1)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -434,7 +523,8 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
     weight = wa + s * (wb - wa)
     zw = z1 + u * (z2 - z1)
     return Quads(clip=corners_to_clip(X, Y, zw, q, viewport, depth_range),
-                 tris=_tris(idx.shape[0]), prim=idx, weight=weight.reshape(-1))
+                 tris=_tris(idx.shape[0]), prim=idx, weight=weight.reshape(-1),
+                 zframe=depth_frame(a0, gx, gy).reshape(-1, 3))
 
 
 def smooth_point_fragments(x, y, size: float):
@@ -475,10 +565,11 @@ def smooth_point_fragments(x, y, size: float):
 
 def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size: float,
            planes: np.ndarray | None = None, smooth: bool = False,
-           clipped: bool = False) -> Quads:
+           clipped: bool = False, zoff: np.ndarray | None = None) -> Quads:
     """Squares for the points clip[idx] (a point outside the view volume or a user plane
     is discarded, §2.12); ``smooth``: one pixel square per fragment of the antialiased
-    point, with its coverage (:func:`smooth_point_fragments`)."""
+    point, with its coverage (:func:`smooth_point_fragments`). A point's depth is its
+    vertex's float32 window z (``zoff`` (P,): plus a polygon offset, clamped to [0, 1])."""
     p = clip[idx]
     inside = np.isfinite(p).all(axis=1)
     if not clipped:   # (the vertices of clipped polygons are not clipped again)
@@ -486,16 +577,23 @@ def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size: float
     sel = np.flatnonzero(inside)
     p = p[sel]
     x, y, zw, q = window_positions(p, viewport, depth_range)
+    if zoff is not None:
+        zw = np.clip(zw.astype(_f32) + np.asarray(zoff, _f32)[sel], _f32(0),
+                     _f32(1)).astype(np.float64)
     if smooth:
         pt, col, row, cov = smooth_point_fragments(x, y, size)
         lo, hi = col * FIXED_ONE - 128, col * FIXED_ONE + 128
         bo, to = row * FIXED_ONE - 128, row * FIXED_ONE + 128
         X = np.stack([lo, hi, hi, lo], axis=1)
         Y = np.stack([bo, bo, to, to], axis=1)
+        zero = np.zeros(pt.shape[0])
         return Quads(clip=corners_to_clip(X, Y, np.repeat(zw[pt, None], 4, 1),
                                           np.repeat(q[pt, None], 4, 1), viewport, depth_range),
-                     tris=_tris(pt.shape[0]), prim=sel[pt], weight=np.zeros(4 * pt.shape[0]))
+                     tris=_tris(pt.shape[0]), prim=sel[pt], weight=np.zeros(4 * pt.shape[0]),
+                     zframe=depth_frame(zw[pt], zero, zero).reshape(-1, 3))
     X, Y = point_quads(x, y, size)
+    zero = np.zeros(sel.shape[0])
     return Quads(clip=corners_to_clip(X, Y, np.repeat(zw[:, None], 4, 1),
                                       np.repeat(q[:, None], 4, 1), viewport, depth_range),
-                 tris=_tris(sel.shape[0]), prim=sel, weight=np.zeros(4 * sel.shape[0]))
+                 tris=_tris(sel.shape[0]), prim=sel, weight=np.zeros(4 * sel.shape[0]),
+                 zframe=depth_frame(zw, zero, zero).reshape(-1, 3))
