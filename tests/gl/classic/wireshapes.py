@@ -5,12 +5,12 @@ glutWireTeapot, glutWireCylinder, glutWireDodecahedron (scaled), glutWireIcosahe
 glutWireOctahedron, glutWireTetrahedron, glutWireRhombicDodecahedron,
 glutWireSierpinskiSponge; a glutSolidSphere inside the wire sphere hides the lines behind
 it. Lit lines use freeglut's normals (one white directional light, a blue-grey material
-with white specular); GL_NORMALIZE for the scaled shapes. The sphere, cone, torus and
-cylinder are depth-tested; the polyhedra, cube, teapot and sponge are drawn without the
-depth test, as many wireframe viewers do: freeglut draws each of their edges twice (once
-per face, in opposite directions) and which copy wins a depth tie is a matter of the
-rasterizer's last bit. gluPerspective(35) from (0, 0, 11), each shape turned 30° about x
-and y. 320×240, double-buffered.
+with white specular); GL_NORMALIZE for the scaled shapes. Everything is depth-tested:
+freeglut draws each edge of the polyhedra, cube, teapot and sponge twice (once per face,
+in opposite directions, lit with each face's normal), and which copy wins the depth tie
+is decided by llvmpipe's last bit (its line depth is set up from each line's first
+vertex: docs/GL-SEMANTICS.md §13). gluPerspective(35) from (0, 0, 11), each shape turned
+30° about x and y. 320×240, double-buffered.
 """
 
 import sys
@@ -35,37 +35,33 @@ def init():
     glEnable(GL_NORMALIZE)
 
 
-SHAPES = [  # (draw, depth-tested)
-    (lambda: glutWireSphere(0.9, 12, 8), True),
-    (lambda: glutWireCube(1.2), False),
-    (lambda: glutWireCone(0.7, 1.4, 10, 4), True),
-    (lambda: glutWireTorus(0.25, 0.6, 8, 16), True),
-    (lambda: glutWireTeapot(0.6), False),
-    (lambda: glutWireCylinder(0.6, 1.2, 10, 3), True),
-    (lambda: (glScalef(0.5, 0.5, 0.5), glutWireDodecahedron()), False),
-    (lambda: glutWireIcosahedron(), False),
-    (lambda: glutWireOctahedron(), False),
-    (lambda: glutWireTetrahedron(), False),
-    (lambda: glutWireRhombicDodecahedron(), False),
-    (lambda: glutWireSierpinskiSponge(2, (0.0, 0.0, 0.0), 1.0), False),
+SHAPES = [
+    lambda: glutWireSphere(0.9, 12, 8),
+    lambda: glutWireCube(1.2),
+    lambda: glutWireCone(0.7, 1.4, 10, 4),
+    lambda: glutWireTorus(0.25, 0.6, 8, 16),
+    lambda: glutWireTeapot(0.6),
+    lambda: glutWireCylinder(0.6, 1.2, 10, 3),
+    lambda: (glScalef(0.5, 0.5, 0.5), glutWireDodecahedron()),
+    lambda: glutWireIcosahedron(),
+    lambda: glutWireOctahedron(),
+    lambda: glutWireTetrahedron(),
+    lambda: glutWireRhombicDodecahedron(),
+    lambda: glutWireSierpinskiSponge(2, (0.0, 0.0, 0.0), 1.0),
 ]
 
 
 def display():
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    for k, (draw, depth) in enumerate(SHAPES):
+    glEnable(GL_DEPTH_TEST)
+    for k, draw in enumerate(SHAPES):
         col, row = k % 4, k // 4
-        if depth:
-            glEnable(GL_DEPTH_TEST)
-        else:
-            glDisable(GL_DEPTH_TEST)
         glPushMatrix()
         glTranslatef(-3.6 + 2.4 * col, 2.3 - 2.3 * row, 0.0)
         glRotatef(30.0, 1.0, 0.0, 0.0)
         glRotatef(30.0, 0.0, 1.0, 0.0)
         draw()
         glPopMatrix()
-    glEnable(GL_DEPTH_TEST)
     glPushMatrix()
     glTranslatef(-3.6, 2.3, 0.0)
     glutSolidSphere(0.6, 16, 12)
