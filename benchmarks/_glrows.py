@@ -1,0 +1,169 @@
+"""The phong.gl geometry rows of ``make bench`` (issue 17): the same GL calls drawn through
+phong.gl and through Mesa llvmpipe (phong.reference.mesa), in one process.
+
+- wireframe: the edges of a 100k-triangle sphere as 100k GL_LINES segments (width 1, lit
+  with the vertex normals) from client vertex arrays, glDrawArrays;
+- points: 100k GL_POINTS (size 1, lit) on the same sphere, glDrawArrays;
+- vbo sphere: the 100k-triangle sphere from buffer objects (interleaved position + normal,
+  glDrawElements with GL_UNSIGNED_INT indices), lit, Gouraud.
+
+Timed per frame, on both sides: glClear(COLOR | DEPTH) + the draw + glFinish +
+glReadPixels(RGBA, UNSIGNED_BYTE) (phong: Context.read_rgba, which rasterizes what is
+queued). Same camera, light and material as the core rows (_scenes.setup).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import dataclasses
+
+import numpy as np
+from _scenes import MATERIAL, Scene, setup, sphere
+
+TIMED = ("phong.gl and llvmpipe alike: glClear + one draw call + glFinish + "
+         "glReadPixels(RGBA8); alternating A B per frame after warm-up; median of N frames.")
+
+
+@dataclasses.dataclass(frozen=True)
+class GLRow:
+    kind: str            # "wireframe" | "points" | "vbo sphere"
+    prims: int = 100_000
+    size: int = 1024
+
+    @property
+    def label(self) -> str:
+        unit = {"wireframe": "segments", "points": "points", "vbo sphere": "triangles"}[self.kind]
+        return f"gl {self.kind} {self.prims // 1000}k {unit} {self.size}²"
+
+
+def default_rows() -> list[GLRow]:
+    return [GLRow("wireframe"), GLRow("points"), GLRow("vbo sphere")]
+
+
+def quick_rows(size: int = 256) -> list[GLRow]:
+    return [GLRow("wireframe", 10_000, size), GLRow("points", 10_000, size),
+            GLRow("vbo sphere", 10_000, size)]
+
+
+def _geometry(row: GLRow):
+    """(interleaved position + normal (N, 6) float32, indices (M,) uint32 or None, mode
+    name, count) of a row."""
+    if row.kind == "points":
+        mesh = sphere(2 * row.prims)
+        vn = np.hstack([mesh.vertices, mesh.normals])[: row.prims]
+        return np.ascontiguousarray(vn, np.float32), None, "GL_POINTS", vn.shape[0]
+    mesh = sphere(row.prims)
+    vn = np.hstack([mesh.vertices, mesh.normals])
+    if row.kind == "vbo sphere":
+        idx = np.ascontiguousarray(mesh.triangles.reshape(-1), np.uint32)
+        return np.ascontiguousarray(vn, np.float32), idx, "GL_TRIANGLES", idx.size
+    t = mesh.triangles
+    edges = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
+    edges = np.unique(np.sort(edges, axis=1), axis=0)[: row.prims]
+    lines = np.ascontiguousarray(vn[edges.reshape(-1)], np.float32)
+    return lines, None, "GL_LINES", lines.shape[0]
+
+
+class GLScene:
+    """``row`` set up on the current context of ``GL`` (phong.gl.GL or PyOpenGL's);
+    :meth:`draw` issues one frame's calls."""
+
+    def __init__(self, GL, row: GLRow) -> None:
+        self.GL, self.row = GL, row
+        s = setup(Scene(row.prims, size=row.size))
+        self.data, self.idx, mode, self.count = _geometry(row)
+        self.mode = getattr(GL, mode)
+        GL.glViewport(0, 0, row.size, row.size)
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadMatrixd(np.ascontiguousarray(s.projection.T))
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        pos, col = s.light_eye[0], s.light_color[0]
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, tuple(float(v) for v in pos))
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, (*map(float, col), 1.0))
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_SPECULAR, (*map(float, col), 1.0))
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glLoadMatrixd(np.ascontiguousarray(s.view.T))
+        face = GL.GL_FRONT_AND_BACK
+        GL.glMaterialfv(face, GL.GL_AMBIENT, MATERIAL["ambient"])
+        GL.glMaterialfv(face, GL.GL_DIFFUSE, MATERIAL["diffuse"])
+        GL.glMaterialfv(face, GL.GL_SPECULAR, MATERIAL["specular"])
+        GL.glMaterialf(face, GL.GL_SHININESS, MATERIAL["shininess"])
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        self.buffers = None
+        if self.idx is not None:   # buffer objects
+            self.buffers = GL.glGenBuffers(2)
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffers[0])
+            GL.glBufferData(GL.GL_ARRAY_BUFFER, self.data.nbytes, self.data, GL.GL_STATIC_DRAW)
+            GL.glVertexPointer(3, GL.GL_FLOAT, 24, ctypes.c_void_p(0))
+            GL.glNormalPointer(GL.GL_FLOAT, 24, ctypes.c_void_p(12))
+            GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.buffers[1])
+            GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, self.idx.nbytes, self.idx,
+                            GL.GL_STATIC_DRAW)
+        else:                      # client arrays (kept alive by self.data)
+            self.pos = np.ascontiguousarray(self.data[:, :3])
+            self.nrm = np.ascontiguousarray(self.data[:, 3:])
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, self.pos)
+            GL.glNormalPointer(GL.GL_FLOAT, 0, self.nrm)
+        GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        self.out = np.empty((row.size, row.size, 4), np.uint8)
+
+    def draw(self) -> None:
+        GL = self.GL
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        if self.idx is not None:
+            GL.glDrawElements(self.mode, self.count, GL.GL_UNSIGNED_INT, ctypes.c_void_p(0))
+        else:
+            GL.glDrawArrays(self.mode, 0, self.count)
+
+
+class PhongGL:
+    """The row drawn by phong.gl into its own Context."""
+
+    def __init__(self, row: GLRow) -> None:
+        from phong.gl import GL, Context
+
+        self.ctx = Context(row.size, row.size)
+        self.scene = GLScene(GL, row)
+
+    def frame(self) -> np.ndarray:
+        self.ctx.make_current() if hasattr(self.ctx, "make_current") else None
+        self.scene.draw()
+        return self.ctx.read_rgba()
+
+    def close(self) -> None:
+        pass
+
+
+class MesaGL:
+    """The row drawn by Mesa llvmpipe (a MesaSession: EGL context + RGBA8/DEPTH24 FBO)."""
+
+    def __init__(self, row: GLRow) -> None:
+        from phong.reference.mesa import MesaSession
+        from OpenGL import GL
+
+        self.GL = GL
+        self.session = MesaSession(row.size, row.size, depth_format="24")
+        self.scene = GLScene(GL, row)
+        err = GL.glGetError()
+        if err != GL.GL_NO_ERROR:
+            raise RuntimeError(f"GL error {err:#x} after setting up {row.label}")
+
+    def frame(self) -> np.ndarray:
+        GL = self.GL
+        self.scene.draw()
+        GL.glFinish()
+        GL.glReadPixels(0, 0, self.scene.row.size, self.scene.row.size, GL.GL_RGBA,
+                        GL.GL_UNSIGNED_BYTE, self.scene.out)
+        return self.scene.out[::-1]
+
+    def close(self) -> None:
+        if self.session is not None:
+            if self.scene.buffers is not None:
+                self.GL.glDeleteBuffers(2, self.scene.buffers)
+            self.session.close()
+            self.session = None
