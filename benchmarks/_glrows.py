@@ -131,7 +131,6 @@ class PhongGL:
         self.scene = GLScene(GL, row)
 
     def frame(self) -> np.ndarray:
-        self.ctx.make_current() if hasattr(self.ctx, "make_current") else None
         self.scene.draw()
         return self.ctx.read_rgba()
 
@@ -143,8 +142,9 @@ class MesaGL:
     """The row drawn by Mesa llvmpipe (a MesaSession: EGL context + RGBA8/DEPTH24 FBO)."""
 
     def __init__(self, row: GLRow) -> None:
-        from phong.reference.mesa import MesaSession
         from OpenGL import GL
+
+        from phong.reference.mesa import MesaSession
 
         self.GL = GL
         self.session = MesaSession(row.size, row.size, depth_format="24")

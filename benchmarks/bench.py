@@ -39,6 +39,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
+import _glrows  # noqa: E402
 import _machine  # noqa: E402
 import _scenes  # noqa: E402
 from _scenes import Scene  # noqa: E402
@@ -150,6 +151,77 @@ def bench_row(scene: Scene, frames: int, warmup: int, use_gl: bool,
             gl.close()
     return Row(scene, int(len(mesh.triangles)), tp, tg or None, cov_p, cov_g, mad, frac,
                _machine.floor_bytes(scene.size, scene.size, mesh))
+
+
+@dataclasses.dataclass
+class GLRowResult:
+    row: _glrows.GLRow
+    phong_ms: list[float]
+    gl_ms: list[float] | None
+    coverage_mismatch: int | None   # pixels drawn on one side only
+    max_abs_diff: int | None        # RGB, 0..255
+
+    @property
+    def phong(self) -> float:
+        return statistics.median(self.phong_ms)
+
+    @property
+    def gl(self) -> float | None:
+        return statistics.median(self.gl_ms) if self.gl_ms else None
+
+    @property
+    def ratio(self) -> float | None:
+        return self.phong / self.gl if self.gl else None
+
+    def as_dict(self) -> dict:
+        return dict(label=self.row.label, phong_ms=self.phong_ms, gl_ms=self.gl_ms,
+                    phong_median_ms=self.phong, gl_median_ms=self.gl, ratio=self.ratio,
+                    coverage_mismatch=self.coverage_mismatch, max_abs_diff=self.max_abs_diff)
+
+
+def bench_gl_row(row: _glrows.GLRow, frames: int, warmup: int, use_gl: bool) -> GLRowResult:
+    """One phong.gl geometry row: the same GL calls through phong.gl and llvmpipe,
+    alternating frame by frame after the warm-up (see benchmarks/_glrows.py)."""
+    import numpy as np
+
+    ours = _glrows.PhongGL(row)
+    gl = _glrows.MesaGL(row) if use_gl else None
+    try:
+        for _ in range(warmup):
+            ours.frame()
+            if gl is not None:
+                gl.frame()
+        tp, tg = [], []
+        clock = time.perf_counter
+        img_p = img_g = None
+        for _ in range(frames):
+            t0 = clock()
+            img_p = ours.frame()
+            tp.append((clock() - t0) * 1e3)
+            if gl is not None:
+                t0 = clock()
+                img_g = gl.frame()
+                tg.append((clock() - t0) * 1e3)
+        cov = mad = None
+        if img_g is not None:
+            cov = int((img_p[..., :3].any(-1) != img_g[..., :3].any(-1)).sum())
+            mad = int(np.abs(img_p[..., :3].astype(np.int16) - img_g[..., :3]).max())
+    finally:
+        if gl is not None:
+            gl.close()
+    return GLRowResult(row, tp, tg or None, cov, mad)
+
+
+def gl_table(rows: list[GLRowResult]) -> str:
+    lines = ["| row | ms/frame phong.gl | ms/frame llvmpipe | ratio phong/llvmpipe "
+             "| coverage mismatch px | max abs diff |",
+             "|---|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r.row.label} | {_fmt(r.phong)} | {_fmt(r.gl)} | "
+                     f"{_fmt(r.ratio, '.2f')}{'×' if r.ratio else ''} | "
+                     f"{'n/a' if r.coverage_mismatch is None else r.coverage_mismatch} | "
+                     f"{'n/a' if r.max_abs_diff is None else r.max_abs_diff} |")
+    return "\n".join(lines)
 
 
 # ---------------------------------------------------------------------------
@@ -432,15 +504,30 @@ def main(argv: list[str] | None = None) -> int:
         results.append(r)
         print(f"  {scene.label}: phong {r.phong:.1f} ms, llvmpipe {_fmt(r.gl)} ms, "
               f"ratio {_fmt(r.ratio, '.2f')}", file=sys.stderr, flush=True)
+    gl_rows = _glrows.quick_rows(args.size or 256) if args.quick else _glrows.default_rows()
+    if args.size:
+        gl_rows = [dataclasses.replace(r, size=args.size) for r in gl_rows]
+    if args.only:
+        gl_rows = [r for r in gl_rows if args.only in r.label]
+    gl_results = []
+    for row in gl_rows:
+        r = bench_gl_row(row, args.frames, args.warmup, gl_info is not None)
+        gl_results.append(r)
+        print(f"  {row.label}: phong.gl {r.phong:.1f} ms, llvmpipe {_fmt(r.gl)} ms, "
+              f"ratio {_fmt(r.ratio, '.2f')}", file=sys.stderr, flush=True)
     load_after = _load()
 
     sections = [table(results, bandwidth), "", f"load average after the timed rows: {load_after}", "",
                 "## Scene check (same picture on both sides?)", "", check_table(results), ""]
+    if gl_results:
+        sections += ["## phong.gl geometry (points, lines, buffer objects)", "",
+                     f"timed: {_glrows.TIMED}", "", gl_table(gl_results), ""]
 
     startup: list[dict] = []
     rss: list[dict] = []
     # the timed table first, so a failure below still leaves it on disk
-    _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after)
+    _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after,
+           gl_results)
     if args.startup != "none":
         first = Scene(100_000) if not args.quick else Scene(10_000, size=args.size or 256)
         try:
@@ -482,7 +569,8 @@ def main(argv: list[str] | None = None) -> int:
                      "", text, ""]
 
     print("\n".join(sections))
-    _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after)
+    _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after,
+           gl_results)
     title = f"phong vs llvmpipe, {threads} threads, median of {args.frames} frames"
     if plot(results, args.out / "bench.png", title):
         print(f"\nwrote {args.out / 'bench.md'}, {args.out / 'bench.png'}, "
@@ -491,13 +579,14 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _write(out: Path, header, sections, results, startup, rss, threads, gl_info, args,
-           load_after) -> None:
+           load_after, gl_results=()) -> None:
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.md").write_text("\n".join(header) + "\n" + "\n".join(sections) + "\n")
     (out / "bench.json").write_text(json.dumps(dict(
         threads=threads, llvmpipe=gl_info, frames=args.frames, warmup=args.warmup,
         load_start=header[2], cpu=header[3], simd=header[4], bandwidth=header[5],
         load_after=load_after, rows=[r.as_dict() for r in results],
+        gl_rows=[r.as_dict() for r in gl_results],
         startup=startup, rss=rss), indent=1))
 
 
