@@ -47,6 +47,7 @@ class Expand:
     back: np.ndarray | None = None   # (4Q,) the corner takes back colours (polygon modes)
     aa: np.ndarray | None = None     # (4Q, 4) smooth lines' coverage inputs (raster.lines)
     zframe: np.ndarray | None = None  # (4Q, 3) llvmpipe's depth planes (raster.lines.depth_frame)
+    _single: bool | None = None
 
     def apply(self, values: np.ndarray) -> np.ndarray:
         values = np.asarray(values)
@@ -54,7 +55,18 @@ class Expand:
             return np.broadcast_to(values.reshape(1, -1), (self.pv.shape[0], values.shape[-1]))
         if self.flat:
             return values[self.pv]
+        if self.single:   # every corner one vertex's (points, unclipped lines' ends)
+            return values[self.src[:, 0]]
         return (values[self.src] * self.w[..., None]).sum(axis=1)
+
+    @property
+    def single(self) -> bool:
+        """Each corner takes one vertex's values whole (weights 1, 0, ...)."""
+        if self._single is None:
+            w = self.w
+            one = (w[:, 0] == 1.0).all() and (w.shape[1] == 1 or not w[:, 1:].any())
+            object.__setattr__(self, "_single", bool(one))
+        return self._single
 
     def finish(self, batch) -> None:
         """Per-vertex colours of a point / line batch -> per quad corner (after lighting).

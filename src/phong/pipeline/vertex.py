@@ -86,13 +86,37 @@ def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:
 # its own; the conformance metrics bound the difference).
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def _homogeneous(obj, MV, PR, eye, clip):
+    """eye = MV·v, clip = PR·eye per row (float64; one pass, no BLAS threads)."""
+    for v in range(obj.shape[0]):
+        x, y, z, w = obj[v, 0], obj[v, 1], obj[v, 2], obj[v, 3]
+        for r in range(4):
+            eye[v, r] = MV[r, 0] * x + MV[r, 1] * y + MV[r, 2] * z + MV[r, 3] * w
+        ex, ey, ez, ew = eye[v, 0], eye[v, 1], eye[v, 2], eye[v, 3]
+        for r in range(4):
+            clip[v, r] = PR[r, 0] * ex + PR[r, 1] * ey + PR[r, 2] * ez + PR[r, 3] * ew
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _row_times(n, M, out):
+    """out = n·M per row for (N, 3) rows and a 3×3 M (float64; no BLAS threads)."""
+    for v in range(n.shape[0]):
+        x, y, z = n[v, 0], n[v, 1], n[v, 2]
+        for c in range(3):
+            out[v, c] = x * M[0, c] + y * M[1, c] + z * M[2, c]
+
+
 def homogeneous(obj: np.ndarray, modelview: np.ndarray,
                 projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(eye (N, 4), clip (N, 4)) of object positions obj (N, 4) (GL 2.1 §2.11: eye = M·v,
-    clip = P·eye), float64."""
-    with np.errstate(invalid="ignore", over="ignore"):  # §2.1.1: non-finite input goes on
-        eye = obj @ modelview.T
-        return eye, eye @ projection.T
+    clip = P·eye), float64 (§2.1.1: non-finite input goes on)."""
+    obj = np.ascontiguousarray(obj, dtype=np.float64)
+    eye = np.empty_like(obj)
+    clip = np.empty_like(obj)
+    _homogeneous(obj, np.ascontiguousarray(modelview, np.float64),
+                 np.ascontiguousarray(projection, np.float64), eye, clip)
+    return eye, clip
 
 
 def mesa_mvp(modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
@@ -140,8 +164,9 @@ def gl_normals(normals: np.ndarray, inverse3: np.ndarray, normalize: bool,
     n^T M^-1 for row vectors, given M^-1 (``inverse3``). Not renormalised unless
     ``normalize`` (GL_NORMALIZE); ``rescale`` (GL_RESCALE_NORMAL) divides by the length of
     the third row of M^-1 (exact for a uniform scale)."""
-    with np.errstate(invalid="ignore", over="ignore"):
-        ne = normals @ inverse3
+    normals = np.ascontiguousarray(normals, dtype=np.float64)
+    ne = np.empty_like(normals)
+    _row_times(normals, np.ascontiguousarray(inverse3, np.float64), ne)
     if normalize:
         # Mesa normalizes in float32: a squared length that overflows gives 1/sqrt(inf) = 0
         with np.errstate(invalid="ignore", over="ignore"):
