@@ -215,7 +215,8 @@ def _scene(GL, draw_shape):
                          ids=[f"{k}{n}{a}" for k, n, a in IMAGE_CASES])
 def test_image_equals_mesa_with_libglut(kind, name, args):
     """Lit, no depth test (lines drawn twice, once per face, then meet in submission order
-    on both sides), 96×96: wire shapes pixel for pixel; solid ones within the
+    on both sides), 96×96: wire shapes with the same pixels, colours within 1 (their
+    interpolation is not llvmpipe's to the bit: docs/GL-SEMANTICS.md §13); solid ones within the
     conformance targets (|Δ| ≤ 1 on ≥ 99.9 % of the drawn pixels, max ≤ 3)."""
     from phong.gl import GL as PG
     from phong.gl import GLUT, Context
@@ -235,8 +236,9 @@ def test_image_equals_mesa_with_libglut(kind, name, args):
     diff = np.abs(ours.astype(int) - theirs.astype(int))[..., :3].max(-1)
     drawn = int((theirs[..., :3].max(-1) > 0).sum())
     assert drawn > 30
-    if kind == "Wire":
-        assert diff.max() == 0, f"{int((diff > 0).sum())} px differ, max {diff.max()}"
+    if kind == "Wire":   # coverage exact, colours within 1 (as tests/gl/test_lines.py)
+        np.testing.assert_array_equal(ours[..., :3].any(-1), theirs[..., :3].any(-1))
+        assert diff.max() <= 1, f"{int((diff > 1).sum())} px differ by > 1, max {diff.max()}"
     else:
         assert diff.max() <= 3 and (diff > 1).sum() <= 0.001 * drawn, \
             f"{int((diff > 1).sum())} of {drawn} px differ by more than 1, max {diff.max()}"

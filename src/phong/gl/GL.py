@@ -55,6 +55,7 @@ from phong.gl import (
     _texture,
 )
 from phong.gl import _convert as cv
+from phong.gl import _mesa_matrix as _mm
 from phong.gl._constants import *
 from phong.gl._constants import Constant  # noqa: F401  (re-exported)
 from phong.gl._context import LIGHTS, MAX_LIGHTS, MAX_LIST_NESTING, PRIMITIVE_MODES, STACK_DEPTHS
@@ -802,50 +803,60 @@ def glMatrixMode(ctx, mode):
 @_command()
 def glLoadIdentity(ctx):
     _set_top(ctx, np.eye(4))
+    _mm.load(ctx, np.eye(4))
 
 
 @_command()
 def glLoadMatrixd(ctx, m):
     _set_top(ctx, _gl_matrix(m))
+    _mm.load(ctx, _top(ctx))
 
 
 @_command()
 def glLoadMatrixf(ctx, m):
     _set_top(ctx, _gl_matrix(cv.as_array(m, np.float32)))
+    _mm.load(ctx, _top(ctx))
 
 
 @_command()
 def glMultMatrixd(ctx, m):
     _set_top(ctx, _top(ctx) @ _gl_matrix(m))
+    _mm.mult(ctx, _gl_matrix(m))
 
 
 @_command()
 def glMultMatrixf(ctx, m):
     _set_top(ctx, _top(ctx) @ _gl_matrix(cv.as_array(m, np.float32)))
+    _mm.mult(ctx, _gl_matrix(cv.as_array(m, np.float32)))
 
 
 @_command()
 def glLoadTransposeMatrixd(ctx, m):
     _set_top(ctx, _gl_matrix(m).T.copy())
+    _mm.load(ctx, _top(ctx))
 
 
 @_command()
 def glLoadTransposeMatrixf(ctx, m):
     _set_top(ctx, _gl_matrix(cv.as_array(m, np.float32)).T.copy())
+    _mm.load(ctx, _top(ctx))
 
 
 @_command()
 def glMultTransposeMatrixd(ctx, m):
     _set_top(ctx, _top(ctx) @ _gl_matrix(m).T)
+    _mm.mult(ctx, _gl_matrix(m).T)
 
 
 @_command()
 def glMultTransposeMatrixf(ctx, m):
     _set_top(ctx, _top(ctx) @ _gl_matrix(cv.as_array(m, np.float32)).T)
+    _mm.mult(ctx, _gl_matrix(cv.as_array(m, np.float32)).T)
 
 
 def _mult_impl(ctx, m):
     _set_top(ctx, _top(ctx) @ np.asarray(m, dtype=np.float64).reshape(4, 4))
+    _mm.mult(ctx, np.asarray(m, dtype=np.float64).reshape(4, 4))
 
 
 _mult_impl.__name__ = "_mult_matrix"
@@ -859,6 +870,7 @@ def glPushMatrix(ctx):
     if len(stack) >= STACK_DEPTHS[ctx.matrix_mode]:
         raise Fail(GL_STACK_OVERFLOW)
     stack.append(stack[-1].copy())
+    _mm.push(ctx)
 
 
 @_command()
@@ -867,19 +879,23 @@ def glPopMatrix(ctx):
     if len(stack) <= 1:
         raise Fail(GL_STACK_UNDERFLOW)
     stack.pop()
+    _mm.pop(ctx)
 
 
 def _translate(ctx, x, y, z):
     t = np.eye(4)
     t[:3, 3] = (float(x), float(y), float(z))
     _set_top(ctx, _top(ctx) @ t)
+    _mm.translate(ctx, x, y, z)
 
 
 def _scale(ctx, x, y, z):
     _set_top(ctx, _top(ctx) @ np.diag([float(x), float(y), float(z), 1.0]))
+    _mm.scale(ctx, x, y, z)
 
 
 def _rotate(ctx, angle, x, y, z):
+    _mm.rotate(ctx, angle, x, y, z)
     axis = np.array([x, y, z], dtype=np.float64)
     norm = math.sqrt(float(axis @ axis))
     if norm == 0.0:
@@ -939,6 +955,7 @@ def glOrtho(ctx, left, right, bottom, top, near, far):
                   [0, 0, -2 / (f - n), -(f + n) / (f - n)],
                   [0, 0, 0, 1]])
     _set_top(ctx, _top(ctx) @ m)
+    _mm.ortho(ctx, l, r, b, t, n, f)
 
 
 @_command()
@@ -951,6 +968,7 @@ def glFrustum(ctx, left, right, bottom, top, near, far):
                   [0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)],
                   [0, 0, -1, 0]])
     _set_top(ctx, _top(ctx) @ m)
+    _mm.frustum(ctx, l, r, b, t, n, f)
 
 
 # ---------------------------------------------------------------------------

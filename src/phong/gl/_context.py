@@ -29,7 +29,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.gl import _clipplanes, _fragment, _lines, _missing, _offset, _state, _texture
+from phong.gl import (
+    _clipplanes,
+    _fragment,
+    _lines,
+    _mesa_matrix,
+    _missing,
+    _offset,
+    _state,
+    _texture,
+)
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, vertex
@@ -281,6 +290,7 @@ class Context:
         _fragment.init_state(self)   # fog, scissor, alpha, stencil, blend, logic op
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
+        self.stacks32 = _mesa_matrix.new_stacks(STACK_DEPTHS)   # Mesa's float32 bits
         self.current_color = (1.0, 1.0, 1.0, 1.0)
         self.current_normal = (0.0, 0.0, 1.0)
         self.misc: dict[int, object] = {}      # other recorded state (point size, ...)
@@ -341,6 +351,11 @@ class Context:
     @property
     def in_begin_end(self) -> bool:
         return self.begin_mode is not None
+
+    def mesa_matrices(self) -> tuple[np.ndarray, np.ndarray]:
+        """(modelview, projection) as Mesa's float32 matrix code built them
+        (phong.gl._mesa_matrix): points and lines are transformed with them."""
+        return (_mesa_matrix.top(self, C.GL_MODELVIEW), _mesa_matrix.top(self, C.GL_PROJECTION))
 
     @property
     def modelview(self) -> np.ndarray:
@@ -540,7 +555,7 @@ class Context:
         n = obj.shape[0]
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
             eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
-            clip = vertex.mesa_clip(obj, self.modelview, self.projection)
+            clip = vertex.mesa_clip(obj, *self.mesa_matrices())
             geo = _lines.geometry(self, mode, clip, self.shade_model == C.GL_FLAT)
             if geo is None:
                 return
@@ -552,7 +567,7 @@ class Context:
             return
         if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
             eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
-            clip = vertex.mesa_clip(obj, self.modelview, self.projection)
+            clip = vertex.mesa_clip(obj, *self.mesa_matrices())
             fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
             if fill is not None:  # faces already culled: the batch is not culled again
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
