@@ -55,10 +55,11 @@ def test_reversed_segments_tie_as_mesa(both, width):
     assert (theirs[..., 0] > 0).sum() > 100
 
 
-def test_outlined_mesh_shared_edges_tie_as_mesa(both):
+@pytest.mark.parametrize("stipple", [False, True])
+def test_outlined_mesh_shared_edges_tie_as_mesa(both, stipple):
     """A lit height field of quad strips as GL_LINE polygons (every inner edge drawn by
-    two triangles in opposite directions), flat-shaded, depth-tested. (Stippled, 18 of
-    650 px still differ: docs/GL-SEMANTICS.md §13, open.)"""
+    two triangles in opposite directions), flat-shaded, depth-tested; optionally stippled
+    (each piece's depth set up from its own first vertex)."""
     def draw(GL):
         GL.glMatrixMode(GL.GL_PROJECTION)
         GL.glLoadIdentity()
@@ -72,6 +73,9 @@ def test_outlined_mesh_shared_edges_tie_as_mesa(both):
         GL.glEnable(GL.GL_LIGHT0)
         GL.glShadeModel(GL.GL_FLAT)
         GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        if stipple:
+            GL.glEnable(GL.GL_LINE_STIPPLE)
+            GL.glLineStipple(2, 0x3F3F)
         n = 9
         u = np.linspace(-1.2, 1.2, n)
         for i in range(n - 1):
@@ -118,9 +122,9 @@ def test_depth_frame_is_exact():
             np.testing.assert_array_equal(zy, gy.astype(np.float64))
 
 
-def test_mesa_clip_matches_float32_fma_chain():
-    """vertex.mesa_clip: MVP = P·M in float32 (left-to-right sums), then x·c₀ + fused
-    y·c₁, z·c₂, w·c₃ — worked for one vertex with exact float32 values."""
+def test_mesa_clip_is_float32_mvp_times_v():
+    """vertex.mesa_clip: MVP = P·M in float32 (left-to-right sums), then x·c₀ + y·c₁ +
+    z·c₂ + w·c₃ in float32 — worked for one vertex with exact float32 values."""
     from phong.pipeline import vertex
     M = np.eye(4)
     M[:3, 3] = (0.5, -0.25, -3.0)

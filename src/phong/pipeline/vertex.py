@@ -132,15 +132,17 @@ def mesa_mvp(modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
 def mesa_clip(obj: np.ndarray, modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
     """Clip coordinates (N, 4) float64 holding float32 values of object positions obj (N, 4)
     as llvmpipe's fixed-function vertex program computes them: MVP = P·M (:func:`mesa_mvp`),
-    then pos = x·col₀, and y·col₁, z·col₂, w·col₃ added as fused multiply-adds in float32
-    (measured: the window depths of lines equal Mesa's to the bit). Points and lines, whose
-    depth ties depend on that last bit, use it (docs/GL-SEMANTICS.md §13)."""
-    m = mesa_mvp(modelview, projection).astype(np.float64)
+    then pos = x·col₀ + y·col₁ + z·col₂ + w·col₃, left to right, each product and sum
+    rounded to float32 (not fused; measured: the window depths of lines equal Mesa's to the
+    bit, where fused multiply-adds leave 48 of 683 px of a rotated mesh's outlines a step
+    off). Points and lines, whose depth ties depend on that last bit, use it
+    (docs/GL-SEMANTICS.md §13)."""
+    m = mesa_mvp(modelview, projection)
     with np.errstate(invalid="ignore", over="ignore"):
-        v = obj.astype(np.float32).astype(np.float64)
-        out = (v[:, 0:1] * m[None, :, 0]).astype(np.float32)
-        for k in range(1, 4):   # a float32 product is exact in float64: one rounding each
-            out = (v[:, k:k + 1] * m[None, :, k] + out).astype(np.float32)
+        v = obj.astype(np.float32)
+        out = v[:, 0:1] * m[None, :, 0]
+        for k in range(1, 4):
+            out = out + v[:, k:k + 1] * m[None, :, k]
     return out.astype(np.float64)
 
 
