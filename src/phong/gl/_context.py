@@ -34,6 +34,7 @@ from phong.gl import (
     _clipplanes,
     _fragment,
     _lines,
+    _mesa_matrix,
     _missing,
     _offset,
     _raster_pos,
@@ -323,6 +324,7 @@ class Context:
         self.render_mode = C.GL_RENDER   # glRenderMode (phong.gl._select)
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {m: [np.eye(4)] for m in STACK_DEPTHS}
+        self.stacks32 = _mesa_matrix.new_stacks(STACK_DEPTHS)   # Mesa's float32 bits
         self.current_color = (1.0, 1.0, 1.0, 1.0)
         self.current_normal = (0.0, 0.0, 1.0)
         self.misc: dict[int, object] = {}      # other recorded state (point size, ...)
@@ -383,6 +385,11 @@ class Context:
     @property
     def in_begin_end(self) -> bool:
         return self.begin_mode is not None
+
+    def mesa_matrices(self) -> tuple[np.ndarray, np.ndarray]:
+        """(modelview, projection) as Mesa's float32 matrix code built them
+        (phong.gl._mesa_matrix): points and lines are transformed with them."""
+        return (_mesa_matrix.top(self, C.GL_MODELVIEW), _mesa_matrix.top(self, C.GL_PROJECTION))
 
     @property
     def modelview(self) -> np.ndarray:
@@ -587,7 +594,8 @@ class Context:
             return
         n = obj.shape[0]
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
-            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
+            clip = vertex.mesa_clip(obj, *self.mesa_matrices())
             geo = _lines.geometry(self, mode, clip, self.shade_model == C.GL_FLAT)
             if geo is None:
                 return
@@ -598,7 +606,8 @@ class Context:
                                  per_vertex_colors)
             return
         if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
-            eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
+            eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
+            clip = vertex.mesa_clip(obj, *self.mesa_matrices())
             fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
             if fill is not None:  # faces already culled: the batch is not culled again
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
@@ -794,6 +803,8 @@ class Context:
             _missing.warn_once("GL_PHONG_WIN with texturing, fog, scissor, alpha test, stencil, "
                                "blending or logic op", "per-pixel lighting takes the "
                                "visibility path, without them")
+        if guard:  # llvmpipe's own depth planes of the points' and lines' quads
+            guard["depth_frame"] = _lines.depth_frame(batches)
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
                       front_face=front_face, depth_test=depth_test, depth_func=func,
                       depth_write=bool(mask and depth_test), **guard)

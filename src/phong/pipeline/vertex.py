@@ -86,13 +86,64 @@ def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:
 # its own; the conformance metrics bound the difference).
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def _homogeneous(obj, MV, PR, eye, clip):
+    """eye = MV·v, clip = PR·eye per row (float64; one pass, no BLAS threads)."""
+    for v in range(obj.shape[0]):
+        x, y, z, w = obj[v, 0], obj[v, 1], obj[v, 2], obj[v, 3]
+        for r in range(4):
+            eye[v, r] = MV[r, 0] * x + MV[r, 1] * y + MV[r, 2] * z + MV[r, 3] * w
+        ex, ey, ez, ew = eye[v, 0], eye[v, 1], eye[v, 2], eye[v, 3]
+        for r in range(4):
+            clip[v, r] = PR[r, 0] * ex + PR[r, 1] * ey + PR[r, 2] * ez + PR[r, 3] * ew
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _row_times(n, M, out):
+    """out = n·M per row for (N, 3) rows and a 3×3 M (float64; no BLAS threads)."""
+    for v in range(n.shape[0]):
+        x, y, z = n[v, 0], n[v, 1], n[v, 2]
+        for c in range(3):
+            out[v, c] = x * M[0, c] + y * M[1, c] + z * M[2, c]
+
+
 def homogeneous(obj: np.ndarray, modelview: np.ndarray,
                 projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(eye (N, 4), clip (N, 4)) of object positions obj (N, 4) (GL 2.1 §2.11: eye = M·v,
-    clip = P·eye), float64."""
-    with np.errstate(invalid="ignore", over="ignore"):  # §2.1.1: non-finite input goes on
-        eye = obj @ modelview.T
-        return eye, eye @ projection.T
+    clip = P·eye), float64 (§2.1.1: non-finite input goes on)."""
+    obj = np.ascontiguousarray(obj, dtype=np.float64)
+    eye = np.empty_like(obj)
+    clip = np.empty_like(obj)
+    _homogeneous(obj, np.ascontiguousarray(modelview, np.float64),
+                 np.ascontiguousarray(projection, np.float64), eye, clip)
+    return eye, clip
+
+
+def mesa_mvp(modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
+    """The float32 product P·M as Mesa's matrix multiply forms it (each entry a left-to-
+    right sum of float32 products): the matrix its fixed-function vertex program uses."""
+    a, b = projection.astype(np.float32), modelview.astype(np.float32)
+    out = a[:, 0:1] * b[0:1, :]
+    for k in range(1, 4):
+        out = out + a[:, k:k + 1] * b[k:k + 1, :]
+    return out.astype(np.float32)
+
+
+def mesa_clip(obj: np.ndarray, modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
+    """Clip coordinates (N, 4) float64 holding float32 values of object positions obj (N, 4)
+    as llvmpipe's fixed-function vertex program computes them: MVP = P·M (:func:`mesa_mvp`),
+    then pos = x·col₀ + y·col₁ + z·col₂ + w·col₃, left to right, each product and sum
+    rounded to float32 (not fused; measured: the window depths of lines equal Mesa's to the
+    bit, where fused multiply-adds leave 48 of 683 px of a rotated mesh's outlines a step
+    off). Points and lines, whose depth ties depend on that last bit, use it
+    (docs/GL-SEMANTICS.md §13)."""
+    m = mesa_mvp(modelview, projection)
+    with np.errstate(invalid="ignore", over="ignore"):
+        v = obj.astype(np.float32)
+        out = v[:, 0:1] * m[None, :, 0]
+        for k in range(1, 4):
+            out = out + v[:, k:k + 1] * m[None, :, k]
+    return out.astype(np.float64)
 
 
 def eye_points(eye: np.ndarray) -> np.ndarray:
@@ -115,8 +166,9 @@ def gl_normals(normals: np.ndarray, inverse3: np.ndarray, normalize: bool,
     n^T M^-1 for row vectors, given M^-1 (``inverse3``). Not renormalised unless
     ``normalize`` (GL_NORMALIZE); ``rescale`` (GL_RESCALE_NORMAL) divides by the length of
     the third row of M^-1 (exact for a uniform scale)."""
-    with np.errstate(invalid="ignore", over="ignore"):
-        ne = normals @ inverse3
+    normals = np.ascontiguousarray(normals, dtype=np.float64)
+    ne = np.empty_like(normals)
+    _row_times(normals, np.ascontiguousarray(inverse3, np.float64), ne)
     if normalize:
         # Mesa normalizes in float32: a squared length that overflows gives 1/sqrt(inf) = 0
         with np.errstate(invalid="ignore", over="ignore"):
