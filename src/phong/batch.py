@@ -301,7 +301,7 @@ def run(jobs: Sequence[Job], out: str | Path, *, scheduler: str | None = None, c
             # a few frames per task when there are many per worker: Dask's per-task cost
             # (scheduling, messages) is then shared; a lost task is rescheduled whole
             nworkers = max(1, len(client.scheduler_info().get("workers", {})))
-            k = max(1, min(4, len(todo) // (8 * nworkers)))
+            k = max(1, min(16, len(todo) // (8 * nworkers)))
             chunks = [todo[i:i + k] for i in range(0, len(todo), k)]
             futures = client.map(render_jobs, chunks, out_dir=str(out.resolve()), pure=False)
             index = {f.key: c for f, c in zip(futures, chunks, strict=True)}
