@@ -332,10 +332,15 @@ def run(jobs: Sequence[Job], out: str | Path, *, scheduler: str | None = None, c
     from phong.output import write_bytes_atomic
 
     # a worker killed while writing leaves its temporary file (never a frame): remove them
+    # (one directory listing per folder: a glob per frame made this O(frames²))
+    names: dict[Path, set[str]] = {}
     for j in jobs:
         p = out / j.output
-        for tmp in p.parent.glob(f".{p.name}.*.tmp"):
-            tmp.unlink(missing_ok=True)
+        names.setdefault(p.parent, set()).add(p.name)
+    for folder, own in names.items():
+        for tmp in folder.glob(".*.tmp"):
+            if tmp.name[1:].rsplit(".", 2)[0] in own:
+                tmp.unlink(missing_ok=True)
     write_bytes_atomic(manifest, "".join(json.dumps(r) + "\n" for r in ordered).encode())
     if sheet and ordered:
         contact_sheet(out, ordered)
