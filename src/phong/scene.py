@@ -18,6 +18,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import json
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -666,3 +667,39 @@ def primitive(name: str, detail: int | None = None):
     if name == "cube":
         return m.cube()
     raise ValueError(f"mesh must be one of {', '.join(PRIMITIVES)} or a mesh file; got {name!r}")
+
+
+@dataclass(frozen=True)
+class MeshScene:
+    """One mesh, one material, one Renderer call: the lab's scene (the CLI builds a
+    :class:`Scene`, which holds several objects)."""
+
+    width: int
+    height: int
+    mesh: object
+    lights: tuple
+    material: object
+    light_model: object
+    camera: object
+    shading: str
+    background: tuple[float, ...]
+    cull: str
+    normal_weights: str
+
+    def render(self, terms: bool = False):
+        """Render the scene to a phong Frame."""
+        from phong.pipeline import Renderer
+
+        return Renderer(self.width, self.height).render(
+            self.mesh, self.lights, self.material, camera=self.camera, shading=self.shading,
+            light_model=self.light_model, background=self.background, cull=self.cull,
+            normal_weights=self.normal_weights, terms=terms)
+
+
+def auto_camera(mesh, width: int, height: int, fovy: float, eye=None, target=None, up=(0, 1, 0)):
+    """A camera framing the mesh's bounding sphere from the front, slightly above
+    (Camera.fit at azimuth 0, elevation 19.29°: the direction (0, 0.35, 1))."""
+    from phong.pipeline import Camera
+
+    return Camera.fit(mesh, width=width, height=height, fovy=fovy, eye=eye, target=target, up=up,
+               elevation=math.degrees(math.atan(0.35)))

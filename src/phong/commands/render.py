@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import argparse
 import math
-from dataclasses import dataclass
 from pathlib import Path
 
 from phong.cli import UsageError, parse_size
 from phong.frame import TERMS
+from phong.scene import auto_camera  # noqa: F401  (re-exported)
 
 PRIMITIVES = ("sphere", "icosphere", "cube", "torus", "plane", "cylinder")
 
@@ -107,42 +107,6 @@ def load_mesh(name: str, detail: int | None = None):
         raise UsageError(
             f"mesh must be one of {', '.join(PRIMITIVES)} or an existing mesh file; got {name!r}")
     return load(path)
-
-
-@dataclass(frozen=True)
-class Scene:
-    """One mesh, one material, one Renderer call (kept for callers of the earlier API; the
-    CLI builds a :class:`phong.scene.Scene`, which holds several objects)."""
-
-    width: int
-    height: int
-    mesh: object
-    lights: tuple
-    material: object
-    light_model: object
-    camera: object
-    shading: str
-    background: tuple[float, ...]
-    cull: str
-    normal_weights: str
-
-    def render(self, terms: bool = False):
-        """Render the scene to a phong Frame."""
-        from phong.pipeline import Renderer
-
-        return Renderer(self.width, self.height).render(
-            self.mesh, self.lights, self.material, camera=self.camera, shading=self.shading,
-            light_model=self.light_model, background=self.background, cull=self.cull,
-            normal_weights=self.normal_weights, terms=terms)
-
-
-def auto_camera(mesh, width: int, height: int, fovy: float, eye=None, target=None, up=(0, 1, 0)):
-    """A camera framing the mesh's bounding sphere from the front, slightly above
-    (Camera.fit at azimuth 0, elevation 19.29°: the direction (0, 0.35, 1))."""
-    from phong.pipeline import Camera
-
-    return Camera.fit(mesh, width=width, height=height, fovy=fovy, eye=eye, target=target, up=up,
-               elevation=math.degrees(math.atan(0.35)))
 
 
 # Scene options: (flags, kwargs, default shown in --help). Their argparse default is None,

@@ -70,9 +70,9 @@ class MeshStore:
         with self._lock:
             mesh = self._primitives.get(key)
         if mesh is None:
-            from phong.commands.render import load_mesh
+            from phong.scene import primitive
 
-            mesh = load_mesh(m.source, m.detail)
+            mesh = primitive(m.source, m.detail)
             with self._lock:
                 self._primitives[key] = mesh
         return mesh

@@ -371,19 +371,19 @@ class LabState:
 
     def camera_for(self, mesh):
         """The phong Camera: ``phong render``'s framing (auto_camera) from this state's eye."""
-        from phong.commands.render import auto_camera
+        from phong.scene import auto_camera
 
         w, h = self.size
         return auto_camera(mesh, w, h, self.camera.fov, self.eye(mesh), None)
 
     def scene(self, mesh, camera=None):
-        """The ``phong render`` Scene of this state for ``mesh`` (commands.render.Scene);
+        """The ``phong render`` scene of this state for ``mesh`` (phong.scene.MeshScene);
         ``camera``: this state's :meth:`camera_for` ``mesh``, if already made."""
-        from phong.commands.render import Scene
+        from phong.scene import MeshScene
 
         w, h = self.size
         camera = self.camera_for(mesh) if camera is None else camera
-        return Scene(w, h, mesh, tuple(lt.core() for lt in self.lights), self.material.core(),
+        return MeshScene(w, h, mesh, tuple(lt.core() for lt in self.lights), self.material.core(),
                      self.light_model.core(), camera, self.shading, (*self.background, 1.0),
                      self.cull, self.normals)
 
