@@ -101,12 +101,13 @@ class Fail(Exception):
         self.code = code
 
 
-def enum_arg(value, allowed) -> int:
-    """``value`` as one of the ints ``allowed``, else the command fails with GL_INVALID_ENUM."""
+def enum_arg(value, allowed, error: int = GL_INVALID_ENUM) -> int:
+    """``value`` as one of the ints ``allowed``; a non-integer fails with GL_INVALID_ENUM,
+    an integer not allowed with ``error`` (GL_INVALID_ENUM unless the command says else)."""
     try:
         v = int(value)
     except (TypeError, ValueError):
         raise Fail(GL_INVALID_ENUM) from None
     if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
+        raise Fail(error)
     return v

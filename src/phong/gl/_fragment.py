@@ -20,7 +20,7 @@ import numpy as np
 from phong.gl import _arrays, _texture
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
-from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail
+from phong.gl._errors import GL_INVALID_VALUE, Fail, enum_arg
 from phong.pipeline.fragment import Blend, Fog, Stencil, StencilFace
 
 _F32 = np.float32
@@ -105,14 +105,7 @@ def init_state(ctx) -> None:
     ctx.hints = dict.fromkeys(HINT_TARGETS, C.GL_DONT_CARE)
 
 
-def _enum(value, allowed) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(GL_INVALID_ENUM)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 def _clamp01(v) -> float:

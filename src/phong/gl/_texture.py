@@ -21,7 +21,7 @@ import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
-from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail
+from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail, enum_arg
 
 MAX_TEXTURE_SIZE = 16384   # llvmpipe's GL_MAX_TEXTURE_SIZE
 TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP)
@@ -190,14 +190,7 @@ def state(ctx) -> TextureState:
     return st
 
 
-def _enum(value, allowed, error=GL_INVALID_ENUM) -> int:
-    try:
-        v = int(value)
-    except (TypeError, ValueError):
-        raise Fail(GL_INVALID_ENUM) from None
-    if v not in allowed:
-        raise Fail(error)
-    return v
+_enum = enum_arg  # phong.gl._errors
 
 
 def _names(textures) -> list[int]:
