@@ -488,15 +488,20 @@ def _power_int(x, m):
     return power_k(x, np.int64(m))
 
 
+_FLT_MAX = float(np.finfo(np.float32).max)
+
+
 @njit(cache=True, inline="always")
 def _specular_rows(B, K, pw):
     """reference: att_i·spot_i·f_i·(n ⊙ ĥ_i)^s_rm into the spec row (f_i: no highlight on
     faces turned from the light; 0^0 = 1), with x^s_rm as pw computes it."""
-    zero = like(B, 0.0)
+    zero, inf, f32_max = like(B, 0.0), like(B, math.inf), like(B, _FLT_MAX)
     for u in range(K):
         s = B[at(_T_SCALE, u)]
-        f = s * pw(B[at(_T_NH, u)], B[at(_MAT + _M, u)])
-        B[at(_T_SPEC, u)] = f if (B[at(_T_NL, u)] > zero) & (s != zero) else zero
+        p = pw(B[at(_T_NH, u)], B[at(_MAT + _M, u)])
+        p = inf if p > f32_max else p   # GL-SEMANTICS §10: the power overflows as in float32
+        f = s * p                        # ... and 0 · inf is NaN outside a spot cone
+        B[at(_T_SPEC, u)] = f if B[at(_T_NL, u)] > zero else zero
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
