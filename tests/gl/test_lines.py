@@ -416,6 +416,28 @@ def test_smooth_lines_match_mesa(both, mode, width):
     _compare(*both(draw, W, W))
 
 
+@pytest.mark.parametrize("prim,width", [(PG.GL_LINES, 1), (PG.GL_LINE_STRIP, 2.5),
+                                        (PG.GL_LINES, 5), (PG.GL_POINTS, 4)])
+@pytest.mark.parametrize("func", ["GL_ONE_MINUS_SRC_ALPHA", "GL_ONE"])
+def test_smooth_lines_and_points_blend_like_mesa(both, prim, width, func):
+    """GL_LINE_SMOOTH / GL_POINT_SMOOTH with blending (their usual use): the coverage
+    multiplies the fragment's alpha before the blend (the ordered path), over a
+    background drawn first. Source alphas within 1 of Mesa's, so the blended colours
+    within 2 (an alpha one level off moves a channel by up to (src − dst)/255 + 1)."""
+    def draw(GL):
+        GL.glClearColor(0.2, 0.3, 0.5, 1.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        GL.glEnable(GL.GL_POINT_SMOOTH if prim == PG.GL_POINTS else GL.GL_LINE_SMOOTH)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, getattr(GL, func))
+        _random_prims(prim, 20, width, 13)(GL)
+    ours, theirs = both(draw, W, W)
+    assert (~np.all(theirs == (51, 76, 128, 255), axis=-1)).sum() >= 100
+    # (a fragment whose coverage rounds its alpha to 0 on one side and 1/255 on the other
+    # leaves the background there, or moves it by one level: within the bound)
+    assert np.abs(ours.astype(int) - theirs.astype(int)).max() <= 2
+
+
 @pytest.mark.parametrize("in_list", [False, True])
 def test_edge_flag_array_matches_mesa(both, in_list):
     """glEdgeFlagPointer with glDrawArrays(GL_TRIANGLES), direct and in a display list; the

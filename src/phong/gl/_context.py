@@ -812,6 +812,7 @@ class Context:
             binned = raster_core.binned(self._raster_target(), clip, tris, **raster)
             if binned.empty or binned.items.shape[0] == 0:
                 return
+            aa = _lines.coverage_inputs(batches) if guard else None   # before expansion
             self._light_batches(batches)
             colours = self._colors(batches, offs, kind == "flat", finite)
             fog = None
@@ -827,7 +828,8 @@ class Context:
             fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
                                   vertex_color_table(*colours[:4]), state,
                                   two_sided=colours[2] is not None, flat_vertex=colours[4],
-                                  fog=fog, stencil=self.stencil, texcoord=texcoord)
+                                  fog=fog, stencil=self.stencil, texcoord=texcoord,
+                                  line_coverage=aa)
             return
         frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
         if frags.pixel.size == 0:

@@ -41,7 +41,7 @@ from phong.pipeline.raster._kernels import (
 )
 from phong.pipeline.raster.core import TILE, Binned
 from phong.pipeline.raster.tables import ENTRY_COLS, TRI
-from phong.runtime.jit import smax, smin
+from phong.runtime.jit import helper, smax, smin
 from phong.runtime.layout import Layout
 from phong.runtime.threads import interleave, n_threads, ro, run_parts
 
@@ -877,17 +877,37 @@ def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj, tab, e1r, e2r, a1, a2
                           tenv, np.float32(s), np.float32(t), lv0, lv1, wmip, filt)
 
 
+@helper
+def _line_coverage_at(aa, v0, v1, v2, fi, e1r, e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
+                      m10, m11, m12, m20, m21, m22):
+    """GL_LINE_SMOOTH: the aaline stage's coverage sat(w − |s|) · sat(l − |t|) of the
+    fragment at column fi, its (s, w, t, l) interpolated with the fragment's weights in
+    float64 (raster.lines.smooth_line_coverage on the visibility path, bit for bit)."""
+    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
+    c = np.float32(1.0)
+    for h in range(2):
+        d = np.float32(np.float64(aa[v0, 2 * h]) * np.float64(b0)
+                       + np.float64(aa[v1, 2 * h]) * np.float64(b1)
+                       + np.float64(aa[v2, 2 * h]) * np.float64(b2))
+        e = np.float32(np.float64(aa[v0, 2 * h + 1]) * np.float64(b0)
+                       + np.float64(aa[v1, 2 * h + 1]) * np.float64(b1)
+                       + np.float64(aa[v2, 2 * h + 1]) * np.float64(b2))
+        c = c * smin(smax(e - abs(d), np.float32(0.0)), np.float32(1.0))
+    return c
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                   zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
                   back_offset, flat_vertex, mask, ops, fp, fog, tex, tlev, tops, tenv,
-                  tcoord, depth, color, stencil):
+                  tcoord, aa, depth, color, stencil):
     """The ordered path over the listed tiles (one thread's share): per tile, the bin
     entries in submission order; per entry, every covered pixel centre (the coverage of
     raster_tiles: exact integer edge functions, the same spans) inside the scissor box,
     in GL's order:
 
-        colour sum → fog → alpha test → stencil test → depth test → depth write if
+        colour sum → fog → smooth-line coverage → alpha test → stencil test → depth test → depth write if
         ``write`` → blend or logic op → colour write of the channels ``mask`` keeps
 
     (texturing, to come, goes before the colour sum). ops (OPS int64) and fp (FOG_PARAMS
@@ -897,7 +917,8 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
     attr: per-vertex colours (4 columns, or 8 = primary | secondary), rows V.. the back
     colours (read by back-facing triangles when back_offset = V); flat_vertex (T,): the
     provoking vertex of each input triangle, or empty for smooth shading; fog (V,): the
-    fog coordinate per vertex when fog is on. Blending and logic ops work on the 8-bit
+    fog coordinate per vertex when fog is on; aa (V, 4): the smooth lines' (s, w, t, l)
+    per vertex (raster.lines), or empty. Blending and logic ops work on the 8-bit
     values the buffer holds, as llvmpipe does (docs/GL-SEMANTICS.md); otherwise each
     value is the visibility path's bit for bit (same setup, weights, interpolation,
     clamp)."""
@@ -913,6 +934,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                   ops[O_BLEND_F + 3])
     cr, cg, cb, ca = ops[O_BLEND_C], ops[O_BLEND_C + 1], ops[O_BLEND_C + 2], ops[O_BLEND_C + 3]
     eight = blend or logic >= 0
+    smooth = aa.shape[0] > 0
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
@@ -960,6 +982,10 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
                                                tenv, tcoord, v0i, v1i, v2i)
+                        if smooth:  # the aaline stage, at the end of the fragment shader
+                            a = a * _line_coverage_at(aa, v0i, v1i, v2i, fi, e1r, e2r, a1, a2,
+                                                      fa, w0, w1, w2, m00, m01, m02, m10, m11,
+                                                      m12, m20, m21, m22)
                         # alpha test (§4.1.4), on the 8-bit alpha (measured)
                         if not _compare(afunc, _to8(a), aref):
                             continue
@@ -985,6 +1011,10 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
                                                tenv, tcoord, v0i, v1i, v2i)
+                        if smooth:  # the aaline stage, at the end of the fragment shader
+                            a = a * _line_coverage_at(aa, v0i, v1i, v2i, fi, e1r, e2r, a1, a2,
+                                                      fa, w0, w1, w2, m00, m01, m02, m10, m11,
+                                                      m12, m20, m21, m22)
                     if not eight:
                         # colour write under the colour mask (§4.2.2)
                         if mask[0]:
@@ -1080,6 +1110,7 @@ _NO_LEV = np.zeros((1, 3), np.int64)
 _NO_LEV.flags.writeable = False
 _NO_TEX = np.zeros((1, 4), np.uint8)
 _NO_TEX.flags.writeable = False
+_NO_AA = ro(np.zeros((0, 4), np.float32))
 _NO_TC = np.zeros((0, 4), np.float32)
 _NO_TC.flags.writeable = False
 
@@ -1088,7 +1119,8 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
                  attr: np.ndarray, state: FragmentState, two_sided: bool = False,
                  flat_vertex: np.ndarray | None = None, fog: np.ndarray | None = None,
                  stencil: np.ndarray | None = None,
-                 texcoord: np.ndarray | None = None) -> None:
+                 texcoord: np.ndarray | None = None,
+                 line_coverage: np.ndarray | None = None) -> None:
     """Run the ordered path over one draw's binned triangles into the framebuffer:
     ``depth`` (H, W) float32 and ``color`` (H·W, 4) float32, both GL orientation;
     ``stencil`` (H, W) uint8, or None when the framebuffer has no stencil buffer (the
@@ -1099,7 +1131,8 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
     phong.pipeline.renderer.resolve_colors takes, as one array). ``fog`` (V,): the fog
     coordinate of each vertex (|z_e| or glFogCoord), needed when ``state.fog`` is set;
     ``texcoord`` (V, 4): (s, t, r, q) of each vertex after the texture matrix, needed when
-    ``state.texture`` is set.
+    ``state.texture`` is set. ``line_coverage`` (V, 4): GL_LINE_SMOOTH's (s, w, t, l) per
+    vertex (phong.gl._lines.coverage_inputs), or None.
     ``state``'s depth test and masks must be those ``binned`` was made with (func and
     write are read from it)."""
     if binned.empty or binned.items.shape[0] == 0:
@@ -1143,6 +1176,8 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
             _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
                                                                          dtype=np.int64)),
             ro(mask), ro(ops), ro(fp), fog, tex, tlev, ro(tops), ro(tenv), tcoord,
+            _NO_AA if line_coverage is None else ro(np.ascontiguousarray(line_coverage,
+                                                                         dtype=np.float32)),
             depth.reshape(-1), color, st)
     run_parts(ordered_tiles, [args + (p,) + rest for p in parts])
 
