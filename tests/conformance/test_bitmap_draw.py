@@ -93,6 +93,24 @@ CASES = {
                               _bm(13, 10, 0.0, 0.0, 15.0, 0.0),
                               ("glPixelStorei", "GL_UNPACK_ALIGNMENT", 4), ("glEndList",),
                               ("glRasterPos2f", 2.0, 2.0), ("glCallList", 1), ("glCallList", 1)],
+    # blending, logic op and the stencil test on the rectangle's fragments (§4.1)
+    "blend": _ORTHO + [("glEnable", "GL_BLEND"), ("glBlendFunc", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"),
+                       ("glColor4f", 0.9, 0.5, 0.2, 0.6), ("glRasterPos2f", 3.0, 4.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0),
+                       ("glBlendEquation", "GL_MAX"), ("glRasterPos2f", 30.0, 10.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0),
+                       ("glBlendEquation", "GL_FUNC_ADD"), ("glBlendColor", 0.2, 0.4, 0.6, 0.8),
+                       ("glBlendFuncSeparate", "GL_CONSTANT_COLOR", "GL_ONE", "GL_ONE", "GL_ZERO"),
+                       ("glRasterPos2f", 20.0, 24.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0)],
+    "logic_op": _ORTHO + [("glEnable", "GL_COLOR_LOGIC_OP"), ("glLogicOp", "GL_XOR"),
+                          ("glColor4f", 0.9, 0.5, 0.2, 0.6), ("glRasterPos2f", 3.0, 4.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0),
+                          ("glLogicOp", "GL_AND_REVERSE"), ("glRasterPos2f", 12.0, 9.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0)],
+    "stencil": _ORTHO + [("glClearStencil", 0), ("glClear", "GL_STENCIL_BUFFER_BIT"),
+                         ("glEnable", "GL_STENCIL_TEST"), ("glStencilFunc", "GL_ALWAYS", 1, 255),
+                         ("glStencilOp", "GL_KEEP", "GL_KEEP", "GL_INCR"), ("glColor4f", 0.9, 0.5, 0.2, 0.6),
+                         ("glRasterPos2f", 3.0, 4.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0),
+                         ("glStencilFunc", "GL_EQUAL", 1, 255), ("glColorMask", 1, 0, 1, 1),
+                         ("glRasterPos2f", 12.0, 9.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0),
+                         ("glStencilFunc", "GL_NOTEQUAL", 0, 255), ("glStencilOp", "GL_ZERO", "GL_KEEP", "GL_INVERT"),
+                         ("glRasterPos2f", 8.0, 2.0), _bm(16, 16, 0.0, 0.0, 0.0, 0.0)],
 }
 
 
@@ -123,13 +141,13 @@ def _run(GL, calls):
 def test_bitmap_matches_mesa(mesa_ok, case):
     calls = CASES[case]
     gl_m, _glu, _glut = mesa.modules()
-    with mesa.MesaSession(64, 48) as s:
+    with mesa.MesaSession(64, 48, stencil=case == "stencil") as s:
         ref = _run(gl_m, calls)
         ref_img, ref_depth = s.read()
     from phong.gl import _context
 
     gl_p, _glu, _glut = phong_modules()
-    ctx = _context.make_context(64, 48)
+    ctx = _context.make_context(64, 48, case == "stencil")
     try:
         got = _run(gl_p, calls)
         img = ctx.read_rgba()[::-1]

@@ -19,6 +19,8 @@ from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl import _fragment, _missing, _raster_pos
 from phong.gl._errors import GL_INVALID_VALUE, Fail
+from phong.pipeline import fragment
+from phong.pipeline.raster.core import DEPTH_FUNCS
 
 _F32 = np.float32
 
@@ -57,19 +59,19 @@ def unpack_bitmap(ctx, width: int, height: int, data) -> np.ndarray:
 
 
 def _warn_unmodelled(ctx) -> None:
-    for cap, what in ((C.GL_BLEND, "blending"), (C.GL_COLOR_LOGIC_OP, "logic op"),
-                      (C.GL_STENCIL_TEST, "the stencil test"), (C.GL_FOG, "fog"),
-                      (C.GL_TEXTURE_2D, "texturing")):
+    for cap, what in ((C.GL_FOG, "fog"), (C.GL_TEXTURE_2D, "texturing")):
         if ctx.caps.get(cap):
             _missing.warn_once(f"{what} on glBitmap / glDrawPixels fragments",
-                               "phong applies the scissor, alpha and depth tests and the "
-                               "write masks to pixel rectangles, not this operation")
+                               "phong applies the scissor, alpha, stencil and depth tests, "
+                               "blending, the logic op and the write masks to pixel "
+                               "rectangles, not this operation")
 
 
 class _State:
     """The per-fragment state pixel rectangles use, as of one moment."""
 
-    __slots__ = ("scissor", "alpha", "depth_test", "depth_func", "depth_mask", "color_mask")
+    __slots__ = ("scissor", "alpha", "depth_test", "depth_func", "depth_mask", "color_mask",
+                 "ops")
 
     def __init__(self, ctx) -> None:
         self.scissor = _fragment.scissor_rect(ctx)
@@ -77,6 +79,14 @@ class _State:
         self.depth_test = bool(ctx.caps[C.GL_DEPTH_TEST])
         self.depth_func, self.depth_mask = ctx.depth_func, bool(ctx.depth_mask)
         self.color_mask = tuple(bool(m) for m in ctx.color_mask)
+        self.ops = None   # with stencil, blending or a logic op: the packed OPS row
+        k = _fragment.key(ctx)
+        if any(part is not None for part in k[2:5]):
+            state = fragment.FragmentState(
+                depth_test=self.depth_test, depth_func=_fragment.FUNCS[self.depth_func],
+                depth_mask=self.depth_mask, color_mask=self.color_mask,
+                **_fragment.fragment_state(k[:5] + (None, None)))
+            self.ops = fragment.pack_ops(state, ctx.width, ctx.height, ctx.stencil_bits > 0)[0]
 
 
 def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
@@ -88,6 +98,9 @@ def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
     _warn_unmodelled(ctx)
     st = _State(ctx) if state is None else state
     W, H = ctx.width, ctx.height
+    if st.ops is not None:   # the ordered path's tail, fragment by fragment (§4.1)
+        _ordered_fragments(ctx, st, x, y, rgba, z)
+        return
     x0, y0, x1, y1 = st.scissor
     keep = (x >= x0) & (x < x1) & (y >= y0) & (y < y1) & (x >= 0) & (y >= 0) & (x < W) & (y < H)
     rgba = np.broadcast_to(np.asarray(rgba, dtype=_F32), (x.shape[0], 4))
@@ -114,6 +127,26 @@ def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
     else:
         cols = np.flatnonzero(mask)
         ctx.color[pix[:, None], cols[None, :]] = np.clip(rgba, 0, 1)[:, cols]
+
+
+def _ordered_fragments(ctx, st: _State, x: np.ndarray, y: np.ndarray, rgba, z) -> None:
+    """write_fragments with stencil, blending or a logic op: phong.pipeline.fragment's
+    window_fragments (scissor, alpha, stencil, depth, blend / logic op, masks)."""
+    inside = (x >= 0) & (y >= 0) & (x < ctx.width) & (y < ctx.height)   # pixel ownership
+    x, y = x[inside].astype(np.int64), y[inside].astype(np.int64)
+    if x.size == 0:
+        return
+    rgba = np.clip(np.broadcast_to(np.asarray(rgba, dtype=_F32),
+                                   (inside.shape[0], 4))[inside], 0, 1).astype(_F32)
+    z = np.ascontiguousarray(np.broadcast_to(np.asarray(z, dtype=_F32), inside.shape)[inside])
+    ctx.flush()
+    func, write = DEPTH_FUNCS[_fragment.FUNCS[st.depth_func]], st.depth_mask
+    if not st.depth_test:
+        func, write = DEPTH_FUNCS["always"], False
+    stencil = ctx.stencil.reshape(-1) if st.ops[fragment.O_STENCIL] else np.zeros(0, np.uint8)
+    fragment.window_fragments(y * ctx.width + x, x, y, rgba, z, st.ops, func, write,
+                              np.array(st.color_mask, np.bool_), ctx.depth.reshape(-1),
+                              ctx.color, stencil)
 
 
 def bitmap_z(zw: float) -> np.float32:

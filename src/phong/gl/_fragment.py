@@ -27,7 +27,7 @@ _F32 = np.float32
 
 STENCIL_BITS = 8
 
-_FUNCS = {C.GL_NEVER: "never", C.GL_LESS: "less", C.GL_EQUAL: "equal", C.GL_LEQUAL: "lequal",
+FUNCS = {C.GL_NEVER: "never", C.GL_LESS: "less", C.GL_EQUAL: "equal", C.GL_LEQUAL: "lequal",
           C.GL_GREATER: "greater", C.GL_NOTEQUAL: "notequal", C.GL_GEQUAL: "gequal",
           C.GL_ALWAYS: "always"}
 _FACTORS = {C.GL_ZERO: "zero", C.GL_ONE: "one", C.GL_SRC_COLOR: "src_color",
@@ -139,7 +139,7 @@ def glBlendColor(ctx, red, green, blue, alpha):
 
 
 def glAlphaFunc(ctx, func, ref):
-    ctx.alpha_func = (_enum(func, _FUNCS), _clamp01(ref))
+    ctx.alpha_func = (_enum(func, FUNCS), _clamp01(ref))
 
 
 def glLogicOp(ctx, opcode):
@@ -160,7 +160,7 @@ def _set_faces(old: tuple, faces, value) -> tuple:
 def glStencilFuncSeparate(ctx, face, func, ref, mask):
     faces = _FACES[_enum(face, _FACES)]
     ctx.stencil_func = _set_faces(ctx.stencil_func, faces,
-                                  (_enum(func, _FUNCS), int(ref), int(mask) & 0xFFFFFFFF))
+                                  (_enum(func, FUNCS), int(ref), int(mask) & 0xFFFFFFFF))
 
 
 def glStencilFunc(ctx, func, ref, mask):
@@ -297,7 +297,7 @@ def _stencil_ref(ref: int) -> int:
 
 def _face(func, ops, wmask) -> StencilFace:
     low = (1 << STENCIL_BITS) - 1
-    return StencilFace(func=_FUNCS[func[0]], ref=_stencil_ref(func[1]), mask=func[2] & low,
+    return StencilFace(func=FUNCS[func[0]], ref=_stencil_ref(func[1]), mask=func[2] & low,
                        fail=_STENCIL_OPS[ops[0]], depth_fail=_STENCIL_OPS[ops[1]],
                        depth_pass=_STENCIL_OPS[ops[2]], write_mask=wmask & low)
 
@@ -306,7 +306,7 @@ def fragment_state(k: tuple) -> dict:
     """:func:`key`'s value as FragmentState keyword arguments."""
     scissor, alpha, stencil, blend, logic, fog, texture = k
     out = {"scissor": scissor, "texture": texture,
-           "alpha_test": None if alpha is None else (_FUNCS[alpha[0]], alpha[1]),
+           "alpha_test": None if alpha is None else (FUNCS[alpha[0]], alpha[1]),
            "logic_op": None if logic is None else _LOGIC_OPS[logic]}
     if stencil is not None:
         funcs, ops, wmasks = stencil

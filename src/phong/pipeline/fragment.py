@@ -877,6 +877,96 @@ def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj, tab, e1r, e2r, a1, a2
                           tenv, np.float32(s), np.float32(t), lv0, lv1, wmip, filt)
 
 
+@njit(cache=True, inline="always")
+def _stencil_depth(p, zf, st_on, sbase, ops, func, write, depth, stencil):
+    """The stencil test (§4.1.5, when on) and the depth test (§4.1.6) of a fragment at
+    pixel p with window depth zf, the stencil updated as their outcome says and the
+    depth written when ``write`` (§4.2.2); True if the fragment goes on."""
+    if st_on:
+        sv = np.int64(stencil[p])
+        sm = ops[sbase + S_MASK]
+        if not _compare(ops[sbase + S_FUNC], ops[sbase + S_REF] & sm, sv & sm):
+            _stencil_write(stencil, p, ops, sbase, S_FAIL, sv)
+            return False
+        if not _depth_pass(func, zf, depth[p]):
+            _stencil_write(stencil, p, ops, sbase, S_ZFAIL, sv)
+            return False
+        _stencil_write(stencil, p, ops, sbase, S_ZPASS, sv)
+    elif not _depth_pass(func, zf, depth[p]):
+        return False
+    if write:
+        depth[p] = zf
+    return True
+
+
+@njit(cache=True, inline="always")
+def _write_color(p, r, g, b, a, eight, ops, mask, color):
+    """The fragment's colour into pixel p: blended (§4.1.8) or logic-op'd (§4.1.10) on the
+    8-bit values the buffer holds when ``eight``, then written under the colour mask."""
+    if not eight:
+        if mask[0]:
+            color[p, 0] = r
+        if mask[1]:
+            color[p, 1] = g
+        if mask[2]:
+            color[p, 2] = b
+        if mask[3]:
+            color[p, 3] = a
+        return
+    logic = ops[O_LOGIC]
+    sr, sg, sb, sa = _to8(r), _to8(g), _to8(b), _to8(a)
+    dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
+    db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
+    if logic >= 0:
+        orr, og = _logic8(logic, sr, dr), _logic8(logic, sg, dg)
+        ob, oa = _logic8(logic, sb, db), _logic8(logic, sa, da)
+    else:
+        eq_rgb, eq_a = ops[O_BLEND_EQ], ops[O_BLEND_EQ + 1]
+        f_srgb, f_drgb = ops[O_BLEND_F], ops[O_BLEND_F + 1]
+        f_sa, f_da = ops[O_BLEND_F + 2], ops[O_BLEND_F + 3]
+        cr, cg, cb = ops[O_BLEND_C], ops[O_BLEND_C + 1], ops[O_BLEND_C + 2]
+        ca = ops[O_BLEND_C + 3]
+        orr = _blend8(eq_rgb, _factor8(f_srgb, sr, sa, dr, da, cr, ca, False),
+                      _factor8(f_drgb, sr, sa, dr, da, cr, ca, False), sr, dr)
+        og = _blend8(eq_rgb, _factor8(f_srgb, sg, sa, dg, da, cg, ca, False),
+                     _factor8(f_drgb, sg, sa, dg, da, cg, ca, False), sg, dg)
+        ob = _blend8(eq_rgb, _factor8(f_srgb, sb, sa, db, da, cb, ca, False),
+                     _factor8(f_drgb, sb, sa, db, da, cb, ca, False), sb, db)
+        oa = _blend8(eq_a, _factor8(f_sa, sa, sa, da, da, ca, ca, True),
+                     _factor8(f_da, sa, sa, da, da, ca, ca, True), sa, da)
+    if mask[0]:
+        color[p, 0] = np.float32(orr / 255.0)
+    if mask[1]:
+        color[p, 1] = np.float32(og / 255.0)
+    if mask[2]:
+        color[p, 2] = np.float32(ob / 255.0)
+    if mask[3]:
+        color[p, 3] = np.float32(oa / 255.0)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def window_fragments(pix, x, y, rgba, z, ops, func, write, mask, depth, color, stencil):
+    """Window fragments that come with their colour and depth (glBitmap, glDrawPixels,
+    glCopyPixels: GL 2.1 §3.6–3.7) through GL's per-fragment operations in order, one
+    after another: scissor → alpha test → stencil → depth → blend or logic op → colour
+    mask (the ordered path's tail; front-facing for the stencil). pix (N,) the pixel
+    index, x and y its column and row, rgba (N, 4) float32 clamped, z (N,) float32."""
+    sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
+    afunc, aref = ops[O_ALPHA_FUNC], ops[O_ALPHA_REF]
+    st_on = ops[O_STENCIL] != 0
+    eight = ops[O_BLEND] != 0 or ops[O_LOGIC] >= 0
+    for k in range(pix.shape[0]):
+        if x[k] < sx0 or x[k] >= sx1 or y[k] < sy0 or y[k] >= sy1:
+            continue
+        r, g, b, a = rgba[k, 0], rgba[k, 1], rgba[k, 2], rgba[k, 3]
+        if afunc >= 0 and not _compare(afunc, _to8(a), aref):
+            continue
+        p = pix[k]
+        if not _stencil_depth(p, z[k], st_on, O_ST_FRONT, ops, func, write, depth, stencil):
+            continue
+        _write_color(p, r, g, b, a, eight, ops, mask, color)
+
+
 @helper
 def _line_coverage_at(aa, v0, v1, v2, fi, e1r, e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
                       m10, m11, m12, m20, m21, m22):
@@ -928,12 +1018,8 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
     sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
     afunc, aref = ops[O_ALPHA_FUNC], ops[O_ALPHA_REF]
     st_on = ops[O_STENCIL] != 0
-    blend, logic, fogmode = ops[O_BLEND] != 0, ops[O_LOGIC], ops[O_FOG]
-    eq_rgb, eq_a = ops[O_BLEND_EQ], ops[O_BLEND_EQ + 1]
-    f_srgb, f_drgb, f_sa, f_da = (ops[O_BLEND_F], ops[O_BLEND_F + 1], ops[O_BLEND_F + 2],
-                                  ops[O_BLEND_F + 3])
-    cr, cg, cb, ca = ops[O_BLEND_C], ops[O_BLEND_C + 1], ops[O_BLEND_C + 2], ops[O_BLEND_C + 3]
-    eight = blend or logic >= 0
+    fogmode = ops[O_FOG]
+    eight = ops[O_BLEND] != 0 or ops[O_LOGIC] >= 0
     smooth = aa.shape[0] > 0
     for q in range(tiles.shape[0]):
         k = tiles[q]
@@ -989,22 +1075,9 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                         # alpha test (§4.1.4), on the 8-bit alpha (measured)
                         if not _compare(afunc, _to8(a), aref):
                             continue
-                    if st_on:
-                        # stencil test (§4.1.5), then the depth test decides its update
-                        sv = np.int64(stencil[p])
-                        sm = ops[sbase + S_MASK]
-                        if not _compare(ops[sbase + S_FUNC], ops[sbase + S_REF] & sm, sv & sm):
-                            _stencil_write(stencil, p, ops, sbase, S_FAIL, sv)
-                            continue
-                        if not _depth_pass(func, zf, depth[p]):
-                            _stencil_write(stencil, p, ops, sbase, S_ZFAIL, sv)
-                            continue
-                        _stencil_write(stencil, p, ops, sbase, S_ZPASS, sv)
-                    elif not _depth_pass(func, zf, depth[p]):
-                        # depth test (§4.1.6)
+                    if not _stencil_depth(p, zf, st_on, sbase, ops, func, write, depth,
+                                          stencil):
                         continue
-                    if write:
-                        depth[p] = zf  # depth mask (§4.2.2)
                     if afunc < 0:  # (the colour of a fragment that passed, computed once)
                         r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj,
                                                tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
@@ -1015,41 +1088,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                             a = a * _line_coverage_at(aa, v0i, v1i, v2i, fi, e1r, e2r, a1, a2,
                                                       fa, w0, w1, w2, m00, m01, m02, m10, m11,
                                                       m12, m20, m21, m22)
-                    if not eight:
-                        # colour write under the colour mask (§4.2.2)
-                        if mask[0]:
-                            color[p, 0] = r
-                        if mask[1]:
-                            color[p, 1] = g
-                        if mask[2]:
-                            color[p, 2] = b
-                        if mask[3]:
-                            color[p, 3] = a
-                        continue
-                    # blending (§4.1.8) or logic op (§4.1.10) on the 8-bit values
-                    sr, sg, sb, sa = _to8(r), _to8(g), _to8(b), _to8(a)
-                    dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
-                    db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
-                    if logic >= 0:
-                        orr, og = _logic8(logic, sr, dr), _logic8(logic, sg, dg)
-                        ob, oa = _logic8(logic, sb, db), _logic8(logic, sa, da)
-                    else:
-                        orr = _blend8(eq_rgb, _factor8(f_srgb, sr, sa, dr, da, cr, ca, False),
-                                      _factor8(f_drgb, sr, sa, dr, da, cr, ca, False), sr, dr)
-                        og = _blend8(eq_rgb, _factor8(f_srgb, sg, sa, dg, da, cg, ca, False),
-                                     _factor8(f_drgb, sg, sa, dg, da, cg, ca, False), sg, dg)
-                        ob = _blend8(eq_rgb, _factor8(f_srgb, sb, sa, db, da, cb, ca, False),
-                                     _factor8(f_drgb, sb, sa, db, da, cb, ca, False), sb, db)
-                        oa = _blend8(eq_a, _factor8(f_sa, sa, sa, da, da, ca, ca, True),
-                                     _factor8(f_da, sa, sa, da, da, ca, ca, True), sa, da)
-                    if mask[0]:
-                        color[p, 0] = np.float32(orr / 255.0)
-                    if mask[1]:
-                        color[p, 1] = np.float32(og / 255.0)
-                    if mask[2]:
-                        color[p, 2] = np.float32(ob / 255.0)
-                    if mask[3]:
-                        color[p, 3] = np.float32(oa / 255.0)
+                    _write_color(p, r, g, b, a, eight, ops, mask, color)
 
 
 _NO_FLAT = np.empty(0, np.int64)
