@@ -37,7 +37,9 @@ from phong.gl import (
     _mesa_matrix,
     _missing,
     _offset,
+    _prims,
     _raster_pos,
+    _readback,
     _select,
     _state,
     _texture,
@@ -186,6 +188,14 @@ def _interpolated(expand, values: np.ndarray) -> np.ndarray:
     return out.astype(v.dtype)
 
 
+def _pass_kind(batch: _Batch) -> int:
+    """Batches of different kinds are rasterized in passes of their own: triangles (0),
+    the quads of points and lines (1), direct points and lines (2)."""
+    if batch.expand is None:
+        return 0
+    return 2 if isinstance(batch.expand, _prims.Direct) else 1
+
+
 def _same(a: tuple, b: tuple) -> bool:
     return len(a) == len(b) and all(x is y for x, y in zip(a, b, strict=True))
 
@@ -280,9 +290,8 @@ class Context:
     def read_rgba(self) -> np.ndarray:
         """(H, W, 4) uint8, top row first, stored as round(c·255)."""
         self.flush()
-        c = np.nan_to_num(self.color, nan=0.0)  # an unlit NaN colour is stored as 0 (measured)
-        rgba = np.rint(np.clip(c, 0.0, 1.0).astype(np.float32) * np.float32(255.0)).astype(np.uint8)
-        return rgba.reshape(self.height, self.width, 4)[::-1].copy()
+        # an unlit NaN colour is stored as 0 (measured); phong.gl._readback
+        return _readback.rgba8(self.color, self.height, self.width)
 
     def read_depth(self) -> np.ndarray:
         """(H, W) float32 window z, top row first."""
@@ -596,7 +605,9 @@ class Context:
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
             eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
             clip = vertex.mesa_clip(obj, *self.mesa_matrices())
-            geo = _lines.geometry(self, mode, clip, self.shade_model == C.GL_FLAT)
+            flat = self.shade_model == C.GL_FLAT
+            geo = (_prims.geometry(self, mode, clip, flat) if _prims.eligible(self, mode)
+                   else _lines.geometry(self, mode, clip, flat))
             if geo is None:
                 return
             batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3],
@@ -756,7 +767,7 @@ class Context:
         if self._pending:
             last = self._pending[-1].phong
             # points and lines are rasterized apart (with a guard band: see flush)
-            quads = (self._pending[-1].expand is not None) != (batch.expand is not None)
+            quads = _pass_kind(self._pending[-1]) != _pass_kind(batch)
             if key != self._pending_key or quads or (last is None) != (batch.phong is None) or (
                     last is not None and (last["model"] is not batch.phong["model"]
                                           or not _same(last["lights"], batch.phong["lights"]))):
@@ -775,6 +786,8 @@ class Context:
             return
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
+        if isinstance(batches[0].expand, _prims.Direct) and _prims.draw(self, batches, key):
+            return   # plain points and lines, set up and drawn directly (phong.gl._prims)
         self._split_quads(batches)
         # the quads of points and lines, clipped as lines already, are not clipped again
         guard = {"guard_band": _lines.GUARD_BAND} if batches[0].expand is not None else {}
@@ -891,7 +904,7 @@ class Context:
         if color:
             cc = np.clip(self.clear_color, 0.0, 1.0)
             if all(self.color_mask) and whole:
-                self.color[:] = cc
+                _readback.fill_color(self.color, cc)
             else:
                 img = self.color.reshape(self.height, self.width, 4)
                 for i, m in enumerate(self.color_mask):

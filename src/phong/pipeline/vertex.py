@@ -138,12 +138,28 @@ def mesa_clip(obj: np.ndarray, modelview: np.ndarray, projection: np.ndarray) ->
     off). Points and lines, whose depth ties depend on that last bit, use it
     (docs/GL-SEMANTICS.md §13)."""
     m = mesa_mvp(modelview, projection)
-    with np.errstate(invalid="ignore", over="ignore"):
-        v = obj.astype(np.float32)
-        out = v[:, 0:1] * m[None, :, 0]
-        for k in range(1, 4):
-            out = out + v[:, k:k + 1] * m[None, :, k]
-    return out.astype(np.float64)
+    obj = np.ascontiguousarray(obj)
+    if obj.dtype not in (np.float32, np.float64) or obj.ndim != 2 or obj.shape[1] != 4:
+        obj = np.ascontiguousarray(obj, np.float64).reshape(-1, 4)
+    out = np.empty((obj.shape[0], 4), np.float64)
+    _mesa_clip(ro(obj), ro(np.ascontiguousarray(m)), out)
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _mesa_clip(obj, m, out):
+    """mesa_clip's float32 arithmetic per row (one pass, no temporaries)."""
+    for v in range(obj.shape[0]):
+        x = np.float32(obj[v, 0])
+        y = np.float32(obj[v, 1])
+        z = np.float32(obj[v, 2])
+        w = np.float32(obj[v, 3])
+        for r in range(4):
+            acc = np.float32(x * m[r, 0])
+            acc = np.float32(acc + np.float32(y * m[r, 1]))
+            acc = np.float32(acc + np.float32(z * m[r, 2]))
+            acc = np.float32(acc + np.float32(w * m[r, 3]))
+            out[v, r] = acc
 
 
 def eye_points(eye: np.ndarray) -> np.ndarray:

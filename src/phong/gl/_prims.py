@@ -1,0 +1,178 @@
+"""Plain points and lines on the direct path (phong.pipeline.raster.prims): a batch keeps
+its vertices and segments, and the flush sets up and rasterizes them in Numba kernels —
+the same pixels, depths and colours as the quads of :mod:`phong.gl._lines` drawn by the
+triangle rasterizer, without building them (docs/PERFORMANCE.md, GL geometry).
+
+Taken for GL_POINTS / GL_LINES / GL_LINE_STRIP / GL_LINE_LOOP when nothing but the depth
+test acts on their fragments (the visibility path: no texturing, fog, blending, scissor,
+alpha or stencil test, logic op, colour mask) and they are aliased, unstippled and not
+cut by user clip planes; the rest goes the general way.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from phong.gl import _clipplanes, _fragment, _lines
+from phong.gl import _constants as C
+from phong.pipeline.raster import core as raster_core
+from phong.pipeline.raster import lines as raster_lines
+from phong.pipeline.raster import prims
+
+_NO_OPS = (None,) * 7
+_NO_TRIS = np.zeros((0, 3), np.int64)
+_NO_PROV = np.zeros(0, np.int64)
+_NO_TRIS.flags.writeable = False
+_NO_PROV.flags.writeable = False
+
+
+@dataclass
+class Direct:
+    """A point or line batch for the direct path: ``seg`` (L, 2) and provoking vertex
+    ``prov`` (L,) of its segments (None for points), the drawn width or size, the
+    viewport and depth range at submission, GL_FLAT."""
+
+    mode: int
+    seg: np.ndarray | None
+    prov: np.ndarray | None
+    size: float
+    viewport: tuple
+    depth_range: tuple
+    flat: bool
+
+    def finish(self, batch) -> None:
+        """After lighting: the colours stay per vertex (the kernel mixes them per corner);
+        front colours only (§2.14.1), no fog or texture coordinates on this path."""
+        batch.back_primary = None
+        batch.back_secondary = None
+        batch.fog = None
+        batch.texcoord = None
+
+
+def eligible(ctx, mode: int) -> bool:
+    """The batch can take the direct path (see the module docstring)."""
+    if mode == C.GL_POINTS:
+        if ctx.caps[C.GL_POINT_SMOOTH]:
+            return False
+    elif ctx.caps[C.GL_LINE_SMOOTH] or ctx.caps[C.GL_LINE_STIPPLE]:
+        return False
+    return (all(ctx.color_mask) and _fragment.key(ctx) == _NO_OPS
+            and _clipplanes.clip_space(ctx) is None)
+
+
+def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):
+    """(clip, triangles, provoking vertex, Direct) of a point or line batch, or None when
+    the viewport is empty."""
+    vp = tuple(ctx.viewport)
+    if vp[2] == 0 or vp[3] == 0:
+        return None
+    if mode == C.GL_POINTS:
+        d = Direct(mode, None, None, _lines._drawn(_lines.point_size(ctx), *_lines.POINT_SIZE_RANGE),
+                   vp, tuple(ctx.depth_range), flat)
+    else:
+        seg, prov = _lines.segments(mode, clip.shape[0])
+        d = Direct(mode, seg, prov, _lines._drawn(_lines.line_width(ctx), *_lines.LINE_WIDTH_RANGE),
+                   vp, tuple(ctx.depth_range), flat)
+    return clip, _NO_TRIS, _NO_PROV, d
+
+
+def _constants(d: Direct):
+    """The kernels' viewport constants: window_positions' (wv), corners_to_clip's (cv) and
+    transform_vertices' with the guard band (guard)."""
+    vx, vy, vw, vh = (float(v) for v in d.viewport)
+    zn, zf = (float(v) for v in d.depth_range)
+    f32 = np.float32
+    sz, tz = raster_lines._depth_transform(d.depth_range)
+    wv = np.array([f32(0.5 * vw), f32(f32(0.5 * vw) + f32(vx)), f32(0.5 * vh),
+                   f32(f32(0.5 * vh) + f32(vy)), sz, tz], np.float64)
+    cv = np.array([vx, vy, 2.0 / vw, 2.0 / vh])
+    # raster.core's viewport transform with the quads' guard band (its _window_transform)
+    k = 2.0 * _lines.GUARD_BAND
+    g = np.array([1.0 + k / vw, 1.0 + k / vh, vw / 2, vx + vw / 2, vh / 2, vy + vh / 2])
+    return wv, cv, g
+
+
+def _setup(ctx, batch):
+    """Run the setup kernel of a Direct batch: (status, weights, ti, tc, tf)."""
+    d = batch.expand
+    wv, cv, guard = _constants(d)
+    clip = np.ascontiguousarray(batch.clip, np.float64)
+    n = clip.shape[0] if d.seg is None else d.seg.shape[0]
+    out = (np.empty(n, np.int8), np.empty((n, 4)), np.empty((n, 2, prims.TI_COLS), np.int32),
+           np.empty((n, 2, prims.TC_COLS), np.int64), np.empty((n, 2, prims.TF_COLS)))
+    W, H = ctx.width, ctx.height
+    if d.seg is None:
+        prims.run_setup(prims.setup_points, n, (clip, d.size, wv, cv, guard, W, H, *out))
+    else:
+        prims.run_setup(prims.setup_lines, n, (clip, np.ascontiguousarray(d.seg), d.size, wv,
+                                               cv, guard, W, H, *out))
+    return out
+
+
+def _fallback(ctx, batch) -> None:
+    """Turn a Direct batch into the quads of phong.gl._lines (before lighting)."""
+    d = batch.expand
+    clip = batch.clip
+    if d.seg is None:
+        idx = np.arange(clip.shape[0], dtype=np.int64)
+        idx = idx[np.isfinite(clip).all(axis=1)]
+        q = raster_lines.points(clip, idx, d.viewport, d.depth_range, d.size)
+        a, aw = _lines._plain(idx[q.prim])
+        part = _lines._Part(q, a, aw, a, aw, idx[q.prim])
+    else:
+        seg, prov = d.seg, d.prov
+        ok = np.isfinite(clip).all(axis=1)[seg].all(axis=1)
+        seg, prov = seg[ok], prov[ok]
+        q = raster_lines.lines(clip, seg, d.viewport, d.depth_range, d.size)
+        (a, aw), (b, bw) = _lines._plain(seg[q.prim, 0]), _lines._plain(seg[q.prim, 1])
+        part = _lines._Part(q, a, aw, b, bw, prov[q.prim])
+    geo = _lines._assemble([part], d.flat)
+    if geo is None:   # nothing drawn: an empty quad batch
+        geo = (np.zeros((0, 4)), _NO_TRIS, _NO_PROV,
+               _lines.Expand(np.zeros((0, 1), np.int64), np.zeros((0, 1)), _NO_PROV, d.flat,
+                             zframe=np.zeros((0, 3))))
+    batch.clip, batch.tris, batch.prov, batch.expand = geo
+
+
+def draw(ctx, batches, key) -> bool:
+    """Rasterize a pass of Direct batches into the context's buffers (lighting them
+    first); False, with the batches turned into quads, when a quad would need the
+    rasterizer's clipper (never for finite input: the guard band holds the widest)."""
+    viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
+    setups = [_setup(ctx, b) for b in batches]
+    if any((s[0] == prims.UNSUPPORTED).any() for s in setups):
+        for b in batches:
+            _fallback(ctx, b)
+        return False
+    ctx._light_batches(batches)
+    f = raster_core.DEPTH_FUNCS[func]
+    write = bool(mask and depth_test)
+    if not depth_test:
+        f, write = raster_core.DEPTH_FUNCS["always"], False
+    zlo, zhi = min(depth_range), max(depth_range)
+    depth = ctx._raster_target().depth.reshape(-1)
+    for b, (status, wq, ti, tc, tf) in zip(batches, setups, strict=True):
+        d = b.expand
+        if d.seg is None:
+            va = vb = pv = np.arange(b.clip.shape[0], dtype=np.int64)
+        else:
+            va, vb = np.ascontiguousarray(d.seg[:, 0]), np.ascontiguousarray(d.seg[:, 1])
+            pv = np.ascontiguousarray(d.prov, np.int64)
+        prim = np.asarray(b.primary, np.float64)
+        if prim.shape[0] != b.clip.shape[0]:
+            prim = np.broadcast_to(prim.reshape(1, -1), (b.clip.shape[0], prim.shape[-1]))
+        nsec = 0
+        if b.secondary is not None:
+            sec = np.asarray(b.secondary, np.float64)
+            if sec.shape[0] != prim.shape[0]:
+                sec = np.broadcast_to(sec.reshape(1, -1), prim.shape)
+            prim = np.concatenate([prim, sec], axis=1)
+            nsec = 1
+        attr = np.ascontiguousarray(prim, np.float64)
+        prims.run_draw((status, wq, ti, tc, tf, va, vb, pv, attr, nsec, kind == "flat",
+                        ctx.width),
+                       (depth, ctx.color, f, write, float(zlo), float(zhi)), ctx.height,
+                       status.shape[0])
+    return True

@@ -1,0 +1,45 @@
+"""The default framebuffer's colour as RGBA8 (Context.read_rgba) and its colour clear,
+in one pass over the buffer each (they are a fixed cost of every GL frame).
+
+read: an unlit NaN stored as 0 (measured), clamped to [0, 1], round(float32(c)·255) as
+llvmpipe stores it (docs/GL-SEMANTICS.md §4), rows flipped to image orientation.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _to_rgba8(color, H, W, out):
+    """color (H·W, 4) float32, GL orientation -> out (H, W, 4) uint8, top row first."""
+    zero = np.float32(0.0)
+    one = np.float32(1.0)
+    k = np.float32(255.0)
+    for y in range(H):
+        src = (H - 1 - y) * W
+        for x in range(W):
+            for c in range(4):
+                v = color[src + x, c]
+                if v != v:
+                    v = zero
+                v = zero if v < zero else (one if v > one else v)
+                out[y, x, c] = np.uint8(np.rint(v * k))
+
+
+def rgba8(color: np.ndarray, height: int, width: int) -> np.ndarray:
+    """(H, W, 4) uint8 image (row 0 = top) of the (H·W, 4) float32 colour buffer."""
+    out = np.empty((height, width, 4), np.uint8)
+    _to_rgba8(color, height, width, out)
+    return out
+
+
+def fill_color(color: np.ndarray, value: np.ndarray) -> None:
+    """Every pixel of the (N, 4) float32 buffer set to the 4 float32 ``value``: one
+    16-byte element per pixel (a broadcast assignment of 4 floats runs ~30x slower)."""
+    v = np.ascontiguousarray(value, np.float32)
+    if color.flags.c_contiguous and color.dtype == np.float32 and color.shape[1:] == (4,):
+        color.view(np.complex128).reshape(-1).fill(v.view(np.complex128)[0])
+    else:
+        color[:] = v

@@ -1,0 +1,603 @@
+"""Points and lines drawn directly: llvmpipe's quads (raster.lines) set up and rasterized
+by Numba kernels, with no per-primitive NumPy arrays and no tiles (GL 2.1 §3.4-§3.5).
+
+The result is, bit for bit, what :func:`phong.pipeline.raster.lines.lines` /
+:func:`~phong.pipeline.raster.lines.points` followed by the triangle rasterizer
+(:func:`phong.pipeline.raster.core.rasterize` with their guard band and depth frames) and
+the visibility path's colour resolve give: the same float32 / float64 operations in the
+same order, per primitive (the quad's corners taken through clip space and the vertex
+transform as the rasterizer takes them, the same edge functions, depth planes and
+perspective-correct weights). Written for plain aliased points and lines (no stipple, no
+smoothing, no user clip planes, no polygon offset) on the visibility path: the caller
+(phong.gl) sends everything else the general way.
+
+Two stages: :func:`setup_lines` / :func:`setup_points` (independent per primitive, split
+over threads) write each primitive's quad — fixed-point corners, 1/w, the share of the
+second vertex, the depth coefficients — or mark it dropped; :func:`draw_quads` then
+rasterizes the quads in submission order into the depth and colour buffers (one thread:
+the order of the fragments of one pixel is the submission order).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
+from phong.pipeline.raster._kernels import _clamp_span, _depth_pass, _edge
+from phong.runtime.jit import helper, smax, smin
+from phong.runtime.threads import n_threads, ranges, run_parts
+
+__all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw", "GUARD_BAND"]
+
+FIX = 256
+GUARD_BAND = 132          # phong.gl._lines.GUARD_BAND: the quads' clip planes (never hit)
+SMALL = 16                # boxes narrower than this: every pixel tested (raster_tiles' rule)
+_f32 = np.float32
+# status of a primitive after setup
+DROPPED, DRAWN, UNSUPPORTED = 0, 1, 2
+
+
+@helper
+def _iround(f):
+    """Mesa's util_iround of a float32 (halves away from zero), as int64."""
+    half = np.float32(0.5)
+    if f >= np.float32(0.0):
+        return np.int64(np.float32(f + half))
+    return np.int64(np.float32(f - half))
+
+
+@helper
+def _snap(v):
+    """llvmpipe's subpixel_snap: util_iround(256·v) in float32."""
+    return _iround(np.float32(np.float32(FIX) * v))
+
+
+@helper
+def _frac_half(v):
+    """v − floor(v) − ½ in float32 (v float32)."""
+    return np.float32(np.float32(v - np.float32(math.floor(v))) - np.float32(0.5))
+
+
+@helper
+def _fma32(a, b, c):
+    """float32 a·b + c rounded once (raster.lines._fma32)."""
+    return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
+
+
+@helper
+def _window(x, y, z, w, sx, tx, sy, ty, sz, tz, clipper):
+    """raster.lines.window_positions of one clip-space point (float32 x, y, z, w values):
+    float32 window x, y, z and 1/w (float64 of the float32 w)."""
+    inv = np.float32(1.0) / w
+    nx = np.float32(x * inv)
+    ny = np.float32(y * inv)
+    nz = np.float32(z * inv)
+    if clipper:
+        return (np.float32(np.float32(nx * sx) + tx), np.float32(np.float32(ny * sy) + ty),
+                np.float32(np.float32(nz * sz) + tz), 1.0 / np.float64(w))
+    return _fma32(nx, sx, tx), _fma32(ny, sy, ty), _fma32(nz, sz, tz), 1.0 / np.float64(w)
+
+
+@helper
+def _corner(X, Y, q, cv, guard):
+    """A quad corner taken as the triangle rasterizer takes it: raster.lines.corners_to_clip
+    (fixed-point X, Y, 1/w q) then transform_vertices. Returns (X, Y, 1/w, ok): ok False
+    where the rasterizer would clip it (outside its guard band, or w ≤ 0). The corner's
+    clip z, z_c·w with |z_c| ≤ 1, is inside the near and far planes in float32 too (and
+    its window z is the depth frame's): not computed."""
+    vx, vy, kx, ky = cv[0], cv[1], cv[2], cv[3]
+    w = 1.0 / q
+    xn = (np.float64(X) * (1.0 / FIX) + 0.5 - vx) * kx - 1.0
+    yn = (np.float64(Y) * (1.0 / FIX) + 0.5 - vy) * ky - 1.0
+    cx, cy, cw = xn * w, yn * w, w
+    # transform_vertices (phong.pipeline.raster._clip), with the guard band's planes
+    x32, y32, w32 = np.float32(cx), np.float32(cy), np.float32(cw)
+    kxw = np.float32(guard[0]) * w32
+    kyw = np.float32(guard[1]) * w32
+    ok = not (kxw - x32 < 0.0 or x32 + kxw < 0.0 or kyw - y32 < 0.0 or y32 + kyw < 0.0
+              or cw <= 0.0)
+    sx, tx, sy, ty = np.float32(guard[2]), np.float32(guard[3]), np.float32(guard[4]), np.float32(guard[5])
+    inv32 = np.float32(1.0) / w32
+    xw = np.float32(np.float32(x32 * inv32) * sx) + tx
+    yw = np.float32(np.float32(y32 * inv32) * sy) + ty
+    Xr = np.rint(np.float32(np.float32(xw - np.float32(0.5)) * np.float32(FIX)))
+    Yr = np.rint(np.float32(np.float32(yw - np.float32(0.5)) * np.float32(FIX)))
+    return np.int64(Xr), np.int64(Yr), 1.0 / cw, ok
+
+
+@helper
+def _sign(v):
+    return v >= np.float32(0.0)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def setup_lines(clip, seg, width, wv, cv, guard, W, H, status, wq, ti, tc, tf, start, stop):
+    """Segments seg[start:stop] (L, 2) of clip-space vertices clip (N, 4) (float32 values)
+    as raster.lines.lines(…, planes=None, stipple=None, smooth=False) sets them up, and
+    the quads' two triangles as the triangle rasterizer sets them up (:func:`_setup_tris`):
+    status (L,) DROPPED / DRAWN / UNSUPPORTED, wq (L, 4) the corners' share of the second
+    vertex. wv: window_positions' float32 (sx, tx, sy, ty, sz, tz); cv, guard: _corner's."""
+    half = np.float32(0.5)
+    zero32 = np.float32(0.0)
+    one32 = np.float32(1.0)
+    fw = _iround(np.float32(max(1.0, width))) * FIX
+    h = fw // 2
+    sx, tx, sy, ty = np.float32(wv[0]), np.float32(wv[1]), np.float32(wv[2]), np.float32(wv[3])
+    sz, tz = np.float32(wv[4]), np.float32(wv[5])
+    cX = np.empty(4, np.int64)
+    cY = np.empty(4, np.int64)
+    cW = np.empty(4, np.float64)
+    for l in range(start, stop):
+        status[l] = DROPPED
+        ia, ib = seg[l, 0], seg[l, 1]
+        finite = True
+        for c in range(4):
+            if not (math.isfinite(clip[ia, c]) and math.isfinite(clip[ib, c])):
+                finite = False
+        if not finite:
+            continue
+        # clip_segments: the view volume's planes, float32 distances
+        a0_, a1_, a2_, a3_ = (np.float32(clip[ia, 0]), np.float32(clip[ia, 1]),
+                              np.float32(clip[ia, 2]), np.float32(clip[ia, 3]))
+        b0_, b1_, b2_, b3_ = (np.float32(clip[ib, 0]), np.float32(clip[ib, 1]),
+                              np.float32(clip[ib, 2]), np.float32(clip[ib, 3]))
+        t0 = zero32
+        t1 = zero32
+        out_a = False
+        out_b = False
+        for k in range(6):
+            if k == 0:
+                da, db = a3_ - a0_, b3_ - b0_
+            elif k == 1:
+                da, db = a0_ + a3_, b0_ + b3_
+            elif k == 2:
+                da, db = a3_ - a1_, b3_ - b1_
+            elif k == 3:
+                da, db = a1_ + a3_, b1_ + b3_
+            elif k == 4:
+                da, db = a2_ + a3_, b2_ + b3_
+            else:
+                da, db = a3_ - a2_, b3_ - b2_
+            if da < zero32:
+                out_a = True
+                v = np.float32(da / np.float32(da - db))
+                if not math.isnan(t0) and (v > t0 or math.isnan(v)):
+                    t0 = v
+            if db < zero32:
+                out_b = True
+                v = np.float32(db / np.float32(db - da))
+                if not math.isnan(t1) and (v > t1 or math.isnan(v)):
+                    t1 = v
+        if np.float32(t0 + t1) >= one32 or not math.isfinite(t0) or not math.isfinite(t1):
+            continue
+        if out_a:
+            ca0 = np.float32(a0_ + np.float32(t0 * np.float32(b0_ - a0_)))
+            ca1 = np.float32(a1_ + np.float32(t0 * np.float32(b1_ - a1_)))
+            ca2 = np.float32(a2_ + np.float32(t0 * np.float32(b2_ - a2_)))
+            ca3 = np.float32(a3_ + np.float32(t0 * np.float32(b3_ - a3_)))
+            wa = np.float64(t0)
+        else:
+            ca0, ca1, ca2, ca3 = a0_, a1_, a2_, a3_
+            wa = 0.0
+        if out_b:
+            cb0 = np.float32(b0_ + np.float32(t1 * np.float32(a0_ - b0_)))
+            cb1 = np.float32(b1_ + np.float32(t1 * np.float32(a1_ - b1_)))
+            cb2 = np.float32(b2_ + np.float32(t1 * np.float32(a2_ - b2_)))
+            cb3 = np.float32(b3_ + np.float32(t1 * np.float32(a3_ - b3_)))
+            wb = 1.0 - np.float64(t1)
+        else:
+            cb0, cb1, cb2, cb3 = b0_, b1_, b2_, b3_
+            wb = 1.0
+        x1, y1, z1, q1 = _window(ca0, ca1, ca2, ca3, sx, tx, sy, ty, sz, tz, out_a)
+        x2, y2, z2, q2 = _window(cb0, cb1, cb2, cb3, sx, tx, sy, ty, sz, tz, out_b)
+        # line_quads
+        dx = np.float32(x1 - x2)
+        dy = np.float32(y1 - y2)
+        if np.float32(np.float32(dx * dx) + np.float32(dy * dy)) == zero32:
+            continue
+        x1d, y1d = _frac_half(x1), _frac_half(y1)
+        x2d, y2d = _frac_half(x2), _frac_half(y2)
+        xmaj = abs(dx) >= abs(dy)
+        dydx = np.float32(dy / dx) if dx != zero32 else zero32
+        dxdy = np.float32(dx / dy) if dy != zero32 else zero32
+        if xmaj:
+            y2dx = half if (y2d == -half and dy < zero32) else y2d
+            i1 = np.float32(np.float32(y1 - np.float32(math.floor(y1))) + np.float32(x1d * dydx))
+            i2 = np.float32(np.float32(y2 - np.float32(math.floor(y2))) + np.float32(x2d * dydx))
+            if np.float32(abs(x1d) + abs(y1d)) < half:
+                start_ = True
+            elif _sign(x1d) == _sign(-dx):
+                start_ = False
+            elif _sign(-y1d) != _sign(dy):
+                start_ = True
+            else:
+                start_ = (i1 < one32) and (i1 > zero32)
+            if np.float32(abs(x2d) + abs(y2dx)) < half:
+                end_ = False
+            elif _sign(x2d) != _sign(-dx):
+                end_ = False
+            elif _sign(-y2dx) == _sign(dy):
+                end_ = True
+            else:
+                end_ = (i2 < one32) and (i2 > zero32)
+        else:
+            x2dy = half if (x2d == -half and dx < zero32) else x2d
+            i1 = np.float32(np.float32(x1 - np.float32(math.floor(x1))) + np.float32(y1d * dxdy))
+            i2 = np.float32(np.float32(x2 - np.float32(math.floor(x2))) + np.float32(y2d * dxdy))
+            if np.float32(abs(x1d) + abs(y1d)) < half:
+                start_ = True
+            elif _sign(-y1d) == _sign(dy):
+                start_ = False
+            elif _sign(x1d) != _sign(-dx):
+                start_ = True
+            else:
+                start_ = (i1 < one32) and (i1 > zero32)
+            if np.float32(abs(x2dy) + abs(y2d)) < half:
+                end_ = False
+            elif _sign(-y2d) != _sign(dy):
+                end_ = False
+            elif _sign(x2dy) == _sign(-dx):
+                end_ = True
+            else:
+                end_ = (i2 < one32) and (i2 >= zero32)
+        if xmaj:
+            sw = dx < zero32
+            wds = _sign(-x1d) != _sign(dx)
+            wde = (_sign(x2d) == _sign(-dx)) or (x2d == zero32)
+            fix_s, fix_e = wds != start_, wde != end_
+            xo_s = np.float32(-x1d - half) if sw else np.float32(-x1d + half)
+            xo_e = np.float32(-x2d - half) if sw else np.float32(-x2d + half)
+            if sw:
+                off_a = xo_e if fix_e else zero32
+                off_b = xo_s if fix_s else zero32
+            else:
+                off_a = xo_s if fix_s else zero32
+                off_b = xo_e if fix_e else zero32
+            off_ax, off_ay = off_a, np.float32(off_a * dydx)
+            off_bx, off_by = off_b, np.float32(off_b * dydx)
+        else:
+            sw = dy > zero32
+            wds = _sign(y1d) == _sign(dy)
+            wde = (_sign(-y2d) == _sign(dy)) or (y2d == zero32)
+            fix_s, fix_e = wds != start_, wde != end_
+            yo_s = np.float32(-y1d + half) if sw else np.float32(-y1d - half)
+            yo_e = np.float32(-y2d + half) if sw else np.float32(-y2d - half)
+            if sw:
+                off_a = yo_e if fix_e else zero32
+                off_b = yo_s if fix_s else zero32
+            else:
+                off_a = yo_s if fix_s else zero32
+                off_b = yo_e if fix_e else zero32
+            off_ax, off_ay = np.float32(off_a * dxdy), off_a
+            off_bx, off_by = np.float32(off_b * dxdy), off_b
+        if sw:
+            ax, ay, bx, by = x2, y2, x1, y1
+        else:
+            ax, ay, bx, by = x1, y1, x2, y2
+        Xa = _snap(np.float32(np.float32(ax + off_ax) - half))
+        Ya = _snap(np.float32(np.float32(ay + off_ay) - half))
+        Xb = _snap(np.float32(np.float32(bx + off_bx) - half))
+        Yb = _snap(np.float32(np.float32(by + off_by) - half))
+        if not (Xa > Xb if xmaj else Ya < Yb):
+            continue
+        hx = 0 if xmaj else h
+        hy = h if xmaj else 0
+        # line_depth_planes (the depth coefficients, float32)
+        ooa = np.float32(one32 / np.float32(np.float32(dx * dx) + np.float32(dy * dy)))
+        if xmaj:
+            ddx = np.float32(dx * np.float32(one32 + np.float32(dydx * dydx)))
+            ddy = zero32
+        else:
+            ddx = zero32
+            ddy = np.float32(dy * np.float32(one32 + np.float32(dxdy * dxdy)))
+        dz = np.float32(z1 - z2)
+        dadx = np.float32(np.float32(dz * ddx) * ooa)
+        dady = np.float32(np.float32(dz * ddy) * ooa)
+        a0 = np.float32(z1 - np.float32(np.float32(dadx * np.float32(x1 - half))
+                                        + np.float32(dady * np.float32(y1 - half))))
+        fx1, fy1 = np.float64(x1), np.float64(y1)
+        ddx64 = np.float64(np.float32(x2 - x1))
+        ddy64 = np.float64(np.float32(y2 - y1))
+        ok = True
+        for k in range(4):
+            if k == 0:
+                X, Y = Xa - hx, Ya - hy
+            elif k == 1:
+                X, Y = Xb - hx, Yb - hy
+            elif k == 2:
+                X, Y = Xb + hx, Yb + hy
+            else:
+                X, Y = Xa + hx, Ya + hy
+            if xmaj:
+                u = (np.float64(X) / FIX + 0.5 - fx1) / ddx64
+            else:
+                u = (np.float64(Y) / FIX + 0.5 - fy1) / ddy64
+            q = q1 + u * (q2 - q1)
+            s = u * q2 / q if q != 0.0 else u
+            wq[l, k] = wa + s * (wb - wa)
+            Xr, Yr, iw, good = _corner(X, Y, q, cv, guard)
+            ok = ok and good
+            cX[k] = Xr
+            cY[k] = Yr
+            cW[k] = iw
+        if not ok:
+            status[l] = UNSUPPORTED
+            continue
+        status[l] = DRAWN if _setup_tris(l, cX, cY, cW, np.float64(a0), np.float64(dadx),
+                                         np.float64(dady), W, H, ti, tc, tf) else DROPPED
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def setup_points(clip, size, wv, cv, guard, W, H, status, wq, ti, tc, tf, start, stop):
+    """Points at clip[start:stop] as raster.lines.points(…, planes=None, smooth=False)
+    sets them up (setup_lines' outputs; dadx = dady = 0)."""
+    fw = max(FIX, (_snap(np.float32(size)) + FIX // 2 - 1) & ~(FIX - 1))
+    iw = fw // FIX
+    sx, tx, sy, ty = np.float32(wv[0]), np.float32(wv[1]), np.float32(wv[2]), np.float32(wv[3])
+    sz, tz = np.float32(wv[4]), np.float32(wv[5])
+    zero32 = np.float32(0.0)
+    cX = np.empty(4, np.int64)
+    cY = np.empty(4, np.int64)
+    cW = np.empty(4, np.float64)
+    for p in range(start, stop):
+        status[p] = DROPPED
+        finite = True
+        for c in range(4):
+            if not math.isfinite(clip[p, c]):
+                finite = False
+        if not finite:
+            continue
+        x_, y_, z_, w_ = (np.float32(clip[p, 0]), np.float32(clip[p, 1]),
+                          np.float32(clip[p, 2]), np.float32(clip[p, 3]))
+        if (w_ - x_ < zero32 or x_ + w_ < zero32 or w_ - y_ < zero32 or y_ + w_ < zero32
+                or z_ + w_ < zero32 or w_ - z_ < zero32):
+            continue
+        x, y, z, q = _window(x_, y_, z_, w_, sx, tx, sy, ty, sz, tz, False)
+        x0, y0 = _snap(x), _snap(y)
+        if iw == 1:
+            bx, by = x0 >> 8, y0 >> 8
+        elif iw & 1:
+            bx, by = (x0 >> 8) - (iw - 1) // 2, (y0 >> 8) - (iw - 1) // 2
+        else:
+            bx, by = ((x0 + 128) >> 8) - iw // 2, ((y0 + 128) >> 8) - iw // 2
+        lo_x, hi_x = bx * FIX - 128, (bx + iw) * FIX - 128
+        lo_y, hi_y = by * FIX - 128, (by + iw) * FIX - 128
+        zw = np.float64(z)
+        ok = True
+        for k in range(4):
+            X = lo_x if (k == 0 or k == 3) else hi_x
+            Y = lo_y if k < 2 else hi_y
+            Xr, Yr, iwk, good = _corner(X, Y, q, cv, guard)
+            ok = ok and good
+            cX[k] = Xr
+            cY[k] = Yr
+            cW[k] = iwk
+            wq[p, k] = 0.0
+        if not ok:
+            status[p] = UNSUPPORTED
+            continue
+        status[p] = DRAWN if _setup_tris(p, cX, cY, cW, zw, 0.0, 0.0, W, H, ti, tc,
+                                         tf) else DROPPED
+
+
+MIN_SHARE = 16384   # primitives per thread below which one thread sets them all up
+
+
+def run_setup(kernel, n: int, args: tuple) -> None:
+    """kernel(*args, start, stop) over 0..n-1, split over the raster's threads."""
+    run_parts(kernel, [(*args, a, b) for a, b in ranges(n, min(n_threads(), n // MIN_SHARE + 1))])
+
+
+@helper
+def _frame(a0, gx, gy):
+    """raster.lines.depth_frame of one quad: s (the square's side); corner k's (z, x, y) is
+    (a0 + zx·[k∈{1,2}] + zy·[k∈{2,3}], ½ + s·[k∈{1,2}], ½ + s·[k∈{2,3}])."""
+    g = gx if gx != 0.0 else gy
+    k = 0
+    if g != 0.0 and a0 != 0.0:
+        k = math.frexp(a0)[1] - math.frexp(g)[1]
+    return math.ldexp(1.0, smin(smax(k, -40), 40))
+
+
+@helper
+def _zplane(x0, y0, z0, x1, y1, z1, x2, y2, z2):
+    """raster._kernels._zplane of three (x, y, z) vertices."""
+    x1 = x1 - x0
+    y1 = y1 - y0
+    z1 = z1 - z0
+    x2 = x2 - x0
+    y2 = y2 - y0
+    z2 = z2 - z0
+    det = x1 * y2 - x2 * y1
+    if det == 0.0:
+        return z0, 0.0, 0.0
+    zx = (z1 * y2 - z2 * y1) / det
+    zy = (x1 * z2 - x2 * z1) / det
+    return z0 + (0.5 - x0) * zx + (0.5 - y0) * zy, zx, zy
+
+
+# per triangle of a quad: ti int32 [flags, bx0, bx1, by0, by1, A0, B0, A1, B1, A2, B2],
+# tc int64 [C0, C1, C2] (fill-rule bias included), tf float64 [za, zx, zy, w0, w1, w2, 2·area]
+# (setup order); flags: 1 drawn, 2 vertices 1 and 2 swapped, 4 / 8 the bias of edge 1 / 2
+TI_COLS, TC_COLS, TF_COLS = 11, 3, 7
+F_DRAWN, F_SWAPPED, F_G1, F_G2 = 1, 2, 4, 8
+
+
+@njit(cache=True, inline="always")
+def _setup_tris(l, cX, cY, cW, a0, gx, gy, W, H, ti, tc, tf):
+    """The triangles (0, 2, 1), (0, 3, 2) of quad l (corners cX, cY fixed point, 1/w cW) as
+    setup_triangles / coverage_setup / _entry_edges set them up (region: the framebuffer,
+    W × H), the depth plane through the depth frame of (a0, gx, gy) (raster.lines.
+    depth_frame, _zplane). Returns whether either covers a pixel of the box."""
+    s = _frame(a0, gx, gy)
+    zx_, zy_ = gx * s, gy * s
+    anyd = False
+    for t in range(2):
+        ti[l, t, 0] = 0
+        c1 = 2 if t == 0 else 3
+        c2 = 1 if t == 0 else 2
+        X0, Y0 = cX[0], cY[0]
+        X1, Y1 = cX[c1], cY[c1]
+        X2, Y2 = cX[c2], cY[c2]
+        area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
+        if area == 0:
+            continue
+        bx0 = smax((smin(smin(X0, X1), X2) + FIX - 1) >> 8, 0)
+        bx1 = smin(smax(smax(X0, X1), X2) >> 8, W - 1)
+        by0 = smax((smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8, 0)
+        by1 = smin(smax(smax(Y0, Y1), Y2) >> 8, H - 1)
+        if bx0 > bx1 or by0 > by1:
+            continue
+        # the depth plane through the frame's corners (z, x, y), in the input order
+        if t == 0:
+            za, zx, zy = _zplane(0.5, 0.5, a0, 0.5 + s, 0.5 + s, a0 + zx_ + zy_,
+                                 0.5 + s, 0.5, a0 + zx_)
+        else:
+            za, zx, zy = _zplane(0.5, 0.5, a0, 0.5, 0.5 + s, a0 + zy_,
+                                 0.5 + s, 0.5 + s, a0 + zx_ + zy_)
+        w0, w1, w2 = cW[0], cW[c1], cW[c2]
+        flags = F_DRAWN
+        if area < 0:   # counter-clockwise setup: vertices 1 and 2 swapped
+            X1, Y1, X2, Y2 = X2, Y2, X1, Y1
+            w1, w2 = w2, w1
+            area = -area
+            flags |= F_SWAPPED
+        A0, B0, C0, _g0 = _edge(X1, Y1, X2, Y2)
+        A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
+        A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
+        if g1:
+            flags |= F_G1
+        if g2:
+            flags |= F_G2
+        ti[l, t, 0] = flags
+        ti[l, t, 1] = bx0
+        ti[l, t, 2] = bx1
+        ti[l, t, 3] = by0
+        ti[l, t, 4] = by1
+        ti[l, t, 5] = A0
+        ti[l, t, 6] = B0
+        ti[l, t, 7] = A1
+        ti[l, t, 8] = B1
+        ti[l, t, 9] = A2
+        ti[l, t, 10] = B2
+        tc[l, t, 0] = C0
+        tc[l, t, 1] = C1
+        tc[l, t, 2] = C2
+        tf[l, t, 0] = za
+        tf[l, t, 1] = zx
+        tf[l, t, 2] = zy
+        tf[l, t, 3] = w0
+        tf[l, t, 4] = w1
+        tf[l, t, 5] = w2
+        tf[l, t, 6] = np.float64(area)
+        anyd = True
+    return anyd
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def draw_quads(status, wq, ti, tc, tf, va, vb, pv, attr, nsec, flat, W, band0, band1, depth,
+               color, func, write, zlo, zhi):
+    """Rasterize the DRAWN quads in order (their triangles as set up, the triangle
+    rasterizer's coverage) in the rows band0 ≤ j < band1 of depth (H·W,) float32 and color
+    (H·W, 4) float32: the depth test, then the colour of each passing fragment — the
+    corners' colours (the per-vertex table attr (V, 4 + nsec·4) float64 mixed between va
+    and vb by the corner's weight, or, ``flat``, vertex pv's) interpolated with the
+    resolve's perspective-correct weights, the secondary colour added, clamped. Rows split
+    over threads: each owns its pixels, and sees the fragments of each in order."""
+    K = attr.shape[1]
+    ca = np.empty((4, 8), np.float32)   # corner colours
+    for l in range(status.shape[0]):
+        if status[l] != DRAWN:
+            continue
+        if (ti[l, 0, 3] >= band1 or ti[l, 0, 4] < band0 or ti[l, 0, 0] == 0) and (
+                ti[l, 1, 3] >= band1 or ti[l, 1, 4] < band0 or ti[l, 1, 0] == 0):
+            continue
+        a = va[l]
+        b = vb[l]
+        for k in range(4):
+            if flat:
+                for c in range(K):
+                    ca[k, c] = np.float32(attr[pv[l], c])
+            else:
+                wt = wq[l, k]
+                for c in range(K):
+                    ca[k, c] = np.float32(attr[a, c] * (1.0 - wt) + attr[b, c] * wt)
+        for t in range(2):
+            flags = ti[l, t, 0]
+            if flags == 0:
+                continue
+            by0 = smax(ti[l, t, 3], band0)
+            by1 = smin(ti[l, t, 4], band1 - 1)
+            if by0 > by1:
+                continue
+            bx0, bx1 = np.int64(ti[l, t, 1]), np.int64(ti[l, t, 2])
+            A0, B0 = np.int64(ti[l, t, 5]), np.int64(ti[l, t, 6])
+            A1, B1 = np.int64(ti[l, t, 7]), np.int64(ti[l, t, 8])
+            A2, B2 = np.int64(ti[l, t, 9]), np.int64(ti[l, t, 10])
+            C0, C1, C2 = tc[l, t, 0], tc[l, t, 1], tc[l, t, 2]
+            za, zx, zy = tf[l, t, 0], tf[l, t, 1], tf[l, t, 2]
+            w0, w1, w2, fa = tf[l, t, 3], tf[l, t, 4], tf[l, t, 5], tf[l, t, 6]
+            g1 = 1 if flags & F_G1 else 0
+            g2 = 1 if flags & F_G2 else 0
+            swapped = (flags & F_SWAPPED) != 0
+            o1 = 2 if t == 0 else 3     # the original corners of setup vertices 1, 2
+            o2 = 1 if t == 0 else 2
+            m12 = 1.0 if swapped else 0.0
+            m11 = 0.0 if swapped else 1.0
+            narrow = bx1 - bx0 < SMALL
+            v0 = v1 = v2 = 0.0
+            if not narrow:
+                v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
+                v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
+                v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
+            for j in range(by0, by1 + 1):
+                r0 = B0 * j + C0
+                r1 = B1 * j + C1
+                r2 = B2 * j + C2
+                if narrow:
+                    lo, hi = bx0, bx1
+                else:
+                    lo, hi = _clamp_span(A0, v0, r0, bx0, bx1)
+                    lo, hi = _clamp_span(A1, v1, r1, lo, hi)
+                    lo, hi = _clamp_span(A2, v2, r2, lo, hi)
+                zc = za + np.float64(j) * zy
+                fj = np.float64(j)
+                e1r = np.float64(B1) * fj + np.float64(C1 + g1)
+                e2r = np.float64(B2) * fj + np.float64(C2 + g2)
+                row = j * W
+                for i in range(lo, hi + 1):
+                    if narrow and ((A0 * i + r0) | (A1 * i + r1) | (A2 * i + r2)) < 0:
+                        continue
+                    zf = np.float32(smin(smax(zc + np.float64(i) * zx, zlo), zhi))
+                    p = row + i
+                    if not _depth_pass(func, zf, depth[p]):
+                        continue
+                    if write:
+                        depth[p] = zf
+                    if flat:
+                        for c in range(4):
+                            v = ca[0, c]
+                            if nsec:
+                                v = np.float32(v + ca[0, 4 + c])
+                            color[p, c] = clamp01(v)
+                        continue
+                    fi = np.float64(i)
+                    b0, bs1, bs2 = pixel_weights(
+                        e1r + fi * np.float64(A1), e2r + fi * np.float64(A2), fa, w0, w1, w2,
+                        1.0, 0.0, 0.0, 0.0, m11, m12, 0.0, m12, m11)
+                    for c in range(4):
+                        v = lerp3(b0, bs1, bs2, ca[0, c], ca[o1, c], ca[o2, c])
+                        if nsec:
+                            v = np.float32(v + lerp3(b0, bs1, bs2, ca[0, 4 + c], ca[o1, 4 + c],
+                                                     ca[o2, 4 + c]))
+                        color[p, c] = clamp01(v)
+
+
+def run_draw(args_before_band: tuple, args_after_band: tuple, H: int, n: int) -> None:
+    """draw_quads over horizontal bands of the H rows, one per thread (n primitives)."""
+    parts = min(n_threads(), n // MIN_SHARE + 1, max(H // 32, 1))
+    bands = ranges(H, parts)
+    run_parts(draw_quads, [(*args_before_band, b0, b1, *args_after_band) for b0, b1 in bands])
