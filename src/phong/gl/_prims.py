@@ -95,19 +95,19 @@ def _constants(d: Direct):
 
 
 def _setup(ctx, batch):
-    """Run the setup kernel of a Direct batch: (status, weights, ti, tc, tf)."""
+    """Run the setup kernel of a Direct batch: (status, qi, qf) (raster.prims)."""
     d = batch.expand
     wv, cv, guard = _constants(d)
     clip = np.ascontiguousarray(batch.clip, np.float64)
     n = clip.shape[0] if d.seg is None else d.seg.shape[0]
-    out = (np.empty(n, np.int8), np.empty((n, 4)), np.empty((n, 2, prims.TI_COLS), np.int32),
-           np.empty((n, 2, prims.TC_COLS), np.int64), np.empty((n, 2, prims.TF_COLS)))
-    W, H = ctx.width, ctx.height
+    out = (np.empty(n, np.int8), np.empty((n, prims.QI_COLS), np.int32),
+           np.empty((n, prims.QF_COLS)))
+    H = ctx.height
     if d.seg is None:
-        prims.run_setup(prims.setup_points, n, (clip, d.size, wv, cv, guard, W, H, *out))
+        prims.run_setup(prims.setup_points, n, (clip, d.size, wv, cv, guard, H, *out))
     else:
         prims.run_setup(prims.setup_lines, n, (clip, np.ascontiguousarray(d.seg), d.size, wv,
-                                               cv, guard, W, H, *out))
+                                               cv, guard, H, *out))
     return out
 
 
@@ -153,7 +153,7 @@ def draw(ctx, batches, key) -> bool:
         f, write = raster_core.DEPTH_FUNCS["always"], False
     zlo, zhi = min(depth_range), max(depth_range)
     depth = ctx._raster_target().depth.reshape(-1)
-    for b, (status, wq, ti, tc, tf) in zip(batches, setups, strict=True):
+    for b, (status, qi, qf) in zip(batches, setups, strict=True):
         d = b.expand
         if d.seg is None:
             va = vb = pv = np.arange(b.clip.shape[0], dtype=np.int64)
@@ -171,8 +171,8 @@ def draw(ctx, batches, key) -> bool:
             prim = np.concatenate([prim, sec], axis=1)
             nsec = 1
         attr = np.ascontiguousarray(prim, np.float64)
-        prims.run_draw((status, wq, ti, tc, tf, va, vb, pv, attr, nsec, kind == "flat",
-                        ctx.width),
+        prims.run_draw((status, qi, qf, va, vb, pv, attr, nsec, kind == "flat", d.seg is None,
+                        ctx.width, ctx.height),
                        (depth, ctx.color, f, write, float(zlo), float(zhi)), ctx.height,
-                       status.shape[0])
+                       status, qi)
     return True

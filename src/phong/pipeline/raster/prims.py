@@ -30,7 +30,8 @@ from phong.pipeline.raster._kernels import _clamp_span, _depth_pass, _edge
 from phong.runtime.jit import helper, smax, smin
 from phong.runtime.threads import n_threads, ranges, run_parts
 
-__all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw", "GUARD_BAND"]
+__all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw", "GUARD_BAND",
+           "QI_COLS", "QF_COLS", "DRAWN", "DROPPED", "UNSUPPORTED"]
 
 FIX = 256
 GUARD_BAND = 132          # phong.gl._lines.GUARD_BAND: the quads' clip planes (never hit)
@@ -82,30 +83,48 @@ def _window(x, y, z, w, sx, tx, sy, ty, sz, tz, clipper):
 
 
 @helper
-def _corner(X, Y, q, cv, guard):
+def _corner(X, Y, w, w32, inv32, cv, guard):
     """A quad corner taken as the triangle rasterizer takes it: raster.lines.corners_to_clip
-    (fixed-point X, Y, 1/w q) then transform_vertices. Returns (X, Y, 1/w, ok): ok False
-    where the rasterizer would clip it (outside its guard band, or w ≤ 0). The corner's
-    clip z, z_c·w with |z_c| ≤ 1, is inside the near and far planes in float32 too (and
-    its window z is the depth frame's): not computed."""
+    (fixed-point X, Y; w = 1/q of its 1/w q, w32 = float32(w), inv32 = 1/w32) then
+    transform_vertices. Returns (X, Y, ok): ok False where the rasterizer would clip it
+    (outside its guard band, or w ≤ 0). The corner's clip z, z_c·w with |z_c| ≤ 1, is
+    inside the near and far planes in float32 too (and its window z is the depth
+    frame's): not computed."""
     vx, vy, kx, ky = cv[0], cv[1], cv[2], cv[3]
-    w = 1.0 / q
     xn = (np.float64(X) * (1.0 / FIX) + 0.5 - vx) * kx - 1.0
     yn = (np.float64(Y) * (1.0 / FIX) + 0.5 - vy) * ky - 1.0
-    cx, cy, cw = xn * w, yn * w, w
     # transform_vertices (phong.pipeline.raster._clip), with the guard band's planes
-    x32, y32, w32 = np.float32(cx), np.float32(cy), np.float32(cw)
+    x32, y32 = np.float32(xn * w), np.float32(yn * w)
     kxw = np.float32(guard[0]) * w32
     kyw = np.float32(guard[1]) * w32
     ok = not (kxw - x32 < 0.0 or x32 + kxw < 0.0 or kyw - y32 < 0.0 or y32 + kyw < 0.0
-              or cw <= 0.0)
+              or w <= 0.0)
     sx, tx, sy, ty = np.float32(guard[2]), np.float32(guard[3]), np.float32(guard[4]), np.float32(guard[5])
-    inv32 = np.float32(1.0) / w32
     xw = np.float32(np.float32(x32 * inv32) * sx) + tx
     yw = np.float32(np.float32(y32 * inv32) * sy) + ty
     Xr = np.rint(np.float32(np.float32(xw - np.float32(0.5)) * np.float32(FIX)))
     Yr = np.rint(np.float32(np.float32(yw - np.float32(0.5)) * np.float32(FIX)))
-    return np.int64(Xr), np.int64(Yr), 1.0 / cw, ok
+    return np.int64(Xr), np.int64(Yr), ok
+
+
+@njit(cache=True, inline="always")
+def _store(l, cX, cY, a0, gx, gy, H, qi, qf):
+    """Quad l's corners and depth coefficients into its records (qi: X, Y, the rows its
+    box spans; qf: 1/w and weights are written by the caller); False when the box misses
+    the framebuffer's rows."""
+    ymin = smin(smin(cY[0], cY[1]), smin(cY[2], cY[3]))
+    ymax = smax(smax(cY[0], cY[1]), smax(cY[2], cY[3]))
+    ylo = smax((ymin + FIX - 1) >> 8, 0)
+    yhi = smin(ymax >> 8, H - 1)
+    for k in range(4):
+        qi[l, k] = cX[k]
+        qi[l, 4 + k] = cY[k]
+    qi[l, 8] = ylo
+    qi[l, 9] = yhi
+    qf[l, 8] = a0
+    qf[l, 9] = gx
+    qf[l, 10] = gy
+    return ylo <= yhi
 
 
 @helper
@@ -114,12 +133,13 @@ def _sign(v):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def setup_lines(clip, seg, width, wv, cv, guard, W, H, status, wq, ti, tc, tf, start, stop):
+def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop):
     """Segments seg[start:stop] (L, 2) of clip-space vertices clip (N, 4) (float32 values)
-    as raster.lines.lines(…, planes=None, stipple=None, smooth=False) sets them up, and
-    the quads' two triangles as the triangle rasterizer sets them up (:func:`_setup_tris`):
-    status (L,) DROPPED / DRAWN / UNSUPPORTED, wq (L, 4) the corners' share of the second
-    vertex. wv: window_positions' float32 (sx, tx, sy, ty, sz, tz); cv, guard: _corner's."""
+    as raster.lines.lines(…, planes=None, stipple=None, smooth=False) sets them up:
+    status (L,) DROPPED / DRAWN / UNSUPPORTED, and the quad records qi (L, QI_COLS) int32
+    (corners X, Y fixed point, rows spanned) and qf (L, QF_COLS) float64 (corners' 1/w and
+    share of the second vertex, llvmpipe's depth coefficients a0, dadx, dady). wv:
+    window_positions' float32 (sx, tx, sy, ty, sz, tz); cv, guard: _corner's."""
     half = np.float32(0.5)
     zero32 = np.float32(0.0)
     one32 = np.float32(1.0)
@@ -129,7 +149,6 @@ def setup_lines(clip, seg, width, wv, cv, guard, W, H, status, wq, ti, tc, tf, s
     sz, tz = np.float32(wv[4]), np.float32(wv[5])
     cX = np.empty(4, np.int64)
     cY = np.empty(4, np.int64)
-    cW = np.empty(4, np.float64)
     for l in range(start, stop):
         status[l] = DROPPED
         ia, ib = seg[l, 0], seg[l, 1]
@@ -317,21 +336,23 @@ def setup_lines(clip, seg, width, wv, cv, guard, W, H, status, wq, ti, tc, tf, s
                 u = (np.float64(Y) / FIX + 0.5 - fy1) / ddy64
             q = q1 + u * (q2 - q1)
             s = u * q2 / q if q != 0.0 else u
-            wq[l, k] = wa + s * (wb - wa)
-            Xr, Yr, iw, good = _corner(X, Y, q, cv, guard)
+            qf[l, 4 + k] = wa + s * (wb - wa)
+            w = 1.0 / q
+            w32 = np.float32(w)
+            Xr, Yr, good = _corner(X, Y, w, w32, np.float32(1.0) / w32, cv, guard)
             ok = ok and good
             cX[k] = Xr
             cY[k] = Yr
-            cW[k] = iw
+            qf[l, k] = 1.0 / w
         if not ok:
             status[l] = UNSUPPORTED
             continue
-        status[l] = DRAWN if _setup_tris(l, cX, cY, cW, np.float64(a0), np.float64(dadx),
-                                         np.float64(dady), W, H, ti, tc, tf) else DROPPED
+        status[l] = DRAWN if _store(l, cX, cY, np.float64(a0), np.float64(dadx),
+                                    np.float64(dady), H, qi, qf) else DROPPED
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def setup_points(clip, size, wv, cv, guard, W, H, status, wq, ti, tc, tf, start, stop):
+def setup_points(clip, size, wv, cv, guard, H, status, qi, qf, start, stop):
     """Points at clip[start:stop] as raster.lines.points(…, planes=None, smooth=False)
     sets them up (setup_lines' outputs; dadx = dady = 0)."""
     fw = max(FIX, (_snap(np.float32(size)) + FIX // 2 - 1) & ~(FIX - 1))
@@ -341,7 +362,6 @@ def setup_points(clip, size, wv, cv, guard, W, H, status, wq, ti, tc, tf, start,
     zero32 = np.float32(0.0)
     cX = np.empty(4, np.int64)
     cY = np.empty(4, np.int64)
-    cW = np.empty(4, np.float64)
     for p in range(start, stop):
         status[p] = DROPPED
         finite = True
@@ -365,22 +385,24 @@ def setup_points(clip, size, wv, cv, guard, W, H, status, wq, ti, tc, tf, start,
             bx, by = ((x0 + 128) >> 8) - iw // 2, ((y0 + 128) >> 8) - iw // 2
         lo_x, hi_x = bx * FIX - 128, (bx + iw) * FIX - 128
         lo_y, hi_y = by * FIX - 128, (by + iw) * FIX - 128
-        zw = np.float64(z)
         ok = True
+        w = 1.0 / q          # the four corners share 1/w
+        w32 = np.float32(w)
+        inv32 = np.float32(1.0) / w32
+        iwq = 1.0 / w
         for k in range(4):
             X = lo_x if (k == 0 or k == 3) else hi_x
             Y = lo_y if k < 2 else hi_y
-            Xr, Yr, iwk, good = _corner(X, Y, q, cv, guard)
+            Xr, Yr, good = _corner(X, Y, w, w32, inv32, cv, guard)
             ok = ok and good
             cX[k] = Xr
             cY[k] = Yr
-            cW[k] = iwk
-            wq[p, k] = 0.0
+            qf[p, k] = iwq
+            qf[p, 4 + k] = 0.0
         if not ok:
             status[p] = UNSUPPORTED
             continue
-        status[p] = DRAWN if _setup_tris(p, cX, cY, cW, zw, 0.0, 0.0, W, H, ti, tc,
-                                         tf) else DROPPED
+        status[p] = DRAWN if _store(p, cX, cY, np.float64(z), 0.0, 0.0, H, qi, qf) else DROPPED
 
 
 MIN_SHARE = 16384   # primitives per thread below which one thread sets them all up
@@ -395,6 +417,8 @@ def run_setup(kernel, n: int, args: tuple) -> None:
 def _frame(a0, gx, gy):
     """raster.lines.depth_frame of one quad: s (the square's side); corner k's (z, x, y) is
     (a0 + zx·[k∈{1,2}] + zy·[k∈{2,3}], ½ + s·[k∈{1,2}], ½ + s·[k∈{2,3}])."""
+    if gx == 0.0 and gy == 0.0:   # a point's (k = 0)
+        return 1.0
     g = gx if gx != 0.0 else gy
     k = 0
     if g != 0.0 and a0 != 0.0:
@@ -419,133 +443,95 @@ def _zplane(x0, y0, z0, x1, y1, z1, x2, y2, z2):
     return z0 + (0.5 - x0) * zx + (0.5 - y0) * zy, zx, zy
 
 
-# per triangle of a quad: ti int32 [flags, bx0, bx1, by0, by1, A0, B0, A1, B1, A2, B2],
-# tc int64 [C0, C1, C2] (fill-rule bias included), tf float64 [za, zx, zy, w0, w1, w2, 2·area]
-# (setup order); flags: 1 drawn, 2 vertices 1 and 2 swapped, 4 / 8 the bias of edge 1 / 2
-TI_COLS, TC_COLS, TF_COLS = 11, 3, 7
-F_DRAWN, F_SWAPPED, F_G1, F_G2 = 1, 2, 4, 8
+# a quad's records: qi int32 [X0..X3, Y0..Y3, first row, last row],
+# qf float64 [1/w of the corners (4), their share of the second vertex (4), a0, gx, gy]
+QI_COLS, QF_COLS = 10, 11
 
 
 @njit(cache=True, inline="always")
-def _setup_tris(l, cX, cY, cW, a0, gx, gy, W, H, ti, tc, tf):
-    """The triangles (0, 2, 1), (0, 3, 2) of quad l (corners cX, cY fixed point, 1/w cW) as
-    setup_triangles / coverage_setup / _entry_edges set them up (region: the framebuffer,
-    W × H), the depth plane through the depth frame of (a0, gx, gy) (raster.lines.
-    depth_frame, _zplane). Returns whether either covers a pixel of the box."""
-    s = _frame(a0, gx, gy)
-    zx_, zy_ = gx * s, gy * s
-    anyd = False
-    for t in range(2):
-        ti[l, t, 0] = 0
-        c1 = 2 if t == 0 else 3
-        c2 = 1 if t == 0 else 2
-        X0, Y0 = cX[0], cY[0]
-        X1, Y1 = cX[c1], cY[c1]
-        X2, Y2 = cX[c2], cY[c2]
-        area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
-        if area == 0:
-            continue
-        bx0 = smax((smin(smin(X0, X1), X2) + FIX - 1) >> 8, 0)
-        bx1 = smin(smax(smax(X0, X1), X2) >> 8, W - 1)
-        by0 = smax((smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8, 0)
-        by1 = smin(smax(smax(Y0, Y1), Y2) >> 8, H - 1)
-        if bx0 > bx1 or by0 > by1:
-            continue
-        # the depth plane through the frame's corners (z, x, y), in the input order
-        if t == 0:
-            za, zx, zy = _zplane(0.5, 0.5, a0, 0.5 + s, 0.5 + s, a0 + zx_ + zy_,
-                                 0.5 + s, 0.5, a0 + zx_)
-        else:
-            za, zx, zy = _zplane(0.5, 0.5, a0, 0.5, 0.5 + s, a0 + zy_,
-                                 0.5 + s, 0.5 + s, a0 + zx_ + zy_)
-        w0, w1, w2 = cW[0], cW[c1], cW[c2]
-        flags = F_DRAWN
-        if area < 0:   # counter-clockwise setup: vertices 1 and 2 swapped
-            X1, Y1, X2, Y2 = X2, Y2, X1, Y1
-            w1, w2 = w2, w1
-            area = -area
-            flags |= F_SWAPPED
-        A0, B0, C0, _g0 = _edge(X1, Y1, X2, Y2)
-        A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
-        A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
-        if g1:
-            flags |= F_G1
-        if g2:
-            flags |= F_G2
-        ti[l, t, 0] = flags
-        ti[l, t, 1] = bx0
-        ti[l, t, 2] = bx1
-        ti[l, t, 3] = by0
-        ti[l, t, 4] = by1
-        ti[l, t, 5] = A0
-        ti[l, t, 6] = B0
-        ti[l, t, 7] = A1
-        ti[l, t, 8] = B1
-        ti[l, t, 9] = A2
-        ti[l, t, 10] = B2
-        tc[l, t, 0] = C0
-        tc[l, t, 1] = C1
-        tc[l, t, 2] = C2
-        tf[l, t, 0] = za
-        tf[l, t, 1] = zx
-        tf[l, t, 2] = zy
-        tf[l, t, 3] = w0
-        tf[l, t, 4] = w1
-        tf[l, t, 5] = w2
-        tf[l, t, 6] = np.float64(area)
-        anyd = True
-    return anyd
+def _tri(t, X0, Y0, Xc1, Yc1, Xc2, Yc2, w0, wc1, wc2, a0, zx_, zy_, s, W, H):
+    """Triangle t of a quad ((0, 2, 1) or (0, 3, 2): corners 0, c1, c2 given) as
+    setup_triangles / coverage_setup / _entry_edges set it up (region: the W × H
+    framebuffer), its depth plane through the quad's depth frame (raster.lines.
+    depth_frame, _zplane in the input order). Returns (drawn, box, edges (fill-rule bias
+    in C, and the biases g1, g2 of edges 1, 2), depth plane, 1/w and the original corner
+    of setup vertices 1 and 2, whether setup swapped them, 2·area)."""
+    area = (Xc1 - X0) * (Yc2 - Y0) - (Xc2 - X0) * (Yc1 - Y0)
+    bx0 = smax((smin(smin(X0, Xc1), Xc2) + FIX - 1) >> 8, 0)
+    bx1 = smin(smax(smax(X0, Xc1), Xc2) >> 8, W - 1)
+    by0 = smax((smin(smin(Y0, Yc1), Yc2) + FIX - 1) >> 8, 0)
+    by1 = smin(smax(smax(Y0, Yc1), Yc2) >> 8, H - 1)
+    drawn = area != 0 and bx0 <= bx1 and by0 <= by1
+    if zx_ == 0.0 and zy_ == 0.0 and math.isfinite(a0):
+        # a constant depth (points, level lines): _zplane's result worked out — the
+        # corners' z differences are +0, det = −1, so zx = zy = −0.0 and za = a0
+        za, zx, zy = a0, -0.0, -0.0
+    elif t == 0:
+        za, zx, zy = _zplane(0.5, 0.5, a0, 0.5 + s, 0.5 + s, a0 + zx_ + zy_,
+                             0.5 + s, 0.5, a0 + zx_)
+    else:
+        za, zx, zy = _zplane(0.5, 0.5, a0, 0.5, 0.5 + s, a0 + zy_,
+                             0.5 + s, 0.5 + s, a0 + zx_ + zy_)
+    X1, Y1, X2, Y2, w1, w2 = Xc1, Yc1, Xc2, Yc2, wc1, wc2
+    swapped = area < 0
+    if swapped:   # counter-clockwise setup: vertices 1 and 2 swapped
+        X1, Y1, X2, Y2 = Xc2, Yc2, Xc1, Yc1
+        w1, w2 = wc2, wc1
+        area = -area
+    A0, B0, C0, _g0 = _edge(X1, Y1, X2, Y2)
+    A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
+    A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
+    return (drawn, bx0, bx1, by0, by1, A0, B0, C0, A1, B1, C1, g1, A2, B2, C2, g2,
+            za, zx, zy, w0, w1, w2, swapped, np.float64(area))
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def draw_quads(status, wq, ti, tc, tf, va, vb, pv, attr, nsec, flat, W, band0, band1, depth,
-               color, func, write, zlo, zhi):
-    """Rasterize the DRAWN quads in order (their triangles as set up, the triangle
-    rasterizer's coverage) in the rows band0 ≤ j < band1 of depth (H·W,) float32 and color
-    (H·W, 4) float32: the depth test, then the colour of each passing fragment — the
-    corners' colours (the per-vertex table attr (V, 4 + nsec·4) float64 mixed between va
-    and vb by the corner's weight, or, ``flat``, vertex pv's) interpolated with the
-    resolve's perspective-correct weights, the secondary colour added, clamped. Rows split
-    over threads: each owns its pixels, and sees the fragments of each in order."""
+def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0, band1,
+               depth, color, func, write, zlo, zhi):
+    """Rasterize the DRAWN quads in order (their triangles (0, 2, 1), (0, 3, 2), the
+    triangle rasterizer's coverage) in the rows band0 ≤ j < band1 of depth (H·W,)
+    float32 and color (H·W, 4) float32: the depth test, then the colour of each passing
+    fragment — the corners' colours (the per-vertex table attr (V, 4 + nsec·4) float64
+    mixed between va and vb by the corner's weight; vertex va's for a ``point``, vertex
+    pv's when ``flat``) interpolated with the resolve's perspective-correct weights, the
+    secondary colour added, clamped. Rows split over threads: each owns its pixels, and
+    sees the fragments of each in order."""
     K = attr.shape[1]
     ca = np.empty((4, 8), np.float32)   # corner colours
     for l in range(status.shape[0]):
-        if status[l] != DRAWN:
-            continue
-        if (ti[l, 0, 3] >= band1 or ti[l, 0, 4] < band0 or ti[l, 0, 0] == 0) and (
-                ti[l, 1, 3] >= band1 or ti[l, 1, 4] < band0 or ti[l, 1, 0] == 0):
+        if status[l] != DRAWN or qi[l, 8] >= band1 or qi[l, 9] < band0:
             continue
         a = va[l]
         b = vb[l]
-        for k in range(4):
-            if flat:
-                for c in range(K):
-                    ca[k, c] = np.float32(attr[pv[l], c])
-            else:
-                wt = wq[l, k]
+        if flat or point:
+            src = pv[l] if flat else a
+            for c in range(K):
+                ca[0, c] = np.float32(attr[src, c])
+        else:
+            for k in range(4):
+                wt = qf[l, 4 + k]
                 for c in range(K):
                     ca[k, c] = np.float32(attr[a, c] * (1.0 - wt) + attr[b, c] * wt)
+        if point:
+            for k in range(1, 4):
+                for c in range(K):
+                    ca[k, c] = ca[0, c]
+        a0, gx, gy = qf[l, 8], qf[l, 9], qf[l, 10]
+        s = _frame(a0, gx, gy)
+        zx_, zy_ = gx * s, gy * s
+        X0, Y0, w0 = np.int64(qi[l, 0]), np.int64(qi[l, 4]), qf[l, 0]
         for t in range(2):
-            flags = ti[l, t, 0]
-            if flags == 0:
+            c1 = 2 if t == 0 else 3
+            c2 = 1 if t == 0 else 2
+            (drawn, bx0, bx1, by0, by1, A0, B0, C0, A1, B1, C1, g1, A2, B2, C2, g2,
+             za, zx, zy, w0, w1, w2, swapped, fa) = _tri(
+                t, X0, Y0, np.int64(qi[l, c1]), np.int64(qi[l, 4 + c1]), np.int64(qi[l, c2]),
+                np.int64(qi[l, 4 + c2]), w0, qf[l, c1], qf[l, c2], a0, zx_, zy_, s, W, H)
+            if not drawn:
                 continue
-            by0 = smax(ti[l, t, 3], band0)
-            by1 = smin(ti[l, t, 4], band1 - 1)
-            if by0 > by1:
-                continue
-            bx0, bx1 = np.int64(ti[l, t, 1]), np.int64(ti[l, t, 2])
-            A0, B0 = np.int64(ti[l, t, 5]), np.int64(ti[l, t, 6])
-            A1, B1 = np.int64(ti[l, t, 7]), np.int64(ti[l, t, 8])
-            A2, B2 = np.int64(ti[l, t, 9]), np.int64(ti[l, t, 10])
-            C0, C1, C2 = tc[l, t, 0], tc[l, t, 1], tc[l, t, 2]
-            za, zx, zy = tf[l, t, 0], tf[l, t, 1], tf[l, t, 2]
-            w0, w1, w2, fa = tf[l, t, 3], tf[l, t, 4], tf[l, t, 5], tf[l, t, 6]
-            g1 = 1 if flags & F_G1 else 0
-            g2 = 1 if flags & F_G2 else 0
-            swapped = (flags & F_SWAPPED) != 0
-            o1 = 2 if t == 0 else 3     # the original corners of setup vertices 1, 2
-            o2 = 1 if t == 0 else 2
-            m12 = 1.0 if swapped else 0.0
+            by0 = smax(by0, band0)
+            by1 = smin(by1, band1 - 1)
+            m12 = 1.0 if swapped else 0.0   # the resolve's setup -> original vertex map
             m11 = 0.0 if swapped else 1.0
             narrow = bx1 - bx0 < SMALL
             v0 = v1 = v2 = 0.0
@@ -585,19 +571,30 @@ def draw_quads(status, wq, ti, tc, tf, va, vb, pv, attr, nsec, flat, W, band0, b
                             color[p, c] = clamp01(v)
                         continue
                     fi = np.float64(i)
-                    b0, bs1, bs2 = pixel_weights(
-                        e1r + fi * np.float64(A1), e2r + fi * np.float64(A2), fa, w0, w1, w2,
-                        1.0, 0.0, 0.0, 0.0, m11, m12, 0.0, m12, m11)
+                    b0, b1, b2 = pixel_weights(e1r + fi * np.float64(A1),
+                                               e2r + fi * np.float64(A2), fa, w0, w1, w2,
+                                               1.0, 0.0, 0.0, 0.0, m11, m12, 0.0, m12, m11)
                     for c in range(4):
-                        v = lerp3(b0, bs1, bs2, ca[0, c], ca[o1, c], ca[o2, c])
+                        v = lerp3(b0, b1, b2, ca[0, c], ca[c1, c], ca[c2, c])
                         if nsec:
-                            v = np.float32(v + lerp3(b0, bs1, bs2, ca[0, 4 + c], ca[o1, 4 + c],
-                                                     ca[o2, 4 + c]))
+                            v = np.float32(v + lerp3(b0, b1, b2, ca[0, 4 + c], ca[c1, 4 + c],
+                                                     ca[c2, 4 + c]))
                         color[p, c] = clamp01(v)
 
 
-def run_draw(args_before_band: tuple, args_after_band: tuple, H: int, n: int) -> None:
-    """draw_quads over horizontal bands of the H rows, one per thread (n primitives)."""
+def run_draw(args_before_band: tuple, args_after_band: tuple, H: int, status: np.ndarray,
+             qi: np.ndarray) -> None:
+    """draw_quads over horizontal bands of the H rows, one per thread, cut where each
+    holds as many primitives' first rows (qi's) as the others."""
+    n = status.shape[0]
     parts = min(n_threads(), n // MIN_SHARE + 1, max(H // 32, 1))
-    bands = ranges(H, parts)
+    if parts <= 1:
+        bands = [(0, H)]
+    else:
+        first = qi[:, 8][status == DRAWN]
+        cum = np.cumsum(np.bincount(np.clip(first, 0, H - 1), minlength=H))
+        total = int(cum[-1]) if cum.shape[0] else 0
+        cuts = [int(np.searchsorted(cum, total * k / parts)) for k in range(1, parts)]
+        edges = sorted({0, H, *(min(max(c, 1), H - 1) for c in cuts)})
+        bands = list(zip(edges[:-1], edges[1:], strict=True))
     run_parts(draw_quads, [(*args_before_band, b0, b1, *args_after_band) for b0, b1 in bands])
