@@ -39,14 +39,13 @@ from phong.gl import (
     _offset,
     _prims,
     _raster_pos,
-    _readback,
     _select,
     _state,
     _texture,
 )
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
-from phong.pipeline import fragment, vertex
+from phong.pipeline import fragment, framebuffer, vertex
 from phong.pipeline.light import LightModel, Material, shade
 from phong.pipeline.raster import core as raster_core
 from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
@@ -290,8 +289,8 @@ class Context:
     def read_rgba(self) -> np.ndarray:
         """(H, W, 4) uint8, top row first, stored as round(c·255)."""
         self.flush()
-        # an unlit NaN colour is stored as 0 (measured); phong.gl._readback
-        return _readback.rgba8(self.color, self.height, self.width)
+        # an unlit NaN colour is stored as 0 (measured); phong.pipeline.framebuffer
+        return framebuffer.rgba8(self.color, self.height, self.width)
 
     def read_depth(self) -> np.ndarray:
         """(H, W) float32 window z, top row first."""
@@ -904,7 +903,7 @@ class Context:
         if color:
             cc = np.clip(self.clear_color, 0.0, 1.0)
             if all(self.color_mask) and whole:
-                _readback.fill_color(self.color, cc)
+                framebuffer.fill_color(self.color, cc)
             else:
                 img = self.color.reshape(self.height, self.width, 4)
                 for i, m in enumerate(self.color_mask):

@@ -1,5 +1,6 @@
-"""The default framebuffer's colour as RGBA8 (Context.read_rgba) and its colour clear,
-in one pass over the buffer each (they are a fixed cost of every GL frame).
+"""A GL context's colour buffer ((H·W, 4) float32, GL orientation) as RGBA8
+(phong.gl's Context.read_rgba) and its colour clear, in one pass over the buffer each
+(they are a fixed cost of every GL frame).
 
 read: an unlit NaN stored as 0 (measured), clamped to [0, 1], round(float32(c)·255) as
 llvmpipe stores it (docs/GL-SEMANTICS.md §4), rows flipped to image orientation.
@@ -10,14 +11,19 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from phong.runtime.threads import n_threads, ranges, ro, run_parts
+
+__all__ = ["rgba8", "fill_color"]
+
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _to_rgba8(color, H, W, out):
-    """color (H·W, 4) float32, GL orientation -> out (H, W, 4) uint8, top row first."""
+def _to_rgba8(color, H, W, out, y0, y1):
+    """color (H·W, 4) float32, GL orientation -> out (H, W, 4) uint8, top row first
+    (output rows y0..y1-1)."""
     zero = np.float32(0.0)
     one = np.float32(1.0)
     k = np.float32(255.0)
-    for y in range(H):
+    for y in range(y0, y1):
         src = (H - 1 - y) * W
         for x in range(W):
             for c in range(4):
@@ -31,7 +37,9 @@ def _to_rgba8(color, H, W, out):
 def rgba8(color: np.ndarray, height: int, width: int) -> np.ndarray:
     """(H, W, 4) uint8 image (row 0 = top) of the (H·W, 4) float32 colour buffer."""
     out = np.empty((height, width, 4), np.uint8)
-    _to_rgba8(color, height, width, out)
+    color = ro(np.ascontiguousarray(color, np.float32))
+    parts = min(n_threads(), max(height * width // 65536, 1))
+    run_parts(_to_rgba8, [(color, height, width, out, a, b) for a, b in ranges(height, parts)])
     return out
 
 
