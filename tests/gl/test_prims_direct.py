@@ -143,3 +143,20 @@ def test_direct_path_is_taken_only_when_plain():
     GL.glDisable(GL.GL_POINT_SMOOTH)
     GL.glColorMask(True, False, True, True)
     assert not _prims.eligible(ctx, GL.GL_POINTS)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_fallback_to_quads_equals_quads(seed, monkeypatch):
+    """A pass the direct path gives back (a quad the rasterizer would clip: every quad,
+    here) is drawn as the general path draws it."""
+    W, H = 64, 48
+    ops = _scene(seed, W, H)
+    from phong.pipeline.raster import prims
+
+    monkeypatch.setattr(prims, "UNSUPPORTED", prims.DRAWN)   # every drawn quad "needs clipping"
+    back = _render(ops, W, H)
+    monkeypatch.setattr(_prims, "eligible", lambda ctx, mode: False)
+    general = _render(ops, W, H)
+    np.testing.assert_array_equal(back[0], general[0])
+    assert back[1].tobytes() == general[1].tobytes()
+    assert back[2].tobytes() == general[2].tobytes()
