@@ -13,9 +13,11 @@ smoothing, no user clip planes, no polygon offset) on the visibility path: the c
 
 Two stages: :func:`setup_lines` / :func:`setup_points` (independent per primitive, split
 over threads) write each primitive's quad — fixed-point corners, 1/w, the share of the
-second vertex, the depth coefficients — or mark it dropped; :func:`draw_quads` then
-rasterizes the quads in submission order into the depth and colour buffers (one thread:
-the order of the fragments of one pixel is the submission order).
+second vertex, the depth coefficients — or mark it dropped (or UNSUPPORTED: a corner the
+rasterizer would clip, which the caller then draws the general way); :func:`draw_quads`
+then sets up the quads' triangles and rasterizes them in submission order into the depth
+and colour buffers, split over threads by bands of rows (each thread owns its pixels and
+meets each pixel's fragments in submission order).
 """
 
 from __future__ import annotations
@@ -30,13 +32,11 @@ from phong.pipeline.raster._kernels import _clamp_span, _depth_pass, _edge
 from phong.runtime.jit import helper, smax, smin
 from phong.runtime.threads import n_threads, ranges, run_parts
 
-__all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw", "GUARD_BAND",
+__all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw",
            "QI_COLS", "QF_COLS", "DRAWN", "DROPPED", "UNSUPPORTED"]
 
 FIX = 256
-GUARD_BAND = 132          # phong.gl._lines.GUARD_BAND: the quads' clip planes (never hit)
 SMALL = 16                # boxes narrower than this: every pixel tested (raster_tiles' rule)
-_f32 = np.float32
 # status of a primitive after setup
 DROPPED, DRAWN, UNSUPPORTED = 0, 1, 2
 
