@@ -308,20 +308,28 @@ def test_frame_reads_stay_valid_after_later_frames():
 
 
 def test_eye_space_rows_equal_the_whole_arrays():
-    """Gouraud at many vertices transforms only the rows it lights: same values as the whole."""
-    from phong.pipeline.renderer import _EyeSpace, eye_normals, vertex_stage
+    """Gouraud at many vertices transforms only the rows it lights: same values as the
+    whole, its positions M·v in double (float32 P is their rounding), as phong.gl's."""
+    from phong.pipeline import vertex
+    from phong.pipeline.renderer import _EyeSpace, eye_normals, lit_positions, vertex_stage
 
     mesh = uv_sphere(1.0, 20, 14)
     mv = Camera.look_at((0.5, 0.8, 3.0), (0, 0.2, 0)).view @ transforms.rotate(30, (1, 2, 0.5))
     P_all, _ = vertex_stage(mesh, mv, np.eye(4))
     N_all = eye_normals(mesh, mv)
+    obj = np.concatenate([mesh.vertices, np.ones((len(mesh.vertices), 1))], axis=1)
+    P64 = vertex.homogeneous(obj, mv, np.eye(4))[0][:, :3]  # phong.gl's M·v
     idx = np.array([5, 0, 17, len(mesh.vertices) - 1, 17])
-    P, N = _EyeSpace(mesh, mv).rows(idx)
-    np.testing.assert_array_equal(P, P_all[idx])
+    P, N = _EyeSpace(mesh, mv).lit(idx)
+    assert P.dtype == np.float64 and N.dtype == np.float32
+    np.testing.assert_array_equal(P, P64[idx])
+    np.testing.assert_array_equal(P.astype(np.float32), P_all[idx])
     np.testing.assert_array_equal(N, N_all[idx])
+    np.testing.assert_array_equal(lit_positions(mesh, mv, idx), P64[idx])
     eye = _EyeSpace(mesh, mv)
     np.testing.assert_array_equal(eye.P, P_all)
-    np.testing.assert_array_equal(eye.rows(idx)[1], N_all[idx])
+    np.testing.assert_array_equal(eye.lit(idx)[1], N_all[idx])
+    np.testing.assert_array_equal(eye.lit(slice(3, 9))[0], P64[3:9])
 
 
 @pytest.mark.parametrize("two_side, own_normals", [(False, True), (True, True), (False, False)])

@@ -46,6 +46,7 @@ from phong.pipeline.renderer import (
     flat_inputs,
     frame_fragments,
     interpolate,
+    lit_positions,
     phong_inputs,
     vertex_stage,
 )
@@ -259,6 +260,7 @@ def explain(frame: Frame, x: int, y: int) -> Explanation:
         position = P_frag[0]
         if shading == "gouraud":
             labels = [f"vertex {int(v)}" for v in verts]
+            vP = lit_positions(mesh, info["modelview"], verts)  # float64, as lit there
             points = _lit_points(labels, vP, vN, np.repeat(back, 3), lights, material, model,
                                  back_material)
             normal, weights = _unit(n_interp)[0], bary

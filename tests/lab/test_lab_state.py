@@ -318,7 +318,7 @@ def test_program_says_where_gl_differs(session):
     assert len(exactness(flat_rv)["reasons"]) == 1 and "R·V" in exactness(flat_rv)["reasons"][0]
     flat = session.code(state(shading="flat"))
     assert flat["exact"]["exact"] and "bit for bit\nfor this state." in flat["program"]
-    assert "glLoadIdentity()  # the flat mesh is in eye space" in flat["program"]
+    assert "glLoadIdentity()  # the mesh is in eye space" in flat["program"]
 
 
 def test_snippet_runs_and_gives_the_lab_image(session, tmp_path, monkeypatch):

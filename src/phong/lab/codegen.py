@@ -51,12 +51,29 @@ def _v(t) -> str:
     return "(" + ", ".join(repr(float(x)) for x in t) + ")"
 
 
-def _mesh_arrays(state: LabState, mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Smooth shading's vertices, normals (float64) and triangles (uint32), in object space:
-    the mesh's own normals, else the lab's vertex normals (as the core computes them)."""
-    v = np.asarray(mesh.vertices, np.float64)
-    n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(state.normals)
-    return v, np.asarray(n, np.float64), np.asarray(mesh.triangles, np.uint32)
+def smooth_geometry(state: LabState, scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Smooth shading's mesh as the program gives it to GL, in eye space (drawn with an
+    identity modelview), so that GL lights, interpolates and rasterizes the very numbers
+    phong does: vertices (V, 3) float64, normals (V, 3) float32, triangles (T, 3) uint32.
+
+    The vertices are the eye positions M·v before their rounding to float32, from which
+    the core computes the clip coordinates and at which Gouraud lights a vertex
+    (``renderer._EyeSpace.lit``); GL's identity modelview and projection give the same
+    clip coordinates and light the same positions, and GL_PHONG_WIN rounds them to
+    float32 as the core's Phong pixels do (``resolve.fragments.position_normal``). The
+    normals are the core's unit eye normals (``renderer.eye_normals``: the mesh's own, else
+    the lab's vertex normals, through the inverse-transpose, normalized, float32): GL's
+    inverse-transpose of the identity leaves them as they are (GL_NORMALIZE is off)."""
+    from phong.pipeline import vertex
+    from phong.pipeline.renderer import eye_normals
+
+    mesh, camera = scene.mesh, scene.camera
+    w, h = state.size
+    modelview = camera.view @ np.eye(4)  # the renderer's (no model matrix)
+    eye64, _ = vertex.positions(mesh.vertices, modelview, camera.projection_for(w, h), clip=False,
+                                eye_dtype=np.float64)
+    N = eye_normals(mesh, modelview, state.normals)
+    return eye64, N, np.asarray(mesh.triangles, np.uint32)
 
 
 @dataclass(frozen=True)
@@ -134,10 +151,10 @@ def flat_geometry(state: LabState, scene) -> FlatGeometry:
     thin_t = np.flatnonzero(thin)
     colors = np.empty((0, 4), np.float32)
     if thin_t.size:  # lit as renderer._Scene.triangle_colors lights them
-        back = state.back_material.core() if state.back_material is not None else None
-        lights = [lt.transformed(camera.view) for lt in scene.lights]
+        front_m, back = state.materials()
+        lights = [lt.transformed(camera.view, stored=np.float32) for lt in scene.lights]
         front = A[thin_t] > 0  # counter-clockwise in window space: GL_CCW's front face
-        sh = shade(centroid[thin_t], n[thin_t], lights, scene.material, scene.light_model,
+        sh = shade(centroid[thin_t], n[thin_t], lights, front_m, scene.light_model,
                    back_material=back, back_facing=~front, terms=False, precision=np.float64)
         colors = np.repeat(np.asarray(sh.color, np.float32), 3, axis=0)
     return FlatGeometry(verts, np.repeat(n[fan_t], 4, axis=0), tris,
@@ -159,7 +176,7 @@ def pyopengl_program(state: LabState, mesh) -> str:
         geo = flat_geometry(state, scene)
         V, N, T = geo.vertices, geo.normals, geo.triangles
     else:
-        V, N, T = _mesh_arrays(state, mesh)
+        V, N, T = smooth_geometry(state, scene)
     lm = scene.light_model
     ex = exactness(state)
     out = []
@@ -220,7 +237,12 @@ def pyopengl_program(state: LabState, mesh) -> str:
             add(f"# ({left_out} triangle(s) that GL's grid of 1/256 pixel flattens to no area are left out:")
             add("# neither phong nor GL draws them.)")
     else:
-        add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles).")
+        add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles), in eye space: the")
+        add("# vertices are VIEW times the mesh's, in double precision, and the normals the unit")
+        add("# eye-space normals phong lights with (float32), drawn with an identity modelview.")
+        add("# So GL transforms, lights and interpolates the very numbers phong does (its own")
+        add("# transform of the object-space mesh would round differently and could move a")
+        add("# pixel by one level).")
     add(f"VERTICES = {_arr(V)}")
     add(f"NORMALS = {_arr(N)}")
     add(f"TRIANGLES = {_arr(T)}")
@@ -248,8 +270,8 @@ def pyopengl_program(state: LabState, mesh) -> str:
         + ("GL_SEPARATE_SPECULAR_COLOR)" if lm.separate_specular else "GL_SINGLE_COLOR)"))
     if lm.specular_model == "phong":
         add("    # (the lab uses Phong's R·V; GL has only Blinn's N·H)")
-    mats = [("GL_FRONT_AND_BACK", scene.material)] if state.back_material is None else [
-        ("GL_FRONT", scene.material), ("GL_BACK", state.back_material.core())]
+    mats = [("GL_FRONT_AND_BACK", state.material.core())] if state.back_material is None else [
+        ("GL_FRONT", state.material.core()), ("GL_BACK", state.back_material.core())]
     for face, m in mats:
         add(f"    glMaterialfv({face}, GL_AMBIENT, {_v(m.ambient)})")
         add(f"    glMaterialfv({face}, GL_DIFFUSE, {_v(m.diffuse)})")
@@ -284,10 +306,9 @@ def pyopengl_program(state: LabState, mesh) -> str:
             add(f"    glLightfv({L}, GL_SPOT_DIRECTION, {_v(lt.spot_direction)})")
             add(f"    glLightf({L}, GL_SPOT_CUTOFF, {lt.spot_cutoff!r})")
             add(f"    glLightf({L}, GL_SPOT_EXPONENT, {lt.spot_exponent!r})")
-    if flat:
-        add("    glLoadIdentity()  # the flat mesh is in eye space already (see VERTICES)")
+    add("    glLoadIdentity()  # the mesh is in eye space already (see VERTICES)")
     add("    glVertexPointer(3, GL_DOUBLE, 0, VERTICES)")
-    add("    glNormalPointer(GL_DOUBLE, 0, NORMALS)")
+    add(f"    glNormalPointer({'GL_DOUBLE' if flat else 'GL_FLOAT'}, 0, NORMALS)")
     add("    glDrawElements(GL_TRIANGLES, TRIANGLES.size, GL_UNSIGNED_INT, TRIANGLES)")
     if thin:
         add("    glDisable(GL_LIGHTING)  # the thin triangles: their colours as phong lit them")
@@ -335,21 +356,22 @@ def phong_snippet(state: LabState, mesh, mesh_arg: str) -> str:
         kw = f"ambient={_v(lt.ambient[:3])}, diffuse={_v(lt.diffuse[:3])}, specular={_v(lt.specular[:3])}"
         att = _v((lt.constant_attenuation, lt.linear_attenuation, lt.quadratic_attenuation))
         if lab.kind == "directional":
-            out.append(f"    Light.directional({_v(lab.position)}, {kw}),")
+            out.append(f"    Light.directional({_v(lt.position[:3])}, {kw}),")
         elif lab.kind == "point":
-            out.append(f"    Light.point({_v(lab.position)}, attenuation={att}, {kw}),")
+            out.append(f"    Light.point({_v(lt.position[:3])}, attenuation={att}, {kw}),")
         else:
-            out.append(f"    Light.spot({_v(lab.position)}, {_v(lab.direction)}, cutoff={lt.spot_cutoff!r}, "
-                       f"exponent={lt.spot_exponent!r}, attenuation={att}, {kw}),")
+            out.append(f"    Light.spot({_v(lt.position[:3])}, {_v(lt.spot_direction)}, "
+                       f"cutoff={lt.spot_cutoff!r}, exponent={lt.spot_exponent!r}, attenuation={att}, {kw}),")
     out.append("]")
 
     def mat(name, mm):
         out.append(f"{name} = Material(ambient={_v(mm.ambient)}, diffuse={_v(mm.diffuse)},")
         out.append(f"    specular={_v(mm.specular)}, emission={_v(mm.emission)}, shininess={mm.shininess!r})")
 
-    mat("material", scene.material)
-    if state.back_material is not None:
-        mat("back_material", state.back_material.core())
+    front, back = state.materials()  # (a tiny shininess: see LabState.materials)
+    mat("material", front)
+    if back is not None:
+        mat("back_material", back)
     out.append(f"model = LightModel(ambient={_v(lm.ambient)}, local_viewer={lm.local_viewer}, "
                f"two_side={lm.two_side},")
     out.append(f"    separate_specular={lm.separate_specular}, specular_model={lm.specular_model!r})")

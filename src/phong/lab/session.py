@@ -103,7 +103,7 @@ class Session:
         if r is None:
             self._renderers.clear()  # one size at a time per client
             r = self._renderers[state.size] = Renderer(s.width, s.height)
-        back = state.back_material.core() if state.back_material is not None else None
+        back = state.materials()[1]
         return r.render(s.mesh, s.lights, s.material, camera=s.camera, shading=s.shading,
                         light_model=s.light_model, back_material=back, background=s.background,
                         cull=s.cull, normal_weights=s.normal_weights, terms=terms)

@@ -128,9 +128,9 @@ class LabLight:
         if "exponent" in d:
             kw["exponent"] = _number(f"{path}.exponent", d["exponent"], 0.0, 128.0)
         light = cls(**kw)
-        if light.kind == "directional" and not any(light.position):
+        if light.kind == "directional" and not any(f32(light.position)):
             raise StateError(f"{path}.position (toward the light) must not be (0, 0, 0)")
-        if light.kind == "spot" and not any(light.direction):
+        if light.kind == "spot" and not any(f32(light.direction)):
             raise StateError(f"{path}.direction (the spot's axis) must not be (0, 0, 0)")
         if light.kind != "directional" and not any(light.attenuation):
             raise StateError(f"{path}.attenuation (k0, k1, k2) must not all be 0 for a {light.kind} light")
@@ -145,10 +145,10 @@ class LabLight:
 
         kw = dict(ambient=f32(self.ambient), diffuse=f32(self.diffuse), specular=f32(self.specular))
         if self.kind == "directional":
-            return Light.directional(self.position, (1.0, 1.0, 1.0), **kw)
+            return Light.directional(f32(self.position), (1.0, 1.0, 1.0), **kw)
         if self.kind == "point":
-            return Light.point(self.position, (1.0, 1.0, 1.0), f32(self.attenuation), **kw)
-        return Light.spot(self.position, self.direction, f32(self.cutoff), f32(self.exponent),
+            return Light.point(f32(self.position), (1.0, 1.0, 1.0), f32(self.attenuation), **kw)
+        return Light.spot(f32(self.position), f32(self.direction), f32(self.cutoff), f32(self.exponent),
                           (1.0, 1.0, 1.0), f32(self.attenuation), **kw)
 
     def spec(self) -> str:
@@ -159,10 +159,10 @@ class LabLight:
         colours = (f":ambient={v(f32(self.ambient))}:diffuse={v(f32(self.diffuse))}"
                    f":specular={v(f32(self.specular))}")
         if self.kind == "directional":
-            return f"directional:dir={v(self.position)}{colours}"
-        s = f"{self.kind}:pos={v(self.position)}:att={v(f32(self.attenuation))}"
+            return f"directional:dir={v(f32(self.position))}{colours}"
+        s = f"{self.kind}:pos={v(f32(self.position))}:att={v(f32(self.attenuation))}"
         if self.kind == "spot":
-            s += f":dir={v(self.direction)}:cutoff={f32(self.cutoff)!r}:exponent={f32(self.exponent)!r}"
+            s += f":dir={v(f32(self.direction))}:cutoff={f32(self.cutoff)!r}:exponent={f32(self.exponent)!r}"
         return s + colours
 
 
@@ -376,14 +376,40 @@ class LabState:
         w, h = self.size
         return auto_camera(mesh, w, h, self.camera.fov, self.eye(mesh), None)
 
+    def materials(self):
+        """The front and back phong Materials the lab lights with (back None without a back
+        material): the states' own, except under two-sided lighting with one side's
+        shininess 0 and the other's not. There GL (Mesa, and phong.gl after it: its
+        ``_mesa_shininess``) leaves its zero-shininess shortcut and evaluates that side's
+        (n·h)^0 as exp2(0·log2(n·h)), 0 where n·h ≤ 0, where the core's 0^0 is 1
+        (docs/GL-SEMANTICS.md §1, §6); the lab lights that side with the tiny exponent
+        phong.gl stands in for it, which gives GL's numbers (docs/LAB.md)."""
+        front = self.material.core()
+        if self.back_material is None:
+            return front, None
+        back = self.back_material.core()
+        if self.light_model.two_side and (front.shininess == 0) != (back.shininess == 0):
+            from phong.gl._context import _TINY_SHININESS
+            from phong.lighting import Material
+
+            def general(m):
+                if m.shininess != 0:
+                    return m
+                return Material(ambient=m.ambient, diffuse=m.diffuse, specular=m.specular,
+                                emission=m.emission, shininess=_TINY_SHININESS)
+
+            front, back = general(front), general(back)
+        return front, back
+
     def scene(self, mesh, camera=None):
         """The ``phong render`` scene of this state for ``mesh`` (phong.scene.MeshScene);
-        ``camera``: this state's :meth:`camera_for` ``mesh``, if already made."""
+        ``camera``: this state's :meth:`camera_for` ``mesh``, if already made. Its
+        material is the front one of :meth:`materials`."""
         from phong.scene import MeshScene
 
         w, h = self.size
         camera = self.camera_for(mesh) if camera is None else camera
-        return MeshScene(w, h, mesh, tuple(lt.core() for lt in self.lights), self.material.core(),
+        return MeshScene(w, h, mesh, tuple(lt.core() for lt in self.lights), self.materials()[0],
                      self.light_model.core(), camera, self.shading, (*self.background, 1.0),
                      self.cull, self.normals)
 

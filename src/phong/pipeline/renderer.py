@@ -261,8 +261,10 @@ class Renderer:
     ) -> Frame:
         """Render ``mesh`` (a Mesh, a trimesh.Trimesh or (vertices, triangles)) to a Frame.
 
-        Lights are given in world space (moved to eye space by the camera's view
-        matrix) unless ``lights_in_eye_space``. The material defaults to the
+        Lights are given in world space unless ``lights_in_eye_space``: moved to eye
+        space by the camera's view matrix as ``glLightfv`` under it moves them, the
+        position and spot direction stored as float32 (GL 2.1 §2.14.1; Mesa and phong.gl
+        store them so). The material defaults to the
         mesh's own (e.g. from an OBJ's MTL), else GL's default material.
         """
         if shading not in SHADINGS:
@@ -291,7 +293,7 @@ class Renderer:
         modelview = camera.view @ M
         projection = camera.projection_for(self.width, self.height)
         eye_lights = lights if lights_in_eye_space else tuple(
-            lt.transformed(camera.view) for lt in lights)
+            lt.transformed(camera.view, stored=np.float32) for lt in lights)
 
         # Phong reads every vertex's eye position and normal; flat and Gouraud compute
         # them when needed (_EyeSpace), Gouraud only at the vertices it lights
@@ -414,9 +416,9 @@ def _split(cols: np.ndarray, want) -> dict[str, np.ndarray]:
 
 class _EyeSpace:
     """A mesh's vertices in eye space (GL 2.1 §2.11): positions ``P`` and unit normals
-    ``N`` (V, 3) float32, computed on first use, or only at some rows (:meth:`rows`):
-    Gouraud shading transforms only the vertices it lights (of visible triangles, or of
-    those setup drew). A row has the same values either way."""
+    ``N`` (V, 3) float32, computed on first use; :meth:`lit` gives the rows Gouraud
+    shading lights (of visible triangles, or of those setup drew), a row the same values
+    whichever rows are asked for."""
 
     def __init__(self, mesh: Mesh, modelview: np.ndarray, normal_weights: str = "angle") -> None:
         self.mesh, self.modelview, self.normal_weights = mesh, modelview, normal_weights
@@ -443,19 +445,23 @@ class _EyeSpace:
             self._N = eye_normals(self.mesh, self.modelview, self.normal_weights)
         return self._N
 
-    def rows(self, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(P, N) at vertex rows ``idx`` (K,): taken from the whole arrays if computed,
-        else transformed from the mesh's rows alone."""
+    def lit(self, rows: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
+        """Where vertex lighting (Gouraud) lights vertex rows ``rows`` (an index array or a
+        slice): the eye positions (K, 3) float64, M·v before P's rounding to float32 (the
+        numbers the clip coordinates come from, and those phong.gl lights a vertex at), and
+        the unit normals N (K, 3) float32 (taken from N if computed, else transformed from
+        the mesh's rows alone)."""
         mesh, mv = self.mesh, self.modelview
-        if self._P is not None:
-            P = np.take(self._P, idx, axis=0)
-        else:
-            P = _vertex.eye_positions(np.take(mesh.vertices, idx, axis=0), mv)
+
+        def take(a):
+            return a[rows] if isinstance(rows, slice) else np.take(a, rows, axis=0)
+
+        P = _vertex.positions(take(mesh.vertices), mv, np.eye(4), clip=False,
+                              eye_dtype=np.float64)[0]
         if self._N is not None or mesh.normals is None:
-            N = np.take(self.N, idx, axis=0)
+            N = take(self.N)
         else:
-            N = _vertex.unit_normals(np.take(mesh.normals, idx, axis=0),
-                                     transforms.normal_matrix(mv))
+            N = _vertex.unit_normals(take(mesh.normals), transforms.normal_matrix(mv))
         return P, N
 
 
@@ -513,11 +519,8 @@ class _Scene:
         # in chunks: the float64 inputs and outputs of shade() stay a few MiB
         for a in range(0, n_lit, _LIGHT_CHUNK):
             b = min(a + _LIGHT_CHUNK, n_lit)
-            if idx is None:
-                P, n = self.eye.P[a:b], self.eye.N[a:b]
-            else:
-                rows = idx[a:b]
-                P, n = self.eye.rows(rows)
+            rows = slice(a, b) if idx is None else idx[a:b]
+            P, n = self.eye.lit(rows)
             for side in range(sides):
                 lit = _columns(self._shade(P, n, cols_of, back_facing=side == 1), cols_of)
                 out = attr[side * V:(side + 1) * V]
@@ -623,6 +626,13 @@ def vertex_stage(mesh: Mesh, modelview: np.ndarray,
                  projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Eye-space positions (V, 3) float32 and clip coordinates (V, 4) float64 (GL 2.1 §2.11)."""
     return _vertex.positions(mesh.vertices, modelview, projection)
+
+
+def lit_positions(mesh: Mesh, modelview: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """Where Gouraud shading lights vertex rows ``rows`` (K,): their eye positions (K, 3)
+    float64, M·v before the float32 rounding of :func:`vertex_stage`'s (as phong.gl lights
+    a vertex, at its double-precision eye position)."""
+    return _EyeSpace(mesh, modelview).lit(np.asarray(rows, np.int64))[0]
 
 
 def eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str = "angle") -> np.ndarray:

@@ -218,21 +218,25 @@ class Light:
     def is_directional(self) -> bool:
         return bool(self.position[3] == 0.0)
 
-    def transformed(self, modelview: np.ndarray) -> Light:
+    def transformed(self, modelview: np.ndarray, stored: type = np.float64) -> Light:
         """This light with position and spot direction taken to eye space by ``modelview``.
 
         As glLight does (GL 2.1 §2.14.1): the position by the full 4×4 matrix,
-        the spot direction by its upper 3×3 (not the inverse-transpose).
+        the spot direction by its upper 3×3 (not the inverse-transpose), products in
+        double; ``stored=np.float32`` rounds the two to float32 as GL stores them
+        (phong.gl's glLightfv computes and stores them so).
         """
         m = np.asarray(modelview, dtype=np.float64)
         if m.shape != (4, 4):
             raise ValueError(f"modelview must be a 4×4 matrix; got shape {m.shape}")
+        if stored not in (np.float32, np.float64):
+            raise ValueError(f"stored must be numpy.float32 or numpy.float64; got {stored!r}")
         import dataclasses
 
         return dataclasses.replace(
             self,
-            position=m @ self.position,
-            spot_direction=m[:3, :3] @ self.spot_direction,
+            position=(m @ self.position).astype(stored).astype(np.float64),
+            spot_direction=(m[:3, :3] @ self.spot_direction).astype(stored).astype(np.float64),
         )
 
 
