@@ -7,10 +7,11 @@ light-model switches, with the real CLI (in-process) and phong.gl.
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, event, given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
@@ -256,9 +257,10 @@ def test_generated_program_runs_with_real_pyopengl_on_mesa(session, tmp_path, sh
     assert np.abs(rgba[::-1].astype(int) - want).max() <= 1  # (row 0 = top, as the lab's)
 
 
-FLAT_MESHES = [{"source": "sphere", "detail": 24}, {"source": "icosphere", "detail": 2},
-               {"source": "cube"}, {"source": "torus", "detail": 16}, {"source": "plane", "detail": 12},
-               {"source": "cylinder", "detail": 12}, "capsule.ply"]
+MESHES = [{"source": "sphere", "detail": 24}, {"source": "sphere", "detail": 45},
+          {"source": "icosphere", "detail": 2}, {"source": "cube"}, {"source": "torus", "detail": 16},
+          {"source": "torus", "detail": 54}, {"source": "plane", "detail": 12},
+          {"source": "cylinder", "detail": 12}, "capsule.ply"]
 unit = st.floats(0, 1)
 colour = st.tuples(unit, unit, unit)
 coord = st.builds(lambda m, sign: m * sign, st.floats(0.05, 3), st.sampled_from([-1.0, 1.0]))
@@ -274,40 +276,146 @@ lab_material = st.fixed_dictionaries({
     "shininess": st.one_of(st.just(0.0), st.floats(0, 128), st.just(128.0))})
 
 
-@settings(max_examples=100, deadline=None, derandomize=True)
-@given(mesh=st.sampled_from(FLAT_MESHES), lights=st.lists(lab_light, max_size=3),
-       material=lab_material, back=st.one_of(st.none(), lab_material),
+@settings(max_examples=400, deadline=None, derandomize=True)
+@given(shading=st.sampled_from(["gouraud", "phong", "flat"]), mesh=st.sampled_from(MESHES),
+       lights=st.lists(lab_light, max_size=3), material=lab_material,
+       back=st.one_of(st.none(), lab_material),
        model=st.fixed_dictionaries({"local_viewer": st.booleans(), "two_side": st.booleans(),
                                     "separate_specular": st.booleans(),
                                     "ambient": st.tuples(*[st.floats(0, 0.5)] * 3)}),
        cull=st.sampled_from(["none", "back", "front"]), normals=st.sampled_from(["uniform", "area", "angle"]),
        camera=st.fixed_dictionaries({"azimuth": st.floats(-180, 180),  # (the plane edge-on: unseen)
                                      "elevation": st.builds(lambda e, sign: e * sign, st.floats(5, 89), st.sampled_from([-1.0, 1.0])),
-                                     "distance": st.floats(0.6, 3), "fov": st.floats(15, 100)}),
+                                     "distance": st.floats(0.2, 3), "fov": st.floats(15, 100)}),
        size=st.tuples(st.integers(64, 320), st.integers(64, 320)))
-def test_flat_programs_under_phong_run_equal_lab_images(flat_session, tmp_path_factory, mesh, lights,
-                                                        material, back, model, cull, normals, camera, size):
-    """Any flat state (lights of every kind, two-sided with a back material, local viewer,
-    separate specular, culling, primitives and an uploaded mesh): bit for bit."""
-    session, capsule = flat_session
+def test_programs_under_phong_run_equal_lab_images(any_session, tmp_path_factory, shading, mesh, lights,
+                                                   material, back, model, cull, normals, camera, size):
+    """Any state, flat, Gouraud or Phong (lights of every kind, two-sided with a back
+    material, one side's shininess 0 among them, local viewer, separate specular,
+    culling, cameras inside the mesh, primitives and an uploaded mesh): bit for bit."""
+    session, capsule = any_session
     m = {"source": "file", "file": capsule} if mesh == "capsule.ply" else mesh
-    s = LabState.from_dict({"shading": "flat", "mesh": m, "lights": lights, "material": material,
+    s = LabState.from_dict({"shading": shading, "mesh": m, "lights": lights, "material": material,
                             "back_material": back, "light_model": model, "cull": cull,
                             "normals": normals, "camera": camera, "size": list(size)})
     assert session.code(s)["exact"]["exact"]
     assume(session.frame(s).mask.any())  # the mesh is in view (not culled, not edge-on)
-    assert np.array_equal(run_program(session, tmp_path_factory.mktemp("flat"), s),
+    event(shading)  # (--hypothesis-show-statistics: how many of each)
+    event(f"{shading}, {s.mesh.source}")
+    assert np.array_equal(run_program(session, tmp_path_factory.mktemp("prog"), s),
                           session.image(s)["color"])
 
 
 @pytest.fixture(scope="module")
-def flat_session(tmp_path_factory):
+def any_session(tmp_path_factory):
     import trimesh
 
     path = tmp_path_factory.mktemp("upload") / "capsule.ply"
     trimesh.creation.capsule(height=1.0, radius=0.5, count=[10, 10]).export(path)
     meshes = MeshStore()
     return Session(meshes), meshes.add_file(path).id
+
+
+ZERO_SHININESS = json.loads((Path(__file__).parent / "data" / "zero_shininess_states.json").read_text())
+
+
+@pytest.mark.parametrize("name", sorted(ZERO_SHININESS))
+def test_two_sided_lighting_with_one_sides_shininess_zero(session, tmp_path, monkeypatch, name):
+    """The two states of the 60-per-shading sweep that were off (a 7-pixel run on a torus,
+    Gouraud, up to 26 levels; one Phong pixel 10 levels off): not the depth test (GL's
+    depth buffer equals the lab's) but the specular factor. Two-sided, the front
+    shininess 0 and the back 128: GL (Mesa, phong.gl) leaves its zero-shininess shortcut
+    and takes (n·h)^0 as exp2(0·log2(n·h)), 0 where n·h ≤ 0, where the core's 0^0 = 1; the
+    lab lights that side with phong.gl's stand-in exponent (LabState.materials)."""
+    from phong.gl import _context as gl_context
+    from phong.lab import state as lab_state
+
+    s = LabState.from_dict(ZERO_SHININESS[name])
+    front, back = s.materials()
+    assert s.material.core().shininess == 0 and back.shininess == 128
+    assert front.shininess == gl_context._TINY_SHININESS
+    program = session.code(s)["program"]
+    assert "glMaterialf(GL_FRONT, GL_SHININESS, 0.0)" in program  # the state's own value
+    ran = run_program(session, tmp_path, s)
+    assert np.array_equal(ran, session.image(s)["color"])
+    assert np.array_equal(gl_context._current.read_depth(), session.frame(s).depth)
+    # with the state's own shininess the core differs from GL (the specular factor only)
+    monkeypatch.setattr(lab_state.LabState, "materials",
+                        lambda self: (self.material.core(), self.back_material.core()))
+    raw = session.image(s)["color"]
+    differ = (raw != ran).any(axis=-1).sum()
+    assert 1 <= differ <= 10
+    # both sides 0, or one-sided lighting: GL's shortcut, the core's own 0^0 = 1
+    for kw in ({"back_material": {**ZERO_SHININESS[name]["back_material"], "shininess": 0}},
+               {"light_model": {**ZERO_SHININESS[name]["light_model"], "two_side": False}}):
+        monkeypatch.undo()
+        t = LabState.from_dict({**ZERO_SHININESS[name], **kw})
+        assert [m.shininess for m in t.materials()] == [t.material.core().shininess,
+                                                          t.back_material.core().shininess]
+        assert np.array_equal(run_program(session, tmp_path, t), session.image(t)["color"])
+
+
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coordinates(
+        session, tmp_path, monkeypatch, shading):
+    """By construction: GL gets the core's double-precision eye positions (clip coordinates
+    from them: the core's; Gouraud lights them as the core does; GL_PHONG_WIN rounds them to
+    the core's float32 P), the core's unit eye normals, and stores the lights' eye-space
+    positions and spot directions as the core does (float32)."""
+    import phong.gl._context as gl_context
+    from phong.pipeline import renderer, vertex
+
+    shaded, pixels, projected = [], [], []
+    real_shade, real_homogeneous = gl_context.shade, vertex.homogeneous
+    real_phong = gl_context.phong_fragment_colors
+
+    def shade(P, n, *a, **kw):
+        shaded.append((np.array(P), np.array(n), kw.get("back_facing", False)))
+        return real_shade(P, n, *a, **kw)
+
+    def phong_fragment_colors(frags, tris, P, n, *a, **kw):
+        pixels.append((np.array(tris), np.array(P), np.array(n)))
+        return real_phong(frags, tris, P, n, *a, **kw)
+
+    def homogeneous(obj, modelview, projection):
+        eye, clip = real_homogeneous(obj, modelview, projection)
+        projected.append((modelview, clip))
+        return eye, clip
+
+    s = state(shading=shading, **{**SPOT_AND_SUN, "light_model": {
+        "local_viewer": True, "separate_specular": True, "two_side": True}},
+        back_material={"diffuse": [0.1, 0.8, 0.2], "shininess": 10},
+        mesh={"source": "torus", "detail": 20})
+    monkeypatch.setattr(gl_context, "shade", shade)
+    monkeypatch.setattr(gl_context, "phong_fragment_colors", phong_fragment_colors)
+    monkeypatch.setattr(vertex, "homogeneous", homogeneous)
+    img = run_program(session, tmp_path, s)
+    frame = session.frame(s)
+    mesh, mv = frame.info["mesh"], frame.info["modelview"]
+    at = mesh.triangles.ravel()  # glDrawElements: GL's vertices, one per index
+    P32, clip = renderer.vertex_stage(mesh, mv, frame.info["projection"])
+    N = renderer.eye_normals(mesh, mv, s.normals)
+
+    (modelview, gl_clip), = projected
+    assert np.array_equal(modelview, np.eye(4)) and np.array_equal(gl_clip, clip[at])
+    gl_lights = gl_context._current.enabled_lights()
+    assert len(gl_lights) == 2
+    for mine, gl in zip(frame.info["eye_lights"], gl_lights, strict=True):
+        assert np.array_equal(mine.position, gl.position)
+        assert mine.spot_cutoff == gl.spot_cutoff
+        if mine.spot_cutoff != 180:  # (a spot's: the others' directions are not used)
+            assert np.array_equal(mine.spot_direction, gl.spot_direction)
+        assert mine.position.astype(np.float32).astype(np.float64).tolist() == mine.position.tolist()
+    if shading == "gouraud":
+        assert len(shaded) == 2 and not pixels  # front and back colours of every vertex
+        for P, n, _ in shaded:
+            assert np.array_equal(P, renderer.lit_positions(mesh, mv, at))
+            assert np.array_equal(n, N[at])
+    else:
+        (tris, P, n), = pixels
+        assert np.array_equal(P.astype(np.float32), P32[at])  # as position_normal reads them
+        assert np.array_equal(n, N[at])
+    assert np.array_equal(img, frame.rgba8)
 
 
 def test_program_says_where_gl_differs(session):
