@@ -99,6 +99,27 @@ def _area2(X: np.ndarray, Y: np.ndarray, a, b, c) -> np.ndarray:
     return (X[b] - X[a]) * (Y[c] - Y[a]) - (X[c] - X[a]) * (Y[b] - Y[a])
 
 
+def _gl_winners(verts: np.ndarray, tris: np.ndarray, owner: np.ndarray, projection: np.ndarray,
+                size: tuple[int, int], cull: str) -> np.ndarray:
+    """The mesh triangle GL draws at each pixel (H·W,) (row 0 = bottom, −1 none) for the
+    eye-space triangles ``tris`` of ``verts`` (drawn in this order, identity modelview),
+    ``owner`` (len(tris),): the mesh triangle each belongs to. phong.gl's own arithmetic:
+    its transform (vertex.homogeneous) and its rasterizer call (gl._context.flush)."""
+    from phong.pipeline import vertex
+    from phong.pipeline.raster import RasterTarget, rasterize
+
+    w, h = size
+    obj = np.concatenate([verts, np.ones((len(verts), 1))], axis=1)[tris.ravel()]
+    clip = vertex.homogeneous(obj, np.eye(4), projection)[1]
+    target = RasterTarget(w, h)
+    target.clear_depth(1.0)
+    frags = rasterize(target, clip, np.arange(clip.shape[0]).reshape(-1, 3), viewport=(0, 0, w, h),
+                      cull=cull, depth_func="less")
+    out = np.full(w * h, -1, np.int64)
+    out[frags.pixel] = owner[frags.tri]
+    return out
+
+
 def flat_geometry(state: LabState, scene) -> FlatGeometry:
     """The flat mesh as the program gives it to GL, in eye space (drawn with an identity
     modelview), so that GL lights the very numbers phong lights.
@@ -111,11 +132,17 @@ def flat_geometry(state: LabState, scene) -> FlatGeometry:
     float32, from which the core computes the clip coordinates: GL's projection of them
     gives the same clip coordinates, hence the same outer edges, and the fill rule shares
     the inner ones, when the centroid's window position on the 1/256-pixel grid lies in
-    the triangle's. For a triangle so thin that it does not, the fans would cover other
-    pixels: such a triangle is drawn whole, unlit, with the colour phong computed for it
-    (the thin_* arrays), and one the grid flattens to no area, which phong does not draw,
-    is left out."""
-    from phong.pipeline import vertex
+    the triangle's. The fans' depth planes go through the same points as the triangle's,
+    but are fitted through the centroid's own window depth: equal to the ulp, not to the
+    bit. So some triangles are drawn whole instead, unlit, in the colour phong lit them
+    with (the thin_* arrays): one so thin that its centroid falls outside it on the grid
+    (the fans would cover other pixels), one that needs clipping (a corner outside the view
+    volume: the fans would be clipped apart), and one whose fans change which triangle GL
+    draws at some pixel (their depth an ulp off the triangle's, where two surfaces meet):
+    the fans and whole triangles are rasterized as phong.gl rasterizes them
+    (:func:`_gl_winners`) and compared with phong's own image, pixel by pixel, until they
+    agree. One the grid flattens to no area, which phong does not draw, is left out."""
+    from phong.pipeline import Renderer, vertex
     from phong.pipeline.light import shade
     from phong.pipeline.raster.core import window_vertices
     from phong.pipeline.renderer import flat_inputs
@@ -125,40 +152,63 @@ def flat_geometry(state: LabState, scene) -> FlatGeometry:
     modelview = camera.view @ np.eye(4)  # the renderer's (no model matrix)
     projection = camera.projection_for(w, h)
     t = np.asarray(mesh.triangles, np.int64)
+    K = len(t)
     P_eye, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False)
     eye64, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False,
                                 eye_dtype=np.float64)
     centroid, n = flat_inputs(P_eye, t)
     # Where GL puts corners and centroids on the grid: its own projection (identity
     # modelview), then the rasterizer's snapping.
-    ones = np.ones((len(eye64) + len(t), 1))
+    ones = np.ones((len(eye64) + K, 1))
     obj = np.concatenate([np.concatenate([eye64, centroid]), ones], axis=1)
     win, outcode = window_vertices(vertex.homogeneous(obj, np.eye(4), projection)[1], (0, 0, w, h))
     X, Y = win[:, 0].astype(np.int64), win[:, 1].astype(np.int64)
     inside = (outcode == 0) & (win[:, 3] > 0)
-    g = len(eye64) + np.arange(len(t))
+    g = len(eye64) + np.arange(K)
     a, b, c = t[:, 0], t[:, 1], t[:, 2]
     A = _area2(X, Y, a, b, c)
     subs = np.stack([_area2(X, Y, a, b, g), _area2(X, Y, b, c, g), _area2(X, Y, c, a, g)], axis=1)
-    snapped = inside[a] & inside[b] & inside[c] & inside[g]  # (else clipped: fans as usual)
+    corners_in = inside[a] & inside[b] & inside[c]
+    snapped = corners_in & inside[g]
     empty = snapped & (A == 0)
-    thin = snapped & (A != 0) & (subs * np.sign(A)[:, None] < 0).any(axis=1)
-    fan_t = np.flatnonzero(~(empty | thin))
-    verts = np.concatenate([eye64[t[fan_t]], centroid[fan_t, None]], axis=1).reshape(-1, 3)
-    base = 4 * np.arange(len(fan_t), dtype=np.uint32)[:, None]
+    whole = ~empty & (~snapped | (subs * np.sign(A)[:, None] < 0).any(axis=1))
+
+    # phong's own image of the state: which triangle it draws where, and their facing
+    frame = Renderer(w, h).render(mesh, scene.lights, scene.material, camera=camera, shading="flat",
+                                  light_model=scene.light_model, back_material=state.materials()[1],
+                                  cull=state.cull, normal_weights=state.normals, terms=False)
+    mine = frame.triangle[::-1].ravel()   # GL orientation, row 0 = bottom
+    front_facing = frame.info["front_facing"]
     fan = np.array([[0, 1, 3], [1, 2, 3], [2, 0, 3]], np.uint32)
-    tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
-    thin_t = np.flatnonzero(thin)
+    while True:
+        fan_t, whole_t = np.flatnonzero(~(empty | whole)), np.flatnonzero(whole)
+        verts = np.concatenate([eye64[t[fan_t]], centroid[fan_t, None]], axis=1).reshape(-1, 3)
+        base = 4 * np.arange(len(fan_t), dtype=np.uint32)[:, None]
+        tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
+        allv = np.concatenate([verts, eye64[t[whole_t]].reshape(-1, 3)])
+        solo = len(verts) + np.arange(3 * len(whole_t), dtype=np.uint32).reshape(-1, 3)
+        allt = np.concatenate([tris, solo])
+        owner = np.concatenate([np.repeat(fan_t, 3), whole_t])
+        gl = _gl_winners(allv, allt, owner, projection, (w, h), state.cull)
+        off = gl != mine
+        if not off.any():
+            break
+        involved = np.union1d(gl[off], mine[off])
+        involved = involved[(involved >= 0)]
+        involved = involved[~whole[involved]]
+        if involved.size == 0:  # (all of them drawn whole already: as phong draws them)
+            raise AssertionError("the flat program's triangles do not give phong's image")
+        whole[involved] = True
     colors = np.empty((0, 4), np.float32)
-    if thin_t.size:  # lit as renderer._Scene.triangle_colors lights them
+    if whole_t.size:  # lit as renderer._Scene.triangle_colors lights them
         front_m, back = state.materials()
         lights = [lt.transformed(camera.view, stored=np.float32) for lt in scene.lights]
-        front = A[thin_t] > 0  # counter-clockwise in window space: GL_CCW's front face
-        sh = shade(centroid[thin_t], n[thin_t], lights, front_m, scene.light_model,
-                   back_material=back, back_facing=~front, terms=False, precision=np.float64)
+        sh = shade(centroid[whole_t], n[whole_t], lights, front_m, scene.light_model,
+                   back_material=back, back_facing=~front_facing[whole_t], terms=False,
+                   precision=np.float64)
         colors = np.repeat(np.asarray(sh.color, np.float32), 3, axis=0)
     return FlatGeometry(verts, np.repeat(n[fan_t], 4, axis=0), tris,
-                        eye64[t[thin_t]].reshape(-1, 3), colors, fan_t, thin_t)
+                        eye64[t[whole_t]].reshape(-1, 3), colors, fan_t, whole_t)
 
 
 def pyopengl_program(state: LabState, mesh) -> str:
