@@ -284,6 +284,8 @@ def explain(frame: Frame, x: int, y: int) -> Explanation:
         terms = {name: getattr(p, name) for name in TERMS}
         before = primary + secondary if model.separate_specular else p.unclamped
         color = p.color
+        if shading == "flat" and model.separate_specular:  # (the float32 colour sum)
+            color = np.clip(np.float32(primary) + np.float32(secondary), 0.0, 1.0)
     # The colour buffer and term images are float32: the value written is the result
     # rounded to that (flat shading evaluates the equation in float64).
     color = np.asarray(color, dtype=frame.color.dtype)

@@ -145,7 +145,7 @@ def flat_geometry(state: LabState, scene) -> FlatGeometry:
     from phong.pipeline import Renderer, vertex
     from phong.pipeline.light import shade
     from phong.pipeline.raster.core import window_vertices
-    from phong.pipeline.renderer import flat_inputs
+    from phong.pipeline.renderer import color_sum, flat_inputs
 
     mesh, camera = scene.mesh, scene.camera
     w, h = state.size
@@ -206,7 +206,8 @@ def flat_geometry(state: LabState, scene) -> FlatGeometry:
         sh = shade(centroid[whole_t], n[whole_t], lights, front_m, scene.light_model,
                    back_material=back, back_facing=~front_facing[whole_t], terms=False,
                    precision=np.float64)
-        colors = np.repeat(np.asarray(sh.color, np.float32), 3, axis=0)
+        col = color_sum(sh) if scene.light_model.separate_specular else sh.color
+        colors = np.repeat(np.asarray(col, np.float32), 3, axis=0)
     return FlatGeometry(verts, np.repeat(n[fan_t], 4, axis=0), tris,
                         eye64[t[whole_t]].reshape(-1, 3), colors, fan_t, whole_t)
 

@@ -404,6 +404,15 @@ def _light_all_vertices(V: int, covered: int) -> bool:
     return 4 * V <= covered
 
 
+def color_sum(sh: Shading) -> np.ndarray:
+    """With separate specular, the colour a fragment gets from its primary and secondary
+    colours (GL 2.1 §3.9): their float32 sum, clamped, as Gouraud sums the interpolated
+    two and phong.gl (Mesa) a flat triangle's provoking vertex's (the float64 sum rounded
+    once, Shading.color, can be a level apart at a tie)."""
+    return np.clip(np.asarray(sh.primary, np.float32) + np.asarray(sh.secondary, np.float32),
+                   np.float32(0.0), np.float32(1.0))
+
+
 def _columns(sh: Shading, want) -> np.ndarray:
     if len(want) == 1:
         return getattr(sh, want[0])  # float32 already
@@ -492,7 +501,12 @@ class _Scene:
         visible = np.flatnonzero(seen)
         centroid, n = flat_inputs(self.eye.P, np.take(tris, visible, axis=0))
         sh = self._shade(centroid, n, want, back_facing=~front_facing[visible])
-        return visible, _columns(sh, want)
+        cols = _columns(sh, want)
+        if self.model.separate_specular and "color" in want:
+            i = 4 * list(want).index("color")
+            cols = np.array(cols, copy=True)
+            cols[:, i:i + 4] = color_sum(sh)
+        return visible, cols
 
     def flat(self, mesh: Mesh, frags: Fragments, want) -> dict[str, np.ndarray]:
         """Flat shading at the fragments: once per visible triangle (triangle_colors)."""
