@@ -355,6 +355,39 @@ def test_two_sided_lighting_with_one_sides_shininess_zero(session, tmp_path, mon
         assert np.array_equal(run_program(session, tmp_path, t), session.image(t)["color"])
 
 
+FLAT_STATES = json.loads((Path(__file__).parent / "data" / "flat_states.json").read_text())
+
+
+@pytest.mark.parametrize("name", sorted(FLAT_STATES))
+def test_flat_states_the_sweep_found(session, tmp_path, name):
+    """Two flat states of labflat's sweep (seeds 6 and 8): a camera inside an uploaded
+    annulus (triangles crossing the near plane: clipped fan by fan, one pixel was 29 levels
+    off; now drawn whole), and separate specular on a plane (the core summed primary and
+    secondary in float64: one pixel a level off; now their float32 sum, as GL)."""
+    import trimesh
+
+    d = json.loads(json.dumps(FLAT_STATES[name]))
+    if d["mesh"]["source"] == "file":
+        path = tmp_path / "annulus.stl"
+        trimesh.creation.annulus(r_min=0.3, r_max=0.6, height=0.4, sections=20).export(path)
+        d["mesh"]["file"] = session.meshes.add_file(path).id
+    from phong.lab import codegen
+    from phong.pipeline.renderer import vertex_stage
+
+    s = LabState.from_dict(d)
+    mesh = session.meshes.get(s.mesh)
+    geo = codegen.flat_geometry(s, s.scene(mesh))
+    if name.startswith("annulus"):
+        info = session.frame(s).info
+        _, clip = vertex_stage(mesh, info["modelview"], info["projection"])
+        c = clip[mesh.triangles]
+        clipped = np.flatnonzero((np.abs(c[..., :3]) > c[..., 3:4]).any(axis=(1, 2)))
+        assert clipped.size > 10 and set(clipped) <= set(geo.thin)  # all drawn whole
+    else:
+        assert s.light_model.separate_specular and geo.thin.size == 0
+    assert np.array_equal(run_program(session, tmp_path, s), session.image(s)["color"])
+
+
 @pytest.mark.parametrize("shading", ["gouraud", "phong"])
 def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coordinates(
         session, tmp_path, monkeypatch, shading):
