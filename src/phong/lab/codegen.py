@@ -4,17 +4,20 @@ The program sets exactly what the lab's render uses: the camera's view and proje
 matrices loaded as the core computed them (``glLoadMatrixd``; the ``gluLookAt`` /
 ``gluPerspective`` call they equal is in a comment: libGLU computes in float, the core in
 double), the lights with ``glLightfv`` under the view matrix (world space, as
-``phong render --light``), the material with ``glMaterialfv``, the light model with
-``glLightModel*``, and the mesh's vertices, normals and triangles as arrays drawn with
-``glDrawElements``. The values the lab hands the core are float32 numbers already
+``phong render --light``; GL stores their eye-space position and direction as float32,
+and so does the core's renderer), the material with ``glMaterialfv``, the light model with
+``glLightModel*``. The values the lab hands the core are float32 numbers already
 (:func:`phong.lab.state.f32`), so GL's float storage of them changes nothing.
 
-Flat shading lights a triangle once at its eye-space centroid with its face normal;
-GL_FLAT takes the colour of a triangle's last vertex, so the program draws each triangle
-as a fan of three around its centroid, the last vertex of each (:func:`flat_geometry`),
-given in eye space as the core computed it and drawn with an identity modelview, so that
-GL lights the very numbers the core lights. Where GL has no equivalent, the program says
-so (:func:`exactness`): Phong's R·V is not a GL specular model.
+The mesh goes in **eye space**, drawn with an identity modelview after the lights, as
+phong computes it, so that GL transforms, lights and rasterizes the very numbers phong
+does: smooth shading (:func:`smooth_geometry`) the eye positions M·v in double and the
+unit eye normals; flat shading (:func:`flat_geometry`) each triangle as a fan of three
+around its eye-space centroid, the last vertex of each (GL_FLAT's provoking vertex)
+carrying the face normal, or whole and unlit in phong's colour where fans would not give
+phong's pixels. Where GL has no equivalent, the program says so (:func:`exactness`):
+Phong's R·V is not a GL specular model. docs/LAB.md: why each is exact, and what was
+measured.
 """
 
 from __future__ import annotations
