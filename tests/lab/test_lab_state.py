@@ -429,8 +429,11 @@ def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coo
     P32, clip = renderer.vertex_stage(mesh, mv, frame.info["projection"])
     N = renderer.eye_normals(mesh, mv, s.normals)
 
+    def rows(a):  # GL's vertex rows as a set (one per index, or once per vertex)
+        return np.unique(np.asarray(a, np.float64), axis=0)
+
     (modelview, gl_clip), = projected
-    assert np.array_equal(modelview, np.eye(4)) and np.array_equal(gl_clip, clip[at])
+    assert np.array_equal(modelview, np.eye(4)) and np.array_equal(rows(gl_clip), rows(clip[at]))
     gl_lights = gl_context._current.enabled_lights()
     assert len(gl_lights) == 2
     for mine, gl in zip(frame.info["eye_lights"], gl_lights, strict=True):
@@ -439,15 +442,15 @@ def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coo
         if mine.spot_cutoff != 180:  # (a spot's: the others' directions are not used)
             assert np.array_equal(mine.spot_direction, gl.spot_direction)
         assert mine.position.astype(np.float32).astype(np.float64).tolist() == mine.position.tolist()
+    PN = np.concatenate([renderer.lit_positions(mesh, mv, at), N[at]], axis=1)
     if shading == "gouraud":
         assert len(shaded) == 2 and not pixels  # front and back colours of every vertex
         for P, n, _ in shaded:
-            assert np.array_equal(P, renderer.lit_positions(mesh, mv, at))
-            assert np.array_equal(n, N[at])
+            assert np.array_equal(rows(np.concatenate([P, n], axis=1)), rows(PN))
     else:
-        (tris, P, n), = pixels
-        assert np.array_equal(P.astype(np.float32), P32[at])  # as position_normal reads them
-        assert np.array_equal(n, N[at])
+        (tris, P, n), = pixels  # as position_normal reads them: P rounded to float32
+        got = np.concatenate([P.astype(np.float32), n], axis=1)
+        assert np.array_equal(rows(got), rows(np.concatenate([P32[at], N[at]], axis=1)))
     assert np.array_equal(img, frame.rgba8)
 
 
