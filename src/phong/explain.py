@@ -46,6 +46,7 @@ from phong.pipeline.renderer import (
     flat_inputs,
     frame_fragments,
     interpolate,
+    lit_positions,
     phong_inputs,
     vertex_stage,
 )
@@ -259,6 +260,7 @@ def explain(frame: Frame, x: int, y: int) -> Explanation:
         position = P_frag[0]
         if shading == "gouraud":
             labels = [f"vertex {int(v)}" for v in verts]
+            vP = lit_positions(mesh, info["modelview"], verts)  # float64, as lit there
             points = _lit_points(labels, vP, vN, np.repeat(back, 3), lights, material, model,
                                  back_material)
             normal, weights = _unit(n_interp)[0], bary
@@ -282,6 +284,8 @@ def explain(frame: Frame, x: int, y: int) -> Explanation:
         terms = {name: getattr(p, name) for name in TERMS}
         before = primary + secondary if model.separate_specular else p.unclamped
         color = p.color
+        if shading == "flat" and model.separate_specular:  # (the float32 colour sum)
+            color = np.clip(np.float32(primary) + np.float32(secondary), 0.0, 1.0)
     # The colour buffer and term images are float32: the value written is the result
     # rounded to that (flat shading evaluates the equation in float64).
     color = np.asarray(color, dtype=frame.color.dtype)

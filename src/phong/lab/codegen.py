@@ -4,17 +4,20 @@ The program sets exactly what the lab's render uses: the camera's view and proje
 matrices loaded as the core computed them (``glLoadMatrixd``; the ``gluLookAt`` /
 ``gluPerspective`` call they equal is in a comment: libGLU computes in float, the core in
 double), the lights with ``glLightfv`` under the view matrix (world space, as
-``phong render --light``), the material with ``glMaterialfv``, the light model with
-``glLightModel*``, and the mesh's vertices, normals and triangles as arrays drawn with
-``glDrawElements``. The values the lab hands the core are float32 numbers already
+``phong render --light``; GL stores their eye-space position and direction as float32,
+and so does the core's renderer), the material with ``glMaterialfv``, the light model with
+``glLightModel*``. The values the lab hands the core are float32 numbers already
 (:func:`phong.lab.state.f32`), so GL's float storage of them changes nothing.
 
-Flat shading lights a triangle once at its eye-space centroid with its face normal;
-GL_FLAT takes the colour of a triangle's last vertex, so the program draws each triangle
-as a fan of three around its centroid, the last vertex of each (:func:`flat_geometry`),
-given in eye space as the core computed it and drawn with an identity modelview, so that
-GL lights the very numbers the core lights. Where GL has no equivalent, the program says
-so (:func:`exactness`): Phong's R·V is not a GL specular model.
+The mesh goes in **eye space**, drawn with an identity modelview after the lights, as
+phong computes it, so that GL transforms, lights and rasterizes the very numbers phong
+does: smooth shading (:func:`smooth_geometry`) the eye positions M·v in double and the
+unit eye normals; flat shading (:func:`flat_geometry`) each triangle as a fan of three
+around its eye-space centroid, the last vertex of each (GL_FLAT's provoking vertex)
+carrying the face normal, or whole and unlit in phong's colour where fans would not give
+phong's pixels. Where GL has no equivalent, the program says so (:func:`exactness`):
+Phong's R·V is not a GL specular model. docs/LAB.md: why each is exact, and what was
+measured.
 """
 
 from __future__ import annotations
@@ -51,12 +54,29 @@ def _v(t) -> str:
     return "(" + ", ".join(repr(float(x)) for x in t) + ")"
 
 
-def _mesh_arrays(state: LabState, mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Smooth shading's vertices, normals (float64) and triangles (uint32), in object space:
-    the mesh's own normals, else the lab's vertex normals (as the core computes them)."""
-    v = np.asarray(mesh.vertices, np.float64)
-    n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(state.normals)
-    return v, np.asarray(n, np.float64), np.asarray(mesh.triangles, np.uint32)
+def smooth_geometry(state: LabState, scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Smooth shading's mesh as the program gives it to GL, in eye space (drawn with an
+    identity modelview), so that GL lights, interpolates and rasterizes the very numbers
+    phong does: vertices (V, 3) float64, normals (V, 3) float32, triangles (T, 3) uint32.
+
+    The vertices are the eye positions M·v before their rounding to float32, from which
+    the core computes the clip coordinates and at which Gouraud lights a vertex
+    (``renderer._EyeSpace.lit``); GL's identity modelview and projection give the same
+    clip coordinates and light the same positions, and GL_PHONG_WIN rounds them to
+    float32 as the core's Phong pixels do (``resolve.fragments.position_normal``). The
+    normals are the core's unit eye normals (``renderer.eye_normals``: the mesh's own, else
+    the lab's vertex normals, through the inverse-transpose, normalized, float32): GL's
+    inverse-transpose of the identity leaves them as they are (GL_NORMALIZE is off)."""
+    from phong.pipeline import vertex
+    from phong.pipeline.renderer import eye_normals
+
+    mesh, camera = scene.mesh, scene.camera
+    w, h = state.size
+    modelview = camera.view @ np.eye(4)  # the renderer's (no model matrix)
+    eye64, _ = vertex.positions(mesh.vertices, modelview, camera.projection_for(w, h), clip=False,
+                                eye_dtype=np.float64)
+    N = eye_normals(mesh, modelview, state.normals)
+    return eye64, N, np.asarray(mesh.triangles, np.uint32)
 
 
 @dataclass(frozen=True)
@@ -82,6 +102,27 @@ def _area2(X: np.ndarray, Y: np.ndarray, a, b, c) -> np.ndarray:
     return (X[b] - X[a]) * (Y[c] - Y[a]) - (X[c] - X[a]) * (Y[b] - Y[a])
 
 
+def _gl_winners(verts: np.ndarray, tris: np.ndarray, owner: np.ndarray, projection: np.ndarray,
+                size: tuple[int, int], cull: str) -> np.ndarray:
+    """The mesh triangle GL draws at each pixel (H·W,) (row 0 = bottom, −1 none) for the
+    eye-space triangles ``tris`` of ``verts`` (drawn in this order, identity modelview),
+    ``owner`` (len(tris),): the mesh triangle each belongs to. phong.gl's own arithmetic:
+    its transform (vertex.homogeneous) and its rasterizer call (gl._context.flush)."""
+    from phong.pipeline import vertex
+    from phong.pipeline.raster import RasterTarget, rasterize
+
+    w, h = size
+    obj = np.concatenate([verts, np.ones((len(verts), 1))], axis=1)[tris.ravel()]
+    clip = vertex.homogeneous(obj, np.eye(4), projection)[1]
+    target = RasterTarget(w, h)
+    target.clear_depth(1.0)
+    frags = rasterize(target, clip, np.arange(clip.shape[0]).reshape(-1, 3), viewport=(0, 0, w, h),
+                      cull=cull, depth_func="less")
+    out = np.full(w * h, -1, np.int64)
+    out[frags.pixel] = owner[frags.tri]
+    return out
+
+
 def flat_geometry(state: LabState, scene) -> FlatGeometry:
     """The flat mesh as the program gives it to GL, in eye space (drawn with an identity
     modelview), so that GL lights the very numbers phong lights.
@@ -94,54 +135,84 @@ def flat_geometry(state: LabState, scene) -> FlatGeometry:
     float32, from which the core computes the clip coordinates: GL's projection of them
     gives the same clip coordinates, hence the same outer edges, and the fill rule shares
     the inner ones, when the centroid's window position on the 1/256-pixel grid lies in
-    the triangle's. For a triangle so thin that it does not, the fans would cover other
-    pixels: such a triangle is drawn whole, unlit, with the colour phong computed for it
-    (the thin_* arrays), and one the grid flattens to no area, which phong does not draw,
-    is left out."""
-    from phong.pipeline import vertex
+    the triangle's. The fans' depth planes go through the same points as the triangle's,
+    but are fitted through the centroid's own window depth: equal to the ulp, not to the
+    bit. So some triangles are drawn whole instead, unlit, in the colour phong lit them
+    with (the thin_* arrays): one so thin that its centroid falls outside it on the grid
+    (the fans would cover other pixels), one that needs clipping (a corner outside the view
+    volume: the fans would be clipped apart), and one whose fans change which triangle GL
+    draws at some pixel (their depth an ulp off the triangle's, where two surfaces meet):
+    the fans and whole triangles are rasterized as phong.gl rasterizes them
+    (:func:`_gl_winners`) and compared with phong's own image, pixel by pixel, until they
+    agree. One the grid flattens to no area, which phong does not draw, is left out."""
+    from phong.pipeline import Renderer, vertex
     from phong.pipeline.light import shade
     from phong.pipeline.raster.core import window_vertices
-    from phong.pipeline.renderer import flat_inputs
+    from phong.pipeline.renderer import color_sum, flat_inputs
 
     mesh, camera = scene.mesh, scene.camera
     w, h = state.size
     modelview = camera.view @ np.eye(4)  # the renderer's (no model matrix)
     projection = camera.projection_for(w, h)
     t = np.asarray(mesh.triangles, np.int64)
+    K = len(t)
     P_eye, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False)
     eye64, _ = vertex.positions(mesh.vertices, modelview, projection, clip=False,
                                 eye_dtype=np.float64)
     centroid, n = flat_inputs(P_eye, t)
     # Where GL puts corners and centroids on the grid: its own projection (identity
     # modelview), then the rasterizer's snapping.
-    ones = np.ones((len(eye64) + len(t), 1))
+    ones = np.ones((len(eye64) + K, 1))
     obj = np.concatenate([np.concatenate([eye64, centroid]), ones], axis=1)
     win, outcode = window_vertices(vertex.homogeneous(obj, np.eye(4), projection)[1], (0, 0, w, h))
     X, Y = win[:, 0].astype(np.int64), win[:, 1].astype(np.int64)
     inside = (outcode == 0) & (win[:, 3] > 0)
-    g = len(eye64) + np.arange(len(t))
+    g = len(eye64) + np.arange(K)
     a, b, c = t[:, 0], t[:, 1], t[:, 2]
     A = _area2(X, Y, a, b, c)
     subs = np.stack([_area2(X, Y, a, b, g), _area2(X, Y, b, c, g), _area2(X, Y, c, a, g)], axis=1)
-    snapped = inside[a] & inside[b] & inside[c] & inside[g]  # (else clipped: fans as usual)
+    corners_in = inside[a] & inside[b] & inside[c]
+    snapped = corners_in & inside[g]
     empty = snapped & (A == 0)
-    thin = snapped & (A != 0) & (subs * np.sign(A)[:, None] < 0).any(axis=1)
-    fan_t = np.flatnonzero(~(empty | thin))
-    verts = np.concatenate([eye64[t[fan_t]], centroid[fan_t, None]], axis=1).reshape(-1, 3)
-    base = 4 * np.arange(len(fan_t), dtype=np.uint32)[:, None]
+    whole = ~empty & (~snapped | (subs * np.sign(A)[:, None] < 0).any(axis=1))
+
+    # phong's own image of the state: which triangle it draws where, and their facing
+    frame = Renderer(w, h).render(mesh, scene.lights, scene.material, camera=camera, shading="flat",
+                                  light_model=scene.light_model, back_material=state.materials()[1],
+                                  cull=state.cull, normal_weights=state.normals, terms=False)
+    mine = frame.triangle[::-1].ravel()   # GL orientation, row 0 = bottom
+    front_facing = frame.info["front_facing"]
     fan = np.array([[0, 1, 3], [1, 2, 3], [2, 0, 3]], np.uint32)
-    tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
-    thin_t = np.flatnonzero(thin)
+    while True:
+        fan_t, whole_t = np.flatnonzero(~(empty | whole)), np.flatnonzero(whole)
+        verts = np.concatenate([eye64[t[fan_t]], centroid[fan_t, None]], axis=1).reshape(-1, 3)
+        base = 4 * np.arange(len(fan_t), dtype=np.uint32)[:, None]
+        tris = (base[:, None, :] + fan[None]).reshape(-1, 3)
+        allv = np.concatenate([verts, eye64[t[whole_t]].reshape(-1, 3)])
+        solo = len(verts) + np.arange(3 * len(whole_t), dtype=np.uint32).reshape(-1, 3)
+        allt = np.concatenate([tris, solo])
+        owner = np.concatenate([np.repeat(fan_t, 3), whole_t])
+        gl = _gl_winners(allv, allt, owner, projection, (w, h), state.cull)
+        off = gl != mine
+        if not off.any():
+            break
+        involved = np.union1d(gl[off], mine[off])
+        involved = involved[(involved >= 0)]
+        involved = involved[~whole[involved]]
+        if involved.size == 0:  # (all of them drawn whole already: as phong draws them)
+            raise AssertionError("the flat program's triangles do not give phong's image")
+        whole[involved] = True
     colors = np.empty((0, 4), np.float32)
-    if thin_t.size:  # lit as renderer._Scene.triangle_colors lights them
-        back = state.back_material.core() if state.back_material is not None else None
-        lights = [lt.transformed(camera.view) for lt in scene.lights]
-        front = A[thin_t] > 0  # counter-clockwise in window space: GL_CCW's front face
-        sh = shade(centroid[thin_t], n[thin_t], lights, scene.material, scene.light_model,
-                   back_material=back, back_facing=~front, terms=False, precision=np.float64)
-        colors = np.repeat(np.asarray(sh.color, np.float32), 3, axis=0)
+    if whole_t.size:  # lit as renderer._Scene.triangle_colors lights them
+        front_m, back = state.materials()
+        lights = [lt.transformed(camera.view, stored=np.float32) for lt in scene.lights]
+        sh = shade(centroid[whole_t], n[whole_t], lights, front_m, scene.light_model,
+                   back_material=back, back_facing=~front_facing[whole_t], terms=False,
+                   precision=np.float64)
+        col = color_sum(sh) if scene.light_model.separate_specular else sh.color
+        colors = np.repeat(np.asarray(col, np.float32), 3, axis=0)
     return FlatGeometry(verts, np.repeat(n[fan_t], 4, axis=0), tris,
-                        eye64[t[thin_t]].reshape(-1, 3), colors, fan_t, thin_t)
+                        eye64[t[whole_t]].reshape(-1, 3), colors, fan_t, whole_t)
 
 
 def pyopengl_program(state: LabState, mesh) -> str:
@@ -159,7 +230,7 @@ def pyopengl_program(state: LabState, mesh) -> str:
         geo = flat_geometry(state, scene)
         V, N, T = geo.vertices, geo.normals, geo.triangles
     else:
-        V, N, T = _mesh_arrays(state, mesh)
+        V, N, T = smooth_geometry(state, scene)
     lm = scene.light_model
     ex = exactness(state)
     out = []
@@ -220,7 +291,12 @@ def pyopengl_program(state: LabState, mesh) -> str:
             add(f"# ({left_out} triangle(s) that GL's grid of 1/256 pixel flattens to no area are left out:")
             add("# neither phong nor GL draws them.)")
     else:
-        add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles).")
+        add(f"# The mesh ({label}: {len(V)} vertices, {len(T)} triangles), in eye space: the")
+        add("# vertices are VIEW times the mesh's, in double precision, and the normals the unit")
+        add("# eye-space normals phong lights with (float32), drawn with an identity modelview.")
+        add("# So GL transforms, lights and interpolates the very numbers phong does (its own")
+        add("# transform of the object-space mesh would round differently and could move a")
+        add("# pixel by one level).")
     add(f"VERTICES = {_arr(V)}")
     add(f"NORMALS = {_arr(N)}")
     add(f"TRIANGLES = {_arr(T)}")
@@ -248,8 +324,8 @@ def pyopengl_program(state: LabState, mesh) -> str:
         + ("GL_SEPARATE_SPECULAR_COLOR)" if lm.separate_specular else "GL_SINGLE_COLOR)"))
     if lm.specular_model == "phong":
         add("    # (the lab uses Phong's R·V; GL has only Blinn's N·H)")
-    mats = [("GL_FRONT_AND_BACK", scene.material)] if state.back_material is None else [
-        ("GL_FRONT", scene.material), ("GL_BACK", state.back_material.core())]
+    mats = [("GL_FRONT_AND_BACK", state.material.core())] if state.back_material is None else [
+        ("GL_FRONT", state.material.core()), ("GL_BACK", state.back_material.core())]
     for face, m in mats:
         add(f"    glMaterialfv({face}, GL_AMBIENT, {_v(m.ambient)})")
         add(f"    glMaterialfv({face}, GL_DIFFUSE, {_v(m.diffuse)})")
@@ -284,10 +360,9 @@ def pyopengl_program(state: LabState, mesh) -> str:
             add(f"    glLightfv({L}, GL_SPOT_DIRECTION, {_v(lt.spot_direction)})")
             add(f"    glLightf({L}, GL_SPOT_CUTOFF, {lt.spot_cutoff!r})")
             add(f"    glLightf({L}, GL_SPOT_EXPONENT, {lt.spot_exponent!r})")
-    if flat:
-        add("    glLoadIdentity()  # the flat mesh is in eye space already (see VERTICES)")
+    add("    glLoadIdentity()  # the mesh is in eye space already (see VERTICES)")
     add("    glVertexPointer(3, GL_DOUBLE, 0, VERTICES)")
-    add("    glNormalPointer(GL_DOUBLE, 0, NORMALS)")
+    add(f"    glNormalPointer({'GL_DOUBLE' if flat else 'GL_FLOAT'}, 0, NORMALS)")
     add("    glDrawElements(GL_TRIANGLES, TRIANGLES.size, GL_UNSIGNED_INT, TRIANGLES)")
     if thin:
         add("    glDisable(GL_LIGHTING)  # the thin triangles: their colours as phong lit them")
@@ -335,21 +410,22 @@ def phong_snippet(state: LabState, mesh, mesh_arg: str) -> str:
         kw = f"ambient={_v(lt.ambient[:3])}, diffuse={_v(lt.diffuse[:3])}, specular={_v(lt.specular[:3])}"
         att = _v((lt.constant_attenuation, lt.linear_attenuation, lt.quadratic_attenuation))
         if lab.kind == "directional":
-            out.append(f"    Light.directional({_v(lab.position)}, {kw}),")
+            out.append(f"    Light.directional({_v(lt.position[:3])}, {kw}),")
         elif lab.kind == "point":
-            out.append(f"    Light.point({_v(lab.position)}, attenuation={att}, {kw}),")
+            out.append(f"    Light.point({_v(lt.position[:3])}, attenuation={att}, {kw}),")
         else:
-            out.append(f"    Light.spot({_v(lab.position)}, {_v(lab.direction)}, cutoff={lt.spot_cutoff!r}, "
-                       f"exponent={lt.spot_exponent!r}, attenuation={att}, {kw}),")
+            out.append(f"    Light.spot({_v(lt.position[:3])}, {_v(lt.spot_direction)}, "
+                       f"cutoff={lt.spot_cutoff!r}, exponent={lt.spot_exponent!r}, attenuation={att}, {kw}),")
     out.append("]")
 
     def mat(name, mm):
         out.append(f"{name} = Material(ambient={_v(mm.ambient)}, diffuse={_v(mm.diffuse)},")
         out.append(f"    specular={_v(mm.specular)}, emission={_v(mm.emission)}, shininess={mm.shininess!r})")
 
-    mat("material", scene.material)
-    if state.back_material is not None:
-        mat("back_material", state.back_material.core())
+    front, back = state.materials()  # (a tiny shininess: see LabState.materials)
+    mat("material", front)
+    if back is not None:
+        mat("back_material", back)
     out.append(f"model = LightModel(ambient={_v(lm.ambient)}, local_viewer={lm.local_viewer}, "
                f"two_side={lm.two_side},")
     out.append(f"    separate_specular={lm.separate_specular}, specular_model={lm.specular_model!r})")
