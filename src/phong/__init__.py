@@ -8,12 +8,13 @@ imported eagerly; the renderer (``render``, ``Renderer``, ``Camera``) and meshes
 from phong.pipeline.light import Light, LightModel, Material, Shading, shade
 
 __all__ = ["Light", "LightModel", "Material", "Shading", "shade",
-           "render", "Renderer", "Camera", "Frame", "Mesh", "load"]
+           "render", "Renderer", "Camera", "Frame", "Mesh", "Texture", "load"]
 __version__ = "0.1.0"
 
 _LAZY = {"render": "phong.pipeline.renderer", "Renderer": "phong.pipeline.renderer",
          "Camera": "phong.pipeline.renderer",
-         "Frame": "phong.frame", "Mesh": "phong.mesh", "load": "phong.assets"}
+         "Frame": "phong.frame", "Mesh": "phong.mesh", "load": "phong.assets",
+         "Texture": "phong.texture"}
 
 
 def __getattr__(name: str):

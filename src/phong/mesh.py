@@ -33,6 +33,7 @@ import numpy as np
 
 from phong import normals as _normals
 from phong.lighting import MAX_SHININESS, Material
+from phong.texture import Texture
 from phong.transforms import normal_matrix
 
 __all__ = [
@@ -72,7 +73,10 @@ class Mesh:
     ones) or None; ``material`` is the file's material, if any; ``colors`` (N, 4)
     float in [0, 1] are per-vertex colours (PLY, glTF COLOR_0) or None, applied as GL's
     colour material (glColorMaterial's default GL_AMBIENT_AND_DIFFUSE, see
-    :mod:`phong.compose`). Arrays are validated, converted and made read-only on construction.
+    :mod:`phong.compose`). ``uv`` (N, 2) are per-vertex texture coordinates (s, t) and
+    ``texture`` a :class:`phong.texture.Texture` the renderer modulates the lit colour with
+    (GL_MODULATE; it needs ``uv``). Arrays are validated, converted and made read-only on
+    construction.
     """
 
     vertices: np.ndarray
@@ -81,6 +85,8 @@ class Mesh:
     material: Material | None = None
     name: str = ""
     colors: np.ndarray | None = None
+    uv: np.ndarray | None = None
+    texture: Texture | None = None
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -129,11 +135,27 @@ class Mesh:
             if not np.all(np.isfinite(c)) or c.min() < 0.0 or c.max() > 1.0:
                 raise ValueError("colors must be finite values in [0, 1]")
             set_(self, "colors", _readonly(c))
+        if self.uv is not None:
+            uv = np.array(self.uv, dtype=np.float64)
+            if uv.shape != (len(v), 2):
+                raise ValueError(f"uv must have shape ({len(v)}, 2) (one (s, t) per vertex); "
+                                 f"got {uv.shape}")
+            if not np.all(np.isfinite(uv)):
+                raise ValueError("uv must be finite; got NaN or inf")
+            set_(self, "uv", _readonly(uv))
+        if self.texture is not None:
+            if not isinstance(self.texture, Texture):
+                raise ValueError(f"texture must be a phong.Texture or None; "
+                                 f"got {type(self.texture).__name__}")
+            if self.uv is None:
+                raise ValueError("uv must be given (one (s, t) per vertex) when texture is set; "
+                                 "got uv=None")
 
     def __repr__(self) -> str:
         return (f"Mesh(name={self.name!r}, vertices={len(self.vertices)}, "
                 f"triangles={len(self.triangles)}, normals={self.normals is not None}, "
-                f"material={self.material is not None}, colors={self.colors is not None})")
+                f"material={self.material is not None}, colors={self.colors is not None}"
+                + (f", uv=True, texture={self.texture!r}" if self.uv is not None else "") + ")")
 
     # -- constructors -----------------------------------------------------------
 
@@ -239,8 +261,31 @@ def parts_from_trimesh(tm) -> list[Mesh]:
         colors = None
         if getattr(g.visual, "kind", None) == "vertex":
             colors = np.asarray(g.visual.vertex_colors, dtype=np.float64)[:, :4] / 255.0
-        out.append(Mesh(v, f, n, _material_from_trimesh(g.visual), str(gname), colors))
+        uv, texture = _texture_from_trimesh(g.visual, len(v), str(gname))
+        out.append(Mesh(v, f, n, _material_from_trimesh(g.visual), str(gname), colors,
+                        uv, texture))
     return out
+
+
+def _texture_from_trimesh(visual, n: int, name: str) -> tuple[np.ndarray | None, Texture | None]:
+    """A part's texture coordinates (OBJ ``vt``: t up) and diffuse texture (MTL ``map_Kd``,
+    the image trimesh read), or None for what it lacks. OBJ's textures repeat and are
+    filtered linearly between mipmap levels (GL_LINEAR_MIPMAP_LINEAR)."""
+    if getattr(visual, "kind", None) != "texture":
+        return None, None
+    uv = getattr(visual, "uv", None)
+    if uv is None or len(uv) != n:
+        return None, None
+    uv = np.asarray(uv, dtype=np.float64)[:, :2]
+    mat = getattr(visual, "material", None)
+    image = getattr(mat, "image", None)
+    if image is None:
+        image = getattr(mat, "baseColorTexture", None)
+    if image is None:
+        return uv, None
+    data = np.asarray(image.convert("RGBA"), dtype=np.uint8)
+    return uv, Texture(data, min_filter="linear_mipmap_linear", origin="bottom",
+                       name=str(getattr(mat, "name", "") or name))
 
 
 def concatenate(parts: list[Mesh], name: str = "") -> Mesh:
@@ -257,9 +302,20 @@ def concatenate(parts: list[Mesh], name: str = "") -> Mesh:
     if all(p.colors is not None for p in parts):
         colors = np.concatenate([p.colors for p in parts])
     material = next((p.material for p in parts if p.material is not None), None)
+    uv = None
+    if all(p.uv is not None for p in parts):
+        uv = np.concatenate([p.uv for p in parts])
+    textures = [p.texture for p in parts if p.texture is not None]
+    texture = textures[0] if textures and uv is not None else None
+    if any(t is not texture for t in textures):
+        import warnings
+
+        warnings.warn("the parts have different textures (or some lack texture coordinates): "
+                      "one Mesh keeps at most the first; phong.compose.render_parts (and "
+                      "phong render) draw each part with its own", stacklevel=2)
     return Mesh(np.concatenate([p.vertices for p in parts]),
                 np.concatenate([p.triangles + o for p, o in zip(parts, offsets[:-1], strict=True)]),
-                normals, material, name, colors)
+                normals, material, name, colors, uv, texture)
 
 
 def _unit_rows(a: np.ndarray) -> np.ndarray:
@@ -286,9 +342,12 @@ def weld(mesh: Mesh, crease: float | None = None, tolerance: float = 1e-8) -> Me
         raise ValueError(f"crease must be an angle in [0, 180] degrees; got {crease!r}")
     size = float(np.linalg.norm(mesh.bounds[1] - mesh.bounds[0])) or 1.0
     key = np.round(mesh.vertices / (tolerance * size)).astype(np.int64)
+    if mesh.uv is not None:  # a texture seam keeps its two vertices
+        key = np.concatenate([key, np.round(mesh.uv / tolerance).astype(np.int64)], axis=1)
     _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
     inverse = inverse.reshape(-1)
     v = mesh.vertices[first]
+    uv = None if mesh.uv is None else mesh.uv[first]
     f = inverse[mesh.triangles]
     colors = None
     if mesh.colors is not None:
@@ -297,11 +356,13 @@ def weld(mesh: Mesh, crease: float | None = None, tolerance: float = 1e-8) -> Me
         colors /= np.bincount(inverse, minlength=len(v))[:, None]
     if crease is None or crease >= 180.0:
         n = _normals.vertex_normals(v, f, "angle")
-        return dataclasses.replace(mesh, vertices=v, triangles=f, normals=n, colors=colors)
+        return dataclasses.replace(mesh, vertices=v, triangles=f, normals=n, colors=colors,
+                                   uv=uv)
     sv, sf, src = _split_creases(v, f, math.cos(math.radians(crease)))
     n = _normals.vertex_normals(sv, sf, "angle")
     return dataclasses.replace(mesh, vertices=sv, triangles=sf, normals=n,
-                               colors=None if colors is None else colors[src])
+                               colors=None if colors is None else colors[src],
+                               uv=None if uv is None else uv[src])
 
 
 def _split_creases(v: np.ndarray, f: np.ndarray, cos_crease: float):
@@ -562,7 +623,10 @@ def plane(size: float = 1.0, divisions: int = 1, axis: Axis = "y") -> Mesh:
     x, y = np.meshgrid(g, g, indexing="ij")  # grid rows along x, cols along y: x × y = +z
     v = np.stack([x, y, np.zeros_like(x)], axis=-1).reshape(-1, 3)
     n = np.broadcast_to([0.0, 0.0, 1.0], v.shape)
-    return _oriented(v, _grid_quads(d + 1, d + 1, wrap_cols=False), n, axis, "plane")
+    m = _oriented(v, _grid_quads(d + 1, d + 1, wrap_cols=False), n, axis, "plane")
+    # texture coordinates (s, t) in [0, 1]² across the square (s along x, t along y of
+    # the z-up construction frame)
+    return dataclasses.replace(m, uv=v[:, :2] / s + 0.5)
 
 
 def cylinder(radius: float = 1.0, height: float = 2.0, slices: int = 32, caps: bool = True,

@@ -21,6 +21,7 @@ import numpy as np
 from phong import transforms
 from phong.frame import TERMS, Frame
 from phong.mesh import Mesh
+from phong.pipeline import texturing as _texturing
 from phong.pipeline import vertex as _vertex
 from phong.pipeline.light import (
     MAX_SHININESS,
@@ -40,6 +41,7 @@ from phong.pipeline.resolve import fragments as _resolve
 from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
 from phong.runtime.threads import fill
+from phong.texture import Texture
 
 Shading_ = Literal["flat", "gouraud", "phong"]
 SHADINGS = ("flat", "gouraud", "phong")
@@ -218,6 +220,21 @@ def as_mesh(obj) -> Mesh:
     )
 
 
+def _texture_of(mesh: Mesh, texture) -> Texture | None:
+    """The texture a render applies: the mesh's (None), none (False) or the one given."""
+    if texture is None:
+        return mesh.texture
+    if texture is False:
+        return None
+    if not isinstance(texture, Texture):
+        raise ValueError(f"texture must be a phong.Texture, None (the mesh's) or False (none); "
+                         f"got {type(texture).__name__}")
+    if mesh.uv is None:
+        raise ValueError("texture needs texture coordinates: the mesh has no uv (give "
+                         "Mesh(..., uv=(N, 2) array))")
+    return texture
+
+
 def _check_size(width, height) -> tuple[int, int]:
     for name, v in (("width", width), ("height", height)):
         if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or not 1 <= v <= 16384:
@@ -258,12 +275,18 @@ class Renderer:
         lights_in_eye_space: bool = False,
         normal_weights: str = "angle",
         terms: bool = True,
+        texture: Texture | bool | None = None,
     ) -> Frame:
         """Render ``mesh`` (a Mesh, a trimesh.Trimesh or (vertices, triangles)) to a Frame.
 
         Lights are given in world space (moved to eye space by the camera's view
         matrix) unless ``lights_in_eye_space``. The material defaults to the
         mesh's own (e.g. from an OBJ's MTL), else GL's default material.
+        ``texture``: None uses the mesh's (``mesh.texture``, e.g. an MTL ``map_Kd``), False
+        draws without it, a :class:`phong.Texture` replaces it (sampled at ``mesh.uv``); the
+        lit colour is modulated by the texel (GL_MODULATE) before the secondary colour is
+        added (GL_SEPARATE_SPECULAR_COLOR keeps highlights white). ``terms`` are the
+        lighting terms before texturing.
         """
         if shading not in SHADINGS:
             raise ValueError(f"shading must be one of {', '.join(SHADINGS)}; got {shading!r}")
@@ -276,6 +299,7 @@ class Renderer:
                           "(one material); phong.compose.render_parts and phong.Scene apply "
                           "them as GL's colour material", stacklevel=2)
         lights = _lights(lights)
+        tex = _texture_of(mesh, texture)
         if material is None:
             material = mesh.material if mesh.material is not None else Material()
         if not isinstance(material, Material):
@@ -309,7 +333,7 @@ class Renderer:
         scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target)
         # Everything per pixel is computed on first use, from the visibility buffer: the
         # image straight from it (phong._image), fragments and terms through Fragments.
-        inputs = scene.image_inputs(shading, mesh, vis, bg)
+        inputs = scene.image_inputs(shading, mesh, vis, bg) if tex is None else None
 
         H, W = self.height, self.width
         target = self.target
@@ -339,6 +363,16 @@ class Renderer:
             buf = target.reuse("color", (H * W, 4), np.float32)
             if inputs is not None:
                 _image.draw(vis, inputs, out_color=buf)
+            elif tex is not None:  # texturing (§3.8) of the winners, then the colour sum
+                frags = fragments()
+                vals = per_fragment(("primary", "secondary"))
+                texcoord = np.zeros((mesh.uv.shape[0], 4), np.float32)
+                texcoord[:, :2], texcoord[:, 3] = mesh.uv, 1.0
+                stage = tex.stage
+                texel = _texturing.texels(vis, tris, texcoord, stage)[frags.pixel]
+                _fill_rgba(buf, bg)
+                _resolve.scatter(frags.pixel, _texturing.modulate(
+                    vals["primary"], vals["secondary"], texel, stage), buf)
             else:  # per-point materials: through the fragments
                 _fill_rgba(buf, bg)
                 _resolve.scatter(fragments().pixel, per_fragment(("color",))["color"], buf)
@@ -374,7 +408,7 @@ class Renderer:
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
                       back_material=back_material, mesh=mesh, normal_weights=normal_weights,
-                      front_facing=vis.front_facing),
+                      front_facing=vis.front_facing, texture=tex),
             rgba8=rgba8,
         )
 

@@ -1,0 +1,198 @@
+"""Texturing of the visibility path's winners (GL 2.1 §3.8): the core renderer's textures.
+
+The visibility path keeps one winning fragment per pixel; texturing is a function of the
+fragment alone, so it runs on the winner. For every pixel whose winner's triangle has
+texture coordinates, :func:`texels` computes (s/q, t/q) from the winning bin entry's
+constants exactly as the ordered path does (``phong.pipeline.fragment``: the same
+perspective-correct weights, the level of detail once per 2×2 quad from the entry's own
+interpolation at the quad's first pixel and its right and upper neighbours) and filters
+the texture with the ordered path's sampler (``fragment._texel``: llvmpipe's NEAREST,
+8.8 fixed-point LINEAR, mipmaps, wraps). :func:`modulate` then applies the environment
+(GL_MODULATE by default, ``fragment._texenv``) to the primary colour and adds the
+secondary one (the colour sum, §3.9): with GL_SEPARATE_SPECULAR_COLOR highlights stay
+white. The GL layer draws textures through the ordered path with the same functions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from phong.pipeline.fragment import (
+    T_BASE,
+    T_ENV,
+    T_FILTER,
+    T_H,
+    T_LOD,
+    T_W,
+    Texture2D,
+    _lod_levels,
+    _texel,
+    _texenv,
+    pack_texture,
+)
+from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
+from phong.pipeline.raster._kernels import _entry_setup, _tile_rect, entry_map, entry_row
+from phong.pipeline.raster.core import TILE, Visibility
+from phong.pipeline.raster.tables import ENTRY_COLS, TRI
+from phong.runtime.threads import interleave, n_threads, ro, run_parts
+
+__all__ = ["texels", "modulate", "halve_linear"]
+
+
+@njit(cache=True, inline="always")
+def _st(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """(s/q, t/q) float32 of the entry in tab[0] at pixel (fi, fj), inside the triangle or
+    not (its interpolation extended: a quad's helper pixels), as the ordered path."""
+    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, fj)
+    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
+    q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
+    s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
+    t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
+    return np.float32(s), np.float32(t)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
+                vis, tiles, tris, tcoord, tex, tlev, tops, tenv, out):
+    """out[p] ← the filtered texel (r, g, b, a) in [0, 1] float32 (8-bit value / 255, as the
+    ordered path's texture environment reads it) at every pixel p of the listed tiles that
+    a triangle won (GL order, row 0 = bottom); other pixels are left as they are.
+    tcoord (V, 4): (s, t, r, q) per vertex."""
+    tab = np.empty((1, ENTRY_COLS))
+    k255 = np.float32(1.0 / 255.0)
+    lod = tops[T_LOD] != 0
+    fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        if tile_start[k + 1] == tile_start[k]:
+            continue
+        vbase = k * ts * ts
+        cur = -1
+        m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+        v0 = v1 = v2 = np.int64(0)
+        for j in range(y0, y1):
+            fj = np.float64(j)
+            rb = vbase + (j - y0) * ts - x0
+            for i in range(x0, x1):
+                e = np.int64(vis[rb + i])
+                if e < 0:
+                    continue
+                if e != cur:  # the entry's constants (runs of one winner are long)
+                    _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, 0)
+                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, 0)
+                    t = np.int64(tab[0, TRI])
+                    v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
+                    cur = e
+                fi = np.float64(i)
+                s, tt = _st(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22)
+                lv0 = lv1 = wmip = np.int64(0)
+                filt = tops[T_FILTER]
+                if lod:  # λ once per 2×2 quad (see phong.pipeline.fragment._shade_at)
+                    qx = np.float64(i & ~1)
+                    qy = np.float64(j & ~1)
+                    s0, t0 = _st(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11,
+                                 m12, m20, m21, m22)
+                    sx, tx = _st(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10,
+                                 m11, m12, m20, m21, m22)
+                    sy, ty = _st(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10,
+                                 m11, m12, m20, m21, m22)
+                    dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+                    dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+                    rho2 = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+                    lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+                p = j * W + i
+                for c in range(4):
+                    out[p, c] = np.float32(_texel(tex, tlev, tops, tenv, s, tt, lv0, lv1,
+                                                  wmip, filt, c)) * k255
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def modulate_rows(primary, secondary, tex, tops, tenv, out):
+    """out[f] ← the texture environment (tops' mode and base) of primary[f] with tex[f],
+    plus secondary[f] (the colour sum, §3.9), clamped: the ordered path's arithmetic
+    (``fragment._fragment_rgba`` without fog)."""
+    mode, base = tops[T_ENV], tops[T_BASE]
+    for f in range(primary.shape[0]):
+        for c in range(4):
+            v = _texenv(mode, base, np.float32(primary[f, c]), tex[f, c],
+                        np.float32(tenv[c]), c == 3)
+            out[f, c] = clamp01(v + np.float32(secondary[f, c]))
+
+
+def texels(vis: Visibility, triangles: np.ndarray, texcoord: np.ndarray,
+           texture: Texture2D) -> np.ndarray:
+    """(H·W, 4) float32: the texel of ``texture`` at each pixel a triangle of ``vis`` won
+    (zeros elsewhere), GL orientation; ``texcoord`` (V, 4) (s, t, r, q) per vertex of the
+    mesh whose ``triangles`` were rasterized."""
+    W, H = vis.width, vis.height
+    out = np.zeros((H * W, 4), np.float32)
+    tc = np.ascontiguousarray(texcoord, dtype=np.float32)
+    if tc.shape != (vis.V, 4):
+        raise ValueError(f"texcoord must have shape ({vis.V}, 4); got {tc.shape}")
+    tex, tlev, tops, tenv = pack_texture(texture)
+    ntiles = len(vis.tile_start) - 1
+    busy = np.flatnonzero(np.diff(vis.tile_start)).astype(np.int64)
+    if ntiles == 0 or busy.size == 0:
+        return out
+    parts = interleave(busy, n_threads() if W * H >= 1 << 13 else 1)
+    args = (vis.T, vis.V, vis.tris, vis.verts, ro(vis.sweight), ro(vis.sorig),
+            ro(vis.tile_start), ro(vis.items), ro(vis.region), TILE, vis.ntx, W, ro(vis.vis))
+    rest = (ro(np.ascontiguousarray(triangles, dtype=np.int64)), ro(tc), tex, tlev, ro(tops),
+            ro(tenv), out)
+    run_parts(texel_tiles, [args + (p,) + rest for p in parts])
+    return out
+
+
+def modulate(primary: np.ndarray, secondary: np.ndarray, tex: np.ndarray,
+             texture: Texture2D) -> np.ndarray:
+    """(F, 4) float32: primary (F, 4) combined with the texels tex (F, 4) under
+    ``texture``'s environment (modulate: c_p · c_t, clamped), plus secondary, clamped."""
+    _, _, tops, tenv = pack_texture(texture)
+    out = np.empty((primary.shape[0], 4), np.float32)
+    if primary.shape[0]:
+        modulate_rows(ro(np.ascontiguousarray(primary, np.float32)),
+                      ro(np.ascontiguousarray(secondary, np.float32)),
+                      ro(np.ascontiguousarray(tex, np.float32)), ro(tops), ro(tenv), out)
+    return out
+
+
+
+def halve_linear(t8: np.ndarray, wd: int, hd: int) -> np.ndarray:
+    """One mipmap level (hd, wd, 4) uint8 made from the one above (8-bit (h, w, 4)) as
+    llvmpipe's GL_GENERATE_MIPMAP blit samples it: GL_LINEAR at each destination texel
+    centre, the 8.8 fixed-point filter of the fragment stage, clamped to the edge
+    (docs/GL-SEMANTICS.md §14)."""
+    hs, ws = t8.shape[:2]
+
+    def taps(nd, ns):
+        c = (np.arange(nd, dtype=np.float32) + np.float32(0.5)) / np.float32(nd)
+        u = np.rint(c * np.float32(ns * 256)).astype(np.int64) - 128
+        i0 = u >> 8
+        return np.clip(i0, 0, ns - 1), np.clip(i0 + 1, 0, ns - 1), u & 255
+
+    ia, ib, fu = taps(wd, ws)
+    ja, jb, fv = taps(hd, hs)
+    a = t8.astype(np.int64)
+
+    def lerp(w, x, y):
+        return x + ((w * (y - x) + 128) >> 8)
+
+    top = lerp(fu[None, :, None], a[ja][:, ia], a[ja][:, ib])
+    bot = lerp(fu[None, :, None], a[jb][:, ia], a[jb][:, ib])
+    return lerp(fv[:, None, None], top, bot).astype(np.uint8)
+
+
+def mipmaps(t8: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The levels below ``t8`` (h, w, 4) uint8 down to 1×1, each from the one above
+    (:func:`halve_linear`, GL_GENERATE_MIPMAP as llvmpipe)."""
+    out = []
+    h, w = t8.shape[:2]
+    while w > 1 or h > 1:
+        w, h = max(w // 2, 1), max(h // 2, 1)
+        t8 = halve_linear(t8, w, h)
+        out.append(t8)
+    return tuple(out)
