@@ -7,6 +7,7 @@ Each file is checked before its parser sees it, so a malformed one is one
 
 from __future__ import annotations
 
+import dataclasses
 import errno
 import math
 from pathlib import Path
@@ -14,7 +15,7 @@ from pathlib import Path
 from phong.mesh import Mesh, MeshFileError, _triangle_parts, concatenate, parts_from_trimesh
 from phong.mesh import weld as _weld
 
-__all__ = ["load", "load_parts", "check_obj", "check_ply", "check_stl"]
+__all__ = ["load", "load_parts", "check_obj", "check_ply", "check_stl", "check_mtl_textures"]
 
 
 def _open_checked(path: str | Path) -> Path:
@@ -164,24 +165,62 @@ def check_stl(path: Path) -> None:
                             f"(truncated at triangle {(size - 84) // 50})")
 
 
+def check_mtl_textures(path: Path) -> None:
+    """Check that every ``map_Kd`` image the OBJ's MTL files (``mtllib``) name exists.
+
+    trimesh drops a diffuse texture it cannot find without a word; this is a
+    MeshFileError naming the MTL file, its line and the image instead. (A missing MTL
+    file leaves the parts with GL's default material, as trimesh does.)
+    """
+    with open(path, "rb") as fh:
+        libs = [tok for raw in fh for tok in _statement(raw, b"mtllib")]
+    for lib in libs:
+        mtl = path.parent / lib
+        if not mtl.is_file():
+            continue
+        with open(mtl, "rb") as fh:
+            for lineno, raw in enumerate(fh, 1):
+                args = _statement(raw, b"map_kd")
+                if not args:
+                    continue
+                image = mtl.parent / args[-1]  # options (-s, -o, ...) come first
+                if not image.is_file():
+                    raise MeshFileError(f"{mtl}:{lineno}: map_Kd texture {args[-1]!r} not found "
+                                        f"(no file {str(image)!r}); fix the path or load "
+                                        f"with textures=False (phong render --no-texture)")
+
+
+def _statement(raw: bytes, key: bytes) -> list[str]:
+    """The arguments of an OBJ/MTL line whose keyword is ``key`` (case-insensitive), else []."""
+    words = raw.split(b"#", 1)[0].split()
+    if len(words) < 2 or words[0].lower() != key:
+        return []
+    return [w.decode("utf-8", "replace") for w in words[1:]]
+
+
 def load_parts(path: str | Path, *, weld: bool = False,
-               crease: float | None = None) -> list[Mesh]:
+               crease: float | None = None, textures: bool = True) -> list[Mesh]:
     """Load a mesh file as its parts, each with its own material and vertex colours.
 
     OBJ ``usemtl`` groups, glTF primitives (node transforms applied) and the geometries of
     any scene trimesh reads are separate parts. ``weld`` / ``crease``: see :func:`weld`.
+    A part's diffuse texture (MTL ``map_Kd``, glTF ``baseColorTexture``) comes with its
+    texture coordinates (``Mesh.texture``, ``Mesh.uv``) unless ``textures`` is False.
     A malformed file is a :class:`MeshFileError` of one line naming the file and the line
-    (OBJ) or element (glTF); a missing file is FileNotFoundError.
+    (OBJ) or element (glTF), a texture image that is not found too; a missing file is
+    FileNotFoundError.
     """
     p = _open_checked(path)
     suffix = p.suffix.lower()
     if suffix in (".gltf", ".glb"):
         from phong import gltf
 
-        parts = list(gltf.load_cached(p).parts)
+        parts = list(gltf.load_cached(p, textures=textures).parts)
     else:
         if suffix == ".obj":
             check_obj(p)
+            if textures:
+                check_mtl_textures(p)
         elif suffix == ".ply":
             check_ply(p)
         elif suffix == ".stl":
@@ -199,13 +238,15 @@ def load_parts(path: str | Path, *, weld: bool = False,
             parts = parts_from_trimesh(scene)
         except ValueError as e:
             raise MeshFileError(f"{p}: cannot read a mesh: {e}") from None
+    if not textures:
+        parts = [dataclasses.replace(m, texture=None) for m in parts]
     if weld or crease is not None:
         parts = [_weld(m, crease) for m in parts]
     return parts
 
 
 def load(path: str | Path, name: str | None = None, *, weld: bool = False,
-         crease: float | None = None) -> Mesh:
+         crease: float | None = None, textures: bool = True) -> Mesh:
     """Load any mesh file trimesh reads (OBJ+MTL, PLY, STL, OFF, glTF, ...) as one Mesh.
 
     Vertices are kept as in the file (trimesh ``process=False``: no merging, so
@@ -214,5 +255,5 @@ def load(path: str | Path, name: str | None = None, *, weld: bool = False,
     file is FileNotFoundError; anything unreadable is a MeshFileError naming the path.
     """
     p = Path(path)
-    parts = load_parts(p, weld=weld, crease=crease)
+    parts = load_parts(p, weld=weld, crease=crease, textures=textures)
     return concatenate(parts, p.stem if name is None else name)

@@ -123,12 +123,13 @@ def render_parts(parts: Sequence[Part | Mesh], lights: Sequence[Light] | Light, 
                  width: int, height: int, shading: str = "phong",
                  light_model: LightModel = LightModel(), background=(0.0, 0.0, 0.0, 1.0),
                  cull: str = "none", normal_weights: str = "angle", terms: bool = False,
-                 antialias: int = 1, renderer=None) -> Frame:
+                 antialias: int = 1, renderer=None, textures: bool = True) -> Frame:
     """Draw ``parts`` in order into one frame sharing one depth buffer (see module doc).
 
     One part without vertex colours is the core renderer's own frame. ``antialias`` N:
     N×N supersampling (box filter); the frame then has ``info["coverage"]`` and no
-    fragments.
+    fragments. Each part's texture (``Mesh.texture``) is applied unless ``textures`` is
+    False.
     """
     from phong.pipeline import Renderer
 
@@ -143,7 +144,7 @@ def render_parts(parts: Sequence[Part | Mesh], lights: Sequence[Light] | Light, 
         big = render_parts(parts, lights, camera=camera, width=width * antialias,
                            height=height * antialias, shading=shading, light_model=light_model,
                            background=background, cull=cull, normal_weights=normal_weights,
-                           terms=terms, antialias=1)
+                           terms=terms, antialias=1, textures=textures)
         return downsample(big, antialias)
     if renderer is None or (renderer.width, renderer.height) != (width, height):
         renderer = Renderer(width, height)
@@ -155,8 +156,12 @@ def render_parts(parts: Sequence[Part | Mesh], lights: Sequence[Light] | Light, 
             warnings.filterwarnings("ignore", "the mesh has vertex colours")
             f = renderer.render(part.mesh, lights, material, camera=camera, shading=shading,
                                 light_model=light_model, background=background, cull=cull,
-                                normal_weights=normal_weights, terms=terms)
+                                normal_weights=normal_weights, terms=terms,
+                                texture=None if textures else False)
         if part.mesh.colors is not None:
+            if textures and part.mesh.texture is not None:
+                warnings.warn(f"part {part.mesh.name!r} has vertex colours and a texture: the "
+                              "colour material is applied, the texture is not", stacklevel=2)
             f = _color_material(f, part.mesh, material, shading, normal_weights, bg, terms)
         if len(parts) == 1:
             return f

@@ -20,7 +20,10 @@ for Refraction", §5.2: α_p = 2/α_b² − 2) with glTF's α = roughness²:
     e (emission) = emissiveFactor · emissive_strength (KHR_materials_emissive_strength)
 
 Colours are used as stored (glTF factors are linear; GL's fixed function has no sRGB
-stage). Textures are not sampled (only the factors are used). A primitive without a
+stage). The baseColorTexture is sampled (texCoord set, sampler wrap modes and filters,
+GL_MODULATE of the lit colour: the lit baseColorFactor times the texel, as
+``phong.texture`` describes; t = 0 is the image's top row, glTF's convention); the
+other textures are not (Asset.notes says so). A primitive without a
 material gets phong's default material (the CLI's), not glTF's default (metallic
 white, which the mapping would make a uniform specular white).
 
@@ -47,6 +50,7 @@ import numpy as np
 
 from phong.lighting import MAX_SHININESS, Light, Material
 from phong.mesh import Mesh, MeshFileError
+from phong.texture import Texture
 
 __all__ = ["Asset", "CameraInfo", "load", "load_cached", "pbr_material", "punctual_light"]
 
@@ -159,6 +163,13 @@ def _node_matrix(node) -> np.ndarray:
     return T @ R @ S
 
 
+# glTF samplers (GL's enums): wrap modes and filters
+_WRAPS = {33071: "clamp_to_edge", 33648: "mirrored_repeat", 10497: "repeat"}
+_FILTERS = {9728: "nearest", 9729: "linear", 9984: "nearest_mipmap_nearest",
+            9985: "linear_mipmap_nearest", 9986: "nearest_mipmap_linear",
+            9987: "linear_mipmap_linear"}
+
+
 class _Reader:
     def __init__(self, path: Path) -> None:
         import pygltflib
@@ -172,6 +183,8 @@ class _Reader:
         if self.doc is None:
             raise MeshFileError(f"{path}: not a readable glTF 2.0 file")
         self._buffers: dict[int, bytes] = {}
+        self.textures = True
+        self._textures: dict[int, Texture] = {}
 
     def fail(self, where: str, problem: str):
         raise MeshFileError(f"{self.path}: {where}: {problem}")
@@ -256,6 +269,88 @@ class _Reader:
         except ValueError as e:
             self.fail(f"materials[{i}]", str(e))
 
+    def image_bytes(self, i: int) -> bytes:
+        where = f"images[{i}]"
+        if not 0 <= i < len(self.doc.images or []):
+            self.fail(where, f"does not exist (the file has {len(self.doc.images or [])})")
+        im = self.doc.images[i]
+        if im.uri is not None:
+            if im.uri.startswith("data:"):
+                try:
+                    return base64.b64decode(im.uri.split(",", 1)[1])
+                except (ValueError, IndexError):
+                    self.fail(f"{where}.uri", "not a base64 data URI")
+            p = self.path.parent / im.uri
+            if not p.is_file():
+                self.fail(f"{where}.uri", f"texture image {im.uri!r} not found beside the glTF "
+                                          f"(no file {str(p)!r}); load with textures=False "
+                                          f"(phong render --no-texture) to draw without it")
+            return p.read_bytes()
+        if im.bufferView is None or not 0 <= im.bufferView < len(self.doc.bufferViews):
+            self.fail(where, "needs a uri or an existing bufferView")
+        bv = self.doc.bufferViews[im.bufferView]
+        data = self.buffer(bv.buffer)
+        start = bv.byteOffset or 0
+        return data[start:start + bv.byteLength]
+
+    def texture(self, ti: int, where: str) -> Texture:
+        """textures[ti] as a Texture: its image (decoded by Pillow, t = 0 the top row as
+        glTF's TEXCOORD has it) and its sampler's wrap modes and filters (GL's numbers)."""
+        if ti in self._textures:
+            return self._textures[ti]
+        if not 0 <= ti < len(self.doc.textures or []):
+            self.fail(where, f"texture {ti} does not exist (the file has "
+                             f"{len(self.doc.textures or [])})")
+        t = self.doc.textures[ti]
+        if t.source is None:
+            self.fail(f"textures[{ti}]", "has no source image")
+        import io
+
+        from PIL import Image
+
+        try:
+            with Image.open(io.BytesIO(self.image_bytes(t.source))) as im:
+                data = np.asarray(im.convert("RGBA"), dtype=np.uint8)
+        except OSError as e:
+            self.fail(f"images[{t.source}]", f"not an image Pillow can read: {e}")
+        kw = {}
+        if t.sampler is not None:
+            if not 0 <= t.sampler < len(self.doc.samplers or []):
+                self.fail(f"textures[{ti}].sampler", f"sampler {t.sampler} does not exist")
+            smp = self.doc.samplers[t.sampler]
+            for key, value, table in (("wrap_s", smp.wrapS, _WRAPS), ("wrap_t", smp.wrapT, _WRAPS),
+                                      ("mag_filter", smp.magFilter, _FILTERS),
+                                      ("min_filter", smp.minFilter, _FILTERS)):
+                if value is None:
+                    continue
+                if value not in table or (key == "mag_filter" and value > 9729):
+                    self.fail(f"samplers[{t.sampler}]", f"{key} {value} is not a glTF value")
+                kw[key] = table[value]
+        kw.setdefault("min_filter", "linear_mipmap_linear")
+        tex = Texture(data, origin="top", name=f"textures[{ti}]", **kw)
+        self._textures[ti] = tex
+        return tex
+
+    def base_texture(self, mat_index: int | None, attrs, where: str):
+        """(uv, Texture) of a primitive's baseColorTexture, or (None, None)."""
+        if not self.textures or mat_index is None:
+            return None, None
+        pbr = self.doc.materials[mat_index].pbrMetallicRoughness
+        info = pbr.baseColorTexture if pbr is not None else None
+        if info is None:
+            return None, None
+        tw = f"materials[{mat_index}].pbrMetallicRoughness.baseColorTexture"
+        tex = self.texture(info.index, f"{tw}.index")
+        n = info.texCoord or 0
+        key = f"TEXCOORD_{n}"
+        acc = attrs.get(key) if isinstance(attrs, dict) else getattr(attrs, key, None)
+        if acc is None:
+            self.fail(f"{where}.attributes", f"{key} is required: {tw} reads texCoord {n}")
+        uv = self.accessor(acc, f"{where}.attributes.{key}").astype(np.float64)
+        if uv.shape[1] != 2:
+            self.fail(f"{where}.attributes.{key}", f"must be VEC2; got {uv.shape[1]} components")
+        return uv, tex
+
     def primitive(self, mi: int, pi: int, prim, world: np.ndarray) -> Mesh | None:
         where = f"meshes[{mi}].primitives[{pi}]"
         raw = prim.attributes
@@ -298,8 +393,12 @@ class _Reader:
             c = self.accessor(attrs['COLOR_0'], f"{where}.attributes.COLOR_0").astype(np.float64)
             colors = np.clip(c, 0.0, 1.0)
         name = (self.doc.meshes[mi].name or f"mesh{mi}") + (f".{pi}" if pi else "")
+        uv, tex = self.base_texture(prim.material, raw, where)
+        if uv is not None and len(uv) != len(v):
+            self.fail(f"{where}.attributes", f"TEXCOORD has {len(uv)} elements; POSITION "
+                                             f"has {len(v)}")
         try:
-            mesh = Mesh(v, tris, n, self.material(prim.material), name, colors)
+            mesh = Mesh(v, tris, n, self.material(prim.material), name, colors, uv, tex)
         except ValueError as e:
             self.fail(where, str(e))
         return mesh.transformed(world) if not np.array_equal(world, np.eye(4)) else mesh
@@ -356,9 +455,19 @@ class _Reader:
         if not parts:
             raise MeshFileError(f"{self.path}: the scene has no triangles (no mesh with "
                                 "triangle primitives)")
-        if any(m.pbrMetallicRoughness and m.pbrMetallicRoughness.baseColorTexture
+        if not self.textures and any(m.pbrMetallicRoughness
+                                     and m.pbrMetallicRoughness.baseColorTexture
+                                     for m in doc.materials):
+            notes.append("textures are off: only the material factors are used")
+        if any((m.pbrMetallicRoughness and m.pbrMetallicRoughness.baseColorTexture
+                and (m.pbrMetallicRoughness.baseColorTexture.extensions or {}).get(
+                    "KHR_texture_transform")) for m in doc.materials):
+            notes.append("KHR_texture_transform is not applied")
+        if any(m.normalTexture or m.emissiveTexture or m.occlusionTexture or (
+                m.pbrMetallicRoughness and m.pbrMetallicRoughness.metallicRoughnessTexture)
                for m in doc.materials):
-            notes.append("textures are not sampled: only the material factors are used")
+            notes.append("only baseColorTexture is sampled (normal, occlusion, emissive and "
+                         "metallic-roughness textures are not)")
         return Asset(tuple(parts), tuple(lights), tuple(cameras), tuple(notes))
 
     def _camera(self, ci: int, world: np.ndarray) -> CameraInfo:
@@ -378,22 +487,25 @@ class _Reader:
                           fovy=min(max(math.degrees(p.yfov), 1.0), 170.0), name=cam.name or "")
 
 
-def load(path: str | Path) -> Asset:
-    """Read a .gltf or .glb file (see the module doc)."""
+def load(path: str | Path, *, textures: bool = True) -> Asset:
+    """Read a .gltf or .glb file (see the module doc); ``textures``: read baseColorTexture
+    images and their texture coordinates (else only the material factors)."""
     p = Path(path)
     if not p.is_file():
         raise FileNotFoundError(2, "glTF file not found", str(p))
-    return _Reader(p).read()
+    r = _Reader(p)
+    r.textures = bool(textures)
+    return r.read()
 
 
 _CACHE: dict[tuple, Asset] = {}
 
 
-def load_cached(path: str | Path) -> Asset:
-    """:func:`load`, cached per process by path, mtime and size."""
+def load_cached(path: str | Path, *, textures: bool = True) -> Asset:
+    """:func:`load`, cached per process by path, mtime, size and ``textures``."""
     p = Path(path)
     st = p.stat()
-    key = (str(p.resolve()), st.st_mtime_ns, st.st_size)
+    key = (str(p.resolve()), st.st_mtime_ns, st.st_size, bool(textures))
     if key not in _CACHE:
-        _CACHE[key] = load(p)
+        _CACHE[key] = load(p, textures=textures)
     return _CACHE[key]

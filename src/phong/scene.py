@@ -11,6 +11,11 @@ Material precedence (the same in the CLI and the scene file): a field given expl
 not given keeps the mesh file's own material (MTL, glTF) where the file has one, else
 phong's default material (:data:`DEFAULT_MATERIAL`). ``color`` sets the diffuse colour and,
 unless ``ambient`` is given too, ambient = 0.2 × color.
+
+Textures: a mesh file's diffuse texture (MTL ``map_Kd``, glTF ``baseColorTexture``)
+modulates the lit colour (phong.texture); an object's ``texture`` names an image file
+(relative to the scene file) to use instead, on the mesh's texture coordinates, or is
+``false`` to draw the object untextured; ``textures = false`` turns them all off.
 """
 
 from __future__ import annotations
@@ -77,6 +82,8 @@ SCHEMA: dict[str, Any] = {
         "cull": {"enum": ["none", "back", "front"]},
         "normals": {"enum": ["uniform", "area", "angle"],
                     "description": "vertex-normal weights for meshes without normals"},
+        "textures": {"type": "boolean",
+                     "description": "apply the meshes' diffuse textures (default true)"},
         "objects": {"type": "array", "minItems": 1, "items": {"$ref": "#/$defs/object"}},
         "lights": {"type": "array", "items": {"$ref": "#/$defs/light"}},
         "light_model": {"$ref": "#/$defs/light_model"},
@@ -106,6 +113,10 @@ SCHEMA: dict[str, Any] = {
                                     _vec(3)]},
                 "matrix": {"type": "array", "items": _vec(4), "minItems": 4, "maxItems": 4},
                 "material": {"$ref": "#/$defs/material"},
+                "texture": {"oneOf": [{"type": "string", "minLength": 1}, {"type": "boolean"}],
+                            "description": "an image file (relative to the scene file) "
+                                           "modulating the lit colour at the mesh's texture "
+                                           "coordinates, or false: no texture"},
             },
         },
         "light": {
@@ -361,6 +372,7 @@ class Object:
     scale: float | tuple[float, float, float] | None = None
     matrix: tuple[tuple[float, ...], ...] | None = None
     material: MaterialSpec = field(default_factory=MaterialSpec)
+    texture: str | bool | None = None
 
     def model_matrix(self) -> np.ndarray:
         """M = matrix · T · Rz · Ry · Rx · S (scale first, then rotations x, y, z, then translate)."""
@@ -417,6 +429,7 @@ class Scene:
     antialias: int = 1
     cull: str = "none"
     normals: str = "angle"
+    textures: bool = True
     base_dir: Path | None = field(default=None, compare=False, repr=False)
 
     # -- serialisation -------------------------------------------------------
@@ -437,6 +450,8 @@ class Scene:
             "lights": [lt.to_dict() for lt in self.lights],
             "objects": [o.to_dict() for o in self.objects],
         }
+        if not self.textures:
+            d["textures"] = False
         return d
 
     @classmethod
@@ -450,7 +465,7 @@ class Scene:
         kw: dict[str, Any] = {"base_dir": base_dir}
         if "size" in d:
             kw["width"], kw["height"] = (int(x) for x in d["size"])
-        for k in ("shading", "transparent", "antialias", "cull", "normals"):
+        for k in ("shading", "transparent", "antialias", "cull", "normals", "textures"):
             if k in d:
                 kw[k] = d[k]
         if "background" in d:
@@ -499,6 +514,10 @@ class Scene:
             if obj["mesh"] not in PRIMITIVES and not Path(obj["mesh"]).is_absolute():
                 target = Path(self.resolve(obj["mesh"])).resolve()
                 obj["mesh"] = os.path.relpath(target, p.resolve().parent)
+            tex = obj.get("texture")
+            if isinstance(tex, str) and not Path(tex).is_absolute():
+                target = Path(self.resolve(tex)).resolve()
+                obj["texture"] = os.path.relpath(target, p.resolve().parent)
         if p.suffix.lower() == ".json":
             text = json.dumps(d, indent=2) + "\n"
         else:
@@ -526,10 +545,19 @@ class Scene:
         from phong.compose import Part
 
         out = []
-        for obj in self.objects:
+        for i, obj in enumerate(self.objects):
             M = obj.model_matrix()
+            use = self.textures and obj.texture is not False
+            tex = None
+            if use and isinstance(obj.texture, str):
+                tex = load_texture(self.resolve(obj.texture), f"objects[{i}].texture")
             for mesh in load_object_parts(self.resolve(obj.mesh), obj.detail, bool(obj.weld),
-                                          obj.crease):
+                                          obj.crease, textures=use and tex is None):
+                if tex is not None:
+                    if mesh.uv is None:
+                        raise SceneError(f"objects[{i}].texture: mesh {obj.mesh!r} has no texture "
+                                         "coordinates (uv) to sample the image at")
+                    mesh = dataclasses.replace(mesh, texture=tex)
                 m = mesh if np.array_equal(M, np.eye(4)) else mesh.transformed(M)
                 if m.colors is not None and (obj.material.color is not None
                                              or obj.material.diffuse is not None):
@@ -621,20 +649,39 @@ def set_path(d: dict, key: str, value: Any) -> None:
 _CACHE: dict[tuple, list] = {}
 
 
+def load_texture(path: str, what: str = "texture"):
+    """A phong.Texture read from an image file (cached per process like the meshes); a
+    missing or unreadable file is a SceneError naming ``what``."""
+    from phong.texture import Texture
+
+    p = Path(path)
+    if not p.is_file():
+        raise SceneError(f"{what}: texture image {str(p)!r} not found")
+    st = p.stat()
+    key: tuple = ("texture", str(p.resolve()), st.st_mtime_ns, st.st_size)
+    if key not in _CACHE:
+        try:
+            _CACHE[key] = [Texture.open(p, min_filter="linear_mipmap_linear")]
+        except ValueError as e:
+            raise SceneError(f"{what}: {e}") from None
+    return _CACHE[key][0]
+
+
 def load_object_parts(name: str, detail: int | None = None, weld: bool = False,
-                      crease: float | None = None) -> list:
-    """The parts (Mesh list) of a primitive or a mesh file, cached by path, mtime and size."""
+                      crease: float | None = None, textures: bool = True) -> list:
+    """The parts (Mesh list) of a primitive or a mesh file, cached by path, mtime and size;
+    ``textures``: keep the file's diffuse textures."""
     from phong import mesh as m
 
     if name in PRIMITIVES:
-        key: tuple = (name, detail)
+        key: tuple = (name, detail)  # (primitives carry no texture)
     else:
         p = Path(name)
         if not p.exists():
             raise FileNotFoundError(2, "mesh file not found (expected a primitive: "
                                     + ", ".join(PRIMITIVES) + ", or a mesh file)", str(p))
         st = p.stat()
-        key = (str(p.resolve()), st.st_mtime_ns, st.st_size, weld, crease)
+        key = (str(p.resolve()), st.st_mtime_ns, st.st_size, weld, crease, textures)
     if key not in _CACHE:
         if name in PRIMITIVES:
             parts = [primitive(name, detail)]
@@ -643,7 +690,7 @@ def load_object_parts(name: str, detail: int | None = None, weld: bool = False,
         else:
             from phong.assets import load_parts
 
-            parts = load_parts(name, weld=weld, crease=crease)
+            parts = load_parts(name, weld=weld, crease=crease, textures=textures)
         if len(_CACHE) > 64:
             _CACHE.clear()
         _CACHE[key] = parts

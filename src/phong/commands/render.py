@@ -19,6 +19,8 @@ examples:
   phong render model.stl --weld --crease 40 --up 0,0,1 --azimuth 30 --antialias 3 -o m.png
   phong render model.glb -o - > model.png         # glTF: its lights and camera when it has them
   phong render torus --shading flat --light directional:dir=1,1,1 -o torus.png
+  phong render crate.obj --separate-specular -o crate.png  # MTL map_Kd texture (--no-texture: off)
+  phong render plane --texture checker.png -o floor.png   # an image on the mesh's uv
   phong render bunny.obj --light point:pos=2,2,2:att=1,0.1,0.02:color=1,0.9,0.8 \\
       --light spot:pos=0,3,0:dir=0,-1,0:cutoff=25:exponent=8 --terms -o bunny.png
 
@@ -163,6 +165,12 @@ def add_render_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--crease", type=float, default=None, metavar="DEG",
                    help="with welding, keep edges sharper than DEG degrees (implies --weld) "
                         "(default: none, smooth everywhere)")
+    p.add_argument("--texture", default=None, metavar="IMAGE",
+                   help="an image file modulating the lit colour at the mesh's texture "
+                        "coordinates (GL_MODULATE; default: the mesh file's own diffuse "
+                        "texture, MTL map_Kd or glTF baseColorTexture, if any)")
+    p.add_argument("--no-texture", dest="no_texture", action="store_true", default=None,
+                   help="draw without textures (also for a scene file)")
     p.add_argument("--size", default=None, help="image size WxH (default: 512x512)")
     p.add_argument("--eye", default=None,
                    help="camera position X,Y,Z (default: fitted, from --azimuth/--elevation)")
@@ -186,7 +194,7 @@ def add_render_options(p: argparse.ArgumentParser) -> None:
                    help="N x N supersampling, box filter, N in [1, 8] (default: 1)")
 
 
-SCENE_FILE_OPTIONS = {"size", "antialias"}  # options a scene file may take from the CLI
+SCENE_FILE_OPTIONS = {"size", "antialias", "no_texture"}  # options a scene file takes from the CLI
 
 
 def add_parser(sub) -> None:
@@ -222,7 +230,7 @@ def build_scene(args):
 
     scene_opts = [a for a in vars(args) if a in DEFAULTS or a in (
         "light", "ambient", "local_viewer", "two_side", "separate_specular", "detail", "weld",
-        "crease", "eye", "target", "distance", "ortho")]
+        "crease", "eye", "target", "distance", "ortho", "texture", "no_texture")]
     if _is_scene_file(args.mesh):
         bad = [n for n in _given(args, scene_opts) if n not in SCENE_FILE_OPTIONS]
         if bad:
@@ -234,6 +242,8 @@ def build_scene(args):
             scene.width, scene.height = parse_size(args.size, square_ok=True)
         if args.antialias is not None:
             scene.antialias = _antialias(args.antialias)
+        if getattr(args, "no_texture", None):
+            scene.textures = False
         return scene
 
     from phong.scene import LightModelSpec
@@ -286,13 +296,20 @@ def build_scene(args):
     background = _floats(_default(args, "background"), 4, "--background")
     if not all(0.0 <= c <= 1.0 for c in background):
         raise UsageError(f"--background must hold 4 numbers in [0, 1]; got {args.background!r}")
+    texture = getattr(args, "texture", None)
+    if texture is not None and getattr(args, "no_texture", None):
+        raise UsageError("--texture and --no-texture cannot be used together")
+    if texture is not None and not Path(texture).is_file():
+        raise UsageError(f"--texture must be an image file; {texture!r} not found")
     obj = Object(mesh=args.mesh, detail=args.detail, weld=True if (args.weld or args.crease is not None)
-                 else None, crease=args.crease, material=material)
+                 else None, crease=args.crease, material=material,
+                 texture=str(Path(texture).resolve()) if texture is not None else None)
     scene = Scene(objects=[obj], lights=lights, light_model=model, camera=camera,
                   shading=_default(args, "shading"), width=width, height=height,
                   background=tuple(background), transparent=bool(getattr(args, "transparent", False)),
                   antialias=_antialias(_default(args, "antialias")), cull=_default(args, "cull"),
-                  normals=_default(args, "normals"))
+                  normals=_default(args, "normals"),
+                  textures=not getattr(args, "no_texture", None))
     camera_opts = ("eye", "target", "up", "azimuth", "elevation", "distance", "ortho", "fov")
     if args.mesh.lower().endswith((".gltf", ".glb")) and not _given(args, camera_opts):
         scene.camera = gltf_camera(args.mesh, scene.camera)

@@ -22,6 +22,7 @@ import numpy as np
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail, enum_arg
+from phong.pipeline.texturing import halve_linear
 
 MAX_TEXTURE_SIZE = 16384   # llvmpipe's GL_MAX_TEXTURE_SIZE
 TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP)
@@ -356,28 +357,8 @@ def _check_image(target, level, internal, width, height, border, fmt, type_, tar
     return target, level, width, height, border, fmt, type_
 
 
-def _halve_linear(t8: np.ndarray, wd: int, hd: int) -> np.ndarray:
-    """One level made from the one above (8-bit (h, w, 4)) as llvmpipe's mipmap blit
-    samples it: GL_LINEAR at each destination texel centre, the 8.8 fixed-point filter of
-    the fragment stage, clamped to the edge (docs/GL-SEMANTICS.md §14)."""
-    hs, ws = t8.shape[:2]
-
-    def taps(nd, ns):
-        c = (np.arange(nd, dtype=np.float32) + np.float32(0.5)) / np.float32(nd)
-        u = np.rint(c * np.float32(ns * 256)).astype(np.int64) - 128
-        i0 = u >> 8
-        return np.clip(i0, 0, ns - 1), np.clip(i0 + 1, 0, ns - 1), u & 255
-
-    ia, ib, fu = taps(wd, ws)
-    ja, jb, fv = taps(hd, hs)
-    a = t8.astype(np.int64)
-
-    def lerp(w, x, y):
-        return x + ((w * (y - x) + 128) >> 8)
-
-    top = lerp(fu[None, :, None], a[ja][:, ia], a[ja][:, ib])
-    bot = lerp(fu[None, :, None], a[jb][:, ia], a[jb][:, ib])
-    return lerp(fv[:, None, None], top, bot).astype(np.uint8)
+# one level from the one above, as llvmpipe's mipmap blit (the core renderer's mipmaps too)
+_halve_linear = halve_linear
 
 
 def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
