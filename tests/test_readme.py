@@ -58,3 +58,17 @@ def test_readme_gltf_example_has_its_lights_and_camera():
         "directional", "point", "spot"]
     for name in ("scene_file.png", "gltf_lights.png", "turntable.gif"):
         assert (README.parent / "docs" / "images" / name).exists()
+
+
+def test_readme_texture_example(tmp_path, monkeypatch):
+    """The Textures section's example: a checkerboard floor, its highlight white across red
+    and white squares (separate specular)."""
+    monkeypatch.chdir(tmp_path)
+    (block,) = [b for b in _blocks() if "with_texture" in b]
+    ns: dict = {}
+    exec(compile(block, "README-texture", "exec"), ns)
+    rgba = ns["frame"].rgba8.astype(int)
+    assert (tmp_path / "floor.png").exists()
+    red = (rgba[..., 0] > rgba[..., 1] + 60)
+    white = rgba[..., :3].min(axis=2) >= 250
+    assert red.sum() > 5000 and white.sum() > 200

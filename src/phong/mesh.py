@@ -194,6 +194,15 @@ class Mesh:
         """This mesh with ``normals`` replaced by :meth:`vertex_normals` (``weights``)."""
         return dataclasses.replace(self, normals=self.vertex_normals(weights))
 
+    def with_texture(self, texture, uv=None, **kw) -> Mesh:
+        """This mesh with a diffuse ``texture`` — a :class:`phong.Texture`, an image array
+        (row 0 = top) or an image file path (``kw``: the Texture's options) — sampled at
+        ``uv`` (N, 2) (default: the mesh's own texture coordinates)."""
+        if not isinstance(texture, Texture):
+            texture = (Texture(texture, **kw) if isinstance(texture, np.ndarray)
+                       else Texture.open(texture, **kw))
+        return dataclasses.replace(self, uv=self.uv if uv is None else uv, texture=texture)
+
     @property
     def bounds(self) -> np.ndarray:
         """Axis-aligned bounding box [[min x, y, z], [max x, y, z]] (2, 3)."""
