@@ -183,3 +183,23 @@ def test_progress_bar_counts_frames(client, tmp_path, capsys):
     batch.turntable(SMALL, 3, tmp_path / "p", client=client, progress=True)
     err = capsys.readouterr().err
     assert "phong batch" in err and "3/3" in err
+
+
+def test_textured_sweep_renders_the_texture_and_tracks_the_image(client, tmp_path):
+    """A scene object's texture image goes to the workers (absolute path) and into the
+    frames' checksums of inputs: textures on and off differ, each frame = the scene's own
+    image, and a changed image renders again."""
+    img = tmp_path / "t.png"
+    Image.fromarray(np.kron(np.eye(2, dtype=np.uint8) * 255, np.ones((2, 2), np.uint8))).save(img)
+    scene = Scene(objects=[Object("plane", detail=2, texture="t.png")], width=24, height=24,
+                  base_dir=tmp_path)
+    out = tmp_path / "tex"
+    sets = {"textures": [True, False]}
+    r = batch.sweep(scene, sets, out, client=client, progress=False)
+    assert r.ok and r.rendered == 2
+    on, off = (np.asarray(Image.open(out / x["output"])) for x in _manifest(out))
+    assert not np.array_equal(on, off)
+    np.testing.assert_array_equal(on, scene.image())
+    assert batch.sweep(scene, sets, out, client=client, progress=False).rendered == 0
+    Image.fromarray(np.full((4, 4), 99, np.uint8)).save(img)
+    assert batch.sweep(scene, sets, out, client=client, progress=False).rendered == 2

@@ -380,3 +380,33 @@ def test_weld_keeps_texture_seams():
     assert len(m.vertices) == 8 and m.uv is not None  # (1,±1) and (-1+2, ±1) differ in uv
     m2 = phong.mesh.weld(Mesh(v, t))
     assert len(m2.vertices) == 6
+
+
+@pytest.mark.parametrize("wrap_s", ["repeat", "clamp", "clamp_to_border", "mirrored_repeat",
+                                    "clamp_to_edge"])
+@pytest.mark.parametrize("wrap_t", ["repeat", "clamp", "clamp_to_border", "mirrored_repeat",
+                                    "clamp_to_edge"])
+def test_four_channel_sampler_is_the_fragment_stages(wrap_s, wrap_t):
+    """pipeline.texturing samples four channels at once (coordinates and wraps computed once):
+    equal, channel for channel, to the ordered path's fragment._texel, for every wrap pair,
+    NEAREST and LINEAR, on a level and between two levels, at random coordinates and at
+    texel edges and centres (s·w on quarter-texel steps), inside and far outside [0, 1]."""
+    from phong.pipeline import texturing as tx
+    from phong.pipeline.fragment import Texture2D, pack_texture
+
+    rng = np.random.default_rng(5)
+    img = rng.integers(0, 256, (6, 10, 4), dtype=np.uint8)
+    levels = tx.mipmaps(img)
+    stage = Texture2D(img, wrap_s=wrap_s, wrap_t=wrap_t, border=(0.1, 0.7, 0.3, 0.9),
+                      levels=levels, min_filter="linear_mipmap_linear")
+    tex, tlev, tops, tenv = pack_texture(stage)
+    st = np.concatenate([rng.uniform(-3, 4, (4000, 2)),
+                         np.stack(np.meshgrid(np.arange(-48, 88) / 40, np.arange(-28, 52) / 24),
+                                  -1).reshape(-1, 2)]).astype(np.float32)
+    for filt in (0, 1):
+        for lv0, lv1, wmip in ((0, 0, 0), (1, 1, 0), (0, 1, 77), (2, 3, 200), (3, 3, 0)):
+            a = np.zeros((len(st), 4), np.int64)
+            b = np.zeros((len(st), 4), np.int64)
+            tx.texel_rows(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, a)
+            tx.texel_rows_by_channel(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, b)
+            np.testing.assert_array_equal(a, b)

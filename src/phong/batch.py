@@ -83,11 +83,13 @@ def _file_sha256(path: str, _cache: dict = {}) -> str:  # noqa: B006 - per-proce
 
 
 def _absolute(scene: Scene) -> dict:
-    """The scene's dict with every mesh path absolute (workers may run elsewhere)."""
+    """The scene's dict with every mesh and texture path absolute (workers may run elsewhere)."""
     d = scene.to_dict()
     for obj in d["objects"]:
         if obj["mesh"] not in PRIMITIVES:
             obj["mesh"] = str(Path(scene.resolve(obj["mesh"])).resolve())
+        if isinstance(obj.get("texture"), str):
+            obj["texture"] = str(Path(scene.resolve(obj["texture"])).resolve())
     return d
 
 
@@ -97,8 +99,10 @@ def _job(output: str, params: dict, scene_dict: dict) -> Job:
     validate(scene_dict, output)
     inputs = {}
     for obj in scene_dict["objects"]:
-        m = obj["mesh"]
-        if m not in PRIMITIVES:
+        files = [obj["mesh"]] if obj["mesh"] not in PRIMITIVES else []
+        if isinstance(obj.get("texture"), str):
+            files.append(obj["texture"])  # a changed image renders the frame again
+        for m in files:
             try:
                 inputs[m] = _file_sha256(m)
             except OSError:

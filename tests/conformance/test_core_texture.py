@@ -192,6 +192,7 @@ _TEXTURES = {
                                    border=(0.9, 0.2, 0.3, 0.5)),
     "mipmap-nearest": Texture(TEX, min_filter="nearest_mipmap_nearest", mag_filter="nearest"),
     "mipmap-linear": Texture(TEX, min_filter="linear_mipmap_linear"),
+    "origin-top": Texture(NPOT, origin="top", mag_filter="nearest", min_filter="nearest"),
 }
 
 

@@ -25,10 +25,15 @@ from phong.pipeline.fragment import (
     T_H,
     T_LOD,
     T_W,
+    T_WRAP_S,
+    T_WRAP_T,
     Texture2D,
+    _fetch,
+    _lerp8,
     _lod_levels,
     _texel,
     _texenv,
+    _wrap,
     pack_texture,
 )
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
@@ -41,10 +46,10 @@ __all__ = ["texels", "modulate", "halve_linear"]
 
 
 @njit(cache=True, inline="always")
-def _st(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22):
-    """(s/q, t/q) float32 of the entry in tab[0] at pixel (fi, fj), inside the triangle or
+def _st(tab, le, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """(s/q, t/q) float32 of the entry in tab[le] at pixel (fi, fj), inside the triangle or
     not (its interpolation extended: a quad's helper pixels), as the ordered path."""
-    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, fj)
+    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
     q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
@@ -53,24 +58,96 @@ def _st(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21,
     return np.float32(s), np.float32(t)
 
 
+@njit(cache=True, inline="always")
+def _bilerp(tex, tlev, lv, tenv, ia, ib, ja, jb, fu, fv, c):
+    """fragment._sample's LINEAR of channel c from its four texel indices and weights."""
+    top = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, ja, c), _fetch(tex, tlev, lv, tenv, ib, ja, c))
+    bot = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, jb, c), _fetch(tex, tlev, lv, tenv, ib, jb, c))
+    return _lerp8(fv, top, bot)
+
+
+@njit(cache=True, inline="always")
+def _sample4(tex, tlev, lv, filt, tops, tenv, s, t):
+    """fragment._sample of channels 0..3 at (s, t), level lv, as 8-bit values: the same
+    arithmetic (fragment's _wrap, _fetch, _lerp8 on the same texel indices and 8.8
+    weights), with the coordinates and wraps computed once for the four channels
+    (tests/test_texture.py checks it equals _sample channel by channel)."""
+    tw, th = tlev[lv, 1], tlev[lv, 2]
+    ws, wt = tops[T_WRAP_S], tops[T_WRAP_T]
+    if filt == 0:
+        i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
+        j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
+        return (_fetch(tex, tlev, lv, tenv, i, j, 0), _fetch(tex, tlev, lv, tenv, i, j, 1),
+                _fetch(tex, tlev, lv, tenv, i, j, 2), _fetch(tex, tlev, lv, tenv, i, j, 3))
+    if ws == 1:   # CLAMP: the coordinate clamped to [0, 1], the border beyond the edge
+        s = min(max(s, np.float32(0.0)), np.float32(1.0))
+    if wt == 1:
+        t = min(max(t, np.float32(0.0)), np.float32(1.0))
+    u = np.int64(np.rint(s * np.float32(tw * 256))) - 128
+    v = np.int64(np.rint(t * np.float32(th * 256))) - 128
+    i0, j0, fu, fv = u >> 8, v >> 8, u & 255, v & 255
+    wsb = 2 if ws == 1 else ws
+    wtb = 2 if wt == 1 else wt
+    ia, ib = _wrap(i0, tw, wsb), _wrap(i0 + 1, tw, wsb)
+    ja, jb = _wrap(j0, th, wtb), _wrap(j0 + 1, th, wtb)
+    return (_bilerp(tex, tlev, lv, tenv, ia, ib, ja, jb, fu, fv, 0),
+            _bilerp(tex, tlev, lv, tenv, ia, ib, ja, jb, fu, fv, 1),
+            _bilerp(tex, tlev, lv, tenv, ia, ib, ja, jb, fu, fv, 2),
+            _bilerp(tex, tlev, lv, tenv, ia, ib, ja, jb, fu, fv, 3))
+
+
+@njit(cache=True, inline="always")
+def _texel4(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt):
+    """fragment._texel of channels 0..3 (level lv0, lerped toward lv1 by wmip > 0)."""
+    r, g, b, a = _sample4(tex, tlev, lv0, filt, tops, tenv, s, t)
+    if wmip > 0:
+        r1, g1, b1, a1 = _sample4(tex, tlev, lv1, filt, tops, tenv, s, t)
+        r, g, b, a = (_lerp8(wmip, r, r1), _lerp8(wmip, g, g1), _lerp8(wmip, b, b1),
+                      _lerp8(wmip, a, a1))
+    return r, g, b, a
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def texel_rows(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, out):
+    """_texel4 at each (s, t) row of st (N, 2) float32 into out (N, 4) int64 (for tests)."""
+    for p in range(st.shape[0]):
+        out[p, 0], out[p, 1], out[p, 2], out[p, 3] = _texel4(
+            tex, tlev, tops, tenv, st[p, 0], st[p, 1], lv0, lv1, wmip, filt)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def texel_rows_by_channel(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, out):
+    """fragment._texel channel by channel, as texel_rows (for tests)."""
+    for p in range(st.shape[0]):
+        for c in range(4):
+            out[p, c] = _texel(tex, tlev, tops, tenv, st[p, 0], st[p, 1], lv0, lv1, wmip,
+                               filt, c)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
-                vis, tiles, tris, tcoord, tex, tlev, tops, tenv, out):
+                vis, max_entries, tiles, tris, tcoord, tex, tlev, tops, tenv, out):
     """out[p] ← the filtered texel (r, g, b, a) in [0, 1] float32 (8-bit value / 255, as the
     ordered path's texture environment reads it) at every pixel p of the listed tiles that
     a triangle won (GL order, row 0 = bottom); other pixels are left as they are.
     tcoord (V, 4): (s, t, r, q) per vertex."""
-    tab = np.empty((1, ENTRY_COLS))
+    tab = np.empty((max(max_entries, 1), ENTRY_COLS))
+    done = np.empty(max(max_entries, 1), np.bool_)
     k255 = np.float32(1.0 / 255.0)
     lod = tops[T_LOD] != 0
     fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
-        if tile_start[k + 1] == tile_start[k]:
+        e_start = tile_start[k]
+        ne = tile_start[k + 1] - e_start
+        if ne == 0:
             continue
+        for le in range(ne):
+            done[le] = False
         vbase = k * ts * ts
         cur = -1
+        le = 0
         m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
         v0 = v1 = v2 = np.int64(0)
         for j in range(y0, y1):
@@ -80,34 +157,40 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 e = np.int64(vis[rb + i])
                 if e < 0:
                     continue
-                if e != cur:  # the entry's constants (runs of one winner are long)
-                    _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, 0)
-                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, 0)
-                    t = np.int64(tab[0, TRI])
+                if e != cur:  # the entry's constants, set up when it first wins a pixel
+                    le = e - e_start
+                    if not done[le]:
+                        _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        done[le] = True
+                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
+                    t = np.int64(tab[le, TRI])
                     v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
                     cur = e
                 fi = np.float64(i)
-                s, tt = _st(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12,
+                s, tt = _st(tab, le, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12,
                             m20, m21, m22)
                 lv0 = lv1 = wmip = np.int64(0)
                 filt = tops[T_FILTER]
                 if lod:  # λ once per 2×2 quad (see phong.pipeline.fragment._shade_at)
                     qx = np.float64(i & ~1)
                     qy = np.float64(j & ~1)
-                    s0, t0 = _st(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11,
+                    s0, t0 = _st(tab, le, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11,
                                  m12, m20, m21, m22)
-                    sx, tx = _st(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10,
+                    sx, tx = _st(tab, le, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10,
                                  m11, m12, m20, m21, m22)
-                    sy, ty = _st(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10,
+                    sy, ty = _st(tab, le, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10,
                                  m11, m12, m20, m21, m22)
                     dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                     dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                     rho2 = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
                     lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
                 p = j * W + i
-                for c in range(4):
-                    out[p, c] = np.float32(_texel(tex, tlev, tops, tenv, s, tt, lv0, lv1,
-                                                  wmip, filt, c)) * k255
+                if wmip > 0:  # a linear mip filter: two levels
+                    r, g, b, a = _texel4(tex, tlev, tops, tenv, s, tt, lv0, lv1, wmip, filt)
+                else:  # one level (_texel4 without the mip weight)
+                    r, g, b, a = _sample4(tex, tlev, lv0, filt, tops, tenv, s, tt)
+                out[p, 0], out[p, 1] = np.float32(r) * k255, np.float32(g) * k255
+                out[p, 2], out[p, 3] = np.float32(b) * k255, np.float32(a) * k255
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -140,7 +223,8 @@ def texels(vis: Visibility, triangles: np.ndarray, texcoord: np.ndarray,
         return out
     parts = interleave(busy, n_threads() if W * H >= 1 << 13 else 1)
     args = (vis.T, vis.V, vis.tris, vis.verts, ro(vis.sweight), ro(vis.sorig),
-            ro(vis.tile_start), ro(vis.items), ro(vis.region), TILE, vis.ntx, W, ro(vis.vis))
+            ro(vis.tile_start), ro(vis.items), ro(vis.region), TILE, vis.ntx, W, ro(vis.vis),
+            vis.max_entries)
     rest = (ro(np.ascontiguousarray(triangles, dtype=np.int64)), ro(tc), tex, tlev, ro(tops),
             ro(tenv), out)
     run_parts(texel_tiles, [args + (p,) + rest for p in parts])
