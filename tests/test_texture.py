@@ -410,3 +410,22 @@ def test_four_channel_sampler_is_the_fragment_stages(wrap_s, wrap_t):
             tx.texel_rows(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, a)
             tx.texel_rows_by_channel(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, b)
             np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+@pytest.mark.parametrize("separate", [True, False])
+def test_explain_a_textured_pixel(shading, separate):
+    """phong.explain follows texturing: its texel and colour are the pixel written."""
+    from phong.explain import explain
+
+    mesh = phong.mesh.plane(2.0, 4, axis="z").with_texture(
+        np.random.default_rng(2).integers(0, 256, (8, 8, 3), dtype=np.uint8))
+    f = phong.render(mesh, [Light.point((0.3, 0.2, 1.0))],
+                     Material(specular=(1, 1, 1, 1), shininess=10.0), shading=shading,
+                     light_model=LightModel(separate_specular=separate),
+                     camera=phong.Camera.look_at(eye=(0.2, -0.3, 2.4)), width=40, height=40)
+    ys, xs = np.nonzero(f.mask)
+    for k in np.random.default_rng(0).choice(len(xs), 25, replace=False):
+        e = explain(f, int(xs[k]), int(ys[k]))
+        assert e.texel is not None and e.matches, (xs[k], ys[k], e.color, e.pixel)
+    assert "texel (GL_MODULATE)" in e.table()

@@ -150,6 +150,7 @@ class Explanation:
     before_clamp: np.ndarray
     color: np.ndarray
     pixel: np.ndarray
+    texel: np.ndarray | None = None  # the texture's filtered texel (GL_MODULATE), if any
 
     @property
     def matches(self) -> bool:
@@ -282,6 +283,16 @@ def explain(frame: Frame, x: int, y: int) -> Explanation:
         terms = {name: getattr(p, name) for name in TERMS}
         before = primary + secondary if model.separate_specular else p.unclamped
         color = p.color
+    texel = None
+    if info.get("texture") is not None:  # texturing (§3.8, GL_MODULATE), then the colour sum
+        from phong.pipeline.texturing import modulate
+
+        texel = info["texels"]()[y, x]
+        prim = np.asarray(primary, np.float32)[None]
+        sec = (np.asarray(secondary, np.float32) if model.separate_specular
+               else np.zeros(4, np.float32))[None]
+        before = prim[0] * texel + sec[0]
+        color = modulate(prim, sec, texel[None], info["texture"].stage)[0]
     # The colour buffer and term images are float32: the value written is the result
     # rounded to that (flat shading evaluates the equation in float64).
     color = np.asarray(color, dtype=frame.color.dtype)
@@ -291,7 +302,8 @@ def explain(frame: Frame, x: int, y: int) -> Explanation:
         depth=float(frags.depth[0]), front_facing=front, light_model=model, vertex_positions=vP,
         vertex_normals=vN, position=position, normal_interpolated=n_interp, normal=normal,
         points=points, weights=np.asarray(weights), terms=terms, primary=primary,
-        secondary=secondary, before_clamp=before, color=color, pixel=frame.color[y, x])
+        secondary=secondary, before_clamp=before, color=color, pixel=frame.color[y, x],
+        texel=texel)
 
 
 # ---------------------------------------------------------------------------
@@ -393,6 +405,9 @@ def _table(e: Explanation) -> str:
             lines.append(f"  sum b.secondary            {_v(e.secondary)}")
         for name in TERMS:
             lines.append(f"  sum b.{name:<21}{_v(e.terms[name])}")
+    if e.texel is not None:
+        lines.append(f"texel (GL_MODULATE)         {_v(e.texel)}  -> clamp(primary * texel)"
+                     + (" + secondary" if m.separate_specular else ""))
     lines += [
         f"sum before the final clamp  {_v(e.before_clamp)}",
         f"colour (clamped)            {_v(e.color)}  rgba8 {e.rgba8}",

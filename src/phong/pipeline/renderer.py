@@ -352,6 +352,16 @@ class Renderer:
                 frags_cache.append(vis.fragments(target))
             return frags_cache[0]
 
+        texel_cache: list[np.ndarray] = []
+
+        def texel_buffer() -> np.ndarray:
+            """(H·W, 4) float32, GL order: the texel at each covered pixel (texturing)."""
+            if not texel_cache:
+                texcoord = np.zeros((mesh.uv.shape[0], 4), np.float32)
+                texcoord[:, :2], texcoord[:, 3] = mesh.uv, 1.0
+                texel_cache.append(_texturing.texels(vis, tris, texcoord, tex.stage))
+            return texel_cache[0]
+
         def per_fragment(want) -> dict[str, np.ndarray]:
             frags = fragments()
             if shading == "flat":
@@ -366,13 +376,10 @@ class Renderer:
             elif tex is not None:  # texturing (§3.8) of the winners, then the colour sum
                 frags = fragments()
                 vals = per_fragment(("primary", "secondary"))
-                texcoord = np.zeros((mesh.uv.shape[0], 4), np.float32)
-                texcoord[:, :2], texcoord[:, 3] = mesh.uv, 1.0
-                stage = tex.stage
-                texel = _texturing.texels(vis, tris, texcoord, stage)[frags.pixel]
+                texel = texel_buffer()[frags.pixel]
                 _fill_rgba(buf, bg)
                 _resolve.scatter(frags.pixel, _texturing.modulate(
-                    vals["primary"], vals["secondary"], texel, stage), buf)
+                    vals["primary"], vals["secondary"], texel, tex.stage), buf)
             else:  # per-point materials: through the fragments
                 _fill_rgba(buf, bg)
                 _resolve.scatter(fragments().pixel, per_fragment(("color",))["color"], buf)
@@ -408,7 +415,8 @@ class Renderer:
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
                       back_material=back_material, mesh=mesh, normal_weights=normal_weights,
-                      front_facing=vis.front_facing, texture=tex),
+                      front_facing=vis.front_facing, texture=tex,
+                      texels=None if tex is None else (lambda: img(texel_buffer(), 4))),
             rgba8=rgba8,
         )
 
