@@ -392,14 +392,14 @@ def test_four_channel_sampler_is_the_fragment_stages(wrap_s, wrap_t):
     NEAREST and LINEAR, on a level and between two levels, at random coordinates and at
     texel edges and centres (s·w on quarter-texel steps), inside and far outside [0, 1]."""
     from phong.pipeline import texturing as tx
-    from phong.pipeline.fragment import Texture2D, pack_texture
+    from phong.pipeline.fragment import Texture2D
 
     rng = np.random.default_rng(5)
     img = rng.integers(0, 256, (6, 10, 4), dtype=np.uint8)
     levels = tx.mipmaps(img)
     stage = Texture2D(img, wrap_s=wrap_s, wrap_t=wrap_t, border=(0.1, 0.7, 0.3, 0.9),
                       levels=levels, min_filter="linear_mipmap_linear")
-    tex, tlev, tops, tenv = pack_texture(stage)
+    tex, tlev, tops, tenv = tx.packed(stage)
     st = np.concatenate([rng.uniform(-3, 4, (4000, 2)),
                          np.stack(np.meshgrid(np.arange(-48, 88) / 40, np.arange(-28, 52) / 24),
                                   -1).reshape(-1, 2)]).astype(np.float32)

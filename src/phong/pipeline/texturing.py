@@ -206,6 +206,15 @@ def modulate_rows(primary, secondary, tex, tops, tenv, out):
             out[f, c] = clamp01(v + np.float32(secondary[f, c]))
 
 
+def packed(texture: Texture2D) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """fragment.pack_texture of one 2D texture as one unit's rows (tops, tenv 1-D) — with
+    per-unit tables (multitexture) the first unit's."""
+    tex, tlev, tops, tenv = pack_texture(texture)
+    if tops.ndim == 2:
+        tops, tenv = tops[0], tenv[0]
+    return tex, tlev, ro(np.ascontiguousarray(tops)), ro(np.ascontiguousarray(tenv))
+
+
 def texels(vis: Visibility, triangles: np.ndarray, texcoord: np.ndarray,
            texture: Texture2D) -> np.ndarray:
     """(H·W, 4) float32: the texel of ``texture`` at each pixel a triangle of ``vis`` won
@@ -216,7 +225,7 @@ def texels(vis: Visibility, triangles: np.ndarray, texcoord: np.ndarray,
     tc = np.ascontiguousarray(texcoord, dtype=np.float32)
     if tc.shape != (vis.V, 4):
         raise ValueError(f"texcoord must have shape ({vis.V}, 4); got {tc.shape}")
-    tex, tlev, tops, tenv = pack_texture(texture)
+    tex, tlev, tops, tenv = packed(texture)
     ntiles = len(vis.tile_start) - 1
     busy = np.flatnonzero(np.diff(vis.tile_start)).astype(np.int64)
     if ntiles == 0 or busy.size == 0:
@@ -235,7 +244,7 @@ def modulate(primary: np.ndarray, secondary: np.ndarray, tex: np.ndarray,
              texture: Texture2D) -> np.ndarray:
     """(F, 4) float32: primary (F, 4) combined with the texels tex (F, 4) under
     ``texture``'s environment (modulate: c_p · c_t, clamped), plus secondary, clamped."""
-    _, _, tops, tenv = pack_texture(texture)
+    _, _, tops, tenv = packed(texture)
     out = np.empty((primary.shape[0], 4), np.float32)
     if primary.shape[0]:
         modulate_rows(ro(np.ascontiguousarray(primary, np.float32)),
