@@ -6,8 +6,11 @@ texture coordinates, :func:`texels` computes (s/q, t/q) from the winning bin ent
 constants exactly as the ordered path does (``phong.pipeline.fragment``: the same
 perspective-correct weights, the level of detail once per 2×2 quad from the entry's own
 interpolation at the quad's first pixel and its right and upper neighbours) and filters
-the texture with the ordered path's sampler (``fragment._texel``: llvmpipe's NEAREST,
-8.8 fixed-point LINEAR, mipmaps, wraps). :func:`modulate` then applies the environment
+the texture with the ordered path's sampler (``fragment._lod_levels`` and the arithmetic
+of ``fragment._texel``: llvmpipe's NEAREST, 8.8 fixed-point LINEAR, mipmaps, wraps),
+four channels at once (``_texel4``: fragment's ``_wrap`` / ``_fetch`` / ``_lerp8`` on
+indices and weights computed once; tests/test_texture.py checks it equals ``_texel``
+channel by channel). :func:`modulate` then applies the environment
 (GL_MODULATE by default, ``fragment._texenv``) to the primary colour and adds the
 secondary one (the colour sum, §3.9): with GL_SEPARATE_SPECULAR_COLOR highlights stay
 white. The GL layer draws textures through the ordered path with the same functions.
@@ -251,7 +254,6 @@ def modulate(primary: np.ndarray, secondary: np.ndarray, tex: np.ndarray,
                       ro(np.ascontiguousarray(secondary, np.float32)),
                       ro(np.ascontiguousarray(tex, np.float32)), ro(tops), ro(tenv), out)
     return out
-
 
 
 def halve_linear(t8: np.ndarray, wd: int, hd: int) -> np.ndarray:
