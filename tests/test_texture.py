@@ -429,3 +429,26 @@ def test_explain_a_textured_pixel(shading, separate):
         e = explain(f, int(xs[k]), int(ys[k]))
         assert e.texel is not None and e.matches, (xs[k], ys[k], e.color, e.pixel)
     assert "texel (GL_MODULATE)" in e.table()
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_vertex_colours_and_a_texture(shading):
+    """Colour material (compose) and a texture together: the texture modulates the lit
+    colour; a white texture leaves the colour-material image as it was (Phong, flat: the
+    same per-point sums), any texture changes it."""
+    from phong.compose import render_parts
+
+    base = phong.mesh.plane(2.0, 6, axis="z")
+    colors = np.random.default_rng(4).uniform(0.2, 1.0, (len(base.vertices), 3))
+    mesh = dataclasses.replace(base, colors=colors)
+    kw = dict(camera=phong.Camera.look_at(eye=(0.2, -0.3, 2.4)), width=40, height=40,
+              shading=shading, light_model=LightModel(separate_specular=True))
+    lights = [Light.point((0.3, 0.2, 1.0))]
+    plain = render_parts([mesh], lights, **kw).rgba8
+    white = render_parts([mesh.with_texture(np.full((2, 2, 3), 255, np.uint8))], lights, **kw)
+    textured = render_parts([mesh.with_texture(IMG)], lights, **kw).rgba8
+    assert white.info["colors"] and not np.array_equal(plain, textured)
+    if shading != "gouraud":  # Gouraud: primary and secondary interpolated apart (±1)
+        np.testing.assert_array_equal(white.rgba8, plain)
+    else:
+        assert np.abs(white.rgba8.astype(int) - plain.astype(int)).max() <= 1

@@ -12,7 +12,9 @@ Colour material (GL 2.1 §2.14.3, glColorMaterial's default mode
 material's ambient and diffuse replaced by c, per point lit: Gouraud lights each vertex
 with its colour; Phong interpolates c with P and n and lights each pixel; flat lights
 the centroid with the mean of the three vertex colours (the colour at the centroid).
-Specular, emission and shininess stay the material's.
+Specular, emission and shininess stay the material's. A texture (``Mesh.texture``)
+modulates the colour-material lit primary colour as in the core renderer (GL_MODULATE,
+then the secondary colour added).
 
 Antialiasing (:func:`downsample`): the image is rendered at N·W × N·H and each output
 pixel is the mean of its N×N samples (a box filter over the pixel's square; the samples
@@ -75,10 +77,13 @@ def _color_material(frame: Frame, mesh: Mesh, material: Material, shading: str,
 
     back = ~front_facing[tri]
     want_terms = terms
+    texture = info.get("texture")
 
     def result(sh):
         col = sh.primary + sh.secondary if model.separate_specular else sh.color
         out = {"color": np.clip(col, 0.0, 1.0)}
+        if texture is not None:  # textured: GL_MODULATE of the primary, then + secondary
+            out["primary"], out["secondary"] = sh.primary, sh.secondary
         if want_terms:
             out.update({k: getattr(sh, k) for k in TERMS})
         return out
@@ -106,6 +111,12 @@ def _color_material(frame: Frame, mesh: Mesh, material: Material, shading: str,
         per_tri = result(shade(centroid, fn, lights, mat(ct), model,
                                back_facing=~front_facing[seen]))
         vals = {k: v[inverse] for k, v in per_tri.items()}
+
+    if texture is not None:
+        from phong.pipeline.texturing import modulate
+
+        texel = info["texels"]()[::-1].reshape(-1, 4)[pixel]  # GL order, as ``pixel``
+        vals["color"] = modulate(vals["primary"], vals["secondary"], texel, texture.stage)
 
     def image(values, fill):
         img = np.empty((H * W, 4), np.float32)
@@ -159,9 +170,6 @@ def render_parts(parts: Sequence[Part | Mesh], lights: Sequence[Light] | Light, 
                                 normal_weights=normal_weights, terms=terms,
                                 texture=None if textures else False)
         if part.mesh.colors is not None:
-            if textures and part.mesh.texture is not None:
-                warnings.warn(f"part {part.mesh.name!r} has vertex colours and a texture: the "
-                              "colour material is applied, the texture is not", stacklevel=2)
             f = _color_material(f, part.mesh, material, shading, normal_weights, bg, terms)
         if len(parts) == 1:
             return f
