@@ -49,6 +49,7 @@ from phong.gl import (
     _context,
     _drawpixels,
     _eval,
+    _fastdraw,
     _fragment,
     _lines,
     _missing,
@@ -1443,6 +1444,8 @@ def _elements_index(ctx, mode, count, type_, indices):
 
 
 def _draw_index(ctx, mode, index, indexed=False):
+    if _fastdraw.draw(ctx, mode, index, _context.triangulate):
+        return
     g = _gather(ctx, index)
     if g is not None:
         tc = _fetch(ctx, GL_TEXTURE_COORD_ARRAY, index) if ctx.caps[GL_TEXTURE_2D] else None

@@ -1172,6 +1172,11 @@ def _cached(key, make):
         if len(_S.shape_cache) > 256:
             _S.shape_cache.clear()
         shape = _S.shape_cache[key] = make()
+        # read-only: phong.gl._fastdraw keeps their converted rows and merges the draws
+        for a in (shape.vertices, shape.normals, shape.texcoords,
+                  *(d.indices for d in shape.draws)):
+            if a is not None:
+                a.flags.writeable = False
     return shape
 
 

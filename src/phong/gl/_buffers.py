@@ -50,7 +50,7 @@ ACCESS = (C.GL_READ_ONLY, C.GL_WRITE_ONLY, C.GL_READ_WRITE)
 class BufferObject:
     """One buffer object: its data store and GL 2.1 Table 6.9 state."""
 
-    __slots__ = ("name", "data", "usage", "access", "mapped", "deleted")
+    __slots__ = ("name", "data", "usage", "access", "mapped", "deleted", "version")
 
     def __init__(self, name: int) -> None:
         self.name = name
@@ -59,6 +59,7 @@ class BufferObject:
         self.access = C.GL_READ_WRITE
         self.mapped = False
         self.deleted = False
+        self.version = 0   # bumped by every write to the data store (phong.gl._fastdraw)
 
 
 class BufferRef:
@@ -324,6 +325,7 @@ def glBufferData(ctx, target, size, data=None, usage=None):
     if raw is not None:
         store[:] = raw[:size]
     obj.data, obj.usage, obj.mapped, obj.access = store, usage, False, C.GL_READ_WRITE
+    obj.version += 1
 
 
 def _sub_args(size, data):
@@ -351,6 +353,7 @@ def glBufferSubData(ctx, target, offset, size=None, data=None):
         raise ValueError(f"glBufferSubData: size {size} is more than the "
                          f"{0 if raw is None else raw.size} bytes of data")
     obj.data[offset:offset + size] = raw[:size]
+    obj.version += 1
 
 
 def glGetBufferSubData(ctx, target, offset, size, data=None):
@@ -377,6 +380,7 @@ def glMapBuffer(ctx, target, access):
     if obj.mapped:
         raise Fail(GL_INVALID_OPERATION)
     obj.mapped, obj.access = True, access
+    obj.version += 1
     return int(obj.data.ctypes.data)
 
 
@@ -387,6 +391,7 @@ def glUnmapBuffer(ctx, target):
     if not obj.mapped:
         raise Fail(GL_INVALID_OPERATION)
     obj.mapped = False
+    obj.version += 1
     return 1
 
 

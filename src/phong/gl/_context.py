@@ -351,6 +351,7 @@ class Context:
         self._pending: list[_Batch] = []
         self._pending_key = None
         self._material_cache = None
+        self.material_version = 0      # counts materials_changed (phong.gl._fastdraw)
         self._model_cache = None
         self._inverse_cache = None
         self._shininess_cache = None
@@ -405,6 +406,7 @@ class Context:
 
     def materials_changed(self) -> None:
         self._material_cache = None
+        self.material_version += 1
 
     # -- materials per vertex ------------------------------------------------------
 
@@ -577,10 +579,13 @@ class Context:
     def submit(self, mode: int, obj: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                events=(), begin_state=None, immediate: bool = True,
                indexed: bool = False, splits=(), per_vertex_colors: bool = False,
-               texcoords=None, fogcoords=None, edges: np.ndarray | None = None) -> None:
+               texcoords=None, fogcoords=None, edges: np.ndarray | None = None,
+               assembled: tuple | None = None) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex
         (edges (N,) bool: the edge flags, all set when None; texcoords (N, ≤4) and
-        fogcoords (N,) when given per vertex).
+        fogcoords (N,) when given per vertex; ``assembled``: the (triangles, provoking
+        vertices) of a filled triangle primitive already assembled onto obj's rows, from
+        phong.gl._fastdraw).
 
         ``per_vertex_colors``: the colours came from a colour array or a glColor between
         glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart).
@@ -624,7 +629,7 @@ class Context:
                 self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
                                      per_vertex_colors)
             return
-        tris, prov = triangulate(mode, n)
+        tris, prov = triangulate(mode, n) if assembled is None else assembled
         if tris.shape[0] == 0:
             return
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)

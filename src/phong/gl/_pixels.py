@@ -274,6 +274,7 @@ def read_pixels(ctx, x, y, width, height, format, type, array=None, outputType=b
         if pack.mapped:
             raise Fail(GL_INVALID_OPERATION)
         pack.data[offset:offset + raw.size] = raw
+        pack.version += 1
         return None
     ncomp = data.shape[2] if data.ndim == 3 else 1
     shaped = data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))

@@ -1,0 +1,266 @@
+"""glDrawArrays / glDrawElements of filled triangles without per-index copies (GL 2.1 §2.8).
+
+The general path (GL.py ``_draw_index``) gathers every enabled array at every index, so
+an indexed draw transforms and lights each vertex once per use (six times on a closed
+triangle mesh) and converts the arrays again at every call. This path, for filled
+triangle primitives (GL_TRIANGLES, _STRIP, _FAN, GL_POLYGON) drawn outside selection,
+clip planes, polygon offset and texgen:
+
+- converts each array once to the float64 rows ``Context.submit`` takes and keeps them
+  while its source cannot have changed: a buffer object until its data store is written
+  (``BufferObject.version``), a client array when it and every array it views are
+  read-only (NumPy's ``writeable`` flag, as freeglut's shapes are here);
+- submits the rows [min index, max index] once, with the primitive's triangles
+  assembled onto them (``submit(assembled=)``), when they are no more than about twice
+  the indices; a sparse draw gathers its rows as the general path does;
+- appends the triangles of the next draw from the same arrays to the queued batch when no
+  state changed between the two calls (``Context.draw_epoch`` moved by the draw call
+  alone, and the same current colour, normal, texture coordinates, fog coordinate and
+  materials): the strips of one glutSolidSphere become one batch, transformed and lit
+  once. When the next draw reaches rows outside the batch, the batch is submitted again
+  over the union (grown to at least twice its rows, so a run of n draws resubmits
+  O(log n) times).
+
+The batch reaching the rasterizer holds the same triangles in the same order with the
+same vertex values as the general path's (every per-vertex stage, transform, lighting,
+fog, texture coordinates, is a function of the vertex alone), so images are
+bit-identical; tests/gl/test_fastdraw.py compares the framebuffers of both paths.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from phong.gl import _arrays, _buffers, _fragment, _lines, _texgen
+from phong.gl import _constants as C
+from phong.gl import _convert as cv
+
+MODES = frozenset((C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_POLYGON))
+_V, _N, _COL, _T, _F = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY,
+                        C.GL_TEXTURE_COORD_ARRAY, C.GL_FOG_COORD_ARRAY)
+_CACHE_MAX = 64
+_EYE4 = np.eye(4)
+
+
+def _frozen(a) -> bool:
+    """No one can write ``a``'s elements: it and every ndarray it views are read-only
+    (down to an owning array or ``bytes``)."""
+    while isinstance(a, np.ndarray):
+        if a.flags.writeable:
+            return False
+        if a.base is None:
+            return True
+        a = a.base
+    return isinstance(a, bytes)
+
+
+def _raw_rows(data: np.ndarray, size: int, type_: int, stride: int) -> np.ndarray:
+    """(R, size) rows of a resolved array source, of its own type; a strided source gives a
+    uint8 (R, size · item) view (:func:`_typed` makes it typed), as GL.py's ``_fetch``."""
+    item = np.dtype(cv.DTYPES[type_]).itemsize
+    flat = np.ascontiguousarray(data).reshape(-1)
+    if stride in (0, size * item):
+        return flat[: (flat.size // size) * size].reshape(-1, size)
+    raw = flat.view(np.uint8)
+    n = (raw.size - size * item) // stride + 1
+    return np.lib.stride_tricks.as_strided(raw, shape=(max(n, 0), size * item),
+                                           strides=(stride, 1))
+
+
+def _typed(rows: np.ndarray, size: int, type_: int) -> np.ndarray:
+    dt = np.dtype(cv.DTYPES[type_])
+    if rows.dtype == np.uint8 and dt != np.uint8 or rows.shape[1] != size:
+        return np.ascontiguousarray(rows).view(dt).reshape(-1, size)
+    return rows
+
+
+def _convert(kind: int, rows: np.ndarray) -> np.ndarray:
+    """Typed rows as ``submit`` takes them (what GL.py's ``_gather`` / ``_draw_index`` make
+    of the fetched elements): positions (R, 4) with w = 1 where absent, normals (R, 3) and
+    colours (R, 4) normalized (alpha 1 for 3 components), texture coordinates (R, 4)
+    (t, r = 0 and q = 1 where absent), fog coordinates (R,)."""
+    if kind == _V:
+        out = np.zeros((rows.shape[0], 4))
+        out[:, 3] = 1.0
+        out[:, : rows.shape[1]] = rows
+        return out
+    if kind == _N:
+        return cv.normalize_int_array(rows)
+    if kind == _COL:
+        c = cv.normalize_int_array(rows)
+        if c.shape[1] == 3:
+            c = np.concatenate([c, np.ones((c.shape[0], 1))], axis=1)
+        return c
+    if kind == _T:
+        tc = rows.astype(np.float64)
+        if tc.shape[1] < 4:
+            tc = np.concatenate([tc, np.tile([0.0, 0.0, 1.0][tc.shape[1] - 1:],
+                                              (tc.shape[0], 1))], axis=1)
+        return tc
+    return rows[:, 0].astype(np.float64)
+
+
+class _Source:
+    """One enabled array at draw time: its rows (typed, unconverted), and the converted
+    rows when they can be kept (``cached``)."""
+
+    __slots__ = ("kind", "rows", "converted", "ident")
+
+    def __init__(self, kind, rows, converted, ident) -> None:
+        self.kind, self.rows, self.converted, self.ident = kind, rows, converted, ident
+
+    def take(self, lo: int, hi: int, index: np.ndarray | None) -> np.ndarray:
+        """Converted rows [lo, hi], or at ``index`` when given."""
+        if self.converted is not None:
+            return self.converted[lo:hi + 1] if index is None else self.converted[index]
+        raw = self.rows[lo:hi + 1] if index is None else self.rows[index]
+        size, type_ = self.ident[1], self.ident[2]
+        return _convert(self.kind, _typed(raw, size, type_))
+
+
+def _source(ctx, kind: int) -> _Source | None:
+    size, type_, stride, data = ctx.arrays[kind]
+    ident: tuple = (kind, size, type_, stride)
+    holder = None
+    if isinstance(data, _buffers.BufferRef):
+        obj = data.obj
+        if obj.deleted:
+            return None
+        if not obj.mapped:
+            holder = obj
+            ident = (*ident, id(obj), data.offset, obj.version)
+    elif isinstance(data, np.ndarray) and _frozen(data):
+        holder = data
+        ident = (*ident, id(data))
+    cache = ctx.__dict__.setdefault("_fastdraw_cache", {})
+    if holder is not None:
+        got = cache.get(ident)
+        if got is not None and got[0] is holder:
+            return _Source(kind, None, got[1], ident)
+    rows = _raw_rows(_buffers.resolve(data, _arrays.POINTER_NAMES[kind]), size, type_, stride)
+    if holder is None:
+        return _Source(kind, rows, None, (kind, size, type_, stride, id(data)))
+    conv = _convert(kind, _typed(rows, size, type_))
+    conv.flags.writeable = False
+    if len(cache) >= _CACHE_MAX:
+        cache.clear()
+    cache[ident] = (holder, conv)
+    return _Source(kind, None, conv, ident)
+
+
+class _Run:
+    """The queued batch the last fast draw made, and what a following draw must match."""
+
+    __slots__ = ("batch", "key", "lo", "hi", "epoch")
+
+    def __init__(self, batch, key, lo, hi, epoch) -> None:
+        self.batch, self.key, self.lo, self.hi, self.epoch = batch, key, lo, hi, epoch
+
+
+def applicable(ctx, mode: int) -> bool:
+    """This path draws ``mode`` under the context's current state."""
+    return (mode in MODES and ctx.render_mode == C.GL_RENDER and ctx.list_compiling is None
+            and not _lines.unfilled(ctx)
+            and not any(ctx.caps.get(C.GL_CLIP_PLANE0 + i) for i in range(8))
+            and not ctx.caps[C.GL_POLYGON_OFFSET_FILL]
+            and not (ctx.client_caps[C.GL_EDGE_FLAG_ARRAY] and C.GL_EDGE_FLAG_ARRAY in ctx.arrays)
+            and not (ctx.caps[C.GL_TEXTURE_2D] and (
+                _texgen.enabled(ctx)
+                or not np.array_equal(ctx.stacks[C.GL_TEXTURE][-1], _EYE4))))
+
+
+def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
+    """Draw the array elements ``index`` as primitive ``mode``; False (nothing done) when
+    the general path must: not :func:`applicable`, no vertex array, an index out of an
+    array's range (the general path raises), no triangle."""
+    if not applicable(ctx, mode):
+        return False
+    caps = ctx.client_caps
+    n = index.shape[0]
+    if n < 3 or not caps[_V] or _V not in ctx.arrays:
+        return False
+    kinds = [_V]
+    if caps[_N] and _N in ctx.arrays:
+        kinds.append(_N)
+    if caps[_COL] and _COL in ctx.arrays:
+        kinds.append(_COL)
+    texture = bool(ctx.caps[C.GL_TEXTURE_2D])
+    if texture and caps[_T] and _T in ctx.arrays:
+        kinds.append(_T)
+    fog = _fragment.per_vertex_fog(ctx) and caps[_F] and _F in ctx.arrays
+    if fog:
+        kinds.append(_F)
+    sources = []
+    for kind in kinds:
+        s = _source(ctx, kind)
+        if s is None:
+            return False
+        sources.append(s)
+    lo, hi = int(index.min()), int(index.max())
+    rows = min(s.converted.shape[0] if s.converted is not None else s.rows.shape[0]
+               for s in sources)
+    if lo < 0 or hi >= rows:
+        return False
+    tris, prov = triangulate(mode, n)
+    if tris.shape[0] == 0:
+        return False
+    st = _arrays.state(ctx)
+    key = (tuple(s.ident for s in sources),
+           None if _N in kinds else tuple(ctx.current_normal),
+           None if _COL in kinds else tuple(ctx.current_color),
+           st.texcoord.tobytes() if texture and _T not in kinds else None,
+           float(st.fog_coord) if _fragment.per_vertex_fog(ctx) and not fog else None,
+           ctx.material_version)
+    if any(s.converted is None for s in sources):
+        key = None   # a writable client array is read again at every draw: no merging
+    run = getattr(ctx, "_fastdraw_run", None)
+    if (run is not None and key is not None and run.key == key and 0 <= ctx.draw_epoch - run.epoch <= 1
+            and ctx._pending and ctx._pending[-1] is run.batch):
+        if run.lo <= lo and hi <= run.hi:   # the batch holds these rows: add the triangles
+            local = index - run.lo
+            b = run.batch
+            b.tris = np.concatenate([b.tris, local[tris]])
+            b.prov = np.concatenate([b.prov, local[prov]])
+            run.epoch = ctx.draw_epoch
+            return True
+        # submit the batch again over the union of the rows, grown to twice its rows
+        want = 2 * (run.hi - run.lo + 1)
+        nlo, nhi = min(lo, run.lo), max(hi, run.hi)
+        if nhi - nlo + 1 < want:
+            nhi = min(rows - 1, nlo + want - 1)
+            nlo = max(0, min(nlo, nhi - want + 1))
+        ctx._pending.pop()
+        old = run.batch
+        shift = run.lo - nlo
+        local = index - nlo
+        assembled = (np.concatenate([old.tris + shift, local[tris]]),
+                     np.concatenate([old.prov + shift, local[prov]]))
+        _submit(ctx, sources, kinds, nlo, nhi, None, assembled, key)
+        return True
+    if hi - lo + 1 <= 2 * n + 256:   # dense: the rows [lo, hi] once
+        local = index - lo
+        _submit(ctx, sources, kinds, lo, hi, None, (local[tris], local[prov]), key)
+    else:                            # sparse: the rows at the indices, as the general path
+        ctx._fastdraw_run = None
+        _submit(ctx, sources, kinds, 0, 0, index, (tris, prov), None)
+    return True
+
+
+def _submit(ctx, sources, kinds, lo, hi, index, assembled, key) -> None:
+    got = {s.kind: s.take(lo, hi, index) for s in sources}
+    obj = got[_V]
+    m = obj.shape[0]
+    nrm = got.get(_N)
+    if nrm is None:
+        nrm = np.tile(np.array(ctx.current_normal), (m, 1))
+    col = got.get(_COL)
+    if col is None:
+        col = np.tile(np.array(ctx.current_color), (m, 1))
+    last = ctx._pending[-1] if ctx._pending else None
+    # assembled triangles: any triangle mode but the quads' takes submit's triangle path
+    ctx.submit(C.GL_TRIANGLES, obj, nrm, col, immediate=False, indexed=True,
+               texcoords=got.get(_T), fogcoords=got.get(_F),
+               per_vertex_colors=_COL in kinds, assembled=assembled)
+    ctx._fastdraw_run = None
+    if key is not None and ctx._pending and ctx._pending[-1] is not last:
+        ctx._fastdraw_run = _Run(ctx._pending[-1], key, lo, hi, ctx.draw_epoch)
