@@ -255,7 +255,7 @@ def test_sparse_indices_and_bad_vertices(monkeypatch):
 def test_growing_runs(monkeypatch):
     """Strips walking down a tall grid and back up (the batch is submitted again over a
     grown range, rows on both sides)."""
-    pos, nrm, col, _tex, strips = _grid(12, seed=8)
+    pos, nrm, col, _tex, strips = _grid(40, seed=8)   # 1600 rows: more than _full takes
 
     def draw():
         _setup(blend=True)
@@ -266,7 +266,7 @@ def test_growing_runs(monkeypatch):
         GL.glNormalPointer(C.GL_FLOAT, 0, nrm)
         GL.glColorPointer(4, C.GL_FLOAT, 0, col)
         GL.glEnable(C.GL_COLOR_MATERIAL)
-        order = [5, 6, 4, 7, 3, 8, 2, 9, 1, 10, 0]
+        order = [20, 21, 19, 22, 18, 30, 5, 38, 0, 12, 25]
         for k in order:
             s = strips[k]
             GL.glDrawElements(C.GL_TRIANGLE_STRIP, s.size, C.GL_UNSIGNED_SHORT, s)

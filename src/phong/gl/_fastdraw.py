@@ -151,10 +151,11 @@ def _source(ctx, kind: int) -> _Source | None:
 class _Run:
     """The queued batch the last fast draw made, and what a following draw must match."""
 
-    __slots__ = ("batch", "key", "lo", "hi", "epoch")
+    __slots__ = ("batch", "sources", "kinds", "state", "lo", "hi", "rows", "epoch")
 
-    def __init__(self, batch, key, lo, hi, epoch) -> None:
-        self.batch, self.key, self.lo, self.hi, self.epoch = batch, key, lo, hi, epoch
+    def __init__(self, batch, sources, kinds, state, lo, hi, rows, epoch) -> None:
+        self.batch, self.sources, self.kinds, self.state = batch, sources, kinds, state
+        self.lo, self.hi, self.rows, self.epoch = lo, hi, rows, epoch
 
 
 def applicable(ctx, mode: int) -> bool:
@@ -169,14 +170,38 @@ def applicable(ctx, mode: int) -> bool:
                 or not np.array_equal(ctx.stacks[C.GL_TEXTURE][-1], _EYE4))))
 
 
+def _current(ctx, kinds: tuple) -> tuple:
+    """The state a draw takes from calls that do not move ``draw_epoch`` (glColor,
+    glNormal, glTexCoord, glFogCoord, glMaterial): what two merged draws must share."""
+    st = _arrays.state(ctx)
+    return (None if _N in kinds else tuple(ctx.current_normal),
+            None if _COL in kinds else tuple(ctx.current_color),
+            st.texcoord.tobytes() if ctx.caps[C.GL_TEXTURE_2D] and _T not in kinds else None,
+            float(st.fog_coord) if _fragment.per_vertex_fog(ctx) and _F not in kinds else None,
+            ctx.material_version)
+
+
+def _full(rows: int, used: int) -> bool:
+    """Submit all the rows of kept arrays when they are not many more than a draw uses (a
+    freeglut shape's strips: one batch from the first strip on, never resubmitted)."""
+    return rows <= 4 * used + 512
+
+
 def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
     """Draw the array elements ``index`` as primitive ``mode``; False (nothing done) when
     the general path must: not :func:`applicable`, no vertex array, an index out of an
     array's range (the general path raises), no triangle."""
+    n = index.shape[0]
+    run = ctx.__dict__.get("_fastdraw_run")
+    if (run is not None and mode in MODES and n >= 3 and 0 <= ctx.draw_epoch - run.epoch <= 1
+            and ctx._pending and ctx._pending[-1] is run.batch
+            and run.state == _current(ctx, run.kinds)):
+        # no call but this one (and glGet*, or the unchanged current values) since the
+        # run's last draw: the same arrays, state and applicability
+        return _extend(ctx, run, mode, index, triangulate)
     if not applicable(ctx, mode):
         return False
     caps = ctx.client_caps
-    n = index.shape[0]
     if n < 3 or not caps[_V] or _V not in ctx.arrays:
         return False
     kinds = [_V]
@@ -184,12 +209,11 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
         kinds.append(_N)
     if caps[_COL] and _COL in ctx.arrays:
         kinds.append(_COL)
-    texture = bool(ctx.caps[C.GL_TEXTURE_2D])
-    if texture and caps[_T] and _T in ctx.arrays:
+    if ctx.caps[C.GL_TEXTURE_2D] and caps[_T] and _T in ctx.arrays:
         kinds.append(_T)
-    fog = _fragment.per_vertex_fog(ctx) and caps[_F] and _F in ctx.arrays
-    if fog:
+    if _fragment.per_vertex_fog(ctx) and caps[_F] and _F in ctx.arrays:
         kinds.append(_F)
+    kinds = tuple(kinds)
     sources = []
     for kind in kinds:
         s = _source(ctx, kind)
@@ -204,49 +228,63 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
     tris, prov = triangulate(mode, n)
     if tris.shape[0] == 0:
         return False
-    st = _arrays.state(ctx)
-    key = (tuple(s.ident for s in sources),
-           None if _N in kinds else tuple(ctx.current_normal),
-           None if _COL in kinds else tuple(ctx.current_color),
-           st.texcoord.tobytes() if texture and _T not in kinds else None,
-           float(st.fog_coord) if _fragment.per_vertex_fog(ctx) and not fog else None,
-           ctx.material_version)
-    if any(s.converted is None for s in sources):
-        key = None   # a writable client array is read again at every draw: no merging
-    run = getattr(ctx, "_fastdraw_run", None)
-    if (run is not None and key is not None and run.key == key and 0 <= ctx.draw_epoch - run.epoch <= 1
-            and ctx._pending and ctx._pending[-1] is run.batch):
-        if run.lo <= lo and hi <= run.hi:   # the batch holds these rows: add the triangles
-            local = index - run.lo
-            b = run.batch
-            b.tris = np.concatenate([b.tris, local[tris]])
-            b.prov = np.concatenate([b.prov, local[prov]])
-            run.epoch = ctx.draw_epoch
-            return True
-        # submit the batch again over the union of the rows, grown to twice its rows
-        want = 2 * (run.hi - run.lo + 1)
-        nlo, nhi = min(lo, run.lo), max(hi, run.hi)
-        if nhi - nlo + 1 < want:
-            nhi = min(rows - 1, nlo + want - 1)
-            nlo = max(0, min(nlo, nhi - want + 1))
-        ctx._pending.pop()
-        old = run.batch
-        shift = run.lo - nlo
-        local = index - nlo
-        assembled = (np.concatenate([old.tris + shift, local[tris]]),
-                     np.concatenate([old.prov + shift, local[prov]]))
-        _submit(ctx, sources, kinds, nlo, nhi, None, assembled, key)
-        return True
-    if hi - lo + 1 <= 2 * n + 256:   # dense: the rows [lo, hi] once
+    kept = all(s.converted is not None for s in sources)
+    ctx._fastdraw_run = None
+    full = kept and _full(rows, n)
+    if full:
+        lo, hi = 0, rows - 1
+    if full or hi - lo + 1 <= 2 * n + 256:   # dense: the rows [lo, hi] once
         local = index - lo
-        _submit(ctx, sources, kinds, lo, hi, None, (local[tris], local[prov]), key)
+        batch = _submit(ctx, sources, kinds, lo, hi, None, (local[tris], local[prov]))
+        if kept and batch is not None:   # a writable client array: read at every draw
+            ctx._fastdraw_run = _Run(batch, sources, kinds, _current(ctx, kinds), lo, hi,
+                                     rows, ctx.draw_epoch)
     else:                            # sparse: the rows at the indices, as the general path
-        ctx._fastdraw_run = None
-        _submit(ctx, sources, kinds, 0, 0, index, (tris, prov), None)
+        _submit(ctx, sources, kinds, 0, 0, index, (tris, prov))
     return True
 
 
-def _submit(ctx, sources, kinds, lo, hi, index, assembled, key) -> None:
+def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
+    """Add a draw of the run's arrays to its queued batch (submitted again over more rows
+    when it reaches beyond them)."""
+    n = index.shape[0]
+    lo, hi = int(index.min()), int(index.max())
+    if lo < 0 or hi >= run.rows:
+        return False
+    tris, prov = triangulate(mode, n)
+    if tris.shape[0] == 0:
+        return False
+    run.epoch = ctx.draw_epoch
+    b = run.batch
+    if run.lo <= lo and hi <= run.hi:   # the batch holds these rows: add the triangles
+        local = index - run.lo
+        b.tris = np.concatenate([b.tris, local[tris]])
+        b.prov = np.concatenate([b.prov, local[prov]])
+        return True
+    # submit the batch again over the union of the rows, grown to twice its rows
+    nlo, nhi = min(lo, run.lo), max(hi, run.hi)
+    if _full(run.rows, nhi - nlo + 1):
+        nlo, nhi = 0, run.rows - 1
+    want = 2 * (run.hi - run.lo + 1)
+    if nhi - nlo + 1 < want:
+        nhi = min(run.rows - 1, nlo + want - 1)
+        nlo = max(0, min(nlo, nhi - want + 1))
+    ctx._pending.pop()
+    shift = run.lo - nlo
+    local = index - nlo
+    assembled = (np.concatenate([b.tris + shift, local[tris]]),
+                 np.concatenate([b.prov + shift, local[prov]]))
+    ctx._fastdraw_run = None
+    batch = _submit(ctx, run.sources, run.kinds, nlo, nhi, None, assembled)
+    if batch is not None:
+        run.batch, run.lo, run.hi, run.epoch = batch, nlo, nhi, ctx.draw_epoch
+        ctx._fastdraw_run = run
+    return True
+
+
+def _submit(ctx, sources, kinds, lo, hi, index, assembled):
+    """Submit rows [lo, hi] (or at ``index``) with triangles ``assembled`` onto them; the
+    queued batch, or None when submit queued none."""
     got = {s.kind: s.take(lo, hi, index) for s in sources}
     obj = got[_V]
     m = obj.shape[0]
@@ -261,6 +299,6 @@ def _submit(ctx, sources, kinds, lo, hi, index, assembled, key) -> None:
     ctx.submit(C.GL_TRIANGLES, obj, nrm, col, immediate=False, indexed=True,
                texcoords=got.get(_T), fogcoords=got.get(_F),
                per_vertex_colors=_COL in kinds, assembled=assembled)
-    ctx._fastdraw_run = None
-    if key is not None and ctx._pending and ctx._pending[-1] is not last:
-        ctx._fastdraw_run = _Run(ctx._pending[-1], key, lo, hi, ctx.draw_epoch)
+    if ctx._pending and ctx._pending[-1] is not last:
+        return ctx._pending[-1]
+    return None

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from phong.lighting import Light, LightModel, Material, _unit
+from phong.lighting import MAX_SHININESS, Light, LightModel, Material, _unit
 
 _F = np.float32
 
@@ -95,12 +95,17 @@ class MaterialState:
         return new
 
     def material(self) -> Material:
-        fields = dict(ambient=self.ambient.astype(np.float64),
-                      diffuse=self.diffuse.astype(np.float64),
-                      specular=self.specular.astype(np.float64),
-                      emission=self.emission.astype(np.float64),
-                      shininess=float(self.shininess))
-        return material(**fields)
+        colors = np.array([self.ambient, self.diffuse, self.specular, self.emission],
+                          dtype=np.float64)
+        shininess = float(self.shininess)
+        if np.isfinite(colors).all() and 0.0 <= shininess <= MAX_SHININESS:
+            # what Material's own checks would pass, built without them (a draw loop
+            # changing glMaterial per object makes one per draw)
+            fields = dict(zip(self.COLORS, colors, strict=True))
+            colors.setflags(write=False)
+            return unchecked(Material, {**fields, "shininess": shininess})
+        fields = dict(zip(self.COLORS, colors.copy(), strict=True))
+        return material(**fields, shininess=shininess)
 
 
 # GL 2.1 §2.1.1: a value that is not a finite number (and the NaN that Mesa's range
