@@ -6,6 +6,9 @@ phong.gl and through Mesa llvmpipe (phong.reference.mesa), in one process.
 - points: 100k GL_POINTS (size 1, lit) on the same sphere, glDrawArrays;
 - vbo sphere: the 100k-triangle sphere from buffer objects (interleaved position + normal,
   glDrawElements with GL_UNSIGNED_INT indices), lit, Gouraud.
+- many draws: ``prims`` spheres drawn as freeglut's glutSolidSphere(0.5, 24, 16) draws one
+  (its client arrays, one glDrawElements(GL_TRIANGLE_STRIP) per stack: 16 draws), each
+  under its own glTranslatef and glMaterialfv(GL_DIFFUSE): the per-draw cost.
 
 Timed per frame, on both sides: glClear(COLOR | DEPTH) + the draw + glFinish +
 glReadPixels(RGBA, UNSIGNED_BYTE) (phong: Context.read_rgba, which rasterizes what is
@@ -26,28 +29,36 @@ TIMED = ("phong.gl and llvmpipe alike: glClear + one draw call + glFinish + "
 
 @dataclasses.dataclass(frozen=True)
 class GLRow:
-    kind: str            # "wireframe" | "points" | "vbo sphere"
+    kind: str            # "wireframe" | "points" | "vbo sphere" | "many draws"
     prims: int = 100_000
     size: int = 1024
 
     @property
     def label(self) -> str:
+        if self.kind == "many draws":
+            return f"gl many draws: {self.prims} spheres × 16 glDrawElements {self.size}²"
         unit = {"wireframe": "segments", "points": "points", "vbo sphere": "triangles"}[self.kind]
         return f"gl {self.kind} {self.prims // 1000}k {unit} {self.size}²"
 
 
 def default_rows() -> list[GLRow]:
-    return [GLRow("wireframe"), GLRow("points"), GLRow("vbo sphere")]
+    return [GLRow("wireframe"), GLRow("points"), GLRow("vbo sphere"), GLRow("many draws", 200)]
 
 
 def quick_rows(size: int = 256) -> list[GLRow]:
     return [GLRow("wireframe", 10_000, size), GLRow("points", 10_000, size),
-            GLRow("vbo sphere", 10_000, size)]
+            GLRow("vbo sphere", 10_000, size), GLRow("many draws", 50, size)]
 
 
 def _geometry(row: GLRow):
     """(interleaved position + normal (N, 6) float32, indices (M,) uint32 or None, mode
     name, count) of a row."""
+    if row.kind == "many draws":   # freeglut's sphere: (N, 6) rows, one index array per stack
+        from phong.gl import shapes
+
+        sph = shapes.sphere(0.5, 24, 16, False)
+        vn = np.ascontiguousarray(np.hstack([sph.vertices, sph.normals]), np.float32)
+        return vn, [d.indices for d in sph.draws], "GL_TRIANGLE_STRIP", 0
     if row.kind == "points":
         mesh = sphere(2 * row.prims)
         vn = np.hstack([mesh.vertices, mesh.normals])[: row.prims]
@@ -94,7 +105,14 @@ class GLScene:
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
         self.buffers = None
-        if self.idx is not None:   # buffer objects
+        if row.kind == "many draws":   # client arrays, read-only (as phong's GLUT shapes)
+            self.pos = np.ascontiguousarray(self.data[:, :3])
+            self.nrm = np.ascontiguousarray(self.data[:, 3:])
+            for a in (self.pos, self.nrm, *self.idx):
+                a.flags.writeable = False
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, self.pos)
+            GL.glNormalPointer(GL.GL_FLOAT, 0, self.nrm)
+        elif self.idx is not None:   # buffer objects
             self.buffers = GL.glGenBuffers(2)
             GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffers[0])
             GL.glBufferData(GL.GL_ARRAY_BUFFER, self.data.nbytes, self.data, GL.GL_STATIC_DRAW)
@@ -115,7 +133,19 @@ class GLScene:
     def draw(self) -> None:
         GL = self.GL
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-        if self.idx is not None:
+        if self.row.kind == "many draws":
+            k = int(np.ceil(np.sqrt(self.row.prims)))
+            step = 4.0 / k
+            for i in range(self.row.prims):
+                GL.glPushMatrix()
+                GL.glTranslatef((i % k) * step - 2.0 + step / 2, (i // k) * step - 2.0 + step / 2,
+                                0.0)
+                GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE,
+                                (0.2 + (i % 7) / 10, 0.5, 0.8, 1.0))
+                for strip in self.idx:
+                    GL.glDrawElements(self.mode, strip.size, GL.GL_UNSIGNED_SHORT, strip)
+                GL.glPopMatrix()
+        elif self.idx is not None:
             GL.glDrawElements(self.mode, self.count, GL.GL_UNSIGNED_INT, ctypes.c_void_p(0))
         else:
             GL.glDrawArrays(self.mode, 0, self.count)
