@@ -8,7 +8,8 @@ phong.gl and through Mesa llvmpipe (phong.reference.mesa), in one process.
   glDrawElements with GL_UNSIGNED_INT indices), lit, Gouraud.
 - many draws: ``prims`` spheres drawn as freeglut's glutSolidSphere(0.5, 24, 16) draws one
   (its client arrays, one glDrawElements(GL_TRIANGLE_STRIP) per stack: 16 draws), each
-  under its own glTranslatef and glMaterialfv(GL_DIFFUSE): the per-draw cost.
+  under its own glTranslatef, glScalef (GL_NORMALIZE on) and glMaterialfv(GL_DIFFUSE), on a
+  grid where they do not touch: the per-draw cost.
 
 Timed per frame, on both sides: glClear(COLOR | DEPTH) + the draw + glFinish +
 glReadPixels(RGBA, UNSIGNED_BYTE) (phong: Context.read_rgba, which rasterizes what is
@@ -106,6 +107,7 @@ class GLScene:
         GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
         self.buffers = None
         if row.kind == "many draws":   # client arrays, read-only (as phong's GLUT shapes)
+            GL.glEnable(GL.GL_NORMALIZE)   # the spheres are scaled
             self.pos = np.ascontiguousarray(self.data[:, :3])
             self.nrm = np.ascontiguousarray(self.data[:, 3:])
             for a in (self.pos, self.nrm, *self.idx):
@@ -140,6 +142,7 @@ class GLScene:
                 GL.glPushMatrix()
                 GL.glTranslatef((i % k) * step - 2.0 + step / 2, (i // k) * step - 2.0 + step / 2,
                                 0.0)
+                GL.glScalef(step, step, step)   # radius step / 2: spheres apart
                 GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE,
                                 (0.2 + (i % 7) / 10, 0.5, 0.8, 1.0))
                 for strip in self.idx:

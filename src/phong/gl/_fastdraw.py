@@ -12,8 +12,10 @@ clip planes, polygon offset and texgen:
   read-only (NumPy's ``writeable`` flag, as freeglut's shapes are here);
 - submits the rows [min index, max index] once, with the primitive's triangles
   assembled onto them (``submit(assembled=)``), when they are no more than about twice
-  the indices; a sparse draw gathers its rows as the general path does;
-- appends the triangles of the next draw from the same arrays to the queued batch when no
+  the indices (all the rows of kept arrays when there are not many more, see
+  :func:`_full`); a sparse draw gathers its rows as the general path does;
+- appends the triangles of the next draw from the same kept arrays (a writable client
+  array is read again at every draw, never merged) to the queued batch when no
   state changed between the two calls (``Context.draw_epoch`` moved by the draw call
   alone, and the same current colour, normal, texture coordinates, fog coordinate and
   materials): the strips of one glutSolidSphere become one batch, transformed and lit
