@@ -38,6 +38,7 @@ from phong.gl import (
     _missing,
     _offset,
     _raster_pos,
+    _readback,
     _select,
     _state,
     _texture,
@@ -280,9 +281,8 @@ class Context:
     def read_rgba(self) -> np.ndarray:
         """(H, W, 4) uint8, top row first, stored as round(c·255)."""
         self.flush()
-        c = np.nan_to_num(self.color, nan=0.0)  # an unlit NaN colour is stored as 0 (measured)
-        rgba = np.rint(np.clip(c, 0.0, 1.0).astype(np.float32) * np.float32(255.0)).astype(np.uint8)
-        return rgba.reshape(self.height, self.width, 4)[::-1].copy()
+        # an unlit NaN colour is stored as 0 (measured); rint(float32(c)·255f) (phong.gl._readback)
+        return _readback.rgba8(self.color, self.height, self.width)
 
     def read_depth(self) -> np.ndarray:
         """(H, W) float32 window z, top row first."""
