@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from phong.pipeline.raster import Fragments, RasterTarget, rasterize
@@ -341,6 +341,7 @@ coord = st.floats(-3.0, 3.0, allow_nan=False)
 @settings(max_examples=60, deadline=None)
 @given(st.lists(st.tuples(coord, coord, st.floats(-1.5, 1.5), st.floats(-1.0, 4.0)),
                 min_size=3, max_size=9))
+@example([(0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.3480932221688713e-241), (0.0, 1.0, 0.0, 1.0)])
 def test_bary_property(vs):
     clip = np.array(vs, float)
     n = len(clip) // 3
@@ -353,6 +354,19 @@ def test_bary_property(vs):
     assert np.all((f.depth >= 0) & (f.depth <= 1))
     assert len(np.unique(f.pixel)) == len(f)
     assert np.all((f.tri >= 0) & (f.tri < n))
+
+
+@pytest.mark.parametrize("w", [1.3480932221688713e-241, 1e-39, 0.0, -0.0])
+def test_vertex_whose_float32_reciprocal_overflows_is_not_drawn(w):
+    """A vertex with w below 1/FLT_MAX (float32 w 0 or subnormal: llvmpipe's 1/w is not
+    finite) inside the view volume: its triangle is not drawn, never NaN depths (the
+    bary property found w = 1.35e-241)."""
+    clip = np.array([[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, w], [0.0, 1.0, 0.0, 1.0],
+                     [-1, -1, 0, 1], [1, -1, 0, 1], [-1, 1, 0, 1]])
+    f = rasterize(RasterTarget(24, 20), clip, np.array([[0, 1, 2], [3, 4, 5]]),
+                  depth_func="always", cull="none")
+    assert len(f) > 0 and np.all(f.tri == 1)
+    assert not np.isnan(f.depth).any() and not np.isnan(f.bary).any()
 
 
 def test_buffers_reused_across_frames():

@@ -44,6 +44,10 @@ def _plane_distance(x, y, z, w, plane, kx, ky):
     return w - z
 
 
+#: the smallest w whose float32 reciprocal is finite (1 / FLT_MAX, rounded up)
+_W_MIN = float(np.nextafter(np.float32(1.0) / np.finfo(np.float32).max, np.float32(1.0)))
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
     """Clip (N,4) float64 -> out (N,6) float64 [X, Y fixed point as exact floats, z_w, 1/w,
@@ -61,6 +65,7 @@ def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
     one = np.float32(1.0)
     kx32 = np.float32(kx)
     ky32 = np.float32(ky)
+    w_min = np.float32(_W_MIN)
     # unsigned: no negative-index wraparound code on the dozen lookups per vertex
     for v in range(np.uint64(start), np.uint64(stop)):
         x = clip[v, 0]
@@ -95,7 +100,7 @@ def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
             out[v, V_Z] = 0.0
             out[v, V_INV_W] = -1.0
             continue
-        if w <= 0.0:
+        if not w32 >= w_min:   # w ≤ 0, or 1/w beyond float32 (llvmpipe's w is float32)
             out[v, V_X] = 0.0
             out[v, V_Y] = 0.0
             out[v, V_Z] = 0.0
