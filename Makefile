@@ -2,7 +2,8 @@
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
-MESA_PKGS := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libglu1-mesa libglut3.12
+MESA_PKGS := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libglu1-mesa libglut3.12 \
+	xvfb libglx0 libglx-mesa0 libx11-6
 
 .PHONY: demo test bench figures conformance lint mesa chromium lab clean
 
@@ -17,11 +18,13 @@ demo: $(VENV)/.installed
 
 # Headless Mesa (llvmpipe through EGL surfaceless) is the reference renderer of the tests;
 # the real libGLU and freeglut (libglut.so.3) are the references of phong.gl's GLU and GLUT.
+# Xvfb + GLX give llvmpipe a window-system framebuffer with an accumulation buffer (glAccum).
 mesa:
 	@if ! ldconfig -p | grep -q 'libEGL_mesa.so.0' || ! ldconfig -p | grep -q 'libOpenGL.so.0' \
 	    || ! ldconfig -p | grep -q 'libGLU.so.1' || ! ldconfig -p | grep -q 'libglut.so.3' \
+	    || ! ldconfig -p | grep -q 'libGLX_mesa.so.0' || ! command -v Xvfb >/dev/null \
 	    || ! ls /usr/lib/*/dri/swrast_dri.so >/dev/null 2>&1; then \
-	  echo "installing Debian packages for headless Mesa (+ libGLU, freeglut): $(MESA_PKGS)"; \
+	  echo "installing Debian packages for headless Mesa (+ libGLU, freeglut, Xvfb + GLX for the accumulation buffer): $(MESA_PKGS)"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO="sudo"; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(MESA_PKGS); \
 	fi

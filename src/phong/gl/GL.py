@@ -42,6 +42,7 @@ import numpy as np
 
 import phong.gl as _pkg
 from phong.gl import (
+    _accum,
     _arrays,
     _bitmaps,
     _buffers,
@@ -722,7 +723,7 @@ def glClear(ctx, mask):
     if mask & ~_CLEAR_BITS:
         raise Fail(GL_INVALID_VALUE)
     ctx.clear(bool(mask & GL_COLOR_BUFFER_BIT), bool(mask & GL_DEPTH_BUFFER_BIT),
-              bool(mask & GL_STENCIL_BUFFER_BIT))
+              bool(mask & GL_STENCIL_BUFFER_BIT), bool(mask & GL_ACCUM_BUFFER_BIT))
 
 
 @_command()
@@ -1651,7 +1652,8 @@ _ATTRIB_CAPS = {
                        *(GL_CLIP_PLANE0 + i for i in range(6))),
     GL_EVAL_BIT: (GL_AUTO_NORMAL, *_eval.MAP1, *_eval.MAP2),
 }
-for _bit, _names in _fragment.ATTRIB_GROUPS.items():   # fog, scissor, stencil, blend ...
+for _bit, _names in (*_fragment.ATTRIB_GROUPS.items(),    # fog, scissor, stencil, blend ...
+                     *_accum.ATTRIB_GROUPS.items()):     # the accumulation clear value
     _ATTRIB_GROUPS[_bit] = _ATTRIB_GROUPS.get(_bit, ()) + _names
 for _bit, _cs in _fragment.ATTRIB_CAPS.items():
     _ATTRIB_CAPS[_bit] = _ATTRIB_CAPS.get(_bit, ()) + _cs
@@ -1794,7 +1796,8 @@ def _state_value(ctx, pname: int):
                  or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
                  or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
                  or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname)
-                 or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname))
+                 or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname)
+                 or _accum.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1914,6 +1917,7 @@ _raster_pos.install(globals())  # glRasterPos*, glWindowPos* (phong.gl._raster_p
 _bitmaps.install(globals())     # glBitmap (phong.gl._bitmaps)
 _select.install(globals())      # glRenderMode, glSelectBuffer, the name stack (phong.gl._select)
 _drawpixels.install(globals())  # glDrawPixels, glPixelZoom, glPixelTransfer (phong.gl._drawpixels)
+_accum.install(globals())       # glAccum, glClearAccum (phong.gl._accum)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

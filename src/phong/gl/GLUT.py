@@ -481,7 +481,8 @@ def glutCreateWindow(title=b"") -> int:
     if _S.config is not None and _S.config.size is not None:
         size = _S.config.size
     ctx = _context.make_context(int(size[0]), int(size[1]),
-                                stencil=bool(_S.display_mode & GLUT_STENCIL))
+                                stencil=bool(_S.display_mode & GLUT_STENCIL),
+                                accum=bool(_S.display_mode & GLUT_ACCUM))
     win = _Window(_S.next_id, _decode(title), ctx, _S.display_mode,
                   max(_S.init_pos[0], 0), max(_S.init_pos[1], 0))
     _S.next_id += 1
@@ -496,7 +497,8 @@ def glutCreateSubWindow(win, x, y, width, height) -> int:
     from phong.gl import _context
 
     ctx = _context.make_context(int(width), int(height),
-                                stencil=bool(_S.display_mode & GLUT_STENCIL))
+                                stencil=bool(_S.display_mode & GLUT_STENCIL),
+                                accum=bool(_S.display_mode & GLUT_ACCUM))
     sub = _Window(_S.next_id, "", ctx, _S.display_mode, int(x), int(y))
     _S.next_id += 1
     _S.windows[sub.id] = sub
@@ -891,6 +893,9 @@ def glutGet(state) -> int:
         return 24 if mode & GLUT_DEPTH else 0
     if s == GLUT_WINDOW_STENCIL_SIZE:
         return 8 if mode & GLUT_STENCIL else 0
+    if s in (GLUT_WINDOW_ACCUM_RED_SIZE, GLUT_WINDOW_ACCUM_GREEN_SIZE,
+             GLUT_WINDOW_ACCUM_BLUE_SIZE, GLUT_WINDOW_ACCUM_ALPHA_SIZE):
+        return 16 if mode & GLUT_ACCUM else 0
     if s == GLUT_WINDOW_DOUBLEBUFFER:
         return int(win.double)
     if s == GLUT_WINDOW_RGBA:

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.gl import (
+    _accum,
     _bitmaps,
     _clipplanes,
     _fragment,
@@ -215,7 +216,8 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
 
 class Context:
     """A GL context with a default framebuffer of ``width`` × ``height`` (RGBA8 + depth,
-    and an 8-bit stencil buffer with ``stencil=True``, as GLUT_STENCIL asks).
+    an 8-bit stencil buffer with ``stencil=True``, as GLUT_STENCIL asks, and a 16-bit
+    accumulation buffer with ``accum=True``, as GLUT_ACCUM asks).
 
     Creating one makes it current (``make_current=False`` to not). Buffers are
     in GL window orientation internally (row 0 = bottom); :meth:`read_rgba` and
@@ -223,12 +225,13 @@ class Context:
     """
 
     def __init__(self, width: int = 300, height: int = 300, make_current: bool = True,
-                 stencil: bool = False) -> None:
+                 stencil: bool = False, accum: bool = False) -> None:
         width, height = int(width), int(height)
         if width <= 0 or height <= 0:
             raise ValueError(f"width and height must be positive; got {width}×{height}")
         self.width, self.height = width, height
         self.stencil_bits = _fragment.STENCIL_BITS if stencil else 0
+        self.accum_bits = _accum.ACCUM_BITS if accum else 0
         self.double_buffered = False  # what glGetBooleanv(GL_DOUBLEBUFFER) reports
         self._target = None
         self._alloc()
@@ -244,6 +247,7 @@ class Context:
         self._target = None
         self.stencil = (np.zeros((self.height, self.width), dtype=np.uint8)
                         if self.stencil_bits else None)   # (H, W), row 0 = bottom
+        self.accum = _accum.alloc(self)   # (H, W, 4) int16 or None (phong.gl._accum)
 
     def set_stencil_bits(self, bits: int) -> None:
         """Give the framebuffer an 8-bit stencil buffer (bits 8) or none (0), cleared."""
@@ -319,6 +323,7 @@ class Context:
         self.viewport = (0, 0, self.width, self.height)
         self.depth_range = (0.0, 1.0)
         _fragment.init_state(self)   # fog, scissor, alpha, stencil, blend, logic op
+        _accum.init_state(self)      # glClearAccum's value
         self.raster_pos = _raster_pos.INITIAL   # glRasterPos (phong.gl._raster_pos)
         self.bitmap_cache = None   # glBitmap's pending fragments (phong.gl._bitmaps)
         self.render_mode = C.GL_RENDER   # glRenderMode (phong.gl._select)
@@ -882,7 +887,8 @@ class Context:
         return phong_fragment_colors(frags, tris, P, n, phs[0]["lights"], front, back,
                                      phs[0]["model"], build=_state.material)
 
-    def clear(self, color: bool, depth: bool, stencil: bool = False) -> None:
+    def clear(self, color: bool, depth: bool, stencil: bool = False, accum: bool = False
+              ) -> None:
         """glClear (GL 2.1 §4.2.3): the buffers asked for, inside the scissor box when the
         scissor test is on, under the colour, depth and stencil write masks."""
         self.flush()
@@ -908,6 +914,8 @@ class Context:
             s, w = self.clear_stencil & low, self.stencil_writemask[0] & low
             region = self.stencil[y0:y1, x0:x1]
             region[...] = (region & np.uint8(~w & low)) | np.uint8(s & w)
+        if accum:
+            _accum.clear(self, x0, y0, x1, y1)
 
 
 # ---------------------------------------------------------------------------
@@ -929,7 +937,8 @@ def set_current(ctx: Context | None) -> None:
     _current = ctx
 
 
-def make_context(width: int, height: int, stencil: bool = False) -> Context:
-    """A new context of width × height (with an 8-bit stencil buffer if asked), made
-    current."""
-    return Context(width, height, make_current=True, stencil=stencil)
+def make_context(width: int, height: int, stencil: bool = False, accum: bool = False
+                 ) -> Context:
+    """A new context of width × height (with an 8-bit stencil buffer and a 16-bit
+    accumulation buffer if asked), made current."""
+    return Context(width, height, make_current=True, stencil=stencil, accum=accum)

@@ -162,7 +162,9 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
             old.close()
         w, h = _window["size"]
         stencil = bool(_window["mode"] & _CONSTANTS["GLUT_STENCIL"])
-        _window["session"] = new_session(w, h, _window["depth_format"], stencil=stencil)
+        accum = bool(_window["mode"] & _CONSTANTS["GLUT_ACCUM"])   # a GLX pbuffer
+        _window["session"] = new_session(w, h, _window["depth_format"], stencil=stencil,
+                                         accum=accum)
         return 1
 
     def glutInitDisplayMode(mode: int) -> None:

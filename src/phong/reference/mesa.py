@@ -203,7 +203,7 @@ class MesaSession:
 
     def __init__(self, width: int, height: int, depth_format: str = "32f", *,
                  jitter: tuple[float, float] = (0.0, 0.0), stencil: bool = False,
-                 _st: dict[str, Any] | None = None) -> None:
+                 accum: bool = False, _st: dict[str, Any] | None = None) -> None:
         _check_size(width, height)
         if depth_format not in DEPTH_FORMATS:
             raise ValueError(f"depth_format must be one of {DEPTH_FORMATS}; got {depth_format!r}")
@@ -218,6 +218,11 @@ class MesaSession:
         self.phong_stack: list[bool] = []
         self.in_begin_end = False
         self.jitter = (float(jitter[0]), float(jitter[1]))
+        self.accum = bool(accum)
+        self._glx = None
+        if self.accum:   # a window-system framebuffer with an accumulation buffer
+            self._open_glx()
+            return
         attrs = (EGL.EGLint * 7)(
             EGL.EGL_CONTEXT_MAJOR_VERSION, 2, EGL.EGL_CONTEXT_MINOR_VERSION, 1,
             _EGL_CONTEXT_OPENGL_PROFILE_MASK, _EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
@@ -258,6 +263,30 @@ class MesaSession:
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
         MesaSession.current = self
 
+    def _open_glx(self) -> None:
+        """A GLX pbuffer under Xvfb (:mod:`phong.reference.glx`): 16-bit accumulation."""
+        from phong.reference import glx
+
+        GL = self._st["GL"]
+        try:
+            self._glx = glx.PbufferContext(self.width, self.height, stencil=self.stencil)
+        except glx.GLXUnavailable as e:
+            raise MesaUnavailable(f"no accumulation-buffer reference: {e}") from e
+        self._ctx = self._glx
+        renderer = GL.glGetString(GL.GL_RENDERER).decode()
+        if "llvmpipe" not in renderer:
+            self.close()
+            raise MesaUnavailable(f"GLX GL_RENDERER is {renderer!r}, not llvmpipe")
+        self.set_viewport(0, 0, self.width, self.height)
+        GL.glScissor(0, 0, self.width, self.height)
+        GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+        GL.glClearDepth(1.0)
+        GL.glClearAccum(0.0, 0.0, 0.0, 0.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_ACCUM_BUFFER_BIT
+                   | (GL.GL_STENCIL_BUFFER_BIT if self.stencil else 0))
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        MesaSession.current = self
+
     def set_viewport(self, x: int, y: int, width: int, height: int) -> None:
         """glViewport, shifted by :attr:`jitter` pixels when one is set (glViewportIndexedf)."""
         GL = self._st["GL"]
@@ -280,6 +309,12 @@ class MesaSession:
         st = self._st
         EGL, GL = st["EGL"], st["GL"]
         if getattr(self, "_ctx", None) is None:
+            return
+        if self._glx is not None:
+            self._glx.close()
+            self._ctx = None
+            if MesaSession.current is self:
+                MesaSession.current = None
             return
         try:
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
@@ -427,7 +462,7 @@ class MesaReference:
     """
 
     def __init__(self, width: int, height: int, *, depth_format: str = "32f",
-                 stencil: bool = False) -> None:
+                 stencil: bool = False, accum: bool = False) -> None:
         _check_size(width, height)
         if depth_format not in DEPTH_FORMATS:
             raise ValueError(f"depth_format must be one of {DEPTH_FORMATS}; got {depth_format!r}")
@@ -435,6 +470,7 @@ class MesaReference:
         self.width, self.height = int(width), int(height)
         self.depth_format = depth_format
         self.stencil = bool(stencil)   # an 8-bit stencil buffer (GLUT_STENCIL)
+        self.accum = bool(accum)       # GLX pbuffer with a 16-bit accum buffer (GLUT_ACCUM)
         self.renderer: str = st["renderer"]
         self.version: str = st["version"]
 
@@ -450,7 +486,7 @@ class MesaReference:
         """
         gl, glu, glut = modules()
         with MesaSession(self.width, self.height, self.depth_format,
-                         jitter=jitter, stencil=self.stencil) as session:
+                         jitter=jitter, stencil=self.stencil, accum=self.accum) as session:
             draw(gl, glu, glut)
             err = gl.glGetError()
             if err != gl.GL_NO_ERROR:
