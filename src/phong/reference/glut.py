@@ -162,7 +162,7 @@ def make_module(GL: types.ModuleType, new_session: Callable[..., Any]) -> types.
             old.close()
         w, h = _window["size"]
         stencil = bool(_window["mode"] & _CONSTANTS["GLUT_STENCIL"])
-        accum = bool(_window["mode"] & _CONSTANTS["GLUT_ACCUM"])   # a GLX pbuffer
+        accum = bool(_window["mode"] & _CONSTANTS["GLUT_ACCUM"])   # a GLX window (phong.reference.glx)
         _window["session"] = new_session(w, h, _window["depth_format"], stencil=stencil,
                                          accum=accum)
         return 1

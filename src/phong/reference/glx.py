@@ -1,4 +1,4 @@
-"""llvmpipe on a GLX pbuffer under Xvfb: the reference for what an FBO cannot hold.
+"""llvmpipe on a GLX window under Xvfb: the reference for what an FBO cannot hold.
 
 The surfaceless EGL reference (:mod:`phong.reference.mesa`) draws into a framebuffer
 object, and an FBO has no accumulation buffer (glAccum there is
@@ -8,12 +8,16 @@ GL_INVALID_OPERATION). A window-system framebuffer has one: Mesa's GLX visuals c
 - starts a private ``Xvfb`` (Debian package ``xvfb``; ``make test`` installs it) with
   ``-displayfd`` (the server picks a free display number) and stops it at exit;
 - opens that display through libX11 and libGLX (ctypes), picks the fbconfig of a
-  plain desktop window with an accumulation buffer — RGBA 8-8-8-8, not sRGB-capable
-  (docs/GL-SEMANTICS.md §16: on an sRGB-capable visual Mesa's glAccum converts through
-  sRGB), accum 16-16-16-16, single-buffered, a 32-bit depth buffer (24 + 8 stencil when
-  a stencil buffer is asked for) — and makes a compatibility context current on a
-  pbuffer of that config, direct rendering (llvmpipe in this process, forced by
-  ``LIBGL_ALWAYS_SOFTWARE=1`` / ``GALLIUM_DRIVER=llvmpipe``).
+  desktop window with an accumulation buffer — RGBA 8-8-8-8, accum 16-16-16-16,
+  single-buffered, not multisampled, not flagged sRGB-capable (Mesa's glAccum converts
+  through sRGB all the same: docs/GL-SEMANTICS.md §16), a 32-bit depth buffer (24 + 8
+  stencil when a stencil buffer is asked for) — and makes a compatibility context
+  current on an unmapped window of that visual, direct rendering (llvmpipe in this
+  process, forced by ``LIBGL_ALWAYS_SOFTWARE=1`` / ``GALLIUM_DRIVER=llvmpipe``). llvmpipe
+  draws into its own buffers (no pixel ownership test), so the window need not be
+  mapped. A window rather than a pbuffer: Mesa's software GLX cannot present a pbuffer
+  of an alpha visual on Xvfb (XPutImage BadMatch), and a visual without alpha would
+  read alpha back as 1.
 
 PyOpenGL stays on its EGL platform: libglvnd dispatches its GL entry points to whichever
 context is current on the thread, EGL or GLX. Only one of them is current at a time
@@ -29,7 +33,7 @@ import shutil
 import subprocess
 from typing import Any
 
-__all__ = ["GLXUnavailable", "PbufferContext", "available", "display"]
+__all__ = ["GLXUnavailable", "WindowContext", "available", "display"]
 
 
 class GLXUnavailable(RuntimeError):
@@ -42,8 +46,7 @@ _GLX_DEPTH_SIZE, _GLX_STENCIL_SIZE = 12, 13
 _GLX_ACCUM_RED_SIZE, _GLX_ACCUM_ALPHA_SIZE = 14, 17
 _GLX_SAMPLES = 100001
 _GLX_DRAWABLE_TYPE, _GLX_RENDER_TYPE = 0x8010, 0x8011
-_GLX_PBUFFER_BIT, _GLX_RGBA_BIT, _GLX_RGBA_TYPE = 0x4, 0x1, 0x8014
-_GLX_PBUFFER_HEIGHT, _GLX_PBUFFER_WIDTH, _GLX_PRESERVED_CONTENTS = 0x8040, 0x8041, 0x801B
+_GLX_WINDOW_BIT, _GLX_RGBA_BIT, _GLX_RGBA_TYPE = 0x1, 0x1, 0x8014
 _GLX_FRAMEBUFFER_SRGB_CAPABLE_ARB = 0x20B2
 
 _st: dict[str, Any] = {}
@@ -55,7 +58,7 @@ def _start_xvfb() -> str:
         raise GLXUnavailable("Xvfb is not installed (Debian package xvfb; `make test` "
                              "installs it)")
     r, w = os.pipe()
-    proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "64x64x24",
+    proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "1024x1024x24",
                              "-nolisten", "tcp", "-noreset", "-extension", "MIT-SHM"], pass_fds=(w,),
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(w)
@@ -109,11 +112,42 @@ def _prototypes(x11: ctypes.CDLL, glx: ctypes.CDLL) -> None:
     glx.glXGetFBConfigAttrib.argtypes = [vp, vp, c_int, ctypes.POINTER(c_int)]
     glx.glXCreateNewContext.restype = vp
     glx.glXCreateNewContext.argtypes = [vp, vp, c_int, vp, c_int]
-    glx.glXCreatePbuffer.restype = ulong
-    glx.glXCreatePbuffer.argtypes = [vp, vp, ctypes.POINTER(c_int)]
+    glx.glXGetVisualFromFBConfig.restype = ctypes.POINTER(_XVisualInfo)
+    glx.glXGetVisualFromFBConfig.argtypes = [vp, vp]
     glx.glXMakeContextCurrent.argtypes = [vp, ulong, ulong, vp]
-    glx.glXDestroyPbuffer.argtypes = [vp, ulong]
     glx.glXDestroyContext.argtypes = [vp, vp]
+    x11.XDefaultRootWindow.restype, x11.XDefaultRootWindow.argtypes = ulong, [vp]
+    x11.XCreateColormap.restype = ulong
+    x11.XCreateColormap.argtypes = [vp, ulong, vp, c_int]
+    x11.XCreateWindow.restype = ulong
+    x11.XCreateWindow.argtypes = [vp, ulong, c_int, c_int, ctypes.c_uint, ctypes.c_uint,
+                                  ctypes.c_uint, c_int, ctypes.c_uint, vp, ulong,
+                                  ctypes.POINTER(_XSetWindowAttributes)]
+    x11.XDestroyWindow.argtypes = [vp, ulong]
+    x11.XFreeColormap.argtypes = [vp, ulong]
+    x11.XFree.argtypes = [vp]
+
+
+class _XVisualInfo(ctypes.Structure):
+    _fields_ = [("visual", ctypes.c_void_p), ("visualid", ctypes.c_ulong),
+                ("screen", ctypes.c_int), ("depth", ctypes.c_int), ("c_class", ctypes.c_int),
+                ("red_mask", ctypes.c_ulong), ("green_mask", ctypes.c_ulong),
+                ("blue_mask", ctypes.c_ulong), ("colormap_size", ctypes.c_int),
+                ("bits_per_rgb", ctypes.c_int)]
+
+
+class _XSetWindowAttributes(ctypes.Structure):
+    _fields_ = [(name, ctypes.c_ulong) for name in ("background_pixmap", "background_pixel",
+                                                    "border_pixmap", "border_pixel")] + [
+        ("bit_gravity", ctypes.c_int), ("win_gravity", ctypes.c_int),
+        ("backing_store", ctypes.c_int), ("backing_planes", ctypes.c_ulong),
+        ("backing_pixel", ctypes.c_ulong), ("save_under", ctypes.c_int),
+        ("event_mask", ctypes.c_long), ("do_not_propagate_mask", ctypes.c_long),
+        ("override_redirect", ctypes.c_int), ("colormap", ctypes.c_ulong),
+        ("cursor", ctypes.c_ulong)]
+
+
+_CW_BORDER_PIXEL, _CW_COLORMAP, _INPUT_OUTPUT = 1 << 3, 1 << 13, 1
 
 
 def available() -> tuple[bool, str]:
@@ -138,47 +172,57 @@ def _config(st: dict[str, Any], stencil: bool) -> Any:
         v = ctypes.c_int()
         return v.value if glx.glXGetFBConfigAttrib(dpy, cfg, key, ctypes.byref(v)) == 0 else -1
 
-    want = {_GLX_RED_SIZE: 8, _GLX_GREEN_SIZE: 8, _GLX_BLUE_SIZE: 8, _GLX_ALPHA_SIZE: 0,
+    want = {_GLX_RED_SIZE: 8, _GLX_GREEN_SIZE: 8, _GLX_BLUE_SIZE: 8, _GLX_ALPHA_SIZE: 8,
             _GLX_ACCUM_RED_SIZE: 16, _GLX_ACCUM_ALPHA_SIZE: 16, _GLX_DOUBLEBUFFER: 0,
             _GLX_FRAMEBUFFER_SRGB_CAPABLE_ARB: 0, _GLX_SAMPLES: 0,
             _GLX_STENCIL_SIZE: 8 if stencil else 0, _GLX_DEPTH_SIZE: 24 if stencil else 32}
     for i in range(n.value):
         cfg = configs[i]
         if (all(attr(cfg, k) == v for k, v in want.items())
-                and attr(cfg, _GLX_DRAWABLE_TYPE) & _GLX_PBUFFER_BIT
+                and attr(cfg, _GLX_DRAWABLE_TYPE) & _GLX_WINDOW_BIT
                 and attr(cfg, _GLX_RENDER_TYPE) & _GLX_RGBA_BIT):
             return cfg
     raise GLXUnavailable(f"no GLX fbconfig with {want} on {st['name']}")
 
 
-class PbufferContext:
-    """A fresh compatibility context, current on a width × height pbuffer with an
+class WindowContext:
+    """A fresh compatibility context, current on an unmapped width × height window with an
     accumulation buffer. :meth:`close` releases and frees both."""
 
     def __init__(self, width: int, height: int, *, stencil: bool = False) -> None:
         st = _load()
-        glx, dpy = st["glx"], st["dpy"]
+        glx, x11, dpy = st["glx"], st["x11"], st["dpy"]
         self._st = st
+        self._window = self._colormap = 0
         cfg = _config(st, stencil)
         self._ctx = glx.glXCreateNewContext(dpy, cfg, _GLX_RGBA_TYPE, None, 1)
         if not self._ctx:
             raise GLXUnavailable("glXCreateNewContext failed")
-        attrs = (ctypes.c_int * 7)(_GLX_PBUFFER_WIDTH, int(width), _GLX_PBUFFER_HEIGHT,
-                                   int(height), _GLX_PRESERVED_CONTENTS, 1, 0)
-        self._pbuffer = glx.glXCreatePbuffer(dpy, cfg, attrs)
-        if not self._pbuffer:
-            glx.glXDestroyContext(dpy, self._ctx)
-            raise GLXUnavailable(f"glXCreatePbuffer({width}×{height}) failed")
-        if not glx.glXMakeContextCurrent(dpy, self._pbuffer, self._pbuffer, self._ctx):
+        info = glx.glXGetVisualFromFBConfig(dpy, cfg)
+        if not info:
             self.close()
-            raise GLXUnavailable("glXMakeContextCurrent failed")
+            raise GLXUnavailable("glXGetVisualFromFBConfig failed")
+        vi = info.contents
+        root = x11.XDefaultRootWindow(dpy)
+        self._colormap = x11.XCreateColormap(dpy, root, vi.visual, 0)
+        attrs = _XSetWindowAttributes(colormap=self._colormap, border_pixel=0)
+        self._window = x11.XCreateWindow(dpy, root, 0, 0, int(width), int(height), 0,
+                                         vi.depth, _INPUT_OUTPUT, vi.visual,
+                                         _CW_BORDER_PIXEL | _CW_COLORMAP, ctypes.byref(attrs))
+        x11.XFree(info)
+        if not self._window or not glx.glXMakeContextCurrent(dpy, self._window,
+                                                             self._window, self._ctx):
+            self.close()
+            raise GLXUnavailable(f"no current GLX context on a {width}×{height} window")
 
     def close(self) -> None:
         if getattr(self, "_ctx", None) is None:
             return
-        glx, dpy = self._st["glx"], self._st["dpy"]
+        glx, x11, dpy = self._st["glx"], self._st["x11"], self._st["dpy"]
         glx.glXMakeContextCurrent(dpy, 0, 0, None)
-        if self._pbuffer:
-            glx.glXDestroyPbuffer(dpy, self._pbuffer)
         glx.glXDestroyContext(dpy, self._ctx)
+        if self._window:
+            x11.XDestroyWindow(dpy, self._window)
+        if self._colormap:
+            x11.XFreeColormap(dpy, self._colormap)
         self._ctx = None

@@ -264,12 +264,12 @@ class MesaSession:
         MesaSession.current = self
 
     def _open_glx(self) -> None:
-        """A GLX pbuffer under Xvfb (:mod:`phong.reference.glx`): 16-bit accumulation."""
+        """A GLX window under Xvfb (:mod:`phong.reference.glx`): 16-bit accumulation."""
         from phong.reference import glx
 
         GL = self._st["GL"]
         try:
-            self._glx = glx.PbufferContext(self.width, self.height, stencil=self.stencil)
+            self._glx = glx.WindowContext(self.width, self.height, stencil=self.stencil)
         except glx.GLXUnavailable as e:
             raise MesaUnavailable(f"no accumulation-buffer reference: {e}") from e
         self._ctx = self._glx
@@ -470,7 +470,7 @@ class MesaReference:
         self.width, self.height = int(width), int(height)
         self.depth_format = depth_format
         self.stencil = bool(stencil)   # an 8-bit stencil buffer (GLUT_STENCIL)
-        self.accum = bool(accum)       # GLX pbuffer with a 16-bit accum buffer (GLUT_ACCUM)
+        self.accum = bool(accum)       # a GLX window with a 16-bit accum buffer (GLUT_ACCUM)
         self.renderer: str = st["renderer"]
         self.version: str = st["version"]
 
