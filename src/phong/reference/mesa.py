@@ -208,7 +208,6 @@ class MesaSession:
         if depth_format not in DEPTH_FORMATS:
             raise ValueError(f"depth_format must be one of {DEPTH_FORMATS}; got {depth_format!r}")
         st = _st if _st is not None else _load()
-        EGL, GL = st["EGL"], st["GL"]
         self._st = st
         self.width, self.height = int(width), int(height)
         self.depth_format = depth_format
@@ -220,9 +219,16 @@ class MesaSession:
         self.jitter = (float(jitter[0]), float(jitter[1]))
         self.accum = bool(accum)
         self._glx = None
-        if self.accum:   # a window-system framebuffer with an accumulation buffer
+        if self.accum:   # a GLX window's framebuffer has an accumulation buffer
             self._open_glx()
-            return
+        else:
+            self._open_egl()
+        self._attach_fbo()
+
+    def _open_egl(self) -> None:
+        """A configless compatibility context, current without a surface."""
+        st = self._st
+        EGL = st["EGL"]
         attrs = (EGL.EGLint * 7)(
             EGL.EGL_CONTEXT_MAJOR_VERSION, 2, EGL.EGL_CONTEXT_MINOR_VERSION, 1,
             _EGL_CONTEXT_OPENGL_PROFILE_MASK, _EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
@@ -235,6 +241,10 @@ class MesaSession:
         if not EGL.eglMakeCurrent(st["dpy"], EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, ctx):
             EGL.eglDestroyContext(st["dpy"], ctx)
             raise MesaUnavailable("eglMakeCurrent without a surface failed")
+
+    def _attach_fbo(self) -> None:
+        """Draw into an RGBA8 + depth(/stencil) FBO, cleared as a freshly mapped window."""
+        GL, depth_format = self._st["GL"], self.depth_format
         self._fbo = GL.glGenFramebuffers(1)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
         self._rbs = GL.glGenRenderbuffers(2)
@@ -261,10 +271,13 @@ class MesaSession:
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT
                    | (GL.GL_STENCIL_BUFFER_BIT if self.stencil else 0))
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        if self.accum:
+            self.accum_clear(GL.GL_ACCUM_BUFFER_BIT)
         MesaSession.current = self
 
     def _open_glx(self) -> None:
-        """A GLX window under Xvfb (:mod:`phong.reference.glx`): 16-bit accumulation."""
+        """A GLX window under Xvfb (:mod:`phong.reference.glx`) for the accumulation
+        buffer; the drawing still goes to the FBO (see :meth:`accumulate`)."""
         from phong.reference import glx
 
         GL = self._st["GL"]
@@ -277,15 +290,57 @@ class MesaSession:
         if "llvmpipe" not in renderer:
             self.close()
             raise MesaUnavailable(f"GLX GL_RENDERER is {renderer!r}, not llvmpipe")
-        self.set_viewport(0, 0, self.width, self.height)
-        GL.glScissor(0, 0, self.width, self.height)
-        GL.glClearColor(0.0, 0.0, 0.0, 0.0)
-        GL.glClearDepth(1.0)
-        GL.glClearAccum(0.0, 0.0, 0.0, 0.0)
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_ACCUM_BUFFER_BIT
-                   | (GL.GL_STENCIL_BUFFER_BIT if self.stencil else 0))
-        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
-        MesaSession.current = self
+
+    def _blit(self, src: int, dst: int) -> None:
+        """Copy the colour buffer src -> dst byte for byte (no scissor, all channels)."""
+        GL = self._st["GL"]
+        scissor = GL.glIsEnabled(GL.GL_SCISSOR_TEST)
+        mask = [bool(m) for m in GL.glGetBooleanv(GL.GL_COLOR_WRITEMASK)]
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glColorMask(True, True, True, True)
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, src)
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, dst)
+        w, h = self.width, self.height
+        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        GL.glColorMask(*mask)
+        if scissor:
+            GL.glEnable(GL.GL_SCISSOR_TEST)
+
+    def accumulate(self, op: int, value: float) -> None:
+        """glAccum on the window's accumulation buffer, the FBO's colours in and out.
+
+        llvmpipe rasterizes a window-system framebuffer y-flipped, which breaks edge
+        ties differently from an FBO (measured: 8 of 160000 px in the dof classic), so
+        the drawing stays in the FBO phong is compared with, and the window's colour
+        buffer is a byte-exact copy of it around each glAccum."""
+        GL = self._st["GL"]
+        if self.in_begin_end:
+            GL.glAccum(op, value)    # GL_INVALID_OPERATION, as in any framebuffer
+            return
+        self._blit(self._fbo, 0)
+        try:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glAccum(op, value)
+            if int(op) == GL.GL_RETURN:
+                self._blit(0, self._fbo)
+        finally:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+
+    def accum_clear(self, mask: int) -> None:
+        """glClear with GL_ACCUM_BUFFER_BIT: the accumulation buffer is the window's."""
+        GL = self._st["GL"]
+        mask = int(mask)
+        if self.in_begin_end or mask & ~(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT
+                                         | GL.GL_STENCIL_BUFFER_BIT | GL.GL_ACCUM_BUFFER_BIT):
+            GL.glClear(mask)
+            return
+        try:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glClear(GL.GL_ACCUM_BUFFER_BIT)
+        finally:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+        if mask & ~GL.GL_ACCUM_BUFFER_BIT:
+            GL.glClear(mask & ~GL.GL_ACCUM_BUFFER_BIT)
 
     def set_viewport(self, x: int, y: int, width: int, height: int) -> None:
         """glViewport, shifted by :attr:`jitter` pixels when one is set (glViewportIndexedf)."""
@@ -311,10 +366,16 @@ class MesaSession:
         if getattr(self, "_ctx", None) is None:
             return
         if self._glx is not None:
-            self._glx.close()
-            self._ctx = None
-            if MesaSession.current is self:
-                MesaSession.current = None
+            try:
+                if getattr(self, "_rbs", None) is not None:
+                    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+                    GL.glDeleteRenderbuffers(2, self._rbs)
+                    GL.glDeleteFramebuffers(1, [self._fbo])
+            finally:
+                self._glx.close()
+                self._ctx = None
+                if MesaSession.current is self:
+                    MesaSession.current = None
             return
         try:
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
@@ -419,6 +480,23 @@ def _make_gl_module(GL: types.ModuleType) -> types.ModuleType:
 
     def glViewport(x: int, y: int, width: int, height: int) -> None:
         _session().set_viewport(x, y, width, height)
+
+    def glAccum(op: int, value: float) -> None:
+        s = _session()
+        if s.accum:
+            s.accumulate(op, value)
+        else:
+            GL.glAccum(op, value)   # an FBO has no accumulation buffer
+
+    def glClear(mask: int) -> None:
+        s = _session()
+        if s.accum and int(mask) & GL.GL_ACCUM_BUFFER_BIT:
+            s.accum_clear(mask)
+        else:
+            GL.glClear(mask)
+
+    mod.glAccum = glAccum
+    mod.glClear = glClear
 
     mod.glViewport = glViewport
     mod.GL_PHONG_WIN = GL_PHONG_WIN
