@@ -652,3 +652,26 @@ def test_sphere_mapped_teapot():
     sky = (teapot[..., 2] > teapot[..., 0] + 30) & (teapot[..., 2] > 120)
     ground = (teapot[..., 0] > teapot[..., 2] + 15) & (teapot.sum(-1) > 40)
     assert sky.sum() > 300 and ground.sum() > 100
+
+
+def test_accanti_program_antialiases():
+    """accanti.py: `phong run` gives a GLUT_ACCUM window; the 8 jittered frames average to
+    partly covered edge pixels (docs/GL-SEMANTICS.md §16: in linear light, as Mesa)."""
+    img = frame("accanti").astype(int)
+    assert img.shape == (250, 250, 4)
+    assert corners(img) == [[0, 0, 0, 255]] * 4
+    # flat shading alone gives one colour per visible face; the edges add many more
+    assert len(np.unique(img.reshape(-1, 4), axis=0)) > 600
+    # silhouettes: pixels next to the black background that are neither black nor the
+    # colour of an inner neighbour (8-sample partial coverage)
+    core = img[1:-1, 1:-1, :3]
+    black = (img[..., :3] == 0).all(-1)
+    touches_bg = black[:-2, 1:-1] | black[2:, 1:-1] | black[1:-1, :-2] | black[1:-1, 2:]
+    partial = touches_bg & ~black[1:-1, 1:-1] & (core.sum(-1) < 120)
+    assert partial.sum() > 150
+
+
+def test_dof_program_blurs_all_but_the_focal_plane():
+    img = frame("dof").astype(int)
+    assert img.shape == (400, 400, 4)
+    assert len(np.unique(img.reshape(-1, 4), axis=0)) > 2000

@@ -761,7 +761,6 @@ def _recorder(name: str, key, nargs: int | None = None):
     return _command()(impl)
 
 
-glClearAccum = _recorder("glClearAccum", "clear_accum")
 glClearIndex = _recorder("glClearIndex", "clear_index")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
 glDrawBuffer = _recorder("glDrawBuffer", GL_DRAW_BUFFER)

@@ -3,7 +3,7 @@
 A window with GLUT_ACCUM (``Context(accum=True)``) has a 16-bit signed accumulation
 buffer per channel, as Mesa 22.3's GLX visuals (GL_RGBA16_SNORM, Mesa's
 src/mesa/main/accum.c on llvmpipe). Its arithmetic, measured bit for bit against
-llvmpipe on a GLX pbuffer (phong.reference.glx; docs/GL-SEMANTICS.md §16):
+llvmpipe through a GLX window (phong.reference.glx; docs/GL-SEMANTICS.md §16):
 
 - glClearAccum clamps to [−1, 1]; glClear(GL_ACCUM_BUFFER_BIT) stores
   ((int)(65535·c) − 1) / 2 (C integer division), inside the scissor box;
@@ -12,7 +12,7 @@ llvmpipe on a GLX pbuffer (phong.reference.glx; docs/GL-SEMANTICS.md §16):
 - GL_RETURN: the colour buffer gets a·(v/32767), under the colour mask;
 - every (short) conversion truncates toward zero and keeps the low 16 bits
   (x86's cvttss2si), every sum wraps: nothing saturates;
-- Mesa's window colour buffers are sRGB-capable formats (B8G8R8X8_SRGB) and
+- Mesa's window colour buffers are sRGB formats (B8G8R8A8_SRGB) and
   accum.c reads and writes them with their format: GL_LOAD / GL_ACCUM decode the red,
   green and blue bytes from sRGB to linear (Mesa's 256-entry float table), GL_RETURN
   encodes them to sRGB (Mesa's table-driven linear-to-sRGB conversion). Alpha is

@@ -14,6 +14,12 @@ object with two renderbuffers:
   gives the 24-bit buffer of a typical window for anyone who wants to see the
   difference.
 
+``accum=True`` (GLUT_ACCUM on the Mesa GLUT) makes the context on a GLX window of a private
+Xvfb instead (:mod:`phong.reference.glx`), whose framebuffer has Mesa's 16-bit
+accumulation buffer; the drawing still goes to the same FBO, and glAccum /
+glClear(GL_ACCUM_BUFFER_BIT) go to the window, its colour buffer a byte copy of the FBO's
+around each call (docs/GL-SEMANTICS.md §16).
+
 The driver is forced to llvmpipe (``LIBGL_ALWAYS_SOFTWARE=1``,
 ``GALLIUM_DRIVER=llvmpipe``; docs/GL-SEMANTICS.md §4: softpipe differs on silhouettes)
 and GL_RENDERER is checked to name it. PyOpenGL picks its platform once per
