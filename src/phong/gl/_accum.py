@@ -18,13 +18,14 @@ llvmpipe through a GLX window (phong.reference.glx; docs/GL-SEMANTICS.md §16):
   encodes them to sRGB (Mesa's table-driven linear-to-sRGB conversion). Alpha is
   linear (byte/255 in, round(255·x) out).
 
-All of it is whole-buffer NumPy over the scissor box; nothing runs when no glAccum
-is called.
+Each operation is one Numba loop over the scissor box (cache=True); nothing runs when
+no glAccum is called.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from phong.gl import _constants as C
 from phong.gl import _fragment
@@ -100,17 +101,87 @@ def srgb_encode(x: np.ndarray) -> np.ndarray:
     return _ENCODE[(bits - _ENC_MIN) >> 12]
 
 
-def _to_short(x: np.ndarray) -> np.ndarray:
-    """C's (GLshort)(float) on x86-64: truncate to int32 (out of range: INT_MIN), keep the
-    low 16 bits."""
-    x = np.asarray(x, _F32)
-    inside = np.abs(x) < _F32(2.0 ** 31)
-    i = np.where(inside, np.trunc(np.where(inside, x, 0)), -(2.0 ** 31)).astype(np.int64)
-    return (i & 0xFFFF).astype(np.uint16).view(np.int16)
+@njit(cache=True)
+def _short(x):
+    """(GLshort)(float32 x) as x86-64 compiles it, as an int: cvttss2si (out of range or
+    NaN: INT_MIN), then the low 16 bits, sign-extended."""
+    if abs(x) < np.float32(2147483648.0):
+        i = np.int64(x)          # truncates toward zero
+    else:
+        i = np.int64(-2147483648)
+    return ((i & 0xFFFF) ^ 0x8000) - 0x8000
 
 
-def _wrap_add(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return (a.astype(np.int32) + b).astype(np.int16)
+@njit(cache=True)
+def _wrap(i):
+    return ((i & 0xFFFF) ^ 0x8000) - 0x8000
+
+
+@njit(cache=True)
+def _add_kernel(acc, inc):
+    h, w, k = acc.shape
+    for y in range(h):
+        for x in range(w):
+            for c in range(k):
+                acc[y, x, c] = _wrap(np.int64(acc[y, x, c]) + inc)
+
+
+@njit(cache=True)
+def _mult_kernel(acc, v):
+    h, w, k = acc.shape
+    for y in range(h):
+        for x in range(w):
+            for c in range(k):
+                acc[y, x, c] = _short(np.float32(acc[y, x, c]) * v)
+
+
+@njit(cache=True)
+def _stored_byte(c):
+    """round(255·c) of a float32 colour in [0, 1] (NaN: 0), ties to even, as read back."""
+    if not c > np.float32(0.0):
+        return 0.0
+    if c > np.float32(1.0):
+        c = np.float32(1.0)
+    return np.float32(np.rint(c * np.float32(255.0)))
+
+
+@njit(cache=True)
+def _load_kernel(acc, color, scale, linear, load):
+    """GL_LOAD / GL_ACCUM: colour bytes decoded (sRGB for RGB, linear alpha) times scale."""
+    h, w, k = acc.shape
+    inv255 = np.float32(1.0 / 255.0)
+    for y in range(h):
+        for x in range(w):
+            for c in range(k):
+                b = _stored_byte(color[y, x, c])
+                f = linear[np.int64(b)] if c < 3 else np.float32(b) * inv255
+                t = _short(f * scale)
+                acc[y, x, c] = t if load else _wrap(np.int64(acc[y, x, c]) + t)
+
+
+@njit(cache=True)
+def _return_kernel(acc, color, scale, mask, encode, enc_min, enc_max):
+    """GL_RETURN: a·scale encoded to sRGB (RGB) or rounded (alpha), stored as byte/255."""
+    h, w, k = acc.shape
+    tmp = np.empty(1, np.float32)
+    tmp_bits = tmp.view(np.uint32)
+    for y in range(h):
+        for x in range(w):
+            for c in range(k):
+                if not mask[c]:
+                    continue
+                f = np.float32(acc[y, x, c]) * scale
+                if c < 3:
+                    tmp[0] = f
+                    bits = np.int64(tmp_bits[0])
+                    if not f > np.float32(2.0 ** -13):
+                        bits = enc_min
+                    if bits > enc_max:
+                        bits = enc_max
+                    b = np.float32(encode[(bits - enc_min) >> 12])
+                else:
+                    b = _stored_byte(f)
+                color[y, x, c] = b / np.float32(255.0)
 
 
 def alloc(ctx) -> np.ndarray | None:
@@ -138,28 +209,6 @@ def clear(ctx, x0: int, y0: int, x1: int, y1: int) -> None:
     ctx.accum[y0:y1, x0:x1] = (np.sign(s) * (np.abs(s) // 2)).astype(np.int16)
 
 
-def _colour_bytes(ctx, region) -> np.ndarray:
-    """The colour buffer's stored bytes in the region (phong keeps float32 colours and
-    stores round(255·c) on read, as llvmpipe's RGBA8)."""
-    c = ctx.color.reshape(ctx.height, ctx.width, 4)[region]
-    c = np.nan_to_num(c, nan=0.0)
-    return np.rint(np.clip(c, 0.0, 1.0).astype(_F32) * _F32(255.0)).astype(np.uint8)
-
-
-def _unpack(b: np.ndarray) -> np.ndarray:
-    out = np.empty(b.shape, _F32)
-    out[..., :3] = _SRGB_TO_LINEAR[b[..., :3]]
-    out[..., 3] = b[..., 3].astype(_F32) * _F32(1.0 / 255.0)
-    return out
-
-
-def _pack(f: np.ndarray) -> np.ndarray:
-    out = np.empty(f.shape, np.uint8)
-    out[..., :3] = srgb_encode(f[..., :3])
-    out[..., 3] = np.rint(np.clip(np.nan_to_num(f[..., 3], nan=0.0), 0, 1) * _F32(255.0))
-    return out
-
-
 def accum(ctx, op: int, value) -> None:
     """glAccum(op, value) (GL 2.1 §4.2.4) with Mesa's arithmetic, inside the scissor box."""
     op = int(op)
@@ -174,22 +223,18 @@ def accum(ctx, op: int, value) -> None:
     x0, y0, x1, y1 = _fragment.scissor_rect(ctx)
     if x0 >= x1 or y0 >= y1:
         return
-    region = (slice(y0, y1), slice(x0, x1))
-    a = ctx.accum[region]
+    acc = ctx.accum[y0:y1, x0:x1]
     if op == C.GL_ADD:
-        ctx.accum[region] = _wrap_add(a, _to_short(v * _F32(32767)))
+        _add_kernel(acc, _short(v * _F32(32767)))
     elif op == C.GL_MULT:
-        ctx.accum[region] = _to_short(a.astype(_F32) * v)
-    elif op in (C.GL_LOAD, C.GL_ACCUM):
-        scale = _F32(v * _F32(32767))
-        t = _to_short(_unpack(_colour_bytes(ctx, region)) * scale)
-        ctx.accum[region] = t if op == C.GL_LOAD else _wrap_add(a, t)
-    else:   # GL_RETURN
-        b = _pack(a.astype(_F32) * _F32(v / _F32(32767))).astype(_F32) / _F32(255.0)
-        img = ctx.color.reshape(ctx.height, ctx.width, 4)
-        for i, m in enumerate(ctx.color_mask):
-            if m:
-                img[y0:y1, x0:x1, i] = b[..., i]
+        _mult_kernel(acc, v)
+    else:
+        color = ctx.color.reshape(ctx.height, ctx.width, 4)[y0:y1, x0:x1]
+        if op in (C.GL_LOAD, C.GL_ACCUM):
+            _load_kernel(acc, color, _F32(v * _F32(32767)), _SRGB_TO_LINEAR, op == C.GL_LOAD)
+        else:   # GL_RETURN
+            _return_kernel(acc, color, _F32(v / _F32(32767)), np.array(ctx.color_mask),
+                           _ENCODE, _ENC_MIN, _ENC_MAX)
 
 
 def glAccum(ctx, op, value):
