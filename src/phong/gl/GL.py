@@ -50,6 +50,7 @@ from phong.gl import (
     _context,
     _drawpixels,
     _eval,
+    _feedback,
     _fragment,
     _lines,
     _missing,
@@ -986,7 +987,8 @@ def glBegin(ctx, mode):
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
-    ctx._t = [] if ctx.caps[GL_TEXTURE_2D] else None   # texture coordinates per vertex
+    # texture coordinates per vertex (feedback reports them, texturing or not)
+    ctx._t = [] if ctx.caps[GL_TEXTURE_2D] or ctx.render_mode == GL_FEEDBACK else None
     ctx._fc = [] if _fragment.per_vertex_fog(ctx) else None   # fog coordinates per vertex
     ctx._mat_events, ctx._mat_at_begin = [], None
     ctx._edge_events, ctx._edge_at_begin = [], _arrays.state(ctx).edge_flag
@@ -1445,7 +1447,8 @@ def _elements_index(ctx, mode, count, type_, indices):
 def _draw_index(ctx, mode, index, indexed=False):
     g = _gather(ctx, index)
     if g is not None:
-        tc = _fetch(ctx, GL_TEXTURE_COORD_ARRAY, index) if ctx.caps[GL_TEXTURE_2D] else None
+        tc = (_fetch(ctx, GL_TEXTURE_COORD_ARRAY, index)
+              if ctx.caps[GL_TEXTURE_2D] or ctx.render_mode == GL_FEEDBACK else None)
         if tc is not None and tc.shape[1] < 4:   # missing t, r as 0 and q as 1
             tc = np.concatenate([tc, np.tile([0.0, 0.0, 1.0][tc.shape[1] - 1:],
                                              (tc.shape[0], 1))], axis=1)
@@ -1796,7 +1799,7 @@ def _state_value(ctx, pname: int):
                  or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
                  or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname)
                  or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname)
-                 or _accum.state_value(ctx, pname))
+                 or _accum.state_value(ctx, pname) or _feedback.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found

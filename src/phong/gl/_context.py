@@ -33,6 +33,7 @@ from phong.gl import (
     _accum,
     _bitmaps,
     _clipplanes,
+    _feedback,
     _fragment,
     _lines,
     _mesa_matrix,
@@ -594,6 +595,11 @@ class Context:
         materials, the enabled lights, the light model); ``shade`` itself runs at
         flush time over all consecutive batches sharing lights and light model.
         """
+        if self.render_mode == C.GL_FEEDBACK:   # records, nothing drawn (phong.gl._feedback)
+            _feedback.submit(self, mode, obj, self._feedback_colors(obj, normals, colors,
+                                                                   events, begin_state),
+                             _feedback_texcoords(self, texcoords, obj, normals))
+            return
         if self.render_mode != C.GL_RENDER:   # GL_SELECT: hits, nothing drawn
             _select.submit(self, mode, obj, triangulate)
             return
@@ -690,6 +696,22 @@ class Context:
                 colors = np.where(np.isnan(colors), 1.0, colors)
             batch.primary = np.clip(colors, 0.0, 1.0)
         self._queue(batch)
+
+    def _feedback_colors(self, obj, normals, colors, events, begin_state):
+        """(front, back or None) clamped colours per vertex for feedback: lit as drawing
+        lights them (back with two-sided lighting), else the vertex colours."""
+        if not self.caps[C.GL_LIGHTING]:
+            return np.clip(np.nan_to_num(colors, nan=1.0), 0.0, 1.0), None
+        eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
+        P = vertex.eye_points(eye)
+        front, back = self._vertex_materials(obj.shape[0], colors, events, begin_state)
+        front, back = self._mesa_shininess(front, back, events)
+        model, lights, nrm = self.light_model(), self.enabled_lights(), self._eye_normals(normals)
+        f = shade(P, nrm, lights, front, model).primary
+        b = (shade(P, nrm, lights, front, model, back_material=back, back_facing=True).primary
+             if model.two_side else None)
+        return tuple(None if c is None else np.clip(np.where(np.isnan(c), 1.0, c), 0.0, 1.0)
+                     for c in (f, b))
 
     def _light_batches(self, batches: list[_Batch]) -> None:
         """Evaluate ``shade`` for queued lit batches, one call per run sharing lights and model."""
@@ -922,6 +944,26 @@ class Context:
 # The current context.
 
 _current: Context | None = None
+
+
+def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
+    """(N, 4) texture coordinates for feedback: after texgen and the texture matrix when
+    texturing, else the vertices' own (or the current one) through the texture matrix —
+    llvmpipe reports them either way (measured)."""
+    n = obj.shape[0]
+    if ctx.caps[C.GL_TEXTURE_2D]:
+        eye, _ = vertex.homogeneous(obj, ctx.modelview, ctx.projection)
+        tc = _texture.texcoords(ctx, given, n, obj, eye, normals)
+        if tc is not None:
+            return np.asarray(tc, np.float64)
+    from phong.gl import _arrays
+
+    tc = np.broadcast_to(_arrays.state(ctx).texcoord.astype(np.float64), (n, 4)).copy()
+    if given is not None:
+        g = np.asarray(given, np.float64).reshape(n, -1)
+        tc = np.tile([0.0, 0.0, 0.0, 1.0], (n, 1))
+        tc[:, :g.shape[1]] = g
+    return tc @ ctx.stacks[C.GL_TEXTURE][-1].T
 
 
 def current() -> Context:

@@ -165,6 +165,10 @@ def _draw(ctx, rp, comp: np.ndarray, fmt: str | None, blit: bool = False) -> Non
             from phong.gl import _select
 
             _select.hit(ctx, rp.position[2])
+        else:   # GL_FEEDBACK: a token and the raster position (§5.3)
+            from phong.gl import _feedback
+
+            _feedback.raster(ctx, C.GL_COPY_PIXEL_TOKEN if blit else C.GL_DRAW_PIXEL_TOKEN)
         return
     # Mesa's origin: the raster position rounded, lroundf (halves away from zero)
     x_r, y_r = (float(np.sign(v) * np.floor(abs(_F32(v)) + _F32(0.5)))

@@ -12,15 +12,14 @@ wraps to 0; the name stack holds 64 names; glRenderMode returns −1 (PyOpenGL r
 GL_STACK_OVERFLOW) when the records overflowed the buffer. A valid glRasterPos and a
 glBitmap at a valid raster position are hits at the raster z.
 
-glRenderMode(GL_FEEDBACK) is accepted as state; feedback records are not produced yet
-(a NoEffectWarning says so).
+glRenderMode(GL_FEEDBACK) and glPassThrough are phong.gl._feedback's.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from phong.gl import _clipplanes, _missing
+from phong.gl import _clipplanes, _feedback
 from phong.gl import _constants as C
 from phong.gl._errors import (
     GL_INVALID_ENUM,
@@ -218,10 +217,6 @@ def _culled(ctx, clip: np.ndarray, tris: np.ndarray) -> np.ndarray:
 def submit(ctx, mode_: int, obj: np.ndarray, triangulate) -> None:
     """A primitive batch (object positions (N, 4)) in GL_SELECT / GL_FEEDBACK mode;
     ``triangulate(mode, n)``: the Context's split of polygons into triangles."""
-    if mode(ctx) == C.GL_FEEDBACK:
-        _missing.warn_once("glRenderMode(GL_FEEDBACK)", "feedback records are not produced")
-        return
-
     n = obj.shape[0]
     if n == 0:
         return
@@ -275,6 +270,8 @@ def glRenderMode(ctx, mode_):
     if new == C.GL_SELECT and st.size == 0:
         raise Fail(GL_INVALID_OPERATION)
     old = mode(ctx)
+    if new == C.GL_FEEDBACK and old != C.GL_FEEDBACK:
+        _feedback.enter(ctx)
     ctx.flush()
     result = 0
     records = None
@@ -286,16 +283,21 @@ def glRenderMode(ctx, mode_):
             records = _records(st, result)
         st.count, st.hits, st.names = 0, 0, []
         st.hit = False
+    if old == C.GL_FEEDBACK:
+        result = _feedback.leave(ctx)
+        if result >= 0:
+            records = _feedback.records(ctx, result)
     if new == C.GL_SELECT:
         st.count, st.hits, st.names, st.hit = 0, 0, [], False
         st.zmin, st.zmax = 1.0, -1.0
     ctx.render_mode = new
-    if old == C.GL_SELECT:
+    if old in (C.GL_SELECT, C.GL_FEEDBACK):
         if result < 0:
             from phong.gl._errors import GLError
 
+            what = b"glSelectBuffer" if old == C.GL_SELECT else b"glFeedbackBuffer"
             raise GLError(GL_STACK_OVERFLOW,
-                          description=b"glSelectBuffer too small to hold selection results")
+                          description=what + b" too small to hold selection results")
         return records
     return result
 
@@ -357,9 +359,8 @@ def glLoadName(ctx, name):
 
 
 def glPassThrough(ctx, token):
-    """Feedback only (GL 2.1 §5.3); ignored outside GL_FEEDBACK."""
-    if mode(ctx) == C.GL_FEEDBACK:
-        _missing.warn_once("glPassThrough", "feedback records are not produced")
+    """Feedback only (GL 2.1 §5.3): a GL_PASS_THROUGH_TOKEN; ignored outside GL_FEEDBACK."""
+    _feedback.pass_through(ctx, token)
 
 
 COMMANDS = (glInitNames, glPushName, glPopName, glLoadName, glPassThrough)
@@ -372,6 +373,7 @@ def install(ns: dict) -> None:
         ns[impl.__name__] = command()(impl)
     ns["glSelectBuffer"] = command(compiled=False)(glSelectBuffer)
     ns["glRenderMode"] = command(compiled=False)(glRenderMode)
+    ns["glFeedbackBuffer"] = command(compiled=False)(_feedback.glFeedbackBuffer)
 
 
 def state_value(ctx, pname: int):
