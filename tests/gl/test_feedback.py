@@ -51,7 +51,8 @@ def feedback_both():
     return run
 
 
-def scene(GL, mode, n, lit=False, scale=1.0, cull=False, two_side=False, plane=False):
+def scene(GL, mode, n, lit=False, scale=1.0, cull=False, two_side=False, plane=False,
+          pmode=None, edge=False):
     if lit:
         GL.glEnable(GL.GL_LIGHTING)
         GL.glEnable(GL.GL_LIGHT0)
@@ -59,6 +60,9 @@ def scene(GL, mode, n, lit=False, scale=1.0, cull=False, two_side=False, plane=F
         GL.glMaterialfv(GL.GL_BACK, GL.GL_DIFFUSE, [0.1, 0.9, 0.2, 1.0])
     if cull:
         GL.glEnable(GL.GL_CULL_FACE)
+    if pmode is not None:   # (front, back)
+        GL.glPolygonMode(GL.GL_FRONT, getattr(GL, pmode[0]))
+        GL.glPolygonMode(GL.GL_BACK, getattr(GL, pmode[1]))
     GL.glMatrixMode(GL.GL_PROJECTION)
     GL.glLoadIdentity()
     GL.glFrustum(-0.6, 0.6, -0.5, 0.5, 1, 10)
@@ -75,6 +79,8 @@ def scene(GL, mode, n, lit=False, scale=1.0, cull=False, two_side=False, plane=F
         GL.glColor4f(i / 10, 0.5, 1 - i / 10, 1 - i / 20)
         GL.glNormal3f(x, y, 1)
         GL.glTexCoord2f(x, y)
+        if edge:
+            GL.glEdgeFlag(i % 3 != 1)
         GL.glVertex3f(x * scale, y * scale, z)
     GL.glEnd()
     GL.glPassThrough(3.5)
@@ -110,6 +116,44 @@ def test_primitives_match_mesa(feedback_both, typ, mode, n, lit, scale):
 def test_culling_two_side_and_clip_planes(feedback_both, kw, mode, n):
     out = feedback_both(lambda G: scene(G, getattr(G, mode), n, **kw), "GL_3D_COLOR")
     _check(*out, exact=not kw.get("lit") and not kw.get("plane"))
+
+
+_POLY_MODES = [("GL_LINE", "GL_LINE"), ("GL_POINT", "GL_POINT"), ("GL_LINE", "GL_FILL"),
+               ("GL_FILL", "GL_POINT")]
+
+
+@pytest.mark.parametrize("pmode", _POLY_MODES, ids=["-".join(m) for m in _POLY_MODES])
+@pytest.mark.parametrize("mode, n", [m for m in MODES if m[0] not in
+                                     ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP")],
+                         ids=lambda v: str(v))
+@pytest.mark.parametrize("kw", [{}, dict(edge=True), dict(scale=1.8), dict(cull=True)],
+                         ids=["plain", "edge-flags", "clipped", "cull"])
+def test_polygon_modes_match_mesa(feedback_both, pmode, mode, n, kw):
+    """glPolygonMode GL_LINE / GL_POINT in feedback: the unfilled stage's edges and
+    points, GL_LINE_RESET_TOKEN at each polygon's first edge."""
+    out = feedback_both(lambda G: scene(G, getattr(G, mode), n, pmode=pmode, **kw),
+                        "GL_3D_COLOR")
+    if kw.get("edge"):
+        # Mesa 22.3 writes no unfilled edge or point at all once glEdgeFlag is given per
+        # vertex (its feedback stage reads every edge flag as 0; docs/GL-SEMANTICS.md §17);
+        # phong keeps the spec's: the edges and points whose flag is set, a subset of
+        # those without flags
+        ours, theirs, ours_rec, theirs_rec = out
+        filled = [t for t in _tokens(ours_rec) if t == GL_POLYGON_TOKEN]
+        assert [t for t in _tokens(theirs_rec) if t != GL_PASS_THROUGH_TOKEN] == filled
+        plain = feedback_both(lambda G: scene(G, getattr(G, mode), n, pmode=pmode),
+                              "GL_3D_COLOR")[2]
+        key = [_rec_key(r) for r in plain]
+        assert all(_rec_key(r) in key for r in ours_rec)
+        return
+    _check(*out, exact=kw.get("scale", 1.0) == 1.0)
+
+
+def _rec_key(r):
+    if int(r[0]) == GL_PASS_THROUGH_TOKEN:
+        return (int(r[0]), float(r[1]))
+    return (int(r[0]) if int(r[0]) != GL_LINE_RESET_TOKEN else int(GL_LINE_TOKEN),
+            tuple(tuple(np.asarray(v.vertex).tolist()) for v in r[1:]))
 
 
 def raster_tokens(GL):

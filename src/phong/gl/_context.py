@@ -598,7 +598,7 @@ class Context:
         if self.render_mode == C.GL_FEEDBACK:   # records, nothing drawn (phong.gl._feedback)
             _feedback.submit(self, mode, obj, self._feedback_colors(obj, normals, colors,
                                                                    events, begin_state),
-                             _feedback_texcoords(self, texcoords, obj, normals))
+                             _feedback_texcoords(self, texcoords, obj, normals), edges)
             return
         if self.render_mode != C.GL_RENDER:   # GL_SELECT: hits, nothing drawn
             _select.submit(self, mode, obj, triangulate)

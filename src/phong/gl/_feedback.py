@@ -10,7 +10,10 @@ module feeds st_cb_feedback; measured, docs/GL-SEMANTICS.md §17):
   is on) (phong.gl._lines.pipeline_triangles:
   a quad (0, 1, 3), (1, 2, 3), a polygon (i+1, i+2, 0), ...), each a GL_POLYGON_TOKEN of
   3 vertices; a triangle the clipper cut comes out as its fan (p[i−1], p[i], p[0]);
-- every line segment is a GL_LINE_TOKEN (Mesa writes no GL_LINE_RESET_TOKEN);
+- every line segment is a GL_LINE_TOKEN (Mesa writes no GL_LINE_RESET_TOKEN for lines);
+  glPolygonMode GL_LINE / GL_POINT polygons come out as the unfilled stage draws them
+  (edges 2→0, 0→1, 1→2 or vertices 0, 1, 2 of each triangle, under the edge flags; the
+  first edge of each GL polygon a GL_LINE_RESET_TOKEN);
 - the vertices are transformed and clipped as for drawing (float32 MVP, the draw
   clipper; its new vertices' colours and texture coordinates interpolated);
 - glBitmap / glDrawPixels / glCopyPixels at a valid raster position write their token
@@ -61,6 +64,7 @@ class FeedbackState:
         self.size = 0
         self.type = C.GL_2D
         self.count = 0
+        self.reset = False   # the next polygon-mode edge is a GL_LINE_RESET_TOKEN
 
 
 def state(ctx) -> FeedbackState:
@@ -114,13 +118,16 @@ def _planes(ctx) -> tuple[np.ndarray, np.ndarray]:
     return planes, flags
 
 
-def submit(ctx, mode: int, obj: np.ndarray, colors: tuple, tex: np.ndarray) -> None:
+def submit(ctx, mode: int, obj: np.ndarray, colors: tuple, tex: np.ndarray,
+           edges: np.ndarray | None = None) -> None:
     """A primitive batch in GL_FEEDBACK mode: object positions (N, 4), (front, back)
-    colours (N, 4) each (back None without two-sided lighting), texcoords (N, 4)."""
+    colours (N, 4) each (back None without two-sided lighting), texcoords (N, 4), edge
+    flags (N,) (None: all set)."""
     st = state(ctx)
     n = obj.shape[0]
     if n == 0:
         return
+    edges = np.ones(n, bool) if edges is None else np.asarray(edges, bool)
     front_c, back_c = colors
     clip = vertex.mesa_clip(obj, *ctx.mesa_matrices())
     planes, user = _planes(ctx)
@@ -144,16 +151,33 @@ def submit(ctx, mode: int, obj: np.ndarray, colors: tuple, tex: np.ndarray) -> N
     front, drawn = _lines._facing(ctx, clip, tris)
     if not ctx.caps[C.GL_CULL_FACE]:   # the draw module culls (zero areas too) only then
         drawn = np.isfinite(clip[tris]).all(axis=(1, 2))
+    modes = _lines.drawn_modes(ctx)
     for k in np.flatnonzero(drawn):
         t = tris[k]
         col = front_c if back_c is None or front[k] else back_c
-        if inside[t].all():
+        pmode = modes[0] if front[k] else modes[1]
+        whole = bool(inside[t].all())
+        # the unfilled stage resets the line stipple at a GL polygon's first triangle, and
+        # at every polygon the clipper emits (emit_poly flags its first fan triangle)
+        if pmode != C.GL_FILL and (not whole or _starts_polygon(mode, int(k))):
+            st.reset = True
+        if whole:
             rows = _vertex_rows(st, _window(ctx, clip[t]), col[t], tex[t])
-            _write(st, [C.GL_POLYGON_TOKEN, 3, *rows.reshape(-1)])
+            if pmode == C.GL_FILL:
+                _write(st, [C.GL_POLYGON_TOKEN, 3, *rows.reshape(-1)])
+                continue
+            on = [bool(bits[k] & (1 << e)) and bool(edges[t[e]]) for e in range(3)]
+            if pmode == C.GL_LINE:   # edges 2→0, 0→1, 1→2 (draw's unfilled stage)
+                for e in (2, 0, 1):
+                    if on[e]:
+                        _line_token(st, rows[[e, (e + 1) % 3]])
+            else:
+                for e in range(3):
+                    if on[e]:
+                        _write(st, [C.GL_POINT_TOKEN, *rows[e]])
             continue
-        edges = np.ones(n, bool)
-        pc, pw, _, _, cnt = _lines._clip_polygons(clip, t[None], bits[k:k + 1], edges,
-                                                  planes, user)
+        pc, pw, vf, ef, cnt = _lines._clip_polygons(clip, t[None], bits[k:k + 1], edges,
+                                                    planes, user)
         m = int(cnt[0])
         if m < 3:
             continue
@@ -164,8 +188,36 @@ def submit(ctx, mode: int, obj: np.ndarray, colors: tuple, tex: np.ndarray) -> N
         pcol = (w @ col[t].astype(np.float64)).astype(_F32)
         ptex = (w @ tex[t].astype(np.float64)).astype(_F32)
         rows = _vertex_rows(st, win, pcol, ptex)
-        for i in range(2, m):   # emit_poly's fan, the last vertex provoking
-            _write(st, [C.GL_POLYGON_TOKEN, 3, *rows[[i - 1, i, 0]].reshape(-1)])
+        if pmode == C.GL_FILL:
+            for i in range(2, m):   # emit_poly's fan, the last vertex provoking
+                _write(st, [C.GL_POLYGON_TOKEN, 3, *rows[[i - 1, i, 0]].reshape(-1)])
+            continue
+        on = vf[0, :m] & ef[0, :m]
+        if pmode == C.GL_LINE:     # the fan's outline: edges 0→1, 1→2, ...
+            for i in range(m):
+                if on[i]:
+                    _line_token(st, rows[[i, (i + 1) % m]])
+        else:                      # its points: 1, 2, 0 or 1, 0, 2, 3, ...
+            for i in ([1, 2, 0] if m == 3 else [1, 0, *range(2, m)]):
+                if on[i]:
+                    _write(st, [C.GL_POINT_TOKEN, *rows[i]])
+
+
+def _starts_polygon(mode: int, k: int) -> bool:
+    """Triangle k of a decomposed primitive starts a GL polygon (draw's reset-stipple flag):
+    every triangle of triangles, strips and fans, the first of each quad, a polygon's first."""
+    if mode in (C.GL_QUADS, C.GL_QUAD_STRIP):
+        return k % 2 == 0
+    if mode == C.GL_POLYGON:
+        return k == 0
+    return True
+
+
+def _line_token(st: FeedbackState, rows: np.ndarray) -> None:
+    """A polygon-mode edge: GL_LINE_RESET_TOKEN for the first after a stipple reset."""
+    token = C.GL_LINE_RESET_TOKEN if st.reset else C.GL_LINE_TOKEN
+    st.reset = False
+    _write(st, [token, *rows.reshape(-1)])
 
 
 def _line(ctx, st, clip, d, col, tex, a: int, b: int) -> None:
