@@ -675,3 +675,17 @@ def test_dof_program_blurs_all_but_the_focal_plane():
     img = frame("dof").astype(int)
     assert img.shape == (400, 400, 4)
     assert len(np.unique(img.reshape(-1, 4), axis=0)) > 2000
+
+
+def test_feedback_program(capsys):
+    """feedback.py: the records Mesa 22.3 writes (docs/GL-SEMANTICS.md §17): the strip's
+    two segments as GL_LINE_TOKENs, the pass-throughs, no record for the outside point."""
+    _CACHE.pop(("feedback", (), 1, None), None)
+    img = frame("feedback")
+    out = capsys.readouterr().out.split()
+    tokens = [w for w in out if w.startswith("GL_")]
+    assert tokens == ["GL_LINE_TOKEN", "GL_LINE_TOKEN", "GL_PASS_THROUGH_TOKEN",
+                      "GL_PASS_THROUGH_TOKEN", "GL_POINT_TOKEN"]
+    assert "30.00 30.00 0.00 0.84 0.84 0.84 1.00" in " ".join(out)
+    # a dot (grey lit colour + blue) at each returned vertex: (30, 30) from the bottom
+    assert img[100 - 1 - 30, 30, 2] == 255 and img[100 - 1 - 30, 30, 0] == 214
