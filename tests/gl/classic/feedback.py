@@ -78,7 +78,7 @@ def display():
 
     glDisable(GL_LIGHTING)
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
-    for (x, y, z), (r, g, b, a) in vertices:
+    for (x, y, z), (r, g, _b, _a) in vertices:
         glColor3f(r, g, 1.0)
         glWindowPos3f(x, y, z)
         glBitmap(5, 5, 2.0, 2.0, 0.0, 0.0, DOT)
