@@ -267,12 +267,12 @@ def _program(seed, ops):
             elif name == "scissor":
                 GL.glEnable(GL.GL_SCISSOR_TEST)
                 GL.glScissor(*v)
-            elif name == "quad":   # smooth-shaded colours over the whole window
-                GL.glBegin(GL.GL_QUADS)
-                for (x, y), c in zip(((-1, -1), (1, -1), (1, 1), (-1, 1)),
-                                     (v, v[::-1], (v[1], v[2], v[0]), (1, 1, 1)), strict=True):
+            elif name == "quad":   # two flat colours, the left and right halves (smooth
+                GL.glBegin(GL.GL_QUADS)   # shading is only within ±1 of llvmpipe's)
+                for x0, c in ((-1, v), (0, v[::-1])):
                     GL.glColor3f(*c)
-                    GL.glVertex2f(x, y)
+                    for x, y in ((x0, -1), (x0 + 1, -1), (x0 + 1, 1), (x0, 1)):
+                        GL.glVertex2f(x, y)
                 GL.glEnd()
             else:
                 GL.glAccum(getattr(GL, _NAMES[name]), v)

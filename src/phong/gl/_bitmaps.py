@@ -137,7 +137,7 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
     elif ctx.render_mode == C.GL_FEEDBACK:   # a token and the raster position (§5.3)
         from phong.gl import _feedback
 
-        _feedback.raster(ctx, C.GL_BITMAP_TOKEN)
+        _feedback.raster(ctx, C.GL_BITMAP_TOKEN, rp)
     elif w and h and bitmap is not None:
         bits = (bitmap if isinstance(bitmap, np.ndarray) and bitmap.dtype == bool
                 else unpack_bitmap(ctx, w, h, bitmap))

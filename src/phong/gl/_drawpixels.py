@@ -168,7 +168,8 @@ def _draw(ctx, rp, comp: np.ndarray, fmt: str | None, blit: bool = False) -> Non
         else:   # GL_FEEDBACK: a token and the raster position (§5.3)
             from phong.gl import _feedback
 
-            _feedback.raster(ctx, C.GL_COPY_PIXEL_TOKEN if blit else C.GL_DRAW_PIXEL_TOKEN)
+            _feedback.raster(ctx, C.GL_COPY_PIXEL_TOKEN if blit else C.GL_DRAW_PIXEL_TOKEN,
+                             rp)
         return
     # Mesa's origin: the raster position rounded, lroundf (halves away from zero)
     x_r, y_r = (float(np.sign(v) * np.floor(abs(_F32(v)) + _F32(0.5)))

@@ -247,11 +247,8 @@ def _line(ctx, st, clip, d, col, tex, a: int, b: int) -> None:
     _write(st, [C.GL_LINE_TOKEN, *rows.reshape(-1)])
 
 
-def raster(ctx, token: int) -> None:
-    """glBitmap / glDrawPixels / glCopyPixels at a valid raster position (§5.3)."""
-    from phong.gl import _raster_pos
-
-    rp = _raster_pos.get(ctx)
+def raster(ctx, token: int, rp) -> None:
+    """glBitmap / glDrawPixels / glCopyPixels at the valid raster position rp (§5.3)."""
     st = state(ctx)
     win = np.array([rp.position], _F32)
     rows = _vertex_rows(st, win, np.array([rp.color], _F32), np.array([rp.texcoord], _F32))

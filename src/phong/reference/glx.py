@@ -87,9 +87,8 @@ def _load() -> dict[str, Any]:
     if "dpy" in _st:
         return _st
     try:
-        from phong.reference import mesa
-
-        mesa.configure_environment()   # llvmpipe for GLX too
+        # llvmpipe for GLX too (phong.reference.mesa.REQUIRED_ENV sets the same)
+        os.environ.update({"LIBGL_ALWAYS_SOFTWARE": "1", "GALLIUM_DRIVER": "llvmpipe"})
         name = _start_xvfb()
         x11 = ctypes.CDLL("libX11.so.6")
         glx = ctypes.CDLL("libGLX.so.0")
