@@ -242,7 +242,10 @@ def test_random_unlit_primitives_match_mesa(feedback_both, prims, typ, cull):
             for x, y, z, r, g, b in verts:
                 GL.glColor3f(r, g, b)
                 GL.glTexCoord2f(r, g)
-                GL.glVertex3f(x, y, z)
+                # with culling, inside the view volume: llvmpipe culls a triangle that
+                # needs clipping on mixed coordinates (docs/GL-SEMANTICS.md §17)
+                k = 0.55 if cull else 1.0
+                GL.glVertex3f(x * k, y * k, z * k)
             GL.glEnd()
 
     ours, theirs, ours_rec, theirs_rec = feedback_both(draw, typ, size=4000)
