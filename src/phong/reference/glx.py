@@ -60,7 +60,8 @@ def _start_xvfb() -> str:
     r, w = os.pipe()
     proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "1024x1024x24",
                              "-nolisten", "tcp", "-noreset", "-extension", "MIT-SHM"], pass_fds=(w,),
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            preexec_fn=_die_with_parent)
     os.close(w)
     atexit.register(_stop, proc)
     with os.fdopen(r) as f:
@@ -69,6 +70,13 @@ def _start_xvfb() -> str:
         _stop(proc)
         raise GLXUnavailable(f"Xvfb did not start (exit status {proc.poll()})")
     return f":{number}"
+
+
+def _die_with_parent() -> None:
+    """In the Xvfb child: SIGTERM when this process dies, however it dies (an Xlib error
+    exits without running atexit)."""
+    libc = ctypes.CDLL(None)
+    libc.prctl(1, 15)   # PR_SET_PDEATHSIG, SIGTERM
 
 
 def _stop(proc: subprocess.Popen) -> None:
