@@ -42,6 +42,7 @@ import numpy as np
 
 import phong.gl as _pkg
 from phong.gl import (
+    _accum,
     _arrays,
     _bitmaps,
     _buffers,
@@ -50,6 +51,7 @@ from phong.gl import (
     _drawpixels,
     _eval,
     _fastdraw,
+    _feedback,
     _fragment,
     _lines,
     _missing,
@@ -723,7 +725,7 @@ def glClear(ctx, mask):
     if mask & ~_CLEAR_BITS:
         raise Fail(GL_INVALID_VALUE)
     ctx.clear(bool(mask & GL_COLOR_BUFFER_BIT), bool(mask & GL_DEPTH_BUFFER_BIT),
-              bool(mask & GL_STENCIL_BUFFER_BIT))
+              bool(mask & GL_STENCIL_BUFFER_BIT), bool(mask & GL_ACCUM_BUFFER_BIT))
 
 
 @_command()
@@ -761,7 +763,6 @@ def _recorder(name: str, key, nargs: int | None = None):
     return _command()(impl)
 
 
-glClearAccum = _recorder("glClearAccum", "clear_accum")
 glClearIndex = _recorder("glClearIndex", "clear_index")
 glPolygonStipple = _recorder("glPolygonStipple", "polygon_stipple")
 glDrawBuffer = _recorder("glDrawBuffer", GL_DRAW_BUFFER)
@@ -987,7 +988,8 @@ def glBegin(ctx, mode):
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
-    ctx._t = [] if ctx.caps[GL_TEXTURE_2D] else None   # texture coordinates per vertex
+    # texture coordinates per vertex (feedback reports them, texturing or not)
+    ctx._t = [] if ctx.caps[GL_TEXTURE_2D] or ctx.render_mode == GL_FEEDBACK else None
     ctx._fc = [] if _fragment.per_vertex_fog(ctx) else None   # fog coordinates per vertex
     ctx._mat_events, ctx._mat_at_begin = [], None
     ctx._edge_events, ctx._edge_at_begin = [], _arrays.state(ctx).edge_flag
@@ -1448,7 +1450,8 @@ def _draw_index(ctx, mode, index, indexed=False):
         return
     g = _gather(ctx, index)
     if g is not None:
-        tc = _fetch(ctx, GL_TEXTURE_COORD_ARRAY, index) if ctx.caps[GL_TEXTURE_2D] else None
+        tc = (_fetch(ctx, GL_TEXTURE_COORD_ARRAY, index)
+              if ctx.caps[GL_TEXTURE_2D] or ctx.render_mode == GL_FEEDBACK else None)
         if tc is not None and tc.shape[1] < 4:   # missing t, r as 0 and q as 1
             tc = np.concatenate([tc, np.tile([0.0, 0.0, 1.0][tc.shape[1] - 1:],
                                              (tc.shape[0], 1))], axis=1)
@@ -1654,7 +1657,8 @@ _ATTRIB_CAPS = {
                        *(GL_CLIP_PLANE0 + i for i in range(6))),
     GL_EVAL_BIT: (GL_AUTO_NORMAL, *_eval.MAP1, *_eval.MAP2),
 }
-for _bit, _names in _fragment.ATTRIB_GROUPS.items():   # fog, scissor, stencil, blend ...
+for _bit, _names in (*_fragment.ATTRIB_GROUPS.items(),    # fog, scissor, stencil, blend ...
+                     *_accum.ATTRIB_GROUPS.items()):     # the accumulation clear value
     _ATTRIB_GROUPS[_bit] = _ATTRIB_GROUPS.get(_bit, ()) + _names
 for _bit, _cs in _fragment.ATTRIB_CAPS.items():
     _ATTRIB_CAPS[_bit] = _ATTRIB_CAPS.get(_bit, ()) + _cs
@@ -1797,7 +1801,8 @@ def _state_value(ctx, pname: int):
                  or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
                  or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
                  or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname)
-                 or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname))
+                 or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname)
+                 or _accum.state_value(ctx, pname) or _feedback.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1917,6 +1922,7 @@ _raster_pos.install(globals())  # glRasterPos*, glWindowPos* (phong.gl._raster_p
 _bitmaps.install(globals())     # glBitmap (phong.gl._bitmaps)
 _select.install(globals())      # glRenderMode, glSelectBuffer, the name stack (phong.gl._select)
 _drawpixels.install(globals())  # glDrawPixels, glPixelZoom, glPixelTransfer (phong.gl._drawpixels)
+_accum.install(globals())       # glAccum, glClearAccum (phong.gl._accum)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

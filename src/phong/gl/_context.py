@@ -30,8 +30,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.gl import (
+    _accum,
     _bitmaps,
     _clipplanes,
+    _feedback,
     _fragment,
     _lines,
     _mesa_matrix,
@@ -224,7 +226,8 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
 
 class Context:
     """A GL context with a default framebuffer of ``width`` × ``height`` (RGBA8 + depth,
-    and an 8-bit stencil buffer with ``stencil=True``, as GLUT_STENCIL asks).
+    an 8-bit stencil buffer with ``stencil=True``, as GLUT_STENCIL asks, and a 16-bit
+    accumulation buffer with ``accum=True``, as GLUT_ACCUM asks).
 
     Creating one makes it current (``make_current=False`` to not). Buffers are
     in GL window orientation internally (row 0 = bottom); :meth:`read_rgba` and
@@ -232,12 +235,13 @@ class Context:
     """
 
     def __init__(self, width: int = 300, height: int = 300, make_current: bool = True,
-                 stencil: bool = False) -> None:
+                 stencil: bool = False, accum: bool = False) -> None:
         width, height = int(width), int(height)
         if width <= 0 or height <= 0:
             raise ValueError(f"width and height must be positive; got {width}×{height}")
         self.width, self.height = width, height
         self.stencil_bits = _fragment.STENCIL_BITS if stencil else 0
+        self.accum_bits = _accum.ACCUM_BITS if accum else 0
         self.double_buffered = False  # what glGetBooleanv(GL_DOUBLEBUFFER) reports
         self._target = None
         self._alloc()
@@ -253,6 +257,7 @@ class Context:
         self._target = None
         self.stencil = (np.zeros((self.height, self.width), dtype=np.uint8)
                         if self.stencil_bits else None)   # (H, W), row 0 = bottom
+        self.accum = _accum.alloc(self)   # (H, W, 4) int16 or None (phong.gl._accum)
 
     def set_stencil_bits(self, bits: int) -> None:
         """Give the framebuffer an 8-bit stencil buffer (bits 8) or none (0), cleared."""
@@ -327,6 +332,7 @@ class Context:
         self.viewport = (0, 0, self.width, self.height)
         self.depth_range = (0.0, 1.0)
         _fragment.init_state(self)   # fog, scissor, alpha, stencil, blend, logic op
+        _accum.init_state(self)      # glClearAccum's value
         self.raster_pos = _raster_pos.INITIAL   # glRasterPos (phong.gl._raster_pos)
         self.bitmap_cache = None   # glBitmap's pending fragments (phong.gl._bitmaps)
         self.render_mode = C.GL_RENDER   # glRenderMode (phong.gl._select)
@@ -602,6 +608,11 @@ class Context:
         materials, the enabled lights, the light model); ``shade`` itself runs at
         flush time over all consecutive batches sharing lights and light model.
         """
+        if self.render_mode == C.GL_FEEDBACK:   # records, nothing drawn (phong.gl._feedback)
+            _feedback.submit(self, mode, obj, self._feedback_colors(obj, normals, colors,
+                                                                   events, begin_state),
+                             _feedback_texcoords(self, texcoords, obj, normals), edges)
+            return
         if self.render_mode != C.GL_RENDER:   # GL_SELECT: hits, nothing drawn
             _select.submit(self, mode, obj, triangulate)
             return
@@ -700,6 +711,22 @@ class Context:
                 colors = np.where(np.isnan(colors), 1.0, colors)
             batch.primary = np.clip(colors, 0.0, 1.0)
         self._queue(batch)
+
+    def _feedback_colors(self, obj, normals, colors, events, begin_state):
+        """(front, back or None) clamped colours per vertex for feedback: lit as drawing
+        lights them (back with two-sided lighting), else the vertex colours."""
+        if not self.caps[C.GL_LIGHTING]:
+            return np.clip(np.nan_to_num(colors, nan=1.0), 0.0, 1.0), None
+        eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
+        P = vertex.eye_points(eye)
+        front, back = self._vertex_materials(obj.shape[0], colors, events, begin_state)
+        front, back = self._mesa_shininess(front, back, events)
+        model, lights, nrm = self.light_model(), self.enabled_lights(), self._eye_normals(normals)
+        f = shade(P, nrm, lights, front, model).primary
+        b = (shade(P, nrm, lights, front, model, back_material=back, back_facing=True).primary
+             if model.two_side else None)
+        return tuple(None if c is None else np.clip(np.where(np.isnan(c), 1.0, c), 0.0, 1.0)
+                     for c in (f, b))
 
     def _light_batches(self, batches: list[_Batch]) -> None:
         """Evaluate ``shade`` for queued lit batches, one call per run sharing lights and model."""
@@ -901,7 +928,8 @@ class Context:
         return phong_fragment_colors(frags, tris, P, n, phs[0]["lights"], front, back,
                                      phs[0]["model"], build=_state.material)
 
-    def clear(self, color: bool, depth: bool, stencil: bool = False) -> None:
+    def clear(self, color: bool, depth: bool, stencil: bool = False, accum: bool = False
+              ) -> None:
         """glClear (GL 2.1 §4.2.3): the buffers asked for, inside the scissor box when the
         scissor test is on, under the colour, depth and stencil write masks."""
         self.flush()
@@ -927,12 +955,34 @@ class Context:
             s, w = self.clear_stencil & low, self.stencil_writemask[0] & low
             region = self.stencil[y0:y1, x0:x1]
             region[...] = (region & np.uint8(~w & low)) | np.uint8(s & w)
+        if accum:
+            _accum.clear(self, x0, y0, x1, y1)
 
 
 # ---------------------------------------------------------------------------
 # The current context.
 
 _current: Context | None = None
+
+
+def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
+    """(N, 4) texture coordinates for feedback: after texgen and the texture matrix when
+    texturing, else the vertices' own (or the current one) through the texture matrix —
+    llvmpipe reports them either way (measured)."""
+    n = obj.shape[0]
+    if ctx.caps[C.GL_TEXTURE_2D]:
+        eye, _ = vertex.homogeneous(obj, ctx.modelview, ctx.projection)
+        tc = _texture.texcoords(ctx, given, n, obj, eye, normals)
+        if tc is not None:
+            return np.asarray(tc, np.float64)
+    from phong.gl import _arrays
+
+    tc = np.broadcast_to(_arrays.state(ctx).texcoord.astype(np.float64), (n, 4)).copy()
+    if given is not None:
+        g = np.asarray(given, np.float64).reshape(n, -1)
+        tc = np.tile([0.0, 0.0, 0.0, 1.0], (n, 1))
+        tc[:, :g.shape[1]] = g
+    return tc @ ctx.stacks[C.GL_TEXTURE][-1].T
 
 
 def current() -> Context:
@@ -948,7 +998,8 @@ def set_current(ctx: Context | None) -> None:
     _current = ctx
 
 
-def make_context(width: int, height: int, stencil: bool = False) -> Context:
-    """A new context of width × height (with an 8-bit stencil buffer if asked), made
-    current."""
-    return Context(width, height, make_current=True, stencil=stencil)
+def make_context(width: int, height: int, stencil: bool = False, accum: bool = False
+                 ) -> Context:
+    """A new context of width × height (with an 8-bit stencil buffer and a 16-bit
+    accumulation buffer if asked), made current."""
+    return Context(width, height, make_current=True, stencil=stencil, accum=accum)

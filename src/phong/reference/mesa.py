@@ -14,6 +14,12 @@ object with two renderbuffers:
   gives the 24-bit buffer of a typical window for anyone who wants to see the
   difference.
 
+``accum=True`` (GLUT_ACCUM on the Mesa GLUT) makes the context on a GLX window of a private
+Xvfb instead (:mod:`phong.reference.glx`), whose framebuffer has Mesa's 16-bit
+accumulation buffer; the drawing still goes to the same FBO, and glAccum /
+glClear(GL_ACCUM_BUFFER_BIT) go to the window, its colour buffer a byte copy of the FBO's
+around each call (docs/GL-SEMANTICS.md §16).
+
 The driver is forced to llvmpipe (``LIBGL_ALWAYS_SOFTWARE=1``,
 ``GALLIUM_DRIVER=llvmpipe``; docs/GL-SEMANTICS.md §4: softpipe differs on silhouettes)
 and GL_RENDERER is checked to name it. PyOpenGL picks its platform once per
@@ -203,12 +209,11 @@ class MesaSession:
 
     def __init__(self, width: int, height: int, depth_format: str = "32f", *,
                  jitter: tuple[float, float] = (0.0, 0.0), stencil: bool = False,
-                 _st: dict[str, Any] | None = None) -> None:
+                 accum: bool = False, _st: dict[str, Any] | None = None) -> None:
         _check_size(width, height)
         if depth_format not in DEPTH_FORMATS:
             raise ValueError(f"depth_format must be one of {DEPTH_FORMATS}; got {depth_format!r}")
         st = _st if _st is not None else _load()
-        EGL, GL = st["EGL"], st["GL"]
         self._st = st
         self.width, self.height = int(width), int(height)
         self.depth_format = depth_format
@@ -218,6 +223,18 @@ class MesaSession:
         self.phong_stack: list[bool] = []
         self.in_begin_end = False
         self.jitter = (float(jitter[0]), float(jitter[1]))
+        self.accum = bool(accum)
+        self._glx = None
+        if self.accum:   # a GLX window's framebuffer has an accumulation buffer
+            self._open_glx()
+        else:
+            self._open_egl()
+        self._attach_fbo()
+
+    def _open_egl(self) -> None:
+        """A configless compatibility context, current without a surface."""
+        st = self._st
+        EGL = st["EGL"]
         attrs = (EGL.EGLint * 7)(
             EGL.EGL_CONTEXT_MAJOR_VERSION, 2, EGL.EGL_CONTEXT_MINOR_VERSION, 1,
             _EGL_CONTEXT_OPENGL_PROFILE_MASK, _EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
@@ -230,6 +247,10 @@ class MesaSession:
         if not EGL.eglMakeCurrent(st["dpy"], EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, ctx):
             EGL.eglDestroyContext(st["dpy"], ctx)
             raise MesaUnavailable("eglMakeCurrent without a surface failed")
+
+    def _attach_fbo(self) -> None:
+        """Draw into an RGBA8 + depth(/stencil) FBO, cleared as a freshly mapped window."""
+        GL, depth_format = self._st["GL"], self.depth_format
         self._fbo = GL.glGenFramebuffers(1)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
         self._rbs = GL.glGenRenderbuffers(2)
@@ -256,7 +277,76 @@ class MesaSession:
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT
                    | (GL.GL_STENCIL_BUFFER_BIT if self.stencil else 0))
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        if self.accum:
+            self.accum_clear(GL.GL_ACCUM_BUFFER_BIT)
         MesaSession.current = self
+
+    def _open_glx(self) -> None:
+        """A GLX window under Xvfb (:mod:`phong.reference.glx`) for the accumulation
+        buffer; the drawing still goes to the FBO (see :meth:`accumulate`)."""
+        from phong.reference import glx
+
+        GL = self._st["GL"]
+        try:
+            self._glx = glx.WindowContext(self.width, self.height, stencil=self.stencil)
+        except glx.GLXUnavailable as e:
+            raise MesaUnavailable(f"no accumulation-buffer reference: {e}") from e
+        self._ctx = self._glx
+        renderer = GL.glGetString(GL.GL_RENDERER).decode()
+        if "llvmpipe" not in renderer:
+            self.close()
+            raise MesaUnavailable(f"GLX GL_RENDERER is {renderer!r}, not llvmpipe")
+
+    def _blit(self, src: int, dst: int) -> None:
+        """Copy the colour buffer src -> dst byte for byte (no scissor, all channels)."""
+        GL = self._st["GL"]
+        scissor = GL.glIsEnabled(GL.GL_SCISSOR_TEST)
+        mask = [bool(m) for m in GL.glGetBooleanv(GL.GL_COLOR_WRITEMASK)]
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glColorMask(True, True, True, True)
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, src)
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, dst)
+        w, h = self.width, self.height
+        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        GL.glColorMask(*mask)
+        if scissor:
+            GL.glEnable(GL.GL_SCISSOR_TEST)
+
+    def accumulate(self, op: int, value: float) -> None:
+        """glAccum on the window's accumulation buffer, the FBO's colours in and out.
+
+        llvmpipe rasterizes a window-system framebuffer y-flipped, which breaks edge
+        ties differently from an FBO (measured: 8 of 160000 px in the dof classic), so
+        the drawing stays in the FBO phong is compared with, and the window's colour
+        buffer is a byte-exact copy of it around each glAccum."""
+        GL = self._st["GL"]
+        if self.in_begin_end:
+            GL.glAccum(op, value)    # GL_INVALID_OPERATION, as in any framebuffer
+            return
+        self._blit(self._fbo, 0)
+        try:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glAccum(op, value)
+            if int(op) == GL.GL_RETURN:
+                self._blit(0, self._fbo)
+        finally:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+
+    def accum_clear(self, mask: int) -> None:
+        """glClear with GL_ACCUM_BUFFER_BIT: the accumulation buffer is the window's."""
+        GL = self._st["GL"]
+        mask = int(mask)
+        if self.in_begin_end or mask & ~(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT
+                                         | GL.GL_STENCIL_BUFFER_BIT | GL.GL_ACCUM_BUFFER_BIT):
+            GL.glClear(mask)
+            return
+        try:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glClear(GL.GL_ACCUM_BUFFER_BIT)
+        finally:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+        if mask & ~GL.GL_ACCUM_BUFFER_BIT:
+            GL.glClear(mask & ~GL.GL_ACCUM_BUFFER_BIT)
 
     def set_viewport(self, x: int, y: int, width: int, height: int) -> None:
         """glViewport, shifted by :attr:`jitter` pixels when one is set (glViewportIndexedf)."""
@@ -280,6 +370,18 @@ class MesaSession:
         st = self._st
         EGL, GL = st["EGL"], st["GL"]
         if getattr(self, "_ctx", None) is None:
+            return
+        if self._glx is not None:
+            try:
+                if getattr(self, "_rbs", None) is not None:
+                    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+                    GL.glDeleteRenderbuffers(2, self._rbs)
+                    GL.glDeleteFramebuffers(1, [self._fbo])
+            finally:
+                self._glx.close()
+                self._ctx = None
+                if MesaSession.current is self:
+                    MesaSession.current = None
             return
         try:
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
@@ -385,6 +487,23 @@ def _make_gl_module(GL: types.ModuleType) -> types.ModuleType:
     def glViewport(x: int, y: int, width: int, height: int) -> None:
         _session().set_viewport(x, y, width, height)
 
+    def glAccum(op: int, value: float) -> None:
+        s = _session()
+        if s.accum:
+            s.accumulate(op, value)
+        else:
+            GL.glAccum(op, value)   # an FBO has no accumulation buffer
+
+    def glClear(mask: int) -> None:
+        s = _session()
+        if s.accum and int(mask) & GL.GL_ACCUM_BUFFER_BIT:
+            s.accum_clear(mask)
+        else:
+            GL.glClear(mask)
+
+    mod.glAccum = glAccum
+    mod.glClear = glClear
+
     mod.glViewport = glViewport
     mod.GL_PHONG_WIN = GL_PHONG_WIN
     mod.glShadeModel = glShadeModel
@@ -427,7 +546,7 @@ class MesaReference:
     """
 
     def __init__(self, width: int, height: int, *, depth_format: str = "32f",
-                 stencil: bool = False) -> None:
+                 stencil: bool = False, accum: bool = False) -> None:
         _check_size(width, height)
         if depth_format not in DEPTH_FORMATS:
             raise ValueError(f"depth_format must be one of {DEPTH_FORMATS}; got {depth_format!r}")
@@ -435,6 +554,7 @@ class MesaReference:
         self.width, self.height = int(width), int(height)
         self.depth_format = depth_format
         self.stencil = bool(stencil)   # an 8-bit stencil buffer (GLUT_STENCIL)
+        self.accum = bool(accum)       # a GLX window with a 16-bit accum buffer (GLUT_ACCUM)
         self.renderer: str = st["renderer"]
         self.version: str = st["version"]
 
@@ -450,7 +570,7 @@ class MesaReference:
         """
         gl, glu, glut = modules()
         with MesaSession(self.width, self.height, self.depth_format,
-                         jitter=jitter, stencil=self.stencil) as session:
+                         jitter=jitter, stencil=self.stencil, accum=self.accum) as session:
             draw(gl, glu, glut)
             err = gl.glGetError()
             if err != gl.GL_NO_ERROR:
