@@ -164,6 +164,7 @@ def test_flat_program_gives_gl_the_cores_centroids_normals_and_clip_coordinates(
     (eye-space centroid and unit face normal, as numbers), and projects the corners to the
     core's own clip coordinates."""
     import phong.gl._context as gl_context
+    from phong.gl import _fastdraw
     from phong.lab import codegen
     from phong.pipeline import renderer, vertex
 
@@ -186,6 +187,9 @@ def test_flat_program_gives_gl_the_cores_centroids_normals_and_clip_coordinates(
     prog.write_text(program)
     monkeypatch.setattr(gl_context, "shade", shade)
     monkeypatch.setattr(vertex, "homogeneous", homogeneous)
+    # the vertex streams as GL assembles them (phong.gl._fastdraw submits an indexed
+    # draw's distinct rows once; tests/gl/test_fastdraw.py checks it draws the same)
+    monkeypatch.setattr(_fastdraw, "draw", lambda *a, **k: False)
     assert main(["run", str(prog), "-o", str(out)]) == 0
     img = png(out)
     frame = session.frame(s)
