@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
@@ -191,13 +191,19 @@ def test_vertex_normals_are_unit_or_zero_never_nan(mesh, weights):
 
 @settings(max_examples=200, deadline=None)
 @given(arrays(np.float64, (3, 3), elements=coords))
+@example(np.array([[1.0, 3.0, 0.0], [6.25848227e-09, 0.0, 1.0], [0.0, 0.0, 1.0]]))
 def test_face_normal_is_perpendicular_to_the_edges(tri):
     n = face_normals(tri, [[0, 1, 2]])[0]
     assert np.all(np.isfinite(n))
     if np.any(n):
         assert abs(np.linalg.norm(n) - 1.0) < 1e-12
-        for e in (tri[1] - tri[0], tri[2] - tri[0], tri[2] - tri[1]):
-            assert abs(n @ e) <= 1e-9 * max(1.0, np.linalg.norm(e))
+        # (v1 − v0) × (v2 − v0) in floating point: its direction is off by up to a few
+        # ulps times |a||b| / |a × b| (1 / sin of the corner's angle), large for a sliver
+        a, b = tri[1] - tri[0], tri[2] - tri[0]
+        cond = np.linalg.norm(a) * np.linalg.norm(b) / np.linalg.norm(np.cross(a, b))
+        for e in (a, b, tri[2] - tri[1]):
+            bound = (1e-9 + 64 * np.finfo(float).eps * cond) * max(1.0, np.linalg.norm(e))
+            assert abs(n @ e) <= bound
         # Right-handed: (v1 − v0, v2 − v0, n) has positive orientation.
         assert np.linalg.det(np.stack([tri[1] - tri[0], tri[2] - tri[0], n])) > 0
 
