@@ -218,6 +218,25 @@ def test_scalar_form_with_vector_pname_is_the_named_deviation(name, args):
     assert not ms, _describe(ms)
 
 
+@pytest.mark.parametrize("between, flushes", [
+    (("glGetLightfv", C.Constant("0", 0), C.GL_SHININESS), False),   # found by the fuzzer
+    (("glGetLightfv", C.GL_LIGHT0, C.GL_AMBIENT), False), (("glGetError",), False),
+    (("glIsEnabled", C.GL_LIGHTING), False), (("glFinish",), False),
+    (("glGetFloatv", C.GL_CURRENT_COLOR), True), (("glGetMaterialfv", C.GL_BACK, C.GL_DIFFUSE), True),
+    (("glPushAttrib", C.GL_LIGHTING_BIT), True), (("glRasterPos2f", 0.0, 0.0), True)])
+def test_color_material_enable_deviation_follows_mesas_flushes(between, flushes):
+    """color-material-enable-keeps-material: a glMaterial value pending in Mesa's vbo
+    survives glEnable(GL_COLOR_MATERIAL) unless a call between flushes it. Either way no
+    mismatch counts against phong; the deviation is named exactly when Mesa keeps it."""
+    totals, ms = _run([("glMaterialfv", C.GL_FRONT, C.GL_AMBIENT, [0.3, 0.3, 0.3, 1.0]), between,
+                       ("glEnable", C.GL_COLOR_MATERIAL),
+                       ("glGetMaterialfv", C.GL_FRONT, C.GL_AMBIENT)])
+    assert not [m for m in ms if m.deviation is None], _describe(ms)
+    assert fuzz._flushes_current(between[0], between[1:]) == flushes
+    named = {m.deviation for m in ms if m.deviation is not None}
+    assert named == (set() if flushes else {"color-material-enable-keeps-material"})
+
+
 def test_every_skipped_deviation_is_documented():
     from pathlib import Path
 

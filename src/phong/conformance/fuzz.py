@@ -470,8 +470,9 @@ DEVIATIONS: dict[str, Deviation] = {d.name: d for d in (
     Deviation("color-material-enable-keeps-material",
               "GL 2.1 §2.14.3: while COLOR_MATERIAL is enabled the parameters glColorMaterial "
               "names track the current colour; glEnable(GL_COLOR_MATERIAL) sets them to it",
-              "a glMaterial value set just before glEnable(GL_COLOR_MATERIAL), with no glGet* "
-              "or draw between (they flush Mesa's vbo), survives the enable",
+              "a glMaterial value set just before glEnable(GL_COLOR_MATERIAL), with no call "
+              "between that flushes Mesa's vbo current values (_flushes_current), survives "
+              "the enable",
               "glGetMaterial values and the image after such an enable are counted under this "
               "name"),
     Deviation("spot-cutoff-zero",
@@ -480,6 +481,30 @@ DEVIATIONS: dict[str, Deviation] = {d.name: d for d in (
               "a spot cutoff of 0 leaves every point unlit, the axis included",
               "the sequence's image mismatch is counted under this name"),
 )}
+
+
+_CURRENT_QUERIES = frozenset((C.GL_CURRENT_COLOR, C.GL_CURRENT_SECONDARY_COLOR,
+                              C.GL_CURRENT_NORMAL, C.GL_CURRENT_TEXTURE_COORDS,
+                              C.GL_CURRENT_INDEX, C.GL_CURRENT_FOG_COORD, C.GL_EDGE_FLAG))
+_FLUSHING_CALLS = ("glGetMaterial", "glBegin", "glEnd", "glRasterPos", "glWindowPos",
+                   "glNewList", "glEndList", "glCallList", "glDrawArrays", "glDrawElements",
+                   "glDrawRangeElements", "glMultiDraw")
+
+
+def _flushes_current(name: str, args: Sequence[Any]) -> bool:
+    """Whether Mesa flushes its vbo's current values (FLUSH_CURRENT) at this call, which
+    ends a glMaterial's pending value (measured on Mesa 22.3: glGetMaterial*, glGet* of a
+    GL_CURRENT_* value, glPushAttrib of GL_LIGHTING_BIT or GL_CURRENT_BIT, glBegin / glEnd,
+    draws, glRasterPos and glWindowPos, display lists; not glArrayElement outside glBegin,
+    glGetError, glIsEnabled, glGetLight*, other
+    glGet* values, glEnable, glFinish, glClear or glReadPixels, even when they succeed)."""
+    if name.startswith(_FLUSHING_CALLS):
+        return True
+    if name in ("glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev") and args:
+        return int(args[0]) in _CURRENT_QUERIES
+    if name == "glPushAttrib" and args:
+        return bool(int(args[0]) & (C.GL_LIGHTING_BIT | C.GL_CURRENT_BIT))
+    return False
 
 
 # ---------------------------------------------------------------------------
@@ -679,7 +704,7 @@ class _Watch:
         inside = ctx.begin_mode is not None
         if name.startswith("glMaterial") and not inside:
             self._material_pending = True
-        elif name.startswith(("glGet", "glIs")) or name == "glEnd":
+        elif _flushes_current(name, call.args):
             self._material_pending = False  # Mesa's vbo flushes its current values here
         if name == "glEnable" and ctx.caps[C.GL_COLOR_MATERIAL] and not cm_was and \
                 self._material_pending:
