@@ -52,6 +52,7 @@ from phong.gl import (
     _fragment,
     _lines,
     _missing,
+    _multitex,
     _offset,
     _pixels,
     _raster_pos,
@@ -255,6 +256,8 @@ def _set_cap(ctx, cap, value: bool) -> None:
     except (TypeError, ValueError):
         raise Fail(GL_INVALID_ENUM) from None
     if cap in ctx.caps:
+        if cap in _multitex.UNIT_CAPS and not _multitex.cap_allowed(ctx, cap):
+            return   # a texture target on a unit beyond the fixed-function ones (Mesa)
         was = ctx.caps[cap]
         ctx.caps[cap] = value
         if value:
@@ -288,6 +291,7 @@ def glIsEnabled(ctx, cap):
     except (TypeError, ValueError):
         raise Fail(GL_INVALID_ENUM) from None
     if cap in ctx.caps:
+        _multitex.check_query(ctx, cap)
         return int(ctx.caps[cap])
     if cap in ctx.client_caps:
         return int(ctx.client_caps[cap])
@@ -986,7 +990,9 @@ def glBegin(ctx, mode):
         raise Fail(GL_INVALID_OPERATION)
     ctx.begin_mode = _enum(mode, PRIMITIVE_MODES)
     ctx._v, ctx._n, ctx._c, ctx._quad_splits = [], [], [], []
-    ctx._t = [] if ctx.caps[GL_TEXTURE_2D] else None   # texture coordinates per vertex
+    units = _multitex.enabled_units(ctx)
+    ctx._t = [] if units else None   # texture coordinates per vertex (unit 0)
+    ctx._tm = [] if units and units[-1] > 0 else None   # units 1..7 (glMultiTexCoord)
     ctx._fc = [] if _fragment.per_vertex_fog(ctx) else None   # fog coordinates per vertex
     ctx._mat_events, ctx._mat_at_begin = [], None
     ctx._edge_events, ctx._edge_at_begin = [], _arrays.state(ctx).edge_flag
@@ -1011,6 +1017,9 @@ def glEnd(ctx):
     col = np.array(ctx._c, dtype=np.float64)
     events, begin_state = ctx._mat_events, ctx._mat_at_begin
     tc = np.array(ctx._t, dtype=np.float64) if ctx._t else None
+    if ctx._tm and tc is not None:   # one (7, 4) row per vertex: units 1..7
+        tm = np.array(ctx._tm, dtype=np.float64)
+        tc = [tc, *(tm[:, u] for u in range(tm.shape[1]))]
     fc = np.array(ctx._fc, dtype=np.float32) if ctx._fc else None
     ctx._v, ctx._n, ctx._c, ctx._mat_events, ctx._mat_at_begin = [], [], [], [], None
     edges = _arrays.edge_flags(obj.shape[0], ctx._edge_at_begin, ctx._edge_events)
@@ -1062,6 +1071,9 @@ def primitive_arrays(mode, vertices: np.ndarray, normals: np.ndarray,
         if ctx._t is not None:
             t = np.broadcast_to(vin.texcoord, (n, 4)) if texcoords is None else texcoords
             ctx._t = np.asarray(t, np.float32).view(_Rows)
+            if ctx._tm is not None:
+                ctx._tm = np.broadcast_to(np.array(vin.multi, np.float32),
+                                          (n, 7, 4)).view(_Rows)
         if ctx._fc is not None:
             ctx._fc = np.full(n, vin.fog_coord, np.float32).view(_Rows)
         ctx.current_normal = tuple(float(x) for x in normals[-1])
@@ -1078,6 +1090,8 @@ def _vertex(ctx, x, y, z, w):
         ctx._c.append(ctx.current_color)
         if ctx._t is not None:
             ctx._t.append(_arrays.state(ctx).texcoord)
+            if ctx._tm is not None:
+                ctx._tm.append(_arrays.state(ctx).multi)
         if ctx._fc is not None:
             ctx._fc.append(_arrays.state(ctx).fog_coord)
 
@@ -1221,6 +1235,8 @@ def _emit(ctx, v):
         ctx._c.append(ctx.current_color)
         if ctx._t is not None:
             ctx._t.append(_arrays.state(ctx).texcoord)
+            if ctx._tm is not None:
+                ctx._tm.append(_arrays.state(ctx).multi)
         if ctx._fc is not None:
             ctx._fc.append(_arrays.state(ctx).fog_coord)
 
@@ -1415,9 +1431,9 @@ def _edge_flags(ctx, index: np.ndarray) -> np.ndarray | None:
 
 
 def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, per_vertex_colors=False,
-                   edges=None):
+                   edges=None, texcoords=None):
     ctx.submit(mode, obj, nrm, col, immediate=False, indexed=indexed,
-               per_vertex_colors=per_vertex_colors, edges=edges)
+               per_vertex_colors=per_vertex_colors, edges=edges, texcoords=texcoords)
 
 
 def _draw_arrays_index(ctx, mode, first, count):
@@ -1445,10 +1461,7 @@ def _elements_index(ctx, mode, count, type_, indices):
 def _draw_index(ctx, mode, index, indexed=False):
     g = _gather(ctx, index)
     if g is not None:
-        tc = _fetch(ctx, GL_TEXTURE_COORD_ARRAY, index) if ctx.caps[GL_TEXTURE_2D] else None
-        if tc is not None and tc.shape[1] < 4:   # missing t, r as 0 and q as 1
-            tc = np.concatenate([tc, np.tile([0.0, 0.0, 1.0][tc.shape[1] - 1:],
-                                             (tc.shape[0], 1))], axis=1)
+        tc = _multitex.array_texcoords(ctx, index, _fetch)   # per unit, or None
         fc = (_fetch(ctx, GL_FOG_COORD_ARRAY, index)[:, 0]
               if _fragment.per_vertex_fog(ctx) and ctx.client_caps[GL_FOG_COORD_ARRAY]
               and GL_FOG_COORD_ARRAY in ctx.arrays else None)
@@ -1463,7 +1476,9 @@ def _record_draw(index_fn, indexed: bool):
         g = _gather(ctx, index)
         return None if g is None else (_draw_gathered, False,
                                        (mode, *g, indexed, bool(ctx.client_caps[GL_COLOR_ARRAY]),
-                                        _edge_flags(ctx, index)))
+                                        _edge_flags(ctx, index),
+                                        _multitex.array_texcoords(ctx, index, _fetch,
+                                                                  every=True)))
     return record
 
 
@@ -1723,6 +1738,7 @@ def _matrix_values(m: np.ndarray) -> np.ndarray:
 
 
 def _state_value(ctx, pname: int):
+    _multitex.check_query(ctx, pname)
     caps = ctx.caps
     if pname in caps:
         return [caps[pname]], "bool"
@@ -1794,7 +1810,8 @@ def _state_value(ctx, pname: int):
                  or _eval.state_value(ctx, pname) or _fragment.state_value(ctx, pname)
                  or _texture.state_value(ctx, pname) or _lines.state_value(ctx, pname)
                  or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname)
-                 or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname))
+                 or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname)
+                 or _multitex.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -1907,6 +1924,7 @@ _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
 _fragment.install(globals())   # fog, scissor, alpha test, stencil, blend, logic op
 _texture.install(globals())    # texture objects, images, parameters, environment (state)
+_multitex.install(globals())   # glActiveTexture, glClientActiveTexture, glMultiTexCoord*
 _lines.install(globals())      # glLineWidth, glPointSize, glLineStipple, glPolygonMode (phong.gl._lines)
 _clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clipplanes)
 _offset.install(globals())     # glPolygonOffset (phong.gl._offset)

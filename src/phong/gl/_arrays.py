@@ -73,11 +73,30 @@ class VertexInput:
     """Current values GL keeps per vertex beyond colour and normal (GL 2.1 Table 6.5)."""
 
     def __init__(self) -> None:
-        self.texcoord = np.array([0, 0, 0, 1], dtype=_F32)
+        self.texcoord = np.array([0, 0, 0, 1], dtype=_F32)   # unit 0's (glTexCoord)
+        # units 1..7's (glMultiTexCoord): a tuple replaced, never changed in place, so
+        # that glBegin/glEnd can keep a reference per vertex
+        self.multi = (np.array([0, 0, 0, 1], dtype=_F32),) * 7
         self.secondary = np.array([0, 0, 0, 1], dtype=_F32)
         self.fog_coord = _F32(0)
         self.edge_flag = True
         self.client_stack: list[dict] = []
+
+
+    def set_texcoord(self, u: int, v) -> None:
+        """Unit u's current texture coordinates from 1 to 4 values (missing t, r 0, q 1)."""
+        tc = np.array([0, 0, 0, 1], dtype=np.float64)
+        tc[:len(v)] = v
+        tc = tc.astype(_F32)
+        if u == 0:
+            self.texcoord = tc
+        else:
+            m = list(self.multi)
+            m[u - 1] = tc
+            self.multi = tuple(m)
+
+    def unit_texcoord(self, u: int) -> np.ndarray:
+        return self.texcoord if u == 0 else self.multi[u - 1]
 
 
 def state(ctx) -> VertexInput:
@@ -95,6 +114,10 @@ def pointer_result(pointer):
 
 
 _enum = enum_arg  # phong.gl._errors
+
+
+def texcoord_values(args, vector: bool, n: int, name: str) -> np.ndarray:
+    return _values(args, vector, n, name)
 
 
 def _values(args, vector: bool, n: int, name: str) -> np.ndarray:
@@ -356,6 +379,9 @@ def glPushClientAttrib(ctx, mask):
         saved["arrays"] = dict(ctx.arrays)
         saved["bindings"] = {t: bst.bindings[t] for t in (C.GL_ARRAY_BUFFER,
                                                           C.GL_ELEMENT_ARRAY_BUFFER)}
+        from phong.gl import _multitex
+
+        saved["texture_units"] = _multitex.save_client(ctx)
     if mask & C.GL_CLIENT_PIXEL_STORE_BIT:
         saved["pixelstore"] = {k: v for k, v in ctx.misc.items()
                                if isinstance(k, tuple) and k and k[0] == "pixelstore"}
@@ -375,6 +401,9 @@ def glPopClientAttrib(ctx):
         ctx.client_caps.update(saved["client_caps"])
         ctx.arrays.clear()
         ctx.arrays.update(saved["arrays"])
+        from phong.gl import _multitex
+
+        _multitex.restore_client(ctx, saved["texture_units"])
     if "pixelstore" in saved:
         for k in [k for k in ctx.misc if isinstance(k, tuple) and k and k[0] == "pixelstore"]:
             del ctx.misc[k]
@@ -425,7 +454,9 @@ def state_value(ctx, pname: int):
     """(values, kind) for the vertex-input state phong.gl's glGet* table lacks, or None."""
     st = state(ctx)
     if pname == C.GL_CURRENT_TEXTURE_COORDS:
-        return st.texcoord.copy(), "float"
+        from phong.gl import _multitex
+
+        return st.unit_texcoord(_multitex.active(ctx)).copy(), "float"
     if pname == C.GL_CURRENT_SECONDARY_COLOR:
         return st.secondary.copy(), "color"
     if pname == C.GL_CURRENT_FOG_COORD:
@@ -507,16 +538,17 @@ def install(ns: dict) -> None:
         idx = np.array([int(i)])
         st = state(ctx)
         if ctx.begin_mode is not None and ctx.client_caps[C.GL_VERTEX_ARRAY]:
-            for kind in (C.GL_TEXTURE_COORD_ARRAY, C.GL_SECONDARY_COLOR_ARRAY,
-                         C.GL_FOG_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY):
+            from phong.gl import _multitex
+
+            for u, tc in enumerate(_multitex.array_texcoords(ctx, idx, fetch, every=True)):
+                if tc is not None:
+                    st.set_texcoord(u, tc[0])
+            for kind in (C.GL_SECONDARY_COLOR_ARRAY, C.GL_FOG_COORD_ARRAY,
+                         C.GL_EDGE_FLAG_ARRAY):
                 if not ctx.client_caps[kind] or kind not in ctx.arrays:
                     continue
                 row = fetch(ctx, kind, idx)[0]
-                if kind == C.GL_TEXTURE_COORD_ARRAY:
-                    tc = np.array([0, 0, 0, 1], dtype=np.float64)
-                    tc[: row.size] = row
-                    st.texcoord = tc.astype(_F32)
-                elif kind == C.GL_SECONDARY_COLOR_ARRAY:
+                if kind == C.GL_SECONDARY_COLOR_ARRAY:
                     st.secondary = np.array([*row[:3], 1.0], dtype=_F32)
                 elif kind == C.GL_FOG_COORD_ARRAY:
                     st.fog_coord = _F32(row[0])

@@ -334,7 +334,8 @@ class Context:
         self._v: list = []
         self._n: list = []
         self._c: list = []
-        self._t: list | None = None            # texture coordinates (GL_TEXTURE_2D on)
+        self._t: list | None = None            # texture coordinates (a unit textures)
+        self._tm: list | None = None           # units 1..7's, when one of them textures
         self._fc: list | None = None           # fog coordinates (GL_FOG_COORD source)
         self._mat_events: list = []
         self._mat_at_begin = None
@@ -821,8 +822,9 @@ class Context:
                                       for b in batches])
             texcoord = None
             if state.texture is not None:
+                nc = max((b.texcoord.shape[1] for b in batches if b.texcoord is not None), default=4)
                 texcoord = np.concatenate([b.texcoord if b.texcoord is not None else
-                                           np.zeros((b.clip.shape[0], 4), np.float32)
+                                           np.zeros((b.clip.shape[0], nc), np.float32)
                                            for b in batches])
             fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
                                   vertex_color_table(*colours[:4]), state,

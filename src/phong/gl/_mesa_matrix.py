@@ -36,6 +36,17 @@ def top(ctx, mode) -> np.ndarray:
     return stacks[mode][-1]
 
 
+def top_stack(ctx, mode) -> list:
+    """``mode``'s whole float32 stack (phong.gl._multitex swaps texture units' stacks)."""
+    top(ctx, mode)
+    return ctx.stacks32[mode]
+
+
+def set_stack(ctx, mode, stack: list) -> None:
+    top(ctx, mode)
+    ctx.stacks32[mode] = stack
+
+
 def mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a·b in float32 as m_matrix.c's matmul4: each entry a left-to-right sum of products."""
     a, b = a.astype(_F), b.astype(_F)

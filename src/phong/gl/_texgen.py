@@ -15,7 +15,7 @@ import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
-from phong.gl._errors import GL_INVALID_ENUM, Fail, enum_arg
+from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, Fail, enum_arg
 
 COORDS = (C.GL_S, C.GL_T, C.GL_R, C.GL_Q)
 ENABLES = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
@@ -45,7 +45,15 @@ def state(ctx) -> TexGenState:
     return st
 
 
+def _coord_unit(ctx) -> None:
+    from phong.gl import _multitex
+
+    if not _multitex.coord_unit(ctx):   # no texgen beyond the coordinate units (Mesa)
+        raise Fail(GL_INVALID_OPERATION)
+
+
 def _tex_gen(ctx, coord, pname, values: np.ndarray) -> None:
+    _coord_unit(ctx)
     coord = enum_arg(coord, COORDS)
     pname = enum_arg(pname, (C.GL_TEXTURE_GEN_MODE, C.GL_OBJECT_PLANE, C.GL_EYE_PLANE))
     st = state(ctx)
@@ -101,6 +109,7 @@ glTexGendv = _renamed(glTexGenfv, "glTexGendv")
 
 
 def _get(ctx, coord, pname):
+    _coord_unit(ctx)
     coord = enum_arg(coord, COORDS)
     pname = enum_arg(pname, (C.GL_TEXTURE_GEN_MODE, C.GL_OBJECT_PLANE, C.GL_EYE_PLANE))
     st = state(ctx)
@@ -131,19 +140,23 @@ NAMES = {"glTexGeni": glTexGeni, "glTexGenf": glTexGenf, "glTexGend": glTexGend,
          "glGetTexGeniv": glGetTexGeniv}
 
 
-def enabled(ctx) -> bool:
-    return any(ctx.caps[e] for e in ENABLES)
+def enabled(ctx, view=None) -> bool:
+    """Some coordinate is generated (on the active unit, or the unit of ``view``, a
+    phong.gl._multitex.UnitView)."""
+    caps = ctx.caps if view is None else view.caps
+    return any(caps[e] for e in ENABLES)
 
 
-def generate(ctx, tc: np.ndarray, obj, eye, normals) -> np.ndarray:
+def generate(ctx, tc: np.ndarray, obj, eye, normals, view=None) -> np.ndarray:
     """tc (N, 4) with every enabled coordinate replaced by its generated value (before
     the texture matrix, §2.11.4); obj / eye (N, 4) positions, normals (N, 3) object
-    normals."""
-    st = state(ctx)
+    normals; ``view``: the unit's enables and planes (else the active unit's)."""
+    st = state(ctx) if view is None else view.texgen
+    caps = ctx.caps if view is None else view.caps
     tc = np.array(tc, np.float64)
     n_eye = r = None
     for k, (coord, cap) in enumerate(zip(COORDS, ENABLES, strict=True)):
-        if not ctx.caps[cap]:
+        if not caps[cap]:
             continue
         mode = st.mode[coord]
         if mode == C.GL_OBJECT_LINEAR:

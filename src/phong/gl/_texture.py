@@ -85,7 +85,7 @@ _COMBINE_FUNCS = {C.GL_REPLACE: "replace", C.GL_MODULATE: "modulate", C.GL_ADD: 
 _COMBINE_SOURCES = {C.GL_TEXTURE: "texture", C.GL_CONSTANT: "constant",
                     C.GL_PRIMARY_COLOR: "primary_color", C.GL_PREVIOUS: "previous",
                     C.GL_ZERO: "zero", C.GL_ONE: "one",   # (Mesa accepts them: measured)
-                    **{C.GL_TEXTURE0 + i: "texture" for i in range(8)}}
+                    **{C.GL_TEXTURE0 + i: f"texture{i}" for i in range(8)}}   # crossbar
 _COMBINE_OPERANDS = {C.GL_SRC_COLOR: "src_color", C.GL_ONE_MINUS_SRC_COLOR: "one_minus_src_color",
                      C.GL_SRC_ALPHA: "src_alpha", C.GL_ONE_MINUS_SRC_ALPHA: "one_minus_src_alpha"}
 _SRC_RGB = (C.GL_SOURCE0_RGB, C.GL_SOURCE0_RGB + 1, C.GL_SOURCE0_RGB + 2)
@@ -164,22 +164,53 @@ class Image:
         self.texels = texels   # (height, width, 4) float32, row 0 = bottom
 
 
-class TextureState:
-    """The context's texture objects, bindings and environment (one texture unit)."""
+class _UnitTextures:
+    """One texture unit's bindings and environment (§3.8.13, Table 6.22)."""
 
     def __init__(self) -> None:
-        self.objects: dict[int, Texture] = {}
-        self.generated: set[int] = set()
-        self.max_name = 0   # names are handed out above the highest ever used (Mesa)
-        self.defaults = {t: Texture(t) for t in TARGETS}
         self.bound = dict.fromkeys(TARGETS, 0)
         self.env_mode = C.GL_MODULATE
         self.env_color = (0.0, 0.0, 0.0, 0.0)
         self.lod_bias = 0.0
         self.combine = dict(COMBINE_DEFAULTS)
 
-    def current(self, target: int) -> Texture:
-        name = self.bound[target]
+
+def _unit_field(name: str):
+    def get(self):
+        return getattr(self.unit(self.active), name)
+
+    def put(self, value) -> None:
+        setattr(self.unit(self.active), name, value)
+    return property(get, put)
+
+
+class TextureState:
+    """The context's texture objects, and per texture unit the bindings and environment;
+    ``bound``, ``env_mode``, ... are the active unit's (glActiveTexture,
+    phong.gl._multitex)."""
+
+    def __init__(self) -> None:
+        self.objects: dict[int, Texture] = {}
+        self.generated: set[int] = set()
+        self.max_name = 0   # names are handed out above the highest ever used (Mesa)
+        self.defaults = {t: Texture(t) for t in TARGETS}
+        self.active = 0
+        self.units: dict[int, _UnitTextures] = {0: _UnitTextures()}
+
+    def unit(self, u: int) -> _UnitTextures:
+        x = self.units.get(u)
+        if x is None:
+            x = self.units[u] = _UnitTextures()
+        return x
+
+    bound = _unit_field("bound")
+    env_mode = _unit_field("env_mode")
+    env_color = _unit_field("env_color")
+    lod_bias = _unit_field("lod_bias")
+    combine = _unit_field("combine")
+
+    def current(self, target: int, u: int | None = None) -> Texture:
+        name = (self.bound if u is None else self.unit(u).bound)[target]
         return self.defaults[target] if name == 0 else self.objects[name]
 
 
@@ -223,9 +254,10 @@ def glDeleteTextures(ctx, *args):
             continue
         st.objects.pop(name, None)
         st.generated.discard(name)
-        for t, b in st.bound.items():
-            if b == name:
-                st.bound[t] = 0
+        for unit in st.units.values():   # unbound from every unit (§3.8.12)
+            for t, b in unit.bound.items():
+                if b == name:
+                    unit.bound[t] = 0
 
 
 def glIsTexture(ctx, texture):
@@ -383,7 +415,7 @@ def _halve_linear(t8: np.ndarray, wd: int, hd: int) -> np.ndarray:
 def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
     """GL_GENERATE_MIPMAP (GL 2.1 §3.8.8): a change to the base level rebuilds every
     level below it down to 1×1 (or GL_TEXTURE_MAX_LEVEL)."""
-    if target != C.GL_TEXTURE_2D or not tex.params[C.GL_GENERATE_MIPMAP] \
+    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) or not tex.params[C.GL_GENERATE_MIPMAP] \
             or level != tex.params[C.GL_TEXTURE_BASE_LEVEL]:
         return
     img = tex.images[(target, level)]
@@ -429,8 +461,29 @@ def glTexImage1D(ctx, target, level, internalformat, width, border, format, type
     base = INTERNAL_FORMATS[internal][0]
     texels = (np.zeros((1, width, 4), np.float32) if pixels is None else
               _to_rgba(_unpack(ctx, pixels, width, 1, fmt, type_), fmt, base))
-    state(ctx).current(C.GL_TEXTURE_1D).images[(target, level)] = Image(
-        internal, width, 1, border, texels)
+    if border:   # stored without the border, as 2D images (Mesa)
+        texels = texels[:, 1:-1].copy()
+        width, border = max(width - 2, 0), 0
+    tex = state(ctx).current(C.GL_TEXTURE_1D)
+    tex.images[(target, level)] = Image(internal, width, 1, border, texels)
+    _generate_mipmap(tex, target, level)
+    tex.version += 1
+
+
+def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
+    target, level, width, _h, _b, fmt, type_ = _check_image(
+        target, level, None, width, 1, 0, format, type, (C.GL_TEXTURE_1D,))
+    tex = state(ctx).current(C.GL_TEXTURE_1D)
+    img = tex.images.get((target, level))
+    if img is None:
+        raise Fail(GL_INVALID_OPERATION)
+    x = int(xoffset)
+    if x < 0 or x + width > img.width:
+        raise Fail(GL_INVALID_VALUE)
+    img.texels[:, x:x + width] = _to_rgba(_unpack(ctx, pixels, width, 1, fmt, type_), fmt,
+                                          img.base)
+    _generate_mipmap(tex, target, level)
+    tex.version += 1
 
 
 def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type,
@@ -519,6 +572,8 @@ def _tex_env(ctx, target, pname, values: np.ndarray, integer: bool) -> None:
     except (TypeError, ValueError):
         raise Fail(GL_INVALID_ENUM) from None
     st = state(ctx)
+    if st.active >= 8:   # no environment beyond the fixed-function units (Mesa: ignored)
+        return
     if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
         st.lod_bias = float(np.float32(values[0]))
         return
@@ -589,6 +644,8 @@ def glGetTexParameteriv(ctx, target, pname, params=None):
 def _env_value(ctx, target, pname):
     st = state(ctx)
     target, pname = int(target), int(pname)
+    if st.active >= 8:   # beyond the fixed-function units: Mesa reads 0
+        return (0.0, 0.0, 0.0, 0.0) if pname == C.GL_TEXTURE_ENV_COLOR else [0]
     if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
         return [st.lod_bias]
     if target != C.GL_TEXTURE_ENV:
@@ -674,13 +731,13 @@ _MIPMAP = (C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
            C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 
 
-def _chain(tex: Texture) -> list[Image] | None:
+def _chain(tex: Texture, target: int = C.GL_TEXTURE_2D) -> list[Image] | None:
     """The levels a draw samples, or None when the texture is incomplete (§3.8.10): the
     base level (GL_TEXTURE_BASE_LEVEL) alone, or with a mipmap filter every level from
     it down to 1×1 or GL_TEXTURE_MAX_LEVEL, each half the last, in the same format."""
     p = tex.params
     base, top = p[C.GL_TEXTURE_BASE_LEVEL], p[C.GL_TEXTURE_MAX_LEVEL]
-    img = tex.images.get((C.GL_TEXTURE_2D, base))
+    img = tex.images.get((target, base))
     if img is None or img.width == 0 or img.height == 0 or base > top:
         return None
     if p[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
@@ -689,7 +746,7 @@ def _chain(tex: Texture) -> list[Image] | None:
     w, h, level = img.width, img.height, base
     while (w > 1 or h > 1) and level < top:
         w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
-        lv = tex.images.get((C.GL_TEXTURE_2D, level))
+        lv = tex.images.get((target, level))
         if lv is None or (lv.width, lv.height) != (w, h) or lv.internal != img.internal:
             return None
         out.append(lv)
@@ -711,21 +768,27 @@ def _u8_texels(img: Image) -> np.ndarray:
     return np.rint(img.texels * 255.0).astype(np.uint8)
 
 
-def draw_texture(ctx):
-    """The pipeline's Texture2D for the next draw, or None: GL_TEXTURE_2D enabled with a
-    complete texture bound (an incomplete one leaves texturing off, as measured on Mesa:
-    the fragments keep their colour). The levels from GL_TEXTURE_BASE_LEVEL on, both
-    filters and the level of detail's bias and clamps (§3.8.8, docs/GL-SEMANTICS.md §14)."""
-    if not ctx.caps[C.GL_TEXTURE_2D]:
+def _unit_texture(ctx, st: TextureState, u: int, caps):
+    """Unit u's Texture2D for the next draw, or None: its highest-priority enabled target
+    (§3.8.16: 2D over 1D) with a complete texture bound (an incomplete one leaves the
+    unit off, as measured on Mesa: the fragments keep their colour). The levels from
+    GL_TEXTURE_BASE_LEVEL on, both filters and the level of detail's bias and clamps
+    (§3.8.8, docs/GL-SEMANTICS.md §14)."""
+    if caps[C.GL_TEXTURE_2D]:
+        target = C.GL_TEXTURE_2D
+    elif caps[C.GL_TEXTURE_1D]:
+        target = C.GL_TEXTURE_1D
+    else:
         return None
-    st = state(ctx)
-    tex = st.current(C.GL_TEXTURE_2D)
-    chain = _chain(tex)
+    tex = st.current(target, u)
+    chain = _chain(tex, target)
     if chain is None:
         return None
     p = tex.params
-    env = (st.env_mode, st.env_color, st.lod_bias, tuple(st.combine.items()))
-    cached = getattr(tex, "_draw", None)
+    unit = st.unit(u)
+    env = (unit.env_mode, unit.env_color, unit.lod_bias, tuple(unit.combine.items()))
+    cache = tex.__dict__.setdefault("_draws", {})
+    cached = cache.get(u)
     if cached is not None and cached[0] == tex.version and cached[1] == env:
         return cached[2]
     from phong.pipeline.fragment import Texture2D
@@ -733,20 +796,40 @@ def draw_texture(ctx):
     mag = p[C.GL_TEXTURE_MAG_FILTER]
     minf = p[C.GL_TEXTURE_MIN_FILTER]
     img = chain[0]
+    one_d = target == C.GL_TEXTURE_1D
     out = Texture2D(texels=_u8_texels(img), base=_BASE_NAMES[img.base],
                     wrap_s=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
-                    wrap_t=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
+                    wrap_t="clamp_to_edge" if one_d else _WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
                     filter="nearest" if mag == C.GL_NEAREST else "linear",
-                    env=_ENV_NAMES.get(st.env_mode, "modulate"), env_color=st.env_color,
+                    env=_ENV_NAMES.get(unit.env_mode, "modulate"), env_color=unit.env_color,
                     border=p[C.GL_TEXTURE_BORDER_COLOR],
                     levels=tuple(_u8_texels(lv) for lv in chain[1:]),
                     min_filter=_MIN_NAMES[minf],
-                    lod_bias=float(np.float32(st.lod_bias)),
+                    lod_bias=float(np.float32(unit.lod_bias)),
                     min_lod=float(p[C.GL_TEXTURE_MIN_LOD]),
                     max_lod=float(p[C.GL_TEXTURE_MAX_LOD]),
-                    combine=_combine_names(st) if st.env_mode == C.GL_COMBINE else None)
-    tex._draw = (tex.version, env, out)
+                    combine=_combine_names(unit) if unit.env_mode == C.GL_COMBINE else None,
+                    dim=1 if one_d else 2)
+    cache[u] = (tex.version, env, out)
     return out
+
+
+def draw_texture(ctx):
+    """The pipeline's texture state for the next draw, or None when no unit textures:
+    unit 0's Texture2D alone when only unit 0 is enabled, else a tuple of Texture2D / None
+    per unit up to the last enabled one (§3.8.16, applied in order)."""
+    from phong.gl import _multitex
+
+    units = _multitex.enabled_units(ctx)
+    if not units:
+        return None
+    st = state(ctx)
+    if units == [0]:
+        return _unit_texture(ctx, st, 0, ctx.caps if _multitex.active(ctx) == 0
+                             else _multitex.unit_view(ctx, 0).caps)
+    out = tuple(_unit_texture(ctx, st, u, _multitex.unit_view(ctx, u).caps)
+                if u in units else None for u in range(units[-1] + 1))
+    return None if all(t is None for t in out) else out
 
 
 # ---------------------------------------------------------------------------
@@ -839,51 +922,72 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
 
 
 def get_attrib(ctx):
-    """What glPushAttrib(GL_TEXTURE_BIT) saves: the bindings, the environment and the
-    parameters of the bound objects (GL 2.1 Table 6.20-6.23)."""
+    """What glPushAttrib(GL_TEXTURE_BIT) saves: the active unit, every unit's bindings,
+    environment, enables and texgen state, and the parameters of the bound objects (GL
+    2.1 Table 6.20-6.23)."""
     import copy
 
-    from phong.gl import _texgen
+    from phong.gl import _multitex, _texgen
 
     st = state(ctx)
-    params = {(t, n): dict(st.current(t).params) for t, n in st.bound.items()}
-    return (dict(st.bound), st.env_mode, st.env_color, st.lod_bias, params,
-            copy.deepcopy(_texgen.state(ctx)), dict(st.combine))
+    units = {}
+    for u, unit in st.units.items():
+        units[u] = (dict(unit.bound), unit.env_mode, unit.env_color, unit.lod_bias,
+                    dict(unit.combine),
+                    {(t, n): dict(st.current(t, u).params) for t, n in unit.bound.items()})
+    return (units, copy.deepcopy(_texgen.state(ctx)), _multitex.save_server(ctx))
 
 
 def set_attrib(ctx, saved) -> None:
+    from phong.gl import _multitex
+
     st = state(ctx)
-    bound, st.env_mode, st.env_color, st.lod_bias, params, ctx._texgen, combine = saved
-    st.combine = dict(combine)
-    st.bound = {t: (n if n == 0 or n in st.objects else 0) for t, n in bound.items()}
-    for (t, n), p in params.items():
-        if n == 0 or n in st.objects:
-            tex = st.current(t) if st.bound[t] == n else (st.defaults[t] if n == 0
-                                                          else st.objects[n])
-            tex.params = dict(p)
-            tex.version += 1
+    units, texgen, server = saved
+    for u, (bound, mode, color, bias, combine, params) in units.items():
+        unit = st.unit(u)
+        unit.env_mode, unit.env_color, unit.lod_bias = mode, color, bias
+        unit.combine = dict(combine)
+        unit.bound = {t: (n if n == 0 or n in st.objects else 0) for t, n in bound.items()}
+        for (t, n), p in params.items():
+            if n == 0 or n in st.objects:
+                tex = st.defaults[t] if n == 0 else st.objects[n]
+                tex.params = dict(p)
+                tex.version += 1
+    _multitex.restore_server(ctx, server)
+    ctx._texgen = texgen   # the (restored) active unit's
 
 
 def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None):
-    """The (n, 4) texture coordinates of a draw's vertices after texgen (§2.11.4, when
-    obj / eye / normals are given) and the texture matrix, when GL_TEXTURE_2D is on;
-    ``given``: per vertex, or None for the current one."""
-    if not ctx.caps[C.GL_TEXTURE_2D]:
-        return None
-    from phong.gl import _arrays, _texgen
+    """The (n, 4·U) texture coordinates of a draw's vertices, 4 per unit up to the last
+    enabled one (U), after each unit's texgen (§2.11.4, when obj / eye / normals are
+    given) and texture matrix, or None when no unit textures. ``given``: None (every
+    unit's current coordinates), unit 0's (n, 4), or a list of (n, 4) / None per unit."""
+    from phong.gl import _arrays, _multitex, _texgen
 
-    tc = (np.broadcast_to(_arrays.state(ctx).texcoord.astype(np.float64), (n, 4))
-          if given is None else np.asarray(given, np.float64).reshape(n, 4))
-    if obj is not None and _texgen.enabled(ctx):
-        tc = _texgen.generate(ctx, tc, obj, eye, normals)
-    m = ctx.stacks[C.GL_TEXTURE][-1]
-    if not np.array_equal(m, np.eye(4)):
-        tc = tc @ m.T
-    return np.ascontiguousarray(tc, dtype=np.float32)
+    units = _multitex.enabled_units(ctx)
+    if not units:
+        return None
+    if given is not None and not isinstance(given, list):
+        given = [given]
+    vin = _arrays.state(ctx)
+    out = np.zeros((n, 4 * (units[-1] + 1)), np.float32)
+    for u in units:
+        g = given[u] if given is not None and u < len(given) else None
+        tc = (np.broadcast_to(vin.unit_texcoord(u).astype(np.float64), (n, 4))
+              if g is None else np.asarray(g, np.float64).reshape(n, 4))
+        view = _multitex.unit_view(ctx, u)
+        if obj is not None and _texgen.enabled(ctx, view):
+            tc = _texgen.generate(ctx, tc, obj, eye, normals, view)
+        m = view.matrix
+        if not np.array_equal(m, np.eye(4)):
+            tc = tc @ m.T
+        out[:, 4 * u:4 * u + 4] = tc
+    return out
 
 
 COMMANDS = (glGenTextures, glDeleteTextures, glIsTexture, glBindTexture, glPrioritizeTextures,
             glAreTexturesResident, glTexImage1D, glTexImage2D, glTexSubImage2D,
+            glTexSubImage1D,
             glCopyTexImage2D, glCopyTexSubImage2D, glGetTexImage,
             glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv, glTexEnvf,
             glTexEnvi, glTexEnvfv, glTexEnviv, glGetTexParameterfv, glGetTexParameteriv,

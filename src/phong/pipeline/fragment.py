@@ -16,7 +16,7 @@ Two paths run it (docs/ARCHITECTURE.md, "The fragment stage"):
   submission order, each through the enabled operations in GL's order against the
   framebuffer: colour sum, fog, scissor, alpha test, stencil, depth test and mask,
   blending (llvmpipe's unorm8 arithmetic) or logic op, colour mask (see
-  ``ordered_tiles``; measured semantics in docs/GL-SEMANTICS.md §14). Texturing is to come.
+  ``ordered_tiles``; measured semantics in docs/GL-SEMANTICS.md §14), after texturing.
 
 :func:`choose_path` picks the path per draw from its :class:`FragmentState`.
 """
@@ -172,7 +172,8 @@ class Texture2D:
     detail's bias and [min_lod, max_lod] clamp as llvmpipe applies them
     (docs/GL-SEMANTICS.md §14). ``combine`` for env "combine": (rgb function, alpha
     function, rgb sources ×3, alpha sources ×3, rgb operands ×3, alpha operands ×3, rgb
-    scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS."""
+    scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS. ``dim`` 1: a 1D
+    texture (one row; t is not used)."""
 
     texels: np.ndarray
     base: str = "rgba"
@@ -188,8 +189,11 @@ class Texture2D:
     min_lod: float = -1000.0
     max_lod: float = 1000.0
     combine: tuple | None = None
+    dim: int = 2
 
     def __post_init__(self) -> None:
+        if self.dim not in (1, 2):
+            raise ValueError(f"dim must be 1 or 2; got {self.dim!r}")
         t = np.asarray(self.texels)
         if t.ndim != 3 or t.shape[2] != 4 or t.dtype != np.uint8 or 0 in t.shape:
             raise ValueError(f"texels must be a non-empty (h, w, 4) uint8 array; got "
@@ -220,8 +224,9 @@ class FragmentState:
     are off when None: ``scissor`` (x, y, width, height) window rectangle (§4.1.2);
     ``alpha_test`` (func name, reference in [0, 1]) (§4.1.4); ``stencil`` (§4.1.5, needs
     a stencil buffer); ``blend`` (§4.1.8); ``logic_op`` (a LOGIC_OPS name, §4.1.10; it
-    replaces blending); ``fog`` (§3.10); ``texture`` (§3.8, draw_ordered's ``texcoord``
-    per vertex). Any of them makes :func:`choose_path` answer ORDERED.
+    replaces blending); ``fog`` (§3.10); ``texture`` (§3.8: a Texture2D for unit 0, or a
+    tuple of Texture2D / None per texture unit, applied in order, §3.8.13;
+    draw_ordered's ``texcoord`` per vertex and unit). Any of them makes :func:`choose_path` answer ORDERED.
     """
 
     depth_test: bool = True
@@ -234,7 +239,7 @@ class FragmentState:
     blend: Blend | None = None
     logic_op: str | None = None
     fog: Fog | None = None
-    texture: Texture2D | None = None
+    texture: Texture2D | tuple | None = None
 
     def __post_init__(self) -> None:
         if self.scissor is not None:
@@ -290,19 +295,21 @@ F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
 # colour, border colour)
 TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1,
              lod=1, min_filter=1, mip=1, last=1, lod_adjust=1, lod_equal=1, comb_rgb=1,
-             comb_a=1, csrc=6, cop=6)
+             comb_a=1, csrc=6, cop=6, lbase=1, dim=1)
 T_ON, T_W, T_H, T_WRAP_S, T_WRAP_T, T_FILTER, T_ENV, T_BASE = (
     TEX.on, TEX.w, TEX.h, TEX.wrap_s, TEX.wrap_t, TEX.filter, TEX.env, TEX.base)
 T_LOD, T_MINF, T_MIP, T_LAST, T_ADJ, T_EQ = (TEX.lod, TEX.min_filter, TEX.mip, TEX.last,
                                              TEX.lod_adjust, TEX.lod_equal)
 T_COMB_RGB, T_COMB_A, T_CSRC, T_COP = TEX.comb_rgb, TEX.comb_a, TEX.csrc, TEX.cop
+T_LBASE, T_DIM = TEX.lbase, TEX.dim
 # tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod, RGB and alpha scale
 E_BIAS, E_MINLOD, E_MAXLOD, E_RGB_SCALE, E_A_SCALE = 8, 9, 10, 11, 12
 #: GL_COMBINE (§3.8.13, Table 3.23-3.25): functions, sources and operands as numbered here
 TEX_COMBINE_FUNCS = {"replace": 0, "modulate": 1, "add": 2, "add_signed": 3,
                      "interpolate": 4, "subtract": 5, "dot3_rgb": 6, "dot3_rgba": 7}
 TEX_COMBINE_SOURCES = {"texture": 0, "constant": 1, "primary_color": 2, "previous": 3,
-                       "zero": 4, "one": 5}
+                       "zero": 4, "one": 5,
+                       **{f"texture{n}": 6 + n for n in range(8)}}   # GL_TEXTUREn
 TEX_COMBINE_OPERANDS = {"src_color": 0, "one_minus_src_color": 1, "src_alpha": 2,
                         "one_minus_src_alpha": 3}
 #: wrap modes, filters, environment modes and base formats as the kernel numbers them
@@ -713,19 +720,26 @@ def v_decal(cf, ct, at):
 
 
 @njit(cache=True, inline="always")
-def _carg(tops, tenv, k, ch, tr, tg, tb, ta, r, g, b, a):
+def _carg(tops, tenv, k, ch, tr, tg, tb, ta, r, g, b, a, prim, tcol):
     """Argument k (0..2 rgb, 3..5 alpha) of GL_COMBINE, channel ch (3: alpha): its
-    source (texture, constant, primary colour / previous) under its operand (§3.8.13)."""
+    source under its operand (§3.8.13): this unit's texel (tr..ta), the constant, the
+    primary colour ``prim`` (4,), the previous unit's result (r..a), GL_ZERO / GL_ONE, or
+    unit n's texel ``tcol[n]`` (GL_TEXTUREn, ARB_texture_env_crossbar)."""
     src, op = tops[T_CSRC + k], tops[T_COP + k]
     if src == 0:
         c0, c1, c2, c3 = tr, tg, tb, ta
     elif src == 1:
         c0, c1, c2, c3 = (np.float32(tenv[0]), np.float32(tenv[1]), np.float32(tenv[2]),
                           np.float32(tenv[3]))
-    elif src >= 4:   # GL_ZERO, GL_ONE
-        c0 = c1 = c2 = c3 = np.float32(src - 4)
-    else:
+    elif src == 2:
+        c0, c1, c2, c3 = prim[0], prim[1], prim[2], prim[3]
+    elif src == 3:
         c0, c1, c2, c3 = r, g, b, a
+    elif src >= 6:
+        n = src - 6
+        c0, c1, c2, c3 = tcol[n, 0], tcol[n, 1], tcol[n, 2], tcol[n, 3]
+    else:   # GL_ZERO, GL_ONE
+        c0 = c1 = c2 = c3 = np.float32(src - 4)
     if op >= 2:
         v = c3
     else:
@@ -752,7 +766,7 @@ def _cfunc(func, x0, x1, x2):
 
 
 @njit(cache=True)
-def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a):
+def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a, prim, tcol):
     """GL_COMBINE (§3.8.13) of one fragment in float32: each channel's function of its
     three arguments, times the RGB / alpha scale, clamped to [0, 1]."""
     frgb, fa = tops[T_COMB_RGB], tops[T_COMB_A]
@@ -760,58 +774,64 @@ def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a):
     if frgb >= 6:   # DOT3: 4·Σ (x0 − ½)(x1 − ½) in every channel
         d = np.float32(0.0)
         for ch in range(3):
-            x0 = _carg(tops, tenv, 0, ch, tr, tg, tb, ta, r, g, b, a)
-            x1 = _carg(tops, tenv, 1, ch, tr, tg, tb, ta, r, g, b, a)
+            x0 = _carg(tops, tenv, 0, ch, tr, tg, tb, ta, r, g, b, a, prim, tcol)
+            x1 = _carg(tops, tenv, 1, ch, tr, tg, tb, ta, r, g, b, a, prim, tcol)
             d += (two * x0 - one) * (two * x1 - one)
         o0 = o1 = o2 = d
     else:
-        o0 = _cfunc(frgb, _carg(tops, tenv, 0, 0, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 1, 0, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 2, 0, tr, tg, tb, ta, r, g, b, a))
-        o1 = _cfunc(frgb, _carg(tops, tenv, 0, 1, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 1, 1, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 2, 1, tr, tg, tb, ta, r, g, b, a))
-        o2 = _cfunc(frgb, _carg(tops, tenv, 0, 2, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 1, 2, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 2, 2, tr, tg, tb, ta, r, g, b, a))
+        o0 = _cfunc(frgb, _carg(tops, tenv, 0, 0, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 1, 0, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 2, 0, tr, tg, tb, ta, r, g, b, a, prim, tcol))
+        o1 = _cfunc(frgb, _carg(tops, tenv, 0, 1, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 1, 1, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 2, 1, tr, tg, tb, ta, r, g, b, a, prim, tcol))
+        o2 = _cfunc(frgb, _carg(tops, tenv, 0, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 1, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 2, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol))
     rs, as_ = np.float32(tenv[E_RGB_SCALE]), np.float32(tenv[E_A_SCALE])
     if frgb == 7:
         o3 = o0
         as_ = rs
     else:
-        o3 = _cfunc(fa, _carg(tops, tenv, 3, 3, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 4, 3, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 5, 3, tr, tg, tb, ta, r, g, b, a))
+        o3 = _cfunc(fa, _carg(tops, tenv, 3, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 4, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 5, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol))
     return clamp01(o0 * rs), clamp01(o1 * rs), clamp01(o2 * rs), clamp01(o3 * as_)
 
 
 @njit(cache=True, inline="always")
+def _texenv_unit(tops, tenv, tcol, u, prim, r, g, b, a):
+    """Texture unit u's environment (§3.8.13) on the previous unit's colour (r, g, b, a)
+    with its texel tcol[u] (8-bit values / 255); ``prim`` the fragment's primary colour."""
+    tr, tg, tb, ta = tcol[u, 0], tcol[u, 1], tcol[u, 2], tcol[u, 3]
+    mode, base = tops[T_ENV], tops[T_BASE]
+    if mode == 5:
+        return _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a, prim, tcol)
+    if mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
+        return v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta), a
+    return (_texenv(mode, base, r, tr, np.float32(tenv[0]), False),
+            _texenv(mode, base, g, tg, np.float32(tenv[1]), False),
+            _texenv(mode, base, b, tb, np.float32(tenv[2]), False),
+            _texenv(mode, base, a, ta, np.float32(tenv[3]), True))
+
+
+@njit(cache=True, inline="always")
 def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp,
-                   tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt):
-    """The fragment's colour after texturing (§3.8.13, when tops[T_ON]), colour sum
-    (§3.9) and fog (§3.10: the rgb channels become c_f + f·(C − c_f), alpha unchanged),
-    clamped once at the end: fog sees the unclamped sum of the (textured) primary and the
-    secondary colour, as in Mesa (docs/GL-SEMANTICS.md §14)."""
+                   tops, tenv, tcol, prim):
+    """The fragment's colour after texturing (§3.8.13: each enabled unit in order, on the
+    previous one's result; tcol (units, 4) their filtered texels), colour sum (§3.9) and
+    fog (§3.10: the rgb channels become c_f + f·(C − c_f), alpha unchanged), clamped once
+    at the end: fog sees the unclamped sum of the (textured) primary and the secondary
+    colour, as in Mesa (docs/GL-SEMANTICS.md §14). ``prim``: (4,) scratch."""
     r = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 0)
     g = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 1)
     b = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 2)
     a = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3)
-    if tops[T_ON] != 0:
-        k = np.float32(1.0 / 255.0)
-        tr = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 0)) * k
-        tg = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 1)) * k
-        tb = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 2)) * k
-        ta = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 3)) * k
-        mode, base = tops[T_ENV], tops[T_BASE]
-        if mode == 5:
-            r, g, b, a = _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a)
-        elif mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
-            r, g, b = v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta)
-        else:
-            r = _texenv(mode, base, r, tr, np.float32(tenv[0]), False)
-            g = _texenv(mode, base, g, tg, np.float32(tenv[1]), False)
-            b = _texenv(mode, base, b, tb, np.float32(tenv[2]), False)
-            a = _texenv(mode, base, a, ta, np.float32(tenv[3]), True)
+    if tops[0, T_ON] != 0 or tops.shape[0] > 1:
+        prim[0], prim[1], prim[2], prim[3] = r, g, b, a
+        for u in range(tops.shape[0]):
+            if tops[u, T_ON] != 0:
+                r, g, b, a = _texenv_unit(tops[u], tenv[u], tcol, u, prim, r, g, b, a)
     if split:
         r = r + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 4)
         g = g + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 5)
@@ -828,53 +848,76 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
 
 
 @njit(cache=True, inline="always")
-def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22,
+           k=0):
     """(s/q, t/q) of the entry's triangle at pixel (fi, fj), inside it or not (the
-    triangle's interpolation extended: a quad's helper pixels)."""
+    triangle's interpolation extended: a quad's helper pixels); k: the unit's first
+    column in tcoord."""
     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, fj)
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
-    q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
-    s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
-    t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
+    q = lerp3(b0, b1, b2, tcoord[v0, k + 3], tcoord[v1, k + 3], tcoord[v2, k + 3])
+    s = lerp3(b0, b1, b2, tcoord[v0, k], tcoord[v1, k], tcoord[v2, k]) / q
+    t = lerp3(b0, b1, b2, tcoord[v0, k + 1], tcoord[v1, k + 1], tcoord[v2, k + 1]) / q
     return np.float32(s), np.float32(t)
+
+
+@njit(cache=True)
+def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21, m22,
+                tex, tlev, tops, tenv, tcoord, v0, v1, v2, k, tcol, u):
+    """Unit u's filtered texel at the pixel into tcol[u] (8-bit values / 255): (s/q, t/q)
+    from tcoord's columns k.. (t = ½ for a 1D texture), with a level of detail
+    (tops[T_LOD]) one per 2×2 quad, as llvmpipe: from the differences of (s, t) across
+    the quad's first pixel (x and y even) to its right and upper neighbours."""
+    lv0 = lv1 = wmip = np.int64(0)
+    filt = tops[T_FILTER]
+    one_d = tops[T_DIM] == 1
+    q = lerp3(b0, b1, b2, tcoord[v0, k + 3], tcoord[v1, k + 3], tcoord[v2, k + 3])
+    s = np.float32(lerp3(b0, b1, b2, tcoord[v0, k], tcoord[v1, k], tcoord[v2, k]) / q)
+    t = np.float32(lerp3(b0, b1, b2, tcoord[v0, k + 1], tcoord[v1, k + 1],
+                         tcoord[v2, k + 1]) / q)
+    if one_d:
+        t = np.float32(0.5)
+    if tops[T_LOD] != 0:
+        qx = np.float64(np.int64(fi) & ~np.int64(1))
+        qy = np.float64(np.int64(fj) & ~np.int64(1))
+        s0, t0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
+                        m20, m21, m22, k)
+        sx, tx = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10, m11,
+                        m12, m20, m21, m22, k)
+        sy, ty = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
+                        m12, m20, m21, m22, k)
+        fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
+        if one_d:
+            fh = np.float32(0.0)
+        dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+        dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+        rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+        lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+    base = tops[T_LBASE]
+    kk = np.float32(1.0 / 255.0)
+    for c in range(4):
+        tcol[u, c] = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0 + base, lv1 + base,
+                                       wmip, filt, c)) * kk
 
 
 @njit(cache=True)
 def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj, tab, e1r, e2r, a1, a2, fa, w0,
               w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode,
-              fp, tex, tlev, tops, tenv, tcoord, v0, v1, v2):
+              fp, tex, tlev, tops, tenv, tcoord, v0, v1, v2, tcol, prim):
     """_fragment_rgba at pixel column fi of an entry row: the perspective-correct
-    weights (pixel_weights), the colour, the interpolated fog coordinate and texture
-    coordinates (s/q, t/q; v0..v2 the triangle's vertex rows in tcoord). With a level of
-    detail (tops[T_LOD]) one per 2×2 quad, as llvmpipe: from the differences of (s, t)
-    across the quad's first pixel (x and y even) to its right and upper neighbours."""
+    weights (pixel_weights), the colour, the interpolated fog coordinate and every
+    enabled unit's texel (_unit_texel; v0..v2 the triangle's vertex rows in tcoord, 4
+    columns per unit)."""
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
-    s = t = np.float32(0.0)
-    lv0 = lv1 = wmip = np.int64(0)
-    filt = tops[T_FILTER]
-    if tops[T_ON] != 0:
-        q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
-        s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
-        t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
-        if tops[T_LOD] != 0:
-            qx = np.float64(np.int64(fi) & ~np.int64(1))
-            qy = np.float64(np.int64(fj) & ~np.int64(1))
-            s0, t0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
-                            m20, m21, m22)
-            sx, tx = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10, m11,
-                            m12, m20, m21, m22)
-            sy, ty = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
-                            m12, m20, m21, m22)
-            fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
-            dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
-            dsy, dty = (sy - s0) * fw, (ty - t0) * fh
-            rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
-            lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+    for u in range(tops.shape[0]):
+        if tops[u, T_ON] != 0:
+            _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
+                        m22, tex, tlev, tops[u], tenv[u], tcoord, v0, v1, v2, 4 * u, tcol, u)
     return _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2,
-                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp, tex, tlev, tops,
-                          tenv, np.float32(s), np.float32(t), lv0, lv1, wmip, filt)
+                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp, tops, tenv, tcol,
+                          prim)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -890,7 +933,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
         colour sum → fog → alpha test → stencil test → depth test → depth write if
         ``write`` → blend or logic op → colour write of the channels ``mask`` keeps
 
-    (texturing, to come, goes before the colour sum). ops (OPS int64) and fp (FOG_PARAMS
+    (texturing, every enabled unit in order, goes before the colour sum). ops (OPS int64) and fp (FOG_PARAMS
     float64): the operations' state (pack_ops). depth (H·W) float32 and color (H·W, 4)
     float32 are the framebuffer (GL order, row 0 = bottom), stencil (H·W) uint8 when
     the stencil test is on; tiles own disjoint pixels, so threads never share one.
@@ -902,6 +945,10 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
     value is the visibility path's bit for bit (same setup, weights, interpolation,
     clamp)."""
     tab = np.empty((1, ENTRY_COLS))
+    # the units' texels of a fragment; a unit that is off reads (0, 0, 0, 0) as
+    # GL_TEXTUREn (measured), and n may name any of the 8 units
+    tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
+    prim = np.zeros(4, np.float32)
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
     sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
@@ -959,7 +1006,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                                tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
-                                               tenv, tcoord, v0i, v1i, v2i)
+                                               tenv, tcoord, v0i, v1i, v2i, tcol, prim)
                         # alpha test (§4.1.4), on the 8-bit alpha (measured)
                         if not _compare(afunc, _to8(a), aref):
                             continue
@@ -984,7 +1031,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                                tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
-                                               tenv, tcoord, v0i, v1i, v2i)
+                                               tenv, tcoord, v0i, v1i, v2i, tcol, prim)
                     if not eight:
                         # colour write under the colour mask (§4.2.2)
                         if mask[0]:
@@ -1028,16 +1075,11 @@ _NO_FOG = np.zeros(0, np.float32)
 _NO_FOG.flags.writeable = False
 
 
-def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndarray,
-                                                  np.ndarray]:
-    """(texels of every level (N, 4), level table (L, 3) offset/width/height, TEX int64
-    row, float64 env | border colour | lod row) for the kernel."""
-    tops = np.zeros(TEX.size, np.int64)
-    tenv = np.zeros(13, np.float64)
-    if tex is None:
-        return _NO_TEX, _NO_LEV, tops, tenv
+def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
+    """One unit's TEX row and env row (filled in place) and its levels."""
     tops[T_ON] = 1
     tops[T_H], tops[T_W] = tex.texels.shape[:2]
+    tops[T_DIM] = 1 if tex.dim == 1 else 2
     tops[T_WRAP_S], tops[T_WRAP_T] = TEX_WRAPS[tex.wrap_s], TEX_WRAPS[tex.wrap_t]
     tops[T_FILTER], tops[T_ENV] = TEX_FILTERS[tex.filter], TEX_ENVS[tex.env]
     tops[T_BASE] = TEX_BASES[tex.base]
@@ -1066,13 +1108,31 @@ def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndar
     tenv[:4], tenv[4:8] = tex.env_color, tex.border
     tenv[E_BIAS], tenv[E_MINLOD] = tex.lod_bias, min_lod
     tenv[E_MAXLOD] = max_lod if max_lod < 15.0 else 1000.0
-    tlev = np.zeros((len(levels), 3), np.int64)
+    return levels
+
+
+def pack_texture(tex) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(texels of every unit's levels (N, 4), level table (L, 3) offset/width/height, TEX
+    int64 rows (units, TEX.size), float64 env | border colour | lod rows (units, 13)) for
+    the kernel. ``tex``: a Texture2D (unit 0), or one Texture2D or None per unit."""
+    units = (tex,) if tex is None or isinstance(tex, Texture2D) else tuple(tex)
+    tops = np.zeros((max(len(units), 1), TEX.size), np.int64)
+    tenv = np.zeros((max(len(units), 1), 13), np.float64)
+    all_levels: list = []
+    for u, t in enumerate(units):
+        if t is None:
+            continue
+        tops[u, T_LBASE] = len(all_levels)
+        all_levels.extend(_pack_unit(t, tops[u], tenv[u]))
+    if not all_levels:
+        return _NO_TEX, _NO_LEV, tops, tenv
+    tlev = np.zeros((len(all_levels), 3), np.int64)
     off = 0
-    for k, lv in enumerate(levels):
+    for k, lv in enumerate(all_levels):
         tlev[k] = off, lv.shape[1], lv.shape[0]
         off += lv.shape[0] * lv.shape[1]
     flat = np.concatenate([np.ascontiguousarray(lv, np.uint8).reshape(-1, 4)
-                           for lv in levels])
+                           for lv in all_levels])
     return ro(flat), ro(tlev), tops, tenv
 
 
@@ -1122,9 +1182,10 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
         st = np.zeros(0, np.uint8)
     tex, tlev, tops, tenv = pack_texture(state.texture)
     if state.texture is not None:
-        if texcoord is None or np.shape(texcoord) != (binned.V, 4):
-            raise ValueError(f"texcoord must be (s, t, r, q) per vertex, shape ({binned.V}, 4), "
-                             f"when state.texture is set; got "
+        nc = 4 * tops.shape[0]
+        if texcoord is None or np.shape(texcoord) != (binned.V, nc):
+            raise ValueError(f"texcoord must be (s, t, r, q) per vertex and unit, shape "
+                             f"({binned.V}, {nc}), when state.texture is set; got "
                              f"{None if texcoord is None else np.shape(texcoord)}")
         tcoord = ro(np.ascontiguousarray(texcoord, dtype=np.float32))
     else:
