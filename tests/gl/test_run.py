@@ -511,6 +511,26 @@ def test_textured_lit_checkerboard():
                                                                         axis=0))
 
 
+def test_light_mapped_room():
+    """lightmap.py: base texture × light map (units 0 and 1) × a combiner tint (unit 2)."""
+    img = frame("lightmap").astype(int)
+    clear = rgb8([0.05, 0.05, 0.08])
+    assert [c[:3] for c in corners(img)[:2]] == [clear] * 2
+    floor = img[140:240, 40:280, :3]
+    # the light map's spots: far brighter than its 0.25 floor level, and warm (unit 2's
+    # tint by the map's alpha); the dim parts keep the bricks' own red
+    bright = floor.sum(-1) > 450
+    dim = (floor.sum(-1) < 120) & (floor.sum(-1) > 0)
+    assert bright.sum() > 1500 and dim.sum() > 3000
+    assert (floor[bright][:, 0] - floor[bright][:, 2] > 60).mean() > 0.9
+    # the wall (vertex arrays, one texture-coordinate array per unit): mortar lines
+    # (grey) between red bricks
+    wall = img[20:70, 80:240, :3]
+    grey = (np.abs(wall[..., 0] - wall[..., 2]) < 15) & (wall[..., 0] > 40)
+    red = wall[..., 0] > wall[..., 2] + 20
+    assert grey.sum() > 300 and red.sum() > 1500
+
+
 def test_tessellated_polygons_with_holes():
     """tess.py: GLU-tessellated rectangle with a hole, a combined star, a GLU 1.1 ring."""
     img = frame("tess")
