@@ -562,3 +562,101 @@ def test_1d_mipmapped(mesa_ok):
                            GL.GL_LINEAR_MIPMAP_LINEAR)
         _quad(GL, lambda s, t: {0: (5 * s, t)})
     _match(draw)
+
+
+# ---------------------------------------------------------------------------
+# Cube maps.
+
+CUBE = [_RNG.integers(0, 256, (8, 8, 4), dtype=np.uint8) for _face in range(6)]
+
+
+def _cube_map(GL, unit, filt="GL_NEAREST", env="GL_MODULATE", wrap="GL_CLAMP_TO_EDGE",
+              faces=6):
+    GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+    name = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_CUBE_MAP, name)
+    for k in range(faces):
+        GL.glTexImage2D(GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X + k, 0, GL.GL_RGBA, 8, 8, 0,
+                        GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, np.ascontiguousarray(CUBE[k]))
+    for p in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+        GL.glTexParameteri(GL.GL_TEXTURE_CUBE_MAP, p, getattr(GL, filt))
+    for p in (GL.GL_TEXTURE_WRAP_S, GL.GL_TEXTURE_WRAP_T, GL.GL_TEXTURE_WRAP_R):
+        GL.glTexParameteri(GL.GL_TEXTURE_CUBE_MAP, p, getattr(GL, wrap))
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, getattr(GL, env))
+    GL.glEnable(GL.GL_TEXTURE_CUBE_MAP)
+
+
+def _sphere(GL, GLU, mode):
+    for c in (GL.GL_S, GL.GL_T, GL.GL_R):
+        GL.glTexGeni(c, GL.GL_TEXTURE_GEN_MODE, getattr(GL, mode))
+    for c in (GL.GL_TEXTURE_GEN_S, GL.GL_TEXTURE_GEN_T, GL.GL_TEXTURE_GEN_R):
+        GL.glEnable(c)
+    q = GLU.gluNewQuadric()
+    GL.glTranslatef(0, 0.1, -0.4)
+    GL.glRotatef(30, 1, 0.5, 0)
+    GLU.gluSphere(q, 0.95, 32, 20)
+
+
+@pytest.mark.parametrize("filt", ["GL_NEAREST", "GL_LINEAR"])
+@pytest.mark.parametrize("mode", ["GL_REFLECTION_MAP", "GL_NORMAL_MAP"])
+def test_cube_map_sphere(mesa_ok, filt, mode):
+    """A lit sphere with a cube map from glTexGen(GL_REFLECTION_MAP / GL_NORMAL_MAP):
+    every face, the face edges and corners."""
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        _cube_map(GL, 0, filt=filt)
+        _sphere(GL, GLU, mode)
+    _match(draw)
+
+
+@pytest.mark.parametrize("wrap", ["GL_CLAMP_TO_EDGE", "GL_REPEAT", "GL_CLAMP"])
+@pytest.mark.parametrize("filt", ["GL_NEAREST", "GL_LINEAR"])
+def test_cube_map_directions(mesa_ok, wrap, filt):
+    """Directions given with glTexCoord3f over a quad that crosses from +Z into the
+    ±X and ±Y faces, through the diagonals |s| = |t| = |r| (the face-selection ties)."""
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU, lit=False)
+        _cube_map(GL, 0, filt=filt, wrap=wrap, env="GL_REPLACE")
+        GL.glBegin(GL.GL_QUADS)
+        for (x, z), (s, t) in _QUAD:
+            GL.glTexCoord3f(4 * s - 2, 4 * t - 2, 1.0)
+            GL.glVertex3f(x, -0.4, z)
+        GL.glEnd()
+    _match(draw)
+
+
+def test_cube_map_on_unit_one(mesa_ok):
+    """A 2D base on unit 0, a reflection cube map added on unit 1."""
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        _texture(GL, 0, BASE, filt="GL_LINEAR")
+        _cube_map(GL, 1, filt="GL_LINEAR", env="GL_ADD")
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glTexGeni(GL.GL_S, GL.GL_TEXTURE_GEN_MODE, GL.GL_OBJECT_LINEAR)
+        GL.glTexGeni(GL.GL_T, GL.GL_TEXTURE_GEN_MODE, GL.GL_OBJECT_LINEAR)
+        GL.glTexGenfv(GL.GL_T, GL.GL_OBJECT_PLANE, (0.0, 0.0, 1.0, 0.0))
+        GL.glEnable(GL.GL_TEXTURE_GEN_S)
+        GL.glEnable(GL.GL_TEXTURE_GEN_T)
+        GL.glActiveTexture(GL.GL_TEXTURE1)
+        _sphere(GL, GLU, "GL_REFLECTION_MAP")
+    _match(draw)
+
+
+def test_cube_map_incomplete(mesa_ok):
+    """A cube map with a face missing leaves the unit off (and GL_TEXTURE_CUBE_MAP takes
+    precedence over the complete 2D texture enabled on the same unit)."""
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        _texture(GL, 0, BASE, filt="GL_LINEAR")
+        _cube_map(GL, 0, faces=5)
+        _sphere(GL, GLU, "GL_NORMAL_MAP")
+    _match(draw)
+
+
+def test_cube_map_beats_2d(mesa_ok):
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        _texture(GL, 0, BASE, filt="GL_LINEAR")
+        _cube_map(GL, 0)
+        _sphere(GL, GLU, "GL_REFLECTION_MAP")
+    _match(draw)

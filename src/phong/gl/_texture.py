@@ -753,6 +753,27 @@ def _chain(tex: Texture, target: int = C.GL_TEXTURE_2D) -> list[Image] | None:
     return out
 
 
+def _cube_faces(tex: Texture) -> list[Image] | None:
+    """The six level-0 faces (+X, −X, +Y, −Y, +Z, −Z) of a cube map, or None when it is
+    not cube complete (§3.8.10: every face given, square, of one size and internal
+    format). A mipmap minification filter is not drawn yet: warned, the unit left off."""
+    p = tex.params
+    base = p[C.GL_TEXTURE_BASE_LEVEL]
+    faces = [tex.images.get((f, base)) for f in _CUBE_FACES]
+    if any(f is None for f in faces):
+        return None
+    w, internal = faces[0].width, faces[0].internal
+    if w == 0 or any(f.width != w or f.height != w or f.internal != internal for f in faces):
+        return None
+    if p[C.GL_TEXTURE_MIN_FILTER] in _MIPMAP:
+        from phong.gl import _missing
+
+        _missing.warn_once("a mipmapped cube map", "cube maps are drawn from their base "
+                           "level with GL_NEAREST or GL_LINEAR only; the unit is left off")
+        return None
+    return faces
+
+
 def _complete(tex: Texture) -> bool:
     return _chain(tex) is not None
 
@@ -770,18 +791,21 @@ def _u8_texels(img: Image) -> np.ndarray:
 
 def _unit_texture(ctx, st: TextureState, u: int, caps):
     """Unit u's Texture2D for the next draw, or None: its highest-priority enabled target
-    (§3.8.16: 2D over 1D) with a complete texture bound (an incomplete one leaves the
-    unit off, as measured on Mesa: the fragments keep their colour). The levels from
+    (§3.8.16: cube map, 2D, 1D) with a complete texture bound (none leaves the unit off,
+    as measured on Mesa: the fragments keep their colour). The levels from
     GL_TEXTURE_BASE_LEVEL on, both filters and the level of detail's bias and clamps
     (§3.8.8, docs/GL-SEMANTICS.md §14)."""
-    if caps[C.GL_TEXTURE_2D]:
-        target = C.GL_TEXTURE_2D
-    elif caps[C.GL_TEXTURE_1D]:
-        target = C.GL_TEXTURE_1D
-    else:
-        return None
-    tex = st.current(target, u)
-    chain = _chain(tex, target)
+    chain = None
+    # the highest-priority enabled target whose texture is complete (Mesa's
+    # update_single_texture: an incomplete cube map gives way to a complete 2D texture,
+    # measured); 3D textures are not drawn yet (GL_TEXTURE_3D warns when enabled)
+    for target in (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D):
+        if caps[target]:
+            tex = st.current(target, u)
+            chain = (_cube_faces(tex) if target == C.GL_TEXTURE_CUBE_MAP
+                     else _chain(tex, target))
+            if chain is not None:
+                break
     if chain is None:
         return None
     p = tex.params
@@ -797,9 +821,15 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
     minf = p[C.GL_TEXTURE_MIN_FILTER]
     img = chain[0]
     one_d = target == C.GL_TEXTURE_1D
+    cube = target == C.GL_TEXTURE_CUBE_MAP
+    if cube:
+        chain, faces = [img], tuple(_u8_texels(f) for f in chain[1:])
+    # llvmpipe samples a cube map's faces clamped to the edge whatever the wrap modes
+    # (measured: GL_REPEAT and GL_CLAMP draw as GL_CLAMP_TO_EDGE)
     out = Texture2D(texels=_u8_texels(img), base=_BASE_NAMES[img.base],
-                    wrap_s=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
-                    wrap_t="clamp_to_edge" if one_d else _WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
+                    wrap_s="clamp_to_edge" if cube else _WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
+                    wrap_t="clamp_to_edge" if one_d or cube
+                    else _WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
                     filter="nearest" if mag == C.GL_NEAREST else "linear",
                     env=_ENV_NAMES.get(unit.env_mode, "modulate"), env_color=unit.env_color,
                     border=p[C.GL_TEXTURE_BORDER_COLOR],
@@ -809,7 +839,7 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
                     min_lod=float(p[C.GL_TEXTURE_MIN_LOD]),
                     max_lod=float(p[C.GL_TEXTURE_MAX_LOD]),
                     combine=_combine_names(unit) if unit.env_mode == C.GL_COMBINE else None,
-                    dim=1 if one_d else 2)
+                    dim=1 if one_d else (6 if cube else 2), faces=faces if cube else ())
     cache[u] = (tex.version, env, out)
     return out
 

@@ -173,7 +173,8 @@ class Texture2D:
     (docs/GL-SEMANTICS.md §14). ``combine`` for env "combine": (rgb function, alpha
     function, rgb sources ×3, alpha sources ×3, rgb operands ×3, alpha operands ×3, rgb
     scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS. ``dim`` 1: a 1D
-    texture (one row; t is not used)."""
+    texture (one row; t is not used); 6: a cube map, ``texels`` its +X face and ``faces``
+    the −X, +Y, −Y, +Z, −Z ones (level 0 only: ``min_filter`` must not mipmap)."""
 
     texels: np.ndarray
     base: str = "rgba"
@@ -190,10 +191,14 @@ class Texture2D:
     max_lod: float = 1000.0
     combine: tuple | None = None
     dim: int = 2
+    faces: tuple = ()
 
     def __post_init__(self) -> None:
-        if self.dim not in (1, 2):
-            raise ValueError(f"dim must be 1 or 2; got {self.dim!r}")
+        if self.dim not in (1, 2, 6):
+            raise ValueError(f"dim must be 1, 2 or 6 (a cube map); got {self.dim!r}")
+        if (self.dim == 6) != (len(self.faces) == 5):
+            raise ValueError(f"a cube map (dim 6) takes the 5 faces after +X in faces; got "
+                             f"dim {self.dim!r} with {len(self.faces)} faces")
         t = np.asarray(self.texels)
         if t.ndim != 3 or t.shape[2] != 4 or t.dtype != np.uint8 or 0 in t.shape:
             raise ValueError(f"texels must be a non-empty (h, w, 4) uint8 array; got "
@@ -862,13 +867,39 @@ def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m
     return np.float32(s), np.float32(t)
 
 
+@njit(cache=True, inline="always")
+def _cube_face(s, t, r):
+    """(face, s_c, t_c) of direction (s, t, r), as llvmpipe's lp_build_cube_lookup
+    (GL 2.1 Table 3.21, float32): the z face when |r| ≥ max(|s|, |t|), else x when
+    |s| > |t|, else y; the face +1 for a negative major axis m; s_c, t_c =
+    (±minor)·(0.5 / |m|) + 0.5 (0.5 / |m| taken as 0 when m = 0)."""
+    as_, at, ar = abs(s), abs(t), abs(r)
+    half = np.float32(0.5)
+    if ar >= smax(as_, at):
+        face, ma, sc, tc = 4, r, s, -t
+        if r < 0 or (r == 0 and math.copysign(1.0, r) < 0):
+            face, sc = 5, -s
+    elif as_ > at:
+        face, ma, sc, tc = 0, s, -r, -t
+        if s < 0 or (s == 0 and math.copysign(1.0, s) < 0):
+            face, sc = 1, r
+    else:
+        face, ma, sc, tc = 2, t, s, r
+        if t < 0 or (t == 0 and math.copysign(1.0, t) < 0):
+            face, tc = 3, -r
+    am = abs(ma)
+    ima = np.float32(half / am) if am > 0 else np.float32(0.0)
+    return np.int64(face), np.float32(sc * ima + half), np.float32(tc * ima + half)
+
+
 @njit(cache=True)
 def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21, m22,
                 tex, tlev, tops, tenv, tcoord, v0, v1, v2, k, tcol, u):
     """Unit u's filtered texel at the pixel into tcol[u] (8-bit values / 255): (s/q, t/q)
     from tcoord's columns k.. (t = ½ for a 1D texture), with a level of detail
     (tops[T_LOD]) one per 2×2 quad, as llvmpipe: from the differences of (s, t) across
-    the quad's first pixel (x and y even) to its right and upper neighbours."""
+    the quad's first pixel (x and y even) to its right and upper neighbours. A cube map
+    (tops[T_DIM] 6) samples the face (s, t, r) points at (_cube_face), level 0."""
     lv0 = lv1 = wmip = np.int64(0)
     filt = tops[T_FILTER]
     one_d = tops[T_DIM] == 1
@@ -878,7 +909,12 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
                          tcoord[v2, k + 1]) / q)
     if one_d:
         t = np.float32(0.5)
-    if tops[T_LOD] != 0:
+    if tops[T_DIM] == 6:
+        r = np.float32(lerp3(b0, b1, b2, tcoord[v0, k + 2], tcoord[v1, k + 2],
+                             tcoord[v2, k + 2]) / q)
+        face, s, t = _cube_face(s, t, r)
+        lv0 = face
+    elif tops[T_LOD] != 0:
         qx = np.float64(np.int64(fi) & ~np.int64(1))
         qy = np.float64(np.int64(fj) & ~np.int64(1))
         s0, t0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
@@ -1079,13 +1115,18 @@ def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
     """One unit's TEX row and env row (filled in place) and its levels."""
     tops[T_ON] = 1
     tops[T_H], tops[T_W] = tex.texels.shape[:2]
-    tops[T_DIM] = 1 if tex.dim == 1 else 2
+    tops[T_DIM] = tex.dim
     tops[T_WRAP_S], tops[T_WRAP_T] = TEX_WRAPS[tex.wrap_s], TEX_WRAPS[tex.wrap_t]
     tops[T_FILTER], tops[T_ENV] = TEX_FILTERS[tex.filter], TEX_ENVS[tex.env]
     tops[T_BASE] = TEX_BASES[tex.base]
     minf, mip = ((tops[T_FILTER], 0) if tex.min_filter is None
                  else TEX_MIN_FILTERS[tex.min_filter])
     levels = (tex.texels, *tex.levels) if mip else (tex.texels,)
+    if tex.dim == 6:
+        if mip:
+            raise ValueError("a cube map is drawn from level 0 only: min_filter must be "
+                             f"'nearest' or 'linear'; got {tex.min_filter!r}")
+        levels = (tex.texels, *tex.faces)   # the faces as "levels" 0..5
     tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) - 1
     tops[T_LOD] = int(mip != 0 or minf != tops[T_FILTER])
     # llvmpipe's sampler state (lp_sampler_static_sampler_state): the bias and clamps
