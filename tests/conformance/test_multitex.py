@@ -146,9 +146,12 @@ CASES = {
 
 @pytest.mark.parametrize("case", list(CASES))
 def test_unit_state_matches_mesa(mesa_ok, case):
+    _state_matches(CASES[case])
+
+
+def _state_matches(calls):
     import warnings
 
-    calls = CASES[case]
     gl_m, _glu, _glut = mesa.modules()
     with mesa.MesaSession(16, 16):
         ref = _run(gl_m, calls)
@@ -660,3 +663,120 @@ def test_cube_map_beats_2d(mesa_ok):
         _cube_map(GL, 0)
         _sphere(GL, GLU, "GL_REFLECTION_MAP")
     _match(draw)
+
+
+# ---------------------------------------------------------------------------
+# 3D textures.
+
+VOLUME = _RNG.integers(0, 256, (4, 8, 8, 4), dtype=np.uint8)   # depth, height, width
+VOL_MIPS = [_RNG.integers(0, 256, (8 >> k, 8 >> k, 8 >> k, 4), dtype=np.uint8)
+            for k in range(4)]
+
+
+def _volume(GL, unit, filt="GL_NEAREST", wrap="GL_REPEAT", env="GL_MODULATE", vol=VOLUME):
+    GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+    name = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_3D, name)
+    d, h, w = vol.shape[:3]
+    GL.glTexImage3D(GL.GL_TEXTURE_3D, 0, GL.GL_RGBA, w, h, d, 0, GL.GL_RGBA,
+                    GL.GL_UNSIGNED_BYTE, np.ascontiguousarray(vol))
+    for p in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+        GL.glTexParameteri(GL.GL_TEXTURE_3D, p, getattr(GL, filt))
+    for p in (GL.GL_TEXTURE_WRAP_S, GL.GL_TEXTURE_WRAP_T, GL.GL_TEXTURE_WRAP_R):
+        GL.glTexParameteri(GL.GL_TEXTURE_3D, p, getattr(GL, wrap))
+    GL.glTexParameterfv(GL.GL_TEXTURE_3D, GL.GL_TEXTURE_BORDER_COLOR, (0.9, 0.2, 0.3, 0.5))
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, getattr(GL, env))
+    GL.glEnable(GL.GL_TEXTURE_3D)
+    return name
+
+
+def _slab(GL):
+    """The floor with r running across it (and out of [0, 1] at the ends)."""
+    GL.glBegin(GL.GL_QUADS)
+    for (x, z), (s, t) in _QUAD:
+        GL.glNormal3f(0, 1, 0)
+        GL.glTexCoord3f(1.6 * s - 0.3, 1.2 * t, 1.8 * s * t - 0.4 + 0.5 * t)
+        GL.glVertex3f(x, -0.4, z)
+    GL.glEnd()
+
+
+@pytest.mark.parametrize("filt", ["GL_NEAREST", "GL_LINEAR"])
+@pytest.mark.parametrize("wrap", ["GL_REPEAT", "GL_CLAMP_TO_EDGE", "GL_MIRRORED_REPEAT",
+                                  "GL_CLAMP", "GL_CLAMP_TO_BORDER"])
+def test_3d_texture(mesa_ok, filt, wrap):
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        _volume(GL, 0, filt=filt, wrap=wrap)
+        _slab(GL)
+    _match(draw)
+
+
+def test_3d_subimage_and_unit_one(mesa_ok):
+    """glTexSubImage3D into the volume, drawn on unit 1 over a 2D texture; object-linear
+    texgen for r."""
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        _texture(GL, 0, BASE)
+        _volume(GL, 1, filt="GL_LINEAR", env="GL_ADD")
+        GL.glTexSubImage3D(GL.GL_TEXTURE_3D, 0, 2, 1, 1, 4, 3, 2, GL.GL_RGBA,
+                           GL.GL_UNSIGNED_BYTE, np.full((2, 3, 4, 4), 30, np.uint8))
+        GL.glTexGeni(GL.GL_R, GL.GL_TEXTURE_GEN_MODE, GL.GL_OBJECT_LINEAR)
+        GL.glTexGenfv(GL.GL_R, GL.GL_OBJECT_PLANE, (0.3, 0.0, -0.4, 0.2))
+        GL.glEnable(GL.GL_TEXTURE_GEN_R)
+        _quad(GL, _two)
+    _match(draw)
+
+
+@pytest.mark.parametrize("minf", ["GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR"])
+def test_3d_mipmapped(mesa_ok, minf):
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        _volume(GL, 0, filt="GL_LINEAR", vol=VOL_MIPS[0])
+        for k, v in enumerate(VOL_MIPS[1:], 1):
+            n = v.shape[0]
+            GL.glTexImage3D(GL.GL_TEXTURE_3D, k, GL.GL_RGBA, n, n, n, 0, GL.GL_RGBA,
+                            GL.GL_UNSIGNED_BYTE, np.ascontiguousarray(v))
+        GL.glTexParameteri(GL.GL_TEXTURE_3D, GL.GL_TEXTURE_MIN_FILTER, getattr(GL, minf))
+        GL.glBegin(GL.GL_QUADS)
+        for (x, z), (s, t) in _QUAD:
+            GL.glNormal3f(0, 1, 0)
+            GL.glTexCoord3f(5 * s, 5 * t, 3 * s + 2 * t)
+            GL.glVertex3f(x, -0.4, z)
+        GL.glEnd()
+    _match(draw)
+
+
+CASES_3D = [("glBindTexture", "GL_TEXTURE_3D", 5),
+            ("glTexImage3D", "GL_TEXTURE_3D", 0, "GL_RGB", 2, 2, 2, 0, "GL_RGB",
+             "GL_UNSIGNED_BYTE", np.arange(24, dtype=np.uint8)),
+            ("glGetTexLevelParameteriv", "GL_TEXTURE_3D", 0, "GL_TEXTURE_DEPTH"),
+            ("glGetTexLevelParameteriv", "GL_TEXTURE_3D", 0, "GL_TEXTURE_WIDTH"),
+            ("glGetTexLevelParameteriv", "GL_TEXTURE_3D", 0, "GL_TEXTURE_INTERNAL_FORMAT"),
+            ("glGetTexLevelParameteriv", "GL_TEXTURE_3D", 1, "GL_TEXTURE_DEPTH"),
+            ("glTexImage3D", "GL_TEXTURE_3D", 0, "GL_RGB", 2, 2, -1, 0, "GL_RGB",
+             "GL_UNSIGNED_BYTE", None),
+            ("glTexImage3D", "GL_TEXTURE_2D", 0, "GL_RGB", 2, 2, 2, 0, "GL_RGB",
+             "GL_UNSIGNED_BYTE", None),
+            ("glTexSubImage3D", "GL_TEXTURE_3D", 0, 1, 1, 1, 1, 1, 1, "GL_RGB",
+             "GL_UNSIGNED_BYTE", np.zeros(3, np.uint8)),
+            ("glTexSubImage3D", "GL_TEXTURE_3D", 0, 1, 1, 1, 2, 1, 1, "GL_RGB",
+             "GL_UNSIGNED_BYTE", np.zeros(6, np.uint8)),
+            ("glTexSubImage3D", "GL_TEXTURE_3D", 1, 0, 0, 0, 1, 1, 1, "GL_RGB",
+             "GL_UNSIGNED_BYTE", np.zeros(3, np.uint8)),
+            ("glTexParameteri", "GL_TEXTURE_3D", "GL_TEXTURE_WRAP_R", "GL_CLAMP_TO_EDGE"),
+            ("glGetTexParameteriv", "GL_TEXTURE_3D", "GL_TEXTURE_WRAP_R"),
+            ("glGetIntegerv", "GL_TEXTURE_BINDING_3D"),
+            ("glGetIntegerv", "GL_MAX_3D_TEXTURE_SIZE"),
+            ("glBindTexture", "GL_TEXTURE_1D", 6),
+            ("glCopyTexImage1D", "GL_TEXTURE_1D", 0, "GL_RGBA", 0, 0, 8, 0),
+            ("glGetTexLevelParameteriv", "GL_TEXTURE_1D", 0, "GL_TEXTURE_WIDTH"),
+            ("glCopyTexSubImage1D", "GL_TEXTURE_1D", 0, 4, 0, 0, 4),
+            ("glCopyTexSubImage1D", "GL_TEXTURE_1D", 0, 6, 0, 0, 4),
+            ("glTexSubImage1D", "GL_TEXTURE_1D", 0, 2, 3, "GL_RGB", "GL_UNSIGNED_BYTE",
+             np.zeros(9, np.uint8)),
+            ("glTexSubImage1D", "GL_TEXTURE_1D", 0, 7, 3, "GL_RGB", "GL_UNSIGNED_BYTE",
+             np.zeros(9, np.uint8))]
+
+
+def test_3d_and_1d_image_state_matches_mesa(mesa_ok):
+    _state_matches(CASES_3D)

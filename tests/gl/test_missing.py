@@ -162,9 +162,9 @@ def test_no_effect_warns_once_naming_it():
         GL_COLOR_SUM,
         GL_LIGHTING,
         GL_LINES,
+        GL_POINT_SPRITE,
         GL_POLYGON_SMOOTH,
         GL_POLYGON_STIPPLE,
-        GL_TEXTURE_3D,
         glBegin,
         glDisable,
         glEnable,
@@ -172,9 +172,9 @@ def test_no_effect_warns_once_naming_it():
     )
 
     msgs = _caught(lambda: [glEnable(GL_COLOR_SUM), glEnable(GL_COLOR_SUM), glDisable(GL_COLOR_SUM),
-                            glEnable(GL_LIGHTING), glEnable(GL_TEXTURE_3D)])
+                            glEnable(GL_LIGHTING), glEnable(GL_POINT_SPRITE)])
     assert len(msgs) == 2
-    assert "glEnable(GL_COLOR_SUM)" in msgs[0] and "glEnable(GL_TEXTURE_3D)" in msgs[1]
+    assert "glEnable(GL_COLOR_SUM)" in msgs[0] and "glEnable(GL_POINT_SPRITE)" in msgs[1]
     msgs = _caught(lambda: [glBegin(GL_LINES), glEnd(), glEnable(GL_POLYGON_SMOOTH),
                             glEnable(GL_POLYGON_SMOOTH), glEnable(GL_POLYGON_STIPPLE)])
     assert len(msgs) == 2          # lines are drawn; polygon smoothing and stipple are not

@@ -275,7 +275,7 @@ def key(ctx) -> tuple:
     if not (caps[C.GL_SCISSOR_TEST] or caps[C.GL_ALPHA_TEST] or caps[C.GL_STENCIL_TEST]
             or caps[C.GL_BLEND] or caps[C.GL_COLOR_LOGIC_OP] or caps[C.GL_FOG]
             or caps[C.GL_TEXTURE_2D] or caps[C.GL_TEXTURE_1D] or caps[C.GL_TEXTURE_CUBE_MAP]
-            or _other_units(ctx)):
+            or caps[C.GL_TEXTURE_3D] or _other_units(ctx)):
         return _ALL_OFF   # plain geometry: one shared key, nothing built
     return (ctx.scissor_box if caps[C.GL_SCISSOR_TEST] else None,
             ctx.alpha_func if caps[C.GL_ALPHA_TEST] else None,

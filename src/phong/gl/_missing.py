@@ -130,7 +130,6 @@ NO_EFFECT_CAPS = {
     C.GL_INDEX_LOGIC_OP: "no colour-index mode", C.GL_COLOR_SUM: "no colour sum",
     C.GL_POINT_SPRITE: "no point sprites", C.GL_POLYGON_SMOOTH: "no polygon smoothing",
     C.GL_POLYGON_STIPPLE: "no polygon stipple",
-    C.GL_TEXTURE_3D: "no texturing",
     C.GL_MAP1_INDEX: "no colour-index mode", C.GL_MAP2_INDEX: "no colour-index mode",
 }
 

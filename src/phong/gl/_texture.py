@@ -158,10 +158,12 @@ class Image:
     """One level: internal format as given, its base format, size, border, texels."""
 
     def __init__(self, internal: int, width: int, height: int, border: int,
-                 texels: np.ndarray) -> None:
+                 texels: np.ndarray, depth: int = 1) -> None:
         self.internal, self.base = internal, INTERNAL_FORMATS[internal][0]
-        self.width, self.height, self.border = width, height, border
-        self.texels = texels   # (height, width, 4) float32, row 0 = bottom
+        self.width, self.height, self.border, self.depth = width, height, border, depth
+        # (height, width, 4) float32, row 0 = bottom; a 3D image: its depth slices one
+        # above the other, (depth·height, width, 4), slice 0 first
+        self.texels = texels
 
 
 class _UnitTextures:
@@ -470,6 +472,118 @@ def glTexImage1D(ctx, target, level, internalformat, width, border, format, type
     tex.version += 1
 
 
+MAX_3D_TEXTURE_SIZE = 2048   # llvmpipe's GL_MAX_3D_TEXTURE_SIZE
+
+
+def glTexImage3D(ctx, target, level, internalformat, width, height, depth, border, format,
+                 type, pixels=None):
+    """A 3D image (GL 2.1 §3.8.1): ``depth`` slices of width × height, unpacked as one
+    image of height·depth rows (GL_UNPACK_IMAGE_HEIGHT and SKIP_IMAGES at their defaults
+    0)."""
+    d = int(depth)
+    border_ = int(border)
+    if not 0 <= d <= MAX_3D_TEXTURE_SIZE + 2 * border_ or int(width) > MAX_3D_TEXTURE_SIZE \
+            + 2 * border_ or int(height) > MAX_3D_TEXTURE_SIZE + 2 * border_:
+        _enum(target, (C.GL_TEXTURE_3D, C.GL_PROXY_TEXTURE_3D))
+        raise Fail(GL_INVALID_VALUE)
+    target, level, width, hd, border, fmt, type_ = _check_image(
+        target, level, internalformat, width, int(height) * d, border, format, type,
+        (C.GL_TEXTURE_3D, C.GL_PROXY_TEXTURE_3D))
+    if target == C.GL_PROXY_TEXTURE_3D:
+        return
+    height = int(height)
+    internal = int(internalformat)
+    base = INTERNAL_FORMATS[internal][0]
+    texels = (np.zeros((hd, width, 4), np.float32) if pixels is None else
+              _to_rgba(_unpack(ctx, pixels, width, hd, fmt, type_), fmt, base))
+    if border:   # stored without the border (Mesa), as the other targets
+        texels = texels.reshape(d, height, width, 4)[1:-1, 1:-1, 1:-1]
+        width, height, d = max(width - 2, 0), max(height - 2, 0), max(d - 2, 0)
+        texels = np.ascontiguousarray(texels).reshape(d * height, width, 4)
+        border = 0
+    tex = state(ctx).current(C.GL_TEXTURE_3D)
+    tex.images[(target, level)] = Image(internal, width, height, border, texels, depth=d)
+    if tex.params[C.GL_GENERATE_MIPMAP]:
+        from phong.gl import _missing
+
+        _missing.warn_once("GL_GENERATE_MIPMAP on a 3D texture", "its levels are not "
+                           "generated: give them with glTexImage3D")
+    tex.version += 1
+
+
+def glTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, width, height, depth,
+                    format, type, pixels):
+    d = int(depth)
+    target, level, width, _hd, _b, fmt, type_ = _check_image(
+        target, level, None, width, int(height) * max(d, 0), 0, format, type,
+        (C.GL_TEXTURE_3D,))
+    height = int(height)
+    tex = state(ctx).current(C.GL_TEXTURE_3D)
+    img = tex.images.get((target, level))
+    if img is None:
+        raise Fail(GL_INVALID_OPERATION)
+    x, y, z = int(xoffset), int(yoffset), int(zoffset)
+    if min(x, y, z, d, height) < 0 or x + width > img.width or y + height > img.height \
+            or z + d > img.depth:
+        raise Fail(GL_INVALID_VALUE)
+    part = _to_rgba(_unpack(ctx, pixels, width, height * d, fmt, type_), fmt, img.base)
+    vol = img.texels.reshape(img.depth, img.height, img.width, 4)
+    vol[z:z + d, y:y + height, x:x + width] = part.reshape(d, height, width, 4)
+    tex.version += 1
+
+
+def glCopyTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, x, y, width, height):
+    target, level, width, height, _b, _f, _t = _check_image(
+        target, level, None, width, height, 0, C.GL_RGBA, C.GL_UNSIGNED_BYTE,
+        (C.GL_TEXTURE_3D,))
+    tex = state(ctx).current(C.GL_TEXTURE_3D)
+    img = tex.images.get((target, level))
+    if img is None:
+        raise Fail(GL_INVALID_OPERATION)
+    xo, yo, zo = int(xoffset), int(yoffset), int(zoffset)
+    if min(xo, yo, zo) < 0 or xo + width > img.width or yo + height > img.height \
+            or zo >= img.depth:
+        raise Fail(GL_INVALID_VALUE)
+    part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
+    vol = img.texels.reshape(img.depth, img.height, img.width, 4)
+    vol[zo, yo:yo + height, xo:xo + width] = part
+    tex.version += 1
+
+
+def glCopyTexImage1D(ctx, target, level, internalformat, x, y, width, border):
+    _enum(target, (C.GL_TEXTURE_1D,))
+    _enum(internalformat, INTERNAL_FORMATS)
+    target, level, width, _h, border, _f, _t = _check_image(
+        target, level, internalformat, width, 1, border, C.GL_RGBA, C.GL_UNSIGNED_BYTE,
+        (C.GL_TEXTURE_1D,))
+    internal = int(internalformat)
+    texels = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, 1), C.GL_RGBA,
+                      INTERNAL_FORMATS[internal][0])
+    if border:
+        texels = texels[:, 1:-1].copy()
+        width, border = max(width - 2, 0), 0
+    tex = state(ctx).current(C.GL_TEXTURE_1D)
+    tex.images[(target, level)] = Image(internal, width, 1, border, texels)
+    _generate_mipmap(tex, target, level)
+    tex.version += 1
+
+
+def glCopyTexSubImage1D(ctx, target, level, xoffset, x, y, width):
+    target, level, width, _h, _b, _f, _t = _check_image(
+        target, level, None, width, 1, 0, C.GL_RGBA, C.GL_UNSIGNED_BYTE, (C.GL_TEXTURE_1D,))
+    tex = state(ctx).current(C.GL_TEXTURE_1D)
+    img = tex.images.get((target, level))
+    if img is None:
+        raise Fail(GL_INVALID_OPERATION)
+    xo = int(xoffset)
+    if xo < 0 or xo + width > img.width:
+        raise Fail(GL_INVALID_VALUE)
+    img.texels[:, xo:xo + width] = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, 1),
+                                            C.GL_RGBA, img.base)
+    _generate_mipmap(tex, target, level)
+    tex.version += 1
+
+
 def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
     target, level, width, _h, _b, fmt, type_ = _check_image(
         target, level, None, width, 1, 0, format, type, (C.GL_TEXTURE_1D,))
@@ -676,17 +790,18 @@ _SIZES = {C.GL_TEXTURE_RED_SIZE: "RGB", C.GL_TEXTURE_GREEN_SIZE: "RGB",
 
 
 def _level_value(ctx, target, level, pname):
-    target = _enum(target, (C.GL_TEXTURE_1D, *_IMAGE_TARGETS_2D))
+    target = _enum(target, (C.GL_TEXTURE_1D, *_IMAGE_TARGETS_2D, C.GL_TEXTURE_3D))
     level, pname = int(level), int(pname)
     if level < 0:
         raise Fail(GL_INVALID_VALUE)
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     img = tex.images.get((target, level))
-    if pname in (C.GL_TEXTURE_WIDTH, C.GL_TEXTURE_HEIGHT, C.GL_TEXTURE_BORDER):
+    if pname in (C.GL_TEXTURE_WIDTH, C.GL_TEXTURE_HEIGHT, C.GL_TEXTURE_BORDER,
+                 C.GL_TEXTURE_DEPTH):
         if img is None:
             return 0
         return {C.GL_TEXTURE_WIDTH: img.width, C.GL_TEXTURE_HEIGHT: img.height,
-                C.GL_TEXTURE_BORDER: img.border}[pname]
+                C.GL_TEXTURE_BORDER: img.border, C.GL_TEXTURE_DEPTH: img.depth}[pname]
     if pname == C.GL_TEXTURE_INTERNAL_FORMAT:
         return C.GL_RGBA if img is None else img.internal
     if pname in _SIZES:
@@ -712,6 +827,10 @@ def state_value(ctx, pname: int):
     """glGet* of the texture bindings: (values, kind) as GL.py's _state_value returns."""
     if pname in _BINDINGS:
         return [state(ctx).bound[_BINDINGS[pname]]], "int"
+    if pname == C.GL_MAX_3D_TEXTURE_SIZE:
+        return [MAX_3D_TEXTURE_SIZE], "int"
+    if pname == C.GL_MAX_CUBE_MAP_TEXTURE_SIZE:
+        return [MAX_TEXTURE_SIZE], "int"
     return None
 
 
@@ -743,11 +862,12 @@ def _chain(tex: Texture, target: int = C.GL_TEXTURE_2D) -> list[Image] | None:
     if p[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
         return [img]
     out = [img]
-    w, h, level = img.width, img.height, base
-    while (w > 1 or h > 1) and level < top:
-        w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
+    w, h, d, level = img.width, img.height, img.depth, base
+    while (w > 1 or h > 1 or d > 1) and level < top:
+        w, h, d, level = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1), level + 1
         lv = tex.images.get((target, level))
-        if lv is None or (lv.width, lv.height) != (w, h) or lv.internal != img.internal:
+        if lv is None or (lv.width, lv.height, lv.depth) != (w, h, d) \
+                or lv.internal != img.internal:
             return None
         out.append(lv)
     return out
@@ -798,8 +918,8 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
     chain = None
     # the highest-priority enabled target whose texture is complete (Mesa's
     # update_single_texture: an incomplete cube map gives way to a complete 2D texture,
-    # measured); 3D textures are not drawn yet (GL_TEXTURE_3D warns when enabled)
-    for target in (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D):
+    # measured)
+    for target in (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D):
         if caps[target]:
             tex = st.current(target, u)
             chain = (_cube_faces(tex) if target == C.GL_TEXTURE_CUBE_MAP
@@ -824,22 +944,28 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
     cube = target == C.GL_TEXTURE_CUBE_MAP
     if cube:
         chain, faces = [img], tuple(_u8_texels(f) for f in chain[1:])
+    three = target == C.GL_TEXTURE_3D
+
+    def u8(lv):
+        t = _u8_texels(lv)
+        return t.reshape(lv.depth, lv.height, lv.width, 4) if three else t
     # llvmpipe samples a cube map's faces clamped to the edge whatever the wrap modes
     # (measured: GL_REPEAT and GL_CLAMP draw as GL_CLAMP_TO_EDGE)
-    out = Texture2D(texels=_u8_texels(img), base=_BASE_NAMES[img.base],
+    out = Texture2D(texels=u8(img), base=_BASE_NAMES[img.base],
                     wrap_s="clamp_to_edge" if cube else _WRAP_NAMES[p[C.GL_TEXTURE_WRAP_S]],
                     wrap_t="clamp_to_edge" if one_d or cube
                     else _WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
                     filter="nearest" if mag == C.GL_NEAREST else "linear",
                     env=_ENV_NAMES.get(unit.env_mode, "modulate"), env_color=unit.env_color,
                     border=p[C.GL_TEXTURE_BORDER_COLOR],
-                    levels=tuple(_u8_texels(lv) for lv in chain[1:]),
+                    levels=tuple(u8(lv) for lv in chain[1:]),
                     min_filter=_MIN_NAMES[minf],
                     lod_bias=float(np.float32(unit.lod_bias)),
                     min_lod=float(p[C.GL_TEXTURE_MIN_LOD]),
                     max_lod=float(p[C.GL_TEXTURE_MAX_LOD]),
                     combine=_combine_names(unit) if unit.env_mode == C.GL_COMBINE else None,
-                    dim=1 if one_d else (6 if cube else 2), faces=faces if cube else ())
+                    dim=1 if one_d else (6 if cube else (3 if three else 2)),
+                    faces=faces if cube else (), wrap_r=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_R]])
     cache[u] = (tex.version, env, out)
     return out
 
@@ -1017,7 +1143,8 @@ def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None):
 
 COMMANDS = (glGenTextures, glDeleteTextures, glIsTexture, glBindTexture, glPrioritizeTextures,
             glAreTexturesResident, glTexImage1D, glTexImage2D, glTexSubImage2D,
-            glTexSubImage1D,
+            glTexSubImage1D, glTexImage3D, glTexSubImage3D, glCopyTexSubImage3D,
+            glCopyTexImage1D, glCopyTexSubImage1D,
             glCopyTexImage2D, glCopyTexSubImage2D, glGetTexImage,
             glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv, glTexEnvf,
             glTexEnvi, glTexEnvfv, glTexEnviv, glGetTexParameterfv, glGetTexParameteriv,

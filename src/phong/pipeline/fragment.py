@@ -173,7 +173,8 @@ class Texture2D:
     (docs/GL-SEMANTICS.md §14). ``combine`` for env "combine": (rgb function, alpha
     function, rgb sources ×3, alpha sources ×3, rgb operands ×3, alpha operands ×3, rgb
     scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS. ``dim`` 1: a 1D
-    texture (one row; t is not used); 6: a cube map, ``texels`` its +X face and ``faces``
+    texture (one row; t is not used); 3: a 3D texture (``texels`` and ``levels`` (d, h,
+    w, 4), ``wrap_r`` for r); 6: a cube map, ``texels`` its +X face and ``faces``
     the −X, +Y, −Y, +Z, −Z ones (level 0 only: ``min_filter`` must not mipmap)."""
 
     texels: np.ndarray
@@ -192,17 +193,20 @@ class Texture2D:
     combine: tuple | None = None
     dim: int = 2
     faces: tuple = ()
+    wrap_r: str = "repeat"
 
     def __post_init__(self) -> None:
-        if self.dim not in (1, 2, 6):
-            raise ValueError(f"dim must be 1, 2 or 6 (a cube map); got {self.dim!r}")
+        if self.dim not in (1, 2, 3, 6):
+            raise ValueError(f"dim must be 1, 2, 3 or 6 (a cube map); got {self.dim!r}")
+        _choice("wrap_r", self.wrap_r, TEX_WRAPS)
         if (self.dim == 6) != (len(self.faces) == 5):
             raise ValueError(f"a cube map (dim 6) takes the 5 faces after +X in faces; got "
                              f"dim {self.dim!r} with {len(self.faces)} faces")
         t = np.asarray(self.texels)
-        if t.ndim != 3 or t.shape[2] != 4 or t.dtype != np.uint8 or 0 in t.shape:
-            raise ValueError(f"texels must be a non-empty (h, w, 4) uint8 array; got "
-                             f"{t.dtype} {t.shape}")
+        nd = 4 if self.dim == 3 else 3
+        if t.ndim != nd or t.shape[-1] != 4 or t.dtype != np.uint8 or 0 in t.shape:
+            raise ValueError(f"texels must be a non-empty ({'d, ' if nd == 4 else ''}h, w, 4) "
+                             f"uint8 array; got {t.dtype} {t.shape}")
         _choice("base", self.base, TEX_BASES)
         _choice("wrap_s", self.wrap_s, TEX_WRAPS)
         _choice("wrap_t", self.wrap_t, TEX_WRAPS)
@@ -211,7 +215,7 @@ class Texture2D:
             _choice("min_filter", self.min_filter, TEX_MIN_FILTERS)
         for k, lv in enumerate(self.levels):
             lv = np.asarray(lv)
-            if lv.ndim != 3 or lv.shape[2] != 4 or lv.dtype != np.uint8 or 0 in lv.shape:
+            if lv.ndim != nd or lv.shape[-1] != 4 or lv.dtype != np.uint8 or 0 in lv.shape:
                 raise ValueError(f"levels[{k}] must be a non-empty (h, w, 4) uint8 array; "
                                  f"got {lv.dtype} {lv.shape}")
         _choice("env", self.env, TEX_ENVS)
@@ -300,13 +304,13 @@ F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
 # colour, border colour)
 TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1,
              lod=1, min_filter=1, mip=1, last=1, lod_adjust=1, lod_equal=1, comb_rgb=1,
-             comb_a=1, csrc=6, cop=6, lbase=1, dim=1)
+             comb_a=1, csrc=6, cop=6, lbase=1, dim=1, wrap_r=1, d=1)
 T_ON, T_W, T_H, T_WRAP_S, T_WRAP_T, T_FILTER, T_ENV, T_BASE = (
     TEX.on, TEX.w, TEX.h, TEX.wrap_s, TEX.wrap_t, TEX.filter, TEX.env, TEX.base)
 T_LOD, T_MINF, T_MIP, T_LAST, T_ADJ, T_EQ = (TEX.lod, TEX.min_filter, TEX.mip, TEX.last,
                                              TEX.lod_adjust, TEX.lod_equal)
 T_COMB_RGB, T_COMB_A, T_CSRC, T_COP = TEX.comb_rgb, TEX.comb_a, TEX.csrc, TEX.cop
-T_LBASE, T_DIM = TEX.lbase, TEX.dim
+T_LBASE, T_DIM, T_WRAP_R, T_D = TEX.lbase, TEX.dim, TEX.wrap_r, TEX.d
 # tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod, RGB and alpha scale
 E_BIAS, E_MINLOD, E_MAXLOD, E_RGB_SCALE, E_A_SCALE = 8, 9, 10, 11, 12
 #: GL_COMBINE (§3.8.13, Table 3.23-3.25): functions, sources and operands as numbered here
@@ -624,9 +628,59 @@ def _sample(tex, tlev, lv, filt, tops, tenv, s, t, c):
 
 
 @njit(cache=True, inline="always")
-def _texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, c):
+def _sample3(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
+    """Channel c of 3D level lv at (s, t, r) as an 8-bit value: the 2D filter of
+    _sample on the slices (rows k·h.. of the level), NEAREST the slice floor(r·d), LINEAR
+    lerped between two slices with the same 8.8 weights in r (llvmpipe's lerp_3d)."""
+    tw, th, td = tlev[lv, 1], tlev[lv, 2], tlev[lv, 3]
+    ws, wt, wr = tops[T_WRAP_S], tops[T_WRAP_T], tops[T_WRAP_R]
+    if filt == 0:
+        i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
+        j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
+        k = _wrap(np.int64(np.floor(r * np.float32(td))), td, wr)
+        if k < 0:
+            j = -1
+        return _fetch(tex, tlev, lv, tenv, i, j if j < 0 else k * th + j, c)
+    if ws == 1:
+        s = smin(smax(s, np.float32(0.0)), np.float32(1.0))
+    if wt == 1:
+        t = smin(smax(t, np.float32(0.0)), np.float32(1.0))
+    if wr == 1:
+        r = smin(smax(r, np.float32(0.0)), np.float32(1.0))
+    u = np.int64(np.rint(s * np.float32(tw * 256))) - 128
+    v = np.int64(np.rint(t * np.float32(th * 256))) - 128
+    x = np.int64(np.rint(r * np.float32(td * 256))) - 128
+    i0, j0, k0, fu, fv, fx = u >> 8, v >> 8, x >> 8, u & 255, v & 255, x & 255
+    wsb = 2 if ws == 1 else ws
+    wtb = 2 if wt == 1 else wt
+    wrb = 2 if wr == 1 else wr
+    ia, ib = _wrap(i0, tw, wsb), _wrap(i0 + 1, tw, wsb)
+    ja, jb = _wrap(j0, th, wtb), _wrap(j0 + 1, th, wtb)
+    ka, kb = _wrap(k0, td, wrb), _wrap(k0 + 1, td, wrb)
+    out = np.int64(0)
+    for n in range(2):
+        kk = ka if n == 0 else kb
+        # a border slice: every texel of it is the border colour (row -1)
+        ra = -1 if kk < 0 or ja < 0 else kk * th + ja
+        rb = -1 if kk < 0 or jb < 0 else kk * th + jb
+        top = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, ra, c),
+                     _fetch(tex, tlev, lv, tenv, ib, ra, c))
+        bot = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, rb, c),
+                     _fetch(tex, tlev, lv, tenv, ib, rb, c))
+        v2 = _lerp8(fv, top, bot)
+        out = v2 if n == 0 else _lerp8(fx, out, v2)
+    return out
+
+
+@njit(cache=True, inline="always")
+def _texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, c, r=np.float32(0.0)):
     """Channel c of the filtered texture: level lv0, lerped toward lv1 by the 8-bit
-    weight wmip when it is positive (a linear mip filter, §3.8.8)."""
+    weight wmip when it is positive (a linear mip filter, §3.8.8); r for a 3D texture."""
+    if tops[T_DIM] == 3:
+        v = _sample3(tex, tlev, lv0, filt, tops, tenv, s, t, r, c)
+        if wmip > 0:
+            v = _lerp8(wmip, v, _sample3(tex, tlev, lv1, filt, tops, tenv, s, t, r, c))
+        return v
     v = _sample(tex, tlev, lv0, filt, tops, tenv, s, t, c)
     if wmip > 0:
         v = _lerp8(wmip, v, _sample(tex, tlev, lv1, filt, tops, tenv, s, t, c))
@@ -857,11 +911,12 @@ def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m
            k=0):
     """(s/q, t/q) of the entry's triangle at pixel (fi, fj), inside it or not (the
     triangle's interpolation extended: a quad's helper pixels); k: the unit's first
-    column in tcoord."""
+    column in tcoord (or k + 1 for (t/q, r/q))."""
     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, fj)
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
-    q = lerp3(b0, b1, b2, tcoord[v0, k + 3], tcoord[v1, k + 3], tcoord[v2, k + 3])
+    kq = (k >> 2) * 4 + 3   # the unit's q (k + 1: its (t, r))
+    q = lerp3(b0, b1, b2, tcoord[v0, kq], tcoord[v1, kq], tcoord[v2, kq])
     s = lerp3(b0, b1, b2, tcoord[v0, k], tcoord[v1, k], tcoord[v2, k]) / q
     t = lerp3(b0, b1, b2, tcoord[v0, k + 1], tcoord[v1, k + 1], tcoord[v2, k + 1]) / q
     return np.float32(s), np.float32(t)
@@ -909,9 +964,11 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
                          tcoord[v2, k + 1]) / q)
     if one_d:
         t = np.float32(0.5)
-    if tops[T_DIM] == 6:
+    r = np.float32(0.0)
+    if tops[T_DIM] >= 3:
         r = np.float32(lerp3(b0, b1, b2, tcoord[v0, k + 2], tcoord[v1, k + 2],
                              tcoord[v2, k + 2]) / q)
+    if tops[T_DIM] == 6:
         face, s, t = _cube_face(s, t, r)
         lv0 = face
     elif tops[T_LOD] != 0:
@@ -929,12 +986,22 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
         dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
         dsy, dty = (sy - s0) * fw, (ty - t0) * fh
         rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+        if tops[T_DIM] == 3:   # ρ² with the r derivatives scaled by the depth too
+            fd = np.float32(tops[T_D])
+            _x, r0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22, k + 1)
+            _x, rx = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            _x, ry = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            drx, dry = (rx - r0) * fd, (ry - r0) * fd
+            rho2 = smax(dsx * dsx + dtx * dtx + drx * drx, dsy * dsy + dty * dty + dry * dry)
         lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
     base = tops[T_LBASE]
     kk = np.float32(1.0 / 255.0)
     for c in range(4):
         tcol[u, c] = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0 + base, lv1 + base,
-                                       wmip, filt, c)) * kk
+                                       wmip, filt, c, r)) * kk
 
 
 @njit(cache=True)
@@ -1114,8 +1181,10 @@ _NO_FOG.flags.writeable = False
 def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
     """One unit's TEX row and env row (filled in place) and its levels."""
     tops[T_ON] = 1
-    tops[T_H], tops[T_W] = tex.texels.shape[:2]
+    tops[T_D], tops[T_H], tops[T_W] = (tex.texels.shape[:3] if tex.dim == 3
+                                       else (1, *tex.texels.shape[:2]))
     tops[T_DIM] = tex.dim
+    tops[T_WRAP_R] = TEX_WRAPS[tex.wrap_r]
     tops[T_WRAP_S], tops[T_WRAP_T] = TEX_WRAPS[tex.wrap_s], TEX_WRAPS[tex.wrap_t]
     tops[T_FILTER], tops[T_ENV] = TEX_FILTERS[tex.filter], TEX_ENVS[tex.env]
     tops[T_BASE] = TEX_BASES[tex.base]
@@ -1153,7 +1222,7 @@ def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
 
 
 def pack_texture(tex) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(texels of every unit's levels (N, 4), level table (L, 3) offset/width/height, TEX
+    """(texels of every unit's levels (N, 4), level table (L, 4) offset/width/height/depth, TEX
     int64 rows (units, TEX.size), float64 env | border colour | lod rows (units, 13)) for
     the kernel. ``tex``: a Texture2D (unit 0), or one Texture2D or None per unit."""
     units = (tex,) if tex is None or isinstance(tex, Texture2D) else tuple(tex)
@@ -1167,17 +1236,18 @@ def pack_texture(tex) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         all_levels.extend(_pack_unit(t, tops[u], tenv[u]))
     if not all_levels:
         return _NO_TEX, _NO_LEV, tops, tenv
-    tlev = np.zeros((len(all_levels), 3), np.int64)
+    tlev = np.zeros((len(all_levels), 4), np.int64)
     off = 0
     for k, lv in enumerate(all_levels):
-        tlev[k] = off, lv.shape[1], lv.shape[0]
-        off += lv.shape[0] * lv.shape[1]
+        d, h, w = lv.shape[:3] if lv.ndim == 4 else (1, *lv.shape[:2])
+        tlev[k] = off, w, h, d
+        off += d * h * w
     flat = np.concatenate([np.ascontiguousarray(lv, np.uint8).reshape(-1, 4)
                            for lv in all_levels])
     return ro(flat), ro(tlev), tops, tenv
 
 
-_NO_LEV = np.zeros((1, 3), np.int64)
+_NO_LEV = np.zeros((1, 4), np.int64)
 _NO_LEV.flags.writeable = False
 _NO_TEX = np.zeros((1, 4), np.uint8)
 _NO_TEX.flags.writeable = False
