@@ -780,3 +780,40 @@ CASES_3D = [("glBindTexture", "GL_TEXTURE_3D", 5),
 
 def test_3d_and_1d_image_state_matches_mesa(mesa_ok):
     _state_matches(CASES_3D)
+
+
+CUBE_MIPS = [[_RNG.integers(0, 256, (16 >> k, 16 >> k, 4), dtype=np.uint8) for k in range(5)]
+             for _face in range(6)]
+
+
+@pytest.mark.parametrize("minf", ["GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR",
+                                  "GL_NEAREST_MIPMAP_LINEAR", "GL_LINEAR"])
+@pytest.mark.parametrize("generate", [False, True])
+def test_cube_map_mipmapped(mesa_ok, minf, generate):
+    """A mipmapped cube map on a small reflecting sphere (the level of detail from the
+    face coordinates' derivatives), levels given or GL_GENERATE_MIPMAP; GL_LINEAR with
+    GL_NEAREST magnification switches filter by the level of detail."""
+    def draw(GL, GLU, GLUT):
+        _camera(GL, GLU)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glBindTexture(GL.GL_TEXTURE_CUBE_MAP, GL.glGenTextures(1))
+        if generate:
+            GL.glTexParameteri(GL.GL_TEXTURE_CUBE_MAP, GL.GL_GENERATE_MIPMAP, GL.GL_TRUE)
+        for f in range(6):
+            for k, img in enumerate(CUBE_MIPS[f][:1] if generate else CUBE_MIPS[f]):
+                GL.glTexImage2D(GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, k, GL.GL_RGBA,
+                                img.shape[1], img.shape[0], 0, GL.GL_RGBA,
+                                GL.GL_UNSIGNED_BYTE, np.ascontiguousarray(img))
+        GL.glTexParameteri(GL.GL_TEXTURE_CUBE_MAP, GL.GL_TEXTURE_MIN_FILTER, getattr(GL, minf))
+        GL.glTexParameteri(GL.GL_TEXTURE_CUBE_MAP, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+        GL.glEnable(GL.GL_TEXTURE_CUBE_MAP)
+        for c in (GL.GL_S, GL.GL_T, GL.GL_R):
+            GL.glTexGeni(c, GL.GL_TEXTURE_GEN_MODE, GL.GL_REFLECTION_MAP)
+        for c in (GL.GL_TEXTURE_GEN_S, GL.GL_TEXTURE_GEN_T, GL.GL_TEXTURE_GEN_R):
+            GL.glEnable(c)
+        q = GLU.gluNewQuadric()
+        GL.glTranslatef(0, 0.1, -0.4)
+        GLU.gluSphere(q, 0.9, 32, 20)
+        GL.glTranslatef(0.9, -0.3, 0.4)
+        GLU.gluSphere(q, 0.25, 16, 10)
+    _match(draw)

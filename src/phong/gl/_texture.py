@@ -417,7 +417,8 @@ def _halve_linear(t8: np.ndarray, wd: int, hd: int) -> np.ndarray:
 def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
     """GL_GENERATE_MIPMAP (GL 2.1 §3.8.8): a change to the base level rebuilds every
     level below it down to 1×1 (or GL_TEXTURE_MAX_LEVEL)."""
-    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) or not tex.params[C.GL_GENERATE_MIPMAP] \
+    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, *_CUBE_FACES) \
+            or not tex.params[C.GL_GENERATE_MIPMAP] \
             or level != tex.params[C.GL_TEXTURE_BASE_LEVEL]:
         return
     img = tex.images[(target, level)]
@@ -874,9 +875,10 @@ def _chain(tex: Texture, target: int = C.GL_TEXTURE_2D) -> list[Image] | None:
 
 
 def _cube_faces(tex: Texture) -> list[Image] | None:
-    """The six level-0 faces (+X, −X, +Y, −Y, +Z, −Z) of a cube map, or None when it is
-    not cube complete (§3.8.10: every face given, square, of one size and internal
-    format). A mipmap minification filter is not drawn yet: warned, the unit left off."""
+    """The six base-level faces (+X, −X, +Y, −Y, +Z, −Z) of a cube map, then with a
+    mipmap filter those of each level below, or None when it is not cube complete
+    (§3.8.10: every face given, square, of one size and internal format; each face's
+    chain complete)."""
     p = tex.params
     base = p[C.GL_TEXTURE_BASE_LEVEL]
     faces = [tex.images.get((f, base)) for f in _CUBE_FACES]
@@ -885,13 +887,15 @@ def _cube_faces(tex: Texture) -> list[Image] | None:
     w, internal = faces[0].width, faces[0].internal
     if w == 0 or any(f.width != w or f.height != w or f.internal != internal for f in faces):
         return None
-    if p[C.GL_TEXTURE_MIN_FILTER] in _MIPMAP:
-        from phong.gl import _missing
-
-        _missing.warn_once("a mipmapped cube map", "cube maps are drawn from their base "
-                           "level with GL_NEAREST or GL_LINEAR only; the unit is left off")
-        return None
-    return faces
+    if p[C.GL_TEXTURE_MIN_FILTER] not in _MIPMAP:
+        return faces
+    chains = []   # each face's mipmap chain, all the same length
+    for f in _CUBE_FACES:
+        chain = _chain(tex, f)
+        if chain is None or (chains and len(chain) != len(chains[0])):
+            return None
+        chains.append(chain)
+    return [img for level in zip(*chains, strict=True) for img in level]
 
 
 def _complete(tex: Texture) -> bool:
@@ -943,7 +947,7 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
     one_d = target == C.GL_TEXTURE_1D
     cube = target == C.GL_TEXTURE_CUBE_MAP
     if cube:
-        chain, faces = [img], tuple(_u8_texels(f) for f in chain[1:])
+        chain, faces = [img, *chain[6:]], tuple(_u8_texels(f) for f in chain[1:6])
     three = target == C.GL_TEXTURE_3D
 
     def u8(lv):

@@ -175,7 +175,8 @@ class Texture2D:
     scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS. ``dim`` 1: a 1D
     texture (one row; t is not used); 3: a 3D texture (``texels`` and ``levels`` (d, h,
     w, 4), ``wrap_r`` for r); 6: a cube map, ``texels`` its +X face and ``faces``
-    the −X, +Y, −Y, +Z, −Z ones (level 0 only: ``min_filter`` must not mipmap)."""
+    the −X, +Y, −Y, +Z, −Z ones, ``levels`` the levels below, six faces each in that
+    order."""
 
     texels: np.ndarray
     base: str = "rgba"
@@ -947,6 +948,37 @@ def _cube_face(s, t, r):
     return np.int64(face), np.float32(sc * ima + half), np.float32(tc * ima + half)
 
 
+@njit(cache=True, inline="always")
+def _cube_rho2(s, t, r, dsx, dtx, drx, dsy, dty, dry, size):
+    """ρ² of a cube map at a pixel from its direction (s, t, r) and the differences
+    across its quad in x (·x) and y (·y), as llvmpipe's
+    lp_build_cube_lookup derives the face coordinates' derivatives (float32):
+    ∂s_c = (∂sc − ∂m·(1/m)·sc)·(0.5/m) with the face's mirrored sc, tc, then the exact
+    ρ² = max((∂s_c·size)² + (∂t_c·size)²) over x and y."""
+    as_, at, ar = abs(s), abs(t), abs(r)
+    if ar >= smax(as_, at):
+        ma, sc, tc, msx, ssx, tsx, msy, ssy, tsy = r, s, -t, drx, dsx, -dtx, dry, dsy, -dty
+        if math.copysign(1.0, r) < 0:
+            sc, ssx, ssy = -s, -dsx, -dsy
+    elif as_ > at:
+        ma, sc, tc, msx, ssx, tsx, msy, ssy, tsy = s, -r, -t, dsx, -drx, -dtx, dsy, -dry, -dty
+        if math.copysign(1.0, s) < 0:
+            sc, ssx, ssy = r, drx, dry
+    else:
+        ma, sc, tc, msx, ssx, tsx, msy, ssy, tsy = t, s, r, dtx, dsx, drx, dty, dsy, dry
+        if math.copysign(1.0, t) < 0:
+            tc, tsx, tsy = -r, -drx, -dry
+    ima = np.float32(np.float32(1.0) / ma)
+    imahalf = np.float32(0.5) * ima
+    mx, my = msx * ima, msy * ima
+    dscx = (ssx - mx * sc) * imahalf
+    dtcx = (tsx - mx * tc) * imahalf
+    dscy = (ssy - my * sc) * imahalf
+    dtcy = (tsy - my * tc) * imahalf
+    dscx, dtcx, dscy, dtcy = dscx * size, dtcx * size, dscy * size, dtcy * size
+    return np.float32(smax(dscx * dscx + dtcx * dtcx, dscy * dscy + dtcy * dtcy))
+
+
 @njit(cache=True)
 def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21, m22,
                 tex, tlev, tops, tenv, tcoord, v0, v1, v2, k, tcol, u):
@@ -969,8 +1001,44 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
         r = np.float32(lerp3(b0, b1, b2, tcoord[v0, k + 2], tcoord[v1, k + 2],
                              tcoord[v2, k + 2]) / q)
     if tops[T_DIM] == 6:
+        s_dir, t_dir = s, t
         face, s, t = _cube_face(s, t, r)
-        lv0 = face
+        if tops[T_LOD] != 0:
+            # with a mip filter one λ per pixel (llvmpipe's cube derivatives are per
+            # element): ∂/∂x across the pixel's row of its quad, ∂/∂y across its column
+            # (lp_build_ddx / ddy), at its own direction; without one (a minification
+            # and a magnification filter only) one per quad, the first pixel's (measured)
+            qx = np.float64(np.int64(fi) & ~np.int64(1))
+            qy = np.float64(np.int64(fj) & ~np.int64(1))
+            px, py = fi, fj
+            if tops[T_MIP] == 0:
+                px, py = qx, qy
+                s_dir, t_dir = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10,
+                                      m11, m12, m20, m21, m22, k)
+                _x, r_dir = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10,
+                                   m11, m12, m20, m21, m22, k + 1)
+            else:
+                r_dir = r
+            sa, ta = _st_at(tab, tcoord, v0, v1, v2, qx, py, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22, k)
+            sb, tb = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, py, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k)
+            sc, tc = _st_at(tab, tcoord, v0, v1, v2, px, qy, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k)
+            sd, td = _st_at(tab, tcoord, v0, v1, v2, px, qy + 1.0, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k)
+            _x, ra = _st_at(tab, tcoord, v0, v1, v2, qx, py, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22, k + 1)
+            _x, rb = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, py, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            _x, rc = _st_at(tab, tcoord, v0, v1, v2, px, qy, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            _x, rd = _st_at(tab, tcoord, v0, v1, v2, px, qy + 1.0, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            rho2 = _cube_rho2(s_dir, t_dir, r_dir, sb - sa, tb - ta, rb - ra, sd - sc, td - tc,
+                              rd - rc, np.float32(tops[T_W]))
+            lv0, lv1, wmip, filt = _lod_levels(tops, tenv, rho2)
+        lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
     elif tops[T_LOD] != 0:
         qx = np.float64(np.int64(fi) & ~np.int64(1))
         qy = np.float64(np.int64(fj) & ~np.int64(1))
@@ -1191,12 +1259,14 @@ def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
     minf, mip = ((tops[T_FILTER], 0) if tex.min_filter is None
                  else TEX_MIN_FILTERS[tex.min_filter])
     levels = (tex.texels, *tex.levels) if mip else (tex.texels,)
-    if tex.dim == 6:
-        if mip:
-            raise ValueError("a cube map is drawn from level 0 only: min_filter must be "
-                             f"'nearest' or 'linear'; got {tex.min_filter!r}")
-        levels = (tex.texels, *tex.faces)   # the faces as "levels" 0..5
-    tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) - 1
+    if tex.dim == 6:   # level l, face f at index 6·l + f
+        if len(tex.levels) % 6:
+            raise ValueError(f"a cube map's levels come 6 faces at a time; got "
+                             f"{len(tex.levels)}")
+        levels = (tex.texels, *tex.faces, *(tex.levels if mip else ()))
+        tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) // 6 - 1
+    else:
+        tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) - 1
     tops[T_LOD] = int(mip != 0 or minf != tops[T_FILTER])
     # llvmpipe's sampler state (lp_sampler_static_sampler_state): the bias and clamps
     # apply only when they can change the lod; min = max forces that lod
