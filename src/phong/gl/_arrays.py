@@ -32,6 +32,7 @@ from phong.gl import _buffers
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import (
+    GL_INVALID_ENUM,
     GL_INVALID_VALUE,
     GL_STACK_OVERFLOW,
     GL_STACK_UNDERFLOW,
@@ -144,6 +145,22 @@ def _texcoord_impl(name: str, n: int, vector: bool):
         state(ctx).texcoord = tc.astype(_F32)
     impl.__name__ = name
     impl.__doc__ = f"{name}: the current texture coordinates (s, t, r, q), missing ones 0, q 1."
+    return impl
+
+
+def _multi_texcoord_impl(name: str, n: int, vector: bool):
+    def impl(ctx, target, *args):
+        from phong.gl import _multitex
+
+        try:
+            u = int(target) & 7   # Mesa: (target & 0x7) + VERT_ATTRIB_TEX0, no error
+        except (TypeError, ValueError):
+            raise Fail(GL_INVALID_ENUM) from None
+        state(ctx).set_texcoord(u, _values(args, vector, n, name))
+        if u:
+            _multitex.state(ctx).any_beyond_0 = True
+    impl.__name__ = name
+    impl.__doc__ = f"{name}(target, ...): unit (target − GL_TEXTURE0)'s current (s, t, r, q)."
     return impl
 
 
@@ -497,6 +514,8 @@ def install(ns: dict) -> None:
         for t in ("d", "f", "i", "s"):
             for v in ("", "v"):
                 add(_texcoord_impl(f"glTexCoord{n}{t}{v}", n, v == "v"), begin_ok=True)
+                add(_multi_texcoord_impl(f"glMultiTexCoord{n}{t}{v}", n, v == "v"),
+                    begin_ok=True)
     for t in _COLOR_MAPS:
         for v in ("", "v"):
             add(_secondary_impl(f"glSecondaryColor3{t}{v}", t, v == "v"), begin_ok=True)

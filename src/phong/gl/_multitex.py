@@ -4,7 +4,7 @@ glClientActiveTexture, glMultiTexCoord*.
 Each unit has its own texture bindings and environment (phong.gl._texture's per-unit
 state), enables (GL_TEXTURE_1D/2D/3D/CUBE_MAP and GL_TEXTURE_GEN_S/T/R/Q), texgen modes
 and planes, texture matrix stack, current texture coordinates and texture-coordinate
-array. The rest of phong.gl reads the *active* unit's values where it always did
+array (glMultiTexCoord*: phong.gl._arrays). The rest of phong.gl reads the *active* unit's values where it always did
 (``ctx.caps``, ``ctx.stacks[GL_TEXTURE]``, ``ctx._texgen``, ``ctx.arrays`` /
 ``ctx.client_caps[GL_TEXTURE_COORD_ARRAY]``): glActiveTexture / glClientActiveTexture swap
 the selected unit's values in and the previous unit's out, so a single-unit program runs
@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from phong.gl import _constants as C
+from phong.gl import _mesa_matrix as _mm
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, Fail
 
 MAX_TEXTURE_UNITS = 8            # fixed-function units (GL_MAX_TEXTURE_UNITS)
@@ -96,28 +97,26 @@ def _unit_arg(texture, limit: int) -> int:
 
 
 def _swap_out(ctx, st: MultiTexState) -> None:
-    """Store the active unit's values from the context into its _Unit."""
-    from phong.gl import _mesa_matrix as _mm
-    from phong.gl import _texgen
-
+    """Store the active unit's values from the context into its _Unit. (This module
+    imports no other phong.gl state module: ``ctx._texgen`` None is a unit whose texgen
+    state is still the default, made by phong.gl._texgen.state on first use.)"""
     x = st.unit(st.active)
     x.caps = {c: ctx.caps[c] for c in UNIT_CAPS}
     x.stack = ctx.stacks[C.GL_TEXTURE]
     x.stack32 = _mm.top_stack(ctx, C.GL_TEXTURE)
-    x.texgen = _texgen.state(ctx)
+    x.texgen = getattr(ctx, "_texgen", None)
 
 
 def _swap_in(ctx, st: MultiTexState, u: int) -> None:
-    from phong.gl import _mesa_matrix as _mm
-    from phong.gl import _texgen, _texture
-
     x = st.unit(u)
     ctx.caps.update(x.caps)
     ctx.stacks[C.GL_TEXTURE] = x.stack
     _mm.set_stack(ctx, C.GL_TEXTURE, x.stack32)
-    ctx._texgen = x.texgen if x.texgen is not None else _texgen.TexGenState()
+    ctx._texgen = x.texgen
     st.active = u
-    _texture.state(ctx).active = u
+    textures = getattr(ctx, "_textures", None)   # phong.gl._texture's, when made
+    if textures is not None:
+        textures.active = u
 
 
 def select(ctx, u: int) -> None:
@@ -155,23 +154,6 @@ def glActiveTexture(ctx, texture):
 
 def glClientActiveTexture(ctx, texture):
     select_client(ctx, _unit_arg(texture, MAX_TEXTURE_COORDS))
-
-
-def _multi_texcoord(name: str, n: int, vector: bool):
-    def impl(ctx, target, *args):
-        from phong.gl import _arrays
-
-        try:
-            u = int(target) & 7   # Mesa: (target & 0x7) + VERT_ATTRIB_TEX0, no error
-        except (TypeError, ValueError):
-            raise Fail(GL_INVALID_ENUM) from None
-        v = _arrays.texcoord_values(args, vector, n, name)
-        _arrays.state(ctx).set_texcoord(u, v)
-        if u:
-            state(ctx).any_beyond_0 = True
-    impl.__name__ = name
-    impl.__doc__ = f"{name}(target, ...): unit (target − GL_TEXTURE0)'s current (s, t, r, q)."
-    return impl
 
 
 # ---------------------------------------------------------------------------
@@ -216,14 +198,12 @@ class UnitView:
 
 
 def unit_view(ctx, u: int) -> UnitView:
-    from phong.gl import _texgen
-
+    """Unit u's values (``texgen`` None: the default texgen state)."""
     st = getattr(ctx, "_multitex", None)
     if st is None or u == st.active:
-        return UnitView(ctx.caps, ctx.stacks[C.GL_TEXTURE][-1], _texgen.state(ctx))
+        return UnitView(ctx.caps, ctx.stacks[C.GL_TEXTURE][-1], getattr(ctx, "_texgen", None))
     x = st.unit(u)
-    return UnitView(x.caps, x.stack[-1], x.texgen if x.texgen is not None
-                    else _texgen.TexGenState())
+    return UnitView(x.caps, x.stack[-1], x.texgen)
 
 
 def enabled_units(ctx) -> list[int]:
@@ -353,8 +333,4 @@ def install(ns: dict) -> None:
     command = ns["_command"]
     ns["glActiveTexture"] = command()(glActiveTexture)
     ns["glClientActiveTexture"] = command(compiled=False, begin_ok=True)(glClientActiveTexture)
-    for n in (1, 2, 3, 4):
-        for t in ("d", "f", "i", "s"):
-            for v in ("", "v"):
-                name = f"glMultiTexCoord{n}{t}{v}"
-                ns[name] = command(begin_ok=True)(_multi_texcoord(name, n, v == "v"))
+    # glMultiTexCoord*: phong.gl._arrays (the current values)

@@ -151,7 +151,7 @@ def generate(ctx, tc: np.ndarray, obj, eye, normals, view=None) -> np.ndarray:
     """tc (N, 4) with every enabled coordinate replaced by its generated value (before
     the texture matrix, §2.11.4); obj / eye (N, 4) positions, normals (N, 3) object
     normals; ``view``: the unit's enables and planes (else the active unit's)."""
-    st = state(ctx) if view is None else view.texgen
+    st = state(ctx) if view is None else (view.texgen or TexGenState())
     caps = ctx.caps if view is None else view.caps
     tc = np.array(tc, np.float64)
     n_eye = r = None

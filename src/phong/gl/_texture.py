@@ -220,6 +220,8 @@ def state(ctx) -> TextureState:
     st = getattr(ctx, "_textures", None)
     if st is None:
         st = ctx._textures = TextureState()
+        mt = getattr(ctx, "_multitex", None)   # the active unit (phong.gl._multitex)
+        st.active = 0 if mt is None else mt.active
     return st
 
 
