@@ -348,7 +348,8 @@ class Context:
         self._v: list = []
         self._n: list = []
         self._c: list = []
-        self._t: list | None = None            # texture coordinates (GL_TEXTURE_2D on)
+        self._t: list | None = None            # texture coordinates (a unit textures)
+        self._tm: list | None = None           # units 1..7's, when one of them textures
         self._fc: list | None = None           # fog coordinates (GL_FOG_COORD source)
         self._mat_events: list = []
         self._mat_at_begin = None
@@ -866,8 +867,9 @@ class Context:
                                       for b in batches])
             texcoord = None
             if state.texture is not None:
+                nc = max((b.texcoord.shape[1] for b in batches if b.texcoord is not None), default=4)
                 texcoord = np.concatenate([b.texcoord if b.texcoord is not None else
-                                           np.zeros((b.clip.shape[0], 4), np.float32)
+                                           np.zeros((b.clip.shape[0], nc), np.float32)
                                            for b in batches])
             fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
                                   vertex_color_table(*colours[:4]), state,
@@ -969,20 +971,22 @@ def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
     """(N, 4) texture coordinates for feedback: after texgen and the texture matrix when
     texturing, else the vertices' own (or the current one) through the texture matrix —
     llvmpipe reports them either way (measured)."""
+    from phong.gl import _arrays, _multitex
+
     n = obj.shape[0]
-    if ctx.caps[C.GL_TEXTURE_2D]:
+    if _multitex.enabled_units(ctx):   # unit 0's, after its texgen and matrix
         eye, _ = vertex.homogeneous(obj, ctx.modelview, ctx.projection)
         tc = _texture.texcoords(ctx, given, n, obj, eye, normals)
         if tc is not None:
-            return np.asarray(tc, np.float64)
-    from phong.gl import _arrays
-
+            return np.asarray(tc[:, :4], np.float64)
+    if isinstance(given, list):   # per unit (phong.gl._multitex): unit 0's
+        given = given[0] if given else None
     tc = np.broadcast_to(_arrays.state(ctx).texcoord.astype(np.float64), (n, 4)).copy()
     if given is not None:
         g = np.asarray(given, np.float64).reshape(n, -1)
         tc = np.tile([0.0, 0.0, 0.0, 1.0], (n, 1))
         tc[:, :g.shape[1]] = g
-    return tc @ ctx.stacks[C.GL_TEXTURE][-1].T
+    return tc @ _multitex.unit_view(ctx, 0).matrix.T
 
 
 def current() -> Context:

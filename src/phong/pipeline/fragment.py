@@ -16,7 +16,7 @@ Two paths run it (docs/ARCHITECTURE.md, "The fragment stage"):
   submission order, each through the enabled operations in GL's order against the
   framebuffer: colour sum, fog, scissor, alpha test, stencil, depth test and mask,
   blending (llvmpipe's unorm8 arithmetic) or logic op, colour mask (see
-  ``ordered_tiles``; measured semantics in docs/GL-SEMANTICS.md §14). Texturing is to come.
+  ``ordered_tiles``; measured semantics in docs/GL-SEMANTICS.md §14), after texturing.
 
 :func:`choose_path` picks the path per draw from its :class:`FragmentState`.
 """
@@ -172,7 +172,11 @@ class Texture2D:
     detail's bias and [min_lod, max_lod] clamp as llvmpipe applies them
     (docs/GL-SEMANTICS.md §14). ``combine`` for env "combine": (rgb function, alpha
     function, rgb sources ×3, alpha sources ×3, rgb operands ×3, alpha operands ×3, rgb
-    scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS."""
+    scale, alpha scale), names of TEX_COMBINE_FUNCS / SOURCES / OPERANDS. ``dim`` 1: a 1D
+    texture (one row; t is not used); 3: a 3D texture (``texels`` and ``levels`` (d, h,
+    w, 4), ``wrap_r`` for r); 6: a cube map, ``texels`` its +X face and ``faces``
+    the −X, +Y, −Y, +Z, −Z ones, ``levels`` the levels below, six faces each in that
+    order."""
 
     texels: np.ndarray
     base: str = "rgba"
@@ -188,12 +192,22 @@ class Texture2D:
     min_lod: float = -1000.0
     max_lod: float = 1000.0
     combine: tuple | None = None
+    dim: int = 2
+    faces: tuple = ()
+    wrap_r: str = "repeat"
 
     def __post_init__(self) -> None:
+        if self.dim not in (1, 2, 3, 6):
+            raise ValueError(f"dim must be 1, 2, 3 or 6 (a cube map); got {self.dim!r}")
+        _choice("wrap_r", self.wrap_r, TEX_WRAPS)
+        if (self.dim == 6) != (len(self.faces) == 5):
+            raise ValueError(f"a cube map (dim 6) takes the 5 faces after +X in faces; got "
+                             f"dim {self.dim!r} with {len(self.faces)} faces")
         t = np.asarray(self.texels)
-        if t.ndim != 3 or t.shape[2] != 4 or t.dtype != np.uint8 or 0 in t.shape:
-            raise ValueError(f"texels must be a non-empty (h, w, 4) uint8 array; got "
-                             f"{t.dtype} {t.shape}")
+        nd = 4 if self.dim == 3 else 3
+        if t.ndim != nd or t.shape[-1] != 4 or t.dtype != np.uint8 or 0 in t.shape:
+            raise ValueError(f"texels must be a non-empty ({'d, ' if nd == 4 else ''}h, w, 4) "
+                             f"uint8 array; got {t.dtype} {t.shape}")
         _choice("base", self.base, TEX_BASES)
         _choice("wrap_s", self.wrap_s, TEX_WRAPS)
         _choice("wrap_t", self.wrap_t, TEX_WRAPS)
@@ -202,7 +216,7 @@ class Texture2D:
             _choice("min_filter", self.min_filter, TEX_MIN_FILTERS)
         for k, lv in enumerate(self.levels):
             lv = np.asarray(lv)
-            if lv.ndim != 3 or lv.shape[2] != 4 or lv.dtype != np.uint8 or 0 in lv.shape:
+            if lv.ndim != nd or lv.shape[-1] != 4 or lv.dtype != np.uint8 or 0 in lv.shape:
                 raise ValueError(f"levels[{k}] must be a non-empty (h, w, 4) uint8 array; "
                                  f"got {lv.dtype} {lv.shape}")
         _choice("env", self.env, TEX_ENVS)
@@ -220,8 +234,9 @@ class FragmentState:
     are off when None: ``scissor`` (x, y, width, height) window rectangle (§4.1.2);
     ``alpha_test`` (func name, reference in [0, 1]) (§4.1.4); ``stencil`` (§4.1.5, needs
     a stencil buffer); ``blend`` (§4.1.8); ``logic_op`` (a LOGIC_OPS name, §4.1.10; it
-    replaces blending); ``fog`` (§3.10); ``texture`` (§3.8, draw_ordered's ``texcoord``
-    per vertex). Any of them makes :func:`choose_path` answer ORDERED.
+    replaces blending); ``fog`` (§3.10); ``texture`` (§3.8: a Texture2D for unit 0, or a
+    tuple of Texture2D / None per texture unit, applied in order, §3.8.13;
+    draw_ordered's ``texcoord`` per vertex and unit). Any of them makes :func:`choose_path` answer ORDERED.
     """
 
     depth_test: bool = True
@@ -234,7 +249,7 @@ class FragmentState:
     blend: Blend | None = None
     logic_op: str | None = None
     fog: Fog | None = None
-    texture: Texture2D | None = None
+    texture: Texture2D | tuple | None = None
 
     def __post_init__(self) -> None:
         if self.scissor is not None:
@@ -290,19 +305,21 @@ F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
 # colour, border colour)
 TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1,
              lod=1, min_filter=1, mip=1, last=1, lod_adjust=1, lod_equal=1, comb_rgb=1,
-             comb_a=1, csrc=6, cop=6)
+             comb_a=1, csrc=6, cop=6, lbase=1, dim=1, wrap_r=1, d=1)
 T_ON, T_W, T_H, T_WRAP_S, T_WRAP_T, T_FILTER, T_ENV, T_BASE = (
     TEX.on, TEX.w, TEX.h, TEX.wrap_s, TEX.wrap_t, TEX.filter, TEX.env, TEX.base)
 T_LOD, T_MINF, T_MIP, T_LAST, T_ADJ, T_EQ = (TEX.lod, TEX.min_filter, TEX.mip, TEX.last,
                                              TEX.lod_adjust, TEX.lod_equal)
 T_COMB_RGB, T_COMB_A, T_CSRC, T_COP = TEX.comb_rgb, TEX.comb_a, TEX.csrc, TEX.cop
+T_LBASE, T_DIM, T_WRAP_R, T_D = TEX.lbase, TEX.dim, TEX.wrap_r, TEX.d
 # tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod, RGB and alpha scale
 E_BIAS, E_MINLOD, E_MAXLOD, E_RGB_SCALE, E_A_SCALE = 8, 9, 10, 11, 12
 #: GL_COMBINE (§3.8.13, Table 3.23-3.25): functions, sources and operands as numbered here
 TEX_COMBINE_FUNCS = {"replace": 0, "modulate": 1, "add": 2, "add_signed": 3,
                      "interpolate": 4, "subtract": 5, "dot3_rgb": 6, "dot3_rgba": 7}
 TEX_COMBINE_SOURCES = {"texture": 0, "constant": 1, "primary_color": 2, "previous": 3,
-                       "zero": 4, "one": 5}
+                       "zero": 4, "one": 5,
+                       **{f"texture{n}": 6 + n for n in range(8)}}   # GL_TEXTUREn
 TEX_COMBINE_OPERANDS = {"src_color": 0, "one_minus_src_color": 1, "src_alpha": 2,
                         "one_minus_src_alpha": 3}
 #: wrap modes, filters, environment modes and base formats as the kernel numbers them
@@ -612,9 +629,59 @@ def _sample(tex, tlev, lv, filt, tops, tenv, s, t, c):
 
 
 @njit(cache=True, inline="always")
-def _texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, c):
+def _sample3(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
+    """Channel c of 3D level lv at (s, t, r) as an 8-bit value: the 2D filter of
+    _sample on the slices (rows k·h.. of the level), NEAREST the slice floor(r·d), LINEAR
+    lerped between two slices with the same 8.8 weights in r (llvmpipe's lerp_3d)."""
+    tw, th, td = tlev[lv, 1], tlev[lv, 2], tlev[lv, 3]
+    ws, wt, wr = tops[T_WRAP_S], tops[T_WRAP_T], tops[T_WRAP_R]
+    if filt == 0:
+        i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
+        j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
+        k = _wrap(np.int64(np.floor(r * np.float32(td))), td, wr)
+        if k < 0:
+            j = -1
+        return _fetch(tex, tlev, lv, tenv, i, j if j < 0 else k * th + j, c)
+    if ws == 1:
+        s = smin(smax(s, np.float32(0.0)), np.float32(1.0))
+    if wt == 1:
+        t = smin(smax(t, np.float32(0.0)), np.float32(1.0))
+    if wr == 1:
+        r = smin(smax(r, np.float32(0.0)), np.float32(1.0))
+    u = np.int64(np.rint(s * np.float32(tw * 256))) - 128
+    v = np.int64(np.rint(t * np.float32(th * 256))) - 128
+    x = np.int64(np.rint(r * np.float32(td * 256))) - 128
+    i0, j0, k0, fu, fv, fx = u >> 8, v >> 8, x >> 8, u & 255, v & 255, x & 255
+    wsb = 2 if ws == 1 else ws
+    wtb = 2 if wt == 1 else wt
+    wrb = 2 if wr == 1 else wr
+    ia, ib = _wrap(i0, tw, wsb), _wrap(i0 + 1, tw, wsb)
+    ja, jb = _wrap(j0, th, wtb), _wrap(j0 + 1, th, wtb)
+    ka, kb = _wrap(k0, td, wrb), _wrap(k0 + 1, td, wrb)
+    out = np.int64(0)
+    for n in range(2):
+        kk = ka if n == 0 else kb
+        # a border slice: every texel of it is the border colour (row -1)
+        ra = -1 if kk < 0 or ja < 0 else kk * th + ja
+        rb = -1 if kk < 0 or jb < 0 else kk * th + jb
+        top = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, ra, c),
+                     _fetch(tex, tlev, lv, tenv, ib, ra, c))
+        bot = _lerp8(fu, _fetch(tex, tlev, lv, tenv, ia, rb, c),
+                     _fetch(tex, tlev, lv, tenv, ib, rb, c))
+        v2 = _lerp8(fv, top, bot)
+        out = v2 if n == 0 else _lerp8(fx, out, v2)
+    return out
+
+
+@njit(cache=True, inline="always")
+def _texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, c, r=np.float32(0.0)):
     """Channel c of the filtered texture: level lv0, lerped toward lv1 by the 8-bit
-    weight wmip when it is positive (a linear mip filter, §3.8.8)."""
+    weight wmip when it is positive (a linear mip filter, §3.8.8); r for a 3D texture."""
+    if tops[T_DIM] == 3:
+        v = _sample3(tex, tlev, lv0, filt, tops, tenv, s, t, r, c)
+        if wmip > 0:
+            v = _lerp8(wmip, v, _sample3(tex, tlev, lv1, filt, tops, tenv, s, t, r, c))
+        return v
     v = _sample(tex, tlev, lv0, filt, tops, tenv, s, t, c)
     if wmip > 0:
         v = _lerp8(wmip, v, _sample(tex, tlev, lv1, filt, tops, tenv, s, t, c))
@@ -713,19 +780,26 @@ def v_decal(cf, ct, at):
 
 
 @njit(cache=True, inline="always")
-def _carg(tops, tenv, k, ch, tr, tg, tb, ta, r, g, b, a):
+def _carg(tops, tenv, k, ch, tr, tg, tb, ta, r, g, b, a, prim, tcol):
     """Argument k (0..2 rgb, 3..5 alpha) of GL_COMBINE, channel ch (3: alpha): its
-    source (texture, constant, primary colour / previous) under its operand (§3.8.13)."""
+    source under its operand (§3.8.13): this unit's texel (tr..ta), the constant, the
+    primary colour ``prim`` (4,), the previous unit's result (r..a), GL_ZERO / GL_ONE, or
+    unit n's texel ``tcol[n]`` (GL_TEXTUREn, ARB_texture_env_crossbar)."""
     src, op = tops[T_CSRC + k], tops[T_COP + k]
     if src == 0:
         c0, c1, c2, c3 = tr, tg, tb, ta
     elif src == 1:
         c0, c1, c2, c3 = (np.float32(tenv[0]), np.float32(tenv[1]), np.float32(tenv[2]),
                           np.float32(tenv[3]))
-    elif src >= 4:   # GL_ZERO, GL_ONE
-        c0 = c1 = c2 = c3 = np.float32(src - 4)
-    else:
+    elif src == 2:
+        c0, c1, c2, c3 = prim[0], prim[1], prim[2], prim[3]
+    elif src == 3:
         c0, c1, c2, c3 = r, g, b, a
+    elif src >= 6:
+        n = src - 6
+        c0, c1, c2, c3 = tcol[n, 0], tcol[n, 1], tcol[n, 2], tcol[n, 3]
+    else:   # GL_ZERO, GL_ONE
+        c0 = c1 = c2 = c3 = np.float32(src - 4)
     if op >= 2:
         v = c3
     else:
@@ -752,7 +826,7 @@ def _cfunc(func, x0, x1, x2):
 
 
 @njit(cache=True)
-def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a):
+def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a, prim, tcol):
     """GL_COMBINE (§3.8.13) of one fragment in float32: each channel's function of its
     three arguments, times the RGB / alpha scale, clamped to [0, 1]."""
     frgb, fa = tops[T_COMB_RGB], tops[T_COMB_A]
@@ -760,58 +834,64 @@ def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a):
     if frgb >= 6:   # DOT3: 4·Σ (x0 − ½)(x1 − ½) in every channel
         d = np.float32(0.0)
         for ch in range(3):
-            x0 = _carg(tops, tenv, 0, ch, tr, tg, tb, ta, r, g, b, a)
-            x1 = _carg(tops, tenv, 1, ch, tr, tg, tb, ta, r, g, b, a)
+            x0 = _carg(tops, tenv, 0, ch, tr, tg, tb, ta, r, g, b, a, prim, tcol)
+            x1 = _carg(tops, tenv, 1, ch, tr, tg, tb, ta, r, g, b, a, prim, tcol)
             d += (two * x0 - one) * (two * x1 - one)
         o0 = o1 = o2 = d
     else:
-        o0 = _cfunc(frgb, _carg(tops, tenv, 0, 0, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 1, 0, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 2, 0, tr, tg, tb, ta, r, g, b, a))
-        o1 = _cfunc(frgb, _carg(tops, tenv, 0, 1, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 1, 1, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 2, 1, tr, tg, tb, ta, r, g, b, a))
-        o2 = _cfunc(frgb, _carg(tops, tenv, 0, 2, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 1, 2, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 2, 2, tr, tg, tb, ta, r, g, b, a))
+        o0 = _cfunc(frgb, _carg(tops, tenv, 0, 0, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 1, 0, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 2, 0, tr, tg, tb, ta, r, g, b, a, prim, tcol))
+        o1 = _cfunc(frgb, _carg(tops, tenv, 0, 1, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 1, 1, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 2, 1, tr, tg, tb, ta, r, g, b, a, prim, tcol))
+        o2 = _cfunc(frgb, _carg(tops, tenv, 0, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 1, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 2, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol))
     rs, as_ = np.float32(tenv[E_RGB_SCALE]), np.float32(tenv[E_A_SCALE])
     if frgb == 7:
         o3 = o0
         as_ = rs
     else:
-        o3 = _cfunc(fa, _carg(tops, tenv, 3, 3, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 4, 3, tr, tg, tb, ta, r, g, b, a),
-                    _carg(tops, tenv, 5, 3, tr, tg, tb, ta, r, g, b, a))
+        o3 = _cfunc(fa, _carg(tops, tenv, 3, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 4, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol),
+                    _carg(tops, tenv, 5, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol))
     return clamp01(o0 * rs), clamp01(o1 * rs), clamp01(o2 * rs), clamp01(o3 * as_)
 
 
 @njit(cache=True, inline="always")
+def _texenv_unit(tops, tenv, tcol, u, prim, r, g, b, a):
+    """Texture unit u's environment (§3.8.13) on the previous unit's colour (r, g, b, a)
+    with its texel tcol[u] (8-bit values / 255); ``prim`` the fragment's primary colour."""
+    tr, tg, tb, ta = tcol[u, 0], tcol[u, 1], tcol[u, 2], tcol[u, 3]
+    mode, base = tops[T_ENV], tops[T_BASE]
+    if mode == 5:
+        return _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a, prim, tcol)
+    if mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
+        return v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta), a
+    return (_texenv(mode, base, r, tr, np.float32(tenv[0]), False),
+            _texenv(mode, base, g, tg, np.float32(tenv[1]), False),
+            _texenv(mode, base, b, tb, np.float32(tenv[2]), False),
+            _texenv(mode, base, a, ta, np.float32(tenv[3]), True))
+
+
+@njit(cache=True, inline="always")
 def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmode, fp,
-                   tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt):
-    """The fragment's colour after texturing (§3.8.13, when tops[T_ON]), colour sum
-    (§3.9) and fog (§3.10: the rgb channels become c_f + f·(C − c_f), alpha unchanged),
-    clamped once at the end: fog sees the unclamped sum of the (textured) primary and the
-    secondary colour, as in Mesa (docs/GL-SEMANTICS.md §14)."""
+                   tops, tenv, tcol, prim):
+    """The fragment's colour after texturing (§3.8.13: each enabled unit in order, on the
+    previous one's result; tcol (units, 4) their filtered texels), colour sum (§3.9) and
+    fog (§3.10: the rgb channels become c_f + f·(C − c_f), alpha unchanged), clamped once
+    at the end: fog sees the unclamped sum of the (textured) primary and the secondary
+    colour, as in Mesa (docs/GL-SEMANTICS.md §14). ``prim``: (4,) scratch."""
     r = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 0)
     g = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 1)
     b = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 2)
     a = _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 3)
-    if tops[T_ON] != 0:
-        k = np.float32(1.0 / 255.0)
-        tr = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 0)) * k
-        tg = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 1)) * k
-        tb = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 2)) * k
-        ta = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, 3)) * k
-        mode, base = tops[T_ENV], tops[T_BASE]
-        if mode == 5:
-            r, g, b, a = _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a)
-        elif mode == 1 and base == 5:   # DECAL of RGBA: the texture's alpha blends
-            r, g, b = v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta)
-        else:
-            r = _texenv(mode, base, r, tr, np.float32(tenv[0]), False)
-            g = _texenv(mode, base, g, tg, np.float32(tenv[1]), False)
-            b = _texenv(mode, base, b, tb, np.float32(tenv[2]), False)
-            a = _texenv(mode, base, a, ta, np.float32(tenv[3]), True)
+    if tops[0, T_ON] != 0 or tops.shape[0] > 1:
+        prim[0], prim[1], prim[2], prim[3] = r, g, b, a
+        for u in range(tops.shape[0]):
+            if tops[u, T_ON] != 0:
+                r, g, b, a = _texenv_unit(tops[u], tenv[u], tcol, u, prim, r, g, b, a)
     if split:
         r = r + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 4)
         g = g + _fragment_color(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, 5)
@@ -828,53 +908,187 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
 
 
 @njit(cache=True, inline="always")
-def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22,
+           k=0):
     """(s/q, t/q) of the entry's triangle at pixel (fi, fj), inside it or not (the
-    triangle's interpolation extended: a quad's helper pixels)."""
+    triangle's interpolation extended: a quad's helper pixels); k: the unit's first
+    column in tcoord (or k + 1 for (t/q, r/q))."""
     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, fj)
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
-    q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
-    s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
-    t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
+    kq = (k >> 2) * 4 + 3   # the unit's q (k + 1: its (t, r))
+    q = lerp3(b0, b1, b2, tcoord[v0, kq], tcoord[v1, kq], tcoord[v2, kq])
+    s = lerp3(b0, b1, b2, tcoord[v0, k], tcoord[v1, k], tcoord[v2, k]) / q
+    t = lerp3(b0, b1, b2, tcoord[v0, k + 1], tcoord[v1, k + 1], tcoord[v2, k + 1]) / q
     return np.float32(s), np.float32(t)
+
+
+@njit(cache=True, inline="always")
+def _cube_face(s, t, r):
+    """(face, s_c, t_c) of direction (s, t, r), as llvmpipe's lp_build_cube_lookup
+    (GL 2.1 Table 3.21, float32): the z face when |r| ≥ max(|s|, |t|), else x when
+    |s| > |t|, else y; the face +1 for a negative major axis m; s_c, t_c =
+    (±minor)·(0.5 / |m|) + 0.5 (0.5 / |m| taken as 0 when m = 0)."""
+    as_, at, ar = abs(s), abs(t), abs(r)
+    half = np.float32(0.5)
+    if ar >= smax(as_, at):
+        face, ma, sc, tc = 4, r, s, -t
+        if r < 0 or (r == 0 and math.copysign(1.0, r) < 0):
+            face, sc = 5, -s
+    elif as_ > at:
+        face, ma, sc, tc = 0, s, -r, -t
+        if s < 0 or (s == 0 and math.copysign(1.0, s) < 0):
+            face, sc = 1, r
+    else:
+        face, ma, sc, tc = 2, t, s, r
+        if t < 0 or (t == 0 and math.copysign(1.0, t) < 0):
+            face, tc = 3, -r
+    am = abs(ma)
+    ima = np.float32(half / am) if am > 0 else np.float32(0.0)
+    return np.int64(face), np.float32(sc * ima + half), np.float32(tc * ima + half)
+
+
+@njit(cache=True, inline="always")
+def _cube_rho2(s, t, r, dsx, dtx, drx, dsy, dty, dry, size):
+    """ρ² of a cube map at a pixel from its direction (s, t, r) and the differences
+    across its quad in x (·x) and y (·y), as llvmpipe's
+    lp_build_cube_lookup derives the face coordinates' derivatives (float32):
+    ∂s_c = (∂sc − ∂m·(1/m)·sc)·(0.5/m) with the face's mirrored sc, tc, then the exact
+    ρ² = max((∂s_c·size)² + (∂t_c·size)²) over x and y."""
+    as_, at, ar = abs(s), abs(t), abs(r)
+    if ar >= smax(as_, at):
+        ma, sc, tc, msx, ssx, tsx, msy, ssy, tsy = r, s, -t, drx, dsx, -dtx, dry, dsy, -dty
+        if math.copysign(1.0, r) < 0:
+            sc, ssx, ssy = -s, -dsx, -dsy
+    elif as_ > at:
+        ma, sc, tc, msx, ssx, tsx, msy, ssy, tsy = s, -r, -t, dsx, -drx, -dtx, dsy, -dry, -dty
+        if math.copysign(1.0, s) < 0:
+            sc, ssx, ssy = r, drx, dry
+    else:
+        ma, sc, tc, msx, ssx, tsx, msy, ssy, tsy = t, s, r, dtx, dsx, drx, dty, dsy, dry
+        if math.copysign(1.0, t) < 0:
+            tc, tsx, tsy = -r, -drx, -dry
+    ima = np.float32(np.float32(1.0) / ma)
+    imahalf = np.float32(0.5) * ima
+    mx, my = msx * ima, msy * ima
+    dscx = (ssx - mx * sc) * imahalf
+    dtcx = (tsx - mx * tc) * imahalf
+    dscy = (ssy - my * sc) * imahalf
+    dtcy = (tsy - my * tc) * imahalf
+    dscx, dtcx, dscy, dtcy = dscx * size, dtcx * size, dscy * size, dtcy * size
+    return np.float32(smax(dscx * dscx + dtcx * dtcx, dscy * dscy + dtcy * dtcy))
+
+
+@njit(cache=True)
+def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21, m22,
+                tex, tlev, tops, tenv, tcoord, v0, v1, v2, k, tcol, u):
+    """Unit u's filtered texel at the pixel into tcol[u] (8-bit values / 255): (s/q, t/q)
+    from tcoord's columns k.. (t = ½ for a 1D texture), with a level of detail
+    (tops[T_LOD]) one per 2×2 quad, as llvmpipe: from the differences of (s, t) across
+    the quad's first pixel (x and y even) to its right and upper neighbours. A cube map
+    (tops[T_DIM] 6) samples the face (s, t, r) points at (_cube_face), level 0."""
+    lv0 = lv1 = wmip = np.int64(0)
+    filt = tops[T_FILTER]
+    one_d = tops[T_DIM] == 1
+    q = lerp3(b0, b1, b2, tcoord[v0, k + 3], tcoord[v1, k + 3], tcoord[v2, k + 3])
+    s = np.float32(lerp3(b0, b1, b2, tcoord[v0, k], tcoord[v1, k], tcoord[v2, k]) / q)
+    t = np.float32(lerp3(b0, b1, b2, tcoord[v0, k + 1], tcoord[v1, k + 1],
+                         tcoord[v2, k + 1]) / q)
+    if one_d:
+        t = np.float32(0.5)
+    r = np.float32(0.0)
+    if tops[T_DIM] >= 3:
+        r = np.float32(lerp3(b0, b1, b2, tcoord[v0, k + 2], tcoord[v1, k + 2],
+                             tcoord[v2, k + 2]) / q)
+    if tops[T_DIM] == 6:
+        s_dir, t_dir = s, t
+        face, s, t = _cube_face(s, t, r)
+        if tops[T_LOD] != 0:
+            # with a mip filter one λ per pixel (llvmpipe's cube derivatives are per
+            # element): ∂/∂x across the pixel's row of its quad, ∂/∂y across its column
+            # (lp_build_ddx / ddy), at its own direction; without one (a minification
+            # and a magnification filter only) one per quad, the first pixel's (measured)
+            qx = np.float64(np.int64(fi) & ~np.int64(1))
+            qy = np.float64(np.int64(fj) & ~np.int64(1))
+            px, py = fi, fj
+            if tops[T_MIP] == 0:
+                px, py = qx, qy
+                s_dir, t_dir = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10,
+                                      m11, m12, m20, m21, m22, k)
+                _x, r_dir = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10,
+                                   m11, m12, m20, m21, m22, k + 1)
+            else:
+                r_dir = r
+            sa, ta = _st_at(tab, tcoord, v0, v1, v2, qx, py, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22, k)
+            sb, tb = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, py, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k)
+            sc, tc = _st_at(tab, tcoord, v0, v1, v2, px, qy, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k)
+            sd, td = _st_at(tab, tcoord, v0, v1, v2, px, qy + 1.0, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k)
+            _x, ra = _st_at(tab, tcoord, v0, v1, v2, qx, py, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22, k + 1)
+            _x, rb = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, py, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            _x, rc = _st_at(tab, tcoord, v0, v1, v2, px, qy, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            _x, rd = _st_at(tab, tcoord, v0, v1, v2, px, qy + 1.0, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            rho2 = _cube_rho2(s_dir, t_dir, r_dir, sb - sa, tb - ta, rb - ra, sd - sc, td - tc,
+                              rd - rc, np.float32(tops[T_W]))
+            lv0, lv1, wmip, filt = _lod_levels(tops, tenv, rho2)
+        lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
+    elif tops[T_LOD] != 0:
+        qx = np.float64(np.int64(fi) & ~np.int64(1))
+        qy = np.float64(np.int64(fj) & ~np.int64(1))
+        s0, t0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
+                        m20, m21, m22, k)
+        sx, tx = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10, m11,
+                        m12, m20, m21, m22, k)
+        sy, ty = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
+                        m12, m20, m21, m22, k)
+        fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
+        if one_d:
+            fh = np.float32(0.0)
+        dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+        dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+        rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+        if tops[T_DIM] == 3:   # ρ² with the r derivatives scaled by the depth too
+            fd = np.float32(tops[T_D])
+            _x, r0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22, k + 1)
+            _x, rx = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            _x, ry = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
+                            m12, m20, m21, m22, k + 1)
+            drx, dry = (rx - r0) * fd, (ry - r0) * fd
+            rho2 = smax(dsx * dsx + dtx * dtx + drx * drx, dsy * dsy + dty * dty + dry * dry)
+        lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+    base = tops[T_LBASE]
+    kk = np.float32(1.0 / 255.0)
+    for c in range(4):
+        tcol[u, c] = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0 + base, lv1 + base,
+                                       wmip, filt, c, r)) * kk
 
 
 @njit(cache=True)
 def _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj, tab, e1r, e2r, a1, a2, fa, w0,
               w1, w2, m00, m01, m02, m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode,
-              fp, tex, tlev, tops, tenv, tcoord, v0, v1, v2):
+              fp, tex, tlev, tops, tenv, tcoord, v0, v1, v2, tcol, prim):
     """_fragment_rgba at pixel column fi of an entry row: the perspective-correct
-    weights (pixel_weights), the colour, the interpolated fog coordinate and texture
-    coordinates (s/q, t/q; v0..v2 the triangle's vertex rows in tcoord). With a level of
-    detail (tops[T_LOD]) one per 2×2 quad, as llvmpipe: from the differences of (s, t)
-    across the quad's first pixel (x and y even) to its right and upper neighbours."""
+    weights (pixel_weights), the colour, the interpolated fog coordinate and every
+    enabled unit's texel (_unit_texel; v0..v2 the triangle's vertex rows in tcoord, 4
+    columns per unit)."""
     b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                m00, m01, m02, m10, m11, m12, m20, m21, m22)
-    s = t = np.float32(0.0)
-    lv0 = lv1 = wmip = np.int64(0)
-    filt = tops[T_FILTER]
-    if tops[T_ON] != 0:
-        q = lerp3(b0, b1, b2, tcoord[v0, 3], tcoord[v1, 3], tcoord[v2, 3])
-        s = lerp3(b0, b1, b2, tcoord[v0, 0], tcoord[v1, 0], tcoord[v2, 0]) / q
-        t = lerp3(b0, b1, b2, tcoord[v0, 1], tcoord[v1, 1], tcoord[v2, 1]) / q
-        if tops[T_LOD] != 0:
-            qx = np.float64(np.int64(fi) & ~np.int64(1))
-            qy = np.float64(np.int64(fj) & ~np.int64(1))
-            s0, t0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
-                            m20, m21, m22)
-            sx, tx = _st_at(tab, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10, m11,
-                            m12, m20, m21, m22)
-            sy, ty = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
-                            m12, m20, m21, m22)
-            fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
-            dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
-            dsy, dty = (sy - s0) * fw, (ty - t0) * fh
-            rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
-            lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+    for u in range(tops.shape[0]):
+        if tops[u, T_ON] != 0:
+            _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
+                        m22, tex, tlev, tops[u], tenv[u], tcoord, v0, v1, v2, 4 * u, tcol, u)
     return _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2,
-                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp, tex, tlev, tops,
-                          tenv, np.float32(s), np.float32(t), lv0, lv1, wmip, filt)
+                          lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode, fp, tops, tenv, tcol,
+                          prim)
 
 
 @njit(cache=True, inline="always")
@@ -1000,7 +1214,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
         colour sum → fog → smooth-line coverage → alpha test → stencil test → depth test → depth write if
         ``write`` → blend or logic op → colour write of the channels ``mask`` keeps
 
-    (texturing, to come, goes before the colour sum). ops (OPS int64) and fp (FOG_PARAMS
+    (texturing, every enabled unit in order, goes before the colour sum). ops (OPS int64) and fp (FOG_PARAMS
     float64): the operations' state (pack_ops). depth (H·W) float32 and color (H·W, 4)
     float32 are the framebuffer (GL order, row 0 = bottom), stencil (H·W) uint8 when
     the stencil test is on; tiles own disjoint pixels, so threads never share one.
@@ -1013,6 +1227,10 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
     value is the visibility path's bit for bit (same setup, weights, interpolation,
     clamp)."""
     tab = np.empty((1, ENTRY_COLS))
+    # the units' texels of a fragment; a unit that is off reads (0, 0, 0, 0) as
+    # GL_TEXTUREn (measured), and n may name any of the 8 units
+    tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
+    prim = np.zeros(4, np.float32)
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
     sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
@@ -1067,7 +1285,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                                tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
-                                               tenv, tcoord, v0i, v1i, v2i)
+                                               tenv, tcoord, v0i, v1i, v2i, tcol, prim)
                         if smooth:  # the aaline stage, at the end of the fragment shader
                             a = a * _line_coverage_at(aa, v0i, v1i, v2i, fi, e1r, e2r, a1, a2,
                                                       fa, w0, w1, w2, m00, m01, m02, m10, m11,
@@ -1083,7 +1301,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                                tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
-                                               tenv, tcoord, v0i, v1i, v2i)
+                                               tenv, tcoord, v0i, v1i, v2i, tcol, prim)
                         if smooth:  # the aaline stage, at the end of the fragment shader
                             a = a * _line_coverage_at(aa, v0i, v1i, v2i, fi, e1r, e2r, a1, a2,
                                                       fa, w0, w1, w2, m00, m01, m02, m10, m11,
@@ -1097,23 +1315,27 @@ _NO_FOG = np.zeros(0, np.float32)
 _NO_FOG.flags.writeable = False
 
 
-def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndarray,
-                                                  np.ndarray]:
-    """(texels of every level (N, 4), level table (L, 3) offset/width/height, TEX int64
-    row, float64 env | border colour | lod row) for the kernel."""
-    tops = np.zeros(TEX.size, np.int64)
-    tenv = np.zeros(13, np.float64)
-    if tex is None:
-        return _NO_TEX, _NO_LEV, tops, tenv
+def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
+    """One unit's TEX row and env row (filled in place) and its levels."""
     tops[T_ON] = 1
-    tops[T_H], tops[T_W] = tex.texels.shape[:2]
+    tops[T_D], tops[T_H], tops[T_W] = (tex.texels.shape[:3] if tex.dim == 3
+                                       else (1, *tex.texels.shape[:2]))
+    tops[T_DIM] = tex.dim
+    tops[T_WRAP_R] = TEX_WRAPS[tex.wrap_r]
     tops[T_WRAP_S], tops[T_WRAP_T] = TEX_WRAPS[tex.wrap_s], TEX_WRAPS[tex.wrap_t]
     tops[T_FILTER], tops[T_ENV] = TEX_FILTERS[tex.filter], TEX_ENVS[tex.env]
     tops[T_BASE] = TEX_BASES[tex.base]
     minf, mip = ((tops[T_FILTER], 0) if tex.min_filter is None
                  else TEX_MIN_FILTERS[tex.min_filter])
     levels = (tex.texels, *tex.levels) if mip else (tex.texels,)
-    tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) - 1
+    if tex.dim == 6:   # level l, face f at index 6·l + f
+        if len(tex.levels) % 6:
+            raise ValueError(f"a cube map's levels come 6 faces at a time; got "
+                             f"{len(tex.levels)}")
+        levels = (tex.texels, *tex.faces, *(tex.levels if mip else ()))
+        tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) // 6 - 1
+    else:
+        tops[T_MINF], tops[T_MIP], tops[T_LAST] = minf, mip, len(levels) - 1
     tops[T_LOD] = int(mip != 0 or minf != tops[T_FILTER])
     # llvmpipe's sampler state (lp_sampler_static_sampler_state): the bias and clamps
     # apply only when they can change the lod; min = max forces that lod
@@ -1135,17 +1357,36 @@ def pack_texture(tex: Texture2D | None) -> tuple[np.ndarray, np.ndarray, np.ndar
     tenv[:4], tenv[4:8] = tex.env_color, tex.border
     tenv[E_BIAS], tenv[E_MINLOD] = tex.lod_bias, min_lod
     tenv[E_MAXLOD] = max_lod if max_lod < 15.0 else 1000.0
-    tlev = np.zeros((len(levels), 3), np.int64)
+    return levels
+
+
+def pack_texture(tex) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(texels of every unit's levels (N, 4), level table (L, 4) offset/width/height/depth, TEX
+    int64 rows (units, TEX.size), float64 env | border colour | lod rows (units, 13)) for
+    the kernel. ``tex``: a Texture2D (unit 0), or one Texture2D or None per unit."""
+    units = (tex,) if tex is None or isinstance(tex, Texture2D) else tuple(tex)
+    tops = np.zeros((max(len(units), 1), TEX.size), np.int64)
+    tenv = np.zeros((max(len(units), 1), 13), np.float64)
+    all_levels: list = []
+    for u, t in enumerate(units):
+        if t is None:
+            continue
+        tops[u, T_LBASE] = len(all_levels)
+        all_levels.extend(_pack_unit(t, tops[u], tenv[u]))
+    if not all_levels:
+        return _NO_TEX, _NO_LEV, tops, tenv
+    tlev = np.zeros((len(all_levels), 4), np.int64)
     off = 0
-    for k, lv in enumerate(levels):
-        tlev[k] = off, lv.shape[1], lv.shape[0]
-        off += lv.shape[0] * lv.shape[1]
+    for k, lv in enumerate(all_levels):
+        d, h, w = lv.shape[:3] if lv.ndim == 4 else (1, *lv.shape[:2])
+        tlev[k] = off, w, h, d
+        off += d * h * w
     flat = np.concatenate([np.ascontiguousarray(lv, np.uint8).reshape(-1, 4)
-                           for lv in levels])
+                           for lv in all_levels])
     return ro(flat), ro(tlev), tops, tenv
 
 
-_NO_LEV = np.zeros((1, 3), np.int64)
+_NO_LEV = np.zeros((1, 4), np.int64)
 _NO_LEV.flags.writeable = False
 _NO_TEX = np.zeros((1, 4), np.uint8)
 _NO_TEX.flags.writeable = False
@@ -1194,9 +1435,10 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
         st = np.zeros(0, np.uint8)
     tex, tlev, tops, tenv = pack_texture(state.texture)
     if state.texture is not None:
-        if texcoord is None or np.shape(texcoord) != (binned.V, 4):
-            raise ValueError(f"texcoord must be (s, t, r, q) per vertex, shape ({binned.V}, 4), "
-                             f"when state.texture is set; got "
+        nc = 4 * tops.shape[0]
+        if texcoord is None or np.shape(texcoord) != (binned.V, nc):
+            raise ValueError(f"texcoord must be (s, t, r, q) per vertex and unit, shape "
+                             f"({binned.V}, {nc}), when state.texture is set; got "
                              f"{None if texcoord is None else np.shape(texcoord)}")
         tcoord = ro(np.ascontiguousarray(texcoord, dtype=np.float32))
     else:
