@@ -109,14 +109,17 @@ def main(argv: list[str] | None = None) -> int:
         if args.renders:
             with connect(f"ws://127.0.0.1:{port}/ws?token={token}", max_size=None) as ws:
                 rss = []
+                first = min(500, max(1, args.renders // 2))   # the sample the last is compared to
                 for i in range(1, args.renders + 1):
                     state = {"size": [128, 128], "material": {"shininess": float(i % 128)},
                              "camera": {"azimuth": float(i % 360 - 180)}}
                     ws.send(json.dumps({"type": "state", "seq": i, "state": state}))
                     ws.recv(timeout=60)
-                    if i in (500, args.renders):
+                    if i == first:
                         rss.append(rss_mb(proc.pid))
-                mem = rss
+                    if i == args.renders:
+                        rss.append(rss_mb(proc.pid))
+                mem = (first, *rss)
     finally:
         proc.terminate()
         proc.wait(10)
@@ -133,8 +136,9 @@ def main(argv: list[str] | None = None) -> int:
               f"| {q(r['latencies'], 0.95):.1f} | {r['frames']} | {r['inputs']} |")
     if mem:
         print()
-        print(f"server RSS after 500 renders: {mem[0]:.1f} MB; after {args.renders}: {mem[1]:.1f} MB "
-              f"({mem[1] - mem[0]:+.1f} MB)")
+        first, a, b = mem
+        print(f"server RSS after {first} renders: {a:.1f} MB; after {args.renders}: {b:.1f} MB "
+              f"({b - a:+.1f} MB)")
     return 0
 
 
