@@ -84,9 +84,6 @@ CLIENT_CAPS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDE
                C.GL_TEXTURE_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_SECONDARY_COLOR_ARRAY,
                C.GL_FOG_COORD_ARRAY)
 
-_FUNC_NAMES = {C.GL_NEVER: "never", C.GL_LESS: "less", C.GL_EQUAL: "equal",
-               C.GL_LEQUAL: "lequal", C.GL_GREATER: "greater", C.GL_NOTEQUAL: "notequal",
-               C.GL_GEQUAL: "gequal", C.GL_ALWAYS: "always"}
 _CULL_NAMES = {C.GL_BACK: "back", C.GL_FRONT: "front", C.GL_FRONT_AND_BACK: "front_and_back"}
 
 TRIANGLE_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
@@ -785,7 +782,7 @@ class Context:
         return (tuple(self.viewport), tuple(self.depth_range),
                 _CULL_NAMES[self.cull_face_mode] if self.caps[C.GL_CULL_FACE] else "none",
                 "ccw" if self.front_face == C.GL_CCW else "cw",
-                bool(self.caps[C.GL_DEPTH_TEST]), _FUNC_NAMES[self.depth_func],
+                bool(self.caps[C.GL_DEPTH_TEST]), _fragment.FUNCS[self.depth_func],
                 bool(self.depth_mask), kind, self.color_mask, _fragment.key(self))
 
     def _queue(self, batch: _Batch) -> None:

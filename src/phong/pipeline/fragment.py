@@ -39,7 +39,7 @@ from phong.pipeline.raster._kernels import (
     entry_map,
     entry_row,
 )
-from phong.pipeline.raster.core import TILE, Binned
+from phong.pipeline.raster.core import DEPTH_FUNCS, TILE, Binned
 from phong.pipeline.raster.tables import ENTRY_COLS, TRI
 from phong.runtime.jit import helper, smax, smin
 from phong.runtime.layout import Layout
@@ -52,9 +52,8 @@ __all__ = ["FragmentState", "Blend", "Stencil", "StencilFace", "Fog", "Texture2D
 VISIBILITY, ORDERED = "visibility", "ordered"
 
 #: GL's comparison functions (depth, alpha and stencil tests), as bit masks less = 1,
-#: equal = 2, greater = 4 (the GL enum minus GL_NEVER; raster.DEPTH_FUNCS is the same).
-COMPARE_FUNCS = {"never": 0, "less": 1, "equal": 2, "lequal": 3, "greater": 4,
-                 "notequal": 5, "gequal": 6, "always": 7}
+#: equal = 2, greater = 4 (the GL enum minus GL_NEVER): the depth test's table.
+COMPARE_FUNCS = DEPTH_FUNCS
 #: glBlendFunc's factors (GL 2.1 Table 4.2).
 BLEND_FACTORS = {"zero": 0, "one": 1, "src_color": 2, "one_minus_src_color": 3,
                  "dst_color": 4, "one_minus_dst_color": 5, "src_alpha": 6,
@@ -403,11 +402,8 @@ def pack_ops(state: FragmentState, width: int, height: int,
 # -- the operations, per fragment (GL 2.1 §3.10, §4.1) --------------------------------
 
 
-@njit(cache=True, inline="always")
-def _compare(func, a, b):
-    """GL's comparison ``a func b`` (func: COMPARE_FUNCS bits less=1 equal=2 greater=4)."""
-    rel = 1 if a < b else (2 if a == b else 4)
-    return (func & rel) != 0
+#: GL's comparison ``a func b`` (func: COMPARE_FUNCS bits): the depth test's own kernel
+_compare = _depth_pass
 
 
 @njit(cache=True, inline="always")
