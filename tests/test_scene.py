@@ -115,7 +115,7 @@ def test_light_specs_round_trip_through_light():
     (lambda d: d.update(shading="toon"), "shading: 'toon' is not one of ['flat', 'gouraud', 'phong']"),
     (lambda d: d["lights"][1].update(cutoff=100), "lights[1].cutoff: 100 is greater than the maximum of 90"),
     (lambda d: d["camera"].update(zoom=2), "camera: Additional properties are not allowed ('zoom' was "
-                                           "unexpected); allowed keys: azimuth, distance, elevation"),
+                                           "unexpected); allowed keys: azimuth, distance, distance_factor, elevation"),
     (lambda d: d.update(size=[0, 4]), "size[0]: 0 is less than the minimum of 1"),
     (lambda d: d["objects"][1].pop("mesh"), "objects[1]: 'mesh' is a required property"),
     (lambda d: d["lights"][0].update(type="area"), "lights[0].type: 'area' is not one of"),

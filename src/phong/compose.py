@@ -43,10 +43,12 @@ MAX_ANTIALIAS = 8
 
 @dataclasses.dataclass(frozen=True)
 class Part:
-    """One mesh to draw with its material (None: the mesh's own, else GL's default)."""
+    """One mesh to draw with its material (None: the mesh's own, else GL's default) and
+    its back material (None: the front one) for two-sided lighting."""
 
     mesh: Mesh
     material: Material | None = None
+    back_material: Material | None = None
 
 
 def _gather(attr: np.ndarray, tris: np.ndarray, tri: np.ndarray, bary: np.ndarray) -> np.ndarray:
@@ -166,10 +168,14 @@ def render_parts(parts: Sequence[Part | Mesh], lights: Sequence[Light] | Light, 
         with warnings.catch_warnings():  # the colours are applied below
             warnings.filterwarnings("ignore", "the mesh has vertex colours")
             f = renderer.render(part.mesh, lights, material, camera=camera, shading=shading,
-                                light_model=light_model, background=background, cull=cull,
+                                light_model=light_model, back_material=part.back_material,
+                                background=background, cull=cull,
                                 normal_weights=normal_weights, terms=terms,
                                 texture=None if textures else False)
         if part.mesh.colors is not None:
+            if part.back_material is not None:
+                raise ValueError("a part with vertex colours (colour material) takes no back "
+                                 "material; got one")
             f = _color_material(f, part.mesh, material, shading, normal_weights, bg, terms)
         if len(parts) == 1:
             return f

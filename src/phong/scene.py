@@ -84,6 +84,15 @@ SCHEMA: dict[str, Any] = {
                     "description": "vertex-normal weights for meshes without normals"},
         "textures": {"type": "boolean",
                      "description": "apply the meshes' diffuse textures (default true)"},
+        "default_lights": {"type": "boolean",
+                           "description": "without lights: the glTF files' lights, else one "
+                                          "directional light from (1, 1, 2) (true, the default); "
+                                          "false: no light at all"},
+        "gl_rules": {"type": "boolean",
+                     "description": "numbers as GL stores them: material, light and light-model "
+                                    "values rounded to float32, and GL's (n.h)^0 under two-sided "
+                                    "lighting with one side's shininess 0 (default false; the "
+                                    "lab writes true)"},
         "objects": {"type": "array", "minItems": 1, "items": {"$ref": "#/$defs/object"}},
         "lights": {"type": "array", "items": {"$ref": "#/$defs/light"}},
         "light_model": {"$ref": "#/$defs/light_model"},
@@ -104,7 +113,8 @@ SCHEMA: dict[str, Any] = {
                          "description": "a primitive (" + ", ".join(PRIMITIVES) + ") or a mesh "
                                         "file, relative to the scene file"},
                 "name": {"type": "string"},
-                "detail": {"type": "integer", "minimum": 1},
+                "detail": {"type": "integer", "minimum": 0,
+                           "description": "a primitive's tessellation (0: icosphere only)"},
                 "weld": {"type": "boolean"},
                 "crease": {"type": "number", "minimum": 0, "maximum": 180},
                 "translate": _vec(3),
@@ -113,6 +123,10 @@ SCHEMA: dict[str, Any] = {
                                     _vec(3)]},
                 "matrix": {"type": "array", "items": _vec(4), "minItems": 4, "maxItems": 4},
                 "material": {"$ref": "#/$defs/material"},
+                "back_material": {"$ref": "#/$defs/material",
+                                  "description": "the material of back faces under two-sided "
+                                                 "lighting (GL_BACK); a field not given is the "
+                                                 "front material's"},
                 "texture": {"oneOf": [{"type": "string", "minLength": 1}, {"type": "boolean"}],
                             "description": "an image file (relative to the scene file) "
                                            "modulating the lit colour at the mesh's texture "
@@ -146,6 +160,9 @@ SCHEMA: dict[str, Any] = {
                 "azimuth": {"type": "number"},
                 "elevation": {"type": "number", "minimum": -90, "maximum": 90},
                 "distance": {"type": "number", "exclusiveMinimum": 0},
+                "distance_factor": {"type": "number", "exclusiveMinimum": 0,
+                                    "description": "without eye and distance: the fitted "
+                                                   "distance (and orthographic height) times this"},
                 "ortho_height": {"type": "number", "exclusiveMinimum": 0,
                                  "description": "half-height of an orthographic view"},
             },
@@ -339,15 +356,17 @@ class CameraSpec:
     elevation: float = 19.29
     distance: float | None = None
     ortho_height: float | None = None  # half-height of an orthographic view (default: fitted)
+    distance_factor: float | None = None  # × the fitted distance (and orthographic height)
 
     def camera(self, bounds, width: int, height: int):
         """The phong.pipeline.Camera for a scene with these bounds, at this image size."""
         from phong.pipeline import Camera
 
+        margin = 1.05 if self.distance_factor is None else 1.05 * self.distance_factor
         return Camera.fit(bounds, width=width, height=height, fovy=self.fov, azimuth=self.azimuth,
                    elevation=self.elevation, distance=self.distance, eye=self.eye,
                    target=self.target, up=self.up, ortho=self.projection == "orthographic",
-                   ortho_height=self.ortho_height)
+                   ortho_height=self.ortho_height, margin=margin)
 
     def to_dict(self) -> dict:
         return _clean({f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
@@ -373,6 +392,7 @@ class Object:
     matrix: tuple[tuple[float, ...], ...] | None = None
     material: MaterialSpec = field(default_factory=MaterialSpec)
     texture: str | bool | None = None
+    back_material: MaterialSpec | None = None  # GL_BACK's; unset fields: the front's
 
     def model_matrix(self) -> np.ndarray:
         """M = matrix · T · Rz · Ry · Rx · S (scale first, then rotations x, y, z, then translate)."""
@@ -388,17 +408,20 @@ class Object:
         return M
 
     def to_dict(self) -> dict:
-        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "material"}
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+             if f.name not in ("material", "back_material")}
         d = _clean(d)
         if not self.material.is_empty():
             d["material"] = self.material.to_dict()
+        if self.back_material is not None:
+            d["back_material"] = self.back_material.to_dict()
         return d
 
     @classmethod
     def from_dict(cls, d: Mapping) -> Object:
         kw: dict[str, Any] = {}
         for k, v in d.items():
-            if k == "material":
+            if k in ("material", "back_material"):
                 kw[k] = MaterialSpec.from_dict(v)
             elif k in ("translate", "rotate"):
                 kw[k] = _tup(v)
@@ -430,6 +453,8 @@ class Scene:
     cull: str = "none"
     normals: str = "angle"
     textures: bool = True
+    default_lights: bool = True  # no lights given: the glTF's or one directional light
+    gl_rules: bool = False       # GL's float32 storage and two-sided (n·h)^0 (gl_material/gl_light)
     base_dir: Path | None = field(default=None, compare=False, repr=False)
 
     # -- serialisation -------------------------------------------------------
@@ -452,6 +477,10 @@ class Scene:
         }
         if not self.textures:
             d["textures"] = False
+        if not self.default_lights:
+            d["default_lights"] = False
+        if self.gl_rules:
+            d["gl_rules"] = True
         return d
 
     @classmethod
@@ -465,7 +494,8 @@ class Scene:
         kw: dict[str, Any] = {"base_dir": base_dir}
         if "size" in d:
             kw["width"], kw["height"] = (int(x) for x in d["size"])
-        for k in ("shading", "transparent", "antialias", "cull", "normals", "textures"):
+        for k in ("shading", "transparent", "antialias", "cull", "normals", "textures",
+                  "default_lights", "gl_rules"):
             if k in d:
                 kw[k] = d[k]
         if "background" in d:
@@ -477,6 +507,13 @@ class Scene:
         kw["lights"] = [LightSpec.from_dict(x) for x in d.get("lights", [])]
         kw["objects"] = [Object.from_dict(x) for x in d["objects"]]
         scene = cls(**kw)
+        for i, obj in enumerate(scene.objects):
+            if obj.detail == 0 and obj.mesh in PRIMITIVES and obj.mesh not in ("icosphere", "cube"):
+                raise SceneError(f"{source}: objects[{i}].detail: 0 is only an icosphere's detail; "
+                                 f"a {obj.mesh}'s must be >= 1")
+            if obj.back_material is not None and obj.back_material.color is not None:
+                raise SceneError(f"{source}: objects[{i}].back_material.color: give the back "
+                                 "material's ambient and diffuse (color is the front's shorthand)")
         for i, lt in enumerate(scene.lights):  # ranges the schema does not express
             try:
                 lt.to_light()
@@ -562,14 +599,27 @@ class Scene:
                 if m.colors is not None and (obj.material.color is not None
                                              or obj.material.diffuse is not None):
                     m = dataclasses.replace(m, colors=None)  # an explicit colour wins
-                out.append(Part(m, obj.material.apply(mesh.material)))
+                front = obj.material.apply(mesh.material)
+                back = None if obj.back_material is None else obj.back_material.apply(front)
+                if back is not None and m.colors is not None:
+                    raise SceneError(f"objects[{i}].back_material: mesh {obj.mesh!r} has vertex "
+                                     "colours (colour material); a back material with them is "
+                                     "not supported: give the object a material color")
+                if self.gl_rules:
+                    front = gl_material(front)
+                    back = None if back is None else gl_material(back)
+                    if back is not None and self.light_model.two_side:
+                        front, back = gl_two_sided(front, back)
+                out.append(Part(m, front, back))
         return out
 
     def light_objects(self) -> list[Light]:
         """The lights (world space); a scene without lights gets the CLI's default light,
         or the lights of its glTF files when they have some."""
         if self.lights:
-            return [lt.to_light() for lt in self.lights]
+            return [(gl_light(lt) if self.gl_rules else lt).to_light() for lt in self.lights]
+        if not self.default_lights:
+            return []
         found = []
         for obj in self.objects:
             path = self.resolve(obj.mesh)
@@ -594,10 +644,17 @@ class Scene:
         camera = self.camera.camera(self.bounds(parts), self.width, self.height)
         return render_parts(parts, self.light_objects(), camera=camera, width=self.width,
                             height=self.height, shading=self.shading,
-                            light_model=self.light_model.to_light_model(),
+                            light_model=self.light_model_object(),
                             background=self.background, cull=self.cull, normal_weights=self.normals,
                             terms=terms, antialias=self.antialias if antialias is None else antialias,
                             renderer=renderer)
+
+    def light_model_object(self) -> LightModel:
+        """The phong LightModel (its ambient float32 under ``gl_rules``, as glLightModelfv)."""
+        lm = self.light_model
+        if self.gl_rules:
+            lm = dataclasses.replace(lm, ambient=_f32(lm.ambient))
+        return lm.to_light_model()
 
     def image(self, frame=None):
         """The RGBA8 image as written: opaque unless ``transparent`` (see phong.output)."""
@@ -615,6 +672,46 @@ class Scene:
         for key, value in assignments.items():
             set_path(d, key, value)
         return Scene.from_dict(d, "scene", self.base_dir)
+
+
+def _f32(v):
+    """``v`` (a number or a sequence) rounded to float32, as float(s) (GL's storage)."""
+    if v is None:
+        return None
+    if isinstance(v, (tuple, list)):
+        return tuple(float(np.float32(x)) for x in v)
+    return float(np.float32(v))
+
+
+def gl_material(m: Material) -> Material:
+    """``m`` as glMaterialfv stores it: every colour and the shininess in float32."""
+    return Material(ambient=np.float32(m.ambient).astype(np.float64),
+                    diffuse=np.float32(m.diffuse).astype(np.float64),
+                    specular=np.float32(m.specular).astype(np.float64),
+                    emission=np.float32(m.emission).astype(np.float64),
+                    shininess=_f32(m.shininess))
+
+
+def gl_light(spec: LightSpec) -> LightSpec:
+    """``spec`` with every number in float32, as glLightfv stores it."""
+    return dataclasses.replace(spec, **{f.name: _f32(getattr(spec, f.name))
+                                        for f in dataclasses.fields(spec) if f.name != "type"})
+
+
+def gl_two_sided(front: Material, back: Material) -> tuple[Material, Material]:
+    """The front and back materials two-sided lighting lights with, as GL does: with one
+    side's shininess 0 and the other's not, GL (Mesa, and phong.gl after it) leaves its
+    zero-shininess shortcut and evaluates that side's (n·h)^0 as exp2(0·log2(n·h)), 0 where
+    n·h <= 0, where the core's 0^0 is 1 (docs/GL-SEMANTICS.md §1, §6): that side gets the
+    tiny exponent phong.gl stands in for it, which gives GL's numbers."""
+    if (front.shininess == 0) == (back.shininess == 0):
+        return front, back
+    from phong.gl._context import _TINY_SHININESS
+
+    def general(m: Material) -> Material:
+        return m if m.shininess != 0 else dataclasses.replace(m, shininess=_TINY_SHININESS)
+
+    return general(front), general(back)
 
 
 def set_path(d: dict, key: str, value: Any) -> None:

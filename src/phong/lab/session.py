@@ -77,6 +77,18 @@ class MeshStore:
                 self._primitives[key] = mesh
         return mesh
 
+    def find(self, name: str) -> MeshFile:
+        """The latest given or uploaded mesh file a scene names (by its file name)."""
+        from phong.lab.scenefile import mesh_file_name
+
+        want = mesh_file_name(Path(name).name)
+        with self._lock:
+            found = [f for f, _ in self._files.values() if mesh_file_name(f.name) == want]
+        if not found:
+            raise StateError(f"{name!r} is not a mesh loaded in the lab: upload it (Mesh, or with "
+                             "the scene in Load scene), then load the scene again")
+        return found[-1]
+
     def mesh_arg(self, m: LabMesh) -> str:
         """What ``phong render`` takes for this mesh: the primitive's name or the file's path."""
         return str(self.file(m.file).path) if m.source == "file" else m.source
@@ -131,6 +143,34 @@ class Session:
                     "table": f"pixel {x},{y} is background: no triangle covers it"}
         e = explain(f, x, y)
         return {"x": x, "y": y, "background": False, "explanation": e.to_dict(), "table": e.table()}
+
+    def scene(self, state: LabState, suffix: str = ".toml") -> dict:
+        """The state as a scene file (phong.lab.scenefile): its text, and the mesh file it
+        names beside itself when the mesh is a file ({"id", "name"}, else None)."""
+        from phong.lab.scenefile import mesh_file_name, scene_text, to_scene
+
+        mesh = self.meshes.get(state.mesh)
+        ref, extra = state.mesh.source, None
+        if state.mesh.source == "file":
+            f = self.meshes.file(state.mesh.file)
+            ref = mesh_file_name(f.name)
+            extra = {"id": f.id, "name": ref}
+        return {"text": scene_text(to_scene(state, mesh, ref), suffix),
+                "filename": "phong-lab-scene" + suffix, "mesh": extra}
+
+    def load_scene(self, data: bytes, name: str) -> dict:
+        """A scene file's bytes (uploaded) as {"state", "warnings"}; its mesh file must be
+        loaded in the lab already (SceneError naming the file and key otherwise)."""
+        from phong.lab.scenefile import from_scene, parse_scene_text
+
+        scene = parse_scene_text(data, name)
+
+        def find(ref: str):
+            f = self.meshes.find(ref)
+            return f.id, self.meshes.get(LabMesh("file", None, f.id))
+
+        state, warnings = from_scene(scene, find, name)
+        return {"state": state.to_dict(), "warnings": warnings}
 
     def code(self, state: LabState) -> dict:
         """The state as a PyOpenGL + GLUT program and as a phong snippet (phong.lab.codegen)."""
