@@ -141,8 +141,10 @@ def from_scene(scene, find_mesh: Callable[[str], tuple[str, object]], source: st
     def fail(where: str, msg: str):
         raise SceneError(f"{source}: {where}: {msg}")
 
-    def state_error(e: StateError, where_from: str, where_to: str):
-        fail(where_to, str(e).replace(where_from, where_to, 1) if where_from else str(e))
+    def named(e: StateError, where_from: str | None = None, where_to: str | None = None):
+        """The lab's own error (it names the key already) as the file's SceneError."""
+        msg = str(e) if where_from is None else str(e).replace(where_from, where_to, 1)
+        raise SceneError(f"{source}: {msg}") from None
 
     if len(scene.objects) != 1:
         fail("objects", f"the lab shows one object; the file has {len(scene.objects)} "
@@ -154,7 +156,7 @@ def from_scene(scene, find_mesh: Callable[[str], tuple[str, object]], source: st
         try:
             lab_mesh = LabMesh.from_dict({"source": obj.mesh, "detail": obj.detail}, "mesh")
         except StateError as e:
-            state_error(e, "mesh", o)
+            named(e, "mesh", o)
         from phong.scene import primitive
 
         mesh = primitive(lab_mesh.source, lab_mesh.detail)
@@ -187,7 +189,7 @@ def from_scene(scene, find_mesh: Callable[[str], tuple[str, object]], source: st
                 "emission": [float(x) for x in m.emission[:3]], "shininess": float(m.shininess)},
                 where)
         except StateError as e:
-            fail(where, str(e))
+            named(e)
 
     material = lab_material(front, f"{o}.material")
     back = None if obj.back_material is None else lab_material(obj.back_material.apply(front),
@@ -213,10 +215,9 @@ def from_scene(scene, find_mesh: Callable[[str], tuple[str, object]], source: st
         try:
             lab = LabLight.from_dict(d, f"lights[{i}]")
         except StateError as e:
-            msg = str(e)
             if lt.type == "directional":
-                msg = msg.replace(f"lights[{i}].position", f"lights[{i}].direction")
-            fail(f"lights[{i}]", msg)
+                named(e, f"lights[{i}].position", f"lights[{i}].direction")
+            named(e)
         lights.append(lab)
     if not scene.lights and scene.default_lights:
         path = scene.resolve(obj.mesh)
@@ -232,7 +233,7 @@ def from_scene(scene, find_mesh: Callable[[str], tuple[str, object]], source: st
             "two_side": lm.two_side, "separate_specular": lm.separate_specular,
             "specular_model": lm.specular_model}, "light_model")
     except StateError as e:
-        fail("light_model", str(e))
+        named(e)
     # -- image
     w, h = scene.width, scene.height
     if not (16 <= w <= 1024 and 16 <= h <= 1024):

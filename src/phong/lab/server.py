@@ -7,7 +7,8 @@ cleanly on Ctrl-C.
 
 Protocol (``/ws``): the page sends JSON messages ``{"type": "state", "seq", "state",
 "terms"}``, ``{"type": "explain", "id", "state", "x", "y"}`` and ``{"type": "code", "id",
-"state"}``. The server renders the *latest* state it has (a newer state replaces one not
+"state"}`` (and ``{"type": "scene", "id", "state"}``: the state as a scene file's text).
+The server renders the *latest* state it has (a newer state replaces one not
 yet rendered: stale states are dropped) with at most one render in flight per client,
 and answers a render with one binary message per image: a 16-byte header (image kind,
 seq, width, height as little-endian uint32) then RGBA8 rows, top row first, zlib-compressed. Explain and
@@ -160,8 +161,10 @@ class Client:
                 result = await asyncio.to_thread(self.session.explain, state, msg.get("x"), msg.get("y"))
             elif kind == "code":
                 result = await asyncio.to_thread(self.session.code, state)
+            elif kind == "scene":
+                result = await asyncio.to_thread(self.session.scene, state)
             else:
-                raise StateError(f"type must be one of state, explain, code; got {kind!r}")
+                raise StateError(f"type must be one of state, explain, code, scene; got {kind!r}")
         except (StateError, ValueError) as e:
             await self.send_json({"type": "error", "id": rid, "request": kind, "error": str(e)})
             return
@@ -169,8 +172,10 @@ class Client:
 
 
 def make_app(token: str | None = None, meshes: MeshStore | None = None, initial: LabState | None = None,
-             max_upload: int = DEFAULT_MAX_UPLOAD, upload_dir: str | Path | None = None):
-    """The lab's ASGI app (``app.state.token`` holds the token it requires)."""
+             max_upload: int = DEFAULT_MAX_UPLOAD, upload_dir: str | Path | None = None,
+             warnings: list[str] | None = None):
+    """The lab's ASGI app (``app.state.token`` holds the token it requires); ``warnings``:
+    what the page says at start (a scene file's keys the lab cannot show)."""
     from starlette.applications import Starlette
     from starlette.responses import HTMLResponse, JSONResponse, Response
     from starlette.routing import Mount, Route, WebSocketRoute
@@ -187,7 +192,7 @@ def make_app(token: str | None = None, meshes: MeshStore | None = None, initial:
     async def index(request):
         html = (STATIC / "index.html").read_text()
         init = json.dumps({"state": initial.to_dict(), "meshes": mesh_list(), "defaults": defaults(),
-                           "max_upload": max_upload}).replace("</", "<\\/")
+                           "max_upload": max_upload, "warnings": list(warnings or [])}).replace("</", "<\\/")
         html = html.replace("/*PHONG_LAB_INIT*/null", init)
         resp = HTMLResponse(html, headers={"Cache-Control": "no-store"})
         resp.set_cookie(cookie, token, httponly=True, samesite="strict")
@@ -247,6 +252,56 @@ def make_app(token: str | None = None, meshes: MeshStore | None = None, initial:
         return JSONResponse({"id": f.id, "name": f.name, "vertices": len(mesh.vertices),
                              "triangles": len(mesh.triangles)})
 
+    async def read_body(request, limit: int, what: str):
+        """The request's body, or a 413 response past ``limit`` bytes."""
+        length = request.headers.get("content-length")
+        if length is not None and length.isdigit() and int(length) > limit:
+            return None, _error(413, f"{what} is {int(length)} bytes; the limit is {limit} bytes")
+        chunks, size = [], 0
+        async for chunk in request.stream():
+            size += len(chunk)
+            if size > limit:
+                return None, _error(413, f"{what} is over the limit of {limit} bytes")
+            chunks.append(chunk)
+        return b"".join(chunks), None
+
+    async def load_scene(request):
+        """POST /api/scene?name=FILE.toml with the scene file as the body: parsed and mapped
+        onto a lab state off the loop, with a timeout; 4xx naming the file and key."""
+        from phong.lab.scenefile import MAX_SCENE_BYTES
+        from phong.scene import SceneError
+
+        name = Path(request.query_params.get("name", "")).name
+        if Path(name).suffix.lower() not in (".toml", ".json"):
+            return _error(400, f"name must be a scene file ending in .toml or .json; got {name!r}")
+        data, refused = await read_body(request, min(max_upload, MAX_SCENE_BYTES), "the scene file")
+        if refused is not None:
+            return refused
+        try:
+            result = await asyncio.wait_for(
+                asyncio.to_thread(Session(meshes).load_scene, data, name), UPLOAD_TIMEOUT)
+        except asyncio.TimeoutError:
+            return _error(422, f"{name}: not parsed within {UPLOAD_TIMEOUT:g} s")
+        except (SceneError, StateError, ValueError, OSError) as e:
+            return _error(422, str(e))
+        result["meshes"] = mesh_list()
+        return JSONResponse(result)
+
+    async def mesh_file(request):
+        """GET /api/mesh/ID: an uploaded or given mesh file, named as a saved scene names it."""
+        from starlette.responses import FileResponse
+
+        from phong.lab.scenefile import mesh_file_name
+
+        try:
+            f = meshes.file(request.path_params["id"])
+        except StateError as e:
+            return _error(404, str(e))
+        if not f.path.is_file():
+            return _error(404, f"mesh file {f.name!r} is no longer on disk")
+        return FileResponse(f.path, filename=mesh_file_name(f.name),
+                            media_type="application/octet-stream")
+
     async def ws_endpoint(ws):
         await ws.accept()
         client = Client(ws, Session(meshes))
@@ -274,6 +329,8 @@ def make_app(token: str | None = None, meshes: MeshStore | None = None, initial:
 
     routes = [Route("/", index), Route("/favicon.ico", favicon), Route("/api/render", render_png),
               Route("/api/upload", upload, methods=["POST"]),
+              Route("/api/scene", load_scene, methods=["POST"]),
+              Route("/api/mesh/{id}", mesh_file),
               WebSocketRoute("/ws", ws_endpoint),
               Mount("/static", StaticFiles(directory=STATIC))]
     app = Starlette(routes=routes)

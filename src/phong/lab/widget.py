@@ -128,14 +128,26 @@ class LabWidget(anywidget.AnyWidget):
                 f = self._store.add_file(path, name)
                 self.meshes = self._mesh_list()
                 result = {"id": f.id, "name": f.name}
+            elif kind == "load_scene":
+                from phong.lab.scenefile import MAX_SCENE_BYTES
+
+                name = Path(str(msg.get("name", ""))).name
+                data = bytes(buffers[0]) if buffers else b""
+                if len(data) > MAX_SCENE_BYTES:
+                    raise StateError(f"the scene file is {len(data)} bytes; the limit is {MAX_SCENE_BYTES}")
+                result = self._session.load_scene(data, name)
+                result["meshes"] = self._mesh_list()
             else:
                 state = LabState.from_dict(msg.get("state"))
                 if kind == "explain":
                     result = self._session.explain(state, msg.get("x"), msg.get("y"))
                 elif kind == "code":
                     result = self._session.code(state)
+                elif kind == "scene":
+                    result = self._session.scene(state)
                 else:
-                    raise StateError(f"type must be one of state, explain, code, upload; got {kind!r}")
+                    raise StateError("type must be one of state, explain, code, scene, upload, "
+                                     f"load_scene; got {kind!r}")
         except (StateError, ValueError) as e:
             self.send({"type": "error", "id": rid, "seq": msg.get("seq"), "error": str(e)})
             return

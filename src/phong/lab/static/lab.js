@@ -89,6 +89,14 @@ export function socketTransport(token) {
     if (!r.ok) throw new Error(body.error || `upload failed (HTTP ${r.status})`);
     return body;
   };
+  t.loadScene = async (file) => {
+    const r = await fetch(`/api/scene?name=${encodeURIComponent(file.name)}&token=${encodeURIComponent(token)}`,
+      { method: "POST", body: file });
+    const body = await r.json().catch(() => ({ error: `scene refused (HTTP ${r.status})` }));
+    if (!r.ok) throw new Error(body.error || `scene refused (HTTP ${r.status})`);
+    return body;
+  };
+  t.meshUrl = (id) => `/api/mesh/${encodeURIComponent(id)}?token=${encodeURIComponent(token)}`;
   connect();
   return t;
 }
@@ -125,6 +133,14 @@ export function widgetTransport(model) {
       model.send({ type: "upload", id, name: file.name }, [buf]);
     });
   });
+  t.loadScene = (file) => new Promise((resolve, reject) => {
+    file.arrayBuffer().then((buf) => {
+      const id = ++rid;
+      t.pending.set(id, { resolve, reject });
+      model.send({ type: "load_scene", id, name: file.name }, [buf]);
+    });
+  });
+  t.meshUrl = null;  // (a notebook has no server to download the mesh file from)
   setTimeout(() => t.onOpen && t.onOpen(), 0);
   return t;
 }
@@ -167,6 +183,13 @@ export function createLab(root, transport, init, options = {}) {
   const marker = el("div", { class: "lab-marker", hidden: true });
   const status = el("div", { class: "lab-status", role: "status", "aria-live": "polite" }, "connecting…");
   const alert = el("div", { class: "lab-alert", role: "alert" });
+  // what a loaded scene holds that the lab cannot show (kept until the next scene)
+  const notes = el("ul", { class: "lab-warnings", "aria-label": "scene warnings" });
+  const showWarnings = (ws) => {
+    notes.innerHTML = "";
+    for (const w of ws || []) notes.append(el("li", {}, `warning: ${w}`));
+  };
+  showWarnings(init.warnings);
   const termsRow = el("div", { class: "lab-terms", hidden: true });
   const termCanvas = {};
   for (const k of [...TERMS, "color"]) {
@@ -180,7 +203,7 @@ export function createLab(root, transport, init, options = {}) {
   const codeNote = el("p", { class: "lab-note" });
   const controls = el("div", { class: "lab-controls" });
   const view = el("div", { class: "lab-view" },
-    el("div", { class: "lab-canvas-wrap" }, canvas, marker), status, alert, termsRow,
+    el("div", { class: "lab-canvas-wrap" }, canvas, marker), status, alert, notes, termsRow,
     el("section", { "aria-label": "explain" }, el("h2", {}, "Explain a pixel"), explainPre),
     el("section", { "aria-label": "code" }, el("h2", {}, "The state as code"),
       el("div", { class: "lab-row" },
@@ -430,6 +453,10 @@ export function createLab(root, transport, init, options = {}) {
       if (!f) return;
       try { S = normalize(JSON.parse(await f.text())); build(); changed(); } catch (e) { alert.textContent = `state file: ${e.message}`; }
     });
+    const sceneId = nextId("s");
+    const sceneInput = el("input", { type: "file", id: sceneId, multiple: true,
+      accept: ".toml,.json,.obj,.ply,.stl,.glb,.gltf,.off" });
+    sceneInput.addEventListener("change", () => loadScene([...sceneInput.files]));
     controls.append(...[
       group("View",
         selectControl("shading", ["shading"], ["flat", "gouraud", "phong"]),
@@ -464,7 +491,10 @@ export function createLab(root, transport, init, options = {}) {
       group("State",
         el("div", { class: "lab-row" },
           el("button", { type: "button", onclick: saveState }, "Save state (JSON)"),
-          el("label", { for: fileId }, "Load state"), loadInput))].filter((x) => x));
+          el("label", { for: fileId }, "Load state"), loadInput),
+        el("div", { class: "lab-row" },
+          el("button", { type: "button", onclick: saveScene }, "Save scene (TOML)"),
+          el("label", { for: sceneId }, "Load scene (with its mesh file)"), sceneInput))].filter((x) => x));
     if (focusPath) {
       const row = controls.querySelector(`[data-path="${focusPath[0]}"]`);
       const inp = row && [...row.querySelectorAll("input,select")].find((x) => x.type === focusPath[1]);
@@ -476,6 +506,40 @@ export function createLab(root, transport, init, options = {}) {
     const blob = new Blob([JSON.stringify({ version: 1, ...S }, null, 2)], { type: "application/json" });
     const a = el("a", { href: URL.createObjectURL(blob), download: "phong-lab-state.json" });
     document.body.append(a); a.click(); a.remove();
+  }
+
+  function download(href, name) {
+    const a = el("a", { href, download: name });
+    document.body.append(a); a.click(); a.remove();
+  }
+
+  // The scene file (docs/LAB.md): the .toml, and an uploaded mesh under the name it references
+  async function saveScene() {
+    try {
+      const r = await transport.request("scene", S);
+      download(URL.createObjectURL(new Blob([r.text], { type: "application/toml" })), r.filename);
+      if (r.mesh && transport.meshUrl) download(transport.meshUrl(r.mesh.id), r.mesh.name);
+      status.textContent = r.mesh ? `saved ${r.filename} and ${r.mesh.name} (keep them side by side)` : `saved ${r.filename}`;
+    } catch (e) { stats.errors++; alert.textContent = e.message; }
+  }
+
+  async function loadScene(files) {
+    const isScene = (f) => /\.(toml|json)$/i.test(f.name);
+    const scenes = files.filter(isScene);
+    if (scenes.length !== 1) { alert.textContent = "Load scene: choose one .toml or .json scene file (and its mesh file, if any)"; return; }
+    try {
+      for (const f of files.filter((f) => !isScene(f))) {
+        status.textContent = `uploading ${f.name}…`;
+        const m = await transport.upload(f);
+        meshes.push({ id: m.id, name: m.name });
+      }
+      status.textContent = `loading ${scenes[0].name}…`;
+      const r = await transport.loadScene(scenes[0]);
+      if (r.meshes) meshes.splice(0, meshes.length, ...r.meshes);
+      S = normalize(r.state); build(); changed();
+      showWarnings(r.warnings);
+      status.textContent = `loaded ${scenes[0].name}`;
+    } catch (e) { stats.errors++; alert.textContent = e.message; status.textContent = "scene refused"; }
   }
 
   // ---- explain and code
