@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from labtools import png, start_lab, stop_lab
+from labtools import MAX_UPLOAD, png, start_lab, stop_lab
 from test_lab_state import MESHES, lab_light, lab_material
 
 from phong.cli import main
@@ -245,15 +245,20 @@ def test_a_malformed_scene_upload_gets_a_4xx_naming_the_field_and_the_page_stays
     alert = page.page.locator(".lab-alert").inner_text()
     assert alert.startswith("bad.toml: objects[0].material.shininess: 400.0 is greater than the maximum of 128")
     assert page.state() == before
-    # the same over HTTP: 422 with the message; a TOML syntax error names the line; too big: 413
-    for body, status, text in ((bad.read_bytes(), 422, "objects[0].material.shininess"),
-                               (b'shading = "flat"\nsize = [1,, 2]\n', 422, "line 2"), (b"#" * (2 << 20), 413, "limit")):
+    # the same over HTTP: 422 with the message; a TOML syntax error names the line
+    for body, text in ((bad.read_bytes(), "objects[0].material.shininess"),
+                       (b'shading = "flat"\nsize = [1,, 2]\n', "bad.toml: not valid TOML: Invalid value (at line 2")):
         req = urllib.request.Request(f"{lab.base}/api/scene?name=bad.toml&token={lab.token}", data=body,
                                      method="POST")
         with pytest.raises(urllib.error.HTTPError) as e:
             urllib.request.urlopen(req, timeout=30)
-        assert e.value.code == status
+        assert e.value.code == 422
         assert text in json.loads(e.value.read())["error"]
+    # too big: 413 (from the page: the server answers before the body is all sent)
+    status, error = page.page.evaluate("""async (n) => {
+        const r = await fetch('/api/scene?name=big.toml', { method: 'POST', body: '#'.repeat(n) });
+        return [r.status, (await r.json()).error]; }""", MAX_UPLOAD + 1)
+    assert status == 413 and f"the limit is {MAX_UPLOAD} bytes" in error
     # still usable: a control renders the lab's image
     num = page.page.locator('[data-path="material.shininess"] input[type=number]')
     num.fill("90")
