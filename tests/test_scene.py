@@ -174,3 +174,157 @@ def test_phong_scene_is_the_scene_class(scene_file):
     import phong
 
     assert phong.Scene is Scene and phong.Scene.load(scene_file).width == 64
+
+
+# ---------------------------------------------------------------------------
+# Keys the lab writes (docs/SCENE.md): back_material, default_lights, gl_rules,
+# camera.distance_factor; an icosphere's detail 0.
+
+def _render_core(scene: Scene, mesh, lights, front, back, camera, light_model):
+    """The core renderer's frame of one mesh, as an independent reference for the scene."""
+    from phong.pipeline import Renderer
+
+    return Renderer(scene.width, scene.height).render(
+        mesh, lights, front, camera=camera, shading=scene.shading, light_model=light_model,
+        back_material=back, background=scene.background, cull=scene.cull,
+        normal_weights=scene.normals)
+
+
+TWO_SIDED = """\
+shading = "gouraud"
+size = [48, 40]
+
+[camera]
+eye = [0.3, -2.5, 0.4]
+
+[light_model]
+two_side = true
+
+[[lights]]
+type = "point"
+position = [0.2, -2.0, 0.3]
+
+[[objects]]
+mesh = "plane"
+detail = 4
+material = { diffuse = [0.9, 0.2, 0.1, 1.0], shininess = 40 }
+back_material = { diffuse = [0.1, 0.3, 0.9], specular = [0, 0, 0] }
+"""
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_back_material_lights_back_faces_and_round_trips(tmp_path, shading):
+    from phong.scene import DEFAULT_MATERIAL, primitive
+
+    p = tmp_path / "two.toml"
+    p.write_text(TWO_SIDED.replace('"gouraud"', f'"{shading}"'))
+    s = Scene.load(p)
+    obj = s.objects[0]
+    assert obj.back_material == MaterialSpec(diffuse=(0.1, 0.3, 0.9), specular=(0.0, 0.0, 0.0))
+    s.save(tmp_path / "again.toml")
+    assert Scene.load(tmp_path / "again.toml") == s
+    (part,) = s.parts()
+    front = dataclasses_replace(DEFAULT_MATERIAL, diffuse=(0.9, 0.2, 0.1, 1.0), shininess=40.0)
+    back = dataclasses_replace(front, diffuse=(0.1, 0.3, 0.9), specular=(0.0, 0.0, 0.0))  # unset: the front's
+    assert same_material(part.material, front) and same_material(part.back_material, back)
+    mesh = primitive("plane", 4)
+    want = _render_core(s, mesh, s.light_objects(), front, back, s.camera.camera(mesh.bounds, 48, 40),
+                        s.light_model.to_light_model())
+    got = s.render()
+    np.testing.assert_array_equal(got.rgba8, want.rgba8)
+    # the eye is below the plane: its back faces show, lit with the back material
+    assert not np.array_equal(Scene.from_dict({**s.to_dict(), "objects": [
+        {k: v for k, v in s.to_dict()["objects"][0].items() if k != "back_material"}]}).render().rgba8, got.rgba8)
+    out = tmp_path / "o.png"
+    assert main(["render", str(p), "-o", str(out)]) == 0
+    np.testing.assert_array_equal(np.asarray(Image.open(out))[..., :3], got.rgba8[..., :3])
+
+
+def same_material(a, b) -> bool:
+    return all(np.array_equal(getattr(a, k), getattr(b, k))
+               for k in ("ambient", "diffuse", "specular", "emission", "shininess"))
+
+
+def dataclasses_replace(m, **kw):
+    import dataclasses
+
+    return dataclasses.replace(m, **kw)
+
+
+def test_back_material_errors_name_the_key(tmp_path):
+    with pytest.raises(SceneError, match=r"objects\[0\]\.back_material\.shininess: 200 is greater"):
+        Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"shininess": 200}}]})
+    with pytest.raises(SceneError, match=r"objects\[0\]\.back_material\.color: give the back material"):
+        Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"color": [1, 0, 0]}}]})
+    with pytest.raises(SceneError, match=r"objects\[0\]\.back_material: Additional properties.*'glow'"):
+        Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"glow": 1}}]})
+    ply = tmp_path / "c.ply"
+    ply.write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                   "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n")
+    s = Scene.from_dict({"objects": [{"mesh": str(ply), "back_material": {"shininess": 3}}]})
+    with pytest.raises(SceneError, match=r"objects\[0\]\.back_material: mesh .* has vertex colours"):
+        s.parts()
+
+
+def test_default_lights_false_is_no_light(tmp_path):
+    d = {"objects": [{"mesh": "sphere", "detail": 12, "material": {"emission": [0.2, 0.1, 0.0]}}],
+         "size": [24, 24], "light_model": {"ambient": [0, 0, 0]}}
+    lit = Scene.from_dict(d)
+    dark = Scene.from_dict({**d, "default_lights": False})
+    assert len(lit.light_objects()) == 1 and dark.light_objects() == []
+    assert dark.to_dict()["default_lights"] is False and "default_lights" not in lit.to_dict()
+    img = dark.render()
+    covered = img.mask
+    # no light, no global ambient: emission only (0.2, 0.1, 0) on every covered pixel
+    assert covered.any()
+    assert set(map(tuple, img.rgba8[covered][:, :3].tolist())) == {(51, 26, 0)}
+    # given lights are used whatever default_lights says
+    assert len(Scene.from_dict({**d, "default_lights": False, "lights": [{"type": "point"}]}).light_objects()) == 1
+
+
+def test_gl_rules_store_the_numbers_in_float32_as_gl_does():
+    import dataclasses
+
+    d = {"objects": [{"mesh": "torus", "detail": 16,
+                      "material": {"diffuse": [0.7, 0.3, 0.1], "specular": [0.3, 0.3, 0.3], "shininess": 33.3},
+                      "back_material": {"shininess": 0}}],
+         "light_model": {"ambient": [0.1, 0.1, 0.1], "two_side": True},
+         "lights": [{"type": "spot", "position": [0.3, 2, 1.1], "direction": [0, -1, -0.4], "cutoff": 33.3,
+                     "exponent": 2.2, "attenuation": [1, 0.1, 0.01]}]}
+    plain, gl = Scene.from_dict(d), Scene.from_dict({**d, "gl_rules": True})
+    assert gl.to_dict()["gl_rules"] is True and "gl_rules" not in plain.to_dict()
+    (p,), (g,) = plain.parts(), gl.parts()
+    assert p.material.diffuse[0] == 0.7 and g.material.diffuse[0] == float(np.float32(0.7))
+    assert g.material.shininess == float(np.float32(33.3))
+    # two-sided, one side's shininess 0: GL's (n·h)^0 = exp2(0·log2(n·h)), i.e. the tiny exponent
+    from phong.gl._context import _TINY_SHININESS
+
+    assert p.back_material.shininess == 0.0 and g.back_material.shininess == _TINY_SHININESS
+    (lt,) = gl.light_objects()
+    assert lt.spot_cutoff == float(np.float32(33.3)) and lt.linear_attenuation == float(np.float32(0.1))
+    assert gl.light_model_object().ambient[0] == float(np.float32(0.1))
+    one_sided = dataclasses.replace(gl, light_model=dataclasses.replace(gl.light_model, two_side=False))
+    assert one_sided.parts()[0].back_material.shininess == 0.0
+
+
+def test_distance_factor_scales_the_fitted_distance():
+    from phong.camera import fit_view
+
+    base = {"objects": [{"mesh": "sphere"}], "camera": {"azimuth": 10, "elevation": 5}}
+    near = Scene.from_dict({**base, "camera": {**base["camera"], "distance_factor": 0.5}})
+    b = near.bounds()
+    eye = np.linalg.inv(near.camera.camera(b, 512, 512).view)[:3, 3]
+    eye1 = np.linalg.inv(Scene.from_dict(base).camera.camera(b, 512, 512).view)[:3, 3]
+    centre = b.mean(axis=0)
+    np.testing.assert_allclose(np.linalg.norm(eye - centre), 0.5 * np.linalg.norm(eye1 - centre), rtol=1e-12)
+    assert fit_view(b, margin=1.05)["far"] > 0
+    with pytest.raises(SceneError, match=r"camera\.distance_factor: 0 is less than or equal to the minimum of 0"):
+        Scene.from_dict({**base, "camera": {"distance_factor": 0}})
+
+
+def test_detail_zero_is_only_an_icosphere_s():
+    assert len(Scene.from_dict({"objects": [{"mesh": "icosphere", "detail": 0}]}).parts()[0].mesh.triangles) == 20
+    with pytest.raises(SceneError, match=r"objects\[0\]\.detail: 0 is only an icosphere's detail; a sphere's must be >= 1"):
+        Scene.from_dict({"objects": [{"mesh": "sphere", "detail": 0}]})
