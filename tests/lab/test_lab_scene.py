@@ -305,3 +305,32 @@ def test_phong_lab_refuses_a_scene_it_cannot_show(tmp_path, capsys):
     assert main(["lab", str(path), "--no-browser"]) == 2
     err = capsys.readouterr().err
     assert f"{path}: objects: the lab shows one object; the file has 2" in err
+
+
+def test_the_widget_saves_and_loads_scene_files(tmp_path):
+    import trimesh
+
+    from phong.lab.widget import LabWidget
+
+    src = tmp_path / "capsule.ply"
+    trimesh.creation.capsule(height=1.0, radius=0.5, count=[8, 8]).export(src)
+    w = LabWidget.create(str(src), size=[96, 80], shading="phong", lights=STATE["lights"])
+    out = tmp_path / "nb"
+    out.mkdir()
+    written = w.save_scene(out / "scene.toml")
+    assert [p.name for p in written] == ["scene.toml", "capsule.ply"]
+    assert np.array_equal(render_file(out / "scene.toml", tmp_path), w.frame().rgba8)
+    w.state = {**w.state, "shading": "flat"}
+    assert w.load_scene(out / "scene.toml") == []
+    assert w.lab_state.shading == "phong" and w.lab_state.mesh.source == "file"
+    # the front end's messages: the scene's text, and a scene file's bytes loaded
+    sent = []
+    w.send = lambda content, buffers=None: sent.append(content)
+    w._on_msg(w, {"type": "scene", "id": 1, "state": w.state}, [])
+    assert sent[-1]["type"] == "scene" and 'mesh = "capsule.ply"' in sent[-1]["result"]["text"]
+    w._on_msg(w, {"type": "load_scene", "id": 2, "name": "scene.toml"}, [(out / "scene.toml").read_bytes()])
+    assert sent[-1]["type"] == "load_scene" and lab_state(sent[-1]["result"]["state"]) == w.lab_state.replace(
+        mesh=lab_state(sent[-1]["result"]["state"]).mesh)
+    w._on_msg(w, {"type": "load_scene", "id": 3, "name": "bad.toml"}, [b"size = [1,, 2]\n"])
+    assert sent[-1] == {"type": "error", "id": 3, "seq": None,
+                        "error": "bad.toml: not valid TOML: Invalid value (at line 1, column 11)"}

@@ -94,6 +94,22 @@ class MeshStore:
         return str(self.file(m.file).path) if m.source == "file" else m.source
 
 
+def companion_notes(path: Path, name: str) -> list[str]:
+    """What a saved scene's mesh file needs beside it that the lab does not save: an OBJ's
+    MTL (and its textures), a .gltf's buffers and images."""
+    suffix = path.suffix.lower()
+    try:
+        head = path.read_bytes()[:1 << 20] if suffix in (".obj", ".gltf") else b""
+    except OSError:
+        return []
+    if suffix == ".obj" and b"mtllib" in head:
+        return [f"{name} names an MTL file (mtllib): copy it and its textures beside the scene "
+                "for phong render to use them (the lab draws with its own material)"]
+    if suffix == ".gltf" and b'"uri"' in head:
+        return [f"{name} refers to other files (buffers, images): copy them beside the scene"]
+    return []
+
+
 class Session:
     """One client's renderer: renders, explains and writes code for states, reusing buffers."""
 
@@ -150,13 +166,14 @@ class Session:
         from phong.lab.scenefile import mesh_file_name, scene_text, to_scene
 
         mesh = self.meshes.get(state.mesh)
-        ref, extra = state.mesh.source, None
+        ref, extra, notes = state.mesh.source, None, []
         if state.mesh.source == "file":
             f = self.meshes.file(state.mesh.file)
             ref = mesh_file_name(f.name)
             extra = {"id": f.id, "name": ref}
+            notes = companion_notes(f.path, ref)
         return {"text": scene_text(to_scene(state, mesh, ref), suffix),
-                "filename": "phong-lab-scene" + suffix, "mesh": extra}
+                "filename": "phong-lab-scene" + suffix, "mesh": extra, "notes": notes}
 
     def load_scene(self, data: bytes, name: str) -> dict:
         """A scene file's bytes (uploaded) as {"state", "warnings"}; its mesh file must be

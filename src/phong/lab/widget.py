@@ -105,6 +105,42 @@ class LabWidget(anywidget.AnyWidget):
         """The current state as a PyOpenGL program and a phong snippet."""
         return self._session.code(self.lab_state)
 
+    def save_scene(self, path) -> list[Path]:
+        """Write the current state as a scene file (.toml or .json; docs/LAB.md) and, when
+        the mesh is a file, a copy of it beside the scene under the name the scene gives it;
+        returns the paths written."""
+        import shutil
+
+        path = Path(path)
+        saved = self._session.scene(self.lab_state, path.suffix.lower() if path.suffix.lower() == ".json"
+                                    else ".toml")
+        path.write_text(saved["text"])
+        written = [path]
+        if saved["mesh"] is not None:
+            src = self._store.file(saved["mesh"]["id"]).path
+            dst = path.with_name(saved["mesh"]["name"])
+            if not src.is_file():
+                raise ValueError(f"the mesh {saved['mesh']['name']!r} was given as a phong Mesh, not a "
+                                 f"file: save it as {dst} yourself")
+            if src.resolve() != dst.resolve():
+                shutil.copyfile(src, dst)
+            written.append(dst)
+        return written
+
+    def load_scene(self, path) -> list[str]:
+        """Show a scene file (its mesh files relative to it); returns the warnings about what
+        the lab cannot show (SceneError for what it cannot show at all)."""
+        from phong.lab.scenefile import load_scene_file
+
+        def add(p: Path):
+            f = self._store.add_file(p)
+            return f.id, self._store.get(LabMesh("file", None, f.id))
+
+        state, warnings = load_scene_file(path, add)
+        self.meshes = self._mesh_list()
+        self.state = state.to_dict()
+        return warnings
+
     def _on_msg(self, _widget, msg: dict, buffers) -> None:
         kind, rid = msg.get("type"), msg.get("id")
         try:

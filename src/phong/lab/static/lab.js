@@ -520,6 +520,8 @@ export function createLab(root, transport, init, options = {}) {
       download(URL.createObjectURL(new Blob([r.text], { type: "application/toml" })), r.filename);
       if (r.mesh && transport.meshUrl) download(transport.meshUrl(r.mesh.id), r.mesh.name);
       status.textContent = r.mesh ? `saved ${r.filename} and ${r.mesh.name} (keep them side by side)` : `saved ${r.filename}`;
+      showWarnings([...(r.notes || []), ...(r.mesh && !transport.meshUrl ?
+        [`save the mesh file beside the scene as ${r.mesh.name} (the notebook cannot download it)`] : [])]);
     } catch (e) { stats.errors++; alert.textContent = e.message; }
   }
 
