@@ -137,9 +137,8 @@ def test_an_uploaded_mesh_is_referenced_by_its_name_beside_the_scene(tmp_path):
 ])
 def test_what_the_lab_cannot_show_is_an_error_naming_the_key(edit, message):
     d = Session(STORE).scene(lab_state(STATE))["text"]
-    import tomllib
-
     import tomli_w
+    import tomllib
 
     data = tomllib.loads(d)
     edit(data)

@@ -127,6 +127,9 @@ def parse_scene_text(data: bytes, name: str):
         raise SceneError(f"{name}: not valid {kind}: {e}") from None
     if not isinstance(d, dict):
         raise SceneError(f"{name}: a scene file is a table of keys; got {type(d).__name__}")
+    if "objects" not in d and isinstance(d.get("mesh"), dict):
+        raise SceneError(f"{name}: this is a saved lab state (JSON), not a scene file: load it "
+                         "with Load state")
     return Scene.from_dict(d, name)
 
 
