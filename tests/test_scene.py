@@ -258,14 +258,33 @@ def test_back_material_errors_name_the_key(tmp_path):
         Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"color": [1, 0, 0]}}]})
     with pytest.raises(SceneError, match=r"objects\[0\]\.back_material: Additional properties.*'glow'"):
         Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"glow": 1}}]})
-    ply = tmp_path / "c.ply"
-    ply.write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_back_material_with_vertex_colours_is_gls_colour_material_on_both_sides(tmp_path, shading):
+    """glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE): the vertex colour c is
+    both sides' ambient and diffuse; the back's emission and specular stay its own. A quad
+    (normal +y) seen and lit from below, two-sided: N = -y faces the light, N·L = 1, so
+    the back colour is e_back + c · 1 (no ambient, no specular)."""
+    ply = tmp_path / "quad.ply"
+    ply.write_text("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
                    "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
-                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                   "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n")
-    s = Scene.from_dict({"objects": [{"mesh": str(ply), "back_material": {"shininess": 3}}]})
-    with pytest.raises(SceneError, match=r"objects\[0\]\.back_material: mesh .* has vertex colours"):
-        s.parts()
+                   "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                   "0 0 0 128 64 0\n0 0 1 128 64 0\n1 0 1 128 64 0\n1 0 0 128 64 0\n3 0 1 2\n3 0 2 3\n")
+    d = {"shading": shading, "size": [32, 32], "objects": [{
+        "mesh": str(ply), "material": {"emission": [0.3, 0.0, 0.0], "specular": [0, 0, 0]},
+        "back_material": {"emission": [0.0, 0.0, 0.5]}}],
+         "light_model": {"ambient": [0, 0, 0], "two_side": True},
+         "lights": [{"type": "directional", "direction": [0, -1, 0], "ambient": [0, 0, 0]}],
+         "camera": {"eye": [0.5, -2.0, 0.6]}}
+    frame = Scene.from_dict(d).render()
+    got = frame.rgba8[frame.mask][:, :3].astype(int)
+    want = np.rint(np.float32([128 / 255, 64 / 255, 0.5]) * 255)
+    assert frame.mask.sum() > 50 and np.abs(got - want).max() <= 1
+    # one-sided: the front material (e_front + c · max(N·L, 0) = e_front: N = +y faces away)
+    d["light_model"]["two_side"] = False
+    frame = Scene.from_dict(d).render()
+    assert np.abs(frame.rgba8[frame.mask][:, :3].astype(int) - [round(0.3 * 255), 0, 0]).max() <= 1
 
 
 def test_default_lights_false_is_no_light(tmp_path):

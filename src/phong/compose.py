@@ -9,7 +9,7 @@ the result is the frame one shared depth buffer gives.
 
 Colour material (GL 2.1 §2.14.3, glColorMaterial's default mode
 ``GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE``): a part with vertex colours c has its
-material's ambient and diffuse replaced by c, per point lit: Gouraud lights each vertex
+material's (and its back material's) ambient and diffuse replaced by c, per point lit: Gouraud lights each vertex
 with its colour; Phong interpolates c with P and n and lights each pixel; flat lights
 the centroid with the mean of the three vertex colours (the colour at the centroid).
 Specular, emission and shininess stay the material's. A texture (``Mesh.texture``)
@@ -59,8 +59,10 @@ def _gather(attr: np.ndarray, tris: np.ndarray, tri: np.ndarray, bary: np.ndarra
 
 
 def _color_material(frame: Frame, mesh: Mesh, material: Material, shading: str,
-                    normal_weights: str, background: np.ndarray, terms: bool) -> Frame:
-    """``frame`` re-lit with the mesh's vertex colours as ambient and diffuse (see module doc)."""
+                    normal_weights: str, background: np.ndarray, terms: bool,
+                    back_material: Material | None = None) -> Frame:
+    """``frame`` re-lit with the mesh's vertex colours as ambient and diffuse of the front
+    and back materials (glColorMaterial's default GL_FRONT_AND_BACK; see module doc)."""
     info = frame.info
     lights: Sequence[Light] = info["eye_lights"]
     model: LightModel = info["light_model"]
@@ -74,8 +76,11 @@ def _color_material(frame: Frame, mesh: Mesh, material: Material, shading: str,
     N_eye = _unit_rows(n @ normal_matrix(MV).T)
     c = mesh.colors
 
-    def mat(colors):
-        return dataclasses.replace(material, ambient=colors, diffuse=colors)
+    def mat(colors, m=material):
+        return dataclasses.replace(m, ambient=colors, diffuse=colors)
+
+    def back_mat(colors):
+        return None if back_material is None else mat(colors, back_material)
 
     back = ~front_facing[tri]
     want_terms = terms
@@ -95,22 +100,23 @@ def _color_material(frame: Frame, mesh: Mesh, material: Material, shading: str,
         per_vertex = {k: v.astype(np.float64) for k, v in front.items()}
         vals = {k: _gather(v, tris, tri, bary) for k, v in per_vertex.items()}
         if model.two_side and back.any():
-            bk = result(shade(P_eye, N_eye, lights, mat(c), model, back_facing=True))
+            bk = result(shade(P_eye, N_eye, lights, mat(c), model, back_material=back_mat(c),
+                              back_facing=True))
             for k in vals:
                 vals[k][back] = _gather(bk[k].astype(np.float64), tris, tri[back], bary[back])
     elif shading == "phong":
         P = _gather(P_eye, tris, tri, bary)
         nf = _unit_rows(_gather(N_eye, tris, tri, bary))
         cf = np.clip(_gather(c, tris, tri, bary), 0.0, 1.0)
-        vals = result(shade(P, nf, lights, mat(cf), model, back_facing=back,
-                            precision=PIXEL_PRECISION))
+        vals = result(shade(P, nf, lights, mat(cf), model, back_material=back_mat(cf),
+                            back_facing=back, precision=PIXEL_PRECISION))
     else:  # flat: the centroid, its face normal, the colour there
         seen, inverse = np.unique(tri, return_inverse=True)
         corners = P_eye[tris[seen]]
         centroid = corners.mean(axis=1)
         fn = _unit_rows(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]))
         ct = c[tris[seen]].mean(axis=1)
-        per_tri = result(shade(centroid, fn, lights, mat(ct), model,
+        per_tri = result(shade(centroid, fn, lights, mat(ct), model, back_material=back_mat(ct),
                                back_facing=~front_facing[seen]))
         vals = {k: v[inverse] for k, v in per_tri.items()}
 
@@ -173,10 +179,8 @@ def render_parts(parts: Sequence[Part | Mesh], lights: Sequence[Light] | Light, 
                                 normal_weights=normal_weights, terms=terms,
                                 texture=None if textures else False)
         if part.mesh.colors is not None:
-            if part.back_material is not None:
-                raise ValueError("a part with vertex colours (colour material) takes no back "
-                                 "material; got one")
-            f = _color_material(f, part.mesh, material, shading, normal_weights, bg, terms)
+            f = _color_material(f, part.mesh, material, shading, normal_weights, bg, terms,
+                                part.back_material)
         if len(parts) == 1:
             return f
         frames.append(f)

@@ -601,10 +601,6 @@ class Scene:
                     m = dataclasses.replace(m, colors=None)  # an explicit colour wins
                 front = obj.material.apply(mesh.material)
                 back = None if obj.back_material is None else obj.back_material.apply(front)
-                if back is not None and m.colors is not None:
-                    raise SceneError(f"objects[{i}].back_material: mesh {obj.mesh!r} has vertex "
-                                     "colours (colour material); a back material with them is "
-                                     "not supported: give the object a material color")
                 if self.gl_rules:
                     front = gl_material(front)
                     back = None if back is None else gl_material(back)
