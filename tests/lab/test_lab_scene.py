@@ -333,3 +333,25 @@ def test_the_widget_saves_and_loads_scene_files(tmp_path):
     w._on_msg(w, {"type": "load_scene", "id": 3, "name": "bad.toml"}, [b"size = [1,, 2]\n"])
     assert sent[-1] == {"type": "error", "id": 3, "seq": None,
                         "error": "bad.toml: not valid TOML: Invalid value (at line 1, column 11)"}
+
+
+@pytest.mark.parametrize("suffix", [".toml", ".json"])
+def test_phong_lab_reads_a_scene_file_with_a_mesh_file_relative_to_it(tmp_path, suffix):
+    import trimesh
+
+    from phong.commands.lab import initial_state
+
+    folder = tmp_path / "scene"
+    folder.mkdir()
+    trimesh.creation.capsule(height=1.0, radius=0.5, count=[8, 8]).export(folder / "cap.ply")
+    store = MeshStore()
+    f = store.add_file(folder / "cap.ply")
+    want = lab_state({**STATE, "mesh": {"source": "file", "file": f.id}, "shading": "gouraud"})
+    path = folder / f"s{suffix}"
+    path.write_text(Session(store).scene(want, suffix)["text"])
+    meshes = MeshStore()
+    state, warnings = initial_state(str(path), meshes)
+    assert warnings == [] and state.mesh.source == "file"
+    assert meshes.file(state.mesh.file).path == folder / "cap.ply"
+    assert state == canonical(want).replace(mesh=state.mesh)
+    assert np.array_equal(Session(meshes).image(state)["color"], render_file(path, tmp_path))
