@@ -254,8 +254,10 @@ def dataclasses_replace(m, **kw):
 def test_back_material_errors_name_the_key(tmp_path):
     with pytest.raises(SceneError, match=r"objects\[0\]\.back_material\.shininess: 200 is greater"):
         Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"shininess": 200}}]})
-    with pytest.raises(SceneError, match=r"objects\[0\]\.back_material\.color: give the back material"):
-        Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"color": [1, 0, 0]}}]})
+    # color is the same shorthand as the front's: diffuse, and ambient 0.2 × color
+    (part,) = Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"color": [1, 0.5, 0]}}]}).parts()
+    assert np.array_equal(part.back_material.diffuse, [1, 0.5, 0, 1])
+    assert np.array_equal(part.back_material.ambient, [0.2, 0.1, 0, 1])
     with pytest.raises(SceneError, match=r"objects\[0\]\.back_material: Additional properties.*'glow'"):
         Scene.from_dict({"objects": [{"mesh": "cube", "back_material": {"glow": 1}}]})
 

@@ -511,9 +511,6 @@ class Scene:
             if obj.detail == 0 and obj.mesh in PRIMITIVES and obj.mesh not in ("icosphere", "cube"):
                 raise SceneError(f"{source}: objects[{i}].detail: 0 is only an icosphere's detail; "
                                  f"a {obj.mesh}'s must be >= 1")
-            if obj.back_material is not None and obj.back_material.color is not None:
-                raise SceneError(f"{source}: objects[{i}].back_material.color: give the back "
-                                 "material's ambient and diffuse (color is the front's shorthand)")
         for i, lt in enumerate(scene.lights):  # ranges the schema does not express
             try:
                 lt.to_light()

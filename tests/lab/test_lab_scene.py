@@ -132,8 +132,8 @@ def test_an_uploaded_mesh_is_referenced_by_its_name_beside_the_scene(tmp_path):
     (lambda d: d["lights"][0].update(position=[0, 0, 2e4]), "s.toml: lights[0].position[2] must be a finite number in [-10000, 10000]"),
     (lambda d: d["objects"][0]["material"].update(shininess=300),
      "s.toml: objects[0].material.shininess: 300 is greater than the maximum of 128"),
-    (lambda d: d["objects"][0]["back_material"].update(color=[1, 0, 0]),
-     "s.toml: objects[0].back_material.color: give the back material's ambient and diffuse"),
+    (lambda d: d["objects"][0]["back_material"].update(emission=[2, 0, 0]),
+     "s.toml: objects[0].back_material.emission[0]: 2 is greater than the maximum of 1"),
 ])
 def test_what_the_lab_cannot_show_is_an_error_naming_the_key(edit, message):
     d = Session(STORE).scene(lab_state(STATE))["text"]
@@ -253,6 +253,11 @@ def test_a_malformed_scene_upload_gets_a_4xx_naming_the_field_and_the_page_stays
             urllib.request.urlopen(req, timeout=30)
         assert e.value.code == 422
         assert text in json.loads(e.value.read())["error"]
+    # without the token: refused, as every request
+    for url, data in ((f"{lab.base}/api/scene?name=bad.toml", bad.read_bytes()), (f"{lab.base}/api/mesh/x", None)):
+        with pytest.raises(urllib.error.HTTPError) as e:
+            urllib.request.urlopen(urllib.request.Request(url, data=data), timeout=30)
+        assert e.value.code == 403
     # too big: 413 (from the page: the server answers before the body is all sent)
     status, error = page.page.evaluate("""async (n) => {
         const r = await fetch('/api/scene?name=big.toml', { method: 'POST', body: '#'.repeat(n) });

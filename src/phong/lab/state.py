@@ -1,7 +1,7 @@
 """The lab's state: every quantity of the lecture as one JSON-serialisable value.
 
 :class:`LabState` is plain data (frozen dataclasses of numbers, strings and tuples)
-so that it round-trips through JSON, a URL and, later, the scene file. It maps onto
+so that it round-trips through JSON, a URL and the scene file (phong.lab.scenefile). It maps onto
 phong's core objects in one place (:meth:`LabState.scene`) with the same
 constructors and the same camera framing as ``phong render``, and onto the
 ``phong render`` command line (:meth:`LabState.render_argv`) with every float
