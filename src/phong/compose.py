@@ -9,9 +9,10 @@ the result is the frame one shared depth buffer gives.
 
 Colour material (GL 2.1 §2.14.3, glColorMaterial's default mode
 ``GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE``): a part with vertex colours c has its
-material's (and its back material's) ambient and diffuse replaced by c, per point lit: Gouraud lights each vertex
-with its colour; Phong interpolates c with P and n and lights each pixel; flat lights
-the centroid with the mean of the three vertex colours (the colour at the centroid).
+material's (and its back material's) ambient and diffuse replaced by c, per point lit:
+Gouraud lights each vertex with its colour; Phong interpolates c with P and n and lights
+each pixel; flat lights the centroid with the mean of the three vertex colours (the
+colour at the centroid).
 Specular, emission and shininess stay the material's. A texture (``Mesh.texture``)
 modulates the colour-material lit primary colour as in the core renderer (GL_MODULATE,
 then the secondary colour added).
