@@ -344,8 +344,9 @@ class CameraSpec:
     """Perspective or orthographic; look-at (eye, target, up) or orbit angles; auto-fit.
 
     Without ``eye``, the eye is at ``distance`` (default: fitted to the scene's bounding
-    sphere) from ``target`` (default: the scene's centre) at ``azimuth``/``elevation``
-    degrees (see :func:`phong.camera.orbit_direction`)."""
+    sphere, × ``distance_factor``) from ``target`` (default: the scene's centre) at
+    ``azimuth``/``elevation`` degrees (see :func:`phong.camera.orbit_direction`). With
+    ``eye``, the orbit fields do not move the camera (the lab keeps its orbit there)."""
 
     projection: str = "perspective"
     fov: float = 40.0
