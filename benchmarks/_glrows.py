@@ -111,7 +111,9 @@ class GLScene:
             self.pos = np.ascontiguousarray(self.data[:, :3])
             self.nrm = np.ascontiguousarray(self.data[:, 3:])
             for a in (self.pos, self.nrm, *self.idx):
-                a.flags.writeable = False
+                while isinstance(a, np.ndarray):   # and the arrays they view
+                    a.flags.writeable = False
+                    a = a.base
             GL.glVertexPointer(3, GL.GL_FLOAT, 0, self.pos)
             GL.glNormalPointer(GL.GL_FLOAT, 0, self.nrm)
         elif self.idx is not None:   # buffer objects

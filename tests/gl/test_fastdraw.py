@@ -271,3 +271,79 @@ def test_growing_runs(monkeypatch):
             s = strips[k]
             GL.glDrawElements(C.GL_TRIANGLE_STRIP, s.size, C.GL_UNSIGNED_SHORT, s)
     _same(draw, monkeypatch)
+
+
+def _freeze(a: np.ndarray) -> np.ndarray:
+    b = a
+    while isinstance(b, np.ndarray):
+        b.flags.writeable = False
+        b = b.base
+    return a
+
+
+def test_frozen_indices_kept_across_draws_and_frames(monkeypatch):
+    """Read-only index arrays (converted, bounded and assembled once, as freeglut's strips
+    are) drawn many times, merged into runs and in two frames, in varying modes."""
+    pos, nrm, _col, _tex, strips = _grid(10, seed=9)
+    _freeze(pos), _freeze(nrm)
+    frozen = [_freeze(np.array(s)) for s in strips]
+
+    def draw():
+        _setup(blend=True)
+        GL.glEnableClientState(C.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(C.GL_NORMAL_ARRAY)
+        GL.glVertexPointer(3, C.GL_FLOAT, 0, pos)
+        GL.glNormalPointer(C.GL_FLOAT, 0, nrm)
+        for frame in range(2):
+            for k, s in enumerate(frozen + frozen[::-1]):
+                mode = C.GL_TRIANGLE_STRIP if (k + frame) % 4 else C.GL_TRIANGLE_FAN
+                GL.glDrawElements(mode, s.size - (k % 2), C.GL_UNSIGNED_SHORT, s)
+            GL.glTranslatef(0.05, 0.0, 0.0)
+    _same(draw, monkeypatch)
+
+
+def test_read_only_view_of_a_writable_index_array_is_read_again(monkeypatch):
+    """A read-only view whose base is writable is not kept: a change through the base
+    between draws is seen, as GL reads client indices at each draw."""
+    pos, nrm, _col, _tex, strips = _grid(8, seed=10)
+    _freeze(pos), _freeze(nrm)
+
+    def draw():
+        base = np.concatenate(strips).astype(np.uint16)
+        n = strips[0].size
+        view = base[:n]
+        view.flags.writeable = False
+        _setup()
+        GL.glEnableClientState(C.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(C.GL_NORMAL_ARRAY)
+        GL.glVertexPointer(3, C.GL_FLOAT, 0, pos)
+        GL.glNormalPointer(C.GL_FLOAT, 0, nrm)
+        for s in strips[1:]:
+            GL.glDrawElements(C.GL_TRIANGLE_STRIP, n, C.GL_UNSIGNED_SHORT, view)
+            base[:n] = s[:n]
+    _same(draw, monkeypatch)
+
+    seen = []
+
+    def draw_and_read():
+        base = np.arange(6, dtype=np.uint16)
+        view = base[:3]
+        view.flags.writeable = False
+        ctx = _context_now()
+        GL.glEnableClientState(C.GL_VERTEX_ARRAY)
+        GL.glVertexPointer(2, C.GL_FLOAT, 0,
+                           _freeze(np.array([[-1, -1], [1, -1], [1, 1], [-1, 1], [0, 0], [0, 0]],
+                                            np.float32)))
+        GL.glDrawElements(C.GL_TRIANGLES, 3, C.GL_UNSIGNED_SHORT, view)
+        seen.append(int(ctx.read_rgba()[..., 0].astype(bool).sum()))
+        GL.glClear(C.GL_COLOR_BUFFER_BIT)
+        base[:3] = (0, 4, 5)                   # a degenerate triangle: nothing drawn
+        GL.glDrawElements(C.GL_TRIANGLES, 3, C.GL_UNSIGNED_SHORT, view)
+        seen.append(int(ctx.read_rgba()[..., 0].astype(bool).sum()))
+
+    draw_and_read()
+    assert seen[0] > 100 and seen[1] == 0, seen
+
+
+def _context_now():
+    return Context(W, H)

@@ -1446,18 +1446,36 @@ def _draw_arrays_index(ctx, mode, first, count):
     return mode, np.arange(int(first), int(first) + int(count), dtype=np.int64)
 
 
+_NO_CACHE: dict = {}
 _INDEX_TYPES = {GL_UNSIGNED_BYTE: np.uint8, GL_UNSIGNED_SHORT: np.uint16,
                 GL_UNSIGNED_INT: np.uint32}
 
 
 def _elements_index(ctx, mode, count, type_, indices):
+    if type(indices) is np.ndarray and _fastdraw.frozen(indices):
+        got = ctx.__dict__.get("_index_cache", _NO_CACHE).get((id(indices), type_, count, mode))
+        if (got is not None and got[0] is indices
+                and not _buffers.state(ctx).bindings[GL_ELEMENT_ARRAY_BUFFER]):
+            return got[2], got[1]
+    key = (id(indices), type_, count, mode)
     mode = _enum(mode, PRIMITIVE_MODES)
     type_ = _enum(type_, _INDEX_TYPES)
     if int(count) < 0:
         raise Fail(GL_INVALID_VALUE)
     idx = _buffers.element_indices(ctx, indices, _INDEX_TYPES[type_], int(count))
-    if idx is None:
+    if idx is not None:
+        return mode, idx.astype(np.int64)
+    if isinstance(indices, np.ndarray) and _fastdraw.frozen(indices):
+        # read-only client indices (freeglut's strips): checked and converted once
+        cache = ctx.__dict__.setdefault("_index_cache", {})
         idx = cv.raw_array(indices, _INDEX_TYPES[type_]).reshape(-1)[: int(count)]
+        idx = idx.astype(np.int64)
+        idx.flags.writeable = False
+        if len(cache) >= 256:
+            cache.clear()
+        cache[key] = (indices, idx, mode)
+        return mode, idx
+    idx = cv.raw_array(indices, _INDEX_TYPES[type_]).reshape(-1)[: int(count)]
     return mode, idx.astype(np.int64)
 
 

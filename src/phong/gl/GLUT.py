@@ -1180,8 +1180,9 @@ def _cached(key, make):
         # read-only: phong.gl._fastdraw keeps their converted rows and merges the draws
         for a in (shape.vertices, shape.normals, shape.texcoords,
                   *(d.indices for d in shape.draws)):
-            if a is not None:
+            while isinstance(a, np.ndarray):   # and the arrays they view
                 a.flags.writeable = False
+                a = a.base
     return shape
 
 

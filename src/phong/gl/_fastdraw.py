@@ -44,7 +44,7 @@ _CACHE_MAX = 64
 _EYE4 = np.eye(4)
 
 
-def _frozen(a) -> bool:
+def frozen(a) -> bool:
     """No one can write ``a``'s elements: it and every ndarray it views are read-only
     (down to an owning array or ``bytes``)."""
     while isinstance(a, np.ndarray):
@@ -131,7 +131,7 @@ def _source(ctx, kind: int) -> _Source | None:
         if not obj.mapped:
             holder = obj
             ident = (*ident, id(obj), data.offset, obj.version)
-    elif isinstance(data, np.ndarray) and _frozen(data):
+    elif isinstance(data, np.ndarray) and frozen(data):
         holder = data
         ident = (*ident, id(data))
     cache = ctx.__dict__.setdefault("_fastdraw_cache", {})
@@ -151,13 +151,73 @@ def _source(ctx, kind: int) -> _Source | None:
 
 
 class _Run:
-    """The queued batch the last fast draw made, and what a following draw must match."""
+    """The queued batch the last fast draw made, and what a following draw must match.
 
-    __slots__ = ("batch", "sources", "kinds", "state", "lo", "hi", "rows", "epoch")
+    ``tbuf`` / ``pbuf`` hold the batch's triangles and provoking vertices with room to
+    grow (``batch.tris`` / ``batch.prov`` are views of their first ``n`` rows), so a run
+    of draws appends in amortized O(1) instead of copying the batch at every draw."""
+
+    __slots__ = ("batch", "sources", "kinds", "state", "lo", "hi", "rows", "epoch",
+                 "tbuf", "pbuf", "n")
 
     def __init__(self, batch, sources, kinds, state, lo, hi, rows, epoch) -> None:
         self.batch, self.sources, self.kinds, self.state = batch, sources, kinds, state
         self.lo, self.hi, self.rows, self.epoch = lo, hi, rows, epoch
+        self.tbuf = self.pbuf = None
+        self.n = 0
+
+    def append(self, tris: np.ndarray, prov: np.ndarray) -> None:
+        """Add triangles (rows counted from ``lo``) to the batch."""
+        b = self.batch
+        n, k = b.tris.shape[0], tris.shape[0]
+        owned = self.tbuf is not None and b.tris.base is self.tbuf and self.n == n
+        if not owned or n + k > self.tbuf.shape[0]:   # submit's arrays are never written
+            cap = max(2 * (n + k), 64)
+            tb, pb = np.empty((cap, 3), b.tris.dtype), np.empty(cap, b.prov.dtype)
+            tb[:n], pb[:n] = b.tris, b.prov
+            self.tbuf, self.pbuf = tb, pb
+        self.tbuf[n:n + k] = tris
+        self.pbuf[n:n + k] = prov
+        self.n = n + k
+        b.tris, b.prov = self.tbuf[:n + k], self.pbuf[:n + k]
+
+
+def _bounds(ctx, index: np.ndarray) -> tuple[int, int]:
+    """(min, max) of an index array; remembered for the read-only ones GL.py's
+    ``_elements_index`` keeps (a draw loop passes the same strips every frame)."""
+    if index.flags.writeable:
+        return int(index.min()), int(index.max())
+    cache = ctx.__dict__.setdefault("_fastdraw_bounds", {})
+    got = cache.get(id(index))
+    if got is not None and got[0] is index:
+        return got[1], got[2]
+    lo, hi = int(index.min()), int(index.max())
+    if len(cache) >= 4 * _CACHE_MAX:
+        cache.clear()
+    cache[id(index)] = (index, lo, hi)
+    return lo, hi
+
+
+def _local(ctx, index: np.ndarray, base: int, mode: int, triangulate) -> tuple:
+    """The triangles and provoking vertices of ``mode`` over ``index``, as row numbers
+    counted from ``base``: (T, 3), (T,); remembered for read-only index arrays."""
+    key = (id(index), base, mode)
+    frozen = not index.flags.writeable
+    cache = ctx.__dict__.setdefault("_fastdraw_local", {})
+    if frozen:
+        got = cache.get(key)
+        if got is not None and got[0] is index:
+            return got[1], got[2]
+    tris, prov = triangulate(mode, index.shape[0])
+    local = index - base
+    out = local[tris], local[prov]
+    if frozen:
+        for a in out:
+            a.flags.writeable = False   # shared by every batch that uses them
+        if len(cache) >= 4 * _CACHE_MAX:
+            cache.clear()
+        cache[key] = (index, *out)
+    return out
 
 
 def applicable(ctx, mode: int) -> bool:
@@ -222,7 +282,7 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
         if s is None:
             return False
         sources.append(s)
-    lo, hi = int(index.min()), int(index.max())
+    lo, hi = _bounds(ctx, index)
     rows = min(s.converted.shape[0] if s.converted is not None else s.rows.shape[0]
                for s in sources)
     if lo < 0 or hi >= rows:
@@ -236,8 +296,8 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
     if full:
         lo, hi = 0, rows - 1
     if full or hi - lo + 1 <= 2 * n + 256:   # dense: the rows [lo, hi] once
-        local = index - lo
-        batch = _submit(ctx, sources, kinds, lo, hi, None, (local[tris], local[prov]))
+        batch = _submit(ctx, sources, kinds, lo, hi, None,
+                        _local(ctx, index, lo, mode, triangulate))
         if kept and batch is not None:   # a writable client array: read at every draw
             ctx._fastdraw_run = _Run(batch, sources, kinds, _current(ctx, kinds), lo, hi,
                                      rows, ctx.draw_epoch)
@@ -249,20 +309,21 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
 def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
     """Add a draw of the run's arrays to its queued batch (submitted again over more rows
     when it reaches beyond them)."""
-    n = index.shape[0]
-    lo, hi = int(index.min()), int(index.max())
+    lo, hi = _bounds(ctx, index)
     if lo < 0 or hi >= run.rows:
         return False
-    tris, prov = triangulate(mode, n)
+    if run.lo <= lo and hi <= run.hi:   # the batch holds these rows: add the triangles
+        ltris, lprov = _local(ctx, index, run.lo, mode, triangulate)
+        if ltris.shape[0] == 0:
+            return False
+        run.epoch = ctx.draw_epoch
+        run.append(ltris, lprov)
+        return True
+    tris, prov = triangulate(mode, index.shape[0])
     if tris.shape[0] == 0:
         return False
     run.epoch = ctx.draw_epoch
     b = run.batch
-    if run.lo <= lo and hi <= run.hi:   # the batch holds these rows: add the triangles
-        local = index - run.lo
-        b.tris = np.concatenate([b.tris, local[tris]])
-        b.prov = np.concatenate([b.prov, local[prov]])
-        return True
     # submit the batch again over the union of the rows, grown to twice its rows
     nlo, nhi = min(lo, run.lo), max(hi, run.hi)
     if _full(run.rows, nhi - nlo + 1):
