@@ -571,3 +571,34 @@ def test_mesa_flat_and_indexed_quads_split_013_123(mesa_ok, lit, submit):
     smooth = ref.render(lambda GL, GLU, GLUT: draw(GL, GLU, GLUT, False))[1]
     assert np.array_equal(flat, split_013)
     assert np.array_equal(smooth, split_013 if submit == "elements" else split_012)
+
+
+def test_pyopengl_imported_first_still_gives_the_reference():
+    """A program that imported PyOpenGL before phong.reference.mesa (no PYOPENGL_PLATFORM)
+    still gets the EGL reference where its platform serves EGL (PyOpenGL 4's LinuxPlatform),
+    and a clear MesaUnavailable where it cannot (PyOpenGL 3.1's GLXPlatform)."""
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import OpenGL, OpenGL.GL as G, OpenGL.platform as P\n"
+        "from phong.reference import mesa\n"
+        "try:\n"
+        "    s = mesa.MesaSession(4, 4)\n"
+        "except mesa.MesaUnavailable as e:\n"
+        "    print('unavailable', type(P.PLATFORM).__name__, e); raise SystemExit(0)\n"
+        "G.glClearColor(1.0, 0.5, 0.0, 1.0); G.glClear(G.GL_COLOR_BUFFER_BIT)\n"
+        "print('pixel', list(bytes(G.glReadPixels(0, 0, 1, 1, G.GL_RGBA, G.GL_UNSIGNED_BYTE))))\n"
+    )
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PYOPENGL")}
+    env.pop("DISPLAY", None)
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    import OpenGL
+
+    if int(OpenGL.__version__.split(".")[0]) >= 4:
+        assert out.stdout.strip() == "pixel [255, 128, 0, 255]", out.stdout + out.stderr
+    else:
+        assert out.stdout.startswith("unavailable"), out.stdout

@@ -120,8 +120,10 @@ def _initialise() -> dict[str, Any]:
     if "OpenGL" in sys.modules:
         import OpenGL.platform
 
-        name = type(OpenGL.platform.PLATFORM).__name__
-        if name != "EGLPlatform":
+        plat = OpenGL.platform.PLATFORM
+        name = type(plat).__name__
+        # PyOpenGL 3.1 has an EGLPlatform; 4.0's LinuxPlatform serves EGL and GLX alike
+        if name != "EGLPlatform" and not (name == "LinuxPlatform" and hasattr(plat, "EGL")):
             raise MesaUnavailable(
                 f"PyOpenGL was imported before phong.reference.mesa with platform {name}; "
                 "it picks its platform once per process (set PYOPENGL_PLATFORM=egl first)"
