@@ -38,7 +38,11 @@ random stream (``numpy.random.default_rng([seed, index])``):
 - lit lines and points (not under GL_PHONG_WIN), from a random stream of their own so
   that the rest of a scene is as before: GLU quadrics in GLU_LINE / GLU_SILHOUETTE /
   GLU_POINT, freeglut wire spheres, cones, tori and cylinders, GLUT stroke text in
-  both fonts (on Mesa the real libglut's), after those.
+  both fonts (on Mesa the real libglut's), after those;
+- last, from a stream of its own (:mod:`phong.conformance.geometry_ops`): buffer
+  objects, glInterleavedArrays, glDrawRangeElements, glMultiDrawArrays, glArrayElement,
+  glRect, edge flags, polygon offset, evaluators, the GLU tessellator, display lists and
+  freeglut's solid shapes, all lit.
 
 Two Mesa bugs are steered around by default (:data:`MESA_BUGS`,
 :func:`avoid_mesa_bugs`): there Mesa's own image is wrong, so comparing says
@@ -58,6 +62,8 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
+
+from phong.conformance import geometry_ops
 
 __all__ = ["Scene", "generate", "corpus", "avoid_mesa_bugs", "MESA_BUGS", "PRIMITIVES",
            "GL_PHONG_WIN"]
@@ -278,6 +284,8 @@ class Scene:
                 getattr(GLUT, op["fn"])(*op["args"])
             elif kind == "stroke":
                 _stroke(g, GLUT, op)
+            elif kind == "geo":
+                geometry_ops.draw(g, GLU, op)
             elif kind == "gl":
                 for name, *args in op["calls"]:
                     getattr(g, name)(*(getattr(g, a) if isinstance(a, str) else a
@@ -998,6 +1006,9 @@ def _generate(seed: int, index: int) -> Scene:
         ops += _line_ops(rng, normal_mode, shade, color_material is not None, centre)
     if shade != "phong":
         ops += _lines_ops(np.random.default_rng([int(seed), int(index), 0x11E5]), normal_mode)
+    # buffer objects, interleaved arrays, glRect, edge flags, polygon offset, evaluators,
+    # the GLU tessellator, display lists, freeglut's solid shapes (issue 17): own stream
+    ops += geometry_ops.ops(np.random.default_rng([int(seed), int(index), 0x6E0]), shade)
 
     return Scene(
         seed=int(seed), index=int(index), projection=projection, view=view,

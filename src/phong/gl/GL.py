@@ -1301,11 +1301,15 @@ glIndexf = _ignored("glIndexf")
 
 
 def _rect(ctx, x1, y1, x2, y2):
-    """glRect: a GL_POLYGON (x1,y1), (x2,y1), (x2,y2), (x1,y2) in z = 0."""
-    obj = np.array([[x1, y1, 0, 1], [x2, y1, 0, 1], [x2, y2, 0, 1], [x1, y2, 0, 1]],
-                   dtype=np.float64)
-    ctx.submit(GL_POLYGON, obj, np.tile(ctx.current_normal, (4, 1)),
-               np.tile(ctx.current_color, (4, 1)))
+    """glRect: (x1,y1), (x2,y1), (x2,y2), (x1,y2) in z = 0, drawn as Mesa draws it, a
+    glBegin(GL_QUADS) of four glVertex2 (GL 2.1 §2.10 allows GL_POLYGON; the quad's last
+    vertex is what GL_FLAT shading takes, measured: GL-SEMANTICS §10)."""
+    begin, vertex, end = (f.__wrapped_impl__ for f in (glBegin, glVertex4d, glEnd))
+    begin(ctx, GL_QUADS)
+    x1, y1, x2, y2 = (float(_F32(v)) for v in (x1, y1, x2, y2))   # Mesa: glRectf's floats
+    for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2)):
+        vertex(ctx, x, y, 0.0, 1.0)
+    end(ctx)
 
 
 for _t in ("d", "f", "i", "s"):
@@ -1534,18 +1538,67 @@ glDrawElementsus = _typed_elements("glDrawElementsus", GL_UNSIGNED_SHORT)
 glDrawElementsui = _typed_elements("glDrawElementsui", GL_UNSIGNED_INT)
 
 
-@_command(begin_ok=True)
-def glArrayElement(ctx, i):
-    """One vertex from the enabled arrays (between glBegin and glEnd)."""
-    g = _gather(ctx, np.array([int(i)]))
-    if g is None or ctx.begin_mode is None:
-        return
+def _array_element(ctx, i) -> dict | None:
+    """The values glArrayElement(i) sends (GL 2.1 §2.8): element i of every enabled array,
+    the vertex last; None without a vertex array."""
+    index = np.array([int(i)])
+    g = _gather(ctx, index)
+    if g is None:
+        return None
     obj, nrm, col = g
-    if ctx.client_caps[GL_NORMAL_ARRAY]:
-        ctx.current_normal = tuple(float(x) for x in nrm[0])
-    if ctx.client_caps[GL_COLOR_ARRAY]:
-        _set_color(ctx, tuple(float(x) for x in col[0]))
-    _vertex(ctx, *(float(x) for x in obj[0]))
+    caps = ctx.client_caps
+    out: dict = {"vertex": tuple(float(x) for x in obj[0])}
+    if caps[GL_NORMAL_ARRAY] and GL_NORMAL_ARRAY in ctx.arrays:
+        out["normal"] = tuple(float(x) for x in nrm[0])
+    if caps[GL_COLOR_ARRAY] and GL_COLOR_ARRAY in ctx.arrays:
+        out["color"] = tuple(float(x) for x in col[0])
+    tc = _multitex.array_texcoords(ctx, index, _fetch, every=True)
+    out["texcoords"] = [(u, tuple(float(x) for x in t[0])) for u, t in enumerate(tc or ())
+                        if t is not None]
+    for kind, key in ((GL_SECONDARY_COLOR_ARRAY, "secondary"), (GL_FOG_COORD_ARRAY, "fog"),
+                      (GL_EDGE_FLAG_ARRAY, "edge")):
+        if caps[kind] and kind in ctx.arrays:
+            v = _fetch(ctx, kind, index)
+            if v is not None:
+                out[key] = tuple(float(x) for x in v[0])
+    return out
+
+
+def _send_array_element(ctx, values) -> None:
+    """Issue the per-vertex state and the vertex of :func:`_array_element`."""
+    if values is None:
+        return
+    st = _arrays.state(ctx)
+    if "normal" in values:
+        ctx.current_normal = values["normal"]
+    if "color" in values:
+        _set_color(ctx, values["color"])
+    for u, t in values["texcoords"]:
+        st.set_texcoord(u, t)
+    if "secondary" in values:
+        st.secondary = np.array([*values["secondary"][:3], 1.0], dtype=np.float32)
+    if "fog" in values:
+        st.fog_coord = np.float32(values["fog"][0])
+    if "edge" in values:
+        _arrays._set_edge_flag(ctx, values["edge"][0] != 0)
+    if ctx.begin_mode is not None:
+        _vertex(ctx, *values["vertex"])
+
+
+_send_array_element.__name__ = "glArrayElement"
+
+
+def _record_array_element(ctx, i):
+    # in a display list the arrays are read at compile time (GL 2.1 §5.4)
+    return _send_array_element, True, (_array_element(ctx, i),)
+
+
+@_command(begin_ok=True, record=_record_array_element)
+def glArrayElement(ctx, i):
+    """One vertex from the enabled arrays (between glBegin and glEnd): the element of each
+    enabled array (normal, colour, texture coordinates of every unit, secondary colour, fog
+    coordinate, edge flag), then the vertex."""
+    _send_array_element(ctx, _array_element(ctx, i))
 
 
 # ---------------------------------------------------------------------------

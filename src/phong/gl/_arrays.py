@@ -500,7 +500,7 @@ def install(ns: dict) -> None:
     """Wrap this module's entry points with GL.py's ``_command`` and add them to ``ns``.
 
     Uses GL.py's draw helpers (``_gather``, ``_draw_index``, ``_elements_index``,
-    ``_draw_arrays_index``, ``_draw_gathered``, ``_rect``) and glArrayElement.
+    ``_draw_arrays_index``, ``_draw_gathered``, ``_rect``).
     """
     command = ns["_command"]
 
@@ -547,35 +547,6 @@ def install(ns: dict) -> None:
     add(glGetPointerv, compiled=False)
     add(glPushClientAttrib, compiled=False)
     add(glPopClientAttrib, compiled=False)
-
-    # glArrayElement: GL.py's (vertex, normal, colour) plus the other current values.
-    element_impl = ns["glArrayElement"].__wrapped_impl__
-    fetch = ns["_fetch"]
-
-    def glArrayElement(ctx, i):
-        """One vertex from the enabled arrays; every enabled array sets its current value."""
-        idx = np.array([int(i)])
-        st = state(ctx)
-        if ctx.begin_mode is not None and ctx.client_caps[C.GL_VERTEX_ARRAY]:
-            from phong.gl import _multitex
-
-            for u, tc in enumerate(_multitex.array_texcoords(ctx, idx, fetch, every=True)):
-                if tc is not None:
-                    st.set_texcoord(u, tc[0])
-            for kind in (C.GL_SECONDARY_COLOR_ARRAY, C.GL_FOG_COORD_ARRAY,
-                         C.GL_EDGE_FLAG_ARRAY):
-                if not ctx.client_caps[kind] or kind not in ctx.arrays:
-                    continue
-                row = fetch(ctx, kind, idx)[0]
-                if kind == C.GL_SECONDARY_COLOR_ARRAY:
-                    st.secondary = np.array([*row[:3], 1.0], dtype=_F32)
-                elif kind == C.GL_FOG_COORD_ARRAY:
-                    st.fog_coord = _F32(row[0])
-                else:
-                    _set_edge_flag(ctx, bool(row[0] != 0))
-        element_impl(ctx, i)
-
-    add(glArrayElement, begin_ok=True)
 
     # Drawing: glDrawRangeElements, glMultiDrawArrays, glMultiDrawElements.
     elements_index = ns["_elements_index"]
