@@ -193,10 +193,9 @@ def _solid(rng: np.random.Generator) -> dict[str, Any]:
 
 def ops(rng: np.random.Generator, shade: str) -> list[dict[str, Any]]:
     """This layer's ops for one scene (often none), each inside glPushMatrix / glPopMatrix.
-    Under GL_PHONG_WIN (``shade`` "phong") only filled geometry with w = 1: Mesa's
-    reference is a GLSL program there (phong.reference.glsl), the corpus draws no lines or
-    points under it, and with vertices of w ≠ 1 (GL_T4F_C4F_N3F_V4F) the program's
-    interpolated eye position and phong's differ by up to 76 levels (not investigated)."""
+    Under GL_PHONG_WIN (``shade`` "phong") only filled geometry: Mesa's reference is a
+    GLSL program there (phong.reference.glsl), and the corpus draws no lines or points
+    under it."""
     out: list[dict[str, Any]] = []
     kinds = [k for k in _MAKERS if shade != "phong" or k not in ("edges", "overlay")]
     for _ in range(int(rng.choice([0, 0, 1, 1, 2]))):
@@ -206,8 +205,6 @@ def ops(rng: np.random.Generator, shade: str) -> list[dict[str, Any]]:
         else:
             kind = str(rng.choice(kinds))
             op = _MAKERS[kind](rng)
-            if kind == "interleaved" and shade == "phong" and op["format"].endswith("V4F"):
-                op = _interleaved(rng, _FORMATS[:-1])   # w = 1 only: see above
             if kind == "eval" and shade == "phong":
                 op["mode"] = "GL_FILL"
                 op["dim"] = 2 if op["dim"] == 2 else op["dim"]

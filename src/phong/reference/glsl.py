@@ -11,9 +11,9 @@ the light-model flags, glColorMaterial) is passed as uniforms that
 glGetIntegerv), so the scene needs no knowledge of the shader.
 
 Per vertex the program does what fixed function does before lighting: eye
-position ``MV·v`` (divided by w), normal ``M^-T n`` followed by GL_NORMALIZE or
-GL_RESCALE_NORMAL when enabled, and the position through ``ftransform()`` so
-coverage is invariant with the fixed-function path. Per fragment the
+position ``MV·v`` (its xyz, not divided by w, as Mesa's fixed function lights it),
+normal ``M^-T n`` followed by GL_NORMALIZE or GL_RESCALE_NORMAL when enabled, and the
+position through ``ftransform()`` so coverage is invariant with the fixed-function path. Per fragment the
 interpolated (perspective-correct) normal is renormalized and the equation is
 evaluated with the interpolated eye position: Blinn half vector, infinite or
 local viewer, attenuation, spot cone on every light type, two-sided lighting
@@ -50,12 +50,13 @@ VERTEX_SHADER = """\
 // Fixed-function vertex stage up to, not including, the lighting equation.
 uniform bool u_normalize;       // GL_NORMALIZE
 uniform bool u_rescale;         // GL_RESCALE_NORMAL
-varying vec3 v_eye;             // eye-space position (w divided out)
+varying vec3 v_eye;             // eye-space position: xyz, not divided by w, as fixed
+                                // function lights it (docs/GL-SEMANTICS.md §11)
 varying vec3 v_normal;          // eye-space normal, as fixed function would light it
 
 void main() {
     vec4 eye = gl_ModelViewMatrix * gl_Vertex;
-    v_eye = eye.xyz / eye.w;
+    v_eye = eye.xyz;
     vec3 n = gl_NormalMatrix * gl_Normal;
     if (u_normalize) {
         n = normalize(n);
