@@ -211,14 +211,23 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
         kw = {f: np.repeat(np.array([getattr(m, f) for m in runs]), counts, axis=0)
               for f in MaterialState.COLORS}
         kw["shininess"] = np.repeat(np.array([m.shininess for m in runs]), counts)
-        return _state.material(**kw)
+        return _unchecked_rows(kw)
     kw = {}
     for f in MaterialState.COLORS:
         kw[f] = np.concatenate([np.broadcast_to(np.asarray(getattr(m, f)), (n, 4))
                                 for m, n in zip(materials, sizes, strict=True)])
     kw["shininess"] = np.concatenate([np.broadcast_to(np.asarray(m.shininess), (n,))
                                       for m, n in zip(materials, sizes, strict=True)])
-    return _state.material(**kw)
+    return _unchecked_rows(kw)
+
+
+def _unchecked_rows(kw: dict) -> Material:
+    """The per-vertex Material of rows taken from Materials already built (checked, or
+    unchecked as GL 2.1 §2.1.1 wants): float64 (N, 4) colours with alpha and (N,)
+    shininess, so Material's checks and copies (≈ 4 ms for 80k vertices) are not repeated."""
+    for v in kw.values():
+        v.setflags(write=False)
+    return _state.unchecked(Material, kw)
 
 
 class Context:

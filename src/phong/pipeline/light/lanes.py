@@ -848,8 +848,8 @@ def shade(
     # (float64 tables are used as built: no copy)
     table = light_table(lights).astype(precision, copy=False)
     front = _material_table(material, N).astype(precision, copy=False)
-    back = _material_table(back_material if back_material is not None else material,
-                           N).astype(precision, copy=False)
+    back = front if back_material is None or back_material is material else \
+        _material_table(back_material, N).astype(precision, copy=False)
     if front.shape[0] != back.shape[0]:
         rows = max(front.shape[0], back.shape[0])
         front = np.ascontiguousarray(np.broadcast_to(front, (rows, _MAT_COLS)))
