@@ -1756,7 +1756,7 @@ def gluPwlCurve(nurb, data, type) -> None:  # noqa: A002
     if int(type) != GLU_MAP1_TRIM_2:
         # PyOpenGL 4.0 tests GLU_MAP_TRIM_3, a name it does not have
         raise AttributeError("module 'OpenGL.raw.GLU' has no attribute 'GLU_MAP_TRIM_3'")
-    r.pwl_curve(_GL(), a.size // 2, 2, int(type))
+    r.pwl_curve(_GL(), a.size // 2, 2, int(type), a)
 
 
 # Every other GLU name PyOpenGL exports: NullFunctions that raise NullFunctionError

@@ -573,6 +573,7 @@ class Renderer:
         self.curve_kind = None
         self.trims = 0
         self.trim_curves = 0
+        self.trim_list: list[list] = []   # per gluBeginTrim: its pieces (pwl / nurbs)
 
     # --- errors (glrenderer.h postError, errorHandler)
     def post(self, code: int) -> None:
@@ -669,6 +670,17 @@ class Renderer:
         smat[:, 3] = vmat[:, 3]
         self.loaded = (vmat, smat)
 
+    def _smat(self, gl):
+        """The float sampling matrix libGLU samples with (glrenderer.cc)."""
+        if self.loaded_raw == "identity":
+            return [[_F(1.0 if i == j else 0.0) for j in range(4)] for i in range(4)]
+        if self.autoload or self.loaded_raw is None:
+            m1 = np.asarray(gl.glGetFloatv(C.GL_MODELVIEW_MATRIX), _F).reshape(-1)
+            m2 = np.asarray(gl.glGetFloatv(C.GL_PROJECTION_MATRIX), _F).reshape(-1)
+            vp = [int(v) for v in np.asarray(gl.glGetIntegerv(C.GL_VIEWPORT)).reshape(-1)[:4]]
+            return gl_sampling_matrix(m1, m2, vp)[1]
+        return gl_sampling_matrix(*self.loaded_raw)[1]
+
     def _matrices(self, gl):
         if self.autoload or self.loaded is None:
             vmat, smat = sampling_matrix(gl)
@@ -686,6 +698,7 @@ class Renderer:
         self.valid = True
         self.surfaces = []
         self.trims = 0
+        self.trim_list = []
 
     def end_surface(self, gl) -> None:
         if self.in_trim:
@@ -778,10 +791,16 @@ class Renderer:
             return
         if not self.in_trim:
             self.curves.append(make_curve(knots, stride, ctl, order, type_))
+        elif type_ in (100210, 100211) and self.trim_list:
+            nc = 2 if type_ == 100210 else 3
+            n = len(knots) - order
+            pts = read_controls(ctl, (n - 1) * stride + nc)
+            q = Quilt(type_, nc, [_Knotspec(knots, stride, order)], pts)
+            self.trim_list[-1].append(("nurbs", q, nc == 3))
         if auto:
             self.end_curve(gl)
 
-    def pwl_curve(self, gl, count: int, stride: int, type_: int) -> None:
+    def pwl_curve(self, gl, count: int, stride: int, type_: int, data=None) -> None:
         if type_ not in (100210, 100211):
             self.nurbs_error(22)
             self.valid = False
@@ -807,6 +826,14 @@ class Renderer:
             self.nurbs_error(21)
             self.valid = False
             return
+        if data is not None and self.trim_list:
+            nc = 2 if type_ == 100210 else 3
+            a = np.asarray(data, np.float64).reshape(-1).astype(_F)
+            idx = np.arange(count)[:, None] * stride + np.arange(nc)
+            pts = a[idx]
+            if nc == 3:
+                pts = (pts[:, :2] / pts[:, 2:3]).astype(_F)
+            self.trim_list[-1].append(("pwl", pts))
         if auto:
             self.end_curve(gl)
 
@@ -820,6 +847,7 @@ class Renderer:
             self.end_trim()
         self.in_trim = 1
         self.trim_curves = 0
+        self.trim_list.append([])
 
     def end_trim(self) -> None:
         if not self.in_trim:
@@ -840,7 +868,14 @@ class Renderer:
         tlo, thi, tpts = get_range(quilts, 1)
         optimize = self.domain_distance and self.display != N_OUTLINE_PATCH
         if self.trims:
-            _warn("gluBeginTrim: phong draws trimmed NURBS surfaces untrimmed")
+            from phong.gl import _nurbs_trim
+
+            _warn("a trimmed gluNurbsSurface: phong keeps libGLU's trim tessellation, cell "
+                  "grids and trimmed region, but triangulates the quads the trim crosses "
+                  "with its GLU tessellator where libGLU runs its monotone triangulator: "
+                  "the triangles next to the trim differ")
+            _nurbs_trim.draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl))
+            return
         outline_ok = self.display == N_FILL or not self.callback_mode
         if (not optimize and not self.trims and outline_ok
                 and self._path_length_exact(gl, quilts, spts, tpts)):

@@ -1,0 +1,531 @@
+"""GLU NURBS trimming (gluBeginTrim / gluPwlCurve / gluNurbsCurve / gluEndTrim).
+
+What follows libGLU 9.0.2 (libnurbs):
+
+- the trim loops: gluPwlCurve points as given (float); gluNurbsCurve trims converted to
+  Bézier arcs (the same knot insertion as every quilt) and tessellated as
+  arctess.cc tessellateNonlinear / tessellateLinear do, in float: geo_stepsize = the
+  smallest of Quilt::findRates' rates (patch step / min(|edge|, 1), starting at
+  DEF_PATCH_STEPSIZE · range), arc_stepsize = 1 / max(1, calcVelocity) of the arc,
+  nsteps = (int)(bbox size / (geo · arc)), power-basis evaluation and libnurbs' removal
+  of points closer than geo_stepsize (NOELIMINATION unset);
+- the cell grid: per Bézier cell, libGLU's step sizes (Patch::getstepsize for every
+  sampling method) and slicer.cc's line counts for the cell's bounding box
+  (3 + (int)(Δu / du) u lines, 2 + (int)(Δv / dv) v lines, uniformly spaced);
+- the region: the loops with their orientation (outer counterclockwise, holes
+  clockwise), a point is kept where the loops' winding number is positive.
+
+What is approximated (libnurbs' monotone decomposition and nurbtess' sampleMonoPoly
+triangulator are not ported): grid quads wholly inside the region are drawn as
+glEvalMesh2 runs on the cell's grid (libGLU draws its rectBlocks the same way, but on
+the grids of the monotone pieces it cuts each cell into); quads the trim crosses are
+clipped to the region (Sutherland–Hodgman per loop) and triangulated by phong's GLU
+tessellator (libGLU 9.0.2's), drawn as GL_TRIANGLES of glEvalCoord2f. The trimmed
+region and its boundary are libGLU's; the triangles next to the trim differ.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from phong.gl import _constants as C
+
+_F = np.float32
+DEF_PATCH_STEPSIZE = _F(0.4)     # defines.h
+GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
+
+
+# --- the trim loops --------------------------------------------------------------------
+
+
+def bezier_arcs(quilt) -> list[np.ndarray]:
+    """A gluNurbsCurve trim's Bézier arcs (order, ncoords) in knot order."""
+    spec = quilt.qspec[0]
+    arcs = []
+    for i in range(spec.width):
+        a, b = spec.breakpoints[i], spec.breakpoints[i + 1]
+        quilt.select((a,), (b,))
+        ps, ((st, order, _u0, _u1),) = quilt.segment()
+        idx = ps + np.arange(order)[:, None] * st + np.arange(quilt.ncoords)
+        arcs.append(quilt.cpts[idx].astype(_F))
+    return arcs
+
+
+_BERNSTEIN: dict[int, np.ndarray] = {}
+
+
+def _bernstein(order: int) -> np.ndarray:
+    """arctess.cc gl_Bernstein[order-1]: power-basis rows, highest power first."""
+    if order not in _BERNSTEIN:
+        from math import comb
+
+        n = order - 1
+        m = np.zeros((order, order))
+        for row in range(order):        # coefficient of p^(n-row)
+            k = n - row
+            for i in range(order):
+                if i <= k:
+                    m[row, i] = comb(n, k) * comb(k, i) * (-1) ** (k - i)
+        _BERNSTEIN[order] = m.astype(_F)
+    return _BERNSTEIN[order]
+
+
+def _power_coeffs(cp: np.ndarray, coord: int) -> list:
+    """trim_power_coeffs: s += m · point, in float, in the column order."""
+    m = _bernstein(cp.shape[0])
+    out = []
+    for row in m:
+        s = _F(0.0)
+        for mv, pv in zip(row, cp[:, coord], strict=True):
+            s = _F(s + _F(mv * pv))
+        out.append(s)
+    return out
+
+
+def _velocity(cp: np.ndarray, rational: bool) -> np.float32:
+    """Mapdesc::calcVelocity(Non)rational: calcPartialVelocity(..., 1, 1.0)."""
+    p = cp.astype(_F)
+    if rational:
+        p = (p[:, :2] / p[:, 2:3]).astype(_F)
+    n = p.shape[0]
+    d = (p[1:] - p[:-1]).astype(_F) * _F(n - 1)
+    mags = np.sqrt((d.astype(_F) * d).sum(axis=1, dtype=_F)).astype(_F)
+    return _F(mags.max()) if mags.size else _F(0.0)
+
+
+def tessellate_arc(cp: np.ndarray, rational: bool, geo_stepsize) -> np.ndarray:
+    """Subdivider::tessellate + ArcTessellator::tessellateNonlinear / tessellateLinear."""
+    geo = _F(geo_stepsize)
+    vmax = _velocity(cp, rational)
+    arc_step = _F(_F(1.0) / vmax) if vmax > 1.0 else _F(1.0)
+    stepsize = _F(geo * arc_step)
+    order = cp.shape[0]
+
+    def point(k):
+        b = cp[k]
+        if rational:
+            return (_F(b[0] / b[2]), _F(b[1] / b[2]))
+        return (_F(b[0]), _F(b[1]))
+
+    if order == 2:
+        (s1, t1), (s2, t2) = point(0), point(1)
+        sn = 1 + int(_F(abs(_F(s2 - s1)) / stepsize))
+        tn = 1 + int(_F(abs(_F(t2 - t1)) / stepsize))
+        n = max(1, max(sn, tn))
+        ss, ts = _F(_F(s2 - s1) / _F(n)), _F(_F(t2 - t1) / _F(n))
+        pts = [(s1, t1)]
+        s, t = s1, t1
+        for _ in range(1, n):
+            s, t = _F(s + ss), _F(t + ts)
+            pts.append((s, t))
+        pts.append((s2, t2))
+        return np.array(pts, _F)
+    lo, hi = cp[:, :2].min(axis=0), cp[:, :2].max(axis=0)
+    size = _F(hi[0] - lo[0])
+    if size < _F(hi[1] - lo[1]):
+        size = _F(hi[1] - lo[1])
+    nsteps = int(_F(size / stepsize))
+    if nsteps <= 0:
+        nsteps = 1
+    dp = _F(_F(1.0) / _F(nsteps))
+    pu, pv = _power_coeffs(cp, 0), _power_coeffs(cp, 1)
+    pw = _power_coeffs(cp, 2) if rational else None
+    verts = [point(0)]
+    ocanremove, ods, odt = False, _F(0), _F(0)
+    for step in range(1, nsteps):
+        p = _F(dp * _F(step))
+        u, v = pu[0], pv[0]
+        w = pw[0] if rational else None
+        for i in range(1, order):
+            u = _F(_F(u * p) + pu[i])
+            v = _F(_F(v * p) + pv[i])
+            if rational:
+                w = _F(_F(w * p) + pw[i])
+        cur = (_F(u / w), _F(v / w)) if rational else (u, v)
+        prev = verts[-1]
+        ds, dt = _F(abs(_F(cur[0] - prev[0]))), _F(abs(_F(cur[1] - prev[1])))
+        canremove = ds < geo and dt < geo
+        if ocanremove and canremove:
+            nds, ndt = _F(ds + ods), _F(dt + odt)
+            if nds < geo and ndt < geo:
+                verts[-1] = cur          # the previous point is dropped
+                ods, odt, ocanremove = nds, ndt, True
+                continue
+        ocanremove, ods, odt = canremove, ds, dt
+        verts.append(cur)
+    verts.append(point(order - 1))
+    return np.array(verts, _F)
+
+
+def find_rate(r, quilts, spts, tpts, smat) -> np.float32:
+    """Quilt::findRates → min(rate[0], rate[1]): the trims' geo_stepsize."""
+    from phong.gl import _nurbs as N
+
+    rate = [None, None]
+    for q in quilts:
+        qrate = [_F(DEF_PATCH_STEPSIZE * _F(q.qspec[k].breakpoints[q.qspec[k].width]
+                                            - q.qspec[k].breakpoints[0])) for k in (0, 1)]
+        for i in range(len(spts) - 1):
+            for j in range(len(tpts) - 1):
+                pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
+                s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
+                for k, spec in ((0, s_spec), (1, t_spec)):
+                    edge = _F(min(abs(float(ptb[k] - pta[k])), 1.0))
+                    x = _F(spec.stepsize / edge)
+                    if x < qrate[k]:
+                        qrate[k] = x
+        _ = N
+        for k in (0, 1):
+            if rate[k] is None or qrate[k] < rate[k]:
+                rate[k] = qrate[k]
+    return rate[0] if rate[0] < rate[1] else rate[1]
+
+
+def cell_specs(r, quilts, pta, ptb, smat):
+    """Patchlist::getstepsize for one cell: the minimum step over its quilts' patches."""
+    from phong.gl import _nurbs as N
+
+    s_spec, t_spec = N._Spec(pta[0], ptb[0]), N._Spec(pta[1], ptb[1])
+    for q in quilts:
+        q.select(pta, ptb)
+        ps, ((us, uo, _u0, _u1), (vs, vo, _v0, _v1)) = q.segment()
+        idx = ps + np.arange(uo)[:, None, None] * us \
+            + np.arange(vo)[None, :, None] * vs + np.arange(q.ncoords)
+        pts = q.cpts[idx]
+        patch = {"q": q, "range": [pta[0], ptb[0], pta[1], ptb[1]],
+                 "spts": N._homogeneous_sampling(q, pts, smat) if q.type in N.SAMPLED
+                 else pts}
+        a, b = N._patch_steps(r, patch)
+        if a.stepsize < s_spec.stepsize:
+            s_spec.stepsize = a.stepsize
+        if b.stepsize < t_spec.stepsize:
+            t_spec.stepsize = b.stepsize
+    return s_spec, t_spec
+
+
+def build_loops(trims, geo_stepsize) -> list[np.ndarray]:
+    """Each trim (a list of ("pwl", (n, 2)) / ("nurbs", quilt, rational)) as one closed
+    polyline (n, 2) float32, the closing point not repeated."""
+    loops = []
+    for pieces in trims:
+        pts: list = []
+        for piece in pieces:
+            if piece[0] == "pwl":
+                seg = np.asarray(piece[1], _F).reshape(-1, 2)
+                segs = [seg]
+            else:
+                segs = [tessellate_arc(cp, piece[2], geo_stepsize)
+                        for cp in bezier_arcs(piece[1])]
+            for seg in segs:
+                for p in seg:
+                    q = (_F(p[0]), _F(p[1]))
+                    if not pts or pts[-1] != q:
+                        pts.append(q)
+        if len(pts) > 1 and pts[0] == pts[-1]:
+            pts.pop()
+        if len(pts) >= 3:
+            loops.append(np.array(pts, _F))
+    return loops
+
+
+# --- the region ------------------------------------------------------------------------
+
+
+def winding(loops, u, v) -> np.ndarray:
+    """The loops' winding number at the points (u, v) (arrays of one shape)."""
+    w = np.zeros(np.shape(u), np.int32)
+    pu, pv = np.asarray(u, np.float64), np.asarray(v, np.float64)
+    for loop in loops:
+        a = loop.astype(np.float64)
+        b = np.roll(a, -1, axis=0)
+        for (ax, ay), (bx, by) in zip(a, b, strict=True):
+            up = (ay <= pv) & (by > pv)
+            down = (ay > pv) & (by <= pv)
+            if not (up.any() or down.any()):
+                continue
+            side = (bx - ax) * (pv - ay) - (pu - ax) * (by - ay)
+            w += (up & (side > 0)).astype(np.int32)
+            w -= (down & (side < 0)).astype(np.int32)
+    return w
+
+
+def _clip(poly, axis: int, value: float, keep_greater: bool):
+    """Sutherland–Hodgman against one axis-aligned half plane (keeps winding numbers)."""
+    out = []
+    n = len(poly)
+    for k in range(n):
+        a, b = poly[k - 1], poly[k]
+        ina = a[axis] >= value if keep_greater else a[axis] <= value
+        inb = b[axis] >= value if keep_greater else b[axis] <= value
+        if inb:
+            if not ina:
+                out.append(_cross(a, b, axis, value))
+            out.append(b)
+        elif ina:
+            out.append(_cross(a, b, axis, value))
+    return out
+
+
+def _cross(a, b, axis, value):
+    t = (value - a[axis]) / (b[axis] - a[axis])
+    other = a[1 - axis] + t * (b[1 - axis] - a[1 - axis])
+    return (value, other) if axis == 0 else (other, value)
+
+
+def clip_to_box(loops, u0, u1, v0, v1) -> list[list]:
+    out = []
+    for loop in loops:
+        lo, hi = loop.min(axis=0), loop.max(axis=0)
+        if hi[0] < u0 or lo[0] > u1 or hi[1] < v0 or lo[1] > v1:
+            continue
+        poly = [(float(x), float(y)) for x, y in loop]
+        for axis, value, greater in ((0, u0, True), (0, u1, False), (1, v0, True),
+                                     (1, v1, False)):
+            poly = _clip(poly, axis, value, greater)
+            if not poly:
+                break
+        if len(poly) >= 3:
+            out.append(poly)
+    return out
+
+
+def _triangulate(contours) -> list:
+    """Triangles (u, v) of the contours' positive-winding region: phong's GLU tessellator
+    (libGLU's), GL_TRIANGLES only (an edge-flag callback), counterclockwise about +z."""
+    from phong.gl import GLU
+
+    tris: list = []
+    t = GLU.gluNewTess()
+    GLU.gluTessProperty(t, GLU.GLU_TESS_WINDING_RULE, GLU.GLU_TESS_WINDING_POSITIVE)
+    GLU.gluTessNormal(t, 0.0, 0.0, 1.0)
+    GLU.gluTessCallback(t, GLU.GLU_TESS_BEGIN, lambda _type: None)
+    GLU.gluTessCallback(t, GLU.GLU_TESS_EDGE_FLAG, lambda _flag: None)
+    GLU.gluTessCallback(t, GLU.GLU_TESS_VERTEX, lambda d: tris.append(d))
+    GLU.gluTessCallback(t, GLU.GLU_TESS_END, lambda: None)
+    GLU.gluTessCallback(t, GLU.GLU_TESS_COMBINE,
+                        lambda coords, _data, _weights: (coords[0], coords[1]))
+    GLU.gluTessBeginPolygon(t, None)
+    for poly in contours:
+        GLU.gluTessBeginContour(t)
+        for p in poly:
+            GLU.gluTessVertex(t, (p[0], p[1], 0.0), (p[0], p[1]))
+        GLU.gluTessEndContour(t)
+    GLU.gluTessEndPolygon(t)
+    GLU.gluDeleteTess(t)
+    return tris
+
+
+def cell_grid(lo, hi, du, dv):
+    """slicer.cc slice_new's line counts for a box: (n_u intervals, n_v intervals)."""
+    du, dv = _F(abs(du)), _F(abs(dv))
+    wu, wv = _F(hi[0] - lo[0]), _F(hi[1] - lo[1])
+    nul = 2 if du > wu else 3 + int(_F(wu / du))
+    nvl = 2 if dv >= wv else 2 + int(_F(wv / dv))
+    return nul - 1, nvl - 1
+
+
+def trim_cell(loops, u0, u1, v0, v1, du, dv):
+    """One cell's drawing: [("grid", nu, u0, u1, nv, v1, v0), ("meshrun", i0, i1, j),
+    ("tris", [(u, v), ...])] — grid index j counts from v1 down (libGLU's reversed v)."""
+    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
+    nu, nv = cell_grid((u0, v0), (u1, v1), du, dv)
+    ops: list = []
+    # Mesa's evaluator grid: u = u1' + i · du', du' = (u2' − u1') / n in float
+    gdu = _F(_F(u1 - u0) / _F(nu))
+    gdv = _F(_F(v0 - v1) / _F(nv))
+    us = np.array([u0 + _F(_F(i) * gdu) for i in range(nu + 1)], _F)
+    vs = np.array([v1 + _F(_F(j) * gdv) for j in range(nv + 1)], _F)
+    us[-1], vs[-1] = u1, v0
+    # a quad no trim edge crosses is wholly inside or outside: its centre decides
+    uc = 0.5 * (us[:-1].astype(np.float64) + us[1:])
+    vc = 0.5 * (vs[:-1].astype(np.float64) + vs[1:])
+    uu, vv = np.meshgrid(uc, vc, indexing="ij")
+    full = winding(loops, uu, vv) > 0                      # (nu, nv)
+    crossed = np.zeros((nu, nv), bool)
+    for loop in loops:
+        a = loop.astype(np.float64)
+        b = np.roll(a, -1, axis=0)
+        lo_u, hi_u = np.minimum(a[:, 0], b[:, 0]), np.maximum(a[:, 0], b[:, 0])
+        lo_v, hi_v = np.minimum(a[:, 1], b[:, 1]), np.maximum(a[:, 1], b[:, 1])
+        i0 = np.searchsorted(us, lo_u, side="right") - 1
+        i1 = np.searchsorted(us, hi_u, side="left")
+        # vs decreases: index of v is counted from v1
+        j0 = np.searchsorted(-vs, -hi_v, side="right") - 1
+        j1 = np.searchsorted(-vs, -lo_v, side="left")
+        # an edge along a grid line (the cell's border) crosses no quad
+        on_u = (a[:, 0] == b[:, 0]) & np.isin(a[:, 0], us)
+        on_v = (a[:, 1] == b[:, 1]) & np.isin(a[:, 1], vs)
+        keep = ~(on_u | on_v)
+        for a0, a1, b0, b1 in zip(i0[keep], i1[keep], j0[keep], j1[keep], strict=True):
+            a0, b0 = min(max(a0, 0), nu - 1), min(max(b0, 0), nv - 1)
+            a1, b1 = min(max(a1, a0 + 1), nu), min(max(b1, b0 + 1), nv)
+            crossed[a0:a1, b0:b1] = True
+    full &= ~crossed
+    if full.any():
+        ops.append(("grid", nu, u0, u1, nv, v1, v0))
+        for j in range(nv):
+            row = full[:, j]
+            if not row.any():
+                continue
+            edges = np.flatnonzero(np.diff(np.concatenate(([0], row.astype(np.int8), [0]))))
+            for a, b in zip(edges[::2], edges[1::2], strict=True):
+                ops.append(("meshrun", int(a), int(b), j))
+    tris: list = []
+    for i, j in zip(*np.nonzero(crossed), strict=True):
+        box = (float(us[i]), float(us[i + 1]), float(vs[j + 1]), float(vs[j]))
+        contours = clip_to_box(loops, *box)
+        if contours:
+            tris += _triangulate(contours)
+    if tris:
+        ops.append(("tris", tris))
+    return ops
+
+
+def outline_loops(loops) -> list:
+    """GLU_OUTLINE_PATCH: each loop's tessellated boundary as a closed line strip."""
+    return [[(float(p[0]), float(p[1])) for p in np.vstack([lp, lp[:1]])] for lp in loops]
+
+
+__all__ = ["GLU_MAP1_TRIM_2", "GLU_MAP1_TRIM_3", "C", "build_loops", "cell_specs",
+           "find_rate", "outline_loops", "trim_cell", "winding"]
+
+
+# --- drawing ---------------------------------------------------------------------------
+
+
+def _cell_maps(quilts, pta, ptb):
+    """Each quilt's Bézier patch over the cell: [(quilt, pts (uorder, vorder, k))]."""
+    out = []
+    for q in quilts:
+        q.select(pta, ptb)
+        ps, ((us, uo, _u0, _u1), (vs, vo, _v0, _v1)) = q.segment()
+        idx = ps + np.arange(uo)[:, None, None] * us \
+            + np.arange(vo)[None, :, None] * vs + np.arange(q.ncoords)
+        out.append((q, q.cpts[idx]))
+    return out
+
+
+def _outline_strips(loops, u0, u1, v0, v1, single: bool) -> list:
+    """The loops' segments whose midpoint lies in the cell, as runs of line strips."""
+    strips = []
+    for loop in loops:
+        closed = np.vstack([loop, loop[:1]]).astype(np.float64)
+        if single:
+            strips.append([(float(a), float(b)) for a, b in closed])
+            continue
+        mid = 0.5 * (closed[1:] + closed[:-1])
+        ok = (mid[:, 0] >= u0) & (mid[:, 0] <= u1) & (mid[:, 1] >= v0) & (mid[:, 1] <= v1)
+        k = 0
+        while k < len(ok):
+            if not ok[k]:
+                k += 1
+                continue
+            e = k
+            while e < len(ok) and ok[e]:
+                e += 1
+            strips.append([(float(a), float(b)) for a, b in closed[k:e + 1]])
+            k = e
+    return strips
+
+
+def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> None:
+    """A trimmed gluNurbsSurface: per Bézier cell (s-major) the maps, then the trimmed
+    region on the cell's grid, through GL or to the GLU_NURBS_* callbacks."""
+    from phong.gl import _nurbs as N
+
+    geo = find_rate(r, quilts, spts, tpts, smat)
+    loops = build_loops(r.trim_list, geo)
+    if not loops:
+        return
+    lo, hi = np.vstack(loops).min(axis=0), np.vstack(loops).max(axis=0)
+    cells = []
+    single = len(spts) == 2 and len(tpts) == 2
+    for i in range(len(spts) - 1):
+        for j in range(len(tpts) - 1):
+            pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
+            if hi[0] <= pta[0] or lo[0] >= ptb[0] or hi[1] <= pta[1] or lo[1] >= ptb[1]:
+                continue
+            maps = _cell_maps(quilts, pta, ptb)
+            if r.display == N.N_OUTLINE_PATCH:
+                strips = _outline_strips(loops, float(pta[0]), float(ptb[0]),
+                                         float(pta[1]), float(ptb[1]), single)
+                ops = [("lines", s) for s in strips]
+            else:
+                s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
+                ops = trim_cell(loops, pta[0], ptb[0], pta[1], ptb[1],
+                                s_spec.stepsize, t_spec.stepsize)
+            if ops:
+                cells.append((pta, ptb, maps, ops))
+    if r.callback_mode:
+        _callback_cells(r, gl, cells)
+        return
+    gl.glPushAttrib(C.GL_EVAL_BIT)
+    modes = N._polygon_modes(gl)
+    wire = r.display == N.N_OUTLINE_POLY
+    if modes is not None or wire:
+        gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if wire else C.GL_FILL)
+    mesh_mode = C.GL_LINE if wire else C.GL_FILL
+    for pta, ptb, maps, ops in cells:
+        for q, pts in maps:
+            uo, vo, k = pts.shape
+            gl.glMap2f(q.type, float(pta[0]), float(ptb[0]), k * vo, uo, float(pta[1]),
+                       float(ptb[1]), k, vo, pts.reshape(-1))
+            gl.glEnable(q.type)
+        for op in ops:
+            if op[0] == "grid":
+                nu, a, b, nv, c, d = op[1:]
+                gl.glMapGrid2d(nu, float(a), float(b), nv, float(c), float(d))
+            elif op[0] == "meshrun":
+                gl.glEvalMesh2(mesh_mode, op[1], op[2], op[3], op[3] + 1)
+            elif op[0] == "tris":
+                gl.glBegin(C.GL_TRIANGLES)
+                for u, v in op[1]:
+                    gl.glEvalCoord2f(u, v)
+                gl.glEnd()
+            else:
+                gl.glBegin(C.GL_LINE_STRIP)
+                for u, v in op[1]:
+                    gl.glEvalCoord2f(u, v)
+                gl.glEnd()
+    gl.glPopAttrib()
+    if modes is not None or wire:
+        front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
+        gl.glPolygonMode(C.GL_FRONT, front)
+        gl.glPolygonMode(C.GL_BACK, back)
+
+
+def _callback_cells(r, gl, cells) -> None:
+    """GLU_NURBS_TESSELLATOR: the same primitives evaluated by insurfeval.cc's machines."""
+    from phong.gl import _nurbs as N
+
+    bpms: list[dict] = []
+    for pta, ptb, maps, ops in cells:
+        for q, pts in maps:
+            kind = N._KIND.get(q.type, 3)
+            if not bpms or kind in bpms[-1]["patches"]:
+                bpms.append({"patches": {}, "strips": []})
+            bpms[-1]["patches"][kind] = (q.ncoords, pta[0], ptb[0], pts.shape[0], pta[1],
+                                         ptb[1], pts.shape[1], pts)
+            gl.glEnable(q.type)
+        grid = None
+        for op in ops:
+            if op[0] == "grid":
+                nu, a, b, nv, c, d = op[1:]
+                du, dv = _F(_F(b - a) / _F(nu)), _F(_F(d - c) / _F(nv))
+                grid = (a, du, c, dv)
+            elif op[0] == "meshrun":
+                a, du, c, dv = grid
+                v_top, v_bot = _F(c + _F(_F(op[3]) * dv)), _F(c + _F(_F(op[3] + 1) * dv))
+                uvs = []
+                for i in range(op[1], op[2] + 1):
+                    u = _F(a + _F(_F(i) * du))
+                    uvs += [(u, v_top), (u, v_bot)]
+                bpms[-1]["strips"].append((C.GL_QUAD_STRIP, uvs))
+            elif op[0] == "tris":
+                bpms[-1]["strips"].append((C.GL_TRIANGLES, [(_F(u), _F(v)) for u, v in op[1]]))
+            else:
+                bpms[-1]["strips"].append((C.GL_LINE_STRIP,
+                                           [(_F(u), _F(v)) for u, v in op[1]]))
+    ev = N._CallbackEvaluator(r)
+    for bpm in reversed(bpms):
+        ev.evaluate(bpm)
