@@ -33,6 +33,7 @@ from phong.gl import _constants as C
 _F = np.float32
 DEF_PATCH_STEPSIZE = _F(0.4)     # defines.h
 GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
+PER_QUAD = True    # crossed quads clipped one by one (True) or one band per cell (False)
 
 
 # --- the trim loops --------------------------------------------------------------------
@@ -324,7 +325,26 @@ def cell_grid(lo, hi, du, dv):
     return nul - 1, nvl - 1
 
 
-def trim_cell(loops, u0, u1, v0, v1, du, dv):
+def _densify(poly, sides, us, vs):
+    """Grid vertices on the polygon's runs along the cell sides at interior knots (where
+    libGLU's split arcs are tessellated at the cell's step)."""
+    out = []
+    n = len(poly)
+    for k in range(n):
+        a, b = poly[k], poly[(k + 1) % n]
+        out.append(a)
+        for axis, value in sides:
+            if a[axis] == value and b[axis] == value:
+                grid = (vs if axis == 0 else us).astype(np.float64)
+                lo, hi = sorted((a[1 - axis], b[1 - axis]))
+                mids = grid[(grid > lo) & (grid < hi)]
+                mids = np.sort(mids) if b[1 - axis] > a[1 - axis] else np.sort(mids)[::-1]
+                out += [(value, float(m)) if axis == 0 else (float(m), value) for m in mids]
+                break
+    return out
+
+
+def trim_cell(loops, u0, u1, v0, v1, du, dv, inner_sides=()):
     """One cell's drawing: [("grid", nu, u0, u1, nv, v1, v0), ("meshrun", i0, i1, j),
     ("tris", [(u, v), ...])] — grid index j counts from v1 down (libGLU's reversed v)."""
     u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
@@ -352,11 +372,7 @@ def trim_cell(loops, u0, u1, v0, v1, du, dv):
         # vs decreases: index of v is counted from v1
         j0 = np.searchsorted(-vs, -hi_v, side="right") - 1
         j1 = np.searchsorted(-vs, -lo_v, side="left")
-        # an edge along a grid line (the cell's border) crosses no quad
-        on_u = (a[:, 0] == b[:, 0]) & np.isin(a[:, 0], us)
-        on_v = (a[:, 1] == b[:, 1]) & np.isin(a[:, 1], vs)
-        keep = ~(on_u | on_v)
-        for a0, a1, b0, b1 in zip(i0[keep], i1[keep], j0[keep], j1[keep], strict=True):
+        for a0, a1, b0, b1 in zip(i0, i1, j0, j1, strict=True):
             a0, b0 = min(max(a0, 0), nu - 1), min(max(b0, 0), nv - 1)
             a1, b1 = min(max(a1, a0 + 1), nu), min(max(b1, b0 + 1), nv)
             crossed[a0:a1, b0:b1] = True
@@ -370,12 +386,29 @@ def trim_cell(loops, u0, u1, v0, v1, du, dv):
             edges = np.flatnonzero(np.diff(np.concatenate(([0], row.astype(np.int8), [0]))))
             for a, b in zip(edges[::2], edges[1::2], strict=True):
                 ops.append(("meshrun", int(a), int(b), j))
-    tris: list = []
-    for i, j in zip(*np.nonzero(crossed), strict=True):
-        box = (float(us[i]), float(us[i + 1]), float(vs[j + 1]), float(vs[j]))
-        contours = clip_to_box(loops, *box)
-        if contours:
-            tris += _triangulate(contours)
+    # the band between the trim and the inside quads, as libGLU's sampleMonoPoly leaves
+    # it: trim vertices joined to the grid vertices around the inside quads (one
+    # tessellation: the loops, with each row run of inside quads as a clockwise hole)
+    if PER_QUAD:
+        tris = []
+        for i, j in zip(*np.nonzero(crossed), strict=True):
+            box = (float(us[i]), float(us[i + 1]), float(vs[j + 1]), float(vs[j]))
+            cs = clip_to_box(loops, *box)
+            if cs:
+                tris += _triangulate(cs)
+        if tris:
+            ops.append(("tris", tris))
+        return ops
+    contours = clip_to_box(loops, float(u0), float(u1), float(v0), float(v1))
+    if inner_sides:
+        contours = [_densify(c, inner_sides, us, vs) for c in contours]
+    for op in ops:
+        if op[0] == "meshrun":
+            _, a, b, j = op
+            top = [(float(us[i]), float(vs[j])) for i in range(a, b + 1)]
+            bot = [(float(us[i]), float(vs[j + 1])) for i in range(b, a - 1, -1)]
+            contours.append(top + bot)
+    tris = _triangulate(contours) if contours else []
     if tris:
         ops.append(("tris", tris))
     return ops
@@ -452,8 +485,12 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> None:
                 ops = [("lines", s) for s in strips]
             else:
                 s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
+                sides = [(0, float(pta[0]))] if i > 0 else []
+                sides += [(0, float(ptb[0]))] if i < len(spts) - 2 else []
+                sides += [(1, float(pta[1]))] if j > 0 else []
+                sides += [(1, float(ptb[1]))] if j < len(tpts) - 2 else []
                 ops = trim_cell(loops, pta[0], ptb[0], pta[1], ptb[1],
-                                s_spec.stepsize, t_spec.stepsize)
+                                s_spec.stepsize, t_spec.stepsize, sides)
             if ops:
                 cells.append((pta, ptb, maps, ops))
     if r.callback_mode:

@@ -1,0 +1,231 @@
+"""GLU NURBS trims against the real libGLU 9.0.2 (ctypes, GLU_NURBS_TESSELLATOR mode).
+
+libGLU's callbacks give every triangle's (u, v) (the vertex callback's array carries
+x, y, z, u, v). The trimmed region phong draws — the trim loops as libGLU tessellates
+them (gluPwlCurve, gluNurbsCurve through arctess.cc), outer loops counterclockwise,
+holes clockwise — has libGLU's area to float precision; its triangles near the trim are
+phong's own (libnurbs' monotone triangulator is not ported, docs/GL-SEMANTICS.md §19).
+"""
+
+import ctypes
+import math
+import os
+import sys
+import warnings
+
+import numpy as np
+import pytest
+
+from phong.gl import GLU, _nurbs
+from phong.gl import _nurbs_trim as TR
+
+sys.path.insert(0, os.path.dirname(__file__))
+from test_nurbs import _BEGIN, _END, _VEC, K4, MODEL, PROJ, V3, VIEWPORT, _book, _floats, _lib, _NoGL, _wave  # noqa: E402
+
+TRIM2, TRIM3 = 100210, 100211
+EDGE = [(0, 0), (1, 0), (1, 1), (0, 1), (0, 0)]
+CURVE = ([0, 0, 0, 0, 1, 1, 1, 1], [(0.25, 0.5), (0.25, 0.75), (0.75, 0.75), (0.75, 0.5)])
+PWL = [(0.75, 0.5), (0.5, 0.25), (0.25, 0.5)]
+BOOK_TRIMS = [[("pwl", EDGE)], [("nurbs", CURVE), ("pwl", PWL)]]   # Red Book trim.c
+
+
+def _circle(cx, cy, r):
+    w = math.sqrt(0.5)
+    offs = [(1, 0, 1), (1, -1, w), (0, -1, 1), (-1, -1, w), (-1, 0, 1), (-1, 1, w),
+            (0, 1, 1), (1, 1, w), (1, 0, 1)]
+    return ([0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1],
+            [((cx + r * dx) * ww, (cy + r * dy) * ww, ww) for dx, dy, ww in offs])
+
+
+WAVE = ([0, 0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1, 1], [0, 0, 0, 0.5, 1.5, 2, 2, 2], 15, 3, _wave(),
+        4, 3, V3)
+WAVE_TRIMS = [[("pwl", [(0, 0), (1, 0), (1, 2), (0, 2), (0, 0)])],
+              [("pwl", [(0.1, 0.3), (0.1, 1.1), (0.4, 1.1), (0.4, 0.3), (0.1, 0.3)])],
+              [("nurbs3", _circle(0.7, 1.2, 0.18))]]
+BOOK = (K4, K4, 12, 3, _book(), 4, 4, V3)
+TOL, METHOD = GLU.GLU_SAMPLING_TOLERANCE, GLU.GLU_SAMPLING_METHOD
+DOMAIN = [(METHOD, GLU.GLU_DOMAIN_DISTANCE), (GLU.GLU_U_STEP, 10), (GLU.GLU_V_STEP, 10)]
+
+
+def trimmed_libglu(args, trims, props):
+    lib = _lib()
+    lib.gluLoadSamplingMatrices.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_int)]
+    ev: list = []
+    cbs = [_BEGIN(lambda t: ev.append(("begin", int(t)))),
+           _VEC(lambda p: ev.append(("vertex",) + tuple(np.float32(p[i]) for i in range(5)))),
+           _END(lambda: ev.append(("end",)))]
+    n = lib.gluNewNurbsRenderer()
+    lib.gluNurbsProperty(n, GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    lib.gluNurbsProperty(n, GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        lib.gluNurbsProperty(n, p, v)
+    lib.gluLoadSamplingMatrices(n, (ctypes.c_float * 16)(*MODEL), (ctypes.c_float * 16)(*PROJ),
+                                (ctypes.c_int * 4)(*VIEWPORT))
+    for which, cb in zip((GLU.GLU_NURBS_BEGIN, GLU.GLU_NURBS_VERTEX, GLU.GLU_NURBS_END), cbs,
+                         strict=True):
+        lib.gluNurbsCallback(n, which, ctypes.cast(cb, ctypes.c_void_p))
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    keep = [_floats(sk), _floats(tk), _floats(ctl)]
+    lib.gluBeginSurface(n)
+    lib.gluNurbsSurface(n, len(sk), keep[0], len(tk), keep[1], ss, ts, keep[2], so, to, ty)
+    for loop in trims:
+        lib.gluBeginTrim(n)
+        for kind, data in loop:
+            if kind == "pwl":
+                a = _floats([c for p in data for c in p])
+                keep.append(a)
+                lib.gluPwlCurve(n, len(data), a, 2, TRIM2)
+            else:
+                knots, pts = data
+                nc = 3 if kind == "nurbs3" else 2
+                k, c = _floats(knots), _floats([x for p in pts for x in p])
+                keep += [k, c]
+                lib.gluNurbsCurve(n, len(knots), k, nc, c, len(knots) - len(pts),
+                                  TRIM3 if nc == 3 else TRIM2)
+        lib.gluEndTrim(n)
+    lib.gluEndSurface(n)
+    lib.gluDeleteNurbsRenderer(n)
+    return ev
+
+
+def trimmed_phong(args, trims, props):
+    ev: list = []
+    r = _nurbs.Renderer()
+    r.set_property(GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    r.set_property(GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        r.set_property(p, v)
+    r.load_sampling_matrices(MODEL, PROJ, VIEWPORT)
+    r.tess_callbacks = {
+        "begin": lambda t: ev.append(("begin", int(t))),
+        "vertex": lambda p: ev.append(("vertex",) + tuple(np.float32(x) for x in p)),
+        "end": lambda: ev.append(("end",))}
+    gl = _NoGL()
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    r.begin_surface(gl)
+    r.surface(gl, sk, tk, ss, ts, np.asarray(ctl, np.float32), so, to, ty)
+    for loop in trims:
+        r.begin_trim(gl)
+        for kind, data in loop:
+            if kind == "pwl":
+                r.pwl_curve(gl, len(data), 2, TRIM2, np.asarray(data, np.float32).reshape(-1))
+            else:
+                knots, pts = data
+                nc = 3 if kind == "nurbs3" else 2
+                r.curve(gl, knots, nc, np.asarray(pts, np.float32).reshape(-1),
+                        len(knots) - len(pts), TRIM3 if nc == 3 else TRIM2)
+        r.end_trim()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r.end_surface(gl)
+    return ev
+
+
+def triangles(ev) -> np.ndarray:
+    """The (u, v) triangles of fans, strips, quad strips and triangle lists."""
+    out: list = []
+    cur: list = []
+    typ = None
+    for e in ev:
+        if e[0] == "begin":
+            cur, typ = [], e[1]
+        elif e[0] == "vertex":
+            cur.append((float(e[4]), float(e[5])))
+        elif e[0] == "end":
+            if typ == 4:
+                out += [cur[k:k + 3] for k in range(0, len(cur) - 2, 3)]
+            elif typ == 6:
+                out += [[cur[0], cur[k], cur[k + 1]] for k in range(1, len(cur) - 1)]
+            elif typ == 8:
+                for k in range(0, len(cur) - 3, 2):
+                    out += [[cur[k], cur[k + 1], cur[k + 2]], [cur[k + 2], cur[k + 1], cur[k + 3]]]
+            elif typ == 5:
+                out += [[cur[k], cur[k + 1], cur[k + 2]] if k % 2 == 0 else
+                        [cur[k + 1], cur[k], cur[k + 2]] for k in range(len(cur) - 2)]
+    return np.array(out, np.float64).reshape(-1, 3, 2)
+
+
+def signed_areas(t: np.ndarray) -> np.ndarray:
+    return 0.5 * ((t[:, 1, 0] - t[:, 0, 0]) * (t[:, 2, 1] - t[:, 0, 1])
+                  - (t[:, 2, 0] - t[:, 0, 0]) * (t[:, 1, 1] - t[:, 0, 1]))
+
+
+CASES = {
+    "trim_c_default": (BOOK, BOOK_TRIMS, []),
+    "trim_c_tol25": (BOOK, BOOK_TRIMS, [(TOL, 25.0)]),
+    "trim_c_tol8": (BOOK, BOOK_TRIMS, [(TOL, 8.0)]),
+    "trim_c_domain": (BOOK, BOOK_TRIMS, DOMAIN),
+    "wave_rect_circle_holes": (WAVE, WAVE_TRIMS, [(TOL, 20.0)]),
+    "wave_domain": (WAVE, WAVE_TRIMS, DOMAIN),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_trimmed_region_is_libglus(name):
+    # the same trim tessellation (nurbs trims: arctess.cc with Quilt::findRates' step)
+    # gives the same region: the (u, v) areas agree to float rounding, and every
+    # triangle is counterclockwise (front facing) as libGLU's
+    args, trims, props = CASES[name]
+    ours = signed_areas(triangles(trimmed_phong(args, trims, props)))
+    theirs = signed_areas(triangles(trimmed_libglu(args, trims, props)))
+    assert ours.sum() == pytest.approx(theirs.sum(), abs=2e-6)
+    assert (ours > -1e-9).all()
+    assert theirs.sum() < 0.9 * (2.0 if args is WAVE else 1.0)    # the holes are cut
+
+
+def test_trim_tessellation_follows_arctess():
+    # tessellateNonlinear: nsteps = (int)(bbox size / (geo · 1/velocity)), the first and
+    # last points exact, points closer than geo_stepsize merged
+    q = _nurbs.Quilt(TRIM2, 2, [_nurbs._Knotspec(CURVE[0], 2, 4)],
+                     np.asarray(CURVE[1], np.float32).reshape(-1))
+    (cp,) = TR.bezier_arcs(q)
+    pts = TR.tessellate_arc(cp, False, np.float32(0.05))
+    # velocity 3 · 0.5 = 1.5: step 0.05 · (1 / 1.5) in float, size 0.5 → (int) 14.99… = 14
+    # steps, 15 points (no two consecutive steps together below 0.05)
+    step = np.float32(np.float32(0.05) * np.float32(np.float32(1.0) / np.float32(1.5)))
+    assert len(pts) == int(np.float32(np.float32(0.5) / step)) + 1 == 15
+    assert tuple(pts[0]) == (0.25, 0.5) and tuple(pts[-1]) == (0.75, 0.5)
+    coarse = TR.tessellate_arc(cp, False, np.float32(0.3))
+    assert len(coarse) < 4 and tuple(coarse[-1]) == (0.75, 0.5)
+
+
+def test_winding_keeps_outer_and_cuts_holes():
+    loops = [np.array([(0, 0), (1, 0), (1, 1), (0, 1)], np.float32),
+             np.array([(0.4, 0.4), (0.4, 0.6), (0.6, 0.6), (0.6, 0.4)], np.float32)]
+    w = TR.winding(loops, np.array([0.2, 0.5, 1.5]), np.array([0.2, 0.5, 0.5]))
+    assert list(w) == [1, 0, 0]
+
+
+def test_gl_mode_draws_the_trimmed_surface_through_evaluators():
+    # GL mode: per cell the maps, glMapGrid2d + glEvalMesh2 runs for the inside quads,
+    # GL_TRIANGLES of glEvalCoord2f next to the trim
+    calls: list = []
+
+    class GL(_NoGL):
+        def __getattr__(self, name):
+            if name.startswith("gl"):
+                return lambda *a: calls.append((name,) + a)
+            raise AttributeError(name)
+
+    r = _nurbs.Renderer()
+    r.set_property(GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    r.load_sampling_matrices(MODEL, PROJ, VIEWPORT)
+    gl = GL()
+    r.begin_surface(gl)
+    r.surface(gl, K4, K4, 12, 3, np.asarray(_book(), np.float32), 4, 4, V3)
+    for loop in BOOK_TRIMS:
+        r.begin_trim(gl)
+        for kind, data in loop:
+            if kind == "pwl":
+                r.pwl_curve(gl, len(data), 2, TRIM2, np.asarray(data, np.float32).reshape(-1))
+            else:
+                r.curve(gl, data[0], 2, np.asarray(data[1], np.float32).reshape(-1), 4, TRIM2)
+        r.end_trim()
+    with pytest.warns(Warning, match="trimmed gluNurbsSurface"):
+        r.end_surface(gl)
+    names = [c[0] for c in calls]
+    assert "glMap2f" in names and "glMapGrid2d" in names and "glEvalMesh2" in names
+    assert ("glBegin", 4) in calls                       # GL_TRIANGLES
+    assert names.count("glBegin") == names.count("glEnd")
