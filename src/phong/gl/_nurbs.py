@@ -38,10 +38,13 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   strips (subdivider.cc outline / slicer.cc outline: from the bin's first arc around the
   loop by prev, each arc from head to tail), no sampling subdivision.
 
-What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
-applied), patches of different maps with different knots, and the outline modes in
-GLU_NURBS_TESSELLATOR mode: phong draws a uniform grid per Bézier patch. Trim curves are
-accepted and checked, not applied.
+Trimmed surfaces (gl/_nurbs_trim.py): the trim loops and the trimmed region are libGLU's;
+the triangles next to the trim are not (a NoEffectWarning says so; docs/GL-SEMANTICS.md
+§19).
+
+What is approximated, with a NoEffectWarning saying why: patches of different maps with
+different knots, and the outline modes in GLU_NURBS_TESSELLATOR mode: phong draws a
+uniform grid per Bézier patch.
 """
 
 from __future__ import annotations

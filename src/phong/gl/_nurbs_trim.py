@@ -18,10 +18,14 @@ What follows libGLU 9.0.2 (libnurbs):
 What is approximated (libnurbs' monotone decomposition and nurbtess' sampleMonoPoly
 triangulator are not ported): grid quads wholly inside the region are drawn as
 glEvalMesh2 runs on the cell's grid (libGLU draws its rectBlocks the same way, but on
-the grids of the monotone pieces it cuts each cell into); quads the trim crosses are
-clipped to the region (Sutherland–Hodgman per loop) and triangulated by phong's GLU
-tessellator (libGLU 9.0.2's), drawn as GL_TRIANGLES of glEvalCoord2f. The trimmed
-region and its boundary are libGLU's; the triangles next to the trim differ.
+the grids of the monotone pieces it cuts each cell into); quads the trim crosses or
+touches are clipped to the region (Sutherland–Hodgman per loop) and triangulated by
+phong's GLU tessellator (libGLU 9.0.2's), drawn as GL_TRIANGLES of glEvalCoord2f. The
+trimmed region and its boundary are libGLU's; the triangles next to the trim differ
+(libGLU joins the trim vertices straight to the first inner grid line, so its silhouette
+along a 2-point gluPwlCurve edge is a chord where phong's follows the grid).
+PER_QUAD = False keeps the other variant measured: one band per cell (the loops with the
+inside quad runs as holes, one tessellation), nearer libGLU's coverage, farther in shade.
 """
 
 from __future__ import annotations
