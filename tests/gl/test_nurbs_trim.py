@@ -229,3 +229,24 @@ def test_gl_mode_draws_the_trimmed_surface_through_evaluators():
     assert "glMap2f" in names and "glMapGrid2d" in names and "glEvalMesh2" in names
     assert ("glBegin", 4) in calls                       # GL_TRIANGLES
     assert names.count("glBegin") == names.count("glEnd")
+
+
+SQUARE_CASES = {
+    "book_default": (BOOK, [[("pwl", EDGE)]], []),
+    "book_tol25": (BOOK, [[("pwl", EDGE)]], [(TOL, 25.0)]),
+    "book_domain": (BOOK, [[("pwl", EDGE)]], DOMAIN),
+    "book_edge_points": (BOOK, [[("pwl", [(0, 0), (0.5, 0), (1, 0), (1, 0.3), (1, 1),
+                                          (0, 1), (0, 0.5), (0, 0)])]], [(TOL, 20.0)]),
+    "wave_cells": (WAVE, [WAVE_TRIMS[0]], [(TOL, 20.0)]),
+    "wave_domain": (WAVE, [WAVE_TRIMS[0]], DOMAIN),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SQUARE_CASES))
+def test_domain_rectangle_trim_is_libglus_call_for_call(name):
+    # one counterclockwise gluPwlCurve around the domain: every cell a rectangle with
+    # 2-point pwl sides on the border, sliced as triangulateRect(Gen) — libGLU's output
+    # value for value
+    args, trims, props = SQUARE_CASES[name]
+    ours = trimmed_phong(args, trims, props)
+    assert ours == trimmed_libglu(args, trims, props)

@@ -873,11 +873,12 @@ class Renderer:
         if self.trims:
             from phong.gl import _nurbs_trim
 
-            _warn("a trimmed gluNurbsSurface: phong keeps libGLU's trim tessellation, cell "
-                  "grids and trimmed region, but triangulates the quads the trim crosses "
-                  "with its GLU tessellator where libGLU runs its monotone triangulator: "
-                  "the triangles next to the trim differ")
-            _nurbs_trim.draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl))
+            if not _nurbs_trim.draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl)):
+                _warn("a trimmed gluNurbsSurface (other than by the domain's rectangle): "
+                      "phong keeps libGLU's trim tessellation, cell grids and trimmed "
+                      "region, but triangulates the quads the trim crosses with its GLU "
+                      "tessellator where libGLU runs its monotone triangulator: the "
+                      "triangles next to the trim differ")
             return
         outline_ok = self.display == N_FILL or not self.callback_mode
         if (not optimize and not self.trims and outline_ok
@@ -2178,7 +2179,32 @@ def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell)
             if ordered is not None and len(ordered) == 4:
                 arcs = [{"side": a["side"], "pts": list(a["pts"]), "bez": True}
                         for a in ordered]
+            border = getattr(r, "pwl_border", None)
+            if border is not None:
+                _pwl_sides(arcs, border, (spts[0], spts[-1], tpts[0], tpts[-1]))
             _sampling_split(r, sink, arcs, patches, cell_orders, 6, 0)
+
+
+def _pwl_sides(arcs, border, domain) -> None:
+    """A cell's sides on a gluPwlCurve outer trim that is the domain's rectangle: pwl
+    arcs (the trim's own points, never retessellated), as libGLU's split pieces of it."""
+    s0, s1, t0, t1 = domain
+    for arc in arcs:
+        (a, b), (c, d) = arc["pts"][0], arc["pts"][-1]
+        if a == c and a in (s0, s1):
+            axis, fixed = 0, a
+        elif b == d and b in (t0, t1):
+            axis, fixed = 1, b
+        else:
+            continue
+        lo_, hi_ = (b, d) if axis == 0 else (a, c)
+        inner = sorted({p[1 - axis] for p in border
+                        if p[axis] == fixed and min(lo_, hi_) < p[1 - axis] < max(lo_, hi_)})
+        if hi_ < lo_:
+            inner = inner[::-1]
+        mids = [(fixed, x) if axis == 0 else (x, fixed) for x in inner]
+        arc["pts"] = [arc["pts"][0]] + mids + [arc["pts"][-1]]
+        arc["bez"] = False
 
 
 class _RecordSink:

@@ -430,6 +430,23 @@ __all__ = ["GLU_MAP1_TRIM_2", "GLU_MAP1_TRIM_3", "C", "build_loops", "cell_specs
 # --- drawing ---------------------------------------------------------------------------
 
 
+def domain_border(loops, spts, tpts):
+    """The loop's points if the trim is one counterclockwise loop around the domain's
+    rectangle (points on its sides only, all four corners), else None."""
+    if len(loops) != 1:
+        return None
+    lp = loops[0]
+    s0, s1, t0, t1 = spts[0], spts[-1], tpts[0], tpts[-1]
+    on = (lp[:, 0] == s0) | (lp[:, 0] == s1) | (lp[:, 1] == t0) | (lp[:, 1] == t1)
+    pts = {(p[0], p[1]) for p in lp}
+    corners = {(s0, t0), (s1, t0), (s1, t1), (s0, t1)}
+    x, y = lp[:, 0].astype(np.float64), lp[:, 1].astype(np.float64)
+    area = 0.5 * (x * np.roll(y, -1) - np.roll(x, -1) * y).sum()
+    if not on.all() or not corners <= pts or area <= 0:
+        return None
+    return [(p[0], p[1]) for p in lp]
+
+
 def _cell_maps(quilts, pta, ptb):
     """Each quilt's Bézier patch over the cell: [(quilt, pts (uorder, vorder, k))]."""
     out = []
@@ -465,15 +482,26 @@ def _outline_strips(loops, u0, u1, v0, v1, single: bool) -> list:
     return strips
 
 
-def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> None:
+def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     """A trimmed gluNurbsSurface: per Bézier cell (s-major) the maps, then the trimmed
-    region on the cell's grid, through GL or to the GLU_NURBS_* callbacks."""
+    region on the cell's grid, through GL or to the GLU_NURBS_* callbacks. True if drawn
+    as libGLU draws it (the domain's rectangle as the only trim)."""
     from phong.gl import _nurbs as N
 
     geo = find_rate(r, quilts, spts, tpts, smat)
     loops = build_loops(r.trim_list, geo)
     if not loops:
-        return
+        return False
+    border = domain_border(loops, spts, tpts)
+    if border is not None and not (r.callback_mode and r.display != N.N_FILL):
+        # only the domain's rectangle: every cell is a rectangle, sliced by slicer.cc's
+        # triangulateRect(Gen) as the untrimmed path, with the trim's pwl sides
+        r.pwl_border = border
+        try:
+            if r._path_length_exact(gl, quilts, spts, tpts):
+                return True
+        finally:
+            r.pwl_border = None
     lo, hi = np.vstack(loops).min(axis=0), np.vstack(loops).max(axis=0)
     cells = []
     single = len(spts) == 2 and len(tpts) == 2
@@ -499,7 +527,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> None:
                 cells.append((pta, ptb, maps, ops))
     if r.callback_mode:
         _callback_cells(r, gl, cells)
-        return
+        return False
     gl.glPushAttrib(C.GL_EVAL_BIT)
     modes = N._polygon_modes(gl)
     wire = r.display == N.N_OUTLINE_POLY
@@ -533,6 +561,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> None:
         front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
         gl.glPolygonMode(C.GL_FRONT, front)
         gl.glPolygonMode(C.GL_BACK, back)
+    return False
 
 
 def _callback_cells(r, gl, cells) -> None:
