@@ -250,3 +250,32 @@ def test_domain_rectangle_trim_is_libglus_call_for_call(name):
     args, trims, props = SQUARE_CASES[name]
     ours = trimmed_phong(args, trims, props)
     assert ours == trimmed_libglu(args, trims, props)
+
+
+@pytest.mark.parametrize("display", [GLU.GLU_OUTLINE_POLYGON, GLU.GLU_OUTLINE_PATCH],
+                         ids=["outline_polygon", "outline_patch"])
+@pytest.mark.parametrize("name", ["book_tol25", "wave_cells", "wave_domain"])
+def test_domain_rectangle_trim_outlines_are_libglus(name, display):
+    # in GLU_NURBS_TESSELLATOR mode GLU_OUTLINE_POLYGON sends GLU_FILL's primitives,
+    # GLU_OUTLINE_PATCH every cell's boundary as GL_LINE_STRIPs
+    args, trims, props = SQUARE_CASES[name]
+    props = props + [(GLU.GLU_DISPLAY_MODE, display)]
+    ours = trimmed_phong(args, trims, props)
+    assert ours == trimmed_libglu(args, trims, props)
+    kinds = {e[1] for e in ours if e[0] == "begin"}
+    assert kinds == ({3} if display == GLU.GLU_OUTLINE_PATCH else {6, 8})
+
+
+DOMAIN6 = [(METHOD, GLU.GLU_DOMAIN_DISTANCE), (GLU.GLU_U_STEP, 6), (GLU.GLU_V_STEP, 5)]
+
+
+@pytest.mark.parametrize("display", [GLU.GLU_OUTLINE_POLYGON, GLU.GLU_OUTLINE_PATCH],
+                         ids=["outline_polygon", "outline_patch"])
+@pytest.mark.parametrize("props", [[(TOL, 25.0)], [(TOL, 10.0), (GLU.GLU_U_STEP, 5),
+                                                   (GLU.GLU_V_STEP, 5)], DOMAIN6],
+                         ids=["path", "subdivided", "domain"])
+@pytest.mark.parametrize("args", [BOOK, WAVE], ids=["book", "wave"])
+def test_untrimmed_outlines_in_tessellator_mode_are_libglus(args, props, display):
+    ours = trimmed_phong(args, [], props + [(GLU.GLU_DISPLAY_MODE, display)])
+    assert ours == trimmed_libglu(args, [], props + [(GLU.GLU_DISPLAY_MODE, display)])
+    assert ours

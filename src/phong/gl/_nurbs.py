@@ -42,9 +42,12 @@ Trimmed surfaces (gl/_nurbs_trim.py): the trim loops and the trimmed region are 
 the triangles next to the trim are not (a NoEffectWarning says so; docs/GL-SEMANTICS.md
 §19).
 
+- GLU_OUTLINE_POLYGON / GLU_OUTLINE_PATCH in GLU_NURBS_TESSELLATOR mode: the callbacks
+  receive what they receive for GLU_FILL (fans and quad strips; the outline mode is a
+  polygon mode libGLU never applies there), resp. the cells' boundary line strips.
+
 What is approximated, with a NoEffectWarning saying why: patches of different maps with
-different knots, and the outline modes in GLU_NURBS_TESSELLATOR mode: phong draws a
-uniform grid per Bézier patch.
+different knots: phong draws a uniform grid per Bézier patch.
 """
 
 from __future__ import annotations
@@ -880,7 +883,7 @@ class Renderer:
                       "tessellator where libGLU runs its monotone triangulator: the "
                       "triangles next to the trim differ")
             return
-        outline_ok = self.display == N_FILL or not self.callback_mode
+        outline_ok = True
         if (not optimize and not self.trims and outline_ok
                 and self._path_length_exact(gl, quilts, spts, tpts)):
             return

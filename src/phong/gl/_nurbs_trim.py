@@ -493,7 +493,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     if not loops:
         return False
     border = domain_border(loops, spts, tpts)
-    if border is not None and not (r.callback_mode and r.display != N.N_FILL):
+    if border is not None:
         # only the domain's rectangle: every cell is a rectangle, sliced by slicer.cc's
         # triangulateRect(Gen) as the untrimmed path, with the trim's pwl sides
         r.pwl_border = border
