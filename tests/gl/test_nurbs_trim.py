@@ -279,3 +279,59 @@ def test_untrimmed_outlines_in_tessellator_mode_are_libglus(args, props, display
     ours = trimmed_phong(args, [], props + [(GLU.GLU_DISPLAY_MODE, display)])
     assert ours == trimmed_libglu(args, [], props + [(GLU.GLU_DISPLAY_MODE, display)])
     assert ours
+
+
+_PROGRAM = """
+def draw(GL, GLU):
+    GL.glViewport(0, 0, 96, 96)
+    GL.glMatrixMode(GL.GL_PROJECTION); GL.glLoadIdentity()
+    GLU.gluPerspective(45.0, 1.0, 3.0, 8.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW); GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -5.0); GL.glRotatef(330.0, 1.0, 0.0, 0.0)
+    GL.glScalef(0.5, 0.5, 0.5)
+    GL.glEnable(GL.GL_LIGHTING); GL.glEnable(GL.GL_LIGHT0); GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_AUTO_NORMAL); GL.glEnable(GL.GL_NORMALIZE)
+    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, GL.GL_TRUE)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    n = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(n, GLU.GLU_SAMPLING_TOLERANCE, 25.0)
+    GLU.gluNurbsProperty(n, GLU.GLU_DISPLAY_MODE, MODE_VALUE)
+    pts = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
+            for v in range(4)] for u in range(4)]
+    k = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    GLU.gluBeginSurface(n)
+    GLU.gluNurbsSurface(n, k, k, pts, GL.GL_MAP2_VERTEX_3)
+    GLU.gluBeginTrim(n)
+    GLU.gluPwlCurve(n, [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]],
+                    GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(n)
+    GLU.gluEndSurface(n)
+"""
+
+
+@pytest.mark.parametrize("display", ["GLU_FILL", "GLU_OUTLINE_POLYGON"])
+def test_domain_rectangle_trim_draws_like_mesa_and_libglu(display):
+    """GL mode: phong.gl.GLU on phong against PyOpenGL's GLU (libGLU) on Mesa."""
+    from phong.gl import GL as G
+    from phong.gl import Context
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    assert ok, why
+    ns: dict = {}
+    exec(_PROGRAM.replace("MODE_VALUE", f"GLU.{display}"), ns)
+    ctx = Context(96, 96)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")       # exact: no NoEffectWarning
+        ns["draw"](G, GLU)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(96, 96).render(lambda GL, GLU_, GLUT: ns["draw"](GL, GLU_))
+    assert (ours[..., :3].sum(-1) > 0).sum() > 300
+    diff = np.abs(ours.astype(int) - np.asarray(theirs).astype(int)).max(-1)
+    if display == "GLU_FILL":
+        assert diff.max() <= 1, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
+    else:
+        # the same GL calls; 6 of ~2000 line pixels differ where glPolygonMode(GL_LINE)
+        # draws a fan edge shared by two triangles (the untrimmed surface: 2 px) — a
+        # line-rasterization tie of the GL layer, not GLU's
+        assert (diff > 1).sum() <= 8, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"

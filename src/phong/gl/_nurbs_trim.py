@@ -37,7 +37,7 @@ from phong.gl import _constants as C
 _F = np.float32
 DEF_PATCH_STEPSIZE = _F(0.4)     # defines.h
 GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
-PER_QUAD = True    # crossed quads clipped one by one (True) or one band per cell (False)
+PER_QUAD = True     # crossed quads clipped one by one (True) or one band per cell (False)
 
 
 # --- the trim loops --------------------------------------------------------------------
