@@ -37,6 +37,7 @@ from phong.gl import _constants as C
 _F = np.float32
 DEF_PATCH_STEPSIZE = _F(0.4)     # defines.h
 GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
+BAND = False      # holes in a ring cell: one tessellation of the crossed quads (True)
 PER_QUAD = True     # crossed quads clipped one by one (True) or one band per cell (False)
 
 
@@ -348,23 +349,15 @@ def _densify(poly, sides, us, vs):
     return out
 
 
-def trim_cell(loops, u0, u1, v0, v1, du, dv, inner_sides=()):
-    """One cell's drawing: [("grid", nu, u0, u1, nv, v1, v0), ("meshrun", i0, i1, j),
-    ("tris", [(u, v), ...])] — grid index j counts from v1 down (libGLU's reversed v)."""
-    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
-    nu, nv = cell_grid((u0, v0), (u1, v1), du, dv)
-    ops: list = []
-    # Mesa's evaluator grid: u = u1' + i · du', du' = (u2' − u1') / n in float
-    gdu = _F(_F(u1 - u0) / _F(nu))
-    gdv = _F(_F(v0 - v1) / _F(nv))
-    us = np.array([u0 + _F(_F(i) * gdu) for i in range(nu + 1)], _F)
-    vs = np.array([v1 + _F(_F(j) * gdv) for j in range(nv + 1)], _F)
-    us[-1], vs[-1] = u1, v0
+def _classify(loops, us, vs, base: int):
+    """Per grid quad: wholly inside (full) / crossed by a trim edge; base = the winding
+    outside every loop given."""
+    nu, nv = len(us) - 1, len(vs) - 1
     # a quad no trim edge crosses is wholly inside or outside: its centre decides
     uc = 0.5 * (us[:-1].astype(np.float64) + us[1:])
     vc = 0.5 * (vs[:-1].astype(np.float64) + vs[1:])
     uu, vv = np.meshgrid(uc, vc, indexing="ij")
-    full = winding(loops, uu, vv) > 0                      # (nu, nv)
+    full = winding(loops, uu, vv) + base > 0               # (nu, nv)
     crossed = np.zeros((nu, nv), bool)
     for loop in loops:
         a = loop.astype(np.float64)
@@ -381,8 +374,13 @@ def trim_cell(loops, u0, u1, v0, v1, du, dv, inner_sides=()):
             a1, b1 = min(max(a1, a0 + 1), nu), min(max(b1, b0 + 1), nv)
             crossed[a0:a1, b0:b1] = True
     full &= ~crossed
+    return full, crossed
+
+
+def _run_ops(full):
+    ops = []
     if full.any():
-        ops.append(("grid", nu, u0, u1, nv, v1, v0))
+        nu, nv = full.shape
         for j in range(nv):
             row = full[:, j]
             if not row.any():
@@ -390,9 +388,25 @@ def trim_cell(loops, u0, u1, v0, v1, du, dv, inner_sides=()):
             edges = np.flatnonzero(np.diff(np.concatenate(([0], row.astype(np.int8), [0]))))
             for a, b in zip(edges[::2], edges[1::2], strict=True):
                 ops.append(("meshrun", int(a), int(b), j))
-    # the band between the trim and the inside quads, as libGLU's sampleMonoPoly leaves
-    # it: trim vertices joined to the grid vertices around the inside quads (one
-    # tessellation: the loops, with each row run of inside quads as a clockwise hole)
+    return ops
+
+
+def trim_cell(loops, u0, u1, v0, v1, du, dv, inner_sides=()):
+    """One cell's drawing: [("grid", nu, u0, u1, nv, v1, v0), ("meshrun", i0, i1, j),
+    ("tris", [(u, v), ...])] — grid index j counts from v1 down (libGLU's reversed v)."""
+    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
+    nu, nv = cell_grid((u0, v0), (u1, v1), du, dv)
+    ops: list = []
+    # Mesa's evaluator grid: u = u1' + i · du', du' = (u2' − u1') / n in float
+    gdu = _F(_F(u1 - u0) / _F(nu))
+    gdv = _F(_F(v0 - v1) / _F(nv))
+    us = np.array([u0 + _F(_F(i) * gdu) for i in range(nu + 1)], _F)
+    vs = np.array([v1 + _F(_F(j) * gdv) for j in range(nv + 1)], _F)
+    us[-1], vs[-1] = u1, v0
+    full, crossed = _classify(loops, us, vs, 0)
+    if full.any():
+        ops.append(("grid", nu, u0, u1, nv, v1, v0))
+        ops += _run_ops(full)
     if PER_QUAD:
         tris = []
         for i, j in zip(*np.nonzero(crossed), strict=True):
@@ -403,6 +417,8 @@ def trim_cell(loops, u0, u1, v0, v1, du, dv, inner_sides=()):
         if tris:
             ops.append(("tris", tris))
         return ops
+    # the band between the trim and the inside quads: trim vertices joined to the grid
+    # vertices around the inside quads (the loops, each inside row run as a hole)
     contours = clip_to_box(loops, float(u0), float(u1), float(v0), float(v1))
     if inner_sides:
         contours = [_densify(c, inner_sides, us, vs) for c in contours]
@@ -413,6 +429,129 @@ def trim_cell(loops, u0, u1, v0, v1, du, dv, inner_sides=()):
             bot = [(float(us[i]), float(vs[j + 1])) for i in range(b, a - 1, -1)]
             contours.append(top + bot)
     tris = _triangulate(contours) if contours else []
+    if tris:
+        ops.append(("tris", tris))
+    return ops
+
+
+def _union_loops(mask) -> list:
+    """The outline of a set of grid quads (mask[i, j]) as counterclockwise loops of grid
+    indices (i, j): each quad's edges, minus the edges two quads share, chained."""
+    edges = {}
+    for i, j in zip(*np.nonzero(mask), strict=True):
+        # j counts from v1 down: counterclockwise in (u, v) is (i, j+1) → (i+1, j+1) → ...
+        c = [(i, j + 1), (i + 1, j + 1), (i + 1, j), (i, j)]
+        for k in range(4):
+            a, b = c[k], c[(k + 1) % 4]
+            if (b, a) in edges:
+                del edges[(b, a)]
+            else:
+                edges[(a, b)] = True
+    nxt: dict = {}
+    for a, b in edges:
+        nxt.setdefault(a, []).append(b)
+    loops = []
+    while nxt:
+        start = next(iter(nxt))
+        loop, cur = [start], start
+        while True:
+            b = nxt[cur].pop()
+            if not nxt[cur]:
+                del nxt[cur]
+            if b == start:
+                break
+            loop.append(b)
+            cur = b
+            if cur not in nxt:
+                break
+        loops.append(loop)
+    return loops
+
+
+def _band_tris(crossed, us, vs, holes) -> list:
+    """The crossed quads' union minus the holes in one tessellation: the holes' own
+    vertices joined to the grid vertices, no vertex added on a trim edge."""
+    contours = [[(float(us[i]), float(vs[j])) for i, j in lp] for lp in _union_loops(crossed)]
+    contours += [[(float(x), float(y)) for x, y in h] for h in holes]
+    return _triangulate(contours)
+
+
+class _Recorder:
+    """A backend for glsurfeval's evalUStrip / evalVStrip: ("prim", type, uvs) ops."""
+
+    def __init__(self) -> None:
+        self.ops: list = []
+
+    def begin(self, type_) -> None:
+        self.ops.append(("prim", type_, []))
+
+    def coord(self, u, v) -> None:
+        self.ops[-1][2].append((float(u), float(v)))
+
+    def end(self) -> None:
+        pass
+
+
+def trim_cell_ring(border, holes, u0, u1, v0, v1, du, dv):
+    """A cell bounded by the outer pwl trim on all four sides, its holes inside the inner
+    grid: the boundary ring as triangulateRectGen draws it (evalUStrip / evalVStrip fans
+    between the trim's own side points and the first inner grid lines), the inner grid's
+    quads as glEvalMesh2 runs, the quads the holes cross clipped. None if not so."""
+    from phong.gl import _nurbs as N
+
+    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
+    nu_i, nv_i = cell_grid((u0, v0), (u1, v1), du, dv)
+    n_u, n_v = nu_i - 1, nv_i - 1          # inner lines (slicer.cc nul − 2, nvl − 2)
+    if n_u < 2 or n_v < 2:
+        return None
+
+    def side(axis, fixed, increasing):
+        pts = sorted({p[1 - axis] for p in border if p[axis] == fixed})
+        pts = pts if increasing else pts[::-1]
+        return [(fixed, x) if axis == 0 else (x, fixed) for x in pts]
+
+    bottom, right = side(1, v0, True), side(0, u1, True)
+    top, left = side(1, v1, False), side(0, u0, False)
+    ust = _F(_F(right[0][0] - left[0][0]) / _F(_F(n_u) + _F(1)))
+    vst = _F(_F(top[0][1] - bottom[0][1]) / _F(_F(n_v) + _F(1)))
+    u_val, t = [], _F(left[0][0] + ust)
+    for _ in range(n_u):
+        u_val.append(t)
+        t = _F(t + ust)
+    v_val, t = [], _F(bottom[0][1] + vst)
+    for _ in range(n_v):
+        v_val.append(t)
+        t = _F(t + vst)
+    lo, hi = np.vstack(holes).min(axis=0), np.vstack(holes).max(axis=0)
+    if not (lo[0] > u_val[0] and hi[0] < u_val[-1] and lo[1] > v_val[0] and hi[1] < v_val[-1]):
+        return None
+    rec = _Recorder()
+    N._eval_ustrip(rec, len(top), top[0][1], [p[0] for p in top[::-1]], n_u, v_val[-1], u_val)
+    N._eval_ustrip(rec, n_u, v_val[0], u_val, len(bottom), bottom[0][1],
+                   [p[0] for p in bottom])
+    N._eval_vstrip(rec, len(left), left[0][0], [p[1] for p in left[::-1]], n_v, u_val[0],
+                   v_val)
+    N._eval_vstrip(rec, n_v, u_val[-1], v_val, len(right), right[0][0], [p[1] for p in right])
+    ops = list(rec.ops)
+    gu, gv = n_u - 1, n_v - 1
+    a, b, c, d = u_val[0], u_val[-1], v_val[-1], v_val[0]
+    gdu, gdv = _F(_F(b - a) / _F(gu)), _F(_F(d - c) / _F(gv))
+    us = np.array([a + _F(_F(i) * gdu) for i in range(gu + 1)], _F)
+    vs = np.array([c + _F(_F(j) * gdv) for j in range(gv + 1)], _F)
+    us[-1], vs[-1] = b, d
+    full, crossed = _classify(holes, us, vs, 1)
+    ops.append(("grid", gu, a, b, gv, c, d))
+    ops += _run_ops(full)
+    if BAND:
+        tris = _band_tris(crossed, us, vs, holes)
+    else:
+        tris = []
+        for i, j in zip(*np.nonzero(crossed), strict=True):
+            box = (float(us[i]), float(us[i + 1]), float(vs[j + 1]), float(vs[j]))
+            cs = clip_to_box(holes, *box)
+            cs.append([(box[0], box[2]), (box[1], box[2]), (box[1], box[3]),
+                       (box[0], box[3])])
+            tris += _triangulate(cs)
     if tris:
         ops.append(("tris", tris))
     return ops
@@ -517,6 +656,15 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 ops = [("lines", s) for s in strips]
             else:
                 s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
+                ops = None
+                if single and len(loops) > 1:
+                    outer = domain_border(loops[:1], spts, tpts)
+                    if outer is not None:
+                        ops = trim_cell_ring(outer, loops[1:], pta[0], ptb[0], pta[1],
+                                             ptb[1], s_spec.stepsize, t_spec.stepsize)
+                if ops is not None:
+                    cells.append((pta, ptb, maps, ops))
+                    continue
                 sides = [(0, float(pta[0]))] if i > 0 else []
                 sides += [(0, float(ptb[0]))] if i < len(spts) - 2 else []
                 sides += [(1, float(pta[1]))] if j > 0 else []
@@ -546,6 +694,11 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 gl.glMapGrid2d(nu, float(a), float(b), nv, float(c), float(d))
             elif op[0] == "meshrun":
                 gl.glEvalMesh2(mesh_mode, op[1], op[2], op[3], op[3] + 1)
+            elif op[0] == "prim":
+                gl.glBegin(op[1])
+                for u, v in op[2]:
+                    gl.glEvalCoord2f(u, v)
+                gl.glEnd()
             elif op[0] == "tris":
                 gl.glBegin(C.GL_TRIANGLES)
                 for u, v in op[1]:
@@ -591,6 +744,8 @@ def _callback_cells(r, gl, cells) -> None:
                     u = _F(a + _F(_F(i) * du))
                     uvs += [(u, v_top), (u, v_bot)]
                 bpms[-1]["strips"].append((C.GL_QUAD_STRIP, uvs))
+            elif op[0] == "prim":
+                bpms[-1]["strips"].append((op[1], [(_F(u), _F(v)) for u, v in op[2]]))
             elif op[0] == "tris":
                 bpms[-1]["strips"].append((C.GL_TRIANGLES, [(_F(u), _F(v)) for u, v in op[1]]))
             else:
