@@ -202,10 +202,11 @@ def cell_specs(r, quilts, pta, ptb, smat):
                  "spts": N._homogeneous_sampling(q, pts, smat) if q.type in N.SAMPLED
                  else pts}
         a, b = N._patch_steps(r, patch)
-        if a.stepsize < s_spec.stepsize:
-            s_spec.stepsize = a.stepsize
-        if b.stepsize < t_spec.stepsize:
-            t_spec.stepsize = b.stepsize
+        for mine, theirs in ((s_spec, a), (t_spec, b)):
+            if theirs.stepsize < mine.stepsize:
+                mine.stepsize = theirs.stepsize
+            mine.sidestep = [x if x < y else y for x, y in zip(theirs.sidestep, mine.sidestep,
+                                                               strict=True)]
     return s_spec, t_spec
 
 
@@ -492,7 +493,7 @@ class _Recorder:
         pass
 
 
-def trim_cell_ring(border, holes, u0, u1, v0, v1, du, dv):
+def trim_cell_ring(border, holes, u0, u1, v0, v1, du, dv, inner=None):
     """A cell bounded by the outer pwl trim on all four sides, its holes inside the inner
     grid: the boundary ring as triangulateRectGen draws it (evalUStrip / evalVStrip fans
     between the trim's own side points and the first inner grid lines), the inner grid's
@@ -510,8 +511,32 @@ def trim_cell_ring(border, holes, u0, u1, v0, v1, du, dv):
         pts = pts if increasing else pts[::-1]
         return [(fixed, x) if axis == 0 else (x, fixed) for x in pts]
 
-    bottom, right = side(1, v0, True), side(0, u1, True)
-    top, left = side(1, v1, False), side(0, u0, False)
+    def cut(pts, axis, lo_, hi_, increasing):
+        inside = [p for p in pts if lo_ < p[1 - axis] < hi_]
+        a = (u0, v0) if axis == 1 and increasing else (u1, v0) if axis == 0 and increasing \
+            else (u1, v1) if axis == 1 else (u0, v1)
+        b = (u1, v0) if axis == 1 and increasing else (u1, v1) if axis == 0 and increasing \
+            else (u0, v1) if axis == 1 else (u0, v0)
+        return [a] + inside + [b]
+
+    # each side: the trim's own points on the domain border, or (inner[k] = rate) the
+    # split arc tessellated as arctess.cc pwl_* at the cell's side step
+    inner = inner or {}
+    sides = []
+    for k, (axis, fixed, inc) in enumerate(((1, v0, True), (0, u1, True), (1, v1, False),
+                                            (0, u0, False))):
+        lo_, hi_ = (u0, u1) if axis == 1 else (v0, v1)
+        if k in inner:
+            if axis == 0:
+                pts = (N._pwl_increasing(fixed, v0, v1, inner[k], vertical=True) if inc
+                       else N._pwl_decreasing(fixed, v1, v0, inner[k], vertical=True))
+            else:
+                pts = (N._pwl_increasing(fixed, u0, u1, inner[k], vertical=False) if inc
+                       else N._pwl_decreasing(fixed, u1, u0, inner[k], vertical=False))
+        else:
+            pts = cut(side(axis, fixed, inc), axis, lo_, hi_, inc)
+        sides.append(pts)
+    bottom, right, top, left = sides
     ust = _F(_F(right[0][0] - left[0][0]) / _F(_F(n_u) + _F(1)))
     vst = _F(_F(top[0][1] - bottom[0][1]) / _F(_F(n_v) + _F(1)))
     u_val, t = [], _F(left[0][0] + ust)
@@ -522,9 +547,11 @@ def trim_cell_ring(border, holes, u0, u1, v0, v1, du, dv):
     for _ in range(n_v):
         v_val.append(t)
         t = _F(t + vst)
-    lo, hi = np.vstack(holes).min(axis=0), np.vstack(holes).max(axis=0)
-    if not (lo[0] > u_val[0] and hi[0] < u_val[-1] and lo[1] > v_val[0] and hi[1] < v_val[-1]):
-        return None
+    if holes:
+        lo, hi = np.vstack(holes).min(axis=0), np.vstack(holes).max(axis=0)
+        if not (lo[0] > u_val[0] and hi[0] < u_val[-1] and lo[1] > v_val[0]
+                and hi[1] < v_val[-1]):
+            return None
     rec = _Recorder()
     N._eval_ustrip(rec, len(top), top[0][1], [p[0] for p in top[::-1]], n_u, v_val[-1], u_val)
     N._eval_ustrip(rec, n_u, v_val[0], u_val, len(bottom), bottom[0][1],
@@ -539,7 +566,8 @@ def trim_cell_ring(border, holes, u0, u1, v0, v1, du, dv):
     us = np.array([a + _F(_F(i) * gdu) for i in range(gu + 1)], _F)
     vs = np.array([c + _F(_F(j) * gdv) for j in range(gv + 1)], _F)
     us[-1], vs[-1] = b, d
-    full, crossed = _classify(holes, us, vs, 1)
+    full, crossed = _classify(holes, us, vs, 1) if holes else \
+        (np.ones((gu, gv), bool), np.zeros((gu, gv), bool))
     ops.append(("grid", gu, a, b, gv, c, d))
     ops += _run_ops(full)
     if BAND:
@@ -644,6 +672,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     lo, hi = np.vstack(loops).min(axis=0), np.vstack(loops).max(axis=0)
     cells = []
     single = len(spts) == 2 and len(tpts) == 2
+    outer = domain_border(loops[:1], spts, tpts) if len(loops) > 1 else None
     for i in range(len(spts) - 1):
         for j in range(len(tpts) - 1):
             pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
@@ -657,11 +686,23 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
             else:
                 s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
                 ops = None
-                if single and len(loops) > 1:
-                    outer = domain_border(loops[:1], spts, tpts)
-                    if outer is not None:
-                        ops = trim_cell_ring(outer, loops[1:], pta[0], ptb[0], pta[1],
-                                             ptb[1], s_spec.stepsize, t_spec.stepsize)
+                if outer is not None:
+                    # sides at interior knots: right / left take the t side steps,
+                    # bottom / top the s ones (Subdivider::tessellate)
+                    inner = {}
+                    if j > 0:
+                        inner[0] = s_spec.sidestep[0]
+                    if i < len(spts) - 2:
+                        inner[1] = t_spec.sidestep[1]
+                    if j < len(tpts) - 2:
+                        inner[2] = s_spec.sidestep[1]
+                    if i > 0:
+                        inner[3] = t_spec.sidestep[0]
+                    here = [h for h in loops[1:] if not (
+                        h[:, 0].max() <= pta[0] or h[:, 0].min() >= ptb[0]
+                        or h[:, 1].max() <= pta[1] or h[:, 1].min() >= ptb[1])]
+                    ops = trim_cell_ring(outer, here, pta[0], ptb[0], pta[1], ptb[1],
+                                         s_spec.stepsize, t_spec.stepsize, inner)
                 if ops is not None:
                     cells.append((pta, ptb, maps, ops))
                     continue
