@@ -15,17 +15,21 @@ What follows libGLU 9.0.2 (libnurbs):
 - the region: the loops with their orientation (outer counterclockwise, holes
   clockwise), a point is kept where the loops' winding number is positive.
 
-What is approximated (libnurbs' monotone decomposition and nurbtess' sampleMonoPoly
-triangulator are not ported): grid quads wholly inside the region are drawn as
-glEvalMesh2 runs on the cell's grid (libGLU draws its rectBlocks the same way, but on
-the grids of the monotone pieces it cuts each cell into); quads the trim crosses or
-touches are clipped to the region (Sutherland–Hodgman per loop) and triangulated by
-phong's GLU tessellator (libGLU 9.0.2's), drawn as GL_TRIANGLES of glEvalCoord2f. The
-trimmed region and its boundary are libGLU's; the triangles next to the trim differ
-(libGLU joins the trim vertices straight to the first inner grid line, so its silhouette
-along a 2-point gluPwlCurve edge is a chord where phong's follows the grid).
-PER_QUAD = False keeps the other variant measured: one band per cell (the loops with the
-inside quad runs as holes, one tessellation), nearer libGLU's coverage, farther in shade.
+Exact (call for call): a surface trimmed only by the domain's rectangle (one
+counterclockwise gluPwlCurve): the untrimmed subdivider (gl/_nurbs.py) with the border
+sides as pwl arcs.
+
+What is approximated otherwise (libnurbs' monotone decomposition and nurbtess'
+sampleMonoPoly triangulator are not ported), docs/GL-SEMANTICS.md §19: in a cell bounded
+by the domain-rectangle trim with its holes inside the inner grid, the boundary ring is
+drawn as slicer.cc triangulateRectGen draws a rectangle (evalUStrip / evalVStrip fans),
+the inner grid's quads as glEvalMesh2 runs and the quads a hole crosses are clipped to
+the region (Sutherland–Hodgman) and triangulated by phong's GLU tessellator (libGLU
+9.0.2's), drawn as GL_TRIANGLES of glEvalCoord2f; other cells use the cell's own grid the
+same way. The trimmed region is libGLU's; the triangles next to the trim differ (libGLU
+cuts each cell into monotone pieces with grids of their own).
+BAND / PER_QUAD select the variants measured and rejected (one tessellation per ring /
+per cell: nearer libGLU's coverage, farther in shade).
 """
 
 from __future__ import annotations
