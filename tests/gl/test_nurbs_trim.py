@@ -335,3 +335,70 @@ def test_domain_rectangle_trim_draws_like_mesa_and_libglu(display):
         # draws a fan edge shared by two triangles (the untrimmed surface: 2 px) — a
         # line-rasterization tie of the GL layer, not GLU's
         assert (diff > 1).sum() <= 8, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
+
+
+def _classic_frame(name, fast, listed=False):
+    from pathlib import Path
+
+    from phong.conformance.classic import ClassicCase
+
+    TR.FAST = fast
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            img, _ = ClassicCase(Path(__file__).parent / "classic" / name).render_phong()
+    finally:
+        TR.FAST = True
+    return np.asarray(img)
+
+
+@pytest.mark.parametrize("name", ["trimnurbs.py", "surface.py", "nurbsoutline.py"])
+def test_batched_evaluation_draws_what_eval_coord_draws(name):
+    # one evaluated primitive per fan / triangle list = glBegin + glEvalCoord2f per vertex
+    # + glEnd, bit for bit
+    assert np.array_equal(_classic_frame(name, True), _classic_frame(name, False))
+
+
+def test_trimmed_surface_in_a_display_list():
+    # the batched primitive is a GL command: recorded by glNewList, evaluated by glCallList
+    from phong.gl import GL as G
+    from phong.gl import Context
+
+    def draw(listed):
+        ctx = Context(64, 64)
+        G.glMatrixMode(G.GL_PROJECTION)
+        GLU.gluPerspective(45.0, 1.0, 3.0, 8.0)
+        G.glMatrixMode(G.GL_MODELVIEW)
+        G.glTranslatef(0.0, 0.0, -5.0)
+        G.glRotatef(330.0, 1.0, 0.0, 0.0)
+        G.glScalef(0.5, 0.5, 0.5)
+        G.glEnable(G.GL_LIGHTING)
+        G.glEnable(G.GL_LIGHT0)
+        G.glEnable(G.GL_DEPTH_TEST)
+        G.glEnable(G.GL_AUTO_NORMAL)
+        n = GLU.gluNewNurbsRenderer()
+        if listed:
+            G.glNewList(1, G.GL_COMPILE)
+        GLU.gluBeginSurface(n)
+        GLU.gluNurbsSurface(n, K4, K4, np.asarray(_book(), np.float32).reshape(4, 4, 3),
+                            G.GL_MAP2_VERTEX_3)
+        for loop in BOOK_TRIMS:
+            GLU.gluBeginTrim(n)
+            for kind, data in loop:
+                if kind == "pwl":
+                    GLU.gluPwlCurve(n, data, GLU.GLU_MAP1_TRIM_2)
+                else:
+                    GLU.gluNurbsCurve(n, data[0], data[1], GLU.GLU_MAP1_TRIM_2)
+            GLU.gluEndTrim(n)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            GLU.gluEndSurface(n)
+        if listed:
+            G.glEndList()
+            assert ctx.read_rgba()[..., :3].max() == 0     # GL_COMPILE draws nothing
+            G.glCallList(1)
+        return ctx.read_rgba()
+
+    direct = draw(False)
+    assert (direct[..., :3].sum(-1) > 0).sum() > 300
+    assert np.array_equal(draw(True), direct)

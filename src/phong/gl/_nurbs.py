@@ -2283,6 +2283,9 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
     wire = self.display == N_OUTLINE_POLY   # glsurfeval polymode(N_MESHLINE): GL_LINE
     if modes is not None or wire:
         gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if wire else C.GL_FILL)
+    from phong.gl import _nurbs_trim
+
+    prim = _nurbs_trim._prim_command(gl) if _nurbs_trim.FAST else None
     for cell in cells:
         u0, u1, v0, v1 = cell.range
         for q, pts in cell.maps:
@@ -2291,7 +2294,9 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
                        pts.reshape(-1))
             gl.glEnable(q.type)
         for op in cell.ops:
-            if op[0] == "strip":
+            if op[0] == "strip" and prim is not None:   # glBegin, glEvalCoord2f…, glEnd
+                prim(op[1], np.asarray(op[2], _F))
+            elif op[0] == "strip":
                 gl.glBegin(op[1])
                 for u, v in op[2]:
                     gl.glEvalCoord2f(float(u), float(v))

@@ -42,6 +42,7 @@ _F = np.float32
 DEF_PATCH_STEPSIZE = _F(0.4)     # defines.h
 GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
 BAND = False      # holes in a ring cell: one tessellation of the crossed quads (True)
+FAST = True       # one evaluated primitive per op (False: glEvalCoord2f per vertex)
 PER_QUAD = True     # crossed quads clipped one by one (True) or one band per cell (False)
 
 
@@ -653,6 +654,29 @@ def _outline_strips(loops, u0, u1, v0, v1, single: bool) -> list:
     return strips
 
 
+_PRIM_COMMANDS: dict = {}
+
+
+def _prim_command(gl):
+    """phong.gl.GL's own command for one primitive of evaluated vertices: what glBegin +
+    glEvalCoord2f per vertex + glEnd draw, evaluated in one NumPy pass (recorded into a
+    display list like any command, evaluated when executed); None for another gl."""
+    cmd, draw = getattr(gl, "_command", None), getattr(gl, "_draw_gathered", None)
+    if cmd is None or draw is None:
+        return None
+    if id(gl) not in _PRIM_COMMANDS:
+        from phong.gl import _eval
+
+        def gluNurbsEvalPrimitive(ctx, mode, uv):
+            uv = np.asarray(uv, _F).reshape(-1, 2)
+            g = _eval.evaluate(ctx, uv[:, 0], uv[:, 1])
+            if g is not None and g[0].shape[0]:
+                draw(ctx, mode, *g)
+
+        _PRIM_COMMANDS[id(gl)] = cmd()(gluNurbsEvalPrimitive)
+    return _PRIM_COMMANDS[id(gl)]
+
+
 def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     """A trimmed gluNurbsSurface: per Bézier cell (s-major) the maps, then the trimmed
     region on the cell's grid, through GL or to the GLU_NURBS_* callbacks. True if drawn
@@ -727,6 +751,17 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     if modes is not None or wire:
         gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if wire else C.GL_FILL)
     mesh_mode = C.GL_LINE if wire else C.GL_FILL
+    prim = _prim_command(gl) if FAST else None
+
+    def primitive(type_, uvs):
+        if prim is not None:
+            prim(type_, np.asarray(uvs, _F))
+            return
+        gl.glBegin(type_)
+        for u, v in uvs:
+            gl.glEvalCoord2f(u, v)
+        gl.glEnd()
+
     for pta, ptb, maps, ops in cells:
         for q, pts in maps:
             uo, vo, k = pts.shape
@@ -740,20 +775,11 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
             elif op[0] == "meshrun":
                 gl.glEvalMesh2(mesh_mode, op[1], op[2], op[3], op[3] + 1)
             elif op[0] == "prim":
-                gl.glBegin(op[1])
-                for u, v in op[2]:
-                    gl.glEvalCoord2f(u, v)
-                gl.glEnd()
+                primitive(op[1], op[2])
             elif op[0] == "tris":
-                gl.glBegin(C.GL_TRIANGLES)
-                for u, v in op[1]:
-                    gl.glEvalCoord2f(u, v)
-                gl.glEnd()
+                primitive(C.GL_TRIANGLES, op[1])
             else:
-                gl.glBegin(C.GL_LINE_STRIP)
-                for u, v in op[1]:
-                    gl.glEvalCoord2f(u, v)
-                gl.glEnd()
+                primitive(C.GL_LINE_STRIP, op[1])
     gl.glPopAttrib()
     if modes is not None or wire:
         front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
