@@ -239,6 +239,12 @@ SQUARE_CASES = {
                                           (0, 1), (0, 0.5), (0, 0)])]], [(TOL, 20.0)]),
     "wave_cells": (WAVE, [WAVE_TRIMS[0]], [(TOL, 20.0)]),
     "wave_domain": (WAVE, [WAVE_TRIMS[0]], DOMAIN),
+    "book_subdivided": (BOOK, [[("pwl", EDGE)]], [(TOL, 10.0), (GLU.GLU_U_STEP, 5),
+                                                  (GLU.GLU_V_STEP, 5)]),
+    "book_subdivided_deep": (BOOK, [[("pwl", EDGE)]], [(TOL, 6.0), (GLU.GLU_U_STEP, 3),
+                                                       (GLU.GLU_V_STEP, 3)]),
+    "wave_subdivided": (WAVE, [WAVE_TRIMS[0]], [(TOL, 10.0), (GLU.GLU_U_STEP, 8),
+                                                (GLU.GLU_V_STEP, 8)]),
 }
 
 
@@ -402,3 +408,33 @@ def test_trimmed_surface_in_a_display_list():
     direct = draw(False)
     assert (direct[..., :3].sum(-1) > 0).sum() > 300
     assert np.array_equal(draw(True), direct)
+
+
+SUB = [("pwl", [(0.2, 0.3), (0.8, 0.3), (0.8, 0.9), (0.2, 0.9), (0.2, 0.3)])]
+SUB_WAVE = [("pwl", [(0.1, 0.2), (0.65, 0.2), (0.65, 1.7), (0.1, 1.7), (0.1, 0.2)])]
+SUB_CASES = {
+    "book_default": (BOOK, [SUB], []),
+    "book_tol25": (BOOK, [SUB], [(TOL, 25.0)]),
+    "book_domain": (BOOK, [SUB], DOMAIN),
+    "book_subdivided": (BOOK, [SUB], [(TOL, 10.0), (GLU.GLU_U_STEP, 5), (GLU.GLU_V_STEP, 5)]),
+    "wave_tol20": (WAVE, [SUB_WAVE], [(TOL, 20.0)]),
+    "wave_domain": (WAVE, [SUB_WAVE], DOMAIN),
+    "wave_subdivided": (WAVE, [SUB_WAVE], [(TOL, 10.0), (GLU.GLU_U_STEP, 8),
+                                           (GLU.GLU_V_STEP, 8)]),
+    "book_subdivided_deep": (BOOK, [SUB], [(TOL, 6.0), (GLU.GLU_U_STEP, 3),
+                                           (GLU.GLU_V_STEP, 3)]),
+    "book_outline_polygon": (BOOK, [SUB], [(TOL, 25.0),
+                                           (GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_POLYGON)]),
+    "book_outline_patch": (BOOK, [SUB], [(TOL, 25.0),
+                                         (GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_PATCH)]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SUB_CASES))
+def test_rectangle_trim_inside_the_domain_is_libglus(name):
+    # one counterclockwise axis-aligned rectangle: the pieces it leaves of the cells are
+    # rectangles (its sides pwl, the knot lines split arcs), sliced as triangulateRect(Gen)
+    args, trims, props = SUB_CASES[name]
+    ours = trimmed_phong(args, trims, props)
+    theirs = trimmed_libglu(args, trims, props)
+    assert ours == theirs

@@ -877,7 +877,7 @@ class Renderer:
             from phong.gl import _nurbs_trim
 
             if not _nurbs_trim.draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl)):
-                _warn("a trimmed gluNurbsSurface (other than by the domain's rectangle): "
+                _warn("a trimmed gluNurbsSurface (other than by one axis-aligned rectangle): "
                       "phong keeps libGLU's trim tessellation, cell grids and trimmed "
                       "region, but triangulates the quads the trim crosses with its GLU "
                       "tessellator where libGLU runs its monotone triangulator: the "
@@ -1936,10 +1936,20 @@ def _sampling_split(r, sink, arcs, patches, orders, subdivisions: int, param: in
         lo_, hi_ = (s_spec.range[0], s_spec.range[1]) if param == 0 else \
             (t_spec.range[0], t_spec.range[1])
         mid = _F(float(_F(lo_ + hi_)) * 0.5)
-        low_arcs, high_arcs = _split_cell(arcs, param, mid, sink)
+        ext = [q[param] for a in arcs for q in a["pts"]]
+        # a trimmed piece on one side: partition still moves every arc (popped from the
+        # bin's head, pushed on the other's: the stack reversed), the other bin is empty
+        if max(ext) <= mid:
+            low_arcs, high_arcs = arcs[::-1], []
+        elif min(ext) >= mid:
+            low_arcs, high_arcs = [], arcs[::-1]
+        else:
+            low_arcs, high_arcs = _split_cell(arcs, param, mid, sink)
         lower = _split_patches(patches, param, mid)
-        _sampling_split(r, sink, low_arcs, lower, orders, subdivisions - 1, param)
-        _sampling_split(r, sink, high_arcs, patches, orders, subdivisions - 1, param)
+        if low_arcs:
+            _sampling_split(r, sink, low_arcs, lower, orders, subdivisions - 1, param)
+        if high_arcs:
+            _sampling_split(r, sink, high_arcs, patches, orders, subdivisions - 1, param)
         return
     by = {a["side"]: a["pts"] for a in arcs}
     pts = (by["bottom"], by["right"], by["top"], by["left"])
@@ -2170,21 +2180,28 @@ def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell)
                                 if q.type in SAMPLED else pts})
                 if cell_orders is None:
                     cell_orders = (uo, vo)
-            sink = sink_for_cell(cell_quilts, pta, ptb)
             smin, smax, tmin, tmax = pta[0], ptb[0], pta[1], ptb[1]
+            rect = getattr(r, "trim_rect", None)
+            if rect is not None:     # the piece of the cell a rectangle trim leaves
+                smin, smax = max(smin, rect[0]), min(smax, rect[1])
+                tmin, tmax = max(tmin, rect[2]), min(tmax, rect[3])
+                if smin >= smax or tmin >= tmax:
+                    continue
+            sink = sink_for_cell(cell_quilts, pta, ptb)
             # makeBorderTrim adds bottom, right, top, left (a stack, left on top); the
             # splits at the breakpoints reorder it (only the seam triangles' order shows)
             arcs = [{"side": "bottom", "pts": [(smin, tmin), (smax, tmin)], "bez": True},
                     {"side": "right", "pts": [(smax, tmin), (smax, tmax)], "bez": True},
                     {"side": "top", "pts": [(smax, tmax), (smin, tmax)], "bez": True},
                     {"side": "left", "pts": [(smin, tmax), (smin, tmin)], "bez": True}]
-            ordered = orders.get((i, j)) if orders else None
+            ordered = orders.get((i, j)) if orders and rect is None else None
             if ordered is not None and len(ordered) == 4:
                 arcs = [{"side": a["side"], "pts": list(a["pts"]), "bez": True}
                         for a in ordered]
             border = getattr(r, "pwl_border", None)
             if border is not None:
-                _pwl_sides(arcs, border, (spts[0], spts[-1], tpts[0], tpts[-1]))
+                _pwl_sides(arcs, border, rect if rect is not None else
+                           (spts[0], spts[-1], tpts[0], tpts[-1]))
             _sampling_split(r, sink, arcs, patches, cell_orders, 6, 0)
 
 

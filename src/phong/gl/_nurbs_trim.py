@@ -15,9 +15,9 @@ What follows libGLU 9.0.2 (libnurbs):
 - the region: the loops with their orientation (outer counterclockwise, holes
   clockwise), a point is kept where the loops' winding number is positive.
 
-Exact (call for call): a surface trimmed only by the domain's rectangle (one
-counterclockwise gluPwlCurve): the untrimmed subdivider (gl/_nurbs.py) with the border
-sides as pwl arcs.
+Exact (call for call): a surface trimmed by one counterclockwise axis-aligned rectangle
+(a gluPwlCurve; the domain's or one inside it): the untrimmed subdivider (gl/_nurbs.py)
+over the pieces of the cells it leaves, their sides on the trim as pwl arcs.
 
 What is approximated otherwise (libnurbs' monotone decomposition and nurbtess'
 sampleMonoPoly triangulator are not ported), docs/GL-SEMANTICS.md §19: in a cell bounded
@@ -619,6 +619,22 @@ def domain_border(loops, spts, tpts):
     return [(p[0], p[1]) for p in lp]
 
 
+def rect_border(loops, spts, tpts):
+    """(points, (s0, s1, t0, t1)) if the trim is one counterclockwise axis-aligned
+    rectangle (points on its sides only, all four corners) inside the domain."""
+    if len(loops) != 1:
+        return None
+    lp = loops[0]
+    (s0, t0), (s1, t1) = lp.min(axis=0), lp.max(axis=0)
+    if s0 < spts[0] or s1 > spts[-1] or t0 < tpts[0] or t1 > tpts[-1] or s0 == s1 \
+            or t0 == t1:
+        return None
+    inner = domain_border(loops, [s0, s1], [t0, t1])
+    if inner is None:
+        return None
+    return inner, (_F(s0), _F(s1), _F(t0), _F(t1))
+
+
 def _cell_maps(quilts, pta, ptb):
     """Each quilt's Bézier patch over the cell: [(quilt, pts (uorder, vorder, k))]."""
     out = []
@@ -688,6 +704,17 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     if not loops:
         return False
     border = domain_border(loops, spts, tpts)
+    rect = rect_border(loops, spts, tpts) if border is None else None
+    if rect is not None:
+        # one axis-aligned rectangle inside the domain: the pieces it leaves of the cells
+        # are rectangles too, sliced as triangulateRect(Gen) (its sides pwl, the knot
+        # lines split arcs)
+        r.pwl_border, r.trim_rect = rect
+        try:
+            if r._path_length_exact(gl, quilts, spts, tpts):
+                return True
+        finally:
+            r.pwl_border, r.trim_rect = None, None
     if border is not None:
         # only the domain's rectangle: every cell is a rectangle, sliced by slicer.cc's
         # triangulateRect(Gen) as the untrimmed path, with the trim's pwl sides
