@@ -2206,7 +2206,7 @@ def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell)
 
 
 def _pwl_sides(arcs, border, domain) -> None:
-    """A cell's sides on a gluPwlCurve outer trim that is the domain's rectangle: pwl
+    """A cell piece's sides on a rectangle gluPwlCurve trim (the domain's or one inside it): pwl
     arcs (the trim's own points, never retessellated), as libGLU's split pieces of it."""
     s0, s1, t0, t1 = domain
     for arc in arcs:
