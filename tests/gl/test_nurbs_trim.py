@@ -308,15 +308,15 @@ def draw(GL, GLU):
     GLU.gluBeginSurface(n)
     GLU.gluNurbsSurface(n, k, k, pts, GL.GL_MAP2_VERTEX_3)
     GLU.gluBeginTrim(n)
-    GLU.gluPwlCurve(n, [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]],
-                    GLU.GLU_MAP1_TRIM_2)
+    GLU.gluPwlCurve(n, TRIM_POINTS, GLU.GLU_MAP1_TRIM_2)
     GLU.gluEndTrim(n)
     GLU.gluEndSurface(n)
 """
 
 
+@pytest.mark.parametrize("trim", ["domain", "inside"])
 @pytest.mark.parametrize("display", ["GLU_FILL", "GLU_OUTLINE_POLYGON"])
-def test_domain_rectangle_trim_draws_like_mesa_and_libglu(display):
+def test_rectangle_trim_draws_like_mesa_and_libglu(display, trim):
     """GL mode: phong.gl.GLU on phong against PyOpenGL's GLU (libGLU) on Mesa."""
     from phong.gl import GL as G
     from phong.gl import Context
@@ -325,7 +325,9 @@ def test_domain_rectangle_trim_draws_like_mesa_and_libglu(display):
     ok, why = mesa.available()
     assert ok, why
     ns: dict = {}
-    exec(_PROGRAM.replace("MODE_VALUE", f"GLU.{display}"), ns)
+    pts = EDGE if trim == "domain" else SUB[0][1]
+    exec(_PROGRAM.replace("MODE_VALUE", f"GLU.{display}").replace(
+        "TRIM_POINTS", repr([list(map(float, p)) for p in pts])), ns)
     ctx = Context(96, 96)
     with warnings.catch_warnings():
         warnings.simplefilter("error")       # exact: no NoEffectWarning
