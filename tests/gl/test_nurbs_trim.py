@@ -440,3 +440,38 @@ def test_rectangle_trim_inside_the_domain_is_libglus(name):
     ours = trimmed_phong(args, trims, props)
     theirs = trimmed_libglu(args, trims, props)
     assert ours == theirs
+
+
+def test_outline_patch_with_a_hole_draws_like_mesa_and_libglu():
+    # GLU_OUTLINE_PATCH draws the tessellated trim loops: phong one strip per loop, libGLU
+    # one per monotone arc — the same segments, the same pixels (Red Book trim.c's trims)
+    from phong.gl import GL as G
+    from phong.gl import Context
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    assert ok, why
+    hole = ("    GLU.gluBeginTrim(n)\n"
+            "    GLU.gluNurbsCurve(n, k, [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], "
+            "[0.75, 0.5]], GLU.GLU_MAP1_TRIM_2)\n"
+            "    GLU.gluPwlCurve(n, [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], "
+            "GLU.GLU_MAP1_TRIM_2)\n"
+            "    GLU.gluEndTrim(n)\n")
+    src = _PROGRAM.replace("MODE_VALUE", "GLU.GLU_OUTLINE_PATCH").replace(
+        "TRIM_POINTS", repr([list(map(float, p)) for p in EDGE]))
+    src = src.replace("    GLU.gluEndSurface(n)", hole + "    GLU.gluEndSurface(n)")
+    ns: dict = {}
+    exec(src, ns)
+    ctx = Context(96, 96)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ns["draw"](G, GLU)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(96, 96).render(lambda GL, GLU_, GLUT: ns["draw"](GL, GLU_))
+    theirs = np.asarray(theirs)
+    assert (theirs[..., :3].sum(-1) > 0).sum() > 150
+    diff = np.abs(ours.astype(int) - theirs.astype(int)).max(-1)
+    assert ((ours[..., :3].sum(-1) > 0) == (theirs[..., :3].sum(-1) > 0)).all()   # coverage
+    # lit lines: where libGLU starts a new strip (each monotone arc) the segment that
+    # colours the shared pixel differs: |Δ| 2 there
+    assert diff.max() <= 2 and (diff > 1).sum() <= 6, (diff.max(), (diff > 1).sum())
