@@ -159,6 +159,11 @@ CASES = {
     "trim_c_domain": (BOOK, BOOK_TRIMS, DOMAIN),
     "wave_rect_circle_holes": (WAVE, WAVE_TRIMS, [(TOL, 20.0)]),
     "wave_domain": (WAVE, WAVE_TRIMS, DOMAIN),
+    # a triangular hole as one order-2 gluNurbsCurve (arctess.cc tessellateLinear)
+    "book_linear_nurbs_hole": (BOOK, [[("pwl", EDGE)],
+                                      [("nurbs", ([0, 0, 1, 2, 3, 3],
+                                                  [(0.3, 0.3), (0.5, 0.8), (0.7, 0.3),
+                                                   (0.3, 0.3)]))]], [(TOL, 20.0)]),
 }
 
 
@@ -172,7 +177,7 @@ def test_trimmed_region_is_libglus(name):
     theirs = signed_areas(triangles(trimmed_libglu(args, trims, props)))
     assert ours.sum() == pytest.approx(theirs.sum(), abs=2e-6)
     assert (ours > -1e-9).all()
-    assert theirs.sum() < 0.9 * (2.0 if args is WAVE else 1.0)    # the holes are cut
+    assert theirs.sum() < 0.95 * (2.0 if args is WAVE else 1.0)   # the holes are cut
 
 
 def test_trim_tessellation_follows_arctess():
