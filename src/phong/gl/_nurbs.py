@@ -38,10 +38,16 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   strips (subdivider.cc outline / slicer.cc outline: from the bin's first arc around the
   loop by prev, each arc from head to tail), no sampling subdivision.
 
-What is approximated, with a NoEffectWarning saying why: trimmed surfaces (trims are not
-applied), patches of different maps with different knots, and the outline modes in
-GLU_NURBS_TESSELLATOR mode: phong draws a uniform grid per Bézier patch. Trim curves are
-accepted and checked, not applied.
+Trimmed surfaces (gl/_nurbs_trim.py): the trim loops and the trimmed region are libGLU's;
+the triangles next to the trim are not (a NoEffectWarning says so; docs/GL-SEMANTICS.md
+§19).
+
+- GLU_OUTLINE_POLYGON / GLU_OUTLINE_PATCH in GLU_NURBS_TESSELLATOR mode: the callbacks
+  receive what they receive for GLU_FILL (fans and quad strips; the outline mode is a
+  polygon mode libGLU never applies there), resp. the cells' boundary line strips.
+
+What is approximated, with a NoEffectWarning saying why: patches of different maps with
+different knots: phong draws a uniform grid per Bézier patch.
 """
 
 from __future__ import annotations
@@ -573,6 +579,7 @@ class Renderer:
         self.curve_kind = None
         self.trims = 0
         self.trim_curves = 0
+        self.trim_list: list[list] = []   # per gluBeginTrim: its pieces (pwl / nurbs)
 
     # --- errors (glrenderer.h postError, errorHandler)
     def post(self, code: int) -> None:
@@ -669,6 +676,17 @@ class Renderer:
         smat[:, 3] = vmat[:, 3]
         self.loaded = (vmat, smat)
 
+    def _smat(self, gl):
+        """The float sampling matrix libGLU samples with (glrenderer.cc)."""
+        if self.loaded_raw == "identity":
+            return [[_F(1.0 if i == j else 0.0) for j in range(4)] for i in range(4)]
+        if self.autoload or self.loaded_raw is None:
+            m1 = np.asarray(gl.glGetFloatv(C.GL_MODELVIEW_MATRIX), _F).reshape(-1)
+            m2 = np.asarray(gl.glGetFloatv(C.GL_PROJECTION_MATRIX), _F).reshape(-1)
+            vp = [int(v) for v in np.asarray(gl.glGetIntegerv(C.GL_VIEWPORT)).reshape(-1)[:4]]
+            return gl_sampling_matrix(m1, m2, vp)[1]
+        return gl_sampling_matrix(*self.loaded_raw)[1]
+
     def _matrices(self, gl):
         if self.autoload or self.loaded is None:
             vmat, smat = sampling_matrix(gl)
@@ -686,6 +704,7 @@ class Renderer:
         self.valid = True
         self.surfaces = []
         self.trims = 0
+        self.trim_list = []
 
     def end_surface(self, gl) -> None:
         if self.in_trim:
@@ -778,10 +797,16 @@ class Renderer:
             return
         if not self.in_trim:
             self.curves.append(make_curve(knots, stride, ctl, order, type_))
+        elif type_ in (100210, 100211) and self.trim_list:
+            nc = 2 if type_ == 100210 else 3
+            n = len(knots) - order
+            pts = read_controls(ctl, (n - 1) * stride + nc)
+            q = Quilt(type_, nc, [_Knotspec(knots, stride, order)], pts)
+            self.trim_list[-1].append(("nurbs", q, nc == 3))
         if auto:
             self.end_curve(gl)
 
-    def pwl_curve(self, gl, count: int, stride: int, type_: int) -> None:
+    def pwl_curve(self, gl, count: int, stride: int, type_: int, data=None) -> None:
         if type_ not in (100210, 100211):
             self.nurbs_error(22)
             self.valid = False
@@ -807,6 +832,14 @@ class Renderer:
             self.nurbs_error(21)
             self.valid = False
             return
+        if data is not None and self.trim_list:
+            nc = 2 if type_ == 100210 else 3
+            a = np.asarray(data, np.float64).reshape(-1).astype(_F)
+            idx = np.arange(count)[:, None] * stride + np.arange(nc)
+            pts = a[idx]
+            if nc == 3:
+                pts = (pts[:, :2] / pts[:, 2:3]).astype(_F)
+            self.trim_list[-1].append(("pwl", pts))
         if auto:
             self.end_curve(gl)
 
@@ -820,6 +853,7 @@ class Renderer:
             self.end_trim()
         self.in_trim = 1
         self.trim_curves = 0
+        self.trim_list.append([])
 
     def end_trim(self) -> None:
         if not self.in_trim:
@@ -840,8 +874,16 @@ class Renderer:
         tlo, thi, tpts = get_range(quilts, 1)
         optimize = self.domain_distance and self.display != N_OUTLINE_PATCH
         if self.trims:
-            _warn("gluBeginTrim: phong draws trimmed NURBS surfaces untrimmed")
-        outline_ok = self.display == N_FILL or not self.callback_mode
+            from phong.gl import _nurbs_trim
+
+            if not _nurbs_trim.draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl)):
+                _warn("a trimmed gluNurbsSurface (other than by one axis-aligned rectangle): "
+                      "phong keeps libGLU's trim tessellation, cell grids and trimmed "
+                      "region, but triangulates the quads the trim crosses with its GLU "
+                      "tessellator where libGLU runs its monotone triangulator: the "
+                      "triangles next to the trim differ")
+            return
+        outline_ok = True
         if (not optimize and not self.trims and outline_ok
                 and self._path_length_exact(gl, quilts, spts, tpts)):
             return
@@ -1894,10 +1936,20 @@ def _sampling_split(r, sink, arcs, patches, orders, subdivisions: int, param: in
         lo_, hi_ = (s_spec.range[0], s_spec.range[1]) if param == 0 else \
             (t_spec.range[0], t_spec.range[1])
         mid = _F(float(_F(lo_ + hi_)) * 0.5)
-        low_arcs, high_arcs = _split_cell(arcs, param, mid, sink)
+        ext = [q[param] for a in arcs for q in a["pts"]]
+        # a trimmed piece on one side: partition still moves every arc (popped from the
+        # bin's head, pushed on the other's: the stack reversed), the other bin is empty
+        if max(ext) <= mid:
+            low_arcs, high_arcs = arcs[::-1], []
+        elif min(ext) >= mid:
+            low_arcs, high_arcs = [], arcs[::-1]
+        else:
+            low_arcs, high_arcs = _split_cell(arcs, param, mid, sink)
         lower = _split_patches(patches, param, mid)
-        _sampling_split(r, sink, low_arcs, lower, orders, subdivisions - 1, param)
-        _sampling_split(r, sink, high_arcs, patches, orders, subdivisions - 1, param)
+        if low_arcs:
+            _sampling_split(r, sink, low_arcs, lower, orders, subdivisions - 1, param)
+        if high_arcs:
+            _sampling_split(r, sink, high_arcs, patches, orders, subdivisions - 1, param)
         return
     by = {a["side"]: a["pts"] for a in arcs}
     pts = (by["bottom"], by["right"], by["top"], by["left"])
@@ -2128,19 +2180,51 @@ def subdivide_surfaces(r: Renderer, gl, quilts, spts, tpts, smat, sink_for_cell)
                                 if q.type in SAMPLED else pts})
                 if cell_orders is None:
                     cell_orders = (uo, vo)
-            sink = sink_for_cell(cell_quilts, pta, ptb)
             smin, smax, tmin, tmax = pta[0], ptb[0], pta[1], ptb[1]
+            rect = getattr(r, "trim_rect", None)
+            if rect is not None:     # the piece of the cell a rectangle trim leaves
+                smin, smax = max(smin, rect[0]), min(smax, rect[1])
+                tmin, tmax = max(tmin, rect[2]), min(tmax, rect[3])
+                if smin >= smax or tmin >= tmax:
+                    continue
+            sink = sink_for_cell(cell_quilts, pta, ptb)
             # makeBorderTrim adds bottom, right, top, left (a stack, left on top); the
             # splits at the breakpoints reorder it (only the seam triangles' order shows)
             arcs = [{"side": "bottom", "pts": [(smin, tmin), (smax, tmin)], "bez": True},
                     {"side": "right", "pts": [(smax, tmin), (smax, tmax)], "bez": True},
                     {"side": "top", "pts": [(smax, tmax), (smin, tmax)], "bez": True},
                     {"side": "left", "pts": [(smin, tmax), (smin, tmin)], "bez": True}]
-            ordered = orders.get((i, j)) if orders else None
+            ordered = orders.get((i, j)) if orders and rect is None else None
             if ordered is not None and len(ordered) == 4:
                 arcs = [{"side": a["side"], "pts": list(a["pts"]), "bez": True}
                         for a in ordered]
+            border = getattr(r, "pwl_border", None)
+            if border is not None:
+                _pwl_sides(arcs, border, rect if rect is not None else
+                           (spts[0], spts[-1], tpts[0], tpts[-1]))
             _sampling_split(r, sink, arcs, patches, cell_orders, 6, 0)
+
+
+def _pwl_sides(arcs, border, domain) -> None:
+    """A cell piece's sides on a rectangle gluPwlCurve trim (the domain's or one inside it): pwl
+    arcs (the trim's own points, never retessellated), as libGLU's split pieces of it."""
+    s0, s1, t0, t1 = domain
+    for arc in arcs:
+        (a, b), (c, d) = arc["pts"][0], arc["pts"][-1]
+        if a == c and a in (s0, s1):
+            axis, fixed = 0, a
+        elif b == d and b in (t0, t1):
+            axis, fixed = 1, b
+        else:
+            continue
+        lo_, hi_ = (b, d) if axis == 0 else (a, c)
+        inner = sorted({p[1 - axis] for p in border
+                        if p[axis] == fixed and min(lo_, hi_) < p[1 - axis] < max(lo_, hi_)})
+        if hi_ < lo_:
+            inner = inner[::-1]
+        mids = [(fixed, x) if axis == 0 else (x, fixed) for x in inner]
+        arc["pts"] = [arc["pts"][0]] + mids + [arc["pts"][-1]]
+        arc["bez"] = False
 
 
 class _RecordSink:
@@ -2216,6 +2300,9 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
     wire = self.display == N_OUTLINE_POLY   # glsurfeval polymode(N_MESHLINE): GL_LINE
     if modes is not None or wire:
         gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if wire else C.GL_FILL)
+    from phong.gl import _nurbs_trim
+
+    prim = _nurbs_trim._prim_command(gl) if _nurbs_trim.FAST else None
     for cell in cells:
         u0, u1, v0, v1 = cell.range
         for q, pts in cell.maps:
@@ -2224,7 +2311,9 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
                        pts.reshape(-1))
             gl.glEnable(q.type)
         for op in cell.ops:
-            if op[0] == "strip":
+            if op[0] == "strip" and prim is not None:   # glBegin, glEvalCoord2f…, glEnd
+                prim(op[1], np.asarray(op[2], _F))
+            elif op[0] == "strip":
                 gl.glBegin(op[1])
                 for u, v in op[2]:
                     gl.glEvalCoord2f(float(u), float(v))

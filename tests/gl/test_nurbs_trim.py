@@ -1,0 +1,482 @@
+"""GLU NURBS trims against the real libGLU 9.0.2 (ctypes, GLU_NURBS_TESSELLATOR mode).
+
+libGLU's callbacks give every triangle's (u, v) (the vertex callback's array carries
+x, y, z, u, v). The trimmed region phong draws — the trim loops as libGLU tessellates
+them (gluPwlCurve, gluNurbsCurve through arctess.cc), outer loops counterclockwise,
+holes clockwise — has libGLU's area to float precision; its triangles near the trim are
+phong's own (libnurbs' monotone triangulator is not ported, docs/GL-SEMANTICS.md §19).
+"""
+
+import ctypes
+import math
+import os
+import sys
+import warnings
+
+import numpy as np
+import pytest
+
+from phong.gl import GLU, _nurbs
+from phong.gl import _nurbs_trim as TR
+
+sys.path.insert(0, os.path.dirname(__file__))
+from test_nurbs import _BEGIN, _END, _VEC, K4, MODEL, PROJ, V3, VIEWPORT, _book, _floats, _lib, _NoGL, _wave  # noqa: E402
+
+TRIM2, TRIM3 = 100210, 100211
+EDGE = [(0, 0), (1, 0), (1, 1), (0, 1), (0, 0)]
+CURVE = ([0, 0, 0, 0, 1, 1, 1, 1], [(0.25, 0.5), (0.25, 0.75), (0.75, 0.75), (0.75, 0.5)])
+PWL = [(0.75, 0.5), (0.5, 0.25), (0.25, 0.5)]
+BOOK_TRIMS = [[("pwl", EDGE)], [("nurbs", CURVE), ("pwl", PWL)]]   # Red Book trim.c
+
+
+def _circle(cx, cy, r):
+    w = math.sqrt(0.5)
+    offs = [(1, 0, 1), (1, -1, w), (0, -1, 1), (-1, -1, w), (-1, 0, 1), (-1, 1, w),
+            (0, 1, 1), (1, 1, w), (1, 0, 1)]
+    return ([0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1],
+            [((cx + r * dx) * ww, (cy + r * dy) * ww, ww) for dx, dy, ww in offs])
+
+
+WAVE = ([0, 0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1, 1], [0, 0, 0, 0.5, 1.5, 2, 2, 2], 15, 3, _wave(),
+        4, 3, V3)
+WAVE_TRIMS = [[("pwl", [(0, 0), (1, 0), (1, 2), (0, 2), (0, 0)])],
+              [("pwl", [(0.1, 0.3), (0.1, 1.1), (0.4, 1.1), (0.4, 0.3), (0.1, 0.3)])],
+              [("nurbs3", _circle(0.7, 1.2, 0.18))]]
+BOOK = (K4, K4, 12, 3, _book(), 4, 4, V3)
+TOL, METHOD = GLU.GLU_SAMPLING_TOLERANCE, GLU.GLU_SAMPLING_METHOD
+DOMAIN = [(METHOD, GLU.GLU_DOMAIN_DISTANCE), (GLU.GLU_U_STEP, 10), (GLU.GLU_V_STEP, 10)]
+
+
+def trimmed_libglu(args, trims, props):
+    lib = _lib()
+    lib.gluLoadSamplingMatrices.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_float),
+                                            ctypes.POINTER(ctypes.c_int)]
+    ev: list = []
+    cbs = [_BEGIN(lambda t: ev.append(("begin", int(t)))),
+           _VEC(lambda p: ev.append(("vertex",) + tuple(np.float32(p[i]) for i in range(5)))),
+           _END(lambda: ev.append(("end",)))]
+    n = lib.gluNewNurbsRenderer()
+    lib.gluNurbsProperty(n, GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    lib.gluNurbsProperty(n, GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        lib.gluNurbsProperty(n, p, v)
+    lib.gluLoadSamplingMatrices(n, (ctypes.c_float * 16)(*MODEL), (ctypes.c_float * 16)(*PROJ),
+                                (ctypes.c_int * 4)(*VIEWPORT))
+    for which, cb in zip((GLU.GLU_NURBS_BEGIN, GLU.GLU_NURBS_VERTEX, GLU.GLU_NURBS_END), cbs,
+                         strict=True):
+        lib.gluNurbsCallback(n, which, ctypes.cast(cb, ctypes.c_void_p))
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    keep = [_floats(sk), _floats(tk), _floats(ctl)]
+    lib.gluBeginSurface(n)
+    lib.gluNurbsSurface(n, len(sk), keep[0], len(tk), keep[1], ss, ts, keep[2], so, to, ty)
+    for loop in trims:
+        lib.gluBeginTrim(n)
+        for kind, data in loop:
+            if kind == "pwl":
+                a = _floats([c for p in data for c in p])
+                keep.append(a)
+                lib.gluPwlCurve(n, len(data), a, 2, TRIM2)
+            else:
+                knots, pts = data
+                nc = 3 if kind == "nurbs3" else 2
+                k, c = _floats(knots), _floats([x for p in pts for x in p])
+                keep += [k, c]
+                lib.gluNurbsCurve(n, len(knots), k, nc, c, len(knots) - len(pts),
+                                  TRIM3 if nc == 3 else TRIM2)
+        lib.gluEndTrim(n)
+    lib.gluEndSurface(n)
+    lib.gluDeleteNurbsRenderer(n)
+    return ev
+
+
+def trimmed_phong(args, trims, props):
+    ev: list = []
+    r = _nurbs.Renderer()
+    r.set_property(GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    r.set_property(GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    for p, v in props:
+        r.set_property(p, v)
+    r.load_sampling_matrices(MODEL, PROJ, VIEWPORT)
+    r.tess_callbacks = {
+        "begin": lambda t: ev.append(("begin", int(t))),
+        "vertex": lambda p: ev.append(("vertex",) + tuple(np.float32(x) for x in p)),
+        "end": lambda: ev.append(("end",))}
+    gl = _NoGL()
+    sk, tk, ss, ts, ctl, so, to, ty = args
+    r.begin_surface(gl)
+    r.surface(gl, sk, tk, ss, ts, np.asarray(ctl, np.float32), so, to, ty)
+    for loop in trims:
+        r.begin_trim(gl)
+        for kind, data in loop:
+            if kind == "pwl":
+                r.pwl_curve(gl, len(data), 2, TRIM2, np.asarray(data, np.float32).reshape(-1))
+            else:
+                knots, pts = data
+                nc = 3 if kind == "nurbs3" else 2
+                r.curve(gl, knots, nc, np.asarray(pts, np.float32).reshape(-1),
+                        len(knots) - len(pts), TRIM3 if nc == 3 else TRIM2)
+        r.end_trim()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r.end_surface(gl)
+    return ev
+
+
+def triangles(ev) -> np.ndarray:
+    """The (u, v) triangles of fans, strips, quad strips and triangle lists."""
+    out: list = []
+    cur: list = []
+    typ = None
+    for e in ev:
+        if e[0] == "begin":
+            cur, typ = [], e[1]
+        elif e[0] == "vertex":
+            cur.append((float(e[4]), float(e[5])))
+        elif e[0] == "end":
+            if typ == 4:
+                out += [cur[k:k + 3] for k in range(0, len(cur) - 2, 3)]
+            elif typ == 6:
+                out += [[cur[0], cur[k], cur[k + 1]] for k in range(1, len(cur) - 1)]
+            elif typ == 8:
+                for k in range(0, len(cur) - 3, 2):
+                    out += [[cur[k], cur[k + 1], cur[k + 2]], [cur[k + 2], cur[k + 1], cur[k + 3]]]
+            elif typ == 5:
+                out += [[cur[k], cur[k + 1], cur[k + 2]] if k % 2 == 0 else
+                        [cur[k + 1], cur[k], cur[k + 2]] for k in range(len(cur) - 2)]
+    return np.array(out, np.float64).reshape(-1, 3, 2)
+
+
+def signed_areas(t: np.ndarray) -> np.ndarray:
+    return 0.5 * ((t[:, 1, 0] - t[:, 0, 0]) * (t[:, 2, 1] - t[:, 0, 1])
+                  - (t[:, 2, 0] - t[:, 0, 0]) * (t[:, 1, 1] - t[:, 0, 1]))
+
+
+CASES = {
+    "trim_c_default": (BOOK, BOOK_TRIMS, []),
+    "trim_c_tol25": (BOOK, BOOK_TRIMS, [(TOL, 25.0)]),
+    "trim_c_tol8": (BOOK, BOOK_TRIMS, [(TOL, 8.0)]),
+    "trim_c_domain": (BOOK, BOOK_TRIMS, DOMAIN),
+    "wave_rect_circle_holes": (WAVE, WAVE_TRIMS, [(TOL, 20.0)]),
+    "wave_domain": (WAVE, WAVE_TRIMS, DOMAIN),
+    # a triangular hole as one order-2 gluNurbsCurve (arctess.cc tessellateLinear)
+    "book_linear_nurbs_hole": (BOOK, [[("pwl", EDGE)],
+                                      [("nurbs", ([0, 0, 1, 2, 3, 3],
+                                                  [(0.3, 0.3), (0.5, 0.8), (0.7, 0.3),
+                                                   (0.3, 0.3)]))]], [(TOL, 20.0)]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_trimmed_region_is_libglus(name):
+    # the same trim tessellation (nurbs trims: arctess.cc with Quilt::findRates' step)
+    # gives the same region: the (u, v) areas agree to float rounding, and every
+    # triangle is counterclockwise (front facing) as libGLU's
+    args, trims, props = CASES[name]
+    ours = signed_areas(triangles(trimmed_phong(args, trims, props)))
+    theirs = signed_areas(triangles(trimmed_libglu(args, trims, props)))
+    assert ours.sum() == pytest.approx(theirs.sum(), abs=2e-6)
+    assert (ours > -1e-9).all()
+    assert theirs.sum() < 0.95 * (2.0 if args is WAVE else 1.0)   # the holes are cut
+
+
+def test_trim_tessellation_follows_arctess():
+    # tessellateNonlinear: nsteps = (int)(bbox size / (geo · 1/velocity)), the first and
+    # last points exact, points closer than geo_stepsize merged
+    q = _nurbs.Quilt(TRIM2, 2, [_nurbs._Knotspec(CURVE[0], 2, 4)],
+                     np.asarray(CURVE[1], np.float32).reshape(-1))
+    (cp,) = TR.bezier_arcs(q)
+    pts = TR.tessellate_arc(cp, False, np.float32(0.05))
+    # velocity 3 · 0.5 = 1.5: step 0.05 · (1 / 1.5) in float, size 0.5 → (int) 14.99… = 14
+    # steps, 15 points (no two consecutive steps together below 0.05)
+    step = np.float32(np.float32(0.05) * np.float32(np.float32(1.0) / np.float32(1.5)))
+    assert len(pts) == int(np.float32(np.float32(0.5) / step)) + 1 == 15
+    assert tuple(pts[0]) == (0.25, 0.5) and tuple(pts[-1]) == (0.75, 0.5)
+    coarse = TR.tessellate_arc(cp, False, np.float32(0.3))
+    assert len(coarse) < 4 and tuple(coarse[-1]) == (0.75, 0.5)
+
+
+def test_winding_keeps_outer_and_cuts_holes():
+    loops = [np.array([(0, 0), (1, 0), (1, 1), (0, 1)], np.float32),
+             np.array([(0.4, 0.4), (0.4, 0.6), (0.6, 0.6), (0.6, 0.4)], np.float32)]
+    w = TR.winding(loops, np.array([0.2, 0.5, 1.5]), np.array([0.2, 0.5, 0.5]))
+    assert list(w) == [1, 0, 0]
+
+
+def test_gl_mode_draws_the_trimmed_surface_through_evaluators():
+    # GL mode: per cell the maps, glMapGrid2d + glEvalMesh2 runs for the inside quads,
+    # GL_TRIANGLES of glEvalCoord2f next to the trim
+    calls: list = []
+
+    class GL(_NoGL):
+        def __getattr__(self, name):
+            if name.startswith("gl"):
+                return lambda *a: calls.append((name,) + a)
+            raise AttributeError(name)
+
+    r = _nurbs.Renderer()
+    r.set_property(GLU.GLU_AUTO_LOAD_MATRIX, 0)
+    r.load_sampling_matrices(MODEL, PROJ, VIEWPORT)
+    gl = GL()
+    r.begin_surface(gl)
+    r.surface(gl, K4, K4, 12, 3, np.asarray(_book(), np.float32), 4, 4, V3)
+    for loop in BOOK_TRIMS:
+        r.begin_trim(gl)
+        for kind, data in loop:
+            if kind == "pwl":
+                r.pwl_curve(gl, len(data), 2, TRIM2, np.asarray(data, np.float32).reshape(-1))
+            else:
+                r.curve(gl, data[0], 2, np.asarray(data[1], np.float32).reshape(-1), 4, TRIM2)
+        r.end_trim()
+    with pytest.warns(Warning, match="trimmed gluNurbsSurface"):
+        r.end_surface(gl)
+    names = [c[0] for c in calls]
+    assert "glMap2f" in names and "glMapGrid2d" in names and "glEvalMesh2" in names
+    assert ("glBegin", 4) in calls                       # GL_TRIANGLES
+    assert names.count("glBegin") == names.count("glEnd")
+
+
+SQUARE_CASES = {
+    "book_default": (BOOK, [[("pwl", EDGE)]], []),
+    "book_tol25": (BOOK, [[("pwl", EDGE)]], [(TOL, 25.0)]),
+    "book_domain": (BOOK, [[("pwl", EDGE)]], DOMAIN),
+    "book_edge_points": (BOOK, [[("pwl", [(0, 0), (0.5, 0), (1, 0), (1, 0.3), (1, 1),
+                                          (0, 1), (0, 0.5), (0, 0)])]], [(TOL, 20.0)]),
+    "wave_cells": (WAVE, [WAVE_TRIMS[0]], [(TOL, 20.0)]),
+    "wave_domain": (WAVE, [WAVE_TRIMS[0]], DOMAIN),
+    "book_subdivided": (BOOK, [[("pwl", EDGE)]], [(TOL, 10.0), (GLU.GLU_U_STEP, 5),
+                                                  (GLU.GLU_V_STEP, 5)]),
+    "book_subdivided_deep": (BOOK, [[("pwl", EDGE)]], [(TOL, 6.0), (GLU.GLU_U_STEP, 3),
+                                                       (GLU.GLU_V_STEP, 3)]),
+    "wave_subdivided": (WAVE, [WAVE_TRIMS[0]], [(TOL, 10.0), (GLU.GLU_U_STEP, 8),
+                                                (GLU.GLU_V_STEP, 8)]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SQUARE_CASES))
+def test_domain_rectangle_trim_is_libglus_call_for_call(name):
+    # one counterclockwise gluPwlCurve around the domain: every cell a rectangle with
+    # 2-point pwl sides on the border, sliced as triangulateRect(Gen) — libGLU's output
+    # value for value
+    args, trims, props = SQUARE_CASES[name]
+    ours = trimmed_phong(args, trims, props)
+    assert ours == trimmed_libglu(args, trims, props)
+
+
+@pytest.mark.parametrize("display", [GLU.GLU_OUTLINE_POLYGON, GLU.GLU_OUTLINE_PATCH],
+                         ids=["outline_polygon", "outline_patch"])
+@pytest.mark.parametrize("name", ["book_tol25", "wave_cells", "wave_domain"])
+def test_domain_rectangle_trim_outlines_are_libglus(name, display):
+    # in GLU_NURBS_TESSELLATOR mode GLU_OUTLINE_POLYGON sends GLU_FILL's primitives,
+    # GLU_OUTLINE_PATCH every cell's boundary as GL_LINE_STRIPs
+    args, trims, props = SQUARE_CASES[name]
+    props = props + [(GLU.GLU_DISPLAY_MODE, display)]
+    ours = trimmed_phong(args, trims, props)
+    assert ours == trimmed_libglu(args, trims, props)
+    kinds = {e[1] for e in ours if e[0] == "begin"}
+    assert kinds == ({3} if display == GLU.GLU_OUTLINE_PATCH else {6, 8})
+
+
+DOMAIN6 = [(METHOD, GLU.GLU_DOMAIN_DISTANCE), (GLU.GLU_U_STEP, 6), (GLU.GLU_V_STEP, 5)]
+
+
+@pytest.mark.parametrize("display", [GLU.GLU_OUTLINE_POLYGON, GLU.GLU_OUTLINE_PATCH],
+                         ids=["outline_polygon", "outline_patch"])
+@pytest.mark.parametrize("props", [[(TOL, 25.0)], [(TOL, 10.0), (GLU.GLU_U_STEP, 5),
+                                                   (GLU.GLU_V_STEP, 5)], DOMAIN6],
+                         ids=["path", "subdivided", "domain"])
+@pytest.mark.parametrize("args", [BOOK, WAVE], ids=["book", "wave"])
+def test_untrimmed_outlines_in_tessellator_mode_are_libglus(args, props, display):
+    ours = trimmed_phong(args, [], props + [(GLU.GLU_DISPLAY_MODE, display)])
+    assert ours == trimmed_libglu(args, [], props + [(GLU.GLU_DISPLAY_MODE, display)])
+    assert ours
+
+
+_PROGRAM = """
+def draw(GL, GLU):
+    GL.glViewport(0, 0, 96, 96)
+    GL.glMatrixMode(GL.GL_PROJECTION); GL.glLoadIdentity()
+    GLU.gluPerspective(45.0, 1.0, 3.0, 8.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW); GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -5.0); GL.glRotatef(330.0, 1.0, 0.0, 0.0)
+    GL.glScalef(0.5, 0.5, 0.5)
+    GL.glEnable(GL.GL_LIGHTING); GL.glEnable(GL.GL_LIGHT0); GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_AUTO_NORMAL); GL.glEnable(GL.GL_NORMALIZE)
+    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, GL.GL_TRUE)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    n = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(n, GLU.GLU_SAMPLING_TOLERANCE, 25.0)
+    GLU.gluNurbsProperty(n, GLU.GLU_DISPLAY_MODE, MODE_VALUE)
+    pts = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
+            for v in range(4)] for u in range(4)]
+    k = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    GLU.gluBeginSurface(n)
+    GLU.gluNurbsSurface(n, k, k, pts, GL.GL_MAP2_VERTEX_3)
+    GLU.gluBeginTrim(n)
+    GLU.gluPwlCurve(n, TRIM_POINTS, GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(n)
+    GLU.gluEndSurface(n)
+"""
+
+
+@pytest.mark.parametrize("trim", ["domain", "inside"])
+@pytest.mark.parametrize("display", ["GLU_FILL", "GLU_OUTLINE_POLYGON"])
+def test_rectangle_trim_draws_like_mesa_and_libglu(display, trim):
+    """GL mode: phong.gl.GLU on phong against PyOpenGL's GLU (libGLU) on Mesa."""
+    from phong.gl import GL as G
+    from phong.gl import Context
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    assert ok, why
+    ns: dict = {}
+    pts = EDGE if trim == "domain" else SUB[0][1]
+    exec(_PROGRAM.replace("MODE_VALUE", f"GLU.{display}").replace(
+        "TRIM_POINTS", repr([list(map(float, p)) for p in pts])), ns)
+    ctx = Context(96, 96)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")       # exact: no NoEffectWarning
+        ns["draw"](G, GLU)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(96, 96).render(lambda GL, GLU_, GLUT: ns["draw"](GL, GLU_))
+    assert (ours[..., :3].sum(-1) > 0).sum() > 300
+    diff = np.abs(ours.astype(int) - np.asarray(theirs).astype(int)).max(-1)
+    if display == "GLU_FILL":
+        assert diff.max() <= 1, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
+    else:
+        # the same GL calls; 6 of ~2000 line pixels differ where glPolygonMode(GL_LINE)
+        # draws a fan edge shared by two triangles (the untrimmed surface: 2 px) — a
+        # line-rasterization tie of the GL layer, not GLU's
+        assert (diff > 1).sum() <= 8, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
+
+
+def _classic_frame(name, fast, listed=False):
+    from pathlib import Path
+
+    from phong.conformance.classic import ClassicCase
+
+    TR.FAST = fast
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            img, _ = ClassicCase(Path(__file__).parent / "classic" / name).render_phong()
+    finally:
+        TR.FAST = True
+    return np.asarray(img)
+
+
+@pytest.mark.parametrize("name", ["trimnurbs.py", "surface.py", "nurbsoutline.py"])
+def test_batched_evaluation_draws_what_eval_coord_draws(name):
+    # one evaluated primitive per fan / triangle list = glBegin + glEvalCoord2f per vertex
+    # + glEnd, bit for bit
+    assert np.array_equal(_classic_frame(name, True), _classic_frame(name, False))
+
+
+def test_trimmed_surface_in_a_display_list():
+    # the batched primitive is a GL command: recorded by glNewList, evaluated by glCallList
+    from phong.gl import GL as G
+    from phong.gl import Context
+
+    def draw(listed):
+        ctx = Context(64, 64)
+        G.glMatrixMode(G.GL_PROJECTION)
+        GLU.gluPerspective(45.0, 1.0, 3.0, 8.0)
+        G.glMatrixMode(G.GL_MODELVIEW)
+        G.glTranslatef(0.0, 0.0, -5.0)
+        G.glRotatef(330.0, 1.0, 0.0, 0.0)
+        G.glScalef(0.5, 0.5, 0.5)
+        G.glEnable(G.GL_LIGHTING)
+        G.glEnable(G.GL_LIGHT0)
+        G.glEnable(G.GL_DEPTH_TEST)
+        G.glEnable(G.GL_AUTO_NORMAL)
+        n = GLU.gluNewNurbsRenderer()
+        if listed:
+            G.glNewList(1, G.GL_COMPILE)
+        GLU.gluBeginSurface(n)
+        GLU.gluNurbsSurface(n, K4, K4, np.asarray(_book(), np.float32).reshape(4, 4, 3),
+                            G.GL_MAP2_VERTEX_3)
+        for loop in BOOK_TRIMS:
+            GLU.gluBeginTrim(n)
+            for kind, data in loop:
+                if kind == "pwl":
+                    GLU.gluPwlCurve(n, data, GLU.GLU_MAP1_TRIM_2)
+                else:
+                    GLU.gluNurbsCurve(n, data[0], data[1], GLU.GLU_MAP1_TRIM_2)
+            GLU.gluEndTrim(n)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            GLU.gluEndSurface(n)
+        if listed:
+            G.glEndList()
+            assert ctx.read_rgba()[..., :3].max() == 0     # GL_COMPILE draws nothing
+            G.glCallList(1)
+        return ctx.read_rgba()
+
+    direct = draw(False)
+    assert (direct[..., :3].sum(-1) > 0).sum() > 300
+    assert np.array_equal(draw(True), direct)
+
+
+SUB = [("pwl", [(0.2, 0.3), (0.8, 0.3), (0.8, 0.9), (0.2, 0.9), (0.2, 0.3)])]
+SUB_WAVE = [("pwl", [(0.1, 0.2), (0.65, 0.2), (0.65, 1.7), (0.1, 1.7), (0.1, 0.2)])]
+SUB_CASES = {
+    "book_default": (BOOK, [SUB], []),
+    "book_tol25": (BOOK, [SUB], [(TOL, 25.0)]),
+    "book_domain": (BOOK, [SUB], DOMAIN),
+    "book_subdivided": (BOOK, [SUB], [(TOL, 10.0), (GLU.GLU_U_STEP, 5), (GLU.GLU_V_STEP, 5)]),
+    "wave_tol20": (WAVE, [SUB_WAVE], [(TOL, 20.0)]),
+    "wave_domain": (WAVE, [SUB_WAVE], DOMAIN),
+    "wave_subdivided": (WAVE, [SUB_WAVE], [(TOL, 10.0), (GLU.GLU_U_STEP, 8),
+                                           (GLU.GLU_V_STEP, 8)]),
+    "book_subdivided_deep": (BOOK, [SUB], [(TOL, 6.0), (GLU.GLU_U_STEP, 3),
+                                           (GLU.GLU_V_STEP, 3)]),
+    "book_outline_polygon": (BOOK, [SUB], [(TOL, 25.0),
+                                           (GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_POLYGON)]),
+    "book_outline_patch": (BOOK, [SUB], [(TOL, 25.0),
+                                         (GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_PATCH)]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SUB_CASES))
+def test_rectangle_trim_inside_the_domain_is_libglus(name):
+    # one counterclockwise axis-aligned rectangle: the pieces it leaves of the cells are
+    # rectangles (its sides pwl, the knot lines split arcs), sliced as triangulateRect(Gen)
+    args, trims, props = SUB_CASES[name]
+    ours = trimmed_phong(args, trims, props)
+    theirs = trimmed_libglu(args, trims, props)
+    assert ours == theirs
+
+
+def test_outline_patch_with_a_hole_draws_like_mesa_and_libglu():
+    # GLU_OUTLINE_PATCH draws the tessellated trim loops: phong one strip per loop, libGLU
+    # one per monotone arc — the same segments, the same pixels (Red Book trim.c's trims)
+    from phong.gl import GL as G
+    from phong.gl import Context
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    assert ok, why
+    hole = ("    GLU.gluBeginTrim(n)\n"
+            "    GLU.gluNurbsCurve(n, k, [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], "
+            "[0.75, 0.5]], GLU.GLU_MAP1_TRIM_2)\n"
+            "    GLU.gluPwlCurve(n, [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], "
+            "GLU.GLU_MAP1_TRIM_2)\n"
+            "    GLU.gluEndTrim(n)\n")
+    src = _PROGRAM.replace("MODE_VALUE", "GLU.GLU_OUTLINE_PATCH").replace(
+        "TRIM_POINTS", repr([list(map(float, p)) for p in EDGE]))
+    src = src.replace("    GLU.gluEndSurface(n)", hole + "    GLU.gluEndSurface(n)")
+    ns: dict = {}
+    exec(src, ns)
+    ctx = Context(96, 96)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ns["draw"](G, GLU)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(96, 96).render(lambda GL, GLU_, GLUT: ns["draw"](GL, GLU_))
+    theirs = np.asarray(theirs)
+    assert (theirs[..., :3].sum(-1) > 0).sum() > 150
+    diff = np.abs(ours.astype(int) - theirs.astype(int)).max(-1)
+    assert ((ours[..., :3].sum(-1) > 0) == (theirs[..., :3].sum(-1) > 0)).all()   # coverage
+    # lit lines: where libGLU starts a new strip (each monotone arc) the segment that
+    # colours the shared pixel differs: |Δ| 2 there
+    assert diff.max() <= 2 and (diff > 1).sum() <= 6, (diff.max(), (diff > 1).sum())
