@@ -17,7 +17,7 @@ import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
-from phong.gl import _fragment, _missing, _raster_pos
+from phong.gl import _arrays, _fragment, _raster_pos
 from phong.gl._errors import GL_INVALID_VALUE, Fail
 from phong.pipeline import fragment
 from phong.pipeline.raster.core import DEPTH_FUNCS
@@ -58,45 +58,65 @@ def unpack_bitmap(ctx, width: int, height: int, data) -> np.ndarray:
     return bits[:, skip_px:skip_px + width].astype(bool)
 
 
-def _warn_unmodelled(ctx) -> None:
-    for cap, what in ((C.GL_FOG, "fog"), (C.GL_TEXTURE_2D, "texturing")):
-        if ctx.caps.get(cap):
-            _missing.warn_once(f"{what} on glBitmap / glDrawPixels fragments",
-                               "phong applies the scissor, alpha, stencil and depth tests, "
-                               "blending, the logic op and the write masks to pixel "
-                               "rectangles, not this operation")
+#: what a rectangle's fragments are: a bitmap's (the raster colour), a glDrawPixels
+#: colour image's, a glCopyPixels colour copy's (fogged, not textured in llvmpipe), or
+#: depth values (GL_DEPTH_COMPONENT / GL_DEPTH: neither textured nor fogged; measured)
+BITMAP, PIXELS, COPY, DEPTH = "bitmap", "pixels", "copy", "depth"
+_NO_COORDS = np.zeros((1, 4), _F32)
+
+
+def _unit_coords(ctx, units: int, kind: str) -> np.ndarray:
+    """(units, 4) float32: the texture coordinates a rectangle's fragments take in
+    llvmpipe (measured, docs/GL-SEMANTICS.md §18): unit 0 the *current* texture
+    coordinates (glTexCoord, not the raster position's, no texture matrix); the other
+    units their current ones for a bitmap, (0, 0, 0, 1) for glDrawPixels / glCopyPixels."""
+    st = _arrays.state(ctx)
+    out = np.zeros((max(units, 1), 4), _F32)
+    out[:, 3] = 1
+    for u in range(units):
+        if u == 0 or kind == BITMAP:
+            out[u] = st.unit_texcoord(u)
+    return out
 
 
 class _State:
     """The per-fragment state pixel rectangles use, as of one moment."""
 
     __slots__ = ("scissor", "alpha", "depth_test", "depth_func", "depth_mask", "color_mask",
-                 "ops")
+                 "ops", "fp", "texture")
 
-    def __init__(self, ctx) -> None:
+    def __init__(self, ctx, kind: str = PIXELS) -> None:
         self.scissor = _fragment.scissor_rect(ctx)
         self.alpha = ctx.alpha_func if ctx.caps[C.GL_ALPHA_TEST] else None
         self.depth_test = bool(ctx.caps[C.GL_DEPTH_TEST])
         self.depth_func, self.depth_mask = ctx.depth_func, bool(ctx.depth_mask)
         self.color_mask = tuple(bool(m) for m in ctx.color_mask)
-        self.ops = None   # with stencil, blending or a logic op: the packed OPS row
+        # with stencil, blending, a logic op, fog or texturing: the packed OPS row, the fog
+        # parameters and the units (fragment.window_fragments)
+        self.ops = self.fp = self.texture = None
         k = _fragment.key(ctx)
-        if any(part is not None for part in k[2:5]):
+        shade = kind != DEPTH and (k[5] is not None or k[6] is not None)
+        if shade or any(part is not None for part in k[2:5]):
+            fog, tex = (k[5], k[6] if kind != COPY else None) if shade else (None, None)
             state = fragment.FragmentState(
                 depth_test=self.depth_test, depth_func=_fragment.FUNCS[self.depth_func],
                 depth_mask=self.depth_mask, color_mask=self.color_mask,
-                **_fragment.fragment_state(k[:5] + (None, None)))
-            self.ops = fragment.pack_ops(state, ctx.width, ctx.height, ctx.stencil_bits > 0)[0]
+                **_fragment.fragment_state(k[:5] + (fog, None)))
+            self.ops, self.fp = fragment.pack_ops(state, ctx.width, ctx.height,
+                                                  ctx.stencil_bits > 0)
+            packed = fragment.pack_texture(tex)
+            self.texture = (*packed, _unit_coords(ctx, packed[2].shape[0], kind)
+                            if tex is not None else _NO_COORDS)
 
 
 def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
-                    state: _State | None = None) -> None:
+                    state: _State | None = None, kind: str = PIXELS) -> None:
     """Window fragments (x, y int arrays; rgba (N, 4) or (4,) float; z scalar or (N,)
     float32) through the per-fragment operations GL 2.1 §4.1 gives them: pixel
     ownership, scissor, alpha test, depth test (and depth write), colour write mask —
-    under ``state`` (the current state when None)."""
-    _warn_unmodelled(ctx)
-    st = _State(ctx) if state is None else state
+    under ``state`` (the current state for fragments of ``kind`` when None); with
+    texturing, fog, stencil, blending or a logic op, fragment.window_fragments."""
+    st = _State(ctx, kind) if state is None else state
     W, H = ctx.width, ctx.height
     if st.ops is not None:   # the ordered path's tail, fragment by fragment (§4.1)
         _ordered_fragments(ctx, st, x, y, rgba, z)
@@ -130,23 +150,26 @@ def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
 
 
 def _ordered_fragments(ctx, st: _State, x: np.ndarray, y: np.ndarray, rgba, z) -> None:
-    """write_fragments with stencil, blending or a logic op: phong.pipeline.fragment's
-    window_fragments (scissor, alpha, stencil, depth, blend / logic op, masks)."""
+    """write_fragments with texturing, fog, stencil, blending or a logic op:
+    phong.pipeline.fragment's window_fragments (units, fog, scissor, alpha, stencil,
+    depth, blend / logic op, masks)."""
     inside = (x >= 0) & (y >= 0) & (x < ctx.width) & (y < ctx.height)   # pixel ownership
     x, y = x[inside].astype(np.int64), y[inside].astype(np.int64)
     if x.size == 0:
         return
-    rgba = np.clip(np.broadcast_to(np.asarray(rgba, dtype=_F32),
-                                   (inside.shape[0], 4))[inside], 0, 1).astype(_F32)
+    rgba = np.ascontiguousarray(np.clip(np.broadcast_to(np.asarray(rgba, dtype=_F32),
+                                                        (inside.shape[0], 4))[inside], 0, 1),
+                                dtype=_F32)
     z = np.ascontiguousarray(np.broadcast_to(np.asarray(z, dtype=_F32), inside.shape)[inside])
     ctx.flush()
     func, write = DEPTH_FUNCS[_fragment.FUNCS[st.depth_func]], st.depth_mask
     if not st.depth_test:
         func, write = DEPTH_FUNCS["always"], False
     stencil = ctx.stencil.reshape(-1) if st.ops[fragment.O_STENCIL] else np.zeros(0, np.uint8)
-    fragment.window_fragments(y * ctx.width + x, x, y, rgba, z, st.ops, func, write,
+    tex, tlev, tops, tenv, coords = st.texture
+    fragment.window_fragments(y * ctx.width + x, x, y, rgba, z, st.ops, st.fp, func, write,
                               np.array(st.color_mask, np.bool_), ctx.depth.reshape(-1),
-                              ctx.color, stencil)
+                              ctx.color, stencil, tex, tlev, tops, tenv, coords)
 
 
 def bitmap_z(zw: float) -> np.float32:
@@ -204,7 +227,7 @@ class _Cache:
 def _accumulate(ctx, x: int, y: int, bits: np.ndarray, rp) -> None:
     h, w = bits.shape
     cache = getattr(ctx, "bitmap_cache", None)
-    state = _State(ctx)   # Mesa validates the state at each glBitmap
+    state = _State(ctx, BITMAP)   # Mesa validates the state at each glBitmap
     if w > CACHE_WIDTH or h > CACHE_HEIGHT:
         flush_cache(ctx, state)
         jj, ii = np.nonzero(bits)

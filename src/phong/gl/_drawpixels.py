@@ -186,12 +186,13 @@ def _draw(ctx, rp, comp: np.ndarray, fmt: str | None, blit: bool = False) -> Non
         d = np.clip(comp[..., 0].astype(_F32) * _F32(st[C.GL_DEPTH_SCALE])
                     + _F32(st[C.GL_DEPTH_BIAS]), 0, 1)
         _bitmaps.write_fragments(ctx, X.ravel(), Y.ravel(), np.array(rp.color, _F32),
-                                 d[J.ravel(), I.ravel()])
+                                 d[J.ravel(), I.ravel()], kind=_bitmaps.DEPTH)
         return
     rgba = _components(fmt, comp)
     rgba = np.clip(_transfer(ctx, rgba), 0, 1)
     _bitmaps.write_fragments(ctx, X.ravel(), Y.ravel(), rgba[J.ravel(), I.ravel()],
-                             _bitmaps.bitmap_z(rp.position[2]))
+                             _bitmaps.bitmap_z(rp.position[2]),
+                             kind=_bitmaps.COPY if blit else _bitmaps.PIXELS)
 
 
 def glCopyPixels(ctx, x, y, width, height, type):

@@ -1155,12 +1155,49 @@ def _write_color(p, r, g, b, a, eight, ops, mask, color):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def window_fragments(pix, x, y, rgba, z, ops, func, write, mask, depth, color, stencil):
+def window_fragments(pix, x, y, rgba, z, ops, fp, func, write, mask, depth, color, stencil,
+                     tex, tlev, tops, tenv, coords):
     """Window fragments that come with their colour and depth (glBitmap, glDrawPixels,
-    glCopyPixels: GL 2.1 §3.6–3.7) through GL's per-fragment operations in order, one
-    after another: scissor → alpha test → stencil → depth → blend or logic op → colour
-    mask (the ordered path's tail; front-facing for the stencil). pix (N,) the pixel
-    index, x and y its column and row, rgba (N, 4) float32 clamped, z (N,) float32."""
+    glCopyPixels: GL 2.1 §3.6–3.7) through texturing, fog and GL's per-fragment
+    operations in order, one after another: texture units → fog → scissor → alpha test
+    → stencil → depth → blend or logic op → colour mask (the ordered path's tail;
+    front-facing for the stencil). pix (N,) the pixel index, x and y its column and row,
+    rgba (N, 4) float32 clamped, z (N,) float32; fp the FOG_PARAMS row; tex, tlev, tops,
+    tenv the units as pack_texture gives them, coords (units, 4) each unit's (s, t, r, q).
+    As llvmpipe draws these rectangles (measured, docs/GL-SEMANTICS.md §18): every
+    fragment has the same texture coordinates, so each unit's texel is one, filtered at
+    λ = −∞ (magnified: the base level), and the fog coordinate is 0."""
+    tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
+    prim = np.zeros(4, np.float32)
+    textured = False
+    kk = np.float32(1.0 / 255.0)
+    for u in range(tops.shape[0]):
+        if tops[u, T_ON] == 0:
+            continue
+        textured = True
+        q = np.float64(coords[u, 3])
+        s = np.float32(np.float64(coords[u, 0]) / q)
+        t = np.float32(np.float64(coords[u, 1]) / q)
+        rq = np.float32(np.float64(coords[u, 2]) / q)
+        if tops[u, T_DIM] == 1:
+            t = np.float32(0.5)
+        lv0 = lv1 = wmip = np.int64(0)
+        filt = tops[u, T_FILTER]
+        if tops[u, T_LOD] != 0:   # ρ = 0: λ = −∞ unless a min lod / bias moves it
+            lv0, lv1, wmip, filt = _lod_levels(tops[u], tenv[u], np.float32(0.0))
+        if tops[u, T_DIM] == 6:
+            face, s, t = _cube_face(s, t, rq)
+            lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
+        base = tops[u, T_LBASE]
+        for c in range(4):
+            tcol[u, c] = np.float32(_texel(tex, tlev, tops[u], tenv[u], s, t, lv0 + base,
+                                           lv1 + base, wmip, filt, c, rq)) * kk
+    fogmode = ops[O_FOG]
+    f = np.float32(1.0)
+    fr = fg = fb = np.float32(0.0)
+    if fogmode != 0:   # the fog coordinate of these fragments is 0 (measured)
+        f = _fog_factor(fogmode, np.float32(0.0), fp)
+        fr, fg, fb = np.float32(fp[F_COLOR]), np.float32(fp[F_COLOR + 1]), np.float32(fp[F_COLOR + 2])
     sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
     afunc, aref = ops[O_ALPHA_FUNC], ops[O_ALPHA_REF]
     st_on = ops[O_STENCIL] != 0
@@ -1169,6 +1206,16 @@ def window_fragments(pix, x, y, rgba, z, ops, func, write, mask, depth, color, s
         if x[k] < sx0 or x[k] >= sx1 or y[k] < sy0 or y[k] >= sy1:
             continue
         r, g, b, a = rgba[k, 0], rgba[k, 1], rgba[k, 2], rgba[k, 3]
+        if textured:
+            prim[0], prim[1], prim[2], prim[3] = r, g, b, a
+            for u in range(tops.shape[0]):
+                if tops[u, T_ON] != 0:
+                    r, g, b, a = _texenv_unit(tops[u], tenv[u], tcol, u, prim, r, g, b, a)
+        if fogmode != 0:   # Mesa's LRP, as _fragment_rgba
+            r = fr + f * (r - fr)
+            g = fg + f * (g - fg)
+            b = fb + f * (b - fb)
+        r, g, b, a = clamp01(r), clamp01(g), clamp01(b), clamp01(a)
         if afunc >= 0 and not _compare(afunc, _to8(a), aref):
             continue
         p = pix[k]
