@@ -42,13 +42,14 @@ def _fog(mode="GL_LINEAR", start=-1.0, end=0.5, density=1.0):
             ("glFogf", "GL_FOG_DENSITY", density), ("glFogfv", "GL_FOG_COLOR", (1.0, 0.2, 0.0, 1.0))]
 
 
-def _draws(post=()):
+def _draws(post=(), bitmap=True):
     """A colour image, a bitmap, a copy of the image and a depth image."""
     post = list(post)
+    bm = [("glBitmap", 16, 16, 0.0, 0.0, 0.0, 0.0, BITS)] if bitmap else []
     return ([("glRasterPos3f", 2.0, 2.0, -0.3)] + post
             + [("glDrawPixels", 16, 16, "GL_RGBA", "GL_UNSIGNED_BYTE", IMG),
                ("glRasterPos2f", 30.0, 2.0)] + post
-            + [("glBitmap", 16, 16, 0.0, 0.0, 0.0, 0.0, BITS), ("glRasterPos2f", 40.0, 24.0)] + post
+            + bm + [("glRasterPos2f", 40.0, 24.0)] + post
             + [("glCopyPixels", 2, 2, 12, 12, "GL_COLOR"), ("glRasterPos2f", 5.0, 30.0)] + post
             + [("glDrawPixels", 4, 4, "GL_DEPTH_COMPONENT", "GL_FLOAT", DEPTH)])
 
@@ -70,10 +71,18 @@ CASES = {
         ("glTexEnvfv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR", (0.2, 0.5, 0.9, 0.3))] + _TC + _draws(),
     "tex_add_luminance": _ORTHO + _tex(env="GL_ADD", fmt="GL_LUMINANCE_ALPHA") + _TC + _draws(),
     "tex_alpha_intensity": _ORTHO + _tex("GL_LINEAR", fmt="GL_INTENSITY") + _TC + _draws(),
-    # the current coordinates at the draw, not the raster position's, no texture matrix
-    "tex_current_coords": _ORTHO + _tex() + [
+    # the current coordinates at the draw, not the raster position's, divided by q
+    "tex_current_coords": _ORTHO + _tex() + [("glTexCoord2f", 0.1, 0.4)] + _draws(
+        [("glTexCoord4f", 1.7, 0.7, 0.0, 2.0)]),
+    # ... and for a pixel image not through the texture matrix (a bitmap under a texture
+    # matrix takes other coordinates: not modelled, it warns)
+    "tex_matrix_pixels": _ORTHO + _tex() + [
         ("glMatrixMode", "GL_TEXTURE"), ("glTranslatef", 0.5, 0.5, 0.0),
-        ("glMatrixMode", "GL_MODELVIEW"), ("glTexCoord2f", 0.1, 0.4)] + _draws([("glTexCoord4f", 1.7, 0.7, 0.0, 2.0)]),
+        ("glMatrixMode", "GL_MODELVIEW"), ("glTexCoord2f", 0.1, 0.4)] + _draws(
+            [("glTexCoord4f", 1.7, 0.7, 0.0, 2.0)], bitmap=False),
+    # glCopyPixels with a fragment operation is drawn as a textured quad, textured
+    "tex_copy_depth_test": _ORTHO + _tex() + [("glEnable", "GL_DEPTH_TEST"),
+                                              ("glDepthFunc", "GL_ALWAYS")] + _TC + _draws(),
     "tex_linear_edges": _ORTHO + _tex("GL_LINEAR") + [
         ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_WRAP_S", "GL_CLAMP_TO_EDGE"),
         ("glTexCoord2f", 0.97, -0.2)] + _draws(),
@@ -103,9 +112,10 @@ CASES = {
         ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE2_RGB", "GL_CONSTANT"),
         ("glTexEnvfv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR", (0.2, 0.5, 0.9, 0.3)),
         ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_ALPHA", "GL_ADD")] + _TC + _draws(),
-    "tex_scissor_mask_zoom": _ORTHO + _tex("GL_LINEAR") + [
+    "tex_scissor_mask": _ORTHO + _tex("GL_LINEAR") + [
         ("glEnable", "GL_SCISSOR_TEST"), ("glScissor", 3, 1, 50, 40), ("glColorMask", 1, 0, 1, 1),
-        ("glPixelZoom", 1.5, 0.75)] + _TC + _draws(),
+        ] + _TC + _draws(),
+    "tex_zoom": _ORTHO + _tex("GL_LINEAR") + [("glPixelZoom", 2.0, 3.0)] + _TC + _draws(),
 }
 
 
@@ -154,3 +164,25 @@ def test_pixel_shading_matches_mesa(mesa_ok, case):
     diff = np.abs(img.astype(int) - ref_img.astype(int)).max(-1)
     assert diff.max() == 0, f"{int((diff > 0).sum())} px differ (max {diff.max()})"
     assert np.array_equal(depth, ref_depth), f"{int((depth != ref_depth).sum())} depths differ"
+
+
+def test_no_warning_but_for_a_bitmap_under_a_texture_matrix():
+    """Fog and texturing of rectangles are applied (no NoEffectWarning); a bitmap
+    textured under a texture matrix still warns (llvmpipe's coordinates there are not
+    modelled)."""
+    import warnings
+
+    from phong.gl import _context, _missing
+
+    gl_p, _glu, _glut = phong_modules()
+    ctx = _context.make_context(64, 48, False)
+    try:
+        _missing._warned.clear()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", _missing.NoEffectWarning)
+            _run(gl_p, CASES["tex_fog_alpha_test"])
+        _run(gl_p, [("glMatrixMode", "GL_TEXTURE"), ("glTranslatef", 0.5, 0.0, 0.0)])
+        with pytest.warns(_missing.NoEffectWarning, match="texture matrix"):
+            _run(gl_p, [("glRasterPos2f", 3.0, 3.0), ("glBitmap", 8, 8, 0.0, 0.0, 0.0, 0.0, BITS)])
+    finally:
+        _context.set_current(None)

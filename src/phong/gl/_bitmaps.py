@@ -17,7 +17,7 @@ import numpy as np
 
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
-from phong.gl import _arrays, _fragment, _raster_pos
+from phong.gl import _arrays, _fragment, _missing, _raster_pos
 from phong.gl._errors import GL_INVALID_VALUE, Fail
 from phong.pipeline import fragment
 from phong.pipeline.raster.core import DEPTH_FUNCS
@@ -79,6 +79,17 @@ def _unit_coords(ctx, units: int, kind: str) -> np.ndarray:
     return out
 
 
+def _warn_texture_matrix(ctx) -> None:
+    from phong.gl import _multitex
+
+    for u in _multitex.enabled_units(ctx):
+        if not np.array_equal(_multitex.unit_view(ctx, u).matrix, np.eye(4)):
+            _missing.warn_once("texturing of glBitmap fragments under a texture matrix",
+                               "llvmpipe then reads other coordinates (measured, not "
+                               "modelled); phong takes the current texture coordinates")
+            return
+
+
 class _State:
     """The per-fragment state pixel rectangles use, as of one moment."""
 
@@ -97,13 +108,20 @@ class _State:
         k = _fragment.key(ctx)
         shade = kind != DEPTH and (k[5] is not None or k[6] is not None)
         if shade or any(part is not None for part in k[2:5]):
-            fog, tex = (k[5], k[6] if kind != COPY else None) if shade else (None, None)
+            # glCopyPixels unzoomed without fragment operations is Mesa's blit, untextured
+            blit = kind == COPY and not (k[1] is not None or k[2] is not None or k[3] is not None
+                                         or k[4] is not None or k[5] is not None
+                                         or self.depth_test
+                                         or getattr(ctx, "pixel_zoom", (1.0, 1.0)) != (1.0, 1.0))
+            fog, tex = (k[5], None if blit else k[6]) if shade else (None, None)
             state = fragment.FragmentState(
                 depth_test=self.depth_test, depth_func=_fragment.FUNCS[self.depth_func],
                 depth_mask=self.depth_mask, color_mask=self.color_mask,
                 **_fragment.fragment_state(k[:5] + (fog, None)))
             self.ops, self.fp = fragment.pack_ops(state, ctx.width, ctx.height,
                                                   ctx.stencil_bits > 0)
+            if kind == BITMAP and tex is not None:
+                _warn_texture_matrix(ctx)
             packed = fragment.pack_texture(tex)
             self.texture = (*packed, _unit_coords(ctx, packed[2].shape[0], kind)
                             if tex is not None else _NO_COORDS)
