@@ -175,7 +175,7 @@ def test_no_warning_but_for_a_bitmap_under_a_texture_matrix():
     from phong.gl import _context, _missing
 
     gl_p, _glu, _glut = phong_modules()
-    ctx = _context.make_context(64, 48, False)
+    _context.make_context(64, 48, False)
     try:
         _missing._warned.clear()
         with warnings.catch_warnings():

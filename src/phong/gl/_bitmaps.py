@@ -15,9 +15,9 @@ import copy
 
 import numpy as np
 
+from phong.gl import _arrays, _fragment, _missing, _raster_pos
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
-from phong.gl import _arrays, _fragment, _missing, _raster_pos
 from phong.gl._errors import GL_INVALID_VALUE, Fail
 from phong.pipeline import fragment
 from phong.pipeline.raster.core import DEPTH_FUNCS

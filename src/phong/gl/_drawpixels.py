@@ -135,7 +135,6 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
         if f not in (C.GL_RGB, C.GL_RGBA, C.GL_BGRA) or (
                 (_texture._PACKED[t] == 3) != (f == C.GL_RGB)):
             raise Fail(GL_INVALID_OPERATION)
-        raise NotImplementedError("glDrawPixels: packed pixel types are not converted yet")
     if f in (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX):
         raise NotImplementedError("glDrawPixels: GL_COLOR_INDEX / GL_STENCIL_INDEX are not "
                                   "drawn yet")
@@ -144,6 +143,17 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
         return
     _bitmaps.flush_cache(ctx)
     ncomp = 1 if depth_fmt else len(_COLOR_FORMATS[f].replace("BGR", "RGB"))
+    if t in _texture._PACKED:   # as Mesa unpacks them to 8 bits (§18)
+        comp = _texture.unpack_packed(ctx, pixels, w, h, t)
+    else:
+        comp = _components_of(ctx, pixels, w, h, ncomp, t)
+    if f in (C.GL_BGR, C.GL_BGRA):
+        comp = comp[..., [2, 1, 0, 3][:ncomp]]
+    _draw(ctx, rp, comp, None if depth_fmt else _COLOR_FORMATS[f].replace("BGR", "RGB"))
+
+
+def _components_of(ctx, pixels, w: int, h: int, ncomp: int, t: int) -> np.ndarray:
+    """The client's components of a basic type as float64 (Mesa's unpack rules)."""
     raw = _texture.unpack_raw(ctx, pixels, w, h, ncomp, _TYPES[t])
     if raw.dtype.kind == "f":
         comp = raw.astype(np.float64)
@@ -151,9 +161,7 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
         comp = np.maximum(raw / float(np.iinfo(raw.dtype).max), -1.0)
     else:   # c · float32(1 / (2^b − 1)) in float32, as Mesa's unpack (measured)
         comp = (raw.astype(_F32) * (_F32(1) / _F32(np.iinfo(raw.dtype).max))).astype(np.float64)
-    if f in (C.GL_BGR, C.GL_BGRA):
-        comp = comp[..., [2, 1, 0, 3][:ncomp]]
-    _draw(ctx, rp, comp, None if depth_fmt else _COLOR_FORMATS[f].replace("BGR", "RGB"))
+    return comp
 
 
 def _draw(ctx, rp, comp: np.ndarray, fmt: str | None, blit: bool = False) -> None:

@@ -330,12 +330,39 @@ def unpack_raw(ctx, pixels, width: int, height: int, ncomp: int, dtype) -> np.nd
     return out
 
 
+def unpack_packed(ctx, pixels, width: int, height: int, type_: int) -> np.ndarray:
+    """The client's pixels of a packed type (GL 2.1 §3.6.4, Tables 3.5–3.7: one unsigned
+    integer per pixel, the first component in the most significant field, or the least
+    for the _REV types) as (height, width, components) float64, each component as the
+    8-bit value Mesa unpacks it to, / 255: a 5- or 6-bit field replicates its top bits
+    (x << (8 − b) | x >> (2b − 8)), the others round x·255 / (2^b − 1) in float32
+    (measured over every 16-bit value: docs/GL-SEMANTICS.md §18)."""
+    from phong.gl._pixels import PACKED
+
+    dtype, fields, rev = PACKED[type_]
+    v = unpack_raw(ctx, pixels, width, height, 1, dtype)[..., 0].astype(np.uint64)
+    comps = []
+    shift = sum(fields)
+    for b in fields:
+        shift -= b
+        x = (v >> np.uint64(shift)) & np.uint64((1 << b) - 1)
+        if b in (5, 6):
+            c8 = (x << np.uint64(8 - b)) | (x >> np.uint64(2 * b - 8))
+        else:
+            c = x.astype(np.float32) * (np.float32(1) / np.float32((1 << b) - 1))
+            c8 = np.floor(c * np.float32(255) + np.float32(0.5))
+        comps.append(c8.astype(np.float64) / 255.0)
+    if rev:
+        comps = comps[::-1]
+    return np.stack(comps, -1)
+
+
 def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.ndarray:
     """The client's pixels as (height, width, components) float64 in [0, 1] (integers
     normalized, Table 2.9; floats as given)."""
     ncomp = len(_FORMATS[fmt].replace("BGR", "RGB"))
     if type_ in _PACKED:
-        raise NotImplementedError("packed pixel types in glTexImage are not converted yet")
+        return unpack_packed(ctx, pixels, width, height, type_)
     out = unpack_raw(ctx, pixels, width, height, ncomp, _TYPES[type_])
     if out.dtype.kind == "f":
         return out.astype(np.float64)
@@ -380,7 +407,10 @@ def _check_image(target, level, internal, width, height, border, fmt, type_, tar
     if type_ not in _TYPES and type_ not in _PACKED:
         raise KeyError(type_)   # PyOpenGL's image converter refuses it before GL sees it
     fmt = _enum(fmt, _FORMATS)
-    if type_ in _PACKED and _PACKED[type_] != len(_FORMATS[fmt]):
+    # Table 3.8: a 3-component packed type takes GL_RGB only, a 4-component one GL_RGBA
+    # or GL_BGRA (GL_BGR too is GL_INVALID_OPERATION, as Mesa)
+    if type_ in _PACKED and fmt not in ((C.GL_RGB,) if _PACKED[type_] == 3
+                                        else (C.GL_RGBA, C.GL_BGRA)):
         raise Fail(GL_INVALID_OPERATION)
     level, width, height, border = int(level), int(width), int(height), int(border)
     if internal is not None and int(internal) not in INTERNAL_FORMATS:
