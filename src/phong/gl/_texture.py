@@ -430,11 +430,14 @@ _halve_linear = halve_linear
 def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
     """GL_GENERATE_MIPMAP (GL 2.1 §3.8.8): a change to the base level rebuilds every
     level below it down to 1×1 (or GL_TEXTURE_MAX_LEVEL)."""
-    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, *_CUBE_FACES) \
+    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, *_CUBE_FACES) \
             or not tex.params[C.GL_GENERATE_MIPMAP] \
             or level != tex.params[C.GL_TEXTURE_BASE_LEVEL]:
         return
     img = tex.images[(target, level)]
+    if target == C.GL_TEXTURE_3D:
+        _generate_mipmap_3d(tex, img, level)
+        return
     t8 = np.rint(img.texels * 255.0).astype(np.uint8)
     w, h = img.width, img.height
     while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
@@ -442,6 +445,31 @@ def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
         t8 = _halve_linear(t8, w, h)
         tex.images[(target, level)] = Image(img.internal, w, h, 0,
                                             (t8.astype(np.float64) / 255.0).astype(np.float32))
+
+
+def _halve_3d(t8: np.ndarray, wd: int, hd: int, dd: int) -> np.ndarray:
+    """One 3D level (dd, hd, wd, 4) uint8 from the one above (d, h, w, 4), as llvmpipe's
+    mipmap blit samples a 3D texture: each slice's 2D GL_LINEAR (_halve_linear), then
+    the 8.8 lerp between the two slices at the destination slice's centre r (lerp_3d;
+    clamped to the edge): measured, docs/GL-SEMANTICS.md §18."""
+    planes = np.stack([_halve_linear(sl, wd, hd) for sl in t8]).astype(np.int64)
+    ns = t8.shape[0]
+    c = (np.arange(dd, dtype=np.float32) + np.float32(0.5)) / np.float32(dd)
+    u = np.rint(c * np.float32(ns * 256)).astype(np.int64) - 128
+    ka, kb, fr = np.clip(u >> 8, 0, ns - 1), np.clip((u >> 8) + 1, 0, ns - 1), u & 255
+    a, b = planes[ka], planes[kb]
+    return (a + ((fr[:, None, None, None] * (b - a) + 128) >> 8)).astype(np.uint8)
+
+
+def _generate_mipmap_3d(tex: Texture, img: Image, level: int) -> None:
+    t8 = np.rint(img.texels * 255.0).astype(np.uint8).reshape(img.depth, img.height,
+                                                              img.width, 4)
+    w, h, d = img.width, img.height, img.depth
+    while (w > 1 or h > 1 or d > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
+        w, h, d, level = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1), level + 1
+        t8 = _halve_3d(t8, w, h, d)
+        texels = (t8.reshape(d * h, w, 4).astype(np.float64) / 255.0).astype(np.float32)
+        tex.images[(C.GL_TEXTURE_3D, level)] = Image(img.internal, w, h, 0, texels, depth=d)
 
 
 def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type,
@@ -517,11 +545,7 @@ def glTexImage3D(ctx, target, level, internalformat, width, height, depth, borde
         border = 0
     tex = state(ctx).current(C.GL_TEXTURE_3D)
     tex.images[(target, level)] = Image(internal, width, height, border, texels, depth=d)
-    if tex.params[C.GL_GENERATE_MIPMAP]:
-        from phong.gl import _missing
-
-        _missing.warn_once("GL_GENERATE_MIPMAP on a 3D texture", "its levels are not "
-                           "generated: give them with glTexImage3D")
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -543,6 +567,7 @@ def glTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, width, height
     part = _to_rgba(_unpack(ctx, pixels, width, height * d, fmt, type_), fmt, img.base)
     vol = img.texels.reshape(img.depth, img.height, img.width, 4)
     vol[z:z + d, y:y + height, x:x + width] = part.reshape(d, height, width, 4)
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -561,6 +586,7 @@ def glCopyTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, x, y, wid
     part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
     vol = img.texels.reshape(img.depth, img.height, img.width, 4)
     vol[zo, yo:yo + height, xo:xo + width] = part
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -1070,7 +1096,7 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
         known = False
     if not known:   # PyOpenGL sizes its output from the format before calling GL
         raise ValueError(f"Unrecognised image format: {format!r}")
-    target = _enum(target, (C.GL_TEXTURE_1D, *_IMAGE_TARGETS_2D))
+    target = _enum(target, (C.GL_TEXTURE_1D, C.GL_TEXTURE_3D, *_IMAGE_TARGETS_2D))
     fmt, type_ = _pixels._check(format, type)
     if fmt == C.GL_DEPTH_COMPONENT:
         raise Fail(GL_INVALID_OPERATION)
@@ -1091,6 +1117,9 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
     if type_ == C.GL_UNSIGNED_BYTE and outputType is bytes:
         return data.tobytes()
     ncomp = data.shape[2] if data.ndim == 3 else 1
+    if target == C.GL_TEXTURE_3D and img is not None:   # (w, h, d[, n]) as PyOpenGL sizes it
+        w, h = img.width, img.height
+        return data.reshape((w, h, img.depth, ncomp) if ncomp > 1 else (w, h, img.depth))
     return data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
 
 
