@@ -25,7 +25,7 @@ fragment.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -39,6 +39,7 @@ from phong.gl import (
     _mesa_matrix,
     _missing,
     _offset,
+    _phong_tex,
     _prims,
     _raster_pos,
     _select,
@@ -841,10 +842,16 @@ class Context:
         state = fragment.FragmentState(depth_test=depth_test, depth_func=func,
                                        depth_mask=bool(mask), color_mask=tuple(cmask),
                                        **_fragment.fragment_state(ops))
+        phong_tex = None   # GL_PHONG_WIN's one 2D texture (phong.gl._phong_tex)
         if kind == "phong" and state.per_fragment_ops:
-            _missing.warn_once("GL_PHONG_WIN with texturing, fog, scissor, alpha test, stencil, "
-                               "blending or logic op", "per-pixel lighting takes the "
-                               "visibility path, without them")
+            if _phong_tex.supported(state.texture) and not replace(
+                    state, texture=None).per_fragment_ops:
+                phong_tex = state.texture
+            else:
+                _missing.warn_once("GL_PHONG_WIN with fog, scissor, alpha test, stencil, "
+                                   "blending, logic op, GL_COMBINE or textures other than "
+                                   "one 2D unit", "per-pixel lighting takes the visibility "
+                                   "path, without them")
         if guard:  # llvmpipe's own depth planes of the points' and lines' quads
             guard["depth_frame"] = _lines.depth_frame(batches)
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
@@ -874,12 +881,25 @@ class Context:
                                   fog=fog, stencil=self.stencil, texcoord=texcoord,
                                   line_coverage=aa)
             return
-        frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
+        if phong_tex is not None:
+            vis = raster_core.visibility(self._raster_target(), clip, tris, **raster)
+            frags = vis.fragments(self._raster_target())
+        else:
+            frags = raster_core.rasterize(self._raster_target(), clip, tris, **raster)
         if frags.pixel.size == 0:
             return
         aa = _lines.coverage_inputs(batches) if guard else None
         self._light_batches(batches)
-        if kind == "phong":
+        if phong_tex is not None:
+            primary, secondary = self._phong_colors(batches, frags, tris, terms=True)
+            tc = np.concatenate([b.texcoord[:, :4] if b.texcoord is not None else
+                                 np.tile(np.float32([0, 0, 0, 1]), (b.clip.shape[0], 1))
+                                 for b in batches])
+            if finite is not None:
+                tc = np.where(np.isfinite(tc), tc, 0)
+            fragment.write_masked(self.color, frags.pixel, _phong_tex.textured(
+                vis, tris, tc, phong_tex, frags.pixel, primary, secondary), state.color_mask)
+        elif kind == "phong":
             fragment.write_masked(self.color, frags.pixel, self._phong_colors(batches, frags, tris),
                                   state.color_mask)
         else:  # every channel written (else the ordered path, above)
@@ -915,7 +935,7 @@ class Context:
                 flat_vertex = flat_vertex[finite]
         return primary, secondary, back_primary, back_secondary, flat_vertex
 
-    def _phong_colors(self, batches: list[_Batch], frags, tris) -> np.ndarray:
+    def _phong_colors(self, batches: list[_Batch], frags, tris, terms: bool = False):
         """GL_PHONG_WIN: the batches' per-vertex P, n and materials, lit per fragment by the
         pipeline (they share lights and light model, see :meth:`_queue`)."""
         phs = [b.phong for b in batches]
@@ -925,7 +945,7 @@ class Context:
         front = _merge_materials([p["front"] for p in phs], sizes)
         back = _merge_materials([p["back"] for p in phs], sizes)
         return phong_fragment_colors(frags, tris, P, n, phs[0]["lights"], front, back,
-                                     phs[0]["model"], build=_state.material)
+                                     phs[0]["model"], build=_state.material, terms=terms)
 
     def clear(self, color: bool, depth: bool, stencil: bool = False, accum: bool = False
               ) -> None:

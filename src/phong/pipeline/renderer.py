@@ -135,11 +135,12 @@ def material_at_fragments(frags: Fragments, triangles: np.ndarray, m: Material,
 
 def phong_fragment_colors(frags: Fragments, triangles: np.ndarray, P: np.ndarray, n: np.ndarray,
                           lights, front: Material, back: Material, model: LightModel,
-                          build=Material) -> np.ndarray:
+                          build=Material, terms: bool = False):
     """Per-pixel (Phong) lighting of a GL draw's fragments, clamped colours (F, 4): eye
     position, normal and material per vertex interpolated, n renormalised, lit in
     PIXEL_PRECISION as the core renderer's Phong pixels (GL_PHONG_WIN); ``build`` as in
-    :func:`material_at_fragments`."""
+    :func:`material_at_fragments`. ``terms``: (primary, secondary or None) clamped apart
+    instead, for texturing between them (the colour sum, GL 2.1 §3.9)."""
     Pf, nf = _resolve.position_normal(frags.tri, frags.bary, triangles, P, n)
     front = material_at_fragments(frags, triangles, front, build)
     back_facing = None
@@ -149,6 +150,10 @@ def phong_fragment_colors(frags: Fragments, triangles: np.ndarray, P: np.ndarray
         back_m = material_at_fragments(frags, triangles, back, build)
     sh = shade(Pf, nf, lights, front, model, back_material=back_m, back_facing=back_facing,
                precision=PIXEL_PRECISION)
+    if terms:
+        if model.separate_specular:
+            return np.clip(sh.primary, 0.0, 1.0), np.clip(sh.secondary, 0.0, 1.0)
+        return np.clip(sh.color, 0.0, 1.0), None
     c = sh.primary + sh.secondary if model.separate_specular else sh.color
     return np.clip(c, 0.0, 1.0)
 
