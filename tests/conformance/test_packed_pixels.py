@@ -4,7 +4,8 @@ them; the bytes read back and the errors must be equal, under hypothesis-drawn t
 formats and unpack modes (docs/GL-SEMANTICS.md §18)."""
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from phong.conformance.runner import phong_modules
@@ -20,7 +21,8 @@ FORMATS = ["GL_RGB", "GL_RGBA", "GL_BGRA", "GL_BGR", "GL_LUMINANCE"]
 W, H = 13, 9
 
 
-def _session_calls(GL, type_, fmt, align, row_len, skip_px, skip_rows, data, read_type):
+def _session_calls(GL, type_, fmt, align, row_len, skip_px, skip_rows, data, read_type,
+                   swap=0):
     """Upload and draw ``data``; return the errors and the bytes read back."""
     out = []
     g = lambda n: int(getattr(GL, n))   # noqa: E731
@@ -38,16 +40,19 @@ def _session_calls(GL, type_, fmt, align, row_len, skip_px, skip_rows, data, rea
     GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, row_len)
     GL.glPixelStorei(GL.GL_UNPACK_SKIP_PIXELS, skip_px)
     GL.glPixelStorei(GL.GL_UNPACK_SKIP_ROWS, skip_rows)
+    GL.glPixelStorei(GL.GL_UNPACK_SWAP_BYTES, swap)
     tex = int(np.ravel(GL.glGenTextures(1))[0])
     GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
     call(GL.glTexImage2D, GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, W, H, 0, g(fmt), g(type_), data)
     call(GL.glTexSubImage2D, GL.GL_TEXTURE_2D, 0, 2, 1, 5, 4, g(fmt), g(type_), data)
     GL.glWindowPos2i(1, 2)
     call(GL.glDrawPixels, W, H, g(fmt), g(type_), data)
-    for name in ("GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_PIXELS", "GL_UNPACK_SKIP_ROWS"):
+    for name in ("GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_PIXELS", "GL_UNPACK_SKIP_ROWS",
+                 "GL_UNPACK_SWAP_BYTES"):
         GL.glPixelStorei(g(name), 0)
     GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
     GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    GL.glPixelStorei(GL.GL_PACK_SWAP_BYTES, swap)
     tex_bytes = _bytes(call(GL.glGetTexImage, GL.GL_TEXTURE_2D, 0, GL.GL_RGBA,
                             GL.GL_UNSIGNED_BYTE))
     img = np.zeros(32 * 24 * 4, np.uint8)
@@ -58,6 +63,7 @@ def _session_calls(GL, type_, fmt, align, row_len, skip_px, skip_rows, data, rea
                                      "GL_UNSIGNED_SHORT_5_6_5_REV") else "GL_BGRA"
     call(GL.glReadPixels, 0, 0, 32, 24, g(rfmt), g(read_type), read)
     packed_tex = _bytes(call(GL.glGetTexImage, GL.GL_TEXTURE_2D, 0, g(rfmt), g(read_type)))
+    GL.glPixelStorei(GL.GL_PACK_SWAP_BYTES, 0)
     GL.glDeleteTextures([tex])
     return out, tex_bytes, img.tobytes(), read.tobytes(), packed_tex
 
@@ -88,15 +94,19 @@ def _both(*args):
     return got, ref
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
 @given(type_=st.sampled_from(sorted(TYPES)), fmt=st.sampled_from(FORMATS),
        align=st.sampled_from([1, 2, 4, 8]), row_len=st.sampled_from([0, 15, 20]),
        skip_px=st.integers(0, 2), skip_rows=st.integers(0, 2),
-       read_type=st.sampled_from(sorted(TYPES)), seed=st.integers(0, 2 ** 32 - 1))
+       read_type=st.sampled_from(sorted(TYPES)), seed=st.integers(0, 2 ** 32 - 1),
+       swap=st.sampled_from([0, 1]))
 def test_packed_types_match_mesa(mesa_ok, type_, fmt, align, row_len, skip_px, skip_rows,
-                                 read_type, seed):
+                                 read_type, seed, swap):
+    # GL_UNPACK_SWAP_BYTES with a skip: Mesa reads the last skipped-past pixels from
+    # elsewhere (out of its swapped copy: docs/GL-SEMANTICS.md §18)
+    assume(not (swap and (skip_rows or skip_px)))
     data = np.random.default_rng(seed).integers(0, 256, 4 * 24 * 24 * 4, dtype=np.uint8)
-    got, ref = _both(type_, fmt, align, row_len, skip_px, skip_rows, data, read_type)
+    got, ref = _both(type_, fmt, align, row_len, skip_px, skip_rows, data, read_type, swap)
     assert got[0] == ref[0], "errors differ"
     for k, what in enumerate(("texture", "drawn image", "packed read", "packed texture"), 1):
         if k == 4 and "10_10_10" in read_type:
@@ -125,3 +135,17 @@ def test_every_packed_value_unpacks_as_mesa(mesa_ok):
         for k in (1, 2):
             a, b = np.frombuffer(got[k], np.uint8), np.frombuffer(ref[k], np.uint8)
             assert np.array_equal(a, b), f"{type_}: {int((a != b).sum())} bytes differ"
+
+
+@pytest.mark.parametrize("type_", ["GL_UNSIGNED_SHORT", "GL_SHORT", "GL_UNSIGNED_INT",
+                                   "GL_INT", "GL_FLOAT", "GL_UNSIGNED_BYTE"])
+def test_swap_bytes_of_basic_types_match_mesa(mesa_ok, type_):
+    """GL_UNPACK_SWAP_BYTES reverses each component's bytes (none for a byte type)."""
+    rng = np.random.default_rng(4)
+    data = (rng.random(4 * 24 * 24 * 4).astype(np.float32).byteswap().tobytes()
+            if type_ == "GL_FLOAT" else rng.integers(0, 256, 4 * 24 * 24 * 4 * 4, dtype=np.uint8))
+    got, ref = _both(type_, "GL_RGBA", 4, 20, 0, 0, data, "GL_UNSIGNED_INT_8_8_8_8", 1)
+    assert got[0] == ref[0], "errors differ"
+    for k in (1, 2):
+        a, b = np.frombuffer(got[k], np.uint8), np.frombuffer(ref[k], np.uint8)
+        assert np.array_equal(a, b), f"{int((a != b).sum())} bytes differ"

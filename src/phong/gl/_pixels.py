@@ -230,6 +230,14 @@ def _read_stencil(ctx, x, y, w, h, type_, array, outputType):
     return out.reshape(w, h)
 
 
+def swap_bytes(ctx, data: np.ndarray) -> np.ndarray:
+    """GL_PACK_SWAP_BYTES (GL 2.1 §4.3.2): each element of 2 or 4 bytes (a component or a
+    packed pixel) byte-reversed."""
+    if data.dtype.itemsize > 1 and ctx.misc.get(("pixelstore", C.GL_PACK_SWAP_BYTES), 0):
+        return data.byteswap()
+    return data
+
+
 def read_pixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
     """glReadPixels on ``ctx`` (see the module docstring)."""
     x, y, w, h = int(x), int(y), int(width), int(height)
@@ -266,7 +274,7 @@ def read_pixels(ctx, x, y, width, height, format, type, array=None, outputType=b
         rgba8[y0 - y:y1 - y, x0 - x:x1 - x] = np.rint(np.clip(np.nan_to_num(img, nan=0.0), 0, 1)
                                                       * 255)
         depth[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
-    data = np.ascontiguousarray(convert(rgba8, depth, fmt, type_))
+    data = swap_bytes(ctx, np.ascontiguousarray(convert(rgba8, depth, fmt, type_)))
     if pack is not None:
         raw = data.reshape(-1).view(np.uint8)
         if offset < 0 or offset + raw.size > pack.data.size:

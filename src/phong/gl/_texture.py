@@ -307,7 +307,9 @@ def glAreTexturesResident(ctx, *args):
 
 def unpack_raw(ctx, pixels, width: int, height: int, ncomp: int, dtype) -> np.ndarray:
     """The client's pixels as (height, width, ncomp) of their own type, under
-    GL_UNPACK_ALIGNMENT / ROW_LENGTH / SKIP_PIXELS / SKIP_ROWS (GL 2.1 §3.6.4)."""
+    GL_UNPACK_ALIGNMENT / ROW_LENGTH / SKIP_PIXELS / SKIP_ROWS and GL_UNPACK_SWAP_BYTES
+    (each element of 2 or 4 bytes byte-reversed: a component, or a packed pixel's whole
+    integer; GL 2.1 §3.6.4)."""
     dtype = np.dtype(dtype)
     ps = ctx.misc
     align = int(ps.get(("pixelstore", C.GL_UNPACK_ALIGNMENT), 4))
@@ -327,6 +329,8 @@ def unpack_raw(ctx, pixels, width: int, height: int, ncomp: int, dtype) -> np.nd
     for j in range(height):   # one row at a time (a texture upload, not a render path)
         start = (skip_rows + j) * stride + skip_px * group
         out[j] = raw[start:start + width * group].view(dtype).reshape(width, ncomp)
+    if dtype.itemsize > 1 and ps.get(("pixelstore", C.GL_UNPACK_SWAP_BYTES), 0):
+        out = out.byteswap()
     return out
 
 
@@ -1112,6 +1116,7 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
         if img.base == C.GL_INTENSITY:
             rgba8[..., 3] = 255
     h, w = rgba8.shape[:2]
+    # (GL_PACK_SWAP_BYTES is not applied: Mesa's glGetTexImage ignores it, measured)
     data = np.ascontiguousarray(_pixels.convert(rgba8, np.zeros((h, w), np.float32), fmt,
                                                 type_))
     if type_ == C.GL_UNSIGNED_BYTE and outputType is bytes:
