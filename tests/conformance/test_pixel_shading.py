@@ -102,6 +102,9 @@ CASES = {
         ("glActiveTexture", "GL_TEXTURE0"), ("glMultiTexCoord2f", "GL_TEXTURE1", 0.6, 0.3)] + _draws(),
     "tex_two_units": _ORTHO + _tex() + [("glActiveTexture", "GL_TEXTURE1")] + _tex("GL_LINEAR", "GL_ADD", TEX8) + [
         ("glActiveTexture", "GL_TEXTURE0"), ("glMultiTexCoord2f", "GL_TEXTURE1", 0.2, 0.8)] + _TC + _draws(),
+    "tex_unit1_copy_quad": _ORTHO + [("glActiveTexture", "GL_TEXTURE1")] + _tex("GL_LINEAR", "GL_MODULATE") + [
+        ("glActiveTexture", "GL_TEXTURE0"), ("glMultiTexCoord2f", "GL_TEXTURE1", 0.6, 0.3),
+        ("glEnable", "GL_DEPTH_TEST"), ("glDepthFunc", "GL_ALWAYS")] + _draws(),
     "tex_fog_alpha_test": _ORTHO + _tex() + _fog() + [("glEnable", "GL_ALPHA_TEST"),
                                                         ("glAlphaFunc", "GL_GREATER", 0.3)] + _TC + _draws(),
     "tex_blend_func": _ORTHO + _tex(env="GL_REPLACE") + [
