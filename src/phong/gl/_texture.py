@@ -307,7 +307,9 @@ def glAreTexturesResident(ctx, *args):
 
 def unpack_raw(ctx, pixels, width: int, height: int, ncomp: int, dtype) -> np.ndarray:
     """The client's pixels as (height, width, ncomp) of their own type, under
-    GL_UNPACK_ALIGNMENT / ROW_LENGTH / SKIP_PIXELS / SKIP_ROWS (GL 2.1 §3.6.4)."""
+    GL_UNPACK_ALIGNMENT / ROW_LENGTH / SKIP_PIXELS / SKIP_ROWS and GL_UNPACK_SWAP_BYTES
+    (each element of 2 or 4 bytes byte-reversed: a component, or a packed pixel's whole
+    integer; GL 2.1 §3.6.4)."""
     dtype = np.dtype(dtype)
     ps = ctx.misc
     align = int(ps.get(("pixelstore", C.GL_UNPACK_ALIGNMENT), 4))
@@ -327,7 +329,36 @@ def unpack_raw(ctx, pixels, width: int, height: int, ncomp: int, dtype) -> np.nd
     for j in range(height):   # one row at a time (a texture upload, not a render path)
         start = (skip_rows + j) * stride + skip_px * group
         out[j] = raw[start:start + width * group].view(dtype).reshape(width, ncomp)
+    if dtype.itemsize > 1 and ps.get(("pixelstore", C.GL_UNPACK_SWAP_BYTES), 0):
+        out = out.byteswap()
     return out
+
+
+def unpack_packed(ctx, pixels, width: int, height: int, type_: int) -> np.ndarray:
+    """The client's pixels of a packed type (GL 2.1 §3.6.4, Tables 3.5–3.7: one unsigned
+    integer per pixel, the first component in the most significant field, or the least
+    for the _REV types) as (height, width, components) float64, each component as the
+    8-bit value Mesa unpacks it to, / 255: a 5- or 6-bit field replicates its top bits
+    (x << (8 − b) | x >> (2b − 8)), the others round x·255 / (2^b − 1) in float32
+    (measured over every 16-bit value: docs/GL-SEMANTICS.md §18)."""
+    from phong.gl._pixels import PACKED
+
+    dtype, fields, rev = PACKED[type_]
+    v = unpack_raw(ctx, pixels, width, height, 1, dtype)[..., 0].astype(np.uint64)
+    comps = []
+    shift = sum(fields)
+    for b in fields:
+        shift -= b
+        x = (v >> np.uint64(shift)) & np.uint64((1 << b) - 1)
+        if b in (5, 6):
+            c8 = (x << np.uint64(8 - b)) | (x >> np.uint64(2 * b - 8))
+        else:
+            c = x.astype(np.float32) * (np.float32(1) / np.float32((1 << b) - 1))
+            c8 = np.floor(c * np.float32(255) + np.float32(0.5))
+        comps.append(c8.astype(np.float64) / 255.0)
+    if rev:
+        comps = comps[::-1]
+    return np.stack(comps, -1)
 
 
 def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.ndarray:
@@ -335,7 +366,7 @@ def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.nd
     normalized, Table 2.9; floats as given)."""
     ncomp = len(_FORMATS[fmt].replace("BGR", "RGB"))
     if type_ in _PACKED:
-        raise NotImplementedError("packed pixel types in glTexImage are not converted yet")
+        return unpack_packed(ctx, pixels, width, height, type_)
     out = unpack_raw(ctx, pixels, width, height, ncomp, _TYPES[type_])
     if out.dtype.kind == "f":
         return out.astype(np.float64)
@@ -380,7 +411,10 @@ def _check_image(target, level, internal, width, height, border, fmt, type_, tar
     if type_ not in _TYPES and type_ not in _PACKED:
         raise KeyError(type_)   # PyOpenGL's image converter refuses it before GL sees it
     fmt = _enum(fmt, _FORMATS)
-    if type_ in _PACKED and _PACKED[type_] != len(_FORMATS[fmt]):
+    # Table 3.8: a 3-component packed type takes GL_RGB only, a 4-component one GL_RGBA
+    # or GL_BGRA (GL_BGR too is GL_INVALID_OPERATION, as Mesa)
+    if type_ in _PACKED and fmt not in ((C.GL_RGB,) if _PACKED[type_] == 3
+                                        else (C.GL_RGBA, C.GL_BGRA)):
         raise Fail(GL_INVALID_OPERATION)
     level, width, height, border = int(level), int(width), int(height), int(border)
     if internal is not None and int(internal) not in INTERNAL_FORMATS:
@@ -400,11 +434,14 @@ _halve_linear = halve_linear
 def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
     """GL_GENERATE_MIPMAP (GL 2.1 §3.8.8): a change to the base level rebuilds every
     level below it down to 1×1 (or GL_TEXTURE_MAX_LEVEL)."""
-    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, *_CUBE_FACES) \
+    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, *_CUBE_FACES) \
             or not tex.params[C.GL_GENERATE_MIPMAP] \
             or level != tex.params[C.GL_TEXTURE_BASE_LEVEL]:
         return
     img = tex.images[(target, level)]
+    if target == C.GL_TEXTURE_3D:
+        _generate_mipmap_3d(tex, img, level)
+        return
     t8 = np.rint(img.texels * 255.0).astype(np.uint8)
     w, h = img.width, img.height
     while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
@@ -412,6 +449,31 @@ def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
         t8 = _halve_linear(t8, w, h)
         tex.images[(target, level)] = Image(img.internal, w, h, 0,
                                             (t8.astype(np.float64) / 255.0).astype(np.float32))
+
+
+def _halve_3d(t8: np.ndarray, wd: int, hd: int, dd: int) -> np.ndarray:
+    """One 3D level (dd, hd, wd, 4) uint8 from the one above (d, h, w, 4), as llvmpipe's
+    mipmap blit samples a 3D texture: each slice's 2D GL_LINEAR (_halve_linear), then
+    the 8.8 lerp between the two slices at the destination slice's centre r (lerp_3d;
+    clamped to the edge): measured, docs/GL-SEMANTICS.md §18."""
+    planes = np.stack([_halve_linear(sl, wd, hd) for sl in t8]).astype(np.int64)
+    ns = t8.shape[0]
+    c = (np.arange(dd, dtype=np.float32) + np.float32(0.5)) / np.float32(dd)
+    u = np.rint(c * np.float32(ns * 256)).astype(np.int64) - 128
+    ka, kb, fr = np.clip(u >> 8, 0, ns - 1), np.clip((u >> 8) + 1, 0, ns - 1), u & 255
+    a, b = planes[ka], planes[kb]
+    return (a + ((fr[:, None, None, None] * (b - a) + 128) >> 8)).astype(np.uint8)
+
+
+def _generate_mipmap_3d(tex: Texture, img: Image, level: int) -> None:
+    t8 = np.rint(img.texels * 255.0).astype(np.uint8).reshape(img.depth, img.height,
+                                                              img.width, 4)
+    w, h, d = img.width, img.height, img.depth
+    while (w > 1 or h > 1 or d > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
+        w, h, d, level = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1), level + 1
+        t8 = _halve_3d(t8, w, h, d)
+        texels = (t8.reshape(d * h, w, 4).astype(np.float64) / 255.0).astype(np.float32)
+        tex.images[(C.GL_TEXTURE_3D, level)] = Image(img.internal, w, h, 0, texels, depth=d)
 
 
 def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type,
@@ -487,11 +549,7 @@ def glTexImage3D(ctx, target, level, internalformat, width, height, depth, borde
         border = 0
     tex = state(ctx).current(C.GL_TEXTURE_3D)
     tex.images[(target, level)] = Image(internal, width, height, border, texels, depth=d)
-    if tex.params[C.GL_GENERATE_MIPMAP]:
-        from phong.gl import _missing
-
-        _missing.warn_once("GL_GENERATE_MIPMAP on a 3D texture", "its levels are not "
-                           "generated: give them with glTexImage3D")
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -513,6 +571,7 @@ def glTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, width, height
     part = _to_rgba(_unpack(ctx, pixels, width, height * d, fmt, type_), fmt, img.base)
     vol = img.texels.reshape(img.depth, img.height, img.width, 4)
     vol[z:z + d, y:y + height, x:x + width] = part.reshape(d, height, width, 4)
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -531,6 +590,7 @@ def glCopyTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, x, y, wid
     part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
     vol = img.texels.reshape(img.depth, img.height, img.width, 4)
     vol[zo, yo:yo + height, xo:xo + width] = part
+    _generate_mipmap(tex, target, level)
     tex.version += 1
 
 
@@ -1040,7 +1100,7 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
         known = False
     if not known:   # PyOpenGL sizes its output from the format before calling GL
         raise ValueError(f"Unrecognised image format: {format!r}")
-    target = _enum(target, (C.GL_TEXTURE_1D, *_IMAGE_TARGETS_2D))
+    target = _enum(target, (C.GL_TEXTURE_1D, C.GL_TEXTURE_3D, *_IMAGE_TARGETS_2D))
     fmt, type_ = _pixels._check(format, type)
     if fmt == C.GL_DEPTH_COMPONENT:
         raise Fail(GL_INVALID_OPERATION)
@@ -1056,11 +1116,15 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
         if img.base == C.GL_INTENSITY:
             rgba8[..., 3] = 255
     h, w = rgba8.shape[:2]
+    # (GL_PACK_SWAP_BYTES is not applied: Mesa's glGetTexImage ignores it, measured)
     data = np.ascontiguousarray(_pixels.convert(rgba8, np.zeros((h, w), np.float32), fmt,
                                                 type_))
     if type_ == C.GL_UNSIGNED_BYTE and outputType is bytes:
         return data.tobytes()
     ncomp = data.shape[2] if data.ndim == 3 else 1
+    if target == C.GL_TEXTURE_3D and img is not None:   # (w, h, d[, n]) as PyOpenGL sizes it
+        w, h = img.width, img.height
+        return data.reshape((w, h, img.depth, ncomp) if ncomp > 1 else (w, h, img.depth))
     return data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
 
 
