@@ -267,8 +267,9 @@ def _program(seed, ops):
             elif name == "scissor":
                 GL.glEnable(GL.GL_SCISSOR_TEST)
                 GL.glScissor(*v)
-            elif name == "quad":   # two flat colours, the left and right halves (smooth
-                GL.glBegin(GL.GL_QUADS)   # shading is only within ±1 of llvmpipe's)
+            elif name == "quad":   # two flat colours, the left and right halves: GL_FLAT
+                GL.glShadeModel(GL.GL_FLAT)   # (smooth shading of a constant colour is only
+                GL.glBegin(GL.GL_QUADS)       # within ±1 of llvmpipe's: 0.5 gave 127 vs 128)
                 for x0, c in ((-1, v), (0, v[::-1])):
                     GL.glColor3f(*c)
                     for x, y in ((x0, -1), (x0 + 1, -1), (x0 + 1, 1), (x0, 1)):
