@@ -10,6 +10,16 @@ phong.gl and through Mesa llvmpipe (phong.reference.mesa), in one process.
   (its client arrays, one glDrawElements(GL_TRIANGLE_STRIP) per stack: 16 draws), each
   under its own glTranslatef, glScalef (GL_NORMALIZE on) and glMaterialfv(GL_DIFFUSE), on a
   grid where they do not touch: the per-draw cost.
+- textured sphere: the 100k-triangle sphere from buffer objects with texture coordinates
+  (interleaved position + normal + (s, t)), a 256² RGBA checkerboard with all its mipmap
+  levels (box-filtered here, uploaded level by level: the same texels on both sides),
+  GL_LINEAR_MIPMAP_LINEAR / GL_LINEAR, GL_MODULATE, GL_SEPARATE_SPECULAR_COLOR (issue 18);
+- fogged sphere: the vbo sphere under GL_FOG GL_EXP2 (density 0.35, grey fog colour);
+- blended spheres: ``prims`` freeglut glutSolidSphere(0.5, 24, 16) (as in many draws: 16
+  glDrawElements strips each), overlapping, at different depths, drawn back to front
+  with GL_BLEND (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), diffuse alpha 0.5 and the depth
+  test on with the depth mask OFF (glDepthMask(GL_FALSE): the usual transparent pass),
+  a glMaterialfv(GL_DIFFUSE) per sphere.
 
 Timed per frame, on both sides: glClear(COLOR | DEPTH) + the draw + glFinish +
 glReadPixels(RGBA, UNSIGNED_BYTE) (phong: Context.read_rgba, which rasterizes what is
@@ -30,7 +40,8 @@ TIMED = ("phong.gl and llvmpipe alike: glClear + one draw call + glFinish + "
 
 @dataclasses.dataclass(frozen=True)
 class GLRow:
-    kind: str            # "wireframe" | "points" | "vbo sphere" | "many draws"
+    kind: str  # "wireframe" | "points" | "vbo sphere" | "many draws" | "textured sphere" |
+    #            "fogged sphere" | "blended spheres"
     prims: int = 100_000
     size: int = 1024
 
@@ -38,17 +49,45 @@ class GLRow:
     def label(self) -> str:
         if self.kind == "many draws":
             return f"gl many draws: {self.prims} spheres × 16 glDrawElements {self.size}²"
+        if self.kind == "blended spheres":
+            return (f"gl blended spheres: {self.prims} lit, back to front, depth mask off "
+                    f"{self.size}²")
+        n = f"{self.prims // 1000}k"
+        if self.kind == "textured sphere":
+            return (f"gl textured sphere {n} triangles, mipmapped LINEAR_MIPMAP_LINEAR, "
+                    f"modulate + separate specular {self.size}²")
+        if self.kind == "fogged sphere":
+            return f"gl fogged sphere {n} triangles, GL_EXP2 {self.size}²"
         unit = {"wireframe": "segments", "points": "points", "vbo sphere": "triangles"}[self.kind]
-        return f"gl {self.kind} {self.prims // 1000}k {unit} {self.size}²"
+        return f"gl {self.kind} {n} {unit} {self.size}²"
 
 
 def default_rows() -> list[GLRow]:
-    return [GLRow("wireframe"), GLRow("points"), GLRow("vbo sphere"), GLRow("many draws", 200)]
+    return [GLRow("wireframe"), GLRow("points"), GLRow("vbo sphere"), GLRow("many draws", 200),
+            GLRow("textured sphere"), GLRow("fogged sphere"), GLRow("blended spheres", 200)]
 
 
 def quick_rows(size: int = 256) -> list[GLRow]:
     return [GLRow("wireframe", 10_000, size), GLRow("points", 10_000, size),
-            GLRow("vbo sphere", 10_000, size), GLRow("many draws", 50, size)]
+            GLRow("vbo sphere", 10_000, size), GLRow("many draws", 50, size),
+            GLRow("textured sphere", 10_000, size), GLRow("fogged sphere", 10_000, size),
+            GLRow("blended spheres", 50, size)]
+
+
+def _checker_levels(n: int = 256, cells: int = 16) -> list[np.ndarray]:
+    """A (n, n, 4) uint8 RGBA checkerboard and its mipmap levels down to 1×1, each the 2×2
+    box average of the one above (rounded), uploaded as given on both sides."""
+    ij = np.indices((n, n)) // (n // cells)
+    odd = (ij[0] + ij[1]) % 2
+    lv = np.stack([np.where(odd, 230, 40), np.where(odd, 200, 90), np.where(odd, 60, 220),
+                   np.full((n, n), 255)], -1).astype(np.uint8)
+    out = [lv]
+    while lv.shape[0] > 1:
+        a = lv.astype(np.uint16)
+        lv = ((a[0::2, 0::2] + a[1::2, 0::2] + a[0::2, 1::2] + a[1::2, 1::2] + 2) // 4
+              ).astype(np.uint8)
+        out.append(lv)
+    return out
 
 
 def _geometry(row: GLRow):
@@ -64,9 +103,16 @@ def _geometry(row: GLRow):
         mesh = sphere(2 * row.prims)
         vn = np.hstack([mesh.vertices, mesh.normals])[: row.prims]
         return np.ascontiguousarray(vn, np.float32), None, "GL_POINTS", vn.shape[0]
+    if row.kind == "blended spheres":
+        return _geometry(GLRow("many draws", row.prims, row.size))
     mesh = sphere(row.prims)
     vn = np.hstack([mesh.vertices, mesh.normals])
-    if row.kind == "vbo sphere":
+    if row.kind == "textured sphere":   # (s, t) = longitude, latitude
+        v = mesh.vertices
+        st = np.stack([np.arctan2(v[:, 0], v[:, 2]) / (2 * np.pi) + 0.5,
+                       np.arccos(np.clip(v[:, 1], -1.0, 1.0)) / np.pi], -1)
+        vn = np.hstack([vn, st])
+    if row.kind in ("vbo sphere", "textured sphere", "fogged sphere"):
         idx = np.ascontiguousarray(mesh.triangles.reshape(-1), np.uint32)
         return np.ascontiguousarray(vn, np.float32), idx, "GL_TRIANGLES", idx.size
     t = mesh.triangles
@@ -106,7 +152,32 @@ class GLScene:
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
         self.buffers = None
-        if row.kind == "many draws":   # client arrays, read-only (as phong's GLUT shapes)
+        self.texture = None
+        if row.kind == "fogged sphere":
+            GL.glEnable(GL.GL_FOG)
+            GL.glFogi(GL.GL_FOG_MODE, GL.GL_EXP2)
+            GL.glFogf(GL.GL_FOG_DENSITY, 0.35)
+            GL.glFogfv(GL.GL_FOG_COLOR, (0.5, 0.5, 0.55, 1.0))
+        if row.kind == "textured sphere":
+            GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+            self.texture = GL.glGenTextures(1)
+            GL.glBindTexture(GL.GL_TEXTURE_2D, self.texture)
+            GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+            for level, img in enumerate(_checker_levels()):
+                GL.glTexImage2D(GL.GL_TEXTURE_2D, level, GL.GL_RGBA, img.shape[1], img.shape[0],
+                                0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER,
+                               GL.GL_LINEAR_MIPMAP_LINEAR)
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR)
+            GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+            GL.glEnable(GL.GL_TEXTURE_2D)
+            GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        if row.kind == "blended spheres":
+            GL.glEnable(GL.GL_BLEND)
+            GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+            GL.glDepthMask(GL.GL_FALSE)
+        if row.kind in ("many draws", "blended spheres"):   # client arrays, read-only
+            # (as phong's GLUT shapes)
             GL.glEnable(GL.GL_NORMALIZE)   # the spheres are scaled
             self.pos = np.ascontiguousarray(self.data[:, :3])
             self.nrm = np.ascontiguousarray(self.data[:, 3:])
@@ -118,8 +189,11 @@ class GLScene:
             self.buffers = GL.glGenBuffers(2)
             GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffers[0])
             GL.glBufferData(GL.GL_ARRAY_BUFFER, self.data.nbytes, self.data, GL.GL_STATIC_DRAW)
-            GL.glVertexPointer(3, GL.GL_FLOAT, 24, ctypes.c_void_p(0))
-            GL.glNormalPointer(GL.GL_FLOAT, 24, ctypes.c_void_p(12))
+            stride = self.data.shape[1] * 4
+            GL.glVertexPointer(3, GL.GL_FLOAT, stride, ctypes.c_void_p(0))
+            GL.glNormalPointer(GL.GL_FLOAT, stride, ctypes.c_void_p(12))
+            if row.kind == "textured sphere":
+                GL.glTexCoordPointer(2, GL.GL_FLOAT, stride, ctypes.c_void_p(24))
             GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.buffers[1])
             GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, self.idx.nbytes, self.idx,
                             GL.GL_STATIC_DRAW)
@@ -135,7 +209,9 @@ class GLScene:
     def draw(self) -> None:
         GL = self.GL
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-        if self.row.kind == "many draws":
+        if self.row.kind == "blended spheres":
+            self._blended()
+        elif self.row.kind == "many draws":
             k = int(np.ceil(np.sqrt(self.row.prims)))
             step = 4.0 / k
             for i in range(self.row.prims):
@@ -152,6 +228,26 @@ class GLScene:
             GL.glDrawElements(self.mode, self.count, GL.GL_UNSIGNED_INT, ctypes.c_void_p(0))
         else:
             GL.glDrawArrays(self.mode, 0, self.count)
+
+    def _blended(self) -> None:
+        """The spheres on a k×k grid, overlapping their neighbours (radius 0.6 steps), each
+        grid cell at its own depth, drawn in decreasing distance from the eye."""
+        GL = self.GL
+        n = self.row.prims
+        k = int(np.ceil(np.sqrt(n)))
+        step = 2.0 / k
+        cells = [(i % k, i // k) for i in range(n)]
+        zs = [-0.8 + 1.6 * (((3 * x + 5 * y) % k) / max(k - 1, 1)) for x, y in cells]
+        for i in sorted(range(n), key=lambda i: zs[i]):   # eye at +z: far (low z) first
+            x, y = cells[i]
+            GL.glPushMatrix()
+            GL.glTranslatef(x * step - 1.0 + step / 2, y * step - 1.0 + step / 2, zs[i])
+            GL.glScalef(1.2 * step, 1.2 * step, 1.2 * step)
+            GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE,
+                            (0.2 + (i % 7) / 10, 0.5, 0.8, 0.5))
+            for strip in self.idx:
+                GL.glDrawElements(self.mode, strip.size, GL.GL_UNSIGNED_SHORT, strip)
+            GL.glPopMatrix()
 
 
 class PhongGL:
@@ -198,5 +294,7 @@ class MesaGL:
         if self.session is not None:
             if self.scene.buffers is not None:
                 self.GL.glDeleteBuffers(2, self.scene.buffers)
+            if self.scene.texture is not None:
+                self.GL.glDeleteTextures([self.scene.texture])
             self.session.close()
             self.session = None
