@@ -48,6 +48,7 @@ from phong.gl import (
 from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, framebuffer, vertex
+from phong.pipeline import texturing as _texturing
 from phong.pipeline.light import LightModel, Material, shade
 from phong.pipeline.raster import core as raster_core
 from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
@@ -59,6 +60,10 @@ LIGHTS = tuple(C.GL_LIGHT0 + i for i in range(8))
 MAX_LIGHTS = 8
 STACK_DEPTHS = {C.GL_MODELVIEW: 32, C.GL_PROJECTION: 32, C.GL_TEXTURE: 10}  # Mesa 22.3.6
 MAX_LIST_NESTING = 64
+#: texturing and fog with no other fragment operation run on the depth test's winners
+#: (pipeline.texturing.shade_visible, the ordered path's values bit for bit); False: the
+#: ordered path (tests compare the two)
+VISIBLE_TEXTURING = True
 
 _CAPS_FALSE = (
     C.GL_LIGHTING, *LIGHTS, C.GL_DEPTH_TEST, C.GL_CULL_FACE, C.GL_NORMALIZE,
@@ -851,9 +856,16 @@ class Context:
                       front_face=front_face, depth_test=depth_test, depth_func=func,
                       depth_write=bool(mask and depth_test), **guard)
         if kind != "phong" and fragment.choose_path(state) == fragment.ORDERED:
-            binned = raster_core.binned(self._raster_target(), clip, tris, **raster)
-            if binned.empty or binned.items.shape[0] == 0:
-                return
+            # texturing and fog alone: on the depth test's winners (pipeline.texturing)
+            visible = VISIBLE_TEXTURING and not guard and _texturing.visible_ok(state)
+            if visible:
+                binned = raster_core.visibility(self._raster_target(), clip, tris, **raster)
+                if binned.count == 0:
+                    return
+            else:
+                binned = raster_core.binned(self._raster_target(), clip, tris, **raster)
+                if binned.empty or binned.items.shape[0] == 0:
+                    return
             aa = _lines.coverage_inputs(batches) if guard else None   # before expansion
             self._light_batches(batches)
             colours = self._colors(batches, offs, kind == "flat", finite)
@@ -868,6 +880,12 @@ class Context:
                 texcoord = np.concatenate([b.texcoord if b.texcoord is not None else
                                            np.zeros((b.clip.shape[0], nc), np.float32)
                                            for b in batches])
+            if visible:
+                _texturing.shade_visible(binned, self.color, tris,
+                                         vertex_color_table(*colours[:4]), state,
+                                         two_sided=colours[2] is not None,
+                                         flat_vertex=colours[4], fog=fog, texcoord=texcoord)
+                return
             fragment.draw_ordered(binned, self._raster_target().depth, self.color, tris,
                                   vertex_color_table(*colours[:4]), state,
                                   two_sided=colours[2] is not None, flat_vertex=colours[4],

@@ -22,30 +22,40 @@ import numpy as np
 from numba import njit
 
 from phong.pipeline.fragment import (
+    O_FOG,
     T_BASE,
+    T_DIM,
     T_ENV,
     T_FILTER,
     T_H,
+    T_LBASE,
     T_LOD,
+    T_ON,
     T_W,
     T_WRAP_S,
     T_WRAP_T,
+    FragmentState,
     Texture2D,
     _fetch,
+    _fragment_rgba,
     _lerp8,
     _lod_levels,
+    _shade_at,
+    _st_at,
     _texel,
     _texenv,
     _wrap,
+    pack_ops,
     pack_texture,
 )
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
 from phong.pipeline.raster._kernels import _entry_setup, _tile_rect, entry_map, entry_row
 from phong.pipeline.raster.core import TILE, Visibility
 from phong.pipeline.raster.tables import ENTRY_COLS, TRI
+from phong.runtime.jit import smax
 from phong.runtime.threads import interleave, n_threads, ro, run_parts
 
-__all__ = ["texels", "modulate", "halve_linear"]
+__all__ = ["texels", "modulate", "halve_linear", "visible_ok", "shade_visible"]
 
 
 @njit(cache=True, inline="always")
@@ -207,6 +217,186 @@ def modulate_rows(primary, secondary, tex, tops, tenv, out):
             v = _texenv(mode, base, np.float32(primary[f, c]), tex[f, c],
                         np.float32(tenv[c]), c == 3)
             out[f, c] = clamp01(v + np.float32(secondary[f, c]))
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
+                  vis, max_entries, tiles, otris, front_facing, attr, back_offset, flat_vertex,
+                  fogmode, fp, fog, tex, tlev, tops, tenv, tcoord, color):
+    """color[p] ← the ordered path's colour of the fragment that won pixel p (texturing,
+    colour sum, fog: ``fragment._shade_at``'s values bit for bit), for every won pixel of
+    the listed tiles. Arguments as ``fragment.ordered_tiles`` (fogmode = ops[O_FOG]).
+    One 2D unit (or none) is sampled here with the four-channel ``_texel4`` and one λ
+    per 2×2 quad and entry (the quad's first pixel's, as _unit_texel computes it); other
+    texture setups call ``_shade_at`` itself."""
+    tab = np.empty((max(max_entries, 1), ENTRY_COLS))
+    done = np.empty(max(max_entries, 1), np.bool_)
+    tab0 = np.empty((1, ENTRY_COLS))   # the current entry (_st_at / _shade_at read row 0)
+    tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
+    prim = np.zeros(4, np.float32)
+    flat = flat_vertex.shape[0] > 0
+    split = attr.shape[1] == 8
+    kk = np.float32(1.0 / 255.0)
+    one = tops.shape[0] == 1
+    tex_on = one and tops[0, T_ON] != 0
+    fast = one and (not tex_on or tops[0, T_DIM] == 2)
+    top = tops[0]
+    tv = tenv[0]
+    lod = tex_on and top[T_LOD] != 0
+    fw, fh = np.float32(top[T_W]), np.float32(top[T_H])
+    lbase = top[T_LBASE]
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        e_start = tile_start[k]
+        ne = tile_start[k + 1] - e_start
+        if ne == 0:
+            continue
+        for le in range(ne):
+            done[le] = False
+        vbase = k * ts * ts
+        cur = -1
+        m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+        i0 = i1 = i2 = v0i = v1i = v2i = prov = np.int64(0)
+        fc0 = fc1 = fc2 = np.float32(0.0)
+        e1r = e2r = a1 = a2 = fa = w0 = w1 = w2 = 0.0
+        rowj = -1
+        qxl = qyl = -1.0
+        lv0 = lv1 = wmip = np.int64(0)
+        filt = top[T_FILTER]
+        for j in range(y0, y1):
+            fj = np.float64(j)
+            rb = vbase + (j - y0) * ts - x0
+            for i in range(x0, x1):
+                e = np.int64(vis[rb + i])
+                if e < 0:
+                    continue
+                if e != cur:  # the entry's constants, set up when it first wins a pixel
+                    le = e - e_start
+                    if not done[le]:
+                        _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        done[le] = True
+                    for c in range(ENTRY_COLS):
+                        tab0[0, c] = tab[le, c]
+                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab0, 0)
+                    t = np.int64(tab0[0, TRI])
+                    off = back_offset if not front_facing[t] else 0
+                    i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
+                    v0i, v1i, v2i = otris[t, 0], otris[t, 1], otris[t, 2]
+                    prov = (flat_vertex[t] + off) if flat else 0
+                    if fogmode != 0:
+                        fc0, fc1, fc2 = fog[v0i], fog[v1i], fog[v2i]
+                    cur = e
+                    rowj = -1
+                    qxl = qyl = -1.0
+                if rowj != j:
+                    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab0, 0, fj)
+                    rowj = j
+                fi = np.float64(i)
+                p = j * W + i
+                if not fast:
+                    r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj, tab0,
+                                           e1r, e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
+                                           m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
+                                           fogmode, fp, tex, tlev, tops, tenv, tcoord, v0i,
+                                           v1i, v2i, tcol, prim)
+                else:
+                    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
+                    if tex_on:  # fragment._unit_texel of one 2D unit
+                        qw = lerp3(b0, b1, b2, tcoord[v0i, 3], tcoord[v1i, 3], tcoord[v2i, 3])
+                        s = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 0], tcoord[v1i, 0],
+                                             tcoord[v2i, 0]) / qw)
+                        tt = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 1], tcoord[v1i, 1],
+                                              tcoord[v2i, 1]) / qw)
+                        if lod:
+                            qx = np.float64(np.int64(i) & ~np.int64(1))
+                            qy = np.float64(np.int64(j) & ~np.int64(1))
+                            if qx != qxl or qy != qyl:   # λ once per quad and entry
+                                s0, t0 = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy, m00, m01,
+                                                m02, m10, m11, m12, m20, m21, m22)
+                                sx, tx = _st_at(tab0, tcoord, v0i, v1i, v2i, qx + 1.0, qy, m00,
+                                                m01, m02, m10, m11, m12, m20, m21, m22)
+                                sy, ty = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy + 1.0, m00,
+                                                m01, m02, m10, m11, m12, m20, m21, m22)
+                                dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+                                dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+                                rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+                                lv0, lv1, wmip, filt = _lod_levels(top, tv, np.float32(rho2))
+                                qxl, qyl = qx, qy
+                        if wmip > 0:
+                            cr, cg, cb, ca = _texel4(tex, tlev, top, tv, s, tt, lv0 + lbase,
+                                                     lv1 + lbase, wmip, filt)
+                        else:
+                            cr, cg, cb, ca = _sample4(tex, tlev, lv0 + lbase, filt, top, tv,
+                                                      s, tt)
+                        tcol[0, 0], tcol[0, 1] = np.float32(cr) * kk, np.float32(cg) * kk
+                        tcol[0, 2], tcol[0, 3] = np.float32(cb) * kk, np.float32(ca) * kk
+                    r, g, b, a = _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1,
+                                                b2, lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode,
+                                                fp, tops, tenv, tcol, prim)
+                color[p, 0], color[p, 1], color[p, 2], color[p, 3] = r, g, b, a
+
+
+def visible_ok(state: FragmentState) -> bool:
+    """True when texturing and fog (the only operations on) can run on the visibility
+    path's winners and give the ordered path's framebuffer bit for bit: every channel
+    written and no scissor, alpha test, stencil, blending or logic op, so what a pixel
+    holds is the colour of the last fragment that passed the depth test, and that
+    fragment's depth test does not depend on its colour."""
+    return (state.masks_all and state.scissor is None and state.alpha_test is None
+            and state.stencil is None and state.blend is None and state.logic_op is None
+            and (state.fog is not None or state.texture is not None))
+
+
+def shade_visible(vis: Visibility, color: np.ndarray, triangles: np.ndarray, attr: np.ndarray,
+                  state: FragmentState, two_sided: bool = False,
+                  flat_vertex: np.ndarray | None = None, fog: np.ndarray | None = None,
+                  texcoord: np.ndarray | None = None) -> None:
+    """The winners of ``vis`` textured, colour-summed and fogged into ``color`` (H·W, 4)
+    float32 as ``fragment.draw_ordered`` would draw them (arguments as there), for a
+    state :func:`visible_ok` accepts."""
+    if not visible_ok(state):
+        raise ValueError("shade_visible needs fog or texturing alone (visible_ok)")
+    W = vis.width
+    ops, fp = pack_ops(state, W, vis.height, False)
+    V = vis.V
+    if state.fog is not None:
+        if fog is None or np.shape(fog) != (V,):
+            raise ValueError(f"fog must be one fog coordinate per vertex, shape ({V},), "
+                             f"when state.fog is set; got {None if fog is None else np.shape(fog)}")
+        fog = ro(np.ascontiguousarray(fog, dtype=np.float32))
+    else:
+        fog = _NO_FOG
+    tex, tlev, tops, tenv = pack_texture(state.texture)
+    if state.texture is not None:
+        nc = 4 * tops.shape[0]
+        if texcoord is None or np.shape(texcoord) != (V, nc):
+            raise ValueError(f"texcoord must be (s, t, r, q) per vertex and unit, shape "
+                             f"({V}, {nc}), when state.texture is set; got "
+                             f"{None if texcoord is None else np.shape(texcoord)}")
+        tcoord = ro(np.ascontiguousarray(texcoord, dtype=np.float32))
+    else:
+        tcoord = _NO_TC
+    busy = np.flatnonzero(vis.tile_count).astype(np.int64)
+    if busy.size == 0:
+        return
+    parts = interleave(busy, n_threads() if vis.count >= 1 << 13 else 1)
+    args = (vis.T, V, vis.tris, vis.verts, ro(vis.sweight), ro(vis.sorig),
+            ro(vis.tile_start), ro(vis.items), ro(vis.region), TILE, vis.ntx, W, ro(vis.vis),
+            vis.max_entries)
+    rest = (ro(np.ascontiguousarray(triangles, dtype=np.int64)),
+            ro(np.ascontiguousarray(vis.front_facing, dtype=np.bool_)),
+            ro(np.ascontiguousarray(attr, dtype=np.float32)), np.int64(V if two_sided else 0),
+            _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
+                                                                         dtype=np.int64)),
+            np.int64(ops[O_FOG]), ro(fp), fog, tex, tlev, ro(tops), ro(tenv), tcoord, color)
+    run_parts(visible_tiles, [args + (p,) + rest for p in parts])
+
+
+_NO_FLAT = ro(np.empty(0, np.int64))
+_NO_FOG = ro(np.zeros(0, np.float32))
+_NO_TC = ro(np.zeros((0, 4), np.float32))
 
 
 def packed(texture: Texture2D) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
