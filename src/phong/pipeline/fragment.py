@@ -568,11 +568,13 @@ def _to8(v):
 
 @njit(cache=True, inline="always")
 def _wrap(i, n, mode):
-    """Texel index i of a row of n under a wrap mode (TEX_WRAPS code); -1: the border."""
+    """Texel index i of a row of n under a wrap mode (TEX_WRAPS code); -1: the border.
+    (For a power of two n, i % n is i & (n − 1), without the integer division.)"""
+    pot = (n & (n - 1)) == 0
     if mode == 0:   # REPEAT
-        return i % n
+        return i & (n - 1) if pot else i % n
     if mode == 3:   # MIRRORED_REPEAT
-        m = i % (2 * n)
+        m = i & (2 * n - 1) if pot else i % (2 * n)
         return m if m < n else 2 * n - 1 - m
     if mode == 2 and (i < 0 or i >= n):   # CLAMP_TO_BORDER
         return -1

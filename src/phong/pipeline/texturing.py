@@ -22,6 +22,11 @@ import numpy as np
 from numba import njit
 
 from phong.pipeline.fragment import (
+    F_BIAS,
+    F_COLOR,
+    F_KEXP,
+    F_KEXP2,
+    F_SCALE,
     O_FOG,
     T_BASE,
     T_DIM,
@@ -36,8 +41,8 @@ from phong.pipeline.fragment import (
     T_WRAP_T,
     FragmentState,
     Texture2D,
+    _combine,
     _fetch,
-    _fragment_rgba,
     _lerp8,
     _lod_levels,
     _shade_at,
@@ -47,12 +52,25 @@ from phong.pipeline.fragment import (
     _wrap,
     pack_ops,
     pack_texture,
+    v_decal,
 )
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
 from phong.pipeline.raster._kernels import _entry_setup, _tile_rect, entry_map, entry_row
 from phong.pipeline.raster.core import TILE, Visibility
-from phong.pipeline.raster.tables import ENTRY_COLS, TRI
-from phong.runtime.jit import smax
+from phong.pipeline.raster.tables import (
+    AREA2,
+    E1_A,
+    E1_B,
+    E1_C,
+    E2_A,
+    E2_B,
+    E2_C,
+    ENTRY_COLS,
+    INV_W,
+    TRI,
+    VMAP,
+)
+from phong.runtime.jit import smax, smin
 from phong.runtime.threads import interleave, n_threads, ro, run_parts
 
 __all__ = ["texels", "modulate", "halve_linear", "visible_ok", "shade_visible"]
@@ -219,6 +237,11 @@ def modulate_rows(primary, secondary, tex, tops, tenv, out):
             out[f, c] = clamp01(v + np.float32(secondary[f, c]))
 
 
+#: fragment._lod_levels inlined into visible_tiles (a call passes two arrays: reference
+#: counts on every quad)
+_lod_levels_inline = njit(cache=True, inline="always")(_lod_levels.py_func)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                   vis, max_entries, tiles, otris, front_facing, attr, back_offset, flat_vertex,
@@ -226,14 +249,21 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     """color[p] ← the ordered path's colour of the fragment that won pixel p (texturing,
     colour sum, fog: ``fragment._shade_at``'s values bit for bit), for every won pixel of
     the listed tiles. Arguments as ``fragment.ordered_tiles`` (fogmode = ops[O_FOG]).
-    One 2D unit (or none) is sampled here with the four-channel ``_texel4`` and one λ
-    per 2×2 quad and entry (the quad's first pixel's, as _unit_texel computes it); other
+
+    One 2D unit (or none) is done here: ``fragment._unit_texel``, ``_sample`` /
+    ``_texel`` (four channels at once, as ``_texel4``), ``_texenv_unit`` and
+    ``_fragment_rgba`` written out on scalars, with one λ per 2×2 quad and entry (the
+    quad's first pixel's, kept for the quad's second row). Numba's inlining of a helper
+    that takes arrays binds them to new variables, an atomic reference count update each
+    (docs/PERFORMANCE.md): in the per-pixel loop only scalars go into helpers. Other
     texture setups call ``_shade_at`` itself."""
     tab = np.empty((max(max_entries, 1), ENTRY_COLS))
     done = np.empty(max(max_entries, 1), np.bool_)
     tab0 = np.empty((1, ENTRY_COLS))   # the current entry (_st_at / _shade_at read row 0)
     tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
     prim = np.zeros(4, np.float32)
+    texel = np.zeros((2, 4), np.int64)      # the filtered texel of each of two levels
+    corner = np.zeros((4, 4), np.int64)     # the four texels of a LINEAR footprint
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
     kk = np.float32(1.0 / 255.0)
@@ -245,6 +275,23 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     lod = tex_on and top[T_LOD] != 0
     fw, fh = np.float32(top[T_W]), np.float32(top[T_H])
     lbase = top[T_LBASE]
+    ws, wt = top[T_WRAP_S], top[T_WRAP_T]
+    wsb = 2 if ws == 1 else ws   # CLAMP's linear filter reaches the border colour
+    wtb = 2 if wt == 1 else wt
+    mode, base = top[T_ENV], top[T_BASE]
+    border = np.zeros(4, np.int64)   # fragment._fetch's border texel
+    for c in range(4):
+        border[c] = np.int64(np.rint(np.float32(tv[4 + c]) * np.float32(255.0)))
+    ec0, ec1 = np.float32(tv[0]), np.float32(tv[1])
+    ec2, ec3 = np.float32(tv[2]), np.float32(tv[3])
+    fscale, fbias = np.float32(fp[F_SCALE]), np.float32(fp[F_BIAS])
+    fkexp, fkexp2 = np.float32(fp[F_KEXP]), np.float32(fp[F_KEXP2])
+    fr, fg, fb = np.float32(fp[F_COLOR]), np.float32(fp[F_COLOR + 1]), np.float32(fp[F_COLOR + 2])
+    # λ of the quads of the current pair of rows, by quad column: (entry, quad row, levels)
+    nq = ts // 2 + 2
+    lam_e = np.empty(nq, np.int64)
+    lam_y = np.empty(nq, np.int64)
+    lam = np.empty((nq, 4), np.int64)
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
@@ -256,12 +303,14 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
             done[le] = False
         vbase = k * ts * ts
         cur = -1
+        xb = x0 & ~np.int64(1)
+        for c in range(nq):
+            lam_e[c] = -1
         m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
         i0 = i1 = i2 = v0i = v1i = v2i = prov = np.int64(0)
         fc0 = fc1 = fc2 = np.float32(0.0)
         e1r = e2r = a1 = a2 = fa = w0 = w1 = w2 = 0.0
         rowj = -1
-        qxl = qyl = -1.0
         lv0 = lv1 = wmip = np.int64(0)
         filt = top[T_FILTER]
         for j in range(y0, y1):
@@ -278,7 +327,10 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                         done[le] = True
                     for c in range(ENTRY_COLS):
                         tab0[0, c] = tab[le, c]
-                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab0, 0)
+                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = (
+                        tab0[0, VMAP], tab0[0, VMAP + 1], tab0[0, VMAP + 2], tab0[0, VMAP + 3],
+                        tab0[0, VMAP + 4], tab0[0, VMAP + 5], tab0[0, VMAP + 6],
+                        tab0[0, VMAP + 7], tab0[0, VMAP + 8])
                     t = np.int64(tab0[0, TRI])
                     off = back_offset if not front_facing[t] else 0
                     i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
@@ -288,9 +340,11 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                         fc0, fc1, fc2 = fog[v0i], fog[v1i], fog[v2i]
                     cur = e
                     rowj = -1
-                    qxl = qyl = -1.0
-                if rowj != j:
-                    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab0, 0, fj)
+                if rowj != j:   # raster._kernels.entry_row
+                    e1r = tab0[0, E1_B] * fj + tab0[0, E1_C]
+                    e2r = tab0[0, E2_B] * fj + tab0[0, E2_C]
+                    a1, a2, fa = tab0[0, E1_A], tab0[0, E2_A], tab0[0, AREA2]
+                    w0, w1, w2 = tab0[0, INV_W], tab0[0, INV_W + 1], tab0[0, INV_W + 2]
                     rowj = j
                 fi = np.float64(i)
                 p = j * W + i
@@ -300,42 +354,125 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                                            m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
                                            fogmode, fp, tex, tlev, tops, tenv, tcoord, v0i,
                                            v1i, v2i, tcol, prim)
+                    color[p, 0], color[p, 1], color[p, 2], color[p, 3] = r, g, b, a
+                    continue
+                b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                                           m00, m01, m02, m10, m11, m12, m20, m21, m22)
+                # fragment._fragment_color, channels 0..3
+                if flat:
+                    r, g, b, a = attr[prov, 0], attr[prov, 1], attr[prov, 2], attr[prov, 3]
                 else:
-                    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
-                    if tex_on:  # fragment._unit_texel of one 2D unit
-                        qw = lerp3(b0, b1, b2, tcoord[v0i, 3], tcoord[v1i, 3], tcoord[v2i, 3])
-                        s = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 0], tcoord[v1i, 0],
-                                             tcoord[v2i, 0]) / qw)
-                        tt = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 1], tcoord[v1i, 1],
-                                              tcoord[v2i, 1]) / qw)
-                        if lod:
-                            qx = np.float64(np.int64(i) & ~np.int64(1))
-                            qy = np.float64(np.int64(j) & ~np.int64(1))
-                            if qx != qxl or qy != qyl:   # λ once per quad and entry
-                                s0, t0 = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy, m00, m01,
-                                                m02, m10, m11, m12, m20, m21, m22)
-                                sx, tx = _st_at(tab0, tcoord, v0i, v1i, v2i, qx + 1.0, qy, m00,
-                                                m01, m02, m10, m11, m12, m20, m21, m22)
-                                sy, ty = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy + 1.0, m00,
-                                                m01, m02, m10, m11, m12, m20, m21, m22)
-                                dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
-                                dsy, dty = (sy - s0) * fw, (ty - t0) * fh
-                                rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
-                                lv0, lv1, wmip, filt = _lod_levels(top, tv, np.float32(rho2))
-                                qxl, qyl = qx, qy
-                        if wmip > 0:
-                            cr, cg, cb, ca = _texel4(tex, tlev, top, tv, s, tt, lv0 + lbase,
-                                                     lv1 + lbase, wmip, filt)
+                    r = lerp3(b0, b1, b2, attr[i0, 0], attr[i1, 0], attr[i2, 0])
+                    g = lerp3(b0, b1, b2, attr[i0, 1], attr[i1, 1], attr[i2, 1])
+                    b = lerp3(b0, b1, b2, attr[i0, 2], attr[i1, 2], attr[i2, 2])
+                    a = lerp3(b0, b1, b2, attr[i0, 3], attr[i1, 3], attr[i2, 3])
+                if tex_on:  # fragment._unit_texel of one 2D unit
+                    qw = lerp3(b0, b1, b2, tcoord[v0i, 3], tcoord[v1i, 3], tcoord[v2i, 3])
+                    s = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 0], tcoord[v1i, 0],
+                                         tcoord[v2i, 0]) / qw)
+                    tt = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 1], tcoord[v1i, 1],
+                                          tcoord[v2i, 1]) / qw)
+                    if lod:   # λ once per quad and entry (its first pixel's)
+                        qxi = np.int64(i) & ~np.int64(1)
+                        qyi = np.int64(j) & ~np.int64(1)
+                        slot = (qxi - xb) >> 1
+                        if lam_e[slot] == e and lam_y[slot] == qyi:
+                            lv0, lv1 = lam[slot, 0], lam[slot, 1]
+                            wmip, filt = lam[slot, 2], lam[slot, 3]
                         else:
-                            cr, cg, cb, ca = _sample4(tex, tlev, lv0 + lbase, filt, top, tv,
-                                                      s, tt)
-                        tcol[0, 0], tcol[0, 1] = np.float32(cr) * kk, np.float32(cg) * kk
-                        tcol[0, 2], tcol[0, 3] = np.float32(cb) * kk, np.float32(ca) * kk
-                    r, g, b, a = _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1,
-                                                b2, lerp3(b0, b1, b2, fc0, fc1, fc2), fogmode,
-                                                fp, tops, tenv, tcol, prim)
-                color[p, 0], color[p, 1], color[p, 2], color[p, 3] = r, g, b, a
+                            qx, qy = np.float64(qxi), np.float64(qyi)
+                            s0, t0 = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy, m00, m01,
+                                            m02, m10, m11, m12, m20, m21, m22)
+                            sx, tx = _st_at(tab0, tcoord, v0i, v1i, v2i, qx + 1.0, qy, m00,
+                                            m01, m02, m10, m11, m12, m20, m21, m22)
+                            sy, ty = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy + 1.0, m00,
+                                            m01, m02, m10, m11, m12, m20, m21, m22)
+                            dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+                            dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+                            rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+                            lv0, lv1, wmip, filt = _lod_levels_inline(top, tv,
+                                                                      np.float32(rho2))
+                            lam_e[slot], lam_y[slot] = e, qyi
+                            lam[slot, 0], lam[slot, 1] = lv0, lv1
+                            lam[slot, 2], lam[slot, 3] = wmip, filt
+                    # fragment._texel: level lv0, lerped toward lv1 by wmip > 0
+                    for n in range(2 if wmip > 0 else 1):
+                        lv = (lv0 if n == 0 else lv1) + lbase
+                        loff, tw, th = tlev[lv, 0], tlev[lv, 1], tlev[lv, 2]
+                        if filt == 0:   # fragment._sample's NEAREST
+                            ii = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
+                            jj = _wrap(np.int64(np.floor(tt * np.float32(th))), th, wt)
+                            for c in range(4):
+                                texel[n, c] = (border[c] if ii < 0 or jj < 0
+                                               else np.int64(tex[loff + jj * tw + ii, c]))
+                            continue
+                        sc, tc = s, tt   # fragment._sample's 8.8 fixed-point LINEAR
+                        if ws == 1:
+                            sc = smin(smax(sc, np.float32(0.0)), np.float32(1.0))
+                        if wt == 1:
+                            tc = smin(smax(tc, np.float32(0.0)), np.float32(1.0))
+                        u = np.int64(np.rint(sc * np.float32(tw * 256))) - 128
+                        v = np.int64(np.rint(tc * np.float32(th * 256))) - 128
+                        iu, jv, fu, fv = u >> 8, v >> 8, u & 255, v & 255
+                        ia, ib = _wrap(iu, tw, wsb), _wrap(iu + 1, tw, wsb)
+                        ja, jb = _wrap(jv, th, wtb), _wrap(jv + 1, th, wtb)
+                        for m in range(4):
+                            ci = ia if m == 0 or m == 2 else ib
+                            cj = ja if m < 2 else jb
+                            if ci < 0 or cj < 0:
+                                for c in range(4):
+                                    corner[m, c] = border[c]
+                            else:
+                                o = loff + cj * tw + ci
+                                for c in range(4):
+                                    corner[m, c] = np.int64(tex[o, c])
+                        for c in range(4):
+                            ttop = _lerp8(fu, corner[0, c], corner[1, c])
+                            tbot = _lerp8(fu, corner[2, c], corner[3, c])
+                            texel[n, c] = _lerp8(fv, ttop, tbot)
+                    if wmip > 0:
+                        for c in range(4):
+                            texel[0, c] = _lerp8(wmip, texel[0, c], texel[1, c])
+                    tr, tg = np.float32(texel[0, 0]) * kk, np.float32(texel[0, 1]) * kk
+                    tb, ta = np.float32(texel[0, 2]) * kk, np.float32(texel[0, 3]) * kk
+                    # fragment._texenv_unit of unit 0
+                    if mode == 5:
+                        tcol[0, 0], tcol[0, 1], tcol[0, 2], tcol[0, 3] = tr, tg, tb, ta
+                        prim[0], prim[1], prim[2], prim[3] = r, g, b, a
+                        r, g, b, a = _combine(top, tv, tr, tg, tb, ta, r, g, b, a, prim, tcol)
+                    elif mode == 1 and base == 5:
+                        r, g, b = v_decal(r, tr, ta), v_decal(g, tg, ta), v_decal(b, tb, ta)
+                    else:
+                        r, g, b, a = (_texenv(mode, base, r, tr, ec0, False),
+                                      _texenv(mode, base, g, tg, ec1, False),
+                                      _texenv(mode, base, b, tb, ec2, False),
+                                      _texenv(mode, base, a, ta, ec3, True))
+                if split:   # the colour sum (§3.9)
+                    if flat:
+                        r = r + attr[prov, 4]
+                        g = g + attr[prov, 5]
+                        b = b + attr[prov, 6]
+                        a = a + attr[prov, 7]
+                    else:
+                        r = r + lerp3(b0, b1, b2, attr[i0, 4], attr[i1, 4], attr[i2, 4])
+                        g = g + lerp3(b0, b1, b2, attr[i0, 5], attr[i1, 5], attr[i2, 5])
+                        b = b + lerp3(b0, b1, b2, attr[i0, 6], attr[i1, 6], attr[i2, 6])
+                        a = a + lerp3(b0, b1, b2, attr[i0, 7], attr[i1, 7], attr[i2, 7])
+                if fogmode != 0:   # fragment._fog_factor and Mesa's LRP
+                    fcf = np.float32(lerp3(b0, b1, b2, fc0, fc1, fc2))
+                    if fogmode == 1:
+                        f = fcf * fscale + fbias
+                    elif fogmode == 2:
+                        f = np.exp2(-(fcf * fkexp))
+                    else:
+                        tf = fcf * fkexp2
+                        f = np.exp2(-(tf * tf))
+                    f = clamp01(np.float32(f))
+                    r = fr + f * (r - fr)
+                    g = fg + f * (g - fg)
+                    b = fb + f * (b - fb)
+                color[p, 0], color[p, 1] = clamp01(r), clamp01(g)
+                color[p, 2], color[p, 3] = clamp01(b), clamp01(a)
 
 
 def visible_ok(state: FragmentState) -> bool:
