@@ -40,7 +40,19 @@ from phong.pipeline.raster._kernels import (
     entry_row,
 )
 from phong.pipeline.raster.core import DEPTH_FUNCS, TILE, Binned
-from phong.pipeline.raster.tables import ENTRY_COLS, TRI
+from phong.pipeline.raster.tables import (
+    AREA2,
+    E1_A,
+    E1_B,
+    E1_C,
+    E2_A,
+    E2_B,
+    E2_C,
+    ENTRY_COLS,
+    INV_W,
+    TRI,
+    VMAP,
+)
 from phong.runtime.jit import helper, smax, smin
 from phong.runtime.layout import Layout
 from phong.runtime.threads import interleave, n_threads, ro, run_parts
@@ -1393,6 +1405,11 @@ _NO_TC = np.zeros((0, 4), np.float32)
 _NO_TC.flags.writeable = False
 
 
+#: untextured draws without smooth lines run ordered_plain_tiles (the same values as
+#: ordered_tiles, which tests compare with it: False runs ordered_tiles for every draw)
+PLAIN_KERNEL = True
+
+
 def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles: np.ndarray,
                  attr: np.ndarray, state: FragmentState, two_sided: bool = False,
                  flat_vertex: np.ndarray | None = None, fog: np.ndarray | None = None,
@@ -1458,6 +1475,10 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
             _NO_AA if line_coverage is None else ro(np.ascontiguousarray(line_coverage,
                                                                          dtype=np.float32)),
             depth.reshape(-1), color, st)
+    if PLAIN_KERNEL and line_coverage is None and tops.shape[0] == 1 and tops[0, T_ON] == 0:
+        plain = rest[:9] + rest[15:]   # no texture, no line coverage
+        run_parts(ordered_plain_tiles, [args + (p,) + plain for p in parts])
+        return
     run_parts(ordered_tiles, [args + (p,) + rest for p in parts])
 
 
@@ -1472,3 +1493,172 @@ def write_masked(color: np.ndarray, pixel: np.ndarray, values: np.ndarray,
     px = color[pixel]
     px[:, keep] = values[:, keep]
     color[pixel] = px
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
+                        W, zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
+                        back_offset, flat_vertex, mask, ops, fp, fog, depth, color, stencil):
+    """``ordered_tiles`` for an untextured draw without smooth lines (the same arguments
+    less the texture and line-coverage ones), the same operations in the same order with
+    the same values. The fragment's colour (_shade_at / _fragment_rgba), the depth test
+    (_stencil_depth without stencil) and the colour write (_write_color) are written out
+    on scalars: an inline helper that takes arrays binds them to new variables, an atomic
+    reference count update each per fragment (docs/PERFORMANCE.md, branch fragspeed)."""
+    tab = np.empty((1, ENTRY_COLS))
+    flat = flat_vertex.shape[0] > 0
+    split = attr.shape[1] == 8
+    sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
+    afunc, aref = ops[O_ALPHA_FUNC], ops[O_ALPHA_REF]
+    st_on = ops[O_STENCIL] != 0
+    fogmode = ops[O_FOG]
+    eight = ops[O_BLEND] != 0 or ops[O_LOGIC] >= 0
+    logic = ops[O_LOGIC]
+    eq_rgb, eq_a = ops[O_BLEND_EQ], ops[O_BLEND_EQ + 1]
+    f_srgb, f_drgb = ops[O_BLEND_F], ops[O_BLEND_F + 1]
+    f_sa, f_da = ops[O_BLEND_F + 2], ops[O_BLEND_F + 3]
+    cr, cg, cb, ca = ops[O_BLEND_C], ops[O_BLEND_C + 1], ops[O_BLEND_C + 2], ops[O_BLEND_C + 3]
+    mr, mg, mb, ma = mask[0], mask[1], mask[2], mask[3]
+    fscale, fbias = np.float32(fp[F_SCALE]), np.float32(fp[F_BIAS])
+    fkexp, fkexp2 = np.float32(fp[F_KEXP]), np.float32(fp[F_KEXP2])
+    fr, fg, fb = np.float32(fp[F_COLOR]), np.float32(fp[F_COLOR + 1]), np.float32(fp[F_COLOR + 2])
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        x0, x1, y0, y1 = smax(x0, sx0), smin(x1, sx1), smax(y0, sy0), smin(y1, sy1)
+        if x0 >= x1 or y0 >= y1:
+            continue
+        for e in range(tile_start[k], tile_start[k + 1]):
+            s = items[e]
+            (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
+             jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
+            if jlo > jhi or ilo > ihi:
+                continue
+            _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, 0)
+            m00, m01, m02, m10, m11, m12, m20, m21, m22 = (
+                tab[0, VMAP], tab[0, VMAP + 1], tab[0, VMAP + 2], tab[0, VMAP + 3],
+                tab[0, VMAP + 4], tab[0, VMAP + 5], tab[0, VMAP + 6], tab[0, VMAP + 7],
+                tab[0, VMAP + 8])
+            t = np.int64(tab[0, TRI])
+            off = back_offset if not front_facing[t] else 0
+            sbase = O_ST_FRONT if front_facing[t] else O_ST_BACK
+            i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
+            prov = (flat_vertex[t] + off) if flat else 0
+            fc0 = fc1 = fc2 = np.float32(0.0)
+            if fogmode != 0:
+                fc0, fc1, fc2 = fog[otris[t, 0]], fog[otris[t, 1]], fog[otris[t, 2]]
+            v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
+            v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
+            v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
+            a1, a2, fa = tab[0, E1_A], tab[0, E2_A], tab[0, AREA2]
+            w0, w1, w2 = tab[0, INV_W], tab[0, INV_W + 1], tab[0, INV_W + 2]
+            for j in range(jlo, jhi + 1):
+                lo, hi = _clamp_span(A0, v0, B0 * j + C0, ilo, ihi)
+                lo, hi = _clamp_span(A1, v1, B1 * j + C1, lo, hi)
+                lo, hi = _clamp_span(A2, v2, B2 * j + C2, lo, hi)
+                if lo > hi:
+                    continue
+                fj = np.float64(j)
+                zc = za + fj * zy
+                e1r = tab[0, E1_B] * fj + tab[0, E1_C]   # raster._kernels.entry_row
+                e2r = tab[0, E2_B] * fj + tab[0, E2_C]
+                for i in range(lo, hi + 1):
+                    fi = np.float64(i)
+                    zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
+                    p = j * W + i
+                    r = g = b = a = np.float32(0.0)
+                    passed = True
+                    # stage 0: the colour and alpha test before the depth test (alpha test
+                    # on); stage 1: the stencil and depth tests, then the colour (off)
+                    for stage in range(2):
+                        if stage == 0 and afunc < 0:
+                            continue
+                        if stage == 1:
+                            if st_on:
+                                if not _stencil_depth(p, zf, st_on, sbase, ops, func, write,
+                                                      depth, stencil):
+                                    passed = False
+                                    break
+                            else:
+                                if not _depth_pass(func, zf, depth[p]):
+                                    passed = False
+                                    break
+                                if write:
+                                    depth[p] = zf
+                            if afunc >= 0:   # (the colour of a fragment, computed once)
+                                break
+                        # the fragment's colour: fragment._shade_at without texturing
+                        b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1,
+                                                   w2, m00, m01, m02, m10, m11, m12, m20, m21,
+                                                   m22)
+                        if flat:
+                            r, g = attr[prov, 0], attr[prov, 1]
+                            b, a = attr[prov, 2], attr[prov, 3]
+                        else:
+                            r = lerp3(b0, b1, b2, attr[i0, 0], attr[i1, 0], attr[i2, 0])
+                            g = lerp3(b0, b1, b2, attr[i0, 1], attr[i1, 1], attr[i2, 1])
+                            b = lerp3(b0, b1, b2, attr[i0, 2], attr[i1, 2], attr[i2, 2])
+                            a = lerp3(b0, b1, b2, attr[i0, 3], attr[i1, 3], attr[i2, 3])
+                        if split:
+                            if flat:
+                                r, g = r + attr[prov, 4], g + attr[prov, 5]
+                                b, a = b + attr[prov, 6], a + attr[prov, 7]
+                            else:
+                                r = r + lerp3(b0, b1, b2, attr[i0, 4], attr[i1, 4], attr[i2, 4])
+                                g = g + lerp3(b0, b1, b2, attr[i0, 5], attr[i1, 5], attr[i2, 5])
+                                b = b + lerp3(b0, b1, b2, attr[i0, 6], attr[i1, 6], attr[i2, 6])
+                                a = a + lerp3(b0, b1, b2, attr[i0, 7], attr[i1, 7], attr[i2, 7])
+                        if fogmode != 0:   # _fog_factor and Mesa's LRP
+                            fcf = np.float32(lerp3(b0, b1, b2, fc0, fc1, fc2))
+                            if fogmode == 1:
+                                f = fcf * fscale + fbias
+                            elif fogmode == 2:
+                                f = np.exp2(-(fcf * fkexp))
+                            else:
+                                tf = fcf * fkexp2
+                                f = np.exp2(-(tf * tf))
+                            f = clamp01(np.float32(f))
+                            r = fr + f * (r - fr)
+                            g = fg + f * (g - fg)
+                            b = fb + f * (b - fb)
+                        r, g, b, a = clamp01(r), clamp01(g), clamp01(b), clamp01(a)
+                        # alpha test (§4.1.4), on the 8-bit alpha (measured)
+                        if stage == 0 and not _compare(afunc, _to8(a), aref):
+                            passed = False
+                            break
+                    if not passed:
+                        continue
+                    # _write_color: blend (§4.1.8) or logic op (§4.1.10) in 8 bits, the mask
+                    if not eight:
+                        if mr:
+                            color[p, 0] = r
+                        if mg:
+                            color[p, 1] = g
+                        if mb:
+                            color[p, 2] = b
+                        if ma:
+                            color[p, 3] = a
+                        continue
+                    sr, sg, sb, sa = _to8(r), _to8(g), _to8(b), _to8(a)
+                    dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
+                    db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
+                    if logic >= 0:
+                        orr, og = _logic8(logic, sr, dr), _logic8(logic, sg, dg)
+                        ob, oa = _logic8(logic, sb, db), _logic8(logic, sa, da)
+                    else:
+                        orr = _blend8(eq_rgb, _factor8(f_srgb, sr, sa, dr, da, cr, ca, False),
+                                      _factor8(f_drgb, sr, sa, dr, da, cr, ca, False), sr, dr)
+                        og = _blend8(eq_rgb, _factor8(f_srgb, sg, sa, dg, da, cg, ca, False),
+                                     _factor8(f_drgb, sg, sa, dg, da, cg, ca, False), sg, dg)
+                        ob = _blend8(eq_rgb, _factor8(f_srgb, sb, sa, db, da, cb, ca, False),
+                                     _factor8(f_drgb, sb, sa, db, da, cb, ca, False), sb, db)
+                        oa = _blend8(eq_a, _factor8(f_sa, sa, sa, da, da, ca, ca, True),
+                                     _factor8(f_da, sa, sa, da, da, ca, ca, True), sa, da)
+                    if mr:
+                        color[p, 0] = np.float32(orr / 255.0)
+                    if mg:
+                        color[p, 1] = np.float32(og / 255.0)
+                    if mb:
+                        color[p, 2] = np.float32(ob / 255.0)
+                    if ma:
+                        color[p, 3] = np.float32(oa / 255.0)

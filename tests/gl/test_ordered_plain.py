@@ -1,0 +1,121 @@
+"""Untextured draws on the ordered path run fragment.ordered_plain_tiles: the framebuffer
+(colour, depth, stencil) must be ordered_tiles' bit for bit, over random scenes of blending
+(every factor and equation), logic ops, alpha test, stencil (two-sided ops), scissor,
+colour and depth masks, fog, flat / smooth shading and two-sided lighting, with points
+and lines (smooth lines keep ordered_tiles) among the triangles."""
+
+import numpy as np
+import pytest
+
+from phong.gl import GL, Context
+from phong.pipeline import fragment
+
+FACTORS = (GL.GL_ZERO, GL.GL_ONE, GL.GL_SRC_COLOR, GL.GL_ONE_MINUS_SRC_COLOR, GL.GL_DST_COLOR,
+           GL.GL_ONE_MINUS_DST_COLOR, GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA,
+           GL.GL_DST_ALPHA, GL.GL_ONE_MINUS_DST_ALPHA, GL.GL_CONSTANT_COLOR,
+           GL.GL_ONE_MINUS_CONSTANT_COLOR, GL.GL_CONSTANT_ALPHA, GL.GL_ONE_MINUS_CONSTANT_ALPHA)
+EQUATIONS = (GL.GL_FUNC_ADD, GL.GL_FUNC_SUBTRACT, GL.GL_FUNC_REVERSE_SUBTRACT, GL.GL_MIN,
+             GL.GL_MAX)
+FUNCS = (GL.GL_NEVER, GL.GL_LESS, GL.GL_EQUAL, GL.GL_LEQUAL, GL.GL_GREATER, GL.GL_NOTEQUAL,
+         GL.GL_GEQUAL, GL.GL_ALWAYS)
+STENCIL_OPS = (GL.GL_KEEP, GL.GL_ZERO, GL.GL_REPLACE, GL.GL_INCR, GL.GL_DECR, GL.GL_INVERT,
+               GL.GL_INCR_WRAP, GL.GL_DECR_WRAP)
+
+
+def _scene(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    pick = lambda seq: int(rng.choice(seq))  # noqa: E731
+    GL.glClearColor(*rng.random(4))
+    GL.glClearStencil(int(rng.integers(0, 4)))
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glFrustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    if rng.random() < 0.8:
+        GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(pick(FUNCS[1:]))
+    GL.glDepthMask(bool(rng.random() < 0.6))
+    GL.glShadeModel(GL.GL_FLAT if rng.random() < 0.25 else GL.GL_SMOOTH)
+    if rng.random() < 0.6:
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (*rng.uniform(-2, 2, 3), 1.0))
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, int(rng.random() < 0.4))
+        if rng.random() < 0.5:
+            GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+        GL.glMaterialfv(GL.GL_FRONT, GL.GL_SPECULAR, (*rng.random(3), 1.0))
+        GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, float(rng.uniform(1, 60)))
+        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE, tuple(rng.random(4)))
+    if rng.random() < 0.4:
+        GL.glEnable(GL.GL_FOG)
+        GL.glFogi(GL.GL_FOG_MODE, pick([GL.GL_LINEAR, GL.GL_EXP, GL.GL_EXP2]))
+        GL.glFogf(GL.GL_FOG_DENSITY, float(rng.uniform(0.05, 0.6)))
+        GL.glFogf(GL.GL_FOG_END, float(rng.uniform(4, 12)))
+        GL.glFogfv(GL.GL_FOG_COLOR, tuple(rng.random(4)))
+    ops = rng.random(5)
+    if ops[0] < 0.6:
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFuncSeparate(pick(FACTORS + (GL.GL_SRC_ALPHA_SATURATE,)), pick(FACTORS),
+                               pick(FACTORS), pick(FACTORS))
+        GL.glBlendEquationSeparate(pick(EQUATIONS), pick(EQUATIONS))
+        GL.glBlendColor(*rng.random(4))
+    elif ops[0] < 0.75:
+        GL.glEnable(GL.GL_COLOR_LOGIC_OP)
+        GL.glLogicOp(GL.GL_CLEAR + int(rng.integers(0, 16)))
+    if ops[1] < 0.3:
+        GL.glEnable(GL.GL_ALPHA_TEST)
+        GL.glAlphaFunc(pick(FUNCS), float(rng.random()))
+    if ops[2] < 0.3:
+        GL.glEnable(GL.GL_STENCIL_TEST)
+        for face in (GL.GL_FRONT, GL.GL_BACK):
+            GL.glStencilFuncSeparate(face, pick(FUNCS), int(rng.integers(0, 4)), 3)
+            GL.glStencilOpSeparate(face, pick(STENCIL_OPS), pick(STENCIL_OPS),
+                                   pick(STENCIL_OPS))
+    if ops[3] < 0.3:
+        GL.glEnable(GL.GL_SCISSOR_TEST)
+        GL.glScissor(*(int(v) for v in rng.integers(0, 20, 2)),
+                     *(int(v) for v in rng.integers(5, 40, 2)))
+    if ops[4] < 0.2:
+        GL.glColorMask(*(bool(v) for v in rng.random(4) < 0.6))
+    for _draw in range(int(rng.integers(1, 4))):
+        mode = pick([GL.GL_TRIANGLES] * 4 + [GL.GL_LINES, GL.GL_POINTS])
+        if mode == GL.GL_LINES:
+            GL.glLineWidth(float(rng.choice([1.0, 2.5])))
+        if mode == GL.GL_POINTS:
+            GL.glPointSize(float(rng.choice([1.0, 3.0])))
+        GL.glBegin(mode)
+        for _ in range(6 * int(rng.integers(1, 6))):
+            GL.glColor4f(*rng.random(4))
+            GL.glNormal3f(*rng.uniform(-1, 1, 3))
+            z = float(rng.uniform(-11, -0.6))
+            GL.glVertex3f(*(rng.uniform(-0.8, 0.8, 2) * -z), z)
+        GL.glEnd()
+    GL.glFinish()
+
+
+def _frame(seed: int, plain: bool, monkeypatch) -> tuple[bytes, bytes, bytes]:
+    monkeypatch.setattr(fragment, "PLAIN_KERNEL", plain)
+    ctx = Context(40, 40, stencil=True)
+    _scene(seed)
+    return ctx.color.tobytes(), ctx.read_depth().tobytes(), ctx.stencil.tobytes()
+
+
+@pytest.mark.parametrize("seed", range(150))
+def test_plain_kernel_is_ordered_tiles(seed, monkeypatch):
+    assert _frame(seed, True, monkeypatch) == _frame(seed, False, monkeypatch)
+
+
+def test_untextured_draw_runs_the_plain_kernel(monkeypatch):
+    calls = []
+    real = fragment.ordered_plain_tiles
+    monkeypatch.setattr(fragment, "ordered_plain_tiles",
+                        lambda *a: calls.append(1) or real(*a))
+    monkeypatch.setattr(fragment, "ordered_tiles", lambda *a: pytest.fail("ordered_tiles ran"))
+    Context(8, 8)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBegin(GL.GL_TRIANGLES)
+    for x, y in ((-1, -1), (1, -1), (0, 1)):
+        GL.glVertex2f(x, y)
+    GL.glEnd()
+    GL.glFinish()
+    assert calls
