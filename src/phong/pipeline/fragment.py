@@ -16,7 +16,14 @@ Two paths run it (docs/ARCHITECTURE.md, "The fragment stage"):
   submission order, each through the enabled operations in GL's order against the
   framebuffer: colour sum, fog, scissor, alpha test, stencil, depth test and mask,
   blending (llvmpipe's unorm8 arithmetic) or logic op, colour mask (see
-  ``ordered_tiles``; measured semantics in docs/GL-SEMANTICS.md §14), after texturing.
+  ``ordered_tiles``; measured semantics in docs/GL-SEMANTICS.md §14), after texturing;
+  untextured draws run ``ordered_plain_tiles``, the same operations written out on
+  scalars (faster, the same values).
+
+Texturing and fog with none of the operations after them (no scissor, alpha test,
+stencil, blending or logic op, every channel written) are a function of the fragment alone:
+the GL layer runs them on the visibility path's winners
+(:func:`phong.pipeline.texturing.shade_visible`, this module's values bit for bit).
 
 :func:`choose_path` picks the path per draw from its :class:`FragmentState`.
 """

@@ -13,7 +13,13 @@ indices and weights computed once; tests/test_texture.py checks it equals ``_tex
 channel by channel). :func:`modulate` then applies the environment
 (GL_MODULATE by default, ``fragment._texenv``) to the primary colour and adds the
 secondary one (the colour sum, §3.9): with GL_SEPARATE_SPECULAR_COLOR highlights stay
-white. The GL layer draws textures through the ordered path with the same functions.
+white.
+
+The GL layer (phong.gl) does the same for a draw whose only fragment operations are
+texturing and fog (:func:`visible_ok`): :func:`shade_visible` gives each winner the
+colour the ordered path would (``fragment._shade_at``: texturing with any number of
+units, colour sum, fog), so the draw is rasterized once by the visibility pass and each
+pixel coloured once. Other draws take the ordered path.
 """
 
 from __future__ import annotations
