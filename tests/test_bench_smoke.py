@@ -65,6 +65,11 @@ def test_quick_bench_runs(tmp_path):
     for row in data["rows"]:
         assert row["scene"]["label"] in md
         assert len(row["phong_ms"]) == 1 and row["phong_median_ms"] > 0
+    gl_labels = " ".join(r["label"] for r in data["gl_rows"])
+    for kind in ("textured sphere", "fogged sphere", "blended spheres"):   # issue 18's rows
+        assert f"gl {kind}" in gl_labels
+    for row in data["gl_rows"]:
+        assert row["phong_median_ms"] > 0 and row["coverage_mismatch"] == 0, row
     assert data["startup"] and data["startup"][0]["spawn_to_image_s"] > 0
     if importlib.util.find_spec("matplotlib") is not None:
         assert (out / "bench.png").stat().st_size > 0
