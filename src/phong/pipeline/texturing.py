@@ -254,15 +254,15 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                   fogmode, fp, fog, tex, tlev, tops, tenv, tcoord, color):
     """color[p] ← the ordered path's colour of the fragment that won pixel p (texturing,
     colour sum, fog: ``fragment._shade_at``'s values bit for bit), for every won pixel of
-    the listed tiles. Arguments as ``fragment.ordered_tiles`` (fogmode = ops[O_FOG]).
+    the listed tiles. Arguments as ``fragment.ordered_tiles`` (fogmode = ops[O_FOG]),
+    for one 2D texture unit or none (:func:`visible_shade_tiles` takes the others).
 
-    One 2D unit (or none) is done here: ``fragment._unit_texel``, ``_sample`` /
+    Done here: ``fragment._unit_texel``, ``_sample`` /
     ``_texel`` (four channels at once, as ``_texel4``), ``_texenv_unit`` and
     ``_fragment_rgba`` written out on scalars, with one λ per 2×2 quad and entry (the
     quad's first pixel's, kept for the quad's second row). Numba's inlining of a helper
     that takes arrays binds them to new variables, an atomic reference count update each
-    (docs/PERFORMANCE.md): in the per-pixel loop only scalars go into helpers. Other
-    texture setups call ``_shade_at`` itself."""
+    (docs/PERFORMANCE.md): in the per-pixel loop only scalars go into helpers."""
     tab = np.empty((max(max_entries, 1), ENTRY_COLS))
     done = np.empty(max(max_entries, 1), np.bool_)
     tab0 = np.empty((1, ENTRY_COLS))   # the current entry (_st_at / _shade_at read row 0)
@@ -273,9 +273,7 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
     kk = np.float32(1.0 / 255.0)
-    one = tops.shape[0] == 1
-    tex_on = one and tops[0, T_ON] != 0
-    fast = one and (not tex_on or tops[0, T_DIM] == 2)
+    tex_on = tops[0, T_ON] != 0
     top = tops[0]
     tv = tenv[0]
     lod = tex_on and top[T_LOD] != 0
@@ -354,14 +352,6 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                     rowj = j
                 fi = np.float64(i)
                 p = j * W + i
-                if not fast:
-                    r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj, tab0,
-                                           e1r, e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
-                                           m10, m11, m12, m20, m21, m22, fc0, fc1, fc2,
-                                           fogmode, fp, tex, tlev, tops, tenv, tcoord, v0i,
-                                           v1i, v2i, tcol, prim)
-                    color[p, 0], color[p, 1], color[p, 2], color[p, 3] = r, g, b, a
-                    continue
                 b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                            m00, m01, m02, m10, m11, m12, m20, m21, m22)
                 # fragment._fragment_color, channels 0..3
@@ -481,6 +471,67 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                 color[p, 2], color[p, 3] = clamp01(b), clamp01(a)
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def visible_shade_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
+                        ntx, W, vis, max_entries, tiles, otris, front_facing, attr, back_offset,
+                        flat_vertex, fogmode, fp, fog, tex, tlev, tops, tenv, tcoord, color):
+    """:func:`visible_tiles` for any texture setup (several units, 1D, 3D, cube maps):
+    ``fragment._shade_at`` itself at each won pixel (a kernel of its own, compiled only
+    when such a draw comes: _shade_at and its samplers take long to compile)."""
+    tab = np.empty((max(max_entries, 1), ENTRY_COLS))
+    done = np.empty(max(max_entries, 1), np.bool_)
+    tab0 = np.empty((1, ENTRY_COLS))
+    tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
+    prim = np.zeros(4, np.float32)
+    flat = flat_vertex.shape[0] > 0
+    split = attr.shape[1] == 8
+    for q in range(tiles.shape[0]):
+        k = tiles[q]
+        x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
+        e_start = tile_start[k]
+        ne = tile_start[k + 1] - e_start
+        if ne == 0:
+            continue
+        for le in range(ne):
+            done[le] = False
+        vbase = k * ts * ts
+        cur = -1
+        m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+        i0 = i1 = i2 = v0i = v1i = v2i = prov = np.int64(0)
+        fc0 = fc1 = fc2 = np.float32(0.0)
+        for j in range(y0, y1):
+            fj = np.float64(j)
+            rb = vbase + (j - y0) * ts - x0
+            for i in range(x0, x1):
+                e = np.int64(vis[rb + i])
+                if e < 0:
+                    continue
+                if e != cur:
+                    le = e - e_start
+                    if not done[le]:
+                        _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        done[le] = True
+                    for c in range(ENTRY_COLS):
+                        tab0[0, c] = tab[le, c]
+                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab0, 0)
+                    t = np.int64(tab0[0, TRI])
+                    off = back_offset if not front_facing[t] else 0
+                    i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
+                    v0i, v1i, v2i = otris[t, 0], otris[t, 1], otris[t, 2]
+                    prov = (flat_vertex[t] + off) if flat else 0
+                    if fogmode != 0:
+                        fc0, fc1, fc2 = fog[v0i], fog[v1i], fog[v2i]
+                    cur = e
+                e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab0, 0, fj)
+                r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, np.float64(i), fj,
+                                       tab0, e1r, e2r, a1, a2, fa, w0, w1, w2, m00, m01, m02,
+                                       m10, m11, m12, m20, m21, m22, fc0, fc1, fc2, fogmode,
+                                       fp, tex, tlev, tops, tenv, tcoord, v0i, v1i, v2i, tcol,
+                                       prim)
+                p = j * W + i
+                color[p, 0], color[p, 1], color[p, 2], color[p, 3] = r, g, b, a
+
+
 def visible_ok(state: FragmentState) -> bool:
     """True when texturing and fog (the only operations on) can run on the visibility
     path's winners and give the ordered path's framebuffer bit for bit: every channel
@@ -534,7 +585,8 @@ def shade_visible(vis: Visibility, color: np.ndarray, triangles: np.ndarray, att
             _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
                                                                          dtype=np.int64)),
             np.int64(ops[O_FOG]), ro(fp), fog, tex, tlev, ro(tops), ro(tenv), tcoord, color)
-    run_parts(visible_tiles, [args + (p,) + rest for p in parts])
+    one = tops.shape[0] == 1 and (tops[0, T_ON] == 0 or tops[0, T_DIM] == 2)
+    run_parts(visible_tiles if one else visible_shade_tiles, [args + (p,) + rest for p in parts])
 
 
 _NO_FLAT = ro(np.empty(0, np.int64))
