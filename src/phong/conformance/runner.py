@@ -92,7 +92,14 @@ class SceneCase:
     scene: Scene
     width: int
     height: int
-    clear_rgba: np.ndarray | None = None   # every scene writes depth
+    clear_rgba: np.ndarray | None = None   # every scene writes depth ...
+
+    def __post_init__(self) -> None:
+        # ... except where the fragment layer masks depth writes, clears under a scissor
+        # box or draws pixels: there a colour off the cleared one counts as drawn too
+        if self.clear_rgba is None and self.scene.fragment_layer:
+            c = np.asarray(self.scene.clear_color, np.float32)
+            self.clear_rgba = np.rint(c * np.float32(255)).astype(np.uint8)
 
     @property
     def name(self) -> str:
@@ -101,10 +108,11 @@ class SceneCase:
     def render_mesa(self, jitter: tuple[float, float] = (0.0, 0.0)) -> Image:
         from phong.reference.mesa import MesaReference
 
-        return MesaReference(self.width, self.height).render(self.scene.draw, jitter=jitter)
+        return MesaReference(self.width, self.height, stencil=self.scene.stencil).render(
+            self.scene.draw, jitter=jitter)
 
     def render_phong(self) -> Image:
-        return phong_render(self.scene.draw, self.width, self.height)
+        return phong_render(self.scene.draw, self.width, self.height, self.scene.stencil)
 
     def features(self) -> list[str]:
         return self.scene.features()

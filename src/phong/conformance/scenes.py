@@ -118,6 +118,16 @@ class Scene:
     def name(self) -> str:
         return f"s{self.seed}-{self.index:04d}"
 
+    @property
+    def stencil(self) -> bool:
+        """Whether the scene needs an 8-bit stencil buffer (GLUT_STENCIL)."""
+        return any(op.get("stencil_buffer") for op in self.ops)
+
+    @property
+    def fragment_layer(self) -> bool:
+        """Whether the scene has the fragment layer (whose ops carry ``layer: frag``)."""
+        return any(op.get("layer") == "frag" for op in self.ops)
+
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
 
@@ -168,6 +178,8 @@ class Scene:
                 tags.append(f"stroke_text:{op['font']}")
             elif op["op"] == "projection_push":
                 tags.append("projection_stack")
+            if op.get("layer") == "frag":
+                tags += op.get("tags", [])
             elif op["op"] == "load":
                 tags.append("load_matrix")
         tags.append(self.projection["kind"])
@@ -290,6 +302,15 @@ class Scene:
                 g.glMatrixMode(g.GL_MODELVIEW)
                 g.glPushMatrix()
                 g.glLoadIdentity()
+            elif kind == "texture":
+                _texture(g, GLU, op)
+            elif kind == "scissor":
+                g.glEnable(g.GL_SCISSOR_TEST)
+                g.glScissor(*_window_box(op["box"], fb_w, fb_h))
+            elif kind == "clear":
+                _clear(g, op)
+            elif kind == "raster":
+                _bitmap(g, GLUT, op, fb_w, fb_h)
             elif kind == "projection_pop":
                 g.glMatrixMode(g.GL_PROJECTION)
                 g.glPopMatrix()
@@ -368,6 +389,8 @@ def _object(g: Any, op: dict[str, Any]) -> None:
     nrm = op["normals"]
     col = op.get("colors")
     lit = op.get("lit", True)
+    tc = op.get("texcoords")
+    fc = op.get("fogcoords")
     if not lit:
         g.glDisable(g.GL_LIGHTING)
     submit = op["submit"]
@@ -380,6 +403,10 @@ def _object(g: Any, op: dict[str, Any]) -> None:
                     _material(g, mid["faces"])
                 if col is not None:
                     g.glColor4f(*col[i])
+                if tc is not None:
+                    g.glTexCoord2f(*tc[i])
+                if fc is not None:
+                    g.glFogCoordf(fc[i])
                 g.glNormal3f(*nrm[i])
                 g.glVertex3f(*pos[i])
             g.glEnd()
@@ -395,6 +422,15 @@ def _object(g: Any, op: dict[str, Any]) -> None:
             colors = np.asarray(col, np.float32)
             g.glEnableClientState(g.GL_COLOR_ARRAY)
             g.glColorPointer(4, g.GL_FLOAT, 0, colors)
+        texcoords = fogcoords = None
+        if tc is not None:
+            texcoords = np.asarray(tc, np.float32)
+            g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
+            g.glTexCoordPointer(2, g.GL_FLOAT, 0, texcoords)
+        if fc is not None:
+            fogcoords = np.asarray(fc, np.float32)
+            g.glEnableClientState(g.GL_FOG_COORD_ARRAY)
+            g.glFogCoordPointer(g.GL_FLOAT, 0, fogcoords)
         for run in op["runs"]:
             if submit == "arrays":
                 g.glDrawArrays(mode, run[0], len(run))
@@ -405,6 +441,10 @@ def _object(g: Any, op: dict[str, Any]) -> None:
         g.glDisableClientState(g.GL_NORMAL_ARRAY)
         if colors is not None:
             g.glDisableClientState(g.GL_COLOR_ARRAY)
+        if texcoords is not None:
+            g.glDisableClientState(g.GL_TEXTURE_COORD_ARRAY)
+        if fogcoords is not None:
+            g.glDisableClientState(g.GL_FOG_COORD_ARRAY)
     if not lit:
         g.glEnable(g.GL_LIGHTING)
 
@@ -998,6 +1038,10 @@ def _generate(seed: int, index: int) -> Scene:
         ops += _line_ops(rng, normal_mode, shade, color_material is not None, centre)
     if shade != "phong":
         ops += _lines_ops(np.random.default_rng([int(seed), int(index), 0x11E5]), normal_mode)
+    if shade != "phong":
+        # the fragment layer (issue 18), last and from its own stream (see _frag_layer)
+        ops += _frag_ops(np.random.default_rng([int(seed), int(index), FRAG_STREAM]),
+                         normal_mode, shade, color_material is not None)
 
     return Scene(
         seed=int(seed), index=int(index), projection=projection, view=view,
@@ -1013,3 +1057,580 @@ def corpus(count: int, seed: int = 0, *, mesa_bugs: bool = False) -> list[Scene]
     if count < 0:
         raise ValueError(f"count must be >= 0; got {count}")
     return [generate(seed, i, mesa_bugs=mesa_bugs) for i in range(count)]
+
+
+# ---------------------------------------------------------------------------
+# The fragment layer (issue 18): textures, fog, blending, alpha / stencil / depth /
+# colour masks, scissor, logic op, bitmaps and pixel rectangles, combined with lighting.
+#
+# Drawn last, from a random stream of its own (``default_rng([seed, index, 0xF4A6])``),
+# so every op before it is exactly what the generator made before the layer existed
+# (``tests/conformance/test_corpus_fragments.py`` pins the hashes). Every op of the layer
+# carries ``"layer": "frag"`` and a list of feature ``tags``.
+
+FRAG_STREAM = 0xF4A6
+
+TEX_FORMATS = {  # name: (internal format, source format, components)
+    "rgba": ("GL_RGBA", "GL_RGBA", 4), "rgb": ("GL_RGB", "GL_RGB", 3),
+    "luminance": ("GL_LUMINANCE", "GL_LUMINANCE", 1),
+    "luminance_alpha": ("GL_LUMINANCE_ALPHA", "GL_LUMINANCE_ALPHA", 2),
+    "intensity": ("GL_INTENSITY", "GL_LUMINANCE", 1), "alpha": ("GL_ALPHA", "GL_ALPHA", 1),
+}
+TEX_ENVS = ("GL_MODULATE", "GL_DECAL", "GL_REPLACE", "GL_BLEND", "GL_ADD", "GL_COMBINE")
+TEX_MAG = ("GL_NEAREST", "GL_LINEAR")
+TEX_MIN_MIP = ("GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST",
+               "GL_NEAREST_MIPMAP_LINEAR", "GL_LINEAR_MIPMAP_LINEAR")
+TEX_WRAPS = ("GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER",
+             "GL_MIRRORED_REPEAT")
+TEX_MIPMAPS = ("none", "glu", "levels", "generate")
+TEXGEN_MODES = ("GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP")
+COMBINE_RGB = ("GL_REPLACE", "GL_MODULATE", "GL_ADD", "GL_ADD_SIGNED", "GL_INTERPOLATE",
+               "GL_SUBTRACT", "GL_DOT3_RGB", "GL_DOT3_RGBA")
+COMBINE_ALPHA = ("GL_REPLACE", "GL_MODULATE", "GL_ADD", "GL_ADD_SIGNED", "GL_INTERPOLATE",
+                 "GL_SUBTRACT")
+COMBINE_SOURCES = ("GL_TEXTURE", "GL_CONSTANT", "GL_PRIMARY_COLOR", "GL_PREVIOUS")
+FOG_MODES = ("GL_LINEAR", "GL_EXP", "GL_EXP2")
+BLEND_FACTORS = ("GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
+                 "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA",
+                 "GL_DST_ALPHA", "GL_ONE_MINUS_DST_ALPHA", "GL_CONSTANT_COLOR",
+                 "GL_ONE_MINUS_CONSTANT_COLOR", "GL_CONSTANT_ALPHA",
+                 "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE")
+BLEND_EQUATIONS = ("GL_FUNC_ADD", "GL_FUNC_SUBTRACT", "GL_FUNC_REVERSE_SUBTRACT", "GL_MIN",
+                   "GL_MAX")
+COMPARE_FUNCS = ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
+                 "GL_GEQUAL", "GL_ALWAYS")
+STENCIL_OPS = ("GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT",
+               "GL_INCR_WRAP", "GL_DECR_WRAP")
+#: logic ops that keep a one-level difference of the source or destination one level
+#: (copies and complements); the others (AND, OR, XOR, ...) turn it into any difference,
+#: so they are drawn with exact colours only (docs/GL-SEMANTICS.md §14).
+LOGIC_OPS_LIPSCHITZ = ("GL_CLEAR", "GL_SET", "GL_COPY", "GL_COPY_INVERTED", "GL_NOOP",
+                       "GL_INVERT")
+LOGIC_OPS_BITWISE = ("GL_AND", "GL_AND_REVERSE", "GL_AND_INVERTED", "GL_XOR", "GL_OR",
+                     "GL_NOR", "GL_EQUIV", "GL_OR_REVERSE", "GL_OR_INVERTED", "GL_NAND")
+BITMAP_FONTS = ("GLUT_BITMAP_8_BY_13", "GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_TIMES_ROMAN_10",
+                "GLUT_BITMAP_TIMES_ROMAN_24", "GLUT_BITMAP_HELVETICA_10",
+                "GLUT_BITMAP_HELVETICA_12", "GLUT_BITMAP_HELVETICA_18")
+PIXEL_FORMATS = ("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+_PIXEL_COMPONENTS = {"GL_RGBA": 4, "GL_RGB": 3, "GL_LUMINANCE": 1, "GL_LUMINANCE_ALPHA": 2}
+
+#: Every feature tag the layer can give a scene (the generator test checks that a few
+#: hundred scenes show each of them).
+FRAG_TAGS = (
+    *(f"tex_env:{e}" for e in TEX_ENVS), *(f"tex_format:{f}" for f in TEX_FORMATS),
+    *(f"tex_mag:{f}" for f in TEX_MAG), *(f"tex_min:{f}" for f in TEX_MAG + TEX_MIN_MIP),
+    *(f"tex_wrap:{w}" for w in TEX_WRAPS), *(f"tex_mipmap:{m}" for m in TEX_MIPMAPS),
+    *(f"texgen:{m}" for m in TEXGEN_MODES), "texcoords", "tex_matrix", "tex_float",
+    *(f"combine_rgb:{c}" for c in COMBINE_RGB), *(f"combine_alpha:{c}" for c in COMBINE_ALPHA),
+    *(f"fog:{m}" for m in FOG_MODES), "fog_coord", "fog_depth",
+    *(f"blend_src:{f}" for f in BLEND_FACTORS),
+    *(f"blend_dst:{f}" for f in BLEND_FACTORS if f != "GL_SRC_ALPHA_SATURATE"),
+    *(f"blend_eq:{e}" for e in BLEND_EQUATIONS), "blend_separate", "blend_equation_separate",
+    *(f"alpha_func:{f}" for f in COMPARE_FUNCS), *(f"stencil_func:{f}" for f in COMPARE_FUNCS),
+    *(f"stencil_op:{o}" for o in STENCIL_OPS), "stencil_separate", "stencil_masks",
+    "color_mask", "depth_mask", "scissor", "scissored_clear",
+    *(f"logic_op:{o}" for o in LOGIC_OPS_LIPSCHITZ + LOGIC_OPS_BITWISE),
+    "bitmap", "bitmap_text", "window_pos", "drawpixels", "pixel_zoom", "drawpixels_float",
+    "lit_raster_pos",
+)
+
+
+def _tagged(op: dict[str, Any], tags: list[str]) -> dict[str, Any]:
+    op["layer"] = "frag"
+    op["tags"] = sorted(set(tags))
+    return op
+
+
+def _frag_gl(calls: list[list[Any]], tags: list[str] | None = None, **extra: Any
+             ) -> dict[str, Any]:
+    return _tagged({"op": "gl", "calls": calls, **extra}, tags or [])
+
+
+def _u8_colour(rng: np.random.Generator, n: int = 4, lo: int = 0, hi: int = 256) -> list[float]:
+    """A colour of exact 8-bit values k/255 (kept exact through the pipeline)."""
+    return _f32(rng.integers(lo, hi, n) / 255.0)
+
+
+def _frag_object(rng: np.random.Generator, normal_mode: str, shade: str, colours: bool,
+                 *, texcoords: bool = False, fogcoords: bool = False,
+                 exact_colour: list[float] | None = None) -> dict[str, Any]:
+    """A lit object (as the rest of the corpus), optionally with per-vertex texture and
+    fog coordinates, or unlit in one exact colour."""
+    prim = str(rng.choice(PRIMITIVES))
+    op = _object_op(rng, prim, normal_mode, shade, colours or exact_colour is not None)
+    P = np.asarray(op["positions"])
+    if texcoords:
+        A = rng.normal(size=(2, 3)) * rng.uniform(0.4, 1.6)
+        st = P @ A.T + rng.uniform(-0.5, 0.5, 2) + 0.5
+        op["texcoords"] = _f32(st)
+    if fogcoords:
+        op["fogcoords"] = _f32(rng.uniform(0.0, 6.0, len(P)) * (1 - 2 * (rng.random() < 0.1)))
+    if exact_colour is not None:
+        op["lit"] = False
+        op["colors"] = [exact_colour] * len(P)
+        op.pop("mid_material", None)
+    return _tagged(op, ["texcoords"] if texcoords else [])
+
+
+def _texture_op(rng: np.random.Generator) -> dict[str, Any]:
+    fmt = str(rng.choice(list(TEX_FORMATS)))
+    mipmap = str(rng.choice(TEX_MIPMAPS, p=[0.35, 0.25, 0.2, 0.2]))
+    if mipmap in ("levels", "generate"):
+        size = [int(2 ** rng.integers(1, 6)), int(2 ** rng.integers(1, 6))]
+    else:
+        size = [int(rng.integers(2, 33)), int(rng.integers(2, 33))]
+    mag = str(rng.choice(TEX_MAG))
+    minf = str(rng.choice(TEX_MIN_MIP if mipmap != "none" and rng.random() < 0.8 else TEX_MAG))
+    wraps = [str(w) for w in rng.choice(TEX_WRAPS, 2)]
+    env = str(rng.choice(TEX_ENVS))
+    if env == "GL_DECAL" and fmt not in ("rgb", "rgba"):
+        fmt = str(rng.choice(["rgb", "rgba"]))   # DECAL is undefined on the other formats
+    op: dict[str, Any] = {
+        "op": "texture", "format": fmt, "size": size, "mipmap": mipmap,
+        "pattern": str(rng.choice(["noise", "checker", "stripes"])),
+        "image_seed": int(rng.integers(0, 2 ** 31)),
+        "float": bool(rng.random() < 0.15 and mipmap != "glu"),
+        "mag": mag, "min": minf, "wrap": wraps,
+        "border": _f32(rng.uniform(0, 1, 4)), "env": env, "env_color": _f32(rng.uniform(0, 1, 4)),
+    }
+    tags = [f"tex_format:{fmt}", f"tex_mipmap:{mipmap}", f"tex_mag:{mag}", f"tex_min:{minf}",
+            f"tex_env:{env}", *(f"tex_wrap:{w}" for w in wraps)]
+    if op["float"]:
+        tags.append("tex_float")
+    if env == "GL_COMBINE":
+        crgb = str(rng.choice(COMBINE_RGB))
+        calpha = str(rng.choice(COMBINE_ALPHA))
+        nargs = {"GL_REPLACE": 1, "GL_INTERPOLATE": 3}
+        comb: dict[str, Any] = {"rgb": crgb, "alpha": calpha,
+                                "rgb_scale": float(rng.choice([1.0, 1.0, 1.0, 2.0, 4.0])),
+                                "alpha_scale": float(rng.choice([1.0, 1.0, 1.0, 2.0, 4.0])),
+                                "sources_rgb": [], "sources_alpha": [],
+                                "operands_rgb": [], "operands_alpha": []}
+        for k in range(nargs.get(crgb, 2)):
+            comb["sources_rgb"].append(str(rng.choice(COMBINE_SOURCES)))
+            comb["operands_rgb"].append(str(rng.choice(
+                ["GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_SRC_ALPHA",
+                 "GL_ONE_MINUS_SRC_ALPHA"])))
+        for k in range(nargs.get(calpha, 2)):
+            comb["sources_alpha"].append(str(rng.choice(COMBINE_SOURCES)))
+            comb["operands_alpha"].append(str(rng.choice(["GL_SRC_ALPHA",
+                                                           "GL_ONE_MINUS_SRC_ALPHA"])))
+        op["combine"] = comb
+        tags += [f"combine_rgb:{crgb}", f"combine_alpha:{calpha}"]
+    return _tagged(op, tags)
+
+
+def _texture_image(op: dict[str, Any], level: int = 0) -> np.ndarray:
+    """The texture's (h, w, components) image for ``level`` (its own seeded stream)."""
+    w, h = op["size"]
+    w, h = max(1, w >> level), max(1, h >> level)
+    n = TEX_FORMATS[op["format"]][2]
+    r = np.random.default_rng([op["image_seed"], level])
+    pattern = op["pattern"]
+    if pattern == "noise":
+        img = r.integers(0, 256, (h, w, 4))
+    else:
+        a, b = r.integers(0, 256, 4), r.integers(0, 256, 4)
+        yy, xx = np.indices((h, w))
+        if pattern == "checker":
+            cell = int(r.integers(1, 5))
+            sel = ((xx // cell + yy // cell) % 2)[..., None]
+        else:
+            sel = ((xx + yy * int(r.integers(0, 3))) // int(r.integers(1, 4)) % 2)[..., None]
+        img = sel * a + (1 - sel) * b
+    img = img.astype(np.uint8)
+    if n == 1:
+        img = img[..., 3:] if op["format"] == "alpha" else img[..., :1]
+    else:
+        img = img[..., :n] if n != 2 else img[..., [0, 3]]
+    return np.ascontiguousarray(img)
+
+
+def _texture(g: Any, GLU: Any, op: dict[str, Any]) -> None:
+    """Create, fill and configure a GL_TEXTURE_2D object and enable texturing."""
+    T = g.GL_TEXTURE_2D
+    internal, src, _ = TEX_FORMATS[op["format"]]
+    internal, src = getattr(g, internal), getattr(g, src)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    tex = g.glGenTextures(1)
+    g.glBindTexture(T, tex)
+
+    def data(level: int) -> tuple[Any, np.ndarray]:
+        img = _texture_image(op, level)
+        if op["float"]:
+            return g.GL_FLOAT, np.ascontiguousarray(img.astype(np.float32) / np.float32(255))
+        return g.GL_UNSIGNED_BYTE, img
+
+    w, h = op["size"]
+    if op["mipmap"] == "glu":
+        kind, img = data(0)
+        GLU.gluBuild2DMipmaps(T, internal, w, h, src, kind, img)
+    else:
+        if op["mipmap"] == "generate":
+            g.glTexParameteri(T, g.GL_GENERATE_MIPMAP, g.GL_TRUE)
+        levels = 1
+        if op["mipmap"] == "levels":
+            levels = int(max(w, h)).bit_length()
+        for level in range(levels):
+            kind, img = data(level)
+            g.glTexImage2D(T, level, internal, img.shape[1], img.shape[0], 0, src, kind, img)
+    g.glTexParameteri(T, g.GL_TEXTURE_MAG_FILTER, getattr(g, op["mag"]))
+    g.glTexParameteri(T, g.GL_TEXTURE_MIN_FILTER, getattr(g, op["min"]))
+    g.glTexParameteri(T, g.GL_TEXTURE_WRAP_S, getattr(g, op["wrap"][0]))
+    g.glTexParameteri(T, g.GL_TEXTURE_WRAP_T, getattr(g, op["wrap"][1]))
+    g.glTexParameterfv(T, g.GL_TEXTURE_BORDER_COLOR, op["border"])
+    E = g.GL_TEXTURE_ENV
+    g.glTexEnvi(E, g.GL_TEXTURE_ENV_MODE, getattr(g, op["env"]))
+    g.glTexEnvfv(E, g.GL_TEXTURE_ENV_COLOR, op["env_color"])
+    comb = op.get("combine")
+    if comb is not None:
+        g.glTexEnvi(E, g.GL_COMBINE_RGB, getattr(g, comb["rgb"]))
+        g.glTexEnvi(E, g.GL_COMBINE_ALPHA, getattr(g, comb["alpha"]))
+        g.glTexEnvf(E, g.GL_RGB_SCALE, comb["rgb_scale"])
+        g.glTexEnvf(E, g.GL_ALPHA_SCALE, comb["alpha_scale"])
+        for k, (s, o) in enumerate(zip(comb["sources_rgb"], comb["operands_rgb"], strict=True)):
+            g.glTexEnvi(E, getattr(g, f"GL_SOURCE{k}_RGB"), getattr(g, s))
+            g.glTexEnvi(E, getattr(g, f"GL_OPERAND{k}_RGB"), getattr(g, o))
+        for k, (s, o) in enumerate(zip(comb["sources_alpha"], comb["operands_alpha"],
+                                       strict=True)):
+            g.glTexEnvi(E, getattr(g, f"GL_SOURCE{k}_ALPHA"), getattr(g, s))
+            g.glTexEnvi(E, getattr(g, f"GL_OPERAND{k}_ALPHA"), getattr(g, o))
+    g.glEnable(T)
+
+
+def _window_box(op_box: list[float], fb_w: int, fb_h: int) -> list[int]:
+    fx, fy, fw, fh = op_box
+    return [int(fx * fb_w), int(fy * fb_h), max(1, int(fw * fb_w)), max(1, int(fh * fb_h))]
+
+
+def _bitmap(g: Any, GLUT: Any, op: dict[str, Any], fb_w: int, fb_h: int) -> None:
+    """glRasterPos (lit under GL_LIGHTING) or glWindowPos (x, y as fractions of the
+    framebuffer), then bitmaps / bitmap text / a pixel rectangle at it."""
+    rp = op["raster"]
+    if rp.get("color") is not None:
+        g.glColor4f(*rp["color"])
+    g.glNormal3f(*rp["normal"])
+    if rp["window"]:
+        x, y, z = rp["pos"]
+        g.glWindowPos3f(float(np.float32(x * fb_w)), float(np.float32(y * fb_h)), z)
+    else:
+        g.glRasterPos3f(*rp["pos"])
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    for item in op["items"]:
+        kind = item["kind"]
+        if kind == "bitmap":
+            bits = np.asarray(item["bits"], np.uint8)
+            g.glBitmap(item["w"], item["h"], item["orig"][0], item["orig"][1],
+                       item["move"][0], item["move"][1], bits)
+        elif kind == "text":
+            font = getattr(GLUT, item["font"])
+            for c in item["text"].encode():
+                GLUT.glutBitmapCharacter(font, c)
+        else:   # drawpixels
+            w, h = item["size"]
+            n = _PIXEL_COMPONENTS[item["format"]]
+            img = np.random.default_rng(item["image_seed"]).integers(0, 256, (h, w, n))
+            if item["float"]:
+                data = np.ascontiguousarray(img.astype(np.float32) / np.float32(255))
+                kind_gl = g.GL_FLOAT
+            else:
+                data = np.ascontiguousarray(img.astype(np.uint8))
+                kind_gl = g.GL_UNSIGNED_BYTE
+            zoom = item.get("zoom")
+            if zoom is not None:
+                g.glPixelZoom(*zoom)
+            g.glDrawPixels(w, h, getattr(g, item["format"]), kind_gl, data)
+            if zoom is not None:
+                g.glPixelZoom(1.0, 1.0)
+
+
+def _blend_calls(rng: np.random.Generator, tags: list[str]) -> tuple[list, list]:
+    src_factors = BLEND_FACTORS
+    dst_factors = tuple(f for f in BLEND_FACTORS if f != "GL_SRC_ALPHA_SATURATE")
+    before: list[list[Any]] = [["glEnable", "GL_BLEND"]]
+    after: list[list[Any]] = [["glDisable", "GL_BLEND"],
+                              ["glBlendFunc", "GL_ONE", "GL_ZERO"],
+                              ["glBlendEquation", "GL_FUNC_ADD"]]
+    if rng.random() < 0.7:
+        s, d = str(rng.choice(src_factors)), str(rng.choice(dst_factors))
+        before.append(["glBlendFunc", s, d])
+        tags += [f"blend_src:{s}", f"blend_dst:{d}"]
+    else:
+        s, d, sa, da = (str(rng.choice(src_factors)), str(rng.choice(dst_factors)),
+                        str(rng.choice(src_factors)), str(rng.choice(dst_factors)))
+        before.append(["glBlendFuncSeparate", s, d, sa, da])
+        tags += [f"blend_src:{s}", f"blend_dst:{d}", f"blend_src:{sa}", f"blend_dst:{da}",
+                 "blend_separate"]
+    if rng.random() < 0.7:
+        e = str(rng.choice(BLEND_EQUATIONS, p=[0.4, 0.15, 0.15, 0.15, 0.15]))
+        before.append(["glBlendEquation", e])
+        tags.append(f"blend_eq:{e}")
+    else:
+        e, ea = (str(x) for x in rng.choice(BLEND_EQUATIONS, 2))
+        before.append(["glBlendEquationSeparate", e, ea])
+        tags += [f"blend_eq:{e}", f"blend_eq:{ea}", "blend_equation_separate"]
+    if rng.random() < 0.6:
+        before.append(["glBlendColor", *_f32(rng.uniform(0, 1, 4))])
+    return before, after
+
+
+def _stage_state(rng: np.random.Generator, tags: list[str], *, stencil_ok: bool
+                 ) -> tuple[list, list, bool]:
+    """Random fragment state for one stage: (calls before, calls after, uses stencil)."""
+    before: list[list[Any]] = []
+    after: list[list[Any]] = []
+    stencil = False
+    if rng.random() < 0.35:
+        b, a = _blend_calls(rng, tags)
+        before += b
+        after += a
+    if rng.random() < 0.25:
+        f = str(rng.choice(COMPARE_FUNCS, p=[0.04, 0.16, 0.04, 0.16, 0.2, 0.12, 0.2, 0.08]))
+        before += [["glEnable", "GL_ALPHA_TEST"], ["glAlphaFunc", f, _f32(rng.uniform(0, 1))]]
+        after += [["glDisable", "GL_ALPHA_TEST"], ["glAlphaFunc", "GL_ALWAYS", 0.0]]
+        tags.append(f"alpha_func:{f}")
+    if stencil_ok and rng.random() < 0.3:
+        stencil = True
+        before.append(["glEnable", "GL_STENCIL_TEST"])
+        after += [["glDisable", "GL_STENCIL_TEST"], ["glStencilMask", 0xFF],
+                  ["glStencilFunc", "GL_ALWAYS", 0, 0xFF],
+                  ["glStencilOp", "GL_KEEP", "GL_KEEP", "GL_KEEP"]]
+        masks = rng.random() < 0.4
+        faces = [None] if rng.random() < 0.7 else ["GL_FRONT", "GL_BACK"]
+        if faces[0] is not None:
+            tags.append("stencil_separate")
+        for face in faces:
+            f = str(rng.choice(COMPARE_FUNCS))
+            ref = int(rng.integers(0, 256)) if rng.random() < 0.5 else int(rng.integers(0, 4))
+            vmask = int(rng.integers(0, 256)) if masks else 0xFF
+            ops = [str(o) for o in rng.choice(STENCIL_OPS, 3)]
+            head = [] if face is None else [face]
+            sep = "" if face is None else "Separate"
+            before.append([f"glStencilFunc{sep}", *head, f, ref, vmask])
+            before.append([f"glStencilOp{sep}", *head, *ops])
+            if masks:
+                before.append([f"glStencilMask{sep}", *head, int(rng.integers(0, 256))])
+            tags += [f"stencil_func:{f}", *(f"stencil_op:{o}" for o in ops)]
+        if masks:
+            tags.append("stencil_masks")
+    if rng.random() < 0.12:
+        m = [bool(x) for x in rng.random(4) < 0.6]
+        before.append(["glColorMask", *m])
+        after.append(["glColorMask", True, True, True, True])
+        tags.append("color_mask")
+    if rng.random() < 0.15:
+        before.append(["glDepthMask", False])
+        after.append(["glDepthMask", True])
+        tags.append("depth_mask")
+    return before, after, stencil
+
+
+def _frag_layer(rng: np.random.Generator, normal_mode: str, shade: str, colours: bool,
+                scene_stencil: bool) -> list[dict[str, Any]]:
+    """1-3 stages, each a state set-up, what it draws, and the state reset."""
+    ops: list[dict[str, Any]] = []
+    for _ in range(int(rng.integers(1, 4))):
+        kind = str(rng.choice(["texture", "fog", "fragment", "scissor_clear", "logic",
+                               "bitmap", "drawpixels"],
+                              p=[0.3, 0.15, 0.15, 0.1, 0.1, 0.12, 0.08]))
+        tags: list[str] = []
+        before: list[list[Any]] = []
+        after: list[list[Any]] = []
+        body: list[dict[str, Any]] = []
+        raster_stage = kind in ("bitmap", "drawpixels")
+        if kind == "scissor_clear" or rng.random() < 0.12:
+            box = _f32([rng.uniform(0, 0.6), rng.uniform(0, 0.6), rng.uniform(0.2, 0.7),
+                        rng.uniform(0.2, 0.7)])
+            body.append(_tagged({"op": "scissor", "box": box}, ["scissor"]))
+            after.append(["glDisable", "GL_SCISSOR_TEST"])
+            if kind == "scissor_clear":
+                bits = ["GL_COLOR_BUFFER_BIT"] + (["GL_DEPTH_BUFFER_BIT"]
+                                                  if rng.random() < 0.6 else [])
+                clear: dict[str, Any] = {"op": "clear", "color": _u8_colour(rng),
+                                         "depth": _f32(rng.uniform(0.5, 1.0)), "bits": bits}
+                if scene_stencil and rng.random() < 0.5:
+                    clear["stencil"] = int(rng.integers(0, 256))
+                    clear["bits"].append("GL_STENCIL_BUFFER_BIT")
+                ctags = ["scissored_clear"]
+                if rng.random() < 0.3:
+                    m = [bool(x) for x in rng.random(4) < 0.6]
+                    clear["color_mask"] = m
+                    ctags.append("color_mask")
+                body.append(_tagged(clear, ctags))
+        if kind == "logic":
+            bitwise = rng.random() < 0.6
+            lop = str(rng.choice(LOGIC_OPS_BITWISE if bitwise else LOGIC_OPS_LIPSCHITZ))
+            if bitwise:
+                # exact colours on both sides of the op: a scissored clear to an exact
+                # colour, then an unlit object of one exact colour inside the box
+                box = _f32([rng.uniform(0, 0.5), rng.uniform(0, 0.5), rng.uniform(0.3, 0.5),
+                            rng.uniform(0.3, 0.5)])
+                body += [_tagged({"op": "scissor", "box": box}, ["scissor"]),
+                         _tagged({"op": "clear", "color": _u8_colour(rng), "depth": 1.0,
+                                  "bits": ["GL_COLOR_BUFFER_BIT", "GL_DEPTH_BUFFER_BIT"]},
+                                 ["scissored_clear"])]
+                after.append(["glDisable", "GL_SCISSOR_TEST"])
+            before += [["glEnable", "GL_COLOR_LOGIC_OP"], ["glLogicOp", lop]]
+            after += [["glDisable", "GL_COLOR_LOGIC_OP"], ["glLogicOp", "GL_COPY"]]
+            tags.append(f"logic_op:{lop}")
+            obj = _frag_object(rng, normal_mode, shade, colours,
+                               exact_colour=_u8_colour(rng) if bitwise else None)
+            body += [{"op": "push"}, *_transform_ops(rng, normal_mode), obj, {"op": "pop"}]
+        elif kind in ("texture", "fog", "fragment"):
+            b, a, stencil = _stage_state(rng, tags, stencil_ok=scene_stencil)
+            if stencil and rng.random() < 0.6:
+                # a first object that only marks the stencil buffer
+                mark = _frag_object(rng, normal_mode, shade, colours)
+                body += [_frag_gl([["glEnable", "GL_STENCIL_TEST"],
+                                   ["glStencilFunc", "GL_ALWAYS", int(rng.integers(1, 256)),
+                                    0xFF],
+                                   ["glStencilOp", "GL_KEEP", str(rng.choice(STENCIL_OPS)),
+                                    "GL_REPLACE"],
+                                   ["glColorMask", False, False, False, False],
+                                   ["glDepthMask", False]], ["stencil_func:GL_ALWAYS"]),
+                         {"op": "push"}, *_transform_ops(rng, normal_mode), mark, {"op": "pop"},
+                         _frag_gl([["glColorMask", True, True, True, True],
+                                   ["glDepthMask", True]])]
+            before += b
+            after = a + after
+            texture = kind == "texture" or rng.random() < 0.15
+            fog = kind == "fog" or rng.random() < 0.2
+            fogcoords = False
+            if texture:
+                tex = _texture_op(rng)
+                body.append(tex)
+                after += [["glDisable", "GL_TEXTURE_2D"]]
+                if rng.random() < 0.25:
+                    body.append(_frag_gl([["glMatrixMode", "GL_TEXTURE"],
+                                          ["glTranslatef", *_f32(rng.uniform(-0.5, 0.5, 3))],
+                                          ["glRotatef", _f32(rng.uniform(-90, 90)), 0.0, 0.0,
+                                           1.0],
+                                          ["glScalef", *_f32(rng.uniform(0.5, 2.0, 3))],
+                                          ["glMatrixMode", "GL_MODELVIEW"]], ["tex_matrix"]))
+                    after += [["glMatrixMode", "GL_TEXTURE"], ["glLoadIdentity"],
+                              ["glMatrixMode", "GL_MODELVIEW"]]
+                if rng.random() < 0.25:
+                    mode = str(rng.choice(TEXGEN_MODES))
+                    gen: list[list[Any]] = []
+                    for coord in ("GL_S", "GL_T"):
+                        gen.append(["glTexGeni", coord, "GL_TEXTURE_GEN_MODE", mode])
+                        if mode != "GL_SPHERE_MAP":
+                            plane = "GL_OBJECT_PLANE" if mode == "GL_OBJECT_LINEAR" \
+                                else "GL_EYE_PLANE"
+                            gen.append(["glTexGenfv", coord, plane,
+                                        _f32(rng.normal(size=4) * 0.8)])
+                        gen.append(["glEnable", f"GL_TEXTURE_GEN_{coord[-1]}"])
+                        after.append(["glDisable", f"GL_TEXTURE_GEN_{coord[-1]}"])
+                    body.append(_frag_gl(gen, [f"texgen:{mode}"]))
+                if rng.random() < 0.3:
+                    before.append(["glLightModeli", "GL_LIGHT_MODEL_COLOR_CONTROL",
+                                   "GL_SEPARATE_SPECULAR_COLOR"])
+                    tags.append("separate_specular")
+            if fog:
+                mode = str(rng.choice(FOG_MODES))
+                fogcoords = rng.random() < 0.3
+                before += [["glEnable", "GL_FOG"], ["glFogi", "GL_FOG_MODE", mode],
+                           ["glFogfv", "GL_FOG_COLOR", _f32(rng.uniform(0, 1, 4))]]
+                if mode == "GL_LINEAR":
+                    start = float(rng.uniform(0.0, 4.0))
+                    before += [["glFogf", "GL_FOG_START", _f32(start)],
+                               ["glFogf", "GL_FOG_END", _f32(start + rng.uniform(0.5, 5.0))]]
+                else:
+                    before.append(["glFogf", "GL_FOG_DENSITY", _f32(rng.uniform(0.05, 0.6))])
+                if fogcoords:
+                    before.append(["glFogi", "GL_FOG_COORD_SRC", "GL_FOG_COORD"])
+                    after.append(["glFogi", "GL_FOG_COORD_SRC", "GL_FRAGMENT_DEPTH"])
+                if rng.random() < 0.3:
+                    before.append(["glHint", "GL_FOG_HINT",
+                                   str(rng.choice(["GL_NICEST", "GL_FASTEST"]))])
+                after.append(["glDisable", "GL_FOG"])
+                tags += [f"fog:{mode}", "fog_coord" if fogcoords else "fog_depth"]
+            for _ in range(int(rng.integers(1, 3))):
+                obj = _frag_object(rng, normal_mode, shade, colours, texcoords=texture,
+                                   fogcoords=fogcoords)
+                body += [{"op": "push"}, *_transform_ops(rng, normal_mode), obj, {"op": "pop"}]
+        elif raster_stage:
+            # no fog or texturing of bitmap / pixel fragments yet (they warn: pixfrag)
+            b, a, _ = _stage_state(rng, tags, stencil_ok=scene_stencil)
+            before += b
+            after = a + after
+            window = rng.random() < 0.25
+            if window:
+                pos = _f32([rng.uniform(0.1, 0.7), rng.uniform(0.1, 0.7), rng.uniform(0, 1)])
+                tags.append("window_pos")
+            else:
+                pos = _f32(rng.uniform(-0.8, 0.8, 3))
+                tags.append("lit_raster_pos")
+            raster = {"pos": pos, "window": window, "normal": _f32(_unit(rng.normal(size=3))),
+                      "color": _f32(rng.uniform(0, 1, 4)) if rng.random() < 0.5 else None}
+            items: list[dict[str, Any]] = []
+            if kind == "bitmap":
+                for _ in range(int(rng.integers(1, 4))):
+                    if rng.random() < 0.5:
+                        w, h = int(rng.integers(1, 33)), int(rng.integers(1, 25))
+                        nbytes = (w + 7) // 8 * h
+                        items.append({"kind": "bitmap", "w": w, "h": h,
+                                      "orig": _f32(rng.uniform(-4, 4, 2)),
+                                      "move": _f32(rng.uniform(-2, 14, 2)),
+                                      "bits": [int(x) for x in rng.integers(0, 256, nbytes)]})
+                        tags.append("bitmap")
+                    else:
+                        k = int(rng.integers(1, 8))
+                        items.append({"kind": "text", "font": str(rng.choice(BITMAP_FONTS)),
+                                      "text": "".join(rng.choice(list(_STROKE_TEXT), k))})
+                        tags.append("bitmap_text")
+            else:
+                fmt = str(rng.choice(PIXEL_FORMATS))
+                item = {"kind": "drawpixels", "size": [int(rng.integers(1, 24)),
+                                                       int(rng.integers(1, 24))],
+                        "format": fmt, "float": bool(rng.random() < 0.3),
+                        "image_seed": int(rng.integers(0, 2 ** 31))}
+                tags.append("drawpixels")
+                if item["float"]:
+                    tags.append("drawpixels_float")
+                if rng.random() < 0.3:
+                    item["zoom"] = [float(rng.choice([0.5, 1.0, 1.5, 2.0, 3.0, -1.0, -2.0])),
+                                    float(rng.choice([0.5, 1.0, 1.5, 2.0, 3.0, -1.0, -2.0]))]
+                    tags.append("pixel_zoom")
+                items.append(item)
+            body.append(_tagged({"op": "raster", "raster": raster, "items": items}, []))
+            # llvmpipe caches bitmaps and draws them at the next draw / clear / flush
+            # under the state of the last glBitmap (docs/GL-SEMANTICS.md §15): flush here
+            # so that a later stage's texturing is not enabled when they are drawn
+            after.insert(0, ["glFlush"])
+        ops += [_frag_gl(before, tags), *body, _frag_gl(after)]
+    return [op if op.get("layer") == "frag" else _tagged(op, op.get("tags", []))
+            for op in ops]
+
+
+def _clear(g: Any, op: dict[str, Any]) -> None:
+    """glClear of the buffers named (under the current scissor box), with the clear
+    values and, when given, a colour mask for the clear only."""
+    g.glClearColor(*op["color"])
+    g.glClearDepth(op["depth"])
+    if op.get("stencil") is not None:
+        g.glClearStencil(op["stencil"])
+    mask = op.get("color_mask")
+    if mask is not None:
+        g.glColorMask(*mask)
+    bits = 0
+    for name in op["bits"]:
+        bits |= getattr(g, name)
+    g.glClear(bits)
+    if mask is not None:
+        g.glColorMask(True, True, True, True)
+
+
+def _frag_ops(rng: np.random.Generator, normal_mode: str, shade: str, colours: bool
+              ) -> list[dict[str, Any]]:
+    """The fragment layer of about half the scenes (none under GL_PHONG_WIN, where phong
+    does not texture yet and Mesa's GLSL program neither fogs nor textures)."""
+    if rng.random() >= 0.5:
+        return []
+    ops: list[dict[str, Any]] = []
+    stencil = bool(rng.random() < 0.4)
+    if stencil:
+        ops.append(_frag_gl([["glClearStencil", int(rng.integers(0, 256))],
+                             ["glClear", "GL_STENCIL_BUFFER_BIT"]], [],
+                            stencil_buffer=True))
+    return ops + _frag_layer(rng, normal_mode, shade, colours, stencil)
