@@ -892,6 +892,11 @@ MESA_BUGS = {
     "shininess_zero_attenuated": "shininess 0 on every material side in use, light positional "
     "with attenuation != (1,0,0) or with a spot cutoff != 180: the specular factor is "
     "(n·L)^(n·L) instead of 1",
+    "raster_pos_object_space": "glRasterPos under GL_LIGHTING with a positional light or a "
+    "local viewer: Mesa's shade_rastpos (main/rastpos.c, which st_RasterPos calls for fixed "
+    "function) takes the object coordinates as the eye position while the lights are in eye "
+    "space, so the raster colour is lit at the wrong point unless the modelview is the "
+    "identity (the corpus sets lit raster positions under an identity modelview)",
 }
 
 
@@ -1314,7 +1319,10 @@ def _bitmap(g: Any, GLUT: Any, op: dict[str, Any], fb_w: int, fb_h: int) -> None
         x, y, z = rp["pos"]
         g.glWindowPos3f(float(np.float32(x * fb_w)), float(np.float32(y * fb_h)), z)
     else:
+        g.glPushMatrix()
+        g.glLoadIdentity()
         g.glRasterPos3f(*rp["pos"])
+        g.glPopMatrix()
     g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
     for item in op["items"]:
         kind = item["kind"]
@@ -1559,7 +1567,10 @@ def _frag_layer(rng: np.random.Generator, normal_mode: str, shade: str, colours:
                 pos = _f32([rng.uniform(0.1, 0.7), rng.uniform(0.1, 0.7), rng.uniform(0, 1)])
                 tags.append("window_pos")
             else:
-                pos = _f32(rng.uniform(-0.8, 0.8, 3))
+                # in eye space, under an identity modelview: Mesa lights a raster position
+                # at its object coordinates (MESA_BUGS["raster_pos_object_space"])
+                z = float(rng.uniform(2.5, 6.0))
+                pos = _f32([*(rng.uniform(-0.2, 0.2, 2) * z), -z])
                 tags.append("lit_raster_pos")
             raster = {"pos": pos, "window": window, "normal": _f32(_unit(rng.normal(size=3))),
                       "color": _f32(rng.uniform(0, 1, 4)) if rng.random() < 0.5 else None}
