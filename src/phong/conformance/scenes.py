@@ -1600,8 +1600,11 @@ def _frag_layer(rng: np.random.Generator, normal_mode: str, shade: str, colours:
                 if item["float"]:
                     tags.append("drawpixels_float")
                 if rng.random() < 0.3:
-                    item["zoom"] = [float(rng.choice([0.5, 1.0, 1.5, 2.0, 3.0, -1.0, -2.0])),
-                                    float(rng.choice([0.5, 1.0, 1.5, 2.0, 3.0, -1.0, -2.0]))]
+                    # whole zooms only: with a fractional one some pixel centres fall
+                    # exactly on a boundary between zoomed pixels, which phong decides
+                    # unlike llvmpipe (pixfrag's, docs/GL-SEMANTICS.md §15)
+                    item["zoom"] = [float(rng.choice([1.0, 2.0, 3.0, -1.0, -2.0])),
+                                    float(rng.choice([1.0, 2.0, 3.0, -1.0, -2.0]))]
                     tags.append("pixel_zoom")
                 items.append(item)
             body.append(_tagged({"op": "raster", "raster": raster, "items": items}, []))
@@ -1609,9 +1612,13 @@ def _frag_layer(rng: np.random.Generator, normal_mode: str, shade: str, colours:
             # under the state of the last glBitmap (docs/GL-SEMANTICS.md §15): flush here
             # so that a later stage's texturing is not enabled when they are drawn
             after.insert(0, ["glFlush"])
-        ops += [_frag_gl(before, tags), *body, _frag_gl(after)]
-    return [op if op.get("layer") == "frag" else _tagged(op, op.get("tags", []))
-            for op in ops]
+        stage = [_frag_gl(before, tags), *body, _frag_gl(after)]
+        for op in stage:
+            if op.get("layer") != "frag":
+                _tagged(op, op.get("tags", []))
+            op["stage"] = len({o["stage"] for o in ops})
+        ops += stage
+    return ops
 
 
 def _clear(g: Any, op: dict[str, Any]) -> None:

@@ -826,6 +826,18 @@ def state_value(ctx, pname: int):
 _BASE_NAMES = {C.GL_ALPHA: "alpha", C.GL_LUMINANCE: "luminance",
                C.GL_LUMINANCE_ALPHA: "luminance_alpha", C.GL_INTENSITY: "intensity",
                C.GL_RGB: "rgb", C.GL_RGBA: "rgba"}
+
+
+def _border_texel(base: int, border) -> tuple[float, float, float, float]:
+    """The border colour as a texel of the base format (llvmpipe swizzles it like the
+    texels, measured: docs/GL-SEMANTICS.md §14): RGB (R, G, B, 1), LUMINANCE (R, R, R, 1),
+    LUMINANCE_ALPHA (R, R, R, A), INTENSITY (R, R, R, R), ALPHA (0, 0, 0, A)."""
+    r, g, b, a = border
+    return {C.GL_RGB: (r, g, b, 1.0), C.GL_LUMINANCE: (r, r, r, 1.0),
+            C.GL_LUMINANCE_ALPHA: (r, r, r, a), C.GL_INTENSITY: (r, r, r, r),
+            C.GL_ALPHA: (0.0, 0.0, 0.0, a)}.get(base, (r, g, b, a))
+
+
 _WRAP_NAMES = {C.GL_REPEAT: "repeat", C.GL_CLAMP: "clamp", C.GL_CLAMP_TO_EDGE: "clamp_to_edge",
                C.GL_CLAMP_TO_BORDER: "clamp_to_border", C.GL_MIRRORED_REPEAT: "mirrored_repeat"}
 _ENV_NAMES = {C.GL_MODULATE: "modulate", C.GL_DECAL: "decal", C.GL_BLEND: "blend",
@@ -944,7 +956,7 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
                     else _WRAP_NAMES[p[C.GL_TEXTURE_WRAP_T]],
                     filter="nearest" if mag == C.GL_NEAREST else "linear",
                     env=_ENV_NAMES.get(unit.env_mode, "modulate"), env_color=unit.env_color,
-                    border=p[C.GL_TEXTURE_BORDER_COLOR],
+                    border=_border_texel(img.base, p[C.GL_TEXTURE_BORDER_COLOR]),
                     levels=tuple(u8(lv) for lv in chain[1:]),
                     min_filter=_MIN_NAMES[minf],
                     lod_bias=float(np.float32(unit.lod_bias)),
