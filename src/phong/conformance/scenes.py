@@ -1382,8 +1382,8 @@ def _blend_calls(rng: np.random.Generator, tags: list[str]) -> tuple[list, list]
     return before, after
 
 
-def _stage_state(rng: np.random.Generator, tags: list[str], *, stencil_ok: bool
-                 ) -> tuple[list, list, bool]:
+def _stage_state(rng: np.random.Generator, tags: list[str], *, stencil_ok: bool,
+                 separate_ok: bool = True) -> tuple[list, list, bool]:
     """Random fragment state for one stage: (calls before, calls after, uses stencil)."""
     before: list[list[Any]] = []
     after: list[list[Any]] = []
@@ -1404,7 +1404,7 @@ def _stage_state(rng: np.random.Generator, tags: list[str], *, stencil_ok: bool
                   ["glStencilFunc", "GL_ALWAYS", 0, 0xFF],
                   ["glStencilOp", "GL_KEEP", "GL_KEEP", "GL_KEEP"]]
         masks = rng.random() < 0.4
-        faces = [None] if rng.random() < 0.7 else ["GL_FRONT", "GL_BACK"]
+        faces = [None] if rng.random() < 0.7 or not separate_ok else ["GL_FRONT", "GL_BACK"]
         if faces[0] is not None:
             tags.append("stencil_separate")
         for face in faces:
@@ -1558,8 +1558,10 @@ def _frag_layer(rng: np.random.Generator, normal_mode: str, shade: str, colours:
                                    fogcoords=fogcoords)
                 body += [{"op": "push"}, *_transform_ops(rng, normal_mode), obj, {"op": "pop"}]
         elif raster_stage:
-            # no fog or texturing of bitmap / pixel fragments yet (they warn: pixfrag)
-            b, a, _ = _stage_state(rng, tags, stencil_ok=scene_stencil)
+            # no fog or texturing of bitmap / pixel fragments yet (they warn: pixfrag);
+            # one stencil state for both faces: llvmpipe tests a bitmap's fragments with
+            # the back-face state, phong with the front's (pixfrag's)
+            b, a, _ = _stage_state(rng, tags, stencil_ok=scene_stencil, separate_ok=False)
             before += b
             after = a + after
             window = rng.random() < 0.25
