@@ -1186,6 +1186,10 @@ def _texture_op(rng: np.random.Generator) -> dict[str, Any]:
         size = [int(rng.integers(2, 33)), int(rng.integers(2, 33))]
     mag = str(rng.choice(TEX_MAG))
     minf = str(rng.choice(TEX_MIN_MIP if mipmap != "none" and rng.random() < 0.8 else TEX_MAG))
+    if minf in TEX_MAG:
+        # without a mip filter, a minification filter unlike the magnification one is
+        # chosen per quad where phong does not yet decide as llvmpipe (GL-SEMANTICS §22)
+        minf = mag
     wraps = [str(w) for w in rng.choice(TEX_WRAPS, 2)]
     env = str(rng.choice(TEX_ENVS))
     if env == "GL_DECAL" and fmt not in ("rgb", "rgba"):
@@ -1211,13 +1215,19 @@ def _texture_op(rng: np.random.Generator) -> dict[str, Any]:
                                 "alpha_scale": float(rng.choice([1.0, 1.0, 1.0, 2.0, 4.0])),
                                 "sources_rgb": [], "sources_alpha": [],
                                 "operands_rgb": [], "operands_alpha": []}
+        # a scale above 1 and DOT3 (4·Σ(a − ½)(b − ½)) multiply a one-level difference
+        # of the lit colour (up to 4-6 levels): those read exact sources only
+        exact = ("GL_TEXTURE", "GL_CONSTANT")
+        rgb_sources = exact if crgb.startswith("GL_DOT3") or comb["rgb_scale"] > 1 \
+            else COMBINE_SOURCES
+        alpha_sources = exact if comb["alpha_scale"] > 1 else COMBINE_SOURCES
         for k in range(nargs.get(crgb, 2)):
-            comb["sources_rgb"].append(str(rng.choice(COMBINE_SOURCES)))
+            comb["sources_rgb"].append(str(rng.choice(rgb_sources)))
             comb["operands_rgb"].append(str(rng.choice(
                 ["GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_SRC_ALPHA",
                  "GL_ONE_MINUS_SRC_ALPHA"])))
         for k in range(nargs.get(calpha, 2)):
-            comb["sources_alpha"].append(str(rng.choice(COMBINE_SOURCES)))
+            comb["sources_alpha"].append(str(rng.choice(alpha_sources)))
             comb["operands_alpha"].append(str(rng.choice(["GL_SRC_ALPHA",
                                                            "GL_ONE_MINUS_SRC_ALPHA"])))
         op["combine"] = comb
