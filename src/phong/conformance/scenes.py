@@ -40,9 +40,35 @@ random stream (``numpy.random.default_rng([seed, index])``):
   GLU_POINT, freeglut wire spheres, cones, tori and cylinders, GLUT stroke text in
   both fonts (on Mesa the real libglut's), after those.
 
-Two Mesa bugs are steered around by default (:data:`MESA_BUGS`,
-:func:`avoid_mesa_bugs`): there Mesa's own image is wrong, so comparing says
-nothing about phong.
+- the fragment layer (issue 18; about half the scenes, none under GL_PHONG_WIN), last
+  and from a random stream of its own (``[seed, index, FRAG_STREAM]``), so every op
+  before it is what the generator made before the layer existed (its ops carry
+  ``"layer": "frag"``, a ``stage`` number and feature ``tags``): 1-3 stages, each a
+  fragment state, what it draws, and the state reset. Lit objects with per-vertex
+  texture (and fog) coordinates under a 2D texture of any base format, 8-bit or float,
+  with no mipmaps, gluBuild2DMipmaps, explicit levels or GL_GENERATE_MIPMAP, every
+  filter and wrap, the border colour, every environment mode and GL_COMBINE, texgen
+  (object / eye linear, sphere map), the texture matrix, separate specular; fog (linear,
+  exp, exp2; fragment depth or fog coordinates); blending (every factor, separate
+  factors and equations, MIN / MAX, the blend colour); the alpha test; the stencil test
+  (a GLUT_STENCIL scene: glClearStencil, an object that only marks the stencil, then
+  functions, operations, value and write masks, separate faces); colour and depth
+  masks; scissored glClear of colour / depth / stencil (under a colour mask) and
+  scissored draws; logic ops (the bitwise ones on exact colours over an exactly
+  cleared box); glBitmap and glutBitmapCharacter (all seven fonts) at a lit
+  glRasterPos or a glWindowPos; glDrawPixels (4 formats, 8-bit / float, whole zooms).
+  Scenes with the layer count a colour off the cleared one as drawn too (depth writes
+  may be masked). Images (textures, pixel rectangles) are made at draw time from a
+  stored seed (numpy's PCG64 stream); the rest is stored explicitly. Left out, each
+  with its reason next to the code and in docs/GL-SEMANTICS.md §22: fog / texturing
+  during glBitmap and glDrawPixels, fractional pixel zooms, separate stencil faces
+  under bitmaps, a minification filter unlike the magnification one without a mip
+  filter, combine scales above 1 and DOT3 on the lit colour.
+
+Three Mesa bugs are steered around (:data:`MESA_BUGS`): there Mesa's own image is
+wrong, so comparing says nothing about phong. Two by default through
+:func:`avoid_mesa_bugs`; the third (a lit raster position) by the generator, which sets
+lit raster positions under an identity modelview.
 
 Geometry is stored explicitly (float32-representable values), so a scene does
 not depend on the generator's code once made. Everything a scene draws writes
