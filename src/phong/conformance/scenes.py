@@ -1247,12 +1247,12 @@ def _texture_op(rng: np.random.Generator) -> dict[str, Any]:
         rgb_sources = exact if crgb.startswith("GL_DOT3") or comb["rgb_scale"] > 1 \
             else COMBINE_SOURCES
         alpha_sources = exact if comb["alpha_scale"] > 1 else COMBINE_SOURCES
-        for k in range(nargs.get(crgb, 2)):
+        for _ in range(nargs.get(crgb, 2)):
             comb["sources_rgb"].append(str(rng.choice(rgb_sources)))
             comb["operands_rgb"].append(str(rng.choice(
                 ["GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_SRC_ALPHA",
                  "GL_ONE_MINUS_SRC_ALPHA"])))
-        for k in range(nargs.get(calpha, 2)):
+        for _ in range(nargs.get(calpha, 2)):
             comb["sources_alpha"].append(str(rng.choice(alpha_sources)))
             comb["operands_alpha"].append(str(rng.choice(["GL_SRC_ALPHA",
                                                            "GL_ONE_MINUS_SRC_ALPHA"])))
