@@ -56,6 +56,11 @@ def _balanced(ops: list[dict[str, Any]]) -> bool:
 
 
 def _candidates(s: Scene) -> Iterator[Scene]:
+    # 0. drop whole stages of the fragment layer (a state, what it draws, the reset)
+    for k in sorted({op["stage"] for op in s.ops if "stage" in op}, reverse=True):
+        t = copy.deepcopy(s)
+        t.ops = [op for op in t.ops if op.get("stage") != k]
+        yield t
     # 1. drop single ops (and push/pop pairs stay balanced)
     for i in range(len(s.ops) - 1, -1, -1):
         if s.ops[i]["op"] in ("push", "pop", "look_at") or s.ops[i].get("why"):
