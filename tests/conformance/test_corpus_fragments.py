@@ -181,3 +181,41 @@ def test_mesa_lights_a_raster_position_at_its_object_coordinates(phong_ok):
         assert np.abs(p["raster"][:3] - p["vertex"][:3]).max() <= 1
         assert (np.abs(m["raster"][:3] - m["vertex"][:3]).max() <= 1) == mesa_agrees
     assert "raster_pos_object_space" in scenes.MESA_BUGS
+
+
+def _dot3_rgba(rgb_scale: float, alpha_scale: float):
+    def draw(GL, GLU, GLUT):
+        GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA,
+                        GL.GL_UNSIGNED_BYTE, np.full((1, 1, 4), 100, np.uint8))
+        for p in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, p, GL.GL_NEAREST)
+        E = GL.GL_TEXTURE_ENV
+        GL.glTexEnvi(E, GL.GL_TEXTURE_ENV_MODE, GL.GL_COMBINE)
+        GL.glTexEnvfv(E, GL.GL_TEXTURE_ENV_COLOR, (0.7, 0.5, 0.5, 0.3))
+        GL.glTexEnvi(E, GL.GL_COMBINE_RGB, GL.GL_DOT3_RGBA)
+        GL.glTexEnvi(E, GL.GL_COMBINE_ALPHA, GL.GL_ADD)   # ignored under DOT3_RGBA
+        GL.glTexEnvf(E, GL.GL_RGB_SCALE, rgb_scale)
+        GL.glTexEnvf(E, GL.GL_ALPHA_SCALE, alpha_scale)
+        GL.glTexEnvi(E, GL.GL_SOURCE0_RGB, GL.GL_CONSTANT)
+        GL.glTexEnvi(E, GL.GL_SOURCE1_RGB, GL.GL_CONSTANT)
+        GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glBegin(GL.GL_QUADS)
+        for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            GL.glTexCoord2f(x, y)
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+    return draw
+
+
+@pytest.mark.parametrize("rgb_scale,alpha_scale", [(1.0, 1.0), (1.0, 2.0), (2.0, 1.0),
+                                                   (4.0, 2.0)])
+def test_dot3_rgba_alpha_takes_the_alpha_scale(phong_ok, rgb_scale, alpha_scale):
+    """DOT3_RGBA puts 4·Σ(a − ½)(b − ½) = 0.16 (constant (0.7, 0.5, 0.5)) in all four
+    channels, RGB times GL_RGB_SCALE and alpha times GL_ALPHA_SCALE (GL 2.1 §3.8.13)."""
+    ref = mesa.MesaReference(8, 8).render(_dot3_rgba(rgb_scale, alpha_scale))[0][4, 4]
+    got = phong_render(_dot3_rgba(rgb_scale, alpha_scale), 8, 8)[0][4, 4]
+    d = 4 * (0.2 * 0.2)
+    want = [round(min(d * rgb_scale, 1) * 255)] * 3 + [round(min(d * alpha_scale, 1) * 255)]
+    assert np.abs(ref.astype(int) - want).max() <= 1
+    assert np.abs(got.astype(int) - ref.astype(int)).max() <= 1

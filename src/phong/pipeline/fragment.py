@@ -845,9 +845,8 @@ def _combine(tops, tenv, tr, tg, tb, ta, r, g, b, a, prim, tcol):
                     _carg(tops, tenv, 1, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol),
                     _carg(tops, tenv, 2, 2, tr, tg, tb, ta, r, g, b, a, prim, tcol))
     rs, as_ = np.float32(tenv[E_RGB_SCALE]), np.float32(tenv[E_A_SCALE])
-    if frgb == 7:
+    if frgb == 7:   # DOT3_RGBA: the dot in alpha too, times GL_ALPHA_SCALE (measured)
         o3 = o0
-        as_ = rs
     else:
         o3 = _cfunc(fa, _carg(tops, tenv, 3, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol),
                     _carg(tops, tenv, 4, 3, tr, tg, tb, ta, r, g, b, a, prim, tcol),
