@@ -105,11 +105,17 @@ class SceneCase:
     def name(self) -> str:
         return self.scene.name
 
-    def render_mesa(self, jitter: tuple[float, float] = (0.0, 0.0)) -> Image:
+    def render_mesa(self, jitter: tuple[float, float] = (0.0, 0.0),
+                    nudge: dict[str, float] | None = None) -> Image:
         from phong.reference.mesa import MesaReference
 
+        def draw(GL: Any, GLU: Any, GLUT: Any) -> None:
+            self.scene.draw(GL, GLU, GLUT, nudge=nudge)
         return MesaReference(self.width, self.height, stencil=self.scene.stencil).render(
-            self.scene.draw, jitter=jitter)
+            draw, jitter=jitter)
+
+    def nudges(self) -> list[dict[str, float]]:
+        return self.scene.nudges()
 
     def render_phong(self) -> Image:
         return phong_render(self.scene.draw, self.width, self.height, self.scene.stencil)
@@ -177,6 +183,10 @@ def run_case(case: Case, targets: Targets = TARGETS, keep_images: bool = False,
         ref = case.render_mesa()
         if stability and _takes_jitter(case):
             shifted = [case.render_mesa(jitter=j) for j in JITTERS]
+            # and the scene's own hair-width changes (an alpha reference one level off,
+            # texture coordinates scaled by 1 ± 2⁻¹⁶: Scene.nudges)
+            shifted += [case.render_mesa(nudge=n) for n in getattr(case, "nudges",
+                                                                   lambda: [])()]
             unstable = unstable_mask(ref, shifted, clear_rgba=case.clear_rgba)
     except Exception as e:
         return CaseResult(case.name, case.features(), None, _last_line(e), "mesa",

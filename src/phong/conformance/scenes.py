@@ -217,13 +217,30 @@ class Scene:
 
     # -- drawing ---------------------------------------------------------------
 
+    def nudges(self) -> list[dict[str, float]]:
+        """The hair-width changes under which Mesa's own image shows which pixels it
+        decides by a hair beyond the viewport shifts (see :meth:`draw`): the alpha
+        reference one 8-bit level up and down when the layer has an alpha test, the
+        texture coordinates scaled by 1 ± 2⁻¹⁶ (a level-of-detail tie) when it has a
+        texture."""
+        out: list[dict[str, float]] = []
+        if any(c[0] == "glAlphaFunc" and c[1] != "GL_ALWAYS" for op in self.ops
+               if op.get("layer") == "frag" and op["op"] == "gl" for c in op["calls"]):
+            out += [{"alpha_ref": 1.0}, {"alpha_ref": -1.0}]
+        if any(op["op"] == "texture" for op in self.ops):
+            out += [{"tex_scale": 1 + 2.0 ** -16}, {"tex_scale": 1 - 2.0 ** -16}]
+        return out
+
     def draw(self, GL: Any, GLU: Any, GLUT: Any = None, *,
-             on_object: Any = None) -> None:
+             on_object: Any = None, nudge: dict[str, float] | None = None) -> None:
         """Issue the scene's GL calls (the framebuffer size is read from GL_VIEWPORT).
 
         ``on_object(GL, k, op)``, when given, is called just before object ``k`` is drawn
-        (diagnostics read the matrices there).
+        (diagnostics read the matrices there). ``nudge`` (one of :meth:`nudges`) moves
+        the alpha reference by ``alpha_ref`` 8-bit levels or scales the texture
+        coordinates by ``tex_scale`` (only ever asked of Mesa, to find unstable pixels).
         """
+        nudge = nudge or {}
         g = GL
         vp = [int(v) for v in g.glGetIntegerv(g.GL_VIEWPORT)]
         fb_w, fb_h = vp[2], vp[3]
@@ -318,6 +335,9 @@ class Scene:
                 _stroke(g, GLUT, op)
             elif kind == "gl":
                 for name, *args in op["calls"]:
+                    if name == "glAlphaFunc" and "alpha_ref" in nudge:
+                        args = [args[0], min(max(args[1] + nudge["alpha_ref"] / 255, 0.0),
+                                             1.0)]
                     getattr(g, name)(*(getattr(g, a) if isinstance(a, str) else a
                                        for a in args))
             elif kind == "projection_push":
@@ -330,6 +350,12 @@ class Scene:
                 g.glLoadIdentity()
             elif kind == "texture":
                 _texture(g, GLU, op)
+                if "tex_scale" in nudge:   # the texture matrix is the identity here
+                    f = nudge["tex_scale"]
+                    g.glMatrixMode(g.GL_TEXTURE)
+                    g.glLoadIdentity()
+                    g.glScalef(f, f, 1.0)
+                    g.glMatrixMode(g.GL_MODELVIEW)
             elif kind == "scissor":
                 g.glEnable(g.GL_SCISSOR_TEST)
                 g.glScissor(*_window_box(op["box"], fb_w, fb_h))
