@@ -5,7 +5,10 @@ the pixels both drew, max |Δ| ≤ 3 — for every case. On a failure the report
 (worst cases side by side with a heatmap) is written to $PHONG_CONFORMANCE_REPORT
 or a pytest temporary directory, and its path is in the message.
 
-$PHONG_CONFORMANCE_COUNT overrides the number of random scenes (default 200, 128²).
+$PHONG_CONFORMANCE_COUNT overrides the number of random scenes (default 200, 128²);
+$PHONG_CONFORMANCE_FRAGMENT_EVERY the share of them that keep their fragment layer
+(default 5: every fifth layered scene, about 20 of 200; 1 keeps all of them; see
+scenes.corpus).
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from phong.conformance.runner import run_case
 COUNT = int(os.environ.get("PHONG_CONFORMANCE_COUNT", "200"))
 SIZE = (128, 128)
 SEED = 0
+FRAGMENT_EVERY = int(os.environ.get("PHONG_CONFORMANCE_FRAGMENT_EVERY", "5"))
 
 
 def _describe_failures(results, limit: int = 25) -> str:
@@ -40,7 +44,8 @@ def _describe_failures(results, limit: int = 25) -> str:
 @pytest.fixture(scope="module")
 def corpus_run(phong_ok, tmp_path_factory):
     t0 = time.perf_counter()
-    run = conformance.run(count=COUNT, seed=SEED, size=SIZE, classic=False)
+    run = conformance.run(count=COUNT, seed=SEED, size=SIZE, classic=False,
+                          fragment_every=FRAGMENT_EVERY)
     elapsed = time.perf_counter() - t0
     s = run.summary
     print(f"\nconformance: {COUNT} scenes at {SIZE[0]}x{SIZE[1]} in {elapsed:.1f} s "
@@ -52,6 +57,12 @@ def corpus_run(phong_ok, tmp_path_factory):
             tmp_path_factory.mktemp("conformance-report")
         run.report = conformance.write(run, directory)
     return run
+
+
+def test_random_corpus_samples_the_fragment_layer(corpus_run):
+    layered = [c for c in corpus_run.cases.values()
+               if getattr(c, "scene", None) is not None and c.scene.fragment_layer]
+    assert len(layered) >= min(10, COUNT // 20), len(layered)
 
 
 def test_random_corpus_renders_on_both_sides(corpus_run):

@@ -81,7 +81,7 @@ def _layered(seed: int, count: int) -> list[scenes.Scene]:
     return out
 
 
-@pytest.mark.parametrize("scene", _layered(21, 8), ids=lambda s: s.name)
+@pytest.mark.parametrize("scene", _layered(21, 4), ids=lambda s: s.name)
 def test_layered_scene_meets_targets(phong_ok, scene):
     r = run_case(SceneCase(scene, 96, 96))
     assert r.error is None, r.error

@@ -42,7 +42,8 @@ class Run:
 
 
 def cases(count: int, seed: int, size: tuple[int, int],
-          classic: bool | Sequence[str | Path] = True, mesa_bugs: bool = False) -> list[Any]:
+          classic: bool | Sequence[str | Path] = True, mesa_bugs: bool = False,
+          fragment_every: int = 1) -> list[Any]:
     """The random scenes (``count`` at ``size``) followed by the classic programs.
 
     ``mesa_bugs=True`` keeps the scenes' combinations that hit known Mesa bugs
@@ -51,7 +52,8 @@ def cases(count: int, seed: int, size: tuple[int, int],
     from phong.conformance.classic import ClassicCase, discover
 
     w, h = size
-    out: list[Any] = [SceneCase(s, w, h) for s in corpus(count, seed, mesa_bugs=mesa_bugs)]
+    out: list[Any] = [SceneCase(s, w, h) for s in corpus(count, seed, mesa_bugs=mesa_bugs,
+                                                         fragment_every=fragment_every)]
     if classic is True:
         out += [ClassicCase(p) for p in discover()]
     elif classic:
@@ -63,13 +65,14 @@ def run(count: int = 200, seed: int = 0, size: tuple[int, int] = (128, 128),
         report: str | Path | None = None, classic: bool | Sequence[str | Path] = True,
         worst: int = 12, targets: Targets = TARGETS,
         progress: Callable[[int, int, CaseResult], None] | None = None,
-        mesa_bugs: bool = False) -> Run:
-    """Run the corpus on both renderers; write the report to ``report`` when given."""
+        mesa_bugs: bool = False, fragment_every: int = 1) -> Run:
+    """Run the corpus on both renderers; write the report to ``report`` when given
+    (``fragment_every``: see :func:`phong.conformance.scenes.corpus`)."""
     import time
 
     from phong.reference import mesa
 
-    todo = cases(count, seed, size, classic, mesa_bugs)
+    todo = cases(count, seed, size, classic, mesa_bugs, fragment_every)
     by_name = {c.name: c for c in todo}
     t0 = time.perf_counter()
     results = []

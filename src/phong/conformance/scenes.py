@@ -1109,11 +1109,26 @@ def _generate(seed: int, index: int) -> Scene:
     )
 
 
-def corpus(count: int, seed: int = 0, *, mesa_bugs: bool = False) -> list[Scene]:
-    """Scenes 0..count-1 of the corpus with ``seed``."""
+def corpus(count: int, seed: int = 0, *, mesa_bugs: bool = False,
+           fragment_every: int = 1) -> list[Scene]:
+    """Scenes 0..count-1 of the corpus with ``seed``.
+
+    ``fragment_every`` = k keeps the fragment layer in every k-th scene that has one and
+    drops it from the others (0: from all); 1, the default, keeps every layer. A
+    layered scene costs Mesa about three times as much (llvmpipe compiles its shaders
+    per context), so the test suite samples them.
+    """
     if count < 0:
         raise ValueError(f"count must be >= 0; got {count}")
-    return [generate(seed, i, mesa_bugs=mesa_bugs) for i in range(count)]
+    if fragment_every < 0:
+        raise ValueError(f"fragment_every must be >= 0; got {fragment_every}")
+    out = [generate(seed, i, mesa_bugs=mesa_bugs) for i in range(count)]
+    if fragment_every != 1:
+        layered = [s for s in out if s.fragment_layer]
+        for k, s in enumerate(layered):
+            if fragment_every == 0 or k % fragment_every:
+                s.ops = [op for op in s.ops if op.get("layer") != "frag"]
+    return out
 
 
 # ---------------------------------------------------------------------------
