@@ -13,9 +13,11 @@ tolerance for the maximum):
 
 *Unstable* pixels — where Mesa's own image changes (|Δ| > 1 or coverage) when
 the whole image is shifted by one 1/256-pixel snapping step, or simply
-rendered again (:func:`unstable_mask`) — are decided by a hair inside Mesa (a
-pixel centre on a shared edge, two surfaces at the same depth) or not
-reproducibly at all: float32-vs-float64 rounding decides them, not a GL rule.
+rendered again, or (scenes with a fragment layer: ``Scene.nudges``) when the alpha
+test's reference moves by one 8-bit level or the texture coordinates are scaled by
+1 ± 2⁻¹⁶ (:func:`unstable_mask`) — are decided by a hair inside Mesa (a pixel centre
+on a shared edge, two surfaces at the same depth, an alpha on the reference, a level
+of detail on a level boundary) or not reproducibly at all: float32-vs-float64 rounding decides them, not a GL rule.
 They are counted and reported apart (``ignored``) and the raw figures over all
 pixels are kept (``raw_*``); the targets are checked on the stable pixels.
 """
