@@ -100,7 +100,9 @@ def run(args) -> int:
           f"({100 * s['coverage_mismatch_fraction']:.5f}%; worst case "
           f"{100 * s['worst_scene_coverage_fraction']:.4f}%); max |delta depth| "
           f"{s['depth_max_abs']:.3g}")
-    print(f"unstable pixels (Mesa changes under a 1/256-px shift; left out of the targets): "
+    print(f"unstable pixels (Mesa changes under a 1/256-px shift, a re-render, or for the "
+          f"fragment layer an alpha reference 1 level off / texcoords x(1+-2^-16); left out "
+          f"of the targets): "
           f"{s['unstable_px_ignored']} ({100 * s['unstable_fraction']:.4f}%); over all pixels: "
           f"max |delta| {s['raw_max_abs']}, {s['raw_count_gt1']} px |delta|>1, "
           f"{s['raw_coverage_mismatch_px']} px coverage mismatch")

@@ -17,7 +17,8 @@ rendered again, or (scenes with a fragment layer: ``Scene.nudges``) when the alp
 test's reference moves by one 8-bit level or the texture coordinates are scaled by
 1 ± 2⁻¹⁶ (:func:`unstable_mask`) — are decided by a hair inside Mesa (a pixel centre
 on a shared edge, two surfaces at the same depth, an alpha on the reference, a level
-of detail on a level boundary) or not reproducibly at all: float32-vs-float64 rounding decides them, not a GL rule.
+of detail on a level boundary) or not reproducibly at all: float32-vs-float64
+rounding decides them, not a GL rule.
 They are counted and reported apart (``ignored``) and the raw figures over all
 pixels are kept (``raw_*``); the targets are checked on the stable pixels.
 """
