@@ -138,18 +138,16 @@ def test_the_geometry_layer_emits_every_kind():
 
 
 def test_the_layer_leaves_the_rest_of_a_scene_unchanged():
-    """The layer draws from its own stream and comes last: the ops before it are those a
-    scene had without it (the same calls for scenes made before the layer existed)."""
+    """The layer draws from its own stream, after the scene's own ops and before the
+    fragment layer: its ops are one run, exactly what its stream makes."""
     for i in range(40):
         sc = scenes.generate(0, i)
-        geo = [k for k, op in enumerate(sc.ops)
-               if op["op"] == "geo" or (op["op"] == "glut" and "Solid" in op["fn"])]
-        if not geo:
-            continue
-        first = geo[0] - 4          # push + translate, rotate, scale
-        assert sc.ops[first]["op"] == "push"
+        geo = [k for k, op in enumerate(sc.ops) if op.get("layer") == "geo"]
         rng = np.random.default_rng([0, i, 0x6E0])
-        assert sc.ops[first:] == geometry_ops.ops(rng, sc.shade_model)
+        assert [sc.ops[k] for k in geo] == geometry_ops.ops(rng, sc.shade_model)
+        if geo:
+            assert geo == list(range(geo[0], geo[-1] + 1))
+            assert all(op.get("layer") == "frag" for op in sc.ops[geo[-1] + 1:])
 
 
 @functools.cache

@@ -213,6 +213,8 @@ def ops(rng: np.random.Generator, shade: str) -> list[dict[str, Any]]:
             if rng.random() < 0.15:
                 op = {"op": "geo", "kind": "list", "inner": op}
         out += [{"op": "push"}, *_transform(rng), op, {"op": "pop"}]
+    for op in out:
+        op["layer"] = "geo"   # what tests strip to compare with scenes made before the layer
     return out
 
 

@@ -92,19 +92,33 @@ class SceneCase:
     scene: Scene
     width: int
     height: int
-    clear_rgba: np.ndarray | None = None   # every scene writes depth
+    clear_rgba: np.ndarray | None = None   # every scene writes depth ...
+
+    def __post_init__(self) -> None:
+        # ... except where the fragment layer masks depth writes, clears under a scissor
+        # box or draws pixels: there a colour off the cleared one counts as drawn too
+        if self.clear_rgba is None and self.scene.fragment_layer:
+            c = np.asarray(self.scene.clear_color, np.float32)
+            self.clear_rgba = np.rint(c * np.float32(255)).astype(np.uint8)
 
     @property
     def name(self) -> str:
         return self.scene.name
 
-    def render_mesa(self, jitter: tuple[float, float] = (0.0, 0.0)) -> Image:
+    def render_mesa(self, jitter: tuple[float, float] = (0.0, 0.0),
+                    nudge: dict[str, float] | None = None) -> Image:
         from phong.reference.mesa import MesaReference
 
-        return MesaReference(self.width, self.height).render(self.scene.draw, jitter=jitter)
+        def draw(GL: Any, GLU: Any, GLUT: Any) -> None:
+            self.scene.draw(GL, GLU, GLUT, nudge=nudge)
+        return MesaReference(self.width, self.height, stencil=self.scene.stencil).render(
+            draw, jitter=jitter)
+
+    def nudges(self) -> list[dict[str, float]]:
+        return self.scene.nudges()
 
     def render_phong(self) -> Image:
-        return phong_render(self.scene.draw, self.width, self.height)
+        return phong_render(self.scene.draw, self.width, self.height, self.scene.stencil)
 
     def features(self) -> list[str]:
         return self.scene.features()
@@ -169,6 +183,10 @@ def run_case(case: Case, targets: Targets = TARGETS, keep_images: bool = False,
         ref = case.render_mesa()
         if stability and _takes_jitter(case):
             shifted = [case.render_mesa(jitter=j) for j in JITTERS]
+            # and the scene's own hair-width changes (an alpha reference one level off,
+            # texture coordinates scaled by 1 ± 2⁻¹⁶: Scene.nudges)
+            shifted += [case.render_mesa(nudge=n) for n in getattr(case, "nudges",
+                                                                   lambda: [])()]
             unstable = unstable_mask(ref, shifted, clear_rgba=case.clear_rgba)
     except Exception as e:
         return CaseResult(case.name, case.features(), None, _last_line(e), "mesa",
