@@ -82,3 +82,32 @@ def floor_bytes(width: int, height: int, mesh) -> int:
     mesh_bytes = sum(a.nbytes for a in (mesh.vertices, mesh.normals, mesh.triangles)
                      if a is not None)
     return width * height * 8 + mesh_bytes
+
+
+#: glibc mallopt parameters (malloc.h)
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+MMAP_THRESHOLD, TRIM_THRESHOLD = 64 << 20, 256 << 20
+
+
+def keep_freed_heap() -> str:
+    """Keep freed heap in the process (glibc: blocks below 64 MiB from the heap, trimmed
+    above 256 MiB free), for both renderers of the one bench process, and say so.
+
+    Why: phong and llvmpipe share the process, and with Mesa's context alive glibc returns
+    phong's freed frame temporaries to the OS, so every phong.gl frame page-faults them
+    anew (3.1–3.7 k minor faults per wireframe frame; none in a phong-only process, which
+    is how programs run). Fixed thresholds stop that for both sides alike."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL("libc.so.6")
+        ok = libc.mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD) == 1 and \
+            libc.mallopt(_M_TRIM_THRESHOLD, TRIM_THRESHOLD) == 1
+    except (OSError, AttributeError):
+        ok = False
+    if not ok:
+        return "glibc mallopt unavailable: malloc defaults"
+    return (f"glibc mallopt M_MMAP_THRESHOLD {MMAP_THRESHOLD >> 20} MiB, M_TRIM_THRESHOLD "
+            f"{TRIM_THRESHOLD >> 20} MiB for the whole process (both renderers): with Mesa in "
+            "the process glibc would return phong's freed frame buffers to the OS and each "
+            "frame would page-fault them again")

@@ -432,6 +432,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                    help="NUMBA_NUM_THREADS = PHONG_THREADS = LP_NUM_THREADS "
                         "(default: phong's default, the CPUs available)")
     p.add_argument("--no-llvmpipe", action="store_true", help="phong only")
+    p.add_argument("--malloc-defaults", action="store_true",
+                   help="leave glibc's malloc thresholds as they are (see _machine."
+                        "keep_freed_heap)")
     p.add_argument("--glsl", choices=("reference", "specialized"), default="reference",
                    help="llvmpipe's program for the phong rows: phong.reference.glsl's "
                         "general one (default) or benchmarks/_glsl.py's, written for these "
@@ -453,6 +456,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
+    malloc = _machine.keep_freed_heap() if not args.malloc_defaults else "malloc defaults"
     if args.threads:
         os.environ["NUMBA_NUM_THREADS"] = str(args.threads)
         os.environ["PHONG_THREADS"] = str(args.threads)
@@ -491,6 +495,7 @@ def main(argv: list[str] | None = None) -> int:
         f"- threads: phong {threads} (numba.get_num_threads(), phong.raster pool) = "
         f"LP_NUM_THREADS; Numba {numba.__version__}",
         f"- llvmpipe: {gl_info or 'not available'}",
+        f"- memory: {malloc}",
         f"- timed: {TIMED}",
         f"- frames per row: {args.frames} (after {args.warmup} warm-up frames each); "
         f"llvmpipe's phong rows: {args.glsl} GLSL program",
