@@ -1559,8 +1559,9 @@ class GLUnurbs:
     """gluNewNurbsRenderer's object (PyOpenGL's GLUnurbs): one libnurbs renderer."""
 
     def __init__(self) -> None:
-        from phong.gl import _nurbs
+        from phong.gl import _nurbs, _nurbs_trim
 
+        _nurbs.TRIM = _nurbs_trim   # trimming builds on _nurbs (no import back)
         self._r = _nurbs.Renderer()
         self.callbacks: dict[int, Callable] = {}
         self.user_data = None

@@ -58,6 +58,18 @@ import numpy as np
 
 from phong.gl import _constants as C
 
+#: phong.gl._nurbs_trim (trimmed surfaces), which builds on this module: installed by
+#: phong.gl.GLU when it imports both, so that this module does not import it back.
+TRIM = None
+
+
+def _trim():
+    if TRIM is None:
+        raise RuntimeError("phong.gl._nurbs: trimmed surfaces need phong.gl._nurbs_trim, "
+                           "which phong.gl.GLU installs (gluNewNurbsRenderer)")
+    return TRIM
+
+
 _F = np.float32
 TOLERANCE = 1.0e-5   # knotvector.h
 MAXORDER = 24        # defines.h
@@ -874,9 +886,7 @@ class Renderer:
         tlo, thi, tpts = get_range(quilts, 1)
         optimize = self.domain_distance and self.display != N_OUTLINE_PATCH
         if self.trims:
-            from phong.gl import _nurbs_trim
-
-            if not _nurbs_trim.draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl)):
+            if not _trim().draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl)):
                 _warn("a trimmed gluNurbsSurface (other than by one axis-aligned rectangle): "
                       "phong keeps libGLU's trim tessellation, cell grids and trimmed "
                       "region, but triangulates the quads the trim crosses with its GLU "
@@ -2300,9 +2310,8 @@ def _path_length_exact(self, gl, quilts, spts, tpts) -> bool:
     wire = self.display == N_OUTLINE_POLY   # glsurfeval polymode(N_MESHLINE): GL_LINE
     if modes is not None or wire:
         gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if wire else C.GL_FILL)
-    from phong.gl import _nurbs_trim
-
-    prim = _nurbs_trim._prim_command(gl) if _nurbs_trim.FAST else None
+    trim = _trim()
+    prim = trim._prim_command(gl) if trim.FAST else None
     for cell in cells:
         u0, u1, v0, v1 = cell.range
         for q, pts in cell.maps:

@@ -303,27 +303,27 @@ def clip_to_box(loops, u0, u1, v0, v1) -> list[list]:
 
 def _triangulate(contours) -> list:
     """Triangles (u, v) of the contours' positive-winding region: phong's GLU tessellator
-    (libGLU's), GL_TRIANGLES only (an edge-flag callback), counterclockwise about +z."""
-    from phong.gl import GLU
+    (libGLU's sweep, phong.gl._tess), GL_TRIANGLES only (an edge-flag callback),
+    counterclockwise about +z."""
+    from phong.gl import _tess
 
     tris: list = []
-    t = GLU.gluNewTess()
-    GLU.gluTessProperty(t, GLU.GLU_TESS_WINDING_RULE, GLU.GLU_TESS_WINDING_POSITIVE)
-    GLU.gluTessNormal(t, 0.0, 0.0, 1.0)
-    GLU.gluTessCallback(t, GLU.GLU_TESS_BEGIN, lambda _type: None)
-    GLU.gluTessCallback(t, GLU.GLU_TESS_EDGE_FLAG, lambda _flag: None)
-    GLU.gluTessCallback(t, GLU.GLU_TESS_VERTEX, lambda d: tris.append(d))
-    GLU.gluTessCallback(t, GLU.GLU_TESS_END, lambda: None)
-    GLU.gluTessCallback(t, GLU.GLU_TESS_COMBINE,
-                        lambda coords, _data, _weights: (coords[0], coords[1]))
-    GLU.gluTessBeginPolygon(t, None)
+    t = _tess.Tessellator()
+    t.windingRule = _tess.WINDING_POSITIVE
+    t.normal = [0.0, 0.0, 1.0]
+    t.cb_begin = lambda _type: None
+    t.cb_edge_flag = lambda _flag: None
+    t.cb_vertex = tris.append
+    t.cb_end = lambda: None
+    t.cb_combine = lambda coords, _data, _weights: (True, (coords[0], coords[1]))
+    t.begin_polygon()
     for poly in contours:
-        GLU.gluTessBeginContour(t)
+        t.begin_contour()
         for p in poly:
-            GLU.gluTessVertex(t, (p[0], p[1], 0.0), (p[0], p[1]))
-        GLU.gluTessEndContour(t)
-    GLU.gluTessEndPolygon(t)
-    GLU.gluDeleteTess(t)
+            t.vertex((p[0], p[1], 0.0), (p[0], p[1]))
+        t.end_contour()
+    t.end_polygon()
+    t.delete()
     return tris
 
 
@@ -852,3 +852,16 @@ def _callback_cells(r, gl, cells) -> None:
     ev = N._CallbackEvaluator(r)
     for bpm in reversed(bpms):
         ev.evaluate(bpm)
+
+
+def _install() -> None:
+    """Make this module phong.gl._nurbs's trimming (it builds on _nurbs, which does not
+    import it back: see _nurbs.TRIM)."""
+    import sys
+
+    from phong.gl import _nurbs
+
+    _nurbs.TRIM = sys.modules[__name__]
+
+
+_install()
