@@ -3,6 +3,8 @@
 
     python benchmarks/ab.py --tree old=/path/to/other/src --tree new=src \\
         --scene phong:100000 --gl gouraud:100000 --frames 31 --threads 2
+    python benchmarks/ab.py --tree old=/tmp/old/src --tree new=src --glrow points \\
+        --frames 15     # a phong.gl row of benchmarks/_glrows.py, llvmpipe drawing it too
 
 Each ``--tree`` is a worker process importing phong from that ``src`` directory
 (PYTHONPATH); ``--gl`` adds an llvmpipe worker drawing that scene (benchmarks/_llvmpipe).
@@ -91,12 +93,41 @@ def _gl_worker(spec: str, threads: int) -> None:
     _serve(frame)
 
 
+def _glrow(spec: str):
+    import _glrows
+
+    kind, _, rest = spec.partition(":")
+    parts = [int(v) for v in rest.split(":") if v]
+    return _glrows.GLRow(kind, *parts)
+
+
+def _glrow_worker(spec: str, mesa: bool, threads: int) -> None:
+    import _glrows
+
+    if mesa:
+        import _llvmpipe
+
+        _llvmpipe.init(threads)
+        r = _glrows.MesaGL(_glrow(spec))
+    else:
+        r = _glrows.PhongGL(_glrow(spec))
+
+    def frame():
+        t0 = time.perf_counter()
+        img = r.frame()
+        return (time.perf_counter() - t0) * 1e3, {}, img
+
+    _serve(frame)
+
+
 def _serve(frame) -> None:
     for _ in range(3):
         frame()
     print("ready", flush=True)
     for line in sys.stdin:
+        c0 = time.process_time()
         ms, kernels, img = frame()
+        kernels = dict(kernels, cpu=(time.process_time() - c0) * 1e3)
         md5 = hashlib.md5(img.tobytes()).hexdigest() if line.strip() == "md5" else ""
         print(json.dumps({"ms": ms, "k": kernels, "md5": md5}), flush=True)
 
@@ -106,6 +137,9 @@ def main() -> None:
     ap.add_argument("--tree", action="append", default=[], help="name=path/to/src")
     ap.add_argument("--scene", default="phong:100000", help="shading:tris[:size[:lights]]")
     ap.add_argument("--gl", default=None, help="an llvmpipe scene, shading:tris[:size]")
+    ap.add_argument("--glrow", default=None,
+                    help="a phong.gl row instead of --scene: kind[:prims[:size]] "
+                         "(wireframe, points, vbo sphere, many draws); llvmpipe draws it too")
     ap.add_argument("--frames", type=int, default=31)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--worker", default=None, help=argparse.SUPPRESS)
@@ -115,15 +149,22 @@ def main() -> None:
         return _phong_worker(a.scene)
     if a.worker == "gl":
         return _gl_worker(a.gl, a.threads)
+    if a.worker in ("glrow", "glrow-mesa"):
+        return _glrow_worker(a.glrow, a.worker == "glrow-mesa", a.threads)
     env = dict(os.environ, PHONG_THREADS=str(a.threads), PHONG_WARMUP="0")
     procs = {}
     for t in a.tree:
         name, _, src = t.partition("=")
         e = dict(env, PYTHONPATH=str(Path(src).resolve()))
-        procs[name] = subprocess.Popen(
-            [sys.executable, __file__, "--worker", "phong", "--scene", a.scene],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=e)
-    if a.gl:
+        argv = (["--worker", "glrow", "--glrow", a.glrow] if a.glrow
+                else ["--worker", "phong", "--scene", a.scene])
+        procs[name] = subprocess.Popen([sys.executable, __file__, *argv],
+                                       stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=e)
+    if a.glrow:
+        procs["llvmpipe"] = subprocess.Popen(
+            [sys.executable, __file__, "--worker", "glrow-mesa", "--glrow", a.glrow, "--threads",
+             str(a.threads)], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=env)
+    elif a.gl:
         procs["llvmpipe"] = subprocess.Popen(
             [sys.executable, __file__, "--worker", "gl", "--gl", a.gl, "--threads",
              str(a.threads)], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=env)
@@ -147,7 +188,7 @@ def main() -> None:
     for p in procs.values():
         p.stdin.close()
         p.wait()
-    print(f"scene {a.scene}, gl {a.gl}, {a.frames} frames, {a.threads} threads, "
+    print(f"scene {a.glrow or a.scene}, gl {a.gl}, {a.frames} frames, {a.threads} threads, "
           f"load {load0[0]:.2f} -> {load1[0]:.2f}")
     base = statistics.median(x["ms"] for x in res[names[0]])
     for n in names:
@@ -156,6 +197,11 @@ def main() -> None:
         kern = ", ".join(f"{k} {statistics.median(x['k'].get(k, 0.0) for x in res[n]):.2f}"
                          for k in ks if statistics.median(x['k'].get(k, 0.0) for x in res[n]) > 0.05)
         lo = min(x["ms"] for x in res[n])
+        if "llvmpipe" in res and n != "llvmpipe":
+            gl = statistics.median(x["ms"] for x in res["llvmpipe"])
+            glc = statistics.median(x["k"]["cpu"] for x in res["llvmpipe"])
+            cpu = statistics.median(x["k"]["cpu"] for x in res[n])
+            kern += f"; {med / gl:.2f}× llvmpipe wall, {cpu / glc:.2f}× CPU"
         print(f"  {n:10s} {med:8.2f} ms  ({med / base:.3f}× {names[0]}; min {lo:.2f})  "
               f"md5 {md5[n][:10]}  [{kern}]")
 

@@ -26,6 +26,8 @@ _NO_TRIS = np.zeros((0, 3), np.int64)
 _NO_PROV = np.zeros(0, np.int64)
 _NO_TRIS.flags.writeable = False
 _NO_PROV.flags.writeable = False
+_NO_SEC = np.zeros((1, 4))
+_UNIT: list = []   # raster.prims.setup_points1's constants (unit_point), made at first use
 
 
 @dataclass
@@ -111,6 +113,51 @@ def _setup(ctx, batch):
     return out
 
 
+def _unit_points(ctx, batch) -> bool:
+    """A point batch for raster.prims.setup_points1: size 1, corners exact (exact_window;
+    no w in (0, W_MIN) or above W_MAX)."""
+    d = batch.expand
+    if d.seg is not None or not prims.exact_window(d.viewport, 2.0):
+        return False
+    f32 = np.float32
+    snap = int(f32(f32(prims.FIX) * f32(d.size)) + f32(0.5))   # setup_points' _snap (size ≥ 1)
+    if max(prims.FIX, (snap + prims.FIX // 2 - 1) & ~(prims.FIX - 1)) != prims.FIX:
+        return False
+    w = batch.clip[:, 3]
+    return not ((w > 0.0) & ((w < prims.W_MIN) | (w > prims.W_MAX))).any()
+
+
+def _colors(b):
+    """The batch's per-vertex primary and secondary colours (float64), nsec."""
+    n = b.clip.shape[0]
+    prim = np.asarray(b.primary, np.float64)
+    if prim.shape[0] != n:
+        prim = np.broadcast_to(prim.reshape(1, -1), (n, prim.shape[-1]))
+    if b.secondary is None:
+        return np.ascontiguousarray(prim), _NO_SEC, 0
+    sec = np.asarray(b.secondary, np.float64)
+    if sec.shape[0] != n:
+        sec = np.broadcast_to(sec.reshape(1, -1), prim.shape)
+    return np.ascontiguousarray(prim), np.ascontiguousarray(sec), 1
+
+
+def _draw_unit_points(ctx, b, f, write, zlo, zhi, depth) -> None:
+    """A _unit_points batch: fragments in parallel (setup_points1), written in order."""
+    d = b.expand
+    wv, _, _ = _constants(d)
+    clip = np.ascontiguousarray(b.clip, np.float64)
+    n = clip.shape[0]
+    prim, sec, nsec = _colors(b)
+    if not _UNIT:
+        _UNIT.extend(prims.unit_point())
+    t, e1, e2, fa, swapped = _UNIT
+    pix, zs, rgba = np.empty(n, np.int64), np.empty(n, np.float32), np.empty((n, 4), np.float32)
+    prims.run_setup(prims.setup_points1, n, (clip, wv, ctx.width, ctx.height, prim, sec, nsec,
+                                             d.flat, zlo, zhi, e1, e2, fa, swapped, pix, zs,
+                                             rgba))
+    prims.write_fragments(pix, zs, rgba, depth, ctx.color, f, write)
+
+
 def _fallback(ctx, batch) -> None:
     """Turn a Direct batch into the quads of phong.gl._lines (before lighting)."""
     d = batch.expand
@@ -141,8 +188,8 @@ def draw(ctx, batches, key) -> bool:
     first); False, with the batches turned into quads, when a quad would need the
     rasterizer's clipper (never for finite input: the guard band holds the widest)."""
     viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
-    setups = [_setup(ctx, b) for b in batches]
-    if any((s[0] == prims.UNSUPPORTED).any() for s in setups):
+    setups = [None if _unit_points(ctx, b) else _setup(ctx, b) for b in batches]
+    if any(s is not None and (s[0] == prims.UNSUPPORTED).any() for s in setups):
         for b in batches:
             _fallback(ctx, b)
         return False
@@ -153,7 +200,11 @@ def draw(ctx, batches, key) -> bool:
         f, write = raster_core.DEPTH_FUNCS["always"], False
     zlo, zhi = min(depth_range), max(depth_range)
     depth = ctx._raster_target().depth.reshape(-1)
-    for b, (status, qi, qf) in zip(batches, setups, strict=True):
+    for b, setup in zip(batches, setups, strict=True):
+        if setup is None:
+            _draw_unit_points(ctx, b, f, write, float(zlo), float(zhi), depth)
+            continue
+        status, qi, qf = setup
         d = b.expand
         if d.seg is None:
             va = vb = pv = np.arange(b.clip.shape[0], dtype=np.int64)

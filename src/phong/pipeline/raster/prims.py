@@ -33,6 +33,7 @@ from phong.runtime.jit import helper, smax, smin
 from phong.runtime.threads import n_threads, ranges, run_parts
 
 __all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw",
+           "setup_points1", "write_fragments", "unit_point", "exact_window",
            "QI_COLS", "QF_COLS", "DRAWN", "DROPPED", "UNSUPPORTED"]
 
 FIX = 256
@@ -403,6 +404,111 @@ def setup_points(clip, size, wv, cv, guard, H, status, qi, qf, start, stop):
             status[p] = UNSUPPORTED
             continue
         status[p] = DRAWN if _store(p, cX, cY, np.float64(z), 0.0, 0.0, H, qi, qf) else DROPPED
+
+
+# The round trip of a corner through clip space (_corner) returns its fixed-point X, Y
+# unchanged when every window coordinate is within ±EXACT_SPAN, the viewport at most
+# EXACT_VIEWPORT wide and high, and the corner's w in [W_MIN, W_MAX] (docs/PERFORMANCE.md,
+# "Points and lines, round 4": its float32 error stays below ½ of a 1/256 pixel, so rint
+# recovers the integer): the fast kernels skip it there.
+EXACT_SPAN, EXACT_VIEWPORT = 8192.0, 4096
+W_MIN, W_MAX = 2.0 ** -60, 2.0 ** 60
+
+
+def exact_window(viewport, reach: float) -> bool:
+    """Corners up to ``reach`` pixels beyond the viewport keep their X, Y through _corner."""
+    vx, vy, vw, vh = (float(v) for v in viewport)
+    return (vw <= EXACT_VIEWPORT and vh <= EXACT_VIEWPORT
+            and max(abs(vx), abs(vx + vw)) + reach <= EXACT_SPAN
+            and max(abs(vy), abs(vy + vh)) + reach <= EXACT_SPAN)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def unit_point():
+    """The triangle of a size-1 point's quad that covers its pixel, as draw_quads finds it:
+    (t, e1, e2, 2·area, swapped) at the pixel. The quad is the pixel's square of side 256
+    around its centre for every point; edge values at the centre are translation
+    invariant (integers), so these are the same for all points."""
+    X = np.array([-128, 128, 128, -128], np.int64)
+    Y = np.array([-128, -128, 128, 128], np.int64)
+    for t in range(2):
+        c1 = 2 if t == 0 else 3
+        c2 = 1 if t == 0 else 2
+        (drawn, bx0, bx1, by0, by1, A0, B0, C0, A1, B1, C1, g1, A2, B2, C2, g2,
+         za, zx, zy, w0, w1, w2, swapped, fa) = _tri(
+            t, X[0], Y[0], X[c1], Y[c1], X[c2], Y[c2], 1.0, 1.0, 1.0, 0.5, 0.0, 0.0, 1.0, 1, 1)
+        if drawn and C0 >= 0 and C1 >= 0 and C2 >= 0:
+            return t, np.float64(C1 + g1), np.float64(C2 + g2), fa, swapped
+    return -1, 0.0, 0.0, 0.0, False
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def setup_points1(clip, wv, W, H, prim, sec, nsec, flat, zlo, zhi, e1, e2, fa, swapped,
+                  pix, zs, rgba, start, stop):
+    """Size-1 points clip[start:stop] whose corners keep their coordinates (exact_window;
+    the caller checked): each one's pixel pix (−1: none), depth zs and colour rgba as
+    setup_points + draw_quads compute them, without the quad. The caller checked that no
+    point's w is in (0, W_MIN) or above W_MAX (points_exact)."""
+    sx, tx, sy, ty = np.float32(wv[0]), np.float32(wv[1]), np.float32(wv[2]), np.float32(wv[3])
+    sz, tz = np.float32(wv[4]), np.float32(wv[5])
+    zero32 = np.float32(0.0)
+    m12 = 1.0 if swapped else 0.0
+    m11 = 0.0 if swapped else 1.0
+    for p in range(start, stop):
+        pix[p] = -1
+        finite = True
+        for c in range(4):
+            if not math.isfinite(clip[p, c]):
+                finite = False
+        if not finite:
+            continue
+        x_, y_, z_, w_ = (np.float32(clip[p, 0]), np.float32(clip[p, 1]),
+                          np.float32(clip[p, 2]), np.float32(clip[p, 3]))
+        if (w_ - x_ < zero32 or x_ + w_ < zero32 or w_ - y_ < zero32 or y_ + w_ < zero32
+                or z_ + w_ < zero32 or w_ - z_ < zero32):
+            continue
+        x, y, z, q = _window(x_, y_, z_, w_, sx, tx, sy, ty, sz, tz, False)
+        bx, by = _snap(x) >> 8, _snap(y) >> 8
+        if bx < 0 or bx >= W or by < 0 or by >= H:
+            continue
+        # draw_quads' depth: the constant plane za = a0, zx = zy = −0.0
+        zc = np.float64(z) + np.float64(by) * -0.0
+        zs[p] = np.float32(smin(smax(zc + np.float64(bx) * -0.0, zlo), zhi))
+        pix[p] = by * W + bx
+        if flat:
+            for c in range(4):
+                v = np.float32(prim[p, c])
+                if nsec:
+                    v = np.float32(v + np.float32(sec[p, c]))
+                rgba[p, c] = clamp01(v)
+            continue
+        iwq = 1.0 / (1.0 / q)   # the corners' 1/w as setup_points stores it
+        b0, b1, b2 = pixel_weights(e1, e2, fa, iwq, iwq, iwq, 1.0, 0.0, 0.0, 0.0, m11, m12,
+                                   0.0, m12, m11)
+        for c in range(4):
+            a = np.float32(prim[p, c])
+            v = lerp3(b0, b1, b2, a, a, a)
+            if nsec:
+                a = np.float32(sec[p, c])
+                v = np.float32(v + lerp3(b0, b1, b2, a, a, a))
+            rgba[p, c] = clamp01(v)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def write_fragments(pix, zs, rgba, depth, color, func, write):
+    """The fragments (pixel, depth, colour) in order through the depth test into depth
+    (H·W,) and color (H·W, 4); a pixel −1 is none."""
+    for f in range(pix.shape[0]):
+        p = pix[f]
+        if p < 0:
+            continue
+        zf = zs[f]
+        if not _depth_pass(func, zf, depth[p]):
+            continue
+        if write:
+            depth[p] = zf
+        for c in range(4):
+            color[p, c] = rgba[f, c]
 
 
 MIN_SHARE = 16384   # primitives per thread below which one thread sets them all up
