@@ -626,6 +626,99 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
         s = _frame(a0, gx, gy)
         zx_, zy_ = gx * s, gy * s
         X0, Y0, w0 = np.int64(qi[l, 0]), np.int64(qi[l, 4]), qf[l, 0]
+        X1, Y1 = np.int64(qi[l, 1]), np.int64(qi[l, 5])
+        X2, Y2 = np.int64(qi[l, 2]), np.int64(qi[l, 6])
+        X3, Y3 = np.int64(qi[l, 3]), np.int64(qi[l, 7])
+        xmajor = X3 == X0 and X2 == X1 and Y3 - Y0 == Y2 - Y1 and abs(Y3 - Y0) == FIX
+        ymajor = Y3 == Y0 and Y2 == Y1 and X3 - X0 == X2 - X1 and abs(X3 - X0) == FIX
+        if (xmajor and X1 != X0) or (ymajor and Y1 != Y0):
+            # a width-1 line quad whose corners kept their coordinates: corners 0, 3 and
+            # 1, 2 a pixel apart across the major axis, so each column (x-major) or row
+            # of pixel centres meets the strip between its long edges 0-1 and 3-2 (one
+            # inclusive, one not: they run opposite ways) at exactly one pixel — found
+            # from the strip's centre line, then tested exactly against both triangles
+            # (each pixel once; the diagonal 0-2 sends it to one of them)
+            (d0, _bx0, _bx1, _by0, _by1, P0A0, P0B0, P0C0, P0A1, P0B1, P0C1, P0g1, P0A2,
+             P0B2, P0C2, P0g2, P0za, P0zx, P0zy, P0w0, P0w1, P0w2, P0sw, P0fa) = _tri(
+                0, X0, Y0, X2, Y2, X1, Y1, w0, qf[l, 2], qf[l, 1], a0, zx_, zy_, s, W, H)
+            (d1, _cx0, _cx1, _cy0, _cy1, P1A0, P1B0, P1C0, P1A1, P1B1, P1C1, P1g1, P1A2,
+             P1B2, P1C2, P1g2, P1za, P1zx, P1zy, P1w0, P1w1, P1w2, P1sw, P1fa) = _tri(
+                1, X0, Y0, X3, Y3, X2, Y2, w0, qf[l, 3], qf[l, 2], a0, zx_, zy_, s, W, H)
+            if not (d0 or d1):
+                continue
+            # a covered pixel lies in its triangle's box; the boxes were clipped to the
+            # framebuffer, and the band's rows apply
+            j_lo, j_hi = smax(band0, 0), smin(band1, H) - 1
+            if xmajor:
+                m0 = smax((smin(X0, X1) + FIX - 1) >> 8, 0)
+                m1 = smin(smax(X0, X1) >> 8, W - 1)
+                slope = np.float64(Y1 - Y0) / np.float64(X1 - X0)
+                base = 0.5 * np.float64(Y0 + Y3)
+                org = np.float64(X0)
+            else:
+                m0 = smax((smin(Y0, Y1) + FIX - 1) >> 8, j_lo)
+                m1 = smin(smax(Y0, Y1) >> 8, j_hi)
+                slope = np.float64(X1 - X0) / np.float64(Y1 - Y0)
+                base = 0.5 * np.float64(X0 + X3)
+                org = np.float64(Y0)
+            for m in range(m0, m1 + 1):
+                nc = np.int64(math.floor((base + (np.float64(m * FIX) - org) * slope)
+                                         * (1.0 / FIX) + 0.5))
+                tri = -1
+                i = j = 0
+                for k in range(3):   # the centre line's pixel, else (a tie) one beside
+                    n = nc if k == 0 else (nc - 1 if k == 1 else nc + 1)
+                    i, j = (m, n) if xmajor else (n, m)
+                    if d0 and ((P0A0 * i + P0B0 * j + P0C0) | (P0A1 * i + P0B1 * j + P0C1)
+                               | (P0A2 * i + P0B2 * j + P0C2)) >= 0:
+                        tri = 0
+                        break
+                    if d1 and ((P1A0 * i + P1B0 * j + P1C0) | (P1A1 * i + P1B1 * j + P1C1)
+                               | (P1A2 * i + P1B2 * j + P1C2)) >= 0:
+                        tri = 1
+                        break
+                if tri < 0 or i < 0 or i >= W or j < j_lo or j > j_hi:
+                    continue
+                if tri == 0:
+                    c1, c2 = 2, 1
+                    (A1, B1, C1, g1, A2, B2, C2, g2, za, zx, zy, tw0, w1, w2, swapped,
+                     fa) = (P0A1, P0B1, P0C1, P0g1, P0A2, P0B2, P0C2, P0g2, P0za, P0zx,
+                            P0zy, P0w0, P0w1, P0w2, P0sw, P0fa)
+                else:
+                    c1, c2 = 3, 2
+                    (A1, B1, C1, g1, A2, B2, C2, g2, za, zx, zy, tw0, w1, w2, swapped,
+                     fa) = (P1A1, P1B1, P1C1, P1g1, P1A2, P1B2, P1C2, P1g2, P1za, P1zx,
+                            P1zy, P1w0, P1w1, P1w2, P1sw, P1fa)
+                fi = np.float64(i)
+                fj = np.float64(j)
+                zc = za + fj * zy
+                zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
+                p = j * W + i
+                if not _depth_pass(func, zf, depth[p]):
+                    continue
+                if write:
+                    depth[p] = zf
+                if flat:
+                    for c in range(4):
+                        v = ca[0, c]
+                        if nsec:
+                            v = np.float32(v + ca[0, 4 + c])
+                        color[p, c] = clamp01(v)
+                    continue
+                m12 = 1.0 if swapped else 0.0
+                m11 = 0.0 if swapped else 1.0
+                e1r = np.float64(B1) * fj + np.float64(C1 + g1)
+                e2r = np.float64(B2) * fj + np.float64(C2 + g2)
+                b0, b1, b2 = pixel_weights(e1r + fi * np.float64(A1),
+                                           e2r + fi * np.float64(A2), fa, tw0, w1, w2,
+                                           1.0, 0.0, 0.0, 0.0, m11, m12, 0.0, m12, m11)
+                for c in range(4):
+                    v = lerp3(b0, b1, b2, ca[0, c], ca[c1, c], ca[c2, c])
+                    if nsec:
+                        v = np.float32(v + lerp3(b0, b1, b2, ca[0, 4 + c], ca[c1, 4 + c],
+                                                 ca[c2, 4 + c]))
+                    color[p, c] = clamp01(v)
+            continue
         for t in range(2):
             c1 = 2 if t == 0 else 3
             c2 = 1 if t == 0 else 2
