@@ -96,6 +96,11 @@ def _constants(d: Direct):
     return wv, cv, g
 
 
+def _exact(d: Direct) -> np.ndarray:
+    """raster.prims.exact_corners of the batch's viewport (its guard band)."""
+    return prims.exact_corners(d.viewport, _lines.GUARD_BAND)
+
+
 def _setup(ctx, batch):
     """Run the setup kernel of a Direct batch: (status, qi, qf) (raster.prims)."""
     d = batch.expand
@@ -109,7 +114,7 @@ def _setup(ctx, batch):
         prims.run_setup(prims.setup_points, n, (clip, d.size, wv, cv, guard, H, *out))
     else:
         prims.run_setup(prims.setup_lines, n, (clip, np.ascontiguousarray(d.seg), d.size, wv,
-                                               cv, guard, H, *out))
+                                               cv, guard, _exact(d), H, *out))
     return out
 
 

@@ -19,19 +19,22 @@ __all__ = ["rgba8", "fill_color"]
 @njit(cache=True, nogil=True, error_model="numpy")
 def _to_rgba8(color, H, W, out, y0, y1):
     """color (H·W, 4) float32, GL orientation -> out (H, W, 4) uint8, top row first
-    (output rows y0..y1-1)."""
+    (output rows y0..y1-1). Each row a contiguous run with an unsigned index and the
+    clamp as selects, so that LLVM vectorizes it (signed indices make it gather)."""
+    src = color.reshape(-1)
+    dst = out.reshape(-1)
     zero = np.float32(0.0)
     one = np.float32(1.0)
     k = np.float32(255.0)
+    n = W * 4
     for y in range(y0, y1):
-        src = (H - 1 - y) * W
-        for x in range(W):
-            for c in range(4):
-                v = color[src + x, c]
-                if v != v:
-                    v = zero
-                v = zero if v < zero else (one if v > one else v)
-                out[y, x, c] = np.uint8(np.rint(v * k))
+        srow = src[(H - 1 - y) * n:(H - y) * n]
+        drow = dst[y * n:(y + 1) * n]
+        for x in range(np.uint64(n)):
+            v = srow[x]
+            v = v if v > zero else zero    # NaN -> 0
+            v = one if v > one else v
+            drow[x] = np.uint8(np.int32(np.rint(v * k)))
 
 
 def rgba8(color: np.ndarray, height: int, width: int) -> np.ndarray:

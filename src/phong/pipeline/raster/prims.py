@@ -134,13 +134,17 @@ def _sign(v):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop):
+def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start, stop):
     """Segments seg[start:stop] (L, 2) of clip-space vertices clip (N, 4) (float32 values)
     as raster.lines.lines(…, planes=None, stipple=None, smooth=False) sets them up:
     status (L,) DROPPED / DRAWN / UNSUPPORTED, and the quad records qi (L, QI_COLS) int32
     (corners X, Y fixed point, rows spanned) and qf (L, QF_COLS) float64 (corners' 1/w and
     share of the second vertex, llvmpipe's depth coefficients a0, dadx, dady). wv:
-    window_positions' float32 (sx, tx, sy, ty, sz, tz); cv, guard: _corner's."""
+    window_positions' float32 (sx, tx, sy, ty, sz, tz); cv, guard: _corner's; exact:
+    [flag, X, Y bounds] of the corners that keep their coordinates through _corner
+    (exact_corners), or flag 0."""
+    fast = exact[0] != 0.0
+    xlo, xhi, ylo, yhi = exact[1], exact[2], exact[3], exact[4]
     half = np.float32(0.5)
     zero32 = np.float32(0.0)
     one32 = np.float32(1.0)
@@ -339,9 +343,13 @@ def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop)
             s = u * q2 / q if q != 0.0 else u
             qf[l, 4 + k] = wa + s * (wb - wa)
             w = 1.0 / q
-            w32 = np.float32(w)
-            Xr, Yr, good = _corner(X, Y, w, w32, np.float32(1.0) / w32, cv, guard)
-            ok = ok and good
+            if (fast and w >= W_MIN and w <= W_MAX and X >= xlo and X <= xhi and Y >= ylo
+                    and Y <= yhi):
+                Xr, Yr = X, Y   # _corner's round trip is the identity here
+            else:
+                w32 = np.float32(w)
+                Xr, Yr, good = _corner(X, Y, w, w32, np.float32(1.0) / w32, cv, guard)
+                ok = ok and good
             cX[k] = Xr
             cY[k] = Yr
             qf[l, k] = 1.0 / w
@@ -421,6 +429,19 @@ def exact_window(viewport, reach: float) -> bool:
     return (vw <= EXACT_VIEWPORT and vh <= EXACT_VIEWPORT
             and max(abs(vx), abs(vx + vw)) + reach <= EXACT_SPAN
             and max(abs(vy), abs(vy + vh)) + reach <= EXACT_SPAN)
+
+
+def exact_corners(viewport, guard_band: float) -> np.ndarray:
+    """setup_lines' ``exact``: [1, X lo, X hi, Y lo, Y hi] (fixed point, window − ½) of the
+    corners at least a pixel inside the guard band (so _corner would keep them: inside,
+    and their x, y in clip space far from its planes), when the whole band is within
+    exact_window; else [0, …]."""
+    vx, vy, vw, vh = (float(v) for v in viewport)
+    if not exact_window(viewport, guard_band + 1.0):
+        return np.zeros(5)
+    g = guard_band - 1.0
+    return np.array([1.0, math.ceil((vx - g - 0.5) * FIX), math.floor((vx + vw + g - 0.5) * FIX),
+                     math.ceil((vy - g - 0.5) * FIX), math.floor((vy + vh + g - 0.5) * FIX)])
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
