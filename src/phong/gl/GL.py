@@ -36,6 +36,7 @@ from __future__ import annotations
 import ctypes
 import math
 import struct
+import weakref
 from collections.abc import Callable
 
 import numpy as np
@@ -1394,10 +1395,18 @@ def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
         rows = np.lib.stride_tricks.as_strided(raw, shape=(n, size * item),
                                                strides=(stride, 1))
         rows = np.ascontiguousarray(rows).view(flat.dtype).reshape(n, size)
-    if index.size and (index.max() >= rows.shape[0] or index.min() < 0):
-        raise IndexError(f"array element {int(index.max())} is beyond the "
-                         f"{rows.shape[0]} elements of the client array")
-    out = rows[index]
+    span = _RANGE.get(id(index))
+    if span is not None and span[0]() is index:   # glDrawArrays' first .. first + count - 1
+        lo, n = span[1], index.shape[0]
+        if n and (lo + n > rows.shape[0] or lo < 0):
+            raise IndexError(f"array element {lo + n - 1} is beyond the "
+                             f"{rows.shape[0]} elements of the client array")
+        out = rows[lo:lo + n]
+    else:
+        if index.size and (index.max() >= rows.shape[0] or index.min() < 0):
+            raise IndexError(f"array element {int(index.max())} is beyond the "
+                             f"{rows.shape[0]} elements of the client array")
+        out = rows[index]
     if kind in (GL_VERTEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_FOG_COORD_ARRAY):
         return out.astype(np.float64)
     return cv.normalize_int_array(out)
@@ -1439,11 +1448,20 @@ def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, per_vertex_colors=Fa
                per_vertex_colors=per_vertex_colors, edges=edges, texcoords=texcoords)
 
 
+# the index array of the last glDrawArrays (id -> (weak reference, first)): _fetch takes
+# its rows as one slice, not a gather (the array is internal and read-only)
+_RANGE: dict = {}
+
+
 def _draw_arrays_index(ctx, mode, first, count):
     mode = _enum(mode, PRIMITIVE_MODES)
     if int(count) < 0:
         raise Fail(GL_INVALID_VALUE)
-    return mode, np.arange(int(first), int(first) + int(count), dtype=np.int64)
+    index = np.arange(int(first), int(first) + int(count), dtype=np.int64)
+    index.flags.writeable = False
+    _RANGE.clear()
+    _RANGE[id(index)] = (weakref.ref(index), int(first))
+    return mode, index
 
 
 _INDEX_TYPES = {GL_UNSIGNED_BYTE: np.uint8, GL_UNSIGNED_SHORT: np.uint16,
