@@ -1421,12 +1421,13 @@ def _gather(ctx, index: np.ndarray):
     obj = np.zeros((n, 4))
     obj[:, 3] = 1.0
     obj[:, : v.shape[1]] = v
+    # the current normal / colour for every vertex: a read-only broadcast, not n copies
     nrm = _fetch(ctx, GL_NORMAL_ARRAY, index)
     if nrm is None:
-        nrm = np.tile(np.array(ctx.current_normal), (n, 1))
+        nrm = np.broadcast_to(np.array(ctx.current_normal, np.float64), (n, 3))
     col = _fetch(ctx, GL_COLOR_ARRAY, index)
     if col is None:
-        col = np.tile(np.array(ctx.current_color), (n, 1))
+        col = np.broadcast_to(np.array(ctx.current_color, np.float64), (n, 4))
     elif col.shape[1] == 3:
         col = np.concatenate([col, np.ones((n, 1))], axis=1)
     return obj, nrm, col

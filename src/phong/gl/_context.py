@@ -616,8 +616,7 @@ class Context:
             return
         n = obj.shape[0]
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
-            eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
-            clip = vertex.mesa_clip(obj, *self.mesa_matrices())
+            eye, clip = vertex.eye_and_mesa_clip(obj, self.modelview, *self.mesa_matrices())
             flat = self.shade_model == C.GL_FLAT
             geo = (_prims.geometry(self, mode, clip, flat) if _prims.eligible(self, mode)
                    else _lines.geometry(self, mode, clip, flat))

@@ -162,6 +162,36 @@ def _mesa_clip(obj, m, out):
             out[v, r] = acc
 
 
+def eye_and_mesa_clip(obj: np.ndarray, modelview: np.ndarray, mesa_modelview: np.ndarray,
+                      mesa_projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(eye (N, 4) as :func:`homogeneous` gives it, clip (N, 4) as :func:`mesa_clip` with
+    Mesa's matrices gives it) in one pass over obj: what points and lines need."""
+    obj = np.ascontiguousarray(obj, dtype=np.float64)
+    if obj.ndim != 2 or obj.shape[1] != 4:
+        obj = obj.reshape(-1, 4)
+    m = np.ascontiguousarray(mesa_mvp(mesa_modelview, mesa_projection))
+    eye = np.empty_like(obj)
+    clip = np.empty_like(obj)
+    _eye_mesa_clip(ro(obj), ro(np.ascontiguousarray(modelview, np.float64)), ro(m), eye, clip)
+    return eye, clip
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _eye_mesa_clip(obj, MV, m, eye, out):
+    """_homogeneous' eye rows and _mesa_clip's rows, per vertex."""
+    for v in range(obj.shape[0]):
+        x, y, z, w = obj[v, 0], obj[v, 1], obj[v, 2], obj[v, 3]
+        for r in range(4):
+            eye[v, r] = MV[r, 0] * x + MV[r, 1] * y + MV[r, 2] * z + MV[r, 3] * w
+        x32, y32, z32, w32 = np.float32(x), np.float32(y), np.float32(z), np.float32(w)
+        for r in range(4):
+            acc = np.float32(x32 * m[r, 0])
+            acc = np.float32(acc + np.float32(y32 * m[r, 1]))
+            acc = np.float32(acc + np.float32(z32 * m[r, 2]))
+            acc = np.float32(acc + np.float32(w32 * m[r, 3]))
+            out[v, r] = acc
+
+
 def eye_points(eye: np.ndarray) -> np.ndarray:
     """(N, 3) positions P_eye that lighting uses: the eye position's xyz as the modelview
     gives it, not divided by its w. Mesa's fixed-function vertex program does so
