@@ -42,9 +42,9 @@ def _scene(spec: str):
     return _scenes.Scene(tris, size=size, shading=shading, lights=lights)
 
 
-def _phong_worker(spec: str) -> None:
-    import _scenes
-
+def _timed_kernels() -> dict[str, float]:
+    """Patch every phong module's run_parts to add each kernel's wall time (ms) to the
+    returned dict."""
     import phong.runtime.threads as th
 
     times: dict[str, float] = {}
@@ -56,16 +56,23 @@ def _phong_worker(spec: str) -> None:
         name = getattr(kernel, "__name__", str(kernel))
         times[name] = times.get(name, 0.0) + (time.perf_counter() - t0) * 1e3
 
-    for mod in list(sys.modules.values()):
-        if getattr(mod, "__name__", "").startswith("phong") and getattr(mod, "run_parts", None) is original:
-            mod.run_parts = timed
     th.run_parts = timed
     import phong  # noqa: F401  (every stage module, so that their run_parts get patched)
-    from phong.pipeline import Renderer
+    import phong.gl  # noqa: F401
+    import phong.gl._prims  # noqa: F401
 
     for mod in list(sys.modules.values()):
         if getattr(mod, "__name__", "").startswith("phong") and getattr(mod, "run_parts", None) is original:
             mod.run_parts = timed
+    return times
+
+
+def _phong_worker(spec: str) -> None:
+    import _scenes
+
+    times = _timed_kernels()
+    from phong.pipeline import Renderer
+
     scene = _scene(spec)
     mesh, lights, material, kw = _scenes.phong_args(scene)
     r = Renderer(scene.size, scene.size)
@@ -110,12 +117,15 @@ def _glrow_worker(spec: str, mesa: bool, threads: int) -> None:
         _llvmpipe.init(threads)
         r = _glrows.MesaGL(_glrow(spec))
     else:
+        times = _timed_kernels()
         r = _glrows.PhongGL(_glrow(spec))
 
     def frame():
+        if not mesa:
+            times.clear()
         t0 = time.perf_counter()
         img = r.frame()
-        return (time.perf_counter() - t0) * 1e3, {}, img
+        return (time.perf_counter() - t0) * 1e3, {} if mesa else dict(times), img
 
     _serve(frame)
 

@@ -1379,8 +1379,9 @@ for _t, _gt in (("b", GL_BYTE), ("d", GL_DOUBLE), ("f", GL_FLOAT), ("i", GL_INT)
                                                            GL_VERTEX_ARRAY, _gt, 3)
 
 
-def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
-    """Elements ``index`` of an enabled client array as float64 (n, size)."""
+def _fetch(ctx, kind, index: np.ndarray, convert: bool = True) -> np.ndarray | None:
+    """Elements ``index`` of an enabled client array as float64 (n, size) (a vertex array's
+    rows of their own type, possibly a view, when not ``convert``)."""
     if not ctx.client_caps[kind] or kind not in ctx.arrays:
         return None
     size, type_, stride, data = ctx.arrays[kind]
@@ -1408,19 +1409,21 @@ def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
                              f"{rows.shape[0]} elements of the client array")
         out = rows[index]
     if kind in (GL_VERTEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_FOG_COORD_ARRAY):
-        return out.astype(np.float64)
+        return out.astype(np.float64) if convert else out
     return cv.normalize_int_array(out)
 
 
 def _gather(ctx, index: np.ndarray):
     """(obj (n,4), normals (n,3), colours (n,4)) for the array elements ``index``, or None."""
-    v = _fetch(ctx, GL_VERTEX_ARRAY, index)
+    v = _fetch(ctx, GL_VERTEX_ARRAY, index, convert=False)
     if v is None:
         return None
     n = v.shape[0]
-    obj = np.zeros((n, 4))
-    obj[:, 3] = 1.0
-    obj[:, : v.shape[1]] = v
+    obj = np.empty((n, 4))
+    obj[:, : v.shape[1]] = v   # to float64 as astype converts
+    if v.shape[1] < 4:
+        obj[:, v.shape[1]:3] = 0.0
+        obj[:, 3] = 1.0
     # the current normal / colour for every vertex: a read-only broadcast, not n copies
     nrm = _fetch(ctx, GL_NORMAL_ARRAY, index)
     if nrm is None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong.runtime.threads import n_threads, ranges, ro, run_parts
+from phong.runtime.threads import fill, n_threads, ranges, ro, run_parts
 
 __all__ = ["rgba8", "fill_color"]
 
@@ -51,6 +51,6 @@ def fill_color(color: np.ndarray, value: np.ndarray) -> None:
     16-byte element per pixel (a broadcast assignment of 4 floats runs ~30x slower)."""
     v = np.ascontiguousarray(value, np.float32)
     if color.flags.c_contiguous and color.dtype == np.float32 and color.shape[1:] == (4,):
-        color.view(np.complex128).reshape(-1).fill(v.view(np.complex128)[0])
+        fill(color.view(np.complex128).reshape(-1), v.view(np.complex128)[0])   # on every core
     else:
         color[:] = v
