@@ -60,7 +60,7 @@ def _snap(v):
 @helper
 def _frac_half(v):
     """v − floor(v) − ½ in float32 (v float32)."""
-    return np.float32(np.float32(v - np.float32(math.floor(v))) - np.float32(0.5))
+    return np.float32(np.float32(v - np.floor(v)) - np.float32(0.5))
 
 
 @helper
@@ -229,8 +229,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
         dxdy = np.float32(dx / dy) if dy != zero32 else zero32
         if xmaj:
             y2dx = half if (y2d == -half and dy < zero32) else y2d
-            i1 = np.float32(np.float32(y1 - np.float32(math.floor(y1))) + np.float32(x1d * dydx))
-            i2 = np.float32(np.float32(y2 - np.float32(math.floor(y2))) + np.float32(x2d * dydx))
+            i1 = np.float32(np.float32(y1 - np.floor(y1)) + np.float32(x1d * dydx))
+            i2 = np.float32(np.float32(y2 - np.floor(y2)) + np.float32(x2d * dydx))
             if np.float32(abs(x1d) + abs(y1d)) < half:
                 start_ = True
             elif _sign(x1d) == _sign(-dx):
@@ -249,8 +249,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
                 end_ = (i2 < one32) and (i2 > zero32)
         else:
             x2dy = half if (x2d == -half and dx < zero32) else x2d
-            i1 = np.float32(np.float32(x1 - np.float32(math.floor(x1))) + np.float32(y1d * dxdy))
-            i2 = np.float32(np.float32(x2 - np.float32(math.floor(x2))) + np.float32(y2d * dxdy))
+            i1 = np.float32(np.float32(x1 - np.floor(x1)) + np.float32(y1d * dxdy))
+            i2 = np.float32(np.float32(x2 - np.floor(x2)) + np.float32(y2d * dxdy))
             if np.float32(abs(x1d) + abs(y1d)) < half:
                 start_ = True
             elif _sign(-y1d) == _sign(dy):
