@@ -325,6 +325,21 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
         fx1, fy1 = np.float64(x1), np.float64(y1)
         ddx64 = np.float64(np.float32(x2 - x1))
         ddy64 = np.float64(np.float32(y2 - y1))
+        # corners 0, 3 lie across the line from end a, 1, 2 from end b: the same share
+        # of the second vertex and 1/w (u runs along the major axis only)
+        if xmaj:
+            ua = (np.float64(Xa) / FIX + 0.5 - fx1) / ddx64
+            ub = (np.float64(Xb) / FIX + 0.5 - fx1) / ddx64
+        else:
+            ua = (np.float64(Ya) / FIX + 0.5 - fy1) / ddy64
+            ub = (np.float64(Yb) / FIX + 0.5 - fy1) / ddy64
+        qa = q1 + ua * (q2 - q1)
+        qb = q1 + ub * (q2 - q1)
+        sa = ua * q2 / qa if qa != 0.0 else ua
+        sb = ub * q2 / qb if qb != 0.0 else ub
+        va_, vb_ = wa + sa * (wb - wa), wa + sb * (wb - wa)
+        w_a, w_b = 1.0 / qa, 1.0 / qb
+        iw_a, iw_b = 1.0 / w_a, 1.0 / w_b
         ok = True
         for k in range(4):
             if k == 0:
@@ -335,14 +350,10 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
                 X, Y = Xb + hx, Yb + hy
             else:
                 X, Y = Xa + hx, Ya + hy
-            if xmaj:
-                u = (np.float64(X) / FIX + 0.5 - fx1) / ddx64
-            else:
-                u = (np.float64(Y) / FIX + 0.5 - fy1) / ddy64
-            q = q1 + u * (q2 - q1)
-            s = u * q2 / q if q != 0.0 else u
-            qf[l, 4 + k] = wa + s * (wb - wa)
-            w = 1.0 / q
+            end_a = k == 0 or k == 3
+            w = w_a if end_a else w_b
+            qf[l, 4 + k] = va_ if end_a else vb_
+            qf[l, k] = iw_a if end_a else iw_b
             if (fast and w >= W_MIN and w <= W_MAX and X >= xlo and X <= xhi and Y >= ylo
                     and Y <= yhi):
                 Xr, Yr = X, Y   # _corner's round trip is the identity here
@@ -352,7 +363,6 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
                 ok = ok and good
             cX[k] = Xr
             cY[k] = Yr
-            qf[l, k] = 1.0 / w
         if not ok:
             status[l] = UNSUPPORTED
             continue
