@@ -172,14 +172,15 @@ def eye_and_mesa_clip(obj: np.ndarray, modelview: np.ndarray, mesa_modelview: np
     m = np.ascontiguousarray(mesa_mvp(mesa_modelview, mesa_projection))
     eye = np.empty_like(obj)
     clip = np.empty_like(obj)
-    _eye_mesa_clip(ro(obj), ro(np.ascontiguousarray(modelview, np.float64)), ro(m), eye, clip)
+    args = (ro(obj), ro(np.ascontiguousarray(modelview, np.float64)), ro(m), eye, clip)
+    run_parts(_eye_mesa_clip, [(*args, a, b) for a, b in shares(obj.shape[0], 32768)])
     return eye, clip
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _eye_mesa_clip(obj, MV, m, eye, out):
-    """_homogeneous' eye rows and _mesa_clip's rows, per vertex."""
-    for v in range(obj.shape[0]):
+def _eye_mesa_clip(obj, MV, m, eye, out, start, stop):
+    """_homogeneous' eye rows and _mesa_clip's rows, per vertex (rows start..stop-1)."""
+    for v in range(start, stop):
         x, y, z, w = obj[v, 0], obj[v, 1], obj[v, 2], obj[v, 3]
         for r in range(4):
             eye[v, r] = MV[r, 0] * x + MV[r, 1] * y + MV[r, 2] * z + MV[r, 3] * w

@@ -647,6 +647,14 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
         else:
             for k in range(4):
                 wt = qf[l, 4 + k]
+                if k == 3 and wt == qf[l, 4]:   # a line's corners 0 and 3 (setup_lines)
+                    for c in range(K):
+                        ca[3, c] = ca[0, c]
+                    continue
+                if k == 2 and wt == qf[l, 5]:   # and 1 and 2
+                    for c in range(K):
+                        ca[2, c] = ca[1, c]
+                    continue
                 for c in range(K):
                     ca[k, c] = np.float32(attr[a, c] * (1.0 - wt) + attr[b, c] * wt)
         if point:
