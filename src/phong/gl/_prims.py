@@ -27,6 +27,7 @@ _NO_PROV = np.zeros(0, np.int64)
 _NO_TRIS.flags.writeable = False
 _NO_PROV.flags.writeable = False
 _NO_SEC = np.zeros((1, 4))
+_SCRATCH_MAX = 32 << 20   # bytes of one kept work array (_scratch)
 _UNIT: list = []   # raster.prims.setup_points1's constants (unit_point), made at first use
 
 
@@ -101,14 +102,30 @@ def _exact(d: Direct) -> np.ndarray:
     return prims.exact_corners(d.viewport, _lines.GUARD_BAND)
 
 
-def _setup(ctx, batch):
-    """Run the setup kernel of a Direct batch: (status, qi, qf) (raster.prims)."""
+def _scratch(ctx, key, n: int, cols: int | None, dtype) -> np.ndarray:
+    """An (n, cols) (or (n,)) work array of the context, kept between flushes (``key``
+    names it):
+    the setup records never leave a flush, and a fresh 10 MB a frame costs its page
+    faults each time."""
+    store = ctx.__dict__.setdefault("_prims_scratch", {})
+    a = store.get(key)
+    if a is None or a.shape[0] < n:
+        a = np.empty((max(n, 1024),) if cols is None else (max(n, 1024), cols), dtype)
+        if a.nbytes <= _SCRATCH_MAX:   # a huge batch's records are not kept
+            store[key] = a
+    return a[:n]
+
+
+def _setup(ctx, batch, i: int = 0):
+    """Run the setup kernel of a Direct batch (the pass's i-th): (status, qi, qf)
+    (raster.prims)."""
     d = batch.expand
     wv, cv, guard = _constants(d)
     clip = np.ascontiguousarray(batch.clip, np.float64)
     n = clip.shape[0] if d.seg is None else d.seg.shape[0]
-    out = (np.empty(n, np.int8), np.empty((n, prims.QI_COLS), np.int32),
-           np.empty((n, prims.QF_COLS)))
+    out = (_scratch(ctx, ("status", i), n, None, np.int8),
+           _scratch(ctx, ("qi", i), n, prims.QI_COLS, np.int32),
+           _scratch(ctx, ("qf", i), n, prims.QF_COLS, np.float64))
     H = ctx.height
     if d.seg is None:
         prims.run_setup(prims.setup_points, n, (clip, d.size, wv, cv, guard, H, *out))
@@ -156,7 +173,9 @@ def _draw_unit_points(ctx, b, f, write, zlo, zhi, depth) -> None:
     if not _UNIT:
         _UNIT.extend(prims.unit_point())
     t, e1, e2, fa, swapped = _UNIT
-    pix, zs, rgba = np.empty(n, np.int64), np.empty(n, np.float32), np.empty((n, 4), np.float32)
+    pix = _scratch(ctx, "pix", n, None, np.int64)
+    zs = _scratch(ctx, "zs", n, None, np.float32)
+    rgba = _scratch(ctx, "rgba", n, 4, np.float32)
     prims.run_setup(prims.setup_points1, n, (clip, wv, ctx.width, ctx.height, prim, sec, nsec,
                                              d.flat, zlo, zhi, e1, e2, fa, swapped, pix, zs,
                                              rgba))
@@ -193,7 +212,7 @@ def draw(ctx, batches, key) -> bool:
     first); False, with the batches turned into quads, when a quad would need the
     rasterizer's clipper (never for finite input: the guard band holds the widest)."""
     viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
-    setups = [None if _unit_points(ctx, b) else _setup(ctx, b) for b in batches]
+    setups = [None if _unit_points(ctx, b) else _setup(ctx, b, i) for i, b in enumerate(batches)]
     if any(s is not None and (s[0] == prims.UNSUPPORTED).any() for s in setups):
         for b in batches:
             _fallback(ctx, b)
