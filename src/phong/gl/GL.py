@@ -36,6 +36,7 @@ from __future__ import annotations
 import ctypes
 import math
 import struct
+import weakref
 from collections.abc import Callable
 
 import numpy as np
@@ -1382,8 +1383,9 @@ for _t, _gt in (("b", GL_BYTE), ("d", GL_DOUBLE), ("f", GL_FLOAT), ("i", GL_INT)
                                                            GL_VERTEX_ARRAY, _gt, 3)
 
 
-def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
-    """Elements ``index`` of an enabled client array as float64 (n, size)."""
+def _fetch(ctx, kind, index: np.ndarray, convert: bool = True) -> np.ndarray | None:
+    """Elements ``index`` of an enabled client array as float64 (n, size) (a vertex array's
+    rows of their own type, possibly a view, when not ``convert``)."""
     if not ctx.client_caps[kind] or kind not in ctx.arrays:
         return None
     size, type_, stride, data = ctx.arrays[kind]
@@ -1398,30 +1400,41 @@ def _fetch(ctx, kind, index: np.ndarray) -> np.ndarray | None:
         rows = np.lib.stride_tricks.as_strided(raw, shape=(n, size * item),
                                                strides=(stride, 1))
         rows = np.ascontiguousarray(rows).view(flat.dtype).reshape(n, size)
-    if index.size and (index.max() >= rows.shape[0] or index.min() < 0):
-        raise IndexError(f"array element {int(index.max())} is beyond the "
-                         f"{rows.shape[0]} elements of the client array")
-    out = rows[index]
+    span = _RANGE.get(id(index))
+    if span is not None and span[0]() is index:   # glDrawArrays' first .. first + count - 1
+        lo, n = span[1], index.shape[0]
+        if n and (lo + n > rows.shape[0] or lo < 0):
+            raise IndexError(f"array element {lo + n - 1} is beyond the "
+                             f"{rows.shape[0]} elements of the client array")
+        out = rows[lo:lo + n]
+    else:
+        if index.size and (index.max() >= rows.shape[0] or index.min() < 0):
+            raise IndexError(f"array element {int(index.max())} is beyond the "
+                             f"{rows.shape[0]} elements of the client array")
+        out = rows[index]
     if kind in (GL_VERTEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_FOG_COORD_ARRAY):
-        return out.astype(np.float64)
+        return out.astype(np.float64) if convert else out
     return cv.normalize_int_array(out)
 
 
 def _gather(ctx, index: np.ndarray):
     """(obj (n,4), normals (n,3), colours (n,4)) for the array elements ``index``, or None."""
-    v = _fetch(ctx, GL_VERTEX_ARRAY, index)
+    v = _fetch(ctx, GL_VERTEX_ARRAY, index, convert=False)
     if v is None:
         return None
     n = v.shape[0]
-    obj = np.zeros((n, 4))
-    obj[:, 3] = 1.0
-    obj[:, : v.shape[1]] = v
+    obj = np.empty((n, 4))
+    obj[:, : v.shape[1]] = v   # to float64 as astype converts
+    if v.shape[1] < 4:
+        obj[:, v.shape[1]:3] = 0.0
+        obj[:, 3] = 1.0
+    # the current normal / colour for every vertex: a read-only broadcast, not n copies
     nrm = _fetch(ctx, GL_NORMAL_ARRAY, index)
     if nrm is None:
-        nrm = np.tile(np.array(ctx.current_normal), (n, 1))
+        nrm = np.broadcast_to(np.array(ctx.current_normal, np.float64), (n, 3))
     col = _fetch(ctx, GL_COLOR_ARRAY, index)
     if col is None:
-        col = np.tile(np.array(ctx.current_color), (n, 1))
+        col = np.broadcast_to(np.array(ctx.current_color, np.float64), (n, 4))
     elif col.shape[1] == 3:
         col = np.concatenate([col, np.ones((n, 1))], axis=1)
     return obj, nrm, col
@@ -1443,11 +1456,20 @@ def _draw_gathered(ctx, mode, obj, nrm, col, indexed=False, per_vertex_colors=Fa
                per_vertex_colors=per_vertex_colors, edges=edges, texcoords=texcoords)
 
 
+# the index array of the last glDrawArrays (id -> (weak reference, first)): _fetch takes
+# its rows as one slice, not a gather (the array is internal and read-only)
+_RANGE: dict = {}
+
+
 def _draw_arrays_index(ctx, mode, first, count):
     mode = _enum(mode, PRIMITIVE_MODES)
     if int(count) < 0:
         raise Fail(GL_INVALID_VALUE)
-    return mode, np.arange(int(first), int(first) + int(count), dtype=np.int64)
+    index = np.arange(int(first), int(first) + int(count), dtype=np.int64)
+    index.flags.writeable = False
+    _RANGE.clear()
+    _RANGE[id(index)] = (weakref.ref(index), int(first))
+    return mode, index
 
 
 _NO_CACHE: dict = {}

@@ -33,6 +33,7 @@ from phong.runtime.jit import helper, smax, smin
 from phong.runtime.threads import n_threads, ranges, run_parts
 
 __all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw",
+           "setup_points1", "write_fragments", "unit_point", "exact_window",
            "QI_COLS", "QF_COLS", "DRAWN", "DROPPED", "UNSUPPORTED"]
 
 FIX = 256
@@ -59,7 +60,7 @@ def _snap(v):
 @helper
 def _frac_half(v):
     """v − floor(v) − ½ in float32 (v float32)."""
-    return np.float32(np.float32(v - np.float32(math.floor(v))) - np.float32(0.5))
+    return np.float32(np.float32(v - np.floor(v)) - np.float32(0.5))
 
 
 @helper
@@ -133,13 +134,17 @@ def _sign(v):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop):
+def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start, stop):
     """Segments seg[start:stop] (L, 2) of clip-space vertices clip (N, 4) (float32 values)
     as raster.lines.lines(…, planes=None, stipple=None, smooth=False) sets them up:
     status (L,) DROPPED / DRAWN / UNSUPPORTED, and the quad records qi (L, QI_COLS) int32
     (corners X, Y fixed point, rows spanned) and qf (L, QF_COLS) float64 (corners' 1/w and
     share of the second vertex, llvmpipe's depth coefficients a0, dadx, dady). wv:
-    window_positions' float32 (sx, tx, sy, ty, sz, tz); cv, guard: _corner's."""
+    window_positions' float32 (sx, tx, sy, ty, sz, tz); cv, guard: _corner's; exact:
+    [flag, X, Y bounds] of the corners that keep their coordinates through _corner
+    (exact_corners), or flag 0."""
+    fast = exact[0] != 0.0
+    xlo, xhi, ylo, yhi = exact[1], exact[2], exact[3], exact[4]
     half = np.float32(0.5)
     zero32 = np.float32(0.0)
     one32 = np.float32(1.0)
@@ -224,8 +229,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop)
         dxdy = np.float32(dx / dy) if dy != zero32 else zero32
         if xmaj:
             y2dx = half if (y2d == -half and dy < zero32) else y2d
-            i1 = np.float32(np.float32(y1 - np.float32(math.floor(y1))) + np.float32(x1d * dydx))
-            i2 = np.float32(np.float32(y2 - np.float32(math.floor(y2))) + np.float32(x2d * dydx))
+            i1 = np.float32(np.float32(y1 - np.floor(y1)) + np.float32(x1d * dydx))
+            i2 = np.float32(np.float32(y2 - np.floor(y2)) + np.float32(x2d * dydx))
             if np.float32(abs(x1d) + abs(y1d)) < half:
                 start_ = True
             elif _sign(x1d) == _sign(-dx):
@@ -244,8 +249,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop)
                 end_ = (i2 < one32) and (i2 > zero32)
         else:
             x2dy = half if (x2d == -half and dx < zero32) else x2d
-            i1 = np.float32(np.float32(x1 - np.float32(math.floor(x1))) + np.float32(y1d * dxdy))
-            i2 = np.float32(np.float32(x2 - np.float32(math.floor(x2))) + np.float32(y2d * dxdy))
+            i1 = np.float32(np.float32(x1 - np.floor(x1)) + np.float32(y1d * dxdy))
+            i2 = np.float32(np.float32(x2 - np.floor(x2)) + np.float32(y2d * dxdy))
             if np.float32(abs(x1d) + abs(y1d)) < half:
                 start_ = True
             elif _sign(-y1d) == _sign(dy):
@@ -320,6 +325,21 @@ def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop)
         fx1, fy1 = np.float64(x1), np.float64(y1)
         ddx64 = np.float64(np.float32(x2 - x1))
         ddy64 = np.float64(np.float32(y2 - y1))
+        # corners 0, 3 lie across the line from end a, 1, 2 from end b: the same share
+        # of the second vertex and 1/w (u runs along the major axis only)
+        if xmaj:
+            ua = (np.float64(Xa) / FIX + 0.5 - fx1) / ddx64
+            ub = (np.float64(Xb) / FIX + 0.5 - fx1) / ddx64
+        else:
+            ua = (np.float64(Ya) / FIX + 0.5 - fy1) / ddy64
+            ub = (np.float64(Yb) / FIX + 0.5 - fy1) / ddy64
+        qa = q1 + ua * (q2 - q1)
+        qb = q1 + ub * (q2 - q1)
+        sa = ua * q2 / qa if qa != 0.0 else ua
+        sb = ub * q2 / qb if qb != 0.0 else ub
+        va_, vb_ = wa + sa * (wb - wa), wa + sb * (wb - wa)
+        w_a, w_b = 1.0 / qa, 1.0 / qb
+        iw_a, iw_b = 1.0 / w_a, 1.0 / w_b
         ok = True
         for k in range(4):
             if k == 0:
@@ -330,20 +350,19 @@ def setup_lines(clip, seg, width, wv, cv, guard, H, status, qi, qf, start, stop)
                 X, Y = Xb + hx, Yb + hy
             else:
                 X, Y = Xa + hx, Ya + hy
-            if xmaj:
-                u = (np.float64(X) / FIX + 0.5 - fx1) / ddx64
+            end_a = k == 0 or k == 3
+            w = w_a if end_a else w_b
+            qf[l, 4 + k] = va_ if end_a else vb_
+            qf[l, k] = iw_a if end_a else iw_b
+            if (fast and w >= W_MIN and w <= W_MAX and X >= xlo and X <= xhi and Y >= ylo
+                    and Y <= yhi):
+                Xr, Yr = X, Y   # _corner's round trip is the identity here
             else:
-                u = (np.float64(Y) / FIX + 0.5 - fy1) / ddy64
-            q = q1 + u * (q2 - q1)
-            s = u * q2 / q if q != 0.0 else u
-            qf[l, 4 + k] = wa + s * (wb - wa)
-            w = 1.0 / q
-            w32 = np.float32(w)
-            Xr, Yr, good = _corner(X, Y, w, w32, np.float32(1.0) / w32, cv, guard)
-            ok = ok and good
+                w32 = np.float32(w)
+                Xr, Yr, good = _corner(X, Y, w, w32, np.float32(1.0) / w32, cv, guard)
+                ok = ok and good
             cX[k] = Xr
             cY[k] = Yr
-            qf[l, k] = 1.0 / w
         if not ok:
             status[l] = UNSUPPORTED
             continue
@@ -403,6 +422,124 @@ def setup_points(clip, size, wv, cv, guard, H, status, qi, qf, start, stop):
             status[p] = UNSUPPORTED
             continue
         status[p] = DRAWN if _store(p, cX, cY, np.float64(z), 0.0, 0.0, H, qi, qf) else DROPPED
+
+
+# The round trip of a corner through clip space (_corner) returns its fixed-point X, Y
+# unchanged when every window coordinate is within ±EXACT_SPAN, the viewport at most
+# EXACT_VIEWPORT wide and high, and the corner's w in [W_MIN, W_MAX] (docs/PERFORMANCE.md,
+# "Points and lines, round 4": its float32 error stays below ½ of a 1/256 pixel, so rint
+# recovers the integer): the fast kernels skip it there.
+EXACT_SPAN, EXACT_VIEWPORT = 8192.0, 4096
+W_MIN, W_MAX = 2.0 ** -60, 2.0 ** 60
+
+
+def exact_window(viewport, reach: float) -> bool:
+    """Corners up to ``reach`` pixels beyond the viewport keep their X, Y through _corner."""
+    vx, vy, vw, vh = (float(v) for v in viewport)
+    return (vw <= EXACT_VIEWPORT and vh <= EXACT_VIEWPORT
+            and max(abs(vx), abs(vx + vw)) + reach <= EXACT_SPAN
+            and max(abs(vy), abs(vy + vh)) + reach <= EXACT_SPAN)
+
+
+def exact_corners(viewport, guard_band: float) -> np.ndarray:
+    """setup_lines' ``exact``: [1, X lo, X hi, Y lo, Y hi] (fixed point, window − ½) of the
+    corners at least a pixel inside the guard band (so _corner would keep them: inside,
+    and their x, y in clip space far from its planes), when the whole band is within
+    exact_window; else [0, …]."""
+    vx, vy, vw, vh = (float(v) for v in viewport)
+    if not exact_window(viewport, guard_band + 1.0):
+        return np.zeros(5)
+    g = guard_band - 1.0
+    return np.array([1.0, math.ceil((vx - g - 0.5) * FIX), math.floor((vx + vw + g - 0.5) * FIX),
+                     math.ceil((vy - g - 0.5) * FIX), math.floor((vy + vh + g - 0.5) * FIX)])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def unit_point():
+    """The triangle of a size-1 point's quad that covers its pixel, as draw_quads finds it:
+    (t, e1, e2, 2·area, swapped) at the pixel. The quad is the pixel's square of side 256
+    around its centre for every point; edge values at the centre are translation
+    invariant (integers), so these are the same for all points."""
+    X = np.array([-128, 128, 128, -128], np.int64)
+    Y = np.array([-128, -128, 128, 128], np.int64)
+    for t in range(2):
+        c1 = 2 if t == 0 else 3
+        c2 = 1 if t == 0 else 2
+        (drawn, bx0, bx1, by0, by1, A0, B0, C0, A1, B1, C1, g1, A2, B2, C2, g2,
+         za, zx, zy, w0, w1, w2, swapped, fa) = _tri(
+            t, X[0], Y[0], X[c1], Y[c1], X[c2], Y[c2], 1.0, 1.0, 1.0, 0.5, 0.0, 0.0, 1.0, 1, 1)
+        if drawn and C0 >= 0 and C1 >= 0 and C2 >= 0:
+            return t, np.float64(C1 + g1), np.float64(C2 + g2), fa, swapped
+    return -1, 0.0, 0.0, 0.0, False
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def setup_points1(clip, wv, W, H, prim, sec, nsec, flat, zlo, zhi, e1, e2, fa, swapped,
+                  pix, zs, rgba, start, stop):
+    """Size-1 points clip[start:stop] whose corners keep their coordinates (exact_window;
+    the caller checked): each one's pixel pix (−1: none), depth zs and colour rgba as
+    setup_points + draw_quads compute them, without the quad. The caller checked that no
+    point's w is in (0, W_MIN) or above W_MAX (points_exact)."""
+    sx, tx, sy, ty = np.float32(wv[0]), np.float32(wv[1]), np.float32(wv[2]), np.float32(wv[3])
+    sz, tz = np.float32(wv[4]), np.float32(wv[5])
+    zero32 = np.float32(0.0)
+    m12 = 1.0 if swapped else 0.0
+    m11 = 0.0 if swapped else 1.0
+    for p in range(start, stop):
+        pix[p] = -1
+        finite = True
+        for c in range(4):
+            if not math.isfinite(clip[p, c]):
+                finite = False
+        if not finite:
+            continue
+        x_, y_, z_, w_ = (np.float32(clip[p, 0]), np.float32(clip[p, 1]),
+                          np.float32(clip[p, 2]), np.float32(clip[p, 3]))
+        if (w_ - x_ < zero32 or x_ + w_ < zero32 or w_ - y_ < zero32 or y_ + w_ < zero32
+                or z_ + w_ < zero32 or w_ - z_ < zero32):
+            continue
+        x, y, z, q = _window(x_, y_, z_, w_, sx, tx, sy, ty, sz, tz, False)
+        bx, by = _snap(x) >> 8, _snap(y) >> 8
+        if bx < 0 or bx >= W or by < 0 or by >= H:
+            continue
+        # draw_quads' depth: the constant plane za = a0, zx = zy = −0.0
+        zc = np.float64(z) + np.float64(by) * -0.0
+        zs[p] = np.float32(smin(smax(zc + np.float64(bx) * -0.0, zlo), zhi))
+        pix[p] = by * W + bx
+        if flat:
+            for c in range(4):
+                v = np.float32(prim[p, c])
+                if nsec:
+                    v = np.float32(v + np.float32(sec[p, c]))
+                rgba[p, c] = clamp01(v)
+            continue
+        iwq = 1.0 / (1.0 / q)   # the corners' 1/w as setup_points stores it
+        b0, b1, b2 = pixel_weights(e1, e2, fa, iwq, iwq, iwq, 1.0, 0.0, 0.0, 0.0, m11, m12,
+                                   0.0, m12, m11)
+        for c in range(4):
+            a = np.float32(prim[p, c])
+            v = lerp3(b0, b1, b2, a, a, a)
+            if nsec:
+                a = np.float32(sec[p, c])
+                v = np.float32(v + lerp3(b0, b1, b2, a, a, a))
+            rgba[p, c] = clamp01(v)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def write_fragments(pix, zs, rgba, depth, color, func, write):
+    """The fragments (pixel, depth, colour) in order through the depth test into depth
+    (H·W,) and color (H·W, 4); a pixel −1 is none."""
+    for f in range(pix.shape[0]):
+        p = pix[f]
+        if p < 0:
+            continue
+        zf = zs[f]
+        if not _depth_pass(func, zf, depth[p]):
+            continue
+        if write:
+            depth[p] = zf
+        for c in range(4):
+            color[p, c] = rgba[f, c]
 
 
 MIN_SHARE = 16384   # primitives per thread below which one thread sets them all up
@@ -510,6 +647,14 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
         else:
             for k in range(4):
                 wt = qf[l, 4 + k]
+                if k == 3 and wt == qf[l, 4]:   # a line's corners 0 and 3 (setup_lines)
+                    for c in range(K):
+                        ca[3, c] = ca[0, c]
+                    continue
+                if k == 2 and wt == qf[l, 5]:   # and 1 and 2
+                    for c in range(K):
+                        ca[2, c] = ca[1, c]
+                    continue
                 for c in range(K):
                     ca[k, c] = np.float32(attr[a, c] * (1.0 - wt) + attr[b, c] * wt)
         if point:
@@ -520,6 +665,99 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
         s = _frame(a0, gx, gy)
         zx_, zy_ = gx * s, gy * s
         X0, Y0, w0 = np.int64(qi[l, 0]), np.int64(qi[l, 4]), qf[l, 0]
+        X1, Y1 = np.int64(qi[l, 1]), np.int64(qi[l, 5])
+        X2, Y2 = np.int64(qi[l, 2]), np.int64(qi[l, 6])
+        X3, Y3 = np.int64(qi[l, 3]), np.int64(qi[l, 7])
+        xmajor = X3 == X0 and X2 == X1 and Y3 - Y0 == Y2 - Y1 and abs(Y3 - Y0) == FIX
+        ymajor = Y3 == Y0 and Y2 == Y1 and X3 - X0 == X2 - X1 and abs(X3 - X0) == FIX
+        if (xmajor and X1 != X0) or (ymajor and Y1 != Y0):
+            # a width-1 line quad whose corners kept their coordinates: corners 0, 3 and
+            # 1, 2 a pixel apart across the major axis, so each column (x-major) or row
+            # of pixel centres meets the strip between its long edges 0-1 and 3-2 (one
+            # inclusive, one not: they run opposite ways) at exactly one pixel — found
+            # from the strip's centre line, then tested exactly against both triangles
+            # (each pixel once; the diagonal 0-2 sends it to one of them)
+            (d0, _bx0, _bx1, _by0, _by1, P0A0, P0B0, P0C0, P0A1, P0B1, P0C1, P0g1, P0A2,
+             P0B2, P0C2, P0g2, P0za, P0zx, P0zy, P0w0, P0w1, P0w2, P0sw, P0fa) = _tri(
+                0, X0, Y0, X2, Y2, X1, Y1, w0, qf[l, 2], qf[l, 1], a0, zx_, zy_, s, W, H)
+            (d1, _cx0, _cx1, _cy0, _cy1, P1A0, P1B0, P1C0, P1A1, P1B1, P1C1, P1g1, P1A2,
+             P1B2, P1C2, P1g2, P1za, P1zx, P1zy, P1w0, P1w1, P1w2, P1sw, P1fa) = _tri(
+                1, X0, Y0, X3, Y3, X2, Y2, w0, qf[l, 3], qf[l, 2], a0, zx_, zy_, s, W, H)
+            if not (d0 or d1):
+                continue
+            # a covered pixel lies in its triangle's box; the boxes were clipped to the
+            # framebuffer, and the band's rows apply
+            j_lo, j_hi = smax(band0, 0), smin(band1, H) - 1
+            if xmajor:
+                m0 = smax((smin(X0, X1) + FIX - 1) >> 8, 0)
+                m1 = smin(smax(X0, X1) >> 8, W - 1)
+                slope = np.float64(Y1 - Y0) / np.float64(X1 - X0)
+                base = 0.5 * np.float64(Y0 + Y3)
+                org = np.float64(X0)
+            else:
+                m0 = smax((smin(Y0, Y1) + FIX - 1) >> 8, j_lo)
+                m1 = smin(smax(Y0, Y1) >> 8, j_hi)
+                slope = np.float64(X1 - X0) / np.float64(Y1 - Y0)
+                base = 0.5 * np.float64(X0 + X3)
+                org = np.float64(Y0)
+            for m in range(m0, m1 + 1):
+                nc = np.int64(math.floor((base + (np.float64(m * FIX) - org) * slope)
+                                         * (1.0 / FIX) + 0.5))
+                tri = -1
+                i = j = 0
+                for k in range(3):   # the centre line's pixel, else (a tie) one beside
+                    n = nc if k == 0 else (nc - 1 if k == 1 else nc + 1)
+                    i, j = (m, n) if xmajor else (n, m)
+                    if d0 and ((P0A0 * i + P0B0 * j + P0C0) | (P0A1 * i + P0B1 * j + P0C1)
+                               | (P0A2 * i + P0B2 * j + P0C2)) >= 0:
+                        tri = 0
+                        break
+                    if d1 and ((P1A0 * i + P1B0 * j + P1C0) | (P1A1 * i + P1B1 * j + P1C1)
+                               | (P1A2 * i + P1B2 * j + P1C2)) >= 0:
+                        tri = 1
+                        break
+                if tri < 0 or i < 0 or i >= W or j < j_lo or j > j_hi:
+                    continue
+                if tri == 0:
+                    c1, c2 = 2, 1
+                    (A1, B1, C1, g1, A2, B2, C2, g2, za, zx, zy, tw0, w1, w2, swapped,
+                     fa) = (P0A1, P0B1, P0C1, P0g1, P0A2, P0B2, P0C2, P0g2, P0za, P0zx,
+                            P0zy, P0w0, P0w1, P0w2, P0sw, P0fa)
+                else:
+                    c1, c2 = 3, 2
+                    (A1, B1, C1, g1, A2, B2, C2, g2, za, zx, zy, tw0, w1, w2, swapped,
+                     fa) = (P1A1, P1B1, P1C1, P1g1, P1A2, P1B2, P1C2, P1g2, P1za, P1zx,
+                            P1zy, P1w0, P1w1, P1w2, P1sw, P1fa)
+                fi = np.float64(i)
+                fj = np.float64(j)
+                zc = za + fj * zy
+                zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
+                p = j * W + i
+                if not _depth_pass(func, zf, depth[p]):
+                    continue
+                if write:
+                    depth[p] = zf
+                if flat:
+                    for c in range(4):
+                        v = ca[0, c]
+                        if nsec:
+                            v = np.float32(v + ca[0, 4 + c])
+                        color[p, c] = clamp01(v)
+                    continue
+                m12 = 1.0 if swapped else 0.0
+                m11 = 0.0 if swapped else 1.0
+                e1r = np.float64(B1) * fj + np.float64(C1 + g1)
+                e2r = np.float64(B2) * fj + np.float64(C2 + g2)
+                b0, b1, b2 = pixel_weights(e1r + fi * np.float64(A1),
+                                           e2r + fi * np.float64(A2), fa, tw0, w1, w2,
+                                           1.0, 0.0, 0.0, 0.0, m11, m12, 0.0, m12, m11)
+                for c in range(4):
+                    v = lerp3(b0, b1, b2, ca[0, c], ca[c1, c], ca[c2, c])
+                    if nsec:
+                        v = np.float32(v + lerp3(b0, b1, b2, ca[0, 4 + c], ca[c1, 4 + c],
+                                                 ca[c2, 4 + c]))
+                    color[p, c] = clamp01(v)
+            continue
         for t in range(2):
             c1 = 2 if t == 0 else 3
             c2 = 1 if t == 0 else 2
