@@ -36,29 +36,25 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
+from phong.pipeline.pixel import clamp01, lerp3, pixel_weights, swapped_weights
 from phong.pipeline.raster._kernels import (
+    FIX,
+    SMALL,
     _clamp_span,
     _depth_pass,
+    _edge,
     _entry_setup,
+    _setup,
     _tile_rect,
+    _zplane,
     coverage_setup,
     entry_map,
     entry_row,
 )
 from phong.pipeline.raster.core import DEPTH_FUNCS, TILE, Binned
 from phong.pipeline.raster.tables import (
-    AREA2,
-    E1_A,
-    E1_B,
-    E1_C,
-    E2_A,
-    E2_B,
-    E2_C,
     ENTRY_COLS,
-    INV_W,
     TRI,
-    VMAP,
 )
 from phong.runtime.jit import helper, smax, smin
 from phong.runtime.layout import Layout
@@ -1558,7 +1554,6 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
     (_stencil_depth without stencil) and the colour write (_write_color) are written out
     on scalars: an inline helper that takes arrays binds them to new variables, an atomic
     reference count update each per fragment (docs/PERFORMANCE.md, branch fragspeed)."""
-    tab = np.empty((1, ENTRY_COLS))
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
     sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
@@ -1583,38 +1578,75 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
             continue
         for e in range(tile_start[k], tile_start[k + 1]):
             s = items[e]
-            (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
-             jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
+            # coverage_setup and _entry_setup written out on scalars, the setup once (the
+            # two helpers each run it, and the entry table went through memory)
+            (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
+             va, vb, vc) = _setup(s, tris, verts)
+            A0, B0, C0, _ = _edge(X1, Y1, X2, Y2)
+            A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
+            A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
+            jlo = smax(y0, (smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8)
+            jhi = smin(y1 - 1, smax(smax(Y0, Y1), Y2) >> 8)
+            ilo = smax(x0, (smin(smin(X0, X1), X2) + FIX - 1) >> 8)
+            ihi = smin(x1 - 1, smax(smax(X0, X1), X2) >> 8)
             if jlo > jhi or ilo > ihi:
                 continue
-            _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, 0)
-            m00, m01, m02, m10, m11, m12, m20, m21, m22 = (
-                tab[0, VMAP], tab[0, VMAP + 1], tab[0, VMAP + 2], tab[0, VMAP + 3],
-                tab[0, VMAP + 4], tab[0, VMAP + 5], tab[0, VMAP + 6], tab[0, VMAP + 7],
-                tab[0, VMAP + 8])
-            t = np.int64(tab[0, TRI])
+            za, zx, zy = _zplane(s, tris, verts)
+            clipped = s >= T
+            m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+            if clipped:   # the clipper's weights of the original vertices
+                t = sorig[s - T]
+                m00, m01, m02 = sweight[va - V, 0], sweight[va - V, 1], sweight[va - V, 2]
+                m10, m11, m12 = sweight[vb - V, 0], sweight[vb - V, 1], sweight[vb - V, 2]
+                m20, m21, m22 = sweight[vc - V, 0], sweight[vc - V, 1], sweight[vc - V, 2]
+            else:
+                t = s
             off = back_offset if not front_facing[t] else 0
             sbase = O_ST_FRONT if front_facing[t] else O_ST_BACK
             i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
             prov = (flat_vertex[t] + off) if flat else 0
+            # the vertices' colours in scalars, read once per entry (the colour buffer's
+            # stores would make LLVM read them again at every fragment)
+            q0, q1, q2 = (prov, prov, prov) if flat else (i0, i1, i2)
+            x0r, x0g, x0b, x0a = attr[q0, 0], attr[q0, 1], attr[q0, 2], attr[q0, 3]
+            x1r, x1g, x1b, x1a = attr[q1, 0], attr[q1, 1], attr[q1, 2], attr[q1, 3]
+            x2r, x2g, x2b, x2a = attr[q2, 0], attr[q2, 1], attr[q2, 2], attr[q2, 3]
+            y0r = y0g = y0b = y0a = y1r = y1g = y1b = y1a = np.float32(0.0)
+            y2r = y2g = y2b = y2a = np.float32(0.0)
+            if split:
+                y0r, y0g, y0b, y0a = attr[q0, 4], attr[q0, 5], attr[q0, 6], attr[q0, 7]
+                y1r, y1g, y1b, y1a = attr[q1, 4], attr[q1, 5], attr[q1, 6], attr[q1, 7]
+                y2r, y2g, y2b, y2a = attr[q2, 4], attr[q2, 5], attr[q2, 6], attr[q2, 7]
             fc0 = fc1 = fc2 = np.float32(0.0)
             if fogmode != 0:
                 fc0, fc1, fc2 = fog[otris[t, 0]], fog[otris[t, 1]], fog[otris[t, 2]]
+            narrow = ihi - ilo < SMALL
             v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
             v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
             v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
-            a1, a2, fa = tab[0, E1_A], tab[0, E2_A], tab[0, AREA2]
-            w0, w1, w2 = tab[0, INV_W], tab[0, INV_W + 1], tab[0, INV_W + 2]
+            # the entry table's values (float64 columns, exact for these integers)
+            a1, a2, fa = np.float64(A1), np.float64(A2), np.float64(area)
+            e1b, e1c = np.float64(B1), np.float64(C1 + g1)
+            e2b, e2c = np.float64(B2), np.float64(C2 + g2)
             for j in range(jlo, jhi + 1):
-                lo, hi = _clamp_span(A0, v0, B0 * j + C0, ilo, ihi)
-                lo, hi = _clamp_span(A1, v1, B1 * j + C1, lo, hi)
-                lo, hi = _clamp_span(A2, v2, B2 * j + C2, lo, hi)
+                r0, r1, r2 = B0 * j + C0, B1 * j + C1, B2 * j + C2
+                if narrow:   # the covered run found pixel by pixel (no divisions): the
+                    # same columns, {i : A·i + r >= 0 for the three edges} is an interval
+                    lo, hi = ilo, ihi
+                    while lo <= hi and ((A0 * lo + r0) | (A1 * lo + r1) | (A2 * lo + r2)) < 0:
+                        lo += 1
+                    while hi >= lo and ((A0 * hi + r0) | (A1 * hi + r1) | (A2 * hi + r2)) < 0:
+                        hi -= 1
+                else:
+                    lo, hi = _clamp_span(A0, v0, r0, ilo, ihi)
+                    lo, hi = _clamp_span(A1, v1, r1, lo, hi)
+                    lo, hi = _clamp_span(A2, v2, r2, lo, hi)
                 if lo > hi:
                     continue
                 fj = np.float64(j)
                 zc = za + fj * zy
-                e1r = tab[0, E1_B] * fj + tab[0, E1_C]   # raster._kernels.entry_row
-                e2r = tab[0, E2_B] * fj + tab[0, E2_C]
+                e1r = e1b * fj + e1c   # raster._kernels.entry_row
+                e2r = e2b * fj + e2c
                 for i in range(lo, hi + 1):
                     fi = np.float64(i)
                     zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
@@ -1641,26 +1673,30 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                             if afunc >= 0:   # (the colour of a fragment, computed once)
                                 break
                         # the fragment's colour: fragment._shade_at without texturing
-                        b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1,
-                                                   w2, m00, m01, m02, m10, m11, m12, m20, m21,
-                                                   m22)
-                        if flat:
-                            r, g = attr[prov, 0], attr[prov, 1]
-                            b, a = attr[prov, 2], attr[prov, 3]
+                        # (an unclipped triangle's map only permutes: swapped_weights is
+                        # pixel_weights with it, bit for bit)
+                        if clipped:
+                            b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0,
+                                                       w1, w2, m00, m01, m02, m10, m11, m12,
+                                                       m20, m21, m22)
                         else:
-                            r = lerp3(b0, b1, b2, attr[i0, 0], attr[i1, 0], attr[i2, 0])
-                            g = lerp3(b0, b1, b2, attr[i0, 1], attr[i1, 1], attr[i2, 1])
-                            b = lerp3(b0, b1, b2, attr[i0, 2], attr[i1, 2], attr[i2, 2])
-                            a = lerp3(b0, b1, b2, attr[i0, 3], attr[i1, 3], attr[i2, 3])
+                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0,
+                                                         w1, w2, swapped)
+                        if flat:
+                            r, g, b, a = x0r, x0g, x0b, x0a
+                        else:
+                            r = lerp3(b0, b1, b2, x0r, x1r, x2r)
+                            g = lerp3(b0, b1, b2, x0g, x1g, x2g)
+                            b = lerp3(b0, b1, b2, x0b, x1b, x2b)
+                            a = lerp3(b0, b1, b2, x0a, x1a, x2a)
                         if split:
                             if flat:
-                                r, g = r + attr[prov, 4], g + attr[prov, 5]
-                                b, a = b + attr[prov, 6], a + attr[prov, 7]
+                                r, g, b, a = r + y0r, g + y0g, b + y0b, a + y0a
                             else:
-                                r = r + lerp3(b0, b1, b2, attr[i0, 4], attr[i1, 4], attr[i2, 4])
-                                g = g + lerp3(b0, b1, b2, attr[i0, 5], attr[i1, 5], attr[i2, 5])
-                                b = b + lerp3(b0, b1, b2, attr[i0, 6], attr[i1, 6], attr[i2, 6])
-                                a = a + lerp3(b0, b1, b2, attr[i0, 7], attr[i1, 7], attr[i2, 7])
+                                r = r + lerp3(b0, b1, b2, y0r, y1r, y2r)
+                                g = g + lerp3(b0, b1, b2, y0g, y1g, y2g)
+                                b = b + lerp3(b0, b1, b2, y0b, y1b, y2b)
+                                a = a + lerp3(b0, b1, b2, y0a, y1a, y2a)
                         if fogmode != 0:   # _fog_factor and Mesa's LRP
                             fcf = np.float32(lerp3(b0, b1, b2, fc0, fc1, fc2))
                             if fogmode == 1:
