@@ -1544,6 +1544,9 @@ def write_masked(color: np.ndarray, pixel: np.ndarray, values: np.ndarray,
     color[pixel] = px
 
 
+#: k / 255.0 as float32 for k = 0..255: an 8-bit blend result as the colour buffer stores it
+_UNORM8 = (np.arange(256) / 255.0).astype(np.float32)
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
                         W, zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
@@ -1566,6 +1569,9 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
     f_srgb, f_drgb = ops[O_BLEND_F], ops[O_BLEND_F + 1]
     f_sa, f_da = ops[O_BLEND_F + 2], ops[O_BLEND_F + 3]
     cr, cg, cb, ca = ops[O_BLEND_C], ops[O_BLEND_C + 1], ops[O_BLEND_C + 2], ops[O_BLEND_C + 3]
+    # the usual transparency blend, its factors and equation written out
+    over = (logic < 0 and eq_rgb == 0 and eq_a == 0 and f_srgb == 6 and f_sa == 6
+            and f_drgb == 7 and f_da == 7)
     mr, mg, mb, ma = mask[0], mask[1], mask[2], mask[3]
     fscale, fbias = np.float32(fp[F_SCALE]), np.float32(fp[F_BIAS])
     fkexp, fkexp2 = np.float32(fp[F_KEXP]), np.float32(fp[F_KEXP2])
@@ -1651,72 +1657,72 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                     fi = np.float64(i)
                     zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
                     p = j * W + i
-                    r = g = b = a = np.float32(0.0)
-                    passed = True
-                    # stage 0: the colour and alpha test before the depth test (alpha test
-                    # on); stage 1: the stencil and depth tests, then the colour (off)
-                    for stage in range(2):
-                        if stage == 0 and afunc < 0:
-                            continue
-                        if stage == 1:
-                            if st_on:
-                                if not _stencil_depth(p, zf, st_on, sbase, ops, func, write,
-                                                      depth, stencil):
-                                    passed = False
-                                    break
-                            else:
-                                if not _depth_pass(func, zf, depth[p]):
-                                    passed = False
-                                    break
-                                if write:
-                                    depth[p] = zf
-                            if afunc >= 0:   # (the colour of a fragment, computed once)
-                                break
-                        # the fragment's colour: fragment._shade_at without texturing
-                        # (an unclipped triangle's map only permutes: swapped_weights is
-                        # pixel_weights with it, bit for bit)
-                        if clipped:
-                            b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0,
-                                                       w1, w2, m00, m01, m02, m10, m11, m12,
-                                                       m20, m21, m22)
+                    # alpha test off: the stencil and depth tests, then the colour; on: the
+                    # colour and the alpha test before them (straight code: a loop over
+                    # the two orders kept LLVM from optimizing the fragment, branch
+                    # blendfast, docs/PERFORMANCE.md)
+                    if afunc < 0:
+                        if st_on:
+                            if not _stencil_depth(p, zf, st_on, sbase, ops, func, write, depth,
+                                                  stencil):
+                                continue
                         else:
-                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0,
-                                                         w1, w2, swapped)
+                            if not _depth_pass(func, zf, depth[p]):
+                                continue
+                            if write:
+                                depth[p] = zf
+                    # the fragment's colour: fragment._shade_at without texturing
+                    # (an unclipped triangle's map only permutes: swapped_weights is
+                    # pixel_weights with it, bit for bit)
+                    if clipped:
+                        b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0,
+                                                   w1, w2, m00, m01, m02, m10, m11, m12,
+                                                   m20, m21, m22)
+                    else:
+                        b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0,
+                                                     w1, w2, swapped)
+                    if flat:
+                        r, g, b, a = x0r, x0g, x0b, x0a
+                    else:
+                        r = lerp3(b0, b1, b2, x0r, x1r, x2r)
+                        g = lerp3(b0, b1, b2, x0g, x1g, x2g)
+                        b = lerp3(b0, b1, b2, x0b, x1b, x2b)
+                        a = lerp3(b0, b1, b2, x0a, x1a, x2a)
+                    if split:
                         if flat:
-                            r, g, b, a = x0r, x0g, x0b, x0a
+                            r, g, b, a = r + y0r, g + y0g, b + y0b, a + y0a
                         else:
-                            r = lerp3(b0, b1, b2, x0r, x1r, x2r)
-                            g = lerp3(b0, b1, b2, x0g, x1g, x2g)
-                            b = lerp3(b0, b1, b2, x0b, x1b, x2b)
-                            a = lerp3(b0, b1, b2, x0a, x1a, x2a)
-                        if split:
-                            if flat:
-                                r, g, b, a = r + y0r, g + y0g, b + y0b, a + y0a
-                            else:
-                                r = r + lerp3(b0, b1, b2, y0r, y1r, y2r)
-                                g = g + lerp3(b0, b1, b2, y0g, y1g, y2g)
-                                b = b + lerp3(b0, b1, b2, y0b, y1b, y2b)
-                                a = a + lerp3(b0, b1, b2, y0a, y1a, y2a)
-                        if fogmode != 0:   # _fog_factor and Mesa's LRP
-                            fcf = np.float32(lerp3(b0, b1, b2, fc0, fc1, fc2))
-                            if fogmode == 1:
-                                f = fcf * fscale + fbias
-                            elif fogmode == 2:
-                                f = np.exp2(-(fcf * fkexp))
-                            else:
-                                tf = fcf * fkexp2
-                                f = np.exp2(-(tf * tf))
-                            f = clamp01(np.float32(f))
-                            r = fr + f * (r - fr)
-                            g = fg + f * (g - fg)
-                            b = fb + f * (b - fb)
-                        r, g, b, a = clamp01(r), clamp01(g), clamp01(b), clamp01(a)
+                            r = r + lerp3(b0, b1, b2, y0r, y1r, y2r)
+                            g = g + lerp3(b0, b1, b2, y0g, y1g, y2g)
+                            b = b + lerp3(b0, b1, b2, y0b, y1b, y2b)
+                            a = a + lerp3(b0, b1, b2, y0a, y1a, y2a)
+                    if fogmode != 0:   # _fog_factor and Mesa's LRP
+                        fcf = np.float32(lerp3(b0, b1, b2, fc0, fc1, fc2))
+                        if fogmode == 1:
+                            f = fcf * fscale + fbias
+                        elif fogmode == 2:
+                            f = np.exp2(-(fcf * fkexp))
+                        else:
+                            tf = fcf * fkexp2
+                            f = np.exp2(-(tf * tf))
+                        f = clamp01(np.float32(f))
+                        r = fr + f * (r - fr)
+                        g = fg + f * (g - fg)
+                        b = fb + f * (b - fb)
+                    r, g, b, a = clamp01(r), clamp01(g), clamp01(b), clamp01(a)
+                    if afunc >= 0:
                         # alpha test (§4.1.4), on the 8-bit alpha (measured)
-                        if stage == 0 and not _compare(afunc, _to8(a), aref):
-                            passed = False
-                            break
-                    if not passed:
-                        continue
+                        if not _compare(afunc, _to8(a), aref):
+                            continue
+                        if st_on:
+                            if not _stencil_depth(p, zf, st_on, sbase, ops, func, write, depth,
+                                                  stencil):
+                                continue
+                        else:
+                            if not _depth_pass(func, zf, depth[p]):
+                                continue
+                            if write:
+                                depth[p] = zf
                     # _write_color: blend (§4.1.8) or logic op (§4.1.10) in 8 bits, the mask
                     if not eight:
                         if mr:
@@ -1731,6 +1737,21 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                     sr, sg, sb, sa = _to8(r), _to8(g), _to8(b), _to8(a)
                     dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
                     db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
+                    if over:   # _blend8 / _factor8 of (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD)
+                        fd = 255 - sa
+                        orr = smin(_mul8(sr, sa) + _mul8(dr, fd), 255)
+                        og = smin(_mul8(sg, sa) + _mul8(dg, fd), 255)
+                        ob = smin(_mul8(sb, sa) + _mul8(db, fd), 255)
+                        oa = smin(_mul8(sa, sa) + _mul8(da, fd), 255)
+                        if mr:   # (o / 255.0 as float32, from a table)
+                            color[p, 0] = _UNORM8[orr]
+                        if mg:
+                            color[p, 1] = _UNORM8[og]
+                        if mb:
+                            color[p, 2] = _UNORM8[ob]
+                        if ma:
+                            color[p, 3] = _UNORM8[oa]
+                        continue
                     if logic >= 0:
                         orr, og = _logic8(logic, sr, dr), _logic8(logic, sg, dg)
                         ob, oa = _logic8(logic, sb, db), _logic8(logic, sa, da)
