@@ -33,6 +33,7 @@ from phong.gl import (
     _accum,
     _bitmaps,
     _clipplanes,
+    _eyenormals,
     _feedback,
     _fragment,
     _lines,
@@ -498,6 +499,12 @@ class Context:
         two_side = bool(self.lm_two_side)
         if cache is not None and cache[0] is front and cache[1] is back and cache[4] == two_side:
             return cache[2], cache[3]   # the same Material objects: the same answer
+        if (not events and type(front.shininess) is float and type(back.shininess) is float
+                and front.shininess != 0 and back.shininess != 0):
+            # (what the general case below gives for two nonzero scalar exponents, without
+            # its NumPy calls: a draw loop changing glMaterial per object comes here per draw)
+            self._shininess_cache = (front, back, front, back, two_side)
+            return front, back
         varying = {name for _, _, faces in events for name in faces}
         sides = [("front", front)] + ([("back", back)] if self.lm_two_side else [])
         if not any(name in varying or np.any(np.asarray(m.shininess) != 0) for name, m in sides):
@@ -549,7 +556,9 @@ class Context:
         Not renormalized unless GL_NORMALIZE; GL_RESCALE_NORMAL divides by the length
         of the third row of M⁻¹ (exact for uniform scale).
         """
-        return vertex.gl_normals(normals, self._normal_inverse(), self.caps[C.GL_NORMALIZE],
+        if self.caps[C.GL_NORMALIZE]:   # the same values in one compiled pass
+            return _eyenormals.normalized(normals, self._normal_inverse())
+        return vertex.gl_normals(normals, self._normal_inverse(), False,
                                  self.caps[C.GL_RESCALE_NORMAL])
 
     # -- submission ----------------------------------------------------------------
