@@ -1546,6 +1546,10 @@ def write_masked(color: np.ndarray, pixel: np.ndarray, values: np.ndarray,
 
 #: k / 255.0 as float32 for k = 0..255: an 8-bit blend result as the colour buffer stores it
 _UNORM8 = (np.arange(256) / 255.0).astype(np.float32)
+#: _mul8(a, b) at a·256 + b for a, b = 0..255 (uint8: the products are 0..255)
+_MUL8 = ((lambda ab: (ab + (ab >> 8) + 128) >> 8)(
+    np.arange(256, dtype=np.int64)[:, None] * np.arange(256, dtype=np.int64)[None, :])
+    .astype(np.uint8).reshape(-1))
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
@@ -1627,9 +1631,11 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
             if fogmode != 0:
                 fc0, fc1, fc2 = fog[otris[t, 0]], fog[otris[t, 1]], fog[otris[t, 2]]
             narrow = ihi - ilo < SMALL
-            v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
-            v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
-            v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
+            v0 = v1 = v2 = 0.0
+            if not narrow:   # |1/A| for _clamp_span
+                v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
+                v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
+                v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
             # the entry table's values (float64 columns, exact for these integers)
             a1, a2, fa = np.float64(A1), np.float64(A2), np.float64(area)
             e1b, e1c = np.float64(B1), np.float64(C1 + g1)
@@ -1738,11 +1744,17 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                     dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
                     db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
                     if over:   # _blend8 / _factor8 of (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD)
-                        fd = 255 - sa
-                        orr = smin(_mul8(sr, sa) + _mul8(dr, fd), 255)
-                        og = smin(_mul8(sg, sa) + _mul8(dg, fd), 255)
-                        ob = smin(_mul8(sb, sa) + _mul8(db, fd), 255)
-                        oa = smin(_mul8(sa, sa) + _mul8(da, fd), 255)
+                        # (_mul8 from its table: rows a·256, & 255 keeps a NaN's garbage
+                        # integer inside it)
+                        ka, kd = (sa & 255) * 256, (255 - (sa & 255)) * 256
+                        orr = smin(np.int64(_MUL8[ka + (sr & 255)])
+                                   + np.int64(_MUL8[kd + (dr & 255)]), 255)
+                        og = smin(np.int64(_MUL8[ka + (sg & 255)])
+                                  + np.int64(_MUL8[kd + (dg & 255)]), 255)
+                        ob = smin(np.int64(_MUL8[ka + (sb & 255)])
+                                  + np.int64(_MUL8[kd + (db & 255)]), 255)
+                        oa = smin(np.int64(_MUL8[ka + (sa & 255)])
+                                  + np.int64(_MUL8[kd + (da & 255)]), 255)
                         if mr:   # (o / 255.0 as float32, from a table)
                             color[p, 0] = _UNORM8[orr]
                         if mg:
