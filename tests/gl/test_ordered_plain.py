@@ -22,7 +22,9 @@ STENCIL_OPS = (GL.GL_KEEP, GL.GL_ZERO, GL.GL_REPLACE, GL.GL_INCR, GL.GL_DECR, GL
                GL.GL_INCR_WRAP, GL.GL_DECR_WRAP)
 
 
-def _scene(seed: int) -> None:
+def _scene(seed: int, over: bool = False) -> None:
+    """``over``: blending on with the usual transparency factors (SRC_ALPHA,
+    ONE_MINUS_SRC_ALPHA, FUNC_ADD: ordered_plain_tiles' own branch for them)."""
     rng = np.random.default_rng(seed)
     pick = lambda seq: int(rng.choice(seq))  # noqa: E731
     GL.glClearColor(*rng.random(4))
@@ -53,7 +55,10 @@ def _scene(seed: int) -> None:
         GL.glFogf(GL.GL_FOG_END, float(rng.uniform(4, 12)))
         GL.glFogfv(GL.GL_FOG_COLOR, tuple(rng.random(4)))
     ops = rng.random(5)
-    if ops[0] < 0.6:
+    if over:
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    elif ops[0] < 0.6:
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFuncSeparate(pick(FACTORS + (GL.GL_SRC_ALPHA_SATURATE,)), pick(FACTORS),
                                pick(FACTORS), pick(FACTORS))
@@ -93,16 +98,23 @@ def _scene(seed: int) -> None:
     GL.glFinish()
 
 
-def _frame(seed: int, plain: bool, monkeypatch) -> tuple[bytes, bytes, bytes]:
+def _frame(seed: int, plain: bool, monkeypatch, over: bool = False
+           ) -> tuple[bytes, bytes, bytes]:
     monkeypatch.setattr(fragment, "PLAIN_KERNEL", plain)
     ctx = Context(40, 40, stencil=True)
-    _scene(seed)
+    _scene(seed, over)
     return ctx.color.tobytes(), ctx.read_depth().tobytes(), ctx.stencil.tobytes()
 
 
 @pytest.mark.parametrize("seed", range(150))
 def test_plain_kernel_is_ordered_tiles(seed, monkeypatch):
     assert _frame(seed, True, monkeypatch) == _frame(seed, False, monkeypatch)
+
+
+@pytest.mark.parametrize("seed", range(60))
+def test_plain_kernel_over_blend_is_ordered_tiles(seed, monkeypatch):
+    assert (_frame(seed, True, monkeypatch, over=True)
+            == _frame(seed, False, monkeypatch, over=True))
 
 
 def test_untextured_draw_runs_the_plain_kernel(monkeypatch):
