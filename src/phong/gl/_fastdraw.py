@@ -309,6 +309,13 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
 def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
     """Add a draw of the run's arrays to its queued batch (submitted again over more rows
     when it reaches beyond them)."""
+    key = (id(index), run.lo, mode)
+    cache = ctx.__dict__.setdefault("_fastdraw_extends", {})
+    got = cache.get(key) if not index.flags.writeable else None
+    if got is not None and got[0] is index and got[1] <= run.hi:   # inside the batch's rows
+        run.epoch = ctx.draw_epoch
+        run.append(got[2], got[3])
+        return True
     lo, hi = _bounds(ctx, index)
     if lo < 0 or hi >= run.rows:
         return False
@@ -316,6 +323,11 @@ def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
         ltris, lprov = _local(ctx, index, run.lo, mode, triangulate)
         if ltris.shape[0] == 0:
             return False
+        if not index.flags.writeable:   # (_bounds and _local in one look-up next time:
+            # the strips of a shape drawn in every frame)
+            if len(cache) >= 4 * _CACHE_MAX:
+                cache.clear()
+            cache[key] = (index, hi, ltris, lprov)
         run.epoch = ctx.draw_epoch
         run.append(ltris, lprov)
         return True
