@@ -120,6 +120,13 @@ class _State:
                 **_fragment.fragment_state(k[:5] + (fog, None)))
             self.ops, self.fp = fragment.pack_ops(state, ctx.width, ctx.height,
                                                   ctx.stencil_bits > 0)
+            zx, zy = getattr(ctx, "pixel_zoom", (1.0, 1.0))
+            if kind == BITMAP or (zx < 0) != (zy < 0):
+                # llvmpipe draws the rectangle as a quad whose facing glFrontFace does not
+                # change: a bitmap's is back-facing, a zoomed image's back-facing when one
+                # zoom is negative; then the back face's stencil state (measured, §15)
+                f, b = fragment.O_ST_FRONT, fragment.O_ST_BACK
+                self.ops[f:f + 7] = self.ops[b:b + 7]
             if kind == BITMAP and tex is not None:
                 _warn_texture_matrix(ctx)
             packed = fragment.pack_texture(tex)
