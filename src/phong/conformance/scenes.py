@@ -65,8 +65,7 @@ random stream (``numpy.random.default_rng([seed, index])``):
   may be masked). Images (textures, pixel rectangles) are made at draw time from a
   stored seed (numpy's PCG64 stream); the rest is stored explicitly. Left out, each
   with its reason next to the code and in docs/GL-SEMANTICS.md §22: fog / texturing
-  during glBitmap and glDrawPixels, fractional pixel zooms, separate stencil faces
-  under bitmaps, a minification filter unlike the magnification one without a mip
+  during glBitmap and glDrawPixels, fractional pixel zooms, a minification filter unlike the magnification one without a mip
   filter, combine scales above 1 and DOT3 on the lit colour.
 
 Three Mesa bugs are steered around (:data:`MESA_BUGS`): there Mesa's own image is
@@ -1654,9 +1653,8 @@ def _frag_layer(rng: np.random.Generator, normal_mode: str, shade: str, colours:
                 body += [{"op": "push"}, *_transform_ops(rng, normal_mode), obj, {"op": "pop"}]
         elif raster_stage:
             # no fog or texturing of bitmap / pixel fragments yet (they warn: pixfrag);
-            # one stencil state for both faces: llvmpipe tests a bitmap's fragments with
-            # the back-face state, phong with the front's (pixfrag's)
-            b, a, _ = _stage_state(rng, tags, stencil_ok=scene_stencil, separate_ok=False)
+            # separate stencil faces: a bitmap takes the back face's (§15, pixexact)
+            b, a, _ = _stage_state(rng, tags, stencil_ok=scene_stencil, separate_ok=True)
             before += b
             after = a + after
             window = rng.random() < 0.25
