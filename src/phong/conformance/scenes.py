@@ -65,8 +65,8 @@ random stream (``numpy.random.default_rng([seed, index])``):
   may be masked). Images (textures, pixel rectangles) are made at draw time from a
   stored seed (numpy's PCG64 stream); the rest is stored explicitly. Left out, each
   with its reason next to the code and in docs/GL-SEMANTICS.md §22: fog / texturing
-  during glBitmap and glDrawPixels, fractional pixel zooms, a minification filter unlike the magnification one without a mip
-  filter, combine scales above 1 and DOT3 on the lit colour.
+  during glBitmap and glDrawPixels, fractional pixel zooms, a minification filter
+  unlike the magnification one without a mip filter, combine scales above 1 and DOT3 on the lit colour.
 
 Three Mesa bugs are steered around (:data:`MESA_BUGS`): there Mesa's own image is
 wrong, so comparing says nothing about phong. Two by default through
