@@ -112,6 +112,81 @@ def _coverage(n: int, origin: float, z: float, blit: bool = False
     return win, src
 
 
+def _fma(a, b, c) -> np.ndarray:
+    """a·b + c rounded once to float32 (LLVM's fmuladd on an FMA CPU; the float32 product
+    is exact in float64)."""
+    return (np.asarray(a, np.float64) * np.asarray(b, np.float64)
+            + np.asarray(c, np.float64)).astype(_F32)
+
+
+def _quad_pixels(W: int, H: int, x: int, y: int, zx: float, zy: float, n_x: int, n_y: int
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(X, Y, I, J): the window pixels a zoomed glDrawPixels image covers and the image
+    pixel each takes, as llvmpipe draws it (Mesa's st_cb_drawpixels textured quad; GL
+    2.1 §3.6.4 leaves the choice open): the quad spans x … x + n_x·z_x and, in y, from
+    its top edge T = (int)(y + n_y·z_y) down by n_y·z_y (Mesa's y-flip of the window
+    buffer); its corners go through clip space and the viewport in float32 (fmuladd),
+    llvmpipe's triangle setup (a0, dadx, dady from the first vertex, plain float32) and
+    per-pixel interpolation a0 + dadx·x + dady·y (two fmuladds); the texel is
+    ⌊s·n⌋ (NEAREST). Covered: centres in [x_0, x_1) × (y_0, y_1] of the corners snapped
+    to 1/256. Measured; not exact on every boundary centre, nor for a quad the window
+    clips (llvmpipe's clipper makes other vertices): docs/GL-SEMANTICS.md §15."""
+    f = _F32
+    T = int(f(f(y) + f(f(n_y) * f(zy))))   # C's (int): toward zero
+    xs0, xs1 = f(x), f(f(x) + f(f(n_x) * f(zx)))
+    ys0 = f(H - T)
+    ys1 = f(ys0 + f(f(n_y) * f(zy)))
+
+    def clip(v, size):
+        return f(f(f(v / f(size)) * f(2)) - f(1))
+
+    hw, hh = f(W / 2), f(H / 2)
+    X0, X1 = _fma(clip(xs0, W), hw, hw), _fma(clip(xs1, W), hw, hw)
+    Y0, Y1 = _fma(clip(ys0, H), -hh, hh), _fma(clip(ys1, H), -hh, hh)
+    # coverage on the corners snapped to llvmpipe's 1/256 subpixel grid (lrintf)
+    xa, xb = sorted(float(np.rint(np.float64(v) * 256)) / 256 for v in (X0, X1))
+    ya, yb = sorted(float(np.rint(np.float64(v) * 256)) / 256 for v in (Y0, Y1))
+    cols = np.arange(max(int(np.ceil(xa - 0.5)), 0), min(int(np.ceil(xb - 0.5)), W))
+    rows = np.arange(max(int(np.floor(ya - 0.5)) + 1, 0), min(int(np.floor(yb - 0.5)) + 1, H))
+    if cols.size == 0 or rows.size == 0:
+        e = np.zeros(0, np.int64)
+        return e, e, e, e
+    X, Y = (a.ravel() for a in np.meshgrid(cols, rows))
+    # corners (x, y, s, t): t = 1 at the top edge (T), 0 at the bottom
+    V = [(X0, Y0, f(0), f(1)), (X1, Y0, f(1), f(1)), (X1, Y1, f(1), f(0)), (X0, Y1, f(0), f(0))]
+    px, py = X.astype(f), Y.astype(f)
+    cx, cy = X + 0.5, Y + 0.5
+    out = [np.zeros(X.shape, np.int64), np.zeros(X.shape, np.int64)]
+    first = None
+    for k, tri in enumerate(((1, 3, 0), (2, 3, 1))):
+        v0, v1, v2 = (V[i] for i in tri)
+        if k == 0:   # the first triangle's pixels: centre inside, edges included
+            p = [(float(v[0]), float(v[1])) for v in (v0, v1, v2)]
+            sg = np.sign((p[1][0] - p[0][0]) * (p[2][1] - p[0][1])
+                         - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]))
+            first = np.ones(X.shape, bool)
+            for a, b in ((0, 1), (1, 2), (2, 0)):
+                e = ((p[b][0] - p[a][0]) * (cy - p[a][1]) - (p[b][1] - p[a][1]) * (cx - p[a][0]))
+                first &= e * sg >= 0
+        if (float(v0[0]) - float(v2[0])) * (float(v1[1]) - float(v2[1])) - \
+                (float(v0[1]) - float(v2[1])) * (float(v1[0]) - float(v2[0])) > 0:
+            v0, v1 = v1, v0   # llvmpipe's clockwise triangles: setup(v1, v0, v2)
+        dx01, dy01 = f(v0[0] - v1[0]), f(v0[1] - v1[1])
+        dx20, dy20 = f(v2[0] - v0[0]), f(v2[1] - v0[1])
+        ooa = f(f(1) / f(f(dx01 * dy20) - f(dx20 * dy01)))
+        dy20o, dy01o, dx20o, dx01o = f(dy20 * ooa), f(dy01 * ooa), f(dx20 * ooa), f(dx01 * ooa)
+        x0c, y0c = f(v0[0] - f(0.5)), f(v0[1] - f(0.5))
+        sel = first if k == 0 else ~first
+        for ax, n in ((2, n_x), (3, n_y)):
+            da01, da20 = f(v0[ax] - v1[ax]), f(v2[ax] - v0[ax])
+            dadx = f(f(da01 * dy20o) - f(da20 * dy01o))
+            dady = f(f(da20 * dx01o) - f(da01 * dx20o))
+            a0 = f(v0[ax] - f(f(dadx * x0c) + f(dady * y0c)))
+            a = _fma(dady, py[sel], _fma(dadx, px[sel], a0))
+            out[ax - 2][sel] = np.floor((a * f(n)).astype(f)).astype(np.int64)
+    return X, Y, np.clip(out[0], 0, n_x - 1), np.clip(out[1], 0, n_y - 1)
+
+
 def glDrawPixels(ctx, width, height, format, type, pixels):
     w, h = int(width), int(height)
     try:
@@ -183,12 +258,17 @@ def _draw(ctx, rp, comp: np.ndarray, fmt: str | None, blit: bool = False) -> Non
     x_r, y_r = (float(np.sign(v) * np.floor(abs(_F32(v)) + _F32(0.5)))
                 for v in rp.position[:2])
     zx, zy = zoom(ctx)
-    col_win, col_src = _coverage(w, x_r, zx, blit)
-    row_win, row_src = _coverage(h, y_r, zy, blit)
-    if col_src.size == 0 or row_src.size == 0:
-        return
-    X, Y = np.meshgrid(col_win, row_win)
-    I, J = np.meshgrid(col_src, row_src)
+    if blit or (zx, zy) == (1.0, 1.0):
+        col_win, col_src = _coverage(w, x_r, zx, blit)
+        row_win, row_src = _coverage(h, y_r, zy, blit)
+        if col_src.size == 0 or row_src.size == 0:
+            return
+        X, Y = np.meshgrid(col_win, row_win)
+        I, J = np.meshgrid(col_src, row_src)
+    else:   # zoomed: llvmpipe's textured quad
+        X, Y, I, J = _quad_pixels(ctx.width, ctx.height, int(x_r), int(y_r), zx, zy, w, h)
+        if X.size == 0:
+            return
     if fmt is None:
         st = _state(ctx)
         d = np.clip(comp[..., 0].astype(_F32) * _F32(st[C.GL_DEPTH_SCALE])
