@@ -105,6 +105,16 @@ CASES = {
     "tex_unit1_copy_quad": _ORTHO + [("glActiveTexture", "GL_TEXTURE1")] + _tex("GL_LINEAR", "GL_MODULATE") + [
         ("glActiveTexture", "GL_TEXTURE0"), ("glMultiTexCoord2f", "GL_TEXTURE1", 0.6, 0.3),
         ("glEnable", "GL_DEPTH_TEST"), ("glDepthFunc", "GL_ALWAYS")] + _draws(),
+    # a bitmap under unit 0's texture matrix samples at the bitmap texture's own (s, t):
+    # the 512×32 cache's for small bitmaps, the bitmap's for big ones (measured)
+    "tex_matrix_bitmap": _ORTHO + _tex() + _TC + [
+        ("glMatrixMode", "GL_TEXTURE"), ("glTranslatef", 0.25, 0.5, 0.0), ("glScalef", 2.0, 3.0, 1.0),
+        ("glMatrixMode", "GL_MODELVIEW"), ("glRasterPos2f", 3.0, 4.0),
+        ("glBitmap", 16, 12, 0.0, 0.0, 17.0, 1.0, BITS), ("glBitmap", 16, 12, 0.0, 0.0, 0.0, 0.0, BITS),
+        ("glRasterPos2f", 2.0, 20.0), ("glBitmap", 32, 24, 0.0, 0.0, 0.0, 0.0, BITS * 2),
+        ("glRasterPos2f", 40.0, 2.0), ("glBitmap", 20, 36, 0.0, 0.0, 0.0, 0.0, BITS * 3),
+        ("glRasterPos2f", 2.0, 20.0),
+        ("glDrawPixels", 4, 4, "GL_RGB", "GL_UNSIGNED_BYTE", BITS[:48])],
     "tex_fog_alpha_test": _ORTHO + _tex() + _fog() + [("glEnable", "GL_ALPHA_TEST"),
                                                         ("glAlphaFunc", "GL_GREATER", 0.3)] + _TC + _draws(),
     "tex_blend_func": _ORTHO + _tex(env="GL_REPLACE") + [
@@ -169,10 +179,10 @@ def test_pixel_shading_matches_mesa(mesa_ok, case):
     assert np.array_equal(depth, ref_depth), f"{int((depth != ref_depth).sum())} depths differ"
 
 
-def test_no_warning_but_for_a_bitmap_under_a_texture_matrix():
-    """Fog and texturing of rectangles are applied (no NoEffectWarning); a bitmap
-    textured under a texture matrix still warns (llvmpipe's coordinates there are not
-    modelled)."""
+def test_no_warning_but_for_a_bitmap_under_another_units_texture_matrix():
+    """Fog and texturing of rectangles are applied (no NoEffectWarning), a bitmap under
+    unit 0's texture matrix too (its own coordinates, measured); under another unit's
+    texture matrix it still warns (llvmpipe's coordinates there are not modelled)."""
     import warnings
 
     from phong.gl import _context, _missing
@@ -184,7 +194,12 @@ def test_no_warning_but_for_a_bitmap_under_a_texture_matrix():
         with warnings.catch_warnings():
             warnings.simplefilter("error", _missing.NoEffectWarning)
             _run(gl_p, CASES["tex_fog_alpha_test"])
-        _run(gl_p, [("glMatrixMode", "GL_TEXTURE"), ("glTranslatef", 0.5, 0.0, 0.0)])
+            _run(gl_p, [("glMatrixMode", "GL_TEXTURE"), ("glTranslatef", 0.5, 0.0, 0.0),
+                        ("glRasterPos2f", 3.0, 3.0), ("glBitmap", 8, 8, 0.0, 0.0, 0.0, 0.0, BITS),
+                        ("glFlush",)])
+        _run(gl_p, [("glActiveTexture", "GL_TEXTURE1")] + _tex("GL_LINEAR", "GL_ADD", TEX8)
+             + [("glMatrixMode", "GL_TEXTURE"), ("glScalef", 2.0, 2.0, 1.0),
+                ("glActiveTexture", "GL_TEXTURE0")])
         with pytest.warns(_missing.NoEffectWarning, match="texture matrix"):
             _run(gl_p, [("glRasterPos2f", 3.0, 3.0), ("glBitmap", 8, 8, 0.0, 0.0, 0.0, 0.0, BITS)])
     finally:

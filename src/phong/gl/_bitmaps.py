@@ -63,6 +63,7 @@ def unpack_bitmap(ctx, width: int, height: int, data) -> np.ndarray:
 #: depth values (GL_DEPTH_COMPONENT / GL_DEPTH: neither textured nor fogged; measured)
 BITMAP, PIXELS, COPY, DEPTH = "bitmap", "pixels", "copy", "depth"
 _NO_COORDS = np.zeros((1, 4), _F32)
+_NO_FRAGMENT_COORDS = np.zeros((0, 4), _F32)
 
 
 def _unit_coords(ctx, units: int, kind: str) -> np.ndarray:
@@ -79,22 +80,31 @@ def _unit_coords(ctx, units: int, kind: str) -> np.ndarray:
     return out
 
 
-def _warn_texture_matrix(ctx) -> None:
+def _texture_matrix_units(ctx) -> list[int]:
+    """The enabled units whose texture matrix is not the identity."""
     from phong.gl import _multitex
 
-    for u in _multitex.enabled_units(ctx):
-        if not np.array_equal(_multitex.unit_view(ctx, u).matrix, np.eye(4)):
-            _missing.warn_once("texturing of glBitmap fragments under a texture matrix",
-                               "llvmpipe then reads other coordinates (measured, not "
-                               "modelled); phong takes the current texture coordinates")
-            return
+    return [u for u in _multitex.enabled_units(ctx)
+            if not np.array_equal(_multitex.unit_view(ctx, u).matrix, np.eye(4))]
+
+
+def _bitmap_coords(ctx) -> bool:
+    """Whether a bitmap's unit-0 texture coordinates are the bitmap texture's own, as
+    llvmpipe then samples (measured, docs/GL-SEMANTICS.md §18): unit 0's texture matrix
+    is not the identity. Another unit's matrix: not modelled (warns)."""
+    units = _texture_matrix_units(ctx)
+    if any(u != 0 for u in units):
+        _missing.warn_once("texturing of glBitmap fragments under a texture matrix",
+                           "of a unit other than 0: llvmpipe then reads other coordinates "
+                           "(not modelled); phong takes the current texture coordinates")
+    return 0 in units
 
 
 class _State:
     """The per-fragment state pixel rectangles use, as of one moment."""
 
     __slots__ = ("scissor", "alpha", "depth_test", "depth_func", "depth_mask", "color_mask",
-                 "ops", "fp", "texture")
+                 "ops", "fp", "texture", "own_coords")
 
     def __init__(self, ctx, kind: str = PIXELS) -> None:
         self.scissor = _fragment.scissor_rect(ctx)
@@ -105,6 +115,7 @@ class _State:
         # with stencil, blending, a logic op, fog or texturing: the packed OPS row, the fog
         # parameters and the units (fragment.window_fragments)
         self.ops = self.fp = self.texture = None
+        self.own_coords = False   # unit 0 samples at the bitmap texture's coordinates
         k = _fragment.key(ctx)
         shade = kind != DEPTH and (k[5] is not None or k[6] is not None)
         if shade or any(part is not None for part in k[2:5]):
@@ -128,23 +139,25 @@ class _State:
                 f, b = fragment.O_ST_FRONT, fragment.O_ST_BACK
                 self.ops[f:f + 7] = self.ops[b:b + 7]
             if kind == BITMAP and tex is not None:
-                _warn_texture_matrix(ctx)
+                self.own_coords = _bitmap_coords(ctx)
             packed = fragment.pack_texture(tex)
             self.texture = (*packed, _unit_coords(ctx, packed[2].shape[0], kind)
                             if tex is not None else _NO_COORDS)
 
 
 def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
-                    state: _State | None = None, kind: str = PIXELS) -> None:
+                    state: _State | None = None, kind: str = PIXELS,
+                    box: tuple[int, int, int, int] | None = None) -> None:
     """Window fragments (x, y int arrays; rgba (N, 4) or (4,) float; z scalar or (N,)
     float32) through the per-fragment operations GL 2.1 §4.1 gives them: pixel
     ownership, scissor, alpha test, depth test (and depth write), colour write mask —
     under ``state`` (the current state for fragments of ``kind`` when None); with
-    texturing, fog, stencil, blending or a logic op, fragment.window_fragments."""
+    texturing, fog, stencil, blending or a logic op, fragment.window_fragments. ``box``
+    (x0, y0, w, h): the window rectangle a bitmap's texture covers (llvmpipe's quad)."""
     st = _State(ctx, kind) if state is None else state
     W, H = ctx.width, ctx.height
     if st.ops is not None:   # the ordered path's tail, fragment by fragment (§4.1)
-        _ordered_fragments(ctx, st, x, y, rgba, z)
+        _ordered_fragments(ctx, st, x, y, rgba, z, box)
         return
     x0, y0, x1, y1 = st.scissor
     keep = (x >= x0) & (x < x1) & (y >= y0) & (y < y1) & (x >= 0) & (y >= 0) & (x < W) & (y < H)
@@ -174,7 +187,8 @@ def write_fragments(ctx, x: np.ndarray, y: np.ndarray, rgba: np.ndarray, z,
         ctx.color[pix[:, None], cols[None, :]] = np.clip(rgba, 0, 1)[:, cols]
 
 
-def _ordered_fragments(ctx, st: _State, x: np.ndarray, y: np.ndarray, rgba, z) -> None:
+def _ordered_fragments(ctx, st: _State, x: np.ndarray, y: np.ndarray, rgba, z,
+                       box: tuple[int, int, int, int] | None = None) -> None:
     """write_fragments with texturing, fog, stencil, blending or a logic op:
     phong.pipeline.fragment's window_fragments (units, fog, scissor, alpha, stencil,
     depth, blend / logic op, masks)."""
@@ -192,9 +206,18 @@ def _ordered_fragments(ctx, st: _State, x: np.ndarray, y: np.ndarray, rgba, z) -
         func, write = DEPTH_FUNCS["always"], False
     stencil = ctx.stencil.reshape(-1) if st.ops[fragment.O_STENCIL] else np.zeros(0, np.uint8)
     tex, tlev, tops, tenv, coords = st.texture
+    fcoords = _NO_FRAGMENT_COORDS
+    if st.own_coords and box is not None:
+        # the bitmap texture's (s, t) at the pixel centre: (x − x0 + ½)/w, (y − y0 + ½)/h
+        fcoords = np.zeros((x.shape[0], 4), _F32)
+        fcoords[:, 0] = (x - box[0]).astype(_F32) + _F32(0.5)
+        fcoords[:, 0] /= _F32(box[2])
+        fcoords[:, 1] = (y - box[1]).astype(_F32) + _F32(0.5)
+        fcoords[:, 1] /= _F32(box[3])
+        fcoords[:, 3] = 1
     fragment.window_fragments(y * ctx.width + x, x, y, rgba, z, st.ops, st.fp, func, write,
                               np.array(st.color_mask, np.bool_), ctx.depth.reshape(-1),
-                              ctx.color, stencil, tex, tlev, tops, tenv, coords)
+                              ctx.color, stencil, tex, tlev, tops, tenv, coords, fcoords)
 
 
 def bitmap_z(zw: float) -> np.float32:
@@ -257,7 +280,7 @@ def _accumulate(ctx, x: int, y: int, bits: np.ndarray, rp) -> None:
         flush_cache(ctx, state)
         jj, ii = np.nonzero(bits)
         write_fragments(ctx, ii + x, jj + y, np.array(rp.color, _F32), bitmap_z(rp.position[2]),
-                        state)
+                        state, box=(x, y, w, h))
         return
     z = float(_F32(rp.position[2]))
     if cache is not None:
@@ -293,7 +316,8 @@ def flush_cache(ctx, state: _State | None = None) -> None:
     key = np.unique((ys - cache.ypos).astype(np.int64) * CACHE_WIDTH + (xs - cache.xpos))
     write_fragments(ctx, key % CACHE_WIDTH + cache.xpos, key // CACHE_WIDTH + cache.ypos,
                     np.array(cache.color, _F32), bitmap_z(cache.z),
-                    cache.state if state is None else state)
+                    cache.state if state is None else state,
+                    box=(cache.xpos, cache.ypos, CACHE_WIDTH, CACHE_HEIGHT))
 
 
 def _record_bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):

@@ -1174,44 +1174,57 @@ def _write_color(p, r, g, b, a, eight, ops, mask, color):
         color[p, 3] = np.float32(oa / 255.0)
 
 
+@njit(cache=True, inline="always")
+def _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol):
+    """tcol[u] ← unit u's texel at (s, t, r, q) for a pixel rectangle's fragment: λ = −∞
+    (magnified: the base level) unless a min lod / bias moves it (measured, §18)."""
+    kk = np.float32(1.0 / 255.0)
+    q = np.float64(cq)
+    s = np.float32(np.float64(cs) / q)
+    t = np.float32(np.float64(ct) / q)
+    rq = np.float32(np.float64(cr) / q)
+    if tops[u, T_DIM] == 1:
+        t = np.float32(0.5)
+    lv0 = lv1 = wmip = np.int64(0)
+    filt = tops[u, T_FILTER]
+    if tops[u, T_LOD] != 0:   # ρ = 0: λ = −∞ unless a min lod / bias moves it
+        lv0, lv1, wmip, filt = _lod_levels(tops[u], tenv[u], np.float32(0.0))
+    if tops[u, T_DIM] == 6:
+        face, s, t = _cube_face(s, t, rq)
+        lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
+    base = tops[u, T_LBASE]
+    for c in range(4):
+        tcol[u, c] = np.float32(_texel(tex, tlev, tops[u], tenv[u], s, t, lv0 + base,
+                                       lv1 + base, wmip, filt, c, rq)) * kk
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def window_fragments(pix, x, y, rgba, z, ops, fp, func, write, mask, depth, color, stencil,
-                     tex, tlev, tops, tenv, coords):
+                     tex, tlev, tops, tenv, coords, fcoords):
     """Window fragments that come with their colour and depth (glBitmap, glDrawPixels,
     glCopyPixels: GL 2.1 §3.6–3.7) through texturing, fog and GL's per-fragment
     operations in order, one after another: texture units → fog → scissor → alpha test
-    → stencil → depth → blend or logic op → colour mask (the ordered path's tail;
-    front-facing for the stencil). pix (N,) the pixel index, x and y its column and row,
-    rgba (N, 4) float32 clamped, z (N,) float32; fp the FOG_PARAMS row; tex, tlev, tops,
-    tenv the units as pack_texture gives them, coords (units, 4) each unit's (s, t, r, q).
-    As llvmpipe draws these rectangles (measured, docs/GL-SEMANTICS.md §18): every
-    fragment has the same texture coordinates, so each unit's texel is one, filtered at
+    → stencil → depth → blend or logic op → colour mask (the ordered path's tail; the
+    stencil face is the caller's, in the OPS row's front slot). pix (N,) the pixel index,
+    x and y its column and row, rgba (N, 4) float32 clamped, z (N,) float32; fp the
+    FOG_PARAMS row; tex, tlev, tops, tenv the units as pack_texture gives them, coords
+    (units, 4) each unit's (s, t, r, q); fcoords (N, 4) unit 0's own (s, t, r, q) per
+    fragment, or empty. As llvmpipe draws these rectangles (measured,
+    docs/GL-SEMANTICS.md §18): a unit's coordinates are one for all fragments unless
+    fcoords gives unit 0's (a bitmap under a texture matrix), each texel filtered at
     λ = −∞ (magnified: the base level), and the fog coordinate is 0."""
     tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
     prim = np.zeros(4, np.float32)
     textured = False
-    kk = np.float32(1.0 / 255.0)
+    per_fragment = fcoords.shape[0] == pix.shape[0] and pix.shape[0] > 0
     for u in range(tops.shape[0]):
         if tops[u, T_ON] == 0:
             continue
         textured = True
-        q = np.float64(coords[u, 3])
-        s = np.float32(np.float64(coords[u, 0]) / q)
-        t = np.float32(np.float64(coords[u, 1]) / q)
-        rq = np.float32(np.float64(coords[u, 2]) / q)
-        if tops[u, T_DIM] == 1:
-            t = np.float32(0.5)
-        lv0 = lv1 = wmip = np.int64(0)
-        filt = tops[u, T_FILTER]
-        if tops[u, T_LOD] != 0:   # ρ = 0: λ = −∞ unless a min lod / bias moves it
-            lv0, lv1, wmip, filt = _lod_levels(tops[u], tenv[u], np.float32(0.0))
-        if tops[u, T_DIM] == 6:
-            face, s, t = _cube_face(s, t, rq)
-            lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
-        base = tops[u, T_LBASE]
-        for c in range(4):
-            tcol[u, c] = np.float32(_texel(tex, tlev, tops[u], tenv[u], s, t, lv0 + base,
-                                           lv1 + base, wmip, filt, c, rq)) * kk
+        if not (per_fragment and u == 0):
+            _window_texel(tex, tlev, tops, tenv, u, coords[u, 0], coords[u, 1], coords[u, 2],
+                          coords[u, 3], tcol)
+    per_fragment = per_fragment and tops[0, T_ON] != 0
     fogmode = ops[O_FOG]
     f = np.float32(1.0)
     fr = fg = fb = np.float32(0.0)
@@ -1226,6 +1239,9 @@ def window_fragments(pix, x, y, rgba, z, ops, fp, func, write, mask, depth, colo
         if x[k] < sx0 or x[k] >= sx1 or y[k] < sy0 or y[k] >= sy1:
             continue
         r, g, b, a = rgba[k, 0], rgba[k, 1], rgba[k, 2], rgba[k, 3]
+        if per_fragment:
+            _window_texel(tex, tlev, tops, tenv, 0, fcoords[k, 0], fcoords[k, 1],
+                          fcoords[k, 2], fcoords[k, 3], tcol)
         if textured:
             prim[0], prim[1], prim[2], prim[3] = r, g, b, a
             for u in range(tops.shape[0]):
