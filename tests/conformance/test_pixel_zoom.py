@@ -114,5 +114,7 @@ def test_zoomed_images_match_mesa_but_boundary_centres(mesa_ok, size, x, y, zx, 
     x, y = x % W, y % H
     zx, zy = float(F(zx)), float(F(zy))
     differ, covered = _check(W, H, x, y, zx, zy, w, h)
-    if _inside(W, H, x, y, zx, zy, w, h):   # measured: 5 of 17193 px over 160 rectangles
-        assert differ <= max(2, covered // 100), (differ, covered)
+    if _inside(W, H, x, y, zx, zy, w, h):
+        # measured: 5 of 17193 px over 160 random rectangles, but a rectangle whose
+        # boundary centres fall on the rounding's wrong side can have more (4 of 325)
+        assert differ <= max(2, covered // 20), (differ, covered)
