@@ -705,6 +705,168 @@ def _texel(tex, tlev, tops, tenv, s, t, lv0, lv1, wmip, filt, c, r=np.float32(0.
     return v
 
 
+# llvmpipe's float (SoA) sampler: lp_build_sample_soa_code filters in 8.8 fixed point
+# (lp_build_sample_aos, _sample above) only when the texture fits unorm8 and every wrap of
+# its dimensions is REPEAT or CLAMP_TO_EDGE (lp_is_simple_wrap_mode); otherwise it wraps,
+# weighs and lerps in float32 (lp_build_sample_general), docs/GL-SEMANTICS.md §14.
+
+
+@njit(cache=True, inline="always")
+def _aos(tops):
+    """Whether llvmpipe filters this unit in 8.8 fixed point (_texel) rather than in float
+    (_texel_f): REPEAT or CLAMP_TO_EDGE on every dimension (a cube map's faces always clamp
+    to edge; there a minification filter other than the magnification one with mipmaps,
+    one λ per pixel, also takes the float path)."""
+    dim = tops[T_DIM]
+    if dim == 6:
+        return tops[T_MIP] == 0 or tops[T_MINF] == tops[T_FILTER]
+    ws, wt, wr = tops[T_WRAP_S], tops[T_WRAP_T], tops[T_WRAP_R]
+    ok = ws == 0 or ws == 4
+    if dim != 1:
+        ok = ok and (wt == 0 or wt == 4)
+    if dim == 3:
+        ok = ok and (wr == 0 or wr == 4)
+    return ok
+
+
+@njit(cache=True, inline="always")
+def _mirror_f(x):
+    """lp_build_coord_mirror: |2·(x/2 − round(x/2))| in float32 (round to nearest even),
+    the mirrored repeat of x in [0, 1]."""
+    h = x * np.float32(0.5)
+    f = h - np.float32(np.rint(h))
+    return abs(f + f)
+
+
+@njit(cache=True, inline="always")
+def _floor_fract(c):
+    """(⌊c⌋ as an integer, c − ⌊c⌋) in float32 (lp_build_ifloor_fract)."""
+    fl = np.float32(np.floor(c))
+    return np.int64(fl), np.float32(c - fl)
+
+
+@njit(cache=True, inline="always")
+def _wrap_nearest_f(x, n, mode):
+    """NEAREST's texel index of normalized coordinate x over n texels under a wrap mode
+    (TEX_WRAPS code), as lp_build_sample_wrap_nearest computes it in float32; -1 the
+    border (CLAMP_TO_BORDER outside the image)."""
+    fn = np.float32(n)
+    if mode == 0:   # REPEAT
+        if (n & (n - 1)) == 0:
+            return np.int64(np.floor(x * fn)) & (n - 1)
+        c = (x - np.float32(np.floor(x))) * fn
+        c = c - fn * np.float32(np.floor(c / fn))
+        return np.int64(c)
+    if mode == 2:   # CLAMP_TO_BORDER
+        i = np.int64(np.floor(x * fn))
+        return i if 0 <= i < n else -1
+    if mode == 3:   # MIRRORED_REPEAT
+        return smin(np.int64(_mirror_f(x) * fn), n - 1)
+    return smin(smax(np.int64(x * fn), 0), n - 1)   # CLAMP, CLAMP_TO_EDGE (truncated)
+
+
+@njit(cache=True, inline="always")
+def _wrap_linear_f(x, n, mode):
+    """LINEAR's two texel indices and the second one's weight for normalized coordinate x
+    over n texels, as lp_build_sample_wrap_linear computes them in float32: the
+    coordinate x·n − ½ wrapped (REPEAT: of the fraction of x for a size not a power of
+    two; CLAMP: x·n clamped to [0, n] first; CLAMP_TO_EDGE: to [0, n − ½]; MIRRORED:
+    x mirrored first), its floor and fraction; -1 the border (CLAMP, CLAMP_TO_BORDER)."""
+    fn = np.float32(n)
+    half = np.float32(0.5)
+    if mode == 0:   # REPEAT
+        if (n & (n - 1)) == 0:
+            i0, w = _floor_fract(x * fn - half)
+            return i0 & (n - 1), (i0 + 1) & (n - 1), w
+        c = (x - np.float32(np.floor(x))) * fn - half
+        i0, w = _floor_fract(c)
+        if c < 0:
+            i0 = n - 1
+        return i0, (i0 + 1 if i0 != n - 1 else 0), w
+    if mode == 4:   # CLAMP_TO_EDGE
+        i0, w = _floor_fract(smax(smin(x * fn, fn) - half, np.float32(0.0)))
+        return i0, smin(i0 + 1, n - 1), w
+    if mode == 3:   # MIRRORED_REPEAT
+        i0, w = _floor_fract(_mirror_f(x) * fn - half)
+        return smax(i0, 0), smin(i0 + 1, n - 1), w
+    c = x * fn
+    if mode == 1:   # CLAMP: the border beyond the edge texels' centres
+        c = smin(smax(c, np.float32(0.0)), fn)
+    i0, w = _floor_fract(c - half)
+    i1 = i0 + 1
+    return (i0 if 0 <= i0 < n else -1), (i1 if 0 <= i1 < n else -1), w
+
+
+@njit(cache=True, inline="always")
+def _fetch_f(tex, tlev, lv, tenv, i, j, c):
+    """_fetch as a float32: the unorm8 texel times 1/255 (lp_build_unsigned_norm_to_float),
+    the border colour clamped to [0, 1] unquantized outside (index -1)."""
+    if i < 0 or j < 0:
+        return np.float32(min(max(tenv[4 + c], 0.0), 1.0))
+    return np.float32(tex[tlev[lv, 0] + j * tlev[lv, 1] + i, c]) * np.float32(1.0 / 255.0)
+
+
+@njit(cache=True, inline="always")
+def _lerp_f(w, a, b):
+    """llvmpipe's float lerp a + w·(b − a) (lp_build_lerp: llvm.fmuladd, one rounding on
+    an FMA CPU; the float32 product is exact in float64)."""
+    return np.float32(np.float64(w) * np.float64(b - a) + np.float64(a))
+
+
+@njit(cache=True, inline="always")
+def _sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
+    """Channel c of level lv at (s, t, r) in float32 [0, 1], as llvmpipe's float sampler
+    (lp_build_sample_image_nearest / _linear): the texel _wrap_nearest_f picks, or the
+    lerp of two (1D), four (2D, in s then t) or eight (3D, then in r) texels by the
+    weights of _wrap_linear_f."""
+    tw, th, td = tlev[lv, 1], tlev[lv, 2], tlev[lv, 3]
+    dim = tops[T_DIM]
+    ws, wt, wr = tops[T_WRAP_S], tops[T_WRAP_T], tops[T_WRAP_R]
+    if dim == 6:   # cube faces
+        ws = wt = 4
+    if filt == 0:
+        i = _wrap_nearest_f(s, tw, ws)
+        j = 0 if dim == 1 else _wrap_nearest_f(t, th, wt)
+        if dim == 3:
+            k = _wrap_nearest_f(r, td, wr)
+            j = -1 if k < 0 or j < 0 else k * th + j
+        return _fetch_f(tex, tlev, lv, tenv, i, j, c)
+    i0, i1, fs = _wrap_linear_f(s, tw, ws)
+    if dim == 1:
+        return _lerp_f(fs, _fetch_f(tex, tlev, lv, tenv, i0, 0, c),
+                       _fetch_f(tex, tlev, lv, tenv, i1, 0, c))
+    j0, j1, ft = _wrap_linear_f(t, th, wt)
+    nk = 1
+    k0 = k1 = np.int64(0)
+    fr = np.float32(0.0)
+    if dim == 3:
+        k0, k1, fr = _wrap_linear_f(r, td, wr)
+        nk = 2
+    out = np.float32(0.0)
+    for n in range(nk):
+        kk = k0 if n == 0 else k1
+        # a border slice: every texel of it is the border colour (row -1)
+        ra = -1 if kk < 0 or j0 < 0 else kk * th + j0
+        rb = -1 if kk < 0 or j1 < 0 else kk * th + j1
+        top = _lerp_f(fs, _fetch_f(tex, tlev, lv, tenv, i0, ra, c),
+                      _fetch_f(tex, tlev, lv, tenv, i1, ra, c))
+        bot = _lerp_f(fs, _fetch_f(tex, tlev, lv, tenv, i0, rb, c),
+                      _fetch_f(tex, tlev, lv, tenv, i1, rb, c))
+        v = _lerp_f(ft, top, bot)
+        out = v if n == 0 else _lerp_f(fr, out, v)
+    return out
+
+
+@njit(cache=True, inline="always")
+def _texel_f(tex, tlev, tops, tenv, s, t, r, lv0, lv1, fpart, filt, c):
+    """Channel c of the texture filtered in float (float32 [0, 1]): level lv0, lerped
+    toward lv1 by the float λ fraction fpart when it is positive (lp_build_sample_mipmap)."""
+    v = _sample_f(tex, tlev, lv0, filt, tops, tenv, s, t, r, c)
+    if fpart > 0:
+        v = _lerp_f(fpart, v, _sample_f(tex, tlev, lv1, filt, tops, tenv, s, t, r, c))
+    return v
+
+
 @njit(cache=True, inline="always")
 def _exponent(x):
     """floor(log2(x)) and x / 2^that in [1, 2) of a positive float32 (its IEEE fields)."""
@@ -763,6 +925,28 @@ def _lod_levels(tops, tenv, rho2):
         return last, last, 0, filt
     w = np.int64(fpart * np.float32(256.0))   # truncated (FPToSI)
     return ipart, ipart + 1, w, filt
+
+
+@njit(cache=True)
+def _lod_fpart(tops, tenv, rho2):
+    """The float sampler's mip weight: λ − ⌊λ⌋ of _lod_levels' λ for a linear mip filter
+    between two levels (lp_build_linear_mip_levels zeroes it where λ is clamped to one),
+    0 otherwise."""
+    lv0, lv1, w, filt = _lod_levels(tops, tenv, rho2)
+    if tops[T_MIP] != 2 or lv0 == lv1:
+        return np.float32(0.0)
+    if tops[T_EQ] != 0:
+        lod = np.float32(tenv[E_MINLOD])
+    else:
+        lod = np.float32(-128.0)
+        if rho2 > 0:
+            e, m = _exponent(rho2)
+            lod = (np.float32(e) + (m - np.float32(1.0))) * np.float32(0.5)
+        if tops[T_ADJ] != 0:
+            lod = lod + np.float32(tenv[E_BIAS])
+            lod = smin(lod, np.float32(tenv[E_MAXLOD]))
+            lod = smax(lod, np.float32(tenv[E_MINLOD]))
+    return np.float32(lod - np.float32(np.floor(lod)))
 
 
 @njit(cache=True, inline="always")
@@ -1005,6 +1189,7 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
     (tops[T_DIM] 6) samples the face (s, t, r) points at (_cube_face), level 0."""
     lv0 = lv1 = wmip = np.int64(0)
     filt = tops[T_FILTER]
+    rho2 = np.float32(0.0)
     one_d = tops[T_DIM] == 1
     q = lerp3(b0, b1, b2, tcoord[v0, k + 3], tcoord[v1, k + 3], tcoord[v2, k + 3])
     s = np.float32(lerp3(b0, b1, b2, tcoord[v0, k], tcoord[v1, k], tcoord[v2, k]) / q)
@@ -1051,8 +1236,8 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
                             m12, m20, m21, m22, k + 1)
             _x, rd = _st_at(tab, tcoord, v0, v1, v2, px, qy + 1.0, m00, m01, m02, m10, m11,
                             m12, m20, m21, m22, k + 1)
-            rho2 = _cube_rho2(s_dir, t_dir, r_dir, sb - sa, tb - ta, rb - ra, sd - sc, td - tc,
-                              rd - rc, np.float32(tops[T_W]))
+            rho2 = np.float32(_cube_rho2(s_dir, t_dir, r_dir, sb - sa, tb - ta, rb - ra,
+                                         sd - sc, td - tc, rd - rc, np.float32(tops[T_W])))
             lv0, lv1, wmip, filt = _lod_levels(tops, tenv, rho2)
         lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
     elif tops[T_LOD] != 0:
@@ -1069,7 +1254,7 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
             fh = np.float32(0.0)
         dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
         dsy, dty = (sy - s0) * fw, (ty - t0) * fh
-        rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+        rho2 = np.float32(smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty))
         if tops[T_DIM] == 3:   # ρ² with the r derivatives scaled by the depth too
             fd = np.float32(tops[T_D])
             _x, r0 = _st_at(tab, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12,
@@ -1079,9 +1264,16 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
             _x, ry = _st_at(tab, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10, m11,
                             m12, m20, m21, m22, k + 1)
             drx, dry = (rx - r0) * fd, (ry - r0) * fd
-            rho2 = smax(dsx * dsx + dtx * dtx + drx * drx, dsy * dsy + dty * dty + dry * dry)
-        lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+            rho2 = np.float32(smax(dsx * dsx + dtx * dtx + drx * drx,
+                                   dsy * dsy + dty * dty + dry * dry))
+        lv0, lv1, wmip, filt = _lod_levels(tops, tenv, rho2)
     base = tops[T_LBASE]
+    if not _aos(tops):   # llvmpipe's float sampler
+        fpart = _lod_fpart(tops, tenv, rho2) if lv0 != lv1 else np.float32(0.0)
+        for c in range(4):
+            tcol[u, c] = _texel_f(tex, tlev, tops, tenv, s, t, r, lv0 + base, lv1 + base,
+                                  fpart, filt, c)
+        return
     kk = np.float32(1.0 / 255.0)
     for c in range(4):
         tcol[u, c] = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0 + base, lv1 + base,
@@ -1209,6 +1401,13 @@ def window_fragments(pix, x, y, rgba, z, ops, fp, func, write, mask, depth, colo
             face, s, t = _cube_face(s, t, rq)
             lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
         base = tops[u, T_LBASE]
+        if not _aos(tops[u]):   # llvmpipe's float sampler
+            fpart = (_lod_fpart(tops[u], tenv[u], np.float32(0.0)) if lv0 != lv1
+                     else np.float32(0.0))
+            for c in range(4):
+                tcol[u, c] = _texel_f(tex, tlev, tops[u], tenv[u], s, t, rq, lv0 + base,
+                                      lv1 + base, fpart, filt, c)
+            continue
         for c in range(4):
             tcol[u, c] = np.float32(_texel(tex, tlev, tops[u], tenv[u], s, t, lv0 + base,
                                            lv1 + base, wmip, filt, c, rq)) * kk

@@ -53,7 +53,10 @@ from phong.pipeline.fragment import (
     _lod_levels,
     _shade_at,
     _st_at,
+    _aos,
+    _lod_fpart,
     _texel,
+    _texel_f,
     _texenv,
     _wrap,
     pack_ops,
@@ -172,6 +175,7 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
     done = np.empty(max(max_entries, 1), np.bool_)
     k255 = np.float32(1.0 / 255.0)
     lod = tops[T_LOD] != 0
+    aos = _aos(tops)
     fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
     for q in range(tiles.shape[0]):
         k = tiles[q]
@@ -208,6 +212,7 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                             m20, m21, m22)
                 lv0 = lv1 = wmip = np.int64(0)
                 filt = tops[T_FILTER]
+                rho2 = 0.0
                 if lod:  # λ once per 2×2 quad (see phong.pipeline.fragment._shade_at)
                     qx = np.float64(i & ~1)
                     qy = np.float64(j & ~1)
@@ -222,6 +227,13 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                     rho2 = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
                     lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
                 p = j * W + i
+                if not aos:  # llvmpipe's float sampler (fragment._texel_f)
+                    fpart = (_lod_fpart(tops, tenv, np.float32(rho2)) if lv0 != lv1
+                             else np.float32(0.0))
+                    for c in range(4):
+                        out[p, c] = _texel_f(tex, tlev, tops, tenv, s, tt, np.float32(0.0),
+                                             lv0, lv1, fpart, filt, c)
+                    continue
                 if wmip > 0:  # a linear mip filter: two levels
                     r, g, b, a = _texel4(tex, tlev, tops, tenv, s, tt, lv0, lv1, wmip, filt)
                 else:  # one level (_texel4 without the mip weight)
@@ -585,7 +597,10 @@ def shade_visible(vis: Visibility, color: np.ndarray, triangles: np.ndarray, att
             _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
                                                                          dtype=np.int64)),
             np.int64(ops[O_FOG]), ro(fp), fog, tex, tlev, ro(tops), ro(tenv), tcoord, color)
-    one = tops.shape[0] == 1 and (tops[0, T_ON] == 0 or tops[0, T_DIM] == 2)
+    # visible_tiles: one 2D unit filtered in 8.8 fixed point (REPEAT / CLAMP_TO_EDGE wraps;
+    # llvmpipe filters the other wraps in float: fragment._texel_f, in _shade_at)
+    one = tops.shape[0] == 1 and (tops[0, T_ON] == 0 or (
+        tops[0, T_DIM] == 2 and tops[0, T_WRAP_S] in (0, 4) and tops[0, T_WRAP_T] in (0, 4)))
     run_parts(visible_tiles if one else visible_shade_tiles, [args + (p,) + rest for p in parts])
 
 
