@@ -165,6 +165,16 @@ def texel_rows_by_channel(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, out):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def texel_rows_f(tex, tlev, tops, tenv, st, lv0, lv1, fpart, filt, out):
+    """fragment._texel_f (llvmpipe's float sampler) at each (s, t) row of st into out
+    (N, 4) float32 (for tests)."""
+    for p in range(st.shape[0]):
+        for c in range(4):
+            out[p, c] = _texel_f(tex, tlev, tops, tenv, st[p, 0], st[p, 1], np.float32(0.0),
+                                 lv0, lv1, np.float32(fpart), filt, c)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                 vis, max_entries, tiles, tris, tcoord, tex, tlev, tops, tenv, out):
     """out[p] ← the filtered texel (r, g, b, a) in [0, 1] float32 (8-bit value / 255, as the
