@@ -1264,18 +1264,7 @@ def _texture_op(rng: np.random.Generator) -> dict[str, Any]:
         size = [int(rng.integers(2, 33)), int(rng.integers(2, 33))]
     mag = str(rng.choice(TEX_MAG))
     minf = str(rng.choice(TEX_MIN_MIP if mipmap != "none" and rng.random() < 0.8 else TEX_MAG))
-    if minf in TEX_MAG:
-        # without a mip filter, a minification filter unlike the magnification one is
-        # chosen per quad where phong does not yet decide as llvmpipe (GL-SEMANTICS §22)
-        minf = mag
     wraps = [str(w) for w in rng.choice(TEX_WRAPS, 2)]
-    if "LINEAR" in mag + minf:
-        # llvmpipe filters in 8.8 fixed point only under REPEAT / CLAMP_TO_EDGE (its AoS
-        # sampler, lp_is_simple_wrap_mode) and in float under the other wraps, where
-        # phong still uses 8.8: one level off, which blending, alpha tests and
-        # GL_COMBINE turn into more (docs/GL-SEMANTICS.md §22)
-        wraps = [w if w in ("GL_REPEAT", "GL_CLAMP_TO_EDGE") else
-                 str(rng.choice(["GL_REPEAT", "GL_CLAMP_TO_EDGE"])) for w in wraps]
     env = str(rng.choice(TEX_ENVS))
     if env == "GL_DECAL" and fmt not in ("rgb", "rgba"):
         fmt = str(rng.choice(["rgb", "rgba"]))   # DECAL is undefined on the other formats

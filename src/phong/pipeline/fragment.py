@@ -816,9 +816,10 @@ def _lerp_f(w, a, b):
 @njit(cache=True, inline="always")
 def _sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
     """Channel c of level lv at (s, t, r) in float32 [0, 1], as llvmpipe's float sampler
-    (lp_build_sample_image_nearest / _linear): the texel _wrap_nearest_f picks, or the
-    lerp of two (1D), four (2D, in s then t) or eight (3D, then in r) texels by the
-    weights of _wrap_linear_f."""
+    (lp_build_sample_image_nearest / _linear): the texel _wrap_nearest_f picks (filt 0),
+    or the lerp of two (1D), four (2D, in s then t) or eight (3D, then in r) texels by the
+    weights of _wrap_linear_f (filt 1); filt 2: those texels with each weight 1 where it
+    is above ½, else 0 (lp_build_sample_mipmap_both's NEAREST pixels)."""
     tw, th, td = tlev[lv, 1], tlev[lv, 2], tlev[lv, 3]
     dim = tops[T_DIM]
     ws, wt, wr = tops[T_WRAP_S], tops[T_WRAP_T], tops[T_WRAP_R]
@@ -832,6 +833,9 @@ def _sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
             j = -1 if k < 0 or j < 0 else k * th + j
         return _fetch_f(tex, tlev, lv, tenv, i, j, c)
     i0, i1, fs = _wrap_linear_f(s, tw, ws)
+    half = np.float32(0.5)
+    if filt == 2:   # NEAREST through LINEAR's texels: each weight snapped to 0 or 1
+        fs = np.float32(1.0) if fs > half else np.float32(0.0)
     if dim == 1:
         return _lerp_f(fs, _fetch_f(tex, tlev, lv, tenv, i0, 0, c),
                        _fetch_f(tex, tlev, lv, tenv, i1, 0, c))
@@ -842,6 +846,9 @@ def _sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
     if dim == 3:
         k0, k1, fr = _wrap_linear_f(r, td, wr)
         nk = 2
+    if filt == 2:
+        ft = np.float32(1.0) if ft > half else np.float32(0.0)
+        fr = np.float32(1.0) if fr > half else np.float32(0.0)
     out = np.float32(0.0)
     for n in range(nk):
         kk = k0 if n == 0 else k1
@@ -1267,6 +1274,34 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
             rho2 = np.float32(smax(dsx * dsx + dtx * dtx + drx * drx,
                                    dsy * dsy + dty * dty + dry * dry))
         lv0, lv1, wmip, filt = _lod_levels(tops, tenv, rho2)
+        if tops[T_MINF] != tops[T_FILTER] and filt == 0 and not _aos(tops):
+            # llvmpipe's float sampler with a min and a mag filter: one λ per quad, and
+            # when a pixel of the 8-wide vector (this quad and the one beside it, x ^ 2)
+            # is LINEAR the NEAREST ones take LINEAR's texels with snapped weights
+            # (lp_build_sample_general → lp_build_sample_mipmap_both)
+            qn = np.float64(np.int64(qx) ^ np.int64(2))
+            s0, t0 = _st_at(tab, tcoord, v0, v1, v2, qn, qy, m00, m01, m02, m10, m11, m12,
+                            m20, m21, m22, k)
+            sx, tx = _st_at(tab, tcoord, v0, v1, v2, qn + 1.0, qy, m00, m01, m02, m10,
+                            m11, m12, m20, m21, m22, k)
+            sy, ty = _st_at(tab, tcoord, v0, v1, v2, qn, qy + 1.0, m00, m01, m02, m10,
+                            m11, m12, m20, m21, m22, k)
+            dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+            dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+            rn = np.float32(smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty))
+            if tops[T_DIM] == 3:
+                _x, r0 = _st_at(tab, tcoord, v0, v1, v2, qn, qy, m00, m01, m02, m10, m11,
+                                m12, m20, m21, m22, k + 1)
+                _x, rx = _st_at(tab, tcoord, v0, v1, v2, qn + 1.0, qy, m00, m01, m02, m10,
+                                m11, m12, m20, m21, m22, k + 1)
+                _x, ry = _st_at(tab, tcoord, v0, v1, v2, qn, qy + 1.0, m00, m01, m02, m10,
+                                m11, m12, m20, m21, m22, k + 1)
+                drx, dry = (rx - r0) * fd, (ry - r0) * fd
+                rn = np.float32(smax(dsx * dsx + dtx * dtx + drx * drx,
+                                     dsy * dsy + dty * dty + dry * dry))
+            _a, _b, _c, filt_n = _lod_levels(tops, tenv, rn)
+            if filt_n == 1:
+                filt = 2
     base = tops[T_LBASE]
     if not _aos(tops):   # llvmpipe's float sampler
         fpart = _lod_fpart(tops, tenv, rho2) if lv0 != lv1 else np.float32(0.0)
