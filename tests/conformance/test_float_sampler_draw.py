@@ -119,3 +119,28 @@ def test_float_and_fixed_point_units(mesa_ok):
         _floor(GL, GLU, (-0.7, 1.8), units=(0, 1))
 
     _match(draw)
+
+
+@pytest.mark.parametrize("wrap", ["GL_CLAMP", "GL_CLAMP_TO_BORDER", "GL_MIRRORED_REPEAT"])
+@pytest.mark.parametrize(("minf", "magf"), [("GL_NEAREST", "GL_LINEAR"),
+                                            ("GL_LINEAR", "GL_NEAREST")])
+def test_float_sampler_min_and_mag(mesa_ok, wrap, minf, magf):
+    """A minification filter unlike the magnification one, level 0 only: one λ per quad;
+    a NEAREST quad whose neighbour in llvmpipe's 8-wide vector is LINEAR takes LINEAR's
+    texels with snapped weights (under GL_CLAMP the border at the clamped edge)."""
+    def draw(GL, GLU, GLUT):
+        _texture(GL, GLU, wrap, minf, magf, size=(32, 24))
+        _floor(GL, GLU, (-0.5, 2.0))
+
+    _match(draw)
+
+
+def test_corpus_scene_with_a_nearest_quad_beside_a_linear_one(phong_ok):
+    """Corpus scene s3-0024 (stage 1: MIN NEAREST / MAG LINEAR, GL_CLAMP, a 2×24 texture):
+    15 px along a line of quads were the edge texel in phong where llvmpipe's NEAREST
+    quads next to LINEAR ones take the border colour (up to 122 levels of alpha)."""
+    from phong.conformance import scenes
+    from phong.conformance.runner import SceneCase, run_case
+
+    r = run_case(SceneCase(scenes.generate(3, 24), 128, 128))
+    assert r.error is None and r.failures == [], (r.failures, r.comparison)
