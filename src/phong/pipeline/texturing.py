@@ -7,7 +7,8 @@ constants exactly as the ordered path does (``phong.pipeline.fragment``: the sam
 perspective-correct weights, the level of detail once per 2×2 quad from the entry's own
 interpolation at the quad's first pixel and its right and upper neighbours) and filters
 the texture with the ordered path's sampler (``fragment._lod_levels`` and the arithmetic
-of ``fragment._texel``: llvmpipe's NEAREST, 8.8 fixed-point LINEAR, mipmaps, wraps),
+of ``fragment._texel``: llvmpipe's NEAREST, 8.8 fixed-point LINEAR, mipmaps, wraps; its
+float sampler ``fragment._texel_f`` under CLAMP / CLAMP_TO_BORDER / MIRRORED_REPEAT),
 four channels at once (``_texel4``: fragment's ``_wrap`` / ``_fetch`` / ``_lerp8`` on
 indices and weights computed once; tests/test_texture.py checks it equals ``_texel``
 channel by channel). :func:`modulate` then applies the environment
