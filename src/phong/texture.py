@@ -6,7 +6,8 @@ an OBJ's ``map_Kd`` or a glTF ``baseColorTexture``, or given in Python. The rend
 modulates the lit colour by the texel as GL's GL_MODULATE environment, before the colour
 sum: with GL_SEPARATE_SPECULAR_COLOR the specular highlight is added after texturing and
 stays white. Sampling is the GL layer's (``phong.pipeline.fragment``: llvmpipe's NEAREST,
-8.8 fixed-point LINEAR, mipmaps with its level of detail, every wrap mode), run on the
+8.8 fixed-point LINEAR, mipmaps with its level of detail, every wrap mode; LINEAR in
+float under CLAMP / CLAMP_TO_BORDER / MIRRORED_REPEAT as llvmpipe), run on the
 visibility path's winners by ``phong.pipeline.texturing``.
 """
 

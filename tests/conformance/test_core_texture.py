@@ -193,6 +193,10 @@ _TEXTURES = {
     "mipmap-nearest": Texture(TEX, min_filter="nearest_mipmap_nearest", mag_filter="nearest"),
     "mipmap-linear": Texture(TEX, min_filter="linear_mipmap_linear"),
     "origin-top": Texture(NPOT, origin="top", mag_filter="nearest", min_filter="nearest"),
+    # llvmpipe's float sampler with a min and a mag filter (fragment._sample_f's snap)
+    "min-nearest-mag-linear-clamp": Texture(BIG, wrap_s="clamp", wrap_t="clamp",
+                                            min_filter="nearest", mag_filter="linear",
+                                            border=(0.9, 0.2, 0.3, 0.5)),
 }
 
 

@@ -42,6 +42,7 @@ from phong.pipeline.fragment import (
     T_H,
     T_LBASE,
     T_LOD,
+    T_MINF,
     T_ON,
     T_W,
     T_WRAP_S,
@@ -187,6 +188,7 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
     k255 = np.float32(1.0 / 255.0)
     lod = tops[T_LOD] != 0
     aos = _aos(tops)
+    minmag = not aos and tops[T_MINF] != tops[T_FILTER]
     fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
     for q in range(tiles.shape[0]):
         k = tiles[q]
@@ -237,6 +239,19 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                     dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                     rho2 = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
                     lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+                    if minmag and filt == 0:   # fragment._unit_texel: the quad beside
+                        qn = np.float64((i & ~1) ^ 2)
+                        s0, t0 = _st(tab, le, tcoord, v0, v1, v2, qn, qy, m00, m01, m02,
+                                     m10, m11, m12, m20, m21, m22)
+                        sx, tx = _st(tab, le, tcoord, v0, v1, v2, qn + 1.0, qy, m00, m01,
+                                     m02, m10, m11, m12, m20, m21, m22)
+                        sy, ty = _st(tab, le, tcoord, v0, v1, v2, qn, qy + 1.0, m00, m01,
+                                     m02, m10, m11, m12, m20, m21, m22)
+                        dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+                        dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+                        rn = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+                        if _lod_levels(tops, tenv, np.float32(rn))[3] == 1:
+                            filt = 2   # NEAREST through LINEAR's texels (fragment._sample_f)
                 p = j * W + i
                 if not aos:  # llvmpipe's float sampler (fragment._texel_f)
                     fpart = (_lod_fpart(tops, tenv, np.float32(rho2)) if lv0 != lv1
