@@ -66,8 +66,7 @@ random stream (``numpy.random.default_rng([seed, index])``):
   stored seed (numpy's PCG64 stream); the rest is stored explicitly. Left out, each
   with its reason next to the code and in docs/GL-SEMANTICS.md §22: fog / texturing
   during glBitmap and glDrawPixels, fractional pixel zooms, separate stencil faces
-  under bitmaps, a minification filter unlike the magnification one without a mip
-  filter, combine scales above 1 and DOT3 on the lit colour.
+  under bitmaps, combine scales above 1 and DOT3 on the lit colour.
 
 Three Mesa bugs are steered around (:data:`MESA_BUGS`): there Mesa's own image is
 wrong, so comparing says nothing about phong. Two by default through
