@@ -65,8 +65,8 @@ random stream (``numpy.random.default_rng([seed, index])``):
   may be masked). Images (textures, pixel rectangles) are made at draw time from a
   stored seed (numpy's PCG64 stream); the rest is stored explicitly. Left out, each
   with its reason next to the code and in docs/GL-SEMANTICS.md §22: fog / texturing
-  during glBitmap and glDrawPixels, fractional pixel zooms, a minification filter
-  unlike the magnification one without a mip filter, combine scales above 1 and DOT3 on the lit colour.
+  during glBitmap and glDrawPixels, fractional pixel zooms, combine scales above 1 and
+  DOT3 on the lit colour.
 
 Three Mesa bugs are steered around (:data:`MESA_BUGS`): there Mesa's own image is
 wrong, so comparing says nothing about phong. Two by default through
@@ -1263,18 +1263,7 @@ def _texture_op(rng: np.random.Generator) -> dict[str, Any]:
         size = [int(rng.integers(2, 33)), int(rng.integers(2, 33))]
     mag = str(rng.choice(TEX_MAG))
     minf = str(rng.choice(TEX_MIN_MIP if mipmap != "none" and rng.random() < 0.8 else TEX_MAG))
-    if minf in TEX_MAG:
-        # without a mip filter, a minification filter unlike the magnification one is
-        # chosen per quad where phong does not yet decide as llvmpipe (GL-SEMANTICS §22)
-        minf = mag
     wraps = [str(w) for w in rng.choice(TEX_WRAPS, 2)]
-    if "LINEAR" in mag + minf:
-        # llvmpipe filters in 8.8 fixed point only under REPEAT / CLAMP_TO_EDGE (its AoS
-        # sampler, lp_is_simple_wrap_mode) and in float under the other wraps, where
-        # phong still uses 8.8: one level off, which blending, alpha tests and
-        # GL_COMBINE turn into more (docs/GL-SEMANTICS.md §22)
-        wraps = [w if w in ("GL_REPEAT", "GL_CLAMP_TO_EDGE") else
-                 str(rng.choice(["GL_REPEAT", "GL_CLAMP_TO_EDGE"])) for w in wraps]
     env = str(rng.choice(TEX_ENVS))
     if env == "GL_DECAL" and fmt not in ("rgb", "rgba"):
         fmt = str(rng.choice(["rgb", "rgba"]))   # DECAL is undefined on the other formats

@@ -7,7 +7,8 @@ constants exactly as the ordered path does (``phong.pipeline.fragment``: the sam
 perspective-correct weights, the level of detail once per 2×2 quad from the entry's own
 interpolation at the quad's first pixel and its right and upper neighbours) and filters
 the texture with the ordered path's sampler (``fragment._lod_levels`` and the arithmetic
-of ``fragment._texel``: llvmpipe's NEAREST, 8.8 fixed-point LINEAR, mipmaps, wraps),
+of ``fragment._texel``: llvmpipe's NEAREST, 8.8 fixed-point LINEAR, mipmaps, wraps; its
+float sampler ``fragment._texel_f`` under CLAMP / CLAMP_TO_BORDER / MIRRORED_REPEAT),
 four channels at once (``_texel4``: fragment's ``_wrap`` / ``_fetch`` / ``_lerp8`` on
 indices and weights computed once; tests/test_texture.py checks it equals ``_texel``
 channel by channel). :func:`modulate` then applies the environment
@@ -41,19 +42,23 @@ from phong.pipeline.fragment import (
     T_H,
     T_LBASE,
     T_LOD,
+    T_MINF,
     T_ON,
     T_W,
     T_WRAP_S,
     T_WRAP_T,
     FragmentState,
     Texture2D,
+    _aos,
     _combine,
     _fetch,
     _lerp8,
+    _lod_fpart,
     _lod_levels,
     _shade_at,
     _st_at,
     _texel,
+    _texel_f,
     _texenv,
     _wrap,
     pack_ops,
@@ -162,6 +167,16 @@ def texel_rows_by_channel(tex, tlev, tops, tenv, st, lv0, lv1, wmip, filt, out):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def texel_rows_f(tex, tlev, tops, tenv, st, lv0, lv1, fpart, filt, out):
+    """fragment._texel_f (llvmpipe's float sampler) at each (s, t) row of st into out
+    (N, 4) float32 (for tests)."""
+    for p in range(st.shape[0]):
+        for c in range(4):
+            out[p, c] = _texel_f(tex, tlev, tops, tenv, st[p, 0], st[p, 1], np.float32(0.0),
+                                 lv0, lv1, np.float32(fpart), filt, c)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                 vis, max_entries, tiles, tris, tcoord, tex, tlev, tops, tenv, out):
     """out[p] ← the filtered texel (r, g, b, a) in [0, 1] float32 (8-bit value / 255, as the
@@ -172,6 +187,8 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
     done = np.empty(max(max_entries, 1), np.bool_)
     k255 = np.float32(1.0 / 255.0)
     lod = tops[T_LOD] != 0
+    aos = _aos(tops)
+    minmag = not aos and tops[T_MINF] != tops[T_FILTER]
     fw, fh = np.float32(tops[T_W]), np.float32(tops[T_H])
     for q in range(tiles.shape[0]):
         k = tiles[q]
@@ -208,6 +225,7 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                             m20, m21, m22)
                 lv0 = lv1 = wmip = np.int64(0)
                 filt = tops[T_FILTER]
+                rho2 = 0.0
                 if lod:  # λ once per 2×2 quad (see phong.pipeline.fragment._shade_at)
                     qx = np.float64(i & ~1)
                     qy = np.float64(j & ~1)
@@ -221,7 +239,27 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                     dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                     rho2 = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
                     lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
+                    if minmag and filt == 0:   # fragment._unit_texel: the quad beside
+                        qn = np.float64((i & ~1) ^ 2)
+                        s0, t0 = _st(tab, le, tcoord, v0, v1, v2, qn, qy, m00, m01, m02,
+                                     m10, m11, m12, m20, m21, m22)
+                        sx, tx = _st(tab, le, tcoord, v0, v1, v2, qn + 1.0, qy, m00, m01,
+                                     m02, m10, m11, m12, m20, m21, m22)
+                        sy, ty = _st(tab, le, tcoord, v0, v1, v2, qn, qy + 1.0, m00, m01,
+                                     m02, m10, m11, m12, m20, m21, m22)
+                        dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
+                        dsy, dty = (sy - s0) * fw, (ty - t0) * fh
+                        rn = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
+                        if _lod_levels(tops, tenv, np.float32(rn))[3] == 1:
+                            filt = 2   # NEAREST through LINEAR's texels (fragment._sample_f)
                 p = j * W + i
+                if not aos:  # llvmpipe's float sampler (fragment._texel_f)
+                    fpart = (_lod_fpart(tops, tenv, np.float32(rho2)) if lv0 != lv1
+                             else np.float32(0.0))
+                    for c in range(4):
+                        out[p, c] = _texel_f(tex, tlev, tops, tenv, s, tt, np.float32(0.0),
+                                             lv0, lv1, fpart, filt, c)
+                    continue
                 if wmip > 0:  # a linear mip filter: two levels
                     r, g, b, a = _texel4(tex, tlev, tops, tenv, s, tt, lv0, lv1, wmip, filt)
                 else:  # one level (_texel4 without the mip weight)
@@ -585,7 +623,10 @@ def shade_visible(vis: Visibility, color: np.ndarray, triangles: np.ndarray, att
             _NO_FLAT if flat_vertex is None else ro(np.ascontiguousarray(flat_vertex,
                                                                          dtype=np.int64)),
             np.int64(ops[O_FOG]), ro(fp), fog, tex, tlev, ro(tops), ro(tenv), tcoord, color)
-    one = tops.shape[0] == 1 and (tops[0, T_ON] == 0 or tops[0, T_DIM] == 2)
+    # visible_tiles: one 2D unit filtered in 8.8 fixed point (REPEAT / CLAMP_TO_EDGE wraps;
+    # llvmpipe filters the other wraps in float: fragment._texel_f, in _shade_at)
+    one = tops.shape[0] == 1 and (tops[0, T_ON] == 0 or (
+        tops[0, T_DIM] == 2 and tops[0, T_WRAP_S] in (0, 4) and tops[0, T_WRAP_T] in (0, 4)))
     run_parts(visible_tiles if one else visible_shade_tiles, [args + (p,) + rest for p in parts])
 
 
