@@ -182,42 +182,44 @@ class _Run:
         b.tris, b.prov = self.tbuf[:n + k], self.pbuf[:n + k]
 
 
-def _bounds(ctx, index: np.ndarray) -> tuple[int, int]:
-    """(min, max) of an index array; remembered for the read-only ones GL.py's
-    ``_elements_index`` keeps (a draw loop passes the same strips every frame)."""
+class _Strip:
+    """An index array's bounds and its triangles assembled onto rows counted from a base
+    (per (base, mode)): kept for the read-only arrays GL.py's ``_elements_index`` keeps (a
+    draw loop passes the same strips every frame), worked out anew for writable ones."""
+
+    __slots__ = ("index", "lo", "hi", "local")
+
+    def __init__(self, index: np.ndarray) -> None:
+        self.index = index
+        self.lo, self.hi = int(index.min()), int(index.max())
+        self.local: dict = {}
+
+
+def _strip(ctx, index: np.ndarray) -> _Strip:
     if index.flags.writeable:
-        return int(index.min()), int(index.max())
-    cache = ctx.__dict__.setdefault("_fastdraw_bounds", {})
+        return _Strip(index)
+    cache = ctx.__dict__.setdefault("_fastdraw_strips", {})
     got = cache.get(id(index))
-    if got is not None and got[0] is index:
-        return got[1], got[2]
-    lo, hi = int(index.min()), int(index.max())
-    if len(cache) >= 4 * _CACHE_MAX:
-        cache.clear()
-    cache[id(index)] = (index, lo, hi)
-    return lo, hi
-
-
-def _local(ctx, index: np.ndarray, base: int, mode: int, triangulate) -> tuple:
-    """The triangles and provoking vertices of ``mode`` over ``index``, as row numbers
-    counted from ``base``: (T, 3), (T,); remembered for read-only index arrays."""
-    key = (id(index), base, mode)
-    frozen = not index.flags.writeable
-    cache = ctx.__dict__.setdefault("_fastdraw_local", {})
-    if frozen:
-        got = cache.get(key)
-        if got is not None and got[0] is index:
-            return got[1], got[2]
-    tris, prov = triangulate(mode, index.shape[0])
-    local = index - base
-    out = local[tris], local[prov]
-    if frozen:
-        for a in out:
-            a.flags.writeable = False   # shared by every batch that uses them
+    if got is None or got.index is not index:
         if len(cache) >= 4 * _CACHE_MAX:
             cache.clear()
-        cache[key] = (index, *out)
-    return out
+        got = cache[id(index)] = _Strip(index)
+    return got
+
+
+def _local(strip: _Strip, base: int, mode: int, triangulate) -> tuple:
+    """The triangles and provoking vertices of ``mode`` over the strip's indices, as row
+    numbers counted from ``base``: (T, 3), (T,)."""
+    got = strip.local.get((base, mode))
+    if got is None:
+        tris, prov = triangulate(mode, strip.index.shape[0])
+        local = strip.index - base
+        got = local[tris], local[prov]
+        if not strip.index.flags.writeable:
+            for a in got:
+                a.flags.writeable = False   # shared by every batch that uses them
+            strip.local[(base, mode)] = got
+    return got
 
 
 def applicable(ctx, mode: int) -> bool:
@@ -282,7 +284,8 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
         if s is None:
             return False
         sources.append(s)
-    lo, hi = _bounds(ctx, index)
+    strip = _strip(ctx, index)
+    lo, hi = strip.lo, strip.hi
     rows = min(s.converted.shape[0] if s.converted is not None else s.rows.shape[0]
                for s in sources)
     if lo < 0 or hi >= rows:
@@ -297,7 +300,7 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
         lo, hi = 0, rows - 1
     if full or hi - lo + 1 <= 2 * n + 256:   # dense: the rows [lo, hi] once
         batch = _submit(ctx, sources, kinds, lo, hi, None,
-                        _local(ctx, index, lo, mode, triangulate))
+                        _local(strip, lo, mode, triangulate))
         if kept and batch is not None:   # a writable client array: read at every draw
             ctx._fastdraw_run = _Run(batch, sources, kinds, _current(ctx, kinds), lo, hi,
                                      rows, ctx.draw_epoch)
@@ -309,25 +312,14 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
 def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
     """Add a draw of the run's arrays to its queued batch (submitted again over more rows
     when it reaches beyond them)."""
-    key = (id(index), run.lo, mode)
-    cache = ctx.__dict__.setdefault("_fastdraw_extends", {})
-    got = cache.get(key) if not index.flags.writeable else None
-    if got is not None and got[0] is index and got[1] <= run.hi:   # inside the batch's rows
-        run.epoch = ctx.draw_epoch
-        run.append(got[2], got[3])
-        return True
-    lo, hi = _bounds(ctx, index)
+    strip = _strip(ctx, index)
+    lo, hi = strip.lo, strip.hi
     if lo < 0 or hi >= run.rows:
         return False
     if run.lo <= lo and hi <= run.hi:   # the batch holds these rows: add the triangles
-        ltris, lprov = _local(ctx, index, run.lo, mode, triangulate)
+        ltris, lprov = _local(strip, run.lo, mode, triangulate)
         if ltris.shape[0] == 0:
             return False
-        if not index.flags.writeable:   # (_bounds and _local in one look-up next time:
-            # the strips of a shape drawn in every frame)
-            if len(cache) >= 4 * _CACHE_MAX:
-                cache.clear()
-            cache[key] = (index, hi, ltris, lprov)
         run.epoch = ctx.draw_epoch
         run.append(ltris, lprov)
         return True
