@@ -1559,9 +1559,8 @@ class GLUnurbs:
     """gluNewNurbsRenderer's object (PyOpenGL's GLUnurbs): one libnurbs renderer."""
 
     def __init__(self) -> None:
-        from phong.gl import _nurbs, _nurbs_trim
+        from phong.gl import _nurbs, _nurbs_trim  # noqa: F401 - installs itself as _nurbs.TRIM
 
-        _nurbs.TRIM = _nurbs_trim   # trimming builds on _nurbs (no import back)
         self._r = _nurbs.Renderer()
         self.callbacks: dict[int, Callable] = {}
         self.user_data = None
