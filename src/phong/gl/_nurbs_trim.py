@@ -44,6 +44,7 @@ GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
 BAND = False      # holes in a ring cell: one tessellation of the crossed quads (True)
 FAST = True       # one evaluated primitive per op (False: glEvalCoord2f per vertex)
 PER_QUAD = True     # crossed quads clipped one by one (True) or one band per cell (False)
+MONO = True         # libnurbs' monotone pieces per cell (gl/_nurbs_mono.py) instead
 
 
 # --- the trim loops --------------------------------------------------------------------
@@ -728,6 +729,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     cells = []
     single = len(spts) == 2 and len(tpts) == 2
     outer = domain_border(loops[:1], spts, tpts) if len(loops) > 1 else None
+    jloops = None
     for i in range(len(spts) - 1):
         for j in range(len(tpts) - 1):
             pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
@@ -741,6 +743,23 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
             else:
                 s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
                 ops = None
+                if MONO:
+                    # libnurbs' monotone pieces (gl/_nurbs_mono.py, §19.8)
+                    if jloops is None:
+                        from phong.gl import _nurbs_mono
+
+                        jloops = _nurbs_mono.junction_loops(r.trim_list, geo)
+                    inner = {k: True for k, c in ((0, j > 0), (1, i < len(spts) - 2),
+                                                  (2, j < len(tpts) - 2), (3, i > 0)) if c}
+                    try:
+                        ops = _nurbs_mono.cell_ops(jloops, pta[0], ptb[0], pta[1], ptb[1],
+                                                   s_spec, t_spec, inner)
+                    except ValueError:
+                        ops = None
+                    if ops is not None:
+                        if ops:
+                            cells.append((pta, ptb, maps, ops))
+                        continue
                 if outer is not None:
                     # sides at interior knots: right / left take the t side steps,
                     # bottom / top the s ones (Subdivider::tessellate)
@@ -801,6 +820,8 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 gl.glMapGrid2d(nu, float(a), float(b), nv, float(c), float(d))
             elif op[0] == "meshrun":
                 gl.glEvalMesh2(mesh_mode, op[1], op[2], op[3], op[3] + 1)
+            elif op[0] == "mesh":
+                gl.glEvalMesh2(mesh_mode, op[1], op[2], op[3], op[4])
             elif op[0] == "prim":
                 primitive(op[1], op[2])
             elif op[0] == "tris":
@@ -813,6 +834,36 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
         gl.glPolygonMode(C.GL_FRONT, front)
         gl.glPolygonMode(C.GL_BACK, back)
     return False
+
+
+def mesh_strips(grid, umin, umax, vmin, vmax) -> list:
+    """insurfeval.cc mapmesh2f(umin, umax, vmin, vmax) with output_triangles on the
+    grid (nu, u0, u1, nv, v0, v1): quad strips of (u, v)."""
+    nu, u0, u1, nv, v0, v1 = grid
+    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
+    du = _F(_F(u1 - u0) / _F(nu))
+    dv = _F(_F(v1 - v0) / _F(nv))
+
+    def uat(i):
+        return u1 if i == nu else _F(u0 + _F(_F(i) * du))
+
+    def vat(j):
+        return v1 if j == nv else _F(v0 + _F(_F(j) * dv))
+
+    strips = []
+    if nu >= nv:
+        for i in range(umin, umax):
+            uvs = []
+            for j in range(vmax, vmin - 1, -1):
+                uvs += [(uat(i), vat(j)), (uat(i + 1), vat(j))]
+            strips.append((C.GL_QUAD_STRIP, uvs))
+    else:
+        for i in range(vmin, vmax):
+            uvs = []
+            for j in range(umax, umin - 1, -1):
+                uvs += [(uat(j), vat(i + 1)), (uat(j), vat(i))]
+            strips.append((C.GL_QUAD_STRIP, uvs))
+    return strips
 
 
 def _callback_cells(r, gl, cells) -> None:
@@ -834,6 +885,9 @@ def _callback_cells(r, gl, cells) -> None:
                 nu, a, b, nv, c, d = op[1:]
                 du, dv = _F(_F(b - a) / _F(nu)), _F(_F(d - c) / _F(nv))
                 grid = (a, du, c, dv)
+                raw = op[1:]
+            elif op[0] == "mesh":
+                bpms[-1]["strips"] += mesh_strips(raw, *op[1:])
             elif op[0] == "meshrun":
                 a, du, c, dv = grid
                 v_top, v_bot = _F(c + _F(_F(op[3]) * dv)), _F(c + _F(_F(op[3] + 1) * dv))

@@ -1,0 +1,477 @@
+"""libnurbs' monotone decomposition of a trimmed cell (subdivider.cc nonSamplingSplit →
+findIrregularS / monosplitInS → findIrregularT / monosplitInT → render → slicer.cc
+slice_new), docs/GL-SEMANTICS.md §19.8.
+
+What follows libGLU 9.0.2:
+
+- the trim loops' arcs: each gluPwlCurve / Bézier arc of a gluNurbsCurve its own arc,
+  cut where its (s, t) direction changes (monotonizer.cc monotonize); arc ends are the
+  loop's "junctions";
+- the cut lines: s breakpoints at the junctions where t turns with the region on the
+  reflex side (findIrregularS: a local t extremum with area(a, b, c) < 0, a and c the
+  neighbouring arcs' far ends), the pieces left to right, then per piece the t
+  breakpoints (findIrregularT, the same with s), bottom to top; the new arcs along a cut
+  tessellated as arctess.cc pwl_right / pwl_left / pwl_top / pwl_bottom at the cell's
+  step (Subdivider::tessellation's stepsizes), an edge on the cut line kept by the piece
+  its interior faces;
+- each piece's grid (slice_new: 3 + (int)(Δu / du) u lines, 2 + (int)(Δv / dv) v lines
+  over the piece's bounding box, gridWrap's accumulated values) and what is drawn for a
+  rectangle of four arcs (triangulateRectGen, exact);
+- for other pieces, sampleMonoPoly's grid interval per v line (findLeftGridIndices /
+  findRightGridIndices) and the inner blocks drawn as evalRBArray draws them
+  (surfgrid(u_min, u_max, n_u − 1, v_max, v_min, n_v − 1), one surfmesh row each).
+
+Approximated (sampleMonoPolyRec's boundary triangulation — sampleCompLeft / Right /
+Top / Bot, monoTriangulationRec — is not ported): the band between a piece's boundary
+and its inner blocks is triangulated by phong's GLU tessellator, with every grid vertex
+of the blocks' outline on it (no T-junctions).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from phong.gl import _constants as C
+
+_F = np.float32
+
+
+# --- the loops' arcs -------------------------------------------------------------------
+
+
+def _direction(a, b):
+    ds, dt = b[0] - a[0], b[1] - a[1]
+    return (0 if ds == 0 else (1 if ds > 0 else -1), 0 if dt == 0 else (1 if dt > 0 else -1))
+
+
+def junction_loops(trims, geo_stepsize) -> list[list[list]]:
+    """The trim loops as [[u, v, junction], ...] (float32 values, the closing point not
+    repeated): junction = an arc end (a piece's start, a monotonize cut)."""
+    from phong.gl import _nurbs_trim as TR
+
+    loops = []
+    for pieces in trims:
+        pts: list = []
+        for piece in pieces:
+            if piece[0] == "pwl":
+                segs = [np.asarray(piece[1], _F).reshape(-1, 2)]
+            else:
+                segs = [TR.tessellate_arc(cp, piece[2], geo_stepsize)
+                        for cp in TR.bezier_arcs(piece[1])]
+            for seg in segs:
+                for k, p in enumerate(seg):
+                    q = [_F(p[0]), _F(p[1]), k == 0]
+                    if pts and pts[-1][0] == q[0] and pts[-1][1] == q[1]:
+                        pts[-1][2] = pts[-1][2] or q[2]
+                        continue
+                    pts.append(q)
+        if len(pts) > 1 and pts[0][0] == pts[-1][0] and pts[0][1] == pts[-1][1]:
+            pts[0][2] = True
+            pts.pop()
+        if len(pts) >= 3:
+            loops.append(_monotone_junctions(pts))
+    return loops
+
+
+def _monotone_junctions(pts):
+    """Every vertex where the (s, t) direction pair changes is an arc end."""
+    n = len(pts)
+    for k in range(n):
+        a, b, c = pts[k - 1], pts[k], pts[(k + 1) % n]
+        if _direction(a, b) != _direction(b, c):
+            b[2] = True
+    return pts
+
+
+# --- cutting a region along a line -----------------------------------------------------
+
+
+def _side(p, axis, value):
+    return 0 if p[axis] == value else (1 if p[axis] > value else -1)
+
+
+def _cut_point(a, b, axis, value):
+    """intersect.cc: the crossing vertex of segment a→b with the line, in float."""
+    other = 1 - axis
+    ratio = _F(_F(value - a[axis]) / _F(b[axis] - a[axis]))
+    x = _F(a[other] + _F(ratio * _F(b[other] - a[other])))
+    q = [None, None, True]
+    q[axis], q[other] = _F(value), x
+    return q
+
+
+def split_region(loops, axis: int, value, rate_low, rate_high):
+    """Subdivider::split of a region (CCW outer loops, CW holes) at s (axis 0) or t = value:
+    (low loops, high loops). The new arcs along the line: pwl at the given rates."""
+    from phong.gl import _nurbs as N
+
+    value = _F(value)
+    chains = {-1: [], 1: []}
+    whole = {-1: [], 1: []}
+    for loop in loops:
+        pts: list = []
+        n = len(loop)
+        for k in range(n):
+            a, b = loop[k], loop[(k + 1) % n]
+            pts.append(list(a))
+            sa, sb = _side(a, axis, value), _side(b, axis, value)
+            if sa * sb < 0:
+                pts.append(_cut_point(a, b, axis, value))
+        m = len(pts)
+        sides = []
+        for k in range(m):
+            a, b = pts[k], pts[(k + 1) % m]
+            sa, sb = _side(a, axis, value), _side(b, axis, value)
+            if sa < 0 or sb < 0:
+                sides.append(-1)
+            elif sa > 0 or sb > 0:
+                sides.append(1)
+            else:
+                # on the line: the interior is on the edge's left
+                d = b[1 - axis] - a[1 - axis]
+                up = d > 0
+                sides.append(-1 if (up if axis == 0 else not up) else 1)
+        if all(s == sides[0] for s in sides):
+            whole[sides[0]].append(pts)
+            continue
+        start = next(k for k in range(m) if sides[k] != sides[k - 1])
+        k = start
+        while True:
+            s = sides[k]
+            chain = [pts[k]]
+            while True:
+                chain.append(pts[(k + 1) % m])
+                k = (k + 1) % m
+                if sides[k] != s or k == start:
+                    break
+            for q in (chain[0], chain[-1]):
+                q[2] = True
+            chains[s].append(chain)
+            if k == start:
+                break
+    out = {}
+    other = 1 - axis
+    for s in (-1, 1):
+        res = [list(map(list, lp)) for lp in whole[s]]
+        cs = chains[s]
+        if cs:
+            # closing runs along the line: low side (s < v / t < v) runs upward in t for
+            # an s cut (its right side), downward in s for a t cut (its top)
+            increasing = (s == -1) if axis == 0 else (s == 1)
+            ends = sorted(range(len(cs)), key=lambda i: cs[i][-1][other],
+                          reverse=not increasing)
+            starts = sorted(range(len(cs)), key=lambda i: cs[i][0][other],
+                            reverse=not increasing)
+            nxt = {}
+            used = set()
+            for i in ends:
+                e = cs[i][-1][other]
+                best = None
+                for j in starts:
+                    if j in used:
+                        continue
+                    v = cs[j][0][other]
+                    if (v >= e) if increasing else (v <= e):
+                        best = j
+                        break
+                if best is None:
+                    raise ValueError("unpaired cut")
+                used.add(best)
+                nxt[i] = best
+            seen = set()
+            for i0 in range(len(cs)):
+                if i0 in seen:
+                    continue
+                lp: list = []
+                i = i0
+                while i not in seen:
+                    seen.add(i)
+                    lp += [list(q) for q in cs[i][:-1]]
+                    a, b = cs[i][-1][other], cs[nxt[i]][0][other]
+                    if a != b:
+                        rate = rate_low if s == -1 else rate_high
+                        fixed = value
+                        if increasing:
+                            run = N._pwl_increasing(fixed, a, b, rate, vertical=axis == 0)
+                        else:
+                            run = N._pwl_decreasing(fixed, a, b, rate, vertical=axis == 0)
+                        lp.append(list(cs[i][-1]))
+                        lp += [[_F(p[0]), _F(p[1]), False] for p in run[1:-1]]
+                    else:
+                        lp.append(list(cs[i][-1]))
+                        lp.pop()
+                    i = nxt[i]
+                # drop repeated points
+                clean = []
+                for q in lp:
+                    if clean and clean[-1][0] == q[0] and clean[-1][1] == q[1]:
+                        clean[-1][2] = clean[-1][2] or q[2]
+                        continue
+                    clean.append(q)
+                if len(clean) > 1 and clean[0][:2] == clean[-1][:2]:
+                    clean[0][2] = clean[0][2] or clean[-1][2]
+                    clean.pop()
+                if len(clean) >= 3:
+                    res.append(clean)
+        out[s] = res
+    return out[-1], out[1]
+
+
+def _area2(a, b, c):
+    return (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
+
+
+def irregular(loops, axis: int) -> list:
+    """findIrregularS (axis 0: the s of each t extremum turning clockwise, area(a, b, c)
+    < 0 with a, c the neighbouring arcs' far ends) / findIrregularT (axis 1: the t of
+    each s extremum next to an arc parallel to s, not a ccw turn)."""
+    out = set()
+    for lp in loops:
+        js = [k for k, q in enumerate(lp) if q[2]]
+        if len(js) < 2:
+            continue
+        n = len(lp)
+        for m, k in enumerate(js):
+            a, b, c = lp[js[m - 1]], lp[k], lp[js[(m + 1) % len(js)]]
+            if axis == 0:
+                if b[1] == a[1] and b[1] == c[1]:
+                    continue
+                if (b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1]):
+                    if a[0] == c[0] and a[1] == c[1]:
+                        c = lp[(k + 1) % n]
+                    if _area2(a, b, c) < 0:
+                        out.add(float(b[0]))
+            else:
+                if b[0] == a[0] and b[0] == c[0]:
+                    continue
+                if (b[0] <= a[0] and b[0] <= c[0]) or (b[0] >= a[0] and b[0] >= c[0]):
+                    if a[1] != b[1] and b[1] != c[1]:
+                        continue
+                    if _area2(lp[k - 1], b, lp[(k + 1) % n]) < 0:
+                        out.add(float(b[1]))
+    return sorted(out)
+
+
+def monotone_pieces(loops, s_rate, t_rate) -> list:
+    """monosplitInS then monosplitInT: the pieces, left to right, bottom to top."""
+    pieces = []
+
+    def split_all(region, axis, values, rate):
+        for v in values:
+            low, region = split_region(region, axis, v, rate, rate)
+            yield low
+        yield region
+
+    for slab in split_all(loops, 0, irregular(loops, 0), t_rate):
+        if not slab:
+            continue
+        for part in split_all(slab, 1, irregular(slab, 1), s_rate):
+            part.sort(key=lambda lp: -min(q[1] for q in lp))
+            pieces += part
+    return pieces
+
+
+# --- one piece -------------------------------------------------------------------------
+
+
+class _OpsSink:
+    """_nurbs._slice_rect's backend calls as _nurbs_trim drawing ops."""
+
+    def __init__(self) -> None:
+        self.ops: list = []
+
+    def begin(self, type_) -> None:
+        self.ops.append(["prim", type_, []])
+
+    def coord(self, u, v) -> None:
+        self.ops[-1][2].append((_F(u), _F(v)))
+
+    def end(self) -> None:
+        pass
+
+    def surfgrid(self, u0, u1, nu, v0, v1, nv) -> None:
+        self.ops.append(("grid", nu, _F(u0), _F(u1), nv, _F(v0), _F(v1)))
+
+    def surfmesh(self, nu, nv) -> None:
+        self.ops.append(("mesh", 0, nu, 0, nv))
+
+
+def _rect_sides(lp):
+    """(bottom, right, top, left) point lists if the loop is 4 axis-aligned arcs."""
+    js = [k for k, q in enumerate(lp) if q[2]]
+    if len(js) != 4:
+        return None
+    arcs = []
+    n = len(lp)
+    for i, k in enumerate(js):
+        e = js[(i + 1) % 4]
+        seg = [lp[k]]
+        m = k
+        while m != e:
+            m = (m + 1) % n
+            seg.append(lp[m])
+        arcs.append([(q[0], q[1]) for q in seg])
+    for a in arcs:
+        if not (a[0][0] == a[-1][0] or a[0][1] == a[-1][1]):
+            return None
+    # the bottom: horizontal, lowest t, going +s
+    for r in range(4):
+        b = arcs[r]
+        if b[0][1] == b[-1][1] and b[-1][0] > b[0][0]:
+            arcs = arcs[r:] + arcs[:r]
+            break
+    else:
+        return None
+    bottom, right, top, left = arcs
+    if not (right[0][0] == right[-1][0] and top[0][1] == top[-1][1]
+            and left[0][0] == left[-1][0]):
+        return None
+    if not (all(p[1] == bottom[0][1] for p in bottom) and all(p[0] == right[0][0] for p in right)
+            and all(p[1] == top[0][1] for p in top) and all(p[0] == left[0][0] for p in left)):
+        return None
+    return bottom, right, top, left
+
+
+def _grid_values(n, lo, hi):
+    """gridWrap: lo + accumulated (hi − lo) / (n − 1), the last one hi."""
+    d = _F(_F(hi - lo) / _F(n - 1))
+    vals, x = [], _F(lo)
+    for _ in range(n):
+        vals.append(x)
+        x = _F(x + d)
+    vals[-1] = _F(hi)
+    return vals
+
+
+def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
+    """slicer.cc slice_new for one piece: drawing ops (see _nurbs_trim.trim_cell)."""
+    from phong.gl import _nurbs as N
+    from phong.gl import _nurbs_trim as TR
+
+    js = [q for q in lp if q[2]] or lp[:1]
+    umin = min(q[0] for q in js)
+    umax = max(q[0] for q in js)
+    vmin = min(q[1] for q in js)
+    vmax = max(q[1] for q in js)
+    if umax == umin:
+        return []
+    mydu, mydv = _F(abs(du)), _F(abs(dv))
+    nul = 2 if mydu > _F(umax - umin) else 3 + int(_F(_F(umax - umin) / mydu))
+    nvl = 2 if mydv >= _F(vmax - vmin) else 2 + int(_F(_F(vmax - vmin) / mydv))
+    sides = _rect_sides(lp)
+    if sides is not None:
+        sink = _OpsSink()
+        N._slice_rect(sink, sides, du, dv, ulinear, vlinear)
+        return [tuple(o) if o[0] != "prim" else ("prim", o[1], o[2]) for o in sink.ops]
+    poly = [(float(q[0]), float(q[1])) for q in lp]
+    ops: list = []
+    holes: list = []
+    if nul > 2 and nvl > 2:
+        uvals = _grid_values(nul, umin, umax)
+        vvals = _grid_values(nvl, vmin, vmax)
+        rows = _inner_rows(lp, uvals, vvals, umin, umax, vmin, vmax)
+        if rows:
+            ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax), _F(vmin)))
+            for i, left, right in rows:          # the row between lines i and i − 1
+                ops.append(("mesh", left, right, nvl - 1 - i, nvl - i))
+                top = [(float(uvals[j]), float(vvals[i])) for j in range(left, right + 1)]
+                bot = [(float(uvals[j]), float(vvals[i - 1]))
+                       for j in range(left, right + 1)]
+                holes.append(top + bot[::-1])     # clockwise: a hole in the band
+    tris = TR._triangulate([poly] + holes)
+    # evalStream (the boundary) before evalRBArray (the blocks)
+    return ([("tris", tris)] if tris else []) + ops
+
+
+def _inner_rows(lp, uvals, vvals, umin, umax, vmin, vmax) -> list:
+    """sampleMonoPoly's inner grid: per v line the first / last grid index inside the
+    piece (findLeftGridIndices / findRightGridIndices), rows [(i, left, right)] of the
+    quads between line i and i − 1 with the lower line's inner indices."""
+    n_u, n_v = len(uvals), len(vvals)
+    pts = [(q[0], q[1]) for q in lp]
+    n = len(pts)
+    top = max(range(n), key=lambda k: (pts[k][1], -pts[k][0]))
+    bot = min(range(n), key=lambda k: (pts[k][1], -pts[k][0]))
+    first = int(_F(_F(_F(pts[top][1] - vmin) / _F(vmax - vmin)) * _F(n_v - 1)))
+    last = int(_F(_F(_F(pts[bot][1] - vmin) / _F(vmax - vmin)) * _F(n_v - 1))) + 1
+    # the left chain runs from the top forward (CCW: decreasing v on the left), the right
+    # chain from the top backward
+    left_chain = [pts[(top + k) % n] for k in range((bot - top) % n + 1)]
+    right_chain = [pts[(top - k) % n] for k in range((top - bot) % n + 1)]
+
+    def interc(chain, v):
+        for a, b in zip(chain, chain[1:]):
+            if (a[1] >= v >= b[1]) and a[1] != b[1]:
+                r = _F(_F(b[0] - a[0]) / _F(b[1] - a[1]))
+                return _F(_F(r * _F(v - a[1])) + a[0])
+        return None
+
+    def extent(chain, v_hi, v_lo, fn):
+        vals = [p[0] for p in chain if v_lo < p[1] < v_hi]
+        return fn(vals) if vals else None
+
+    span = _F(umax - umin)
+    lines = {}
+    prev_l = prev_r = None
+    for i in range(first, last - 1, -1):
+        v = vvals[i]
+        if not v < pts[top][1]:      # sampleMonoPolyRec: lines strictly below the top
+            continue
+        ul, ur = interc(left_chain, v), interc(right_chain, v)
+        if ul is None or ur is None:
+            prev_l = prev_r = None
+            continue
+        li = n_u - 1 if ul == umax else int(_F(_F(_F(ul - umin) / span) * _F(n_u - 1))) + 1
+        li = min(li, n_u - 1)
+        import math
+
+        ri = 0 if ur == umin else math.ceil(float(_F(_F(_F(ur - umin) / span)
+                                                      * _F(n_u - 1)))) - 1
+        # inner: also clear of the chain between this line and the one above
+        mx = ul if prev_l is None else max(ul, prev_l)
+        e = extent(left_chain, vvals[i + 1] if i + 1 < n_v else v, v, max)
+        if e is not None:
+            mx = max(mx, e)
+        mn = ur if prev_r is None else min(ur, prev_r)
+        e = extent(right_chain, vvals[i + 1] if i + 1 < n_v else v, v, min)
+        if e is not None:
+            mn = min(mn, e)
+        lin = int(_F(_F(_F(mx - umin) / span) * _F(n_u - 1))) + 1
+        rin = math.ceil(float(_F(_F(_F(mn - umin) / span) * _F(n_u - 1)))) - 1
+        lines[i] = (li, ri, lin, rin)
+        prev_l, prev_r = ul, ur
+    rows = []
+    for i in range(first, last, -1):
+        if i in lines and (i - 1) in lines:
+            li, ri = lines[i][0], lines[i][1]
+            lin, rin = lines[i - 1][2], lines[i - 1][3]
+            lo_, hi_ = max(li, lines[i - 1][0], lin), min(ri, lines[i - 1][1], rin)
+            if hi_ - lo_ >= 1:
+                rows.append((i, lo_, hi_))
+    return rows
+
+
+def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner) -> list:
+    """One Bézier cell: the region inside it (cut along the cell's sides; sides on knot
+    lines tessellated at the side steps), its monotone pieces, each sliced."""
+    region = [[list(q) for q in lp] for lp in loops]
+    # the cell's sides: s = u0 (keep high), s = u1 (keep low), t = v0, t = v1
+    sb = s_spec.sidestep
+    tb = t_spec.sidestep
+    if inner.get(3):
+        region = split_region(region, 0, u0, tb[0], tb[0])[1]
+    else:
+        region = split_region(region, 0, u0, tb[0], tb[0])[1]
+    region = split_region(region, 0, u1, tb[1], tb[1])[0]
+    region = split_region(region, 1, v0, sb[0], sb[0])[1]
+    region = split_region(region, 1, v1, sb[1], sb[1])[0]
+    if not region:
+        return []
+    ops: list = []
+    for lp in monotone_pieces(region, s_spec.stepsize, t_spec.stepsize):
+        ops += piece_ops(lp, s_spec.stepsize, t_spec.stepsize)
+    return ops
+
+
+__all__ = ["C", "cell_ops", "irregular", "junction_loops", "monotone_pieces", "piece_ops",
+           "split_region"]
