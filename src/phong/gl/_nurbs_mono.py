@@ -34,6 +34,7 @@ import numpy as np
 from phong.gl import _constants as C
 
 _F = np.float32
+BANDS = True      # the band split as sampleMonoPolyRec splits it (False: one polygon)
 
 
 # --- the loops' arcs -------------------------------------------------------------------
@@ -363,30 +364,215 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
         sink = _OpsSink()
         N._slice_rect(sink, sides, du, dv, ulinear, vlinear)
         return [tuple(o) if o[0] != "prim" else ("prim", o[1], o[2]) for o in sink.ops]
-    poly = [(float(q[0]), float(q[1])) for q in lp]
+    poly = [(q[0], q[1]) for q in lp]
     ops: list = []
-    holes: list = []
     if nul > 2 and nvl > 2:
         uvals = _grid_values(nul, umin, umax)
         vvals = _grid_values(nvl, vmin, vmax)
-        rows = _inner_rows(lp, uvals, vvals, umin, umax, vmin, vmax)
-        if rows:
-            ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax), _F(vmin)))
-            for i, left, right in rows:          # the row between lines i and i − 1
-                ops.append(("mesh", left, right, nvl - 1 - i, nvl - i))
-                top = [(float(uvals[j]), float(vvals[i])) for j in range(left, right + 1)]
-                bot = [(float(uvals[j]), float(vvals[i - 1]))
-                       for j in range(left, right + 1)]
-                holes.append(top + bot[::-1])     # clockwise: a hole in the band
-    tris = TR._triangulate([poly] + holes)
+        lines = _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax)
+        comp = _component(lines)
+        if comp is not None:
+            band = _band_ops(poly, lines, *comp, uvals, vvals) if BANDS else None
+            if band is not None:
+                fans, rows = band
+                ops = [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
+                if rows:
+                    ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax),
+                                _F(vmin)))
+                    ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
+                            if hi_ > lo_]
+                return ops
+            rows = _inner_rows(lines)
+            holes = []
+            if rows:
+                ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax),
+                            _F(vmin)))
+                for i, left, right in rows:          # the row between lines i and i − 1
+                    ops.append(("mesh", left, right, nvl - 1 - i, nvl - i))
+                    top = [(float(uvals[j]), float(vvals[i])) for j in range(left, right + 1)]
+                    bot = [(float(uvals[j]), float(vvals[i - 1]))
+                           for j in range(left, right + 1)]
+                    holes.append(top + bot[::-1])     # clockwise: a hole in the band
+            tris = TR._triangulate([[(float(u), float(v)) for u, v in poly]] + holes)
+            return ([("tris", tris)] if tris else []) + ops
+    fans: list = []
+    mono_triangulation(poly, fans)
+    return [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
+
+
     # evalStream (the boundary) before evalRBArray (the blocks)
     return ([("tris", tris)] if tris else []) + ops
 
 
-def _inner_rows(lp, uvals, vvals, umin, umax, vmin, vmax) -> list:
-    """sampleMonoPoly's inner grid: per v line the first / last grid index inside the
-    piece (findLeftGridIndices / findRightGridIndices), rows [(i, left, right)] of the
-    quads between line i and i − 1 with the lower line's inner indices."""
+# --- monoTriangulation.cc: the reflex chain and the two-chain sweep ---------------------
+
+
+def _area(a, b, c):
+    """polyUtil.cc area(A, B, C) in float."""
+    bx, by = _F(b[0] - a[0]), _F(b[1] - a[1])
+    cx, cy = _F(c[0] - a[0]), _F(c[1] - a[1])
+    return _F(_F(bx * cy) - _F(cx * by))
+
+
+def _cmp_y(a, b) -> int:
+    """directedLine.cc compV2InY: v first, then u."""
+    if a[1] < b[1] or (a[1] == b[1] and a[0] < b[0]):
+        return -1
+    if a[1] == b[1] and a[0] == b[0]:
+        return 0
+    return 1
+
+
+class _Reflex:
+    """monoTriangulation.cc reflexChain: the queue of reflex vertices, fans out."""
+
+    def __init__(self, increasing: bool, out: list) -> None:
+        self.q: list = []
+        self.inc = increasing
+        self.out = out
+
+    def process(self, v) -> None:
+        q = self.q
+        if len(q) <= 1:
+            q.append(v)
+            return
+        j = len(q) - 1
+        i = j
+        while i >= 1:
+            if (_area(q[i - 1], q[i], v) if self.inc else _area(v, q[i], q[i - 1])) <= 0:
+                break
+            i -= 1
+        if i < j:
+            self.out.append([v] + (q[i:j + 1] if self.inc else q[i:j + 1][::-1]))
+        del q[i + 1:]
+        q.append(v)
+
+    def fan(self, v) -> None:
+        self.out.append([v] + (self.q if self.inc else self.q[::-1]))
+
+
+def mono_rec(top, bot, inc, dec, out: list) -> None:
+    """monoTriangulationRec: top / bottom vertex, the increasing chain (the loop's next
+    order) and the decreasing one (prev order), both top to bottom; fans into out."""
+    ic = dc = 0
+    while True:
+        if ic >= len(inc) or dc >= len(dec):
+            r = _Reflex(dc >= len(dec), out)
+            r.process(top)
+            for x in (inc[ic:] if dc >= len(dec) else dec[dc:]):
+                r.process(x)
+            r.process(bot)
+            return
+        if _cmp_y(inc[ic], dec[dc]) <= 0:
+            r = _Reflex(False, out)
+            r.process(top)
+            i = dc
+            while i < len(dec) and _cmp_y(inc[ic], dec[i]) <= 0:
+                r.process(dec[i])
+                i += 1
+            r.fan(inc[ic])
+            top, dc = dec[i - 1], i
+        else:
+            r = _Reflex(True, out)
+            r.process(top)
+            i = ic
+            while i < len(inc) and _cmp_y(inc[i], dec[dc]) > 0:
+                r.process(inc[i])
+                i += 1
+            r.fan(dec[dc])
+            top, ic = inc[i - 1], i
+
+
+def mono_triangulation(poly, out: list) -> None:
+    """monoTriangulation of a v-monotone counterclockwise polygon."""
+    clean: list = []
+    for p in poly:
+        if not clean or clean[-1] != p:
+            clean.append(p)
+    while len(clean) > 1 and clean[0] == clean[-1]:
+        clean.pop()
+    n = len(clean)
+    if n < 3:
+        return
+    top = bot = 0
+    for k in range(1, n):
+        if _cmp_y(clean[top], clean[k]) < 0:
+            top = k
+        if _cmp_y(clean[bot], clean[k]) > 0:
+            bot = k
+    inc = [clean[(top + k) % n] for k in range(1, (bot - top) % n)]
+    dec = [clean[(top - k) % n] for k in range(1, (top - bot) % n)]
+    if inc or dec:
+        mono_rec(clean[top], clean[bot], inc, dec, out)
+
+
+def _ccw(fan):
+    """A fan of this port's own making, counterclockwise (libGLU's are)."""
+    if len(fan) >= 3 and _area(fan[0], fan[1], fan[2]) < 0:
+        return [fan[0]] + fan[1:][::-1]
+    return fan
+
+
+def _band_ops(poly, lines, index1, index2, uvals, vvals):
+    """sampleConnectedComp's structure (left strip, right strip, top, bottom, each by the
+    two-chain sweep; the stair fans between grid lines as sampleLeft/Right
+    SingleTrimEdgeRegionGen emit them), or None where a trim vertex juts between two
+    grid lines past the lines' crossings (sampleLeftStripRecF's case: not ported)."""
+    n = len(poly)
+    top = bot = 0
+    for k in range(1, n):
+        if _cmp_y(poly[top], poly[k]) < 0:
+            top = k
+        if _cmp_y(poly[bot], poly[k]) > 0:
+            bot = k
+    left = [poly[(top + k) % n] for k in range((bot - top) % n + 1)]     # top → bot
+    right = [poly[(top - k) % n] for k in range((top - bot) % n + 1)]    # top → bot
+
+    def g(j, i):
+        return (uvals[j], vvals[i])
+
+    idx = list(range(index1, index2 - 1, -1))        # grid lines, top to bottom
+    for up, lo in zip(idx, idx[1:], strict=False):
+        lu, ru, _, _ = lines[up]
+        ll, rl, lin, rin = lines[lo]
+        if lin > max(lu, ll) or rin < min(ru, rl) or lin > rin:
+            return None
+    v1, v2 = vvals[index1], vvals[index2]
+    a = max(k for k, p in enumerate(left) if p[1] >= v1)
+    c = min(k for k, p in enumerate(left) if p[1] <= v2)
+    b = max(k for k, p in enumerate(right) if p[1] >= v1)
+    d = min(k for k, p in enumerate(right) if p[1] <= v2)
+    if c < a or d < b:
+        return None
+    fans: list = []
+    # left strip: the stair fans, then the trim chain against the grid's left ends
+    for up, lo in zip(idx, idx[1:], strict=False):
+        lu, ll = lines[up][0], lines[lo][0]
+        if ll < lu:
+            fans.append(_ccw([g(lu, up)] + [g(j, lo) for j in range(ll, lu + 1)]))
+        elif ll > lu:
+            fans.append(_ccw([g(ll, lo)] + [g(j, up) for j in range(ll, lu - 1, -1)]))
+    mono_triangulation(left[a:c + 1] + [g(lines[i][0], i) for i in idx[::-1]], fans)
+    for up, lo in zip(idx, idx[1:], strict=False):
+        ru, rl = lines[up][1], lines[lo][1]
+        if rl > ru:
+            fans.append(_ccw([g(ru, up)] + [g(j, lo) for j in range(ru, rl + 1)]))
+        elif rl < ru:
+            fans.append(_ccw([g(rl, lo)] + [g(j, up) for j in range(rl, ru + 1)]))
+    mono_triangulation(right[b:d + 1][::-1] + [g(lines[i][1], i) for i in idx], fans)
+    mono_triangulation(left[:a + 1] + [g(j, index1) for j in range(lines[index1][0],
+                                                                  lines[index1][1] + 1)]
+                       + right[1:b + 1][::-1], fans)
+    mono_triangulation(left[c:] + right[d:-1][::-1]
+                       + [g(j, index2) for j in range(lines[index2][1],
+                                                      lines[index2][0] - 1, -1)], fans)
+    rows = [(up, lines[lo][2], lines[lo][3]) for up, lo in zip(idx, idx[1:], strict=False)]
+    return fans, rows
+
+
+def _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax) -> dict:
+    """sampleMonoPoly's grid chains: per v line i below the top, (left, right, inner left,
+    inner right) grid indices (findLeftGridIndices / findRightGridIndices)."""
     n_u, n_v = len(uvals), len(vvals)
     pts = [(q[0], q[1]) for q in lp]
     n = len(pts)
@@ -400,7 +586,7 @@ def _inner_rows(lp, uvals, vvals, umin, umax, vmin, vmax) -> list:
     right_chain = [pts[(top - k) % n] for k in range((top - bot) % n + 1)]
 
     def interc(chain, v):
-        for a, b in zip(chain, chain[1:]):
+        for a, b in zip(chain, chain[1:], strict=False):
             if (a[1] >= v >= b[1]) and a[1] != b[1]:
                 r = _F(_F(b[0] - a[0]) / _F(b[1] - a[1]))
                 return _F(_F(r * _F(v - a[1])) + a[0])
@@ -440,9 +626,33 @@ def _inner_rows(lp, uvals, vvals, umin, umax, vmin, vmax) -> list:
         rin = math.ceil(float(_F(_F(_F(mn - umin) / span) * _F(n_u - 1)))) - 1
         lines[i] = (li, ri, lin, rin)
         prev_l, prev_r = ul, ur
+    return lines
+
+
+def _component(lines):
+    """sampleMonoPolyRec's first component: index1 = the first line (below the top) with
+    a grid point inside, index2 = the last after it with inner left <= inner right; None
+    without one or when the piece goes on below index2 (a neck: not ported)."""
+    order = sorted(lines, reverse=True)
+    index1 = next((i for i in order if lines[i][0] <= lines[i][1]), None)
+    if index1 is None:
+        return None
+    index2 = index1
+    for i in order:
+        if i < index1:
+            if lines[i][2] <= lines[i][3]:
+                index2 = i
+            else:
+                break
+    if any(i < index2 and lines[i][0] <= lines[i][1] for i in order):
+        return None
+    return index1, index2
+
+
+def _inner_rows(lines) -> list:
     rows = []
-    for i in range(first, last, -1):
-        if i in lines and (i - 1) in lines:
+    for i in sorted(lines, reverse=True):
+        if (i - 1) in lines:
             li, ri = lines[i][0], lines[i][1]
             lin, rin = lines[i - 1][2], lines[i - 1][3]
             lo_, hi_ = max(li, lines[i - 1][0], lin), min(ri, lines[i - 1][1], rin)
