@@ -451,9 +451,20 @@ class _Reflex:
         self.out.append([v] + (self.q if self.inc else self.q[::-1]))
 
 
-def mono_rec(top, bot, inc, dec, out: list) -> None:
-    """monoTriangulationRec: top / bottom vertex, the increasing chain (the loop's next
-    order) and the decreasing one (prev order), both top to bottom; fans into out."""
+def _cmp_x(a, b) -> int:
+    """directedLine.cc compV2InX: u first, then v."""
+    if a[0] < b[0] or (a[0] == b[0] and a[1] < b[1]):
+        return -1
+    if a[0] == b[0] and a[1] == b[1]:
+        return 0
+    return 1
+
+
+def mono_rec(top, bot, inc, dec, out: list, cmp=None) -> None:
+    """monoTriangulationRec(Fun): top / bottom vertex, the increasing chain (the loop's
+    next order) and the decreasing one (prev order), both top to bottom in the order of
+    cmp (compV2InY by default); fans into out."""
+    _cmp_y = cmp or globals()["_cmp_y"]
     ic = dc = 0
     while True:
         if ic >= len(inc) or dc >= len(dec):
@@ -483,8 +494,35 @@ def mono_rec(top, bot, inc, dec, out: list) -> None:
             top, ic = inc[i - 1], i
 
 
-def mono_triangulation(poly, out: list) -> None:
-    """monoTriangulation of a v-monotone counterclockwise polygon."""
+def _cusps_x(poly) -> int:
+    """findInteriorCuspsX: reflex vertices whose neighbours are both on one side in u."""
+    n, count = len(poly), 0
+    for k in range(n):
+        p, v, q = poly[k - 1], poly[k], poly[(k + 1) % n]
+        a, b = _cmp_x(v, p), _cmp_x(v, q)
+        if a == b and a != 0 and _area(p, v, q) < 0:
+            count += 1
+    return count
+
+
+def mono_gen_opt(poly, out: list) -> None:
+    """monoTriangulationRecGenOpt of a counterclockwise polygon: the u-monotone sweep
+    (monoTriangulationFun with compV2InX) when it has no interior u cusp; with cusps
+    (polygonConvert / monoPolyPart: not ported) the v sweep."""
+    clean: list = []
+    for p in poly:
+        if not clean or clean[-1] != p:
+            clean.append(p)
+    while len(clean) > 1 and clean[0] == clean[-1]:
+        clean.pop()
+    if len(clean) < 3:
+        return
+    mono_triangulation(clean, out, _cmp_x if _cusps_x(clean) == 0 else _cmp_y)
+
+
+def mono_triangulation(poly, out: list, cmp=None) -> None:
+    """monoTriangulation(Fun) of a counterclockwise polygon monotone in cmp's order."""
+    cmp = cmp or _cmp_y
     clean: list = []
     for p in poly:
         if not clean or clean[-1] != p:
@@ -496,14 +534,14 @@ def mono_triangulation(poly, out: list) -> None:
         return
     top = bot = 0
     for k in range(1, n):
-        if _cmp_y(clean[top], clean[k]) < 0:
+        if cmp(clean[top], clean[k]) < 0:
             top = k
-        if _cmp_y(clean[bot], clean[k]) > 0:
+        if cmp(clean[bot], clean[k]) > 0:
             bot = k
     inc = [clean[(top + k) % n] for k in range(1, (bot - top) % n)]
     dec = [clean[(top - k) % n] for k in range(1, (top - bot) % n)]
     if inc or dec:
-        mono_rec(clean[top], clean[bot], inc, dec, out)
+        mono_rec(clean[top], clean[bot], inc, dec, out, cmp)
 
 
 def _ccw(fan):
@@ -560,12 +598,13 @@ def _band_ops(poly, lines, index1, index2, uvals, vvals):
         elif rl < ru:
             fans.append(_ccw([g(rl, lo)] + [g(j, up) for j in range(rl, ru + 1)]))
     mono_triangulation(right[b:d + 1][::-1] + [g(lines[i][1], i) for i in idx], fans)
-    mono_triangulation(left[:a + 1] + [g(j, index1) for j in range(lines[index1][0],
-                                                                  lines[index1][1] + 1)]
-                       + right[1:b + 1][::-1], fans)
-    mono_triangulation(left[c:] + right[d:-1][::-1]
-                       + [g(j, index2) for j in range(lines[index2][1],
-                                                      lines[index2][0] - 1, -1)], fans)
+    # sampleCompTop / sampleCompBot (the Simple case): monoTriangulationRecGenOpt
+    mono_gen_opt(left[:a + 1] + [g(j, index1) for j in range(lines[index1][0],
+                                                            lines[index1][1] + 1)]
+                 + right[1:b + 1][::-1], fans)
+    mono_gen_opt(left[c:] + right[d:-1][::-1]
+                 + [g(j, index2) for j in range(lines[index2][1], lines[index2][0] - 1, -1)],
+                 fans)
     rows = [(up, lines[lo][2], lines[lo][3]) for up, lo in zip(idx, idx[1:], strict=False)]
     return fans, rows
 
