@@ -373,6 +373,8 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
         comp = _component(lines)
         if comp is not None:
             band = _band_ops(poly, lines, *comp, uvals, vvals) if BANDS else None
+            if band is None and BANDS:
+                band = _band_ops_approx(poly, lines, *comp, uvals, vvals)
             if band is not None:
                 fans, rows = band
                 ops = [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
@@ -551,8 +553,259 @@ def _ccw(fan):
     return fan
 
 
+def _mono2(top, bot, chain, increasing: bool, out: list) -> None:
+    """monoTriangulation2: one chain (top to bottom) between two vertices."""
+    if not chain:
+        return
+    if len(chain) == 1:
+        out.append([chain[0], bot, top] if increasing else [chain[0], top, bot])
+        return
+    if increasing and bot[1] == chain[-1][1]:
+        out.append([bot, chain[-2], chain[-1]])
+        _mono2(top, bot, chain[:-1], increasing, out)
+        return
+    if not increasing and top[1] == chain[0][1]:
+        out.append([top, chain[1], chain[0]])
+        _mono2(top, bot, chain[1:], increasing, out)
+        return
+    r = _Reflex(increasing, out)
+    r.process(top)
+    for x in chain:
+        r.process(x)
+    r.process(bot)
+
+
+def _fan_with_point(uvals, vvals, i, lo_, hi_, vert, out: list) -> None:
+    """gridWrap::outputFanWithPoint: vert and the grid points lo_..hi_ of line i."""
+    if lo_ >= hi_:
+        return
+    js = range(lo_, hi_ + 1) if vert[1] > vvals[i] else range(hi_, lo_ - 1, -1)
+    out.append([vert] + [(uvals[j], vvals[i]) for j in js])
+
+
+def _seg_cross(a, b, c, d) -> bool:
+    def orient(p, q, r):
+        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+    o1, o2 = orient(a, b, c), orient(a, b, d)
+    o3, o4 = orient(c, d, a), orient(c, d, b)
+    return o1 * o2 < 0 and o3 * o4 < 0
+
+
+def _hits(chain, a, b) -> bool:
+    """DBG_intersectChain: the segment a–b crosses an edge of the chain."""
+    return any(_seg_cross(p, q, a, b) for p, q in zip(chain, chain[1:], strict=False))
+
+
+def _up_corners(top, L, R, v, uleft, uright):
+    """findUpCorners: (left where, index, right where, index); 0 left chain, 1 the top,
+    2 right chain."""
+    def first_above_equal(ch):
+        if not ch or ch[0][1] < v:
+            return -1
+        for i, p in enumerate(ch):
+            if p[1] <= v:
+                return i if p[1] == v else i - 1
+        return len(ch) - 1
+
+    i1, i2 = first_above_equal(L), first_above_equal(R)
+    if i2 >= 0 and R[i2][1] == v:
+        while i2 + 1 < len(R) and R[i2 + 1][1] == v:
+            i2 += 1
+    gl, gr = (uleft, v), (uright, v)
+    if i1 < 0 and i2 < 0:
+        return 1, 0, 1, 0
+    if i1 < 0:
+        t = min(range(i2 + 1), key=lambda k: (R[k][0], -k))
+        if _hits(R, gl, top):
+            return 2, i2, 2, i2
+        return (1, 0, 2, i2) if top[0] < R[t][0] else (2, t, 2, i2)
+    if i2 < 0:
+        t = max(range(i1 + 1), key=lambda k: (L[k][0], -k))
+        if _hits(L, gr, top):
+            return 0, i1, 0, i1
+        return (0, i1, 1, 0) if top[0] > L[t][0] else (0, i1, 0, t)
+    if L[i1][1] <= R[i2][1]:
+        t = i1
+        for k in range(i1 - 1, -1, -1):
+            if L[k][1] > R[i2][1]:
+                break
+            if L[k][0] > L[t][0]:
+                t = k
+        if _hits(L, gr, R[i2]):
+            return 0, i1, 0, i1
+        if L[t][0] >= R[i2][0] or L[t][0] >= uright:
+            return 0, i1, 0, t
+        return 0, i1, 2, i2
+    t = i2
+    for k in range(i2 - 1, -1, -1):
+        if R[k][1] > L[i1][1]:
+            break
+        if R[k][0] < R[t][0]:
+            t = k
+    if _hits(R, gl, L[i1]):
+        return 2, i2, 2, i2
+    if R[t][0] <= L[i1][0] or R[t][0] <= uleft:
+        return 2, t, 2, i2
+    return 0, i1, 2, i2
+
+
+def _down_corners(bot, L, R, v, uleft, uright):
+    """findDownCorners (the same encoding, 1 = the bottom vertex)."""
+    def below(ch):
+        if not ch or ch[-1][1] > v:
+            return len(ch)
+        i = len(ch) - 1
+        while i >= 0 and ch[i][1] <= v:
+            i -= 1
+        return i + 1
+
+    i1, i2 = below(L), below(R)
+    if i2 < len(R) and R[i2][1] == v:
+        while i2 + 1 < len(R) and R[i2 + 1][1] == v:
+            i2 += 1
+    gl, gr = (uleft, v), (uright, v)
+    nl, nr = len(L), len(R)
+    if i1 >= nl and i2 >= nr:
+        return 1, 0, 1, 0
+    if i1 >= nl:
+        t = i2
+        for k in range(i2 + 1, nr):
+            if R[k][0] < R[t][0]:
+                t = k
+        if _hits(R, gl, bot):
+            return 2, i2, 2, i2
+        return (1, 0, 2, i2) if bot[0] < R[t][0] else (2, t, 2, i2)
+    if i2 >= nr:
+        t = next((k for k in range(i1, nl) if L[k][1] < v), None)
+        if t is None:
+            return 0, i1, 1, 0
+        for k in range(t, nl):
+            if L[k][0] > L[t][0]:
+                t = k
+        if _hits(L, gr, bot):
+            return 0, i1, 0, i1
+        return (0, i1, 1, 0) if bot[0] > L[t][0] else (0, i1, 0, t)
+    if L[i1][1] >= R[i2][1]:
+        t = i1
+        for k in range(i1 + 1, nl):
+            if L[k][1] < R[i2][1]:
+                break
+            if L[k][0] > L[t][0]:
+                t = k
+        if _hits(L, gr, R[i2]):
+            return 0, i1, 0, i1
+        if L[t][0] >= R[i2][0] or L[t][0] >= uright:
+            return 0, i1, 0, t
+        return 0, i1, 2, i2
+    t = i2
+    for k in range(i2 + 1, nr):
+        if R[k][1] < L[i1][1]:
+            break
+        if R[k][0] < R[t][0]:
+            t = k
+    if _hits(R, gl, L[i1]):
+        return 2, i2, 2, i2
+    if R[t][0] <= L[i1][0] or R[t][0] <= uleft:
+        return 2, t, 2, i2
+    return 0, i1, 2, i2
+
+
 def _band_ops(poly, lines, index1, index2, uvals, vvals):
-    """sampleConnectedComp's structure (left strip, right strip, top, bottom, each by the
+    """sampleConnectedComp for a component with no neck: findUpCorners /
+    findDownCorners, sampleCompLeft (the case without trim vertices between the grid
+    lines: stair fans + monoTriangulationRecGen), the right strip likewise (mirrored:
+    sampleCompRight is not ported), sampleCompTop / sampleCompBot (fans with the top /
+    bottom vertex, sampleTop/Bot…WithGridLine without the strip of fans, else the Simple
+    case's monoTriangulationRecGenOpt); None for corners on the other chain or a trim
+    vertex jutting between grid lines (not ported)."""
+    n = len(poly)
+    top = bot = 0
+    for k in range(1, n):
+        if _cmp_y(poly[top], poly[k]) < 0:
+            top = k
+        if _cmp_y(poly[bot], poly[k]) > 0:
+            bot = k
+    T, B = poly[top], poly[bot]
+    L = [poly[(top + k) % n] for k in range(1, (bot - top) % n)]     # top → bot, inner
+    R = [poly[(top - k) % n] for k in range(1, (top - bot) % n)]
+
+    def g(j, i):
+        return (uvals[j], vvals[i])
+
+    idx = list(range(index1, index2 - 1, -1))        # grid lines, top to bottom
+    for up, lo in zip(idx, idx[1:], strict=False):
+        lu, ru, _, _ = lines[up]
+        ll, rl, lin, rin = lines[lo]
+        if lin > max(lu, ll) or rin < min(ru, rl) or lin > rin:
+            return None
+    v1, v2 = vvals[index1], vvals[index2]
+    ulw, uli, urw, uri = _up_corners(T, L, R, v1, g(lines[index1][0], index1)[0],
+                                     g(lines[index1][1], index1)[0])
+    dlw, dli, drw, dri = _down_corners(B, L, R, v2, g(lines[index2][0], index2)[0],
+                                       g(lines[index2][1], index2)[0])
+    if ulw == 2 or urw == 0 or dlw == 2 or drw == 0:
+        return None
+    # the left and right chain sections of the strips, their corners
+    la = uli + 1 if ulw == 0 else 0
+    lb = dli - 1 if dlw == 0 else len(L) - 1
+    ra = uri + 1 if urw == 2 else 0
+    rb = dri - 1 if drw == 2 else len(R) - 1
+    tl = L[uli] if ulw == 0 else T
+    bl = L[dli] if dlw == 0 else B
+    tr = R[uri] if urw == 2 else T
+    br = R[dri] if drw == 2 else B
+    if any(v2 <= p[1] <= v1 for p in L[la:lb + 1]) and index1 < index2 or \
+            any(v2 <= p[1] <= v1 for p in L[la:lb + 1]):
+        return None
+    fans: list = []
+    # sampleLeftSingleTrimEdgeRegionGen: the stair fans, then the chain against the
+    # grid's left ends
+    for up, lo in zip(idx, idx[1:], strict=False):
+        lu, ll = lines[up][0], lines[lo][0]
+        if ll < lu:
+            fans.append([g(lu, up)] + [g(j, lo) for j in range(ll, lu + 1)])
+        elif ll > lu:
+            fans.append([g(ll, lo)] + [g(j, up) for j in range(ll, lu - 1, -1)])
+    mono_rec(tl, bl, L[la:lb + 1], [g(lines[i][0], i) for i in idx], fans)
+    for up, lo in zip(idx, idx[1:], strict=False):
+        ru, rl = lines[up][1], lines[lo][1]
+        if rl > ru:
+            fans.append(_ccw([g(ru, up)] + [g(j, lo) for j in range(ru, rl + 1)]))
+        elif rl < ru:
+            fans.append(_ccw([g(rl, lo)] + [g(j, up) for j in range(rl, ru + 1)]))
+    mono_triangulation([br] + R[ra:rb + 1][::-1] + [tr] + [g(lines[i][1], i) for i in idx],
+                       fans)
+    # sampleCompTop
+    lu1, ru1 = lines[index1][0], lines[index1][1]
+    simple_top = [T] + L[:la] + [g(j, index1) for j in range(lu1, ru1 + 1)] + R[:ra][::-1]
+    if ulw == 1 and urw == 1:
+        _fan_with_point(uvals, vvals, index1, lu1, ru1, T, fans)
+    elif ulw == 1 and all(p[0] > uvals[ru1] for p in R[:ra]):
+        # sampleTopRightWithGridLine, every right vertex right of the grid's end
+        mono_gen_opt([T, g(ru1, index1)] + R[:ra][::-1], fans)
+        _fan_with_point(uvals, vvals, index1, lu1, ru1, T, fans)
+    else:
+        mono_gen_opt(simple_top, fans)
+    # sampleCompBot
+    lu2, ru2 = lines[index2][0], lines[index2][1]
+    simple_bot = L[lb + 1:] + [B] + R[rb + 1:][::-1] + [g(j, index2)
+                                                         for j in range(ru2, lu2 - 1, -1)]
+    if dlw == 1 and drw == 1:
+        _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
+    elif dlw == 1 and all(p[0] > uvals[ru2] for p in R[rb + 1:]):
+        _mono2(g(ru2, index2), B, R[rb + 1:], False, fans)
+        _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
+    elif drw == 1 and all(p[0] < uvals[lu2] for p in L[lb + 1:]):
+        _mono2(g(lu2, index2), B, L[lb + 1:], True, fans)
+        _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
+    else:
+        mono_gen_opt(simple_bot, fans)
+    rows = [(up, lines[lo][2], lines[lo][3]) for up, lo in zip(idx, idx[1:], strict=False)]
+    return fans, rows
+
+
+def _band_ops_approx(poly, lines, index1, index2, uvals, vvals):
+    """The fallback where _band_ops does not follow libGLU: sampleConnectedComp's structure (left strip, right strip, top, bottom, each by the
     two-chain sweep; the stair fans between grid lines as sampleLeft/Right
     SingleTrimEdgeRegionGen emit them), or None where a trim vertex juts between two
     grid lines past the lines' crossings (sampleLeftStripRecF's case: not ported)."""
