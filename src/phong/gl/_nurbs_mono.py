@@ -189,7 +189,9 @@ def split_region(loops, axis: int, value, rate_low, rate_high):
                     seen.add(i)
                     lp += [list(q) for q in cs[i][:-1]]
                     a, b = cs[i][-1][other], cs[nxt[i]][0][other]
-                    if a != b:
+                    if a != b and rate_low is None:      # a Bézier arc: its ends only
+                        lp.append(list(cs[i][-1]))
+                    elif a != b:
                         rate = rate_low if s == -1 else rate_high
                         fixed = value
                         if increasing:
@@ -953,20 +955,43 @@ def _inner_rows(lines) -> list:
     return rows
 
 
+def _tessellate_sides(lp, u0, u1, v0, v1, s_spec, t_spec, inner):
+    """The loop's edges on the cell's knot-line sides, each a Bézier arc, as arctess.cc
+    tessellates them at the cell's side steps."""
+    from phong.gl import _nurbs as N
+
+    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
+    out: list = []
+    n = len(lp)
+    for k in range(n):
+        a, b = lp[k], lp[(k + 1) % n]
+        out.append(a)
+        run = None
+        if a[0] == b[0] and a[0] == u1 and inner.get(1) and b[1] > a[1]:
+            run = N._pwl_increasing(u1, a[1], b[1], t_spec.sidestep[1], vertical=True)
+        elif a[0] == b[0] and a[0] == u0 and inner.get(3) and b[1] < a[1]:
+            run = N._pwl_decreasing(u0, a[1], b[1], t_spec.sidestep[0], vertical=True)
+        elif a[1] == b[1] and a[1] == v0 and inner.get(0) and b[0] > a[0]:
+            run = N._pwl_increasing(v0, a[0], b[0], s_spec.sidestep[0], vertical=False)
+        elif a[1] == b[1] and a[1] == v1 and inner.get(2) and b[0] < a[0]:
+            run = N._pwl_decreasing(v1, a[0], b[0], s_spec.sidestep[1], vertical=False)
+        if run is not None:
+            out += [[_F(p[0]), _F(p[1]), False] for p in run[1:-1]]
+    return out
+
+
 def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner) -> list:
     """One Bézier cell: the region inside it (cut along the cell's sides; sides on knot
     lines tessellated at the side steps), its monotone pieces, each sliced."""
     region = [[list(q) for q in lp] for lp in loops]
-    # the cell's sides: s = u0 (keep high), s = u1 (keep low), t = v0, t = v1
-    sb = s_spec.sidestep
-    tb = t_spec.sidestep
-    if inner.get(3):
-        region = split_region(region, 0, u0, tb[0], tb[0])[1]
-    else:
-        region = split_region(region, 0, u0, tb[0], tb[0])[1]
-    region = split_region(region, 0, u1, tb[1], tb[1])[0]
-    region = split_region(region, 1, v0, sb[0], sb[0])[1]
-    region = split_region(region, 1, v1, sb[1], sb[1])[0]
+    # splitInS / splitInT: the cuts along the knot lines are Bézier arcs (their ends
+    # only), tessellated per cell (Subdivider::tessellation: pwl_right / left / top /
+    # bottom at the cell's side steps)
+    region = split_region(region, 0, u0, None, None)[1]
+    region = split_region(region, 0, u1, None, None)[0]
+    region = split_region(region, 1, v0, None, None)[1]
+    region = split_region(region, 1, v1, None, None)[0]
+    region = [_tessellate_sides(lp, u0, u1, v0, v1, s_spec, t_spec, inner) for lp in region]
     if not region:
         return []
     ops: list = []
