@@ -372,20 +372,17 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
         uvals = _grid_values(nul, umin, umax)
         vvals = _grid_values(nvl, vmin, vmax)
         lines = _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax)
+        if BANDS:
+            fans, rows = [], []
+            _mono_poly(poly, lines, uvals, vvals, fans, rows)
+            ops = [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
+            if rows:
+                ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax), _F(vmin)))
+                ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
+                        if hi_ > lo_]
+            return ops
         comp = _component(lines)
         if comp is not None:
-            band = _band_ops(poly, lines, *comp, uvals, vvals) if BANDS else None
-            if band is None and BANDS:
-                band = _band_ops_approx(poly, lines, *comp, uvals, vvals)
-            if band is not None:
-                fans, rows = band
-                ops = [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
-                if rows:
-                    ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax),
-                                _F(vmin)))
-                    ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
-                            if hi_ > lo_]
-                return ops
             rows = _inner_rows(lines)
             holes = []
             if rows:
@@ -712,7 +709,7 @@ def _down_corners(bot, L, R, v, uleft, uright):
     return 0, i1, 2, i2
 
 
-def _band_ops(poly, lines, index1, index2, uvals, vvals):
+def _band_ops(T, B, L, R, lines, index1, index2, uvals, vvals):
     """sampleConnectedComp for a component with no neck: findUpCorners /
     findDownCorners, sampleCompLeft (the case without trim vertices between the grid
     lines: stair fans + monoTriangulationRecGen), the right strip likewise (mirrored:
@@ -720,17 +717,6 @@ def _band_ops(poly, lines, index1, index2, uvals, vvals):
     bottom vertex, sampleTop/Bot…WithGridLine without the strip of fans, else the Simple
     case's monoTriangulationRecGenOpt); None for corners on the other chain or a trim
     vertex jutting between grid lines (not ported)."""
-    n = len(poly)
-    top = bot = 0
-    for k in range(1, n):
-        if _cmp_y(poly[top], poly[k]) < 0:
-            top = k
-        if _cmp_y(poly[bot], poly[k]) > 0:
-            bot = k
-    T, B = poly[top], poly[bot]
-    L = [poly[(top + k) % n] for k in range(1, (bot - top) % n)]     # top → bot, inner
-    R = [poly[(top - k) % n] for k in range(1, (top - bot) % n)]
-
     def g(j, i):
         return (uvals[j], vvals[i])
 
@@ -804,6 +790,118 @@ def _band_ops(poly, lines, index1, index2, uvals, vvals):
         mono_gen_opt(simple_bot, fans)
     rows = [(up, lines[lo][2], lines[lo][3]) for up, lo in zip(idx, idx[1:], strict=False)]
     return fans, rows
+
+
+def _mono_poly(poly, lines, uvals, vvals, fans, rows) -> None:
+    """sampleMonoPoly / sampleMonoPolyRec: component by component (necks: findNeckF),
+    each by sampleConnectedComp (_band_ops; _band_ops_approx where that is not ported),
+    a part without inner grid points by monoTriangulationRecGenOpt / monoTriangulationRec."""
+    n = len(poly)
+    top = bot = 0
+    for k in range(1, n):
+        if _cmp_y(poly[top], poly[k]) < 0:
+            top = k
+        if _cmp_y(poly[bot], poly[k]) > 0:
+            bot = k
+    L = [poly[(top + k) % n] for k in range(1, (bot - top) % n)]     # top → bot, inner
+    R = [poly[(top - k) % n] for k in range(1, (top - bot) % n)]
+    order = sorted(lines, reverse=True)                  # the grid chain, top to bottom
+    T, B = poly[top], poly[bot]
+    ls = rs = k0 = 0
+    while T[1] > B[1]:
+        k = k0
+        while k < len(order) and not vvals[order[k]] < T[1]:
+            k += 1
+        skipped = 0
+        while k < len(order) and lines[order[k]][0] > lines[order[k]][1]:
+            skipped += 1
+            k += 1
+        if k >= len(order):
+            if skipped < 2:
+                mono_gen_opt([T] + L[ls:] + [B] + R[rs:][::-1], fans)
+            else:
+                mono_rec(T, B, L[ls:], R[rs:], fans)
+            return
+        k2 = k + 1
+        while k2 < len(order) and lines[order[k2]][2] <= lines[order[k2]][3]:
+            k2 += 1
+        k2 -= 1
+        i1, i2 = order[k], order[k2]
+        v2 = vvals[i2]
+        bl = next((j for j in range(len(L) - 1, ls - 2, -1) if j < ls or L[j][1] >= v2),
+                  ls - 1) + 1
+        br = next((j for j in range(len(R) - 1, rs - 2, -1) if j < rs or R[j][1] >= v2),
+                  rs - 1) + 1
+        neck = _neck(L, bl, R, br, lines, order, k2, vvals)
+        if neck is None:
+            tb, nt = B, B
+            le, re = len(L) - 1, len(R) - 1
+            nls, nrs = ls, rs
+        else:
+            nl, nr = neck
+            if L[nl][1] <= R[nr][1]:
+                tb, le, re, nt, nls, nrs = L[nl], nl - 1, nr, R[nr], nl, nr + 1
+            else:
+                tb, le, re, nt, nls, nrs = R[nr], nl, nr - 1, L[nl], nl + 1, nr
+        Lc, Rc = L[ls:le + 1], R[rs:re + 1]
+        band = _band_ops(T, tb, Lc, Rc, lines, i1, i2, uvals, vvals)
+        if band is None:
+            band = _band_ops_approx([T] + Lc + [tb] + Rc[::-1], lines, i1, i2, uvals, vvals)
+        if band is None:
+            band = _band_tessellated([T] + Lc + [tb] + Rc[::-1], lines, i1, i2, uvals,
+                                     vvals)
+        fans += band[0]
+        rows += band[1]
+        T, ls, rs, k0 = nt, nls, nrs, k2 + 1
+
+
+def _band_tessellated(poly, lines, i1, i2, uvals, vvals):
+    """The last resort for a component: its inner rows, the band around them by phong's
+    GLU tessellator (triangles as 3-vertex fans)."""
+    from phong.gl import _nurbs_trim as TR
+
+    sub = {i: lines[i] for i in lines if i2 <= i <= i1}
+    rows = _inner_rows(sub)
+    holes = []
+    for i, left, right in rows:
+        top = [(float(uvals[j]), float(vvals[i])) for j in range(left, right + 1)]
+        bot = [(float(uvals[j]), float(vvals[i - 1])) for j in range(left, right + 1)]
+        holes.append(top + bot[::-1])
+    tris = TR._triangulate([[(float(u), float(v)) for u, v in poly]] + holes)
+    fans = [[(_F(a[0]), _F(a[1])) for a in tris[k:k + 3]] for k in range(0, len(tris), 3)]
+    return fans, rows
+
+
+def _neck(L, bl, R, br, lines, order, k2, vvals):
+    """findNeckF: the neck below grid line order[k2] (left, right chain indices)."""
+    if bl >= len(L) or br >= len(R):
+        return None
+    v = min(L[bl][1], R[br][1])
+    k = next((k for k in range(k2, len(order)) if vvals[order[k]] <= v
+              and lines[order[k]][0] <= lines[order[k]][1]), None)
+    if k is None:
+        return None
+    vg = vvals[order[k]]
+
+    def first_above_equal(ch, start):
+        if start > len(ch) - 1 or ch[start][1] < vg:
+            return start - 1
+        for i in range(start, len(ch)):
+            if ch[i][1] <= vg:
+                return i if ch[i][1] == vg else i - 1
+        return len(ch) - 1
+
+    bl2 = max(first_above_equal(L, bl) - 1, bl)
+    br2 = max(first_above_equal(R, br) - 1, br)
+    nl = bl
+    for i in range(bl + 1, bl2 + 1):
+        if L[i][0] > L[nl][0]:
+            nl = i
+    nr = br
+    for i in range(br + 1, br2 + 1):
+        if R[i][0] < R[nr][0]:
+            nr = i
+    return nl, nr
 
 
 def _band_ops_approx(poly, lines, index1, index2, uvals, vvals):
