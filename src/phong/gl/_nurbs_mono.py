@@ -709,87 +709,336 @@ def _down_corners(bot, L, R, v, uleft, uright):
     return 0, i1, 2, i2
 
 
+class _Chain:
+    """gridBoundaryChain over the grid lines i1 (k = 0) down to i2: per line the left or
+    right grid point (ulineIndices), the inner index, its vertex."""
+
+    def __init__(self, lines, side: int, i1: int, i2: int, uvals, vvals) -> None:
+        self.first = i1
+        self.n = i1 - i2 + 1
+        self.uvals, self.vvals = uvals, vvals
+        self.ul = [lines[i1 - k][side] for k in range(self.n)]
+        self.inner = [lines[i1 - k][2 + side] for k in range(self.n)]
+
+    def v(self, k):
+        return self.vvals[self.first - k]
+
+    def vert(self, k):
+        return (self.uvals[self.ul[k]], self.v(k))
+
+    def lookfor(self, v, i1, i2) -> int:
+        while i1 < i2 - 1:
+            mid = (i1 + i2) // 2
+            if v > self.v(mid):
+                i2 = mid
+            else:
+                i1 = mid
+        return i1
+
+    def left_end_fan(self, k, out) -> None:
+        a, b = self.ul[k], self.ul[k - 1]
+        if a < b:
+            out.append([self.vert(k - 1)] + [(self.uvals[j], self.v(k))
+                                              for j in range(a, b + 1)])
+        elif a > b:
+            out.append([self.vert(k)] + [(self.uvals[j], self.v(k - 1))
+                                          for j in range(a, b - 1, -1)])
+
+    def right_end_fan(self, k, out) -> None:
+        a, b = self.ul[k], self.ul[k - 1]
+        if a > b:
+            out.append([self.vert(k - 1)] + [(self.uvals[j], self.v(k))
+                                              for j in range(b, a + 1)])
+        elif a < b:
+            out.append([self.vert(k)] + [(self.uvals[j], self.v(k - 1))
+                                          for j in range(b, a - 1, -1)])
+
+
+def _below_gen(ch, v, start, end) -> int:
+    """vertexArray::findIndexBelowGen."""
+    if start > end or ch[end][1] > v:
+        return end + 1
+    i = end - 1
+    while i >= start and not ch[i][1] > v:
+        i -= 1
+    return i + 1
+
+
+def _above_gen(ch, v, start, end) -> int:
+    """vertexArray::findIndexAboveGen."""
+    if start > end or ch[start][1] < v:
+        return start - 1
+    i = start + 1
+    while i <= end and not ch[i][1] < v:
+        i += 1
+    return i - 1
+
+
+def _mid(ch, begin, end, vup, vbelow) -> bool:
+    """checkMiddle: a chain vertex strictly between the two grid lines."""
+    return any(vbelow < ch[i][1] < vup for i in range(begin, end + 1))
+
+
+def _left_region_gen(top, bot, L, la, lb, g: _Chain, k1, k2, R, ru0, ru1, rd0, rd1, out):
+    """sampleLeftSingleTrimEdgeRegionGen."""
+    arr = [R[i] for i in range(ru0, ru1 + 1)] + [g.vert(k1)]
+    for k in range(k1 + 1, k2 + 1):
+        arr.append(g.vert(k))
+        g.left_end_fan(k, out)
+    arr += [R[i] for i in range(rd0, rd1 + 1)]
+    mono_rec(top, bot, L[la:lb + 1] if lb >= la else [], arr, out)
+
+
+def _right_region_gen(top, bot, R, ra, rb, g: _Chain, k1, k2, L, lu0, lu1, ld0, ld1, out):
+    """sampleRightSingleTrimEdgeRegionGen."""
+    arr = [L[i] for i in range(lu0, lu1 + 1)] + [g.vert(k1)]
+    for k in range(k1 + 1, k2 + 1):
+        arr.append(g.vert(k))
+        g.right_end_fan(k, out)
+    arr += [L[i] for i in range(ld0, ld1 + 1)]
+    mono_rec(top, bot, arr, R[ra:rb + 1] if rb >= ra else [], out)
+
+
+def _left_one_step(L, b, e, g: _Chain, k, out) -> None:
+    """sampleLeftOneGridStep (the middle case by monoTriangulationOpt)."""
+    if not _mid(L, b, e, g.v(k), g.v(k + 1)):
+        g.left_end_fan(k + 1, out)
+        _mono2(g.vert(k), g.vert(k + 1), L[b:e + 1], True, out)
+        return
+    uv = g.uvals
+    inner, upper, lower = g.inner[k + 1], g.ul[k], g.ul[k + 1]
+    uv_, lv = g.v(k), g.v(k + 1)
+    poly = [(uv[i], uv_) for i in range(inner, upper - 1, -1)]
+    poly += L[b:e + 1]
+    poly += [(uv[i], lv) for i in range(lower, inner + 1)]
+    mono_gen_opt(poly, out)
+
+
+def _right_one_step(R, b, e, g: _Chain, k, out) -> None:
+    """sampleRightOneGridStep."""
+    if not _mid(R, b, e, g.v(k), g.v(k + 1)):
+        g.right_end_fan(k + 1, out)
+        _mono2(g.vert(k), g.vert(k + 1), R[b:e + 1], False, out)
+        return
+    uv = g.uvals
+    inner, upper, lower = g.inner[k + 1], g.ul[k], g.ul[k + 1]
+    uv_, lv = g.v(k), g.v(k + 1)
+    poly = [(uv[i], uv_) for i in range(upper, inner - 1, -1)]
+    poly += [(uv[i], lv) for i in range(inner, lower + 1)]
+    poly += R[b:e + 1][::-1]
+    mono_gen_opt(poly, out)
+
+
+def _left_edge_region(upper, lower, g: _Chain, k1, k2, out) -> None:
+    """sampleLeftSingleTrimEdgeRegion."""
+    arr = [g.vert(k1)]
+    for k in range(k1 + 1, k2 + 1):
+        arr.append(g.vert(k))
+        g.left_end_fan(k, out)
+    _mono2(upper, lower, arr, False, out)
+
+
+def _right_edge_region(upper, lower, g: _Chain, k1, k2, out) -> None:
+    """sampleRightSingleTrimEdgeRegion."""
+    arr = [g.vert(k1)]
+    for k in range(k1 + 1, k2 + 1):
+        arr.append(g.vert(k))
+        g.right_end_fan(k, out)
+    _mono2(upper, lower, arr, True, out)
+
+
+def _left_strip_f(L, top, bot, g: _Chain, k1, k2, out) -> None:
+    """sampleLeftStripRecF."""
+    while top <= bot and k1 < k2:
+        second = g.v(k1 + 1)
+        i = top
+        while i <= bot and L[i][1] > second:
+            i += 1
+        if i > bot or L[i][1] < second:
+            i -= 1
+        _left_one_step(L, top, i, g, k1, out)
+        if L[i][1] == second:
+            top, k1 = i, k1 + 1
+            continue
+        if i >= bot:
+            return
+        up, lo = L[i], L[i + 1]
+        k = k1 + 1
+        while k <= k2 and g.v(k) >= lo[1]:
+            k += 1
+        k -= 1
+        _left_edge_region(up, lo, g, k1 + 1, k, out)
+        top, k1 = i + 1, k
+
+
+def _right_strip_f(R, top, bot, g: _Chain, k1, k2, out) -> None:
+    """sampleRightStripRecF."""
+    while top <= bot and k1 < k2:
+        second = g.v(k1 + 1)
+        i = top
+        while i <= bot and R[i][1] >= second:
+            i += 1
+        i -= 1
+        _right_one_step(R, top, i, g, k1, out)
+        if R[i][1] == second:
+            top, k1 = i, k1 + 1
+            continue
+        if i >= bot:
+            return
+        up, lo = R[i], R[i + 1]
+        k = k1 + 1
+        while k <= k2 and g.v(k) > lo[1]:
+            k += 1
+        k -= 1
+        _right_edge_region(up, lo, g, k1 + 1, k, out)
+        top, k1 = i + 1, k
+
+
+def _comp_left(T, B, L, R, gl: _Chain, k2, corners, out) -> None:
+    """sampleCompLeft."""
+    ulw, uli, _, _, dlw, dli, _, _ = corners
+    le, re = len(L) - 1, len(R) - 1
+    m1 = _below_gen(L, gl.v(0), 0, le)
+    m2 = -1
+    if m1 <= le and k2 > 0 and L[m1][1] >= gl.v(k2):
+        m2 = _above_gen(L, gl.v(k2), m1, le)
+        g1 = gl.lookfor(L[m1][1], 0, k2)
+        g2 = 1 + gl.lookfor(L[m2][1], g1, k2)
+    if ulw == 0:
+        ctop, cls, cru = L[uli], uli + 1, -1
+    elif ulw == 1:
+        ctop, cls, cru = T, 0, -1
+    else:
+        ctop, cls, cru = T, 0, uli
+    if dlw == 0:
+        cbot, cle, crd = L[dli], dli - 1, re + 1
+    elif dlw == 1:
+        cbot, cle, crd = B, le, re + 1
+    else:
+        cbot, cle, crd = B, le, dli
+    if m2 >= 0:
+        _left_region_gen(ctop, L[m1], L, cls, m1 - 1, gl, 0, g1, R, 0, cru, 0, -1, out)
+        _left_region_gen(L[m2], cbot, L, m2 + 1, cle, gl, g2, k2, R, 0, -1, crd, re, out)
+        _left_strip_f(L, m1, m2, gl, g1, g2, out)
+    else:
+        _left_region_gen(ctop, cbot, L, cls, cle, gl, 0, k2, R, 0, cru, crd, re, out)
+
+
+def _comp_right(T, B, L, R, gr: _Chain, k2, corners, out) -> None:
+    """sampleCompRight."""
+    _, _, urw, uri, _, _, drw, dri = corners
+    le, re = len(L) - 1, len(R) - 1
+    m1 = _below_gen(R, gr.v(0), 0, re)
+    m2 = -1
+    if m1 <= re and k2 > 0 and R[m1][1] >= gr.v(k2):
+        m2 = _above_gen(R, gr.v(k2), m1, re)
+        t = R[m1][1]
+        if gr.v(0) == t:
+            g1 = 0
+        else:
+            g1 = 0
+            while gr.v(g1) > t:
+                g1 += 1
+            g1 -= 1
+        t = R[m2][1]
+        g2 = g1 + 1
+        while g2 <= k2 and not gr.v(g2) <= t:
+            g2 += 1
+    if urw == 2:
+        ctop, crs, clu = R[uri], uri + 1, -1
+    elif urw == 1:
+        ctop, crs, clu = T, 0, -1
+    else:
+        ctop, crs, clu = T, 0, uri
+    if drw == 2:
+        cbot, cre, cld = R[dri], dri - 1, le + 1
+    elif drw == 1:
+        cbot, cre, cld = B, re, le + 1
+    else:
+        cbot, cre, cld = B, re, dri
+    if m2 >= 0:
+        _right_region_gen(ctop, R[m1], R, crs, m1 - 1, gr, 0, g1, L, 0, clu, 0, -1, out)
+        _right_region_gen(R[m2], cbot, R, m2 + 1, cre, gr, g2, k2, L, 0, -1, cld, le, out)
+        _right_strip_f(R, m1, m2, gr, g1, g2, out)
+    else:
+        _right_region_gen(ctop, cbot, R, crs, cre, gr, 0, k2, L, 0, clu, cld, le, out)
+
+
 def _band_ops(T, B, L, R, lines, index1, index2, uvals, vvals):
-    """sampleConnectedComp for a component with no neck: findUpCorners /
-    findDownCorners, sampleCompLeft (the case without trim vertices between the grid
-    lines: stair fans + monoTriangulationRecGen), the right strip likewise (mirrored:
-    sampleCompRight is not ported), sampleCompTop / sampleCompBot (fans with the top /
-    bottom vertex, sampleTop/Bot…WithGridLine without the strip of fans, else the Simple
-    case's monoTriangulationRecGenOpt); None for corners on the other chain or a trim
-    vertex jutting between grid lines (not ported)."""
+    """sampleConnectedComp: sampleCompLeft, sampleCompRight, sampleCompTop,
+    sampleCompBot (the strip-of-fans cases of sampleTop/Bot…WithGridLine by their
+    Simple case: not ported), then the block."""
+    gl = _Chain(lines, 0, index1, index2, uvals, vvals)
+    gr = _Chain(lines, 1, index1, index2, uvals, vvals)
+    k2 = index1 - index2
+
     def g(j, i):
         return (uvals[j], vvals[i])
 
-    idx = list(range(index1, index2 - 1, -1))        # grid lines, top to bottom
-    for up, lo in zip(idx, idx[1:], strict=False):
-        lu, ru, _, _ = lines[up]
-        ll, rl, lin, rin = lines[lo]
-        if lin > max(lu, ll) or rin < min(ru, rl) or lin > rin:
-            return None
     v1, v2 = vvals[index1], vvals[index2]
-    ulw, uli, urw, uri = _up_corners(T, L, R, v1, g(lines[index1][0], index1)[0],
-                                     g(lines[index1][1], index1)[0])
-    dlw, dli, drw, dri = _down_corners(B, L, R, v2, g(lines[index2][0], index2)[0],
-                                       g(lines[index2][1], index2)[0])
-    if ulw == 2 or urw == 0 or dlw == 2 or drw == 0:
-        return None
-    # the left and right chain sections of the strips, their corners
-    la = uli + 1 if ulw == 0 else 0
-    lb = dli - 1 if dlw == 0 else len(L) - 1
-    ra = uri + 1 if urw == 2 else 0
-    rb = dri - 1 if drw == 2 else len(R) - 1
-    tl = L[uli] if ulw == 0 else T
-    bl = L[dli] if dlw == 0 else B
-    tr = R[uri] if urw == 2 else T
-    br = R[dri] if drw == 2 else B
-    if any(v2 <= p[1] <= v1 for p in L[la:lb + 1]) and index1 < index2 or \
-            any(v2 <= p[1] <= v1 for p in L[la:lb + 1]):
-        return None
+    ulw, uli, urw, uri = _up_corners(T, L, R, v1, uvals[gl.ul[0]], uvals[gr.ul[0]])
+    dlw, dli, drw, dri = _down_corners(B, L, R, v2, uvals[gl.ul[k2]], uvals[gr.ul[k2]])
+    corners = (ulw, uli, urw, uri, dlw, dli, drw, dri)
     fans: list = []
-    # sampleLeftSingleTrimEdgeRegionGen: the stair fans, then the chain against the
-    # grid's left ends
-    for up, lo in zip(idx, idx[1:], strict=False):
-        lu, ll = lines[up][0], lines[lo][0]
-        if ll < lu:
-            fans.append([g(lu, up)] + [g(j, lo) for j in range(ll, lu + 1)])
-        elif ll > lu:
-            fans.append([g(ll, lo)] + [g(j, up) for j in range(ll, lu - 1, -1)])
-    mono_rec(tl, bl, L[la:lb + 1], [g(lines[i][0], i) for i in idx], fans)
-    for up, lo in zip(idx, idx[1:], strict=False):
-        ru, rl = lines[up][1], lines[lo][1]
-        if rl > ru:
-            fans.append(_ccw([g(ru, up)] + [g(j, lo) for j in range(ru, rl + 1)]))
-        elif rl < ru:
-            fans.append(_ccw([g(rl, lo)] + [g(j, up) for j in range(rl, ru + 1)]))
-    mono_triangulation([br] + R[ra:rb + 1][::-1] + [tr] + [g(lines[i][1], i) for i in idx],
-                       fans)
+    _comp_left(T, B, L, R, gl, k2, corners, fans)
+    _comp_right(T, B, L, R, gr, k2, corners, fans)
     # sampleCompTop
-    lu1, ru1 = lines[index1][0], lines[index1][1]
-    simple_top = [T] + L[:la] + [g(j, index1) for j in range(lu1, ru1 + 1)] + R[:ra][::-1]
+    lu1, ru1 = gl.ul[0], gr.ul[0]
     if ulw == 1 and urw == 1:
         _fan_with_point(uvals, vvals, index1, lu1, ru1, T, fans)
-    elif ulw == 1 and all(p[0] > uvals[ru1] for p in R[:ra]):
-        # sampleTopRightWithGridLine, every right vertex right of the grid's end
-        mono_gen_opt([T, g(ru1, index1)] + R[:ra][::-1], fans)
+    elif ulw != 0 and (ulw == 1 and all(p[0] > uvals[ru1] for p in R[:uri + 1])):
+        mono_gen_opt([T, g(ru1, index1)] + R[:uri + 1][::-1], fans)
         _fan_with_point(uvals, vvals, index1, lu1, ru1, T, fans)
     else:
-        mono_gen_opt(simple_top, fans)
+        _comp_top_simple(T, L, R, corners, uvals, vvals, index1, lu1, ru1, fans)
     # sampleCompBot
-    lu2, ru2 = lines[index2][0], lines[index2][1]
-    simple_bot = L[lb + 1:] + [B] + R[rb + 1:][::-1] + [g(j, index2)
-                                                         for j in range(ru2, lu2 - 1, -1)]
+    lu2, ru2 = gl.ul[k2], gr.ul[k2]
     if dlw == 1 and drw == 1:
         _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
-    elif dlw == 1 and all(p[0] > uvals[ru2] for p in R[rb + 1:]):
-        _mono2(g(ru2, index2), B, R[rb + 1:], False, fans)
+    elif dlw == 1 and drw == 2 and all(p[0] > uvals[ru2] for p in R[dri:]):
+        _mono2(g(ru2, index2), B, R[dri:], False, fans)
         _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
-    elif drw == 1 and all(p[0] < uvals[lu2] for p in L[lb + 1:]):
-        _mono2(g(lu2, index2), B, L[lb + 1:], True, fans)
+    elif dlw == 0 and drw == 1 and all(p[0] < uvals[lu2] for p in L[dli:]):
+        _mono2(g(lu2, index2), B, L[dli:], True, fans)
         _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
     else:
-        mono_gen_opt(simple_bot, fans)
-    rows = [(up, lines[lo][2], lines[lo][3]) for up, lo in zip(idx, idx[1:], strict=False)]
+        _comp_bot_simple(B, L, R, corners, uvals, vvals, index2, lu2, ru2, fans)
+    rows = [(index1 - k, gl.inner[k + 1], gr.inner[k + 1]) for k in range(k2)]
     return fans, rows
+
+
+def _comp_top_simple(T, L, R, corners, uvals, vvals, i, lu, ru, out) -> None:
+    """sampleCompTopSimple → monoTriangulationRecGenOpt (sampleCompTopSimpleOpt's walk
+    up the skipped grid lines is not ported)."""
+    ulw, uli, urw, uri = corners[:4]
+    grid = [(uvals[j], vvals[i]) for j in range(ru, lu - 1, -1)]
+    ars = uli + 1 if ulw == 2 else 0
+    are = uri if urw == 2 else -1
+    right = R[ars:are + 1] + grid
+    ale = uli if ulw == 0 else -1
+    als = uri + 1 if urw == 0 else 0
+    if ulw == 0:
+        top = L[uri] if urw == 0 else T
+    elif ulw == 1:
+        top = T
+    else:
+        top = R[uli]
+    bot = grid[-1]
+    if ale >= 0 and L[ale][1] == bot[1]:
+        mono_gen_opt([top] + L[als:ale] + [L[ale]] + right[::-1], out)
+    else:
+        mono_gen_opt([top] + L[als:ale + 1] + [bot] + right[:-1][::-1], out)
+
+
+def _comp_bot_simple(B, L, R, corners, uvals, vvals, i, lu, ru, out) -> None:
+    """sampleCompBotSimple (mirrored from the top; monoTriangulationRecGenOpt)."""
+    dlw, dli, drw, dri = corners[4:]
+    grid = [(uvals[j], vvals[i]) for j in range(lu, ru + 1)]
+    left = L[dli:] if dlw == 0 else []
+    right = R[dri:] if drw == 2 else []
+    if dlw == 2:
+        right = R[dri:]
+    mono_gen_opt(left + [B] + right[::-1] + grid[::-1], out)
 
 
 def _mono_poly(poly, lines, uvals, vvals, fans, rows) -> None:
