@@ -986,32 +986,210 @@ def _band_ops(T, B, L, R, lines, index1, index2, uvals, vvals):
     lu1, ru1 = gl.ul[0], gr.ul[0]
     if ulw == 1 and urw == 1:
         _fan_with_point(uvals, vvals, index1, lu1, ru1, T, fans)
-    elif ulw != 0 and (ulw == 1 and all(p[0] > uvals[ru1] for p in R[:uri + 1])):
-        mono_gen_opt([T, g(ru1, index1)] + R[:uri + 1][::-1], fans)
-        _fan_with_point(uvals, vvals, index1, lu1, ru1, T, fans)
+    elif ulw != 0:
+        top, start = (T, 0) if ulw == 1 else (R[uli], uli + 1)
+        _top_right_with_line(top, R, start, uri, uvals, vvals, index1, lu1, ru1, fans)
     else:
         _comp_top_simple(T, L, R, corners, uvals, vvals, index1, lu1, ru1, fans)
     # sampleCompBot
     lu2, ru2 = gl.ul[k2], gr.ul[k2]
     if dlw == 1 and drw == 1:
         _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
-    elif dlw == 1 and drw == 2 and all(p[0] > uvals[ru2] for p in R[dri:]):
-        _mono2(g(ru2, index2), B, R[dri:], False, fans)
-        _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
-    elif dlw == 0 and drw == 1 and all(p[0] < uvals[lu2] for p in L[dli:]):
-        _mono2(g(lu2, index2), B, L[dli:], True, fans)
-        _fan_with_point(uvals, vvals, index2, lu2, ru2, B, fans)
+    elif dlw != 0:
+        bot, end = (B, len(R) - 1) if dlw == 1 else (R[dli], dli - 1)
+        _bot_right_with_line(bot, R, end, dri, uvals, vvals, index2, lu2, ru2, fans)
+    elif drw != 2:
+        bot, end = (B, len(L) - 1) if drw == 1 else (L[dri], dri - 1)
+        _bot_left_with_line(bot, L, end, dli, uvals, vvals, index2, lu2, ru2, fans)
     else:
         _comp_bot_simple(B, L, R, corners, uvals, vvals, index2, lu2, ru2, fans)
     rows = [(index1 - k, gl.inner[k + 1], gr.inner[k + 1]) for k in range(k2)]
     return fans, rows
 
 
-def _comp_top_simple(T, L, R, corners, uvals, vvals, i, lu, ru, out) -> None:
-    """sampleCompTopSimple → monoTriangulationRecGenOpt (sampleCompTopSimpleOpt's walk
-    up the skipped grid lines is not ported)."""
+def _gen_opt(top, bot, inc, dec, out) -> None:
+    """monoTriangulationRecGenOpt(top, bot, inc, dec)."""
+    mono_gen_opt([top] + list(inc) + [bot] + list(dec)[::-1], out)
+
+
+def _xy_mono(upper, lower, out) -> None:
+    """triangulateXYMono: two u-monotone chains (left to right) as fans."""
+    nu, nl = len(upper), len(lower)
+    if upper[0][0] <= lower[0][0]:
+        i, j, left = 1, 0, upper[0]
+    else:
+        i, j, left = 0, 1, lower[0]
+    while True:
+        if i >= nu:
+            if j < nl - 1:
+                out.append([left] + lower[j:])
+            return
+        if j >= nl:
+            if i < nu - 1:
+                out.append([left] + upper[i:][::-1])
+            return
+        if upper[i][0] <= lower[j][0]:
+            k = i
+            while k < nu and not upper[k][0] > lower[j][0]:
+                k += 1
+            k -= 1
+            out.append([lower[j]] + upper[i:k + 1][::-1] + [left])
+            i, left = k + 1, upper[k]
+        else:
+            fan = [upper[i], left]
+            k = j
+            while k < nl and not lower[k][0] >= upper[i][0]:
+                fan.append(lower[k])
+                k += 1
+            out.append(fan)
+            j, left = k, lower[k - 1]
+
+
+def _strip_of_fan(chain, large, small, uvals, vvals, vline, us, ul_, grid_up, left, out):
+    """stripOfFanLeft / stripOfFanRight."""
+    forward = grid_up if left else not grid_up
+    trim = chain[small:large + 1] if forward else chain[small:large + 1][::-1]
+    grid = [(uvals[i], vvals[vline]) for i in range(us, ul_ + 1)]
+    if grid_up:
+        _xy_mono(grid, trim, out)
+    else:
+        _xy_mono(trim, grid, out)
+
+
+def _top_right_with_line(top, R, rs, re, uvals, vvals, gv, lu, ru, out) -> None:
+    """sampleTopRightWithGridLine(Post)."""
+    if re < rs:
+        _fan_with_point(uvals, vvals, gv, lu, ru, top, out)
+        return
+    u = uvals[ru]
+    large = re
+    while large >= rs and not R[large][0] <= u:
+        large -= 1
+    small = large
+    if large >= rs:
+        small = large
+        while small > rs and not R[small - 1][0] >= R[small][0]:
+            small -= 1
+    if large < re:
+        ttop = R[large] if large >= rs else top
+        _gen_opt(ttop, (uvals[ru], vvals[gv]), [], R[large + 1:re + 1], out)
+    if large >= rs:
+        _strip_of_fan(R, large, small, uvals, vvals, gv, lu, ru, False, False, out)
+        _mono2(top, (uvals[lu], vvals[gv]), R[rs:small + 1], False, out)
+    else:
+        _fan_with_point(uvals, vvals, gv, lu, ru, top, out)
+
+
+def _bot_right_with_line(bot, R, re, corner, uvals, vvals, gv, lu, ru, out) -> None:
+    """sampleBotRightWithGridLine(Post)."""
+    if re < corner:
+        _fan_with_point(uvals, vvals, gv, lu, ru, bot, out)
+        return
+    u = uvals[ru]
+    pas = corner
+    while pas <= re and not R[pas][0] <= u:
+        pas += 1
+    mono = pas
+    if pas <= re:
+        mono = pas
+        while mono < re and not R[mono + 1][0] >= R[mono][0]:
+            mono += 1
+    if pas > corner:
+        tbot = R[pas] if pas <= re else bot
+        _mono2((uvals[ru], vvals[gv]), tbot, R[corner:pas], False, out)
+    if pas <= re:
+        opt = not bot[0] <= uvals[lu] and not any(R[i][0] <= bot[0]
+                                                  for i in range(mono, re + 1))
+        if opt:
+            mid = lu
+            while uvals[mid] <= bot[0]:
+                mid += 1
+                if mid > ru:
+                    break
+            mid -= 1
+            _fan_with_point(uvals, vvals, gv, lu, mid, bot, out)
+            _strip_of_fan(R, mono, pas, uvals, vvals, gv, mid, ru, True, False, out)
+            _mono2((uvals[mid], vvals[gv]), bot, R[mono:re + 1], False, out)
+        else:
+            _strip_of_fan(R, mono, pas, uvals, vvals, gv, lu, ru, True, False, out)
+            _mono2((uvals[lu], vvals[gv]), bot, R[mono:re + 1], False, out)
+    else:
+        _fan_with_point(uvals, vvals, gv, lu, ru, bot, out)
+
+
+def _bot_left_with_line(bot, L, le, corner, uvals, vvals, gv, lu, ru, out) -> None:
+    """sampleBotLeftWithGridLine(Post)."""
+    if le < corner:
+        _fan_with_point(uvals, vvals, gv, lu, ru, bot, out)
+        return
+    u = uvals[lu]
+    pas = corner
+    while pas <= le and not L[pas][0] >= u:
+        pas += 1
+    mono = pas
+    if pas <= le:
+        mono = pas
+        while mono < le and not L[mono + 1][0] <= L[mono][0]:
+            mono += 1
+    if pas > corner:
+        tbot = L[pas] if pas <= le else bot
+        _mono2((uvals[lu], vvals[gv]), tbot, L[corner:pas], True, out)
+    if pas <= le:
+        _strip_of_fan(L, mono, pas, uvals, vvals, gv, lu, ru, True, True, out)
+        _mono2((uvals[ru], vvals[gv]), bot, L[mono:le + 1], True, out)
+    else:
+        _fan_with_point(uvals, vvals, gv, lu, ru, bot, out)
+
+
+def _top_simple_opt(vvals, gv, top, bot, inc, dec, out) -> None:
+    """sampleCompTopSimpleOpt: up the skipped grid lines above the component."""
+    while True:
+        if gv <= 0 or not dec or not inc or gv + 1 >= len(vvals) or \
+                vvals[gv + 1] >= top[1]:
+            _gen_opt(top, bot, inc, dec, out)
+            return
+        cur = vvals[gv + 1]
+        if inc[-1][1] <= cur and dec[-1][1] < cur:
+            i = len(inc) - 1
+            while i >= 0 and not inc[i][1] > cur:
+                i -= 1
+            i += 1
+            j = len(dec) - 1
+            while j >= 0 and not dec[j][1] >= cur:
+                j -= 1
+            j += 1
+            if inc[i][1] <= dec[j][1]:
+                k = j
+                while k < len(dec) and not dec[k][1] < inc[i][1]:
+                    k += 1
+                t = j
+                best = abs(float(inc[i][0]) - float(dec[j][0]))
+                for m in range(j + 1, k):
+                    d = abs(float(inc[i][0]) - float(dec[m][0]))
+                    if d <= best:
+                        best, t = d, m
+                _gen_opt(dec[t], bot, inc[i:], dec[t + 1:], out)
+                gv, bot, inc, dec = gv + 1, inc[i], inc[:i], dec[:t + 1]
+            else:
+                k = i
+                while k < len(inc) and not inc[k][1] <= dec[j][1]:
+                    k += 1
+                t = i
+                best = abs(float(inc[i][0]) - float(dec[j][0]))
+                for m in range(i + 1, k):
+                    d = abs(float(inc[m][0]) - float(dec[j][0]))
+                    if d <= best:
+                        best, t = d, m
+                _gen_opt(inc[t], bot, inc[t + 1:], dec[j:], out)
+                gv, bot, inc, dec = gv + 1, dec[j], inc[:t + 1], dec[:j]
+        else:
+            gv += 1
+
+
+def _comp_top_simple(T, L, R, corners, uvals, vvals, gv, lu, ru, out) -> None:
+    """sampleCompTopSimple."""
     ulw, uli, urw, uri = corners[:4]
-    grid = [(uvals[j], vvals[i]) for j in range(ru, lu - 1, -1)]
+    grid = [(uvals[j], vvals[gv]) for j in range(ru, lu - 1, -1)]
     ars = uli + 1 if ulw == 2 else 0
     are = uri if urw == 2 else -1
     right = R[ars:are + 1] + grid
@@ -1025,20 +1203,32 @@ def _comp_top_simple(T, L, R, corners, uvals, vvals, i, lu, ru, out) -> None:
         top = R[uli]
     bot = grid[-1]
     if ale >= 0 and L[ale][1] == bot[1]:
-        mono_gen_opt([top] + L[als:ale] + [L[ale]] + right[::-1], out)
+        _top_simple_opt(vvals, gv, top, L[ale], L[als:ale], right, out)
     else:
-        mono_gen_opt([top] + L[als:ale + 1] + [bot] + right[:-1][::-1], out)
+        _top_simple_opt(vvals, gv, top, bot, L[als:ale + 1], right[:-1], out)
 
 
-def _comp_bot_simple(B, L, R, corners, uvals, vvals, i, lu, ru, out) -> None:
-    """sampleCompBotSimple (mirrored from the top; monoTriangulationRecGenOpt)."""
+def _comp_bot_simple(B, L, R, corners, uvals, vvals, gv, lu, ru, out) -> None:
+    """sampleCompBotSimple."""
     dlw, dli, drw, dri = corners[4:]
-    grid = [(uvals[j], vvals[i]) for j in range(lu, ru + 1)]
-    left = L[dli:] if dlw == 0 else []
-    right = R[dri:] if drw == 2 else []
-    if dlw == 2:
-        right = R[dri:]
-    mono_gen_opt(left + [B] + right[::-1] + grid[::-1], out)
+    grid = [(uvals[j], vvals[gv]) for j in range(ru, lu - 1, -1)]
+    le, re = len(L) - 1, len(R) - 1
+    ale = le if drw != 0 else dri - 1
+    als = le + 1 if dlw != 0 else dli
+    left = grid + L[als:ale + 1]
+    ars = re + 1 if drw != 2 else dri
+    are = re if dlw != 2 else dli - 1
+    if drw == 2:
+        bot = R[dli] if dlw == 2 else B
+    elif drw == 1:
+        bot = B
+    else:
+        bot = L[dri]
+    top = grid[0]
+    if ars <= re and R[ars][1] == top[1]:
+        _gen_opt(R[ars], bot, left, R[ars + 1:are + 1], out)
+    else:
+        _gen_opt(top, bot, left[1:], R[ars:are + 1], out)
 
 
 def _mono_poly(poly, lines, uvals, vvals, fans, rows) -> None:
