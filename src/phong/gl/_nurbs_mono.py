@@ -101,9 +101,11 @@ def _cut_point(a, b, axis, value):
     return q
 
 
-def split_region(loops, axis: int, value, rate_low, rate_high):
+def split_region(loops, axis: int, value, rate_low, rate_high, degenerate=None):
     """Subdivider::split of a region (CCW outer loops, CW holes) at s (axis 0) or t = value:
-    (low loops, high loops). The new arcs along the line: pwl at the given rates."""
+    (low loops, high loops). The new arcs along the line: pwl at the given rates. With a
+    list for degenerate (showingDegenerate), intersect.cc's triangle (v[j], new, v[i])
+    of each edge cut between its ends goes there."""
     from phong.gl import _nurbs as N
 
     value = _F(value)
@@ -118,6 +120,9 @@ def split_region(loops, axis: int, value, rate_low, rate_high):
             sa, sb = _side(a, axis, value), _side(b, axis, value)
             if sa * sb < 0:
                 pts.append(_cut_point(a, b, axis, value))
+                if degenerate is not None:
+                    degenerate.append([(b[0], b[1]), (pts[-1][0], pts[-1][1]),
+                                       (a[0], a[1])])
         m = len(pts)
         sides = []
         for k in range(m):
@@ -256,22 +261,42 @@ def irregular(loops, axis: int) -> list:
 
 
 def monotone_pieces(loops, s_rate, t_rate) -> list:
-    """monosplitInS then monosplitInT: the pieces, left to right, bottom to top."""
-    pieces = []
+    """monosplitInS then (per s piece) monosplitInT, both recursive on the middle
+    breakpoint as subdivider.cc runs them: [("degenerate", triangle) | ("piece", loop)]
+    in libGLU's order."""
+    out: list = []
 
-    def split_all(region, axis, values, rate):
-        for v in values:
-            low, region = split_region(region, axis, v, rate, rate)
-            yield low
-        yield region
+    def split_t(region, pts, start, end):
+        if not region:
+            return
+        if start != end:
+            i = start + (end - start) // 2
+            deg: list = []
+            low, high = split_region(region, 1, pts[i], s_rate, s_rate, deg)
+            out.extend(("degenerate", d) for d in deg)
+            split_t(low, pts, start, i)
+            split_t(high, pts, i + 1, end)
+        else:
+            for lp in sorted(region, key=lambda lp: -min(q[1] for q in lp)):
+                out.append(("piece", lp))
 
-    for slab in split_all(loops, 0, irregular(loops, 0), t_rate):
-        if not slab:
-            continue
-        for part in split_all(slab, 1, irregular(slab, 1), s_rate):
-            part.sort(key=lambda lp: -min(q[1] for q in lp))
-            pieces += part
-    return pieces
+    def split_s(region, pts, start, end):
+        if not region:
+            return
+        if start != end:
+            i = start + (end - start) // 2
+            deg: list = []
+            low, high = split_region(region, 0, pts[i], t_rate, t_rate, deg)
+            out.extend(("degenerate", d) for d in deg)
+            split_s(low, pts, start, i)
+            split_s(high, pts, i + 1, end)
+        else:
+            tp = irregular(region, 1)
+            split_t(region, tp, 0, len(tp))
+
+    sp = irregular(loops, 0)
+    split_s(loops, sp, 0, len(sp))
+    return out
 
 
 # --- one piece -------------------------------------------------------------------------
@@ -1532,8 +1557,11 @@ def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner) -> list:
     if not region:
         return []
     ops: list = []
-    for lp in monotone_pieces(region, s_spec.stepsize, t_spec.stepsize):
-        ops += piece_ops(lp, s_spec.stepsize, t_spec.stepsize)
+    for kind, item in monotone_pieces(region, s_spec.stepsize, t_spec.stepsize):
+        if kind == "degenerate":
+            ops.append(("prim", C.GL_TRIANGLE_FAN, item))
+        else:
+            ops += piece_ops(item, s_spec.stepsize, t_spec.stepsize)
     return ops
 
 
