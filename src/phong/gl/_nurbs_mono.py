@@ -404,7 +404,7 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
             if rows:
                 ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax), _F(vmin)))
                 ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
-                        if hi_ > lo_]
+                        if hi_ >= lo_]
             return ops
         comp = _component(lines)
         if comp is not None:
