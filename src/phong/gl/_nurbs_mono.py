@@ -111,6 +111,7 @@ def split_region(loops, axis: int, value, rate_low, rate_high, degenerate=None):
     value = _F(value)
     chains = {-1: [], 1: []}
     whole = {-1: [], 1: []}
+    touches: dict = {-1: [], 1: []}
     for loop in loops:
         pts: list = []
         n = len(loop)
@@ -137,24 +138,23 @@ def split_region(loops, axis: int, value, rate_low, rate_high, degenerate=None):
                 d = b[1 - axis] - a[1 - axis]
                 up = d > 0
                 sides.append(-1 if (up if axis == 0 else not up) else 1)
-        if all(s == sides[0] for s in sides):
+        # a vertex on the line with both neighbours off it on one side touches the line:
+        # its arcs end there (partition's tailon / headon bins), the loop is cut there
+        touch = {k for k in range(m) if _side(pts[k], axis, value) == 0
+                 and sides[k - 1] == sides[k]
+                 and _side(pts[k - 1], axis, value) == _side(pts[(k + 1) % m], axis, value)
+                 != 0}
+        for k in touch:
+            touches[-sides[k]].append(pts[k][1 - axis])
+        breaks = [k for k in range(m) if sides[k] != sides[k - 1] or k in touch]
+        if not breaks:
             whole[sides[0]].append(pts)
             continue
-        start = next(k for k in range(m) if sides[k] != sides[k - 1])
-        k = start
-        while True:
-            s = sides[k]
-            chain = [pts[k]]
-            while True:
-                chain.append(pts[(k + 1) % m])
-                k = (k + 1) % m
-                if sides[k] != s or k == start:
-                    break
+        for b0, b1 in zip(breaks, breaks[1:] + [breaks[0] + m], strict=True):
+            chain = [pts[k % m] for k in range(b0, b1 + 1)]
             for q in (chain[0], chain[-1]):
                 q[2] = True
-            chains[s].append(chain)
-            if k == start:
-                break
+            chains[sides[b0]].append(chain)
     out = {}
     other = 1 - axis
     for s in (-1, 1):
@@ -199,12 +199,24 @@ def split_region(loops, axis: int, value, rate_low, rate_high, degenerate=None):
                     elif a != b:
                         rate = rate_low if s == -1 else rate_high
                         fixed = value
-                        if increasing:
-                            run = N._pwl_increasing(fixed, a, b, rate, vertical=axis == 0)
-                        else:
-                            run = N._pwl_decreasing(fixed, a, b, rate, vertical=axis == 0)
                         lp.append(list(cs[i][-1]))
-                        lp += [[_F(p[0]), _F(p[1]), False] for p in run[1:-1]]
+                        # one arc per stretch between the intersection points (a loop
+                        # touching the line from the other side ends one there)
+                        cuts = sorted({t for t in touches[s] if min(a, b) < t < max(a, b)},
+                                      reverse=not increasing)
+                        ends_ = [a] + cuts + [b]
+                        for x0, x1 in zip(ends_, ends_[1:], strict=False):
+                            if increasing:
+                                run = N._pwl_increasing(fixed, x0, x1, rate,
+                                                        vertical=axis == 0)
+                            else:
+                                run = N._pwl_decreasing(fixed, x0, x1, rate,
+                                                        vertical=axis == 0)
+                            lp += [[_F(p[0]), _F(p[1]), False] for p in run[1:-1]]
+                            if x1 != b:
+                                q = [None, None, True]
+                                q[axis], q[1 - axis] = value, _F(x1)
+                                lp.append(q)
                     else:
                         lp.append(list(cs[i][-1]))
                         lp.pop()
