@@ -285,7 +285,7 @@ def monotone_pieces(loops, s_rate, t_rate) -> list:
             i = start + (end - start) // 2
             deg: list = []
             low, high = split_region(region, 1, pts[i], s_rate, s_rate, deg)
-            out.extend(("degenerate", d) for d in deg)
+            out.extend(("degenerate", d) for d in sorted(deg, key=lambda d: d[1][0]))
             split_t(low, pts, start, i)
             split_t(high, pts, i + 1, end)
         else:
@@ -299,7 +299,7 @@ def monotone_pieces(loops, s_rate, t_rate) -> list:
             i = start + (end - start) // 2
             deg: list = []
             low, high = split_region(region, 0, pts[i], t_rate, t_rate, deg)
-            out.extend(("degenerate", d) for d in deg)
+            out.extend(("degenerate", d) for d in sorted(deg, key=lambda d: d[1][1]))
             split_s(low, pts, start, i)
             split_s(high, pts, i + 1, end)
         else:
