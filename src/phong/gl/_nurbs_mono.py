@@ -275,39 +275,32 @@ def irregular(loops, axis: int) -> list:
 def monotone_pieces(loops, s_rate, t_rate) -> list:
     """monosplitInS then (per s piece) monosplitInT, both recursive on the middle
     breakpoint as subdivider.cc runs them: [("degenerate", triangle) | ("piece", loop)]
-    in libGLU's order."""
+    in libGLU's order. A split's degenerate triangles come in the order of their
+    crossings along the line, reversed in a bin that is the high side of a split (the
+    bins are stacks: measured, docs/GL-SEMANTICS.md §19.8)."""
     out: list = []
 
-    def split_t(region, pts, start, end):
+    def split(region, axis, pts, start, end, rev):
         if not region:
             return
         if start != end:
             i = start + (end - start) // 2
             deg: list = []
-            low, high = split_region(region, 1, pts[i], s_rate, s_rate, deg)
-            out.extend(("degenerate", d) for d in sorted(deg, key=lambda d: d[1][0]))
-            split_t(low, pts, start, i)
-            split_t(high, pts, i + 1, end)
+            rate = t_rate if axis == 0 else s_rate
+            low, high = split_region(region, axis, pts[i], rate, rate, deg)
+            deg.sort(key=lambda d: d[1][1 - axis], reverse=rev)
+            out.extend(("degenerate", d) for d in deg)
+            split(low, axis, pts, start, i, rev)
+            split(high, axis, pts, i + 1, end, not rev)
+        elif axis == 0:
+            tp = irregular(region, 1)
+            split(region, 1, tp, 0, len(tp), rev)
         else:
             for lp in sorted(region, key=lambda lp: -min(q[1] for q in lp)):
                 out.append(("piece", lp))
 
-    def split_s(region, pts, start, end):
-        if not region:
-            return
-        if start != end:
-            i = start + (end - start) // 2
-            deg: list = []
-            low, high = split_region(region, 0, pts[i], t_rate, t_rate, deg)
-            out.extend(("degenerate", d) for d in sorted(deg, key=lambda d: d[1][1]))
-            split_s(low, pts, start, i)
-            split_s(high, pts, i + 1, end)
-        else:
-            tp = irregular(region, 1)
-            split_t(region, tp, 0, len(tp))
-
     sp = irregular(loops, 0)
-    split_s(loops, sp, 0, len(sp))
+    split(loops, 0, sp, 0, len(sp), False)
     return out
 
 
