@@ -887,11 +887,11 @@ class Renderer:
         optimize = self.domain_distance and self.display != N_OUTLINE_PATCH
         if self.trims:
             if not _trim().draw_trimmed(self, gl, quilts, spts, tpts, self._smat(gl)):
-                _warn("a trimmed gluNurbsSurface (other than by one axis-aligned rectangle): "
-                      "phong keeps libGLU's trim tessellation, cell grids and trimmed "
-                      "region, but triangulates the quads the trim crosses with its GLU "
-                      "tessellator where libGLU runs its monotone triangulator: the "
-                      "triangles next to the trim differ")
+                why = "; ".join(sorted(getattr(self, "trim_approx", ()) or
+                                       {"the trim could not be followed"}))
+                _warn("a trimmed gluNurbsSurface is approximated (" + why + "): phong "
+                      "keeps libGLU's trim tessellation and trimmed region, the "
+                      "triangles there may differ (docs/GL-SEMANTICS.md §19)")
             return
         outline_ok = True
         if (not optimize and not self.trims and outline_ok

@@ -34,7 +34,7 @@ import numpy as np
 from phong.gl import _constants as C
 
 _F = np.float32
-BANDS = True      # the band split as sampleMonoPolyRec splits it (False: one polygon)
+APPROX: set = set()     # what the last cells drew approximately (the warning names it)
 
 
 # --- the loops' arcs -------------------------------------------------------------------
@@ -379,7 +379,6 @@ def _grid_values(n, lo, hi):
 def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
     """slicer.cc slice_new for one piece: drawing ops (see _nurbs_trim.trim_cell)."""
     from phong.gl import _nurbs as N
-    from phong.gl import _nurbs_trim as TR
 
     js = [q for q in lp if q[2]] or lp[:1]
     umin = min(q[0] for q in js)
@@ -402,37 +401,22 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
         uvals = _grid_values(nul, umin, umax)
         vvals = _grid_values(nvl, vmin, vmax)
         lines = _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax)
-        if BANDS:
-            fans, rows = [], []
-            _mono_poly(poly, lines, uvals, vvals, fans, rows)
-            ops = [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
-            if rows:
-                ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax), _F(vmin)))
-                ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
-                        if hi_ >= lo_]
-            return ops
-        comp = _component(lines)
-        if comp is not None:
-            rows = _inner_rows(lines)
-            holes = []
-            if rows:
-                ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax),
-                            _F(vmin)))
-                for i, left, right in rows:          # the row between lines i and i − 1
-                    ops.append(("mesh", left, right, nvl - 1 - i, nvl - i))
-                    top = [(float(uvals[j]), float(vvals[i])) for j in range(left, right + 1)]
-                    bot = [(float(uvals[j]), float(vvals[i - 1]))
-                           for j in range(left, right + 1)]
-                    holes.append(top + bot[::-1])     # clockwise: a hole in the band
-            tris = TR._triangulate([[(float(u), float(v)) for u, v in poly]] + holes)
-            return ([("tris", tris)] if tris else []) + ops
+        fans, rows = [], []
+        _mono_poly(poly, lines, uvals, vvals, fans, rows)
+        ops = [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
+        if rows:
+            ops.append(("grid", nul - 1, _F(umin), _F(umax), nvl - 1, _F(vmax), _F(vmin)))
+            ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
+                    if hi_ >= lo_]
+        return ops
+    if nvl <= 2:
+        # sampleMonoPoly's one-row cases (triangulateConvexPoly, the u-direction cusp
+        # split): not ported, the v sweep instead
+        APPROX.add("a trimmed piece one grid row high (sampleMonoPoly's "
+                   "triangulateConvexPoly)")
     fans: list = []
     mono_triangulation(poly, fans)
     return [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
-
-
-    # evalStream (the boundary) before evalRBArray (the blocks)
-    return ([("tris", tris)] if tris else []) + ops
 
 
 # --- monoTriangulation.cc: the reflex chain and the two-chain sweep ---------------------
@@ -548,6 +532,9 @@ def mono_gen_opt(poly, out: list) -> None:
         clean.pop()
     if len(clean) < 3:
         return
+    if _cusps_x(clean):
+        APPROX.add("a monotone piece with an interior u cusp (monoTriangulationRecGenOpt's "
+                   "polygonConvert / monoPolyPart)")
     mono_triangulation(clean, out, _cmp_x if _cusps_x(clean) == 0 else _cmp_y)
 
 
@@ -1314,31 +1301,9 @@ def _mono_poly(poly, lines, uvals, vvals, fans, rows) -> None:
                 tb, le, re, nt, nls, nrs = R[nr], nl, nr - 1, L[nl], nl + 1, nr
         Lc, Rc = L[ls:le + 1], R[rs:re + 1]
         band = _band_ops(T, tb, Lc, Rc, lines, i1, i2, uvals, vvals)
-        if band is None:
-            band = _band_ops_approx([T] + Lc + [tb] + Rc[::-1], lines, i1, i2, uvals, vvals)
-        if band is None:
-            band = _band_tessellated([T] + Lc + [tb] + Rc[::-1], lines, i1, i2, uvals,
-                                     vvals)
         fans += band[0]
         rows += band[1]
         T, ls, rs, k0 = nt, nls, nrs, k2 + 1
-
-
-def _band_tessellated(poly, lines, i1, i2, uvals, vvals):
-    """The last resort for a component: its inner rows, the band around them by phong's
-    GLU tessellator (triangles as 3-vertex fans)."""
-    from phong.gl import _nurbs_trim as TR
-
-    sub = {i: lines[i] for i in lines if i2 <= i <= i1}
-    rows = _inner_rows(sub)
-    holes = []
-    for i, left, right in rows:
-        top = [(float(uvals[j]), float(vvals[i])) for j in range(left, right + 1)]
-        bot = [(float(uvals[j]), float(vvals[i - 1])) for j in range(left, right + 1)]
-        holes.append(top + bot[::-1])
-    tris = TR._triangulate([[(float(u), float(v)) for u, v in poly]] + holes)
-    fans = [[(_F(a[0]), _F(a[1])) for a in tris[k:k + 3]] for k in range(0, len(tris), 3)]
-    return fans, rows
 
 
 def _neck(L, bl, R, br, lines, order, k2, vvals):
@@ -1371,64 +1336,6 @@ def _neck(L, bl, R, br, lines, order, k2, vvals):
         if R[i][0] < R[nr][0]:
             nr = i
     return nl, nr
-
-
-def _band_ops_approx(poly, lines, index1, index2, uvals, vvals):
-    """The fallback where _band_ops does not follow libGLU: sampleConnectedComp's structure (left strip, right strip, top, bottom, each by the
-    two-chain sweep; the stair fans between grid lines as sampleLeft/Right
-    SingleTrimEdgeRegionGen emit them), or None where a trim vertex juts between two
-    grid lines past the lines' crossings (sampleLeftStripRecF's case: not ported)."""
-    n = len(poly)
-    top = bot = 0
-    for k in range(1, n):
-        if _cmp_y(poly[top], poly[k]) < 0:
-            top = k
-        if _cmp_y(poly[bot], poly[k]) > 0:
-            bot = k
-    left = [poly[(top + k) % n] for k in range((bot - top) % n + 1)]     # top → bot
-    right = [poly[(top - k) % n] for k in range((top - bot) % n + 1)]    # top → bot
-
-    def g(j, i):
-        return (uvals[j], vvals[i])
-
-    idx = list(range(index1, index2 - 1, -1))        # grid lines, top to bottom
-    for up, lo in zip(idx, idx[1:], strict=False):
-        lu, ru, _, _ = lines[up]
-        ll, rl, lin, rin = lines[lo]
-        if lin > max(lu, ll) or rin < min(ru, rl) or lin > rin:
-            return None
-    v1, v2 = vvals[index1], vvals[index2]
-    a = max(k for k, p in enumerate(left) if p[1] >= v1)
-    c = min(k for k, p in enumerate(left) if p[1] <= v2)
-    b = max(k for k, p in enumerate(right) if p[1] >= v1)
-    d = min(k for k, p in enumerate(right) if p[1] <= v2)
-    if c < a or d < b:
-        return None
-    fans: list = []
-    # left strip: the stair fans, then the trim chain against the grid's left ends
-    for up, lo in zip(idx, idx[1:], strict=False):
-        lu, ll = lines[up][0], lines[lo][0]
-        if ll < lu:
-            fans.append(_ccw([g(lu, up)] + [g(j, lo) for j in range(ll, lu + 1)]))
-        elif ll > lu:
-            fans.append(_ccw([g(ll, lo)] + [g(j, up) for j in range(ll, lu - 1, -1)]))
-    mono_triangulation(left[a:c + 1] + [g(lines[i][0], i) for i in idx[::-1]], fans)
-    for up, lo in zip(idx, idx[1:], strict=False):
-        ru, rl = lines[up][1], lines[lo][1]
-        if rl > ru:
-            fans.append(_ccw([g(ru, up)] + [g(j, lo) for j in range(ru, rl + 1)]))
-        elif rl < ru:
-            fans.append(_ccw([g(rl, lo)] + [g(j, up) for j in range(rl, ru + 1)]))
-    mono_triangulation(right[b:d + 1][::-1] + [g(lines[i][1], i) for i in idx], fans)
-    # sampleCompTop / sampleCompBot (the Simple case): monoTriangulationRecGenOpt
-    mono_gen_opt(left[:a + 1] + [g(j, index1) for j in range(lines[index1][0],
-                                                            lines[index1][1] + 1)]
-                 + right[1:b + 1][::-1], fans)
-    mono_gen_opt(left[c:] + right[d:-1][::-1]
-                 + [g(j, index2) for j in range(lines[index2][1], lines[index2][0] - 1, -1)],
-                 fans)
-    rows = [(up, lines[lo][2], lines[lo][3]) for up, lo in zip(idx, idx[1:], strict=False)]
-    return fans, rows
 
 
 def _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax) -> dict:
@@ -1488,38 +1395,6 @@ def _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax) -> dict:
         lines[i] = (li, ri, lin, rin)
         prev_l, prev_r = ul, ur
     return lines
-
-
-def _component(lines):
-    """sampleMonoPolyRec's first component: index1 = the first line (below the top) with
-    a grid point inside, index2 = the last after it with inner left <= inner right; None
-    without one or when the piece goes on below index2 (a neck: not ported)."""
-    order = sorted(lines, reverse=True)
-    index1 = next((i for i in order if lines[i][0] <= lines[i][1]), None)
-    if index1 is None:
-        return None
-    index2 = index1
-    for i in order:
-        if i < index1:
-            if lines[i][2] <= lines[i][3]:
-                index2 = i
-            else:
-                break
-    if any(i < index2 and lines[i][0] <= lines[i][1] for i in order):
-        return None
-    return index1, index2
-
-
-def _inner_rows(lines) -> list:
-    rows = []
-    for i in sorted(lines, reverse=True):
-        if (i - 1) in lines:
-            li, ri = lines[i][0], lines[i][1]
-            lin, rin = lines[i - 1][2], lines[i - 1][3]
-            lo_, hi_ = max(li, lines[i - 1][0], lin), min(ri, lines[i - 1][1], rin)
-            if hi_ - lo_ >= 1:
-                rows.append((i, lo_, hi_))
-    return rows
 
 
 def _tessellate_sides(lp, u0, u1, v0, v1, s_spec, t_spec, inner):

@@ -208,6 +208,8 @@ def cell_specs(r, quilts, pta, ptb, smat):
                  "spts": N._homogeneous_sampling(q, pts, smat) if q.type in N.SAMPLED
                  else pts}
         a, b = N._patch_steps(r, patch)
+        # patchlist.cc needsSamplingSubdivision reads pspec[0] for both directions
+        s_spec.needs = s_spec.needs or a.needs
         for mine, theirs in ((s_spec, a), (t_spec, b)):
             if theirs.stepsize < mine.stepsize:
                 mine.stepsize = theirs.stepsize
@@ -730,6 +732,16 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     single = len(spts) == 2 and len(tpts) == 2
     outer = domain_border(loops[:1], spts, tpts) if len(loops) > 1 else None
     jloops = None
+    approx: set = set()
+    if not MONO:
+        approx.add("MONO off")
+    if r.display == N.N_OUTLINE_PATCH:
+        approx.add("GLU_OUTLINE_PATCH (each cell's loops: not ported)")
+    elif r.display == N.N_OUTLINE_POLY and not r.callback_mode:
+        approx.add("GLU_OUTLINE_POLYGON (not compared with Mesa)")
+    if any(q.qspec[k].order == 2 for q in quilts for k in (0, 1)):
+        approx.add("a surface of order 2 (the slicer's ulinear / vlinear cases)")
+    r.trim_approx = approx
     for i in range(len(spts) - 1):
         for j in range(len(tpts) - 1):
             pta, ptb = (spts[i], tpts[j]), (spts[i + 1], tpts[j + 1])
@@ -745,10 +757,14 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 ops = None
                 if MONO:
                     # libnurbs' monotone pieces (gl/_nurbs_mono.py, §19.8)
-                    if jloops is None:
-                        from phong.gl import _nurbs_mono
+                    from phong.gl import _nurbs_mono
 
+                    if jloops is None:
                         jloops = _nurbs_mono.junction_loops(r.trim_list, geo)
+                        _nurbs_mono.APPROX.clear()
+                    if s_spec.needs:
+                        approx.add("the sampling subdivision of a trimmed cell "
+                                   "(samplingSplit: not ported, one grid per cell)")
                     inner = {k: True for k, c in ((0, j > 0), (1, i < len(spts) - 2),
                                                   (2, j < len(tpts) - 2), (3, i > 0)) if c}
                     try:
@@ -756,6 +772,8 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                                                    s_spec, t_spec, inner)
                     except ValueError:
                         ops = None
+                        approx.add("a trim this port cannot cut into monotone pieces "
+                                   "(grid quads clipped instead)")
                     if ops is not None:
                         if ops:
                             cells.append((pta, ptb, maps, ops))
@@ -788,9 +806,13 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                                 s_spec.stepsize, t_spec.stepsize, sides)
             if ops:
                 cells.append((pta, ptb, maps, ops))
+    if jloops is not None:
+        from phong.gl import _nurbs_mono
+
+        approx |= _nurbs_mono.APPROX
     if r.callback_mode:
         _callback_cells(r, gl, cells)
-        return False
+        return not approx
     gl.glPushAttrib(C.GL_EVAL_BIT)
     modes = N._polygon_modes(gl)
     wire = r.display == N.N_OUTLINE_POLY
@@ -833,7 +855,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
         front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
         gl.glPolygonMode(C.GL_FRONT, front)
         gl.glPolygonMode(C.GL_BACK, back)
-    return False
+    return not approx
 
 
 def mesh_strips(grid, umin, umax, vmin, vmax) -> list:
