@@ -90,12 +90,7 @@ def test_classic_programs_exist():
 
 # Classic programs whose comparison is known to miss the targets, with the reason. Strict:
 # the day one passes, the test fails until it is taken off this list.
-KNOWN_MISSES = {
-    "trimnurbs": "NURBS holes: phong clips the grid quads a trim crosses; libGLU triangulates "
-                 "each cell's monotone pieces (libnurbs nurbtess, not ported): the trimmed "
-                 "region is libGLU's, the triangles along the hole edges are not "
-                 "(docs/GL-SEMANTICS.md §19)",
-}
+KNOWN_MISSES: dict[str, str] = {}
 
 
 @pytest.mark.parametrize("path", [

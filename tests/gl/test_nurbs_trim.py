@@ -3,8 +3,9 @@
 libGLU's callbacks give every triangle's (u, v) (the vertex callback's array carries
 x, y, z, u, v). The trimmed region phong draws — the trim loops as libGLU tessellates
 them (gluPwlCurve, gluNurbsCurve through arctess.cc), outer loops counterclockwise,
-holes clockwise — has libGLU's area to float precision; its triangles near the trim are
-phong's own (libnurbs' monotone triangulator is not ported, docs/GL-SEMANTICS.md §19).
+holes clockwise — has libGLU's area to float precision; with holes, libnurbs' monotone
+decomposition and nurbtess' sampleMonoPoly (gl/_nurbs_mono.py, docs/GL-SEMANTICS.md
+§19.8) give libGLU's primitives, call for call where the bins' order is followed.
 """
 
 import ctypes
@@ -228,11 +229,12 @@ def test_gl_mode_draws_the_trimmed_surface_through_evaluators():
             else:
                 r.curve(gl, data[0], 2, np.asarray(data[1], np.float32).reshape(-1), 4, TRIM2)
         r.end_trim()
-    with pytest.warns(Warning, match="trimmed gluNurbsSurface"):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")       # libGLU's triangles: no NoEffectWarning
         r.end_surface(gl)
     names = [c[0] for c in calls]
     assert "glMap2f" in names and "glMapGrid2d" in names and "glEvalMesh2" in names
-    assert ("glBegin", 4) in calls                       # GL_TRIANGLES
+    assert ("glBegin", 6) in calls                       # GL_TRIANGLE_FAN
     assert names.count("glBegin") == names.count("glEnd")
 
 
@@ -480,3 +482,179 @@ def test_outline_patch_with_a_hole_draws_like_mesa_and_libglu():
     # lit lines: where libGLU starts a new strip (each monotone arc) the segment that
     # colours the shared pixel differs: |Δ| 2 there
     assert diff.max() <= 2 and (diff > 1).sum() <= 6, (diff.max(), (diff > 1).sum())
+
+
+# --- holes: libnurbs' monotone pieces + nurbtess' sampleMonoPoly (gl/_nurbs_mono.py) ----
+
+
+def _rect(x0, y0, x1, y1, cw=True):
+    p = [(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)]
+    return p[::-1] if cw else p
+
+
+H1, H2, H3 = _rect(0.15, 0.2, 0.35, 0.45), _rect(0.6, 0.55, 0.85, 0.8), _rect(0.55, 0.1, 0.8, 0.3)
+BIG, ISLAND = _rect(0.2, 0.2, 0.8, 0.8), _rect(0.4, 0.4, 0.6, 0.6, cw=False)
+CIRCLE = ("nurbs3", _circle(0.5, 0.5, 0.25))
+PARAM = [(METHOD, GLU.GLU_PARAMETRIC_ERROR), (GLU.GLU_PARAMETRIC_TOLERANCE, 0.5)]
+OBJPARAM = [(METHOD, GLU.GLU_OBJECT_PARAMETRIC_ERROR), (GLU.GLU_PARAMETRIC_TOLERANCE, 0.1)]
+CLASSIC = [(METHOD, GLU.GLU_DOMAIN_DISTANCE), (GLU.GLU_U_STEP, 14), (GLU.GLU_V_STEP, 10)]
+LINEAR_HOLE = CASES["book_linear_nurbs_hole"][1]
+
+# identical to libGLU call for call (every callback, every float)
+EXACT_HOLES = {
+    "trim_c_default": (BOOK, BOOK_TRIMS, []),
+    "trim_c_tol25": (BOOK, BOOK_TRIMS, [(TOL, 25.0)]),
+    "trim_c_domain": (BOOK, BOOK_TRIMS, DOMAIN),
+    "trim_c_parametric": (BOOK, BOOK_TRIMS, PARAM),
+    "trim_c_object_parametric": (BOOK, BOOK_TRIMS, OBJPARAM),
+    "linear_nurbs_hole": (BOOK, LINEAR_HOLE, [(TOL, 20.0)]),
+    "rect_hole_domain": (BOOK, [[("pwl", EDGE)], [("pwl", _rect(0.3, 0.3, 0.6, 0.6))]],
+                         DOMAIN),
+    "rect_hole_tol": (BOOK, [[("pwl", EDGE)], [("pwl", _rect(0.3, 0.3, 0.6, 0.6))]],
+                      [(TOL, 20.0)]),
+    "two_holes_domain": (BOOK, [[("pwl", EDGE)], [("pwl", H1)], [("pwl", H2)]], DOMAIN),
+    "rational_circle_domain": (BOOK, [[("pwl", EDGE)], [CIRCLE]], DOMAIN),
+    "rational_circle_tol": (BOOK, [[("pwl", EDGE)], [CIRCLE]], [(TOL, 20.0)]),
+    "wave_domain": (WAVE, WAVE_TRIMS, DOMAIN),
+    "wave_classic": (WAVE, WAVE_TRIMS, CLASSIC),
+    "wave_parametric": (WAVE, WAVE_TRIMS, PARAM),
+}
+# the same primitives, another order (the bins' order of several loops is not followed)
+SAME_PRIMITIVES = {
+    "three_holes_tol": (BOOK, [[("pwl", EDGE)], [("pwl", H1)], [("pwl", H2)], [("pwl", H3)]],
+                        [(TOL, 20.0)]),
+    "island_in_hole": (BOOK, [[("pwl", EDGE)], [("pwl", BIG)], [("pwl", ISLAND)]], DOMAIN),
+    "inner_outer_loop": (BOOK, [[("pwl", _rect(0.1, 0.1, 0.9, 0.9, cw=False))],
+                                [("pwl", H1)]], DOMAIN),
+}
+# still approximated, and saying so
+APPROXIMATED = {
+    "trim_c_tol8": (BOOK, BOOK_TRIMS, [(TOL, 8.0)], "interior u cusp"),
+    "wave_tol20": (WAVE, WAVE_TRIMS, [(TOL, 20.0)], "interior u cusp"),
+}
+
+
+def _primitives(ev) -> list:
+    out, cur = [], None
+    for e in ev:
+        if e[0] == "begin":
+            cur = [e[1]]
+        elif e[0] == "vertex":
+            cur.append(tuple(float(x) for x in e[1:]))
+        else:
+            out.append(tuple(cur))
+    return out
+
+
+def _phong_exact(args, trims, props):
+    """phong's callbacks, failing on any NoEffectWarning (what is exact does not warn)."""
+    from phong.gl import _nurbs as N
+
+    said: list = []
+    orig = N._warn
+    N._warn = said.append
+    try:
+        ev = trimmed_phong(args, trims, props)
+    finally:
+        N._warn = orig
+    return ev, said
+
+
+@pytest.mark.parametrize("name", sorted(EXACT_HOLES))
+def test_holes_are_libglus_call_for_call(name):
+    # decompose / monotonize, findIrregularS/T + monosplitInS/T (with the arc-split
+    # triangles), slice_new: triangulateRectGen or sampleMonoPoly (corners, necks,
+    # sampleCompLeft/Right/Top/Bot, monoTriangulation, evalRBArray)
+    args, trims, props = EXACT_HOLES[name]
+    ours, said = _phong_exact(args, trims, props)
+    assert said == []
+    assert _primitives(ours) == _primitives(trimmed_libglu(args, trims, props))
+
+
+@pytest.mark.parametrize("name", sorted(SAME_PRIMITIVES))
+def test_holes_are_libglus_primitives(name):
+    args, trims, props = SAME_PRIMITIVES[name]
+    ours, said = _phong_exact(args, trims, props)
+    assert said == []
+    a, b = _primitives(ours), _primitives(trimmed_libglu(args, trims, props))
+    assert sorted(a) == sorted(b)
+
+
+@pytest.mark.parametrize("name", sorted(APPROXIMATED))
+def test_unported_cases_warn_by_name(name):
+    args, trims, props, why = APPROXIMATED[name]
+    ours, said = _phong_exact(args, trims, props)
+    assert len(said) == 1 and why in said[0]
+    theirs = signed_areas(triangles(trimmed_libglu(args, trims, props)))
+    assert signed_areas(triangles(ours)).sum() == pytest.approx(theirs.sum(), abs=2e-6)
+
+
+def test_monotone_pieces_of_a_rectangular_hole():
+    # findIrregularS: the hole's corners turn clockwise → cuts at s = 0.3 and 0.6 (the
+    # middle breakpoint first, 0.6, then 0.3 in the low bin); the cut arcs are pwl at
+    # the cell's t step (0.1 → the run 0 → 0.3 in 1 + (int)(0.3 / 0.1) = 3 steps... as
+    # arctess.cc pwl_right: 4 points), the hole's left side stays with the left piece
+    from phong.gl import _nurbs_mono as M
+
+    loops = M.junction_loops([[("pwl", EDGE)], [("pwl", _rect(0.3, 0.3, 0.6, 0.6))]], 0.01)
+    assert M.irregular(loops, 0) == [pytest.approx(0.3), pytest.approx(0.6)]
+    out = M.monotone_pieces(loops, np.float32(0.06), np.float32(0.1))
+    kinds = [k for k, _ in out]
+    assert kinds == ["degenerate"] * 4 + ["piece"] * 4
+    first = out[0][1]
+    assert [tuple(map(float, p)) for p in first] == [(1.0, 0.0), pytest.approx((0.6, 0.0)),
+                                                   (0.0, 0.0)]
+    pieces = [p for k, p in out if k == "piece"]
+    left = pieces[0]
+    xs = sorted({round(float(q[1]), 4) for q in left if q[0] == np.float32(0.3)})
+    assert xs == [0.0, 0.075, 0.15, 0.225, 0.3, 0.6, 0.7, 0.8, 0.9, 1.0]
+
+
+def test_reflex_chain_fans_as_monotriangulation():
+    # monoTriangulationRec of a diamond: top (0.5, 1), left chain [(0, 0.5)], right
+    # chain [(1, 0.5)], bottom (0.5, 0). compV2InY puts (0, 0.5) below (1, 0.5), so the
+    # decreasing chain's (1, 0.5) joins the reflex chain after the top and the left
+    # vertex closes the fan (0, .5), (1, .5), (.5, 1); then the bottom against the
+    # increasing chain [(1, .5), (0, .5)]: area > 0, convex, one fan (hand-traced)
+    from phong.gl import _nurbs_mono as M
+
+    fans: list = []
+    M.mono_triangulation([(0.5, 1.0), (0.0, 0.5), (0.5, 0.0), (1.0, 0.5)], fans)
+    assert fans == [[(0.0, 0.5), (1.0, 0.5), (0.5, 1.0)], [(0.5, 0.0), (1.0, 0.5), (0.0, 0.5)]]
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@st.composite
+def _holes(draw):
+    """1–2 clockwise axis-aligned rectangles inside the unit square, apart."""
+    n = draw(st.integers(1, 2))
+    grid = [round(0.05 * k, 2) for k in range(1, 20)]
+    holes = []
+    for k in range(n):
+        lo_s, hi_s = (0, 9) if n == 2 and k == 0 else (10, 18) if n == 2 else (0, 18)
+        a = draw(st.integers(lo_s, hi_s - 1))
+        b = draw(st.integers(a + 1, hi_s))
+        c = draw(st.integers(0, 17))
+        d = draw(st.integers(c + 1, 18))
+        holes.append(_rect(grid[a], grid[c], grid[b], grid[d]))
+    return holes
+
+
+@settings(max_examples=25, deadline=None)
+@given(holes=_holes(), method=st.sampled_from(["domain", "path"]),
+       step=st.integers(3, 12), tol=st.sampled_from([15.0, 25.0, 40.0]))
+def test_random_rectangular_holes_are_libglus(holes, method, step, tol):
+    # what phong does not warn about is libGLU's: the same primitives (float for float)
+    trims = [[("pwl", EDGE)]] + [[("pwl", h)] for h in holes]
+    props = ([(METHOD, GLU.GLU_DOMAIN_DISTANCE), (GLU.GLU_U_STEP, step),
+              (GLU.GLU_V_STEP, step + 1)] if method == "domain" else [(TOL, tol)])
+    ours, said = _phong_exact(BOOK, trims, props)
+    theirs = trimmed_libglu(BOOK, trims, props)
+    if said:
+        a = signed_areas(triangles(ours)).sum()
+        assert a == pytest.approx(signed_areas(triangles(theirs)).sum(), abs=2e-6)
+    else:
+        assert sorted(_primitives(ours)) == sorted(_primitives(theirs))
