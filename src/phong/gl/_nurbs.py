@@ -38,9 +38,9 @@ What is exact (tests/gl/test_nurbs.py, the classic nurbs.py against Mesa):
   strips (subdivider.cc outline / slicer.cc outline: from the bin's first arc around the
   loop by prev, each arc from head to tail), no sampling subdivision.
 
-Trimmed surfaces (gl/_nurbs_trim.py): the trim loops and the trimmed region are libGLU's;
-the triangles next to the trim are not (a NoEffectWarning says so; docs/GL-SEMANTICS.md
-§19).
+Trimmed surfaces (gl/_nurbs_trim.py, gl/_nurbs_mono.py): the trim loops, the trimmed
+region and, with holes, libnurbs' monotone pieces and nurbtess' triangles are libGLU's
+(docs/GL-SEMANTICS.md §19); what is still approximated is named by a NoEffectWarning.
 
 - GLU_OUTLINE_POLYGON / GLU_OUTLINE_PATCH in GLU_NURBS_TESSELLATOR mode: the callbacks
   receive what they receive for GLU_FILL (fans and quad strips; the outline mode is a

@@ -1,6 +1,6 @@
 """libnurbs' monotone decomposition of a trimmed cell (subdivider.cc nonSamplingSplit →
 findIrregularS / monosplitInS → findIrregularT / monosplitInT → render → slicer.cc
-slice_new), docs/GL-SEMANTICS.md §19.8.
+slice_new), docs/GL-SEMANTICS.md §19.1–19.2.
 
 What follows libGLU 9.0.2:
 
@@ -277,7 +277,7 @@ def monotone_pieces(loops, s_rate, t_rate) -> list:
     breakpoint as subdivider.cc runs them: [("degenerate", triangle) | ("piece", loop)]
     in libGLU's order. A split's degenerate triangles come in the order of their
     crossings along the line, reversed in a bin that is the high side of a split (the
-    bins are stacks: measured, docs/GL-SEMANTICS.md §19.8)."""
+    bins are stacks: measured, docs/GL-SEMANTICS.md §19.1–19.2)."""
     out: list = []
 
     def split(region, axis, pts, start, end, rev):

@@ -19,15 +19,17 @@ Exact (call for call): a surface trimmed by one counterclockwise axis-aligned re
 (a gluPwlCurve; the domain's or one inside it): the untrimmed subdivider (gl/_nurbs.py)
 over the pieces of the cells it leaves, their sides on the trim as pwl arcs.
 
-What is approximated otherwise (libnurbs' monotone decomposition and nurbtess'
-sampleMonoPoly triangulator are not ported), docs/GL-SEMANTICS.md §19: in a cell bounded
-by the domain-rectangle trim with its holes inside the inner grid, the boundary ring is
-drawn as slicer.cc triangulateRectGen draws a rectangle (evalUStrip / evalVStrip fans),
-the inner grid's quads as glEvalMesh2 runs and the quads a hole crosses are clipped to
-the region (Sutherland–Hodgman) and triangulated by phong's GLU tessellator (libGLU
-9.0.2's), drawn as GL_TRIANGLES of glEvalCoord2f; other cells use the cell's own grid the
-same way. The trimmed region is libGLU's; the triangles next to the trim differ (libGLU
-cuts each cell into monotone pieces with grids of their own).
+Holes and general trims (MONO, the default): per cell libnurbs' monotone pieces and
+nurbtess' sampleMonoPoly (gl/_nurbs_mono.py, docs/GL-SEMANTICS.md §19.1–19.3): libGLU's
+primitives; what is not ported (interior u cusps, one-row pieces, sampling subdivision of
+trimmed cells, order-2 surfaces, outline modes) is named by the NoEffectWarning.
+
+The older approximation (MONO = False, and a trim the monotone cut cannot follow): in a
+cell bounded by the domain-rectangle trim with its holes inside the inner grid, the
+boundary ring is drawn as slicer.cc triangulateRectGen draws a rectangle, the inner grid's
+quads as glEvalMesh2 runs and the quads a hole crosses are clipped to the region
+(Sutherland–Hodgman) and triangulated by phong's GLU tessellator; other cells use the
+cell's own grid the same way.
 BAND / PER_QUAD select the variants measured and rejected (one tessellation per ring /
 per cell: nearer libGLU's coverage, farther in shade).
 """
@@ -756,7 +758,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
                 ops = None
                 if MONO:
-                    # libnurbs' monotone pieces (gl/_nurbs_mono.py, §19.8)
+                    # libnurbs' monotone pieces (gl/_nurbs_mono.py, §19.1–19.2)
                     from phong.gl import _nurbs_mono
 
                     if jloops is None:
