@@ -46,6 +46,7 @@ GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
 BAND = False      # holes in a ring cell: one tessellation of the crossed quads (True)
 FAST = True       # one evaluated primitive per op (False: glEvalCoord2f per vertex)
 PER_QUAD = True     # crossed quads clipped one by one (True) or one band per cell (False)
+BATCH_FANS = True   # GL mode: a cell's consecutive fans as one GL_TRIANGLES command
 MONO = True         # libnurbs' monotone pieces per cell (gl/_nurbs_mono.py) instead
 
 
@@ -838,7 +839,18 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
             gl.glMap2f(q.type, float(pta[0]), float(ptb[0]), k * vo, uo, float(pta[1]),
                        float(ptb[1]), k, vo, pts.reshape(-1))
             gl.glEnable(q.type)
+        fans: list = []
         for op in ops:
+            if op[0] == "prim" and op[1] == C.GL_TRIANGLE_FAN and prim is not None \
+                    and BATCH_FANS:
+                # consecutive fans as one GL_TRIANGLES command: the fan's triangles
+                # (v0, vk, vk+1) in order, the same provoking vertex
+                f = op[2]
+                fans += [p for k in range(1, len(f) - 1) for p in (f[0], f[k], f[k + 1])]
+                continue
+            if fans:
+                primitive(C.GL_TRIANGLES, fans)
+                fans = []
             if op[0] == "grid":
                 nu, a, b, nv, c, d = op[1:]
                 gl.glMapGrid2d(nu, float(a), float(b), nv, float(c), float(d))
@@ -852,6 +864,8 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 primitive(C.GL_TRIANGLES, op[1])
             else:
                 primitive(C.GL_LINE_STRIP, op[1])
+        if fans:
+            primitive(C.GL_TRIANGLES, fans)
     gl.glPopAttrib()
     if modes is not None or wire:
         front, back = modes if modes is not None else (C.GL_FILL, C.GL_FILL)
