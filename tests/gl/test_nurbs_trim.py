@@ -504,6 +504,7 @@ LINEAR_HOLE = CASES["book_linear_nurbs_hole"][1]
 EXACT_HOLES = {
     "trim_c_default": (BOOK, BOOK_TRIMS, []),
     "trim_c_tol25": (BOOK, BOOK_TRIMS, [(TOL, 25.0)]),
+    "trim_c_tol8": (BOOK, BOOK_TRIMS, [(TOL, 8.0)]),     # one interior u cusp: diagonal
     "trim_c_domain": (BOOK, BOOK_TRIMS, DOMAIN),
     "trim_c_parametric": (BOOK, BOOK_TRIMS, PARAM),
     "trim_c_object_parametric": (BOOK, BOOK_TRIMS, OBJPARAM),
@@ -529,8 +530,8 @@ SAME_PRIMITIVES = {
 }
 # still approximated, and saying so
 APPROXIMATED = {
-    "trim_c_tol8": (BOOK, BOOK_TRIMS, [(TOL, 8.0)], "interior u cusp"),
-    "wave_tol20": (WAVE, WAVE_TRIMS, [(TOL, 20.0)], "interior u cusp"),
+    "wave_tol20": (WAVE, WAVE_TRIMS, [(TOL, 20.0)], "one grid row high"),
+    "wave_tol30": (WAVE, WAVE_TRIMS, [(TOL, 30.0)], "one grid row high"),
 }
 
 

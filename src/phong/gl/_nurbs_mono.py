@@ -509,33 +509,59 @@ def mono_rec(top, bot, inc, dec, out: list, cmp=None) -> None:
             top, ic = inc[i - 1], i
 
 
-def _cusps_x(poly) -> int:
-    """findInteriorCuspsX: reflex vertices whose neighbours are both on one side in u."""
-    n, count = len(poly), 0
+def _cusps_x(poly) -> list:
+    """partitionX.cc findInteriorCuspsX: isCuspX (the vertex ≥ or ≤ both neighbours in
+    compV2InX) and isReflexX (10·(B − A) × 10·(C − A) < −1e-6 in float)."""
+    n, out = len(poly), []
     for k in range(n):
-        p, v, q = poly[k - 1], poly[k], poly[(k + 1) % n]
-        a, b = _cmp_x(v, p), _cmp_x(v, q)
-        if a == b and a != 0 and _area(p, v, q) < 0:
-            count += 1
-    return count
+        p, t, q = poly[k - 1], poly[k], poly[(k + 1) % n]
+        a, b = _cmp_x(t, p), _cmp_x(t, q)
+        if not ((a != -1 and b != -1) or (a != 1 and b != 1)):
+            continue
+        bx, by = _F(10 * _F(t[0] - p[0])), _F(10 * _F(t[1] - p[1]))
+        cx, cy = _F(10 * _F(q[0] - p[0])), _F(10 * _F(q[1] - p[1]))
+        if _F(_F(bx * cy) - _F(cx * by)) < _F(-1.0e-6):
+            out.append(k)
+    return out
 
 
-def mono_gen_opt(poly, out: list) -> None:
-    """monoTriangulationRecGenOpt of a counterclockwise polygon: the u-monotone sweep
-    (monoTriangulationFun with compV2InX) when it has no interior u cusp; with cusps
-    (polygonConvert / monoPolyPart: not ported) the v sweep."""
+def mono_gen_opt(poly, out: list, opt: bool = False) -> None:
+    """monoTriangulationRecGenOpt (opt: monoTriangulationOpt) of a counterclockwise
+    polygon: no interior u cusp: the u sweep (monoTriangulationFun, compV2InX); one: the
+    diagonal to the first vertex past it in u (findDiagonal_singleCuspX,
+    connectDiagonal_2slines), both halves by the u sweep; more: monoTriangulationOpt's v
+    sweep, monoTriangulationRecGenOpt's monoPolyPart (not ported: the v sweep)."""
     clean: list = []
     for p in poly:
         if not clean or clean[-1] != p:
             clean.append(p)
     while len(clean) > 1 and clean[0] == clean[-1]:
         clean.pop()
-    if len(clean) < 3:
+    n = len(clean)
+    if n < 3:
         return
-    if _cusps_x(clean):
-        APPROX.add("a monotone piece with an interior u cusp (monoTriangulationRecGenOpt's "
-                   "polygonConvert / monoPolyPart)")
-    mono_triangulation(clean, out, _cmp_x if _cusps_x(clean) == 0 else _cmp_y)
+    cusps = _cusps_x(clean)
+    if not cusps:
+        mono_triangulation(clean, out, _cmp_x)
+        return
+    if len(cusps) == 1:
+        k = cusps[0]
+        t = clean[k]
+        want = 1 if _cmp_x(t, clean[(k + 1) % n]) == -1 else -1
+        m = next((j % n for j in range(k + 1, k + n) if _cmp_x(t, clean[j % n]) == want),
+                 None)
+        if m is None:
+            mono_triangulation(clean, out, _cmp_x)
+            return
+        p1 = [clean[m]] + [clean[j % n] for j in range(k, k + (m - k) % n)]
+        p2 = [clean[k]] + [clean[j % n] for j in range(m, m + (k - m) % n)]
+        mono_triangulation(p1, out, _cmp_x)
+        mono_triangulation(p2, out, _cmp_x)
+        return
+    if not opt:
+        APPROX.add("a monotone piece with two or more interior u cusps "
+                     "(monoTriangulationRecGenOpt's monoPolyPart)")
+    mono_triangulation(clean, out, _cmp_y)
 
 
 def mono_triangulation(poly, out: list, cmp=None) -> None:
@@ -828,7 +854,7 @@ def _left_one_step(L, b, e, g: _Chain, k, out) -> None:
     poly = [(uv[i], uv_) for i in range(inner, upper - 1, -1)]
     poly += L[b:e + 1]
     poly += [(uv[i], lv) for i in range(lower, inner + 1)]
-    mono_gen_opt(poly, out)
+    mono_gen_opt(poly, out, opt=True)
 
 
 def _right_one_step(R, b, e, g: _Chain, k, out) -> None:
@@ -843,7 +869,7 @@ def _right_one_step(R, b, e, g: _Chain, k, out) -> None:
     poly = [(uv[i], uv_) for i in range(upper, inner - 1, -1)]
     poly += [(uv[i], lv) for i in range(inner, lower + 1)]
     poly += R[b:e + 1][::-1]
-    mono_gen_opt(poly, out)
+    mono_gen_opt(poly, out, opt=True)
 
 
 def _left_edge_region(upper, lower, g: _Chain, k1, k2, out) -> None:
