@@ -519,6 +519,8 @@ EXACT_HOLES = {
     "wave_domain": (WAVE, WAVE_TRIMS, DOMAIN),
     "wave_classic": (WAVE, WAVE_TRIMS, CLASSIC),
     "wave_parametric": (WAVE, WAVE_TRIMS, PARAM),
+    "wave_tol20": (WAVE, WAVE_TRIMS, [(TOL, 20.0)]),       # one-row pieces: convex
+    "wave_tol30": (WAVE, WAVE_TRIMS, [(TOL, 30.0)]),
 }
 # the same primitives, another order (the bins' order of several loops is not followed)
 SAME_PRIMITIVES = {
@@ -530,8 +532,8 @@ SAME_PRIMITIVES = {
 }
 # still approximated, and saying so
 APPROXIMATED = {
-    "wave_tol20": (WAVE, WAVE_TRIMS, [(TOL, 20.0)], "one grid row high"),
-    "wave_tol30": (WAVE, WAVE_TRIMS, [(TOL, 30.0)], "one grid row high"),
+    "trim_c_subdivided": (BOOK, BOOK_TRIMS, [(TOL, 10.0), (GLU.GLU_U_STEP, 5),
+                                             (GLU.GLU_V_STEP, 5)], "sampling subdivision"),
 }
 
 

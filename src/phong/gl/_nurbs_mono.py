@@ -409,13 +409,11 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
             ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
                     if hi_ >= lo_]
         return ops
-    if nvl <= 2:
-        # sampleMonoPoly's one-row cases (triangulateConvexPoly, the u-direction cusp
-        # split): not ported, the v sweep instead
-        APPROX.add("a trimmed piece one grid row high (sampleMonoPoly's "
-                   "triangulateConvexPoly)")
     fans: list = []
-    mono_triangulation(poly, fans)
+    if nul == 2 and nvl > 2:
+        mono_triangulation(poly, fans)        # monoTriangulationFunBackend, compV2InY
+    elif not one_row(lp, fans):
+        mono_gen_opt(poly, fans)              # the general path: no line inside
     return [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
 
 
@@ -1446,6 +1444,112 @@ def _tessellate_sides(lp, u0, u1, v0, v1, s_spec, t_spec, inner):
         if run is not None:
             out += [[_F(p[0]), _F(p[1]), False] for p in run[1:-1]]
     return out
+
+
+def _dlines(lp) -> list:
+    """arcLoopToDLineLoop: per arc (junction to junction) one directedLine with all its
+    points when it is linear (2 points, or area(p0, p1, p_last) == 0), else one per
+    segment."""
+    n = len(lp)
+    js = [k for k, q in enumerate(lp) if q[2]] or [0]
+    out = []
+    for i, k in enumerate(js):
+        e = js[(i + 1) % len(js)]
+        m = (e - k) % n or n
+        pts = [(lp[(k + j) % n][0], lp[(k + j) % n][1]) for j in range(m + 1)]
+        if len(pts) == 2 or _area(pts[0], pts[1], pts[-1]) == 0:
+            out.append(pts)
+        else:
+            out += [[pts[j], pts[j + 1]] for j in range(len(pts) - 1)]
+    return out
+
+
+def _xy_mono_tb(left, right, out) -> None:
+    """triangulateXYMonoTB: two v-monotone chains, top to bottom."""
+    nl, nr = len(left), len(right)
+    if left[0][1] >= right[0][1]:
+        i, j, top = 1, 0, left[0]
+    else:
+        i, j, top = 0, 1, right[0]
+    while True:
+        if i >= nl:
+            if j < nr - 1:
+                out.append([top] + [right[j]] * (nr - j))
+            return
+        if j >= nr:
+            if i < nl - 1:
+                out.append([top] + left[i:])
+            return
+        if left[i][1] >= right[j][1]:
+            k = i
+            while k < nl and not left[k][1] < right[j][1]:
+                k += 1
+            k -= 1
+            out.append([right[j], top] + left[i:k + 1])
+            i, top = k + 1, left[k]
+        else:
+            k = j
+            while k < nr and not right[k][1] <= left[i][1]:
+                k += 1
+            k -= 1
+            out.append([left[i]] + right[j:k + 1][::-1] + [top])
+            j, top = k + 1, right[k]
+
+
+def one_row(lp, out) -> bool:
+    """sampleMonoPoly's branch for a grid of two u or two v lines (non-linear surface):
+    DBG_isConvex and ≥ 4 edges → triangulateConvexPoly; else the u direction with no
+    interior cusp → monoTriangulationFun(compV2InX); True if handled."""
+    d = _dlines(lp)
+    n = len(d)
+    convex = all(_area(d[k][0], d[k][-1], d[(k + 1) % n][-1]) >= 0 for k in range(n))
+    u_dir = sum(len(x) for x in d if abs(x[0][0] - x[-1][0]) > abs(x[0][1] - x[-1][1])) > \
+        sum(len(x) for x in d if not abs(x[0][0] - x[-1][0]) > abs(x[0][1] - x[-1][1]))
+    if convex and n >= 4:
+        top = bot = 0
+        for k in range(1, n):
+            if _cmp_y(d[top][0], d[k][0]) < 0:
+                top = k
+            if _cmp_y(d[bot][0], d[k][0]) > 0:
+                bot = k
+        if u_dir:
+            lv = top
+            while lv != bot and not d[lv][-1][0] >= d[lv][0][0]:
+                lv = (lv + 1) % n
+            rv = bot
+            while rv != top and not d[rv][-1][0] <= d[rv][0][0]:
+                rv = (rv + 1) % n
+            lower, k = [], lv
+            while k != rv:
+                lower += d[k]
+                k = (k + 1) % n
+            upper, k = [], (lv - 1) % n
+            while k != (rv - 1) % n:
+                upper += d[k][::-1]
+                k = (k - 1) % n
+            _xy_mono(upper, lower, out)
+        else:
+            left, k = [], top
+            while k != bot:
+                left += d[k][1:]
+                k = (k + 1) % n
+            right, k = [], (top - 1) % n
+            while k != (bot - 1) % n:
+                right += d[k][1:][::-1]
+                k = (k - 1) % n
+            _xy_mono_tb(left, right, out)
+        return True
+    if u_dir:
+        heads = [x[0] for x in d]
+        cusps = _cusps_x(heads)
+        if not cusps:
+            mono_triangulation([p for x in d for p in x[:-1]], out, _cmp_x)
+            return True
+        if len(cusps) == 1:
+            APPROX.add("a one-row trimmed piece with an interior u cusp")
+            mono_gen_opt([p for x in d for p in x[:-1]], out, opt=True)
+            return True
+    return False
 
 
 def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner) -> list:
