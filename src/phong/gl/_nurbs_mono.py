@@ -121,6 +121,8 @@ def split_region(loops, axis: int, value, rate_low, rate_high, degenerate=None):
             sa, sb = _side(a, axis, value), _side(b, axis, value)
             if sa * sb < 0:
                 pts.append(_cut_point(a, b, axis, value))
+                if len(a) > 3 and a[3]:
+                    pts[-1].append(True)              # still the Bézier arc's edge
                 if degenerate is not None:
                     degenerate.append([(b[0], b[1]), (pts[-1][0], pts[-1][1]),
                                        (a[0], a[1])])
@@ -195,7 +197,8 @@ def split_region(loops, axis: int, value, rate_low, rate_high, degenerate=None):
                     lp += [list(q) for q in cs[i][:-1]]
                     a, b = cs[i][-1][other], cs[nxt[i]][0][other]
                     if a != b and rate_low is None:      # a Bézier arc: its ends only
-                        lp.append(list(cs[i][-1]))
+                        q = list(cs[i][-1])[:3] + [True]  # the edge from q is Bézier
+                        lp.append(q)
                     elif a != b:
                         rate = rate_low if s == -1 else rate_high
                         fixed = value
@@ -1421,29 +1424,49 @@ def _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax) -> dict:
     return lines
 
 
-def _tessellate_sides(lp, u0, u1, v0, v1, s_spec, t_spec, inner):
-    """The loop's edges on the cell's knot-line sides, each a Bézier arc, as arctess.cc
-    tessellates them at the cell's side steps."""
+def _tessellate_bezier(lp, s_spec, t_spec):
+    """Subdivider::tessellation: the loop's Bézier edges (the cuts' arcs, flagged) as
+    arctess.cc pwl_right / pwl_left (t's sidestep[1] / [0]) and pwl_bottom / pwl_top
+    (s's sidestep[0] / [1]); the tessellated edges are pwl from then on."""
     from phong.gl import _nurbs as N
 
-    u0, u1, v0, v1 = _F(u0), _F(u1), _F(v0), _F(v1)
     out: list = []
     n = len(lp)
     for k in range(n):
         a, b = lp[k], lp[(k + 1) % n]
-        out.append(a)
-        run = None
-        if a[0] == b[0] and a[0] == u1 and inner.get(1) and b[1] > a[1]:
-            run = N._pwl_increasing(u1, a[1], b[1], t_spec.sidestep[1], vertical=True)
-        elif a[0] == b[0] and a[0] == u0 and inner.get(3) and b[1] < a[1]:
-            run = N._pwl_decreasing(u0, a[1], b[1], t_spec.sidestep[0], vertical=True)
-        elif a[1] == b[1] and a[1] == v0 and inner.get(0) and b[0] > a[0]:
-            run = N._pwl_increasing(v0, a[0], b[0], s_spec.sidestep[0], vertical=False)
-        elif a[1] == b[1] and a[1] == v1 and inner.get(2) and b[0] < a[0]:
-            run = N._pwl_decreasing(v1, a[0], b[0], s_spec.sidestep[1], vertical=False)
-        if run is not None:
-            out += [[_F(p[0]), _F(p[1]), False] for p in run[1:-1]]
+        if not (len(a) > 3 and a[3]):
+            out.append(a)
+            continue
+        out.append(a[:3])
+        if a[0] == b[0] and b[1] > a[1]:
+            run = N._pwl_increasing(a[0], a[1], b[1], t_spec.sidestep[1], vertical=True)
+        elif a[0] == b[0]:
+            run = N._pwl_decreasing(a[0], a[1], b[1], t_spec.sidestep[0], vertical=True)
+        elif b[0] > a[0]:
+            run = N._pwl_increasing(a[1], a[0], b[0], s_spec.sidestep[0], vertical=False)
+        else:
+            run = N._pwl_decreasing(a[1], a[0], b[0], s_spec.sidestep[1], vertical=False)
+        out += [[_F(p[0]), _F(p[1]), False] for p in run[1:-1]]
     return out
+
+
+def _steps(r, patches):
+    """Patchlist::getstepsize over the cell's (sub)patches: the minima, and
+    needsSamplingSubdivision (patchlist.cc reads pspec[0] for both directions)."""
+    from phong.gl import _nurbs as N
+
+    rng = patches[0]["range"]
+    s_spec, t_spec = N._Spec(rng[0], rng[1]), N._Spec(rng[2], rng[3])
+    needs = False
+    for p in patches:
+        a, b = N._patch_steps(r, p)
+        for mine, theirs in ((s_spec, a), (t_spec, b)):
+            if theirs.stepsize < mine.stepsize:
+                mine.stepsize = theirs.stepsize
+            mine.sidestep = [x if x < y else y for x, y in zip(theirs.sidestep, mine.sidestep,
+                                                               strict=True)]
+        needs = needs or a.needs
+    return s_spec, t_spec, needs
 
 
 def _dlines(lp) -> list:
@@ -1552,26 +1575,55 @@ def one_row(lp, out) -> bool:
     return False
 
 
-def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner) -> list:
-    """One Bézier cell: the region inside it (cut along the cell's sides; sides on knot
-    lines tessellated at the side steps), its monotone pieces, each sliced."""
+def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner, r=None, patches=None,
+             subdivisions: int = 6) -> list:
+    """One Bézier cell: the region inside it (cut along the cell's sides: Bézier arcs),
+    Subdivider::samplingSplit (tessellation at each level's side steps, the split at the
+    middle of the range while the patches need it, showing the seam triangles), then at
+    each leaf the monotone pieces, each sliced."""
     region = [[list(q) for q in lp] for lp in loops]
     # splitInS / splitInT: the cuts along the knot lines are Bézier arcs (their ends
-    # only), tessellated per cell (Subdivider::tessellation: pwl_right / left / top /
-    # bottom at the cell's side steps)
+    # only), tessellated per cell
     region = split_region(region, 0, u0, None, None)[1]
     region = split_region(region, 0, u1, None, None)[0]
     region = split_region(region, 1, v0, None, None)[1]
     region = split_region(region, 1, v1, None, None)[0]
-    region = [_tessellate_sides(lp, u0, u1, v0, v1, s_spec, t_spec, inner) for lp in region]
     if not region:
         return []
     ops: list = []
-    for kind, item in monotone_pieces(region, s_spec.stepsize, t_spec.stepsize):
-        if kind == "degenerate":
-            ops.append(("prim", C.GL_TRIANGLE_FAN, item))
-        else:
-            ops += piece_ops(item, s_spec.stepsize, t_spec.stepsize)
+
+    def leaf(region, s_spec, t_spec):
+        for kind, item in monotone_pieces(region, s_spec.stepsize, t_spec.stepsize):
+            if kind == "degenerate":
+                ops.append(("prim", C.GL_TRIANGLE_FAN, item))
+            else:
+                ops.extend(piece_ops(item, s_spec.stepsize, t_spec.stepsize))
+
+    def sampling(region, patches, subdivisions, param, rev):
+        from phong.gl import _nurbs as N
+
+        s_spec, t_spec, needs = _steps(r, patches)
+        region = [_tessellate_bezier(lp, s_spec, t_spec) for lp in region]
+        if not (needs and subdivisions > 0):
+            leaf(region, s_spec, t_spec)
+            return
+        param = 1 - param
+        spec = s_spec if param == 0 else t_spec
+        mid = _F(float(_F(spec.range[0] + spec.range[1])) * 0.5)
+        deg: list = []
+        low, high = split_region(region, param, mid, None, None, deg)
+        deg.sort(key=lambda d: d[1][1 - param], reverse=rev)
+        ops.extend(("prim", C.GL_TRIANGLE_FAN, d) for d in deg)
+        lower = N._split_patches(patches, param, mid)
+        if low:
+            sampling(low, lower, subdivisions - 1, param, rev)
+        if high:
+            sampling(high, patches, subdivisions - 1, param, not rev)
+
+    if patches is None:
+        leaf([_tessellate_bezier(lp, s_spec, t_spec) for lp in region], s_spec, t_spec)
+    else:
+        sampling(region, patches, subdivisions, 0, False)
     return ops
 
 

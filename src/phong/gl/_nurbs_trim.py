@@ -21,8 +21,8 @@ over the pieces of the cells it leaves, their sides on the trim as pwl arcs.
 
 Holes and general trims (MONO, the default): per cell libnurbs' monotone pieces and
 nurbtess' sampleMonoPoly (gl/_nurbs_mono.py, docs/GL-SEMANTICS.md §19.1–19.3): libGLU's
-primitives; what is not ported (interior u cusps, one-row pieces, sampling subdivision of
-trimmed cells, order-2 surfaces, outline modes) is named by the NoEffectWarning.
+primitives; what is not ported (two or more interior u cusps in a piece, order-2
+surfaces, outline modes) is named by the NoEffectWarning.
 
 The older approximation (MONO = False, and a trim the monotone cut cannot follow): in a
 cell bounded by the domain-rectangle trim with its holes inside the inner grid, the
@@ -219,6 +219,23 @@ def cell_specs(r, quilts, pta, ptb, smat):
             mine.sidestep = [x if x < y else y for x, y in zip(theirs.sidestep, mine.sidestep,
                                                                strict=True)]
     return s_spec, t_spec
+
+
+def cell_patches(r, quilts, pta, ptb, smat) -> list:
+    """The cell's Bézier patches as Patchlist holds them (sampling-space points)."""
+    from phong.gl import _nurbs as N
+
+    out = []
+    for q in quilts:
+        q.select(pta, ptb)
+        ps, ((us, uo, _u0, _u1), (vs, vo, _v0, _v1)) = q.segment()
+        idx = ps + np.arange(uo)[:, None, None] * us \
+            + np.arange(vo)[None, :, None] * vs + np.arange(q.ncoords)
+        pts = q.cpts[idx]
+        out.append({"q": q, "range": [pta[0], ptb[0], pta[1], ptb[1]],
+                    "spts": N._homogeneous_sampling(q, pts, smat) if q.type in N.SAMPLED
+                    else pts})
+    return out
 
 
 def build_loops(trims, geo_stepsize) -> list[np.ndarray]:
@@ -765,14 +782,13 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                     if jloops is None:
                         jloops = _nurbs_mono.junction_loops(r.trim_list, geo)
                         _nurbs_mono.APPROX.clear()
-                    if s_spec.needs:
-                        approx.add("the sampling subdivision of a trimmed cell "
-                                   "(samplingSplit: not ported, one grid per cell)")
+
                     inner = {k: True for k, c in ((0, j > 0), (1, i < len(spts) - 2),
                                                   (2, j < len(tpts) - 2), (3, i > 0)) if c}
                     try:
                         ops = _nurbs_mono.cell_ops(jloops, pta[0], ptb[0], pta[1], ptb[1],
-                                                   s_spec, t_spec, inner)
+                                                   s_spec, t_spec, inner, r,
+                                                   cell_patches(r, quilts, pta, ptb, smat))
                     except ValueError:
                         ops = None
                         approx.add("a trim this port cannot cut into monotone pieces "
