@@ -1545,6 +1545,20 @@ _draw_arrays_impl.__name__ = "glDrawArrays"
 _draw_elements_impl.__name__ = "glDrawElements"
 glDrawArrays = _command(record=_record_draw(_draw_arrays_index, False))(_draw_arrays_impl)
 glDrawElements = _command(record=_record_draw(_elements_index, True))(_draw_elements_impl)
+_draw_elements_api = glDrawElements
+
+
+def glDrawElements(mode, count, type, indices):
+    # a draw that only adds its triangles to the queued batch (phong.gl._fastdraw), else
+    # the general entry point
+    ctx = _context._current
+    if ctx is not None and _fastdraw.append_elements(ctx, mode, count, type, indices):
+        return None
+    return _draw_elements_api(mode, count, type, indices)
+
+
+glDrawElements.__doc__ = _draw_elements_api.__doc__
+glDrawElements.__wrapped_impl__ = _draw_elements_api.__wrapped_impl__
 
 
 def _typed_elements(name: str, gltype: int):

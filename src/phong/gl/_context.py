@@ -34,6 +34,7 @@ from phong.gl import (
     _bitmaps,
     _clipplanes,
     _eyenormals,
+    _fastdraw,
     _feedback,
     _fragment,
     _lines,
@@ -836,6 +837,7 @@ class Context:
             _bitmaps.flush_cache(self)
         if not self._pending:
             return
+        _fastdraw.seal(self)   # the last fast draw's batch, complete
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
         if isinstance(batches[0].expand, _prims.Direct) and _prims.draw(self, batches, key):

@@ -153,33 +153,40 @@ def _source(ctx, kind: int) -> _Source | None:
 class _Run:
     """The queued batch the last fast draw made, and what a following draw must match.
 
-    ``tbuf`` / ``pbuf`` hold the batch's triangles and provoking vertices with room to
-    grow (``batch.tris`` / ``batch.prov`` are views of their first ``n`` rows), so a run
-    of draws appends in amortized O(1) instead of copying the batch at every draw."""
+    Appended draws' triangles and provoking vertices wait in ``pieces`` (a list append per
+    draw); :meth:`seal` puts them into ``batch.tris`` / ``batch.prov``, in draw order,
+    before anything reads the batch (``Context.flush``, a resubmission over more rows).
+    ``cn`` / ``cc`` / ``mv``: the current normal and colour objects and material version
+    ``state`` was taken with, so that :func:`append_elements` can see they are unchanged
+    without building ``_current``'s tuple."""
 
     __slots__ = ("batch", "sources", "kinds", "state", "lo", "hi", "rows", "epoch",
-                 "tbuf", "pbuf", "n")
+                 "pieces", "cn", "cc", "mv")
 
-    def __init__(self, batch, sources, kinds, state, lo, hi, rows, epoch) -> None:
+    def __init__(self, batch, sources, kinds, state, lo, hi, rows, epoch, ctx) -> None:
         self.batch, self.sources, self.kinds, self.state = batch, sources, kinds, state
         self.lo, self.hi, self.rows, self.epoch = lo, hi, rows, epoch
-        self.tbuf = self.pbuf = None
-        self.n = 0
+        self.pieces: list = []
+        self.cn, self.cc, self.mv = ctx.current_normal, ctx.current_color, ctx.material_version
 
     def append(self, tris: np.ndarray, prov: np.ndarray) -> None:
         """Add triangles (rows counted from ``lo``) to the batch."""
-        b = self.batch
-        n, k = b.tris.shape[0], tris.shape[0]
-        owned = self.tbuf is not None and b.tris.base is self.tbuf and self.n == n
-        if not owned or n + k > self.tbuf.shape[0]:   # submit's arrays are never written
-            cap = max(2 * (n + k), 64)
-            tb, pb = np.empty((cap, 3), b.tris.dtype), np.empty(cap, b.prov.dtype)
-            tb[:n], pb[:n] = b.tris, b.prov
-            self.tbuf, self.pbuf = tb, pb
-        self.tbuf[n:n + k] = tris
-        self.pbuf[n:n + k] = prov
-        self.n = n + k
-        b.tris, b.prov = self.tbuf[:n + k], self.pbuf[:n + k]
+        self.pieces.append((tris, prov))
+
+    def seal(self) -> None:
+        """The appended triangles into the batch (one concatenation per batch)."""
+        if self.pieces:
+            b = self.batch
+            b.tris = np.concatenate([b.tris, *(t for t, _ in self.pieces)])
+            b.prov = np.concatenate([b.prov, *(p for _, p in self.pieces)])
+            self.pieces = []
+
+
+def seal(ctx) -> None:
+    """Complete the queued fast-draw batch (``Context.flush`` calls this first)."""
+    run = ctx.__dict__.get("_fastdraw_run")
+    if run is not None and run.pieces:
+        run.seal()
 
 
 class _Strip:
@@ -263,6 +270,8 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
         # no call but this one (and glGet*, or the unchanged current values) since the
         # run's last draw: the same arrays, state and applicability
         return _extend(ctx, run, mode, index, triangulate)
+    if run is not None:
+        run.seal()   # its batch may stay queued: its triangles complete
     if not applicable(ctx, mode):
         return False
     caps = ctx.client_caps
@@ -303,7 +312,7 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
                         _local(strip, lo, mode, triangulate))
         if kept and batch is not None:   # a writable client array: read at every draw
             ctx._fastdraw_run = _Run(batch, sources, kinds, _current(ctx, kinds), lo, hi,
-                                     rows, ctx.draw_epoch)
+                                     rows, ctx.draw_epoch, ctx)
     else:                            # sparse: the rows at the indices, as the general path
         _submit(ctx, sources, kinds, 0, 0, index, (tris, prov))
     return True
@@ -327,6 +336,7 @@ def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
     if tris.shape[0] == 0:
         return False
     run.epoch = ctx.draw_epoch
+    run.seal()
     b = run.batch
     # submit the batch again over the union of the rows, grown to twice its rows
     nlo, nhi = min(lo, run.lo), max(hi, run.hi)
@@ -369,3 +379,45 @@ def _submit(ctx, sources, kinds, lo, hi, index, assembled):
     if ctx._pending and ctx._pending[-1] is not last:
         return ctx._pending[-1]
     return None
+
+
+def append_elements(ctx, mode, count, type_, indices) -> bool:
+    """glDrawElements of read-only client indices that the general entry point would add to
+    the queued run's batch (``draw`` → ``_extend``'s first case): add them, True; anything
+    else, False, with nothing changed (GL.py's ``glDrawElements`` then takes the general
+    path). The same checks in the same order of outcome: no error pending, not compiling
+    a list or inside glBegin / glEnd, the index array (and what it views) read-only with
+    its conversion kept for these (count, type, mode) (``GL._elements_index``), no element
+    buffer bound, no GL call since the run's last draw but glGet* or calls that left the
+    current values as they were, a triangle mode, rows inside the batch's."""
+    run = ctx.__dict__.get("_fastdraw_run")
+    if (run is None or ctx.error or ctx.list_compiling is not None
+            or ctx.begin_mode is not None or type(indices) is not np.ndarray):
+        return False
+    epoch = ctx.draw_epoch + 1   # the call's own flush (GL._run)
+    if not (0 <= epoch - run.epoch <= 1 and ctx._pending and ctx._pending[-1] is run.batch):
+        return False
+    got = ctx.__dict__.get("_index_cache")
+    got = got.get((id(indices), type_, count, mode)) if got is not None else None
+    if got is None or got[0] is not indices or not frozen(indices):
+        return False
+    if _buffers.state(ctx).bindings[C.GL_ELEMENT_ARRAY_BUFFER]:
+        return False
+    index, mode = got[1], got[2]
+    if mode not in MODES or index.shape[0] < 3:
+        return False
+    if not (ctx.current_normal is run.cn and ctx.current_color is run.cc
+            and ctx.material_version == run.mv and run.state[2] is None
+            and run.state[3] is None) and run.state != _current(ctx, run.kinds):
+        return False
+    strip = ctx._fastdraw_strips.get(id(index))
+    if strip is None or strip.index is not index:
+        return False
+    if not (run.lo <= strip.lo and strip.hi <= run.hi):
+        return False
+    got = strip.local.get((run.lo, mode))
+    if got is None or got[0].shape[0] == 0:
+        return False
+    ctx.draw_epoch = run.epoch = epoch
+    run.pieces.append(got)
+    return True
