@@ -1552,7 +1552,8 @@ def glDrawElements(mode, count, type, indices):
     # a draw that only adds its triangles to the queued batch (phong.gl._fastdraw), else
     # the general entry point
     ctx = _context._current
-    if ctx is not None and _fastdraw.append_elements(ctx, mode, count, type, indices):
+    if ctx is not None and _fastdraw.append_elements(ctx, mode, count, type, indices,
+                                                     _context.triangulate):
         return None
     return _draw_elements_api(mode, count, type, indices)
 

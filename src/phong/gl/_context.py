@@ -31,6 +31,7 @@ import numpy as np
 
 from phong.gl import (
     _accum,
+    _batched,
     _bitmaps,
     _clipplanes,
     _eyenormals,
@@ -40,6 +41,7 @@ from phong.gl import (
     _lines,
     _mesa_matrix,
     _missing,
+    _multitex,
     _offset,
     _phong_tex,
     _prims,
@@ -184,6 +186,8 @@ class _Batch:
     culled: bool = False             # faces already culled (glPolygonMode's filled faces)
     planes: np.ndarray | None = None  # enabled user clip planes, clip space (clipped at flush)
     offset: tuple | None = None      # polygon offset of filled faces (applied at flush)
+    defer: tuple | None = None       # (obj, normals, modelview, projection, normal mode):
+    #                                  transformed at flush (phong.gl._batched), clip None
 
 
 def _interpolated(expand, values: np.ndarray) -> np.ndarray:
@@ -617,12 +621,13 @@ class Context:
                events=(), begin_state=None, immediate: bool = True,
                indexed: bool = False, splits=(), per_vertex_colors: bool = False,
                texcoords=None, fogcoords=None, edges: np.ndarray | None = None,
-               assembled: tuple | None = None) -> None:
+               assembled: tuple | None = None, defer: bool = False) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex
         (edges (N,) bool: the edge flags, all set when None; texcoords (N, ≤4) and
         fogcoords (N,) when given per vertex; ``assembled``: the (triangles, provoking
         vertices) of a filled triangle primitive already assembled onto obj's rows, from
-        phong.gl._fastdraw).
+        phong.gl._fastdraw; ``defer``: its transforms may wait for the flush, see
+        :meth:`_deferred`).
 
         ``per_vertex_colors``: the colours came from a colour array or a glColor between
         glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart).
@@ -675,6 +680,8 @@ class Context:
         tris, prov = triangulate(mode, n) if assembled is None else assembled
         if tris.shape[0] == 0:
             return
+        if defer and assembled is not None and self._deferred(tris, prov, obj, normals, colors):
+            return
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
                        planes=_clipplanes.clip_space(self), offset=self._fill_offset(),
@@ -703,6 +710,43 @@ class Context:
             batch.tris = tris
         self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
                              per_vertex_colors)
+
+    def _deferred(self, tris, prov, obj, normals, colors) -> bool:
+        """Queue an assembled lit triangle batch with its transforms left to the flush
+        (phong.gl._batched, one pass over every such batch), when nothing else needs its
+        eye coordinates now: no fog, texturing, clip planes, polygon offset, GL_PHONG_WIN
+        nor GL_RESCALE_NORMAL alone. What is captured is what ``submit`` captures: the
+        modelview and projection of the draw (replaced, never written, by the matrix
+        calls), materials, lights and light model. False: not deferred, nothing done."""
+        caps = self.caps
+        if (not caps[C.GL_LIGHTING] or self.shade_model == C.GL_PHONG_WIN or caps[C.GL_FOG]
+                or (caps[C.GL_RESCALE_NORMAL] and not caps[C.GL_NORMALIZE])
+                or _multitex.enabled_units(self) or _offset.active(self, C.GL_FILL) is not None
+                or any(caps.get(C.GL_CLIP_PLANE0 + i) for i in range(8))):
+            return False
+        n = obj.shape[0]
+        front, back = self._vertex_materials(n, colors, (), None)
+        front, back = self._mesa_shininess(front, back, ())
+        batch = _Batch(clip=None, tris=tris, prov=prov, primary=None)
+        batch.lit = dict(P=None, n=None, front=front, back=back, lights=self.enabled_lights(),
+                         model=self.light_model())
+        batch.defer = (obj, normals, self.modelview, self.projection,
+                       _batched.NORMALIZE if caps[C.GL_NORMALIZE] else _batched.PLAIN)
+        self._queue(batch)
+        return True
+
+    def _transform_deferred(self, batches: list[_Batch]) -> None:
+        """The deferred batches' clip coordinates and lighting P and n, in one pass."""
+        todo = [b for b in batches if b.defer is not None]
+        if not todo:
+            return
+        eye, clip, ne, starts = _batched.transform([b.defer for b in todo])
+        for k, b in enumerate(todo):
+            a, z = starts[k], starts[k + 1]
+            b.clip = clip[a:z]
+            b.lit["P"] = vertex.eye_points(eye[a:z])
+            b.lit["n"] = ne[a:z]
+            b.defer = None
 
     def _fill_offset(self):
         """(factor, units, viewport, depth range) when filled polygons are offset, else None."""
@@ -842,6 +886,7 @@ class Context:
         self._pending, self._pending_key = [], None
         if isinstance(batches[0].expand, _prims.Direct) and _prims.draw(self, batches, key):
             return   # plain points and lines, set up and drawn directly (phong.gl._prims)
+        self._transform_deferred(batches)
         self._split_quads(batches)
         # the quads of points and lines, clipped as lines already, are not clipped again
         guard = {"guard_band": _lines.GUARD_BAND} if batches[0].expand is not None else {}

@@ -173,20 +173,37 @@ class _Run:
         """Add triangles (rows counted from ``lo``) to the batch."""
         self.pieces.append((tris, prov))
 
-    def seal(self) -> None:
-        """The appended triangles into the batch (one concatenation per batch)."""
-        if self.pieces:
-            b = self.batch
-            b.tris = np.concatenate([b.tris, *(t for t, _ in self.pieces)])
-            b.prov = np.concatenate([b.prov, *(p for _, p in self.pieces)])
-            self.pieces = []
+    def seal(self, ctx) -> None:
+        """The appended triangles into the batch. A draw loop appends the same kept strip
+        arrays to the same first ones frame after frame (a glutSolidSphere's 15 strips):
+        their concatenation is kept per sequence of arrays (read-only, shared)."""
+        if not self.pieces:
+            return
+        b = self.batch
+        key = (id(b.tris), id(b.prov), *(id(t) for t, _ in self.pieces))
+        cache = ctx.__dict__.setdefault("_fastdraw_sealed", {})
+        got = cache.get(key)
+        if (got is None or got[0] is not b.tris or got[1] is not b.prov
+                or any(x[0] is not y[0] or x[1] is not y[1]
+                       for x, y in zip(got[2], self.pieces, strict=True))):
+            tris = np.concatenate([b.tris, *(t for t, _ in self.pieces)])
+            prov = np.concatenate([b.prov, *(p for _, p in self.pieces)])
+            got = (b.tris, b.prov, tuple(self.pieces), tris, prov)
+            if not (b.tris.flags.writeable or b.prov.flags.writeable
+                    or any(t.flags.writeable or p.flags.writeable for t, p in self.pieces)):
+                tris.flags.writeable = prov.flags.writeable = False
+                if len(cache) >= _CACHE_MAX:
+                    cache.clear()
+                cache[key] = got
+        b.tris, b.prov = got[3], got[4]
+        self.pieces = []
 
 
 def seal(ctx) -> None:
     """Complete the queued fast-draw batch (``Context.flush`` calls this first)."""
     run = ctx.__dict__.get("_fastdraw_run")
     if run is not None and run.pieces:
-        run.seal()
+        run.seal(ctx)
 
 
 class _Strip:
@@ -271,7 +288,7 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
         # run's last draw: the same arrays, state and applicability
         return _extend(ctx, run, mode, index, triangulate)
     if run is not None:
-        run.seal()   # its batch may stay queued: its triangles complete
+        run.seal(ctx)   # its batch may stay queued: its triangles complete
     if not applicable(ctx, mode):
         return False
     caps = ctx.client_caps
@@ -336,7 +353,7 @@ def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
     if tris.shape[0] == 0:
         return False
     run.epoch = ctx.draw_epoch
-    run.seal()
+    run.seal(ctx)
     b = run.batch
     # submit the batch again over the union of the rows, grown to twice its rows
     nlo, nhi = min(lo, run.lo), max(hi, run.hi)
@@ -369,19 +386,21 @@ def _submit(ctx, sources, kinds, lo, hi, index, assembled):
     if nrm is None:
         nrm = np.tile(np.array(ctx.current_normal), (m, 1))
     col = got.get(_COL)
-    if col is None:
-        col = np.tile(np.array(ctx.current_color), (m, 1))
+    if col is None:   # the current colour at every row (read-only, as GL.py's _gather)
+        col = np.broadcast_to(np.array(ctx.current_color, np.float64), (m, 4))
     last = ctx._pending[-1] if ctx._pending else None
-    # assembled triangles: any triangle mode but the quads' takes submit's triangle path
+    # assembled triangles: any triangle mode but the quads' takes submit's triangle path;
+    # rows of kept arrays (never written) may be transformed at flush
     ctx.submit(C.GL_TRIANGLES, obj, nrm, col, immediate=False, indexed=True,
                texcoords=got.get(_T), fogcoords=got.get(_F),
-               per_vertex_colors=_COL in kinds, assembled=assembled)
+               per_vertex_colors=_COL in kinds, assembled=assembled,
+               defer=index is None and all(s.converted is not None for s in sources))
     if ctx._pending and ctx._pending[-1] is not last:
         return ctx._pending[-1]
     return None
 
 
-def append_elements(ctx, mode, count, type_, indices) -> bool:
+def append_elements(ctx, mode, count, type_, indices, triangulate) -> bool:
     """glDrawElements of read-only client indices that the general entry point would add to
     the queued run's batch (``draw`` → ``_extend``'s first case): add them, True; anything
     else, False, with nothing changed (GL.py's ``glDrawElements`` then takes the general
@@ -410,13 +429,11 @@ def append_elements(ctx, mode, count, type_, indices) -> bool:
             and ctx.material_version == run.mv and run.state[2] is None
             and run.state[3] is None) and run.state != _current(ctx, run.kinds):
         return False
-    strip = ctx._fastdraw_strips.get(id(index))
-    if strip is None or strip.index is not index:
-        return False
+    strip = _strip(ctx, index)
     if not (run.lo <= strip.lo and strip.hi <= run.hi):
         return False
-    got = strip.local.get((run.lo, mode))
-    if got is None or got[0].shape[0] == 0:
+    got = _local(strip, run.lo, mode, triangulate)
+    if got[0].shape[0] == 0:
         return False
     ctx.draw_epoch = run.epoch = epoch
     run.pieces.append(got)

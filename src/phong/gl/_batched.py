@@ -1,0 +1,98 @@
+"""The vertex transforms of many queued batches in one compiled pass (GL 2.1 §2.11, §2.11.3).
+
+A draw loop with a matrix change per object (glPushMatrix, glTranslate, glDrawElements …,
+glPopMatrix per sphere) queues one batch per object. ``Context.submit`` transforms each
+with its own NumPy calls and ``np.linalg.inv``; for fast-path draws (phong.gl._fastdraw)
+it queues them *deferred* instead, with their object rows and the modelview and projection
+of the draw, and the flush transforms every deferred batch here at once:
+
+- eye = MV·v, clip = PR·eye per row, the arithmetic of ``vertex._homogeneous``;
+- the eye normals n·M⁻¹ with GL_NORMALIZE as ``_eyenormals.normalized``, without it (and
+  without GL_RESCALE_NORMAL) as ``vertex.gl_normals``: ``_row_times``, a row with a NaN
+  set to zero;
+- M⁻¹ of the modelview's 3×3 as ``Context._normal_inverse`` takes it (``np.linalg.inv``,
+  ``np.linalg.pinv`` for a singular one), all the batches' matrices in one stacked call
+  (LAPACK's per-matrix solve: the same bits as one matrix at a time).
+
+Each output row is the same function of its input row and matrices as the per-batch code,
+in the same operation order, so the values are bit for bit those of ``submit``'s own
+transforms (tests/gl/test_batched.py).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from phong.gl._eyenormals import _F32_MAX
+
+NORMALIZE, PLAIN = 1, 0   # the normal modes a deferred batch can have
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, fmax):
+    for k in range(starts.shape[0] - 1):
+        M, P, Q, mode = MV[k], PR[k], INV[k], modes[k]
+        for v in range(starts[k], starts[k + 1]):
+            x, y, z, w = obj[v, 0], obj[v, 1], obj[v, 2], obj[v, 3]
+            for r in range(4):
+                eye[v, r] = M[r, 0] * x + M[r, 1] * y + M[r, 2] * z + M[r, 3] * w
+            ex, ey, ez, ew = eye[v, 0], eye[v, 1], eye[v, 2], eye[v, 3]
+            for r in range(4):
+                clip[v, r] = P[r, 0] * ex + P[r, 1] * ey + P[r, 2] * ez + P[r, 3] * ew
+            x, y, z = nrm[v, 0], nrm[v, 1], nrm[v, 2]
+            nx = x * Q[0, 0] + y * Q[1, 0] + z * Q[2, 0]
+            ny = x * Q[0, 1] + y * Q[1, 1] + z * Q[2, 1]
+            nz = x * Q[0, 2] + y * Q[1, 2] + z * Q[2, 2]
+            if mode == 1:
+                s = (nx * nx + ny * ny) + nz * nz
+                if s > fmax:
+                    nx = ny = nz = 0.0
+                else:
+                    d = np.sqrt(s)
+                    d = d if d > 0 else 1.0
+                    nx, ny, nz = nx / d, ny / d, nz / d
+            if np.isnan(nx) or np.isnan(ny) or np.isnan(nz):
+                nx = ny = nz = 0.0
+            ne[v, 0], ne[v, 1], ne[v, 2] = nx, ny, nz
+
+
+def inverse3(mv: np.ndarray) -> np.ndarray:
+    """M⁻¹ of one modelview's 3×3, as ``Context._normal_inverse``."""
+    m3 = mv[:3, :3]
+    try:
+        return np.linalg.inv(m3)
+    except np.linalg.LinAlgError:
+        return np.linalg.pinv(m3)
+
+
+def inverses3(mvs: list[np.ndarray]) -> np.ndarray:
+    """(K, 3, 3) :func:`inverse3` of K modelviews (one stacked LAPACK call unless one of
+    them is singular)."""
+    m3 = np.array([m[:3, :3] for m in mvs], dtype=np.float64)
+    try:
+        return np.linalg.inv(m3)
+    except np.linalg.LinAlgError:
+        return np.array([inverse3(m) for m in mvs])
+
+
+def transform(parts: list[tuple]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``parts``: per batch (obj (V, 4), object normals (V, 3), modelview, projection,
+    normal mode). Returns (eye (ΣV, 4), clip (ΣV, 4), eye normals (ΣV, 3), row starts
+    (K + 1,)), float64, the batches' rows in order."""
+    sizes = [p[0].shape[0] for p in parts]
+    starts = np.zeros(len(parts) + 1, np.int64)
+    np.cumsum(sizes, out=starts[1:])
+    obj = np.concatenate([p[0] for p in parts]) if len(parts) > 1 else parts[0][0]
+    nrm = np.concatenate([p[1] for p in parts]) if len(parts) > 1 else parts[0][1]
+    obj = np.ascontiguousarray(obj, np.float64)
+    nrm = np.ascontiguousarray(nrm, np.float64)
+    mvs = [p[2] for p in parts]
+    MV = np.array(mvs, dtype=np.float64)
+    PR = np.array([p[3] for p in parts], dtype=np.float64)
+    INV = inverses3(mvs)
+    modes = np.array([p[4] for p in parts], np.int64)
+    V = obj.shape[0]
+    eye, clip, ne = np.empty((V, 4)), np.empty((V, 4)), np.empty((V, 3))
+    _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, _F32_MAX)
+    return eye, clip, ne, starts
