@@ -53,7 +53,7 @@ def _check(parts):
     for k, (obj, nrm, mv, pr, mode) in enumerate(parts):
         a, z = starts[k], starts[k + 1]
         re, rc, rn = _reference(obj, nrm, mv, pr, mode)
-        assert _bits(eye[a:z]) == _bits(re)
+        assert _bits(eye[a:z]) == _bits(vertex.eye_points(re))
         assert _bits(clip[a:z]) == _bits(rc)
         assert _bits(ne[a:z]) == _bits(rn)
 

@@ -35,9 +35,11 @@ def _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, fmax):
         M, P, Q, mode = MV[k], PR[k], INV[k], modes[k]
         for v in range(starts[k], starts[k + 1]):
             x, y, z, w = obj[v, 0], obj[v, 1], obj[v, 2], obj[v, 3]
-            for r in range(4):
-                eye[v, r] = M[r, 0] * x + M[r, 1] * y + M[r, 2] * z + M[r, 3] * w
-            ex, ey, ez, ew = eye[v, 0], eye[v, 1], eye[v, 2], eye[v, 3]
+            ex = M[0, 0] * x + M[0, 1] * y + M[0, 2] * z + M[0, 3] * w
+            ey = M[1, 0] * x + M[1, 1] * y + M[1, 2] * z + M[1, 3] * w
+            ez = M[2, 0] * x + M[2, 1] * y + M[2, 2] * z + M[2, 3] * w
+            ew = M[3, 0] * x + M[3, 1] * y + M[3, 2] * z + M[3, 3] * w
+            eye[v, 0], eye[v, 1], eye[v, 2] = ex, ey, ez   # what lighting takes (P_eye)
             for r in range(4):
                 clip[v, r] = P[r, 0] * ex + P[r, 1] * ey + P[r, 2] * ez + P[r, 3] * ew
             x, y, z = nrm[v, 0], nrm[v, 1], nrm[v, 2]
@@ -78,8 +80,9 @@ def inverses3(mvs: list[np.ndarray]) -> np.ndarray:
 
 def transform(parts: list[tuple]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``parts``: per batch (obj (V, 4), object normals (V, 3), modelview, projection,
-    normal mode). Returns (eye (ΣV, 4), clip (ΣV, 4), eye normals (ΣV, 3), row starts
-    (K + 1,)), float64, the batches' rows in order."""
+    normal mode). Returns (eye positions xyz (ΣV, 3) — ``vertex.eye_points``' P, clip
+    (ΣV, 4), eye normals (ΣV, 3), row starts (K + 1,)), float64, the batches' rows in
+    order."""
     sizes = [p[0].shape[0] for p in parts]
     starts = np.zeros(len(parts) + 1, np.int64)
     np.cumsum(sizes, out=starts[1:])
@@ -93,6 +96,6 @@ def transform(parts: list[tuple]) -> tuple[np.ndarray, np.ndarray, np.ndarray, n
     INV = inverses3(mvs)
     modes = np.array([p[4] for p in parts], np.int64)
     V = obj.shape[0]
-    eye, clip, ne = np.empty((V, 4)), np.empty((V, 4)), np.empty((V, 3))
+    eye, clip, ne = np.empty((V, 3)), np.empty((V, 4)), np.empty((V, 3))
     _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, _F32_MAX)
     return eye, clip, ne, starts

@@ -206,6 +206,31 @@ def _pass_kind(batch: _Batch) -> int:
     return 2 if isinstance(batch.expand, _prims.Direct) else 1
 
 
+class _Rows:
+    """The arrays of one pass of deferred transforms (Context._transform_deferred): batches
+    whose rows follow each other in them are read as one slice, not concatenated."""
+
+    __slots__ = ("P", "clip", "n")
+
+    def __init__(self, P, clip, n) -> None:
+        self.P, self.clip, self.n = P, clip, n
+
+
+def _run_of(lits: list[dict]):
+    """(rows, start, stop) when the lighting inputs ``lits`` are consecutive rows of one
+    deferred pass, else None."""
+    first = lits[0].get("rows")
+    if first is None:
+        return None
+    whole, a, z = first
+    for lit in lits[1:]:
+        r = lit.get("rows")
+        if r is None or r[0] is not whole or r[1] != z:
+            return None
+        z = r[2]
+    return whole, a, z
+
+
 def _same(a: tuple, b: tuple) -> bool:
     return len(a) == len(b) and all(x is y for x, y in zip(a, b, strict=True))
 
@@ -740,12 +765,16 @@ class Context:
         todo = [b for b in batches if b.defer is not None]
         if not todo:
             return
-        eye, clip, ne, starts = _batched.transform([b.defer for b in todo])
+        P, clip, ne, starts = _batched.transform([b.defer for b in todo])
+        for arr in (P, clip, ne):
+            arr.flags.writeable = False   # read as the batches' own arrays: never written
+        whole = _Rows(P, clip, ne)
         for k, b in enumerate(todo):
-            a, z = starts[k], starts[k + 1]
+            a, z = int(starts[k]), int(starts[k + 1])
             b.clip = clip[a:z]
-            b.lit["P"] = vertex.eye_points(eye[a:z])
+            b.lit["P"] = P[a:z]
             b.lit["n"] = ne[a:z]
+            b.lit["rows"] = (whole, a, z)
             b.defer = None
 
     def _fill_offset(self):
@@ -810,17 +839,22 @@ class Context:
             group = batches[i:j]
             lits = [b.lit for b in group]
             sizes = [lit["P"].shape[0] for lit in lits]
-            P = np.concatenate([lit["P"] for lit in lits])
-            nrm = np.concatenate([lit["n"] for lit in lits])
+            run = _run_of(lits)
+            if run is not None:   # one slice of a deferred pass
+                P, nrm = run[0].P[run[1]:run[2]], run[0].n[run[1]:run[2]]
+            else:
+                P = np.concatenate([lit["P"] for lit in lits])
+                nrm = np.concatenate([lit["n"] for lit in lits])
             front = _merge_materials([lit["front"] for lit in lits], sizes)
             model, lights = first["model"], first["lights"]
-            f = shade(P, nrm, lights, front, model)
+            f = shade(P, nrm, lights, front, model, terms=False)   # colours only
             split = np.cumsum(sizes)[:-1]
             parts = {"primary": f.primary,
                      "secondary": f.secondary if model.separate_specular else None}
             if model.two_side:
                 back = _merge_materials([lit["back"] for lit in lits], sizes)
-                b = shade(P, nrm, lights, front, model, back_material=back, back_facing=True)
+                b = shade(P, nrm, lights, front, model, back_material=back, back_facing=True,
+                          terms=False)
                 parts["back_primary"] = b.primary
                 parts["back_secondary"] = b.secondary if model.separate_specular else None
             for name, arr in parts.items():
@@ -899,7 +933,10 @@ class Context:
         if viewport[2] == 0 or viewport[3] == 0:
             return
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
-        clip = np.concatenate([b.clip for b in batches])
+        run = _run_of([b.lit for b in batches]) if batches[0].lit is not None and all(
+            b.lit is not None for b in batches) else None
+        clip = (run[0].clip[run[1]:run[2]] if run is not None
+                else np.concatenate([b.clip for b in batches]))
         tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
         finite = None
         if not np.isfinite(clip).all():
