@@ -94,6 +94,7 @@ CLIENT_CAPS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDE
                C.GL_TEXTURE_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_SECONDARY_COLOR_ARRAY,
                C.GL_FOG_COORD_ARRAY)
 
+_CLIP_PLANES = tuple(C.GL_CLIP_PLANE0 + i for i in range(8))
 _CULL_NAMES = {C.GL_BACK: "back", C.GL_FRONT: "front", C.GL_FRONT_AND_BACK: "front_and_back"}
 
 TRIANGLE_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
@@ -494,7 +495,8 @@ class Context:
         fields, faces = self._tracked()
         if not events and not fields:
             if self._material_cache is None:
-                self._material_cache = (self.front.material(), self.back.material())
+                self._material_cache = (self._material_of(self.front),
+                                        self._material_of(self.back))
             return self._material_cache
         out = []
         for which in ("front", "back"):
@@ -513,6 +515,19 @@ class Context:
                     arr[f] = np.asarray(colors, dtype=np.float64)
             out.append(_state.material(shininess=shin, **arr))
         return out[0], out[1]
+
+    def _material_of(self, st: MaterialState) -> Material:
+        """``st.material()``, one object per set of values (a draw loop cycling through a
+        few materials, one glMaterial per object, builds each once)."""
+        key = (st.ambient.tobytes(), st.diffuse.tobytes(), st.specular.tobytes(),
+               st.emission.tobytes(), st.shininess.tobytes())
+        cache = self.__dict__.setdefault("_materials_by_value", {})
+        got = cache.get(key)
+        if got is None:
+            if len(cache) >= 64:
+                cache.clear()
+            got = cache[key] = st.material()
+        return got
 
     def _mesa_shininess(self, front: Material, back: Material, events):
         """Shininess as Mesa's fixed-function vertex program uses it (measured, Mesa 22.3.6).
@@ -747,7 +762,7 @@ class Context:
         if (not caps[C.GL_LIGHTING] or self.shade_model == C.GL_PHONG_WIN or caps[C.GL_FOG]
                 or (caps[C.GL_RESCALE_NORMAL] and not caps[C.GL_NORMALIZE])
                 or _multitex.enabled_units(self) or _offset.active(self, C.GL_FILL) is not None
-                or any(caps.get(C.GL_CLIP_PLANE0 + i) for i in range(8))):
+                or any(map(caps.get, _CLIP_PLANES))):
             return False
         n = obj.shape[0]
         front, back = self._vertex_materials(n, colors, (), None)

@@ -41,6 +41,7 @@ MODES = frozenset((C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_
 _V, _N, _COL, _T, _F = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY,
                         C.GL_TEXTURE_COORD_ARRAY, C.GL_FOG_COORD_ARRAY)
 _CACHE_MAX = 64
+_PLANES = tuple(C.GL_CLIP_PLANE0 + i for i in range(8))
 _EYE4 = np.eye(4)
 
 
@@ -250,7 +251,7 @@ def applicable(ctx, mode: int) -> bool:
     """This path draws ``mode`` under the context's current state."""
     return (mode in MODES and ctx.render_mode == C.GL_RENDER and ctx.list_compiling is None
             and not _lines.unfilled(ctx)
-            and not any(ctx.caps.get(C.GL_CLIP_PLANE0 + i) for i in range(8))
+            and not any(map(ctx.caps.get, _PLANES))
             and not ctx.caps[C.GL_POLYGON_OFFSET_FILL]
             and not (ctx.client_caps[C.GL_EDGE_FLAG_ARRAY] and C.GL_EDGE_FLAG_ARRAY in ctx.arrays)
             and not (ctx.caps[C.GL_TEXTURE_2D] and (
@@ -387,7 +388,13 @@ def _submit(ctx, sources, kinds, lo, hi, index, assembled):
         nrm = np.tile(np.array(ctx.current_normal), (m, 1))
     col = got.get(_COL)
     if col is None:   # the current colour at every row (read-only, as GL.py's _gather)
-        col = np.broadcast_to(np.array(ctx.current_color, np.float64), (m, 4))
+        cache = ctx.__dict__.setdefault("_fastdraw_colours", {})
+        key = (tuple(ctx.current_color), m)
+        col = cache.get(key)
+        if col is None:
+            if len(cache) >= _CACHE_MAX:
+                cache.clear()
+            col = cache[key] = np.broadcast_to(np.array(key[0], np.float64), (m, 4))
     last = ctx._pending[-1] if ctx._pending else None
     # assembled triangles: any triangle mode but the quads' takes submit's triangle path;
     # rows of kept arrays (never written) may be transformed at flush
