@@ -284,3 +284,39 @@ def test_state_between_appended_draws(name) -> None:
     assert (a[..., :3].any(-1)).sum() > 50
     np.testing.assert_array_equal(a, b)
     np.testing.assert_array_equal(da, db)
+
+
+def _translate_ref(m, x, y, z):   # _mesa_matrix.translate before it was compiled
+    m = m.copy()
+    x, y, z = np.float32(x), np.float32(y), np.float32(z)
+    m[:, 3] = m[:, 0] * x + m[:, 1] * y + m[:, 2] * z + m[:, 3]
+    return m
+
+
+def _scale_ref(m, x, y, z):
+    m = m.copy()
+    for c, v in enumerate((x, y, z)):
+        m[:, c] = m[:, c] * np.float32(v)
+    return m
+
+
+@settings(max_examples=200, deadline=None)
+@given(arrays(np.float32, (4, 4), elements=st.floats(width=32, allow_nan=True)),
+       st.tuples(*[st.floats(width=32, allow_nan=True)] * 3))
+def test_mesa_translate_and_scale(m, xyz) -> None:
+    """Mesa's float32 glTranslatef / glScalef (phong.gl._mesa_matrix, compiled): the bits of
+    the NumPy column expressions."""
+    from phong.gl import _mesa_matrix as mm
+
+    class Ctx:
+        matrix_mode = C.GL_MODELVIEW
+        stacks = {C.GL_MODELVIEW: None}
+
+    for op, ref in ((mm.translate, _translate_ref), (mm.scale, _scale_ref)):
+        ctx = Ctx()
+        mm.top(ctx, C.GL_MODELVIEW)
+        ctx.stacks32[C.GL_MODELVIEW][-1] = m.copy()
+        with np.errstate(all="ignore"):
+            op(ctx, *xyz)
+            want = ref(m, *xyz)
+        assert _bits(ctx.stacks32[C.GL_MODELVIEW][-1]) == _bits(want)

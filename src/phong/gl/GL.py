@@ -893,15 +893,20 @@ def glPopMatrix(ctx):
     _mm.pop(ctx)
 
 
+_EYE4 = np.eye(4)
+
+
 def _translate(ctx, x, y, z):
-    t = np.eye(4)
-    t[:3, 3] = (float(x), float(y), float(z))
+    t = _EYE4.copy()
+    t[0, 3], t[1, 3], t[2, 3] = float(x), float(y), float(z)
     _set_top(ctx, _top(ctx) @ t)
     _mm.translate(ctx, x, y, z)
 
 
 def _scale(ctx, x, y, z):
-    _set_top(ctx, _top(ctx) @ np.diag([float(x), float(y), float(z), 1.0]))
+    d = _EYE4.copy()   # diag(x, y, z, 1)
+    d[0, 0], d[1, 1], d[2, 2] = float(x), float(y), float(z)
+    _set_top(ctx, _top(ctx) @ d)
     _mm.scale(ctx, x, y, z)
 
 

@@ -78,10 +78,16 @@ def integer(value, position: int) -> int:
     raise ctypes.ArgumentError(f"argument {position}: TypeError: wrong type")
 
 
+_PLAIN = frozenset((int, float))
+
+
 def check_elements(params, integer: bool = False) -> None:
     """PyOpenGL converts sequence elements itself: a string element is a TypeError
     (``float('Infinity')`` would be infinity; PyOpenGL's converter refuses it), and so is a
     float element of a GLint array (``'float' object cannot be interpreted as an integer``)."""
+    kinds = set(map(type, params))
+    if kinds <= _PLAIN and not (integer and float in kinds):
+        return   # Python ints and floats only (the usual tuple of values): nothing to refuse
     for x in params:
         if isinstance(x, (str, bytes)):
             raise TypeError(f"must be real number, not {type(x).__name__}")

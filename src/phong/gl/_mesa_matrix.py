@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 _F = np.float32
 
@@ -80,22 +81,34 @@ def pop(ctx) -> None:
         s.pop()
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def _translate32(m, x, y, z, out):
+    """float32 throughout (x, y, z float32 scalars): NumPy's column expression per row."""
+    for r in range(4):
+        out[r, 0], out[r, 1], out[r, 2] = m[r, 0], m[r, 1], m[r, 2]
+        out[r, 3] = m[r, 0] * x + m[r, 1] * y + m[r, 2] * z + m[r, 3]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _scale32(m, x, y, z, out):
+    for r in range(4):
+        out[r, 0], out[r, 1], out[r, 2], out[r, 3] = m[r, 0] * x, m[r, 1] * y, m[r, 2] * z, m[r, 3]
+
+
 def translate(ctx, x, y, z) -> None:
     """_math_matrix_translate: column 3 += x·col0 + y·col1 + z·col2, left to right."""
     s = _stack(ctx)
-    m = s[-1].copy()
-    x, y, z = _F(x), _F(y), _F(z)
-    m[:, 3] = m[:, 0] * x + m[:, 1] * y + m[:, 2] * z + m[:, 3]
-    s[-1] = m
+    out = np.empty((4, 4), _F)
+    _translate32(np.ascontiguousarray(s[-1], _F), _F(x), _F(y), _F(z), out)
+    s[-1] = out
 
 
 def scale(ctx, x, y, z) -> None:
     """_math_matrix_scale: columns 0, 1, 2 times x, y, z."""
     s = _stack(ctx)
-    m = s[-1].copy()
-    for c, v in enumerate((x, y, z)):
-        m[:, c] = m[:, c] * _F(v)
-    s[-1] = m
+    out = np.empty((4, 4), _F)
+    _scale32(np.ascontiguousarray(s[-1], _F), _F(x), _F(y), _F(z), out)
+    s[-1] = out
 
 
 def _sin_cos(angle: float) -> tuple:
