@@ -320,3 +320,32 @@ def test_mesa_translate_and_scale(m, xyz) -> None:
             op(ctx, *xyz)
             want = ref(m, *xyz)
         assert _bits(ctx.stacks32[C.GL_MODELVIEW][-1]) == _bits(want)
+
+
+def test_per_point_material_is_the_repeated_fields() -> None:
+    """light.per_point_material: the lighting table and the shade() colours of the runs'
+    fields repeated per point (what _merge_materials built before), bit for bit."""
+    from phong.pipeline.light import Light, LightModel, Material, lanes, per_point_material, shade
+
+    rng = np.random.default_rng(5)
+    runs = [Material(ambient=tuple(rng.uniform(0, 1, 4)), diffuse=tuple(rng.uniform(0, 1, 4)),
+                     specular=tuple(rng.uniform(0, 1, 4)), emission=tuple(rng.uniform(0, 0.3, 4)),
+                     shininess=float(rng.uniform(0, 128))) for _ in range(7)]
+    runs[3] = runs[1]
+    counts = [5, 0, 9, 3, 1, 12, 4]
+    n = sum(counts)
+    mat = per_point_material(runs, counts)
+    fields = {f: np.repeat(np.array([getattr(m, f) for m in runs], np.float64), counts, axis=0)
+              for f in ("ambient", "diffuse", "specular", "emission")}
+    fields["shininess"] = np.repeat(np.array([m.shininess for m in runs]), counts)
+    ref = object.__new__(Material)
+    for k, v in fields.items():
+        object.__setattr__(ref, k, v)
+    assert _bits(lanes._material_table(mat, n)) == _bits(lanes._material_table(ref, n))
+    P, nrm = rng.standard_normal((n, 3)), rng.standard_normal((n, 3))
+    lights = (Light(position=(1.0, 2.0, 3.0, 1.0), diffuse=(0.9, 0.8, 0.7, 1.0),
+                    specular=(1.0, 1.0, 1.0, 1.0)),)
+    for model in (LightModel(), LightModel(two_side=True, separate_specular=True)):
+        a = shade(P, nrm, lights, mat, model, back_material=mat, back_facing=True, terms=False)
+        b = shade(P, nrm, lights, ref, model, back_material=ref, back_facing=True, terms=False)
+        assert _bits(a.primary) == _bits(b.primary) and _bits(a.secondary) == _bits(b.secondary)

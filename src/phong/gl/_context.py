@@ -54,7 +54,7 @@ from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, framebuffer, vertex
 from phong.pipeline import texturing as _texturing
-from phong.pipeline.light import LightModel, Material, shade
+from phong.pipeline.light import LightModel, Material, per_point_material, shade
 from phong.pipeline.raster import core as raster_core
 from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
 
@@ -246,10 +246,7 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
     if all(np.ndim(m.shininess) == 0 and all(np.ndim(getattr(m, f)) == 1
                                              for f in MaterialState.COLORS) for m in runs):
         counts = np.add.reduceat(np.asarray(sizes, np.int64), starts)
-        kw = {f: np.repeat(np.array([getattr(m, f) for m in runs]), counts, axis=0)
-              for f in MaterialState.COLORS}
-        kw["shininess"] = np.repeat(np.array([m.shininess for m in runs]), counts)
-        return _unchecked_rows(kw)
+        return per_point_material(runs, counts)   # (the lighting table built once)
     kw = {}
     for f in MaterialState.COLORS:
         kw[f] = np.concatenate([np.broadcast_to(np.asarray(getattr(m, f)), (n, 4))

@@ -19,6 +19,7 @@ from phong.pipeline.light.lanes import (
     half_vector,
     light_table,
     model_flags,
+    per_point_material,
     reflect,
     sample_light,
     shade,
@@ -27,5 +28,5 @@ from phong.pipeline.light.lanes import (
 
 __all__ = ["Light", "Material", "LightModel", "Shading", "LightSample", "shade",
            "sample_light", "attenuation", "half_vector", "reflect", "light_table",
-           "model_flags", "uniform_tables", "MAX_SHININESS", "MAX_SPOT_EXPONENT",
+           "model_flags", "per_point_material", "uniform_tables", "MAX_SHININESS", "MAX_SPOT_EXPONENT",
            "PIXEL_PRECISION"]

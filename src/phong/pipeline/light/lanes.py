@@ -711,7 +711,11 @@ def _light_row(light: Light) -> np.ndarray:
 
 
 def _material_table(mat: Material, n: int) -> np.ndarray:
-    """(1, 17) for a uniform material, (N, 17) for per-point colours or shininess."""
+    """(1, 17) for a uniform material, (N, 17) for per-point colours or shininess (the one
+    :func:`per_point_material` built, as is)."""
+    built = mat.__dict__.get("_table")
+    if built is not None and built.shape[0] == n:
+        return built
     cols = (mat.ambient, mat.diffuse, mat.specular, mat.emission)
     rows = max([np.ndim(c) == 2 and len(c) for c in cols] + [np.ndim(mat.shininess) == 1 and n])
     rows = n if rows else 1
@@ -723,6 +727,28 @@ def _material_table(mat: Material, n: int) -> np.ndarray:
         table[:, k:k + 4] = c
     table[:, _M] = mat.shininess
     return table
+
+
+def per_point_material(runs: Sequence[Material], counts: Sequence[int]) -> Material:
+    """The per-point Material of consecutive runs of points, run k lit with the uniform
+    Material ``runs[k]`` at ``counts[k]`` points (a draw loop's batches, one glMaterial
+    each): its (N, 17) table is the runs' rows repeated once, the values
+    :func:`_material_table` builds from repeated fields; the fields are views of it. Built
+    without Material's checks (the runs passed them, or were built unchecked on purpose)."""
+    rows = np.empty((len(runs), _MAT_COLS))
+    for k, f in zip((_KA, _KD, _KS, _KE), ("ambient", "diffuse", "specular", "emission"),
+                    strict=True):
+        rows[:, k:k + 4] = np.array([getattr(m, f) for m in runs], dtype=np.float64)
+    rows[:, _M] = [m.shininess for m in runs]
+    table = np.repeat(rows, np.asarray(counts, np.int64), axis=0)
+    table.setflags(write=False)
+    mat = object.__new__(Material)
+    for k, f in zip((_KA, _KD, _KS, _KE), ("ambient", "diffuse", "specular", "emission"),
+                    strict=True):
+        object.__setattr__(mat, f, table[:, k:k + 4])
+    object.__setattr__(mat, "shininess", table[:, _M])
+    object.__setattr__(mat, "_table", table)
+    return mat
 
 
 @dataclass(frozen=True)
