@@ -423,25 +423,38 @@ def append_elements(ctx, mode, count, type_, indices, triangulate) -> bool:
     epoch = ctx.draw_epoch + 1   # the call's own flush (GL._run)
     if not (0 <= epoch - run.epoch <= 1 and ctx._pending and ctx._pending[-1] is run.batch):
         return False
+    if not (ctx.current_normal is run.cn and ctx.current_color is run.cc
+            and ctx.material_version == run.mv and run.state[2] is None
+            and run.state[3] is None) and run.state != _current(ctx, run.kinds):
+        return False
+    memos = ctx.__dict__.setdefault("_fastdraw_memo", {})
+    memo = memos.get(id(indices))   # this index array appended before (rows lo..hi)
+    if (memo is not None and memo[0] is indices and memo[1] == type_ and memo[2] == count
+            and memo[3] == mode and memo[4] == run.lo and memo[5] == run.hi):
+        if not frozen(indices) or _buffers.state(ctx).bindings[C.GL_ELEMENT_ARRAY_BUFFER]:
+            return False
+        ctx.draw_epoch = run.epoch = epoch
+        run.pieces.append(memo[6])
+        return True
     got = ctx.__dict__.get("_index_cache")
     got = got.get((id(indices), type_, count, mode)) if got is not None else None
     if got is None or got[0] is not indices or not frozen(indices):
         return False
     if _buffers.state(ctx).bindings[C.GL_ELEMENT_ARRAY_BUFFER]:
         return False
-    index, mode = got[1], got[2]
-    if mode not in MODES or index.shape[0] < 3:
-        return False
-    if not (ctx.current_normal is run.cn and ctx.current_color is run.cc
-            and ctx.material_version == run.mv and run.state[2] is None
-            and run.state[3] is None) and run.state != _current(ctx, run.kinds):
+    index, mode_ = got[1], got[2]
+    if mode_ not in MODES or index.shape[0] < 3:
         return False
     strip = _strip(ctx, index)
     if not (run.lo <= strip.lo and strip.hi <= run.hi):
         return False
-    got = _local(strip, run.lo, mode, triangulate)
+    got = _local(strip, run.lo, mode_, triangulate)
     if got[0].shape[0] == 0:
         return False
+    if not index.flags.writeable:   # (kept: the same strip, the next spheres and frames)
+        if len(memos) >= 4 * _CACHE_MAX:
+            memos.clear()
+        memos[id(indices)] = (indices, type_, count, mode, run.lo, run.hi, got)
     ctx.draw_epoch = run.epoch = epoch
     run.pieces.append(got)
     return True
