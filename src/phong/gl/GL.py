@@ -893,15 +893,20 @@ def glPopMatrix(ctx):
     _mm.pop(ctx)
 
 
+_EYE4 = np.eye(4)
+
+
 def _translate(ctx, x, y, z):
-    t = np.eye(4)
-    t[:3, 3] = (float(x), float(y), float(z))
+    t = _EYE4.copy()
+    t[0, 3], t[1, 3], t[2, 3] = float(x), float(y), float(z)
     _set_top(ctx, _top(ctx) @ t)
     _mm.translate(ctx, x, y, z)
 
 
 def _scale(ctx, x, y, z):
-    _set_top(ctx, _top(ctx) @ np.diag([float(x), float(y), float(z), 1.0]))
+    d = _EYE4.copy()   # diag(x, y, z, 1)
+    d[0, 0], d[1, 1], d[2, 2] = float(x), float(y), float(z)
+    _set_top(ctx, _top(ctx) @ d)
     _mm.scale(ctx, x, y, z)
 
 
@@ -1545,6 +1550,21 @@ _draw_arrays_impl.__name__ = "glDrawArrays"
 _draw_elements_impl.__name__ = "glDrawElements"
 glDrawArrays = _command(record=_record_draw(_draw_arrays_index, False))(_draw_arrays_impl)
 glDrawElements = _command(record=_record_draw(_elements_index, True))(_draw_elements_impl)
+_draw_elements_api = glDrawElements
+
+
+def glDrawElements(mode, count, type, indices):
+    # a draw that only adds its triangles to the queued batch (phong.gl._fastdraw), else
+    # the general entry point
+    ctx = _context._current
+    if ctx is not None and _fastdraw.append_elements(ctx, mode, count, type, indices,
+                                                     _context.triangulate):
+        return None
+    return _draw_elements_api(mode, count, type, indices)
+
+
+glDrawElements.__doc__ = _draw_elements_api.__doc__
+glDrawElements.__wrapped_impl__ = _draw_elements_api.__wrapped_impl__
 
 
 def _typed_elements(name: str, gltype: int):

@@ -31,14 +31,17 @@ import numpy as np
 
 from phong.gl import (
     _accum,
+    _batched,
     _bitmaps,
     _clipplanes,
     _eyenormals,
+    _fastdraw,
     _feedback,
     _fragment,
     _lines,
     _mesa_matrix,
     _missing,
+    _multitex,
     _offset,
     _phong_tex,
     _prims,
@@ -51,7 +54,7 @@ from phong.gl import _constants as C
 from phong.gl._state import LightState, MaterialState
 from phong.pipeline import fragment, framebuffer, vertex
 from phong.pipeline import texturing as _texturing
-from phong.pipeline.light import LightModel, Material, shade
+from phong.pipeline.light import LightModel, Material, per_point_material, shade
 from phong.pipeline.raster import core as raster_core
 from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
 
@@ -91,6 +94,7 @@ CLIENT_CAPS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDE
                C.GL_TEXTURE_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_SECONDARY_COLOR_ARRAY,
                C.GL_FOG_COORD_ARRAY)
 
+_CLIP_PLANES = tuple(C.GL_CLIP_PLANE0 + i for i in range(8))
 _CULL_NAMES = {C.GL_BACK: "back", C.GL_FRONT: "front", C.GL_FRONT_AND_BACK: "front_and_back"}
 
 TRIANGLE_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
@@ -183,6 +187,8 @@ class _Batch:
     culled: bool = False             # faces already culled (glPolygonMode's filled faces)
     planes: np.ndarray | None = None  # enabled user clip planes, clip space (clipped at flush)
     offset: tuple | None = None      # polygon offset of filled faces (applied at flush)
+    defer: tuple | None = None       # (obj, normals, modelview, projection, normal mode):
+    #                                  transformed at flush (phong.gl._batched), clip None
 
 
 def _interpolated(expand, values: np.ndarray) -> np.ndarray:
@@ -201,6 +207,31 @@ def _pass_kind(batch: _Batch) -> int:
     return 2 if isinstance(batch.expand, _prims.Direct) else 1
 
 
+class _Rows:
+    """The arrays of one pass of deferred transforms (Context._transform_deferred): batches
+    whose rows follow each other in them are read as one slice, not concatenated."""
+
+    __slots__ = ("P", "clip", "n")
+
+    def __init__(self, P, clip, n) -> None:
+        self.P, self.clip, self.n = P, clip, n
+
+
+def _run_of(lits: list[dict]):
+    """(rows, start, stop) when the lighting inputs ``lits`` are consecutive rows of one
+    deferred pass, else None."""
+    first = lits[0].get("rows")
+    if first is None:
+        return None
+    whole, a, z = first
+    for lit in lits[1:]:
+        r = lit.get("rows")
+        if r is None or r[0] is not whole or r[1] != z:
+            return None
+        z = r[2]
+    return whole, a, z
+
+
 def _same(a: tuple, b: tuple) -> bool:
     return len(a) == len(b) and all(x is y for x, y in zip(a, b, strict=True))
 
@@ -215,10 +246,7 @@ def _merge_materials(materials: list[Material], sizes: list[int]) -> Material:
     if all(np.ndim(m.shininess) == 0 and all(np.ndim(getattr(m, f)) == 1
                                              for f in MaterialState.COLORS) for m in runs):
         counts = np.add.reduceat(np.asarray(sizes, np.int64), starts)
-        kw = {f: np.repeat(np.array([getattr(m, f) for m in runs]), counts, axis=0)
-              for f in MaterialState.COLORS}
-        kw["shininess"] = np.repeat(np.array([m.shininess for m in runs]), counts)
-        return _unchecked_rows(kw)
+        return per_point_material(runs, counts)   # (the lighting table built once)
     kw = {}
     for f in MaterialState.COLORS:
         kw[f] = np.concatenate([np.broadcast_to(np.asarray(getattr(m, f)), (n, 4))
@@ -464,7 +492,8 @@ class Context:
         fields, faces = self._tracked()
         if not events and not fields:
             if self._material_cache is None:
-                self._material_cache = (self.front.material(), self.back.material())
+                self._material_cache = (self._material_of(self.front),
+                                        self._material_of(self.back))
             return self._material_cache
         out = []
         for which in ("front", "back"):
@@ -483,6 +512,19 @@ class Context:
                     arr[f] = np.asarray(colors, dtype=np.float64)
             out.append(_state.material(shininess=shin, **arr))
         return out[0], out[1]
+
+    def _material_of(self, st: MaterialState) -> Material:
+        """``st.material()``, one object per set of values (a draw loop cycling through a
+        few materials, one glMaterial per object, builds each once)."""
+        key = (st.ambient.tobytes(), st.diffuse.tobytes(), st.specular.tobytes(),
+               st.emission.tobytes(), st.shininess.tobytes())
+        cache = self.__dict__.setdefault("_materials_by_value", {})
+        got = cache.get(key)
+        if got is None:
+            if len(cache) >= 64:
+                cache.clear()
+            got = cache[key] = st.material()
+        return got
 
     def _mesa_shininess(self, front: Material, back: Material, events):
         """Shininess as Mesa's fixed-function vertex program uses it (measured, Mesa 22.3.6).
@@ -616,12 +658,13 @@ class Context:
                events=(), begin_state=None, immediate: bool = True,
                indexed: bool = False, splits=(), per_vertex_colors: bool = False,
                texcoords=None, fogcoords=None, edges: np.ndarray | None = None,
-               assembled: tuple | None = None) -> None:
+               assembled: tuple | None = None, defer: bool = False) -> None:
         """Queue one primitive batch: obj (N,4), normals (N,3), colours (N,4) per vertex
         (edges (N,) bool: the edge flags, all set when None; texcoords (N, ≤4) and
         fogcoords (N,) when given per vertex; ``assembled``: the (triangles, provoking
         vertices) of a filled triangle primitive already assembled onto obj's rows, from
-        phong.gl._fastdraw).
+        phong.gl._fastdraw; ``defer``: its transforms may wait for the flush, see
+        :meth:`_deferred`).
 
         ``per_vertex_colors``: the colours came from a colour array or a glColor between
         glBegin and glEnd, not from the current colour alone (Mesa treats NaN apart).
@@ -674,6 +717,8 @@ class Context:
         tris, prov = triangulate(mode, n) if assembled is None else assembled
         if tris.shape[0] == 0:
             return
+        if defer and assembled is not None and self._deferred(tris, prov, obj, normals, colors):
+            return
         eye, clip = vertex.homogeneous(obj, self.modelview, self.projection)
         batch = _Batch(clip=clip, tris=tris, prov=prov, primary=None,
                        planes=_clipplanes.clip_space(self), offset=self._fill_offset(),
@@ -702,6 +747,47 @@ class Context:
             batch.tris = tris
         self._light_or_color(batch, n, eye, normals, colors, events, begin_state,
                              per_vertex_colors)
+
+    def _deferred(self, tris, prov, obj, normals, colors) -> bool:
+        """Queue an assembled lit triangle batch with its transforms left to the flush
+        (phong.gl._batched, one pass over every such batch), when nothing else needs its
+        eye coordinates now: no fog, texturing, clip planes, polygon offset, GL_PHONG_WIN
+        nor GL_RESCALE_NORMAL alone. What is captured is what ``submit`` captures: the
+        modelview and projection of the draw (replaced, never written, by the matrix
+        calls), materials, lights and light model. False: not deferred, nothing done."""
+        caps = self.caps
+        if (not caps[C.GL_LIGHTING] or self.shade_model == C.GL_PHONG_WIN or caps[C.GL_FOG]
+                or (caps[C.GL_RESCALE_NORMAL] and not caps[C.GL_NORMALIZE])
+                or _multitex.enabled_units(self) or _offset.active(self, C.GL_FILL) is not None
+                or any(map(caps.get, _CLIP_PLANES))):
+            return False
+        n = obj.shape[0]
+        front, back = self._vertex_materials(n, colors, (), None)
+        front, back = self._mesa_shininess(front, back, ())
+        batch = _Batch(clip=None, tris=tris, prov=prov, primary=None)
+        batch.lit = dict(P=None, n=None, front=front, back=back, lights=self.enabled_lights(),
+                         model=self.light_model())
+        batch.defer = (obj, normals, self.modelview, self.projection,
+                       _batched.NORMALIZE if caps[C.GL_NORMALIZE] else _batched.PLAIN)
+        self._queue(batch)
+        return True
+
+    def _transform_deferred(self, batches: list[_Batch]) -> None:
+        """The deferred batches' clip coordinates and lighting P and n, in one pass."""
+        todo = [b for b in batches if b.defer is not None]
+        if not todo:
+            return
+        P, clip, ne, starts = _batched.transform([b.defer for b in todo])
+        for arr in (P, clip, ne):
+            arr.flags.writeable = False   # read as the batches' own arrays: never written
+        whole = _Rows(P, clip, ne)
+        for k, b in enumerate(todo):
+            a, z = int(starts[k]), int(starts[k + 1])
+            b.clip = clip[a:z]
+            b.lit["P"] = P[a:z]
+            b.lit["n"] = ne[a:z]
+            b.lit["rows"] = (whole, a, z)
+            b.defer = None
 
     def _fill_offset(self):
         """(factor, units, viewport, depth range) when filled polygons are offset, else None."""
@@ -765,17 +851,22 @@ class Context:
             group = batches[i:j]
             lits = [b.lit for b in group]
             sizes = [lit["P"].shape[0] for lit in lits]
-            P = np.concatenate([lit["P"] for lit in lits])
-            nrm = np.concatenate([lit["n"] for lit in lits])
+            run = _run_of(lits)
+            if run is not None:   # one slice of a deferred pass
+                P, nrm = run[0].P[run[1]:run[2]], run[0].n[run[1]:run[2]]
+            else:
+                P = np.concatenate([lit["P"] for lit in lits])
+                nrm = np.concatenate([lit["n"] for lit in lits])
             front = _merge_materials([lit["front"] for lit in lits], sizes)
             model, lights = first["model"], first["lights"]
-            f = shade(P, nrm, lights, front, model)
+            f = shade(P, nrm, lights, front, model, terms=False)   # colours only
             split = np.cumsum(sizes)[:-1]
             parts = {"primary": f.primary,
                      "secondary": f.secondary if model.separate_specular else None}
             if model.two_side:
                 back = _merge_materials([lit["back"] for lit in lits], sizes)
-                b = shade(P, nrm, lights, front, model, back_material=back, back_facing=True)
+                b = shade(P, nrm, lights, front, model, back_material=back, back_facing=True,
+                          terms=False)
                 parts["back_primary"] = b.primary
                 parts["back_secondary"] = b.secondary if model.separate_specular else None
             for name, arr in parts.items():
@@ -836,10 +927,12 @@ class Context:
             _bitmaps.flush_cache(self)
         if not self._pending:
             return
+        _fastdraw.seal(self)   # the last fast draw's batch, complete
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
         if isinstance(batches[0].expand, _prims.Direct) and _prims.draw(self, batches, key):
             return   # plain points and lines, set up and drawn directly (phong.gl._prims)
+        self._transform_deferred(batches)
         self._split_quads(batches)
         # the quads of points and lines, clipped as lines already, are not clipped again
         guard = {"guard_band": _lines.GUARD_BAND} if batches[0].expand is not None else {}
@@ -852,7 +945,10 @@ class Context:
         if viewport[2] == 0 or viewport[3] == 0:
             return
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
-        clip = np.concatenate([b.clip for b in batches])
+        run = _run_of([b.lit for b in batches]) if batches[0].lit is not None and all(
+            b.lit is not None for b in batches) else None
+        clip = (run[0].clip[run[1]:run[2]] if run is not None
+                else np.concatenate([b.clip for b in batches]))
         tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
         finite = None
         if not np.isfinite(clip).all():

@@ -41,6 +41,7 @@ MODES = frozenset((C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_
 _V, _N, _COL, _T, _F = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY,
                         C.GL_TEXTURE_COORD_ARRAY, C.GL_FOG_COORD_ARRAY)
 _CACHE_MAX = 64
+_PLANES = tuple(C.GL_CLIP_PLANE0 + i for i in range(8))
 _EYE4 = np.eye(4)
 
 
@@ -153,33 +154,57 @@ def _source(ctx, kind: int) -> _Source | None:
 class _Run:
     """The queued batch the last fast draw made, and what a following draw must match.
 
-    ``tbuf`` / ``pbuf`` hold the batch's triangles and provoking vertices with room to
-    grow (``batch.tris`` / ``batch.prov`` are views of their first ``n`` rows), so a run
-    of draws appends in amortized O(1) instead of copying the batch at every draw."""
+    Appended draws' triangles and provoking vertices wait in ``pieces`` (a list append per
+    draw); :meth:`seal` puts them into ``batch.tris`` / ``batch.prov``, in draw order,
+    before anything reads the batch (``Context.flush``, a resubmission over more rows).
+    ``cn`` / ``cc`` / ``mv``: the current normal and colour objects and material version
+    ``state`` was taken with, so that :func:`append_elements` can see they are unchanged
+    without building ``_current``'s tuple."""
 
     __slots__ = ("batch", "sources", "kinds", "state", "lo", "hi", "rows", "epoch",
-                 "tbuf", "pbuf", "n")
+                 "pieces", "cn", "cc", "mv")
 
-    def __init__(self, batch, sources, kinds, state, lo, hi, rows, epoch) -> None:
+    def __init__(self, batch, sources, kinds, state, lo, hi, rows, epoch, ctx) -> None:
         self.batch, self.sources, self.kinds, self.state = batch, sources, kinds, state
         self.lo, self.hi, self.rows, self.epoch = lo, hi, rows, epoch
-        self.tbuf = self.pbuf = None
-        self.n = 0
+        self.pieces: list = []
+        self.cn, self.cc, self.mv = ctx.current_normal, ctx.current_color, ctx.material_version
 
     def append(self, tris: np.ndarray, prov: np.ndarray) -> None:
         """Add triangles (rows counted from ``lo``) to the batch."""
+        self.pieces.append((tris, prov))
+
+    def seal(self, ctx) -> None:
+        """The appended triangles into the batch. A draw loop appends the same kept strip
+        arrays to the same first ones frame after frame (a glutSolidSphere's 15 strips):
+        their concatenation is kept per sequence of arrays (read-only, shared)."""
+        if not self.pieces:
+            return
         b = self.batch
-        n, k = b.tris.shape[0], tris.shape[0]
-        owned = self.tbuf is not None and b.tris.base is self.tbuf and self.n == n
-        if not owned or n + k > self.tbuf.shape[0]:   # submit's arrays are never written
-            cap = max(2 * (n + k), 64)
-            tb, pb = np.empty((cap, 3), b.tris.dtype), np.empty(cap, b.prov.dtype)
-            tb[:n], pb[:n] = b.tris, b.prov
-            self.tbuf, self.pbuf = tb, pb
-        self.tbuf[n:n + k] = tris
-        self.pbuf[n:n + k] = prov
-        self.n = n + k
-        b.tris, b.prov = self.tbuf[:n + k], self.pbuf[:n + k]
+        key = (id(b.tris), id(b.prov), *(id(t) for t, _ in self.pieces))
+        cache = ctx.__dict__.setdefault("_fastdraw_sealed", {})
+        got = cache.get(key)
+        if (got is None or got[0] is not b.tris or got[1] is not b.prov
+                or any(x[0] is not y[0] or x[1] is not y[1]
+                       for x, y in zip(got[2], self.pieces, strict=True))):
+            tris = np.concatenate([b.tris, *(t for t, _ in self.pieces)])
+            prov = np.concatenate([b.prov, *(p for _, p in self.pieces)])
+            got = (b.tris, b.prov, tuple(self.pieces), tris, prov)
+            if not (b.tris.flags.writeable or b.prov.flags.writeable
+                    or any(t.flags.writeable or p.flags.writeable for t, p in self.pieces)):
+                tris.flags.writeable = prov.flags.writeable = False
+                if len(cache) >= _CACHE_MAX:
+                    cache.clear()
+                cache[key] = got
+        b.tris, b.prov = got[3], got[4]
+        self.pieces = []
+
+
+def seal(ctx) -> None:
+    """Complete the queued fast-draw batch (``Context.flush`` calls this first)."""
+    run = ctx.__dict__.get("_fastdraw_run")
+    if run is not None and run.pieces:
+        run.seal(ctx)
 
 
 class _Strip:
@@ -226,7 +251,7 @@ def applicable(ctx, mode: int) -> bool:
     """This path draws ``mode`` under the context's current state."""
     return (mode in MODES and ctx.render_mode == C.GL_RENDER and ctx.list_compiling is None
             and not _lines.unfilled(ctx)
-            and not any(ctx.caps.get(C.GL_CLIP_PLANE0 + i) for i in range(8))
+            and not any(map(ctx.caps.get, _PLANES))
             and not ctx.caps[C.GL_POLYGON_OFFSET_FILL]
             and not (ctx.client_caps[C.GL_EDGE_FLAG_ARRAY] and C.GL_EDGE_FLAG_ARRAY in ctx.arrays)
             and not (ctx.caps[C.GL_TEXTURE_2D] and (
@@ -263,6 +288,8 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
         # no call but this one (and glGet*, or the unchanged current values) since the
         # run's last draw: the same arrays, state and applicability
         return _extend(ctx, run, mode, index, triangulate)
+    if run is not None:
+        run.seal(ctx)   # its batch may stay queued: its triangles complete
     if not applicable(ctx, mode):
         return False
     caps = ctx.client_caps
@@ -303,7 +330,7 @@ def draw(ctx, mode: int, index: np.ndarray, triangulate) -> bool:
                         _local(strip, lo, mode, triangulate))
         if kept and batch is not None:   # a writable client array: read at every draw
             ctx._fastdraw_run = _Run(batch, sources, kinds, _current(ctx, kinds), lo, hi,
-                                     rows, ctx.draw_epoch)
+                                     rows, ctx.draw_epoch, ctx)
     else:                            # sparse: the rows at the indices, as the general path
         _submit(ctx, sources, kinds, 0, 0, index, (tris, prov))
     return True
@@ -327,6 +354,7 @@ def _extend(ctx, run: _Run, mode: int, index: np.ndarray, triangulate) -> bool:
     if tris.shape[0] == 0:
         return False
     run.epoch = ctx.draw_epoch
+    run.seal(ctx)
     b = run.batch
     # submit the batch again over the union of the rows, grown to twice its rows
     nlo, nhi = min(lo, run.lo), max(hi, run.hi)
@@ -359,13 +387,74 @@ def _submit(ctx, sources, kinds, lo, hi, index, assembled):
     if nrm is None:
         nrm = np.tile(np.array(ctx.current_normal), (m, 1))
     col = got.get(_COL)
-    if col is None:
-        col = np.tile(np.array(ctx.current_color), (m, 1))
+    if col is None:   # the current colour at every row (read-only, as GL.py's _gather)
+        cache = ctx.__dict__.setdefault("_fastdraw_colours", {})
+        key = (tuple(ctx.current_color), m)
+        col = cache.get(key)
+        if col is None:
+            if len(cache) >= _CACHE_MAX:
+                cache.clear()
+            col = cache[key] = np.broadcast_to(np.array(key[0], np.float64), (m, 4))
     last = ctx._pending[-1] if ctx._pending else None
-    # assembled triangles: any triangle mode but the quads' takes submit's triangle path
+    # assembled triangles: any triangle mode but the quads' takes submit's triangle path;
+    # rows of kept arrays (never written) may be transformed at flush
     ctx.submit(C.GL_TRIANGLES, obj, nrm, col, immediate=False, indexed=True,
                texcoords=got.get(_T), fogcoords=got.get(_F),
-               per_vertex_colors=_COL in kinds, assembled=assembled)
+               per_vertex_colors=_COL in kinds, assembled=assembled,
+               defer=index is None and all(s.converted is not None for s in sources))
     if ctx._pending and ctx._pending[-1] is not last:
         return ctx._pending[-1]
     return None
+
+
+def append_elements(ctx, mode, count, type_, indices, triangulate) -> bool:
+    """glDrawElements of read-only client indices that the general entry point would add to
+    the queued run's batch (``draw`` → ``_extend``'s first case): add them, True; anything
+    else, False, with nothing changed (GL.py's ``glDrawElements`` then takes the general
+    path). The same checks in the same order of outcome: no error pending, not compiling
+    a list or inside glBegin / glEnd, the index array (and what it views) read-only with
+    its conversion kept for these (count, type, mode) (``GL._elements_index``), no element
+    buffer bound, no GL call since the run's last draw but glGet* or calls that left the
+    current values as they were, a triangle mode, rows inside the batch's."""
+    run = ctx.__dict__.get("_fastdraw_run")
+    if (run is None or ctx.error or ctx.list_compiling is not None
+            or ctx.begin_mode is not None or type(indices) is not np.ndarray):
+        return False
+    epoch = ctx.draw_epoch + 1   # the call's own flush (GL._run)
+    if not (0 <= epoch - run.epoch <= 1 and ctx._pending and ctx._pending[-1] is run.batch):
+        return False
+    if not (ctx.current_normal is run.cn and ctx.current_color is run.cc
+            and ctx.material_version == run.mv and run.state[2] is None
+            and run.state[3] is None) and run.state != _current(ctx, run.kinds):
+        return False
+    memos = ctx.__dict__.setdefault("_fastdraw_memo", {})
+    memo = memos.get(id(indices))   # this index array appended before (rows lo..hi)
+    if (memo is not None and memo[0] is indices and memo[1] == type_ and memo[2] == count
+            and memo[3] == mode and memo[4] == run.lo and memo[5] == run.hi):
+        if not frozen(indices) or _buffers.state(ctx).bindings[C.GL_ELEMENT_ARRAY_BUFFER]:
+            return False
+        ctx.draw_epoch = run.epoch = epoch
+        run.pieces.append(memo[6])
+        return True
+    got = ctx.__dict__.get("_index_cache")
+    got = got.get((id(indices), type_, count, mode)) if got is not None else None
+    if got is None or got[0] is not indices or not frozen(indices):
+        return False
+    if _buffers.state(ctx).bindings[C.GL_ELEMENT_ARRAY_BUFFER]:
+        return False
+    index, mode_ = got[1], got[2]
+    if mode_ not in MODES or index.shape[0] < 3:
+        return False
+    strip = _strip(ctx, index)
+    if not (run.lo <= strip.lo and strip.hi <= run.hi):
+        return False
+    got = _local(strip, run.lo, mode_, triangulate)
+    if got[0].shape[0] == 0:
+        return False
+    if not index.flags.writeable:   # (kept: the same strip, the next spheres and frames)
+        if len(memos) >= 4 * _CACHE_MAX:
+            memos.clear()
+        memos[id(indices)] = (indices, type_, count, mode, run.lo, run.hi, got)
+    ctx.draw_epoch = run.epoch = epoch
+    run.pieces.append(got)
+    return True
