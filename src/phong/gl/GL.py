@@ -57,6 +57,7 @@ from phong.gl import (
     _lines,
     _missing,
     _multitex,
+    _nullfns,
     _offset,
     _pixels,
     _raster_pos,
@@ -1913,7 +1914,7 @@ def _state_value(ctx, pname: int):
                  or _offset.state_value(ctx, pname) or _raster_pos.state_value(ctx, pname)
                  or _select.state_value(ctx, pname) or _drawpixels.state_value(ctx, pname)
                  or _accum.state_value(ctx, pname) or _feedback.state_value(ctx, pname)
-                 or _multitex.state_value(ctx, pname))
+                 or _multitex.state_value(ctx, pname) or _nullfns.state_value(ctx, pname))
         if found is None:
             raise Fail(GL_INVALID_ENUM)
         return found
@@ -2035,6 +2036,7 @@ _bitmaps.install(globals())     # glBitmap (phong.gl._bitmaps)
 _select.install(globals())      # glRenderMode, glSelectBuffer, the name stack (phong.gl._select)
 _drawpixels.install(globals())  # glDrawPixels, glPixelZoom, glPixelTransfer (phong.gl._drawpixels)
 _accum.install(globals())       # glAccum, glClearAccum (phong.gl._accum)
+_nullfns.install(globals())     # issue 18: typed images, point parameters, queries ... (phong.gl._nullfns)
 
 
 # Calls that do not end Mesa's current immediate-mode primitive (per-vertex state,

@@ -370,6 +370,8 @@ def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.nd
     out = unpack_raw(ctx, pixels, width, height, ncomp, _TYPES[type_])
     if out.dtype.kind == "f":
         return out.astype(np.float64)
+    if out.dtype.kind == "i":   # max(c / (2^(b−1) − 1), −1): Mesa's texstore (measured, §25)
+        return np.maximum(out / float(np.iinfo(out.dtype).max), -1.0)
     return cv.normalize_int_array(out.reshape(-1, ncomp)).reshape(height, width, ncomp)
 
 
@@ -1127,6 +1129,8 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
         rgba8[..., 1:3] = 0
         if img.base == C.GL_INTENSITY:
             rgba8[..., 3] = 255
+    if fmt in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA):   # L = R (§6.1.4; glReadPixels sums)
+        rgba8[..., 1:3] = 0
     h, w = rgba8.shape[:2]
     # (GL_PACK_SWAP_BYTES is not applied: Mesa's glGetTexImage ignores it, measured)
     data = np.ascontiguousarray(_pixels.convert(rgba8, np.zeros((h, w), np.float32), fmt,
@@ -1137,6 +1141,8 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
     if target == C.GL_TEXTURE_3D and img is not None:   # (w, h, d[, n]) as PyOpenGL sizes it
         w, h = img.width, img.height
         return data.reshape((w, h, img.depth, ncomp) if ncomp > 1 else (w, h, img.depth))
+    if target == C.GL_TEXTURE_1D:   # (w[, n]): PyOpenGL sizes a 1D level by its width only
+        return data.reshape((w, ncomp) if ncomp > 1 else (w,))
     return data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
 
 

@@ -1,0 +1,25 @@
+"""Entry points that were NullFunctions before issue 18, installed from their own modules
+(GL.py calls :func:`install` once and asks :func:`state_value` for glGet* pnames):
+PyOpenGL's typed conveniences (phong.gl._typed)."""
+
+from __future__ import annotations
+
+from phong.gl import _typed
+
+MODULES = (_typed,)
+
+
+def install(ns: dict) -> None:
+    """Install every module's entry points into GL.py's namespace ``ns``."""
+    for m in MODULES:
+        m.install(ns)
+
+
+def state_value(ctx, pname: int):
+    """(values, kind) of a glGet* pname one of the modules owns, or None."""
+    for m in MODULES:
+        f = getattr(m, "state_value", None)
+        found = f(ctx, pname) if f is not None else None
+        if found is not None:
+            return found
+    return None
