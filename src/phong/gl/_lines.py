@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.gl import _clipplanes, _offset
+from phong.gl import _clipplanes, _offset, _points
 from phong.gl import _constants as C
 from phong.gl._errors import Fail, enum_arg
 from phong.pipeline.raster import lines as raster_lines
@@ -188,7 +188,8 @@ def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None, key=Non
     back = back[finite] if back is not None else None
     planes = clip_planes(ctx) if mix is None else None
     q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range,
-                            _drawn(point_size(ctx), *POINT_SIZE_RANGE), planes,
+                            _drawn(_points.drawn_size(ctx, point_size(ctx)), *POINT_SIZE_RANGE),
+                            planes,
                             smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]), clipped=mix is not None,
                             zoff=None if zoff is None else zoff[finite])
     if mix is None:

@@ -1,12 +1,12 @@
 """Entry points that were NullFunctions before issue 18, installed from their own modules
 (GL.py calls :func:`install` once and asks :func:`state_value` for glGet* pnames):
-PyOpenGL's typed conveniences (phong.gl._typed)."""
+PyOpenGL's typed conveniences (phong.gl._typed), point parameters (phong.gl._points)."""
 
 from __future__ import annotations
 
-from phong.gl import _typed
+from phong.gl import _points, _typed
 
-MODULES = (_typed,)
+MODULES = (_typed, _points)
 
 
 def install(ns: dict) -> None:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.gl import _clipplanes, _fragment, _lines
+from phong.gl import _clipplanes, _fragment, _lines, _points
 from phong.gl import _constants as C
 from phong.pipeline.raster import core as raster_core
 from phong.pipeline.raster import lines as raster_lines
@@ -72,7 +72,8 @@ def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):
     if vp[2] == 0 or vp[3] == 0:
         return None
     if mode == C.GL_POINTS:
-        d = Direct(mode, None, None, _lines._drawn(_lines.point_size(ctx), *_lines.POINT_SIZE_RANGE),
+        size = _points.drawn_size(ctx, _lines.point_size(ctx))
+        d = Direct(mode, None, None, _lines._drawn(size, *_lines.POINT_SIZE_RANGE),
                    vp, tuple(ctx.depth_range), flat)
     else:
         seg, prov = _lines.segments(mode, clip.shape[0])
