@@ -42,6 +42,7 @@ from phong.gl import (
     _offset,
     _phong_tex,
     _prims,
+    _queries,
     _raster_pos,
     _select,
     _state,
@@ -836,6 +837,8 @@ class Context:
             _bitmaps.flush_cache(self)
         if not self._pending:
             return
+        if _queries.ACTIVE in self.misc:   # an occlusion query counts first (phong.gl._queries)
+            _queries.count_flush(self)
         batches, key = self._pending, self._pending_key
         self._pending, self._pending_key = [], None
         if isinstance(batches[0].expand, _prims.Direct) and _prims.draw(self, batches, key):

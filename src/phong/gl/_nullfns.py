@@ -1,14 +1,14 @@
 """Entry points that were NullFunctions before issue 18, installed from their own modules
 (GL.py calls :func:`install` once and asks :func:`state_value` for glGet* pnames):
-PyOpenGL's typed conveniences (phong.gl._typed), point parameters (phong.gl._points),
+PyOpenGL's typed conveniences (phong.gl._typed), point parameters (phong.gl._points), occlusion queries (phong.gl._queries),
 pixel maps (phong.gl._pixelmap), index / sample coverage / stipple state and PyOpenGL's
 version checks (phong.gl._indexstate)."""
 
 from __future__ import annotations
 
-from phong.gl import _indexstate, _pixelmap, _points, _typed
+from phong.gl import _indexstate, _pixelmap, _points, _queries, _typed
 
-MODULES = (_typed, _points, _pixelmap, _indexstate)
+MODULES = (_typed, _points, _queries, _pixelmap, _indexstate)
 
 
 def install(ns: dict) -> None:
