@@ -55,10 +55,11 @@ def glPixelTransferf(ctx, pname, param):
     except (TypeError, ValueError):
         raise Fail(GL_INVALID_ENUM) from None
     if p in (C.GL_MAP_COLOR, C.GL_MAP_STENCIL, C.GL_INDEX_SHIFT, C.GL_INDEX_OFFSET):
-        from phong.gl import _missing
+        if p != C.GL_MAP_COLOR and param:   # (GL_MAP_COLOR: phong.gl._pixelmap)
+            from phong.gl import _missing
 
-        _missing.warn_once(f"glPixelTransfer({p:#x})", "colour maps and index shifts are "
-                           "state only")
+            _missing.warn_once(f"glPixelTransfer({p:#x})", "stencil maps and index shifts "
+                               "are state only")
         ctx.misc[("pixeltransfer", p)] = param
         return
     if p not in TRANSFER:
@@ -89,10 +90,22 @@ def _transfer(ctx, rgba: np.ndarray) -> np.ndarray:
                       st[C.GL_ALPHA_SCALE]], _F32)
     bias = np.array([st[C.GL_RED_BIAS], st[C.GL_GREEN_BIAS], st[C.GL_BLUE_BIAS],
                      st[C.GL_ALPHA_BIAS]], _F32)
-    if np.array_equal(scale, np.ones(4, _F32)) and not bias.any():
+    mapped = ctx.misc.get(("pixeltransfer", C.GL_MAP_COLOR))
+    if np.array_equal(scale, np.ones(4, _F32)) and not bias.any() and not mapped:
         return rgba.astype(_F32)
-    # in float32 on the CPU, then stored in 8 bits: rint(c·255) (measured)
-    c = np.clip(rgba.astype(_F32) * scale + bias, 0, 1)
+    # in float32 on the CPU, then stored in 8 bits: rint(c·255) (measured); GL_MAP_COLOR's
+    # lookups after scale and bias (phong.gl._pixelmap)
+    if mapped:   # scale and bias in the fragment shader then (an fmuladd), the maps after
+        from phong.gl import _missing, _multitex, _pixelmap
+
+        if _multitex.enabled_units(ctx):
+            _missing.warn_once("GL_MAP_COLOR with texturing", "Mesa's B/A map lookup "
+                               "samples texture 0; phong samples the image")
+        image = rgba.astype(_F32)
+        c = _pixelmap.map_color(ctx, _fma(image, scale, bias), image)
+        return c
+    c = rgba.astype(_F32) * scale + bias
+    c = np.clip(c, 0, 1)
     return np.rint(c * _F32(255)) / _F32(255)
 
 

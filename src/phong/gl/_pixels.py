@@ -274,6 +274,11 @@ def read_pixels(ctx, x, y, width, height, format, type, array=None, outputType=b
         rgba8[y0 - y:y1 - y, x0 - x:x1 - x] = np.rint(np.clip(np.nan_to_num(img, nan=0.0), 0, 1)
                                                       * 255)
         depth[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
+    if ctx.misc.get(("pixeltransfer", C.GL_MAP_COLOR)):   # GL_MAP_COLOR (phong.gl._pixelmap)
+        from phong.gl import _pixelmap
+
+        mapped = _pixelmap.map_color_read(ctx, rgba8.astype(np.float32) / np.float32(255))
+        rgba8 = np.rint(mapped * np.float32(255)).astype(np.uint8)
     data = swap_bytes(ctx, np.ascontiguousarray(convert(rgba8, depth, fmt, type_)))
     if pack is not None:
         raw = data.reshape(-1).view(np.uint8)
