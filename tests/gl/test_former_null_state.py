@@ -53,6 +53,15 @@ def calls(GL):
             ("glSampleCoverage", 1.5, GL.GL_FALSE), ("glGetFloatv", GL.GL_SAMPLE_COVERAGE_VALUE),
             ("glSampleCoverage", -0.5, GL.GL_TRUE), ("glGetFloatv", GL.GL_SAMPLE_COVERAGE_VALUE),
             ("glGetIntegerv", GL.GL_SAMPLE_BUFFERS), ("glGetIntegerv", GL.GL_SAMPLES)]
+    ia = np.arange(6, dtype=np.float32)
+    out += [("glGetIntegerv", GL.GL_INDEX_ARRAY_TYPE), ("glGetIntegerv", GL.GL_INDEX_ARRAY_STRIDE),
+            ("glIndexPointer", GL.GL_FLOAT, 8, ia), ("glGetIntegerv", GL.GL_INDEX_ARRAY_TYPE),
+            ("glGetIntegerv", GL.GL_INDEX_ARRAY_STRIDE), ("glIndexPointer", GL.GL_BYTE, 0, ia),
+            ("glIndexPointer", GL.GL_SHORT, -1, ia), ("glIndexPointerub", ia.astype(np.uint8)),
+            ("glGetIntegerv", GL.GL_INDEX_ARRAY_TYPE), ("glIndexPointerb", ia.astype(np.int8)),
+            ("glGetIntegerv", GL.GL_INDEX_ARRAY_TYPE), ("glIndexPointerd", ia),
+            ("glGetIntegerv", GL.GL_INDEX_ARRAY_TYPE), ("glEnableClientState", GL.GL_INDEX_ARRAY),
+            ("glIsEnabled", GL.GL_INDEX_ARRAY), ("glDisableClientState", GL.GL_INDEX_ARRAY)]
     out += [("glGetPolygonStipple",), ("glPolygonStipple", bytes(range(128))),
             ("glGetPolygonStipple",)]
     out += [(f"glInitGl{v}VERSION",) for v in ("10", "11", "12", "13", "14", "15", "20", "21")]
@@ -97,3 +106,19 @@ def test_imaging_entry_points_are_null_as_on_mesa():
         assert not bool(f)
         with pytest.raises(phong.gl.NullFunctionError):
             f()
+
+
+def test_enabled_index_array_draws_as_mesa(both):
+    def draw(GL):
+        v = np.array([[-0.8, -0.8], [0.8, -0.7], [0.1, 0.9]], np.float32)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_INDEX_ARRAY)
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, v)
+        GL.glIndexPointer(GL.GL_FLOAT, 0, np.array([1, 2, 3], np.float32))
+        GL.glColor3ub(51, 153, 200)   # (0.9 would be a 229.5 tie)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+        GL.glDisableClientState(GL.GL_INDEX_ARRAY)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+
+    ours, theirs = both(draw, 24, 24)
+    assert np.array_equal(ours, theirs)

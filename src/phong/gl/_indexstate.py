@@ -2,7 +2,7 @@
 window (GL 2.1 §2.7: the current index and the index write mask are state; nothing is
 drawn with them, in GL as in phong), glSampleCoverage (no multisample buffers in a GLUT
 window without GLUT_MULTISAMPLE: GL_SAMPLE_BUFFERS 0, so no effect in GL either),
-glGetPolygonStipple, and PyOpenGL's glInitGl*VERSION / glInitImagingARB, answered as
+glIndexPointer*, glGetPolygonStipple, and PyOpenGL's glInitGl*VERSION / glInitImagingARB, answered as
 on Mesa 22.3 (GL 4.5 compatibility: every version True; GL_ARB_imaging is not exposed:
 False, and its entry points are NullFunctions there as here)."""
 
@@ -42,6 +42,16 @@ def glGetPolygonStipple(ctx, mask=None):
                          np.uint8).copy()
 
 
+INDEX_TYPES = (C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)
+
+
+def glIndexPointer(ctx, type, stride, pointer):   # noqa: A002 - GL's name
+    """The colour index array (GL 2.1 §2.8): client state; nothing reads it in RGBA mode."""
+    from phong.gl import _arrays
+
+    return _arrays._set_pointer(ctx, C.GL_INDEX_ARRAY, 1, type, stride, pointer)
+
+
 def state_value(ctx, pname: int):
     if pname == C.GL_CURRENT_INDEX:
         return [ctx.misc.get("current_index", 1.0)], "float"
@@ -70,6 +80,19 @@ def install(ns: dict) -> None:
         ns[scalar.__name__] = command(begin_ok=True)(scalar)
         ns[vector.__name__] = command(begin_ok=True)(vector)
     ns["glIndexMask"] = command()(glIndexMask)
+    from phong.gl import _arrays
+
+    _arrays._TYPES[C.GL_INDEX_ARRAY] = INDEX_TYPES
+    _arrays._SIZES[C.GL_INDEX_ARRAY] = (1,)
+    _arrays._ARRAY_QUERIES[C.GL_INDEX_ARRAY_TYPE] = (C.GL_INDEX_ARRAY, 1)
+    _arrays._ARRAY_QUERIES[C.GL_INDEX_ARRAY_STRIDE] = (C.GL_INDEX_ARRAY, 2)
+    ns["glIndexPointer"] = command(begin_ok=True, compiled=False)(glIndexPointer)
+    # PyOpenGL's typed forms (pointers.py): glIndexPointerb widens to GL_INT
+    for suffix, t in (("b", C.GL_INT), ("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT),
+                      ("s", C.GL_SHORT), ("ub", C.GL_UNSIGNED_BYTE)):
+        name = f"glIndexPointer{suffix}"
+        ns[name] = command(begin_ok=True, compiled=False)(
+            _arrays._typed_pointer(name, C.GL_INDEX_ARRAY, t, 1))
     ns["glSampleCoverage"] = command()(glSampleCoverage)
     ns["glGetPolygonStipple"] = command(compiled=False)(glGetPolygonStipple)
     for v in ("10", "11", "12", "13", "14", "15", "20", "21"):
