@@ -2,13 +2,13 @@
 (GL.py calls :func:`install` once and asks :func:`state_value` for glGet* pnames):
 PyOpenGL's typed conveniences (phong.gl._typed), point parameters (phong.gl._points), occlusion queries (phong.gl._queries),
 pixel maps (phong.gl._pixelmap), index / sample coverage / stipple state and PyOpenGL's
-version checks (phong.gl._indexstate)."""
+version checks (phong.gl._indexstate), glDrawBuffers (phong.gl._drawbuffers)."""
 
 from __future__ import annotations
 
-from phong.gl import _indexstate, _pixelmap, _points, _queries, _typed
+from phong.gl import _drawbuffers, _indexstate, _pixelmap, _points, _queries, _typed
 
-MODULES = (_typed, _points, _queries, _pixelmap, _indexstate)
+MODULES = (_typed, _points, _queries, _pixelmap, _indexstate, _drawbuffers)
 
 
 def install(ns: dict) -> None:
