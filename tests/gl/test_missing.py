@@ -136,18 +136,18 @@ def test_null_function_error_is_openGL_error_under_phong_run(tmp_path):
     prog.write_text(
         "from OpenGL.GL import *\n"
         "from OpenGL.error import NullFunctionError, Error\n"
-        "assert not bool(glGenQueries)\n"
+        "assert not bool(glCreateShader)\n"
         "try:\n"
-        "    glGenQueries(1)\n"
+        "    glCreateShader(GL_VERTEX_SHADER)\n"
         "except NullFunctionError as e:\n"
-        "    assert isinstance(e, Error) and 'glGenQueries' in str(e)\n"
+        "    assert isinstance(e, Error) and 'glCreateShader' in str(e)\n"
         "    print('caught')\n"
-        "glGenQueries(1)\n")
+        "glCreateShader(GL_VERTEX_SHADER)\n")
     r = subprocess.run([sys.executable, "-m", "phong", "run", str(prog), "-o",
                         str(tmp_path / "out.png")], capture_output=True, text=True, timeout=120)
     assert r.returncode == 1
     assert "caught" in r.stdout
-    assert "NullFunctionError" in r.stderr and "glGenQueries" in r.stderr
+    assert "NullFunctionError" in r.stderr and "glCreateShader" in r.stderr
     assert "clip.py" in r.stderr                 # the program's own traceback
 
 
