@@ -50,9 +50,9 @@ def _timed_kernels() -> dict[str, float]:
     times: dict[str, float] = {}
     original = th.run_parts
 
-    def timed(kernel, parts):
+    def timed(kernel, parts, first=None):  # (first: the caller's work meanwhile, counted too)
         t0 = time.perf_counter()
-        original(kernel, parts)
+        original(kernel, parts, *(() if first is None else (first,)))
         name = getattr(kernel, "__name__", str(kernel))
         times[name] = times.get(name, 0.0) + (time.perf_counter() - t0) * 1e3
 

@@ -365,15 +365,20 @@ def test_gouraud_lights_the_vertices_of_drawn_triangles(monkeypatch):
 
     def spy(vis, tris, V):
         used = drawn(vis, tris, V)
-        seen_used = _image.visible(vis, tris, V)[1]
-        assert not (seen_used & ~used).any()  # every vertex the image reads is lit
         assert used.sum() < 0.75 * V  # back faces culled: the selection is used
-        calls.append(used)
+        calls.append((used, type(vis).__name__))
         return used
 
     monkeypatch.setattr(_image, "drawn", spy)
     some = Renderer(160, 120).render(mesh, **kw)
-    assert calls
+    # lit from setup's status alone, while the visibility pass runs (raster.core.visibility's
+    # ``during``): given the Binned of stages 1-4, not the visibility buffer
+    assert [name for _, name in calls] == ["Binned"]
+    won = np.unique(some.triangle[some.triangle >= 0])
+    seen_used = np.zeros(mesh.vertices.shape[0], bool)
+    seen_used[mesh.triangles[won].ravel()] = True
+    assert seen_used.any()
+    assert not (seen_used & ~calls[0][0]).any()  # every vertex the image reads is lit
     monkeypatch.setattr(_image, "drawn", lambda vis, tris, V: np.ones(V, bool))
     every = Renderer(160, 120).render(mesh, **kw)
     np.testing.assert_array_equal(some.color, every.color)

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import threading
+import time
 
 import numpy as np
 import pytest
+from numba import njit
 
-from phong.runtime.threads import interleave, ranges, run_parts
+from phong.runtime.jit import fetch_add
+from phong.runtime.threads import interleave, ranges, run_parts, run_shared
 
 
 def _fill(out, value, start, stop):
@@ -62,3 +65,47 @@ def test_ranges_and_interleave_cover_everything_once():
     items = np.arange(11)
     parts = interleave(items, 3)
     np.testing.assert_array_equal(np.sort(np.concatenate(parts)), items)
+
+
+@njit(nogil=True, cache=True)
+def _take_all(counter, done, step):
+    """Count items step at a time from the shared counter until none are left."""
+    n = done.shape[0]
+    q = fetch_add(counter, step)
+    while q < n:
+        for i in range(q, min(q + step, n)):
+            done[i] += 1
+        q = fetch_add(counter, step)
+
+
+@pytest.mark.parametrize("step", [1, 7])
+def test_run_shared_hands_every_item_to_exactly_one_thread(step):
+    """fetch_add is atomic: with two threads taking items 1 or 7 at a time from one
+    counter, every item is taken once; ``first`` runs on the calling thread before it
+    joins in, and the other thread takes items meanwhile."""
+    done = np.zeros(200_000, np.int64)
+    counter = np.zeros(1, np.int64)
+    ran = []
+
+    def first():  # wait (up to 10 s) for the worker to take items meanwhile
+        t0 = time.monotonic()
+        while counter[0] == 0 and time.monotonic() - t0 < 10.0:
+            time.sleep(0.001)
+        ran.append((threading.get_ident(), int(counter[0])))
+
+    _take_all(np.zeros(1, np.int64), np.zeros(1, np.int64), step)  # compiled before
+    run_shared(_take_all, (counter, done, step), 2, first)
+    np.testing.assert_array_equal(done, 1)
+    assert counter[0] >= done.shape[0]
+    (ident, taken_meanwhile), = ran
+    assert ident == threading.get_ident()
+    assert taken_meanwhile > 0
+
+
+def test_run_shared_on_one_thread_runs_first_then_the_kernel():
+    done = np.zeros(100, np.int64)
+    order = []
+    run_shared(lambda c, d: (order.append("kernel"), d.__iadd__(1)), (np.zeros(1), done), 1,
+               lambda: order.append("first"))
+    assert order == ["first", "kernel"]
+    np.testing.assert_array_equal(done, 1)

@@ -36,7 +36,7 @@ from phong.pipeline.light import (
 from phong.pipeline.light import lanes as _lanes
 from phong.pipeline.raster import Fragments, RasterTarget
 from phong.pipeline.raster import _kernels as _raster_kernels
-from phong.pipeline.raster.core import Visibility, visibility
+from phong.pipeline.raster.core import visibility
 from phong.pipeline.resolve import fragments as _resolve
 from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
@@ -333,14 +333,26 @@ class Renderer:
             clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False)[1]
         tris = mesh.triangles
 
+        scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target)
+        early: list = []
+
+        def light_vertices(b) -> None:
+            """Gouraud's vertex lighting when it needs only setup's status (the vertices
+            of triangles drawn): on this thread while the others start rasterizing."""
+            if _light_all_vertices(eye.V, _image.covered_bound(b)):
+                early.append(scene.image_inputs(shading, mesh, b, bg, light_all=True))
+
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
                          cull=cull, indices_checked=True,  # a Mesh checks its indices
-                         clear_depth=1.0)
+                         clear_depth=1.0,
+                         during=light_vertices if shading == "gouraud" and tex is None else None)
         del clip  # (V, 4) float64: not needed past the rasterizer, freed before lighting
-        scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target)
         # Everything per pixel is computed on first use, from the visibility buffer: the
         # image straight from it (phong._image), fragments and terms through Fragments.
-        inputs = scene.image_inputs(shading, mesh, vis, bg) if tex is None else None
+        if early:
+            inputs = early[0]
+        else:
+            inputs = scene.image_inputs(shading, mesh, vis, bg) if tex is None else None
 
         H, W = self.height, self.width
         target = self.target
@@ -622,11 +634,14 @@ class _Scene:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
 
-    def image_inputs(self, shading: str, mesh: Mesh, vis: Visibility,
-                     background: np.ndarray) -> _image.ImageInputs | None:
-        """What phong._image needs to draw ``vis`` in this shading, computing the vertex
-        (Gouraud) or triangle (flat) colours of the visible triangles; None when the
-        material varies per point (then the image is resolved through Fragments)."""
+    def image_inputs(self, shading: str, mesh: Mesh, vis, background: np.ndarray,
+                     light_all: bool | None = None) -> _image.ImageInputs | None:
+        """What phong._image needs to draw ``vis`` (a Visibility) in this shading, computing
+        the vertex (Gouraud) or triangle (flat) colours of the visible triangles; None when
+        the material varies per point (then the image is resolved through Fragments).
+        ``light_all``: Gouraud lights the vertices of every triangle drawn (True: ``vis``
+        may be the Binned of stages 1-4, before the visibility pass) or of the visible ones
+        only (False); None: decided by the pixels covered."""
         tables = uniform_tables(self.lights, self.material, self.model, self.back_material)
         if tables is None:
             return None
@@ -638,7 +653,9 @@ class _Scene:
             return _image.ImageInputs(_image.LIGHT, tris, vis.front_facing, none4, self.eye.P,
                                       self.eye.N, *tables, background)
         if shading == "gouraud":
-            if not _light_all_vertices(V, vis.count):
+            if light_all is None:
+                light_all = _light_all_vertices(V, vis.count)
+            if not light_all:
                 used = _image.visible(vis, tris, V)[1]
             else:  # vertices of triangles not culled (back faces culled: about half)
                 used = _image.drawn(vis, tris, V)

@@ -7,10 +7,11 @@ import operator
 import numpy as np
 from llvmlite import ir
 from numba import njit, types
+from numba.core import cgutils
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "smin", "smax", "like", "tiny"]
+__all__ = ["helper", "smin", "smax", "like", "tiny", "fetch_add"]
 
 
 def helper(fn):
@@ -94,3 +95,22 @@ def tiny(typingctx, ref):
         return ir.Constant(context.get_value_type(ty), value)
 
     return signature(ty, ref), codegen
+
+
+@intrinsic
+def fetch_add(typingctx, counter, value):
+    """counter[0] += value atomically; returns the value before. Threads running one kernel
+    on the same list of work take the next items this way (threads.run_shared), so the
+    one that finishes first takes more, whatever the machine's load."""
+    if not (isinstance(counter, types.Array) and counter.dtype == types.int64
+            and isinstance(value, types.Integer)):
+        return None
+
+    def codegen(context, builder, sig, args):
+        ary = context.make_array(sig.args[0])(context, builder, args[0])
+        ptr = cgutils.get_item_pointer(context, builder, sig.args[0], ary,
+                                       [context.get_constant(types.intp, 0)])
+        v = context.cast(builder, args[1], sig.args[1], types.int64)
+        return builder.atomic_rmw("add", ptr, v, "monotonic")
+
+    return signature(types.int64, counter, value), codegen

@@ -13,8 +13,8 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["n_threads", "run_parts", "ranges", "shares", "interleave", "ro", "fill",
-           "before_run"]
+__all__ = ["n_threads", "run_parts", "run_shared", "ranges", "shares", "interleave", "ro",
+           "fill", "before_run"]
 
 _FILL_MIN = 1 << 21  # bytes below which one thread fills
 
@@ -64,7 +64,7 @@ class _Pool:
         self.busy = threading.Lock()
         self.workers: list[_Worker] = []
 
-    def run(self, kernel: Callable, parts: Sequence[tuple]) -> bool:
+    def run(self, kernel: Callable, parts: Sequence[tuple], first: Callable | None = None) -> bool:
         if not self.busy.acquire(blocking=False):
             return False
         try:
@@ -74,6 +74,8 @@ class _Pool:
             for w, p in zip(used, parts[1:], strict=True):
                 w.start(kernel, p)
             try:
+                if first is not None:
+                    first()
                 kernel(*parts[0])
             finally:
                 errors = [w.join() for w in used]
@@ -121,19 +123,34 @@ def before_run(hook: Callable) -> None:
     _BEFORE_RUN.append(hook)
 
 
-def run_parts(kernel: Callable, parts: Sequence[tuple]) -> None:
-    """kernel(*p) for every p in parts, concurrently; the calling thread takes parts[0]."""
+def run_parts(kernel: Callable, parts: Sequence[tuple], first: Callable | None = None) -> None:
+    """kernel(*p) for every p in parts, concurrently; the calling thread takes parts[0]
+    (after calling ``first()``, if given, while the other threads already run theirs)."""
     global _POOL
     for hook in _BEFORE_RUN:
         hook(kernel)
     if len(parts) == 1:
+        if first is not None:
+            first()
         kernel(*parts[0])
         return
     if _POOL is None or _POOL.pid != os.getpid():
         _POOL = _Pool()
-    if not _POOL.run(kernel, parts):  # another thread is using the workers
+    if not _POOL.run(kernel, parts, first):  # another thread is using the workers
+        if first is not None:
+            first()
         for p in parts:
             kernel(*p)
+
+
+def run_shared(kernel: Callable, args: tuple, threads: int,
+               first: Callable | None = None) -> None:
+    """kernel(*args) on ``threads`` threads at once, for a kernel whose calls share their
+    work through a counter in args (jit.fetch_add): each takes the next items until none
+    are left, so the threads finish together however the machine schedules them (a
+    static split waits for the slowest). ``first()``: work of the calling thread's own,
+    done before it joins in (the others start meanwhile)."""
+    run_parts(kernel, [args] * max(1, threads), first)
 
 
 def ranges(n: int, parts: int) -> list[tuple[int, int]]:

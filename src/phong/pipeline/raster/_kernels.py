@@ -47,13 +47,14 @@ from phong.pipeline.raster.tables import (
     Z_Y,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import helper, smax, smin
+from phong.runtime.jit import fetch_add, helper, smax, smin
 
 FIX = 256
 # bounding boxes narrower than this are rasterized pixel by pixel: up to two blocks of
 # LANES a row beat solving the span (three divisions a row)
 SMALL = 16
 LANES = 8  # pixels per depth-test block: one AVX-512 vector of float64
+GRAB = 8  # tiles a thread takes at a time from a shared list (raster_tiles, packed_tiles)
 
 
 @helper
@@ -362,8 +363,10 @@ def coverage_setup(s, tris, verts, x0, x1, y0, y1):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
-                 depth, vis, func, write, zlo, zhi, clear, tiles, tile_count):
-    """Visibility pass over the tiles listed in tiles (one thread's share).
+                 depth, vis, func, write, zlo, zhi, clear, tiles, tile_count, grab):
+    """Visibility pass over the tiles listed in tiles: all of them (grab empty: one
+    thread's share), or, shared by the threads running it at once, the next GRAB of them
+    while any are left (grab (1,) int64: the count taken so far, jit.fetch_add).
 
     Per tile: triangles in submission order, exact coverage, early depth test. vis is
     tile-major (tile k owns vis[k·ts², (k+1)·ts²)) and gets the bin entry index of the
@@ -377,96 +380,102 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
     # LANES of padding: the last block of a span may run past the tile's last pixel
     ldepth = np.empty(ts * ts + LANES, np.float32)
     lvis = np.empty(ts * ts + LANES, np.int32)
-    for q in range(tiles.shape[0]):
-        k = tiles[q]
-        e_start = tile_start[k]
-        e_end = tile_start[k + 1]
-        # _tile_rect written out: the image kernels call it with a read-only region, this
-        # kernel with a writable one, so calling it here compiled it twice
-        ty = k // ntx
-        x0 = region[0] + (k - ty * ntx) * ts
-        y0 = region[1] + ty * ts
-        x1 = smin(x0 + ts, region[2])
-        y1 = smin(y0 + ts, region[3])
-        if e_start == e_end:
-            tile_count[k] = 0
+    nq = tiles.shape[0]
+    shared = grab.shape[0] > 0
+    q0 = fetch_add(grab, GRAB) if shared else 0
+    while q0 < nq:
+        q1 = smin(q0 + GRAB, nq) if shared else nq
+        for q in range(q0, q1):
+            k = tiles[q]
+            e_start = tile_start[k]
+            e_end = tile_start[k + 1]
+            # _tile_rect written out: the image kernels call it with a read-only region, this
+            # kernel with a writable one, so calling it here compiled it twice
+            ty = k // ntx
+            x0 = region[0] + (k - ty * ntx) * ts
+            y0 = region[1] + ty * ts
+            x1 = smin(x0 + ts, region[2])
+            y1 = smin(y0 + ts, region[3])
+            if e_start == e_end:
+                tile_count[k] = 0
+                if clearing:
+                    for j in range(y0, y1):
+                        dst = np.uint64(j * stride + x0)
+                        for u in range(np.uint64(x1 - x0)):
+                            depth[dst + u] = zclear
+                continue
+            # explicit loops, not slices: slicing costs seconds of compile time
+            vbase = k * ts * ts
+            for p in range(ts * ts):
+                lvis[p] = -1
             if clearing:
-                for j in range(y0, y1):
-                    dst = np.uint64(j * stride + x0)
+                for u in range(np.uint64(ts * ts)):
+                    ldepth[u] = zclear
+            else:
+                for j in range(y0, y1):  # unsigned indices: contiguous copies, not gathers
+                    src = np.uint64(j * stride + x0)
+                    dst = np.uint64((j - y0) * ts)
                     for u in range(np.uint64(x1 - x0)):
-                        depth[dst + u] = zclear
-            continue
-        # explicit loops, not slices: slicing costs seconds of compile time
-        vbase = k * ts * ts
-        for p in range(ts * ts):
-            lvis[p] = -1
-        if clearing:
-            for u in range(np.uint64(ts * ts)):
-                ldepth[u] = zclear
-        else:
-            for j in range(y0, y1):  # unsigned indices: contiguous copies, not gathers
-                src = np.uint64(j * stride + x0)
-                dst = np.uint64((j - y0) * ts)
-                for u in range(np.uint64(x1 - x0)):
-                    ldepth[dst + u] = depth[src + u]
-        for e in range(e_start, e_end):
-            s = items[e]
-            (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
-             jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
-            if ihi - ilo < SMALL:
-                # narrow box: test every pixel of the row (no divisions), a multiple of
-                # LANES of them as in _raster_span (its lane body written out again: an
-                # inline helper taking the tile buffers made both loops much slower)
+                        ldepth[dst + u] = depth[src + u]
+            for e in range(e_start, e_end):
+                s = items[e]
+                (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
+                 jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
+                if ihi - ilo < SMALL:
+                    # narrow box: test every pixel of the row (no divisions), a multiple of
+                    # LANES of them as in _raster_span (its lane body written out again: an
+                    # inline helper taking the tile buffers made both loops much slower)
+                    for j in range(jlo, jhi + 1):
+                        r1 = B1 * j + C1
+                        r2 = B2 * j + C2
+                        zc = za + np.float64(j) * zy
+                        e0 = A0 * ilo + B0 * j + C0
+                        e1 = A1 * ilo + r1
+                        e2 = A2 * ilo + r2
+                        p0 = np.uint64((j - y0) * ts + ilo - x0)
+                        w = np.uint64(smax(ihi - ilo + 1, 0))
+                        for u in range((w + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1)):
+                            du = np.int64(u)
+                            z = smin(smax(zc + np.float64(ilo + du) * zx, zlo), zhi)
+                            zf = np.float32(z)
+                            p = p0 + u
+                            d = ldepth[p]
+                            v = lvis[p]
+                            inside = ((e0 + A0 * du) | (e1 + A1 * du) | (e2 + A2 * du)) >= 0
+                            ok = (u < w) & inside & _depth_pass(func, zf, d)
+                            lvis[p] = e if ok else v
+                            ldepth[p] = zf if (ok & write) else d
+                    continue
+                # |1/A| for the span estimates (0 when A == 0: that edge needs none), written
+                # out rather than a helper: one compiled function less
+                v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
+                v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
+                v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
                 for j in range(jlo, jhi + 1):
+                    r0 = B0 * j + C0
                     r1 = B1 * j + C1
                     r2 = B2 * j + C2
+                    lo, hi = _clamp_span(A0, v0, r0, ilo, ihi)
+                    lo, hi = _clamp_span(A1, v1, r1, lo, hi)
+                    lo, hi = _clamp_span(A2, v2, r2, lo, hi)
+                    if lo > hi:
+                        continue
                     zc = za + np.float64(j) * zy
-                    e0 = A0 * ilo + B0 * j + C0
-                    e1 = A1 * ilo + r1
-                    e2 = A2 * ilo + r2
-                    p0 = np.uint64((j - y0) * ts + ilo - x0)
-                    w = np.uint64(smax(ihi - ilo + 1, 0))
-                    for u in range((w + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1)):
-                        du = np.int64(u)
-                        z = smin(smax(zc + np.float64(ilo + du) * zx, zlo), zhi)
-                        zf = np.float32(z)
-                        p = p0 + u
-                        d = ldepth[p]
-                        v = lvis[p]
-                        inside = ((e0 + A0 * du) | (e1 + A1 * du) | (e2 + A2 * du)) >= 0
-                        ok = (u < w) & inside & _depth_pass(func, zf, d)
-                        lvis[p] = e if ok else v
-                        ldepth[p] = zf if (ok & write) else d
-                continue
-            # |1/A| for the span estimates (0 when A == 0: that edge needs none), written
-            # out rather than a helper: one compiled function less
-            v0 = 1.0 / np.float64(abs(A0)) if A0 != 0 else 0.0
-            v1 = 1.0 / np.float64(abs(A1)) if A1 != 0 else 0.0
-            v2 = 1.0 / np.float64(abs(A2)) if A2 != 0 else 0.0
-            for j in range(jlo, jhi + 1):
-                r0 = B0 * j + C0
-                r1 = B1 * j + C1
-                r2 = B2 * j + C2
-                lo, hi = _clamp_span(A0, v0, r0, ilo, ihi)
-                lo, hi = _clamp_span(A1, v1, r1, lo, hi)
-                lo, hi = _clamp_span(A2, v2, r2, lo, hi)
-                if lo > hi:
-                    continue
-                zc = za + np.float64(j) * zy
-                _raster_span(ldepth, lvis, (j - y0) * ts, x0, lo, hi, zc, zx, zlo, zhi,
-                             func, write, e)
-        if write or clearing:
-            for j in range(y0, y1):
-                src = np.uint64((j - y0) * ts)
-                dst = np.uint64(j * stride + x0)
-                for u in range(np.uint64(x1 - x0)):
-                    depth[dst + u] = ldepth[src + u]
-        n = 0
-        for u in range(np.uint64(ts * ts)):
-            e = lvis[u]
-            vis[np.uint64(vbase) + u] = e
-            n += e >= 0
-        tile_count[k] = n
+                    _raster_span(ldepth, lvis, (j - y0) * ts, x0, lo, hi, zc, zx, zlo, zhi,
+                                 func, write, e)
+            if write or clearing:
+                for j in range(y0, y1):
+                    src = np.uint64((j - y0) * ts)
+                    dst = np.uint64(j * stride + x0)
+                    for u in range(np.uint64(x1 - x0)):
+                        depth[dst + u] = ldepth[src + u]
+            n = 0
+            for u in range(np.uint64(ts * ts)):
+                e = lvis[u]
+                vis[np.uint64(vbase) + u] = e
+                n += e >= 0
+            tile_count[k] = n
+        q0 = fetch_add(grab, GRAB) if shared else nq
 
 
 @helper

@@ -23,7 +23,7 @@ turns it into :class:`Fragments` (stage 6) only when asked. :func:`rasterize` is
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,7 +33,7 @@ from phong.pipeline.raster._kernels import bin_triangles, raster_tiles, resolve_
 from phong.pipeline.raster.tables import V_XW, V_YW, V_Z
 from phong.pipeline.raster.target import RasterTarget
 from phong.runtime import warmup as _warmup
-from phong.runtime.threads import interleave, n_threads, ranges, ro, run_parts
+from phong.runtime.threads import interleave, n_threads, ranges, ro, run_parts, run_shared
 
 __all__ = ["rasterize", "visibility", "binned", "window_vertices", "Binned", "Visibility", "Fragments",
            "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]
@@ -429,19 +429,26 @@ def visibility(
     clear_depth: float | None = None,
     guard_band: float = GUARD_BAND,
     depth_frame: np.ndarray | None = None,
+    during: Callable[[Binned], None] | None = None,
 ) -> Visibility:
     """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
     the winner of every pixel recorded; resolving them is left to the caller.
     ``indices_checked``: the caller guarantees 0 <= triangles < V (a phong Mesh does).
     ``clear_depth``: clear the depth buffer to this value first, as
     ``target.clear_depth`` does (when the viewport is the whole target, within the
-    visibility pass itself: the buffer is written once, not cleared then read)."""
+    visibility pass itself: the buffer is written once, not cleared then read).
+    ``during(binned)``: work of the caller's that needs stages 1-4 only (the setup status:
+    Gouraud's vertex lighting), done on the calling thread while the other threads
+    start the visibility pass, before it joins them."""
     b = binned(target, clip, triangles, viewport, depth_range, cull, front_face, depth_test,
                depth_func, depth_write, indices_checked=indices_checked,
                clear_depth=clear_depth, guard_band=guard_band, depth_frame=depth_frame)
     T, V, W, H, ntx, region, zlo, zhi = b.T, b.V, b.width, b.height, b.ntx, b.region, b.zlo, b.zhi
     ntiles = b.ntiles
+    first = None if during is None else (lambda: during(b))
     if b.empty:
+        if first is not None:
+            first()
         return Visibility(T, V, b.tris, b.verts, b.sweight, b.sorig, b.tile_start, b.items,
                           region, ntx, W, H, np.full(ntiles * TILE * TILE, -1, np.int32),
                           np.zeros(ntiles, np.int64), [], zlo, zhi, b.front_facing, b.status)
@@ -457,10 +464,13 @@ def visibility(
     # the tiles with triangles (and, when clearing, the others)
     busy = np.arange(ntiles, dtype=np.int64) if clear >= 0.0 else np.flatnonzero(per_tile)
     work = len(items) + (ntiles if clear >= 0.0 else 0)
-    parts = interleave(busy, threads if work >= 64 else 1)
-    run_parts(raster_tiles, [(tris_all, verts_all, tile_start, items, region, TILE,
-                              ntx, W, depth, vis, func, write, zlo, zhi, clear, p, tile_count)
-                             for p in parts])
+    used = threads if work >= 64 else 1
+    parts = interleave(busy, used)  # each thread's tiles, for the passes after this one
+    # the threads take the tiles GRAB at a time from one list (an even split waits for the
+    # later thread: the one woken, or the one that did ``during`` first)
+    run_shared(raster_tiles, (tris_all, verts_all, tile_start, items, region, TILE, ntx, W,
+                              depth, vis, func, write, zlo, zhi, clear, busy, tile_count,
+                              np.zeros(1, np.int64)), used, first)
 
     return Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
                       ntx, W, H, vis, tile_count, parts, zlo, zhi, front, status)

@@ -61,7 +61,14 @@ from phong.pipeline.pixel import (
     unit3,
     unit_to_u8,
 )
-from phong.pipeline.raster._kernels import _entry_edges, _entry_setup, _tile_rect, entry_map, entry_row
+from phong.pipeline.raster._kernels import (
+    GRAB,
+    _entry_edges,
+    _entry_setup,
+    _tile_rect,
+    entry_map,
+    entry_row,
+)
 from phong.pipeline.raster.core import TILE, Visibility
 from phong.pipeline.raster.tables import (
     ENTRY_COLS,
@@ -71,8 +78,8 @@ from phong.pipeline.raster.tables import (
     TRI,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import helper, smax
-from phong.runtime.threads import interleave, n_threads, ro, run_parts, shares
+from phong.runtime.jit import fetch_add, helper, smax, smin
+from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared, shares
 
 __all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "drawn"]
 
@@ -341,10 +348,12 @@ def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
-                 vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out32, left):
+                 vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out32, left,
+                 grab):
     """The RGBA8 image of flat or Gouraud colours (one colour set) of the listed tiles, as
     packed 32-bit pixels, each value the run path's bit for bit; left[k] = True for a tile
-    it leaves to image_tiles (it has a clipped winner).
+    it leaves to image_tiles (it has a clipped winner). grab: as raster_tiles' (empty: all
+    the listed tiles; (1,) int64: the threads share them, GRAB at a time).
 
     Per run of pixels won by one entry, the Gouraud loop runs to a multiple of LANES: the
     lanes past the run's end write pixels of rowbuf that later runs overwrite, and in
@@ -358,63 +367,69 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     two_side = mode == INTERPOLATE and flags[1]
-    for q in range(tiles.shape[0]):
-        k = tiles[q]
-        x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
-        if ne == 0:
-            _fill_rows(out32, x0, x1, y0, y1, H, bg32)
-            continue
-        for j in range(y0, y1):
-            fj = np.float64(j)
-            rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
-            starts = _run_starts(vis, rb, nx)
-            hi = np.uint64(0)
-            while hi < nx:  # the run [lo, hi) of row pixels
-                lo = hi
-                hi = _run_end(starts, lo)
-                e = np.int64(vis[rb + lo])
-                if e < 0:
-                    for u in range(lo, hi):
-                        rowbuf[u] = bg32
-                    continue
-                st = items[e]  # unclipped: setup triangle st is input triangle st
-                if st >= T:
-                    left[k] = True
+    nq = tiles.shape[0]
+    shared = grab.shape[0] > 0
+    q0 = fetch_add(grab, GRAB) if shared else 0
+    while q0 < nq:
+        q1 = smin(q0 + GRAB, nq) if shared else nq
+        for q in range(q0, q1):
+            k = tiles[q]
+            x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
+            if ne == 0:
+                _fill_rows(out32, x0, x1, y0, y1, H, bg32)
+                continue
+            for j in range(y0, y1):
+                fj = np.float64(j)
+                rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
+                starts = _run_starts(vis, rb, nx)
+                hi = np.uint64(0)
+                while hi < nx:  # the run [lo, hi) of row pixels
+                    lo = hi
+                    hi = _run_end(starts, lo)
+                    e = np.int64(vis[rb + lo])
+                    if e < 0:
+                        for u in range(lo, hi):
+                            rowbuf[u] = bg32
+                        continue
+                    st = items[e]  # unclipped: setup triangle st is input triangle st
+                    if st >= T:
+                        left[k] = True
+                        break
+                    t = np.int64(st)
+                    if mode == PER_TRIANGLE:
+                        px = _pack(unit_to_u8(attr[t, 0]), unit_to_u8(attr[t, 1]),
+                                   unit_to_u8(attr[t, 2]), unit_to_u8(attr[t, 3]))
+                        for u in range(lo, hi):
+                            rowbuf[u] = px
+                        continue
+                    le = e - e_start
+                    if not done[le]:
+                        _entry_edges(st, stris, verts, tab, le)  # as lit_tiles calls it
+                        done[le] = True
+                    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
+                    swapped = tab[le, KIND] != KIND_IDENTITY
+                    off = V if (two_side and not front_facing[t]) else 0
+                    i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
+                    r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
+                    g0, g1, g2 = attr[i0, 1], attr[i1, 1], attr[i2, 1]
+                    c0, c1, c2 = attr[i0, 2], attr[i1, 2], attr[i2, 2]
+                    d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
+                    for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))):
+                        fi = np.float64(u) + np.float64(x0)
+                        b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                                                     swapped)
+                        # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
+                        # colours clamped to [0, 1] round to 0..255 as their clamped value does
+                        rowbuf[u] = _pack_unit(lerp3(b0, b1, b2, r0, r1, r2),
+                                               lerp3(b0, b1, b2, g0, g1, g2),
+                                               lerp3(b0, b1, b2, c0, c1, c2),
+                                               lerp3(b0, b1, b2, d0, d1, d2))
+                if left[k]:
                     break
-                t = np.int64(st)
-                if mode == PER_TRIANGLE:
-                    px = _pack(unit_to_u8(attr[t, 0]), unit_to_u8(attr[t, 1]),
-                               unit_to_u8(attr[t, 2]), unit_to_u8(attr[t, 3]))
-                    for u in range(lo, hi):
-                        rowbuf[u] = px
-                    continue
-                le = e - e_start
-                if not done[le]:
-                    _entry_edges(st, stris, verts, tab, le)  # as lit_tiles calls it
-                    done[le] = True
-                e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
-                swapped = tab[le, KIND] != KIND_IDENTITY
-                off = V if (two_side and not front_facing[t]) else 0
-                i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
-                r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
-                g0, g1, g2 = attr[i0, 1], attr[i1, 1], attr[i2, 1]
-                c0, c1, c2 = attr[i0, 2], attr[i1, 2], attr[i2, 2]
-                d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
-                for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))):
-                    fi = np.float64(u) + np.float64(x0)
-                    b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                                                 swapped)
-                    # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
-                    # colours clamped to [0, 1] round to 0..255 as their clamped value does
-                    rowbuf[u] = _pack_unit(lerp3(b0, b1, b2, r0, r1, r2),
-                                           lerp3(b0, b1, b2, g0, g1, g2),
-                                           lerp3(b0, b1, b2, c0, c1, c2),
-                                           lerp3(b0, b1, b2, d0, d1, d2))
-            if left[k]:
-                break
-            row8 = np.uint64(H - 1 - j)
-            for u in range(np.uint64(x1 - x0)):
-                out32[row8, np.uint64(x0) + u] = rowbuf[u]
+                row8 = np.uint64(H - 1 - j)
+                for u in range(np.uint64(x1 - x0)):
+                    out32[row8, np.uint64(x0) + u] = rowbuf[u]
+        q0 = fetch_add(grab, GRAB) if shared else nq
 
 
 def _vis_example():
@@ -437,7 +452,7 @@ def _packed_example():
 warmup.example(packed_tiles, lambda: (
     *_vis_example(), np.int64(0), *_mesh_example(), warmup.empty(0, 4, dtype=np.float32),
     warmup.empty(4, dtype=np.bool_), warmup.empty(4, dtype=np.float32), _packed_example(),
-    warmup.empty(0, dtype=np.bool_, readonly=False)))
+    warmup.empty(0, dtype=np.bool_, readonly=False), warmup.empty(1, dtype=np.int64, readonly=False)))
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -690,7 +705,9 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
         colours = (np.int64(ip.mode),) + mesh + (
             ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags), outs[0], outs[2])
         left = np.zeros(ntiles, np.bool_)
-        run_parts(packed_tiles, [args + (p,) + colours + (left,) for p in parts])
+        # the threads take the tiles GRAB at a time from one list (see raster_tiles)
+        run_shared(packed_tiles, args + (np.arange(ntiles, dtype=np.int64),) + colours
+                   + (left, np.zeros(1, np.int64)), len(parts))
         if not left.any():
             return
         parts = interleave(np.flatnonzero(left), len(parts))
@@ -710,9 +727,17 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
     run_parts(image_tiles, [args + (p,) + rest for p in parts])
 
 
-def drawn(vis: Visibility, tris: np.ndarray, V: int) -> np.ndarray:
+def covered_bound(b) -> int:
+    """An upper bound of the pixels a visibility pass over Binned ``b`` covers: those of
+    the tiles with a bin entry, known before the pass (Gouraud chooses from it which
+    vertices to light while the pass runs; too many lit costs time, not colours)."""
+    return int(np.count_nonzero(np.diff(b.tile_start))) * TILE * TILE
+
+
+def drawn(vis, tris: np.ndarray, V: int) -> np.ndarray:
     """(V,) bool: the vertices of triangles setup did not cull (a superset of those of
-    :func:`visible` triangles, found in one pass over the triangles, not the pixels)."""
+    :func:`visible` triangles, found in one pass over the triangles, not the pixels);
+    ``vis``: a Visibility or the Binned before it (only its setup status is read)."""
     used = np.zeros(V, np.bool_)
     T = tris.shape[0]
     run_parts(mark_drawn, [(ro(vis.status), ro(np.ascontiguousarray(tris, dtype=np.int64)),
