@@ -263,6 +263,7 @@ class Renderer:
     def __init__(self, width: int = 512, height: int = 512) -> None:
         self.width, self.height = _check_size(width, height)
         self.target = RasterTarget(self.width, self.height)
+        self._last = _LastInputs()
 
     def render(
         self,
@@ -321,8 +322,7 @@ class Renderer:
             raise ValueError("model_matrix must be a finite 4×4 matrix")
         modelview = camera.view @ M
         projection = camera.projection_for(self.width, self.height)
-        eye_lights = lights if lights_in_eye_space else tuple(
-            lt.transformed(camera.view, stored=np.float32) for lt in lights)
+        eye_lights = lights if lights_in_eye_space else self._last.eye_lights(lights, camera.view)
 
         # Phong reads every vertex's eye position and normal; flat and Gouraud compute
         # them when needed (_EyeSpace), Gouraud only at the vertices it lights
@@ -333,7 +333,8 @@ class Renderer:
             clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False)[1]
         tris = mesh.triangles
 
-        scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target)
+        scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target,
+                       self._last)
         early: list = []
 
         def light_vertices(b) -> None:
@@ -482,6 +483,56 @@ def _split(cols: np.ndarray, want) -> dict[str, np.ndarray]:
     return {k: cols[:, 4 * i: 4 * i + 4] for i, k in enumerate(want)}
 
 
+class _LastInputs:
+    """What a Renderer derived from the previous frame's lights, view and materials, reused
+    when the next frame passes the same ones (Lights, Materials and LightModels are frozen,
+    their arrays read-only): an animation's frames skip recomputing them. One entry each;
+    the objects themselves are kept so that their ids stay theirs."""
+
+    def __init__(self) -> None:
+        self._eye: tuple | None = None
+        self._tables: tuple | None = None
+
+    def eye_lights(self, lights: tuple[Light, ...], view: np.ndarray) -> tuple[Light, ...]:
+        """The lights moved to eye space by ``view`` as glLightfv stores them (float32)."""
+        key = view.tobytes()
+        e = self._eye
+        if e is not None and e[1] == key and len(e[0]) == len(lights) and all(
+                a is b for a, b in zip(e[0], lights, strict=True)):
+            return e[2]
+        out = tuple(lt.transformed(view, stored=np.float32) for lt in lights)
+        self._eye = (lights, key, out)
+        return out
+
+    def uniform_tables(self, lights, material, model, back_material):
+        """phong.lighting.uniform_tables of these, read-only (shared between frames)."""
+        objs = (*lights, material, model, back_material)
+        t = self._tables
+        if t is not None and len(t[0]) == len(objs) and all(
+                a is b for a, b in zip(t[0], objs, strict=True)):
+            return t[1]
+        tables = uniform_tables(lights, material, model, back_material)
+        if tables is not None:
+            for a in tables:
+                a.setflags(write=False)
+        self._tables = (objs, tables)
+        return tables
+
+
+_NORMAL_MATRIX: list = [None, None]  # the last modelview's bytes and its normal matrix
+
+
+def _normal_matrix(modelview: np.ndarray) -> np.ndarray:
+    """transforms.normal_matrix, the last one kept (read-only): Gouraud asks for it once per
+    chunk of vertices, frame after frame of a still camera."""
+    key = np.ascontiguousarray(modelview, dtype=np.float64).tobytes()
+    if _NORMAL_MATRIX[0] != key:
+        m = transforms.normal_matrix(modelview)
+        m.setflags(write=False)
+        _NORMAL_MATRIX[:] = [key, m]
+    return _NORMAL_MATRIX[1]
+
+
 class _EyeSpace:
     """A mesh's vertices in eye space (GL 2.1 §2.11): positions ``P`` and unit normals
     ``N`` (V, 3) float32, computed on first use; :meth:`lit` gives the rows Gouraud
@@ -529,7 +580,7 @@ class _EyeSpace:
         if self._N is not None or mesh.normals is None:
             N = take(self.N)
         else:
-            N = _vertex.unit_normals(take(mesh.normals), transforms.normal_matrix(mv))
+            N = _vertex.unit_normals(take(mesh.normals), _normal_matrix(mv))
         return P, N
 
 
@@ -543,6 +594,7 @@ class _Scene:
     model: LightModel
     back_material: Material | None
     pool: RasterTarget | None = None  # reusable buffers for per-fragment temporaries
+    last: _LastInputs | None = None  # the previous frame's derived inputs, reused if equal
 
     def _out(self, name: str, rows: int, k: int, dtype=np.float32) -> np.ndarray | None:
         return None if self.pool is None else self.pool.reuse(name, (rows, k), dtype)
@@ -642,7 +694,10 @@ class _Scene:
         ``light_all``: Gouraud lights the vertices of every triangle drawn (True: ``vis``
         may be the Binned of stages 1-4, before the visibility pass) or of the visible ones
         only (False); None: decided by the pixels covered."""
-        tables = uniform_tables(self.lights, self.material, self.model, self.back_material)
+        tables = (uniform_tables(self.lights, self.material, self.model, self.back_material)
+                  if self.last is None else
+                  self.last.uniform_tables(self.lights, self.material, self.model,
+                                           self.back_material))
         if tables is None:
             return None
         tris = mesh.triangles
