@@ -106,6 +106,8 @@ def run(args) -> int:
           f"{s['unstable_px_ignored']} ({100 * s['unstable_fraction']:.4f}%); over all pixels: "
           f"max |delta| {s['raw_max_abs']}, {s['raw_count_gt1']} px |delta|>1, "
           f"{s['raw_coverage_mismatch_px']} px coverage mismatch")
+    print(f"|delta| = 1 on {s['count_eq1']} of {s['both_px']} both-drawn px "
+          f"({s['raw_count_eq1']} over all pixels)")
     print(f"worst case: {s['worst_case']}; time Mesa {s['seconds_mesa']:.1f} s, "
           f"phong {s['seconds_phong']:.1f} s")
     failing = [r for r in result.results if not r.passes]

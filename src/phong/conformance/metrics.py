@@ -64,6 +64,8 @@ class Comparison:
     raw_max_abs: int = 0           # the same figures over all pixels, unstable included
     raw_count_gt1: int = 0
     raw_coverage_mismatch: int = 0
+    count_eq1: int = 0             # both-drawn pixels whose max-channel |Δ| is exactly 1
+    raw_count_eq1: int = 0
 
     @property
     def coverage_fraction(self) -> float:
@@ -139,11 +141,11 @@ def compare(ref_rgba: np.ndarray, ref_depth: np.ndarray, test_rgba: np.ndarray,
         c = _compare(ref_rgba, ref_depth, test_rgba, test_depth, clear_depth, clear_rgba, keep)
         c.ignored = int(ignore.sum())
         c.raw_max_abs, c.raw_count_gt1 = raw.max_abs, raw.count_gt1
-        c.raw_coverage_mismatch = raw.coverage_mismatch
+        c.raw_coverage_mismatch, c.raw_count_eq1 = raw.coverage_mismatch, raw.count_eq1
         return c
     c = _compare(ref_rgba, ref_depth, test_rgba, test_depth, clear_depth, clear_rgba, None)
     c.raw_max_abs, c.raw_count_gt1 = c.max_abs, c.count_gt1
-    c.raw_coverage_mismatch = c.coverage_mismatch
+    c.raw_coverage_mismatch, c.raw_count_eq1 = c.coverage_mismatch, c.count_eq1
     return c
 
 
@@ -181,4 +183,5 @@ def _compare(ref_rgba, ref_depth, test_rgba, test_depth, clear_depth, clear_rgba
         only_test=only_test, max_abs=max_abs, p999_abs=p999,
         share_gt1=count_gt1 / n_both if n_both else 0.0, count_gt1=count_gt1,
         max_abs_channel=per_channel, depth_max_abs=depth_max, worst_pixel=worst,
+        count_eq1=int((vals == 1).sum()) if n_both else 0,
     )
