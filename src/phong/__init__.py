@@ -5,7 +5,11 @@ imported eagerly; the renderer (``render``, ``Renderer``, ``Camera``) and meshes
 (``Mesh``, ``load``) load on first use, so ``import phong`` stays light.
 """
 
-from phong.pipeline.light import Light, LightModel, Material, Shading, shade
+from phong.runtime import cachestamp as _cachestamp
+
+_cachestamp.check()  # before any kernel loads: stale Numba cache files of changed sources go
+
+from phong.pipeline.light import Light, LightModel, Material, Shading, shade  # noqa: E402
 
 __all__ = ["Light", "LightModel", "Material", "Shading", "shade",
            "render", "Renderer", "Camera", "Frame", "Mesh", "Texture", "load"]
