@@ -53,8 +53,11 @@ def swapped_weights(e1, e2, fa, w0, w1, w2, swapped):
 
 @helper
 def lerp3(b0, b1, b2, x0, x1, x2):
-    """b0·x0 + b1·x1 + b2·x2 in float32 (weights and attributes are float32)."""
-    return b0 * x0 + b1 * x1 + b2 * x2
+    """The attribute x at weights (b0, b1, b2) in float32 (weights and attributes are
+    float32), as x0 + b1·(x1 − x0) + b2·(x2 − x0): exactly x0 when the three are equal, as
+    llvmpipe's plane equations give a constant attribute (docs/GL-SEMANTICS.md §26; b0 is
+    1 − b1 − b2 within rounding). Per run the differences are constants."""
+    return x0 + b1 * (x1 - x0) + b2 * (x2 - x0)
 
 
 @helper
