@@ -36,7 +36,7 @@ from phong.pipeline.light import (
 from phong.pipeline.light import lanes as _lanes
 from phong.pipeline.raster import Fragments, RasterTarget
 from phong.pipeline.raster import _kernels as _raster_kernels
-from phong.pipeline.raster.core import Visibility, visibility
+from phong.pipeline.raster.core import visibility
 from phong.pipeline.resolve import fragments as _resolve
 from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
@@ -263,6 +263,7 @@ class Renderer:
     def __init__(self, width: int = 512, height: int = 512) -> None:
         self.width, self.height = _check_size(width, height)
         self.target = RasterTarget(self.width, self.height)
+        self._last = _LastInputs()
 
     def render(
         self,
@@ -321,8 +322,7 @@ class Renderer:
             raise ValueError("model_matrix must be a finite 4×4 matrix")
         modelview = camera.view @ M
         projection = camera.projection_for(self.width, self.height)
-        eye_lights = lights if lights_in_eye_space else tuple(
-            lt.transformed(camera.view, stored=np.float32) for lt in lights)
+        eye_lights = lights if lights_in_eye_space else self._last.eye_lights(lights, camera.view)
 
         # Phong reads every vertex's eye position and normal; flat and Gouraud compute
         # them when needed (_EyeSpace), Gouraud only at the vertices it lights
@@ -333,14 +333,27 @@ class Renderer:
             clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False)[1]
         tris = mesh.triangles
 
+        scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target,
+                       self._last)
+        early: list = []
+
+        def light_vertices(b) -> None:
+            """Gouraud's vertex lighting when it needs only setup's status (the vertices
+            of triangles drawn): on this thread while the others start rasterizing."""
+            if _light_all_vertices(eye.V, _image.covered_bound(b)):
+                early.append(scene.image_inputs(shading, mesh, b, bg, light_all=True))
+
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
                          cull=cull, indices_checked=True,  # a Mesh checks its indices
-                         clear_depth=1.0)
+                         clear_depth=1.0,
+                         during=light_vertices if shading == "gouraud" and tex is None else None)
         del clip  # (V, 4) float64: not needed past the rasterizer, freed before lighting
-        scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target)
         # Everything per pixel is computed on first use, from the visibility buffer: the
         # image straight from it (phong._image), fragments and terms through Fragments.
-        inputs = scene.image_inputs(shading, mesh, vis, bg) if tex is None else None
+        if early:
+            inputs = early[0]
+        else:
+            inputs = scene.image_inputs(shading, mesh, vis, bg) if tex is None else None
 
         H, W = self.height, self.width
         target = self.target
@@ -470,6 +483,56 @@ def _split(cols: np.ndarray, want) -> dict[str, np.ndarray]:
     return {k: cols[:, 4 * i: 4 * i + 4] for i, k in enumerate(want)}
 
 
+class _LastInputs:
+    """What a Renderer derived from the previous frame's lights, view and materials, reused
+    when the next frame passes the same ones (Lights, Materials and LightModels are frozen,
+    their arrays read-only): an animation's frames skip recomputing them. One entry each;
+    the objects themselves are kept so that their ids stay theirs."""
+
+    def __init__(self) -> None:
+        self._eye: tuple | None = None
+        self._tables: tuple | None = None
+
+    def eye_lights(self, lights: tuple[Light, ...], view: np.ndarray) -> tuple[Light, ...]:
+        """The lights moved to eye space by ``view`` as glLightfv stores them (float32)."""
+        key = view.tobytes()
+        e = self._eye
+        if e is not None and e[1] == key and len(e[0]) == len(lights) and all(
+                a is b for a, b in zip(e[0], lights, strict=True)):
+            return e[2]
+        out = tuple(lt.transformed(view, stored=np.float32) for lt in lights)
+        self._eye = (lights, key, out)
+        return out
+
+    def uniform_tables(self, lights, material, model, back_material):
+        """phong.lighting.uniform_tables of these, read-only (shared between frames)."""
+        objs = (*lights, material, model, back_material)
+        t = self._tables
+        if t is not None and len(t[0]) == len(objs) and all(
+                a is b for a, b in zip(t[0], objs, strict=True)):
+            return t[1]
+        tables = uniform_tables(lights, material, model, back_material)
+        if tables is not None:
+            for a in tables:
+                a.setflags(write=False)
+        self._tables = (objs, tables)
+        return tables
+
+
+_NORMAL_MATRIX: list = [None, None]  # the last modelview's bytes and its normal matrix
+
+
+def _normal_matrix(modelview: np.ndarray) -> np.ndarray:
+    """transforms.normal_matrix, the last one kept (read-only): Gouraud asks for it once per
+    chunk of vertices, frame after frame of a still camera."""
+    key = np.ascontiguousarray(modelview, dtype=np.float64).tobytes()
+    if _NORMAL_MATRIX[0] != key:
+        m = transforms.normal_matrix(modelview)
+        m.setflags(write=False)
+        _NORMAL_MATRIX[:] = [key, m]
+    return _NORMAL_MATRIX[1]
+
+
 class _EyeSpace:
     """A mesh's vertices in eye space (GL 2.1 §2.11): positions ``P`` and unit normals
     ``N`` (V, 3) float32, computed on first use; :meth:`lit` gives the rows Gouraud
@@ -517,7 +580,7 @@ class _EyeSpace:
         if self._N is not None or mesh.normals is None:
             N = take(self.N)
         else:
-            N = _vertex.unit_normals(take(mesh.normals), transforms.normal_matrix(mv))
+            N = _vertex.unit_normals(take(mesh.normals), _normal_matrix(mv))
         return P, N
 
 
@@ -531,6 +594,7 @@ class _Scene:
     model: LightModel
     back_material: Material | None
     pool: RasterTarget | None = None  # reusable buffers for per-fragment temporaries
+    last: _LastInputs | None = None  # the previous frame's derived inputs, reused if equal
 
     def _out(self, name: str, rows: int, k: int, dtype=np.float32) -> np.ndarray | None:
         return None if self.pool is None else self.pool.reuse(name, (rows, k), dtype)
@@ -622,12 +686,18 @@ class _Scene:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
 
-    def image_inputs(self, shading: str, mesh: Mesh, vis: Visibility,
-                     background: np.ndarray) -> _image.ImageInputs | None:
-        """What phong._image needs to draw ``vis`` in this shading, computing the vertex
-        (Gouraud) or triangle (flat) colours of the visible triangles; None when the
-        material varies per point (then the image is resolved through Fragments)."""
-        tables = uniform_tables(self.lights, self.material, self.model, self.back_material)
+    def image_inputs(self, shading: str, mesh: Mesh, vis, background: np.ndarray,
+                     light_all: bool | None = None) -> _image.ImageInputs | None:
+        """What phong._image needs to draw ``vis`` (a Visibility) in this shading, computing
+        the vertex (Gouraud) or triangle (flat) colours of the visible triangles; None when
+        the material varies per point (then the image is resolved through Fragments).
+        ``light_all``: Gouraud lights the vertices of every triangle drawn (True: ``vis``
+        may be the Binned of stages 1-4, before the visibility pass) or of the visible ones
+        only (False); None: decided by the pixels covered."""
+        tables = (uniform_tables(self.lights, self.material, self.model, self.back_material)
+                  if self.last is None else
+                  self.last.uniform_tables(self.lights, self.material, self.model,
+                                           self.back_material))
         if tables is None:
             return None
         tris = mesh.triangles
@@ -638,7 +708,9 @@ class _Scene:
             return _image.ImageInputs(_image.LIGHT, tris, vis.front_facing, none4, self.eye.P,
                                       self.eye.N, *tables, background)
         if shading == "gouraud":
-            if not _light_all_vertices(V, vis.count):
+            if light_all is None:
+                light_all = _light_all_vertices(V, vis.count)
+            if not light_all:
                 used = _image.visible(vis, tris, V)[1]
             else:  # vertices of triangles not culled (back faces culled: about half)
                 used = _image.drawn(vis, tris, V)
