@@ -98,6 +98,109 @@ def test_points_drawn_as_mesa(both, name, size):
     assert np.array_equal(ours, theirs)
 
 
+def attenuated(seed: int, **over):
+    """A random scene of 60 points at random eye depths under a perspective (or ortho)
+    projection, random size, attenuation (a, b, c), GL_POINT_SIZE_MIN/MAX, lit or not,
+    aliased or smooth, immediate or glDrawArrays."""
+    rng = np.random.default_rng(seed)
+    n = 60
+    pos = np.c_[rng.uniform(-1.2, 1.2, (n, 2)), rng.uniform(-9.0, -1.5, n)].astype(np.float32)
+    if seed % 5 == 4:
+        pos = np.c_[pos, rng.uniform(0.5, 2.0, n).astype(np.float32)]   # w ≠ 1
+    col = rng.integers(0, 256, (n, 3)).astype(np.uint8)
+    nrm = rng.normal(size=(n, 3)).astype(np.float32)
+    size = float(np.float32(rng.uniform(1.0, 30.0)))
+    abc = [float(np.float32(v)) for v in (rng.uniform(0.0, 1.0), rng.uniform(0.0, 0.6),
+                                          rng.uniform(0.0, 0.3))]
+    if seed % 3 == 0:
+        abc[1] = 0.0
+    lo, hi = (float(np.float32(v)) for v in sorted(rng.uniform(0.0, 20.0, 2)))
+    lit, smooth, arrays, ortho = seed % 2 == 1, seed % 4 >= 2, seed % 3 == 1, seed % 7 == 6
+    abc, lit, smooth, arrays, lo, hi, size = (
+        over.get(k, v) for k, v in (("abc", abc), ("lit", lit), ("smooth", smooth),
+                                    ("arrays", arrays), ("lo", lo), ("hi", hi), ("size", size)))
+
+    def draw(GL):
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadIdentity()
+        if ortho:
+            GL.glOrtho(-1.5, 1.5, -1.5, 1.5, 1.0, 10.0)
+        else:
+            GL.glFrustum(-0.4, 0.4, -0.4, 0.4, 1.0, 10.0)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        GL.glRotatef(float(seed * 7 % 20), 0.3, 1.0, 0.2)
+        GL.glPointSize(size)
+        GL.glPointParameterfv(GL.GL_POINT_DISTANCE_ATTENUATION, abc)
+        GL.glPointParameterf(GL.GL_POINT_SIZE_MIN, lo)
+        GL.glPointParameterf(GL.GL_POINT_SIZE_MAX, hi)
+        if smooth:
+            GL.glEnable(GL.GL_POINT_SMOOTH)
+        if lit:
+            GL.glEnable(GL.GL_LIGHTING)
+            GL.glEnable(GL.GL_LIGHT0)
+            GL.glEnable(GL.GL_COLOR_MATERIAL)
+        if arrays:
+            GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+            GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+            GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+            GL.glVertexPointer(pos.shape[1], GL.GL_FLOAT, 0, pos)
+            GL.glColorPointer(3, GL.GL_UNSIGNED_BYTE, 0, col)
+            GL.glNormalPointer(GL.GL_FLOAT, 0, nrm)
+            GL.glDrawArrays(GL.GL_POINTS, 0, n)
+            for a in (GL.GL_VERTEX_ARRAY, GL.GL_COLOR_ARRAY, GL.GL_NORMAL_ARRAY):
+                GL.glDisableClientState(a)
+        else:
+            GL.glBegin(GL.GL_POINTS)
+            for p, c, m in zip(pos, col, nrm, strict=True):
+                GL.glColor3ub(*(int(v) for v in c))
+                GL.glNormal3f(*(float(v) for v in m))
+                if p.shape[0] == 4:
+                    GL.glVertex4f(*(float(v) for v in p))
+                else:
+                    GL.glVertex3f(*(float(v) for v in p))
+            GL.glEnd()
+    return draw
+
+
+@pytest.mark.parametrize("seed", range(24))
+def test_distance_attenuation_as_mesa(both, seed):
+    """Every point at its own size clamp(size·√(1/(a + b·d + c·d²)), min, max), d = |z_eye|."""
+    ours, theirs = both(attenuated(seed), 64, 64)
+    assert np.array_equal(ours, theirs), int((ours != theirs).any(-1).sum())
+
+
+@pytest.mark.parametrize("smooth", [True, False])
+@pytest.mark.parametrize("abc", [[4.0, 0.5, 0.3], [20.0, 1.0, 0.5], [0.5, 0.2, 0.1]])
+def test_small_and_huge_attenuated_sizes_as_mesa(both, smooth, abc):
+    """Derived sizes below 1 (drawn as 1; smooth ones of radius size / 2, not the uniform
+    size's r = 1 below 2) and above 255 (GL_POINT_SIZE_MAX 300)."""
+    for size in (3.0, 600.0):
+        ours, theirs = both(attenuated(3, abc=abc, smooth=smooth, lo=0.0, hi=300.0,
+                                       size=size), 64, 64)
+        assert np.array_equal(ours, theirs), int((ours != theirs).any(-1).sum())
+
+
+def test_vertex_sizes_hand_computed(ctx):
+    """d = |z_eye| (not the eye distance): (0, 0, −4) and (3, 0, −4) get the same size."""
+    from phong.gl import _points
+
+    glPointSize(10.0)
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, [1.0, 0.0, 0.25])
+    glPointParameterf(GL_POINT_SIZE_MAX, 100.0)
+    obj = np.array([[0, 0, -4, 1], [3, 0, -4, 1], [0, 0, 2, 1]], np.float64)
+    s = _points.vertex_sizes(ctx, obj, ctx.mesa_matrices()[0], 10.0)
+    assert s.tolist() == [np.float32(10 / np.sqrt(np.float32(5)))] * 2 + [
+        np.float32(10 / np.sqrt(np.float32(2)))]
+
+
 def test_partial_effects_warn(ctx):
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, [1.0, 0.5, 0.0])
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
     with pytest.warns(_missing.NoEffectWarning, match="ATTENUATION"):
-        glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, [1.0, 0.5, 0.0])
+        glBegin(GL_TRIANGLES)
+        glVertex3f(0, 0, 0)
+        glVertex3f(0.5, 0, 0)
+        glVertex3f(0, 0.5, 0)
+        glEnd()
+        glFinish()

@@ -41,6 +41,7 @@ from phong.gl import (
     _missing,
     _offset,
     _phong_tex,
+    _points,
     _prims,
     _queries,
     _raster_pos,
@@ -643,8 +644,12 @@ class Context:
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
             eye, clip = vertex.eye_and_mesa_clip(obj, self.modelview, *self.mesa_matrices())
             flat = self.shade_model == C.GL_FLAT
-            geo = (_prims.geometry(self, mode, clip, flat) if _prims.eligible(self, mode)
-                   else _lines.geometry(self, mode, clip, flat))
+            sizes = (_points.vertex_sizes(self, obj, self.mesa_matrices()[0],
+                                          _lines.point_size(self))
+                     if mode == C.GL_POINTS and _points.attenuated(self) else None)
+            geo = (_prims.geometry(self, mode, clip, flat)
+                   if sizes is None and _prims.eligible(self, mode)
+                   else _lines.geometry(self, mode, clip, flat, sizes))
             if geo is None:
                 return
             batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3],

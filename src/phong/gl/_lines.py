@@ -179,19 +179,26 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None,
                  key[ok][q.prim] if key is not None else None)
 
 
-def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None, key=None) -> _Part:
+def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None, key=None,
+                sizes=None) -> _Part:
     """Points at the clip-space vertices idx (P,) as llvmpipe's points of the current size
-    (zoff (P,): a polygon offset added to the window z, clamped to [0, 1])."""
+    or of their vertex's derived size ``sizes`` (N,) (zoff (P,): a polygon offset added to
+    the window z, clamped to [0, 1])."""
     finite = np.isfinite(clip[idx]).all(axis=1)
     idx = idx[finite]
+    if sizes is None:
+        size = _drawn(_points.drawn_size(ctx, point_size(ctx)), *POINT_SIZE_RANGE)
+    else:   # _drawn per point (a NaN is drawn as the smallest)
+        lo, hi = (np.float32(v) for v in POINT_SIZE_RANGE)
+        s = sizes[idx]
+        size = np.where(s >= lo, np.minimum(s, hi), lo).astype(np.float32)
     pv = idx if pv is None else pv[finite]
     back = back[finite] if back is not None else None
     planes = clip_planes(ctx) if mix is None else None
-    q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range,
-                            _drawn(_points.drawn_size(ctx, point_size(ctx)), *POINT_SIZE_RANGE),
-                            planes,
+    q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range, size, planes,
                             smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]), clipped=mix is not None,
-                            zoff=None if zoff is None else zoff[finite])
+                            zoff=None if zoff is None else zoff[finite],
+                            per_vertex=sizes is not None)
     if mix is None:
         a, aw = _plain(idx[q.prim])
     else:
@@ -311,14 +318,15 @@ def apply_coverage(color: np.ndarray, frags, tris: np.ndarray, aa: np.ndarray) -
     color[frags.pixel, 3] = color[frags.pixel, 3] * cov
 
 
-def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):
+def geometry(ctx, mode: int, clip: np.ndarray, flat: bool, sizes: np.ndarray | None = None):
     """(quad clip coordinates, triangles, provoking corner per triangle, Expand) for a
-    point or line batch of clip-space vertices, or None when nothing is left to draw."""
+    point or line batch of clip-space vertices, or None when nothing is left to draw
+    (``sizes`` (N,): the points' derived sizes when attenuated, phong.gl._points)."""
     vp = ctx.viewport
     if vp[2] == 0 or vp[3] == 0:
         return None
     if mode == C.GL_POINTS:
-        part = _point_part(ctx, clip, np.arange(clip.shape[0], dtype=np.int64))
+        part = _point_part(ctx, clip, np.arange(clip.shape[0], dtype=np.int64), sizes=sizes)
     else:
         seg, prov = segments(mode, clip.shape[0])
         group = None if mode == C.GL_LINES else np.zeros(seg.shape[0], np.int64)

@@ -6,8 +6,9 @@ with (a, b, c) = GL_POINT_DISTANCE_ATTENUATION, in float32 as Mesa's fixed-funct
 vertex program computes it (max with the minimum, then min with the maximum); without
 attenuation ((1, 0, 0)) Mesa's CLAMP(size, min, max), where a minimum above the maximum
 wins. The clamp applies to every point (measured: size 9 with
-GL_POINT_SIZE_MAX 3 draws 3 × 3). phong draws one size per draw call, so only a = any,
-b = c = 0 is exact; with b or c non-zero the eye distance d is taken as 0 (warned).
+GL_POINT_SIZE_MAX 3 draws 3 × 3). With b or c non-zero every vertex of a GL_POINTS
+primitive gets its own size (:func:`vertex_sizes`), d = |z_eye| as Mesa's
+build_atten_pointsize takes it; points of glPolygonMode(GL_POINT) still take d = 0 (warned).
 GL_POINT_FADE_THRESHOLD_SIZE fades only multisampled points: no effect on a GLUT window
 without GLUT_MULTISAMPLE (measured). GL_POINT_SPRITE_COORD_ORIGIN matters only to point
 sprites (not drawn by phong: glEnable(GL_POINT_SPRITE) warns).
@@ -44,9 +45,6 @@ def _set(ctx, pname, values) -> None:
     v = [float(_F32(x)) for x in values]
     if pname == C.GL_POINT_DISTANCE_ATTENUATION:
         v = (v + [0.0, 0.0, 0.0])[:3]   # glPointParameterf: (param, 0, 0), as Mesa
-        if v[1] != 0 or v[2] != 0:
-            _missing.warn_once("GL_POINT_DISTANCE_ATTENUATION with b or c ≠ 0",
-                               "points are drawn at the size for eye distance 0")
     elif pname == C.GL_POINT_SPRITE_COORD_ORIGIN:
         if int(v[0]) not in (C.GL_LOWER_LEFT, C.GL_UPPER_LEFT):
             raise Fail(GL_INVALID_VALUE)
@@ -87,6 +85,10 @@ def drawn_size(ctx, size: float) -> float:
     if p is None:
         return size
     a, b, c = (_F32(v) for v in p[C.GL_POINT_DISTANCE_ATTENUATION])
+    if b != 0 or c != 0:
+        _missing.warn_once("GL_POINT_DISTANCE_ATTENUATION with b or c ≠ 0 on "
+                           "glPolygonMode(GL_POINT) vertices",
+                           "those points are drawn at the size for eye distance 0")
     s = _F32(size)
     lo, hi = _F32(p[C.GL_POINT_SIZE_MIN][0]), _F32(p[C.GL_POINT_SIZE_MAX][0])
     if a == 1 and b == 0 and c == 0:   # not attenuated: Mesa's CLAMP(size, min, max) (min wins)
@@ -94,6 +96,36 @@ def drawn_size(ctx, size: float) -> float:
     with np.errstate(divide="ignore", invalid="ignore"):   # the vertex program: MAX, then MIN
         s = _F32(s * (_F32(1) / np.sqrt(a)))
     return float(min(max(s, lo), hi)) if s == s else float(s)
+
+
+def attenuated(ctx) -> bool:
+    """Whether the point size depends on the eye distance (b or c ≠ 0)."""
+    p = ctx.misc.get(_KEY)
+    return p is not None and any(v != 0 for v in p[C.GL_POINT_DISTANCE_ATTENUATION][1:])
+
+
+def vertex_sizes(ctx, obj: np.ndarray, mesa_modelview: np.ndarray, size: float) -> np.ndarray:
+    """The derived size of every vertex obj (N, 4) (before the rasterizer's range), (N,)
+    float32, as Mesa's fixed-function vertex program (ffvertex_prog.c build_atten_pointsize)
+    computes it: d = |z_eye| with z_eye = DP4(obj, modelview row 2) (not the distance to
+    the eye, not divided by w), f = d·(d·c + b) + a (two MADs), size · RSQ(f) (llvmpipe:
+    1 / sqrt), then MAX with GL_POINT_SIZE_MIN and MIN with GL_POINT_SIZE_MAX."""
+    p = params(ctx)
+    a, b, c = (_F32(v) for v in p[C.GL_POINT_DISTANCE_ATTENUATION])
+    lo, hi = _F32(p[C.GL_POINT_SIZE_MIN][0]), _F32(p[C.GL_POINT_SIZE_MAX][0])
+    o = np.asarray(obj, _F32).reshape(-1, 4)
+    m = np.asarray(mesa_modelview, _F32)[2]
+    with np.errstate(all="ignore"):
+        z = o[:, 0] * m[0]
+        z = z + o[:, 1] * m[1]
+        z = z + o[:, 2] * m[2]
+        z = z + o[:, 3] * m[3]
+        d = np.abs(z)
+        f = d * c + b
+        f = d * f + a
+        s = (_F32(1) / np.sqrt(f)) * _F32(size)
+        s = np.minimum(np.maximum(s, lo), hi)   # (a NaN stays NaN, as the drawn-size rule)
+    return s.astype(_F32)
 
 
 def state_value(ctx, pname: int):

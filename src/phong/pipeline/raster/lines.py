@@ -311,21 +311,19 @@ def point_quads(x, y, size: float):
     """The pixel squares llvmpipe draws for non-sprite points of ``size`` at window (x, y)
     (float32): GL 2.1 §3.4's rule for aliased points, as llvmpipe's legacy points do it.
 
-    The size is rounded to a whole number w ≥ 1 (halves down); an odd w is centred on
+    ``size``: one for all points or one per point (P,). The size is rounded to a whole
+    number w ≥ 1 (halves down); an odd w is centred on
     the pixel holding the point, an even one on the nearest pixel corner. Returns the
     squares' fixed-point corners X, Y (P, 4) int64 (pixel centre i at 256·i), pixel
     edges half a pixel outside the centres they cover.
     """
     x, y = np.asarray(x, _f32), np.asarray(y, _f32)
-    fw = max(FIXED_ONE, (int(_snap(size)) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1))
+    fw = np.maximum(FIXED_ONE, (_snap(size) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1))
     iw = fw // FIXED_ONE
     x0, y0 = _snap(x), _snap(y)
-    if iw == 1:
-        bx, by = x0 >> 8, y0 >> 8
-    elif iw & 1:
-        bx, by = (x0 >> 8) - (iw - 1) // 2, (y0 >> 8) - (iw - 1) // 2
-    else:
-        bx, by = ((x0 + 128) >> 8) - iw // 2, ((y0 + 128) >> 8) - iw // 2
+    odd = (iw & 1) == 1   # (w = 1 included: (x0 >> 8) − 0)
+    bx = np.where(odd, (x0 >> 8) - (iw - 1) // 2, ((x0 + 128) >> 8) - iw // 2)
+    by = np.where(odd, (y0 >> 8) - (iw - 1) // 2, ((y0 + 128) >> 8) - iw // 2)
     lo_x, hi_x = bx * FIXED_ONE - 128, (bx + iw) * FIXED_ONE - 128
     lo_y, hi_y = by * FIXED_ONE - 128, (by + iw) * FIXED_ONE - 128
     X = np.stack([lo_x, hi_x, hi_x, lo_x], axis=1)
@@ -527,9 +525,11 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
                  zframe=depth_frame(a0, gx, gy).reshape(-1, 3))
 
 
-def smooth_point_fragments(x, y, size: float):
+def smooth_point_fragments(x, y, size, per_vertex: bool = False):
     """The fragments of antialiased points at window (x, y) (the draw module's aapoint
-    stage): a square of half-side r = 1 (size ≤ 2) or size / 2 around the point, drawn as
+    stage; ``size`` one for all or one per point): a square of half-side r = 1 (size ≤ 2)
+    or size / 2 around the point (``per_vertex``: the vertices' own sizes, always size / 2,
+    as aapoint_point takes them), drawn as
     two triangles (vertices snapped to even, the triangle fill rule), and per fragment
     d = s² + t² with (s, t) = (centre − point) / r: killed where d > 1, coverage 1 where
     d ≤ k = (1 − 1/r)², (1 − d) / (1 − k) between (the stage's alpha factor, which Mesa
@@ -538,9 +538,10 @@ def smooth_point_fragments(x, y, size: float):
     Returns (point (F,), pixel column (F,), row (F,), coverage (F,) float32).
     """
     x, y = np.asarray(x, _f32), np.asarray(y, _f32)
-    r = _f32(1.0) if size <= 2.0 else _f32(0.5) * _f32(size)
-    inv = _f32(1) / r
-    k = _f32(1) - _f32(2) * inv + inv * inv
+    size = np.broadcast_to(np.asarray(size, _f32), x.shape)
+    r = np.where((size <= 2.0) & (not per_vertex), _f32(1.0), _f32(0.5) * size).astype(_f32)
+    inv = (_f32(1) / r).astype(_f32)
+    k = (_f32(1) - _f32(2) * inv + inv * inv).astype(_f32)
     half = _f32(0.5)
 
     def snap(v):
@@ -555,33 +556,39 @@ def smooth_point_fragments(x, y, size: float):
     f = np.arange(pt.shape[0]) - np.repeat(np.cumsum(n) - n, n)
     col = i0[pt] + f % np.maximum(nx[pt], 1)
     row = j0[pt] + f // np.maximum(nx[pt], 1)
+    inv, k = inv[pt], k[pt]
     s = ((col.astype(_f32) + half) - x[pt]) * inv
     t = ((row.astype(_f32) + half) - y[pt]) * inv
     d = s * s + t * t
-    cov = np.where(d <= k, _f32(1), (_f32(1) - d) * (_f32(1) / (_f32(1) - k))).astype(_f32)
+    with np.errstate(divide="ignore", invalid="ignore"):   # (k = 1 where r = 1: d ≤ k wins)
+        cov = np.where(d <= k, _f32(1), (_f32(1) - d) * (_f32(1) / (_f32(1) - k))).astype(_f32)
     keep = ~(d > 1)
     return pt[keep], col[keep], row[keep], cov[keep]
 
 
-def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size: float,
+def points(clip: np.ndarray, idx: np.ndarray, viewport, depth_range, size,
            planes: np.ndarray | None = None, smooth: bool = False,
-           clipped: bool = False, zoff: np.ndarray | None = None) -> Quads:
+           clipped: bool = False, zoff: np.ndarray | None = None,
+           per_vertex: bool = False) -> Quads:
     """Squares for the points clip[idx] (a point outside the view volume or a user plane
     is discarded, §2.12); ``smooth``: one pixel square per fragment of the antialiased
     point, with its coverage (:func:`smooth_point_fragments`). A point's depth is its
-    vertex's float32 window z (``zoff`` (P,): plus a polygon offset, clamped to [0, 1])."""
+    vertex's float32 window z (``zoff`` (P,): plus a polygon offset, clamped to [0, 1]);
+    ``size``: one for all points or one per point (P,) (distance attenuation, §25.2)."""
     p = clip[idx]
     inside = np.isfinite(p).all(axis=1)
     if not clipped:   # (the vertices of clipped polygons are not clipped again)
         inside &= (_distances(p.astype(_f32), planes) >= 0).all(axis=1)
     sel = np.flatnonzero(inside)
     p = p[sel]
+    if np.ndim(size):
+        size = np.asarray(size, _f32)[sel]
     x, y, zw, q = window_positions(p, viewport, depth_range)
     if zoff is not None:
         zw = np.clip(zw.astype(_f32) + np.asarray(zoff, _f32)[sel], _f32(0),
                      _f32(1)).astype(np.float64)
     if smooth:
-        pt, col, row, cov = smooth_point_fragments(x, y, size)
+        pt, col, row, cov = smooth_point_fragments(x, y, size, per_vertex)
         lo, hi = col * FIXED_ONE - 128, col * FIXED_ONE + 128
         bo, to = row * FIXED_ONE - 128, row * FIXED_ONE + 128
         X = np.stack([lo, hi, hi, lo], axis=1)
