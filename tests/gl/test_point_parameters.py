@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 import phong.gl
-from phong.gl import _missing
 from phong.gl.GL import *
 
 PNAMES = ["GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_FADE_THRESHOLD_SIZE",
@@ -194,13 +193,31 @@ def test_vertex_sizes_hand_computed(ctx):
         np.float32(10 / np.sqrt(np.float32(2)))]
 
 
-def test_partial_effects_warn(ctx):
-    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, [1.0, 0.5, 0.0])
-    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
-    with pytest.warns(_missing.NoEffectWarning, match="ATTENUATION"):
-        glBegin(GL_TRIANGLES)
-        glVertex3f(0, 0, 0)
-        glVertex3f(0.5, 0, 0)
-        glVertex3f(0, 0.5, 0)
-        glEnd()
-        glFinish()
+def polygon_points(planes: bool):
+    """glPolygonMode(GL_POINT) triangles crossing the view volume (and a user clip plane)
+    under distance attenuation: the clipped polygons' vertices at interpolated sizes."""
+    rng = np.random.default_rng(5)
+    tri = np.c_[rng.uniform(-2.0, 2.0, (18, 2)), rng.uniform(-9.5, -0.5, 18)]
+
+    def draw(GL):
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glFrustum(-0.4, 0.4, -0.4, 0.4, 1.0, 10.0)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        if planes:
+            GL.glClipPlane(GL.GL_CLIP_PLANE0, [1.0, 0.3, 0.0, 0.2])
+            GL.glEnable(GL.GL_CLIP_PLANE0)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_POINT)
+        GL.glPointSize(14.0)
+        GL.glPointParameterfv(GL.GL_POINT_DISTANCE_ATTENUATION, [0.2, 0.3, 0.05])
+        GL.glBegin(GL.GL_TRIANGLES)
+        for i, p in enumerate(tri):
+            GL.glColor3ub(255, 40 * (i % 6), 90)
+            GL.glVertex3f(*(float(v) for v in p))
+        GL.glEnd()
+    return draw
+
+
+@pytest.mark.parametrize("planes", [False, True])
+def test_polygon_mode_points_attenuated_as_mesa(both, planes):
+    ours, theirs = both(polygon_points(planes), 64, 64)
+    assert np.array_equal(ours, theirs), int((ours != theirs).any(-1).sum())

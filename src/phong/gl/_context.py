@@ -661,7 +661,11 @@ class Context:
         if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
             eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
             clip = vertex.mesa_clip(obj, *self.mesa_matrices())
-            fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
+            sizes = (_points.vertex_sizes(self, obj, self.mesa_matrices()[0],
+                                          _lines.point_size(self))
+                     if _points.attenuated(self) else None)
+            fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges,
+                                       sizes)
             if fill is not None:  # faces already culled: the batch is not culled again
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
                                planes=_clipplanes.clip_space(self), offset=self._fill_offset(),

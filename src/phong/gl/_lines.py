@@ -494,7 +494,7 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
 
 
 def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode, cut,
-                     ids):
+                     ids, sizes=None):
     """The lines (GL_LINE) or points (GL_POINT) of triangles t under user planes, drawn
     from their clipped polygons: edge k → k + 1, or vertex k, where both its vertex and
     edge flags are set, in the draw module's order — for a triangle the clipper cut
@@ -521,8 +521,12 @@ def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmod
     prov = t[k, 2]
     zoff = offs[k] if offs is not None else None
     if pmode == C.GL_POINT:
+        psize = None
+        if sizes is not None:   # the clipper interpolates the size output like the rest
+            psize = np.zeros(K * M, np.float32)
+            psize[k * M + m] = (pw[k, m] * sizes[src[k, m]].astype(np.float64)).sum(1)
         return _point_part(ctx, pos, k * M + m, prov, back[k], zoff,
-                           mix=(src[k, m], pw[k, m]), key=key)
+                           mix=(src[k, m], pw[k, m]), key=key, sizes=psize)
     m2 = np.where(m + 1 < cnt[k], m + 1, 0)
     seg = np.stack([k * M + m, k * M + m2], 1)
     mix = (np.stack([src[k, m], src[k, m2]], 1), np.stack([pw[k, m], pw[k, m2]], 1))
@@ -558,7 +562,8 @@ def _fill_part(ctx, clip, t, back, key) -> _Part:
     return part
 
 
-def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | None):
+def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | None,
+            sizes: np.ndarray | None = None):
     """A polygon batch under glPolygonMode: (fill, geometry).
 
     fill: (triangles (F, 3), provoking vertex (F,)) of the faces whose mode is GL_FILL
@@ -627,7 +632,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
                     clip, tris[sel], ctx.viewport, ctx.depth_range, *fu, setup=False)
                 parts.append(_clipped_outline(ctx, clip, tris[sel], bits[sel], edges, planes,
                                               ~front[sel], offs, resets[sel], pmode,
-                                              cross[sel], ids[sel]))
+                                              cross[sel], ids[sel], sizes))
         drawn = drawn & (tmode == C.GL_FILL)
     sel = drawn & (tmode == C.GL_LINE)
     if sel.any():
@@ -648,7 +653,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
         on &= edges[t]
         key = per_item(ids[sel] * _KEY_STRIDE, on) + np.broadcast_to(np.arange(3), on.shape)[on]
         parts.append(_point_part(ctx, clip, t[on], per_item(t[:, 2], on), per_item(back, on),
-                                 offsets(t, C.GL_POINT, on), key=key))
+                                 offsets(t, C.GL_POINT, on), key=key, sizes=sizes))
     return fill, _assemble(parts, flat)
 
 

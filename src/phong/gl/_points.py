@@ -7,8 +7,9 @@ vertex program computes it (max with the minimum, then min with the maximum); wi
 attenuation ((1, 0, 0)) Mesa's CLAMP(size, min, max), where a minimum above the maximum
 wins. The clamp applies to every point (measured: size 9 with
 GL_POINT_SIZE_MAX 3 draws 3 × 3). With b or c non-zero every vertex of a GL_POINTS
-primitive gets its own size (:func:`vertex_sizes`), d = |z_eye| as Mesa's
-build_atten_pointsize takes it; points of glPolygonMode(GL_POINT) still take d = 0 (warned).
+vertex gets its own size (:func:`vertex_sizes`), d = |z_eye| as Mesa's
+build_atten_pointsize takes it (GL_POINTS and glPolygonMode(GL_POINT) vertices; a vertex
+made by clipping a polygon gets its sources' sizes interpolated, as the draw clipper).
 GL_POINT_FADE_THRESHOLD_SIZE fades only multisampled points: no effect on a GLUT window
 without GLUT_MULTISAMPLE (measured). GL_POINT_SPRITE_COORD_ORIGIN matters only to point
 sprites (not drawn by phong: glEnable(GL_POINT_SPRITE) warns).
@@ -19,7 +20,6 @@ from __future__ import annotations
 import numpy as np
 
 from phong.gl import _constants as C
-from phong.gl import _missing
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail
 
 _F32 = np.float32
@@ -79,16 +79,12 @@ def glPointParameteriv(ctx, pname, params):
 
 
 def drawn_size(ctx, size: float) -> float:
-    """The derived point size (before the rasterizer's [1, 255] range): size · 1/√a
-    clamped to [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX], in float32."""
+    """The derived point size of unattenuated points (b = c = 0; before the rasterizer's
+    [1, 255] range): size · 1/√a clamped to [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX], in float32."""
     p = ctx.misc.get(_KEY)
     if p is None:
         return size
     a, b, c = (_F32(v) for v in p[C.GL_POINT_DISTANCE_ATTENUATION])
-    if b != 0 or c != 0:
-        _missing.warn_once("GL_POINT_DISTANCE_ATTENUATION with b or c ≠ 0 on "
-                           "glPolygonMode(GL_POINT) vertices",
-                           "those points are drawn at the size for eye distance 0")
     s = _F32(size)
     lo, hi = _F32(p[C.GL_POINT_SIZE_MIN][0]), _F32(p[C.GL_POINT_SIZE_MAX][0])
     if a == 1 and b == 0 and c == 0:   # not attenuated: Mesa's CLAMP(size, min, max) (min wins)
