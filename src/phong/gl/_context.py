@@ -44,6 +44,7 @@ from phong.gl import (
     _multitex,
     _offset,
     _phong_tex,
+    _points,
     _prims,
     _queries,
     _raster_pos,
@@ -686,8 +687,12 @@ class Context:
         if mode in _lines.MODES:  # quads of the triangle rasterizer (phong.gl._lines)
             eye, clip = vertex.eye_and_mesa_clip(obj, self.modelview, *self.mesa_matrices())
             flat = self.shade_model == C.GL_FLAT
-            geo = (_prims.geometry(self, mode, clip, flat) if _prims.eligible(self, mode)
-                   else _lines.geometry(self, mode, clip, flat))
+            sizes = (_points.vertex_sizes(self, obj, self.mesa_matrices()[0],
+                                          _lines.point_size(self))
+                     if mode == C.GL_POINTS and _points.attenuated(self) else None)
+            geo = (_prims.geometry(self, mode, clip, flat)
+                   if sizes is None and _prims.eligible(self, mode)
+                   else _lines.geometry(self, mode, clip, flat, sizes))
             if geo is None:
                 return
             batch = _Batch(clip=geo[0], tris=geo[1], prov=geo[2], primary=None, expand=geo[3],
@@ -699,7 +704,11 @@ class Context:
         if _lines.unfilled(self) and mode in _lines.POLYGON_MODES:  # glPolygonMode
             eye, _ = vertex.homogeneous(obj, self.modelview, self.projection)
             clip = vertex.mesa_clip(obj, *self.mesa_matrices())
-            fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges)
+            sizes = (_points.vertex_sizes(self, obj, self.mesa_matrices()[0],
+                                          _lines.point_size(self))
+                     if _points.attenuated(self) else None)
+            fill, geo = _lines.outline(self, mode, clip, self.shade_model == C.GL_FLAT, edges,
+                                       sizes)
             if fill is not None:  # faces already culled: the batch is not culled again
                 batch = _Batch(clip=clip, tris=fill[0], prov=fill[1], primary=None, culled=True,
                                planes=_clipplanes.clip_space(self), offset=self._fill_offset(),

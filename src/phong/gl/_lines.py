@@ -179,19 +179,26 @@ def _line_part(ctx, clip, seg, prov, back=None, zoff=None, group=None, mix=None,
                  key[ok][q.prim] if key is not None else None)
 
 
-def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None, key=None) -> _Part:
+def _point_part(ctx, clip, idx, pv=None, back=None, zoff=None, mix=None, key=None,
+                sizes=None) -> _Part:
     """Points at the clip-space vertices idx (P,) as llvmpipe's points of the current size
-    (zoff (P,): a polygon offset added to the window z, clamped to [0, 1])."""
+    or of their vertex's derived size ``sizes`` (N,) (zoff (P,): a polygon offset added to
+    the window z, clamped to [0, 1])."""
     finite = np.isfinite(clip[idx]).all(axis=1)
     idx = idx[finite]
+    if sizes is None:
+        size = _drawn(_points.drawn_size(ctx, point_size(ctx)), *POINT_SIZE_RANGE)
+    else:   # _drawn per point (a NaN is drawn as the smallest)
+        lo, hi = (np.float32(v) for v in POINT_SIZE_RANGE)
+        s = sizes[idx]
+        size = np.where(s >= lo, np.minimum(s, hi), lo).astype(np.float32)
     pv = idx if pv is None else pv[finite]
     back = back[finite] if back is not None else None
     planes = clip_planes(ctx) if mix is None else None
-    q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range,
-                            _drawn(_points.drawn_size(ctx, point_size(ctx)), *POINT_SIZE_RANGE),
-                            planes,
+    q = raster_lines.points(clip, idx, ctx.viewport, ctx.depth_range, size, planes,
                             smooth=bool(ctx.caps[C.GL_POINT_SMOOTH]), clipped=mix is not None,
-                            zoff=None if zoff is None else zoff[finite])
+                            zoff=None if zoff is None else zoff[finite],
+                            per_vertex=sizes is not None)
     if mix is None:
         a, aw = _plain(idx[q.prim])
     else:
@@ -311,14 +318,15 @@ def apply_coverage(color: np.ndarray, frags, tris: np.ndarray, aa: np.ndarray) -
     color[frags.pixel, 3] = color[frags.pixel, 3] * cov
 
 
-def geometry(ctx, mode: int, clip: np.ndarray, flat: bool):
+def geometry(ctx, mode: int, clip: np.ndarray, flat: bool, sizes: np.ndarray | None = None):
     """(quad clip coordinates, triangles, provoking corner per triangle, Expand) for a
-    point or line batch of clip-space vertices, or None when nothing is left to draw."""
+    point or line batch of clip-space vertices, or None when nothing is left to draw
+    (``sizes`` (N,): the points' derived sizes when attenuated, phong.gl._points)."""
     vp = ctx.viewport
     if vp[2] == 0 or vp[3] == 0:
         return None
     if mode == C.GL_POINTS:
-        part = _point_part(ctx, clip, np.arange(clip.shape[0], dtype=np.int64))
+        part = _point_part(ctx, clip, np.arange(clip.shape[0], dtype=np.int64), sizes=sizes)
     else:
         seg, prov = segments(mode, clip.shape[0])
         group = None if mode == C.GL_LINES else np.zeros(seg.shape[0], np.int64)
@@ -486,7 +494,7 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
 
 
 def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode, cut,
-                     ids):
+                     ids, sizes=None):
     """The lines (GL_LINE) or points (GL_POINT) of triangles t under user planes, drawn
     from their clipped polygons: edge k → k + 1, or vertex k, where both its vertex and
     edge flags are set, in the draw module's order — for a triangle the clipper cut
@@ -513,8 +521,12 @@ def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmod
     prov = t[k, 2]
     zoff = offs[k] if offs is not None else None
     if pmode == C.GL_POINT:
+        psize = None
+        if sizes is not None:   # the clipper interpolates the size output like the rest
+            psize = np.zeros(K * M, np.float32)
+            psize[k * M + m] = (pw[k, m] * sizes[src[k, m]].astype(np.float64)).sum(1)
         return _point_part(ctx, pos, k * M + m, prov, back[k], zoff,
-                           mix=(src[k, m], pw[k, m]), key=key)
+                           mix=(src[k, m], pw[k, m]), key=key, sizes=psize)
     m2 = np.where(m + 1 < cnt[k], m + 1, 0)
     seg = np.stack([k * M + m, k * M + m2], 1)
     mix = (np.stack([src[k, m], src[k, m2]], 1), np.stack([pw[k, m], pw[k, m2]], 1))
@@ -550,7 +562,8 @@ def _fill_part(ctx, clip, t, back, key) -> _Part:
     return part
 
 
-def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | None):
+def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | None,
+            sizes: np.ndarray | None = None):
     """A polygon batch under glPolygonMode: (fill, geometry).
 
     fill: (triangles (F, 3), provoking vertex (F,)) of the faces whose mode is GL_FILL
@@ -619,7 +632,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
                     clip, tris[sel], ctx.viewport, ctx.depth_range, *fu, setup=False)
                 parts.append(_clipped_outline(ctx, clip, tris[sel], bits[sel], edges, planes,
                                               ~front[sel], offs, resets[sel], pmode,
-                                              cross[sel], ids[sel]))
+                                              cross[sel], ids[sel], sizes))
         drawn = drawn & (tmode == C.GL_FILL)
     sel = drawn & (tmode == C.GL_LINE)
     if sel.any():
@@ -640,7 +653,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
         on &= edges[t]
         key = per_item(ids[sel] * _KEY_STRIDE, on) + np.broadcast_to(np.arange(3), on.shape)[on]
         parts.append(_point_part(ctx, clip, t[on], per_item(t[:, 2], on), per_item(back, on),
-                                 offsets(t, C.GL_POINT, on), key=key))
+                                 offsets(t, C.GL_POINT, on), key=key, sizes=sizes))
     return fill, _assemble(parts, flat)
 
 
