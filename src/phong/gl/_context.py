@@ -183,6 +183,7 @@ class _Batch:
     culled: bool = False             # faces already culled (glPolygonMode's filled faces)
     planes: np.ndarray | None = None  # enabled user clip planes, clip space (clipped at flush)
     offset: tuple | None = None      # polygon offset of filled faces (applied at flush)
+    line_ends: np.ndarray | None = None  # (V, 2, 4|8) aliased lines' end colours (_lines.Expand)
 
 
 def _interpolated(expand, values: np.ndarray) -> np.ndarray:
@@ -924,6 +925,7 @@ class Context:
         if frags.pixel.size == 0:
             return
         aa = _lines.coverage_inputs(batches) if guard else None
+        cframe = _lines.color_frames(batches) if guard else None
         self._light_batches(batches)
         if phong_tex is not None:
             primary, secondary = self._phong_colors(batches, frags, tris, terms=True)
@@ -939,6 +941,8 @@ class Context:
                                   state.color_mask)
         else:  # every channel written (else the ordered path, above)
             resolve_colors(self.color, frags, tris, *self._colors(batches, offs, kind == "flat", finite))
+            if cframe is not None:   # llvmpipe's line planes (docs/GL-SEMANTICS.md §20)
+                _lines.apply_line_colors(self.color, self.width, frags, tris, cframe, batches)
         if aa is not None:  # GL_LINE_SMOOTH's coverage in the alpha (phong.gl._lines)
             _lines.apply_coverage(self.color, frags, tris, aa)
 

@@ -47,6 +47,8 @@ class Expand:
     back: np.ndarray | None = None   # (4Q,) the corner takes back colours (polygon modes)
     aa: np.ndarray | None = None     # (4Q, 4) smooth lines' coverage inputs (raster.lines)
     zframe: np.ndarray | None = None  # (4Q, 3) llvmpipe's depth planes (raster.lines.depth_frame)
+    cframe: np.ndarray | None = None  # (4Q, 11) aliased lines' colour planes (raster.lines.CFRAME)
+    ends: tuple | None = None         # (src (4Q, 2, k), w): the vertices of each corner's line's ends
     _single: bool | None = None
 
     def apply(self, values: np.ndarray) -> np.ndarray:
@@ -83,6 +85,27 @@ class Expand:
                 out = np.where(back[:, None], alt, out)
             return out
 
+        if e.cframe is not None and not e.flat:   # the lines' end colours (line_colors)
+            src, w = e.ends
+
+            def at_ends(front, back_values):
+                v = np.asarray(front, np.float64)
+                if v.shape[0] == 1 or v.ndim == 1:
+                    v = np.broadcast_to(v.reshape(1, -1), (max(int(src.max(initial=0)) + 1, 1),
+                                                           v.shape[-1]))
+                out = (v[src] * w[..., None]).sum(axis=2)
+                if back is not None:
+                    bv = back_values if back_values is not None else front
+                    bv = np.asarray(bv, np.float64)
+                    if bv.shape[0] == 1 or bv.ndim == 1:
+                        bv = np.broadcast_to(bv.reshape(1, -1), v.shape)
+                    out = np.where(back[:, None, None], (bv[src] * w[..., None]).sum(axis=2), out)
+                return out.astype(np.float32)
+
+            ends = [at_ends(batch.primary, batch.back_primary)]
+            if batch.secondary is not None:
+                ends.append(at_ends(batch.secondary, batch.back_secondary))
+            batch.line_ends = np.concatenate(ends, axis=2)   # (4Q, 2, 4 or 8)
         primary = pick(batch.primary, batch.back_primary)
         if batch.secondary is not None:
             batch.secondary = pick(batch.secondary, batch.back_secondary)
@@ -247,6 +270,25 @@ def _assemble(parts: list[_Part], flat: bool):
         full = np.array([0, _NO_AA, 0, _NO_AA], np.float32)
         aa = np.concatenate([p.q.aa if p.q.aa is not None
                              else np.tile(full, (p.q.clip.shape[0], 1)) for p in parts])
+    cframe = ends = None
+    if any(p.q.cframe is not None for p in parts):
+        cframe = np.concatenate([p.q.cframe if p.q.cframe is not None
+                                 else np.full((p.q.clip.shape[0], 11), np.nan, np.float32)
+                                 for p in parts])
+        ke = max(p.a.shape[1] for p in parts if p.q.cframe is not None)
+        es, ew = [], []
+        for p, c in zip(parts, cpp, strict=True):
+            n = p.q.clip.shape[0]
+            if p.q.cframe is None:
+                es.append(np.zeros((n, 2, ke), np.int64))
+                ew.append(np.zeros((n, 2, ke)))
+                continue
+            pad = ((0, 0), (0, ke - p.a.shape[1]))
+            es.append(np.stack([np.repeat(np.pad(p.a, pad), c, 0),
+                                np.repeat(np.pad(p.b, pad), c, 0)], 1))
+            ew.append(np.stack([np.repeat(np.pad(p.aw, pad), c, 0),
+                                np.repeat(np.pad(p.bw, pad), c, 0)], 1))
+        ends = (np.concatenate(es), np.concatenate(ew))
     zframe = None
     if any(p.q.zframe is not None for p in parts):
         zframe = np.concatenate([p.q.zframe if p.q.zframe is not None
@@ -270,9 +312,12 @@ def _assemble(parts: list[_Part], flat: bool):
         back = back[corner_old] if back is not None else None
         aa = aa[corner_old] if aa is not None else None
         zframe = zframe[corner_old] if zframe is not None else None
+        if cframe is not None:
+            cframe = cframe[corner_old]
+            ends = (ends[0][corner_old], ends[1][corner_old])
         tris = new_pos[tris[tri_old]]
         tri_prov = new_pos[tri_prov[tri_old]]
-    return clip, tris, tri_prov, Expand(src, w, pv, flat, back, aa, zframe)
+    return clip, tris, tri_prov, Expand(src, w, pv, flat, back, aa, zframe, cframe, ends)
 
 
 _NO_AA = 1e30   # (s, w, t, l) of corners that are not smooth lines: coverage 1
@@ -286,6 +331,45 @@ def depth_frame(batches) -> np.ndarray | None:
         return None
     return np.concatenate([b.expand.zframe if getattr(b.expand, "zframe", None) is not None
                            else np.full((b.clip.shape[0], 3), np.nan) for b in batches])
+
+
+def color_frames(batches) -> np.ndarray | None:
+    """The aliased lines' colour-plane inputs (raster.lines.CFRAME) per vertex of a pass's
+    batches (before their colours are expanded), NaN where a vertex has none; None if no
+    batch has smooth-shaded aliased lines."""
+    def cf(b):
+        e = b.expand
+        return getattr(e, "cframe", None) if not getattr(e, "flat", True) else None
+    if not any(cf(b) is not None for b in batches):
+        return None
+    return np.concatenate([cf(b) if cf(b) is not None
+                           else np.full((b.clip.shape[0], 11), np.nan, np.float32)
+                           for b in batches])
+
+
+def apply_line_colors(color: np.ndarray, width: int, frags, tris: np.ndarray,
+                      cframe: np.ndarray, batches) -> None:
+    """Overwrite the colours of the pixels aliased smooth-shaded lines won with llvmpipe's
+    line planes (raster.lines.line_colors; their quads' triangles only carry the depth and
+    coverage): the end colours Expand.finish stored, the secondary colour added, clamped."""
+    corner = tris[frags.tri, 0]
+    cf = cframe[corner]
+    sel = np.flatnonzero(~np.isnan(cf[:, 0]))
+    if sel.shape[0] == 0:
+        return
+    K = max(b.line_ends.shape[2] for b in batches if getattr(b, "line_ends", None) is not None)
+    ends = np.concatenate([
+        b.line_ends if getattr(b, "line_ends", None) is not None and b.line_ends.shape[2] == K
+        else np.pad(b.line_ends, ((0, 0), (0, 0), (0, K - b.line_ends.shape[2])))
+        if getattr(b, "line_ends", None) is not None
+        else np.zeros((b.clip.shape[0], 2, K), np.float32) for b in batches])
+    cf, c = cf[sel], corner[sel]
+    e1, e2 = raster_lines.line_end_colors(ends[c, 0], ends[c, 1], cf)
+    pix = frags.pixel[sel]
+    v = raster_lines.line_colors(cf, e1, e2, pix % width, pix // width)
+    if K == 8:
+        v = (v[:, :4] + v[:, 4:]).astype(np.float32)
+    color[pix] = np.clip(v, 0.0, 1.0)
 
 
 def coverage_inputs(batches) -> np.ndarray | None:

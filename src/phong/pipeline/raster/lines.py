@@ -54,6 +54,8 @@ class Quads:
                                       # _smooth_line_quads
     zframe: np.ndarray | None = None  # (4Q, 3) llvmpipe's depth plane per quad, as the
                                       # corners' (z, x, y) of :func:`depth_frame`
+    cframe: np.ndarray | None = None  # (4Q, 11) aliased lines: the colour planes' inputs
+                                      # per quad (:data:`CFRAME`), repeated per corner
 
 
 def _iround(v) -> np.ndarray:
@@ -108,6 +110,84 @@ def window_positions(clip: np.ndarray, viewport, depth_range, clipper=None):
         yw = np.where(clipper, ny * sy + ty, yw)
         zw = np.where(clipper, nz * sz + tz, zw)
     return xw, yw, zw.astype(np.float64), 1.0 / clip[:, 3]
+
+
+# the columns of Quads.cframe: the line's (piece's) first vertex x1, y1 in window
+# coordinates, line_gradient's ddx, ddy, 1/area, the float32 1/w of its ends, the
+# clipper's t of the segment's ends (0: not clipped) and the stipple piece's t0, t1 along
+# the clipped segment (0, 1: the whole segment) — float32 values
+CFRAME = ("x1", "y1", "ddx", "ddy", "ooa", "q1", "q2", "tA", "tB", "ts0", "ts1")
+
+
+def line_gradient(x1, y1, x2, y2):
+    """lp_setup_line.c's "preferred wide-lines formula" (float32): d = v1 − v2, 1/area =
+    1/(dx² + dy²) and the gradient factors (ddx, ddy) along the major axis only — x-major
+    (dx·(1 + (dy/dx)²), 0), y-major (0, dy·(1 + (dx/dy)²)). Returns (ddx, ddy, ooa)."""
+    x1, y1, x2, y2 = (np.asarray(v, _f32) for v in (x1, y1, x2, y2))
+    dx, dy = x1 - x2, y1 - y2
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        ooa = _f32(1) / (dx * dx + dy * dy)
+        xmaj = np.abs(dx) >= np.abs(dy)
+        dydx = dy / dx
+        dxdy = dx / dy
+        one = _f32(1)
+        ddx = np.where(xmaj, dx * (one + dydx * dydx), _f32(0)).astype(_f32)
+        ddy = np.where(xmaj, _f32(0), dy * (one + dxdy * dxdy)).astype(_f32)
+    return ddx, ddy, ooa.astype(_f32)
+
+
+def plane_coefficients(a1, a2, ddx, ddy, ooa, x1, y1):
+    """lp_setup_line.c's linear_coef (float32, broadcasting): da = a1 − a2, dadx =
+    (da·ddx)·ooa, dady = (da·ddy)·ooa, a0 = a1 − (dadx·(x1 − ½) + dady·(y1 − ½)): the
+    plane a0 + dadx·i + dady·j at pixel (i, j), through a1 at the first vertex."""
+    a1, a2 = np.asarray(a1, _f32), np.asarray(a2, _f32)
+    half = _f32(0.5)
+    with np.errstate(invalid="ignore", over="ignore"):
+        da = a1 - a2
+        dadx = (da * ddx * ooa).astype(_f32)
+        dady = (da * ddy * ooa).astype(_f32)
+        a0 = (a1 - (dadx * (np.asarray(x1, _f32) - half)
+                    + dady * (np.asarray(y1, _f32) - half))).astype(_f32)
+    return a0, dadx, dady
+
+
+def plane_at(a0, dadx, dady, i, j):
+    """(a0 + dadx·i) + dady·j at integer pixel (i, j), each step rounded to float32 (the
+    fragment shader's interpolation of line attributes, measured: not fused)."""
+    fi, fj = np.asarray(i, _f32), np.asarray(j, _f32)
+    return ((a0 + dadx * fi).astype(_f32) + dady * fj).astype(_f32)
+
+
+def _lerp32(a, b, t):
+    """a + t·(b − a) in float32 (the draw module's interp_attr / screen_interp)."""
+    return (a + (t * (b - a)).astype(_f32)).astype(_f32)
+
+
+def line_end_colors(ea, eb, cf):
+    """The colours llvmpipe's line setup sees at a piece's two ends (float32 (N, K)),
+    from the segment's vertex colours ea, eb (N, K) and the corners' cframe rows (N, 11):
+    the clipper's mix at a clipped end (c + t·(other − c)), then the stipple stage's at a
+    piece's cut ends (c₁ + t·(c₂ − c₁))."""
+    ea, eb = np.asarray(ea, _f32), np.asarray(eb, _f32)
+    ta, tb, s0, s1 = (cf[:, k, None].astype(_f32) for k in (7, 8, 9, 10))
+    with np.errstate(invalid="ignore", over="ignore"):
+        c1 = np.where(ta != 0, _lerp32(ea, eb, ta), ea)
+        c2 = np.where(tb != 0, _lerp32(eb, ea, tb), eb)
+        p1 = np.where(s0 > 0, _lerp32(c1, c2, s0), c1)
+        p2 = np.where(s1 < 1, _lerp32(c1, c2, s1), c2)
+    return p1, p2
+
+
+def line_colors(cf, e1, e2, i, j):
+    """llvmpipe's smooth colours of aliased lines at pixels (i, j) (lp_setup_line.c's
+    perspective_coef, docs/GL-SEMANTICS.md §20): the planes of e·(1/w) from the piece's
+    end colours e1, e2 (N, K) and of 1/w itself, each evaluated at the pixel, divided."""
+    x1, y1, ddx, ddy, ooa, q1, q2 = (cf[:, k, None].astype(_f32) for k in range(7))
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        pc = plane_coefficients(e1 * q1, e2 * q2, ddx, ddy, ooa, x1, y1)
+        pq = plane_coefficients(q1, q2, ddx, ddy, ooa, x1, y1)
+        i, j = np.asarray(i)[:, None], np.asarray(j)[:, None]
+        return (plane_at(*pc, i, j) / plane_at(*pq, i, j)).astype(_f32)
 
 
 def line_depth_planes(x1, y1, z1, x2, y2, z2):
@@ -485,6 +565,12 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
                                       None if out_a is None else out_a[idx])
     x2, y2, z2, q2 = window_positions(cb, viewport, depth_range,
                                       None if out_b is None else out_b[idx])
+    # the colour planes' inputs: float32 1/w of the ends, the clipper's t per end
+    with np.errstate(divide="ignore"):
+        r1, r2 = _f32(1) / ca[:, 3].astype(_f32), _f32(1) / cb[:, 3].astype(_f32)
+    ta = (np.where(out_a[idx], wa, 0) if out_a is not None else wa).astype(_f32)
+    tb = (np.where(out_b[idx], 1.0 - wb, 0) if out_b is not None else 1.0 - wb).astype(_f32)
+    s0, s1 = np.zeros(idx.shape[0], _f32), np.ones(idx.shape[0], _f32)
     z1, z2 = z1.astype(_f32), z2.astype(_f32)
     if zoff is not None:
         o = np.asarray(zoff, _f32)[idx]
@@ -507,6 +593,9 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
             return v1[src] + t * (v2[src] - v1[src])
         q1, q2 = lerp(q1, q2, t0d), lerp(q1, q2, t1d)
         wa, wb = lerp(wa, wb, t0d), lerp(wa, wb, t1d)
+        r1s = np.where(t0 > 0, _lerp32(r1[src], r2[src], t0), r1[src])
+        r2s = np.where(t1 < 1, _lerp32(r1[src], r2[src], t1), r2[src])
+        r1, r2, ta, tb, s0, s1 = r1s, r2s, ta[src], tb[src], t0, t1
         x1, y1, x2, y2, z1, z2, idx = x1s, y1s, x2s, y2s, z1s, z2s, idx[src]
     if smooth:
         return _smooth_line_quads(x1, y1, z1.astype(np.float64), q1, wa, x2, y2,
@@ -514,6 +603,8 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
                                   depth_range)
     ok, X, Y, u = line_quads(x1, y1, x2, y2, width)
     a0, gx, gy = line_depth_planes(x1[ok], y1[ok], z1[ok], x2[ok], y2[ok], z2[ok])
+    cf = np.stack([x1[ok], y1[ok], *line_gradient(x1[ok], y1[ok], x2[ok], y2[ok]), r1[ok],
+                   r2[ok], ta[ok], tb[ok], s0[ok], s1[ok]], 1).astype(_f32)
     idx, X, Y, u = idx[ok], X[ok], Y[ok], u[ok]
     z1, z2 = z1.astype(np.float64), z2.astype(np.float64)
     z1, z2, q1, q2, wa, wb = (v[ok][:, None] for v in (z1, z2, q1, q2, wa, wb))
@@ -524,7 +615,7 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
     zw = z1 + u * (z2 - z1)
     return Quads(clip=corners_to_clip(X, Y, zw, q, viewport, depth_range),
                  tris=_tris(idx.shape[0]), prim=idx, weight=weight.reshape(-1),
-                 zframe=depth_frame(a0, gx, gy).reshape(-1, 3))
+                 zframe=depth_frame(a0, gx, gy).reshape(-1, 3), cframe=np.repeat(cf, 4, 0))
 
 
 def smooth_point_fragments(x, y, size: float):

@@ -108,6 +108,25 @@ def _corner(X, Y, w, w32, inv32, cv, guard):
     return np.int64(Xr), np.int64(Yr), ok
 
 
+@helper
+def _coef(a1, a2, ddx, ddy, ooa, x1h, y1h):
+    """lp_setup_line.c's linear_coef of one attribute (float32): the plane a0 + dadx·i +
+    dady·j through a1 at v1 (x1h = x1 − ½, y1h = y1 − ½), its gradient along the major axis
+    only (raster.lines.line_color_planes)."""
+    da = np.float32(a1 - a2)
+    dadx = np.float32(np.float32(da * ddx) * ooa)
+    dady = np.float32(np.float32(da * ddy) * ooa)
+    a0 = np.float32(a1 - np.float32(np.float32(dadx * x1h) + np.float32(dady * y1h)))
+    return a0, dadx, dady
+
+
+@helper
+def _at(a0, dadx, dady, fi, fj):
+    """A plane at pixel (i, j) (float32 fi, fj): (a0 + dadx·i) + dady·j, each step rounded
+    to float32 (the fragment shader's interpolation, measured)."""
+    return np.float32(np.float32(a0 + np.float32(dadx * fi)) + np.float32(dady * fj))
+
+
 @njit(cache=True, inline="always")
 def _store(l, cX, cY, a0, gx, gy, H, qi, qf):
     """Quad l's corners and depth coefficients into its records (qi: X, Y, the rows its
@@ -202,19 +221,15 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
             ca1 = np.float32(a1_ + np.float32(t0 * np.float32(b1_ - a1_)))
             ca2 = np.float32(a2_ + np.float32(t0 * np.float32(b2_ - a2_)))
             ca3 = np.float32(a3_ + np.float32(t0 * np.float32(b3_ - a3_)))
-            wa = np.float64(t0)
         else:
             ca0, ca1, ca2, ca3 = a0_, a1_, a2_, a3_
-            wa = 0.0
         if out_b:
             cb0 = np.float32(b0_ + np.float32(t1 * np.float32(a0_ - b0_)))
             cb1 = np.float32(b1_ + np.float32(t1 * np.float32(a1_ - b1_)))
             cb2 = np.float32(b2_ + np.float32(t1 * np.float32(a2_ - b2_)))
             cb3 = np.float32(b3_ + np.float32(t1 * np.float32(a3_ - b3_)))
-            wb = 1.0 - np.float64(t1)
         else:
             cb0, cb1, cb2, cb3 = b0_, b1_, b2_, b3_
-            wb = 1.0
         x1, y1, z1, q1 = _window(ca0, ca1, ca2, ca3, sx, tx, sy, ty, sz, tz, out_a)
         x2, y2, z2, q2 = _window(cb0, cb1, cb2, cb3, sx, tx, sy, ty, sz, tz, out_b)
         # line_quads
@@ -335,11 +350,18 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
             ub = (np.float64(Yb) / FIX + 0.5 - fy1) / ddy64
         qa = q1 + ua * (q2 - q1)
         qb = q1 + ub * (q2 - q1)
-        sa = ua * q2 / qa if qa != 0.0 else ua
-        sb = ub * q2 / qb if qb != 0.0 else ub
-        va_, vb_ = wa + sa * (wb - wa), wa + sb * (wb - wa)
         w_a, w_b = 1.0 / qa, 1.0 / qb
-        iw_a, iw_b = 1.0 / w_a, 1.0 / w_b
+        # the colour planes' inputs (line_color_planes): v1's window x, y, the gradient
+        # factors, the float32 1/w of both ends, the clipper's t of each end (0: kept)
+        qf[l, 0] = x1
+        qf[l, 1] = y1
+        qf[l, 2] = ddx
+        qf[l, 3] = ddy
+        qf[l, 4] = ooa
+        qf[l, 5] = np.float32(one32 / ca3)
+        qf[l, 6] = np.float32(one32 / cb3)
+        qf[l, 7] = t0 if out_a else zero32
+        qf[l, 11] = t1 if out_b else zero32
         ok = True
         for k in range(4):
             if k == 0:
@@ -352,8 +374,6 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
                 X, Y = Xa + hx, Ya + hy
             end_a = k == 0 or k == 3
             w = w_a if end_a else w_b
-            qf[l, 4 + k] = va_ if end_a else vb_
-            qf[l, k] = iw_a if end_a else iw_b
             if (fast and w >= W_MIN and w <= W_MAX and X >= xlo and X <= xhi and Y >= ylo
                     and Y <= yhi):
                 Xr, Yr = X, Y   # _corner's round trip is the identity here
@@ -580,9 +600,10 @@ def _zplane(x0, y0, z0, x1, y1, z1, x2, y2, z2):
     return z0 + (0.5 - x0) * zx + (0.5 - y0) * zy, zx, zy
 
 
-# a quad's records: qi int32 [X0..X3, Y0..Y3, first row, last row],
-# qf float64 [1/w of the corners (4), their share of the second vertex (4), a0, gx, gy]
-QI_COLS, QF_COLS = 10, 11
+# a quad's records: qi int32 [X0..X3, Y0..Y3, first row, last row], qf float64: a
+# point's [1/w of the corners (4), 0 (4), a0, gx, gy], a line's [x1, y1, ddx, ddy,
+# 1/area, 1/w1, 1/w2, t of end 1, a0, gx, gy, t of end 2] (setup_lines)
+QI_COLS, QF_COLS = 10, 12
 
 
 @njit(cache=True, inline="always")
@@ -622,19 +643,39 @@ def _tri(t, X0, Y0, Xc1, Yc1, Xc2, Yc2, w0, wc1, wc2, a0, zx_, zy_, s, W, H):
             za, zx, zy, w0, w1, w2, swapped, np.float64(area))
 
 
+@njit(cache=True, inline="always")
+def _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec):
+    """A smooth line's colour at pixel (i, j) into color[p]: each colour plane divided by
+    the 1/w plane there, the secondary colour added, clamped (docs/GL-SEMANTICS.md §20)."""
+    fi = np.float32(i)
+    fj = np.float32(j)
+    den = _at(qa0, qdx, qdy, fi, fj)
+    for c in range(4):
+        v = np.float32(_at(pa0[c], pdx[c], pdy[c], fi, fj) / den)
+        if nsec:
+            v = np.float32(v + np.float32(_at(pa0[4 + c], pdx[4 + c], pdy[4 + c], fi, fj) / den))
+        color[p, c] = clamp01(v)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0, band1,
                depth, color, func, write, zlo, zhi):
     """Rasterize the DRAWN quads in order (their triangles (0, 2, 1), (0, 3, 2), the
     triangle rasterizer's coverage) in the rows band0 ≤ j < band1 of depth (H·W,)
     float32 and color (H·W, 4) float32: the depth test, then the colour of each passing
-    fragment — the corners' colours (the per-vertex table attr (V, 4 + nsec·4) float64
-    mixed between va and vb by the corner's weight; vertex va's for a ``point``, vertex
-    pv's when ``flat``) interpolated with the resolve's perspective-correct weights, the
-    secondary colour added, clamped. Rows split over threads: each owns its pixels, and
-    sees the fragments of each in order."""
+    fragment — a smooth line's from llvmpipe's colour planes of its ends (the
+    per-vertex table attr (V, 4 + nsec·4) float64 at va and vb, _line_color), a point's
+    (vertex va) interpolated with the resolve's perspective-correct weights, vertex pv's
+    when ``flat``; the secondary colour added, clamped. Rows split over threads: each
+    owns its pixels, and sees the fragments of each in order."""
     K = attr.shape[1]
-    ca = np.empty((4, 8), np.float32)   # corner colours
+    ca = np.empty((4, 8), np.float32)   # corner colours (points, flat lines)
+    pa0 = np.empty(8, np.float32)       # a smooth line's colour planes (× 1/w)
+    pdx = np.empty(8, np.float32)
+    pdy = np.empty(8, np.float32)
+    half = np.float32(0.5)
+    line = not (flat or point)
+    qa0 = qdx = qdy = np.float32(0.0)
     for l in range(status.shape[0]):
         if status[l] != DRAWN or qi[l, 8] >= band1 or qi[l, 9] < band0:
             continue
@@ -645,18 +686,21 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
             for c in range(K):
                 ca[0, c] = np.float32(attr[src, c])
         else:
-            for k in range(4):
-                wt = qf[l, 4 + k]
-                if k == 3 and wt == qf[l, 4]:   # a line's corners 0 and 3 (setup_lines)
-                    for c in range(K):
-                        ca[3, c] = ca[0, c]
-                    continue
-                if k == 2 and wt == qf[l, 5]:   # and 1 and 2
-                    for c in range(K):
-                        ca[2, c] = ca[1, c]
-                    continue
-                for c in range(K):
-                    ca[k, c] = np.float32(attr[a, c] * (1.0 - wt) + attr[b, c] * wt)
+            # lp_setup_line's perspective_coef (raster.lines.line_color_planes): the ends'
+            # colours (the clipper's mix at a clipped end) times their 1/w, planes from v1
+            x1h = np.float32(np.float32(qf[l, 0]) - half)
+            y1h = np.float32(np.float32(qf[l, 1]) - half)
+            ddx, ddy, ooa = np.float32(qf[l, 2]), np.float32(qf[l, 3]), np.float32(qf[l, 4])
+            q1, q2 = np.float32(qf[l, 5]), np.float32(qf[l, 6])
+            ta, tb = np.float32(qf[l, 7]), np.float32(qf[l, 11])
+            for c in range(K):
+                A = np.float32(attr[a, c])
+                B = np.float32(attr[b, c])
+                e1 = np.float32(A + np.float32(ta * np.float32(B - A)))
+                e2 = np.float32(B + np.float32(tb * np.float32(A - B)))
+                pa0[c], pdx[c], pdy[c] = _coef(np.float32(e1 * q1), np.float32(e2 * q2),
+                                               ddx, ddy, ooa, x1h, y1h)
+            qa0, qdx, qdy = _coef(q1, q2, ddx, ddy, ooa, x1h, y1h)
         if point:
             for k in range(1, 4):
                 for c in range(K):
@@ -744,6 +788,9 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
                             v = np.float32(v + ca[0, 4 + c])
                         color[p, c] = clamp01(v)
                     continue
+                if line:
+                    _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec)
+                    continue
                 m12 = 1.0 if swapped else 0.0
                 m11 = 0.0 if swapped else 1.0
                 e1r = np.float64(B1) * fj + np.float64(C1 + g1)
@@ -807,6 +854,9 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
                             if nsec:
                                 v = np.float32(v + ca[0, 4 + c])
                             color[p, c] = clamp01(v)
+                        continue
+                    if line:
+                        _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec)
                         continue
                     fi = np.float64(i)
                     b0, b1, b2 = pixel_weights(e1r + fi * np.float64(A1),
