@@ -523,6 +523,9 @@ def _smooth_line_quads(x1, y1, z1, q1, wa, x2, y2, z2, q2, wb, idx, width, viewp
     tris = (np.array([[[2, 1, 0], [3, 1, 2]]], np.int64) + base).reshape(-1, 3)
     hw = np.float32(tw)
     hl = (_f32(0.5) * length[sel] + _f32(0.5)).astype(_f32)
+    # a line (or stipple piece) shorter than a pixel: Mesa 22.3's coverage along it is
+    # (l − |t|)·ℓ/l, as if its texcoord ran to ±ℓ (measured, docs/GL-SEMANTICS.md §20)
+    hl = np.where(length[sel] < 1, length[sel], hl).astype(_f32)
     aa = np.zeros((sel.shape[0], 4, 4), _f32)
     aa[:, :, 0] = np.array([-1, 1, -1, 1], _f32) * hw
     aa[:, :, 1] = hw
