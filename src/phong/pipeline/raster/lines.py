@@ -263,7 +263,9 @@ def clip_segments(a: np.ndarray, b: np.ndarray, planes: np.ndarray | None = None
         t0 = np.where(da < 0, da / (da - db), _f32(0)).max(axis=1, initial=_f32(0))
         t1 = np.where(db < 0, db / (db - da), _f32(0)).max(axis=1, initial=_f32(0))
     out_a, out_b = (da < 0).any(axis=1), (db < 0).any(axis=1)
-    keep = ~(t0 + t1 >= 1) & np.isfinite(t0) & np.isfinite(t1)
+    # both ends outside one plane: the clipmasks intersect, the line is rejected whole
+    # (also when their distances are equal and t would be 0 / 0)
+    keep = ~(t0 + t1 >= 1) & np.isfinite(t0) & np.isfinite(t1) & ~((da < 0) & (db < 0)).any(axis=1)
     # Mesa discards as soon as the running t0 + t1 reaches 1; with maxima that is the end.
     ca = np.where(out_a[:, None], a32 + t0[:, None] * (b32 - a32), a32).astype(np.float64)
     cb = np.where(out_b[:, None], b32 + t1[:, None] * (a32 - b32), b32).astype(np.float64)

@@ -191,6 +191,7 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
         t1 = zero32
         out_a = False
         out_b = False
+        both_out = False
         for k in range(6):
             if k == 0:
                 da, db = a3_ - a0_, b3_ - b0_
@@ -204,6 +205,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
                 da, db = a2_ + a3_, b2_ + b3_
             else:
                 da, db = a3_ - a2_, b3_ - b2_
+            if da < zero32 and db < zero32:
+                both_out = True   # the clipmasks share a plane: rejected (draw_pipe_clip)
             if da < zero32:
                 out_a = True
                 v = np.float32(da / np.float32(da - db))
@@ -214,7 +217,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
                 v = np.float32(db / np.float32(db - da))
                 if not math.isnan(t1) and (v > t1 or math.isnan(v)):
                     t1 = v
-        if np.float32(t0 + t1) >= one32 or not math.isfinite(t0) or not math.isfinite(t1):
+        if (both_out or np.float32(t0 + t1) >= one32 or not math.isfinite(t0)
+                or not math.isfinite(t1)):
             continue
         if out_a:
             ca0 = np.float32(a0_ + np.float32(t0 * np.float32(b0_ - a0_)))
