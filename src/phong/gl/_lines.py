@@ -7,8 +7,9 @@ quads of :mod:`phong.pipeline.raster.lines` (two triangles each, llvmpipe's rule
 normals, §2.14), then :func:`expand` gives each quad corner its colour — the segment's
 two vertex colours mixed by the corner's weight, or under flat shading the provoking
 vertex's (Table 2.2: the second vertex of each segment, vertex 0 for a loop's closing
-one). Points and lines use front colours only (two-sided lighting is for polygons) and
-are never culled.
+one). Smooth-shaded aliased lines then take llvmpipe's own line planes at the pixels they
+win (:func:`apply_line_colors`, docs/GL-SEMANTICS.md §20.1). Points and lines use front
+colours only (two-sided lighting is for polygons) and are never culled.
 """
 
 from __future__ import annotations

@@ -13,10 +13,11 @@ apply to points and lines as to triangles.
 Attributes: llvmpipe interpolates a line's attributes along its major axis only (the
 "preferred wide-lines formula": for an x-major line a(x) = a₁ + (a₂ − a₁)(x − x₁)/(x₂ − x₁),
 z linear, colours perspective-correct through 1/w), a point's are constant. A corner is
-given the values of that function at its own position, so the triangles' interpolation
-reproduces it: each corner carries ``weight``, the share of the segment's second vertex
-in its colour (clip-space clipping composed with the perspective-correct screen
-parameter), its window z and its 1/w.
+given the values of that function at its own position (``weight``, the share of the
+segment's second vertex in its colour, its window z and its 1/w), so the triangles'
+interpolation reproduces it to rounding; aliased lines also carry ``cframe``, the inputs
+of llvmpipe's own float32 colour planes (:func:`line_colors`, docs/GL-SEMANTICS.md §20),
+which phong.gl evaluates at the pixels they win, and ``zframe``, the depth plane.
 
 Everything here is NumPy over all primitives at once, in float32 where llvmpipe computes
 in float32 (window positions, the diamond-exit tests, the offsets).
