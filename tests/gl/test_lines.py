@@ -383,11 +383,11 @@ def test_offset_wire_overlay_matches_mesa_24_bit():
 
 
 @pytest.mark.parametrize("mode,smooth", [(PG.GL_LINES, False), (PG.GL_LINE_STRIP, False),
-                                         (PG.GL_LINES, True)])
+                                         (PG.GL_LINES, True), (PG.GL_LINE_STRIP, True)])
 @pytest.mark.parametrize("factor,pattern", [(1, 0x0F0F), (3, 0xAAAA), (2, 0x1C47)])
 def test_stipple_matches_mesa(both, mode, factor, pattern, smooth):
-    """Stippled lines; smooth ones are measured by their euclidean length. (Smooth
-    stippled strips: same pixels, but alphas up to 39 apart where pieces meet: open.)"""
+    """Stippled lines; smooth ones are measured by their euclidean length (smooth strips:
+    their segments' sub-pixel last pieces, docs/GL-SEMANTICS.md §20.2)."""
     def draw(GL):
         if smooth:
             GL.glEnable(GL.GL_LINE_SMOOTH)
