@@ -214,3 +214,37 @@ def test_short_smooth_lines_match_mesa(both, length, stippled):
     np.testing.assert_array_equal(ours[..., 3] > 0, theirs[..., 3] > 0)
     assert theirs[..., 3].any()
     assert np.abs(ours.astype(int) - theirs.astype(int)).max() <= 1
+
+
+@pytest.mark.parametrize("stipple", [False, True])
+@pytest.mark.parametrize("per_vertex", [False, True])
+def test_tie_colours_equal_mesa(both, stipple, per_vertex):
+    """Colours on rounding ties (0.3, 0.5, 0.6, 0.9 · 255 are k + ½ to within an ulp), where
+    an ulp of interpolation decides the byte: the planes are evaluated with fused
+    multiply-adds and multiplied by the reciprocal of the 1/w plane (166 of 461 px differed
+    with separately rounded steps and a division); the current colour alone (glColor outside
+    glBegin / glEnd) reaches the fragments uninterpolated."""
+    ties = np.array([0.3, 0.6, 0.9, 0.5, 0.1, 0.7])
+
+    def draw(GL):
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadIdentity()
+        GL.glFrustum(-1, 1, -1, 1, 1, 10)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        if stipple:
+            GL.glEnable(GL.GL_LINE_STIPPLE)
+            GL.glLineStipple(1, 0x3F3F)
+        r = np.random.default_rng(3)
+        GL.glColor4f(0.3, 0.6, 0.9, 0.5)
+        GL.glBegin(GL.GL_LINES)
+        for _ in range(40):
+            c = r.choice(ties, 4)
+            for _end in range(2):
+                if per_vertex:
+                    GL.glColor4f(*c)
+                GL.glVertex3f(*r.uniform(-2, 2, 2), -r.uniform(1.5, 9))
+        GL.glEnd()
+    ours, theirs = both(draw, 64, 64)
+    assert theirs.any(-1).sum() > 250
+    np.testing.assert_array_equal(ours, theirs)

@@ -184,6 +184,7 @@ class _Batch:
     planes: np.ndarray | None = None  # enabled user clip planes, clip space (clipped at flush)
     offset: tuple | None = None      # polygon offset of filled faces (applied at flush)
     line_ends: np.ndarray | None = None  # (V, 2, 4|8) aliased lines' end colours (_lines.Expand)
+    line_const: bool = False         # the lines' colour is one unlit colour (uninterpolated)
 
 
 def _interpolated(expand, values: np.ndarray) -> np.ndarray:
@@ -732,6 +733,9 @@ class Context:
                 # current colour is stored as 0 (measured; docs/GL-SEMANTICS.md §10)
                 colors = np.where(np.isnan(colors), 1.0, colors)
             batch.primary = np.clip(colors, 0.0, 1.0)
+            # points and lines of the current colour alone: Mesa's fragments get it
+            # exactly, uninterpolated (docs/GL-SEMANTICS.md §20.1)
+            batch.line_const = batch.expand is not None and not per_vertex_colors
         self._queue(batch)
 
     def _feedback_colors(self, obj, normals, colors, events, begin_state):

@@ -364,10 +364,13 @@ def apply_line_colors(color: np.ndarray, width: int, frags, tris: np.ndarray,
         else np.pad(b.line_ends, ((0, 0), (0, 0), (0, K - b.line_ends.shape[2])))
         if getattr(b, "line_ends", None) is not None
         else np.zeros((b.clip.shape[0], 2, K), np.float32) for b in batches])
+    const = np.concatenate([np.full(b.clip.shape[0], bool(getattr(b, "line_const", False)))
+                            for b in batches])
     cf, c = cf[sel], corner[sel]
     e1, e2 = raster_lines.line_end_colors(ends[c, 0], ends[c, 1], cf)
     pix = frags.pixel[sel]
     v = raster_lines.line_colors(cf, e1, e2, pix % width, pix // width)
+    v = np.where(const[c][:, None], ends[c, 0], v)
     if K == 8:
         v = (v[:, :4] + v[:, 4:]).astype(np.float32)
     color[pix] = np.clip(v, 0.0, 1.0)

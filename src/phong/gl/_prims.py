@@ -236,6 +236,9 @@ def draw(ctx, batches, key) -> bool:
             va, vb = np.ascontiguousarray(d.seg[:, 0]), np.ascontiguousarray(d.seg[:, 1])
             pv = np.ascontiguousarray(d.prov, np.int64)
         prim = np.asarray(b.primary, np.float64)
+        # the current colour alone (glColor outside glBegin / glEnd, unlit): Mesa's
+        # fragments get it exactly, uninterpolated (measured: docs/GL-SEMANTICS.md §20.1)
+        const = bool(getattr(b, "line_const", False)) and d.seg is not None
         if prim.shape[0] != b.clip.shape[0]:
             prim = np.broadcast_to(prim.reshape(1, -1), (b.clip.shape[0], prim.shape[-1]))
         nsec = 0
@@ -246,7 +249,8 @@ def draw(ctx, batches, key) -> bool:
             prim = np.concatenate([prim, sec], axis=1)
             nsec = 1
         attr = np.ascontiguousarray(prim, np.float64)
-        prims.run_draw((status, qi, qf, va, vb, pv, attr, nsec, kind == "flat", d.seg is None,
+        prims.run_draw((status, qi, qf, va, vb, pv, attr, nsec, kind == "flat" or const,
+                        d.seg is None,
                         ctx.width, ctx.height),
                        (depth, ctx.color, f, write, float(zlo), float(zhi)), ctx.height,
                        status, qi)

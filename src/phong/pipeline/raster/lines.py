@@ -153,10 +153,12 @@ def plane_coefficients(a1, a2, ddx, ddy, ooa, x1, y1):
 
 
 def plane_at(a0, dadx, dady, i, j):
-    """(a0 + dadx·i) + dady·j at integer pixel (i, j), each step rounded to float32 (the
-    fragment shader's interpolation of line attributes, measured: not fused)."""
-    fi, fj = np.asarray(i, _f32), np.asarray(j, _f32)
-    return ((a0 + dadx * fi).astype(_f32) + dady * fj).astype(_f32)
+    """fma(dady, j, fma(dadx, i, a0)) at integer pixel (i, j) in float32 (lp_bld_interp's
+    fmuladd chain; measured: rounding each step instead is an ulp off on 166 of 461 pixels
+    of lines whose colours sit on a rounding tie)."""
+    fi, fj = np.asarray(i, np.float64), np.asarray(j, np.float64)
+    ax = (np.asarray(dadx, np.float64) * fi + np.asarray(a0, np.float64)).astype(_f32)
+    return (np.asarray(dady, np.float64) * fj + ax.astype(np.float64)).astype(_f32)
 
 
 def _lerp32(a, b, t):
@@ -182,13 +184,15 @@ def line_end_colors(ea, eb, cf):
 def line_colors(cf, e1, e2, i, j):
     """llvmpipe's smooth colours of aliased lines at pixels (i, j) (lp_setup_line.c's
     perspective_coef, docs/GL-SEMANTICS.md §20): the planes of e·(1/w) from the piece's
-    end colours e1, e2 (N, K) and of 1/w itself, each evaluated at the pixel, divided."""
+    end colours e1, e2 (N, K) and of 1/w itself, each evaluated at the pixel, the first
+    times the reciprocal of the second (lp_bld_interp: a · rcp(1/w))."""
     x1, y1, ddx, ddy, ooa, q1, q2 = (cf[:, k, None].astype(_f32) for k in range(7))
     with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
         pc = plane_coefficients(e1 * q1, e2 * q2, ddx, ddy, ooa, x1, y1)
         pq = plane_coefficients(q1, q2, ddx, ddy, ooa, x1, y1)
         i, j = np.asarray(i)[:, None], np.asarray(j)[:, None]
-        return (plane_at(*pc, i, j) / plane_at(*pq, i, j)).astype(_f32)
+        rw = (_f32(1) / plane_at(*pq, i, j)).astype(_f32)
+        return (plane_at(*pc, i, j) * rw).astype(_f32)
 
 
 def line_depth_planes(x1, y1, z1, x2, y2, z2):

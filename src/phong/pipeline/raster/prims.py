@@ -122,9 +122,9 @@ def _coef(a1, a2, ddx, ddy, ooa, x1h, y1h):
 
 @helper
 def _at(a0, dadx, dady, fi, fj):
-    """A plane at pixel (i, j) (float32 fi, fj): (a0 + dadx·i) + dady·j, each step rounded
-    to float32 (the fragment shader's interpolation, measured)."""
-    return np.float32(np.float32(a0 + np.float32(dadx * fi)) + np.float32(dady * fj))
+    """A plane at pixel (i, j) (float32 values): fma(dady, j, fma(dadx, i, a0)) in float32
+    (the fragment shader's fmuladd chain, raster.lines.plane_at)."""
+    return _fma32(dady, fj, _fma32(dadx, fi, a0))
 
 
 @njit(cache=True, inline="always")
@@ -649,15 +649,16 @@ def _tri(t, X0, Y0, Xc1, Yc1, Xc2, Yc2, w0, wc1, wc2, a0, zx_, zy_, s, W, H):
 
 @njit(cache=True, inline="always")
 def _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec):
-    """A smooth line's colour at pixel (i, j) into color[p]: each colour plane divided by
-    the 1/w plane there, the secondary colour added, clamped (docs/GL-SEMANTICS.md §20)."""
+    """A smooth line's colour at pixel (i, j) into color[p]: each colour plane times the
+    reciprocal of the 1/w plane there, the secondary colour added, clamped
+    (docs/GL-SEMANTICS.md §20)."""
     fi = np.float32(i)
     fj = np.float32(j)
-    den = _at(qa0, qdx, qdy, fi, fj)
+    rw = np.float32(np.float32(1.0) / _at(qa0, qdx, qdy, fi, fj))
     for c in range(4):
-        v = np.float32(_at(pa0[c], pdx[c], pdy[c], fi, fj) / den)
+        v = np.float32(_at(pa0[c], pdx[c], pdy[c], fi, fj) * rw)
         if nsec:
-            v = np.float32(v + np.float32(_at(pa0[4 + c], pdx[4 + c], pdy[4 + c], fi, fj) / den))
+            v = np.float32(v + np.float32(_at(pa0[4 + c], pdx[4 + c], pdy[4 + c], fi, fj) * rw))
         color[p, c] = clamp01(v)
 
 
