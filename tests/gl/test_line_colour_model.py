@@ -37,8 +37,12 @@ def _plane(v1, v2, a1, a2):
 
 
 def _at(p, i, j):
+    """fma(dady, j, fma(dadx, i, a0)) in float32 (lp_bld_interp's fmuladd chain; the
+    rounded-step form this test first used agrees on random colours, not on ties:
+    tests/gl/test_line_planes.py)."""
     a0, dadx, dady = p
-    return ((a0 + (dadx * f32(i)).astype(f32)).astype(f32) + (dady * f32(j)).astype(f32)).astype(f32)
+    ax = (dadx.astype(np.float64) * i + a0.astype(np.float64)).astype(f32)
+    return (dady.astype(np.float64) * j + ax.astype(np.float64)).astype(f32)
 
 
 def _setup(GL, perspective):
@@ -96,7 +100,7 @@ def _check(perspective, seed):
         pc = _plane((x1, y1), (x2, y2), np.asarray(c1, f32) * q1, np.asarray(c2, f32) * q2)
         pq = _plane((x1, y1), (x2, y2), [q1], [q2])
         for j, i in zip(*np.nonzero(img[..., 3] > 0), strict=True):
-            c = (_at(pc, i, j) / _at(pq, i, j)[0]).astype(f32)
+            c = (_at(pc, i, j) * (f32(1) / _at(pq, i, j)[0])).astype(f32)
             u8 = np.rint(np.clip(c, 0, 1).astype(f32) * f32(255)).astype(np.uint8)
             np.testing.assert_array_equal(u8, img[j, i], err_msg=f"pixel {i}, {j}")
             pixels += 1
