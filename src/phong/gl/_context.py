@@ -191,6 +191,8 @@ class _Batch:
     offset: tuple | None = None      # polygon offset of filled faces (applied at flush)
     defer: tuple | None = None       # (obj, normals, modelview, projection, normal mode):
     #                                  transformed at flush (phong.gl._batched), clip None
+    line_ends: np.ndarray | None = None  # (V, 2, 4|8) aliased lines' end colours (_lines.Expand)
+    line_const: bool = False         # the lines' colour is one unlit colour (uninterpolated)
 
 
 def _interpolated(expand, values: np.ndarray) -> np.ndarray:
@@ -827,6 +829,9 @@ class Context:
                 # current colour is stored as 0 (measured; docs/GL-SEMANTICS.md §10)
                 colors = np.where(np.isnan(colors), 1.0, colors)
             batch.primary = np.clip(colors, 0.0, 1.0)
+            # points and lines of the current colour alone: Mesa's fragments get it
+            # exactly, uninterpolated (docs/GL-SEMANTICS.md §20.1)
+            batch.line_const = batch.expand is not None and not per_vertex_colors
         self._queue(batch)
 
     def _feedback_colors(self, obj, normals, colors, events, begin_state):
@@ -1032,6 +1037,7 @@ class Context:
         if frags.pixel.size == 0:
             return
         aa = _lines.coverage_inputs(batches) if guard else None
+        cframe = _lines.color_frames(batches) if guard else None
         self._light_batches(batches)
         if phong_tex is not None:
             primary, secondary = self._phong_colors(batches, frags, tris, terms=True)
@@ -1047,6 +1053,8 @@ class Context:
                                   state.color_mask)
         else:  # every channel written (else the ordered path, above)
             resolve_colors(self.color, frags, tris, *self._colors(batches, offs, kind == "flat", finite))
+            if cframe is not None:   # llvmpipe's line planes (docs/GL-SEMANTICS.md §20)
+                _lines.apply_line_colors(self.color, self.width, frags, tris, cframe, batches)
         if aa is not None:  # GL_LINE_SMOOTH's coverage in the alpha (phong.gl._lines)
             _lines.apply_coverage(self.color, frags, tris, aa)
 
