@@ -664,3 +664,50 @@ def test_random_rectangular_holes_are_libglus(holes, method, step, tol):
         assert a == pytest.approx(signed_areas(triangles(theirs)).sum(), abs=2e-6)
     else:
         assert sorted(_primitives(ours)) == sorted(_primitives(theirs))
+
+
+def test_outline_polygon_with_holes_gl_calls_are_libglus():
+    """GLU_OUTLINE_POLYGON with holes in GL mode (§19.5): trimnurbs.py's wave under
+    GL_FEEDBACK gives Mesa + libGLU's records (tokens, order, vertices and colours to
+    10⁻³); the image still differs (the evaluator's ulps), so phong still warns."""
+    import runpy
+    from pathlib import Path
+
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    if not ok:
+        pytest.fail(f"Mesa reference unavailable: {why}")
+    mesa.configure_environment()
+    ns = runpy.run_path(str(Path(__file__).parent / "classic" / "trimnurbs.py"),
+                        run_name="trimnurbs")
+
+    def draw(gl, glu, out):
+        g = ns["draw_wave"].__globals__
+        g.update({k: getattr(gl, k) for k in dir(gl) if k.startswith(("gl", "GL"))})
+        g.update({k: getattr(glu, k) for k in dir(glu) if k.startswith(("glu", "GLU"))})
+        ns["init"]()
+        ns["reshape"](384, 256)
+        glu.gluNurbsProperty(g["wave"], glu.GLU_DISPLAY_MODE, glu.GLU_OUTLINE_POLYGON)
+        gl.glFeedbackBuffer(200000, gl.GL_3D_COLOR)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glTranslatef(2.0, 0.0, 0.0)
+        gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
+        gl.glRotatef(20.0, 0.0, 0.0, 1.0)
+        gl.glScalef(0.55, 0.55, 0.55)
+        ns["draw_wave"]()
+        out += [(int(r[0]), np.round([np.r_[v.vertex, v.color] for v in r[1:]], 3).tolist())
+                for r in gl.glRenderMode(gl.GL_RENDER)]
+
+    theirs: list = []
+    mesa.MesaReference(384, 256).render(lambda GL, GLU_, GLUT: draw(GL, GLU_, theirs))
+    from phong.gl import GL as G
+    from phong.gl import Context
+
+    Context(384, 256)
+    ours: list = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")      # warned (once per program): §19.5
+        draw(G, GLU, ours)
+    assert len(theirs) > 1000
+    assert ours == theirs

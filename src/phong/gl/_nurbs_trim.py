@@ -758,7 +758,9 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     if r.display == N.N_OUTLINE_PATCH:
         approx.add("GLU_OUTLINE_PATCH (each cell's loops: not ported)")
     elif r.display == N.N_OUTLINE_POLY and not r.callback_mode:
-        approx.add("GLU_OUTLINE_POLYGON in GL mode (its lines differ from Mesa + libGLU's)")
+        approx.add("GLU_OUTLINE_POLYGON in GL mode (libGLU's calls, but glEvalCoord2f / "
+                   "glEvalMesh2 vertices 1 ulp off Mesa's decide coincident edges' depth "
+                   "ties: GL-SEMANTICS §19.5)")
     if any(q.qspec[k].order == 2 for q in quilts for k in (0, 1)):
         approx.add("a surface of order 2 (the slicer's ulinear / vlinear cases)")
     r.trim_approx = approx
