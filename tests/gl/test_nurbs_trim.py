@@ -669,7 +669,7 @@ def test_random_rectangular_holes_are_libglus(holes, method, step, tol):
 def test_outline_polygon_with_holes_gl_calls_are_libglus():
     """GLU_OUTLINE_POLYGON with holes in GL mode (§19.5): trimnurbs.py's wave under
     GL_FEEDBACK gives Mesa + libGLU's records (tokens, order, vertices and colours to
-    10⁻³); the image still differs (the evaluator's ulps), so phong still warns."""
+    10⁻³); the image is Mesa's too (classic trimnurbs_outline.py)."""
     import runpy
     from pathlib import Path
 
@@ -707,7 +707,7 @@ def test_outline_polygon_with_holes_gl_calls_are_libglus():
     Context(384, 256)
     ours: list = []
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore")      # warned (once per program): §19.5
+        warnings.simplefilter("error")       # exact: no NoEffectWarning
         draw(G, GLU, ours)
     assert len(theirs) > 1000
     assert ours == theirs

@@ -2,7 +2,10 @@
 glEvalMesh1/2, GL_AUTO_NORMAL, glGetMap*, submitted through the ordinary draw path.
 
 A map is Bézier: p(u) = Σ B_i^n(t) R_i with t = (u − u1)/(u2 − u1) (and the tensor
-product for 2-D maps); control points are stored as float32, as Mesa stores them.
+product for 2-D maps); control points are stored as float32, as Mesa stores them. A 2-D
+vertex map is evaluated in float as math/m_eval.c does (Horner without GL_AUTO_NORMAL,
+de Casteljau with it for orders ≥ 3: window coordinates equal to Mesa's, docs/
+GL-SEMANTICS.md §19.5); the other maps by Bernstein sums in double.
 What an evaluation produces follows Mesa 22.3.6 (vbo_exec_eval.c), measured against
 it on the classic programs:
 
@@ -32,6 +35,7 @@ from phong.gl import _convert as cv
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail, enum_arg
 
 MAX_EVAL_ORDER = 30   # Mesa 22.3.6
+EXACT = True          # 2-D vertex maps in Mesa's float Horner / de Casteljau order
 _F32 = np.float32
 
 # target -> (components, default control point)
@@ -103,6 +107,80 @@ def _param(u, lo: float, hi: float) -> np.ndarray:
     return (np.asarray(u, dtype=_F32) - _F32(lo)) * (_F32(1) / (_F32(hi) - _F32(lo)))
 
 
+def _horner_curve(cp: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """math/m_eval.c _math_horner_bezier_curve in float32: cp (n, order, dim), t (n,)."""
+    order = cp.shape[1]
+    if order < 2:
+        return cp[:, 0].copy()
+    t = t[:, None]
+    s = _F32(1) - t
+    bincoeff = _F32(order - 1)
+    out = s * cp[:, 0] + (bincoeff * t) * cp[:, 1]
+    powert = t * t
+    for i in range(2, order):
+        bincoeff = _F32(bincoeff * _F32(order - i))
+        bincoeff = _F32(bincoeff * (_F32(1) / _F32(i)))
+        out = s * out + (bincoeff * powert) * cp[:, i]
+        powert = powert * t
+    return out
+
+
+def _horner_surf(pts: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
+    """_math_horner_bezier_surf in float32 (pts (uorder, vorder, dim)): the curve
+    control polygon in the lower order's direction first."""
+    uo, vo, _ = pts.shape
+    n = tu.size
+    if vo > uo:
+        if uo < 2:
+            return _horner_curve(np.broadcast_to(pts[0], (n,) + pts[0].shape), tv)
+        cp = np.stack([_horner_curve(np.broadcast_to(pts[:, j], (n,) + pts[:, j].shape), tu)
+                       for j in range(vo)], axis=1)
+        return _horner_curve(cp, tv)
+    if vo < 2:
+        return _horner_curve(np.broadcast_to(pts[:, 0], (n,) + pts[:, 0].shape), tu)
+    cp = np.stack([_horner_curve(np.broadcast_to(pts[i], (n,) + pts[i].shape), tv)
+                   for i in range(uo)], axis=1)
+    return _horner_curve(cp, tu)
+
+
+def _de_casteljau_surf(pts: np.ndarray, u: np.ndarray, v: np.ndarray):
+    """_math_de_casteljau_surf's cases with both orders ≥ 3 in float32: (point, ∂u, ∂v
+    directions), each (n, dim)."""
+    uo, vo = pts.shape[:2]
+    u, v = u[:, None, None, None], v[:, None, None, None]
+    us, vs = _F32(1) - u, _F32(1) - v
+    d = np.broadcast_to(pts, (u.shape[0],) + pts.shape)
+    r, c = uo, vo
+    for _ in range(min(uo, vo) - 2):   # the bilinear steps: rows by u, then columns by v
+        a = us * d[:, :r - 1, :c] + u * d[:, 1:r, :c]
+        d = vs * a[:, :, :-1] + v * a[:, :, 1:]
+        r, c = r - 1, c - 1
+    u, v, us, vs = u[:, 0], v[:, 0], us[:, 0], vs[:, 0]
+    if uo == vo:
+        d00, d01, d10, d11 = d[:, 0, 0], d[:, 0, 1], d[:, 1, 0], d[:, 1, 1]
+        u, v, us, vs = u[:, 0], v[:, 0], us[:, 0], vs[:, 0]
+        du = vs * (d10 - d00) + v * (d11 - d01)
+        dv = us * (d01 - d00) + u * (d11 - d10)
+        out = us * (vs * d00 + v * d01) + u * (vs * d10 + v * d11)
+        return out, du, dv
+    if vo < uo:   # two columns left: the v derivative and the point, then u steps
+        e = d[:, :, 1] - d[:, :, 0]
+        q = vs * d[:, :, 0] + v * d[:, :, 1]
+        while q.shape[1] > 2:
+            e = us * e[:, :-1] + u * e[:, 1:]
+            q = us * q[:, :-1] + u * q[:, 1:]
+        u, us = u[:, 0], us[:, 0]
+        return (us * q[:, 0] + u * q[:, 1], q[:, 1] - q[:, 0],
+                us * e[:, 0] + u * e[:, 1])
+    f = d[:, 1] - d[:, 0]    # two rows left: the u derivative and the point, then v steps
+    q = us * d[:, 0] + u * d[:, 1]
+    while q.shape[1] > 2:
+        f = vs * f[:, :-1] + v * f[:, 1:]
+        q = vs * q[:, :-1] + v * q[:, 1:]
+    v, vs = v[:, 0], vs[:, 0]
+    return vs * q[:, 0] + v * q[:, 1], vs * f[:, 0] + v * f[:, 1], q[:, 1] - q[:, 0]
+
+
 # ---------------------------------------------------------------------------
 # Evaluation.
 
@@ -148,7 +226,18 @@ def evaluate(ctx, u, v=None):
 
     k = MAP2[target][0] if two else MAP1[target][0]
     auto = two and ctx.caps.get(C.GL_AUTO_NORMAL)
-    if auto:
+    cast = two and min(vmap.order) >= 3
+    if auto and k == 3 and cast and EXACT:
+        # Mesa's float de Casteljau; the normal CROSS3 + NORMALIZE_3FV in float
+        p, du, dv = _de_casteljau_surf(
+            vmap.points, _param(u, vmap.domain[0], vmap.domain[1]),
+            _param(v, vmap.domain[2], vmap.domain[3]))
+        nrm = np.cross(du, dv).astype(_F32)
+        len2 = np.sum(nrm * nrm, axis=1, keepdims=True, dtype=_F32)
+        inv = np.where(len2 > 0, _F32(1) / np.sqrt(np.where(len2 > 0, len2, 1)), _F32(1))
+        nrm = nrm * inv.astype(_F32)
+        p = p.astype(np.float64)
+    elif auto:
         bu, bv, du_b, dv_b = bases(vmap, deriv=True)
         pts = vmap.points.astype(np.float64)
         p = np.einsum("nu,nv,uvk->nk", bu, bv, pts)
@@ -162,7 +251,11 @@ def evaluate(ctx, u, v=None):
         length = np.sqrt(np.sum(nrm * nrm, axis=1, keepdims=True))
         nrm = np.where(length > 0, nrm / np.where(length > 0, length, 1), nrm)  # Mesa normalizes
     else:
-        p = value(vmap)
+        if two and EXACT:    # _math_horner_bezier_surf in float, as Mesa
+            p = _horner_surf(vmap.points, _param(u, vmap.domain[0], vmap.domain[1]),
+                             _param(v, vmap.domain[2], vmap.domain[3])).astype(np.float64)
+        else:
+            p = value(vmap)
         nt = getattr(C, f"GL_{prefix}_NORMAL")
         nrm = value(maps[nt]) if ctx.caps.get(nt) else np.tile(np.array(ctx.current_normal), (n, 1))
     obj = np.zeros((n, 4))

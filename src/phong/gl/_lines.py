@@ -393,11 +393,15 @@ def pipeline_triangles(mode: int, n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.zeros((0, 3), i64), np.zeros(0, np.uint8)
 
 
-def _facing(ctx, clip: np.ndarray, tris: np.ndarray):
+def _facing(ctx, clip: np.ndarray, tris: np.ndarray, zero_area: bool = False):
     """(front (T,), drawn (T,)): the facing of each triangle from its window-space
     determinant (Mesa's cull stage: e = v0 − v2, f = v1 − v2 in float32, det = e×f), and
     whether it survives: det ≠ 0, not culled, finite. A triangle with a vertex behind the
-    eye takes the orientation of its visible part (the sign of det(x, y, w))."""
+    eye takes the orientation of its visible part (the sign of det(x, y, w)).
+    ``zero_area`` (polygon modes GL_LINE / GL_POINT; also returns the det = 0 mask):
+    det = 0 survives unless back faces
+    are culled (draw_pipe_cull.c) and takes the front colours (draw_pipe_twoside.c:
+    back only for det·sign < 0) — docs/GL-SEMANTICS.md §19.5."""
     c = clip[tris]                                  # (T, 3, 4)
     finite = np.isfinite(c).all(axis=(1, 2))
     c = np.where(np.isfinite(c), c, 0.0)
@@ -411,11 +415,16 @@ def _facing(ctx, clip: np.ndarray, tris: np.ndarray):
     det = np.where(behind, np.linalg.det(c[..., [0, 1, 3]]), det)
     front = det > 0 if ctx.front_face == C.GL_CCW else det < 0
     drawn = finite & (det != 0)
+    cull_front = cull_back = False
     if ctx.caps[C.GL_CULL_FACE]:
         m = ctx.cull_face_mode
         cull_front = m in (C.GL_FRONT, C.GL_FRONT_AND_BACK)
         cull_back = m in (C.GL_BACK, C.GL_FRONT_AND_BACK)
         drawn &= ~np.where(front, cull_front, cull_back)
+    if zero_area:
+        zero = finite & (det == 0)
+        front = front | zero
+        return front, drawn | (zero & (not cull_back)), zero
     return front, drawn
 
 
@@ -562,7 +571,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
     tris, bits = pipeline_triangles(mode, clip.shape[0])
     if tris.shape[0] == 0 or ctx.viewport[2] == 0 or ctx.viewport[3] == 0:
         return None, None
-    front, drawn = _facing(ctx, clip, tris)
+    front, drawn, zero = _facing(ctx, clip, tris, zero_area=True)
     # the stipple counter restarts at each triangle the decomposition flags (each quad's
     # first, a polygon's first): draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE
     step = {C.GL_QUADS: 2, C.GL_QUAD_STRIP: 2, C.GL_POLYGON: tris.shape[0]}.get(mode, 1)
@@ -572,7 +581,7 @@ def outline(ctx, mode: int, clip: np.ndarray, flat: bool, edges: np.ndarray | No
     fill = None
     parts = []
     ids = np.arange(tris.shape[0], dtype=np.int64)
-    sel = drawn & (tmode == C.GL_FILL)
+    sel = drawn & ~zero & (tmode == C.GL_FILL)     # a zero-area fill covers nothing
     if (sel.any() and (fmode == C.GL_FILL) != (bmode == C.GL_FILL)
             and clip_planes(ctx) is None and ctx.shade_model != C.GL_PHONG_WIN):
         # filled and outlined faces mixed: the filled ones the rasterizer would not clip

@@ -22,7 +22,7 @@ over the pieces of the cells it leaves, their sides on the trim as pwl arcs.
 Holes and general trims (MONO, the default): per cell libnurbs' monotone pieces and
 nurbtess' sampleMonoPoly (gl/_nurbs_mono.py, docs/GL-SEMANTICS.md §19.1–19.3): libGLU's
 primitives; what is not ported (two or more interior u cusps in a piece, order-2
-surfaces, outline modes) is named by the NoEffectWarning.
+surfaces, GLU_OUTLINE_PATCH) is named by the NoEffectWarning.
 
 The older approximation (MONO = False, and a trim the monotone cut cannot follow): in a
 cell bounded by the domain-rectangle trim with its holes inside the inner grid, the
@@ -757,10 +757,6 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
         approx.add("MONO off")
     if r.display == N.N_OUTLINE_PATCH:
         approx.add("GLU_OUTLINE_PATCH (each cell's loops: not ported)")
-    elif r.display == N.N_OUTLINE_POLY and not r.callback_mode:
-        approx.add("GLU_OUTLINE_POLYGON in GL mode (libGLU's calls, but glEvalCoord2f / "
-                   "glEvalMesh2 vertices 1 ulp off Mesa's decide coincident edges' depth "
-                   "ties: GL-SEMANTICS §19.5)")
     if any(q.qspec[k].order == 2 for q in quilts for k in (0, 1)):
         approx.add("a surface of order 2 (the slicer's ulinear / vlinear cases)")
     r.trim_approx = approx
