@@ -666,10 +666,12 @@ def test_random_rectangular_holes_are_libglus(holes, method, step, tol):
         assert sorted(_primitives(ours)) == sorted(_primitives(theirs))
 
 
-def test_outline_polygon_with_holes_gl_calls_are_libglus():
-    """GLU_OUTLINE_POLYGON with holes in GL mode (§19.5): trimnurbs.py's wave under
-    GL_FEEDBACK gives Mesa + libGLU's records (tokens, order, vertices and colours to
-    10⁻³); the image is Mesa's too (classic trimnurbs_outline.py)."""
+@pytest.mark.parametrize("surface", ["wave", "hill"])
+def test_outline_polygon_with_holes_gl_calls_are_libglus(surface):
+    """GLU_OUTLINE_POLYGON with holes in GL mode (§19.5): trimnurbs.py's surfaces under
+    GL_FEEDBACK give Mesa + libGLU's records (tokens, order, vertices and colours to
+    10⁻³; the hill's zero-area slivers with the front colours); the image is Mesa's too
+    (classic trimnurbs_outline.py)."""
     import runpy
     from pathlib import Path
 
@@ -688,14 +690,19 @@ def test_outline_polygon_with_holes_gl_calls_are_libglus():
         g.update({k: getattr(glu, k) for k in dir(glu) if k.startswith(("glu", "GLU"))})
         ns["init"]()
         ns["reshape"](384, 256)
-        glu.gluNurbsProperty(g["wave"], glu.GLU_DISPLAY_MODE, glu.GLU_OUTLINE_POLYGON)
-        gl.glFeedbackBuffer(200000, gl.GL_3D_COLOR)
+        glu.gluNurbsProperty(g[surface], glu.GLU_DISPLAY_MODE, glu.GLU_OUTLINE_POLYGON)
+        gl.glFeedbackBuffer(400000, gl.GL_3D_COLOR)
         gl.glRenderMode(gl.GL_FEEDBACK)
-        gl.glTranslatef(2.0, 0.0, 0.0)
-        gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
-        gl.glRotatef(20.0, 0.0, 0.0, 1.0)
-        gl.glScalef(0.55, 0.55, 0.55)
-        ns["draw_wave"]()
+        if surface == "wave":
+            gl.glTranslatef(2.0, 0.0, 0.0)
+            gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
+            gl.glRotatef(20.0, 0.0, 0.0, 1.0)
+            gl.glScalef(0.55, 0.55, 0.55)
+        else:
+            gl.glTranslatef(-2.2, 0.0, 0.0)
+            gl.glRotatef(330.0, 1.0, 0.0, 0.0)
+            gl.glScalef(0.5, 0.5, 0.5)
+        ns["draw_" + surface]()
         out += [(int(r[0]), np.round([np.r_[v.vertex, v.color] for v in r[1:]], 3).tolist())
                 for r in gl.glRenderMode(gl.GL_RENDER)]
 

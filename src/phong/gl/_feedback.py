@@ -148,7 +148,7 @@ def submit(ctx, mode: int, obj: np.ndarray, colors: tuple, tex: np.ndarray,
     tris, bits = _lines.pipeline_triangles(mode, n)
     if tris.shape[0] == 0:
         return
-    front, drawn = _lines._facing(ctx, clip, tris)
+    front, drawn, _ = _lines._facing(ctx, clip, tris, zero_area=True)  # det = 0: front
     if not ctx.caps[C.GL_CULL_FACE]:   # the draw module culls (zero areas too) only then
         drawn = np.isfinite(clip[tris]).all(axis=(1, 2))
     modes = _lines.drawn_modes(ctx)
