@@ -450,8 +450,8 @@ def test_rectangle_trim_inside_the_domain_is_libglus(name):
 
 
 def test_outline_patch_with_a_hole_draws_like_mesa_and_libglu():
-    # GLU_OUTLINE_PATCH draws the tessellated trim loops: phong one strip per loop, libGLU
-    # one per monotone arc — the same segments, the same pixels (Red Book trim.c's trims)
+    # GLU_OUTLINE_PATCH draws the tessellated trim loops, one strip per monotone arc
+    # (Red Book trim.c's trims)
     from phong.gl import GL as G
     from phong.gl import Context
     from phong.reference import mesa
@@ -479,9 +479,8 @@ def test_outline_patch_with_a_hole_draws_like_mesa_and_libglu():
     assert (theirs[..., :3].sum(-1) > 0).sum() > 150
     diff = np.abs(ours.astype(int) - theirs.astype(int)).max(-1)
     assert ((ours[..., :3].sum(-1) > 0) == (theirs[..., :3].sum(-1) > 0)).all()   # coverage
-    # lit lines: where libGLU starts a new strip (each monotone arc) the segment that
-    # colours the shared pixel differs: |Δ| 2 there
-    assert diff.max() <= 2 and (diff > 1).sum() <= 6, (diff.max(), (diff > 1).sum())
+    # one strip per monotone arc, as libGLU (§19.6): the same lines, the same pixels
+    assert diff.max() <= 1, (diff.max(), (diff > 1).sum())
 
 
 # --- holes: libnurbs' monotone pieces + nurbtess' sampleMonoPoly (gl/_nurbs_mono.py) ----
@@ -537,8 +536,9 @@ SAME_PRIMITIVES = {
 }
 # still approximated, and saying so
 APPROXIMATED = {
-    "outline_patch_holes": (BOOK, BOOK_TRIMS, [(GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_PATCH)],
-                            "GLU_OUTLINE_PATCH"),
+    "outline_patch_cells": (WAVE, WAVE_TRIMS, DOMAIN + [(GLU.GLU_DISPLAY_MODE,
+                                                        GLU.GLU_OUTLINE_PATCH)],
+                            "GLU_OUTLINE_PATCH over several cells"),
 }
 
 
@@ -718,3 +718,18 @@ def test_outline_polygon_with_holes_gl_calls_are_libglus(surface):
         draw(G, GLU, ours)
     assert len(theirs) > 1000
     assert ours == theirs
+
+
+ONE_CELL = {k: v for k, v in {**EXACT_HOLES, **SAME_PRIMITIVES}.items() if v[0] is BOOK}
+
+
+@pytest.mark.parametrize("name", sorted(ONE_CELL))
+def test_outline_patch_with_holes_is_libglus_call_for_call(name):
+    # GLU_OUTLINE_PATCH of one cell (§19.6): per loop from the arc ending at its last
+    # curve's start, around by prev, every monotone arc one line strip head to tail
+    args, trims, props = ONE_CELL[name]
+    props = props + [(GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_PATCH)]
+    ours, said = _phong_exact(args, trims, props)
+    assert not said
+    assert ours == trimmed_libglu(args, trims, props)
+    assert {e[1] for e in ours if e[0] == "begin"} == {3}

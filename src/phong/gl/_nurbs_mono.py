@@ -45,15 +45,18 @@ def _direction(a, b):
     return (0 if ds == 0 else (1 if ds > 0 else -1), 0 if dt == 0 else (1 if dt > 0 else -1))
 
 
-def junction_loops(trims, geo_stepsize) -> list[list[list]]:
+def junction_loops(trims, geo_stepsize, starts: list | None = None) -> list[list[list]]:
     """The trim loops as [[u, v, junction], ...] (float32 values, the closing point not
-    repeated): junction = an arc end (a piece's start, a monotonize cut)."""
+    repeated): junction = an arc end (a piece's start, a monotonize cut). ``starts``
+    gets each loop's index of its last piece's first point."""
     from phong.gl import _nurbs_trim as TR
 
     loops = []
     for pieces in trims:
         pts: list = []
+        last = 0
         for piece in pieces:
+            head = True
             if piece[0] == "pwl":
                 segs = [np.asarray(piece[1], _F).reshape(-1, 2)]
             else:
@@ -62,7 +65,10 @@ def junction_loops(trims, geo_stepsize) -> list[list[list]]:
             for seg in segs:
                 for k, p in enumerate(seg):
                     q = [_F(p[0]), _F(p[1]), k == 0]
-                    if pts and pts[-1][0] == q[0] and pts[-1][1] == q[1]:
+                    same = bool(pts) and pts[-1][0] == q[0] and pts[-1][1] == q[1]
+                    if head:
+                        last, head = len(pts) - 1 if same else len(pts), False
+                    if same:
                         pts[-1][2] = pts[-1][2] or q[2]
                         continue
                     pts.append(q)
@@ -71,7 +77,31 @@ def junction_loops(trims, geo_stepsize) -> list[list[list]]:
             pts.pop()
         if len(pts) >= 3:
             loops.append(_monotone_junctions(pts))
+            if starts is not None:
+                starts.append(last % len(pts))
     return loops
+
+
+def outline_strips(trims, geo_stepsize) -> list:
+    """GLU_OUTLINE_PATCH of one cell (subdivider.cc outline, slicer.cc outline): per loop
+    from the arc that ends where its last gluPwlCurve / gluNurbsCurve starts, around by
+    prev, each monotone arc a line strip from its head to its tail — as [(u, v), ...]."""
+    starts: list = []
+    strips = []
+    for pts, s in zip(junction_loops(trims, geo_stepsize, starts), starts, strict=True):
+        n = len(pts)
+        k = s
+        while True:
+            strip = [(float(pts[k][0]), float(pts[k][1]))]
+            k = (k - 1) % n
+            strip.append((float(pts[k][0]), float(pts[k][1])))
+            while not pts[k][2]:
+                k = (k - 1) % n
+                strip.append((float(pts[k][0]), float(pts[k][1])))
+            strips.append(strip)
+            if k == s:
+                break
+    return strips
 
 
 def _monotone_junctions(pts):

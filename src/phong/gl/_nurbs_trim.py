@@ -22,7 +22,7 @@ over the pieces of the cells it leaves, their sides on the trim as pwl arcs.
 Holes and general trims (MONO, the default): per cell libnurbs' monotone pieces and
 nurbtess' sampleMonoPoly (gl/_nurbs_mono.py, docs/GL-SEMANTICS.md §19.1–19.3): libGLU's
 primitives; what is not ported (two or more interior u cusps in a piece, order-2
-surfaces, GLU_OUTLINE_PATCH) is named by the NoEffectWarning.
+surfaces, GLU_OUTLINE_PATCH over several cells) is named by the NoEffectWarning.
 
 The older approximation (MONO = False, and a trim the monotone cut cannot follow): in a
 cell bounded by the domain-rectangle trim with its holes inside the inner grid, the
@@ -755,8 +755,8 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
     approx: set = set()
     if not MONO:
         approx.add("MONO off")
-    if r.display == N.N_OUTLINE_PATCH:
-        approx.add("GLU_OUTLINE_PATCH (each cell's loops: not ported)")
+    if r.display == N.N_OUTLINE_PATCH and not single:
+        approx.add("GLU_OUTLINE_PATCH over several cells (each cell's loops: not ported)")
     if any(q.qspec[k].order == 2 for q in quilts for k in (0, 1)):
         approx.add("a surface of order 2 (the slicer's ulinear / vlinear cases)")
     r.trim_approx = approx
@@ -767,8 +767,13 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 continue
             maps = _cell_maps(quilts, pta, ptb)
             if r.display == N.N_OUTLINE_PATCH:
-                strips = _outline_strips(loops, float(pta[0]), float(ptb[0]),
-                                         float(pta[1]), float(ptb[1]), single)
+                if single:   # one cell: the loops' monotone arcs (GL-SEMANTICS §19.6)
+                    from phong.gl import _nurbs_mono
+
+                    strips = _nurbs_mono.outline_strips(r.trim_list, geo)
+                else:
+                    strips = _outline_strips(loops, float(pta[0]), float(ptb[0]),
+                                             float(pta[1]), float(ptb[1]), single)
                 ops = [("lines", s) for s in strips]
             else:
                 s_spec, t_spec = cell_specs(r, quilts, pta, ptb, smat)
