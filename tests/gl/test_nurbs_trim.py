@@ -450,8 +450,8 @@ def test_rectangle_trim_inside_the_domain_is_libglus(name):
 
 
 def test_outline_patch_with_a_hole_draws_like_mesa_and_libglu():
-    # GLU_OUTLINE_PATCH draws the tessellated trim loops: phong one strip per loop, libGLU
-    # one per monotone arc — the same segments, the same pixels (Red Book trim.c's trims)
+    # GLU_OUTLINE_PATCH draws the tessellated trim loops, one strip per monotone arc
+    # (Red Book trim.c's trims)
     from phong.gl import GL as G
     from phong.gl import Context
     from phong.reference import mesa
@@ -479,9 +479,8 @@ def test_outline_patch_with_a_hole_draws_like_mesa_and_libglu():
     assert (theirs[..., :3].sum(-1) > 0).sum() > 150
     diff = np.abs(ours.astype(int) - theirs.astype(int)).max(-1)
     assert ((ours[..., :3].sum(-1) > 0) == (theirs[..., :3].sum(-1) > 0)).all()   # coverage
-    # lit lines: where libGLU starts a new strip (each monotone arc) the segment that
-    # colours the shared pixel differs: |Δ| 2 there
-    assert diff.max() <= 2 and (diff > 1).sum() <= 6, (diff.max(), (diff > 1).sum())
+    # one strip per monotone arc, as libGLU (§19.6): the same lines, the same pixels
+    assert diff.max() <= 1, (diff.max(), (diff > 1).sum())
 
 
 # --- holes: libnurbs' monotone pieces + nurbtess' sampleMonoPoly (gl/_nurbs_mono.py) ----
@@ -537,8 +536,9 @@ SAME_PRIMITIVES = {
 }
 # still approximated, and saying so
 APPROXIMATED = {
-    "outline_patch_holes": (BOOK, BOOK_TRIMS, [(GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_PATCH)],
-                            "GLU_OUTLINE_PATCH"),
+    "outline_patch_cells": (WAVE, WAVE_TRIMS, DOMAIN + [(GLU.GLU_DISPLAY_MODE,
+                                                        GLU.GLU_OUTLINE_PATCH)],
+                            "GLU_OUTLINE_PATCH over several cells"),
 }
 
 
@@ -664,3 +664,72 @@ def test_random_rectangular_holes_are_libglus(holes, method, step, tol):
         assert a == pytest.approx(signed_areas(triangles(theirs)).sum(), abs=2e-6)
     else:
         assert sorted(_primitives(ours)) == sorted(_primitives(theirs))
+
+
+@pytest.mark.parametrize("surface", ["wave", "hill"])
+def test_outline_polygon_with_holes_gl_calls_are_libglus(surface):
+    """GLU_OUTLINE_POLYGON with holes in GL mode (§19.5): trimnurbs.py's surfaces under
+    GL_FEEDBACK give Mesa + libGLU's records (tokens, order, vertices and colours to
+    10⁻³; the hill's zero-area slivers with the front colours); the image is Mesa's too
+    (classic trimnurbs_outline.py)."""
+    import runpy
+    from pathlib import Path
+
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    if not ok:
+        pytest.fail(f"Mesa reference unavailable: {why}")
+    mesa.configure_environment()
+    ns = runpy.run_path(str(Path(__file__).parent / "classic" / "trimnurbs.py"),
+                        run_name="trimnurbs")
+
+    def draw(gl, glu, out):
+        g = ns["draw_wave"].__globals__
+        g.update({k: getattr(gl, k) for k in dir(gl) if k.startswith(("gl", "GL"))})
+        g.update({k: getattr(glu, k) for k in dir(glu) if k.startswith(("glu", "GLU"))})
+        ns["init"]()
+        ns["reshape"](384, 256)
+        glu.gluNurbsProperty(g[surface], glu.GLU_DISPLAY_MODE, glu.GLU_OUTLINE_POLYGON)
+        gl.glFeedbackBuffer(400000, gl.GL_3D_COLOR)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        if surface == "wave":
+            gl.glTranslatef(2.0, 0.0, 0.0)
+            gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
+            gl.glRotatef(20.0, 0.0, 0.0, 1.0)
+            gl.glScalef(0.55, 0.55, 0.55)
+        else:
+            gl.glTranslatef(-2.2, 0.0, 0.0)
+            gl.glRotatef(330.0, 1.0, 0.0, 0.0)
+            gl.glScalef(0.5, 0.5, 0.5)
+        ns["draw_" + surface]()
+        out += [(int(r[0]), np.round([np.r_[v.vertex, v.color] for v in r[1:]], 3).tolist())
+                for r in gl.glRenderMode(gl.GL_RENDER)]
+
+    theirs: list = []
+    mesa.MesaReference(384, 256).render(lambda GL, GLU_, GLUT: draw(GL, GLU_, theirs))
+    from phong.gl import GL as G
+    from phong.gl import Context
+
+    Context(384, 256)
+    ours: list = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")       # exact: no NoEffectWarning
+        draw(G, GLU, ours)
+    assert len(theirs) > 1000
+    assert ours == theirs
+
+
+ONE_CELL = {k: v for k, v in {**EXACT_HOLES, **SAME_PRIMITIVES}.items() if v[0] is BOOK}
+
+
+@pytest.mark.parametrize("name", sorted(ONE_CELL))
+def test_outline_patch_with_holes_is_libglus_call_for_call(name):
+    # GLU_OUTLINE_PATCH of one cell (§19.6): per loop from the arc ending at its last
+    # curve's start, around by prev, every monotone arc one line strip head to tail
+    args, trims, props = ONE_CELL[name]
+    props = props + [(GLU.GLU_DISPLAY_MODE, GLU.GLU_OUTLINE_PATCH)]
+    ours, said = _phong_exact(args, trims, props)
+    assert not said
+    assert ours == trimmed_libglu(args, trims, props)
+    assert {e[1] for e in ours if e[0] == "begin"} == {3}
