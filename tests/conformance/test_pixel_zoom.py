@@ -3,11 +3,10 @@
 Each image pixel encodes its own column and row (R = i + 1, G = j + 1), so the window
 image says which source pixel every covered window pixel took. llvmpipe draws a zoomed
 image as a textured quad whose top edge is (int)(y + h·z_y); phong follows its float32
-corner, setup and interpolation arithmetic. Measured state (the assertions below):
-coverage equal; inside the window every source pixel equal except a few centres lying
-exactly on a boundary between two zoomed pixels (float rounding phong does not
-reproduce everywhere), and a quad the window clips differs only on such centres too
-(llvmpipe's clipper makes new vertices, not modelled) — always by one source pixel."""
+corner arithmetic, st_draw_quad's fan as (m0, m1, m2), (m0, m2, m3), the draw clipper's
+new vertices for a quad the window cuts, llvmpipe's setup and interpolation: every image
+equals Mesa's, pixel for pixel, window-clipped quads and boundary centres included
+(docs/GL-SEMANTICS.md §24)."""
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
@@ -79,20 +78,19 @@ def _check(W, H, x, y, zx, zy, w, h):
     return int((dc | dr).sum()), int(mc.sum())
 
 
-def _inside(W, H, x, y, zx, zy, w, h) -> bool:
-    ox, oy = _lround(x), _lround(y)
-    top = int(F(F(oy) + F(F(h) * F(zy))))
-    xs, ys = sorted((ox, ox + w * zx)), sorted((top - h * zy, top))
-    return xs[0] >= 0 and xs[1] <= W and ys[0] >= 0 and ys[1] <= H
-
-
 # hand-picked: the brief's row boundaries (rows 42, 45, 48 … take the upper source row),
 # pixfrag's columns at raster x = 2, fractional and negative zooms, all exact
 EXACT = [(128, 128, 2.0, 40.73, 1.0, 1.5, 13, 18), (128, 128, 2.0, 40.73, 1.5, 1.5, 13, 18),
          (128, 128, 2.0, 3.0, 0.75, 1.0, 13, 18), (128, 128, 2.0, 3.0, 1.5, 0.75, 13, 18),
          (64, 64, 4.0, 10.0, 1.0, 0.6, 4, 19), (64, 48, 4.0, 10.0, 1.0, 1 / 3, 4, 19),
          (64, 48, 4.0, 10.0, 1.0, 2 / 3, 4, 19), (64, 48, 4.0, 10.0, 1.0, 1.5, 4, 19),
-         (64, 64, 40.0, 40.0, -1.5, -0.6, 13, 18), (64, 48, 30.0, 4.0, -2.5, 2.5, 9, 12)]
+         (64, 64, 40.0, 40.0, -1.5, -0.6, 13, 18), (64, 48, 30.0, 4.0, -2.5, 2.5, 9, 12),
+         # window-clipped fractional quads: the draw clipper's new vertices (§24)
+         (128, 128, 63.87026596069336, 70.5, -2.5, 3.0, 10, 20),
+         (64, 48, 12.0, 17.215469360351562, -1.5, 2.0, 20, 16),
+         (128, 128, 79.0, 117.15946197509766, -2.5, 1.5, 14, 11),
+         (50, 70, 25.438644409179688, 32.9361572265625, 2.5, 2.5, 14, 18),
+         (50, 70, 25.5, 20.75, 2.5, 0.75, 11, 13), (64, 48, 4.75, 29.551490783691406, 0.75, 2.5, 19, 14)]
 
 
 def test_hand_picked_zooms_are_exact(mesa_ok):
@@ -109,12 +107,10 @@ coords = st.integers(0, 4 * 128).map(lambda v: v / 4) | st.floats(0, 128, width=
 @given(size=st.sampled_from([(64, 48), (128, 128), (50, 70)]), x=coords, y=coords,
        zx=st.sampled_from(ZOOMS), zy=st.sampled_from(ZOOMS), w=st.integers(1, 20),
        h=st.integers(1, 20))
-def test_zoomed_images_match_mesa_but_boundary_centres(mesa_ok, size, x, y, zx, zy, w, h):
+def test_zoomed_images_match_mesa(mesa_ok, size, x, y, zx, zy, w, h):
     W, H = size
     x, y = x % W, y % H
     zx, zy = float(F(zx)), float(F(zy))
-    differ, covered = _check(W, H, x, y, zx, zy, w, h)
-    if _inside(W, H, x, y, zx, zy, w, h):
-        # measured: 5 of 17193 px over 160 random rectangles, but a rectangle whose
-        # boundary centres fall on the rounding's wrong side can have more (4 of 325)
-        assert differ <= max(2, covered // 20), (differ, covered)
+    differ, _covered = _check(W, H, x, y, zx, zy, w, h)
+    ref, img = _both(W, H, x, y, zx, zy, w, h)
+    assert differ == 0 and np.array_equal(ref, img), (differ, int((ref != img).any(-1).sum()))

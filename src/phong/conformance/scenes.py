@@ -60,12 +60,13 @@ random stream (``numpy.random.default_rng([seed, index])``):
   masks; scissored glClear of colour / depth / stencil (under a colour mask) and
   scissored draws; logic ops (the bitwise ones on exact colours over an exactly
   cleared box); glBitmap and glutBitmapCharacter (all seven fonts) at a lit
-  glRasterPos or a glWindowPos; glDrawPixels (4 formats, 8-bit / float, whole zooms).
+  glRasterPos or a glWindowPos; glDrawPixels (4 formats, 8-bit / float, whole and
+  fractional zooms).
   Scenes with the layer count a colour off the cleared one as drawn too (depth writes
   may be masked). Images (textures, pixel rectangles) are made at draw time from a
   stored seed (numpy's PCG64 stream); the rest is stored explicitly. Left out, each
   with its reason next to the code and in docs/GL-SEMANTICS.md §22: fog / texturing
-  during glBitmap and glDrawPixels, fractional pixel zooms, combine scales above 1 and
+  during glBitmap and glDrawPixels, combine scales above 1 and
   DOT3 on the lit colour.
 
 Three Mesa bugs are steered around (:data:`MESA_BUGS`): there Mesa's own image is
@@ -1194,6 +1195,8 @@ BITMAP_FONTS = ("GLUT_BITMAP_8_BY_13", "GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_TIMES
                 "GLUT_BITMAP_TIMES_ROMAN_24", "GLUT_BITMAP_HELVETICA_10",
                 "GLUT_BITMAP_HELVETICA_12", "GLUT_BITMAP_HELVETICA_18")
 PIXEL_FORMATS = ("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+#: glPixelZoom factors of the layer's glDrawPixels (0.6 and 1/3 are not float32 values).
+PIXEL_ZOOMS = (1.0, 2.0, 3.0, -1.0, -2.0, 0.5, 1.5, 2.5, 0.75, 0.6, 1 / 3, -1.5, -0.75)
 _PIXEL_COMPONENTS = {"GL_RGBA": 4, "GL_RGB": 3, "GL_LUMINANCE": 1, "GL_LUMINANCE_ALPHA": 2}
 
 #: Every feature tag the layer can give a scene (the generator test checks that a few
@@ -1684,11 +1687,9 @@ def _frag_layer(rng: np.random.Generator, normal_mode: str, shade: str, colours:
                 if item["float"]:
                     tags.append("drawpixels_float")
                 if rng.random() < 0.3:
-                    # whole zooms only: with a fractional one some pixel centres fall
-                    # exactly on a boundary between zoomed pixels, which phong decides
-                    # unlike llvmpipe (pixfrag's, docs/GL-SEMANTICS.md §15)
-                    item["zoom"] = [float(rng.choice([1.0, 2.0, 3.0, -1.0, -2.0])),
-                                    float(rng.choice([1.0, 2.0, 3.0, -1.0, -2.0]))]
+                    # whole and fractional zooms, window-clipped quads included
+                    # (llvmpipe's textured quad and draw clipper, docs/GL-SEMANTICS.md §24)
+                    item["zoom"] = [float(rng.choice(PIXEL_ZOOMS)), float(rng.choice(PIXEL_ZOOMS))]
                     tags.append("pixel_zoom")
                 items.append(item)
             body.append(_tagged({"op": "raster", "raster": raster, "items": items}, []))

@@ -119,18 +119,119 @@ def _fma(a, b, c) -> np.ndarray:
             + np.asarray(c, np.float64)).astype(_F32)
 
 
+#: The view volume's x and y planes in the draw clipper's order (x ≤ w, x ≥ −w, y ≤ w,
+#: y ≥ −w) as (x, y, w) coefficients; the quad's z is inside.
+_PLANES = ((-1, 0, 1), (1, 0, 1), (0, -1, 1), (0, 1, 1))
+
+
+def _plane_distance(v: tuple, p: tuple) -> np.float32:
+    """The draw clipper's dot4(clip position, plane) in float32, left to right."""
+    f = _F32
+    return f(f(f(f(v[0] * f(p[0])) + f(v[1] * f(p[1]))) + f(0)) + f(v[2] * f(p[2])))
+
+
+def _clip_vertex(t, out: tuple, inn: tuple, W: int, H: int) -> tuple:
+    """draw_pipe_clip's interp(): every component out + t·(in − out) in float32, the window
+    position (x/w)·scale + translate in plain float32 (C, no fmuladd)."""
+    f = _F32
+
+    def lerp(o, i):
+        return f(o + f(t * f(i - o)))
+
+    cx, cy, cw = lerp(out[0], inn[0]), lerp(out[1], inn[1]), lerp(out[2], inn[2])
+    oow = f(f(1) / cw)
+    hw, hh = f(W / 2), f(H / 2)
+    return (cx, cy, cw, f(f(f(cx * oow) * hw) + hw), f(f(f(cy * oow) * f(-hh)) + hh),
+            lerp(out[5], inn[5]), lerp(out[6], inn[6]))
+
+
+def _clip_triangle(tri: tuple, W: int, H: int) -> list:
+    """A triangle of (clip x, y, w, window x, y, s, t) vertices as llvmpipe's draw clipper
+    (no guard band) cuts it: Sutherland–Hodgman over the planes some vertex is outside
+    of, each new vertex interpolated from the edge's end nearer the plane, the polygon
+    emitted as the fan (p[i−1], p[i], p[0]). docs/GL-SEMANTICS.md §24."""
+    f = _F32
+    planes = [p for p in _PLANES if any(_plane_distance(v, p) < 0 for v in tri)]
+    if not planes:
+        return [tri]
+    poly = list(tri)
+    for p in planes:
+        if len(poly) < 3:
+            return []
+        out = []
+        prev, d_prev = poly[0], _plane_distance(poly[0], p)
+        for i in range(1, len(poly) + 1):
+            v = poly[i % len(poly)]
+            d = _plane_distance(v, p)
+            if d_prev >= 0:
+                out.append(prev)
+            if (d_prev >= 0) != (d >= 0):
+                denom = f(d - d_prev)
+                going_out = d < 0
+                if (-d < d_prev) if going_out else not (-d_prev < d):
+                    out.append(_clip_vertex(f(d / denom), v, prev, W, H))
+                else:
+                    out.append(_clip_vertex(f(-d_prev / denom), prev, v, W, H))
+            prev, d_prev = v, d
+        poly = out
+    return [(poly[i - 1], poly[i], poly[0]) for i in range(2, len(poly))]
+
+
+def _shade_triangles(tris: list, X: np.ndarray, Y: np.ndarray, n_x: int, n_y: int
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """Source column and row (−1: not covered) of the window pixels (X, Y) under llvmpipe's
+    triangles ``tris`` (given to lp_setup in this order): a clockwise triangle set up as
+    (v1, v0, v2); coverage on the 1/256-snapped vertices with the bottom-left rule of
+    glDrawPixels' rasterizer state (bottom_edge_rule: a centre on a left or bottom edge is
+    in); plane coefficients a0, dadx, dady from v0 in plain float32 and per pixel
+    s = fmuladd(dady, y, fmuladd(dadx, x, a0)); the texel ⌊s·n⌋ (NEAREST)."""
+    f = _F32
+    px, py = X.astype(f), Y.astype(f)
+    qx, qy = X.astype(np.int64) * 256 + 128, Y.astype(np.int64) * 256 + 128
+    ij = [np.full(X.shape, -1, np.int64), np.full(X.shape, -1, np.int64)]
+    for v0, v1, v2 in tris:
+        if (float(v0[3]) - float(v2[3])) * (float(v1[4]) - float(v2[4])) - \
+                (float(v0[4]) - float(v2[4])) * (float(v1[3]) - float(v2[3])) > 0:
+            v0, v1 = v1, v0
+        q = [(int(np.rint(np.float64(v[3]) * 256)), int(np.rint(np.float64(v[4]) * 256)))
+             for v in (v0, v1, v2)]
+        area = (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) - (q[1][1] - q[0][1]) * (q[2][0] - q[0][0])
+        if area == 0:
+            continue
+        sg = 1 if area > 0 else -1
+        sel = ij[0] < 0
+        for a, b in ((0, 1), (1, 2), (2, 0)):
+            (ax, ay), (bx, by) = q[a], q[b]
+            e = ((bx - ax) * (qy - ay) - (by - ay) * (qx - ax)) * sg
+            nx, ny = -(by - ay) * sg, (bx - ax) * sg   # the edge's inward normal
+            sel &= (e >= 0) if (nx > 0 or (nx == 0 and ny < 0)) else (e > 0)
+        if not sel.any():
+            continue
+        dx01, dy01 = f(v0[3] - v1[3]), f(v0[4] - v1[4])
+        dx20, dy20 = f(v2[3] - v0[3]), f(v2[4] - v0[4])
+        ooa = f(f(1) / f(f(dx01 * dy20) - f(dx20 * dy01)))
+        dy20o, dy01o, dx20o, dx01o = f(dy20 * ooa), f(dy01 * ooa), f(dx20 * ooa), f(dx01 * ooa)
+        x0c, y0c = f(v0[3] - f(0.5)), f(v0[4] - f(0.5))
+        for k, (ax, n) in enumerate(((5, n_x), (6, n_y))):
+            da01, da20 = f(v0[ax] - v1[ax]), f(v2[ax] - v0[ax])
+            dadx = f(f(da01 * dy20o) - f(da20 * dy01o))
+            dady = f(f(da20 * dx01o) - f(da01 * dx20o))
+            a0 = f(v0[ax] - f(f(dadx * x0c) + f(dady * y0c)))
+            a = _fma(dady, py[sel], _fma(dadx, px[sel], a0))
+            ij[k][sel] = np.floor((a * f(n)).astype(f)).astype(np.int64)
+    return ij[0], ij[1]
+
+
 def _quad_pixels(W: int, H: int, x: int, y: int, zx: float, zy: float, n_x: int, n_y: int
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(X, Y, I, J): the window pixels a zoomed glDrawPixels image covers and the image
     pixel each takes, as llvmpipe draws it (Mesa's st_cb_drawpixels textured quad; GL
     2.1 §3.6.4 leaves the choice open): the quad spans x … x + n_x·z_x and, in y, from
     its top edge T = (int)(y + n_y·z_y) down by n_y·z_y (Mesa's y-flip of the window
-    buffer); its corners go through clip space and the viewport in float32 (fmuladd),
-    llvmpipe's triangle setup (a0, dadx, dady from the first vertex, plain float32) and
-    per-pixel interpolation a0 + dadx·x + dady·y (two fmuladds); the texel is
-    ⌊s·n⌋ (NEAREST). Covered: centres in [x_0, x_1) × (y_0, y_1] of the corners snapped
-    to 1/256. Measured; not exact on every boundary centre, nor for a quad the window
-    clips (llvmpipe's clipper makes other vertices): docs/GL-SEMANTICS.md §15."""
+    buffer); its corners go through clip space and the viewport in float32 (fmuladd);
+    st_draw_quad's triangle fan reaches lp_setup as (m0, m1, m2), (m0, m2, m3), each
+    cut by the draw clipper when a corner is outside the window (_clip_triangle), then
+    set up and shaded as _shade_triangles. Measured: docs/GL-SEMANTICS.md §15, §24."""
     f = _F32
     T = int(f(f(y) + f(f(n_y) * f(zy))))   # C's (int): toward zero
     xs0, xs1 = f(x), f(f(x) + f(f(n_x) * f(zx)))
@@ -141,9 +242,10 @@ def _quad_pixels(W: int, H: int, x: int, y: int, zx: float, zy: float, n_x: int,
         return f(f(f(v / f(size)) * f(2)) - f(1))
 
     hw, hh = f(W / 2), f(H / 2)
-    X0, X1 = _fma(clip(xs0, W), hw, hw), _fma(clip(xs1, W), hw, hw)
-    Y0, Y1 = _fma(clip(ys0, H), -hh, hh), _fma(clip(ys1, H), -hh, hh)
-    # coverage on the corners snapped to llvmpipe's 1/256 subpixel grid (lrintf)
+    cx0, cx1, cy0, cy1 = clip(xs0, W), clip(xs1, W), clip(ys0, H), clip(ys1, H)
+    X0, X1 = _fma(cx0, hw, hw), _fma(cx1, hw, hw)
+    Y0, Y1 = _fma(cy0, -hh, hh), _fma(cy1, -hh, hh)
+    # the pixels the quad can cover: its corners snapped to llvmpipe's 1/256 grid (lrintf)
     xa, xb = sorted(float(np.rint(np.float64(v) * 256)) / 256 for v in (X0, X1))
     ya, yb = sorted(float(np.rint(np.float64(v) * 256)) / 256 for v in (Y0, Y1))
     cols = np.arange(max(int(np.ceil(xa - 0.5)), 0), min(int(np.ceil(xb - 0.5)), W))
@@ -152,39 +254,15 @@ def _quad_pixels(W: int, H: int, x: int, y: int, zx: float, zy: float, n_x: int,
         e = np.zeros(0, np.int64)
         return e, e, e, e
     X, Y = (a.ravel() for a in np.meshgrid(cols, rows))
-    # corners (x, y, s, t): t = 1 at the top edge (T), 0 at the bottom
-    V = [(X0, Y0, f(0), f(1)), (X1, Y0, f(1), f(1)), (X1, Y1, f(1), f(0)), (X0, Y1, f(0), f(0))]
-    px, py = X.astype(f), Y.astype(f)
-    cx, cy = X + 0.5, Y + 0.5
-    out = [np.zeros(X.shape, np.int64), np.zeros(X.shape, np.int64)]
-    first = None
-    for k, tri in enumerate(((1, 3, 0), (2, 3, 1))):
-        v0, v1, v2 = (V[i] for i in tri)
-        if k == 0:   # the first triangle's pixels: centre inside, edges included
-            p = [(float(v[0]), float(v[1])) for v in (v0, v1, v2)]
-            sg = np.sign((p[1][0] - p[0][0]) * (p[2][1] - p[0][1])
-                         - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]))
-            first = np.ones(X.shape, bool)
-            for a, b in ((0, 1), (1, 2), (2, 0)):
-                e = ((p[b][0] - p[a][0]) * (cy - p[a][1]) - (p[b][1] - p[a][1]) * (cx - p[a][0]))
-                first &= e * sg >= 0
-        if (float(v0[0]) - float(v2[0])) * (float(v1[1]) - float(v2[1])) - \
-                (float(v0[1]) - float(v2[1])) * (float(v1[0]) - float(v2[0])) > 0:
-            v0, v1 = v1, v0   # llvmpipe's clockwise triangles: setup(v1, v0, v2)
-        dx01, dy01 = f(v0[0] - v1[0]), f(v0[1] - v1[1])
-        dx20, dy20 = f(v2[0] - v0[0]), f(v2[1] - v0[1])
-        ooa = f(f(1) / f(f(dx01 * dy20) - f(dx20 * dy01)))
-        dy20o, dy01o, dx20o, dx01o = f(dy20 * ooa), f(dy01 * ooa), f(dx20 * ooa), f(dx01 * ooa)
-        x0c, y0c = f(v0[0] - f(0.5)), f(v0[1] - f(0.5))
-        sel = first if k == 0 else ~first
-        for ax, n in ((2, n_x), (3, n_y)):
-            da01, da20 = f(v0[ax] - v1[ax]), f(v2[ax] - v0[ax])
-            dadx = f(f(da01 * dy20o) - f(da20 * dy01o))
-            dady = f(f(da20 * dx01o) - f(da01 * dx20o))
-            a0 = f(v0[ax] - f(f(dadx * x0c) + f(dady * y0c)))
-            a = _fma(dady, py[sel], _fma(dadx, px[sel], a0))
-            out[ax - 2][sel] = np.floor((a * f(n)).astype(f)).astype(np.int64)
-    return X, Y, np.clip(out[0], 0, n_x - 1), np.clip(out[1], 0, n_y - 1)
+    # st_draw_quad's corners m0 … m3 (clip x, y, w, window x, y, s, t): t = 1 at the top
+    # edge T, 0 at the bottom
+    one = f(1)
+    m = [(cx0, cy1, one, X0, Y1, f(0), f(0)), (cx1, cy1, one, X1, Y1, f(1), f(0)),
+         (cx1, cy0, one, X1, Y0, f(1), f(1)), (cx0, cy0, one, X0, Y0, f(0), f(1))]
+    tris = _clip_triangle((m[0], m[1], m[2]), W, H) + _clip_triangle((m[0], m[2], m[3]), W, H)
+    I, J = _shade_triangles(tris, X, Y, n_x, n_y)
+    keep = I >= 0
+    return X[keep], Y[keep], np.clip(I[keep], 0, n_x - 1), np.clip(J[keep], 0, n_y - 1)
 
 
 def glDrawPixels(ctx, width, height, format, type, pixels):
