@@ -54,30 +54,6 @@ def _both(W, H, *args):
     return ref, img
 
 
-def _lround(v: float) -> float:
-    return float(np.sign(v) * np.floor(abs(F(v)) + F(0.5)))
-
-
-def _check(W, H, x, y, zx, zy, w, h):
-    """Coverage equal; source pixels equal but on exact boundary centres (off by one).
-    Returns (the number of such differing pixels, the number covered)."""
-    ref, img = _both(W, H, x, y, zx, zy, w, h)
-    mc, pc = ref[..., 2] > 0, img[..., 2] > 0
-    assert np.array_equal(mc, pc), f"coverage differs on {int((mc != pc).sum())} px"
-    ox, oy = _lround(x), _lround(y)
-    top = float(int(F(F(oy) + F(F(h) * F(zy)))))
-    ux = (np.arange(W) + 0.5 - ox) / zx            # source column, exactly
-    uy = h + (np.arange(H) + 0.5 - top) / zy       # source row, from the top edge
-    on_x = np.abs(ux - np.round(ux)) < 1e-3
-    on_y = np.abs(uy - np.round(uy)) < 1e-3
-    dc = mc & (ref[..., 0] != img[..., 0])
-    dr = mc & (ref[..., 1] != img[..., 1])
-    assert not (dc & ~on_x[None, :]).any(), "a column differs off a boundary centre"
-    assert not (dr & ~on_y[:, None]).any(), "a row differs off a boundary centre"
-    assert np.abs(ref[..., :2].astype(int) - img[..., :2].astype(int))[mc].max(initial=0) <= 1
-    return int((dc | dr).sum()), int(mc.sum())
-
-
 # hand-picked: the brief's row boundaries (rows 42, 45, 48 … take the upper source row),
 # pixfrag's columns at raster x = 2, fractional and negative zooms, all exact
 EXACT = [(128, 128, 2.0, 40.73, 1.0, 1.5, 13, 18), (128, 128, 2.0, 40.73, 1.5, 1.5, 13, 18),
@@ -111,6 +87,5 @@ def test_zoomed_images_match_mesa(mesa_ok, size, x, y, zx, zy, w, h):
     W, H = size
     x, y = x % W, y % H
     zx, zy = float(F(zx)), float(F(zy))
-    differ, _covered = _check(W, H, x, y, zx, zy, w, h)
     ref, img = _both(W, H, x, y, zx, zy, w, h)
-    assert differ == 0 and np.array_equal(ref, img), (differ, int((ref != img).any(-1).sum()))
+    assert np.array_equal(ref, img), int((ref != img).any(-1).sum())

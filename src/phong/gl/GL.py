@@ -139,7 +139,10 @@ def _run(ctx, impl, begin_ok: bool, args, kwargs=None):
         if ctx.begin_mode is not None and not begin_ok:
             raise Fail(GL_INVALID_OPERATION)
         if impl not in _NO_FLUSH:
+            _arrays.flush_vertices(ctx)
             ctx.draw_epoch += 1  # Mesa flushes its immediate-mode primitive here
+        if impl in _FLUSH_CURRENT:
+            _arrays.flush_current(ctx)
         return impl(ctx, *args, **(kwargs or {}))
     except Fail as e:
         ctx.set_error(e.code)
@@ -2047,6 +2050,15 @@ _NO_FLUSH = frozenset(
                         and "Pointer" not in n
                         or n in ("glArrayElement", "glBegin", "glEnd", "glCallList",
                                  "glCallLists", "glGetError", "glGetString"))
+) - {None}
+
+
+# Calls that make the pending current vertex attributes current (Mesa's FLUSH_CURRENT):
+# what glBitmap / glDrawPixels texture with (_arrays.flush_current, GL-SEMANTICS §24).
+_FLUSH_CURRENT = frozenset(
+    getattr(v, "__wrapped_impl__", None) for n, v in list(globals().items())
+    if callable(v) and n.startswith(("glRasterPos", "glWindowPos", "glGet"))
+    and n != "glGetError"
 ) - {None}
 
 

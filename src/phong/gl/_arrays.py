@@ -82,6 +82,12 @@ class VertexInput:
         self.fog_coord = _F32(0)
         self.edge_flag = True
         self.client_stack: list[dict] = []
+        # Mesa's ctx->Current texture coordinates as glBitmap / glDrawPixels read them
+        # (unit 0, units 1..7): a glTexCoord reaches them at once only while no state
+        # change happened since the last glRasterPos / glWindowPos / glGet (vbo's
+        # FLUSH_CURRENT), else at the next of those (docs/GL-SEMANTICS.md §24)
+        self.pixel = (self.texcoord, self.multi)
+        self.direct_epoch = 0
 
 
     def set_texcoord(self, u: int, v) -> None:
@@ -98,6 +104,27 @@ class VertexInput:
 
     def unit_texcoord(self, u: int) -> np.ndarray:
         return self.texcoord if u == 0 else self.multi[u - 1]
+
+    def pixel_texcoord(self, u: int) -> np.ndarray:
+        """Unit u's coordinates as a pixel rectangle takes them (``pixel``)."""
+        return self.pixel[0] if u == 0 else self.pixel[1][u - 1]
+
+
+def flush_current(ctx) -> None:
+    """Mesa's FLUSH_CURRENT (glRasterPos, glWindowPos, glGet): the pending texture
+    coordinates become current, and later ones go straight there (§24)."""
+    st = state(ctx)
+    st.pixel = (st.texcoord, st.multi)
+    st.direct_epoch = ctx.draw_epoch
+
+
+def flush_vertices(ctx) -> None:
+    """Before a state-changing call moves ``draw_epoch`` (Mesa's FLUSH_VERTICES): while
+    no state change has happened since the last FLUSH_CURRENT, the coordinates set are
+    current; after it, glTexCoord only buffers them (§24)."""
+    st = getattr(ctx, "_vertex_input", None)
+    if st is not None and ctx.draw_epoch == st.direct_epoch:
+        st.pixel = (st.texcoord, st.multi)
 
 
 def state(ctx) -> VertexInput:

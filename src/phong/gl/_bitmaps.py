@@ -76,7 +76,7 @@ def _unit_coords(ctx, units: int, kind: str) -> np.ndarray:
     out[:, 3] = 1
     for u in range(units):
         if u == 0 or kind == BITMAP:
-            out[u] = st.unit_texcoord(u)
+            out[u] = st.pixel_texcoord(u)
     return out
 
 

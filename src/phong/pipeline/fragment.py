@@ -597,6 +597,30 @@ def _wrap(i, n, mode):
 
 
 @njit(cache=True, inline="always")
+def _nearest8(x, n, mode):
+    """NEAREST's texel index of normalized coordinate x over n texels in llvmpipe's 8-bit
+    (AoS) sampler: ⌊x·n⌋ wrapped; REPEAT on a size not a power of two takes the fraction
+    of x first, clamped below 1, then ⌊fract(x)·n⌋ (lp_build_sample_wrap_nearest_int:
+    fract_safe, then the multiply; docs/GL-SEMANTICS.md §24)."""
+    if mode == 0 and (n & (n - 1)) != 0:
+        f = smin(np.float32(x - np.float32(np.floor(x))), np.float32(0.99999994))
+        return np.int64(np.float32(f * np.float32(n)))
+    return _wrap(np.int64(np.floor(x * np.float32(n))), n, mode)
+
+
+@njit(cache=True, inline="always")
+def _coord88(x, n, mode):
+    """LINEAR's 8.8 fixed-point coordinate u = rint(x·n·256) − 128 in llvmpipe's 8-bit
+    sampler (texel u >> 8, weight u & 255); REPEAT on a size not a power of two wraps the
+    fraction of x first (lp_build_coord_repeat_npot_linear_int: rint(fract(x)·n·256) −
+    128, the texels then wrapped as usual; docs/GL-SEMANTICS.md §24)."""
+    if mode == 0 and (n & (n - 1)) != 0:
+        f = np.float32(x - np.float32(np.floor(x)))
+        return np.int64(np.rint(np.float32(f * np.float32(n)) * np.float32(256))) - 128
+    return np.int64(np.rint(x * np.float32(n * 256))) - 128
+
+
+@njit(cache=True, inline="always")
 def _fetch(tex, tlev, lv, tenv, i, j, c):
     """Texel (i, j) of level lv, channel c, as an 8-bit value; the border colour outside
     (index -1). tex: every level's texels, row after row ((N, 4) uint8), tlev[lv] its
@@ -620,15 +644,13 @@ def _sample(tex, tlev, lv, filt, tops, tenv, s, t, c):
     tw, th = tlev[lv, 1], tlev[lv, 2]
     ws, wt = tops[T_WRAP_S], tops[T_WRAP_T]
     if filt == 0:
-        i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
-        j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
+        i, j = _nearest8(s, tw, ws), _nearest8(t, th, wt)
         return _fetch(tex, tlev, lv, tenv, i, j, c)
     if ws == 1:   # CLAMP: the coordinate clamped to [0, 1], the border beyond the edge
         s = smin(smax(s, np.float32(0.0)), np.float32(1.0))
     if wt == 1:
         t = smin(smax(t, np.float32(0.0)), np.float32(1.0))
-    u = np.int64(np.rint(s * np.float32(tw * 256))) - 128
-    v = np.int64(np.rint(t * np.float32(th * 256))) - 128
+    u, v = _coord88(s, tw, ws), _coord88(t, th, wt)
     i0, j0, fu, fv = u >> 8, v >> 8, u & 255, v & 255
     wsb = 2 if ws == 1 else ws   # CLAMP's linear filter reaches the border colour
     wtb = 2 if wt == 1 else wt
@@ -649,9 +671,7 @@ def _sample3(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
     tw, th, td = tlev[lv, 1], tlev[lv, 2], tlev[lv, 3]
     ws, wt, wr = tops[T_WRAP_S], tops[T_WRAP_T], tops[T_WRAP_R]
     if filt == 0:
-        i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
-        j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
-        k = _wrap(np.int64(np.floor(r * np.float32(td))), td, wr)
+        i, j, k = _nearest8(s, tw, ws), _nearest8(t, th, wt), _nearest8(r, td, wr)
         if k < 0:
             j = -1
         return _fetch(tex, tlev, lv, tenv, i, j if j < 0 else k * th + j, c)
@@ -661,9 +681,8 @@ def _sample3(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
         t = smin(smax(t, np.float32(0.0)), np.float32(1.0))
     if wr == 1:
         r = smin(smax(r, np.float32(0.0)), np.float32(1.0))
-    u = np.int64(np.rint(s * np.float32(tw * 256))) - 128
-    v = np.int64(np.rint(t * np.float32(th * 256))) - 128
-    x = np.int64(np.rint(r * np.float32(td * 256))) - 128
+    u, v = _coord88(s, tw, ws), _coord88(t, th, wt)
+    x = _coord88(r, td, wr)
     i0, j0, k0, fu, fv, fx = u >> 8, v >> 8, x >> 8, u & 255, v & 255, x & 255
     wsb = 2 if ws == 1 else ws
     wtb = 2 if wt == 1 else wt

@@ -51,10 +51,12 @@ from phong.pipeline.fragment import (
     Texture2D,
     _aos,
     _combine,
+    _coord88,
     _fetch,
     _lerp8,
     _lod_fpart,
     _lod_levels,
+    _nearest8,
     _shade_at,
     _st_at,
     _texel,
@@ -117,16 +119,14 @@ def _sample4(tex, tlev, lv, filt, tops, tenv, s, t):
     tw, th = tlev[lv, 1], tlev[lv, 2]
     ws, wt = tops[T_WRAP_S], tops[T_WRAP_T]
     if filt == 0:
-        i = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
-        j = _wrap(np.int64(np.floor(t * np.float32(th))), th, wt)
+        i, j = _nearest8(s, tw, ws), _nearest8(t, th, wt)
         return (_fetch(tex, tlev, lv, tenv, i, j, 0), _fetch(tex, tlev, lv, tenv, i, j, 1),
                 _fetch(tex, tlev, lv, tenv, i, j, 2), _fetch(tex, tlev, lv, tenv, i, j, 3))
     if ws == 1:   # CLAMP: the coordinate clamped to [0, 1], the border beyond the edge
         s = min(max(s, np.float32(0.0)), np.float32(1.0))
     if wt == 1:
         t = min(max(t, np.float32(0.0)), np.float32(1.0))
-    u = np.int64(np.rint(s * np.float32(tw * 256))) - 128
-    v = np.int64(np.rint(t * np.float32(th * 256))) - 128
+    u, v = _coord88(s, tw, ws), _coord88(t, th, wt)
     i0, j0, fu, fv = u >> 8, v >> 8, u & 255, v & 255
     wsb = 2 if ws == 1 else ws
     wtb = 2 if wt == 1 else wt
@@ -434,8 +434,7 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                         lv = (lv0 if n == 0 else lv1) + lbase
                         loff, tw, th = tlev[lv, 0], tlev[lv, 1], tlev[lv, 2]
                         if filt == 0:   # fragment._sample's NEAREST
-                            ii = _wrap(np.int64(np.floor(s * np.float32(tw))), tw, ws)
-                            jj = _wrap(np.int64(np.floor(tt * np.float32(th))), th, wt)
+                            ii, jj = _nearest8(s, tw, ws), _nearest8(tt, th, wt)
                             for c in range(4):
                                 texel[n, c] = (border[c] if ii < 0 or jj < 0
                                                else np.int64(tex[loff + jj * tw + ii, c]))
@@ -445,8 +444,7 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                             sc = smin(smax(sc, np.float32(0.0)), np.float32(1.0))
                         if wt == 1:
                             tc = smin(smax(tc, np.float32(0.0)), np.float32(1.0))
-                        u = np.int64(np.rint(sc * np.float32(tw * 256))) - 128
-                        v = np.int64(np.rint(tc * np.float32(th * 256))) - 128
+                        u, v = _coord88(sc, tw, ws), _coord88(tc, th, wt)
                         iu, jv, fu, fv = u >> 8, v >> 8, u & 255, v & 255
                         ia, ib = _wrap(iu, tw, wsb), _wrap(iu + 1, tw, wsb)
                         ja, jb = _wrap(jv, th, wtb), _wrap(jv + 1, th, wtb)
