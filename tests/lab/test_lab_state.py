@@ -404,6 +404,7 @@ def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coo
 
     shaded, pixels, projected = [], [], []
     real_shade, real_homogeneous = gl_context.shade, vertex.homogeneous
+    real_transform = gl_context._batched.transform
     real_phong = gl_context.phong_fragment_colors
 
     def shade(P, n, *a, **kw):
@@ -419,6 +420,11 @@ def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coo
         projected.append((modelview, clip))
         return eye, clip
 
+    def transform(parts):  # draws from kept arrays: transformed at flush (phong.gl._batched)
+        eye, clip, ne, starts = real_transform(parts)
+        projected.extend((p[2], clip[a:z]) for p, a, z in zip(parts, starts, starts[1:]))
+        return eye, clip, ne, starts
+
     s = state(shading=shading, **{**SPOT_AND_SUN, "light_model": {
         "local_viewer": True, "separate_specular": True, "two_side": True}},
         back_material={"diffuse": [0.1, 0.8, 0.2], "shininess": 10},
@@ -426,6 +432,7 @@ def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coo
     monkeypatch.setattr(gl_context, "shade", shade)
     monkeypatch.setattr(gl_context, "phong_fragment_colors", phong_fragment_colors)
     monkeypatch.setattr(vertex, "homogeneous", homogeneous)
+    monkeypatch.setattr(gl_context._batched, "transform", transform)
     img = run_program(session, tmp_path, s)
     frame = session.frame(s)
     mesh, mv = frame.info["mesh"], frame.info["modelview"]

@@ -45,12 +45,13 @@ def _direction(a, b):
     return (0 if ds == 0 else (1 if ds > 0 else -1), 0 if dt == 0 else (1 if dt > 0 else -1))
 
 
-def junction_loops(trims, geo_stepsize, starts: list | None = None) -> list[list[list]]:
+def junction_loops(trims, geo_stepsize, starts: list | None = None,
+                   curve=None) -> list[list[list]]:
     """The trim loops as [[u, v, junction], ...] (float32 values, the closing point not
     repeated): junction = an arc end (a piece's start, a monotonize cut). ``starts``
-    gets each loop's index of its last piece's first point."""
-    from phong.gl import _nurbs_trim as TR
-
+    gets each loop's index of its last piece's first point. ``curve(quilt, rational,
+    geo_stepsize)`` gives a gluNurbsCurve piece's tessellated Bézier arcs (_nurbs_trim's,
+    passed in so that this module does not import it back)."""
     loops = []
     for pieces in trims:
         pts: list = []
@@ -60,8 +61,7 @@ def junction_loops(trims, geo_stepsize, starts: list | None = None) -> list[list
             if piece[0] == "pwl":
                 segs = [np.asarray(piece[1], _F).reshape(-1, 2)]
             else:
-                segs = [TR.tessellate_arc(cp, piece[2], geo_stepsize)
-                        for cp in TR.bezier_arcs(piece[1])]
+                segs = curve(piece[1], piece[2], geo_stepsize)
             for seg in segs:
                 for k, p in enumerate(seg):
                     q = [_F(p[0]), _F(p[1]), k == 0]
@@ -82,13 +82,13 @@ def junction_loops(trims, geo_stepsize, starts: list | None = None) -> list[list
     return loops
 
 
-def outline_strips(trims, geo_stepsize) -> list:
+def outline_strips(trims, geo_stepsize, curve=None) -> list:
     """GLU_OUTLINE_PATCH of one cell (subdivider.cc outline, slicer.cc outline): per loop
     from the arc that ends where its last gluPwlCurve / gluNurbsCurve starts, around by
     prev, each monotone arc a line strip from its head to its tail — as [(u, v), ...]."""
     starts: list = []
     strips = []
-    for pts, s in zip(junction_loops(trims, geo_stepsize, starts), starts, strict=True):
+    for pts, s in zip(junction_loops(trims, geo_stepsize, starts, curve), starts, strict=True):
         n = len(pts)
         k = s
         while True:

@@ -172,6 +172,11 @@ def tessellate_arc(cp: np.ndarray, rational: bool, geo_stepsize) -> np.ndarray:
     return np.array(verts, _F)
 
 
+def curve_arcs(quilt, rational: bool, geo_stepsize) -> list[np.ndarray]:
+    """A gluNurbsCurve trim's Bézier arcs, each tessellated (for _nurbs_mono)."""
+    return [tessellate_arc(cp, rational, geo_stepsize) for cp in bezier_arcs(quilt)]
+
+
 def find_rate(r, quilts, spts, tpts, smat) -> np.float32:
     """Quilt::findRates → min(rate[0], rate[1]): the trims' geo_stepsize."""
     from phong.gl import _nurbs as N
@@ -770,7 +775,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                 if single:   # one cell: the loops' monotone arcs (GL-SEMANTICS §19.6)
                     from phong.gl import _nurbs_mono
 
-                    strips = _nurbs_mono.outline_strips(r.trim_list, geo)
+                    strips = _nurbs_mono.outline_strips(r.trim_list, geo, curve_arcs)
                 else:
                     strips = _outline_strips(loops, float(pta[0]), float(ptb[0]),
                                              float(pta[1]), float(ptb[1]), single)
@@ -783,7 +788,7 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                     from phong.gl import _nurbs_mono
 
                     if jloops is None:
-                        jloops = _nurbs_mono.junction_loops(r.trim_list, geo)
+                        jloops = _nurbs_mono.junction_loops(r.trim_list, geo, curve=curve_arcs)
                         _nurbs_mono.APPROX.clear()
 
                     inner = {k: True for k, c in ((0, j > 0), (1, i < len(spts) - 2),
