@@ -422,7 +422,7 @@ def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coo
 
     def transform(parts):  # draws from kept arrays: transformed at flush (phong.gl._batched)
         eye, clip, ne, starts = real_transform(parts)
-        projected.extend((p[2], clip[a:z]) for p, a, z in zip(parts, starts, starts[1:]))
+        projected.extend((p[2], clip[a:z]) for p, a, z in zip(parts, starts[:-1], starts[1:], strict=True))
         return eye, clip, ne, starts
 
     s = state(shading=shading, **{**SPOT_AND_SUN, "light_model": {
