@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong.gl._eyenormals import _F32_MAX
+from phong.gl._eyenormals import _F32_MAX, eye_normal
 
 NORMALIZE, PLAIN = 1, 0   # the normal modes a deferred batch can have
 
@@ -42,21 +42,8 @@ def _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, fmax):
             eye[v, 0], eye[v, 1], eye[v, 2] = ex, ey, ez   # what lighting takes (P_eye)
             for r in range(4):
                 clip[v, r] = P[r, 0] * ex + P[r, 1] * ey + P[r, 2] * ez + P[r, 3] * ew
-            x, y, z = nrm[v, 0], nrm[v, 1], nrm[v, 2]
-            nx = x * Q[0, 0] + y * Q[1, 0] + z * Q[2, 0]
-            ny = x * Q[0, 1] + y * Q[1, 1] + z * Q[2, 1]
-            nz = x * Q[0, 2] + y * Q[1, 2] + z * Q[2, 2]
-            if mode == 1:
-                s = (nx * nx + ny * ny) + nz * nz
-                if s > fmax:
-                    nx = ny = nz = 0.0
-                else:
-                    d = np.sqrt(s)
-                    d = d if d > 0 else 1.0
-                    nx, ny, nz = nx / d, ny / d, nz / d
-            if np.isnan(nx) or np.isnan(ny) or np.isnan(nz):
-                nx = ny = nz = 0.0
-            ne[v, 0], ne[v, 1], ne[v, 2] = nx, ny, nz
+            ne[v, 0], ne[v, 1], ne[v, 2] = eye_normal(nrm[v, 0], nrm[v, 1], nrm[v, 2], Q,
+                                                      mode == 1, fmax)
 
 
 def inverse3(mv: np.ndarray) -> np.ndarray:

@@ -20,23 +20,28 @@ from numba import njit
 _F32_MAX = float(np.finfo(np.float32).max)
 
 
+@njit(inline="always", nogil=True, error_model="numpy")
+def eye_normal(x, y, z, M, normalize, fmax):
+    """One row's n·M⁻¹ (``M`` = M⁻¹), normalized if asked, zero for a NaN (module docstring)."""
+    ex = x * M[0, 0] + y * M[1, 0] + z * M[2, 0]
+    ey = x * M[0, 1] + y * M[1, 1] + z * M[2, 1]
+    ez = x * M[0, 2] + y * M[1, 2] + z * M[2, 2]
+    if normalize:
+        s = (ex * ex + ey * ey) + ez * ez
+        if s > fmax:
+            return 0.0, 0.0, 0.0
+        r = np.sqrt(s)
+        d = r if r > 0 else 1.0
+        ex, ey, ez = ex / d, ey / d, ez / d
+    if np.isnan(ex) or np.isnan(ey) or np.isnan(ez):
+        return 0.0, 0.0, 0.0
+    return ex, ey, ez
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _normalized(n, M, out, fmax):
     for v in range(n.shape[0]):
-        x, y, z = n[v, 0], n[v, 1], n[v, 2]
-        ex = x * M[0, 0] + y * M[1, 0] + z * M[2, 0]
-        ey = x * M[0, 1] + y * M[1, 1] + z * M[2, 1]
-        ez = x * M[0, 2] + y * M[1, 2] + z * M[2, 2]
-        s = (ex * ex + ey * ey) + ez * ez
-        if s > fmax:
-            ex = ey = ez = 0.0
-        else:
-            r = np.sqrt(s)
-            d = r if r > 0 else 1.0
-            ex, ey, ez = ex / d, ey / d, ez / d
-            if np.isnan(ex) or np.isnan(ey) or np.isnan(ez):
-                ex = ey = ez = 0.0
-        out[v, 0], out[v, 1], out[v, 2] = ex, ey, ez
+        out[v, 0], out[v, 1], out[v, 2] = eye_normal(n[v, 0], n[v, 1], n[v, 2], M, True, fmax)
 
 
 def normalized(normals: np.ndarray, inverse3: np.ndarray) -> np.ndarray:
