@@ -59,6 +59,35 @@ def test_state_and_errors_as_mesa():
     assert ours == theirs
 
 
+def pushed(GL):
+    """glPushAttrib(GL_POINT_BIT) saves the point parameters; glPopAttrib restores them."""
+    out = []
+    for mask in ("GL_POINT_BIT", "GL_LINE_BIT"):
+        GL.glPointParameterf(GL.GL_POINT_SIZE_MIN, 1.5)
+        GL.glPushAttrib(getattr(GL, mask))
+        GL.glPointParameterf(GL.GL_POINT_SIZE_MIN, 4.0)
+        GL.glPointParameterfv(GL.GL_POINT_DISTANCE_ATTENUATION, [0.5, 0.25, 0.125])
+        GL.glPointParameteri(GL.GL_POINT_SPRITE_COORD_ORIGIN, int(GL.GL_LOWER_LEFT))
+        GL.glPopAttrib()
+        out.append([np.asarray(GL.glGetFloatv(getattr(GL, n))).tolist() for n in PNAMES])
+    return out
+
+
+def test_push_attrib_point_bit_as_mesa():
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    if not ok:
+        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
+    with mesa.MesaSession(8, 8):
+        gl, _, _ = mesa.modules()
+        theirs = pushed(gl)
+    phong.gl.Context(8, 8)
+    ours = pushed(phong.gl.GL)
+    assert ours == theirs
+    assert ours[0][0] == 1.5 and ours[1][0] == 4.0   # restored / kept
+
+
 def points(size, setup):
     def draw(GL):
         GL.glPointSize(size)

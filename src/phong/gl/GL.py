@@ -60,6 +60,7 @@ from phong.gl import (
     _nullfns,
     _offset,
     _pixels,
+    _points,
     _raster_pos,
     _select,
     _texture,
@@ -1774,7 +1775,7 @@ _ATTRIB_GROUPS = {
 # state kept in ctx.misc by phong.gl._lines (and the recorders), saved by key
 _ATTRIB_MISC = {
     GL_LINE_BIT: (GL_LINE_WIDTH, "line_stipple"),
-    GL_POINT_BIT: (GL_POINT_SIZE,),
+    GL_POINT_BIT: (GL_POINT_SIZE, _points.KEY),   # + glPointParameter's (§6.2)
     GL_POLYGON_BIT: (GL_POLYGON_MODE, "polygon_offset"),
     GL_TRANSFORM_BIT: ("clip_planes",),
 }

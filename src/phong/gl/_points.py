@@ -23,7 +23,7 @@ from phong.gl import _constants as C
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail
 
 _F32 = np.float32
-_KEY = "point_parameters"
+KEY = "point_parameters"   # ctx.misc; glPushAttrib(GL_POINT_BIT) saves it
 DEFAULTS = {C.GL_POINT_SIZE_MIN: (0.0,), C.GL_POINT_SIZE_MAX: (255.0,),
             C.GL_POINT_FADE_THRESHOLD_SIZE: (1.0,),
             C.GL_POINT_DISTANCE_ATTENUATION: (1.0, 0.0, 0.0),
@@ -32,7 +32,7 @@ DEFAULTS = {C.GL_POINT_SIZE_MIN: (0.0,), C.GL_POINT_SIZE_MAX: (255.0,),
 
 def params(ctx) -> dict:
     """pname -> tuple of float32 values (GL's initial values until set)."""
-    return ctx.misc.setdefault(_KEY, dict(DEFAULTS))
+    return ctx.misc.setdefault(KEY, dict(DEFAULTS))
 
 
 def _set(ctx, pname, values) -> None:
@@ -81,7 +81,7 @@ def glPointParameteriv(ctx, pname, params):
 def drawn_size(ctx, size: float) -> float:
     """The derived point size of unattenuated points (b = c = 0; before the rasterizer's
     [1, 255] range): size · 1/√a clamped to [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX], in float32."""
-    p = ctx.misc.get(_KEY)
+    p = ctx.misc.get(KEY)
     if p is None:
         return size
     a, b, c = (_F32(v) for v in p[C.GL_POINT_DISTANCE_ATTENUATION])
@@ -96,7 +96,7 @@ def drawn_size(ctx, size: float) -> float:
 
 def attenuated(ctx) -> bool:
     """Whether the point size depends on the eye distance (b or c ≠ 0)."""
-    p = ctx.misc.get(_KEY)
+    p = ctx.misc.get(KEY)
     return p is not None and any(v != 0 for v in p[C.GL_POINT_DISTANCE_ATTENUATION][1:])
 
 
@@ -128,7 +128,7 @@ def state_value(ctx, pname: int):
     """(values, kind) of the point parameters, or None."""
     if pname in DEFAULTS:
         kind = "enum" if pname == C.GL_POINT_SPRITE_COORD_ORIGIN else "float"
-        vals = params(ctx)[pname] if _KEY in ctx.misc else DEFAULTS[pname]
+        vals = params(ctx)[pname] if KEY in ctx.misc else DEFAULTS[pname]
         return [int(v) for v in vals] if kind == "enum" else list(vals), kind
     return None
 
