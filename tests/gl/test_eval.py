@@ -150,7 +150,8 @@ def test_curve_points_are_hand_computed():
     ctx = phong.gl.Context(8, 8)
     glMap1f(GL_MAP1_VERTEX_3, 2.0, 4.0, np.array([[0, 0, 0], [2, 4, 0], [4, 0, 8]], np.float32))
     glEnable(GL_MAP1_VERTEX_3)
-    obj, nrm, col = _eval.evaluate(ctx, [2.0, 3.0, 4.0, 2.5])
+    obj, nrm, col, tex = _eval.evaluate(ctx, [2.0, 3.0, 4.0, 2.5])
+    assert tex is None   # no texture map: the current coordinates
     np.testing.assert_allclose(obj[:, :3], [[0, 0, 0], [2, 2, 2], [4, 0, 8],
                                             [0.25 * 2 * 2 * 0.75 + 0.0625 * 4, 2 * 0.25 * 0.75 * 4,
                                              0.0625 * 8]], rtol=1e-6)
@@ -165,22 +166,45 @@ def test_auto_normal_of_a_plane_is_its_normal():
             np.array([[[0, 0, 0], [0, 3, 0]], [[5, 0, 0], [5, 3, 0]]], np.float32))
     glEnable(GL_MAP2_VERTEX_3)
     glEnable(GL_AUTO_NORMAL)
-    obj, nrm, _ = _eval.evaluate(ctx, [0.25, 0.5], [0.5, 0.75])
+    obj, nrm, _, _ = _eval.evaluate(ctx, [0.25, 0.5], [0.5, 0.75])
     np.testing.assert_allclose(obj[:, :3], [[1.25, 1.5, 0], [2.5, 2.25, 0]], rtol=1e-6)
     np.testing.assert_allclose(nrm, [[0, 0, 1], [0, 0, 1]], atol=1e-7)
 
 
-def test_bernstein_sums_to_one_and_derivative():
-    t = np.linspace(0, 1, 11)
-    for order in range(1, 9):
-        b = _eval.bernstein(order, t)
-        np.testing.assert_allclose(b.sum(1), 1.0, rtol=1e-12)
-        d = _eval.bernstein_deriv(order, t)
-        np.testing.assert_allclose(d.sum(1), 0.0, atol=1e-9)
-        h = 1e-6   # against a central difference
-        num = (_eval.bernstein(order, t[1:-1] + h) - _eval.bernstein(order, t[1:-1] - h)) / (2 * h)
-        np.testing.assert_allclose(d[1:-1], num, atol=1e-5)
-    assert math.isclose(_eval.bernstein(4, np.array([0.5]))[0, 1], 3 * 0.125)
+def test_horner_and_de_casteljau_are_bezier():
+    """Mesa's float Horner (curves, surfaces) and de Casteljau (point and unscaled
+    directions) against the double Bernstein sums p = Σ C(n,i) tⁱ(1−t)ⁿ⁻ⁱ R_i,
+    ∂p/∂t = n Σ B_i^{n−1}(t)(R_{i+1} − R_i)."""
+    rng = np.random.default_rng(7)
+
+    def bern(order, t):
+        n = order - 1
+        i = np.arange(order)
+        c = np.array([math.comb(n, k) for k in range(order)], float)
+        return c * t[:, None] ** i * (1 - t[:, None]) ** (n - i)
+
+    t = rng.uniform(0, 1, 50).astype(np.float32)
+    s = rng.uniform(0, 1, 50).astype(np.float32)
+    for uo in range(1, 9):
+        cp = rng.uniform(-2, 2, (uo, 3)).astype(np.float32)
+        np.testing.assert_allclose(_eval._horner_curve(cp, t), bern(uo, t.astype(float)) @ cp,
+                                   atol=2e-5)
+        for vo in range(1, 9):
+            pts = rng.uniform(-2, 2, (uo, vo, 3)).astype(np.float32)
+            ref = np.einsum("nu,nv,uvk->nk", bern(uo, t.astype(float)),
+                            bern(vo, s.astype(float)), pts)
+            np.testing.assert_allclose(_eval._horner_surf(pts, t, s), ref, atol=5e-5)
+            if min(uo, vo) < 2:
+                continue
+            p, du, dv = _eval._de_casteljau_surf(pts, t, s)
+            assert p.dtype == du.dtype == dv.dtype == np.float32
+            np.testing.assert_allclose(p, ref, atol=5e-5)
+            ref_u = np.einsum("nu,nv,uvk->nk", bern(uo - 1, t.astype(float)),
+                              bern(vo, s.astype(float)), np.diff(pts, axis=0))
+            ref_v = np.einsum("nu,nv,uvk->nk", bern(uo, t.astype(float)),
+                              bern(vo - 1, s.astype(float)), np.diff(pts, axis=1))
+            np.testing.assert_allclose(du, ref_u, atol=1e-4)
+            np.testing.assert_allclose(dv, ref_v, atol=1e-4)
 
 
 def _map_state(GL):

@@ -2,40 +2,39 @@
 glEvalMesh1/2, GL_AUTO_NORMAL, glGetMap*, submitted through the ordinary draw path.
 
 A map is Bézier: p(u) = Σ B_i^n(t) R_i with t = (u − u1)/(u2 − u1) (and the tensor
-product for 2-D maps); control points are stored as float32, as Mesa stores them. A 2-D
-vertex map is evaluated in float as math/m_eval.c does (Horner without GL_AUTO_NORMAL,
-de Casteljau with it for orders ≥ 3: window coordinates equal to Mesa's, docs/
-GL-SEMANTICS.md §19.5); the other maps by Bernstein sums in double.
-What an evaluation produces follows Mesa 22.3.6 (vbo_exec_eval.c), measured against
-it on the classic programs:
+product for 2-D maps); control points are stored as float32, as Mesa stores them. Every
+map is evaluated in float as Mesa's math/m_eval.c does (docs/GL-SEMANTICS.md §28): Horner
+for curves, surfaces and every attribute map; de Casteljau for a 2-D vertex map under
+GL_AUTO_NORMAL (point and unscaled directions, VERTEX_4's w terms, CROSS3 +
+NORMALIZE_3FV). Feedback coordinates, colours and texture coordinates equal Mesa's.
+What an evaluation produces follows Mesa 22.3.6 (vbo_exec_eval.c), measured:
 
 - the vertex comes from GL_MAP*_VERTEX_4 if enabled, else _VERTEX_3; with neither
   enabled glEvalCoord / glEvalMesh draw nothing;
-- the normal is GL_AUTO_NORMAL's ∂p/∂u × ∂p/∂v (for VERTEX_4 with the w terms of
-  §5.1), normalized as Mesa does, if enabled (2-D maps only); else an enabled
-  GL_MAP*_NORMAL; else the current normal; the colour an enabled GL_MAP*_COLOR_4, else
-  the current colour; the current values are not changed by an evaluation;
+- the normal is GL_AUTO_NORMAL's ∂p/∂u × ∂p/∂v if enabled (2-D maps only); else an
+  enabled GL_MAP*_NORMAL; else the current normal; the colour an enabled
+  GL_MAP*_COLOR_4, else the current colour; unit 0's texture coordinates the largest
+  enabled GL_MAP*_TEXTURE_COORD_n (missing t, r 0, q 1), else the current ones;
+  GL_MAP*_INDEX feeds nothing (Mesa evaluates no index map); the current values are
+  not changed by an evaluation;
 - glEvalMesh2(GL_FILL) draws, per grid row j, a GL_TRIANGLE_STRIP of (u_i, v_j),
   (u_i, v_j + Δv) for i = i1 … i2, with u and v stepped by float32 additions of
   Δu = (u2 − u1)/n from u1 + i1·Δu, as Mesa does; GL_LINE and GL_POINT give line
-  strips and points (which phong does not rasterize yet: they warn).
+  strips and points.
 
-Evaluated texture coordinates are computed for no one yet (no texturing). The entry
-points are ``impl(ctx, ...)`` functions that :func:`install` registers in GL.py.
+The entry points are ``impl(ctx, ...)`` functions that :func:`install` registers in GL.py.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from phong.gl import _arrays
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Fail, enum_arg
 
 MAX_EVAL_ORDER = 30   # Mesa 22.3.6
-EXACT = True          # 2-D vertex maps in Mesa's float Horner / de Casteljau order
 _F32 = np.float32
 
 # target -> (components, default control point)
@@ -78,74 +77,53 @@ _enum = enum_arg  # phong.gl._errors
 
 
 # ---------------------------------------------------------------------------
-# Bernstein bases.
-
-
-def bernstein(order: int, t: np.ndarray) -> np.ndarray:
-    """(len(t), order): B_i^{order-1}(t) = C(n, i) t^i (1 − t)^(n − i)."""
-    n = order - 1
-    t = np.asarray(t, dtype=np.float64)[:, None]
-    i = np.arange(order)
-    binom = np.array([math.comb(n, k) for k in range(order)], dtype=np.float64)
-    return binom * t ** i * (1 - t) ** (n - i)
-
-
-def bernstein_deriv(order: int, t: np.ndarray) -> np.ndarray:
-    """(len(t), order): d/dt of the basis (n (B_{i-1}^{n-1} − B_i^{n-1}))."""
-    n = order - 1
-    if n == 0:
-        return np.zeros((len(t), 1))
-    low = bernstein(order - 1, t)
-    d = np.zeros((len(t), order))
-    d[:, 1:] += n * low
-    d[:, :-1] -= n * low
-    return d
+# Mesa's float arithmetic (math/m_eval.c), vectorized over the parameters.
 
 
 def _param(u, lo: float, hi: float) -> np.ndarray:
-    """(u − u1)·(1/(u2 − u1)) in float32, as Mesa computes t."""
+    """(u − u1)·(1/(u2 − u1)) in float32, as Mesa computes t (map->du = 1/(u2 − u1))."""
     return (np.asarray(u, dtype=_F32) - _F32(lo)) * (_F32(1) / (_F32(hi) - _F32(lo)))
 
 
 def _horner_curve(cp: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """math/m_eval.c _math_horner_bezier_curve in float32: cp (n, order, dim), t (n,)."""
-    order = cp.shape[1]
+    """_math_horner_bezier_curve in float32: cp (..., order, dim), t (n,) → (n, dim).
+
+    c(t) = ((C(n,0)·s·b0 + C(n,1)·t·b1)·s + C(n,2)·t²·b2)·s + …, s = 1 − t, the
+    binomial coefficients by bincoeff·= (n − i)·(1/i) (GL-SEMANTICS §28)."""
+    order = cp.shape[-2]
     if order < 2:
-        return cp[:, 0].copy()
+        return np.broadcast_to(cp[..., 0, :], (t.size, cp.shape[-1])).copy()
     t = t[:, None]
     s = _F32(1) - t
     bincoeff = _F32(order - 1)
-    out = s * cp[:, 0] + (bincoeff * t) * cp[:, 1]
+    out = s * cp[..., 0, :] + (bincoeff * t) * cp[..., 1, :]
     powert = t * t
     for i in range(2, order):
         bincoeff = _F32(bincoeff * _F32(order - i))
         bincoeff = _F32(bincoeff * (_F32(1) / _F32(i)))
-        out = s * out + (bincoeff * powert) * cp[:, i]
+        out = s * out + (bincoeff * powert) * cp[..., i, :]
         powert = powert * t
     return out
 
 
 def _horner_surf(pts: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
     """_math_horner_bezier_surf in float32 (pts (uorder, vorder, dim)): the curve
-    control polygon in the lower order's direction first."""
+    control polygon in the lower order's direction first (v when the orders are equal)."""
     uo, vo, _ = pts.shape
-    n = tu.size
     if vo > uo:
         if uo < 2:
-            return _horner_curve(np.broadcast_to(pts[0], (n,) + pts[0].shape), tv)
-        cp = np.stack([_horner_curve(np.broadcast_to(pts[:, j], (n,) + pts[:, j].shape), tu)
-                       for j in range(vo)], axis=1)
+            return _horner_curve(pts[0], tv)
+        cp = np.stack([_horner_curve(pts[:, j], tu) for j in range(vo)], axis=1)
         return _horner_curve(cp, tv)
     if vo < 2:
-        return _horner_curve(np.broadcast_to(pts[:, 0], (n,) + pts[:, 0].shape), tu)
-    cp = np.stack([_horner_curve(np.broadcast_to(pts[i], (n,) + pts[i].shape), tv)
-                   for i in range(uo)], axis=1)
+        return _horner_curve(pts[:, 0], tu)
+    cp = np.stack([_horner_curve(pts[i], tv) for i in range(uo)], axis=1)
     return _horner_curve(cp, tu)
 
 
 def _de_casteljau_surf(pts: np.ndarray, u: np.ndarray, v: np.ndarray):
-    """_math_de_casteljau_surf's cases with both orders ≥ 3 in float32: (point, ∂u, ∂v
-    directions), each (n, dim)."""
+    """_math_de_casteljau_surf in float32 for both orders ≥ 2: (point, ∂u, ∂v
+    directions), each (n, dim); the derivative directions are not scaled (Mesa's)."""
     uo, vo = pts.shape[:2]
     u, v = u[:, None, None, None], v[:, None, None, None]
     us, vs = _F32(1) - u, _F32(1) - v
@@ -155,34 +133,45 @@ def _de_casteljau_surf(pts: np.ndarray, u: np.ndarray, v: np.ndarray):
         a = us * d[:, :r - 1, :c] + u * d[:, 1:r, :c]
         d = vs * a[:, :, :-1] + v * a[:, :, 1:]
         r, c = r - 1, c - 1
-    u, v, us, vs = u[:, 0], v[:, 0], us[:, 0], vs[:, 0]
-    if uo == vo:
+    u, v, us, vs = u[:, 0, 0], v[:, 0, 0], us[:, 0, 0], vs[:, 0, 0]
+    if uo == vo:   # 2×2 left: the last bilinear step
         d00, d01, d10, d11 = d[:, 0, 0], d[:, 0, 1], d[:, 1, 0], d[:, 1, 1]
-        u, v, us, vs = u[:, 0], v[:, 0], us[:, 0], vs[:, 0]
         du = vs * (d10 - d00) + v * (d11 - d01)
         dv = us * (d01 - d00) + u * (d11 - d10)
         out = us * (vs * d00 + v * d01) + u * (vs * d10 + v * d11)
         return out, du, dv
     if vo < uo:   # two columns left: the v derivative and the point, then u steps
         e = d[:, :, 1] - d[:, :, 0]
-        q = vs * d[:, :, 0] + v * d[:, :, 1]
+        q = vs[:, None] * d[:, :, 0] + v[:, None] * d[:, :, 1]
         while q.shape[1] > 2:
-            e = us * e[:, :-1] + u * e[:, 1:]
-            q = us * q[:, :-1] + u * q[:, 1:]
-        u, us = u[:, 0], us[:, 0]
-        return (us * q[:, 0] + u * q[:, 1], q[:, 1] - q[:, 0],
-                us * e[:, 0] + u * e[:, 1])
+            e = us[:, None] * e[:, :-1] + u[:, None] * e[:, 1:]
+            q = us[:, None] * q[:, :-1] + u[:, None] * q[:, 1:]
+        return us * q[:, 0] + u * q[:, 1], q[:, 1] - q[:, 0], us * e[:, 0] + u * e[:, 1]
     f = d[:, 1] - d[:, 0]    # two rows left: the u derivative and the point, then v steps
-    q = us * d[:, 0] + u * d[:, 1]
+    q = us[:, None] * d[:, 0] + u[:, None] * d[:, 1]
     while q.shape[1] > 2:
-        f = vs * f[:, :-1] + v * f[:, 1:]
-        q = vs * q[:, :-1] + v * q[:, 1:]
-    v, vs = v[:, 0], vs[:, 0]
+        f = vs[:, None] * f[:, :-1] + v[:, None] * f[:, 1:]
+        q = vs[:, None] * q[:, :-1] + v[:, None] * q[:, 1:]
     return vs * q[:, 0] + v * q[:, 1], vs * f[:, 0] + v * f[:, 1], q[:, 1] - q[:, 0]
 
 
+def _normalize3(n: np.ndarray) -> np.ndarray:
+    """Mesa's NORMALIZE_3FV in float: n·(1/sqrtf(n·n)) unless n·n is 0."""
+    len2 = (n[:, 0] * n[:, 0] + n[:, 1] * n[:, 1]) + n[:, 2] * n[:, 2]
+    ok = len2 != 0
+    inv = _F32(1) / np.sqrt(np.where(ok, len2, _F32(1)))
+    return np.where(ok[:, None], n * inv[:, None], n)
+
+
+def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Mesa's CROSS3 in float."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+                     a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
+
+
 # ---------------------------------------------------------------------------
-# Evaluation.
+# Evaluation (vbo_exec_eval.c).
 
 
 def _vertex_map(ctx, maps: dict, prefix: str):
@@ -193,8 +182,12 @@ def _vertex_map(ctx, maps: dict, prefix: str):
     return None, None
 
 
+_TEXTURE_MAPS = ("TEXTURE_COORD_4", "TEXTURE_COORD_3", "TEXTURE_COORD_2", "TEXTURE_COORD_1")
+
+
 def evaluate(ctx, u, v=None):
-    """(obj (n,4), normals (n,3), colours (n,4)) at parameters u (and v), or None."""
+    """(obj (n,4), normals (n,3), colours (n,4), texcoords (n,4) or None) at parameters
+    u (and v), or None without an enabled vertex map; Mesa's float arithmetic."""
     st = state(ctx)
     two = v is not None
     maps, prefix = (st.maps2, "MAP2") if two else (st.maps1, "MAP1")
@@ -206,80 +199,67 @@ def evaluate(ctx, u, v=None):
     if two:
         v = np.atleast_1d(np.asarray(v, dtype=_F32))
 
-    def bases(m: Map, deriv: bool = False):
-        tu = _param(u, m.domain[0], m.domain[1])
-        bu = bernstein(m.order[0], tu)
-        if not two:
-            return bu, None, None, None
-        tv = _param(v, m.domain[2], m.domain[3])
-        bv = bernstein(m.order[1], tv)
-        if not deriv:
-            return bu, bv, None, None
-        return bu, bv, bernstein_deriv(m.order[0], tu), bernstein_deriv(m.order[1], tv)
-
     def value(m: Map) -> np.ndarray:
-        bu, bv, _, _ = bases(m)
-        pts = m.points.astype(np.float64)
+        tu = _param(u, m.domain[0], m.domain[1])
         if not two:
-            return bu @ pts
-        return np.einsum("nu,nv,uvk->nk", bu, bv, pts)
+            return _horner_curve(m.points, tu)
+        return _horner_surf(m.points, tu, _param(v, m.domain[2], m.domain[3]))
 
     k = MAP2[target][0] if two else MAP1[target][0]
-    auto = two and ctx.caps.get(C.GL_AUTO_NORMAL)
-    cast = two and min(vmap.order) >= 3
-    if auto and k == 3 and cast and EXACT:
-        # Mesa's float de Casteljau; the normal CROSS3 + NORMALIZE_3FV in float
+    nt = getattr(C, f"GL_{prefix}_NORMAL")
+    nrm = None
+    if two and ctx.caps.get(C.GL_AUTO_NORMAL) and min(vmap.order) >= 2:
+        # de Casteljau's point and directions; VERTEX_4: the projected point's times w²
         p, du, dv = _de_casteljau_surf(
             vmap.points, _param(u, vmap.domain[0], vmap.domain[1]),
             _param(v, vmap.domain[2], vmap.domain[3]))
-        nrm = np.cross(du, dv).astype(_F32)
-        len2 = np.sum(nrm * nrm, axis=1, keepdims=True, dtype=_F32)
-        inv = np.where(len2 > 0, _F32(1) / np.sqrt(np.where(len2 > 0, len2, 1)), _F32(1))
-        nrm = nrm * inv.astype(_F32)
-        p = p.astype(np.float64)
-    elif auto:
-        bu, bv, du_b, dv_b = bases(vmap, deriv=True)
-        pts = vmap.points.astype(np.float64)
-        p = np.einsum("nu,nv,uvk->nk", bu, bv, pts)
-        du = np.einsum("nu,nv,uvk->nk", du_b, bv, pts)
-        dv = np.einsum("nu,nv,uvk->nk", bu, dv_b, pts)
-        if k == 4:   # §5.1: the derivatives of the projected point, times w²
+        if k == 4:
             w = p[:, 3:4]
             du = du[:, :3] * w - du[:, 3:4] * p[:, :3]
             dv = dv[:, :3] * w - dv[:, 3:4] * p[:, :3]
-        nrm = np.cross(du[:, :3], dv[:, :3])
-        length = np.sqrt(np.sum(nrm * nrm, axis=1, keepdims=True))
-        nrm = np.where(length > 0, nrm / np.where(length > 0, length, 1), nrm)  # Mesa normalizes
+        nrm = _normalize3(_cross3(du, dv))
+    elif two and ctx.caps.get(C.GL_AUTO_NORMAL):   # an order-1 direction: ∂ = 0
+        p = value(vmap)
+        nrm = np.zeros((n, 3), _F32)
     else:
-        if two and EXACT:    # _math_horner_bezier_surf in float, as Mesa
-            p = _horner_surf(vmap.points, _param(u, vmap.domain[0], vmap.domain[1]),
-                             _param(v, vmap.domain[2], vmap.domain[3])).astype(np.float64)
-        else:
-            p = value(vmap)
-        nt = getattr(C, f"GL_{prefix}_NORMAL")
-        nrm = value(maps[nt]) if ctx.caps.get(nt) else np.tile(np.array(ctx.current_normal), (n, 1))
+        p = value(vmap)
+    if nrm is None:
+        nrm = (value(maps[nt]) if ctx.caps.get(nt)
+               else np.tile(np.array(ctx.current_normal), (n, 1)))
     obj = np.zeros((n, 4))
     obj[:, 3] = 1.0
     obj[:, :k] = p[:, :k]
     ct = getattr(C, f"GL_{prefix}_COLOR_4")
     col = value(maps[ct]) if ctx.caps.get(ct) else np.tile(np.array(ctx.current_color), (n, 1))
+    tex = None
+    for name in _TEXTURE_MAPS:   # unit 0's coordinates: the largest enabled map
+        tt = getattr(C, f"GL_{prefix}_{name}")
+        if ctx.caps.get(tt):
+            tex = np.zeros((n, 4))
+            tex[:, 3] = 1.0
+            tex[:, :int(name[-1])] = value(maps[tt])
+            break
     f32 = lambda a: a.astype(_F32).astype(np.float64)  # noqa: E731  (Mesa's float attributes)
-    return f32(obj), f32(nrm), f32(col)
+    return f32(obj), f32(nrm), f32(col), tex
 
 
 def _emit_one(ctx, vertex_fn, u, v=None) -> None:
-    """One evaluated vertex between glBegin and glEnd; the current values left as they were."""
+    """One evaluated vertex between glBegin and glEnd; the current values left as they
+    were (vbo_exec_EvalCoord* saves and restores the vertex attributes)."""
     g = evaluate(ctx, [u], None if v is None else [v])
     if g is None or ctx.begin_mode is None:
         return
-    obj, nrm, col = g
-    saved = ctx.current_normal, ctx.current_color
+    obj, nrm, col, tex = g
+    vin = _arrays.state(ctx)
+    saved = ctx.current_normal, ctx.current_color, vin.texcoord
     ctx.current_normal = tuple(float(x) for x in nrm[0])
     ctx.current_color = tuple(float(x) for x in col[0])
+    if tex is not None:
+        vin.texcoord = tex[0].astype(_F32)
     try:
         vertex_fn(ctx, *(float(x) for x in obj[0]))
     finally:
-        ctx.current_normal, ctx.current_color = saved
+        ctx.current_normal, ctx.current_color, vin.texcoord = saved
 
 
 def _steps(start, step, count: int) -> np.ndarray:
@@ -481,7 +461,7 @@ def install(ns: dict) -> None:
 
     def draw(ctx, mode, g):
         if g is not None and g[0].shape[0]:
-            draw_gathered(ctx, mode, *g)
+            draw_gathered(ctx, mode, *g[:3], texcoords=g[3])
 
     def glEvalMesh1(ctx, mode, i1, i2):
         """GL_POINT or GL_LINE over the grid of glMapGrid1 (i from i1 to i2)."""

@@ -715,7 +715,7 @@ def _prim_command(gl):
             uv = np.asarray(uv, _F).reshape(-1, 2)
             g = _eval.evaluate(ctx, uv[:, 0], uv[:, 1])
             if g is not None and g[0].shape[0]:
-                draw(ctx, mode, *g)
+                draw(ctx, mode, *g[:3], texcoords=g[3])
 
         _PRIM_COMMANDS[id(gl)] = cmd()(gluNurbsEvalPrimitive)
     return _PRIM_COMMANDS[id(gl)]
