@@ -108,16 +108,18 @@ def _horner_curve(cp: np.ndarray, t: np.ndarray) -> np.ndarray:
 
 def _horner_surf(pts: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
     """_math_horner_bezier_surf in float32 (pts (uorder, vorder, dim)): the curve
-    control polygon in the lower order's direction first (v when the orders are equal)."""
-    uo, vo, _ = pts.shape
+    control polygon in the lower order's direction first (v when the orders are equal;
+    all of its curves in one pass, element for element the same operations)."""
+    uo, vo, dim = pts.shape
+    n = tu.size
     if vo > uo:
         if uo < 2:
             return _horner_curve(pts[0], tv)
-        cp = np.stack([_horner_curve(pts[:, j], tu) for j in range(vo)], axis=1)
+        cp = _horner_curve(pts.reshape(uo, vo * dim), tu).reshape(n, vo, dim)
         return _horner_curve(cp, tv)
     if vo < 2:
         return _horner_curve(pts[:, 0], tu)
-    cp = np.stack([_horner_curve(pts[i], tv) for i in range(uo)], axis=1)
+    cp = _horner_curve(pts.transpose(1, 0, 2).reshape(vo, uo * dim), tv).reshape(n, uo, dim)
     return _horner_curve(cp, tu)
 
 
