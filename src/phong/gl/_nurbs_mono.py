@@ -430,11 +430,18 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
         return [tuple(o) if o[0] != "prim" else ("prim", o[1], o[2]) for o in sink.ops]
     poly = [(q[0], q[1]) for q in lp]
     ops: list = []
+    fans: list = []
+    if (nul <= 2 or nvl <= 2) and ulinear:
+        mono_triangulation(poly, fans)        # monoTriangulationFunBackend, compV2InY
+        return [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
+    if not ulinear and not vlinear and nul == 2 and nvl > 2:
+        mono_triangulation(poly, fans)
+        return [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
     if nul > 2 and nvl > 2:
         uvals = _grid_values(nul, umin, umax)
         vvals = _grid_values(nvl, vmin, vmax)
         lines = _grid_lines(lp, uvals, vvals, umin, umax, vmin, vmax)
-        fans, rows = [], []
+        rows: list = []
         _mono_poly(poly, lines, uvals, vvals, fans, rows)
         ops = [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
         if rows:
@@ -442,10 +449,7 @@ def piece_ops(lp, du, dv, ulinear=False, vlinear=False) -> list:
             ops += [("mesh", lo_, hi_, nvl - 1 - i, nvl - i) for i, lo_, hi_ in rows
                     if hi_ >= lo_]
         return ops
-    fans: list = []
-    if nul == 2 and nvl > 2:
-        mono_triangulation(poly, fans)        # monoTriangulationFunBackend, compV2InY
-    elif not one_row(lp, fans):
+    if not one_row(lp, fans, ulinear, vlinear):
         mono_gen_opt(poly, fans)              # the general path: no line inside
     return [("prim", C.GL_TRIANGLE_FAN, f) for f in fans]
 
@@ -1549,10 +1553,11 @@ def _xy_mono_tb(left, right, out) -> None:
             j, top = k + 1, right[k]
 
 
-def one_row(lp, out) -> bool:
-    """sampleMonoPoly's branch for a grid of two u or two v lines (non-linear surface):
-    DBG_isConvex and ≥ 4 edges → triangulateConvexPoly; else the u direction with no
-    interior cusp → monoTriangulationFun(compV2InX); True if handled."""
+def one_row(lp, out, ulinear: bool = False, vlinear: bool = False) -> bool:
+    """sampleMonoPoly's branch for a grid of two u or two v lines: DBG_isConvex and ≥ 4
+    edges → triangulateConvexPoly (Horiz if vlinear, Vertical if ulinear, else by
+    DBG_is_U_direction); else vlinear or the u direction with no interior cusp →
+    monoTriangulationFun(compV2InX); True if handled."""
     d = _dlines(lp)
     n = len(d)
     convex = all(_area(d[k][0], d[k][-1], d[(k + 1) % n][-1]) >= 0 for k in range(n))
@@ -1565,7 +1570,7 @@ def one_row(lp, out) -> bool:
                 top = k
             if _cmp_y(d[bot][0], d[k][0]) > 0:
                 bot = k
-        if u_dir:
+        if vlinear or (u_dir and not ulinear):
             lv = top
             while lv != bot and not d[lv][-1][0] >= d[lv][0][0]:
                 lv = (lv + 1) % n
@@ -1592,7 +1597,7 @@ def one_row(lp, out) -> bool:
                 k = (k - 1) % n
             _xy_mono_tb(left, right, out)
         return True
-    if u_dir:
+    if vlinear or u_dir:
         heads = [x[0] for x in d]
         cusps = _cusps_x(heads)
         if not cusps:
@@ -1606,7 +1611,7 @@ def one_row(lp, out) -> bool:
 
 
 def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner, r=None, patches=None,
-             subdivisions: int = 6) -> list:
+             subdivisions: int = 6, linear: tuple = (False, False)) -> list:
     """One Bézier cell: the region inside it (cut along the cell's sides: Bézier arcs),
     Subdivider::samplingSplit (tessellation at each level's side steps, the split at the
     middle of the range while the patches need it, showing the seam triangles), then at
@@ -1627,7 +1632,7 @@ def cell_ops(loops, u0, u1, v0, v1, s_spec, t_spec, inner, r=None, patches=None,
             if kind == "degenerate":
                 ops.append(("prim", C.GL_TRIANGLE_FAN, item))
             else:
-                ops.extend(piece_ops(item, s_spec.stepsize, t_spec.stepsize))
+                ops.extend(piece_ops(item, s_spec.stepsize, t_spec.stepsize, *linear))
 
     def sampling(region, patches, subdivisions, param, rev):
         from phong.gl import _nurbs as N

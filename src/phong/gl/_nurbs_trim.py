@@ -108,6 +108,26 @@ def _velocity(cp: np.ndarray, rational: bool) -> np.float32:
     return _F(mags.max()) if mags.size else _F(0.0)
 
 
+def _pwl_side(s1, t1, s2, t2, rate) -> np.ndarray:
+    """arctess.cc pwl_right / pwl_left / pwl_bottom / pwl_top: nsteps = max(1, 1 +
+    (int)((large − small) / rate)), the points accumulated from the smaller end (the
+    other end exact)."""
+    axis = 1 if s1 == s2 else 0
+    a, b = (t1, t2) if axis else (s1, s2)
+    lo, hi = (a, b) if a < b else (b, a)
+    n = max(1, 1 + int(_F(_F(hi - lo) / rate)))
+    step = _F(_F(hi - lo) / _F(n))
+    vals, x = [], lo
+    for _ in range(n):
+        vals.append(x)
+        x = _F(x + step)
+    vals.append(hi)
+    if a > b:          # left / top: from the larger end, which is exact
+        vals = [a] + vals[:-1][::-1][:-1] + [lo] if n > 1 else [a, b]
+    other = s1 if axis else t1
+    return np.array([(other, v) if axis else (v, other) for v in vals], _F)
+
+
 def tessellate_arc(cp: np.ndarray, rational: bool, geo_stepsize) -> np.ndarray:
     """Subdivider::tessellate + ArcTessellator::tessellateNonlinear / tessellateLinear."""
     geo = _F(geo_stepsize)
@@ -122,10 +142,12 @@ def tessellate_arc(cp: np.ndarray, rational: bool, geo_stepsize) -> np.ndarray:
             return (_F(b[0] / b[2]), _F(b[1] / b[2]))
         return (_F(b[0]), _F(b[1]))
 
-    if order == 2:
+    if order == 2:   # tessellateLinear: the step is geo_stepsize alone (libGLU bug 517641)
         (s1, t1), (s2, t2) = point(0), point(1)
-        sn = 1 + int(_F(abs(_F(s2 - s1)) / stepsize))
-        tn = 1 + int(_F(abs(_F(t2 - t1)) / stepsize))
+        if s1 == s2 or t1 == t2:
+            return _pwl_side(s1, t1, s2, t2, geo)
+        sn = 1 + int(_F(abs(_F(s2 - s1)) / geo))
+        tn = 1 + int(_F(abs(_F(t2 - t1)) / geo))
         n = max(1, max(sn, tn))
         ss, ts = _F(_F(s2 - s1) / _F(n)), _F(_F(t2 - t1) / _F(n))
         pts = [(s1, t1)]
@@ -762,8 +784,8 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
         approx.add("MONO off")
     if r.display == N.N_OUTLINE_PATCH and not single:
         approx.add("GLU_OUTLINE_PATCH over several cells (each cell's loops: not ported)")
-    if any(q.qspec[k].order == 2 for q in quilts for k in (0, 1)):
-        approx.add("a surface of order 2 (the slicer's ulinear / vlinear cases)")
+    # Subdivider::tessellation: slicer.set_ulinear / set_vlinear (the first patch's orders)
+    linear = (quilts[0].qspec[0].order == 2, quilts[0].qspec[1].order == 2)
     r.trim_approx = approx
     for i in range(len(spts) - 1):
         for j in range(len(tpts) - 1):
@@ -796,7 +818,8 @@ def draw_trimmed(r, gl, quilts, spts, tpts, smat) -> bool:
                     try:
                         ops = _nurbs_mono.cell_ops(jloops, pta[0], ptb[0], pta[1], ptb[1],
                                                    s_spec, t_spec, inner, r,
-                                                   cell_patches(r, quilts, pta, ptb, smat))
+                                                   cell_patches(r, quilts, pta, ptb, smat),
+                                                   linear=linear)
                     except ValueError:
                         ops = None
                         approx.add("a trim this port cannot cut into monotone pieces "
