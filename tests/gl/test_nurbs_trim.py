@@ -733,3 +733,114 @@ def test_outline_patch_with_holes_is_libglus_call_for_call(name):
     assert not said
     assert ours == trimmed_libglu(args, trims, props)
     assert {e[1] for e in ours if e[0] == "begin"} == {3}
+
+
+# --- surfaces of order 2 (GL-SEMANTICS §19.7): slicer.cc's ulinear / vlinear branches and
+# arctess.cc tessellateLinear's sides
+
+
+def _grid_surface(so, to, ns, nt):
+    sk = [0.0] * so + [float(x) for x in np.linspace(0, 1, ns - so + 2)[1:-1]] + [1.0] * so
+    tk = [0.0] * to + [float(x) for x in np.linspace(0, 1, nt - to + 2)[1:-1]] + [1.0] * to
+    ctl = []
+    for u in range(ns):
+        for v in range(nt):
+            x, y = -3.0 + 6 * u / (ns - 1), -2.0 + 4 * v / (nt - 1)
+            ctl += [x, y, 1.2 * float(np.sin(0.9 * x) * np.cos(0.7 * y))]
+    return (sk, tk, 3 * nt, 3, ctl, so, to, V3)
+
+
+LINEAR_SURFACES = {"2x2": (2, 2, 2, 2), "2x4": (2, 4, 3, 4), "4x2": (4, 2, 4, 3),
+                   "2x2cells": (2, 2, 4, 3), "2x3": (2, 3, 5, 4), "3x2": (3, 2, 4, 5)}
+LINEAR_TRIMS = {"book": BOOK_TRIMS, "rect": [[("pwl", EDGE)], [("pwl", _rect(0.3, 0.3, 0.6, 0.6))]],
+                "circle": [[("pwl", EDGE)], [CIRCLE]],
+                "two": [[("pwl", EDGE)], [("pwl", H1)], [("pwl", H2)]], "linear": LINEAR_HOLE}
+LINEAR_PROPS = {"default": [], "tol20": [(TOL, 20.0)], "tol8": [(TOL, 8.0)], "domain": DOMAIN,
+                "param": PARAM}
+# the same primitives in another order: several loops in one bin (§19.3), as for cubics
+LINEAR_SAME = {f"{s}/{t}/{p}" for s, t in (("4x2", "two"), ("4x2", "linear"),
+                                           ("2x2cells", "two"), ("2x2cells", "linear"),
+                                           ("2x3", "two")) for p in LINEAR_PROPS}
+# sampleMonoPoly's bottom corners next to a knot line (not order 2's: cubic multi-cell
+# surfaces show the same, §19.7): the region only
+LINEAR_REGION = {"2x2cells/circle/tol20", "2x3/book/tol8", "2x3/circle/tol8"}
+
+
+@pytest.mark.parametrize("name", [f"{s}/{t}/{p}" for s in LINEAR_SURFACES
+                                  for t in LINEAR_TRIMS for p in LINEAR_PROPS])
+def test_order_two_trimmed_surfaces_are_libglus(name):
+    s, t, p = name.split("/")
+    args = _grid_surface(*LINEAR_SURFACES[s])
+    ours, said = _phong_exact(args, LINEAR_TRIMS[t], LINEAR_PROPS[p])
+    assert said == []
+    theirs = trimmed_libglu(args, LINEAR_TRIMS[t], LINEAR_PROPS[p])
+    a, b = _primitives(ours), _primitives(theirs)
+    if name in LINEAR_REGION:
+        assert signed_areas(triangles(ours)).sum() == pytest.approx(
+            signed_areas(triangles(theirs)).sum(), abs=2e-6)
+    elif name in LINEAR_SAME:
+        assert sorted(a) == sorted(b)
+    else:
+        assert a == b
+
+
+_LINEAR_PROGRAM = """
+def draw(GL, GLU):
+    GL.glViewport(0, 0, 96, 96)
+    GL.glMatrixMode(GL.GL_PROJECTION); GL.glLoadIdentity()
+    GLU.gluPerspective(45.0, 1.0, 3.0, 8.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW); GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -5.0); GL.glRotatef(330.0, 1.0, 0.0, 0.0)
+    GL.glScalef(0.55, 0.55, 0.55)
+    GL.glEnable(GL.GL_LIGHTING); GL.glEnable(GL.GL_LIGHT0); GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_AUTO_NORMAL); GL.glEnable(GL.GL_NORMALIZE)
+    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, GL.GL_TRUE)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    n = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(n, GLU.GLU_SAMPLING_TOLERANCE, 20.0)
+    GLU.gluNurbsProperty(n, GLU.GLU_DISPLAY_MODE, MODE_VALUE)
+    GLU.gluBeginSurface(n)
+    GLU.gluNurbsSurface(n, SK, TK, PTS, GL.GL_MAP2_VERTEX_3)
+    GLU.gluBeginTrim(n)
+    GLU.gluPwlCurve(n, [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]],
+                    GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(n)
+    GLU.gluBeginTrim(n)
+    GLU.gluNurbsCurve(n, [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0],
+                      [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]], GLU.GLU_MAP1_TRIM_2)
+    GLU.gluPwlCurve(n, [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(n)
+    GLU.gluBeginTrim(n)
+    GLU.gluNurbsCurve(n, [0.0, 0.0, 1.0, 1.0], [[0.8, 0.1], [0.8, 0.2]], GLU.GLU_MAP1_TRIM_2)
+    GLU.gluPwlCurve(n, [[0.8, 0.2], [0.9, 0.2], [0.9, 0.1], [0.8, 0.1]], GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(n)
+    GLU.gluEndSurface(n)
+"""
+
+
+@pytest.mark.parametrize("display", ["GLU_FILL", "GLU_OUTLINE_POLYGON"])
+@pytest.mark.parametrize("surface", ["2x4", "3x2", "2x2cells"])
+def test_order_two_trimmed_surface_draws_like_mesa_and_libglu(surface, display):
+    """GL mode, holes on a surface of order 2: phong.gl.GLU on phong against PyOpenGL's
+    GLU (libGLU 9.0.2) on Mesa, no NoEffectWarning."""
+    from phong.gl import GL as G
+    from phong.gl import Context
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    assert ok, why
+    sk, tk, _, _, ctl, _, _, _ = _grid_surface(*LINEAR_SURFACES[surface])
+    pts = np.array(ctl, np.float32).reshape(len(sk) - LINEAR_SURFACES[surface][0],
+                                            len(tk) - LINEAR_SURFACES[surface][1], 3)
+    ns: dict = {}
+    exec(_LINEAR_PROGRAM.replace("MODE_VALUE", f"GLU.{display}").replace("SK", repr(sk))
+         .replace("TK", repr(tk)).replace("PTS", repr(pts.tolist())), ns)
+    ctx = Context(96, 96)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")       # exact: no NoEffectWarning
+        ns["draw"](G, GLU)
+    ours = ctx.read_rgba()[::-1]
+    theirs, _ = mesa.MesaReference(96, 96).render(lambda GL, GLU_, GLUT: ns["draw"](GL, GLU_))
+    assert (ours[..., :3].sum(-1) > 0).sum() > 300
+    diff = np.abs(ours.astype(int) - np.asarray(theirs).astype(int)).max(-1)
+    assert diff.max() <= 1, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
