@@ -232,3 +232,37 @@ def test_lit_auto_normal_images_are_mesas(seed, both):
     diff = np.abs(ours.astype(int) - theirs.astype(int)).max(-1)
     assert (drawn_t != drawn_o).sum() <= 1
     assert diff.max() <= 1, f"|Δ| > 1 on {(diff > 1).sum()} px"
+
+
+def test_long_grids_step_as_mesa():
+    """glEvalMesh1/2 step u by float additions from u1 + i1·Δu (the error grows along a
+    long grid), glEvalPoint takes i·Δu + u1: every record equal to Mesa's."""
+    def draw(GL):
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glOrtho(-3, 3, -3, 3, -3, 3)
+        line = np.array([[-2.5, -2, 0], [0.3, 2.5, 1], [2.5, -1.5, -1]], np.float32)
+        GL.glMap1f(GL.GL_MAP1_VERTEX_3, 0.1, 0.7, line)
+        GL.glEnable(GL.GL_MAP1_VERTEX_3)
+        pts = np.random.default_rng(3).uniform(-2, 2, (3, 4, 3)).astype(np.float32)
+        GL.glMap2f(GL.GL_MAP2_VERTEX_3, 0.1, 0.7, -0.3, 0.9, pts)
+        GL.glEnable(GL.GL_MAP2_VERTEX_3)
+        GL.glFeedbackBuffer(400000, GL.GL_3D)
+        GL.glRenderMode(GL.GL_FEEDBACK)
+        GL.glMapGrid1f(997, 0.1, 0.7)
+        GL.glEvalMesh1(GL.GL_POINT, 3, 997)
+        GL.glBegin(GL.GL_POINTS)
+        for i in range(0, 998, 7):
+            GL.glEvalPoint1(i)
+        GL.glEnd()
+        GL.glMapGrid2f(301, 0.1, 0.7, 203, -0.3, 0.9)
+        GL.glEvalMesh2(GL.GL_POINT, 5, 301, 190, 203)
+        GL.glEvalMesh2(GL.GL_FILL, 280, 301, 2, 9)
+        return [(int(r[0]), np.array([v.vertex for v in r[1:]], np.float32))
+                for r in GL.glRenderMode(GL.GL_RENDER)]
+
+    ours, theirs = _both(draw)
+    assert [(t, len(v)) for t, v in ours] == [(t, len(v)) for t, v in theirs]
+    a = np.concatenate([v for _, v in ours])
+    b = np.concatenate([v for _, v in theirs])
+    assert len(b) > 5000
+    assert (a == b).all(), f"{(a != b).any(1).sum()} of {len(b)} vertices differ"
