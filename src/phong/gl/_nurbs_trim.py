@@ -4,7 +4,8 @@ What follows libGLU 9.0.2 (libnurbs):
 
 - the trim loops: gluPwlCurve points as given (float); gluNurbsCurve trims converted to
   Bézier arcs (the same knot insertion as every quilt) and tessellated as
-  arctess.cc tessellateNonlinear / tessellateLinear do, in float: geo_stepsize = the
+  arctess.cc tessellateNonlinear / tessellateLinear (order 2: geo_stepsize alone, the
+  axis-aligned sides by pwl_right / left / bottom / top) do, in float: geo_stepsize = the
   smallest of Quilt::findRates' rates (patch step / min(|edge|, 1), starting at
   DEF_PATCH_STEPSIZE · range), arc_stepsize = 1 / max(1, calcVelocity) of the arc,
   nsteps = (int)(bbox size / (geo · arc)), power-basis evaluation and libnurbs' removal
@@ -21,8 +22,9 @@ over the pieces of the cells it leaves, their sides on the trim as pwl arcs.
 
 Holes and general trims (MONO, the default): per cell libnurbs' monotone pieces and
 nurbtess' sampleMonoPoly (gl/_nurbs_mono.py, docs/GL-SEMANTICS.md §19.1–19.3): libGLU's
-primitives; what is not ported (two or more interior u cusps in a piece, order-2
-surfaces, GLU_OUTLINE_PATCH over several cells) is named by the NoEffectWarning.
+primitives (surfaces of order 2 with slicer.cc's ulinear / vlinear branches, §19.7); what
+is not ported (two or more interior u cusps in a piece, GLU_OUTLINE_PATCH over several
+cells) is named by the NoEffectWarning.
 
 The older approximation (MONO = False, and a trim the monotone cut cannot follow): in a
 cell bounded by the domain-rectangle trim with its holes inside the inner grid, the
