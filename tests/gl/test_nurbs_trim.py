@@ -844,3 +844,19 @@ def test_order_two_trimmed_surface_draws_like_mesa_and_libglu(surface, display):
     assert (ours[..., :3].sum(-1) > 0).sum() > 300
     diff = np.abs(ours.astype(int) - np.asarray(theirs).astype(int)).max(-1)
     assert diff.max() <= 1, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
+
+
+@pytest.mark.parametrize("name", ["book/tol20", "book/domain", "book/param", "circle/default",
+                                  "circle/tol20", "circle/domain", "circle/param"])
+def test_a_hole_touching_a_knot_line_cuts_the_next_cells_side(name):
+    """trim.c's hole touches the knot lines s = 0.25 and 0.75 of an order-3 surface with 4
+    cells in s at its u extremes: splitInS ends the other cell's side arc at the touching
+    vertex too (two Bézier arcs, each tessellated: that cell is no rectangle). Before,
+    97 primitives against libGLU's 119 (book/default); now the same primitives (their
+    order: several loops per bin, §19.3)."""
+    t, p = name.split("/")
+    args = _grid_surface(3, 4, 6, 4)
+    ours, said = _phong_exact(args, LINEAR_TRIMS[t], LINEAR_PROPS[p])
+    assert said == []
+    assert sorted(_primitives(ours)) == sorted(_primitives(trimmed_libglu(
+        args, LINEAR_TRIMS[t], LINEAR_PROPS[p])))

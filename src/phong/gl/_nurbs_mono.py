@@ -229,6 +229,13 @@ def split_region(loops, axis: int, value, rate_low, rate_high, degenerate=None):
                     if a != b and rate_low is None:      # a Bézier arc: its ends only
                         q = list(cs[i][-1])[:3] + [True]  # the edge from q is Bézier
                         lp.append(q)
+                        # one arc per stretch between the intersection points: a loop
+                        # touching the line from the other side ends one there too
+                        for x1 in sorted({t for t in touches[s] if min(a, b) < t < max(a, b)},
+                                         reverse=not increasing):
+                            q = [None, None, True, True]
+                            q[axis], q[1 - axis] = value, _F(x1)
+                            lp.append(q)
                     elif a != b:
                         rate = rate_low if s == -1 else rate_high
                         fixed = value
