@@ -111,23 +111,13 @@ def _velocity(cp: np.ndarray, rational: bool) -> np.float32:
 
 
 def _pwl_side(s1, t1, s2, t2, rate) -> np.ndarray:
-    """arctess.cc pwl_right / pwl_left / pwl_bottom / pwl_top: nsteps = max(1, 1 +
-    (int)((large − small) / rate)), the points accumulated from the smaller end (the
-    other end exact)."""
-    axis = 1 if s1 == s2 else 0
-    a, b = (t1, t2) if axis else (s1, s2)
-    lo, hi = (a, b) if a < b else (b, a)
-    n = max(1, 1 + int(_F(_F(hi - lo) / rate)))
-    step = _F(_F(hi - lo) / _F(n))
-    vals, x = [], lo
-    for _ in range(n):
-        vals.append(x)
-        x = _F(x + step)
-    vals.append(hi)
-    if a > b:          # left / top: from the larger end, which is exact
-        vals = [a] + vals[:-1][::-1][:-1] + [lo] if n > 1 else [a, b]
-    other = s1 if axis else t1
-    return np.array([(other, v) if axis else (v, other) for v in vals], _F)
+    """arctess.cc pwl_right / pwl_left (s1 == s2) and pwl_bottom / pwl_top (t1 == t2)."""
+    from phong.gl import _nurbs as N
+
+    vertical = s1 == s2
+    fixed, a, b = (s1, t1, t2) if vertical else (t1, s1, s2)
+    run = (N._pwl_increasing if a < b else N._pwl_decreasing)(fixed, a, b, rate, vertical)
+    return np.array(run, _F)
 
 
 def tessellate_arc(cp: np.ndarray, rational: bool, geo_stepsize) -> np.ndarray:
