@@ -860,3 +860,50 @@ def test_a_hole_touching_a_knot_line_cuts_the_next_cells_side(name):
     assert said == []
     assert sorted(_primitives(ours)) == sorted(_primitives(trimmed_libglu(
         args, LINEAR_TRIMS[t], LINEAR_PROPS[p])))
+
+
+def _star_hole(seed):
+    rng = np.random.default_rng(seed)
+    k = int(rng.integers(8, 24))
+    ang = np.sort(rng.uniform(0, 2 * np.pi, k))[::-1]     # clockwise
+    r = rng.uniform(0.08, 0.3, k)
+    cx, cy = rng.uniform(0.35, 0.65, 2)
+    pts = [(float(np.float32(cx + rr * math.cos(a))), float(np.float32(cy + rr * math.sin(a))))
+           for a, rr in zip(ang, r, strict=True)]
+    props = [[(TOL, float(rng.choice([8.0, 15.0, 25.0, 50.0])))], DOMAIN][int(rng.integers(0, 2))]
+    return [[("pwl", EDGE)], [("pwl", pts + pts[:1])]], props
+
+
+@pytest.mark.parametrize("seed", [29, 99, 334])
+def test_pieces_with_several_interior_u_cusps_are_libglus(seed):
+    """Random star-shaped holes whose pieces reach monoTriangulationRecGenOpt with two or
+    more interior u cusps (seeds found among 400): monoPolyPart's u-monotone parts, each
+    by the u sweep, give libGLU's triangles (the v sweep before: other triangles, and a
+    warning); their order differs where a bin holds several pieces (§19.3)."""
+    from phong.gl import _nurbs_mono as M
+
+    trims, props = _star_hole(seed)
+    cut: list = []
+    orig = M.mono_poly_part
+    M.mono_poly_part = lambda p: cut.append(len(orig(p))) or orig(p)
+    try:
+        ours, said = _phong_exact(BOOK, trims, props)
+    finally:
+        M.mono_poly_part = orig
+    assert said == [] and max(cut) > 1
+    assert sorted(_primitives(ours)) == sorted(_primitives(trimmed_libglu(BOOK, trims, props)))
+
+
+def test_mono_poly_part_cuts_a_v_monotone_polygon_into_u_monotone_ones():
+    # a v-monotone comb: its right side has two reflex u minima (interior cusps)
+    from phong.gl import _nurbs_mono as M
+
+    poly = [(0.5, 1.0), (0.0, 0.5), (0.5, 0.0), (1.0, 0.1), (0.6, 0.3), (1.0, 0.5),
+            (0.62, 0.7), (1.0, 0.9)]
+    assert len(M._cusps_x(poly)) == 2
+    parts = M.mono_poly_part(poly)
+    assert len(parts) == 3
+    area = lambda p: 0.5 * sum(a[0] * b[1] - b[0] * a[1]   # noqa: E731
+                               for a, b in zip(p, p[1:] + p[:1], strict=True))
+    assert sum(area(p) for p in parts) == pytest.approx(area(poly))
+    assert all(area(p) > 0 and not M._cusps_x(p) for p in parts)

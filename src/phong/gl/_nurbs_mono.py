@@ -572,7 +572,7 @@ def mono_gen_opt(poly, out: list, opt: bool = False) -> None:
     polygon: no interior u cusp: the u sweep (monoTriangulationFun, compV2InX); one: the
     diagonal to the first vertex past it in u (findDiagonal_singleCuspX,
     connectDiagonal_2slines), both halves by the u sweep; more: monoTriangulationOpt's v
-    sweep, monoTriangulationRecGenOpt's monoPolyPart (not ported: the v sweep)."""
+    sweep, monoTriangulationRecGenOpt's monoPolyPart pieces each by the u sweep."""
     clean: list = []
     for p in poly:
         if not clean or clean[-1] != p:
@@ -600,10 +600,177 @@ def mono_gen_opt(poly, out: list, opt: bool = False) -> None:
         mono_triangulation(p1, out, _cmp_x)
         mono_triangulation(p2, out, _cmp_x)
         return
-    if not opt:
-        APPROX.add("a monotone piece with two or more interior u cusps "
-                     "(monoTriangulationRecGenOpt's monoPolyPart)")
-    mono_triangulation(clean, out, _cmp_y)
+    if opt:   # monoTriangulationOpt: the v sweep
+        mono_triangulation(clean, out, _cmp_y)
+        return
+    for part in mono_poly_part(clean):   # monoTriangulationRecGenOpt
+        mono_triangulation(part, out, _cmp_x)
+
+
+def mono_poly_part(poly) -> list:
+    """monoPolyPart.cc (Zicheng Liu's linear partition): a v-monotone counterclockwise
+    polygon (vertex list from its head) cut by diagonals into u-monotone ones, in libGLU's
+    list order (each cut-off upper part prepended, the last remainder first). The
+    directedLines are nodes of a doubly linked ring; connectDiagonal_2slines(v1, v2) adds
+    dec (v2 → v1, before v1) and inc (v1 → v2, before v2) and returns (dec, inc)."""
+    n = len(poly)
+    if n <= 3:
+        return [poly]
+    pt = list(poly)
+    nxt = [(i + 1) % n for i in range(n)]
+    prv = [(i - 1) % n for i in range(n)]
+
+    def cmp_y(a, b):
+        return _cmp_y(pt[a], pt[b])
+
+    def u_max(v):
+        return _cmp_x(pt[prv[v]], pt[v]) == -1 and _cmp_x(pt[nxt[v]], pt[v]) == -1
+
+    def u_min(v):
+        return _cmp_x(pt[prv[v]], pt[v]) == 1 and _cmp_x(pt[nxt[v]], pt[v]) == 1
+
+    def connect(v1, v2):
+        dec, inc = len(pt), len(pt) + 1
+        pt.extend([pt[v2], pt[v1]])
+        p1, p2 = prv[v1], prv[v2]
+        nxt.extend([v1, v2])
+        prv.extend([p2, p1])
+        nxt[p2], prv[v1] = dec, dec
+        nxt[p1], prv[v2] = inc, inc
+        return dec, inc
+
+    def ring(v):
+        out, k = [pt[v]], nxt[v]
+        while k != v:
+            out.append(pt[k])
+            k = nxt[k]
+        return out
+
+    top = bot = 0
+    k = nxt[0]
+    while k != 0:
+        if cmp_y(top, k) < 0:
+            top = k
+        if cmp_y(bot, k) > 0:
+            bot = k
+        k = nxt[k]
+    a, c = None, top
+    k = nxt[top]
+    while k != bot:
+        if pt[k][0] < pt[c][0]:
+            c = k
+        if u_max(k):
+            a = k
+            break
+        k = nxt[k]
+    if a is None:
+        a = bot
+        if pt[a][0] < pt[c][0]:
+            c = a
+    b, d = None, top
+    k = prv[top]
+    while k != bot:
+        if pt[k][0] > pt[d][0]:
+            d = k
+        if u_min(k):
+            b = k
+            break
+        k = prv[k]
+    if b is None:
+        b = bot
+        if pt[b][0] > pt[d][0]:
+            d = b
+    if pt[c][0] >= pt[d][0]:
+        return [poly]
+    k = top
+    while cmp_y(k, b) == 1:
+        k = nxt[k]
+    g = prv[k]
+    k = top
+    while cmp_y(k, a) == 1:
+        k = prv[k]
+    h = nxt[k]
+    ret: list = []
+    current = 0
+    for _ in range(4 * n):
+        if a == bot and b == bot:
+            return [ring(current)] + ret
+        if cmp_y(a, b) == 1:   # A above B: connect A to E, output the part ECA
+            e, k = None, c
+            while k != d:
+                if pt[k][0] >= pt[a][0]:
+                    e = k
+                    break
+                k = prv[k]
+            if e is None:
+                e = d
+            if pt[e][0] > pt[h][0]:
+                e = h
+            p1, p2 = connect(a, e)
+            ret.insert(0, ring(p2))
+            current = p1
+            if e == d:
+                d = p1
+            if e == h:
+                h = p1
+            if pt[g][1] >= pt[a][1]:
+                g = a
+            c, k = a, nxt[a]
+            while k != bot:
+                if pt[k][0] < pt[c][0]:
+                    c = k
+                if u_max(k):
+                    a = k
+                    break
+                k = nxt[k]
+            if k == bot:
+                a = bot
+                if pt[bot][0] < pt[c][0]:
+                    c = bot
+            if a == bot:
+                h = bot
+            else:
+                k = h
+                while cmp_y(k, a) == 1:
+                    k = prv[k]
+                h = nxt[k]
+        else:                  # A below B: connect F to B
+            f, k = None, d
+            while k != c:
+                if pt[k][0] <= pt[b][0]:
+                    f = k
+                    break
+                k = nxt[k]
+            if f is None:
+                f = c
+            if pt[f][0] < pt[g][0]:
+                f = g
+            p1, p2 = connect(f, b)
+            ret.insert(0, ring(p2))
+            current = p1
+            b = p1
+            if pt[h][1] >= pt[b][1]:
+                h = p1
+            d, k = b, prv[b]
+            while k != bot:
+                if pt[k][0] > pt[d][0]:
+                    d = k
+                if u_min(k):
+                    b = k
+                    break
+                k = prv[k]
+            if k == bot:
+                b = bot
+                if pt[bot][0] > pt[d][0]:
+                    d = bot
+            if b == bot:
+                g = bot
+            else:
+                k = g
+                while cmp_y(k, b) == 1:
+                    k = nxt[k]
+                g = prv[k]
+    raise ValueError("monoPolyPart did not finish")
 
 
 def mono_triangulation(poly, out: list, cmp=None) -> None:

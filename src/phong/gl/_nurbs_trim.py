@@ -22,9 +22,10 @@ over the pieces of the cells it leaves, their sides on the trim as pwl arcs.
 
 Holes and general trims (MONO, the default): per cell libnurbs' monotone pieces and
 nurbtess' sampleMonoPoly (gl/_nurbs_mono.py, docs/GL-SEMANTICS.md §19.1–19.3): libGLU's
-primitives (surfaces of order 2 with slicer.cc's ulinear / vlinear branches, §19.7); what
-is not ported (two or more interior u cusps in a piece, GLU_OUTLINE_PATCH over several
-cells) is named by the NoEffectWarning.
+primitives (surfaces of order 2 with slicer.cc's ulinear / vlinear branches, pieces with
+several interior u cusps through monoPolyPart, §19.7); what is not ported (GLU_OUTLINE_PATCH
+over several cells, a one-row piece with an interior u cusp) is named by the
+NoEffectWarning.
 
 The older approximation (MONO = False, and a trim the monotone cut cannot follow): in a
 cell bounded by the domain-rectangle trim with its holes inside the inner grid, the
