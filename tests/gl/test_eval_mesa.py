@@ -266,3 +266,62 @@ def test_long_grids_step_as_mesa():
     b = np.concatenate([v for _, v in theirs])
     assert len(b) > 5000
     assert (a == b).all(), f"{(a != b).any(1).sum()} of {len(b)} vertices differ"
+
+
+def _texturesurf(GL, lit=False, filt="GL_NEAREST"):
+    """Red Book texturesurf.c: a Bézier patch with GL_MAP2_TEXTURE_COORD_2 over a
+    procedural texture (here 16×16 stripes), GL_AUTO_NORMAL, optionally lit."""
+    ctrl = np.array([[[-1.5, -1.5, 4.0], [-0.5, -1.5, 2.0], [0.5, -1.5, -1.0], [1.5, -1.5, 2.0]],
+                     [[-1.5, -0.5, 1.0], [-0.5, -0.5, 3.0], [0.5, -0.5, 0.0], [1.5, -0.5, -1.0]],
+                     [[-1.5, 0.5, 4.0], [-0.5, 0.5, 0.0], [0.5, 0.5, 3.0], [1.5, 0.5, 4.0]],
+                     [[-1.5, 1.5, -2.0], [-0.5, 1.5, -2.0], [0.5, 1.5, 0.0], [1.5, 1.5, -1.0]]],
+                    np.float32)
+    tex = np.array([[[0.0, 0.0], [1.0, 0.0]], [[0.0, 1.0], [1.0, 1.0]]], np.float32)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glOrtho(-4.0, 4.0, -4.0, 4.0, -4.0, 4.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glRotatef(85.0, 1.0, 1.0, 1.0)
+    GL.glMap2f(GL.GL_MAP2_VERTEX_3, 0, 1, 0, 1, ctrl)
+    GL.glMap2f(GL.GL_MAP2_TEXTURE_COORD_2, 0, 1, 0, 1, tex)
+    GL.glEnable(GL.GL_MAP2_TEXTURE_COORD_2)
+    GL.glEnable(GL.GL_MAP2_VERTEX_3)
+    GL.glMapGrid2f(20, 0.0, 1.0, 20, 0.0, 1.0)
+    img = np.zeros((16, 16, 3), np.uint8)
+    i, j = np.mgrid[0:16, 0:16]
+    img[..., 0] = np.where((i // 2) % 2 == 0, 255, 40)
+    img[..., 1] = np.where((j // 4) % 2 == 0, 200, 20)
+    img[..., 2] = (i * 16 + j) % 256
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_REPEAT)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_REPEAT)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, getattr(GL, filt))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, getattr(GL, filt))
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, 16, 16, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE,
+                    img.tobytes())
+    GL.glTexEnvf(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE,
+                 GL.GL_MODULATE if lit else GL.GL_DECAL)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_AUTO_NORMAL)
+    GL.glEnable(GL.GL_NORMALIZE)
+    if lit:
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    GL.glEvalMesh2(GL.GL_FILL, 0, 20, 0, 20)
+
+
+@pytest.mark.parametrize("lit, filt", [(False, "GL_NEAREST"), (True, "GL_NEAREST"),
+                                       (False, "GL_LINEAR")])
+def test_evaluated_texture_coordinates_texture_as_mesa(lit, filt, both):
+    """GL_MAP2_TEXTURE_COORD_2 drives the texture (texturesurf.c): the image equals Mesa's
+    at the conformance target (before this branch the current coordinates were used:
+    one texel over the whole patch)."""
+    ours, theirs = both(lambda GL: _texturesurf(GL, lit, filt), 96, 96)
+    drawn_t = (theirs[..., :3] != 0).any(-1)
+    assert drawn_t.sum() > 1000
+    assert len(np.unique(theirs[drawn_t].reshape(-1, 4), axis=0)) > 20   # textured
+    diff = np.abs(ours.astype(int) - theirs.astype(int)).max(-1)
+    assert ((ours[..., :3] != 0).any(-1) != drawn_t).sum() <= 1
+    assert (diff[drawn_t] <= 1).mean() >= 0.999, f"|Δ|>1 on {(diff > 1).sum()} px"
+    assert diff.max() <= 3
