@@ -761,9 +761,9 @@ LINEAR_PROPS = {"default": [], "tol20": [(TOL, 20.0)], "tol8": [(TOL, 8.0)], "do
 LINEAR_SAME = {f"{s}/{t}/{p}" for s, t in (("4x2", "two"), ("4x2", "linear"),
                                            ("2x2cells", "two"), ("2x2cells", "linear"),
                                            ("2x3", "two")) for p in LINEAR_PROPS}
-# sampleMonoPoly's bottom corners next to a knot line (not order 2's: cubic multi-cell
-# surfaces show the same, §19.7): the region only
-LINEAR_REGION = {"2x2cells/circle/tol20", "2x3/book/tol8", "2x3/circle/tol8"}
+# triangles next to a knot line (not order 2's: cubic multi-cell surfaces show the same,
+# §19.7): the region only
+LINEAR_REGION = {"2x2cells/circle/tol20"}
 
 
 @pytest.mark.parametrize("name", [f"{s}/{t}/{p}" for s in LINEAR_SURFACES
@@ -846,20 +846,38 @@ def test_order_two_trimmed_surface_draws_like_mesa_and_libglu(surface, display):
     assert diff.max() <= 1, f"max |Δ| {diff.max()} on {(diff > 1).sum()} px"
 
 
-@pytest.mark.parametrize("name", ["book/tol20", "book/domain", "book/param", "circle/default",
-                                  "circle/tol20", "circle/domain", "circle/param"])
+@pytest.mark.parametrize("name", ["book/default", "book/tol20", "book/domain", "book/param",
+                                  "circle/default", "circle/tol20", "circle/domain",
+                                  "circle/param"])
 def test_a_hole_touching_a_knot_line_cuts_the_next_cells_side(name):
     """trim.c's hole touches the knot lines s = 0.25 and 0.75 of an order-3 surface with 4
     cells in s at its u extremes: splitInS ends the other cell's side arc at the touching
     vertex too (two Bézier arcs, each tessellated: that cell is no rectangle). Before,
-    97 primitives against libGLU's 119 (book/default); now the same primitives (their
-    order: several loops per bin, §19.3)."""
+    97 primitives against libGLU's 119 (book/default); now the same primitives (call for
+    call at the default tolerance; elsewhere their order differs: several loops per bin,
+    §19.3)."""
     t, p = name.split("/")
     args = _grid_surface(3, 4, 6, 4)
     ours, said = _phong_exact(args, LINEAR_TRIMS[t], LINEAR_PROPS[p])
     assert said == []
-    assert sorted(_primitives(ours)) == sorted(_primitives(trimmed_libglu(
-        args, LINEAR_TRIMS[t], LINEAR_PROPS[p])))
+    a = _primitives(ours)
+    b = _primitives(trimmed_libglu(args, LINEAR_TRIMS[t], LINEAR_PROPS[p]))
+    assert (a == b) if name == "book/default" else (sorted(a) == sorted(b))
+
+
+def test_intersect_chain_skips_the_chains_last_edge():
+    """DBG_intersectChain loops i = start … end − 2: the chain's last edge is not tested.
+    findDownCorners then takes the bottom vertex as the right corner where a segment
+    crosses only that edge (2×3 surface, trim.c's hole, tolerance 8: libGLU's triangles)."""
+    from phong.gl import _nurbs_mono as M
+
+    chain = [(0.0, 1.0), (0.0, 0.5), (0.5, 0.4), (1.0, 0.0)]
+    assert not M._hits(chain, (0.6, 0.0), (0.9, 0.3))       # crosses the last edge only
+    assert M._hits(chain, (0.1, 0.3), (0.3, 0.6))           # crosses the middle edge
+    args = _grid_surface(*LINEAR_SURFACES["2x3"])
+    ours, said = _phong_exact(args, BOOK_TRIMS, [(TOL, 8.0)])
+    assert said == [] and _primitives(ours) == _primitives(
+        trimmed_libglu(args, BOOK_TRIMS, [(TOL, 8.0)]))
 
 
 def _star_hole(seed):

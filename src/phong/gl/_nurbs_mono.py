@@ -843,8 +843,9 @@ def _seg_cross(a, b, c, d) -> bool:
 
 
 def _hits(chain, a, b) -> bool:
-    """DBG_intersectChain: the segment a–b crosses an edge of the chain."""
-    return any(_seg_cross(p, q, a, b) for p, q in zip(chain, chain[1:], strict=False))
+    """DBG_intersectChain: the segment a–b crosses an edge of the chain — its loop runs
+    i = start … end − 2, so the chain's last edge is never tested (libGLU's, measured)."""
+    return any(_seg_cross(p, q, a, b) for p, q in zip(chain, chain[1:-1], strict=False))
 
 
 def _up_corners(top, L, R, v, uleft, uright):
