@@ -835,11 +835,10 @@ def _fan_with_point(uvals, vvals, i, lo_, hi_, vert, out: list) -> None:
 
 
 def _seg_cross(a, b, c, d) -> bool:
-    def orient(p, q, r):
-        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
-    o1, o2 = orient(a, b, c), orient(a, b, d)
-    o3, o4 = orient(c, d, a), orient(c, d, b)
-    return o1 * o2 < 0 and o3 * o4 < 0
+    """DBG_edgesIntersectGen: area(A, B, C)·area(A, B, D) < 0 and area(C, D, A)·area(C, D,
+    B) < 0, polyUtil's area and the products in float."""
+    return (_F(_area(a, b, c) * _area(a, b, d)) < 0
+            and _F(_area(c, d, a) * _area(c, d, b)) < 0)
 
 
 def _hits(chain, a, b) -> bool:
