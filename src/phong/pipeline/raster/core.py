@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -50,6 +51,14 @@ TILE = 32          # tile edge in pixels
 # with a guard band, edges leaving the viewport cover slightly different pixels.
 GUARD_BAND = 0
 MIN_SHARE = 16384  # vertices / triangles per thread below which one thread does it all
+# what binned() passes on when no triangle crosses a plane, shared by every frame (left
+# writeable, as the arrays they stand for: the kernels' specializations stay the same;
+# they are empty, and no kernel writes sub_start)
+_NO_WEIGHTS = np.empty((0, 3))
+_NO_ORIG = np.empty(0, np.int64)
+_NO_SUB = np.zeros(1, np.int64)
+_NO_STATUS = np.empty(0, np.int8)
+_NO_BBOX = np.empty((0, 4), np.int16)
 
 
 @dataclass(frozen=True)
@@ -107,8 +116,9 @@ class Visibility:
         """Pixels covered (fragments that won)."""
         return int(self.tile_count.sum())
 
-    @property
+    @cached_property
     def max_entries(self) -> int:
+        """The most bin entries of one tile (computed once: every image kernel asks)."""
         return int(np.diff(self.tile_start).max()) if len(self.tile_start) > 1 else 0
 
     def fragments(self, pool: RasterTarget | None = None) -> Fragments:
@@ -326,25 +336,27 @@ def binned(
     # 3. clipping, only for triangles that cross a plane
     ids = np.flatnonzero(status == 2)
     n = ids.shape[0]
-    sclip = np.empty((n * 9, 4))
-    sweight = np.empty((n * 9, 3))
-    stris = np.empty((n * 7, 3), np.int64)
-    sorig = np.empty(n * 7, np.int64)
-    sub_start = np.zeros(n + 1, np.int64)
     nsv = nst = 0
     if n:
+        sclip = np.empty((n * 9, 4))
+        sweight = np.empty((n * 9, 3))
+        stris = np.empty((n * 7, 3), np.int64)
+        sorig = np.empty(n * 7, np.int64)
+        sub_start = np.zeros(n + 1, np.int64)
         nsv, nst = clip_triangles(clip, tris, ids, kx, ky, sclip, sweight, stris, sorig,
                                   sub_start)
+    else:  # (the common case: nothing crosses a plane) no clipper arrays
+        sweight, sorig, sub_start = _NO_WEIGHTS, _NO_ORIG, _NO_SUB
     if nsv > target._clip_reserve:  # rare: grow the reserve, keep the transformed vertices
         target._clip_reserve = 2 * nsv
         verts_all = target.reuse("verts", (V + target._clip_reserve, 6), np.float64)
         verts_all[:V] = verts
     verts_all = verts_all[:V + nsv]
-    sverts = verts_all[V:]
-    s_out = np.empty(nsv, np.uint8)
-    s_status = np.empty(nst, np.int8)
-    s_bbox = np.empty((nst, 4), np.int16)
     if nst:
+        sverts = verts_all[V:]
+        s_out = np.empty(nsv, np.uint8)
+        s_status = np.empty(nst, np.int8)
+        s_bbox = np.empty((nst, 4), np.int16)
         sclip, sweight, stris = ro(sclip[:nsv]), sweight[:nsv], ro(stris[:nst])
         transform_vertices(sclip, sverts, s_out, vp, kx, ky, True, 0, nsv)
         s_out[:] = 0
@@ -354,6 +366,7 @@ def binned(
         tris_all = ro(np.concatenate([tris, stris + V]))
     else:
         tris_all = tris
+        s_status, s_bbox = _NO_STATUS, _NO_BBOX
 
     # 4. binning in submission order (contiguous triangle ranges per thread)
     shares = ranges(T, min(threads, T // MIN_SHARE + 1))
@@ -361,14 +374,20 @@ def binned(
     dummy = np.empty(0, np.int32)
     args = [(status, bbox, sub_start, s_status, s_bbox, region[0], region[1], TILE, ntx)
             for _ in shares]
-    run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, int(np.searchsorted(ids, t0)),
+    # each share's first clipped triangle (its sub-triangles' place in sub_start)
+    first_ids = [int(np.searchsorted(ids, t0)) if n else 0 for t0, _ in shares]
+    run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, first_ids[r],
                                    tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
     tile_start = np.zeros(ntiles + 1, np.int64)
-    np.cumsum(counts.sum(axis=0), out=tile_start[1:])
-    cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
+    if len(shares) == 1:  # (one share, the common case: its cursors are the tile starts)
+        np.cumsum(counts[0], out=tile_start[1:])
+        cursors = tile_start[None, :-1].copy()
+    else:
+        np.cumsum(counts.sum(axis=0), out=tile_start[1:])
+        cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
     items = target.reuse("items", (int(tile_start[-1]),), np.int32)
-    run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, int(np.searchsorted(ids, t0)),
+    run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, first_ids[r],
                                    tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
 
@@ -408,7 +427,7 @@ class Binned:
     def ntiles(self) -> int:
         return int(self.tile_start.shape[0] - 1)
 
-    @property
+    @cached_property
     def max_entries(self) -> int:
         return int(np.diff(self.tile_start).max()) if len(self.tile_start) > 1 else 0
 
@@ -460,9 +479,9 @@ def visibility(
     depth = target.depth.reshape(-1)
     vis = target.reuse("vis", (ntiles * TILE * TILE,), np.int32)
     tile_count = np.zeros(ntiles, np.int64)
-    per_tile = np.diff(tile_start)
     # the tiles with triangles (and, when clearing, the others)
-    busy = np.arange(ntiles, dtype=np.int64) if clear >= 0.0 else np.flatnonzero(per_tile)
+    busy = (np.arange(ntiles, dtype=np.int64) if clear >= 0.0
+            else np.flatnonzero(np.diff(tile_start)))
     work = len(items) + (ntiles if clear >= 0.0 else 0)
     used = threads if work >= 64 else 1
     parts = interleave(busy, used)  # each thread's tiles, for the passes after this one

@@ -681,6 +681,20 @@ def _packed(rgba8: np.ndarray) -> np.ndarray:
     return rgba8.view(np.uint32).reshape(rgba8.shape[:2])
 
 
+_TILE_LISTS: dict[int, np.ndarray] = {}
+
+
+def _all_tiles(ntiles: int) -> np.ndarray:
+    """0..ntiles-1 (int64), kept per count: the tile list of a whole image (writeable, as
+    the kernels' specializations take it; none writes it)."""
+    a = _TILE_LISTS.get(ntiles)
+    if a is None:
+        if len(_TILE_LISTS) > 8:
+            _TILE_LISTS.clear()
+        a = _TILE_LISTS[ntiles] = np.arange(ntiles, dtype=np.int64)
+    return a
+
+
 def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = None,
          out_rgba8: np.ndarray | None = None) -> None:
     """Write the whole image of ``vis`` (its region must be the image): into out_color
@@ -690,8 +704,7 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
         raise ValueError("draw() needs a visibility buffer covering the whole image")
     ntiles = vis.tile_count.shape[0]
     # a small image is quicker on one thread than waking another (PERFORMANCE.md, draw)
-    parts = interleave(np.arange(ntiles, dtype=np.int64),
-                       n_threads() if W * H >= _PARALLEL_PIXELS else 1)
+    threads = max(1, min(n_threads() if W * H >= _PARALLEL_PIXELS else 1, ntiles))
     ip = inputs
     args = (vis.T, vis.V, vis.tris, vis.verts, ro(vis.sweight), ro(vis.sorig), ro(vis.tile_start),
             ro(vis.items), ro(vis.region), TILE, vis.ntx, W, H, ro(vis.vis), vis.max_entries)
@@ -706,11 +719,13 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
             ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags), outs[0], outs[2])
         left = np.zeros(ntiles, np.bool_)
         # the threads take the tiles GRAB at a time from one list (see raster_tiles)
-        run_shared(packed_tiles, args + (np.arange(ntiles, dtype=np.int64),) + colours
-                   + (left, np.zeros(1, np.int64)), len(parts))
+        run_shared(packed_tiles, args + (_all_tiles(ntiles),) + colours
+                   + (left, np.zeros(1, np.int64)), threads)
         if not left.any():
             return
-        parts = interleave(np.flatnonzero(left), len(parts))
+        parts = interleave(np.flatnonzero(left), threads)
+    else:
+        parts = interleave(np.arange(ntiles, dtype=np.int64), threads)
     if ip.mode == LIGHT:
         P_eye, N_eye = _f32(ip.P_eye, 3), _f32(ip.N_eye, 3)
         front, back = _lit(ip.front_mat), _lit(ip.back_mat)
