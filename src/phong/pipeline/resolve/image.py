@@ -165,6 +165,13 @@ assert TILE + LIT_LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a
 
 
 @helper
+def _lerp_d(b1, b2, x0, d1, d2):
+    """lerp3(b0, b1, b2, x0, x1, x2) given d1 = x1 − x0 and d2 = x2 − x0 (float32, computed
+    once per entry): x0 + b1·d1 + b2·d2, the same operations in the same order."""
+    return x0 + b1 * d1 + b2 * d2
+
+
+@helper
 def _u8_bits(v):
     """unit_to_u8(v) for v in [0, 1] (and within rounding of it) as the low byte of a uint32:
     to uint8 and back would cost a vector loop three instructions a channel."""
@@ -364,6 +371,7 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     """
     tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
     done = np.empty(smax(max_entries, 1), np.bool_)
+    cc = np.empty((smax(max_entries, 1), 12), np.float32)  # entries' colour constants
     rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     two_side = mode == INTERPOLATE and flags[1]
@@ -406,24 +414,44 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                     if not done[le]:
                         _entry_edges(st, stris, verts, tab, le)  # as lit_tiles calls it
                         done[le] = True
+                        # the entry's colour constants, once a tile: each channel's x0 and
+                        # the differences x1 − x0, x2 − x0 lerp3 takes (float32, the same
+                        # values it computes), one row to load per run
+                        off = V if (two_side and not front_facing[t]) else 0
+                        i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
+                        for c in range(4):
+                            x0c = attr[i0, c]
+                            cc[le, 3 * c] = x0c
+                            cc[le, 3 * c + 1] = attr[i1, c] - x0c
+                            cc[le, 3 * c + 2] = attr[i2, c] - x0c
                     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
-                    swapped = tab[le, KIND] != KIND_IDENTITY
-                    off = V if (two_side and not front_facing[t]) else 0
-                    i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
-                    r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
-                    g0, g1, g2 = attr[i0, 1], attr[i1, 1], attr[i2, 1]
-                    c0, c1, c2 = attr[i0, 2], attr[i1, 2], attr[i2, 2]
-                    d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
-                    for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))):
-                        fi = np.float64(u) + np.float64(x0)
-                        b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                                                     swapped)
-                        # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
-                        # colours clamped to [0, 1] round to 0..255 as their clamped value does
-                        rowbuf[u] = _pack_unit(lerp3(b0, b1, b2, r0, r1, r2),
-                                               lerp3(b0, b1, b2, g0, g1, g2),
-                                               lerp3(b0, b1, b2, c0, c1, c2),
-                                               lerp3(b0, b1, b2, d0, d1, d2))
+                    r0, r1, r2 = cc[le, 0], cc[le, 1], cc[le, 2]
+                    g0, g1, g2 = cc[le, 3], cc[le, 4], cc[le, 5]
+                    c0, c1, c2 = cc[le, 6], cc[le, 7], cc[le, 8]
+                    d0, d1, d2 = cc[le, 9], cc[le, 10], cc[le, 11]
+                    u_end = lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))
+                    # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
+                    # colours clamped to [0, 1] round to 0..255 as their clamped value does.
+                    # One loop per vertex order (a select per lane otherwise: LLVM keeps the
+                    # test in the vector body)
+                    if tab[le, KIND] != KIND_IDENTITY:
+                        for u in range(lo, u_end):
+                            fi = np.float64(u) + np.float64(x0)
+                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                         w0, w1, w2, True)
+                            rowbuf[u] = _pack_unit(_lerp_d(b1, b2, r0, r1, r2),
+                                                   _lerp_d(b1, b2, g0, g1, g2),
+                                                   _lerp_d(b1, b2, c0, c1, c2),
+                                                   _lerp_d(b1, b2, d0, d1, d2))
+                    else:
+                        for u in range(lo, u_end):
+                            fi = np.float64(u) + np.float64(x0)
+                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
+                                                         w0, w1, w2, False)
+                            rowbuf[u] = _pack_unit(_lerp_d(b1, b2, r0, r1, r2),
+                                                   _lerp_d(b1, b2, g0, g1, g2),
+                                                   _lerp_d(b1, b2, c0, c1, c2),
+                                                   _lerp_d(b1, b2, d0, d1, d2))
                 if left[k]:
                     break
                 row8 = np.uint64(H - 1 - j)
