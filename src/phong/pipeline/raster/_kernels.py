@@ -73,6 +73,16 @@ def _depth_pass(func, z, d):
     return (func & rel) != 0
 
 
+@njit(cache=True, inline="always")
+def _depth_mask(lt_ok, eq_ok, gt_ok, z, d):
+    """_depth_pass with func's three bits as booleans (lt_ok = func & 1 != 0, ...), taken
+    out of the loop: three mask operations a lane instead of selects of 64-bit codes.
+    "Greater" is "neither less nor equal", as _depth_pass has it (NaN included)."""
+    lt = z < d
+    eq = z == d
+    return (lt & lt_ok) | (eq & eq_ok) | (~(lt | eq) & gt_ok)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, ccw_front,
                     status, front, bbox, start, stop):
@@ -321,7 +331,8 @@ def _tile_rect(k, region, ts, ntx):
 
 
 @njit(cache=True, inline="always")
-def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, func, write, e):
+def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, lt_ok, eq_ok, gt_ok, write,
+                 e):
     """Depth-test pixels lo..hi (window x) of one tile row, local row start base; the tile
     buffers are contiguous (a 4 KiB row stride would thrash L1). Winners get entry e.
 
@@ -337,7 +348,7 @@ def _raster_span(ldepth, lvis, base, x0, lo, hi, zc, zx, zlo, zhi, func, write, 
         p = p0 + u
         d = ldepth[p]
         v = lvis[p]  # loaded unconditionally: a select and a masked store, not a branch
-        ok = (u < n) & _depth_pass(func, zf, d)
+        ok = (u < n) & _depth_mask(lt_ok, eq_ok, gt_ok, zf, d)
         lvis[p] = e if ok else v
         ldepth[p] = zf if (ok & write) else d
 
@@ -377,6 +388,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
     """
     clearing = clear >= 0.0
     zclear = np.float32(clear)
+    lt_ok, eq_ok, gt_ok = (func & 1) != 0, (func & 2) != 0, (func & 4) != 0  # (_depth_mask)
     # LANES of padding: the last block of a span may run past the tile's last pixel
     ldepth = np.empty(ts * ts + LANES, np.float32)
     lvis = np.empty(ts * ts + LANES, np.int32)
@@ -442,7 +454,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                             d = ldepth[p]
                             v = lvis[p]
                             inside = ((e0 + A0 * du) | (e1 + A1 * du) | (e2 + A2 * du)) >= 0
-                            ok = (u < w) & inside & _depth_pass(func, zf, d)
+                            ok = (u < w) & inside & _depth_mask(lt_ok, eq_ok, gt_ok, zf, d)
                             lvis[p] = e if ok else v
                             ldepth[p] = zf if (ok & write) else d
                     continue
@@ -462,7 +474,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                         continue
                     zc = za + np.float64(j) * zy
                     _raster_span(ldepth, lvis, (j - y0) * ts, x0, lo, hi, zc, zx, zlo, zhi,
-                                 func, write, e)
+                                 lt_ok, eq_ok, gt_ok, write, e)
             if write or clearing:
                 for j in range(y0, y1):
                     src = np.uint64((j - y0) * ts)
