@@ -55,6 +55,7 @@ FIX = 256
 SMALL = 16
 LANES = 8  # pixels per depth-test block: one AVX-512 vector of float64
 GRAB = 8  # tiles a thread takes at a time from a shared list (raster_tiles, packed_tiles)
+BAND_MAX = 1 << 17  # pixels of a band buffer (a row of tiles): 512 KiB of float32, in L2
 
 
 @helper
@@ -394,9 +395,20 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
     lvis = np.empty(ts * ts + LANES, np.int32)
     nq = tiles.shape[0]
     shared = grab.shape[0] > 0
-    q0 = fetch_add(grab, GRAB) if shared else 0
+    # Banded: every tile of full-width rows, depth cleared. A thread takes a band (a row of
+    # tiles) at a time and writes its depth into a band buffer (in cache), copied out as
+    # one contiguous block: tile by tile, the writes (128 bytes a row, rows 4 KiB apart)
+    # ran 3-4x slower than a linear copy (docs/PERFORMANCE.md, fast10k).
+    banded = (shared and clearing and region[0] == 0 and region[2] == stride
+              and nq == tile_start.shape[0] - 1 and nq > 0 and tiles[0] == 0
+              and tiles[nq - 1] == nq - 1 and stride * ts <= BAND_MAX)
+    step = ntx if banded else GRAB
+    band = np.empty(stride * ts if banded else 0, np.float32)
+    dbuf = band if banded else depth  # where tile rows go, row j at (j − row0)·stride
+    q0 = fetch_add(grab, step) if shared else 0
     while q0 < nq:
-        q1 = smin(q0 + GRAB, nq) if shared else nq
+        q1 = smin(q0 + step, nq) if shared else nq
+        row0 = region[1] + (q0 // ntx) * ts if banded else 0
         for q in range(q0, q1):
             k = tiles[q]
             e_start = tile_start[k]
@@ -412,9 +424,9 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                 tile_count[k] = 0
                 if clearing:
                     for j in range(y0, y1):
-                        dst = np.uint64(j * stride + x0)
+                        dst = np.uint64((j - row0) * stride + x0)
                         for u in range(np.uint64(x1 - x0)):
-                            depth[dst + u] = zclear
+                            dbuf[dst + u] = zclear
                 continue
             # explicit loops, not slices: slicing costs seconds of compile time
             vbase = k * ts * ts
@@ -478,16 +490,20 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
             if write or clearing:
                 for j in range(y0, y1):
                     src = np.uint64((j - y0) * ts)
-                    dst = np.uint64(j * stride + x0)
+                    dst = np.uint64((j - row0) * stride + x0)
                     for u in range(np.uint64(x1 - x0)):
-                        depth[dst + u] = ldepth[src + u]
+                        dbuf[dst + u] = ldepth[src + u]
             n = 0
             for u in range(np.uint64(ts * ts)):
                 e = lvis[u]
                 vis[np.uint64(vbase) + u] = e
                 n += e >= 0
             tile_count[k] = n
-        q0 = fetch_add(grab, GRAB) if shared else nq
+        if banded:  # the band's rows, one contiguous block of the depth buffer
+            dst = np.uint64(row0 * stride)
+            for u in range(np.uint64((smin(row0 + ts, region[3]) - row0) * stride)):
+                depth[dst + u] = band[u]
+        q0 = fetch_add(grab, step) if shared else nq
 
 
 @helper
