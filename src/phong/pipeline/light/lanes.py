@@ -689,6 +689,17 @@ def _specular_vector_kernel(L, n, V, blinn, out):
 
 
 def _light_row(light: Light) -> np.ndarray:
+    """The light's row of light_table (read-only), built once per Light: a Light is frozen,
+    its arrays read-only, so the row is kept beside its fields."""
+    row = light.__dict__.get("_row")
+    if row is None:
+        row = _build_light_row(light)
+        row.setflags(write=False)
+        light.__dict__["_row"] = row  # (not a field: equality and repr ignore it)
+    return row
+
+
+def _build_light_row(light: Light) -> np.ndarray:
     row = np.empty(_LIGHT_COLS)
     row[_POS:_POS + 4] = light.position
     row[_AMB:_AMB + 4] = light.ambient
@@ -716,6 +727,9 @@ def _material_table(mat: Material, n: int) -> np.ndarray:
     built = mat.__dict__.get("_table")
     if built is not None and built.shape[0] == n:
         return built
+    uniform = mat.__dict__.get("_table1")  # a uniform material's (1, 17), built once
+    if uniform is not None:
+        return uniform
     cols = (mat.ambient, mat.diffuse, mat.specular, mat.emission)
     rows = max([np.ndim(c) == 2 and len(c) for c in cols] + [np.ndim(mat.shininess) == 1 and n])
     rows = n if rows else 1
@@ -726,6 +740,10 @@ def _material_table(mat: Material, n: int) -> np.ndarray:
             raise ValueError(f"per-point material colours must have N = {n} rows; got {len(c)}")
         table[:, k:k + 4] = c
     table[:, _M] = mat.shininess
+    if built is None and not any(np.ndim(c) == 2 for c in cols) and np.ndim(mat.shininess) == 0:
+        # uniform (whatever n): kept read-only beside the frozen fields
+        table.setflags(write=False)
+        mat.__dict__["_table1"] = table
     return table
 
 
@@ -813,10 +831,22 @@ class Shading:
     emission: np.ndarray | None = None
 
 
+_LAST_LIGHTS: list = [(), None]  # the last lights and their table
+
+
 def light_table(lights: Sequence[Light]) -> np.ndarray:
-    """(L, _LIGHT_COLS) float64: each light as the kernels read it (see _light_row)."""
+    """(L, _LIGHT_COLS) float64, read-only: each light as the kernels read it (see
+    _light_row); the last table is kept for the same Light objects (every shade() call of
+    a frame, frame after frame of the same lights)."""
     lights = tuple(lights)
-    return np.stack([_light_row(lt) for lt in lights]) if lights else np.zeros((0, _LIGHT_COLS))
+    last, table = _LAST_LIGHTS
+    if len(last) == len(lights) and all(a is b for a, b in zip(last, lights, strict=True)) \
+            and table is not None:
+        return table
+    table = np.stack([_light_row(lt) for lt in lights]) if lights else np.zeros((0, _LIGHT_COLS))
+    table.setflags(write=False)
+    _LAST_LIGHTS[:] = [lights, table]
+    return table
 
 
 def model_flags(model: LightModel) -> np.ndarray:

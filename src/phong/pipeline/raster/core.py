@@ -380,19 +380,23 @@ def binned(
                                    tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
     tile_start = np.zeros(ntiles + 1, np.int64)
+    per_tile = counts[0] if len(shares) == 1 else counts.sum(axis=0)  # bin entries per tile
+    np.cumsum(per_tile, out=tile_start[1:])
     if len(shares) == 1:  # (one share, the common case: its cursors are the tile starts)
-        np.cumsum(counts[0], out=tile_start[1:])
         cursors = tile_start[None, :-1].copy()
     else:
-        np.cumsum(counts.sum(axis=0), out=tile_start[1:])
         cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
     items = target.reuse("items", (int(tile_start[-1]),), np.int32)
     run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, first_ids[r],
                                    tris_all, verts_all)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
 
-    return Binned(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
-                  ntx, W, H, zlo, zhi, front, status, func, write, clear, False)
+    b = Binned(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
+               ntx, W, H, zlo, zhi, front, status, func, write, clear, False)
+    # what the image stages ask of the tile counts, from those at hand (cached properties)
+    b.__dict__["max_entries"] = int(per_tile.max())
+    b.__dict__["busy_tiles"] = int(np.count_nonzero(per_tile))
+    return b
 
 
 @dataclass(frozen=True, eq=False)
@@ -430,6 +434,11 @@ class Binned:
     @cached_property
     def max_entries(self) -> int:
         return int(np.diff(self.tile_start).max()) if len(self.tile_start) > 1 else 0
+
+    @cached_property
+    def busy_tiles(self) -> int:
+        """Tiles with at least one bin entry."""
+        return int(np.count_nonzero(np.diff(self.tile_start)))
 
 
 def visibility(
@@ -491,5 +500,7 @@ def visibility(
                               depth, vis, func, write, zlo, zhi, clear, busy, tile_count,
                               np.zeros(1, np.int64)), used, first)
 
-    return Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
-                      ntx, W, H, vis, tile_count, parts, zlo, zhi, front, status)
+    out = Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
+                     ntx, W, H, vis, tile_count, parts, zlo, zhi, front, status)
+    out.__dict__["max_entries"] = b.max_entries  # (the same tile lists)
+    return out

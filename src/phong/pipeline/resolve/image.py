@@ -774,7 +774,7 @@ def covered_bound(b) -> int:
     """An upper bound of the pixels a visibility pass over Binned ``b`` covers: those of
     the tiles with a bin entry, known before the pass (Gouraud chooses from it which
     vertices to light while the pass runs; too many lit costs time, not colours)."""
-    return int(np.count_nonzero(np.diff(b.tile_start))) * TILE * TILE
+    return b.busy_tiles * TILE * TILE
 
 
 def drawn(vis, tris: np.ndarray, V: int) -> np.ndarray:
