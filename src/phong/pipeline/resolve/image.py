@@ -157,6 +157,7 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vector of float64
+KEEP_ENTRIES = 64  # packed_tiles keeps entries' colour constants in tiles with this many or fewer
 # lit_tiles' run loops store float32 lanes (PIXEL_PRECISION), which LLVM vectorises 8 wide:
 # a run to a multiple of 4 would never reach the vector body (PERFORMANCE.md, lit_tiles)
 LIT_LANES = 8
@@ -386,6 +387,9 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
             if ne == 0:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
                 continue
+            # few entries (each wins many runs, 10k triangles: ~25 a tile): their colour
+            # constants kept a tile; with many (1M: ~1 run each) recomputing is cheaper
+            keep = ne <= KEEP_ENTRIES
             for j in range(y0, y1):
                 fj = np.float64(j)
                 rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
@@ -411,47 +415,42 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                             rowbuf[u] = px
                         continue
                     le = e - e_start
-                    if not done[le]:
+                    first_use = not done[le]
+                    if first_use:
                         _entry_edges(st, stris, verts, tab, le)  # as lit_tiles calls it
                         done[le] = True
-                        # the entry's colour constants, once a tile: each channel's x0 and
-                        # the differences x1 − x0, x2 − x0 lerp3 takes (float32, the same
-                        # values it computes), one row to load per run
+                    if first_use or not keep:
+                        # each channel's x0 and the differences x1 − x0, x2 − x0 lerp3
+                        # takes (float32, the same values it computes)
                         off = V if (two_side and not front_facing[t]) else 0
                         i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
-                        for c in range(4):
-                            x0c = attr[i0, c]
-                            cc[le, 3 * c] = x0c
-                            cc[le, 3 * c + 1] = attr[i1, c] - x0c
-                            cc[le, 3 * c + 2] = attr[i2, c] - x0c
+                        r0, g0, c0, d0 = attr[i0, 0], attr[i0, 1], attr[i0, 2], attr[i0, 3]
+                        r1, g1, c1, d1 = (attr[i1, 0] - r0, attr[i1, 1] - g0, attr[i1, 2] - c0,
+                                          attr[i1, 3] - d0)
+                        r2, g2, c2, d2 = (attr[i2, 0] - r0, attr[i2, 1] - g0, attr[i2, 2] - c0,
+                                          attr[i2, 3] - d0)
+                        if keep:  # kept for the entry's later runs in this tile
+                            cc[le, 0], cc[le, 1], cc[le, 2] = r0, r1, r2
+                            cc[le, 3], cc[le, 4], cc[le, 5] = g0, g1, g2
+                            cc[le, 6], cc[le, 7], cc[le, 8] = c0, c1, c2
+                            cc[le, 9], cc[le, 10], cc[le, 11] = d0, d1, d2
+                    else:  # one row of the table instead of vertex ids then colours
+                        r0, r1, r2 = cc[le, 0], cc[le, 1], cc[le, 2]
+                        g0, g1, g2 = cc[le, 3], cc[le, 4], cc[le, 5]
+                        c0, c1, c2 = cc[le, 6], cc[le, 7], cc[le, 8]
+                        d0, d1, d2 = cc[le, 9], cc[le, 10], cc[le, 11]
                     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
-                    r0, r1, r2 = cc[le, 0], cc[le, 1], cc[le, 2]
-                    g0, g1, g2 = cc[le, 3], cc[le, 4], cc[le, 5]
-                    c0, c1, c2 = cc[le, 6], cc[le, 7], cc[le, 8]
-                    d0, d1, d2 = cc[le, 9], cc[le, 10], cc[le, 11]
-                    u_end = lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))
-                    # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
-                    # colours clamped to [0, 1] round to 0..255 as their clamped value does.
-                    # One loop per vertex order (a select per lane otherwise: LLVM keeps the
-                    # test in the vector body)
-                    if tab[le, KIND] != KIND_IDENTITY:
-                        for u in range(lo, u_end):
-                            fi = np.float64(u) + np.float64(x0)
-                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
-                                                         w0, w1, w2, True)
-                            rowbuf[u] = _pack_unit(_lerp_d(b1, b2, r0, r1, r2),
-                                                   _lerp_d(b1, b2, g0, g1, g2),
-                                                   _lerp_d(b1, b2, c0, c1, c2),
-                                                   _lerp_d(b1, b2, d0, d1, d2))
-                    else:
-                        for u in range(lo, u_end):
-                            fi = np.float64(u) + np.float64(x0)
-                            b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa,
-                                                         w0, w1, w2, False)
-                            rowbuf[u] = _pack_unit(_lerp_d(b1, b2, r0, r1, r2),
-                                                   _lerp_d(b1, b2, g0, g1, g2),
-                                                   _lerp_d(b1, b2, c0, c1, c2),
-                                                   _lerp_d(b1, b2, d0, d1, d2))
+                    swapped = tab[le, KIND] != KIND_IDENTITY
+                    for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))):
+                        fi = np.float64(u) + np.float64(x0)
+                        b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
+                                                     swapped)
+                        # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
+                        # colours clamped to [0, 1] round to 0..255 as their clamped value does
+                        rowbuf[u] = _pack_unit(_lerp_d(b1, b2, r0, r1, r2),
+                                               _lerp_d(b1, b2, g0, g1, g2),
+                                               _lerp_d(b1, b2, c0, c1, c2),
+                                               _lerp_d(b1, b2, d0, d1, d2))
                 if left[k]:
                     break
                 row8 = np.uint64(H - 1 - j)

@@ -1,0 +1,156 @@
+"""A Renderer reused from frame to frame gives each frame the image a fresh one gives.
+
+What a Renderer keeps between frames (docs/PERFORMANCE.md, core10k and fast10k): its
+buffers (depth, visibility, RGBA8, scratch), the last eye-space lights, lighting tables and
+normal matrix, each Light's and uniform Material's table row, the last light table. The
+raster pass writes depth through a band buffer when it clears full-width rows (banded)
+and straight into the depth buffer otherwise; both must give the same depth and winners.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from phong.lighting import Light, LightModel, Material
+from phong.mesh import uv_sphere
+from phong.pipeline import Camera, Renderer
+from phong.pipeline.light import lanes
+from phong.pipeline.raster import RasterTarget, rasterize
+from phong.pipeline.raster.core import TILE, visibility
+
+_MESHES = {n: uv_sphere(n, 2 * n) for n in (6, 12, 24)}
+_LIGHTS = [Light(position=(2.0, 3.0, 4.0, 1.0)), Light(position=(-1.0, 0.5, 1.0, 0.0),
+                                                       diffuse=(0.4, 0.9, 0.3, 1.0)),
+           Light(position=(0.0, -2.0, 3.0, 1.0), specular=(0.2, 0.2, 1.0, 1.0),
+                 linear_attenuation=0.3)]
+_MATERIALS = [Material(), Material(diffuse=(0.9, 0.2, 0.1, 1.0), specular=(1.0, 1.0, 1.0, 1.0),
+                                   shininess=40.0),
+              Material(ambient=(0.3, 0.3, 0.0, 1.0), diffuse=(0.1, 0.6, 0.9, 0.5))]
+
+frames = st.fixed_dictionaries({
+    "mesh": st.sampled_from(sorted(_MESHES)),
+    "lights": st.lists(st.sampled_from(range(len(_LIGHTS))), min_size=1, max_size=3),
+    "material": st.sampled_from(range(len(_MATERIALS))),
+    "eye": st.tuples(st.floats(-3, 3), st.floats(-3, 3), st.floats(2.0, 5.0)),
+    "shading": st.sampled_from(["flat", "gouraud", "phong"]),
+    "cull": st.sampled_from(["none", "back"]),
+    "two_side": st.booleans(),
+    "separate": st.booleans(),
+    "background": st.sampled_from([(0.0, 0.0, 0.0, 1.0), (0.2, 0.4, 0.6, 1.0)]),
+})
+
+
+def _render(r: Renderer, f: dict):
+    frame = r.render(_MESHES[f["mesh"]], [_LIGHTS[i] for i in f["lights"]],
+                     _MATERIALS[f["material"]], camera=Camera.look_at(eye=f["eye"]),
+                     shading=f["shading"], cull=f["cull"], background=f["background"],
+                     light_model=LightModel(two_side=f["two_side"],
+                                            separate_specular=f["separate"]))
+    return frame.rgba8.copy(), np.array(frame.depth), np.array(frame.color)
+
+
+@pytest.mark.parametrize("size", [(96, 80), (70, 33)])
+@settings(max_examples=25, deadline=None)
+@given(seq=st.lists(frames, min_size=2, max_size=4))
+def test_reused_renderer_equals_fresh_renders(size, seq):
+    """Each frame of a sequence through one Renderer (same Light and Material objects
+    frame after frame, or others) equals that frame rendered by a new Renderer: RGBA8,
+    depth and float colour, bit for bit."""
+    reused = Renderer(*size)
+    for f in seq:
+        got = _render(reused, f)
+        want = _render(Renderer(*size), f)
+        for a, b in zip(got, want, strict=True):
+            assert a.tobytes() == b.tobytes()
+
+
+def test_same_frame_twice_is_the_same_image():
+    """The second render of an unchanged scene (the case the kept tables serve) is the first."""
+    r = Renderer(128, 96)
+    f = dict(mesh=24, lights=[0, 1], material=1, eye=(0.5, 1.0, 3.0), shading="gouraud",
+             cull="back", two_side=False, separate=True, background=(0.0, 0.0, 0.0, 1.0))
+    first = _render(r, f)
+    second = _render(r, f)
+    for a, b in zip(first, second, strict=True):
+        assert a.tobytes() == b.tobytes()
+
+
+def _random_clip(rng, n):
+    xy = rng.uniform(-1.2, 1.2, size=(3 * n, 2))
+    z = rng.uniform(-0.9, 0.9, size=(3 * n, 1))
+    w = rng.uniform(0.5, 2.0, size=(3 * n, 1))
+    return np.hstack([xy * w, z * w, w]), np.arange(3 * n).reshape(n, 3)
+
+
+@pytest.mark.parametrize("size", [(64, 64), (100, 70), (33, 129), (1, 40)])
+@pytest.mark.parametrize("seed", range(6))
+def test_banded_depth_pass_equals_the_tile_by_tile_one(size, seed):
+    """clear_depth=1.0 over the whole target (banded: depth through a band buffer) gives
+    the depth buffer and winners of clearing first and reading it (tile by tile)."""
+    rng = np.random.default_rng(seed)
+    clip, tris = _random_clip(rng, 60)
+    W, H = size
+    banded = RasterTarget(W, H)
+    vb = visibility(banded, clip, tris, clear_depth=1.0)
+    plain = RasterTarget(W, H)
+    plain.depth[:] = np.float32(0.25)  # (cleared below, as GL would)
+    plain.clear_depth(1.0)
+    vp = visibility(plain, clip, tris)
+    assert banded.depth.tobytes() == plain.depth.tobytes()
+    fb, fp = vb.fragments(), vp.fragments()
+    order_b, order_p = np.argsort(fb.pixel), np.argsort(fp.pixel)
+    for name in ("pixel", "tri", "bary", "depth"):
+        assert getattr(fb, name)[order_b].tobytes() == getattr(fp, name)[order_p].tobytes()
+    assert W * TILE <= (1 << 17)  # (these sizes take the banded path)
+
+
+def test_banded_depth_pass_keeps_rasterize_results():
+    """rasterize() after an earlier pass left other values in the buffer: a clearing pass
+    overwrites every pixel (no band row left stale)."""
+    rng = np.random.default_rng(7)
+    clip, tris = _random_clip(rng, 40)
+    t = RasterTarget(80, 72)
+    t.depth[:] = np.float32(0.5)
+    v = visibility(t, clip, tris, clear_depth=0.75)
+    covered = np.zeros(80 * 72, bool)
+    covered[v.fragments().pixel] = True
+    d = t.depth.reshape(-1)
+    assert np.all(d[~covered] == np.float32(0.75))
+    t2 = RasterTarget(80, 72)
+    t2.clear_depth(0.75)
+    f2 = rasterize(t2, clip, tris)
+    assert np.array_equal(np.sort(f2.pixel), np.sort(v.fragments().pixel))
+    assert t2.depth.tobytes() == t.depth.tobytes()
+
+
+def test_light_and_material_tables_are_kept_per_object():
+    """light_table and the uniform material row are the rows built from the fields, the
+    same (read-only) arrays for the same objects, new ones for other objects."""
+    lights = tuple(_LIGHTS)
+    t1 = lanes.light_table(lights)
+    assert not t1.flags.writeable
+    assert lanes.light_table(lights) is t1
+    fresh = np.stack([lanes._build_light_row(lt) for lt in lights])
+    assert t1.tobytes() == fresh.tobytes()
+    other = tuple(Light(position=lt.position, diffuse=lt.diffuse) for lt in lights)
+    t2 = lanes.light_table(other)
+    assert t2 is not t1
+    assert t2.tobytes() == np.stack([lanes._build_light_row(lt) for lt in other]).tobytes()
+    m = _MATERIALS[1]
+    row = lanes._material_table(m, 50)
+    assert row.shape == (1, lanes._MAT_COLS) and not row.flags.writeable
+    assert lanes._material_table(m, 7) is row
+
+
+def test_per_vertex_material_table_is_not_kept_as_uniform():
+    """A Material with per-point colours gets its (N, 17) table for each N asked."""
+    cols = np.linspace(0.0, 1.0, 12).reshape(3, 4)
+    m = Material(diffuse=cols)
+    a = lanes._material_table(m, 3)
+    assert a.shape == (3, lanes._MAT_COLS)
+    assert np.array_equal(a[:, lanes._KD:lanes._KD + 4], cols)
+    with pytest.raises(ValueError, match="N = 1 rows"):
+        lanes._material_table(m, 1)
