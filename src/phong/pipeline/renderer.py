@@ -317,9 +317,12 @@ class Renderer:
         if bg.shape != (4,) or not np.all(np.isfinite(bg)):
             raise ValueError(f"background must be an RGBA colour of 4 finite values; got {background!r}")
 
-        M = np.eye(4) if model_matrix is None else np.asarray(model_matrix, dtype=np.float64)
-        if M.shape != (4, 4) or not np.all(np.isfinite(M)):
-            raise ValueError("model_matrix must be a finite 4×4 matrix")
+        if model_matrix is None:
+            M = _EYE4
+        else:
+            M = np.asarray(model_matrix, dtype=np.float64)
+            if M.shape != (4, 4) or not np.all(np.isfinite(M)):
+                raise ValueError("model_matrix must be a finite 4×4 matrix")
         modelview = camera.view @ M
         projection = camera.projection_for(self.width, self.height)
         eye_lights = lights if lights_in_eye_space else self._last.eye_lights(lights, camera.view)
@@ -453,6 +456,8 @@ def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
 
 
 _LIGHT_CHUNK = 1 << 16  # vertices lit per shade() call
+_EYE4 = np.eye(4)  # the model matrix when none is given (read-only)
+_EYE4.setflags(write=False)
 
 
 def _light_all_vertices(V: int, covered: int) -> bool:
