@@ -157,11 +157,19 @@ def _colors_given(sh, n_run, wb, rowf, t, back, i0, i1, i2):
 
 
 LANES = 8  # packed_tiles' run loops run to a multiple of this: one AVX-512 vector of float64
+KEEP_ENTRIES = 64  # packed_tiles keeps entries' colour constants in tiles with this many or fewer
 # lit_tiles' run loops store float32 lanes (PIXEL_PRECISION), which LLVM vectorises 8 wide:
 # a run to a multiple of 4 would never reach the vector body (PERFORMANCE.md, lit_tiles)
 LIT_LANES = 8
 # lit_tiles batches tile rows (as many as fit) and a run's overrun in one lane buffer
 assert TILE + LIT_LANES <= LANE_MAX, "phong.lighting.LANE_MAX is too small for a tile row"
+
+
+@helper
+def _lerp_d(b1, b2, x0, d1, d2):
+    """lerp3(b0, b1, b2, x0, x1, x2) given d1 = x1 − x0 and d2 = x2 − x0 (float32, computed
+    once per entry): x0 + b1·d1 + b2·d2, the same operations in the same order."""
+    return x0 + b1 * d1 + b2 * d2
 
 
 @helper
@@ -364,6 +372,7 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     """
     tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
     done = np.empty(smax(max_entries, 1), np.bool_)
+    cc = np.empty((smax(max_entries, 1), 12), np.float32)  # entries' colour constants
     rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     two_side = mode == INTERPOLATE and flags[1]
@@ -378,6 +387,9 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
             if ne == 0:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
                 continue
+            # few entries (each wins many runs, 10k triangles: ~25 a tile): their colour
+            # constants kept a tile; with many (1M: ~1 run each) recomputing is cheaper
+            keep = ne <= KEEP_ENTRIES
             for j in range(y0, y1):
                 fj = np.float64(j)
                 rb = np.uint64(vbase + (j - y0) * ts)  # the row in vis
@@ -403,27 +415,42 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
                             rowbuf[u] = px
                         continue
                     le = e - e_start
-                    if not done[le]:
+                    first_use = not done[le]
+                    if first_use:
                         _entry_edges(st, stris, verts, tab, le)  # as lit_tiles calls it
                         done[le] = True
+                    if first_use or not keep:
+                        # each channel's x0 and the differences x1 − x0, x2 − x0 lerp3
+                        # takes (float32, the same values it computes)
+                        off = V if (two_side and not front_facing[t]) else 0
+                        i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
+                        r0, g0, c0, d0 = attr[i0, 0], attr[i0, 1], attr[i0, 2], attr[i0, 3]
+                        r1, g1, c1, d1 = (attr[i1, 0] - r0, attr[i1, 1] - g0, attr[i1, 2] - c0,
+                                          attr[i1, 3] - d0)
+                        r2, g2, c2, d2 = (attr[i2, 0] - r0, attr[i2, 1] - g0, attr[i2, 2] - c0,
+                                          attr[i2, 3] - d0)
+                        if keep:  # kept for the entry's later runs in this tile
+                            cc[le, 0], cc[le, 1], cc[le, 2] = r0, r1, r2
+                            cc[le, 3], cc[le, 4], cc[le, 5] = g0, g1, g2
+                            cc[le, 6], cc[le, 7], cc[le, 8] = c0, c1, c2
+                            cc[le, 9], cc[le, 10], cc[le, 11] = d0, d1, d2
+                    else:  # one row of the table instead of vertex ids then colours
+                        r0, r1, r2 = cc[le, 0], cc[le, 1], cc[le, 2]
+                        g0, g1, g2 = cc[le, 3], cc[le, 4], cc[le, 5]
+                        c0, c1, c2 = cc[le, 6], cc[le, 7], cc[le, 8]
+                        d0, d1, d2 = cc[le, 9], cc[le, 10], cc[le, 11]
                     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
                     swapped = tab[le, KIND] != KIND_IDENTITY
-                    off = V if (two_side and not front_facing[t]) else 0
-                    i0, i1, i2 = tris[t, 0] + off, tris[t, 1] + off, tris[t, 2] + off
-                    r0, r1, r2 = attr[i0, 0], attr[i1, 0], attr[i2, 0]
-                    g0, g1, g2 = attr[i0, 1], attr[i1, 1], attr[i2, 1]
-                    c0, c1, c2 = attr[i0, 2], attr[i1, 2], attr[i2, 2]
-                    d0, d1, d2 = attr[i0, 3], attr[i1, 3], attr[i2, 3]
                     for u in range(lo, lo + ((hi - lo + np.uint64(LANES - 1)) & ~np.uint64(LANES - 1))):
                         fi = np.float64(u) + np.float64(x0)
                         b0, b1, b2 = swapped_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                                      swapped)
                         # no clamp: weights >= 0 summing to 1 (within float32 rounding) of vertex
                         # colours clamped to [0, 1] round to 0..255 as their clamped value does
-                        rowbuf[u] = _pack_unit(lerp3(b0, b1, b2, r0, r1, r2),
-                                               lerp3(b0, b1, b2, g0, g1, g2),
-                                               lerp3(b0, b1, b2, c0, c1, c2),
-                                               lerp3(b0, b1, b2, d0, d1, d2))
+                        rowbuf[u] = _pack_unit(_lerp_d(b1, b2, r0, r1, r2),
+                                               _lerp_d(b1, b2, g0, g1, g2),
+                                               _lerp_d(b1, b2, c0, c1, c2),
+                                               _lerp_d(b1, b2, d0, d1, d2))
                 if left[k]:
                     break
                 row8 = np.uint64(H - 1 - j)
@@ -681,6 +708,20 @@ def _packed(rgba8: np.ndarray) -> np.ndarray:
     return rgba8.view(np.uint32).reshape(rgba8.shape[:2])
 
 
+_TILE_LISTS: dict[int, np.ndarray] = {}
+
+
+def _all_tiles(ntiles: int) -> np.ndarray:
+    """0..ntiles-1 (int64), kept per count: the tile list of a whole image (writeable, as
+    the kernels' specializations take it; none writes it)."""
+    a = _TILE_LISTS.get(ntiles)
+    if a is None:
+        if len(_TILE_LISTS) > 8:
+            _TILE_LISTS.clear()
+        a = _TILE_LISTS[ntiles] = np.arange(ntiles, dtype=np.int64)
+    return a
+
+
 def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = None,
          out_rgba8: np.ndarray | None = None) -> None:
     """Write the whole image of ``vis`` (its region must be the image): into out_color
@@ -690,8 +731,7 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
         raise ValueError("draw() needs a visibility buffer covering the whole image")
     ntiles = vis.tile_count.shape[0]
     # a small image is quicker on one thread than waking another (PERFORMANCE.md, draw)
-    parts = interleave(np.arange(ntiles, dtype=np.int64),
-                       n_threads() if W * H >= _PARALLEL_PIXELS else 1)
+    threads = max(1, min(n_threads() if W * H >= _PARALLEL_PIXELS else 1, ntiles))
     ip = inputs
     args = (vis.T, vis.V, vis.tris, vis.verts, ro(vis.sweight), ro(vis.sorig), ro(vis.tile_start),
             ro(vis.items), ro(vis.region), TILE, vis.ntx, W, H, ro(vis.vis), vis.max_entries)
@@ -706,11 +746,13 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
             ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags), outs[0], outs[2])
         left = np.zeros(ntiles, np.bool_)
         # the threads take the tiles GRAB at a time from one list (see raster_tiles)
-        run_shared(packed_tiles, args + (np.arange(ntiles, dtype=np.int64),) + colours
-                   + (left, np.zeros(1, np.int64)), len(parts))
+        run_shared(packed_tiles, args + (_all_tiles(ntiles),) + colours
+                   + (left, np.zeros(1, np.int64)), threads)
         if not left.any():
             return
-        parts = interleave(np.flatnonzero(left), len(parts))
+        parts = interleave(np.flatnonzero(left), threads)
+    else:
+        parts = interleave(np.arange(ntiles, dtype=np.int64), threads)
     if ip.mode == LIGHT:
         P_eye, N_eye = _f32(ip.P_eye, 3), _f32(ip.N_eye, 3)
         front, back = _lit(ip.front_mat), _lit(ip.back_mat)
@@ -731,7 +773,7 @@ def covered_bound(b) -> int:
     """An upper bound of the pixels a visibility pass over Binned ``b`` covers: those of
     the tiles with a bin entry, known before the pass (Gouraud chooses from it which
     vertices to light while the pass runs; too many lit costs time, not colours)."""
-    return int(np.count_nonzero(np.diff(b.tile_start))) * TILE * TILE
+    return b.busy_tiles * TILE * TILE
 
 
 def drawn(vis, tris: np.ndarray, V: int) -> np.ndarray:
