@@ -1004,8 +1004,11 @@ class Context:
                 if binned.empty or binned.items.shape[0] == 0:
                     return
             aa = _lines.coverage_inputs(batches) if guard else None   # before expansion
+            cframe = _lines.color_frames(batches) if guard else None
             self._light_batches(batches)
             colours = self._colors(batches, offs, kind == "flat", finite)
+            # llvmpipe's line planes on this path too (docs/GL-SEMANTICS.md §20.3)
+            lpl = _lines.line_planes(cframe, batches) if cframe is not None else None
             fog = None
             if state.fog is not None:
                 fog = np.concatenate([b.fog if b.fog is not None else np.zeros(b.clip.shape[0],
@@ -1027,7 +1030,7 @@ class Context:
                                   vertex_color_table(*colours[:4]), state,
                                   two_sided=colours[2] is not None, flat_vertex=colours[4],
                                   fog=fog, stencil=self.stencil, texcoord=texcoord,
-                                  line_coverage=aa)
+                                  line_coverage=aa, line_planes=lpl)
             return
         if phong_tex is not None:
             vis = raster_core.visibility(self._raster_target(), clip, tris, **raster)

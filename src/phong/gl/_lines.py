@@ -384,6 +384,44 @@ def apply_line_colors(color: np.ndarray, width: int, frags, tris: np.ndarray,
     color[pix] = np.clip(v, 0.0, 1.0)
 
 
+def line_planes(cframe: np.ndarray | None, batches) -> np.ndarray | None:
+    """The ordered path's line planes per vertex (V, 3K + 3) float32 (K = 4 colour
+    channels, or 8 with the secondary colour): the (a0, dadx, dady) of each end
+    colour · (1/w) plane (a0 of the K channels, then their dadx, their dady) and of the
+    1/w plane (the last three), as :func:`apply_line_colors` evaluates them at a pixel
+    (raster.lines.line_colors, docs/GL-SEMANTICS.md §20.3); NaN rows for vertices that are
+    not a smooth-shaded aliased line's. A current colour alone (line_const) is the plane
+    of that colour with a 1/w plane of 1 (the fragments get it exactly). None if no
+    vertex has one."""
+    if cframe is None:
+        return None
+    sel = np.flatnonzero(~np.isnan(cframe[:, 0]))
+    if sel.shape[0] == 0:
+        return None
+    K = max(b.line_ends.shape[2] for b in batches if getattr(b, "line_ends", None) is not None)
+    ends = np.concatenate([
+        b.line_ends if getattr(b, "line_ends", None) is not None and b.line_ends.shape[2] == K
+        else np.pad(b.line_ends, ((0, 0), (0, 0), (0, K - b.line_ends.shape[2])))
+        if getattr(b, "line_ends", None) is not None
+        else np.zeros((b.clip.shape[0], 2, K), np.float32) for b in batches])
+    const = np.concatenate([np.full(b.clip.shape[0], bool(getattr(b, "line_const", False)))
+                            for b in batches])[sel]
+    cf = cframe[sel]
+    e1, e2 = raster_lines.line_end_colors(ends[sel, 0], ends[sel, 1], cf)
+    x1, y1, ddx, ddy, ooa, q1, q2 = (cf[:, k, None].astype(np.float32) for k in range(7))
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        pc = raster_lines.plane_coefficients(e1 * q1, e2 * q2, ddx, ddy, ooa, x1, y1)
+        pq = raster_lines.plane_coefficients(q1, q2, ddx, ddy, ooa, x1, y1)
+    out = np.full((cframe.shape[0], 3 * K + 3), np.nan, np.float32)
+    rows = np.concatenate([pc[0], pc[1], pc[2], pq[0], pq[1], pq[2]], axis=1)
+    c = ends[sel, 0]
+    z, one = np.zeros_like(c), np.ones((c.shape[0], 1), np.float32)
+    rows = np.where(const[:, None], np.concatenate(
+        [c, z, z, one, 0 * one, 0 * one], axis=1), rows)
+    out[sel] = rows
+    return out
+
+
 def coverage_inputs(batches) -> np.ndarray | None:
     """The smooth lines' (s, w, t, l) per vertex of a pass's batches (before their colours
     are expanded), or None when no batch has smooth lines."""

@@ -54,7 +54,10 @@ from phong.pipeline.raster._kernels import (
 from phong.pipeline.raster.core import DEPTH_FUNCS, TILE, Binned
 from phong.pipeline.raster.tables import (
     ENTRY_COLS,
+    INV_W,
     TRI,
+    V_XW,
+    V_YW,
 )
 from phong.runtime.jit import helper, smax, smin
 from phong.runtime.layout import Layout
@@ -1129,20 +1132,87 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
     return clamp01(r), clamp01(g), clamp01(b), clamp01(a)
 
 
+#: Columns of a texturing kernel's entry table after the raster entry's (ENTRY_COLS):
+#: the float32 window x, y of the setup vertices (TAB_XY + 2r, + 2r + 1), unsnapped.
+TAB_XY = ENTRY_COLS
+TAB_COLS = ENTRY_COLS + 6
+
+
+@helper
+def _entry_xy(s, tris, verts, tab, le):
+    """The window positions (x_w, y_w, float32, not snapped to the subpixel grid) of setup
+    triangle s's vertices, in setup order, into tab[le, TAB_XY..]: llvmpipe fits its
+    interpolation planes to these (docs/GL-SEMANTICS.md §29)."""
+    r = _setup(s, tris, verts)
+    a, b, c = r[14], r[15], r[16]
+    tab[le, TAB_XY], tab[le, TAB_XY + 1] = verts[a, V_XW], verts[a, V_YW]
+    tab[le, TAB_XY + 2], tab[le, TAB_XY + 3] = verts[b, V_XW], verts[b, V_YW]
+    tab[le, TAB_XY + 4], tab[le, TAB_XY + 5] = verts[c, V_XW], verts[c, V_YW]
+
+
+@njit(cache=True, inline="always")
+def _plane_at(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20, fi, fj):
+    """llvmpipe's perspective plane of one attribute (values a0..a2 already times 1/w) at
+    pixel (fi, fj), float32: da01 = a0 − a1, da20 = a2 − a0, dadx = da01·(dy20/A) −
+    da20·(dy01/A), dady = da20·(dx01/A) − da01·(dx20/A), c = a0 − (dadx·(x0 − ½) +
+    dady·(y0 − ½)), then fma(dady, j, fma(dadx, i, c)) (lp_state_setup, lp_bld_interp;
+    docs/GL-SEMANTICS.md §26)."""
+    half = np.float32(0.5)
+    da01 = a0 - a1
+    da20 = a2 - a0
+    dadx = da01 * pdy20 - da20 * pdy01
+    dady = da20 * pdx01 - da01 * pdx20
+    c = a0 - (dadx * (x0 - half) + dady * (y0 - half))
+    ax = np.float32(np.float64(dadx) * fi + np.float64(c))
+    return np.float32(np.float64(dady) * fj + np.float64(ax))
+
+
+@njit(cache=True, inline="always")
+def _st_plane(tab, le, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21,
+              m22, k=0):
+    """(s/q, t/q) of entry le at pixel (fi, fj) for the level of detail, as llvmpipe's
+    fragment shader has them: planes of s·(1/w), t·(1/w), q·(1/w) and 1/w fitted to the
+    setup vertices' float window positions (tab[le, TAB_XY..], not the snapped ones the
+    coverage uses: on thin triangles the two give λ a level apart, docs/GL-SEMANTICS.md
+    §29), each times 1/(the 1/w plane). k: the unit's first column in tcoord (k + 1 for
+    (t/q, r/q)); the setup vertices' coordinates are the map m's mixes of the original
+    vertices' (row r: setup vertex r)."""
+    f = np.float32
+    x0, y0 = f(tab[le, TAB_XY]), f(tab[le, TAB_XY + 1])
+    x1, y1 = f(tab[le, TAB_XY + 2]), f(tab[le, TAB_XY + 3])
+    x2, y2 = f(tab[le, TAB_XY + 4]), f(tab[le, TAB_XY + 5])
+    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
+    ooa = f(1.0) / (dx01 * dy20 - dy01 * dx20)
+    pdy20, pdy01, pdx01, pdx20 = dy20 * ooa, dy01 * ooa, dx01 * ooa, dx20 * ooa
+    w0, w1, w2 = f(tab[le, INV_W]), f(tab[le, INV_W + 1]), f(tab[le, INV_W + 2])
+    Q = _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, fi, fj)
+    rq = f(1.0) / Q
+    kq = (k >> 2) * 4 + 3   # the unit's q (k + 1: its (t, r))
+    out0 = out1 = out2 = f(0.0)
+    for n in range(3):
+        col = kq if n == 0 else (k if n == 1 else k + 1)
+        c0, c1, c2 = f(tcoord[v0, col]), f(tcoord[v1, col]), f(tcoord[v2, col])
+        a0 = f(f(m00 * c0) + f(m01 * c1) + f(m02 * c2)) * w0
+        a1 = f(f(m10 * c0) + f(m11 * c1) + f(m12 * c2)) * w1
+        a2 = f(f(m20 * c0) + f(m21 * c1) + f(m22 * c2)) * w2
+        v = _plane_at(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20, fi, fj) * rq
+        if n == 0:
+            out0 = v
+        elif n == 1:
+            out1 = v
+        else:
+            out2 = v
+    return f(out1 / out0), f(out2 / out0)
+
+
 @njit(cache=True, inline="always")
 def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22,
            k=0):
-    """(s/q, t/q) of the entry's triangle at pixel (fi, fj), inside it or not (the
-    triangle's interpolation extended: a quad's helper pixels); k: the unit's first
-    column in tcoord (or k + 1 for (t/q, r/q))."""
-    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, fj)
-    b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
-                               m00, m01, m02, m10, m11, m12, m20, m21, m22)
-    kq = (k >> 2) * 4 + 3   # the unit's q (k + 1: its (t, r))
-    q = lerp3(b0, b1, b2, tcoord[v0, kq], tcoord[v1, kq], tcoord[v2, kq])
-    s = lerp3(b0, b1, b2, tcoord[v0, k], tcoord[v1, k], tcoord[v2, k]) / q
-    t = lerp3(b0, b1, b2, tcoord[v0, k + 1], tcoord[v1, k + 1], tcoord[v2, k + 1]) / q
-    return np.float32(s), np.float32(t)
+    """(s/q, t/q) of the entry in tab's row 0 at pixel (fi, fj), inside its triangle or
+    not (the interpolation extended: a quad's helper pixels), for the level of detail
+    (_st_plane)."""
+    return _st_plane(tab, 0, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12,
+                     m20, m21, m22, k)
 
 
 @njit(cache=True, inline="always")
@@ -1529,11 +1599,25 @@ def _line_coverage_at(aa, v0, v1, v2, fi, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
     return c
 
 
+@njit(cache=True, inline="always")
+def _line_attr(lpl, v, nk, kq, fi, fj, attr, row):
+    """attr[row, :nk] ← a line's colours at pixel (fi, fj) from its planes lpl[v]
+    (phong.gl._lines.line_planes): each colour · (1/w) plane fma(dady, j, fma(dadx, i, a0))
+    times float32 1/(the 1/w plane's), as raster.lines.line_colors."""
+    f = np.float32
+    qx = f(np.float64(lpl[v, kq + 1]) * fi + np.float64(lpl[v, kq]))
+    rw = f(1.0) / f(np.float64(lpl[v, kq + 2]) * fj + np.float64(qx))
+    n = kq // 3
+    for c in range(nk):
+        ax = f(np.float64(lpl[v, n + c]) * fi + np.float64(lpl[v, c]))
+        attr[row, c] = f(f(np.float64(lpl[v, 2 * n + c]) * fj + np.float64(ax)) * rw)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                   zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
                   back_offset, flat_vertex, mask, ops, fp, fog, tex, tlev, tops, tenv,
-                  tcoord, aa, depth, color, stencil):
+                  tcoord, aa, depth, color, stencil, lpl, scratch):
     """The ordered path over the listed tiles (one thread's share): per tile, the bin
     entries in submission order; per entry, every covered pixel centre (the coverage of
     raster_tiles: exact integer edge functions, the same spans) inside the scissor box,
@@ -1550,11 +1634,15 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
     colours (read by back-facing triangles when back_offset = V); flat_vertex (T,): the
     provoking vertex of each input triangle, or empty for smooth shading; fog (V,): the
     fog coordinate per vertex when fog is on; aa (V, 4): the smooth lines' (s, w, t, l)
-    per vertex (raster.lines), or empty. Blending and logic ops work on the 8-bit
+    per vertex (raster.lines), or empty; lpl (V, 3K + 3): the aliased smooth-shaded
+    lines' colour planes per vertex (phong.gl._lines.line_planes; NaN rows: not a line's),
+    or empty: a line's fragment takes its colours from them (llvmpipe's line planes,
+    docs/GL-SEMANTICS.md §20.3), written into attr's row ``scratch`` (this thread's own)
+    and read from there as a flat colour. Blending and logic ops work on the 8-bit
     values the buffer holds, as llvmpipe does (docs/GL-SEMANTICS.md); otherwise each
     value is the visibility path's bit for bit (same setup, weights, interpolation,
     clamp)."""
-    tab = np.empty((1, ENTRY_COLS))
+    tab = np.empty((1, TAB_COLS))
     # the units' texels of a fragment; a unit that is off reads (0, 0, 0, 0) as
     # GL_TEXTUREn (measured), and n may name any of the 8 units
     tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
@@ -1567,6 +1655,9 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
     fogmode = ops[O_FOG]
     eight = ops[O_BLEND] != 0 or ops[O_LOGIC] >= 0
     smooth = aa.shape[0] > 0
+    has_lines = lpl.shape[0] > 0
+    nk = smin((lpl.shape[1] - 3) // 3, attr.shape[1]) if has_lines else 0
+    kq = 3 * ((lpl.shape[1] - 3) // 3) if has_lines else 0
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
@@ -1581,6 +1672,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
             if jlo > jhi or ilo > ihi:
                 continue
             _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, 0)
+            _entry_xy(s, tris, verts, tab, 0)
             m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, 0)
             t = np.int64(tab[0, TRI])
             off = back_offset if not front_facing[t] else 0
@@ -1588,6 +1680,12 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
             i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
             v0i, v1i, v2i = otris[t, 0], otris[t, 1], otris[t, 2]
             prov = (flat_vertex[t] + off) if flat else 0
+            lrow = np.int64(-1)
+            eflat = flat
+            if has_lines and not np.isnan(lpl[otris[t, 0], 0]):
+                lrow = otris[t, 0]   # a line's quad: its colours from the planes
+                i0 = i1 = i2 = prov = scratch
+                eflat = True
             fc0 = fc1 = fc2 = np.float32(0.0)
             if fogmode != 0:
                 fc0, fc1, fc2 = fog[otris[t, 0]], fog[otris[t, 1]], fog[otris[t, 2]]
@@ -1608,8 +1706,10 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                     zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
                     p = j * W + i
                     r = g = b = a = np.float32(0.0)
+                    if lrow >= 0:
+                        _line_attr(lpl, lrow, nk, kq, fi, fj, attr, scratch)
                     if afunc >= 0:
-                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj,
+                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, eflat, split, fi, fj,
                                                tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
@@ -1625,7 +1725,7 @@ def ordered_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, 
                                           stencil):
                         continue
                     if afunc < 0:  # (the colour of a fragment that passed, computed once)
-                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, flat, split, fi, fj,
+                        r, g, b, a = _shade_at(attr, i0, i1, i2, prov, eflat, split, fi, fj,
                                                tab, e1r, e2r, a1, a2, fa, w0, w1, w2, m00,
                                                m01, m02, m10, m11, m12, m20, m21, m22, fc0,
                                                fc1, fc2, fogmode, fp, tex, tlev, tops,
@@ -1641,6 +1741,8 @@ _NO_FLAT = np.empty(0, np.int64)
 _NO_FLAT.flags.writeable = False
 _NO_FOG = np.zeros(0, np.float32)
 _NO_FOG.flags.writeable = False
+_NO_LPL = np.zeros((0, 15), np.float32)
+_NO_LPL.flags.writeable = False
 
 
 def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
@@ -1733,7 +1835,8 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
                  flat_vertex: np.ndarray | None = None, fog: np.ndarray | None = None,
                  stencil: np.ndarray | None = None,
                  texcoord: np.ndarray | None = None,
-                 line_coverage: np.ndarray | None = None) -> None:
+                 line_coverage: np.ndarray | None = None,
+                 line_planes: np.ndarray | None = None) -> None:
     """Run the ordered path over one draw's binned triangles into the framebuffer:
     ``depth`` (H, W) float32 and ``color`` (H·W, 4) float32, both GL orientation;
     ``stencil`` (H, W) uint8, or None when the framebuffer has no stencil buffer (the
@@ -1745,7 +1848,8 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
     coordinate of each vertex (|z_e| or glFogCoord), needed when ``state.fog`` is set;
     ``texcoord`` (V, 4): (s, t, r, q) of each vertex after the texture matrix, needed when
     ``state.texture`` is set. ``line_coverage`` (V, 4): GL_LINE_SMOOTH's (s, w, t, l) per
-    vertex (phong.gl._lines.coverage_inputs), or None.
+    vertex (phong.gl._lines.coverage_inputs), or None. ``line_planes`` (V, 3K + 3): the
+    aliased smooth-shaded lines' colour planes (phong.gl._lines.line_planes), or None.
     ``state``'s depth test and masks must be those ``binned`` was made with (func and
     write are read from it)."""
     if binned.empty or binned.items.shape[0] == 0:
@@ -1793,11 +1897,22 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
             _NO_AA if line_coverage is None else ro(np.ascontiguousarray(line_coverage,
                                                                          dtype=np.float32)),
             depth.reshape(-1), color, st)
-    if PLAIN_KERNEL and line_coverage is None and tops.shape[0] == 1 and tops[0, T_ON] == 0:
-        plain = rest[:9] + rest[15:]   # no texture, no line coverage
+    if (PLAIN_KERNEL and line_coverage is None and line_planes is None
+            and tops.shape[0] == 1 and tops[0, T_ON] == 0):
+        plain = rest[:9] + rest[15:]   # no texture, no line coverage, no line planes
         run_parts(ordered_plain_tiles, [args + (p,) + plain for p in parts])
         return
-    run_parts(ordered_tiles, [args + (p,) + rest for p in parts])
+    # a line's colours from its planes go through attr rows of their own, one per thread
+    # (the kernel writes there: attr is a writable copy for it)
+    a = np.ascontiguousarray(attr, dtype=np.float32)
+    wide = np.empty((a.shape[0] + (len(parts) if line_planes is not None else 0),
+                     a.shape[1]), np.float32)
+    wide[:a.shape[0]] = a
+    rest = rest[:2] + (wide,) + rest[3:]
+    lpl = (_NO_LPL if line_planes is None
+           else ro(np.ascontiguousarray(line_planes, dtype=np.float32)))
+    run_parts(ordered_tiles, [args + (p,) + rest + (lpl, np.int64(a.shape[0] + k))
+                              for k, p in enumerate(parts)])
 
 
 def write_masked(color: np.ndarray, pixel: np.ndarray, values: np.ndarray,

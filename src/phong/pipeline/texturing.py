@@ -47,11 +47,13 @@ from phong.pipeline.fragment import (
     T_W,
     T_WRAP_S,
     T_WRAP_T,
+    TAB_COLS,
     FragmentState,
     Texture2D,
     _aos,
     _combine,
     _coord88,
+    _entry_xy,
     _fetch,
     _lerp8,
     _lod_fpart,
@@ -59,6 +61,7 @@ from phong.pipeline.fragment import (
     _nearest8,
     _shade_at,
     _st_at,
+    _st_plane,
     _texel,
     _texel_f,
     _texenv,
@@ -78,7 +81,6 @@ from phong.pipeline.raster.tables import (
     E2_A,
     E2_B,
     E2_C,
-    ENTRY_COLS,
     INV_W,
     TRI,
     VMAP,
@@ -183,7 +185,7 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
     ordered path's texture environment reads it) at every pixel p of the listed tiles that
     a triangle won (GL order, row 0 = bottom); other pixels are left as they are.
     tcoord (V, 4): (s, t, r, q) per vertex."""
-    tab = np.empty((max(max_entries, 1), ENTRY_COLS))
+    tab = np.empty((max(max_entries, 1), TAB_COLS))
     done = np.empty(max(max_entries, 1), np.bool_)
     k255 = np.float32(1.0 / 255.0)
     lod = tops[T_LOD] != 0
@@ -215,6 +217,7 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                     le = e - e_start
                     if not done[le]:
                         _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        _entry_xy(items[e], stris, verts, tab, le)
                         done[le] = True
                     m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
                     t = np.int64(tab[le, TRI])
@@ -229,11 +232,11 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 if lod:  # λ once per 2×2 quad (see phong.pipeline.fragment._shade_at)
                     qx = np.float64(i & ~1)
                     qy = np.float64(j & ~1)
-                    s0, t0 = _st(tab, le, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11,
+                    s0, t0 = _st_plane(tab, le, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11,
                                  m12, m20, m21, m22)
-                    sx, tx = _st(tab, le, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10,
+                    sx, tx = _st_plane(tab, le, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10,
                                  m11, m12, m20, m21, m22)
-                    sy, ty = _st(tab, le, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10,
+                    sy, ty = _st_plane(tab, le, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10,
                                  m11, m12, m20, m21, m22)
                     dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                     dsy, dty = (sy - s0) * fw, (ty - t0) * fh
@@ -241,11 +244,11 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                     lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
                     if minmag and filt == 0:   # fragment._unit_texel: the quad beside
                         qn = np.float64((i & ~1) ^ 2)
-                        s0, t0 = _st(tab, le, tcoord, v0, v1, v2, qn, qy, m00, m01, m02,
+                        s0, t0 = _st_plane(tab, le, tcoord, v0, v1, v2, qn, qy, m00, m01, m02,
                                      m10, m11, m12, m20, m21, m22)
-                        sx, tx = _st(tab, le, tcoord, v0, v1, v2, qn + 1.0, qy, m00, m01,
+                        sx, tx = _st_plane(tab, le, tcoord, v0, v1, v2, qn + 1.0, qy, m00, m01,
                                      m02, m10, m11, m12, m20, m21, m22)
-                        sy, ty = _st(tab, le, tcoord, v0, v1, v2, qn, qy + 1.0, m00, m01,
+                        sy, ty = _st_plane(tab, le, tcoord, v0, v1, v2, qn, qy + 1.0, m00, m01,
                                      m02, m10, m11, m12, m20, m21, m22)
                         dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                         dsy, dty = (sy - s0) * fw, (ty - t0) * fh
@@ -301,9 +304,9 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     quad's first pixel's, kept for the quad's second row). Numba's inlining of a helper
     that takes arrays binds them to new variables, an atomic reference count update each
     (docs/PERFORMANCE.md): in the per-pixel loop only scalars go into helpers."""
-    tab = np.empty((max(max_entries, 1), ENTRY_COLS))
+    tab = np.empty((max(max_entries, 1), TAB_COLS))
     done = np.empty(max(max_entries, 1), np.bool_)
-    tab0 = np.empty((1, ENTRY_COLS))   # the current entry (_st_at / _shade_at read row 0)
+    tab0 = np.empty((1, TAB_COLS))   # the current entry (_st_at / _shade_at read row 0)
     tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
     prim = np.zeros(4, np.float32)
     texel = np.zeros((2, 4), np.int64)      # the filtered texel of each of two levels
@@ -366,8 +369,9 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                     le = e - e_start
                     if not done[le]:
                         _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        _entry_xy(items[e], stris, verts, tab, le)
                         done[le] = True
-                    for c in range(ENTRY_COLS):
+                    for c in range(TAB_COLS):
                         tab0[0, c] = tab[le, c]
                     m00, m01, m02, m10, m11, m12, m20, m21, m22 = (
                         tab0[0, VMAP], tab0[0, VMAP + 1], tab0[0, VMAP + 2], tab0[0, VMAP + 3],
@@ -514,9 +518,9 @@ def visible_shade_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, r
     """:func:`visible_tiles` for any texture setup (several units, 1D, 3D, cube maps):
     ``fragment._shade_at`` itself at each won pixel (a kernel of its own, compiled only
     when such a draw comes: _shade_at and its samplers take long to compile)."""
-    tab = np.empty((max(max_entries, 1), ENTRY_COLS))
+    tab = np.empty((max(max_entries, 1), TAB_COLS))
     done = np.empty(max(max_entries, 1), np.bool_)
-    tab0 = np.empty((1, ENTRY_COLS))
+    tab0 = np.empty((1, TAB_COLS))
     tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
     prim = np.zeros(4, np.float32)
     flat = flat_vertex.shape[0] > 0
@@ -546,8 +550,9 @@ def visible_shade_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, r
                     le = e - e_start
                     if not done[le]:
                         _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
+                        _entry_xy(items[e], stris, verts, tab, le)
                         done[le] = True
-                    for c in range(ENTRY_COLS):
+                    for c in range(TAB_COLS):
                         tab0[0, c] = tab[le, c]
                     m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab0, 0)
                     t = np.int64(tab0[0, TRI])
