@@ -6,7 +6,6 @@ pixels); random lines of several kinds check the rest of the path."""
 
 import numpy as np
 import pytest
-
 from test_line_planes import W, _lines
 
 TIES = np.array([0.3, 0.6, 0.9, 0.5, 0.1, 0.7])
@@ -59,8 +58,8 @@ STATES = ["alpha", "blend", "blend_one", "logic", "mask", "fog", "texture", "tex
 @pytest.mark.parametrize("state", STATES)
 def test_tie_colours_on_the_ordered_path_equal_mesa(both, state, stipple):
     """40 perspective lines of tie colours, per-vertex, under each ordered-path state:
-    equal (before: the triangles' interpolation, 60-130 of about 600 pixels a level off
-    under the pass-through states)."""
+    equal (before, the triangles' interpolation: 39-244 pixels of a draw a level off, 2
+    under blending)."""
     def draw(GL):
         GL.glClearColor(0.1, 0.2, 0.3, 0.4)
         GL.glClear(GL.GL_COLOR_BUFFER_BIT)
