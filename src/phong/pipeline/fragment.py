@@ -1206,6 +1206,44 @@ def _st_plane(tab, le, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12,
 
 
 @njit(cache=True, inline="always")
+def _st_quad(tab, le, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12, m20, m21,
+             m22):
+    """_st_plane's (s/q, t/q) of unit 0 at a quad's first pixel (qx, qy) and its right and
+    upper neighbours, the planes set up once: (s0, t0, sx, tx, sy, ty)."""
+    f = np.float32
+    x0, y0 = f(tab[le, TAB_XY]), f(tab[le, TAB_XY + 1])
+    x1, y1 = f(tab[le, TAB_XY + 2]), f(tab[le, TAB_XY + 3])
+    x2, y2 = f(tab[le, TAB_XY + 4]), f(tab[le, TAB_XY + 5])
+    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
+    ooa = f(1.0) / (dx01 * dy20 - dy01 * dx20)
+    pdy20, pdy01, pdx01, pdx20 = dy20 * ooa, dy01 * ooa, dx01 * ooa, dx20 * ooa
+    w0, w1, w2 = f(tab[le, INV_W]), f(tab[le, INV_W + 1]), f(tab[le, INV_W + 2])
+    rq0 = f(1.0) / _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx, qy)
+    rqx = f(1.0) / _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx + 1.0, qy)
+    rqy = f(1.0) / _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx, qy + 1.0)
+    q0 = qx0 = qy0 = s0 = sx = sy = t0 = tx = ty = f(1.0)
+    # q = 1 at every vertex (no glTexCoord4 / texgen q): its plane is 1/w's, q ≈ 1 within an
+    # ulp, left out
+    unit_q = tcoord[v0, 3] == 1.0 and tcoord[v1, 3] == 1.0 and tcoord[v2, 3] == 1.0
+    for n in range(1 if unit_q else 0, 3):
+        col = 3 if n == 0 else n - 1
+        c0, c1, c2 = f(tcoord[v0, col]), f(tcoord[v1, col]), f(tcoord[v2, col])
+        a0 = f(f(m00 * c0) + f(m01 * c1) + f(m02 * c2)) * w0
+        a1 = f(f(m10 * c0) + f(m11 * c1) + f(m12 * c2)) * w1
+        a2 = f(f(m20 * c0) + f(m21 * c1) + f(m22 * c2)) * w2
+        p0 = _plane_at(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx, qy) * rq0
+        px = _plane_at(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx + 1.0, qy) * rqx
+        py = _plane_at(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx, qy + 1.0) * rqy
+        if n == 0:
+            q0, qx0, qy0 = p0, px, py
+        elif n == 1:
+            s0, sx, sy = (p0, px, py) if unit_q else (f(p0 / q0), f(px / qx0), f(py / qy0))
+        else:
+            t0, tx, ty = (p0, px, py) if unit_q else (f(p0 / q0), f(px / qx0), f(py / qy0))
+    return s0, t0, sx, tx, sy, ty
+
+
+@njit(cache=True, inline="always")
 def _st_at(tab, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21, m22,
            k=0):
     """(s/q, t/q) of the entry in tab's row 0 at pixel (fi, fj), inside its triangle or

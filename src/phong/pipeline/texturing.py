@@ -60,8 +60,7 @@ from phong.pipeline.fragment import (
     _lod_levels,
     _nearest8,
     _shade_at,
-    _st_at,
-    _st_plane,
+    _st_quad,
     _texel,
     _texel_f,
     _texenv,
@@ -232,24 +231,18 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 if lod:  # λ once per 2×2 quad (see phong.pipeline.fragment._shade_at)
                     qx = np.float64(i & ~1)
                     qy = np.float64(j & ~1)
-                    s0, t0 = _st_plane(tab, le, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11,
-                                 m12, m20, m21, m22)
-                    sx, tx = _st_plane(tab, le, tcoord, v0, v1, v2, qx + 1.0, qy, m00, m01, m02, m10,
-                                 m11, m12, m20, m21, m22)
-                    sy, ty = _st_plane(tab, le, tcoord, v0, v1, v2, qx, qy + 1.0, m00, m01, m02, m10,
-                                 m11, m12, m20, m21, m22)
+                    s0, t0, sx, tx, sy, ty = _st_quad(tab, le, tcoord, v0, v1, v2, qx, qy,
+                                                      m00, m01, m02, m10, m11, m12, m20, m21,
+                                                      m22)
                     dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                     dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                     rho2 = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
                     lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
                     if minmag and filt == 0:   # fragment._unit_texel: the quad beside
                         qn = np.float64((i & ~1) ^ 2)
-                        s0, t0 = _st_plane(tab, le, tcoord, v0, v1, v2, qn, qy, m00, m01, m02,
-                                     m10, m11, m12, m20, m21, m22)
-                        sx, tx = _st_plane(tab, le, tcoord, v0, v1, v2, qn + 1.0, qy, m00, m01,
-                                     m02, m10, m11, m12, m20, m21, m22)
-                        sy, ty = _st_plane(tab, le, tcoord, v0, v1, v2, qn, qy + 1.0, m00, m01,
-                                     m02, m10, m11, m12, m20, m21, m22)
+                        s0, t0, sx, tx, sy, ty = _st_quad(tab, le, tcoord, v0, v1, v2, qn,
+                                                          qy, m00, m01, m02, m10, m11, m12,
+                                                          m20, m21, m22)
                         dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                         dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                         rn = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
@@ -419,12 +412,9 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                             wmip, filt = lam[slot, 2], lam[slot, 3]
                         else:
                             qx, qy = np.float64(qxi), np.float64(qyi)
-                            s0, t0 = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy, m00, m01,
-                                            m02, m10, m11, m12, m20, m21, m22)
-                            sx, tx = _st_at(tab0, tcoord, v0i, v1i, v2i, qx + 1.0, qy, m00,
-                                            m01, m02, m10, m11, m12, m20, m21, m22)
-                            sy, ty = _st_at(tab0, tcoord, v0i, v1i, v2i, qx, qy + 1.0, m00,
-                                            m01, m02, m10, m11, m12, m20, m21, m22)
+                            s0, t0, sx, tx, sy, ty = _st_quad(tab0, 0, tcoord, v0i, v1i, v2i,
+                                                              qx, qy, m00, m01, m02, m10,
+                                                              m11, m12, m20, m21, m22)
                             dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                             dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                             rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
