@@ -56,6 +56,64 @@ for _base, _sized in (
         if hasattr(C, _name):
             INTERNAL_FORMATS[int(getattr(C, _name))] = (_base, 8)
 
+# internal format -> the bits llvmpipe stores per base channel, when not 8 (Mesa 22.3's
+# st_ChooseTextureFormat, measured with glGetTexLevelParameter: docs/GL-SEMANTICS.md §27);
+# the channels: "RGB" formats (r, g, b[, a]), "L"/"I"/"A" one, "LA" (l, a)
+_SIZED_BITS = {"GL_RGB10_A2": (10, 10, 10, 2), "GL_RGBA12": (16,) * 4, "GL_RGBA16": (16,) * 4,
+               "GL_RGB16": (16,) * 3, "GL_RGB12": (16,) * 3, "GL_RGB10": (10,) * 3,
+               "GL_LUMINANCE16": (16,), "GL_LUMINANCE12": (16,), "GL_ALPHA16": (16,),
+               "GL_ALPHA12": (16,), "GL_INTENSITY16": (16,), "GL_INTENSITY12": (16,),
+               "GL_LUMINANCE16_ALPHA16": (16, 16), "GL_LUMINANCE12_ALPHA12": (16, 16),
+               "GL_LUMINANCE12_ALPHA4": (16, 16), "GL_LUMINANCE4_ALPHA4": (4, 4),
+               "GL_R3_G3_B2": (3, 3, 2), "GL_RGB4": (4, 4, 4), "GL_RGB5": (5, 5, 5),
+               "GL_RGBA4": (4, 4, 4, 4), "GL_RGBA2": (4, 4, 4, 4), "GL_RGB5_A1": (5, 5, 5, 1)}
+_SIZED_BITS = {int(getattr(C, k)): v for k, v in _SIZED_BITS.items()}
+# an unsized internal format takes the format matching the client's format and type
+# exactly when llvmpipe has one (st_choose_matching_format; measured over every format ×
+# type): (internal, formats, types) -> bits
+_MATCHING = (
+    (C.GL_RGBA, (C.GL_RGBA,), (C.GL_UNSIGNED_SHORT,), (16,) * 4),
+    (C.GL_RGBA, (C.GL_RGBA, C.GL_BGRA), (C.GL_UNSIGNED_SHORT_4_4_4_4,
+                                         C.GL_UNSIGNED_SHORT_4_4_4_4_REV), (4,) * 4),
+    (C.GL_RGBA, (C.GL_RGBA, C.GL_BGRA), (C.GL_UNSIGNED_SHORT_5_5_5_1,
+                                         C.GL_UNSIGNED_SHORT_1_5_5_5_REV), (5, 5, 5, 1)),
+    (C.GL_RGBA, (C.GL_RGBA, C.GL_BGRA), (C.GL_UNSIGNED_INT_10_10_10_2,
+                                         C.GL_UNSIGNED_INT_2_10_10_10_REV), (10, 10, 10, 2)),
+    (C.GL_RGB, (C.GL_RGBA, C.GL_BGRA), (C.GL_UNSIGNED_SHORT_5_5_5_1,), (5, 5, 5)),
+    (C.GL_RGB, (C.GL_RGBA, C.GL_BGRA), (C.GL_UNSIGNED_INT_2_10_10_10_REV,), (10, 10, 10)),
+    (C.GL_RGB, (C.GL_RGB,), (C.GL_UNSIGNED_BYTE_3_3_2, C.GL_UNSIGNED_BYTE_2_3_3_REV),
+     (3, 3, 2)),
+    (C.GL_RGB, (C.GL_RGB,), (C.GL_UNSIGNED_SHORT_5_6_5, C.GL_UNSIGNED_SHORT_5_6_5_REV),
+     (5, 6, 5)),
+    (C.GL_ALPHA, (C.GL_ALPHA,), (C.GL_UNSIGNED_SHORT,), (16,)),
+    (C.GL_LUMINANCE, (C.GL_LUMINANCE,), (C.GL_UNSIGNED_SHORT,), (16,)),
+    (C.GL_LUMINANCE_ALPHA, (C.GL_LUMINANCE_ALPHA,), (C.GL_UNSIGNED_SHORT,), (16, 16)),
+)
+
+
+def storage_bits(internal: int, fmt: int | None = None, type_: int | None = None) -> tuple:
+    """The bits llvmpipe keeps per RGBA texel channel (luminance spread over r, g, b,
+    intensity over all four; 0: a channel the base format does not store) for this
+    internal format given as ``fmt`` / ``type_`` (docs/GL-SEMANTICS.md §27)."""
+    base = INTERNAL_FORMATS[internal][0]
+    bits = _SIZED_BITS.get(internal)
+    if bits is None and fmt is not None:
+        for i, fmts, types, b in _MATCHING:
+            if internal == i and fmt in fmts and type_ in types:
+                bits = b
+                break
+    keep = _BASE[base]
+    if keep in ("RGB", "RGBA"):
+        bits = bits or (8,) * len(keep)
+        return (*bits[:3], bits[3] if len(bits) > 3 else 0)
+    bits = bits or (8,) * len(keep)
+    if keep == "A":
+        return (0, 0, 0, bits[0])
+    if keep == "LA":
+        return (bits[0],) * 3 + (bits[1],)
+    return (bits[0],) * 3 + ((bits[0],) if keep == "I" else (0,))
+
+
 # client formats -> the RGBA channels their components fill
 _FORMATS = {C.GL_RED: "R", C.GL_GREEN: "G", C.GL_BLUE: "B", C.GL_ALPHA: "A", C.GL_RGB: "RGB",
             C.GL_RGBA: "RGBA", C.GL_BGR: "BGR", C.GL_BGRA: "BGRA", C.GL_LUMINANCE: "L",
@@ -159,8 +217,10 @@ class Image:
     """One level: internal format as given, its base format, size, border, texels."""
 
     def __init__(self, internal: int, width: int, height: int, border: int,
-                 texels: np.ndarray, depth: int = 1) -> None:
+                 texels: np.ndarray, depth: int = 1, bits: tuple | None = None) -> None:
         self.internal, self.base = internal, INTERNAL_FORMATS[internal][0]
+        # bits per RGBA channel as stored (storage_bits); texels hold v / (2^b − 1)
+        self.bits = storage_bits(internal) if bits is None else bits
         self.width, self.height, self.border, self.depth = width, height, border, depth
         # (height, width, 4) float32, row 0 = bottom; a 3D image: its depth slices one
         # above the other, (depth·height, width, 4), slice 0 first
@@ -334,7 +394,8 @@ def unpack_raw(ctx, pixels, width: int, height: int, ncomp: int, dtype) -> np.nd
     return out
 
 
-def unpack_packed(ctx, pixels, width: int, height: int, type_: int) -> np.ndarray:
+def unpack_packed(ctx, pixels, width: int, height: int, type_: int,
+                  exact: bool = False) -> np.ndarray:
     """The client's pixels of a packed type (GL 2.1 §3.6.4, Tables 3.5–3.7: one unsigned
     integer per pixel, the first component in the most significant field, or the least
     for the _REV types) as (height, width, components) float64, each component as the
@@ -350,6 +411,9 @@ def unpack_packed(ctx, pixels, width: int, height: int, type_: int) -> np.ndarra
     for b in fields:
         shift -= b
         x = (v >> np.uint64(shift)) & np.uint64((1 << b) - 1)
+        if exact:   # a texture of more or fewer bits than 8 takes the field as it is
+            comps.append(x.astype(np.float64) / ((1 << b) - 1))
+            continue
         if b in (5, 6):
             c8 = (x << np.uint64(8 - b)) | (x >> np.uint64(2 * b - 8))
         else:
@@ -361,24 +425,43 @@ def unpack_packed(ctx, pixels, width: int, height: int, type_: int) -> np.ndarra
     return np.stack(comps, -1)
 
 
-def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int) -> np.ndarray:
+def _unpack(ctx, pixels, width: int, height: int, fmt: int, type_: int,
+            bits: tuple = (8, 8, 8, 8)) -> np.ndarray:
     """The client's pixels as (height, width, components) float64 in [0, 1] (integers
-    normalized, Table 2.9; floats as given)."""
+    normalized, Table 2.9; floats as given) for a texture of ``bits``."""
     ncomp = len(_FORMATS[fmt].replace("BGR", "RGB"))
     if type_ in _PACKED:
-        return unpack_packed(ctx, pixels, width, height, type_)
+        return unpack_packed(ctx, pixels, width, height, type_,
+                             exact=any(b not in (0, 8) for b in bits))
     out = unpack_raw(ctx, pixels, width, height, ncomp, _TYPES[type_])
     if out.dtype.kind == "f":
+        if any(b not in (0, 8) for b in bits):   # floats round straight to b bits (§27)
+            return _Unsigned(out.astype(np.float64), None, 0)
         return out.astype(np.float64)
     if out.dtype.kind == "i":   # max(c / (2^(b−1) − 1), −1): Mesa's texstore (measured, §25)
         return np.maximum(out / float(np.iinfo(out.dtype).max), -1.0)
-    return cv.normalize_int_array(out.reshape(-1, ncomp)).reshape(height, width, ncomp)
+    norm = cv.normalize_int_array(out.reshape(-1, ncomp)).reshape(height, width, ncomp)
+    if any(b > 8 for b in bits) and out.dtype.itemsize < 4:
+        # unsigned integers into a wider texel replicate their bits (§27): keep them
+        return _Unsigned(norm, out, 8 * out.dtype.itemsize)
+    return norm
 
 
-def _to_rgba(comp: np.ndarray, fmt: int, base: int) -> np.ndarray:
+class _Unsigned(np.ndarray):
+    """Normalized components that remember the unsigned integers they came from (``raw``,
+    of ``src_bits`` bits), for _to_rgba's widening."""
+
+    def __new__(cls, norm: np.ndarray, raw: np.ndarray, src_bits: int):
+        obj = np.asarray(norm).view(cls)
+        obj.raw, obj.src_bits = raw, src_bits
+        return obj
+
+
+def _to_rgba(comp: np.ndarray, fmt: int, base: int, bits: tuple = (8, 8, 8, 8)) -> np.ndarray:
     """Client components → RGBA (GL 2.1 §3.6.4: missing colour 0, missing alpha 1;
     luminance to R = G = B), then the internal format's base channels (Table 3.15),
-    clamped and quantized to 8 bits as an RGBA8 texture holds them."""
+    clamped and quantized to the texture's ``bits`` per channel as llvmpipe holds them
+    (8 bits by default)."""
     h, w = comp.shape[:2]
     rgba = np.zeros((h, w, 4))
     rgba[..., 3] = 1.0
@@ -386,6 +469,16 @@ def _to_rgba(comp: np.ndarray, fmt: int, base: int) -> np.ndarray:
         idx = {"R": [0], "G": [1], "B": [2], "A": [3], "L": [0, 1, 2], "Z": [2], "Y": [1],
                "X": [0]}[ch]
         rgba[..., idx] = comp[..., i:i + 1]
+    raw, src_bits = getattr(comp, "raw", None), getattr(comp, "src_bits", None)
+    from_float = src_bits == 0
+    comp = np.asarray(comp)
+    if raw is not None:   # the client's integers in the same layout (widening, §27)
+        iv = np.zeros((h, w, 4), np.int64)
+        iv[..., 3] = (1 << src_bits) - 1
+        for i, ch in enumerate(_FORMATS[fmt].replace("BGR", "ZYX")):
+            idx = {"R": [0], "G": [1], "B": [2], "A": [3], "L": [0, 1, 2], "Z": [2], "Y": [1],
+                   "X": [0]}[ch]
+            iv[..., idx] = raw[..., i:i + 1]
     keep = _BASE[base]
     if keep == "A":
         rgba[..., :3] = 0.0
@@ -399,9 +492,28 @@ def _to_rgba(comp: np.ndarray, fmt: int, base: int) -> np.ndarray:
         rgba[..., 3] = 1.0
     # to 8 bits as Mesa's texstore does: IROUND(c · 255.0f), the product in float32
     # (0.9 → 229.5 → 230), halves rounding up
-    c8 = np.floor(np.clip(rgba, 0.0, 1.0).astype(np.float32) * np.float32(255.0)
-                  + np.float32(0.5))
-    return (c8.astype(np.float64) / 255.0).astype(np.float32)
+    c = np.clip(rgba, 0.0, 1.0)
+    c8 = np.floor(c.astype(np.float32) * np.float32(255.0) + np.float32(0.5))
+    out = (c8.astype(np.float64) / 255.0).astype(np.float32)
+    for k, b in enumerate(bits):
+        if b in (0, 8):
+            continue
+        # other widths: the nearest of 2^b levels (§27), kept as v / (2^b − 1); an
+        # unsigned integer of fewer bits given as RGBA / BGRA replicates its bits
+        # (EXTEND_NORMALIZED_INT; measured: other client formats go through float)
+        m = float((1 << b) - 1)
+        if raw is not None and src_bits < b and fmt in (C.GL_RGBA, C.GL_BGRA):
+            x = iv[..., {"I": 0, "L": 0, "LA": 0 if k < 3 else 3}.get(keep, k)]
+            v = (x << (b - src_bits)) | (x >> (2 * src_bits - b))
+            out[..., k] = (v / m).astype(np.float32)
+            continue
+        # through the 8-bit value (measured: integers, and floats given as other than
+        # RGBA / BGRA, round to 8 bits first)
+        if b < 8 and (not from_float or fmt not in (C.GL_RGBA, C.GL_BGRA)):
+            out[..., k] = (np.rint(c8[..., k] * (m / 255.0)) / m).astype(np.float32)
+            continue
+        out[..., k] = (np.rint(c[..., k] * m) / m).astype(np.float32)
+    return out
 
 
 def _check_image(target, level, internal, width, height, border, fmt, type_, targets):
@@ -487,15 +599,17 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
         return
     internal = int(internalformat)
     base = INTERNAL_FORMATS[internal][0]
+    bits = storage_bits(internal, fmt, type_)
     if pixels is None:
         texels = np.zeros((height, width, 4), np.float32)
     else:
-        texels = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_), fmt, base)
+        texels = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_, bits), fmt, base,
+                          bits)
     if border:   # Mesa strips a border: the image is the inner (w − 2) × (h − 2) texels
         texels = texels[1:-1, 1:-1].copy()
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
-    tex.images[(target, level)] = Image(internal, width, height, border, texels)
+    tex.images[(target, level)] = Image(internal, width, height, border, texels, bits=bits)
     _generate_mipmap(tex, target, level)
     tex.version += 1
 
@@ -509,13 +623,14 @@ def glTexImage1D(ctx, target, level, internalformat, width, border, format, type
         return
     internal = int(internalformat)
     base = INTERNAL_FORMATS[internal][0]
+    bits = storage_bits(internal, fmt, type_)
     texels = (np.zeros((1, width, 4), np.float32) if pixels is None else
-              _to_rgba(_unpack(ctx, pixels, width, 1, fmt, type_), fmt, base))
+              _to_rgba(_unpack(ctx, pixels, width, 1, fmt, type_, bits), fmt, base, bits))
     if border:   # stored without the border, as 2D images (Mesa)
         texels = texels[:, 1:-1].copy()
         width, border = max(width - 2, 0), 0
     tex = state(ctx).current(C.GL_TEXTURE_1D)
-    tex.images[(target, level)] = Image(internal, width, 1, border, texels)
+    tex.images[(target, level)] = Image(internal, width, 1, border, texels, bits=bits)
     _generate_mipmap(tex, target, level)
     tex.version += 1
 
@@ -542,15 +657,17 @@ def glTexImage3D(ctx, target, level, internalformat, width, height, depth, borde
     height = int(height)
     internal = int(internalformat)
     base = INTERNAL_FORMATS[internal][0]
+    bits = storage_bits(internal, fmt, type_)
     texels = (np.zeros((hd, width, 4), np.float32) if pixels is None else
-              _to_rgba(_unpack(ctx, pixels, width, hd, fmt, type_), fmt, base))
+              _to_rgba(_unpack(ctx, pixels, width, hd, fmt, type_, bits), fmt, base, bits))
     if border:   # stored without the border (Mesa), as the other targets
         texels = texels.reshape(d, height, width, 4)[1:-1, 1:-1, 1:-1]
         width, height, d = max(width - 2, 0), max(height - 2, 0), max(d - 2, 0)
         texels = np.ascontiguousarray(texels).reshape(d * height, width, 4)
         border = 0
     tex = state(ctx).current(C.GL_TEXTURE_3D)
-    tex.images[(target, level)] = Image(internal, width, height, border, texels, depth=d)
+    tex.images[(target, level)] = Image(internal, width, height, border, texels, depth=d,
+                                                bits=bits)
     _generate_mipmap(tex, target, level)
     tex.version += 1
 
@@ -570,7 +687,8 @@ def glTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, width, height
     if min(x, y, z, d, height) < 0 or x + width > img.width or y + height > img.height \
             or z + d > img.depth:
         raise Fail(GL_INVALID_VALUE)
-    part = _to_rgba(_unpack(ctx, pixels, width, height * d, fmt, type_), fmt, img.base)
+    part = _to_rgba(_unpack(ctx, pixels, width, height * d, fmt, type_, img.bits), fmt,
+                    img.base, img.bits)
     vol = img.texels.reshape(img.depth, img.height, img.width, 4)
     vol[z:z + d, y:y + height, x:x + width] = part.reshape(d, height, width, 4)
     _generate_mipmap(tex, target, level)
@@ -589,7 +707,8 @@ def glCopyTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, x, y, wid
     if min(xo, yo, zo) < 0 or xo + width > img.width or yo + height > img.height \
             or zo >= img.depth:
         raise Fail(GL_INVALID_VALUE)
-    part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
+    part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base,
+                    img.bits)
     vol = img.texels.reshape(img.depth, img.height, img.width, 4)
     vol[zo, yo:yo + height, xo:xo + width] = part
     _generate_mipmap(tex, target, level)
@@ -604,7 +723,7 @@ def glCopyTexImage1D(ctx, target, level, internalformat, x, y, width, border):
         (C.GL_TEXTURE_1D,))
     internal = int(internalformat)
     texels = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, 1), C.GL_RGBA,
-                      INTERNAL_FORMATS[internal][0])
+                      INTERNAL_FORMATS[internal][0], storage_bits(internal))
     if border:
         texels = texels[:, 1:-1].copy()
         width, border = max(width - 2, 0), 0
@@ -625,7 +744,8 @@ def glCopyTexSubImage1D(ctx, target, level, xoffset, x, y, width):
     if xo < 0 or xo + width > img.width:
         raise Fail(GL_INVALID_VALUE)
     img.texels[:, xo:xo + width] = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, 1),
-                                            C.GL_RGBA, img.base)
+                                            C.GL_RGBA, img.base,
+                    img.bits)
     _generate_mipmap(tex, target, level)
     tex.version += 1
 
@@ -640,8 +760,8 @@ def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
     x = int(xoffset)
     if x < 0 or x + width > img.width:
         raise Fail(GL_INVALID_VALUE)
-    img.texels[:, x:x + width] = _to_rgba(_unpack(ctx, pixels, width, 1, fmt, type_), fmt,
-                                          img.base)
+    img.texels[:, x:x + width] = _to_rgba(_unpack(ctx, pixels, width, 1, fmt, type_, img.bits),
+                                          fmt, img.base, img.bits)
     _generate_mipmap(tex, target, level)
     tex.version += 1
 
@@ -658,7 +778,8 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     if x < -img.border or y < -img.border or x + width > img.width - img.border \
             or y + height > img.height - img.border:
         raise Fail(GL_INVALID_VALUE)
-    part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_), fmt, img.base)
+    part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_, img.bits), fmt, img.base,
+                    img.bits)
     img.texels[y + img.border:y + img.border + height,
                x + img.border:x + img.border + width] = part
     _generate_mipmap(tex, target, level)
@@ -857,7 +978,11 @@ def _level_value(ctx, target, level, pname):
         want = _SIZES[pname]
         has = (base in ("RGB", "RGBA")) if want == "RGB" else (want in base
                                                                if want != "A" else "A" in base)
-        return 8 if has else 0
+        if not has:
+            return 0
+        k = {C.GL_TEXTURE_GREEN_SIZE: 1, C.GL_TEXTURE_BLUE_SIZE: 2,
+             C.GL_TEXTURE_ALPHA_SIZE: 3}.get(pname, 0)
+        return img.bits[k]   # as stored (§27): RGB5 5, RGBA16 16 ...
     raise Fail(GL_INVALID_ENUM)
 
 
@@ -967,7 +1092,26 @@ _MIN_NAMES = {C.GL_NEAREST: "nearest", C.GL_LINEAR: "linear",
 
 
 def _u8_texels(img: Image) -> np.ndarray:
-    return np.rint(img.texels * 255.0).astype(np.uint8)
+    """The texels as the 8-bit sampler reads them: a channel of fewer than 8 bits
+    replicates its top bits (v << (8 − b) | …), as llvmpipe expands RGB565, RGBA4, …;
+    more than 8 bits rounds to 8 (llvmpipe samples those in float: §27)."""
+    t8 = np.rint(img.texels * 255.0).astype(np.uint8)
+    for k, b in enumerate(img.bits):
+        if 0 < b < 8:
+            v = np.rint(img.texels[..., k] * float((1 << b) - 1)).astype(np.uint32)
+            x, have = np.zeros_like(v), 0
+            while have < 8:   # the b-bit value repeated down from the top bit
+                x |= (v << (8 - b)) >> have
+                have += b
+            t8[..., k] = (x & 255).astype(np.uint8)
+    return t8
+
+
+def _wide_values(img: Image, bits: tuple) -> np.ndarray:
+    """A level's stored values v (h, w, 4) uint16 for Texture2D.wide: v = texel·(2^b − 1)
+    per channel of ``bits`` (a channel not stored: its constant 0 or 1)."""
+    m = np.array([(1 << b) - 1 if b else 1 for b in bits], np.float64)
+    return np.rint(img.texels.astype(np.float64) * m).astype(np.uint16)
 
 
 def _unit_texture(ctx, st: TextureState, u: int, caps):
@@ -1003,13 +1147,15 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
     img = chain[0]
     one_d = target == C.GL_TEXTURE_1D
     cube = target == C.GL_TEXTURE_CUBE_MAP
-    if cube:
-        chain, faces = [img, *chain[6:]], tuple(_u8_texels(f) for f in chain[1:6])
-    three = target == C.GL_TEXTURE_3D
+    # a texture of more than 8 bits is sampled in float from its stored values (§27)
+    wide = img.bits if any(b > 8 for b in img.bits) else ()
 
     def u8(lv):
-        t = _u8_texels(lv)
+        t = _wide_values(lv, wide) if wide else _u8_texels(lv)
         return t.reshape(lv.depth, lv.height, lv.width, 4) if three else t
+    if cube:
+        chain, faces = [img, *chain[6:]], tuple(u8(f) for f in chain[1:6])
+    three = target == C.GL_TEXTURE_3D
     # llvmpipe samples a cube map's faces clamped to the edge whatever the wrap modes
     # (measured: GL_REPEAT and GL_CLAMP draw as GL_CLAMP_TO_EDGE)
     out = Texture2D(texels=u8(img), base=_BASE_NAMES[img.base],
@@ -1026,7 +1172,9 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
                     max_lod=float(p[C.GL_TEXTURE_MAX_LOD]),
                     combine=_combine_names(unit) if unit.env_mode == C.GL_COMBINE else None,
                     dim=1 if one_d else (6 if cube else (3 if three else 2)),
-                    faces=faces if cube else (), wrap_r=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_R]])
+                    faces=faces if cube else (), wrap_r=_WRAP_NAMES[p[C.GL_TEXTURE_WRAP_R]],
+                    wide=wide, narrow=img.bits if any(0 < b < 8 for b in img.bits)
+                    and not wide else ())
     cache[u] = (tex.version, env, out)
     return out
 
@@ -1074,7 +1222,8 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
         C.GL_UNSIGNED_BYTE, _IMAGE_TARGETS_2D)
     internal = int(internalformat)
     base = INTERNAL_FORMATS[internal][0]
-    texels = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, base)
+    texels = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, base,
+                      storage_bits(internal))
     if border:
         texels = texels[1:-1, 1:-1].copy()
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
@@ -1095,7 +1244,8 @@ def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, heigh
     xo, yo = int(xoffset), int(yoffset)
     if xo < 0 or yo < 0 or xo + width > img.width or yo + height > img.height:
         raise Fail(GL_INVALID_VALUE)
-    part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base)
+    part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base,
+                    img.bits)
     img.texels[yo:yo + height, xo:xo + width] = part
     _generate_mipmap(tex, target, level)
     tex.version += 1
@@ -1133,8 +1283,11 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
         rgba8[..., 1:3] = 0
     h, w = rgba8.shape[:2]
     # (GL_PACK_SWAP_BYTES is not applied: Mesa's glGetTexImage ignores it, measured)
-    data = np.ascontiguousarray(_pixels.convert(rgba8, np.zeros((h, w), np.float32), fmt,
-                                                type_))
+    if img is not None and any(b not in (0, 8) for b in img.bits) and type_ in _WIDE_READS:
+        data = _wide_texels(img, fmt, type_)
+    else:
+        data = np.ascontiguousarray(_pixels.convert(rgba8, np.zeros((h, w), np.float32),
+                                                    fmt, type_))
     if type_ == C.GL_UNSIGNED_BYTE and outputType is bytes:
         return data.tobytes()
     ncomp = data.shape[2] if data.ndim == 3 else 1
@@ -1144,6 +1297,46 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
     if target == C.GL_TEXTURE_1D:   # (w[, n]): PyOpenGL sizes a 1D level by its width only
         return data.reshape((w, ncomp) if ncomp > 1 else (w,))
     return data.reshape((w, h, ncomp) if ncomp > 1 else (w, h))
+
+
+_WIDE_READS = (C.GL_FLOAT, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_BYTE)
+
+
+def _wide_texels(img: Image, fmt: int, type_: int) -> np.ndarray:
+    """glGetTexImage of a texture stored in other than 8 bits (§27) as GL_FLOAT,
+    GL_UNSIGNED_SHORT or GL_UNSIGNED_BYTE from its stored values v of b bits:
+    v · float32(1 / (2^b − 1)); round(v · 65535 / (2^b − 1)); to bytes as Mesa unpacks such fields (§18:
+    5 and 6 bits replicate, the others round in float32). Luminance and intensity read
+    as (L, 0, 0, A), alpha 1 where not stored."""
+    from phong.gl import _pixels
+
+    t = img.texels.astype(np.float64)
+    vals, one = [], []
+    for k, b in enumerate(img.bits):
+        m = (1 << b) - 1 if b else 1
+        v = np.rint(t[..., k] * m).astype(np.int64) if b else np.full(t.shape[:2], 1 if k == 3
+                                                                      else 0, np.int64)
+        vals.append(v)
+        one.append(m)
+    if img.base in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_INTENSITY):
+        vals[1] = vals[2] = np.zeros_like(vals[0])
+        if img.base == C.GL_INTENSITY:
+            vals[3], one[3] = np.ones_like(vals[0]), 1
+    out = []
+    for ch in _pixels.FORMATS[fmt]:
+        k = 0 if ch == "L" else ch
+        v, m, b = vals[k], one[k], img.bits[k]
+        if type_ == C.GL_FLOAT:
+            out.append(v.astype(np.float32) * (np.float32(1) / np.float32(m)))
+        elif type_ == C.GL_UNSIGNED_SHORT:
+            out.append(((v * 65535 * 2 + m) // (2 * m)).astype(np.uint16))
+        elif b in (5, 6) and ch != "L":   # (luminance reads go through float: rounds)
+            out.append(((v << (8 - b)) | (v >> (2 * b - 8))).astype(np.uint8))
+        else:
+            f = v.astype(np.float32) * (np.float32(1) / np.float32(m))
+            out.append(np.floor(f * np.float32(255) + np.float32(0.5)).astype(np.uint8))
+    data = np.stack(out, -1)
+    return np.ascontiguousarray(data[..., 0] if data.shape[-1] == 1 else data)
 
 
 def get_attrib(ctx):

@@ -209,6 +209,13 @@ class Texture2D:
     dim: int = 2
     faces: tuple = ()
     wrap_r: str = "repeat"
+    # a texture of more than 8 bits (docs/GL-SEMANTICS.md §27): the bits of each RGBA
+    # channel, texels and levels then uint16 stored values v (a channel not stored: v 1
+    # or 0 with bits 0), sampled in float as v / (2^b − 1)
+    wide: tuple = ()
+    # a texture with channels of fewer than 8 bits (RGB5, RGBA4, R3_G3_B2 …): their bits;
+    # texels as the 8-bit sampler expands them, the float sampler taking v / (2^b − 1)
+    narrow: tuple = ()
 
     def __post_init__(self) -> None:
         if self.dim not in (1, 2, 3, 6):
@@ -219,9 +226,10 @@ class Texture2D:
                              f"dim {self.dim!r} with {len(self.faces)} faces")
         t = np.asarray(self.texels)
         nd = 4 if self.dim == 3 else 3
-        if t.ndim != nd or t.shape[-1] != 4 or t.dtype != np.uint8 or 0 in t.shape:
+        kind = np.uint16 if self.wide else np.uint8
+        if t.ndim != nd or t.shape[-1] != 4 or t.dtype != kind or 0 in t.shape:
             raise ValueError(f"texels must be a non-empty ({'d, ' if nd == 4 else ''}h, w, 4) "
-                             f"uint8 array; got {t.dtype} {t.shape}")
+                             f"{np.dtype(kind)} array; got {t.dtype} {t.shape}")
         _choice("base", self.base, TEX_BASES)
         _choice("wrap_s", self.wrap_s, TEX_WRAPS)
         _choice("wrap_t", self.wrap_t, TEX_WRAPS)
@@ -230,8 +238,9 @@ class Texture2D:
             _choice("min_filter", self.min_filter, TEX_MIN_FILTERS)
         for k, lv in enumerate(self.levels):
             lv = np.asarray(lv)
-            if lv.ndim != nd or lv.shape[-1] != 4 or lv.dtype != np.uint8 or 0 in lv.shape:
-                raise ValueError(f"levels[{k}] must be a non-empty (h, w, 4) uint8 array; "
+            if lv.ndim != nd or lv.shape[-1] != 4 or lv.dtype != kind or 0 in lv.shape:
+                raise ValueError(f"levels[{k}] must be a non-empty (h, w, 4) {np.dtype(kind)} "
+                                 f"array; "
                                  f"got {lv.dtype} {lv.shape}")
         _choice("env", self.env, TEX_ENVS)
         object.__setattr__(self, "env_color", _unit4("env_color", self.env_color))
@@ -319,15 +328,18 @@ F_SCALE, F_BIAS, F_KEXP, F_KEXP2, F_COLOR = (FOG_PARAMS.scale, FOG_PARAMS.bias,
 # colour, border colour)
 TEX = Layout("texture", on=1, w=1, h=1, wrap_s=1, wrap_t=1, filter=1, env=1, base=1,
              lod=1, min_filter=1, mip=1, last=1, lod_adjust=1, lod_equal=1, comb_rgb=1,
-             comb_a=1, csrc=6, cop=6, lbase=1, dim=1, wrap_r=1, d=1)
+             comb_a=1, csrc=6, cop=6, lbase=1, dim=1, wrap_r=1, d=1, wide=1)
 T_ON, T_W, T_H, T_WRAP_S, T_WRAP_T, T_FILTER, T_ENV, T_BASE = (
     TEX.on, TEX.w, TEX.h, TEX.wrap_s, TEX.wrap_t, TEX.filter, TEX.env, TEX.base)
 T_LOD, T_MINF, T_MIP, T_LAST, T_ADJ, T_EQ = (TEX.lod, TEX.min_filter, TEX.mip, TEX.last,
                                              TEX.lod_adjust, TEX.lod_equal)
 T_COMB_RGB, T_COMB_A, T_CSRC, T_COP = TEX.comb_rgb, TEX.comb_a, TEX.csrc, TEX.cop
-T_LBASE, T_DIM, T_WRAP_R, T_D = TEX.lbase, TEX.dim, TEX.wrap_r, TEX.d
-# tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod, RGB and alpha scale
-E_BIAS, E_MINLOD, E_MAXLOD, E_RGB_SCALE, E_A_SCALE = 8, 9, 10, 11, 12
+T_LBASE, T_DIM, T_WRAP_R, T_D, T_WIDE = TEX.lbase, TEX.dim, TEX.wrap_r, TEX.d, TEX.wide
+# tenv: env colour 0..3, border 4..7, lod bias, min lod, max lod, RGB and alpha scale;
+# E_WIDE: 1 for a texture of more than 8 bits, 2 fewer (Texture2D.wide / narrow), then
+# the channel scales 1/(2^b − 1) and (narrow) the shifts 8 − b
+E_BIAS, E_MINLOD, E_MAXLOD, E_RGB_SCALE, E_A_SCALE, E_WIDE = 8, 9, 10, 11, 12, 13
+TENV_SIZE = 22
 #: GL_COMBINE (§3.8.13, Table 3.23-3.25): functions, sources and operands as numbered here
 TEX_COMBINE_FUNCS = {"replace": 0, "modulate": 1, "add": 2, "add_signed": 3,
                      "interpolate": 4, "subtract": 5, "dot3_rgb": 6, "dot3_rgba": 7}
@@ -732,6 +744,8 @@ def _aos(tops):
     (_texel_f): REPEAT or CLAMP_TO_EDGE on every dimension (a cube map's faces always clamp
     to edge; there a minification filter other than the magnification one with mipmaps,
     one λ per pixel, also takes the float path)."""
+    if tops[T_WIDE] != 0:   # more than 8 bits: never unorm8 (docs/GL-SEMANTICS.md §27)
+        return False
     dim = tops[T_DIM]
     if dim == 6:
         return tops[T_MIP] == 0 or tops[T_MINF] == tops[T_FILTER]
@@ -815,9 +829,18 @@ def _wrap_linear_f(x, n, mode):
 @njit(cache=True, inline="always")
 def _fetch_f(tex, tlev, lv, tenv, i, j, c):
     """_fetch as a float32: the unorm8 texel times 1/255 (lp_build_unsigned_norm_to_float),
-    the border colour clamped to [0, 1] unquantized outside (index -1)."""
+    the border colour clamped to [0, 1] unquantized outside (index -1). A wide texture
+    (tenv[E_WIDE] 1) keeps each texel in two rows, high byte first: v · float32(1/(2^b − 1));
+    a narrow one (2: RGB5, RGBA4 …) v = the 8-bit texel >> (8 − b), times the same (§27)."""
     if i < 0 or j < 0:
         return np.float32(min(max(tenv[4 + c], 0.0), 1.0))
+    if tenv[E_WIDE] == 1:
+        k = tlev[lv, 0] + 2 * (j * tlev[lv, 1] + i)
+        v = np.int64(tex[k, c]) * 256 + np.int64(tex[k + 1, c])
+        return np.float32(v) * np.float32(tenv[E_WIDE + 1 + c])
+    if tenv[E_WIDE] == 2:   # fewer than 8 bits: the stored v (the expansion's top bits)
+        v = np.int64(tex[tlev[lv, 0] + j * tlev[lv, 1] + i, c]) >> np.int64(tenv[E_WIDE + 5 + c])
+        return np.float32(v) * np.float32(tenv[E_WIDE + 1 + c])
     return np.float32(tex[tlev[lv, 0] + j * tlev[lv, 1] + i, c]) * np.float32(1.0 / 255.0)
 
 
@@ -1685,22 +1708,50 @@ def _pack_unit(tex: Texture2D, tops: np.ndarray, tenv: np.ndarray) -> tuple:
     tenv[:4], tenv[4:8] = tex.env_color, tex.border
     tenv[E_BIAS], tenv[E_MINLOD] = tex.lod_bias, min_lod
     tenv[E_MAXLOD] = max_lod if max_lod < 15.0 else 1000.0
+    if tex.wide:
+        if len(tex.wide) != 4:
+            raise ValueError(f"wide must give the bits of 4 channels; got {tex.wide!r}")
+        tops[T_WIDE] = tenv[E_WIDE] = 1
+        for c, b in enumerate(tex.wide):
+            tenv[E_WIDE + 1 + c] = np.float32(1.0) / np.float32((1 << b) - 1 if b else 1)
+    elif tex.narrow:
+        if len(tex.narrow) != 4:
+            raise ValueError(f"narrow must give the bits of 4 channels; got {tex.narrow!r}")
+        tenv[E_WIDE] = 2
+        for c, b in enumerate(tex.narrow):
+            b = b if 0 < b < 8 else 8
+            tenv[E_WIDE + 1 + c] = np.float32(1.0) / np.float32((1 << b) - 1)
+            tenv[E_WIDE + 5 + c] = 8 - b
     return levels
+
+
+def _rows(lv: np.ndarray, wide: bool) -> np.ndarray:
+    """A level's texels as the kernel's rows: (n, 4) uint8, or for a wide texture two rows
+    per texel (v >> 8, v & 255)."""
+    if not wide:
+        return np.ascontiguousarray(lv, np.uint8).reshape(-1, 4)
+    v = np.ascontiguousarray(lv, np.uint16).reshape(-1, 4)
+    out = np.empty((2 * v.shape[0], 4), np.uint8)
+    out[0::2], out[1::2] = v >> 8, v & 255
+    return out
 
 
 def pack_texture(tex) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(texels of every unit's levels (N, 4), level table (L, 4) offset/width/height/depth, TEX
-    int64 rows (units, TEX.size), float64 env | border colour | lod rows (units, 13)) for
+    int64 rows (units, TEX.size), float64 env | border colour | lod rows (units, TENV_SIZE)) for
     the kernel. ``tex``: a Texture2D (unit 0), or one Texture2D or None per unit."""
     units = (tex,) if tex is None or isinstance(tex, Texture2D) else tuple(tex)
     tops = np.zeros((max(len(units), 1), TEX.size), np.int64)
-    tenv = np.zeros((max(len(units), 1), 13), np.float64)
+    tenv = np.zeros((max(len(units), 1), TENV_SIZE), np.float64)
     all_levels: list = []
+    wide: list = []
     for u, t in enumerate(units):
         if t is None:
             continue
         tops[u, T_LBASE] = len(all_levels)
-        all_levels.extend(_pack_unit(t, tops[u], tenv[u]))
+        levels = _pack_unit(t, tops[u], tenv[u])
+        all_levels.extend(levels)
+        wide.extend([bool(t.wide)] * len(levels))
     if not all_levels:
         return _NO_TEX, _NO_LEV, tops, tenv
     tlev = np.zeros((len(all_levels), 4), np.int64)
@@ -1708,9 +1759,8 @@ def pack_texture(tex) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     for k, lv in enumerate(all_levels):
         d, h, w = lv.shape[:3] if lv.ndim == 4 else (1, *lv.shape[:2])
         tlev[k] = off, w, h, d
-        off += d * h * w
-    flat = np.concatenate([np.ascontiguousarray(lv, np.uint8).reshape(-1, 4)
-                           for lv in all_levels])
+        off += d * h * w * (2 if wide[k] else 1)
+    flat = np.concatenate([_rows(lv, wk) for lv, wk in zip(all_levels, wide, strict=True)])
     return ro(flat), ro(tlev), tops, tenv
 
 

@@ -45,6 +45,7 @@ from phong.pipeline.fragment import (
     T_MINF,
     T_ON,
     T_W,
+    T_WIDE,
     T_WRAP_S,
     T_WRAP_T,
     FragmentState,
@@ -624,7 +625,8 @@ def shade_visible(vis: Visibility, color: np.ndarray, triangles: np.ndarray, att
     # visible_tiles: one 2D unit filtered in 8.8 fixed point (REPEAT / CLAMP_TO_EDGE wraps;
     # llvmpipe filters the other wraps in float: fragment._texel_f, in _shade_at)
     one = tops.shape[0] == 1 and (tops[0, T_ON] == 0 or (
-        tops[0, T_DIM] == 2 and tops[0, T_WRAP_S] in (0, 4) and tops[0, T_WRAP_T] in (0, 4)))
+        tops[0, T_DIM] == 2 and tops[0, T_WRAP_S] in (0, 4) and tops[0, T_WRAP_T] in (0, 4)
+        and tops[0, T_WIDE] == 0))   # (a wide texture is filtered in float: §27)
     run_parts(visible_tiles if one else visible_shade_tiles, [args + (p,) + rest for p in parts])
 
 
