@@ -180,8 +180,8 @@ def test_linear_draws_as_mesa(mesa_ok, internal, env, wrap):
     texture under GL_MIRRORED_REPEAT shows on this quad too (docs/GL-SEMANTICS.md §27)."""
     n, worst = draw_diff(internal, "GL_RGBA", "GL_UNSIGNED_SHORT", "GL_LINEAR", env,
                          wrap=wrap)
-    from phong.gl import _texture
     from phong.gl import _constants as C
+    from phong.gl import _texture
 
     wide = any(b > 8 for b in _texture.storage_bits(int(getattr(C, internal))))
     floats = wide or wrap != "GL_REPEAT"   # llvmpipe's float sampler

@@ -48,6 +48,7 @@ from phong.gl import (
     _bitmaps,
     _buffers,
     _clipplanes,
+    _compressed,
     _context,
     _drawpixels,
     _eval,
@@ -2051,6 +2052,7 @@ _arrays.install(globals())
 _eval.install(globals())   # evaluators (phong.gl._eval)
 _fragment.install(globals())   # fog, scissor, alpha test, stencil, blend, logic op
 _texture.install(globals())    # texture objects, images, parameters, environment (state)
+_compressed.install(globals())  # glCompressedTex*, glGetCompressedTexImage (phong.gl._compressed)
 _multitex.install(globals())   # glActiveTexture, glClientActiveTexture, glMultiTexCoord*
 _lines.install(globals())      # glLineWidth, glPointSize, glLineStipple, glPolygonMode (phong.gl._lines)
 _clipplanes.install(globals())  # glClipPlane, glGetClipPlane (phong.gl._clipplanes)

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from phong.gl import _compressed
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail, enum_arg
@@ -55,6 +56,15 @@ for _base, _sized in (
     for _name in _sized:
         if hasattr(C, _name):
             INTERNAL_FORMATS[int(getattr(C, _name))] = (_base, 8)
+
+# generic compressed formats (GL 2.1 Table 3.17) and the specific ones phong decodes
+# (phong.gl._compressed; given to glTexImage* they are stored uncompressed: §27)
+for _name, _base in (("GL_COMPRESSED_ALPHA", C.GL_ALPHA), ("GL_COMPRESSED_LUMINANCE", C.GL_LUMINANCE),
+                     ("GL_COMPRESSED_LUMINANCE_ALPHA", C.GL_LUMINANCE_ALPHA),
+                     ("GL_COMPRESSED_INTENSITY", C.GL_INTENSITY), ("GL_COMPRESSED_RGB", C.GL_RGB),
+                     ("GL_COMPRESSED_RGBA", C.GL_RGBA)):
+    INTERNAL_FORMATS[int(getattr(C, _name))] = (_base, 8)
+INTERNAL_FORMATS.update({_f: (_v[1], 8) for _f, _v in _compressed.FORMATS.items()})
 
 # internal format -> the bits llvmpipe stores per base channel, when not 8 (Mesa 22.3's
 # st_ChooseTextureFormat, measured with glGetTexLevelParameter: docs/GL-SEMANTICS.md §27);
@@ -778,6 +788,12 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     if x < -img.border or y < -img.border or x + width > img.width - img.border \
             or y + height > img.height - img.border:
         raise Fail(GL_INVALID_VALUE)
+    if getattr(img, "compressed", None) is not None:
+        from phong.gl import _missing
+
+        _missing.warn_once("glTexSubImage2D into a compressed texture",
+                           "Mesa re-encodes the blocks, phong stores the texels as given and "
+                           "keeps the old blocks for glGetCompressedTexImage")
     part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_, img.bits), fmt, img.base,
                     img.bits)
     img.texels[y + img.border:y + img.border + height,
@@ -956,6 +972,13 @@ _SIZES = {C.GL_TEXTURE_RED_SIZE: "RGB", C.GL_TEXTURE_GREEN_SIZE: "RGB",
           C.GL_TEXTURE_LUMINANCE_SIZE: "L", C.GL_TEXTURE_INTENSITY_SIZE: "I"}
 
 
+_SIZE_INDEX = {C.GL_TEXTURE_RED_SIZE: 0, C.GL_TEXTURE_GREEN_SIZE: 1, C.GL_TEXTURE_BLUE_SIZE: 2,
+               C.GL_TEXTURE_ALPHA_SIZE: 3, C.GL_TEXTURE_LUMINANCE_SIZE: 4,
+               C.GL_TEXTURE_INTENSITY_SIZE: 5}
+# GL_TEXTURE_INTERNAL_FORMAT of generic compressed formats Mesa does not compress
+_REPORTED = {int(C.GL_COMPRESSED_ALPHA): C.GL_ALPHA, int(C.GL_COMPRESSED_INTENSITY): C.GL_INTENSITY}
+
+
 def _level_value(ctx, target, level, pname):
     target = _enum(target, (C.GL_TEXTURE_1D, *_IMAGE_TARGETS_2D, C.GL_TEXTURE_3D))
     level, pname = int(level), int(pname)
@@ -970,10 +993,21 @@ def _level_value(ctx, target, level, pname):
         return {C.GL_TEXTURE_WIDTH: img.width, C.GL_TEXTURE_HEIGHT: img.height,
                 C.GL_TEXTURE_BORDER: img.border, C.GL_TEXTURE_DEPTH: img.depth}[pname]
     if pname == C.GL_TEXTURE_INTERNAL_FORMAT:
+        if img is not None and img.internal in _REPORTED:   # as Mesa answers (measured)
+            return _REPORTED[img.internal]
         return C.GL_RGBA if img is None else img.internal
+    blocks = None if img is None else getattr(img, "compressed", None)
+    if pname == C.GL_TEXTURE_COMPRESSED:
+        return int(blocks is not None)
+    if pname == C.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+        if blocks is None:
+            raise Fail(GL_INVALID_OPERATION)
+        return int(blocks[1].size)
     if pname in _SIZES:
         if img is None:
             return 0
+        if img.internal in _compressed.FORMATS:   # Mesa's sizes of the block format
+            return _compressed.FORMATS[img.internal][2][_SIZE_INDEX[pname]]
         base = _BASE[img.base]
         want = _SIZES[pname]
         has = (base in ("RGB", "RGBA")) if want == "RGB" else (want in base
@@ -1002,6 +1036,10 @@ def state_value(ctx, pname: int):
         return [MAX_3D_TEXTURE_SIZE], "int"
     if pname == C.GL_MAX_CUBE_MAP_TEXTURE_SIZE:
         return [MAX_TEXTURE_SIZE], "int"
+    if pname == C.GL_NUM_COMPRESSED_TEXTURE_FORMATS:
+        return [len(_compressed.LISTED)], "int"
+    if pname == C.GL_COMPRESSED_TEXTURE_FORMATS:
+        return list(_compressed.LISTED), "int"
     return None
 
 
@@ -1275,6 +1313,8 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
     img = tex.images.get((target, level))
     texels = np.zeros((0, 0, 4), np.float32) if img is None else img.texels
     rgba8 = np.rint(texels * 255.0).astype(np.uint8)
+    if getattr(img, "readback", None) is not None:   # (a compressed format, §27)
+        rgba8 = img.readback.copy()
     if img is not None and img.base in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_INTENSITY):
         rgba8[..., 1:3] = 0
         if img.base == C.GL_INTENSITY:

@@ -1,0 +1,215 @@
+"""Compressed textures against Mesa (GL 2.1 §3.8.3; docs/GL-SEMANTICS.md §27): S3TC
+DXT1 RGB / RGBA, DXT3, DXT5, RGTC1 / RGTC2 and LATC1 / LATC2 blocks decoded as llvmpipe
+decodes them (glGetTexImage), sampled as it samples them (textured quads, NEAREST and
+LINEAR), replaced by glCompressedTexSubImage2D, returned by glGetCompressedTexImage byte
+for byte, and every error Mesa raises for the measured misuses."""
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from phong.conformance.runner import phong_modules
+from phong.reference import mesa
+
+FORMATS = {0x83F0: 8, 0x83F1: 8, 0x83F2: 16, 0x83F3: 16, 0x8DBB: 8, 0x8DBD: 16, 0x8C70: 8,
+           0x8C72: 16}
+SIZES = ("GL_TEXTURE_RED_SIZE GL_TEXTURE_GREEN_SIZE GL_TEXTURE_BLUE_SIZE GL_TEXTURE_ALPHA_SIZE "
+         "GL_TEXTURE_LUMINANCE_SIZE GL_TEXTURE_INTENSITY_SIZE GL_TEXTURE_INTERNAL_FORMAT "
+         "GL_TEXTURE_COMPRESSED GL_TEXTURE_COMPRESSED_IMAGE_SIZE").split()
+
+
+def _in_phong(fn, w=16, h=16):
+    from phong.gl import _context
+
+    gl_p, glu_p, _glut = phong_modules()
+    ctx = _context.make_context(w, h, False)
+    try:
+        return fn(gl_p, ctx)
+    finally:
+        _context.set_current(None)
+
+
+def _in_mesa(fn, w=16, h=16):
+    gl_m, _glu, _glut = mesa.modules()
+    with mesa.MesaSession(w, h) as s:
+        return fn(gl_m, s)
+
+
+def _blocks(fmt, w, h, seed):
+    """Random blocks, half of them with the end points swapped so both orders of c0 / c1
+    (and of a0 / a1) occur."""
+    n = FORMATS[fmt]
+    nb = ((w + 3) // 4) * ((h + 3) // 4)
+    rng = np.random.default_rng(seed)
+    b = rng.integers(0, 256, (nb, n), dtype=np.uint8)
+    flip = rng.random(nb) < 0.5
+    for off in range(0, n, 8):
+        lo = off if (fmt in (0x83F0, 0x83F1) or off == 8) else off
+        if fmt in (0x83F0, 0x83F1) or (fmt in (0x83F2, 0x83F3) and off == 8):
+            b[flip, lo:lo + 4] = b[flip][:, [lo + 2, lo + 3, lo, lo + 1]]
+        else:
+            b[flip, lo:lo + 2] = b[flip][:, [lo + 1, lo]]
+    return b.reshape(-1)
+
+
+def _upload(GL, fmt, w, h, data):
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, w, h, 0, data)
+    q = tuple(int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, getattr(GL, p)))
+              for p in SIZES)
+    back = np.zeros(data.size, np.uint8)
+    GL.glGetCompressedTexImage(GL.GL_TEXTURE_2D, 0, back)
+    texels = np.frombuffer(GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA,
+                                            GL.GL_UNSIGNED_BYTE), np.uint8)
+    return q, back, texels
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
+@given(fmt=st.sampled_from(sorted(FORMATS)), w=st.integers(1, 13), h=st.integers(1, 13),
+       seed=st.integers(0, 2 ** 32 - 1))
+def test_blocks_decode_as_mesa(mesa_ok, fmt, w, h, seed):
+    data = _blocks(fmt, w, h, seed)
+    ref = _in_mesa(lambda GL, _s: _upload(GL, fmt, w, h, data))
+    got = _in_phong(lambda GL, _c: _upload(GL, fmt, w, h, data))
+    assert got[0] == ref[0], "level parameters"
+    assert np.array_equal(got[1], data) and np.array_equal(ref[1], data), "round trip"
+    bad = np.flatnonzero(got[2] != ref[2])
+    assert bad.size == 0, f"{bad.size} bytes differ: phong {got[2][bad[:8]]} Mesa {ref[2][bad[:8]]}"
+
+
+def _draw(GL, fmt, w, h, data, filt, env):
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, w, h, 0, data)
+    f = getattr(GL, filt)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, f)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, f)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, getattr(GL, env))
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glFrustum(-1, 1, -1, 1, 1, 20)
+    GL.glColor4f(0.9, 0.7, 0.5, 0.8)
+    GL.glBegin(GL.GL_QUADS)
+    for s, t_, x, y, z in ((0, 0, -1, -1, -1.2), (1, 0, 1, -1, -1.2), (1, 1, 1, 1, -3),
+                           (0, 1, -1, 1, -3)):
+        GL.glTexCoord2f(s, t_)
+        GL.glVertex3f(x * abs(z), y * abs(z), z)
+    GL.glEnd()
+
+
+@pytest.mark.parametrize("env", ["GL_REPLACE", "GL_MODULATE"])
+@pytest.mark.parametrize("filt", ["GL_NEAREST", "GL_LINEAR"])
+@pytest.mark.parametrize("fmt", sorted(FORMATS))
+def test_compressed_textures_draw_as_mesa(mesa_ok, fmt, filt, env):
+    data = _blocks(fmt, 8, 8, fmt)
+
+    def mesa_side(GL, s):
+        _draw(GL, fmt, 8, 8, data, filt, env)
+        return s.read()[0]
+
+    def phong_side(GL, ctx):
+        _draw(GL, fmt, 8, 8, data, filt, env)
+        return ctx.read_rgba()[::-1]
+
+    ref = _in_mesa(mesa_side, 48, 48)
+    img = _in_phong(phong_side, 48, 48)
+    d = np.abs(img.astype(int) - ref.astype(int)).max(-1)
+    assert d.max() == 0, f"{int((d > 0).sum())} px differ (max {d.max()})"
+
+
+def _sub(GL, fmt, data, part, x, y, w, h):
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, 10, 9, 0, data)
+    GL.glCompressedTexSubImage2D(GL.GL_TEXTURE_2D, 0, x, y, w, h, fmt, part)
+    back = np.zeros(data.size, np.uint8)
+    GL.glGetCompressedTexImage(GL.GL_TEXTURE_2D, 0, back)
+    return back, np.frombuffer(GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA,
+                                                GL.GL_UNSIGNED_BYTE), np.uint8)
+
+
+@pytest.mark.parametrize("rect", [(0, 0, 4, 4), (4, 4, 6, 5), (8, 0, 2, 9), (0, 8, 10, 1)])
+@pytest.mark.parametrize("fmt", [0x83F0, 0x83F3, 0x8DBD])
+def test_sub_images_replace_blocks_as_mesa(mesa_ok, fmt, rect):
+    x, y, w, h = rect
+    data = _blocks(fmt, 10, 9, 1)
+    part = _blocks(fmt, w, h, 2)
+    ref = _in_mesa(lambda GL, _s: _sub(GL, fmt, data, part, x, y, w, h))
+    got = _in_phong(lambda GL, _c: _sub(GL, fmt, data, part, x, y, w, h))
+    assert np.array_equal(got[0], ref[0]) and np.array_equal(got[1], ref[1])
+
+
+def _errors(GL):
+    from OpenGL import error as oe
+
+    from phong.gl._errors import GLError
+
+    def code(f, *a):
+        try:
+            f(*a)
+        except (oe.GLError, GLError) as e:
+            return int(e.err)
+        return 0
+
+    d = np.zeros(64, np.uint8)
+    t2, f = GL.GL_TEXTURE_2D, 0x83F0
+    out = {
+        "size mismatch": code(GL.glCompressedTexImage2D, t2, 0, f, 8, 8, 0, d[:31]),
+        "uncompressed format": code(GL.glCompressedTexImage2D, t2, 0, GL.GL_RGBA, 8, 8, 0, d[:32]),
+        "generic format": code(GL.glCompressedTexImage2D, t2, 0, GL.GL_COMPRESSED_RGB, 8, 8, 0,
+                               d[:32]),
+        "unknown format": code(GL.glCompressedTexImage2D, t2, 0, 0x1234, 8, 8, 0, d[:32]),
+        "border": code(GL.glCompressedTexImage2D, t2, 0, f, 8, 8, 1, d[:32]),
+        "negative width": code(GL.glCompressedTexImage2D, t2, 0, f, -8, 8, 0, d[:32]),
+        "1D target": code(GL.glCompressedTexImage2D, GL.GL_TEXTURE_1D, 0, f, 8, 8, 0, d[:32]),
+        "npot": code(GL.glCompressedTexImage2D, t2, 0, f, 6, 5, 0, d[:32]),
+        "1x1": code(GL.glCompressedTexImage2D, t2, 0, f, 1, 1, 0, d[:8]),
+        "1D": code(GL.glCompressedTexImage1D, GL.GL_TEXTURE_1D, 0, f, 8, 0, d[:16]),
+        "3D": code(GL.glCompressedTexImage3D, GL.GL_TEXTURE_3D, 0, f, 8, 8, 1, 0, d[:32]),
+        "3D rgtc": code(GL.glCompressedTexImage3D, GL.GL_TEXTURE_3D, 0, 0x8DBB, 8, 8, 1, 0,
+                        d[:32]),
+        "cube face": code(GL.glCompressedTexImage2D, GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, f, 8,
+                          8, 0, d[:32]),
+        "level -1": code(GL.glCompressedTexImage2D, t2, -1, f, 8, 8, 0, d[:32]),
+    }
+    GL.glCompressedTexImage2D(t2, 0, f, 8, 8, 0, d[:32])
+    sub = GL.glCompressedTexSubImage2D
+    out.update({
+        "sub": code(sub, t2, 0, 4, 4, 4, 4, f, d[:8]),
+        "sub offset 2": code(sub, t2, 0, 2, 0, 4, 4, f, d[:8]),
+        "sub width 3": code(sub, t2, 0, 0, 0, 3, 4, f, d[:8]),
+        "sub other format": code(sub, t2, 0, 0, 0, 4, 4, 0x83F3, d[:16]),
+        "sub size mismatch": code(sub, t2, 0, 0, 0, 4, 4, f, d[:9]),
+        "sub outside": code(sub, t2, 0, 8, 0, 4, 4, f, d[:8]),
+        "sub undefined level": code(sub, t2, 1, 0, 0, 4, 4, f, d[:8]),
+        "sub 1D": code(GL.glCompressedTexSubImage1D, GL.GL_TEXTURE_1D, 0, 0, 4, f, d[:8]),
+    })
+    GL.glTexImage2D(t2, 0, GL.GL_RGBA, 8, 8, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, d)
+    out["sub into uncompressed"] = code(sub, t2, 0, 0, 0, 4, 4, f, d[:8])
+    out["get of uncompressed"] = code(GL.glGetCompressedTexImage, t2, 0, d)
+    out["image size of uncompressed"] = code(GL.glGetTexLevelParameteriv, t2, 0,
+                                             GL.GL_TEXTURE_COMPRESSED_IMAGE_SIZE)
+    out["compressed of uncompressed"] = int(GL.glGetTexLevelParameteriv(
+        t2, 0, GL.GL_TEXTURE_COMPRESSED))
+    return out
+
+
+def test_errors_as_mesa(mesa_ok):
+    ref = _in_mesa(lambda GL, _s: _errors(GL))
+    got = _in_phong(lambda GL, _c: _errors(GL))
+    assert got == ref
+
+
+def test_listed_formats_are_mesa_s_that_phong_decodes(mesa_ok):
+    def listed(GL, _x):
+        n = int(GL.glGetIntegerv(GL.GL_NUM_COMPRESSED_TEXTURE_FORMATS))
+        return n, [int(v) for v in np.ravel(GL.glGetIntegerv(GL.GL_COMPRESSED_TEXTURE_FORMATS))]
+
+    n_m, ref = _in_mesa(listed)
+    n_p, got = _in_phong(listed)
+    assert n_m == len(ref) and n_p == len(got) == 3
+    assert got == [f for f in ref if f in FORMATS]
