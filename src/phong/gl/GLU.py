@@ -1180,6 +1180,110 @@ def gluBuild1DMipmapLevels(target, internalFormat, width, format, type,  # noqa:
     return _build1d_core(target, internalFormat, width, width, *args, user, base, mx, data)
 
 
+def _halve_3d(vol: np.ndarray) -> np.ndarray:
+    """One 3-D mipmap step of a (depth, height, width, n) volume as libGLU's halveImage3D
+    and halveImageSlice compute it: each component the mean of the 2×2×2 block (of the
+    2×2 block of a one-row or one-column slice, of the pair of a 1×1 column), summed in
+    double in libGLU's order, then stored as the type's shove does — a C cast, truncated
+    toward zero for integers (no rounding, unlike halveImage_<type>'s (Σ + 2) / 4)."""
+    d, h, w = vol.shape[:3]
+    a = vol.astype(np.float64)
+    if w > 1 and h > 1:
+        parts = [a[k::2][:d // 2, j::2][:, :h // 2, i::2][:, :, :w // 2]
+                 for k in (0, 1) for j in (0, 1) for i in (0, 1)]
+        # (libGLU's order: src, +group, +row, +row+group, then the same one image on)
+    elif w > 1:   # a horizontal slice (height 1): x pairs of two images
+        parts = [a[k::2][:d // 2, :, i::2][:, :, :w // 2] for k in (0, 1) for i in (0, 1)]
+    elif h > 1:   # a vertical slice (width 1): row pairs of two images
+        parts = [a[k::2][:d // 2, j::2][:, :h // 2] for k in (0, 1) for j in (0, 1)]
+    else:         # a 1×1 column
+        parts = [a[k::2][:d // 2] for k in (0, 1)]
+    total = np.zeros_like(parts[0])
+    for p in parts:
+        total = total + p
+    out = total / float(len(parts))
+    if vol.dtype.kind in "ui":
+        out = np.trunc(out)
+    return out.astype(vol.dtype)
+
+
+def _build3d_core(target, internalFormat, width, height, depth, w2, h2, d2, fmt, type_,
+                  ncomp, dtype, user, base, mx, data) -> int:
+    """gluBuild3DMipmapLevelsCore for a power-of-two image (w2, h2, d2 its own size): the
+    image as level ``user``, then halved — halveImage3D while the depth is above 1, the
+    2-D halveImage_<type> after — down to 1 × 1 × 1; levels in [base, max] given with
+    glTexImage3D."""
+    from phong.gl import _context, _texture
+
+    if (w2, h2, d2) != (width, height, depth):
+        raise NotImplementedError("gluBuild3DMipmaps of a size not a power of two (libGLU's "
+                                  "gluScaleImage3D) is not done by phong")
+    GL = _GL()
+    ctx = _context.current()
+    raw = _texture.unpack_raw(ctx, data, width, height * depth, ncomp, dtype)
+    vol = raw.reshape(depth, height, width, ncomp)
+    levels = builtins.max(_compute_log(w2), _compute_log(h2), _compute_log(d2)) + user
+    with _TightUnpack(ctx, 1):
+        for level in range(user, levels + 1):
+            if base <= level <= mx:
+                GL.glTexImage3D(target, level, internalFormat, vol.shape[2], vol.shape[1],
+                                vol.shape[0], 0, fmt, type_, np.ascontiguousarray(vol))
+            if vol.shape[:3] == (1, 1, 1):
+                break
+            if vol.shape[0] > 1:
+                vol = _halve_3d(vol)
+            else:
+                vol = _halve(vol[0])[None]
+    return 0
+
+
+def _fit_3d(width: int, height: int, depth: int) -> tuple[int, int, int]:
+    """closestFit3D: the nearest powers of two, halved together until level 1 fits
+    GL_MAX_3D_TEXTURE_SIZE (libGLU asks a proxy texture; llvmpipe's limit is 2048)."""
+    from phong.gl import _texture
+
+    w, h, d = _nearest_power(width), _nearest_power(height), _nearest_power(depth)
+    while builtins.max(w, h, d) // 2 > _texture.MAX_3D_TEXTURE_SIZE and (w, h, d) != (1, 1, 1):
+        w, h, d = builtins.max(w // 2, 1), builtins.max(h // 2, 1), builtins.max(d // 2, 1)
+    return w, h, d
+
+
+def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type,  # noqa: A002
+                      data) -> int:
+    """Every mipmap level of a 3-D image, as libGLU 9.0 builds them (closestFit3D, then
+    _build3d_core). Returns 0, or a GLU error code."""
+    args = _mipmap_args(format, type)
+    if isinstance(args, int):
+        return args
+    width, height, depth = int(width), int(height), int(depth)
+    if width < 1 or height < 1 or depth < 1:
+        return GLU_INVALID_VALUE
+    w2, h2, d2 = _fit_3d(width, height, depth)
+    levels = builtins.max(_compute_log(w2), _compute_log(h2), _compute_log(d2))
+    return _build3d_core(target, internalFormat, width, height, depth, w2, h2, d2, *args,
+                         0, 0, levels, data)
+
+
+def gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format,  # noqa: A002
+                           type, level, base, max, data) -> int:  # noqa: A002 - GLU's names
+    """Levels level.. of a 3-D image (no resize: a side not a power of two is halved as
+    it is, as libGLU does), those in [base, max] given with glTexImage3D;
+    GLU_INVALID_VALUE for levels out of order (isLegalLevels)."""
+    args = _mipmap_args(format, type)
+    if isinstance(args, int):
+        return args
+    width, height, depth = int(width), int(height), int(depth)
+    if width < 1 or height < 1 or depth < 1:
+        return GLU_INVALID_VALUE
+    user, base, mx = int(level), int(base), int(max)
+    # (a side not a power of two counts -1 and is halved as it is: libGLU)
+    logs = (_compute_log(width), _compute_log(height), _compute_log(depth))
+    if not _legal_levels(user, base, mx, builtins.max(logs) + user):
+        return GLU_INVALID_VALUE
+    return _build3d_core(target, internalFormat, width, height, depth, width, height, depth,
+                         *args, user, base, mx, data)
+
+
 def gluScaleImage(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut,  # noqa: A002
                   dataOut) -> int:
     """Resize an image as libGLU does: the elements converted to GLushort (fill_image,
@@ -1228,6 +1332,7 @@ def gluCheckExtension(extName, extString) -> int:
     return int(any(word == name for word in text(extString).split(b" ") if word))
 
 
+__all__ += ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
 __all__ += ["gluBuild2DMipmaps", "gluBuild2DMipmapLevels", "gluBuild1DMipmaps",
             "gluBuild1DMipmapLevels", "gluScaleImage", "gluCheckExtension"]
 
