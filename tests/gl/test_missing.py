@@ -105,7 +105,8 @@ def test_unimplemented_functions_raise_null_function_error(expected):
     listed = _missing.unimplemented()
     assert listed == sorted(listed, key=lambda n: (n.split(".")[0] != "GL",
                                                    n.split(".")[0] != "GLU", n))
-    assert "GL.glCompileShader" in listed and "GLU.gluBuild3DMipmaps" in listed
+    assert "GL.glCompileShader" in listed and "GLU.gluBuild3DMipmaps" not in listed
+    assert "GL.glCompressedTexImage2D" not in listed
     assert "GL.glAccum" not in listed and "GL.glClearAccum" not in listed
     assert "GLU.gluScaleImage" not in listed and "GLU.gluUnProject4" not in listed
     assert "GL.glClipPlane" not in listed and "GL.glPolygonOffset" not in listed
