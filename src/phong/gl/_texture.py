@@ -1185,6 +1185,7 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
     img = chain[0]
     one_d = target == C.GL_TEXTURE_1D
     cube = target == C.GL_TEXTURE_CUBE_MAP
+    three = target == C.GL_TEXTURE_3D
     # a texture of more than 8 bits is sampled in float from its stored values (§27)
     wide = img.bits if any(b > 8 for b in img.bits) else ()
 
@@ -1193,7 +1194,6 @@ def _unit_texture(ctx, st: TextureState, u: int, caps):
         return t.reshape(lv.depth, lv.height, lv.width, 4) if three else t
     if cube:
         chain, faces = [img, *chain[6:]], tuple(u8(f) for f in chain[1:6])
-    three = target == C.GL_TEXTURE_3D
     # llvmpipe samples a cube map's faces clamped to the edge whatever the wrap modes
     # (measured: GL_REPEAT and GL_CLAMP draw as GL_CLAMP_TO_EDGE)
     out = Texture2D(texels=u8(img), base=_BASE_NAMES[img.base],
