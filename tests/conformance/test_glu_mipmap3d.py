@@ -66,13 +66,15 @@ def _compare(call, w, h, d, fmt, type_, seed, extra=()):
                                    f"e.g. phong {g[2][bad[:4]]} libGLU {r[2][bad[:4]]}")
 
 
-def reads_past_its_image(w: int, h: int, d: int) -> bool:
+def reads_past_its_image(w: int, h: int, d: int, scaled: bool = False) -> bool:
     """Whether libGLU 9.0.2 reads outside its level buffer for this power-of-two volume:
     gluBuild3DMipmapLevelsCore's loop recomputes imageSize only while the height halves,
     so once the height is 1 a halving of the width leaves it stale (twice the image), and
     a later halveImageSlice with the depth still above 1 takes its second image from
-    beyond the buffer — uninitialized memory, not reproducible (docs/GL-SEMANTICS.md §27)."""
-    w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)   # level 1: sizes exact
+    beyond the buffer — uninitialized memory, not reproducible (docs/GL-SEMANTICS.md §27).
+    A power-of-two image's level 1 is made before that loop; a ``scaled`` one's in it."""
+    if not scaled:
+        w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)   # level 1: sizes exact
     stale = False
     while (w, h, d) != (1, 1, 1):
         if d > 1 and h == 1 and stale:
@@ -99,6 +101,20 @@ def test_build3d_mipmaps_as_libglu(mesa_ok, size, type_):
     _compare("gluBuild3DMipmaps", *size, "GL_RGBA", type_, seed=sum(size))
 
 
+NPOT = [(3, 5, 6), (6, 6, 6), (1, 7, 2), (2, 2, 3), (5, 3, 1), (7, 12, 5)]
+
+
+@pytest.mark.parametrize("type_", sorted(TYPES))
+@pytest.mark.parametrize("size", NPOT)
+def test_npot_volumes_scaled_as_libglu(mesa_ok, size, type_):
+    """Sizes not powers of two: gluScaleImage3D to the nearest powers (through GLushort,
+    scaleInternal3D), then halved."""
+    from phong.gl.GLU import _nearest_power
+
+    assert not reads_past_its_image(*(_nearest_power(v) for v in size), scaled=True)
+    _compare("gluBuild3DMipmaps", *size, "GL_RGBA", type_, seed=sum(size))
+
+
 @settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
 @given(lw=st.integers(0, 5), lh=st.integers(0, 5), ld=st.integers(0, 5),
        fmt=st.sampled_from(sorted(FORMATS)), type_=st.sampled_from(sorted(TYPES)),
@@ -120,3 +136,15 @@ def test_levels_of_odd_sizes_and_bad_levels_as_libglu(mesa_ok, extra):
     return GLU_INVALID_VALUE."""
     _compare("gluBuild3DMipmapLevels", 6, 4, 4, "GL_RGBA", "GL_UNSIGNED_BYTE", 7,
              extra=extra)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=list(HealthCheck))
+@given(w=st.integers(1, 12), h=st.integers(1, 12), d=st.integers(1, 12),
+       fmt=st.sampled_from(sorted(FORMATS)), type_=st.sampled_from(sorted(TYPES)),
+       seed=st.integers(0, 2 ** 32 - 1))
+def test_random_sizes_as_libglu(mesa_ok, w, h, d, fmt, type_, seed):
+    from phong.gl.GLU import _nearest_power
+
+    p2 = tuple(_nearest_power(v) for v in (w, h, d))
+    assume(not reads_past_its_image(*p2, scaled=p2 != (w, h, d)))
+    _compare("gluBuild3DMipmaps", w, h, d, fmt, type_, seed)

@@ -988,19 +988,20 @@ def _halve(img: np.ndarray) -> np.ndarray:
     and (a + b) / 2 (truncated, as halve1Dimage does)."""
     h, w = img.shape[:2]
     integer = img.dtype.kind in "ui"
-    a = img.astype(np.int64 if integer else np.float64)
+    # (floats sum in float32, left to right, as halveImage_float's C expression does)
+    a = img.astype(np.int64 if integer else np.float32)
     def div(x, n):   # C's integer division truncates toward zero
         return np.where(x < 0, -((-x) // n), x // n)
 
     if w > 1 and h > 1:
         q = a[0:h - 1:2, 0:w - 1:2] + a[0:h - 1:2, 1::2] + a[1::2, 0:w - 1:2] + a[1::2, 1::2]
-        out = div(q + 2, 4) if integer else q / 4
+        out = div(q + 2, 4) if integer else q / np.float32(4)
     elif w > 1:
         p = a[:, 0:w - 1:2] + a[:, 1::2]
-        out = div(p, 2) if integer else p / 2
+        out = div(p, 2) if integer else p / np.float32(2)
     else:
         p = a[0:h - 1:2] + a[1::2]
-        out = div(p, 2) if integer else p / 2
+        out = div(p, 2) if integer else p / np.float32(2)
     return out.astype(img.dtype)
 
 
@@ -1209,19 +1210,21 @@ def _halve_3d(vol: np.ndarray) -> np.ndarray:
 
 def _build3d_core(target, internalFormat, width, height, depth, w2, h2, d2, fmt, type_,
                   ncomp, dtype, user, base, mx, data) -> int:
-    """gluBuild3DMipmapLevelsCore for a power-of-two image (w2, h2, d2 its own size): the
-    image as level ``user``, then halved — halveImage3D while the depth is above 1, the
+    """gluBuild3DMipmapLevelsCore: the image (resized to w2 × h2 × d2 by gluScaleImage3D —
+    GLushort, scaleInternal3D's centred boxes — when that is not its size) as level
+    ``user``, then halved — halveImage3D while the depth is above 1, the
     2-D halveImage_<type> after — down to 1 × 1 × 1; levels in [base, max] given with
     glTexImage3D."""
     from phong.gl import _context, _texture
 
-    if (w2, h2, d2) != (width, height, depth):
-        raise NotImplementedError("gluBuild3DMipmaps of a size not a power of two (libGLU's "
-                                  "gluScaleImage3D) is not done by phong")
     GL = _GL()
     ctx = _context.current()
     raw = _texture.unpack_raw(ctx, data, width, height * depth, ncomp, dtype)
     vol = raw.reshape(depth, height, width, ncomp)
+    if (w2, h2, d2) != (width, height, depth):   # gluScaleImage3D, through GLushort
+        index = fmt in _mipmap.INDEX_FORMATS
+        vol16 = _mipmap.scale_3d(_mipmap.fill_image(vol, index), w2, h2, d2)
+        vol = _mipmap.empty_image(vol16, dtype, index)
     levels = builtins.max(_compute_log(w2), _compute_log(h2), _compute_log(d2)) + user
     with _TightUnpack(ctx, 1):
         for level in range(user, levels + 1):

@@ -335,3 +335,76 @@ def pack_into(ctx, out, values: np.ndarray, pack: dict) -> None:
         raise ValueError(f"gluScaleImage: dataOut holds {dst.size} bytes, {need} needed")
     for j in range(h):   # one row at a time (an image transfer, not a render path)
         dst[start + j * rowsize:start + j * rowsize + w * group] = src[j]
+
+
+@njit(cache=True)
+def _scale_3d(data, comps, win, hin, din, wout, hout, dout):  # pragma: no cover - jit
+    """scaleInternal3D: centred boxes over a tightly packed GLushort volume (as float32
+    values), each output (Σ + 0.5) / volume truncated; in float32 as libGLU computes it
+    (C doubles where its literals are: the centres' (i + 0.5) and the final + 0.5), the
+    box's integer cells wrapping around (an enlarged image's edge cells take the opposite
+    edge, as libGLU's (x + n) % n)."""
+    out = np.empty(dout * hout * wout * comps, np.uint16)
+    convz, convy, convx = _F(din) / _F(dout), _F(hin) / _F(hout), _F(win) / _F(wout)
+    hz, hy, hx = convz / _F(2), convy / _F(2), convx / _F(2)
+    totals = np.zeros(4, np.float32)
+    for d in range(dout):
+        z = _F(np.float64(convz) * (d + 0.5))
+        if din > dout:
+            highz, lowz = z + hz, z - hz
+        else:
+            highz, lowz = _F(np.float64(z) + 0.5), _F(np.float64(z) - 0.5)
+        for i in range(hout):
+            y = _F(np.float64(convy) * (i + 0.5))
+            if hin > hout:
+                highy, lowy = y + hy, y - hy
+            else:
+                highy, lowy = _F(np.float64(y) + 0.5), _F(np.float64(y) - 0.5)
+            for j in range(wout):
+                x = _F(np.float64(convx) * (j + 0.5))
+                if win > wout:
+                    highx, lowx = x + hx, x - hx
+                else:
+                    highx, lowx = _F(np.float64(x) + 0.5), _F(np.float64(x) - 0.5)
+                for k in range(4):
+                    totals[k] = _F(0)
+                volume = _F(0)
+                z = lowz
+                zint = np.int64(np.floor(np.float64(z)))
+                while z < highz:
+                    zi = (zint + din) % din
+                    zp = highz - z if highz < _F(zint + 1) else _F(zint + 1) - z
+                    y = lowy
+                    yint = np.int64(np.floor(np.float64(y)))
+                    while y < highy:
+                        yi = (yint + hin) % hin
+                        yp = highy - y if highy < _F(yint + 1) else _F(yint + 1) - y
+                        x = lowx
+                        xint = np.int64(np.floor(np.float64(x)))
+                        while x < highx:
+                            xi = (xint + win) % win
+                            xp = highx - x if highx < _F(xint + 1) else _F(xint + 1) - x
+                            percent = xp * yp * zp
+                            volume += percent
+                            base = (xi + yi * win + zi * win * hin) * comps
+                            for k in range(comps):
+                                totals[k] += data[base + k] * percent
+                            xint += 1
+                            x = _F(xint)
+                        yint += 1
+                        y = _F(yint)
+                    zint += 1
+                    z = _F(zint)
+                base = (j + i * wout + d * wout * hout) * comps
+                for k in range(comps):
+                    out[base + k] = np.uint16(np.int64((np.float64(totals[k]) + 0.5)
+                                                       / np.float64(volume)))
+    return out
+
+
+def scale_3d(vol16: np.ndarray, wout: int, hout: int, dout: int) -> np.ndarray:
+    """scaleInternal3D of a (d, h, w, comps) GLushort volume: (dout, hout, wout, comps)."""
+    din, hin, win, comps = vol16.shape
+    flat = np.ascontiguousarray(vol16, np.float32).reshape(-1)
+    return _scale_3d(flat, comps, win, hin, din, wout, hout, dout).reshape(dout, hout, wout,
+                                                                          comps)

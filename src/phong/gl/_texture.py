@@ -500,10 +500,10 @@ def _to_rgba(comp: np.ndarray, fmt: int, base: int, bits: tuple = (8, 8, 8, 8)) 
             rgba[..., 3] = rgba[..., 0]
     elif keep == "RGB":
         rgba[..., 3] = 1.0
-    # to 8 bits as Mesa's texstore does: IROUND(c · 255.0f), the product in float32
-    # (0.9 → 229.5 → 230), halves rounding up
+    # to 8 bits as Mesa's texstore does: the product c · 255.0f in float32 (0.9 → 229.5
+    # → 230), rounded to nearest, halves to even (lrintf: 152.5 → 152; measured, §27)
     c = np.clip(rgba, 0.0, 1.0)
-    c8 = np.floor(c.astype(np.float32) * np.float32(255.0) + np.float32(0.5))
+    c8 = np.rint(c.astype(np.float32) * np.float32(255.0))
     out = (c8.astype(np.float64) / 255.0).astype(np.float32)
     for k, b in enumerate(bits):
         if b in (0, 8):
