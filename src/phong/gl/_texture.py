@@ -1311,8 +1311,8 @@ def glGetTexImage(ctx, target, level, format, type, outputType=bytes):
         raise Fail(GL_INVALID_VALUE)
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     img = tex.images.get((target, level))
-    texels = np.zeros((0, 0, 4), np.float32) if img is None else img.texels
-    rgba8 = np.rint(texels * 255.0).astype(np.uint8)
+    # the 8-bit values (a narrow channel's expansion, as Mesa unpacks RGB5_A1 …: §27)
+    rgba8 = np.zeros((0, 0, 4), np.uint8) if img is None else _u8_texels(img)
     if getattr(img, "readback", None) is not None:   # (a compressed format, §27)
         rgba8 = img.readback.copy()
     if img is not None and img.base in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_INTENSITY):
