@@ -416,13 +416,14 @@ def unpack_packed(ctx, pixels, width: int, height: int, type_: int,
 
     dtype, fields, rev = PACKED[type_]
     v = unpack_raw(ctx, pixels, width, height, 1, dtype)[..., 0].astype(np.uint64)
-    comps = []
+    comps, xs = [], []
     shift = sum(fields)
     for b in fields:
         shift -= b
         x = (v >> np.uint64(shift)) & np.uint64((1 << b) - 1)
         if exact:   # a texture of more or fewer bits than 8 takes the field as it is
             comps.append(x.astype(np.float64) / ((1 << b) - 1))
+            xs.append(x.astype(np.int64))
             continue
         if b in (5, 6):
             c8 = (x << np.uint64(8 - b)) | (x >> np.uint64(2 * b - 8))
@@ -431,7 +432,9 @@ def unpack_packed(ctx, pixels, width: int, height: int, type_: int,
             c8 = np.floor(c * np.float32(255) + np.float32(0.5))
         comps.append(c8.astype(np.float64) / 255.0)
     if rev:
-        comps = comps[::-1]
+        comps, xs, fields = comps[::-1], xs[::-1], fields[::-1]
+    if exact:   # the fields themselves too, for _to_rgba's widening (§27)
+        return _Unsigned(np.stack(comps, -1), np.stack(xs, -1), tuple(fields))
     return np.stack(comps, -1)
 
 
@@ -481,14 +484,20 @@ def _to_rgba(comp: np.ndarray, fmt: int, base: int, bits: tuple = (8, 8, 8, 8)) 
         rgba[..., idx] = comp[..., i:i + 1]
     raw, src_bits = getattr(comp, "raw", None), getattr(comp, "src_bits", None)
     from_float = src_bits == 0
+    packed = isinstance(src_bits, tuple)   # a packed type's fields, each its own width
     comp = np.asarray(comp)
     if raw is not None:   # the client's integers in the same layout (widening, §27)
         iv = np.zeros((h, w, 4), np.int64)
-        iv[..., 3] = (1 << src_bits) - 1
+        sb = [8, 8, 8, 8]
         for i, ch in enumerate(_FORMATS[fmt].replace("BGR", "ZYX")):
             idx = {"R": [0], "G": [1], "B": [2], "A": [3], "L": [0, 1, 2], "Z": [2], "Y": [1],
                    "X": [0]}[ch]
             iv[..., idx] = raw[..., i:i + 1]
+            for k in idx:
+                sb[k] = src_bits[i] if packed else src_bits
+        if "A" not in _FORMATS[fmt]:
+            sb[3] = sb[0]
+            iv[..., 3] = (1 << sb[3]) - 1
     keep = _BASE[base]
     if keep == "A":
         rgba[..., :3] = 0.0
@@ -512,15 +521,30 @@ def _to_rgba(comp: np.ndarray, fmt: int, base: int, bits: tuple = (8, 8, 8, 8)) 
         # unsigned integer of fewer bits given as RGBA / BGRA replicates its bits
         # (EXTEND_NORMALIZED_INT; measured: other client formats go through float)
         m = float((1 << b) - 1)
-        if raw is not None and src_bits < b and fmt in (C.GL_RGBA, C.GL_BGRA):
-            x = iv[..., {"I": 0, "L": 0, "LA": 0 if k < 3 else 3}.get(keep, k)]
-            v = (x << (b - src_bits)) | (x >> (2 * src_bits - b))
+        src = {"I": 0, "L": 0, "LA": 0 if k < 3 else 3}.get(keep, k)
+        if raw is not None and not packed and sb[src] < b and fmt in (C.GL_RGBA, C.GL_BGRA):
+            x, n = iv[..., src], sb[src]
+            v = np.zeros_like(x)
+            have = 0
+            while have < b:   # the n-bit value repeated down from bit b − 1
+                sh = b - n - have
+                v |= (x << sh) if sh >= 0 else (x >> -sh)
+                have += n
             out[..., k] = (v / m).astype(np.float32)
             continue
         # through the 8-bit value (measured: integers, and floats given as other than
         # RGBA / BGRA, round to 8 bits first)
         if b < 8 and (not from_float or fmt not in (C.GL_RGBA, C.GL_BGRA)):
             out[..., k] = (np.rint(c8[..., k] * (m / 255.0)) / m).astype(np.float32)
+            continue
+        if from_float or packed:   # util's pack: (int)(f · (2^b − 1) + 0.5f), float32
+            f = c[..., k].astype(np.float32)
+            if packed:   # (the field as float first: x · (1 / (2^n − 1)))
+                n = sb[src] if raw is not None else 8
+                f = (iv[..., src].astype(np.float32)
+                     * (np.float32(1) / np.float32((1 << n) - 1))).astype(np.float32)
+            v = np.floor(f * np.float32(m) + np.float32(0.5))
+            out[..., k] = (v / m).astype(np.float32)
             continue
         out[..., k] = (np.rint(c[..., k] * m) / m).astype(np.float32)
     return out
