@@ -5,7 +5,7 @@ reference starts; a missing Xvfb fails the test, never skips it)."""
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import phong.gl
@@ -92,6 +92,30 @@ def test_load_decodes_srgb_and_return_encodes():
     assert ctx.read_rgba()[0, 0].tolist() == [128, 255, 0, 128]
     glAccum(GL_RETURN, 0.5)     # half the linear light: sRGB 92.37 → 92, 187.52 → 188
     assert ctx.read_rgba()[0, 0].tolist() == [92, 188, 0, 64]
+
+
+@pytest.mark.parametrize("v", [1.0, 0.8120541572570801, 0.5, 0.337, 0.9999])
+def test_load_of_every_byte_matches_mesa(mesa_accum, v):
+    """GL_LOAD of all 256 bytes in R, G and B (and alpha), the stored shorts read whole
+    through GL_MULT 256 as in the sequence test: Mesa's decode table to the last bit."""
+    b = np.arange(256, dtype=np.uint8).reshape(16, 16)
+    img = np.ascontiguousarray(np.stack([b, b[::-1], b.T, b], -1))
+
+    def draw(GL):
+        GL.glWindowPos2i(0, 0)
+        GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+        GL.glAccum(GL.GL_LOAD, v)
+        out = []
+        for op, k in (("GL_RETURN", 1.0), ("GL_MULT", 256.0), ("GL_RETURN", 1.0),
+                      ("GL_RETURN", -1.0)):
+            GL.glAccum(getattr(GL, op), k)
+            if op == "GL_RETURN":
+                out.append(_read(GL, 16, 16))
+        return np.stack(out)
+
+    ours, theirs = mesa_accum(draw, 16, 16)
+    bad = (ours != theirs).any(-1)
+    assert not bad.any(), f"{int(bad.sum())} px differ; first at {np.argwhere(bad)[0]}"
 
 
 def test_srgb_tables():
@@ -294,6 +318,7 @@ def _program(seed, ops):
 
 @settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(seed=st.integers(0, 2 ** 16), ops=st.lists(_OPS, min_size=1, max_size=10))
+@example(seed=0, ops=[("load", 0.8120541572570801)])  # 10 px off with the rounded sRGB table
 def test_accum_sequences_match_mesa(mesa_accum, seed, ops):
     ours, theirs = mesa_accum(_program(seed, ops))
     bad = (ours != theirs).any(-1)

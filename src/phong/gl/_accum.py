@@ -43,9 +43,12 @@ ATTRIB_GROUPS = {C.GL_ACCUM_BUFFER_BIT: ("accum_clear",)}
 
 def _srgb_to_linear_table() -> np.ndarray:
     """Mesa's util_format_srgb_8unorm_to_linear_float_table: the sRGB curve in double,
-    stored as float32."""
+    written into Mesa's C source with 8 significant digits (``%.7e``) and read back as
+    float32. 26 of the 256 entries are one float32 step from the directly rounded curve,
+    enough to move (short)(lin·32767·v) by one (docs/GL-SEMANTICS.md §16)."""
     x = np.arange(256, dtype=np.float64) / 255.0
-    return np.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055) ** 2.4).astype(_F32)
+    lin = np.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055) ** 2.4)
+    return np.array([float(f"{v:.7e}") for v in lin]).astype(_F32)
 
 
 _SRGB_TO_LINEAR = _srgb_to_linear_table()
