@@ -313,9 +313,7 @@ class Renderer:
         if not isinstance(material, Material):
             raise ValueError(f"material must be a phong.Material; got {type(material).__name__}")
         camera = camera if camera is not None else Camera.look_at()
-        bg = np.asarray(background, dtype=np.float32)
-        if bg.shape != (4,) or not np.all(np.isfinite(bg)):
-            raise ValueError(f"background must be an RGBA colour of 4 finite values; got {background!r}")
+        bg = self._last.background(background)
 
         if model_matrix is None:
             M = _EYE4
@@ -497,6 +495,21 @@ class _LastInputs:
     def __init__(self) -> None:
         self._eye: tuple | None = None
         self._tables: tuple | None = None
+        self._bg: tuple | None = None
+
+    def background(self, background) -> np.ndarray:
+        """The background colour as a checked (4,) float32 array (read-only), the last one
+        kept for the same tuple of Python numbers (immutable: nothing can change it)."""
+        last = self._bg
+        if last is not None and last[0] is background:
+            return last[1]
+        bg = np.asarray(background, dtype=np.float32)
+        if bg.shape != (4,) or not np.all(np.isfinite(bg)):
+            raise ValueError(f"background must be an RGBA colour of 4 finite values; got {background!r}")
+        if type(background) is tuple and all(type(v) in (float, int) for v in background):
+            bg.setflags(write=False)
+            self._bg = (background, bg)
+        return bg
 
     def eye_lights(self, lights: tuple[Light, ...], view: np.ndarray) -> tuple[Light, ...]:
         """The lights moved to eye space by ``view`` as glLightfv stores them (float32)."""

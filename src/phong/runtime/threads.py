@@ -96,8 +96,11 @@ def ro(a: np.ndarray) -> np.ndarray:
     Numba specializes a kernel on each argument's writeable flag, and every
     specialization costs its full compile time on a cold cache. Callers pass
     their inputs through ro() so that a kernel compiles once, whether an input
-    came from a read-only Mesh array or from a fresh buffer.
+    came from a read-only Mesh array or from a fresh buffer. An array already
+    read-only is returned itself (no view made per frame).
     """
+    if not a.flags.writeable:
+        return a
     v = a.view()
     v.flags.writeable = False
     return v

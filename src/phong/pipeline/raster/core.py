@@ -159,35 +159,38 @@ def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=
     if (not isinstance(d, np.ndarray) or d.dtype != np.float32 or not d.flags.c_contiguous
             or d.shape != (target.height, target.width)):
         raise ValueError("target.depth must be a C-contiguous (height, width) float32 array")
-    clip = np.asarray(clip)
-    if clip.ndim != 2 or clip.shape[1] != 4:
+    if not (type(clip) is np.ndarray and clip.dtype == np.float64 and clip.ndim == 2
+            and clip.flags.c_contiguous):  # (the Renderer's own clip array skips these)
+        clip = _clip_array(clip)
+    elif clip.shape[1] != 4:
         raise ValueError(f"clip must have shape (V, 4), got {clip.shape}")
-    if not np.issubdtype(clip.dtype, np.number) or np.iscomplexobj(clip):
-        raise ValueError(f"clip must be a real array, got dtype {clip.dtype}")
-    clip = np.ascontiguousarray(clip, dtype=np.float64)
     # a sum is finite when every term is (cheaper than an elementwise test; an overflow
     # of the sum alone falls through to the exact test)
     if not np.isfinite(clip.sum()) and not np.isfinite(clip).all():
         bad = int(np.flatnonzero(~np.isfinite(clip).all(axis=1))[0])
         raise ValueError(f"clip must be finite; vertex {bad} is {clip[bad].tolist()}")
-    tris = np.asarray(triangles)
-    if tris.ndim != 2 or tris.shape[1] != 3:
-        raise ValueError(f"triangles must have shape (T, 3), got {tris.shape}")
-    if tris.size and not np.issubdtype(tris.dtype, np.integer):
-        raise ValueError(f"triangles must be an integer array, got dtype {tris.dtype}")
-    tris = np.ascontiguousarray(tris, dtype=np.int64)
+    if not (type(triangles) is np.ndarray and triangles.dtype == np.int64
+            and triangles.ndim == 2 and triangles.shape[1] == 3
+            and triangles.flags.c_contiguous):
+        tris = _triangle_array(triangles)
+    else:
+        tris = triangles
     if tris.size and check_indices:
         lo, hi = int(tris.min()), int(tris.max())
         if lo < 0 or hi >= clip.shape[0]:
             raise ValueError(f"triangles must index vertices 0..{clip.shape[0] - 1}, "
                              f"got range {lo}..{hi}")
-    try:
-        vx, vy, vw, vh = (int(v) for v in viewport)
-        if any(int(v) != v for v in viewport):
-            raise TypeError
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"viewport must be 4 integers (x, y, width, height), got {viewport!r}") from None
+    if viewport.__class__ is tuple and len(viewport) == 4 and all(
+            v.__class__ is int for v in viewport):
+        vx, vy, vw, vh = viewport
+    else:
+        try:
+            vx, vy, vw, vh = (int(v) for v in viewport)
+            if any(int(v) != v for v in viewport):
+                raise TypeError
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"viewport must be 4 integers (x, y, width, height), got {viewport!r}") from None
     if vw <= 0 or vh <= 0:
         raise ValueError(f"viewport width and height must be > 0, got {viewport!r}")
     try:
@@ -198,6 +201,26 @@ def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=
     if not (0.0 <= n <= 1.0 and 0.0 <= f <= 1.0):
         raise ValueError(f"depth_range values must be in [0, 1], got {depth_range!r}")
     return clip, tris, (vx, vy, vw, vh), (n, f)
+
+
+def _clip_array(clip) -> np.ndarray:
+    """clip as a C-contiguous (V, 4) float64 array, or a ValueError naming it."""
+    clip = np.asarray(clip)
+    if clip.ndim != 2 or clip.shape[1] != 4:
+        raise ValueError(f"clip must have shape (V, 4), got {clip.shape}")
+    if not np.issubdtype(clip.dtype, np.number) or np.iscomplexobj(clip):
+        raise ValueError(f"clip must be a real array, got dtype {clip.dtype}")
+    return np.ascontiguousarray(clip, dtype=np.float64)
+
+
+def _triangle_array(triangles) -> np.ndarray:
+    """triangles as a C-contiguous (T, 3) int64 array, or a ValueError naming them."""
+    tris = np.asarray(triangles)
+    if tris.ndim != 2 or tris.shape[1] != 3:
+        raise ValueError(f"triangles must have shape (T, 3), got {tris.shape}")
+    if tris.size and not np.issubdtype(tris.dtype, np.integer):
+        raise ValueError(f"triangles must be an integer array, got dtype {tris.dtype}")
+    return np.ascontiguousarray(tris, dtype=np.int64)
 
 
 def _window_transform(viewport, depth_range,
