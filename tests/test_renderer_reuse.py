@@ -154,3 +154,58 @@ def test_per_vertex_material_table_is_not_kept_as_uniform():
     assert np.array_equal(a[:, lanes._KD:lanes._KD + 4], cols)
     with pytest.raises(ValueError, match="N = 1 rows"):
         lanes._material_table(m, 1)
+
+
+def test_background_is_kept_only_for_the_same_tuple_of_numbers():
+    """The Renderer keeps the checked background of a tuple of Python numbers (immutable);
+    a list or an array changed in place between frames, or a new tuple, is read again."""
+    mesh, lt, mat = _MESHES[6], [_LIGHTS[0]], _MATERIALS[0]
+
+    def corner(r, bg):  # a pixel no triangle covers
+        return r.render(mesh, lt, mat, background=bg, shading="gouraud",
+                        camera=Camera.look_at(eye=(0.0, 0.0, 30.0))).rgba8[0, 0].tolist()
+
+    r = Renderer(40, 30)
+    bg = (0.2, 0.4, 0.6, 1.0)
+    assert corner(r, bg) == corner(r, bg) == [51, 102, 153, 255]
+    assert corner(r, (1.0, 0.0, 0.0, 1.0)) == [255, 0, 0, 255]
+    for mutable in ([0.2, 0.4, 0.6, 1.0], np.array([0.2, 0.4, 0.6, 1.0])):
+        assert corner(r, mutable) == [51, 102, 153, 255]
+        mutable[0] = 1.0
+        assert corner(r, mutable) == [255, 102, 153, 255]
+    zero_d = (np.array(0.0), 0.0, 0.0, 1.0)  # a tuple holding a mutable 0-d array
+    assert corner(r, zero_d) == [0, 0, 0, 255]
+    zero_d[0][...] = 1.0
+    assert corner(r, zero_d) == [255, 0, 0, 255]
+    with pytest.raises(ValueError, match="background"):
+        r.render(mesh, lt, mat, background=(0.0, float("nan"), 0.0, 1.0))
+    with pytest.raises(ValueError, match="background"):
+        r.render(mesh, lt, mat, background=(0.0, 0.0, 1.0))
+
+
+def test_raster_input_checks_on_the_fast_path():
+    """float64 C-contiguous clip and int64 triangles skip the conversions, not the checks."""
+    t = RasterTarget(16, 16)
+    clip = np.array([[-1.0, -1.0, 0.0, 1.0], [1.0, -1.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]])
+    tris = np.array([[0, 1, 2]], np.int64)
+    with pytest.raises(ValueError, match="clip must be finite; vertex 1"):
+        visibility(t, np.where(np.arange(3)[:, None] == 1, np.inf, clip), tris)
+    with pytest.raises(ValueError, match=r"clip must have shape \(V, 4\)"):
+        visibility(t, clip[:, :3].copy(), tris)
+    with pytest.raises(ValueError, match="triangles must index vertices 0..2"):
+        visibility(t, clip, np.array([[0, 1, 3]], np.int64))
+    with pytest.raises(ValueError, match="viewport must be 4 integers"):
+        visibility(t, clip, tris, viewport=(0, 0, 16.5, 16))
+    a = rasterize(t, clip, tris)
+    b = rasterize(RasterTarget(16, 16), clip.astype(np.float32), tris.astype(np.int32).T.copy().T,
+                  viewport=[np.int32(0), 0, 16, np.int64(16)])
+    assert np.array_equal(a.pixel, b.pixel) and np.array_equal(a.depth, b.depth)
+
+
+def test_ro_of_a_read_only_array_is_the_array():
+    from phong.runtime.threads import ro
+
+    a = np.arange(4.0)
+    v = ro(a)
+    assert v is not a and not v.flags.writeable and a.flags.writeable
+    assert ro(v) is v
