@@ -67,7 +67,11 @@ def positions(V: np.ndarray, modelview: np.ndarray, projection: np.ndarray, *,
 
 def eye_positions(V: np.ndarray, modelview: np.ndarray) -> np.ndarray:
     """Eye positions (N, 3) float32 of vertices V (N, 3), as :func:`positions` computes them."""
-    return positions(V, modelview, np.eye(4), clip=False)[0]
+    return positions(V, modelview, _EYE4, clip=False)[0]
+
+
+_EYE4 = np.eye(4)  # eye_positions' projection (unused: clip=False), not rebuilt per call
+_EYE4.setflags(write=False)
 
 
 def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:

@@ -317,14 +317,16 @@ def binned(
     clip, tris = ro(clip), ro(tris)
     V, T = clip.shape[0], tris.shape[0]
     W, H = target.width, target.height
-    region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
     if guard_band > 0:  # primitives drawn whole beyond the viewport: the framebuffer's pixels
-        region = np.array([0, 0, W, H], np.int64)
+        bounds = (0, 0, W, H)
+    else:
+        bounds = (max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H))
+    region = np.array(bounds, np.int64)
     vp, kx, ky = _window_transform((vx, vy, vw, vh), (zn, zf), guard_band)
     zlo, zhi = min(zn, zf), max(zn, zf)
     clear = -1.0  # the visibility pass clears the depth buffer (>= 0) or reads it (< 0)
     if clear_depth is not None:
-        if tuple(int(v) for v in region) == (0, 0, W, H) and T > 0:
+        if bounds == (0, 0, W, H) and T > 0:
             clear = target.checked_clear(clear_depth)
         else:
             target.clear_depth(clear_depth)
@@ -335,6 +337,7 @@ def binned(
     verts = verts_all[:V]
     outcode = target.scratch("outcode", (V,), np.uint8)
     threads = n_threads()
+    t_shares = ranges(T, min(threads, T // MIN_SHARE + 1))  # (setup's and binning's)
     run_parts(transform_vertices, [(clip, verts, outcode, vp, kx, ky, False, a, b)
                                    for a, b in ranges(V, min(threads, V // MIN_SHARE + 1))])
     if depth_frame is not None:
@@ -347,7 +350,7 @@ def binned(
     bbox = target.scratch("bbox", (T, 4), np.int16)  # pixel bounds < 16384
     run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
                                  ccw_front, status, front, bbox, a, b)
-                                for a, b in ranges(T, min(threads, T // MIN_SHARE + 1))])
+                                for a, b in t_shares])
     ntx = max(-(-(int(region[2] - region[0])) // TILE), 0)
     nty = max(-(-(int(region[3] - region[1])) // TILE), 0)
     ntiles = ntx * nty
@@ -392,7 +395,7 @@ def binned(
         s_status, s_bbox = _NO_STATUS, _NO_BBOX
 
     # 4. binning in submission order (contiguous triangle ranges per thread)
-    shares = ranges(T, min(threads, T // MIN_SHARE + 1))
+    shares = t_shares
     counts = np.zeros((len(shares), ntiles), np.int64)
     dummy = np.empty(0, np.int32)
     args = [(status, bbox, sub_start, s_status, s_bbox, region[0], region[1], TILE, ntx)
