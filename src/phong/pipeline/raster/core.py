@@ -159,35 +159,38 @@ def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=
     if (not isinstance(d, np.ndarray) or d.dtype != np.float32 or not d.flags.c_contiguous
             or d.shape != (target.height, target.width)):
         raise ValueError("target.depth must be a C-contiguous (height, width) float32 array")
-    clip = np.asarray(clip)
-    if clip.ndim != 2 or clip.shape[1] != 4:
+    if not (type(clip) is np.ndarray and clip.dtype == np.float64 and clip.ndim == 2
+            and clip.flags.c_contiguous):  # (the Renderer's own clip array skips these)
+        clip = _clip_array(clip)
+    elif clip.shape[1] != 4:
         raise ValueError(f"clip must have shape (V, 4), got {clip.shape}")
-    if not np.issubdtype(clip.dtype, np.number) or np.iscomplexobj(clip):
-        raise ValueError(f"clip must be a real array, got dtype {clip.dtype}")
-    clip = np.ascontiguousarray(clip, dtype=np.float64)
     # a sum is finite when every term is (cheaper than an elementwise test; an overflow
     # of the sum alone falls through to the exact test)
     if not np.isfinite(clip.sum()) and not np.isfinite(clip).all():
         bad = int(np.flatnonzero(~np.isfinite(clip).all(axis=1))[0])
         raise ValueError(f"clip must be finite; vertex {bad} is {clip[bad].tolist()}")
-    tris = np.asarray(triangles)
-    if tris.ndim != 2 or tris.shape[1] != 3:
-        raise ValueError(f"triangles must have shape (T, 3), got {tris.shape}")
-    if tris.size and not np.issubdtype(tris.dtype, np.integer):
-        raise ValueError(f"triangles must be an integer array, got dtype {tris.dtype}")
-    tris = np.ascontiguousarray(tris, dtype=np.int64)
+    if not (type(triangles) is np.ndarray and triangles.dtype == np.int64
+            and triangles.ndim == 2 and triangles.shape[1] == 3
+            and triangles.flags.c_contiguous):
+        tris = _triangle_array(triangles)
+    else:
+        tris = triangles
     if tris.size and check_indices:
         lo, hi = int(tris.min()), int(tris.max())
         if lo < 0 or hi >= clip.shape[0]:
             raise ValueError(f"triangles must index vertices 0..{clip.shape[0] - 1}, "
                              f"got range {lo}..{hi}")
-    try:
-        vx, vy, vw, vh = (int(v) for v in viewport)
-        if any(int(v) != v for v in viewport):
-            raise TypeError
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"viewport must be 4 integers (x, y, width, height), got {viewport!r}") from None
+    if viewport.__class__ is tuple and len(viewport) == 4 and all(
+            v.__class__ is int for v in viewport):
+        vx, vy, vw, vh = viewport
+    else:
+        try:
+            vx, vy, vw, vh = (int(v) for v in viewport)
+            if any(int(v) != v for v in viewport):
+                raise TypeError
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"viewport must be 4 integers (x, y, width, height), got {viewport!r}") from None
     if vw <= 0 or vh <= 0:
         raise ValueError(f"viewport width and height must be > 0, got {viewport!r}")
     try:
@@ -198,6 +201,26 @@ def _check_inputs(target, clip, triangles, viewport, depth_range, check_indices=
     if not (0.0 <= n <= 1.0 and 0.0 <= f <= 1.0):
         raise ValueError(f"depth_range values must be in [0, 1], got {depth_range!r}")
     return clip, tris, (vx, vy, vw, vh), (n, f)
+
+
+def _clip_array(clip) -> np.ndarray:
+    """clip as a C-contiguous (V, 4) float64 array, or a ValueError naming it."""
+    clip = np.asarray(clip)
+    if clip.ndim != 2 or clip.shape[1] != 4:
+        raise ValueError(f"clip must have shape (V, 4), got {clip.shape}")
+    if not np.issubdtype(clip.dtype, np.number) or np.iscomplexobj(clip):
+        raise ValueError(f"clip must be a real array, got dtype {clip.dtype}")
+    return np.ascontiguousarray(clip, dtype=np.float64)
+
+
+def _triangle_array(triangles) -> np.ndarray:
+    """triangles as a C-contiguous (T, 3) int64 array, or a ValueError naming them."""
+    tris = np.asarray(triangles)
+    if tris.ndim != 2 or tris.shape[1] != 3:
+        raise ValueError(f"triangles must have shape (T, 3), got {tris.shape}")
+    if tris.size and not np.issubdtype(tris.dtype, np.integer):
+        raise ValueError(f"triangles must be an integer array, got dtype {tris.dtype}")
+    return np.ascontiguousarray(tris, dtype=np.int64)
 
 
 def _window_transform(viewport, depth_range,
@@ -294,14 +317,16 @@ def binned(
     clip, tris = ro(clip), ro(tris)
     V, T = clip.shape[0], tris.shape[0]
     W, H = target.width, target.height
-    region = np.array([max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H)], np.int64)
     if guard_band > 0:  # primitives drawn whole beyond the viewport: the framebuffer's pixels
-        region = np.array([0, 0, W, H], np.int64)
+        bounds = (0, 0, W, H)
+    else:
+        bounds = (max(vx, 0), max(vy, 0), min(vx + vw, W), min(vy + vh, H))
+    region = np.array(bounds, np.int64)
     vp, kx, ky = _window_transform((vx, vy, vw, vh), (zn, zf), guard_band)
     zlo, zhi = min(zn, zf), max(zn, zf)
     clear = -1.0  # the visibility pass clears the depth buffer (>= 0) or reads it (< 0)
     if clear_depth is not None:
-        if tuple(int(v) for v in region) == (0, 0, W, H) and T > 0:
+        if bounds == (0, 0, W, H) and T > 0:
             clear = target.checked_clear(clear_depth)
         else:
             target.clear_depth(clear_depth)
@@ -312,6 +337,7 @@ def binned(
     verts = verts_all[:V]
     outcode = target.scratch("outcode", (V,), np.uint8)
     threads = n_threads()
+    t_shares = ranges(T, min(threads, T // MIN_SHARE + 1))  # (setup's and binning's)
     run_parts(transform_vertices, [(clip, verts, outcode, vp, kx, ky, False, a, b)
                                    for a, b in ranges(V, min(threads, V // MIN_SHARE + 1))])
     if depth_frame is not None:
@@ -324,7 +350,7 @@ def binned(
     bbox = target.scratch("bbox", (T, 4), np.int16)  # pixel bounds < 16384
     run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
                                  ccw_front, status, front, bbox, a, b)
-                                for a, b in ranges(T, min(threads, T // MIN_SHARE + 1))])
+                                for a, b in t_shares])
     ntx = max(-(-(int(region[2] - region[0])) // TILE), 0)
     nty = max(-(-(int(region[3] - region[1])) // TILE), 0)
     ntiles = ntx * nty
@@ -369,7 +395,7 @@ def binned(
         s_status, s_bbox = _NO_STATUS, _NO_BBOX
 
     # 4. binning in submission order (contiguous triangle ranges per thread)
-    shares = ranges(T, min(threads, T // MIN_SHARE + 1))
+    shares = t_shares
     counts = np.zeros((len(shares), ntiles), np.int64)
     dummy = np.empty(0, np.int32)
     args = [(status, bbox, sub_start, s_status, s_bbox, region[0], region[1], TILE, ntx)
