@@ -176,18 +176,15 @@ def submit(ctx, mode: int, obj: np.ndarray, colors: tuple, tex: np.ndarray,
                     if on[e]:
                         _write(st, [C.GL_POINT_TOKEN, *rows[e]])
             continue
-        pc, pw, vf, ef, cnt = _lines._clip_polygons(clip, t[None], bits[k:k + 1], edges,
-                                                    planes, user)
+        # colour and texcoords mixed as draw_pipe_clip mixes them (float32, plane by plane)
+        attrs = np.concatenate([col, tex], axis=1).astype(_F32)
+        pc, _, vf, ef, cnt, pa, made = _lines._clip_polygons(
+            clip, t[None], bits[k:k + 1], edges, planes, user, attrs=attrs)
         m = int(cnt[0])
         if m < 3:
             continue
-        poly = pc[0, :m].astype(np.float64)
-        w = pw[0, :m]
-        made = ~np.isclose(w.max(axis=1), 1.0)
-        win = _window(ctx, poly, made)
-        pcol = (w @ col[t].astype(np.float64)).astype(_F32)
-        ptex = (w @ tex[t].astype(np.float64)).astype(_F32)
-        rows = _vertex_rows(st, win, pcol, ptex)
+        win = _window(ctx, pc[0, :m].astype(np.float64), made[0, :m])
+        rows = _vertex_rows(st, win, pa[0, :m, :4], pa[0, :m, 4:])
         if pmode == C.GL_FILL:
             for i in range(2, m):   # emit_poly's fan, the last vertex provoking
                 _write(st, [C.GL_POLYGON_TOKEN, 3, *rows[[i - 1, i, 0]].reshape(-1)])

@@ -531,7 +531,7 @@ VIEW_PLANES = np.array([[-1, 0, 0, 1], [1, 0, 0, 1], [0, -1, 0, 1], [0, 1, 0, 1]
 
 
 def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.ndarray,
-                   planes: np.ndarray, user: np.ndarray):
+                   planes: np.ndarray, user: np.ndarray, attrs: np.ndarray | None = None):
     """Triangles t (K, 3) cut by ``planes`` (the view volume's, then the user planes:
     ``user`` (P,) bool) as Mesa's draw clipper cuts them, keeping its edge flags: a vertex
     made going out of a user plane starts an edge along it (drawn, and flagged as a
@@ -539,7 +539,10 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
     coming back in continues the cut edge (its flags, and its start vertex's flag); each
     new vertex is interpolated from the edge's end nearer the plane. Returns the polygons'
     clip coordinates (K, M, 4), their mixes of t's vertices (src (K, M, 3), w), vertex
-    flags (K, M), edge flags (K, M: the edge from vertex k to k + 1) and counts."""
+    flags (K, M), edge flags (K, M: the edge from vertex k to k + 1) and counts. With
+    ``attrs`` (N, A) per-vertex attributes, also their polygons' values (K, M, A) and which
+    vertices the clipper made (K, M): each new one draw_pipe_clip's interp_attr in float32,
+    out + t·(in − out) from the current (already cut) pair, plane by plane (§28.9)."""
     K, P = t.shape[0], planes.shape[0]
     M = 3 + P
     rows = np.arange(K)
@@ -552,15 +555,25 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
     vf[:, :3] = edges[t]
     ef[:, :3] = (bits[:, None] & np.array([_E0, _E1, _E2], np.uint8)) != 0
     cnt = np.full(K, 3, np.int64)
+    pa = None if attrs is None else np.zeros((K, M, attrs.shape[1]), np.float32)
+    made = np.zeros((K, M), bool)
+    if pa is not None:
+        pa[:, :3] = attrs[t].astype(np.float32)
     for p in range(P):
         with np.errstate(invalid="ignore", over="ignore"):
             dd = _clipplanes.plane_distances(pc, planes[p:p + 1])[..., 0]
         oc, ow = np.zeros_like(pc), np.zeros_like(pw)
         ov, oe = np.zeros_like(vf), np.zeros_like(ef)
+        oa = None if pa is None else np.zeros_like(pa)
+        om = np.zeros_like(made)
         ocnt = np.zeros(K, np.int64)
 
-        def put(r, c_, w_, v_, e_, oc=oc, ow=ow, ov=ov, oe=oe, ocnt=ocnt):
+        def put(r, c_, w_, v_, e_, a_, m_, oc=oc, ow=ow, ov=ov, oe=oe, oa=oa, om=om,
+                ocnt=ocnt):
             oc[r, ocnt[r]], ow[r, ocnt[r]], ov[r, ocnt[r]], oe[r, ocnt[r]] = c_, w_, v_, e_
+            om[r, ocnt[r]] = m_
+            if oa is not None:
+                oa[r, ocnt[r]] = a_
             ocnt[r] += 1
 
         for i in range(M - 1):
@@ -568,7 +581,8 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
             j = np.where(i + 1 < cnt, i + 1, 0)
             d0, d1 = dd[:, i], dd[rows, j]
             r = np.flatnonzero(valid & (d0 >= 0))
-            put(r, pc[r, i], pw[r, i], vf[r, i], ef[r, i])
+            put(r, pc[r, i], pw[r, i], vf[r, i], ef[r, i],
+                None if pa is None else pa[r, i], made[r, i])
             r = np.flatnonzero(valid & ((d0 >= 0) != (d1 >= 0)))
             if r.shape[0]:
                 out = d1[r] < 0                      # going out of the plane
@@ -583,11 +597,18 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
                 cb = np.where(from1[:, None], c0, c1)
                 wa = np.where(from1[:, None], w1, w0)
                 wb = np.where(from1[:, None], w0, w1)
+                na = None
+                if pa is not None:
+                    aa = np.where(from1[:, None], pa[r, j[r]], pa[r, i])
+                    ab = np.where(from1[:, None], pa[r, i], pa[r, j[r]])
+                    na = aa + tt[:, None] * (ab - aa)
                 put(r, ca + tt[:, None] * (cb - ca), wa + tt.astype(np.float64)[:, None] * (wb - wa),
                     np.where(out, bool(user[p]), vf[r, i]),
-                    np.where(out & bool(user[p]), True, ef[r, i]))
-        pc, pw, vf, ef, cnt = oc, ow, ov, oe, ocnt
-    return pc, pw, vf, ef, cnt
+                    np.where(out & bool(user[p]), True, ef[r, i]), na, True)
+        pc, pw, vf, ef, cnt, pa, made = oc, ow, ov, oe, ocnt, oa, om
+    if attrs is None:
+        return pc, pw, vf, ef, cnt
+    return pc, pw, vf, ef, cnt, pa, made
 
 
 def _clipped_outline(ctx, clip, t, bits, edges, planes, back, offs, groups, pmode, cut,

@@ -1,0 +1,141 @@
+"""Feedback records of clipped primitives against Mesa llvmpipe at full precision
+(docs/GL-SEMANTICS.md §28.9): seeded random programs of every primitive type crossing the
+view volume and user clip planes, under perspective and ortho projections, filled and in
+glPolygonMode GL_LINE / GL_POINT, unlit and lit (emission and ambient only, the colour
+exact before clipping), GL_3D_COLOR_TEXTURE and GL_4D_COLOR_TEXTURE: every window
+coordinate, colour and texture coordinate of the records equal to Mesa's — the clipper's
+new vertices included (draw_pipe_clip interpolates plane by plane in float32)."""
+
+import numpy as np
+import pytest
+
+from phong.gl import GL as PG
+from phong.gl import Context
+
+W = 64
+PRIMS = ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES",
+         "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
+COUNTS = {"GL_POINTS": 1, "GL_LINES": 2, "GL_LINE_STRIP": 2, "GL_LINE_LOOP": 2,
+          "GL_TRIANGLES": 3, "GL_TRIANGLE_STRIP": 3, "GL_TRIANGLE_FAN": 3, "GL_QUADS": 4,
+          "GL_QUAD_STRIP": 4, "GL_POLYGON": 3}
+
+
+def _mesa():
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    if not ok:
+        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
+    mesa.configure_environment()
+    return mesa
+
+
+def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: int = 3):
+    """draw(GL) -> feedback records [(token, (n, k) float32)] of one random program."""
+
+    def draw(GL):
+        rng = np.random.default_rng(seed)
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadIdentity()
+        persp = seed % 2 == 0 and not planes
+        if persp:
+            GL.glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 6.0)
+        else:
+            GL.glOrtho(-2.0, 2.0, -2.0, 2.0, -2.0, 2.0)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        if persp:
+            GL.glTranslatef(0.0, 0.0, -3.0)
+        # user planes set under an identity modelview: their clip-space equations exact
+        # under the ortho projection (Mesa's float inverse matrices are not modelled, §28.9)
+        for p in range(min(int(rng.integers(1, 4)), planes)):
+            GL.glClipPlane(GL.GL_CLIP_PLANE0 + p,
+                           [float(x) for x in np.r_[rng.uniform(-1, 1, 3), rng.uniform(-.5, .5)]])
+            GL.glEnable(GL.GL_CLIP_PLANE0 + p)
+        GL.glRotatef(float(rng.uniform(0, 360)), *(float(x) for x in rng.uniform(-1, 1, 3)))
+        # a complete texture on unit 0: Mesa applies the texture matrix only then (§28.9)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA,
+                        GL.GL_UNSIGNED_BYTE, bytes([255] * 4))
+        GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glMatrixMode(GL.GL_TEXTURE)
+        GL.glLoadIdentity()
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        if lit:   # no light on: emission + scene ambient × material ambient (exact)
+            GL.glEnable(GL.GL_LIGHTING)
+            GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, [0.3, 0.5, 0.7, 1.0])
+            GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_EMISSION, [0.1, 0.2, 0.05, 1.0])
+            GL.glEnable(GL.GL_COLOR_MATERIAL)
+            GL.glColorMaterial(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT_AND_DIFFUSE)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, getattr(GL, pmode))
+        GL.glFeedbackBuffer(200000, getattr(GL, fbtype))
+        GL.glRenderMode(GL.GL_FEEDBACK)
+        for _ in range(8):
+            prim = PRIMS[int(rng.integers(len(PRIMS)))]
+            n = COUNTS[prim] * int(rng.integers(1, 4)) + (int(rng.integers(0, 3))
+                                                          if prim == "GL_POLYGON" else 0)
+            GL.glBegin(getattr(GL, prim))
+            for _ in range(n):
+                c = rng.uniform(0, 1, 4)
+                GL.glColor4f(*(float(x) for x in c))
+                tc = rng.uniform(-2, 2, 4)
+                tc[3] = rng.uniform(0.5, 2)
+                GL.glTexCoord4f(*(float(x) for x in tc))
+                if rng.uniform() < 0.2:
+                    GL.glEdgeFlag(GL.GL_FALSE)
+                else:
+                    GL.glEdgeFlag(GL.GL_TRUE)
+                GL.glVertex3f(*(float(x) for x in rng.uniform(-2.5, 2.5, 3)))
+            GL.glEnd()
+        out = []
+        for rec in GL.glRenderMode(GL.GL_RENDER):
+            out.append((int(rec[0]), np.array([np.r_[v.vertex, v.color, v.texture]
+                                               for v in rec[1:]], np.float32)))
+        return out
+
+    return draw
+
+
+def _both(draw):
+    mesa = _mesa()
+    theirs: list = []
+    mesa.MesaReference(W, W).render(lambda GL, GLU, GLUT: theirs.extend(draw(GL)))
+    Context(W, W)
+    return draw(PG), theirs
+
+
+def _differ(ours, theirs):
+    """Records of both; the number of vertices that differ in any value and how many."""
+    assert [(t, len(v)) for t, v in ours] == [(t, len(v)) for t, v in theirs]
+    a = np.concatenate([v for _, v in ours])
+    b = np.concatenate([v for _, v in theirs])
+    return a, b, (a != b).any(1)
+
+
+CASES = [(lit, fb, pm) for lit in (False, True)
+         for fb in ("GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE")
+         for pm in ("GL_FILL", "GL_LINE", "GL_POINT")]
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("lit, fbtype, pmode", CASES)
+def test_clipped_feedback_is_mesas(lit, fbtype, pmode, seed):
+    ours, theirs = _both(_program(1000 * seed + 17 * len(pmode) + 3 * lit + len(fbtype),
+                                  lit, fbtype, pmode))
+    a, b, bad = _differ(ours, theirs)
+    # clipper-made vertices are present: some lie on the window's border or a user plane
+    assert len(b) > 30
+    assert not bad.any(), (f"{bad.sum()} of {len(b)} vertices differ, e.g. "
+                           f"{a[bad][0].tolist()} vs {b[bad][0].tolist()}")
+
+
+def test_many_clipped_triangles_are_mesas():
+    """60 programs, filled, perspective and ortho, both feedback types: every value."""
+    total = 0
+    for seed in range(60):
+        fb = ("GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE")[seed % 2 == 1 and seed % 3 == 0]
+        ours, theirs = _both(_program(5000 + seed, seed % 5 == 0, fb))
+        a, b, bad = _differ(ours, theirs)
+        assert not bad.any(), f"seed {seed}: {bad.sum()} of {len(b)} vertices differ"
+        total += len(b)
+    assert total > 3000
