@@ -1,5 +1,5 @@
 """Feedback records of clipped primitives against Mesa llvmpipe at full precision
-(docs/GL-SEMANTICS.md §28.9): seeded random programs of every primitive type crossing the
+(docs/GL-SEMANTICS.md §28.1): seeded random programs of every primitive type crossing the
 view volume and user clip planes, under perspective and ortho projections, filled and in
 glPolygonMode GL_LINE / GL_POINT, unlit and lit (emission and ambient only, the colour
 exact before clipping), GL_3D_COLOR_TEXTURE and GL_4D_COLOR_TEXTURE: every window
@@ -34,7 +34,7 @@ def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: 
              flags: bool = False, persp: bool = False):
     """draw(GL) -> feedback records [(token, (n, k) float32)] of one random program:
     perspective (crossing the near/far and side planes) or ortho with up to ``planes`` user
-    clip planes; ``flags``: random glEdgeFlag calls (Mesa then drops records, §28.9)."""
+    clip planes; ``flags``: random glEdgeFlag calls (Mesa then drops records, §28.1)."""
 
     def draw(GL):
         rng = np.random.default_rng(seed)
@@ -49,13 +49,13 @@ def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: 
         if persp:
             GL.glTranslatef(0.0, 0.0, -3.0)
         # user planes set under an identity modelview: their clip-space equations exact
-        # under the ortho projection (Mesa's float inverse matrices are not modelled, §28.9)
+        # under the ortho projection (Mesa's float inverse matrices are not modelled, §28.1)
         for p in range(0 if persp else min(int(rng.integers(1, 4)), planes)):
             GL.glClipPlane(GL.GL_CLIP_PLANE0 + p,
                            [float(x) for x in np.r_[rng.uniform(-1, 1, 3), rng.uniform(-.5, .5)]])
             GL.glEnable(GL.GL_CLIP_PLANE0 + p)
         GL.glRotatef(float(rng.uniform(0, 360)), *(float(x) for x in rng.uniform(-1, 1, 3)))
-        # a complete texture on unit 0: Mesa applies the texture matrix only then (§28.9)
+        # a complete texture on unit 0: Mesa applies the texture matrix only then (§28.1)
         GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
         GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA,
                         GL.GL_UNSIGNED_BYTE, bytes([255] * 4))
@@ -139,7 +139,7 @@ def test_clipped_feedback_is_mesas(lit, fbtype, pmode, persp, seed):
 
 
 #: programs whose clipper-made vertices' POSITIONS differ from Mesa's by 1-2 ulp (a t one
-#: ulp off, and so their colours too): not the attribute interpolation; open (§28.9)
+#: ulp off, and so their colours too): not the attribute interpolation; open (§28.1)
 KNOWN_POSITION_ULPS = {37, 62, 69}
 
 

@@ -542,7 +542,7 @@ def _clip_polygons(clip: np.ndarray, t: np.ndarray, bits: np.ndarray, edges: np.
     flags (K, M), edge flags (K, M: the edge from vertex k to k + 1) and counts. With
     ``attrs`` (N, A) per-vertex attributes, also their polygons' values (K, M, A) and which
     vertices the clipper made (K, M): each new one draw_pipe_clip's interp_attr in float32,
-    out + t·(in − out) from the current (already cut) pair, plane by plane (§28.9)."""
+    out + t·(in − out) from the current (already cut) pair, plane by plane (§28.1)."""
     K, P = t.shape[0], planes.shape[0]
     M = 3 + P
     rows = np.arange(K)
