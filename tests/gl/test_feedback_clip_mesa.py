@@ -161,3 +161,34 @@ def test_many_clipped_programs_are_mesas():
         made += int((np.isin(b[:, 0], [0.0, W]) | np.isin(b[:, 1], [0.0, W])).sum())
     assert differ <= KNOWN_POSITION_ULPS, f"new differences: {sorted(differ - KNOWN_POSITION_ULPS)}"
     assert total > 3000 and made > 300, (total, made)
+
+
+def test_texture_matrix_applies_in_feedback_only_while_unit_0_textures():
+    """Mesa's fixed-function vertex program multiplies by the texture matrix only while the
+    unit has a (complete, enabled) texture: feedback reports the raw coordinates before
+    glEnable(GL_TEXTURE_2D), the transformed ones after (a float matrix, exact products)."""
+    def draw(GL):
+        GL.glMatrixMode(GL.GL_TEXTURE)
+        GL.glLoadMatrixf(np.array([[0, 2, 0, 0], [-1, 0, 0, 0], [0, 0, 0.5, 0],
+                                   [0.25, 0, 0, 1]], np.float32))
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA,
+                        GL.GL_UNSIGNED_BYTE, bytes([255] * 4))
+        GL.glFeedbackBuffer(1000, GL.GL_3D_COLOR_TEXTURE)
+        GL.glRenderMode(GL.GL_FEEDBACK)
+        for on in (False, True):
+            if on:
+                GL.glEnable(GL.GL_TEXTURE_2D)
+            GL.glBegin(GL.GL_POINTS)
+            GL.glTexCoord4f(1.0, 0.5, 2.0, 1.0)
+            GL.glVertex3f(0.1, 0.2, 0.0)
+            GL.glEnd()
+        return [(int(r[0]), np.array([np.r_[v.vertex, v.color, v.texture] for v in r[1:]],
+                                     np.float32)) for r in GL.glRenderMode(GL.GL_RENDER)]
+
+    ours, theirs = _both(draw)
+    a, b, bad = _differ(ours, theirs)
+    assert b[0, 7:].tolist() == [1.0, 0.5, 2.0, 1.0]
+    assert b[1, 7:].tolist() == [0.25 - 0.5, 2.0, 1.0, 1.0]
+    assert not bad.any(), (a.tolist(), b.tolist())

@@ -1137,12 +1137,14 @@ _current: Context | None = None
 
 def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
     """(N, 4) texture coordinates for feedback: after texgen and the texture matrix when
-    texturing, else the vertices' own (or the current one) through the texture matrix —
-    llvmpipe reports them either way (measured)."""
+    texturing, else the vertices' own (or the current one) — llvmpipe reports them either
+    way, through unit 0's texture matrix only while unit 0 textures (Mesa's _TexMatEnabled;
+    measured, docs/GL-SEMANTICS.md §28.1)."""
     from phong.gl import _arrays, _multitex
 
     n = obj.shape[0]
-    if _multitex.enabled_units(ctx):   # unit 0's, after its texgen and matrix
+    units = _multitex.enabled_units(ctx)
+    if units:   # unit 0's, after its texgen and matrix
         eye, _ = vertex.homogeneous(obj, ctx.modelview, ctx.projection)
         tc = _texture.texcoords(ctx, given, n, obj, eye, normals)
         if tc is not None:
@@ -1154,7 +1156,7 @@ def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
         g = np.asarray(given, np.float64).reshape(n, -1)
         tc = np.tile([0.0, 0.0, 0.0, 1.0], (n, 1))
         tc[:, :g.shape[1]] = g
-    return tc @ _multitex.unit_view(ctx, 0).matrix.T
+    return tc @ _multitex.unit_view(ctx, 0).matrix.T if 0 in units else tc
 
 
 def current() -> Context:
