@@ -31,7 +31,7 @@ def _mesa():
 
 
 def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: int = 3,
-             flags: bool = False, persp: bool = False):
+             flags: bool = False, persp: bool = False, texmat: bool = False):
     """draw(GL) -> feedback records [(token, (n, k) float32)] of one random program:
     perspective (crossing the near/far and side planes) or ortho with up to ``planes`` user
     clip planes; ``flags``: random glEdgeFlag calls (Mesa then drops records, §28.1)."""
@@ -62,6 +62,8 @@ def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: 
         GL.glEnable(GL.GL_TEXTURE_2D)
         GL.glMatrixMode(GL.GL_TEXTURE)
         GL.glLoadIdentity()
+        if texmat:   # a float matrix (glRotatef's bits are not Mesa's on this stack)
+            GL.glLoadMatrixf(rng.uniform(-1, 1, (4, 4)).astype(np.float32))
         GL.glMatrixMode(GL.GL_MODELVIEW)
         if lit:   # no light on: emission + scene ambient × material ambient (exact)
             GL.glEnable(GL.GL_LIGHTING)
@@ -136,6 +138,17 @@ def test_clipped_feedback_is_mesas(lit, fbtype, pmode, persp, seed):
     a, b, bad = _differ(ours, theirs)
     assert len(b) > 0
     _check(a, b, bad, lit)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_clipped_feedback_through_a_texture_matrix_is_mesas(seed):
+    """A random glLoadMatrixf texture matrix: llvmpipe's float product order (§28.1)."""
+    ours, theirs = _both(_program(300 + seed, False, "GL_4D_COLOR_TEXTURE",
+                                  ("GL_FILL", "GL_LINE")[seed % 2], persp=seed < 3,
+                                  texmat=True))
+    a, b, bad = _differ(ours, theirs)
+    assert len(b) > 0
+    _check(a, b, bad, False)
 
 
 #: programs whose clipper-made vertices' POSITIONS differ from Mesa's by 1-2 ulp (a t one

@@ -1146,7 +1146,7 @@ def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
     units = _multitex.enabled_units(ctx)
     if units:   # unit 0's, after its texgen and matrix
         eye, _ = vertex.homogeneous(obj, ctx.modelview, ctx.projection)
-        tc = _texture.texcoords(ctx, given, n, obj, eye, normals)
+        tc = _texture.texcoords(ctx, given, n, obj, eye, normals, mesa=True)
         if tc is not None:
             return np.asarray(tc[:, :4], np.float64)
     if isinstance(given, list):   # per unit (phong.gl._multitex): unit 0's
@@ -1156,7 +1156,9 @@ def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
         g = np.asarray(given, np.float64).reshape(n, -1)
         tc = np.tile([0.0, 0.0, 0.0, 1.0], (n, 1))
         tc[:, :g.shape[1]] = g
-    return tc @ _multitex.unit_view(ctx, 0).matrix.T if 0 in units else tc
+    if 0 not in units:
+        return tc
+    return _texture.mesa_matrix_product(tc, _multitex.unit_view(ctx, 0).matrix).astype(np.float64)
 
 
 def current() -> Context:

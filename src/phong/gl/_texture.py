@@ -1182,11 +1182,27 @@ def set_attrib(ctx, saved) -> None:
     ctx._texgen = texgen   # the (restored) active unit's
 
 
-def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None):
+def mesa_matrix_product(tc: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """(n, 4) m·tc as llvmpipe's fixed-function vertex program computes it: the float32
+    matrix, each row s·m0 + t·m1 + r·m2 + q·m3 left to right, every product and sum
+    rounded to float32, not fused (measured in feedback, docs/GL-SEMANTICS.md §28.1)."""
+    tc32 = np.asarray(tc, np.float32)
+    m32 = np.asarray(m, np.float32)
+    out = np.empty(tc32.shape, np.float32)
+    for r in range(4):
+        acc = tc32[:, 0] * m32[r, 0]
+        for c in range(1, 4):
+            acc = acc + tc32[:, c] * m32[r, c]
+        out[:, r] = acc
+    return out
+
+
+def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None, mesa: bool = False):
     """The (n, 4·U) texture coordinates of a draw's vertices, 4 per unit up to the last
     enabled one (U), after each unit's texgen (§2.11.4, when obj / eye / normals are
     given) and texture matrix, or None when no unit textures. ``given``: None (every
-    unit's current coordinates), unit 0's (n, 4), or a list of (n, 4) / None per unit."""
+    unit's current coordinates), unit 0's (n, 4), or a list of (n, 4) / None per unit.
+    ``mesa``: the texture matrix product in llvmpipe's float order (feedback)."""
     from phong.gl import _arrays, _multitex, _texgen
 
     units = _multitex.enabled_units(ctx)
@@ -1204,7 +1220,9 @@ def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None):
         if obj is not None and _texgen.enabled(ctx, view):
             tc = _texgen.generate(ctx, tc, obj, eye, normals, view)
         m = view.matrix
-        if not np.array_equal(m, np.eye(4)):
+        if mesa:
+            tc = mesa_matrix_product(tc, m)
+        elif not np.array_equal(m, np.eye(4)):
             tc = tc @ m.T
         out[:, 4 * u:4 * u + 4] = tc
     return out
