@@ -62,8 +62,10 @@ def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: 
         GL.glEnable(GL.GL_TEXTURE_2D)
         GL.glMatrixMode(GL.GL_TEXTURE)
         GL.glLoadIdentity()
-        if texmat:   # a float matrix (glRotatef's bits are not Mesa's on this stack)
+        if texmat:   # a float matrix, then glRotatef / glTranslatef on it (Mesa's float bits)
             GL.glLoadMatrixf(rng.uniform(-1, 1, (4, 4)).astype(np.float32))
+            GL.glRotatef(float(rng.uniform(0, 360)), *(float(x) for x in rng.uniform(-1, 1, 3)))
+            GL.glTranslatef(*(float(x) for x in rng.uniform(-1, 1, 3)))
         GL.glMatrixMode(GL.GL_MODELVIEW)
         if lit:   # no light on: emission + scene ambient × material ambient (exact)
             GL.glEnable(GL.GL_LIGHTING)
@@ -142,7 +144,8 @@ def test_clipped_feedback_is_mesas(lit, fbtype, pmode, persp, seed):
 
 @pytest.mark.parametrize("seed", range(6))
 def test_clipped_feedback_through_a_texture_matrix_is_mesas(seed):
-    """A random glLoadMatrixf texture matrix: llvmpipe's float product order (§28.1)."""
+    """A random texture matrix (glLoadMatrixf, glRotatef, glTranslatef): Mesa's float
+    matrix bits and llvmpipe's float product order (§28.1)."""
     ours, theirs = _both(_program(300 + seed, False, "GL_4D_COLOR_TEXTURE",
                                   ("GL_FILL", "GL_LINE")[seed % 2], persp=seed < 3,
                                   texmat=True))

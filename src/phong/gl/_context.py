@@ -1158,7 +1158,7 @@ def _feedback_texcoords(ctx: Context, given, obj, normals) -> np.ndarray:
         tc[:, :g.shape[1]] = g
     if 0 not in units:
         return tc
-    return _texture.mesa_matrix_product(tc, _multitex.unit_view(ctx, 0).matrix).astype(np.float64)
+    return _texture.mesa_matrix_product(tc, _multitex.mesa_matrix(ctx, 0)).astype(np.float64)
 
 
 def current() -> Context:

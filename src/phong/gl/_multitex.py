@@ -197,6 +197,15 @@ class UnitView:
         self.caps, self.matrix, self.texgen = caps, matrix, texgen
 
 
+def mesa_matrix(ctx, u: int) -> np.ndarray:
+    """Unit u's texture matrix as Mesa keeps it (float32 bits of its own matrix code)."""
+    st = getattr(ctx, "_multitex", None)
+    if st is None or u == st.active:
+        return _mm.top(ctx, C.GL_TEXTURE)
+    x = st.units.get(u)
+    return np.eye(4, dtype=np.float32) if x is None else x.stack32[-1]
+
+
 def unit_view(ctx, u: int) -> UnitView:
     """Unit u's values (``texgen`` None: the default texgen state)."""
     st = getattr(ctx, "_multitex", None)

@@ -1221,7 +1221,7 @@ def texcoords(ctx, given, n: int, obj=None, eye=None, normals=None, mesa: bool =
             tc = _texgen.generate(ctx, tc, obj, eye, normals, view)
         m = view.matrix
         if mesa:
-            tc = mesa_matrix_product(tc, m)
+            tc = mesa_matrix_product(tc, _multitex.mesa_matrix(ctx, u))
         elif not np.array_equal(m, np.eye(4)):
             tc = tc @ m.T
         out[:, 4 * u:4 * u + 4] = tc
