@@ -58,6 +58,7 @@ from phong.pipeline.raster.tables import (
     TRI,
     V_XW,
     V_YW,
+    VMAP,
 )
 from phong.runtime.jit import helper, smax, smin
 from phong.runtime.layout import Layout
@@ -1158,7 +1159,11 @@ def _fragment_rgba(attr, i0, i1, i2, prov, flat, split, b0, b1, b2, fogc, fogmod
 #: Columns of a texturing kernel's entry table after the raster entry's (ENTRY_COLS):
 #: the float32 window x, y of the setup vertices (TAB_XY + 2r, + 2r + 1), unsnapped.
 TAB_XY = ENTRY_COLS
-TAB_COLS = ENTRY_COLS + 6
+#: then unit 0's level-of-detail planes, set up once per entry (_entry_st_planes): the
+#: (dadx, dady, c) of 1/w, s·(1/w), t·(1/w) and q·(1/w) (TAB_PL + 3n ..), and whether q
+#: is 1 at every vertex (TAB_PL + 12)
+TAB_PL = ENTRY_COLS + 6
+TAB_COLS = ENTRY_COLS + 19
 
 
 @helper
@@ -1226,6 +1231,79 @@ def _st_plane(tab, le, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12,
         else:
             out2 = v
     return f(out1 / out0), f(out2 / out0)
+
+
+@njit(cache=True, inline="always")
+def _plane_coef(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20):
+    """_plane_at's (dadx, dady, c), float32: the plane set up once."""
+    half = np.float32(0.5)
+    da01 = a0 - a1
+    da20 = a2 - a0
+    dadx = da01 * pdy20 - da20 * pdy01
+    dady = da20 * pdx01 - da01 * pdx20
+    c = a0 - (dadx * (x0 - half) + dady * (y0 - half))
+    return dadx, dady, c
+
+
+@njit(cache=True, inline="always")
+def _plane_eval(tab, le, col, fi, fj):
+    """The plane in tab[le, col..col + 2] at pixel (fi, fj): fma(dady, j, fma(dadx, i, c)),
+    as _plane_at."""
+    ax = np.float32(tab[le, col] * fi + tab[le, col + 2])
+    return np.float32(tab[le, col + 1] * fj + np.float64(ax))
+
+
+@helper
+def _entry_st_planes(tab, le, tcoord, v0, v1, v2):
+    """Unit 0's level-of-detail planes of entry le (after _entry_setup and _entry_xy) into
+    tab[le, TAB_PL..]: what _st_quad sets up, bit for bit, once per entry instead of per
+    quad."""
+    f = np.float32
+    m00, m01, m02 = tab[le, VMAP], tab[le, VMAP + 1], tab[le, VMAP + 2]
+    m10, m11, m12 = tab[le, VMAP + 3], tab[le, VMAP + 4], tab[le, VMAP + 5]
+    m20, m21, m22 = tab[le, VMAP + 6], tab[le, VMAP + 7], tab[le, VMAP + 8]
+    x0, y0 = f(tab[le, TAB_XY]), f(tab[le, TAB_XY + 1])
+    x1, y1 = f(tab[le, TAB_XY + 2]), f(tab[le, TAB_XY + 3])
+    x2, y2 = f(tab[le, TAB_XY + 4]), f(tab[le, TAB_XY + 5])
+    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
+    ooa = f(1.0) / (dx01 * dy20 - dy01 * dx20)
+    pdy20, pdy01, pdx01, pdx20 = dy20 * ooa, dy01 * ooa, dx01 * ooa, dx20 * ooa
+    w0, w1, w2 = f(tab[le, INV_W]), f(tab[le, INV_W + 1]), f(tab[le, INV_W + 2])
+    dx, dy, c = _plane_coef(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20)
+    tab[le, TAB_PL], tab[le, TAB_PL + 1], tab[le, TAB_PL + 2] = dx, dy, c
+    unit_q = tcoord[v0, 3] == 1.0 and tcoord[v1, 3] == 1.0 and tcoord[v2, 3] == 1.0
+    tab[le, TAB_PL + 12] = 1.0 if unit_q else 0.0
+    for n in range(1 if unit_q else 0, 3):
+        col = 3 if n == 0 else n - 1
+        c0, c1, c2 = f(tcoord[v0, col]), f(tcoord[v1, col]), f(tcoord[v2, col])
+        a0 = f(f(m00 * c0) + f(m01 * c1) + f(m02 * c2)) * w0
+        a1 = f(f(m10 * c0) + f(m11 * c1) + f(m12 * c2)) * w1
+        a2 = f(f(m20 * c0) + f(m21 * c1) + f(m22 * c2)) * w2
+        dx, dy, c = _plane_coef(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20)
+        k = TAB_PL + 3 * (n if n > 0 else 3)   # s: +3, t: +6, q: +9
+        tab[le, k], tab[le, k + 1], tab[le, k + 2] = dx, dy, c
+
+
+@njit(cache=True, inline="always")
+def _st_quad_planes(tab, le, qx, qy):
+    """_st_quad from the planes _entry_st_planes kept: (s0, t0, sx, tx, sy, ty)."""
+    f = np.float32
+    rq0 = f(1.0) / _plane_eval(tab, le, TAB_PL, qx, qy)
+    rqx = f(1.0) / _plane_eval(tab, le, TAB_PL, qx + 1.0, qy)
+    rqy = f(1.0) / _plane_eval(tab, le, TAB_PL, qx, qy + 1.0)
+    s0 = _plane_eval(tab, le, TAB_PL + 3, qx, qy) * rq0
+    sx = _plane_eval(tab, le, TAB_PL + 3, qx + 1.0, qy) * rqx
+    sy = _plane_eval(tab, le, TAB_PL + 3, qx, qy + 1.0) * rqy
+    t0 = _plane_eval(tab, le, TAB_PL + 6, qx, qy) * rq0
+    tx = _plane_eval(tab, le, TAB_PL + 6, qx + 1.0, qy) * rqx
+    ty = _plane_eval(tab, le, TAB_PL + 6, qx, qy + 1.0) * rqy
+    if tab[le, TAB_PL + 12] == 0.0:
+        q0 = _plane_eval(tab, le, TAB_PL + 9, qx, qy) * rq0
+        qx0 = _plane_eval(tab, le, TAB_PL + 9, qx + 1.0, qy) * rqx
+        qy0 = _plane_eval(tab, le, TAB_PL + 9, qx, qy + 1.0) * rqy
+        s0, sx, sy = f(s0 / q0), f(sx / qx0), f(sy / qy0)
+        t0, tx, ty = f(t0 / q0), f(tx / qx0), f(ty / qy0)
+    return s0, t0, sx, tx, sy, ty
 
 
 @njit(cache=True, inline="always")

@@ -54,6 +54,7 @@ from phong.pipeline.fragment import (
     _aos,
     _combine,
     _coord88,
+    _entry_st_planes,
     _entry_xy,
     _fetch,
     _lerp8,
@@ -61,7 +62,7 @@ from phong.pipeline.fragment import (
     _lod_levels,
     _nearest8,
     _shade_at,
-    _st_quad,
+    _st_quad_planes,
     _texel,
     _texel_f,
     _texenv,
@@ -218,6 +219,10 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                     if not done[le]:
                         _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
                         _entry_xy(items[e], stris, verts, tab, le)
+                        if lod:
+                            t = np.int64(tab[le, TRI])
+                            _entry_st_planes(tab, le, tcoord, tris[t, 0], tris[t, 1],
+                                             tris[t, 2])
                         done[le] = True
                     m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
                     t = np.int64(tab[le, TRI])
@@ -232,18 +237,14 @@ def texel_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
                 if lod:  # λ once per 2×2 quad (see phong.pipeline.fragment._shade_at)
                     qx = np.float64(i & ~1)
                     qy = np.float64(j & ~1)
-                    s0, t0, sx, tx, sy, ty = _st_quad(tab, le, tcoord, v0, v1, v2, qx, qy,
-                                                      m00, m01, m02, m10, m11, m12, m20, m21,
-                                                      m22)
+                    s0, t0, sx, tx, sy, ty = _st_quad_planes(tab, le, qx, qy)
                     dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                     dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                     rho2 = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
                     lv0, lv1, wmip, filt = _lod_levels(tops, tenv, np.float32(rho2))
                     if minmag and filt == 0:   # fragment._unit_texel: the quad beside
                         qn = np.float64((i & ~1) ^ 2)
-                        s0, t0, sx, tx, sy, ty = _st_quad(tab, le, tcoord, v0, v1, v2, qn,
-                                                          qy, m00, m01, m02, m10, m11, m12,
-                                                          m20, m21, m22)
+                        s0, t0, sx, tx, sy, ty = _st_quad_planes(tab, le, qn, qy)
                         dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                         dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                         rn = max(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
@@ -364,6 +365,10 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                     if not done[le]:
                         _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
                         _entry_xy(items[e], stris, verts, tab, le)
+                        if lod:
+                            t = np.int64(tab[le, TRI])
+                            _entry_st_planes(tab, le, tcoord, otris[t, 0], otris[t, 1],
+                                             otris[t, 2])
                         done[le] = True
                     for c in range(TAB_COLS):
                         tab0[0, c] = tab[le, c]
@@ -413,9 +418,7 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                             wmip, filt = lam[slot, 2], lam[slot, 3]
                         else:
                             qx, qy = np.float64(qxi), np.float64(qyi)
-                            s0, t0, sx, tx, sy, ty = _st_quad(tab0, 0, tcoord, v0i, v1i, v2i,
-                                                              qx, qy, m00, m01, m02, m10,
-                                                              m11, m12, m20, m21, m22)
+                            s0, t0, sx, tx, sy, ty = _st_quad_planes(tab0, 0, qx, qy)
                             dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                             dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                             rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
