@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong.gl import _compressed
+from phong.gl import _compressed_formats as _compressed
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail, enum_arg
