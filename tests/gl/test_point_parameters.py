@@ -45,7 +45,8 @@ def program(GL):
     return out
 
 
-def test_state_and_errors_as_mesa():
+def _on_both(prog):
+    """prog(GL)'s result on phong.gl and on Mesa llvmpipe, each in a fresh 8×8 context."""
     from phong.reference import mesa
 
     ok, why = mesa.available()
@@ -53,9 +54,13 @@ def test_state_and_errors_as_mesa():
         pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
     with mesa.MesaSession(8, 8):
         gl, _, _ = mesa.modules()
-        theirs = program(gl)
+        theirs = prog(gl)
     phong.gl.Context(8, 8)
-    ours = program(phong.gl.GL)
+    return prog(phong.gl.GL), theirs
+
+
+def test_state_and_errors_as_mesa():
+    ours, theirs = _on_both(program)
     assert ours == theirs
 
 
@@ -74,16 +79,7 @@ def pushed(GL):
 
 
 def test_push_attrib_point_bit_as_mesa():
-    from phong.reference import mesa
-
-    ok, why = mesa.available()
-    if not ok:
-        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
-    with mesa.MesaSession(8, 8):
-        gl, _, _ = mesa.modules()
-        theirs = pushed(gl)
-    phong.gl.Context(8, 8)
-    ours = pushed(phong.gl.GL)
+    ours, theirs = _on_both(pushed)
     assert ours == theirs
     assert ours[0][0] == 1.5 and ours[1][0] == 4.0   # restored / kept
 
