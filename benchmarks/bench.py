@@ -113,7 +113,8 @@ def _compare(a, b) -> tuple[float, float | None, float | None, float | None]:
 
 
 def bench_row(scene: Scene, frames: int, warmup: int, use_gl: bool,
-              glsl: str = "reference") -> Row:
+              glsl: str = "reference", gl_scene: Scene | None = None) -> Row:
+    """phong draws ``scene``, llvmpipe ``gl_scene`` (default the same), alternating."""
     mesh, lights, material, kw = _scenes.phong_args(scene)
     renderer = _renderer(scene.size)
 
@@ -124,7 +125,7 @@ def bench_row(scene: Scene, frames: int, warmup: int, use_gl: bool,
     if use_gl:
         import _llvmpipe
 
-        gl = _llvmpipe.LlvmpipeScene(scene, glsl)
+        gl = _llvmpipe.LlvmpipeScene(gl_scene or scene, glsl)
     try:
         for _ in range(warmup):
             phong_frame()
@@ -295,6 +296,23 @@ def table(rows: list[Row], bandwidth: float) -> str:
                      f"{_fmt(r.ratio, '.2f')}{'×' if r.ratio else ''} | "
                      f"{r.floor_bytes / 1e6:.1f} | {floor:.2f} | {r.phong / floor:.0f}× | "
                      f"{gl_x} |")
+    return "\n".join(lines)
+
+
+def cross_rows(quick: bool = False) -> list[Scene]:
+    """Per-pixel Phong rows whose target is llvmpipe's Gouraud on the same mesh."""
+    if quick:
+        return [Scene(10_000, size=256, shading="phong")]
+    return [Scene(n, shading="phong") for n in (100_000, 1_000_000)]
+
+
+def cross_table(rows: list[Row]) -> str:
+    """phong's per-pixel Phong against llvmpipe's Gouraud, timed alternately in one row."""
+    lines = ["| mesh | ms/frame phong (per-pixel phong) | ms/frame llvmpipe (gouraud) "
+             "| ratio |", "|---|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| sphere {r.triangles:,} tris · {r.scene.size}² | {_fmt(r.phong)} | "
+                     f"{_fmt(r.gl)} | {_fmt(r.ratio, '.2f')}{'×' if r.ratio else ''} |")
     return "\n".join(lines)
 
 
@@ -509,6 +527,19 @@ def main(argv: list[str] | None = None) -> int:
         results.append(r)
         print(f"  {scene.label}: phong {r.phong:.1f} ms, llvmpipe {_fmt(r.gl)} ms, "
               f"ratio {_fmt(r.ratio, '.2f')}", file=sys.stderr, flush=True)
+    cross: list[Row] = []
+    if gl_info is not None:
+        for scene in cross_rows(args.quick):
+            if args.size:
+                scene = dataclasses.replace(scene, size=args.size)
+            if args.only and args.only not in scene.label:
+                continue
+            r = bench_row(scene, args.frames, args.warmup, True, args.glsl,
+                          gl_scene=dataclasses.replace(scene, shading="gouraud"))
+            cross.append(r)
+            print(f"  {scene.label} vs llvmpipe's gouraud: phong {r.phong:.1f} ms, "
+                  f"llvmpipe {_fmt(r.gl)} ms, ratio {_fmt(r.ratio, '.2f')}",
+                  file=sys.stderr, flush=True)
     gl_rows = _glrows.quick_rows(args.size or 256) if args.quick else _glrows.default_rows()
     if args.size:
         gl_rows = [dataclasses.replace(r, size=args.size) for r in gl_rows]
@@ -524,6 +555,11 @@ def main(argv: list[str] | None = None) -> int:
 
     sections = [table(results, bandwidth), "", f"load average after the timed rows: {load_after}", "",
                 "## Scene check (same picture on both sides?)", "", check_table(results), ""]
+    if cross:
+        sections += ["## Per-pixel Phong against llvmpipe's Gouraud (same mesh)", "",
+                     "phong renders per-pixel Phong, llvmpipe fixed-function Gouraud of the "
+                     "same sphere, camera and light, alternating frame by frame in one row "
+                     "(the target of issue 21: ratio <= 1.0).", "", cross_table(cross), ""]
     if gl_results:
         sections += ["## phong.gl geometry (points, lines, buffer objects)", "",
                      f"timed: {_glrows.TIMED}", "", gl_table(gl_results), ""]
@@ -532,7 +568,7 @@ def main(argv: list[str] | None = None) -> int:
     rss: list[dict] = []
     # the timed table first, so a failure below still leaves it on disk
     _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after,
-           gl_results)
+           gl_results, cross)
     if args.startup != "none":
         first = Scene(100_000) if not args.quick else Scene(10_000, size=args.size or 256)
         try:
@@ -575,7 +611,7 @@ def main(argv: list[str] | None = None) -> int:
 
     print("\n".join(sections))
     _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after,
-           gl_results)
+           gl_results, cross)
     title = f"phong vs llvmpipe, {threads} threads, median of {args.frames} frames"
     if plot(results, args.out / "bench.png", title):
         print(f"\nwrote {args.out / 'bench.md'}, {args.out / 'bench.png'}, "
@@ -584,7 +620,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _write(out: Path, header, sections, results, startup, rss, threads, gl_info, args,
-           load_after, gl_results=()) -> None:
+           load_after, gl_results=(), cross=()) -> None:
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.md").write_text("\n".join(header) + "\n" + "\n".join(sections) + "\n")
     (out / "bench.json").write_text(json.dumps(dict(
@@ -592,6 +628,7 @@ def _write(out: Path, header, sections, results, startup, rss, threads, gl_info,
         load_start=header[2], cpu=header[3], simd=header[4], bandwidth=header[5],
         load_after=load_after, rows=[r.as_dict() for r in results],
         gl_rows=[r.as_dict() for r in gl_results],
+        cross_rows=[r.as_dict() for r in cross],
         startup=startup, rss=rss), indent=1))
 
 

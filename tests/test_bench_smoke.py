@@ -65,6 +65,10 @@ def test_quick_bench_runs(tmp_path):
     for row in data["rows"]:
         assert row["scene"]["label"] in md
         assert len(row["phong_ms"]) == 1 and row["phong_median_ms"] > 0
+    (cross,) = data["cross_rows"]   # per-pixel phong against llvmpipe's gouraud, one row
+    assert cross["scene"]["shading"] == "phong" and cross["gl_median_ms"] > 0
+    assert abs(cross["coverage_phong"] - cross["coverage_gl"]) < 0.01   # the same sphere
+    assert "Per-pixel Phong against llvmpipe's Gouraud" in md
     gl_labels = " ".join(r["label"] for r in data["gl_rows"])
     for kind in ("textured sphere", "fogged sphere", "blended spheres"):   # issue 18's rows
         assert f"gl {kind}" in gl_labels
