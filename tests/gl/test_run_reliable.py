@@ -141,12 +141,21 @@ def test_memory_does_not_grow_with_the_frame_count(tmp_path):
     assert p40 - p5 < 4 * frame_bytes, (p5, p40)   # kept frames would add 35 × 256 KiB
 
 
+def _terminal_sigint() -> None:
+    """In the child before exec: SIGINT at its default, as under a terminal's Ctrl-C. A test
+    runner started as a background job of a non-interactive shell has SIGINT ignored, and
+    an ignored signal stays ignored across exec (Python then installs no KeyboardInterrupt
+    handler: ``phong run`` rightly keeps running)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_ctrl_c_stops_cleanly_with_the_frames_so_far(tmp_path):
     prog = counting(tmp_path, idle="time.sleep(0.05)")
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
     proc = subprocess.Popen([sys.executable, "-m", "phong", "run", str(prog), "--frames",
                              "100000", "-o", str(tmp_path / "f.png")], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_terminal_sigint)
     try:
         deadline = time.monotonic() + 120
         while not (tmp_path / "f_0002.png").exists():
