@@ -215,9 +215,10 @@ def _ordered_fragments(ctx, st: _State, x: np.ndarray, y: np.ndarray, rgba, z,
         fcoords[:, 1] = (y - box[1]).astype(_F32) + _F32(0.5)
         fcoords[:, 1] /= _F32(box[3])
         fcoords[:, 3] = 1
+    tcol, tcol0 = fragment.window_texels(tex, tlev, tops, tenv, coords, fcoords, x.shape[0])
     fragment.window_fragments(y * ctx.width + x, x, y, rgba, z, st.ops, st.fp, func, write,
                               np.array(st.color_mask, np.bool_), ctx.depth.reshape(-1),
-                              ctx.color, stencil, tex, tlev, tops, tenv, coords, fcoords)
+                              ctx.color, stencil, tops, tenv, tcol, tcol0)
 
 
 def bitmap_z(zw: float) -> np.float32:

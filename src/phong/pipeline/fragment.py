@@ -1625,10 +1625,32 @@ def _write_color(p, r, g, b, a, eight, ops, mask, color):
         color[p, 3] = np.float32(oa / 255.0)
 
 
+# Pixel rectangles' texels (window_texels) are compiled apart from their fragments'
+# operations (window_fragments), each sampler once, behind calls LLVM may keep: a cold
+# compile of one big kernel with every sampler inlined twice took minutes and gigabytes
+# (docs/PERFORMANCE.md, winfrag). The samplers are the shared ones, unchanged.
+
+
+@njit(cache=True, error_model="numpy")
+def _window_sample(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
+    """_texel's level sample, compiled once for the pixel path: _sample3 for a 3D
+    texture, else _sample (8-bit values)."""
+    if tops[T_DIM] == 3:
+        return _sample3(tex, tlev, lv, filt, tops, tenv, s, t, r, c)
+    return _sample(tex, tlev, lv, filt, tops, tenv, s, t, c)
+
+
+@njit(cache=True, error_model="numpy")
+def _window_sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
+    """_texel_f's level sample (_sample_f), compiled once for the pixel path."""
+    return _sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c)
+
+
 @njit(cache=True, inline="always")
 def _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol):
     """tcol[u] ← unit u's texel at (s, t, r, q) for a pixel rectangle's fragment: λ = −∞
-    (magnified: the base level) unless a min lod / bias moves it (measured, §18)."""
+    (magnified: the base level) unless a min lod / bias moves it (measured, §18). The
+    filters are _texel's and _texel_f's, step for step, on _window_sample(_f)."""
     kk = np.float32(1.0 / 255.0)
     q = np.float64(cq)
     s = np.float32(np.float64(cs) / q)
@@ -1647,42 +1669,72 @@ def _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol):
     if not _aos(tops[u]):   # llvmpipe's float sampler (non-simple wraps, §14)
         fpart = (_lod_fpart(tops[u], tenv[u], np.float32(0.0)) if lv0 != lv1
                  else np.float32(0.0))
-        for c in range(4):
-            tcol[u, c] = _texel_f(tex, tlev, tops[u], tenv[u], s, t, rq, lv0 + base,
-                                  lv1 + base, fpart, filt, c)
+        for c in range(4):   # _texel_f
+            v = _window_sample_f(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
+            if fpart > 0:
+                v = _lerp_f(fpart, v, _window_sample_f(tex, tlev, lv1 + base, filt, tops[u],
+                                                       tenv[u], s, t, rq, c))
+            tcol[u, c] = v
         return
-    for c in range(4):
-        tcol[u, c] = np.float32(_texel(tex, tlev, tops[u], tenv[u], s, t, lv0 + base,
-                                       lv1 + base, wmip, filt, c, rq)) * kk
+    for c in range(4):   # _texel
+        v8 = _window_sample(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
+        if wmip > 0:
+            v8 = _lerp8(wmip, v8, _window_sample(tex, tlev, lv1 + base, filt, tops[u],
+                                                 tenv[u], s, t, rq, c))
+        tcol[u, c] = np.float32(v8) * kk
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def window_texels(tex, tlev, tops, tenv, coords, fcoords, n):
+    """The texels of a pixel rectangle's n fragments (glBitmap, glDrawPixels,
+    glCopyPixels), as llvmpipe samples them (measured, docs/GL-SEMANTICS.md §18): each
+    enabled unit's at its coordinates coords[u] = (s, t, r, q), one for all fragments,
+    filtered at λ = −∞ (magnified: the base level) — unless fcoords (n, 4) gives unit 0's
+    own per fragment (a bitmap under a texture matrix). tex, tlev, tops, tenv the units
+    as pack_texture gives them. Returns (tcol, tcol0): tcol (max(units, 8), 4) float32
+    every unit's texel (zero for a unit off), tcol0 (n, 4) unit 0's per fragment (or
+    empty) — window_fragments' inputs."""
+    tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
+    per_fragment = (fcoords.shape[0] == n and n > 0 and tops.shape[0] > 0
+                    and tops[0, T_ON] != 0)
+    tcol0 = np.zeros((n if per_fragment else 0, 4), np.float32)
+    for u in range(tops.shape[0]):
+        if tops[u, T_ON] == 0:
+            continue
+        own = per_fragment and u == 0
+        for k in range(n if own else 1):
+            if own:
+                cs, ct, cr, cq = fcoords[k, 0], fcoords[k, 1], fcoords[k, 2], fcoords[k, 3]
+            else:
+                cs, ct, cr, cq = coords[u, 0], coords[u, 1], coords[u, 2], coords[u, 3]
+            _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol)
+            if own:
+                for c in range(4):
+                    tcol0[k, c] = tcol[0, c]
+    return tcol, tcol0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def window_fragments(pix, x, y, rgba, z, ops, fp, func, write, mask, depth, color, stencil,
-                     tex, tlev, tops, tenv, coords, fcoords):
+                     tops, tenv, tcol, tcol0):
     """Window fragments that come with their colour and depth (glBitmap, glDrawPixels,
     glCopyPixels: GL 2.1 §3.6–3.7) through texturing, fog and GL's per-fragment
     operations in order, one after another: texture units → fog → scissor → alpha test
     → stencil → depth → blend or logic op → colour mask (the ordered path's tail; the
     stencil face is the caller's, in the OPS row's front slot). pix (N,) the pixel index,
     x and y its column and row, rgba (N, 4) float32 clamped, z (N,) float32; fp the
-    FOG_PARAMS row; tex, tlev, tops, tenv the units as pack_texture gives them, coords
-    (units, 4) each unit's (s, t, r, q); fcoords (N, 4) unit 0's own (s, t, r, q) per
-    fragment, or empty. As llvmpipe draws these rectangles (measured,
-    docs/GL-SEMANTICS.md §18): a unit's coordinates are one for all fragments unless
-    fcoords gives unit 0's (a bitmap under a texture matrix), each texel filtered at
-    λ = −∞ (magnified: the base level), and the fog coordinate is 0."""
-    tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
+    FOG_PARAMS row; tops, tenv the units as pack_texture gives them, tcol and tcol0 their
+    texels as window_texels gives them (tcol0 (N, 4) unit 0's per fragment, or empty).
+    As llvmpipe draws these rectangles (measured, docs/GL-SEMANTICS.md §18) the fog
+    coordinate is 0."""
+    tcol = tcol.copy()
     prim = np.zeros(4, np.float32)
     textured = False
-    per_fragment = fcoords.shape[0] == pix.shape[0] and pix.shape[0] > 0
     for u in range(tops.shape[0]):
-        if tops[u, T_ON] == 0:
-            continue
-        textured = True
-        if not (per_fragment and u == 0):
-            _window_texel(tex, tlev, tops, tenv, u, coords[u, 0], coords[u, 1], coords[u, 2],
-                          coords[u, 3], tcol)
-    per_fragment = per_fragment and tops[0, T_ON] != 0
+        if tops[u, T_ON] != 0:
+            textured = True
+    per_fragment = (tcol0.shape[0] == pix.shape[0] and pix.shape[0] > 0
+                    and tops.shape[0] > 0 and tops[0, T_ON] != 0)
     fogmode = ops[O_FOG]
     f = np.float32(1.0)
     fr = fg = fb = np.float32(0.0)
@@ -1698,8 +1750,8 @@ def window_fragments(pix, x, y, rgba, z, ops, fp, func, write, mask, depth, colo
             continue
         r, g, b, a = rgba[k, 0], rgba[k, 1], rgba[k, 2], rgba[k, 3]
         if per_fragment:
-            _window_texel(tex, tlev, tops, tenv, 0, fcoords[k, 0], fcoords[k, 1],
-                          fcoords[k, 2], fcoords[k, 3], tcol)
+            for c in range(4):
+                tcol[0, c] = tcol0[k, c]
         if textured:
             prim[0], prim[1], prim[2], prim[3] = r, g, b, a
             for u in range(tops.shape[0]):
