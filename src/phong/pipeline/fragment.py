@@ -916,6 +916,27 @@ def _texel_f(tex, tlev, tops, tenv, s, t, r, lv0, lv1, fpart, filt, c):
     return v
 
 
+# The level samples behind a call (not inlined) for the kernels that take a texel per
+# fragment one at a time (the ordered path's _unit_texel, pixel rectangles'
+# window_texels): inlined, each sampler's fetch and wrap branches made a cold compile
+# take minutes and gigabytes (docs/PERFORMANCE.md, winfrag). Same values as _texel /
+# _texel_f, which inline the samplers for the tile kernels.
+
+
+@njit(cache=True, error_model="numpy")
+def _level_sample(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
+    """_texel's level sample: _sample3 for a 3D texture, else _sample (8-bit values)."""
+    if tops[T_DIM] == 3:
+        return _sample3(tex, tlev, lv, filt, tops, tenv, s, t, r, c)
+    return _sample(tex, tlev, lv, filt, tops, tenv, s, t, c)
+
+
+@njit(cache=True, error_model="numpy")
+def _level_sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
+    """_texel_f's level sample (_sample_f)."""
+    return _sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c)
+
+
 @njit(cache=True, inline="always")
 def _exponent(x):
     """floor(log2(x)) and x / 2^that in [1, 2) of a positive float32 (its IEEE fields)."""
@@ -1527,16 +1548,22 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
             if filt_n == 1:
                 filt = 2
     base = tops[T_LBASE]
-    if not _aos(tops):   # llvmpipe's float sampler
+    if not _aos(tops):   # llvmpipe's float sampler: _texel_f on _level_sample_f
         fpart = _lod_fpart(tops, tenv, rho2) if lv0 != lv1 else np.float32(0.0)
         for c in range(4):
-            tcol[u, c] = _texel_f(tex, tlev, tops, tenv, s, t, r, lv0 + base, lv1 + base,
-                                  fpart, filt, c)
+            v = _level_sample_f(tex, tlev, lv0 + base, filt, tops, tenv, s, t, r, c)
+            if fpart > 0:
+                v = _lerp_f(fpart, v, _level_sample_f(tex, tlev, lv1 + base, filt, tops, tenv,
+                                                      s, t, r, c))
+            tcol[u, c] = v
         return
     kk = np.float32(1.0 / 255.0)
-    for c in range(4):
-        tcol[u, c] = np.float32(_texel(tex, tlev, tops, tenv, s, t, lv0 + base, lv1 + base,
-                                       wmip, filt, c, r)) * kk
+    for c in range(4):   # _texel on _level_sample
+        v8 = _level_sample(tex, tlev, lv0 + base, filt, tops, tenv, s, t, r, c)
+        if wmip > 0:
+            v8 = _lerp8(wmip, v8, _level_sample(tex, tlev, lv1 + base, filt, tops, tenv, s, t,
+                                                r, c))
+        tcol[u, c] = np.float32(v8) * kk
 
 
 @njit(cache=True)
@@ -1625,32 +1652,11 @@ def _write_color(p, r, g, b, a, eight, ops, mask, color):
         color[p, 3] = np.float32(oa / 255.0)
 
 
-# Pixel rectangles' texels (window_texels) are compiled apart from their fragments'
-# operations (window_fragments), each sampler once, behind calls LLVM may keep: a cold
-# compile of one big kernel with every sampler inlined twice took minutes and gigabytes
-# (docs/PERFORMANCE.md, winfrag). The samplers are the shared ones, unchanged.
-
-
-@njit(cache=True, error_model="numpy")
-def _window_sample(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
-    """_texel's level sample, compiled once for the pixel path: _sample3 for a 3D
-    texture, else _sample (8-bit values)."""
-    if tops[T_DIM] == 3:
-        return _sample3(tex, tlev, lv, filt, tops, tenv, s, t, r, c)
-    return _sample(tex, tlev, lv, filt, tops, tenv, s, t, c)
-
-
-@njit(cache=True, error_model="numpy")
-def _window_sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
-    """_texel_f's level sample (_sample_f), compiled once for the pixel path."""
-    return _sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c)
-
-
 @njit(cache=True, inline="always")
 def _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol):
     """tcol[u] ← unit u's texel at (s, t, r, q) for a pixel rectangle's fragment: λ = −∞
     (magnified: the base level) unless a min lod / bias moves it (measured, §18). The
-    filters are _texel's and _texel_f's, step for step, on _window_sample(_f)."""
+    filters are _texel's and _texel_f's, step for step, on _level_sample(_f)."""
     kk = np.float32(1.0 / 255.0)
     q = np.float64(cq)
     s = np.float32(np.float64(cs) / q)
@@ -1670,16 +1676,16 @@ def _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol):
         fpart = (_lod_fpart(tops[u], tenv[u], np.float32(0.0)) if lv0 != lv1
                  else np.float32(0.0))
         for c in range(4):   # _texel_f
-            v = _window_sample_f(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
+            v = _level_sample_f(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
             if fpart > 0:
-                v = _lerp_f(fpart, v, _window_sample_f(tex, tlev, lv1 + base, filt, tops[u],
+                v = _lerp_f(fpart, v, _level_sample_f(tex, tlev, lv1 + base, filt, tops[u],
                                                        tenv[u], s, t, rq, c))
             tcol[u, c] = v
         return
     for c in range(4):   # _texel
-        v8 = _window_sample(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
+        v8 = _level_sample(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
         if wmip > 0:
-            v8 = _lerp8(wmip, v8, _window_sample(tex, tlev, lv1 + base, filt, tops[u],
+            v8 = _lerp8(wmip, v8, _level_sample(tex, tlev, lv1 + base, filt, tops[u],
                                                  tenv[u], s, t, rq, c))
         tcol[u, c] = np.float32(v8) * kk
 
