@@ -48,3 +48,24 @@ def both():
         return ours, theirs
 
     return run
+
+
+@pytest.fixture
+def on_both():
+    """``on_both(prog, w=8, h=8)``: prog(GL)'s result on Mesa llvmpipe and on phong.gl, each
+    in a fresh w×h context, as (ours, theirs). For state, query and error programs (no
+    image). A missing Mesa fails the test, never skips it."""
+    from phong.reference import mesa
+
+    ok, why = mesa.available()
+    if not ok:
+        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
+
+    def run(prog, w: int = 8, h: int = 8):
+        with mesa.MesaSession(w, h):
+            gl, _, _ = mesa.modules()
+            theirs = prog(gl)
+        Context(w, h)
+        return prog(phong.gl.GL), theirs
+
+    return run

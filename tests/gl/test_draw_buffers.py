@@ -4,7 +4,6 @@ and the window-system rules (GL 2.1 §4.2.1, Mesa's draw_buffers_error_check) by
 
 import pytest
 
-import phong.gl
 from phong.gl import _missing
 from phong.gl.GL import *
 
@@ -25,18 +24,9 @@ def framebuffer_independent(GL):
     return [_err(GL, n, b) for n, b in cases] + [int(GL.glGetIntegerv(GL.GL_MAX_DRAW_BUFFERS))]
 
 
-def test_framebuffer_independent_errors_as_mesa():
-    from phong.reference import mesa
-
-    ok, why = mesa.available()
-    if not ok:
-        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
-    with mesa.MesaSession(8, 8):
-        gl, _, _ = mesa.modules()
-        theirs = framebuffer_independent(gl)
-    phong.gl.Context(8, 8)
+def test_framebuffer_independent_errors_as_mesa(on_both):
     with pytest.warns(_missing.NoEffectWarning):
-        ours = framebuffer_independent(phong.gl.GL)
+        ours, theirs = on_both(framebuffer_independent)
     assert ours == theirs
 
 

@@ -85,17 +85,8 @@ def program(GL):
     return res
 
 
-def test_state_as_pyopengl_on_mesa():
-    from phong.reference import mesa
-
-    ok, why = mesa.available()
-    if not ok:
-        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
-    with mesa.MesaSession(8, 8):
-        gl, _, _ = mesa.modules()
-        theirs = program(gl)
-    phong.gl.Context(8, 8)
-    ours = program(phong.gl.GL)
+def test_state_as_pyopengl_on_mesa(on_both):
+    ours, theirs = on_both(program)
     bad = [(i, o, t) for i, (o, t) in enumerate(zip(ours, theirs, strict=True)) if o != t]
     assert not bad, bad[:4]
 

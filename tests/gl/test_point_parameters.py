@@ -5,7 +5,6 @@ distance attenuation (docs/GL-SEMANTICS.md §25.2)."""
 import numpy as np
 import pytest
 
-import phong.gl
 from phong.gl.GL import *
 
 PNAMES = ["GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_FADE_THRESHOLD_SIZE",
@@ -45,22 +44,8 @@ def program(GL):
     return out
 
 
-def _on_both(prog):
-    """prog(GL)'s result on phong.gl and on Mesa llvmpipe, each in a fresh 8×8 context."""
-    from phong.reference import mesa
-
-    ok, why = mesa.available()
-    if not ok:
-        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
-    with mesa.MesaSession(8, 8):
-        gl, _, _ = mesa.modules()
-        theirs = prog(gl)
-    phong.gl.Context(8, 8)
-    return prog(phong.gl.GL), theirs
-
-
-def test_state_and_errors_as_mesa():
-    ours, theirs = _on_both(program)
+def test_state_and_errors_as_mesa(on_both):
+    ours, theirs = on_both(program)
     assert ours == theirs
 
 
@@ -78,8 +63,8 @@ def pushed(GL):
     return out
 
 
-def test_push_attrib_point_bit_as_mesa():
-    ours, theirs = _on_both(pushed)
+def test_push_attrib_point_bit_as_mesa(on_both):
+    ours, theirs = on_both(pushed)
     assert ours == theirs
     assert ours[0][0] == 1.5 and ours[1][0] == 4.0   # restored / kept
 

@@ -49,17 +49,8 @@ def managed(GL):
     return out
 
 
-def test_objects_and_errors_as_mesa():
-    from phong.reference import mesa
-
-    ok, why = mesa.available()
-    if not ok:
-        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
-    with mesa.MesaSession(8, 8):
-        gl, _, _ = mesa.modules()
-        theirs = managed(gl)
-    phong.gl.Context(8, 8)
-    ours = managed(phong.gl.GL)
+def test_objects_and_errors_as_mesa(on_both):
+    ours, theirs = on_both(managed)
     assert ours == theirs
 
 
