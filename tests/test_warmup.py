@@ -3,6 +3,7 @@
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from phong.mesh import uv_sphere_with_triangles
 from phong.pipeline import Camera, Renderer
 from phong.pipeline.light import lanes as lighting
 from phong.pipeline.raster import RasterTarget, rasterize
+from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
 
 
@@ -172,4 +174,28 @@ def test_a_silent_helper_is_given_up_and_killed(monkeypatch):
         assert killed == ([True] if silent else [])
         if silent:
             os.close(w)
+        _warmup._reports.close()
+
+
+def test_reports_that_arrive_together_are_each_seen(monkeypatch):
+    """Two reports in the pipe at once (the helper ran ahead): waiting for the first, then
+    the second, returns at once for both; a buffered reader would hold the second line
+    where select() cannot see it and wait for the helper's next report (or time out)."""
+    r, w = os.pipe()
+    killed = []
+    monkeypatch.setattr(_warmup, "_TIMEOUT", 5.0)
+    monkeypatch.setattr(_warmup, "_stop", lambda: killed.append(True))
+    first, second = lighting._shade_kernel, _image.packed_tiles
+    try:
+        monkeypatch.setattr(_warmup, "_reports", _warmup._report_reader(r))
+        _warmup._pending.update({_warmup._name(first), _warmup._name(second)})
+        os.write(w, (_warmup._name(first) + "\n" + _warmup._name(second) + "\n").encode())
+        t0 = time.perf_counter()
+        _warmup.wait_for(first)
+        _warmup.wait_for(second)
+        assert time.perf_counter() - t0 < 1.0
+        assert not _warmup._pending and not killed
+    finally:
+        _warmup._pending.clear()
+        os.close(w)
         _warmup._reports.close()

@@ -330,8 +330,11 @@ class Renderer:
         eye = _EyeSpace(mesh, modelview, normal_weights)
         if shading == "phong":
             eye.P, clip = vertex_stage(mesh, modelview, projection)
-        else:
-            clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False)[1]
+        else:  # eye=False; Gouraud's placeholder float64 as _EyeSpace.lit's eye positions,
+            # so that a first image compiles one specialization of the vertex kernel, not two
+            clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False,
+                                     eye_dtype=np.float64 if shading == "gouraud"
+                                     else np.float32)[1]
         tris = mesh.triangles
 
         scene = _Scene(eye, eye_lights, material, light_model, back_material, self.target,
@@ -853,9 +856,10 @@ def phong_inputs(P_eye: np.ndarray, N_eye: np.ndarray, triangles: np.ndarray,
 # when vertices outnumber pixels, for clipped tiles or a float image, and scatter_rows
 # compile here when needed: this process would otherwise wait for the helper's last one.)
 
-_warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
+_warmup.share("phong", __name__, [_lanes.shade_lanes, _vertex._normals, _image.lit_tiles],
               own=_image.lit_entry_share)  # shade_lanes alone first: see lit_entry_share
-_warmup.share("gouraud", __name__, [_lanes._shade_kernel, _image.packed_tiles])
+_warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,
+                                    _resolve.scatter_rows, _image.packed_tiles])
 _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
 _warmup.share("fragments", __name__, [

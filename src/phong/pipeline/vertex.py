@@ -11,6 +11,7 @@ import math
 import numpy as np
 from numba import njit
 
+from phong.runtime import warmup
 from phong.runtime.threads import ro, run_parts, shares
 
 _PARALLEL_MIN = 32768
@@ -45,6 +46,10 @@ def _normals(n, NM, out, start, stop):
         if r > 0.0:
             a, b, c = a / r, b / r, c / r
         out[i, 0], out[i, 1], out[i, 2] = a, b, c
+
+
+warmup.example(_normals, lambda: (warmup.empty(0, 3), warmup.empty(3, 3),
+                                  warmup.empty(0, 3, dtype=np.float32, readonly=False), 0, 0))
 
 
 def positions(V: np.ndarray, modelview: np.ndarray, projection: np.ndarray, *,

@@ -46,7 +46,10 @@ from phong.runtime import threads
 __all__ = ["start", "wait_for", "compile_helper_kernels", "example", "example_args", "share", "empty"]
 
 _started = False
-_reports = None  # the helper's reports (a binary file: one kernel name a line)
+# the helper's reports (one kernel name a line), unbuffered: wait_for selects on the pipe
+# before each readline, and a buffered reader would hold later lines where select cannot
+# see them (a wait for a kernel reported, then stuck until the helper's next report)
+_reports = None
 _stop = None  # kills the helper
 _CHILD = "_PHONG_WARMUP_CHILD"  # set in the helper
 _pending: set[str] = set()  # helper kernels not reported compiled yet
@@ -185,7 +188,12 @@ def _fork(work: str):
     os.close(w)
     threading.Thread(target=os.waitpid, args=(pid, 0), name="phong-warmup-reaper",
                      daemon=True).start()
-    return os.fdopen(r, "rb"), lambda: os.kill(pid, signal.SIGKILL)
+    return _report_reader(r), lambda: os.kill(pid, signal.SIGKILL)
+
+
+def _report_reader(fd: int):
+    """The helper's reports pipe (read end fd) as wait_for reads it: unbuffered (above)."""
+    return os.fdopen(fd, "rb", buffering=0)
 
 
 def _spawn(work: str):
@@ -196,7 +204,8 @@ def _spawn(work: str):
     code = (f"import sys; sys.path.insert(0, {root!r}); from phong.runtime.warmup import main; "
             f"main({work!r}, {_shares[work][0]!r})")
     proc = subprocess.Popen([sys.executable, "-c", code], env=env, stdin=subprocess.DEVNULL,
-                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, close_fds=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, close_fds=True,
+                            bufsize=0)  # unbuffered, as _report_reader
     threading.Thread(target=proc.wait, name="phong-warmup-reaper", daemon=True).start()
     return proc.stdout, proc.kill
 

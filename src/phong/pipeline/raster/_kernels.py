@@ -157,8 +157,8 @@ def _band_span(ty, X0, Y0, X1, Y1, X2, Y2, b0, b1, b2, b3, rx0, ry0, shift):
     pixel rows, widened by a pixel (lo > hi: none). Scalars only: a helper taking arrays
     costs atomic reference-count updates at every call."""
     # rows of pixel centres in this band, as fixed-point y
-    ya = float(max(ry0 + (ty << shift), b2) * FIX)
-    yb = float(min(ry0 + ((ty + 1) << shift) - 1, b3) * FIX)
+    ya = float(smax(ry0 + (ty << shift), b2) * FIX)
+    yb = float(smin(ry0 + ((ty + 1) << shift) - 1, b3) * FIX)
     xmin = 1e300
     xmax = -1e300
     for k in range(3):
@@ -169,19 +169,19 @@ def _band_span(ty, X0, Y0, X1, Y1, X2, Y2, b0, b1, b2, b3, rx0, ry0, shift):
         else:
             px, py, qx, qy = X2, Y2, X0, Y0
         if ya <= py <= yb:
-            xmin = min(xmin, px)
-            xmax = max(xmax, px)
+            xmin = smin(xmin, px)
+            xmax = smax(xmax, px)
         if py != qy:
             for yc in (ya, yb):
                 t = (yc - py) / (qy - py)
                 if 0.0 <= t <= 1.0:
                     xc = px + t * (qx - px)
-                    xmin = min(xmin, xc)
-                    xmax = max(xmax, xc)
+                    xmin = smin(xmin, xc)
+                    xmax = smax(xmax, xc)
     if xmin > xmax:
         return 1, 0
-    i0 = max(int(math.floor(xmin / FIX)) - 1, b0)
-    i1 = min(int(math.ceil(xmax / FIX)) + 1, b1)
+    i0 = smax(int(math.floor(xmin / FIX)) - 1, b0)
+    i1 = smin(int(math.ceil(xmax / FIX)) + 1, b1)
     if i0 > i1:
         return 1, 0
     return (i0 - rx0) >> shift, (i1 - rx0) >> shift

@@ -524,7 +524,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 _fill_rows_f(out_color, x0, x1, y0, y1, W, bg0, bg1, bg2, bg3)
             continue
         for jb in range(y0, y1, rows):
-            jb_end = min(jb + rows, y1)
+            jb_end = smin(jb + rows, y1)
             k_end = np.uint64(0)  # past the batch's last drawn pixel: the lanes to light
             for j in range(jb, jb_end):
                 fj = np.float64(j)
