@@ -238,12 +238,28 @@ def _child(args: list[str], env: dict[str, str] | None = None) -> tuple[dict, fl
     return json.loads(p.stdout.strip().splitlines()[-1]), t0
 
 
+def _python_bytecode() -> None:
+    """Python's bytecode of phong and of these scripts, as an install leaves it (pip
+    compiles it): with PYTHONDONTWRITEBYTECODE set (as on the bench host) every fresh
+    process would otherwise compile the source of ~35 phong modules again, ~0.1 s of CPU
+    before the helper process can start, which is no part of a cold *Numba* cache
+    (docs/PERFORMANCE.md, cold4). Files already compiled are only checked."""
+    import compileall
+    import importlib.util
+
+    spec = importlib.util.find_spec("phong")
+    for d in list(spec.submodule_search_locations or []) + [str(HERE)]:
+        compileall.compile_dir(d, quiet=1, maxlevels=0 if d == str(HERE) else 10)
+
+
 def first_image(scene: Scene, cold: bool) -> list[dict]:
     """[cold?, warm] time-to-first-image records in fresh processes.
 
     cold: NUMBA_CACHE_DIR = a new empty directory, then the warm run reuses it.
     Otherwise both runs use the environment's cache (the first one fills it if needed).
+    Python's own bytecode cache is made first (_python_bytecode).
     """
+    _python_bytecode()
     args = ["first", "--tris", str(scene.tris), "--size", str(scene.size),
             "--shading", scene.shading]
     tmp = tempfile.mkdtemp(prefix="phong-numba-cache-") if cold else None

@@ -856,10 +856,12 @@ def phong_inputs(P_eye: np.ndarray, N_eye: np.ndarray, triangles: np.ndarray,
 # when vertices outnumber pixels, for clipped tiles or a float image, and scatter_rows
 # compile here when needed: this process would otherwise wait for the helper's last one.)
 
-_warmup.share("phong", __name__, [_lanes.shade_lanes, _vertex._normals, _image.lit_tiles],
+_warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
               own=_image.lit_entry_share)  # shade_lanes alone first: see lit_entry_share
+# Gouraud's helper also compiles the vertex normals, which this process needed last but
+# one: with one vertex kernel here, not two, the halves balance (PERFORMANCE.md, cold4)
 _warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,
-                                    _resolve.scatter_rows, _image.packed_tiles])
+                                    _image.packed_tiles])
 _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
 _warmup.share("fragments", __name__, [
