@@ -199,3 +199,40 @@ def test_reports_that_arrive_together_are_each_seen(monkeypatch):
         _warmup._pending.clear()
         os.close(w)
         _warmup._reports.close()
+
+
+_ONCE_RUN = """
+import collections
+from numba.core import event
+counts = collections.Counter()
+
+class Compiles(event.Listener):
+    def on_start(self, ev):
+        f = ev.data["dispatcher"].py_func
+        counts[f"{f.__module__}.{f.__qualname__}"] += 1
+
+    def on_end(self, ev):
+        pass
+
+event.register("numba:compile", Compiles())
+from phong.lighting import Light, Material
+from phong.mesh import uv_sphere_with_triangles
+from phong.pipeline import Camera, Renderer
+cam = Camera.look_at((0, 0, 3.2), (0, 0, 0), fovy=40, near=1, far=10)
+Renderer(96, 96).render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))], Material(),
+                        camera=cam, shading="gouraud", terms=False).rgba8
+assert counts["phong.pipeline.vertex._positions"] == 1, counts
+minmax = [n for n in counts if n.startswith(("numba.cpython.builtins.ol_min",
+                                              "numba.cpython.builtins.ol_max"))]
+assert not minmax, minmax
+print("ok")
+"""
+
+
+def test_a_cold_gouraud_image_compiles_the_vertex_kernel_once(tmp_path):
+    """A first Gouraud image on an empty cache compiles one specialization of the vertex
+    kernel (the clip-only call and _EyeSpace.lit pass the same types) and none of Numba's
+    builtin min / max overloads (the kernels use jit.smin / smax): each was ~0.2 s of the
+    renderer's half of a cold first image (PERFORMANCE.md, cold4)."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_WARMUP="0")
+    _python(_ONCE_RUN, env=env)
