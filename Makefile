@@ -11,8 +11,8 @@ $(VENV)/.installed: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -e '.[test,figures,lab]'
-	# an editable install leaves no bytecode; compileall writes it even where
-	# PYTHONDONTWRITEBYTECODE=1 (else every fresh process compiles phong's source again)
+# an editable install leaves no bytecode; compileall writes it even where
+# PYTHONDONTWRITEBYTECODE=1 (else every fresh process compiles phong's source again)
 	$(PY) -m compileall -q src
 	touch $@
 
