@@ -3,6 +3,7 @@
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from phong.mesh import uv_sphere_with_triangles
 from phong.pipeline import Camera, Renderer
 from phong.pipeline.light import lanes as lighting
 from phong.pipeline.raster import RasterTarget, rasterize
+from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
 
 
@@ -173,3 +175,64 @@ def test_a_silent_helper_is_given_up_and_killed(monkeypatch):
         if silent:
             os.close(w)
         _warmup._reports.close()
+
+
+def test_reports_that_arrive_together_are_each_seen(monkeypatch):
+    """Two reports in the pipe at once (the helper ran ahead): waiting for the first, then
+    the second, returns at once for both; a buffered reader would hold the second line
+    where select() cannot see it and wait for the helper's next report (or time out)."""
+    r, w = os.pipe()
+    killed = []
+    monkeypatch.setattr(_warmup, "_TIMEOUT", 5.0)
+    monkeypatch.setattr(_warmup, "_stop", lambda: killed.append(True))
+    first, second = lighting._shade_kernel, _image.packed_tiles
+    try:
+        monkeypatch.setattr(_warmup, "_reports", _warmup._report_reader(r))
+        _warmup._pending.update({_warmup._name(first), _warmup._name(second)})
+        os.write(w, (_warmup._name(first) + "\n" + _warmup._name(second) + "\n").encode())
+        t0 = time.perf_counter()
+        _warmup.wait_for(first)
+        _warmup.wait_for(second)
+        assert time.perf_counter() - t0 < 1.0
+        assert not _warmup._pending and not killed
+    finally:
+        _warmup._pending.clear()
+        os.close(w)
+        _warmup._reports.close()
+
+
+_ONCE_RUN = """
+import collections
+from numba.core import event
+counts = collections.Counter()
+
+class Compiles(event.Listener):
+    def on_start(self, ev):
+        f = ev.data["dispatcher"].py_func
+        counts[f"{f.__module__}.{f.__qualname__}"] += 1
+
+    def on_end(self, ev):
+        pass
+
+event.register("numba:compile", Compiles())
+from phong.lighting import Light, Material
+from phong.mesh import uv_sphere_with_triangles
+from phong.pipeline import Camera, Renderer
+cam = Camera.look_at((0, 0, 3.2), (0, 0, 0), fovy=40, near=1, far=10)
+Renderer(96, 96).render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))], Material(),
+                        camera=cam, shading="gouraud", terms=False).rgba8
+assert counts["phong.pipeline.vertex._positions"] == 1, counts
+minmax = [n for n in counts if n.startswith(("numba.cpython.builtins.ol_min",
+                                              "numba.cpython.builtins.ol_max"))]
+assert not minmax, minmax
+print("ok")
+"""
+
+
+def test_a_cold_gouraud_image_compiles_the_vertex_kernel_once(tmp_path):
+    """A first Gouraud image on an empty cache compiles one specialization of the vertex
+    kernel (the clip-only call and _EyeSpace.lit pass the same types) and none of Numba's
+    builtin min / max overloads (the kernels use jit.smin / smax): each was ~0.2 s of the
+    renderer's half of a cold first image (PERFORMANCE.md, cold4)."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_WARMUP="0")
+    _python(_ONCE_RUN, env=env)
