@@ -30,6 +30,7 @@ def _reference(tex, tlev, tops, tenv, u, cs, ct, cr, cq):
         lv0, lv1, wmip, filt = F._lod_levels(tops[u], tenv[u], np.float32(0.0))
     if tops[u, F.T_DIM] == 6:
         face, s, t = F._cube_face(s, t, rq)
+        s, t = np.float32(s), np.float32(t)   # back from Python floats: the kernel keeps float32
         lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
     base = int(tops[u, F.T_LBASE])
     out = np.zeros(4, np.float32)
