@@ -8,6 +8,7 @@ import warnings
 
 import numpy as np
 import pytest
+from feedback_ref import records, run_on_both
 
 from phong.gl import GL as PG
 from phong.gl import Context
@@ -18,15 +19,6 @@ SIZES = {"VERTEX_3": 3, "VERTEX_4": 4, "COLOR_4": 4, "NORMAL": 3, "INDEX": 1,
          "TEXTURE_COORD_1": 1, "TEXTURE_COORD_2": 2, "TEXTURE_COORD_3": 3,
          "TEXTURE_COORD_4": 4}
 
-
-def _mesa():
-    from phong.reference import mesa
-
-    ok, why = mesa.available()
-    if not ok:
-        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
-    mesa.configure_environment()
-    return mesa
 
 
 def _maps(GL, rng, two: bool, kinds, auto: bool, dom):
@@ -113,21 +105,10 @@ def _scene(seed: int, two: bool, kinds, auto=False, normals=False, listed=False,
         if listed:
             GL.glEndList()
             GL.glCallList(5)
-        out = []
-        for rec in GL.glRenderMode(GL.GL_RENDER):
-            out.append((int(rec[0]), np.array([np.r_[v.vertex, v.color, v.texture]
-                                               for v in rec[1:]], np.float32)))
-        return out
+        return records(GL)
 
     return draw
 
-
-def _both(draw):
-    mesa = _mesa()
-    theirs: list = []
-    mesa.MesaReference(W, W).render(lambda GL, GLU, GLUT: theirs.extend(draw(GL)))
-    Context(W, W)
-    return draw(PG), theirs
 
 
 def _assert_records_equal(ours, theirs):
@@ -161,7 +142,7 @@ CASES = {
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_feedback_of_random_maps_is_mesas(case, seed):
     two, kinds, kw = CASES[case]
-    _assert_records_equal(*_both(_scene(100 * seed + len(case), two, kinds, **kw)))
+    _assert_records_equal(*run_on_both(_scene(100 * seed + len(case), two, kinds, **kw), W))
 
 
 NORMALS = {
@@ -178,7 +159,7 @@ NORMALS = {
 def test_evaluated_normals_are_mesas(case, seed):
     # GL_NORMAL_MAP generation: s, t, r = the eye normal (identity modelview, unnormalized)
     two, kinds, kw = NORMALS[case]
-    ours, theirs = _both(_scene(7 + 100 * seed + len(case), two, kinds, normals=True, **kw))
+    ours, theirs = run_on_both(_scene(7 + 100 * seed + len(case), two, kinds, normals=True, **kw), W)
     _assert_records_equal(ours, theirs)
     n = np.concatenate([v for _, v in theirs])[:, 8:11]
     if kw.get("auto"):   # unit normals (NORMALIZE_3FV), not the map's
@@ -260,7 +241,7 @@ def test_long_grids_step_as_mesa():
         return [(int(r[0]), np.array([v.vertex for v in r[1:]], np.float32))
                 for r in GL.glRenderMode(GL.GL_RENDER)]
 
-    ours, theirs = _both(draw)
+    ours, theirs = run_on_both(draw, W)
     assert [(t, len(v)) for t, v in ours] == [(t, len(v)) for t, v in theirs]
     a = np.concatenate([v for _, v in ours])
     b = np.concatenate([v for _, v in theirs])

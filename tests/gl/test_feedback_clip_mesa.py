@@ -8,9 +8,7 @@ new vertices included (draw_pipe_clip interpolates plane by plane in float32).""
 
 import numpy as np
 import pytest
-
-from phong.gl import GL as PG
-from phong.gl import Context
+from feedback_ref import records, run_on_both
 
 W = 64
 PRIMS = ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES",
@@ -19,15 +17,6 @@ COUNTS = {"GL_POINTS": 1, "GL_LINES": 2, "GL_LINE_STRIP": 2, "GL_LINE_LOOP": 2,
           "GL_TRIANGLES": 3, "GL_TRIANGLE_STRIP": 3, "GL_TRIANGLE_FAN": 3, "GL_QUADS": 4,
           "GL_QUAD_STRIP": 4, "GL_POLYGON": 3}
 
-
-def _mesa():
-    from phong.reference import mesa
-
-    ok, why = mesa.available()
-    if not ok:
-        pytest.fail(f"Mesa llvmpipe reference unavailable: {why}", pytrace=False)
-    mesa.configure_environment()
-    return mesa
 
 
 def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: int = 3,
@@ -92,21 +81,10 @@ def _program(seed: int, lit: bool, fbtype: str, pmode: str = "GL_FILL", planes: 
                     GL.glEdgeFlag(GL.GL_FALSE if off else GL.GL_TRUE)
                 GL.glVertex3f(*(float(x) for x in rng.uniform(-2.5, 2.5, 3)))
             GL.glEnd()
-        out = []
-        for rec in GL.glRenderMode(GL.GL_RENDER):
-            out.append((int(rec[0]), np.array([np.r_[v.vertex, v.color, v.texture]
-                                               for v in rec[1:]], np.float32)))
-        return out
+        return records(GL)
 
     return draw
 
-
-def _both(draw):
-    mesa = _mesa()
-    theirs: list = []
-    mesa.MesaReference(W, W).render(lambda GL, GLU, GLUT: theirs.extend(draw(GL)))
-    Context(W, W)
-    return draw(PG), theirs
 
 
 def _differ(ours, theirs):
@@ -135,8 +113,8 @@ def _check(a, b, bad, lit):
 @pytest.mark.parametrize("seed", range(3))
 @pytest.mark.parametrize("lit, fbtype, pmode, persp", CASES)
 def test_clipped_feedback_is_mesas(lit, fbtype, pmode, persp, seed):
-    ours, theirs = _both(_program(1000 * seed + 17 * len(pmode) + 3 * lit + len(fbtype),
-                                  lit, fbtype, pmode, persp=persp))
+    ours, theirs = run_on_both(_program(1000 * seed + 17 * len(pmode) + 3 * lit + len(fbtype),
+                                  lit, fbtype, pmode, persp=persp), W)
     a, b, bad = _differ(ours, theirs)
     assert len(b) > 0
     _check(a, b, bad, lit)
@@ -146,9 +124,9 @@ def test_clipped_feedback_is_mesas(lit, fbtype, pmode, persp, seed):
 def test_clipped_feedback_through_a_texture_matrix_is_mesas(seed):
     """A random texture matrix (glLoadMatrixf, glRotatef, glTranslatef): Mesa's float
     matrix bits and llvmpipe's float product order (§28.1)."""
-    ours, theirs = _both(_program(300 + seed, False, "GL_4D_COLOR_TEXTURE",
+    ours, theirs = run_on_both(_program(300 + seed, False, "GL_4D_COLOR_TEXTURE",
                                   ("GL_FILL", "GL_LINE")[seed % 2], persp=seed < 3,
-                                  texmat=True))
+                                  texmat=True), W)
     a, b, bad = _differ(ours, theirs)
     assert len(b) > 0
     _check(a, b, bad, False)
@@ -166,7 +144,7 @@ def test_many_clipped_programs_are_mesas():
     differ = set()
     for seed in range(80):
         fb = ("GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE")[seed % 3 == 0]
-        ours, theirs = _both(_program(5000 + seed, seed % 5 == 0, fb, persp=seed % 2 == 0))
+        ours, theirs = run_on_both(_program(5000 + seed, seed % 5 == 0, fb, persp=seed % 2 == 0), W)
         a, b, bad = _differ(ours, theirs)
         try:
             _check(a, b, bad, seed % 5 == 0)
@@ -203,7 +181,7 @@ def test_texture_matrix_applies_in_feedback_only_while_unit_0_textures():
         return [(int(r[0]), np.array([np.r_[v.vertex, v.color, v.texture] for v in r[1:]],
                                      np.float32)) for r in GL.glRenderMode(GL.GL_RENDER)]
 
-    ours, theirs = _both(draw)
+    ours, theirs = run_on_both(draw, W)
     a, b, bad = _differ(ours, theirs)
     assert b[0, 7:].tolist() == [1.0, 0.5, 2.0, 1.0]
     assert b[1, 7:].tolist() == [0.25 - 0.5, 2.0, 1.0, 1.0]
