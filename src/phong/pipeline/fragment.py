@@ -1217,6 +1217,22 @@ def _plane_at(a0, a1, a2, x0, y0, pdy20, pdy01, pdx01, pdx20, fi, fj):
 
 
 @njit(cache=True, inline="always")
+def _xy_setup(tab, le):
+    """Entry le's setup on its float window positions (tab[le, TAB_XY..]) for the λ
+    planes, float32 as lp_state_setup: x0, y0, dy20/A, dy01/A, dx01/A, dx20/A (A the
+    doubled signed area) and the vertices' 1/w."""
+    f = np.float32
+    x0, y0 = f(tab[le, TAB_XY]), f(tab[le, TAB_XY + 1])
+    x1, y1 = f(tab[le, TAB_XY + 2]), f(tab[le, TAB_XY + 3])
+    x2, y2 = f(tab[le, TAB_XY + 4]), f(tab[le, TAB_XY + 5])
+    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
+    ooa = f(1.0) / (dx01 * dy20 - dy01 * dx20)
+    pdy20, pdy01, pdx01, pdx20 = dy20 * ooa, dy01 * ooa, dx01 * ooa, dx20 * ooa
+    w0, w1, w2 = f(tab[le, INV_W]), f(tab[le, INV_W + 1]), f(tab[le, INV_W + 2])
+    return x0, y0, pdy20, pdy01, pdx01, pdx20, w0, w1, w2
+
+
+@njit(cache=True, inline="always")
 def _st_plane(tab, le, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12, m20, m21,
               m22, k=0):
     """(s/q, t/q) of entry le at pixel (fi, fj) for the level of detail, as llvmpipe's
@@ -1227,13 +1243,7 @@ def _st_plane(tab, le, tcoord, v0, v1, v2, fi, fj, m00, m01, m02, m10, m11, m12,
     (t/q, r/q)); the setup vertices' coordinates are the map m's mixes of the original
     vertices' (row r: setup vertex r)."""
     f = np.float32
-    x0, y0 = f(tab[le, TAB_XY]), f(tab[le, TAB_XY + 1])
-    x1, y1 = f(tab[le, TAB_XY + 2]), f(tab[le, TAB_XY + 3])
-    x2, y2 = f(tab[le, TAB_XY + 4]), f(tab[le, TAB_XY + 5])
-    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
-    ooa = f(1.0) / (dx01 * dy20 - dy01 * dx20)
-    pdy20, pdy01, pdx01, pdx20 = dy20 * ooa, dy01 * ooa, dx01 * ooa, dx20 * ooa
-    w0, w1, w2 = f(tab[le, INV_W]), f(tab[le, INV_W + 1]), f(tab[le, INV_W + 2])
+    x0, y0, pdy20, pdy01, pdx01, pdx20, w0, w1, w2 = _xy_setup(tab, le)
     Q = _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, fi, fj)
     rq = f(1.0) / Q
     kq = (k >> 2) * 4 + 3   # the unit's q (k + 1: its (t, r))
@@ -1283,13 +1293,7 @@ def _entry_st_planes(tab, le, tcoord, v0, v1, v2):
     m00, m01, m02 = tab[le, VMAP], tab[le, VMAP + 1], tab[le, VMAP + 2]
     m10, m11, m12 = tab[le, VMAP + 3], tab[le, VMAP + 4], tab[le, VMAP + 5]
     m20, m21, m22 = tab[le, VMAP + 6], tab[le, VMAP + 7], tab[le, VMAP + 8]
-    x0, y0 = f(tab[le, TAB_XY]), f(tab[le, TAB_XY + 1])
-    x1, y1 = f(tab[le, TAB_XY + 2]), f(tab[le, TAB_XY + 3])
-    x2, y2 = f(tab[le, TAB_XY + 4]), f(tab[le, TAB_XY + 5])
-    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
-    ooa = f(1.0) / (dx01 * dy20 - dy01 * dx20)
-    pdy20, pdy01, pdx01, pdx20 = dy20 * ooa, dy01 * ooa, dx01 * ooa, dx20 * ooa
-    w0, w1, w2 = f(tab[le, INV_W]), f(tab[le, INV_W + 1]), f(tab[le, INV_W + 2])
+    x0, y0, pdy20, pdy01, pdx01, pdx20, w0, w1, w2 = _xy_setup(tab, le)
     dx, dy, c = _plane_coef(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20)
     tab[le, TAB_PL], tab[le, TAB_PL + 1], tab[le, TAB_PL + 2] = dx, dy, c
     unit_q = tcoord[v0, 3] == 1.0 and tcoord[v1, 3] == 1.0 and tcoord[v2, 3] == 1.0
@@ -1333,13 +1337,7 @@ def _st_quad(tab, le, tcoord, v0, v1, v2, qx, qy, m00, m01, m02, m10, m11, m12, 
     """_st_plane's (s/q, t/q) of unit 0 at a quad's first pixel (qx, qy) and its right and
     upper neighbours, the planes set up once: (s0, t0, sx, tx, sy, ty)."""
     f = np.float32
-    x0, y0 = f(tab[le, TAB_XY]), f(tab[le, TAB_XY + 1])
-    x1, y1 = f(tab[le, TAB_XY + 2]), f(tab[le, TAB_XY + 3])
-    x2, y2 = f(tab[le, TAB_XY + 4]), f(tab[le, TAB_XY + 5])
-    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
-    ooa = f(1.0) / (dx01 * dy20 - dy01 * dx20)
-    pdy20, pdy01, pdx01, pdx20 = dy20 * ooa, dy01 * ooa, dx01 * ooa, dx20 * ooa
-    w0, w1, w2 = f(tab[le, INV_W]), f(tab[le, INV_W + 1]), f(tab[le, INV_W + 2])
+    x0, y0, pdy20, pdy01, pdx01, pdx20, w0, w1, w2 = _xy_setup(tab, le)
     rq0 = f(1.0) / _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx, qy)
     rqx = f(1.0) / _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx + 1.0, qy)
     rqy = f(1.0) / _plane_at(w0, w1, w2, x0, y0, pdy20, pdy01, pdx01, pdx20, qx, qy + 1.0)
