@@ -76,17 +76,23 @@ def _colour_blocks(b: np.ndarray, four: bool) -> tuple[np.ndarray, np.ndarray]:
     return rgb.reshape(*rgb.shape[:-2], 4, 4, 3), clear.reshape(*clear.shape[:-1], 4, 4)
 
 
-def _alpha_blocks(b: np.ndarray) -> np.ndarray:
-    """An 8-byte interpolated alpha block (DXT5 alpha, RGTC, LATC) -> (…, 4, 4) values as
-    llvmpipe decodes them (lp_build_lerpdxta): a0, a1, else
-    a0 + ⌊(a1 − a0)·w / 256⌋ with w = (W·(code − 1)) >> 6, W = ⌊255·64/7⌋ when a0 > a1,
-    else ⌊255·64/5⌋ for codes below 6, then 0 and 255."""
+def _alpha_codes(b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """An 8-byte interpolated block's end points a0, a1 (…, 1) and its sixteen 3-bit codes
+    (…, 16), texel j·4 + i, as int64."""
     a0, a1 = b[..., 0].astype(np.int64), b[..., 1].astype(np.int64)
     bits = np.zeros(b.shape[:-1], np.int64)
     for k in range(6):
         bits |= b[..., 2 + k].astype(np.int64) << (8 * k)
     code = (bits[..., None] >> (3 * np.arange(16))) & 7
-    a0_, a1_ = a0[..., None], a1[..., None]
+    return a0[..., None], a1[..., None], code
+
+
+def _alpha_blocks(b: np.ndarray) -> np.ndarray:
+    """An 8-byte interpolated alpha block (DXT5 alpha, RGTC, LATC) -> (…, 4, 4) values as
+    llvmpipe decodes them (lp_build_lerpdxta): a0, a1, else
+    a0 + ⌊(a1 − a0)·w / 256⌋ with w = (W·(code − 1)) >> 6, W = ⌊255·64/7⌋ when a0 > a1,
+    else ⌊255·64/5⌋ for codes below 6, then 0 and 255."""
+    a0_, a1_, code = _alpha_codes(b)
     seven = a0_ > a1_
     w = (np.where(seven, 255 * 64 // 7, 255 * 64 // 5) * (code - 1)) >> 6
     interp = a0_ + (((a1_ - a0_) * w) >> 8)
@@ -99,12 +105,7 @@ def _alpha_blocks_util(b: np.ndarray) -> np.ndarray:
     """An 8-byte interpolated block as Mesa's C unpacker decodes it (u_format_latc.c,
     texcompress_rgtc_tmp.h): (a0·(8 − c) + a1·(c − 1)) / 7 when a0 > a1, else
     (a0·(6 − c) + a1·(c − 1)) / 5 for codes below 6, then 0 and 255 (truncated)."""
-    a0, a1 = b[..., 0].astype(np.int64), b[..., 1].astype(np.int64)
-    bits = np.zeros(b.shape[:-1], np.int64)
-    for k in range(6):
-        bits |= b[..., 2 + k].astype(np.int64) << (8 * k)
-    code = (bits[..., None] >> (3 * np.arange(16))) & 7
-    a0_, a1_ = a0[..., None], a1[..., None]
+    a0_, a1_, code = _alpha_codes(b)
     seven = (a0_ * (8 - code) + a1_ * (code - 1)) // 7
     five = np.where(code < 6, (a0_ * (6 - code) + a1_ * (code - 1)) // 5,
                     np.where(code == 6, 0, 255))
