@@ -938,6 +938,27 @@ def _level_sample_f(tex, tlev, lv, filt, tops, tenv, s, t, r, c):
 
 
 @njit(cache=True, inline="always")
+def _level_texel(tex, tlev, tops, tenv, s, t, r, lv0, lv1, wmip, fpart, filt, tcol, u):
+    """tcol[u] ← the unit's four channels as _texel_f (the float sampler: level lv0 lerped
+    toward lv1 by fpart) or _texel (8-bit: by wmip) compute them, step for step, on the
+    level samples behind a call."""
+    if not _aos(tops):
+        for c in range(4):
+            v = _level_sample_f(tex, tlev, lv0, filt, tops, tenv, s, t, r, c)
+            if fpart > 0:
+                v = _lerp_f(fpart, v, _level_sample_f(tex, tlev, lv1, filt, tops, tenv, s, t,
+                                                      r, c))
+            tcol[u, c] = v
+        return
+    kk = np.float32(1.0 / 255.0)
+    for c in range(4):
+        v8 = _level_sample(tex, tlev, lv0, filt, tops, tenv, s, t, r, c)
+        if wmip > 0:
+            v8 = _lerp8(wmip, v8, _level_sample(tex, tlev, lv1, filt, tops, tenv, s, t, r, c))
+        tcol[u, c] = np.float32(v8) * kk
+
+
+@njit(cache=True, inline="always")
 def _exponent(x):
     """floor(log2(x)) and x / 2^that in [1, 2) of a positive float32 (its IEEE fields)."""
     m, e = math.frexp(np.float64(np.float32(x)))
@@ -1546,22 +1567,10 @@ def _unit_texel(tab, fi, fj, b0, b1, b2, m00, m01, m02, m10, m11, m12, m20, m21,
             if filt_n == 1:
                 filt = 2
     base = tops[T_LBASE]
-    if not _aos(tops):   # llvmpipe's float sampler: _texel_f on _level_sample_f
-        fpart = _lod_fpart(tops, tenv, rho2) if lv0 != lv1 else np.float32(0.0)
-        for c in range(4):
-            v = _level_sample_f(tex, tlev, lv0 + base, filt, tops, tenv, s, t, r, c)
-            if fpart > 0:
-                v = _lerp_f(fpart, v, _level_sample_f(tex, tlev, lv1 + base, filt, tops, tenv,
-                                                      s, t, r, c))
-            tcol[u, c] = v
-        return
-    kk = np.float32(1.0 / 255.0)
-    for c in range(4):   # _texel on _level_sample
-        v8 = _level_sample(tex, tlev, lv0 + base, filt, tops, tenv, s, t, r, c)
-        if wmip > 0:
-            v8 = _lerp8(wmip, v8, _level_sample(tex, tlev, lv1 + base, filt, tops, tenv, s, t,
-                                                r, c))
-        tcol[u, c] = np.float32(v8) * kk
+    fpart = (_lod_fpart(tops, tenv, rho2) if not _aos(tops) and lv0 != lv1
+             else np.float32(0.0))
+    _level_texel(tex, tlev, tops, tenv, s, t, r, lv0 + base, lv1 + base, wmip, fpart, filt,
+                 tcol, u)
 
 
 @njit(cache=True)
@@ -1654,8 +1663,7 @@ def _write_color(p, r, g, b, a, eight, ops, mask, color):
 def _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol):
     """tcol[u] ← unit u's texel at (s, t, r, q) for a pixel rectangle's fragment: λ = −∞
     (magnified: the base level) unless a min lod / bias moves it (measured, §18). The
-    filters are _texel's and _texel_f's, step for step, on _level_sample(_f)."""
-    kk = np.float32(1.0 / 255.0)
+    filters are _texel's and _texel_f's, step for step (_level_texel)."""
     q = np.float64(cq)
     s = np.float32(np.float64(cs) / q)
     t = np.float32(np.float64(ct) / q)
@@ -1670,22 +1678,11 @@ def _window_texel(tex, tlev, tops, tenv, u, cs, ct, cr, cq, tcol):
         face, s, t = _cube_face(s, t, rq)
         lv0, lv1 = 6 * lv0 + face, 6 * lv1 + face
     base = tops[u, T_LBASE]
-    if not _aos(tops[u]):   # llvmpipe's float sampler (non-simple wraps, §14)
-        fpart = (_lod_fpart(tops[u], tenv[u], np.float32(0.0)) if lv0 != lv1
-                 else np.float32(0.0))
-        for c in range(4):   # _texel_f
-            v = _level_sample_f(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
-            if fpart > 0:
-                v = _lerp_f(fpart, v, _level_sample_f(tex, tlev, lv1 + base, filt, tops[u],
-                                                       tenv[u], s, t, rq, c))
-            tcol[u, c] = v
-        return
-    for c in range(4):   # _texel
-        v8 = _level_sample(tex, tlev, lv0 + base, filt, tops[u], tenv[u], s, t, rq, c)
-        if wmip > 0:
-            v8 = _lerp8(wmip, v8, _level_sample(tex, tlev, lv1 + base, filt, tops[u],
-                                                 tenv[u], s, t, rq, c))
-        tcol[u, c] = np.float32(v8) * kk
+    # llvmpipe's float sampler (non-simple wraps, §14) lerps levels by the λ fraction
+    fpart = (_lod_fpart(tops[u], tenv[u], np.float32(0.0)) if not _aos(tops[u]) and lv0 != lv1
+             else np.float32(0.0))
+    _level_texel(tex, tlev, tops[u], tenv[u], s, t, rq, lv0 + base, lv1 + base, wmip, fpart,
+                 filt, tcol, u)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
