@@ -16,10 +16,12 @@ What is timed, per frame (time.perf_counter around exactly this, nothing else):
 
 Not timed: building the mesh, uploading it, setting GL state, the warm-up frames.
 The two renderers alternate frame by frame (A B A B ...) after the warm-up, so a
-burst of machine noise hits both; each row reports the median of ``--frames``
-frames. LP_NUM_THREADS is set to phong's thread count (numba.get_num_threads(), and the
-raster's thread pool where it has one) before Mesa starts, so
-both renderers get the same number of threads.
+burst of machine noise hits both; each row reports the median of at least ``--frames``
+frames, and of more where a frame is short: the row goes on until each side has spent
+``--min-time`` seconds in timed frames (at most ``--max-frames``), so that a 2 ms row's
+median is not that of 7 samples of the scheduler. LP_NUM_THREADS is set to phong's
+thread count (numba.get_num_threads(), and the raster's thread pool where it has one)
+before Mesa starts, so both renderers get the same number of threads.
 """
 
 from __future__ import annotations
@@ -47,7 +49,7 @@ from _scenes import Scene  # noqa: E402
 TIMED = (
     "phong: Renderer.render(..., terms=False).rgba8 (full render + RGBA8 image); "
     "llvmpipe: glClear + glDrawElements (VBOs) + glFinish + glReadPixels(RGBA8). "
-    "Alternating A B per frame after warm-up; median of N frames."
+    "Alternating A B per frame after warm-up; median of N frames (N: see 'frames per row')."
 )
 
 
@@ -112,7 +114,39 @@ def _compare(a, b) -> tuple[float, float | None, float | None, float | None]:
             float((d.max(axis=-1) > 2).mean()) if d.size else 0.0)
 
 
-def bench_row(scene: Scene, frames: int, warmup: int, use_gl: bool,
+@dataclasses.dataclass(frozen=True)
+class Budget:
+    """How many timed frames a row takes: at least ``frames``, and more until each side has
+    spent ``min_time`` seconds in timed frames, at most ``max_frames``."""
+    frames: int = 7
+    min_time: float = 0.0
+    max_frames: int = 1000
+
+    def more(self, n: int, *spent_ms: float) -> bool:
+        if n < self.frames:
+            return True
+        return n < self.max_frames and min(spent_ms) < self.min_time * 1e3
+
+
+def _alternate(a, b, budget: Budget) -> tuple[list[float], list[float], object, object]:
+    """Time ``a()`` and ``b()`` (b may be None) alternately, frame by frame, as ``budget``
+    says; the frame times (ms) and the last result of each."""
+    tp: list[float] = []
+    tg: list[float] = []
+    clock = time.perf_counter
+    out_a = out_b = None
+    while budget.more(len(tp), sum(tp), *((sum(tg),) if b is not None else ())):
+        t0 = clock()
+        out_a = a()
+        tp.append((clock() - t0) * 1e3)
+        if b is not None:
+            t0 = clock()
+            out_b = b()
+            tg.append((clock() - t0) * 1e3)
+    return tp, tg, out_a, out_b
+
+
+def bench_row(scene: Scene, frames: Budget | int, warmup: int, use_gl: bool,
               glsl: str = "reference", gl_scene: Scene | None = None) -> Row:
     """phong draws ``scene``, llvmpipe ``gl_scene`` (default the same), alternating."""
     mesh, lights, material, kw = _scenes.phong_args(scene)
@@ -131,19 +165,8 @@ def bench_row(scene: Scene, frames: int, warmup: int, use_gl: bool,
             phong_frame()
             if gl is not None:
                 gl.frame()
-        tp, tg = [], []
-        clock = time.perf_counter
-        img_p = img_g = None
-        for _ in range(frames):
-            t0 = clock()
-            img_p = phong_frame()
-            t1 = clock()
-            tp.append((t1 - t0) * 1e3)
-            if gl is not None:
-                t0 = clock()
-                img_g = gl.frame()
-                t1 = clock()
-                tg.append((t1 - t0) * 1e3)
+        tp, tg, img_p, img_g = _alternate(phong_frame, gl.frame if gl is not None else None,
+                                          _budget(frames))
         if img_g is not None:
             img_g = img_g[::-1]  # glReadPixels rows are bottom-up; Frame's are top-down
         cov_p, cov_g, mad, frac = _compare(img_p, img_g)
@@ -180,7 +203,8 @@ class GLRowResult:
                     coverage_mismatch=self.coverage_mismatch, max_abs_diff=self.max_abs_diff)
 
 
-def bench_gl_row(row: _glrows.GLRow, frames: int, warmup: int, use_gl: bool) -> GLRowResult:
+def bench_gl_row(row: _glrows.GLRow, frames: Budget | int, warmup: int,
+                 use_gl: bool) -> GLRowResult:
     """One phong.gl geometry row: the same GL calls through phong.gl and llvmpipe,
     alternating frame by frame after the warm-up (see benchmarks/_glrows.py)."""
     import numpy as np
@@ -192,17 +216,8 @@ def bench_gl_row(row: _glrows.GLRow, frames: int, warmup: int, use_gl: bool) -> 
             ours.frame()
             if gl is not None:
                 gl.frame()
-        tp, tg = [], []
-        clock = time.perf_counter
-        img_p = img_g = None
-        for _ in range(frames):
-            t0 = clock()
-            img_p = ours.frame()
-            tp.append((clock() - t0) * 1e3)
-            if gl is not None:
-                t0 = clock()
-                img_g = gl.frame()
-                tg.append((clock() - t0) * 1e3)
+        tp, tg, img_p, img_g = _alternate(ours.frame, gl.frame if gl is not None else None,
+                                          _budget(frames))
         cov = mad = None
         if img_g is not None:
             cov = int((img_p[..., :3].any(-1) != img_g[..., :3].any(-1)).sum())
@@ -213,15 +228,20 @@ def bench_gl_row(row: _glrows.GLRow, frames: int, warmup: int, use_gl: bool) -> 
     return GLRowResult(row, tp, tg or None, cov, mad)
 
 
+def _budget(frames: Budget | int) -> Budget:
+    return frames if isinstance(frames, Budget) else Budget(frames)
+
+
 def gl_table(rows: list[GLRowResult]) -> str:
     lines = ["| row | ms/frame phong.gl | ms/frame llvmpipe | ratio phong/llvmpipe "
-             "| coverage mismatch px | max abs diff |",
-             "|---|---:|---:|---:|---:|---:|"]
+             "| coverage mismatch px | max abs diff | timed frames |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lines.append(f"| {r.row.label} | {_fmt(r.phong)} | {_fmt(r.gl)} | "
                      f"{_fmt(r.ratio, '.2f')}{'×' if r.ratio else ''} | "
                      f"{'n/a' if r.coverage_mismatch is None else r.coverage_mismatch} | "
-                     f"{'n/a' if r.max_abs_diff is None else r.max_abs_diff} |")
+                     f"{'n/a' if r.max_abs_diff is None else r.max_abs_diff} | "
+                     f"{len(r.phong_ms)} |")
     return "\n".join(lines)
 
 
@@ -334,14 +354,14 @@ def cross_table(rows: list[Row]) -> str:
 
 def check_table(rows: list[Row]) -> str:
     lines = ["| scene | triangles | coverage phong | coverage llvmpipe | mean abs diff (0-255) "
-             "| px off by > 2 | phong min–max ms | llvmpipe min–max ms |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+             "| px off by > 2 | timed frames | phong min–max ms | llvmpipe min–max ms |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         gl_span = f"{min(r.gl_ms):.1f}–{max(r.gl_ms):.1f}" if r.gl_ms else "n/a"
         lines.append(
             f"| {r.scene.label} | {r.triangles} | {r.coverage_phong:.1%} | "
             f"{_pct(r.coverage_gl, '.1%')} | {_fmt(r.mean_abs_diff, '.2f')} | "
-            f"{_pct(r.frac_diff_gt2, '.2%')} | "
+            f"{_pct(r.frac_diff_gt2, '.2%')} | {len(r.phong_ms)} | "
             f"{min(r.phong_ms):.1f}–{max(r.phong_ms):.1f} | {gl_span} |")
     return "\n".join(lines)
 
@@ -457,7 +477,13 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                    help="a few small rows, 3 frames, warm-cache startup only (smoke test)")
     p.add_argument("--out", type=Path, default=None,
                    help="directory for bench.md, bench.json and bench.png (default: out/bench)")
-    p.add_argument("--frames", type=int, default=None, help="timed frames per row (default 7)")
+    p.add_argument("--frames", type=int, default=None,
+                   help="at least this many timed frames per row (default 7; quick: 3)")
+    p.add_argument("--min-time", type=float, default=None,
+                   help="and more frames until each side has spent this many seconds in "
+                        "timed frames (default 0.5; quick: 0)")
+    p.add_argument("--max-frames", type=int, default=1000,
+                   help="at most this many timed frames per row (default 1000)")
     p.add_argument("--warmup", type=int, default=2, help="untimed frames per row and renderer")
     p.add_argument("--size", type=int, default=None, help="override every row's image size")
     p.add_argument("--only", default=None,
@@ -481,8 +507,14 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
         args.frames = 3 if args.quick else 7
     if args.startup is None:
         args.startup = "warm" if args.quick else "full"
+    if args.min_time is None:
+        args.min_time = 0.0 if args.quick else 0.5
     if args.frames < 1 or args.warmup < 0:
         p.error("--frames must be >= 1 and --warmup >= 0")
+    if not 0.0 <= args.min_time <= 600.0:
+        p.error(f"--min-time must be in [0, 600] seconds; got {args.min_time}")
+    if args.max_frames < args.frames:
+        p.error(f"--max-frames must be >= --frames ({args.frames}); got {args.max_frames}")
     if args.out is None:
         args.out = Path("out") / "bench"
     return args
@@ -531,15 +563,18 @@ def main(argv: list[str] | None = None) -> int:
         f"- llvmpipe: {gl_info or 'not available'}",
         f"- memory: {malloc}",
         f"- timed: {TIMED}",
-        f"- frames per row: {args.frames} (after {args.warmup} warm-up frames each); "
+        f"- frames per row: at least {args.frames}, and more until each side has spent "
+        f"{args.min_time:g} s in timed frames, at most {args.max_frames} (after "
+        f"{args.warmup} warm-up frames each; the count of each row is in the scene check); "
         f"llvmpipe's phong rows: {args.glsl} GLSL program",
         "",
     ]
     print("\n".join(header), flush=True)
 
+    budget = Budget(args.frames, args.min_time, args.max_frames)
     results: list[Row] = []
     for scene in rows:
-        r = bench_row(scene, args.frames, args.warmup, gl_info is not None, args.glsl)
+        r = bench_row(scene, budget, args.warmup, gl_info is not None, args.glsl)
         results.append(r)
         print(f"  {scene.label}: phong {r.phong:.1f} ms, llvmpipe {_fmt(r.gl)} ms, "
               f"ratio {_fmt(r.ratio, '.2f')}", file=sys.stderr, flush=True)
@@ -550,7 +585,7 @@ def main(argv: list[str] | None = None) -> int:
                 scene = dataclasses.replace(scene, size=args.size)
             if args.only and args.only not in scene.label:
                 continue
-            r = bench_row(scene, args.frames, args.warmup, True, args.glsl,
+            r = bench_row(scene, budget, args.warmup, True, args.glsl,
                           gl_scene=dataclasses.replace(scene, shading="gouraud"))
             cross.append(r)
             print(f"  {scene.label} vs llvmpipe's gouraud: phong {r.phong:.1f} ms, "
@@ -563,7 +598,7 @@ def main(argv: list[str] | None = None) -> int:
         gl_rows = [r for r in gl_rows if args.only in r.label]
     gl_results = []
     for row in gl_rows:
-        r = bench_gl_row(row, args.frames, args.warmup, gl_info is not None)
+        r = bench_gl_row(row, budget, args.warmup, gl_info is not None)
         gl_results.append(r)
         print(f"  {row.label}: phong.gl {r.phong:.1f} ms, llvmpipe {_fmt(r.gl)} ms, "
               f"ratio {_fmt(r.ratio, '.2f')}", file=sys.stderr, flush=True)
@@ -628,7 +663,8 @@ def main(argv: list[str] | None = None) -> int:
     print("\n".join(sections))
     _write(args.out, header, sections, results, startup, rss, threads, gl_info, args, load_after,
            gl_results, cross)
-    title = f"phong vs llvmpipe, {threads} threads, median of {args.frames} frames"
+    title = (f"phong vs llvmpipe, {threads} threads, median of >= {args.frames} frames "
+             f"(>= {args.min_time:g} s a side)")
     if plot(results, args.out / "bench.png", title):
         print(f"\nwrote {args.out / 'bench.md'}, {args.out / 'bench.png'}, "
               f"{args.out / 'bench.json'}")
@@ -640,7 +676,8 @@ def _write(out: Path, header, sections, results, startup, rss, threads, gl_info,
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.md").write_text("\n".join(header) + "\n" + "\n".join(sections) + "\n")
     (out / "bench.json").write_text(json.dumps(dict(
-        threads=threads, llvmpipe=gl_info, frames=args.frames, warmup=args.warmup,
+        threads=threads, llvmpipe=gl_info, frames=args.frames, min_time=args.min_time,
+        max_frames=args.max_frames, warmup=args.warmup,
         load_start=header[2], cpu=header[3], simd=header[4], bandwidth=header[5],
         load_after=load_after, rows=[r.as_dict() for r in results],
         gl_rows=[r.as_dict() for r in gl_results],

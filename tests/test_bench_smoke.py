@@ -77,3 +77,61 @@ def test_quick_bench_runs(tmp_path):
     assert data["startup"] and data["startup"][0]["spawn_to_image_s"] > 0
     if importlib.util.find_spec("matplotlib") is not None:
         assert (out / "bench.png").stat().st_size > 0
+
+
+@pytest.fixture()
+def bench(scenes):
+    sys.path.insert(0, str(BENCH))
+    try:
+        yield importlib.import_module("bench")
+    finally:
+        sys.path.remove(str(BENCH))
+
+
+class _Clock:
+    """A fake perf_counter that each fake frame advances by its own duration."""
+
+    def __init__(self) -> None:
+        self.t = 0.0
+
+    def __call__(self) -> float:
+        return self.t
+
+    def frame(self, seconds: float):
+        def run():
+            self.t += seconds
+            return seconds
+        return run
+
+
+@pytest.mark.parametrize("a_s, b_s, expect", [   # (durations exact in binary)
+    (2**-9, 2**-8, 256),     # short frames: until the faster side has 0.5 s (256 × 1/512 s)
+    (2**-3, 2**-3, 7),       # long frames: the minimum count (7 × 125 ms > 0.5 s)
+    (2**-3, 2**-4, 8),       # each side: llvmpipe's 62.5 ms frames need 8
+    (2**-6, None, 32),       # phong alone: its own time decides
+    (2**-16, 2**-16, 1000),  # capped at max_frames
+])
+def test_rows_take_frames_until_each_side_has_its_time(bench, monkeypatch, a_s, b_s, expect):
+    clock = _Clock()
+    monkeypatch.setattr(bench.time, "perf_counter", clock)
+    budget = bench.Budget(frames=7, min_time=0.5, max_frames=1000)
+    tp, tg, out_a, out_b = bench._alternate(
+        clock.frame(a_s), None if b_s is None else clock.frame(b_s), budget)
+    assert len(tp) == expect and len(tg) == (0 if b_s is None else expect)
+    assert out_a == a_s and out_b == b_s
+    assert tp == pytest.approx([a_s * 1e3] * expect)
+
+
+def test_a_bare_frame_count_is_a_budget_without_a_time(bench):
+    assert bench._budget(5) == bench.Budget(5, 0.0, 1000)
+    assert not bench.Budget(5).more(5, 0.0, 0.0) and bench.Budget(5).more(4, 1e9)
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--min-time", "-1"], "--min-time must be in [0, 600]"),
+    (["--frames", "9", "--max-frames", "8"], "--max-frames must be >= --frames (9)"),
+])
+def test_bad_budgets_are_refused(bench, capsys, argv, message):
+    with pytest.raises(SystemExit):
+        bench.parse_args(argv)
+    assert message in capsys.readouterr().err
