@@ -109,3 +109,19 @@ def test_run_shared_on_one_thread_runs_first_then_the_kernel():
                lambda: order.append("first"))
     assert order == ["first", "kernel"]
     np.testing.assert_array_equal(done, 1)
+
+
+def test_workers_keep_no_reference_to_the_arrays_of_a_finished_run():
+    """A worker's last task is not kept alive until its next one: the arrays a run was
+    given are freed when the caller drops them (a renderer's frame-sized inputs would
+    otherwise live on beside the next frame's: docs/PERFORMANCE.md, rss1m)."""
+    import gc
+    import weakref
+
+    outs = [np.zeros(100, np.int64) for _ in range(4)]
+    refs = [weakref.ref(o) for o in outs]
+    run_parts(_fill, [(o, 1, 0, 100) for o in outs])
+    assert all(int(o.sum()) == 100 for o in outs)
+    del outs
+    gc.collect()
+    assert [r() is None for r in refs] == [True] * 4

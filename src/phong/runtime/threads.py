@@ -42,7 +42,8 @@ class _Worker:
             except BaseException as e:  # handed to the caller by join()
                 self._error = e
             finally:
-                self._task = None
+                # the task's arrays are not kept alive (until the next task) by this frame
+                self._task = kernel = args = None
                 self._done.release()
 
     def start(self, kernel: Callable, args: tuple) -> None:
