@@ -209,3 +209,68 @@ def test_ro_of_a_read_only_array_is_the_array():
     v = ro(a)
     assert v is not a and not v.flags.writeable and a.flags.writeable
     assert ro(v) is v
+
+
+_SPHERE = uv_sphere(1.0, 24, 12)  # (the camera outside it)
+
+
+def _phong_frame(r: Renderer, eye, terms=True):
+    return r.render(_SPHERE, [_LIGHTS[0], _LIGHTS[2]], _MATERIALS[1],
+                    camera=Camera.look_at(eye=eye), shading="phong", terms=terms)
+
+
+def _addr(a: np.ndarray) -> int:
+    return a.__array_interface__["data"][0]
+
+
+def test_phong_frames_write_into_the_same_buffers_once_the_last_is_dropped(monkeypatch):
+    """Per-pixel Phong's per-vertex arrays (eye positions, normals, clip coordinates) and
+    the depth buffer are the Renderer's reused buffers: a frame dropped before the next
+    leaves its memory to it (no second set beside it: the 1M-triangle bench row's peak
+    RSS, docs/PERFORMANCE.md rss1m); the clip coordinates, dead past the rasterizer,
+    share their buffer with the normals."""
+    from phong.pipeline import vertex
+
+    seen: list[tuple[int, ...]] = []
+    positions, unit_normals = vertex.positions, vertex.unit_normals
+
+    def spy_positions(*a, out=None, **k):
+        assert out is not None
+        seen.append((_addr(out[0]), _addr(out[1])))
+        return positions(*a, out=out, **k)
+
+    def spy_normals(n, m, out=None):
+        assert out is not None
+        seen[-1] += (_addr(out),)
+        return unit_normals(n, m, out=out)
+
+    monkeypatch.setattr(vertex, "positions", spy_positions)
+    monkeypatch.setattr(vertex, "unit_normals", spy_normals)
+    r = Renderer(64, 48)
+    depth = []
+    for eye in [(0.5, 1.0, 3.0), (-1.0, 0.2, 2.5), (0.0, -0.5, 4.0)]:
+        f = _phong_frame(r, eye)
+        assert f.rgba8.shape == (48, 64, 4)
+        depth.append(_addr(f.depth[::-1]))
+        del f
+    assert seen[0] == seen[1] == seen[2] and len(seen[0]) == 3
+    assert seen[0][1] == seen[0][2]  # N where the clip coordinates were
+    assert depth[0] == depth[1] == depth[2]
+
+
+def test_a_kept_phong_frame_is_not_overwritten_by_the_next():
+    """A frame still held when the next is rendered keeps its own buffers: its terms and
+    fragments, computed only when read (after the next frame, from its eye positions and
+    normals), equal those of the same frame from a fresh Renderer."""
+    r = Renderer(64, 48)
+    a = _phong_frame(r, (0.5, 1.0, 3.0))
+    b = _phong_frame(r, (-1.0, 0.2, 2.5))
+    assert b.rgba8.shape == (48, 64, 4) and b.terms
+    want = _phong_frame(Renderer(64, 48), (0.5, 1.0, 3.0))
+    assert all(want.terms[k][..., :3].any() for k in ("ambient", "diffuse", "specular"))
+    for name in want.terms:
+        assert a.terms[name].tobytes() == want.terms[name].tobytes()
+    for x, y in zip(a.fragments, want.fragments, strict=True):
+        assert x.tobytes() == y.tobytes()
+    assert a.rgba8.tobytes() == want.rgba8.tobytes()
+    assert np.array(a.depth).tobytes() == np.array(want.depth).tobytes()

@@ -264,6 +264,7 @@ class Renderer:
         self.width, self.height = _check_size(width, height)
         self.target = RasterTarget(self.width, self.height)
         self._last = _LastInputs()
+        self._depth_taken = False  # the last frame kept the target's depth buffer
 
     def render(
         self,
@@ -328,8 +329,14 @@ class Renderer:
         # Phong reads every vertex's eye position and normal; flat and Gouraud compute
         # them when needed (_EyeSpace), Gouraud only at the vertices it lights
         eye = _EyeSpace(mesh, modelview, normal_weights)
-        if shading == "phong":
-            eye.P, clip = vertex_stage(mesh, modelview, projection)
+        if shading == "phong":  # into the target's buffers: the next frame reuses them
+            # instead of allocating its own beside the freed ones; N (V, 3) float32 goes
+            # where the clip coordinates were (dead past the rasterizer)
+            V = mesh.vertices.shape[0]
+            clip = self.target.reuse("clip_N", (V, 4), np.float64)
+            eye.n_out = clip.reshape(-1).view(np.float32)[:3 * V].reshape(V, 3)
+            eye.P, clip = vertex_stage(mesh, modelview, projection, out=(
+                self.target.reuse("eye_P", (V, 3), np.float32), clip))
         else:  # eye=False; Gouraud's placeholder float64 as _EyeSpace.lit's eye positions,
             # so that a first image compiles one specialization of the vertex kernel, not two
             clip = _vertex.positions(mesh.vertices, modelview, projection, eye=False,
@@ -347,6 +354,12 @@ class Renderer:
             if _light_all_vertices(eye.V, _image.covered_bound(b)):
                 early.append(scene.image_inputs(shading, mesh, b, bg, light_all=True))
 
+        if self._depth_taken:  # a free depth buffer, taken now rather than when the last
+            # frame took its own: that one again if the frame was dropped (RasterTarget.reuse)
+            self.target.depth = None
+            self.target.depth = self.target.reuse("depth", (self.height, self.width),
+                                                  np.float32)
+            self._depth_taken = False
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
                          cull=cull, indices_checked=True,  # a Mesh checks its indices
                          clear_depth=1.0,
@@ -361,10 +374,10 @@ class Renderer:
 
         H, W = self.height, self.width
         target = self.target
-        # The frame keeps the depth buffer itself (no copy); the target gets a free one
-        # for the next frame, which clears it first (see RasterTarget.reuse).
+        # The frame keeps the depth buffer itself (no copy); the next frame takes a free
+        # one, which it clears first (see RasterTarget.reuse).
         depth = target.depth
-        target.depth = target.reuse("depth", (H, W), np.float32)
+        self._depth_taken = True
 
         def img(a, k):  # GL orientation (row 0 = bottom) → image orientation, a view
             return a.reshape((H, W, k))[::-1]
@@ -564,6 +577,7 @@ class _EyeSpace:
         self.mesh, self.modelview, self.normal_weights = mesh, modelview, normal_weights
         self._P: np.ndarray | None = None
         self._N: np.ndarray | None = None
+        self.n_out: np.ndarray | None = None  # where N is computed into, if set
 
     @property
     def V(self) -> int:
@@ -582,7 +596,8 @@ class _EyeSpace:
     @property
     def N(self) -> np.ndarray:
         if self._N is None:
-            self._N = eye_normals(self.mesh, self.modelview, self.normal_weights)
+            self._N = eye_normals(self.mesh, self.modelview, self.normal_weights,
+                                  out=self.n_out)
         return self._N
 
     def lit(self, rows: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
@@ -776,10 +791,12 @@ def render(mesh, lights: Sequence[Light] | Light = (Light(),), material: Materia
 # tests/test_explain.py checks that the result equals the pixels written).
 
 
-def vertex_stage(mesh: Mesh, modelview: np.ndarray,
-                 projection: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eye-space positions (V, 3) float32 and clip coordinates (V, 4) float64 (GL 2.1 §2.11)."""
-    return _vertex.positions(mesh.vertices, modelview, projection)
+def vertex_stage(mesh: Mesh, modelview: np.ndarray, projection: np.ndarray,
+                 out: tuple[np.ndarray, np.ndarray] | None = None,
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Eye-space positions (V, 3) float32 and clip coordinates (V, 4) float64 (GL 2.1 §2.11),
+    written into ``out`` (two such arrays) if given."""
+    return _vertex.positions(mesh.vertices, modelview, projection, out=out)
 
 
 def lit_positions(mesh: Mesh, modelview: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -789,10 +806,12 @@ def lit_positions(mesh: Mesh, modelview: np.ndarray, rows: np.ndarray) -> np.nda
     return _EyeSpace(mesh, modelview).lit(np.asarray(rows, np.int64))[0]
 
 
-def eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str = "angle") -> np.ndarray:
-    """Unit eye-space vertex normals (V, 3) float32: through the inverse-transpose (§2.11.3)."""
+def eye_normals(mesh: Mesh, modelview: np.ndarray, weights: str = "angle",
+                out: np.ndarray | None = None) -> np.ndarray:
+    """Unit eye-space vertex normals (V, 3) float32: through the inverse-transpose (§2.11.3)
+    (into ``out``, a (V, 3) float32 array, if given)."""
     n = mesh.normals if mesh.normals is not None else mesh.vertex_normals(weights)
-    return _vertex.unit_normals(n, transforms.normal_matrix(modelview))
+    return _vertex.unit_normals(n, transforms.normal_matrix(modelview), out=out)
 
 
 def flat_inputs(P_eye: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -54,20 +54,35 @@ warmup.example(_normals, lambda: (warmup.empty(0, 3), warmup.empty(3, 3),
 
 def positions(V: np.ndarray, modelview: np.ndarray, projection: np.ndarray, *,
               eye: bool = True, clip: bool = True,
-              eye_dtype: type = np.float32) -> tuple[np.ndarray | None, np.ndarray | None]:
+              eye_dtype: type = np.float32,
+              out: tuple[np.ndarray, np.ndarray] | None = None,
+              ) -> tuple[np.ndarray | None, np.ndarray | None]:
     """Eye positions (N, 3) float32 and clip coordinates (N, 4) float64 of vertices V (N, 3)
     (None for one not asked for). ``eye_dtype=np.float64``: the eye positions as the clip
     coordinates were computed from, before their rounding to float32 (the lab's flat
-    programs give GL these, phong.lab.codegen)."""
+    programs give GL these, phong.lab.codegen). ``out``: (eye, clip) C-contiguous arrays
+    of those shapes and dtypes to write them into (a renderer's reused buffers)."""
     if eye_dtype not in (np.float32, np.float64):
         raise ValueError(f"eye_dtype must be numpy.float32 or numpy.float64; got {eye_dtype!r}")
     V = ro(np.ascontiguousarray(V, dtype=np.float64))
     MV = ro(np.ascontiguousarray(modelview, dtype=np.float64))
     PR = ro(np.ascontiguousarray(projection, dtype=np.float64))
-    out_eye = np.empty((V.shape[0] if eye else 0, 3), dtype=eye_dtype)
-    out_clip = np.empty((V.shape[0] if clip else 0, 4), dtype=np.float64)
+    if out is None:
+        out_eye = np.empty((V.shape[0] if eye else 0, 3), dtype=eye_dtype)
+        out_clip = np.empty((V.shape[0] if clip else 0, 4), dtype=np.float64)
+    else:
+        out_eye, out_clip = out
+        _check_out("out[0]", out_eye, (V.shape[0] if eye else 0, 3), eye_dtype)
+        _check_out("out[1]", out_clip, (V.shape[0] if clip else 0, 4), np.float64)
     run_parts(_positions, [(V, MV, PR, out_eye, out_clip) + r for r in shares(V.shape[0], _PARALLEL_MIN)])
     return (out_eye if eye else None), (out_clip if clip else None)
+
+
+def _check_out(name: str, a: np.ndarray, shape: tuple[int, int], dtype: type) -> None:
+    if not (isinstance(a, np.ndarray) and a.shape == shape and a.dtype == dtype
+            and a.flags.c_contiguous and a.flags.writeable):
+        raise ValueError(f"{name} must be a writeable C-contiguous {np.dtype(dtype).name} "
+                         f"array of shape {shape}")
 
 
 def eye_positions(V: np.ndarray, modelview: np.ndarray) -> np.ndarray:
@@ -79,11 +94,16 @@ _EYE4 = np.eye(4)  # eye_positions' projection (unused: clip=False), not rebuilt
 _EYE4.setflags(write=False)
 
 
-def unit_normals(n: np.ndarray, normal_matrix: np.ndarray) -> np.ndarray:
-    """normalize(normal_matrix · n) for normals n (N, 3), as float32."""
+def unit_normals(n: np.ndarray, normal_matrix: np.ndarray,
+                 out: np.ndarray | None = None) -> np.ndarray:
+    """normalize(normal_matrix · n) for normals n (N, 3), as float32 (into ``out``, an
+    (N, 3) float32 C-contiguous array, if given)."""
     n = ro(np.ascontiguousarray(n, dtype=np.float64))
     NM = ro(np.ascontiguousarray(normal_matrix, dtype=np.float64))
-    out = np.empty((n.shape[0], 3), dtype=np.float32)
+    if out is None:
+        out = np.empty((n.shape[0], 3), dtype=np.float32)
+    else:
+        _check_out("out", out, (n.shape[0], 3), np.float32)
     run_parts(_normals, [(n, NM, out) + r for r in shares(n.shape[0], _PARALLEL_MIN)])
     return out
 

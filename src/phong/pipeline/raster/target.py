@@ -27,9 +27,12 @@ class RasterTarget:
                 raise ValueError(f"{name} must be an integer in [1, {MAX_SIZE}], got {v!r}")
         self.width = int(width)
         self.height = int(height)
-        self.depth = np.ones((self.height, self.width), dtype=np.float32)
         self._scratch: dict[str, np.ndarray] = {}
         self._pool: dict[str, list[np.ndarray]] = {}
+        # one of the "depth" buffers a renderer swaps in (reuse), so that this first one is
+        # taken again once the frame it went to is dropped
+        self.depth = self.reuse("depth", (self.height, self.width), np.float32)
+        fill(self.depth, np.float32(1.0))
         self._clip_reserve = 1024  # vertex rows kept free for clipper output
 
     def clear_depth(self, value: float = 1.0) -> None:
