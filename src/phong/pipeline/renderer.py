@@ -315,6 +315,12 @@ class Renderer:
             raise ValueError(f"material must be a phong.Material; got {type(material).__name__}")
         camera = camera if camera is not None else Camera.look_at()
         bg = self._last.background(background)
+        if self._depth_taken:  # a free depth buffer, taken now rather than when the last
+            # frame took its own: that one again if the frame was dropped (RasterTarget.reuse)
+            self.target.depth = None
+            self.target.depth = self.target.reuse("depth", (self.height, self.width),
+                                                  np.float32)
+            self._depth_taken = False
 
         if model_matrix is None:
             M = _EYE4
@@ -354,12 +360,6 @@ class Renderer:
             if _light_all_vertices(eye.V, _image.covered_bound(b)):
                 early.append(scene.image_inputs(shading, mesh, b, bg, light_all=True))
 
-        if self._depth_taken:  # a free depth buffer, taken now rather than when the last
-            # frame took its own: that one again if the frame was dropped (RasterTarget.reuse)
-            self.target.depth = None
-            self.target.depth = self.target.reuse("depth", (self.height, self.width),
-                                                  np.float32)
-            self._depth_taken = False
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
                          cull=cull, indices_checked=True,  # a Mesh checks its indices
                          clear_depth=1.0,
