@@ -211,7 +211,8 @@ def test_ro_of_a_read_only_array_is_the_array():
     assert ro(v) is v
 
 
-_SPHERE = uv_sphere(1.0, 24, 12)  # (the camera outside it)
+_SPHERE = uv_sphere(1.0, 64, 32)  # (the camera outside it; V = 1986: 64×48's visibility
+# buffer fits in the clip coordinates' room)
 
 
 def _phong_frame(r: Renderer, eye, terms=True):
@@ -227,9 +228,9 @@ def test_phong_frames_write_into_the_same_buffers_once_the_last_is_dropped(monke
     """Per-pixel Phong's per-vertex arrays (eye positions, normals, clip coordinates) and
     the depth buffer are the Renderer's reused buffers: a frame dropped before the next
     leaves its memory to it (no second set beside it: the 1M-triangle bench row's peak
-    RSS, docs/PERFORMANCE.md rss1m); the clip coordinates, dead past the rasterizer,
-    share their buffer with the normals."""
-    from phong.pipeline import vertex
+    RSS, docs/PERFORMANCE.md rss1m); the clip coordinates, dead once binned, share their
+    buffer with the normals and the visibility buffer."""
+    from phong.pipeline import renderer, vertex
 
     seen: list[tuple[int, ...]] = []
     positions, unit_normals = vertex.positions, vertex.unit_normals
@@ -244,8 +245,14 @@ def test_phong_frames_write_into_the_same_buffers_once_the_last_is_dropped(monke
         seen[-1] += (_addr(out),)
         return unit_normals(n, m, out=out)
 
+    def spy_visibility(*a, vis_room=None, **k):
+        out = visibility(*a, vis_room=vis_room, **k)
+        seen[-1] += (_addr(vis_room), _addr(out.vis))
+        return out
+
     monkeypatch.setattr(vertex, "positions", spy_positions)
     monkeypatch.setattr(vertex, "unit_normals", spy_normals)
+    monkeypatch.setattr(renderer, "visibility", spy_visibility)
     r = Renderer(64, 48)
     depth = []
     for eye in [(0.5, 1.0, 3.0), (-1.0, 0.2, 2.5), (0.0, -0.5, 4.0)]:
@@ -253,8 +260,9 @@ def test_phong_frames_write_into_the_same_buffers_once_the_last_is_dropped(monke
         assert f.rgba8.shape == (48, 64, 4)
         depth.append(_addr(f.depth[::-1]))
         del f
-    assert seen[0] == seen[1] == seen[2] and len(seen[0]) == 3
-    assert seen[0][1] == seen[0][2]  # N where the clip coordinates were
+    assert seen[0] == seen[1] == seen[2] and len(seen[0]) == 5
+    eye_p, clip, room, vis, n = seen[0]
+    assert n == clip and room == vis == clip + 12 * _SPHERE.vertices.shape[0]
     assert depth[0] == depth[1] == depth[2]
 
 

@@ -335,12 +335,16 @@ class Renderer:
         # Phong reads every vertex's eye position and normal; flat and Gouraud compute
         # them when needed (_EyeSpace), Gouraud only at the vertices it lights
         eye = _EyeSpace(mesh, modelview, normal_weights)
+        vis_room = None
         if shading == "phong":  # into the target's buffers: the next frame reuses them
-            # instead of allocating its own beside the freed ones; N (V, 3) float32 goes
-            # where the clip coordinates were (dead past the rasterizer)
+            # instead of allocating its own beside the freed ones; N (V, 3) float32 and
+            # the visibility buffer, if it fits, go where the clip coordinates were (dead
+            # once binned: 12 + 20 of their 32 bytes a vertex)
             V = mesh.vertices.shape[0]
             clip = self.target.reuse("clip_N", (V, 4), np.float64)
-            eye.n_out = clip.reshape(-1).view(np.float32)[:3 * V].reshape(V, 3)
+            room = clip.reshape(-1).view(np.float32)
+            eye.n_out = room[:3 * V].reshape(V, 3)
+            vis_room = room[3 * V:].view(np.int32)
             eye.P, clip = vertex_stage(mesh, modelview, projection, out=(
                 self.target.reuse("eye_P", (V, 3), np.float32), clip))
         else:  # eye=False; Gouraud's placeholder float64 as _EyeSpace.lit's eye positions,
@@ -363,7 +367,8 @@ class Renderer:
         vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
                          cull=cull, indices_checked=True,  # a Mesh checks its indices
                          clear_depth=1.0,
-                         during=light_vertices if shading == "gouraud" and tex is None else None)
+                         during=light_vertices if shading == "gouraud" and tex is None else None,
+                         vis_room=vis_room)
         del clip  # (V, 4) float64: not needed past the rasterizer, freed before lighting
         # Everything per pixel is computed on first use, from the visibility buffer: the
         # image straight from it (phong._image), fragments and terms through Fragments.

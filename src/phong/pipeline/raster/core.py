@@ -484,6 +484,7 @@ def visibility(
     guard_band: float = GUARD_BAND,
     depth_frame: np.ndarray | None = None,
     during: Callable[[Binned], None] | None = None,
+    vis_room: np.ndarray | None = None,
 ) -> Visibility:
     """Stages 1-5 of :func:`rasterize` (same arguments): the depth buffer is updated and
     the winner of every pixel recorded; resolving them is left to the caller.
@@ -493,7 +494,9 @@ def visibility(
     visibility pass itself: the buffer is written once, not cleared then read).
     ``during(binned)``: work of the caller's that needs stages 1-4 only (the setup status:
     Gouraud's vertex lighting), done on the calling thread while the other threads
-    start the visibility pass, before it joins them."""
+    start the visibility pass, before it joins them.
+    ``vis_room``: a 1-D int32 C-contiguous buffer of the caller's, free from stage 5 on, to
+    record the winners in when it is large enough (else the target's "vis" buffer)."""
     b = binned(target, clip, triangles, viewport, depth_range, cull, front_face, depth_test,
                depth_func, depth_write, indices_checked=indices_checked,
                clear_depth=clear_depth, guard_band=guard_band, depth_frame=depth_frame)
@@ -512,7 +515,9 @@ def visibility(
 
     # 5. visibility pass
     depth = target.depth.reshape(-1)
-    vis = target.reuse("vis", (ntiles * TILE * TILE,), np.int32)
+    n_vis = ntiles * TILE * TILE
+    vis = (vis_room[:n_vis] if vis_room is not None and vis_room.shape[0] >= n_vis
+           else target.reuse("vis", (n_vis,), np.int32))
     tile_count = np.zeros(ntiles, np.int64)
     # the tiles with triangles (and, when clearing, the others)
     busy = (np.arange(ntiles, dtype=np.int64) if clear >= 0.0
