@@ -27,16 +27,17 @@ class Frame:
     compact arrays (pixel, tri, bary), GL orientation (row 0 = bottom); ``mask``,
     ``triangle`` and ``bary`` images are built from them.
 
-    The renderer passes zero-argument callables for color, fragments and terms, and a
-    one-argument one (taking the frame) for rgba8: each is computed on first use, so a
-    frame costs only what is read from it.
+    The renderer passes zero-argument callables for color, fragments and terms (and depth,
+    with width and height given), and a one-argument one (taking the frame) for rgba8:
+    each is computed on first use, so a frame costs only what is read from it.
     """
 
     def __init__(self, color, depth: np.ndarray, fragments, terms=None, info: dict | None = None,
                  rgba8=None, *, width: int | None = None, height: int | None = None) -> None:
         self._sources = dict(color=color, fragments=fragments,
-                             terms={} if terms is None else terms, rgba8=rgba8)
-        self.depth = depth
+                             terms={} if terms is None else terms, rgba8=rgba8, depth=depth)
+        if not callable(depth):
+            self.depth = depth
         self.info = {} if info is None else info
         self.height, self.width = (int(depth.shape[0]), int(depth.shape[1])) if width is None \
             else (int(height), int(width))
@@ -47,6 +48,11 @@ class Frame:
 
     def __repr__(self) -> str:
         return f"Frame({self.width}x{self.height}, shading={self.info.get('shading')!r})"
+
+    @cached_property
+    def depth(self) -> np.ndarray:
+        """(H, W) float32 window z (given at construction, or computed on first use)."""
+        return self._get("depth")
 
     @cached_property
     def color(self) -> np.ndarray:

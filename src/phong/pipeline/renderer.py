@@ -36,7 +36,8 @@ from phong.pipeline.light import (
 from phong.pipeline.light import lanes as _lanes
 from phong.pipeline.raster import Fragments, RasterTarget
 from phong.pipeline.raster import _kernels as _raster_kernels
-from phong.pipeline.raster.core import visibility
+from phong.pipeline.raster.core import binned, visibility_pass
+from phong.pipeline.resolve import forward as _forward
 from phong.pipeline.resolve import fragments as _resolve
 from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
@@ -347,24 +348,54 @@ class Renderer:
             if _light_all_vertices(eye.V, _image.covered_bound(b)):
                 early.append(scene.image_inputs(shading, mesh, b, bg, light_all=True))
 
-        vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
-                         cull=cull, indices_checked=True,  # a Mesh checks its indices
-                         clear_depth=1.0,
-                         during=light_vertices if shading == "gouraud" and tex is None else None)
+        b = binned(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
+                   cull=cull, indices_checked=True,  # a Mesh checks its indices
+                   clear_depth=1.0)
         del clip  # (V, 4) float64: not needed past the rasterizer, freed before lighting
-        # Everything per pixel is computed on first use, from the visibility buffer: the
-        # image straight from it (phong._image), fragments and terms through Fragments.
-        if early:
-            inputs = early[0]
-        else:
-            inputs = scene.image_inputs(shading, mesh, vis, bg) if tex is None else None
-
         H, W = self.height, self.width
         target = self.target
         # The frame keeps the depth buffer itself (no copy); the target gets a free one
         # for the next frame, which clears it first (see RasterTarget.reuse).
         depth = target.depth
         target.depth = target.reuse("depth", (H, W), np.float32)
+        # Forward-shaded (an opaque Gouraud or flat RGBA8 image, _forward_pays): nothing
+        # per pixel is computed here. The RGBA8 image, read first, is drawn in one pass
+        # with the depth buffer and no visibility buffer (resolve.forward); read first,
+        # anything else runs the visibility pass, as the two-pass path does, and the image
+        # then comes from it. Either way the bits are the same (a pixel's colour is a
+        # function of its winning triangle and position).
+        state: dict = {}
+        forward = (shading != "phong" and tex is None and _forward_pays(b, cull)
+                   and (shading == "flat" or not light_model.separate_specular)
+                   and scene.tables() is not None)
+        if not forward:
+            state["vis"] = visibility_pass(
+                target, b, depth,
+                during=light_vertices if shading == "gouraud" and tex is None else None)
+            if early:
+                state["inputs"] = early[0]
+            else:
+                state["inputs"] = scene.image_inputs(shading, mesh, state["vis"], bg) \
+                    if tex is None else None
+
+        def get_vis():
+            """The visibility buffer, its pass run now if it was not (a forward frame's
+            late one writes a scratch depth buffer: the frame's holds the same values)."""
+            if "vis" not in state:
+                d = (target.scratch("late_depth", (H, W), np.float32) if "drawn" in state
+                     else depth)
+                state["vis"] = visibility_pass(target, b, d)
+            return state["vis"]
+
+        def get_inputs():
+            if "inputs" not in state:
+                state["inputs"] = scene.image_inputs(shading, mesh, get_vis(), bg)
+            return state["inputs"]
+
+        def get_depth():
+            if "drawn" not in state:
+                get_vis()
+            return depth[::-1]
 
         def img(a, k):  # GL orientation (row 0 = bottom) → image orientation, a view
             return a.reshape((H, W, k))[::-1]
@@ -373,7 +404,7 @@ class Renderer:
 
         def fragments() -> Fragments:
             if not frags_cache:
-                frags_cache.append(vis.fragments(target))
+                frags_cache.append(get_vis().fragments(target))
             return frags_cache[0]
 
         texel_cache: list[np.ndarray] = []
@@ -383,7 +414,7 @@ class Renderer:
             if not texel_cache:
                 texcoord = np.zeros((mesh.uv.shape[0], 4), np.float32)
                 texcoord[:, :2], texcoord[:, 3] = mesh.uv, 1.0
-                texel_cache.append(_texturing.texels(vis, tris, texcoord, tex.stage))
+                texel_cache.append(_texturing.texels(get_vis(), tris, texcoord, tex.stage))
             return texel_cache[0]
 
         def per_fragment(want) -> dict[str, np.ndarray]:
@@ -395,8 +426,9 @@ class Renderer:
 
         def color():
             buf = target.reuse("color", (H * W, 4), np.float32)
+            inputs = get_inputs()
             if inputs is not None:
-                _image.draw(vis, inputs, out_color=buf)
+                _image.draw(get_vis(), inputs, out_color=buf)
             elif tex is not None:  # texturing (§3.8) of the winners, then the colour sum
                 frags = fragments()
                 vals = per_fragment(("primary", "secondary"))
@@ -411,9 +443,15 @@ class Renderer:
 
         def rgba8(frame: Frame) -> np.ndarray:
             out = target.reuse("rgba8", (H, W, 4), np.uint8)
+            if "vis" not in state:  # forward: lit first (what setup drew), then one pass
+                state["inputs"] = scene.image_inputs(shading, mesh, b, bg, light_all=True)
+                _forward.draw(b, state["inputs"], depth, out)
+                state["drawn"] = True
+                return out
+            inputs = get_inputs()
             if inputs is None:
                 return _resolve.rgba8(frame.color[::-1], out=out)
-            _image.draw(vis, inputs, out_rgba8=out)
+            _image.draw(get_vis(), inputs, out_rgba8=out)
             return out
 
         def term_images() -> dict[str, np.ndarray]:
@@ -433,13 +471,13 @@ class Renderer:
         return Frame(
             width=W, height=H,
             color=color,
-            depth=depth[::-1],
+            depth=depth[::-1] if "vis" in state else get_depth,
             fragments=fragment_arrays,
             terms=term_images if terms else {},
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
                       back_material=back_material, mesh=mesh, normal_weights=normal_weights,
-                      front_facing=vis.front_facing, texture=tex,
+                      front_facing=b.front_facing, texture=tex,
                       texels=None if tex is None else (lambda: img(texel_buffer(), 4))),
             rgba8=rgba8,
         )
@@ -459,6 +497,18 @@ def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
 _LIGHT_CHUNK = 1 << 16  # vertices lit per shade() call
 _EYE4 = np.eye(4)  # the model matrix when none is given (read-only)
 _EYE4.setflags(write=False)
+
+
+def _forward_pays(b, cull: str) -> bool:
+    """Whether a Gouraud or flat RGBA8 image of Binned ``b`` is drawn forward-shaded
+    (resolve.forward) rather than in two passes: b must have tiles, no clipped triangle
+    (forward_tiles draws input triangles only). Measured: docs/PERFORMANCE.md, fwd10k."""
+    if _FORWARD is not None:
+        return _FORWARD and not b.empty and b.tris.shape[0] == b.T
+    return not b.empty and b.tris.shape[0] == b.T
+
+
+_FORWARD = {"0": False, "1": True}.get(__import__("os").environ.get("PHONG_FORWARD", ""))
 
 
 def _light_all_vertices(V: int, covered: int) -> bool:
@@ -707,6 +757,13 @@ class _Scene:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
 
+    def tables(self):
+        """The uniform lighting tables (None when the material varies per point)."""
+        if self.last is None:
+            return uniform_tables(self.lights, self.material, self.model, self.back_material)
+        return self.last.uniform_tables(self.lights, self.material, self.model,
+                                        self.back_material)
+
     def image_inputs(self, shading: str, mesh: Mesh, vis, background: np.ndarray,
                      light_all: bool | None = None) -> _image.ImageInputs | None:
         """What phong._image needs to draw ``vis`` (a Visibility) in this shading, computing
@@ -714,11 +771,9 @@ class _Scene:
         the material varies per point (then the image is resolved through Fragments).
         ``light_all``: Gouraud lights the vertices of every triangle drawn (True: ``vis``
         may be the Binned of stages 1-4, before the visibility pass) or of the visible ones
-        only (False); None: decided by the pixels covered."""
-        tables = (uniform_tables(self.lights, self.material, self.model, self.back_material)
-                  if self.last is None else
-                  self.last.uniform_tables(self.lights, self.material, self.model,
-                                           self.back_material))
+        only (False); None: decided by the pixels covered. Flat with ``light_all``: the
+        colours of every triangle drawn (``vis`` may be the Binned)."""
+        tables = self.tables()
         if tables is None:
             return None
         tris = mesh.triangles
@@ -741,8 +796,8 @@ class _Scene:
             attr = self.vertex_colors(used, ("primary", "secondary") if split else ("color",))
             return _image.ImageInputs(_image.INTERPOLATE, tris, vis.front_facing, attr, none3,
                                       none3, *tables, background)
-        visible, cols = self.triangle_colors(tris, _image.visible(vis, tris, 0)[0],
-                                             vis.front_facing, ("color",))
+        seen = (np.asarray(vis.status) != 0) if light_all else _image.visible(vis, tris, 0)[0]
+        visible, cols = self.triangle_colors(tris, seen, vis.front_facing, ("color",))
         attr = np.empty((T, 4), np.float32)  # rows of hidden triangles are never read
         attr[visible] = cols
         return _image.ImageInputs(_image.PER_TRIANGLE, tris, vis.front_facing, attr, none3,

@@ -36,8 +36,8 @@ from phong.pipeline.raster.target import RasterTarget
 from phong.runtime import warmup as _warmup
 from phong.runtime.threads import interleave, n_threads, ranges, ro, run_parts, run_shared
 
-__all__ = ["rasterize", "visibility", "binned", "window_vertices", "Binned", "Visibility", "Fragments",
-           "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]
+__all__ = ["rasterize", "visibility", "visibility_pass", "binned", "window_vertices", "Binned",
+           "Visibility", "Fragments", "DEPTH_FUNCS", "CULL_MODES", "FRONT_FACES", "TILE"]
 
 DEPTH_FUNCS = {
     "never": 0, "less": 1, "equal": 2, "lequal": 3,
@@ -497,6 +497,16 @@ def visibility(
     b = binned(target, clip, triangles, viewport, depth_range, cull, front_face, depth_test,
                depth_func, depth_write, indices_checked=indices_checked,
                clear_depth=clear_depth, guard_band=guard_band, depth_frame=depth_frame)
+    return visibility_pass(target, b, target.depth, during)
+
+
+def visibility_pass(target: RasterTarget, b: Binned, depth: np.ndarray,
+                    during: Callable[[Binned], None] | None = None) -> Visibility:
+    """Stage 5 over Binned ``b``: the visibility buffer (in ``target``'s reusable
+    buffers), ``depth`` (H, W) float32 tested and updated as b's depth state says (cleared
+    in the pass when b.clear >= 0). ``during``: as in :func:`visibility`. The same b gives
+    the same buffer and depth every time (a Frame shaded forward runs it when asked for
+    fragments)."""
     T, V, W, H, ntx, region, zlo, zhi = b.T, b.V, b.width, b.height, b.ntx, b.region, b.zlo, b.zhi
     ntiles = b.ntiles
     first = None if during is None else (lambda: during(b))
@@ -511,7 +521,7 @@ def visibility(
     func, write, clear, threads = b.func, b.write, b.clear, n_threads()
 
     # 5. visibility pass
-    depth = target.depth.reshape(-1)
+    depth = depth.reshape(-1)
     vis = target.reuse("vis", (ntiles * TILE * TILE,), np.int32)
     tile_count = np.zeros(ntiles, np.int64)
     # the tiles with triangles (and, when clearing, the others)
