@@ -39,7 +39,8 @@ def _scene(spec: str):
     tris = int(parts[0])
     size = int(parts[1]) if len(parts) > 1 else 1024
     lights = int(parts[2]) if len(parts) > 2 else 1
-    return _scenes.Scene(tris, size=size, shading=shading, lights=lights)
+    cull = parts[3] if len(parts) > 3 else "back"
+    return _scenes.Scene(tris, size=size, shading=shading, lights=lights, cull=cull)
 
 
 def _timed_kernels() -> dict[str, float]:
@@ -145,8 +146,8 @@ def _serve(frame) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--tree", action="append", default=[], help="name=path/to/src")
-    ap.add_argument("--scene", default="phong:100000", help="shading:tris[:size[:lights]]")
-    ap.add_argument("--gl", default=None, help="an llvmpipe scene, shading:tris[:size]")
+    ap.add_argument("--scene", default="phong:100000", help="shading:tris[:size[:lights[:cull]]]")
+    ap.add_argument("--gl", default=None, help="an llvmpipe scene, shading:tris[:size[:lights[:cull]]]")
     ap.add_argument("--glrow", default=None,
                     help="a phong.gl row instead of --scene: kind[:prims[:size]] "
                          "(wireframe, points, vbo sphere, many draws); llvmpipe draws it too")

@@ -501,14 +501,18 @@ _EYE4.setflags(write=False)
 
 def _forward_pays(b, cull: str) -> bool:
     """Whether a Gouraud or flat RGBA8 image of Binned ``b`` is drawn forward-shaded
-    (resolve.forward) rather than in two passes: b must have tiles, no clipped triangle
-    (forward_tiles draws input triangles only). Measured: docs/PERFORMANCE.md, fwd10k."""
-    if _FORWARD is not None:
-        return _FORWARD and not b.empty and b.tris.shape[0] == b.T
-    return not b.empty and b.tris.shape[0] == b.T
+    (resolve.forward) rather than in two passes: with a facing culled (a pixel shaded
+    and then overwritten costs the forward pass its colour: with no culling, a closed
+    mesh's back faces were measured to make it 1.2-1.3x the two passes), and only with
+    tiles and no clipped triangle (forward_tiles draws input triangles only).
+    docs/PERFORMANCE.md, fwd10k."""
+    if b.empty or b.tris.shape[0] != b.T:
+        return False
+    return str(cull).lower() != "none" if _FORWARD is None else _FORWARD
 
 
-_FORWARD = {"0": False, "1": True}.get(__import__("os").environ.get("PHONG_FORWARD", ""))
+# tests force one path or the other (None: the rule above)
+_FORWARD: bool | None = None
 
 
 def _light_all_vertices(V: int, covered: int) -> bool:
