@@ -17,22 +17,26 @@ from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
 
 
-def _render(shading):
+def _render(work):
     # 500 triangles at 32x24: fewer covered pixels than 4 vertices each, so Gouraud finds
     # the vertices of triangles that won a pixel (mark_visible); at 96x96 it lights those
-    # of every drawn triangle (mark_drawn)
+    # of every drawn triangle (mark_drawn). Forward-shaded (*_forward): an RGBA8 image
+    # with back faces culled; the two-pass works: without culling.
+    shading, _, forward = work.partition("_")
     cam = Camera.look_at((0, 0, 3.2), (0, 0, 0), fovy=40, near=1, far=10)
     for w, h in ((32, 24), (96, 96)):
         frame = Renderer(w, h).render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))],
                                       Material(), camera=cam, shading=shading, terms=False,
-                                      cull="back")
+                                      cull="back" if forward or shading == "phong" else "none")
         assert frame.rgba8.shape == (h, w, 4)
         assert frame.color.shape == (h, w, 4)
 
 
-@pytest.mark.parametrize("work", ["gouraud", "flat", "phong"])
+@pytest.mark.parametrize("work", ["gouraud", "flat", "phong", "gouraud_forward", "flat_forward"])
 def test_helper_kernels_match_the_render_specializations(work):
     _render(work)
+    for fn, sig in _warmup._own_share(work):  # this process's share: what the render used
+        assert fn.signatures == [sig], (fn, sig, fn.signatures)
     # the kernels the render calls (shade_lanes, which lit_tiles calls, is loaded with it
     # from the cache: test_phong_shares_are_what_lit_tiles_calls checks its signature)
     kernels = [k for k in _warmup._helper_kernels(work) if k is not lighting.shade_lanes]

@@ -34,7 +34,7 @@ from phong.pipeline.light import (
     uniform_tables,
 )
 from phong.pipeline.light import lanes as _lanes
-from phong.pipeline.raster import Fragments, RasterTarget
+from phong.pipeline.raster import Fragments, RasterTarget, _clip
 from phong.pipeline.raster import _kernels as _raster_kernels
 from phong.pipeline.raster.core import binned, visibility_pass
 from phong.pipeline.resolve import forward as _forward
@@ -299,7 +299,6 @@ class Renderer:
         """
         if shading not in SHADINGS:
             raise ValueError(f"shading must be one of {', '.join(SHADINGS)}; got {shading!r}")
-        _warmup.start(shading)  # cold cache: a helper process compiles the later kernels
         mesh = as_mesh(mesh)
         if mesh.colors is not None:  # said, not silently dropped
             import warnings
@@ -309,6 +308,10 @@ class Renderer:
                           "them as GL's colour material", stacklevel=2)
         lights = _lights(lights)
         tex = _texture_of(mesh, texture)
+        # cold cache: a helper process compiles the later kernels (a forward-shaded image's
+        # when it will most likely be one: see _forward_pays)
+        _warmup.start(f"{shading}_forward" if shading != "phong" and tex is None
+                      and str(cull).lower() != "none" else shading)
         if material is None:
             material = mesh.material if mesh.material is not None else Material()
         if not isinstance(material, Material):
@@ -922,6 +925,14 @@ _warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
 _warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,
                                     _image.packed_tiles])
 _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
+# A forward-shaded image (resolve.forward) calls no raster_tiles or packed_tiles: this
+# process compiles forward_tiles first (its share), the helper meanwhile the raster front
+# end and the vertex lighting, in the order the render calls them (PERFORMANCE.md, fwd10k)
+_front = [_clip.transform_vertices, _raster_kernels.setup_triangles,
+          _raster_kernels.bin_triangles]
+_warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
+              own=_forward.own_share)
+_warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
 _warmup.share("fragments", __name__, [
     _raster_kernels.resolve_tiles, _lanes._shade_kernel, _resolve.interpolate_rows,

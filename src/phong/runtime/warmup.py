@@ -62,7 +62,8 @@ def _name(kernel) -> str:
     return f"{getattr(f, '__module__', '')}.{getattr(f, '__name__', '')}"
 
 
-WORKS = ("gouraud", "flat", "phong", "fragments")
+# (*_forward: a Gouraud or flat RGBA8 image drawn forward-shaded, phong.pipeline.resolve.forward)
+WORKS = ("gouraud", "flat", "phong", "fragments", "gouraud_forward", "flat_forward")
 
 _examples: dict[str, tuple] = {}  # kernel name -> (kernel, example-arguments factory)
 _shares: dict[str, tuple] = {}  # work -> (declaring module, [kernels], own-share factory)

@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from phong.pipeline.raster.tables import V_INV_W, V_X, V_XW, V_Y, V_YW, V_Z
+from phong.runtime import warmup
 
 SUBPIXEL = 256  # 1/256-pixel vertex grid, as llvmpipe (FIXED_ORDER 8)
 MAX_POLY = 12  # a triangle clipped by 6 planes has at most 9 vertices
@@ -115,6 +116,17 @@ def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
         out[v, V_YW] = yw
         out[v, V_Z] = (z / w) * vp[4] + vp[5]
         out[v, V_INV_W] = 1.0 / w
+
+
+def _transform_example():
+    """transform_vertices' arguments as binned() passes them (the clip array read-only)."""
+    def w(*shape, dtype=np.float64):
+        return warmup.empty(*shape, dtype=dtype, readonly=False)
+
+    return (warmup.empty(0, 4), w(0, 6), w(0, dtype=np.uint8), w(6), 1.0, 1.0, False, 0, 0)
+
+
+warmup.example(transform_vertices, _transform_example)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

@@ -252,6 +252,21 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
                     acc[k] += 1
 
 
+def _w(*shape, dtype=np.float64):
+    return warmup.empty(*shape, dtype=dtype, readonly=False)
+
+
+warmup.example(setup_triangles, lambda: (
+    warmup.empty(0, 3, dtype=np.int64), _w(0, 6), _w(0, dtype=np.uint8), warmup.empty(0, 4),
+    _w(4, dtype=np.int64), False, False, True, _w(0, dtype=np.int8), _w(0, dtype=np.bool_),
+    _w(0, 4, dtype=np.int16), 0, 0))
+# (as binned() passes them: the region's corner as int64 scalars, no clipped triangle)
+warmup.example(bin_triangles, lambda: (
+    _w(0, dtype=np.int8), _w(0, 4, dtype=np.int16), _w(1, dtype=np.int64), _w(0, dtype=np.int8),
+    _w(0, 4, dtype=np.int16), np.int64(0), np.int64(0), 32, 1, _w(0, dtype=np.int64),
+    _w(0, dtype=np.int32), False, 0, 0, 0, warmup.empty(0, 3, dtype=np.int64), _w(0, 6)))
+
+
 @helper
 def _zplane(s, tris, verts):
     """Window depth plane of triangle s from its float (unsnapped) window positions, as

@@ -238,3 +238,12 @@ def draw(b: Binned, inputs: ImageInputs, depth: np.ndarray, out_rgba8: np.ndarra
         b.front_facing, ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags),
         ro(np.asarray(ip.background, np.float32)), _packed(out_rgba8), np.zeros(1, np.int64)),
         used)
+
+
+def own_share() -> list:
+    """For a cold forward-shaded image, what this process compiles first while the helper
+    compiles the raster front end and the vertex lighting: forward_tiles itself, with
+    the argument types draw() gives it (docs/PERFORMANCE.md, fwd10k)."""
+    from numba import typeof
+
+    return [(forward_tiles, tuple(typeof(a) for a in _forward_example()))]
