@@ -4,7 +4,7 @@ For a Gouraud or flat RGBA8 image (one colour set, no clipped triangle) the two 
 ``raster_tiles`` (depth + visibility buffer) and ``packed_tiles`` (visibility buffer →
 colours) are one: per tile, each bin entry's spans are depth-tested as ``raster_tiles``
 tests them, and every passing pixel gets at once the packed colour ``packed_tiles``
-computes for that triangle at that pixel (the same helpers: ``_entry_edges``'s
+computes for that triangle at that pixel (the same values: ``_entry_edges``'s
 constants, ``swapped_weights``, ``_lerp_d``, ``_pack_unit``). A pixel's colour is a
 function of its winning triangle and its position only, so the image is bit for bit
 the two-pass one; a pixel overwritten by a later entry was shaded for nothing (the
@@ -20,16 +20,16 @@ from numba import njit
 from phong.pipeline.pixel import swapped_weights, to_u8
 from phong.pipeline.raster._kernels import (
     BAND_MAX,
+    FIX,
     LANES,
     SMALL,
     _clamp_span,
     _depth_mask,
-    _entry_edges,
-    coverage_setup,
-    entry_row,
+    _edge,
+    _setup,
+    _zplane,
 )
 from phong.pipeline.raster.core import TILE, Binned
-from phong.pipeline.raster.tables import ENTRY_COLS, KIND, KIND_IDENTITY
 from phong.pipeline.resolve.image import (
     PER_TRIANGLE,
     ImageInputs,
@@ -45,6 +45,25 @@ from phong.runtime.jit import fetch_add, smax, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
 __all__ = ["forward_tiles", "draw"]
+
+
+@njit(cache=True, inline="always")
+def _forward_setup(s, tris, verts, x0, x1, y0, y1):
+    """raster._kernels.coverage_setup's values for setup triangle s in the tile, and what
+    _entry_edges stores for its weights (the biases of edges 1 and 2, 2·area as float64,
+    whether setup swapped vertices 1 and 2, 1/w per setup vertex), from one _setup."""
+    (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
+     a, b, c) = _setup(s, tris, verts)
+    A0, B0, C0, _ = _edge(X1, Y1, X2, Y2)
+    A1, B1, C1, g1 = _edge(X2, Y2, X0, Y0)
+    A2, B2, C2, g2 = _edge(X0, Y0, X1, Y1)
+    za, zx, zy = _zplane(s, tris, verts)
+    jlo = smax(y0, (smin(smin(Y0, Y1), Y2) + FIX - 1) >> 8)
+    jhi = smin(y1 - 1, smax(smax(Y0, Y1), Y2) >> 8)
+    ilo = smax(x0, (smin(smin(X0, X1), X2) + FIX - 1) >> 8)
+    ihi = smin(x1 - 1, smax(smax(X0, X1), X2) >> 8)
+    return (A0, B0, C0, A1, B1, C1, A2, B2, C2, g1, g2, np.float64(area), swapped, w0, w1, w2,
+            za, zx, zy, jlo, jhi, ilo, ihi)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -66,7 +85,6 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
     # LANES of padding: the last block of a span may run past the tile's last pixel
     ldepth = np.empty(ts * ts + LANES, np.float32)
     lrgba = np.empty(ts * ts + LANES, np.uint32)
-    tab = np.empty((1, ENTRY_COLS))
     nq = tiles.shape[0]
     shared = grab.shape[0] > 0
     banded = (shared and clearing and region[0] == 0 and region[2] == stride
@@ -109,12 +127,16 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
                         ldepth[dst + u] = depth[src + u]
             for e in range(e_start, e_end):
                 s = items[e]
-                (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
-                 jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
+                (A0, B0, C0, A1, B1, C1, A2, B2, C2, g1, g2, fa, swapped, w0, w1, w2, za, zx,
+                 zy, jlo, jhi, ilo, ihi) = _forward_setup(s, tris, verts, x0, x1, y0, y1)
                 if jlo > jhi or ilo > ihi:
                     continue
-                # the colour constants packed_tiles takes for this entry (float32)
-                _entry_edges(s, tris, verts, tab, 0)
+                # the weights' edge terms as _entry_edges stores them (C without the fill
+                # rule's bias; exact integers in float64) and the colour constants
+                # packed_tiles takes for this entry (float32)
+                a1, a2 = np.float64(A1), np.float64(A2)
+                fb1, fc1 = np.float64(B1), np.float64(C1 + g1)
+                fb2, fc2 = np.float64(B2), np.float64(C2 + g2)
                 t = np.int64(s)
                 if flat:
                     r0, g0, c0, d0 = attr[t, 0], attr[t, 1], attr[t, 2], attr[t, 3]
@@ -127,11 +149,10 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
                                       attr[i1, 3] - d0)
                     r2, g2, c2, d2 = (attr[i2, 0] - r0, attr[i2, 1] - g0, attr[i2, 2] - c0,
                                       attr[i2, 3] - d0)
-                swapped = tab[0, KIND] != KIND_IDENTITY
                 if ihi - ilo < SMALL:
                     # narrow box: every pixel of the row tested (raster_tiles' narrow loop)
                     for j in range(jlo, jhi + 1):
-                        e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, np.float64(j))
+                        e1r, e2r = fb1 * np.float64(j) + fc1, fb2 * np.float64(j) + fc2
                         r1j = B1 * j + C1
                         r2j = B2 * j + C2
                         zc = za + np.float64(j) * zy
@@ -168,7 +189,7 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
                     lo, hi = _clamp_span(A2, v2, B2 * j + C2, lo, hi)
                     if lo > hi:
                         continue
-                    e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, 0, np.float64(j))
+                    e1r, e2r = fb1 * np.float64(j) + fc1, fb2 * np.float64(j) + fc2
                     zc = za + np.float64(j) * zy
                     p0 = np.uint64((j - y0) * ts + lo - x0)
                     n = np.uint64(hi - lo + 1)
