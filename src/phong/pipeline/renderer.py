@@ -7,7 +7,9 @@ correctly, GL 2.1 §3.5.1), or once per visible pixel (eye position and normal
 interpolated, n renormalized). The rasterizer resolves visibility first (a visibility
 buffer), so each visible pixel is shaded exactly once; the image is then written
 straight from it (:mod:`phong._image`), and the per-fragment arrays and per-term
-images are made only when a Frame is asked for them.
+images are made only when a Frame is asked for them. A Gouraud or flat RGBA8 image with
+a facing culled is drawn forward-shaded instead, rasterized and coloured in one pass
+(:mod:`phong.pipeline.resolve.forward`), when it is the first thing read.
 """
 
 from __future__ import annotations
