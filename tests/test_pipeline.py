@@ -371,8 +371,9 @@ def test_gouraud_lights_the_vertices_of_drawn_triangles(monkeypatch):
 
     monkeypatch.setattr(_image, "drawn", spy)
     some = Renderer(160, 120).render(mesh, **kw)
-    # lit from setup's status alone, while the visibility pass runs (raster.core.visibility's
-    # ``during``): given the Binned of stages 1-4, not the visibility buffer
+    assert some.rgba8.any()
+    # lit from setup's status alone, before the forward-shaded pass (back faces culled:
+    # resolve.forward): given the Binned of stages 1-4, not a visibility buffer
     assert [name for _, name in calls] == ["Binned"]
     won = np.unique(some.triangle[some.triangle >= 0])
     seen_used = np.zeros(mesh.vertices.shape[0], bool)
