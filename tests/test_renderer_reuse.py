@@ -19,7 +19,7 @@ from phong.mesh import uv_sphere
 from phong.pipeline import Camera, Renderer
 from phong.pipeline.light import lanes
 from phong.pipeline.raster import RasterTarget, rasterize
-from phong.pipeline.raster.core import TILE, visibility
+from phong.pipeline.raster.core import TILE, visibility, visibility_pass
 
 _MESHES = {n: uv_sphere(n, 2 * n) for n in (6, 12, 24)}
 _LIGHTS = [Light(position=(2.0, 3.0, 4.0, 1.0)), Light(position=(-1.0, 0.5, 1.0, 0.0),
@@ -246,13 +246,13 @@ def test_phong_frames_write_into_the_same_buffers_once_the_last_is_dropped(monke
         return unit_normals(n, m, out=out)
 
     def spy_visibility(*a, vis_room=None, **k):
-        out = visibility(*a, vis_room=vis_room, **k)
+        out = visibility_pass(*a, vis_room=vis_room, **k)
         seen[-1] += (_addr(vis_room), _addr(out.vis))
         return out
 
     monkeypatch.setattr(vertex, "positions", spy_positions)
     monkeypatch.setattr(vertex, "unit_normals", spy_normals)
-    monkeypatch.setattr(renderer, "visibility", spy_visibility)
+    monkeypatch.setattr(renderer, "visibility_pass", spy_visibility)
     r = Renderer(64, 48)
     depth = []
     for eye in [(0.5, 1.0, 3.0), (-1.0, 0.2, 2.5), (0.0, -0.5, 4.0)]:

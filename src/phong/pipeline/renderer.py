@@ -7,7 +7,9 @@ correctly, GL 2.1 §3.5.1), or once per visible pixel (eye position and normal
 interpolated, n renormalized). The rasterizer resolves visibility first (a visibility
 buffer), so each visible pixel is shaded exactly once; the image is then written
 straight from it (:mod:`phong._image`), and the per-fragment arrays and per-term
-images are made only when a Frame is asked for them.
+images are made only when a Frame is asked for them. A Gouraud or flat RGBA8 image with
+a facing culled is drawn forward-shaded instead, rasterized and coloured in one pass
+(:mod:`phong.pipeline.resolve.forward`), when it is the first thing read.
 """
 
 from __future__ import annotations
@@ -34,9 +36,10 @@ from phong.pipeline.light import (
     uniform_tables,
 )
 from phong.pipeline.light import lanes as _lanes
-from phong.pipeline.raster import Fragments, RasterTarget
+from phong.pipeline.raster import Fragments, RasterTarget, _clip
 from phong.pipeline.raster import _kernels as _raster_kernels
-from phong.pipeline.raster.core import visibility
+from phong.pipeline.raster.core import binned, visibility_pass
+from phong.pipeline.resolve import forward as _forward
 from phong.pipeline.resolve import fragments as _resolve
 from phong.pipeline.resolve import image as _image
 from phong.runtime import warmup as _warmup
@@ -299,7 +302,6 @@ class Renderer:
         """
         if shading not in SHADINGS:
             raise ValueError(f"shading must be one of {', '.join(SHADINGS)}; got {shading!r}")
-        _warmup.start(shading)  # cold cache: a helper process compiles the later kernels
         mesh = as_mesh(mesh)
         if mesh.colors is not None:  # said, not silently dropped
             import warnings
@@ -309,6 +311,10 @@ class Renderer:
                           "them as GL's colour material", stacklevel=2)
         lights = _lights(lights)
         tex = _texture_of(mesh, texture)
+        # cold cache: a helper process compiles the later kernels (a forward-shaded image's
+        # when it will most likely be one: see _forward_pays)
+        _warmup.start(f"{shading}_forward" if shading != "phong" and tex is None
+                      and str(cull).lower() != "none" else shading)
         if material is None:
             material = mesh.material if mesh.material is not None else Material()
         if not isinstance(material, Material):
@@ -364,25 +370,55 @@ class Renderer:
             if _light_all_vertices(eye.V, _image.covered_bound(b)):
                 early.append(scene.image_inputs(shading, mesh, b, bg, light_all=True))
 
-        vis = visibility(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
-                         cull=cull, indices_checked=True,  # a Mesh checks its indices
-                         clear_depth=1.0,
-                         during=light_vertices if shading == "gouraud" and tex is None else None,
-                         vis_room=vis_room)
+        b = binned(self.target, clip, tris, viewport=(0, 0, self.width, self.height),
+                   cull=cull, indices_checked=True,  # a Mesh checks its indices
+                   clear_depth=1.0)
         del clip  # (V, 4) float64: not needed past the rasterizer, freed before lighting
-        # Everything per pixel is computed on first use, from the visibility buffer: the
-        # image straight from it (phong._image), fragments and terms through Fragments.
-        if early:
-            inputs = early[0]
-        else:
-            inputs = scene.image_inputs(shading, mesh, vis, bg) if tex is None else None
-
         H, W = self.height, self.width
         target = self.target
         # The frame keeps the depth buffer itself (no copy); the next frame takes a free
         # one, which it clears first (see RasterTarget.reuse).
         depth = target.depth
         self._depth_taken = True
+        # Forward-shaded (an opaque Gouraud or flat RGBA8 image, _forward_pays): nothing
+        # per pixel is computed here. The RGBA8 image, read first, is drawn in one pass
+        # with the depth buffer and no visibility buffer (resolve.forward); read first,
+        # anything else runs the visibility pass, as the two-pass path does, and the image
+        # then comes from it. Either way the bits are the same (a pixel's colour is a
+        # function of its winning triangle and position).
+        state: dict = {}
+        forward = (shading != "phong" and tex is None and _forward_pays(b, cull)
+                   and (shading == "flat" or not light_model.separate_specular)
+                   and scene.tables() is not None)
+        if not forward:
+            state["vis"] = visibility_pass(
+                target, b, depth,
+                during=light_vertices if shading == "gouraud" and tex is None else None,
+                vis_room=vis_room)
+            if early:
+                state["inputs"] = early[0]
+            else:
+                state["inputs"] = scene.image_inputs(shading, mesh, state["vis"], bg) \
+                    if tex is None else None
+
+        def get_vis():
+            """The visibility buffer, its pass run now if it was not (a forward frame's
+            late one writes a scratch depth buffer: the frame's holds the same values)."""
+            if "vis" not in state:
+                d = (target.scratch("late_depth", (H, W), np.float32) if "drawn" in state
+                     else depth)
+                state["vis"] = visibility_pass(target, b, d)
+            return state["vis"]
+
+        def get_inputs():
+            if "inputs" not in state:
+                state["inputs"] = scene.image_inputs(shading, mesh, get_vis(), bg)
+            return state["inputs"]
+
+        def get_depth():
+            if "drawn" not in state:
+                get_vis()
+            return depth[::-1]
 
         def img(a, k):  # GL orientation (row 0 = bottom) → image orientation, a view
             return a.reshape((H, W, k))[::-1]
@@ -391,7 +427,7 @@ class Renderer:
 
         def fragments() -> Fragments:
             if not frags_cache:
-                frags_cache.append(vis.fragments(target))
+                frags_cache.append(get_vis().fragments(target))
             return frags_cache[0]
 
         texel_cache: list[np.ndarray] = []
@@ -401,7 +437,7 @@ class Renderer:
             if not texel_cache:
                 texcoord = np.zeros((mesh.uv.shape[0], 4), np.float32)
                 texcoord[:, :2], texcoord[:, 3] = mesh.uv, 1.0
-                texel_cache.append(_texturing.texels(vis, tris, texcoord, tex.stage))
+                texel_cache.append(_texturing.texels(get_vis(), tris, texcoord, tex.stage))
             return texel_cache[0]
 
         def per_fragment(want) -> dict[str, np.ndarray]:
@@ -413,8 +449,9 @@ class Renderer:
 
         def color():
             buf = target.reuse("color", (H * W, 4), np.float32)
+            inputs = get_inputs()
             if inputs is not None:
-                _image.draw(vis, inputs, out_color=buf)
+                _image.draw(get_vis(), inputs, out_color=buf)
             elif tex is not None:  # texturing (§3.8) of the winners, then the colour sum
                 frags = fragments()
                 vals = per_fragment(("primary", "secondary"))
@@ -429,9 +466,15 @@ class Renderer:
 
         def rgba8(frame: Frame) -> np.ndarray:
             out = target.reuse("rgba8", (H, W, 4), np.uint8)
+            if "vis" not in state:  # forward: lit first (what setup drew), then one pass
+                state["inputs"] = scene.image_inputs(shading, mesh, b, bg, light_all=True)
+                _forward.draw(b, state["inputs"], depth, out)
+                state["drawn"] = True
+                return out
+            inputs = get_inputs()
             if inputs is None:
                 return _resolve.rgba8(frame.color[::-1], out=out)
-            _image.draw(vis, inputs, out_rgba8=out)
+            _image.draw(get_vis(), inputs, out_rgba8=out)
             return out
 
         def term_images() -> dict[str, np.ndarray]:
@@ -451,13 +494,13 @@ class Renderer:
         return Frame(
             width=W, height=H,
             color=color,
-            depth=depth[::-1],
+            depth=depth[::-1] if "vis" in state else get_depth,
             fragments=fragment_arrays,
             terms=term_images if terms else {},
             info=dict(shading=shading, modelview=modelview, projection=projection,
                       eye_lights=eye_lights, material=material, light_model=light_model,
                       back_material=back_material, mesh=mesh, normal_weights=normal_weights,
-                      front_facing=vis.front_facing, texture=tex,
+                      front_facing=b.front_facing, texture=tex,
                       texels=None if tex is None else (lambda: img(texel_buffer(), 4))),
             rgba8=rgba8,
         )
@@ -477,6 +520,22 @@ def _fill_rgba(buf: np.ndarray, rgba: np.ndarray) -> None:
 _LIGHT_CHUNK = 1 << 16  # vertices lit per shade() call
 _EYE4 = np.eye(4)  # the model matrix when none is given (read-only)
 _EYE4.setflags(write=False)
+
+
+def _forward_pays(b, cull: str) -> bool:
+    """Whether a Gouraud or flat RGBA8 image of Binned ``b`` is drawn forward-shaded
+    (resolve.forward) rather than in two passes: with a facing culled (a pixel shaded
+    and then overwritten costs the forward pass its colour: with no culling, a closed
+    mesh's back faces were measured to make it 1.2-1.3x the two passes), and only with
+    tiles and no clipped triangle (forward_tiles draws input triangles only).
+    docs/PERFORMANCE.md, fwd10k."""
+    if b.empty or b.tris.shape[0] != b.T:
+        return False
+    return str(cull).lower() != "none" if _FORWARD is None else _FORWARD
+
+
+# tests force one path or the other (None: the rule above)
+_FORWARD: bool | None = None
 
 
 def _light_all_vertices(V: int, covered: int) -> bool:
@@ -727,6 +786,13 @@ class _Scene:
             out["color"] = np.clip(out["primary"] + out["secondary"], 0.0, 1.0)
         return out
 
+    def tables(self):
+        """The uniform lighting tables (None when the material varies per point)."""
+        if self.last is None:
+            return uniform_tables(self.lights, self.material, self.model, self.back_material)
+        return self.last.uniform_tables(self.lights, self.material, self.model,
+                                        self.back_material)
+
     def image_inputs(self, shading: str, mesh: Mesh, vis, background: np.ndarray,
                      light_all: bool | None = None) -> _image.ImageInputs | None:
         """What phong._image needs to draw ``vis`` (a Visibility) in this shading, computing
@@ -734,11 +800,9 @@ class _Scene:
         the material varies per point (then the image is resolved through Fragments).
         ``light_all``: Gouraud lights the vertices of every triangle drawn (True: ``vis``
         may be the Binned of stages 1-4, before the visibility pass) or of the visible ones
-        only (False); None: decided by the pixels covered."""
-        tables = (uniform_tables(self.lights, self.material, self.model, self.back_material)
-                  if self.last is None else
-                  self.last.uniform_tables(self.lights, self.material, self.model,
-                                           self.back_material))
+        only (False); None: decided by the pixels covered. Flat with ``light_all``: the
+        colours of every triangle drawn (``vis`` may be the Binned)."""
+        tables = self.tables()
         if tables is None:
             return None
         tris = mesh.triangles
@@ -761,8 +825,8 @@ class _Scene:
             attr = self.vertex_colors(used, ("primary", "secondary") if split else ("color",))
             return _image.ImageInputs(_image.INTERPOLATE, tris, vis.front_facing, attr, none3,
                                       none3, *tables, background)
-        visible, cols = self.triangle_colors(tris, _image.visible(vis, tris, 0)[0],
-                                             vis.front_facing, ("color",))
+        seen = (np.asarray(vis.status) != 0) if light_all else _image.visible(vis, tris, 0)[0]
+        visible, cols = self.triangle_colors(tris, seen, vis.front_facing, ("color",))
         attr = np.empty((T, 4), np.float32)  # rows of hidden triangles are never read
         attr[visible] = cols
         return _image.ImageInputs(_image.PER_TRIANGLE, tris, vis.front_facing, attr, none3,
@@ -887,6 +951,14 @@ _warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
 _warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,
                                     _image.packed_tiles])
 _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
+# A forward-shaded image (resolve.forward) calls no raster_tiles or packed_tiles: this
+# process compiles forward_tiles first (its share), the helper meanwhile the raster front
+# end and the vertex lighting, in the order the render calls them (PERFORMANCE.md, fwd10k)
+_front = [_clip.transform_vertices, _raster_kernels.setup_triangles,
+          _raster_kernels.bin_triangles]
+_warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
+              own=_forward.own_share)
+_warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
 _warmup.share("fragments", __name__, [
     _raster_kernels.resolve_tiles, _lanes._shade_kernel, _resolve.interpolate_rows,
