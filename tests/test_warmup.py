@@ -162,6 +162,39 @@ print("ok")
 """)
 
 
+def test_a_process_whose_only_other_threads_are_idle_phong_workers_forks():
+    """Building a large mesh starts phong's workers before the first render: idle, they
+    hold no lock, so the helper is still forked (not a new interpreter, which starts
+    compiling ~0.5 s later); never while a worker runs a task."""
+    _python("""
+import threading
+import numpy as np
+from numba import njit
+from phong.runtime import threads, warmup as _warmup
+@njit(nogil=True)
+def k(a, i):
+    a[i] += 1.0
+a = np.zeros(2)
+threads.run_parts(k, [(a, 0), (a, 1)])
+assert a.tolist() == [1.0, 1.0]
+assert threading.active_count() == 2 and threads.idle_workers(), threading.enumerate()
+assert _warmup._forkable()
+seen = []
+def during():
+    seen.append(_warmup._forkable())
+threads.run_parts(k, [(a, 0), (a, 1)], first=during)  # the worker runs its part meanwhile
+assert seen == [False], seen
+assert _warmup._forkable()
+go = threading.Event()
+t = threading.Thread(target=go.wait)
+t.start()
+assert not _warmup._forkable()  # any other thread: no fork
+go.set()
+t.join()
+print("ok")
+""")
+
+
 def test_a_silent_helper_is_given_up_and_killed(monkeypatch):
     """wait_for() stops waiting after _TIMEOUT without news, kills the helper, and leaves
     the kernel to be compiled here; a helper that exits (EOF) is not killed."""

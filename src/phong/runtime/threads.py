@@ -14,7 +14,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 __all__ = ["n_threads", "run_parts", "run_shared", "ranges", "shares", "interleave", "ro",
-           "fill", "before_run"]
+           "fill", "before_run", "idle_workers"]
 
 _FILL_MIN = 1 << 21  # bytes below which one thread fills
 
@@ -31,7 +31,8 @@ class _Worker:
         self._done.acquire()
         self._task: tuple | None = None
         self._error: BaseException | None = None
-        threading.Thread(target=self._loop, name="phong-worker", daemon=True).start()
+        self.thread = threading.Thread(target=self._loop, name="phong-worker", daemon=True)
+        self.thread.start()
 
     def _loop(self) -> None:
         while True:
@@ -89,6 +90,20 @@ class _Pool:
 
 
 _POOL: _Pool | None = None
+
+
+def idle_workers() -> list[threading.Thread] | None:
+    """This process's worker threads if none is running a task, else None.
+
+    An idle worker waits for its next task and holds no lock another thread could need
+    (a run joins all its workers before it ends), so phong.runtime.warmup may fork beside
+    it: the child has no worker threads and makes its own pool if it ever needs one."""
+    pool = _POOL
+    if pool is None or pool.pid != os.getpid():
+        return []
+    if pool.busy.locked():
+        return None
+    return [w.thread for w in pool.workers]
 
 
 def ro(a: np.ndarray) -> np.ndarray:

@@ -38,6 +38,7 @@ import signal
 import subprocess
 import sys
 import threading
+import warnings
 
 import numpy as np
 
@@ -156,10 +157,18 @@ def start(work: str = "fragments") -> None:
 
 
 def _forkable() -> bool:
-    """True on Linux when no other Python thread runs: one could hold a lock the child
-    needs (Numba's compiler lock, the import lock, logging's). Native threads (a BLAS
-    pool, Mesa's) hold none of these. (macOS: system frameworks are not fork-safe.)"""
-    return sys.platform.startswith("linux") and threading.active_count() == 1
+    """True on Linux when no other Python thread runs but phong's idle workers (which
+    hold no lock: threads.idle_workers): another could hold a lock the child needs
+    (Numba's compiler lock, the import lock, logging's). Native threads (a BLAS pool,
+    Mesa's) hold none of these. (macOS: system frameworks are not fork-safe.) Building a
+    large mesh starts the workers, so without them a first render would rarely fork."""
+    if not sys.platform.startswith("linux"):
+        return False
+    idle = threads.idle_workers()
+    if idle is None:
+        return False
+    me = threading.current_thread()
+    return all(t is me or any(t is w for w in idle) for t in threading.enumerate())
 
 
 def _fork(work: str):
@@ -171,7 +180,9 @@ def _fork(work: str):
     cpu_target.typing_context.refresh()
     cpu_target.target_context.refresh()
     r, w = os.pipe()
-    pid = os.fork()
+    with warnings.catch_warnings():  # Python >= 3.12 warns of any other thread: see _forkable
+        warnings.simplefilter("ignore", DeprecationWarning)
+        pid = os.fork()
     if pid == 0:  # the helper: report on w, never return into the caller's code
         code = 1
         try:
