@@ -66,7 +66,7 @@ def _forward_setup(s, tris, verts, x0, x1, y0, y1):
             za, zx, zy, jlo, jhi, ilo, ihi)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, depth, func,
                   write, zlo, zhi, clear, tiles, mode, front_facing, attr, flags, bg, out32,
                   grab):

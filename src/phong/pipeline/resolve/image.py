@@ -86,7 +86,7 @@ __all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visib
 INTERPOLATE, PER_TRIANGLE, LIGHT = 0, 1, 2
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def mark_visible(T, tile_start, items, sorig, vis, ts, tiles, tile_count, tris, seen, used):
     """seen[t] = True for every input triangle that won a pixel in the listed tiles, and
     used[v] = True for its vertices (when ``used`` is not empty). Threads may mark the
@@ -113,7 +113,7 @@ def mark_visible(T, tile_start, items, sorig, vis, ts, tiles, tile_count, tris, 
                     used[tris[t, 2]] = True
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, no_cfunc_wrapper=True)
 def mark_drawn(status, tris, used, start, stop):
     """used[v] = True for the vertices of triangles start..stop-1 that setup did not cull
     (threads may mark the same flag: they only ever write True)."""
@@ -342,7 +342,7 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                                                    unit_to_u8(rowf[u, 2]), unit_to_u8(rowf[u, 3]))
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
                 vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out_color,
                 out32):
@@ -354,7 +354,7 @@ def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
            tris, front_facing, bg, out_color, out32)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
                  vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out32, left,
                  grab):
@@ -482,7 +482,7 @@ warmup.example(packed_tiles, lambda: (
     warmup.empty(0, dtype=np.bool_, readonly=False), warmup.empty(1, dtype=np.int64, readonly=False)))
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
               vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
               back_mat, a_s, flags, bg, out_color, out32):
