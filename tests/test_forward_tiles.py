@@ -98,10 +98,9 @@ frames = st.fixed_dictionaries({
 })
 
 
-@settings(max_examples=60, deadline=None)
-@given(f=frames, size=st.one_of(st.tuples(st.integers(1, 90), st.integers(1, 90)),
-                                st.sampled_from([(96, 64), (130, 97)])))
-def test_forward_rgba8_and_depth_equal_the_two_pass_ones(f, size):
+def _forward_equals_two_pass(size, f) -> tuple[np.ndarray, list]:
+    """Frame f drawn two-pass, then with forward shading allowed: the RGBA8 images and
+    depth buffers must be equal. Returns the image and the forward passes run."""
     with _path(False):
         two = _frame(Renderer(*size), f)
         rgba8, depth = two.rgba8.copy(), np.array(two.depth)
@@ -109,6 +108,14 @@ def test_forward_rgba8_and_depth_equal_the_two_pass_ones(f, size):
         one = _frame(Renderer(*size), f)
         np.testing.assert_array_equal(one.rgba8, rgba8)
         np.testing.assert_array_equal(one.depth, depth)
+    return rgba8, calls
+
+
+@settings(max_examples=60, deadline=None)
+@given(f=frames, size=st.one_of(st.tuples(st.integers(1, 90), st.integers(1, 90)),
+                                st.sampled_from([(96, 64), (130, 97)])))
+def test_forward_rgba8_and_depth_equal_the_two_pass_ones(f, size):
+    rgba8, calls = _forward_equals_two_pass(size, f)
     # (forward only without a clipped triangle: near plane or image edges, unless culled)
     assert len(calls) <= (0 if f["shading"] == "gouraud" and f["separate"] else 1)
 
@@ -119,13 +126,7 @@ def test_a_wide_image_is_drawn_tile_by_tile_not_banded():
     f = dict(mesh="sphere", eye=(0.3, 0.2, 3.0), shading="gouraud", cull="back", lights=2,
              saturating=False, two_side=False, separate=False, background=(0.1, 0.2, 0.3, 1.0))
     size = (4128, 40)
-    with _path(False):
-        two = _frame(Renderer(*size), f)
-        rgba8, depth = two.rgba8.copy(), np.array(two.depth)
-    with _path(True), _counting() as calls:
-        one = _frame(Renderer(*size), f)
-        np.testing.assert_array_equal(one.rgba8, rgba8)
-        np.testing.assert_array_equal(one.depth, depth)
+    rgba8, calls = _forward_equals_two_pass(size, f)
     assert calls and rgba8[..., :3].any()
 
 
