@@ -6,11 +6,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
 
-from phong.runtime.jit import like, smax, smin, tiny
+from phong.runtime.jit import empty, like, smax, smin, tiny
 
 
 @njit(cache=False)
@@ -68,3 +69,33 @@ def test_like_and_tiny_take_the_reference_float_type():
         assert values[0] == t_a(0.1) and values[1] == 2.0 and values[2] == 1.5
         assert values[3] == np.finfo(t_a).tiny and values[4] == np.finfo(t_x).tiny
         assert values[5] == t_a(x)
+
+
+@njit(cache=False)
+def _empties(n, ref):
+    return (empty(n, np.float32), empty((n, 3), np.bool_), empty((2, 17), ref.dtype),
+            empty(np.int32(n), np.uint32), empty((n, np.int64(2)), np.float64))
+
+
+@njit(cache=False)
+def _numpy_empties(n, ref):
+    return (np.empty(n, np.float32), np.empty((n, 3), np.bool_), np.empty((2, 17), ref.dtype),
+            np.empty(np.int32(n), np.uint32), np.empty((n, np.int64(2)), np.float64))
+
+
+def test_empty_gives_the_arrays_np_empty_gives():
+    """jit.empty (an intrinsic) makes the array Numba's np.empty makes: type, shape,
+    C order, writeable; a negative size raises np.empty's ValueError."""
+    for n in (0, 1, 5):
+        ours, theirs = _empties(n, np.zeros(1, np.float32)), _numpy_empties(n, np.zeros(1, np.float32))
+        assert [_empties.nopython_signatures[0].return_type[k] for k in range(5)] == \
+            [_numpy_empties.nopython_signatures[0].return_type[k] for k in range(5)]
+        for a, b in zip(ours, theirs, strict=True):
+            assert (a.dtype, a.shape, a.strides) == (b.dtype, b.shape, b.strides)
+            assert a.flags.c_contiguous and a.flags.writeable
+            assert (a.flags.owndata, a.base is None) == (b.flags.owndata, b.base is None)
+            a[...] = 1
+    for n in (-1, -5):
+        for f in (_empties, _numpy_empties):
+            with pytest.raises(ValueError, match="negative dimensions not allowed"):
+                f(n, np.zeros(1))

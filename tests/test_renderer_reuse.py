@@ -257,13 +257,21 @@ def test_phong_frames_write_into_the_same_buffers_once_the_last_is_dropped(monke
     depth = []
     for eye in [(0.5, 1.0, 3.0), (-1.0, 0.2, 2.5), (0.0, -0.5, 4.0)]:
         f = _phong_frame(r, eye)
-        assert f.rgba8.shape == (48, 64, 4)
-        depth.append(_addr(f.depth[::-1]))
+        depth.append(_addr(f.depth[::-1]))  # (read first: the two passes, with their
+        assert f.rgba8.shape == (48, 64, 4)  # visibility buffer)
         del f
     assert seen[0] == seen[1] == seen[2] and len(seen[0]) == 5
     eye_p, clip, room, vis, n = seen[0]
     assert n == clip and room == vis == clip + 12 * _SPHERE.vertices.shape[0]
     assert depth[0] == depth[1] == depth[2]
+    # RGBA8 read first (image.draw_bands): the same buffers, and no visibility buffer
+    del seen[:]
+    for eye in [(0.5, 1.0, 3.0), (-1.0, 0.2, 2.5)]:
+        f = _phong_frame(r, eye)
+        assert f.rgba8.shape == (48, 64, 4)
+        depth.append(_addr(f.depth[::-1]))
+        del f
+    assert seen == [(eye_p, clip, n)] * 2 and depth[3] == depth[4] == depth[0]
 
 
 def test_a_kept_phong_frame_is_not_overwritten_by_the_next():

@@ -23,6 +23,8 @@ def _render(work):
     # of every drawn triangle (mark_drawn). Forward-shaded (*_forward): an RGBA8 image
     # with back faces culled; the two-pass works: without culling.
     shading, _, forward = work.partition("_")
+    if shading == "phong":  # a helper an earlier test started may still be compiling its
+        _warmup.wait_for(_image.lit_bands)  # last kernel: until then Phong takes two passes
     cam = Camera.look_at((0, 0, 3.2), (0, 0, 0), fovy=40, near=1, far=10)
     for w, h in ((32, 24), (96, 96)):
         frame = Renderer(w, h).render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))],
@@ -30,6 +32,10 @@ def _render(work):
                                       cull="back" if forward or shading == "phong" else "none")
         assert frame.rgba8.shape == (h, w, 4)
         assert frame.color.shape == (h, w, 4)
+    if shading == "phong":  # and an RGBA8 image of the two passes: a cold first image's
+        frame = Renderer(w, h).render(uv_sphere_with_triangles(500), [Light.point((2, 2, 2))],
+                                      Material(), camera=cam, shading=shading, cull="back")
+        assert frame.depth.shape == (h, w) and frame.rgba8.shape == (h, w, 4)
 
 
 @pytest.mark.parametrize("work", ["gouraud", "flat", "phong", "gouraud_forward", "flat_forward"])
@@ -87,13 +93,16 @@ own = _warmup._own_share("phong")
 assert own
 for fn, sig in own:  # this process's share
     fn.compile(sig)
-shade, lit = _warmup._helper_kernels("phong")
+shade, normals, lit, bands = _warmup._helper_kernels("phong")
 shade(*_warmup.example_args(shade))  # the helper's first kernel
 shares = {n for n in compiled if n.startswith("phong.")}
 del compiled[:]
 lit(*_warmup.example_args(lit))
 again = shares & set(compiled)
 assert not again and "phong.pipeline.resolve.image.lit_tiles" in compiled, (again, compiled)
+del compiled[:]
+bands(*_warmup.example_args(bands))  # its last: raster_tiles and lit_tiles as compiled
+assert [n for n in compiled if n.startswith("phong.")] == ["phong.pipeline.resolve.image.lit_bands"], compiled
 print("ok")
 """
 
@@ -101,7 +110,8 @@ print("ok")
 def test_phong_shares_are_what_lit_tiles_calls(tmp_path):
     """A cold Phong image: with this process's share and the helper's shade_lanes in the
     cache, lit_tiles compiles none of their functions again (the share's signatures are
-    the ones lit_tiles uses)."""
+    the ones lit_tiles uses), and lit_bands, the helper's last, neither raster_tiles (this
+    process's) nor lit_tiles."""
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_WARMUP="0")
     _python(_SHARES_RUN, env=env)
 

@@ -131,3 +131,81 @@ def test_untextured_draw_runs_the_plain_kernel(monkeypatch):
     GL.glEnd()
     GL.glFinish()
     assert calls
+
+
+@pytest.mark.parametrize("depth_mask", [False, True])
+def test_over_blend_tile_buffers_keep_unwritten_values(depth_mask, monkeypatch):
+    """ordered_plain_tiles keeps each tile's destination in tile-local buffers (unorm8
+    colour under the usual transparency blend, float32 depth): over several tiles, partial
+    ones at the image's edge and a scissor box across tile borders, a clear colour that no
+    unorm8 value gives back and a colour mask, the pixels no fragment reached keep the
+    clear colour exactly, the masked channels of the ones it reached too, and every value
+    is ordered_tiles'."""
+    def frame(plain: bool):
+        monkeypatch.setattr(fragment, "PLAIN_KERNEL", plain)
+        ctx = Context(77, 45)
+        GL.glClearColor(0.3, 0.61, 0.123, 0.77)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthMask(depth_mask)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glEnable(GL.GL_SCISSOR_TEST)
+        GL.glScissor(20, 5, 50, 36)
+        GL.glColorMask(True, False, True, True)
+        for z, colors in ((0.2, ((1, 0, 0, 0.6), (0, 1, 0, 0.3), (0, 0, 1, 0.9))),
+                          (-0.1, ((0.5, 0.5, 0.1, 0.4), (0.9, 0.2, 0.7, 0.8), (0.1, 0.9, 0.3, 0.5)))):
+            GL.glBegin(GL.GL_TRIANGLES)
+            for (x, y), c in zip(((-0.9, -0.8), (0.95, -0.3), (-0.2, 0.9)), colors, strict=True):
+                GL.glColor4f(*c)
+                GL.glVertex3f(x, y, z)
+            GL.glEnd()
+        GL.glFinish()
+        return ctx.color.copy(), ctx.read_depth()
+    (c1, d1), (c0, d0) = frame(True), frame(False)
+    assert c1.tobytes() == c0.tobytes() and d1.tobytes() == d0.tobytes()
+    clear = np.float32([0.3, 0.61, 0.123, 0.77])
+    img = c1.reshape(45, 77, 4)
+    untouched = np.all(img == clear, axis=-1)
+    assert untouched.any() and not untouched.all()
+    assert np.all(img[..., 1] == clear[1])                  # the masked channel
+    assert np.all(untouched[:5]) and np.all(untouched[:, :20])   # outside the scissor box
+    written = img[~untouched][:, [0, 2, 3]]
+    k = np.rint(written * np.float32(255)).astype(np.int64)
+    assert np.array_equal(written, fragment._UNORM8[k])   # k / 255 as float32
+
+
+@pytest.mark.parametrize("over", [True, False])
+def test_plain_kernel_threads_share_the_tiles(over, monkeypatch):
+    """Frames with enough (triangle, tile) entries run ordered_plain_tiles on two threads
+    taking the busy tiles from a shared counter: the framebuffer is ordered_tiles' (whose
+    threads take a fixed share each), bit for bit."""
+    monkeypatch.setenv("PHONG_THREADS", "2")
+    calls = []
+    real = fragment.run_shared
+    monkeypatch.setattr(fragment, "run_shared",
+                        lambda k, a, t, *r: calls.append((a[-1].shape, t)) or real(k, a, t, *r))
+
+    def frame(plain: bool):
+        monkeypatch.setattr(fragment, "PLAIN_KERNEL", plain)
+        rng = np.random.default_rng(11)
+        ctx = Context(150, 130)
+        GL.glClearColor(0.2, 0.45, 0.7, 0.9)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_BLEND)
+        if over:
+            GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        else:
+            GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_COLOR)
+        GL.glBegin(GL.GL_TRIANGLES)
+        for _ in range(300):
+            c = rng.uniform(-0.9, 0.9, 2)
+            for _v in range(3):
+                GL.glColor4f(*rng.random(4))
+                GL.glVertex3f(*(c + rng.uniform(-0.25, 0.25, 2)), float(rng.uniform(-0.9, 0.9)))
+        GL.glEnd()
+        GL.glFinish()
+        return ctx.color.tobytes(), ctx.read_depth().tobytes()
+    assert frame(True) == frame(False)
+    assert calls and all(shape == (1,) and t == 2 for shape, t in calls)

@@ -86,11 +86,14 @@ def compile_examples(size: int = 24) -> None:
     r = Renderer(size, size)
     c = size // 2
     for shading in ("flat", "gouraud", "phong"):
-        for model in (LightModel(), LightModel(local_viewer=True, specular_model="phong"),
-                      LightModel(two_side=True)):
-            f = r.render(sphere, lights, gold, camera=cam, shading=shading, light_model=model,
-                         back_material=gold)
-            f.rgba8, f.color, f.terms  # noqa: B018 - computed when first read
+        # with a spot light and without: the general and the plain specializations of the
+        # lighting kernels (phong.pipeline.light.lanes.plain)
+        for lts in (lights, lights[:2]):
+            for model in (LightModel(), LightModel(local_viewer=True, specular_model="phong"),
+                          LightModel(two_side=True)):
+                f = r.render(sphere, lts, gold, camera=cam, shading=shading, light_model=model,
+                             back_material=gold)
+                f.rgba8, f.color, f.terms  # noqa: B018 - computed when first read
         explain(r.render(sphere, lights, gold, camera=cam, shading=shading), c, c)
     Scene.from_dict({"size": [size, size], "antialias": 2, "shading": "phong",
                      "objects": [{"mesh": "sphere"}]}).render()

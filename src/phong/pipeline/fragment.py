@@ -60,9 +60,10 @@ from phong.pipeline.raster.tables import (
     V_YW,
     VMAP,
 )
-from phong.runtime.jit import helper, smax, smin
+from phong.runtime.jit import fetch_add, helper, smax, smin
 from phong.runtime.layout import Layout
-from phong.runtime.threads import interleave, n_threads, ro, run_parts
+from phong.runtime.prefetch import prefetch1, prefetch2
+from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared
 
 __all__ = ["FragmentState", "Blend", "Stencil", "StencilFace", "Fog", "Texture2D", "choose_path",
            "draw_ordered", "ORDERED", "VISIBILITY", "BLEND_FACTORS", "BLEND_EQUATIONS",
@@ -2119,7 +2120,11 @@ def draw_ordered(binned: Binned, depth: np.ndarray, color: np.ndarray, triangles
     if (PLAIN_KERNEL and line_coverage is None and line_planes is None
             and tops.shape[0] == 1 and tops[0, T_ON] == 0):
         plain = rest[:9] + rest[15:]   # no texture, no line coverage, no line planes
-        run_parts(ordered_plain_tiles, [args + (p,) + plain for p in parts])
+        # the busy tiles taken a few at a time by each thread (tiles own their pixels: any
+        # split draws the same image)
+        threads = len(parts)
+        run_shared(ordered_plain_tiles, args + (busy.astype(np.int64),) + plain
+                   + (np.zeros(1 if threads > 1 else 0, np.int64),), threads)
         return
     # a line's colours from its planes go through attr rows of their own, one per thread
     # (the kernel writes there: attr is a writable copy for it)
@@ -2153,17 +2158,32 @@ _UNORM8 = (np.arange(256) / 255.0).astype(np.float32)
 _MUL8 = ((lambda ab: (ab + (ab >> 8) + 128) >> 8)(
     np.arange(256, dtype=np.int64)[:, None] * np.arange(256, dtype=np.int64)[None, :])
     .astype(np.uint8).reshape(-1))
+#: ordered_plain_tiles' prefetch distances (bin entries ahead): triangle rows, vertex rows
+_PD1, _PD2 = 8, 4
+#: tiles a thread of ordered_plain_tiles takes at a time from the shared list
+_GRAB_TILES = 4
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
                         W, zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
-                        back_offset, flat_vertex, mask, ops, fp, fog, depth, color, stencil):
+                        back_offset, flat_vertex, mask, ops, fp, fog, depth, color, stencil,
+                        grab):
     """``ordered_tiles`` for an untextured draw without smooth lines (the same arguments
-    less the texture and line-coverage ones), the same operations in the same order with
-    the same values. The fragment's colour (_shade_at / _fragment_rgba), the depth test
-    (_stencil_depth without stencil) and the colour write (_write_color) are written out
-    on scalars: an inline helper that takes arrays binds them to new variables, an atomic
-    reference count update each per fragment (docs/PERFORMANCE.md, branch fragspeed)."""
+    less the texture and line-coverage ones, and ``grab``: int64[1], the next tile of
+    ``tiles`` not taken yet, shared by the threads that run this call (threads.run_shared:
+    they finish together however the machine schedules them), or empty: every tile of
+    ``tiles``), the same operations in the same order with the same values. The
+    fragment's colour (_shade_at / _fragment_rgba), the depth test (_stencil_depth without
+    stencil) and the colour write (_write_color) are written out on scalars: an inline
+    helper that takes arrays binds them to new variables, an atomic reference count update
+    each per fragment (docs/PERFORMANCE.md, branch fragspeed).
+
+    Each tile keeps its destination in tile-local buffers for its whole bin list, loaded
+    once and written back once (docs/PERFORMANCE.md, blend4): the depth without stencil
+    (float32, the same values), the colour under the usual transparency blend as the
+    unorm8 values the blend reads (_to8 of the clamped float; a written channel holds
+    o / 255.0, whose _to8 is o again), written back to the pixels a fragment wrote. The
+    bin list's triangle, vertex and colour rows are prefetched a few entries ahead."""
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
     sx0, sy0, sx1, sy1 = ops[O_SCISSOR], ops[O_SCISSOR + 1], ops[O_SCISSOR + 2], ops[O_SCISSOR + 3]
@@ -2183,13 +2203,62 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
     fscale, fbias = np.float32(fp[F_SCALE]), np.float32(fp[F_BIAS])
     fkexp, fkexp2 = np.float32(fp[F_KEXP]), np.float32(fp[F_KEXP2])
     fr, fg, fb = np.float32(fp[F_COLOR]), np.float32(fp[F_COLOR + 1]), np.float32(fp[F_COLOR + 2])
-    for q in range(tiles.shape[0]):
+    ldepth = not st_on     # the tile's depth in dz (with stencil: _stencil_depth, in place)
+    lcolor = eight and over   # the tile's colour as unorm8 in d8, hit: written pixels
+    dz = np.empty(ts * ts, np.float32)
+    d8 = np.empty(ts * ts * 4, np.uint8)
+    hit = np.empty(ts * ts, np.bool_)
+    nitems, nq = items.shape[0], tiles.shape[0]
+    shared = grab.shape[0] > 0
+    q = qend = 0   # the tiles [q, qend) this thread has taken
+    for n in range(nq):   # one tile an iteration (this thread takes at most nq)
+        if q == qend:   # the next _GRAB_TILES from the shared counter, or all of them
+            q = fetch_add(grab, _GRAB_TILES) if shared else n
+            qend = smin(q + _GRAB_TILES, nq) if shared else nq
+            if q >= nq:
+                break
         k = tiles[q]
+        q += 1
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
         x0, x1, y0, y1 = smax(x0, sx0), smin(x1, sx1), smax(y0, sy0), smin(y1, sy1)
-        if x0 >= x1 or y0 >= y1:
+        if x0 >= x1 or y0 >= y1 or tile_start[k] == tile_start[k + 1]:
             continue
+        tw = x1 - x0   # the local buffers' row length: pixel (i, j) at (j - y0)·tw + i - x0
+        for j in range(y0, y1):
+            rb, lb = j * W, (j - y0) * tw - x0
+            if ldepth:
+                for i in range(x0, x1):   # (unsigned indices: no wraparound, one copy)
+                    dz[np.uint64(lb + i)] = depth[np.uint64(rb + i)]
+            if lcolor:   # the blend's destination values (& 255: a NaN's integer, as below)
+                for i in range(x0, x1):
+                    l4, pu = (lb + i) * 4, np.uint64(rb + i)
+                    d8[np.uint64(l4)] = np.uint8(_to8(clamp01(color[pu, 0])) & 255)
+                    d8[np.uint64(l4 + 1)] = np.uint8(_to8(clamp01(color[pu, 1])) & 255)
+                    d8[np.uint64(l4 + 2)] = np.uint8(_to8(clamp01(color[pu, 2])) & 255)
+                    d8[np.uint64(l4 + 3)] = np.uint8(_to8(clamp01(color[pu, 3])) & 255)
+                    hit[np.uint64(lb + i)] = False
         for e in range(tile_start[k], tile_start[k + 1]):
+            # prefetch: the triangle rows _PD1 entries ahead, their vertex rows _PD2 ahead
+            if e + _PD1 < nitems:
+                s8 = items[e + _PD1]
+                prefetch2(tris, s8, 0)
+                if s8 < T:
+                    prefetch2(otris, s8, 0)
+                    prefetch1(front_facing, s8)
+            if e + _PD2 < nitems:
+                s4 = items[e + _PD2]
+                pa, pb, pc = tris[s4, 0], tris[s4, 1], tris[s4, 2]
+                # (a row of six float64 can span two cache lines)
+                prefetch2(verts, pa, 0)
+                prefetch2(verts, pa, 5)
+                prefetch2(verts, pb, 0)
+                prefetch2(verts, pb, 5)
+                prefetch2(verts, pc, 0)
+                prefetch2(verts, pc, 5)
+                if s4 < T:
+                    prefetch2(attr, otris[s4, 0], 0)
+                    prefetch2(attr, otris[s4, 1], 0)
+                    prefetch2(attr, otris[s4, 2], 0)
             s = items[e]
             # coverage_setup and _entry_setup written out on scalars, the setup once (the
             # two helpers each run it, and the entry table went through memory)
@@ -2246,12 +2315,14 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
             for j in range(jlo, jhi + 1):
                 r0, r1, r2 = B0 * j + C0, B1 * j + C1, B2 * j + C2
                 if narrow:   # the covered run found pixel by pixel (no divisions): the
-                    # same columns, {i : A·i + r >= 0 for the three edges} is an interval
-                    lo, hi = ilo, ihi
-                    while lo <= hi and ((A0 * lo + r0) | (A1 * lo + r1) | (A2 * lo + r2)) < 0:
-                        lo += 1
-                    while hi >= lo and ((A0 * hi + r0) | (A1 * hi + r1) | (A2 * hi + r2)) < 0:
-                        hi -= 1
+                    # same columns, {i : A·i + r >= 0 for the three edges} is an interval;
+                    # its first and last column, every column tested (no branch on the
+                    # edge values: a search loop's exit was mispredicted at every row)
+                    lo, hi = ihi + 1, ilo - 1
+                    for i in range(ilo, ihi + 1):
+                        cov = ((A0 * i + r0) | (A1 * i + r1) | (A2 * i + r2)) >= 0
+                        lo = smin(lo, i) if cov else lo
+                        hi = i if cov else hi
                 else:
                     lo, hi = _clamp_span(A0, v0, r0, ilo, ihi)
                     lo, hi = _clamp_span(A1, v1, r1, lo, hi)
@@ -2262,10 +2333,12 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                 zc = za + fj * zy
                 e1r = e1b * fj + e1c   # raster._kernels.entry_row
                 e2r = e2b * fj + e2c
+                lrow = (j - y0) * tw - x0
                 for i in range(lo, hi + 1):
                     fi = np.float64(i)
                     zf = np.float32(smin(smax(zc + fi * zx, zlo), zhi))
                     p = j * W + i
+                    lp = lrow + i   # the pixel in the tile's buffers
                     # alpha test off: the stencil and depth tests, then the colour; on: the
                     # colour and the alpha test before them (straight code: a loop over
                     # the two orders kept LLVM from optimizing the fragment, branch
@@ -2276,10 +2349,10 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                                                   stencil):
                                 continue
                         else:
-                            if not _depth_pass(func, zf, depth[p]):
+                            if not _depth_pass(func, zf, dz[lp]):
                                 continue
                             if write:
-                                depth[p] = zf
+                                dz[lp] = zf
                     # the fragment's colour: fragment._shade_at without texturing
                     # (an unclipped triangle's map only permutes: swapped_weights is
                     # pixel_weights with it, bit for bit)
@@ -2328,10 +2401,10 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                                                   stencil):
                                 continue
                         else:
-                            if not _depth_pass(func, zf, depth[p]):
+                            if not _depth_pass(func, zf, dz[lp]):
                                 continue
                             if write:
-                                depth[p] = zf
+                                dz[lp] = zf
                     # _write_color: blend (§4.1.8) or logic op (§4.1.10) in 8 bits, the mask
                     if not eight:
                         if mr:
@@ -2344,11 +2417,13 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                             color[p, 3] = a
                         continue
                     sr, sg, sb, sa = _to8(r), _to8(g), _to8(b), _to8(a)
-                    dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
-                    db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
                     if over:   # _blend8 / _factor8 of (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD)
+                        # on the tile's unorm8 destination (lcolor)
                         # (_mul8 from its table: rows a·256, & 255 keeps a NaN's garbage
                         # integer inside it)
+                        l4 = lp * 4
+                        dr, dg = np.int64(d8[l4]), np.int64(d8[l4 + 1])
+                        db, da = np.int64(d8[l4 + 2]), np.int64(d8[l4 + 3])
                         ka, kd = (sa & 255) * 256, (255 - (sa & 255)) * 256
                         orr = smin(np.int64(_MUL8[ka + (sr & 255)])
                                    + np.int64(_MUL8[kd + (dr & 255)]), 255)
@@ -2358,15 +2433,18 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                                   + np.int64(_MUL8[kd + (db & 255)]), 255)
                         oa = smin(np.int64(_MUL8[ka + (sa & 255)])
                                   + np.int64(_MUL8[kd + (da & 255)]), 255)
-                        if mr:   # (o / 255.0 as float32, from a table)
-                            color[p, 0] = _UNORM8[orr]
+                        if mr:
+                            d8[l4] = np.uint8(orr)
                         if mg:
-                            color[p, 1] = _UNORM8[og]
+                            d8[l4 + 1] = np.uint8(og)
                         if mb:
-                            color[p, 2] = _UNORM8[ob]
+                            d8[l4 + 2] = np.uint8(ob)
                         if ma:
-                            color[p, 3] = _UNORM8[oa]
+                            d8[l4 + 3] = np.uint8(oa)
+                        hit[lp] = True
                         continue
+                    dr, dg = _to8(clamp01(color[p, 0])), _to8(clamp01(color[p, 1]))
+                    db, da = _to8(clamp01(color[p, 2])), _to8(clamp01(color[p, 3]))
                     if logic >= 0:
                         orr, og = _logic8(logic, sr, dr), _logic8(logic, sg, dg)
                         ob, oa = _logic8(logic, sb, db), _logic8(logic, sa, da)
@@ -2387,3 +2465,20 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
                         color[p, 2] = np.float32(ob / 255.0)
                     if ma:
                         color[p, 3] = np.float32(oa / 255.0)
+        for j in range(y0, y1):   # the tile's buffers written back
+            rb, lb = j * W, (j - y0) * tw - x0
+            if ldepth and write:
+                for i in range(x0, x1):
+                    depth[np.uint64(rb + i)] = dz[np.uint64(lb + i)]
+            if lcolor:   # (o / 255.0 as float32, from a table)
+                for i in range(x0, x1):
+                    if hit[lb + i]:
+                        l4 = (lb + i) * 4
+                        if mr:
+                            color[rb + i, 0] = _UNORM8[d8[l4]]
+                        if mg:
+                            color[rb + i, 1] = _UNORM8[d8[l4 + 1]]
+                        if mb:
+                            color[rb + i, 2] = _UNORM8[d8[l4 + 2]]
+                        if ma:
+                            color[rb + i, 3] = _UNORM8[d8[l4 + 3]]

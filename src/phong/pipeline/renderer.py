@@ -311,14 +311,16 @@ class Renderer:
                           "them as GL's colour material", stacklevel=2)
         lights = _lights(lights)
         tex = _texture_of(mesh, texture)
-        # cold cache: a helper process compiles the later kernels (a forward-shaded image's
-        # when it will most likely be one: see _forward_pays)
-        _warmup.start(f"{shading}_forward" if shading != "phong" and tex is None
-                      and str(cull).lower() != "none" else shading)
         if material is None:
             material = mesh.material if mesh.material is not None else Material()
         if not isinstance(material, Material):
             raise ValueError(f"material must be a phong.Material; got {type(material).__name__}")
+        # cold cache: a helper process compiles the later kernels (a forward-shaded image's
+        # when it will most likely be one: see _forward_pays), the lighting kernels' plain
+        # specialization unless this frame has a spot cone or a fractional shininess
+        _warmup.start(f"{shading}_forward" if shading != "phong" and tex is None
+                      and str(cull).lower() != "none" else shading,
+                      general=lambda: _general_lighting(lights, material, back_material))
         camera = camera if camera is not None else Camera.look_at()
         bg = self._last.background(background)
         if self._depth_taken:  # a free depth buffer, taken now rather than when the last
@@ -390,7 +392,14 @@ class Renderer:
         forward = (shading != "phong" and tex is None and _forward_pays(b, cull)
                    and (shading == "flat" or not light_model.separate_specular)
                    and scene.tables() is not None)
-        if not forward:
+        # Phong's RGBA8 image, read first: rasterized and lit band by band, the visibility
+        # buffer never in memory (image.draw_bands); anything else read first, the two
+        # passes, as when the cache is cold and the warm-up helper has not yet compiled
+        # lit_bands (its last kernel: a cold first image takes the two passes' kernels)
+        banded = (shading == "phong" and tex is None and _BANDS is not False
+                  and _image.bands_fit(b) and scene.tables() is not None
+                  and _warmup.ready(_image.lit_bands))
+        if not (forward or banded):
             state["vis"] = visibility_pass(
                 target, b, depth,
                 during=light_vertices if shading == "gouraud" and tex is None else None,
@@ -407,7 +416,7 @@ class Renderer:
             if "vis" not in state:
                 d = (target.scratch("late_depth", (H, W), np.float32) if "drawn" in state
                      else depth)
-                state["vis"] = visibility_pass(target, b, d)
+                state["vis"] = visibility_pass(target, b, d, vis_room=vis_room)
             return state["vis"]
 
         def get_inputs():
@@ -466,6 +475,11 @@ class Renderer:
 
         def rgba8(frame: Frame) -> np.ndarray:
             out = target.reuse("rgba8", (H, W, 4), np.uint8)
+            if "vis" not in state and banded:  # Phong: every vertex lit per pixel anyway
+                state["inputs"] = scene.image_inputs(shading, mesh, b, bg)
+                _image.draw_bands(b, state["inputs"], depth, out)
+                state["drawn"] = True
+                return out
             if "vis" not in state:  # forward: lit first (what setup drew), then one pass
                 state["inputs"] = scene.image_inputs(shading, mesh, b, bg, light_all=True)
                 _forward.draw(b, state["inputs"], depth, out)
@@ -536,6 +550,8 @@ def _forward_pays(b, cull: str) -> bool:
 
 # tests force one path or the other (None: the rule above)
 _FORWARD: bool | None = None
+# per-pixel Phong's RGBA8 image read first: band by band (None, True) or two passes (False)
+_BANDS: bool | None = None
 
 
 def _light_all_vertices(V: int, covered: int) -> bool:
@@ -938,14 +954,29 @@ def phong_inputs(P_eye: np.ndarray, N_eye: np.ndarray, triangles: np.ndarray,
 
 
 # ---------------------------------------------------------------------------
+def _general_lighting(lights, *materials) -> bool:
+    """True when a frame of these lights and materials takes the lighting kernels'
+    general specialization (a spot cone or a fractional shininess: lanes.plain)."""
+    if any(lt.spot_cutoff != 180.0 for lt in lights):
+        return True
+    for m in materials:
+        if m is not None:
+            s = np.asarray(m.shininess, dtype=np.float64)
+            if not np.all(s == np.trunc(s)):
+                return True
+    return False
+
+
 # What the cold-compile helper (phong.runtime.warmup) compiles for each kind of work, in
 # the order the work first calls it: the back half (lighting, image stage) while this
 # process compiles the raster front end. (mark_visible and image_tiles, needed only
 # when vertices outnumber pixels, for clipped tiles or a float image, and scatter_rows
 # compile here when needed: this process would otherwise wait for the helper's last one.)
 
-_warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
-              own=_image.lit_entry_share)  # shade_lanes alone first: see lit_entry_share
+# (phong: this process the raster pass first, image.bands_share; lit_bands later, after
+# the first image's kernels: until it is cached, Phong images take the two passes)
+_warmup.share("phong", __name__, [_lanes.shade_lanes, _vertex._normals, _image.lit_tiles],
+              own=_image.bands_share, later=[_image.lit_bands])
 # Gouraud's helper also compiles the vertex normals, which this process needed last but
 # one: with one vertex kernel here, not two, the halves balance (PERFORMANCE.md, cold4)
 _warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,
@@ -956,7 +987,10 @@ _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
 # end and the vertex lighting, in the order the render calls them (PERFORMANCE.md, fwd10k)
 _front = [_clip.transform_vertices, _raster_kernels.setup_triangles,
           _raster_kernels.bin_triangles]
-_warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
+# (Gouraud's also the drawn-vertex marks, called between the binning and the normals:
+# with the plain _shade_kernel its half was the shorter one, PERFORMANCE.md, cold7)
+_warmup.share("gouraud_forward", __name__, _front + [_image.mark_drawn, _vertex._normals,
+                                                     _lanes._shade_kernel],
               own=_forward.own_share)
 _warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8

@@ -29,26 +29,34 @@ import numpy as np
 from numba import njit
 
 from phong.pipeline.fragment import (
+    E_BIAS,
+    E_MAXLOD,
+    E_MINLOD,
     F_BIAS,
     F_COLOR,
     F_KEXP,
     F_KEXP2,
     F_SCALE,
     O_FOG,
+    T_ADJ,
     T_BASE,
     T_DIM,
     T_ENV,
+    T_EQ,
     T_FILTER,
     T_H,
+    T_LAST,
     T_LBASE,
     T_LOD,
     T_MINF,
+    T_MIP,
     T_ON,
     T_W,
     T_WIDE,
     T_WRAP_S,
     T_WRAP_T,
     TAB_COLS,
+    TAB_PL,
     FragmentState,
     Texture2D,
     _aos,
@@ -56,6 +64,7 @@ from phong.pipeline.fragment import (
     _coord88,
     _entry_st_planes,
     _entry_xy,
+    _exponent,
     _fetch,
     _lerp8,
     _lod_fpart,
@@ -279,9 +288,102 @@ def modulate_rows(primary, secondary, tex, tops, tenv, out):
             out[f, c] = clamp01(v + np.float32(secondary[f, c]))
 
 
-#: fragment._lod_levels inlined into visible_tiles (a call passes two arrays: reference
-#: counts on every quad)
-_lod_levels_inline = njit(cache=True, inline="always")(_lod_levels.py_func)
+@njit(cache=True, inline="always")
+def _plane_s(dx, dy, c, fi, fj):
+    """fragment._plane_eval on the plane's three coefficients (scalars)."""
+    ax = np.float32(dx * fi + c)
+    return np.float32(dy * fj + np.float64(ax))
+
+
+@njit(cache=True, inline="always")
+def _lod_s(mip, last, eq, adj, magf, minf, minlod, bias, maxlod, rho2):
+    """fragment._lod_levels on scalars (tops' T_MIP, T_LAST, T_EQ, T_ADJ, T_FILTER, T_MINF,
+    tenv's E_MINLOD, E_BIAS, E_MAXLOD as float32): the same arithmetic, no array argument
+    (tests/test_texture.py checks it equals _lod_levels)."""
+    one = np.float32(1.0)
+    fpart = np.float32(0.0)
+    if eq != 0:
+        lod = minlod
+        positive = lod > 0
+        ipart = np.int64(np.floor(lod)) if mip == 2 else np.int64(np.rint(lod))
+        fpart = lod - np.float32(np.floor(lod))
+    elif adj == 0 and mip != 2:
+        positive = rho2 > one
+        ipart = np.int64(-128)
+        if rho2 > 0:
+            e, m = _exponent(rho2)
+            ipart = (e + 1) >> 1
+    else:
+        lod = np.float32(-128.0)
+        if rho2 > 0:
+            e, m = _exponent(rho2)
+            lod = (np.float32(e) + (m - one)) * np.float32(0.5)
+        if adj != 0:
+            lod = lod + bias
+            lod = smin(lod, maxlod)
+            lod = smax(lod, minlod)
+        positive = lod > 0
+        if mip == 2:
+            ipart = np.int64(np.floor(lod))
+            fpart = lod - np.float32(np.floor(lod))
+        else:
+            ipart = np.int64(np.rint(lod))
+    if not positive:
+        return np.int64(0), np.int64(0), np.int64(0), magf
+    if mip == 0:
+        return np.int64(0), np.int64(0), np.int64(0), minf
+    if mip == 1:
+        lv = smin(smax(ipart, np.int64(0)), last)
+        return lv, lv, np.int64(0), minf
+    if ipart < 0:
+        return np.int64(0), np.int64(0), np.int64(0), minf
+    if ipart >= last:
+        return last, last, np.int64(0), minf
+    w = np.int64(fpart * np.float32(256.0))   # truncated (FPToSI)
+    return ipart, ipart + 1, w, minf
+
+
+@njit(cache=True, inline="always")
+def _spread4(v):
+    """An RGBA8 texel (uint32, channel c in bits 8c..8c+7) as four 16-bit lanes of a
+    uint64 (channel c in bits 16c..16c+15)."""
+    x = np.uint64(v)
+    x = (x | (x << np.uint64(16))) & np.uint64(0x0000FFFF0000FFFF)
+    return (x | (x << np.uint64(8))) & np.uint64(0x00FF00FF00FF00FF)
+
+
+@njit(cache=True, inline="always")
+def _lerp4(w, a, b):
+    """fragment._lerp8 of the four lanes of a and b (_spread4) with one weight w < 256:
+    a + ((w·(b − a) + 128) >> 8) = (a·(256 − w) + b·w + 128) >> 8 (a·256 is a multiple
+    of 256, so the floor is the same), every lane's sum below 2^16: no carry between
+    lanes, and the same integers as the per-channel lerp."""
+    t = a * (np.uint64(256) - w) + b * w + np.uint64(0x0080008000800080)
+    return (t >> np.uint64(8)) & np.uint64(0x00FF00FF00FF00FF)
+
+
+@njit(cache=True, inline="always")
+def _st_quad_s(pq0, pq1, pq2, ps0, ps1, ps2, pt0, pt1, pt2, pw0, pw1, pw2, unit_q, qx, qy):
+    """fragment._st_quad_planes on the entry's planes as scalars (1/w, s, t, q planes'
+    (dadx, dady, c)): (s0, t0, sx, tx, sy, ty), bit for bit."""
+    f = np.float32
+    qx1, qy1 = qx + 1.0, qy + 1.0
+    rq0 = f(1.0) / _plane_s(pq0, pq1, pq2, qx, qy)
+    rqx = f(1.0) / _plane_s(pq0, pq1, pq2, qx1, qy)
+    rqy = f(1.0) / _plane_s(pq0, pq1, pq2, qx, qy1)
+    s0 = _plane_s(ps0, ps1, ps2, qx, qy) * rq0
+    sx = _plane_s(ps0, ps1, ps2, qx1, qy) * rqx
+    sy = _plane_s(ps0, ps1, ps2, qx, qy1) * rqy
+    t0 = _plane_s(pt0, pt1, pt2, qx, qy) * rq0
+    tx = _plane_s(pt0, pt1, pt2, qx1, qy) * rqx
+    ty = _plane_s(pt0, pt1, pt2, qx, qy1) * rqy
+    if not unit_q:
+        q0 = _plane_s(pw0, pw1, pw2, qx, qy) * rq0
+        qx0 = _plane_s(pw0, pw1, pw2, qx1, qy) * rqx
+        qy0 = _plane_s(pw0, pw1, pw2, qx, qy1) * rqy
+        s0, sx, sy = f(s0 / q0), f(sx / qx0), f(sy / qy0)
+        t0, tx, ty = f(t0 / q0), f(tx / qx0), f(ty / qy0)
+    return s0, t0, sx, tx, sy, ty
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -291,21 +393,25 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     """color[p] ← the ordered path's colour of the fragment that won pixel p (texturing,
     colour sum, fog: ``fragment._shade_at``'s values bit for bit), for every won pixel of
     the listed tiles. Arguments as ``fragment.ordered_tiles`` (fogmode = ops[O_FOG]),
-    for one 2D texture unit or none (:func:`visible_shade_tiles` takes the others).
+    for one 2D texture unit or none, wrapped REPEAT or CLAMP_TO_EDGE (no border texel;
+    :func:`visible_shade_tiles` takes the others).
 
-    Done here: ``fragment._unit_texel``, ``_sample`` /
-    ``_texel`` (four channels at once, as ``_texel4``), ``_texenv_unit`` and
-    ``_fragment_rgba`` written out on scalars, with one λ per 2×2 quad and entry (the
-    quad's first pixel's, kept for the quad's second row). Numba's inlining of a helper
-    that takes arrays binds them to new variables, an atomic reference count update each
-    (docs/PERFORMANCE.md): in the per-pixel loop only scalars go into helpers."""
+    Done here: ``fragment._unit_texel``, ``_sample`` / ``_texel``, ``_texenv_unit`` and
+    ``_fragment_rgba`` written out on scalars, one tile row in two passes: the first
+    interpolates each won pixel's colours, (s, t) and fog factor from the entry's
+    constants (attribute differences taken once per entry, as ``lerp3`` forms them) and
+    finds its levels (one λ per 2×2 quad and entry, the quad's first pixel's, kept for
+    the quad's second row: :func:`_st_quad_s`, :func:`_lod_s`); the second filters,
+    applies the environment, colour sum and fog and stores. The four channels of a texel
+    are filtered together in 16-bit lanes of one integer (:func:`_spread4`,
+    :func:`_lerp4`). Numba's inlining of a helper that takes arrays binds them to new
+    variables, an atomic reference count update each (docs/PERFORMANCE.md): in the
+    per-pixel loop only scalars go into helpers."""
     tab = np.empty((max(max_entries, 1), TAB_COLS))
     done = np.empty(max(max_entries, 1), np.bool_)
-    tab0 = np.empty((1, TAB_COLS))   # the current entry (_st_at / _shade_at read row 0)
     tcol = np.zeros((smax(tops.shape[0], 8), 4), np.float32)
     prim = np.zeros(4, np.float32)
-    texel = np.zeros((2, 4), np.int64)      # the filtered texel of each of two levels
-    corner = np.zeros((4, 4), np.int64)     # the four texels of a LINEAR footprint
+    tex32 = tex.reshape(-1).view(np.uint32)   # a texel's four channels as one load
     flat = flat_vertex.shape[0] > 0
     split = attr.shape[1] == 8
     kk = np.float32(1.0 / 255.0)
@@ -316,22 +422,25 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     fw, fh = np.float32(top[T_W]), np.float32(top[T_H])
     lbase = top[T_LBASE]
     ws, wt = top[T_WRAP_S], top[T_WRAP_T]
-    wsb = 2 if ws == 1 else ws   # CLAMP's linear filter reaches the border colour
-    wtb = 2 if wt == 1 else wt
     mode, base = top[T_ENV], top[T_BASE]
-    border = np.zeros(4, np.int64)   # fragment._fetch's border texel
-    for c in range(4):
-        border[c] = np.int64(np.rint(np.float32(tv[4 + c]) * np.float32(255.0)))
     ec0, ec1 = np.float32(tv[0]), np.float32(tv[1])
     ec2, ec3 = np.float32(tv[2]), np.float32(tv[3])
     fscale, fbias = np.float32(fp[F_SCALE]), np.float32(fp[F_BIAS])
     fkexp, fkexp2 = np.float32(fp[F_KEXP]), np.float32(fp[F_KEXP2])
     fr, fg, fb = np.float32(fp[F_COLOR]), np.float32(fp[F_COLOR + 1]), np.float32(fp[F_COLOR + 2])
+    l_mip, l_last, l_eq, l_adj = top[T_MIP], top[T_LAST], top[T_EQ], top[T_ADJ]
+    l_mag, l_min = top[T_FILTER], top[T_MINF]
+    l_minlod, l_bias = np.float32(tv[E_MINLOD]), np.float32(tv[E_BIAS])
+    l_maxlod = np.float32(tv[E_MAXLOD])
     # λ of the quads of the current pair of rows, by quad column: (entry, quad row, levels)
     nq = ts // 2 + 2
     lam_e = np.empty(nq, np.int64)
     lam_y = np.empty(nq, np.int64)
     lam = np.empty((nq, 4), np.int64)
+    # one tile row's won pixels: x, interpolated values (phase 1), then coloured (phase 2)
+    rx = np.empty(ts, np.int64)
+    rv = np.empty((11, ts), np.float32)   # r g b a, secondary r g b a, s t, fog factor
+    rl = np.empty((4, ts), np.int64)      # level 0, level 1, mip weight, filter
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
@@ -350,12 +459,21 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
         i0 = i1 = i2 = v0i = v1i = v2i = prov = np.int64(0)
         fc0 = fc1 = fc2 = np.float32(0.0)
         e1r = e2r = a1 = a2 = fa = w0 = w1 = w2 = 0.0
+        pq0 = pq1 = pq2 = ps0 = ps1 = ps2 = pt0 = pt1 = pt2 = pw0 = pw1 = pw2 = 0.0
+        unit_q = True
+        q1 = True
+        z = np.float32(0.0)
+        cr0 = cr1 = cr2 = cg0 = cg1 = cg2 = cb0 = cb1 = cb2 = ca0 = ca1 = ca2 = z
+        sr0 = sr1 = sr2 = sg0 = sg1 = sg2 = sb0 = sb1 = sb2 = sa0 = sa1 = sa2 = z
+        tq0 = tq1 = tq2 = ts0 = ts1 = ts2 = tt0 = tt1 = tt2 = z
+        le = np.int64(0)
         rowj = -1
         lv0 = lv1 = wmip = np.int64(0)
         filt = top[T_FILTER]
         for j in range(y0, y1):
             fj = np.float64(j)
             rb = vbase + (j - y0) * ts - x0
+            n = 0
             for i in range(x0, x1):
                 e = np.int64(vis[rb + i])
                 if e < 0:
@@ -370,45 +488,86 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                             _entry_st_planes(tab, le, tcoord, otris[t, 0], otris[t, 1],
                                              otris[t, 2])
                         done[le] = True
-                    for c in range(TAB_COLS):
-                        tab0[0, c] = tab[le, c]
                     m00, m01, m02, m10, m11, m12, m20, m21, m22 = (
-                        tab0[0, VMAP], tab0[0, VMAP + 1], tab0[0, VMAP + 2], tab0[0, VMAP + 3],
-                        tab0[0, VMAP + 4], tab0[0, VMAP + 5], tab0[0, VMAP + 6],
-                        tab0[0, VMAP + 7], tab0[0, VMAP + 8])
-                    t = np.int64(tab0[0, TRI])
+                        tab[le, VMAP], tab[le, VMAP + 1], tab[le, VMAP + 2], tab[le, VMAP + 3],
+                        tab[le, VMAP + 4], tab[le, VMAP + 5], tab[le, VMAP + 6],
+                        tab[le, VMAP + 7], tab[le, VMAP + 8])
+                    t = np.int64(tab[le, TRI])
                     off = back_offset if not front_facing[t] else 0
                     i0, i1, i2 = otris[t, 0] + off, otris[t, 1] + off, otris[t, 2] + off
                     v0i, v1i, v2i = otris[t, 0], otris[t, 1], otris[t, 2]
                     prov = (flat_vertex[t] + off) if flat else 0
                     if fogmode != 0:
                         fc0, fc1, fc2 = fog[v0i], fog[v1i], fog[v2i]
+                    # lerp3's differences x1 − x0, x2 − x0 of the entry's attributes
+                    cr0, cr1, cr2 = attr[i0, 0], attr[i1, 0] - attr[i0, 0], attr[i2, 0] - attr[i0, 0]
+                    cg0, cg1, cg2 = attr[i0, 1], attr[i1, 1] - attr[i0, 1], attr[i2, 1] - attr[i0, 1]
+                    cb0, cb1, cb2 = attr[i0, 2], attr[i1, 2] - attr[i0, 2], attr[i2, 2] - attr[i0, 2]
+                    ca0, ca1, ca2 = attr[i0, 3], attr[i1, 3] - attr[i0, 3], attr[i2, 3] - attr[i0, 3]
+                    if split:
+                        sr0, sr1, sr2 = (attr[i0, 4], attr[i1, 4] - attr[i0, 4],
+                                         attr[i2, 4] - attr[i0, 4])
+                        sg0, sg1, sg2 = (attr[i0, 5], attr[i1, 5] - attr[i0, 5],
+                                         attr[i2, 5] - attr[i0, 5])
+                        sb0, sb1, sb2 = (attr[i0, 6], attr[i1, 6] - attr[i0, 6],
+                                         attr[i2, 6] - attr[i0, 6])
+                        sa0, sa1, sa2 = (attr[i0, 7], attr[i1, 7] - attr[i0, 7],
+                                         attr[i2, 7] - attr[i0, 7])
+                    if tex_on:
+                        tq0 = tcoord[v0i, 3]
+                        tq1, tq2 = tcoord[v1i, 3] - tq0, tcoord[v2i, 3] - tq0
+                        ts0 = tcoord[v0i, 0]
+                        ts1, ts2 = tcoord[v1i, 0] - ts0, tcoord[v2i, 0] - ts0
+                        tt0 = tcoord[v0i, 1]
+                        tt1, tt2 = tcoord[v1i, 1] - tt0, tcoord[v2i, 1] - tt0
+                        q1 = tq0 == 1.0 and tcoord[v1i, 3] == 1.0 and tcoord[v2i, 3] == 1.0
+                    if lod:
+                        pq0, pq1, pq2 = tab[le, TAB_PL], tab[le, TAB_PL + 1], tab[le, TAB_PL + 2]
+                        ps0, ps1, ps2 = (tab[le, TAB_PL + 3], tab[le, TAB_PL + 4],
+                                         tab[le, TAB_PL + 5])
+                        pt0, pt1, pt2 = (tab[le, TAB_PL + 6], tab[le, TAB_PL + 7],
+                                         tab[le, TAB_PL + 8])
+                        pw0, pw1, pw2 = (tab[le, TAB_PL + 9], tab[le, TAB_PL + 10],
+                                         tab[le, TAB_PL + 11])
+                        unit_q = tab[le, TAB_PL + 12] != 0.0
                     cur = e
                     rowj = -1
                 if rowj != j:   # raster._kernels.entry_row
-                    e1r = tab0[0, E1_B] * fj + tab0[0, E1_C]
-                    e2r = tab0[0, E2_B] * fj + tab0[0, E2_C]
-                    a1, a2, fa = tab0[0, E1_A], tab0[0, E2_A], tab0[0, AREA2]
-                    w0, w1, w2 = tab0[0, INV_W], tab0[0, INV_W + 1], tab0[0, INV_W + 2]
+                    e1r = tab[le, E1_B] * fj + tab[le, E1_C]
+                    e2r = tab[le, E2_B] * fj + tab[le, E2_C]
+                    a1, a2, fa = tab[le, E1_A], tab[le, E2_A], tab[le, AREA2]
+                    w0, w1, w2 = tab[le, INV_W], tab[le, INV_W + 1], tab[le, INV_W + 2]
                     rowj = j
                 fi = np.float64(i)
-                p = j * W + i
                 b0, b1, b2 = pixel_weights(e1r + fi * a1, e2r + fi * a2, fa, w0, w1, w2,
                                            m00, m01, m02, m10, m11, m12, m20, m21, m22)
+                rx[n] = i
                 # fragment._fragment_color, channels 0..3
                 if flat:
-                    r, g, b, a = attr[prov, 0], attr[prov, 1], attr[prov, 2], attr[prov, 3]
+                    rv[0, n], rv[1, n] = attr[prov, 0], attr[prov, 1]
+                    rv[2, n], rv[3, n] = attr[prov, 2], attr[prov, 3]
                 else:
-                    r = lerp3(b0, b1, b2, attr[i0, 0], attr[i1, 0], attr[i2, 0])
-                    g = lerp3(b0, b1, b2, attr[i0, 1], attr[i1, 1], attr[i2, 1])
-                    b = lerp3(b0, b1, b2, attr[i0, 2], attr[i1, 2], attr[i2, 2])
-                    a = lerp3(b0, b1, b2, attr[i0, 3], attr[i1, 3], attr[i2, 3])
-                if tex_on:  # fragment._unit_texel of one 2D unit
-                    qw = lerp3(b0, b1, b2, tcoord[v0i, 3], tcoord[v1i, 3], tcoord[v2i, 3])
-                    s = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 0], tcoord[v1i, 0],
-                                         tcoord[v2i, 0]) / qw)
-                    tt = np.float32(lerp3(b0, b1, b2, tcoord[v0i, 1], tcoord[v1i, 1],
-                                          tcoord[v2i, 1]) / qw)
+                    rv[0, n] = cr0 + b1 * cr1 + b2 * cr2   # pixel.lerp3
+                    rv[1, n] = cg0 + b1 * cg1 + b2 * cg2
+                    rv[2, n] = cb0 + b1 * cb1 + b2 * cb2
+                    rv[3, n] = ca0 + b1 * ca1 + b2 * ca2
+                if split:   # the colour sum's secondary colour (§3.9)
+                    if flat:
+                        rv[4, n], rv[5, n] = attr[prov, 4], attr[prov, 5]
+                        rv[6, n], rv[7, n] = attr[prov, 6], attr[prov, 7]
+                    else:
+                        rv[4, n] = sr0 + b1 * sr1 + b2 * sr2
+                        rv[5, n] = sg0 + b1 * sg1 + b2 * sg2
+                        rv[6, n] = sb0 + b1 * sb1 + b2 * sb2
+                        rv[7, n] = sa0 + b1 * sa1 + b2 * sa2
+                if tex_on:  # fragment._unit_texel of one 2D unit: (s, t) and λ
+                    if q1:   # q = 1 at every vertex: q is 1 at the pixel, s/1 = s
+                        rv[8, n] = ts0 + b1 * ts1 + b2 * ts2
+                        rv[9, n] = tt0 + b1 * tt1 + b2 * tt2
+                    else:
+                        qw = tq0 + b1 * tq1 + b2 * tq2
+                        rv[8, n] = np.float32((ts0 + b1 * ts1 + b2 * ts2) / qw)
+                        rv[9, n] = np.float32((tt0 + b1 * tt1 + b2 * tt2) / qw)
                     if lod:   # λ once per quad and entry (its first pixel's)
                         qxi = np.int64(i) & ~np.int64(1)
                         qyi = np.int64(j) & ~np.int64(1)
@@ -418,53 +577,67 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                             wmip, filt = lam[slot, 2], lam[slot, 3]
                         else:
                             qx, qy = np.float64(qxi), np.float64(qyi)
-                            s0, t0, sx, tx, sy, ty = _st_quad_planes(tab0, 0, qx, qy)
+                            s0, t0, sx, tx, sy, ty = _st_quad_s(pq0, pq1, pq2, ps0, ps1, ps2,
+                                                                pt0, pt1, pt2, pw0, pw1, pw2,
+                                                                unit_q, qx, qy)
                             dsx, dtx = (sx - s0) * fw, (tx - t0) * fh
                             dsy, dty = (sy - s0) * fw, (ty - t0) * fh
                             rho2 = smax(dsx * dsx + dtx * dtx, dsy * dsy + dty * dty)
-                            lv0, lv1, wmip, filt = _lod_levels_inline(top, tv,
-                                                                      np.float32(rho2))
+                            lv0, lv1, wmip, filt = _lod_s(l_mip, l_last, l_eq, l_adj, l_mag,
+                                                          l_min, l_minlod, l_bias, l_maxlod,
+                                                          np.float32(rho2))
                             lam_e[slot], lam_y[slot] = e, qyi
                             lam[slot, 0], lam[slot, 1] = lv0, lv1
                             lam[slot, 2], lam[slot, 3] = wmip, filt
-                    # fragment._texel: level lv0, lerped toward lv1 by wmip > 0
-                    for n in range(2 if wmip > 0 else 1):
-                        lv = (lv0 if n == 0 else lv1) + lbase
+                    rl[0, n], rl[1, n], rl[2, n], rl[3, n] = lv0, lv1, wmip, filt
+                if fogmode != 0:   # fragment._fog_factor
+                    fcf = np.float32(lerp3(b0, b1, b2, fc0, fc1, fc2))
+                    if fogmode == 1:
+                        f = fcf * fscale + fbias
+                    elif fogmode == 2:
+                        f = np.exp2(-(fcf * fkexp))
+                    else:
+                        tf = fcf * fkexp2
+                        f = np.exp2(-(tf * tf))
+                    rv[10, n] = clamp01(np.float32(f))
+                n += 1
+            # phase 2: each won pixel of the row textured, colour-summed, fogged, stored
+            pj = j * W
+            for m in range(n):
+                r, g, b, a = rv[0, m], rv[1, m], rv[2, m], rv[3, m]
+                if tex_on:
+                    s, tt = rv[8, m], rv[9, m]
+                    mv0, mv1, mw, mf = rl[0, m], rl[1, m], rl[2, m], rl[3, m]
+                    # fragment._texel: level mv0, lerped toward mv1 by mw > 0; the four
+                    # channels in 16-bit lanes of one uint64 (_spread4, _lerp4)
+                    g0 = g1 = np.uint64(0)
+                    for nl in range(2 if mw > 0 else 1):
+                        lv = (mv0 if nl == 0 else mv1) + lbase
                         loff, tw, th = tlev[lv, 0], tlev[lv, 1], tlev[lv, 2]
-                        if filt == 0:   # fragment._sample's NEAREST
+                        if mf == 0:   # fragment._sample's NEAREST
                             ii, jj = _nearest8(s, tw, ws), _nearest8(tt, th, wt)
-                            for c in range(4):
-                                texel[n, c] = (border[c] if ii < 0 or jj < 0
-                                               else np.int64(tex[loff + jj * tw + ii, c]))
-                            continue
-                        sc, tc = s, tt   # fragment._sample's 8.8 fixed-point LINEAR
-                        if ws == 1:
-                            sc = smin(smax(sc, np.float32(0.0)), np.float32(1.0))
-                        if wt == 1:
-                            tc = smin(smax(tc, np.float32(0.0)), np.float32(1.0))
-                        u, v = _coord88(sc, tw, ws), _coord88(tc, th, wt)
-                        iu, jv, fu, fv = u >> 8, v >> 8, u & 255, v & 255
-                        ia, ib = _wrap(iu, tw, wsb), _wrap(iu + 1, tw, wsb)
-                        ja, jb = _wrap(jv, th, wtb), _wrap(jv + 1, th, wtb)
-                        for m in range(4):
-                            ci = ia if m == 0 or m == 2 else ib
-                            cj = ja if m < 2 else jb
-                            if ci < 0 or cj < 0:
-                                for c in range(4):
-                                    corner[m, c] = border[c]
-                            else:
-                                o = loff + cj * tw + ci
-                                for c in range(4):
-                                    corner[m, c] = np.int64(tex[o, c])
-                        for c in range(4):
-                            ttop = _lerp8(fu, corner[0, c], corner[1, c])
-                            tbot = _lerp8(fu, corner[2, c], corner[3, c])
-                            texel[n, c] = _lerp8(fv, ttop, tbot)
-                    if wmip > 0:
-                        for c in range(4):
-                            texel[0, c] = _lerp8(wmip, texel[0, c], texel[1, c])
-                    tr, tg = np.float32(texel[0, 0]) * kk, np.float32(texel[0, 1]) * kk
-                    tb, ta = np.float32(texel[0, 2]) * kk, np.float32(texel[0, 3]) * kk
+                            gx = _spread4(tex32[loff + jj * tw + ii])
+                        else:   # fragment._sample's 8.8 fixed-point LINEAR
+                            u, v = _coord88(s, tw, ws), _coord88(tt, th, wt)
+                            iu, jv = u >> 8, v >> 8
+                            fu, fv = np.uint64(u & 255), np.uint64(v & 255)
+                            ia, ib = _wrap(iu, tw, ws), _wrap(iu + 1, tw, ws)
+                            ra = loff + _wrap(jv, th, wt) * tw
+                            rb2 = loff + _wrap(jv + 1, th, wt) * tw
+                            gx = _lerp4(fv, _lerp4(fu, _spread4(tex32[ra + ia]),
+                                                   _spread4(tex32[ra + ib])),
+                                        _lerp4(fu, _spread4(tex32[rb2 + ia]),
+                                               _spread4(tex32[rb2 + ib])))
+                        if nl == 0:
+                            g0 = gx
+                        else:
+                            g1 = gx
+                    if mw > 0:
+                        g0 = _lerp4(np.uint64(mw), g0, g1)
+                    tr = np.float32(np.int64(g0 & np.uint64(255))) * kk
+                    tg = np.float32(np.int64((g0 >> np.uint64(16)) & np.uint64(255))) * kk
+                    tb = np.float32(np.int64((g0 >> np.uint64(32)) & np.uint64(255))) * kk
+                    ta = np.float32(np.int64(g0 >> np.uint64(48))) * kk
                     # fragment._texenv_unit of unit 0
                     if mode == 5:
                         tcol[0, 0], tcol[0, 1], tcol[0, 2], tcol[0, 3] = tr, tg, tb, ta
@@ -478,29 +651,16 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                                       _texenv(mode, base, b, tb, ec2, False),
                                       _texenv(mode, base, a, ta, ec3, True))
                 if split:   # the colour sum (§3.9)
-                    if flat:
-                        r = r + attr[prov, 4]
-                        g = g + attr[prov, 5]
-                        b = b + attr[prov, 6]
-                        a = a + attr[prov, 7]
-                    else:
-                        r = r + lerp3(b0, b1, b2, attr[i0, 4], attr[i1, 4], attr[i2, 4])
-                        g = g + lerp3(b0, b1, b2, attr[i0, 5], attr[i1, 5], attr[i2, 5])
-                        b = b + lerp3(b0, b1, b2, attr[i0, 6], attr[i1, 6], attr[i2, 6])
-                        a = a + lerp3(b0, b1, b2, attr[i0, 7], attr[i1, 7], attr[i2, 7])
-                if fogmode != 0:   # fragment._fog_factor and Mesa's LRP
-                    fcf = np.float32(lerp3(b0, b1, b2, fc0, fc1, fc2))
-                    if fogmode == 1:
-                        f = fcf * fscale + fbias
-                    elif fogmode == 2:
-                        f = np.exp2(-(fcf * fkexp))
-                    else:
-                        tf = fcf * fkexp2
-                        f = np.exp2(-(tf * tf))
-                    f = clamp01(np.float32(f))
+                    r = r + rv[4, m]
+                    g = g + rv[5, m]
+                    b = b + rv[6, m]
+                    a = a + rv[7, m]
+                if fogmode != 0:   # Mesa's LRP toward the fog colour
+                    f = rv[10, m]
                     r = fr + f * (r - fr)
                     g = fg + f * (g - fg)
                     b = fb + f * (b - fb)
+                p = pj + rx[m]
                 color[p, 0], color[p, 1] = clamp01(r), clamp01(g)
                 color[p, 2], color[p, 3] = clamp01(b), clamp01(a)
 

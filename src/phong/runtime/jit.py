@@ -11,7 +11,7 @@ from numba.core import cgutils
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "smin", "smax", "like", "tiny", "fetch_add"]
+__all__ = ["helper", "smin", "smax", "like", "tiny", "empty", "fetch_add"]
 
 
 def helper(fn):
@@ -95,6 +95,31 @@ def tiny(typingctx, ref):
         return ir.Constant(context.get_value_type(ty), value)
 
     return signature(ty, ref), codegen
+
+
+@intrinsic
+def empty(typingctx, shape, dtype):
+    """np.empty(shape, dtype) (a C-contiguous array; shape an integer or a tuple of them,
+    dtype a NumPy type or an array's .dtype), emitted in place. Numba's np.empty is an
+    overload: every combination of argument types (each literal shape a type of its own,
+    each dtype) compiles a function of its own, ~0.05–0.07 s of a cold first image each
+    (PERFORMANCE.md, cold6). This calls the same allocation code (numba.np.arrayobj's
+    _empty_nd_impl, negative sizes raising its ValueError), so the array is the same."""
+    from numba.core.typing.npydecl import parse_dtype, parse_shape
+
+    nb_dtype = parse_dtype(dtype)
+    ndim = parse_shape(shape)
+    if nb_dtype is None or ndim is None:
+        return None
+    retty = types.Array(nb_dtype, ndim, "C")
+
+    def codegen(context, builder, sig, args):
+        from numba.np.arrayobj import _empty_nd_impl, _parse_shape
+
+        shapes = _parse_shape(context, builder, sig.args[0], args[0])
+        return _empty_nd_impl(context, builder, retty, shapes)._getvalue()
+
+    return retty(shape, dtype), codegen
 
 
 @intrinsic

@@ -44,7 +44,8 @@ import numpy as np
 
 from phong.runtime import threads
 
-__all__ = ["start", "wait_for", "compile_helper_kernels", "example", "example_args", "share", "empty"]
+__all__ = ["start", "wait_for", "ready", "compile_helper_kernels", "example", "example_args", "share",
+           "empty", "lighting_general"]
 
 _started = False
 # the helper's reports (one kernel name a line), unbuffered: wait_for selects on the pipe
@@ -53,6 +54,8 @@ _started = False
 _reports = None
 _stop = None  # kills the helper
 _CHILD = "_PHONG_WARMUP_CHILD"  # set in the helper
+_GENERAL_ENV = "_PHONG_WARMUP_GENERAL"  # "1": a spawned helper's start(general=True)
+_general = False  # the lighting kernels' examples take their general specialization
 _pending: set[str] = set()  # helper kernels not reported compiled yet
 _lock = threading.Lock()
 _TIMEOUT = 60.0  # seconds without news from the helper before compiling here
@@ -68,6 +71,7 @@ WORKS = ("gouraud", "flat", "phong", "fragments", "gouraud_forward", "flat_forwa
 
 _examples: dict[str, tuple] = {}  # kernel name -> (kernel, example-arguments factory)
 _shares: dict[str, tuple] = {}  # work -> (declaring module, [kernels], own-share factory)
+_later: set[str] = set()  # kernels no first image waits for (share's later)
 
 
 def example(kernel, make_args):
@@ -78,6 +82,13 @@ def example(kernel, make_args):
     return kernel
 
 
+def lighting_general():
+    """The lighting kernels' ``general`` argument in their examples: None (the plain
+    specialization a common first frame uses), or True when :func:`start` was told the
+    first frame is not plain."""
+    return True if _general else None
+
+
 def example_args(kernel) -> tuple:
     """The example arguments declared for ``kernel`` (see :func:`example`)."""
     try:
@@ -86,14 +97,17 @@ def example_args(kernel) -> tuple:
         raise ValueError(f"no example arguments are declared for {_name(kernel)}") from None
 
 
-def share(work: str, module: str, kernels, own=None) -> None:
+def share(work: str, module: str, kernels, own=None, later=()) -> None:
     """Declare the helper's share of ``work`` (one of WORKS): ``kernels`` in the order the
     render first calls them, by the module ``module`` that imports them all (the helper of
     a new interpreter imports it by name); own(): (function, signature) pairs this process
-    compiles first, meanwhile (see _own_share)."""
+    compiles first, meanwhile (see _own_share); ``later``: kernels the first image does
+    not wait for (the render asks :func:`ready`), compiled after the others at the lowest
+    priority, so that they take no CPU the first image could use."""
     if work not in WORKS:
         raise ValueError(f"work must be one of {', '.join(WORKS)}; got {work!r}")
-    _shares[work] = (module, list(kernels), own)
+    _shares[work] = (module, list(kernels) + list(later), own)
+    _later.update(_name(k) for k in later)
 
 
 def empty(*shape, dtype=np.float64, readonly: bool = True) -> np.ndarray:
@@ -129,10 +143,13 @@ def _cold(kernels) -> bool:
     return False
 
 
-def start(work: str = "fragments") -> None:
+def start(work: str = "fragments", general=None) -> None:
     """Launch the helper process (once per process) for ``work`` (one of WORKS) if its
-    kernels are not cached."""
-    global _started, _reports, _stop
+    kernels are not cached. general(): called only then, True when the first frame is
+    not plain (a spot cone, a fractional shininess: phong.pipeline.light.lanes.plain),
+    so that the helper compiles the lighting kernels' general specialization (see
+    :func:`lighting_general`)."""
+    global _started, _reports, _stop, _general
     if _started:
         return
     _started = True
@@ -144,6 +161,7 @@ def start(work: str = "fragments") -> None:
         kernels = _helper_kernels(work)
         if not kernels or not _cold(kernels):
             return
+        _general = bool(general is not None and general())
         # fork when no other thread could hold a lock the child needs: the child starts
         # compiling at once, NumPy, Numba and phong imported and Numba's CPU target set up,
         # sooner than a new interpreter would (PERFORMANCE.md, warmup)
@@ -151,8 +169,13 @@ def start(work: str = "fragments") -> None:
         _pending.update(_name(k) for k in kernels)
     except Exception:  # pragma: no cover - warming up is an optimisation only
         _pending.clear()
+        _general = False
         return
-    for fn, sig in _own_share(work):
+    try:  # this process's share matches the helper's (then examples are plain again here)
+        own = _own_share(work)
+    finally:
+        _general = False
+    for fn, sig in own:
         fn.compile(sig)
 
 
@@ -210,7 +233,7 @@ def _report_reader(fd: int):
 
 def _spawn(work: str):
     """The helper as a new interpreter running :func:`main`: (its stdout, its kill)."""
-    env = dict(os.environ, **{_CHILD: "1"})
+    env = dict(os.environ, **{_CHILD: "1", _GENERAL_ENV: "1" if _general else "0"})
     # this very phong package (and so the same cache entries), wherever it lives
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     code = (f"import sys; sys.path.insert(0, {root!r}); from phong.runtime.warmup import main; "
@@ -248,10 +271,37 @@ def wait_for(kernel) -> None:
             _pending.discard(line.decode().strip())
 
 
+def ready(kernel) -> bool:
+    """False while the helper has not yet cached ``kernel`` (one of its share), reading
+    the reports that have come in without waiting: a caller with another way to do the
+    work does it that way meanwhile (a cold Phong image: the two passes, until lit_bands)."""
+    if not _pending:
+        return True
+    name = _name(kernel)
+    with _lock:
+        while name in _pending:
+            try:
+                ready_, _, _ = select.select([_reports], [], [], 0)
+                if not ready_:
+                    return False
+                line = _reports.readline()
+            except (OSError, ValueError):  # pragma: no cover
+                line = b""
+            if not line:  # helper gone: compile here when needed
+                _pending.clear()
+                break
+            _pending.discard(line.decode().strip())
+    return True
+
+
 def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") -> None:
     """Compile (or load) the helper's kernels for ``work`` in order on empty inputs, calling
     report(kernel) after each."""
+    niced = False
     for kernel in _helper_kernels(work):
+        if not niced and _name(kernel) in _later and os.environ.get(_CHILD):
+            os.nice(19)  # (the helper only: the renderer's first image goes on meanwhile)
+            niced = True
         kernel(*example_args(kernel))
         report(kernel)
 
@@ -274,5 +324,7 @@ def main(work: str = "fragments", module: str = "phong.pipeline.renderer") -> No
     # Numba's compiler makes ~200k short-lived cyclic objects; in a process that exits
     # when done, collecting them (mostly generation 2) is wasted work
     gc.disable()
+    global _general
+    _general = os.environ.get(_GENERAL_ENV) == "1"
     importlib.import_module(module)
     compile_helper_kernels(lambda k: _write_report(sys.stdout, k), work)

@@ -38,7 +38,7 @@ from numba.extending import intrinsic
 
 from phong.pipeline.pixel import clamp01
 from phong.runtime import warmup
-from phong.runtime.jit import helper, like, smax, smin, tiny
+from phong.runtime.jit import empty, helper, like, smax, smin, tiny
 from phong.runtime.layout import Layout
 from phong.runtime.threads import ro, run_parts, shares
 
@@ -420,7 +420,7 @@ _LANE_ROWS = ROWS.size
 @njit(cache=True, inline="always")
 def lane_buffer(lights):
     """An empty batch buffer (see above), in the precision of the light table ``lights``."""
-    return np.empty(_LANE_ROWS * LANE_MAX, lights.dtype)
+    return empty(_LANE_ROWS * LANE_MAX, lights.dtype)
 
 
 @intrinsic
@@ -441,10 +441,14 @@ def at(typingctx, r, u):
 def light_lanes(B, K, lights, j):
     """L (unit, toward the light), d, att, spot and att·spot of light j at the K points of
     batch B, into its tmp rows (GL 2.1 §2.14.1)."""
+    _point_rows(B, K, lights, j)
+    _cone_rows(B, K, lights, j)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _point_rows(B, K, lights, j):
+    """light_lanes without a spot cone: L, d, att, spot = 1 and att into the scale row."""
     K = np.uint64(K)
-    ax, ay, az = lights[j, _AXIS], lights[j, _AXIS + 1], lights[j, _AXIS + 2]
-    cos_cutoff, exponent = lights[j, _COS], lights[j, _EXP]
-    cone = lights[j, _CONE] != 0.0
     # directional: L (the unit direction _VP) is the same at every point, d = ∞, att = 1;
     # positional: L = (P_pli − P) / d. One loop for both (a select), not two: less to compile
     directional = lights[j, _POS + 3] == 0.0
@@ -464,8 +468,16 @@ def light_lanes(B, K, lights, j):
         B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)] = Lx, Ly, Lz
         B[at(_T_D, u)], B[at(_T_ATT, u)], B[at(_T_SPOT, u)] = d, att, 1.0
         B[at(_T_SCALE, u)] = att  # × spot, below, for a cone
-    if not cone:
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _cone_rows(B, K, lights, j):
+    """light_lanes' spot cone (after _point_rows): nothing for a light without one."""
+    if lights[j, _CONE] == 0.0:
         return
+    K = np.uint64(K)
+    ax, ay, az = lights[j, _AXIS], lights[j, _AXIS + 1], lights[j, _AXIS + 2]
+    cos_cutoff, exponent = lights[j, _COS], lights[j, _EXP]
     # spot_i = (P_pliV ⊙ ŝ_dli)^s_rli inside the cone (P_pliV · ŝ_dli ≥ cos c_rli), else 0;
     # the exponent is the light's, so the choice of power is too
     k = np.int64(exponent)
@@ -509,13 +521,16 @@ def _specular_rows(B, K, pw):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
-def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
+def shade_lanes(B, K, lights, a_s, local_viewer, blinn, general):
     """GL 2.1 §2.14.1 at the K points of batch B (P, n, material rows; see above): the
     unclamped sums into its acc rows. Every kernel that lights anything (per vertex, per
     triangle, per pixel) calls this.
 
     lights: the (L, _LIGHT_COLS) table; a_s: the global ambient; local_viewer: V = −P/|P|,
-    else (0, 0, 1); blinn: n ⊙ H, else textbook Phong's R ⊙ V.
+    else (0, 0, 1); blinn: n ⊙ H, else textbook Phong's R ⊙ V. general: None when no
+    light has a spot cone and every shininess is integral (:func:`plain`), which Numba's
+    branch pruning turns into a specialization without cones and libm's pow (a common
+    first image compiles less: PERFORMANCE.md, cold7); else True.
     """
     K = np.uint64(K)
     zero, inf = like(B, 0.0), like(B, math.inf)
@@ -538,10 +553,13 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
         for c in range(3):
             B[at(_A_EMI + c, u)] = B[at(_MAT + _KE + c, u)]
         B[at(_A_ALPHA, u)] = B[at(_MAT + _KD + 3, u)]
-        m = B[at(_MAT + _M, u)]
-        integral &= m == np.float64(np.int64(m))
+        if general is not None:
+            m = B[at(_MAT + _M, u)]
+            integral &= m == np.float64(np.int64(m))
     for j in range(lights.shape[0]):
-        light_lanes(B, K, lights, j)
+        _point_rows(B, K, lights, j)
+        if general is not None:
+            _cone_rows(B, K, lights, j)
         for u in range(K):  # reference: n · VP_pli and n ⊙ ĥ_i (h_i = VP_pli + VP_e), or R ⊙ VP_e
             nx, ny, nz = B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)]
             Lx, Ly, Lz = B[at(_T_L, u)], B[at(_T_L + 1, u)], B[at(_T_L + 2, u)]
@@ -557,7 +575,9 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
             phong_s = smax(Rx * Vx + Ry * Vy + Rz * Vz, zero)
             B[at(_T_NL, u)] = n_dot_L
             B[at(_T_NH, u)] = blinn_s if blinn else phong_s
-        if integral:  # power_k, which vectorises
+        if general is None:  # integral (plain)
+            _specular_rows(B, K, _power_int)
+        elif integral:  # power_k, which vectorises
             _specular_rows(B, K, _power_int)
         else:
             _specular_rows(B, K, power)
@@ -584,8 +604,21 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn):
 def _shade_lanes_example():
     """shade_lanes' arguments as lit_tiles calls it: float32 tables, a uint64 batch size."""
     table = warmup.empty(0, _LIGHT_COLS, dtype=PIXEL_PRECISION)
-    return (lane_buffer.py_func(table), np.uint64(0), table,
-            warmup.empty(4, dtype=PIXEL_PRECISION), False, False)
+    return (np.empty(_LANE_ROWS * LANE_MAX, table.dtype), np.uint64(0), table,
+            warmup.empty(4, dtype=PIXEL_PRECISION), False, False, warmup.lighting_general())
+
+
+def plain(lights, *materials):
+    """shade_lanes' general argument for a light table and material tables (rows of
+    _MAT_COLS, or one row): None when no light has a spot cone and every shininess is
+    integral (the plain specialization gives the same bits there), else True."""
+    if np.any(np.asarray(lights)[:, _CONE] != 0.0):
+        return True
+    for m in materials:
+        s = np.asarray(m, dtype=np.float64)[..., _M]
+        if not np.all(s == np.trunc(s)):
+            return True
+    return None
 
 
 warmup.example(shade_lanes, _shade_lanes_example)
@@ -625,10 +658,11 @@ def color_channel(a, d, s, e, separate):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
-def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, out, start, stop):
+def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, general, out,
+                  start, stop):
     """shade_lanes at points start..stop-1, LANE_MAX at a time. out: (7, N, 4) color, primary,
     secondary, ambient, diffuse, specular, emission — or (3, N, 4) without the terms.
-    flags: local_viewer, two_side, separate, blinn."""
+    flags: local_viewer, two_side, separate, blinn; general: shade_lanes' (see plain)."""
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
     terms = out.shape[0] == 7
     B = lane_buffer(lights)
@@ -640,7 +674,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
             B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = n[i, 0], n[i, 1], n[i, 2]
             # per-point materials: row i; uniform: row 0
             orient_lanes(B, u, two_side and back_facing[i], front, back, i * mat_stride)
-        shade_lanes(B, np.uint64(K), lights, a_s, local_viewer, blinn)  # one specialization
+        shade_lanes(B, np.uint64(K), lights, a_s, local_viewer, blinn, general)
         for u in range(K):
             i = i0 + u
             for c in range(3):
@@ -661,6 +695,7 @@ warmup.example(_shade_kernel, lambda: (
     warmup.empty(0, 3), warmup.empty(0, 3), warmup.empty(0, _LIGHT_COLS),
     warmup.empty(1, _MAT_COLS), warmup.empty(1, _MAT_COLS), np.int64(0),
     warmup.empty(0, dtype=np.bool_), warmup.empty(4), warmup.empty(4, dtype=np.bool_),
+    warmup.lighting_general(),
     warmup.empty(3, 0, 4, dtype=np.float32, readonly=False), 0, 0))
 
 
@@ -921,7 +956,8 @@ def shade(
         raise ValueError(f"out must be a writeable C-contiguous float32 {shape} array")
     # inputs as read-only views: one compiled specialization of the kernel
     args = (ro(P), ro(n), ro(table), ro(front), ro(back), np.int64(front.shape[0] > 1), ro(bf),
-            ro(np.ascontiguousarray(model.ambient, dtype=precision)), ro(flags), out)
+            ro(np.ascontiguousarray(model.ambient, dtype=precision)), ro(flags),
+            plain(table, front, back), out)
     # Points are independent: split them over threads (the kernel releases the GIL).
     parts = shares(N, _PARALLEL_MIN)
     run_parts(_shade_kernel, [args + r for r in parts])

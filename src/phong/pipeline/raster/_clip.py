@@ -20,6 +20,7 @@ from numba import njit
 
 from phong.pipeline.raster.tables import V_INV_W, V_X, V_XW, V_Y, V_YW, V_Z
 from phong.runtime import warmup
+from phong.runtime.jit import empty
 
 SUBPIXEL = 256  # 1/256-pixel vertex grid, as llvmpipe (FIXED_ORDER 8)
 MAX_POLY = 12  # a triangle clipped by 6 planes has at most 9 vertices
@@ -140,7 +141,7 @@ def clip_triangles(clip, tris, ids, kx, ky, out_clip, out_weight, out_tris, out_
     inside vertex toward the outside one, so a shared edge clips identically in
     both of its triangles (no cracks).
     """
-    poly = np.empty((2, MAX_POLY, 7))
+    poly = empty((2, MAX_POLY, 7), np.float64)
     nv_out = 0
     nt_out = 0
     for c in range(ids.shape[0]):

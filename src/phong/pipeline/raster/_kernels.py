@@ -47,7 +47,7 @@ from phong.pipeline.raster.tables import (
     Z_Y,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import fetch_add, helper, smax, smin
+from phong.runtime.jit import empty, fetch_add, helper, smax, smin
 
 FIX = 256
 # bounding boxes narrower than this are rasterized pixel by pixel: up to two blocks of
@@ -390,13 +390,14 @@ def coverage_setup(s, tris, verts, x0, x1, y0, y1):
 
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
-                 depth, vis, func, write, zlo, zhi, clear, tiles, tile_count, grab):
+                 depth, vis, func, write, zlo, zhi, clear, tiles, tile_count, grab, vis_k0):
     """Visibility pass over the tiles listed in tiles: all of them (grab empty: one
     thread's share), or, shared by the threads running it at once, the next GRAB of them
     while any are left (grab (1,) int64: the count taken so far, jit.fetch_add).
 
     Per tile: triangles in submission order, exact coverage, early depth test. vis is
-    tile-major (tile k owns vis[k·ts², (k+1)·ts²)) and gets the bin entry index of the
+    tile-major (tile k owns vis[(k − vis_k0)·ts², (k − vis_k0 + 1)·ts²): vis_k0 > 0 for a
+    buffer of a few tiles, as lit_bands' band) and gets the bin entry index of the
     last passing fragment (-1 = none); depth (flat H·W, row-major) is updated if write.
     clear >= 0: the depth buffer counts as cleared to that value (np.float32 of it), which
     every listed tile writes, with or without triangles: a separate clear would write the
@@ -406,24 +407,26 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
     zclear = np.float32(clear)
     lt_ok, eq_ok, gt_ok = (func & 1) != 0, (func & 2) != 0, (func & 4) != 0  # (_depth_mask)
     # LANES of padding: the last block of a span may run past the tile's last pixel
-    ldepth = np.empty(ts * ts + LANES, np.float32)
-    lvis = np.empty(ts * ts + LANES, np.int32)
+    ldepth = empty(ts * ts + LANES, np.float32)
+    lvis = empty(ts * ts + LANES, np.int32)
     nq = tiles.shape[0]
     shared = grab.shape[0] > 0
     # Banded: every tile of full-width rows, depth cleared. A thread takes a band (a row of
     # tiles) at a time and writes its depth into a band buffer (in cache), copied out as
     # one contiguous block: tile by tile, the writes (128 bytes a row, rows 4 KiB apart)
     # ran 3-4x slower than a linear copy (docs/PERFORMANCE.md, fast10k).
-    banded = (shared and clearing and region[0] == 0 and region[2] == stride
-              and nq == tile_start.shape[0] - 1 and nq > 0 and tiles[0] == 0
-              and tiles[nq - 1] == nq - 1 and stride * ts <= BAND_MAX)
+    # (whole bands: the listed tiles are ascending and distinct, so a run from a band's
+    # first tile of nq tiles, nq a multiple of ntx, is nq / ntx bands)
+    banded = (clearing and region[0] == 0 and region[2] == stride and nq > 0
+              and tiles[0] % ntx == 0 and nq % ntx == 0 and tiles[nq - 1] - tiles[0] == nq - 1
+              and stride * ts <= BAND_MAX)
     step = ntx if banded else GRAB
-    band = np.empty(stride * ts if banded else 0, np.float32)
+    band = empty(stride * ts if banded else 0, np.float32)
     dbuf = band if banded else depth  # where tile rows go, row j at (j − row0)·stride
     q0 = fetch_add(grab, step) if shared else 0
     while q0 < nq:
-        q1 = smin(q0 + step, nq) if shared else nq
-        row0 = region[1] + (q0 // ntx) * ts if banded else 0
+        q1 = smin(q0 + step, nq) if (shared or banded) else nq
+        row0 = region[1] + (tiles[q0] // ntx) * ts if banded else 0
         for q in range(q0, q1):
             k = tiles[q]
             e_start = tile_start[k]
@@ -444,7 +447,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                             dbuf[dst + u] = zclear
                 continue
             # explicit loops, not slices: slicing costs seconds of compile time
-            vbase = k * ts * ts
+            vbase = (k - vis_k0) * ts * ts
             for p in range(ts * ts):
                 lvis[p] = -1
             if clearing:
@@ -518,7 +521,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
             dst = np.uint64(row0 * stride)
             for u in range(np.uint64((smin(row0 + ts, region[3]) - row0) * stride)):
                 depth[dst + u] = band[u]
-        q0 = fetch_add(grab, step) if shared else nq
+        q0 = fetch_add(grab, step) if shared else q1
 
 
 @helper
@@ -624,7 +627,7 @@ def resolve_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region,
     window depth, written from tile_offset[k] on, tile by tile, row by row. Triangle
     constants are computed once per (tile, bin entry) and reused along runs and rows.
     """
-    tab = np.empty((max_entries, ENTRY_COLS))
+    tab = empty((max_entries, ENTRY_COLS), np.float64)
     done = np.zeros(max_entries, np.bool_)
     for q in range(tiles.shape[0]):
         k = tiles[q]

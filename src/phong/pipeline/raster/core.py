@@ -540,7 +540,7 @@ def visibility_pass(target: RasterTarget, b: Binned, depth: np.ndarray,
     # later thread: the one woken, or the one that did ``during`` first)
     run_shared(raster_tiles, (tris_all, verts_all, tile_start, items, region, TILE, ntx, W,
                               depth, vis, func, write, zlo, zhi, clear, busy, tile_count,
-                              np.zeros(1, np.int64)), used, first)
+                              np.zeros(1, np.int64), 0), used, first)
 
     out = Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
                      ntx, W, H, vis, tile_count, parts, zlo, zhi, front, status)

@@ -30,6 +30,7 @@ from numba import njit
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
 from phong.pipeline.raster._kernels import _clamp_span, _depth_pass, _edge
 from phong.runtime.jit import helper, smax, smin
+from phong.runtime.prefetch import prefetch1, prefetch2
 from phong.runtime.threads import n_threads, ranges, run_parts
 
 __all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw",
@@ -662,6 +663,11 @@ def _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec):
         color[p, c] = clamp01(v)
 
 
+#: how many quads ahead draw_quads prefetches (its loads of depth and colour wait on
+#: cache misses: the quads of a wireframe cross the buffers row after row)
+PREFETCH_AHEAD = 10
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0, band1,
                depth, color, func, write, zlo, zhi):
@@ -681,7 +687,20 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
     half = np.float32(0.5)
     line = not (flat or point)
     qa0 = qdx = qdy = np.float32(0.0)
-    for l in range(status.shape[0]):
+    nl = status.shape[0]
+    for l in range(nl):
+        if l + PREFETCH_AHEAD < nl:   # the depth and colour lines of a quad drawn soon:
+            # its first corner, the opposite one and the middle (a hint: no value changes)
+            lp = l + PREFETCH_AHEAD
+            pa = (qi[lp, 4] >> 8) * W + (qi[lp, 0] >> 8)
+            pb = (qi[lp, 5] >> 8) * W + (qi[lp, 1] >> 8)
+            pm = ((qi[lp, 4] + qi[lp, 5]) >> 9) * W + ((qi[lp, 0] + qi[lp, 1]) >> 9)
+            prefetch1(depth, pa)
+            prefetch1(depth, pb)
+            prefetch1(depth, pm)
+            prefetch2(color, pa, 0)
+            prefetch2(color, pb, 0)
+            prefetch2(color, pm, 0)
         if status[l] != DRAWN or qi[l, 8] >= band1 or qi[l, 9] < band0:
             continue
         a = va[l]

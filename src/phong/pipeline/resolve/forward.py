@@ -41,7 +41,7 @@ from phong.pipeline.resolve.image import (
     _packed,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import fetch_add, smax, smin
+from phong.runtime.jit import empty, fetch_add, smax, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
 __all__ = ["forward_tiles", "draw"]
@@ -83,15 +83,15 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
     V = np.int64(attr.shape[0] // 2) if two_side else np.int64(0)
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     # LANES of padding: the last block of a span may run past the tile's last pixel
-    ldepth = np.empty(ts * ts + LANES, np.float32)
-    lrgba = np.empty(ts * ts + LANES, np.uint32)
+    ldepth = empty(ts * ts + LANES, np.float32)
+    lrgba = empty(ts * ts + LANES, np.uint32)
     nq = tiles.shape[0]
     shared = grab.shape[0] > 0
     banded = (shared and clearing and region[0] == 0 and region[2] == stride
               and nq == tile_start.shape[0] - 1 and nq > 0 and tiles[0] == 0
               and tiles[nq - 1] == nq - 1 and stride * ts <= BAND_MAX)
     step = ntx if banded else 8
-    band = np.empty(stride * ts if banded else 0, np.float32)
+    band = empty(stride * ts if banded else 0, np.float32)
     dbuf = band if banded else depth
     q0 = fetch_add(grab, step) if shared else 0
     while q0 < nq:

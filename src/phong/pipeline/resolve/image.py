@@ -48,6 +48,7 @@ from phong.pipeline.light.lanes import (
     color_channel,
     lane_buffer,
     orient_lanes,
+    plain,
     shade_lanes,
 )
 from phong.pipeline.light.lanes import _LIGHT_COLS as LIGHT_COLS
@@ -68,6 +69,7 @@ from phong.pipeline.raster._kernels import (
     _tile_rect,
     entry_map,
     entry_row,
+    raster_tiles,
 )
 from phong.pipeline.raster.core import TILE, Visibility
 from phong.pipeline.raster.tables import (
@@ -78,7 +80,7 @@ from phong.pipeline.raster.tables import (
     TRI,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import fetch_add, helper, smax, smin
+from phong.runtime.jit import empty, fetch_add, helper, smax, smin
 from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared, shares
 
 __all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "drawn"]
@@ -122,6 +124,11 @@ def mark_drawn(status, tris, used, start, stop):
             used[tris[t, 0]] = True
             used[tris[t, 1]] = True
             used[tris[t, 2]] = True
+
+
+warmup.example(mark_drawn, lambda: (
+    warmup.empty(0, dtype=np.int8), warmup.empty(0, 3, dtype=np.int64),
+    warmup.empty(0, dtype=np.bool_, readonly=False), 0, 0))
 
 
 @helper
@@ -264,10 +271,10 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
     triangle does not); two_side_offset: back faces read vertex rows + V."""
     write_f = out_color.shape[0] > 0
     write_8 = out32.shape[0] > 0
-    tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
-    done = np.empty(smax(max_entries, 1), np.bool_)
-    wb = np.empty((3, ts), np.float32)  # one run's weights
-    rowf = np.empty((ts, 4), np.float32)  # and colours
+    tab = empty((smax(max_entries, 1), ENTRY_COLS), np.float64)
+    done = empty(smax(max_entries, 1), np.bool_)
+    wb = empty((3, ts), np.float32)  # one run's weights
+    rowf = empty((ts, 4), np.float32)  # and colours
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     for q in range(tiles.shape[0]):
@@ -370,10 +377,10 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     out. A kernel of its own: of the image kernels, a first Gouraud or flat image
     compiles only this one.
     """
-    tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
-    done = np.empty(smax(max_entries, 1), np.bool_)
-    cc = np.empty((smax(max_entries, 1), 12), np.float32)  # entries' colour constants
-    rowbuf = np.empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
+    tab = empty((smax(max_entries, 1), ENTRY_COLS), np.float64)
+    done = empty(smax(max_entries, 1), np.bool_)
+    cc = empty((smax(max_entries, 1), 12), np.float32)  # entries' colour constants
+    rowbuf = empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     two_side = mode == INTERPOLATE and flags[1]
     nq = tiles.shape[0]
@@ -485,10 +492,11 @@ warmup.example(packed_tiles, lambda: (
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
               vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
-              back_mat, a_s, flags, bg, out_color, out32):
+              back_mat, a_s, flags, general, bg, out_color, out32, vis_k0):
     """Phong images, lit per pixel, into out_color and/or out32 (as _tiles writes them;
     None for an output not wanted: Numba prunes its branches before typing, so the RGBA8
-    image a first render asks for compiles without the float one).
+    image a first render asks for compiles without the float one). vis: as raster_tiles
+    writes it (tile k's pixels from (k − vis_k0)·ts² on: see lit_bands).
 
     Four tile rows at a time (as many as LANE_MAX holds): each run of pixels won by one
     entry writes its pixels' P and interpolated n into the lanes of a batch (the Gouraud
@@ -497,15 +505,17 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     :func:`phong.lighting.shade_lanes` lights the batch, the lights in the outer loop, and
     a last pass per row clamps and packs. Lanes of background pixels are lit too (garbage
     in; the pack reads vis, not the lanes, to tell them). flags: local_viewer, two_side,
-    separate, blinn.
+    separate, blinn. general: None for a plain image (:func:`plain`: no clipped
+    triangle, no spot cone, integral shininess), whose specialization has no code for
+    those (PERFORMANCE.md, cold7); else True.
     """
     local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
-    tab = np.empty((smax(max_entries, 1), ENTRY_COLS))
-    done = np.empty(smax(max_entries, 1), np.bool_)
+    tab = empty((smax(max_entries, 1), ENTRY_COLS), np.float64)
+    done = empty(smax(max_entries, 1), np.bool_)
     B = lane_buffer(lights)  # rows of LANE_MAX lanes: tile rows and a run's overrun
-    rowbuf = np.empty(ts, np.uint32)
+    rowbuf = empty(ts, np.uint32)
     # the material table orient_lanes reads: row 0 front, row 1 back (row int(back))
-    mats = np.empty((2, _MAT_COLS), B.dtype)
+    mats = empty((2, _MAT_COLS), B.dtype)
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
         mats[0, c], mats[1, c] = front_mat[c], back_mat[c]
     for u in range(LANE_MAX):  # one-sided: every lane keeps the front material
@@ -517,6 +527,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     for q in range(tiles.shape[0]):
         k = tiles[q]
         x0, x1, y0, y1, e_start, ne, vbase, nx = _tile_begin(k, tile_start, region, ts, ntx, done)
+        vbase -= vis_k0 * ts * ts
         if ne == 0:
             if out32 is not None:
                 _fill_rows(out32, x0, x1, y0, y1, H, bg32)
@@ -546,7 +557,9 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     # updates a call)
                     if not done[le]:
                         s = items[e]
-                        if s < T:
+                        if general is None:  # no clipped triangle
+                            _entry_edges(s, stris, verts, tab, le)
+                        elif s < T:
                             _entry_edges(s, stris, verts, tab, le)
                         else:
                             _entry_setup(s, T, V, stris, verts, sweight, sorig, tab, le)
@@ -558,7 +571,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
                     # (the unclipped loop below repeats this body on purpose: one loop for
                     # both, through pixel_weights with a permutation matrix, was slower)
-                    if tab[le, KIND] == KIND_CLIPPED:  # clipped: weights of the original vertices
+                    if general is not None and tab[le, KIND] == KIND_CLIPPED:  # clipped:
+                        # weights of the original vertices
                         m00, m01, m02, m10, m11, m12, m20, m21, m22 = entry_map(tab, le)
                         for u in range(lo, hi):
                             fi = np.float64(u) + np.float64(x0)
@@ -596,7 +610,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 for u in range(k_end):
                     B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = unit3(
                         B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)])
-                shade_lanes(B, k_end, lights, a_s, local_viewer, blinn)
+                shade_lanes(B, k_end, lights, a_s, local_viewer, blinn, general)
             for j in range(jb, jb_end):
                 rb = np.uint64(vbase + (j - y0) * ts)
                 lane0 = np.uint64((j - jb) * ts)
@@ -634,23 +648,81 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         out_color[q0 + u, 3] = np.float32(a) if drawn else bg3
 
 
+@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+def lit_bands(stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H, depth,
+              func, write, zlo, zhi, clear, tiles, tile_count, T, V, max_entries, tris,
+              front_facing, P_eye, N_eye, lights, front_mat, back_mat, a_s, flags, general, bg,
+              out32, grab):
+    """A Phong RGBA8 image with no visibility buffer in memory: the threads running it
+    at once take a band of tiles (a row of them, ntx, from tiles = every tile of the
+    image) at a time, rasterize it (raster_tiles: depth tested and written, each
+    pixel's winner into this call's band buffer, ntx·ts² int32, which stays in cache)
+    and light it from there (lit_tiles). The same kernels as the two passes over the
+    same tiles, so the same bits; separately compiled (not inlined) so that a cold
+    image compiles them in two processes (runtime.warmup)."""
+    vis = np.empty(ntx * ts * ts, np.int32)
+    whole = np.empty(0, np.int64)  # raster_tiles' grab: all the tiles it is given
+    nq = tiles.shape[0]
+    q0 = fetch_add(grab, ntx)
+    while q0 < nq:
+        band = tiles[q0:smin(q0 + ntx, nq)]
+        k0 = tiles[q0]
+        raster_tiles(stris, verts, tile_start, items, region, ts, ntx, W, depth, vis, func,
+                     write, zlo, zhi, clear, band, tile_count, whole, k0)
+        lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
+                  vis, max_entries, band, tris, front_facing, P_eye, N_eye, lights, front_mat,
+                  back_mat, a_s, flags, general, bg, None, out32, k0)
+        q0 = fetch_add(grab, ntx)
+
+
+def _lit_vis_example():
+    """The visibility buffer's arguments as lit_tiles gets them (draw() and lit_bands:
+    the binning's arrays as the raster pass takes them, writeable)."""
+    i64, i32, r = np.int64, np.int32, warmup.empty
+
+    def w(*shape, dtype=np.float64):
+        return warmup.empty(*shape, dtype=dtype, readonly=False)
+
+    return (0, 0, r(0, 3, dtype=i64), w(0, 6), r(0, 3), r(0, dtype=i64), w(1, dtype=i64),
+            w(0, dtype=i32), w(4, dtype=i64), 32, 1, 1, 1, w(0, dtype=i32), 0, w(0, dtype=i64))
+
+
+def _lit_tables_example():
+    """The lighting inputs after the mesh's: P, N, lights, materials, a_s, flags, general
+    (a plain image's None unless the helper was told otherwise), bg."""
+    lit, f32, r = PIXEL_PRECISION, np.float32, warmup.empty
+    return (r(0, 3, dtype=f32), r(0, 3, dtype=f32), r(0, LIGHT_COLS, dtype=lit),
+            r(MAT_COLS, dtype=lit), r(MAT_COLS, dtype=lit), r(4, dtype=lit), r(4, dtype=np.bool_),
+            warmup.lighting_general(), r(4, dtype=f32))
+
+
 def _lit_tiles_example():
     """lit_tiles' arguments for a first RGBA8 image (no float output: None)."""
-    lit, f32, r = PIXEL_PRECISION, np.float32, warmup.empty
-    return (*_vis_example(), *_mesh_example(), r(0, 3, dtype=f32), r(0, 3, dtype=f32),
-            r(0, LIGHT_COLS, dtype=lit), r(MAT_COLS, dtype=lit), r(MAT_COLS, dtype=lit),
-            r(4, dtype=lit), r(4, dtype=np.bool_), r(4, dtype=f32), None, _packed_example())
+    return (*_lit_vis_example(), *_mesh_example(), *_lit_tables_example(), None,
+            _packed_example(), 0)
 
 
 warmup.example(lit_tiles, _lit_tiles_example)
 
 
-def lit_entry_share() -> list:
-    """For a cold Phong image, what this process compiles while the helper compiles
-    shade_lanes: lit_tiles' per-entry setup (_entry_edges and _entry_setup, with the
-    argument types lit_tiles gives them), which the helper then finds cached when it
-    compiles lit_tiles (of lit_tiles' callees, the share that balanced the two processes
-    best)."""
+def _lit_bands_example():
+    """lit_bands' arguments as draw_bands passes them."""
+    (T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H, _, me,
+     tiles) = _lit_vis_example()
+    w = warmup.empty(0, dtype=np.int64, readonly=False)
+    return (stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
+            warmup.empty(0, dtype=np.float32, readonly=False), 1, True, 0.0, 1.0, 1.0, tiles,
+            w, T, V, me, *_mesh_example(), *_lit_tables_example(), _packed_example(),
+            warmup.empty(1, dtype=np.int64, readonly=False))
+
+
+warmup.example(lit_bands, _lit_bands_example)
+
+
+def _entry_share() -> list:
+    """lit_tiles' per-entry setup (_entry_edges and _entry_setup) with the argument types
+    the general lit_tiles gives them: this process's share beside raster_tiles when the
+    helper compiles the general specialization (which calls both)."""
     from numba import typeof, types
 
     (T, V, stris, verts, sweight, sorig, _, items, *_) = (
@@ -658,6 +730,28 @@ def lit_entry_share() -> list:
     tab = types.float64[:, ::1]
     return [(_entry_edges, (items.dtype, stris, verts, tab, types.int64)),
             (_entry_setup, (items.dtype, T, V, stris, verts, sweight, sorig, tab, types.int64))]
+
+
+def bands_share() -> list:
+    """For a cold Phong image, what this process compiles first while the helper compiles
+    shade_lanes, the vertex normals, lit_tiles (with its per-entry setup) and later
+    lit_bands: raster_tiles with the argument types lit_bands gives it (the two passes'
+    visibility pass gives the same: the first image's), which the helper then finds
+    cached when it compiles lit_bands (the split that balances the two processes since
+    the plain lighting kernels: PERFORMANCE.md, cold7); for a helper compiling the
+    general lighting kernels, first lit_tiles' per-entry setup too (_entry_share), as
+    before the plain ones."""
+    from numba import typeof, types
+
+    a = [typeof(v) for v in _lit_bands_example()]
+    i64 = types.int64
+    (stris, verts, _, _, tile_start, items, region, ts, ntx, W, _, depth, func, write, zlo,
+     zhi, clear, tiles, tile_count) = a[:19]
+    vis = types.int32[::1]
+    entries = _entry_share() if warmup.lighting_general() is not None else []
+    return entries + [(raster_tiles, (
+        stris, verts, tile_start, items, region, ts, ntx, W, depth, vis, func, write, zlo,
+        zhi, clear, tiles, tile_count, tiles, i64))]
 
 
 @dataclass(frozen=True, eq=False)
@@ -756,17 +850,51 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
     if ip.mode == LIGHT:
         P_eye, N_eye = _f32(ip.P_eye, 3), _f32(ip.N_eye, 3)
         front, back = _lit(ip.front_mat), _lit(ip.back_mat)
+        general = True if vis.tris.shape[0] > vis.T else plain(ip.lights, front, back)
         # each thread its own copy of the tables shade_lanes takes: Numba updates their
         # reference counts at every call, an atomic that on a count shared by both cores
         # bounces its cache line between them (PERFORMANCE.md, Issue 21)
-        run_parts(lit_tiles, [args + (p,) + mesh + (
+        # (the binning's arrays as the raster pass takes them, as lit_bands passes them:
+        # one specialization for both)
+        largs = args[:6] + (vis.tile_start, vis.items, vis.region) + args[9:13] + (
+            vis.vis, vis.max_entries)
+        run_parts(lit_tiles, [largs + (p,) + mesh + (
             P_eye, N_eye, _lit(ip.lights, copy=True), front, back, _lit(ip.a_s, copy=True),
-            ro(ip.flags), outs[0], out_color, None if out_rgba8 is None else outs[2])
+            ro(ip.flags), general, outs[0], out_color, None if out_rgba8 is None else outs[2],
+            0)
             for p in parts])
         return
     rest = (np.int64(ip.mode),) + mesh + (
         ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags)) + outs
     run_parts(image_tiles, [args + (p,) + rest for p in parts])
+
+
+def bands_fit(b) -> bool:
+    """True when :func:`draw_bands` can draw Binned ``b``: its region is the whole image."""
+    return not b.empty and tuple(int(v) for v in b.region) == (0, 0, b.width, b.height)
+
+
+def draw_bands(b, inputs: ImageInputs, depth: np.ndarray, out_rgba8: np.ndarray) -> None:
+    """Rasterize and light Binned ``b`` (see bands_fit) band by band (lit_bands): ``depth``
+    (H, W) float32 tested and updated as b's depth state says, the Phong image (inputs of
+    mode LIGHT) into ``out_rgba8`` (H, W, 4) uint8, top row first; the same depth and image
+    as the visibility pass then :func:`draw`, with no visibility buffer kept."""
+    if not bands_fit(b):
+        raise ValueError("draw_bands needs a binning covering the whole image")
+    ip = inputs
+    ntiles = b.ntiles
+    threads = n_threads() if len(b.items) + ntiles >= 64 else 1
+    front, back = _lit(ip.front_mat), _lit(ip.back_mat)
+    general = True if b.tris.shape[0] > b.T else plain(ip.lights, front, back)
+    run_shared(lit_bands, (
+        b.tris, b.verts, ro(b.sweight), ro(b.sorig), b.tile_start, b.items, b.region, TILE,
+        b.ntx, b.width, b.height, depth.reshape(-1), b.func, b.write, b.zlo, b.zhi, b.clear,
+        _all_tiles(ntiles), np.empty(ntiles, np.int64), b.T, b.V, b.max_entries,
+        ro(np.ascontiguousarray(ip.tris, dtype=np.int64)),
+        ro(np.ascontiguousarray(ip.front_facing, dtype=np.bool_)),
+        _f32(ip.P_eye, 3), _f32(ip.N_eye, 3), _lit(ip.lights), front, back, _lit(ip.a_s),
+        ro(ip.flags), general, ro(np.asarray(ip.background, np.float32)),
+        _packed(out_rgba8), np.zeros(1, np.int64)), threads)
 
 
 def covered_bound(b) -> int:
