@@ -5,11 +5,28 @@ imported eagerly; the renderer (``render``, ``Renderer``, ``Camera``) and meshes
 (``Mesh``, ``load``) load on first use, so ``import phong`` stays light.
 """
 
-from phong.runtime import cachestamp as _cachestamp
+import gc as _gc
 
-_cachestamp.check()  # before any kernel loads: stale Numba cache files of changed sources go
+# The imports below (NumPy's, Numba's and phong's modules: ~100k long-lived objects, a few
+# hundred objects of garbage) run without the cyclic garbage collector, and what they leave
+# is frozen (gc.freeze: kept out of every later collection), which would otherwise
+# traverse it over and over, the first image's imports and kernel loads included.
+_gc_on = _gc.isenabled()
+_gc.disable()
+try:
+    from phong.runtime import cachestamp as _cachestamp
 
-from phong.pipeline.light import Light, LightModel, Material, Shading, shade  # noqa: E402
+    _cachestamp.check()  # before any kernel loads: stale Numba cache files of changed sources go
+
+    from phong.runtime import cacheload as _cacheload
+
+    _cacheload.install()  # cached kernels load without setting Numba's compiler up
+
+    from phong.pipeline.light import Light, LightModel, Material, Shading, shade
+finally:
+    if _gc_on:
+        _gc.freeze()
+        _gc.enable()
 
 __all__ = ["Light", "LightModel", "Material", "Shading", "shade",
            "render", "Renderer", "Camera", "Frame", "Mesh", "Texture", "load"]
