@@ -16,10 +16,14 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from phong.pipeline.fragment import TEX_MIN_FILTERS, TEX_WRAPS, Texture2D
+from phong.pipeline.texmodes import TEX_MIN_FILTERS, TEX_WRAPS
+
+if TYPE_CHECKING:
+    from phong.pipeline.fragment import Texture2D
 
 __all__ = ["Texture", "WRAPS", "MAG_FILTERS", "MIN_FILTERS", "ORIGINS"]
 
@@ -129,6 +133,7 @@ class Texture:
     @functools.cached_property
     def stage(self) -> Texture2D:
         """The fragment stage's Texture2D (GL_MODULATE, mipmaps built when filtered with)."""
+        from phong.pipeline.fragment import Texture2D
         from phong.pipeline.texturing import mipmaps
 
         t8 = np.ascontiguousarray(self.texels)

@@ -60,6 +60,7 @@ from phong.pipeline.raster.tables import (
     V_YW,
     VMAP,
 )
+from phong.pipeline.texmodes import TEX_MIN_FILTERS, TEX_WRAPS
 from phong.runtime.jit import fetch_add, helper, smax, smin
 from phong.runtime.layout import Layout
 from phong.runtime.prefetch import prefetch1, prefetch2
@@ -354,13 +355,8 @@ TEX_COMBINE_SOURCES = {"texture": 0, "constant": 1, "primary_color": 2, "previou
 TEX_COMBINE_OPERANDS = {"src_color": 0, "one_minus_src_color": 1, "src_alpha": 2,
                         "one_minus_src_alpha": 3}
 #: wrap modes, filters, environment modes and base formats as the kernel numbers them
-TEX_WRAPS = {"repeat": 0, "clamp": 1, "clamp_to_border": 2, "mirrored_repeat": 3,
-             "clamp_to_edge": 4}
+#: (wrap modes and minification filters: phong.pipeline.texmodes)
 TEX_FILTERS = {"nearest": 0, "linear": 1}
-#: minification filters: (filter within a level, mip filter 0 none / 1 nearest / 2 linear)
-TEX_MIN_FILTERS = {"nearest": (0, 0), "linear": (1, 0),
-                   "nearest_mipmap_nearest": (0, 1), "linear_mipmap_nearest": (1, 1),
-                   "nearest_mipmap_linear": (0, 2), "linear_mipmap_linear": (1, 2)}
 TEX_ENVS = {"modulate": 0, "decal": 1, "blend": 2, "replace": 3, "add": 4, "combine": 5}
 TEX_BASES = {"alpha": 0, "luminance": 1, "luminance_alpha": 2, "intensity": 3, "rgb": 4,
              "rgba": 5}

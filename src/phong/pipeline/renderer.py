@@ -23,7 +23,6 @@ import numpy as np
 from phong import transforms
 from phong.frame import TERMS, Frame
 from phong.mesh import Mesh
-from phong.pipeline import texturing as _texturing
 from phong.pipeline import vertex as _vertex
 from phong.pipeline.light import (
     MAX_SHININESS,
@@ -226,6 +225,14 @@ def as_mesh(obj) -> Mesh:
         "mesh must be a phong Mesh, a trimesh.Trimesh or a (vertices, triangles) tuple; "
         f"got {type(obj).__name__}"
     )
+
+
+def _texturing():
+    """phong.pipeline.texturing, imported when a frame is textured: it and the fragment
+    stage it samples with define ~75 kernels an untextured first image does not need."""
+    from phong.pipeline import texturing
+
+    return texturing
 
 
 def _texture_of(mesh: Mesh, texture) -> Texture | None:
@@ -446,7 +453,7 @@ class Renderer:
             if not texel_cache:
                 texcoord = np.zeros((mesh.uv.shape[0], 4), np.float32)
                 texcoord[:, :2], texcoord[:, 3] = mesh.uv, 1.0
-                texel_cache.append(_texturing.texels(get_vis(), tris, texcoord, tex.stage))
+                texel_cache.append(_texturing().texels(get_vis(), tris, texcoord, tex.stage))
             return texel_cache[0]
 
         def per_fragment(want) -> dict[str, np.ndarray]:
@@ -466,7 +473,7 @@ class Renderer:
                 vals = per_fragment(("primary", "secondary"))
                 texel = texel_buffer()[frags.pixel]
                 _fill_rgba(buf, bg)
-                _resolve.scatter(frags.pixel, _texturing.modulate(
+                _resolve.scatter(frags.pixel, _texturing().modulate(
                     vals["primary"], vals["secondary"], texel, tex.stage), buf)
             else:  # per-point materials: through the fragments
                 _fill_rgba(buf, bg)
