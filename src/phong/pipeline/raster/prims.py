@@ -29,12 +29,12 @@ from numba import njit
 
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
 from phong.pipeline.raster._kernels import _clamp_span, _depth_pass, _edge
-from phong.runtime.jit import helper, smax, smin
+from phong.runtime.jit import fetch_add, helper, smax, smin
 from phong.runtime.prefetch import prefetch1, prefetch2
-from phong.runtime.threads import n_threads, ranges, run_parts
+from phong.runtime.threads import n_threads, ranges, run_parts, run_shared
 
 __all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw",
-           "setup_points1", "write_fragments", "unit_point", "exact_window",
+           "setup_points1", "write_fragments", "unit_point", "exact_window", "bin_bands", "draw_band",
            "QI_COLS", "QF_COLS", "DRAWN", "DROPPED", "UNSUPPORTED"]
 
 FIX = 256
@@ -669,16 +669,60 @@ PREFETCH_AHEAD = 10
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0, band1,
-               depth, color, func, write, zlo, zhi):
-    """Rasterize the DRAWN quads in order (their triangles (0, 2, 1), (0, 3, 2), the
-    triangle rasterizer's coverage) in the rows band0 ≤ j < band1 of depth (H·W,)
-    float32 and color (H·W, 4) float32: the depth test, then the colour of each passing
-    fragment — a smooth line's from llvmpipe's colour planes of its ends (the
+def bin_bands(status, qi, rows, nb):
+    """The DRAWN quads of each band of ``rows`` rows (nb bands), in submission order: (starts
+    (nb + 1,), order) with band b's quads order[starts[b]:starts[b + 1]] (a quad whose rows
+    span several bands is in each)."""
+    starts = np.zeros(nb + 1, np.int64)
+    n = status.shape[0]
+    for l in range(n):
+        if status[l] == DRAWN:
+            b0 = smax(qi[l, 8] // rows, 0)
+            b1 = smin(qi[l, 9] // rows, nb - 1)
+            for b in range(b0, b1 + 1):
+                starts[b + 1] += 1
+    for b in range(nb):
+        starts[b + 1] += starts[b]
+    order = np.empty(starts[nb], np.int64)
+    at = starts[:nb].copy()
+    for l in range(n):
+        if status[l] == DRAWN:
+            b0 = smax(qi[l, 8] // rows, 0)
+            b1 = smin(qi[l, 9] // rows, nb - 1)
+            for b in range(b0, b1 + 1):
+                order[at[b]] = l
+                at[b] += 1
+    return starts, order
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, order, starts, edges,
+               sched, grab, depth, color, func, write, zlo, zhi):
+    """The bands of rows edges[b] ≤ j < edges[b + 1], each with its quads
+    order[starts[b]:starts[b + 1]] (bin_bands), taken in the order ``sched`` by the threads
+    running this kernel together (grab (1,) int64, jit.fetch_add: the one that finishes a
+    band first takes the next, whatever the machine's load): draw_band of each."""
+    while True:
+        t = fetch_add(grab, 1)
+        if t >= sched.shape[0]:
+            return
+        b = sched[t]
+        draw_band(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H,
+                  order[starts[b]:starts[b + 1]], edges[b], edges[b + 1], depth, color, func,
+                  write, zlo, zhi)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def draw_band(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, order, band0, band1,
+              depth, color, func, write, zlo, zhi):
+    """Rasterize the DRAWN quads ``order`` (indices, in submission order; their triangles
+    (0, 2, 1), (0, 3, 2), the triangle rasterizer's coverage) in the rows band0 ≤ j < band1
+    of depth (H·W,) float32 and color (H·W, 4) float32: the depth test, then the colour of
+    each passing fragment — a smooth line's from llvmpipe's colour planes of its ends (the
     per-vertex table attr (V, 4 + nsec·4) float64 at va and vb, _line_color), a point's
     (vertex va) interpolated with the resolve's perspective-correct weights, vertex pv's
-    when ``flat``; the secondary colour added, clamped. Rows split over threads: each
-    owns its pixels, and sees the fragments of each in order."""
+    when ``flat``; the secondary colour added, clamped. Bands are drawn by one thread
+    each: it owns their pixels, and sees the fragments of each in order."""
     K = attr.shape[1]
     ca = np.empty((4, 8), np.float32)   # corner colours (points, flat lines)
     pa0 = np.empty(8, np.float32)       # a smooth line's colour planes (× 1/w)
@@ -687,11 +731,12 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
     half = np.float32(0.5)
     line = not (flat or point)
     qa0 = qdx = qdy = np.float32(0.0)
-    nl = status.shape[0]
-    for l in range(nl):
-        if l + PREFETCH_AHEAD < nl:   # the depth and colour lines of a quad drawn soon:
+    nl = order.shape[0]
+    for k in range(nl):
+        l = order[k]
+        if k + PREFETCH_AHEAD < nl:   # the depth and colour lines of a quad drawn soon:
             # its first corner, the opposite one and the middle (a hint: no value changes)
-            lp = l + PREFETCH_AHEAD
+            lp = order[k + PREFETCH_AHEAD]
             pa = (qi[lp, 4] >> 8) * W + (qi[lp, 0] >> 8)
             pb = (qi[lp, 5] >> 8) * W + (qi[lp, 1] >> 8)
             pm = ((qi[lp, 4] + qi[lp, 5]) >> 9) * W + ((qi[lp, 0] + qi[lp, 1]) >> 9)
@@ -894,19 +939,25 @@ def draw_quads(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, band0,
                         color[p, c] = clamp01(v)
 
 
+#: rows per band of draw_quads at least (a band's quads are binned once per frame; more
+#: bands than threads let a thread that runs ahead take more of them)
+BAND_ROWS = 32
+BANDS_PER_THREAD = 4
+
+
 def run_draw(args_before_band: tuple, args_after_band: tuple, H: int, status: np.ndarray,
              qi: np.ndarray) -> None:
-    """draw_quads over horizontal bands of the H rows, one per thread, cut where each
-    holds as many primitives' first rows (qi's) as the others."""
+    """draw_quads over horizontal bands of the H rows: one band when one thread draws,
+    else BANDS_PER_THREAD per thread (at least BAND_ROWS rows each), the threads taking
+    them busiest first (most quads) until none is left."""
     n = status.shape[0]
-    parts = min(n_threads(), n // MIN_SHARE + 1, max(H // 32, 1))
-    if parts <= 1:
-        bands = [(0, H)]
-    else:
-        first = qi[:, 8][status == DRAWN]
-        cum = np.cumsum(np.bincount(np.clip(first, 0, H - 1), minlength=H))
-        total = int(cum[-1]) if cum.shape[0] else 0
-        cuts = [int(np.searchsorted(cum, total * k / parts)) for k in range(1, parts)]
-        edges = sorted({0, H, *(min(max(c, 1), H - 1) for c in cuts)})
-        bands = list(zip(edges[:-1], edges[1:], strict=True))
-    run_parts(draw_quads, [(*args_before_band, b0, b1, *args_after_band) for b0, b1 in bands])
+    threads = min(n_threads(), n // MIN_SHARE + 1, max(H // BAND_ROWS, 1))
+    nb = 1 if threads <= 1 else min(threads * BANDS_PER_THREAD, max(H // BAND_ROWS, 1))
+    rows = -(-H // nb)
+    nb = -(-H // rows)
+    starts, order = bin_bands(status, qi, rows, nb)
+    edges = np.minimum(np.arange(nb + 1, dtype=np.int64) * rows, H)
+    sched = np.argsort(-np.diff(starts), kind="stable")
+    grab = np.zeros(1, np.int64)
+    args = (*args_before_band, order, starts, edges, sched, grab, *args_after_band)
+    run_shared(draw_quads, args, threads if nb > 1 else 1)
