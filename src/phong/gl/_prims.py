@@ -29,6 +29,9 @@ _NO_PROV.flags.writeable = False
 _NO_SEC = np.zeros((1, 4))
 _SCRATCH_MAX = 32 << 20   # bytes of one kept work array (_scratch)
 _UNIT: list = []   # raster.prims.setup_points1's constants (unit_point), made at first use
+#: what the lighting of a batch sets (_context's _light_batches, Direct.finish)
+_LIT_FIELDS = ("lit", "primary", "secondary", "back_primary", "back_secondary", "fog",
+               "texcoord")
 
 
 @dataclass
@@ -117,9 +120,10 @@ def _scratch(ctx, key, n: int, cols: int | None, dtype) -> np.ndarray:
     return a[:n]
 
 
-def _setup(ctx, batch, i: int = 0):
+def _setup(ctx, batch, i: int = 0, first=None):
     """Run the setup kernel of a Direct batch (the pass's i-th): (status, qi, qf)
-    (raster.prims)."""
+    (raster.prims); a line batch's calls ``first()`` on this thread meanwhile (the
+    others set up), a point batch's before."""
     d = batch.expand
     wv, cv, guard = _constants(d)
     clip = np.ascontiguousarray(batch.clip, np.float64)
@@ -129,10 +133,12 @@ def _setup(ctx, batch, i: int = 0):
            _scratch(ctx, ("qf", i), n, prims.QF_COLS, np.float64))
     H = ctx.height
     if d.seg is None:
+        if first is not None:
+            first()
         prims.run_setup(prims.setup_points, n, (clip, d.size, wv, cv, guard, H, *out))
     else:
-        prims.run_setup(prims.setup_lines, n, (clip, np.ascontiguousarray(d.seg), d.size, wv,
-                                               cv, guard, _exact(d), H, *out))
+        prims.run_setup_lines(n, (clip, np.ascontiguousarray(d.seg), d.size, wv, cv, guard,
+                                  _exact(d), H, *out), first)
     return out
 
 
@@ -213,12 +219,29 @@ def draw(ctx, batches, key) -> bool:
     first); False, with the batches turned into quads, when a quad would need the
     rasterizer's clipper (never for finite input: the guard band holds the widest)."""
     viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
-    setups = [None if _unit_points(ctx, b) else _setup(ctx, b, i) for i, b in enumerate(batches)]
+    # the lighting of the pass's vertices runs on this thread while the others set up the
+    # first line batch (independent work); undone if the pass goes the general way
+    kept = [{k: getattr(b, k) for k in _LIT_FIELDS} for b in batches]
+    lit = []
+
+    def light() -> None:
+        lit.append(True)
+        ctx._light_batches(batches)
+
+    setups = []
+    for i, b in enumerate(batches):
+        if _unit_points(ctx, b):
+            setups.append(None)
+        else:
+            setups.append(_setup(ctx, b, i, None if lit or b.expand.seg is None else light))
     if any(s is not None and (s[0] == prims.UNSUPPORTED).any() for s in setups):
-        for b in batches:
+        for b, fields in zip(batches, kept, strict=True):
+            for k, v in fields.items():
+                setattr(b, k, v)
             _fallback(ctx, b)
         return False
-    ctx._light_batches(batches)
+    if not lit:
+        ctx._light_batches(batches)
     f = raster_core.DEPTH_FUNCS[func]
     write = bool(mask and depth_test)
     if not depth_test:

@@ -34,7 +34,8 @@ from phong.runtime.prefetch import prefetch1, prefetch2
 from phong.runtime.threads import n_threads, ranges, run_parts, run_shared
 
 __all__ = ["setup_lines", "setup_points", "draw_quads", "run_setup", "run_draw",
-           "setup_points1", "write_fragments", "unit_point", "exact_window", "bin_bands", "draw_band",
+           "setup_points1", "write_fragments", "unit_point", "exact_window", "bin_bands",
+           "draw_band", "setup_lines_shared", "run_setup_lines",
            "QI_COLS", "QF_COLS", "DRAWN", "DROPPED", "UNSUPPORTED"]
 
 FIX = 256
@@ -568,11 +569,35 @@ def write_fragments(pix, zs, rgba, depth, color, func, write):
 
 
 MIN_SHARE = 16384   # primitives per thread below which one thread sets them all up
+SETUP_CHUNK = 4096  # segments setup_lines_shared's threads take at a time
 
 
 def run_setup(kernel, n: int, args: tuple) -> None:
     """kernel(*args, start, stop) over 0..n-1, split over the raster's threads."""
     run_parts(kernel, [(*args, a, b) for a, b in ranges(n, min(n_threads(), n // MIN_SHARE + 1))])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def setup_lines_shared(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, grab, chunk):
+    """setup_lines over all segments, SETUP_CHUNK at a time, by the threads running this
+    kernel together (grab (1,) int64, jit.fetch_add): one that is ahead, or whose partner
+    is busy elsewhere, takes more."""
+    n = seg.shape[0]
+    while True:
+        start = fetch_add(grab, chunk)
+        if start >= n:
+            return
+        setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start,
+                    smin(start + chunk, n))
+
+
+def run_setup_lines(n: int, args: tuple, first=None) -> None:
+    """setup_lines_shared(*args) on the raster's threads (one below MIN_SHARE segments
+    each); ``first()``: the calling thread's own work, done before it joins in while the
+    others already set up (phong.gl._prims: the lighting of the line ends)."""
+    grab = np.zeros(1, np.int64)
+    run_shared(setup_lines_shared, (*args, grab, SETUP_CHUNK),
+               min(n_threads(), n // MIN_SHARE + 1), first)
 
 
 @helper
