@@ -160,3 +160,33 @@ def test_fallback_to_quads_equals_quads(seed, monkeypatch):
     np.testing.assert_array_equal(back[0], general[0])
     assert back[1].tobytes() == general[1].tobytes()
     assert back[2].tobytes() == general[2].tobytes()
+
+
+@pytest.mark.parametrize("seed", range(12))
+@pytest.mark.parametrize("threads", [2, 3])
+def test_bands_and_shared_setup_equal_quads(seed, threads, monkeypatch):
+    """Every batch set up by several threads in chunks and drawn in several bands
+    (prims.run_setup_lines, run_draw: small thresholds here), as the general path draws it."""
+    from phong.pipeline.raster import prims
+
+    W, H = 96, 80
+    ops = _scene(seed, W, H)
+    monkeypatch.setattr(prims, "MIN_SHARE", 1)
+    monkeypatch.setattr(prims, "SETUP_CHUNK", 3)
+    monkeypatch.setattr(prims, "BAND_ROWS", 8)
+    monkeypatch.setattr(prims, "n_threads", lambda: threads)
+    bands = []
+    real = prims.bin_bands
+
+    def binned(status, qi, rows, nb):
+        bands.append(nb)
+        return real(status, qi, rows, nb)
+
+    monkeypatch.setattr(prims, "bin_bands", binned)
+    shared = _render(ops, W, H)
+    assert max(bands) > threads
+    monkeypatch.setattr(_prims, "eligible", lambda ctx, mode: False)
+    general = _render(ops, W, H)
+    np.testing.assert_array_equal(shared[0], general[0])
+    assert shared[1].tobytes() == general[1].tobytes()
+    assert shared[2].tobytes() == general[2].tobytes()
