@@ -244,7 +244,10 @@ def gl_normals(normals: np.ndarray, inverse3: np.ndarray, normalize: bool,
     the third row of M^-1 (exact for a uniform scale)."""
     normals = np.ascontiguousarray(normals, dtype=np.float64)
     ne = np.empty_like(normals)
-    _row_times(normals, np.ascontiguousarray(inverse3, np.float64), ne)
+    m = np.ascontiguousarray(inverse3, np.float64)
+    # rows are independent: a contiguous share of them per thread (row slices keep the
+    # arrays' types, so the one compiled specialization serves)
+    run_parts(_row_times, [(normals[a:b], m, ne[a:b]) for a, b in shares(normals.shape[0], 32768)])
     if normalize:
         # Mesa normalizes in float32: a squared length that overflows gives 1/sqrt(inf) = 0
         with np.errstate(invalid="ignore", over="ignore"):
