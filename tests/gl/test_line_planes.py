@@ -7,7 +7,7 @@ covered as Mesa 22.3 covers them."""
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from phong.gl import GL as PG
@@ -92,11 +92,13 @@ def test_line_colours_equal_mesa(both, kind):
        st.lists(st.floats(0.5, 9.5, width=32), min_size=2, max_size=2),
        st.lists(st.floats(0, 1, width=32), min_size=8, max_size=8),
        st.sampled_from([1, 2, 4]))
+@example(xy=[0.125, 1, 0, 0.25], depth=[5.75, 2], rgba=[0, 0, 0, 0, 0, 0, 0, 1], width=1)
 def test_single_perspective_lines_equal_mesa(both, xy, depth, rgba, width):
     """One perspective line at a time (any w, the near plane cutting some or all of it):
     equal. (Found: a line whose ends are equally far outside one plane — in front of the
     near plane at one depth — was drawn whole: t = 0 / 0; Mesa rejects a line whose ends'
-    clip masks share a plane.)"""
+    clip masks share a plane. And: a short steep line, (24.52, 28.17) → (24, 27), whose 1/w
+    extrapolated to its quad's corner past v1 is < 0, was drawn 3 px away, clipped.)"""
     def draw(GL):
         GL.glMatrixMode(GL.GL_PROJECTION)
         GL.glLoadIdentity()
@@ -138,6 +140,23 @@ def test_line_planes_by_hand():
     # a y-major line has no gradient along x
     ddx, ddy, _ = raster_lines.line_gradient(3.5, 2.5, 4.5, 12.5)
     assert float(ddx) == 0.0 and float(ddy) == float(f32(-10) * f32(1 + f32(0.1) ** 2))
+
+
+def test_steep_short_line_corners_in_front():
+    """The falsifying line (24.52, 28.17) → (24, 27) at w = 5.75 → 2: its quad's corners
+    past v1 (y = 29) are where the extrapolated 1/w is < 0; they are given w = 1 (and the
+    affine share of v2), so no corner is behind the eye and each lands on its own
+    fixed-point position (the rasterizer kept none of it before, and drew 3 px away)."""
+    clip = np.array([[0.125, 1, 11 / 9 * 5.75 - 20 / 9, 5.75], [0, 0.25, 2 / 9, 2]])
+    q = raster_lines.lines(clip, np.array([[0, 1]]), (0, 0, 48, 48), (0, 1), 1.0)
+    x, y, _, _ = raster_lines.window_positions(clip, (0, 0, 48, 48), (0, 1))
+    _, X, Y, u = raster_lines.line_quads(x[:1], y[:1], x[1:], y[1:], 1.0)
+    assert (u[0] < -0.5).sum() == 2    # two corners beyond v1: 1/w < 0 there
+    assert (q.clip[:, 3] > 0).all()
+    np.testing.assert_allclose(q.clip[:, 3], 1.0)
+    np.testing.assert_allclose((q.clip[:, 0] / q.clip[:, 3] + 1) * 24 - 0.5, X[0] / 256)
+    np.testing.assert_allclose((q.clip[:, 1] / q.clip[:, 3] + 1) * 24 - 0.5, Y[0] / 256)
+    np.testing.assert_allclose(q.weight, u[0])
 
 
 def test_line_end_colours_clip_then_stipple():

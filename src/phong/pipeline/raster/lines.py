@@ -620,6 +620,15 @@ def lines(clip: np.ndarray, seg: np.ndarray, viewport, depth_range, width: float
     with np.errstate(divide="ignore", invalid="ignore"):
         s = np.where(q != 0, u * q2 / q, u)      # perspective-correct share of v2
     weight = wa + s * (wb - wa)
+    # A short, steep line whose 1/w, extrapolated to a corner beyond an end (the quad's
+    # ends move up to a pixel past the vertices), reaches 0 has no clip-space corner the
+    # rasterizer would keep (w ≤ 0 is clipped away): such a quad is given w = 1 at all
+    # corners and the affine share of v2. Its coverage is unchanged, and its colours and
+    # depth come from llvmpipe's planes (cframe, zframe) at the pixels, not the corners.
+    bad = ~(q > 0).all(axis=1)
+    if bad.any():
+        q = np.where(bad[:, None], 1.0, q)
+        weight = np.where(bad[:, None], wa + u * (wb - wa), weight)
     zw = z1 + u * (z2 - z1)
     return Quads(clip=corners_to_clip(X, Y, zw, q, viewport, depth_range),
                  tris=_tris(idx.shape[0]), prim=idx, weight=weight.reshape(-1),
