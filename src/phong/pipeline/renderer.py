@@ -315,12 +315,6 @@ class Renderer:
             material = mesh.material if mesh.material is not None else Material()
         if not isinstance(material, Material):
             raise ValueError(f"material must be a phong.Material; got {type(material).__name__}")
-        # cold cache: a helper process compiles the later kernels (a forward-shaded image's
-        # when it will most likely be one: see _forward_pays), the lighting kernels' plain
-        # specialization unless this frame has a spot cone or a fractional shininess
-        _warmup.start(f"{shading}_forward" if shading != "phong" and tex is None
-                      and str(cull).lower() != "none" else shading,
-                      general=lambda: _general_lighting(lights, material, back_material))
         camera = camera if camera is not None else Camera.look_at()
         bg = self._last.background(background)
         if self._depth_taken:  # a free depth buffer, taken now rather than when the last
@@ -338,6 +332,15 @@ class Renderer:
                 raise ValueError("model_matrix must be a finite 4×4 matrix")
         modelview = camera.view @ M
         projection = camera.projection_for(self.width, self.height)
+        # cold cache: a helper process compiles the later kernels (a forward-shaded image's
+        # when it will most likely be one: see _forward_pays), the lighting kernels' plain
+        # specialization unless this frame has a spot cone or a fractional shininess, the
+        # tile kernels' narrow one unless this frame likely needs the wide one
+        _warmup.start(f"{shading}_forward" if shading != "phong" and tex is None
+                      and str(cull).lower() != "none" else shading,
+                      general=lambda: _general_lighting(lights, material, back_material),
+                      wide=lambda: _wide_boxes(mesh, modelview, projection, self.width,
+                                               self.height))
         eye_lights = lights if lights_in_eye_space else self._last.eye_lights(lights, camera.view)
 
         # Phong reads every vertex's eye position and normal; flat and Gouraud compute
@@ -967,15 +970,40 @@ def _general_lighting(lights, *materials) -> bool:
     return False
 
 
+def _wide_boxes(mesh: Mesh, modelview: np.ndarray, projection: np.ndarray, width: int,
+                height: int) -> bool:
+    """A cold first frame's guess of raster.core.Binned.wide, for the warm-up helper
+    (computed only on a cold cache): True when some vertex lies outside the view volume
+    (a triangle may be clipped) or some triangle's window x extent is SMALL pixels or
+    more (less a margin for the snapping to 1/256 pixel; setup's box, between pixel
+    centres, is narrower). A wrong guess costs the other specialization's compile, never
+    a different image."""
+    v, tris = mesh.vertices, mesh.triangles
+    m = projection @ modelview
+    # row by row, not a matrix product: no BLAS threads beside the helper's compile
+    x, y, z, w = (m[r, 0] * v[:, 0] + m[r, 1] * v[:, 1] + m[r, 2] * v[:, 2] + m[r, 3]
+                  for r in range(4))
+    if not (np.all(w > 0.0) and np.all(np.abs(x) <= w) and np.all(np.abs(y) <= w)
+            and np.all(np.abs(z) <= w)):
+        return True
+    if tris.shape[0] == 0:
+        return False
+    xw = x / w * (0.5 * width)  # window x, less the viewport's offset
+    a, b, c = xw[tris[:, 0]], xw[tris[:, 1]], xw[tris[:, 2]]
+    spread = np.maximum(np.maximum(a, b), c) - np.minimum(np.minimum(a, b), c)
+    return bool(spread.max() >= _raster_kernels.SMALL - 1 / 64)
+
+
 # What the cold-compile helper (phong.runtime.warmup) compiles for each kind of work, in
 # the order the work first calls it: the back half (lighting, image stage) while this
 # process compiles the raster front end. (mark_visible and image_tiles, needed only
 # when vertices outnumber pixels, for clipped tiles or a float image, and scatter_rows
 # compile here when needed: this process would otherwise wait for the helper's last one.)
 
-# (phong: this process the raster pass first, image.bands_share; lit_bands later, after
-# the first image's kernels: until it is cached, Phong images take the two passes)
-_warmup.share("phong", __name__, [_lanes.shade_lanes, _vertex._normals, _image.lit_tiles],
+# (phong: this process the raster pass first, image.bands_share, and, with the narrow
+# tile kernels, the vertex normals; lit_bands later, after the first image's kernels:
+# until it is cached, Phong images take the two passes; PERFORMANCE.md, cold8)
+_warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
               own=_image.bands_share, later=[_image.lit_bands])
 # Gouraud's helper also compiles the vertex normals, which this process needed last but
 # one: with one vertex kernel here, not two, the halves balance (PERFORMANCE.md, cold4)
@@ -987,11 +1015,23 @@ _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
 # end and the vertex lighting, in the order the render calls them (PERFORMANCE.md, fwd10k)
 _front = [_clip.transform_vertices, _raster_kernels.setup_triangles,
           _raster_kernels.bin_triangles]
-# (Gouraud's also the drawn-vertex marks, called between the binning and the normals:
-# with the plain _shade_kernel its half was the shorter one, PERFORMANCE.md, cold7)
-_warmup.share("gouraud_forward", __name__, _front + [_image.mark_drawn, _vertex._normals,
-                                                     _lanes._shade_kernel],
-              own=_forward.own_share)
+# (Gouraud's also the vertex normals; this process, besides forward_tiles, the drawn-
+# vertex marks and the scatter of the lit vertices' colours, its last kernel, compiled
+# first: with the narrow forward_tiles the halves balance so, PERFORMANCE.md, cold8)
+
+
+def _gouraud_forward_own() -> list:
+    """This process's share of a cold forward-shaded Gouraud image: forward_tiles, then
+    scatter_rows with the argument types vertex_colors gives it (its example's)."""
+    from numba import typeof
+
+    scatter = (_resolve.scatter_rows,
+               tuple(typeof(a) for a in _warmup.example_args(_resolve.scatter_rows)))
+    return _forward.own_share() + [scatter]
+
+
+_warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
+              own=_gouraud_forward_own)
 _warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
 _warmup.share("fragments", __name__, [

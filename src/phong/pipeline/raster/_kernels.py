@@ -86,12 +86,14 @@ def _depth_mask(lt_ok, eq_ok, gt_ok, z, d):
 
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, ccw_front,
-                    status, front, bbox, start, stop):
+                    status, front, bbox, widest, start, stop):
     """Classify (T,3) triangles: status (T,) int8 0 = nothing to draw, 1 = rasterize,
     2 = needs clipping; front (T,) bool; bbox (T,4) int32 inclusive pixel bounds
-    [i0, i1, j0, j1] clipped to region = (x0, y0, x1, y1) (exclusive upper bounds).
-    Processes triangles start..stop-1.
+    [i0, i1, j0, j1] clipped to region = (x0, y0, x1, y1) (exclusive upper bounds);
+    widest (1,) int64: raised to the largest i1 − i0 of the boxes drawn (what decides
+    the tile kernels' ``wide``, see raster_tiles). Processes triangles start..stop-1.
     """
+    wmax = widest[0]
     for t in range(np.uint64(start), np.uint64(stop)):
         # unsigned vertex indices (valid ones, checked by the caller): no negative-index
         # wraparound code on each of the dozen lookups below
@@ -148,6 +150,8 @@ def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, c
         bbox[t, 1] = bx1
         bbox[t, 2] = by0
         bbox[t, 3] = by1
+        wmax = smax(wmax, bx1 - bx0)
+    widest[0] = wmax
 
 
 @helper
@@ -189,7 +193,7 @@ def _band_span(ty, X0, Y0, X1, Y1, X2, Y2, b0, b1, b2, b3, rx0, ry0, shift):
 
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, ntx, acc,
-                  items, fill, t0, t1, c0, tris, verts):
+                  items, fill, t0, t1, c0, tris, verts, wide):
     """Per-tile lists of setup triangles in submission order, for input triangles t0..t1-1
     (c0 = clipped triangles before t0). fill=False counts per tile into acc (ntiles,);
     fill=True writes items at the cursors acc (advanced). Threads own contiguous triangle
@@ -203,7 +207,13 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
     narrowed per row of tiles to the triangle's own x extent in that band (_band_span).
     The body is written out here, not in an inlined helper: a helper taking the tables,
     inlined or not, cost eight atomic reference-count updates a triangle
-    (PERFORMANCE.md, Issue 21)."""
+    (PERFORMANCE.md, Issue 21).
+
+    wide: None when no triangle was clipped and every box is narrower than SMALL pixels
+    (setup's widest: so none is narrowed, which needs three tiles), else True. Numba
+    prunes the ``wide is not None`` branches before typing, so the None specialization
+    has no code for pieces or narrowing: the same bins, less to compile (PERFORMANCE.md,
+    cold8)."""
     T = status.shape[0]
     shift = 0
     while (1 << shift) < ts:
@@ -215,7 +225,7 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
         st = status[t]
         if st == 1:  # the triangle itself: one box (j = -1)
             j0, j1 = -1, 0
-        elif st == 2:  # its pieces
+        elif wide is not None and st == 2:  # its pieces
             j0, j1 = sub_start[c], sub_start[c + 1]
             c += 1
         else:
@@ -224,7 +234,7 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
             if j < 0:
                 s = np.int64(t)
                 b0, b1, b2, b3 = bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3]
-            elif sub_status[j] == 1:
+            elif wide is not None and sub_status[j] == 1:
                 s = T + j
                 b0, b1, b2, b3 = sub_bbox[j, 0], sub_bbox[j, 1], sub_bbox[j, 2], sub_bbox[j, 3]
             else:
@@ -235,14 +245,14 @@ def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, n
             ty1 = (b3 - ry0) >> shift
             narrow = tx1 - tx0 >= 2 and ty1 - ty0 >= 2
             X0 = Y0 = X1 = Y1 = X2 = Y2 = 0.0
-            if narrow:
+            if wide is not None and narrow:
                 va, vb, vc = tris[s, 0], tris[s, 1], tris[s, 2]
                 X0, Y0 = verts[va, V_X], verts[va, V_Y]
                 X1, Y1 = verts[vb, V_X], verts[vb, V_Y]
                 X2, Y2 = verts[vc, V_X], verts[vc, V_Y]
             for ty in range(ty0, ty1 + 1):
                 lo, hi = tx0, tx1
-                if narrow:
+                if wide is not None and narrow:
                     lo, hi = _band_span(ty, X0, Y0, X1, Y1, X2, Y2, b0, b1, b2, b3, rx0, ry0,
                                         shift)
                 for tx in range(lo, hi + 1):
@@ -259,12 +269,14 @@ def _w(*shape, dtype=np.float64):
 warmup.example(setup_triangles, lambda: (
     warmup.empty(0, 3, dtype=np.int64), _w(0, 6), _w(0, dtype=np.uint8), warmup.empty(0, 4),
     _w(4, dtype=np.int64), False, False, True, _w(0, dtype=np.int8), _w(0, dtype=np.bool_),
-    _w(0, 4, dtype=np.int16), 0, 0))
-# (as binned() passes them: the region's corner as int64 scalars, no clipped triangle)
+    _w(0, 4, dtype=np.int16), _w(1, dtype=np.int64), 0, 0))
+# (as binned() passes them: the region's corner as int64 scalars, no clipped triangle;
+# wide as the warm-up helper was told to expect: warmup.front_wide)
 warmup.example(bin_triangles, lambda: (
     _w(0, dtype=np.int8), _w(0, 4, dtype=np.int16), _w(1, dtype=np.int64), _w(0, dtype=np.int8),
     _w(0, 4, dtype=np.int16), np.int64(0), np.int64(0), 32, 1, _w(0, dtype=np.int64),
-    _w(0, dtype=np.int32), False, 0, 0, 0, warmup.empty(0, 3, dtype=np.int64), _w(0, 6)))
+    _w(0, dtype=np.int32), False, 0, 0, 0, warmup.empty(0, 3, dtype=np.int64), _w(0, 6),
+    warmup.front_wide()))
 
 
 @helper
@@ -390,7 +402,8 @@ def coverage_setup(s, tris, verts, x0, x1, y0, y1):
 
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
-                 depth, vis, func, write, zlo, zhi, clear, tiles, tile_count, grab, vis_k0):
+                 depth, vis, func, write, zlo, zhi, clear, tiles, tile_count, grab, vis_k0,
+                 wide):
     """Visibility pass over the tiles listed in tiles: all of them (grab empty: one
     thread's share), or, shared by the threads running it at once, the next GRAB of them
     while any are left (grab (1,) int64: the count taken so far, jit.fetch_add).
@@ -402,6 +415,9 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
     clear >= 0: the depth buffer counts as cleared to that value (np.float32 of it), which
     every listed tile writes, with or without triangles: a separate clear would write the
     buffer once more and this pass read it back. tile_count[k] = pixels written in tile k.
+    wide: None when every box is narrower than SMALL pixels (Binned.wide), whose
+    specialization has the narrow loop only, the one such boxes take anyway (Numba prunes
+    the span loop before typing: PERFORMANCE.md, cold8); else True.
     """
     clearing = clear >= 0.0
     zclear = np.float32(clear)
@@ -463,7 +479,7 @@ def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                 s = items[e]
                 (A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy,
                  jlo, jhi, ilo, ihi) = coverage_setup(s, tris, verts, x0, x1, y0, y1)
-                if ihi - ilo < SMALL:
+                if wide is None or ihi - ilo < SMALL:
                     # narrow box: test every pixel of the row (no divisions), a multiple of
                     # LANES of them as in _raster_span (its lane body written out again: an
                     # inline helper taking the tile buffers made both loops much slower)

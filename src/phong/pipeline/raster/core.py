@@ -30,7 +30,13 @@ from functools import cached_property
 import numpy as np
 
 from phong.pipeline.raster._clip import clip_triangles, transform_vertices
-from phong.pipeline.raster._kernels import bin_triangles, raster_tiles, resolve_tiles, setup_triangles
+from phong.pipeline.raster._kernels import (
+    SMALL,
+    bin_triangles,
+    raster_tiles,
+    resolve_tiles,
+    setup_triangles,
+)
 from phong.pipeline.raster.tables import V_XW, V_YW, V_Z
 from phong.pipeline.raster.target import RasterTarget
 from phong.runtime import warmup as _warmup
@@ -348,16 +354,17 @@ def binned(
     status = target.reuse("status", (T,), np.int8)  # kept by the Visibility
     front = target.reuse("front", (T,), np.bool_)
     bbox = target.scratch("bbox", (T, 4), np.int16)  # pixel bounds < 16384
+    widest = np.zeros((len(t_shares), 1), np.int64)  # each share's widest box drawn
     run_parts(setup_triangles, [(tris, verts, outcode, clip, region, cull_front, cull_back,
-                                 ccw_front, status, front, bbox, a, b)
-                                for a, b in t_shares])
+                                 ccw_front, status, front, bbox, widest[r], a, b)
+                                for r, (a, b) in enumerate(t_shares)])
     ntx = max(-(-(int(region[2] - region[0])) // TILE), 0)
     nty = max(-(-(int(region[3] - region[1])) // TILE), 0)
     ntiles = ntx * nty
     if T == 0 or ntiles == 0:
         return Binned(T, V, tris, verts, np.empty((0, 3)), np.empty(0, np.int64),
                       np.zeros(ntiles + 1, np.int64), np.empty(0, np.int32), region, ntx,
-                      W, H, zlo, zhi, front, status, func, write, clear, True)
+                      W, H, zlo, zhi, front, status, func, write, clear, True, None)
 
     # 3. clipping, only for triangles that cross a plane
     ids = np.flatnonzero(status == 2)
@@ -387,14 +394,18 @@ def binned(
         transform_vertices(sclip, sverts, s_out, vp, kx, ky, True, 0, nsv)
         s_out[:] = 0
         setup_triangles(stris, sverts, s_out, sclip, region, False, False, True,
-                        s_status, np.empty(nst, np.bool_), s_bbox, 0, nst)
+                        s_status, np.empty(nst, np.bool_), s_bbox, np.zeros(1, np.int64), 0,
+                        nst)
         # one triangle list for the tile kernels: sub-triangles index the appended vertices
         tris_all = ro(np.concatenate([tris, stris + V]))
     else:
         tris_all = tris
         s_status, s_bbox = _NO_STATUS, _NO_BBOX
 
-    # 4. binning in submission order (contiguous triangle ranges per thread)
+    # 4. binning in submission order (contiguous triangle ranges per thread); the tile
+    # kernels' narrow specialization (wide None) when nothing was clipped and every box
+    # drawn is narrower than SMALL pixels: it has only the code such boxes take
+    wide = None if n == 0 and int(widest.max()) < SMALL else True
     shares = t_shares
     counts = np.zeros((len(shares), ntiles), np.int64)
     dummy = np.empty(0, np.int32)
@@ -403,7 +414,7 @@ def binned(
     # each share's first clipped triangle (its sub-triangles' place in sub_start)
     first_ids = [int(np.searchsorted(ids, t0)) if n else 0 for t0, _ in shares]
     run_parts(bin_triangles, [a + (counts[r], dummy, False, t0, t1, first_ids[r],
-                                   tris_all, verts_all)
+                                   tris_all, verts_all, wide)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
     tile_start = np.zeros(ntiles + 1, np.int64)
     per_tile = counts[0] if len(shares) == 1 else counts.sum(axis=0)  # bin entries per tile
@@ -414,11 +425,11 @@ def binned(
         cursors = tile_start[:-1] + np.cumsum(counts, axis=0) - counts
     items = target.reuse("items", (int(tile_start[-1]),), np.int32)
     run_parts(bin_triangles, [a + (cursors[r], items, True, t0, t1, first_ids[r],
-                                   tris_all, verts_all)
+                                   tris_all, verts_all, wide)
                               for r, (a, (t0, t1)) in enumerate(zip(args, shares, strict=True))])
 
     b = Binned(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
-               ntx, W, H, zlo, zhi, front, status, func, write, clear, False)
+               ntx, W, H, zlo, zhi, front, status, func, write, clear, False, wide)
     # what the image stages ask of the tile counts, from those at hand (cached properties)
     b.__dict__["max_entries"] = int(per_tile.max())
     b.__dict__["busy_tiles"] = int(np.count_nonzero(per_tile))
@@ -430,7 +441,10 @@ class Binned:
     """Setup triangles binned into 32×32 tiles in submission order (stages 1-4): the
     input of the visibility pass and of the ordered fragment path. Fields as Visibility's,
     plus the depth state (func: DEPTH_FUNCS value, write) and ``clear`` (>= 0: the pass
-    clears the depth buffer to it); ``empty``: no triangle or no tile."""
+    clears the depth buffer to it); ``empty``: no triangle or no tile; ``wide``: the
+    tile kernels' argument, None when nothing was clipped and every box drawn is
+    narrower than SMALL pixels (their narrow specialization, PERFORMANCE.md cold8), else
+    True."""
 
     T: int
     V: int
@@ -452,6 +466,7 @@ class Binned:
     write: bool
     clear: float
     empty: bool
+    wide: bool | None
 
     @property
     def ntiles(self) -> int:
@@ -540,7 +555,7 @@ def visibility_pass(target: RasterTarget, b: Binned, depth: np.ndarray,
     # later thread: the one woken, or the one that did ``during`` first)
     run_shared(raster_tiles, (tris_all, verts_all, tile_start, items, region, TILE, ntx, W,
                               depth, vis, func, write, zlo, zhi, clear, busy, tile_count,
-                              np.zeros(1, np.int64), 0), used, first)
+                              np.zeros(1, np.int64), 0, b.wide), used, first)
 
     out = Visibility(T, V, tris_all, verts_all, sweight, sorig, tile_start, items, region,
                      ntx, W, H, vis, tile_count, parts, zlo, zhi, front, status)

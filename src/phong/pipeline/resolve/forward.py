@@ -69,12 +69,13 @@ def _forward_setup(s, tris, verts, x0, x1, y0, y1):
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, depth, func,
                   write, zlo, zhi, clear, tiles, mode, front_facing, attr, flags, bg, out32,
-                  grab):
+                  grab, wide):
     """The RGBA8 image (out32 (H, W) packed, row 0 = top) and depth buffer of the listed
     tiles (grab and banding as raster_tiles'), setup triangles = input triangles (none
     clipped). mode INTERPOLATE: attr (V or 2V, 4) clamped vertex colours (flags[1]: back
     faces read rows + V); PER_TRIANGLE: attr (T, 4) triangle colours, drawn as constant
-    colour differences of zero (x0 + b1·0 + b2·0 = x0 exactly: one loop for both)."""
+    colour differences of zero (x0 + b1·0 + b2·0 = x0 exactly: one loop for both).
+    wide: as raster_tiles' (None: the narrow loop only, Binned.wide)."""
     clearing = clear >= 0.0
     zclear = np.float32(clear)
     lt_ok, eq_ok, gt_ok = (func & 1) != 0, (func & 2) != 0, (func & 4) != 0
@@ -149,7 +150,7 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
                                       attr[i1, 3] - d0)
                     r2, g2, c2, d2 = (attr[i2, 0] - r0, attr[i2, 1] - g0, attr[i2, 2] - c0,
                                       attr[i2, 3] - d0)
-                if ihi - ilo < SMALL:
+                if wide is None or ihi - ilo < SMALL:
                     # narrow box: every pixel of the row tested (raster_tiles' narrow loop)
                     for j in range(jlo, jhi + 1):
                         e1r, e2r = fb1 * np.float64(j) + fc1, fb2 * np.float64(j) + fc2
@@ -237,7 +238,7 @@ def _forward_example():
     return (r(0, 3, dtype=i64), w(0, 6), w(1, dtype=i64), w(0, dtype=i32), w(4, dtype=i64),
             32, 1, 1, 1, w(0, dtype=f32), 1, True, 0.0, 1.0, 1.0, w(0, dtype=i64),
             np.int64(0), w(0, dtype=np.bool_), r(0, 4, dtype=f32), r(4, dtype=np.bool_),
-            r(4, dtype=f32), w(0, 0, dtype=np.uint32), w(1, dtype=i64))
+            r(4, dtype=f32), w(0, 0, dtype=np.uint32), w(1, dtype=i64), warmup.front_wide())
 
 
 warmup.example(forward_tiles, _forward_example)
@@ -257,14 +258,15 @@ def draw(b: Binned, inputs: ImageInputs, depth: np.ndarray, out_rgba8: np.ndarra
         b.tris, b.verts, b.tile_start, b.items, b.region, TILE, b.ntx, W, H, depth.reshape(-1),
         b.func, b.write, b.zlo, b.zhi, b.clear, _all_tiles(ntiles), np.int64(ip.mode),
         b.front_facing, ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags),
-        ro(np.asarray(ip.background, np.float32)), _packed(out_rgba8), np.zeros(1, np.int64)),
-        used)
+        ro(np.asarray(ip.background, np.float32)), _packed(out_rgba8), np.zeros(1, np.int64),
+        b.wide), used)
 
 
 def own_share() -> list:
     """For a cold forward-shaded image, what this process compiles first while the helper
     compiles the raster front end and the vertex lighting: forward_tiles itself, with
-    the argument types draw() gives it (docs/PERFORMANCE.md, fwd10k)."""
+    the argument types draw() gives it (docs/PERFORMANCE.md, fwd10k; ``wide`` as the
+    helper was told to expect, warmup.front_wide)."""
     from numba import typeof
 
     return [(forward_tiles, tuple(typeof(a) for a in _forward_example()))]

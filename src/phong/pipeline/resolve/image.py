@@ -652,14 +652,14 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
 def lit_bands(stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H, depth,
               func, write, zlo, zhi, clear, tiles, tile_count, T, V, max_entries, tris,
               front_facing, P_eye, N_eye, lights, front_mat, back_mat, a_s, flags, general, bg,
-              out32, grab):
+              out32, grab, wide):
     """A Phong RGBA8 image with no visibility buffer in memory: the threads running it
     at once take a band of tiles (a row of them, ntx, from tiles = every tile of the
     image) at a time, rasterize it (raster_tiles: depth tested and written, each
     pixel's winner into this call's band buffer, ntx·ts² int32, which stays in cache)
     and light it from there (lit_tiles). The same kernels as the two passes over the
     same tiles, so the same bits; separately compiled (not inlined) so that a cold
-    image compiles them in two processes (runtime.warmup)."""
+    image compiles them in two processes (runtime.warmup). wide: raster_tiles'."""
     vis = np.empty(ntx * ts * ts, np.int32)
     whole = np.empty(0, np.int64)  # raster_tiles' grab: all the tiles it is given
     nq = tiles.shape[0]
@@ -668,7 +668,7 @@ def lit_bands(stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, 
         band = tiles[q0:smin(q0 + ntx, nq)]
         k0 = tiles[q0]
         raster_tiles(stris, verts, tile_start, items, region, ts, ntx, W, depth, vis, func,
-                     write, zlo, zhi, clear, band, tile_count, whole, k0)
+                     write, zlo, zhi, clear, band, tile_count, whole, k0, wide)
         lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
                   vis, max_entries, band, tris, front_facing, P_eye, N_eye, lights, front_mat,
                   back_mat, a_s, flags, general, bg, None, out32, k0)
@@ -713,7 +713,7 @@ def _lit_bands_example():
     return (stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
             warmup.empty(0, dtype=np.float32, readonly=False), 1, True, 0.0, 1.0, 1.0, tiles,
             w, T, V, me, *_mesh_example(), *_lit_tables_example(), _packed_example(),
-            warmup.empty(1, dtype=np.int64, readonly=False))
+            warmup.empty(1, dtype=np.int64, readonly=False), warmup.front_wide())
 
 
 warmup.example(lit_bands, _lit_bands_example)
@@ -734,13 +734,13 @@ def _entry_share() -> list:
 
 def bands_share() -> list:
     """For a cold Phong image, what this process compiles first while the helper compiles
-    shade_lanes, the vertex normals, lit_tiles (with its per-entry setup) and later
-    lit_bands: raster_tiles with the argument types lit_bands gives it (the two passes'
-    visibility pass gives the same: the first image's), which the helper then finds
-    cached when it compiles lit_bands (the split that balances the two processes since
-    the plain lighting kernels: PERFORMANCE.md, cold7); for a helper compiling the
-    general lighting kernels, first lit_tiles' per-entry setup too (_entry_share), as
-    before the plain ones."""
+    shade_lanes, lit_tiles and later lit_bands: lit_tiles' per-entry edges (which the
+    helper's lit_tiles then finds cached; for a helper compiling the general lighting
+    kernels, the per-entry setup too: _entry_share), then raster_tiles with the argument
+    types lit_bands gives it (the two passes' visibility pass gives the same: the first
+    image's), which the helper then finds cached when it compiles lit_bands (the split
+    that balances the two processes with the plain lighting and narrow tile kernels:
+    PERFORMANCE.md, cold7 and cold8)."""
     from numba import typeof, types
 
     a = [typeof(v) for v in _lit_bands_example()]
@@ -748,10 +748,12 @@ def bands_share() -> list:
     (stris, verts, _, _, tile_start, items, region, ts, ntx, W, _, depth, func, write, zlo,
      zhi, clear, tiles, tile_count) = a[:19]
     vis = types.int32[::1]
-    entries = _entry_share() if warmup.lighting_general() is not None else []
+    entries = _entry_share()
+    if warmup.lighting_general() is None:  # the plain lit_tiles calls only _entry_edges
+        entries = entries[:1]
     return entries + [(raster_tiles, (
         stris, verts, tile_start, items, region, ts, ntx, W, depth, vis, func, write, zlo,
-        zhi, clear, tiles, tile_count, tiles, i64))]
+        zhi, clear, tiles, tile_count, tiles, i64, a[-1]))]
 
 
 @dataclass(frozen=True, eq=False)
@@ -894,7 +896,7 @@ def draw_bands(b, inputs: ImageInputs, depth: np.ndarray, out_rgba8: np.ndarray)
         ro(np.ascontiguousarray(ip.front_facing, dtype=np.bool_)),
         _f32(ip.P_eye, 3), _f32(ip.N_eye, 3), _lit(ip.lights), front, back, _lit(ip.a_s),
         ro(ip.flags), general, ro(np.asarray(ip.background, np.float32)),
-        _packed(out_rgba8), np.zeros(1, np.int64)), threads)
+        _packed(out_rgba8), np.zeros(1, np.int64), b.wide), threads)
 
 
 def covered_bound(b) -> int:
