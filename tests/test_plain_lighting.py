@@ -236,6 +236,6 @@ def test_the_helper_compiles_the_specialization_the_first_frame_takes(monkeypatc
         assert warmup.example_args(lanes.shade_lanes)[-1] is want
         assert warmup.example_args(lanes._shade_kernel)[9] is want
         assert warmup.example_args(image.lit_tiles)[-5] is want
-        assert warmup.example_args(image.lit_bands)[-4] is want
+        assert warmup.example_args(image.lit_bands)[-5] is want
         own = [fn for fn, _ in warmup._own_share("phong")]
         assert (_entry_setup in own) is general and own[-1] is image.raster_tiles

@@ -93,7 +93,7 @@ own = _warmup._own_share("phong")
 assert own
 for fn, sig in own:  # this process's share
     fn.compile(sig)
-shade, normals, lit, bands = _warmup._helper_kernels("phong")
+shade, lit, bands = _warmup._helper_kernels("phong")
 shade(*_warmup.example_args(shade))  # the helper's first kernel
 shares = {n for n in compiled if n.startswith("phong.")}
 del compiled[:]
