@@ -135,14 +135,20 @@ from phong.pipeline.light import lanes as lighting
 from phong.runtime import warmup as _warmup
 if sys.argv[1] == "spawn":
     _warmup._forkable = lambda: False
+import gc, threading
+before = gc.get_threshold()
 _warmup.start("gouraud")
 assert _warmup._reports is not None, "no helper was started on an empty cache"
+assert gc.get_threshold() == (10_000, 50, 100_000), gc.get_threshold()  # while it runs
 from phong.pipeline.resolve import image
 for kernel in (lighting._shade_kernel, image.packed_tiles):  # the helper's share, in order
     _warmup.wait_for(kernel)
     # the helper compiled it into the shared cache: this process did not
     assert kernel.signatures == [], kernel.signatures
     assert not _warmup._cold([kernel]), "no cache index was written"
+reaper, = [t for t in threading.enumerate() if t.name == "phong-warmup-reaper"]
+reaper.join(120)  # the helper exits after its last kernel: the thresholds are restored
+assert not reaper.is_alive() and gc.get_threshold() == before, gc.get_threshold()
 print("ok")
 """
 
@@ -150,7 +156,8 @@ print("ok")
 @pytest.mark.parametrize("how", ["fork", "spawn"])
 def test_the_helper_process_compiles_into_the_shared_cache(how, tmp_path):
     """On an empty cache start() launches the helper (forked, or a new interpreter when
-    this process has threads); wait_for() returns when it has cached the kernel."""
+    this process has threads); wait_for() returns when it has cached the kernel. While
+    the helper runs, this process collects garbage less often (warmup._pause_gc)."""
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_THREADS="2")  # any CPU count
     env.pop("PHONG_WARMUP", None)
     _python(_HELPER_RUN, how, env=env)

@@ -61,6 +61,8 @@ _wide = False  # the tile kernels' examples take their wide specialization
 _pending: set[str] = set()  # helper kernels not reported compiled yet
 _lock = threading.Lock()
 _TIMEOUT = 60.0  # seconds without news from the helper before compiling here
+# this process's garbage collector thresholds while the helper runs (see _pause_gc)
+_GC_COLD = (10_000, 50, 100_000)
 
 
 def _name(kernel) -> str:
@@ -177,11 +179,13 @@ def start(work: str = "fragments", general=None, wide=None) -> None:
         # fork when no other thread could hold a lock the child needs: the child starts
         # compiling at once, NumPy, Numba and phong imported and Numba's CPU target set up,
         # sooner than a new interpreter would (PERFORMANCE.md, warmup)
+        _pause_gc()  # (before the reaper thread can start)
         _reports, _stop = _fork(work) if _forkable() else _spawn(work)
         _pending.update(_name(k) for k in kernels)
     except Exception:  # pragma: no cover - warming up is an optimisation only
         _pending.clear()
         _general = _wide = False
+        _restore_gc()
         return
     try:  # this process's share matches the helper's (then examples are plain again here)
         own = _own_share(work)
@@ -233,9 +237,44 @@ def _fork(work: str):
         finally:
             os._exit(code)
     os.close(w)
-    threading.Thread(target=os.waitpid, args=(pid, 0), name="phong-warmup-reaper",
+    threading.Thread(target=_reap, args=(lambda: os.waitpid(pid, 0),), name="phong-warmup-reaper",
                      daemon=True).start()
     return _report_reader(r), lambda: os.kill(pid, signal.SIGKILL)
+
+
+_gc_saved = None  # the thresholds _pause_gc replaced
+
+
+def _pause_gc() -> None:
+    """While the helper runs (a cold cache), collect this process's garbage less often:
+    Numba's compiler makes ~200k cyclic objects a kernel, and the collections of the
+    oldest generation, each traversing every long-lived object, took ~10 % of the compile
+    CPU (PERFORMANCE.md, cold8). Young garbage is still collected; _reap restores the
+    thresholds when the helper exits."""
+    global _gc_saved
+    if _gc_saved is None:
+        _gc_saved = gc.get_threshold()
+        gc.set_threshold(*_cold_thresholds(_gc_saved))
+
+
+def _restore_gc() -> None:
+    """The thresholds _pause_gc replaced, unless something has set others since."""
+    global _gc_saved
+    saved, _gc_saved = _gc_saved, None
+    if saved is not None and gc.get_threshold() == _cold_thresholds(saved):
+        gc.set_threshold(*saved)
+
+
+def _cold_thresholds(saved) -> tuple:
+    return tuple(max(a, b) for a, b in zip(_GC_COLD, saved, strict=False))
+
+
+def _reap(wait) -> None:
+    """The reaper thread: wait() for the helper's exit, then restore the thresholds."""
+    try:
+        wait()
+    finally:
+        _restore_gc()
 
 
 def _report_reader(fd: int):
@@ -254,7 +293,8 @@ def _spawn(work: str):
     proc = subprocess.Popen([sys.executable, "-c", code], env=env, stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, close_fds=True,
                             bufsize=0)  # unbuffered, as _report_reader
-    threading.Thread(target=proc.wait, name="phong-warmup-reaper", daemon=True).start()
+    threading.Thread(target=_reap, args=(proc.wait,), name="phong-warmup-reaper",
+                     daemon=True).start()
     return proc.stdout, proc.kill
 
 
