@@ -29,6 +29,9 @@ RUN = textwrap.dedent("""
     out["compiler_set_up"] = "numba.np.linalg" in sys.modules
     out["fragment"] = "phong.pipeline.fragment" in sys.modules
     out["texturing"] = "phong.pipeline.texturing" in sys.modules
+    from phong.runtime import warmup
+    from phong.pipeline.resolve import image
+    warmup.wait_for(image.lit_bands)  # a cold run: the helper's last kernel, after the image
     import other  # a cached function of another package: Numba's own load
     other.twice(3.0)
     out["after_other"] = "numba.np.linalg" in sys.modules
