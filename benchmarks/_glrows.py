@@ -38,12 +38,21 @@ TIMED = ("phong.gl and llvmpipe alike: glClear + one draw call + glFinish + "
          "glReadPixels(RGBA8); alternating A B per frame after warm-up; median of N frames.")
 
 
+KINDS = ("wireframe", "points", "vbo sphere", "many draws", "textured sphere",
+         "fogged sphere", "blended spheres")
+
+
 @dataclasses.dataclass(frozen=True)
 class GLRow:
     kind: str  # "wireframe" | "points" | "vbo sphere" | "many draws" | "textured sphere" |
     #            "fogged sphere" | "blended spheres"
     prims: int = 100_000
     size: int = 1024
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:  # (a misspelt kind would otherwise draw the wireframe)
+            raise ValueError(f"GLRow kind must be one of {', '.join(map(repr, KINDS))}; "
+                             f"got {self.kind!r}")
 
     @property
     def label(self) -> str:

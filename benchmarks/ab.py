@@ -150,7 +150,8 @@ def main() -> None:
     ap.add_argument("--gl", default=None, help="an llvmpipe scene, shading:tris[:size[:lights[:cull]]]")
     ap.add_argument("--glrow", default=None,
                     help="a phong.gl row instead of --scene: kind[:prims[:size]] "
-                         "(wireframe, points, vbo sphere, many draws); llvmpipe draws it too")
+                         "(_glrows.KINDS: wireframe, points, vbo sphere, many draws, textured "
+                         "sphere, fogged sphere, blended spheres); llvmpipe draws it too")
     ap.add_argument("--frames", type=int, default=31)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--worker", default=None, help=argparse.SUPPRESS)
@@ -162,6 +163,11 @@ def main() -> None:
         return _gl_worker(a.gl, a.threads)
     if a.worker in ("glrow", "glrow-mesa"):
         return _glrow_worker(a.glrow, a.worker == "glrow-mesa", a.threads)
+    if a.glrow:
+        try:
+            _glrow(a.glrow)
+        except ValueError as e:
+            ap.error(f"--glrow: {e}")
     env = dict(os.environ, PHONG_THREADS=str(a.threads), PHONG_WARMUP="0")
     procs = {}
     for t in a.tree:
