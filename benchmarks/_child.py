@@ -82,12 +82,11 @@ def first(args) -> dict:
     t5 = time.perf_counter()
     assert again.shape == img.shape
     # untimed: a cold run's warm-up helper compiles lit_bands after the image (at nice 19);
-    # waiting for it leaves the cache whole, so the warm run that follows is warm and
-    # shares the CPUs with no helper still compiling
-    from phong.pipeline.resolve import image
+    # waiting for all of its kernels leaves the cache whole, so the warm run that follows
+    # is warm and shares the CPUs with no helper still compiling
     from phong.runtime import warmup
 
-    warmup.wait_for(image.lit_bands)
+    warmup.wait_for()
     return dict(t_start=T_START, t_image=t_end, import_s=t1 - t0, mesh_s=t2 - t1,
                 first_render_s=t3 - t2, second_render_s=t5 - t4)
 

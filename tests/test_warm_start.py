@@ -30,8 +30,7 @@ RUN = textwrap.dedent("""
     out["fragment"] = "phong.pipeline.fragment" in sys.modules
     out["texturing"] = "phong.pipeline.texturing" in sys.modules
     from phong.runtime import warmup
-    from phong.pipeline.resolve import image
-    warmup.wait_for(image.lit_bands)  # a cold run: the helper's last kernel, after the image
+    warmup.wait_for()  # a cold run: the helper's kernels, lit_bands after the image
     import other  # a cached function of another package: Numba's own load
     other.twice(3.0)
     out["after_other"] = "numba.np.linalg" in sys.modules

@@ -298,13 +298,14 @@ def _spawn(work: str):
     return proc.stdout, proc.kill
 
 
-def wait_for(kernel) -> None:
-    """Block until the helper has cached ``kernel`` if it is one of the helper's."""
+def wait_for(kernel=None) -> None:
+    """Block until the helper has cached ``kernel`` if it is one of the helper's (None:
+    every kernel of its share, those it compiles after the first image included)."""
     if not _pending:
         return
-    name = _name(kernel)
+    name = None if kernel is None else _name(kernel)
     with _lock:
-        while name in _pending:
+        while name in _pending if name is not None else _pending:
             line, silent = b"", False
             try:
                 ready, _, _ = select.select([_reports], [], [], _TIMEOUT)

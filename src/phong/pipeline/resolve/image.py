@@ -719,17 +719,20 @@ def _lit_bands_example():
 warmup.example(lit_bands, _lit_bands_example)
 
 
-def _entry_share() -> list:
-    """lit_tiles' per-entry setup (_entry_edges and _entry_setup) with the argument types
-    the general lit_tiles gives them: this process's share beside raster_tiles when the
-    helper compiles the general specialization (which calls both)."""
+def _entry_share(general: bool) -> list:
+    """lit_tiles' per-entry setup with the argument types lit_tiles gives it: _entry_edges,
+    and for the general specialization (which calls both) _entry_setup too; this
+    process's share beside raster_tiles."""
     from numba import typeof, types
 
     (T, V, stris, verts, sweight, sorig, _, items, *_) = (
         typeof(a) for a in _lit_tiles_example())
     tab = types.float64[:, ::1]
-    return [(_entry_edges, (items.dtype, stris, verts, tab, types.int64)),
-            (_entry_setup, (items.dtype, T, V, stris, verts, sweight, sorig, tab, types.int64))]
+    edges = [(_entry_edges, (items.dtype, stris, verts, tab, types.int64))]
+    if not general:
+        return edges
+    return edges + [(_entry_setup, (items.dtype, T, V, stris, verts, sweight, sorig, tab,
+                                    types.int64))]
 
 
 def bands_share() -> list:
@@ -748,9 +751,7 @@ def bands_share() -> list:
     (stris, verts, _, _, tile_start, items, region, ts, ntx, W, _, depth, func, write, zlo,
      zhi, clear, tiles, tile_count) = a[:19]
     vis = types.int32[::1]
-    entries = _entry_share()
-    if warmup.lighting_general() is None:  # the plain lit_tiles calls only _entry_edges
-        entries = entries[:1]
+    entries = _entry_share(warmup.lighting_general() is not None)
     return entries + [(raster_tiles, (
         stris, verts, tile_start, items, region, ts, ntx, W, depth, vis, func, write, zlo,
         zhi, clear, tiles, tile_count, tiles, i64, a[-1]))]
