@@ -9,15 +9,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from phong.runtime import warmup
+from phong.runtime.jit import kernel
 from phong.runtime.threads import ro, run_parts, shares
 
 _PARALLEL_MIN = 32768
 
 
-@njit(cache=True, nogil=True, no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, no_cfunc_wrapper=True)
 def _positions(V, MV, PR, eye, clip, start, stop):
     """eye = (MV·v).xyz as float32 (w = 1 for an affine modelview), clip = PR·(MV·v); an
     output with no rows is not written."""
@@ -34,7 +34,7 @@ def _positions(V, MV, PR, eye, clip, start, stop):
                 clip[i, r] = PR[r, 0] * ex + PR[r, 1] * ey + PR[r, 2] * ez + PR[r, 3]
 
 
-@njit(cache=True, nogil=True, no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, no_cfunc_wrapper=True)
 def _normals(n, NM, out, start, stop):
     """out = normalize(NM·n) as float32 (a zero normal stays zero)."""
     for i in range(start, stop):
@@ -115,7 +115,7 @@ def unit_normals(n: np.ndarray, normal_matrix: np.ndarray,
 # its own; the conformance metrics bound the difference).
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def _homogeneous(obj, MV, PR, eye, clip):
     """eye = MV·v, clip = PR·eye per row (float64; one pass, no BLAS threads)."""
     for v in range(obj.shape[0]):
@@ -127,7 +127,7 @@ def _homogeneous(obj, MV, PR, eye, clip):
             clip[v, r] = PR[r, 0] * ex + PR[r, 1] * ey + PR[r, 2] * ez + PR[r, 3] * ew
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def _row_times(n, M, out):
     """out = n·M per row for (N, 3) rows and a 3×3 M (float64; no BLAS threads)."""
     for v in range(n.shape[0]):
@@ -175,7 +175,7 @@ def mesa_clip(obj: np.ndarray, modelview: np.ndarray, projection: np.ndarray) ->
     return out
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def _mesa_clip(obj, m, out):
     """mesa_clip's float32 arithmetic per row (one pass, no temporaries)."""
     for v in range(obj.shape[0]):
@@ -206,7 +206,7 @@ def eye_and_mesa_clip(obj: np.ndarray, modelview: np.ndarray, mesa_modelview: np
     return eye, clip
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def _eye_mesa_clip(obj, MV, m, eye, out, start, stop):
     """_homogeneous' eye rows and _mesa_clip's rows, per vertex (rows start..stop-1)."""
     for v in range(start, stop):

@@ -11,7 +11,92 @@ from numba.core import cgutils
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "smin", "smax", "like", "tiny", "empty", "fetch_add"]
+__all__ = ["helper", "kernel", "smin", "smax", "like", "tiny", "empty", "fetch_add"]
+
+
+def _nested_code(fn) -> bool:
+    """True when fn's code makes functions (closures, comprehensions, lambdas): what the
+    two passes _Lean leaves out would act on."""
+    code = getattr(fn, "__code__", None)
+    return code is None or any(hasattr(c, "co_code") for c in code.co_consts)
+
+
+def _lean_rewrites_needed(state) -> bool:
+    """True when a post-inference rewrite of Numba's could match the typed IR: an
+    expression typed as an array (array expressions), a list built (arrays of constants)
+    or a string-literal index. Otherwise that pass only rebuilds the IR's variable
+    lifetimes, twice."""
+    from numba.core import ir
+
+    typemap = state.typemap
+    for block in state.func_ir.blocks.values():
+        for st in block.body:
+            if isinstance(st, ir.SetItem) and isinstance(typemap.get(st.index.name),
+                                                         types.StringLiteral):
+                return True
+            if not (isinstance(st, ir.Assign) and isinstance(st.value, ir.Expr)):
+                continue
+            e = st.value
+            if e.op == "build_list" or isinstance(typemap.get(st.target.name), types.Array) \
+                    and e.op in ("binop", "inplace_binop", "unary"):
+                return True
+            if e.op == "getitem" and isinstance(typemap.get(e.index.name), types.StringLiteral):
+                return True
+    return False
+
+
+def _lean_pipeline():
+    """Numba's nopython pipeline for functions without nested code, less two passes that
+    then leave the IR as it was (PERFORMANCE.md, cold10): InlineClosureLikes (inlines
+    closures: there are none) and, unless _lean_rewrites_needed, NopythonRewrites. Each
+    recomputes the variable lifetimes of the whole function, ~8 % of a cold compile."""
+    from numba.core import typed_passes
+    from numba.core.compiler import CompilerBase, DefaultPassBuilder
+    from numba.core.compiler_machinery import FunctionPass, register_pass
+
+    @register_pass(mutates_CFG=True, analysis_only=False)
+    class _Rewrites(FunctionPass):
+        _name = "phong_nopython_rewrites"
+
+        def __init__(self):
+            FunctionPass.__init__(self)
+
+        def run_pass(self, state):
+            if _lean_rewrites_needed(state):
+                return typed_passes.NopythonRewrites().run_pass(state)
+            return False
+
+    class Lean(CompilerBase):
+        def define_pipelines(self):
+            pm = DefaultPassBuilder.define_nopython_pipeline(self.state)
+            if not self.state.flags.force_pyobject:
+                pm.passes = [(_Rewrites, d) if p is typed_passes.NopythonRewrites else (p, d)
+                             for p, d in pm.passes if p.__name__ != "InlineClosureLikes"]
+            pm.finalize()
+            return [pm]
+
+    return Lean
+
+
+_LEAN = None
+
+
+def lean(fn):
+    """The pipeline_class for compiling fn: _lean_pipeline()'s when fn has no nested code,
+    else Numba's default (None)."""
+    global _LEAN
+    if _nested_code(fn):
+        return None
+    if _LEAN is None:
+        _LEAN = _lean_pipeline()
+    return _LEAN
+
+
+def kernel(**options):
+    """njit(**options) with the lean pipeline (see lean): for kernels called from Python."""
+    def wrap(fn):
+        return njit(pipeline_class=lean(fn), **options)(fn)
+    return wrap
 
 
 def helper(fn):
@@ -24,7 +109,7 @@ def helper(fn):
     vectorising a loop the helper is inlined into (pixel.unit_lerp3 in Phong's run loop).
     """
     return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True,
-                error_model="numpy")(fn)
+                error_model="numpy", pipeline_class=lean(fn))(fn)
 
 
 # Scalar min / max for the kernels. Numba's builtin min and max are overloads: each

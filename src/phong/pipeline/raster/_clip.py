@@ -20,7 +20,7 @@ from numba import njit
 
 from phong.pipeline.raster.tables import V_INV_W, V_X, V_XW, V_Y, V_YW, V_Z
 from phong.runtime import warmup
-from phong.runtime.jit import empty
+from phong.runtime.jit import empty, kernel
 
 SUBPIXEL = 256  # 1/256-pixel vertex grid, as llvmpipe (FIXED_ORDER 8)
 MAX_POLY = 12  # a triangle clipped by 6 planes has at most 9 vertices
@@ -50,7 +50,7 @@ def _plane_distance(x, y, z, w, plane, kx, ky):
 _W_MIN = float(np.nextafter(np.float32(1.0) / np.finfo(np.float32).max, np.float32(1.0)))
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def transform_vertices(clip, out, outcode, vp, kx, ky, force, start, stop):
     """Clip (N,4) float64 -> out (N,6) float64 [X, Y fixed point as exact floats, z_w, 1/w,
     x_w, y_w float32 window position]
@@ -130,7 +130,7 @@ def _transform_example():
 warmup.example(transform_vertices, _transform_example)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def clip_triangles(clip, tris, ids, kx, ky, out_clip, out_weight, out_tris, out_orig, sub_start):
     """Sutherland-Hodgman against the six planes for triangles ids (n,) ascending.
 

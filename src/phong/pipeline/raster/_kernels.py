@@ -47,7 +47,7 @@ from phong.pipeline.raster.tables import (
     Z_Y,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import empty, fetch_add, helper, smax, smin
+from phong.runtime.jit import empty, fetch_add, helper, kernel, smax, smin
 
 FIX = 256
 # bounding boxes narrower than this are rasterized pixel by pixel: up to two blocks of
@@ -84,7 +84,7 @@ def _depth_mask(lt_ok, eq_ok, gt_ok, z, d):
     return (lt & lt_ok) | (eq & eq_ok) | (~(lt | eq) & gt_ok)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def setup_triangles(tris, verts, outcode, clip, region, cull_front, cull_back, ccw_front,
                     status, front, bbox, widest, start, stop):
     """Classify (T,3) triangles: status (T,) int8 0 = nothing to draw, 1 = rasterize,
@@ -191,7 +191,7 @@ def _band_span(ty, X0, Y0, X1, Y1, X2, Y2, b0, b1, b2, b3, rx0, ry0, shift):
     return (i0 - rx0) >> shift, (i1 - rx0) >> shift
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def bin_triangles(status, bbox, sub_start, sub_status, sub_bbox, rx0, ry0, ts, ntx, acc,
                   items, fill, t0, t1, c0, tris, verts, wide):
     """Per-tile lists of setup triangles in submission order, for input triangles t0..t1-1
@@ -400,7 +400,7 @@ def coverage_setup(s, tris, verts, x0, x1, y0, y1):
     return A0, B0, C0, A1, B1, C1, A2, B2, C2, za, zx, zy, jlo, jhi, ilo, ihi
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def raster_tiles(tris, verts, tile_start, items, region, ts, ntx, stride,
                  depth, vis, func, write, zlo, zhi, clear, tiles, tile_count, grab, vis_k0,
                  wide):
@@ -634,7 +634,7 @@ def _resolve_run(tab, le, j, i0, i1, o, pix0, zlo, zhi, out_pixel, out_tri, out_
         out_depth[q] = smin(smax(zc + fi * zx, zlo), zhi)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def resolve_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region,
                   ts, ntx, stride, vis, zlo, zhi, tiles, tile_count, tile_offset, max_entries,
                   out_pixel, out_tri, out_bary, out_depth):

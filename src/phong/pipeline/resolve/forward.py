@@ -41,7 +41,7 @@ from phong.pipeline.resolve.image import (
     _packed,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import empty, fetch_add, smax, smin
+from phong.runtime.jit import empty, fetch_add, kernel, smax, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
 __all__ = ["forward_tiles", "draw"]
@@ -66,7 +66,7 @@ def _forward_setup(s, tris, verts, x0, x1, y0, y1):
             za, zx, zy, jlo, jhi, ilo, ihi)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, depth, func,
                   write, zlo, zhi, clear, tiles, mode, front_facing, attr, flags, bg, out32,
                   grab, wide):

@@ -9,10 +9,10 @@ the wrappers split the rows over threads (each row owns its output).
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from phong.pipeline.pixel import clamp01, lerp3, to_u8, unit_lerp3
 from phong.runtime import warmup
+from phong.runtime.jit import kernel
 from phong.runtime.threads import ro, run_parts, shares
 
 _PARALLEL_MIN = 32768  # rows below which one thread is faster
@@ -21,7 +21,7 @@ _r, _w = warmup.empty, lambda *shape, dtype=np.float64: warmup.empty(*shape, dty
                                                                        readonly=False)
 
 
-@njit(cache=True, nogil=True)
+@kernel(cache=True, nogil=True)
 def interpolate_rows(tri, bary, triangles, attr, out, pixel, start, stop):
     """out[p] = Σ_j bary[p, j] · attr[triangles[tri[p], j]] (perspective-correct weights).
 
@@ -47,7 +47,7 @@ warmup.example(interpolate_rows, lambda: (
     _w(0, 4, dtype=_f32), _r(0, dtype=_i64), 0, 0))
 
 
-@njit(cache=True, nogil=True)
+@kernel(cache=True, nogil=True)
 def interpolate_position_normal(tri, bary, triangles, P, n, out_P, out_n, start, stop):
     """out_P[p], out_n[p] = P, normalize(n) interpolated: Phong shading's per-pixel inputs
     (two (F, 3) arrays, contiguous as shade() takes them)."""
@@ -67,7 +67,7 @@ warmup.example(interpolate_position_normal, lambda: (
     _r(0, 3, dtype=_f32), _w(0, 3), _w(0, 3), 0, 0))
 
 
-@njit(cache=True, nogil=True)
+@kernel(cache=True, nogil=True)
 def gather_rows(index, values, out, start, stop):
     """out[p] = values[index[p]]."""
     k = values.shape[1]
@@ -81,7 +81,7 @@ warmup.example(gather_rows, lambda: (
     _r(0, dtype=_i64), _r(0, 4, dtype=_f32), _w(0, 4, dtype=_f32), 0, 0))
 
 
-@njit(cache=True, nogil=True)
+@kernel(cache=True, nogil=True)
 def scatter_rows(pixel, values, out, clamp, start, stop):
     """out[pixel[p]] = values[p], clamped to [0, 1] if ``clamp``."""
     k = values.shape[1]
@@ -96,7 +96,7 @@ warmup.example(scatter_rows, lambda: (
     _r(0, dtype=_i64), _r(0, 4, dtype=_f32), _w(0, 4, dtype=_f32), True, 0, 0))
 
 
-@njit(cache=True, nogil=True)
+@kernel(cache=True, nogil=True)
 def to_rgba8_flipped(color, out, start, stop):
     """(H, W, 4) float in GL orientation → (H, W, 4) uint8 top row first, round(c·255)
     (pixel.to_u8: the product in float32)."""
