@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong.pipeline.pixel import swapped_weights, to_u8
+from phong.pipeline.pixel import swapped_weights
 from phong.pipeline.raster._kernels import (
     BAND_MAX,
     FIX,
@@ -36,7 +36,6 @@ from phong.pipeline.resolve.image import (
     _all_tiles,
     _fill_rows,
     _lerp_d,
-    _pack,
     _pack_unit,
     _packed,
 )
@@ -82,7 +81,12 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
     flat = mode == PER_TRIANGLE
     two_side = (not flat) and flags[1]
     V = np.int64(attr.shape[0] // 2) if two_side else np.int64(0)
-    bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
+    # to_u8 of each channel, packed (pixel.to_u8, image._pack): the clamp as smax / smin
+    # (clamp01's selects, NaN kept) and _pack_unit, which the lanes compile anyway, so
+    # that this constant compiles no helper of its own (PERFORMANCE.md, cold10)
+    zero, one = np.float32(0.0), np.float32(1.0)
+    bg32 = _pack_unit(smin(smax(bg[0], zero), one), smin(smax(bg[1], zero), one),
+                      smin(smax(bg[2], zero), one), smin(smax(bg[3], zero), one))
     # LANES of padding: the last block of a span may run past the tile's last pixel
     ldepth = empty(ts * ts + LANES, np.float32)
     lrgba = empty(ts * ts + LANES, np.uint32)
