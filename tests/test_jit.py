@@ -99,3 +99,44 @@ def test_empty_gives_the_arrays_np_empty_gives():
         for f in (_empties, _numpy_empties):
             with pytest.raises(ValueError, match="negative dimensions not allowed"):
                 f(n, np.zeros(1))
+
+
+def _array_exprs(a, b):
+    return a * 2.0 + np.sqrt(b) - a
+
+
+def _const_array(n):
+    return np.array([1.0, 2.0, 3.0]) * n
+
+
+def _closure(a):
+    k = 3
+
+    def add(v):
+        return v + k
+
+    return add(a) + sum([i for i in range(4)])
+
+
+def _loop(a, out):
+    for i in range(a.shape[0]):
+        out[i] = a[i] * 0.5 if a[i] > 0 else -a[i]
+
+
+def test_lean_pipeline_gives_njits_results():
+    """jit.kernel (the lean pipeline) where the passes it leaves out would act (array
+    expressions, ufuncs on arrays, arrays of constants) and where they would not (a loop),
+    and njit's own pipeline for code with closures or comprehensions."""
+    from numba import njit
+
+    from phong.runtime.jit import kernel, lean
+
+    a, b = np.arange(-3.0, 5.0), np.arange(8.0)
+    assert np.array_equal(kernel()(_array_exprs)(a, b), njit(_array_exprs)(a, b))
+    assert np.array_equal(kernel()(_const_array)(2.0), njit(_const_array)(2.0))
+    assert lean(_closure) is None and kernel()(_closure)(1.0) == njit(_closure)(1.0)
+    assert lean(_loop) is not None
+    o1, o2 = np.empty_like(a), np.empty_like(a)
+    kernel()(_loop)(a, o1)
+    njit(_loop)(a, o2)
+    assert np.array_equal(o1, o2)

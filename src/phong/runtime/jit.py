@@ -23,8 +23,8 @@ def _nested_code(fn) -> bool:
 
 def _lean_rewrites_needed(state) -> bool:
     """True when a post-inference rewrite of Numba's could match the typed IR: an
-    expression typed as an array (array expressions), a list built (arrays of constants)
-    or a string-literal index. Otherwise that pass only rebuilds the IR's variable
+    operator or ufunc call typed as an array (array expressions), a list built (arrays of
+    constants) or a string-literal index. Otherwise that pass only rebuilds the IR's variable
     lifetimes, twice."""
     from numba.core import ir
 
@@ -37,9 +37,14 @@ def _lean_rewrites_needed(state) -> bool:
             if not (isinstance(st, ir.Assign) and isinstance(st.value, ir.Expr)):
                 continue
             e = st.value
-            if e.op == "build_list" or isinstance(typemap.get(st.target.name), types.Array) \
-                    and e.op in ("binop", "inplace_binop", "unary"):
+            if e.op == "build_list":
                 return True
+            if isinstance(typemap.get(st.target.name), types.Array):
+                if e.op in ("binop", "inplace_binop", "unary"):
+                    return True
+                if e.op == "call" and isinstance(
+                        getattr(typemap.get(e.func.name), "typing_key", None), np.ufunc):
+                    return True
             if e.op == "getitem" and isinstance(typemap.get(e.index.name), types.StringLiteral):
                 return True
     return False
@@ -49,7 +54,7 @@ def _lean_pipeline():
     """Numba's nopython pipeline for functions without nested code, less two passes that
     then leave the IR as it was (PERFORMANCE.md, cold10): InlineClosureLikes (inlines
     closures: there are none) and, unless _lean_rewrites_needed, NopythonRewrites. Each
-    recomputes the variable lifetimes of the whole function, ~8 % of a cold compile."""
+    recomputes the variable lifetimes of the whole function: compile time only."""
     from numba.core import typed_passes
     from numba.core.compiler import CompilerBase, DefaultPassBuilder
     from numba.core.compiler_machinery import FunctionPass, register_pass
