@@ -34,7 +34,6 @@ from phong.pipeline.resolve.image import (
     PER_TRIANGLE,
     ImageInputs,
     _all_tiles,
-    _fill_rows,
     _lerp_d,
     _pack_unit,
     _packed,
@@ -117,7 +116,12 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
                         dst = np.uint64((j - row0) * stride + x0)
                         for u in range(np.uint64(x1 - x0)):
                             dbuf[dst + u] = zclear
-                _fill_rows(out32, x0, x1, y0, y1, H, bg32)
+                # (image._fill_rows written out: a Gouraud renderer then compiles no
+                # helper for it, PERFORMANCE.md, cold10)
+                for j in range(y0, y1):
+                    row8 = np.uint64(H - 1 - j)
+                    for u in range(np.uint64(x0), np.uint64(x1)):
+                        out32[row8, u] = bg32
                 continue
             for p in range(ts * ts):
                 lrgba[p] = bg32
