@@ -140,3 +140,21 @@ def test_lean_pipeline_gives_njits_results():
     kernel()(_loop)(a, o1)
     njit(_loop)(a, o2)
     assert np.array_equal(o1, o2)
+
+
+def _grown_list(n):
+    out = []
+    for i in range(n):
+        out.append(i * 0.5)
+    return np.array(out)
+
+
+def test_lean_pipeline_keeps_njits_for_arrays_of_grown_lists():
+    """A list grown in a loop then made an array is what InlineClosureLikes rewrites:
+    such code keeps Numba's own pipeline, with njit's result."""
+    from numba import njit
+
+    from phong.runtime.jit import kernel, lean
+
+    assert lean(_grown_list) is None
+    assert np.array_equal(kernel()(_grown_list)(5), njit(_grown_list)(5))

@@ -15,10 +15,12 @@ __all__ = ["helper", "kernel", "smin", "smax", "like", "tiny", "empty", "fetch_a
 
 
 def _nested_code(fn) -> bool:
-    """True when fn's code makes functions (closures, comprehensions, lambdas): what the
-    two passes _Lean leaves out would act on."""
+    """True when fn's code makes functions (closures, comprehensions, lambdas) or names
+    append, reduce or stencil (a list grown in a loop then made an array, functools.reduce,
+    a stencil): what InlineClosureLikes, which the lean pipeline leaves out, acts on."""
     code = getattr(fn, "__code__", None)
-    return code is None or any(hasattr(c, "co_code") for c in code.co_consts)
+    return (code is None or any(hasattr(c, "co_code") for c in code.co_consts)
+            or not {"append", "reduce", "stencil"}.isdisjoint(code.co_names))
 
 
 def _lean_rewrites_needed(state) -> bool:
