@@ -1010,8 +1010,31 @@ def _wide_boxes(mesh: Mesh, modelview: np.ndarray, projection: np.ndarray, width
 # (phong: this process the raster pass first, image.bands_share, and, with the narrow
 # tile kernels, the vertex normals; lit_bands later, after the first image's kernels:
 # until it is cached, Phong images take the two passes; PERFORMANCE.md, cold8)
+def _pixel_helpers() -> list:
+    """(helper, signature) of small pixel helpers lit_tiles calls in a plain RGBA8 image
+    (empty tiles' fill, weights, interpolation, packing), with the argument types it
+    passes them (tests/test_phong_share.py). The ones it calls first (the background's
+    packing, tile rectangles, runs) it compiles itself: the halves balance so."""
+    from numba import types as t
+
+    from phong.pipeline import pixel as _pixel
+
+    f32, f64, i64 = t.float32, t.float64, t.int64
+    return [(_image._fill_rows, (t.uint32[:, ::1], i64, i64, i64, i64, i64, t.uint32)),
+            (_pixel.screen_weights, (f64,) * 6),
+            (_pixel.swapped_weights, (f64,) * 6 + (t.boolean,)), (_pixel.lerp3, (f32,) * 6),
+            (_pixel.unit3, (f32,) * 3), (_image._u8_bits, (f32,)), (_image._pack_unit, (f32,) * 4)]
+
+
+def _phong_own() -> list:
+    """This process's share of a cold Phong image: first lit_tiles' small pixel helpers,
+    which the helper's lit_tiles then loads from the cache (as it does _entry_edges),
+    then image.bands_share: the helper's half was the longer one (PERFORMANCE.md, cold10)."""
+    return _pixel_helpers() + _image.bands_share()
+
+
 _warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
-              own=_image.bands_share, later=[_image.lit_bands])
+              own=_phong_own, later=[_image.lit_bands])
 # Gouraud's helper also compiles the vertex normals, which this process needed last but
 # one: with one vertex kernel here, not two, the halves balance (PERFORMANCE.md, cold4)
 _warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,
