@@ -6,6 +6,10 @@ for which Numba's branch pruning compiles them without that code (a cold first i
 compiles less: docs/PERFORMANCE.md, cold7); True for any other frame. The plain
 specialization must give the general one's bits wherever it is chosen, the rule must
 choose it for exactly those frames, and a plain frame must compile only it.
+
+Likewise lit_tiles, lit_bands and shade_lanes take ``flags`` None for GL's default light
+model (lanes.model), whose specialization has no code for the other models: it must give
+the bits of the (4,) flags one, which every other model takes.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from phong.pipeline.light import lanes
 from phong.pipeline.light.lanes import _CONE, _LIGHT_COLS, _M, _MAT_COLS, light_table, plain
 from phong.pipeline.raster.core import CULL_MODES
 from phong.pipeline.resolve import image
+from phong.runtime.threads import ro
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -70,6 +75,28 @@ def _general_always():
 
 
 @contextlib.contextmanager
+def _flags_always():
+    """Every frame's per-pixel kernels take the light model's flags, never None."""
+    old = image.model, lanes.model
+    image.model = lanes.model = lambda flags: ro(np.asarray(flags, dtype=np.bool_))
+    try:
+        yield
+    finally:
+        image.model, lanes.model = old
+
+
+def test_model_is_none_only_for_the_default_light_model():
+    flags = lanes.model_flags
+    assert lanes.model(flags(LightModel())) is None
+    assert lanes.model(flags(LightModel(ambient=(0.5, 0.1, 0.1)))) is None
+    for other in (LightModel(local_viewer=True), LightModel(two_side=True),
+                  LightModel(separate_specular=True), LightModel(specular_model="phong")):
+        got = lanes.model(flags(other))
+        np.testing.assert_array_equal(got, flags(other))
+        assert got.dtype == np.bool_ and not got.flags.writeable
+
+
+@contextlib.contextmanager
 def _bands(on: bool | None):
     old = _renderer._BANDS
     _renderer._BANDS = on
@@ -100,6 +127,7 @@ frames = st.fixed_dictionaries({
     "two_side": st.booleans(),
     "local_viewer": st.booleans(),
     "specular_model": st.sampled_from(["blinn", "phong"]),
+    "separate": st.booleans(),
     "banded": st.sampled_from([None, False]),
     "read": st.sampled_from(["rgba8", "color"]),
 })
@@ -120,14 +148,16 @@ def _render(f: dict):
                 specular=(1.0, 1.0, 1.0, 1.0), shininess=f["shininess"]),
             back_material=back, camera=cam, shading=f["shading"], cull=f["cull"],
             light_model=LightModel(two_side=f["two_side"], local_viewer=f["local_viewer"],
-                                   specular_model=f["specular_model"]))
+                                   specular_model=f["specular_model"],
+                                   separate_specular=f.get("separate", False)))
         first = np.array(getattr(frame, f["read"]))
         return first, np.array(frame.rgba8), np.array(frame.depth)
 
 
 _EXAMPLE = dict(mesh="sphere", seed=0, eye=(0.3, 0.2, 3.0), shading="phong", cull="back",
                 lights=["point"], shininess=7.0, back_shininess=None, two_side=False,
-                local_viewer=False, specular_model="blinn", banded=None, read="rgba8")
+                local_viewer=False, specular_model="blinn", separate=False, banded=None,
+                read="rgba8")
 
 
 @settings(max_examples=60, deadline=None)
@@ -139,12 +169,20 @@ _EXAMPLE = dict(mesh="sphere", seed=0, eye=(0.3, 0.2, 3.0), shading="phong", cul
 @example(f=dict(_EXAMPLE, mesh="clipped", seed=5, cull="none"))
 @example(f=dict(_EXAMPLE, mesh="clipped", seed=5, cull="none", banded=False))
 @example(f=dict(_EXAMPLE, shading="gouraud", lights=["spot"], shininess=0.25))
+@example(f=dict(_EXAMPLE, mesh="clipped", seed=3, cull="none", two_side=True,
+                back_shininess=12.0, banded=False))
+@example(f=dict(_EXAMPLE, local_viewer=True, specular_model="phong", separate=True))
 def test_every_frame_gives_the_general_specializations_bits(f):
     """Frames of every mode (spot cones, pow exponents, non-integral shininess, clipped
-    triangles, shadings, paths): with the rule choosing the plain specialization where it
-    may, the same bits as with the general one everywhere."""
+    triangles, light models, shadings, paths): with the rules choosing the plain and
+    default-model specializations where they may, the same bits as with the general one
+    and the model's flags everywhere (and as with the flags alone)."""
     got = _render(f)
-    with _general_always():
+    with _general_always(), _flags_always():
+        want = _render(f)
+    for a, b in zip(got, want, strict=True):
+        np.testing.assert_array_equal(a, b)
+    with _flags_always():
         want = _render(f)
     for a, b in zip(got, want, strict=True):
         np.testing.assert_array_equal(a, b)
@@ -175,7 +213,7 @@ def test_shade_gives_the_general_specializations_bits(seed, n, lights, shininess
 
 _COMPILED = r"""
 import inspect, sys
-from phong.lighting import Light, Material
+from phong.lighting import Light, LightModel, Material
 from phong.mesh import uv_sphere_with_triangles
 from phong.pipeline import Camera, Renderer
 from phong.pipeline import renderer
@@ -183,12 +221,16 @@ from phong.pipeline.light import lanes
 from phong.pipeline.raster import _kernels
 from phong.pipeline.resolve import image
 
-def generals():
+def generals(arg="general", kernels=(lanes.shade_lanes, lanes._shade_kernel, image.lit_tiles,
+                                     image.lit_bands)):
     out = set()
-    for k in (lanes.shade_lanes, lanes._shade_kernel, image.lit_tiles, image.lit_bands):
-        i = list(inspect.signature(k.py_func).parameters).index("general")
-        out |= {str(s[i]) for s in k.signatures}
+    for k in kernels:
+        i = list(inspect.signature(k.py_func).parameters).index(arg)
+        out |= {str(s[i]).split("(")[0] for s in k.signatures}
     return sorted(out)
+
+def models():
+    return generals("flags", (image.lit_tiles, image.lit_bands))
 
 m = uv_sphere_with_triangles(2000)
 kw = dict(camera=Camera.look_at(eye=(0.3, 0.2, 3.0)), cull="back")
@@ -200,10 +242,13 @@ for lights in ([Light.point((1, 2, 3))], [Light(position=(0.0, 1.0, 1.0, 0.0))])
     renderer._BANDS = False
     Renderer(64, 64).render(m, lights, Material(shininess=7), shading="phong", **kw).rgba8
     renderer._BANDS = None
-print("plain", generals(), len(_kernels._entry_setup.signatures))
+print("plain", generals(), len(_kernels._entry_setup.signatures), models())
 spot = [Light.spot((0.5, 1.0, 2.0), (-0.2, -0.4, -1.0), cutoff=30.0)]
 Renderer(64, 64).render(m, spot, Material(shininess=7), shading="phong", **kw).rgba8
 print("spot", generals())
+Renderer(64, 64).render(m, spot, Material(shininess=7), shading="phong",
+                        light_model=LightModel(local_viewer=True), **kw).rgba8
+print("model", models())
 """
 
 
@@ -214,8 +259,9 @@ def test_a_plain_frame_compiles_only_the_plain_specialization():
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"), PHONG_WARMUP="0")
     out = subprocess.run([sys.executable, "-c", _COMPILED], env=env, capture_output=True,
                          text=True, check=True).stdout.split("\n")
-    assert out[0] == "plain ['none'] 0", out
+    assert out[0] == "plain ['none'] 0 ['none']", out
     assert out[1] == "spot ['bool', 'none']", out
+    assert out[2] == "model ['none', 'readonly array']", out
 
 
 def test_the_helper_compiles_the_specialization_the_first_frame_takes(monkeypatch):
@@ -239,3 +285,11 @@ def test_the_helper_compiles_the_specialization_the_first_frame_takes(monkeypatc
         assert warmup.example_args(image.lit_bands)[-5] is want
         own = [fn for fn, _ in warmup._own_share("phong")]
         assert (_entry_setup in own) is general and own[-1] is image.raster_tiles
+    monkeypatch.setattr(warmup, "_general", False)
+    for other in (False, True):  # a light model not GL's default: its flags (4,) bool
+        monkeypatch.setattr(warmup, "_model", other)
+        for k, i in ((lanes.shade_lanes, -2), (image.lit_tiles, -6), (image.lit_bands, -6)):
+            flags = warmup.example_args(k)[i]
+            assert (flags is None) is not other
+            assert flags is None or (flags.shape == (4,) and flags.dtype == np.bool_)
+        assert warmup.example_args(lanes._shade_kernel)[8].shape == (4,)  # always flags

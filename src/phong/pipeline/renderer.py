@@ -341,11 +341,13 @@ class Renderer:
         projection = camera.projection_for(self.width, self.height)
         # cold cache: a helper process compiles the later kernels (a forward-shaded image's
         # when it will most likely be one: see _forward_pays), the lighting kernels' plain
-        # specialization unless this frame has a spot cone or a fractional shininess, the
-        # tile kernels' narrow one unless this frame likely needs the wide one
+        # specialization unless this frame has a spot cone or a fractional shininess (and
+        # GL's default light model's unless it has another), the tile kernels' narrow one
+        # unless this frame likely needs the wide one
         _warmup.start(f"{shading}_forward" if shading != "phong" and tex is None
                       and str(cull).lower() != "none" else shading,
                       general=lambda: _general_lighting(lights, material, back_material),
+                      model=lambda: _lanes.model(_lanes.model_flags(light_model)) is not None,
                       wide=lambda: _wide_boxes(mesh, modelview, projection, self.width,
                                                self.height))
         eye_lights = lights if lights_in_eye_space else self._last.eye_lights(lights, camera.view)

@@ -45,7 +45,7 @@ import numpy as np
 from phong.runtime import threads
 
 __all__ = ["start", "wait_for", "ready", "compile_helper_kernels", "example", "example_args", "share",
-           "empty", "lighting_general", "front_wide"]
+           "empty", "lighting_general", "lighting_flags", "front_wide"]
 
 _started = False
 # the helper's reports (one kernel name a line), unbuffered: wait_for selects on the pipe
@@ -56,6 +56,8 @@ _stop = None  # kills the helper
 _CHILD = "_PHONG_WARMUP_CHILD"  # set in the helper
 _GENERAL_ENV = "_PHONG_WARMUP_GENERAL"  # "1": a spawned helper's start(general=True)
 _general = False  # the lighting kernels' examples take their general specialization
+_MODEL_ENV = "_PHONG_WARMUP_MODEL"  # "1": a spawned helper's start(model=True)
+_model = False  # the per-pixel lighting kernels' examples take a light model's flags
 _WIDE_ENV = "_PHONG_WARMUP_WIDE"  # "1": a spawned helper's start(wide=True)
 _wide = False  # the tile kernels' examples take their wide specialization
 _pending: set[str] = set()  # helper kernels not reported compiled yet
@@ -91,6 +93,13 @@ def lighting_general():
     specialization a common first frame uses), or True when :func:`start` was told the
     first frame is not plain."""
     return True if _general else None
+
+
+def lighting_flags():
+    """The per-pixel lighting kernels' ``flags`` argument in their examples: None (GL's
+    default light model, phong.pipeline.light.lanes.model), or read-only (4,) bool flags
+    when :func:`start` was told the first frame's light model is another."""
+    return empty(4, dtype=np.bool_) if _model else None
 
 
 def front_wide():
@@ -154,15 +163,16 @@ def _cold(kernels) -> bool:
     return False
 
 
-def start(work: str = "fragments", general=None, wide=None) -> None:
+def start(work: str = "fragments", general=None, wide=None, model=None) -> None:
     """Launch the helper process (once per process) for ``work`` (one of WORKS) if its
     kernels are not cached. general(): called only then, True when the first frame is
     not plain (a spot cone, a fractional shininess: phong.pipeline.light.lanes.plain),
     so that the helper compiles the lighting kernels' general specialization (see
     :func:`lighting_general`). wide(): likewise, True when the first frame likely has a
     clipped triangle or a box SMALL pixels wide (the tile kernels' wide specialization,
-    :func:`front_wide`); without it, the narrow one is expected."""
-    global _started, _reports, _stop, _general, _wide
+    :func:`front_wide`); without it, the narrow one is expected. model(): likewise, True
+    when the first frame's light model is not GL's default (:func:`lighting_flags`)."""
+    global _started, _reports, _stop, _general, _wide, _model
     if _started:
         return
     _started = True
@@ -176,6 +186,7 @@ def start(work: str = "fragments", general=None, wide=None) -> None:
             return
         _general = bool(general is not None and general())
         _wide = bool(wide is not None and wide())
+        _model = bool(model is not None and model())
         # fork when no other thread could hold a lock the child needs: the child starts
         # compiling at once, NumPy, Numba and phong imported and Numba's CPU target set up,
         # sooner than a new interpreter would (PERFORMANCE.md, warmup)
@@ -184,13 +195,13 @@ def start(work: str = "fragments", general=None, wide=None) -> None:
         _pending.update(_name(k) for k in kernels)
     except Exception:  # pragma: no cover - warming up is an optimisation only
         _pending.clear()
-        _general = _wide = False
+        _general = _wide = _model = False
         _restore_gc()
         return
     try:  # this process's share matches the helper's (then examples are plain again here)
         own = _own_share(work)
     finally:
-        _general = _wide = False
+        _general = _wide = _model = False
     for fn, sig in own:
         fn.compile(sig)
 
@@ -285,6 +296,7 @@ def _report_reader(fd: int):
 def _spawn(work: str):
     """The helper as a new interpreter running :func:`main`: (its stdout, its kill)."""
     env = dict(os.environ, **{_CHILD: "1", _GENERAL_ENV: "1" if _general else "0",
+                              _MODEL_ENV: "1" if _model else "0",
                               _WIDE_ENV: "1" if _wide else "0"})
     # this very phong package (and so the same cache entries), wherever it lives
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -378,8 +390,9 @@ def main(work: str = "fragments", module: str = "phong.pipeline.renderer") -> No
     # Numba's compiler makes ~200k short-lived cyclic objects; in a process that exits
     # when done, collecting them (mostly generation 2) is wasted work
     gc.disable()
-    global _general, _wide
+    global _general, _wide, _model
     _general = os.environ.get(_GENERAL_ENV) == "1"
+    _model = os.environ.get(_MODEL_ENV) == "1"
     _wide = os.environ.get(_WIDE_ENV) == "1"
     importlib.import_module(module)
     compile_helper_kernels(lambda k: _write_report(sys.stdout, k), work)

@@ -521,20 +521,23 @@ def _specular_rows(B, K, pw):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
-def shade_lanes(B, K, lights, a_s, local_viewer, blinn, general):
+def shade_lanes(B, K, lights, a_s, flags, general):
     """GL 2.1 §2.14.1 at the K points of batch B (P, n, material rows; see above): the
     unclamped sums into its acc rows. Every kernel that lights anything (per vertex, per
     triangle, per pixel) calls this.
 
-    lights: the (L, _LIGHT_COLS) table; a_s: the global ambient; local_viewer: V = −P/|P|,
-    else (0, 0, 1); blinn: n ⊙ H, else textbook Phong's R ⊙ V. general: None when no
-    light has a spot cone and every shininess is integral (:func:`plain`), which Numba's
-    branch pruning turns into a specialization without cones and libm's pow (a common
-    first image compiles less: PERFORMANCE.md, cold7); else True.
+    lights: the (L, _LIGHT_COLS) table; a_s: the global ambient; flags: model_flags'
+    (flags[0], local viewer: V = −P/|P|, else (0, 0, 1); flags[3], Blinn: n ⊙ H, else
+    textbook Phong's R ⊙ V), or None for GL's default light model (:func:`model`: the
+    specialization without the local viewer and R ⊙ V). general: None when no light has
+    a spot cone and every shininess is integral (:func:`plain`), which Numba's branch
+    pruning turns into a specialization without cones and libm's pow (a common first
+    image compiles less: PERFORMANCE.md, cold7); else True.
     """
     K = np.uint64(K)
     zero, inf = like(B, 0.0), like(B, math.inf)
-    if local_viewer:  # reference: VP_e = unit(−V), or (0, 0, 1)
+    blinn = flags is None or flags[3]
+    if flags is not None and flags[0]:  # reference: VP_e = unit(−V), or (0, 0, 1)
         for u in range(K):
             B[at(_T_V, u)], B[at(_T_V + 1, u)], B[at(_T_V + 2, u)] = _normalize3(
                 -B[at(_P, u)], -B[at(_P + 1, u)], -B[at(_P + 2, u)])
@@ -570,11 +573,13 @@ def shade_lanes(B, K, lights, a_s, local_viewer, blinn, general):
             h = math.sqrt(Hx * Hx + Hy * Hy + Hz * Hz)
             n_dot_H = smax(nx * Hx + ny * Hy + nz * Hz, zero)
             blinn_s = n_dot_H / h if (h > zero) & (h < inf) else zero
-            # textbook Phong: R ⊙ V with R = 2(n·L)n − L
-            Rx, Ry, Rz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, False)
-            phong_s = smax(Rx * Vx + Ry * Vy + Rz * Vz, zero)
             B[at(_T_NL, u)] = n_dot_L
-            B[at(_T_NH, u)] = blinn_s if blinn else phong_s
+            if flags is None:  # (Blinn)
+                B[at(_T_NH, u)] = blinn_s
+            else:  # textbook Phong: R ⊙ V with R = 2(n·L)n − L
+                Rx, Ry, Rz = _specular_vector(Lx, Ly, Lz, nx, ny, nz, Vx, Vy, Vz, False)
+                phong_s = smax(Rx * Vx + Ry * Vy + Rz * Vz, zero)
+                B[at(_T_NH, u)] = blinn_s if blinn else phong_s
         if general is None:  # integral (plain)
             _specular_rows(B, K, _power_int)
         elif integral:  # power_k, which vectorises
@@ -605,7 +610,8 @@ def _shade_lanes_example():
     """shade_lanes' arguments as lit_tiles calls it: float32 tables, a uint64 batch size."""
     table = warmup.empty(0, _LIGHT_COLS, dtype=PIXEL_PRECISION)
     return (np.empty(_LANE_ROWS * LANE_MAX, table.dtype), np.uint64(0), table,
-            warmup.empty(4, dtype=PIXEL_PRECISION), False, False, warmup.lighting_general())
+            warmup.empty(4, dtype=PIXEL_PRECISION), warmup.lighting_flags(),
+            warmup.lighting_general())
 
 
 def plain(lights, *materials):
@@ -663,7 +669,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
     """shade_lanes at points start..stop-1, LANE_MAX at a time. out: (7, N, 4) color, primary,
     secondary, ambient, diffuse, specular, emission — or (3, N, 4) without the terms.
     flags: local_viewer, two_side, separate, blinn; general: shade_lanes' (see plain)."""
-    local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
+    two_side, separate = flags[1], flags[2]
     terms = out.shape[0] == 7
     B = lane_buffer(lights)
     for i0 in range(start, stop, LANE_MAX):
@@ -674,7 +680,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
             B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = n[i, 0], n[i, 1], n[i, 2]
             # per-point materials: row i; uniform: row 0
             orient_lanes(B, u, two_side and back_facing[i], front, back, i * mat_stride)
-        shade_lanes(B, np.uint64(K), lights, a_s, local_viewer, blinn, general)
+        shade_lanes(B, np.uint64(K), lights, a_s, flags, general)
         for u in range(K):
             i = i0 + u
             for c in range(3):
@@ -888,6 +894,19 @@ def model_flags(model: LightModel) -> np.ndarray:
     """(4,) bool: local_viewer, two_side, separate specular, Blinn (else textbook Phong)."""
     return np.array([model.local_viewer, model.two_side, model.separate_specular,
                      model.specular_model == "blinn"], dtype=np.bool_)
+
+
+_DEFAULT_FLAGS = (False, False, False, True)  # GL's initial light model, Blinn
+
+
+def model(flags):
+    """shade_lanes' and lit_tiles' flags argument for model_flags' ``flags``: None for
+    GL's default light model (infinite viewer, one-sided, one colour, Blinn), whose
+    specialization Numba's branch pruning compiles without the other models' code;
+    else ``flags`` read-only (the same bits either way)."""
+    if tuple(bool(f) for f in flags) == _DEFAULT_FLAGS:
+        return None
+    return ro(np.ascontiguousarray(flags, dtype=np.bool_))
 
 
 def uniform_tables(lights: Sequence[Light], material: Material, model: LightModel,

@@ -39,6 +39,8 @@ from phong.pipeline.light.lanes import (
     _A_DIF,
     _A_EMI,
     _A_SPE,
+    _LANE_ROWS,
+    _MAT,
     _MAT_COLS,
     _N,
     _P,
@@ -46,7 +48,7 @@ from phong.pipeline.light.lanes import (
     PIXEL_PRECISION,
     at,
     color_channel,
-    lane_buffer,
+    model,
     orient_lanes,
     plain,
     shade_lanes,
@@ -233,12 +235,6 @@ def _fill_rows_f(out_color, x0, x1, y0, y1, W, c0, c1, c2, c3):
     for j in range(y0, y1):
         for i in range(j * W + x0, j * W + x1):
             out_color[i, 0], out_color[i, 1], out_color[i, 2], out_color[i, 3] = c0, c1, c2, c3
-
-
-@njit(cache=True, inline="always")
-def _xyz(a, row):
-    """a[row, 0:3] as a tuple."""
-    return a[row, 0], a[row, 1], a[row, 2]
 
 
 @njit(cache=True, inline="always")
@@ -505,21 +501,26 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     :func:`phong.lighting.shade_lanes` lights the batch, the lights in the outer loop, and
     a last pass per row clamps and packs. Lanes of background pixels are lit too (garbage
     in; the pack reads vis, not the lanes, to tell them). flags: local_viewer, two_side,
-    separate, blinn. general: None for a plain image (:func:`plain`: no clipped
-    triangle, no spot cone, integral shininess), whose specialization has no code for
-    those (PERFORMANCE.md, cold7); else True.
+    separate, blinn, or None for GL's default light model (lanes.model: that
+    specialization has no code for the others). general: None for a plain image
+    (:func:`plain`: no clipped triangle, no spot cone, integral shininess), whose
+    specialization has no code for those (PERFORMANCE.md, cold7); else True.
     """
-    local_viewer, two_side, separate, blinn = flags[0], flags[1], flags[2], flags[3]
+    two_side = flags is not None and flags[1]
+    separate = flags is not None and flags[2]
     tab = empty((smax(max_entries, 1), ENTRY_COLS), np.float64)
     done = empty(smax(max_entries, 1), np.bool_)
-    B = lane_buffer(lights)  # rows of LANE_MAX lanes: tile rows and a run's overrun
+    # rows of LANE_MAX lanes: tile rows and a run's overrun (lane_buffer's, written out
+    # here as the other small helpers below: each inlined call is compiled again)
+    B = empty(_LANE_ROWS * LANE_MAX, lights.dtype)
     rowbuf = empty(ts, np.uint32)
     # the material table orient_lanes reads: row 0 front, row 1 back (row int(back))
     mats = empty((2, _MAT_COLS), B.dtype)
     for c in range(_MAT_COLS):  # (an array assignment would compile numba's error strings)
         mats[0, c], mats[1, c] = front_mat[c], back_mat[c]
-    for u in range(LANE_MAX):  # one-sided: every lane keeps the front material
-        orient_lanes(B, u, False, mats, mats, 0)
+    for u in range(LANE_MAX):  # one-sided: every lane keeps the front material (orient_lanes')
+        for c in range(_MAT_COLS):
+            B[at(_MAT + c, u)] = mats[0, c]
     bg0, bg1, bg2, bg3 = np.float32(bg[0]), np.float32(bg[1]), np.float32(bg[2]), np.float32(bg[3])
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
     # tile rows lit in one shade_lanes call, row r of a batch in lanes r·ts .. r·ts + ts − 1
@@ -567,8 +568,12 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                     e1r, e2r, a1, a2, fa, w0, w1, w2 = entry_row(tab, le, fj)
                     t = np.int64(tab[le, TRI])
                     i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
-                    P0, P1, P2 = _xyz(P_eye, i0), _xyz(P_eye, i1), _xyz(P_eye, i2)
-                    n0, n1, n2 = _xyz(N_eye, i0), _xyz(N_eye, i1), _xyz(N_eye, i2)
+                    P0 = P_eye[i0, 0], P_eye[i0, 1], P_eye[i0, 2]
+                    P1 = P_eye[i1, 0], P_eye[i1, 1], P_eye[i1, 2]
+                    P2 = P_eye[i2, 0], P_eye[i2, 1], P_eye[i2, 2]
+                    n0 = N_eye[i0, 0], N_eye[i0, 1], N_eye[i0, 2]
+                    n1 = N_eye[i1, 0], N_eye[i1, 1], N_eye[i1, 2]
+                    n2 = N_eye[i2, 0], N_eye[i2, 1], N_eye[i2, 2]
                     # (the unclipped loop below repeats this body on purpose: one loop for
                     # both, through pixel_weights with a permutation matrix, was slower)
                     if general is not None and tab[le, KIND] == KIND_CLIPPED:  # clipped:
@@ -600,7 +605,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                             B[at(_N, v)] = lerp3(b0, b1, b2, n0[0], n1[0], n2[0])  # (normalized below)
                             B[at(_N + 1, v)] = lerp3(b0, b1, b2, n0[1], n1[1], n2[1])
                             B[at(_N + 2, v)] = lerp3(b0, b1, b2, n0[2], n1[2], n2[2])
-                    if two_side:
+                    if flags is not None and two_side:
                         back = not front_facing[t]
                         for u in range(lo, hi):
                             orient_lanes(B, lane0 + u, back, mats, mats, np.int64(back))
@@ -610,7 +615,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 for u in range(k_end):
                     B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = unit3(
                         B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)])
-                shade_lanes(B, k_end, lights, a_s, local_viewer, blinn, general)
+                shade_lanes(B, k_end, lights, a_s, flags, general)
             for j in range(jb, jb_end):
                 rb = np.uint64(vbase + (j - y0) * ts)
                 lane0 = np.uint64((j - jb) * ts)
@@ -692,8 +697,8 @@ def _lit_tables_example():
     (a plain image's None unless the helper was told otherwise), bg."""
     lit, f32, r = PIXEL_PRECISION, np.float32, warmup.empty
     return (r(0, 3, dtype=f32), r(0, 3, dtype=f32), r(0, LIGHT_COLS, dtype=lit),
-            r(MAT_COLS, dtype=lit), r(MAT_COLS, dtype=lit), r(4, dtype=lit), r(4, dtype=np.bool_),
-            warmup.lighting_general(), r(4, dtype=f32))
+            r(MAT_COLS, dtype=lit), r(MAT_COLS, dtype=lit), r(4, dtype=lit),
+            warmup.lighting_flags(), warmup.lighting_general(), r(4, dtype=f32))
 
 
 def _lit_tiles_example():
@@ -863,7 +868,7 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
             vis.vis, vis.max_entries)
         run_parts(lit_tiles, [largs + (p,) + mesh + (
             P_eye, N_eye, _lit(ip.lights, copy=True), front, back, _lit(ip.a_s, copy=True),
-            ro(ip.flags), general, outs[0], out_color, None if out_rgba8 is None else outs[2],
+            model(ip.flags), general, outs[0], out_color, None if out_rgba8 is None else outs[2],
             0)
             for p in parts])
         return
@@ -896,7 +901,7 @@ def draw_bands(b, inputs: ImageInputs, depth: np.ndarray, out_rgba8: np.ndarray)
         ro(np.ascontiguousarray(ip.tris, dtype=np.int64)),
         ro(np.ascontiguousarray(ip.front_facing, dtype=np.bool_)),
         _f32(ip.P_eye, 3), _f32(ip.N_eye, 3), _lit(ip.lights), front, back, _lit(ip.a_s),
-        ro(ip.flags), general, ro(np.asarray(ip.background, np.float32)),
+        model(ip.flags), general, ro(np.asarray(ip.background, np.float32)),
         _packed(out_rgba8), np.zeros(1, np.int64), b.wide), threads)
 
 
