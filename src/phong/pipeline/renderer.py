@@ -1010,9 +1010,8 @@ def _wide_boxes(mesh: Mesh, modelview: np.ndarray, projection: np.ndarray, width
 # compile here when needed: this process would otherwise wait for the helper's last one.)
 
 # (phong: this process the raster pass first, image.bands_share, and, with the narrow
-# tile kernels, the vertex normals; the helper lit_tiles with its per-entry edges, and
-# lit_bands later, after the first image's kernels: until it is cached, Phong images
-# take the two passes; PERFORMANCE.md, cold8 and cold11)
+# tile kernels, the vertex normals; lit_bands later, after the first image's kernels:
+# until it is cached, Phong images take the two passes; PERFORMANCE.md, cold8)
 _warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
               own=_image.bands_share, later=[_image.lit_bands])
 # Gouraud's helper also compiles the vertex normals, which this process needed last but

@@ -742,14 +742,13 @@ def _entry_share(general: bool) -> list:
 
 def bands_share() -> list:
     """For a cold Phong image, what this process compiles first while the helper compiles
-    shade_lanes, lit_tiles and later lit_bands: for a helper compiling the general
-    lighting kernels, lit_tiles' per-entry edges and setup (_entry_share, which the
-    helper's lit_tiles then finds cached; the plain lit_tiles compiles its edges itself),
-    then raster_tiles with the argument types lit_bands gives it (the two passes'
-    visibility pass gives the same: the first image's), which the helper then finds
-    cached when it compiles lit_bands (the split that balances the two processes with
-    the plain lighting, default-model and narrow tile kernels: PERFORMANCE.md, cold7,
-    cold8 and cold11)."""
+    shade_lanes, lit_tiles and later lit_bands: lit_tiles' per-entry edges (which the
+    helper's lit_tiles then finds cached; for a helper compiling the general lighting
+    kernels, the per-entry setup too: _entry_share), then raster_tiles with the argument
+    types lit_bands gives it (the two passes' visibility pass gives the same: the first
+    image's), which the helper then finds cached when it compiles lit_bands (the split
+    that balances the two processes with the plain lighting and narrow tile kernels:
+    PERFORMANCE.md, cold7 and cold8)."""
     from numba import typeof, types
 
     a = [typeof(v) for v in _lit_bands_example()]
@@ -757,8 +756,7 @@ def bands_share() -> list:
     (stris, verts, _, _, tile_start, items, region, ts, ntx, W, _, depth, func, write, zlo,
      zhi, clear, tiles, tile_count) = a[:19]
     vis = types.int32[::1]
-    general = warmup.lighting_general() is not None
-    entries = _entry_share(general) if general else []
+    entries = _entry_share(warmup.lighting_general() is not None)
     return entries + [(raster_tiles, (
         stris, verts, tile_start, items, region, ts, ntx, W, depth, vis, func, write, zlo,
         zhi, clear, tiles, tile_count, tiles, i64, a[-1]))]
