@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from phong.pipeline.pixel import swapped_weights, to_u8
+from phong.pipeline.pixel import swapped_weights
 from phong.pipeline.raster._kernels import (
     BAND_MAX,
     FIX,
@@ -34,14 +34,12 @@ from phong.pipeline.resolve.image import (
     PER_TRIANGLE,
     ImageInputs,
     _all_tiles,
-    _fill_rows,
     _lerp_d,
-    _pack,
     _pack_unit,
     _packed,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import empty, fetch_add, smax, smin
+from phong.runtime.jit import empty, fetch_add, kernel, smax, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
 __all__ = ["forward_tiles", "draw"]
@@ -66,7 +64,7 @@ def _forward_setup(s, tris, verts, x0, x1, y0, y1):
             za, zx, zy, jlo, jhi, ilo, ihi)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, depth, func,
                   write, zlo, zhi, clear, tiles, mode, front_facing, attr, flags, bg, out32,
                   grab, wide):
@@ -82,7 +80,12 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
     flat = mode == PER_TRIANGLE
     two_side = (not flat) and flags[1]
     V = np.int64(attr.shape[0] // 2) if two_side else np.int64(0)
-    bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
+    # to_u8 of each channel, packed (pixel.to_u8, image._pack): the clamp as smax / smin
+    # (clamp01's selects, NaN kept) and _pack_unit, which the lanes compile anyway, so
+    # that this constant compiles no helper of its own (PERFORMANCE.md, cold10)
+    zero, one = np.float32(0.0), np.float32(1.0)
+    bg32 = _pack_unit(smin(smax(bg[0], zero), one), smin(smax(bg[1], zero), one),
+                      smin(smax(bg[2], zero), one), smin(smax(bg[3], zero), one))
     # LANES of padding: the last block of a span may run past the tile's last pixel
     ldepth = empty(ts * ts + LANES, np.float32)
     lrgba = empty(ts * ts + LANES, np.uint32)
@@ -113,7 +116,12 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
                         dst = np.uint64((j - row0) * stride + x0)
                         for u in range(np.uint64(x1 - x0)):
                             dbuf[dst + u] = zclear
-                _fill_rows(out32, x0, x1, y0, y1, H, bg32)
+                # (image._fill_rows written out: a Gouraud renderer then compiles no
+                # helper for it, PERFORMANCE.md, cold10)
+                for j in range(y0, y1):
+                    row8 = np.uint64(H - 1 - j)
+                    for u in range(np.uint64(x0), np.uint64(x1)):
+                        out32[row8, u] = bg32
                 continue
             for p in range(ts * ts):
                 lrgba[p] = bg32
