@@ -38,7 +38,7 @@ from numba.extending import intrinsic
 
 from phong.pipeline.pixel import clamp01
 from phong.runtime import warmup
-from phong.runtime.jit import empty, helper, like, smax, smin, tiny
+from phong.runtime.jit import empty, helper, kernel, like, smax, smin, tiny
 from phong.runtime.layout import Layout
 from phong.runtime.threads import ro, run_parts, shares
 
@@ -520,7 +520,7 @@ def _specular_rows(B, K, pw):
         B[at(_T_SPEC, u)] = f if B[at(_T_NL, u)] > zero else zero
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def shade_lanes(B, K, lights, a_s, flags, general):
     """GL 2.1 §2.14.1 at the K points of batch B (P, n, material rows; see above): the
     unclamped sums into its acc rows. Every kernel that lights anything (per vertex, per
@@ -663,7 +663,7 @@ def color_channel(a, d, s, e, separate):
     return t, t, like(t, 0.0)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags, general, out,
                   start, stop):
     """shade_lanes at points start..stop-1, LANE_MAX at a time. out: (7, N, 4) color, primary,

@@ -82,7 +82,7 @@ from phong.pipeline.raster.tables import (
     TRI,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import empty, fetch_add, helper, smax, smin
+from phong.runtime.jit import empty, fetch_add, helper, kernel, smax, smin
 from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared, shares
 
 __all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visible", "drawn"]
@@ -485,7 +485,7 @@ warmup.example(packed_tiles, lambda: (
     warmup.empty(0, dtype=np.bool_, readonly=False), warmup.empty(1, dtype=np.int64, readonly=False)))
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
               vis, max_entries, tiles, tris, front_facing, P_eye, N_eye, lights, front_mat,
               back_mat, a_s, flags, general, bg, out_color, out32, vis_k0):
@@ -653,7 +653,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                         out_color[q0 + u, 3] = np.float32(a) if drawn else bg3
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def lit_bands(stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H, depth,
               func, write, zlo, zhi, clear, tiles, tile_count, T, V, max_entries, tris,
               front_facing, P_eye, N_eye, lights, front_mat, back_mat, a_s, flags, general, bg,
