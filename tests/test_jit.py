@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
 
-from phong.runtime.jit import empty, like, smax, smin, tiny
+from phong.runtime.jit import empty, f32_bits, f32_of_bits, like, smax, smin, tiny
 
 
 @njit(cache=False)
@@ -99,3 +99,24 @@ def test_empty_gives_the_arrays_np_empty_gives():
         for f in (_empties, _numpy_empties):
             with pytest.raises(ValueError, match="negative dimensions not allowed"):
                 f(n, np.zeros(1))
+
+
+@njit(cache=False)
+def _bits(x, u, back):
+    for k in range(x.shape[0]):
+        u[k] = f32_bits(x[k])
+        back[k] = f32_of_bits(u[k])
+
+
+def test_f32_bits_are_the_ieee_fields():
+    """f32_bits is the float32's bit pattern as a non-negative int64 (NumPy's view) and
+    f32_of_bits gives the float back, NaN payloads and signed zeros included."""
+    u32 = np.concatenate([np.uint32([0, 0x80000000, 0x7F800000, 0xFF800000, 0x7FC00001,
+                                     0xFFFFFFFF, 1, 0x3F800000]),
+                          np.random.default_rng(5).integers(0, 1 << 32, 5000, dtype=np.uint32)])
+    x = u32.view(np.float32)
+    u = np.empty(x.size, np.int64)
+    back = np.empty(x.size, np.float32)
+    _bits(x, u, back)
+    np.testing.assert_array_equal(u, u32.astype(np.int64))
+    np.testing.assert_array_equal(back.view(np.uint32), u32)

@@ -50,6 +50,32 @@ def test_lane_lerp_is_lerp8_of_each_channel():
 
 
 @njit(cache=False)
+def _exponents(x, out_e, out_m):
+    for k in range(x.shape[0]):
+        e, m = tx._exponent_s(x[k])
+        e0, m0 = fr._exponent(x[k])
+        out_e[k, 0], out_e[k, 1] = e, e0
+        out_m[k, 0], out_m[k, 1] = m, m0
+
+
+def test_exponent_from_bits_is_frexps():
+    """_exponent_s (the float32's bit fields) gives fragment._exponent's (math.frexp)
+    exponent and mantissa for every exponent field, subnormals and the largest finite."""
+    be = np.repeat(np.arange(0, 255, dtype=np.uint32), 200)
+    mant = RNG.integers(0, 1 << 23, be.size, dtype=np.uint32)
+    mant[::200] = 0
+    mant[1::200] = (1 << 23) - 1
+    bits = np.concatenate([(be << 23) | mant, np.uint32([1, 2, 3, 0x7F7FFFFF])])
+    x = bits.view(np.float32)
+    x = x[x > 0]
+    e = np.empty((x.size, 2), np.int64)
+    m = np.empty((x.size, 2), np.float32)
+    _exponents(x, e, m)
+    np.testing.assert_array_equal(e[:, 0], e[:, 1])
+    np.testing.assert_array_equal(m[:, 0].view(np.uint32), m[:, 1].view(np.uint32))
+
+
+@njit(cache=False)
 def _lod_both(tops, tenv, rho2, out):
     mip, last, eq, adj = tops[fr.T_MIP], tops[fr.T_LAST], tops[fr.T_EQ], tops[fr.T_ADJ]
     magf, minf = tops[fr.T_FILTER], tops[fr.T_MINF]

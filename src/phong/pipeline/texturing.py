@@ -29,6 +29,7 @@ import numpy as np
 from numba import njit
 
 from phong.pipeline.fragment import (
+    _GRAB_TILES,
     E_BIAS,
     E_MAXLOD,
     E_MINLOD,
@@ -57,6 +58,7 @@ from phong.pipeline.fragment import (
     T_WRAP_T,
     TAB_COLS,
     TAB_PL,
+    TAB_XY,
     FragmentState,
     Texture2D,
     _aos,
@@ -81,7 +83,13 @@ from phong.pipeline.fragment import (
     v_decal,
 )
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
-from phong.pipeline.raster._kernels import _entry_setup, _tile_rect, entry_map, entry_row
+from phong.pipeline.raster._kernels import (
+    _entry_edges,
+    _entry_setup,
+    _tile_rect,
+    entry_map,
+    entry_row,
+)
 from phong.pipeline.raster.core import TILE, Visibility
 from phong.pipeline.raster.tables import (
     AREA2,
@@ -92,11 +100,16 @@ from phong.pipeline.raster.tables import (
     E2_B,
     E2_C,
     INV_W,
+    KIND,
+    KIND_CLIPPED,
+    KIND_IDENTITY,
     TRI,
+    V_XW,
+    V_YW,
     VMAP,
 )
-from phong.runtime.jit import smax, smin
-from phong.runtime.threads import interleave, n_threads, ro, run_parts
+from phong.runtime.jit import f32_bits, f32_of_bits, fetch_add, helper, smax, smin
+from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared
 
 __all__ = ["texels", "modulate", "halve_linear", "visible_ok", "shade_visible"]
 
@@ -296,6 +309,17 @@ def _plane_s(dx, dy, c, fi, fj):
 
 
 @njit(cache=True, inline="always")
+def _exponent_s(x):
+    """fragment._exponent of a positive float32 from its bit fields (no call): a normal
+    x = 1.f·2^(E − 127) gives (E − 127, 1.f); others (subnormal, inf, NaN) go to it."""
+    u = f32_bits(x)
+    be = (u >> 23) & 255
+    if be == 0 or be == 255:
+        return _exponent(x)
+    return be - 127, f32_of_bits((u & 0x7FFFFF) | 0x3F800000)
+
+
+@njit(cache=True, inline="always")
 def _lod_s(mip, last, eq, adj, magf, minf, minlod, bias, maxlod, rho2):
     """fragment._lod_levels on scalars (tops' T_MIP, T_LAST, T_EQ, T_ADJ, T_FILTER, T_MINF,
     tenv's E_MINLOD, E_BIAS, E_MAXLOD as float32): the same arithmetic, no array argument
@@ -311,12 +335,12 @@ def _lod_s(mip, last, eq, adj, magf, minf, minlod, bias, maxlod, rho2):
         positive = rho2 > one
         ipart = np.int64(-128)
         if rho2 > 0:
-            e, m = _exponent(rho2)
+            e, m = _exponent_s(rho2)
             ipart = (e + 1) >> 1
     else:
         lod = np.float32(-128.0)
         if rho2 > 0:
-            e, m = _exponent(rho2)
+            e, m = _exponent_s(rho2)
             lod = (np.float32(e) + (m - one)) * np.float32(0.5)
         if adj != 0:
             lod = lod + bias
@@ -386,10 +410,40 @@ def _st_quad_s(pq0, pq1, pq2, ps0, ps1, ps2, pt0, pt1, pt2, pw0, pw1, pw2, unit_
     return s0, t0, sx, tx, sy, ty
 
 
+
+@helper
+def _entry_tex(s, T, V, tris, verts, sweight, sorig, tab, le):
+    """The columns of tab[le] :func:`visible_tiles` reads that raster._kernels._entry_setup
+    and fragment._entry_xy write, the same values: one fixed-point setup (_entry_xy
+    repeats it) and no depth plane (a texturing pass after the depth test reads none)."""
+    a, b, c = _entry_edges(s, tris, verts, tab, le)
+    tab[le, TAB_XY], tab[le, TAB_XY + 1] = verts[a, V_XW], verts[a, V_YW]
+    tab[le, TAB_XY + 2], tab[le, TAB_XY + 3] = verts[b, V_XW], verts[b, V_YW]
+    tab[le, TAB_XY + 4], tab[le, TAB_XY + 5] = verts[c, V_XW], verts[c, V_YW]
+    if s < T:   # the vertex map: identity, or vertices 1 and 2 exchanged (_entry_setup)
+        swapped = tab[le, KIND] != KIND_IDENTITY
+        for q in range(VMAP, VMAP + 9):
+            tab[le, q] = 0.0
+        tab[le, VMAP] = 1.0
+        if swapped:
+            tab[le, VMAP + 5] = 1.0
+            tab[le, VMAP + 7] = 1.0
+        else:
+            tab[le, VMAP + 4] = 1.0
+            tab[le, VMAP + 8] = 1.0
+    else:
+        tab[le, TRI] = sorig[s - T]
+        tab[le, KIND] = KIND_CLIPPED
+        for q in range(3):
+            tab[le, VMAP + q] = sweight[a - V, q]
+            tab[le, VMAP + 3 + q] = sweight[b - V, q]
+            tab[le, VMAP + 6 + q] = sweight[c - V, q]
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W,
                   vis, max_entries, tiles, otris, front_facing, attr, back_offset, flat_vertex,
-                  fogmode, fp, fog, tex, tlev, tops, tenv, tcoord, color):
+                  fogmode, fp, fog, tex, tlev, tops, tenv, tcoord, color, grab):
     """color[p] ← the ordered path's colour of the fragment that won pixel p (texturing,
     colour sum, fog: ``fragment._shade_at``'s values bit for bit), for every won pixel of
     the listed tiles. Arguments as ``fragment.ordered_tiles`` (fogmode = ops[O_FOG]),
@@ -441,8 +495,17 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     rx = np.empty(ts, np.int64)
     rv = np.empty((11, ts), np.float32)   # r g b a, secondary r g b a, s t, fog factor
     rl = np.empty((4, ts), np.int64)      # level 0, level 1, mip weight, filter
-    for q in range(tiles.shape[0]):
+    nt = tiles.shape[0]
+    shared = grab.shape[0] > 0
+    q = qend = 0   # the tiles [q, qend) this thread has taken
+    for it in range(nt):   # one tile an iteration (this thread takes at most nt)
+        if q == qend:   # the next _GRAB_TILES from the shared counter, or all of them
+            q = fetch_add(grab, _GRAB_TILES) if shared else it
+            qend = smin(q + _GRAB_TILES, nt) if shared else nt
+            if q >= nt:
+                break
         k = tiles[q]
+        q += 1
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)
         e_start = tile_start[k]
         ne = tile_start[k + 1] - e_start
@@ -481,8 +544,7 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
                 if e != cur:  # the entry's constants, set up when it first wins a pixel
                     le = e - e_start
                     if not done[le]:
-                        _entry_setup(items[e], T, V, stris, verts, sweight, sorig, tab, le)
-                        _entry_xy(items[e], stris, verts, tab, le)
+                        _entry_tex(items[e], T, V, stris, verts, sweight, sorig, tab, le)
                         if lod:
                             t = np.int64(tab[le, TRI])
                             _entry_st_planes(tab, le, tcoord, otris[t, 0], otris[t, 1],
@@ -785,7 +847,11 @@ def shade_visible(vis: Visibility, color: np.ndarray, triangles: np.ndarray, att
     one = tops.shape[0] == 1 and (tops[0, T_ON] == 0 or (
         tops[0, T_DIM] == 2 and tops[0, T_WRAP_S] in (0, 4) and tops[0, T_WRAP_T] in (0, 4)
         and tops[0, T_WIDE] == 0))   # (a wide texture is filtered in float: §27)
-    run_parts(visible_tiles if one else visible_shade_tiles, [args + (p,) + rest for p in parts])
+    if one:   # the busy tiles taken a few at a time by each thread (threads.run_shared)
+        run_shared(visible_tiles, args + (busy,) + rest
+                   + (np.zeros(1 if len(parts) > 1 else 0, np.int64),), len(parts))
+    else:
+        run_parts(visible_shade_tiles, [args + (p,) + rest for p in parts])
 
 
 _NO_FLAT = ro(np.empty(0, np.int64))

@@ -11,7 +11,8 @@ from numba.core import cgutils
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "smin", "smax", "like", "tiny", "empty", "fetch_add"]
+__all__ = ["helper", "smin", "smax", "like", "tiny", "empty", "fetch_add", "f32_bits",
+           "f32_of_bits"]
 
 
 def helper(fn):
@@ -139,3 +140,29 @@ def fetch_add(typingctx, counter, value):
         return builder.atomic_rmw("add", ptr, v, "monotonic")
 
     return signature(types.int64, counter, value), codegen
+
+
+@intrinsic
+def f32_bits(typingctx, x):
+    """The IEEE 754 bits of a float32 as an int64 (0 ≤ value < 2^32): a bitcast in place,
+    no call (math.frexp is one, and the registers it clobbers are spilled around it)."""
+    if x != types.float32:
+        return None
+
+    def codegen(context, builder, sig, args):
+        return builder.zext(builder.bitcast(args[0], ir.IntType(32)), ir.IntType(64))
+
+    return signature(types.int64, x), codegen
+
+
+@intrinsic
+def f32_of_bits(typingctx, u):
+    """The float32 whose IEEE 754 bits are the low 32 of integer u (f32_bits' inverse)."""
+    if not isinstance(u, types.Integer):
+        return None
+
+    def codegen(context, builder, sig, args):
+        v = context.cast(builder, args[0], sig.args[0], types.int64)
+        return builder.bitcast(builder.trunc(v, ir.IntType(32)), ir.FloatType())
+
+    return signature(types.float32, u), codegen
