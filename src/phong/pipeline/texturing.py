@@ -410,7 +410,6 @@ def _st_quad_s(pq0, pq1, pq2, ps0, ps1, ps2, pt0, pt1, pt2, pw0, pw1, pw2, unit_
     return s0, t0, sx, tx, sy, ty
 
 
-
 @helper
 def _entry_tex(s, T, V, tris, verts, sweight, sorig, tab, le):
     """The columns of tab[le] :func:`visible_tiles` reads that raster._kernels._entry_setup
