@@ -172,6 +172,8 @@ _EXAMPLE = dict(mesh="sphere", seed=0, eye=(0.3, 0.2, 3.0), shading="phong", cul
 @example(f=dict(_EXAMPLE, mesh="clipped", seed=3, cull="none", two_side=True,
                 back_shininess=12.0, banded=False))
 @example(f=dict(_EXAMPLE, local_viewer=True, specular_model="phong", separate=True))
+@example(f=dict(_EXAMPLE, shading="gouraud"))
+@example(f=dict(_EXAMPLE, shading="flat", read="color", cull="none"))
 def test_every_frame_gives_the_general_specializations_bits(f):
     """Frames of every mode (spot cones, pow exponents, non-integral shininess, clipped
     triangles, light models, shadings, paths): with the rules choosing the plain and
@@ -211,6 +213,32 @@ def test_shade_gives_the_general_specializations_bits(seed, n, lights, shininess
         np.testing.assert_array_equal(getattr(got, k), getattr(want, k))
 
 
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(1, 200),
+       lights=st.lists(st.sampled_from(sorted(_LIGHTS)), min_size=1, max_size=3),
+       ambient=st.sampled_from([(0.2, 0.2, 0.2, 1.0), (0.5, 0.1, 0.3, 0.7)]),
+       back=st.booleans(), terms=st.booleans(),
+       precision=st.sampled_from([np.float32, np.float64]))
+def test_shade_with_the_default_model_gives_the_flags_bits(seed, n, lights, ambient, back,
+                                                            terms, precision):
+    """shade() with GL's default light model (any ambient) takes _shade_kernel's
+    flags=None specialization: the same bits as with the (4,) flags, back_facing and a
+    back material given or not (one-sided: both ignored)."""
+    rng = np.random.default_rng(seed)
+    P = rng.uniform(-3, 3, (n, 3))
+    N = rng.normal(size=(n, 3))
+    kw = dict(back_material=Material(diffuse=(0.1, 0.9, 0.2, 1.0), shininess=3.0),
+              back_facing=rng.random(n) < 0.5) if back else {}
+    args = (P, N, [_LIGHTS[k] for k in lights], Material(specular=(1, 1, 1, 1), shininess=7.0),
+            LightModel(ambient=ambient))
+    got = shade(*args, terms=terms, precision=precision, **kw)
+    with _flags_always():
+        want = shade(*args, terms=terms, precision=precision, **kw)
+    for k in ("color", "primary", "secondary") + (("ambient", "diffuse", "specular",
+                                                   "emission") if terms else ()):
+        np.testing.assert_array_equal(getattr(got, k), getattr(want, k))
+
+
 _COMPILED = r"""
 import inspect, sys
 from phong.lighting import Light, LightModel, Material
@@ -230,7 +258,8 @@ def generals(arg="general", kernels=(lanes.shade_lanes, lanes._shade_kernel, ima
     return sorted(out)
 
 def models():
-    return generals("flags", (image.lit_tiles, image.lit_bands))
+    return generals("flags", (lanes.shade_lanes, lanes._shade_kernel, image.lit_tiles,
+                              image.lit_bands))
 
 m = uv_sphere_with_triangles(2000)
 kw = dict(camera=Camera.look_at(eye=(0.3, 0.2, 3.0)), cull="back")
@@ -288,8 +317,8 @@ def test_the_helper_compiles_the_specialization_the_first_frame_takes(monkeypatc
     monkeypatch.setattr(warmup, "_general", False)
     for other in (False, True):  # a light model not GL's default: its flags (4,) bool
         monkeypatch.setattr(warmup, "_model", other)
-        for k, i in ((lanes.shade_lanes, -2), (image.lit_tiles, -6), (image.lit_bands, -6)):
+        for k, i in ((lanes.shade_lanes, -2), (lanes._shade_kernel, 8), (image.lit_tiles, -6),
+                     (image.lit_bands, -6)):
             flags = warmup.example_args(k)[i]
             assert (flags is None) is not other
             assert flags is None or (flags.shape == (4,) and flags.dtype == np.bool_)
-        assert warmup.example_args(lanes._shade_kernel)[8].shape == (4,)  # always flags

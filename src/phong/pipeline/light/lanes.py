@@ -668,8 +668,11 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
                   start, stop):
     """shade_lanes at points start..stop-1, LANE_MAX at a time. out: (7, N, 4) color, primary,
     secondary, ambient, diffuse, specular, emission — or (3, N, 4) without the terms.
-    flags: local_viewer, two_side, separate, blinn; general: shade_lanes' (see plain)."""
-    two_side, separate = flags[1], flags[2]
+    flags: local_viewer, two_side, separate, blinn, or None for GL's default light model
+    (see model: that specialization has no code for the others); general: shade_lanes'
+    (see plain)."""
+    two_side = flags is not None and flags[1]
+    separate = flags is not None and flags[2]
     terms = out.shape[0] == 7
     B = lane_buffer(lights)
     for i0 in range(start, stop, LANE_MAX):
@@ -679,7 +682,11 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
             B[at(_P, u)], B[at(_P + 1, u)], B[at(_P + 2, u)] = P[i, 0], P[i, 1], P[i, 2]
             B[at(_N, u)], B[at(_N + 1, u)], B[at(_N + 2, u)] = n[i, 0], n[i, 1], n[i, 2]
             # per-point materials: row i; uniform: row 0
-            orient_lanes(B, u, two_side and back_facing[i], front, back, i * mat_stride)
+            if flags is None:  # one-sided: orient_lanes' front row, written out
+                for c in range(_MAT_COLS):
+                    B[at(_MAT + c, u)] = front[i * mat_stride, c]
+            else:
+                orient_lanes(B, u, two_side and back_facing[i], front, back, i * mat_stride)
         shade_lanes(B, np.uint64(K), lights, a_s, flags, general)
         for u in range(K):
             i = i0 + u
@@ -688,7 +695,12 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
                 e = B[at(_A_EMI + c, u)]
                 if terms:
                     out[3, i, c], out[4, i, c], out[5, i, c], out[6, i, c] = a, d, s, e
-                out[0, i, c], out[1, i, c], out[2, i, c] = color_channel(a, d, s, e, separate)
+                if flags is None:  # one colour: color_channel's sum, clamped once
+                    t = clamp01(e + a + d + s)
+                    out[0, i, c] = out[1, i, c] = t
+                    out[2, i, c] = 0.0
+                else:
+                    out[0, i, c], out[1, i, c], out[2, i, c] = color_channel(a, d, s, e, separate)
             alpha = B[at(_A_ALPHA, u)]
             if terms:
                 for k in range(3, 7):
@@ -700,7 +712,7 @@ def _shade_kernel(P, n, lights, front, back, mat_stride, back_facing, a_s, flags
 warmup.example(_shade_kernel, lambda: (
     warmup.empty(0, 3), warmup.empty(0, 3), warmup.empty(0, _LIGHT_COLS),
     warmup.empty(1, _MAT_COLS), warmup.empty(1, _MAT_COLS), np.int64(0),
-    warmup.empty(0, dtype=np.bool_), warmup.empty(4), warmup.empty(4, dtype=np.bool_),
+    warmup.empty(0, dtype=np.bool_), warmup.empty(4), warmup.lighting_flags(),
     warmup.lighting_general(),
     warmup.empty(3, 0, 4, dtype=np.float32, readonly=False), 0, 0))
 
@@ -909,6 +921,11 @@ def model(flags):
     return ro(np.ascontiguousarray(flags, dtype=np.bool_))
 
 
+def _model_arg(flags):
+    """model(flags), for shade(), whose ``model`` argument hides the function."""
+    return model(flags)
+
+
 def uniform_tables(lights: Sequence[Light], material: Material, model: LightModel,
                    back_material: Material | None = None):
     """What shade_lanes takes for one material everywhere: (light table, front and back
@@ -975,7 +992,7 @@ def shade(
         raise ValueError(f"out must be a writeable C-contiguous float32 {shape} array")
     # inputs as read-only views: one compiled specialization of the kernel
     args = (ro(P), ro(n), ro(table), ro(front), ro(back), np.int64(front.shape[0] > 1), ro(bf),
-            ro(np.ascontiguousarray(model.ambient, dtype=precision)), ro(flags),
+            ro(np.ascontiguousarray(model.ambient, dtype=precision)), _model_arg(flags),
             plain(table, front, back), out)
     # Points are independent: split them over threads (the kernel releases the GIL).
     parts = shares(N, _PARALLEL_MIN)
