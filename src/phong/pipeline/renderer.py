@@ -1047,8 +1047,8 @@ _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
 # end and the vertex lighting, in the order the render calls them (PERFORMANCE.md, fwd10k)
 _front = [_clip.transform_vertices, _raster_kernels.setup_triangles,
           _raster_kernels.bin_triangles]
-# (Gouraud's: this process, besides forward_tiles, the scatter of the lit vertices'
-# colours, its last kernel, compiled first:
+# (Gouraud's: this process, besides forward_tiles, the drawn-vertex marks and the scatter
+# of the lit vertices' colours, its last kernel, compiled first:
 # with the narrow forward_tiles and fewer collections here, the halves balance so,
 # PERFORMANCE.md, cold8)
 
@@ -1063,11 +1063,10 @@ def _gouraud_forward_own() -> list:
     return _forward.own_share() + [scatter]
 
 
-# (the helper also the drawn-vertex marks and the vertex normals, which this process
-# compiled last: with the default light model's smaller _shade_kernel, the helper's half
-# had become the shorter, PERFORMANCE.md, cold12)
-_warmup.share("gouraud_forward", __name__, _front + [_image.mark_drawn, _vertex._normals,
-                                                     _lanes._shade_kernel],
+# (the helper also the vertex normals, which this process called last: with the default
+# light model's smaller _shade_kernel, the helper's half had become the shorter,
+# PERFORMANCE.md, cold12)
+_warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
               own=_gouraud_forward_own)
 _warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
