@@ -77,12 +77,12 @@ def _general_always():
 @contextlib.contextmanager
 def _flags_always():
     """Every frame's per-pixel kernels take the light model's flags, never None."""
-    old = image.model, lanes.model
-    image.model = lanes.model = lambda flags: ro(np.asarray(flags, dtype=np.bool_))
+    old = image.model, lanes.model, lanes._model
+    image.model = lanes.model = lanes._model = lambda flags: ro(np.asarray(flags, dtype=np.bool_))
     try:
         yield
     finally:
-        image.model, lanes.model = old
+        image.model, lanes.model, lanes._model = old
 
 
 def test_model_is_none_only_for_the_default_light_model():

@@ -921,9 +921,7 @@ def model(flags):
     return ro(np.ascontiguousarray(flags, dtype=np.bool_))
 
 
-def _model_arg(flags):
-    """model(flags), for shade(), whose ``model`` argument hides the function."""
-    return model(flags)
+_model = model  # (for shade(), whose ``model`` argument hides the function)
 
 
 def uniform_tables(lights: Sequence[Light], material: Material, model: LightModel,
@@ -992,7 +990,7 @@ def shade(
         raise ValueError(f"out must be a writeable C-contiguous float32 {shape} array")
     # inputs as read-only views: one compiled specialization of the kernel
     args = (ro(P), ro(n), ro(table), ro(front), ro(back), np.int64(front.shape[0] > 1), ro(bf),
-            ro(np.ascontiguousarray(model.ambient, dtype=precision)), _model_arg(flags),
+            ro(np.ascontiguousarray(model.ambient, dtype=precision)), _model(flags),
             plain(table, front, back), out)
     # Points are independent: split them over threads (the kernel releases the GIL).
     parts = shares(N, _PARALLEL_MIN)
