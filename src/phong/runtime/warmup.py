@@ -44,7 +44,8 @@ import numpy as np
 
 from phong.runtime import threads
 
-__all__ = ["start", "wait_for", "ready", "compile_helper_kernels", "example", "example_args", "share",
+__all__ = ["start", "wait_for", "ready", "compile_helper_kernels", "example", "example_args",
+           "example_types", "share",
            "empty", "lighting_general", "lighting_flags", "front_wide"]
 
 _started = False
@@ -76,7 +77,8 @@ def _name(kernel) -> str:
 WORKS = ("gouraud", "flat", "phong", "fragments", "gouraud_forward", "flat_forward")
 
 _examples: dict[str, tuple] = {}  # kernel name -> (kernel, example-arguments factory)
-_shares: dict[str, tuple] = {}  # work -> (declaring module, [kernels], own-share factory)
+# work -> (declaring module, [kernels], own-share factory, helper's first-share factory)
+_shares: dict[str, tuple] = {}
 _later: set[str] = set()  # kernels no first image waits for (share's later)
 
 
@@ -117,16 +119,26 @@ def example_args(kernel) -> tuple:
         raise ValueError(f"no example arguments are declared for {_name(kernel)}") from None
 
 
-def share(work: str, module: str, kernels, own=None, later=()) -> None:
+def example_types(kernel) -> tuple:
+    """The Numba types of ``kernel``'s example arguments: the signature a share's
+    (function, signature) pair compiles it with, as a render calls it."""
+    from numba import typeof
+
+    return tuple(typeof(a) for a in example_args(kernel))
+
+
+def share(work: str, module: str, kernels, own=None, later=(), first=None) -> None:
     """Declare the helper's share of ``work`` (one of WORKS): ``kernels`` in the order the
     render first calls them, by the module ``module`` that imports them all (the helper of
     a new interpreter imports it by name); own(): (function, signature) pairs this process
     compiles first, meanwhile (see _own_share); ``later``: kernels the first image does
     not wait for (the render asks :func:`ready`), compiled after the others at the lowest
-    priority, so that they take no CPU the first image could use."""
+    priority, so that they take no CPU the first image could use; first(): (function,
+    signature) pairs the helper compiles before its kernels, for a kernel of this
+    process's share to find in the cache (see _first_share)."""
     if work not in WORKS:
         raise ValueError(f"work must be one of {', '.join(WORKS)}; got {work!r}")
-    _shares[work] = (module, list(kernels) + list(later), own)
+    _shares[work] = (module, list(kernels) + list(later), own, first)
     _later.update(_name(k) for k in later)
 
 
@@ -149,6 +161,14 @@ def _own_share(work: str) -> list:
     its first kernel (declared with the work's share)."""
     own = _shares[work][2] if work in _shares else None
     return [] if own is None else list(own())
+
+
+def _first_share(work: str) -> list:
+    """(function, signature) pairs the helper compiles before its kernels: callees of a
+    kernel of this process's share, which that kernel then loads from the cache (declared
+    with the work's share)."""
+    first = _shares[work][3] if work in _shares else None
+    return [] if first is None else list(first())
 
 
 def _cold(kernels) -> bool:
@@ -362,7 +382,9 @@ def ready(kernel) -> bool:
 
 def compile_helper_kernels(report=lambda kernel: None, work: str = "fragments") -> None:
     """Compile (or load) the helper's kernels for ``work`` in order on empty inputs, calling
-    report(kernel) after each."""
+    report(kernel) after each (the work's first share before them, unreported)."""
+    for fn, sig in _first_share(work):
+        fn.compile(sig)
     niced = False
     for kernel in _helper_kernels(work):
         if not niced and _name(kernel) in _later and os.environ.get(_CHILD):

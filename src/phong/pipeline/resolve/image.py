@@ -90,7 +90,7 @@ __all__ = ["INTERPOLATE", "PER_TRIANGLE", "LIGHT", "ImageInputs", "draw", "visib
 INTERPOLATE, PER_TRIANGLE, LIGHT = 0, 1, 2
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def mark_visible(T, tile_start, items, sorig, vis, ts, tiles, tile_count, tris, seen, used):
     """seen[t] = True for every input triangle that won a pixel in the listed tiles, and
     used[v] = True for its vertices (when ``used`` is not empty). Threads may mark the
@@ -117,7 +117,7 @@ def mark_visible(T, tile_start, items, sorig, vis, ts, tiles, tile_count, tris, 
                     used[tris[t, 2]] = True
 
 
-@njit(cache=True, nogil=True, no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, no_cfunc_wrapper=True)
 def mark_drawn(status, tris, used, start, stop):
     """used[v] = True for the vertices of triangles start..stop-1 that setup did not cull
     (threads may mark the same flag: they only ever write True)."""
@@ -345,7 +345,7 @@ def _tiles(colors, sh, weights, two_side_offset, T, V, stris, verts, sweight, so
                                                    unit_to_u8(rowf[u, 2]), unit_to_u8(rowf[u, 3]))
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
                 vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out_color,
                 out32):
@@ -357,7 +357,7 @@ def image_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, t
            tris, front_facing, bg, out_color, out32)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
+@kernel(cache=True, nogil=True, error_model="numpy", no_cfunc_wrapper=True)
 def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts, ntx, W, H,
                  vis, max_entries, tiles, mode, tris, front_facing, attr, flags, bg, out32, left,
                  grab):
@@ -371,14 +371,14 @@ def packed_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, 
     exchange LLVM vectorises the loop with no scalar remainder, for the short runs that
     dominate (3 pixels a run at 100k triangles). A row is assembled in rowbuf, then copied
     out. A kernel of its own: of the image kernels, a first Gouraud or flat image
-    compiles only this one.
+    compiles only this one. flags: as lit_tiles' (None: GL's default light model, one-sided).
     """
     tab = empty((smax(max_entries, 1), ENTRY_COLS), np.float64)
     done = empty(smax(max_entries, 1), np.bool_)
     cc = empty((smax(max_entries, 1), 12), np.float32)  # entries' colour constants
     rowbuf = empty(ts + LANES, np.uint32)  # a row of packed pixels, and a run's overrun
     bg32 = _pack(to_u8(bg[0]), to_u8(bg[1]), to_u8(bg[2]), to_u8(bg[3]))
-    two_side = mode == INTERPOLATE and flags[1]
+    two_side = flags is not None and mode == INTERPOLATE and flags[1]
     nq = tiles.shape[0]
     shared = grab.shape[0] > 0
     q0 = fetch_add(grab, GRAB) if shared else 0
@@ -481,7 +481,7 @@ def _packed_example():
 
 warmup.example(packed_tiles, lambda: (
     *_vis_example(), np.int64(0), *_mesh_example(), warmup.empty(0, 4, dtype=np.float32),
-    warmup.empty(4, dtype=np.bool_), warmup.empty(4, dtype=np.float32), _packed_example(),
+    warmup.lighting_flags(), warmup.empty(4, dtype=np.float32), _packed_example(),
     warmup.empty(0, dtype=np.bool_, readonly=False), warmup.empty(1, dtype=np.int64, readonly=False)))
 
 
@@ -728,10 +728,9 @@ def _entry_share(general: bool) -> list:
     """lit_tiles' per-entry setup with the argument types lit_tiles gives it: _entry_edges,
     and for the general specialization (which calls both) _entry_setup too; this
     process's share beside raster_tiles."""
-    from numba import typeof, types
+    from numba import types
 
-    (T, V, stris, verts, sweight, sorig, _, items, *_) = (
-        typeof(a) for a in _lit_tiles_example())
+    (T, V, stris, verts, sweight, sorig, _, items, *_) = warmup.example_types(lit_tiles)
     tab = types.float64[:, ::1]
     edges = [(_entry_edges, (items.dtype, stris, verts, tab, types.int64))]
     if not general:
@@ -749,9 +748,9 @@ def bands_share() -> list:
     image's), which the helper then finds cached when it compiles lit_bands (the split
     that balances the two processes with the plain lighting and narrow tile kernels:
     PERFORMANCE.md, cold7 and cold8)."""
-    from numba import typeof, types
+    from numba import types
 
-    a = [typeof(v) for v in _lit_bands_example()]
+    a = warmup.example_types(lit_bands)
     i64 = types.int64
     (stris, verts, _, _, tile_start, items, region, ts, ntx, W, _, depth, func, write, zlo,
      zhi, clear, tiles, tile_count) = a[:19]
@@ -845,7 +844,7 @@ def draw(vis: Visibility, inputs: ImageInputs, out_color: np.ndarray | None = No
     if out_color is None and out_rgba8 is not None and ip.mode != LIGHT and (
             ip.mode == PER_TRIANGLE or ip.attr.shape[1] == 4):
         colours = (np.int64(ip.mode),) + mesh + (
-            ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags), outs[0], outs[2])
+            ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), model(ip.flags), outs[0], outs[2])
         left = np.zeros(ntiles, np.bool_)
         # the threads take the tiles GRAB at a time from one list (see raster_tiles)
         run_shared(packed_tiles, args + (_all_tiles(ntiles),) + colours
