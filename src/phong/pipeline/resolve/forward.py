@@ -15,8 +15,8 @@ is written: a Frame that needs one later runs the visibility pass then.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from phong.pipeline.light.lanes import model
 from phong.pipeline.pixel import swapped_weights
 from phong.pipeline.raster._kernels import (
     BAND_MAX,
@@ -39,13 +39,13 @@ from phong.pipeline.resolve.image import (
     _packed,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import empty, fetch_add, kernel, smax, smin
+from phong.runtime.jit import empty, fetch_add, helper, kernel, smax, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
 __all__ = ["forward_tiles", "draw"]
 
 
-@njit(cache=True, inline="always")
+@helper
 def _forward_setup(s, tris, verts, x0, x1, y0, y1):
     """raster._kernels.coverage_setup's values for setup triangle s in the tile, and what
     _entry_edges stores for its weights (the biases of edges 1 and 2, 2·area as float64,
@@ -71,14 +71,15 @@ def forward_tiles(tris, verts, tile_start, items, region, ts, ntx, stride, H, de
     """The RGBA8 image (out32 (H, W) packed, row 0 = top) and depth buffer of the listed
     tiles (grab and banding as raster_tiles'), setup triangles = input triangles (none
     clipped). mode INTERPOLATE: attr (V or 2V, 4) clamped vertex colours (flags[1]: back
-    faces read rows + V); PER_TRIANGLE: attr (T, 4) triangle colours, drawn as constant
-    colour differences of zero (x0 + b1·0 + b2·0 = x0 exactly: one loop for both).
+    faces read rows + V; None: GL's default light model, one-sided, lanes.model);
+    PER_TRIANGLE: attr (T, 4) triangle colours, drawn as constant colour differences of
+    zero (x0 + b1·0 + b2·0 = x0 exactly: one loop for both).
     wide: as raster_tiles' (None: the narrow loop only, Binned.wide)."""
     clearing = clear >= 0.0
     zclear = np.float32(clear)
     lt_ok, eq_ok, gt_ok = (func & 1) != 0, (func & 2) != 0, (func & 4) != 0
     flat = mode == PER_TRIANGLE
-    two_side = (not flat) and flags[1]
+    two_side = flags is not None and (not flat) and flags[1]
     V = np.int64(attr.shape[0] // 2) if two_side else np.int64(0)
     # to_u8 of each channel, packed (pixel.to_u8, image._pack): the clamp as smax / smin
     # (clamp01's selects, NaN kept) and _pack_unit, which the lanes compile anyway, so
@@ -245,7 +246,7 @@ def _forward_example():
 
     return (r(0, 3, dtype=i64), w(0, 6), w(1, dtype=i64), w(0, dtype=i32), w(4, dtype=i64),
             32, 1, 1, 1, w(0, dtype=f32), 1, True, 0.0, 1.0, 1.0, w(0, dtype=i64),
-            np.int64(0), w(0, dtype=np.bool_), r(0, 4, dtype=f32), r(4, dtype=np.bool_),
+            np.int64(0), w(0, dtype=np.bool_), r(0, 4, dtype=f32), warmup.lighting_flags(),
             r(4, dtype=f32), w(0, 0, dtype=np.uint32), w(1, dtype=i64), warmup.front_wide())
 
 
@@ -265,7 +266,7 @@ def draw(b: Binned, inputs: ImageInputs, depth: np.ndarray, out_rgba8: np.ndarra
     run_shared(forward_tiles, (
         b.tris, b.verts, b.tile_start, b.items, b.region, TILE, b.ntx, W, H, depth.reshape(-1),
         b.func, b.write, b.zlo, b.zhi, b.clear, _all_tiles(ntiles), np.int64(ip.mode),
-        b.front_facing, ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), ro(ip.flags),
+        b.front_facing, ro(np.ascontiguousarray(ip.attr, dtype=np.float32)), model(ip.flags),
         ro(np.asarray(ip.background, np.float32)), _packed(out_rgba8), np.zeros(1, np.int64),
         b.wide), used)
 
@@ -275,6 +276,14 @@ def own_share() -> list:
     compiles the raster front end and the vertex lighting: forward_tiles itself, with
     the argument types draw() gives it (docs/PERFORMANCE.md, fwd10k; ``wide`` as the
     helper was told to expect, warmup.front_wide)."""
-    from numba import typeof
+    return [(forward_tiles, warmup.example_types(forward_tiles))]
 
-    return [(forward_tiles, tuple(typeof(a) for a in _forward_example()))]
+
+def helper_share() -> list:
+    """What the helper compiles first for a cold forward-shaded image, and forward_tiles
+    then loads from the cache: its per-entry setup, with the argument types forward_tiles
+    passes it (tests/test_phong_share.py; docs/PERFORMANCE.md, cold13)."""
+    from numba import types
+
+    tris, verts, _, items, *_ = warmup.example_types(forward_tiles)
+    return [(_forward_setup, (items.dtype, tris, verts) + (types.int64,) * 4)]
