@@ -44,8 +44,6 @@ def test_helper_kernels_match_the_render_specializations(work):
     if work.endswith("_forward"):  # this process's share (forward_tiles): the render's
         for fn, sig in _warmup._own_share(work):
             assert sig in fn.signatures, (fn, sig, fn.signatures)
-    for fn, sig in _warmup._first_share(work):  # the helper's first (forward_tiles' callees)
-        assert sig in fn.signatures, (fn, sig, fn.signatures)
     # the kernels the render calls (shade_lanes, which lit_tiles calls, is loaded with it
     # from the cache: test_phong_shares_are_what_lit_tiles_calls checks its signature)
     kernels = [k for k in _warmup._helper_kernels(work) if k is not lighting.shade_lanes]

@@ -1056,17 +1056,15 @@ _front = [_clip.transform_vertices, _raster_kernels.setup_triangles,
 def _gouraud_forward_own() -> list:
     """This process's share of a cold forward-shaded Gouraud image: scatter_rows with the
     argument types vertex_colors gives it (its example's), then forward_tiles, which by
-    then finds its per-entry setup in the cache (the helper's first share)."""
+    then finds the helper's first share (forward.helper_share) in the cache."""
     scatter = (_resolve.scatter_rows, _warmup.example_types(_resolve.scatter_rows))
     return [scatter] + _forward.own_share()
 
 
 # (the helper also the vertex normals, which this process called last: with the default
 # light model's smaller _shade_kernel, the helper's half had become the shorter,
-# PERFORMANCE.md, cold12; and first forward_tiles' per-entry setup, this process then
-# transform_vertices in exchange: the halves balance so, PERFORMANCE.md, cold13)
-_warmup.share("gouraud_forward", __name__,
-              _front[1:] + [_vertex._normals, _lanes._shade_kernel],
+# PERFORMANCE.md, cold12; and first forward_tiles' depth-plane helper, cold13)
+_warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
               own=_gouraud_forward_own, first=_forward.helper_share)
 _warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
 # rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8

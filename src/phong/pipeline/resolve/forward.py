@@ -15,6 +15,7 @@ is written: a Frame that needs one later runs the visibility pass then.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from phong.pipeline.light.lanes import model
 from phong.pipeline.pixel import swapped_weights
@@ -39,13 +40,13 @@ from phong.pipeline.resolve.image import (
     _packed,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import empty, fetch_add, helper, kernel, smax, smin
+from phong.runtime.jit import empty, fetch_add, kernel, smax, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
 __all__ = ["forward_tiles", "draw"]
 
 
-@helper
+@njit(cache=True, inline="always")
 def _forward_setup(s, tris, verts, x0, x1, y0, y1):
     """raster._kernels.coverage_setup's values for setup triangle s in the tile, and what
     _entry_edges stores for its weights (the biases of edges 1 and 2, 2·area as float64,
@@ -281,9 +282,8 @@ def own_share() -> list:
 
 def helper_share() -> list:
     """What the helper compiles first for a cold forward-shaded image, and forward_tiles
-    then loads from the cache: its per-entry setup, with the argument types forward_tiles
-    passes it (tests/test_phong_share.py; docs/PERFORMANCE.md, cold13)."""
-    from numba import types
-
+    then loads from the cache: the depth plane of its per-entry setup, with the argument
+    types it passes it (tests/test_forward_share.py; the split that balances the two
+    processes: docs/PERFORMANCE.md, cold13)."""
     tris, verts, _, items, *_ = warmup.example_types(forward_tiles)
-    return [(_forward_setup, (items.dtype, tris, verts) + (types.int64,) * 4)]
+    return [(_zplane, (items.dtype, tris, verts))]
