@@ -869,6 +869,8 @@ class Context:
             run = _run_of(lits)
             if run is not None:   # one slice of a deferred pass
                 P, nrm = run[0].P[run[1]:run[2]], run[0].n[run[1]:run[2]]
+            elif len(lits) == 1:   # (shade reads them as they are: no concatenated copy)
+                P, nrm = lits[0]["P"], lits[0]["n"]
             else:
                 P = np.concatenate([lit["P"] for lit in lits])
                 nrm = np.concatenate([lit["n"] for lit in lits])

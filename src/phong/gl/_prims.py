@@ -259,7 +259,9 @@ def draw(ctx, batches, key) -> bool:
         else:
             va, vb = np.ascontiguousarray(d.seg[:, 0]), np.ascontiguousarray(d.seg[:, 1])
             pv = np.ascontiguousarray(d.prov, np.int64)
-        prim = np.asarray(b.primary, np.float64)
+        # float32, as the kernel takes each colour (NumPy's cast rounds as its own does):
+        # a lit colour already is one, and the kernel reads half the bytes
+        prim = np.asarray(b.primary, np.float32)
         # the current colour alone (glColor outside glBegin / glEnd, unlit): Mesa's
         # fragments get it exactly, uninterpolated (measured: docs/GL-SEMANTICS.md §20.1)
         const = bool(getattr(b, "line_const", False)) and d.seg is not None
@@ -267,12 +269,12 @@ def draw(ctx, batches, key) -> bool:
             prim = np.broadcast_to(prim.reshape(1, -1), (b.clip.shape[0], prim.shape[-1]))
         nsec = 0
         if b.secondary is not None:
-            sec = np.asarray(b.secondary, np.float64)
+            sec = np.asarray(b.secondary, np.float32)
             if sec.shape[0] != prim.shape[0]:
                 sec = np.broadcast_to(sec.reshape(1, -1), prim.shape)
             prim = np.concatenate([prim, sec], axis=1)
             nsec = 1
-        attr = np.ascontiguousarray(prim, np.float64)
+        attr = np.ascontiguousarray(prim, np.float32)
         prims.run_draw((status, qi, qf, va, vb, pv, attr, nsec, kind == "flat" or const,
                         d.seg is None,
                         ctx.width, ctx.height),

@@ -25,11 +25,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
-from phong.pipeline.raster._kernels import _clamp_span, _depth_pass, _edge
-from phong.runtime.jit import fetch_add, helper, smax, smin
+from phong.pipeline.raster._kernels import _clamp_span, _depth_mask, _depth_pass, _edge
+from phong.runtime.jit import f32_bits, f32_of_bits, fetch_add, helper, smax, smin
 from phong.runtime.prefetch import prefetch1, prefetch2
 from phong.runtime.threads import n_threads, ranges, run_parts, run_shared
 
@@ -74,15 +77,16 @@ def _fma32(a, b, c):
 @helper
 def _window(x, y, z, w, sx, tx, sy, ty, sz, tz, clipper):
     """raster.lines.window_positions of one clip-space point (float32 x, y, z, w values):
-    float32 window x, y, z and 1/w (float64 of the float32 w)."""
+    float32 window x, y, z, 1/w (float64 of the float32 w) and the float32 1/w."""
     inv = np.float32(1.0) / w
     nx = np.float32(x * inv)
     ny = np.float32(y * inv)
     nz = np.float32(z * inv)
     if clipper:
         return (np.float32(np.float32(nx * sx) + tx), np.float32(np.float32(ny * sy) + ty),
-                np.float32(np.float32(nz * sz) + tz), 1.0 / np.float64(w))
-    return _fma32(nx, sx, tx), _fma32(ny, sy, ty), _fma32(nz, sz, tz), 1.0 / np.float64(w)
+                np.float32(np.float32(nz * sz) + tz), 1.0 / np.float64(w), inv)
+    return (_fma32(nx, sx, tx), _fma32(ny, sy, ty), _fma32(nz, sz, tz), 1.0 / np.float64(w),
+            inv)
 
 
 @helper
@@ -236,8 +240,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
             cb3 = np.float32(b3_ + np.float32(t1 * np.float32(a3_ - b3_)))
         else:
             cb0, cb1, cb2, cb3 = b0_, b1_, b2_, b3_
-        x1, y1, z1, q1 = _window(ca0, ca1, ca2, ca3, sx, tx, sy, ty, sz, tz, out_a)
-        x2, y2, z2, q2 = _window(cb0, cb1, cb2, cb3, sx, tx, sy, ty, sz, tz, out_b)
+        x1, y1, z1, q1, inv1 = _window(ca0, ca1, ca2, ca3, sx, tx, sy, ty, sz, tz, out_a)
+        x2, y2, z2, q2, inv2 = _window(cb0, cb1, cb2, cb3, sx, tx, sy, ty, sz, tz, out_b)
         # line_quads
         dx = np.float32(x1 - x2)
         dy = np.float32(y1 - y2)
@@ -246,8 +250,9 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
         x1d, y1d = _frac_half(x1), _frac_half(y1)
         x2d, y2d = _frac_half(x2), _frac_half(y2)
         xmaj = abs(dx) >= abs(dy)
-        dydx = np.float32(dy / dx) if dx != zero32 else zero32
-        dxdy = np.float32(dx / dy) if dy != zero32 else zero32
+        # the slope along the major axis only (the other is not used)
+        dydx = np.float32(dy / dx) if xmaj and dx != zero32 else zero32
+        dxdy = np.float32(dx / dy) if not xmaj and dy != zero32 else zero32
         if xmaj:
             y2dx = half if (y2d == -half and dy < zero32) else y2d
             i1 = np.float32(np.float32(y1 - np.floor(y1)) + np.float32(x1d * dydx))
@@ -364,8 +369,8 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
         qf[l, 2] = ddx
         qf[l, 3] = ddy
         qf[l, 4] = ooa
-        qf[l, 5] = np.float32(one32 / ca3)
-        qf[l, 6] = np.float32(one32 / cb3)
+        qf[l, 5] = inv1   # one32 / ca3, one32 / cb3 (_window's)
+        qf[l, 6] = inv2
         qf[l, 7] = t0 if out_a else zero32
         qf[l, 11] = t1 if out_b else zero32
         ok = True
@@ -420,7 +425,7 @@ def setup_points(clip, size, wv, cv, guard, H, status, qi, qf, start, stop):
         if (w_ - x_ < zero32 or x_ + w_ < zero32 or w_ - y_ < zero32 or y_ + w_ < zero32
                 or z_ + w_ < zero32 or w_ - z_ < zero32):
             continue
-        x, y, z, q = _window(x_, y_, z_, w_, sx, tx, sy, ty, sz, tz, False)
+        x, y, z, q, _ = _window(x_, y_, z_, w_, sx, tx, sy, ty, sz, tz, False)
         x0, y0 = _snap(x), _snap(y)
         if iw == 1:
             bx, by = x0 >> 8, y0 >> 8
@@ -524,7 +529,7 @@ def setup_points1(clip, wv, W, H, prim, sec, nsec, flat, zlo, zhi, e1, e2, fa, s
         if (w_ - x_ < zero32 or x_ + w_ < zero32 or w_ - y_ < zero32 or y_ + w_ < zero32
                 or z_ + w_ < zero32 or w_ - z_ < zero32):
             continue
-        x, y, z, q = _window(x_, y_, z_, w_, sx, tx, sy, ty, sz, tz, False)
+        x, y, z, q, _ = _window(x_, y_, z_, w_, sx, tx, sy, ty, sz, tz, False)
         bx, by = _snap(x) >> 8, _snap(y) >> 8
         if bx < 0 or bx >= W or by < 0 or by >= H:
             continue
@@ -601,6 +606,18 @@ def run_setup_lines(n: int, args: tuple, first=None) -> None:
 
 
 @helper
+def _exponent(v):
+    """math.frexp(v)[1] of a nonzero float64 v: from the float32 bits when v is a normal
+    float32 value (the setup's a0, gx, gy: v = m·2^e, ½ ≤ |m| < 1, has biased exponent
+    e + 126), without a call; math.frexp for any other v."""
+    v32 = np.float32(v)
+    b = (f32_bits(v32) >> 23) & 0xFF
+    if b == 0 or b == 0xFF or np.float64(v32) != v:
+        return np.int64(math.frexp(v)[1])
+    return b - 126
+
+
+@helper
 def _frame(a0, gx, gy):
     """raster.lines.depth_frame of one quad: s (the square's side); corner k's (z, x, y) is
     (a0 + zx·[k∈{1,2}] + zy·[k∈{2,3}], ½ + s·[k∈{1,2}], ½ + s·[k∈{2,3}])."""
@@ -609,8 +626,9 @@ def _frame(a0, gx, gy):
     g = gx if gx != 0.0 else gy
     k = 0
     if g != 0.0 and a0 != 0.0:
-        k = math.frexp(a0)[1] - math.frexp(g)[1]
-    return math.ldexp(1.0, smin(smax(k, -40), 40))
+        k = _exponent(a0) - _exponent(g)
+    # 2^k for |k| ≤ 40: math.ldexp(1.0, k) exactly, from the float32 bits
+    return np.float64(f32_of_bits((smin(smax(k, -40), 40) + 127) << 23))
 
 
 @helper
@@ -673,19 +691,122 @@ def _tri(t, X0, Y0, Xc1, Yc1, Xc2, Yc2, w0, wc1, wc2, a0, zx_, zy_, s, W, H):
             za, zx, zy, w0, w1, w2, swapped, np.float64(area))
 
 
+def _splat4(builder, x):
+    """<4 x T> of scalar x in every lane."""
+    v = builder.insert_element(ir.Constant(ir.VectorType(x.type, 4), ir.Undefined), x,
+                               ir.Constant(ir.IntType(32), 0))
+    return builder.shuffle_vector(v, v, ir.Constant(ir.VectorType(ir.IntType(32), 4), [0] * 4))
+
+
+@intrinsic
+def _planes4_store(typingctx, color, p, pl, fi, fj, rw, nsec):
+    """color[p, 0:4] = the four channels of a smooth line at pixel (fi, fj), computed four
+    lanes at once (LLVM's vector operations, lane by lane the scalar ones, so the same
+    bits): v = _at(a0, dadx, dady, fi, fj)·rw of the planes pl[0:4] (a0), pl[4:8] (dadx),
+    pl[8:12] (dady); with nsec, plus the secondary colour's pl[12:24] the same way;
+    clamped as smin(smax(v, 0), 1). pl (24,) float32, color (N, 4) float32 C."""
+    f32 = types.float32
+    if not (isinstance(color, types.Array) and color.dtype == f32 and color.ndim == 2
+            and color.layout == "C" and isinstance(pl, types.Array) and pl.dtype == f32
+            and pl.ndim == 1 and pl.layout == "C" and fi == f32 and fj == f32 and rw == f32
+            and isinstance(p, types.Integer) and isinstance(nsec, types.Integer)):
+        return None
+
+    def codegen(context, builder, sig, args):
+        colv, pv, plv, fiv, fjv, rwv, nsv = args
+        flt, dbl = ir.FloatType(), ir.DoubleType()
+        v4f, v4d = ir.VectorType(flt, 4), ir.VectorType(dbl, 4)
+        plary = context.make_array(sig.args[2])(context, builder, plv)
+        fid = _splat4(builder, builder.fpext(fiv, dbl))
+        fjd = _splat4(builder, builder.fpext(fjv, dbl))
+        rw4 = _splat4(builder, rwv)
+
+        def channels(k):   # the planes at pl[k:k + 12], times rw
+            def load(off):
+                ptr = builder.gep(plary.data, [ir.Constant(ir.IntType(64), k + off)])
+                return builder.load(builder.bitcast(ptr, v4f.as_pointer()), typ=v4f, align=4)
+            a0, dx, dy = load(0), load(4), load(8)
+            t = builder.fptrunc(builder.fadd(builder.fmul(builder.fpext(dx, v4d), fid),
+                                             builder.fpext(a0, v4d)), v4f)
+            t = builder.fptrunc(builder.fadd(builder.fmul(builder.fpext(dy, v4d), fjd),
+                                             builder.fpext(t, v4d)), v4f)
+            return builder.fmul(t, rw4)
+
+        v = channels(0)
+        entry = builder.block
+        with builder.if_then(builder.icmp_signed("!=", nsv, ir.Constant(nsv.type, 0))):
+            with_sec = builder.fadd(v, channels(12))
+            sec_block = builder.block
+        phi = builder.phi(v4f)
+        phi.add_incoming(v, entry)
+        phi.add_incoming(with_sec, sec_block)
+        zero = ir.Constant(v4f, [0.0] * 4)
+        one = ir.Constant(v4f, [1.0] * 4)
+        v = builder.select(builder.fcmp_ordered(">", zero, phi), zero, phi)   # smax(v, 0)
+        v = builder.select(builder.fcmp_ordered("<", one, v), one, v)        # smin(v, 1)
+        cary = context.make_array(sig.args[0])(context, builder, colv)
+        idx = [context.cast(builder, pv, sig.args[1], types.intp),
+               ir.Constant(ir.IntType(64), 0)]
+        ptr = cgutils.get_item_pointer(context, builder, sig.args[0], cary, idx)
+        builder.store(v, builder.bitcast(ptr, v4f.as_pointer()), align=4)
+        return context.get_dummy_value()
+
+    return types.void(color, p, pl, fi, fj, rw, nsec), codegen
+
+
+@intrinsic
+def _planes4_setup(typingctx, attr, a, b, k, ta, tb, q1, q2, ddx, ddy, ooa, x1h, y1h, pl):
+    """pl[3k:3k + 12] = the colour planes (_planes4_store's layout) of channels k..k+3 of a
+    smooth line from ends a and b of the per-vertex table attr (V, K) float32, four lanes
+    at once, each lane the scalar float32 operations: the clipper's mix of each end
+    (e1 = A + ta·(B − A), e2 = B + tb·(A − B)) times its 1/w (q1, q2), then _coef."""
+    f32 = types.float32
+    if not (isinstance(attr, types.Array) and attr.dtype == f32 and attr.ndim == 2
+            and attr.layout == "C" and isinstance(pl, types.Array) and pl.dtype == f32
+            and pl.ndim == 1 and pl.layout == "C"
+            and all(isinstance(v, types.Integer) for v in (a, b, k))
+            and all(v == f32 for v in (ta, tb, q1, q2, ddx, ddy, ooa, x1h, y1h))):
+        return None
+
+    def codegen(context, builder, sig, args):
+        attrv, av, bv, kv, *scal, plv = args
+        v4f = ir.VectorType(ir.FloatType(), 4)
+        ta4, tb4, q14, q24, ddx4, ddy4, ooa4, x1h4, y1h4 = (_splat4(builder, v) for v in scal)
+        ary = context.make_array(sig.args[0])(context, builder, attrv)
+        k64 = context.cast(builder, kv, sig.args[3], types.intp)
+
+        def row(v, ty):
+            ptr = cgutils.get_item_pointer(context, builder, sig.args[0], ary,
+                                           [context.cast(builder, v, ty, types.intp), k64])
+            return builder.load(builder.bitcast(ptr, v4f.as_pointer()), typ=v4f, align=4)
+
+        A, B = row(av, sig.args[1]), row(bv, sig.args[2])
+        e1 = builder.fadd(A, builder.fmul(ta4, builder.fsub(B, A)))
+        e2 = builder.fadd(B, builder.fmul(tb4, builder.fsub(A, B)))
+        a1, a2 = builder.fmul(e1, q14), builder.fmul(e2, q24)
+        da = builder.fsub(a1, a2)   # _coef
+        dadx = builder.fmul(builder.fmul(da, ddx4), ooa4)
+        dady = builder.fmul(builder.fmul(da, ddy4), ooa4)
+        a0 = builder.fsub(a1, builder.fadd(builder.fmul(dadx, x1h4), builder.fmul(dady, y1h4)))
+        plary = context.make_array(sig.args[13])(context, builder, plv)
+        base = builder.mul(k64, ir.Constant(ir.IntType(64), 3))
+        for off, v in ((0, a0), (4, dadx), (8, dady)):
+            ptr = builder.gep(plary.data, [builder.add(base, ir.Constant(ir.IntType(64), off))])
+            builder.store(v, builder.bitcast(ptr, v4f.as_pointer()), align=4)
+        return context.get_dummy_value()
+
+    return types.void(attr, a, b, k, ta, tb, q1, q2, ddx, ddy, ooa, x1h, y1h, pl), codegen
+
+
 @njit(cache=True, inline="always")
-def _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec):
-    """A smooth line's colour at pixel (i, j) into color[p]: each colour plane times the
-    reciprocal of the 1/w plane there, the secondary colour added, clamped
-    (docs/GL-SEMANTICS.md §20)."""
+def _line_color(color, p, i, j, pl, qa0, qdx, qdy, nsec):
+    """A smooth line's colour at pixel (i, j) into color[p]: each colour plane (pl, see
+    _planes4_store) times the reciprocal of the 1/w plane there, the secondary colour
+    added, clamped (docs/GL-SEMANTICS.md §20)."""
     fi = np.float32(i)
     fj = np.float32(j)
     rw = np.float32(np.float32(1.0) / _at(qa0, qdx, qdy, fi, fj))
-    for c in range(4):
-        v = np.float32(_at(pa0[c], pdx[c], pdy[c], fi, fj) * rw)
-        if nsec:
-            v = np.float32(v + np.float32(_at(pa0[4 + c], pdx[4 + c], pdy[4 + c], fi, fj) * rw))
-        color[p, c] = clamp01(v)
+    _planes4_store(color, p, pl, fi, fj, rw, nsec)
 
 
 #: how many quads ahead draw_quads prefetches (its loads of depth and colour wait on
@@ -744,17 +865,16 @@ def draw_band(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, order, 
     (0, 2, 1), (0, 3, 2), the triangle rasterizer's coverage) in the rows band0 ≤ j < band1
     of depth (H·W,) float32 and color (H·W, 4) float32: the depth test, then the colour of
     each passing fragment — a smooth line's from llvmpipe's colour planes of its ends (the
-    per-vertex table attr (V, 4 + nsec·4) float64 at va and vb, _line_color), a point's
+    per-vertex table attr (V, 4 + nsec·4) float32 at va and vb, _line_color), a point's
     (vertex va) interpolated with the resolve's perspective-correct weights, vertex pv's
     when ``flat``; the secondary colour added, clamped. Bands are drawn by one thread
     each: it owns their pixels, and sees the fragments of each in order."""
     K = attr.shape[1]
     ca = np.empty((4, 8), np.float32)   # corner colours (points, flat lines)
-    pa0 = np.empty(8, np.float32)       # a smooth line's colour planes (× 1/w)
-    pdx = np.empty(8, np.float32)
-    pdy = np.empty(8, np.float32)
+    pl = np.zeros(24, np.float32)       # a smooth line's colour planes (× 1/w)
     half = np.float32(0.5)
     line = not (flat or point)
+    lt_ok, eq_ok, gt_ok = (func & 1) != 0, (func & 2) != 0, (func & 4) != 0  # (_depth_mask)
     qa0 = qdx = qdy = np.float32(0.0)
     nl = order.shape[0]
     for k in range(nl):
@@ -787,13 +907,8 @@ def draw_band(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, order, 
             ddx, ddy, ooa = np.float32(qf[l, 2]), np.float32(qf[l, 3]), np.float32(qf[l, 4])
             q1, q2 = np.float32(qf[l, 5]), np.float32(qf[l, 6])
             ta, tb = np.float32(qf[l, 7]), np.float32(qf[l, 11])
-            for c in range(K):
-                A = np.float32(attr[a, c])
-                B = np.float32(attr[b, c])
-                e1 = np.float32(A + np.float32(ta * np.float32(B - A)))
-                e2 = np.float32(B + np.float32(tb * np.float32(A - B)))
-                pa0[c], pdx[c], pdy[c] = _coef(np.float32(e1 * q1), np.float32(e2 * q2),
-                                               ddx, ddy, ooa, x1h, y1h)
+            for c in range(0, K, 4):   # (K: 4, or 8 with the secondary colour)
+                _planes4_setup(attr, a, b, c, ta, tb, q1, q2, ddx, ddy, ooa, x1h, y1h, pl)
             qa0, qdx, qdy = _coef(q1, q2, ddx, ddy, ooa, x1h, y1h)
         if point:
             for k in range(1, 4):
@@ -838,6 +953,45 @@ def draw_band(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, order, 
                 slope = np.float64(X1 - X0) / np.float64(Y1 - Y0)
                 base = 0.5 * np.float64(X0 + X3)
                 org = np.float64(Y0)
+            if line:   # a smooth line's pixels: the depth plane of their triangle alone
+                for m in range(m0, m1 + 1):
+                    nc = np.int64(math.floor((base + (np.float64(m * FIX) - org) * slope)
+                                             * (1.0 / FIX) + 0.5))
+                    # the centre line's pixel in both triangles at once, tri 0 first
+                    i, j = (m, nc) if xmajor else (nc, m)
+                    in0 = d0 & (((P0A0 * i + P0B0 * j + P0C0) | (P0A1 * i + P0B1 * j + P0C1)
+                                 | (P0A2 * i + P0B2 * j + P0C2)) >= 0)
+                    in1 = d1 & (((P1A0 * i + P1B0 * j + P1C0) | (P1A1 * i + P1B1 * j + P1C1)
+                                 | (P1A2 * i + P1B2 * j + P1C2)) >= 0)
+                    tri = 0 if in0 else (1 if in1 else -1)
+                    if tri < 0:   # a tie: the pixel beside, below then above
+                        for k in range(1, 3):
+                            n = nc - 1 if k == 1 else nc + 1
+                            i, j = (m, n) if xmajor else (n, m)
+                            if d0 and ((P0A0 * i + P0B0 * j + P0C0) | (P0A1 * i + P0B1 * j
+                                                                       + P0C1)
+                                       | (P0A2 * i + P0B2 * j + P0C2)) >= 0:
+                                tri = 0
+                                break
+                            if d1 and ((P1A0 * i + P1B0 * j + P1C0) | (P1A1 * i + P1B1 * j
+                                                                       + P1C1)
+                                       | (P1A2 * i + P1B2 * j + P1C2)) >= 0:
+                                tri = 1
+                                break
+                    if tri < 0 or i < 0 or i >= W or j < j_lo or j > j_hi:
+                        continue
+                    za = P0za if tri == 0 else P1za
+                    zx = P0zx if tri == 0 else P1zx
+                    zy = P0zy if tri == 0 else P1zy
+                    zc = za + np.float64(j) * zy
+                    zf = np.float32(smin(smax(zc + np.float64(i) * zx, zlo), zhi))
+                    p = j * W + i
+                    if not _depth_mask(lt_ok, eq_ok, gt_ok, zf, depth[p]):
+                        continue
+                    if write:
+                        depth[p] = zf
+                    _line_color(color, p, i, j, pl, qa0, qdx, qdy, nsec)
+                continue
             for m in range(m0, m1 + 1):
                 nc = np.int64(math.floor((base + (np.float64(m * FIX) - org) * slope)
                                          * (1.0 / FIX) + 0.5))
@@ -883,7 +1037,7 @@ def draw_band(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, order, 
                         color[p, c] = clamp01(v)
                     continue
                 if line:
-                    _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec)
+                    _line_color(color, p, i, j, pl, qa0, qdx, qdy, nsec)
                     continue
                 m12 = 1.0 if swapped else 0.0
                 m11 = 0.0 if swapped else 1.0
@@ -950,7 +1104,7 @@ def draw_band(status, qi, qf, va, vb, pv, attr, nsec, flat, point, W, H, order, 
                             color[p, c] = clamp01(v)
                         continue
                     if line:
-                        _line_color(color, p, i, j, pa0, pdx, pdy, qa0, qdx, qdy, nsec)
+                        _line_color(color, p, i, j, pl, qa0, qdx, qdy, nsec)
                         continue
                     fi = np.float64(i)
                     b0, b1, b2 = pixel_weights(e1r + fi * np.float64(A1),
