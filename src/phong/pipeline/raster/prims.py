@@ -361,7 +361,6 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
             ub = (np.float64(Yb) / FIX + 0.5 - fy1) / ddy64
         qa = q1 + ua * (q2 - q1)
         qb = q1 + ub * (q2 - q1)
-        w_a, w_b = 1.0 / qa, 1.0 / qb
         # the colour planes' inputs (line_color_planes): v1's window x, y, the gradient
         # factors, the float32 1/w of both ends, the clipper's t of each end (0: kept)
         qf[l, 0] = x1
@@ -384,11 +383,14 @@ def setup_lines(clip, seg, width, wv, cv, guard, exact, H, status, qi, qf, start
             else:
                 X, Y = Xa + hx, Ya + hy
             end_a = k == 0 or k == 3
-            w = w_a if end_a else w_b
-            if (fast and w >= W_MIN and w <= W_MAX and X >= xlo and X <= xhi and Y >= ylo
-                    and Y <= yhi):
+            q = qa if end_a else qb   # the corner's 1/w; its w is 1 / q
+            # (a q in [1 / Q_MAX, Q_MAX] has its w in [W_MIN, W_MAX]: no division needed)
+            if (fast and X >= xlo and X <= xhi and Y >= ylo and Y <= yhi
+                    and ((q >= 1.0 / Q_MAX and q <= Q_MAX)
+                         or (1.0 / q >= W_MIN and 1.0 / q <= W_MAX))):
                 Xr, Yr = X, Y   # _corner's round trip is the identity here
             else:
+                w = 1.0 / q
                 w32 = np.float32(w)
                 Xr, Yr, good = _corner(X, Y, w, w32, np.float32(1.0) / w32, cv, guard)
                 ok = ok and good
@@ -462,6 +464,7 @@ def setup_points(clip, size, wv, cv, guard, H, status, qi, qf, start, stop):
 # recovers the integer): the fast kernels skip it there.
 EXACT_SPAN, EXACT_VIEWPORT = 8192.0, 4096
 W_MIN, W_MAX = 2.0 ** -60, 2.0 ** 60
+Q_MAX = 2.0 ** 59   # 1 / q of a q in [2^-59, 2^59] is in [W_MIN, W_MAX] (rounding is monotone)
 
 
 def exact_window(viewport, reach: float) -> bool:
@@ -821,23 +824,25 @@ def bin_bands(status, qi, rows, nb):
     span several bands is in each)."""
     starts = np.zeros(nb + 1, np.int64)
     n = status.shape[0]
+    first = np.empty(n, np.int32)   # each quad's bands, from the first pass (1, 0: none)
+    last = np.empty(n, np.int32)
     for l in range(n):
+        b0, b1 = 1, 0
         if status[l] == DRAWN:
             b0 = smax(qi[l, 8] // rows, 0)
             b1 = smin(qi[l, 9] // rows, nb - 1)
             for b in range(b0, b1 + 1):
                 starts[b + 1] += 1
+        first[l] = b0
+        last[l] = b1
     for b in range(nb):
         starts[b + 1] += starts[b]
     order = np.empty(starts[nb], np.int64)
     at = starts[:nb].copy()
     for l in range(n):
-        if status[l] == DRAWN:
-            b0 = smax(qi[l, 8] // rows, 0)
-            b1 = smin(qi[l, 9] // rows, nb - 1)
-            for b in range(b0, b1 + 1):
-                order[at[b]] = l
-                at[b] += 1
+        for b in range(first[l], last[l] + 1):
+            order[at[b]] = l
+            at[b] += 1
     return starts, order
 
 
