@@ -2159,6 +2159,18 @@ _PD1, _PD2 = 8, 4
 #: tiles a thread of ordered_plain_tiles takes at a time from the shared list
 _GRAB_TILES = 4
 
+
+@njit(cache=True, inline="always")
+def _next_tiles(grab, shared, q, qend, n, nq):
+    """The tiles [q, qend) of nq a thread works on at its tile loop's iteration n: the same
+    while q < qend, else the next _GRAB_TILES from the shared counter grab, or (not
+    shared) all of them from n. q ≥ nq: none left."""
+    if q == qend:
+        q = fetch_add(grab, _GRAB_TILES) if shared else n
+        qend = smin(q + _GRAB_TILES, nq) if shared else nq
+    return q, qend
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, region, ts, ntx,
                         W, zlo, zhi, func, write, max_entries, tiles, otris, front_facing, attr,
@@ -2208,11 +2220,9 @@ def ordered_plain_tiles(T, V, tris, verts, sweight, sorig, tile_start, items, re
     shared = grab.shape[0] > 0
     q = qend = 0   # the tiles [q, qend) this thread has taken
     for n in range(nq):   # one tile an iteration (this thread takes at most nq)
-        if q == qend:   # the next _GRAB_TILES from the shared counter, or all of them
-            q = fetch_add(grab, _GRAB_TILES) if shared else n
-            qend = smin(q + _GRAB_TILES, nq) if shared else nq
-            if q >= nq:
-                break
+        q, qend = _next_tiles(grab, shared, q, qend, n, nq)
+        if q >= nq:
+            break
         k = tiles[q]
         q += 1
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)

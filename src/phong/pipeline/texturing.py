@@ -29,7 +29,6 @@ import numpy as np
 from numba import njit
 
 from phong.pipeline.fragment import (
-    _GRAB_TILES,
     E_BIAS,
     E_MAXLOD,
     E_MINLOD,
@@ -72,6 +71,7 @@ from phong.pipeline.fragment import (
     _lod_fpart,
     _lod_levels,
     _nearest8,
+    _next_tiles,
     _shade_at,
     _st_quad_planes,
     _texel,
@@ -86,6 +86,7 @@ from phong.pipeline.pixel import clamp01, lerp3, pixel_weights
 from phong.pipeline.raster._kernels import (
     _entry_edges,
     _entry_setup,
+    _entry_vmap,
     _tile_rect,
     entry_map,
     entry_row,
@@ -100,15 +101,12 @@ from phong.pipeline.raster.tables import (
     E2_B,
     E2_C,
     INV_W,
-    KIND,
-    KIND_CLIPPED,
-    KIND_IDENTITY,
     TRI,
     V_XW,
     V_YW,
     VMAP,
 )
-from phong.runtime.jit import f32_bits, f32_of_bits, fetch_add, helper, smax, smin
+from phong.runtime.jit import f32_bits, f32_of_bits, helper, smax, smin
 from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared
 
 __all__ = ["texels", "modulate", "halve_linear", "visible_ok", "shade_visible"]
@@ -419,24 +417,7 @@ def _entry_tex(s, T, V, tris, verts, sweight, sorig, tab, le):
     tab[le, TAB_XY], tab[le, TAB_XY + 1] = verts[a, V_XW], verts[a, V_YW]
     tab[le, TAB_XY + 2], tab[le, TAB_XY + 3] = verts[b, V_XW], verts[b, V_YW]
     tab[le, TAB_XY + 4], tab[le, TAB_XY + 5] = verts[c, V_XW], verts[c, V_YW]
-    if s < T:   # the vertex map: identity, or vertices 1 and 2 exchanged (_entry_setup)
-        swapped = tab[le, KIND] != KIND_IDENTITY
-        for q in range(VMAP, VMAP + 9):
-            tab[le, q] = 0.0
-        tab[le, VMAP] = 1.0
-        if swapped:
-            tab[le, VMAP + 5] = 1.0
-            tab[le, VMAP + 7] = 1.0
-        else:
-            tab[le, VMAP + 4] = 1.0
-            tab[le, VMAP + 8] = 1.0
-    else:
-        tab[le, TRI] = sorig[s - T]
-        tab[le, KIND] = KIND_CLIPPED
-        for q in range(3):
-            tab[le, VMAP + q] = sweight[a - V, q]
-            tab[le, VMAP + 3 + q] = sweight[b - V, q]
-            tab[le, VMAP + 6 + q] = sweight[c - V, q]
+    _entry_vmap(s, T, V, sweight, sorig, tab, le, a, b, c)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -498,11 +479,9 @@ def visible_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region,
     shared = grab.shape[0] > 0
     q = qend = 0   # the tiles [q, qend) this thread has taken
     for it in range(nt):   # one tile an iteration (this thread takes at most nt)
-        if q == qend:   # the next _GRAB_TILES from the shared counter, or all of them
-            q = fetch_add(grab, _GRAB_TILES) if shared else it
-            qend = smin(q + _GRAB_TILES, nt) if shared else nt
-            if q >= nt:
-                break
+        q, qend = _next_tiles(grab, shared, q, qend, it, nt)
+        if q >= nt:
+            break
         k = tiles[q]
         q += 1
         x0, x1, y0, y1 = _tile_rect(k, region, ts, ntx)

@@ -574,6 +574,14 @@ def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
     tab[le, Z_C] = za
     tab[le, Z_Y] = zy
     tab[le, Z_X] = zx
+    _entry_vmap(s, T, V, sweight, sorig, tab, le, a, b, c)
+
+
+@helper
+def _entry_vmap(s, T, V, sweight, sorig, tab, le, a, b, c):
+    """Entry le's vertex map (tab[le, VMAP:VMAP + 9], see _entry_setup) after _entry_edges
+    returned setup vertices a, b, c: the identity or vertices 1 and 2 exchanged for input
+    triangle s < T, else clipped sub-triangle s - T's weights (and its TRI and KIND)."""
     if s < T:
         # column 9, the vertex map's kind: 0 identity, 1 swaps vertices 1 and 2, 2 general
         swapped = tab[le, KIND] != KIND_IDENTITY
