@@ -61,7 +61,7 @@ from phong.pipeline.raster.tables import (
     VMAP,
 )
 from phong.pipeline.texmodes import TEX_MIN_FILTERS, TEX_WRAPS
-from phong.runtime.jit import fetch_add, helper, smax, smin
+from phong.runtime.jit import borrowing, fetch_add, helper, smax, smin
 from phong.runtime.layout import Layout
 from phong.runtime.prefetch import prefetch1, prefetch2
 from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared
@@ -1302,7 +1302,7 @@ def _plane_eval(tab, le, col, fi, fj):
     return np.float32(tab[le, col + 1] * fj + np.float64(ax))
 
 
-@helper
+@borrowing
 def _entry_st_planes(tab, le, tcoord, v0, v1, v2):
     """Unit 0's level-of-detail planes of entry le (after _entry_setup and _entry_xy) into
     tab[le, TAB_PL..]: what _st_quad sets up, bit for bit, once per entry instead of per

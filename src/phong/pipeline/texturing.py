@@ -106,7 +106,7 @@ from phong.pipeline.raster.tables import (
     V_YW,
     VMAP,
 )
-from phong.runtime.jit import f32_bits, f32_of_bits, helper, smax, smin
+from phong.runtime.jit import borrowing, f32_bits, f32_of_bits, smax, smin
 from phong.runtime.threads import interleave, n_threads, ro, run_parts, run_shared
 
 __all__ = ["texels", "modulate", "halve_linear", "visible_ok", "shade_visible"]
@@ -408,7 +408,7 @@ def _st_quad_s(pq0, pq1, pq2, ps0, ps1, ps2, pt0, pt1, pt2, pw0, pw1, pw2, unit_
     return s0, t0, sx, tx, sy, ty
 
 
-@helper
+@borrowing
 def _entry_tex(s, T, V, tris, verts, sweight, sorig, tab, le):
     """The columns of tab[le] :func:`visible_tiles` reads that raster._kernels._entry_setup
     and fragment._entry_xy write, the same values: one fixed-point setup (_entry_xy

@@ -11,7 +11,7 @@ from numba.core import cgutils
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "kernel", "smin", "smax", "like", "tiny", "empty", "fetch_add", "f32_bits",
+__all__ = ["helper", "borrowing", "kernel", "smin", "smax", "like", "tiny", "empty", "fetch_add", "f32_bits",
            "f32_of_bits"]
 
 
@@ -118,6 +118,15 @@ def helper(fn):
     """
     return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True,
                 error_model="numpy", pipeline_class=lean(fn))(fn)
+
+
+def borrowing(fn):
+    """helper compiled without Numba's reference counting (option _nrt=False), for a helper
+    that takes arrays but makes, keeps and returns none: a call to a helper that takes
+    arrays otherwise updates each one's count twice, an atomic operation each, unless
+    LLVM inlines the call (PERFORMANCE.md, tex6)."""
+    return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True,
+                error_model="numpy", pipeline_class=lean(fn), _nrt=False)(fn)
 
 
 # Scalar min / max for the kernels. Numba's builtin min and max are overloads: each

@@ -577,7 +577,7 @@ def _entry_setup(s, T, V, tris, verts, sweight, sorig, tab, le):
     _entry_vmap(s, T, V, sweight, sorig, tab, le, a, b, c)
 
 
-@helper
+@njit(cache=True, inline="always")
 def _entry_vmap(s, T, V, sweight, sorig, tab, le, a, b, c):
     """Entry le's vertex map (tab[le, VMAP:VMAP + 9], see _entry_setup) after _entry_edges
     returned setup vertices a, b, c: the identity or vertices 1 and 2 exchanged for input
