@@ -179,3 +179,33 @@ def test_f32_bits_are_the_ieee_fields():
     _bits(x, u, back)
     np.testing.assert_array_equal(u, u32.astype(np.int64))
     np.testing.assert_array_equal(back.view(np.uint32), u32)
+
+
+def _rows(tab, src, le, i):
+    if i < 0:
+        tab[le, 0] = -1.0
+        return 0.0
+    tab[le, 0], tab[le, 1] = src[i], src[i + 1] - src[i]
+    return tab[le, 1]
+
+
+def test_borrowing_helper_writes_what_the_helper_does_without_reference_counts():
+    """jit.borrowing (no NRT): the same stores and result as jit.helper's, called from a
+    kernel with arrays, and no reference count update in its code."""
+    from phong.runtime.jit import borrowing, helper
+
+    b, h = borrowing(_rows), helper(_rows)
+
+    @njit(cache=False)
+    def run(fn, tab, src):
+        s = 0.0
+        for le in range(tab.shape[0]):
+            s += fn(tab, src, le, le - 1)
+        return s
+
+    src = np.array([1.0, 4.0, 9.0, 16.0])
+    t1, t2 = np.zeros((3, 2)), np.zeros((3, 2))
+    assert run(b, t1, src) == run(h, t2, src) == 3.0 + 5.0
+    assert np.array_equal(t1, t2) and t1[0, 0] == -1.0
+    ir_b = next(iter(b.inspect_llvm().values()))
+    assert "NRT_incref" not in ir_b and "NRT_decref" not in ir_b
