@@ -111,7 +111,9 @@ def _glrow(spec: str):
 
 def _glrow_worker(spec: str, mesa: bool, threads: int) -> None:
     import _glrows
+    import _machine
 
+    _machine.keep_freed_heap()   # as make bench's GL rows (bench.py): no per-frame page faults
     if mesa:
         import _llvmpipe
 

@@ -59,6 +59,7 @@ from phong.pipeline import texturing as _texturing
 from phong.pipeline.light import LightModel, Material, per_point_material, shade
 from phong.pipeline.raster import core as raster_core
 from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
+from phong.pipeline.resolve import winners as _winners
 
 # ---------------------------------------------------------------------------
 # Capabilities (glEnable / glIsEnabled) and their initial values.
@@ -71,6 +72,10 @@ MAX_LIST_NESTING = 64
 #: (pipeline.texturing.shade_visible, the ordered path's values bit for bit); False: the
 #: ordered path (tests compare the two)
 VISIBLE_TEXTURING = True
+#: opaque smooth and flat draws write their winners' colours from the visibility buffer
+#: (pipeline.resolve.winners, the Fragments path's values bit for bit); False: through
+#: Fragments and resolve_colors (tests compare the two)
+WINNERS = True
 
 _CAPS_FALSE = (
     C.GL_LIGHTING, *LIGHTS, C.GL_DEPTH_TEST, C.GL_CULL_FACE, C.GL_NORMALIZE,
@@ -1031,6 +1036,17 @@ class Context:
                                   two_sided=colours[2] is not None, flat_vertex=colours[4],
                                   fog=fog, stencil=self.stencil, texcoord=texcoord,
                                   line_coverage=aa, line_planes=lpl)
+            return
+        if WINNERS and phong_tex is None and kind != "phong" and not guard:
+            # opaque smooth or flat colours, every channel: from the visibility buffer
+            # straight into the colour buffer (phong.pipeline.resolve.winners)
+            vis = raster_core.visibility(self._raster_target(), clip, tris, **raster)
+            if vis.count == 0:
+                return
+            self._light_batches(batches)
+            colours = self._colors(batches, offs, kind == "flat", finite)
+            _winners.write_colors(self.color, vis, tris, vertex_color_table(*colours[:4]),
+                                  colours[0].shape[0], colours[2] is not None, colours[4])
             return
         if phong_tex is not None:
             vis = raster_core.visibility(self._raster_target(), clip, tris, **raster)
