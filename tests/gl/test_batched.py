@@ -73,6 +73,22 @@ def test_random_batches() -> None:
         _check(parts)
 
 
+def test_batches_sharing_their_rows() -> None:
+    """Batches of the very same row arrays (a draw loop over one shape) are read in place;
+    one batch of other rows among them takes the concatenating path: the same values."""
+    rng = np.random.default_rng(5)
+    obj = np.concatenate([rng.standard_normal((25, 3)), np.ones((25, 1))], 1)
+    nrm = rng.standard_normal((25, 3))
+    mvs = [rng.standard_normal((4, 4)) for _ in range(6)]
+    pr = rng.standard_normal((4, 4))
+    shared = [(obj, nrm, mv, pr, k % 2) for k, mv in enumerate(mvs)]
+    _check(shared)
+    _check(shared[:3] + [(obj[:7].copy(), nrm[:7].copy(), mvs[0], pr, 1)] + shared[3:])
+    a = _batched.transform(shared)
+    b = _batched.transform([(o.copy(), n.copy(), *rest) for o, n, *rest in shared])
+    assert all(_bits(x) == _bits(y) for x, y in zip(a, b, strict=True))
+
+
 def test_singular_and_scaled_modelviews() -> None:
     rng = np.random.default_rng(3)
     obj = np.concatenate([rng.standard_normal((30, 3)), np.ones((30, 1))], 1)

@@ -30,11 +30,12 @@ NORMALIZE, PLAIN = 1, 0   # the normal modes a deferred batch can have
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, fmax):
+def _transform(obj, nrm, starts, src, MV, PR, INV, modes, eye, clip, ne, fmax):
     for k in range(starts.shape[0] - 1):
         M, P, Q, mode = MV[k], PR[k], INV[k], modes[k]
+        d = src[k] - starts[k]   # output row v reads input row v + d
         for v in range(starts[k], starts[k + 1]):
-            x, y, z, w = obj[v, 0], obj[v, 1], obj[v, 2], obj[v, 3]
+            x, y, z, w = obj[v + d, 0], obj[v + d, 1], obj[v + d, 2], obj[v + d, 3]
             ex = M[0, 0] * x + M[0, 1] * y + M[0, 2] * z + M[0, 3] * w
             ey = M[1, 0] * x + M[1, 1] * y + M[1, 2] * z + M[1, 3] * w
             ez = M[2, 0] * x + M[2, 1] * y + M[2, 2] * z + M[2, 3] * w
@@ -42,8 +43,8 @@ def _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, fmax):
             eye[v, 0], eye[v, 1], eye[v, 2] = ex, ey, ez   # what lighting takes (P_eye)
             for r in range(4):
                 clip[v, r] = P[r, 0] * ex + P[r, 1] * ey + P[r, 2] * ez + P[r, 3] * ew
-            ne[v, 0], ne[v, 1], ne[v, 2] = eye_normal(nrm[v, 0], nrm[v, 1], nrm[v, 2], Q,
-                                                      mode == 1, fmax)
+            ne[v, 0], ne[v, 1], ne[v, 2] = eye_normal(nrm[v + d, 0], nrm[v + d, 1],
+                                                      nrm[v + d, 2], Q, mode == 1, fmax)
 
 
 def inverse3(mv: np.ndarray) -> np.ndarray:
@@ -73,8 +74,16 @@ def transform(parts: list[tuple]) -> tuple[np.ndarray, np.ndarray, np.ndarray, n
     sizes = [p[0].shape[0] for p in parts]
     starts = np.zeros(len(parts) + 1, np.int64)
     np.cumsum(sizes, out=starts[1:])
-    obj = np.concatenate([p[0] for p in parts]) if len(parts) > 1 else parts[0][0]
-    nrm = np.concatenate([p[1] for p in parts]) if len(parts) > 1 else parts[0][1]
+    obj, nrm = parts[0][0], parts[0][1]
+    if all(p[0] is obj and p[1] is nrm for p in parts):
+        # the same rows for every batch (a draw loop over one shape, phong.gl._fastdraw's
+        # kept arrays): read in place, not copied once per batch
+        src = np.zeros(len(parts), np.int64)
+    else:
+        src = starts[:-1]
+        if len(parts) > 1:
+            obj = np.concatenate([p[0] for p in parts])
+            nrm = np.concatenate([p[1] for p in parts])
     obj = np.ascontiguousarray(obj, np.float64)
     nrm = np.ascontiguousarray(nrm, np.float64)
     mvs = [p[2] for p in parts]
@@ -82,7 +91,7 @@ def transform(parts: list[tuple]) -> tuple[np.ndarray, np.ndarray, np.ndarray, n
     PR = np.array([p[3] for p in parts], dtype=np.float64)
     INV = inverses3(mvs)
     modes = np.array([p[4] for p in parts], np.int64)
-    V = obj.shape[0]
+    V = int(starts[-1])
     eye, clip, ne = np.empty((V, 3)), np.empty((V, 4)), np.empty((V, 3))
-    _transform(obj, nrm, starts, MV, PR, INV, modes, eye, clip, ne, _F32_MAX)
+    _transform(obj, nrm, starts, src, MV, PR, INV, modes, eye, clip, ne, _F32_MAX)
     return eye, clip, ne, starts

@@ -1040,11 +1040,16 @@ class Context:
         if WINNERS and phong_tex is None and kind != "phong" and not guard:
             # opaque smooth or flat colours, every channel: from the visibility buffer
             # straight into the colour buffer (phong.pipeline.resolve.winners)
-            vis = raster_core.visibility(self._raster_target(), clip, tris, **raster)
+            colours = []
+
+            def light(_binned) -> None:   # on this thread while the others start the
+                self._light_batches(batches)   # visibility pass (it needs no colour)
+                colours.extend(self._colors(batches, offs, kind == "flat", finite))
+
+            vis = raster_core.visibility(self._raster_target(), clip, tris, during=light,
+                                         **raster)
             if vis.count == 0:
                 return
-            self._light_batches(batches)
-            colours = self._colors(batches, offs, kind == "flat", finite)
             _winners.write_colors(self.color, vis, tris, vertex_color_table(*colours[:4]),
                                   colours[0].shape[0], colours[2] is not None, colours[4])
             return

@@ -115,6 +115,8 @@ class _Source:
     def take(self, lo: int, hi: int, index: np.ndarray | None) -> np.ndarray:
         """Converted rows [lo, hi], or at ``index`` when given."""
         if self.converted is not None:
+            if index is None and lo == 0 and hi + 1 == self.converted.shape[0]:
+                return self.converted   # (all the rows: the same object at every draw)
             return self.converted[lo:hi + 1] if index is None else self.converted[index]
         raw = self.rows[lo:hi + 1] if index is None else self.rows[index]
         size, type_ = self.ident[1], self.ident[2]
