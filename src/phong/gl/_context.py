@@ -58,8 +58,12 @@ from phong.pipeline import fragment, framebuffer, vertex
 from phong.pipeline import texturing as _texturing
 from phong.pipeline.light import LightModel, Material, per_point_material, shade
 from phong.pipeline.raster import core as raster_core
-from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
-from phong.pipeline.resolve import winners as _winners
+from phong.pipeline.renderer import (
+    phong_fragment_colors,
+    resolve_colors,
+    resolve_winners,
+    vertex_color_table,
+)
 
 # ---------------------------------------------------------------------------
 # Capabilities (glEnable / glIsEnabled) and their initial values.
@@ -1039,7 +1043,7 @@ class Context:
             return
         if WINNERS and phong_tex is None and kind != "phong" and not guard:
             # opaque smooth or flat colours, every channel: from the visibility buffer
-            # straight into the colour buffer (phong.pipeline.resolve.winners)
+            # straight into the colour buffer (pipeline.renderer.resolve_winners)
             colours = []
 
             def light(_binned) -> None:   # on this thread while the others start the
@@ -1050,8 +1054,7 @@ class Context:
                                          **raster)
             if vis.count == 0:
                 return
-            _winners.write_colors(self.color, vis, tris, vertex_color_table(*colours[:4]),
-                                  colours[0].shape[0], colours[2] is not None, colours[4])
+            resolve_winners(self.color, vis, tris, *colours)
             return
         if phong_tex is not None:
             vis = raster_core.visibility(self._raster_target(), clip, tris, **raster)

@@ -41,6 +41,7 @@ from phong.pipeline.raster.core import binned, visibility_pass
 from phong.pipeline.resolve import forward as _forward
 from phong.pipeline.resolve import fragments as _resolve
 from phong.pipeline.resolve import image as _image
+from phong.pipeline.resolve import winners as _winners
 from phong.runtime import warmup as _warmup
 from phong.runtime.threads import fill
 from phong.texture import Texture
@@ -115,6 +116,24 @@ def resolve_colors(
     if secondary is not None:
         c = c[:, :4] + c[:, 4:]
     _resolve.scatter(frags.pixel, c, color_buffer)
+
+
+def resolve_winners(
+    color_buffer: np.ndarray,
+    vis,
+    triangles: np.ndarray,
+    primary: np.ndarray,
+    secondary: np.ndarray | None = None,
+    back_primary: np.ndarray | None = None,
+    back_secondary: np.ndarray | None = None,
+    flat_vertex: np.ndarray | None = None,
+) -> None:
+    """:func:`resolve_colors` of the winners of a raster.core.Visibility ``vis``, written
+    straight from the visibility buffer (phong.pipeline.resolve.winners): the same bits,
+    without the Fragments arrays; pixels nobody won keep their colour."""
+    attr = vertex_color_table(primary, secondary, back_primary, back_secondary)
+    _winners.write_colors(color_buffer, vis, triangles, attr, primary.shape[0],
+                          back_primary is not None, flat_vertex)
 
 
 _MATERIAL_COLORS = ("ambient", "diffuse", "specular", "emission")
