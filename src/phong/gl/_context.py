@@ -58,7 +58,12 @@ from phong.pipeline import fragment, framebuffer, vertex
 from phong.pipeline import texturing as _texturing
 from phong.pipeline.light import LightModel, Material, per_point_material, shade
 from phong.pipeline.raster import core as raster_core
-from phong.pipeline.renderer import phong_fragment_colors, resolve_colors, vertex_color_table
+from phong.pipeline.renderer import (
+    phong_fragment_colors,
+    resolve_colors,
+    resolve_winners,
+    vertex_color_table,
+)
 
 # ---------------------------------------------------------------------------
 # Capabilities (glEnable / glIsEnabled) and their initial values.
@@ -71,6 +76,10 @@ MAX_LIST_NESTING = 64
 #: (pipeline.texturing.shade_visible, the ordered path's values bit for bit); False: the
 #: ordered path (tests compare the two)
 VISIBLE_TEXTURING = True
+#: opaque smooth and flat draws write their winners' colours from the visibility buffer
+#: (pipeline.resolve.winners, the Fragments path's values bit for bit); False: through
+#: Fragments and resolve_colors (tests compare the two)
+WINNERS = True
 
 _CAPS_FALSE = (
     C.GL_LIGHTING, *LIGHTS, C.GL_DEPTH_TEST, C.GL_CULL_FACE, C.GL_NORMALIZE,
@@ -1033,6 +1042,21 @@ class Context:
                                   two_sided=colours[2] is not None, flat_vertex=colours[4],
                                   fog=fog, stencil=self.stencil, texcoord=texcoord,
                                   line_coverage=aa, line_planes=lpl)
+            return
+        if WINNERS and phong_tex is None and kind != "phong" and not guard:
+            # opaque smooth or flat colours, every channel: from the visibility buffer
+            # straight into the colour buffer (pipeline.renderer.resolve_winners)
+            colours = []
+
+            def light(_binned) -> None:   # on this thread while the others start the
+                self._light_batches(batches)   # visibility pass (it needs no colour)
+                colours.extend(self._colors(batches, offs, kind == "flat", finite))
+
+            vis = raster_core.visibility(self._raster_target(), clip, tris, during=light,
+                                         **raster)
+            if vis.count == 0:
+                return
+            resolve_winners(self.color, vis, tris, *colours)
             return
         if phong_tex is not None:
             vis = raster_core.visibility(self._raster_target(), clip, tris, **raster)
