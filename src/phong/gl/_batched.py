@@ -66,11 +66,13 @@ def inverses3(mvs: list[np.ndarray]) -> np.ndarray:
         return np.array([inverse3(m) for m in mvs])
 
 
-def transform(parts: list[tuple]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def transform(parts: list[tuple], alloc=None) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                     np.ndarray]:
     """``parts``: per batch (obj (V, 4), object normals (V, 3), modelview, projection,
     normal mode). Returns (eye positions xyz (ΣV, 3) — ``vertex.eye_points``' P, clip
     (ΣV, 4), eye normals (ΣV, 3), row starts (K + 1,)), float64, the batches' rows in
-    order."""
+    order. ``alloc(name, shape, dtype)``: where the three results go (default: new arrays;
+    the GL context passes its raster target's reusable buffers, RasterTarget.reuse)."""
     sizes = [p[0].shape[0] for p in parts]
     starts = np.zeros(len(parts) + 1, np.int64)
     np.cumsum(sizes, out=starts[1:])
@@ -92,6 +94,11 @@ def transform(parts: list[tuple]) -> tuple[np.ndarray, np.ndarray, np.ndarray, n
     INV = inverses3(mvs)
     modes = np.array([p[4] for p in parts], np.int64)
     V = int(starts[-1])
-    eye, clip, ne = np.empty((V, 3)), np.empty((V, 4)), np.empty((V, 3))
+    if alloc is None:
+        eye, clip, ne = np.empty((V, 3)), np.empty((V, 4)), np.empty((V, 3))
+    else:
+        eye, clip, ne = (alloc("deferred_eye", (V, 3), np.float64),
+                         alloc("deferred_clip", (V, 4), np.float64),
+                         alloc("deferred_normal", (V, 3), np.float64))
     _transform(obj, nrm, starts, src, MV, PR, INV, modes, eye, clip, ne, _F32_MAX)
     return eye, clip, ne, starts

@@ -60,6 +60,7 @@ from phong.pipeline.light import LightModel, Material, per_point_material, shade
 from phong.pipeline.raster import core as raster_core
 from phong.pipeline.renderer import (
     phong_fragment_colors,
+    prepare_winners,
     resolve_colors,
     resolve_winners,
     vertex_color_table,
@@ -798,7 +799,9 @@ class Context:
         todo = [b for b in batches if b.defer is not None]
         if not todo:
             return
-        P, clip, ne, starts = _batched.transform([b.defer for b in todo])
+        # (into the raster target's buffers: the next flush reuses them, no fresh pages)
+        P, clip, ne, starts = _batched.transform([b.defer for b in todo],
+                                                 self._raster_target().reuse)
         for arr in (P, clip, ne):
             arr.flags.writeable = False   # read as the batches' own arrays: never written
         whole = _Rows(P, clip, ne)
@@ -960,16 +963,24 @@ class Context:
         self._pending, self._pending_key = [], None
         if isinstance(batches[0].expand, _prims.Direct) and _prims.draw(self, batches, key):
             return   # plain points and lines, set up and drawn directly (phong.gl._prims)
-        self._transform_deferred(batches)
-        self._split_quads(batches)
+        viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
+        state = fragment.FragmentState(depth_test=depth_test, depth_func=func,
+                                       depth_mask=bool(mask), color_mask=tuple(cmask),
+                                       **_fragment.fragment_state(ops))
         # the quads of points and lines, clipped as lines already, are not clipped again
         guard = {"guard_band": _lines.GUARD_BAND} if batches[0].expand is not None else {}
+        # opaque smooth or flat colours, every channel: the winners path (below)
+        winners = (WINNERS and kind != "phong" and not guard
+                   and fragment.choose_path(state) != fragment.ORDERED)
+        if winners:
+            prepare_winners()   # cold cache: the helper process compiles the later kernels
+        self._transform_deferred(batches)
+        self._split_quads(batches)
         for b in batches:
             if b.planes is not None:  # §2.12: user clip planes, before the view volume's
                 _clipplanes.clip_batch(b)
             if b.offset is not None:  # §3.6.5: polygon offset of filled faces
                 _offset.apply_fill(b)
-        viewport, depth_range, cull, front_face, depth_test, func, mask, kind, cmask, ops = key
         if viewport[2] == 0 or viewport[3] == 0:
             return
         offs = np.cumsum([0] + [b.clip.shape[0] for b in batches])
@@ -977,7 +988,10 @@ class Context:
             b.lit is not None for b in batches) else None
         clip = (run[0].clip[run[1]:run[2]] if run is not None
                 else np.concatenate([b.clip for b in batches]))
-        tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)])
+        tris = np.concatenate([b.tris + o for b, o in zip(batches, offs[:-1], strict=True)],
+                              out=self._raster_target().reuse(
+                                  "flush_tris", (sum(b.tris.shape[0] for b in batches), 3),
+                                  np.int64))
         finite = None
         if not np.isfinite(clip).all():
             # A vertex that is not finite (GL 2.1 §2.1.1: no interruption): llvmpipe draws
@@ -985,9 +999,6 @@ class Context:
             finite = np.isfinite(clip).all(axis=1)[tris].all(axis=1)
             clip = np.where(np.isfinite(clip), clip, 0.0)
             tris = tris[finite]
-        state = fragment.FragmentState(depth_test=depth_test, depth_func=func,
-                                       depth_mask=bool(mask), color_mask=tuple(cmask),
-                                       **_fragment.fragment_state(ops))
         phong_tex = None   # GL_PHONG_WIN's one 2D texture (phong.gl._phong_tex)
         if kind == "phong" and state.per_fragment_ops:
             if _phong_tex.supported(state.texture) and not replace(
@@ -1043,9 +1054,9 @@ class Context:
                                   fog=fog, stencil=self.stencil, texcoord=texcoord,
                                   line_coverage=aa, line_planes=lpl)
             return
-        if WINNERS and phong_tex is None and kind != "phong" and not guard:
-            # opaque smooth or flat colours, every channel: from the visibility buffer
-            # straight into the colour buffer (pipeline.renderer.resolve_winners)
+        if winners:
+            # from the visibility buffer straight into the colour buffer
+            # (pipeline.renderer.resolve_winners)
             colours = []
 
             def light(_binned) -> None:   # on this thread while the others start the

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from phong.runtime import warmup
 from phong.runtime.threads import fill, n_threads, ranges, ro, run_parts
 
 __all__ = ["rgba8", "fill_color"]
@@ -35,6 +36,11 @@ def _to_rgba8(color, H, W, out, y0, y1):
             v = v if v > zero else zero    # NaN -> 0
             v = one if v > one else v
             drow[x] = np.uint8(np.int32(np.rint(v * k)))
+
+
+warmup.example(_to_rgba8, lambda: (
+    warmup.empty(0, 4, dtype=np.float32), 0, 0, warmup.empty(0, 0, 4, dtype=np.uint8, readonly=False),
+    0, 0))
 
 
 def rgba8(color: np.ndarray, height: int, width: int) -> np.ndarray:

@@ -23,6 +23,7 @@ import numpy as np
 from phong import transforms
 from phong.frame import TERMS, Frame
 from phong.mesh import Mesh
+from phong.pipeline import framebuffer as _framebuffer
 from phong.pipeline import vertex as _vertex
 from phong.pipeline.light import (
     MAX_SHININESS,
@@ -116,6 +117,14 @@ def resolve_colors(
     if secondary is not None:
         c = c[:, :4] + c[:, 4:]
     _resolve.scatter(frags.pixel, c, color_buffer)
+
+
+def prepare_winners() -> None:
+    """Before the first :func:`resolve_winners` of a process (the GL layer's opaque flush):
+    on a cold cache, a helper process compiles the vertex lighting, ``winner_tiles`` and
+    the RGBA8 read-back (framebuffer.rgba8) while this one compiles the deferred transform
+    and the visibility pass (runtime.warmup)."""
+    _warmup.start("winners")
 
 
 def resolve_winners(
@@ -1086,7 +1095,11 @@ def _gouraud_forward_own() -> list:
 _warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
               own=_gouraud_forward_own, first=_forward.helper_share)
 _warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
-# rasterize()'s callers (the GL layer): fragments, then interpolate / scatter / RGBA8
+# the GL layer's opaque smooth / flat flush (prepare_winners): this process the deferred
+# transform, the raster front end and raster_tiles; the helper what it calls after them
+_warmup.share("winners", __name__, [_lanes._shade_kernel, _winners.winner_tiles,
+                                    _framebuffer._to_rgba8])
+# rasterize()'s callers (the GL layer's other paths): fragments, then interpolate / scatter / RGBA8
 _warmup.share("fragments", __name__, [
     _raster_kernels.resolve_tiles, _lanes._shade_kernel, _resolve.interpolate_rows,
     _resolve.scatter_rows, _resolve.to_rgba8_flipped, _resolve.interpolate_position_normal,

@@ -73,8 +73,9 @@ def _name(kernel) -> str:
     return f"{getattr(f, '__module__', '')}.{getattr(f, '__name__', '')}"
 
 
-# (*_forward: a Gouraud or flat RGBA8 image drawn forward-shaded, phong.pipeline.resolve.forward)
-WORKS = ("gouraud", "flat", "phong", "fragments", "gouraud_forward", "flat_forward")
+# (*_forward: a Gouraud or flat RGBA8 image drawn forward-shaded, phong.pipeline.resolve.forward;
+# winners: an opaque GL draw's colours from the visibility buffer, phong.pipeline.resolve.winners)
+WORKS = ("gouraud", "flat", "phong", "fragments", "gouraud_forward", "flat_forward", "winners")
 
 _examples: dict[str, tuple] = {}  # kernel name -> (kernel, example-arguments factory)
 # work -> (declaring module, [kernels], own-share factory, helper's first-share factory)

@@ -26,6 +26,7 @@ from phong.pipeline.raster._kernels import (
 )
 from phong.pipeline.raster.core import TILE, Visibility
 from phong.pipeline.raster.tables import ENTRY_COLS, KIND, KIND_CLIPPED, KIND_IDENTITY, TRI
+from phong.runtime import warmup
 from phong.runtime.jit import empty, fetch_add, kernel, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
@@ -170,3 +171,20 @@ def write_colors(color: np.ndarray, vis: Visibility, triangles: np.ndarray, attr
                               vis.vis, vis.max_entries, tiles, tris, flat,
                               vis.front_facing, bool(two_side), int(nv), attr, color,
                               np.zeros(1, np.int64)), used)
+
+
+def _winner_tiles_example():
+    """winner_tiles' arguments as write_colors passes them (the triangles, the provoking
+    vertices and the colour table read-only, the visibility buffer's arrays writeable)."""
+    i64, i32, f32 = np.int64, np.int32, np.float32
+
+    def e(*shape, dtype=np.float64):
+        return warmup.empty(*shape, dtype=dtype, readonly=False)
+
+    return (0, 0, warmup.empty(0, 3, dtype=i64), e(0, 6), e(0, 3), e(0, dtype=i64),
+            e(1, dtype=i64), e(0, dtype=i32), e(4, dtype=i64), TILE, 1, 1, e(0, dtype=i32), 0,
+            e(0, dtype=i64), warmup.empty(0, 3, dtype=i64), _NO_FLAT, e(0, dtype=np.bool_),
+            False, 0, warmup.empty(0, 4, dtype=f32), e(0, 4, dtype=f32), e(1, dtype=i64))
+
+
+warmup.example(winner_tiles, _winner_tiles_example)
