@@ -2,7 +2,8 @@
 
 On a fresh install every kernel of the first render compiles (seconds of CPU each).
 Numba compiles under one process-wide lock, so threads cannot share that work, but a
-second process can. :func:`start` (called by ``Renderer.render()`` and ``rasterize()``)
+second process can. :func:`start` (called by ``Renderer.render()``, ``rasterize()`` and
+the GL layer's opaque flush, ``renderer.prepare_winners()``)
 launches a helper process when the on-disk cache lacks its kernels (a fork of this
 one when it runs a single thread, else a new interpreter): the helper compiles the back
 half of that kind of work (for a core render, the image stage of its shading and the
