@@ -420,8 +420,8 @@ def test_smooth_program_gives_gl_the_cores_positions_normals_lights_and_clip_coo
         projected.append((modelview, clip))
         return eye, clip
 
-    def transform(parts):  # draws from kept arrays: transformed at flush (phong.gl._batched)
-        eye, clip, ne, starts = real_transform(parts)
+    def transform(parts, *rest, **kw):  # kept arrays' draws: at flush (phong.gl._batched)
+        eye, clip, ne, starts = real_transform(parts, *rest, **kw)
         projected.extend((p[2], clip[a:z]) for p, a, z in zip(parts, starts[:-1], starts[1:], strict=True))
         return eye, clip, ne, starts
 
