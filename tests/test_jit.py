@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
 
-from phong.runtime.jit import empty, f32_bits, f32_of_bits, like, smax, smin, tiny
+from phong.runtime.jit import always_inline, empty, f32_bits, f32_of_bits, like, smax, smin, tiny
 
 
 @njit(cache=False)
@@ -209,3 +209,61 @@ def test_borrowing_helper_writes_what_the_helper_does_without_reference_counts()
     assert np.array_equal(t1, t2) and t1[0, 0] == -1.0
     ir_b = next(iter(b.inspect_llvm().values()))
     assert "NRT_incref" not in ir_b and "NRT_decref" not in ir_b
+
+
+def _poly(a, i):
+    """A helper too large for LLVM's inliner to take by its own cost model."""
+    s = t = u = 0.0
+    for k in range(i):
+        x = a[k]
+        for m in range(4):
+            y = a[(k + m) % a.size]
+            s += x * y + math.sqrt(abs(y)) - math.sin(x) * math.cos(t + m)
+            t += math.exp(-abs(y)) / (1.0 + s * s) + math.atan2(u, 2.0 + abs(y))
+            u += math.log1p(abs(y) + abs(t)) * math.tanh(s) - math.hypot(y, u)
+            s, t, u = t * 0.5 + y, u * 0.25 - x, s * 0.125 + m
+    return s, t, u
+
+
+def _poly_inlined(a, i):
+    """_poly, marked."""
+    always_inline()
+    s = t = u = 0.0
+    for k in range(i):
+        x = a[k]
+        for m in range(4):
+            y = a[(k + m) % a.size]
+            s += x * y + math.sqrt(abs(y)) - math.sin(x) * math.cos(t + m)
+            t += math.exp(-abs(y)) / (1.0 + s * s) + math.atan2(u, 2.0 + abs(y))
+            u += math.log1p(abs(y) + abs(t)) * math.tanh(s) - math.hypot(y, u)
+            s, t, u = t * 0.5 + y, u * 0.25 - x, s * 0.125 + m
+    return s, t, u
+
+
+def test_always_inline_puts_the_helpers_code_in_the_kernel():
+    """jit.always_inline: a kernel calling the helper three times has no call of it in its
+    optimized code and gets its results; the same helper without it stays a call."""
+    from phong.runtime.jit import helper
+
+    plain = helper(_poly)
+
+    inlined = helper(_poly_inlined)
+
+    def caller(fn):
+        @njit(cache=False, error_model="numpy")
+        def run(a):
+            s1, t1, u1 = fn(a, a.size)
+            s2, t2, u2 = fn(a, a.size - 1)
+            s3, t3, u3 = fn(a, a.size - 2)
+            return s1 + t2 + u3, t1 + u2 + s3, u1 + s2 + t3
+        return run
+
+    a = np.linspace(-2.0, 3.0, 37)
+    r_plain, r_inl = caller(plain), caller(inlined)
+    assert r_plain(a) == r_inl(a)
+    calls = {}
+    for name, run, fn in (("plain", r_plain, plain), ("inlined", r_inl, inlined)):
+        ir_run = next(iter(run.inspect_llvm().values()))
+        symbol = fn.overloads[fn.signatures[0]].fndesc.mangled_name
+        calls[name] = sum(1 for line in ir_run.splitlines() if "call" in line and symbol in line)
+    assert calls == {"plain": 3, "inlined": 0}, calls

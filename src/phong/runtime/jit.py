@@ -11,8 +11,8 @@ from numba.core import cgutils
 from numba.core.typing import signature
 from numba.extending import intrinsic
 
-__all__ = ["helper", "borrowing", "kernel", "smin", "smax", "like", "tiny", "empty", "fetch_add", "f32_bits",
-           "f32_of_bits"]
+__all__ = ["helper", "borrowing", "kernel", "always_inline", "smin", "smax", "like", "tiny", "empty",
+           "fetch_add", "f32_bits", "f32_of_bits"]
 
 
 def _nested_code(fn) -> bool:
@@ -127,6 +127,20 @@ def borrowing(fn):
     LLVM inlines the call (PERFORMANCE.md, tex6)."""
     return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True,
                 error_model="numpy", pipeline_class=lean(fn), _nrt=False)(fn)
+
+
+@intrinsic
+def always_inline(typingctx):
+    """Called first in a helper's body: LLVM inlines every call of that helper (the
+    function attribute alwaysinline). Unlike inline="always", which Numba types and lowers
+    again at each call site, the helper compiles once (and is cached, so another process
+    can compile it for a kernel that then loads it), and the kernel still gets its code in
+    place: no call, no results through memory (PERFORMANCE.md, cold14)."""
+    def codegen(context, builder, sig, args):
+        builder.function.attributes.add("alwaysinline")
+        return context.get_dummy_value()
+
+    return signature(types.none), codegen
 
 
 # Scalar min / max for the kernels. Numba's builtin min and max are overloads: each
