@@ -969,9 +969,9 @@ class Context:
                                        **_fragment.fragment_state(ops))
         # the quads of points and lines, clipped as lines already, are not clipped again
         guard = {"guard_band": _lines.GUARD_BAND} if batches[0].expand is not None else {}
+        ordered = fragment.choose_path(state) == fragment.ORDERED
         # opaque smooth or flat colours, every channel: the winners path (below)
-        winners = (WINNERS and kind != "phong" and not guard
-                   and fragment.choose_path(state) != fragment.ORDERED)
+        winners = WINNERS and kind != "phong" and not guard and not ordered
         if winners:
             prepare_winners()   # cold cache: the helper process compiles the later kernels
         self._transform_deferred(batches)
@@ -1014,7 +1014,7 @@ class Context:
         raster = dict(viewport=viewport, depth_range=depth_range, cull=cull,
                       front_face=front_face, depth_test=depth_test, depth_func=func,
                       depth_write=bool(mask and depth_test), **guard)
-        if kind != "phong" and fragment.choose_path(state) == fragment.ORDERED:
+        if kind != "phong" and ordered:
             # texturing and fog alone: on the depth test's winners (pipeline.texturing)
             visible = VISIBLE_TEXTURING and not guard and _texturing.visible_ok(state)
             if visible:
