@@ -525,8 +525,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
     # to_u8 of each channel, packed: as forward_tiles packs its background (clamp01's
     # selects, then _pack_unit), so that this constant compiles no helper of its own
     zero, one = np.float32(0.0), np.float32(1.0)
-    bg32 = _pack_unit(smin(smax(bg[0], zero), one), smin(smax(bg[1], zero), one),
-                      smin(smax(bg[2], zero), one), smin(smax(bg[3], zero), one))
+    bg32 = np.uint32(_pack_unit(smin(smax(bg[0], zero), one), smin(smax(bg[1], zero), one),
+                                smin(smax(bg[2], zero), one), smin(smax(bg[3], zero), one)))
     # tile rows lit in one shade_lanes call, row r of a batch in lanes r·ts .. r·ts + ts − 1
     rows = np.int64(smax((LANE_MAX - LIT_LANES) // ts, 1))
     for q in range(tiles.shape[0]):
@@ -623,38 +623,36 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
             for j in range(jb, jb_end):
                 rb = np.uint64(vbase + (j - y0) * ts)
                 lane0 = np.uint64((j - jb) * ts)
-                if out32 is not None and flags is None:
-                    # one colour: color_channel's sum clamped once, clamp01 as its selects,
-                    # written out (no helper compiled for the default model's image)
-                    zl, ol = like(B, 0.0), like(B, 1.0)
-                    for u in range(nx):
-                        v = lane0 + u
-                        r = smin(smax(B[at(_A_EMI, v)] + B[at(_A_AMB, v)] + B[at(_A_DIF, v)]
-                                      + B[at(_A_SPE, v)], zl), ol)
-                        g = smin(smax(B[at(_A_EMI + 1, v)] + B[at(_A_AMB + 1, v)]
-                                      + B[at(_A_DIF + 1, v)] + B[at(_A_SPE + 1, v)], zl), ol)
-                        b = smin(smax(B[at(_A_EMI + 2, v)] + B[at(_A_AMB + 2, v)]
-                                      + B[at(_A_DIF + 2, v)] + B[at(_A_SPE + 2, v)], zl), ol)
-                        a = smin(smax(B[at(_A_ALPHA, v)], zl), ol)
-                        px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
-                                        np.float32(a))
-                        rowbuf[u] = px if vis[rb + u] >= 0 else bg32
-                    row8 = np.uint64(H - 1 - j)
-                    for u in range(nx):
-                        out32[row8, np.uint64(x0) + u] = rowbuf[u]
-                elif out32 is not None:
-                    for u in range(nx):
-                        v = lane0 + u
-                        r = color_channel(B[at(_A_AMB, v)], B[at(_A_DIF, v)], B[at(_A_SPE, v)],
-                                          B[at(_A_EMI, v)], separate)[0]
-                        g = color_channel(B[at(_A_AMB + 1, v)], B[at(_A_DIF + 1, v)],
-                                          B[at(_A_SPE + 1, v)], B[at(_A_EMI + 1, v)], separate)[0]
-                        b = color_channel(B[at(_A_AMB + 2, v)], B[at(_A_DIF + 2, v)],
-                                          B[at(_A_SPE + 2, v)], B[at(_A_EMI + 2, v)], separate)[0]
-                        a = clamp01(B[at(_A_ALPHA, v)])
-                        px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
-                                        np.float32(a))
-                        rowbuf[u] = px if vis[rb + u] >= 0 else bg32
+                if out32 is not None:
+                    if flags is None:
+                        # one colour: color_channel's sum clamped once, clamp01 as its selects,
+                        # written out (no helper compiled for the default model's image)
+                        zl, ol = like(B, 0.0), like(B, 1.0)
+                        for u in range(nx):
+                            v = lane0 + u
+                            r = smin(smax(B[at(_A_EMI, v)] + B[at(_A_AMB, v)] + B[at(_A_DIF, v)]
+                                          + B[at(_A_SPE, v)], zl), ol)
+                            g = smin(smax(B[at(_A_EMI + 1, v)] + B[at(_A_AMB + 1, v)]
+                                          + B[at(_A_DIF + 1, v)] + B[at(_A_SPE + 1, v)], zl), ol)
+                            b = smin(smax(B[at(_A_EMI + 2, v)] + B[at(_A_AMB + 2, v)]
+                                          + B[at(_A_DIF + 2, v)] + B[at(_A_SPE + 2, v)], zl), ol)
+                            a = smin(smax(B[at(_A_ALPHA, v)], zl), ol)
+                            px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
+                                            np.float32(a))
+                            rowbuf[u] = px if vis[rb + u] >= 0 else bg32
+                    else:
+                        for u in range(nx):
+                            v = lane0 + u
+                            r = color_channel(B[at(_A_AMB, v)], B[at(_A_DIF, v)], B[at(_A_SPE, v)],
+                                              B[at(_A_EMI, v)], separate)[0]
+                            g = color_channel(B[at(_A_AMB + 1, v)], B[at(_A_DIF + 1, v)],
+                                              B[at(_A_SPE + 1, v)], B[at(_A_EMI + 1, v)], separate)[0]
+                            b = color_channel(B[at(_A_AMB + 2, v)], B[at(_A_DIF + 2, v)],
+                                              B[at(_A_SPE + 2, v)], B[at(_A_EMI + 2, v)], separate)[0]
+                            a = clamp01(B[at(_A_ALPHA, v)])
+                            px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
+                                            np.float32(a))
+                            rowbuf[u] = px if vis[rb + u] >= 0 else bg32
                     row8 = np.uint64(H - 1 - j)
                     for u in range(nx):
                         out32[row8, np.uint64(x0) + u] = rowbuf[u]
