@@ -1038,13 +1038,15 @@ def _wide_boxes(mesh: Mesh, modelview: np.ndarray, projection: np.ndarray, width
 # compile here when needed: this process would otherwise wait for the helper's last one.)
 
 # (phong: this process the raster pass first, image.bands_share, and, with the narrow
-# tile kernels, the vertex normals; lit_bands later, after the first image's kernels:
-# until it is cached, Phong images take the two passes; PERFORMANCE.md, cold8)
+# tile kernels, the vertex normals; the helper first raster_tiles' depth plane
+# (image.raster_first), then the lighting; lit_bands later, after the first image's
+# kernels: until it is cached, Phong images take the two passes; PERFORMANCE.md, cold8,
+# cold15)
 def _pixel_helpers() -> list:
     """(helper, signature) of small pixel helpers lit_tiles calls in a plain RGBA8 image
     (empty tiles' fill, weights, interpolation, packing), with the argument types it
-    passes them (tests/test_phong_share.py). The ones it calls first (the background's
-    packing, tile rectangles, runs) it compiles itself: the halves balance so."""
+    passes them (tests/test_phong_share.py): what this process compiled first for the
+    helper's lit_tiles while its half was the shorter (cold10), and may again (_phong_own)."""
     from numba import types as t
 
     from phong.pipeline import pixel as _pixel
@@ -1057,14 +1059,15 @@ def _pixel_helpers() -> list:
 
 
 def _phong_own() -> list:
-    """This process's share of a cold Phong image: first lit_tiles' small pixel helpers,
-    which the helper's lit_tiles then loads from the cache (as it does _entry_edges),
-    then image.bands_share: the helper's half was the longer one (PERFORMANCE.md, cold10)."""
-    return _pixel_helpers() + _image.bands_share()
+    """This process's share of a cold Phong image: image.bands_share (lit_tiles' per-entry
+    edges, then raster_tiles). lit_tiles' pixel helpers (_pixel_helpers) the helper now
+    compiles itself: with the default light model's smaller lit_tiles this half was the
+    longer one (PERFORMANCE.md, cold15)."""
+    return _image.bands_share()
 
 
 _warmup.share("phong", __name__, [_lanes.shade_lanes, _image.lit_tiles],
-              own=_phong_own, later=[_image.lit_bands])
+              own=_phong_own, later=[_image.lit_bands], first=_image.raster_first)
 # Gouraud's helper also compiles the vertex normals, which this process needed last but
 # one: with one vertex kernel here, not two, the halves balance (PERFORMANCE.md, cold4)
 _warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,

@@ -69,6 +69,7 @@ from phong.pipeline.raster._kernels import (
     _entry_edges,
     _entry_setup,
     _tile_rect,
+    _zplane,
     entry_map,
     entry_row,
     raster_tiles,
@@ -780,6 +781,14 @@ def bands_share() -> list:
     return entries + [(raster_tiles, (
         stris, verts, tile_start, items, region, ts, ntx, W, depth, vis, func, write, zlo,
         zhi, clear, tiles, tile_count, tiles, i64, a[-1]))]
+
+
+def raster_first() -> list:
+    """What the helper compiles first for a cold Phong image, for this process's
+    raster_tiles (bands_share) to load from the cache: its depth plane, with the argument
+    types raster_tiles passes it (tests/test_phong_share.py)."""
+    stris, verts, _, _, _, items, *_ = warmup.example_types(lit_bands)
+    return [(_zplane, (items.dtype, stris, verts))]
 
 
 @dataclass(frozen=True, eq=False)
