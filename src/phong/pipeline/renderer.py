@@ -1097,7 +1097,8 @@ def _gouraud_forward_own() -> list:
 # PERFORMANCE.md, cold12; and first forward_tiles' depth-plane helper, cold13)
 _warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
               own=_gouraud_forward_own, first=_forward.helper_share)
-_warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share)
+_warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share,
+              first=_forward.helper_share)
 # the GL layer's opaque smooth / flat flush (prepare_winners): this process the deferred
 # transform, the raster front end and raster_tiles; the helper what it calls after them
 _warmup.share("winners", __name__, [_lanes._shade_kernel, _winners.winner_tiles,

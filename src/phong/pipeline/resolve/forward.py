@@ -15,7 +15,6 @@ is written: a Frame that needs one later runs the visibility pass then.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from phong.pipeline.light.lanes import model
 from phong.pipeline.pixel import swapped_weights
@@ -40,17 +39,19 @@ from phong.pipeline.resolve.image import (
     _packed,
 )
 from phong.runtime import warmup
-from phong.runtime.jit import empty, fetch_add, kernel, smax, smin
+from phong.runtime.jit import always_inline, borrowing, empty, fetch_add, kernel, smax, smin
 from phong.runtime.threads import n_threads, ro, run_shared
 
 __all__ = ["forward_tiles", "draw"]
 
 
-@njit(cache=True, inline="always")
+@borrowing
 def _forward_setup(s, tris, verts, x0, x1, y0, y1):
     """raster._kernels.coverage_setup's values for setup triangle s in the tile, and what
     _entry_edges stores for its weights (the biases of edges 1 and 2, 2·area as float64,
-    whether setup swapped vertices 1 and 2, 1/w per setup vertex), from one _setup."""
+    whether setup swapped vertices 1 and 2, 1/w per setup vertex), from one _setup.
+    Compiled once (the helper's first share), its code in place in forward_tiles."""
+    always_inline()
     (swapped, area, X0, Y0, X1, Y1, X2, Y2, z0, z1, z2, w0, w1, w2,
      a, b, c) = _setup(s, tris, verts)
     A0, B0, C0, _ = _edge(X1, Y1, X2, Y2)
@@ -282,8 +283,13 @@ def own_share() -> list:
 
 def helper_share() -> list:
     """What the helper compiles first for a cold forward-shaded image, and forward_tiles
-    then loads from the cache: the depth plane of its per-entry setup, with the argument
-    types it passes it (tests/test_forward_share.py; the split that balances the two
-    processes: docs/PERFORMANCE.md, cold13)."""
+    then loads from the cache: its per-entry setup (with the depth plane, _setup and the
+    edges it calls), with the argument types forward_tiles passes it
+    (tests/test_forward_share.py; the split that balances the two processes:
+    docs/PERFORMANCE.md, cold13, cold14)."""
+    from numba import types
+
     tris, verts, _, items, *_ = warmup.example_types(forward_tiles)
-    return [(_zplane, (items.dtype, tris, verts))]
+    i64 = types.int64
+    return [(_zplane, (items.dtype, tris, verts)),
+            (_forward_setup, (items.dtype, tris, verts, i64, i64, i64, i64))]
