@@ -1074,30 +1074,38 @@ _warmup.share("gouraud", __name__, [_vertex._normals, _lanes._shade_kernel,
                                     _image.packed_tiles])
 _warmup.share("flat", __name__, [_lanes._shade_kernel, _image.packed_tiles])
 # A forward-shaded image (resolve.forward) calls no raster_tiles or packed_tiles: this
-# process compiles forward_tiles first (its share), the helper meanwhile the raster front
-# end and the vertex lighting, in the order the render calls them (PERFORMANCE.md, fwd10k)
-_front = [_clip.transform_vertices, _raster_kernels.setup_triangles,
-          _raster_kernels.bin_triangles]
+# process compiles forward_tiles (its share), the helper meanwhile the raster front end
+# (but for the vertex transform, this process's since forward_tiles' setup went to the
+# helper: PERFORMANCE.md, cold14) and the vertex lighting, in the order the render calls
+# them (PERFORMANCE.md, fwd10k)
+_front = [_raster_kernels.setup_triangles, _raster_kernels.bin_triangles]
 # (Gouraud's: this process, besides forward_tiles, the drawn-vertex marks and the scatter
 # of the lit vertices' colours, its last kernel, compiled first:
 # with the narrow forward_tiles and fewer collections here, the halves balance so,
 # PERFORMANCE.md, cold8)
 
 
+def _forward_own() -> list:
+    """This process's share of a cold forward-shaded flat image: the vertex transform with
+    its example's types, then forward_tiles, which by then finds the helper's first share
+    (forward.helper_share) in the cache."""
+    transform = (_clip.transform_vertices, _warmup.example_types(_clip.transform_vertices))
+    return [transform] + _forward.own_share()
+
+
 def _gouraud_forward_own() -> list:
     """This process's share of a cold forward-shaded Gouraud image: scatter_rows with the
-    argument types vertex_colors gives it (its example's), then forward_tiles, which by
-    then finds the helper's first share (forward.helper_share) in the cache."""
+    argument types vertex_colors gives it (its example's), then _forward_own's."""
     scatter = (_resolve.scatter_rows, _warmup.example_types(_resolve.scatter_rows))
-    return [scatter] + _forward.own_share()
+    return [scatter] + _forward_own()
 
 
 # (the helper also the vertex normals, which this process called last: with the default
 # light model's smaller _shade_kernel, the helper's half had become the shorter,
-# PERFORMANCE.md, cold12; and first forward_tiles' depth-plane helper, cold13)
+# PERFORMANCE.md, cold12; and first forward_tiles' per-entry setup, cold13, cold14)
 _warmup.share("gouraud_forward", __name__, _front + [_vertex._normals, _lanes._shade_kernel],
               own=_gouraud_forward_own, first=_forward.helper_share)
-_warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward.own_share,
+_warmup.share("flat_forward", __name__, _front + [_lanes._shade_kernel], own=_forward_own,
               first=_forward.helper_share)
 # the GL layer's opaque smooth / flat flush (prepare_winners): this process the deferred
 # transform, the raster front end and raster_tiles; the helper what it calls after them
