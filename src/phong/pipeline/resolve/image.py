@@ -625,12 +625,12 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                 rb = np.uint64(vbase + (j - y0) * ts)
                 lane0 = np.uint64((j - jb) * ts)
                 if out32 is not None:
-                    if flags is None:
-                        # one colour: color_channel's sum clamped once, clamp01 as its selects,
-                        # written out (no helper compiled for the default model's image)
-                        zl, ol = like(B, 0.0), like(B, 1.0)
-                        for u in range(nx):
-                            v = lane0 + u
+                    zl, ol = like(B, 0.0), like(B, 1.0)
+                    for u in range(nx):
+                        v = lane0 + u
+                        if flags is None:
+                            # one colour: color_channel's sum clamped once, clamp01 as its
+                            # selects, written out (no helper compiled for the default model)
                             r = smin(smax(B[at(_A_EMI, v)] + B[at(_A_AMB, v)] + B[at(_A_DIF, v)]
                                           + B[at(_A_SPE, v)], zl), ol)
                             g = smin(smax(B[at(_A_EMI + 1, v)] + B[at(_A_AMB + 1, v)]
@@ -638,12 +638,7 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                             b = smin(smax(B[at(_A_EMI + 2, v)] + B[at(_A_AMB + 2, v)]
                                           + B[at(_A_DIF + 2, v)] + B[at(_A_SPE + 2, v)], zl), ol)
                             a = smin(smax(B[at(_A_ALPHA, v)], zl), ol)
-                            px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
-                                            np.float32(a))
-                            rowbuf[u] = px if vis[rb + u] >= 0 else bg32
-                    else:
-                        for u in range(nx):
-                            v = lane0 + u
+                        else:
                             r = color_channel(B[at(_A_AMB, v)], B[at(_A_DIF, v)], B[at(_A_SPE, v)],
                                               B[at(_A_EMI, v)], separate)[0]
                             g = color_channel(B[at(_A_AMB + 1, v)], B[at(_A_DIF + 1, v)],
@@ -651,9 +646,8 @@ def lit_tiles(T, V, stris, verts, sweight, sorig, tile_start, items, region, ts,
                             b = color_channel(B[at(_A_AMB + 2, v)], B[at(_A_DIF + 2, v)],
                                               B[at(_A_SPE + 2, v)], B[at(_A_EMI + 2, v)], separate)[0]
                             a = clamp01(B[at(_A_ALPHA, v)])
-                            px = _pack_unit(np.float32(r), np.float32(g), np.float32(b),
-                                            np.float32(a))
-                            rowbuf[u] = px if vis[rb + u] >= 0 else bg32
+                        px = _pack_unit(np.float32(r), np.float32(g), np.float32(b), np.float32(a))
+                        rowbuf[u] = px if vis[rb + u] >= 0 else bg32
                     row8 = np.uint64(H - 1 - j)
                     for u in range(nx):
                         out32[row8, np.uint64(x0) + u] = rowbuf[u]
