@@ -5,17 +5,11 @@ forward_tiles' code, not a call."""
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
-import textwrap
-
 import pytest
 
-_CHILD = textwrap.dedent("""
-    import os
-    os.environ["PHONG_WARMUP"] = "0"
-    from numba.core import event
+from _compiles import run_child
+
+_CHILD = """
     from phong.pipeline import renderer  # declares the shares
     from phong.pipeline.resolve import forward
     from phong.runtime import warmup
@@ -25,16 +19,7 @@ _CHILD = textwrap.dedent("""
     assert forward._forward_setup in [fn for fn, _ in first]
     for fn, sig in first:
         fn.compile(sig)
-    compiled = []
-
-    class Listener(event.Listener):
-        def on_start(self, e):
-            pass
-
-        def on_end(self, e):
-            compiled.append(e.data["dispatcher"].py_func)
-
-    event.register("numba:compile", Listener())
+    listen()
     forward.forward_tiles(*warmup.example_args(forward.forward_tiles))
     again = sorted({fn.py_func.__name__ for fn, _ in first} & {f.__name__ for f in compiled})
     assert forward.forward_tiles.py_func in compiled
@@ -47,7 +32,7 @@ _CHILD = textwrap.dedent("""
     calls = [line for line in ir.splitlines() if "call" in line and symbol in line]
     assert not calls, calls
     assert "alwaysinline" in setup.inspect_llvm(setup.signatures[0])
-""")
+"""
 
 
 @pytest.mark.parametrize("work", ["gouraud_forward", "flat_forward"])
@@ -55,9 +40,4 @@ def test_helper_share_is_what_forward_tiles_calls(tmp_path, work):
     """In a fresh cache: after the helper's first share compiles, forward_tiles (its
     example, the narrow default-model specialization) compiles none of it again, and
     its LLVM IR has no call of _forward_setup (alwaysinline)."""
-    src = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "src")
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PHONG_WARMUP="0", _TEST_WORK=work,
-               PYTHONPATH=src + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    out = subprocess.run([sys.executable, "-c", _CHILD], env=env, capture_output=True,
-                         text=True, timeout=600)
-    assert out.returncode == 0, out.stdout + out.stderr
+    run_child(_CHILD, tmp_path, _TEST_WORK=work)

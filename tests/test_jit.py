@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
 
-from phong.runtime.jit import always_inline, empty, f32_bits, f32_of_bits, like, smax, smin, tiny
+from phong.runtime.jit import always_inline, empty, f32_bits, f32_of_bits, helper, like, smax, smin, tiny
 
 
 @njit(cache=False)
@@ -225,28 +225,19 @@ def _poly(a, i):
     return s, t, u
 
 
+_poly_body = njit(cache=False, inline="always")(_poly)
+
+
 def _poly_inlined(a, i):
-    """_poly, marked."""
+    """_poly, marked (its body in place, as Numba inlines it)."""
     always_inline()
-    s = t = u = 0.0
-    for k in range(i):
-        x = a[k]
-        for m in range(4):
-            y = a[(k + m) % a.size]
-            s += x * y + math.sqrt(abs(y)) - math.sin(x) * math.cos(t + m)
-            t += math.exp(-abs(y)) / (1.0 + s * s) + math.atan2(u, 2.0 + abs(y))
-            u += math.log1p(abs(y) + abs(t)) * math.tanh(s) - math.hypot(y, u)
-            s, t, u = t * 0.5 + y, u * 0.25 - x, s * 0.125 + m
-    return s, t, u
+    return _poly_body(a, i)
 
 
 def test_always_inline_puts_the_helpers_code_in_the_kernel():
     """jit.always_inline: a kernel calling the helper three times has no call of it in its
     optimized code and gets its results; the same helper without it stays a call."""
-    from phong.runtime.jit import helper
-
     plain = helper(_poly)
-
     inlined = helper(_poly_inlined)
 
     def caller(fn):
