@@ -3,7 +3,6 @@
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -245,10 +244,9 @@ def test_reports_that_arrive_together_are_each_seen(monkeypatch):
         monkeypatch.setattr(_warmup, "_reports", _warmup._report_reader(r))
         _warmup._pending.update({_warmup._name(first), _warmup._name(second)})
         os.write(w, (_warmup._name(first) + "\n" + _warmup._name(second) + "\n").encode())
-        t0 = time.perf_counter()
         _warmup.wait_for(first)
         _warmup.wait_for(second)
-        assert time.perf_counter() - t0 < 1.0
+        # a wait that did not see the second line would have timed out and killed the helper
         assert not _warmup._pending and not killed
     finally:
         _warmup._pending.clear()

@@ -17,7 +17,6 @@ import os
 import subprocess
 import sys
 import textwrap
-import time
 
 import numpy as np
 import pytest
@@ -267,18 +266,43 @@ def test_hypothesis_float_polygons_match_libglu(contours, props):
     same(contours, **props)
 
 
-def test_large_polygon_with_holes_matches_and_is_fast():
-    n = 2000
+def _wavy_with_holes(n: int) -> list:
+    """An n-vertex star-shaped outline with 17 lobes, and three holes of n / 10 vertices."""
     outer = [(math.cos(2 * math.pi * i / n) * (1 + 0.3 * math.sin(34 * math.pi * i / n)),
               math.sin(2 * math.pi * i / n) * (1 + 0.3 * math.sin(34 * math.pi * i / n)), 0.0)
              for i in range(n)]
-    holes = [circle(200, 0.2, cx, cy, ccw=False) for cx, cy in [(-0.3, 0), (0.3, 0), (0, 0.4)]]
-    t0 = time.perf_counter()
-    ours = run_phong([outer] + holes)
-    seconds = time.perf_counter() - t0
-    assert ours == run_libglu([outer] + holes)
+    return [outer] + [circle(n // 10, 0.2, cx, cy, ccw=False)
+                      for cx, cy in [(-0.3, 0), (0.3, 0), (0, 0.4)]]
+
+
+def _python_calls(contours) -> tuple[int, list]:
+    """Python function calls made while phong tessellates ``contours`` (a count, not a
+    time: the same on any host), and the recorded output."""
+    count = [0]
+
+    def profile(frame, event, arg):
+        if event == "call":
+            count[0] += 1
+
+    sys.setprofile(profile)
+    try:
+        out = run_phong(contours)
+    finally:
+        sys.setprofile(None)
+    return count[0], out
+
+
+def test_large_polygon_with_holes_matches_and_scales():
+    contours = _wavy_with_holes(2000)
+    ours = run_phong(contours)
+    assert ours == run_libglu(contours)
     assert triangles(ours) == 2600 + 2 * 3 - 2       # n + 2h - 2: every vertex used
-    assert seconds < 5.0, f"{seconds:.2f} s for 2600 vertices"
+    # doubling the vertices: n log n work gives at most 2 · log(2600) / log(1300) ≈ 2.2 times
+    # the calls, quadratic work 4 times
+    calls_half, _ = _python_calls(_wavy_with_holes(1000))
+    calls_full, out = _python_calls(contours)
+    assert out == ours
+    assert calls_full / calls_half < 2.2, (calls_half, calls_full)
 
 
 # --- phong.gl.GLU: PyOpenGL's conventions --------------------------------------------------
