@@ -352,6 +352,11 @@ def cross_table(rows: list[Row]) -> str:
     return "\n".join(lines)
 
 
+FLAT_NOTE = ("The flat rows differ by design: phong's flat shading lights each triangle once, "
+             "at its eye-space centroid with its unit face normal (docs/LAB.md); GL_FLAT takes "
+             "the colour its provoking (last) vertex got with that vertex's normal.")
+
+
 def check_table(rows: list[Row]) -> str:
     lines = ["| scene | triangles | coverage phong | coverage llvmpipe | mean abs diff (0-255) "
              "| px off by > 2 | timed frames | phong min–max ms | llvmpipe min–max ms |",
@@ -605,7 +610,8 @@ def main(argv: list[str] | None = None) -> int:
     load_after = _load()
 
     sections = [table(results, bandwidth), "", f"load average after the timed rows: {load_after}", "",
-                "## Scene check (same picture on both sides?)", "", check_table(results), ""]
+                "## Scene check (same picture on both sides?)", "", check_table(results), "",
+                FLAT_NOTE, ""]
     if cross:
         sections += ["## Per-pixel Phong against llvmpipe's Gouraud (same mesh)", "",
                      "phong renders per-pixel Phong, llvmpipe fixed-function Gouraud of the "
