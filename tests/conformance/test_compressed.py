@@ -213,3 +213,242 @@ def test_listed_formats_are_mesa_s_that_phong_decodes(mesa_ok):
     n_p, got = _in_phong(listed)
     assert n_m == len(ref) and n_p == len(got) == 3
     assert got == [f for f in ref if f in FORMATS]
+
+
+# --- images Mesa compresses itself (phong.gl._compressed_pack) ----------------------------
+
+GENERIC = {"GL_COMPRESSED_RGB": ("GL_RGB", 3), "GL_COMPRESSED_RGBA": ("GL_RGBA", 4),
+           "GL_COMPRESSED_LUMINANCE": ("GL_LUMINANCE", 1),
+           "GL_COMPRESSED_LUMINANCE_ALPHA": ("GL_LUMINANCE_ALPHA", 2),
+           "GL_COMPRESSED_ALPHA": ("GL_ALPHA", 1), "GL_COMPRESSED_INTENSITY": ("GL_LUMINANCE", 1)}
+# a block's single-channel halves (DXT5's alpha, RGTC / LATC channels), by block size
+CHANNEL_HALVES = {0x83F3: (16, [0]), 0x8DBB: (8, [0]), 0x8DBD: (16, [0, 8]),
+                  0x8C70: (8, [0]), 0x8C72: (16, [0, 8])}
+
+
+def _image(kind, w, h, n, seed):
+    """Texels of four kinds: uniform noise, a gradient, a few values (0 and 255
+    included), narrow noise (end points close together)."""
+    rng = np.random.default_rng(seed)
+    if kind == 0:
+        return rng.integers(0, 256, (h, w, n), dtype=np.uint8)
+    if kind == 1:
+        yy, xx = np.mgrid[0:h, 0:w]
+        ramp = rng.integers(0, 256, n) + (xx + yy)[..., None] * rng.integers(-12, 13, n)
+        return np.clip(ramp, 0, 255).astype(np.uint8)
+    if kind == 2:
+        values = np.array([0, 1, 2, 127, 128, 250, 254, 255], np.uint8)
+        return rng.choice(values, (h, w, n))
+    return np.clip(rng.normal(128, 6, (h, w, n)), 0, 255).astype(np.uint8)
+
+
+def _defined(fmt, blocks, w, h, unset):
+    """The bytes of ``blocks`` Mesa's encoders define: not byte 1 of a channel half its
+    encoder wrote as one value (left as the memory was), nor a channel half's codes in a
+    block partly outside the image or holding an ``unset`` texel ((h, w) bool: see
+    _unset), nor DXT3's alphas in a block partly outside (read from beyond the image)."""
+    ok = np.ones(blocks.size, bool)
+    bx, by = (w + 3) // 4, (h + 3) // 4
+    partial = np.zeros((by * 4, bx * 4), bool)
+    partial[:h, :w] = unset
+    partial[h:, :] = partial[:, w:] = True
+    partial = partial.reshape(by, 4, bx, 4).any((1, 3)).reshape(-1)
+    if fmt == 0x83F2:
+        ok.reshape(-1, 16)[partial, :8] = False
+    if fmt not in CHANNEL_HALVES:
+        return ok
+    size, halves = CHANNEL_HALVES[fmt]
+    b = blocks.reshape(-1, size)
+    m = ok.reshape(-1, size)
+    for o in halves:
+        m[(b[:, o + 2:o + 8] == 0).all(1), o + 1] = False
+        m[partial, o + 2:o + 8] = False
+    return ok
+
+
+def _unset(fmt, w, h, region):
+    """(h, w) bool: the texels Mesa's encoders leave without their code when it encodes
+    ``region`` (x, y, width, height) of an image of format ``fmt``: a region of fewer
+    than 4 columns and more than one row, in a format with channel halves (DXT5's alpha,
+    RGTC, LATC), gets no codes for its odd rows (measured; docs/GL-SEMANTICS.md §27)."""
+    x, y, rw, rh = region
+    out = np.zeros((h, w), bool)
+    if fmt in CHANNEL_HALVES and rw < 4 and rh > 1:
+        out[y + 1:y + rh:2, x:x + rw] = True
+    return out
+
+
+def _upload_generic(GL, ifmt, w, h, data, mipmaps=False):
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    if mipmaps:
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_GENERATE_MIPMAP, GL.GL_TRUE)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, getattr(GL, ifmt), w, h, 0,
+                    getattr(GL, GENERIC[ifmt][0]), GL.GL_UNSIGNED_BYTE, data)
+    return _levels(GL, 1 + int(np.log2(max(w, h))) if mipmaps else 1)
+
+
+def _levels(GL, n):
+    """Each level's parameters, blocks (None: uncompressed) and glGetTexImage texels."""
+    out = []
+    for lv in range(n):
+        def q(p, lv=lv):
+            return int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, lv, getattr(GL, p)))
+
+        params = tuple(q(p) for p in SIZES[:-1])
+        blocks = None
+        if params[-1]:
+            blocks = np.zeros(q("GL_TEXTURE_COMPRESSED_IMAGE_SIZE"), np.uint8)
+            GL.glGetCompressedTexImage(GL.GL_TEXTURE_2D, lv, blocks)
+        texels = np.frombuffer(GL.glGetTexImage(GL.GL_TEXTURE_2D, lv, GL.GL_RGBA,
+                                                GL.GL_UNSIGNED_BYTE), np.uint8)
+        out.append((params, blocks, texels))
+    return out
+
+
+def _same_levels(got, ref, w, h, region=None):
+    """Levels equal: parameters, the blocks' defined bytes, the texels but those _unset
+    when level 0's ``region`` (None: the whole image) and the levels below it were
+    encoded."""
+    region = region or (0, 0, w, h)
+    for lv, ((gp, gb, gt), (rp, rb, rt)) in enumerate(zip(got, ref, strict=True)):
+        assert gp == rp, f"level {lv} parameters"
+        unset = _unset(gp[6], w, h, region if lv == 0 else (0, 0, w, h))
+        shown = ~unset
+        bad = np.flatnonzero(gt.reshape(h, w, 4)[shown] != rt.reshape(h, w, 4)[shown])
+        assert bad.size == 0, f"level {lv}: {bad.size} texel bytes differ"
+        assert (gb is None) == (rb is None), f"level {lv} compressed"
+        if gb is not None:
+            keep = _defined(gp[6], gb, w, h, unset)
+            assert np.array_equal(gb[keep], rb[keep]), f"level {lv} blocks"
+        w, h = max(w // 2, 1), max(h // 2, 1)
+
+
+@settings(max_examples=48, deadline=None, suppress_health_check=list(HealthCheck))
+@given(ifmt=st.sampled_from(sorted(GENERIC)), w=st.integers(1, 13), h=st.integers(1, 13),
+       kind=st.integers(0, 3), seed=st.integers(0, 2 ** 32 - 1))
+def test_generic_formats_are_compressed_as_mesa_compresses_them(mesa_ok, ifmt, w, h, kind,
+                                                                  seed):
+    """GL_COMPRESSED_RGB / RGBA / LUMINANCE / LUMINANCE_ALPHA become DXT1 / DXT5 / LATC1 /
+    LATC2 blocks, the very ones Mesa's encoders make (GL_COMPRESSED_ALPHA and INTENSITY
+    stay uncompressed, as in Mesa): the internal format and sizes it reports, the blocks
+    and the texels they decode to."""
+    data = _image(kind, w, h, GENERIC[ifmt][1], seed)
+    ref = _in_mesa(lambda GL, _s: _upload_generic(GL, ifmt, w, h, data))
+    got = _in_phong(lambda GL, _c: _upload_generic(GL, ifmt, w, h, data))
+    _same_levels(got, ref, w, h)
+
+
+@pytest.mark.parametrize("size", [(16, 16), (13, 7), (4, 13)])
+@pytest.mark.parametrize("ifmt", ["GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA",
+                                  "GL_COMPRESSED_LUMINANCE_ALPHA"])
+def test_generated_mipmaps_of_a_compressed_image_are_mesa_s(mesa_ok, ifmt, size):
+    """GL_GENERATE_MIPMAP below a compressed level: Mesa decodes it, halves it with its
+    software box filter (truncating) and encodes every level again."""
+    w, h = size
+    data = _image(0, w, h, GENERIC[ifmt][1], w * h)
+    ref = _in_mesa(lambda GL, _s: _upload_generic(GL, ifmt, w, h, data, mipmaps=True))
+    got = _in_phong(lambda GL, _c: _upload_generic(GL, ifmt, w, h, data, mipmaps=True))
+    _same_levels(got, ref, w, h)
+
+
+def _sub_encode(GL, fmt, data, part, rect):
+    from OpenGL import error as oe
+
+    from phong.gl._errors import GLError
+
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, 10, 9, 0, data)
+    x, y, w, h = rect
+    try:
+        GL.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, x, y, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, part)
+        err = 0
+    except (oe.GLError, GLError) as e:
+        err = int(e.err)
+    return err, _levels(GL, 1)
+
+
+@pytest.mark.parametrize("rect", [(0, 0, 4, 4), (4, 4, 6, 5), (8, 0, 2, 9), (0, 0, 10, 9),
+                                  (2, 0, 4, 4), (0, 0, 3, 4)])
+@pytest.mark.parametrize("fmt", sorted(FORMATS))
+def test_sub_images_into_compressed_textures_are_encoded_as_mesa(mesa_ok, fmt, rect):
+    """glTexSubImage2D into a compressed texture: Mesa encodes the region (whole blocks:
+    offsets multiples of 4, sizes too unless reaching the edge; else
+    GL_INVALID_OPERATION) and replaces those blocks."""
+    data = _blocks(fmt, 10, 9, 3)
+    part = _image(rect[0] % 4, rect[2], rect[3], 4, fmt)
+    ref = _in_mesa(lambda GL, _s: _sub_encode(GL, fmt, data, part, rect))
+    got = _in_phong(lambda GL, _c: _sub_encode(GL, fmt, data, part, rect))
+    assert got[0] == ref[0], "error"
+    _same_levels(got[1], ref[1], 10, 9, region=rect if not got[0] else None)
+
+
+def _copy_compressed(GL, ifmt):
+    GL.glClearColor(0.2, 0.4, 0.6, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glBegin(GL.GL_TRIANGLES)
+    for c, v in (((1, 0, 0, 1), (-1, -1)), ((0, 1, 0, 0.5), (1, -1)), ((0, 0, 1, 0), (0, 1))):
+        GL.glColor4f(*c)
+        GL.glVertex2f(*v)
+    GL.glEnd()
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    GL.glCopyTexImage2D(GL.GL_TEXTURE_2D, 0, getattr(GL, ifmt), 0, 0, 14, 11, 0)
+    first = _levels(GL, 1)
+    GL.glCopyTexSubImage2D(GL.GL_TEXTURE_2D, 0, 4, 4, 2, 3, 8, 4)
+    return first, _levels(GL, 1)
+
+
+@pytest.mark.parametrize("ifmt", ["GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA",
+                                  "GL_COMPRESSED_LUMINANCE"])
+def test_copies_into_compressed_images_are_encoded_as_mesa(mesa_ok, ifmt):
+    """glCopyTexImage2D with a generic compressed format and glCopyTexSubImage2D into the
+    result encode the framebuffer's pixels as glTexImage2D / glTexSubImage2D would."""
+    ref = _in_mesa(lambda GL, _s: _copy_compressed(GL, ifmt), 16, 16)
+    got = _in_phong(lambda GL, _c: _copy_compressed(GL, ifmt), 16, 16)
+    for g, r in zip(got, ref, strict=True):
+        _same_levels(g, r, 14, 11)
+
+
+def _draw_generic(GL, ifmt, data):
+    _upload_generic(GL, ifmt, 16, 16, data, mipmaps=True)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR_MIPMAP_LINEAR)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glFrustum(-1, 1, -1, 1, 1, 20)
+    GL.glColor4f(0.9, 0.7, 0.5, 0.8)
+    GL.glBegin(GL.GL_QUADS)
+    for s, t_, x, y, z in ((0, 0, -1, -1, -1.2), (1, 0, 1, -1, -1.2), (1, 1, 1, 1, -9),
+                           (0, 1, -1, 1, -9)):
+        GL.glTexCoord2f(s, t_)
+        GL.glVertex3f(x * abs(z), y * abs(z), z)
+    GL.glEnd()
+
+
+@pytest.mark.parametrize("ifmt", ["GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA"])
+def test_generic_compressed_textures_draw_as_mesa(mesa_ok, ifmt):
+    """A mipmapped quad in perspective (every level sampled, LINEAR_MIPMAP_LINEAR) with a
+    texture given as GL_COMPRESSED_RGB / RGBA: the same pixels as llvmpipe's."""
+    data = _image(1, 16, 16, GENERIC[ifmt][1], 7)
+
+    def mesa_side(GL, s):
+        _draw_generic(GL, ifmt, data)
+        return s.read()[0]
+
+    def phong_side(GL, ctx):
+        _draw_generic(GL, ifmt, data)
+        return ctx.read_rgba()[::-1]
+
+    ref = _in_mesa(mesa_side, 48, 48)
+    img = _in_phong(phong_side, 48, 48)
+    d = np.abs(img.astype(int) - ref.astype(int)).max(-1)
+    assert d.max() == 0, f"{int((d > 0).sum())} px differ (max {d.max()})"

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from phong.gl import _compressed as _compressed_gl
 from phong.gl import _compressed_formats as _compressed
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
@@ -58,7 +59,8 @@ for _base, _sized in (
             INTERNAL_FORMATS[int(getattr(C, _name))] = (_base, 8)
 
 # generic compressed formats (GL 2.1 Table 3.17) and the specific ones phong decodes
-# (phong.gl._compressed; given to glTexImage* they are stored uncompressed: §27)
+# (phong.gl._compressed: glTexImage2D / glCopyTexImage2D encode GL_COMPRESSED_RGB, RGBA,
+# LUMINANCE and LUMINANCE_ALPHA as Mesa does, the others are stored uncompressed: §27)
 for _name, _base in (("GL_COMPRESSED_ALPHA", C.GL_ALPHA), ("GL_COMPRESSED_LUMINANCE", C.GL_LUMINANCE),
                      ("GL_COMPRESSED_LUMINANCE_ALPHA", C.GL_LUMINANCE_ALPHA),
                      ("GL_COMPRESSED_INTENSITY", C.GL_INTENSITY), ("GL_COMPRESSED_RGB", C.GL_RGB),
@@ -590,6 +592,9 @@ def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
     if target == C.GL_TEXTURE_3D:
         _generate_mipmap_3d(tex, img, level)
         return
+    if getattr(img, "compressed", None) is not None \
+            and _compressed_gl.mipmaps(tex, target, level, img):
+        return   # Mesa's software path for compressed levels (§27)
     t8 = np.rint(img.texels * 255.0).astype(np.uint8)
     w, h = img.width, img.height
     while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
@@ -642,6 +647,10 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     if border:   # Mesa strips a border: the image is the inner (w − 2) × (h − 2) texels
         texels = texels[1:-1, 1:-1].copy()
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
+    if internal in _compressed_gl.GENERIC:   # Mesa compresses (§27)
+        _compressed_gl.store_encoded(ctx, target, level, _compressed_gl.GENERIC[internal],
+                                     width, height, texels)
+        return
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels, bits=bits)
     _generate_mipmap(tex, target, level)
@@ -812,14 +821,16 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     if x < -img.border or y < -img.border or x + width > img.width - img.border \
             or y + height > img.height - img.border:
         raise Fail(GL_INVALID_VALUE)
-    if getattr(img, "compressed", None) is not None:
-        from phong.gl import _missing
-
-        _missing.warn_once("glTexSubImage2D into a compressed texture",
-                           "Mesa re-encodes the blocks, phong stores the texels as given and "
-                           "keeps the old blocks for glGetCompressedTexImage")
     part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_, img.bits), fmt, img.base,
                     img.bits)
+    if getattr(img, "compressed", None) is not None:
+        if _compressed_gl.sub_image(ctx, target, level, img, x, y, width, height, part):
+            return   # re-encoded as Mesa does (§27)
+        from phong.gl import _missing
+
+        _missing.warn_once("glTexSubImage2D into a signed RGTC / LATC texture",
+                           "Mesa re-encodes the blocks, phong stores the texels as given and "
+                           "keeps the old blocks for glGetCompressedTexImage")
     img.texels[y + img.border:y + img.border + height,
                x + img.border:x + img.border + width] = part
     _generate_mipmap(tex, target, level)
@@ -1289,6 +1300,10 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
     if border:
         texels = texels[1:-1, 1:-1].copy()
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
+    if internal in _compressed_gl.GENERIC:   # Mesa compresses, as in glTexImage2D
+        _compressed_gl.store_encoded(ctx, target, level, _compressed_gl.GENERIC[internal],
+                                     width, height, texels)
+        return
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels)
     _generate_mipmap(tex, target, level)
@@ -1308,6 +1323,9 @@ def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, heigh
         raise Fail(GL_INVALID_VALUE)
     part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base,
                     img.bits)
+    if getattr(img, "compressed", None) is not None \
+            and _compressed_gl.sub_image(ctx, target, level, img, xo, yo, width, height, part):
+        return   # re-encoded as glTexSubImage2D does (§27)
     img.texels[yo:yo + height, xo:xo + width] = part
     _generate_mipmap(tex, target, level)
     tex.version += 1
