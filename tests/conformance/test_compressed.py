@@ -452,3 +452,16 @@ def test_generic_compressed_textures_draw_as_mesa(mesa_ok, ifmt):
     img = _in_phong(phong_side, 48, 48)
     d = np.abs(img.astype(int) - ref.astype(int)).max(-1)
     assert d.max() == 0, f"{int((d > 0).sum())} px differ (max {d.max()})"
+
+
+@pytest.mark.parametrize("base, step", [((159, 62, 193), (-2, 1, 1)), ((13, 46, 54), (-1, 0, -1))])
+def test_dxt1_end_points_pushed_apart_as_libtxc_dxtn_does(mesa_ok, base, step):
+    """Two gradients whose end points come out too close for 5:6:5: libtxc_dxtn pushes
+    them apart choosing the red end by comparing one end's red with the other's green;
+    comparing red with red gives other blocks for these two (found by a search over 3000
+    blocks, docs/GL-SEMANTICS.md §27). Mesa's blocks and phong's are the same."""
+    yy, xx = np.mgrid[0:4, 0:4]
+    rgb = np.clip(np.array(base) + (xx + yy)[..., None] * np.array(step), 0, 255).astype(np.uint8)
+    ref = _in_mesa(lambda GL, _s: _upload_generic(GL, "GL_COMPRESSED_RGB", 4, 4, rgb))
+    got = _in_phong(lambda GL, _c: _upload_generic(GL, "GL_COMPRESSED_RGB", 4, 4, rgb))
+    assert np.array_equal(got[0][1], ref[0][1])

@@ -174,7 +174,8 @@ def _colour_block(px, nx, ny, mode, out, o, cv, tc, bc, err, nr, best_err):
             tc[r, 0] = min(tc[r, 0] + factor * dred, 255)
             b = i1 if tc[i1, 2] - tc[i0, 2] > 0 else i0
             tc[b, 2] = min(tc[b, 2] + factor * dblue, 255)
-    # (libtxc_dxtn shifts the whole of end point 1's key right by 3 in this test)
+    # (libtxc_dxtn shifts the whole of end point 1's key right by 3 in this test; kept,
+    # though it cannot change a block: storedxtencodedblock orders the end points again)
     key1 = (((tc[1, 0] & 0xF8) << 8) | ((tc[1, 1] & 0xFC) << 3) | tc[1, 2]) >> 3
     a = 0 if _rgb565_key(tc[0, 0], tc[0, 1], tc[0, 2]) < key1 else 1
     for c in range(3):
