@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong.gl import _compressed_pack as _pack
 from phong.gl import _constants as C
 from phong.gl._compressed_formats import (  # noqa: F401 - the formats, for callers
     DXT1_RGB,
@@ -55,72 +54,10 @@ def _format(internalformat) -> int:
     return fmt
 
 
-# what Mesa's glTexImage2D makes of a generic compressed format (measured: Mesa 22.3
-# reports these as GL_TEXTURE_INTERNAL_FORMAT); GL_COMPRESSED_ALPHA / INTENSITY / SRGB*
-# are not in this list (stored uncompressed, docs/GL-SEMANTICS.md §27)
-GENERIC = {int(C.GL_COMPRESSED_RGB): DXT1_RGB, int(C.GL_COMPRESSED_RGBA): DXT5,
-           int(C.GL_COMPRESSED_LUMINANCE): LATC1, int(C.GL_COMPRESSED_LUMINANCE_ALPHA): LATC2}
-# the formats Mesa encodes (its own encoders, phong.gl._compressed_pack): generic images,
-# and glTexSubImage2D into a compressed texture
-ENCODED = {DXT1_RGB: _pack.DXT1, DXT1_RGBA: _pack.DXT1_RGBA, DXT3: _pack.DXT3,
-           DXT5: _pack.DXT5, RGTC1: _pack.RGTC1, RGTC2: _pack.RGTC2, LATC1: _pack.LATC1,
-           LATC2: _pack.LATC2}
-
-
-def encode(fmt: int, texels: np.ndarray) -> np.ndarray:
-    """The blocks of ``fmt`` (one of ENCODED) Mesa makes of an image's texels ((h, w, 4)
-    float32 RGBA holding 8-bit values, as phong stores them)."""
-    t8 = np.rint(np.asarray(texels, np.float32) * np.float32(255.0)).astype(np.uint8)
-    return _pack.pack(t8, ENCODED[fmt])
-
-
-def store_encoded(ctx, target: int, level: int, fmt: int, width: int, height: int,
-                  texels: np.ndarray) -> None:
-    """Level ``level`` of ``target`` as Mesa stores an uncompressed image given a
-    compressed internal format: encoded as ``fmt``, then held as those blocks decode."""
-    _store(ctx, target, level, fmt, width, height, encode(fmt, texels))
-
-
-def sub_image(ctx, target: int, level: int, img, x: int, y: int, width: int, height: int,
-              part: np.ndarray) -> bool:
-    """glTexSubImage2D into a compressed image as Mesa does it: the region (offsets
-    multiples of 4, the size too unless it reaches the image's edge, else
-    GL_INVALID_OPERATION) encoded and its blocks replaced. False for a format Mesa
-    encodes and phong does not (the signed RGTC / LATC)."""
-    fmt = img.compressed[0]
-    if fmt not in ENCODED:
-        return False
-    if x % 4 or y % 4 or (width % 4 and x + width != img.width) \
-            or (height % 4 and y + height != img.height):
-        raise Fail(GL_INVALID_OPERATION)
-    grid = _blocks(img.compressed[1].copy(), fmt, img.width, img.height)
-    new = _blocks(encode(fmt, part), fmt, width, height)
-    grid[y // 4:y // 4 + new.shape[0], x // 4:x // 4 + new.shape[1]] = new
-    _store(ctx, target, level, fmt, img.width, img.height, grid.reshape(-1))
-    return True
-
-
 def _target_2d(target) -> int:
     from phong.gl import _texture as T
 
     return T._enum(target, T._IMAGE_TARGETS_2D)
-
-
-def image(fmt: int, width: int, height: int, blocks: np.ndarray):
-    """A texture image holding ``blocks`` of ``fmt``: their decoded texels, the blocks
-    kept for glGetCompressedTexImage."""
-    from phong.gl import _texture as T
-
-    n_bytes, base, sizes = FORMATS[fmt]
-    rgba8 = decode(fmt, blocks, width, height)
-    texels = (rgba8.astype(np.float64) / 255.0).astype(np.float32)
-    img = T.Image(C.GL_RGBA, width, height, 0, texels)
-    img.internal, img.base = fmt, base
-    img.compressed = (fmt, blocks.copy())
-    img.report_sizes = sizes
-    if fmt == LATC2:
-        img.readback = decode(fmt, blocks, width, height, util=True)
-    return img
 
 
 def _store(ctx, target: int, level: int, fmt: int, width: int, height: int,
@@ -128,42 +65,7 @@ def _store(ctx, target: int, level: int, fmt: int, width: int, height: int,
     """Decode and store level ``level`` of ``target``, keeping its blocks."""
     from phong.gl import _texture as T
 
-    tex = T.state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in T._CUBE_FACES else target)
-    tex.images[(target, level)] = image(fmt, width, height, blocks)
-    T._generate_mipmap(tex, target, level)
-    tex.version += 1
-
-
-def _box_halve(t8: np.ndarray, w: int, h: int) -> np.ndarray:
-    """One level (h, w, 4) uint8 of the one above, as Mesa's software mipmap generator
-    (mipmap.c, do_row: the 2×2 sum divided by 4, truncated; a side that stays the same
-    pairs each texel with itself, an odd side drops its last texel)."""
-    a = t8.astype(np.int64)
-    sh, sw = a.shape[:2]
-    rows0 = np.arange(h) * (2 if sh > h else 1)
-    rows1 = rows0 + (1 if sh > h else 0)
-    cols0 = np.arange(w) * (2 if sw > w else 1)
-    cols1 = cols0 + (1 if sw > w else 0)
-    s = (a[rows0][:, cols0] + a[rows0][:, cols1] + a[rows1][:, cols0] + a[rows1][:, cols1])
-    return (s // 4).astype(np.uint8)
-
-
-def mipmaps(tex, target: int, level: int, img) -> bool:
-    """GL_GENERATE_MIPMAP below a compressed image as Mesa makes the levels: the image
-    decoded, halved by _box_halve level after level, each level encoded in the image's
-    format. False for a format phong does not encode (the signed RGTC / LATC)."""
-    fmt = img.compressed[0]
-    if fmt not in ENCODED:
-        return False
-    t8 = getattr(img, "readback", None)
-    if t8 is None:
-        t8 = decode(fmt, img.compressed[1], img.width, img.height)
-    w, h = img.width, img.height
-    while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
-        w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
-        t8 = _box_halve(t8, w, h)
-        tex.images[(target, level)] = image(fmt, w, h, _pack.pack(t8, ENCODED[fmt]))
-    return True
+    T.store_compressed(ctx, target, level, fmt, width, height, blocks)
 
 
 def glCompressedTexImage2D(ctx, target, level, internalformat, width, height, border, data):

@@ -147,3 +147,10 @@ def decode(fmt: int, data: np.ndarray, width: int, height: int,
         out[..., 3] = alpha(blk[..., 8:16])
     img = out.transpose(0, 2, 1, 3, 4).reshape(by * 4, bx * 4, 4)
     return img[:height, :width].astype(np.uint8)
+
+
+# what Mesa's glTexImage2D makes of a generic compressed format (measured: Mesa 22.3
+# reports these as GL_TEXTURE_INTERNAL_FORMAT); GL_COMPRESSED_ALPHA / INTENSITY / SRGB*
+# are not in this list (stored uncompressed, docs/GL-SEMANTICS.md §27)
+GENERIC = {int(C.GL_COMPRESSED_RGB): DXT1_RGB, int(C.GL_COMPRESSED_RGBA): DXT5,
+           int(C.GL_COMPRESSED_LUMINANCE): LATC1, int(C.GL_COMPRESSED_LUMINANCE_ALPHA): LATC2}

@@ -29,7 +29,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["pack", "DXT1", "DXT1_RGBA", "DXT3", "DXT5", "RGTC1", "RGTC2", "LATC1", "LATC2"]
+from phong.gl import _compressed_formats as F
+
+__all__ = ["pack", "KIND", "DXT1", "DXT1_RGBA", "DXT3", "DXT5", "RGTC1", "RGTC2", "LATC1", "LATC2"]
 
 _RW, _GW, _BW = 4, 16, 1  # REDWEIGHT, GREENWEIGHT, BLUEWEIGHT
 
@@ -41,6 +43,9 @@ DXT1, DXT5, RGTC1, RGTC2, LATC1, LATC2, DXT1_RGBA, DXT3 = 0, 1, 2, 3, 4, 5, 6, 7
 # with its transparent texels (alpha <= ALPHACUT)
 _RGB, _FOUR, _CUT = 0, 1, 2
 _ALPHACUT = 127
+# the GL formats Mesa encodes (phong.gl._texture: generic images, sub-images, mipmaps)
+KIND = {F.DXT1_RGB: DXT1, F.DXT1_RGBA: DXT1_RGBA, F.DXT3: DXT3, F.DXT5: DXT5,
+        F.RGTC1: RGTC1, F.RGTC2: RGTC2, F.LATC1: LATC1, F.LATC2: LATC2}
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong.gl import _compressed as _compressed_gl
 from phong.gl import _compressed_formats as _compressed
+from phong.gl import _compressed_pack as _pack
 from phong.gl import _constants as C
 from phong.gl import _convert as cv
 from phong.gl._errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, Fail, enum_arg
@@ -581,6 +581,98 @@ def _check_image(target, level, internal, width, height, border, fmt, type_, tar
 _halve_linear = halve_linear
 
 
+# --- compressed images (§27): Mesa's encoders for the images it compresses itself
+
+def _encode(fmt: int, texels: np.ndarray) -> np.ndarray:
+    """The blocks of ``fmt`` (one of _pack.KIND) Mesa makes of an image's texels ((h, w, 4)
+    float32 RGBA holding 8-bit values, as phong stores them)."""
+    t8 = np.rint(np.asarray(texels, np.float32) * np.float32(255.0)).astype(np.uint8)
+    return _pack.pack(t8, _pack.KIND[fmt])
+
+
+def _store_encoded(ctx, target: int, level: int, fmt: int, width: int, height: int,
+                   texels: np.ndarray) -> None:
+    """Level ``level`` of ``target`` as Mesa stores an uncompressed image given a
+    compressed internal format: encoded as ``fmt``, then held as those blocks decode."""
+    store_compressed(ctx, target, level, fmt, width, height, _encode(fmt, texels))
+
+
+def _compressed_sub_image(ctx, target: int, level: int, img, x: int, y: int, width: int,
+                          height: int, part: np.ndarray) -> bool:
+    """glTexSubImage2D into a compressed image as Mesa does it: the region (offsets
+    multiples of 4, the size too unless it reaches the image's edge, else
+    GL_INVALID_OPERATION) encoded and its blocks replaced. False for a format Mesa
+    encodes and phong does not (the signed RGTC / LATC)."""
+    fmt = img.compressed[0]
+    if fmt not in _pack.KIND:
+        return False
+    if x % 4 or y % 4 or (width % 4 and x + width != img.width) \
+            or (height % 4 and y + height != img.height):
+        raise Fail(GL_INVALID_OPERATION)
+    grid = _compressed._blocks(img.compressed[1].copy(), fmt, img.width, img.height)
+    new = _compressed._blocks(_encode(fmt, part), fmt, width, height)
+    grid[y // 4:y // 4 + new.shape[0], x // 4:x // 4 + new.shape[1]] = new
+    store_compressed(ctx, target, level, fmt, img.width, img.height, grid.reshape(-1))
+    return True
+
+
+def compressed_image(fmt: int, width: int, height: int, blocks: np.ndarray):
+    """A texture image holding ``blocks`` of ``fmt``: their decoded texels, the blocks
+    kept for glGetCompressedTexImage."""
+    n_bytes, base, sizes = _compressed.FORMATS[fmt]
+    rgba8 = _compressed.decode(fmt, blocks, width, height)
+    texels = (rgba8.astype(np.float64) / 255.0).astype(np.float32)
+    img = Image(C.GL_RGBA, width, height, 0, texels)
+    img.internal, img.base = fmt, base
+    img.compressed = (fmt, blocks.copy())
+    img.report_sizes = sizes
+    if fmt == _compressed.LATC2:
+        img.readback = _compressed.decode(fmt, blocks, width, height, util=True)
+    return img
+
+
+def store_compressed(ctx, target: int, level: int, fmt: int, width: int, height: int,
+                     blocks: np.ndarray) -> None:
+    """Level ``level`` of ``target`` as ``blocks`` of ``fmt`` (decoded, the blocks kept)."""
+    tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
+    tex.images[(target, level)] = compressed_image(fmt, width, height, blocks)
+    _generate_mipmap(tex, target, level)
+    tex.version += 1
+
+
+def _box_halve(t8: np.ndarray, w: int, h: int) -> np.ndarray:
+    """One level (h, w, 4) uint8 of the one above, as Mesa's software mipmap generator
+    (mipmap.c, do_row: the 2×2 sum divided by 4, truncated; a side that stays the same
+    pairs each texel with itself, an odd side drops its last texel)."""
+    a = t8.astype(np.int64)
+    sh, sw = a.shape[:2]
+    rows0 = np.arange(h) * (2 if sh > h else 1)
+    rows1 = rows0 + (1 if sh > h else 0)
+    cols0 = np.arange(w) * (2 if sw > w else 1)
+    cols1 = cols0 + (1 if sw > w else 0)
+    s = (a[rows0][:, cols0] + a[rows0][:, cols1] + a[rows1][:, cols0] + a[rows1][:, cols1])
+    return (s // 4).astype(np.uint8)
+
+
+def _compressed_mipmaps(tex, target: int, level: int, img) -> bool:
+    """GL_GENERATE_MIPMAP below a compressed image as Mesa makes the levels: the image
+    decoded, halved by _box_halve level after level, each level encoded in the image's
+    format. False for a format phong does not encode (the signed RGTC / LATC)."""
+    fmt = img.compressed[0]
+    if fmt not in _pack.KIND:
+        return False
+    t8 = getattr(img, "readback", None)
+    if t8 is None:
+        t8 = _compressed.decode(fmt, img.compressed[1], img.width, img.height)
+    w, h = img.width, img.height
+    while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
+        w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
+        t8 = _box_halve(t8, w, h)
+        blocks = _pack.pack(t8, _pack.KIND[fmt])
+        tex.images[(target, level)] = compressed_image(fmt, w, h, blocks)
+    return True
+
+
 def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
     """GL_GENERATE_MIPMAP (GL 2.1 §3.8.8): a change to the base level rebuilds every
     level below it down to 1×1 (or GL_TEXTURE_MAX_LEVEL)."""
@@ -593,7 +685,7 @@ def _generate_mipmap(tex: Texture, target: int, level: int) -> None:
         _generate_mipmap_3d(tex, img, level)
         return
     if getattr(img, "compressed", None) is not None \
-            and _compressed_gl.mipmaps(tex, target, level, img):
+            and _compressed_mipmaps(tex, target, level, img):
         return   # Mesa's software path for compressed levels (§27)
     t8 = np.rint(img.texels * 255.0).astype(np.uint8)
     w, h = img.width, img.height
@@ -647,9 +739,9 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     if border:   # Mesa strips a border: the image is the inner (w − 2) × (h − 2) texels
         texels = texels[1:-1, 1:-1].copy()
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
-    if internal in _compressed_gl.GENERIC:   # Mesa compresses (§27)
-        _compressed_gl.store_encoded(ctx, target, level, _compressed_gl.GENERIC[internal],
-                                     width, height, texels)
+    if internal in _compressed.GENERIC:   # Mesa compresses (§27)
+        _store_encoded(ctx, target, level, _compressed.GENERIC[internal], width, height,
+                       texels)
         return
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels, bits=bits)
@@ -824,7 +916,7 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     part = _to_rgba(_unpack(ctx, pixels, width, height, fmt, type_, img.bits), fmt, img.base,
                     img.bits)
     if getattr(img, "compressed", None) is not None:
-        if _compressed_gl.sub_image(ctx, target, level, img, x, y, width, height, part):
+        if _compressed_sub_image(ctx, target, level, img, x, y, width, height, part):
             return   # re-encoded as Mesa does (§27)
         from phong.gl import _missing
 
@@ -1300,9 +1392,9 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
     if border:
         texels = texels[1:-1, 1:-1].copy()
         width, height, border = max(width - 2, 0), max(height - 2, 0), 0
-    if internal in _compressed_gl.GENERIC:   # Mesa compresses, as in glTexImage2D
-        _compressed_gl.store_encoded(ctx, target, level, _compressed_gl.GENERIC[internal],
-                                     width, height, texels)
+    if internal in _compressed.GENERIC:   # Mesa compresses, as in glTexImage2D
+        _store_encoded(ctx, target, level, _compressed.GENERIC[internal], width, height,
+                       texels)
         return
     tex = state(ctx).current(C.GL_TEXTURE_CUBE_MAP if target in _CUBE_FACES else target)
     tex.images[(target, level)] = Image(internal, width, height, border, texels)
@@ -1324,7 +1416,7 @@ def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, heigh
     part = _to_rgba(_framebuffer_rgba(ctx, int(x), int(y), width, height), C.GL_RGBA, img.base,
                     img.bits)
     if getattr(img, "compressed", None) is not None \
-            and _compressed_gl.sub_image(ctx, target, level, img, xo, yo, width, height, part):
+            and _compressed_sub_image(ctx, target, level, img, xo, yo, width, height, part):
         return   # re-encoded as glTexSubImage2D does (§27)
     img.texels[yo:yo + height, xo:xo + width] = part
     _generate_mipmap(tex, target, level)
