@@ -80,13 +80,10 @@ def test_blocks_decode_as_mesa(mesa_ok, fmt, w, h, seed):
     assert bad.size == 0, f"{bad.size} bytes differ: phong {got[2][bad[:8]]} Mesa {ref[2][bad[:8]]}"
 
 
-def _draw(GL, fmt, w, h, data, filt, env):
-    t = GL.glGenTextures(1)
-    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
-    GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, w, h, 0, data)
-    f = getattr(GL, filt)
-    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, f)
-    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, f)
+def _quad(GL, min_filter, mag_filter, env, far=-3):
+    """The bound 2D texture on a quad in perspective, from z = −1.2 to ``far``."""
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, getattr(GL, min_filter))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, getattr(GL, mag_filter))
     GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, getattr(GL, env))
     GL.glEnable(GL.GL_TEXTURE_2D)
     GL.glMatrixMode(GL.GL_PROJECTION)
@@ -94,11 +91,18 @@ def _draw(GL, fmt, w, h, data, filt, env):
     GL.glFrustum(-1, 1, -1, 1, 1, 20)
     GL.glColor4f(0.9, 0.7, 0.5, 0.8)
     GL.glBegin(GL.GL_QUADS)
-    for s, t_, x, y, z in ((0, 0, -1, -1, -1.2), (1, 0, 1, -1, -1.2), (1, 1, 1, 1, -3),
-                           (0, 1, -1, 1, -3)):
+    for s, t_, x, y, z in ((0, 0, -1, -1, -1.2), (1, 0, 1, -1, -1.2), (1, 1, 1, 1, far),
+                           (0, 1, -1, 1, far)):
         GL.glTexCoord2f(s, t_)
         GL.glVertex3f(x * abs(z), y * abs(z), z)
     GL.glEnd()
+
+
+def _draw(GL, fmt, w, h, data, filt, env):
+    t = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, t)
+    GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, w, h, 0, data)
+    _quad(GL, filt, filt, env)
 
 
 @pytest.mark.parametrize("env", ["GL_REPLACE", "GL_MODULATE"])
@@ -418,20 +422,7 @@ def test_copies_into_compressed_images_are_encoded_as_mesa(mesa_ok, ifmt):
 
 def _draw_generic(GL, ifmt, data):
     _upload_generic(GL, ifmt, 16, 16, data, mipmaps=True)
-    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR_MIPMAP_LINEAR)
-    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR)
-    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
-    GL.glEnable(GL.GL_TEXTURE_2D)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glLoadIdentity()
-    GL.glFrustum(-1, 1, -1, 1, 1, 20)
-    GL.glColor4f(0.9, 0.7, 0.5, 0.8)
-    GL.glBegin(GL.GL_QUADS)
-    for s, t_, x, y, z in ((0, 0, -1, -1, -1.2), (1, 0, 1, -1, -1.2), (1, 1, 1, 1, -9),
-                           (0, 1, -1, 1, -9)):
-        GL.glTexCoord2f(s, t_)
-        GL.glVertex3f(x * abs(z), y * abs(z), z)
-    GL.glEnd()
+    _quad(GL, "GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR", "GL_MODULATE", far=-9)
 
 
 @pytest.mark.parametrize("ifmt", ["GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA"])

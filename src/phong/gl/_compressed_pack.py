@@ -109,12 +109,63 @@ def _rgb565_key(r, g, b):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _norm(r, g, b):
+    """libtxc_dxtn's luminance-weighted square norm, 4 r² + 16 g² + b²."""
+    return r * r * _RW + g * g * _GW + b * b * _BW
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _nearest(px, j, i, cv, n):
+    """The entry of palette cv's first n nearest texel (j, i) by _norm (the first of
+    equals), its error, and the texel's signed difference from it (r, g, b)."""
+    best, kb, br, bg, bb = 0xFFFFFFFF, 0, 0, 0, 0
+    for k in range(n):
+        dr, dg, db = px[j, i, 0] - cv[k, 0], px[j, i, 1] - cv[k, 1], px[j, i, 2] - cv[k, 2]
+        e = _norm(dr, dg, db)
+        if e < best:
+            best, kb, br, bg, bb = e, k, dr, dg, db
+    return kb, best, br, bg, bb
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _palette4(cv, ends):
+    """The 4-colour palette of end points ends[0], ends[1]: both, then the two at
+    thirds (rounded down)."""
+    for c in range(3):
+        cv[0, c], cv[1, c] = ends[0, c], ends[1, c]
+        cv[2, c] = (ends[0, c] * 2 + ends[1, c]) // 3
+        cv[3, c] = (ends[0, c] + ends[1, c] * 2) // 3
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _ramp6_cuts(cut, lo, hi):
+    """The 6-value ramp's 5 cuts between lo and hi (rounded toward zero, stored as a byte)."""
+    for k in range(5):
+        cut[k] = _cdiv(lo * (10 - (2 * k + 1)) + hi * (2 * k + 1), 10) & 0xFF
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _ramp6_step(a, cut):
+    """The first cut value ``a`` does not exceed (5: none): step 0 is lo, 5 is hi."""
+    k = 0
+    while k < 5 and not (a <= cut[k]):
+        k += 1
+    return k
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _ramp6_value(lo, hi, k):
+    """The 6-value ramp's value at step k of 0..5."""
+    return _cdiv(lo * (5 - k) + hi * k, 5)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def _colour_block(px, nx, ny, mode, out, o, cv, tc, bc, err, nr, best_err):
     """encodedxtcolorblockfaster + fancybasecolorsearch + storedxtencodedblock, with
     palette ``mode`` (_RGB, _FOUR or _CUT)."""
     # the darkest and brightest texel (the first of each kept on ties; _CUT: of the
     # opaque ones, the search starting from texel 0 whatever its alpha)
-    low = high = px[0, 0, 0] ** 2 * _RW + px[0, 0, 1] ** 2 * _GW + px[0, 0, 2] ** 2 * _BW
+    low = high = _norm(px[0, 0, 0], px[0, 0, 1], px[0, 0, 2])
     lo_j = lo_i = hi_j = hi_i = 0
     transparent = False
     for j in range(ny):
@@ -122,7 +173,7 @@ def _colour_block(px, nx, ny, mode, out, o, cv, tc, bc, err, nr, best_err):
             if mode == _CUT and px[j, i, 3] <= _ALPHACUT:
                 transparent = True
                 continue
-            t = px[j, i, 0] ** 2 * _RW + px[j, i, 1] ** 2 * _GW + px[j, i, 2] ** 2 * _BW
+            t = _norm(px[j, i, 0], px[j, i, 1], px[j, i, 2])
             if t > high:
                 high, hi_j, hi_i = t, j, i
             elif t < low:
@@ -135,22 +186,13 @@ def _colour_block(px, nx, ny, mode, out, o, cv, tc, bc, err, nr, best_err):
               < _rgb565_key(bc[1, 0], bc[1, 1], bc[1, 2])) else 1
     for c in range(3):
         tc[0, c], tc[1, c] = bc[a, c], bc[1 - a, c]
-        cv[0, c], cv[1, c] = tc[0, c], tc[1, c]
-        cv[2, c] = (tc[0, c] * 2 + tc[1, c]) // 3
-        cv[3, c] = (tc[0, c] + tc[1, c] * 2) // 3
         err[0, c] = err[1, c] = 0
+    _palette4(cv, tc)
     nr[0] = nr[1] = 0
-    enc = 0
     for j in range(ny):
         for i in range(nx):
-            best = 0xFFFFFFFF
-            for k in range(4):
-                dr, dg, db = px[j, i, 0] - cv[k, 0], px[j, i, 1] - cv[k, 1], px[j, i, 2] - cv[k, 2]
-                e = dr * dr * _RW + dg * dg * _GW + db * db * _BW
-                if e < best:
-                    enc, best = k, e
-                    best_err[0], best_err[1], best_err[2] = dr, dg, db
-            # palette entry k's weight on end point 0 and on end point 1
+            enc, _e, best_err[0], best_err[1], best_err[2] = _nearest(px, j, i, cv, 4)
+            # palette entry enc's weight on end point 0 and on end point 1
             w0 = 3 if enc == 0 else (2 if enc == 2 else (1 if enc == 3 else 0))
             w1 = 3 - w0
             for c in range(3):
@@ -195,20 +237,12 @@ def _colour_block(px, nx, ny, mode, out, o, cv, tc, bc, err, nr, best_err):
         c0, c1 = c1, c0
         for c in range(3):
             bc[0, c], bc[1, c] = bc[1, c], bc[0, c]
-    for c in range(3):
-        cv[0, c], cv[1, c] = bc[0, c], bc[1, c]
-        cv[2, c] = (bc[0, c] * 2 + bc[1, c]) // 3
-        cv[3, c] = (bc[0, c] + bc[1, c] * 2) // 3
+    _palette4(cv, bc)
     error4 = 0
     bits4 = 0
     for j in range(ny):
         for i in range(nx):
-            best = 0xFFFFFFFF
-            for k in range(4):
-                dr, dg, db = px[j, i, 0] - cv[k, 0], px[j, i, 1] - cv[k, 1], px[j, i, 2] - cv[k, 2]
-                e = dr * dr * _RW + dg * dg * _GW + db * db * _BW
-                if e < best:
-                    best, enc = e, k
+            enc, best, _r, _g, _b = _nearest(px, j, i, cv, 4)
             error4 += best
             bits4 |= enc << (2 * (j * 4 + i))
     error3 = 0xFFFFFFFF
@@ -219,18 +253,11 @@ def _colour_block(px, nx, ny, mode, out, o, cv, tc, bc, err, nr, best_err):
             cv[2, c] = (bc[0, c] + bc[1, c]) // 2
         for j in range(ny):
             for i in range(nx):
-                best = 0xFFFFFFFF
                 if mode == _CUT and px[j, i, 3] <= _ALPHACUT:  # transparent: no error
                     bits3 |= 3 << (2 * (j * 4 + i))
                     continue
-                for k in range(3):
-                    dr = px[j, i, 0] - cv[k, 0]
-                    dg = px[j, i, 1] - cv[k, 1]
-                    db = px[j, i, 2] - cv[k, 2]
-                    e = dr * dr * _RW + dg * dg * _GW + db * db * _BW
-                    if e < best:
-                        best = e
-                        enc = k if k > 1 else k ^ 1
+                k, best, _r, _g, _b = _nearest(px, j, i, cv, 3)
+                enc = k if k > 1 else k ^ 1  # (this palette's end points are exchanged)
                 error3 += best
                 bits3 |= enc << (2 * (j * 4 + i))
     if error4 > error3 or transparent:
@@ -296,8 +323,7 @@ def _channel_block(px, ch, nx, ny, rgtc, out, o, enc1, enc2, enc3, cut):
     if error1 >= 32:
         # 2: the 6-value ramp from base0 to base1, 0 and 255 as codes 6 and 7
         error2 = 0
-        for k in range(5):
-            cut[k] = ((base0 * (10 - (2 * k + 1)) + base1 * (2 * k + 1)) // 10) & 0xFF
+        _ramp6_cuts(cut, base0, base1)
         for j in range(ny):
             for i in range(nx):
                 a = px[j, i, ch]
@@ -306,15 +332,9 @@ def _channel_block(px, ch, nx, ny, rgtc, out, o, enc1, enc2, enc3, cut):
                 elif a == 255:
                     code, d = 7, 0
                 else:
-                    k = 0
-                    while k < 5 and not (a <= cut[k]):
-                        k += 1
-                    if k == 0:
-                        code, d = 0, a - base0
-                    elif k == 5:
-                        code, d = 1, a - base1
-                    else:
-                        code, d = k + 1, a - (base0 * (5 - k) + base1 * k) // 5
+                    k = _ramp6_step(a, cut)
+                    code = 0 if k == 0 else (1 if k == 5 else k + 1)
+                    d = a - _ramp6_value(base0, base1, k)
                 enc2[4 * j + i] = code
                 error2 += d * d
         if error2 > 96 and error1 > 96:
@@ -332,33 +352,24 @@ def _channel_block(px, ch, nx, ny, rgtc, out, o, enc1, enc2, enc3, cut):
                         t0 = a
             if t1 <= t0:
                 t0, t1 = 1, 254
-            for k in range(5):
-                cut[k] = ((t0 * (10 - (2 * k + 1)) + t1 * (2 * k + 1)) // 10) & 0xFF
+            _ramp6_cuts(cut, t0, t1)
             for j in range(ny):
                 for i in range(nx):
                     a = px[j, i, ch]
                     if a <= t0 // 2 or a > (255 + t1) // 2:
                         continue
-                    k = 0
-                    while k < 5 and not (a <= cut[k]):
-                        k += 1
-                    if k == 0:
-                        lin0 += a - t0
-                        n0 += 1
-                    elif k == 5:
-                        lin1 += a - t1
-                        n1 += 1
-                    else:
-                        d = a - _cdiv(t0 * (5 - k) + t1 * k, 5)
+                    k = _ramp6_step(a, cut)
+                    d = a - _ramp6_value(t0, t1, k)
+                    if k < 5:  # steps 0..4 move the low end, 1..5 the high one
                         lin0 += d
-                        lin1 += d
                         n0 += 1
+                    if k > 0:
+                        lin1 += d
                         n1 += 1
             t0 = max(t0 + _cdiv(lin0, max(n0, 1)), 0)
             t1 = min(t1 + _cdiv(lin1, max(n1, 1)), 255)
             error3 = 0
-            for k in range(5):
-                cut[k] = (_cdiv(t0 * (10 - (2 * k + 1)) + t1 * (2 * k + 1), 10)) & 0xFF
+            _ramp6_cuts(cut, t0, t1)
             for j in range(ny):
                 for i in range(nx):
                     a = px[j, i, ch]
@@ -367,15 +378,9 @@ def _channel_block(px, ch, nx, ny, rgtc, out, o, enc1, enc2, enc3, cut):
                     elif a > _cdiv(255 + t1, 2):
                         code, d = 7, 255 - a
                     else:
-                        k = 0
-                        while k < 5 and not (a <= cut[k]):
-                            k += 1
-                        if k == 0:
-                            code, d = 0, a - t0
-                        elif k == 5:
-                            code, d = 1, a - t1
-                        else:
-                            code, d = k + 1, a - _cdiv(t0 * (5 - k) + t1 * k, 5)
+                        k = _ramp6_step(a, cut)
+                        code = 0 if k == 0 else (1 if k == 5 else k + 1)
+                        d = a - _ramp6_value(t0, t1, k)
                     enc3[4 * j + i] = code
                     error3 += d * d
     if error1 <= error2 and error1 <= error3:
