@@ -661,9 +661,9 @@ def _compressed_mipmaps(tex, target: int, level: int, img) -> bool:
     fmt = img.compressed[0]
     if fmt not in _pack.KIND:
         return False
-    t8 = getattr(img, "readback", None)
-    if t8 is None:
-        t8 = _compressed.decode(fmt, img.compressed[1], img.width, img.height)
+    t8 = getattr(img, "readback", None)   # (LATC2: Mesa's readback decoder, not sampling's)
+    if t8 is None:   # the decoded texels compressed_image already holds
+        t8 = np.rint(img.texels * 255.0).astype(np.uint8)
     w, h = img.width, img.height
     while (w > 1 or h > 1) and level < tex.params[C.GL_TEXTURE_MAX_LEVEL]:
         w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
